@@ -1,0 +1,57 @@
+# Benchmarks (owned by the benchmark engineer): paraviz-bench, the program behind the paper's
+# Figures 3-5 and the error-vs-time comparison, and its quick-mode CTest test.
+#
+# paraviz-bench links the OSMesa sphere renderer (paraviz_render) and ParaView's bundled IceT
+# core + MPI layer (never IceT's GL layer: ParaView's GL is GLX, the renderer's is OSMesa).
+
+set(_paraviz_bench_sources
+  "${CMAKE_CURRENT_SOURCE_DIR}/paraviz_bench.cxx"
+  "${CMAKE_CURRENT_SOURCE_DIR}/IceTCompositor.cxx"
+  "${CMAKE_CURRENT_SOURCE_DIR}/BenchScene.cxx"
+  "${CMAKE_CURRENT_SOURCE_DIR}/ImageError.cxx")
+
+set(_paraviz_bench_ready TRUE)
+foreach (_src IN LISTS _paraviz_bench_sources)
+  if (NOT EXISTS "${_src}")
+    set(_paraviz_bench_ready FALSE)
+  endif ()
+endforeach ()
+# The renderer and its scene generator come from src/render (another owner): wait for them.
+if (NOT TARGET paraviz_render OR NOT EXISTS "${PROJECT_SOURCE_DIR}/src/render/Scene.h")
+  set(_paraviz_bench_ready FALSE)
+endif ()
+if (NOT TARGET ParaView::vtkIceTCore OR NOT TARGET ParaView::vtkIceTMPI)
+  message(STATUS "paraviz-bench: ParaView's IceT targets not found; the benchmark is not built")
+  set(_paraviz_bench_ready FALSE)
+endif ()
+
+if (_paraviz_bench_ready)
+  # IceT's headers: take them from ParaView::icet's include directories without linking that
+  # interface target (it would pull in vtkIceTGL and with it VTK's OpenGL).
+  get_target_property(_paraviz_icet_includes ParaView::icet INTERFACE_INCLUDE_DIRECTORIES)
+
+  add_executable(paraviz_bench ${_paraviz_bench_sources})
+  set_target_properties(paraviz_bench PROPERTIES OUTPUT_NAME paraviz-bench)
+  target_include_directories(paraviz_bench PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}"
+    ${_paraviz_icet_includes})
+  target_link_libraries(paraviz_bench PRIVATE paraviz_core paraviz_render
+    ParaView::vtkIceTCore ParaView::vtkIceTMPI MPI::MPI_CXX)
+  target_compile_options(paraviz_bench PRIVATE -Wall -Wextra)
+
+  if (PARAVIZ_BUILD_TESTING)
+    # Quick mode on 4 ranks (a 2x2x1 grid): every compositor must reproduce the serial render
+    # of all atoms exactly where it should (spheres inside their boxes: ParaViz, ZBuffer,
+    # IceT-depth and IceT-ordered identical to the reference, zero differing pixels). A second
+    # run with straddling spheres checks that the depth compositors stay exact while the
+    # ordering compositors show (and the benchmark reports) their box-face error.
+    add_test(NAME bench_quick_np4
+      COMMAND ${PARAVIZ_MPIEXEC} ${PARAVIZ_MPIEXEC_FLAGS} -np 4 $<TARGET_FILE:paraviz_bench>
+        --quick --check --csv "${CMAKE_CURRENT_BINARY_DIR}/bench_quick_np4.csv")
+    add_test(NAME bench_quick_straddle_np4
+      COMMAND ${PARAVIZ_MPIEXEC} ${PARAVIZ_MPIEXEC_FLAGS} -np 4 $<TARGET_FILE:paraviz_bench>
+        --quick --straddle --check
+        --csv "${CMAKE_CURRENT_BINARY_DIR}/bench_quick_straddle_np4.csv")
+    set_tests_properties(bench_quick_np4 bench_quick_straddle_np4 PROPERTIES
+      TIMEOUT 120 PROCESSORS 2 LABELS "bench;mpi")
+  endif ()
+endif ()

@@ -1,0 +1,52 @@
+cmake_minimum_required(VERSION 3.16)
+# C is needed: VTK::mpi links MPI::MPI_C.
+project(ParaViz VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if (NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif ()
+
+include(GNUInstallDirs)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_BINDIR}")
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
+
+option(PARAVIZ_BUILD_PLUGIN "Build the ParaView plugin (needs paraview-dev)" ON)
+option(PARAVIZ_BUILD_TESTING "Build the tests" ON)
+
+find_package(MPI REQUIRED COMPONENTS C CXX)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OSMesa REQUIRED IMPORTED_TARGET osmesa)
+
+# ParaView 5.11 (with its VTK and IceT). Ask for components: without them the config looks for
+# the Qt5 development packages, which the plugin does not need.
+find_package(ParaView 5.11 REQUIRED COMPONENTS RemotingCore RemotingServerManager RemotingViews
+  VTKExtensionsCore)
+
+# MPI launcher for the MPI tests (oversubscribed: CI machines have 2 cores).
+set(PARAVIZ_MPIEXEC "${MPIEXEC_EXECUTABLE}")
+set(PARAVIZ_MPIEXEC_FLAGS --oversubscribe)
+execute_process(COMMAND id -u OUTPUT_VARIABLE _paraviz_uid OUTPUT_STRIP_TRAILING_WHITESPACE)
+if (_paraviz_uid STREQUAL "0")
+  list(APPEND PARAVIZ_MPIEXEC_FLAGS --allow-run-as-root)
+endif ()
+
+# The algorithm core (no VTK) and the OSMesa sphere renderer.
+add_subdirectory(src)
+
+# The VTK module and the ParaView plugin (cmake/ParaVizPlugin.cmake).
+if (PARAVIZ_BUILD_PLUGIN)
+  include(cmake/ParaVizPlugin.cmake)
+endif ()
+
+# Benchmarks (programs that print tables).
+add_subdirectory(Benchmarks)
+
+if (PARAVIZ_BUILD_TESTING)
+  enable_testing()
+  add_subdirectory(Testing)
+endif ()

@@ -1,0 +1,282 @@
+// Visibility rank (Table 1), checked geometrically: along every line of sight the boxes it
+// passes through must have strictly increasing ranks, i.e. no box can occlude one of lower or
+// equal rank. Grids 1x1x1 .. 5x5x5, non-uniform cuts, eyes outside, inside, on every cut plane.
+#include "Camera.h"
+#include "VisibilityRank.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+#include <sstream>
+
+using paraviz::Decomposition;
+using paraviz::Viewpoint;
+
+namespace
+{
+
+/// Entry/exit parameters of the ray o + t d in box b (slab method); false if it misses.
+bool Clip(const std::array<double, 6>& b, const std::array<double, 3>& o,
+  const std::array<double, 3>& d, double& t0, double& t1)
+{
+  t0 = -HUGE_VAL;
+  t1 = HUGE_VAL;
+  for (int a = 0; a < 3; ++a)
+  {
+    if (d[a] == 0)
+    {
+      if (o[a] < b[2 * a] || o[a] > b[2 * a + 1])
+      {
+        return false;
+      }
+      continue;
+    }
+    double lo = (b[2 * a] - o[a]) / d[a], hi = (b[2 * a + 1] - o[a]) / d[a];
+    if (lo > hi)
+    {
+      std::swap(lo, hi);
+    }
+    t0 = std::max(t0, lo);
+    t1 = std::min(t1, hi);
+  }
+  return t1 > t0;
+}
+
+/**
+ * Walks the ray from t = tStart and returns an error text if a box with a lower or equal rank
+ * lies behind another box along it. Touching a box in a single point or along a face (zero
+ * length inside) does not count as passing through it.
+ */
+std::string CheckRay(const Decomposition& g, const std::array<int, 3>& viewer,
+  const std::array<double, 3>& o, const std::array<double, 3>& d, double tStart)
+{
+  struct Hit
+  {
+    double Enter;
+    int Box;
+  };
+  std::vector<Hit> hits;
+  double dl = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+  const auto bounds = g.GetBounds();
+  const double scale = std::max({ bounds[1] - bounds[0], bounds[3] - bounds[2], bounds[5] - bounds[4] });
+  for (int b = 0; b < g.GetNumberOfBoxes(); ++b)
+  {
+    double t0, t1;
+    if (!Clip(g.GetBoxBounds(b), o, d, t0, t1))
+    {
+      continue;
+    }
+    t0 = std::max(t0, tStart);
+    if ((t1 - t0) * dl > 1e-9 * scale)
+    {
+      hits.push_back({ t0, b });
+    }
+  }
+  std::sort(hits.begin(), hits.end(), [](const Hit& x, const Hit& y) { return x.Enter < y.Enter; });
+  for (size_t h = 1; h < hits.size(); ++h)
+  {
+    const int front = paraviz::VisibilityRank(g.BoxCoords(hits[h - 1].Box), viewer);
+    const int back = paraviz::VisibilityRank(g.BoxCoords(hits[h].Box), viewer);
+    if (back <= front)
+    {
+      std::ostringstream s;
+      s << "box " << hits[h].Box << " (rank " << back << ") lies behind box " << hits[h - 1].Box
+        << " (rank " << front << ") along the ray";
+      return s.str();
+    }
+  }
+  return std::string();
+}
+
+/// Non-uniform cuts over [0,1]^3 scaled per axis, offset by `offset`.
+Decomposition MakeGrid(const std::array<int, 3>& dims, std::mt19937& rng, double offset)
+{
+  std::uniform_real_distribution<double> width(0.3, 1.7);
+  std::array<std::vector<double>, 3> cuts;
+  for (int a = 0; a < 3; ++a)
+  {
+    cuts[a].push_back(offset);
+    for (int i = 0; i < dims[a]; ++i)
+    {
+      cuts[a].push_back(cuts[a].back() + width(rng));
+    }
+  }
+  Decomposition g;
+  g.SetCuts(cuts);
+  return g;
+}
+
+/// Sample coordinates on one axis: far outside, just outside, inside every slab, on every cut.
+std::vector<double> AxisSamples(const std::vector<double>& c)
+{
+  std::vector<double> s = { c.front() - 2.5, c.back() + 1.75 };
+  for (size_t i = 0; i < c.size(); ++i)
+  {
+    s.push_back(c[i]);
+    if (i + 1 < c.size())
+    {
+      s.push_back(0.5 * (c[i] + c[i + 1]));
+    }
+  }
+  return s;
+}
+
+} // namespace
+
+TEST(VisibilityRank, Table1Example)
+{
+  Decomposition g;
+  ASSERT_TRUE(g.SetUniform({ 3, 3, 1 }, { 0, 3, 0, 3, 0, 1 }));
+  Viewpoint v;
+  v.Position = { 1.5, -4, 0.5 }; // in front of the middle column, below the grid in y
+  EXPECT_EQ(paraviz::ViewerCell(g, v), (std::array<int, 3>{ 1, -1, 0 }));
+  EXPECT_EQ(paraviz::VisibilityRank(g, g.BoxIndex({ 1, 0, 0 }), v), 1);
+  EXPECT_EQ(paraviz::VisibilityRank(g, g.BoxIndex({ 0, 0, 0 }), v), 2);
+  EXPECT_EQ(paraviz::VisibilityRank(g, g.BoxIndex({ 2, 2, 0 }), v), 4);
+}
+
+TEST(VisibilityRank, PerspectiveNoBoxOccludesALowerOrEqualRank)
+{
+  std::mt19937 rng(12345);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  long rays = 0;
+  for (int px = 1; px <= 5; ++px)
+    for (int py = 1; py <= 5; ++py)
+      for (int pz = 1; pz <= 5; ++pz)
+      {
+        const Decomposition g = MakeGrid({ px, py, pz }, rng, -1.0);
+        const auto sx = AxisSamples(g.GetCuts(0)), sy = AxisSamples(g.GetCuts(1)),
+                   sz = AxisSamples(g.GetCuts(2));
+        // Every eye of the full product for small grids; a random third of them for big ones.
+        const double keep = px * py * pz <= 27 ? 1.0 : 0.33;
+        for (double ex : sx)
+          for (double ey : sy)
+            for (double ez : sz)
+            {
+              if (unit(rng) > keep)
+              {
+                continue;
+              }
+              Viewpoint v;
+              v.Position = { ex, ey, ez };
+              const auto viewer = paraviz::ViewerCell(g, v);
+              // One line of sight through a random point of every box.
+              for (int b = 0; b < g.GetNumberOfBoxes(); ++b)
+              {
+                const auto bb = g.GetBoxBounds(b);
+                std::array<double, 3> d;
+                for (int a = 0; a < 3; ++a)
+                {
+                  d[a] = bb[2 * a] + unit(rng) * (bb[2 * a + 1] - bb[2 * a]) - v.Position[a];
+                }
+                const std::string err = CheckRay(g, viewer, v.Position, d, 0.0);
+                ++rays;
+                ASSERT_TRUE(err.empty()) << "grid " << px << "x" << py << "x" << pz << " eye ("
+                                         << ex << "," << ey << "," << ez << "): " << err;
+              }
+            }
+      }
+  EXPECT_GT(rays, 100000);
+}
+
+TEST(VisibilityRank, ParallelProjectionNoBoxOccludesALowerOrEqualRank)
+{
+  std::mt19937 rng(777);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const double comps[] = { -1.0, -0.3, 0.0, 0.45, 1.0 };
+  for (int px = 1; px <= 5; ++px)
+    for (int py = 1; py <= 5; ++py)
+      for (int pz = 1; pz <= 5; ++pz)
+      {
+        const Decomposition g = MakeGrid({ px, py, pz }, rng, 3.0);
+        const auto bounds = g.GetBounds();
+        for (double dx : comps)
+          for (double dy : comps)
+            for (double dz : comps)
+            {
+              if (dx == 0 && dy == 0 && dz == 0)
+              {
+                continue;
+              }
+              Viewpoint v;
+              v.Parallel = true;
+              v.Direction = { dx, dy, dz };
+              const auto viewer = paraviz::ViewerCell(g, v);
+              for (int b = 0; b < g.GetNumberOfBoxes(); ++b)
+              {
+                const auto bb = g.GetBoxBounds(b);
+                // A ray with the view direction through a random point of box b, started far
+                // behind the domain.
+                std::array<double, 3> o;
+                for (int a = 0; a < 3; ++a)
+                {
+                  o[a] = bb[2 * a] + unit(rng) * (bb[2 * a + 1] - bb[2 * a]) - 100.0 * v.Direction[a];
+                }
+                const std::string err = CheckRay(g, viewer, o, v.Direction, 0.0);
+                ASSERT_TRUE(err.empty()) << "grid " << px << "x" << py << "x" << pz << " dir ("
+                                         << dx << "," << dy << "," << dz << "): " << err
+                                         << " bounds " << bounds[0];
+              }
+            }
+      }
+}
+
+TEST(VisibilityRank, FarEyeAndHugeOffsetAgreeWithTheOriginCase)
+{
+  // The same relative geometry at the origin and 1e7 away, with the eye 1e6 domain sizes away:
+  // the viewer cells and so every rank must be identical.
+  const double o = 1e7;
+  Decomposition near, far;
+  ASSERT_TRUE(near.SetUniform({ 4, 3, 5 }, { 0, 4, 0, 3, 0, 5 }));
+  ASSERT_TRUE(far.SetUniform({ 4, 3, 5 }, { o, o + 4, o, o + 3, o, o + 5 }));
+  const std::array<double, 3> eyes[] = { { 2.0, -5e6, 2.5 }, { -5e6, 1.5, 5e6 },
+    { 1.0, 1.0, 1.0 }, { 2.0, 1.5, 4.9 }, { 4e6, 4e6, -4e6 } };
+  for (const auto& e : eyes)
+  {
+    Viewpoint a, b;
+    a.Position = e;
+    b.Position = { e[0] + o, e[1] + o, e[2] + o };
+    EXPECT_EQ(paraviz::ViewerCell(near, a), paraviz::ViewerCell(far, b));
+    for (int box = 0; box < near.GetNumberOfBoxes(); ++box)
+    {
+      EXPECT_EQ(paraviz::VisibilityRank(near, box, a), paraviz::VisibilityRank(far, box, b));
+    }
+  }
+}
+
+TEST(VisibilityRank, CameraGivesEyeOrDirection)
+{
+  paraviz::Camera c;
+  c.Position = { 1, 2, 3 };
+  c.FocalPoint = { 1, 2, -7 };
+  Viewpoint v = c.GetViewpoint();
+  EXPECT_FALSE(v.Parallel);
+  EXPECT_DOUBLE_EQ(v.Direction[2], -1.0);
+  c.Parallel = true;
+  v = c.GetViewpoint();
+  EXPECT_TRUE(v.Parallel);
+  Decomposition g;
+  ASSERT_TRUE(g.SetUniform({ 2, 2, 2 }, { 0, 1, 0, 1, 0, 1 }));
+  // Looking down -z: the top layer (k = 1) is in front.
+  EXPECT_EQ(paraviz::ViewerCell(g, v), (std::array<int, 3>{ -1, -1, 2 }));
+  EXPECT_LT(paraviz::VisibilityRank(g, g.BoxIndex({ 0, 0, 1 }), v),
+    paraviz::VisibilityRank(g, g.BoxIndex({ 0, 0, 0 }), v));
+}
+
+TEST(Camera, ClippingRangeEnclosesBounds)
+{
+  paraviz::Camera c;
+  c.Position = { 0, 0, 10 };
+  c.FocalPoint = { 0, 0, 0 };
+  c.ResetClippingRange({ -1, 1, -1, 1, -1, 1 });
+  EXPECT_LE(c.ClippingRange[0], 9.0);
+  EXPECT_GE(c.ClippingRange[1], 11.0);
+  EXPECT_GT(c.ClippingRange[0], 0.0);
+  // Eye inside the bounds: near is clamped to a small positive fraction of far.
+  c.Position = { 0, 0, 0.5 };
+  c.ResetClippingRange({ -1, 1, -1, 1, -1, 1 });
+  EXPECT_GT(c.ClippingRange[0], 0.0);
+  EXPECT_GE(c.ClippingRange[1], 1.5);
+}

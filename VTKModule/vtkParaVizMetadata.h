@@ -1,0 +1,129 @@
+// ParaViz: the decomposition metadata that ParaViz's partitioning and readers attach to their
+// output (as field data) and that the ParaViz Render View reads. Header-only, one contract.
+//
+// Field data arrays (all present or none):
+//   "ParaVizGridDimensions"  vtkIntArray, 3 values: Px Py Pz
+//   "ParaVizBox"             vtkIntArray, 1 value: the box this rank owns (i + Px*(j + Py*k))
+//   "ParaVizCutsX|Y|Z"       vtkDoubleArray, P_a + 1 increasing cut positions per axis
+//   "ParaVizGhostWidth"      vtkDoubleArray, 1 value: how far (world units) this rank's geometry
+//                            may reach beyond its box (the largest sphere radius); 0 if unknown
+#ifndef vtkParaVizMetadata_h
+#define vtkParaVizMetadata_h
+
+#include "Decomposition.h"
+
+#include <vtkDataObject.h>
+#include <vtkDoubleArray.h>
+#include <vtkFieldData.h>
+#include <vtkIntArray.h>
+#include <vtkNew.h>
+
+namespace paraviz
+{
+namespace metadata
+{
+inline const char* GridName()
+{
+  return "ParaVizGridDimensions";
+}
+inline const char* BoxName()
+{
+  return "ParaVizBox";
+}
+inline const char* CutsName(int axis)
+{
+  static const char* names[3] = { "ParaVizCutsX", "ParaVizCutsY", "ParaVizCutsZ" };
+  return names[axis];
+}
+inline const char* GhostWidthName()
+{
+  return "ParaVizGhostWidth";
+}
+
+/// Attaches the decomposition and this rank's box to `data`'s field data.
+inline void Attach(vtkDataObject* data, const Decomposition& d, int box, double ghostWidth = 0.0)
+{
+  vtkFieldData* fd = data->GetFieldData();
+  vtkNew<vtkIntArray> grid;
+  grid->SetName(GridName());
+  grid->SetNumberOfValues(3);
+  for (int a = 0; a < 3; ++a)
+  {
+    grid->SetValue(a, d.GetDims()[a]);
+  }
+  fd->AddArray(grid);
+  vtkNew<vtkIntArray> boxArray;
+  boxArray->SetName(BoxName());
+  boxArray->SetNumberOfValues(1);
+  boxArray->SetValue(0, box);
+  fd->AddArray(boxArray);
+  for (int a = 0; a < 3; ++a)
+  {
+    vtkNew<vtkDoubleArray> cuts;
+    cuts->SetName(CutsName(a));
+    const auto& c = d.GetCuts(a);
+    cuts->SetNumberOfValues(static_cast<vtkIdType>(c.size()));
+    for (size_t i = 0; i < c.size(); ++i)
+    {
+      cuts->SetValue(static_cast<vtkIdType>(i), c[i]);
+    }
+    fd->AddArray(cuts);
+  }
+  vtkNew<vtkDoubleArray> ghost;
+  ghost->SetName(GhostWidthName());
+  ghost->SetNumberOfValues(1);
+  ghost->SetValue(0, ghostWidth);
+  fd->AddArray(ghost);
+}
+
+/// Reads the metadata back. Returns false (and leaves the outputs alone) when it is absent or
+/// inconsistent.
+inline bool Read(vtkDataObject* data, Decomposition& d, int& box, double* ghostWidth = nullptr)
+{
+  if (!data || !data->GetFieldData())
+  {
+    return false;
+  }
+  vtkFieldData* fd = data->GetFieldData();
+  auto* grid = vtkIntArray::SafeDownCast(fd->GetAbstractArray(GridName()));
+  auto* boxArray = vtkIntArray::SafeDownCast(fd->GetAbstractArray(BoxName()));
+  if (!grid || grid->GetNumberOfValues() != 3 || !boxArray || boxArray->GetNumberOfValues() != 1)
+  {
+    return false;
+  }
+  std::array<std::vector<double>, 3> cuts;
+  for (int a = 0; a < 3; ++a)
+  {
+    auto* c = vtkDoubleArray::SafeDownCast(fd->GetAbstractArray(CutsName(a)));
+    if (!c || c->GetNumberOfValues() != grid->GetValue(a) + 1)
+    {
+      return false;
+    }
+    for (vtkIdType i = 0; i < c->GetNumberOfValues(); ++i)
+    {
+      cuts[a].push_back(c->GetValue(i));
+    }
+  }
+  Decomposition result;
+  if (!result.SetCuts(cuts))
+  {
+    return false;
+  }
+  const int b = boxArray->GetValue(0);
+  if (b < 0 || b >= result.GetNumberOfBoxes())
+  {
+    return false;
+  }
+  d = result;
+  box = b;
+  if (ghostWidth)
+  {
+    auto* g = vtkDoubleArray::SafeDownCast(fd->GetAbstractArray(GhostWidthName()));
+    *ghostWidth = (g && g->GetNumberOfValues() == 1) ? g->GetValue(0) : 0.0;
+  }
+  return true;
+}
+} // namespace metadata
+} // namespace paraviz
+
+#endif

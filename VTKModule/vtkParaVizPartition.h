@@ -1,0 +1,166 @@
+/**
+ * @class   vtkParaVizPartition
+ * @brief   Moves every point to the MPI rank that owns its box on a Px x Py x Pz grid.
+ *
+ * vtkParaVizPartition spatially decomposes point data (atoms) for the ParaViz Render View. The
+ * domain (`DomainBounds`, by default the global bounds of the input) is cut uniformly into
+ * `GridDimensions` boxes (0 0 0: paraviz::FactorGrid of the number of ranks). Box
+ * b = i + Px*(j + Py*k) is owned by MPI rank b, so the product of the grid dimensions must equal the
+ * number of ranks of the controller; otherwise the filter reports an error and produces no output.
+ *
+ * Semantics:
+ * - One all-to-all exchange per execution. The filter executes when its input or its properties
+ *   change, never because the camera moved, so rendering frames never move data.
+ * - If every rank already holds only points of its own box (checked with one allreduce), nothing
+ *   is exchanged and the input points and arrays are passed through (shallow copies).
+ * - Points outside the domain go to the nearest box (coordinates are clamped per axis).
+ *   A point exactly on an interior cut belongs to the box above the cut.
+ * - Points with a non-finite coordinate (NaN/Inf) are dropped; a warning gives the count.
+ * - Every point-data array is kept (numeric arrays; string arrays are dropped with a warning).
+ * - The output is vtkPolyData with one vertex cell per point, and carries the decomposition
+ *   metadata of vtkParaVizMetadata.h (grid, this rank's box, the cuts, the ghost width).
+ *
+ * GhostWidth: how far a sphere may reach beyond its box. A negative value (default) means
+ * automatic: the global maximum of a point array named "radius" if there is one, else 0.
+ *
+ * The static helpers (not wrapped) are shared with the ParaViz readers, which use the same code
+ * to finish a parallel read with the atoms of their own box.
+ */
+#ifndef vtkParaVizPartition_h
+#define vtkParaVizPartition_h
+
+#include "ParaVizVTKModuleModule.h" // for export macro
+#include "vtkPolyDataAlgorithm.h"
+
+#ifndef __VTK_WRAP__
+#include <string> // for the helpers' error strings
+#endif
+
+class vtkMultiProcessController;
+class vtkPointSet;
+#ifndef __VTK_WRAP__
+namespace paraviz
+{
+class Decomposition;
+}
+#endif
+
+class PARAVIZVTKMODULE_EXPORT vtkParaVizPartition : public vtkPolyDataAlgorithm
+{
+public:
+  static vtkParaVizPartition* New();
+  vtkTypeMacro(vtkParaVizPartition, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /**
+   * Grid of boxes Px Py Pz. 0 0 0 (default): paraviz::FactorGrid(number of ranks). Otherwise all
+   * three must be >= 1 and their product must equal the number of ranks.
+   */
+  vtkSetVector3Macro(GridDimensions, int);
+  vtkGetVector3Macro(GridDimensions, int);
+  ///@}
+
+  ///@{
+  /**
+   * Domain xmin xmax ymin ymax zmin zmax that is cut uniformly. If any min >= max (default
+   * 0 -1 0 -1 0 -1), the global bounds of the input are used (an axis of zero extent is widened
+   * by 0.5 on each side).
+   */
+  vtkSetVector6Macro(DomainBounds, double);
+  vtkGetVector6Macro(DomainBounds, double);
+  ///@}
+
+  ///@{
+  /**
+   * Ghost width stored in the metadata (largest sphere radius). Negative (default): automatic,
+   * the global maximum of the point array "radius" if present, else 0.
+   */
+  vtkSetMacro(GhostWidth, double);
+  vtkGetMacro(GhostWidth, double);
+  ///@}
+
+  ///@{
+  /**
+   * The controller (default: the global controller). Its number of processes is the rank count.
+   */
+  virtual void SetController(vtkMultiProcessController*);
+  vtkGetObjectMacro(Controller, vtkMultiProcessController);
+  ///@}
+
+  ///@{
+  /**
+   * Statistics of the last execution on this rank: points this rank sent to other ranks,
+   * received from other ranks, dropped as non-finite, and whether the exchange was skipped
+   * because the data was already partitioned (1) or not (0).
+   */
+  vtkGetMacro(NumberOfPointsSent, vtkIdType);
+  vtkGetMacro(NumberOfPointsReceived, vtkIdType);
+  vtkGetMacro(NumberOfPointsDropped, vtkIdType);
+  vtkGetMacro(ExchangeSkipped, int);
+  ///@}
+
+#ifndef __VTK_WRAP__
+  /// What Redistribute did on this rank.
+  struct ExchangeResult
+  {
+    vtkIdType Sent = 0;
+    vtkIdType Received = 0;
+    vtkIdType Dropped = 0;        ///< non-finite points dropped on this rank
+    vtkIdType GlobalDropped = 0;  ///< summed over all ranks
+    bool Skipped = false;         ///< already partitioned: nothing exchanged
+    std::string Warning;          ///< e.g. arrays that could not travel
+  };
+
+  /**
+   * Collective over `controller` (all ranks must call it). Moves the points of `input` (its
+   * points and point-data arrays; cells are ignored) to the rank owning their box of `d`
+   * (box b -> rank b; d must have exactly as many boxes as ranks) and writes this rank's points
+   * with one vertex cell each into `output`. Returns false with `error` set on every rank when it
+   * cannot (mismatched rank count, arrays that differ between ranks).
+   */
+  static bool Redistribute(vtkPointSet* input, const paraviz::Decomposition& d,
+    vtkMultiProcessController* controller, vtkPolyData* output, std::string& error,
+    ExchangeResult* result = nullptr);
+
+  /**
+   * Collective. Global bounds of the finite points of `input` over all ranks. Returns false when
+   * there is no finite point anywhere.
+   */
+  static bool GlobalBounds(vtkPointSet* input, vtkMultiProcessController* controller,
+    double bounds[6]);
+
+  /// Collective. Global maximum of the 1-component point array `name` (-1 if absent everywhere).
+  static double GlobalArrayMax(vtkPointSet* input, const char* name,
+    vtkMultiProcessController* controller);
+
+  /// Collective. Logical AND of `flag` over all ranks.
+  static bool AllTrue(bool flag, vtkMultiProcessController* controller);
+
+  /// Widens empty axes (min >= max) of finite bounds by 0.5 on each side, in place.
+  static void PadBounds(double bounds[6]);
+#endif
+
+protected:
+  vtkParaVizPartition();
+  ~vtkParaVizPartition() override;
+
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  int GridDimensions[3] = { 0, 0, 0 };
+  double DomainBounds[6] = { 0, -1, 0, -1, 0, -1 };
+  double GhostWidth = -1.0;
+  vtkMultiProcessController* Controller = nullptr;
+
+  vtkIdType NumberOfPointsSent = 0;
+  vtkIdType NumberOfPointsReceived = 0;
+  vtkIdType NumberOfPointsDropped = 0;
+  int ExchangeSkipped = 0;
+
+private:
+  vtkParaVizPartition(const vtkParaVizPartition&) = delete;
+  void operator=(const vtkParaVizPartition&) = delete;
+};
+
+#endif

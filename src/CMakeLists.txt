@@ -1,0 +1,17 @@
+# paraviz_core: decomposition, visibility rank, reduction schedule, sub-image integration,
+# the two compositors and per-frame statistics. MPI only, no VTK, no GL.
+add_library(paraviz_core STATIC
+  Camera.cxx
+  Compositor.cxx
+  Decomposition.cxx
+  FrameStats.cxx
+  ReductionSchedule.cxx
+  SubImage.cxx
+  VisibilityRank.cxx)
+target_include_directories(paraviz_core PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+target_link_libraries(paraviz_core PUBLIC MPI::MPI_CXX)
+target_compile_options(paraviz_core PRIVATE -Wall -Wextra)
+add_library(ParaViz::core ALIAS paraviz_core)
+
+# The headless sphere renderer and demo programs (src/render/CMakeLists.txt).
+add_subdirectory(render)

@@ -1,0 +1,304 @@
+#include "Compositor.h"
+
+#include "ReductionSchedule.h"
+
+#include <cstring>
+#include <sstream>
+
+namespace paraviz
+{
+
+const char* CompositeModeName(CompositeMode mode)
+{
+  return mode == CompositeMode::ParaViz ? "ParaViz" : "ZBuffer";
+}
+
+namespace
+{
+// Tags of the compositor's point-to-point messages.
+const int ReduceTag = 0x5056;
+const int FinalTag = 0x5057;
+
+/**
+ * Every message is one MPI message: this header, then the color span, then (ZBuffer only) the
+ * depth span. Eight ints keep the pixel payload 8-byte aligned in the receive buffer.
+ */
+struct Header
+{
+  int VisibilityRank;
+  int Begin;
+  int End;
+  int Width;
+  int Height;
+  int HasDepth;
+  int Padding[2];
+};
+static_assert(sizeof(Header) == 32, "header must stay 32 bytes");
+
+bool ValidateLayout(MPI_Comm comm, const Decomposition& d, const CompositeLayout& layout,
+  CompositeMode mode, const SubImage& image, std::string& why)
+{
+  int size = 0;
+  MPI_Comm_size(comm, &size);
+  std::ostringstream msg;
+  if (!d.IsValid())
+  {
+    msg << "invalid decomposition: " << d.GetError();
+  }
+  else if (d.GetNumberOfBoxes() != size)
+  {
+    msg << "the grid has " << d.GetNumberOfBoxes() << " boxes (" << d.GetDims()[0] << "x"
+        << d.GetDims()[1] << "x" << d.GetDims()[2] << ") but the communicator has " << size
+        << " ranks; ParaViz needs exactly one box per rank";
+  }
+  else if (!layout.BoxOfRank.empty() && static_cast<int>(layout.BoxOfRank.size()) != size)
+  {
+    msg << "BoxOfRank has " << layout.BoxOfRank.size() << " entries for " << size << " ranks";
+  }
+  else if (layout.Root < 0 || layout.Root >= size)
+  {
+    msg << "root rank " << layout.Root << " is not in the communicator (size " << size << ")";
+  }
+  else if (image.Width <= 0 || image.Height <= 0 ||
+    static_cast<int>(image.Color.size()) != image.NumberOfPixels())
+  {
+    msg << "the sub-image is " << image.Width << "x" << image.Height << " with "
+        << image.Color.size() << " color values";
+  }
+  else if (mode == CompositeMode::ZBuffer && image.Depth.size() != image.Color.size())
+  {
+    msg << "the Z-buffer compositor needs a depth value per pixel";
+  }
+  else if (!layout.BoxOfRank.empty())
+  {
+    std::vector<char> seen(size, 0);
+    for (int r = 0; r < size; ++r)
+    {
+      const int b = layout.BoxOfRank[r];
+      if (b < 0 || b >= size || seen[b])
+      {
+        msg << "BoxOfRank is not a one-to-one map of ranks onto boxes (rank " << r << " -> box "
+            << b << ")";
+        break;
+      }
+      seen[b] = 1;
+    }
+  }
+  why = msg.str();
+  return why.empty();
+}
+
+/// Sends image's span [Begin, End) (color, and depth when withDepth) with its header: one message.
+void SendSpan(MPI_Comm comm, int dest, int tag, const SubImage& image, int visibilityRank,
+  bool withDepth, FrameStats& stats)
+{
+  Header h{ visibilityRank, image.Begin, image.End, image.Width, image.Height, withDepth ? 1 : 0,
+    { 0, 0 } };
+  const int n = image.End - image.Begin;
+  // A struct datatype over absolute addresses sends header + spans without packing a copy.
+  int lengths[3] = { static_cast<int>(sizeof(Header)), 0, 0 };
+  MPI_Aint displs[3];
+  MPI_Datatype types[3] = { MPI_BYTE, MPI_BYTE, MPI_BYTE };
+  MPI_Get_address(&h, &displs[0]);
+  int parts = 1;
+  if (n > 0)
+  {
+    lengths[1] = n * static_cast<int>(sizeof(uint32_t));
+    MPI_Get_address(image.Color.data() + image.Begin, &displs[1]);
+    parts = 2;
+    if (withDepth)
+    {
+      lengths[2] = n * static_cast<int>(sizeof(float));
+      MPI_Get_address(image.Depth.data() + image.Begin, &displs[2]);
+      parts = 3;
+    }
+  }
+  MPI_Datatype message;
+  MPI_Type_create_struct(parts, lengths, displs, types, &message);
+  MPI_Type_commit(&message);
+  MPI_Send(MPI_BOTTOM, 1, message, dest, tag, comm);
+  MPI_Type_free(&message);
+  stats.MessagesSent += 1;
+  for (int p = 0; p < parts; ++p)
+  {
+    stats.BytesSent += static_cast<std::uint64_t>(lengths[p]);
+  }
+}
+
+/// Receives one span message into buffer; returns its header (pixel payload follows it).
+const Header* ReceiveSpan(
+  MPI_Comm comm, int source, int tag, std::vector<char>& buffer, FrameStats& stats)
+{
+  MPI_Status status;
+  MPI_Probe(source, tag, comm, &status);
+  int bytes = 0;
+  MPI_Get_count(&status, MPI_BYTE, &bytes);
+  // Grow with 8-byte granularity: vector<char> from operator new is suitably aligned.
+  buffer.resize(static_cast<size_t>(bytes) + 8);
+  MPI_Recv(buffer.data(), bytes, MPI_BYTE, source, tag, comm, MPI_STATUS_IGNORE);
+  stats.BytesReceived += static_cast<std::uint64_t>(bytes);
+  if (bytes < static_cast<int>(sizeof(Header)))
+  {
+    return nullptr;
+  }
+  const auto* h = reinterpret_cast<const Header*>(buffer.data());
+  const long long n = static_cast<long long>(h->End) - h->Begin;
+  const long long expected =
+    static_cast<long long>(sizeof(Header)) + (n > 0 ? n * (h->HasDepth ? 8 : 4) : 0);
+  return expected == bytes ? h : nullptr;
+}
+
+} // namespace
+
+bool Composite(CompositeMode mode, MPI_Comm comm, const Decomposition& decomposition,
+  const CompositeLayout& layout, const Viewpoint& viewpoint, SubImage& image, FrameStats& stats,
+  std::string* error)
+{
+  const double start = MPI_Wtime();
+  const double render = stats.RenderSeconds;
+  stats.Reset();
+  stats.RenderSeconds = render;
+
+  std::string why;
+  if (!ValidateLayout(comm, decomposition, layout, mode, image, why))
+  {
+    if (error)
+    {
+      *error = "ParaViz compositor: " + why;
+    }
+    return false;
+  }
+
+  int me = 0, size = 0;
+  MPI_Comm_rank(comm, &me);
+  MPI_Comm_size(comm, &size);
+  std::vector<int> rankOfBox(size);
+  for (int r = 0; r < size; ++r)
+  {
+    rankOfBox[layout.BoxOfRank.empty() ? r : layout.BoxOfRank[r]] = r;
+  }
+  const int myBox = layout.BoxOfRank.empty() ? me : layout.BoxOfRank[me];
+  const bool withDepth = mode == CompositeMode::ZBuffer;
+
+  double t = MPI_Wtime();
+  image.ComputeSpan();
+  stats.SpanSeconds = MPI_Wtime() - t;
+
+  // Who has anything to show this frame (a byte per rank), so that idle ranks stay out.
+  std::vector<char> active;
+  if (layout.SkipEmpty && size > 1)
+  {
+    t = MPI_Wtime();
+    std::vector<char> byRank(size);
+    const char mine = image.IsEmpty() ? 0 : 1;
+    MPI_Allgather(&mine, 1, MPI_CHAR, byRank.data(), 1, MPI_CHAR, comm);
+    active.resize(size);
+    for (int r = 0; r < size; ++r)
+    {
+      active[layout.BoxOfRank.empty() ? r : layout.BoxOfRank[r]] = byRank[r];
+    }
+    stats.ExchangeSeconds += MPI_Wtime() - t;
+    stats.MessagesSent += 1;
+    stats.BytesSent += 1;
+    stats.BytesReceived += static_cast<std::uint64_t>(size - 1);
+  }
+  const std::vector<char>* activeMask = active.empty() ? nullptr : &active;
+
+  int R = VisibilityRank(decomposition, myBox, viewpoint);
+  stats.VisibilityRank = R;
+
+  std::vector<char> buffer;
+  bool ok = true;
+  std::ostringstream problems;
+  for (const ReductionStep& step : ReductionSchedule(decomposition.GetDims(), myBox, activeMask))
+  {
+    ++stats.Steps;
+    const int partner = rankOfBox[step.Partner];
+    if (step.Type == ReductionStep::Send)
+    {
+      t = MPI_Wtime();
+      SendSpan(comm, partner, ReduceTag, image, R, withDepth, stats);
+      stats.ExchangeSeconds += MPI_Wtime() - t;
+      continue;
+    }
+    t = MPI_Wtime();
+    const Header* h = ReceiveSpan(comm, partner, ReduceTag, buffer, stats);
+    stats.ExchangeSeconds += MPI_Wtime() - t;
+    if (!h || h->Width != image.Width || h->Height != image.Height ||
+      (h->HasDepth != 0) != withDepth || h->Begin < 0 || h->End > image.NumberOfPixels())
+    {
+      ok = false;
+      problems << "rank " << partner << " sent a sub-image that does not match this rank's "
+               << image.Width << "x" << image.Height << " image; ";
+      continue;
+    }
+    if (h->End <= h->Begin)
+    {
+      continue;
+    }
+    t = MPI_Wtime();
+    const auto* color = reinterpret_cast<const uint32_t*>(buffer.data() + sizeof(Header));
+    if (withDepth)
+    {
+      const auto* depth = reinterpret_cast<const float*>(color + (h->End - h->Begin));
+      IntegrateByDepth(image, color, depth, h->Begin, h->End);
+    }
+    else
+    {
+      R = IntegrateByRank(image, R, color, h->Begin, h->End, h->VisibilityRank);
+    }
+    stats.MergeSeconds += MPI_Wtime() - t;
+    stats.PixelsMerged += static_cast<std::uint64_t>(h->End - h->Begin);
+  }
+
+  // The merged image ends on the first active box; hand it to the root if that is elsewhere.
+  const int holderBox = ReductionRoot(decomposition.GetDims(), activeMask);
+  const int holder = holderBox < 0 ? -1 : rankOfBox[holderBox];
+  if (holder != layout.Root)
+  {
+    t = MPI_Wtime();
+    if (me == holder)
+    {
+      SendSpan(comm, layout.Root, FinalTag, image, R, withDepth, stats);
+    }
+    else if (me == layout.Root)
+    {
+      image.Clear();
+      if (holder >= 0)
+      {
+        const Header* h = ReceiveSpan(comm, holder, FinalTag, buffer, stats);
+        if (h && h->Width == image.Width && h->Height == image.Height && h->Begin >= 0 &&
+          h->End <= image.NumberOfPixels())
+        {
+          const int n = h->End - h->Begin;
+          if (n > 0)
+          {
+            const auto* color = reinterpret_cast<const uint32_t*>(buffer.data() + sizeof(Header));
+            std::memcpy(image.Color.data() + h->Begin, color, n * sizeof(uint32_t));
+            if (withDepth)
+            {
+              std::memcpy(image.Depth.data() + h->Begin, color + n, n * sizeof(float));
+            }
+            image.Begin = h->Begin;
+            image.End = h->End;
+          }
+        }
+        else
+        {
+          ok = false;
+          problems << "the final image from rank " << holder << " does not match; ";
+        }
+      }
+    }
+    stats.ExchangeSeconds += MPI_Wtime() - t;
+  }
+
+  stats.CompositeSeconds = MPI_Wtime() - start;
+  if (!ok && error)
+  {
+    *error = "ParaViz compositor: " + problems.str();
+  }
+  return ok;
+}
+
+} // namespace paraviz

@@ -1,0 +1,63 @@
+// ParaViz core: the two compositors, ParaViz (Tables 2-3) and the global Z-buffer baseline.
+#ifndef paraviz_Compositor_h
+#define paraviz_Compositor_h
+
+#include "Decomposition.h"
+#include "FrameStats.h"
+#include "SubImage.h"
+#include "VisibilityRank.h"
+
+#include <mpi.h>
+
+#include <string>
+#include <vector>
+
+namespace paraviz
+{
+
+enum class CompositeMode
+{
+  ParaViz, ///< color only, ordered by visibility rank (Tables 2-3)
+  ZBuffer  ///< color + float depth per pixel, nearer wins (the paper's baseline)
+};
+
+const char* CompositeModeName(CompositeMode mode);
+
+/**
+ * How the boxes of a Decomposition map onto the ranks of a communicator.
+ *
+ * BoxOfRank[r] is the box (i + Px*(j + Py*k)) that MPI rank r renders; empty means identity
+ * (rank r renders box r). It must be a bijection between the ranks of the communicator and the
+ * boxes of the grid. Root is the rank that receives the final image.
+ * SkipEmpty leaves ranks whose sub-image is empty this frame out of the exchange (one
+ * MPI_Allgather of a byte per rank tells every rank who is active); without it every box takes
+ * part exactly as in Table 2.
+ */
+struct CompositeLayout
+{
+  std::vector<int> BoxOfRank;
+  int Root = 0;
+  bool SkipEmpty = true;
+};
+
+/**
+ * Composites one frame.
+ *
+ * comm should be private to the compositor (MPI_Comm_dup it once, not per frame): its messages
+ * use two fixed tags and must not mix with the application's traffic.
+ *
+ * Input: on every rank of comm, `image` holds that rank's sub-image (rendered with the common
+ * camera; Depth filled for ZBuffer mode), `viewpoint` is the same everywhere.
+ * Output: on layout.Root `image` holds the final image (its span set; empty pixels have alpha 0);
+ * on other ranks `image` is left in an unspecified state. `stats` gets this rank's counts and
+ * timings (RenderSeconds is kept as passed in). Returns false with a message in *error (on every
+ * rank, before any communication) when the layout does not fit the communicator or the image
+ * sizes/depth do not fit the mode.
+ */
+bool Composite(CompositeMode mode, MPI_Comm comm, const Decomposition& decomposition,
+  const CompositeLayout& layout, const Viewpoint& viewpoint, SubImage& image, FrameStats& stats,
+  std::string* error = nullptr);
+
+} // namespace paraviz
+
+#endif

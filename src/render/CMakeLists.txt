@@ -1,0 +1,17 @@
+# paraviz_render: the headless OSMesa sphere renderer, image I/O and the synthetic MD scene.
+# Never link this into the ParaView plugin (ParaView renders through GLX; two GL stacks collide).
+find_package(ZLIB REQUIRED)
+
+add_library(paraviz_render STATIC
+  ImageIO.cxx
+  Scene.cxx
+  SphereRenderer.cxx)
+target_include_directories(paraviz_render PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+target_link_libraries(paraviz_render PUBLIC paraviz_core PRIVATE PkgConfig::OSMesa ZLIB::ZLIB)
+target_compile_options(paraviz_render PRIVATE -Wall -Wextra)
+add_library(ParaViz::render ALIAS paraviz_render)
+
+# The core demo: render + composite (ParaViz and Z-buffer) the same sub-images under MPI.
+add_executable(paraviz-demo paraviz-demo.cxx)
+target_link_libraries(paraviz-demo PRIVATE paraviz_render MPI::MPI_CXX)
+target_compile_options(paraviz-demo PRIVATE -Wall -Wextra)

@@ -1,0 +1,701 @@
+#include "SphereRenderer.h"
+
+#define GL_GLEXT_PROTOTYPES 1
+#include <GL/osmesa.h>
+// osmesa.h includes GL/gl.h, which pulls in GL/glext.h with the prototypes of GL 3.3 (libOSMesa
+// exports every entry point itself, so no loader is needed).
+#include <GL/glext.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <limits>
+#include <sstream>
+
+namespace paraviz
+{
+
+//------------------------------------------------------------------------------------------------
+void Atoms::Clear()
+{
+  this->Positions.clear();
+  this->Radii.clear();
+  this->Colors.clear();
+}
+
+void Atoms::Reserve(std::size_t n)
+{
+  this->Positions.reserve(3 * n);
+  this->Radii.reserve(n);
+  this->Colors.reserve(3 * n);
+}
+
+void Atoms::Add(double x, double y, double z, float radius, unsigned char r, unsigned char g,
+  unsigned char b)
+{
+  this->Positions.push_back(x);
+  this->Positions.push_back(y);
+  this->Positions.push_back(z);
+  this->Radii.push_back(radius);
+  this->Colors.push_back(r);
+  this->Colors.push_back(g);
+  this->Colors.push_back(b);
+}
+
+void Atoms::Append(const Atoms& other)
+{
+  this->Positions.insert(this->Positions.end(), other.Positions.begin(), other.Positions.end());
+  this->Radii.insert(this->Radii.end(), other.Radii.begin(), other.Radii.end());
+  this->Colors.insert(this->Colors.end(), other.Colors.begin(), other.Colors.end());
+}
+
+bool Atoms::IsConsistent() const
+{
+  return this->Positions.size() == 3 * this->Radii.size() &&
+    this->Colors.size() == 3 * this->Radii.size();
+}
+
+std::array<double, 6> Atoms::GetSphereBounds() const
+{
+  const double inf = std::numeric_limits<double>::infinity();
+  std::array<double, 6> b{ { inf, -inf, inf, -inf, inf, -inf } };
+  const std::size_t n = std::min(this->Radii.size(), this->Positions.size() / 3);
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    const double r = this->Radii[i];
+    for (int a = 0; a < 3; ++a)
+    {
+      const double x = this->Positions[3 * i + a];
+      b[2 * a] = std::min(b[2 * a], x - r);
+      b[2 * a + 1] = std::max(b[2 * a + 1], x + r);
+    }
+  }
+  return b;
+}
+
+//------------------------------------------------------------------------------------------------
+namespace
+{
+
+// One atom as the GPU sees it (one instance of a 4-vertex triangle strip). Window coordinates are
+// pixels with (0,0) at the lower left corner of the image; "depth" is the distance along the view
+// direction from the eye.
+struct Instance
+{
+  float Rect[4];  // x0 y0 x1 y1: screen rectangle that covers the visible part of the sphere
+  float Geo[4];   // pcx pcy dr qz: see the fragment shader
+  float Depth[4]; // dc - near, dc, radius, 0
+  unsigned char Color[4];
+};
+static_assert(sizeof(Instance) == 52, "Instance must be tightly packed");
+
+const char* VertexShaderSource = R"(#version 330 core
+layout(location = 0) in vec4 aRect;
+layout(location = 1) in vec4 aGeo;
+layout(location = 2) in vec4 aDepth;
+layout(location = 3) in vec4 aColor;
+uniform vec2 uViewport;
+flat out vec4 vGeo;
+flat out vec4 vDepth;
+flat out vec3 vColor;
+void main()
+{
+  int c = gl_VertexID;
+  vec2 corner = vec2((c & 1) != 0 ? aRect.z : aRect.x, (c & 2) != 0 ? aRect.w : aRect.y);
+  gl_Position = vec4(corner / uViewport * 2.0 - 1.0, 0.0, 1.0);
+  vGeo = aGeo;
+  vDepth = aDepth;
+  vColor = aColor.rgb;
+}
+)";
+
+// Ray-sphere intersection in the sphere's own frame (eye-space axes, origin at the center C):
+// q is the point where the pixel's ray crosses the plane at depth dr (perspective; dr = dc unless
+// the center is in front of the near plane) or the view plane (parallel), relative to C. All
+// quantities are of the order of the radius, so float is enough however far the eye is.
+const char* FragmentShaderSource = R"(#version 330 core
+flat in vec4 vGeo;
+flat in vec4 vDepth;
+flat in vec3 vColor;
+uniform vec2 uViewport;
+uniform float uPixel;    // perspective: tan per pixel; parallel: world units per pixel
+uniform int uParallel;
+uniform float uDepthA;   // perspective: far/(far-near); parallel: 1/(far-near)
+layout(location = 0) out vec4 fragColor;
+void main()
+{
+  vec2 w = gl_FragCoord.xy;
+  vec3 D;
+  vec3 q;
+  if (uParallel != 0)
+  {
+    D = vec3(0.0, 0.0, -1.0);
+    q = vec3(uPixel * (w - vGeo.xy), 0.0);
+  }
+  else
+  {
+    D = normalize(vec3((w - 0.5 * uViewport) * uPixel, -1.0));
+    q = vec3(vGeo.z * uPixel * (w - vGeo.xy), vGeo.w);
+  }
+  float r = vDepth.z;
+  float b = dot(q, D);
+  float c = dot(q, q) - r * r;
+  float disc = b * b - c;
+  if (disc < 0.0)
+  {
+    discard;
+  }
+  float s = -b - sqrt(disc);
+  vec3 H = q + s * D;
+  float dn = vDepth.x - H.z; // distance of the hit beyond the near plane
+  if (dn < 0.0)
+  {
+    discard;
+  }
+  float z;
+  if (uParallel != 0)
+  {
+    z = dn * uDepthA;
+  }
+  else
+  {
+    z = uDepthA * dn / (vDepth.y - H.z);
+  }
+  if (z >= 1.0)
+  {
+    discard;
+  }
+  vec3 N = H / r;
+  float ndl = max(dot(N, -D), 0.0);
+  vec3 color = vColor * (0.25 + 0.75 * ndl) + vec3(0.35 * pow(ndl, 40.0));
+  fragColor = vec4(clamp(color, 0.0, 1.0), 1.0);
+  gl_FragDepth = z;
+}
+)";
+
+struct Vec3
+{
+  double X, Y, Z;
+};
+Vec3 Sub(const std::array<double, 3>& a, const std::array<double, 3>& b)
+{
+  return { a[0] - b[0], a[1] - b[1], a[2] - b[2] };
+}
+double Dot(const Vec3& a, const Vec3& b)
+{
+  return a.X * b.X + a.Y * b.Y + a.Z * b.Z;
+}
+Vec3 Cross(const Vec3& a, const Vec3& b)
+{
+  return { a.Y * b.Z - a.Z * b.Y, a.Z * b.X - a.X * b.Z, a.X * b.Y - a.Y * b.X };
+}
+bool Normalize(Vec3& v)
+{
+  const double n = std::sqrt(Dot(v, v));
+  if (!(n > 0) || !std::isfinite(n))
+  {
+    return false;
+  }
+  v = { v.X / n, v.Y / n, v.Z / n };
+  return true;
+}
+
+/// Range of x/d over the disk of center (ex, dc) and radius r in the (x, d) plane, cut to d >= n.
+/// False when that part of the disk is empty.
+bool PerspectiveRange(double ex, double dc, double r, double n, double& lo, double& hi)
+{
+  lo = std::numeric_limits<double>::infinity();
+  hi = -lo;
+  bool any = false;
+  auto take = [&](double x, double d) {
+    const double g = x / d;
+    lo = std::min(lo, g);
+    hi = std::max(hi, g);
+    any = true;
+  };
+  // Critical points of x/d on the circle: ex cos(t) + dc sin(t) = -r.
+  const double rho = std::hypot(ex, dc);
+  if (rho > r)
+  {
+    const double phi = std::atan2(dc, ex);
+    const double alpha = std::acos(-r / rho);
+    for (double t : { phi + alpha, phi - alpha })
+    {
+      const double d = dc + r * std::sin(t);
+      if (d >= n)
+      {
+        take(ex + r * std::cos(t), d);
+      }
+    }
+  }
+  // End points of the chord cut by the near plane.
+  const double dz = n - dc;
+  if (std::abs(dz) <= r)
+  {
+    const double h = std::sqrt(std::max(r * r - dz * dz, 0.0));
+    take(ex - h, n);
+    take(ex + h, n);
+  }
+  return any;
+}
+
+} // namespace
+
+//------------------------------------------------------------------------------------------------
+struct SphereRenderer::Internals
+{
+  OSMesaContext Context = nullptr;
+  std::vector<unsigned char> DummyBuffer; // OSMesa's own (unused) window buffer
+  int Width = 0;
+  int Height = 0;
+  GLuint Program = 0;
+  GLuint VAO = 0;
+  GLuint VBO = 0;
+  GLuint FBO = 0;
+  GLuint ColorRB = 0;
+  GLuint DepthRB = 0;
+  GLint LocViewport = -1;
+  GLint LocPixel = -1;
+  GLint LocParallel = -1;
+  GLint LocDepthA = -1;
+  std::vector<Instance> Instances;
+  std::size_t Drawn = 0;
+  std::string Error;
+  std::string Info;
+
+  bool MakeCurrent()
+  {
+    if (!OSMesaMakeCurrent(this->Context, this->DummyBuffer.data(), GL_UNSIGNED_BYTE, 4, 4))
+    {
+      this->Error = "OSMesaMakeCurrent failed";
+      return false;
+    }
+    return true;
+  }
+
+  bool CheckGL(const char* where)
+  {
+    const GLenum e = glGetError();
+    if (e != GL_NO_ERROR)
+    {
+      std::ostringstream msg;
+      msg << "OpenGL error 0x" << std::hex << e << " in " << where;
+      this->Error = msg.str();
+      return false;
+    }
+    return true;
+  }
+
+  GLuint Compile(GLenum type, const char* source)
+  {
+    GLuint s = glCreateShader(type);
+    glShaderSource(s, 1, &source, nullptr);
+    glCompileShader(s);
+    GLint ok = 0;
+    glGetShaderiv(s, GL_COMPILE_STATUS, &ok);
+    if (!ok)
+    {
+      char log[4096] = { 0 };
+      glGetShaderInfoLog(s, sizeof(log) - 1, nullptr, log);
+      this->Error = std::string("shader compilation failed: ") + log;
+      glDeleteShader(s);
+      return 0;
+    }
+    return s;
+  }
+
+  bool CreateContext()
+  {
+    const int attribs[] = { OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 0, OSMESA_STENCIL_BITS,
+      0, OSMESA_ACCUM_BITS, 0, OSMESA_PROFILE, OSMESA_CORE_PROFILE, OSMESA_CONTEXT_MAJOR_VERSION,
+      3, OSMESA_CONTEXT_MINOR_VERSION, 3, 0 };
+    this->Context = OSMesaCreateContextAttribs(attribs, nullptr);
+    if (!this->Context)
+    {
+      this->Error = "OSMesaCreateContextAttribs failed (no OpenGL 3.3 core profile from OSMesa)";
+      return false;
+    }
+    this->DummyBuffer.assign(4 * 4 * 4, 0);
+    if (!this->MakeCurrent())
+    {
+      return false;
+    }
+    const char* version = reinterpret_cast<const char*>(glGetString(GL_VERSION));
+    const char* renderer = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
+    this->Info = std::string(version ? version : "?") + " | " + (renderer ? renderer : "?");
+
+    GLuint vs = this->Compile(GL_VERTEX_SHADER, VertexShaderSource);
+    if (!vs)
+    {
+      return false;
+    }
+    GLuint fs = this->Compile(GL_FRAGMENT_SHADER, FragmentShaderSource);
+    if (!fs)
+    {
+      glDeleteShader(vs);
+      return false;
+    }
+    this->Program = glCreateProgram();
+    glAttachShader(this->Program, vs);
+    glAttachShader(this->Program, fs);
+    glLinkProgram(this->Program);
+    glDeleteShader(vs);
+    glDeleteShader(fs);
+    GLint ok = 0;
+    glGetProgramiv(this->Program, GL_LINK_STATUS, &ok);
+    if (!ok)
+    {
+      char log[4096] = { 0 };
+      glGetProgramInfoLog(this->Program, sizeof(log) - 1, nullptr, log);
+      this->Error = std::string("shader link failed: ") + log;
+      return false;
+    }
+    this->LocViewport = glGetUniformLocation(this->Program, "uViewport");
+    this->LocPixel = glGetUniformLocation(this->Program, "uPixel");
+    this->LocParallel = glGetUniformLocation(this->Program, "uParallel");
+    this->LocDepthA = glGetUniformLocation(this->Program, "uDepthA");
+
+    glGenVertexArrays(1, &this->VAO);
+    glBindVertexArray(this->VAO);
+    glGenBuffers(1, &this->VBO);
+    glBindBuffer(GL_ARRAY_BUFFER, this->VBO);
+    const GLsizei stride = sizeof(Instance);
+    glEnableVertexAttribArray(0);
+    glVertexAttribPointer(0, 4, GL_FLOAT, GL_FALSE, stride,
+      reinterpret_cast<const void*>(offsetof(Instance, Rect)));
+    glEnableVertexAttribArray(1);
+    glVertexAttribPointer(1, 4, GL_FLOAT, GL_FALSE, stride,
+      reinterpret_cast<const void*>(offsetof(Instance, Geo)));
+    glEnableVertexAttribArray(2);
+    glVertexAttribPointer(2, 4, GL_FLOAT, GL_FALSE, stride,
+      reinterpret_cast<const void*>(offsetof(Instance, Depth)));
+    glEnableVertexAttribArray(3);
+    glVertexAttribPointer(3, 4, GL_UNSIGNED_BYTE, GL_TRUE, stride,
+      reinterpret_cast<const void*>(offsetof(Instance, Color)));
+    for (GLuint a = 0; a < 4; ++a)
+    {
+      glVertexAttribDivisor(a, 1);
+    }
+    return this->CheckGL("context setup");
+  }
+
+  bool CreateFramebuffer(int width, int height)
+  {
+    if (this->FBO)
+    {
+      glDeleteFramebuffers(1, &this->FBO);
+      glDeleteRenderbuffers(1, &this->ColorRB);
+      glDeleteRenderbuffers(1, &this->DepthRB);
+      this->FBO = this->ColorRB = this->DepthRB = 0;
+    }
+    glGenRenderbuffers(1, &this->ColorRB);
+    glBindRenderbuffer(GL_RENDERBUFFER, this->ColorRB);
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, width, height);
+    glGenRenderbuffers(1, &this->DepthRB);
+    glBindRenderbuffer(GL_RENDERBUFFER, this->DepthRB);
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT32F, width, height);
+    glGenFramebuffers(1, &this->FBO);
+    glBindFramebuffer(GL_FRAMEBUFFER, this->FBO);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, this->ColorRB);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, this->DepthRB);
+    const GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
+    if (status != GL_FRAMEBUFFER_COMPLETE)
+    {
+      std::ostringstream msg;
+      msg << "framebuffer incomplete (status 0x" << std::hex << status << ")";
+      this->Error = msg.str();
+      return false;
+    }
+    this->Width = width;
+    this->Height = height;
+    return this->CheckGL("framebuffer setup");
+  }
+
+  void Destroy()
+  {
+    if (this->Context)
+    {
+      if (this->MakeCurrent())
+      {
+        if (this->FBO)
+        {
+          glDeleteFramebuffers(1, &this->FBO);
+          glDeleteRenderbuffers(1, &this->ColorRB);
+          glDeleteRenderbuffers(1, &this->DepthRB);
+        }
+        if (this->VBO)
+        {
+          glDeleteBuffers(1, &this->VBO);
+        }
+        if (this->VAO)
+        {
+          glDeleteVertexArrays(1, &this->VAO);
+        }
+        if (this->Program)
+        {
+          glDeleteProgram(this->Program);
+        }
+      }
+      OSMesaDestroyContext(this->Context);
+    }
+    this->Context = nullptr;
+    this->FBO = this->ColorRB = this->DepthRB = this->VBO = this->VAO = this->Program = 0;
+    this->Width = this->Height = 0;
+  }
+};
+
+//------------------------------------------------------------------------------------------------
+SphereRenderer::SphereRenderer()
+  : Impl(new Internals)
+{
+}
+
+SphereRenderer::~SphereRenderer()
+{
+  this->Impl->Destroy();
+}
+
+const std::string& SphereRenderer::GetError() const
+{
+  return this->Impl->Error;
+}
+
+const std::string& SphereRenderer::GetGLInfo() const
+{
+  return this->Impl->Info;
+}
+
+std::size_t SphereRenderer::GetNumberOfDrawnAtoms() const
+{
+  return this->Impl->Drawn;
+}
+
+bool SphereRenderer::Initialize(int width, int height)
+{
+  Internals& I = *this->Impl;
+  I.Error.clear();
+  if (width < 1 || height < 1 || width > 16384 || height > 16384)
+  {
+    std::ostringstream msg;
+    msg << "invalid image size " << width << "x" << height << " (1..16384 per side)";
+    I.Error = msg.str();
+    return false;
+  }
+  if (!I.Context)
+  {
+    if (!I.CreateContext())
+    {
+      I.Destroy();
+      return false;
+    }
+  }
+  else if (!I.MakeCurrent())
+  {
+    return false;
+  }
+  if (I.FBO && I.Width == width && I.Height == height)
+  {
+    return true;
+  }
+  return I.CreateFramebuffer(width, height);
+}
+
+bool SphereRenderer::Render(const Camera& camera, const Atoms& atoms, SubImage& image,
+  bool withDepth)
+{
+  Internals& I = *this->Impl;
+  I.Error.clear();
+  I.Drawn = 0;
+  if (!I.Context || !I.FBO)
+  {
+    I.Error = "SphereRenderer::Render called before a successful Initialize";
+    return false;
+  }
+  if (!atoms.IsConsistent())
+  {
+    I.Error = "inconsistent Atoms arrays (need 3n positions, n radii, 3n color bytes)";
+    return false;
+  }
+
+  // Camera frame, VTK conventions: F towards the focal point, U the orthogonalised view up,
+  // R = F x U; eye space is (R, U, -F).
+  Vec3 F = Sub(camera.FocalPoint, camera.Position);
+  const double focalDistance = std::sqrt(Dot(F, F));
+  Vec3 U{ camera.ViewUp[0], camera.ViewUp[1], camera.ViewUp[2] };
+  const double nearD = camera.ClippingRange[0];
+  const double farD = camera.ClippingRange[1];
+  bool valid = Normalize(F);
+  if (valid)
+  {
+    const double k = Dot(U, F);
+    U = { U.X - k * F.X, U.Y - k * F.Y, U.Z - k * F.Z };
+    valid = Normalize(U);
+  }
+  if (!valid)
+  {
+    I.Error = "invalid camera: focal point equals position, or view up parallel to the view";
+    return false;
+  }
+  if (!(farD > nearD) || !std::isfinite(farD) || !std::isfinite(nearD) ||
+    (!camera.Parallel && !(nearD > 0)))
+  {
+    I.Error = "invalid camera clipping range (need 0 < near < far; near may be <= 0 only for "
+              "a parallel projection)";
+    return false;
+  }
+  if (camera.Parallel ? !(camera.ParallelScale > 0 && std::isfinite(camera.ParallelScale))
+                      : !(camera.ViewAngle > 0 && camera.ViewAngle < 180))
+  {
+    I.Error = "invalid camera: need 0 < ViewAngle < 180 (perspective) or ParallelScale > 0";
+    return false;
+  }
+  const Vec3 R = Cross(F, U);
+
+  const int W = I.Width;
+  const int H = I.Height;
+  const double halfW = 0.5 * W;
+  const double halfH = 0.5 * H;
+  // Perspective: tangent of the angle per pixel; parallel: world units per pixel (square pixels).
+  const double pixel = camera.Parallel
+    ? 2.0 * camera.ParallelScale / H
+    : 2.0 * std::tan(0.5 * camera.ViewAngle * 3.14159265358979323846 / 180.0) / H;
+  const double eyeToNear = focalDistance - nearD; // focal point's depth minus near, in double
+
+  const std::size_t n = atoms.Size();
+  I.Instances.resize(n);
+  std::size_t m = 0;
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    const Vec3 p{ atoms.Positions[3 * i] - camera.FocalPoint[0],
+      atoms.Positions[3 * i + 1] - camera.FocalPoint[1],
+      atoms.Positions[3 * i + 2] - camera.FocalPoint[2] };
+    const double r = atoms.Radii[i];
+    if (!(r > 0) || !std::isfinite(r) || !std::isfinite(p.X + p.Y + p.Z))
+    {
+      continue; // nothing to draw; deterministic
+    }
+    const double ex = Dot(R, p);
+    const double ey = Dot(U, p);
+    const double dfz = Dot(F, p);       // depth relative to the focal point
+    const double dc = focalDistance + dfz; // depth of the center
+    const double dcn = eyeToNear + dfz; // depth of the center beyond the near plane
+    if (dcn + r < 0 || dc - r > farD)
+    {
+      continue;
+    }
+    double x0, x1, y0, y1, pcx, pcy, dr, qz;
+    if (camera.Parallel)
+    {
+      pcx = halfW + ex / pixel;
+      pcy = halfH + ey / pixel;
+      const double rp = r / pixel;
+      x0 = pcx - rp;
+      x1 = pcx + rp;
+      y0 = pcy - rp;
+      y1 = pcy + rp;
+      dr = 1;
+      qz = 0;
+    }
+    else
+    {
+      double glo, ghi, hlo, hhi;
+      if (!PerspectiveRange(ex, dc, r, nearD, glo, ghi) ||
+        !PerspectiveRange(ey, dc, r, nearD, hlo, hhi))
+      {
+        continue;
+      }
+      x0 = halfW + glo / pixel;
+      x1 = halfW + ghi / pixel;
+      y0 = halfH + hlo / pixel;
+      y1 = halfH + hhi / pixel;
+      dr = std::max(dc, nearD);
+      qz = dc - dr;
+      pcx = halfW + ex / (dr * pixel);
+      pcy = halfH + ey / (dr * pixel);
+    }
+    // One pixel of slack (the fragment shader decides coverage), then clip to the image.
+    x0 -= 1;
+    y0 -= 1;
+    x1 += 1;
+    y1 += 1;
+    if (x1 < 0 || y1 < 0 || x0 > W || y0 > H)
+    {
+      continue;
+    }
+    x0 = std::max(x0, -1.0);
+    y0 = std::max(y0, -1.0);
+    x1 = std::min(x1, W + 1.0);
+    y1 = std::min(y1, H + 1.0);
+
+    Instance& inst = I.Instances[m++];
+    inst.Rect[0] = static_cast<float>(x0);
+    inst.Rect[1] = static_cast<float>(y0);
+    inst.Rect[2] = static_cast<float>(x1);
+    inst.Rect[3] = static_cast<float>(y1);
+    inst.Geo[0] = static_cast<float>(pcx);
+    inst.Geo[1] = static_cast<float>(pcy);
+    inst.Geo[2] = static_cast<float>(dr);
+    inst.Geo[3] = static_cast<float>(qz);
+    inst.Depth[0] = static_cast<float>(dcn);
+    inst.Depth[1] = static_cast<float>(dc);
+    inst.Depth[2] = static_cast<float>(r);
+    inst.Depth[3] = 0;
+    inst.Color[0] = atoms.Colors[3 * i];
+    inst.Color[1] = atoms.Colors[3 * i + 1];
+    inst.Color[2] = atoms.Colors[3 * i + 2];
+    inst.Color[3] = 255;
+  }
+  I.Drawn = m;
+
+  if (!I.MakeCurrent())
+  {
+    return false;
+  }
+  glBindFramebuffer(GL_FRAMEBUFFER, I.FBO);
+  glViewport(0, 0, W, H);
+  glDisable(GL_BLEND);
+  glDisable(GL_MULTISAMPLE);
+  glDisable(GL_CULL_FACE);
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LESS);
+  glDepthMask(GL_TRUE);
+  glClearColor(0, 0, 0, 0);
+  glClearDepth(1.0);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  if (m > 0)
+  {
+    glUseProgram(I.Program);
+    glUniform2f(I.LocViewport, static_cast<float>(W), static_cast<float>(H));
+    glUniform1f(I.LocPixel, static_cast<float>(pixel));
+    glUniform1i(I.LocParallel, camera.Parallel ? 1 : 0);
+    glUniform1f(I.LocDepthA,
+      static_cast<float>(camera.Parallel ? 1.0 / (farD - nearD) : farD / (farD - nearD)));
+    glBindVertexArray(I.VAO);
+    glBindBuffer(GL_ARRAY_BUFFER, I.VBO);
+    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(m * sizeof(Instance)),
+      I.Instances.data(), GL_STREAM_DRAW);
+    glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, static_cast<GLsizei>(m));
+  }
+
+  if (image.Width != W || image.Height != H || image.HasDepth() != withDepth ||
+    image.Color.size() != static_cast<std::size_t>(W) * H)
+  {
+    image.Resize(W, H, withDepth);
+  }
+  glPixelStorei(GL_PACK_ALIGNMENT, 4);
+  glReadBuffer(GL_COLOR_ATTACHMENT0);
+  glReadPixels(0, 0, W, H, GL_RGBA, GL_UNSIGNED_BYTE, image.Color.data());
+  if (withDepth)
+  {
+    glReadPixels(0, 0, W, H, GL_DEPTH_COMPONENT, GL_FLOAT, image.Depth.data());
+  }
+  if (!I.CheckGL("Render"))
+  {
+    return false;
+  }
+  image.ComputeSpan();
+  return true;
+}
+
+} // namespace paraviz
