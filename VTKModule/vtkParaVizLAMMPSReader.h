@@ -32,14 +32,14 @@
 #ifndef vtkParaVizLAMMPSReader_h
 #define vtkParaVizLAMMPSReader_h
 
-#include "ParaVizVTKModuleModule.h" // for export macro
+#include "ParaVizViewsModule.h" // for export macro
 #include "vtkPolyDataAlgorithm.h"
 
 #include <memory> // for std::unique_ptr
 
 class vtkMultiProcessController;
 
-class PARAVIZVTKMODULE_EXPORT vtkParaVizLAMMPSReader : public vtkPolyDataAlgorithm
+class PARAVIZVIEWS_EXPORT vtkParaVizLAMMPSReader : public vtkPolyDataAlgorithm
 {
 public:
   static vtkParaVizLAMMPSReader* New();

@@ -29,7 +29,7 @@
 #ifndef vtkParaVizPartition_h
 #define vtkParaVizPartition_h
 
-#include "ParaVizVTKModuleModule.h" // for export macro
+#include "ParaVizViewsModule.h" // for export macro
 #include "vtkPolyDataAlgorithm.h"
 
 #ifndef __VTK_WRAP__
@@ -45,7 +45,7 @@ class Decomposition;
 }
 #endif
 
-class PARAVIZVTKMODULE_EXPORT vtkParaVizPartition : public vtkPolyDataAlgorithm
+class PARAVIZVIEWS_EXPORT vtkParaVizPartition : public vtkPolyDataAlgorithm
 {
 public:
   static vtkParaVizPartition* New();

@@ -6,3 +6,20 @@ add_executable(paraviz_core_tests
   TestSubImage.cxx)
 target_link_libraries(paraviz_core_tests PRIVATE paraviz_core GTest::gtest GTest::gtest_main)
 gtest_discover_tests(paraviz_core_tests DISCOVERY_TIMEOUT 60)
+
+# The compositors over MPI with a CPU ray caster (no GL): pixel-identical to a serial cast.
+# Each test names its rank count and grid; the rank counts cover 1, primes, odd and even.
+add_executable(paraviz_compositor_mpi_test TestCompositorMPI.cxx)
+target_link_libraries(paraviz_compositor_mpi_test PRIVATE paraviz_core)
+foreach (_case IN ITEMS "1;1;1;1" "2;2;1;1" "3;3;1;1" "5;5;1;1" "6;3;2;1" "7;1;1;7" "8;2;2;2"
+                        "12;2;2;3" "12;3;2;2" "6;1;2;3")
+  list(GET _case 0 _np)
+  list(GET _case 1 _px)
+  list(GET _case 2 _py)
+  list(GET _case 3 _pz)
+  add_test(NAME core_composite_np${_np}_${_px}x${_py}x${_pz}
+    COMMAND ${PARAVIZ_MPIEXEC} ${PARAVIZ_MPIEXEC_FLAGS} -np ${_np}
+            $<TARGET_FILE:paraviz_compositor_mpi_test> ${_px} ${_py} ${_pz})
+  set_tests_properties(core_composite_np${_np}_${_px}x${_py}x${_pz} PROPERTIES
+    PROCESSORS ${_np} TIMEOUT 300 PASS_REGULAR_EXPRESSION "PASSED")
+endforeach ()

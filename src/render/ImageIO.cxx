@@ -2,6 +2,7 @@
 
 #include <zlib.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
@@ -87,6 +88,43 @@ bool EndsWith(const std::string& s, const char* suffix)
 }
 
 } // namespace
+
+ImageDifference CompareImages(const SubImage& a, const SubImage& b)
+{
+  ImageDifference d;
+  d.SameSize = a.Width == b.Width && a.Height == b.Height && a.Color.size() == b.Color.size() &&
+    a.Color.size() == static_cast<std::size_t>(a.Width) * a.Height;
+  if (!d.SameSize)
+  {
+    return d;
+  }
+  d.Pixels = static_cast<long long>(a.Color.size());
+  for (std::size_t i = 0; i < a.Color.size(); ++i)
+  {
+    const uint32_t p = a.Color[i], q = b.Color[i];
+    if (p != q)
+    {
+      ++d.DifferingPixels;
+      for (int c = 0; c < 4; ++c)
+      {
+        const int u = static_cast<int>((p >> (8 * c)) & 0xffu);
+        const int v = static_cast<int>((q >> (8 * c)) & 0xffu);
+        d.MaxChannelDifference = std::max(d.MaxChannelDifference, std::abs(u - v));
+      }
+    }
+  }
+  return d;
+}
+
+long long CountCoveredPixels(const SubImage& image)
+{
+  long long n = 0;
+  for (uint32_t p : image.Color)
+  {
+    n += IsEmptyPixel(p) ? 0 : 1;
+  }
+  return n;
+}
 
 bool ToByteImage(const SubImage& image, const std::array<unsigned char, 3>& background,
   int channels, ByteImage& out)

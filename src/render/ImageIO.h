@@ -11,6 +11,21 @@
 namespace paraviz
 {
 
+/// How two sub-images of the same size differ, over all RGBA bytes of every pixel.
+struct ImageDifference
+{
+  bool SameSize = false;          ///< false: sizes differ, nothing else is meaningful
+  long long DifferingPixels = 0;  ///< pixels whose RGBA differ in any byte
+  long long Pixels = 0;
+  int MaxChannelDifference = 0;   ///< largest |a - b| over the four bytes of all pixels
+  double Fraction() const { return this->Pixels ? double(this->DifferingPixels) / this->Pixels : 0; }
+  bool Identical() const { return this->SameSize && this->DifferingPixels == 0; }
+};
+ImageDifference CompareImages(const SubImage& a, const SubImage& b);
+
+/// Number of non-empty (alpha != 0) pixels.
+long long CountCoveredPixels(const SubImage& image);
+
 /// An 8-bit image in file order: rows top to bottom, Channels (3 = RGB, 4 = RGBA) bytes a pixel.
 struct ByteImage
 {

@@ -1,0 +1,371 @@
+// The two compositors over MPI, independent of any GL: every rank ray-casts the spheres of its
+// own box on the CPU (exact, deterministic), the sub-images are composited, and rank 0 compares
+// the result with a ray-cast of all spheres at once. For spheres inside their boxes the ParaViz
+// image must be pixel-identical (the nearest hit along a pixel's ray is in the front-most box
+// that the ray hits), and so must the Z-buffer image.
+//
+// Usage: paraviz_compositor_mpi_test [Px Py Pz]   (default: FactorGrid of the rank count)
+#include "Camera.h"
+#include "Compositor.h"
+#include "Decomposition.h"
+
+#include <mpi.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <random>
+#include <string>
+#include <vector>
+
+namespace
+{
+struct Sphere
+{
+  double C[3];
+  double R;
+  uint32_t Color;
+};
+
+/// Spheres of box b, each entirely inside it (deterministic per box).
+std::vector<Sphere> SpheresOf(const paraviz::Decomposition& d, int b, int count)
+{
+  std::mt19937 rng(1000 + b);
+  std::uniform_real_distribution<double> u(0, 1);
+  const auto bb = d.GetBoxBounds(b);
+  double ext = HUGE_VAL;
+  for (int a = 0; a < 3; ++a)
+  {
+    ext = std::min(ext, bb[2 * a + 1] - bb[2 * a]);
+  }
+  std::vector<Sphere> s;
+  for (int i = 0; i < count; ++i)
+  {
+    Sphere sp;
+    sp.R = ext * (0.05 + 0.15 * u(rng));
+    for (int a = 0; a < 3; ++a)
+    {
+      const double lo = bb[2 * a] + sp.R, hi = bb[2 * a + 1] - sp.R;
+      sp.C[a] = lo + u(rng) * (hi - lo);
+    }
+    sp.Color = 0xff000000u | (static_cast<uint32_t>(rng()) & 0x00ffffffu) | 0x00010101u;
+    s.push_back(sp);
+  }
+  return s;
+}
+
+/// Ray-casts spheres with the camera: nearest hit's color; depth = t / far in [0, 1].
+void Cast(const paraviz::Camera& cam, const std::vector<Sphere>& spheres, paraviz::SubImage& img)
+{
+  double f[3], r[3], up[3], len = 0;
+  for (int a = 0; a < 3; ++a)
+  {
+    f[a] = cam.FocalPoint[a] - cam.Position[a];
+    len += f[a] * f[a];
+  }
+  len = std::sqrt(len);
+  for (double& x : f)
+  {
+    x /= len;
+  }
+  r[0] = f[1] * cam.ViewUp[2] - f[2] * cam.ViewUp[1];
+  r[1] = f[2] * cam.ViewUp[0] - f[0] * cam.ViewUp[2];
+  r[2] = f[0] * cam.ViewUp[1] - f[1] * cam.ViewUp[0];
+  len = std::sqrt(r[0] * r[0] + r[1] * r[1] + r[2] * r[2]);
+  for (double& x : r)
+  {
+    x /= len;
+  }
+  up[0] = r[1] * f[2] - r[2] * f[1];
+  up[1] = r[2] * f[0] - r[0] * f[2];
+  up[2] = r[0] * f[1] - r[1] * f[0];
+  const double aspect = static_cast<double>(img.Width) / img.Height;
+  const double half = cam.Parallel ? cam.ParallelScale : std::tan(cam.ViewAngle * M_PI / 360.0);
+  const double nearT = cam.ClippingRange[0], farT = cam.ClippingRange[1];
+  img.Clear();
+  for (int y = 0; y < img.Height; ++y)
+  {
+    for (int x = 0; x < img.Width; ++x)
+    {
+      const double sx = (2.0 * (x + 0.5) / img.Width - 1.0) * half * aspect;
+      const double sy = (2.0 * (y + 0.5) / img.Height - 1.0) * half;
+      double o[3], d[3];
+      for (int a = 0; a < 3; ++a)
+      {
+        if (cam.Parallel)
+        {
+          o[a] = cam.Position[a] + sx * r[a] + sy * up[a];
+          d[a] = f[a];
+        }
+        else
+        {
+          o[a] = cam.Position[a];
+          d[a] = f[a] + sx * r[a] + sy * up[a];
+        }
+      }
+      // t measured along the view axis (like a z-buffer): d has unit projection on f.
+      double best = farT;
+      uint32_t color = 0;
+      for (const Sphere& s : spheres)
+      {
+        double oc[3] = { o[0] - s.C[0], o[1] - s.C[1], o[2] - s.C[2] };
+        const double A = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+        const double B = oc[0] * d[0] + oc[1] * d[1] + oc[2] * d[2];
+        const double C = oc[0] * oc[0] + oc[1] * oc[1] + oc[2] * oc[2] - s.R * s.R;
+        const double disc = B * B - A * C;
+        if (disc < 0)
+        {
+          continue;
+        }
+        const double t = (-B - std::sqrt(disc)) / A;
+        if (t > nearT && t < best)
+        {
+          best = t;
+          color = s.Color;
+        }
+      }
+      const int p = y * img.Width + x;
+      if (color)
+      {
+        img.Color[p] = color;
+        if (img.HasDepth())
+        {
+          img.Depth[p] = static_cast<float>(best / farT);
+        }
+      }
+    }
+  }
+}
+
+int failures = 0;
+
+void Expect(bool ok, int rank, const std::string& what)
+{
+  if (!ok)
+  {
+    ++failures;
+    if (rank == 0)
+    {
+      std::fprintf(stderr, "FAIL: %s\n", what.c_str());
+    }
+  }
+}
+
+/**
+ * One scene: composite with both modes (and with idle ranks left out or kept, and a permuted
+ * box->rank map) and compare with the serial cast on rank 0.
+ */
+void RunCase(MPI_Comm comm, const paraviz::Decomposition& d, const paraviz::Camera& cam,
+  const char* name, int spheresPerBox, const std::vector<int>& emptyBoxes)
+{
+  int me = 0, size = 0;
+  MPI_Comm_rank(comm, &me);
+  MPI_Comm_size(comm, &size);
+  const int W = 72, H = 54;
+
+  std::vector<Sphere> all;
+  for (int b = 0; b < size; ++b)
+  {
+    bool empty = false;
+    for (int e : emptyBoxes)
+    {
+      empty = empty || e == b;
+    }
+    if (!empty)
+    {
+      const auto s = SpheresOf(d, b, spheresPerBox);
+      all.insert(all.end(), s.begin(), s.end());
+    }
+  }
+  paraviz::SubImage reference;
+  if (me == 0)
+  {
+    reference.Resize(W, H, false);
+    Cast(cam, all, reference);
+  }
+
+  for (int variant = 0; variant < 4; ++variant)
+  {
+    for (paraviz::CompositeMode mode : { paraviz::CompositeMode::ParaViz, paraviz::CompositeMode::ZBuffer })
+    {
+      paraviz::CompositeLayout layout;
+      layout.SkipEmpty = (variant & 1) != 0;
+      if (variant & 2)
+      {
+        // Reversed map: rank r renders box P-1-r, and a middle rank receives the image.
+        layout.BoxOfRank.resize(size);
+        for (int r = 0; r < size; ++r)
+        {
+          layout.BoxOfRank[r] = size - 1 - r;
+        }
+        layout.Root = size / 2;
+      }
+      const int box = layout.BoxOfRank.empty() ? me : layout.BoxOfRank[me];
+      bool empty = false;
+      for (int e : emptyBoxes)
+      {
+        empty = empty || e == box;
+      }
+      paraviz::SubImage img;
+      img.Resize(W, H, mode == paraviz::CompositeMode::ZBuffer);
+      if (!empty)
+      {
+        Cast(cam, SpheresOf(d, box, spheresPerBox), img);
+      }
+      paraviz::FrameStats stats;
+      std::string error;
+      const bool ok =
+        paraviz::Composite(mode, comm, d, layout, cam.GetViewpoint(), img, stats, &error);
+      const std::string label = std::string(name) + " " + paraviz::CompositeModeName(mode) +
+        " skipEmpty=" + std::to_string(layout.SkipEmpty) + " permuted=" + std::to_string(variant >> 1);
+      Expect(ok, me, label + ": " + error);
+      // Ship the result to rank 0 when the root is elsewhere, then compare there.
+      if (layout.Root != 0)
+      {
+        if (me == layout.Root)
+        {
+          MPI_Send(img.Color.data(), W * H, MPI_UINT32_T, 0, 7, comm);
+        }
+        else if (me == 0)
+        {
+          img.Color.resize(W * H);
+          MPI_Recv(img.Color.data(), W * H, MPI_UINT32_T, layout.Root, 7, comm, MPI_STATUS_IGNORE);
+        }
+      }
+      int diff = 0;
+      if (me == 0)
+      {
+        for (int p = 0; p < W * H; ++p)
+        {
+          diff += img.Color[p] != reference.Color[p] ? 1 : 0;
+        }
+      }
+      MPI_Bcast(&diff, 1, MPI_INT, 0, comm);
+      Expect(diff == 0, me, label + ": " + std::to_string(diff) + " pixels differ from the serial render");
+      // Every box but box 0 sends exactly once, plus one final message when box 0's rank is not
+      // the root (checked with every rank taking part; idle ones stay out otherwise).
+      unsigned long long sent = stats.MessagesSent, total = 0;
+      MPI_Allreduce(&sent, &total, 1, MPI_UNSIGNED_LONG_LONG, MPI_SUM, comm);
+      const int box0Rank = layout.BoxOfRank.empty() ? 0 : size - 1;
+      if (!layout.SkipEmpty && size > 1)
+      {
+        Expect(total == static_cast<unsigned long long>(size - 1 + (layout.Root != box0Rank ? 1 : 0)),
+          me, label + ": " + std::to_string(total) + " messages");
+      }
+    }
+  }
+}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+  MPI_Init(&argc, &argv);
+  int me = 0, size = 0;
+  MPI_Comm_rank(MPI_COMM_WORLD, &me);
+  MPI_Comm_size(MPI_COMM_WORLD, &size);
+  std::array<int, 3> dims = paraviz::FactorGrid(size);
+  if (argc == 4)
+  {
+    dims = { std::atoi(argv[1]), std::atoi(argv[2]), std::atoi(argv[3]) };
+  }
+  const double O = 1e7; // the whole scene sits 1e7 from the origin in some cases
+  for (double offset : { 0.0, O })
+  {
+    paraviz::Decomposition d;
+    // Non-uniform cuts: widths vary by box.
+    std::array<std::vector<double>, 3> cuts;
+    for (int a = 0; a < 3; ++a)
+    {
+      cuts[a].push_back(offset - 2.0);
+      for (int i = 0; i < dims[a]; ++i)
+      {
+        cuts[a].push_back(cuts[a].back() + 4.0 / dims[a] * (0.7 + 0.6 * ((i * 7 + a) % 3) / 2.0));
+      }
+    }
+    if (!d.SetCuts(cuts) || d.GetNumberOfBoxes() != size)
+    {
+      if (me == 0)
+      {
+        std::fprintf(stderr, "grid %dx%dx%d does not fit %d ranks\n", dims[0], dims[1], dims[2], size);
+      }
+      MPI_Finalize();
+      return 2;
+    }
+    const auto b = d.GetBounds();
+    const double c[3] = { 0.5 * (b[0] + b[1]), 0.5 * (b[2] + b[3]), 0.5 * (b[4] + b[5]) };
+    struct View
+    {
+      const char* Name;
+      std::array<double, 3> Eye;
+      bool Parallel;
+    };
+    const View views[] = {
+      { "outside", { c[0] + 3.1, c[1] + 2.3, c[2] + 5.2 }, false },
+      { "outside-below", { c[0] - 4.0, c[1] - 6.0, c[2] - 1.5 }, false },
+      { "inside", { c[0] + 0.31, c[1] - 0.27, c[2] + 0.45 }, false },
+      // Exactly on an interior cut plane when there is one (x = cuts[0][1]).
+      { "on-cut", { d.GetCuts(0)[dims[0] > 1 ? 1 : 0], c[1] + 0.2, c[2] + 6.0 }, false },
+      { "far", { c[0] + 2e6, c[1] + 1.5e6, c[2] + 3e6 }, false },
+      { "parallel", { c[0] + 3.0, c[1] - 4.0, c[2] + 5.0 }, true },
+    };
+    for (const View& v : views)
+    {
+      paraviz::Camera cam;
+      cam.Position = v.Eye;
+      cam.FocalPoint = { c[0], c[1], c[2] };
+      cam.ViewUp = { 0, 1, 0 };
+      const double dist = std::sqrt((v.Eye[0] - c[0]) * (v.Eye[0] - c[0]) +
+        (v.Eye[1] - c[1]) * (v.Eye[1] - c[1]) + (v.Eye[2] - c[2]) * (v.Eye[2] - c[2]));
+      cam.ViewAngle = std::string(v.Name) == "far" ? 2.0 * std::atan(3.0 / dist) * 180.0 / M_PI
+                                                  : (std::string(v.Name) == "inside" ? 100.0 : 45.0);
+      cam.Parallel = v.Parallel;
+      cam.ParallelScale = 3.0;
+      cam.ResetClippingRange(b);
+      const std::string name = std::string(v.Name) + (offset != 0 ? "+offset" : "");
+      RunCase(MPI_COMM_WORLD, d, cam, name.c_str(), 30, {});
+    }
+    // Empty ranks: every other box empty, and a frame where the camera looks away (all empty).
+    std::vector<int> empties;
+    for (int bx = 1; bx < size; bx += 2)
+    {
+      empties.push_back(bx);
+    }
+    paraviz::Camera cam;
+    cam.Position = { c[0] + 3.1, c[1] + 2.3, c[2] + 5.2 };
+    cam.FocalPoint = { c[0], c[1], c[2] };
+    cam.ResetClippingRange(b);
+    RunCase(MPI_COMM_WORLD, d, cam, offset != 0 ? "empty-ranks+offset" : "empty-ranks", 6, empties);
+    cam.FocalPoint = { cam.Position[0] + 3.1, cam.Position[1] + 2.3, cam.Position[2] + 5.2 };
+    cam.ClippingRange = { 0.1, 100 };
+    RunCase(MPI_COMM_WORLD, d, cam, offset != 0 ? "looking-away+offset" : "looking-away", 6, {});
+  }
+
+  // A mismatched grid is refused with a message on every rank, before any communication.
+  {
+    paraviz::Decomposition wrong;
+    wrong.SetUniform({ size + 1, 1, 1 }, { 0, 1, 0, 1, 0, 1 });
+    paraviz::SubImage img;
+    img.Resize(8, 8, false);
+    paraviz::FrameStats stats;
+    std::string error;
+    const bool ok = paraviz::Composite(paraviz::CompositeMode::ParaViz, MPI_COMM_WORLD, wrong, {},
+      paraviz::Viewpoint(), img, stats, &error);
+    Expect(!ok && error.find("ranks") != std::string::npos, me, "mismatched grid accepted: " + error);
+    paraviz::Decomposition right;
+    right.SetUniform(paraviz::FactorGrid(size), { 0, 1, 0, 1, 0, 1 });
+    const bool ok2 = paraviz::Composite(paraviz::CompositeMode::ZBuffer, MPI_COMM_WORLD, right, {},
+      paraviz::Viewpoint(), img, stats, &error);
+    Expect(!ok2 && error.find("depth") != std::string::npos, me, "ZBuffer without depth accepted");
+  }
+
+  int all = 0;
+  MPI_Allreduce(&failures, &all, 1, MPI_INT, MPI_SUM, MPI_COMM_WORLD);
+  if (me == 0)
+  {
+    std::printf("%s: %d ranks, grid %dx%dx%d, %d failures\n", all ? "FAILED" : "PASSED", size,
+      dims[0], dims[1], dims[2], all);
+  }
+  MPI_Finalize();
+  return all ? 1 : 0;
+}
