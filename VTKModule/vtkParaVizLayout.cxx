@@ -6,6 +6,9 @@
 #include <vtkCompositeDataIterator.h>
 #include <vtkCompositeDataSet.h>
 #include <vtkDataSet.h>
+#include <vtkMPI.h>
+#include <vtkMPICommunicator.h>
+#include <vtkMPIController.h>
 #include <vtkSmartPointer.h>
 
 #include <algorithm>
@@ -490,6 +493,26 @@ Result Resolve(MPI_Comm comm, const LocalPiece& piece)
       "); local bounds unusable (" + fromBounds.Reason + ")";
   }
   return fromBounds;
+}
+
+MPI_Comm ControllerComm(vtkMultiProcessController* controller)
+{
+  if (auto* mpi = vtkMPIController::SafeDownCast(controller))
+  {
+    auto* comm = vtkMPICommunicator::SafeDownCast(mpi->GetCommunicator());
+    if (comm && comm->GetMPIComm() && comm->GetMPIComm()->GetHandle())
+    {
+      return *comm->GetMPIComm()->GetHandle();
+    }
+    return MPI_COMM_NULL;
+  }
+  int initialized = 0;
+  MPI_Initialized(&initialized);
+  if (initialized && controller && controller->GetNumberOfProcesses() == 1)
+  {
+    return MPI_COMM_SELF;
+  }
+  return MPI_COMM_NULL;
 }
 
 std::vector<int> FrontToBack(const Result& r, const Viewpoint& v)
