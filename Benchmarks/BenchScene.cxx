@@ -110,7 +110,7 @@ Camera FrameCamera(const Setup& setup, int frame, int frames, int width, int hei
     cam.FocalPoint[a] = 0.5 * (b[2 * a] + b[2 * a + 1]);
   }
   const double halfTan = std::tan(0.5 * hfovDegrees * deg);
-  const double front = 1.05 * 0.5 * (b[1] - b[0]) / halfTan;
+  const double front = 1.25 * 0.5 * (b[1] - b[0]) / halfTan;
   const double distance = (cam.FocalPoint[1] - b[2]) + front;
   const double t = frames > 1 ? static_cast<double>(frame) / (frames - 1) : 0.5;
   const double azimuth = (-90.0 + sweepDegrees * (t - 0.5)) * deg;

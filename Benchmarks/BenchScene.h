@@ -50,7 +50,7 @@ bool BuildSetup(const SetupOptions& options, Setup& setup, std::string* error);
  * The camera of frame `frame` (0 <= frame < frames) as in the paper's weak-scaling runs: a fixed
  * horizontal view angle (hfovDegrees across the image width), looking at the domain center from
  * in front (-y, view up +z) and `elevationDegrees` above, with the eye
- * 1.05 * (width/2) / tan(hfov/2) in front of the front face: the eye moves back only when the
+ * 1.25 * (width/2) / tan(hfov/2) in front of the front face: the eye moves back only when the
  * domain grows in width (x). Over the frames the eye orbits the vertical axis through the
  * center, azimuth from -sweep/2 to +sweep/2 about the front direction. The clipping range
  * encloses every sphere. Identical on every rank.

@@ -39,6 +39,9 @@ if (_paraviz_bench_ready)
   target_compile_options(paraviz_bench PRIVATE -Wall -Wextra)
 
   if (PARAVIZ_BUILD_TESTING)
+    # The top level calls enable_testing() after add_subdirectory(Benchmarks); without this
+    # call the add_test() below would be dropped silently.
+    enable_testing()
     # Quick mode on 4 ranks (a 2x2x1 grid): every compositor must reproduce the serial render
     # of all atoms exactly where it should (spheres inside their boxes: ParaViz, ZBuffer,
     # IceT-depth and IceT-ordered identical to the reference, zero differing pixels). A second

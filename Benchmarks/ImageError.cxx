@@ -18,7 +18,7 @@ inline uint32_t Normalized(uint32_t p)
 }
 } // namespace
 
-ImageError CompareImages(const SubImage& result, const SubImage& reference)
+ImageError MeasureImageError(const SubImage& result, const SubImage& reference)
 {
   ImageError e;
   if (result.Width != reference.Width || result.Height != reference.Height ||

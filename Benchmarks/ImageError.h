@@ -28,7 +28,7 @@ struct ImageError
   bool Valid = false; ///< false when the sizes differ (then the other fields are meaningless)
 };
 
-ImageError CompareImages(const SubImage& result, const SubImage& reference);
+ImageError MeasureImageError(const SubImage& result, const SubImage& reference);
 
 /// Fraction of non-empty pixels (how much of the image the scene covers).
 double Coverage(const SubImage& image);

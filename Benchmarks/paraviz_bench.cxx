@@ -555,7 +555,7 @@ int main(int argc, char** argv)
         ImageError e;
         if (opt.Reference)
         {
-          e = CompareImages(*final, reference);
+          e = MeasureImageError(*final, reference);
           if (!e.Valid)
           {
             std::cerr << "paraviz-bench: " << KindName(s.Which)

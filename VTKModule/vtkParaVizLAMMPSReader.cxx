@@ -72,6 +72,14 @@ enum class PositionMode
   Scaled   // xs ys zs or xsu ysu zsu
 };
 
+/// Items that belong to a TIMESTEP block (others, e.g. UNITS or TIME, may come anywhere).
+bool IsBlockItem(const std::vector<std::string>& words)
+{
+  return (words.size() == 3 && words[0] == "NUMBER" && words[1] == "OF" && words[2] == "ATOMS") ||
+    (words.size() >= 2 && words[0] == "BOX" && words[1] == "BOUNDS") ||
+    (!words.empty() && words[0] == "ATOMS");
+}
+
 bool IsIdColumn(const std::string& c)
 {
   return c == "id" || c == "mol";
@@ -246,7 +254,7 @@ bool vtkParaVizLAMMPSReader::vtkInternals::Index(
         return false;
       }
     }
-    else if (!inFrame)
+    else if (!inFrame && IsBlockItem(words))
     {
       error = where(itemLine) + "expected 'ITEM: TIMESTEP' to start a block, found " +
         Quote(line.c_str(), line.size());

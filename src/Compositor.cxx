@@ -2,6 +2,7 @@
 
 #include "ReductionSchedule.h"
 
+#include <algorithm>
 #include <cstring>
 #include <sstream>
 
@@ -25,13 +26,14 @@ const int FinalTag = 0x5057;
  */
 struct Header
 {
-  int VisibilityRank;
+  int VisibilityRank; ///< of the sender's group (GroupRank)
   int Begin;
   int End;
   int Width;
   int Height;
   int HasDepth;
-  int Padding[2];
+  int HullEnd; ///< last index along the step's axis that the sender's group covers
+  int Padding;
 };
 static_assert(sizeof(Header) == 32, "header must stay 32 bytes");
 
@@ -90,10 +92,10 @@ bool ValidateLayout(MPI_Comm comm, const Decomposition& d, const CompositeLayout
 
 /// Sends image's span [Begin, End) (color, and depth when withDepth) with its header: one message.
 void SendSpan(MPI_Comm comm, int dest, int tag, const SubImage& image, int visibilityRank,
-  bool withDepth, FrameStats& stats)
+  int hullEnd, bool withDepth, FrameStats& stats)
 {
   Header h{ visibilityRank, image.Begin, image.End, image.Width, image.Height, withDepth ? 1 : 0,
-    { 0, 0 } };
+    hullEnd, 0 };
   const int n = image.End - image.Begin;
   // A struct datatype over absolute addresses sends header + spans without packing a copy.
   int lengths[3] = { static_cast<int>(sizeof(Header)), 0, 0 };
@@ -146,6 +148,39 @@ const Header* ReceiveSpan(
   const long long expected =
     static_cast<long long>(sizeof(Header)) + (n > 0 ? n * (h->HasDepth ? 8 : 4) : 0);
   return expected == bytes ? h : nullptr;
+}
+
+/**
+ * The visibility rank of a partially merged group (the paper's Table 3 "min" rule, made exact
+ * when idle boxes are left out). A group that takes part in a step on `axis` covers the whole
+ * grid on the axes already reduced, the index interval [coords[axis], hullEnd] on `axis`, and
+ * its own coordinates on the axes still to come. Its rank is the Manhattan distance from the
+ * viewer cell to that block. With every box active this equals the minimum of the members'
+ * ranks; with idle boxes it still counts the idle ones the group spans, which keeps every merge
+ * of two contiguous groups in front-to-back order (the minimum over active members alone does
+ * not: see the "idle-row-of-the-eye" case of the MPI test).
+ */
+int GroupRank(const std::array<int, 3>& dims, const std::array<int, 3>& viewer,
+  const std::array<int, 3>& coords, int axis, int hullEnd)
+{
+  auto distance = [](int e, int lo, int hi) { return std::max(0, std::max(lo - e, e - hi)); };
+  int rank = 0;
+  for (int a = 0; a < 3; ++a)
+  {
+    if (a < axis)
+    {
+      rank += distance(viewer[a], 0, dims[a] - 1);
+    }
+    else if (a == axis)
+    {
+      rank += distance(viewer[a], coords[a], hullEnd);
+    }
+    else
+    {
+      rank += distance(viewer[a], coords[a], coords[a]);
+    }
+  }
+  return rank;
 }
 
 } // namespace
@@ -204,8 +239,13 @@ bool Composite(CompositeMode mode, MPI_Comm comm, const Decomposition& decomposi
   }
   const std::vector<char>* activeMask = active.empty() ? nullptr : &active;
 
-  int R = VisibilityRank(decomposition, myBox, viewpoint);
-  stats.VisibilityRank = R;
+  const auto& dims = decomposition.GetDims();
+  const auto viewer = ViewerCell(decomposition, viewpoint);
+  const auto coords = decomposition.BoxCoords(myBox);
+  stats.VisibilityRank = VisibilityRank(coords, viewer);
+  // The group this rank holds: along the current axis it spans [coords[axis], hullEnd].
+  int axis = 0;
+  int hullEnd = coords[0];
 
   std::vector<char> buffer;
   bool ok = true;
@@ -214,10 +254,16 @@ bool Composite(CompositeMode mode, MPI_Comm comm, const Decomposition& decomposi
   {
     ++stats.Steps;
     const int partner = rankOfBox[step.Partner];
+    if (step.Axis != axis)
+    {
+      axis = step.Axis;
+      hullEnd = coords[axis];
+    }
+    const int R = GroupRank(dims, viewer, coords, axis, hullEnd);
     if (step.Type == ReductionStep::Send)
     {
       t = MPI_Wtime();
-      SendSpan(comm, partner, ReduceTag, image, R, withDepth, stats);
+      SendSpan(comm, partner, ReduceTag, image, R, hullEnd, withDepth, stats);
       stats.ExchangeSeconds += MPI_Wtime() - t;
       continue;
     }
@@ -232,6 +278,7 @@ bool Composite(CompositeMode mode, MPI_Comm comm, const Decomposition& decomposi
                << image.Width << "x" << image.Height << " image; ";
       continue;
     }
+    hullEnd = std::max(hullEnd, h->HullEnd);
     if (h->End <= h->Begin)
     {
       continue;
@@ -245,7 +292,7 @@ bool Composite(CompositeMode mode, MPI_Comm comm, const Decomposition& decomposi
     }
     else
     {
-      R = IntegrateByRank(image, R, color, h->Begin, h->End, h->VisibilityRank);
+      IntegrateByRank(image, R, color, h->Begin, h->End, h->VisibilityRank);
     }
     stats.MergeSeconds += MPI_Wtime() - t;
     stats.PixelsMerged += static_cast<std::uint64_t>(h->End - h->Begin);
@@ -259,7 +306,7 @@ bool Composite(CompositeMode mode, MPI_Comm comm, const Decomposition& decomposi
     t = MPI_Wtime();
     if (me == holder)
     {
-      SendSpan(comm, layout.Root, FinalTag, image, R, withDepth, stats);
+      SendSpan(comm, layout.Root, FinalTag, image, 0, 0, withDepth, stats);
     }
     else if (me == layout.Root)
     {

@@ -335,7 +335,47 @@ int main(int argc, char** argv)
     cam.Position = { c[0] + 3.1, c[1] + 2.3, c[2] + 5.2 };
     cam.FocalPoint = { c[0], c[1], c[2] };
     cam.ResetClippingRange(b);
-    RunCase(MPI_COMM_WORLD, d, cam, offset != 0 ? "empty-ranks+offset" : "empty-ranks", 6, empties);
+    RunCase(MPI_COMM_WORLD, d, cam, offset != 0 ? "empty-ranks+offset" : "empty-ranks", 30, empties);
+    // Random idle patterns with eyes inside and outside: idle boxes change which boxes meet in
+    // the reduced exchange, and group ranks must still order every merge front to back.
+    for (int seed = 0; seed < 6; ++seed)
+    {
+      std::mt19937 rng(seed);
+      std::vector<int> idle;
+      for (int bx = 0; bx < size; ++bx)
+      {
+        if (rng() % 2)
+        {
+          idle.push_back(bx);
+        }
+      }
+      paraviz::Camera c2;
+      c2.Position = seed % 2 ? std::array<double, 3>{ c[0] + 0.31, c[1] - 0.27, c[2] + 0.45 }
+                             : std::array<double, 3>{ b[0] + 0.2, b[2] + 0.3, b[5] + 4.0 };
+      c2.FocalPoint = { c[0] + 1.0, c[1] + 0.9, c[2] - 0.7 };
+      c2.ViewAngle = seed % 2 ? 110.0 : 50.0;
+      c2.ResetClippingRange(b);
+      RunCase(MPI_COMM_WORLD, d, c2, ("random-idle-" + std::to_string(seed)).c_str(), 30, idle);
+    }
+    // The case where group ranks taken from the active members only would go wrong: the eye is
+    // in box (0,0,0), the boxes of its row are idle except the last, and the line of sight runs
+    // through that last box (row 0) and then into row 1, whose box 0 is active and near.
+    if (dims[0] >= 2 && dims[1] >= 2)
+    {
+      std::vector<int> idle;
+      for (int i = 0; i + 1 < dims[0]; ++i)
+      {
+        idle.push_back(d.BoxIndex({ i, 0, 0 }));
+      }
+      const auto b0 = d.GetBoxBounds(0);
+      paraviz::Camera c3;
+      c3.Position = { 0.5 * (b0[0] + b0[1]), b0[2] + 0.1 * (b0[3] - b0[2]), 0.5 * (b0[4] + b0[5]) };
+      c3.FocalPoint = { b[1], b[2] + 0.75 * (b[3] - b[2]) * 2.0 / dims[1], c3.Position[2] };
+      c3.ViewUp = { 0, 0, 1 };
+      c3.ViewAngle = 90.0;
+      c3.ResetClippingRange(b);
+      RunCase(MPI_COMM_WORLD, d, c3, "idle-row-of-the-eye", 40, idle);
+    }
     cam.FocalPoint = { cam.Position[0] + 3.1, cam.Position[1] + 2.3, cam.Position[2] + 5.2 };
     cam.ClippingRange = { 0.1, 100 };
     RunCase(MPI_COMM_WORLD, d, cam, offset != 0 ? "looking-away+offset" : "looking-away", 6, {});

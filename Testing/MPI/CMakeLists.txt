@@ -1,1 +1,43 @@
-# (placeholder, owned by its writer)
+# MPI tests of the compositors: render with OSMesa on every rank, composite, compare with a serial
+# render (pixel-identical, see TestCompositeParity.cxx). Each test runs at an explicit rank count
+# (in its name) through ${PARAVIZ_MPIEXEC} ${PARAVIZ_MPIEXEC_FLAGS} -np N.
+if (NOT TARGET paraviz_render)
+  return ()
+endif ()
+
+add_executable(TestCompositeParity TestCompositeParity.cxx)
+target_link_libraries(TestCompositeParity PRIVATE paraviz_render paraviz_core MPI::MPI_CXX)
+target_compile_options(TestCompositeParity PRIVATE -Wall -Wextra)
+
+# paraviz_add_mpi_parity_test(<np> <grid> [extra args...]): test mpi_parity_np<np>_<grid>[_suffix]
+function (paraviz_add_mpi_parity_test np grid suffix)
+  set(name "mpi_parity_np${np}_${grid}")
+  if (suffix)
+    set(name "${name}_${suffix}")
+  endif ()
+  add_test(NAME "${name}"
+    COMMAND ${PARAVIZ_MPIEXEC} ${PARAVIZ_MPIEXEC_FLAGS} -np ${np}
+      $<TARGET_FILE:TestCompositeParity> --grid ${grid} ${ARGN})
+  # One llvmpipe thread per rank: the ranks already oversubscribe the cores.
+  set_tests_properties("${name}" PROPERTIES
+    ENVIRONMENT "LP_NUM_THREADS=1"
+    PROCESSORS ${np}
+    TIMEOUT 300
+    LABELS "MPI")
+endfunction ()
+
+paraviz_add_mpi_parity_test(1 auto "")
+paraviz_add_mpi_parity_test(2 auto "")
+paraviz_add_mpi_parity_test(2 1x2x1 "permuted" --permute)
+paraviz_add_mpi_parity_test(3 auto "root_last" --root last)
+paraviz_add_mpi_parity_test(3 1x1x3 "")
+paraviz_add_mpi_parity_test(5 1x1x5 "")
+paraviz_add_mpi_parity_test(6 3x2x1 "")
+paraviz_add_mpi_parity_test(6 1x2x3 "permuted" --permute)
+paraviz_add_mpi_parity_test(7 1x1x7 "")
+paraviz_add_mpi_parity_test(7 auto "permuted_root3" --permute --root 3)
+paraviz_add_mpi_parity_test(8 auto "")
+paraviz_add_mpi_parity_test(8 2x4x1 "root_last" --root last)
+paraviz_add_mpi_parity_test(12 3x2x2 "")
+paraviz_add_mpi_parity_test(12 2x2x3 "permuted" --permute)
+paraviz_add_mpi_parity_test(12 2x3x2 "root5" --root 5)

@@ -1,0 +1,68 @@
+// ParaViz benchmarks: a cost model of the two tree compositors (ParaViz and the global Z-buffer),
+// calibrated from measured per-message, per-byte and per-pixel costs, to project the paper's
+// scaling curves to rank counts this machine cannot run. Everything here is labelled a model.
+#ifndef paraviz_bench_CostModel_h
+#define paraviz_bench_CostModel_h
+
+#include "BenchScene.h"
+
+#include <mpi.h>
+
+#include <cstdint>
+#include <string>
+
+namespace paraviz
+{
+namespace bench
+{
+
+/// Measured unit costs (seconds). One-way message time = Latency + Byte * bytes.
+struct UnitCosts
+{
+  double Latency = 0;     ///< per message
+  double Byte = 0;        ///< per byte
+  double MergeRank = 0;   ///< IntegrateByRank, per received pixel
+  double MergeDepth = 0;  ///< IntegrateByDepth, per received pixel
+  double SpanScan = 0;    ///< SubImage::ComputeSpan, per pixel scanned
+  std::string Source;     ///< how they were measured
+
+  bool Write(const std::string& fileName, std::string* error) const;
+  bool Read(const std::string& fileName, std::string* error);
+};
+
+/**
+ * Collective over comm (at least 2 ranks; ranks 0 and 1 measure, the others wait): ping-pong
+ * between ranks 0 and 1 for message sizes from 0 to 8 MiB (least-squares line through the one-way
+ * times), and on rank 0 the merge and span-scan loops of the core over width x height images with
+ * about half the pixels covered. Valid on rank 0.
+ */
+UnitCosts Calibrate(MPI_Comm comm, int width, int height);
+
+/// Projected counts and times of one compositor for one frame.
+struct ModelFrame
+{
+  double IntegrationSeconds = 0;
+  std::uint64_t BytesSentMax = 0;
+  std::uint64_t BytesSentTotal = 0;
+  std::uint64_t BytesReceivedMax = 0;
+  std::uint64_t Messages = 0;
+  std::uint64_t PixelsMerged = 0;
+  int ActiveBoxes = 0;
+};
+
+/**
+ * Runs the reduction schedule of Table 2 (the core's ReductionSchedule, idle boxes skipped as
+ * the core does) on projected sub-image spans: the span of a box is the one of the screen
+ * rectangle its spheres' bounding box projects to (an upper bound of the rendered span). Message
+ * and merge costs follow the core's compositor: a 32-byte header plus 4 (ParaViz) or 8 (ZBuffer)
+ * bytes per span pixel, one merge per received pixel; every rank first scans its image for its
+ * span and joins a one-byte allgather (costed as Latency * ceil(log2 P)). A receive starts when
+ * both partners are ready; the time is that of the critical path to box 0.
+ */
+ModelFrame ModelComposite(const Setup& setup, const Camera& camera, int width, int height,
+  bool zbuffer, const UnitCosts& costs);
+
+} // namespace bench
+} // namespace paraviz
+
+#endif

@@ -1,0 +1,84 @@
+<ServerManagerConfiguration>
+  <ProxyGroup name="views">
+    <RenderViewProxy name="ParaVizRenderView"
+                     class="vtkParaVizRenderView"
+                     label="ParaViz Render View"
+                     processes="client|renderserver|dataserver"
+                     base_proxygroup="views"
+                     base_proxyname="RenderView">
+      <Documentation long_help="Render View whose parallel compositing orders the ranks by visibility rank (ParaViz)."
+                     short_help="Render View with visibility-rank compositing.">
+        A full Render View whose parallel image compositing is done by ParaViz. With the
+        default ParaViz compositor every rank renders its own box of particles and the color-only
+        sub-images are merged in the order of their visibility rank: no depth buffer is read back
+        or sent, and the points never move between ranks. The data must be spatially partitioned,
+        one box per rank (ParaViz's partition filter and readers say so in their metadata;
+        otherwise the boxes are inferred from the ranks' local bounds). If it is not, the view
+        warns once and composites with IceT. Needs the ParaViz plugin on client and server.
+      </Documentation>
+      <IntVectorProperty name="Compositor"
+                         command="SetCompositor"
+                         number_of_elements="1"
+                         default_values="0"
+                         panel_visibility="default">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="ParaViz" />
+          <Entry value="1" text="ZBuffer" />
+          <Entry value="2" text="IceT" />
+        </EnumerationDomain>
+        <Documentation>
+          How the ranks' images are composited. ParaViz (default): by visibility rank of each
+          rank's box, color only, no depth buffer, no data redistribution; needs spatially
+          partitioned data (falls back to IceT with a warning otherwise). ZBuffer: the global
+          Z-buffer tree of the ParaViz paper (color and depth per pixel, nearer wins), for
+          comparison; works with any data distribution. IceT: ParaView's own IceT compositing,
+          untouched (it may redistribute points with a k-d tree for Point Gaussian).
+        </Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="EffectiveCompositor"
+                         command="GetEffectiveCompositor"
+                         information_only="1"
+                         number_of_elements="1"
+                         default_values="0">
+        <SimpleIntInformationHelper />
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="ParaViz" />
+          <Entry value="1" text="ZBuffer" />
+          <Entry value="2" text="IceT" />
+        </EnumerationDomain>
+        <Documentation>
+          The compositor used for the next frame on this process: IceT when ParaViz was asked
+          for but the data is not spatially partitioned one box per rank. On a client connected
+          to a server read the compositor from LastFrameStatistics instead.
+        </Documentation>
+      </IntVectorProperty>
+      <StringVectorProperty name="LastFrameStatistics"
+                            command="GetLastFrameStatistics"
+                            information_only="1"
+                            number_of_elements="1">
+        <SimpleStringInformationHelper />
+        <Documentation>
+          Statistics of the last composited frame as "key=value" pairs: frame, compositor, ranks,
+          width, height, partition, render_s, composite_s, exchange_s, merge_s (maxima over the
+          ranks, seconds), bytes_sent, bytes_received, messages, pixels_merged (totals over the
+          ranks) and order (the ranks front to back). In client-server mode the client asks the
+          render-server root. Python: paraviz.GetFrameStatistics(view).
+        </Documentation>
+      </StringVectorProperty>
+      <StringVectorProperty name="PartitionStatus"
+                            command="GetPartitionStatus"
+                            information_only="1"
+                            number_of_elements="1">
+        <SimpleStringInformationHelper />
+        <Documentation>
+          Where the boxes of the ranks came from at the last update ("metadata PxxPyxPz" or
+          "bounds PxxPyxPz"), or why the data cannot be ordered ("invalid: ..."). Filled on the
+          processes that composite (pvbatch root; the server root in client-server mode).
+        </Documentation>
+      </StringVectorProperty>
+      <PropertyGroup label="ParaViz">
+        <Property name="Compositor" />
+      </PropertyGroup>
+    </RenderViewProxy>
+  </ProxyGroup>
+</ServerManagerConfiguration>

@@ -1,0 +1,204 @@
+// ParaViz data tests: tiny helpers shared by the reader and partition tests (MPI programs).
+#ifndef ParaVizDataTestUtilities_h
+#define ParaVizDataTestUtilities_h
+
+#include "Decomposition.h"
+#include "vtkParaVizMetadata.h"
+
+#include <vtkCommand.h>
+#include <vtkDataArray.h>
+#include <vtkIdTypeArray.h>
+#include <vtkMPI.h>
+#include <vtkMPICommunicator.h>
+#include <vtkMPIController.h>
+#include <vtkNew.h>
+#include <vtkObject.h>
+#include <vtkPointData.h>
+#include <vtkPolyData.h>
+#include <vtkSmartPointer.h>
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace paraviz_test
+{
+inline int& Failures()
+{
+  static int failures = 0;
+  return failures;
+}
+
+inline int& Rank()
+{
+  static int rank = 0;
+  return rank;
+}
+
+#define PVT_CHECK(cond, what)                                                                    \
+  do                                                                                             \
+  {                                                                                              \
+    if (!(cond))                                                                                 \
+    {                                                                                            \
+      std::ostringstream pvt_s;                                                                  \
+      pvt_s << "[rank " << paraviz_test::Rank() << "] FAIL " << __FILE__ << ":" << __LINE__      \
+            << ": " << #cond << " -- " << what << "\n";                                          \
+      std::cerr << pvt_s.str() << std::flush;                                                    \
+      ++paraviz_test::Failures();                                                                \
+    }                                                                                            \
+  } while (0)
+
+/// Collects error and warning messages of an algorithm (and keeps them off stderr).
+class MessageObserver : public vtkCommand
+{
+public:
+  static MessageObserver* New() { return new MessageObserver; }
+  void Execute(vtkObject*, unsigned long event, void* data) override
+  {
+    const char* text = static_cast<const char*>(data);
+    (event == vtkCommand::ErrorEvent ? this->Errors : this->Warnings) += text ? text : "";
+    (event == vtkCommand::ErrorEvent ? this->Errors : this->Warnings) += "\n";
+  }
+  void Clear()
+  {
+    this->Errors.clear();
+    this->Warnings.clear();
+  }
+  std::string Errors;
+  std::string Warnings;
+};
+
+inline void Observe(vtkObject* o, MessageObserver* m)
+{
+  o->AddObserver(vtkCommand::ErrorEvent, m);
+  o->AddObserver(vtkCommand::WarningEvent, m);
+}
+
+inline MPI_Comm Comm(vtkMultiProcessController* c)
+{
+  return *vtkMPICommunicator::SafeDownCast(c->GetCommunicator())->GetMPIComm()->GetHandle();
+}
+
+/// Writes a text file on rank 0; every rank waits until it exists.
+inline void WriteFile(vtkMultiProcessController* c, const std::string& name, const std::string& text)
+{
+  if (c->GetLocalProcessId() == 0)
+  {
+    std::ofstream out(name, std::ios::binary);
+    out << text;
+  }
+  c->Barrier();
+}
+
+/// All values of a 1-component vtkIdType point array over all ranks (on every rank).
+inline std::vector<long long> AllGatherIds(vtkMultiProcessController* c, vtkPolyData* pd,
+  const char* name)
+{
+  std::vector<long long> mine;
+  vtkDataArray* a = pd->GetPointData()->GetArray(name);
+  for (vtkIdType i = 0; a && i < a->GetNumberOfTuples(); ++i)
+  {
+    mine.push_back(static_cast<long long>(a->GetComponent(i, 0)));
+  }
+  const int P = c->GetNumberOfProcesses();
+  int n = static_cast<int>(mine.size());
+  std::vector<int> counts(P), displs(P, 0);
+  MPI_Allgather(&n, 1, MPI_INT, counts.data(), 1, MPI_INT, Comm(c));
+  int total = 0;
+  for (int r = 0; r < P; ++r)
+  {
+    displs[r] = total;
+    total += counts[r];
+  }
+  std::vector<long long> all(static_cast<size_t>(total));
+  MPI_Allgatherv(mine.data(), n, MPI_LONG_LONG, all.data(), counts.data(), displs.data(),
+    MPI_LONG_LONG, Comm(c));
+  return all;
+}
+
+inline long long SumAll(vtkMultiProcessController* c, long long v)
+{
+  long long s = 0;
+  MPI_Allreduce(&v, &s, 1, MPI_LONG_LONG, MPI_SUM, Comm(c));
+  return s;
+}
+
+/// Independent owner computation (floor-based) for checking the decomposition's OwnerOf.
+inline int ExpectedBox(const std::array<int, 3>& dims, const double b[6], const double p[3])
+{
+  int ijk[3];
+  for (int a = 0; a < 3; ++a)
+  {
+    const double h = (b[2 * a + 1] - b[2 * a]) / dims[a];
+    int i = static_cast<int>(std::floor((p[a] - b[2 * a]) / h));
+    ijk[a] = std::max(0, std::min(dims[a] - 1, i));
+  }
+  return ijk[0] + dims[0] * (ijk[1] + dims[1] * ijk[2]);
+}
+
+/// Checks the metadata against an expected grid and uniform domain; returns the decomposition.
+inline paraviz::Decomposition CheckMetadata(vtkPolyData* out, const std::array<int, 3>& dims,
+  const double bounds[6], int rank, const char* where)
+{
+  paraviz::Decomposition d;
+  int box = -1;
+  double ghost = -1;
+  const bool ok = paraviz::metadata::Read(out, d, box, &ghost);
+  PVT_CHECK(ok, where << ": metadata missing or inconsistent");
+  if (!ok)
+  {
+    return d;
+  }
+  PVT_CHECK(box == rank, where << ": box " << box << " != rank " << rank);
+  PVT_CHECK(d.GetDims() == dims, where << ": grid " << d.GetDims()[0] << "x" << d.GetDims()[1]
+                                       << "x" << d.GetDims()[2] << " expected " << dims[0] << "x"
+                                       << dims[1] << "x" << dims[2]);
+  for (int a = 0; a < 3 && d.GetDims() == dims; ++a)
+  {
+    const auto& cuts = d.GetCuts(a);
+    for (int i = 0; i <= dims[a]; ++i)
+    {
+      const double expected = bounds[2 * a] + (bounds[2 * a + 1] - bounds[2 * a]) * i / dims[a];
+      PVT_CHECK(std::fabs(cuts[i] - expected) <= 1e-9 * (1 + std::fabs(expected)),
+        where << ": cut " << i << " of axis " << a << " is " << cuts[i] << ", expected "
+              << expected);
+    }
+  }
+  return d;
+}
+
+/// Every point of `out` lies in box `box` of `d` (closed box) or, outside the domain, clamps to it.
+inline void CheckOwnership(vtkPolyData* out, const paraviz::Decomposition& d, const double dom[6],
+  int box, const char* where)
+{
+  if (!d.IsValid())
+  {
+    return;
+  }
+  int bad = 0;
+  for (vtkIdType i = 0; i < out->GetNumberOfPoints(); ++i)
+  {
+    double p[3];
+    out->GetPoint(i, p);
+    const int expected = ExpectedBox(d.GetDims(), dom, p);
+    if (expected != box || d.OwnerOf(p) != box)
+    {
+      if (bad++ < 3)
+      {
+        PVT_CHECK(false, where << ": point " << i << " (" << p[0] << ", " << p[1] << ", " << p[2]
+                               << ") belongs to box " << expected << " (OwnerOf " << d.OwnerOf(p)
+                               << ") but is on rank " << box);
+      }
+    }
+  }
+  PVT_CHECK(out->GetNumberOfVerts() == out->GetNumberOfPoints(),
+    where << ": " << out->GetNumberOfVerts() << " vertex cells for " << out->GetNumberOfPoints()
+          << " points");
+}
+} // namespace paraviz_test
+
+#endif

@@ -1,0 +1,115 @@
+/**
+ * @class   vtkParaVizRenderView
+ * @brief   ParaView render view whose parallel compositing is done by the ParaViz core.
+ *
+ * A full vtkPVRenderView (everything a Render View does still works) with one more choice, the
+ * compositor:
+ * - PARAVIZ (default): visibility-rank compositing of color-only sub-images (no depth buffer is
+ *   read back or sent). Needs the visible data to be spatially partitioned, one box per rank:
+ *   the boxes come from ParaViz's decomposition metadata (vtkParaVizMetadata.h) or, when that is
+ *   absent, are inferred from the ranks' local bounds. If neither gives a valid partition the
+ *   view warns once and composites with IceT instead (the image stays correct).
+ * - ZBUFFER: the paper's global Z-buffer tree (color + depth), from the core.
+ * - ICET: ParaView's own IceT compositing, untouched.
+ *
+ * In PARAVIZ and ZBUFFER modes the view never asks for ordered compositing, so ParaView does not
+ * build a k-d tree nor redistribute points between ranks (Point Gaussian representations ask
+ * for it otherwise).
+ *
+ * After every render the last frame's statistics are available with GetLastFrameStatistics()
+ * (the "LastFrameStatistics" information property; in client-server mode the client fetches
+ * them from the render-server root).
+ */
+#ifndef vtkParaVizRenderView_h
+#define vtkParaVizRenderView_h
+
+#include "vtkPVRenderView.h"
+#include "vtkParaVizViewsModule.h" // for export macro
+
+#include <string> // for std::string
+
+class vtkParaVizSynchronizedRenderer;
+
+class VTKPARAVIZVIEWS_EXPORT vtkParaVizRenderView : public vtkPVRenderView
+{
+public:
+  static vtkParaVizRenderView* New();
+  vtkTypeMacro(vtkParaVizRenderView, vtkPVRenderView);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  enum Compositors
+  {
+    PARAVIZ = 0,
+    ZBUFFER = 1,
+    ICET = 2
+  };
+
+  ///@{
+  /**
+   * The compositor requested by the user (PARAVIZ by default). Set on every process.
+   */
+  void SetCompositor(int compositor);
+  vtkGetMacro(Compositor, int);
+  ///@}
+
+  /**
+   * The compositor really used for the next frame: ICET when PARAVIZ was requested but the data
+   * is not spatially partitioned one box per rank (see GetPartitionStatus()).
+   */
+  int GetEffectiveCompositor();
+
+  /**
+   * Where the boxes came from at the last update ("metadata", "bounds") or why there is no valid
+   * partition ("invalid: ..."). Meaningful on the ranks that render (pvbatch root, pvserver
+   * root, and on the client in client-server mode through GetLastFrameStatistics()).
+   */
+  const char* GetPartitionStatus();
+
+  /**
+   * Last frame's statistics, "key=value" pairs separated by spaces: frame, compositor, ranks,
+   * width, height, partition, render_s, composite_s, exchange_s, merge_s (maxima over ranks),
+   * bytes_sent, bytes_received, messages, pixels_merged (totals over ranks), order (ranks front
+   * to back). On a client connected to a server this asks the render-server root.
+   * "compositor=IceT" (no numbers) when IceT composited the last frame.
+   */
+  const char* GetLastFrameStatistics();
+
+  /**
+   * The statistics this process holds (no communication).
+   */
+  const char* GetLocalFrameStatistics();
+
+  /**
+   * Overridden to find where the boxes come from (collective, only when the data changes) and
+   * to turn off the request for ordered compositing (k-d tree redistribution) in the ParaViz
+   * and ZBuffer modes.
+   */
+  void Update() override;
+
+protected:
+  vtkParaVizRenderView();
+  ~vtkParaVizRenderView() override;
+
+  void UpdatePartition();
+  void ApplyCompositor();
+
+  int Compositor = PARAVIZ;
+  int EffectiveCompositor = PARAVIZ;
+  bool RequestedOrderedCompositing = false;
+  bool PartitionKnown = false;
+  bool PartitionValid = false;
+  bool WarnedFallback = false;
+  std::string PartitionStatus;
+  std::string FallbackReason;
+  std::string Statistics;
+  vtkParaVizSynchronizedRenderer* ParaVizRenderers = nullptr;
+
+private:
+  vtkParaVizRenderView(const vtkParaVizRenderView&) = delete;
+  void operator=(const vtkParaVizRenderView&) = delete;
+
+  class vtkInternals;
+  vtkInternals* Internals;
+};
+
+#endif

@@ -1,0 +1,65 @@
+/**
+ * @class   vtkParaVizSynchronizedRenderer
+ * @brief   vtkPVSynchronizedRenderer that can composite with ParaViz or with IceT.
+ *
+ * Initialize() lets ParaView create its own parallel synchronizer (IceT, untouched) and, on the
+ * ranks of pvbatch / pvserver / the render server, also creates a
+ * vtkParaVizSynchronizedRenderers with the same settings (controller, root, write-back, fixed
+ * black background, automatic event handling, capture delegate of the client-server
+ * synchronizer). SetUseParaViz() makes one of the two the active ParallelSynchronizer: only the
+ * active one is attached to the renderer.
+ */
+#ifndef vtkParaVizSynchronizedRenderer_h
+#define vtkParaVizSynchronizedRenderer_h
+
+#include "vtkPVSynchronizedRenderer.h"
+#include "vtkParaVizViewsModule.h" // for export macro
+#include "vtkSmartPointer.h"       // for vtkSmartPointer
+
+class vtkParaVizSynchronizedRenderers;
+class vtkPVSession;
+
+class VTKPARAVIZVIEWS_EXPORT vtkParaVizSynchronizedRenderer : public vtkPVSynchronizedRenderer
+{
+public:
+  static vtkParaVizSynchronizedRenderer* New();
+  vtkTypeMacro(vtkParaVizSynchronizedRenderer, vtkPVSynchronizedRenderer);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  /**
+   * Creates the synchronizers (see class description). Call once, before SetRenderer().
+   */
+  void InitializeParaViz(vtkPVSession* session);
+
+  ///@{
+  /**
+   * Selects the active parallel synchronizer: ParaViz (true) or ParaView's own (false).
+   */
+  void SetUseParaViz(bool use);
+  vtkGetMacro(UseParaViz, bool);
+  ///@}
+
+  /**
+   * The ParaViz synchronizer (nullptr on processes that do not composite, e.g. the client).
+   */
+  vtkParaVizSynchronizedRenderers* GetParaVizSynchronizer();
+
+  /**
+   * ParaView's own parallel synchronizer (IceT); nullptr when ParaView creates none (one rank).
+   */
+  vtkSynchronizedRenderers* GetDefaultSynchronizer();
+
+protected:
+  vtkParaVizSynchronizedRenderer();
+  ~vtkParaVizSynchronizedRenderer() override;
+
+  bool UseParaViz = false;
+  vtkSmartPointer<vtkSynchronizedRenderers> DefaultSynchronizer;
+  vtkSmartPointer<vtkParaVizSynchronizedRenderers> ParaVizSynchronizer;
+
+private:
+  vtkParaVizSynchronizedRenderer(const vtkParaVizSynchronizedRenderer&) = delete;
+  void operator=(const vtkParaVizSynchronizedRenderer&) = delete;
+};
+
+#endif
