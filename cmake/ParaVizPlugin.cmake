@@ -18,6 +18,8 @@ paraview_plugin_build(
   LIBRARY_DESTINATION   "${CMAKE_INSTALL_LIBDIR}"
   LIBRARY_SUBDIRECTORY  "${PARAVIEW_PLUGIN_SUBDIR}"
   PLUGINS_FILE_NAME     "paraviz.plugins.xml"
+  # The XML documentation generator needs Qt5 development files, which the build does not need.
+  DISABLE_XML_DOCUMENTATION ON
   TARGET                ParaViz_plugins
   PLUGINS               ${_paraviz_plugins})
 

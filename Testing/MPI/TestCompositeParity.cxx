@@ -14,7 +14,7 @@
 // stays exact: proves that the comparison can fail).
 //
 //   TestCompositeParity [--grid AxBxC|auto] [--permute] [--root R|last] [--width W] [--height H]
-//                       [--atoms-per-box N]
+//                       [--atoms-per-box N] [--save DIR]
 // Exit code 0 when every check passed on the root (the verdict is broadcast to all ranks).
 #include "Compositor.h"
 #include "Decomposition.h"
@@ -63,7 +63,10 @@ struct Options
   int Width = 192;
   int Height = 144;
   double AtomsPerBox = 300;
+  std::string SaveDirectory; ///< when set, the root writes <dir>/<case>-{paraviz,zbuffer,serial}.png
 };
+
+std::string SaveDirectory;
 
 /// What a case expects of the images.
 enum class Expect
@@ -171,6 +174,13 @@ void RunCase(const Case& c, const CompositeLayout& layout, SphereRenderer& rende
       renderer.GetError().c_str());
     return;
   }
+  if (!SaveDirectory.empty())
+  {
+    const std::array<unsigned char, 3> bg{ { 38, 40, 48 } };
+    WriteImage(SaveDirectory + "/" + c.Name + "-paraviz.png", results[0], bg);
+    WriteImage(SaveDirectory + "/" + c.Name + "-zbuffer.png", results[1], bg);
+    WriteImage(SaveDirectory + "/" + c.Name + "-serial.png", reference, bg);
+  }
   const long long covered = CountCoveredPixels(reference);
   const ImageDifference dp = CompareImages(results[0], reference);
   const ImageDifference dz = CompareImages(results[1], reference);
@@ -273,6 +283,10 @@ bool ParseOptions(int argc, char** argv, Options& o, std::string& error)
     {
       o.Height = std::atoi(v);
     }
+    else if (a == "--save")
+    {
+      o.SaveDirectory = v;
+    }
     else if (a == "--atoms-per-box")
     {
       o.AtomsPerBox = std::atof(v);
@@ -305,6 +319,7 @@ int main(int argc, char** argv)
     MPI_Finalize();
     return 1;
   }
+  SaveDirectory = opt.SaveDirectory;
   const std::array<int, 3> dims = opt.Grid[0] > 0 ? opt.Grid : FactorGrid(Size);
   if (dims[0] * dims[1] * dims[2] != Size)
   {
