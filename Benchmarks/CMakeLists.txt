@@ -8,7 +8,8 @@ set(_paraviz_bench_sources
   "${CMAKE_CURRENT_SOURCE_DIR}/paraviz_bench.cxx"
   "${CMAKE_CURRENT_SOURCE_DIR}/IceTCompositor.cxx"
   "${CMAKE_CURRENT_SOURCE_DIR}/BenchScene.cxx"
-  "${CMAKE_CURRENT_SOURCE_DIR}/ImageError.cxx")
+  "${CMAKE_CURRENT_SOURCE_DIR}/ImageError.cxx"
+  "${CMAKE_CURRENT_SOURCE_DIR}/CostModel.cxx")
 
 set(_paraviz_bench_ready TRUE)
 foreach (_src IN LISTS _paraviz_bench_sources)

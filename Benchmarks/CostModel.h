@@ -5,11 +5,14 @@
 #define paraviz_bench_CostModel_h
 
 #include "BenchScene.h"
+#include "SubImage.h"
 
 #include <mpi.h>
 
 #include <cstdint>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace paraviz
 {
@@ -24,7 +27,13 @@ struct UnitCosts
   double MergeRank = 0;   ///< IntegrateByRank, per received pixel
   double MergeDepth = 0;  ///< IntegrateByDepth, per received pixel
   double SpanScan = 0;    ///< SubImage::ComputeSpan, per pixel scanned
+  /// The measured one-way times (bytes, seconds), increasing sizes: MessageSeconds interpolates
+  /// them linearly (and extends the last segment), because shared-memory MPI is not one line
+  /// from 1 KiB to 8 MiB. Latency/Byte are the least-squares line, kept for reference.
+  std::vector<std::pair<double, double>> PingPong;
   std::string Source;     ///< how they were measured
+
+  double MessageSeconds(double bytes) const;
 
   bool Write(const std::string& fileName, std::string* error) const;
   bool Read(const std::string& fileName, std::string* error);
@@ -32,11 +41,12 @@ struct UnitCosts
 
 /**
  * Collective over comm (at least 2 ranks; ranks 0 and 1 measure, the others wait): ping-pong
- * between ranks 0 and 1 for message sizes from 0 to 8 MiB (least-squares line through the one-way
- * times), and on rank 0 the merge and span-scan loops of the core over width x height images with
- * about half the pixels covered. Valid on rank 0.
+ * between ranks 0 and 1 for message sizes from 0 to 8 MiB (least-squares line through the
+ * one-way times, best of 7 trials each), and on rank 0 the core's merge loops (IntegrateByRank,
+ * IntegrateByDepth) merging the rendered sub-image `back` (with depth) into `front`, per received
+ * pixel, and its span scan per pixel. front/back are only read on rank 0. Valid on rank 0.
  */
-UnitCosts Calibrate(MPI_Comm comm, int width, int height);
+UnitCosts Calibrate(MPI_Comm comm, const SubImage* front, const SubImage* back);
 
 /// Projected counts and times of one compositor for one frame.
 struct ModelFrame

@@ -5,6 +5,7 @@
 // measured alone. Over K frames the camera orbits the domain; times are medians over the frames.
 // Rank 0 also renders all atoms serially and every composited image is compared with it.
 #include "BenchScene.h"
+#include "CostModel.h"
 #include "IceTCompositor.h"
 #include "ImageError.h"
 
@@ -28,6 +29,8 @@
 #include <sstream>
 #include <string>
 #include <vector>
+
+#include <unistd.h>
 
 using namespace paraviz;
 using namespace paraviz::bench;
@@ -78,6 +81,7 @@ struct Options
   double TotalAtoms = 0;
   int Frames = 5;
   int Warmup = 1;
+  int Repeat = 1;
   int Width = 1024;
   int Height = 768;
   std::string Csv;
@@ -94,6 +98,10 @@ struct Options
   std::array<int, 3> Grid{ { 0, 0, 0 } };
   std::uint64_t Seed = 1;
   double Hfov = 50;
+  std::string CalibrateFile;
+  std::string ModelFile;
+  std::string CostsFile;
+  std::vector<int> ModelRanks;
 };
 
 const char* Usage =
@@ -102,6 +110,8 @@ const char* Usage =
   "  --total-atoms N      fixed system of N atoms split over the P boxes (strong scaling)\n"
   "  --frames K           timed frames, the camera orbiting (default 5)\n"
   "  --warmup W           untimed frames before them (default 1)\n"
+  "  --repeat R           composite each frame's sub-images R times, the compositors taking\n"
+  "                       turns (default 1); medians over all frames and repeats\n"
   "  --width W --height H image size (default 1024 x 768)\n"
   "  --compositors LIST   comma-separated, of ParaViz,ZBuffer,IceT-depth,IceT-ordered (all)\n"
   "  --grid PxxPyxPz      decomposition (default: paraviz::FactorGrid(P))\n"
@@ -112,9 +122,15 @@ const char* Usage =
   "  --frame-csv FILE     one row per compositor and frame\n"
   "  --images PREFIX      write PREFIX-<compositor>.png and PREFIX-reference.png (last frame)\n"
   "  --no-reference       skip the serial reference render (error columns NA)\n"
-  "  --render-in-turn     ranks render one after another (render times free of\n"
-  "                       oversubscription); compositing is unaffected\n"
+  "  --render-in-turn     ranks render one after another, the others sleeping (render times\n"
+  "                       free of oversubscription); compositing is unaffected\n"
   "  --seed S             scene seed (default 1)\n"
+  "  --calibrate FILE     measure unit costs (message latency, per byte, per merged pixel,\n"
+  "                       per scanned pixel) on ranks 0-1 and write them to FILE, then exit\n"
+  "  --model FILE         (1 rank) project ParaViz and ZBuffer counts and integration times\n"
+  "                       for --model-ranks with the costs of --costs; CSV to FILE (a model)\n"
+  "  --model-ranks LIST   e.g. 8,16,32,64,128,256,512,1024\n"
+  "  --costs FILE         unit costs written by --calibrate\n"
   "  --quick              4096 atoms per rank, 256 x 192, 3 frames (for the test suite)\n"
   "  --check              exit 1 unless every compositor gives the reference image where it\n"
   "                       must (all four for in-box spheres; ZBuffer and IceT-depth when\n"
@@ -212,6 +228,15 @@ std::string ParseOptions(int argc, char** argv, Options& o)
         return "--hfov must be below 170 degrees";
       }
     }
+    else if (a == "--repeat")
+    {
+      int x = 0;
+      if (!value(v) || !ParseInt(v, x) || x < 1 || x > 1000)
+      {
+        return "--repeat needs an integer in [1, 1000]";
+      }
+      o.Repeat = x;
+    }
     else if (a == "--frames" || a == "--warmup" || a == "--width" || a == "--height")
     {
       int x = 0;
@@ -232,13 +257,37 @@ std::string ParseOptions(int argc, char** argv, Options& o)
       }
       o.Seed = static_cast<std::uint64_t>(x);
     }
-    else if (a == "--csv" || a == "--frame-csv" || a == "--images")
+    else if (a == "--csv" || a == "--frame-csv" || a == "--images" || a == "--calibrate" ||
+      a == "--model" || a == "--costs")
     {
       if (!value(v) || !*v)
       {
         return a + " needs a file name";
       }
-      (a == "--csv" ? o.Csv : a == "--frame-csv" ? o.FrameCsv : o.ImagePrefix) = v;
+      (a == "--csv"         ? o.Csv
+          : a == "--frame-csv" ? o.FrameCsv
+          : a == "--images"    ? o.ImagePrefix
+          : a == "--calibrate" ? o.CalibrateFile
+          : a == "--model"     ? o.ModelFile
+                               : o.CostsFile) = v;
+    }
+    else if (a == "--model-ranks")
+    {
+      if (!value(v))
+      {
+        return "--model-ranks needs a list";
+      }
+      std::stringstream ss(v);
+      std::string item;
+      while (std::getline(ss, item, ','))
+      {
+        int x = 0;
+        if (!ParseInt(item.c_str(), x) || x < 1)
+        {
+          return "--model-ranks needs positive integers, e.g. 8,16,32";
+        }
+        o.ModelRanks.push_back(x);
+      }
     }
     else if (a == "--compositors")
     {
@@ -286,6 +335,21 @@ std::string ParseOptions(int argc, char** argv, Options& o)
   return std::string();
 }
 
+/// A barrier whose waiting ranks sleep instead of spinning: with more ranks than cores, ranks
+/// spinning in MPI_Barrier would steal the core of the rank that is rendering.
+void SleepyBarrier(MPI_Comm comm)
+{
+  MPI_Request request;
+  MPI_Ibarrier(comm, &request);
+  int done = 0;
+  MPI_Test(&request, &done, MPI_STATUS_IGNORE);
+  while (!done)
+  {
+    usleep(200);
+    MPI_Test(&request, &done, MPI_STATUS_IGNORE);
+  }
+}
+
 double Median(std::vector<double> v)
 {
   if (v.empty())
@@ -316,6 +380,75 @@ std::string Count(double v)
   return s.str();
 }
 
+/// --model: projected counts and integration times of the two tree compositors (rank 0 only).
+int RunModel(const Options& opt)
+{
+  UnitCosts costs;
+  std::string why;
+  if (opt.CostsFile.empty() || !costs.Read(opt.CostsFile, &why))
+  {
+    std::cerr << "paraviz-bench: --model needs --costs FILE from --calibrate"
+              << (why.empty() ? "" : ": " + why) << "\n";
+    return 2;
+  }
+  if (opt.ModelRanks.empty())
+  {
+    std::cerr << "paraviz-bench: --model needs --model-ranks\n";
+    return 2;
+  }
+  std::ofstream csv(opt.ModelFile);
+  if (!csv)
+  {
+    std::cerr << "paraviz-bench: cannot write " << opt.ModelFile << "\n";
+    return 1;
+  }
+  csv << "compositor,P,grid,atoms_per_rank,width,height,integration_s,bytes_sent_max,"
+         "bytes_sent_total,bytes_recv_max,messages,pixels_merged,active_boxes\n";
+  std::cout << "MODEL (projection, not a measurement): costs from " << opt.CostsFile << "\n";
+  for (int P : opt.ModelRanks)
+  {
+    SetupOptions so;
+    so.Ranks = P;
+    so.AtomsPerRank = opt.AtomsPerRank;
+    so.TotalAtoms = opt.TotalAtoms;
+    so.Straddle = opt.Straddle;
+    so.Seed = opt.Seed;
+    Setup setup;
+    if (!BuildSetup(so, setup, &why))
+    {
+      std::cerr << "paraviz-bench: P=" << P << ": " << why << "\n";
+      return 2;
+    }
+    const double perRank = opt.TotalAtoms > 0 ? opt.TotalAtoms / P : opt.AtomsPerRank;
+    for (int zb = 0; zb < 2; ++zb)
+    {
+      std::vector<double> t, smax, stot, rmax, msg, pix, act;
+      for (int f = 0; f < opt.Frames; ++f)
+      {
+        const Camera cam = FrameCamera(setup, f, opt.Frames, opt.Width, opt.Height, opt.Hfov);
+        const ModelFrame m = ModelComposite(setup, cam, opt.Width, opt.Height, zb == 1, costs);
+        t.push_back(m.IntegrationSeconds);
+        smax.push_back(static_cast<double>(m.BytesSentMax));
+        stot.push_back(static_cast<double>(m.BytesSentTotal));
+        rmax.push_back(static_cast<double>(m.BytesReceivedMax));
+        msg.push_back(static_cast<double>(m.Messages));
+        pix.push_back(static_cast<double>(m.PixelsMerged));
+        act.push_back(m.ActiveBoxes);
+      }
+      const char* name = zb ? "ZBuffer" : "ParaViz";
+      csv << name << "," << P << "," << setup.GridString() << "," << FormatNumber(perRank, 8)
+          << "," << opt.Width << "," << opt.Height << "," << FormatNumber(Median(t)) << ","
+          << Count(Median(smax)) << "," << Count(Median(stot)) << "," << Count(Median(rmax))
+          << "," << Count(Median(msg)) << "," << Count(Median(pix)) << ","
+          << Count(Median(act)) << "\n";
+      std::cout << "  P=" << std::setw(5) << P << " " << std::setw(8) << setup.GridString() << " "
+                << std::setw(8) << name << " integration " << std::setprecision(4) << Median(t)
+                << " s, bytes sent max " << Count(Median(smax)) << "\n";
+    }
+  }
+  return 0;
+}
+
 } // namespace
 
 int main(int argc, char** argv)
@@ -340,6 +473,79 @@ int main(int argc, char** argv)
     }
     MPI_Finalize();
     return parseError == "help" ? 0 : 2;
+  }
+
+  if (!opt.CalibrateFile.empty())
+  {
+    if (size < 2)
+    {
+      if (rank == 0)
+      {
+        std::cerr << "paraviz-bench: --calibrate needs at least 2 ranks\n";
+      }
+      MPI_Finalize();
+      return 2;
+    }
+    // Real sub-images for the merge loops: boxes 0 and 1 of the 2-box scene, rendered on rank 0.
+    SubImage front, back;
+    int ready = 1;
+    if (rank == 0)
+    {
+      SetupOptions so;
+      so.Ranks = 2;
+      so.AtomsPerRank = opt.AtomsPerRank;
+      so.Seed = opt.Seed;
+      Setup setup;
+      std::string why;
+      SphereRenderer renderer;
+      const Camera cam = [&]() {
+        BuildSetup(so, setup, &why);
+        return FrameCamera(setup, 0, 1, opt.Width, opt.Height, opt.Hfov);
+      }();
+      ready = why.empty() && renderer.Initialize(opt.Width, opt.Height) &&
+        renderer.Render(cam, setup.TheScene.GetBoxAtoms(0), front, true) &&
+        renderer.Render(cam, setup.TheScene.GetBoxAtoms(1), back, true);
+      if (!ready)
+      {
+        std::cerr << "paraviz-bench: calibration render failed: " << why << renderer.GetError()
+                  << "\n";
+      }
+    }
+    MPI_Bcast(&ready, 1, MPI_INT, 0, MPI_COMM_WORLD);
+    if (!ready)
+    {
+      MPI_Finalize();
+      return 1;
+    }
+    const UnitCosts c = Calibrate(MPI_COMM_WORLD, &front, &back);
+    int code = 0;
+    if (rank == 0)
+    {
+      std::string why;
+      if (!c.Write(opt.CalibrateFile, &why))
+      {
+        std::cerr << "paraviz-bench: " << why << "\n";
+        code = 1;
+      }
+      std::cout << "unit costs: latency " << c.Latency << " s, " << c.Byte << " s/byte ("
+                << (c.Byte > 0 ? 1e-9 / c.Byte : 0) << " GB/s), merge by rank " << c.MergeRank
+                << " s/pixel, merge by depth " << c.MergeDepth << " s/pixel, span scan "
+                << c.SpanScan << " s/pixel\n";
+    }
+    MPI_Bcast(&code, 1, MPI_INT, 0, MPI_COMM_WORLD);
+    MPI_Finalize();
+    return code;
+  }
+  if (!opt.ModelFile.empty())
+  {
+    int code = 0;
+    if (rank == 0)
+    {
+      code = RunModel(opt);
+    }
+    MPI_Bcast(&code, 1, MPI_INT, 0, MPI_COMM_WORLD);
+    MPI_Finalize();
+    return code;
   }
 
   int exitCode = 0;
@@ -442,7 +648,7 @@ int main(int argc, char** argv)
     if (rank == 0 && !opt.FrameCsv.empty())
     {
       frameCsv.open(opt.FrameCsv);
-      frameCsv << "compositor,P,grid,frame,render_s,integration_s,bytes_sent_max,"
+      frameCsv << "compositor,P,grid,frame,repeat,render_s,integration_s,bytes_sent_max,"
                   "bytes_sent_total,bytes_recv_max,messages,pixels_merged,err_fraction,err_max,"
                   "psnr,icet_composite_s\n";
     }
@@ -458,7 +664,7 @@ int main(int argc, char** argv)
       // ---- render ------------------------------------------------------------------------------
       double renderSeconds = 0;
       int renderOk = 1;
-      MPI_Barrier(comm);
+      SleepyBarrier(comm);
       if (opt.RenderInTurn)
       {
         for (int r = 0; r < size; ++r)
@@ -469,7 +675,7 @@ int main(int argc, char** argv)
             renderOk = renderer.Render(cam, mine, sub, true) ? 1 : 0;
             renderSeconds = MPI_Wtime() - t0;
           }
-          MPI_Barrier(comm);
+          SleepyBarrier(comm);
         }
       }
       else
@@ -483,6 +689,7 @@ int main(int argc, char** argv)
         renderOk = renderOk && renderer.Render(cam, all, reference, false);
         worstCoverage = std::min(worstCoverage, Coverage(reference));
       }
+      SleepyBarrier(comm); // the others sleep while rank 0 renders the reference
       int allOk = 0;
       MPI_Allreduce(&renderOk, &allOk, 1, MPI_INT, MPI_MIN, comm);
       if (!allOk)
@@ -504,7 +711,9 @@ int main(int argc, char** argv)
       std::stable_sort(
         order.begin(), order.end(), [&](int a, int b) { return vis[a] < vis[b]; });
 
-      // ---- composite the same sub-images with every compositor ---------------------------------
+      // ---- composite the same sub-images with every compositor, in turns ----------------------
+      for (int rep = 0; rep < opt.Repeat && !failed; ++rep)
+      {
       for (Series& s : series)
       {
         FrameStats st;
@@ -577,14 +786,15 @@ int main(int argc, char** argv)
         s.ErrMax.push_back(opt.Reference ? e.MaxChannel : nan);
         s.Psnr.push_back(opt.Reference ? e.PSNR : nan);
         s.IceTTime.push_back(isIceT ? icetTime : nan);
-        std::cerr << "[bench] frame " << f + 1 << "/" << opt.Frames << " " << std::setw(12)
+        std::cerr << "[bench] frame " << f + 1 << "/" << opt.Frames << "." << rep << " "
+                  << std::setw(12)
                   << KindName(s.Which) << " integration " << std::setprecision(4)
                   << g.CompositeSecondsMax << " s, sent max " << g.BytesSentMax
                   << " B, err " << (opt.Reference ? FormatNumber(e.Fraction) : "NA") << "\n";
         if (frameCsv.is_open())
         {
           frameCsv << KindName(s.Which) << "," << size << "," << setup.GridString() << "," << f
-                   << "," << FormatNumber(g.RenderSecondsMax) << ","
+                   << "," << rep << "," << FormatNumber(g.RenderSecondsMax) << ","
                    << FormatNumber(g.CompositeSecondsMax) << "," << g.BytesSentMax << ","
                    << g.BytesSentTotal << "," << g.BytesReceivedMax << "," << g.MessagesTotal
                    << "," << (isIceT ? "NA" : std::to_string(g.PixelsMergedTotal)) << ","
@@ -592,7 +802,7 @@ int main(int argc, char** argv)
                    << "," << FormatNumber(s.Psnr.back()) << "," << FormatNumber(s.IceTTime.back())
                    << "\n";
         }
-        if (!opt.ImagePrefix.empty() && f == opt.Frames - 1)
+        if (!opt.ImagePrefix.empty() && f == opt.Frames - 1 && rep == 0)
         {
           std::string why;
           if (!WriteImage(opt.ImagePrefix + "-" + KindName(s.Which) + ".png", *final,
@@ -607,6 +817,7 @@ int main(int argc, char** argv)
             std::cerr << "paraviz-bench: " << why << "\n";
           }
         }
+      }
       }
     }
 

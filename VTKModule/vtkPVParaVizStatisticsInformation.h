@@ -10,11 +10,11 @@
 #define vtkPVParaVizStatisticsInformation_h
 
 #include "vtkPVInformation.h"
-#include "vtkParaVizViewsModule.h" // for export macro
+#include "ParaVizViewsModule.h" // for export macro
 
 #include <string> // for std::string
 
-class VTKPARAVIZVIEWS_EXPORT vtkPVParaVizStatisticsInformation : public vtkPVInformation
+class PARAVIZVIEWS_EXPORT vtkPVParaVizStatisticsInformation : public vtkPVInformation
 {
 public:
   static vtkPVParaVizStatisticsInformation* New();

@@ -11,6 +11,7 @@
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
 #include <vtkRendererCollection.h>
+#include <vtkTimerLog.h>
 #include <vtkUnsignedCharArray.h>
 
 #include <sstream>

@@ -90,7 +90,7 @@ void vtkParaVizRenderView::Update()
 {
   this->Superclass::Update();
   // What the representations asked for (Point Gaussian asks for ordered compositing, i.e. a
-  // k-d tree redistribution of the points). ApplyCompositor() keeps it only in IceT mode.
+  // k-d tree redistribution of the points). ApplyCompositor() turns it off.
   this->RequestedOrderedCompositing = this->NeedsOrderedCompositing;
   this->UpdatePartition();
   this->ApplyCompositor();
@@ -176,10 +176,14 @@ void vtkParaVizRenderView::ApplyCompositor()
   {
     return; // client / data server: nothing to switch
   }
+  // No data migration in any mode: the view never asks for ordered compositing, so ParaView
+  // does not build a k-d tree nor redistribute the points (Point Gaussian asks for it; on this
+  // ParaView 5.11 build that redistribution even loses data, see docs/plugin.md). IceT then
+  // composites by depth, which is exact for the opaque spheres this view is made for.
+  this->NeedsOrderedCompositing = false;
   if (effective == ICET)
   {
     this->ParaVizRenderers->SetUseParaViz(false);
-    this->NeedsOrderedCompositing = this->RequestedOrderedCompositing;
     return;
   }
   sync->SetMode(effective == ZBUFFER ? vtkParaVizSynchronizedRenderers::ZBUFFER
@@ -196,8 +200,6 @@ void vtkParaVizRenderView::ApplyCompositor()
     sync->SetLayout(paraviz::layout::Trivial(ranks));
   }
   this->ParaVizRenderers->SetUseParaViz(true);
-  // No data migration: points stay on the rank that owns them.
-  this->NeedsOrderedCompositing = false;
 }
 
 //------------------------------------------------------------------------------

@@ -10,11 +10,13 @@
  *   absent, are inferred from the ranks' local bounds. If neither gives a valid partition the
  *   view warns once and composites with IceT instead (the image stays correct).
  * - ZBUFFER: the paper's global Z-buffer tree (color + depth), from the core.
- * - ICET: ParaView's own IceT compositing, untouched.
+ * - ICET: ParaView's own IceT synchronizer (depth compositing).
  *
- * In PARAVIZ and ZBUFFER modes the view never asks for ordered compositing, so ParaView does not
- * build a k-d tree nor redistribute points between ranks (Point Gaussian representations ask
- * for it otherwise).
+ * In every mode the view turns off the representations' request for ordered compositing, so
+ * ParaView never builds a k-d tree nor redistributes points between ranks (Point Gaussian
+ * representations ask for it otherwise): points stay on the rank that owns them. This is exact
+ * for opaque geometry (the spheres this view is made for); translucent geometry that needs
+ * ordered compositing belongs in the stock Render View.
  *
  * After every render the last frame's statistics are available with GetLastFrameStatistics()
  * (the "LastFrameStatistics" information property; in client-server mode the client fetches
@@ -24,13 +26,13 @@
 #define vtkParaVizRenderView_h
 
 #include "vtkPVRenderView.h"
-#include "vtkParaVizViewsModule.h" // for export macro
+#include "ParaVizViewsModule.h" // for export macro
 
 #include <string> // for std::string
 
 class vtkParaVizSynchronizedRenderer;
 
-class VTKPARAVIZVIEWS_EXPORT vtkParaVizRenderView : public vtkPVRenderView
+class PARAVIZVIEWS_EXPORT vtkParaVizRenderView : public vtkPVRenderView
 {
 public:
   static vtkParaVizRenderView* New();
@@ -81,8 +83,7 @@ public:
 
   /**
    * Overridden to find where the boxes come from (collective, only when the data changes) and
-   * to turn off the request for ordered compositing (k-d tree redistribution) in the ParaViz
-   * and ZBuffer modes.
+   * to turn off the request for ordered compositing (k-d tree redistribution).
    */
   void Update() override;
 

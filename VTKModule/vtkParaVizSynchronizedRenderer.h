@@ -13,13 +13,13 @@
 #define vtkParaVizSynchronizedRenderer_h
 
 #include "vtkPVSynchronizedRenderer.h"
-#include "vtkParaVizViewsModule.h" // for export macro
+#include "ParaVizViewsModule.h" // for export macro
 #include "vtkSmartPointer.h"       // for vtkSmartPointer
 
 class vtkParaVizSynchronizedRenderers;
 class vtkPVSession;
 
-class VTKPARAVIZVIEWS_EXPORT vtkParaVizSynchronizedRenderer : public vtkPVSynchronizedRenderer
+class PARAVIZVIEWS_EXPORT vtkParaVizSynchronizedRenderer : public vtkPVSynchronizedRenderer
 {
 public:
   static vtkParaVizSynchronizedRenderer* New();

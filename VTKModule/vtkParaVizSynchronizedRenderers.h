@@ -16,7 +16,7 @@
 #ifndef vtkParaVizSynchronizedRenderers_h
 #define vtkParaVizSynchronizedRenderers_h
 
-#include "vtkParaVizViewsModule.h" // for export macro
+#include "ParaVizViewsModule.h" // for export macro
 #include "vtkSynchronizedRenderers.h"
 
 #include <string> // for std::string
@@ -29,7 +29,7 @@ struct Result;
 }
 }
 
-class VTKPARAVIZVIEWS_EXPORT vtkParaVizSynchronizedRenderers : public vtkSynchronizedRenderers
+class PARAVIZVIEWS_EXPORT vtkParaVizSynchronizedRenderers : public vtkSynchronizedRenderers
 {
 public:
   static vtkParaVizSynchronizedRenderers* New();

@@ -13,6 +13,10 @@ paraview_plugin_scan(
   ENABLE_BY_DEFAULT ON
   HIDE_PLUGINS_FROM_CACHE ON)
 
+# ParaView loads plugins as shared libraries; keep the rest of the project's default.
+set(_paraviz_saved_shared "${BUILD_SHARED_LIBS}")
+set(BUILD_SHARED_LIBS ON)
+
 paraview_plugin_build(
   RUNTIME_DESTINATION   "${CMAKE_INSTALL_BINDIR}"
   LIBRARY_DESTINATION   "${CMAKE_INSTALL_LIBDIR}"
@@ -22,6 +26,8 @@ paraview_plugin_build(
   DISABLE_XML_DOCUMENTATION ON
   TARGET                ParaViz_plugins
   PLUGINS               ${_paraviz_plugins})
+
+set(BUILD_SHARED_LIBS "${_paraviz_saved_shared}")
 
 # Where the plugin and its Python package are, for tests and scripts.
 set(PARAVIZ_PLUGIN_DIR

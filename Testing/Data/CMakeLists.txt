@@ -1,1 +1,64 @@
-# (placeholder, owned by its writer)
+# ParaViz data tests (owned by the data engineer): the LAMMPS / XYZ readers and the partition
+# filter as MPI programs at several rank counts, and the pvbatch demo at small size.
+#
+# They link the ParaViz VTK module (VTKModule/, target ParaViz::ParaVizViews, built by the plugin
+# build in cmake/ParaVizPlugin.cmake). Skipped with a message when that target does not exist.
+if (NOT TARGET ParaViz::ParaVizViews)
+  message(STATUS "ParaViz data tests skipped: no ParaViz::ParaVizViews module target")
+  return ()
+endif ()
+
+set(_paraviz_data_mpiexec ${PARAVIZ_MPIEXEC} ${PARAVIZ_MPIEXEC_FLAGS})
+
+foreach (_paraviz_test IN ITEMS TestParaVizPartition TestParaVizReaders)
+  add_executable(${_paraviz_test} ${_paraviz_test}.cxx ParaVizDataTestUtilities.h)
+  target_include_directories(${_paraviz_test} PRIVATE
+    "${CMAKE_CURRENT_SOURCE_DIR}" "${PROJECT_SOURCE_DIR}/VTKModule")
+  target_link_libraries(${_paraviz_test} PRIVATE
+    ParaViz::ParaVizViews paraviz_core VTK::ParallelMPI VTK::mpi VTK::CommonDataModel)
+endforeach ()
+
+# Partition: every atom on exactly one rank, inside its box, arrays intact, metadata right.
+foreach (_np IN ITEMS 1 2 3 4 6)
+  add_test(NAME paraviz_partition_np${_np}
+    COMMAND ${_paraviz_data_mpiexec} -np ${_np} $<TARGET_FILE:TestParaVizPartition>)
+  set_tests_properties(paraviz_partition_np${_np} PROPERTIES
+    PROCESSORS ${_np} TIMEOUT 120 LABELS "data;mpi"
+    PASS_REGULAR_EXPRESSION "TestParaVizPartition on ${_np} rank\\(s\\).*: passed")
+endforeach ()
+
+# Readers: the test writes its own files (prefixed by the rank count) into its working directory.
+foreach (_np IN ITEMS 1 2 3 4)
+  add_test(NAME paraviz_readers_np${_np}
+    COMMAND ${_paraviz_data_mpiexec} -np ${_np} $<TARGET_FILE:TestParaVizReaders>
+    WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
+  set_tests_properties(paraviz_readers_np${_np} PROPERTIES
+    PROCESSORS ${_np} TIMEOUT 120 LABELS "data;mpi"
+    PASS_REGULAR_EXPRESSION "TestParaVizReaders on ${_np} rank\\(s\\): passed")
+endforeach ()
+
+# The sample-data generator must reproduce the committed samples' shape (atom counts, columns).
+find_program(PARAVIZ_PYTHON3 NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if (NOT PARAVIZ_PYTHON3)
+  find_program(PARAVIZ_PYTHON3 NAMES python3)
+endif ()
+if (PARAVIZ_PYTHON3)
+  add_test(NAME paraviz_data_generator
+    COMMAND "${PARAVIZ_PYTHON3}" "${PROJECT_SOURCE_DIR}/Data/generate_alumina.py" --check
+      --out-dir "${CMAKE_CURRENT_BINARY_DIR}/generator")
+  set_tests_properties(paraviz_data_generator PROPERTIES TIMEOUT 120 LABELS "data"
+    PASS_REGULAR_EXPRESSION "generator check: passed")
+endif ()
+
+# The demo (scripts/run-demo.sh) at small size: pvbatch on 4 ranks, the alumina sample, the image
+# and the composite-time table. Needs pvbatch, Xvfb and the built plugin.
+find_program(PARAVIZ_PVBATCH NAMES pvbatch)
+find_program(PARAVIZ_XVFB NAMES Xvfb)
+if (PARAVIZ_PVBATCH AND PARAVIZ_XVFB AND EXISTS "${PROJECT_SOURCE_DIR}/scripts/run-demo.sh")
+  add_test(NAME paraviz_demo_small_np4
+    COMMAND "${PROJECT_SOURCE_DIR}/scripts/run-demo.sh" --small
+      --build-dir "${CMAKE_BINARY_DIR}" --out-dir "${CMAKE_CURRENT_BINARY_DIR}/demo")
+  set_tests_properties(paraviz_demo_small_np4 PROPERTIES
+    PROCESSORS 4 TIMEOUT 300 LABELS "data;demo;pvbatch"
+    PASS_REGULAR_EXPRESSION "demo: passed")
+endif ()

@@ -41,3 +41,26 @@ paraviz_add_mpi_parity_test(8 2x4x1 "root_last" --root last)
 paraviz_add_mpi_parity_test(12 3x2x2 "")
 paraviz_add_mpi_parity_test(12 2x2x3 "permuted" --permute)
 paraviz_add_mpi_parity_test(12 2x3x2 "root5" --root 5)
+# Every box takes part in the exchange even when its sub-image is empty (Table 2 as written).
+paraviz_add_mpi_parity_test(5 auto "noskip" --no-skip-empty)
+paraviz_add_mpi_parity_test(8 2x2x2 "noskip_permuted" --no-skip-empty --permute --root 2)
+
+# The core demo end to end (small): exits non-zero unless both composited images equal the serial
+# render (--check); also writes its PNG and CSV.
+if (TARGET paraviz-demo)
+  add_test(NAME mpi_demo_np4
+    COMMAND ${PARAVIZ_MPIEXEC} ${PARAVIZ_MPIEXEC_FLAGS} -np 4 $<TARGET_FILE:paraviz-demo>
+      --atoms-per-rank 3000 --width 256 --height 192 --frames 3 --check
+      --out "${CMAKE_CURRENT_BINARY_DIR}/mpi_demo_np4.png"
+      --csv "${CMAKE_CURRENT_BINARY_DIR}/mpi_demo_np4.csv")
+  set_tests_properties(mpi_demo_np4 PROPERTIES ENVIRONMENT "LP_NUM_THREADS=1" PROCESSORS 4
+    TIMEOUT 300 LABELS "MPI")
+endif ()
+
+# Serial tests of the renderer, the scene generator and the image I/O (no launcher needed).
+add_executable(TestRenderer TestRenderer.cxx)
+target_link_libraries(TestRenderer PRIVATE paraviz_render paraviz_core)
+target_compile_options(TestRenderer PRIVATE -Wall -Wextra)
+add_test(NAME render_sphere_renderer
+  COMMAND $<TARGET_FILE:TestRenderer> "${CMAKE_CURRENT_BINARY_DIR}")
+set_tests_properties(render_sphere_renderer PROPERTIES ENVIRONMENT "LP_NUM_THREADS=1" TIMEOUT 120)

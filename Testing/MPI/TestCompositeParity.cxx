@@ -13,7 +13,8 @@
 // a negative control (a sphere straddling a cut plane, which ParaViz must get wrong while ZBuffer
 // stays exact: proves that the comparison can fail).
 //
-//   TestCompositeParity [--grid AxBxC|auto] [--permute] [--root R|last] [--width W] [--height H]
+//   TestCompositeParity [--grid AxBxC|auto] [--permute] [--root R|last] [--no-skip-empty]
+//                       [--width W] [--height H]
 //                       [--atoms-per-box N] [--save DIR]
 // Exit code 0 when every check passed on the root (the verdict is broadcast to all ranks).
 #include "Compositor.h"
@@ -59,11 +60,13 @@ struct Options
 {
   std::array<int, 3> Grid{ { 0, 0, 0 } };
   bool Permute = false;
+  bool SkipEmpty = true;
   int Root = 0; // -1: last rank
   int Width = 192;
   int Height = 144;
   double AtomsPerBox = 300;
-  std::string SaveDirectory; ///< when set, the root writes <dir>/<case>-{paraviz,zbuffer,serial}.png
+  std::string
+    SaveDirectory; ///< when set, the root writes <dir>/<case>-{paraviz,zbuffer,serial}.png
 };
 
 std::string SaveDirectory;
@@ -84,6 +87,8 @@ struct Case
   /// Atoms of a box (the serial reference is their concatenation in box order).
   std::function<Atoms(int box)> BoxAtoms;
   Expect Expected = Expect::Identical;
+  /// Identical: the serial render must cover at least this fraction of the image.
+  double MinCovered = 0.02;
 };
 
 std::array<double, 3> Center(const std::array<double, 6>& b)
@@ -91,8 +96,11 @@ std::array<double, 3> Center(const std::array<double, 6>& b)
   return { 0.5 * (b[0] + b[1]), 0.5 * (b[2] + b[3]), 0.5 * (b[4] + b[5]) };
 }
 
-Camera LookAt(const std::array<double, 3>& eye, const std::array<double, 3>& focal,
-  const std::array<double, 3>& up, double angle, const std::array<double, 6>& bounds)
+Camera LookAt(const std::array<double, 3>& eye,
+  const std::array<double, 3>& focal,
+  const std::array<double, 3>& up,
+  double angle,
+  const std::array<double, 6>& bounds)
 {
   Camera c;
   c.Position = eye;
@@ -125,6 +133,10 @@ void RunCase(const Case& c, const CompositeLayout& layout, SphereRenderer& rende
     return;
   }
 
+  // Ranks other than the root with something to send: then pixels must travel.
+  int sender = (Rank != layout.Root && !rendered.IsEmpty()) ? 1 : 0, senders = 0;
+  MPI_Allreduce(&sender, &senders, 1, MPI_INT, MPI_SUM, MPI_COMM_WORLD);
+
   SubImage results[2];
   GlobalFrameStats stats[2];
   const CompositeMode modes[2] = { CompositeMode::ParaViz, CompositeMode::ZBuffer };
@@ -143,12 +155,15 @@ void RunCase(const Case& c, const CompositeLayout& layout, SphereRenderer& rende
     FrameStats local;
     std::string why;
     MPI_Barrier(MPI_COMM_WORLD);
-    const bool composited = Composite(modes[m], MPI_COMM_WORLD, *c.Decomp, layout,
-      c.Cam.GetViewpoint(), work, local, &why);
+    const bool composited = Composite(
+      modes[m], MPI_COMM_WORLD, *c.Decomp, layout, c.Cam.GetViewpoint(), work, local, &why);
     if (Rank == layout.Root)
     {
-      ROOT_CHECK(composited, "case %s: %s compositing failed: %s", c.Name.c_str(),
-        CompositeModeName(modes[m]), why.c_str());
+      ROOT_CHECK(composited,
+        "case %s: %s compositing failed: %s",
+        c.Name.c_str(),
+        CompositeModeName(modes[m]),
+        why.c_str());
     }
     if (!composited)
     {
@@ -170,8 +185,8 @@ void RunCase(const Case& c, const CompositeLayout& layout, SphereRenderer& rende
   SubImage reference;
   if (!renderer.Render(c.Cam, all, reference, false))
   {
-    ROOT_CHECK(false, "case %s: reference render failed: %s", c.Name.c_str(),
-      renderer.GetError().c_str());
+    ROOT_CHECK(
+      false, "case %s: reference render failed: %s", c.Name.c_str(), renderer.GetError().c_str());
     return;
   }
   if (!SaveDirectory.empty())
@@ -184,15 +199,25 @@ void RunCase(const Case& c, const CompositeLayout& layout, SphereRenderer& rende
   const long long covered = CountCoveredPixels(reference);
   const ImageDifference dp = CompareImages(results[0], reference);
   const ImageDifference dz = CompareImages(results[1], reference);
-  std::printf("  %-20s atoms %6zu covered %6lld | ParaViz diff %6lld px (max %3d) sent %9llu B "
-              "in %3llu msg | ZBuffer diff %6lld px (max %3d) sent %9llu B\n",
-    c.Name.c_str(), all.Size(), covered, dp.DifferingPixels, dp.MaxChannelDifference,
+  std::printf("  %-18s atoms %5zu senders %2d covered %5lld | ParaViz diff %4lld px (max %3d) "
+              "sent %7llu B in %3llu msg | ZBuffer diff %4lld px (max %3d) sent %7llu B\n",
+    c.Name.c_str(),
+    all.Size(),
+    senders,
+    covered,
+    dp.DifferingPixels,
+    dp.MaxChannelDifference,
     static_cast<unsigned long long>(stats[0].BytesSentTotal),
-    static_cast<unsigned long long>(stats[0].MessagesTotal), dz.DifferingPixels,
-    dz.MaxChannelDifference, static_cast<unsigned long long>(stats[1].BytesSentTotal));
+    static_cast<unsigned long long>(stats[0].MessagesTotal),
+    dz.DifferingPixels,
+    dz.MaxChannelDifference,
+    static_cast<unsigned long long>(stats[1].BytesSentTotal));
   ROOT_CHECK(dp.SameSize && dz.SameSize, "case %s: image sizes differ", c.Name.c_str());
-  ROOT_CHECK(dz.Identical(), "case %s: ZBuffer image differs from the serial render in %lld "
-                             "pixels", c.Name.c_str(), dz.DifferingPixels);
+  ROOT_CHECK(dz.Identical(),
+    "case %s: ZBuffer image differs from the serial render in %lld "
+    "pixels",
+    c.Name.c_str(),
+    dz.DifferingPixels);
   // The final span must describe the image: every pixel outside [Begin, End) empty.
   for (int m = 0; m < 2; ++m)
   {
@@ -202,35 +227,46 @@ void RunCase(const Case& c, const CompositeLayout& layout, SphereRenderer& rende
     {
       spanOk = (i >= r.Begin && i < r.End) || IsEmptyPixel(r.Color[i]);
     }
-    ROOT_CHECK(spanOk, "case %s: %s final span [%d,%d) does not cover the non-empty pixels",
-      c.Name.c_str(), CompositeModeName(modes[m]), r.Begin, r.End);
+    ROOT_CHECK(spanOk,
+      "case %s: %s final span [%d,%d) does not cover the non-empty pixels",
+      c.Name.c_str(),
+      CompositeModeName(modes[m]),
+      r.Begin,
+      r.End);
   }
   switch (c.Expected)
   {
     case Expect::Identical:
-      ROOT_CHECK(dp.Identical(), "case %s: ParaViz image differs from the serial render in %lld "
-                                 "pixels (max channel diff %d)", c.Name.c_str(),
-        dp.DifferingPixels, dp.MaxChannelDifference);
+      ROOT_CHECK(dp.Identical(),
+        "case %s: ParaViz image differs from the serial render in %lld "
+        "pixels (max channel diff %d)",
+        c.Name.c_str(),
+        dp.DifferingPixels,
+        dp.MaxChannelDifference);
       // Not a vacuous pass: the view must show a fair amount of atoms.
-      ROOT_CHECK(covered >= reference.NumberOfPixels() / 50,
-        "case %s: only %lld pixels covered, the view misses the atoms", c.Name.c_str(), covered);
-      if (Size > 1)
+      ROOT_CHECK(covered >= 1 && covered >= c.MinCovered * reference.NumberOfPixels(),
+        "case %s: only %lld pixels covered, the view misses the atoms",
+        c.Name.c_str(),
+        covered);
+      if (senders > 0)
       {
         ROOT_CHECK(stats[0].BytesSentTotal < stats[1].BytesSentTotal,
-          "case %s: ParaViz sent %llu bytes, not fewer than ZBuffer's %llu", c.Name.c_str(),
+          "case %s: ParaViz sent %llu bytes, not fewer than ZBuffer's %llu",
+          c.Name.c_str(),
           static_cast<unsigned long long>(stats[0].BytesSentTotal),
           static_cast<unsigned long long>(stats[1].BytesSentTotal));
-        ROOT_CHECK(stats[0].MessagesTotal > 0, "case %s: ParaViz sent no message",
-          c.Name.c_str());
+        ROOT_CHECK(stats[0].MessagesTotal > 0, "case %s: ParaViz sent no message", c.Name.c_str());
       }
       break;
     case Expect::Empty:
-      ROOT_CHECK(covered == 0, "case %s: the reference has %lld covered pixels", c.Name.c_str(),
-        covered);
+      ROOT_CHECK(
+        covered == 0, "case %s: the reference has %lld covered pixels", c.Name.c_str(), covered);
       ROOT_CHECK(dp.Identical() && CountCoveredPixels(results[0]) == 0 && results[0].IsEmpty(),
-        "case %s: the ParaViz image is not empty", c.Name.c_str());
+        "case %s: the ParaViz image is not empty",
+        c.Name.c_str());
       ROOT_CHECK(CountCoveredPixels(results[1]) == 0 && results[1].IsEmpty(),
-        "case %s: the ZBuffer image is not empty", c.Name.c_str());
+        "case %s: the ZBuffer image is not empty",
+        c.Name.c_str());
       break;
     case Expect::ParaVizDiffers:
       ROOT_CHECK(covered > 0, "case %s: nothing visible", c.Name.c_str());
@@ -250,6 +286,11 @@ bool ParseOptions(int argc, char** argv, Options& o, std::string& error)
     if (a == "--permute")
     {
       o.Permute = true;
+      continue;
+    }
+    if (a == "--no-skip-empty")
+    {
+      o.SkipEmpty = false;
       continue;
     }
     if (!v)
@@ -325,8 +366,12 @@ int main(int argc, char** argv)
   {
     if (Rank == 0)
     {
-      std::fprintf(stderr, "TestCompositeParity: grid %dx%dx%d does not have %d boxes\n", dims[0],
-        dims[1], dims[2], Size);
+      std::fprintf(stderr,
+        "TestCompositeParity: grid %dx%dx%d does not have %d boxes\n",
+        dims[0],
+        dims[1],
+        dims[2],
+        Size);
     }
     MPI_Finalize();
     return 1;
@@ -334,6 +379,7 @@ int main(int argc, char** argv)
 
   CompositeLayout layout;
   layout.Root = opt.Root < 0 ? Size - 1 : opt.Root;
+  layout.SkipEmpty = opt.SkipEmpty;
   if (layout.Root >= Size)
   {
     layout.Root = Size - 1;
@@ -350,7 +396,8 @@ int main(int argc, char** argv)
   const int rootBox = layout.BoxOfRank.empty() ? layout.Root : layout.BoxOfRank[layout.Root];
 
   // Boxes of different sizes (non-uniform cuts) over a domain of roughly 1.6 x 1.2 x 1.0 per box.
-  auto makeCuts = [&](double offset) {
+  auto makeCuts = [&](double offset)
+  {
     std::array<std::vector<double>, 3> cuts;
     const double unit[3] = { 1.6, 1.2, 1.0 };
     for (int a = 0; a < 3; ++a)
@@ -378,17 +425,29 @@ int main(int argc, char** argv)
   MPI_Allreduce(&ok, &allOk, 1, MPI_INT, MPI_MIN, MPI_COMM_WORLD);
   if (!allOk)
   {
-    std::fprintf(stderr, "rank %d: setup failed: %s%s%s\n", Rank, decomp.GetError().c_str(),
-      scene.GetError().c_str(), renderer.GetError().c_str());
+    std::fprintf(stderr,
+      "rank %d: setup failed: %s%s%s\n",
+      Rank,
+      decomp.GetError().c_str(),
+      scene.GetError().c_str(),
+      renderer.GetError().c_str());
     MPI_Finalize();
     return 1;
   }
   if (Rank == layout.Root)
   {
     std::printf("TestCompositeParity: P=%d grid %dx%dx%d, root rank %d (box %d), %s BoxOfRank, "
-                "image %dx%d, %s\n",
-      Size, dims[0], dims[1], dims[2], layout.Root, rootBox,
-      opt.Permute ? "reversed" : "identity", opt.Width, opt.Height,
+                "SkipEmpty %s, image %dx%d, %s\n",
+      Size,
+      dims[0],
+      dims[1],
+      dims[2],
+      layout.Root,
+      rootBox,
+      opt.Permute ? "reversed" : "identity",
+      opt.SkipEmpty ? "on" : "off",
+      opt.Width,
+      opt.Height,
       renderer.GetGLInfo().c_str());
   }
 
@@ -403,10 +462,12 @@ int main(int argc, char** argv)
   cases.push_back({ "outside", &decomp, OrbitCamera(sb, 35, 28, 30), boxAtoms });
   cases.push_back({ "outside-below", &decomp, OrbitCamera(sb, 200, -40, 30), boxAtoms });
   {
-    const std::array<double, 3> eye{ { db[0] + 0.37 * ext[0], db[2] + 0.41 * ext[1],
-      db[4] + 0.53 * ext[2] } };
-    const std::array<double, 3> look{ { db[0] + 0.9 * ext[0], db[2] + 0.8 * ext[1],
-      db[4] + 0.2 * ext[2] } };
+    const std::array<double, 3> eye{
+      { db[0] + 0.37 * ext[0], db[2] + 0.41 * ext[1], db[4] + 0.53 * ext[2] }
+    };
+    const std::array<double, 3> look{
+      { db[0] + 0.9 * ext[0], db[2] + 0.8 * ext[1], db[4] + 0.2 * ext[2] }
+    };
     cases.push_back({ "inside", &decomp, LookAt(eye, look, { 0, 0, 1 }, 70, sb), boxAtoms });
   }
   {
@@ -417,14 +478,15 @@ int main(int argc, char** argv)
       axis = dims[a] > dims[axis] ? a : axis;
     }
     const double cut = decomp.GetCuts(axis)[dims[axis] / 2];
-    std::array<double, 3> eye{ { db[0] + 0.3 * ext[0], db[2] + 0.45 * ext[1],
-      db[4] + 0.55 * ext[2] } };
+    std::array<double, 3> eye{
+      { db[0] + 0.3 * ext[0], db[2] + 0.45 * ext[1], db[4] + 0.55 * ext[2] }
+    };
     eye[axis] = cut;
     std::array<double, 3> look = ctr;
     look[axis] = cut + 0.3 * ext[axis] + 0.2;
     look[(axis + 1) % 3] += 0.25 * ext[(axis + 1) % 3];
-    const std::array<double, 3> up = axis == 2 ? std::array<double, 3>{ { 0, 1, 0 } }
-                                               : std::array<double, 3>{ { 0, 0, 1 } };
+    const std::array<double, 3> up =
+      axis == 2 ? std::array<double, 3>{ { 0, 1, 0 } } : std::array<double, 3>{ { 0, 0, 1 } };
     cases.push_back({ "cutplane-inside", &decomp, LookAt(eye, look, up, 75, sb), boxAtoms });
     // On the plane's extension outside the domain, looking at the center across the plane.
     std::array<double, 3> eye2 = ctr;
@@ -447,10 +509,12 @@ int main(int argc, char** argv)
     const std::array<double, 6> odb = offsetDecomp.GetBounds();
     auto offsetAtoms = [&](int b) { return offsetScene.GetBoxAtoms(b); };
     cases.push_back({ "offset-1e7", &offsetDecomp, OrbitCamera(osb, 120, 30, 30), offsetAtoms });
-    const std::array<double, 3> eye{ { odb[0] + 0.61 * ext[0], odb[2] + 0.33 * ext[1],
-      odb[4] + 0.47 * ext[2] } };
-    const std::array<double, 3> look{ { odb[0] + 0.1 * ext[0], odb[2] + 0.9 * ext[1],
-      odb[4] + 0.7 * ext[2] } };
+    const std::array<double, 3> eye{
+      { odb[0] + 0.61 * ext[0], odb[2] + 0.33 * ext[1], odb[4] + 0.47 * ext[2] }
+    };
+    const std::array<double, 3> look{
+      { odb[0] + 0.1 * ext[0], odb[2] + 0.9 * ext[1], odb[4] + 0.7 * ext[2] }
+    };
     cases.push_back(
       { "offset-1e7-inside", &offsetDecomp, LookAt(eye, look, { 0, 0, 1 }, 70, osb), offsetAtoms });
   }
@@ -469,15 +533,42 @@ int main(int argc, char** argv)
     // A box without atoms (the middle one): its rank renders nothing.
     const int emptyBox = decomp.GetNumberOfBoxes() / 2;
     auto withHole = [&, emptyBox](int b) { return b == emptyBox ? Atoms() : scene.GetBoxAtoms(b); };
-    cases.push_back({ "empty-box", &decomp, OrbitCamera(sb, 10, 50, 30), withHole,
+    cases.push_back({ "empty-box",
+      &decomp,
+      OrbitCamera(sb, 10, 50, 30),
+      withHole,
       Size == 1 ? Expect::Empty : Expect::Identical });
   }
   {
     // Looking away from the domain: nothing at all is visible.
     const std::array<double, 3> eye{ { db[1] + diag, ctr[1], ctr[2] } };
     const std::array<double, 3> away{ { db[1] + 3 * diag, ctr[1] + 0.1, ctr[2] } };
-    cases.push_back({ "empty-frame", &decomp, LookAt(eye, away, { 0, 0, 1 }, 30, sb), boxAtoms,
-      Expect::Empty });
+    cases.push_back(
+      { "empty-frame", &decomp, LookAt(eye, away, { 0, 0, 1 }, 30, sb), boxAtoms, Expect::Empty });
+  }
+  {
+    // Seeded random views: eyes anywhere in the domain grown by its size on every side (often
+    // inside it), looking at a random point of the domain.
+    std::uint64_t state = 0x9e3779b97f4a7c15ULL * static_cast<std::uint64_t>(Size + 11);
+    auto uniform = [&state]()
+    {
+      state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+      return static_cast<double>(state >> 11) / 9007199254740992.0;
+    };
+    for (int k = 0; k < 4; ++k)
+    {
+      std::array<double, 3> eye, look;
+      for (int a = 0; a < 3; ++a)
+      {
+        eye[a] = db[2 * a] - ext[a] + 3 * ext[a] * uniform();
+        look[a] = db[2 * a] + ext[a] * uniform();
+      }
+      const double angle = 40 + 40 * uniform();
+      const std::array<double, 3> up{ { 0.3, -0.2, 1.0 } };
+      Case rc{ "random-" + std::to_string(k), &decomp, LookAt(eye, look, up, angle, sb), boxAtoms };
+      rc.MinCovered = 0; // any view, even a sparse one, must match
+      cases.push_back(rc);
+    }
   }
   if (Size > 1)
   {
@@ -510,7 +601,10 @@ int main(int argc, char** argv)
     auto straddle = [=](int box) { return box == boxA ? a : (box == boxB ? b : Atoms()); };
     std::array<double, 3> up{ { 0, 0, 0 } };
     up[third] = 1;
-    cases.push_back({ "control-straddle", &decomp, LookAt(eye, pa, up, 20, sb), straddle,
+    cases.push_back({ "control-straddle",
+      &decomp,
+      LookAt(eye, pa, up, 20, sb),
+      straddle,
       Expect::ParaVizDiffers });
   }
 
@@ -523,7 +617,9 @@ int main(int argc, char** argv)
   MPI_Bcast(&verdict, 1, MPI_INT, layout.Root, MPI_COMM_WORLD);
   if (Rank == layout.Root)
   {
-    std::printf("TestCompositeParity: %zu cases, %d failed checks -> %s\n", cases.size(), verdict,
+    std::printf("TestCompositeParity: %zu cases, %d failed checks -> %s\n",
+      cases.size(),
+      verdict,
       verdict == 0 ? "PASSED" : "FAILED");
   }
   MPI_Finalize();

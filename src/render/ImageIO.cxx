@@ -38,7 +38,8 @@ uint32_t GetU32(const unsigned char* p)
   return (uint32_t(p[0]) << 24) | (uint32_t(p[1]) << 16) | (uint32_t(p[2]) << 8) | uint32_t(p[3]);
 }
 
-void PutChunk(std::vector<unsigned char>& out, const char type[4],
+void PutChunk(std::vector<unsigned char>& out,
+  const char type[4],
   const std::vector<unsigned char>& data)
 {
   PutU32(out, static_cast<uint32_t>(data.size()));
@@ -126,8 +127,10 @@ long long CountCoveredPixels(const SubImage& image)
   return n;
 }
 
-bool ToByteImage(const SubImage& image, const std::array<unsigned char, 3>& background,
-  int channels, ByteImage& out)
+bool ToByteImage(const SubImage& image,
+  const std::array<unsigned char, 3>& background,
+  int channels,
+  ByteImage& out)
 {
   if ((channels != 3 && channels != 4) || image.Width < 0 || image.Height < 0 ||
     image.Color.size() != static_cast<std::size_t>(image.Width) * image.Height)
@@ -140,8 +143,8 @@ bool ToByteImage(const SubImage& image, const std::array<unsigned char, 3>& back
   out.Pixels.resize(static_cast<std::size_t>(image.Width) * image.Height * channels);
   for (int y = 0; y < image.Height; ++y)
   {
-    const uint32_t* src = image.Color.data() + static_cast<std::size_t>(image.Height - 1 - y) *
-      image.Width;
+    const uint32_t* src =
+      image.Color.data() + static_cast<std::size_t>(image.Height - 1 - y) * image.Width;
     unsigned char* dst = out.Pixels.data() + static_cast<std::size_t>(y) * image.Width * channels;
     for (int x = 0; x < image.Width; ++x)
     {
@@ -192,11 +195,11 @@ bool WritePNG(const std::string& fileName, const ByteImage& image, std::string* 
   std::vector<unsigned char> ihdr;
   PutU32(ihdr, static_cast<uint32_t>(image.Width));
   PutU32(ihdr, static_cast<uint32_t>(image.Height));
-  ihdr.push_back(8);                             // bit depth
-  ihdr.push_back(image.Channels == 4 ? 6 : 2);   // color type RGBA / RGB
-  ihdr.push_back(0);                             // deflate
-  ihdr.push_back(0);                             // adaptive filtering
-  ihdr.push_back(0);                             // no interlace
+  ihdr.push_back(8);                           // bit depth
+  ihdr.push_back(image.Channels == 4 ? 6 : 2); // color type RGBA / RGB
+  ihdr.push_back(0);                           // deflate
+  ihdr.push_back(0);                           // adaptive filtering
+  ihdr.push_back(0);                           // no interlace
   PutChunk(file, "IHDR", ihdr);
   PutChunk(file, "IDAT", z);
   PutChunk(file, "IEND", {});
@@ -249,8 +252,10 @@ bool WritePPM(const std::string& fileName, const ByteImage& image, std::string* 
   return true;
 }
 
-bool WriteImage(const std::string& fileName, const SubImage& image,
-  const std::array<unsigned char, 3>& background, std::string* error)
+bool WriteImage(const std::string& fileName,
+  const SubImage& image,
+  const std::array<unsigned char, 3>& background,
+  std::string* error)
 {
   ByteImage bytes;
   if (!ToByteImage(image, background, 3, bytes))
@@ -328,16 +333,26 @@ bool ReadPNG(const std::string& fileName, ByteImage& image, std::string* error)
   int inChannels = 0;
   switch (colorType)
   {
-    case 0: inChannels = 1; break;
-    case 2: inChannels = 3; break;
-    case 4: inChannels = 2; break;
-    case 6: inChannels = 4; break;
-    default: break;
+    case 0:
+      inChannels = 1;
+      break;
+    case 2:
+      inChannels = 3;
+      break;
+    case 4:
+      inChannels = 2;
+      break;
+    case 6:
+      inChannels = 4;
+      break;
+    default:
+      break;
   }
   if (depth != 8 || inChannels == 0 || interlace != 0 || width == 0 || height == 0 ||
     width > 65536 || height > 65536)
   {
-    return Fail(error, "ReadPNG: unsupported PNG '" + fileName +
+    return Fail(error,
+      "ReadPNG: unsupported PNG '" + fileName +
         "' (only 8-bit gray/RGB/gray+alpha/RGBA, non-interlaced)");
   }
   const std::size_t rowBytes = static_cast<std::size_t>(width) * inChannels;
@@ -363,12 +378,22 @@ bool ReadPNG(const std::string& fileName, ByteImage& image, std::string* error)
       int v = src[i];
       switch (filter)
       {
-        case 0: break;
-        case 1: v += a; break;
-        case 2: v += b; break;
-        case 3: v += (a + b) / 2; break;
-        case 4: v += Paeth(a, b, c); break;
-        default: return Fail(error, "ReadPNG: bad filter type in '" + fileName + "'");
+        case 0:
+          break;
+        case 1:
+          v += a;
+          break;
+        case 2:
+          v += b;
+          break;
+        case 3:
+          v += (a + b) / 2;
+          break;
+        case 4:
+          v += Paeth(a, b, c);
+          break;
+        default:
+          return Fail(error, "ReadPNG: bad filter type in '" + fileName + "'");
       }
       dst[i] = static_cast<unsigned char>(v);
     }

@@ -14,11 +14,14 @@ namespace paraviz
 /// How two sub-images of the same size differ, over all RGBA bytes of every pixel.
 struct ImageDifference
 {
-  bool SameSize = false;          ///< false: sizes differ, nothing else is meaningful
-  long long DifferingPixels = 0;  ///< pixels whose RGBA differ in any byte
+  bool SameSize = false;         ///< false: sizes differ, nothing else is meaningful
+  long long DifferingPixels = 0; ///< pixels whose RGBA differ in any byte
   long long Pixels = 0;
-  int MaxChannelDifference = 0;   ///< largest |a - b| over the four bytes of all pixels
-  double Fraction() const { return this->Pixels ? double(this->DifferingPixels) / this->Pixels : 0; }
+  int MaxChannelDifference = 0; ///< largest |a - b| over the four bytes of all pixels
+  double Fraction() const
+  {
+    return this->Pixels ? double(this->DifferingPixels) / this->Pixels : 0;
+  }
   bool Identical() const { return this->SameSize && this->DifferingPixels == 0; }
 };
 ImageDifference CompareImages(const SubImage& a, const SubImage& b);
@@ -41,8 +44,10 @@ struct ByteImage
  * channels 4 the RGBA bytes are kept as they are. Returns false for channels other than 3 or 4 or
  * an image whose Color array does not match its size.
  */
-bool ToByteImage(const SubImage& image, const std::array<unsigned char, 3>& background,
-  int channels, ByteImage& out);
+bool ToByteImage(const SubImage& image,
+  const std::array<unsigned char, 3>& background,
+  int channels,
+  ByteImage& out);
 
 /// Writes an 8-bit RGB or RGBA PNG (zlib-compressed, filter type 0). False with *error on failure.
 bool WritePNG(const std::string& fileName, const ByteImage& image, std::string* error = nullptr);
@@ -50,8 +55,10 @@ bool WritePNG(const std::string& fileName, const ByteImage& image, std::string* 
 bool WritePPM(const std::string& fileName, const ByteImage& image, std::string* error = nullptr);
 
 /// Convenience: SubImage over a background, format chosen by the extension (.png or .ppm).
-bool WriteImage(const std::string& fileName, const SubImage& image,
-  const std::array<unsigned char, 3>& background, std::string* error = nullptr);
+bool WriteImage(const std::string& fileName,
+  const SubImage& image,
+  const std::array<unsigned char, 3>& background,
+  std::string* error = nullptr);
 
 /**
  * Reads a PNG of 8-bit gray, gray+alpha, RGB or RGBA, non-interlaced (what WritePNG and most tools

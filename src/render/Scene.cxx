@@ -21,14 +21,23 @@ std::uint64_t SplitMix64(std::uint64_t x)
 /// Uniform in [-1, 1), a pure function of (seed, key, channel).
 double HashSigned(std::uint64_t seed, std::uint64_t key, int channel)
 {
-  const std::uint64_t h =
-    SplitMix64(SplitMix64(seed * 0x2545f4914f6cdd1dULL + key) + static_cast<std::uint64_t>(channel));
+  const std::uint64_t h = SplitMix64(
+    SplitMix64(seed * 0x2545f4914f6cdd1dULL + key) + static_cast<std::uint64_t>(channel));
   return static_cast<double>(h >> 11) * (2.0 / 9007199254740992.0) - 1.0;
 }
 
-const unsigned char Palette[][3] = { { 215, 60, 50 }, { 50, 110, 215 }, { 60, 170, 70 },
-  { 230, 160, 30 }, { 150, 70, 190 }, { 40, 175, 175 }, { 200, 80, 140 }, { 140, 140, 40 },
-  { 90, 90, 200 }, { 180, 110, 60 }, { 100, 180, 120 }, { 170, 40, 80 } };
+const unsigned char Palette[][3] = { { 215, 60, 50 },
+  { 50, 110, 215 },
+  { 60, 170, 70 },
+  { 230, 160, 30 },
+  { 150, 70, 190 },
+  { 40, 175, 175 },
+  { 200, 80, 140 },
+  { 140, 140, 40 },
+  { 90, 90, 200 },
+  { 180, 110, 60 },
+  { 100, 180, 120 },
+  { 170, 40, 80 } };
 const int PaletteSize = sizeof(Palette) / sizeof(Palette[0]);
 
 } // namespace
@@ -80,7 +89,8 @@ bool Scene::Initialize(const Decomposition& decomposition, const SceneParameters
   }
   // Expected atoms per (mean) box for a spacing s: per axis the sites whose spheres fit.
   const double margin = p.KeepInside ? 2 * (0.5 * (p.RadiusA + p.RadiusB) + p.Gap) : 0.0;
-  auto expected = [&](double s) {
+  auto expected = [&](double s)
+  {
     double n = 1;
     for (int a = 0; a < 3; ++a)
     {
@@ -138,8 +148,10 @@ std::array<double, 6> Scene::GetSphereBounds() const
   return b;
 }
 
-bool Scene::SiteAtom(
-  const std::array<long long, 3>& ijk, double p[3], float& radius, unsigned char rgb[3]) const
+bool Scene::SiteAtom(const std::array<long long, 3>& ijk,
+  double p[3],
+  float& radius,
+  unsigned char rgb[3]) const
 {
   const std::array<double, 6> b = this->Decomp.GetBounds();
   const std::uint64_t key = static_cast<std::uint64_t>(ijk[0]) +
@@ -152,7 +164,8 @@ bool Scene::SiteAtom(
     p[a] = b[2 * a] + (static_cast<double>(ijk[a]) + 0.5) * this->Spacing[a] + jitter;
   }
   const bool speciesA = ((ijk[0] + ijk[1] + ijk[2]) & 1) == 0;
-  radius = static_cast<float>((speciesA ? this->Params.RadiusA : this->Params.RadiusB) * this->Unit);
+  radius =
+    static_cast<float>((speciesA ? this->Params.RadiusA : this->Params.RadiusB) * this->Unit);
   // Nearest grain center (distances relative to the domain size, so any offset works).
   int grain = 0;
   double best = HUGE_VAL;
@@ -193,8 +206,10 @@ void Scene::GetBoxAtoms(int box, Atoms& atoms) const
   for (int a = 0; a < 3; ++a)
   {
     const double s = this->Spacing[a];
-    first[a] = static_cast<long long>(std::floor((bb[2 * a] - slack - domain[2 * a]) / s - 0.5)) - 1;
-    last[a] = static_cast<long long>(std::ceil((bb[2 * a + 1] + slack - domain[2 * a]) / s - 0.5)) + 1;
+    first[a] =
+      static_cast<long long>(std::floor((bb[2 * a] - slack - domain[2 * a]) / s - 0.5)) - 1;
+    last[a] =
+      static_cast<long long>(std::ceil((bb[2 * a + 1] + slack - domain[2 * a]) / s - 0.5)) + 1;
     first[a] = std::max(first[a], 0LL);
     last[a] = std::min(last[a], static_cast<long long>(this->Sites[a]) - 1);
   }
@@ -249,8 +264,11 @@ Atoms Scene::GetAllAtoms() const
   return all;
 }
 
-Camera OrbitCamera(const std::array<double, 6>& bounds, double azimuth, double elevation,
-  double viewAngle, double distanceFactor)
+Camera OrbitCamera(const std::array<double, 6>& bounds,
+  double azimuth,
+  double elevation,
+  double viewAngle,
+  double distanceFactor)
 {
   const double deg = 3.14159265358979323846 / 180.0;
   Camera cam;
@@ -264,7 +282,8 @@ Camera OrbitCamera(const std::array<double, 6>& bounds, double azimuth, double e
   const double radius = std::sqrt(radius2);
   const double distance = distanceFactor * radius / std::sin(0.5 * viewAngle * deg);
   const double dir[3] = { std::cos(elevation * deg) * std::cos(azimuth * deg),
-    std::cos(elevation * deg) * std::sin(azimuth * deg), std::sin(elevation * deg) };
+    std::cos(elevation * deg) * std::sin(azimuth * deg),
+    std::sin(elevation * deg) };
   for (int a = 0; a < 3; ++a)
   {
     cam.Position[a] = cam.FocalPoint[a] + distance * dir[a];

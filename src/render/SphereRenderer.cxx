@@ -31,7 +31,12 @@ void Atoms::Reserve(std::size_t n)
   this->Colors.reserve(3 * n);
 }
 
-void Atoms::Add(double x, double y, double z, float radius, unsigned char r, unsigned char g,
+void Atoms::Add(double x,
+  double y,
+  double z,
+  float radius,
+  unsigned char r,
+  unsigned char g,
   unsigned char b)
 {
   this->Positions.push_back(x);
@@ -208,7 +213,8 @@ bool PerspectiveRange(double ex, double dc, double r, double n, double& lo, doub
   lo = std::numeric_limits<double>::infinity();
   hi = -lo;
   bool any = false;
-  auto take = [&](double x, double d) {
+  auto take = [&](double x, double d)
+  {
     const double g = x / d;
     lo = std::min(lo, g);
     hi = std::max(hi, g);
@@ -307,9 +313,21 @@ struct SphereRenderer::Internals
 
   bool CreateContext()
   {
-    const int attribs[] = { OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 0, OSMESA_STENCIL_BITS,
-      0, OSMESA_ACCUM_BITS, 0, OSMESA_PROFILE, OSMESA_CORE_PROFILE, OSMESA_CONTEXT_MAJOR_VERSION,
-      3, OSMESA_CONTEXT_MINOR_VERSION, 3, 0 };
+    const int attribs[] = { OSMESA_FORMAT,
+      OSMESA_RGBA,
+      OSMESA_DEPTH_BITS,
+      0,
+      OSMESA_STENCIL_BITS,
+      0,
+      OSMESA_ACCUM_BITS,
+      0,
+      OSMESA_PROFILE,
+      OSMESA_CORE_PROFILE,
+      OSMESA_CONTEXT_MAJOR_VERSION,
+      3,
+      OSMESA_CONTEXT_MINOR_VERSION,
+      3,
+      0 };
     this->Context = OSMesaCreateContextAttribs(attribs, nullptr);
     if (!this->Context)
     {
@@ -362,16 +380,20 @@ struct SphereRenderer::Internals
     glBindBuffer(GL_ARRAY_BUFFER, this->VBO);
     const GLsizei stride = sizeof(Instance);
     glEnableVertexAttribArray(0);
-    glVertexAttribPointer(0, 4, GL_FLOAT, GL_FALSE, stride,
-      reinterpret_cast<const void*>(offsetof(Instance, Rect)));
+    glVertexAttribPointer(
+      0, 4, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<const void*>(offsetof(Instance, Rect)));
     glEnableVertexAttribArray(1);
-    glVertexAttribPointer(1, 4, GL_FLOAT, GL_FALSE, stride,
-      reinterpret_cast<const void*>(offsetof(Instance, Geo)));
+    glVertexAttribPointer(
+      1, 4, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<const void*>(offsetof(Instance, Geo)));
     glEnableVertexAttribArray(2);
-    glVertexAttribPointer(2, 4, GL_FLOAT, GL_FALSE, stride,
-      reinterpret_cast<const void*>(offsetof(Instance, Depth)));
+    glVertexAttribPointer(
+      2, 4, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<const void*>(offsetof(Instance, Depth)));
     glEnableVertexAttribArray(3);
-    glVertexAttribPointer(3, 4, GL_UNSIGNED_BYTE, GL_TRUE, stride,
+    glVertexAttribPointer(3,
+      4,
+      GL_UNSIGNED_BYTE,
+      GL_TRUE,
+      stride,
       reinterpret_cast<const void*>(offsetof(Instance, Color)));
     for (GLuint a = 0; a < 4; ++a)
     {
@@ -501,7 +523,9 @@ bool SphereRenderer::Initialize(int width, int height)
   return I.CreateFramebuffer(width, height);
 }
 
-bool SphereRenderer::Render(const Camera& camera, const Atoms& atoms, SubImage& image,
+bool SphereRenderer::Render(const Camera& camera,
+  const Atoms& atoms,
+  SubImage& image,
   bool withDepth)
 {
   Internals& I = *this->Impl;
@@ -577,9 +601,9 @@ bool SphereRenderer::Render(const Camera& camera, const Atoms& atoms, SubImage& 
     }
     const double ex = Dot(R, p);
     const double ey = Dot(U, p);
-    const double dfz = Dot(F, p);       // depth relative to the focal point
+    const double dfz = Dot(F, p);          // depth relative to the focal point
     const double dc = focalDistance + dfz; // depth of the center
-    const double dcn = eyeToNear + dfz; // depth of the center beyond the near plane
+    const double dcn = eyeToNear + dfz;    // depth of the center beyond the near plane
     if (dcn + r < 0 || dc - r > farD)
     {
       continue;
@@ -673,8 +697,10 @@ bool SphereRenderer::Render(const Camera& camera, const Atoms& atoms, SubImage& 
       static_cast<float>(camera.Parallel ? 1.0 / (farD - nearD) : farD / (farD - nearD)));
     glBindVertexArray(I.VAO);
     glBindBuffer(GL_ARRAY_BUFFER, I.VBO);
-    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(m * sizeof(Instance)),
-      I.Instances.data(), GL_STREAM_DRAW);
+    glBufferData(GL_ARRAY_BUFFER,
+      static_cast<GLsizeiptr>(m * sizeof(Instance)),
+      I.Instances.data(),
+      GL_STREAM_DRAW);
     glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, static_cast<GLsizei>(m));
   }
 

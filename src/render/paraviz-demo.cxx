@@ -6,7 +6,7 @@
 //
 //   mpirun -np 4 paraviz-demo [--atoms-per-rank N] [--width W] [--height H] [--frames F]
 //          [--grid PxxPyxPz] [--out image.png] [--csv file] [--seed S] [--offset X]
-//          [--straddle] [--no-reference] [--no-skip-empty] [--check]
+//          [--straddle] [--no-reference] [--no-skip-empty] [--check] [--threads N]
 #include "Compositor.h"
 #include "Decomposition.h"
 #include "FrameStats.h"
@@ -17,12 +17,14 @@
 #include <mpi.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <vector>
 
 namespace
@@ -43,6 +45,7 @@ struct Options
   bool Reference = true;
   bool SkipEmpty = true;
   bool Check = false;
+  int Threads = 0; // llvmpipe threads per rank; 0: LP_NUM_THREADS if set, else cores / local ranks
 };
 
 void Usage()
@@ -60,7 +63,9 @@ void Usage()
     "  --straddle          keep spheres that straddle box faces (compositing then is not exact)\n"
     "  --no-reference      skip the serial reference render on rank 0\n"
     "  --no-skip-empty     empty sub-images still take part in the exchange\n"
-    "  --check             exit 1 if a composited image differs from the serial render\n");
+    "  --check             exit 1 if a composited image differs from the serial render\n"
+    "  --threads N         llvmpipe render threads per rank (sets LP_NUM_THREADS; default: the\n"
+    "                      environment's LP_NUM_THREADS, else cores / ranks on this node)\n");
 }
 
 bool ParseGrid(const char* s, std::array<int, 3>& g)
@@ -74,7 +79,8 @@ int Parse(int argc, char** argv, Options& o, std::string& error)
   for (int i = 1; i < argc; ++i)
   {
     const std::string a = argv[i];
-    auto value = [&](const char*& v) {
+    auto value = [&](const char*& v)
+    {
       if (i + 1 >= argc)
       {
         error = a + " needs a value";
@@ -146,6 +152,14 @@ int Parse(int argc, char** argv, Options& o, std::string& error)
     else if (a == "--no-skip-empty")
     {
       o.SkipEmpty = false;
+    }
+    else if (a == "--threads" && value(v))
+    {
+      o.Threads = std::atoi(v);
+      if (o.Threads < 1)
+      {
+        error = "--threads must be >= 1";
+      }
     }
     else if (a == "--check")
     {
@@ -243,8 +257,13 @@ int main(int argc, char** argv)
   {
     if (rank == 0)
     {
-      std::fprintf(stderr, "paraviz-demo: grid %dx%dx%d has %d boxes but there are %d ranks\n",
-        grid[0], grid[1], grid[2], grid[0] * grid[1] * grid[2], size);
+      std::fprintf(stderr,
+        "paraviz-demo: grid %dx%dx%d has %d boxes but there are %d ranks\n",
+        grid[0],
+        grid[1],
+        grid[2],
+        grid[0] * grid[1] * grid[2],
+        size);
     }
     MPI_Finalize();
     return 1;
@@ -263,7 +282,8 @@ int main(int argc, char** argv)
   {
     if (rank == 0)
     {
-      std::fprintf(stderr, "paraviz-demo: %s\n",
+      std::fprintf(stderr,
+        "paraviz-demo: %s\n",
         decomposition.IsValid() ? scene.GetError().c_str() : decomposition.GetError().c_str());
     }
     MPI_Finalize();
@@ -283,13 +303,32 @@ int main(int argc, char** argv)
     all = scene.GetAllAtoms();
   }
 
+  // llvmpipe reads LP_NUM_THREADS when the first context is created: decide before Initialize.
+  // Several ranks per node each running one thread per core oversubscribe the cores badly.
+  if (opt.Threads > 0 || !std::getenv("LP_NUM_THREADS"))
+  {
+    int threads = opt.Threads;
+    if (threads <= 0)
+    {
+      MPI_Comm node;
+      MPI_Comm_split_type(MPI_COMM_WORLD, MPI_COMM_TYPE_SHARED, rank, MPI_INFO_NULL, &node);
+      int local = 1;
+      MPI_Comm_size(node, &local);
+      MPI_Comm_free(&node);
+      const unsigned cores = std::thread::hardware_concurrency();
+      threads = std::max(1, static_cast<int>(cores > 0 ? cores : 1) / std::max(local, 1));
+    }
+    setenv("LP_NUM_THREADS", std::to_string(threads).c_str(), 1);
+  }
   paraviz::SphereRenderer renderer;
   int ok = renderer.Initialize(opt.Width, opt.Height) ? 1 : 0;
   int allOk = 0;
   MPI_Allreduce(&ok, &allOk, 1, MPI_INT, MPI_MIN, MPI_COMM_WORLD);
   if (!allOk)
   {
-    std::fprintf(stderr, "paraviz-demo: rank %d: renderer: %s\n", rank,
+    std::fprintf(stderr,
+      "paraviz-demo: rank %d: renderer: %s\n",
+      rank,
       ok ? "(failed on another rank)" : renderer.GetError().c_str());
     MPI_Finalize();
     return 1;
@@ -299,10 +338,22 @@ int main(int argc, char** argv)
     const char* threads = std::getenv("LP_NUM_THREADS");
     std::printf("paraviz-demo: P=%d grid=%dx%dx%d atoms total=%llu (mean %.0f/rank, max %llu) "
                 "lattice %dx%dx%d image %dx%d frames=%d%s\n",
-      size, grid[0], grid[1], grid[2], atomsTotal, double(atomsTotal) / size, atomsMax,
-      scene.GetLatticeDims()[0], scene.GetLatticeDims()[1], scene.GetLatticeDims()[2], opt.Width,
-      opt.Height, opt.Frames, opt.Straddle ? " (straddling spheres)" : "");
-    std::printf("renderer: %s, LP_NUM_THREADS=%s\n", renderer.GetGLInfo().c_str(),
+      size,
+      grid[0],
+      grid[1],
+      grid[2],
+      atomsTotal,
+      double(atomsTotal) / size,
+      atomsMax,
+      scene.GetLatticeDims()[0],
+      scene.GetLatticeDims()[1],
+      scene.GetLatticeDims()[2],
+      opt.Width,
+      opt.Height,
+      opt.Frames,
+      opt.Straddle ? " (straddling spheres)" : "");
+    std::printf("renderer: %s, LP_NUM_THREADS=%s per rank\n",
+      renderer.GetGLInfo().c_str(),
       threads ? threads : "(unset)");
   }
 
@@ -324,8 +375,8 @@ int main(int argc, char** argv)
     {
       if (!ok)
       {
-        std::fprintf(stderr, "paraviz-demo: rank %d: render: %s\n", rank,
-          renderer.GetError().c_str());
+        std::fprintf(
+          stderr, "paraviz-demo: rank %d: render: %s\n", rank, renderer.GetError().c_str());
       }
       failed = true;
       break;
@@ -358,8 +409,14 @@ int main(int argc, char** argv)
       stats.RenderSeconds = renderSeconds;
       MPI_Barrier(MPI_COMM_WORLD);
       std::string why;
-      if (!paraviz::Composite(modes[m], MPI_COMM_WORLD, decomposition, layout,
-            camera.GetViewpoint(), work, stats, &why))
+      if (!paraviz::Composite(modes[m],
+            MPI_COMM_WORLD,
+            decomposition,
+            layout,
+            camera.GetViewpoint(),
+            work,
+            stats,
+            &why))
       {
         if (rank == root)
         {
@@ -393,8 +450,20 @@ int main(int argc, char** argv)
     char gridText[64];
     std::snprintf(gridText, sizeof(gridText), "%dx%dx%d", grid[0], grid[1], grid[2]);
     std::printf("\n%-8s %4s %-9s %10s %10s %9s %10s %12s %12s %14s %8s %12s %10s %8s\n",
-      "composit", "P", "grid", "atoms/rank", "image", "render_s", "composite", "exchange_s",
-      "bytes_max", "bytes_total", "messages", "px_merged", "diff_frac", "max_diff");
+      "composit",
+      "P",
+      "grid",
+      "atoms/rank",
+      "image",
+      "render_s",
+      "composite",
+      "exchange_s",
+      "bytes_max",
+      "bytes_total",
+      "messages",
+      "px_merged",
+      "diff_frac",
+      "max_diff");
     bool newCsv = false;
     std::ofstream csv;
     if (!opt.Csv.empty())
@@ -429,19 +498,32 @@ int main(int argc, char** argv)
         std::snprintf(diff, sizeof(diff), "n/a");
         std::snprintf(maxd, sizeof(maxd), "n/a");
       }
-      std::printf("%-8s %4d %-9s %10.0f %10s %9.4f %10.5f %12.5f %12.0f %14.0f %8.0f %12.0f %10s %8s\n",
-        paraviz::CompositeModeName(modes[m]), size, gridText, double(atomsTotal) / size, image,
-        Median(s.Render), Median(s.Composite), Median(s.Exchange), Median(s.BytesMax),
-        Median(s.BytesTotal), Median(s.Messages), Median(s.Merged), diff, maxd);
+      std::printf(
+        "%-8s %4d %-9s %10.0f %10s %9.4f %10.5f %12.5f %12.0f %14.0f %8.0f %12.0f %10s %8s\n",
+        paraviz::CompositeModeName(modes[m]),
+        size,
+        gridText,
+        double(atomsTotal) / size,
+        image,
+        Median(s.Render),
+        Median(s.Composite),
+        Median(s.Exchange),
+        Median(s.BytesMax),
+        Median(s.BytesTotal),
+        Median(s.Messages),
+        Median(s.Merged),
+        diff,
+        maxd);
       if (csv.is_open() && csv)
       {
         csv << paraviz::CompositeModeName(modes[m]) << "," << size << "," << gridText << ","
-            << double(atomsTotal) / size << "," << atomsMax << "," << opt.Width << ","
-            << opt.Height << "," << opt.Frames << "," << Median(s.Render) << ","
-            << Median(s.Composite) << "," << Median(s.Exchange) << "," << Median(s.Merge) << ","
-            << Median(s.BytesMax) << "," << Median(s.BytesTotal) << "," << Median(s.Messages)
-            << "," << Median(s.Merged) << "," << (s.Compared ? s.WorstFraction : -1) << ","
-            << (s.Compared ? s.WorstChannel : -1) << "\n";
+            << double(atomsTotal) / size << "," << atomsMax << "," << opt.Width << "," << opt.Height
+            << "," << opt.Frames << "," << Median(s.Render) << "," << Median(s.Composite) << ","
+            << Median(s.Exchange) << "," << Median(s.Merge) << ","
+            << std::llround(Median(s.BytesMax)) << "," << std::llround(Median(s.BytesTotal)) << ","
+            << std::llround(Median(s.Messages)) << "," << std::llround(Median(s.Merged)) << ","
+            << (s.Compared ? s.WorstFraction : -1) << "," << (s.Compared ? s.WorstChannel : -1)
+            << "\n";
       }
       if (opt.Check && (!s.Compared || s.WorstPixels > 0))
       {
@@ -450,7 +532,8 @@ int main(int argc, char** argv)
     }
     std::printf("(medians over %d frames; render_s and composite times are the max over ranks; "
                 "diff = worst frame vs the serial render of all atoms on rank %d)\n",
-      opt.Frames, root);
+      opt.Frames,
+      root);
     if (!opt.Out.empty())
     {
       std::string why;
@@ -466,8 +549,8 @@ int main(int argc, char** argv)
     }
     if (opt.Check)
     {
-      std::printf("check: %s\n", exitCode == 0 ? "composited images identical to the serial render"
-                                                : "FAILED");
+      std::printf("check: %s\n",
+        exitCode == 0 ? "composited images identical to the serial render" : "FAILED");
     }
   }
   MPI_Bcast(&exitCode, 1, MPI_INT, root, MPI_COMM_WORLD);

@@ -1,0 +1,403 @@
+#include "CostModel.h"
+
+#include "ReductionSchedule.h"
+#include "SubImage.h"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <functional>
+#include <sstream>
+#include <vector>
+
+namespace paraviz
+{
+namespace bench
+{
+
+bool UnitCosts::Write(const std::string& fileName, std::string* error) const
+{
+  std::ofstream f(fileName);
+  if (!f)
+  {
+    if (error)
+    {
+      *error = "cannot write " + fileName;
+    }
+    return false;
+  }
+  f.precision(9);
+  f << "# paraviz-bench --calibrate: measured unit costs in seconds\n"
+    << "latency_s " << this->Latency << "\n"
+    << "byte_s " << this->Byte << "\n"
+    << "merge_rank_pixel_s " << this->MergeRank << "\n"
+    << "merge_depth_pixel_s " << this->MergeDepth << "\n"
+    << "span_scan_pixel_s " << this->SpanScan << "\n";
+  for (const auto& pp : this->PingPong)
+  {
+    f << "pingpong " << pp.first << " " << pp.second << "\n";
+  }
+  f
+    << "# " << this->Source << "\n";
+  return static_cast<bool>(f);
+}
+
+bool UnitCosts::Read(const std::string& fileName, std::string* error)
+{
+  std::ifstream f(fileName);
+  if (!f)
+  {
+    if (error)
+    {
+      *error = "cannot read " + fileName;
+    }
+    return false;
+  }
+  std::string key;
+  int found = 0;
+  std::string line;
+  while (std::getline(f, line))
+  {
+    if (line.empty() || line[0] == '#')
+    {
+      continue;
+    }
+    std::istringstream s(line);
+    double v = 0;
+    if (line.compare(0, 9, "pingpong ") == 0)
+    {
+      double bytes = 0, seconds = 0;
+      std::string tag;
+      if (s >> tag >> bytes >> seconds && bytes >= 0 && seconds >= 0)
+      {
+        this->PingPong.emplace_back(bytes, seconds);
+      }
+      continue;
+    }
+    if (!(s >> key >> v) || !std::isfinite(v) || v < 0)
+    {
+      continue;
+    }
+    if (key == "latency_s")
+    {
+      this->Latency = v, found |= 1;
+    }
+    else if (key == "byte_s")
+    {
+      this->Byte = v, found |= 2;
+    }
+    else if (key == "merge_rank_pixel_s")
+    {
+      this->MergeRank = v, found |= 4;
+    }
+    else if (key == "merge_depth_pixel_s")
+    {
+      this->MergeDepth = v, found |= 8;
+    }
+    else if (key == "span_scan_pixel_s")
+    {
+      this->SpanScan = v, found |= 16;
+    }
+  }
+  if (found != 31)
+  {
+    if (error)
+    {
+      *error = fileName + " lacks some of latency_s, byte_s, merge_rank_pixel_s, "
+                          "merge_depth_pixel_s, span_scan_pixel_s";
+    }
+    return false;
+  }
+  std::sort(this->PingPong.begin(), this->PingPong.end());
+  this->Source = fileName;
+  return true;
+}
+
+double UnitCosts::MessageSeconds(double bytes) const
+{
+  const auto& t = this->PingPong;
+  if (t.size() < 2)
+  {
+    return this->Latency + this->Byte * bytes;
+  }
+  std::size_t i = 1;
+  while (i + 1 < t.size() && t[i].first < bytes)
+  {
+    ++i;
+  }
+  const double x0 = t[i - 1].first, y0 = t[i - 1].second, x1 = t[i].first, y1 = t[i].second;
+  const double y = y0 + (y1 - y0) * (bytes - x0) / (x1 - x0);
+  return std::max(y, t.front().second);
+}
+
+UnitCosts Calibrate(MPI_Comm comm, const SubImage* front, const SubImage* back)
+{
+  UnitCosts c;
+  int rank = 0, size = 1;
+  MPI_Comm_rank(comm, &rank);
+  MPI_Comm_size(comm, &size);
+
+  // ---- ping-pong between ranks 0 and 1 -------------------------------------------------------
+  const std::vector<int> sizes{ 0, 1024, 16384, 131072, 524288, 1 << 20, 2 << 20, 3 << 20,
+    4 << 20, 6 << 20, 8 << 20 };
+  std::vector<double> oneWay;
+  std::vector<char> buffer(8 << 20, 1);
+  const int reps = 10;
+  for (int bytes : sizes)
+  {
+    MPI_Barrier(comm);
+    double best = HUGE_VAL;
+    for (int trial = 0; trial < 7; ++trial)
+    {
+      double t0 = MPI_Wtime();
+      for (int r = 0; r < reps + 2; ++r)
+      {
+        if (r == 2)
+        {
+          t0 = MPI_Wtime(); // two untimed round trips first
+        }
+        if (rank == 0)
+        {
+          MPI_Send(buffer.data(), bytes, MPI_BYTE, 1, 7, comm);
+          MPI_Recv(buffer.data(), bytes, MPI_BYTE, 1, 7, comm, MPI_STATUS_IGNORE);
+        }
+        else if (rank == 1)
+        {
+          MPI_Recv(buffer.data(), bytes, MPI_BYTE, 0, 7, comm, MPI_STATUS_IGNORE);
+          MPI_Send(buffer.data(), bytes, MPI_BYTE, 0, 7, comm);
+        }
+      }
+      best = std::min(best, (MPI_Wtime() - t0) / (2.0 * reps));
+    }
+    oneWay.push_back(best);
+    c.PingPong.emplace_back(bytes, best);
+  }
+  // Least squares t = a + b * s.
+  double sx = 0, sy = 0, sxx = 0, sxy = 0;
+  const double n = static_cast<double>(sizes.size());
+  for (std::size_t i = 0; i < sizes.size(); ++i)
+  {
+    const double x = sizes[i], y = oneWay[i];
+    sx += x, sy += y, sxx += x * x, sxy += x * y;
+  }
+  c.Byte = std::max(0.0, (n * sxy - sx * sy) / (n * sxx - sx * sx));
+  c.Latency = std::max(0.0, (sy - c.Byte * sx) / n);
+  // The zero-byte message is the cleaner latency estimate when the fit's intercept is noisy.
+  c.Latency = std::max(c.Latency, oneWay.front());
+
+  // ---- merge and span-scan loops on rank 0, on real rendered sub-images ----------------------
+  if (rank == 0 && front && back)
+  {
+    const int np = front->NumberOfPixels();
+    SubImage local;
+    const long long n = back->End - back->Begin;
+    double rankBest = HUGE_VAL, depthBest = HUGE_VAL, scanBest = HUGE_VAL;
+    for (int trial = 0; trial < 6 && n > 0; ++trial)
+    {
+      // Both branches of Table 3: the local image in front, then behind.
+      local = *front;
+      double t0 = MPI_Wtime();
+      IntegrateByRank(local, trial % 2, back->Color.data() + back->Begin, back->Begin,
+        back->End, 1 - trial % 2);
+      rankBest = std::min(rankBest, (MPI_Wtime() - t0) / n);
+      local = *front;
+      t0 = MPI_Wtime();
+      IntegrateByDepth(local, back->Color.data() + back->Begin, back->Depth.data() + back->Begin,
+        back->Begin, back->End);
+      depthBest = std::min(depthBest, (MPI_Wtime() - t0) / n);
+      local.Clear();
+      t0 = MPI_Wtime();
+      local.ComputeSpan();
+      scanBest = std::min(scanBest, (MPI_Wtime() - t0) / np);
+    }
+    c.MergeRank = rankBest;
+    c.MergeDepth = depthBest;
+    c.SpanScan = scanBest;
+    std::ostringstream s;
+    s << "ping-pong ranks 0-1 of " << size << " (one-way s for bytes";
+    for (std::size_t i = 0; i < sizes.size(); ++i)
+    {
+      s << " " << sizes[i] << ":" << oneWay[i];
+    }
+    s << "); merges of two rendered sub-images " << front->Width << "x" << front->Height
+      << ", " << n << " received pixels";
+    c.Source = s.str();
+  }
+  MPI_Barrier(comm);
+  return c;
+}
+
+namespace
+{
+
+struct Span
+{
+  long long Begin = 0;
+  long long End = 0;
+  long long Length() const { return End > Begin ? End - Begin : 0; }
+};
+
+Span Unite(const Span& a, const Span& b)
+{
+  if (a.Length() == 0)
+  {
+    return b;
+  }
+  if (b.Length() == 0)
+  {
+    return a;
+  }
+  return { std::min(a.Begin, b.Begin), std::max(a.End, b.End) };
+}
+
+/// Span of the screen rectangle of a world-space box, for a perspective VTK-style camera.
+Span ProjectBox(const Camera& cam, int width, int height, const std::array<double, 6>& b)
+{
+  double f[3], up[3], right[3];
+  double len = 0;
+  for (int a = 0; a < 3; ++a)
+  {
+    f[a] = cam.FocalPoint[a] - cam.Position[a];
+    len += f[a] * f[a];
+  }
+  len = std::sqrt(len);
+  for (double& x : f)
+  {
+    x /= len;
+  }
+  right[0] = f[1] * cam.ViewUp[2] - f[2] * cam.ViewUp[1];
+  right[1] = f[2] * cam.ViewUp[0] - f[0] * cam.ViewUp[2];
+  right[2] = f[0] * cam.ViewUp[1] - f[1] * cam.ViewUp[0];
+  len = std::sqrt(right[0] * right[0] + right[1] * right[1] + right[2] * right[2]);
+  for (double& x : right)
+  {
+    x /= len;
+  }
+  up[0] = right[1] * f[2] - right[2] * f[1];
+  up[1] = right[2] * f[0] - right[0] * f[2];
+  up[2] = right[0] * f[1] - right[1] * f[0];
+  const double t = std::tan(0.5 * cam.ViewAngle * 3.14159265358979323846 / 180.0);
+  const double aspect = static_cast<double>(width) / height;
+  double x0 = HUGE_VAL, x1 = -HUGE_VAL, y0 = HUGE_VAL, y1 = -HUGE_VAL;
+  for (int c = 0; c < 8; ++c)
+  {
+    double v[3];
+    for (int a = 0; a < 3; ++a)
+    {
+      v[a] = b[2 * a + ((c >> a) & 1)] - cam.Position[a];
+    }
+    const double z = v[0] * f[0] + v[1] * f[1] + v[2] * f[2];
+    if (z <= cam.ClippingRange[0])
+    {
+      return { 0, static_cast<long long>(width) * height }; // reaches past the eye: all of it
+    }
+    const double xn = (v[0] * right[0] + v[1] * right[1] + v[2] * right[2]) / (z * t * aspect);
+    const double yn = (v[0] * up[0] + v[1] * up[1] + v[2] * up[2]) / (z * t);
+    x0 = std::min(x0, 0.5 * (xn + 1) * width);
+    x1 = std::max(x1, 0.5 * (xn + 1) * width);
+    y0 = std::min(y0, 0.5 * (yn + 1) * height);
+    y1 = std::max(y1, 0.5 * (yn + 1) * height);
+  }
+  const long long ix0 = std::max(0LL, static_cast<long long>(std::floor(x0)));
+  const long long ix1 = std::min(static_cast<long long>(width) - 1, static_cast<long long>(std::ceil(x1)));
+  const long long iy0 = std::max(0LL, static_cast<long long>(std::floor(y0)));
+  const long long iy1 = std::min(static_cast<long long>(height) - 1, static_cast<long long>(std::ceil(y1)));
+  if (ix0 > ix1 || iy0 > iy1)
+  {
+    return {};
+  }
+  return { iy0 * width + ix0, iy1 * width + ix1 + 1 };
+}
+
+} // namespace
+
+ModelFrame ModelComposite(const Setup& setup, const Camera& camera, int width, int height,
+  bool zbuffer, const UnitCosts& costs)
+{
+  ModelFrame m;
+  const Decomposition& d = setup.Decomp;
+  const int P = d.GetNumberOfBoxes();
+  const double r = setup.TheScene.GetMaxRadius();
+  std::vector<Span> own(P);
+  std::vector<char> active(P, 0);
+  for (int box = 0; box < P; ++box)
+  {
+    std::array<double, 6> b = d.GetBoxBounds(box);
+    for (int a = 0; a < 3; ++a)
+    {
+      b[2 * a] -= r;
+      b[2 * a + 1] += r;
+    }
+    own[box] = ProjectBox(camera, width, height, b);
+    active[box] = own[box].Length() > 0 ? 1 : 0;
+    m.ActiveBoxes += active[box];
+  }
+  const long long pixels = static_cast<long long>(width) * height;
+  const int bpp = zbuffer ? 8 : 4;
+  const double merge = zbuffer ? costs.MergeDepth : costs.MergeRank;
+  const double gatherSteps = P > 1 ? std::ceil(std::log2(static_cast<double>(P))) : 0.0;
+  std::vector<std::uint64_t> sent(P, 0), received(P, 0);
+  if (P > 1)
+  {
+    for (int box = 0; box < P; ++box)
+    {
+      sent[box] += 1; // the allgather byte
+      received[box] += static_cast<std::uint64_t>(P - 1);
+      m.Messages += 1;
+    }
+  }
+  std::vector<std::vector<ReductionStep>> steps(P);
+  for (int box = 0; box < P; ++box)
+  {
+    steps[box] = ReductionSchedule(d.GetDims(), box, &active);
+  }
+  // Time (from the common start) at which `box` has done all its receives, and its span then.
+  std::function<std::pair<double, Span>(int)> run = [&](int box) {
+    // Span scan: from both ends to the first non-empty pixel.
+    double t = costs.SpanScan * static_cast<double>(pixels - own[box].Length()) +
+      costs.Latency * gatherSteps;
+    Span span = own[box];
+    for (const ReductionStep& s : steps[box])
+    {
+      if (s.Type == ReductionStep::Send)
+      {
+        break;
+      }
+      const std::pair<double, Span> q = run(s.Partner);
+      const long long n = q.second.Length();
+      const std::uint64_t bytes = 32 + static_cast<std::uint64_t>(bpp) * n;
+      sent[s.Partner] += bytes;
+      received[box] += bytes;
+      m.Messages += 1;
+      m.PixelsMerged += static_cast<std::uint64_t>(n);
+      t = std::max(t, q.first) + costs.MessageSeconds(static_cast<double>(bytes)) +
+        merge * static_cast<double>(n);
+      span = Unite(span, q.second);
+    }
+    return std::make_pair(t, span);
+  };
+  const int root = ReductionRoot(d.GetDims(), &active);
+  if (root >= 0)
+  {
+    std::pair<double, Span> done = run(root);
+    m.IntegrationSeconds = done.first;
+    if (root != 0)
+    {
+      const std::uint64_t bytes = 32 + static_cast<std::uint64_t>(bpp) * done.second.Length();
+      sent[root] += bytes;
+      received[0] += bytes;
+      m.Messages += 1;
+      m.IntegrationSeconds += costs.MessageSeconds(static_cast<double>(bytes));
+    }
+  }
+  for (int box = 0; box < P; ++box)
+  {
+    m.BytesSentMax = std::max(m.BytesSentMax, sent[box]);
+    m.BytesSentTotal += sent[box];
+    m.BytesReceivedMax = std::max(m.BytesReceivedMax, received[box]);
+  }
+  return m;
+}
+
+} // namespace bench
+} // namespace paraviz

@@ -1,0 +1,356 @@
+#!/usr/bin/python3
+"""Plots and Markdown tables of paraviz-bench results (Debian's python3-matplotlib).
+
+usage: plot_bench.py weak|strong|error|paraview OUT_DIR
+
+Reads the CSV files the scripts/bench-*.sh scripts wrote into OUT_DIR and writes OUT_DIR/<name>.png
+and OUT_DIR/<name>-table.md. Model rows (from paraviz-bench --model) are drawn dashed and
+labelled "model": they are projections, not measurements.
+"""
+import csv
+import math
+import os
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+COMPOSITORS = ["ParaViz", "ZBuffer", "IceT-depth", "IceT-ordered"]
+COLORS = {"ParaViz": "tab:blue", "ZBuffer": "tab:red", "IceT-depth": "tab:green",
+          "IceT-ordered": "tab:purple"}
+MARKERS = {"ParaViz": "o", "ZBuffer": "s", "IceT-depth": "^", "IceT-ordered": "v"}
+
+
+def num(x):
+    if x in ("NA", "", None):
+        return float("nan")
+    if x == "inf":
+        return float("inf")
+    return float(x)
+
+
+def read(path):
+    if not os.path.exists(path):
+        return []
+    with open(path) as f:
+        return list(csv.DictReader(row for row in f if not row.startswith("#")))
+
+
+def by(rows, key, value):
+    return [r for r in rows if r[key] == value]
+
+
+def spread(frames, compositor, P, column="integration_s"):
+    vals = [num(r[column]) for r in frames if r["compositor"] == compositor and int(r["P"]) == P]
+    vals = [v for v in vals if not math.isnan(v)]
+    return (min(vals), max(vals)) if vals else (float("nan"), float("nan"))
+
+
+def fmt(x, digits=3):
+    if isinstance(x, str):
+        return x
+    if math.isnan(x):
+        return "NA"
+    if math.isinf(x):
+        return "inf"
+    if x != 0 and (abs(x) < 1e-3 or abs(x) >= 1e6):
+        return f"{x:.{digits}g}"
+    return f"{x:.{digits}g}" if abs(x) < 1000 else f"{x:.0f}"
+
+
+def table(header, rows):
+    out = ["| " + " | ".join(header) + " |", "|" + "|".join("---" for _ in header) + "|"]
+    for r in rows:
+        out.append("| " + " | ".join(fmt(c) for c in r) + " |")
+    return "\n".join(out) + "\n"
+
+
+def ratio(rows, P, column, a, b):
+    ra = [num(r[column]) for r in rows if r["compositor"] == a and int(r["P"]) == P]
+    rb = [num(r[column]) for r in rows if r["compositor"] == b and int(r["P"]) == P]
+    return ra[0] / rb[0] if ra and rb and rb[0] else float("nan")
+
+
+def scaling_tables(rows, model, name):
+    """The measured table, and the ratios against ZBuffer and IceT per P."""
+    md = []
+    header = ["compositor", "P", "grid", "atoms/rank", "render_s", "integration_s",
+              "bytes_sent_max", "bytes_sent_total", "messages", "pixels_merged", "err_fraction"]
+    md.append(table(header, [[r["compositor"], r["P"], r["grid"], num(r["atoms_per_rank"]),
+                              num(r["render_s"]), num(r["integration_s"]),
+                              num(r["bytes_sent_max"]), num(r["bytes_sent_total"]),
+                              num(r["messages"]), num(r["pixels_merged"]),
+                              num(r["err_fraction"])] for r in rows]))
+    Ps = sorted({int(r["P"]) for r in rows})
+    ratios = []
+    for P in Ps:
+        if P < 2:
+            continue
+        ratios.append([P,
+                       ratio(rows, P, "integration_s", "ParaViz", "ZBuffer"),
+                       ratio(rows, P, "bytes_sent_max", "ParaViz", "ZBuffer"),
+                       ratio(rows, P, "bytes_sent_total", "ParaViz", "ZBuffer"),
+                       ratio(rows, P, "integration_s", "ParaViz", "IceT-depth"),
+                       ratio(rows, P, "integration_s", "ParaViz", "IceT-ordered"),
+                       ratio(rows, P, "bytes_sent_max", "ParaViz", "IceT-depth"),
+                       ratio(rows, P, "bytes_sent_max", "ParaViz", "IceT-ordered")])
+    md.append("\nRatios, ParaViz over the others (measured, same run; < 1 means ParaViz is "
+              "cheaper):\n\n")
+    md.append(table(["P", "time/ZBuffer", "bytes max/ZBuffer", "bytes total/ZBuffer",
+                     "time/IceT-depth", "time/IceT-ordered", "bytes max/IceT-depth",
+                     "bytes max/IceT-ordered"], ratios))
+    if model:
+        md.append("\nMODEL (projection with the calibrated cost model, not measured):\n\n")
+        mp = sorted({int(r["P"]) for r in model})
+        md.append(table(["P", "grid", "ParaViz integration_s", "ZBuffer integration_s",
+                         "time ratio", "ParaViz bytes_sent_max", "ZBuffer bytes_sent_max"],
+                        [[P, by(model, "P", str(P))[0]["grid"],
+                          num(model_value(model, "ParaViz", P, "integration_s")),
+                          num(model_value(model, "ZBuffer", P, "integration_s")),
+                          ratio(model, P, "integration_s", "ParaViz", "ZBuffer"),
+                          num(model_value(model, "ParaViz", P, "bytes_sent_max")),
+                          num(model_value(model, "ZBuffer", P, "bytes_sent_max"))]
+                         for P in mp]))
+    return "".join(md)
+
+
+def model_value(model, compositor, P, column):
+    for r in model:
+        if r["compositor"] == compositor and int(r["P"]) == P:
+            return r[column]
+    return "NA"
+
+
+def plot_lines(ax, rows, frames, column, ylabel, logy=True, error_bars=True):
+    for c in COMPOSITORS:
+        rs = sorted(by(rows, "compositor", c), key=lambda r: int(r["P"]))
+        if not rs:
+            continue
+        P = [int(r["P"]) for r in rs]
+        y = [num(r[column]) for r in rs]
+        if error_bars and frames:
+            lo = [y[i] - spread(frames, c, P[i], column)[0] for i in range(len(P))]
+            hi = [spread(frames, c, P[i], column)[1] - y[i] for i in range(len(P))]
+            ax.errorbar(P, y, yerr=[lo, hi], color=COLORS[c], marker=MARKERS[c], capsize=3,
+                        label=f"{c} (measured)")
+        else:
+            ax.plot(P, y, color=COLORS[c], marker=MARKERS[c], label=f"{c} (measured)")
+    ax.set_xscale("log", base=2)
+    if logy:
+        ax.set_yscale("log")
+    ax.set_xlabel("ranks P")
+    ax.set_ylabel(ylabel)
+    ax.grid(True, which="both", alpha=0.3)
+
+
+def plot_model(ax, model, column, scale=1.0):
+    for c in ("ParaViz", "ZBuffer"):
+        rs = sorted(by(model, "compositor", c), key=lambda r: int(r["P"]))
+        rs = [r for r in rs if int(r["P"]) > 1]
+        if rs:
+            ax.plot([int(r["P"]) for r in rs], [num(r[column]) * scale for r in rs], "--",
+                    color=COLORS[c], alpha=0.7, label=f"{c} (MODEL, projection)")
+
+
+def weak(out):
+    rows = read(os.path.join(out, "weak.csv"))
+    frames = read(os.path.join(out, "weak-frames.csv"))
+    model = read(os.path.join(out, "weak-model.csv"))
+    if not rows:
+        sys.exit("plot_bench: no weak.csv in " + out)
+    fig, axes = plt.subplots(1, 3, figsize=(17, 5))
+    plot_lines(axes[0], rows, frames, "integration_s", "integration time (s), median, min-max")
+    plot_model(axes[0], model, "integration_s")
+    axes[0].set_title("Fig. 3(a) integration (P > 2: oversubscribed 2 cores)")
+    plot_lines(axes[1], [r for r in rows if r["compositor"] == "ParaViz"], frames, "render_s",
+               "render time (s), max over ranks")
+    axes[1].set_title("Fig. 3(b) rendering (ranks render in turn)")
+    plot_lines(axes[2], rows, None, "bytes_sent_max", "bytes sent, max over ranks",
+               error_bars=False)
+    plot_model(axes[2], model, "bytes_sent_max")
+    axes[2].set_title("bytes sent by the busiest rank (exact counts)")
+    for ax in axes:
+        ax.legend(fontsize=7)
+    fig.suptitle("Weak scaling, %s atoms per rank, %sx%s" % (
+        rows[0]["atoms_per_rank"], rows[0]["width"], rows[0]["height"]))
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, "weak.png"), dpi=90)
+    with open(os.path.join(out, "weak-table.md"), "w") as f:
+        f.write(scaling_tables(rows, model, "weak"))
+    print("wrote", os.path.join(out, "weak.png"), os.path.join(out, "weak-table.md"))
+
+
+def speedup_series(Ps, times):
+    """The paper's speedup: speed = 1 / wall time, normalised so that S(8) = 8."""
+    t = dict(zip(Ps, times))
+    if 8 not in t:
+        return None
+    return [8.0 * t[8] / t[P] for P in Ps]
+
+
+def fit_render(rows):
+    """Least-squares render_s = a + b * atoms_per_rank over the measured ParaViz rows."""
+    pts = [(num(r["atoms_per_rank"]), num(r["render_s"])) for r in rows
+           if r["compositor"] == "ParaViz"]
+    n = len(pts)
+    if n < 2:
+        return None
+    sx = sum(p[0] for p in pts)
+    sy = sum(p[1] for p in pts)
+    sxx = sum(p[0] ** 2 for p in pts)
+    sxy = sum(p[0] * p[1] for p in pts)
+    b = (n * sxy - sx * sy) / (n * sxx - sx * sx)
+    a = (sy - b * sx) / n
+    return a, b
+
+
+def strong(out):
+    rows = read(os.path.join(out, "strong.csv"))
+    frames = read(os.path.join(out, "strong-frames.csv"))
+    model = read(os.path.join(out, "strong-model.csv"))
+    if not rows:
+        sys.exit("plot_bench: no strong.csv in " + out)
+    total = sum(num(r["atoms_per_rank"]) for r in rows if r["compositor"] == "ParaViz" and
+                int(r["P"]) == 1) or num(rows[0]["atoms_per_rank"]) * int(rows[0]["P"])
+    fit = fit_render(rows)
+    fig, axes = plt.subplots(1, 3, figsize=(17, 5))
+    # Fig. 4: rendering and integration of ParaViz (and the others' integration).
+    ax = axes[0]
+    pv = sorted(by(rows, "compositor", "ParaViz"), key=lambda r: int(r["P"]))
+    ax.plot([int(r["P"]) for r in pv], [num(r["render_s"]) for r in pv], "o-", color="black",
+            label="rendering (measured, ranks in turn)")
+    plot_lines(ax, rows, frames, "integration_s", "time (s)")
+    plot_model(ax, model, "integration_s")
+    if fit and model:
+        mp = sorted({int(r["P"]) for r in model if int(r["P"]) > 1})
+        ax.plot(mp, [fit[0] + fit[1] * total / P for P in mp], "k--", alpha=0.6,
+                label="rendering (MODEL: a + b N/P fit)")
+    ax.set_title("Fig. 4: rendering and integration, N = %d" % total)
+    # Fig. 5: speedup of ParaViz (render + integration), measured and projected.
+    ax = axes[1]
+    Ps = [int(r["P"]) for r in pv]
+    wall = [num(r["render_s"]) + num(r["integration_s"]) for r in pv]
+    s = speedup_series(Ps, wall)
+    if s:
+        ax.plot(Ps, s, "o-", color=COLORS["ParaViz"],
+                label="ParaViz (measured render + integration)")
+    if fit and model:
+        mp = sorted({int(r["P"]) for r in model if int(r["P"]) >= 1})
+        mt = [fit[0] + fit[1] * total / P + num(model_value(model, "ParaViz", P, "integration_s"))
+              for P in mp]
+        ms = speedup_series(mp, mt)
+        if ms:
+            ax.plot(mp, ms, "--", color=COLORS["ParaViz"], label="ParaViz (MODEL, projection)")
+    ideal = sorted(set(Ps) | {int(r["P"]) for r in model})
+    ax.plot(ideal, ideal, ":", color="gray", label="ideal")
+    ax.set_xscale("log", base=2)
+    ax.set_yscale("log", base=2)
+    ax.set_xlabel("ranks P")
+    ax.set_ylabel("speedup (S(8) = 8, as in the paper)")
+    ax.grid(True, which="both", alpha=0.3)
+    ax.set_title("Fig. 5: strong-scaling speedup")
+    ax = axes[2]
+    plot_lines(ax, rows, None, "bytes_sent_max", "bytes sent, max over ranks", error_bars=False)
+    plot_model(ax, model, "bytes_sent_max")
+    ax.set_title("bytes sent by the busiest rank (exact counts)")
+    for a in axes:
+        a.legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, "strong.png"), dpi=90)
+    md = [scaling_tables(rows, model, "strong")]
+    if s:
+        md.append("\nSpeedup and efficiency (paper's definition: speed = 1/(render + integration) "
+                  "of ParaViz, S(8) = 8, E = S/P). Measured rows: render times of ranks rendering "
+                  "in turn, integration times of oversubscribed runs for P > 2.\n\n")
+        md.append(table(["P", "render_s", "integration_s", "speedup", "efficiency"],
+                        [[P, num(r["render_s"]), num(r["integration_s"]), sp, sp / P]
+                         for P, r, sp in zip(Ps, pv, s)]))
+    if fit and model:
+        mp = sorted({int(r["P"]) for r in model})
+        mt = [fit[0] + fit[1] * total / P + num(model_value(model, "ParaViz", P, "integration_s"))
+              for P in mp]
+        ms = speedup_series(mp, mt)
+        if ms:
+            md.append("\nMODEL (projection): render_s = %.4g + %.4g * N/P (least squares over the "
+                      "measured rows) plus the modelled ParaViz integration time.\n\n" % fit)
+            md.append(table(["P", "render_s (model)", "integration_s (model)", "speedup",
+                             "efficiency"],
+                            [[P, fit[0] + fit[1] * total / P,
+                              num(model_value(model, "ParaViz", P, "integration_s")), sp, sp / P]
+                             for P, sp in zip(mp, ms)]))
+    with open(os.path.join(out, "strong-table.md"), "w") as f:
+        f.write("".join(md))
+    print("wrote", os.path.join(out, "strong.png"), os.path.join(out, "strong-table.md"))
+
+
+def error(out):
+    rows = read(os.path.join(out, "error.csv"))
+    if not rows:
+        sys.exit("plot_bench: no error.csv in " + out)
+    fig, axes = plt.subplots(1, 2, figsize=(13, 5))
+    for scene, fill in (("inbox", "full"), ("straddle", "none")):
+        for c in COMPOSITORS:
+            rs = [r for r in rows if r["scene"] == scene and r["compositor"] == c]
+            if not rs:
+                continue
+            x = [num(r["integration_s"]) for r in rs]
+            y = [num(r["err_fraction"]) for r in rs]
+            # Exact images have error 0: shown at the bottom edge of the log axis.
+            y = [v if v > 0 else 1e-7 for v in y]
+            axes[0].scatter(x, y, color=COLORS[c], marker=MARKERS[c], s=60,
+                            facecolors=COLORS[c] if fill == "full" else "none",
+                            label=f"{c}, {'in-box' if scene == 'inbox' else 'straddling'}")
+            for r, xi, yi in zip(rs, x, y):
+                axes[0].annotate("P=" + r["P"], (xi, yi), fontsize=6, xytext=(3, 3),
+                                 textcoords="offset points")
+            ps = [num(r["psnr"]) for r in rs]
+            ps = [min(v, 99.0) for v in ps]
+            axes[1].scatter(x, ps, color=COLORS[c], marker=MARKERS[c], s=60,
+                            facecolors=COLORS[c] if fill == "full" else "none")
+    axes[0].set_xscale("log")
+    axes[0].set_yscale("log")
+    axes[0].set_ylim(5e-8, 1)
+    axes[0].set_xlabel("integration time (s), median over frames")
+    axes[0].set_ylabel("fraction of pixels differing from the serial render (worst frame)\n"
+                       "(exact = 0, drawn at 1e-7)")
+    axes[0].legend(fontsize=7)
+    axes[0].grid(True, which="both", alpha=0.3)
+    axes[1].set_xscale("log")
+    axes[1].set_xlabel("integration time (s)")
+    axes[1].set_ylabel("PSNR (dB), worst frame (identical = inf, drawn at 99)")
+    axes[1].grid(True, which="both", alpha=0.3)
+    fig.suptitle("Error against integration time (filled: spheres inside boxes; hollow: "
+                 "spheres straddling box faces)")
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, "error.png"), dpi=90)
+    header = ["scene", "compositor", "P", "grid", "integration_s", "bytes_sent_max",
+              "err_fraction", "err_max", "psnr"]
+    with open(os.path.join(out, "error-table.md"), "w") as f:
+        f.write(table(header, [[r["scene"], r["compositor"], r["P"], r["grid"],
+                                num(r["integration_s"]), num(r["bytes_sent_max"]),
+                                num(r["err_fraction"]), num(r["err_max"]), num(r["psnr"])]
+                               for r in rows]))
+    print("wrote", os.path.join(out, "error.png"), os.path.join(out, "error-table.md"))
+
+
+def paraview(out):
+    rows = read(os.path.join(out, "paraview.csv"))
+    if not rows:
+        sys.exit("plot_bench: no paraview.csv in " + out)
+    header = list(rows[0].keys())
+    with open(os.path.join(out, "paraview-table.md"), "w") as f:
+        f.write(table(header, [[r[h] for h in header] for r in rows]))
+    print("wrote", os.path.join(out, "paraview-table.md"))
+
+
+def main():
+    if len(sys.argv) != 3 or sys.argv[1] not in ("weak", "strong", "error", "paraview"):
+        sys.exit(__doc__)
+    {"weak": weak, "strong": strong, "error": error, "paraview": paraview}[sys.argv[1]](
+        sys.argv[2])
+
+
+if __name__ == "__main__":
+    main()

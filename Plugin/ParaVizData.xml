@@ -1,0 +1,169 @@
+<ServerManagerConfiguration>
+  <!-- ParaViz data: readers for molecular-dynamics output and the partition filter. Their
+       outputs are spatially partitioned (one box per rank) and carry the decomposition metadata
+       that the ParaViz Render View reads. See docs/data.md. -->
+  <ProxyGroup name="sources">
+    <SourceProxy name="ParaVizLAMMPSReader"
+                 class="vtkParaVizLAMMPSReader"
+                 label="ParaViz LAMMPS Dump Reader">
+      <Documentation long_help="Reads LAMMPS text dump files (atoms as points), partitioned one box per rank."
+                     short_help="Read a LAMMPS text dump.">
+        Reads LAMMPS text dumps (dump atom / dump custom): ITEM: TIMESTEP, NUMBER OF ATOMS,
+        BOX BOUNDS (orthogonal or triclinic "xy xz yz"; the tilt is kept in field data
+        LAMMPSTilt) and ATOMS with any column order. Positions come from x y z, else xu yu zu
+        (unwrapped), else xs ys zs (scaled by the box, tilt included), else xsu ysu zsu. Every
+        other column becomes a point array named after it (id and mol as id arrays; type, proc,
+        ix, iy, iz as integers; element as atomic numbers; others as doubles). Each block is a
+        time step whose time is the LAMMPS timestep number. In parallel every rank parses 1/P of
+        the atom lines and one exchange leaves each rank with the atoms of its own box
+        (FactorGrid(P) over the box bounds); atoms outside the box go to the nearest box. Every
+        atom is a vertex cell, ready for Point Gaussian spheres. Malformed files give an error
+        naming the file and line, and an empty output.
+      </Documentation>
+      <StringVectorProperty name="FileName"
+                            animateable="0"
+                            command="SetFileName"
+                            number_of_elements="1"
+                            panel_visibility="never">
+        <FileListDomain name="files" />
+        <Documentation>
+          The LAMMPS text dump file (*.lammpstrj, *.dump, *.lammps). It is indexed once (all
+          blocks and their atom-line offsets) and re-indexed when its size or time changes.
+        </Documentation>
+      </StringVectorProperty>
+      <DoubleVectorProperty name="TimestepValues"
+                            information_only="1"
+                            repeatable="1">
+        <TimeStepsInformationHelper />
+        <Documentation>
+          The time steps of the file: the LAMMPS timestep numbers of its blocks (the block index
+          when they do not increase).
+        </Documentation>
+      </DoubleVectorProperty>
+      <PropertyGroup label="File">
+        <Property name="FileName" />
+      </PropertyGroup>
+      <Hints>
+        <ReaderFactory extensions="lammpstrj dump lammps"
+                       file_description="LAMMPS Text Dump (ParaViz)" />
+      </Hints>
+    </SourceProxy>
+
+    <SourceProxy name="ParaVizXYZReader"
+                 class="vtkParaVizXYZReader"
+                 label="ParaViz XYZ Reader">
+      <Documentation long_help="Reads XYZ and extended XYZ files (atoms as points), partitioned one box per rank."
+                     short_help="Read an XYZ / extended XYZ file.">
+        Reads XYZ files (count line, comment line, "species x y z [more]" lines; extra columns
+        become arrays column5, column6, ...) and extended XYZ (Lattice="..." and
+        Properties=species:S:1:pos:R:3:... in the comment line; R, I and L properties become
+        arrays with their component counts). The species becomes the integer arrays type (1, 2,
+        ... in order of first appearance) and atomic_number; field data ParaVizSpecies names the
+        types. Each frame is a time step (Time= values when every frame has one, else the frame
+        index). In parallel every rank parses 1/P of the atom lines and one exchange leaves
+        each rank with the atoms of its box (FactorGrid(P) over the lattice cell's bounding box,
+        or over the atoms' bounds without a lattice). Malformed files give an error naming the
+        file and line, and an empty output.
+      </Documentation>
+      <StringVectorProperty name="FileName"
+                            animateable="0"
+                            command="SetFileName"
+                            number_of_elements="1"
+                            panel_visibility="never">
+        <FileListDomain name="files" />
+        <Documentation>
+          The XYZ or extended XYZ file (*.xyz, *.extxyz). It is indexed once (frames, their
+          atom-line offsets and the species) and re-indexed when its size or time changes.
+        </Documentation>
+      </StringVectorProperty>
+      <DoubleVectorProperty name="TimestepValues"
+                            information_only="1"
+                            repeatable="1">
+        <TimeStepsInformationHelper />
+        <Documentation>
+          The time steps of the file: the Time= values of the frames when all have one and they
+          increase, else the frame indices 0, 1, 2, ...
+        </Documentation>
+      </DoubleVectorProperty>
+      <PropertyGroup label="File">
+        <Property name="FileName" />
+      </PropertyGroup>
+      <Hints>
+        <ReaderFactory extensions="xyz extxyz"
+                       file_description="XYZ / Extended XYZ (ParaViz)" />
+      </Hints>
+    </SourceProxy>
+  </ProxyGroup>
+
+  <ProxyGroup name="filters">
+    <SourceProxy name="ParaVizPartition"
+                 class="vtkParaVizPartition"
+                 label="ParaViz Partition">
+      <Documentation long_help="Moves every point to the rank that owns its box on a Px x Py x Pz grid (for the ParaViz Render View)."
+                     short_help="Spatially partition points one box per rank.">
+        Spatially partitions point data for the ParaViz Render View: the domain is cut uniformly
+        into GridDimensions boxes and box b = i + Px*(j + Py*k) is owned by MPI rank b. One
+        all-to-all exchange runs when the input or a property changes, never per frame; data
+        already partitioned that way is passed through without any exchange. Every point array is
+        kept; the output has one vertex cell per point and carries the decomposition metadata
+        (grid, this rank's box, cuts, ghost width). Points outside DomainBounds go to the nearest
+        box; points with NaN coordinates are dropped (a warning gives the count).
+      </Documentation>
+      <InputProperty name="Input"
+                     command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources" />
+          <Group name="filters" />
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPointSet" />
+        </DataTypeDomain>
+        <Documentation>
+          Point data to partition (any vtkPointSet: polydata, unstructured grid, ...). Only the
+          points and their point arrays are used; cells are replaced by one vertex per point.
+        </Documentation>
+      </InputProperty>
+      <IntVectorProperty name="GridDimensions"
+                         command="SetGridDimensions"
+                         number_of_elements="3"
+                         default_values="0 0 0">
+        <IntRangeDomain name="range" min="0 0 0" />
+        <Documentation>
+          Number of boxes along x, y and z. 0 0 0 (default): automatic, the near-cubic
+          factorisation of the number of ranks (4 ranks: 2x2x1, 8: 2x2x2). Otherwise three
+          integers of at least 1 whose product equals the number of ranks; any other value is an
+          error and the output is empty.
+        </Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="DomainBounds"
+                            command="SetDomainBounds"
+                            number_of_elements="6"
+                            default_values="0 -1 0 -1 0 -1">
+        <Documentation>
+          The domain xmin xmax ymin ymax zmin zmax that is cut uniformly. When any min is not
+          less than its max (default 0 -1 0 -1 0 -1) the global bounds of the input over all
+          ranks are used, recomputed whenever the input changes. Points outside the domain go to
+          the nearest box.
+        </Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="GhostWidth"
+                            command="SetGhostWidth"
+                            number_of_elements="1"
+                            default_values="-1">
+        <Documentation>
+          How far a rank's spheres may reach beyond its box (the largest sphere radius), stored
+          in the metadata for the view. Negative (default): the global maximum of a point array
+          named "radius" if there is one, else 0.
+        </Documentation>
+      </DoubleVectorProperty>
+      <PropertyGroup label="Decomposition">
+        <Property name="GridDimensions" />
+        <Property name="DomainBounds" />
+        <Property name="GhostWidth" />
+      </PropertyGroup>
+      <Hints>
+        <ShowInMenu category="ParaViz" />
+      </Hints>
+    </SourceProxy>
+  </ProxyGroup>
+</ServerManagerConfiguration>

@@ -1,0 +1,103 @@
+"""ParaViz helpers for pvpython / pvbatch / the ParaView Python shell.
+
+Put the plugin directory (the one holding ParaViz.so, e.g.
+<build>/lib/paraview-5.11/plugins/ParaViz) on PYTHONPATH, then::
+
+    from paraview.simple import *
+    import paraviz
+    paraviz.LoadParaViz()                    # on the client and, if connected, the server
+    view = paraviz.CreateParaVizRenderView(Compositor='ParaViz')
+    ...
+    Render(view)
+    print(paraviz.GetFrameStatistics(view))  # {'compositor': 'ParaViz', 'messages': 3, ...}
+
+The data helpers of ParaViz (readers, partitioning) are in paraviz.md.
+"""
+
+import os
+
+#: Directory of this package's plugin (ParaViz.so lives next to the package).
+PLUGIN_DIR = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+#: Path of the plugin library.
+PLUGIN_PATH = os.path.join(PLUGIN_DIR, "ParaViz.so")
+
+#: Values of the view's Compositor property.
+COMPOSITORS = ("ParaViz", "ZBuffer", "IceT")
+
+_INT_KEYS = ("frame", "ranks", "width", "height", "bytes_sent", "bytes_received", "messages",
+             "pixels_merged", "rank", "visibility_rank")
+_FLOAT_KEYS = ("render_s", "wait_s", "composite_s", "exchange_s", "merge_s")
+
+
+def LoadParaViz(path=None, ns=None):
+    """Loads the ParaViz plugin where it is needed: locally and, when the active connection is
+    a remote server, on the server too (LoadPlugin(..., remote=True)). Returns the path."""
+    from paraview import simple, servermanager
+    path = path or PLUGIN_PATH
+    if not os.path.exists(path):
+        raise RuntimeError("ParaViz plugin not found at %s" % path)
+    simple.LoadPlugin(path, remote=False, ns=ns)
+    conn = servermanager.ActiveConnection
+    if conn is not None and conn.IsRemote():
+        simple.LoadPlugin(path, remote=True, ns=ns)
+    return path
+
+
+def CreateParaVizRenderView(**params):
+    """Creates a 'ParaViz Render View' (paraview.simple.CreateView('ParaVizRenderView'))."""
+    from paraview import simple
+    return simple.CreateView("ParaVizRenderView", **params)
+
+
+def ParseStatistics(text):
+    """Parses the view's LastFrameStatistics string ("key=value key=value ...") into a dict.
+    Numbers become int/float, 'order' a list of ranks (front to back); 'reason' (a fallback
+    explanation) is always the last key and may contain spaces."""
+    result = {}
+    if not text:
+        return result
+    reason = None
+    if " reason=" in text:
+        text, reason = text.split(" reason=", 1)
+    for item in text.split():
+        if "=" not in item:
+            continue
+        key, value = item.split("=", 1)
+        if key in _INT_KEYS:
+            value = int(value)
+        elif key in _FLOAT_KEYS:
+            value = float(value)
+        elif key == "order":
+            value = [int(v) for v in value.split(",") if v != ""]
+        result[key] = value
+    if reason is not None:
+        result["reason"] = reason
+    return result
+
+
+def _info(view, name):
+    proxy = view.SMProxy if hasattr(view, "SMProxy") else view
+    proxy.UpdatePropertyInformation()
+    prop = proxy.GetProperty(name)
+    if prop is None:
+        raise RuntimeError("%s is not a ParaViz Render View (no %s property)" % (view, name))
+    return prop.GetElement(0)
+
+
+def GetFrameStatisticsString(view):
+    """The raw LastFrameStatistics string of a ParaViz Render View (after a render)."""
+    return _info(view, "LastFrameStatistics")
+
+
+def GetFrameStatistics(view):
+    """Last frame's statistics of a ParaViz Render View as a dict: compositor, ranks, width,
+    height, partition, render_s, composite_s, exchange_s, merge_s (maxima over ranks, seconds),
+    bytes_sent, bytes_received, messages, pixels_merged (totals over ranks), order (ranks front
+    to back). In client-server mode they come from the render-server root."""
+    return ParseStatistics(GetFrameStatisticsString(view))
+
+
+def GetPartitionStatus(view):
+    """Where the boxes came from ('metadata 2x2x1', 'bounds 2x1x1') or why there are none
+    ('invalid: ...'), as known by this process (pvbatch root)."""
+    return _info(view, "PartitionStatus")

@@ -1,0 +1,682 @@
+// ParaViz data tests: the LAMMPS dump and XYZ readers, serial and under mpirun.
+//
+// The test writes its own small files (every column layout, several timesteps, scaled,
+// unwrapped and triclinic coordinates, extended XYZ, malformed files), reads them back with the
+// piece request matching the ranks (the parallel path: 1/P of the lines per rank, one exchange),
+// and checks the atom count, the positions, the arrays, the time steps, ownership of the boxes and
+// the metadata. On one rank it also reads 4 pieces one after the other (the no-communication
+// path). Malformed files must give an error naming the file and line, and an empty output, on
+// every rank, without hanging.
+#include "ParaVizDataTestUtilities.h"
+#include "vtkParaVizLAMMPSReader.h"
+#include "vtkParaVizXYZReader.h"
+
+#include <vtkDoubleArray.h>
+#include <vtkFieldData.h>
+#include <vtkInformation.h>
+#include <vtkIntArray.h>
+#include <vtkPoints.h>
+#include <vtkStreamingDemandDrivenPipeline.h>
+#include <vtkStringArray.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <functional>
+#include <iomanip>
+#include <map>
+
+using namespace paraviz_test;
+
+namespace
+{
+const int NAtoms = 57;
+
+/// Position of atom `id` at block `t` in the cell [-5,5] x [0,20] x [1,3] (exactly representable
+/// in the %.6f text the files use).
+void Pos(int id, int t, double p[3])
+{
+  p[0] = -5 + 10.0 * ((id * 7 + t) % 50) / 50.0;
+  p[1] = 20.0 * ((id * 13 + 3 * t) % 40) / 40.0;
+  p[2] = 1 + 2.0 * ((id * 3 + t) % 16) / 16.0;
+}
+
+int TypeOf(int id)
+{
+  return id % 3 + 1;
+}
+
+double VxOf(int id, int t)
+{
+  return 0.125 * id - t;
+}
+
+/// The ids in a scrambled (non-sorted) order, as LAMMPS writes them in parallel.
+std::vector<int> Scrambled()
+{
+  std::vector<int> ids;
+  for (int k = 0; k < NAtoms; ++k)
+  {
+    ids.push_back(1 + (k * 23) % NAtoms);
+  }
+  return ids;
+}
+
+std::string Fmt(double v)
+{
+  char b[64];
+  std::snprintf(b, sizeof(b), "%.6f", v);
+  return b;
+}
+
+/// A LAMMPS block. `value(column, id)` gives the text of each column.
+std::string Block(long long step, const std::string& boxHeader, const std::string& boxLines,
+  const std::vector<std::string>& columns, const std::function<std::string(const std::string&, int)>& value)
+{
+  std::ostringstream s;
+  s << "ITEM: TIMESTEP\n" << step << "\nITEM: NUMBER OF ATOMS\n" << NAtoms << "\n";
+  s << boxHeader << "\n" << boxLines << "ITEM: ATOMS";
+  for (const auto& c : columns)
+  {
+    s << " " << c;
+  }
+  s << "\n";
+  for (int id : Scrambled())
+  {
+    for (size_t c = 0; c < columns.size(); ++c)
+    {
+      s << (c ? " " : "") << value(columns[c], id);
+    }
+    s << "\n";
+  }
+  return s.str();
+}
+
+const char* OrthoHeader = "ITEM: BOX BOUNDS pp pp pp";
+const char* OrthoLines = "-5.0 5.0\n0.0 20.0\n1.0 3.0\n";
+
+/// Reads with the piece request matching the ranks; returns the output (a shallow copy).
+template <typename Reader>
+vtkSmartPointer<vtkPolyData> ReadParallel(Reader* reader, vtkMultiProcessController* c,
+  double time = -1)
+{
+  if (time >= 0)
+  {
+    reader->UpdateTimeStep(time, c->GetLocalProcessId(), c->GetNumberOfProcesses());
+  }
+  else
+  {
+    reader->UpdatePiece(c->GetLocalProcessId(), c->GetNumberOfProcesses(), 0);
+  }
+  auto out = vtkSmartPointer<vtkPolyData>::New();
+  out->ShallowCopy(reader->GetOutput());
+  return out;
+}
+
+/// Checks atoms 1..NAtoms over all ranks: each once, in its box, position = expected(id).
+void CheckRead(vtkMultiProcessController* c, vtkPolyData* out, const double domain[6],
+  const std::function<void(int, double[3])>& expected, const char* where)
+{
+  const int P = c->GetNumberOfProcesses();
+  paraviz::Decomposition d = CheckMetadata(out, paraviz::FactorGrid(P), domain,
+    c->GetLocalProcessId(), where);
+  CheckOwnership(out, d, domain, c->GetLocalProcessId(), where);
+  vtkDataArray* ids = out->GetPointData()->GetArray("id");
+  PVT_CHECK(ids, where << ": no id array");
+  if (!ids)
+  {
+    return;
+  }
+  int bad = 0;
+  for (vtkIdType i = 0; i < out->GetNumberOfPoints(); ++i)
+  {
+    const int id = static_cast<int>(ids->GetComponent(i, 0));
+    double p[3], q[3];
+    out->GetPoint(i, p);
+    expected(id, q);
+    if ((std::fabs(p[0] - q[0]) > 1e-6 || std::fabs(p[1] - q[1]) > 1e-6 ||
+          std::fabs(p[2] - q[2]) > 1e-6) &&
+      bad++ < 3)
+    {
+      PVT_CHECK(false, where << ": atom " << id << " at (" << p[0] << ", " << p[1] << ", " << p[2]
+                             << ") expected (" << q[0] << ", " << q[1] << ", " << q[2] << ")");
+    }
+  }
+  std::vector<long long> all = AllGatherIds(c, out, "id");
+  std::sort(all.begin(), all.end());
+  bool exact = static_cast<int>(all.size()) == NAtoms;
+  for (size_t i = 0; exact && i < all.size(); ++i)
+  {
+    exact = all[i] == static_cast<long long>(i + 1);
+  }
+  PVT_CHECK(exact, where << ": " << all.size() << " atoms over all ranks; expected ids 1.."
+                         << NAtoms << " once each");
+}
+
+/// Reads a malformed file: must fail with `expect` (and the file name) in the error, empty
+/// output, on every rank.
+template <typename Reader>
+void CheckMalformed(vtkMultiProcessController* c, const std::string& name,
+  const std::string& text, const std::string& expect)
+{
+  WriteFile(c, name, text);
+  vtkNew<Reader> reader;
+  vtkNew<MessageObserver> messages;
+  Observe(reader, messages);
+  reader->SetFileName(name.c_str());
+  reader->UpdatePiece(c->GetLocalProcessId(), c->GetNumberOfProcesses(), 0);
+  vtkPolyData* out = reader->GetOutput();
+  PVT_CHECK(out->GetNumberOfPoints() == 0, name << ": output not empty after an error");
+  PVT_CHECK(!messages->Errors.empty(), name << ": no error reported");
+  // The rank whose share holds the bad line names it; the others say another rank failed.
+  const bool named = messages->Errors.find(expect) != std::string::npos &&
+    messages->Errors.find(name) != std::string::npos;
+  const bool other = messages->Errors.find("another rank failed") != std::string::npos;
+  PVT_CHECK(named || other,
+    name << ": expected an error containing '" << expect << "' and the file name, got '"
+         << messages->Errors << "'");
+  const long long namedAnywhere = SumAll(c, named ? 1 : 0);
+  PVT_CHECK(namedAnywhere >= 1, name << ": no rank named the problem '" << expect << "'");
+}
+
+/// The value of field-data array `name` component `i` (NaN if absent).
+double Field(vtkPolyData* pd, const char* name, int i)
+{
+  vtkDataArray* a = pd->GetFieldData()->GetArray(name);
+  if (!a || i >= a->GetNumberOfValues())
+  {
+    return std::nan("");
+  }
+  const int nc = a->GetNumberOfComponents();
+  return a->GetComponent(i / nc, i % nc);
+}
+} // namespace
+
+int main(int argc, char* argv[])
+{
+  vtkNew<vtkMPIController> controller;
+  controller->Initialize(&argc, &argv);
+  vtkMultiProcessController::SetGlobalController(controller);
+  vtkMultiProcessController* c = controller;
+  const int P = c->GetNumberOfProcesses();
+  const int rank = c->GetLocalProcessId();
+  Rank() = rank;
+  const std::string prefix = "paraviz_readers_np" + std::to_string(P) + "_";
+  const double cell[6] = { -5, 5, 0, 20, 1, 3 };
+
+  // 1. dump custom, several timesteps, columns in an unusual order, extra items.
+  {
+    const std::string name = prefix + "custom.lammpstrj";
+    const std::vector<std::string> cols = { "vx", "z", "id", "x", "type", "y", "q" };
+    std::string text = "ITEM: UNITS\nmetal\n";
+    for (int t = 0; t < 3; ++t)
+    {
+      text += Block(100 * t, OrthoHeader, OrthoLines, cols, [t](const std::string& col, int id) {
+        double p[3];
+        Pos(id, t, p);
+        if (col == "x" || col == "y" || col == "z")
+        {
+          return Fmt(p[col[0] - 'x']);
+        }
+        if (col == "id")
+        {
+          return std::to_string(id);
+        }
+        if (col == "type")
+        {
+          return std::to_string(TypeOf(id));
+        }
+        if (col == "vx")
+        {
+          return Fmt(VxOf(id, t));
+        }
+        return Fmt(-0.5 * TypeOf(id)); // q
+      });
+      if (t == 0)
+      {
+        text += "ITEM: TIME\n0.0\n";
+      }
+    }
+    WriteFile(c, name, text);
+    vtkNew<vtkParaVizLAMMPSReader> reader;
+    vtkNew<MessageObserver> messages;
+    Observe(reader, messages);
+    reader->SetFileName(name.c_str());
+    reader->UpdateInformation();
+    PVT_CHECK(reader->GetNumberOfTimeSteps() == 3, "custom: " << reader->GetNumberOfTimeSteps()
+                                                              << " time steps, expected 3");
+    vtkInformation* info = reader->GetOutputInformation(0);
+    const int nt = info->Length(vtkStreamingDemandDrivenPipeline::TIME_STEPS());
+    PVT_CHECK(nt == 3, "custom: TIME_STEPS has " << nt << " values");
+    if (nt == 3)
+    {
+      const double* ts = info->Get(vtkStreamingDemandDrivenPipeline::TIME_STEPS());
+      PVT_CHECK(ts[0] == 0 && ts[1] == 100 && ts[2] == 200,
+        "custom: time values " << ts[0] << " " << ts[1] << " " << ts[2]);
+    }
+    PVT_CHECK(info->Get(vtkAlgorithm::CAN_HANDLE_PIECE_REQUEST()) == 1,
+      "custom: CAN_HANDLE_PIECE_REQUEST not set");
+    for (int t = 0; t < 3; ++t)
+    {
+      std::string where = "custom t=" + std::to_string(t);
+      vtkSmartPointer<vtkPolyData> out = ReadParallel(reader.Get(), c, 100.0 * t + (t == 1 ? 50 : 0));
+      CheckRead(c, out, cell, [t](int id, double q[3]) { Pos(id, t, q); }, where.c_str());
+      auto* type = vtkIntArray::SafeDownCast(out->GetPointData()->GetArray("type"));
+      auto* ids = vtkIdTypeArray::SafeDownCast(out->GetPointData()->GetArray("id"));
+      auto* vx = vtkDoubleArray::SafeDownCast(out->GetPointData()->GetArray("vx"));
+      auto* q = vtkDoubleArray::SafeDownCast(out->GetPointData()->GetArray("q"));
+      PVT_CHECK(type && ids && vx && q, where << ": arrays id (vtkIdType), type (int), vx, q "
+                                               "(double) expected");
+      PVT_CHECK(!out->GetPointData()->GetArray("x"), where << ": x became an array");
+      for (vtkIdType i = 0; type && ids && vx && q && i < out->GetNumberOfPoints(); ++i)
+      {
+        const int id = static_cast<int>(ids->GetValue(i));
+        PVT_CHECK(type->GetValue(i) == TypeOf(id) && vx->GetValue(i) == VxOf(id, t) &&
+            q->GetValue(i) == -0.5 * TypeOf(id),
+          where << ": arrays of atom " << id << " wrong");
+      }
+      PVT_CHECK(Field(out, "LAMMPSTimestep", 0) == 100.0 * t,
+        where << ": LAMMPSTimestep " << Field(out, "LAMMPSTimestep", 0));
+    }
+    PVT_CHECK(messages->Errors.empty(), "custom: unexpected errors " << messages->Errors);
+  }
+
+  // 2. Scaled coordinates (xs ys zs) in an orthogonal box.
+  {
+    const std::string name = prefix + "scaled.dump";
+    const std::vector<std::string> cols = { "type", "id", "xs", "ys", "zs" };
+    WriteFile(c, name, Block(7, OrthoHeader, OrthoLines, cols, [](const std::string& col, int id) {
+      double p[3];
+      Pos(id, 0, p);
+      if (col == "xs")
+      {
+        return Fmt((p[0] + 5) / 10);
+      }
+      if (col == "ys")
+      {
+        return Fmt(p[1] / 20);
+      }
+      if (col == "zs")
+      {
+        return Fmt((p[2] - 1) / 2);
+      }
+      return std::to_string(col == "id" ? id : TypeOf(id));
+    }));
+    vtkNew<vtkParaVizLAMMPSReader> reader;
+    reader->SetFileName(name.c_str());
+    vtkSmartPointer<vtkPolyData> out = ReadParallel(reader.Get(), c);
+    CheckRead(c, out, cell, [](int id, double q[3]) { Pos(id, 0, q); }, "scaled");
+  }
+
+  // 3. Unwrapped coordinates (xu yu zu), some atoms outside the box (nearest box), image flags.
+  {
+    const std::string name = prefix + "unwrapped.lammps";
+    const std::vector<std::string> cols = { "xu", "yu", "zu", "id", "type", "ix" };
+    auto unwrapped = [](int id, double q[3]) {
+      Pos(id, 0, q);
+      q[0] += 10.0 * ((id % 5) - 2); // image flag (id % 5) - 2
+    };
+    WriteFile(c, name, Block(0, OrthoHeader, OrthoLines, cols, [&](const std::string& col, int id) {
+      double p[3];
+      unwrapped(id, p);
+      if (col == "xu" || col == "yu" || col == "zu")
+      {
+        return Fmt(p[col[0] - 'x']);
+      }
+      if (col == "ix")
+      {
+        return std::to_string((id % 5) - 2);
+      }
+      return std::to_string(col == "id" ? id : TypeOf(id));
+    }));
+    vtkNew<vtkParaVizLAMMPSReader> reader;
+    reader->SetFileName(name.c_str());
+    vtkSmartPointer<vtkPolyData> out = ReadParallel(reader.Get(), c);
+    CheckRead(c, out, cell, unwrapped, "unwrapped");
+    auto* ix = vtkIntArray::SafeDownCast(out->GetPointData()->GetArray("ix"));
+    PVT_CHECK(ix, "unwrapped: ix is not an int array");
+  }
+
+  // 4. Triclinic box with scaled coordinates: x = xlo + xs lx + ys xy + zs xz, ...
+  {
+    const std::string name = prefix + "triclinic.lammpstrj";
+    const double xy = 2.0, xz = -1.0, yz = 0.5;
+    // Bounding box header: xlo_bound = xlo + min(0,xy,xz,xy+xz), xhi_bound = xhi + max(...).
+    std::ostringstream lines;
+    lines << Fmt(-5 + std::min({ 0.0, xy, xz, xy + xz })) << " "
+          << Fmt(5 + std::max({ 0.0, xy, xz, xy + xz })) << " " << Fmt(xy) << "\n"
+          << Fmt(0 + std::min(0.0, yz)) << " " << Fmt(20 + std::max(0.0, yz)) << " " << Fmt(xz)
+          << "\n"
+          << "1.0 3.0 " << Fmt(yz) << "\n";
+    auto scaled = [](int id, double s[3]) {
+      double p[3];
+      Pos(id, 0, p);
+      s[0] = (p[0] + 5) / 10;
+      s[1] = p[1] / 20;
+      s[2] = (p[2] - 1) / 2;
+    };
+    auto expected = [&](int id, double q[3]) {
+      double s[3];
+      scaled(id, s);
+      double r[3];
+      for (int a = 0; a < 3; ++a)
+      {
+        r[a] = std::stod(Fmt(s[a]));
+      }
+      q[0] = -5 + r[0] * 10 + r[1] * xy + r[2] * xz;
+      q[1] = 0 + r[1] * 20 + r[2] * yz;
+      q[2] = 1 + r[2] * 2;
+    };
+    WriteFile(c, name,
+      Block(3, "ITEM: BOX BOUNDS xy xz yz pp pp ff", lines.str(), { "id", "type", "xs", "ys", "zs" },
+        [&](const std::string& col, int id) {
+          double s[3];
+          scaled(id, s);
+          if (col[0] == 'x' || col[0] == 'y' || col[0] == 'z')
+          {
+            return Fmt(s[col[0] - 'x']);
+          }
+          return std::to_string(col == "id" ? id : TypeOf(id));
+        }));
+    vtkNew<vtkParaVizLAMMPSReader> reader;
+    vtkNew<MessageObserver> messages;
+    Observe(reader, messages);
+    reader->SetFileName(name.c_str());
+    vtkSmartPointer<vtkPolyData> out = ReadParallel(reader.Get(), c);
+    const double bbox[6] = { -5 + std::min({ 0.0, xy, xz, xy + xz }),
+      5 + std::max({ 0.0, xy, xz, xy + xz }), std::min(0.0, yz), 20 + std::max(0.0, yz), 1, 3 };
+    CheckRead(c, out, bbox, expected, "triclinic");
+    PVT_CHECK(Field(out, "LAMMPSTilt", 0) == xy && Field(out, "LAMMPSTilt", 1) == xz &&
+        Field(out, "LAMMPSTilt", 2) == yz,
+      "triclinic: LAMMPSTilt wrong");
+    PVT_CHECK(Field(out, "LAMMPSBox", 0) == -5 && Field(out, "LAMMPSBox", 1) == 5 &&
+        Field(out, "LAMMPSBox", 3) == 20,
+      "triclinic: LAMMPSBox wrong: " << Field(out, "LAMMPSBox", 0) << " "
+                                     << Field(out, "LAMMPSBox", 1));
+    if (rank == 0)
+    {
+      PVT_CHECK(messages->Warnings.find("triclinic") != std::string::npos,
+        "triclinic: no warning about the tilt: '" << messages->Warnings << "'");
+    }
+    auto* boundary =
+      vtkStringArray::SafeDownCast(out->GetFieldData()->GetAbstractArray("LAMMPSBoundary"));
+    PVT_CHECK(boundary && boundary->GetValue(0) == "pp pp ff", "triclinic: LAMMPSBoundary");
+  }
+
+  // 5. element column; serial piece-by-piece reading (no communication) on one rank.
+  {
+    const std::string name = prefix + "element.dump";
+    WriteFile(c, name, Block(0, OrthoHeader, OrthoLines, { "id", "element", "x", "y", "z" },
+      [](const std::string& col, int id) {
+        double p[3];
+        Pos(id, 0, p);
+        if (col == "element")
+        {
+          return std::string(id % 2 ? "Al" : "O");
+        }
+        return col == "id" ? std::to_string(id) : Fmt(p[col[0] - 'x']);
+      }));
+    vtkNew<vtkParaVizLAMMPSReader> reader;
+    reader->SetFileName(name.c_str());
+    vtkSmartPointer<vtkPolyData> out = ReadParallel(reader.Get(), c);
+    CheckRead(c, out, cell, [](int id, double q[3]) { Pos(id, 0, q); }, "element");
+    auto* el = vtkIntArray::SafeDownCast(out->GetPointData()->GetArray("element"));
+    auto* ids = out->GetPointData()->GetArray("id");
+    PVT_CHECK(el, "element: no int array 'element'");
+    for (vtkIdType i = 0; el && ids && i < out->GetNumberOfPoints(); ++i)
+    {
+      const int id = static_cast<int>(ids->GetComponent(i, 0));
+      PVT_CHECK(el->GetValue(i) == (id % 2 ? 13 : 8), "element: atomic number of atom " << id);
+    }
+    if (P == 1)
+    {
+      // Four pieces, no communication: each piece keeps its box; together all atoms once.
+      std::map<int, int> seen;
+      const std::array<int, 3> dims = paraviz::FactorGrid(4);
+      for (int piece = 0; piece < 4; ++piece)
+      {
+        reader->UpdatePiece(piece, 4, 0);
+        vtkPolyData* o = reader->GetOutput();
+        paraviz::Decomposition d = CheckMetadata(o, dims, cell, piece, "4 pieces");
+        CheckOwnership(o, d, cell, piece, "4 pieces");
+        for (vtkIdType i = 0; i < o->GetNumberOfPoints(); ++i)
+        {
+          ++seen[static_cast<int>(o->GetPointData()->GetArray("id")->GetComponent(i, 0))];
+        }
+      }
+      bool once = static_cast<int>(seen.size()) == NAtoms;
+      for (const auto& kv : seen)
+      {
+        once = once && kv.second == 1;
+      }
+      PVT_CHECK(once, "4 pieces: the pieces do not hold every atom exactly once");
+    }
+  }
+
+  // 6. Plain XYZ, two frames, an extra column.
+  {
+    const std::string name = prefix + "plain.xyz";
+    std::ostringstream s;
+    for (int t = 0; t < 2; ++t)
+    {
+      s << NAtoms << "\nframe " << t << " written by the test\n";
+      for (int k = 0; k < NAtoms; ++k)
+      {
+        const int id = 1 + k;
+        double p[3];
+        Pos(id, t, p);
+        s << (id % 3 == 0 ? "O" : id % 3 == 1 ? "Al" : "Xx") << " " << Fmt(p[0]) << " "
+          << Fmt(p[1]) << "\t" << Fmt(p[2]) << " " << id << "\n";
+      }
+    }
+    s << "\n";
+    WriteFile(c, name, s.str());
+    vtkNew<vtkParaVizXYZReader> reader;
+    vtkNew<MessageObserver> messages;
+    Observe(reader, messages);
+    reader->SetFileName(name.c_str());
+    reader->UpdateInformation();
+    PVT_CHECK(reader->GetNumberOfTimeSteps() == 2, "plain xyz: " << reader->GetNumberOfTimeSteps()
+                                                                 << " frames");
+    for (int t = 0; t < 2; ++t)
+    {
+      vtkSmartPointer<vtkPolyData> out = ReadParallel(reader.Get(), c, t);
+      // The extra column is "column5"; use it as the id for checking.
+      vtkDataArray* col5 = out->GetPointData()->GetArray("column5");
+      PVT_CHECK(col5, "plain xyz: no column5");
+      if (!col5)
+      {
+        break;
+      }
+      vtkNew<vtkIdTypeArray> ids;
+      ids->SetName("id");
+      ids->SetNumberOfValues(out->GetNumberOfPoints());
+      for (vtkIdType i = 0; i < out->GetNumberOfPoints(); ++i)
+      {
+        ids->SetValue(i, static_cast<vtkIdType>(col5->GetComponent(i, 0)));
+      }
+      out->GetPointData()->AddArray(ids);
+      // No lattice: the domain is the global bounds of the atoms of this frame.
+      double b[6] = { 1e300, -1e300, 1e300, -1e300, 1e300, -1e300 };
+      for (int id = 1; id <= NAtoms; ++id)
+      {
+        double p[3];
+        Pos(id, t, p);
+        for (int a = 0; a < 3; ++a)
+        {
+          b[2 * a] = std::min(b[2 * a], p[a]);
+          b[2 * a + 1] = std::max(b[2 * a + 1], p[a]);
+        }
+      }
+      const std::string where = "plain xyz t=" + std::to_string(t);
+      CheckRead(c, out, b, [t](int id, double q[3]) { Pos(id, t, q); }, where.c_str());
+      auto* type = vtkIntArray::SafeDownCast(out->GetPointData()->GetArray("type"));
+      auto* z = vtkIntArray::SafeDownCast(out->GetPointData()->GetArray("atomic_number"));
+      auto* species =
+        vtkStringArray::SafeDownCast(out->GetFieldData()->GetAbstractArray("ParaVizSpecies"));
+      PVT_CHECK(type && z && species && species->GetNumberOfValues() == 3,
+        where << ": type / atomic_number / ParaVizSpecies missing");
+      for (vtkIdType i = 0; type && z && species && i < out->GetNumberOfPoints(); ++i)
+      {
+        const int id = static_cast<int>(ids->GetValue(i));
+        // First appearance order: id 1 Al, id 2 Xx, id 3 O.
+        const int expectedType = id % 3 == 1 ? 1 : id % 3 == 2 ? 2 : 3;
+        const int expectedZ = id % 3 == 1 ? 13 : id % 3 == 2 ? 0 : 8;
+        PVT_CHECK(type->GetValue(i) == expectedType && z->GetValue(i) == expectedZ &&
+            species->GetValue(type->GetValue(i) - 1) == (id % 3 == 1 ? "Al" : id % 3 == 2 ? "Xx" : "O"),
+          where << ": species of atom " << id);
+      }
+    }
+    PVT_CHECK(messages->Errors.empty(), "plain xyz: unexpected errors " << messages->Errors);
+  }
+
+  // 7. Extended XYZ: Lattice, Properties with vector, integer and logical columns, Time.
+  {
+    const std::string name = prefix + "ext.extxyz";
+    std::ostringstream s;
+    for (int t = 0; t < 2; ++t)
+    {
+      s << NAtoms << "\nLattice=\"10.0 0.0 0.0 0.0 20.0 0.0 0.0 0.0 2.0\" "
+        << "Properties=species:S:1:pos:R:3:vel:R:3:id:I:1:fixed:L:1:label:S:1 Time="
+        << (0.5 + t) << " pbc=\"T T T\"\n";
+      for (int k = 0; k < NAtoms; ++k)
+      {
+        const int id = NAtoms - k;
+        double p[3];
+        Pos(id, t, p);
+        s << (id % 2 ? "Al" : "O") << " " << Fmt(p[0] + 5) << " " << Fmt(p[1]) << " "
+          << Fmt(p[2] - 1) << " " << Fmt(id) << " " << Fmt(-id) << " " << Fmt(t) << " " << id
+          << " " << (id % 4 == 0 ? "T" : "F") << " lbl" << id << "\n";
+      }
+    }
+    WriteFile(c, name, s.str());
+    vtkNew<vtkParaVizXYZReader> reader;
+    vtkNew<MessageObserver> messages;
+    Observe(reader, messages);
+    reader->SetFileName(name.c_str());
+    reader->UpdateInformation();
+    vtkInformation* info = reader->GetOutputInformation(0);
+    const double* ts = info->Get(vtkStreamingDemandDrivenPipeline::TIME_STEPS());
+    PVT_CHECK(info->Length(vtkStreamingDemandDrivenPipeline::TIME_STEPS()) == 2 && ts[0] == 0.5 &&
+        ts[1] == 1.5,
+      "extxyz: time values from Time= expected 0.5 1.5");
+    const double lattice[6] = { 0, 10, 0, 20, 0, 2 };
+    for (int t = 0; t < 2; ++t)
+    {
+      const std::string where = "extxyz t=" + std::to_string(t);
+      vtkSmartPointer<vtkPolyData> out = ReadParallel(reader.Get(), c, 0.5 + t);
+      CheckRead(c, out, lattice,
+        [t](int id, double q[3]) {
+          Pos(id, t, q);
+          q[0] += 5;
+          q[2] -= 1;
+        },
+        where.c_str());
+      auto* vel = vtkDoubleArray::SafeDownCast(out->GetPointData()->GetArray("vel"));
+      auto* fixed = vtkIntArray::SafeDownCast(out->GetPointData()->GetArray("fixed"));
+      auto* ids = vtkIdTypeArray::SafeDownCast(out->GetPointData()->GetArray("id"));
+      PVT_CHECK(vel && vel->GetNumberOfComponents() == 3 && fixed && ids,
+        where << ": vel (3 doubles), fixed (int), id (vtkIdType) expected");
+      PVT_CHECK(!out->GetPointData()->GetAbstractArray("label"), where << ": label not skipped");
+      for (vtkIdType i = 0; vel && fixed && ids && i < out->GetNumberOfPoints(); ++i)
+      {
+        const int id = static_cast<int>(ids->GetValue(i));
+        PVT_CHECK(vel->GetComponent(i, 0) == id && vel->GetComponent(i, 1) == -id &&
+            vel->GetComponent(i, 2) == t && fixed->GetValue(i) == (id % 4 == 0 ? 1 : 0),
+          where << ": arrays of atom " << id);
+      }
+      PVT_CHECK(Field(out, "Lattice", 4) == 20, where << ": Lattice field data");
+    }
+    if (rank == 0)
+    {
+      PVT_CHECK(messages->Warnings.find("label") != std::string::npos,
+        "extxyz: no warning about the skipped string property");
+    }
+  }
+
+  // 8. Malformed files: clear errors, empty output, no hang.
+  {
+    const std::string good = Block(0, OrthoHeader, OrthoLines, { "id", "type", "x", "y", "z" },
+      [](const std::string& col, int id) {
+        double p[3];
+        Pos(id, 0, p);
+        if (col == "id" || col == "type")
+        {
+          return std::to_string(col == "id" ? id : TypeOf(id));
+        }
+        return Fmt(p[col[0] - 'x']);
+      });
+    auto replaceLine = [](const std::string& text, int line, const std::string& with) {
+      std::istringstream in(text);
+      std::ostringstream out;
+      std::string l;
+      for (int n = 1; std::getline(in, l); ++n)
+      {
+        if (n != line)
+        {
+          out << l << "\n";
+        }
+        else if (!with.empty())
+        {
+          out << with << "\n";
+        }
+      }
+      return out.str();
+    };
+    // Line 10 is the first atom line; line 40 one in the middle.
+    CheckMalformed<vtkParaVizLAMMPSReader>(c, prefix + "bad_short.dump",
+      replaceLine(good, 40, "12 1 0.5 0.5"), ":40: expected 5 values (id type x y z), found 4");
+    CheckMalformed<vtkParaVizLAMMPSReader>(c, prefix + "bad_number.dump",
+      replaceLine(good, 40, "12 1 0.5 abc 1.5"), ":40: column 'y' (4th): expected a number");
+    CheckMalformed<vtkParaVizLAMMPSReader>(c, prefix + "bad_int.dump",
+      replaceLine(good, 10, "12 1.5 0.5 0.5 1.5"), ":10: column 'type' (2nd): expected an integer");
+    CheckMalformed<vtkParaVizLAMMPSReader>(c, prefix + "bad_count.dump",
+      replaceLine(good, 4, "60") + good, ":67: expected atom line 58 of 60");
+    CheckMalformed<vtkParaVizLAMMPSReader>(c, prefix + "bad_truncated.dump",
+      good.substr(0, good.size() / 2) , "unexpected end of file after");
+    CheckMalformed<vtkParaVizLAMMPSReader>(c, prefix + "bad_box.dump",
+      replaceLine(good, 7, "0.0"), ":7: expected 2 numbers (lo hi) for the y box bounds");
+    CheckMalformed<vtkParaVizLAMMPSReader>(c, prefix + "bad_columns.dump",
+      replaceLine(good, 9, "ITEM: ATOMS id type x y q"), ":9: expected position columns");
+    CheckMalformed<vtkParaVizLAMMPSReader>(c, prefix + "bad_header.dump",
+      replaceLine(good, 2, "zero"), ":2: expected the timestep number");
+    CheckMalformed<vtkParaVizLAMMPSReader>(c, prefix + "bad_empty.dump", "",
+      "no 'ITEM: TIMESTEP' block found");
+    CheckMalformed<vtkParaVizLAMMPSReader>(c, prefix + "bad_garbage.dump",
+      "hello world\n1 2 3\n", ":1: expected an 'ITEM:' line");
+    {
+      vtkNew<vtkParaVizLAMMPSReader> reader;
+      vtkNew<MessageObserver> messages;
+      Observe(reader, messages);
+      reader->SetFileName((prefix + "no_such_file.dump").c_str());
+      reader->UpdatePiece(rank, P, 0);
+      PVT_CHECK(messages->Errors.find("no_such_file.dump") != std::string::npos &&
+          reader->GetOutput()->GetNumberOfPoints() == 0,
+        "missing file: expected an error naming it, got '" << messages->Errors << "'");
+    }
+    std::ostringstream x;
+    x << "4\ncomment\nAl 0 0 0\nO 1 1 1\nO 1 2\nAl 2 2 2\n";
+    CheckMalformed<vtkParaVizXYZReader>(c, prefix + "bad_cols.xyz", x.str(),
+      ":5: expected 4 columns (as on the frame's first atom line), found 3");
+    CheckMalformed<vtkParaVizXYZReader>(c, prefix + "bad_count.xyz", "four\ncomment\nAl 0 0 0\n",
+      ":1: expected the number of atoms");
+    CheckMalformed<vtkParaVizXYZReader>(c, prefix + "bad_short.xyz", "3\ncomment\nAl 0 0 0\n",
+      ":4: unexpected end of file after 1 of 3 atom lines");
+    CheckMalformed<vtkParaVizXYZReader>(c, prefix + "bad_value.xyz",
+      "2\nc\nAl 0 0 0\nO 1 x 1\n", ":4: column 3 ('pos[1]'): expected a number, found 'x'");
+    CheckMalformed<vtkParaVizXYZReader>(c, prefix + "bad_props.xyz",
+      "1\nProperties=species:S:1:velo:R:3\nAl 0 0 0\n", ":2: Properties='species:S:1:velo:R:3' has "
+                                                        "no pos:R:3");
+    CheckMalformed<vtkParaVizXYZReader>(c, prefix + "bad_lattice.xyz",
+      "1\nLattice=\"1 0 0 0 1 0\" Properties=species:S:1:pos:R:3\nAl 0 0 0\n",
+      ":2: expected Lattice=\"9 numbers\"");
+  }
+
+  const long long failures = SumAll(c, Failures());
+  if (rank == 0)
+  {
+    std::cout << "TestParaVizReaders on " << P << " rank(s): " << (failures ? "FAILED" : "passed")
+              << " (" << failures << " failure(s))" << std::endl;
+  }
+  controller->Finalize();
+  return failures ? 1 : 0;
+}

@@ -1,0 +1,196 @@
+"""Shared helpers of the ParaViz plugin tests (pvbatch / pvpython / paraview --script).
+
+Test data: a Px x Py x Pz grid of boxes over [0,1]^3 (the core's FactorGrid(N)); box b holds
+ATOMS_PER_BOX atoms drawn with seed 1000+b, kept RADIUS away from the box faces so that every
+sphere lies inside its box: the visibility order of the boxes is then exact, and a ParaViz image
+must equal a serial render up to rasterization noise. Each rank generates only its own box
+(a Programmable Source reading UPDATE_PIECE_NUMBER), so nothing is distributed by ParaView.
+"""
+import os
+import sys
+
+ATOMS_PER_BOX = 80
+RADIUS = 0.03
+
+# Sent to the Programmable Source (runs on every rank). MODE is substituted.
+SOURCE_SCRIPT = r'''
+import numpy as np
+from vtkmodules.vtkCommonCore import vtkPoints, vtkIntArray, vtkFloatArray
+from vtkmodules.vtkCommonDataModel import vtkCellArray
+from vtkmodules.vtkCommonExecutionModel import vtkStreamingDemandDrivenPipeline as sddp
+MODE = "%(mode)s"
+ATOMS = %(atoms)d
+R = %(radius)r
+NBOXES = %(nboxes)d
+info = self.GetOutputInformation(0)
+piece = info.Get(sddp.UPDATE_PIECE_NUMBER()) if info.Has(sddp.UPDATE_PIECE_NUMBER()) else 0
+npieces = info.Get(sddp.UPDATE_NUMBER_OF_PIECES()) if info.Has(sddp.UPDATE_NUMBER_OF_PIECES()) else 1
+def factor(p):
+    f, n, d = [], p, 2
+    while d * d <= n:
+        while n %% d == 0:
+            f.append(d); n //= d
+        d += 1
+    if n > 1:
+        f.append(n)
+    dims = [1, 1, 1]
+    for q in sorted(f, reverse=True):
+        a = dims.index(min(dims))
+        dims[a] *= q
+    return dims
+dims = factor(NBOXES)
+def box_atoms(b):
+    i, j, k = b %% dims[0], (b // dims[0]) %% dims[1], b // (dims[0] * dims[1])
+    lo = np.array([i / dims[0], j / dims[1], k / dims[2]]) + R
+    hi = np.array([(i + 1) / dims[0], (j + 1) / dims[1], (k + 1) / dims[2]]) - R
+    rng = np.random.default_rng(1000 + b)
+    return lo + (hi - lo) * rng.random((ATOMS, 3))
+allpts = [box_atoms(b) for b in range(NBOXES)]
+if MODE == "partitioned":
+    mine = [(piece, allpts[piece])] if piece < NBOXES else []
+elif MODE == "all_on_root":
+    mine = list(enumerate(allpts)) if piece == 0 else []
+elif MODE == "scattered":
+    mine = [(b, p[(np.arange(len(p)) %% npieces) == piece]) for b, p in enumerate(allpts)]
+else:
+    raise RuntimeError("bad MODE " + MODE)
+pts = vtkPoints()
+ids = vtkIntArray(); ids.SetName("box")
+owner = vtkIntArray(); owner.SetName("rank")
+for b, p in mine:
+    for x in p:
+        pts.InsertNextPoint(float(x[0]), float(x[1]), float(x[2]))
+        ids.InsertNextValue(b)
+        owner.InsertNextValue(piece)
+verts = vtkCellArray()
+for n in range(pts.GetNumberOfPoints()):
+    verts.InsertNextCell(1)
+    verts.InsertCellPoint(n)
+out = self.GetOutput()
+out.SetPoints(pts)
+out.SetVerts(verts)
+out.GetPointData().AddArray(ids)
+out.GetPointData().AddArray(owner)
+'''
+
+
+def setup_paths():
+    """Makes `import paraviz` work from the build tree (PARAVIZ_PLUGIN_DIR)."""
+    d = os.environ.get("PARAVIZ_PLUGIN_DIR")
+    if d and d not in sys.path:
+        sys.path.insert(0, d)
+
+
+def make_source(mode, nboxes):
+    from paraview import simple
+    src = simple.ProgrammableSource(OutputDataSetType="vtkPolyData")
+    src.Script = SOURCE_SCRIPT % {"mode": mode, "atoms": ATOMS_PER_BOX, "radius": RADIUS,
+                                  "nboxes": nboxes}
+    return src
+
+
+def show_spheres(src, view, representation="Point Gaussian", nboxes=8):
+    from paraview import simple
+    rep = simple.Show(src, view)
+    rep.SetRepresentationType(representation)
+    if representation == "Point Gaussian":
+        rep.ShaderPreset = "Sphere"
+        rep.GaussianRadius = RADIUS
+    else:  # 3D Glyphs of spheres
+        rep.GlyphType = "Sphere"
+        rep.GlyphType.Radius = RADIUS
+        rep.GlyphType.ThetaResolution = 12
+        rep.GlyphType.PhiResolution = 12
+        rep.ScaleFactor = 1.0
+        rep.SetScaleArray = [None, ""]
+        for name, value in (("ScaleByArray", 0), ("Orient", 0), ("OrientationMode", "No orientation array")):
+            try:
+                setattr(rep, name, value)
+            except (AttributeError, ValueError):
+                pass
+    simple.ColorBy(rep, ("POINTS", "box"))
+    lut = simple.GetColorTransferFunction("box")
+    lut.ApplyPreset("Jet", True)
+    lut.RescaleTransferFunction(0.0, float(max(nboxes - 1, 1)))
+    lut.AutomaticRescaleRangeMode = "Never"
+    rep.SetScalarBarVisibility(view, False)
+    return rep
+
+
+def style_view(view, size=(240, 200)):
+    view.ViewSize = list(size)
+    view.OrientationAxesVisibility = 0
+    try:
+        view.UseColorPaletteForBackground = 0
+    except AttributeError:
+        pass
+    view.Background = [0.15, 0.15, 0.2]
+
+
+# Cameras: (name, position, focal point, view up, parallel projection).
+CAMERAS = [
+    ("outside", (2.2, 1.7, 2.6), (0.5, 0.5, 0.5), (0, 1, 0), 0),
+    ("inside", (0.3, 0.45, 0.4), (0.9, 0.6, 0.7), (0, 0, 1), 0),
+    ("cutplane", (0.5, 0.5, 2.5), (0.5, 0.5, 0.5), (0, 1, 0), 0),
+    ("parallel", (-1.5, 2.0, 1.2), (0.5, 0.5, 0.5), (0, 0, 1), 1),
+]
+
+
+def set_camera(view, cam):
+    _, pos, fp, up, parallel = cam
+    view.CameraPosition = list(pos)
+    view.CameraFocalPoint = list(fp)
+    view.CameraViewUp = list(up)
+    view.CameraViewAngle = 40
+    view.CameraParallelProjection = parallel
+    view.CameraParallelScale = 0.9
+
+
+def capture(view, size=None):
+    """Renders the view and returns its image as a uint8 numpy array (h, w, 3) on the process
+    that drives the view (pvbatch root / the client)."""
+    import tempfile
+    from paraview import simple
+    from vtkmodules.vtkIOImage import vtkPNGReader
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+    simple.Render(view)
+    fd, path = tempfile.mkstemp(suffix=".png", prefix="paraviz_")
+    os.close(fd)
+    try:
+        simple.SaveScreenshot(path, view, ImageResolution=list(size or view.ViewSize),
+                              TransparentBackground=0)
+        r = vtkPNGReader()
+        r.SetFileName(path)
+        r.Update()
+        img = r.GetOutput()
+        w, h, _ = img.GetDimensions()
+        arr = vtk_to_numpy(img.GetPointData().GetScalars())
+        return arr.reshape(h, w, -1)[:, :, :3].copy()
+    finally:
+        os.remove(path)
+
+
+def compare(a, b, tol=24):
+    """Fraction of pixels whose largest channel difference exceeds tol, and the count of pixels
+    that are not background in a (so that empty images cannot pass)."""
+    import numpy as np
+    if a.shape != b.shape:
+        return 1.0, 0
+    d = np.abs(a.astype(int) - b.astype(int)).max(axis=2)
+    bg = np.array([int(0.15 * 255 + 0.5), int(0.15 * 255 + 0.5), int(0.2 * 255 + 0.5)])
+    fg = (np.abs(a.astype(int) - bg).max(axis=2) > 8).sum()
+    return float((d > tol).mean()), int(fg)
+
+
+def save_png(arr, path):
+    from vtkmodules.vtkIOImage import vtkPNGWriter
+    from vtkmodules.vtkCommonDataModel import vtkImageData
+    from vtkmodules.util.numpy_support import numpy_to_vtk
+    h, w, c = arr.shape
+    img = vtkImageData()
+    img.SetDimensions(w, h, 1)
+    img.GetPointData().SetScalars(numpy_to_vtk(arr.reshape(-1, c), deep=1))
+    wr = vtkPNGWriter()
+    wr.SetFileName(path)
+    wr.SetInputData(img)
+    wr.Write()

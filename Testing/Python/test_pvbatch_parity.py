@@ -1,0 +1,125 @@
+"""pvbatch parity test of the ParaViz Render View.
+
+Run:  mpirun -np N pvbatch --disable-xdisplay-test test_pvbatch_parity.py [--out DIR]
+(with PARAVIZ_PLUGIN_DIR set and an X display; see Testing/Python/CMakeLists.txt).
+
+Renders spheres partitioned one box per rank with the ParaViz, ZBuffer and IceT compositors and
+compares each image with a serial render of the same atoms (all of them on rank 0, stock
+ParaView Render View) for several cameras: outside the data, inside it, on a cut plane, parallel
+projection; and once with 3D sphere glyphs. Threshold: at most 0.5% of the pixels may differ by
+more than 24/255 in a channel. The spheres lie inside their boxes, so visibility order is exact
+and the only expected differences are rasterization ties between equally deep fragments.
+Also asserts that remote rendering really happened and, for N > 1, that the ParaViz statistics
+report messages > 0 (compositing ran) with the bounds-inferred partition.
+"""
+import argparse
+import os
+import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import paraviz_testing as T  # noqa: E402
+
+T.setup_paths()
+from paraview import servermanager  # noqa: E402
+from paraview import simple  # noqa: E402
+import paraviz  # noqa: E402
+
+THRESHOLD = 0.005
+
+parser = argparse.ArgumentParser()
+parser.add_argument("--out", default=None, help="directory for the images")
+parser.add_argument("--quick", action="store_true", help="one camera only")
+args = parser.parse_args()
+
+paraviz.LoadParaViz()
+N = servermanager.ActiveConnection.GetNumberOfDataPartitions()
+print("ranks:", N)
+failures = []
+
+ref_src = T.make_source("all_on_root", N)
+part_src = T.make_source("partitioned", N)
+
+# The serial render: all atoms on rank 0, IceT (the other ranks are empty). Not the stock Render
+# View: it asks for a k-d tree redistribution for Point Gaussian, which loses data on this
+# ParaView build (vtkXMLDataParser errors).
+ref_view = paraviz.CreateParaVizRenderView(Compositor="IceT")
+T.style_view(ref_view)
+T.show_spheres(ref_src, ref_view, nboxes=N)
+
+views = {}
+for name in paraviz.COMPOSITORS:
+    v = paraviz.CreateParaVizRenderView(Compositor=name)
+    T.style_view(v)
+    T.show_spheres(part_src, v, nboxes=N)
+    views[name] = v
+
+# First render of each view (paraview.simple resets the camera on a view's first render).
+for v in [ref_view] + list(views.values()):
+    simple.Render(v)
+
+cameras = T.CAMERAS[:1] if args.quick else T.CAMERAS
+for cam in cameras:
+    for v in [ref_view] + list(views.values()):
+        T.set_camera(v, cam)
+    ref = T.capture(ref_view)
+    if args.out:
+        T.save_png(ref, os.path.join(args.out, "np%d_%s_reference.png" % (N, cam[0])))
+    for name, v in views.items():
+        img = T.capture(v)
+        frac, fg = T.compare(img, ref)
+        stats = paraviz.GetFrameStatistics(v)
+        remote = v.GetClientSideObject().GetRemoteRenderingAvailable()
+        print("np=%d camera=%-8s compositor=%-7s differing=%.5f foreground_px=%d remote=%d "
+              "stats=%s" % (N, cam[0], name, frac, fg, remote, paraviz.GetFrameStatisticsString(v)))
+        if args.out:
+            T.save_png(img, os.path.join(args.out, "np%d_%s_%s.png" % (N, cam[0], name)))
+        if not remote:
+            failures.append("%s/%s: remote rendering not available" % (cam[0], name))
+        if fg < 500:
+            failures.append("%s/%s: image nearly empty (%d foreground pixels)" % (cam[0], name, fg))
+        if frac > THRESHOLD:
+            failures.append("%s/%s: %.4f of the pixels differ (threshold %.4f)"
+                            % (cam[0], name, frac, THRESHOLD))
+        if name in ("ParaViz", "ZBuffer"):
+            if stats.get("compositor") != name:
+                failures.append("%s/%s: last frame composited by %s" % (cam[0], name, stats))
+            elif stats.get("ranks") != N:
+                failures.append("%s/%s: stats cover %s ranks" % (cam[0], name, stats.get("ranks")))
+            elif N > 1 and stats.get("messages", 0) <= 0:
+                failures.append("%s/%s: no messages: nothing was composited" % (cam[0], name))
+            elif name == "ParaViz" and not stats.get("partition") == "bounds":
+                failures.append("%s/%s: partition %s" % (cam[0], name, stats.get("partition")))
+            elif name == "ParaViz" and sorted(stats.get("order", [])) != list(range(N)):
+                failures.append("%s/%s: bad rank order %s" % (cam[0], name, stats.get("order")))
+
+# 3D Glyphs (sphere) once, outside camera.
+# 3D Glyphs (sphere) once, outside camera; the reference here is the stock Render View (opaque
+# glyphs need no ordered compositing).
+glyph_ref_view = simple.CreateView("RenderView")
+T.style_view(glyph_ref_view)
+T.show_spheres(ref_src, glyph_ref_view, "3D Glyphs", nboxes=N)
+simple.Render(glyph_ref_view)
+T.set_camera(glyph_ref_view, T.CAMERAS[0])
+ref = T.capture(glyph_ref_view)
+for name in ("ParaViz", "IceT"):
+    glyph_view = paraviz.CreateParaVizRenderView(Compositor=name)
+    T.style_view(glyph_view)
+    T.show_spheres(part_src, glyph_view, "3D Glyphs", nboxes=N)
+    simple.Render(glyph_view)
+    T.set_camera(glyph_view, T.CAMERAS[0])
+    img = T.capture(glyph_view)
+    frac, fg = T.compare(img, ref)
+    stats = paraviz.GetFrameStatistics(glyph_view)
+    print("np=%d glyphs compositor=%s differing=%.5f foreground_px=%d stats=%s"
+          % (N, name, frac, fg, paraviz.GetFrameStatisticsString(glyph_view)))
+    if args.out:
+        T.save_png(img, os.path.join(args.out, "np%d_glyphs_%s.png" % (N, name)))
+    if frac > THRESHOLD or fg < 500:
+        failures.append("glyphs/%s: %.4f differ, %d foreground pixels" % (name, frac, fg))
+    if stats.get("compositor") != name:
+        failures.append("glyphs/%s: composited by %s" % (name, stats.get("compositor")))
+
+if failures:
+    print("FAILED:\n  " + "\n  ".join(failures))
+    sys.exit(1)
+print("OK")

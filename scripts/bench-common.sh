@@ -1,0 +1,33 @@
+#!/usr/bin/env bash
+# Shared settings of the benchmark scripts (scripts/bench-*.sh); sourced, not run.
+# BUILD_DIR: the CMake build holding bin/paraviz-bench (default: build/). OUT_DIR: where CSV and
+# PNG results go (default: docs/bench/).
+set -euo pipefail
+ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+BUILD_DIR="${BUILD_DIR:-$ROOT/build}"
+OUT_DIR="${OUT_DIR:-$ROOT/docs/bench}"
+BENCH="$BUILD_DIR/bin/paraviz-bench"
+# Debian's python3 (python3-matplotlib, python3-numpy); a python3 earlier on PATH may lack them.
+PYTHON="${PYTHON:-/usr/bin/python3}"
+MPIEXEC=(mpirun --oversubscribe)
+if [ "$(id -u)" = 0 ]; then MPIEXEC+=(--allow-run-as-root); fi
+# One llvmpipe thread per rank: a rank's render time is that of one core.
+export LP_NUM_THREADS="${LP_NUM_THREADS:-1}"
+MPIEXEC+=(-x LP_NUM_THREADS)
+
+if [ ! -x "$BENCH" ]; then
+  echo "bench: $BENCH not found; build first (scripts/build.sh, or BUILD_DIR=...)" >&2
+  exit 2
+fi
+mkdir -p "$OUT_DIR"
+
+# run_bench NP ARGS...: one paraviz-bench run; its table goes to stdout and to $OUT_DIR/log.
+run_bench() {
+  local np="$1"; shift
+  echo "+ mpirun -np $np paraviz-bench $*" | tee -a "$OUT_DIR/bench.log" >&2
+  "${MPIEXEC[@]}" -np "$np" "$BENCH" "$@" 2>>"$OUT_DIR/bench.log" | tee -a "$OUT_DIR/bench.log"
+}
+
+machine_note() {
+  echo "# $(date -u +%FT%TZ) $(nproc) cores, $(uname -r), load $(cut -d' ' -f1-3 /proc/loadavg)"
+}

@@ -1,0 +1,28 @@
+#!/usr/bin/env bash
+# Weak scaling (paper, Fig. 3): 64,000 atoms per rank, P = 1, 2, 4, 8, 16, 32 (oversubscribed on
+# this machine), grid from paraviz::FactorGrid (x, y, z doubled cyclically), eye moved back for a
+# fixed horizontal view angle. Ranks render in turn (render times free of oversubscription);
+# compositing runs concurrently. Then the calibrated cost model projects ParaViz and ZBuffer to
+# 1,024 ranks (a projection). Results: $OUT_DIR/weak.csv, weak-frames.csv, weak-model.csv,
+# costs.txt, weak.png.  Usage: scripts/bench-weak.sh [P ...]
+source "$(dirname "$0")/bench-common.sh"
+PS=("$@"); [ ${#PS[@]} -gt 0 ] || PS=(1 2 4 8 16 32)
+FRAMES="${FRAMES:-3}"
+ATOMS="${ATOMS:-64000}"
+machine_note > "$OUT_DIR/weak.note"
+rm -f "$OUT_DIR/weak.csv" "$OUT_DIR/weak-frames.csv"
+first=1
+for p in "${PS[@]}"; do
+  hdr=(); [ $first = 1 ] || hdr=(--no-csv-header)
+  run_bench "$p" --atoms-per-rank "$ATOMS" --frames "$FRAMES" --repeat "${REPEAT:-5}" --render-in-turn \
+    --csv "$OUT_DIR/weak.csv" "${hdr[@]}" --frame-csv "$OUT_DIR/weak-frames-$p.csv"
+  first=0
+done
+# Per-frame rows of all runs in one file.
+awk 'FNR==1 && NR!=1 {next} {print}' $(for p in "${PS[@]}"; do echo "$OUT_DIR/weak-frames-$p.csv"; done) \
+  > "$OUT_DIR/weak-frames.csv"
+for p in "${PS[@]}"; do rm -f "$OUT_DIR/weak-frames-$p.csv"; done
+[ -f "$OUT_DIR/costs.txt" ] || run_bench 2 --calibrate "$OUT_DIR/costs.txt"
+run_bench 1 --model "$OUT_DIR/weak-model.csv" --costs "$OUT_DIR/costs.txt" \
+  --atoms-per-rank "$ATOMS" --frames "$FRAMES" --model-ranks 1,2,4,8,16,32,64,128,256,512,1024
+"$PYTHON" "$ROOT/Benchmarks/plot_bench.py" weak "$OUT_DIR"
