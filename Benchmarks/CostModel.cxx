@@ -142,32 +142,27 @@ UnitCosts Calibrate(MPI_Comm comm, const SubImage* front, const SubImage* back)
     4 << 20, 6 << 20, 8 << 20 };
   std::vector<double> oneWay;
   std::vector<char> buffer(8 << 20, 1);
-  const int reps = 10;
+  // Every round trip is timed on its own and the fastest one counts: on a shared, loaded
+  // machine most round trips include a context switch that is not the cost of the transfer.
+  const int reps = 40;
   for (int bytes : sizes)
   {
     MPI_Barrier(comm);
     double best = HUGE_VAL;
-    for (int trial = 0; trial < 7; ++trial)
+    for (int r = 0; r < reps; ++r)
     {
-      double t0 = MPI_Wtime();
-      for (int r = 0; r < reps + 2; ++r)
+      const double t0 = MPI_Wtime();
+      if (rank == 0)
       {
-        if (r == 2)
-        {
-          t0 = MPI_Wtime(); // two untimed round trips first
-        }
-        if (rank == 0)
-        {
-          MPI_Send(buffer.data(), bytes, MPI_BYTE, 1, 7, comm);
-          MPI_Recv(buffer.data(), bytes, MPI_BYTE, 1, 7, comm, MPI_STATUS_IGNORE);
-        }
-        else if (rank == 1)
-        {
-          MPI_Recv(buffer.data(), bytes, MPI_BYTE, 0, 7, comm, MPI_STATUS_IGNORE);
-          MPI_Send(buffer.data(), bytes, MPI_BYTE, 0, 7, comm);
-        }
+        MPI_Send(buffer.data(), bytes, MPI_BYTE, 1, 7, comm);
+        MPI_Recv(buffer.data(), bytes, MPI_BYTE, 1, 7, comm, MPI_STATUS_IGNORE);
       }
-      best = std::min(best, (MPI_Wtime() - t0) / (2.0 * reps));
+      else if (rank == 1)
+      {
+        MPI_Recv(buffer.data(), bytes, MPI_BYTE, 0, 7, comm, MPI_STATUS_IGNORE);
+        MPI_Send(buffer.data(), bytes, MPI_BYTE, 0, 7, comm);
+      }
+      best = std::min(best, 0.5 * (MPI_Wtime() - t0));
     }
     oneWay.push_back(best);
     c.PingPong.emplace_back(bytes, best);

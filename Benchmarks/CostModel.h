@@ -42,7 +42,7 @@ struct UnitCosts
 /**
  * Collective over comm (at least 2 ranks; ranks 0 and 1 measure, the others wait): ping-pong
  * between ranks 0 and 1 for message sizes from 0 to 8 MiB (least-squares line through the
- * one-way times, best of 7 trials each), and on rank 0 the core's merge loops (IntegrateByRank,
+ * one-way times, the fastest of 40 round trips each), and on rank 0 the core's merge loops (IntegrateByRank,
  * IntegrateByDepth) merging the rendered sub-image `back` (with depth) into `front`, per received
  * pixel, and its span scan per pixel. front/back are only read on rank 0. Valid on rank 0.
  */

@@ -73,16 +73,19 @@ def ratio(rows, P, column, a, b):
     return ra[0] / rb[0] if ra and rb and rb[0] else float("nan")
 
 
-def scaling_tables(rows, model, name):
+def scaling_tables(rows, model, name, frames=None):
     """The measured table, and the ratios against ZBuffer and IceT per P."""
     md = []
-    header = ["compositor", "P", "grid", "atoms/rank", "render_s", "integration_s",
-              "bytes_sent_max", "bytes_sent_total", "messages", "pixels_merged", "err_fraction"]
+    frames = frames or []
+    header = ["compositor", "P", "grid", "atoms/rank", "render_s", "integration_s (median)",
+              "integration_s (best)", "bytes_sent_max", "bytes_sent_total", "bytes_recv_max",
+              "messages", "pixels_merged", "err_fraction"]
     md.append(table(header, [[r["compositor"], r["P"], r["grid"], num(r["atoms_per_rank"]),
                               num(r["render_s"]), num(r["integration_s"]),
+                              spread(frames, r["compositor"], int(r["P"]))[0],
                               num(r["bytes_sent_max"]), num(r["bytes_sent_total"]),
-                              num(r["messages"]), num(r["pixels_merged"]),
-                              num(r["err_fraction"])] for r in rows]))
+                              num(r["bytes_recv_max"]), num(r["messages"]),
+                              num(r["pixels_merged"]), num(r["err_fraction"])] for r in rows]))
     Ps = sorted({int(r["P"]) for r in rows})
     ratios = []
     for P in Ps:
@@ -123,9 +126,10 @@ def model_value(model, compositor, P, column):
     return "NA"
 
 
-def plot_lines(ax, rows, frames, column, ylabel, logy=True, error_bars=True):
+def plot_lines(ax, rows, frames, column, ylabel, logy=True, error_bars=True, min_p=1):
     for c in COMPOSITORS:
         rs = sorted(by(rows, "compositor", c), key=lambda r: int(r["P"]))
+        rs = [r for r in rs if int(r["P"]) >= min_p]
         if not rs:
             continue
         P = [int(r["P"]) for r in rs]
@@ -168,7 +172,7 @@ def weak(out):
                "render time (s), max over ranks")
     axes[1].set_title("Fig. 3(b) rendering (ranks render in turn)")
     plot_lines(axes[2], rows, None, "bytes_sent_max", "bytes sent, max over ranks",
-               error_bars=False)
+               error_bars=False, min_p=2)
     plot_model(axes[2], model, "bytes_sent_max")
     axes[2].set_title("bytes sent by the busiest rank (exact counts)")
     for ax in axes:
@@ -178,7 +182,7 @@ def weak(out):
     fig.tight_layout()
     fig.savefig(os.path.join(out, "weak.png"), dpi=90)
     with open(os.path.join(out, "weak-table.md"), "w") as f:
-        f.write(scaling_tables(rows, model, "weak"))
+        f.write(scaling_tables(rows, model, "weak", frames))
     print("wrote", os.path.join(out, "weak.png"), os.path.join(out, "weak-table.md"))
 
 
@@ -190,10 +194,11 @@ def speedup_series(Ps, times):
     return [8.0 * t[8] / t[P] for P in Ps]
 
 
-def fit_render(rows):
-    """Least-squares render_s = a + b * atoms_per_rank over the measured ParaViz rows."""
-    pts = [(num(r["atoms_per_rank"]), num(r["render_s"])) for r in rows
-           if r["compositor"] == "ParaViz"]
+def fit_render(rows, frames):
+    """Least-squares render_s = a + b * atoms_per_rank over the measured ParaViz runs, each run
+    taken at its fastest frame (the least disturbed by other load on the machine)."""
+    pts = [(num(r["atoms_per_rank"]), spread(frames, "ParaViz", int(r["P"]), "render_s")[0])
+           for r in rows if r["compositor"] == "ParaViz"]
     n = len(pts)
     if n < 2:
         return None
@@ -214,7 +219,7 @@ def strong(out):
         sys.exit("plot_bench: no strong.csv in " + out)
     total = sum(num(r["atoms_per_rank"]) for r in rows if r["compositor"] == "ParaViz" and
                 int(r["P"]) == 1) or num(rows[0]["atoms_per_rank"]) * int(rows[0]["P"])
-    fit = fit_render(rows)
+    fit = fit_render(rows, frames)
     fig, axes = plt.subplots(1, 3, figsize=(17, 5))
     # Fig. 4: rendering and integration of ParaViz (and the others' integration).
     ax = axes[0]
@@ -252,14 +257,15 @@ def strong(out):
     ax.grid(True, which="both", alpha=0.3)
     ax.set_title("Fig. 5: strong-scaling speedup")
     ax = axes[2]
-    plot_lines(ax, rows, None, "bytes_sent_max", "bytes sent, max over ranks", error_bars=False)
+    plot_lines(ax, rows, None, "bytes_sent_max", "bytes sent, max over ranks", error_bars=False,
+               min_p=2)
     plot_model(ax, model, "bytes_sent_max")
     ax.set_title("bytes sent by the busiest rank (exact counts)")
     for a in axes:
         a.legend(fontsize=7)
     fig.tight_layout()
     fig.savefig(os.path.join(out, "strong.png"), dpi=90)
-    md = [scaling_tables(rows, model, "strong")]
+    md = [scaling_tables(rows, model, "strong", frames)]
     if s:
         md.append("\nSpeedup and efficiency (paper's definition: speed = 1/(render + integration) "
                   "of ParaViz, S(8) = 8, E = S/P). Measured rows: render times of ranks rendering "
@@ -274,7 +280,8 @@ def strong(out):
         ms = speedup_series(mp, mt)
         if ms:
             md.append("\nMODEL (projection): render_s = %.4g + %.4g * N/P (least squares over the "
-                      "measured rows) plus the modelled ParaViz integration time.\n\n" % fit)
+                      "fastest measured frame of each run) plus the modelled ParaViz "
+                      "integration time.\n\n" % fit)
             md.append(table(["P", "render_s (model)", "integration_s (model)", "speedup",
                              "efficiency"],
                             [[P, fit[0] + fit[1] * total / P,

@@ -5,7 +5,7 @@
   <ProxyGroup name="sources">
     <SourceProxy name="ParaVizLAMMPSReader"
                  class="vtkParaVizLAMMPSReader"
-                 label="ParaViz LAMMPS Dump Reader">
+                 label="ParaViz LAMMPS Reader">
       <Documentation long_help="Reads LAMMPS text dump files (atoms as points), partitioned one box per rank."
                      short_help="Read a LAMMPS text dump.">
         Reads LAMMPS text dumps (dump atom / dump custom): ITEM: TIMESTEP, NUMBER OF ATOMS,

@@ -161,6 +161,34 @@ void TestPrecision(SphereRenderer& r)
   CHECK(CountCoveredPixels(i0) > i0.NumberOfPixels() / 20, "too few covered pixels");
   CHECK(diff.Fraction() <= 0.005, "offset image differs in %lld pixels", diff.DifferingPixels);
 
+  // Point sprites vs quads only: the fragment shader alone decides coverage and color, so the
+  // images must be identical (no two atoms of this scene have equal depths) -- for a view from
+  // outside, one from inside (big atoms, atoms across the image border) and a parallel one.
+  {
+    Camera inside;
+    inside.Position = { 0.7, 0.45, 0.5 };
+    inside.FocalPoint = { 1.9, 0.9, 0.3 };
+    inside.ViewUp = { 0, 0, 1 };
+    inside.ViewAngle = 75;
+    inside.ResetClippingRange(s0.GetSphereBounds());
+    Camera par = c0;
+    par.Parallel = true;
+    par.ParallelScale = 0.6;
+    for (const Camera& cam : { c0, inside, par })
+    {
+      SubImage sprites, quads;
+      r.SetPointSprites(true);
+      const bool a = r.Render(cam, a0, sprites, true);
+      r.SetPointSprites(false);
+      const bool b = r.Render(cam, a0, quads, true);
+      r.SetPointSprites(true);
+      CHECK(a && b && sprites.Color == quads.Color && sprites.Depth == quads.Depth &&
+          CountCoveredPixels(quads) > 0,
+        "point sprites and quads differ in %lld pixels",
+        CompareImages(sprites, quads).DifferingPixels);
+    }
+  }
+
   // 1e6 domain sizes away (tiny view angle) vs the parallel projection of the same view.
   const std::array<double, 6> b = s0.GetSphereBounds();
   const double angle = 2.0 * std::asin(0.5 / 1e6) * 180.0 / Pi;

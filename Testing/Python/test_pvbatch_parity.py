@@ -24,7 +24,12 @@ from paraview import servermanager  # noqa: E402
 from paraview import simple  # noqa: E402
 import paraviz  # noqa: E402
 
+# ParaViz / ZBuffer: the spheres lie inside their boxes, so the only expected differences are
+# ties between equally deep fragments (Point Gaussian impostors have one depth per splat).
 THRESHOLD = 0.005
+# IceT compares those flat splat depths across ranks in another order than one rank draws them:
+# a little more tie noise where splats of different ranks overlap (measured 0.5% at 4 ranks).
+THRESHOLD_ICET = 0.01
 
 parser = argparse.ArgumentParser()
 parser.add_argument("--out", default=None, help="directory for the images")
@@ -77,9 +82,10 @@ for cam in cameras:
             failures.append("%s/%s: remote rendering not available" % (cam[0], name))
         if fg < 500:
             failures.append("%s/%s: image nearly empty (%d foreground pixels)" % (cam[0], name, fg))
-        if frac > THRESHOLD:
+        limit = THRESHOLD_ICET if name == "IceT" else THRESHOLD
+        if frac > limit:
             failures.append("%s/%s: %.4f of the pixels differ (threshold %.4f)"
-                            % (cam[0], name, frac, THRESHOLD))
+                            % (cam[0], name, frac, limit))
         if name in ("ParaViz", "ZBuffer"):
             if stats.get("compositor") != name:
                 failures.append("%s/%s: last frame composited by %s" % (cam[0], name, stats))

@@ -7,8 +7,10 @@
 #include <GL/glext.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdint>
+#include <cstdlib>
 #include <cstring>
 #include <limits>
 #include <sstream>
@@ -101,14 +103,27 @@ layout(location = 1) in vec4 aGeo;
 layout(location = 2) in vec4 aDepth;
 layout(location = 3) in vec4 aColor;
 uniform vec2 uViewport;
+uniform int uPoints;
 flat out vec4 vGeo;
 flat out vec4 vDepth;
 flat out vec3 vColor;
 void main()
 {
-  int c = gl_VertexID;
-  vec2 corner = vec2((c & 1) != 0 ? aRect.z : aRect.x, (c & 2) != 0 ? aRect.w : aRect.y);
-  gl_Position = vec4(corner / uViewport * 2.0 - 1.0, 0.0, 1.0);
+  if (uPoints != 0)
+  {
+    // A square point sprite around the rectangle (one pixel larger against size rounding).
+    vec2 center = 0.5 * (aRect.xy + aRect.zw);
+    gl_Position = vec4(center / uViewport * 2.0 - 1.0, 0.0, 1.0);
+    gl_PointSize = max(aRect.z - aRect.x, aRect.w - aRect.y) + 1.0;
+  }
+  else
+  {
+    // Instanced triangle strip: corner c of the rectangle.
+    int c = gl_VertexID & 3;
+    vec2 corner = vec2((c & 1) != 0 ? aRect.z : aRect.x, (c & 2) != 0 ? aRect.w : aRect.y);
+    gl_Position = vec4(corner / uViewport * 2.0 - 1.0, 0.0, 1.0);
+    gl_PointSize = 1.0;
+  }
   vGeo = aGeo;
   vDepth = aDepth;
   vColor = aColor.rgb;
@@ -256,8 +271,11 @@ struct SphereRenderer::Internals
   int Width = 0;
   int Height = 0;
   GLuint Program = 0;
-  GLuint VAO = 0;
+  GLuint PointVAO = 0; // attributes per vertex: one GL_POINTS vertex per atom
+  GLuint QuadVAO = 0;  // attributes per instance: a 4-vertex triangle strip per atom
   GLuint VBO = 0;
+  double MaxPointSize = 0;
+  bool PointSprites = true;
   GLuint FBO = 0;
   GLuint ColorRB = 0;
   GLuint DepthRB = 0;
@@ -265,8 +283,11 @@ struct SphereRenderer::Internals
   GLint LocPixel = -1;
   GLint LocParallel = -1;
   GLint LocDepthA = -1;
-  std::vector<Instance> Instances;
+  GLint LocPoints = -1;
+  std::vector<Instance> Points; // atoms drawn as point sprites (small, fully inside the image)
+  std::vector<Instance> Quads;  // the others (big ones, or crossing the image border)
   std::size_t Drawn = 0;
+  SphereRenderer::Timings LastTimings;
   std::string Error;
   std::string Info;
 
@@ -373,33 +394,39 @@ struct SphereRenderer::Internals
     this->LocPixel = glGetUniformLocation(this->Program, "uPixel");
     this->LocParallel = glGetUniformLocation(this->Program, "uParallel");
     this->LocDepthA = glGetUniformLocation(this->Program, "uDepthA");
+    this->LocPoints = glGetUniformLocation(this->Program, "uPoints");
 
-    glGenVertexArrays(1, &this->VAO);
-    glBindVertexArray(this->VAO);
+    GLfloat sizes[2] = { 1, 1 };
+    glGetFloatv(GL_POINT_SIZE_RANGE, sizes);
+    this->MaxPointSize = std::min<double>(sizes[1], 255.0);
     glGenBuffers(1, &this->VBO);
+    glGenVertexArrays(1, &this->PointVAO);
+    glGenVertexArrays(1, &this->QuadVAO);
+    this->SetAttributes(this->PointVAO, 0, 0);
+    this->SetAttributes(this->QuadVAO, 0, 1);
+    return this->CheckGL("context setup");
+  }
+
+  /// Points `vao`'s four attributes at the Instance records starting at record `first` of VBO.
+  void SetAttributes(GLuint vao, std::size_t first, GLuint divisor)
+  {
+    glBindVertexArray(vao);
     glBindBuffer(GL_ARRAY_BUFFER, this->VBO);
     const GLsizei stride = sizeof(Instance);
+    const std::size_t base = first * sizeof(Instance);
+    auto at = [base](std::size_t offset) { return reinterpret_cast<const void*>(base + offset); };
     glEnableVertexAttribArray(0);
-    glVertexAttribPointer(
-      0, 4, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<const void*>(offsetof(Instance, Rect)));
+    glVertexAttribPointer(0, 4, GL_FLOAT, GL_FALSE, stride, at(offsetof(Instance, Rect)));
     glEnableVertexAttribArray(1);
-    glVertexAttribPointer(
-      1, 4, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<const void*>(offsetof(Instance, Geo)));
+    glVertexAttribPointer(1, 4, GL_FLOAT, GL_FALSE, stride, at(offsetof(Instance, Geo)));
     glEnableVertexAttribArray(2);
-    glVertexAttribPointer(
-      2, 4, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<const void*>(offsetof(Instance, Depth)));
+    glVertexAttribPointer(2, 4, GL_FLOAT, GL_FALSE, stride, at(offsetof(Instance, Depth)));
     glEnableVertexAttribArray(3);
-    glVertexAttribPointer(3,
-      4,
-      GL_UNSIGNED_BYTE,
-      GL_TRUE,
-      stride,
-      reinterpret_cast<const void*>(offsetof(Instance, Color)));
+    glVertexAttribPointer(3, 4, GL_UNSIGNED_BYTE, GL_TRUE, stride, at(offsetof(Instance, Color)));
     for (GLuint a = 0; a < 4; ++a)
     {
-      glVertexAttribDivisor(a, 1);
+      glVertexAttribDivisor(a, divisor);
     }
-    return this->CheckGL("context setup");
   }
 
   bool CreateFramebuffer(int width, int height)
@@ -450,9 +477,13 @@ struct SphereRenderer::Internals
         {
           glDeleteBuffers(1, &this->VBO);
         }
-        if (this->VAO)
+        if (this->PointVAO)
         {
-          glDeleteVertexArrays(1, &this->VAO);
+          glDeleteVertexArrays(1, &this->PointVAO);
+        }
+        if (this->QuadVAO)
+        {
+          glDeleteVertexArrays(1, &this->QuadVAO);
         }
         if (this->Program)
         {
@@ -462,7 +493,8 @@ struct SphereRenderer::Internals
       OSMesaDestroyContext(this->Context);
     }
     this->Context = nullptr;
-    this->FBO = this->ColorRB = this->DepthRB = this->VBO = this->VAO = this->Program = 0;
+    this->FBO = this->ColorRB = this->DepthRB = this->VBO = 0;
+    this->PointVAO = this->QuadVAO = this->Program = 0;
     this->Width = this->Height = 0;
   }
 };
@@ -491,6 +523,21 @@ const std::string& SphereRenderer::GetGLInfo() const
 std::size_t SphereRenderer::GetNumberOfDrawnAtoms() const
 {
   return this->Impl->Drawn;
+}
+
+void SphereRenderer::SetPointSprites(bool on)
+{
+  this->Impl->PointSprites = on;
+}
+
+bool SphereRenderer::GetPointSprites() const
+{
+  return this->Impl->PointSprites;
+}
+
+const SphereRenderer::Timings& SphereRenderer::GetLastTimings() const
+{
+  return this->Impl->LastTimings;
 }
 
 bool SphereRenderer::Initialize(int width, int height)
@@ -531,6 +578,9 @@ bool SphereRenderer::Render(const Camera& camera,
   Internals& I = *this->Impl;
   I.Error.clear();
   I.Drawn = 0;
+  I.LastTimings = Timings();
+  using Clock = std::chrono::steady_clock;
+  const Clock::time_point t0 = Clock::now();
   if (!I.Context || !I.FBO)
   {
     I.Error = "SphereRenderer::Render called before a successful Initialize";
@@ -587,8 +637,9 @@ bool SphereRenderer::Render(const Camera& camera,
   const double eyeToNear = focalDistance - nearD; // focal point's depth minus near, in double
 
   const std::size_t n = atoms.Size();
-  I.Instances.resize(n);
-  std::size_t m = 0;
+  I.Points.clear();
+  I.Quads.clear();
+  I.Points.reserve(n);
   for (std::size_t i = 0; i < n; ++i)
   {
     const Vec3 p{ atoms.Positions[3 * i] - camera.FocalPoint[0],
@@ -647,12 +698,20 @@ bool SphereRenderer::Render(const Camera& camera,
     {
       continue;
     }
+    // A point sprite is cheaper for llvmpipe than two triangles, but points are clipped by their
+    // center and limited in size: only small rectangles wholly inside the image become points.
+    // Which group an atom joins depends on that atom and the camera only, so a serial render and
+    // a per-box render still draw the atoms of a box in the same relative order.
+    const bool point = I.PointSprites && x0 >= 0 && y0 >= 0 && x1 <= W && y1 <= H &&
+      std::max(x1 - x0, y1 - y0) + 1 <= I.MaxPointSize;
     x0 = std::max(x0, -1.0);
     y0 = std::max(y0, -1.0);
     x1 = std::min(x1, W + 1.0);
     y1 = std::min(y1, H + 1.0);
 
-    Instance& inst = I.Instances[m++];
+    std::vector<Instance>& group = point ? I.Points : I.Quads;
+    group.emplace_back();
+    Instance& inst = group.back();
     inst.Rect[0] = static_cast<float>(x0);
     inst.Rect[1] = static_cast<float>(y0);
     inst.Rect[2] = static_cast<float>(x1);
@@ -670,7 +729,9 @@ bool SphereRenderer::Render(const Camera& camera,
     inst.Color[2] = atoms.Colors[3 * i + 2];
     inst.Color[3] = 255;
   }
-  I.Drawn = m;
+  const std::size_t points = I.Points.size(), quads = I.Quads.size();
+  I.Drawn = points + quads;
+  const Clock::time_point t1 = Clock::now();
 
   if (!I.MakeCurrent())
   {
@@ -687,7 +748,7 @@ bool SphereRenderer::Render(const Camera& camera,
   glClearColor(0, 0, 0, 0);
   glClearDepth(1.0);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  if (m > 0)
+  if (I.Drawn > 0)
   {
     glUseProgram(I.Program);
     glUniform2f(I.LocViewport, static_cast<float>(W), static_cast<float>(H));
@@ -695,14 +756,40 @@ bool SphereRenderer::Render(const Camera& camera,
     glUniform1i(I.LocParallel, camera.Parallel ? 1 : 0);
     glUniform1f(I.LocDepthA,
       static_cast<float>(camera.Parallel ? 1.0 / (farD - nearD) : farD / (farD - nearD)));
-    glBindVertexArray(I.VAO);
     glBindBuffer(GL_ARRAY_BUFFER, I.VBO);
     glBufferData(GL_ARRAY_BUFFER,
-      static_cast<GLsizeiptr>(m * sizeof(Instance)),
-      I.Instances.data(),
+      static_cast<GLsizeiptr>(I.Drawn * sizeof(Instance)),
+      nullptr,
       GL_STREAM_DRAW);
-    glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, static_cast<GLsizei>(m));
+    if (points > 0)
+    {
+      glBufferSubData(
+        GL_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(points * sizeof(Instance)), I.Points.data());
+    }
+    if (quads > 0)
+    {
+      glBufferSubData(GL_ARRAY_BUFFER,
+        static_cast<GLintptr>(points * sizeof(Instance)),
+        static_cast<GLsizeiptr>(quads * sizeof(Instance)),
+        I.Quads.data());
+    }
+    // Points first, then quads; each group in atom order.
+    if (points > 0)
+    {
+      glEnable(GL_PROGRAM_POINT_SIZE);
+      glUniform1i(I.LocPoints, 1);
+      glBindVertexArray(I.PointVAO);
+      glDrawArrays(GL_POINTS, 0, static_cast<GLsizei>(points));
+    }
+    if (quads > 0)
+    {
+      glUniform1i(I.LocPoints, 0);
+      I.SetAttributes(I.QuadVAO, points, 1);
+      glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, static_cast<GLsizei>(quads));
+    }
   }
+  glFinish();
+  const Clock::time_point t2 = Clock::now();
 
   if (image.Width != W || image.Height != H || image.HasDepth() != withDepth ||
     image.Color.size() != static_cast<std::size_t>(W) * H)
@@ -721,6 +808,10 @@ bool SphereRenderer::Render(const Camera& camera,
     return false;
   }
   image.ComputeSpan();
+  const Clock::time_point t3 = Clock::now();
+  I.LastTimings.PrepareSeconds = std::chrono::duration<double>(t1 - t0).count();
+  I.LastTimings.DrawSeconds = std::chrono::duration<double>(t2 - t1).count();
+  I.LastTimings.ReadSeconds = std::chrono::duration<double>(t3 - t2).count();
   return true;
 }
 

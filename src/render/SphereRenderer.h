@@ -44,13 +44,14 @@ struct Atoms
  * Renders atoms as lit, opaque spheres into a SubImage with an off-screen OSMesa context
  * (OpenGL 3.3 core profile, Mesa llvmpipe).
  *
- * Every atom is drawn as one screen-aligned quad (instanced) that covers its projected sphere;
- * the fragment shader intersects the pixel's viewing ray with the sphere, so the silhouette,
- * the normal (headlight Lambert + specular) and the depth are those of the true sphere, for
- * perspective and parallel projections alike, big spheres near the eye included. The parts of a
- * sphere in front of the near plane or behind the far plane are clipped away (no back faces).
- * Color and depth go to an RGBA8 + 32-bit float depth framebuffer object: no multisampling, no
- * blending, GL_LESS depth test, so among equally deep fragments the atom drawn first wins.
+ * Every atom is drawn as one screen-aligned rectangle that covers its projected sphere (a point
+ * sprite, or an instanced quad for big atoms and atoms on the image border); the fragment shader
+ * intersects the pixel's viewing ray with the sphere, so the silhouette, the normal (headlight
+ * Lambert + specular) and the depth are those of the true sphere, for perspective and parallel
+ * projections alike, big spheres near the eye included. The parts of a sphere in front of the near
+ * plane or behind the far plane are clipped away (no back faces). Color and depth go to an RGBA8 +
+ * 32-bit float depth framebuffer object: no multisampling, no blending, GL_LESS depth test, so
+ * among equally deep fragments the atom drawn first wins.
  *
  * Empty pixels get 0 (alpha 0), covered pixels alpha 255. The result depends only on the camera,
  * the image size and the atoms (same atoms in the same order -> same pixels), and each atom's
@@ -85,8 +86,28 @@ public:
   /// "GL_VERSION | GL_RENDERER" of the context (empty before Initialize).
   const std::string& GetGLInfo() const;
 
+  ///@{
+  /// Small atoms whose rectangle lies inside the image are drawn as point sprites (one vertex;
+  /// about 40% cheaper than two triangles in llvmpipe), the others as instanced quads; off: all
+  /// quads. Pixels are the same either way (the fragment shader alone decides coverage and
+  /// values), except that points are drawn before quads, which matters only for exactly equal
+  /// depths. Default on.
+  void SetPointSprites(bool on);
+  bool GetPointSprites() const;
+  ///@}
+
   /// Atoms drawn by the last Render (those not culled as entirely off-screen or clipped).
   std::size_t GetNumberOfDrawnAtoms() const;
+
+  /// Wall-clock split of the last Render: per-atom projection on the CPU (double precision), GL
+  /// upload + draw (to glFinish), and reading the color (and depth) back into the SubImage.
+  struct Timings
+  {
+    double PrepareSeconds = 0;
+    double DrawSeconds = 0;
+    double ReadSeconds = 0;
+  };
+  const Timings& GetLastTimings() const;
 
 private:
   struct Internals;

@@ -1,0 +1,59 @@
+"""Fallback test: data that is not spatially partitioned (every rank holds atoms from every box)
+in a ParaViz Render View with the ParaViz compositor. The view must warn once (the driver counts
+the warning), composite with IceT instead (statistics say compositor=IceT, partition invalid),
+and the image must equal a serial render of the same atoms (all on rank 0) within 1% of the
+pixels (IceT depth ties of flat Point Gaussian splats, see test_pvbatch_parity.py).
+Several renders and a data change (Update) must not repeat the warning.
+"""
+import os
+import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import paraviz_testing as T  # noqa: E402
+
+T.setup_paths()
+from paraview import servermanager  # noqa: E402
+from paraview import simple  # noqa: E402
+import paraviz  # noqa: E402
+
+paraviz.LoadParaViz()
+N = servermanager.ActiveConnection.GetNumberOfDataPartitions()
+failures = []
+
+ref_view = paraviz.CreateParaVizRenderView(Compositor="IceT")
+T.style_view(ref_view)
+T.show_spheres(T.make_source("all_on_root", N), ref_view, nboxes=N)
+view = paraviz.CreateParaVizRenderView(Compositor="ParaViz")
+T.style_view(view)
+src = T.make_source("scattered", N)
+T.show_spheres(src, view, nboxes=N)
+for v in (ref_view, view):
+    simple.Render(v)
+
+for cam in T.CAMERAS[:2]:
+    for v in (ref_view, view):
+        T.set_camera(v, cam)
+    ref = T.capture(ref_view)
+    img = T.capture(view)
+    frac, fg = T.compare(img, ref)
+    stats = paraviz.GetFrameStatistics(view)
+    status = paraviz.GetPartitionStatus(view)
+    print("np=%d camera=%s differing=%.5f foreground_px=%d partition=%r stats=%s"
+          % (N, cam[0], frac, fg, status, paraviz.GetFrameStatisticsString(view)))
+    if frac > 0.01 or fg < 500:
+        failures.append("%s: %.4f of the pixels differ, %d foreground" % (cam[0], frac, fg))
+    if stats.get("compositor") != "IceT" or stats.get("partition") != "invalid":
+        failures.append("%s: expected the IceT fallback, stats %s" % (cam[0], stats))
+    if not status.startswith("invalid"):
+        failures.append("%s: partition status %r" % (cam[0], status))
+
+# A data change re-runs the view's Update (and the partition check): no second warning.
+src.Script = src.Script.replace("ATOMS = %d" % T.ATOMS_PER_BOX, "ATOMS = %d" % (T.ATOMS_PER_BOX - 10))
+simple.Render(view)
+if paraviz.GetFrameStatistics(view).get("compositor") != "IceT":
+    failures.append("after update: not IceT")
+
+if failures:
+    print("FAILED:\n  " + "\n  ".join(failures))
+    sys.exit(1)
+print("OK")
