@@ -59,12 +59,17 @@ def grains_per_axis(grains):
     return g
 
 
-def build(atoms, grains, seed, fill=0.93, log=None):
+def build(atoms, grains, seed, fill=0.97, log=None):
     """Returns (box length L, positions (n,3), types (n,), grain ids (n,)) with exactly `atoms`."""
     rng = np.random.default_rng(seed)
     g = grains_per_axis(grains)
-    # Box so that the expected count is a little above the target; trimmed afterwards.
+    # Box so that the expected count is a little above the target; trimmed afterwards. The
+    # gap leaves about ((s - 2 GAP) / s)^3 of each grain (spacing s) filled.
     L = (atoms / (ATOM_DENSITY * fill)) ** (1.0 / 3.0)
+    for _ in range(3):
+        s = L / g
+        kept = max(0.2, (s - 2.2 * GAP) / s) ** 3
+        L = (atoms / (ATOM_DENSITY * fill * kept)) ** (1.0 / 3.0)
     for attempt in range(4):
         s = L / g
         idx = np.array([(i, j, k) for k in range(g) for j in range(g) for i in range(g)])

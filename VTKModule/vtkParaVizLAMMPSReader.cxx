@@ -45,12 +45,12 @@ struct Frame
   bool HaveBox = false;
   bool Triclinic = false;
   std::string Boundary;
-  double Box[6] = { 0, 0, 0, 0, 0, 0 };   // the cell: xlo xhi ylo yhi zlo zhi
-  double Tilt[3] = { 0, 0, 0 };           // xy xz yz
+  double Box[6] = { 0, 0, 0, 0, 0, 0 };    // the cell: xlo xhi ylo yhi zlo zhi
+  double Tilt[3] = { 0, 0, 0 };            // xy xz yz
   double Bounds[6] = { 0, 0, 0, 0, 0, 0 }; // axis-aligned bounding box of the cell
   std::vector<std::string> Columns;
-  long long AtomsLine = 0;              // line number of the first atom line
-  std::vector<long long> LineIndex;     // byte offset of atom line k * IndexStride
+  long long AtomsLine = 0;          // line number of the first atom line
+  std::vector<long long> LineIndex; // byte offset of atom line k * IndexStride
 };
 
 /// What a column becomes.
@@ -68,8 +68,8 @@ enum class Role
 /// How positions are given.
 enum class PositionMode
 {
-  Plain,   // x y z or xu yu zu
-  Scaled   // xs ys zs or xsu ysu zsu
+  Plain, // x y z or xu yu zu
+  Scaled // xs ys zs or xsu ysu zsu
 };
 
 /// Items that belong to a TIMESTEP block (others, e.g. UNITS or TIME, may come anywhere).
@@ -87,7 +87,9 @@ bool IsIdColumn(const std::string& c)
 
 bool IsIntColumn(const std::string& c)
 {
-  return c == "type" || c == "proc" || c == "procp1" || c == "ix" || c == "iy" || c == "iz";
+  // LAMMPS writes these as integers; i_name are custom integer per-atom properties.
+  return c == "type" || c == "proc" || c == "procp1" || c == "ix" || c == "iy" || c == "iz" ||
+    c.compare(0, 2, "i_") == 0;
 }
 
 std::string Ordinal(size_t i)
@@ -112,11 +114,14 @@ std::string Quote(const char* text, size_t length)
 }
 
 /// Chooses the position columns; returns false if there is no complete triple.
-bool PlanColumns(const std::vector<std::string>& columns, std::vector<Role>& roles,
-  PositionMode& mode, std::string& positionNames)
+bool PlanColumns(const std::vector<std::string>& columns,
+  std::vector<Role>& roles,
+  PositionMode& mode,
+  std::string& positionNames)
 {
-  static const char* const triples[4][3] = { { "x", "y", "z" }, { "xu", "yu", "zu" },
-    { "xs", "ys", "zs" }, { "xsu", "ysu", "zsu" } };
+  static const char* const triples[4][3] = {
+    { "x", "y", "z" }, { "xu", "yu", "zu" }, { "xs", "ys", "zs" }, { "xsu", "ysu", "zsu" }
+  };
   roles.assign(columns.size(), Role::DoubleArray);
   for (size_t c = 0; c < columns.size(); ++c)
   {
@@ -152,8 +157,7 @@ bool PlanColumns(const std::vector<std::string>& columns, std::vector<Role>& rol
       roles[found[1]] = Role::PosY;
       roles[found[2]] = Role::PosZ;
       mode = t < 2 ? PositionMode::Plain : PositionMode::Scaled;
-      positionNames =
-        std::string(triples[t][0]) + " " + triples[t][1] + " " + triples[t][2];
+      positionNames = std::string(triples[t][0]) + " " + triples[t][1] + " " + triples[t][2];
       return true;
     }
   }
@@ -175,8 +179,9 @@ struct vtkParaVizLAMMPSReader::vtkInternals
 };
 
 //------------------------------------------------------------------------------
-bool vtkParaVizLAMMPSReader::vtkInternals::Index(
-  const std::string& file, std::string& error, std::string& warning)
+bool vtkParaVizLAMMPSReader::vtkInternals::Index(const std::string& file,
+  std::string& error,
+  std::string& warning)
 {
   this->Frames.clear();
   this->Times.clear();
@@ -194,7 +199,8 @@ bool vtkParaVizLAMMPSReader::vtkInternals::Index(
   bool pending = false; // `line` holds a line not yet processed
   Frame frame;
   bool inFrame = false;
-  auto nextLine = [&](const char* expected) -> bool {
+  auto nextLine = [&](const char* expected) -> bool
+  {
     if (!reader.Next(line))
     {
       error = where(reader.GetLineNumber() + 1) + "unexpected end of file, expected " + expected;
@@ -202,7 +208,8 @@ bool vtkParaVizLAMMPSReader::vtkInternals::Index(
     }
     return true;
   };
-  auto parseOneInteger = [&](const char* what, long long& value) -> bool {
+  auto parseOneInteger = [&](const char* what, long long& value) -> bool
+  {
     if (!nextLine(what))
     {
       return false;
@@ -290,8 +297,8 @@ bool vtkParaVizLAMMPSReader::vtkInternals::Index(
       const size_t expected = frame.Triclinic ? 3 : 2;
       for (int a = 0; a < 3; ++a)
       {
-        const char* what = frame.Triclinic ? "a box bounds line 'lo hi tilt'"
-                                           : "a box bounds line 'lo hi'";
+        const char* what =
+          frame.Triclinic ? "a box bounds line 'lo hi tilt'" : "a box bounds line 'lo hi'";
         if (!nextLine(what))
         {
           return false;
@@ -512,8 +519,9 @@ int vtkParaVizLAMMPSReader::CanReadFile(const char* filename)
 }
 
 //------------------------------------------------------------------------------
-int vtkParaVizLAMMPSReader::RequestInformation(
-  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+int vtkParaVizLAMMPSReader::RequestInformation(vtkInformation*,
+  vtkInformationVector**,
+  vtkInformationVector* outputVector)
 {
   vtkInformation* outInfo = outputVector->GetInformationObject(0);
   if (!this->FileName || !*this->FileName)
@@ -549,7 +557,8 @@ int vtkParaVizLAMMPSReader::RequestInformation(
       vtkWarningMacro(<< this->FileName << ": " << warning);
     }
   }
-  outInfo->Set(vtkStreamingDemandDrivenPipeline::TIME_STEPS(), in.Times.data(),
+  outInfo->Set(vtkStreamingDemandDrivenPipeline::TIME_STEPS(),
+    in.Times.data(),
     static_cast<int>(in.Times.size()));
   double range[2] = { in.Times.front(), in.Times.back() };
   outInfo->Set(vtkStreamingDemandDrivenPipeline::TIME_RANGE(), range, 2);
@@ -558,8 +567,9 @@ int vtkParaVizLAMMPSReader::RequestInformation(
 }
 
 //------------------------------------------------------------------------------
-int vtkParaVizLAMMPSReader::RequestData(
-  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+int vtkParaVizLAMMPSReader::RequestData(vtkInformation*,
+  vtkInformationVector**,
+  vtkInformationVector* outputVector)
 {
   vtkInformation* outInfo = outputVector->GetInformationObject(0);
   vtkPolyData* output = vtkPolyData::GetData(outInfo);
@@ -760,8 +770,7 @@ int vtkParaVizLAMMPSReader::RequestData(
   }
 
   // Every rank learns whether all ranks parsed their share before anyone exchanges.
-  const bool allOk =
-    request.Parallel ? vtkParaVizPartition::AllTrue(ok, request.Controller) : ok;
+  const bool allOk = request.Parallel ? vtkParaVizPartition::AllTrue(ok, request.Controller) : ok;
   if (!allOk)
   {
     if (!ok)

@@ -12,8 +12,9 @@
  *   box, triclinic tilt included), else `xsu ysu zsu`. The first complete triple found in that
  *   order is the points; any other triple is kept as ordinary arrays.
  * - every other column becomes a 1-component point array named after it: `id`, `mol` as
- *   vtkIdTypeArray; `type`, `proc`, `procp1`, `ix`, `iy`, `iz` as vtkIntArray (integer values
- *   required); `element` (symbols) as vtkIntArray of atomic numbers; all others vtkDoubleArray.
+ *   vtkIdTypeArray; `type`, `proc`, `procp1`, `ix`, `iy`, `iz` and custom integer properties
+ *   `i_<name>` as vtkIntArray (integer values required); `element` (symbols) as vtkIntArray
+ *   of atomic numbers; all others vtkDoubleArray.
  *
  * Field data: `LAMMPSTimestep`, `LAMMPSBox` (xlo xhi ylo yhi zlo zhi of the cell),
  * `LAMMPSTilt` (xy xz yz; zeros for orthogonal boxes), `LAMMPSBoundary` (e.g. "pp pp pp"), plus

@@ -92,8 +92,8 @@ std::vector<std::string> AllGatherStrings(const std::string& mine, MPI_Comm comm
     total += lens[r];
   }
   std::vector<char> buffer(static_cast<size_t>(std::max(total, 1)));
-  MPI_Allgatherv(mine.data(), len, MPI_CHAR, buffer.data(), lens.data(), displs.data(), MPI_CHAR,
-    comm);
+  MPI_Allgatherv(
+    mine.data(), len, MPI_CHAR, buffer.data(), lens.data(), displs.data(), MPI_CHAR, comm);
   std::vector<std::string> all(P);
   for (int r = 0; r < P; ++r)
   {
@@ -151,12 +151,14 @@ void vtkParaVizPartition::PadBounds(double bounds[6])
 }
 
 //------------------------------------------------------------------------------
-bool vtkParaVizPartition::GlobalBounds(
-  vtkPointSet* input, vtkMultiProcessController* controller, double bounds[6])
+bool vtkParaVizPartition::GlobalBounds(vtkPointSet* input,
+  vtkMultiProcessController* controller,
+  double bounds[6])
 {
   // mins and negated maxes, so a single MPI_MIN reduction does both.
-  double local[6] = { VTK_DOUBLE_MAX, VTK_DOUBLE_MAX, VTK_DOUBLE_MAX, VTK_DOUBLE_MAX,
-    VTK_DOUBLE_MAX, VTK_DOUBLE_MAX };
+  double local[6] = {
+    VTK_DOUBLE_MAX, VTK_DOUBLE_MAX, VTK_DOUBLE_MAX, VTK_DOUBLE_MAX, VTK_DOUBLE_MAX, VTK_DOUBLE_MAX
+  };
   const vtkIdType n = input ? input->GetNumberOfPoints() : 0;
   for (vtkIdType i = 0; i < n; ++i)
   {
@@ -195,8 +197,9 @@ bool vtkParaVizPartition::GlobalBounds(
 }
 
 //------------------------------------------------------------------------------
-double vtkParaVizPartition::GlobalArrayMax(
-  vtkPointSet* input, const char* name, vtkMultiProcessController* controller)
+double vtkParaVizPartition::GlobalArrayMax(vtkPointSet* input,
+  const char* name,
+  vtkMultiProcessController* controller)
 {
   double local = -1.0;
   vtkDataArray* array = input ? input->GetPointData()->GetArray(name) : nullptr;
@@ -221,8 +224,11 @@ double vtkParaVizPartition::GlobalArrayMax(
 }
 
 //------------------------------------------------------------------------------
-bool vtkParaVizPartition::Redistribute(vtkPointSet* input, const paraviz::Decomposition& d,
-  vtkMultiProcessController* controller, vtkPolyData* output, std::string& error,
+bool vtkParaVizPartition::Redistribute(vtkPointSet* input,
+  const paraviz::Decomposition& d,
+  vtkMultiProcessController* controller,
+  vtkPolyData* output,
+  std::string& error,
   ExchangeResult* result)
 {
   ExchangeResult stats;
@@ -283,8 +289,7 @@ bool vtkParaVizPartition::Redistribute(vtkPointSet* input, const paraviz::Decomp
   std::string schema = SchemaString(pointsType, specs);
   if (P > 1)
   {
-    const std::vector<std::string> all =
-      AllGatherStrings(n > 0 ? schema : std::string(), comm, P);
+    const std::vector<std::string> all = AllGatherStrings(n > 0 ? schema : std::string(), comm, P);
     std::string reference;
     for (int r = 0; r < P; ++r)
     {
@@ -299,8 +304,8 @@ bool vtkParaVizPartition::Redistribute(vtkPointSet* input, const paraviz::Decomp
       else if (all[r] != reference)
       {
         std::ostringstream s;
-        s << "the point arrays differ between ranks (rank " << r << ": '" << all[r]
-          << "' vs '" << reference << "')";
+        s << "the point arrays differ between ranks (rank " << r << ": '" << all[r] << "' vs '"
+          << reference << "')";
         error = s.str();
         return false;
       }
@@ -328,7 +333,8 @@ bool vtkParaVizPartition::Redistribute(vtkPointSet* input, const paraviz::Decomp
           first = false;
           continue;
         }
-        specs.push_back({ item.substr(0, c1), std::stoi(item.substr(c1 + 1, c2 - c1 - 1)),
+        specs.push_back({ item.substr(0, c1),
+          std::stoi(item.substr(c1 + 1, c2 - c1 - 1)),
           std::stoi(item.substr(c2 + 1)) });
         arrays.push_back(nullptr);
       }
@@ -455,8 +461,8 @@ bool vtkParaVizPartition::Redistribute(vtkPointSet* input, const paraviz::Decomp
     size_t rowBytes = 3 * static_cast<size_t>(vtkDataArray::GetDataTypeSize(outPointsType));
     for (const auto& s : specs)
     {
-      rowBytes = std::max(rowBytes,
-        static_cast<size_t>(s.Components) * vtkDataArray::GetDataTypeSize(s.Type));
+      rowBytes = std::max(
+        rowBytes, static_cast<size_t>(s.Components) * vtkDataArray::GetDataTypeSize(s.Type));
     }
     bool fits = true;
     long long totalRecv = 0;
@@ -475,14 +481,16 @@ bool vtkParaVizPartition::Redistribute(vtkPointSet* input, const paraviz::Decomp
     }
 
     // Exchanges one array (tuples of `tupleBytes`) in the destination order.
-    auto exchange = [&](vtkDataArray* in, vtkDataArray* out, int tupleBytes) {
+    auto exchange = [&](vtkDataArray* in, vtkDataArray* out, int tupleBytes)
+    {
       std::vector<char> sendBuffer(static_cast<size_t>(start[P]) * tupleBytes + 1);
       if (in)
       {
         const char* base = static_cast<const char*>(in->GetVoidPointer(0));
         for (size_t k = 0; k < order.size(); ++k)
         {
-          std::memcpy(sendBuffer.data() + k * tupleBytes, base + order[k] * tupleBytes,
+          std::memcpy(sendBuffer.data() + k * tupleBytes,
+            base + order[k] * tupleBytes,
             static_cast<size_t>(tupleBytes));
         }
       }
@@ -508,14 +516,22 @@ bool vtkParaVizPartition::Redistribute(vtkPointSet* input, const paraviz::Decomp
         roff += rc[r];
       }
       char dummy = 0;
-      MPI_Alltoallv(sendBuffer.data(), sc.data(), sd.data(), MPI_BYTE,
-        recvBase ? recvBase : &dummy, rc.data(), rd.data(), MPI_BYTE, comm);
+      MPI_Alltoallv(sendBuffer.data(),
+        sc.data(),
+        sd.data(),
+        MPI_BYTE,
+        recvBase ? recvBase : &dummy,
+        rc.data(),
+        rd.data(),
+        MPI_BYTE,
+        comm);
     };
 
     vtkNew<vtkPoints> points;
     points->SetDataType(outPointsType);
     points->SetNumberOfPoints(outCount);
-    exchange(inPoints ? inPoints->GetData() : nullptr, points->GetData(),
+    exchange(inPoints ? inPoints->GetData() : nullptr,
+      points->GetData(),
       3 * vtkDataArray::GetDataTypeSize(outPointsType));
     output->SetPoints(points);
     for (size_t a = 0; a < specs.size(); ++a)
@@ -525,8 +541,7 @@ bool vtkParaVizPartition::Redistribute(vtkPointSet* input, const paraviz::Decomp
       out->SetName(specs[a].Name.c_str());
       out->SetNumberOfComponents(specs[a].Components);
       out->SetNumberOfTuples(outCount);
-      exchange(arrays[a], out,
-        specs[a].Components * vtkDataArray::GetDataTypeSize(specs[a].Type));
+      exchange(arrays[a], out, specs[a].Components * vtkDataArray::GetDataTypeSize(specs[a].Type));
       output->GetPointData()->AddArray(out);
     }
   }
@@ -554,8 +569,9 @@ bool vtkParaVizPartition::Redistribute(vtkPointSet* input, const paraviz::Decomp
 }
 
 //------------------------------------------------------------------------------
-int vtkParaVizPartition::RequestData(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+int vtkParaVizPartition::RequestData(vtkInformation*,
+  vtkInformationVector** inputVector,
+  vtkInformationVector* outputVector)
 {
   vtkPointSet* input = vtkPointSet::GetData(inputVector[0], 0);
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
@@ -629,8 +645,8 @@ int vtkParaVizPartition::RequestData(
   }
   if (stats.GlobalDropped > 0 && rank == 0)
   {
-    vtkWarningMacro("Dropped " << stats.GlobalDropped
-                               << " point(s) with non-finite (NaN/Inf) coordinates.");
+    vtkWarningMacro(
+      "Dropped " << stats.GlobalDropped << " point(s) with non-finite (NaN/Inf) coordinates.");
   }
   if (input)
   {

@@ -5,8 +5,9 @@
  * vtkParaVizPartition spatially decomposes point data (atoms) for the ParaViz Render View. The
  * domain (`DomainBounds`, by default the global bounds of the input) is cut uniformly into
  * `GridDimensions` boxes (0 0 0: paraviz::FactorGrid of the number of ranks). Box
- * b = i + Px*(j + Py*k) is owned by MPI rank b, so the product of the grid dimensions must equal the
- * number of ranks of the controller; otherwise the filter reports an error and produces no output.
+ * b = i + Px*(j + Py*k) is owned by MPI rank b, so the product of the grid dimensions must equal
+ * the number of ranks of the controller; otherwise the filter reports an error and produces no
+ * output.
  *
  * Semantics:
  * - One all-to-all exchange per execution. The filter executes when its input or its properties
@@ -106,10 +107,10 @@ public:
   {
     vtkIdType Sent = 0;
     vtkIdType Received = 0;
-    vtkIdType Dropped = 0;        ///< non-finite points dropped on this rank
-    vtkIdType GlobalDropped = 0;  ///< summed over all ranks
-    bool Skipped = false;         ///< already partitioned: nothing exchanged
-    std::string Warning;          ///< e.g. arrays that could not travel
+    vtkIdType Dropped = 0;       ///< non-finite points dropped on this rank
+    vtkIdType GlobalDropped = 0; ///< summed over all ranks
+    bool Skipped = false;        ///< already partitioned: nothing exchanged
+    std::string Warning;         ///< e.g. arrays that could not travel
   };
 
   /**
@@ -119,19 +120,24 @@ public:
    * with one vertex cell each into `output`. Returns false with `error` set on every rank when it
    * cannot (mismatched rank count, arrays that differ between ranks).
    */
-  static bool Redistribute(vtkPointSet* input, const paraviz::Decomposition& d,
-    vtkMultiProcessController* controller, vtkPolyData* output, std::string& error,
+  static bool Redistribute(vtkPointSet* input,
+    const paraviz::Decomposition& d,
+    vtkMultiProcessController* controller,
+    vtkPolyData* output,
+    std::string& error,
     ExchangeResult* result = nullptr);
 
   /**
    * Collective. Global bounds of the finite points of `input` over all ranks. Returns false when
    * there is no finite point anywhere.
    */
-  static bool GlobalBounds(vtkPointSet* input, vtkMultiProcessController* controller,
+  static bool GlobalBounds(vtkPointSet* input,
+    vtkMultiProcessController* controller,
     double bounds[6]);
 
   /// Collective. Global maximum of the 1-component point array `name` (-1 if absent everywhere).
-  static double GlobalArrayMax(vtkPointSet* input, const char* name,
+  static double GlobalArrayMax(vtkPointSet* input,
+    const char* name,
     vtkMultiProcessController* controller);
 
   /// Collective. Logical AND of `flag` over all ranks.

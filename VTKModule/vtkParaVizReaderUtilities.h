@@ -223,13 +223,98 @@ inline bool ParseInteger(const std::string& s, long long& value)
 /// Atomic number of an element symbol (case-insensitive); 0 when unknown.
 inline int AtomicNumber(const std::string& symbol)
 {
-  static const char* const elements[] = { "H", "He", "Li", "Be", "B", "C", "N", "O", "F", "Ne",
-    "Na", "Mg", "Al", "Si", "P", "S", "Cl", "Ar", "K", "Ca", "Sc", "Ti", "V", "Cr", "Mn", "Fe",
-    "Co", "Ni", "Cu", "Zn", "Ga", "Ge", "As", "Se", "Br", "Kr", "Rb", "Sr", "Y", "Zr", "Nb", "Mo",
-    "Tc", "Ru", "Rh", "Pd", "Ag", "Cd", "In", "Sn", "Sb", "Te", "I", "Xe", "Cs", "Ba", "La", "Ce",
-    "Pr", "Nd", "Pm", "Sm", "Eu", "Gd", "Tb", "Dy", "Ho", "Er", "Tm", "Yb", "Lu", "Hf", "Ta", "W",
-    "Re", "Os", "Ir", "Pt", "Au", "Hg", "Tl", "Pb", "Bi", "Po", "At", "Rn", "Fr", "Ra", "Ac", "Th",
-    "Pa", "U" };
+  static const char* const elements[] = { "H",
+    "He",
+    "Li",
+    "Be",
+    "B",
+    "C",
+    "N",
+    "O",
+    "F",
+    "Ne",
+    "Na",
+    "Mg",
+    "Al",
+    "Si",
+    "P",
+    "S",
+    "Cl",
+    "Ar",
+    "K",
+    "Ca",
+    "Sc",
+    "Ti",
+    "V",
+    "Cr",
+    "Mn",
+    "Fe",
+    "Co",
+    "Ni",
+    "Cu",
+    "Zn",
+    "Ga",
+    "Ge",
+    "As",
+    "Se",
+    "Br",
+    "Kr",
+    "Rb",
+    "Sr",
+    "Y",
+    "Zr",
+    "Nb",
+    "Mo",
+    "Tc",
+    "Ru",
+    "Rh",
+    "Pd",
+    "Ag",
+    "Cd",
+    "In",
+    "Sn",
+    "Sb",
+    "Te",
+    "I",
+    "Xe",
+    "Cs",
+    "Ba",
+    "La",
+    "Ce",
+    "Pr",
+    "Nd",
+    "Pm",
+    "Sm",
+    "Eu",
+    "Gd",
+    "Tb",
+    "Dy",
+    "Ho",
+    "Er",
+    "Tm",
+    "Yb",
+    "Lu",
+    "Hf",
+    "Ta",
+    "W",
+    "Re",
+    "Os",
+    "Ir",
+    "Pt",
+    "Au",
+    "Hg",
+    "Tl",
+    "Pb",
+    "Bi",
+    "Po",
+    "At",
+    "Rn",
+    "Fr",
+    "Ra",
+    "Ac",
+    "Th",
+    "Pa",
+    "U" };
   for (int z = 0; z < static_cast<int>(sizeof(elements) / sizeof(elements[0])); ++z)
   {
     const char* e = elements[z];
@@ -238,7 +323,8 @@ inline int AtomicNumber(const std::string& symbol)
       bool same = true;
       for (size_t i = 0; i < symbol.size(); ++i)
       {
-        same = same && std::tolower(static_cast<unsigned char>(symbol[i])) ==
+        same = same &&
+          std::tolower(static_cast<unsigned char>(symbol[i])) ==
             std::tolower(static_cast<unsigned char>(e[i]));
       }
       if (same)
@@ -331,8 +417,12 @@ inline void ExtractPoints(vtkPolyData* in, vtkIdList* ids, vtkPolyData* out)
  * piece's box of FactorGrid(NumberOfPieces) over `domain` (nullptr: the global bounds of the
  * atoms), with vertex cells and the ParaViz metadata. Collective in parallel mode.
  */
-inline bool FinishRead(vtkPolyData* local, const double* domain, const PieceRequest& request,
-  vtkPolyData* output, std::string& error, std::string& warning)
+inline bool FinishRead(vtkPolyData* local,
+  const double* domain,
+  const PieceRequest& request,
+  vtkPolyData* output,
+  std::string& error,
+  std::string& warning)
 {
   double bounds[6] = { 0, 1, 0, 1, 0, 1 };
   vtkMultiProcessController* c = request.Parallel ? request.Controller : nullptr;
@@ -383,8 +473,8 @@ inline bool FinishRead(vtkPolyData* local, const double* domain, const PieceRequ
     ExtractPoints(local, keep, selected);
     // P = 1 without a controller: only builds the vertex cells (nothing to move).
     paraviz::Decomposition single;
-    single.SetUniform({ 1, 1, 1 }, { bounds[0], bounds[1], bounds[2], bounds[3], bounds[4],
-                                     bounds[5] });
+    single.SetUniform(
+      { 1, 1, 1 }, { bounds[0], bounds[1], bounds[2], bounds[3], bounds[4], bounds[5] });
     if (!vtkParaVizPartition::Redistribute(selected, single, nullptr, output, error, nullptr))
     {
       return false;
@@ -392,13 +482,13 @@ inline bool FinishRead(vtkPolyData* local, const double* domain, const PieceRequ
   }
   if (stats.GlobalDropped > 0)
   {
-    warning += "dropped " + std::to_string(stats.GlobalDropped) +
-      " atom(s) with non-finite coordinates. ";
+    warning +=
+      "dropped " + std::to_string(stats.GlobalDropped) + " atom(s) with non-finite coordinates. ";
   }
   warning += stats.Warning;
   // Serial mode: every piece parsed all atoms, so the maximum over `local` is global.
-  const double ghost = std::max(0.0,
-    vtkParaVizPartition::GlobalArrayMax(request.Parallel ? output : local, "radius", c));
+  const double ghost = std::max(
+    0.0, vtkParaVizPartition::GlobalArrayMax(request.Parallel ? output : local, "radius", c));
   paraviz::metadata::Attach(output, d, request.Piece, ghost);
   return true;
 }

@@ -158,7 +158,8 @@ bool ParseProperties(const std::string& spec, Frame& frame, std::string& why)
     Property prop;
     prop.Name = parts[p];
     long long count = 0;
-    if (parts[p + 1].size() != 1 || std::string("SRIL").find(parts[p + 1][0]) == std::string::npos ||
+    if (parts[p + 1].size() != 1 ||
+      std::string("SRIL").find(parts[p + 1][0]) == std::string::npos ||
       !paraviz::reader::ParseInteger(parts[p + 2], count) || count < 1 || count > 9)
     {
       why = "Properties entry '" + parts[p] + ":" + parts[p + 1] + ":" + parts[p + 2] +
@@ -254,8 +255,9 @@ struct vtkParaVizXYZReader::vtkInternals
 };
 
 //------------------------------------------------------------------------------
-bool vtkParaVizXYZReader::vtkInternals::Index(
-  const std::string& file, std::string& error, std::string& warning)
+bool vtkParaVizXYZReader::vtkInternals::Index(const std::string& file,
+  std::string& error,
+  std::string& warning)
 {
   this->Frames.clear();
   this->Times.clear();
@@ -297,8 +299,7 @@ bool vtkParaVizXYZReader::vtkInternals::Index(
     }
     std::map<std::string, std::string> kv;
     std::string why;
-    if (frame.Comment.find('=') != std::string::npos &&
-      !ParseComment(frame.Comment, kv, why))
+    if (frame.Comment.find('=') != std::string::npos && !ParseComment(frame.Comment, kv, why))
     {
       error = where(reader.GetLineNumber()) + why;
       return false;
@@ -388,8 +389,8 @@ bool vtkParaVizXYZReader::vtkInternals::Index(
       }
       if (static_cast<int>(tokens.size()) != frame.TokensPerLine)
       {
-        error = where(reader.GetLineNumber()) + "expected " +
-          std::to_string(frame.TokensPerLine) + " columns" +
+        error = where(reader.GetLineNumber()) + "expected " + std::to_string(frame.TokensPerLine) +
+          " columns" +
           (frame.Extended ? " (from Properties=)" : " (as on the frame's first atom line)") +
           ", found " + std::to_string(tokens.size()) + " in " + Quote(text, length);
         return false;
@@ -424,7 +425,8 @@ bool vtkParaVizXYZReader::vtkInternals::Index(
   for (const auto& f : this->Frames)
   {
     const double* L = f.Lattice;
-    if (f.HaveLattice && (L[1] != 0 || L[2] != 0 || L[3] != 0 || L[5] != 0 || L[6] != 0 || L[7] != 0))
+    if (f.HaveLattice &&
+      (L[1] != 0 || L[2] != 0 || L[3] != 0 || L[5] != 0 || L[6] != 0 || L[7] != 0))
     {
       warning += "non-orthogonal Lattice: kept in field data 'Lattice'; the decomposition uses "
                  "the cell's axis-aligned bounding box. ";
@@ -483,8 +485,9 @@ int vtkParaVizXYZReader::CanReadFile(const char* filename)
 }
 
 //------------------------------------------------------------------------------
-int vtkParaVizXYZReader::RequestInformation(
-  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+int vtkParaVizXYZReader::RequestInformation(vtkInformation*,
+  vtkInformationVector**,
+  vtkInformationVector* outputVector)
 {
   vtkInformation* outInfo = outputVector->GetInformationObject(0);
   if (!this->FileName || !*this->FileName)
@@ -520,7 +523,8 @@ int vtkParaVizXYZReader::RequestInformation(
       vtkWarningMacro(<< this->FileName << ": " << warning);
     }
   }
-  outInfo->Set(vtkStreamingDemandDrivenPipeline::TIME_STEPS(), in.Times.data(),
+  outInfo->Set(vtkStreamingDemandDrivenPipeline::TIME_STEPS(),
+    in.Times.data(),
     static_cast<int>(in.Times.size()));
   double range[2] = { in.Times.front(), in.Times.back() };
   outInfo->Set(vtkStreamingDemandDrivenPipeline::TIME_RANGE(), range, 2);
@@ -529,8 +533,9 @@ int vtkParaVizXYZReader::RequestInformation(
 }
 
 //------------------------------------------------------------------------------
-int vtkParaVizXYZReader::RequestData(
-  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+int vtkParaVizXYZReader::RequestData(vtkInformation*,
+  vtkInformationVector**,
+  vtkInformationVector* outputVector)
 {
   vtkInformation* outInfo = outputVector->GetInformationObject(0);
   vtkPolyData* output = vtkPolyData::GetData(outInfo);
@@ -570,7 +575,8 @@ int vtkParaVizXYZReader::RequestData(
   vtkIntArray* typeArray = nullptr;
   vtkIntArray* zArray = nullptr;
   bool haveSpecies = false;
-  auto hasProperty = [&](const char* name) {
+  auto hasProperty = [&](const char* name)
+  {
     for (const auto& p : frame.Properties)
     {
       if (p.Name == name && p.Role != Property::Skipped && p.Role != Property::Species)
@@ -724,8 +730,8 @@ int vtkParaVizXYZReader::RequestData(
           {
             error = file + ":" + std::to_string(reader.GetLineNumber()) + ": column " +
               std::to_string(prop.FirstToken + c + 1) + " ('" + prop.Name +
-              (prop.Columns > 1 ? "[" + std::to_string(c) + "]" : std::string()) +
-              "'): expected " + expected + ", found " + Quote(t.Begin, t.Length);
+              (prop.Columns > 1 ? "[" + std::to_string(c) + "]" : std::string()) + "'): expected " +
+              expected + ", found " + Quote(t.Begin, t.Length);
             ok = false;
             break;
           }
@@ -751,8 +757,7 @@ int vtkParaVizXYZReader::RequestData(
     }
   }
 
-  const bool allOk =
-    request.Parallel ? vtkParaVizPartition::AllTrue(ok, request.Controller) : ok;
+  const bool allOk = request.Parallel ? vtkParaVizPartition::AllTrue(ok, request.Controller) : ok;
   if (!allOk)
   {
     if (!ok)

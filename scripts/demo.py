@@ -23,7 +23,8 @@ Where the numbers come from: ParaViz and ZBuffer from the view's LastFrameStatis
 log file (pvbatch --log=PREFIX gives PREFIX.<rank>), the maximum over the ranks per frame.
 ParaView's IceT pass does not report the bytes it sends, so that cell says n/a.
 
-Status (written to OUT/demo-status; pvbatch does not pass exit codes on): 0 when the checks pass (the ParaViz frames were composited by ParaViz with the
+Status (written to OUT/demo-status; pvbatch does not pass exit codes on): 0 when the checks
+pass (the ParaViz frames were composited by ParaViz with the
 readers' metadata, remote rendering really happened, the image is not empty and matches IceT's
 within the stated threshold), 3 when pvbatch rendered without compositing (no remote rendering:
 the X display test trap, run again), 1 otherwise. Prints "demo: passed" on success.
@@ -145,6 +146,9 @@ def main():
         pass
     display, pipeline = md.show_atoms(atoms, view, color_by=a.color_by, types=types)
     distance = 1.9 * diag
+    # paraview.simple.Render resets the camera on the very first render of a session: do that
+    # render now, so every section below sees exactly the cameras set_camera gives.
+    Render(view)
 
     results = {"atoms": n_atoms, "ranks": P, "width": a.width, "height": a.height,
                "frames": a.frames, "data": os.path.relpath(a.data, ROOT), "read_s": read_s,

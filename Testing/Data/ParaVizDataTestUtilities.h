@@ -39,17 +39,17 @@ inline int& Rank()
   return rank;
 }
 
-#define PVT_CHECK(cond, what)                                                                    \
-  do                                                                                             \
-  {                                                                                              \
-    if (!(cond))                                                                                 \
-    {                                                                                            \
-      std::ostringstream pvt_s;                                                                  \
-      pvt_s << "[rank " << paraviz_test::Rank() << "] FAIL " << __FILE__ << ":" << __LINE__      \
-            << ": " << #cond << " -- " << what << "\n";                                          \
-      std::cerr << pvt_s.str() << std::flush;                                                    \
-      ++paraviz_test::Failures();                                                                \
-    }                                                                                            \
+#define PVT_CHECK(cond, what)                                                                      \
+  do                                                                                               \
+  {                                                                                                \
+    if (!(cond))                                                                                   \
+    {                                                                                              \
+      std::ostringstream pvt_s;                                                                    \
+      pvt_s << "[rank " << paraviz_test::Rank() << "] FAIL " << __FILE__ << ":" << __LINE__        \
+            << ": " << #cond << " -- " << what << "\n";                                            \
+      std::cerr << pvt_s.str() << std::flush;                                                      \
+      ++paraviz_test::Failures();                                                                  \
+    }                                                                                              \
   } while (0)
 
 /// Collects error and warning messages of an algorithm (and keeps them off stderr).
@@ -84,7 +84,9 @@ inline MPI_Comm Comm(vtkMultiProcessController* c)
 }
 
 /// Writes a text file on rank 0; every rank waits until it exists.
-inline void WriteFile(vtkMultiProcessController* c, const std::string& name, const std::string& text)
+inline void WriteFile(vtkMultiProcessController* c,
+  const std::string& name,
+  const std::string& text)
 {
   if (c->GetLocalProcessId() == 0)
   {
@@ -95,7 +97,8 @@ inline void WriteFile(vtkMultiProcessController* c, const std::string& name, con
 }
 
 /// All values of a 1-component vtkIdType point array over all ranks (on every rank).
-inline std::vector<long long> AllGatherIds(vtkMultiProcessController* c, vtkPolyData* pd,
+inline std::vector<long long> AllGatherIds(vtkMultiProcessController* c,
+  vtkPolyData* pd,
   const char* name)
 {
   std::vector<long long> mine;
@@ -115,8 +118,14 @@ inline std::vector<long long> AllGatherIds(vtkMultiProcessController* c, vtkPoly
     total += counts[r];
   }
   std::vector<long long> all(static_cast<size_t>(total));
-  MPI_Allgatherv(mine.data(), n, MPI_LONG_LONG, all.data(), counts.data(), displs.data(),
-    MPI_LONG_LONG, Comm(c));
+  MPI_Allgatherv(mine.data(),
+    n,
+    MPI_LONG_LONG,
+    all.data(),
+    counts.data(),
+    displs.data(),
+    MPI_LONG_LONG,
+    Comm(c));
   return all;
 }
 
@@ -141,8 +150,11 @@ inline int ExpectedBox(const std::array<int, 3>& dims, const double b[6], const 
 }
 
 /// Checks the metadata against an expected grid and uniform domain; returns the decomposition.
-inline paraviz::Decomposition CheckMetadata(vtkPolyData* out, const std::array<int, 3>& dims,
-  const double bounds[6], int rank, const char* where)
+inline paraviz::Decomposition CheckMetadata(vtkPolyData* out,
+  const std::array<int, 3>& dims,
+  const double bounds[6],
+  int rank,
+  const char* where)
 {
   paraviz::Decomposition d;
   int box = -1;
@@ -154,9 +166,9 @@ inline paraviz::Decomposition CheckMetadata(vtkPolyData* out, const std::array<i
     return d;
   }
   PVT_CHECK(box == rank, where << ": box " << box << " != rank " << rank);
-  PVT_CHECK(d.GetDims() == dims, where << ": grid " << d.GetDims()[0] << "x" << d.GetDims()[1]
-                                       << "x" << d.GetDims()[2] << " expected " << dims[0] << "x"
-                                       << dims[1] << "x" << dims[2]);
+  PVT_CHECK(d.GetDims() == dims,
+    where << ": grid " << d.GetDims()[0] << "x" << d.GetDims()[1] << "x" << d.GetDims()[2]
+          << " expected " << dims[0] << "x" << dims[1] << "x" << dims[2]);
   for (int a = 0; a < 3 && d.GetDims() == dims; ++a)
   {
     const auto& cuts = d.GetCuts(a);
@@ -172,8 +184,11 @@ inline paraviz::Decomposition CheckMetadata(vtkPolyData* out, const std::array<i
 }
 
 /// Every point of `out` lies in box `box` of `d` (closed box) or, outside the domain, clamps to it.
-inline void CheckOwnership(vtkPolyData* out, const paraviz::Decomposition& d, const double dom[6],
-  int box, const char* where)
+inline void CheckOwnership(vtkPolyData* out,
+  const paraviz::Decomposition& d,
+  const double dom[6],
+  int box,
+  const char* where)
 {
   if (!d.IsValid())
   {
@@ -189,9 +204,10 @@ inline void CheckOwnership(vtkPolyData* out, const paraviz::Decomposition& d, co
     {
       if (bad++ < 3)
       {
-        PVT_CHECK(false, where << ": point " << i << " (" << p[0] << ", " << p[1] << ", " << p[2]
-                               << ") belongs to box " << expected << " (OwnerOf " << d.OwnerOf(p)
-                               << ") but is on rank " << box);
+        PVT_CHECK(false,
+          where << ": point " << i << " (" << p[0] << ", " << p[1] << ", " << p[2]
+                << ") belongs to box " << expected << " (OwnerOf " << d.OwnerOf(p)
+                << ") but is on rank " << box);
       }
     }
   }

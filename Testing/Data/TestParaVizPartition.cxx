@@ -41,7 +41,8 @@ void PositionOf(long long id, double p[3])
     p[2] = 4;
     return;
   }
-  unsigned long long s = static_cast<unsigned long long>(id) * 6364136223846793005ULL + 1442695040888963407ULL;
+  unsigned long long s =
+    static_cast<unsigned long long>(id) * 6364136223846793005ULL + 1442695040888963407ULL;
   const double ext[3] = { 10, 6, 4 };
   for (int a = 0; a < 3; ++a)
   {
@@ -92,8 +93,9 @@ vtkSmartPointer<vtkPolyData> MakeAtoms(long long first, long long n, int nanAtom
     pts->InsertNextPoint(p);
     ids->InsertNextValue(static_cast<vtkIdType>(id));
     type->InsertNextValue(TypeOf(id < 0 ? 0 : id));
-    const float v[3] = { static_cast<float>(id), static_cast<float>(-id),
-      static_cast<float>(0.5 * id) };
+    const float v[3] = {
+      static_cast<float>(id), static_cast<float>(-id), static_cast<float>(0.5 * id)
+    };
     vel->InsertNextTypedTuple(v);
     radius->InsertNextValue(RadiusOf(id < 0 ? 0 : id));
   }
@@ -127,8 +129,8 @@ void CheckAtoms(vtkMultiProcessController* c, vtkPolyData* out, long long total,
     double p[3], q[3];
     out->GetPoint(i, p);
     PositionOf(id, q);
-    const bool ok = p[0] == q[0] && p[1] == q[1] && p[2] == q[2] && type->GetValue(i) == TypeOf(id) &&
-      vel->GetTypedComponent(i, 0) == static_cast<float>(id) &&
+    const bool ok = p[0] == q[0] && p[1] == q[1] && p[2] == q[2] &&
+      type->GetValue(i) == TypeOf(id) && vel->GetTypedComponent(i, 0) == static_cast<float>(id) &&
       vel->GetTypedComponent(i, 1) == static_cast<float>(-id) &&
       vel->GetTypedComponent(i, 2) == static_cast<float>(0.5 * id) &&
       radius->GetValue(i) == RadiusOf(id);
@@ -146,8 +148,9 @@ void CheckAtoms(vtkMultiProcessController* c, vtkPolyData* out, long long total,
   {
     exact = all[i] == static_cast<long long>(i);
   }
-  PVT_CHECK(exact, where << ": the ids over all ranks are not exactly 0.." << total - 1
-                         << " once each (lost or duplicated atoms)");
+  PVT_CHECK(exact,
+    where << ": the ids over all ranks are not exactly 0.." << total - 1
+          << " once each (lost or duplicated atoms)");
 }
 } // namespace
 
@@ -190,8 +193,9 @@ int main(int argc, char* argv[])
     double ghost = -1;
     int box = -1;
     paraviz::metadata::Read(out, d, box, &ghost);
-    PVT_CHECK(ghost == RadiusOf(2), "automatic: ghost width " << ghost << " expected the largest "
-                                                              << "radius " << RadiusOf(2));
+    PVT_CHECK(ghost == RadiusOf(2),
+      "automatic: ghost width " << ghost << " expected the largest "
+                                << "radius " << RadiusOf(2));
     PVT_CHECK(partition->GetNumberOfPointsDropped() == (rank == 0 ? 2 : 0),
       "automatic: dropped " << partition->GetNumberOfPointsDropped());
     if (rank == 0)
@@ -203,8 +207,8 @@ int main(int argc, char* argv[])
       "automatic: exchange skipped = " << partition->GetExchangeSkipped());
     if (P > 1)
     {
-      PVT_CHECK(SumAll(controller, partition->GetNumberOfPointsSent()) > 0,
-        "automatic: nothing was sent");
+      PVT_CHECK(
+        SumAll(controller, partition->GetNumberOfPointsSent()) > 0, "automatic: nothing was sent");
     }
 
     // 2. Partitioning the result again leaves it in place: no exchange, same points.
@@ -302,9 +306,9 @@ int main(int argc, char* argv[])
   const long long failures = SumAll(controller, Failures());
   if (rank == 0)
   {
-    std::cout << "TestParaVizPartition on " << P << " rank(s), " << total << " atoms: "
-              << (failures ? "FAILED" : "passed") << " (" << failures << " failure(s))"
-              << std::endl;
+    std::cout << "TestParaVizPartition on " << P << " rank(s), " << total
+              << " atoms: " << (failures ? "FAILED" : "passed") << " (" << failures
+              << " failure(s))" << std::endl;
   }
   controller->Finalize();
   return failures ? 1 : 0;

@@ -69,8 +69,11 @@ std::string Fmt(double v)
 }
 
 /// A LAMMPS block. `value(column, id)` gives the text of each column.
-std::string Block(long long step, const std::string& boxHeader, const std::string& boxLines,
-  const std::vector<std::string>& columns, const std::function<std::string(const std::string&, int)>& value)
+std::string Block(long long step,
+  const std::string& boxHeader,
+  const std::string& boxLines,
+  const std::vector<std::string>& columns,
+  const std::function<std::string(const std::string&, int)>& value)
 {
   std::ostringstream s;
   s << "ITEM: TIMESTEP\n" << step << "\nITEM: NUMBER OF ATOMS\n" << NAtoms << "\n";
@@ -95,8 +98,9 @@ const char* OrthoHeader = "ITEM: BOX BOUNDS pp pp pp";
 const char* OrthoLines = "-5.0 5.0\n0.0 20.0\n1.0 3.0\n";
 
 /// Reads with the piece request matching the ranks; returns the output (a shallow copy).
-template <typename Reader>
-vtkSmartPointer<vtkPolyData> ReadParallel(Reader* reader, vtkMultiProcessController* c,
+template<typename Reader>
+vtkSmartPointer<vtkPolyData> ReadParallel(Reader* reader,
+  vtkMultiProcessController* c,
   double time = -1)
 {
   if (time >= 0)
@@ -113,12 +117,15 @@ vtkSmartPointer<vtkPolyData> ReadParallel(Reader* reader, vtkMultiProcessControl
 }
 
 /// Checks atoms 1..NAtoms over all ranks: each once, in its box, position = expected(id).
-void CheckRead(vtkMultiProcessController* c, vtkPolyData* out, const double domain[6],
-  const std::function<void(int, double[3])>& expected, const char* where)
+void CheckRead(vtkMultiProcessController* c,
+  vtkPolyData* out,
+  const double domain[6],
+  const std::function<void(int, double[3])>& expected,
+  const char* where)
 {
   const int P = c->GetNumberOfProcesses();
-  paraviz::Decomposition d = CheckMetadata(out, paraviz::FactorGrid(P), domain,
-    c->GetLocalProcessId(), where);
+  paraviz::Decomposition d =
+    CheckMetadata(out, paraviz::FactorGrid(P), domain, c->GetLocalProcessId(), where);
   CheckOwnership(out, d, domain, c->GetLocalProcessId(), where);
   vtkDataArray* ids = out->GetPointData()->GetArray("id");
   PVT_CHECK(ids, where << ": no id array");
@@ -137,8 +144,9 @@ void CheckRead(vtkMultiProcessController* c, vtkPolyData* out, const double doma
           std::fabs(p[2] - q[2]) > 1e-6) &&
       bad++ < 3)
     {
-      PVT_CHECK(false, where << ": atom " << id << " at (" << p[0] << ", " << p[1] << ", " << p[2]
-                             << ") expected (" << q[0] << ", " << q[1] << ", " << q[2] << ")");
+      PVT_CHECK(false,
+        where << ": atom " << id << " at (" << p[0] << ", " << p[1] << ", " << p[2]
+              << ") expected (" << q[0] << ", " << q[1] << ", " << q[2] << ")");
     }
   }
   std::vector<long long> all = AllGatherIds(c, out, "id");
@@ -148,15 +156,18 @@ void CheckRead(vtkMultiProcessController* c, vtkPolyData* out, const double doma
   {
     exact = all[i] == static_cast<long long>(i + 1);
   }
-  PVT_CHECK(exact, where << ": " << all.size() << " atoms over all ranks; expected ids 1.."
-                         << NAtoms << " once each");
+  PVT_CHECK(exact,
+    where << ": " << all.size() << " atoms over all ranks; expected ids 1.." << NAtoms
+          << " once each");
 }
 
 /// Reads a malformed file: must fail with `expect` (and the file name) in the error, empty
 /// output, on every rank.
-template <typename Reader>
-void CheckMalformed(vtkMultiProcessController* c, const std::string& name,
-  const std::string& text, const std::string& expect)
+template<typename Reader>
+void CheckMalformed(vtkMultiProcessController* c,
+  const std::string& name,
+  const std::string& text,
+  const std::string& expect)
 {
   WriteFile(c, name, text);
   vtkNew<Reader> reader;
@@ -210,27 +221,32 @@ int main(int argc, char* argv[])
     std::string text = "ITEM: UNITS\nmetal\n";
     for (int t = 0; t < 3; ++t)
     {
-      text += Block(100 * t, OrthoHeader, OrthoLines, cols, [t](const std::string& col, int id) {
-        double p[3];
-        Pos(id, t, p);
-        if (col == "x" || col == "y" || col == "z")
+      text += Block(100 * t,
+        OrthoHeader,
+        OrthoLines,
+        cols,
+        [t](const std::string& col, int id)
         {
-          return Fmt(p[col[0] - 'x']);
-        }
-        if (col == "id")
-        {
-          return std::to_string(id);
-        }
-        if (col == "type")
-        {
-          return std::to_string(TypeOf(id));
-        }
-        if (col == "vx")
-        {
-          return Fmt(VxOf(id, t));
-        }
-        return Fmt(-0.5 * TypeOf(id)); // q
-      });
+          double p[3];
+          Pos(id, t, p);
+          if (col == "x" || col == "y" || col == "z")
+          {
+            return Fmt(p[col[0] - 'x']);
+          }
+          if (col == "id")
+          {
+            return std::to_string(id);
+          }
+          if (col == "type")
+          {
+            return std::to_string(TypeOf(id));
+          }
+          if (col == "vx")
+          {
+            return Fmt(VxOf(id, t));
+          }
+          return Fmt(-0.5 * TypeOf(id)); // q
+        });
       if (t == 0)
       {
         text += "ITEM: TIME\n0.0\n";
@@ -242,8 +258,8 @@ int main(int argc, char* argv[])
     Observe(reader, messages);
     reader->SetFileName(name.c_str());
     reader->UpdateInformation();
-    PVT_CHECK(reader->GetNumberOfTimeSteps() == 3, "custom: " << reader->GetNumberOfTimeSteps()
-                                                              << " time steps, expected 3");
+    PVT_CHECK(reader->GetNumberOfTimeSteps() == 3,
+      "custom: " << reader->GetNumberOfTimeSteps() << " time steps, expected 3");
     vtkInformation* info = reader->GetOutputInformation(0);
     const int nt = info->Length(vtkStreamingDemandDrivenPipeline::TIME_STEPS());
     PVT_CHECK(nt == 3, "custom: TIME_STEPS has " << nt << " values");
@@ -258,14 +274,17 @@ int main(int argc, char* argv[])
     for (int t = 0; t < 3; ++t)
     {
       std::string where = "custom t=" + std::to_string(t);
-      vtkSmartPointer<vtkPolyData> out = ReadParallel(reader.Get(), c, 100.0 * t + (t == 1 ? 50 : 0));
-      CheckRead(c, out, cell, [t](int id, double q[3]) { Pos(id, t, q); }, where.c_str());
+      vtkSmartPointer<vtkPolyData> out =
+        ReadParallel(reader.Get(), c, 100.0 * t + (t == 1 ? 50 : 0));
+      CheckRead(
+        c, out, cell, [t](int id, double q[3]) { Pos(id, t, q); }, where.c_str());
       auto* type = vtkIntArray::SafeDownCast(out->GetPointData()->GetArray("type"));
       auto* ids = vtkIdTypeArray::SafeDownCast(out->GetPointData()->GetArray("id"));
       auto* vx = vtkDoubleArray::SafeDownCast(out->GetPointData()->GetArray("vx"));
       auto* q = vtkDoubleArray::SafeDownCast(out->GetPointData()->GetArray("q"));
-      PVT_CHECK(type && ids && vx && q, where << ": arrays id (vtkIdType), type (int), vx, q "
-                                               "(double) expected");
+      PVT_CHECK(type && ids && vx && q,
+        where << ": arrays id (vtkIdType), type (int), vx, q "
+                 "(double) expected");
       PVT_CHECK(!out->GetPointData()->GetArray("x"), where << ": x became an array");
       for (vtkIdType i = 0; type && ids && vx && q && i < out->GetNumberOfPoints(); ++i)
       {
@@ -284,50 +303,66 @@ int main(int argc, char* argv[])
   {
     const std::string name = prefix + "scaled.dump";
     const std::vector<std::string> cols = { "type", "id", "xs", "ys", "zs" };
-    WriteFile(c, name, Block(7, OrthoHeader, OrthoLines, cols, [](const std::string& col, int id) {
-      double p[3];
-      Pos(id, 0, p);
-      if (col == "xs")
-      {
-        return Fmt((p[0] + 5) / 10);
-      }
-      if (col == "ys")
-      {
-        return Fmt(p[1] / 20);
-      }
-      if (col == "zs")
-      {
-        return Fmt((p[2] - 1) / 2);
-      }
-      return std::to_string(col == "id" ? id : TypeOf(id));
-    }));
+    WriteFile(c,
+      name,
+      Block(7,
+        OrthoHeader,
+        OrthoLines,
+        cols,
+        [](const std::string& col, int id)
+        {
+          double p[3];
+          Pos(id, 0, p);
+          if (col == "xs")
+          {
+            return Fmt((p[0] + 5) / 10);
+          }
+          if (col == "ys")
+          {
+            return Fmt(p[1] / 20);
+          }
+          if (col == "zs")
+          {
+            return Fmt((p[2] - 1) / 2);
+          }
+          return std::to_string(col == "id" ? id : TypeOf(id));
+        }));
     vtkNew<vtkParaVizLAMMPSReader> reader;
     reader->SetFileName(name.c_str());
     vtkSmartPointer<vtkPolyData> out = ReadParallel(reader.Get(), c);
-    CheckRead(c, out, cell, [](int id, double q[3]) { Pos(id, 0, q); }, "scaled");
+    CheckRead(
+      c, out, cell, [](int id, double q[3]) { Pos(id, 0, q); }, "scaled");
   }
 
   // 3. Unwrapped coordinates (xu yu zu), some atoms outside the box (nearest box), image flags.
   {
     const std::string name = prefix + "unwrapped.lammps";
     const std::vector<std::string> cols = { "xu", "yu", "zu", "id", "type", "ix" };
-    auto unwrapped = [](int id, double q[3]) {
+    auto unwrapped = [](int id, double q[3])
+    {
       Pos(id, 0, q);
       q[0] += 10.0 * ((id % 5) - 2); // image flag (id % 5) - 2
     };
-    WriteFile(c, name, Block(0, OrthoHeader, OrthoLines, cols, [&](const std::string& col, int id) {
-      double p[3];
-      unwrapped(id, p);
-      if (col == "xu" || col == "yu" || col == "zu")
-      {
-        return Fmt(p[col[0] - 'x']);
-      }
-      if (col == "ix")
-      {
-        return std::to_string((id % 5) - 2);
-      }
-      return std::to_string(col == "id" ? id : TypeOf(id));
-    }));
+    WriteFile(c,
+      name,
+      Block(0,
+        OrthoHeader,
+        OrthoLines,
+        cols,
+        [&](const std::string& col, int id)
+        {
+          double p[3];
+          unwrapped(id, p);
+          if (col == "xu" || col == "yu" || col == "zu")
+          {
+            return Fmt(p[col[0] - 'x']);
+          }
+          if (col == "ix")
+          {
+            return std::to_string((id % 5) - 2);
+          }
+          return std::to_string(col == "id" ? id : TypeOf(id));
+        }));
     vtkNew<vtkParaVizLAMMPSReader> reader;
     reader->SetFileName(name.c_str());
     vtkSmartPointer<vtkPolyData> out = ReadParallel(reader.Get(), c);
@@ -347,14 +382,16 @@ int main(int argc, char* argv[])
           << Fmt(0 + std::min(0.0, yz)) << " " << Fmt(20 + std::max(0.0, yz)) << " " << Fmt(xz)
           << "\n"
           << "1.0 3.0 " << Fmt(yz) << "\n";
-    auto scaled = [](int id, double s[3]) {
+    auto scaled = [](int id, double s[3])
+    {
       double p[3];
       Pos(id, 0, p);
       s[0] = (p[0] + 5) / 10;
       s[1] = p[1] / 20;
       s[2] = (p[2] - 1) / 2;
     };
-    auto expected = [&](int id, double q[3]) {
+    auto expected = [&](int id, double q[3])
+    {
       double s[3];
       scaled(id, s);
       double r[3];
@@ -366,9 +403,14 @@ int main(int argc, char* argv[])
       q[1] = 0 + r[1] * 20 + r[2] * yz;
       q[2] = 1 + r[2] * 2;
     };
-    WriteFile(c, name,
-      Block(3, "ITEM: BOX BOUNDS xy xz yz pp pp ff", lines.str(), { "id", "type", "xs", "ys", "zs" },
-        [&](const std::string& col, int id) {
+    WriteFile(c,
+      name,
+      Block(3,
+        "ITEM: BOX BOUNDS xy xz yz pp pp ff",
+        lines.str(),
+        { "id", "type", "xs", "ys", "zs" },
+        [&](const std::string& col, int id)
+        {
           double s[3];
           scaled(id, s);
           if (col[0] == 'x' || col[0] == 'y' || col[0] == 'z')
@@ -383,7 +425,11 @@ int main(int argc, char* argv[])
     reader->SetFileName(name.c_str());
     vtkSmartPointer<vtkPolyData> out = ReadParallel(reader.Get(), c);
     const double bbox[6] = { -5 + std::min({ 0.0, xy, xz, xy + xz }),
-      5 + std::max({ 0.0, xy, xz, xy + xz }), std::min(0.0, yz), 20 + std::max(0.0, yz), 1, 3 };
+      5 + std::max({ 0.0, xy, xz, xy + xz }),
+      std::min(0.0, yz),
+      20 + std::max(0.0, yz),
+      1,
+      3 };
     CheckRead(c, out, bbox, expected, "triclinic");
     PVT_CHECK(Field(out, "LAMMPSTilt", 0) == xy && Field(out, "LAMMPSTilt", 1) == xz &&
         Field(out, "LAMMPSTilt", 2) == yz,
@@ -405,20 +451,27 @@ int main(int argc, char* argv[])
   // 5. element column; serial piece-by-piece reading (no communication) on one rank.
   {
     const std::string name = prefix + "element.dump";
-    WriteFile(c, name, Block(0, OrthoHeader, OrthoLines, { "id", "element", "x", "y", "z" },
-      [](const std::string& col, int id) {
-        double p[3];
-        Pos(id, 0, p);
-        if (col == "element")
+    WriteFile(c,
+      name,
+      Block(0,
+        OrthoHeader,
+        OrthoLines,
+        { "id", "element", "x", "y", "z" },
+        [](const std::string& col, int id)
         {
-          return std::string(id % 2 ? "Al" : "O");
-        }
-        return col == "id" ? std::to_string(id) : Fmt(p[col[0] - 'x']);
-      }));
+          double p[3];
+          Pos(id, 0, p);
+          if (col == "element")
+          {
+            return std::string(id % 2 ? "Al" : "O");
+          }
+          return col == "id" ? std::to_string(id) : Fmt(p[col[0] - 'x']);
+        }));
     vtkNew<vtkParaVizLAMMPSReader> reader;
     reader->SetFileName(name.c_str());
     vtkSmartPointer<vtkPolyData> out = ReadParallel(reader.Get(), c);
-    CheckRead(c, out, cell, [](int id, double q[3]) { Pos(id, 0, q); }, "element");
+    CheckRead(
+      c, out, cell, [](int id, double q[3]) { Pos(id, 0, q); }, "element");
     auto* el = vtkIntArray::SafeDownCast(out->GetPointData()->GetArray("element"));
     auto* ids = out->GetPointData()->GetArray("id");
     PVT_CHECK(el, "element: no int array 'element'");
@@ -464,8 +517,10 @@ int main(int argc, char* argv[])
         const int id = 1 + k;
         double p[3];
         Pos(id, t, p);
-        s << (id % 3 == 0 ? "O" : id % 3 == 1 ? "Al" : "Xx") << " " << Fmt(p[0]) << " "
-          << Fmt(p[1]) << "\t" << Fmt(p[2]) << " " << id << "\n";
+        s << (id % 3 == 0      ? "O"
+                 : id % 3 == 1 ? "Al"
+                               : "Xx")
+          << " " << Fmt(p[0]) << " " << Fmt(p[1]) << "\t" << Fmt(p[2]) << " " << id << "\n";
       }
     }
     s << "\n";
@@ -475,8 +530,8 @@ int main(int argc, char* argv[])
     Observe(reader, messages);
     reader->SetFileName(name.c_str());
     reader->UpdateInformation();
-    PVT_CHECK(reader->GetNumberOfTimeSteps() == 2, "plain xyz: " << reader->GetNumberOfTimeSteps()
-                                                                 << " frames");
+    PVT_CHECK(reader->GetNumberOfTimeSteps() == 2,
+      "plain xyz: " << reader->GetNumberOfTimeSteps() << " frames");
     for (int t = 0; t < 2; ++t)
     {
       vtkSmartPointer<vtkPolyData> out = ReadParallel(reader.Get(), c, t);
@@ -508,7 +563,8 @@ int main(int argc, char* argv[])
         }
       }
       const std::string where = "plain xyz t=" + std::to_string(t);
-      CheckRead(c, out, b, [t](int id, double q[3]) { Pos(id, t, q); }, where.c_str());
+      CheckRead(
+        c, out, b, [t](int id, double q[3]) { Pos(id, t, q); }, where.c_str());
       auto* type = vtkIntArray::SafeDownCast(out->GetPointData()->GetArray("type"));
       auto* z = vtkIntArray::SafeDownCast(out->GetPointData()->GetArray("atomic_number"));
       auto* species =
@@ -522,7 +578,10 @@ int main(int argc, char* argv[])
         const int expectedType = id % 3 == 1 ? 1 : id % 3 == 2 ? 2 : 3;
         const int expectedZ = id % 3 == 1 ? 13 : id % 3 == 2 ? 0 : 8;
         PVT_CHECK(type->GetValue(i) == expectedType && z->GetValue(i) == expectedZ &&
-            species->GetValue(type->GetValue(i) - 1) == (id % 3 == 1 ? "Al" : id % 3 == 2 ? "Xx" : "O"),
+            species->GetValue(type->GetValue(i) - 1) ==
+              (id % 3 == 1      ? "Al"
+                  : id % 3 == 2 ? "Xx"
+                                : "O"),
           where << ": species of atom " << id);
       }
     }
@@ -536,16 +595,16 @@ int main(int argc, char* argv[])
     for (int t = 0; t < 2; ++t)
     {
       s << NAtoms << "\nLattice=\"10.0 0.0 0.0 0.0 20.0 0.0 0.0 0.0 2.0\" "
-        << "Properties=species:S:1:pos:R:3:vel:R:3:id:I:1:fixed:L:1:label:S:1 Time="
-        << (0.5 + t) << " pbc=\"T T T\"\n";
+        << "Properties=species:S:1:pos:R:3:vel:R:3:id:I:1:fixed:L:1:label:S:1 Time=" << (0.5 + t)
+        << " pbc=\"T T T\"\n";
       for (int k = 0; k < NAtoms; ++k)
       {
         const int id = NAtoms - k;
         double p[3];
         Pos(id, t, p);
         s << (id % 2 ? "Al" : "O") << " " << Fmt(p[0] + 5) << " " << Fmt(p[1]) << " "
-          << Fmt(p[2] - 1) << " " << Fmt(id) << " " << Fmt(-id) << " " << Fmt(t) << " " << id
-          << " " << (id % 4 == 0 ? "T" : "F") << " lbl" << id << "\n";
+          << Fmt(p[2] - 1) << " " << Fmt(id) << " " << Fmt(-id) << " " << Fmt(t) << " " << id << " "
+          << (id % 4 == 0 ? "T" : "F") << " lbl" << id << "\n";
       }
     }
     WriteFile(c, name, s.str());
@@ -564,8 +623,12 @@ int main(int argc, char* argv[])
     {
       const std::string where = "extxyz t=" + std::to_string(t);
       vtkSmartPointer<vtkPolyData> out = ReadParallel(reader.Get(), c, 0.5 + t);
-      CheckRead(c, out, lattice,
-        [t](int id, double q[3]) {
+      CheckRead(
+        c,
+        out,
+        lattice,
+        [t](int id, double q[3])
+        {
           Pos(id, t, q);
           q[0] += 5;
           q[2] -= 1;
@@ -595,8 +658,12 @@ int main(int argc, char* argv[])
 
   // 8. Malformed files: clear errors, empty output, no hang.
   {
-    const std::string good = Block(0, OrthoHeader, OrthoLines, { "id", "type", "x", "y", "z" },
-      [](const std::string& col, int id) {
+    const std::string good = Block(0,
+      OrthoHeader,
+      OrthoLines,
+      { "id", "type", "x", "y", "z" },
+      [](const std::string& col, int id)
+      {
         double p[3];
         Pos(id, 0, p);
         if (col == "id" || col == "type")
@@ -605,7 +672,8 @@ int main(int argc, char* argv[])
         }
         return Fmt(p[col[0] - 'x']);
       });
-    auto replaceLine = [](const std::string& text, int line, const std::string& with) {
+    auto replaceLine = [](const std::string& text, int line, const std::string& with)
+    {
       std::istringstream in(text);
       std::ostringstream out;
       std::string l;
@@ -623,26 +691,42 @@ int main(int argc, char* argv[])
       return out.str();
     };
     // Line 10 is the first atom line; line 40 one in the middle.
-    CheckMalformed<vtkParaVizLAMMPSReader>(c, prefix + "bad_short.dump",
-      replaceLine(good, 40, "12 1 0.5 0.5"), ":40: expected 5 values (id type x y z), found 4");
-    CheckMalformed<vtkParaVizLAMMPSReader>(c, prefix + "bad_number.dump",
-      replaceLine(good, 40, "12 1 0.5 abc 1.5"), ":40: column 'y' (4th): expected a number");
-    CheckMalformed<vtkParaVizLAMMPSReader>(c, prefix + "bad_int.dump",
-      replaceLine(good, 10, "12 1.5 0.5 0.5 1.5"), ":10: column 'type' (2nd): expected an integer");
-    CheckMalformed<vtkParaVizLAMMPSReader>(c, prefix + "bad_count.dump",
-      replaceLine(good, 4, "60") + good, ":67: expected atom line 58 of 60");
-    CheckMalformed<vtkParaVizLAMMPSReader>(c, prefix + "bad_truncated.dump",
-      good.substr(0, good.size() / 2) , "unexpected end of file after");
-    CheckMalformed<vtkParaVizLAMMPSReader>(c, prefix + "bad_box.dump",
-      replaceLine(good, 7, "0.0"), ":7: expected 2 numbers (lo hi) for the y box bounds");
-    CheckMalformed<vtkParaVizLAMMPSReader>(c, prefix + "bad_columns.dump",
-      replaceLine(good, 9, "ITEM: ATOMS id type x y q"), ":9: expected position columns");
-    CheckMalformed<vtkParaVizLAMMPSReader>(c, prefix + "bad_header.dump",
-      replaceLine(good, 2, "zero"), ":2: expected the timestep number");
-    CheckMalformed<vtkParaVizLAMMPSReader>(c, prefix + "bad_empty.dump", "",
-      "no 'ITEM: TIMESTEP' block found");
-    CheckMalformed<vtkParaVizLAMMPSReader>(c, prefix + "bad_garbage.dump",
-      "hello world\n1 2 3\n", ":1: expected an 'ITEM:' line");
+    CheckMalformed<vtkParaVizLAMMPSReader>(c,
+      prefix + "bad_short.dump",
+      replaceLine(good, 40, "12 1 0.5 0.5"),
+      ":40: expected 5 values (id type x y z), found 4");
+    CheckMalformed<vtkParaVizLAMMPSReader>(c,
+      prefix + "bad_number.dump",
+      replaceLine(good, 40, "12 1 0.5 abc 1.5"),
+      ":40: column 'y' (4th): expected a number");
+    CheckMalformed<vtkParaVizLAMMPSReader>(c,
+      prefix + "bad_int.dump",
+      replaceLine(good, 10, "12 1.5 0.5 0.5 1.5"),
+      ":10: column 'type' (2nd): expected an integer");
+    CheckMalformed<vtkParaVizLAMMPSReader>(c,
+      prefix + "bad_count.dump",
+      replaceLine(good, 4, "60") + good,
+      ":67: expected atom line 58 of 60");
+    CheckMalformed<vtkParaVizLAMMPSReader>(c,
+      prefix + "bad_truncated.dump",
+      good.substr(0, good.size() / 2),
+      "unexpected end of file after");
+    CheckMalformed<vtkParaVizLAMMPSReader>(c,
+      prefix + "bad_box.dump",
+      replaceLine(good, 7, "0.0"),
+      ":7: expected 2 numbers (lo hi) for the y box bounds");
+    CheckMalformed<vtkParaVizLAMMPSReader>(c,
+      prefix + "bad_columns.dump",
+      replaceLine(good, 9, "ITEM: ATOMS id type x y q"),
+      ":9: expected position columns");
+    CheckMalformed<vtkParaVizLAMMPSReader>(c,
+      prefix + "bad_header.dump",
+      replaceLine(good, 2, "zero"),
+      ":2: expected the timestep number");
+    CheckMalformed<vtkParaVizLAMMPSReader>(
+      c, prefix + "bad_empty.dump", "", "no 'ITEM: TIMESTEP' block found");
+    CheckMalformed<vtkParaVizLAMMPSReader>(
+      c, prefix + "bad_garbage.dump", "hello world\n1 2 3\n", ":1: expected an 'ITEM:' line");
     {
       vtkNew<vtkParaVizLAMMPSReader> reader;
       vtkNew<MessageObserver> messages;
@@ -655,18 +739,27 @@ int main(int argc, char* argv[])
     }
     std::ostringstream x;
     x << "4\ncomment\nAl 0 0 0\nO 1 1 1\nO 1 2\nAl 2 2 2\n";
-    CheckMalformed<vtkParaVizXYZReader>(c, prefix + "bad_cols.xyz", x.str(),
+    CheckMalformed<vtkParaVizXYZReader>(c,
+      prefix + "bad_cols.xyz",
+      x.str(),
       ":5: expected 4 columns (as on the frame's first atom line), found 3");
-    CheckMalformed<vtkParaVizXYZReader>(c, prefix + "bad_count.xyz", "four\ncomment\nAl 0 0 0\n",
-      ":1: expected the number of atoms");
-    CheckMalformed<vtkParaVizXYZReader>(c, prefix + "bad_short.xyz", "3\ncomment\nAl 0 0 0\n",
+    CheckMalformed<vtkParaVizXYZReader>(
+      c, prefix + "bad_count.xyz", "four\ncomment\nAl 0 0 0\n", ":1: expected the number of atoms");
+    CheckMalformed<vtkParaVizXYZReader>(c,
+      prefix + "bad_short.xyz",
+      "3\ncomment\nAl 0 0 0\n",
       ":4: unexpected end of file after 1 of 3 atom lines");
-    CheckMalformed<vtkParaVizXYZReader>(c, prefix + "bad_value.xyz",
-      "2\nc\nAl 0 0 0\nO 1 x 1\n", ":4: column 3 ('pos[1]'): expected a number, found 'x'");
-    CheckMalformed<vtkParaVizXYZReader>(c, prefix + "bad_props.xyz",
-      "1\nProperties=species:S:1:velo:R:3\nAl 0 0 0\n", ":2: Properties='species:S:1:velo:R:3' has "
-                                                        "no pos:R:3");
-    CheckMalformed<vtkParaVizXYZReader>(c, prefix + "bad_lattice.xyz",
+    CheckMalformed<vtkParaVizXYZReader>(c,
+      prefix + "bad_value.xyz",
+      "2\nc\nAl 0 0 0\nO 1 x 1\n",
+      ":4: column 3 ('pos[1]'): expected a number, found 'x'");
+    CheckMalformed<vtkParaVizXYZReader>(c,
+      prefix + "bad_props.xyz",
+      "1\nProperties=species:S:1:velo:R:3\nAl 0 0 0\n",
+      ":2: Properties='species:S:1:velo:R:3' has "
+      "no pos:R:3");
+    CheckMalformed<vtkParaVizXYZReader>(c,
+      prefix + "bad_lattice.xyz",
       "1\nLattice=\"1 0 0 0 1 0\" Properties=species:S:1:pos:R:3\nAl 0 0 0\n",
       ":2: expected Lattice=\"9 numbers\"");
   }

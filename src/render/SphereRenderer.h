@@ -87,11 +87,10 @@ public:
   const std::string& GetGLInfo() const;
 
   ///@{
-  /// Small atoms whose rectangle lies inside the image are drawn as point sprites (one vertex;
-  /// about 40% cheaper than two triangles in llvmpipe), the others as instanced quads; off: all
-  /// quads. Pixels are the same either way (the fragment shader alone decides coverage and
-  /// values), except that points are drawn before quads, which matters only for exactly equal
-  /// depths. Default on.
+  /// Small atoms whose rectangle lies inside the image are drawn as point sprites (one vertex,
+  /// cheaper than two triangles in llvmpipe), the others as instanced quads; off: all quads. Pixels
+  /// are the same either way (the fragment shader alone decides coverage and values), except that
+  /// points are drawn before quads, which matters only for exactly equal depths. Default on.
   void SetPointSprites(bool on);
   bool GetPointSprites() const;
   ///@}
