@@ -654,6 +654,7 @@ int main(int argc, char** argv)
     }
 
     SubImage sub, work, reference, result;
+    int icetByteMismatches = 0; // frames where counted bytes != ICET_BYTES_SENT (rank 0)
     double worstCoverage = 1.0;
     bool failed = false;
     for (int f = -opt.Warmup; f < opt.Frames && !failed; ++f)
@@ -755,6 +756,15 @@ int main(int argc, char** argv)
         {
           const double mineT = icet.GetIceTCompositeTime();
           MPI_Reduce(&mineT, &icetTime, 1, MPI_DOUBLE, MPI_MAX, 0, comm);
+          // Cross-check of the counting communicator: IceT's own ICET_BYTES_SENT must agree.
+          const int differs =
+            static_cast<double>(st.BytesSent) != icet.GetIceTBytesSent() ? 1 : 0;
+          int anyDiffers = 0;
+          MPI_Reduce(&differs, &anyDiffers, 1, MPI_INT, MPI_MAX, 0, comm);
+          if (anyDiffers)
+          {
+            ++icetByteMismatches;
+          }
         }
         if (rank != 0 || f < 0)
         {
@@ -932,6 +942,12 @@ int main(int argc, char** argv)
         if (!opt.Straddle && totals[1] != 0)
         {
           problems.push_back(std::to_string(totals[1]) + " spheres cross box faces in the in-box scene");
+        }
+        if (icetByteMismatches > 0)
+        {
+          problems.push_back("the bytes counted on IceT's communicator differ from IceT's "
+                             "ICET_BYTES_SENT in " + std::to_string(icetByteMismatches) +
+            " composites");
         }
         if (opt.Straddle && totals[1] == 0)
         {

@@ -287,6 +287,28 @@ def strong(out):
                             [[P, fit[0] + fit[1] * total / P,
                               num(model_value(model, "ParaViz", P, "integration_s")), sp, sp / P]
                              for P, sp in zip(mp, ms)]))
+    paper = read(os.path.join(out, "strong-model-paper.csv"))
+    if fit and paper:
+        N = 16777216
+        mp = sorted({int(r["P"]) for r in paper})
+        mt = [fit[0] + fit[1] * N / P + num(model_value(paper, "ParaViz", P, "integration_s"))
+              for P in mp]
+        ms = speedup_series(mp, mt)
+        if ms:
+            axes[1].plot(mp, ms, "-.", color="tab:orange",
+                         label="ParaViz, N = 16,777,216 (MODEL, projection)")
+            axes[1].legend(fontsize=7)
+            fig.savefig(os.path.join(out, "strong.png"), dpi=90)
+            md.append("\nMODEL (projection) for the paper's system, N = 16,777,216 atoms: "
+                      "counts from projected spans, integration from the cost model, rendering "
+                      "extrapolated with the fit above (its per-atom cost was measured on larger "
+                      "spheres, so this overestimates rendering at small N/P).\n\n")
+            md.append(table(["P", "grid", "render_s (model)", "ParaViz integration_s (model)",
+                             "ZBuffer integration_s (model)", "speedup", "efficiency"],
+                            [[P, by(paper, "P", str(P))[0]["grid"], fit[0] + fit[1] * N / P,
+                              num(model_value(paper, "ParaViz", P, "integration_s")),
+                              num(model_value(paper, "ZBuffer", P, "integration_s")), sp, sp / P]
+                             for P, sp in zip(mp, ms)]))
     with open(os.path.join(out, "strong-table.md"), "w") as f:
         f.write("".join(md))
     print("wrote", os.path.join(out, "strong.png"), os.path.join(out, "strong-table.md"))

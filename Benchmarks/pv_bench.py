@@ -21,6 +21,7 @@ messages: the plugin's statistics (medians); NA where the compositor is ParaView
 ICET_COMPOSITE_TIME comes from the rendering log, see scripts/bench-paraview.sh).
 """
 import argparse
+import builtins
 import math
 import os
 import sys
@@ -29,6 +30,9 @@ import time
 d = os.environ.get("PARAVIZ_PLUGIN_DIR")
 if d and d not in sys.path:
     sys.path.insert(0, d)
+
+# pvbatch puts paraview.simple's names (numpy_interface's max, min, ...) into this script's
+# global namespace, even after it started: the builtins are called explicitly below.
 
 from paraview import servermanager  # noqa: E402
 from paraview import simple  # noqa: E402
@@ -88,7 +92,7 @@ def factor_grid(p):
         f.append(n)
     dims = [1, 1, 1]
     for x in sorted(f, reverse=True):
-        a = dims.index(min(dims))
+        a = dims.index(builtins.min(dims))
         dims[a] *= x
     return dims
 
@@ -129,7 +133,7 @@ def main():
 
     P = servermanager.ActiveConnection.GetNumberOfDataPartitions()
     dims = factor_grid(P)
-    n = max(1, int(round(a.atoms_per_rank ** (1.0 / 3.0))))
+    n = builtins.max(1, int(round(a.atoms_per_rank ** (1.0 / 3.0))))
     plugin = a.view != "Stock"
     if plugin:
         import paraviz
@@ -166,7 +170,7 @@ def main():
     simple.ColorBy(rep, ("POINTS", "box"))
     lut = simple.GetColorTransferFunction("box")
     lut.ApplyPreset("Jet", True)
-    lut.RescaleTransferFunction(0.0, float(max(P - 1, 1)))
+    lut.RescaleTransferFunction(0.0, float(builtins.max(P - 1, 1)))
     rep.SetScalarBarVisibility(view, False)
 
     pos, fp, up, angle = camera(dims, 0, a.frames, a.size[0], a.size[1])
@@ -184,7 +188,6 @@ def main():
         pos, fp, up, angle = camera(dims, f, a.frames, a.size[0], a.size[1])
         view.CameraPosition, view.CameraFocalPoint, view.CameraViewUp = pos, fp, up
         view.CameraViewAngle = angle
-        view.CameraClippingRange = [0.01, 1000]
         t0 = time.time()
         simple.Render(view)
         walls.append(time.time() - t0)
@@ -207,8 +210,8 @@ def main():
         print("view,P,grid,atoms_per_rank,width,height,setup_s,first_image_s,frame_s,frame_s_min,"
               "frame_s_max,composite_s,bytes_sent,messages,remote,compositor_used")
     print(",".join([a.view, str(P), "%dx%dx%d" % tuple(dims), str(n ** 3), str(a.size[0]),
-                    str(a.size[1]), f(setup_s), f(first_s), f(median(walls)), f(min(walls)),
-                    f(max(walls)), f(median(comps) if comps else None),
+                    str(a.size[1]), f(setup_s), f(first_s), f(median(walls)), f(builtins.min(walls)),
+                    f(builtins.max(walls)), f(median(comps) if comps else None),
                     f(median(bytes_) if bytes_ else None), f(median(msgs) if msgs else None),
                     str(remote), str(used)]))
     sys.stdout.flush()

@@ -113,8 +113,12 @@ void vtkParaVizRenderManager::PreRenderProcessing()
   this->Renderers->InitTraversal();
   if (vtkRenderer* ren = this->Renderers->GetNextItem())
   {
-    ren->GetBackground(this->SavedBackground);
-    this->SavedBackgroundAlpha = ren->GetBackgroundAlpha();
+    if (!this->BackgroundSaved)
+    {
+      ren->GetBackground(this->SavedBackground);
+      this->SavedBackgroundAlpha = ren->GetBackgroundAlpha();
+      this->BackgroundSaved = true;
+    }
     ren->SetBackground(0, 0, 0);
     ren->SetBackgroundAlpha(0);
     if (this->Compositor->GetRenderer() != ren)
@@ -134,11 +138,12 @@ void vtkParaVizRenderManager::PostRenderProcessing()
   this->RenderWindow->SetMultiSamples(this->SavedMultiSamples);
   this->Renderers->InitTraversal();
   vtkRenderer* ren = this->Renderers->GetNextItem();
-  if (ren)
+  if (ren && this->BackgroundSaved)
   {
     ren->SetBackground(this->SavedBackground);
     ren->SetBackgroundAlpha(this->SavedBackgroundAlpha);
   }
+  this->BackgroundSaved = false;
   if (!this->UseCompositing || this->CheckForAbortComposite())
   {
     return;
@@ -158,6 +163,7 @@ void vtkParaVizRenderManager::PostRenderProcessing()
   const bool ok = this->Compositor->CompositeBuffers(color, depth, w, h, renderSeconds);
   this->Timer->StopTimer();
   this->ImageProcessingTime = this->Timer->GetElapsedTime();
+  vtkDebugMacro("composited " << (ok ? "ok" : "failed") << ", background " << this->SavedBackground[0]);
   if (ok && this->Controller->GetLocalProcessId() == this->RootProcessId)
   {
     // Empty pixels get the background back.

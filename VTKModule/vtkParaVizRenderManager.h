@@ -77,6 +77,7 @@ protected:
   double RenderStart = 0;
   double SavedBackground[3] = { 0, 0, 0 };
   double SavedBackgroundAlpha = 0;
+  bool BackgroundSaved = false;
   std::string PartitionStatus;
   vtkParaVizSynchronizedRenderers* Compositor;
   vtkFloatArray* DepthData;

@@ -51,24 +51,18 @@ mkdir -p "$out"
 mpi_flags=(--oversubscribe)
 [ "$(id -u)" = 0 ] && mpi_flags+=(--allow-run-as-root)
 
-# A free X display of our own.
-display=""
-for n in $(seq 91 140); do
-  if [ ! -e "/tmp/.X11-unix/X$n" ] && [ ! -e "/tmp/.X$n-lock" ]; then
-    display=":$n"
-    break
-  fi
-done
-[ -n "$display" ] || { echo "run-demo.sh: no free X display in :91-:140" >&2; exit 2; }
-Xvfb "$display" -screen 0 1280x1024x24 -nolisten tcp > "$out/xvfb.log" 2>&1 &
+# Xvfb picks a free display itself (-displayfd), so parallel runs never collide.
+display_file="$(mktemp)"
+Xvfb -displayfd 3 -screen 0 1280x1024x24 -nolisten tcp 3> "$display_file" > "$out/xvfb.log" 2>&1 &
 xvfb_pid=$!
-cleanup() { kill "$xvfb_pid" 2> /dev/null || true; wait "$xvfb_pid" 2> /dev/null || true; }
+cleanup() { kill "$xvfb_pid" 2> /dev/null || true; rm -f "$display_file"; }
 trap cleanup EXIT
-for _ in $(seq 50); do
-  [ -e "/tmp/.X11-unix/X${display#:}" ] && break
+for _ in $(seq 100); do
+  [ -s "$display_file" ] && break
   sleep 0.1
 done
-
+[ -s "$display_file" ] || { echo "$(basename "$0"): Xvfb did not start" >&2; exit 2; }
+display=":$(head -n 1 "$display_file")"
 export DISPLAY="$display"
 export PYTHONPATH="$plugin_dir${PYTHONPATH:+:$PYTHONPATH}"
 export PARAVIEW_LOG_RENDERING_VERBOSITY=INFO

@@ -50,10 +50,27 @@ if (PARAVIZ_PYTHON3)
     PASS_REGULAR_EXPRESSION "generator check: passed")
 endif ()
 
-# The demo (scripts/run-demo.sh) at small size: pvbatch on 4 ranks, the alumina sample, the image
-# and the composite-time table. Needs pvbatch, Xvfb and the built plugin.
 find_program(PARAVIZ_PVBATCH NAMES pvbatch)
 find_program(PARAVIZ_XVFB NAMES Xvfb)
+
+# The reader / partition proxies (Plugin/ParaVizData.xml) and paraviz.md under pvbatch.
+if (PARAVIZ_PVBATCH AND PARAVIZ_XVFB AND PARAVIZ_PLUGIN_DIR)
+  string(REPLACE ";" " " _paraviz_data_flags "${PARAVIZ_MPIEXEC_FLAGS}")
+  foreach (_np IN ITEMS 1 3)
+    add_test(NAME paraviz_data_pvbatch_np${_np}
+      COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/run_pvbatch.sh" ${_np}
+        "${CMAKE_CURRENT_SOURCE_DIR}/test_data_pvbatch.py" --plugin-dir "${PARAVIZ_PLUGIN_DIR}"
+        --data-dir "${PROJECT_SOURCE_DIR}/Data"
+        --work "${CMAKE_CURRENT_BINARY_DIR}/pvbatch_np${_np}")
+    set_tests_properties(paraviz_data_pvbatch_np${_np} PROPERTIES
+      PROCESSORS ${_np} TIMEOUT 300 LABELS "data;pvbatch"
+      ENVIRONMENT "PARAVIZ_MPIEXEC=${PARAVIZ_MPIEXEC};PARAVIZ_MPIEXEC_FLAGS=${_paraviz_data_flags}"
+      PASS_REGULAR_EXPRESSION "data pvbatch test on ${_np} ranks: passed")
+  endforeach ()
+endif ()
+
+# The demo (scripts/run-demo.sh) at small size: pvbatch on 4 ranks, the alumina sample, the image
+# and the composite-time table. Needs pvbatch, Xvfb and the built plugin.
 if (PARAVIZ_PVBATCH AND PARAVIZ_XVFB AND EXISTS "${PROJECT_SOURCE_DIR}/scripts/run-demo.sh")
   add_test(NAME paraviz_demo_small_np4
     COMMAND "${PROJECT_SOURCE_DIR}/scripts/run-demo.sh" --small

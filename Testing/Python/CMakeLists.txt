@@ -1,1 +1,76 @@
-# (placeholder, owned by its writer)
+# ParaViz plugin tests: pvbatch under MPI at several rank counts, client-server (pvserver +
+# pvpython), the paraview GUI, the no-migration and fallback checks, and the
+# vtkParaVizRenderManager C++ MPI test. Every test runs under its own Xvfb
+# (paraviz_test_driver.py -> xvfb_run.py) with --disable-xdisplay-test, and asserts that remote
+# rendering / compositing really happened.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+find_program(PARAVIZ_PVBATCH NAMES pvbatch)
+find_program(PARAVIZ_PVPYTHON NAMES pvpython)
+find_program(PARAVIZ_PARAVIEW NAMES paraview)
+
+set(_dir "${CMAKE_CURRENT_SOURCE_DIR}")
+set(_driver "${Python3_EXECUTABLE}" "${_dir}/paraviz_test_driver.py")
+set(_mpi ${PARAVIZ_MPIEXEC} ${PARAVIZ_MPIEXEC_FLAGS})
+set(_env "PARAVIZ_PLUGIN_DIR=${PARAVIZ_PLUGIN_DIR}")
+
+function (paraviz_python_test name ranks)
+  add_test(NAME ${name} COMMAND ${ARGN})
+  set_tests_properties(${name} PROPERTIES
+    ENVIRONMENT "${_env}"
+    PROCESSORS ${ranks}
+    TIMEOUT 400
+    LABELS "paraviz;plugin"
+    PASS_REGULAR_EXPRESSION "driver: PASSED"
+    FAIL_REGULAR_EXPRESSION "driver: FAILED")
+endfunction ()
+
+if (NOT PARAVIZ_PVBATCH OR NOT PARAVIZ_PVPYTHON)
+  message(WARNING "pvbatch/pvpython not found: the ParaViz plugin tests are not registered.")
+  return ()
+endif ()
+
+# Parity: ParaViz, ZBuffer and IceT images of partitioned spheres against a serial render, for
+# four cameras (outside, inside, on a cut plane, parallel projection) and 3D Glyphs.
+foreach (n IN ITEMS 1 2 3 4 6 7)
+  paraviz_python_test(paraviz_pvbatch_parity_np${n} ${n}
+    ${_driver} -- ${_mpi} -np ${n} -x PARAVIZ_PLUGIN_DIR
+    "${PARAVIZ_PVBATCH}" --disable-xdisplay-test "${_dir}/test_pvbatch_parity.py")
+endforeach ()
+
+# No data migration: per-rank point counts before and after rendering (pvbatch --symmetric).
+paraviz_python_test(paraviz_pvbatch_nomigration_np3 3
+  ${_driver} -- ${_mpi} -np 3 -x PARAVIZ_PLUGIN_DIR
+  "${PARAVIZ_PVBATCH}" --symmetric --disable-xdisplay-test "${_dir}/test_pvbatch_nomigration.py")
+
+# Fallback: data that is not spatially partitioned warns exactly once and renders correctly.
+paraviz_python_test(paraviz_pvbatch_fallback_np3 3
+  ${_driver} --expect-count "not spatially partitioned one box per rank" 1 --
+  ${_mpi} -np 3 -x PARAVIZ_PLUGIN_DIR
+  "${PARAVIZ_PVBATCH}" --disable-xdisplay-test "${_dir}/test_pvbatch_fallback.py")
+
+# Client-server: pvserver -np 3 and a pvpython client.
+string(REPLACE ";" " " _mpiflags "${PARAVIZ_MPIEXEC_FLAGS}")
+find_program(PARAVIZ_PVSERVER NAMES pvserver)
+paraviz_python_test(paraviz_client_server_np3 3
+  ${_driver} -- "${PARAVIZ_PVPYTHON}" "${_dir}/test_client_server.py" --np 3
+  --mpiexec "${PARAVIZ_MPIEXEC}" "--mpiflags=${_mpiflags}" --pvserver "${PARAVIZ_PVSERVER}")
+
+# GUI: the paraview client loads the plugin, creates the view, selects the compositor, saves.
+if (PARAVIZ_PARAVIEW)
+  paraviz_python_test(paraviz_gui_np1 1
+    ${_driver} -- "${PARAVIZ_PVPYTHON}" "${_dir}/test_gui.py" "${PARAVIZ_PARAVIEW}")
+else ()
+  message(STATUS "paraview (GUI) not found: paraviz_gui_np1 is not registered.")
+endif ()
+
+# vtkParaVizRenderManager in a plain VTK MPI program (also the C++ example of docs/plugin.md).
+add_executable(TestParaVizRenderManager Cxx/TestParaVizRenderManager.cxx)
+target_link_libraries(TestParaVizRenderManager PRIVATE
+  ParaViz::ParaVizViews paraviz_core
+  VTK::CommonCore VTK::CommonDataModel VTK::FiltersSources VTK::IOImage VTK::ParallelMPI
+  VTK::RenderingCore VTK::RenderingOpenGL2)
+vtk_module_autoinit(TARGETS TestParaVizRenderManager MODULES VTK::RenderingOpenGL2)
+paraviz_python_test(paraviz_render_manager_np4 4
+  ${_driver} -- ${_mpi} -np 4 $<TARGET_FILE:TestParaVizRenderManager> ParaViz)
+paraviz_python_test(paraviz_render_manager_zbuffer_np3 3
+  ${_driver} -- ${_mpi} -np 3 $<TARGET_FILE:TestParaVizRenderManager> ZBuffer)

@@ -6,31 +6,53 @@ import sys
 
 out = os.environ["PARAVIZ_GUI_OUT"]
 lines = []
+
+
+def note(text):
+    lines.append(text)
+    with open(os.path.join(out, "progress.txt"), "a") as f:
+        f.write(text + "\n")
+
+
 try:
     sys.path.insert(0, os.environ["PARAVIZ_PLUGIN_DIR"])
     sys.path.insert(0, os.path.dirname(os.path.abspath(os.environ["PARAVIZ_TESTING_DIR"] + "/x")))
     from paraview import simple
     import paraviz
+    note("step=import")
     paraviz.LoadParaViz()
+    note("step=loaded")
     import paraviz_testing as T
+    # Replace the GUI's initial Render View by a ParaViz Render View in the same layout cell.
+    old = simple.GetActiveView()
+    layout = simple.GetLayout(old) if old else None
+    note("step=layout %s" % (layout is not None))
+    cell = layout.GetViewLocation(old) if layout else -1
+    if old:
+        simple.Delete(old)
+    note("step=deleted cell=%d" % cell)
     view = paraviz.CreateParaVizRenderView()
-    layout = simple.GetLayout() or simple.CreateLayout("ParaViz")
-    simple.AssignViewToLayout(view=view, layout=layout)
-    lines.append("default_compositor=%s" % str(view.Compositor).strip("'"))
+    note("step=created")
+    if layout:
+        layout.AssignView(cell, view)
+    note("step=assigned")
+    note("default_compositor=%s" % str(view.Compositor).strip("'"))
     view.Compositor = "ZBuffer"
-    lines.append("selected_compositor=%s" % str(view.Compositor).strip("'"))
+    note("selected_compositor=%s" % str(view.Compositor).strip("'"))
     T.style_view(view, (300, 240))
     T.show_spheres(T.make_source("all_on_root", 4), view, nboxes=4)
+    note("step=shown")
     simple.Render(view)
+    note("step=rendered")
     T.set_camera(view, T.CAMERAS[0])
     simple.Render(view)
     simple.SaveScreenshot(os.path.join(out, "view.png"), view, ImageResolution=[300, 240])
-    lines.append("xml_name=%s" % view.GetXMLName())
-    lines.append("stats=%s" % paraviz.GetFrameStatisticsString(view))
-    lines.append("status=OK")
+    note("xml_name=%s" % view.GetXMLName())
+    note("stats=%s" % paraviz.GetFrameStatisticsString(view))
+    note("status=OK")
 except Exception as e:  # noqa: BLE001 - reported to the runner
     import traceback
-    lines.append("status=ERROR %s" % e)
-    lines.append(traceback.format_exc().replace("\n", " | "))
+    note("status=ERROR %s" % e)
+    note(traceback.format_exc().replace("\n", " | "))
 with open(os.path.join(out, "result.txt"), "w") as f:
     f.write("\n".join(lines) + "\n")

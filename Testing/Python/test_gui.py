@@ -17,9 +17,10 @@ sys.path.insert(0, here)
 paraview = sys.argv[1] if len(sys.argv) > 1 else "paraview"
 out = tempfile.mkdtemp(prefix="paraviz_gui_")
 env = dict(os.environ, PARAVIZ_GUI_OUT=out, PARAVIZ_TESTING_DIR=here)
-cmd = [paraview, "--script=" + os.path.join(here, "gui_script.py"), "--exit"]
+# --dr: no user settings (a first-start dialog otherwise blocks layout calls of the script).
+cmd = [paraview, "--dr", "--script=" + os.path.join(here, "gui_script.py"), "--exit"]
 try:
-    rc = subprocess.call(cmd, env=env, timeout=240)
+    rc = subprocess.call(cmd, env=env, timeout=90)
 except subprocess.TimeoutExpired:
     rc = 124
 result = os.path.join(out, "result.txt")
@@ -42,12 +43,12 @@ else:
     img = r.GetOutput()
     dims = img.GetDimensions()
     scalars = img.GetPointData().GetScalars()
-    bg = (38, 38, 51)
-    fg = 0
-    for i in range(0, scalars.GetNumberOfTuples()):
-        t = scalars.GetTuple(i)
-        if max(abs(t[c] - bg[c]) for c in range(3)) > 8:
-            fg += 1
+    # The background is the most frequent color (the GUI may apply its own palette).
+    from collections import Counter
+    tuples = [tuple(int(v) for v in scalars.GetTuple(i)[:3])
+              for i in range(scalars.GetNumberOfTuples())]
+    bg = Counter(tuples).most_common(1)[0][0]
+    fg = sum(1 for t in tuples if max(abs(t[c] - bg[c]) for c in range(3)) > 8)
     print("image %dx%d, %d foreground pixels" % (dims[0], dims[1], fg))
     if dims[0] != 300 or dims[1] != 240:
         failures.append("image size %s" % (dims,))

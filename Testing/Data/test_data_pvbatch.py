@@ -1,0 +1,139 @@
+"""pvbatch test of the ParaViz data proxies (Plugin/ParaVizData.xml) and paraviz.md.
+
+Run: Testing/Data/run_pvbatch.sh NP Testing/Data/test_data_pvbatch.py --plugin-dir DIR --work DIR
+
+Checks, under pvbatch on NP ranks:
+- the reader factory offers the ParaViz LAMMPS reader for *.lammpstrj, *.dump, *.lammps and the
+  ParaViz XYZ reader for *.xyz, *.extxyz (ReaderFactory hints), and OpenDataFile picks them (but
+  for *.xyz, where stock ParaView's PLOT3D reader comes first);
+- the alumina sample: 12000 atoms over all ranks, time steps 0 1000 2000, its arrays, the
+  decomposition metadata in the field data;
+- ParaVizPartition: GridDimensions Nx1x1 keeps every atom; a grid whose product is not N gives an
+  empty output; DomainBounds and GhostWidth reach the filter;
+- paraviz.md: the radius table (Al 1.21, O 0.66 from ELEMENT_RADII; overrides by type and by
+  symbol), the radius array the Calculator makes, the Point Gaussian display settings.
+Prints "data pvbatch test: passed" when all hold.
+"""
+import argparse
+import os
+import shutil
+import sys
+
+ap = argparse.ArgumentParser()
+ap.add_argument("--plugin-dir", required=True)
+ap.add_argument("--data-dir", required=True)
+ap.add_argument("--work", required=True)
+args, _ = ap.parse_known_args()
+sys.path.insert(0, args.plugin_dir)
+
+from paraview.simple import *  # noqa: E402,F401,F403
+from paraview import servermanager  # noqa: E402
+import paraviz  # noqa: E402
+import paraviz.md as md  # noqa: E402
+
+paraviz.LoadParaViz(ns=globals())
+N = servermanager.ActiveConnection.GetNumberOfDataPartitions()
+failures = []
+
+
+def check(cond, what):
+    if not cond:
+        failures.append(what)
+        print("FAIL:", what)
+
+
+os.makedirs(args.work, exist_ok=True)
+lammps = os.path.join(args.data_dir, "alumina.lammpstrj")
+extxyz = os.path.join(args.data_dir, "alumina.extxyz")
+
+# ReaderFactory: the ParaViz readers are offered for every extension, and OpenDataFile picks
+# them, except for *.xyz, which stock ParaView's PLOT3D reader also claims and, registered first,
+# wins in OpenDataFile (the GUI asks which reader to use; Python: md.open_atoms or
+# ParaVizXYZReader(FileName=...)).
+factory = servermanager.vtkSMProxyManager.GetProxyManager().GetReaderFactory()
+session = servermanager.ActiveConnection.Session
+for ext, xml in ((".lammpstrj", "ParaVizLAMMPSReader"), (".dump", "ParaVizLAMMPSReader"),
+                 (".lammps", "ParaVizLAMMPSReader"), (".xyz", "ParaVizXYZReader"),
+                 (".extxyz", "ParaVizXYZReader")):
+    path = os.path.join(args.work, "sample" + ext)
+    shutil.copyfile(lammps if xml == "ParaVizLAMMPSReader" else extxyz, path)
+    readers = factory.GetReaders(path, session)
+    offered = [readers.GetString(i) for i in range(readers.GetNumberOfStrings())]
+    check(xml in offered, "the reader factory does not offer %s for *%s (offers %s)"
+          % (xml, ext, offered))
+    if ext == ".xyz":
+        continue
+    r = OpenDataFile(path)
+    name = r.GetXMLName() if r is not None else None
+    check(name == xml, "OpenDataFile(*%s) gave %s, expected %s" % (ext, name, xml))
+    if r is not None:
+        Delete(r)
+
+reader = ParaVizLAMMPSReader(FileName=lammps)
+reader.UpdatePipelineInformation()
+check(list(reader.TimestepValues) == [0.0, 1000.0, 2000.0],
+      "time steps %s, expected 0 1000 2000" % list(reader.TimestepValues))
+reader.UpdatePipeline(1000.0)
+info = reader.GetDataInformation()
+check(info.GetNumberOfPoints() == 12000, "%d atoms, expected 12000" % info.GetNumberOfPoints())
+check(info.GetNumberOfCells() == 12000, "%d vertex cells, expected 12000" % info.GetNumberOfCells())
+arrays = sorted(reader.PointData.keys())
+check(arrays == ["grain", "id", "type", "vx", "vy", "vz"], "arrays %s" % arrays)
+check(reader.PointData["type"].GetRange() == (1.0, 2.0), "type range")
+check(reader.PointData["grain"].GetRange() == (1.0, 27.0), "grain range")
+field = [reader.FieldData.GetArray(i).GetName() for i in range(len(reader.FieldData))]
+for name in ("ParaVizGridDimensions", "ParaVizBox", "ParaVizCutsX", "ParaVizGhostWidth",
+             "LAMMPSBox", "LAMMPSTimestep"):
+    check(name in field, "field data %s missing (have %s)" % (name, field))
+
+xyz = ParaVizXYZReader(FileName=extxyz)
+xyz.UpdatePipeline()
+check(xyz.GetDataInformation().GetNumberOfPoints() == 12000, "extxyz atoms")
+check(sorted(xyz.PointData.keys()) == ["atomic_number", "grain", "id", "type"],
+      "extxyz arrays %s" % sorted(xyz.PointData.keys()))
+
+# Partition filter.
+p = ParaVizPartition(Input=reader, GridDimensions=[N, 1, 1])
+p.UpdatePipeline(0.0)
+check(p.GetDataInformation().GetNumberOfPoints() == 12000, "partition %dx1x1 lost atoms" % N)
+bad = ParaVizPartition(Input=reader, GridDimensions=[N + 1, 1, 1])
+bad.UpdatePipeline(0.0)
+check(bad.GetDataInformation().GetNumberOfPoints() == 0,
+      "a %dx1x1 grid on %d ranks did not give an empty output" % (N + 1, N))
+p2 = ParaVizPartition(Input=reader, DomainBounds=[10, 40, 10, 40, 10, 40], GhostWidth=0.75)
+p2.UpdatePipeline(0.0)
+check(p2.GetDataInformation().GetNumberOfPoints() == 12000, "DomainBounds lost atoms")
+g = p2.FieldData["ParaVizGhostWidth"].GetRange()
+check(g == (0.75, 0.75), "GhostWidth %s, expected 0.75" % (g,))
+cx = p2.FieldData["ParaVizCutsX"].GetRange()
+check(cx == (10.0, 40.0), "cuts x range %s, expected (10, 40)" % (cx,))
+
+# paraviz.md
+array, table = md.radius_table(reader, types={1: "Al", 2: "O"})
+check(array == "type" and table == {1: 1.21, 2: 0.66}, "radius table %s %s" % (array, table))
+array, table = md.radius_table(reader, radii={1: 0.5, 2: 1.5})
+check(table == {1: 0.5, 2: 1.5}, "radii by type not used: %s" % table)
+array, table = md.radius_table(xyz, radii={"O": 1.4})
+check(array == "atomic_number" and table.get(8) == 1.4 and table.get(13) == 1.21,
+      "radius table by atomic number %s %s" % (array, table))
+array, table = md.radius_table(reader)
+check(array is None and table == {None: md.DEFAULT_RADIUS}, "default radius %s" % table)
+view = paraviz.CreateParaVizRenderView()
+view.ViewSize = [200, 150]
+display, last = md.show_atoms(reader, view, color_by="grain", types={1: "Al", 2: "O"},
+                              scale=2.0)
+last.UpdatePipeline(0.0)
+rr = last.PointData["radius"].GetRange()
+check(abs(rr[0] - 1.32) < 1e-6 and abs(rr[1] - 2.42) < 1e-6, "radius range %s" % (rr,))
+gw = last.FieldData["ParaVizGhostWidth"].GetRange()
+check(abs(gw[0] - 2.42) < 1e-6, "ghost width after show_atoms %s, expected 2.42" % (gw,))
+check(display.ShaderPreset == "Sphere" and display.ScaleByArray == 1 and
+      list(display.SetScaleArray) == ["POINTS", "radius"], "display settings")
+check(display.ColorArrayName[1] == "grain", "colored by %s" % display.ColorArrayName)
+Render(view)
+stats = paraviz.GetFrameStatistics(view)
+if N > 1:
+    check(stats.get("compositor") == "ParaViz" and stats.get("partition") == "metadata",
+          "view did not composite with the readers' metadata: %s" % stats)
+
+print("data pvbatch test on %d ranks: %s" % (N, "passed" if not failures else "FAILED"))
