@@ -55,7 +55,14 @@ if (_paraviz_bench_ready)
       COMMAND ${PARAVIZ_MPIEXEC} ${PARAVIZ_MPIEXEC_FLAGS} -np 4 $<TARGET_FILE:paraviz_bench>
         --quick --straddle --check
         --csv "${CMAKE_CURRENT_BINARY_DIR}/bench_quick_straddle_np4.csv")
-    set_tests_properties(bench_quick_np4 bench_quick_straddle_np4 PROPERTIES
+    # The check itself must bite: IceT-ordered given the back-to-front order has to fail it.
+    add_test(NAME bench_check_detects_wrong_order_np4
+      COMMAND ${PARAVIZ_MPIEXEC} ${PARAVIZ_MPIEXEC_FLAGS} -np 4 $<TARGET_FILE:paraviz_bench>
+        --quick --check --frames 1 --compositors IceT-ordered --reverse-order)
+    set_tests_properties(bench_check_detects_wrong_order_np4 PROPERTIES
+      PASS_REGULAR_EXPRESSION "CHECK FAILED: IceT-ordered differs from the serial render")
+    set_tests_properties(bench_quick_np4 bench_quick_straddle_np4
+      bench_check_detects_wrong_order_np4 PROPERTIES
       TIMEOUT 120 PROCESSORS 2 LABELS "bench;mpi")
   endif ()
 endif ()

@@ -82,6 +82,7 @@ struct Options
   int Frames = 5;
   int Warmup = 1;
   int Repeat = 1;
+  int RenderRepeat = 1;
   int Width = 1024;
   int Height = 768;
   std::string Csv;
@@ -95,6 +96,7 @@ struct Options
   bool Reference = true;
   bool RenderInTurn = false;
   bool CsvHeader = true;
+  bool ReverseOrder = false;
   std::array<int, 3> Grid{ { 0, 0, 0 } };
   std::uint64_t Seed = 1;
   double Hfov = 50;
@@ -124,7 +126,9 @@ const char* Usage =
   "  --no-reference       skip the serial reference render (error columns NA)\n"
   "  --render-in-turn     ranks render one after another, the others sleeping (render times\n"
   "                       free of oversubscription); compositing is unaffected\n"
+  "  --render-repeat N    render each frame N times (same image) and keep the fastest time\n"
   "  --seed S             scene seed (default 1)\n"
+  "  --reverse-order      self-test of --check: give IceT-ordered the back-to-front order\n"
   "  --calibrate FILE     measure unit costs (message latency, per byte, per merged pixel,\n"
   "                       per scanned pixel) on ranks 0-1 and write them to FILE, then exit\n"
   "  --model FILE         (1 rank) project ParaViz and ZBuffer counts and integration times\n"
@@ -210,6 +214,10 @@ std::string ParseOptions(int argc, char** argv, Options& o)
     {
       o.RenderInTurn = true;
     }
+    else if (a == "--reverse-order")
+    {
+      o.ReverseOrder = true;
+    }
     else if (a == "--no-csv-header")
     {
       o.CsvHeader = false;
@@ -228,14 +236,14 @@ std::string ParseOptions(int argc, char** argv, Options& o)
         return "--hfov must be below 170 degrees";
       }
     }
-    else if (a == "--repeat")
+    else if (a == "--repeat" || a == "--render-repeat")
     {
       int x = 0;
       if (!value(v) || !ParseInt(v, x) || x < 1 || x > 1000)
       {
-        return "--repeat needs an integer in [1, 1000]";
+        return a + " needs an integer in [1, 1000]";
       }
-      o.Repeat = x;
+      (a == "--repeat" ? o.Repeat : o.RenderRepeat) = x;
     }
     else if (a == "--frames" || a == "--warmup" || a == "--width" || a == "--height")
     {
@@ -665,6 +673,20 @@ int main(int argc, char** argv)
       // ---- render ------------------------------------------------------------------------------
       double renderSeconds = 0;
       int renderOk = 1;
+      // The fastest of --render-repeat renders (the image is the same every time).
+      auto renderTimed = [&](double& seconds) {
+        seconds = HUGE_VAL;
+        for (int k = 0; k < opt.RenderRepeat; ++k)
+        {
+          const double t0 = MPI_Wtime();
+          if (!renderer.Render(cam, mine, sub, true))
+          {
+            return 0;
+          }
+          seconds = std::min(seconds, MPI_Wtime() - t0);
+        }
+        return 1;
+      };
       SleepyBarrier(comm);
       if (opt.RenderInTurn)
       {
@@ -672,18 +694,14 @@ int main(int argc, char** argv)
         {
           if (r == rank)
           {
-            const double t0 = MPI_Wtime();
-            renderOk = renderer.Render(cam, mine, sub, true) ? 1 : 0;
-            renderSeconds = MPI_Wtime() - t0;
+            renderOk = renderTimed(renderSeconds);
           }
           SleepyBarrier(comm);
         }
       }
       else
       {
-        const double t0 = MPI_Wtime();
-        renderOk = renderer.Render(cam, mine, sub, true) ? 1 : 0;
-        renderSeconds = MPI_Wtime() - t0;
+        renderOk = renderTimed(renderSeconds);
       }
       if (rank == 0 && opt.Reference)
       {
@@ -711,6 +729,10 @@ int main(int argc, char** argv)
       }
       std::stable_sort(
         order.begin(), order.end(), [&](int a, int b) { return vis[a] < vis[b]; });
+      if (opt.ReverseOrder)
+      {
+        std::reverse(order.begin(), order.end()); // deliberately wrong (self-test of --check)
+      }
 
       // ---- composite the same sub-images with every compositor, in turns ----------------------
       for (int rep = 0; rep < opt.Repeat && !failed; ++rep)

@@ -354,6 +354,29 @@ def error(out):
                  "spheres straddling box faces)")
     fig.tight_layout()
     fig.savefig(os.path.join(out, "error.png"), dpi=90)
+    # Where ParaViz differs from the serial render with straddling spheres (largest P kept).
+    Ps = sorted({int(r["P"]) for r in rows})
+    ref = os.path.join(out, "error-straddle-%d-reference.png" % Ps[-1])
+    pv = os.path.join(out, "error-straddle-%d-ParaViz.png" % Ps[-1])
+    if os.path.exists(ref) and os.path.exists(pv):
+        import numpy as np
+        a = plt.imread(ref)[:, :, :3]
+        b = plt.imread(pv)[:, :, :3]
+        diff = np.abs(a - b).max(axis=2) > 0
+        gray = a.mean(axis=2)
+        shown = np.stack([gray, gray, gray], axis=2) * 0.6 + 0.4
+        shown[diff] = [1.0, 0.0, 0.0]
+        fig2, ax2 = plt.subplots(1, 2, figsize=(12, 4.6))
+        ax2[0].imshow(b)
+        ax2[0].set_title("ParaViz, straddling spheres, P = %d" % Ps[-1])
+        ax2[1].imshow(shown)
+        ax2[1].set_title("red: %d pixels differ from the serial render (%.3f%%)"
+                         % (int(diff.sum()), 100.0 * diff.mean()))
+        for x in ax2:
+            x.axis("off")
+        fig2.tight_layout()
+        fig2.subplots_adjust(top=0.9)
+        fig2.savefig(os.path.join(out, "error-diff.png"), dpi=80)
     header = ["scene", "compositor", "P", "grid", "integration_s", "bytes_sent_max",
               "err_fraction", "err_max", "psnr"]
     with open(os.path.join(out, "error-table.md"), "w") as f:

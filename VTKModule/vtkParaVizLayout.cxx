@@ -298,7 +298,8 @@ Result FromMetadata(const std::vector<RankRow>& rows, const Decomposition& metad
     const double tol = rows[i].GhostWidth + eps;
     for (int a = 0; a < 3; ++a)
     {
-      if (rows[i].Bounds[2 * a] < box[2 * a] - tol || rows[i].Bounds[2 * a + 1] > box[2 * a + 1] + tol)
+      if (rows[i].Bounds[2 * a] < box[2 * a] - tol ||
+        rows[i].Bounds[2 * a + 1] > box[2 * a + 1] + tol)
       {
         std::ostringstream s;
         s << "rank " << i << "'s data reaches beyond its box " << rows[i].Box

@@ -609,26 +609,68 @@ int vtkParaVizPartition::RequestData(vtkInformation*,
     return 0;
   }
 
-  double bounds[6];
   const double* db = this->DomainBounds;
   const bool userBounds = db[0] < db[1] && db[2] < db[3] && db[4] < db[5];
-  if (userBounds)
-  {
-    std::copy(db, db + 6, bounds);
-  }
-  else if (!vtkParaVizPartition::GlobalBounds(input, this->Controller, bounds))
-  {
-    // No finite point anywhere: any valid domain will do.
-    const double unit[6] = { 0, 1, 0, 1, 0, 1 };
-    std::copy(unit, unit + 6, bounds);
-  }
-  vtkParaVizPartition::PadBounds(bounds);
 
+  // Input that already carries ParaViz metadata for this grid (e.g. a ParaViz reader's output)
+  // keeps its decomposition when DomainBounds is automatic, so it stays in place. Decided
+  // collectively: every rank must have the same metadata.
   paraviz::Decomposition d;
-  if (!d.SetUniform(dims, { bounds[0], bounds[1], bounds[2], bounds[3], bounds[4], bounds[5] }))
+  bool reuse = false;
+  double inputGhost = 0.0;
+  if (!userBounds)
   {
-    vtkErrorMacro("Cannot build the decomposition: " << d.GetError());
-    return 0;
+    paraviz::Decomposition given;
+    int givenBox = -1;
+    bool mine = input && paraviz::metadata::Read(input, given, givenBox, &inputGhost) &&
+      given.GetDims() == dims;
+    double sums[2] = { 0.0, 0.0 };
+    if (mine)
+    {
+      double weight = 1.0;
+      for (int a = 0; a < 3; ++a)
+      {
+        for (double c : given.GetCuts(a))
+        {
+          sums[0] += weight * c;
+          weight += 1.0;
+        }
+      }
+      sums[1] = -sums[0];
+    }
+    reuse = vtkParaVizPartition::AllTrue(mine, this->Controller);
+    const MPI_Comm comm = CommOf(this->Controller);
+    if (reuse && P > 1 && comm != MPI_COMM_NULL)
+    {
+      double mins[2];
+      MPI_Allreduce(sums, mins, 2, MPI_DOUBLE, MPI_MIN, comm);
+      reuse = mins[0] == -mins[1]; // min == max of the cut checksums: same cuts everywhere
+    }
+    if (reuse)
+    {
+      d = given;
+    }
+  }
+  if (!reuse)
+  {
+    double bounds[6];
+    if (userBounds)
+    {
+      std::copy(db, db + 6, bounds);
+    }
+    else if (!vtkParaVizPartition::GlobalBounds(input, this->Controller, bounds))
+    {
+      // No finite point anywhere: any valid domain will do.
+      const double unit[6] = { 0, 1, 0, 1, 0, 1 };
+      std::copy(unit, unit + 6, bounds);
+    }
+    vtkParaVizPartition::PadBounds(bounds);
+    if (!d.SetUniform(dims, { bounds[0], bounds[1], bounds[2], bounds[3], bounds[4], bounds[5] }))
+    {
+      vtkErrorMacro("Cannot build the decomposition: " << d.GetError());
+      return 0;
+    }
+    inputGhost = 0.0;
   }
 
   std::string error;
@@ -657,7 +699,8 @@ int vtkParaVizPartition::RequestData(vtkInformation*,
   double ghost = this->GhostWidth;
   if (ghost < 0)
   {
-    ghost = std::max(0.0, vtkParaVizPartition::GlobalArrayMax(output, "radius", this->Controller));
+    ghost = std::max(
+      inputGhost, vtkParaVizPartition::GlobalArrayMax(output, "radius", this->Controller));
   }
   paraviz::metadata::Attach(output, d, rank, ghost);
 

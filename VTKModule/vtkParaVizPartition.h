@@ -14,6 +14,9 @@
  *   change, never because the camera moved, so rendering frames never move data.
  * - If every rank already holds only points of its own box (checked with one allreduce), nothing
  *   is exchanged and the input points and arrays are passed through (shallow copies).
+ * - With DomainBounds automatic, input that already carries ParaViz metadata for the same grid
+ *   (the output of a ParaViz reader or of another partition) keeps that decomposition (its cuts
+ *   and ghost width), so it stays in place; otherwise the domain is the input's global bounds.
  * - Points outside the domain go to the nearest box (coordinates are clamped per axis).
  *   A point exactly on an interior cut belongs to the box above the cut.
  * - Points with a non-finite coordinate (NaN/Inf) are dropped; a warning gives the count.

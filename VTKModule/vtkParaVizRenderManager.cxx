@@ -110,8 +110,7 @@ void vtkParaVizRenderManager::PreRenderProcessing()
   this->SavedMultiSamples = this->RenderWindow->GetMultiSamples();
   this->RenderWindow->SetMultiSamples(0);
   // Render on black with alpha 0: alpha 0 marks an empty pixel for the compositor.
-  this->Renderers->InitTraversal();
-  if (vtkRenderer* ren = this->Renderers->GetNextItem())
+  if (vtkRenderer* ren = this->RenderWindow->GetRenderers()->GetFirstRenderer())
   {
     if (!this->BackgroundSaved)
     {
@@ -136,8 +135,7 @@ void vtkParaVizRenderManager::PreRenderProcessing()
 void vtkParaVizRenderManager::PostRenderProcessing()
 {
   this->RenderWindow->SetMultiSamples(this->SavedMultiSamples);
-  this->Renderers->InitTraversal();
-  vtkRenderer* ren = this->Renderers->GetNextItem();
+  vtkRenderer* ren = this->RenderWindow->GetRenderers()->GetFirstRenderer();
   if (ren && this->BackgroundSaved)
   {
     ren->SetBackground(this->SavedBackground);
@@ -163,7 +161,6 @@ void vtkParaVizRenderManager::PostRenderProcessing()
   const bool ok = this->Compositor->CompositeBuffers(color, depth, w, h, renderSeconds);
   this->Timer->StopTimer();
   this->ImageProcessingTime = this->Timer->GetElapsedTime();
-  vtkDebugMacro("composited " << (ok ? "ok" : "failed") << ", background " << this->SavedBackground[0]);
   if (ok && this->Controller->GetLocalProcessId() == this->RootProcessId)
   {
     // Empty pixels get the background back.

@@ -214,7 +214,8 @@ const char* vtkParaVizRenderView::GetLocalFrameStatistics()
   else if (!this->ParaVizRenderers->GetUseParaViz())
   {
     s << "compositor=IceT requested="
-      << (this->Compositor == PARAVIZ ? "ParaViz" : (this->Compositor == ZBUFFER ? "ZBuffer" : "IceT"))
+      << (this->Compositor == PARAVIZ ? "ParaViz"
+                                      : (this->Compositor == ZBUFFER ? "ZBuffer" : "IceT"))
       << " partition=" << (this->PartitionValid ? "valid" : "invalid");
     if (!this->FallbackReason.empty())
     {

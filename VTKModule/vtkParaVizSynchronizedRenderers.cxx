@@ -258,7 +258,8 @@ bool vtkParaVizSynchronizedRenderers::CompositeBuffers(
   vtkVLogF(PARAVIEW_LOG_RENDERING_VERBOSITY(), "PARAVIZ_MODE: %s", modeName);
   vtkVLogF(PARAVIEW_LOG_RENDERING_VERBOSITY(), "PARAVIZ_RENDER_TIME: %f", stats.RenderSeconds);
   vtkVLogF(PARAVIEW_LOG_RENDERING_VERBOSITY(), "PARAVIZ_WAIT_TIME: %f", waitSeconds);
-  vtkVLogF(PARAVIEW_LOG_RENDERING_VERBOSITY(), "PARAVIZ_COMPOSITE_TIME: %f", stats.CompositeSeconds);
+  vtkVLogF(
+    PARAVIEW_LOG_RENDERING_VERBOSITY(), "PARAVIZ_COMPOSITE_TIME: %f", stats.CompositeSeconds);
   vtkVLogF(PARAVIEW_LOG_RENDERING_VERBOSITY(), "PARAVIZ_EXCHANGE_TIME: %f", stats.ExchangeSeconds);
   vtkVLogF(PARAVIEW_LOG_RENDERING_VERBOSITY(), "PARAVIZ_MERGE_TIME: %f", stats.MergeSeconds);
   vtkVLogF(PARAVIEW_LOG_RENDERING_VERBOSITY(), "PARAVIZ_BYTES_SENT: %llu",
@@ -296,7 +297,8 @@ bool vtkParaVizSynchronizedRenderers::CompositeBuffers(
       s << (i ? "," : "") << order[i];
     }
     internals.GlobalStats = s.str();
-    vtkVLogF(PARAVIEW_LOG_RENDERING_VERBOSITY(), "PARAVIZ_FRAME: %s", internals.GlobalStats.c_str());
+    vtkVLogF(
+      PARAVIEW_LOG_RENDERING_VERBOSITY(), "PARAVIZ_FRAME: %s", internals.GlobalStats.c_str());
   }
   return true;
 }

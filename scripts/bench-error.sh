@@ -30,9 +30,13 @@ done
     tail -n +2 "$f" | sed "s/^/$scene,/"
   done; } > "$OUT_DIR/error-frames.csv"
 rm -f "${frames[@]}"
-# Keep one image set (the largest P) for the docs; drop the rest.
+# Keep the straddling reference and ParaViz image of the largest P (plot_bench.py draws their
+# difference); the in-box images equal the reference and IceT-depth/ZBuffer always do.
 last="${PS[-1]}"
-for p in "${PS[@]}"; do
-  [ "$p" = "$last" ] || rm -f "$OUT_DIR"/error-*-"$p"-*.png
+for f in "$OUT_DIR"/error-inbox-*.png "$OUT_DIR"/error-straddle-*.png; do
+  case "$(basename "$f")" in
+    "error-straddle-$last-reference.png"|"error-straddle-$last-ParaViz.png") ;;
+    *) rm -f "$f" ;;
+  esac
 done
 "$PYTHON" "$ROOT/Benchmarks/plot_bench.py" error "$OUT_DIR"

@@ -47,5 +47,8 @@ PY
 )
   [ -n "$row" ] && echo "$row,$icet" >> "$out"
   echo "$row,$icet"
+  rm -f "$log" "$log.out"
 done
+# Two images are enough for the docs (the plugin's views give the same picture).
+rm -f "$OUT_DIR/paraview-ZBuffer.png" "$OUT_DIR/paraview-IceT.png"
 "$PYTHON" "$ROOT/Benchmarks/plot_bench.py" paraview "$OUT_DIR"

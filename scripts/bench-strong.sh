@@ -18,7 +18,7 @@ rm -f "$OUT_DIR/strong.csv"
 first=1
 for p in "${PS[@]}"; do
   hdr=(); [ $first = 1 ] || hdr=(--no-csv-header)
-  run_bench "$p" --total-atoms "$TOTAL" --frames "$FRAMES" --repeat "${REPEAT:-5}" --render-in-turn \
+  run_bench "$p" --total-atoms "$TOTAL" --frames "$FRAMES" --repeat "${REPEAT:-5}" --render-in-turn --render-repeat "${RENDER_REPEAT:-3}" \
     --csv "$OUT_DIR/strong.csv" "${hdr[@]}" --frame-csv "$OUT_DIR/strong-frames-$p.csv"
   first=0
 done

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Weak scaling (paper, Fig. 3): 64,000 atoms per rank, P = 1, 2, 4, 8, 16, 32 (oversubscribed on
 # this machine), grid from paraviz::FactorGrid (x, y, z doubled cyclically), eye moved back for a
-# fixed horizontal view angle. Ranks render in turn (render times free of oversubscription);
+# fixed horizontal view angle. Ranks render in turn, each keeping its fastest of 3 renders
+# (render times free of oversubscription and of short load spikes);
 # compositing runs concurrently. Then the calibrated cost model projects ParaViz and ZBuffer to
 # 1,024 ranks (a projection). Results: $OUT_DIR/weak.csv, weak-frames.csv, weak-model.csv,
 # costs.txt, weak.png.  Usage: scripts/bench-weak.sh [P ...]
@@ -14,7 +15,7 @@ rm -f "$OUT_DIR/weak.csv" "$OUT_DIR/weak-frames.csv"
 first=1
 for p in "${PS[@]}"; do
   hdr=(); [ $first = 1 ] || hdr=(--no-csv-header)
-  run_bench "$p" --atoms-per-rank "$ATOMS" --frames "$FRAMES" --repeat "${REPEAT:-5}" --render-in-turn \
+  run_bench "$p" --atoms-per-rank "$ATOMS" --frames "$FRAMES" --repeat "${REPEAT:-5}" --render-in-turn --render-repeat "${RENDER_REPEAT:-3}" \
     --csv "$OUT_DIR/weak.csv" "${hdr[@]}" --frame-csv "$OUT_DIR/weak-frames-$p.csv"
   first=0
 done

@@ -9,6 +9,7 @@
 // every rank, without hanging.
 #include "ParaVizDataTestUtilities.h"
 #include "vtkParaVizLAMMPSReader.h"
+#include "vtkParaVizPartition.h"
 #include "vtkParaVizXYZReader.h"
 
 #include <vtkDoubleArray.h>
@@ -295,6 +296,17 @@ int main(int argc, char* argv[])
       }
       PVT_CHECK(Field(out, "LAMMPSTimestep", 0) == 100.0 * t,
         where << ": LAMMPSTimestep " << Field(out, "LAMMPSTimestep", 0));
+      // The reader's output is already partitioned: a partition filter after it moves nothing
+      // and keeps the reader's decomposition (the box, not the atoms' bounds).
+      vtkNew<vtkParaVizPartition> partition;
+      partition->SetInputData(out);
+      partition->Update();
+      PVT_CHECK(partition->GetExchangeSkipped() == 1 &&
+          partition->GetOutput()->GetNumberOfPoints() == out->GetNumberOfPoints(),
+        where << ": partition after the reader exchanged (skipped "
+              << partition->GetExchangeSkipped() << ")");
+      CheckMetadata(partition->GetOutput(), paraviz::FactorGrid(P), cell, rank,
+        (where + " partition after reader").c_str());
     }
     PVT_CHECK(messages->Errors.empty(), "custom: unexpected errors " << messages->Errors);
   }

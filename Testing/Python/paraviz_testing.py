@@ -147,13 +147,12 @@ def set_camera(view, cam):
 
 
 def capture(view, size=None):
-    """Renders the view and returns its image as a uint8 numpy array (h, w, 3) on the process
+    """Renders the view (SaveScreenshot renders) and returns its image as a uint8 numpy array (h, w, 3) on the process
     that drives the view (pvbatch root / the client)."""
     import tempfile
     from paraview import simple
     from vtkmodules.vtkIOImage import vtkPNGReader
     from vtkmodules.util.numpy_support import vtk_to_numpy
-    simple.Render(view)
     fd, path = tempfile.mkstemp(suffix=".png", prefix="paraviz_")
     os.close(fd)
     try:

@@ -3,14 +3,17 @@
 Run:  mpirun -np N pvbatch --disable-xdisplay-test test_pvbatch_parity.py [--out DIR]
 (with PARAVIZ_PLUGIN_DIR set and an X display; see Testing/Python/CMakeLists.txt).
 
-Renders spheres partitioned one box per rank with the ParaViz, ZBuffer and IceT compositors and
-compares each image with a serial render of the same atoms (all of them on rank 0, stock
-ParaView Render View) for several cameras: outside the data, inside it, on a cut plane, parallel
-projection; and once with 3D sphere glyphs. Threshold: at most 0.5% of the pixels may differ by
-more than 24/255 in a channel. The spheres lie inside their boxes, so visibility order is exact
-and the only expected differences are rasterization ties between equally deep fragments.
-Also asserts that remote rendering really happened and, for N > 1, that the ParaViz statistics
-report messages > 0 (compositing ran) with the bounds-inferred partition.
+Renders spheres partitioned one box per rank (Point Gaussian) with the ParaViz, ZBuffer and IceT
+compositors and compares each image with a serial render of the same atoms (all of them on rank
+0, IceT; the other ranks are empty) for four cameras: outside the data, inside it, on a cut plane,
+parallel projection. Then the same with 3D sphere glyphs (ParaViz, IceT; reference: stock Render
+View) and with scattered atoms partitioned by the ParaViz partition filter (boxes from the
+decomposition metadata). Thresholds below. The spheres lie inside their boxes, so the visibility
+order is exact and the only expected differences are ties between equally deep fragments.
+Also asserts that remote rendering really happened and, for N > 1, that the statistics report
+the requested compositor over all ranks with messages > 0 (compositing ran), the partition
+source, a full rank order, and that ParaViz sent about half the bytes of ZBuffer (no depth).
+(With one rank ParaView enables no parallel rendering: no compositor runs, no statistics.)
 """
 import argparse
 import os
@@ -27,9 +30,10 @@ import paraviz  # noqa: E402
 # ParaViz / ZBuffer: the spheres lie inside their boxes, so the only expected differences are
 # ties between equally deep fragments (Point Gaussian impostors have one depth per splat).
 THRESHOLD = 0.005
-# IceT compares those flat splat depths across ranks in another order than one rank draws them:
-# a little more tie noise where splats of different ranks overlap (measured 0.5% at 4 ranks).
-THRESHOLD_ICET = 0.01
+# IceT compares those flat splat depths per pixel across ranks, while one rank resolves them in
+# draw order: more tie noise where splats of different ranks overlap (measured 0.5% at 4 ranks,
+# 1.3% at 7 ranks on the cut-plane camera). 3D Glyphs (true depth) use THRESHOLD for IceT too.
+THRESHOLD_ICET = 0.02
 
 parser = argparse.ArgumentParser()
 parser.add_argument("--out", default=None, help="directory for the images")
@@ -69,10 +73,12 @@ for cam in cameras:
     ref = T.capture(ref_view)
     if args.out:
         T.save_png(ref, os.path.join(args.out, "np%d_%s_reference.png" % (N, cam[0])))
+    sent = {}
     for name, v in views.items():
         img = T.capture(v)
         frac, fg = T.compare(img, ref)
         stats = paraviz.GetFrameStatistics(v)
+        sent[name] = stats.get("bytes_sent", 0)
         remote = v.GetClientSideObject().GetRemoteRenderingAvailable()
         print("np=%d camera=%-8s compositor=%-7s differing=%.5f foreground_px=%d remote=%d "
               "stats=%s" % (N, cam[0], name, frac, fg, remote, paraviz.GetFrameStatisticsString(v)))
@@ -86,7 +92,9 @@ for cam in cameras:
         if frac > limit:
             failures.append("%s/%s: %.4f of the pixels differ (threshold %.4f)"
                             % (cam[0], name, frac, limit))
-        if name in ("ParaViz", "ZBuffer"):
+        # With one rank ParaView does not enable parallel rendering at all (nothing to
+        # composite): no compositor runs, so there are no statistics to check.
+        if name in ("ParaViz", "ZBuffer") and N > 1:
             if stats.get("compositor") != name:
                 failures.append("%s/%s: last frame composited by %s" % (cam[0], name, stats))
             elif stats.get("ranks") != N:
@@ -98,7 +106,36 @@ for cam in cameras:
             elif name == "ParaViz" and sorted(stats.get("order", [])) != list(range(N)):
                 failures.append("%s/%s: bad rank order %s" % (cam[0], name, stats.get("order")))
 
-# 3D Glyphs (sphere) once, outside camera.
+    # ParaViz sends color only (4 bytes a pixel), ZBuffer color + float depth (8 bytes a pixel):
+    # same pixels, same schedule, so ZBuffer must send about twice as many bytes.
+    if N > 1 and not sent["ZBuffer"] > 1.8 * sent["ParaViz"] > 0:
+        failures.append("%s: bytes sent ParaViz %d, ZBuffer %d: depth not left out?"
+                        % (cam[0], sent["ParaViz"], sent["ZBuffer"]))
+
+# Decomposition metadata: scattered atoms (every rank holds atoms of every box) partitioned by
+# ParaViz's partition filter, which attaches the metadata: the view must take the boxes from it.
+if N > 1:
+    part = simple.ParaVizPartition(Input=T.make_source("scattered", N))
+    part.DomainBounds = [0, 1, 0, 1, 0, 1]
+    meta_view = paraviz.CreateParaVizRenderView(Compositor="ParaViz")
+    T.style_view(meta_view)
+    T.show_spheres(part, meta_view, nboxes=N)
+    simple.Render(meta_view)
+    for cam in (T.CAMERAS[0], T.CAMERAS[2]):
+        T.set_camera(meta_view, cam)
+        T.set_camera(ref_view, cam)
+        ref = T.capture(ref_view)
+        img = T.capture(meta_view)
+        frac, fg = T.compare(img, ref)
+        stats = paraviz.GetFrameStatistics(meta_view)
+        print("np=%d metadata camera=%s differing=%.5f foreground_px=%d status=%r stats=%s"
+              % (N, cam[0], frac, fg, paraviz.GetPartitionStatus(meta_view),
+                 paraviz.GetFrameStatisticsString(meta_view)))
+        if frac > THRESHOLD or fg < 500:
+            failures.append("metadata/%s: %.4f differ, %d foreground" % (cam[0], frac, fg))
+        if stats.get("compositor") != "ParaViz" or stats.get("partition") != "metadata":
+            failures.append("metadata/%s: stats %s" % (cam[0], stats))
+
 # 3D Glyphs (sphere) once, outside camera; the reference here is the stock Render View (opaque
 # glyphs need no ordered compositing).
 glyph_ref_view = simple.CreateView("RenderView")
@@ -122,7 +159,7 @@ for name in ("ParaViz", "IceT"):
         T.save_png(img, os.path.join(args.out, "np%d_glyphs_%s.png" % (N, name)))
     if frac > THRESHOLD or fg < 500:
         failures.append("glyphs/%s: %.4f differ, %d foreground pixels" % (name, frac, fg))
-    if stats.get("compositor") != name:
+    if N > 1 and stats.get("compositor") != name:
         failures.append("glyphs/%s: composited by %s" % (name, stats.get("compositor")))
 
 if failures:

@@ -74,7 +74,8 @@ vtkSmartPointer<vtkActor> MakeBoxActor(const paraviz::Decomposition& d, int box)
   auto actor = vtkSmartPointer<vtkActor>::New();
   actor->SetMapper(mapper);
   const double hue = (box % 7) / 7.0;
-  actor->GetProperty()->SetColor(0.3 + 0.7 * hue, 0.9 - 0.6 * hue, 0.4 + 0.5 * std::fabs(0.5 - hue));
+  actor->GetProperty()->SetColor(
+    0.3 + 0.7 * hue, 0.9 - 0.6 * hue, 0.4 + 0.5 * std::fabs(0.5 - hue));
   return actor;
 }
 
