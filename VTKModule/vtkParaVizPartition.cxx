@@ -339,7 +339,6 @@ bool vtkParaVizPartition::Redistribute(vtkPointSet* input,
         arrays.push_back(nullptr);
       }
       schema = SchemaString(refPointsType, specs);
-      (void)refPointsType;
     }
   }
   int outPointsType = pointsType;

@@ -224,16 +224,18 @@ def main():
                                         a.height, a.frames),
         "Composite time: per frame the maximum over the ranks; IceT's from its own "
         "ICET_COMPOSITE_TIME timer, ParaViz's and ZBuffer's from the view's statistics. "
-        "Bytes: total sent by all ranks per frame (IceT's are not reported by ParaView).",
+        "Bytes: total sent by all ranks per frame (IceT's are not reported by ParaView). "
+        "Ranks may outnumber cores: times then include waiting for descheduled ranks; the "
+        "minimum is the least disturbed frame.",
         "",
-        "| compositor | composite median (ms) | composite mean (ms) | bytes sent / frame "
+        "| compositor | composite min (ms) | median (ms) | mean (ms) | bytes sent / frame "
         "| messages / frame |",
-        "|---|---|---|---|---|",
+        "|---|---|---|---|---|---|",
     ]
     for name, entry in rows:
-        lines.append("| %s | %s | %s | %s | %s |" % (
-            name, ms(entry["composite_s"], statistics.median), ms(entry["composite_s"],
-                                                                   statistics.mean),
+        lines.append("| %s | %s | %s | %s | %s | %s |" % (
+            name, ms(entry["composite_s"], min), ms(entry["composite_s"], statistics.median),
+            ms(entry["composite_s"], statistics.mean),
             med(entry["bytes_sent"]) if entry["bytes_sent"] else "n/a",
             med(entry["messages"]) if entry["messages"] else "n/a"))
     table = "\n".join(lines) + "\n"

@@ -24,6 +24,7 @@
 #include <cstdio>
 #include <functional>
 #include <iomanip>
+#include <iterator>
 #include <map>
 
 using namespace paraviz_test;
@@ -344,6 +345,22 @@ int main(int argc, char* argv[])
     vtkSmartPointer<vtkPolyData> out = ReadParallel(reader.Get(), c);
     CheckRead(
       c, out, cell, [](int id, double q[3]) { Pos(id, 0, q); }, "scaled");
+
+    // The same file with Windows line endings.
+    std::ifstream in(name, std::ios::binary);
+    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    std::string crlf;
+    for (char ch : text)
+    {
+      crlf += ch == '\n' ? std::string("\r\n") : std::string(1, ch);
+    }
+    c->Barrier();
+    WriteFile(c, prefix + "scaled_crlf.dump", crlf);
+    vtkNew<vtkParaVizLAMMPSReader> crlfReader;
+    crlfReader->SetFileName((prefix + "scaled_crlf.dump").c_str());
+    out = ReadParallel(crlfReader.Get(), c);
+    CheckRead(
+      c, out, cell, [](int id, double q[3]) { Pos(id, 0, q); }, "scaled, CRLF");
   }
 
   // 3. Unwrapped coordinates (xu yu zu), some atoms outside the box (nearest box), image flags.

@@ -11,7 +11,9 @@ find_program(PARAVIZ_PARAVIEW NAMES paraview)
 set(_dir "${CMAKE_CURRENT_SOURCE_DIR}")
 set(_driver "${Python3_EXECUTABLE}" "${_dir}/paraviz_test_driver.py")
 set(_mpi ${PARAVIZ_MPIEXEC} ${PARAVIZ_MPIEXEC_FLAGS})
-set(_env "PARAVIZ_PLUGIN_DIR=${PARAVIZ_PLUGIN_DIR}")
+# LP_NUM_THREADS=1: Mesa's llvmpipe would start one render thread per core in every rank, which
+# only adds contention when 7 ranks share 2 cores.
+set(_env "PARAVIZ_PLUGIN_DIR=${PARAVIZ_PLUGIN_DIR}" "LP_NUM_THREADS=1")
 
 function (paraviz_python_test name ranks)
   add_test(NAME ${name} COMMAND ${ARGN})
@@ -33,19 +35,19 @@ endif ()
 # four cameras (outside, inside, on a cut plane, parallel projection) and 3D Glyphs.
 foreach (n IN ITEMS 1 2 3 4 6 7)
   paraviz_python_test(paraviz_pvbatch_parity_np${n} ${n}
-    ${_driver} -- ${_mpi} -np ${n} -x PARAVIZ_PLUGIN_DIR
+    ${_driver} -- ${_mpi} -np ${n} -x PARAVIZ_PLUGIN_DIR -x LP_NUM_THREADS
     "${PARAVIZ_PVBATCH}" --disable-xdisplay-test "${_dir}/test_pvbatch_parity.py")
 endforeach ()
 
 # No data migration: per-rank point counts before and after rendering (pvbatch --symmetric).
 paraviz_python_test(paraviz_pvbatch_nomigration_np3 3
-  ${_driver} -- ${_mpi} -np 3 -x PARAVIZ_PLUGIN_DIR
+  ${_driver} -- ${_mpi} -np 3 -x PARAVIZ_PLUGIN_DIR -x LP_NUM_THREADS
   "${PARAVIZ_PVBATCH}" --symmetric --disable-xdisplay-test "${_dir}/test_pvbatch_nomigration.py")
 
 # Fallback: data that is not spatially partitioned warns exactly once and renders correctly.
 paraviz_python_test(paraviz_pvbatch_fallback_np3 3
   ${_driver} --expect-count "not spatially partitioned one box per rank" 1 --
-  ${_mpi} -np 3 -x PARAVIZ_PLUGIN_DIR
+  ${_mpi} -np 3 -x PARAVIZ_PLUGIN_DIR -x LP_NUM_THREADS
   "${PARAVIZ_PVBATCH}" --disable-xdisplay-test "${_dir}/test_pvbatch_fallback.py")
 
 # Client-server: pvserver -np 3 and a pvpython client.

@@ -30,11 +30,13 @@ p.add_argument("--mpiflags", default="--oversubscribe")
 p.add_argument("--pvserver", default="pvserver")
 args = p.parse_args()
 
+os.environ.setdefault("LP_NUM_THREADS", "1")
 with socket.socket() as s:
     s.bind(("localhost", 0))
     port = s.getsockname()[1]
 cmd = [args.mpiexec] + shlex.split(args.mpiflags) + [
-    "-np", str(args.np), "-x", "PARAVIZ_PLUGIN_DIR", "-x", "DISPLAY", args.pvserver,
+    "-np", str(args.np), "-x", "PARAVIZ_PLUGIN_DIR", "-x", "DISPLAY", "-x", "LP_NUM_THREADS",
+    args.pvserver,
     "--disable-xdisplay-test", "--server-port=%d" % port]
 log = tempfile.NamedTemporaryFile("w+", suffix=".log", delete=False)
 # pvpython is itself an MPI singleton: keep its Open MPI / PMIx variables away from mpirun.
