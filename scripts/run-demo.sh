@@ -7,7 +7,8 @@
 #                            [--build-dir DIR] [--out-dir DIR] [--data FILE]
 #   --small       320x240, 3 frames per compositor (what the test suite runs)
 #   --np N        MPI ranks (default 4)
-#   --build-dir   the CMake build directory holding the plugin (default: build/)
+#   --build-dir   use the plugin already built in DIR (default: install the Debian packages if
+#                 missing and build into build/ with scripts/build.sh first)
 #   --out-dir     where demo.png, demo-icet.png, demo-table.md, demo-results.json go
 #                 (default: out/demo/)
 #   --data FILE   a LAMMPS dump or (extended) XYZ file instead of the alumina sample
@@ -21,6 +22,7 @@ set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 np=4
 build="$root/build"
+build_given=0
 out="$root/out/demo"
 demo_args=()
 while [ $# -gt 0 ]; do
@@ -29,7 +31,7 @@ while [ $# -gt 0 ]; do
     --np) np="$2"; shift 2 ;;
     --frames) demo_args+=(--frames "$2"); shift 2 ;;
     --size) demo_args+=(--size "$2"); shift 2 ;;
-    --build-dir) build="$(cd "$2" && pwd)"; shift 2 ;;
+    --build-dir) build="$(cd "$2" && pwd)"; build_given=1; shift 2 ;;
     --out-dir) mkdir -p "$2"; out="$(cd "$2" && pwd)"; shift 2 ;;
     --data) demo_args+=(--data "$(cd "$(dirname "$2")" && pwd)/$(basename "$2")"); shift 2 ;;
     -h|--help) sed -n '2,20p' "$0"; exit 0 ;;
@@ -37,6 +39,10 @@ while [ $# -gt 0 ]; do
   esac
 done
 
+if [ "$build_given" = 0 ]; then
+  # The README's demo command: set everything up first (idempotent, incremental).
+  BUILD_DIR="$build" bash "$root/scripts/build.sh"
+fi
 plugin_dir="$build/lib/paraview-5.11/plugins/ParaViz"
 if [ ! -f "$plugin_dir/ParaViz.so" ]; then
   echo "run-demo.sh: no ParaViz plugin at $plugin_dir/ParaViz.so; build first" \

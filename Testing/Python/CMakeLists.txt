@@ -45,10 +45,14 @@ paraviz_python_test(paraviz_pvbatch_nomigration_np3 3
   "${PARAVIZ_PVBATCH}" --symmetric --disable-xdisplay-test "${_dir}/test_pvbatch_nomigration.py")
 
 # Fallback: data that is not spatially partitioned warns exactly once and renders correctly.
+# The plugin comes from PV_PLUGIN_PATH here (passed to every rank).
 paraviz_python_test(paraviz_pvbatch_fallback_np3 3
-  ${_driver} --expect-count "not spatially partitioned one box per rank" 1 --
-  ${_mpi} -np 3 -x PARAVIZ_PLUGIN_DIR -x LP_NUM_THREADS
-  "${PARAVIZ_PVBATCH}" --disable-xdisplay-test "${_dir}/test_pvbatch_fallback.py")
+  ${_driver} --expect-count "not spatially partitioned one box per rank" 1
+  --expect "plugin loaded from PV_PLUGIN_PATH" --
+  ${_mpi} -np 3 -x PARAVIZ_PLUGIN_DIR -x LP_NUM_THREADS -x PV_PLUGIN_PATH
+  "${PARAVIZ_PVBATCH}" --disable-xdisplay-test "${_dir}/test_pvbatch_fallback.py" --autoload)
+set_property(TEST paraviz_pvbatch_fallback_np3 APPEND PROPERTY ENVIRONMENT
+  "PV_PLUGIN_PATH=${PARAVIZ_PLUGIN_DIR}")
 
 # Client-server: pvserver -np 3 and a pvpython client.
 string(REPLACE ";" " " _mpiflags "${PARAVIZ_MPIEXEC_FLAGS}")

@@ -4,6 +4,7 @@ the warning), composite with IceT instead (statistics say compositor=IceT, parti
 and the image must equal a serial render of the same atoms (all on rank 0) within 1% of the
 pixels (IceT depth ties of flat Point Gaussian splats, see test_pvbatch_parity.py).
 Several renders and a data change (Update) must not repeat the warning.
+With --autoload the plugin is not loaded by the script: it must come from PV_PLUGIN_PATH.
 """
 import os
 import sys
@@ -16,7 +17,15 @@ from paraview import servermanager  # noqa: E402
 from paraview import simple  # noqa: E402
 import paraviz  # noqa: E402
 
-paraviz.LoadParaViz()
+if "--autoload" in sys.argv:
+    # The plugin must already be there, loaded by ParaView from PV_PLUGIN_PATH on every rank.
+    pxm = servermanager.ProxyManager()
+    if pxm.SMProxyManager.GetPrototypeProxy("views", "ParaVizRenderView") is None:
+        print("FAILED: ParaVizRenderView not available: PV_PLUGIN_PATH did not load the plugin")
+        sys.exit(1)
+    print("plugin loaded from PV_PLUGIN_PATH")
+else:
+    paraviz.LoadParaViz()
 N = servermanager.ActiveConnection.GetNumberOfDataPartitions()
 failures = []
 
