@@ -18,7 +18,8 @@ std::string Setup::GridString() const
 
 bool BuildSetup(const SetupOptions& o, Setup& setup, std::string* error)
 {
-  auto fail = [&](const std::string& why) {
+  auto fail = [&](const std::string& why)
+  {
     if (error)
     {
       *error = why;

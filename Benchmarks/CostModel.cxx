@@ -37,8 +37,7 @@ bool UnitCosts::Write(const std::string& fileName, std::string* error) const
   {
     f << "pingpong " << pp.first << " " << pp.second << "\n";
   }
-  f
-    << "# " << this->Source << "\n";
+  f << "# " << this->Source << "\n";
   return static_cast<bool>(f);
 }
 
@@ -103,8 +102,9 @@ bool UnitCosts::Read(const std::string& fileName, std::string* error)
   {
     if (error)
     {
-      *error = fileName + " lacks some of latency_s, byte_s, merge_rank_pixel_s, "
-                          "merge_depth_pixel_s, span_scan_pixel_s";
+      *error = fileName +
+        " lacks some of latency_s, byte_s, merge_rank_pixel_s, "
+        "merge_depth_pixel_s, span_scan_pixel_s";
     }
     return false;
   }
@@ -138,8 +138,8 @@ UnitCosts Calibrate(MPI_Comm comm, const SubImage* front, const SubImage* back)
   MPI_Comm_size(comm, &size);
 
   // ---- ping-pong between ranks 0 and 1 -------------------------------------------------------
-  const std::vector<int> sizes{ 0, 1024, 16384, 131072, 524288, 1 << 20, 2 << 20, 3 << 20,
-    4 << 20, 6 << 20, 8 << 20 };
+  const std::vector<int> sizes{ 0, 1024, 16384, 131072, 524288, 1 << 20, 2 << 20, 3 << 20, 4 << 20,
+    6 << 20, 8 << 20 };
   std::vector<double> oneWay;
   std::vector<char> buffer(8 << 20, 1);
   // Every round trip is timed on its own and the fastest one counts: on a shared, loaded
@@ -192,8 +192,8 @@ UnitCosts Calibrate(MPI_Comm comm, const SubImage* front, const SubImage* back)
       // Both branches of Table 3: the local image in front, then behind.
       local = *front;
       double t0 = MPI_Wtime();
-      IntegrateByRank(local, trial % 2, back->Color.data() + back->Begin, back->Begin,
-        back->End, 1 - trial % 2);
+      IntegrateByRank(
+        local, trial % 2, back->Color.data() + back->Begin, back->Begin, back->End, 1 - trial % 2);
       rankBest = std::min(rankBest, (MPI_Wtime() - t0) / n);
       local = *front;
       t0 = MPI_Wtime();
@@ -214,8 +214,8 @@ UnitCosts Calibrate(MPI_Comm comm, const SubImage* front, const SubImage* back)
     {
       s << " " << sizes[i] << ":" << oneWay[i];
     }
-    s << "); merges of two rendered sub-images " << front->Width << "x" << front->Height
-      << ", " << n << " received pixels";
+    s << "); merges of two rendered sub-images " << front->Width << "x" << front->Height << ", "
+      << n << " received pixels";
     c.Source = s.str();
   }
   MPI_Barrier(comm);
@@ -294,9 +294,11 @@ Span ProjectBox(const Camera& cam, int width, int height, const std::array<doubl
     y1 = std::max(y1, 0.5 * (yn + 1) * height);
   }
   const long long ix0 = std::max(0LL, static_cast<long long>(std::floor(x0)));
-  const long long ix1 = std::min(static_cast<long long>(width) - 1, static_cast<long long>(std::ceil(x1)));
+  const long long ix1 =
+    std::min(static_cast<long long>(width) - 1, static_cast<long long>(std::ceil(x1)));
   const long long iy0 = std::max(0LL, static_cast<long long>(std::floor(y0)));
-  const long long iy1 = std::min(static_cast<long long>(height) - 1, static_cast<long long>(std::ceil(y1)));
+  const long long iy1 =
+    std::min(static_cast<long long>(height) - 1, static_cast<long long>(std::ceil(y1)));
   if (ix0 > ix1 || iy0 > iy1)
   {
     return {};
@@ -347,7 +349,8 @@ ModelFrame ModelComposite(const Setup& setup, const Camera& camera, int width, i
     steps[box] = ReductionSchedule(d.GetDims(), box, &active);
   }
   // Time (from the common start) at which `box` has done all its receives, and its span then.
-  std::function<std::pair<double, Span>(int)> run = [&](int box) {
+  std::function<std::pair<double, Span>(int)> run = [&](int box)
+  {
     // Span scan: from both ends to the first non-empty pixel.
     double t = costs.SpanScan * static_cast<double>(pixels - own[box].Length()) +
       costs.Latency * gatherSteps;

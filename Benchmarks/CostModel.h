@@ -22,16 +22,16 @@ namespace bench
 /// Measured unit costs (seconds). One-way message time = Latency + Byte * bytes.
 struct UnitCosts
 {
-  double Latency = 0;     ///< per message
-  double Byte = 0;        ///< per byte
-  double MergeRank = 0;   ///< IntegrateByRank, per received pixel
-  double MergeDepth = 0;  ///< IntegrateByDepth, per received pixel
-  double SpanScan = 0;    ///< SubImage::ComputeSpan, per pixel scanned
+  double Latency = 0;    ///< per message
+  double Byte = 0;       ///< per byte
+  double MergeRank = 0;  ///< IntegrateByRank, per received pixel
+  double MergeDepth = 0; ///< IntegrateByDepth, per received pixel
+  double SpanScan = 0;   ///< SubImage::ComputeSpan, per pixel scanned
   /// The measured one-way times (bytes, seconds), increasing sizes: MessageSeconds interpolates
   /// them linearly (and extends the last segment), because shared-memory MPI is not one line
   /// from 1 KiB to 8 MiB. Latency/Byte are the least-squares line, kept for reference.
   std::vector<std::pair<double, double>> PingPong;
-  std::string Source;     ///< how they were measured
+  std::string Source; ///< how they were measured
 
   double MessageSeconds(double bytes) const;
 
@@ -42,9 +42,10 @@ struct UnitCosts
 /**
  * Collective over comm (at least 2 ranks; ranks 0 and 1 measure, the others wait): ping-pong
  * between ranks 0 and 1 for message sizes from 0 to 8 MiB (least-squares line through the
- * one-way times, the fastest of 40 round trips each), and on rank 0 the core's merge loops (IntegrateByRank,
- * IntegrateByDepth) merging the rendered sub-image `back` (with depth) into `front`, per received
- * pixel, and its span scan per pixel. front/back are only read on rank 0. Valid on rank 0.
+ * one-way times, the fastest of 40 round trips each), and on rank 0 the core's merge loops
+ * (IntegrateByRank, IntegrateByDepth) merging the rendered sub-image `back` (with depth) into
+ * `front`, per received pixel, and its span scan per pixel. front/back are only read on rank 0.
+ * Valid on rank 0.
  */
 UnitCosts Calibrate(MPI_Comm comm, const SubImage* front, const SubImage* back);
 

@@ -148,8 +148,8 @@ void CSendrecv(IceTCommunicator self, const void* sendbuf, int sendcount, IceTEn
     recvbuf, recvcount, recvtype, src, recvtag);
 }
 
-void CGather(IceTCommunicator self, const void* sendbuf, int sendcount, IceTEnum type,
-  void* recvbuf, int root)
+void CGather(
+  IceTCommunicator self, const void* sendbuf, int sendcount, IceTEnum type, void* recvbuf, int root)
 {
   CountingData* d = Data(self);
   if (d->Inner->Comm_rank(d->Inner) != root)
@@ -191,8 +191,7 @@ IceTCommRequest CIsend(
   return Data(self)->Inner->Isend(Data(self)->Inner, buf, count, type, dest, tag);
 }
 
-IceTCommRequest CIrecv(
-  IceTCommunicator self, void* buf, int count, IceTEnum type, int src, int tag)
+IceTCommRequest CIrecv(IceTCommunicator self, void* buf, int count, IceTEnum type, int src, int tag)
 {
   return Data(self)->Inner->Irecv(Data(self)->Inner, buf, count, type, src, tag);
 }

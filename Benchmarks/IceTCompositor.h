@@ -60,8 +60,8 @@ public:
    * valid-pixel viewport scan), BytesSent, BytesReceived and MessagesSent; PixelsMerged is left
    * 0 because IceT does not expose it. Returns false with *error on a setup or IceT error.
    */
-  bool Composite(Mode mode, const SubImage& image, const std::vector<int>& order,
-    SubImage* result, FrameStats& stats, std::string* error);
+  bool Composite(Mode mode, const SubImage& image, const std::vector<int>& order, SubImage* result,
+    FrameStats& stats, std::string* error);
 
   /// IceT's names of the strategies in use (valid after Initialize), e.g. "Sequential"/"Radix-k".
   std::string GetStrategyName() const;

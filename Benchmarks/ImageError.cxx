@@ -41,8 +41,8 @@ ImageError MeasureImageError(const SubImage& result, const SubImage& reference)
     ++e.DifferingPixels;
     for (int c = 0; c < 4; ++c)
     {
-      const int d = std::abs(static_cast<int>((a >> (8 * c)) & 0xff) -
-        static_cast<int>((b >> (8 * c)) & 0xff));
+      const int d =
+        std::abs(static_cast<int>((a >> (8 * c)) & 0xff) - static_cast<int>((b >> (8 * c)) & 0xff));
       if (d > e.MaxChannel)
       {
         e.MaxChannel = d;

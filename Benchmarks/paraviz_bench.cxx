@@ -88,8 +88,7 @@ struct Options
   std::string Csv;
   std::string FrameCsv;
   std::string ImagePrefix;
-  std::vector<Kind> Compositors{ Kind::ParaViz, Kind::ZBuffer, Kind::IceTDepth,
-    Kind::IceTOrdered };
+  std::vector<Kind> Compositors{ Kind::ParaViz, Kind::ZBuffer, Kind::IceTDepth, Kind::IceTOrdered };
   bool Straddle = false;
   bool Quick = false;
   bool Check = false;
@@ -182,7 +181,8 @@ std::string ParseOptions(int argc, char** argv, Options& o)
   for (int i = 1; i < argc; ++i)
   {
     const std::string a = argv[i];
-    auto value = [&](const char*& v) {
+    auto value = [&](const char*& v)
+    {
       if (i + 1 >= argc)
       {
         return false;
@@ -229,8 +229,7 @@ std::string ParseOptions(int argc, char** argv, Options& o)
       {
         return a + " needs a number >= 1";
       }
-      (a == "--atoms-per-rank" ? o.AtomsPerRank : a == "--total-atoms" ? o.TotalAtoms : o.Hfov) =
-        x;
+      (a == "--atoms-per-rank" ? o.AtomsPerRank : a == "--total-atoms" ? o.TotalAtoms : o.Hfov) = x;
       if (a == "--hfov" && !(x < 170))
       {
         return "--hfov must be below 170 degrees";
@@ -253,8 +252,10 @@ std::string ParseOptions(int argc, char** argv, Options& o)
       {
         return a + " needs an integer in [" + std::to_string(minimum) + ", 16384]";
       }
-      (a == "--frames" ? o.Frames : a == "--warmup" ? o.Warmup : a == "--width" ? o.Width
-                                                                                : o.Height) = x;
+      (a == "--frames"      ? o.Frames
+          : a == "--warmup" ? o.Warmup
+          : a == "--width"  ? o.Width
+                            : o.Height) = x;
     }
     else if (a == "--seed")
     {
@@ -272,7 +273,7 @@ std::string ParseOptions(int argc, char** argv, Options& o)
       {
         return a + " needs a file name";
       }
-      (a == "--csv"         ? o.Csv
+      (a == "--csv"            ? o.Csv
           : a == "--frame-csv" ? o.FrameCsv
           : a == "--images"    ? o.ImagePrefix
           : a == "--calibrate" ? o.CalibrateFile
@@ -444,11 +445,10 @@ int RunModel(const Options& opt)
         act.push_back(m.ActiveBoxes);
       }
       const char* name = zb ? "ZBuffer" : "ParaViz";
-      csv << name << "," << P << "," << setup.GridString() << "," << FormatNumber(perRank, 8)
-          << "," << opt.Width << "," << opt.Height << "," << FormatNumber(Median(t)) << ","
-          << Count(Median(smax)) << "," << Count(Median(stot)) << "," << Count(Median(rmax))
-          << "," << Count(Median(msg)) << "," << Count(Median(pix)) << ","
-          << Count(Median(act)) << "\n";
+      csv << name << "," << P << "," << setup.GridString() << "," << FormatNumber(perRank, 8) << ","
+          << opt.Width << "," << opt.Height << "," << FormatNumber(Median(t)) << ","
+          << Count(Median(smax)) << "," << Count(Median(stot)) << "," << Count(Median(rmax)) << ","
+          << Count(Median(msg)) << "," << Count(Median(pix)) << "," << Count(Median(act)) << "\n";
       std::cout << "  P=" << std::setw(5) << P << " " << std::setw(8) << setup.GridString() << " "
                 << std::setw(8) << name << " integration " << std::setprecision(4) << Median(t)
                 << " s, bytes sent max " << Count(Median(smax)) << "\n";
@@ -506,7 +506,8 @@ int main(int argc, char** argv)
       Setup setup;
       std::string why;
       SphereRenderer renderer;
-      const Camera cam = [&]() {
+      const Camera cam = [&]()
+      {
         BuildSetup(so, setup, &why);
         return FrameCamera(setup, 0, 1, opt.Width, opt.Height, opt.Hfov);
       }();
@@ -634,9 +635,9 @@ int main(int argc, char** argv)
 
     if (rank == 0)
     {
-      std::cerr << "[bench] P=" << size << " grid=" << setup.GridString()
-                << " atoms=" << totals[0] << " (" << atomsPerRank << " per rank, max "
-                << maxAtoms << ") straddling=" << totals[1] << " image=" << W << "x" << H
+      std::cerr << "[bench] P=" << size << " grid=" << setup.GridString() << " atoms=" << totals[0]
+                << " (" << atomsPerRank << " per rank, max " << maxAtoms
+                << ") straddling=" << totals[1] << " image=" << W << "x" << H
                 << " frames=" << opt.Frames << " (+" << opt.Warmup << " warm-up)"
                 << (opt.Straddle ? " straddle" : " in-box") << "\n";
       std::cerr << "[bench] renderer: " << renderer.GetGLInfo() << "\n";
@@ -674,7 +675,8 @@ int main(int argc, char** argv)
       double renderSeconds = 0;
       int renderOk = 1;
       // The fastest of --render-repeat renders (the image is the same every time).
-      auto renderTimed = [&](double& seconds) {
+      auto renderTimed = [&](double& seconds)
+      {
         seconds = HUGE_VAL;
         for (int k = 0; k < opt.RenderRepeat; ++k)
         {
@@ -727,8 +729,7 @@ int main(int argc, char** argv)
         order[r] = r;
         vis[r] = VisibilityRank(setup.Decomp, r, vp);
       }
-      std::stable_sort(
-        order.begin(), order.end(), [&](int a, int b) { return vis[a] < vis[b]; });
+      std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return vis[a] < vis[b]; });
       if (opt.ReverseOrder)
       {
         std::reverse(order.begin(), order.end()); // deliberately wrong (self-test of --check)
@@ -737,119 +738,119 @@ int main(int argc, char** argv)
       // ---- composite the same sub-images with every compositor, in turns ----------------------
       for (int rep = 0; rep < opt.Repeat && !failed; ++rep)
       {
-      for (Series& s : series)
-      {
-        FrameStats st;
-        st.RenderSeconds = renderSeconds;
-        bool ok = true;
-        const SubImage* final = nullptr;
-        if (s.Which == Kind::ParaViz || s.Which == Kind::ZBuffer)
+        for (Series& s : series)
         {
-          work = sub; // untimed copy: the compositor overwrites its input
-          CompositeLayout layout;
-          MPI_Barrier(comm);
-          ok = Composite(s.Which == Kind::ParaViz ? CompositeMode::ParaViz : CompositeMode::ZBuffer,
-            comm, setup.Decomp, layout, vp, work, st, &error);
-          final = &work;
-        }
-        else
-        {
-          MPI_Barrier(comm);
-          ok = icet.Composite(s.Which == Kind::IceTDepth ? IceTCompositor::Mode::Depth
-                                                         : IceTCompositor::Mode::Ordered,
-            sub, order, &result, st, &error);
-          final = &result;
-        }
-        int okInt = ok ? 1 : 0, allGood = 0;
-        MPI_Allreduce(&okInt, &allGood, 1, MPI_INT, MPI_MIN, comm);
-        if (!allGood)
-        {
-          if (!ok)
+          FrameStats st;
+          st.RenderSeconds = renderSeconds;
+          bool ok = true;
+          const SubImage* final = nullptr;
+          if (s.Which == Kind::ParaViz || s.Which == Kind::ZBuffer)
           {
-            std::cerr << "paraviz-bench: rank " << rank << ": " << KindName(s.Which)
-                      << " failed: " << error << "\n";
+            work = sub; // untimed copy: the compositor overwrites its input
+            CompositeLayout layout;
+            MPI_Barrier(comm);
+            ok =
+              Composite(s.Which == Kind::ParaViz ? CompositeMode::ParaViz : CompositeMode::ZBuffer,
+                comm, setup.Decomp, layout, vp, work, st, &error);
+            final = &work;
           }
-          failed = true;
-          break;
-        }
-        const GlobalFrameStats g = ReduceFrameStats(comm, st, 0);
-        double icetTime = 0;
-        if (s.Which == Kind::IceTDepth || s.Which == Kind::IceTOrdered)
-        {
-          const double mineT = icet.GetIceTCompositeTime();
-          MPI_Reduce(&mineT, &icetTime, 1, MPI_DOUBLE, MPI_MAX, 0, comm);
-          // Cross-check of the counting communicator: IceT's own ICET_BYTES_SENT must agree.
-          const int differs =
-            static_cast<double>(st.BytesSent) != icet.GetIceTBytesSent() ? 1 : 0;
-          int anyDiffers = 0;
-          MPI_Reduce(&differs, &anyDiffers, 1, MPI_INT, MPI_MAX, 0, comm);
-          if (anyDiffers)
+          else
           {
-            ++icetByteMismatches;
+            MPI_Barrier(comm);
+            ok = icet.Composite(s.Which == Kind::IceTDepth ? IceTCompositor::Mode::Depth
+                                                           : IceTCompositor::Mode::Ordered,
+              sub, order, &result, st, &error);
+            final = &result;
           }
-        }
-        if (rank != 0 || f < 0)
-        {
-          continue;
-        }
-        const bool isIceT = s.Which == Kind::IceTDepth || s.Which == Kind::IceTOrdered;
-        ImageError e;
-        if (opt.Reference)
-        {
-          e = MeasureImageError(*final, reference);
-          if (!e.Valid)
+          int okInt = ok ? 1 : 0, allGood = 0;
+          MPI_Allreduce(&okInt, &allGood, 1, MPI_INT, MPI_MIN, comm);
+          if (!allGood)
           {
-            std::cerr << "paraviz-bench: " << KindName(s.Which)
-                      << " produced an image of the wrong size\n";
-            e.Fraction = 1;
-            e.MaxChannel = 255;
-            e.PSNR = 0;
+            if (!ok)
+            {
+              std::cerr << "paraviz-bench: rank " << rank << ": " << KindName(s.Which)
+                        << " failed: " << error << "\n";
+            }
+            failed = true;
+            break;
           }
-        }
-        const double nan = std::numeric_limits<double>::quiet_NaN();
-        s.Render.push_back(g.RenderSecondsMax);
-        s.Integration.push_back(g.CompositeSecondsMax);
-        s.SentMax.push_back(static_cast<double>(g.BytesSentMax));
-        s.SentTotal.push_back(static_cast<double>(g.BytesSentTotal));
-        s.RecvMax.push_back(static_cast<double>(g.BytesReceivedMax));
-        s.Messages.push_back(static_cast<double>(g.MessagesTotal));
-        s.Pixels.push_back(isIceT ? nan : static_cast<double>(g.PixelsMergedTotal));
-        s.ErrFraction.push_back(opt.Reference ? e.Fraction : nan);
-        s.ErrMax.push_back(opt.Reference ? e.MaxChannel : nan);
-        s.Psnr.push_back(opt.Reference ? e.PSNR : nan);
-        s.IceTTime.push_back(isIceT ? icetTime : nan);
-        std::cerr << "[bench] frame " << f + 1 << "/" << opt.Frames << "." << rep << " "
-                  << std::setw(12)
-                  << KindName(s.Which) << " integration " << std::setprecision(4)
-                  << g.CompositeSecondsMax << " s, sent max " << g.BytesSentMax
-                  << " B, err " << (opt.Reference ? FormatNumber(e.Fraction) : "NA") << "\n";
-        if (frameCsv.is_open())
-        {
-          frameCsv << KindName(s.Which) << "," << size << "," << setup.GridString() << "," << f
-                   << "," << rep << "," << FormatNumber(g.RenderSecondsMax) << ","
-                   << FormatNumber(g.CompositeSecondsMax) << "," << g.BytesSentMax << ","
-                   << g.BytesSentTotal << "," << g.BytesReceivedMax << "," << g.MessagesTotal
-                   << "," << (isIceT ? "NA" : std::to_string(g.PixelsMergedTotal)) << ","
-                   << FormatNumber(s.ErrFraction.back()) << "," << FormatNumber(s.ErrMax.back())
-                   << "," << FormatNumber(s.Psnr.back()) << "," << FormatNumber(s.IceTTime.back())
-                   << "\n";
-        }
-        if (!opt.ImagePrefix.empty() && f == opt.Frames - 1 && rep == 0)
-        {
-          std::string why;
-          if (!WriteImage(opt.ImagePrefix + "-" + KindName(s.Which) + ".png", *final,
-                { { 255, 255, 255 } }, &why))
+          const GlobalFrameStats g = ReduceFrameStats(comm, st, 0);
+          double icetTime = 0;
+          if (s.Which == Kind::IceTDepth || s.Which == Kind::IceTOrdered)
           {
-            std::cerr << "paraviz-bench: " << why << "\n";
+            const double mineT = icet.GetIceTCompositeTime();
+            MPI_Reduce(&mineT, &icetTime, 1, MPI_DOUBLE, MPI_MAX, 0, comm);
+            // Cross-check of the counting communicator: IceT's own ICET_BYTES_SENT must agree.
+            const int differs =
+              static_cast<double>(st.BytesSent) != icet.GetIceTBytesSent() ? 1 : 0;
+            int anyDiffers = 0;
+            MPI_Reduce(&differs, &anyDiffers, 1, MPI_INT, MPI_MAX, 0, comm);
+            if (anyDiffers)
+            {
+              ++icetByteMismatches;
+            }
           }
-          if (opt.Reference && &s == &series.front() &&
-            !WriteImage(opt.ImagePrefix + "-reference.png", reference, { { 255, 255, 255 } },
-              &why))
+          if (rank != 0 || f < 0)
           {
-            std::cerr << "paraviz-bench: " << why << "\n";
+            continue;
+          }
+          const bool isIceT = s.Which == Kind::IceTDepth || s.Which == Kind::IceTOrdered;
+          ImageError e;
+          if (opt.Reference)
+          {
+            e = MeasureImageError(*final, reference);
+            if (!e.Valid)
+            {
+              std::cerr << "paraviz-bench: " << KindName(s.Which)
+                        << " produced an image of the wrong size\n";
+              e.Fraction = 1;
+              e.MaxChannel = 255;
+              e.PSNR = 0;
+            }
+          }
+          const double nan = std::numeric_limits<double>::quiet_NaN();
+          s.Render.push_back(g.RenderSecondsMax);
+          s.Integration.push_back(g.CompositeSecondsMax);
+          s.SentMax.push_back(static_cast<double>(g.BytesSentMax));
+          s.SentTotal.push_back(static_cast<double>(g.BytesSentTotal));
+          s.RecvMax.push_back(static_cast<double>(g.BytesReceivedMax));
+          s.Messages.push_back(static_cast<double>(g.MessagesTotal));
+          s.Pixels.push_back(isIceT ? nan : static_cast<double>(g.PixelsMergedTotal));
+          s.ErrFraction.push_back(opt.Reference ? e.Fraction : nan);
+          s.ErrMax.push_back(opt.Reference ? e.MaxChannel : nan);
+          s.Psnr.push_back(opt.Reference ? e.PSNR : nan);
+          s.IceTTime.push_back(isIceT ? icetTime : nan);
+          std::cerr << "[bench] frame " << f + 1 << "/" << opt.Frames << "." << rep << " "
+                    << std::setw(12) << KindName(s.Which) << " integration " << std::setprecision(4)
+                    << g.CompositeSecondsMax << " s, sent max " << g.BytesSentMax << " B, err "
+                    << (opt.Reference ? FormatNumber(e.Fraction) : "NA") << "\n";
+          if (frameCsv.is_open())
+          {
+            frameCsv << KindName(s.Which) << "," << size << "," << setup.GridString() << "," << f
+                     << "," << rep << "," << FormatNumber(g.RenderSecondsMax) << ","
+                     << FormatNumber(g.CompositeSecondsMax) << "," << g.BytesSentMax << ","
+                     << g.BytesSentTotal << "," << g.BytesReceivedMax << "," << g.MessagesTotal
+                     << "," << (isIceT ? "NA" : std::to_string(g.PixelsMergedTotal)) << ","
+                     << FormatNumber(s.ErrFraction.back()) << "," << FormatNumber(s.ErrMax.back())
+                     << "," << FormatNumber(s.Psnr.back()) << "," << FormatNumber(s.IceTTime.back())
+                     << "\n";
+          }
+          if (!opt.ImagePrefix.empty() && f == opt.Frames - 1 && rep == 0)
+          {
+            std::string why;
+            if (!WriteImage(opt.ImagePrefix + "-" + KindName(s.Which) + ".png", *final,
+                  { { 255, 255, 255 } }, &why))
+            {
+              std::cerr << "paraviz-bench: " << why << "\n";
+            }
+            if (opt.Reference && &s == &series.front() &&
+              !WriteImage(
+                opt.ImagePrefix + "-reference.png", reference, { { 255, 255, 255 } }, &why))
+            {
+              std::cerr << "paraviz-bench: " << why << "\n";
+            }
           }
         }
-      }
       }
     }
 
@@ -857,7 +858,8 @@ int main(int argc, char** argv)
     int failedInt = failed ? 1 : 0;
     if (rank == 0 && !failed)
     {
-      const double zbIntegration = [&]() {
+      const double zbIntegration = [&]()
+      {
         for (const Series& s : series)
         {
           if (s.Which == Kind::ZBuffer)
@@ -867,7 +869,8 @@ int main(int argc, char** argv)
         }
         return std::numeric_limits<double>::quiet_NaN();
       }();
-      const double zbBytes = [&]() {
+      const double zbBytes = [&]()
+      {
         for (const Series& s : series)
         {
           if (s.Which == Kind::ZBuffer)
@@ -877,7 +880,8 @@ int main(int argc, char** argv)
         }
         return std::numeric_limits<double>::quiet_NaN();
       }();
-      auto worst = [](const std::vector<double>& v, bool largest) {
+      auto worst = [](const std::vector<double>& v, bool largest)
+      {
         double w = largest ? -HUGE_VAL : HUGE_VAL;
         for (double x : v)
         {
@@ -896,10 +900,11 @@ int main(int argc, char** argv)
                 << "\n";
       std::cout << std::left << std::setw(13) << "compositor" << std::right << std::setw(10)
                 << "render_s" << std::setw(11) << "integr_s" << std::setw(22) << "[min - max]"
-                << std::setw(8) << "vs ZB" << std::setw(12) << "sent_max" << std::setw(8)
-                << "vs ZB" << std::setw(13) << "sent_total" << std::setw(12) << "recv_max"
-                << std::setw(7) << "msgs" << std::setw(11) << "pixels" << std::setw(10)
-                << "err_frac" << std::setw(8) << "errmax" << std::setw(8) << "psnr" << "\n";
+                << std::setw(8) << "vs ZB" << std::setw(12) << "sent_max" << std::setw(8) << "vs ZB"
+                << std::setw(13) << "sent_total" << std::setw(12) << "recv_max" << std::setw(7)
+                << "msgs" << std::setw(11) << "pixels" << std::setw(10) << "err_frac"
+                << std::setw(8) << "errmax" << std::setw(8) << "psnr"
+                << "\n";
       for (const Series& s : series)
       {
         const double integ = Median(s.Integration);
@@ -909,12 +914,12 @@ int main(int argc, char** argv)
                << worst(s.Integration, true) << "]";
         std::cout << std::left << std::setw(13) << KindName(s.Which) << std::right
                   << std::setprecision(4) << std::setw(10) << Median(s.Render) << std::setw(11)
-                  << integ << std::setw(22) << spread.str() << std::setw(8)
-                  << std::setprecision(3) << integ / zbIntegration << std::setw(12) << Count(sent)
-                  << std::setw(8) << sent / zbBytes << std::setw(13) << Count(Median(s.SentTotal))
-                  << std::setw(12) << Count(Median(s.RecvMax)) << std::setw(7)
-                  << Count(Median(s.Messages)) << std::setw(11) << Count(Median(s.Pixels))
-                  << std::setw(10) << FormatNumber(worst(s.ErrFraction, true), 3) << std::setw(8)
+                  << integ << std::setw(22) << spread.str() << std::setw(8) << std::setprecision(3)
+                  << integ / zbIntegration << std::setw(12) << Count(sent) << std::setw(8)
+                  << sent / zbBytes << std::setw(13) << Count(Median(s.SentTotal)) << std::setw(12)
+                  << Count(Median(s.RecvMax)) << std::setw(7) << Count(Median(s.Messages))
+                  << std::setw(11) << Count(Median(s.Pixels)) << std::setw(10)
+                  << FormatNumber(worst(s.ErrFraction, true), 3) << std::setw(8)
                   << FormatNumber(worst(s.ErrMax, true), 3) << std::setw(8)
                   << FormatNumber(worst(s.Psnr, false), 4) << "\n";
       }
@@ -939,12 +944,12 @@ int main(int argc, char** argv)
         {
           csv << KindName(s.Which) << "," << size << "," << setup.GridString() << ","
               << FormatNumber(atomsPerRank, 8) << "," << W << "," << H << ","
-              << FormatNumber(Median(s.Render)) << "," << FormatNumber(Median(s.Integration))
-              << "," << Count(Median(s.SentMax)) << "," << Count(Median(s.SentTotal)) << ","
+              << FormatNumber(Median(s.Render)) << "," << FormatNumber(Median(s.Integration)) << ","
+              << Count(Median(s.SentMax)) << "," << Count(Median(s.SentTotal)) << ","
               << Count(Median(s.RecvMax)) << "," << Count(Median(s.Messages)) << ","
-              << Count(Median(s.Pixels)) << "," << FormatNumber(worst(s.ErrFraction, true))
-              << "," << FormatNumber(worst(s.ErrMax, true)) << ","
-              << FormatNumber(worst(s.Psnr, false)) << "\n";
+              << Count(Median(s.Pixels)) << "," << FormatNumber(worst(s.ErrFraction, true)) << ","
+              << FormatNumber(worst(s.ErrMax, true)) << "," << FormatNumber(worst(s.Psnr, false))
+              << "\n";
         }
       }
 
@@ -963,13 +968,14 @@ int main(int argc, char** argv)
         }
         if (!opt.Straddle && totals[1] != 0)
         {
-          problems.push_back(std::to_string(totals[1]) + " spheres cross box faces in the in-box scene");
+          problems.push_back(
+            std::to_string(totals[1]) + " spheres cross box faces in the in-box scene");
         }
         if (icetByteMismatches > 0)
         {
           problems.push_back("the bytes counted on IceT's communicator differ from IceT's "
-                             "ICET_BYTES_SENT in " + std::to_string(icetByteMismatches) +
-            " composites");
+                             "ICET_BYTES_SENT in " +
+            std::to_string(icetByteMismatches) + " composites");
         }
         if (opt.Straddle && totals[1] == 0)
         {
@@ -984,8 +990,9 @@ int main(int argc, char** argv)
           // like the serial depth test).
           if ((depth || !opt.Straddle) && !(ef == 0))
           {
-            problems.push_back(std::string(KindName(s.Which)) + " differs from the serial render in " +
-              FormatNumber(100 * ef, 3) + "% of the pixels");
+            problems.push_back(std::string(KindName(s.Which)) +
+              " differs from the serial render in " + FormatNumber(100 * ef, 3) +
+              "% of the pixels");
           }
           // With straddling spheres the ordering compositors may only be wrong where spheres
           // reach across box faces: a small fraction of the image. 5% of all pixels is far
@@ -1004,8 +1011,9 @@ int main(int argc, char** argv)
         if (problems.empty())
         {
           std::cerr << "paraviz-bench: check passed (" << series.size() << " compositors, "
-                    << opt.Frames << " frames, reference coverage >= "
-                    << FormatNumber(100 * worstCoverage, 3) << "%)\n";
+                    << opt.Frames
+                    << " frames, reference coverage >= " << FormatNumber(100 * worstCoverage, 3)
+                    << "%)\n";
         }
         else
         {

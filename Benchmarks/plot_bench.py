@@ -2,6 +2,7 @@
 """Plots and Markdown tables of paraviz-bench results (Debian's python3-matplotlib).
 
 usage: plot_bench.py weak|strong|error|paraview OUT_DIR
+       plot_bench.py strong OUT_DIR strong-paper    (the --paper run of bench-strong.sh)
 
 Reads the CSV files the scripts/bench-*.sh scripts wrote into OUT_DIR and writes OUT_DIR/<name>.png
 and OUT_DIR/<name>-table.md. Model rows (from paraviz-bench --model) are drawn dashed and
@@ -211,14 +212,13 @@ def fit_render(rows, frames):
     return a, b
 
 
-def strong(out):
-    rows = read(os.path.join(out, "strong.csv"))
-    frames = read(os.path.join(out, "strong-frames.csv"))
-    model = read(os.path.join(out, "strong-model.csv"))
+def strong(out, name="strong"):
+    rows = read(os.path.join(out, name + ".csv"))
+    frames = read(os.path.join(out, name + "-frames.csv"))
+    model = read(os.path.join(out, name + "-model.csv"))
     if not rows:
-        sys.exit("plot_bench: no strong.csv in " + out)
-    total = sum(num(r["atoms_per_rank"]) for r in rows if r["compositor"] == "ParaViz" and
-                int(r["P"]) == 1) or num(rows[0]["atoms_per_rank"]) * int(rows[0]["P"])
+        sys.exit("plot_bench: no %s.csv in %s" % (name, out))
+    total = round(num(rows[0]["atoms_per_rank"]) * int(rows[0]["P"]))
     fit = fit_render(rows, frames)
     fig, axes = plt.subplots(1, 3, figsize=(17, 5))
     # Fig. 4: rendering and integration of ParaViz (and the others' integration).
@@ -264,8 +264,8 @@ def strong(out):
     for a in axes:
         a.legend(fontsize=7)
     fig.tight_layout()
-    fig.savefig(os.path.join(out, "strong.png"), dpi=90)
-    md = [scaling_tables(rows, model, "strong", frames)]
+    fig.savefig(os.path.join(out, name + ".png"), dpi=90)
+    md = [scaling_tables(rows, model, name, frames)]
     if s:
         md.append("\nSpeedup and efficiency (paper's definition: speed = 1/(render + integration) "
                   "of ParaViz, S(8) = 8, E = S/P). Measured rows: render times of ranks rendering "
@@ -287,7 +287,7 @@ def strong(out):
                             [[P, fit[0] + fit[1] * total / P,
                               num(model_value(model, "ParaViz", P, "integration_s")), sp, sp / P]
                              for P, sp in zip(mp, ms)]))
-    paper = read(os.path.join(out, "strong-model-paper.csv"))
+    paper = read(os.path.join(out, "strong-model-paper.csv")) if name == "strong" else []
     if fit and paper:
         N = 16777216
         mp = sorted({int(r["P"]) for r in paper})
@@ -298,7 +298,7 @@ def strong(out):
             axes[1].plot(mp, ms, "-.", color="tab:orange",
                          label="ParaViz, N = 16,777,216 (MODEL, projection)")
             axes[1].legend(fontsize=7)
-            fig.savefig(os.path.join(out, "strong.png"), dpi=90)
+            fig.savefig(os.path.join(out, name + ".png"), dpi=90)
             md.append("\nMODEL (projection) for the paper's system, N = 16,777,216 atoms: "
                       "counts from projected spans, integration from the cost model, rendering "
                       "extrapolated with the fit above (its per-atom cost was measured on larger "
@@ -309,9 +309,9 @@ def strong(out):
                               num(model_value(paper, "ParaViz", P, "integration_s")),
                               num(model_value(paper, "ZBuffer", P, "integration_s")), sp, sp / P]
                              for P, sp in zip(mp, ms)]))
-    with open(os.path.join(out, "strong-table.md"), "w") as f:
+    with open(os.path.join(out, name + "-table.md"), "w") as f:
         f.write("".join(md))
-    print("wrote", os.path.join(out, "strong.png"), os.path.join(out, "strong-table.md"))
+    print("wrote", os.path.join(out, name + ".png"), os.path.join(out, name + "-table.md"))
 
 
 def error(out):
@@ -398,10 +398,14 @@ def paraview(out):
 
 
 def main():
-    if len(sys.argv) != 3 or sys.argv[1] not in ("weak", "strong", "error", "paraview"):
+    if len(sys.argv) not in (3, 4) or sys.argv[1] not in ("weak", "strong", "error", "paraview"):
         sys.exit(__doc__)
-    {"weak": weak, "strong": strong, "error": error, "paraview": paraview}[sys.argv[1]](
-        sys.argv[2])
+    if sys.argv[1] == "strong":
+        strong(sys.argv[2], sys.argv[3] if len(sys.argv) == 4 else "strong")
+        return
+    if len(sys.argv) != 3:
+        sys.exit(__doc__)
+    {"weak": weak, "error": error, "paraview": paraview}[sys.argv[1]](sys.argv[2])
 
 
 if __name__ == "__main__":

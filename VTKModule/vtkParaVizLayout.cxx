@@ -347,9 +347,9 @@ Result FromBounds(const std::vector<RankRow>& rows)
     std::sort(order.begin(), order.end(), [&](int x, int y) {
       return rows[x].Bounds[2 * a] < rows[y].Bounds[2 * a];
     });
-    double lo = rows[order[0]].Bounds[2 * a];
     double hi = rows[order[0]].Bounds[2 * a + 1];
-    double domainLo = lo, domainHi = hi;
+    const double domainLo = rows[order[0]].Bounds[2 * a];
+    double domainHi = hi;
     for (int i : order)
     {
       domainHi = std::max(domainHi, rows[i].Bounds[2 * a + 1]);

@@ -11,6 +11,12 @@ find_program(PARAVIZ_PARAVIEW NAMES paraview)
 set(_dir "${CMAKE_CURRENT_SOURCE_DIR}")
 set(_driver "${Python3_EXECUTABLE}" "${_dir}/paraviz_test_driver.py")
 set(_mpi ${PARAVIZ_MPIEXEC} ${PARAVIZ_MPIEXEC_FLAGS})
+# Oversubscribed ranks (7 on 2 cores) that busy-poll in MPI starve the ranks that render: let
+# Open MPI yield the core while waiting.
+execute_process(COMMAND ${PARAVIZ_MPIEXEC} --version OUTPUT_VARIABLE _mpi_version ERROR_QUIET)
+if (_mpi_version MATCHES "Open MPI|OpenRTE")
+  list(APPEND _mpi --mca mpi_yield_when_idle 1)
+endif ()
 # LP_NUM_THREADS=1: Mesa's llvmpipe would start one render thread per core in every rank, which
 # only adds contention when 7 ranks share 2 cores.
 set(_env "PARAVIZ_PLUGIN_DIR=${PARAVIZ_PLUGIN_DIR}" "LP_NUM_THREADS=1")

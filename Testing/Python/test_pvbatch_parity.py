@@ -112,6 +112,19 @@ for cam in cameras:
         failures.append("%s: bytes sent ParaViz %d, ZBuffer %d: depth not left out?"
                         % (cam[0], sent["ParaViz"], sent["ZBuffer"]))
 
+# Switching a live view: the IceT view (rendered with IceT above) back to ParaViz.
+if N > 1:
+    v = views["IceT"]
+    v.Compositor = "ParaViz"
+    T.set_camera(v, T.CAMERAS[0])
+    T.set_camera(ref_view, T.CAMERAS[0])
+    frac, fg = T.compare(T.capture(v), T.capture(ref_view))
+    stats = paraviz.GetFrameStatistics(v)
+    print("np=%d switched IceT->ParaViz differing=%.5f stats=%s"
+          % (N, frac, paraviz.GetFrameStatisticsString(v)))
+    if frac > THRESHOLD or stats.get("compositor") != "ParaViz" or stats.get("messages", 0) <= 0:
+        failures.append("switch IceT->ParaViz: %.4f differ, stats %s" % (frac, stats))
+
 # Decomposition metadata: scattered atoms (every rank holds atoms of every box) partitioned by
 # ParaViz's partition filter, which attaches the metadata: the view must take the boxes from it.
 if N > 1:
