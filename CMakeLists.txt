@@ -43,10 +43,14 @@ if (PARAVIZ_BUILD_PLUGIN)
   include(cmake/ParaVizPlugin.cmake)
 endif ()
 
-# Benchmarks (programs that print tables).
+# Tests are registered from Benchmarks/ and Testing/: enable them before either is added.
+if (PARAVIZ_BUILD_TESTING)
+  enable_testing()
+endif ()
+
+# Benchmarks (programs that print tables; their quick mode is a test).
 add_subdirectory(Benchmarks)
 
 if (PARAVIZ_BUILD_TESTING)
-  enable_testing()
   add_subdirectory(Testing)
 endif ()

@@ -79,6 +79,7 @@ struct Options
 {
   double AtomsPerRank = 64000;
   double TotalAtoms = 0;
+  paraviz::SpanEncoding Encoding = paraviz::SpanEncoding::Runs;
   int Frames = 5;
   int Warmup = 1;
   int Repeat = 1;
@@ -115,6 +116,8 @@ const char* Usage =
   "                       turns (default 1); medians over all frames and repeats\n"
   "  --width W --height H image size (default 1024 x 768)\n"
   "  --compositors LIST   comma-separated, of ParaViz,ZBuffer,IceT-depth,IceT-ordered (all)\n"
+  "  --encoding E         span (the paper: every pixel between the first and last non-empty\n"
+  "                       one) or runs (only non-empty pixels; the default) for ParaViz/ZBuffer\n"
   "  --grid PxxPyxPz      decomposition (default: paraviz::FactorGrid(P))\n"
   "  --straddle           radii 0.45/0.40 spacings and box faces on lattice planes, so spheres\n"
   "                       cross box faces (default: every sphere inside its box)\n"
@@ -297,6 +300,15 @@ std::string ParseOptions(int argc, char** argv, Options& o)
         }
         o.ModelRanks.push_back(x);
       }
+    }
+    else if (a == "--encoding")
+    {
+      if (!value(v) || (std::string(v) != "span" && std::string(v) != "runs"))
+      {
+        return "--encoding needs span or runs";
+      }
+      o.Encoding =
+        std::string(v) == "span" ? paraviz::SpanEncoding::Span : paraviz::SpanEncoding::Runs;
     }
     else if (a == "--compositors")
     {
@@ -748,6 +760,7 @@ int main(int argc, char** argv)
           {
             work = sub; // untimed copy: the compositor overwrites its input
             CompositeLayout layout;
+            layout.Encoding = opt.Encoding;
             MPI_Barrier(comm);
             ok =
               Composite(s.Which == Kind::ParaViz ? CompositeMode::ParaViz : CompositeMode::ZBuffer,

@@ -21,11 +21,16 @@ if [ ! -x "$BENCH" ]; then
 fi
 mkdir -p "$OUT_DIR"
 
+# BENCH_ARGS: extra paraviz-bench flags for every run, e.g. BENCH_ARGS="--encoding span" for the
+# paper's plain spans (the default is run-length encoded spans).
+read -r -a EXTRA_ARGS <<< "${BENCH_ARGS:-}"
+
 # run_bench NP ARGS...: one paraviz-bench run; its table goes to stdout and to $OUT_DIR/log.
 run_bench() {
   local np="$1"; shift
-  echo "+ mpirun -np $np paraviz-bench $*" | tee -a "$OUT_DIR/bench.log" >&2
-  "${MPIEXEC[@]}" -np "$np" "$BENCH" "$@" 2>>"$OUT_DIR/bench.log" | tee -a "$OUT_DIR/bench.log"
+  echo "+ mpirun -np $np paraviz-bench $* ${EXTRA_ARGS[*]}" | tee -a "$OUT_DIR/bench.log" >&2
+  "${MPIEXEC[@]}" -np "$np" "$BENCH" "$@" "${EXTRA_ARGS[@]}" 2>>"$OUT_DIR/bench.log" \
+    | tee -a "$OUT_DIR/bench.log"
 }
 
 machine_note() {

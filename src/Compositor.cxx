@@ -3,6 +3,7 @@
 #include "ReductionSchedule.h"
 
 #include <algorithm>
+#include <climits>
 #include <cstring>
 #include <sstream>
 
@@ -12,6 +13,11 @@ namespace paraviz
 const char* CompositeModeName(CompositeMode mode)
 {
   return mode == CompositeMode::ParaViz ? "ParaViz" : "ZBuffer";
+}
+
+const char* SpanEncodingName(SpanEncoding encoding)
+{
+  return encoding == SpanEncoding::Runs ? "runs" : "span";
 }
 
 namespace
@@ -32,8 +38,8 @@ struct Header
   int Width;
   int Height;
   int HasDepth;
-  int HullEnd; ///< last index along the step's axis that the sender's group covers
-  int Padding;
+  int HullEnd;  ///< last index along the step's axis that the sender's group covers
+  int Encoding; ///< SpanEncoding of the payload
 };
 static_assert(sizeof(Header) == 32, "header must stay 32 bytes");
 
@@ -90,13 +96,64 @@ bool ValidateLayout(MPI_Comm comm, const Decomposition& d, const CompositeLayout
   return why.empty();
 }
 
-/// Sends image's span [Begin, End) (color, and depth when withDepth) with its header: one message.
+/**
+ * Sends image's span [Begin, End) with its header as one message.
+ *
+ * Span encoding: the span's pixels as they are (then its depths, when withDepth), sent with a
+ * struct datatype over absolute addresses, so nothing is copied.
+ * Runs encoding: only the non-empty pixels, as runs "skip, count, count colors[, count depths]"
+ * packed behind the header in `scratch` (the empty pixels inside the span are never sent).
+ */
 void SendSpan(MPI_Comm comm, int dest, int tag, const SubImage& image, int visibilityRank,
-  int hullEnd, bool withDepth, FrameStats& stats)
+  int hullEnd, bool withDepth, SpanEncoding encoding, std::vector<uint32_t>& scratch,
+  FrameStats& stats)
 {
   Header h{ visibilityRank, image.Begin, image.End, image.Width, image.Height, withDepth ? 1 : 0,
-    hullEnd, 0 };
+    hullEnd, static_cast<int>(encoding) };
   const int n = image.End - image.Begin;
+  if (encoding == SpanEncoding::Runs)
+  {
+    const size_t headerWords = sizeof(Header) / sizeof(uint32_t);
+    // Worst case: alternating pixels, (skip, count, color[, depth]) per pixel.
+    scratch.resize(headerWords + static_cast<size_t>(n) * (withDepth ? 4 : 3) / 2 + 4);
+    std::memcpy(scratch.data(), &h, sizeof(Header));
+    size_t w = headerWords;
+    const uint32_t* color = image.Color.data();
+    const float* depth = withDepth ? image.Depth.data() : nullptr;
+    int p = image.Begin;
+    while (p < image.End)
+    {
+      int s = p;
+      while (s < image.End && IsEmptyPixel(color[s]))
+      {
+        ++s;
+      }
+      if (s == image.End)
+      {
+        break;
+      }
+      int e = s + 1;
+      while (e < image.End && !IsEmptyPixel(color[e]))
+      {
+        ++e;
+      }
+      scratch[w++] = static_cast<uint32_t>(s - p);
+      scratch[w++] = static_cast<uint32_t>(e - s);
+      std::memcpy(scratch.data() + w, color + s, (e - s) * sizeof(uint32_t));
+      w += e - s;
+      if (depth)
+      {
+        std::memcpy(scratch.data() + w, depth + s, (e - s) * sizeof(float));
+        w += e - s;
+      }
+      p = e;
+    }
+    const int bytes = static_cast<int>(w * sizeof(uint32_t));
+    MPI_Send(scratch.data(), bytes, MPI_BYTE, dest, tag, comm);
+    stats.MessagesSent += 1;
+    stats.BytesSent += static_cast<std::uint64_t>(bytes);
+    return;
+  }
   // A struct datatype over absolute addresses sends header + spans without packing a copy.
   int lengths[3] = { static_cast<int>(sizeof(Header)), 0, 0 };
   MPI_Aint displs[3];
@@ -127,27 +184,85 @@ void SendSpan(MPI_Comm comm, int dest, int tag, const SubImage& image, int visib
   }
 }
 
-/// Receives one span message into buffer; returns its header (pixel payload follows it).
+/// Receives one message into buffer; returns its header (payload follows it) or nullptr when
+/// the message is too short to hold one.
 const Header* ReceiveSpan(
-  MPI_Comm comm, int source, int tag, std::vector<char>& buffer, FrameStats& stats)
+  MPI_Comm comm, int source, int tag, std::vector<uint32_t>& buffer, int& bytes, FrameStats& stats)
 {
   MPI_Status status;
   MPI_Probe(source, tag, comm, &status);
-  int bytes = 0;
   MPI_Get_count(&status, MPI_BYTE, &bytes);
-  // Grow with 8-byte granularity: vector<char> from operator new is suitably aligned.
-  buffer.resize(static_cast<size_t>(bytes) + 8);
+  buffer.resize(static_cast<size_t>(bytes) / sizeof(uint32_t) + 1);
   MPI_Recv(buffer.data(), bytes, MPI_BYTE, source, tag, comm, MPI_STATUS_IGNORE);
   stats.BytesReceived += static_cast<std::uint64_t>(bytes);
-  if (bytes < static_cast<int>(sizeof(Header)))
+  return bytes >= static_cast<int>(sizeof(Header)) ? reinterpret_cast<const Header*>(buffer.data())
+                                                   : nullptr;
+}
+
+/**
+ * Integrates a received message into `image`: Table 3 with the two group ranks (ParaViz) or the
+ * depth test (ZBuffer), over the whole span or run by run. Returns the number of received pixels
+ * integrated, or -1 when the payload does not match its header (nothing is read out of bounds).
+ */
+long long IntegrateMessage(SubImage& image, const Header& h, const uint32_t* payload,
+  size_t payloadWords, bool withDepth, int localRank)
+{
+  const long long n = static_cast<long long>(h.End) - h.Begin;
+  if (n <= 0)
   {
-    return nullptr;
+    return payloadWords == 0 ? 0 : -1;
   }
-  const auto* h = reinterpret_cast<const Header*>(buffer.data());
-  const long long n = static_cast<long long>(h->End) - h->Begin;
-  const long long expected =
-    static_cast<long long>(sizeof(Header)) + (n > 0 ? n * (h->HasDepth ? 8 : 4) : 0);
-  return expected == bytes ? h : nullptr;
+  auto integrate = [&](const uint32_t* color, int begin, int end) {
+    if (withDepth)
+    {
+      const auto* depth = reinterpret_cast<const float*>(color + (end - begin));
+      IntegrateByDepth(image, color, depth, begin, end);
+    }
+    else
+    {
+      IntegrateByRank(image, localRank, color, begin, end, h.VisibilityRank);
+    }
+  };
+  const size_t perPixel = withDepth ? 2 : 1;
+  if (h.Encoding == static_cast<int>(SpanEncoding::Span))
+  {
+    if (payloadWords != static_cast<size_t>(n) * perPixel)
+    {
+      return -1;
+    }
+    if (withDepth)
+    {
+      // Span layout is all colors then all depths: one call covers it.
+      IntegrateByDepth(image, payload, reinterpret_cast<const float*>(payload + n), h.Begin, h.End);
+    }
+    else
+    {
+      integrate(payload, h.Begin, h.End);
+    }
+    return n;
+  }
+  long long merged = 0;
+  size_t w = 0;
+  long long pos = h.Begin;
+  while (w < payloadWords)
+  {
+    if (w + 2 > payloadWords)
+    {
+      return -1;
+    }
+    pos += payload[w];
+    const long long count = payload[w + 1];
+    w += 2;
+    if (count <= 0 || pos + count > h.End || w + count * perPixel > payloadWords)
+    {
+      return -1;
+    }
+    integrate(payload + w, static_cast<int>(pos), static_cast<int>(pos + count));
+    w += count * perPixel;
+    pos += count;
+    merged += count;
+  }
+  return merged;
 }
 
 /**
@@ -247,7 +362,9 @@ bool Composite(CompositeMode mode, MPI_Comm comm, const Decomposition& decomposi
   int axis = 0;
   int hullEnd = coords[0];
 
-  std::vector<char> buffer;
+  // Message buffers, kept between frames (no page faults for fresh allocations every frame).
+  static thread_local std::vector<uint32_t> buffer, scratch;
+  const SpanEncoding encoding = layout.Encoding;
   bool ok = true;
   std::ostringstream problems;
   for (const ReductionStep& step : ReductionSchedule(decomposition.GetDims(), myBox, activeMask))
@@ -263,39 +380,32 @@ bool Composite(CompositeMode mode, MPI_Comm comm, const Decomposition& decomposi
     if (step.Type == ReductionStep::Send)
     {
       t = MPI_Wtime();
-      SendSpan(comm, partner, ReduceTag, image, R, hullEnd, withDepth, stats);
+      SendSpan(comm, partner, ReduceTag, image, R, hullEnd, withDepth, encoding, scratch, stats);
       stats.ExchangeSeconds += MPI_Wtime() - t;
       continue;
     }
     t = MPI_Wtime();
-    const Header* h = ReceiveSpan(comm, partner, ReduceTag, buffer, stats);
+    int bytes = 0;
+    const Header* h = ReceiveSpan(comm, partner, ReduceTag, buffer, bytes, stats);
     stats.ExchangeSeconds += MPI_Wtime() - t;
-    if (!h || h->Width != image.Width || h->Height != image.Height ||
-      (h->HasDepth != 0) != withDepth || h->Begin < 0 || h->End > image.NumberOfPixels())
+    long long merged = -1;
+    if (h && h->Width == image.Width && h->Height == image.Height &&
+      (h->HasDepth != 0) == withDepth && h->Begin >= 0 && h->End <= image.NumberOfPixels())
+    {
+      hullEnd = std::max(hullEnd, h->HullEnd);
+      t = MPI_Wtime();
+      merged = IntegrateMessage(image, *h, buffer.data() + sizeof(Header) / sizeof(uint32_t),
+        (bytes - sizeof(Header)) / sizeof(uint32_t), withDepth, R);
+      stats.MergeSeconds += MPI_Wtime() - t;
+    }
+    if (merged < 0)
     {
       ok = false;
       problems << "rank " << partner << " sent a sub-image that does not match this rank's "
                << image.Width << "x" << image.Height << " image; ";
       continue;
     }
-    hullEnd = std::max(hullEnd, h->HullEnd);
-    if (h->End <= h->Begin)
-    {
-      continue;
-    }
-    t = MPI_Wtime();
-    const auto* color = reinterpret_cast<const uint32_t*>(buffer.data() + sizeof(Header));
-    if (withDepth)
-    {
-      const auto* depth = reinterpret_cast<const float*>(color + (h->End - h->Begin));
-      IntegrateByDepth(image, color, depth, h->Begin, h->End);
-    }
-    else
-    {
-      IntegrateByRank(image, R, color, h->Begin, h->End, h->VisibilityRank);
-    }
-    stats.MergeSeconds += MPI_Wtime() - t;
-    stats.PixelsMerged += static_cast<std::uint64_t>(h->End - h->Begin);
+    stats.PixelsMerged += static_cast<std::uint64_t>(merged);
   }
 
   // The merged image ends on the first active box; hand it to the root if that is elsewhere.
@@ -306,31 +416,23 @@ bool Composite(CompositeMode mode, MPI_Comm comm, const Decomposition& decomposi
     t = MPI_Wtime();
     if (me == holder)
     {
-      SendSpan(comm, layout.Root, FinalTag, image, 0, 0, withDepth, stats);
+      SendSpan(comm, layout.Root, FinalTag, image, 0, 0, withDepth, encoding, scratch, stats);
     }
     else if (me == layout.Root)
     {
       image.Clear();
       if (holder >= 0)
       {
-        const Header* h = ReceiveSpan(comm, holder, FinalTag, buffer, stats);
-        if (h && h->Width == image.Width && h->Height == image.Height && h->Begin >= 0 &&
-          h->End <= image.NumberOfPixels())
-        {
-          const int n = h->End - h->Begin;
-          if (n > 0)
-          {
-            const auto* color = reinterpret_cast<const uint32_t*>(buffer.data() + sizeof(Header));
-            std::memcpy(image.Color.data() + h->Begin, color, n * sizeof(uint32_t));
-            if (withDepth)
-            {
-              std::memcpy(image.Depth.data() + h->Begin, color + n, n * sizeof(float));
-            }
-            image.Begin = h->Begin;
-            image.End = h->End;
-          }
-        }
-        else
+        int bytes = 0;
+        const Header* h = ReceiveSpan(comm, holder, FinalTag, buffer, bytes, stats);
+        // Into the cleared image everything received wins: the local rank is "behind all".
+        const long long copied =
+          (h && h->Width == image.Width && h->Height == image.Height && h->Begin >= 0 &&
+            h->End <= image.NumberOfPixels() && (h->HasDepth != 0) == withDepth)
+          ? IntegrateMessage(image, *h, buffer.data() + sizeof(Header) / sizeof(uint32_t),
+              (bytes - sizeof(Header)) / sizeof(uint32_t), withDepth, INT_MAX)
+          : -1;
+        if (copied < 0)
         {
           ok = false;
           problems << "the final image from rank " << holder << " does not match; ";

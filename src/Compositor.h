@@ -24,6 +24,20 @@ enum class CompositeMode
 const char* CompositeModeName(CompositeMode mode);
 
 /**
+ * How a sub-image travels. Span is the paper's: every pixel between the first and last
+ * non-empty one. Runs also leaves out the empty pixels inside the span (the left and right
+ * margins of every image row, the gaps between atoms): runs of non-empty pixels, each with the
+ * count of empty pixels before it. Both give the same image.
+ */
+enum class SpanEncoding
+{
+  Span = 0,
+  Runs = 1
+};
+
+const char* SpanEncodingName(SpanEncoding encoding);
+
+/**
  * How the boxes of a Decomposition map onto the ranks of a communicator.
  *
  * BoxOfRank[r] is the box (i + Px*(j + Py*k)) that MPI rank r renders; empty means identity
@@ -31,13 +45,14 @@ const char* CompositeModeName(CompositeMode mode);
  * boxes of the grid. Root is the rank that receives the final image.
  * SkipEmpty leaves ranks whose sub-image is empty this frame out of the exchange (one
  * MPI_Allgather of a byte per rank tells every rank who is active); without it every box takes
- * part exactly as in Table 2.
+ * part exactly as in Table 2. Encoding says what of a span is sent (see SpanEncoding).
  */
 struct CompositeLayout
 {
   std::vector<int> BoxOfRank;
   int Root = 0;
   bool SkipEmpty = true;
+  SpanEncoding Encoding = SpanEncoding::Runs;
 };
 
 /**

@@ -184,12 +184,15 @@ void RunCase(MPI_Comm comm, const paraviz::Decomposition& d, const paraviz::Came
     Cast(cam, all, reference);
   }
 
-  for (int variant = 0; variant < 4; ++variant)
+  // Bytes sent over all ranks, per [mode][encoding], summed over the variants.
+  unsigned long long bytesSent[2][2] = { { 0, 0 }, { 0, 0 } };
+  for (int variant = 0; variant < 8; ++variant)
   {
     for (paraviz::CompositeMode mode : { paraviz::CompositeMode::ParaViz, paraviz::CompositeMode::ZBuffer })
     {
       paraviz::CompositeLayout layout;
       layout.SkipEmpty = (variant & 1) != 0;
+      layout.Encoding = (variant & 4) ? paraviz::SpanEncoding::Span : paraviz::SpanEncoding::Runs;
       if (variant & 2)
       {
         // Reversed map: rank r renders box P-1-r, and a middle rank receives the image.
@@ -217,7 +220,8 @@ void RunCase(MPI_Comm comm, const paraviz::Decomposition& d, const paraviz::Came
       const bool ok =
         paraviz::Composite(mode, comm, d, layout, cam.GetViewpoint(), img, stats, &error);
       const std::string label = std::string(name) + " " + paraviz::CompositeModeName(mode) +
-        " skipEmpty=" + std::to_string(layout.SkipEmpty) + " permuted=" + std::to_string(variant >> 1);
+        " skipEmpty=" + std::to_string(layout.SkipEmpty) + " permuted=" + std::to_string((variant >> 1) & 1) + " encoding=" +
+        paraviz::SpanEncodingName(layout.Encoding);
       Expect(ok, me, label + ": " + error);
       // Ship the result to rank 0 when the root is elsewhere, then compare there.
       if (layout.Root != 0)
@@ -247,11 +251,39 @@ void RunCase(MPI_Comm comm, const paraviz::Decomposition& d, const paraviz::Came
       unsigned long long sent = stats.MessagesSent, total = 0;
       MPI_Allreduce(&sent, &total, 1, MPI_UNSIGNED_LONG_LONG, MPI_SUM, comm);
       const int box0Rank = layout.BoxOfRank.empty() ? 0 : size - 1;
+      unsigned long long bytes = stats.BytesSent, bytesTotal = 0;
+      MPI_Allreduce(&bytes, &bytesTotal, 1, MPI_UNSIGNED_LONG_LONG, MPI_SUM, comm);
+      bytesSent[mode == paraviz::CompositeMode::ZBuffer][static_cast<int>(layout.Encoding)] +=
+        bytesTotal;
       if (!layout.SkipEmpty && size > 1)
       {
         Expect(total == static_cast<unsigned long long>(size - 1 + (layout.Root != box0Rank ? 1 : 0)),
           me, label + ": " + std::to_string(total) + " messages");
       }
+    }
+  }
+  // Colour only sends less than colour + depth; runs never send more than the plain span
+  // (whenever anything non-empty travels at all).
+  int covered = 0;
+  if (me == 0)
+  {
+    for (uint32_t px : reference.Color)
+    {
+      covered += px ? 1 : 0;
+    }
+  }
+  MPI_Bcast(&covered, 1, MPI_INT, 0, comm);
+  if (size > 1 && covered > 0)
+  {
+    for (int enc = 0; enc < 2; ++enc)
+    {
+      Expect(bytesSent[0][enc] < bytesSent[1][enc], me,
+        std::string(name) + ": ParaViz does not send fewer bytes than ZBuffer");
+    }
+    for (int m = 0; m < 2; ++m)
+    {
+      Expect(bytesSent[m][1] <= bytesSent[m][0], me,
+        std::string(name) + ": runs send more bytes than spans");
     }
   }
 }

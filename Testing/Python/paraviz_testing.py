@@ -57,11 +57,13 @@ else:
 pts = vtkPoints()
 ids = vtkIntArray(); ids.SetName("box")
 owner = vtkIntArray(); owner.SetName("rank")
+radius = vtkFloatArray(); radius.SetName("radius")
 for b, p in mine:
-    for x in p:
+    for n, x in enumerate(p):
         pts.InsertNextPoint(float(x[0]), float(x[1]), float(x[2]))
         ids.InsertNextValue(b)
         owner.InsertNextValue(piece)
+        radius.InsertNextValue(R * (0.5 + 0.5 * ((7 * n + b) %% 5) / 4.0))
 verts = vtkCellArray()
 for n in range(pts.GetNumberOfPoints()):
     verts.InsertNextCell(1)
@@ -71,6 +73,7 @@ out.SetPoints(pts)
 out.SetVerts(verts)
 out.GetPointData().AddArray(ids)
 out.GetPointData().AddArray(owner)
+out.GetPointData().AddArray(radius)
 '''
 
 
@@ -92,10 +95,18 @@ def make_source(mode, nboxes):
 def show_spheres(src, view, representation="Point Gaussian", nboxes=8):
     from paraview import simple
     rep = simple.Show(src, view)
-    rep.SetRepresentationType(representation)
+    rep.SetRepresentationType(representation.replace(" radius array", ""))
     if representation == "Point Gaussian":
         rep.ShaderPreset = "Sphere"
         rep.GaussianRadius = RADIUS
+    elif representation == "Point Gaussian radius array":
+        # One radius per point (array "radius", between RADIUS/2 and RADIUS).
+        rep.SetRepresentationType("Point Gaussian")
+        rep.ShaderPreset = "Sphere"
+        rep.GaussianRadius = 1.0
+        rep.ScaleByArray = 1
+        rep.SetScaleArray = ["POINTS", "radius"]
+        rep.UseScaleFunction = 0
     else:  # 3D Glyphs of spheres
         rep.GlyphType = "Sphere"
         rep.GlyphType.Radius = RADIUS

@@ -6,7 +6,7 @@ Run:  mpirun -np N pvbatch --disable-xdisplay-test test_pvbatch_parity.py [--out
 Renders spheres partitioned one box per rank (Point Gaussian) with the ParaViz, ZBuffer and IceT
 compositors and compares each image with a serial render of the same atoms (all of them on rank
 0, IceT; the other ranks are empty) for four cameras: outside the data, inside it, on a cut plane,
-parallel projection. Then the same with 3D sphere glyphs (ParaViz, IceT; reference: stock Render
+parallel projection. Then Point Gaussian with a radius per point, 3D sphere glyphs (ParaViz, IceT; reference: stock Render
 View) and with scattered atoms partitioned by the ParaViz partition filter (boxes from the
 decomposition metadata). Thresholds below. The spheres lie inside their boxes, so the visibility
 order is exact and the only expected differences are ties between equally deep fragments.
@@ -106,9 +106,10 @@ for cam in cameras:
             elif name == "ParaViz" and sorted(stats.get("order", [])) != list(range(N)):
                 failures.append("%s/%s: bad rank order %s" % (cam[0], name, stats.get("order")))
 
-    # ParaViz sends color only (4 bytes a pixel), ZBuffer color + float depth (8 bytes a pixel):
-    # same pixels, same schedule, so ZBuffer must send about twice as many bytes.
-    if N > 1 and not sent["ZBuffer"] > 1.8 * sent["ParaViz"] > 0:
+    # ParaViz sends color only (4 bytes a pixel), ZBuffer color + float depth (8 bytes a pixel)
+    # over the same reduction tree; the exchanged spans differ a little between the two orders
+    # (measured ratios 1.73 to 2.0), so require ZBuffer to send at least 1.5 times as much.
+    if N > 1 and not sent["ZBuffer"] > 1.5 * sent["ParaViz"] > 0:
         failures.append("%s: bytes sent ParaViz %d, ZBuffer %d: depth not left out?"
                         % (cam[0], sent["ParaViz"], sent["ZBuffer"]))
 
@@ -124,6 +125,23 @@ if N > 1:
           % (N, frac, paraviz.GetFrameStatisticsString(v)))
     if frac > THRESHOLD or stats.get("compositor") != "ParaViz" or stats.get("messages", 0) <= 0:
         failures.append("switch IceT->ParaViz: %.4f differ, stats %s" % (frac, stats))
+
+# Point Gaussian with one radius per point (array "radius"), outside camera.
+radius_ref = paraviz.CreateParaVizRenderView(Compositor="IceT")
+radius_view = paraviz.CreateParaVizRenderView(Compositor="ParaViz")
+for v, src in ((radius_ref, ref_src), (radius_view, part_src)):
+    T.style_view(v)
+    T.show_spheres(src, v, "Point Gaussian radius array", nboxes=N)
+    simple.Render(v)
+    T.set_camera(v, T.CAMERAS[0])
+frac, fg = T.compare(T.capture(radius_view), T.capture(radius_ref))
+stats = paraviz.GetFrameStatistics(radius_view)
+print("np=%d radius-array compositor=ParaViz differing=%.5f foreground_px=%d stats=%s"
+      % (N, frac, fg, paraviz.GetFrameStatisticsString(radius_view)))
+if frac > THRESHOLD or fg < 300:
+    failures.append("radius array: %.4f differ, %d foreground" % (frac, fg))
+if N > 1 and stats.get("compositor") != "ParaViz":
+    failures.append("radius array: composited by %s" % stats.get("compositor"))
 
 # Decomposition metadata: scattered atoms (every rank holds atoms of every box) partitioned by
 # ParaViz's partition filter, which attaches the metadata: the view must take the boxes from it.
