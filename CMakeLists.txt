@@ -34,6 +34,13 @@ execute_process(COMMAND id -u OUTPUT_VARIABLE _paraviz_uid OUTPUT_STRIP_TRAILING
 if (_paraviz_uid STREQUAL "0")
   list(APPEND PARAVIZ_MPIEXEC_FLAGS --allow-run-as-root)
 endif ()
+# Open MPI busy-polls while a rank waits; with more ranks than cores that starves the ranks that
+# have work. Yielding when idle made the oversubscribed 6- and 7-rank pvbatch tests 4-7x faster.
+execute_process(COMMAND "${MPIEXEC_EXECUTABLE}" --version OUTPUT_VARIABLE _paraviz_mpi_version
+  ERROR_QUIET)
+if (_paraviz_mpi_version MATCHES "Open MPI|OpenRTE")
+  list(APPEND PARAVIZ_MPIEXEC_FLAGS --mca mpi_yield_when_idle 1)
+endif ()
 
 # The algorithm core (no VTK) and the OSMesa sphere renderer.
 add_subdirectory(src)
