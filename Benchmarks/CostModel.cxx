@@ -248,29 +248,8 @@ Span Unite(const Span& a, const Span& b)
 /// Span of the screen rectangle of a world-space box, for a perspective VTK-style camera.
 Span ProjectBox(const Camera& cam, int width, int height, const std::array<double, 6>& b)
 {
-  double f[3], up[3], right[3];
-  double len = 0;
-  for (int a = 0; a < 3; ++a)
-  {
-    f[a] = cam.FocalPoint[a] - cam.Position[a];
-    len += f[a] * f[a];
-  }
-  len = std::sqrt(len);
-  for (double& x : f)
-  {
-    x /= len;
-  }
-  right[0] = f[1] * cam.ViewUp[2] - f[2] * cam.ViewUp[1];
-  right[1] = f[2] * cam.ViewUp[0] - f[0] * cam.ViewUp[2];
-  right[2] = f[0] * cam.ViewUp[1] - f[1] * cam.ViewUp[0];
-  len = std::sqrt(right[0] * right[0] + right[1] * right[1] + right[2] * right[2]);
-  for (double& x : right)
-  {
-    x /= len;
-  }
-  up[0] = right[1] * f[2] - right[2] * f[1];
-  up[1] = right[2] * f[0] - right[0] * f[2];
-  up[2] = right[0] * f[1] - right[1] * f[0];
+  std::array<double, 3> f, right, up;
+  cam.GetFrame(f, right, up);
   const double t = std::tan(0.5 * cam.ViewAngle * 3.14159265358979323846 / 180.0);
   const double aspect = static_cast<double>(width) / height;
   double x0 = HUGE_VAL, x1 = -HUGE_VAL, y0 = HUGE_VAL, y1 = -HUGE_VAL;

@@ -57,28 +57,8 @@ std::vector<Sphere> SpheresOf(const paraviz::Decomposition& d, int b, int count)
 /// Ray-casts spheres with the camera: nearest hit's color; depth = t / far in [0, 1].
 void Cast(const paraviz::Camera& cam, const std::vector<Sphere>& spheres, paraviz::SubImage& img)
 {
-  double f[3], r[3], up[3], len = 0;
-  for (int a = 0; a < 3; ++a)
-  {
-    f[a] = cam.FocalPoint[a] - cam.Position[a];
-    len += f[a] * f[a];
-  }
-  len = std::sqrt(len);
-  for (double& x : f)
-  {
-    x /= len;
-  }
-  r[0] = f[1] * cam.ViewUp[2] - f[2] * cam.ViewUp[1];
-  r[1] = f[2] * cam.ViewUp[0] - f[0] * cam.ViewUp[2];
-  r[2] = f[0] * cam.ViewUp[1] - f[1] * cam.ViewUp[0];
-  len = std::sqrt(r[0] * r[0] + r[1] * r[1] + r[2] * r[2]);
-  for (double& x : r)
-  {
-    x /= len;
-  }
-  up[0] = r[1] * f[2] - r[2] * f[1];
-  up[1] = r[2] * f[0] - r[0] * f[2];
-  up[2] = r[0] * f[1] - r[1] * f[0];
+  std::array<double, 3> f, r, up;
+  cam.GetFrame(f, r, up);
   const double aspect = static_cast<double>(img.Width) / img.Height;
   const double half = cam.Parallel ? cam.ParallelScale : std::tan(cam.ViewAngle * M_PI / 360.0);
   const double nearT = cam.ClippingRange[0], farT = cam.ClippingRange[1];
@@ -186,6 +166,7 @@ void RunCase(MPI_Comm comm, const paraviz::Decomposition& d, const paraviz::Came
 
   // Bytes sent over all ranks, per [mode][encoding], summed over the variants.
   unsigned long long bytesSent[2][2] = { { 0, 0 }, { 0, 0 } };
+  unsigned long long pixelsMerged[2][2] = { { 0, 0 }, { 0, 0 } };
   for (int variant = 0; variant < 8; ++variant)
   {
     for (paraviz::CompositeMode mode : { paraviz::CompositeMode::ParaViz, paraviz::CompositeMode::ZBuffer })
@@ -255,6 +236,10 @@ void RunCase(MPI_Comm comm, const paraviz::Decomposition& d, const paraviz::Came
       MPI_Allreduce(&bytes, &bytesTotal, 1, MPI_UNSIGNED_LONG_LONG, MPI_SUM, comm);
       bytesSent[mode == paraviz::CompositeMode::ZBuffer][static_cast<int>(layout.Encoding)] +=
         bytesTotal;
+      unsigned long long merged = stats.PixelsMerged, mergedTotal = 0;
+      MPI_Allreduce(&merged, &mergedTotal, 1, MPI_UNSIGNED_LONG_LONG, MPI_SUM, comm);
+      pixelsMerged[mode == paraviz::CompositeMode::ZBuffer][static_cast<int>(layout.Encoding)] +=
+        mergedTotal;
       if (!layout.SkipEmpty && size > 1)
       {
         Expect(total == static_cast<unsigned long long>(size - 1 + (layout.Root != box0Rank ? 1 : 0)),
@@ -263,17 +248,10 @@ void RunCase(MPI_Comm comm, const paraviz::Decomposition& d, const paraviz::Came
     }
   }
   // Colour only sends less than colour + depth; runs never send more than the plain span
-  // (whenever anything non-empty travels at all).
-  int covered = 0;
-  if (me == 0)
-  {
-    for (uint32_t px : reference.Color)
-    {
-      covered += px ? 1 : 0;
-    }
-  }
-  MPI_Bcast(&covered, 1, MPI_INT, 0, comm);
-  if (size > 1 && covered > 0)
+  // (whenever pixels travel at all: with only the root's box non-empty just headers do).
+  const bool pixelsTravel = pixelsMerged[0][0] > 0 && pixelsMerged[0][1] > 0 &&
+    pixelsMerged[1][0] > 0 && pixelsMerged[1][1] > 0;
+  if (size > 1 && pixelsTravel)
   {
     for (int enc = 0; enc < 2; ++enc)
     {
