@@ -12,9 +12,11 @@ set(_dir "${CMAKE_CURRENT_SOURCE_DIR}")
 set(_driver "${Python3_EXECUTABLE}" "${_dir}/paraviz_test_driver.py")
 set(_mpi ${PARAVIZ_MPIEXEC} ${PARAVIZ_MPIEXEC_FLAGS})
 # Oversubscribed ranks (7 on 2 cores) that busy-poll in MPI starve the ranks that render: let
-# Open MPI yield the core while waiting.
+# Open MPI yield the core while waiting. The top-level CMakeLists.txt may already put it in
+# PARAVIZ_MPIEXEC_FLAGS; Open MPI refuses a command line that lists an MCA parameter twice
+# ("MCA parameters can only be listed once"), which failed every MPI test here.
 execute_process(COMMAND ${PARAVIZ_MPIEXEC} --version OUTPUT_VARIABLE _mpi_version ERROR_QUIET)
-if (_mpi_version MATCHES "Open MPI|OpenRTE")
+if (_mpi_version MATCHES "Open MPI|OpenRTE" AND NOT "mpi_yield_when_idle" IN_LIST _mpi)
   list(APPEND _mpi --mca mpi_yield_when_idle 1)
 endif ()
 # LP_NUM_THREADS=1: Mesa's llvmpipe would start one render thread per core in every rank, which
@@ -44,6 +46,14 @@ foreach (n IN ITEMS 1 2 3 4 6 7)
     ${_driver} -- ${_mpi} -np ${n} -x PARAVIZ_PLUGIN_DIR -x LP_NUM_THREADS
     "${PARAVIZ_PVBATCH}" --disable-xdisplay-test "${_dir}/test_pvbatch_parity.py")
 endforeach ()
+
+# A molecular-dynamics user's path at a prime rank count (5x1x1): a triclinic LAMMPS dump with
+# scaled coordinates in an unusual column order and two timesteps, atoms in the lower 45% of x
+# (empty upper ranks), through the ParaViz LAMMPS reader; all three compositors against a serial
+# render for cameras outside, inside, parallel and far, the second timestep and a resize.
+paraviz_python_test(paraviz_pvbatch_md_np5 5
+  ${_driver} --expect "md test passed" -- ${_mpi} -np 5 -x PARAVIZ_PLUGIN_DIR -x LP_NUM_THREADS
+  "${PARAVIZ_PVBATCH}" --disable-xdisplay-test "${_dir}/test_pvbatch_md.py")
 
 # No data migration: per-rank point counts before and after rendering (pvbatch --symmetric).
 paraviz_python_test(paraviz_pvbatch_nomigration_np3 3
