@@ -348,8 +348,10 @@ bool Composite(CompositeMode mode, MPI_Comm comm, const Decomposition& decomposi
       active[layout.BoxOfRank.empty() ? r : layout.BoxOfRank[r]] = byRank[r];
     }
     stats.ExchangeSeconds += MPI_Wtime() - t;
+    // Counted as what it delivers: this rank's byte reaches the P-1 others, and P-1 bytes
+    // reach it (so totals sent and received agree). One collective, counted as one message.
     stats.MessagesSent += 1;
-    stats.BytesSent += 1;
+    stats.BytesSent += static_cast<std::uint64_t>(size - 1);
     stats.BytesReceived += static_cast<std::uint64_t>(size - 1);
   }
   const std::vector<char>* activeMask = active.empty() ? nullptr : &active;
