@@ -18,7 +18,6 @@
 #include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkStringArray.h"
 
-#include <sys/stat.h>
 
 #include <array>
 #include <sstream>
@@ -523,47 +522,8 @@ int vtkParaVizLAMMPSReader::RequestInformation(vtkInformation*,
   vtkInformationVector**,
   vtkInformationVector* outputVector)
 {
-  vtkInformation* outInfo = outputVector->GetInformationObject(0);
-  if (!this->FileName || !*this->FileName)
-  {
-    vtkErrorMacro("FileName is not set.");
-    return 0;
-  }
-  struct stat st;
-  if (stat(this->FileName, &st) != 0)
-  {
-    vtkErrorMacro("Cannot open '" << this->FileName << "': no such file.");
-    this->Internals->IndexValid = false;
-    return 0;
-  }
-  vtkInternals& in = *this->Internals;
-  if (!in.IndexValid || in.IndexedFile != this->FileName ||
-    in.IndexedSize != static_cast<long long>(st.st_size) ||
-    in.IndexedMTime != static_cast<long long>(st.st_mtime))
-  {
-    std::string error;
-    std::string warning;
-    in.IndexedFile = this->FileName;
-    in.IndexedSize = static_cast<long long>(st.st_size);
-    in.IndexedMTime = static_cast<long long>(st.st_mtime);
-    if (!in.Index(this->FileName, error, warning))
-    {
-      vtkErrorMacro(<< error);
-      return 0;
-    }
-    const int rank = this->Controller ? this->Controller->GetLocalProcessId() : 0;
-    if (!warning.empty() && rank == 0)
-    {
-      vtkWarningMacro(<< this->FileName << ": " << warning);
-    }
-  }
-  outInfo->Set(vtkStreamingDemandDrivenPipeline::TIME_STEPS(),
-    in.Times.data(),
-    static_cast<int>(in.Times.size()));
-  double range[2] = { in.Times.front(), in.Times.back() };
-  outInfo->Set(vtkStreamingDemandDrivenPipeline::TIME_RANGE(), range, 2);
-  outInfo->Set(vtkAlgorithm::CAN_HANDLE_PIECE_REQUEST(), 1);
-  return 1;
+  return paraviz::reader::RefreshIndex(this, this->FileName, this->Controller, *this->Internals,
+    outputVector->GetInformationObject(0));
 }
 
 //------------------------------------------------------------------------------
@@ -582,16 +542,7 @@ int vtkParaVizLAMMPSReader::RequestData(vtkInformation*,
     return 0;
   }
 
-  // The requested step: the last one whose time is <= the requested time.
-  size_t f = 0;
-  if (outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP()))
-  {
-    const double t = outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP());
-    while (f + 1 < in.Times.size() && in.Times[f + 1] <= t)
-    {
-      ++f;
-    }
-  }
+  const size_t f = paraviz::reader::RequestedStep(outInfo, in.Times);
   const Frame& frame = in.Frames[f];
   const std::string file = this->FileName;
 

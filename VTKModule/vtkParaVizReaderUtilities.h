@@ -6,6 +6,7 @@
 // - Tokenize / ParseDouble / ParseInteger: whitespace tokens and strict number parsing.
 // - AtomicNumber: element symbol -> Z (0 when unknown).
 // - PieceRequest / FinishRead: how a rank reads its share and ends with the atoms of its own box.
+// - RefreshIndex / RequestedStep: the readers' shared RequestInformation and time-step choice.
 #ifndef vtkParaVizReaderUtilities_h
 #define vtkParaVizReaderUtilities_h
 
@@ -17,6 +18,7 @@
 #include "vtkIdList.h"
 #include "vtkInformation.h"
 #include "vtkMultiProcessController.h"
+#include "vtkObject.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
@@ -31,6 +33,8 @@
 #include <cstring>
 #include <string>
 #include <vector>
+
+#include <sys/stat.h>
 
 namespace paraviz
 {
@@ -491,6 +495,71 @@ inline bool FinishRead(vtkPolyData* local,
     0.0, vtkParaVizPartition::GlobalArrayMax(request.Parallel ? output : local, "radius", c));
   paraviz::metadata::Attach(output, d, request.Piece, ghost);
   return true;
+}
+
+/**
+ * RequestInformation of both readers: (re)indexes the file when its name, size or modification
+ * time changed, then publishes its time steps and that it can read pieces. `in` is a reader's
+ * internals: IndexValid, IndexedFile, IndexedSize, IndexedMTime, Times and
+ * Index(file, error, warning). Errors and rank 0's warning go to `reader`. Returns 1 or 0.
+ */
+template <class Internals>
+int RefreshIndex(vtkObject* reader, const char* fileName, vtkMultiProcessController* controller,
+  Internals& in, vtkInformation* outInfo)
+{
+  if (!fileName || !*fileName)
+  {
+    vtkErrorWithObjectMacro(reader, "FileName is not set.");
+    return 0;
+  }
+  struct stat st;
+  if (stat(fileName, &st) != 0)
+  {
+    vtkErrorWithObjectMacro(reader, "Cannot open '" << fileName << "': no such file.");
+    in.IndexValid = false;
+    return 0;
+  }
+  if (!in.IndexValid || in.IndexedFile != fileName ||
+    in.IndexedSize != static_cast<long long>(st.st_size) ||
+    in.IndexedMTime != static_cast<long long>(st.st_mtime))
+  {
+    std::string error;
+    std::string warning;
+    in.IndexedFile = fileName;
+    in.IndexedSize = static_cast<long long>(st.st_size);
+    in.IndexedMTime = static_cast<long long>(st.st_mtime);
+    if (!in.Index(fileName, error, warning))
+    {
+      vtkErrorWithObjectMacro(reader, << error);
+      return 0;
+    }
+    const int rank = controller ? controller->GetLocalProcessId() : 0;
+    if (!warning.empty() && rank == 0)
+    {
+      vtkWarningWithObjectMacro(reader, << fileName << ": " << warning);
+    }
+  }
+  outInfo->Set(vtkStreamingDemandDrivenPipeline::TIME_STEPS(), in.Times.data(),
+    static_cast<int>(in.Times.size()));
+  double range[2] = { in.Times.front(), in.Times.back() };
+  outInfo->Set(vtkStreamingDemandDrivenPipeline::TIME_RANGE(), range, 2);
+  outInfo->Set(vtkAlgorithm::CAN_HANDLE_PIECE_REQUEST(), 1);
+  return 1;
+}
+
+/// The requested step: the last one whose time is <= the requested time (0 without a request).
+inline size_t RequestedStep(vtkInformation* outInfo, const std::vector<double>& times)
+{
+  size_t f = 0;
+  if (outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP()))
+  {
+    const double t = outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP());
+    while (f + 1 < times.size() && times[f + 1] <= t)
+    {
+      ++f;
+    }
+  }
+  return f;
 }
 
 } // namespace reader
