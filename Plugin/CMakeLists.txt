@@ -1,17 +1,19 @@
-# The ParaViz plugin: the view XML (and the data engineer's reader/filter XML when present), the
-# VTK module from VTKModule/, and the Python helper package Plugin/paraviz/.
-set(_paraviz_xml "${CMAKE_CURRENT_SOURCE_DIR}/ParaVizViews.xml")
-if (EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/ParaVizData.xml")
-  list(APPEND _paraviz_xml "${CMAKE_CURRENT_SOURCE_DIR}/ParaVizData.xml")
-endif ()
+# The ParaViz plugin: the server-manager XML of the view and of the readers/filter, the three VTK
+# modules under VTKModule/ (Common, Rendering, IO), and the Python helper package Plugin/paraviz/.
+set(_paraviz_modules_dir "${CMAKE_CURRENT_SOURCE_DIR}/../VTKModule")
 
 paraview_add_plugin(ParaViz
   REQUIRED_ON_SERVER
   REQUIRED_ON_CLIENT
   VERSION "${PROJECT_VERSION}"
-  MODULES ParaViz::ParaVizViews
-  MODULE_FILES "${CMAKE_CURRENT_SOURCE_DIR}/../VTKModule/vtk.module"
-  SERVER_MANAGER_XML ${_paraviz_xml})
+  MODULES ParaViz::Common ParaViz::Rendering ParaViz::IO
+  MODULE_FILES
+    "${_paraviz_modules_dir}/Common/vtk.module"
+    "${_paraviz_modules_dir}/Rendering/vtk.module"
+    "${_paraviz_modules_dir}/IO/vtk.module"
+  SERVER_MANAGER_XML
+    "${CMAKE_CURRENT_SOURCE_DIR}/ParaVizViews.xml"
+    "${CMAKE_CURRENT_SOURCE_DIR}/ParaVizData.xml")
 
 # Ship the Python package next to ParaViz.so: with the plugin directory on PYTHONPATH (or
 # sys.path), `import paraviz` works. Copied on every build so edits reach the build tree.

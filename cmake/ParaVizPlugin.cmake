@@ -1,5 +1,5 @@
-# ParaViz ParaView plugin: the VTK module in VTKModule/ (views, synchronizers, render manager and
-# the data engineer's readers/filters) wrapped into the plugin library `ParaViz` (ParaViz.so).
+# ParaViz ParaView plugin: the three VTK modules under VTKModule/ (Common, Rendering, IO)
+# wrapped into the plugin library `ParaViz` (ParaViz.so).
 #
 # Included by the top-level CMakeLists.txt after src/ (it needs the `paraviz_core` target).
 # The plugin lands in <build>/lib/paraview-5.11/plugins/ParaViz/ParaViz.so, next to the Python

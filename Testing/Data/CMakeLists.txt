@@ -1,10 +1,10 @@
-# ParaViz data tests (owned by the data engineer): the LAMMPS / XYZ readers and the partition
-# filter as MPI programs at several rank counts, and the pvbatch demo at small size.
+# ParaViz data tests: the LAMMPS / XYZ readers and the partition filter as MPI programs at
+# several rank counts, and the pvbatch demo at small size.
 #
-# They link the ParaViz VTK module (VTKModule/, target ParaViz::ParaVizViews, built by the plugin
-# build in cmake/ParaVizPlugin.cmake). Skipped with a message when that target does not exist.
-if (NOT TARGET ParaViz::ParaVizViews)
-  message(STATUS "ParaViz data tests skipped: no ParaViz::ParaVizViews module target")
+# They link the ParaViz I/O module (VTKModule/IO, target ParaViz::IO, built by the plugin build in
+# cmake/ParaVizPlugin.cmake). Skipped with a message when the plugin is not built.
+if (NOT TARGET ParaViz::IO)
+  message(STATUS "ParaViz data tests skipped: the plugin (ParaViz::IO) is not built")
   return ()
 endif ()
 
@@ -13,9 +13,9 @@ set(_paraviz_data_mpiexec ${PARAVIZ_MPIEXEC} ${PARAVIZ_MPIEXEC_FLAGS})
 foreach (_paraviz_test IN ITEMS TestParaVizPartition TestParaVizReaders)
   add_executable(${_paraviz_test} ${_paraviz_test}.cxx ParaVizDataTestUtilities.h)
   target_include_directories(${_paraviz_test} PRIVATE
-    "${CMAKE_CURRENT_SOURCE_DIR}" "${PROJECT_SOURCE_DIR}/VTKModule")
+    "${CMAKE_CURRENT_SOURCE_DIR}")
   target_link_libraries(${_paraviz_test} PRIVATE
-    ParaViz::ParaVizViews paraviz_core VTK::ParallelMPI VTK::mpi VTK::CommonDataModel)
+    ParaViz::IO ParaViz::Common VTK::ParallelMPI VTK::mpi VTK::CommonDataModel)
 endforeach ()
 
 # Partition: every atom on exactly one rank, inside its box, arrays intact, metadata right.
@@ -71,7 +71,7 @@ endif ()
 
 # The demo (scripts/run-demo.sh) at small size: pvbatch on 4 ranks, the alumina sample, the image
 # and the composite-time table. Needs pvbatch, Xvfb and the built plugin.
-if (PARAVIZ_PVBATCH AND PARAVIZ_XVFB AND EXISTS "${PROJECT_SOURCE_DIR}/scripts/run-demo.sh")
+if (PARAVIZ_PVBATCH AND PARAVIZ_XVFB)
   add_test(NAME paraviz_demo_small_np4
     COMMAND "${PROJECT_SOURCE_DIR}/scripts/run-demo.sh" --small
       --build-dir "${CMAKE_BINARY_DIR}" --out-dir "${CMAKE_CURRENT_BINARY_DIR}/demo")

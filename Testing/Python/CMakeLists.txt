@@ -88,7 +88,7 @@ endif ()
 # vtkParaVizRenderManager in a plain VTK MPI program (also the C++ example of docs/plugin.md).
 add_executable(TestParaVizRenderManager Cxx/TestParaVizRenderManager.cxx)
 target_link_libraries(TestParaVizRenderManager PRIVATE
-  ParaViz::ParaVizViews paraviz_core
+  ParaViz::Rendering ParaViz::Common
   VTK::CommonCore VTK::CommonDataModel VTK::FiltersSources VTK::IOImage VTK::ParallelMPI
   VTK::RenderingCore VTK::RenderingOpenGL2)
 vtk_module_autoinit(TARGETS TestParaVizRenderManager MODULES VTK::RenderingOpenGL2)

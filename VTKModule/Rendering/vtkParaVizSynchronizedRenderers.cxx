@@ -1,6 +1,7 @@
 #include "vtkParaVizSynchronizedRenderers.h"
 
 #include "vtkParaVizLayout.h"
+#include "vtkParaVizMPIUtilities.h"
 
 #include "Compositor.h"
 #include "FrameStats.h"
@@ -54,7 +55,7 @@ public:
       return this->Comm;
     }
     this->FreeComm();
-    MPI_Comm base = paraviz::layout::ControllerComm(controller);
+    MPI_Comm base = paraviz::mpiutil::ControllerComm(controller);
     if (base != MPI_COMM_NULL)
     {
       MPI_Comm_dup(base, &this->Comm);

@@ -28,14 +28,14 @@
 #ifndef vtkParaVizXYZReader_h
 #define vtkParaVizXYZReader_h
 
-#include "ParaVizViewsModule.h" // for export macro
+#include "ParaVizIOModule.h" // for export macro
 #include "vtkPolyDataAlgorithm.h"
 
 #include <memory> // for std::unique_ptr
 
 class vtkMultiProcessController;
 
-class PARAVIZVIEWS_EXPORT vtkParaVizXYZReader : public vtkPolyDataAlgorithm
+class PARAVIZIO_EXPORT vtkParaVizXYZReader : public vtkPolyDataAlgorithm
 {
 public:
   static vtkParaVizXYZReader* New();

@@ -2,6 +2,7 @@
 #include "vtkParaVizPartition.h"
 
 #include "Decomposition.h"
+#include "vtkParaVizMPIUtilities.h"
 #include "vtkParaVizMetadata.h"
 
 #include "vtkCellArray.h"
@@ -41,17 +42,6 @@ int NumberOfRanks(vtkMultiProcessController* c)
 int LocalRank(vtkMultiProcessController* c)
 {
   return c ? c->GetLocalProcessId() : 0;
-}
-
-/// The MPI communicator of `c`, or MPI_COMM_NULL when it is not an MPI controller.
-MPI_Comm CommOf(vtkMultiProcessController* c)
-{
-  auto* comm = c ? vtkMPICommunicator::SafeDownCast(c->GetCommunicator()) : nullptr;
-  if (!comm || !comm->GetMPIComm() || !comm->GetMPIComm()->GetHandle())
-  {
-    return MPI_COMM_NULL;
-  }
-  return *comm->GetMPIComm()->GetHandle();
 }
 
 bool IsFinite(const double p[3])
@@ -125,7 +115,7 @@ int vtkParaVizPartition::FillInputPortInformation(int, vtkInformation* info)
 //------------------------------------------------------------------------------
 bool vtkParaVizPartition::AllTrue(bool flag, vtkMultiProcessController* controller)
 {
-  const MPI_Comm comm = CommOf(controller);
+  const MPI_Comm comm = paraviz::mpiutil::ControllerComm(controller);
   if (NumberOfRanks(controller) <= 1 || comm == MPI_COMM_NULL)
   {
     return flag;
@@ -175,7 +165,7 @@ bool vtkParaVizPartition::GlobalBounds(vtkPointSet* input,
     }
   }
   double global[6];
-  const MPI_Comm comm = CommOf(controller);
+  const MPI_Comm comm = paraviz::mpiutil::ControllerComm(controller);
   if (NumberOfRanks(controller) > 1 && comm != MPI_COMM_NULL)
   {
     MPI_Allreduce(local, global, 6, MPI_DOUBLE, MPI_MIN, comm);
@@ -215,7 +205,7 @@ double vtkParaVizPartition::GlobalArrayMax(vtkPointSet* input,
     }
   }
   double global = local;
-  const MPI_Comm comm = CommOf(controller);
+  const MPI_Comm comm = paraviz::mpiutil::ControllerComm(controller);
   if (NumberOfRanks(controller) > 1 && comm != MPI_COMM_NULL)
   {
     MPI_Allreduce(&local, &global, 1, MPI_DOUBLE, MPI_MAX, comm);
@@ -236,7 +226,7 @@ bool vtkParaVizPartition::Redistribute(vtkPointSet* input,
   output->Initialize();
   const int P = NumberOfRanks(controller);
   const int rank = LocalRank(controller);
-  const MPI_Comm comm = CommOf(controller);
+  const MPI_Comm comm = paraviz::mpiutil::ControllerComm(controller);
   if (!d.IsValid())
   {
     error = "invalid decomposition: " + d.GetError();
@@ -638,7 +628,7 @@ int vtkParaVizPartition::RequestData(vtkInformation*,
       sums[1] = -sums[0];
     }
     reuse = vtkParaVizPartition::AllTrue(mine, this->Controller);
-    const MPI_Comm comm = CommOf(this->Controller);
+    const MPI_Comm comm = paraviz::mpiutil::ControllerComm(this->Controller);
     if (reuse && P > 1 && comm != MPI_COMM_NULL)
     {
       double mins[2];

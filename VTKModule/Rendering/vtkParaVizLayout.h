@@ -88,10 +88,6 @@ Result Trivial(int ranks);
 /// Hash of a decomposition (dims and cuts), exactly representable as a double.
 double Hash(const Decomposition& d);
 
-/// The MPI communicator of a vtkMPIController; MPI_COMM_SELF for a one-process non-MPI
-/// controller when MPI is initialized; MPI_COMM_NULL otherwise.
-MPI_Comm ControllerComm(vtkMultiProcessController* controller);
-
 /// Ranks sorted front to back for the viewpoint (ties by rank id), e.g. for statistics.
 std::vector<int> FrontToBack(const Result& r, const Viewpoint& v);
 

@@ -2,6 +2,7 @@
 
 #include "vtkPVParaVizStatisticsInformation.h"
 #include "vtkParaVizLayout.h"
+#include "vtkParaVizMPIUtilities.h"
 #include "vtkParaVizSynchronizedRenderer.h"
 #include "vtkParaVizSynchronizedRenderers.h"
 
@@ -105,7 +106,7 @@ void vtkParaVizRenderView::UpdatePartition()
   }
   vtkMultiProcessController* controller =
     vtkProcessModule::GetProcessModule()->GetGlobalController();
-  MPI_Comm comm = paraviz::layout::ControllerComm(controller);
+  MPI_Comm comm = paraviz::mpiutil::ControllerComm(controller);
   if (comm == MPI_COMM_NULL)
   {
     this->PartitionKnown = false;

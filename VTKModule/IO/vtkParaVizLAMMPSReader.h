@@ -33,14 +33,14 @@
 #ifndef vtkParaVizLAMMPSReader_h
 #define vtkParaVizLAMMPSReader_h
 
-#include "ParaVizViewsModule.h" // for export macro
+#include "ParaVizIOModule.h" // for export macro
 #include "vtkPolyDataAlgorithm.h"
 
 #include <memory> // for std::unique_ptr
 
 class vtkMultiProcessController;
 
-class PARAVIZVIEWS_EXPORT vtkParaVizLAMMPSReader : public vtkPolyDataAlgorithm
+class PARAVIZIO_EXPORT vtkParaVizLAMMPSReader : public vtkPolyDataAlgorithm
 {
 public:
   static vtkParaVizLAMMPSReader* New();

@@ -26,13 +26,13 @@
 #define vtkParaVizRenderView_h
 
 #include "vtkPVRenderView.h"
-#include "ParaVizViewsModule.h" // for export macro
+#include "ParaVizRenderingModule.h" // for export macro
 
 #include <string> // for std::string
 
 class vtkParaVizSynchronizedRenderer;
 
-class PARAVIZVIEWS_EXPORT vtkParaVizRenderView : public vtkPVRenderView
+class PARAVIZRENDERING_EXPORT vtkParaVizRenderView : public vtkPVRenderView
 {
 public:
   static vtkParaVizRenderView* New();

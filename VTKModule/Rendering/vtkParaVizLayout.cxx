@@ -496,26 +496,6 @@ Result Resolve(MPI_Comm comm, const LocalPiece& piece)
   return fromBounds;
 }
 
-MPI_Comm ControllerComm(vtkMultiProcessController* controller)
-{
-  if (auto* mpi = vtkMPIController::SafeDownCast(controller))
-  {
-    auto* comm = vtkMPICommunicator::SafeDownCast(mpi->GetCommunicator());
-    if (comm && comm->GetMPIComm() && comm->GetMPIComm()->GetHandle())
-    {
-      return *comm->GetMPIComm()->GetHandle();
-    }
-    return MPI_COMM_NULL;
-  }
-  int initialized = 0;
-  MPI_Initialized(&initialized);
-  if (initialized && controller && controller->GetNumberOfProcesses() == 1)
-  {
-    return MPI_COMM_SELF;
-  }
-  return MPI_COMM_NULL;
-}
-
 std::vector<int> FrontToBack(const Result& r, const Viewpoint& v)
 {
   const int n = static_cast<int>(r.Layout.BoxOfRank.size());

@@ -13,13 +13,13 @@
 #define vtkParaVizSynchronizedRenderer_h
 
 #include "vtkPVSynchronizedRenderer.h"
-#include "ParaVizViewsModule.h" // for export macro
+#include "ParaVizRenderingModule.h" // for export macro
 #include "vtkSmartPointer.h"       // for vtkSmartPointer
 
 class vtkParaVizSynchronizedRenderers;
 class vtkPVSession;
 
-class PARAVIZVIEWS_EXPORT vtkParaVizSynchronizedRenderer : public vtkPVSynchronizedRenderer
+class PARAVIZRENDERING_EXPORT vtkParaVizSynchronizedRenderer : public vtkPVSynchronizedRenderer
 {
 public:
   static vtkParaVizSynchronizedRenderer* New();

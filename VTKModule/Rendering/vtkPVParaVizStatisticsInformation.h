@@ -10,11 +10,11 @@
 #define vtkPVParaVizStatisticsInformation_h
 
 #include "vtkPVInformation.h"
-#include "ParaVizViewsModule.h" // for export macro
+#include "ParaVizRenderingModule.h" // for export macro
 
 #include <string> // for std::string
 
-class PARAVIZVIEWS_EXPORT vtkPVParaVizStatisticsInformation : public vtkPVInformation
+class PARAVIZRENDERING_EXPORT vtkPVParaVizStatisticsInformation : public vtkPVInformation
 {
 public:
   static vtkPVParaVizStatisticsInformation* New();

@@ -33,7 +33,7 @@
 #ifndef vtkParaVizPartition_h
 #define vtkParaVizPartition_h
 
-#include "ParaVizViewsModule.h" // for export macro
+#include "ParaVizIOModule.h" // for export macro
 #include "vtkPolyDataAlgorithm.h"
 
 #ifndef __VTK_WRAP__
@@ -49,7 +49,7 @@ class Decomposition;
 }
 #endif
 
-class PARAVIZVIEWS_EXPORT vtkParaVizPartition : public vtkPolyDataAlgorithm
+class PARAVIZIO_EXPORT vtkParaVizPartition : public vtkPolyDataAlgorithm
 {
 public:
   static vtkParaVizPartition* New();

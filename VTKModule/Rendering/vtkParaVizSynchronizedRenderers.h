@@ -16,7 +16,7 @@
 #ifndef vtkParaVizSynchronizedRenderers_h
 #define vtkParaVizSynchronizedRenderers_h
 
-#include "ParaVizViewsModule.h" // for export macro
+#include "ParaVizRenderingModule.h" // for export macro
 #include "vtkSynchronizedRenderers.h"
 
 #include <string> // for std::string
@@ -29,7 +29,7 @@ struct Result;
 }
 }
 
-class PARAVIZVIEWS_EXPORT vtkParaVizSynchronizedRenderers : public vtkSynchronizedRenderers
+class PARAVIZRENDERING_EXPORT vtkParaVizSynchronizedRenderers : public vtkSynchronizedRenderers
 {
 public:
   static vtkParaVizSynchronizedRenderers* New();

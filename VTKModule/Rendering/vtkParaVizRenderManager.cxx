@@ -1,6 +1,7 @@
 #include "vtkParaVizRenderManager.h"
 
 #include "vtkParaVizLayout.h"
+#include "vtkParaVizMPIUtilities.h"
 #include "vtkParaVizSynchronizedRenderers.h"
 
 #include <vtkCamera.h>
@@ -46,7 +47,7 @@ int vtkParaVizRenderManager::ApplyPiece(const void* p)
     vtkErrorMacro("SetController() first.");
     return 0;
   }
-  MPI_Comm comm = paraviz::layout::ControllerComm(this->Controller);
+  MPI_Comm comm = paraviz::mpiutil::ControllerComm(this->Controller);
   if (comm == MPI_COMM_NULL)
   {
     vtkErrorMacro("vtkParaVizRenderManager needs a vtkMPIController.");

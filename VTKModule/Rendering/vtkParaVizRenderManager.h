@@ -16,7 +16,7 @@
 #define vtkParaVizRenderManager_h
 
 #include "vtkParallelRenderManager.h"
-#include "ParaVizViewsModule.h" // for export macro
+#include "ParaVizRenderingModule.h" // for export macro
 
 #include <string> // for std::string
 
@@ -24,7 +24,7 @@ class vtkDataObject;
 class vtkFloatArray;
 class vtkParaVizSynchronizedRenderers;
 
-class PARAVIZVIEWS_EXPORT vtkParaVizRenderManager : public vtkParallelRenderManager
+class PARAVIZRENDERING_EXPORT vtkParaVizRenderManager : public vtkParallelRenderManager
 {
 public:
   static vtkParaVizRenderManager* New();

@@ -1,0 +1,11 @@
+# ParaViz::Common: the decomposition metadata that the readers and the partition filter attach
+# and the view reads (vtkParaVizMetadata.h, header-only), and the one controller -> MPI
+# communicator helper (vtkParaVizMPIUtilities).
+vtk_module_add_module(ParaViz::Common
+  SOURCES vtkParaVizMPIUtilities.cxx
+  HEADERS vtkParaVizMetadata.h vtkParaVizMPIUtilities.h)
+
+# The algorithm core (static, PIC). Its headers are public: vtkParaVizMetadata.h includes
+# Decomposition.h. Never link paraviz_render into a module.
+vtk_module_link(ParaViz::Common PUBLIC paraviz_core)
+vtk_module_include(ParaViz::Common PUBLIC "$<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>")
