@@ -1,10 +1,11 @@
 # paraviz_core: decomposition, visibility rank, reduction schedule, sub-image integration,
-# the two compositors and per-frame statistics. MPI only, no VTK, no GL.
+# the two compositors, where the boxes come from (Layout) and per-frame statistics. MPI only, no VTK, no GL.
 add_library(paraviz_core STATIC
   Camera.cxx
   Compositor.cxx
   Decomposition.cxx
   FrameStats.cxx
+  Layout.cxx
   ReductionSchedule.cxx
   SubImage.cxx
   VisibilityRank.cxx)

@@ -10,9 +10,29 @@
 namespace paraviz
 {
 
+namespace
+{
+/// CompositeModeName() and ParseCompositeMode(), indexed by the enum value.
+const char* const CompositeModeNames[NumberOfCompositeModes] = { "ParaViz", "ZBuffer" };
+}
+
 const char* CompositeModeName(CompositeMode mode)
 {
-  return mode == CompositeMode::ParaViz ? "ParaViz" : "ZBuffer";
+  const int i = static_cast<int>(mode);
+  return i >= 0 && i < NumberOfCompositeModes ? CompositeModeNames[i] : "unknown";
+}
+
+bool ParseCompositeMode(const std::string& name, CompositeMode& mode)
+{
+  for (int i = 0; i < NumberOfCompositeModes; ++i)
+  {
+    if (name == CompositeModeNames[i])
+    {
+      mode = static_cast<CompositeMode>(i);
+      return true;
+    }
+  }
+  return false;
 }
 
 const char* SpanEncodingName(SpanEncoding encoding)
@@ -306,8 +326,10 @@ bool Composite(CompositeMode mode, MPI_Comm comm, const Decomposition& decomposi
 {
   const double start = MPI_Wtime();
   const double render = stats.RenderSeconds;
+  const double wait = stats.WaitSeconds;
   stats.Reset();
   stats.RenderSeconds = render;
+  stats.WaitSeconds = wait;
 
   std::string why;
   if (!ValidateLayout(comm, decomposition, layout, mode, image, why))

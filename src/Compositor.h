@@ -15,13 +15,25 @@
 namespace paraviz
 {
 
+/**
+ * The compositors of the core, the one compositor vocabulary of ParaViz: the plugin's view and
+ * render manager, the benchmarks and the tests all use it (the view adds ParaView's IceT as the
+ * value NumberOfCompositeModes). The values are those of the view's Compositor property.
+ */
 enum class CompositeMode
 {
-  ParaViz, ///< color only, ordered by visibility rank (Tables 2-3)
-  ZBuffer  ///< color + float depth per pixel, nearer wins (the paper's baseline)
+  ParaViz = 0, ///< color only, ordered by visibility rank (Tables 2-3)
+  ZBuffer = 1  ///< color + float depth per pixel, nearer wins (the paper's baseline)
 };
 
+/// Number of CompositeMode values (0 .. NumberOfCompositeModes - 1).
+constexpr int NumberOfCompositeModes = 2;
+
+/// "ParaViz" or "ZBuffer": the `compositor` statistic and the view's enumeration text.
 const char* CompositeModeName(CompositeMode mode);
+
+/// The mode that CompositeModeName() names `name`; false (mode unchanged) when none does.
+bool ParseCompositeMode(const std::string& name, CompositeMode& mode);
 
 /**
  * How a sub-image travels. Span is the paper's: every pixel between the first and last
@@ -65,9 +77,10 @@ struct CompositeLayout
  * camera; Depth filled for ZBuffer mode), `viewpoint` is the same everywhere.
  * Output: on layout.Root `image` holds the final image (its span set; empty pixels have alpha 0);
  * on other ranks `image` is left in an unspecified state. `stats` gets this rank's counts and
- * timings (RenderSeconds is kept as passed in). Returns false with a message in *error (on every
- * rank, before any communication) when the layout does not fit the communicator or the image
- * sizes/depth do not fit the mode.
+ * timings (RenderSeconds and WaitSeconds are kept as passed in). Returns false with a message in
+ * *error (on every rank, before any communication) when the layout does not fit the communicator
+ * or the image sizes/depth do not fit the mode. The span of `image` is computed here (the one
+ * scan of the frame): callers leave Begin/End alone.
  */
 bool Composite(CompositeMode mode, MPI_Comm comm, const Decomposition& decomposition,
   const CompositeLayout& layout, const Viewpoint& viewpoint, SubImage& image, FrameStats& stats,

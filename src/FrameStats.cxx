@@ -5,17 +5,107 @@
 namespace paraviz
 {
 
+const std::vector<StatisticKey>& StatisticKeys()
+{
+  static const std::vector<StatisticKey> keys = {
+    { Statistic::Frame, "frame", StatisticType::Integer },
+    { Statistic::Compositor, "compositor", StatisticType::Name },
+    { Statistic::Requested, "requested", StatisticType::Name },
+    { Statistic::Rank, "rank", StatisticType::Integer },
+    { Statistic::Ranks, "ranks", StatisticType::Integer },
+    { Statistic::Width, "width", StatisticType::Integer },
+    { Statistic::Height, "height", StatisticType::Integer },
+    { Statistic::Partition, "partition", StatisticType::Name },
+    { Statistic::RenderSeconds, "render_s", StatisticType::Seconds },
+    { Statistic::WaitSeconds, "wait_s", StatisticType::Seconds },
+    { Statistic::CompositeSeconds, "composite_s", StatisticType::Seconds },
+    { Statistic::ExchangeSeconds, "exchange_s", StatisticType::Seconds },
+    { Statistic::MergeSeconds, "merge_s", StatisticType::Seconds },
+    { Statistic::BytesSent, "bytes_sent", StatisticType::Integer },
+    { Statistic::BytesReceived, "bytes_received", StatisticType::Integer },
+    { Statistic::Messages, "messages", StatisticType::Integer },
+    { Statistic::PixelsMerged, "pixels_merged", StatisticType::Integer },
+    { Statistic::VisibilityRank, "visibility_rank", StatisticType::Integer },
+    { Statistic::Order, "order", StatisticType::RankList },
+    { Statistic::Reason, "reason", StatisticType::Text },
+  };
+  return keys;
+}
+
+const char* StatisticName(Statistic s)
+{
+  return StatisticKeys()[static_cast<size_t>(s)].Name;
+}
+
+const char* StatisticTypeName(StatisticType t)
+{
+  switch (t)
+  {
+    case StatisticType::Integer:
+      return "integer";
+    case StatisticType::Seconds:
+      return "seconds";
+    case StatisticType::Name:
+      return "name";
+    case StatisticType::RankList:
+      return "ranks";
+    default:
+      return "text";
+  }
+}
+
+std::ostream& StatisticsLine::Key(Statistic key)
+{
+  if (this->Stream.tellp() > 0)
+  {
+    this->Stream << ' ';
+  }
+  this->Stream << StatisticName(key) << '=';
+  return this->Stream;
+}
+
+StatisticsLine& StatisticsLine::Add(Statistic key, const std::vector<int>& ranks)
+{
+  std::ostream& s = this->Key(key);
+  for (size_t i = 0; i < ranks.size(); ++i)
+  {
+    s << (i ? "," : "") << ranks[i];
+  }
+  return *this;
+}
+
+void FrameStats::Write(StatisticsLine& line) const
+{
+  line.Add(Statistic::RenderSeconds, this->RenderSeconds)
+    .Add(Statistic::WaitSeconds, this->WaitSeconds)
+    .Add(Statistic::CompositeSeconds, this->CompositeSeconds)
+    .Add(Statistic::ExchangeSeconds, this->ExchangeSeconds)
+    .Add(Statistic::MergeSeconds, this->MergeSeconds)
+    .Add(Statistic::BytesSent, this->BytesSent)
+    .Add(Statistic::BytesReceived, this->BytesReceived)
+    .Add(Statistic::Messages, this->MessagesSent)
+    .Add(Statistic::PixelsMerged, this->PixelsMerged)
+    .Add(Statistic::VisibilityRank, this->VisibilityRank);
+}
+
+void GlobalFrameStats::Write(StatisticsLine& line) const
+{
+  line.Add(Statistic::RenderSeconds, this->RenderSecondsMax)
+    .Add(Statistic::CompositeSeconds, this->CompositeSecondsMax)
+    .Add(Statistic::ExchangeSeconds, this->ExchangeSecondsMax)
+    .Add(Statistic::MergeSeconds, this->MergeSecondsMax)
+    .Add(Statistic::BytesSent, this->BytesSentTotal)
+    .Add(Statistic::BytesReceived, this->BytesReceivedTotal)
+    .Add(Statistic::Messages, this->MessagesTotal)
+    .Add(Statistic::PixelsMerged, this->PixelsMergedTotal);
+}
+
 std::string GlobalFrameStats::ToString() const
 {
-  std::ostringstream s;
-  s << "ranks=" << this->Ranks << " render_s_max=" << this->RenderSecondsMax
-    << " composite_s_max=" << this->CompositeSecondsMax
-    << " exchange_s_max=" << this->ExchangeSecondsMax << " merge_s_max=" << this->MergeSecondsMax
-    << " span_s_max=" << this->SpanSecondsMax << " bytes_sent_max=" << this->BytesSentMax
-    << " bytes_sent_total=" << this->BytesSentTotal << " bytes_recv_max=" << this->BytesReceivedMax
-    << " bytes_recv_total=" << this->BytesReceivedTotal << " messages=" << this->MessagesTotal
-    << " pixels_merged=" << this->PixelsMergedTotal;
-  return s.str();
+  StatisticsLine line;
+  line.Add(Statistic::Ranks, this->Ranks);
+  this->Write(line);
+  return line.str();
 }
 
 GlobalFrameStats ReduceFrameStats(MPI_Comm comm, const FrameStats& local, int root)

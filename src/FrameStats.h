@@ -1,14 +1,89 @@
-// ParaViz core: per-frame statistics of a compositor.
+// ParaViz core: per-frame statistics of a compositor, and the one vocabulary of their keys.
 #ifndef paraviz_FrameStats_h
 #define paraviz_FrameStats_h
 
 #include <mpi.h>
 
 #include <cstdint>
+#include <sstream>
 #include <string>
+#include <vector>
 
 namespace paraviz
 {
+
+/**
+ * The keys of the statistics strings ("key=value" pairs separated by spaces) that the plugin
+ * writes (the view's LastFrameStatistics, the render manager's GetLastFrameStatistics) and
+ * paraviz.ParseStatistics() reads (Plugin/paraviz/__init__.py mirrors StatisticKeys(); the
+ * test paraviz_statistics_keys fails when the two lists differ).
+ */
+enum class Statistic
+{
+  Frame,            ///< frames composited so far
+  Compositor,       ///< CompositeModeName(), or the view's "IceT" / "none" / "unknown ..."
+  Requested,        ///< the compositor the user asked for (IceT fallback)
+  Rank,             ///< this rank (per-rank line)
+  Ranks,            ///< ranks that composited
+  Width,            ///< of the composited image
+  Height,           ///< of the composited image
+  Partition,        ///< layout::SourceName(), or "valid" / "invalid" (IceT line)
+  RenderSeconds,    ///< FrameStats::RenderSeconds (max over ranks in the reduced line)
+  WaitSeconds,      ///< FrameStats::WaitSeconds (per-rank line)
+  CompositeSeconds, ///< FrameStats::CompositeSeconds (max over ranks)
+  ExchangeSeconds,  ///< FrameStats::ExchangeSeconds (max over ranks)
+  MergeSeconds,     ///< FrameStats::MergeSeconds (max over ranks)
+  BytesSent,        ///< FrameStats::BytesSent (total over ranks)
+  BytesReceived,    ///< FrameStats::BytesReceived (total over ranks)
+  Messages,         ///< FrameStats::MessagesSent (total over ranks)
+  PixelsMerged,     ///< FrameStats::PixelsMerged (total over ranks)
+  VisibilityRank,   ///< FrameStats::VisibilityRank (per-rank line)
+  Order,            ///< the ranks front to back, comma separated
+  Reason            ///< why the view fell back to IceT; free text, always the last key
+};
+
+/// How a statistic's value is written.
+enum class StatisticType
+{
+  Integer,  ///< decimal integer
+  Seconds,  ///< floating point, seconds
+  Name,     ///< one word
+  RankList, ///< integers separated by commas
+  Text      ///< the rest of the line (spaces allowed)
+};
+
+struct StatisticKey
+{
+  Statistic Id;
+  const char* Name; ///< the key as written
+  StatisticType Type;
+};
+
+/// Every statistic, in the order of the enum.
+const std::vector<StatisticKey>& StatisticKeys();
+/// The key of `s` ("frame", "render_s", ...).
+const char* StatisticName(Statistic s);
+/// "integer", "seconds", "name", "ranks" or "text".
+const char* StatisticTypeName(StatisticType t);
+
+/// Builds a statistics string: "key=value" pairs separated by single spaces.
+class StatisticsLine
+{
+public:
+  template <typename T>
+  StatisticsLine& Add(Statistic key, const T& value)
+  {
+    this->Key(key) << value;
+    return *this;
+  }
+  /// A RankList value.
+  StatisticsLine& Add(Statistic key, const std::vector<int>& ranks);
+  std::string str() const { return this->Stream.str(); }
+
+private:
+  std::ostream& Key(Statistic key);
+  std::ostringstream Stream;
+};
 
 /**
  * What one rank measured while compositing one frame. Times are wall-clock seconds
@@ -18,6 +93,7 @@ namespace paraviz
 struct FrameStats
 {
   double RenderSeconds = 0;    ///< filled in by the caller (the compositor does not render)
+  double WaitSeconds = 0;      ///< filled in by the caller: waiting for the others to render
   double SpanSeconds = 0;      ///< finding the first/last non-empty pixel
   double ExchangeSeconds = 0;  ///< in MPI send/receive, waiting for partners included
   double MergeSeconds = 0;     ///< Table 3 (or the depth test) over received spans
@@ -30,6 +106,10 @@ struct FrameStats
   int Steps = 0;           ///< reduction steps this rank took part in
 
   void Reset() { *this = FrameStats(); }
+
+  /// Appends render_s, wait_s, composite_s, exchange_s, merge_s, bytes_sent, bytes_received,
+  /// messages, pixels_merged and visibility_rank (this rank's numbers).
+  void Write(StatisticsLine& line) const;
 };
 
 /// Statistics of one frame over all ranks, valid on the root of ReduceFrameStats.
@@ -48,7 +128,11 @@ struct GlobalFrameStats
   std::uint64_t MessagesTotal = 0;
   std::uint64_t PixelsMergedTotal = 0;
 
-  /// One line, "key=value" pairs, for logs.
+  /// Appends render_s, composite_s, exchange_s, merge_s (maxima over the ranks), bytes_sent,
+  /// bytes_received, messages, pixels_merged (totals over the ranks).
+  void Write(StatisticsLine& line) const;
+
+  /// "ranks=..." then what Write() appends: one line for logs.
   std::string ToString() const;
 };
 

@@ -21,12 +21,43 @@ PLUGIN_DIR = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 #: Path of the plugin library.
 PLUGIN_PATH = os.path.join(PLUGIN_DIR, "ParaViz.so")
 
-#: Values of the view's Compositor property.
+#: Values of the view's Compositor property, in value order: the core's paraviz::CompositeMode
+#: names (paraviz::CompositeModeName, src/Compositor.h), then the view's IceT.
 COMPOSITORS = ("ParaViz", "ZBuffer", "IceT")
 
-_INT_KEYS = ("frame", "ranks", "width", "height", "bytes_sent", "bytes_received", "messages",
-             "pixels_merged", "rank", "visibility_rank")
-_FLOAT_KEYS = ("render_s", "wait_s", "composite_s", "exchange_s", "merge_s")
+#: The keys of the statistics strings and how their values are written, in order: a mirror of
+#: the core's table (paraviz::StatisticKeys(), src/FrameStats.cxx). The CTest test
+#: paraviz_statistics_keys fails when the two differ.
+STATISTICS_KEYS = (
+    ("frame", "integer"),
+    ("compositor", "name"),
+    ("requested", "name"),
+    ("rank", "integer"),
+    ("ranks", "integer"),
+    ("width", "integer"),
+    ("height", "integer"),
+    ("partition", "name"),
+    ("render_s", "seconds"),
+    ("wait_s", "seconds"),
+    ("composite_s", "seconds"),
+    ("exchange_s", "seconds"),
+    ("merge_s", "seconds"),
+    ("bytes_sent", "integer"),
+    ("bytes_received", "integer"),
+    ("messages", "integer"),
+    ("pixels_merged", "integer"),
+    ("visibility_rank", "integer"),
+    ("order", "ranks"),
+    ("reason", "text"),
+)
+
+_KEY_TYPES = dict(STATISTICS_KEYS)
+_CONVERT = {
+    "integer": int,
+    "seconds": float,
+    "name": str,
+    "ranks": lambda value: [int(v) for v in value.split(",") if v != ""],
+}
 
 
 def LoadParaViz(path=None, ns=None):
@@ -50,28 +81,25 @@ def CreateParaVizRenderView(**params):
 
 
 def ParseStatistics(text):
-    """Parses the view's LastFrameStatistics string ("key=value key=value ...") into a dict.
-    Numbers become int/float, 'order' a list of ranks (front to back); 'reason' (a fallback
-    explanation) is always the last key and may contain spaces."""
+    """Parses the view's LastFrameStatistics string ("key=value key=value ...") into a dict, by
+    the types of STATISTICS_KEYS: integers and seconds become int/float, 'order' a list of ranks
+    (front to back); a text key ('reason', a fallback explanation) is always the last key and
+    may contain spaces. Unknown keys stay strings."""
     result = {}
     if not text:
         return result
-    reason = None
-    if " reason=" in text:
-        text, reason = text.split(" reason=", 1)
+    tail = {}
+    for key, kind in STATISTICS_KEYS:
+        marker = " %s=" % key
+        if kind == "text" and marker in text:
+            text, tail[key] = text.split(marker, 1)
     for item in text.split():
         if "=" not in item:
             continue
         key, value = item.split("=", 1)
-        if key in _INT_KEYS:
-            value = int(value)
-        elif key in _FLOAT_KEYS:
-            value = float(value)
-        elif key == "order":
-            value = [int(v) for v in value.split(",") if v != ""]
-        result[key] = value
-    if reason is not None:
-        result["reason"] = reason
+        convert = _CONVERT.get(_KEY_TYPES.get(key))
+        result[key] = convert(value) if convert else value
+    result.update(tail)
     return result
 
 

@@ -1,6 +1,7 @@
 # Unit tests of the ParaViz core: pure functions, no MPI launcher needed.
 add_executable(paraviz_core_tests
   TestDecomposition.cxx
+  TestLayout.cxx
   TestVisibilityRank.cxx
   TestReductionSchedule.cxx
   TestSubImage.cxx)
@@ -23,3 +24,19 @@ foreach (_case IN ITEMS "1;1;1;1" "2;2;1;1" "3;3;1;1" "5;5;1;1" "6;3;2;1" "7;1;1
   set_tests_properties(core_composite_np${_np}_${_px}x${_py}x${_pz} PROPERTIES
     PROCESSORS ${_np} TIMEOUT 300 PASS_REGULAR_EXPRESSION "PASSED")
 endforeach ()
+
+# layout::Resolve over MPI (GoogleTest with its own MPI main) at one, two and three ranks.
+add_executable(paraviz_layout_mpi_test TestLayoutMPI.cxx)
+target_link_libraries(paraviz_layout_mpi_test PRIVATE paraviz_core GTest::gtest)
+foreach (_np IN ITEMS 1 2 3)
+  add_test(NAME core_layout_resolve_np${_np}
+    COMMAND ${PARAVIZ_MPIEXEC} ${PARAVIZ_MPIEXEC_FLAGS} -np ${_np}
+            $<TARGET_FILE:paraviz_layout_mpi_test>)
+  set_tests_properties(core_layout_resolve_np${_np} PROPERTIES
+    PROCESSORS ${_np} TIMEOUT 120 PASS_REGULAR_EXPRESSION "layout MPI test: all ranks passed")
+endforeach ()
+
+# The core's statistics keys and compositor names, printed for the vocabulary test
+# (Testing/Python/test_vocabulary.py, registered in Testing/Python/CMakeLists.txt).
+add_executable(paraviz_vocabulary PrintVocabulary.cxx)
+target_link_libraries(paraviz_vocabulary PRIVATE paraviz_core)

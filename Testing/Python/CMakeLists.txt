@@ -34,6 +34,14 @@ function (paraviz_python_test name ranks)
     FAIL_REGULAR_EXPRESSION "driver: FAILED")
 endfunction ()
 
+# One vocabulary: the core's statistics keys and compositor names against the Python parser
+# (Plugin/paraviz) and the view's XML; fails when one side changes alone. Plain Python 3.
+add_test(NAME paraviz_statistics_keys
+  COMMAND "${Python3_EXECUTABLE}" "${_dir}/test_vocabulary.py"
+          $<TARGET_FILE:paraviz_vocabulary> "${CMAKE_CURRENT_SOURCE_DIR}/../../Plugin")
+set_tests_properties(paraviz_statistics_keys PROPERTIES
+  TIMEOUT 60 PASS_REGULAR_EXPRESSION "vocabulary: PASSED" FAIL_REGULAR_EXPRESSION "vocabulary: FAILED")
+
 if (NOT PARAVIZ_PVBATCH OR NOT PARAVIZ_PVPYTHON)
   message(WARNING "pvbatch/pvpython not found: the ParaViz plugin tests are not registered.")
   return ()

@@ -1,12 +1,14 @@
 #include "vtkParaVizRenderManager.h"
 
-#include "vtkParaVizLayout.h"
+#include "vtkParaVizCoreAdapters.h"
+#include "vtkParaVizImageCompositor.h"
 #include "vtkParaVizMPIUtilities.h"
-#include "vtkParaVizSynchronizedRenderers.h"
 
-#include <vtkCamera.h>
+#include "Compositor.h"
+#include "Layout.h"
+#include "SubImage.h"
+
 #include <vtkDataObject.h>
-#include <vtkFloatArray.h>
 #include <vtkMultiProcessController.h>
 #include <vtkObjectFactory.h>
 #include <vtkRenderWindow.h>
@@ -15,7 +17,7 @@
 #include <vtkTimerLog.h>
 #include <vtkUnsignedCharArray.h>
 
-#include <sstream>
+#include <cstring>
 #include <vector>
 
 vtkStandardNewMacro(vtkParaVizRenderManager);
@@ -24,24 +26,36 @@ vtkStandardNewMacro(vtkParaVizRenderManager);
 vtkParaVizRenderManager::vtkParaVizRenderManager()
 {
   this->UseRGBA = 1;
-  this->Compositor = vtkParaVizSynchronizedRenderers::New();
-  this->Compositor->AutomaticEventHandlingOff(); // driven from PostRenderProcessing
-  this->Compositor->BarrierBeforeCompositingOn();
-  this->DepthData = vtkFloatArray::New();
+  this->ImageCompositor = vtkParaVizImageCompositor::New();
+  this->ImageCompositor->AutomaticEventHandlingOff(); // driven from PostRenderProcessing
+  this->ImageCompositor->BarrierBeforeCompositingOn();
 }
 
 //------------------------------------------------------------------------------
 vtkParaVizRenderManager::~vtkParaVizRenderManager()
 {
-  this->Compositor->SetRenderer(nullptr);
-  this->Compositor->Delete();
-  this->DepthData->Delete();
+  this->ImageCompositor->Delete();
 }
 
 //------------------------------------------------------------------------------
-int vtkParaVizRenderManager::ApplyPiece(const void* p)
+void vtkParaVizRenderManager::SetCompositeMode(paraviz::CompositeMode mode)
 {
-  const auto& piece = *static_cast<const paraviz::layout::LocalPiece*>(p);
+  if (mode != this->ImageCompositor->GetCompositeMode())
+  {
+    this->ImageCompositor->SetCompositeMode(mode);
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
+paraviz::CompositeMode vtkParaVizRenderManager::GetCompositeMode()
+{
+  return this->ImageCompositor->GetCompositeMode();
+}
+
+//------------------------------------------------------------------------------
+int vtkParaVizRenderManager::ResolvePartition(const paraviz::layout::LocalPiece& piece)
+{
   if (!this->Controller)
   {
     vtkErrorMacro("SetController() first.");
@@ -53,21 +67,10 @@ int vtkParaVizRenderManager::ApplyPiece(const void* p)
     vtkErrorMacro("vtkParaVizRenderManager needs a vtkMPIController.");
     return 0;
   }
-  const paraviz::layout::Result r = paraviz::layout::Resolve(comm, piece);
-  if (r.Valid)
-  {
-    std::ostringstream s;
-    s << paraviz::layout::SourceName(r.From) << " " << r.Boxes.GetDims()[0] << "x"
-      << r.Boxes.GetDims()[1] << "x" << r.Boxes.GetDims()[2];
-    this->PartitionStatus = s.str();
-    this->Compositor->SetLayout(r);
-    return 1;
-  }
-  this->PartitionStatus = "invalid: " + r.Reason;
-  int size = 1;
-  MPI_Comm_size(comm, &size);
-  this->Compositor->SetLayout(paraviz::layout::Trivial(size));
-  return 0;
+  const paraviz::layout::Partition partition = paraviz::layout::Resolve(comm, piece);
+  this->PartitionStatus = paraviz::layout::Status(partition);
+  this->ImageCompositor->SetPartition(partition);
+  return partition.Valid ? 1 : 0;
 }
 
 //------------------------------------------------------------------------------
@@ -79,7 +82,7 @@ int vtkParaVizRenderManager::SetDecompositionFromData(vtkDataObject* data)
     list.push_back(data);
   }
   const paraviz::layout::LocalPiece piece = paraviz::layout::Describe(list);
-  return this->ApplyPiece(&piece);
+  return this->ResolvePartition(piece);
 }
 
 //------------------------------------------------------------------------------
@@ -91,13 +94,13 @@ int vtkParaVizRenderManager::SetDecompositionFromLocalBounds(const double bounds
   {
     piece.Bounds[i] = bounds[i];
   }
-  return this->ApplyPiece(&piece);
+  return this->ResolvePartition(piece);
 }
 
 //------------------------------------------------------------------------------
 const char* vtkParaVizRenderManager::GetLastFrameStatistics()
 {
-  return this->Compositor->GetLastFrameStatistics();
+  return this->ImageCompositor->GetLastFrameStatistics();
 }
 
 //------------------------------------------------------------------------------
@@ -121,14 +124,9 @@ void vtkParaVizRenderManager::PreRenderProcessing()
     }
     ren->SetBackground(0, 0, 0);
     ren->SetBackgroundAlpha(0);
-    if (this->Compositor->GetRenderer() != ren)
-    {
-      this->Compositor->SetRenderer(ren); // for the camera (visibility rank)
-    }
   }
-  this->Compositor->SetParallelController(this->Controller);
-  this->Compositor->SetRootProcessId(this->RootProcessId);
-  this->Compositor->SetMode(this->Mode);
+  this->ImageCompositor->SetParallelController(this->Controller);
+  this->ImageCompositor->SetRootProcessId(this->RootProcessId);
   this->RenderStart = MPI_Wtime();
 }
 
@@ -147,40 +145,7 @@ void vtkParaVizRenderManager::PostRenderProcessing()
   {
     return;
   }
-  const double renderSeconds = MPI_Wtime() - this->RenderStart;
-  this->ReadReducedImage();
-  const int w = this->ReducedImageSize[0];
-  const int h = this->ReducedImageSize[1];
-  const float* depth = nullptr;
-  if (this->Mode == ZBUFFER)
-  {
-    this->RenderWindow->GetZbufferData(0, 0, w - 1, h - 1, this->DepthData);
-    depth = this->DepthData->GetPointer(0);
-  }
-  this->Timer->StartTimer();
-  auto* color = this->ReducedImage->GetPointer(0);
-  const bool ok = this->Compositor->CompositeBuffers(color, depth, w, h, renderSeconds);
-  this->Timer->StopTimer();
-  this->ImageProcessingTime = this->Timer->GetElapsedTime();
-  if (ok && this->Controller->GetLocalProcessId() == this->RootProcessId)
-  {
-    // Empty pixels get the background back.
-    const unsigned char bg[3] = { static_cast<unsigned char>(this->SavedBackground[0] * 255 + 0.5),
-      static_cast<unsigned char>(this->SavedBackground[1] * 255 + 0.5),
-      static_cast<unsigned char>(this->SavedBackground[2] * 255 + 0.5) };
-    const vtkIdType n = static_cast<vtkIdType>(w) * h;
-    for (vtkIdType i = 0; i < n; ++i)
-    {
-      unsigned char* p = color + 4 * i;
-      if (p[3] == 0)
-      {
-        p[0] = bg[0];
-        p[1] = bg[1];
-        p[2] = bg[2];
-        p[3] = 255;
-      }
-    }
-  }
+  this->CompositeFrame();
   this->WriteFullImage();
   if (this->UseBackBuffer)
   {
@@ -190,9 +155,70 @@ void vtkParaVizRenderManager::PostRenderProcessing()
 }
 
 //------------------------------------------------------------------------------
+bool vtkParaVizRenderManager::CompositeFrame()
+{
+  const double renderSeconds = MPI_Wtime() - this->RenderStart;
+  // The reduced image's pixels (the whole image without image reduction), read straight into
+  // the compositor's sub-image; the depth buffer only in ZBuffer mode.
+  const int w = this->ReducedImageSize[0];
+  const int h = this->ReducedImageSize[1];
+  paraviz::SubImage& image = this->ImageCompositor->PrepareSubImage(w, h);
+  if (w > 0 && h > 0)
+  {
+    this->RenderWindow->GetRGBACharPixelData(
+      0, 0, w - 1, h - 1, this->ChooseBuffer(), this->ImageCompositor->GetSubImagePixels());
+    if (this->ImageCompositor->GetSubImagePixels()->GetVoidPointer(0) != image.Color.data())
+    {
+      vtkErrorMacro("The frame was not read into the " << w << "x" << h << " sub-image.");
+      return false;
+    }
+    if (image.HasDepth())
+    {
+      this->RenderWindow->GetZbufferData(0, 0, w - 1, h - 1, image.Depth.data());
+    }
+  }
+  vtkRenderer* ren = this->RenderWindow->GetRenderers()->GetFirstRenderer();
+  this->Timer->StartTimer();
+  const bool ok = this->ImageCompositor->Composite(
+    paraviz::ViewpointOf(ren ? ren->GetActiveCamera() : nullptr), renderSeconds);
+  this->Timer->StopTimer();
+  this->ImageProcessingTime = this->Timer->GetElapsedTime();
+  if (!ok || this->Controller->GetLocalProcessId() != this->RootProcessId)
+  {
+    return ok;
+  }
+  // The root: the final image where ReadReducedImage() would have read the frame (the full
+  // image without image reduction, which the reduced one then shares), empty pixels (alpha 0)
+  // given the background back.
+  const unsigned char bg[4] = { static_cast<unsigned char>(this->SavedBackground[0] * 255 + 0.5),
+    static_cast<unsigned char>(this->SavedBackground[1] * 255 + 0.5),
+    static_cast<unsigned char>(this->SavedBackground[2] * 255 + 0.5), 255 };
+  const bool reduced = this->ImageReductionFactor > 1;
+  vtkUnsignedCharArray* target = reduced ? this->ReducedImage : this->FullImage;
+  target->SetNumberOfComponents(4);
+  target->SetNumberOfTuples(static_cast<vtkIdType>(w) * h);
+  unsigned char* out = target->GetPointer(0);
+  const auto* in = reinterpret_cast<const unsigned char*>(image.Color.data());
+  for (size_t i = 0, n = image.Color.size(); i < n; ++i)
+  {
+    std::memcpy(out + 4 * i, paraviz::IsEmptyPixel(image.Color[i]) ? bg : in + 4 * i, 4);
+  }
+  if (!reduced)
+  {
+    this->FullImageUpToDate = 1;
+    this->ReducedImage->SetNumberOfComponents(4);
+    this->ReducedImage->SetArray(this->FullImage->GetPointer(0), this->FullImage->GetSize(), 1);
+    this->ReducedImage->SetNumberOfTuples(this->FullImage->GetNumberOfTuples());
+  }
+  this->ReducedImageUpToDate = 1;
+  return true;
+}
+
+//------------------------------------------------------------------------------
 void vtkParaVizRenderManager::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "Mode: " << (this->Mode == ZBUFFER ? "ZBuffer" : "ParaViz") << endl;
+  os << indent << "CompositeMode: " << paraviz::CompositeModeName(this->GetCompositeMode())
+     << endl;
   os << indent << "PartitionStatus: " << this->PartitionStatus << endl;
 }

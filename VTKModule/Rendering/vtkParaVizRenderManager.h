@@ -10,7 +10,10 @@
  * (collective). The render window needs alpha bit planes (SetAlphaBitPlanes(1)): empty pixels
  * are those with alpha 0.
  *
- * Modes: PARAVIZ (visibility rank, color only, the default) and ZBUFFER (color + depth).
+ * The compositing itself is a vtkParaVizImageCompositor's: after rendering, every rank reads
+ * its frame straight into the compositor's sub-image and the root writes the final image back
+ * with the background restored. Modes: paraviz::CompositeMode (Compositor.h), ParaViz
+ * (visibility rank, color only, the default) or ZBuffer (color + depth).
  */
 #ifndef vtkParaVizRenderManager_h
 #define vtkParaVizRenderManager_h
@@ -21,8 +24,18 @@
 #include <string> // for std::string
 
 class vtkDataObject;
-class vtkFloatArray;
-class vtkParaVizSynchronizedRenderers;
+class vtkParaVizImageCompositor;
+
+#ifndef __VTK_WRAP__
+namespace paraviz
+{
+enum class CompositeMode;
+namespace layout
+{
+struct LocalPiece;
+}
+}
+#endif
 
 class PARAVIZRENDERING_EXPORT vtkParaVizRenderManager : public vtkParallelRenderManager
 {
@@ -31,25 +44,22 @@ public:
   vtkTypeMacro(vtkParaVizRenderManager, vtkParallelRenderManager);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
-  enum Modes
-  {
-    PARAVIZ = 0,
-    ZBUFFER = 1
-  };
-
+#ifndef __VTK_WRAP__
   ///@{
   /**
-   * Compositing mode, PARAVIZ by default. Set the same value on every rank.
+   * Compositing mode, paraviz::CompositeMode::ParaViz by default. Set the same value on every
+   * rank.
    */
-  vtkSetClampMacro(Mode, int, PARAVIZ, ZBUFFER);
-  vtkGetMacro(Mode, int);
+  void SetCompositeMode(paraviz::CompositeMode mode);
+  paraviz::CompositeMode GetCompositeMode();
   ///@}
+#endif
 
   /**
    * Collective. Takes the decomposition from ParaViz's metadata on `data` (see
    * vtkParaVizMetadata.h) or, when absent, infers it from the ranks' bounds of `data`.
-   * Returns 1 if every rank got a box; 0 otherwise (see GetPartitionStatus(); PARAVIZ mode then
-   * reports an error at render time, ZBUFFER mode still works).
+   * Returns 1 if every rank got a box; 0 otherwise (see GetPartitionStatus(); ParaViz mode then
+   * reports an error at render time, ZBuffer mode still works).
    */
   int SetDecompositionFromData(vtkDataObject* data);
 
@@ -72,21 +82,24 @@ protected:
   void PreRenderProcessing() override;
   void PostRenderProcessing() override;
 
-  int Mode = PARAVIZ;
   int SavedMultiSamples = 0;
   double RenderStart = 0;
   double SavedBackground[3] = { 0, 0, 0 };
   double SavedBackgroundAlpha = 0;
   bool BackgroundSaved = false;
   std::string PartitionStatus;
-  vtkParaVizSynchronizedRenderers* Compositor;
-  vtkFloatArray* DepthData;
+  vtkParaVizImageCompositor* ImageCompositor;
 
 private:
   vtkParaVizRenderManager(const vtkParaVizRenderManager&) = delete;
   void operator=(const vtkParaVizRenderManager&) = delete;
 
-  int ApplyPiece(const void* piece);
+#ifndef __VTK_WRAP__
+  /// Collective: the partition of every rank from this rank's piece (layout::Resolve).
+  int ResolvePartition(const paraviz::layout::LocalPiece& piece);
+#endif
+  /// Every rank: the frame into the compositor's sub-image. The root: the final image back.
+  bool CompositeFrame();
 };
 
 #endif

@@ -1,10 +1,14 @@
 #include "vtkParaVizRenderView.h"
 
 #include "vtkPVParaVizStatisticsInformation.h"
-#include "vtkParaVizLayout.h"
+#include "vtkParaVizCoreAdapters.h"
+#include "vtkParaVizImageCompositor.h"
 #include "vtkParaVizMPIUtilities.h"
 #include "vtkParaVizSynchronizedRenderer.h"
-#include "vtkParaVizSynchronizedRenderers.h"
+
+#include "Compositor.h"
+#include "FrameStats.h"
+#include "Layout.h"
 
 #include <vtkDataObject.h>
 #include <vtkMultiProcessController.h>
@@ -21,13 +25,18 @@
 #include <vtkSMProxyManager.h>
 #include <vtkSMSession.h>
 
-#include <sstream>
 #include <vector>
+
+// The Compositor property's values (Plugin/ParaVizViews.xml): the core's modes, then IceT.
+static_assert(static_cast<int>(paraviz::CompositeMode::ParaViz) == 0 &&
+    static_cast<int>(paraviz::CompositeMode::ZBuffer) == 1 &&
+    vtkParaVizRenderView::ICET == paraviz::NumberOfCompositeModes,
+  "the view's compositor values are the core's modes followed by IceT");
 
 class vtkParaVizRenderView::vtkInternals
 {
 public:
-  paraviz::layout::Result Layout;
+  paraviz::layout::Partition Partition; ///< of the last Update (not valid before)
   vtkTypeUInt32 ProxyID = 0;
 };
 
@@ -42,10 +51,10 @@ vtkParaVizRenderView::vtkParaVizRenderView()
   vtkRenderer* renderer = this->RenderView->GetRenderer();
   this->SynchronizedRenderers->SetRenderer(nullptr);
   this->SynchronizedRenderers->Delete();
-  this->ParaVizRenderers = vtkParaVizSynchronizedRenderer::New();
-  this->ParaVizRenderers->InitializeParaViz(this->GetSession());
-  this->SynchronizedRenderers = this->ParaVizRenderers;
-  this->ParaVizRenderers->SetUseParaViz(true);
+  this->ParaVizSynchronizedRenderer = vtkParaVizSynchronizedRenderer::New();
+  this->ParaVizSynchronizedRenderer->InitializeParaViz(this->GetSession());
+  this->SynchronizedRenderers = this->ParaVizSynchronizedRenderer;
+  this->ParaVizSynchronizedRenderer->SetUseParaViz(true);
   this->SynchronizedRenderers->SetRenderer(renderer);
   this->ApplyCompositor();
 }
@@ -53,14 +62,24 @@ vtkParaVizRenderView::vtkParaVizRenderView()
 //------------------------------------------------------------------------------
 vtkParaVizRenderView::~vtkParaVizRenderView()
 {
-  // this->SynchronizedRenderers (== ParaVizRenderers) is deleted by vtkPVRenderView.
+  // this->SynchronizedRenderers (== ParaVizSynchronizedRenderer) is deleted by vtkPVRenderView.
   delete this->Internals;
+}
+
+//------------------------------------------------------------------------------
+const char* vtkParaVizRenderView::GetCompositorName(int compositor)
+{
+  if (compositor >= 0 && compositor < paraviz::NumberOfCompositeModes)
+  {
+    return paraviz::CompositeModeName(static_cast<paraviz::CompositeMode>(compositor));
+  }
+  return compositor == ICET ? "IceT" : "unknown";
 }
 
 //------------------------------------------------------------------------------
 void vtkParaVizRenderView::SetCompositor(int compositor)
 {
-  if (compositor < PARAVIZ || compositor > ICET)
+  if (compositor < 0 || compositor > ICET)
   {
     vtkErrorMacro("Invalid compositor " << compositor
                                         << " (0 = ParaViz, 1 = ZBuffer, 2 = IceT); ignored.");
@@ -100,7 +119,7 @@ void vtkParaVizRenderView::Update()
 //------------------------------------------------------------------------------
 void vtkParaVizRenderView::UpdatePartition()
 {
-  if (!this->ParaVizRenderers->GetParaVizSynchronizer())
+  if (!this->ParaVizSynchronizedRenderer->GetImageCompositor())
   {
     return; // this process does not composite
   }
@@ -128,52 +147,48 @@ void vtkParaVizRenderView::UpdatePartition()
   }
   // Collective: one MPI_Allgather of a few numbers per rank (plus the cuts when the data carries
   // decomposition metadata). Update() runs when the data changes, not per frame.
-  this->Internals->Layout = paraviz::layout::Resolve(comm, paraviz::layout::Describe(data));
-  const paraviz::layout::Result& r = this->Internals->Layout;
+  this->Internals->Partition = paraviz::layout::Resolve(comm, paraviz::layout::Describe(data));
   this->PartitionKnown = true;
-  this->PartitionValid = r.Valid;
-  if (r.Valid)
+  this->PartitionStatus = paraviz::layout::Status(this->Internals->Partition);
+  if (this->Internals->Partition.Valid)
   {
-    std::ostringstream s;
-    s << paraviz::layout::SourceName(r.From) << " " << r.Boxes.GetDims()[0] << "x"
-      << r.Boxes.GetDims()[1] << "x" << r.Boxes.GetDims()[2];
-    this->PartitionStatus = s.str();
-    this->FallbackReason.clear();
     this->WarnedFallback = false; // warn again if it becomes invalid later
-  }
-  else
-  {
-    this->PartitionStatus = "invalid: " + r.Reason;
-    this->FallbackReason = r.Reason;
   }
   vtkVLogF(PARAVIEW_LOG_RENDERING_VERBOSITY(), "ParaViz partition: %s",
     this->PartitionStatus.c_str());
 }
 
 //------------------------------------------------------------------------------
-void vtkParaVizRenderView::ApplyCompositor()
+int vtkParaVizRenderView::ChooseCompositor()
 {
-  vtkParaVizSynchronizedRenderers* sync = this->ParaVizRenderers->GetParaVizSynchronizer();
-  int effective = this->Compositor;
-  if (sync && effective == PARAVIZ && this->PartitionKnown && !this->PartitionValid)
+  const bool paraviz = this->Compositor == static_cast<int>(paraviz::CompositeMode::ParaViz);
+  if (!paraviz || !this->ParaVizSynchronizedRenderer->GetImageCompositor() ||
+    !this->PartitionKnown || this->Internals->Partition.Valid)
   {
-    effective = ICET;
-    if (!this->WarnedFallback)
+    return this->Compositor;
+  }
+  if (!this->WarnedFallback)
+  {
+    this->WarnedFallback = true;
+    if (vtkProcessModule::GetProcessModule()->GetPartitionId() == 0)
     {
-      this->WarnedFallback = true;
-      if (vtkProcessModule::GetProcessModule()->GetPartitionId() == 0)
-      {
-        vtkWarningMacro("ParaViz Render View: the visible data is not spatially partitioned "
-                        "one box per rank ("
-          << this->FallbackReason
-          << "), so visibility-rank compositing cannot order it. Compositing with IceT instead; "
-             "the image is correct. Partition the data with ParaViz's partition filter to use "
-             "the ParaViz compositor.");
-      }
+      vtkWarningMacro("ParaViz Render View: the visible data is not spatially partitioned "
+                      "one box per rank ("
+        << this->Internals->Partition.Reason
+        << "), so visibility-rank compositing cannot order it. Compositing with IceT instead; "
+           "the image is correct. Partition the data with ParaViz's partition filter to use "
+           "the ParaViz compositor.");
     }
   }
-  this->EffectiveCompositor = effective;
-  if (!sync)
+  return ICET;
+}
+
+//------------------------------------------------------------------------------
+void vtkParaVizRenderView::ApplyCompositor()
+{
+  this->EffectiveCompositor = this->ChooseCompositor();
+  vtkParaVizImageCompositor* compositor = this->ParaVizSynchronizedRenderer->GetImageCompositor();
+  if (!compositor)
   {
     return; // client / data server: nothing to switch
   }
@@ -182,52 +197,42 @@ void vtkParaVizRenderView::ApplyCompositor()
   // ParaView 5.11 build that redistribution even loses data, see docs/plugin.md). IceT then
   // composites by depth, which is exact for the opaque spheres this view is made for.
   this->NeedsOrderedCompositing = false;
-  if (effective == ICET)
+  if (this->EffectiveCompositor == ICET)
   {
-    this->ParaVizRenderers->SetUseParaViz(false);
+    this->ParaVizSynchronizedRenderer->SetUseParaViz(false);
     return;
   }
-  sync->SetMode(effective == ZBUFFER ? vtkParaVizSynchronizedRenderers::ZBUFFER
-                                     : vtkParaVizSynchronizedRenderers::PARAVIZ);
-  vtkMultiProcessController* controller =
-    vtkProcessModule::GetProcessModule()->GetGlobalController();
-  const int ranks = controller ? controller->GetNumberOfProcesses() : 1;
-  if (this->PartitionKnown && this->PartitionValid)
-  {
-    sync->SetLayout(this->Internals->Layout);
-  }
-  else
-  {
-    sync->SetLayout(paraviz::layout::Trivial(ranks));
-  }
-  this->ParaVizRenderers->SetUseParaViz(true);
+  compositor->SetCompositeMode(static_cast<paraviz::CompositeMode>(this->EffectiveCompositor));
+  // Not valid (or not known yet): the compositor falls back to the trivial partition itself.
+  compositor->SetPartition(this->Internals->Partition);
+  this->ParaVizSynchronizedRenderer->SetUseParaViz(true);
 }
 
 //------------------------------------------------------------------------------
 const char* vtkParaVizRenderView::GetLocalFrameStatistics()
 {
-  vtkParaVizSynchronizedRenderers* sync = this->ParaVizRenderers->GetParaVizSynchronizer();
-  std::ostringstream s;
-  if (!sync)
+  vtkParaVizImageCompositor* compositor = this->ParaVizSynchronizedRenderer->GetImageCompositor();
+  if (!compositor)
   {
-    s << "compositor=none";
+    this->Statistics = paraviz::StatisticsLine().Add(paraviz::Statistic::Compositor, "none").str();
   }
-  else if (!this->ParaVizRenderers->GetUseParaViz())
+  else if (!this->ParaVizSynchronizedRenderer->GetUseParaViz())
   {
-    s << "compositor=IceT requested="
-      << (this->Compositor == PARAVIZ ? "ParaViz"
-                                      : (this->Compositor == ZBUFFER ? "ZBuffer" : "IceT"))
-      << " partition=" << (this->PartitionValid ? "valid" : "invalid");
-    if (!this->FallbackReason.empty())
+    const paraviz::layout::Partition& partition = this->Internals->Partition;
+    paraviz::StatisticsLine line;
+    line.Add(paraviz::Statistic::Compositor, GetCompositorName(ICET))
+      .Add(paraviz::Statistic::Requested, GetCompositorName(this->Compositor))
+      .Add(paraviz::Statistic::Partition, partition.Valid ? "valid" : "invalid");
+    if (!partition.Valid && !partition.Reason.empty())
     {
-      s << " reason=" << this->FallbackReason;
+      line.Add(paraviz::Statistic::Reason, partition.Reason);
     }
+    this->Statistics = line.str();
   }
   else
   {
-    s << sync->GetLastFrameStatistics();
+    this->Statistics = compositor->GetLastFrameStatistics();
   }
-  this->Statistics = s.str();
   return this->Statistics.c_str();
 }
 
@@ -263,7 +268,9 @@ const char* vtkParaVizRenderView::GetLastFrameStatistics()
       this->Statistics = info->GetStatistics();
       return this->Statistics.c_str();
     }
-    this->Statistics = "compositor=unknown (view proxy not found)";
+    this->Statistics = paraviz::StatisticsLine()
+                         .Add(paraviz::Statistic::Compositor, "unknown (view proxy not found)")
+                         .str();
     return this->Statistics.c_str();
   }
   return this->GetLocalFrameStatistics();

@@ -3,14 +3,18 @@
  * @brief   ParaView render view whose parallel compositing is done by the ParaViz core.
  *
  * A full vtkPVRenderView (everything a Render View does still works) with one more choice, the
- * compositor:
- * - PARAVIZ (default): visibility-rank compositing of color-only sub-images (no depth buffer is
+ * compositor: one of the core's paraviz::CompositeMode values (Compositor.h) or, on top of them,
+ * ParaView's IceT:
+ * - ParaViz (0, the default): visibility-rank compositing of color-only sub-images (no depth buffer is
  *   read back or sent). Needs the visible data to be spatially partitioned, one box per rank:
  *   the boxes come from ParaViz's decomposition metadata (vtkParaVizMetadata.h) or, when that is
  *   absent, are inferred from the ranks' local bounds. If neither gives a valid partition the
  *   view warns once and composites with IceT instead (the image stays correct).
- * - ZBUFFER: the paper's global Z-buffer tree (color + depth), from the core.
- * - ICET: ParaView's own IceT synchronizer (depth compositing).
+ * - ZBuffer (1): the paper's global Z-buffer tree (color + depth), from the core.
+ * - ICET (2): ParaView's own IceT synchronizer (depth compositing).
+ *
+ * Its vtkParaVizSynchronizedRenderer holds both synchronizers, IceT and the
+ * vtkParaVizImageCompositor, and attaches the one the compositor needs.
  *
  * In every mode the view turns off the representations' request for ordered compositing, so
  * ParaView never builds a k-d tree nor redistributes points between ranks (Point Gaussian
@@ -39,23 +43,28 @@ public:
   vtkTypeMacro(vtkParaVizRenderView, vtkPVRenderView);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
-  enum Compositors
+  /**
+   * The compositor values: 0 .. paraviz::NumberOfCompositeModes - 1 are the core's
+   * paraviz::CompositeMode values (ParaViz, ZBuffer), ICET is ParaView's own IceT on top.
+   */
+  enum
   {
-    PARAVIZ = 0,
-    ZBUFFER = 1,
     ICET = 2
   };
 
+  /// "ParaViz", "ZBuffer" (paraviz::CompositeModeName) or "IceT"; "unknown" for other values.
+  static const char* GetCompositorName(int compositor);
+
   ///@{
   /**
-   * The compositor requested by the user (PARAVIZ by default). Set on every process.
+   * The compositor requested by the user (ParaViz by default). Set on every process.
    */
   void SetCompositor(int compositor);
   vtkGetMacro(Compositor, int);
   ///@}
 
   /**
-   * The compositor really used for the next frame: ICET when PARAVIZ was requested but the data
+   * The compositor really used for the next frame: ICET when ParaViz was requested but the data
    * is not spatially partitioned one box per rank (see GetPartitionStatus()).
    */
   int GetEffectiveCompositor();
@@ -92,18 +101,20 @@ protected:
   ~vtkParaVizRenderView() override;
 
   void UpdatePartition();
+  /// The IceT fallback, decided here only: ICET when ParaViz is asked for but the data is not
+  /// spatially partitioned one box per rank (warned once), else the requested compositor.
+  int ChooseCompositor();
   void ApplyCompositor();
 
-  int Compositor = PARAVIZ;
-  int EffectiveCompositor = PARAVIZ;
+  int Compositor = 0; ///< paraviz::CompositeMode::ParaViz
+  int EffectiveCompositor = 0;
   bool RequestedOrderedCompositing = false;
   bool PartitionKnown = false;
-  bool PartitionValid = false;
   bool WarnedFallback = false;
   std::string PartitionStatus;
-  std::string FallbackReason;
   std::string Statistics;
-  vtkParaVizSynchronizedRenderer* ParaVizRenderers = nullptr;
+  /// this->SynchronizedRenderers as the ParaViz subclass it is.
+  vtkParaVizSynchronizedRenderer* ParaVizSynchronizedRenderer = nullptr;
 
 private:
   vtkParaVizRenderView(const vtkParaVizRenderView&) = delete;

@@ -1,6 +1,6 @@
 #include "vtkParaVizSynchronizedRenderer.h"
 
-#include "vtkParaVizSynchronizedRenderers.h"
+#include "vtkParaVizImageCompositor.h"
 
 #include <vtkMultiProcessController.h>
 #include <vtkObjectFactory.h>
@@ -20,9 +20,9 @@ vtkParaVizSynchronizedRenderer::~vtkParaVizSynchronizedRenderer()
   // The base class destructor detaches and deletes ParallelSynchronizer (it holds one reference
   // to the active one); the smart pointers release theirs.
   this->SetRenderer(nullptr);
-  if (this->ParaVizSynchronizer)
+  if (this->ImageCompositor)
   {
-    this->ParaVizSynchronizer->SetRenderer(nullptr);
+    this->ImageCompositor->SetRenderer(nullptr);
   }
   if (this->DefaultSynchronizer)
   {
@@ -51,8 +51,8 @@ void vtkParaVizSynchronizedRenderer::InitializeParaViz(vtkPVSession* session)
     return; // tile display and CAVE keep ParaView's synchronizers
   }
 
-  auto* sync = vtkParaVizSynchronizedRenderers::New();
-  this->ParaVizSynchronizer.TakeReference(sync);
+  auto* sync = vtkParaVizImageCompositor::New();
+  this->ImageCompositor.TakeReference(sync);
   sync->SetParallelController(pm->GetGlobalController());
   sync->SetRootProcessId(0);
   sync->FixBackgroundOn(); // black, alpha 0: alpha 0 marks an empty pixel
@@ -74,9 +74,9 @@ void vtkParaVizSynchronizedRenderer::InitializeParaViz(vtkPVSession* session)
 }
 
 //------------------------------------------------------------------------------
-vtkParaVizSynchronizedRenderers* vtkParaVizSynchronizedRenderer::GetParaVizSynchronizer()
+vtkParaVizImageCompositor* vtkParaVizSynchronizedRenderer::GetImageCompositor()
 {
-  return this->ParaVizSynchronizer;
+  return this->ImageCompositor;
 }
 
 //------------------------------------------------------------------------------
@@ -88,12 +88,12 @@ vtkSynchronizedRenderers* vtkParaVizSynchronizedRenderer::GetDefaultSynchronizer
 //------------------------------------------------------------------------------
 void vtkParaVizSynchronizedRenderer::SetUseParaViz(bool use)
 {
-  if (use && !this->ParaVizSynchronizer)
+  if (use && !this->ImageCompositor)
   {
     use = false; // nothing to composite on this process
   }
   vtkSynchronizedRenderers* target =
-    use ? static_cast<vtkSynchronizedRenderers*>(this->ParaVizSynchronizer)
+    use ? static_cast<vtkSynchronizedRenderers*>(this->ImageCompositor)
         : this->DefaultSynchronizer.GetPointer();
   this->UseParaViz = use;
   if (target == this->ParallelSynchronizer)
@@ -130,6 +130,6 @@ void vtkParaVizSynchronizedRenderer::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "UseParaViz: " << this->UseParaViz << endl;
-  os << indent << "ParaVizSynchronizer: " << this->ParaVizSynchronizer.GetPointer() << endl;
+  os << indent << "ImageCompositor: " << this->ImageCompositor.GetPointer() << endl;
   os << indent << "DefaultSynchronizer: " << this->DefaultSynchronizer.GetPointer() << endl;
 }

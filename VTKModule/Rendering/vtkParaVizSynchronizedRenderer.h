@@ -2,12 +2,13 @@
  * @class   vtkParaVizSynchronizedRenderer
  * @brief   vtkPVSynchronizedRenderer that can composite with ParaViz or with IceT.
  *
- * Initialize() lets ParaView create its own parallel synchronizer (IceT, untouched) and, on the
- * ranks of pvbatch / pvserver / the render server, also creates a
- * vtkParaVizSynchronizedRenderers with the same settings (controller, root, write-back, fixed
- * black background, automatic event handling, capture delegate of the client-server
- * synchronizer). SetUseParaViz() makes one of the two the active ParallelSynchronizer: only the
- * active one is attached to the renderer.
+ * As ParaView's vtkPVSynchronizedRenderer owns a vtkIceTSynchronizedRenderers, this one owns
+ * a vtkParaVizImageCompositor too. InitializeParaViz() lets ParaView create its own parallel
+ * synchronizer (IceT, untouched) and, on the ranks of pvbatch / pvserver / the render server,
+ * also creates the vtkParaVizImageCompositor with the same settings (controller, root,
+ * write-back, fixed black background, automatic event handling, capture delegate of the
+ * client-server synchronizer). SetUseParaViz() makes one of the two the active
+ * ParallelSynchronizer: only the active one is attached to the renderer.
  */
 #ifndef vtkParaVizSynchronizedRenderer_h
 #define vtkParaVizSynchronizedRenderer_h
@@ -16,7 +17,7 @@
 #include "ParaVizRenderingModule.h" // for export macro
 #include "vtkSmartPointer.h"       // for vtkSmartPointer
 
-class vtkParaVizSynchronizedRenderers;
+class vtkParaVizImageCompositor;
 class vtkPVSession;
 
 class PARAVIZRENDERING_EXPORT vtkParaVizSynchronizedRenderer : public vtkPVSynchronizedRenderer
@@ -40,9 +41,9 @@ public:
   ///@}
 
   /**
-   * The ParaViz synchronizer (nullptr on processes that do not composite, e.g. the client).
+   * The ParaViz image compositor (nullptr on processes that do not composite, e.g. the client).
    */
-  vtkParaVizSynchronizedRenderers* GetParaVizSynchronizer();
+  vtkParaVizImageCompositor* GetImageCompositor();
 
   /**
    * ParaView's own parallel synchronizer (IceT); nullptr when ParaView creates none (one rank).
@@ -55,7 +56,7 @@ protected:
 
   bool UseParaViz = false;
   vtkSmartPointer<vtkSynchronizedRenderers> DefaultSynchronizer;
-  vtkSmartPointer<vtkParaVizSynchronizedRenderers> ParaVizSynchronizer;
+  vtkSmartPointer<vtkParaVizImageCompositor> ImageCompositor;
 
 private:
   vtkParaVizSynchronizedRenderer(const vtkParaVizSynchronizedRenderer&) = delete;

@@ -10,6 +10,7 @@
 // compositor really exchanged messages when N > 1. Needs an X display (GLX).
 #include "vtkParaVizRenderManager.h"
 
+#include "Compositor.h"
 #include "Decomposition.h"
 
 #include <vtkActor.h>
@@ -116,8 +117,13 @@ int main(int argc, char* argv[])
     vtkNew<vtkParaVizRenderManager> manager;
     manager->SetRenderWindow(window);
     manager->SetController(controller);
-    manager->SetMode(modeName == "ZBuffer" ? vtkParaVizRenderManager::ZBUFFER
-                                           : vtkParaVizRenderManager::PARAVIZ);
+    paraviz::CompositeMode mode = paraviz::CompositeMode::ParaViz;
+    if (!paraviz::ParseCompositeMode(modeName, mode))
+    {
+      std::printf("unknown compositor %s\n", modeName.c_str());
+      status = 1; // composites with ParaViz; the statistics check below fails
+    }
+    manager->SetCompositeMode(mode);
     // Collective: where the boxes are (inferred from the ranks' bounds of their data).
     mine->GetMapper()->Update();
     double bounds[6];

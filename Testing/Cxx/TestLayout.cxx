@@ -1,0 +1,249 @@
+// Where the boxes come from (src/Layout.h): every source of a partition, without MPI.
+#include "Compositor.h"
+#include "FrameStats.h"
+#include "Layout.h"
+
+#include <gtest/gtest.h>
+
+#include <array>
+#include <vector>
+
+namespace layout = paraviz::layout;
+using layout::RankRow;
+
+namespace
+{
+/// A rank that holds points in [lo, hi] along every axis.
+RankRow Holding(std::array<double, 6> b)
+{
+  RankRow row;
+  row.HasData = true;
+  std::copy(b.begin(), b.end(), row.Bounds);
+  return row;
+}
+
+/// A 2x1x1 decomposition of [0,2]x[0,1]x[0,1], cut at x = 1.
+paraviz::Decomposition TwoBoxes(double cut = 1.0)
+{
+  paraviz::Decomposition d;
+  d.SetCuts({ { { 0, cut, 2 }, { 0, 1 }, { 0, 1 } } });
+  return d;
+}
+
+/// A rank with points inside box `box` of `d` (shrunk by `inset`), carrying d as metadata.
+RankRow WithMetadata(const paraviz::Decomposition& d, int box, double inset = 0.1)
+{
+  const auto b = d.GetBoxBounds(box);
+  RankRow row = Holding({ b[0] + inset, b[1] - inset, b[2] + inset, b[3] - inset, b[4] + inset,
+    b[5] - inset });
+  row.HasMetadata = true;
+  row.Box = box;
+  row.MetadataHash = layout::Hash(d);
+  return row;
+}
+} // namespace
+
+TEST(Layout, HashTellsDecompositionsApart)
+{
+  const double h = layout::Hash(TwoBoxes());
+  EXPECT_EQ(h, layout::Hash(TwoBoxes()));
+  EXPECT_NE(h, layout::Hash(TwoBoxes(1.5)));
+  paraviz::Decomposition other;
+  other.SetCuts({ { { 0, 2 }, { 0, 0.5, 1 }, { 0, 1 } } });
+  EXPECT_NE(h, layout::Hash(other));
+  EXPECT_EQ(h, static_cast<double>(static_cast<std::uint32_t>(h))); // exact in a double
+}
+
+TEST(Layout, TrivialIsOneBoxPerRankInRankOrder)
+{
+  const layout::Partition p = layout::Trivial(6);
+  ASSERT_TRUE(p.Valid);
+  EXPECT_EQ(p.From, layout::Source::Trivial);
+  EXPECT_EQ(p.Boxes.GetNumberOfBoxes(), 6);
+  EXPECT_EQ(p.BoxOfRank, (std::vector<int>{ 0, 1, 2, 3, 4, 5 }));
+  EXPECT_STREQ(layout::SourceName(p.From), "none");
+  EXPECT_FALSE(layout::Trivial(0).Valid);
+  EXPECT_FALSE(layout::OrdersByVisibility(p));
+  EXPECT_TRUE(layout::OrdersByVisibility(layout::Trivial(1)));
+}
+
+TEST(Layout, FillEmptyRanksGivesLeftoverBoxesInOrder)
+{
+  std::string why;
+  std::vector<int> boxes{ -1, 2, -1, 0 };
+  ASSERT_TRUE(layout::FillEmptyRanks(boxes, 4, why)) << why;
+  EXPECT_EQ(boxes, (std::vector<int>{ 1, 2, 3, 0 }));
+
+  std::vector<int> twice{ 1, 1, -1 };
+  EXPECT_FALSE(layout::FillEmptyRanks(twice, 3, why));
+  EXPECT_NE(why.find("two ranks hold data of box 1"), std::string::npos) << why;
+
+  std::vector<int> tooFew{ 0, -1 };
+  EXPECT_FALSE(layout::FillEmptyRanks(tooFew, 3, why));
+  EXPECT_NE(why.find("3 boxes for 2 ranks"), std::string::npos) << why;
+
+  std::vector<int> outside{ 5, -1 };
+  EXPECT_FALSE(layout::FillEmptyRanks(outside, 2, why));
+}
+
+TEST(Layout, FromMetadataUsesTheBoxesOfTheMetadata)
+{
+  const paraviz::Decomposition d = TwoBoxes();
+  // Rank 0 renders box 1, rank 1 box 0: the metadata's mapping, not the rank order.
+  const layout::Partition p = layout::FromMetadata({ WithMetadata(d, 1), WithMetadata(d, 0) }, d);
+  ASSERT_TRUE(p.Valid) << p.Reason;
+  EXPECT_EQ(p.From, layout::Source::Metadata);
+  EXPECT_EQ(p.BoxOfRank, (std::vector<int>{ 1, 0 }));
+  EXPECT_EQ(layout::Status(p), "metadata 2x1x1");
+}
+
+TEST(Layout, FromMetadataGivesEmptyRanksTheBoxesLeftOver)
+{
+  paraviz::Decomposition d;
+  d.SetCuts({ { { 0, 1, 2, 3 }, { 0, 1 }, { 0, 1 } } });
+  const layout::Partition p =
+    layout::FromMetadata({ RankRow(), WithMetadata(d, 0), RankRow() }, d);
+  ASSERT_TRUE(p.Valid) << p.Reason;
+  EXPECT_EQ(p.BoxOfRank, (std::vector<int>{ 1, 0, 2 }));
+}
+
+TEST(Layout, FromMetadataRefusesConflictsAndStrayPoints)
+{
+  const paraviz::Decomposition d = TwoBoxes();
+  RankRow conflict = WithMetadata(d, 1);
+  conflict.MetadataConflict = true;
+  layout::Partition p = layout::FromMetadata({ WithMetadata(d, 0), conflict }, d);
+  EXPECT_FALSE(p.Valid);
+  EXPECT_NE(p.Reason.find("rank 1 holds datasets with different"), std::string::npos) << p.Reason;
+
+  p = layout::FromMetadata({ WithMetadata(d, 0), Holding({ 1.1, 1.9, 0, 1, 0, 1 }) }, d);
+  EXPECT_FALSE(p.Valid);
+  EXPECT_NE(p.Reason.find("rank 1 has data without decomposition metadata"), std::string::npos);
+
+  RankRow otherGrid = WithMetadata(d, 1);
+  otherGrid.MetadataHash = layout::Hash(TwoBoxes(1.5));
+  p = layout::FromMetadata({ WithMetadata(d, 0), otherGrid }, d);
+  EXPECT_FALSE(p.Valid);
+  EXPECT_NE(p.Reason.find("different decompositions"), std::string::npos) << p.Reason;
+
+  p = layout::FromMetadata({ WithMetadata(d, 0), WithMetadata(d, 0) }, d);
+  EXPECT_FALSE(p.Valid);
+  EXPECT_NE(p.Reason.find("two ranks hold data of box 0"), std::string::npos) << p.Reason;
+
+  // Points 0.2 beyond box 0 along x: refused without ghosts, accepted with a ghost width 0.25.
+  RankRow stray = WithMetadata(d, 0);
+  stray.Bounds[1] = 1.2;
+  p = layout::FromMetadata({ stray, WithMetadata(d, 1) }, d);
+  EXPECT_FALSE(p.Valid);
+  EXPECT_NE(p.Reason.find("beyond its box 0"), std::string::npos) << p.Reason;
+  stray.GhostWidth = 0.25;
+  EXPECT_TRUE(layout::FromMetadata({ stray, WithMetadata(d, 1) }, d).Valid);
+
+  EXPECT_FALSE(layout::FromMetadata({ RankRow(), RankRow() }, d).Valid); // no metadata at all
+}
+
+TEST(Layout, FromBoundsFindsTheGridOfTheRanks)
+{
+  // Four ranks in a 2x2x1 arrangement, listed in a scrambled order.
+  const layout::Partition p = layout::FromBounds({ Holding({ 1.1, 2, 0, 0.9, 0, 1 }),
+    Holding({ 0, 0.9, 1.1, 2, 0, 1 }), Holding({ 0, 0.9, 0, 0.9, 0, 1 }),
+    Holding({ 1.1, 2, 1.1, 2, 0, 1 }) });
+  ASSERT_TRUE(p.Valid) << p.Reason;
+  EXPECT_EQ(p.From, layout::Source::Bounds);
+  EXPECT_EQ(layout::Status(p), "bounds 2x2x1");
+  EXPECT_EQ(p.BoxOfRank, (std::vector<int>{ 1, 2, 0, 3 }));
+  EXPECT_DOUBLE_EQ(p.Boxes.GetCuts(0)[1], 1.0); // half-way between the slabs
+}
+
+TEST(Layout, FromBoundsRefusesOverlapsAndFillsEmptyRanks)
+{
+  // Overlapping along x and nothing else apart: one slab for two ranks.
+  layout::Partition p =
+    layout::FromBounds({ Holding({ 0, 1.2, 0, 1, 0, 1 }), Holding({ 0.8, 2, 0, 1, 0, 1 }) });
+  EXPECT_FALSE(p.Valid);
+  EXPECT_NE(p.Reason.find("do not form a grid"), std::string::npos) << p.Reason;
+  EXPECT_EQ(layout::Status(p).rfind("invalid: ", 0), 0u);
+
+  // Two ranks with data in two slabs, one empty rank: 2 boxes for 3 ranks.
+  p = layout::FromBounds(
+    { Holding({ 0, 0.9, 0, 1, 0, 1 }), RankRow(), Holding({ 1.1, 2, 0, 1, 0, 1 }) });
+  EXPECT_FALSE(p.Valid);
+  EXPECT_NE(p.Reason.find("2 boxes for 3 ranks"), std::string::npos) << p.Reason;
+
+  // No rank has data: the trivial grid, from the bounds.
+  p = layout::FromBounds({ RankRow(), RankRow(), RankRow() });
+  ASSERT_TRUE(p.Valid);
+  EXPECT_EQ(p.From, layout::Source::Bounds);
+  EXPECT_EQ(p.Boxes.GetNumberOfBoxes(), 3);
+}
+
+TEST(Layout, FrontToBackFollowsTheViewer)
+{
+  const paraviz::Decomposition d = TwoBoxes();
+  const layout::Partition p = layout::FromMetadata({ WithMetadata(d, 1), WithMetadata(d, 0) }, d);
+  ASSERT_TRUE(p.Valid);
+  paraviz::Viewpoint right; // beyond box 1 (+x): rank 0 (box 1) is in front
+  right.Position = { { 5, 0.5, 0.5 } };
+  EXPECT_EQ(layout::FrontToBack(p, right), (std::vector<int>{ 0, 1 }));
+  paraviz::Viewpoint left;
+  left.Position = { { -5, 0.5, 0.5 } };
+  EXPECT_EQ(layout::FrontToBack(p, left), (std::vector<int>{ 1, 0 }));
+  EXPECT_EQ(layout::FrontToBack(layout::Trivial(3), right), (std::vector<int>{ 0, 1, 2 }));
+}
+
+TEST(Layout, ForCompositingFallsBackToTheTrivialPartition)
+{
+  const paraviz::Decomposition d = TwoBoxes();
+  const layout::Partition valid =
+    layout::FromMetadata({ WithMetadata(d, 1), WithMetadata(d, 0) }, d);
+  EXPECT_EQ(layout::ForCompositing(valid, 2).BoxOfRank, valid.BoxOfRank);
+  EXPECT_TRUE(layout::OrdersByVisibility(layout::ForCompositing(valid, 2)));
+  // Not valid, or valid for another rank count: trivial.
+  EXPECT_EQ(layout::ForCompositing(valid, 3).From, layout::Source::Trivial);
+  EXPECT_EQ(layout::ForCompositing(layout::Partition(), 2).From, layout::Source::Trivial);
+  EXPECT_FALSE(layout::OrdersByVisibility(layout::ForCompositing(layout::Partition(), 2)));
+}
+
+TEST(Vocabulary, CompositeModeNamesParseBack)
+{
+  for (int i = 0; i < paraviz::NumberOfCompositeModes; ++i)
+  {
+    const auto mode = static_cast<paraviz::CompositeMode>(i);
+    paraviz::CompositeMode parsed = paraviz::CompositeMode::ZBuffer;
+    EXPECT_TRUE(paraviz::ParseCompositeMode(paraviz::CompositeModeName(mode), parsed));
+    EXPECT_EQ(parsed, mode);
+  }
+  paraviz::CompositeMode untouched = paraviz::CompositeMode::ZBuffer;
+  EXPECT_FALSE(paraviz::ParseCompositeMode("IceT", untouched));
+  EXPECT_EQ(untouched, paraviz::CompositeMode::ZBuffer);
+}
+
+TEST(Vocabulary, StatisticKeysFollowTheEnumAndAreUnique)
+{
+  const auto& keys = paraviz::StatisticKeys();
+  for (size_t i = 0; i < keys.size(); ++i)
+  {
+    EXPECT_EQ(static_cast<size_t>(keys[i].Id), i) << keys[i].Name;
+    for (size_t j = 0; j < i; ++j)
+    {
+      EXPECT_STRNE(keys[i].Name, keys[j].Name);
+    }
+  }
+  EXPECT_EQ(keys.back().Type, paraviz::StatisticType::Text); // free text only at the end
+}
+
+TEST(Vocabulary, StatisticsLinesUseTheKeys)
+{
+  paraviz::GlobalFrameStats g;
+  g.Ranks = 3;
+  g.MessagesTotal = 4;
+  g.BytesSentTotal = 10;
+  paraviz::StatisticsLine line;
+  line.Add(paraviz::Statistic::Frame, 2).Add(paraviz::Statistic::Compositor, "ParaViz");
+  g.Write(line);
+  line.Add(paraviz::Statistic::Order, std::vector<int>{ 2, 0, 1 });
+  EXPECT_EQ(line.str(),
+    "frame=2 compositor=ParaViz render_s=0 composite_s=0 exchange_s=0 merge_s=0 bytes_sent=10 "
+    "bytes_received=0 messages=4 pixels_merged=0 order=2,0,1");
+  EXPECT_EQ(g.ToString().rfind("ranks=3 render_s=0 ", 0), 0u) << g.ToString();
+}

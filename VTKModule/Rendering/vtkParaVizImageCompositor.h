@@ -1,0 +1,133 @@
+/**
+ * @class   vtkParaVizImageCompositor
+ * @brief   vtkSynchronizedRenderers that composites the ranks' sub-images with the ParaViz core.
+ *
+ * The ParaViz counterpart of ParaView's vtkIceTSynchronizedRenderers: vtkParaVizSynchronizedRenderer
+ * (the view's vtkPVSynchronizedRenderer) owns one and makes it the active parallel synchronizer;
+ * vtkParaVizRenderManager drives one directly (automatic event handling off).
+ *
+ * Every frame each rank's rendering lands in the compositor's own sub-image (kept between
+ * frames: RGBA only in ParaViz mode, RGBA plus the float depth buffer in ZBuffer mode), and
+ * Composite() hands it to paraviz::Composite() over a duplicate of the controller's MPI
+ * communicator. As a synchronizer, the base class's capture writes straight into the sub-image
+ * and the root's final image is where the base class (or the client-server synchronizer) reads
+ * it: nothing is copied. After every frame the per-rank statistics are logged under
+ * PARAVIEW_LOG_RENDERING_VERBOSITY (PARAVIZ_*_TIME lines, in the style of IceT's) and reduced
+ * onto the root (GetLastFrameStatistics(), keys of paraviz::StatisticKeys()).
+ *
+ * The decomposition and the box of every rank are set by the owner with SetPartition(); they
+ * change only when the data does.
+ */
+#ifndef vtkParaVizImageCompositor_h
+#define vtkParaVizImageCompositor_h
+
+#include "ParaVizRenderingModule.h" // for export macro
+#include "vtkSynchronizedRenderers.h"
+
+#ifndef __VTK_WRAP__
+namespace paraviz
+{
+enum class CompositeMode;
+struct SubImage;
+struct Viewpoint;
+namespace layout
+{
+struct Partition;
+}
+}
+#endif
+
+class PARAVIZRENDERING_EXPORT vtkParaVizImageCompositor : public vtkSynchronizedRenderers
+{
+public:
+  static vtkParaVizImageCompositor* New();
+  vtkTypeMacro(vtkParaVizImageCompositor, vtkSynchronizedRenderers);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /**
+   * Put a barrier between rendering and compositing so that the composite time does not include
+   * waiting for slower ranks to finish rendering (the wait is reported separately). On by
+   * default.
+   */
+  vtkSetMacro(BarrierBeforeCompositing, bool);
+  vtkGetMacro(BarrierBeforeCompositing, bool);
+  vtkBooleanMacro(BarrierBeforeCompositing, bool);
+  ///@}
+
+#ifndef __VTK_WRAP__
+  ///@{
+  /// The compositing mode (ParaViz by default). Must be the same on every rank.
+  void SetCompositeMode(paraviz::CompositeMode mode);
+  paraviz::CompositeMode GetCompositeMode() const;
+  ///@}
+
+  /**
+   * The decomposition and box of every rank (the same on every rank), as
+   * paraviz::layout::Resolve() gives it. One that is not valid for the communicator composites
+   * with the trivial partition (paraviz::layout::ForCompositing), which only ZBuffer mode can
+   * order.
+   */
+  void SetPartition(const paraviz::layout::Partition& partition);
+
+  /**
+   * The sub-image that the next Composite() composites, resized to width x height (with a depth
+   * buffer in ZBuffer mode) only when the size or mode changed. Write this rank's rendering into
+   * its Color (and Depth): RGBA8, rows bottom to top, alpha 0 = empty.
+   */
+  paraviz::SubImage& PrepareSubImage(int width, int height);
+
+  /**
+   * PrepareSubImage()'s color pixels as a 4-component vtkUnsignedCharArray that does not own
+   * them: what vtkRawImage::Capture and vtkRenderWindow::GetRGBACharPixelData read into.
+   */
+  vtkUnsignedCharArray* GetSubImagePixels();
+
+  /**
+   * The one compositing entry point. Collective over the controller: composites every rank's
+   * PrepareSubImage() image as seen from `viewpoint` (the same on every rank; see
+   * paraviz::ViewpointOf). On the root the sub-image then holds the final image (empty pixels
+   * alpha 0). Records and logs the frame's statistics. Returns false on error (the same on
+   * every rank).
+   */
+  bool Composite(const paraviz::Viewpoint& viewpoint, double renderSeconds);
+#endif
+
+  /**
+   * Last frame's statistics as "key=value" pairs separated by spaces, complete on the root of
+   * the composite (the other ranks only know their own numbers). Empty before the first frame.
+   */
+  const char* GetLastFrameStatistics();
+
+  /// This rank's own numbers for the last frame, same format.
+  const char* GetLastLocalFrameStatistics();
+
+  /// Number of frames composited so far.
+  vtkGetMacro(FrameCount, int);
+
+protected:
+  vtkParaVizImageCompositor();
+  ~vtkParaVizImageCompositor() override;
+
+  void HandleStartRender() override;
+  void MasterEndRender() override;
+  void SlaveEndRender() override;
+
+  /// As a synchronizer: captures the frame into the sub-image and composites it.
+  void CompositeFrame();
+  /// Captures the rendered frame into the sub-image (see the class description).
+  bool CaptureFrame();
+
+  bool BarrierBeforeCompositing = true;
+  int FrameCount = 0;
+  double RenderStart = 0;
+
+private:
+  vtkParaVizImageCompositor(const vtkParaVizImageCompositor&) = delete;
+  void operator=(const vtkParaVizImageCompositor&) = delete;
+
+  class vtkInternals;
+  vtkInternals* Internals;
+};
+
+#endif
