@@ -318,6 +318,33 @@ int GroupRank(const std::array<int, 3>& dims, const std::array<int, 3>& viewer,
   return rank;
 }
 
+/**
+ * Collective: which boxes have a non-empty sub-image this frame (one MPI_Allgather of a byte
+ * per rank), indexed by box. Adds the exchange to `stats`.
+ */
+std::vector<char> GatherActiveBoxes(
+  MPI_Comm comm, const CompositeLayout& layout, const SubImage& image, FrameStats& stats)
+{
+  int size = 0;
+  MPI_Comm_size(comm, &size);
+  const double t = MPI_Wtime();
+  std::vector<char> byRank(size);
+  const char mine = image.IsEmpty() ? 0 : 1;
+  MPI_Allgather(&mine, 1, MPI_CHAR, byRank.data(), 1, MPI_CHAR, comm);
+  std::vector<char> active(size);
+  for (int r = 0; r < size; ++r)
+  {
+    active[layout.BoxOfRank.empty() ? r : layout.BoxOfRank[r]] = byRank[r];
+  }
+  stats.ExchangeSeconds += MPI_Wtime() - t;
+  // Counted as what it delivers: this rank's byte reaches the P-1 others, and P-1 bytes
+  // reach it (so totals sent and received agree). One collective, counted as one message.
+  stats.MessagesSent += 1;
+  stats.BytesSent += static_cast<std::uint64_t>(size - 1);
+  stats.BytesReceived += static_cast<std::uint64_t>(size - 1);
+  return active;
+}
+
 } // namespace
 
 bool Composite(CompositeMode mode, MPI_Comm comm, const Decomposition& decomposition,
@@ -360,21 +387,7 @@ bool Composite(CompositeMode mode, MPI_Comm comm, const Decomposition& decomposi
   std::vector<char> active;
   if (layout.SkipEmpty && size > 1)
   {
-    t = MPI_Wtime();
-    std::vector<char> byRank(size);
-    const char mine = image.IsEmpty() ? 0 : 1;
-    MPI_Allgather(&mine, 1, MPI_CHAR, byRank.data(), 1, MPI_CHAR, comm);
-    active.resize(size);
-    for (int r = 0; r < size; ++r)
-    {
-      active[layout.BoxOfRank.empty() ? r : layout.BoxOfRank[r]] = byRank[r];
-    }
-    stats.ExchangeSeconds += MPI_Wtime() - t;
-    // Counted as what it delivers: this rank's byte reaches the P-1 others, and P-1 bytes
-    // reach it (so totals sent and received agree). One collective, counted as one message.
-    stats.MessagesSent += 1;
-    stats.BytesSent += static_cast<std::uint64_t>(size - 1);
-    stats.BytesReceived += static_cast<std::uint64_t>(size - 1);
+    active = GatherActiveBoxes(comm, layout, image, stats);
   }
   const std::vector<char>* activeMask = active.empty() ? nullptr : &active;
 
