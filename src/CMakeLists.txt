@@ -13,5 +13,8 @@ target_link_libraries(paraviz_core PUBLIC MPI::MPI_CXX)
 target_compile_options(paraviz_core PRIVATE -Wall -Wextra)
 add_library(ParaViz::core ALIAS paraviz_core)
 
+# The atom readers' text handling, VTK-free (src/io/CMakeLists.txt).
+add_subdirectory(io)
+
 # The headless sphere renderer and demo programs (src/render/CMakeLists.txt).
 add_subdirectory(render)

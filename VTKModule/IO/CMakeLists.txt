@@ -1,7 +1,10 @@
-# ParaViz::IO: the particle readers and the partition filter.
+# ParaViz::IO: the particle readers (vtkParaVizAtomReader and its LAMMPS and XYZ formats) and the
+# partition filter. The readers' text handling is the VTK-free paraviz_atomtext (src/io).
 vtk_module_add_module(ParaViz::IO
   CLASSES
+    vtkParaVizAtomReader
     vtkParaVizLAMMPSReader
     vtkParaVizPartition
     vtkParaVizXYZReader
-  PRIVATE_HEADERS vtkParaVizReaderUtilities.h)
+  PRIVATE_HEADERS vtkParaVizAtomFormat.h)
+vtk_module_link(ParaViz::IO PRIVATE paraviz_atomtext)

@@ -1,39 +1,33 @@
-// ParaViz: LAMMPS text dump reader (see the header for the format and the parallel semantics).
+// ParaViz: LAMMPS text dump reader (see the header for the format; vtkParaVizAtomReader does
+// the parallel read).
 #include "vtkParaVizLAMMPSReader.h"
 
-#include "vtkParaVizReaderUtilities.h"
+#include "vtkParaVizAtomFormat.h"
 
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkIdTypeArray.h"
-#include "vtkInformation.h"
-#include "vtkInformationVector.h"
 #include "vtkIntArray.h"
-#include "vtkMultiProcessController.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
-#include "vtkStreamingDemandDrivenPipeline.h"
+#include "vtkSmartPointer.h"
 #include "vtkStringArray.h"
 
-
-#include <array>
+#include <algorithm>
+#include <cstring>
 #include <sstream>
 #include <string>
 #include <vector>
 
 vtkStandardNewMacro(vtkParaVizLAMMPSReader);
-vtkCxxSetObjectMacro(vtkParaVizLAMMPSReader, Controller, vtkMultiProcessController);
 
 namespace
 {
-using paraviz::reader::LineReader;
-using paraviz::reader::Token;
-
-/// Atom lines between two recorded offsets in the index.
-constexpr long long IndexStride = 1024;
+using paraviz::text::Quote;
+using paraviz::text::Token;
 
 /// One `ITEM: TIMESTEP` block.
 struct Frame
@@ -48,8 +42,17 @@ struct Frame
   double Tilt[3] = { 0, 0, 0 };            // xy xz yz
   double Bounds[6] = { 0, 0, 0, 0, 0, 0 }; // axis-aligned bounding box of the cell
   std::vector<std::string> Columns;
-  long long AtomsLine = 0;          // line number of the first atom line
-  std::vector<long long> LineIndex; // byte offset of atom line k * IndexStride
+  paraviz::text::LineIndex Atoms; // the atom lines
+};
+
+/// The LAMMPS format: its index, and how to read one step.
+class LAMMPSFormat final : public paraviz::AtomFormat
+{
+  std::vector<Frame> Frames; // the blocks, in file order
+
+public:
+  bool IndexFile(const std::string& file, std::vector<Step>& steps, Messages& messages) override;
+  bool ReadAtoms(const AtomShare& share, vtkPolyData* atoms, std::string& error) const override;
 };
 
 /// What a column becomes.
@@ -71,12 +74,26 @@ enum class PositionMode
   Scaled // xs ys zs or xsu ysu zsu
 };
 
-/// Items that belong to a TIMESTEP block (others, e.g. UNITS or TIME, may come anywhere).
-bool IsBlockItem(const std::vector<std::string>& words)
+bool IsNumberOfAtomsItem(const std::vector<std::string>& words)
 {
-  return (words.size() == 3 && words[0] == "NUMBER" && words[1] == "OF" && words[2] == "ATOMS") ||
-    (words.size() >= 2 && words[0] == "BOX" && words[1] == "BOUNDS") ||
-    (!words.empty() && words[0] == "ATOMS");
+  return words.size() == 3 && words[0] == "NUMBER" && words[1] == "OF" && words[2] == "ATOMS";
+}
+
+bool IsBoxBoundsItem(const std::vector<std::string>& words)
+{
+  return words.size() >= 2 && words[0] == "BOX" && words[1] == "BOUNDS";
+}
+
+bool IsAtomsItem(const std::vector<std::string>& words)
+{
+  return !words.empty() && words[0] == "ATOMS";
+}
+
+/// A line whose first word starts with `ITEM:`.
+bool IsItemLine(const std::string& line)
+{
+  const size_t b = line.find_first_not_of(" \t");
+  return b != std::string::npos && line.compare(b, 5, "ITEM:") == 0;
 }
 
 bool IsIdColumn(const std::string& c)
@@ -89,27 +106,6 @@ bool IsIntColumn(const std::string& c)
   // LAMMPS writes these as integers; i_name are custom integer per-atom properties.
   return c == "type" || c == "proc" || c == "procp1" || c == "ix" || c == "iy" || c == "iz" ||
     c.compare(0, 2, "i_") == 0;
-}
-
-std::string Ordinal(size_t i)
-{
-  const size_t n = i + 1;
-  const char* suffix = "th";
-  if (n % 100 < 11 || n % 100 > 13)
-  {
-    suffix = n % 10 == 1 ? "st" : n % 10 == 2 ? "nd" : n % 10 == 3 ? "rd" : "th";
-  }
-  return std::to_string(n) + suffix;
-}
-
-std::string Quote(const char* text, size_t length)
-{
-  std::string s(text, std::min<size_t>(length, 80));
-  if (length > 80)
-  {
-    s += "...";
-  }
-  return "'" + s + "'";
 }
 
 /// Chooses the position columns; returns false if there is no complete triple.
@@ -162,299 +158,322 @@ bool PlanColumns(const std::vector<std::string>& columns,
   }
   return false;
 }
-} // namespace
 
-struct vtkParaVizLAMMPSReader::vtkInternals
+/// Recovers the cell and the tilt from the three `lo_bound hi_bound [tilt]` lines (LAMMPS Howto
+/// triclinic: xlo = xlo_bound - min(0, xy, xz, xy + xz), ...).
+void SetBox(const double raw[3][3], Frame& frame)
 {
-  std::string IndexedFile;
-  long long IndexedSize = -1;
-  long long IndexedMTime = -1;
-  bool IndexValid = false;
-  std::vector<Frame> Frames;
-  std::vector<double> Times;
-
-  /// Scans the whole file for its blocks. On error fills `error` ("file:line: ...").
-  bool Index(const std::string& file, std::string& error, std::string& warning);
-};
-
-//------------------------------------------------------------------------------
-bool vtkParaVizLAMMPSReader::vtkInternals::Index(const std::string& file,
-  std::string& error,
-  std::string& warning)
-{
-  this->Frames.clear();
-  this->Times.clear();
-  this->IndexValid = false;
-  LineReader reader;
-  if (!reader.Open(file))
+  if (frame.Triclinic)
   {
-    error = "cannot open '" + file + "'";
-    return false;
+    const double xy = raw[0][2], xz = raw[1][2], yz = raw[2][2];
+    frame.Tilt[0] = xy;
+    frame.Tilt[1] = xz;
+    frame.Tilt[2] = yz;
+    frame.Box[0] = raw[0][0] - std::min({ 0.0, xy, xz, xy + xz });
+    frame.Box[1] = raw[0][1] - std::max({ 0.0, xy, xz, xy + xz });
+    frame.Box[2] = raw[1][0] - std::min(0.0, yz);
+    frame.Box[3] = raw[1][1] - std::max(0.0, yz);
+    frame.Box[4] = raw[2][0];
+    frame.Box[5] = raw[2][1];
   }
-  auto where = [&](long long line) { return file + ":" + std::to_string(line) + ": "; };
-
-  std::string line;
-  std::vector<Token> tokens;
-  bool pending = false; // `line` holds a line not yet processed
-  Frame frame;
-  bool inFrame = false;
-  auto nextLine = [&](const char* expected) -> bool
+  for (int a = 0; a < 3; ++a)
   {
-    if (!reader.Next(line))
+    if (!frame.Triclinic)
     {
-      error = where(reader.GetLineNumber() + 1) + "unexpected end of file, expected " + expected;
+      frame.Box[2 * a] = raw[a][0];
+      frame.Box[2 * a + 1] = raw[a][1];
+    }
+    frame.Bounds[2 * a] = raw[a][0];
+    frame.Bounds[2 * a + 1] = raw[a][1];
+  }
+}
+
+/**
+ * One pass over a dump file that records its blocks (Run). Works on the current line (`Line`,
+ * its `Tokens`); on malformed input Run returns false with `Error` = "file:line: ...".
+ */
+class DumpIndexer : public paraviz::text::FileScan
+{
+public:
+  DumpIndexer(const std::string& file, std::vector<Frame>& frames, std::string& error)
+    : FileScan(file, error)
+    , Frames(frames)
+  {
+  }
+
+  bool Run()
+  {
+    if (!this->Open())
+    {
+      return false;
+    }
+    while (this->Pending || this->Reader.Next(this->Line))
+    {
+      this->Pending = false;
+      paraviz::text::Tokenize(this->Line.c_str(), this->Line.size(), this->Tokens);
+      if (!this->Tokens.empty() && !this->Item()) // blank lines between items are tolerated
+      {
+        return false;
+      }
+    }
+    if (this->InFrame)
+    {
+      return this->Fail(this->Reader.GetLineNumber() + 1,
+        "unexpected end of file in the block of timestep " +
+          std::to_string(this->Current.Timestep) + " (line " +
+          std::to_string(this->Current.StartLine) + "): expected ITEM: ATOMS");
+    }
+    if (this->Frames.empty())
+    {
+      this->Error =
+        this->File + ": no 'ITEM: TIMESTEP' block found (empty file or not a LAMMPS text dump)";
       return false;
     }
     return true;
-  };
-  auto parseOneInteger = [&](const char* what, long long& value) -> bool
-  {
-    if (!nextLine(what))
-    {
-      return false;
-    }
-    paraviz::reader::Tokenize(line.c_str(), line.size(), tokens);
-    if (tokens.size() != 1 || !paraviz::reader::ParseInteger(tokens[0], value))
-    {
-      error = where(reader.GetLineNumber()) + "expected " + what + ", found " +
-        Quote(line.c_str(), line.size());
-      return false;
-    }
-    return true;
-  };
+  }
 
-  while (pending || reader.Next(line))
+private:
+  /// The `ITEM:` line in Line: dispatches on its words.
+  bool Item()
   {
-    pending = false;
-    paraviz::reader::Tokenize(line.c_str(), line.size(), tokens);
-    if (tokens.empty())
+    if (this->Tokens[0].Str() != "ITEM:")
     {
-      continue; // blank lines between items are tolerated
-    }
-    if (tokens[0].Str() != "ITEM:")
-    {
-      error = where(reader.GetLineNumber()) + "expected an 'ITEM:' line, found " +
-        Quote(line.c_str(), line.size());
-      return false;
+      return this->Fail(
+        this->Reader.GetLineNumber(), "expected an 'ITEM:' line, found " + this->Found());
     }
     std::vector<std::string> words;
-    for (size_t i = 1; i < tokens.size(); ++i)
+    for (size_t i = 1; i < this->Tokens.size(); ++i)
     {
-      words.push_back(tokens[i].Str());
+      words.push_back(this->Tokens[i].Str());
     }
-    const long long itemLine = reader.GetLineNumber();
+    this->ItemLine = this->Reader.GetLineNumber();
     if (words.size() == 1 && words[0] == "TIMESTEP")
     {
-      if (inFrame)
-      {
-        error = where(itemLine) + "new ITEM: TIMESTEP, but the block of timestep " +
-          std::to_string(frame.Timestep) + " (line " + std::to_string(frame.StartLine) +
-          ") has no ITEM: ATOMS section";
-        return false;
-      }
-      frame = Frame();
-      inFrame = true;
-      frame.StartLine = itemLine;
-      if (!parseOneInteger("the timestep number (one integer)", frame.Timestep))
-      {
-        return false;
-      }
+      return this->Timestep();
     }
-    else if (!inFrame && IsBlockItem(words))
+    const bool blockItem =
+      IsNumberOfAtomsItem(words) || IsBoxBoundsItem(words) || IsAtomsItem(words);
+    if (!this->InFrame && blockItem)
     {
-      error = where(itemLine) + "expected 'ITEM: TIMESTEP' to start a block, found " +
-        Quote(line.c_str(), line.size());
+      return this->Fail(
+        this->ItemLine, "expected 'ITEM: TIMESTEP' to start a block, found " + this->Found());
+    }
+    if (IsNumberOfAtomsItem(words))
+    {
+      return this->NumberOfAtoms();
+    }
+    if (IsBoxBoundsItem(words))
+    {
+      return this->BoxBounds(words);
+    }
+    if (IsAtomsItem(words))
+    {
+      return this->Atoms(words);
+    }
+    this->SkipItem();
+    return true;
+  }
+
+  bool Timestep()
+  {
+    if (this->InFrame)
+    {
+      return this->Fail(this->ItemLine,
+        "new ITEM: TIMESTEP, but the block of timestep " + std::to_string(this->Current.Timestep) +
+          " (line " + std::to_string(this->Current.StartLine) + ") has no ITEM: ATOMS section");
+    }
+    this->Current = Frame();
+    this->InFrame = true;
+    this->Current.StartLine = this->ItemLine;
+    return this->ParseOneInteger("the timestep number (one integer)", this->Current.Timestep);
+  }
+
+  bool NumberOfAtoms()
+  {
+    if (!this->ParseOneInteger("the number of atoms (one integer)", this->Current.NumberOfAtoms))
+    {
       return false;
     }
-    else if (words.size() == 3 && words[0] == "NUMBER" && words[1] == "OF" && words[2] == "ATOMS")
+    if (this->Current.NumberOfAtoms < 0)
     {
-      if (!parseOneInteger("the number of atoms (one integer)", frame.NumberOfAtoms))
+      return this->Fail(this->Reader.GetLineNumber(),
+        "expected a non-negative number of atoms, found " +
+          std::to_string(this->Current.NumberOfAtoms));
+    }
+    return true;
+  }
+
+  bool BoxBounds(const std::vector<std::string>& words)
+  {
+    Frame& frame = this->Current;
+    size_t w = 2;
+    if (words.size() >= 5 && words[2] == "xy" && words[3] == "xz" && words[4] == "yz")
+    {
+      frame.Triclinic = true;
+      w = 5;
+    }
+    frame.Boundary.clear();
+    for (; w < words.size(); ++w)
+    {
+      frame.Boundary += (frame.Boundary.empty() ? "" : " ") + words[w];
+    }
+    double raw[3][3] = { { 0, 0, 0 }, { 0, 0, 0 }, { 0, 0, 0 } };
+    const size_t expected = frame.Triclinic ? 3 : 2;
+    const char* layout = frame.Triclinic ? "lo hi tilt" : "lo hi";
+    for (int a = 0; a < 3; ++a)
+    {
+      if (!this->NextLine(
+            frame.Triclinic ? "a box bounds line 'lo hi tilt'" : "a box bounds line 'lo hi'"))
       {
         return false;
       }
-      if (frame.NumberOfAtoms < 0)
+      paraviz::text::Tokenize(this->Line.c_str(), this->Line.size(), this->Tokens);
+      bool ok = this->Tokens.size() == expected;
+      for (size_t t = 0; ok && t < expected; ++t)
       {
-        error = where(reader.GetLineNumber()) + "expected a non-negative number of atoms, found " +
-          std::to_string(frame.NumberOfAtoms);
-        return false;
+        ok = paraviz::text::ParseDouble(this->Tokens[t], raw[a][t]);
+      }
+      if (!ok)
+      {
+        return this->Fail(this->Reader.GetLineNumber(),
+          "expected " + std::to_string(expected) + " numbers (" + layout + ") for the " + "xyz"[a] +
+            " box bounds, found " + this->Found());
       }
     }
-    else if (words.size() >= 2 && words[0] == "BOX" && words[1] == "BOUNDS")
+    SetBox(raw, frame);
+    for (int a = 0; a < 3; ++a)
     {
-      size_t w = 2;
-      if (words.size() >= 5 && words[2] == "xy" && words[3] == "xz" && words[4] == "yz")
+      if (!(frame.Box[2 * a] < frame.Box[2 * a + 1]))
       {
-        frame.Triclinic = true;
-        w = 5;
+        return this->Fail(this->Reader.GetLineNumber() - 2 + a,
+          std::string("the ") + "xyz"[a] + " box bounds are empty or reversed (lo >= hi)");
       }
-      frame.Boundary.clear();
-      for (; w < words.size(); ++w)
-      {
-        frame.Boundary += (frame.Boundary.empty() ? "" : " ") + words[w];
-      }
-      double raw[3][3] = { { 0, 0, 0 }, { 0, 0, 0 }, { 0, 0, 0 } };
-      const size_t expected = frame.Triclinic ? 3 : 2;
-      for (int a = 0; a < 3; ++a)
-      {
-        const char* what =
-          frame.Triclinic ? "a box bounds line 'lo hi tilt'" : "a box bounds line 'lo hi'";
-        if (!nextLine(what))
-        {
-          return false;
-        }
-        paraviz::reader::Tokenize(line.c_str(), line.size(), tokens);
-        bool ok = tokens.size() == expected;
-        for (size_t t = 0; ok && t < expected; ++t)
-        {
-          ok = paraviz::reader::ParseDouble(tokens[t], raw[a][t]);
-        }
-        if (!ok)
-        {
-          error = where(reader.GetLineNumber()) + "expected " + std::to_string(expected) +
-            " numbers (" + (frame.Triclinic ? "lo hi tilt" : "lo hi") + ") for the " + "xyz"[a] +
-            " box bounds, found " + Quote(line.c_str(), line.size());
-          return false;
-        }
-      }
-      if (frame.Triclinic)
-      {
-        // The header holds the bounding box and the tilts; recover the cell (LAMMPS Howto
-        // triclinic): xlo = xlo_bound - min(0, xy, xz, xy + xz), ...
-        const double xy = raw[0][2], xz = raw[1][2], yz = raw[2][2];
-        frame.Tilt[0] = xy;
-        frame.Tilt[1] = xz;
-        frame.Tilt[2] = yz;
-        const double minX = std::min({ 0.0, xy, xz, xy + xz });
-        const double maxX = std::max({ 0.0, xy, xz, xy + xz });
-        frame.Box[0] = raw[0][0] - minX;
-        frame.Box[1] = raw[0][1] - maxX;
-        frame.Box[2] = raw[1][0] - std::min(0.0, yz);
-        frame.Box[3] = raw[1][1] - std::max(0.0, yz);
-        frame.Box[4] = raw[2][0];
-        frame.Box[5] = raw[2][1];
-      }
-      else
-      {
-        for (int a = 0; a < 3; ++a)
-        {
-          frame.Box[2 * a] = raw[a][0];
-          frame.Box[2 * a + 1] = raw[a][1];
-        }
-      }
-      for (int a = 0; a < 3; ++a)
-      {
-        frame.Bounds[2 * a] = raw[a][0];
-        frame.Bounds[2 * a + 1] = raw[a][1];
-        if (!(frame.Box[2 * a] < frame.Box[2 * a + 1]))
-        {
-          error = where(reader.GetLineNumber() - 2 + a) + "the " + "xyz"[a] +
-            " box bounds are empty or reversed (lo >= hi)";
-          return false;
-        }
-      }
-      frame.HaveBox = true;
     }
-    else if (!words.empty() && words[0] == "ATOMS")
+    frame.HaveBox = true;
+    return true;
+  }
+
+  bool Atoms(const std::vector<std::string>& words)
+  {
+    Frame& frame = this->Current;
+    if (frame.NumberOfAtoms < 0 || !frame.HaveBox)
     {
-      if (frame.NumberOfAtoms < 0 || !frame.HaveBox)
-      {
-        error = where(itemLine) + "ITEM: ATOMS before " +
+      return this->Fail(this->ItemLine,
+        std::string("ITEM: ATOMS before ") +
           (frame.NumberOfAtoms < 0 ? "ITEM: NUMBER OF ATOMS" : "ITEM: BOX BOUNDS") +
-          " in the block of timestep " + std::to_string(frame.Timestep);
-        return false;
-      }
-      frame.Columns.assign(words.begin() + 1, words.end());
-      for (size_t a = 0; a < frame.Columns.size(); ++a)
-      {
-        for (size_t b = a + 1; b < frame.Columns.size(); ++b)
-        {
-          if (frame.Columns[a] == frame.Columns[b])
-          {
-            error = where(itemLine) + "column '" + frame.Columns[a] + "' appears twice";
-            return false;
-          }
-        }
-      }
-      std::vector<Role> roles;
-      PositionMode mode;
-      std::string names;
-      if (!PlanColumns(frame.Columns, roles, mode, names))
-      {
-        error = where(itemLine) +
-          "expected position columns (x y z, xu yu zu, xs ys zs or xsu ysu zsu) in " +
-          Quote(line.c_str(), line.size());
-        return false;
-      }
-      frame.AtomsLine = itemLine + 1;
-      frame.LineIndex.reserve(static_cast<size_t>(frame.NumberOfAtoms / IndexStride + 1));
-      const char* text;
-      size_t length;
-      for (long long k = 0; k < frame.NumberOfAtoms; ++k)
-      {
-        if (!reader.Next(text, length))
-        {
-          error = where(reader.GetLineNumber() + 1) + "unexpected end of file after " +
-            std::to_string(k) + " of " + std::to_string(frame.NumberOfAtoms) +
-            " atom lines (ITEM: ATOMS at line " + std::to_string(itemLine) + ")";
-          return false;
-        }
-        if (length >= 5 && std::strncmp(text, "ITEM:", 5) == 0)
-        {
-          error = where(reader.GetLineNumber()) + "expected atom line " + std::to_string(k + 1) +
-            " of " + std::to_string(frame.NumberOfAtoms) + ", found " + Quote(text, length);
-          return false;
-        }
-        if (k % IndexStride == 0)
-        {
-          frame.LineIndex.push_back(reader.GetOffset());
-        }
-      }
-      this->Frames.push_back(frame);
-      inFrame = false;
+          " in the block of timestep " + std::to_string(frame.Timestep));
     }
-    else
+    frame.Columns.assign(words.begin() + 1, words.end());
+    for (size_t a = 0; a < frame.Columns.size(); ++a)
     {
-      // Another item (TIME, UNITS, ...): skip its lines up to the next ITEM:.
-      while (reader.Next(line))
+      for (size_t b = a + 1; b < frame.Columns.size(); ++b)
       {
-        if (line.compare(0, 5, "ITEM:") == 0)
+        if (frame.Columns[a] == frame.Columns[b])
         {
-          pending = true;
-          break;
+          return this->Fail(this->ItemLine, "column '" + frame.Columns[a] + "' appears twice");
         }
       }
     }
+    std::vector<Role> roles;
+    PositionMode mode;
+    std::string names;
+    if (!PlanColumns(frame.Columns, roles, mode, names))
+    {
+      return this->Fail(this->ItemLine,
+        "expected position columns (x y z, xu yu zu, xs ys zs or xsu ysu zsu) in " + this->Found());
+    }
+    frame.Atoms.Start(this->ItemLine + 1, frame.NumberOfAtoms);
+    const std::string context = "ITEM: ATOMS at line " + std::to_string(this->ItemLine);
+    const char* text;
+    size_t length;
+    for (long long k = 0; k < frame.NumberOfAtoms; ++k)
+    {
+      if (!this->NextAtomLine(frame.Atoms, k, context, text, length))
+      {
+        return false;
+      }
+      if (length >= 5 && std::strncmp(text, "ITEM:", 5) == 0)
+      {
+        return this->Fail(this->Reader.GetLineNumber(),
+          "expected atom line " + std::to_string(k + 1) + " of " +
+            std::to_string(frame.NumberOfAtoms) + ", found " + Quote(text, length));
+      }
+    }
+    this->Frames.push_back(frame);
+    this->InFrame = false;
+    return true;
   }
-  if (inFrame)
+
+  /// Another item (TIME, UNITS, ...): skips its lines up to the next ITEM:.
+  void SkipItem()
   {
-    error = where(reader.GetLineNumber() + 1) + "unexpected end of file in the block of timestep " +
-      std::to_string(frame.Timestep) + " (line " + std::to_string(frame.StartLine) +
-      "): expected ITEM: ATOMS";
-    return false;
+    while (this->Reader.Next(this->Line))
+    {
+      if (this->Line.compare(0, 5, "ITEM:") == 0)
+      {
+        this->Pending = true;
+        return;
+      }
+    }
   }
-  if (this->Frames.empty())
+
+  bool NextLine(const char* expected)
   {
-    error = file + ": no 'ITEM: TIMESTEP' block found (empty file or not a LAMMPS text dump)";
-    return false;
+    if (!this->Reader.Next(this->Line))
+    {
+      return this->Fail(this->Reader.GetLineNumber() + 1,
+        std::string("unexpected end of file, expected ") + expected);
+    }
+    return true;
   }
+
+  bool ParseOneInteger(const char* what, long long& value)
+  {
+    if (!this->NextLine(what))
+    {
+      return false;
+    }
+    paraviz::text::Tokenize(this->Line.c_str(), this->Line.size(), this->Tokens);
+    if (this->Tokens.size() != 1 || !paraviz::text::ParseInteger(this->Tokens[0], value))
+    {
+      return this->Fail(
+        this->Reader.GetLineNumber(), std::string("expected ") + what + ", found " + this->Found());
+    }
+    return true;
+  }
+
+  std::vector<Frame>& Frames;
+  bool Pending = false; // Line holds a line not yet processed
+  bool InFrame = false;
+  long long ItemLine = 0;
+  Frame Current;
+};
+
+/// The timestep numbers as times; the block indices (with a warning) when they do not increase.
+std::vector<double> TimesOf(const std::vector<Frame>& frames, std::string& warning)
+{
+  std::vector<double> times;
   bool increasing = true;
-  for (size_t f = 0; f < this->Frames.size(); ++f)
+  for (size_t f = 0; f < frames.size(); ++f)
   {
-    this->Times.push_back(static_cast<double>(this->Frames[f].Timestep));
-    if (f > 0 && !(this->Times[f] > this->Times[f - 1]))
-    {
-      increasing = false;
-    }
+    times.push_back(static_cast<double>(frames[f].Timestep));
+    increasing = increasing && (f == 0 || times[f] > times[f - 1]);
   }
   if (!increasing)
   {
     warning += "timesteps are not strictly increasing; using the block index as time. ";
-    for (size_t f = 0; f < this->Frames.size(); ++f)
+    for (size_t f = 0; f < frames.size(); ++f)
     {
-      this->Times[f] = static_cast<double>(f);
+      times[f] = static_cast<double>(f);
     }
   }
-  for (const auto& f : this->Frames)
+  return times;
+}
+
+/// Warns once that a triclinic cell is decomposed along its bounding box.
+void WarnTriclinic(const std::vector<Frame>& frames, std::string& warning)
+{
+  for (const auto& f : frames)
   {
     if (f.Triclinic)
     {
@@ -464,107 +483,20 @@ bool vtkParaVizLAMMPSReader::vtkInternals::Index(const std::string& file,
         << "): the tilt is kept in field data LAMMPSTilt; the decomposition uses the cell's "
            "axis-aligned bounding box. ";
       warning += s.str();
-      break;
+      return;
     }
   }
-  this->IndexValid = true;
-  return true;
 }
 
-//------------------------------------------------------------------------------
-vtkParaVizLAMMPSReader::vtkParaVizLAMMPSReader()
-  : Internals(new vtkInternals)
+/// One array per non-position column of `frame`, `count` tuples, added to `atoms`; null for
+/// the position columns.
+std::vector<vtkDataArray*> CreateColumnArrays(const Frame& frame,
+  const std::vector<Role>& roles,
+  long long count,
+  vtkPolyData* atoms)
 {
-  this->SetNumberOfInputPorts(0);
-  this->SetController(vtkMultiProcessController::GetGlobalController());
-}
-
-//------------------------------------------------------------------------------
-vtkParaVizLAMMPSReader::~vtkParaVizLAMMPSReader()
-{
-  this->SetFileName(nullptr);
-  this->SetController(nullptr);
-}
-
-//------------------------------------------------------------------------------
-int vtkParaVizLAMMPSReader::GetNumberOfTimeSteps()
-{
-  return this->Internals->IndexValid ? static_cast<int>(this->Internals->Frames.size()) : 0;
-}
-
-//------------------------------------------------------------------------------
-int vtkParaVizLAMMPSReader::CanReadFile(const char* filename)
-{
-  if (!filename)
-  {
-    return 0;
-  }
-  LineReader reader;
-  if (!reader.Open(filename))
-  {
-    return 0;
-  }
-  std::string line;
-  while (reader.Next(line))
-  {
-    const size_t b = line.find_first_not_of(" \t");
-    if (b == std::string::npos)
-    {
-      continue;
-    }
-    return line.compare(b, 5, "ITEM:") == 0 ? 1 : 0;
-  }
-  return 0;
-}
-
-//------------------------------------------------------------------------------
-int vtkParaVizLAMMPSReader::RequestInformation(vtkInformation*,
-  vtkInformationVector**,
-  vtkInformationVector* outputVector)
-{
-  return paraviz::reader::RefreshIndex(this, this->FileName, this->Controller, *this->Internals,
-    outputVector->GetInformationObject(0));
-}
-
-//------------------------------------------------------------------------------
-int vtkParaVizLAMMPSReader::RequestData(vtkInformation*,
-  vtkInformationVector**,
-  vtkInformationVector* outputVector)
-{
-  vtkInformation* outInfo = outputVector->GetInformationObject(0);
-  vtkPolyData* output = vtkPolyData::GetData(outInfo);
-  output->Initialize();
-  vtkInternals& in = *this->Internals;
-  if (!in.IndexValid || in.Frames.empty())
-  {
-    vtkErrorMacro("No valid index for '" << (this->FileName ? this->FileName : "(null)")
-                                         << "' (RequestInformation failed).");
-    return 0;
-  }
-
-  const size_t f = paraviz::reader::RequestedStep(outInfo, in.Times);
-  const Frame& frame = in.Frames[f];
-  const std::string file = this->FileName;
-
-  const paraviz::reader::PieceRequest request =
-    paraviz::reader::GetPieceRequest(outInfo, this->Controller);
-  long long first = 0;
-  long long last = 0;
-  request.Share(frame.NumberOfAtoms, first, last);
-
-  std::vector<Role> roles;
-  PositionMode mode = PositionMode::Plain;
-  std::string positionNames;
-  PlanColumns(frame.Columns, roles, mode, positionNames);
-  const size_t ncols = frame.Columns.size();
-  const long long count = last - first;
-
-  vtkNew<vtkPolyData> local;
-  vtkNew<vtkPoints> points;
-  points->SetDataType(VTK_DOUBLE);
-  points->SetNumberOfPoints(count);
-  std::vector<vtkDataArray*> columnArrays(ncols, nullptr);
-  for (size_t c = 0; c < ncols; ++c)
+  std::vector<vtkDataArray*> arrays(frame.Columns.size(), nullptr);
+  for (size_t c = 0; c < frame.Columns.size(); ++c)
   {
     vtkSmartPointer<vtkDataArray> array;
     switch (roles[c])
@@ -587,200 +519,205 @@ int vtkParaVizLAMMPSReader::RequestData(vtkInformation*,
     array->SetName(frame.Columns[c].c_str());
     array->SetNumberOfComponents(1);
     array->SetNumberOfTuples(count);
-    local->GetPointData()->AddArray(array);
-    columnArrays[c] = array;
+    atoms->GetPointData()->AddArray(array);
+    arrays[c] = array;
   }
-  local->SetPoints(points);
+  return arrays;
+}
 
-  std::string error;
-  bool ok = true;
-  LineReader reader;
-  if (count > 0)
+/**
+ * Parses the tokens of atom `i` into its column arrays and `pos`. Returns the index of the first
+ * malformed column (-1 when all are good) and what it should have held in `expected`.
+ */
+int ParseAtomColumns(const std::vector<Role>& roles,
+  const std::vector<Token>& tokens,
+  const std::vector<vtkDataArray*>& arrays,
+  vtkIdType i,
+  double pos[3],
+  const char*& expected)
+{
+  for (size_t c = 0; c < roles.size(); ++c)
   {
-    const long long k0 = first / IndexStride;
-    if (!reader.Open(file) ||
-      !reader.Seek(frame.LineIndex[static_cast<size_t>(k0)], frame.AtomsLine + k0 * IndexStride))
+    const Role role = roles[c];
+    const Token& t = tokens[c];
+    const int bad = static_cast<int>(c);
+    if (role == Role::IdArray || role == Role::IntArray)
     {
-      error = "cannot open '" + file + "' for reading";
-      ok = false;
+      long long v;
+      if (!paraviz::text::ParseInteger(t, v))
+      {
+        expected = "an integer";
+        return bad;
+      }
+      if (role == Role::IdArray)
+      {
+        static_cast<vtkIdTypeArray*>(arrays[c])->SetValue(i, static_cast<vtkIdType>(v));
+      }
+      else
+      {
+        static_cast<vtkIntArray*>(arrays[c])->SetValue(i, static_cast<int>(v));
+      }
+      continue;
     }
-    const char* text = nullptr;
-    size_t length = 0;
-    for (long long skip = k0 * IndexStride; ok && skip < first; ++skip)
+    if (role == Role::ElementArray)
     {
-      ok = reader.Next(text, length);
+      const int z = paraviz::text::AtomicNumber(t.Str());
+      if (z == 0)
+      {
+        expected = "an element symbol";
+        return bad;
+      }
+      static_cast<vtkIntArray*>(arrays[c])->SetValue(i, z);
+      continue;
     }
-    if (!ok && error.empty())
+    double v;
+    if (!paraviz::text::ParseDouble(t, v))
     {
-      error = file + ": the file changed since it was indexed; reload it";
+      expected = "a number";
+      return bad;
     }
-    std::vector<Token> tokens;
-    tokens.reserve(ncols);
-    const double* box = frame.Box;
-    const double lx = box[1] - box[0], ly = box[3] - box[2], lz = box[5] - box[4];
-    for (long long i = 0; ok && i < count; ++i)
+    if (role == Role::DoubleArray)
     {
-      if (!reader.Next(text, length))
-      {
-        error = file + ": the file changed since it was indexed; reload it";
-        ok = false;
-        break;
-      }
-      if (paraviz::reader::Tokenize(text, length, tokens) != ncols)
-      {
-        std::ostringstream s;
-        s << file << ":" << reader.GetLineNumber() << ": expected " << ncols << " values (";
-        for (size_t c = 0; c < ncols; ++c)
-        {
-          s << (c ? " " : "") << frame.Columns[c];
-        }
-        s << "), found " << tokens.size() << " in " << Quote(text, length);
-        error = s.str();
-        ok = false;
-        break;
-      }
-      double pos[3] = { 0, 0, 0 };
-      for (size_t c = 0; ok && c < ncols; ++c)
-      {
-        const Role role = roles[c];
-        if (role == Role::IdArray || role == Role::IntArray)
-        {
-          long long v;
-          if (!paraviz::reader::ParseInteger(tokens[c], v))
-          {
-            error = file + ":" + std::to_string(reader.GetLineNumber()) + ": column '" +
-              frame.Columns[c] + "' (" + Ordinal(c) + "): expected an integer, found " +
-              Quote(tokens[c].Begin, tokens[c].Length);
-            ok = false;
-            break;
-          }
-          if (role == Role::IdArray)
-          {
-            static_cast<vtkIdTypeArray*>(columnArrays[c])->SetValue(i, static_cast<vtkIdType>(v));
-          }
-          else
-          {
-            static_cast<vtkIntArray*>(columnArrays[c])->SetValue(i, static_cast<int>(v));
-          }
-        }
-        else if (role == Role::ElementArray)
-        {
-          const int z = paraviz::reader::AtomicNumber(tokens[c].Str());
-          if (z == 0)
-          {
-            error = file + ":" + std::to_string(reader.GetLineNumber()) + ": column 'element' (" +
-              Ordinal(c) + "): expected an element symbol, found " +
-              Quote(tokens[c].Begin, tokens[c].Length);
-            ok = false;
-            break;
-          }
-          static_cast<vtkIntArray*>(columnArrays[c])->SetValue(i, z);
-        }
-        else
-        {
-          double v;
-          if (!paraviz::reader::ParseDouble(tokens[c], v))
-          {
-            error = file + ":" + std::to_string(reader.GetLineNumber()) + ": column '" +
-              frame.Columns[c] + "' (" + Ordinal(c) + "): expected a number, found " +
-              Quote(tokens[c].Begin, tokens[c].Length);
-            ok = false;
-            break;
-          }
-          if (role == Role::PosX)
-          {
-            pos[0] = v;
-          }
-          else if (role == Role::PosY)
-          {
-            pos[1] = v;
-          }
-          else if (role == Role::PosZ)
-          {
-            pos[2] = v;
-          }
-          else
-          {
-            static_cast<vtkDoubleArray*>(columnArrays[c])->SetValue(i, v);
-          }
-        }
-      }
-      if (!ok)
-      {
-        break;
-      }
-      if (mode == PositionMode::Scaled)
-      {
-        const double s[3] = { pos[0], pos[1], pos[2] };
-        pos[0] = box[0] + s[0] * lx + s[1] * frame.Tilt[0] + s[2] * frame.Tilt[1];
-        pos[1] = box[2] + s[1] * ly + s[2] * frame.Tilt[2];
-        pos[2] = box[4] + s[2] * lz;
-      }
-      points->SetPoint(i, pos);
-    }
-  }
-
-  // Every rank learns whether all ranks parsed their share before anyone exchanges.
-  const bool allOk = request.Parallel ? vtkParaVizPartition::AllTrue(ok, request.Controller) : ok;
-  if (!allOk)
-  {
-    if (!ok)
-    {
-      vtkErrorMacro(<< error);
+      static_cast<vtkDoubleArray*>(arrays[c])->SetValue(i, v);
     }
     else
     {
-      vtkErrorMacro(<< file << ": another rank failed to parse its share of timestep "
-                    << frame.Timestep << " (see its error); output is empty.");
+      pos[static_cast<int>(role) - static_cast<int>(Role::PosX)] = v;
     }
-    output->Initialize();
-    return 0;
   }
+  return -1;
+}
 
-  std::string warning;
-  if (!paraviz::reader::FinishRead(local, frame.Bounds, request, output, error, warning))
+/// "expected 5 values (id type x y z), found 4 in '...'"
+std::string ColumnCountError(const Frame& frame, size_t found, const char* text, size_t length)
+{
+  std::ostringstream s;
+  s << "expected " << frame.Columns.size() << " values (";
+  for (size_t c = 0; c < frame.Columns.size(); ++c)
   {
-    vtkErrorMacro(<< file << ": " << error);
-    output->Initialize();
-    return 0;
+    s << (c ? " " : "") << frame.Columns[c];
   }
-  if (!warning.empty())
-  {
-    vtkWarningMacro(<< file << ": " << warning);
-  }
+  s << "), found " << found << " in " << Quote(text, length);
+  return s.str();
+}
 
-  vtkFieldData* fd = output->GetFieldData();
+/// Scaled coordinates (fractions of the cell, tilt included) to Cartesian, in place.
+void Unscale(const Frame& frame, double pos[3])
+{
+  const double* box = frame.Box;
+  const double s[3] = { pos[0], pos[1], pos[2] };
+  pos[0] = box[0] + s[0] * (box[1] - box[0]) + s[1] * frame.Tilt[0] + s[2] * frame.Tilt[1];
+  pos[1] = box[2] + s[1] * (box[3] - box[2]) + s[2] * frame.Tilt[2];
+  pos[2] = box[4] + s[2] * (box[5] - box[4]);
+}
+
+/// LAMMPSTimestep, LAMMPSBox, LAMMPSTilt, LAMMPSBoundary.
+void AddLAMMPSFieldData(const Frame& frame, vtkFieldData* fd)
+{
   vtkNew<vtkDoubleArray> timestep;
   timestep->SetName("LAMMPSTimestep");
   timestep->InsertNextValue(static_cast<double>(frame.Timestep));
   fd->AddArray(timestep);
-  vtkNew<vtkDoubleArray> boxArray;
-  boxArray->SetName("LAMMPSBox");
-  for (int i = 0; i < 6; ++i)
+  vtkNew<vtkDoubleArray> box;
+  box->SetName("LAMMPSBox");
+  for (double v : frame.Box)
   {
-    boxArray->InsertNextValue(frame.Box[i]);
+    box->InsertNextValue(v);
   }
-  fd->AddArray(boxArray);
+  fd->AddArray(box);
   vtkNew<vtkDoubleArray> tilt;
   tilt->SetName("LAMMPSTilt");
-  for (int i = 0; i < 3; ++i)
+  for (double v : frame.Tilt)
   {
-    tilt->InsertNextValue(frame.Tilt[i]);
+    tilt->InsertNextValue(v);
   }
   fd->AddArray(tilt);
   vtkNew<vtkStringArray> boundary;
   boundary->SetName("LAMMPSBoundary");
   boundary->InsertNextValue(frame.Boundary);
   fd->AddArray(boundary);
-  output->GetInformation()->Set(vtkDataObject::DATA_TIME_STEP(), in.Times[f]);
-  return 1;
+}
+} // namespace
+
+//------------------------------------------------------------------------------
+bool LAMMPSFormat::IndexFile(const std::string& file, std::vector<Step>& steps, Messages& messages)
+{
+  this->Frames.clear();
+  if (!DumpIndexer(file, this->Frames, messages.Error).Run())
+  {
+    this->Frames.clear();
+    return false;
+  }
+  const std::vector<double> times = TimesOf(this->Frames, messages.Warning);
+  WarnTriclinic(this->Frames, messages.Warning);
+  for (size_t f = 0; f < times.size(); ++f)
+  {
+    const Frame& frame = this->Frames[f];
+    steps.push_back(
+      { times[f], &frame.Atoms, "timestep " + std::to_string(frame.Timestep), frame.Bounds });
+  }
+  return true;
 }
 
 //------------------------------------------------------------------------------
-void vtkParaVizLAMMPSReader::PrintSelf(ostream& os, vtkIndent indent)
+bool LAMMPSFormat::ReadAtoms(const AtomShare& share, vtkPolyData* atoms, std::string& error) const
 {
-  this->Superclass::PrintSelf(os, indent);
-  os << indent << "FileName: " << (this->FileName ? this->FileName : "(none)") << "\n";
-  os << indent << "Controller: " << this->Controller << "\n";
-  os << indent << "NumberOfTimeSteps: " << this->GetNumberOfTimeSteps() << "\n";
+  const std::string& file = share.File;
+  const long long count = share.Count;
+  paraviz::text::LineReader& lines = share.Lines;
+  const Frame& frame = this->Frames[share.Step];
+  std::vector<Role> roles;
+  PositionMode mode = PositionMode::Plain;
+  std::string positionNames;
+  PlanColumns(frame.Columns, roles, mode, positionNames);
+  vtkPoints* points = atoms->GetPoints();
+  const std::vector<vtkDataArray*> arrays = CreateColumnArrays(frame, roles, count, atoms);
+  AddLAMMPSFieldData(frame, atoms->GetFieldData());
+
+  std::vector<Token> tokens;
+  tokens.reserve(frame.Columns.size());
+  const char* text = nullptr;
+  size_t length = 0;
+  for (long long i = 0; i < count; ++i)
+  {
+    if (!lines.Next(text, length))
+    {
+      error = file + ": the file changed since it was indexed; reload it";
+      return false;
+    }
+    const auto where = [&]() { return file + ":" + std::to_string(lines.GetLineNumber()) + ": "; };
+    if (paraviz::text::Tokenize(text, length, tokens) != frame.Columns.size())
+    {
+      error = where() + ColumnCountError(frame, tokens.size(), text, length);
+      return false;
+    }
+    double pos[3] = { 0, 0, 0 };
+    const char* expected = nullptr;
+    const int bad = ParseAtomColumns(roles, tokens, arrays, i, pos, expected);
+    if (bad >= 0)
+    {
+      const Token& t = tokens[bad];
+      error = where() + "column '" + frame.Columns[bad] + "' (" + paraviz::text::Ordinal(bad) +
+        "): expected " + expected + ", found " + Quote(t.Begin, t.Length);
+      return false;
+    }
+    if (mode == PositionMode::Scaled)
+    {
+      Unscale(frame, pos);
+    }
+    points->SetPoint(i, pos);
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
+vtkParaVizLAMMPSReader::vtkParaVizLAMMPSReader()
+{
+  this->SetFormat(std::unique_ptr<paraviz::AtomFormat>(new LAMMPSFormat));
+}
+
+//------------------------------------------------------------------------------
+int vtkParaVizLAMMPSReader::CanReadFile(const char* filename)
+{
+  return FirstLineLooksRight(filename, IsItemLine);
 }

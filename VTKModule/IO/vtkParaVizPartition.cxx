@@ -11,8 +11,6 @@
 #include "vtkIdTypeArray.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
-#include "vtkMPI.h"
-#include "vtkMPICommunicator.h"
 #include "vtkMultiProcessController.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
@@ -23,6 +21,7 @@
 #include "vtkSmartPointer.h"
 
 #include <algorithm>
+#include <array>
 #include <climits>
 #include <cmath>
 #include <cstring>
@@ -34,6 +33,8 @@ vtkCxxSetObjectMacro(vtkParaVizPartition, Controller, vtkMultiProcessController)
 
 namespace
 {
+using paraviz::mpiutil::AllTrue;
+
 int NumberOfRanks(vtkMultiProcessController* c)
 {
   return c ? c->GetNumberOfProcesses() : 1;
@@ -57,39 +58,456 @@ struct ArraySpec
   int Components;
 };
 
-std::string SchemaString(int pointsType, const std::vector<ArraySpec>& specs)
+/// What travels: the points' data type and the numeric point arrays, in the input's order
+/// (Arrays[a] is null on a rank that has no data and adopted the others' arrays).
+struct ArrayPlan
 {
-  std::ostringstream s;
-  s << "points:" << pointsType << ";";
-  for (const auto& a : specs)
+  int PointsType = VTK_DOUBLE;
+  std::vector<ArraySpec> Specs;
+  std::vector<vtkDataArray*> Arrays;
+
+  std::string Schema() const
   {
-    s << a.Name << ":" << a.Type << ":" << a.Components << ";";
+    std::ostringstream s;
+    s << "points:" << this->PointsType << ";";
+    for (const auto& a : this->Specs)
+    {
+      s << a.Name << ":" << a.Type << ":" << a.Components << ";";
+    }
+    return s.str();
   }
-  return s.str();
+
+  /// Replaces the plan by the one `schema` describes (no local arrays).
+  void Adopt(const std::string& schema)
+  {
+    this->Specs.clear();
+    this->Arrays.clear();
+    std::istringstream in(schema);
+    std::string item;
+    bool first = true;
+    while (std::getline(in, item, ';'))
+    {
+      if (item.empty())
+      {
+        continue;
+      }
+      if (first)
+      {
+        this->PointsType = std::stoi(item.substr(item.find(':') + 1));
+        first = false;
+        continue;
+      }
+      const size_t c2 = item.rfind(':');
+      const size_t c1 = item.rfind(':', c2 - 1);
+      this->Specs.push_back({ item.substr(0, c1),
+        std::stoi(item.substr(c1 + 1, c2 - c1 - 1)),
+        std::stoi(item.substr(c2 + 1)) });
+      this->Arrays.push_back(nullptr);
+    }
+  }
+};
+
+/// The numeric, named point arrays of `input`; the others are named in `warning`.
+ArrayPlan CollectArrays(vtkPointSet* input, std::string& warning)
+{
+  ArrayPlan plan;
+  if (!input)
+  {
+    return plan;
+  }
+  if (input->GetPoints())
+  {
+    plan.PointsType = input->GetPoints()->GetDataType();
+  }
+  vtkPointData* pd = input->GetPointData();
+  for (int i = 0; i < pd->GetNumberOfArrays(); ++i)
+  {
+    vtkAbstractArray* abstract = pd->GetAbstractArray(i);
+    vtkDataArray* array = vtkDataArray::SafeDownCast(abstract);
+    if (!array || !array->GetName())
+    {
+      if (abstract)
+      {
+        std::string name = abstract->GetName() ? abstract->GetName() : "(unnamed)";
+        warning += "dropped non-numeric or unnamed point array '" + name + "'. ";
+      }
+      continue;
+    }
+    plan.Specs.push_back(
+      { array->GetName(), array->GetDataType(), array->GetNumberOfComponents() });
+    plan.Arrays.push_back(array);
+  }
+  return plan;
 }
 
-/// All-gathers a string from every rank (P > 1, valid communicator).
-std::vector<std::string> AllGatherStrings(const std::string& mine, MPI_Comm comm, int P)
+/**
+ * Collective. The arrays of the ranks that have points (n > 0) must agree; a rank without points
+ * adopts theirs, so every rank builds the same output arrays. False with `error` otherwise.
+ */
+bool AgreeOnArrays(ArrayPlan& plan,
+  vtkIdType n,
+  vtkMultiProcessController* controller,
+  std::string& error)
 {
-  int len = static_cast<int>(mine.size());
-  std::vector<int> lens(P, 0);
-  MPI_Allgather(&len, 1, MPI_INT, lens.data(), 1, MPI_INT, comm);
-  std::vector<int> displs(P, 0);
-  int total = 0;
-  for (int r = 0; r < P; ++r)
+  if (NumberOfRanks(controller) <= 1)
   {
-    displs[r] = total;
-    total += lens[r];
+    return true;
   }
-  std::vector<char> buffer(static_cast<size_t>(std::max(total, 1)));
-  MPI_Allgatherv(
-    mine.data(), len, MPI_CHAR, buffer.data(), lens.data(), displs.data(), MPI_CHAR, comm);
-  std::vector<std::string> all(P);
-  for (int r = 0; r < P; ++r)
+  const std::string schema = plan.Schema();
+  const std::vector<std::string> all =
+    paraviz::mpiutil::AllGatherStrings(n > 0 ? schema : std::string(), controller);
+  std::string reference;
+  for (size_t r = 0; r < all.size(); ++r)
   {
-    all[r].assign(buffer.data() + displs[r], static_cast<size_t>(lens[r]));
+    if (all[r].empty())
+    {
+      continue;
+    }
+    if (reference.empty())
+    {
+      reference = all[r];
+    }
+    else if (all[r] != reference)
+    {
+      std::ostringstream s;
+      s << "the point arrays differ between ranks (rank " << r << ": '" << all[r] << "' vs '"
+        << reference << "')";
+      error = s.str();
+      return false;
+    }
   }
-  return all;
+  if (n == 0 && !reference.empty() && reference != schema)
+  {
+    plan.Adopt(reference);
+  }
+  return true;
+}
+
+/// Output = the input's points and arrays as they are (shallow), empty arrays where adopted.
+void PassThrough(vtkPoints* inPoints, const ArrayPlan& plan, vtkPolyData* output)
+{
+  if (inPoints)
+  {
+    output->SetPoints(inPoints);
+  }
+  else
+  {
+    vtkNew<vtkPoints> empty;
+    empty->SetDataType(plan.PointsType);
+    output->SetPoints(empty);
+  }
+  for (size_t a = 0; a < plan.Specs.size(); ++a)
+  {
+    if (plan.Arrays[a])
+    {
+      output->GetPointData()->AddArray(plan.Arrays[a]);
+      continue;
+    }
+    vtkSmartPointer<vtkDataArray> empty;
+    empty.TakeReference(vtkDataArray::CreateDataArray(plan.Specs[a].Type));
+    empty->SetName(plan.Specs[a].Name.c_str());
+    empty->SetNumberOfComponents(plan.Specs[a].Components);
+    output->GetPointData()->AddArray(empty);
+  }
+}
+
+/**
+ * The all-to-all move of tuples to their owners. Built from the owner of every input point (-1:
+ * dropped); `LocalOnly` (one rank, or data already in place but with dropped points) compacts
+ * locally without communicating.
+ */
+class Exchange
+{
+public:
+  Exchange(const std::vector<int>& owner, int P, MPI_Comm comm, bool localOnly)
+    : P(P)
+    , Comm(comm)
+    , LocalOnly(localOnly)
+    , SendCounts(P, 0)
+    , RecvCounts(P, 0)
+    , Start(P + 1, 0)
+  {
+    // Order the points by destination (counting sort).
+    for (int o : owner)
+    {
+      if (o >= 0)
+      {
+        ++this->SendCounts[o];
+      }
+    }
+    for (int r = 0; r < P; ++r)
+    {
+      this->Start[r + 1] = this->Start[r] + this->SendCounts[r];
+    }
+    this->Order.resize(static_cast<size_t>(this->Start[P]));
+    std::vector<vtkIdType> fill(this->Start.begin(), this->Start.end() - 1);
+    for (size_t i = 0; i < owner.size(); ++i)
+    {
+      if (owner[i] >= 0)
+      {
+        this->Order[fill[owner[i]]++] = static_cast<vtkIdType>(i);
+      }
+    }
+    if (localOnly)
+    {
+      this->RecvCounts = this->SendCounts;
+    }
+    else
+    {
+      MPI_Alltoall(this->SendCounts.data(), 1, MPI_INT, this->RecvCounts.data(), 1, MPI_INT, comm);
+    }
+    for (int r = 0; r < P; ++r)
+    {
+      this->OutCount += this->RecvCounts[r];
+    }
+  }
+
+  vtkIdType GetOutCount() const { return this->OutCount; }
+
+  /// Points sent to and received from other ranks than `rank`.
+  void Count(int rank, vtkIdType& sent, vtkIdType& received) const
+  {
+    for (int r = 0; r < this->P; ++r)
+    {
+      if (r != rank)
+      {
+        sent += this->SendCounts[r];
+        received += this->RecvCounts[r];
+      }
+    }
+  }
+
+  /// Collective. Whether every rank's send and receive buffers of `rowBytes` per tuple fit MPI's
+  /// int byte counts.
+  bool Fits(size_t rowBytes, vtkMultiProcessController* controller) const
+  {
+    if (this->LocalOnly)
+    {
+      return true;
+    }
+    long long totalRecv = 0;
+    long long totalSend = 0;
+    for (int r = 0; r < this->P; ++r)
+    {
+      totalSend += static_cast<long long>(this->SendCounts[r]) * static_cast<long long>(rowBytes);
+      totalRecv += static_cast<long long>(this->RecvCounts[r]) * static_cast<long long>(rowBytes);
+    }
+    return AllTrue(totalSend <= INT_MAX && totalRecv <= INT_MAX, controller);
+  }
+
+  /// Collective. Moves the tuples of `in` (null: nothing to send) of `tupleBytes` into `out`,
+  /// which holds GetOutCount() tuples.
+  void Move(vtkDataArray* in, vtkDataArray* out, int tupleBytes) const
+  {
+    std::vector<char> sendBuffer(static_cast<size_t>(this->Start[this->P]) * tupleBytes + 1);
+    if (in)
+    {
+      const char* base = static_cast<const char*>(in->GetVoidPointer(0));
+      for (size_t k = 0; k < this->Order.size(); ++k)
+      {
+        std::memcpy(sendBuffer.data() + k * tupleBytes,
+          base + this->Order[k] * tupleBytes,
+          static_cast<size_t>(tupleBytes));
+      }
+    }
+    char* recvBase = this->OutCount > 0 ? static_cast<char*>(out->GetVoidPointer(0)) : nullptr;
+    if (this->LocalOnly)
+    {
+      if (this->OutCount > 0)
+      {
+        std::memcpy(recvBase, sendBuffer.data(), static_cast<size_t>(this->OutCount) * tupleBytes);
+      }
+      return;
+    }
+    std::vector<int> sc(this->P), sd(this->P), rc(this->P), rd(this->P);
+    int soff = 0;
+    int roff = 0;
+    for (int r = 0; r < this->P; ++r)
+    {
+      sc[r] = this->SendCounts[r] * tupleBytes;
+      sd[r] = soff;
+      soff += sc[r];
+      rc[r] = this->RecvCounts[r] * tupleBytes;
+      rd[r] = roff;
+      roff += rc[r];
+    }
+    char dummy = 0;
+    MPI_Alltoallv(sendBuffer.data(),
+      sc.data(),
+      sd.data(),
+      MPI_BYTE,
+      recvBase ? recvBase : &dummy,
+      rc.data(),
+      rd.data(),
+      MPI_BYTE,
+      this->Comm);
+  }
+
+private:
+  int P;
+  MPI_Comm Comm;
+  bool LocalOnly;
+  std::vector<int> SendCounts;
+  std::vector<int> RecvCounts;
+  std::vector<vtkIdType> Start;
+  std::vector<vtkIdType> Order;
+  vtkIdType OutCount = 0;
+};
+
+/// The largest tuple in bytes among the points and the arrays of `plan`.
+size_t RowBytes(const ArrayPlan& plan)
+{
+  size_t rowBytes = 3 * static_cast<size_t>(vtkDataArray::GetDataTypeSize(plan.PointsType));
+  for (const auto& s : plan.Specs)
+  {
+    rowBytes =
+      std::max(rowBytes, static_cast<size_t>(s.Components) * vtkDataArray::GetDataTypeSize(s.Type));
+  }
+  return rowBytes;
+}
+
+/// Collective. Moves the points and arrays of `plan` to their owners into `output`.
+void MoveArrays(vtkPoints* inPoints,
+  const ArrayPlan& plan,
+  const Exchange& exchange,
+  vtkPolyData* output)
+{
+  const vtkIdType outCount = exchange.GetOutCount();
+  vtkNew<vtkPoints> points;
+  points->SetDataType(plan.PointsType);
+  points->SetNumberOfPoints(outCount);
+  exchange.Move(inPoints ? inPoints->GetData() : nullptr,
+    points->GetData(),
+    3 * vtkDataArray::GetDataTypeSize(plan.PointsType));
+  output->SetPoints(points);
+  for (size_t a = 0; a < plan.Specs.size(); ++a)
+  {
+    const ArraySpec& spec = plan.Specs[a];
+    vtkSmartPointer<vtkDataArray> out;
+    out.TakeReference(vtkDataArray::CreateDataArray(spec.Type));
+    out->SetName(spec.Name.c_str());
+    out->SetNumberOfComponents(spec.Components);
+    out->SetNumberOfTuples(outCount);
+    exchange.Move(plan.Arrays[a], out, spec.Components * vtkDataArray::GetDataTypeSize(spec.Type));
+    output->GetPointData()->AddArray(out);
+  }
+}
+
+/// One vertex cell per point of `output`.
+void AddVertexCells(vtkPolyData* output)
+{
+  const vtkIdType n = output->GetNumberOfPoints();
+  vtkNew<vtkIdTypeArray> offsets;
+  vtkNew<vtkIdTypeArray> connectivity;
+  offsets->SetNumberOfValues(n + 1);
+  connectivity->SetNumberOfValues(n);
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    offsets->SetValue(i, i);
+    connectivity->SetValue(i, i);
+  }
+  offsets->SetValue(n, n);
+  vtkNew<vtkCellArray> verts;
+  verts->SetData(offsets, connectivity);
+  output->SetVerts(verts);
+}
+
+/// Whether `d` can be served by the ranks of `controller`; the reason in `error` if not.
+bool CheckRanks(const paraviz::Decomposition& d,
+  vtkMultiProcessController* controller,
+  MPI_Comm comm,
+  std::string& error)
+{
+  const int P = NumberOfRanks(controller);
+  if (!d.IsValid())
+  {
+    error = "invalid decomposition: " + d.GetError();
+    return false;
+  }
+  if (d.GetNumberOfBoxes() != P)
+  {
+    std::ostringstream s;
+    s << "the decomposition has " << d.GetNumberOfBoxes() << " boxes (" << d.GetDims()[0] << "x"
+      << d.GetDims()[1] << "x" << d.GetDims()[2] << ") but there are " << P
+      << " ranks; box b is owned by rank b, so they must be equal";
+    error = s.str();
+    return false;
+  }
+  if (P > 1 && comm == MPI_COMM_NULL)
+  {
+    error = "more than one rank but the controller is not an MPI controller";
+    return false;
+  }
+  return true;
+}
+
+/// The grid of the filter's GridDimensions for P ranks; false with `error` when it is invalid.
+bool ChooseGrid(const int g[3], int P, std::array<int, 3>& dims, std::string& error)
+{
+  std::ostringstream s;
+  if (g[0] == 0 && g[1] == 0 && g[2] == 0)
+  {
+    dims = paraviz::FactorGrid(P);
+  }
+  else if (g[0] < 1 || g[1] < 1 || g[2] < 1)
+  {
+    s << "GridDimensions " << g[0] << " " << g[1] << " " << g[2]
+      << " is invalid: use 0 0 0 (automatic) or three ints >= 1.";
+    error = s.str();
+    return false;
+  }
+  else
+  {
+    dims = { g[0], g[1], g[2] };
+  }
+  const long long boxes = static_cast<long long>(dims[0]) * dims[1] * dims[2];
+  if (boxes != P)
+  {
+    s << "GridDimensions " << dims[0] << "x" << dims[1] << "x" << dims[2] << " = " << boxes
+      << " boxes, but there are " << P
+      << " ranks: the product must equal the number of ranks "
+         "(box b is owned by rank b). Use 0 0 0 for automatic.";
+    error = s.str();
+    return false;
+  }
+  return true;
+}
+
+/**
+ * Collective. Whether every rank's input carries ParaViz metadata for a grid of `dims` with the
+ * same cuts (e.g. a ParaViz reader's output); then `d` and `ghost` are that decomposition and
+ * its ghost width.
+ */
+bool ReuseInputDecomposition(vtkPointSet* input,
+  const std::array<int, 3>& dims,
+  vtkMultiProcessController* controller,
+  paraviz::Decomposition& d,
+  double& ghost)
+{
+  paraviz::Decomposition given;
+  int givenBox = -1;
+  const bool mine =
+    input && paraviz::metadata::Read(input, given, givenBox, &ghost) && given.GetDims() == dims;
+  double checksum = 0.0;
+  if (mine)
+  {
+    double weight = 1.0;
+    for (int a = 0; a < 3; ++a)
+    {
+      for (double c : given.GetCuts(a))
+      {
+        checksum += weight * c;
+        weight += 1.0;
+      }
+    }
+  }
+  // Same cuts everywhere: the cut checksums agree (only asked when every rank has metadata).
+  const bool reuse = AllTrue(mine, controller) && paraviz::mpiutil::AllEqual(checksum, controller);
+  if (reuse)
+  {
+    d = given;
+  }
+  return reuse;
 }
 } // namespace
 
@@ -113,20 +531,6 @@ int vtkParaVizPartition::FillInputPortInformation(int, vtkInformation* info)
 }
 
 //------------------------------------------------------------------------------
-bool vtkParaVizPartition::AllTrue(bool flag, vtkMultiProcessController* controller)
-{
-  const MPI_Comm comm = paraviz::mpiutil::ControllerComm(controller);
-  if (NumberOfRanks(controller) <= 1 || comm == MPI_COMM_NULL)
-  {
-    return flag;
-  }
-  int mine = flag ? 1 : 0;
-  int all = 0;
-  MPI_Allreduce(&mine, &all, 1, MPI_INT, MPI_MIN, comm);
-  return all == 1;
-}
-
-//------------------------------------------------------------------------------
 void vtkParaVizPartition::PadBounds(double bounds[6])
 {
   for (int a = 0; a < 3; ++a)
@@ -138,79 +542,6 @@ void vtkParaVizPartition::PadBounds(double bounds[6])
       bounds[2 * a + 1] = c + 0.5;
     }
   }
-}
-
-//------------------------------------------------------------------------------
-bool vtkParaVizPartition::GlobalBounds(vtkPointSet* input,
-  vtkMultiProcessController* controller,
-  double bounds[6])
-{
-  // mins and negated maxes, so a single MPI_MIN reduction does both.
-  double local[6] = {
-    VTK_DOUBLE_MAX, VTK_DOUBLE_MAX, VTK_DOUBLE_MAX, VTK_DOUBLE_MAX, VTK_DOUBLE_MAX, VTK_DOUBLE_MAX
-  };
-  const vtkIdType n = input ? input->GetNumberOfPoints() : 0;
-  for (vtkIdType i = 0; i < n; ++i)
-  {
-    double p[3];
-    input->GetPoint(i, p);
-    if (!IsFinite(p))
-    {
-      continue;
-    }
-    for (int a = 0; a < 3; ++a)
-    {
-      local[a] = std::min(local[a], p[a]);
-      local[3 + a] = std::min(local[3 + a], -p[a]);
-    }
-  }
-  double global[6];
-  const MPI_Comm comm = paraviz::mpiutil::ControllerComm(controller);
-  if (NumberOfRanks(controller) > 1 && comm != MPI_COMM_NULL)
-  {
-    MPI_Allreduce(local, global, 6, MPI_DOUBLE, MPI_MIN, comm);
-  }
-  else
-  {
-    std::copy(local, local + 6, global);
-  }
-  if (global[0] == VTK_DOUBLE_MAX)
-  {
-    return false;
-  }
-  for (int a = 0; a < 3; ++a)
-  {
-    bounds[2 * a] = global[a];
-    bounds[2 * a + 1] = -global[3 + a];
-  }
-  return true;
-}
-
-//------------------------------------------------------------------------------
-double vtkParaVizPartition::GlobalArrayMax(vtkPointSet* input,
-  const char* name,
-  vtkMultiProcessController* controller)
-{
-  double local = -1.0;
-  vtkDataArray* array = input ? input->GetPointData()->GetArray(name) : nullptr;
-  if (array && array->GetNumberOfComponents() == 1)
-  {
-    for (vtkIdType i = 0; i < array->GetNumberOfTuples(); ++i)
-    {
-      const double v = array->GetComponent(i, 0);
-      if (std::isfinite(v))
-      {
-        local = std::max(local, v);
-      }
-    }
-  }
-  double global = local;
-  const MPI_Comm comm = paraviz::mpiutil::ControllerComm(controller);
-  if (NumberOfRanks(controller) > 1 && comm != MPI_COMM_NULL)
-  {
-    MPI_Allreduce(&local, &global, 1, MPI_DOUBLE, MPI_MAX, comm);
-  }
-  return global;
 }
 
 //------------------------------------------------------------------------------
@@ -227,114 +558,16 @@ bool vtkParaVizPartition::Redistribute(vtkPointSet* input,
   const int P = NumberOfRanks(controller);
   const int rank = LocalRank(controller);
   const MPI_Comm comm = paraviz::mpiutil::ControllerComm(controller);
-  if (!d.IsValid())
+  if (!CheckRanks(d, controller, comm, error))
   {
-    error = "invalid decomposition: " + d.GetError();
     return false;
   }
-  if (d.GetNumberOfBoxes() != P)
-  {
-    std::ostringstream s;
-    s << "the decomposition has " << d.GetNumberOfBoxes() << " boxes (" << d.GetDims()[0] << "x"
-      << d.GetDims()[1] << "x" << d.GetDims()[2] << ") but there are " << P
-      << " ranks; box b is owned by rank b, so they must be equal";
-    error = s.str();
-    return false;
-  }
-  if (P > 1 && comm == MPI_COMM_NULL)
-  {
-    error = "more than one rank but the controller is not an MPI controller";
-    return false;
-  }
-
   const vtkIdType n = input ? input->GetNumberOfPoints() : 0;
   vtkPoints* inPoints = input ? input->GetPoints() : nullptr;
-
-  // Which arrays travel: numeric point arrays, in the input's order.
-  std::vector<ArraySpec> specs;
-  std::vector<vtkDataArray*> arrays;
-  if (input)
+  ArrayPlan plan = CollectArrays(input, stats.Warning);
+  if (!AgreeOnArrays(plan, n, controller, error))
   {
-    vtkPointData* pd = input->GetPointData();
-    for (int i = 0; i < pd->GetNumberOfArrays(); ++i)
-    {
-      vtkAbstractArray* abstract = pd->GetAbstractArray(i);
-      vtkDataArray* array = vtkDataArray::SafeDownCast(abstract);
-      if (!array || !array->GetName())
-      {
-        if (abstract)
-        {
-          std::string name = abstract->GetName() ? abstract->GetName() : "(unnamed)";
-          stats.Warning += "dropped non-numeric or unnamed point array '" + name + "'. ";
-        }
-        continue;
-      }
-      specs.push_back({ array->GetName(), array->GetDataType(), array->GetNumberOfComponents() });
-      arrays.push_back(array);
-    }
-  }
-  const int pointsType = inPoints ? inPoints->GetDataType() : VTK_DOUBLE;
-
-  // The arrays of the ranks that have points must agree; empty ranks adopt them.
-  std::string schema = SchemaString(pointsType, specs);
-  if (P > 1)
-  {
-    const std::vector<std::string> all = AllGatherStrings(n > 0 ? schema : std::string(), comm, P);
-    std::string reference;
-    for (int r = 0; r < P; ++r)
-    {
-      if (all[r].empty())
-      {
-        continue;
-      }
-      if (reference.empty())
-      {
-        reference = all[r];
-      }
-      else if (all[r] != reference)
-      {
-        std::ostringstream s;
-        s << "the point arrays differ between ranks (rank " << r << ": '" << all[r] << "' vs '"
-          << reference << "')";
-        error = s.str();
-        return false;
-      }
-    }
-    if (n == 0 && !reference.empty() && reference != schema)
-    {
-      // Rebuild the spec list from the reference schema (this rank has no data to send).
-      specs.clear();
-      arrays.clear();
-      std::istringstream in(reference);
-      std::string item;
-      bool first = true;
-      int refPointsType = VTK_DOUBLE;
-      while (std::getline(in, item, ';'))
-      {
-        if (item.empty())
-        {
-          continue;
-        }
-        const size_t c2 = item.rfind(':');
-        const size_t c1 = item.rfind(':', c2 - 1);
-        if (first)
-        {
-          refPointsType = std::stoi(item.substr(item.find(':') + 1));
-          first = false;
-          continue;
-        }
-        specs.push_back({ item.substr(0, c1),
-          std::stoi(item.substr(c1 + 1, c2 - c1 - 1)),
-          std::stoi(item.substr(c2 + 1)) });
-        arrays.push_back(nullptr);
-      }
-      schema = SchemaString(refPointsType, specs);
-    }
-  }
-  int outPointsType = pointsType;
-  {
-    const size_t colon = schema.find(':');
-    outPointsType = std::stoi(schema.substr(colon + 1, schema.find(';') - colon - 1));
+    return false;
   }
 
   // Owner of every point; -1 for non-finite points (dropped).
@@ -344,212 +577,35 @@ bool vtkParaVizPartition::Redistribute(vtkPointSet* input,
   {
     double p[3];
     inPoints->GetPoint(i, p);
-    if (!IsFinite(p))
-    {
-      owner[i] = -1;
-      ++stats.Dropped;
-      continue;
-    }
-    owner[i] = d.OwnerOf(p);
-    if (owner[i] != rank)
-    {
-      localInPlace = false;
-    }
+    owner[i] = IsFinite(p) ? d.OwnerOf(p) : -1;
+    stats.Dropped += owner[i] < 0 ? 1 : 0;
+    localInPlace = localInPlace && (owner[i] < 0 || owner[i] == rank);
   }
-  stats.GlobalDropped = stats.Dropped;
-  if (P > 1)
-  {
-    long long mine = stats.Dropped;
-    long long all = 0;
-    MPI_Allreduce(&mine, &all, 1, MPI_LONG_LONG, MPI_SUM, comm);
-    stats.GlobalDropped = static_cast<vtkIdType>(all);
-  }
-  stats.Skipped = vtkParaVizPartition::AllTrue(localInPlace, controller);
+  stats.GlobalDropped =
+    static_cast<vtkIdType>(paraviz::mpiutil::GlobalSum(stats.Dropped, controller));
+  stats.Skipped = AllTrue(localInPlace, controller);
 
-  vtkIdType outCount = 0;
   if (stats.Skipped && stats.Dropped == 0)
   {
     // Already partitioned: pass the points and arrays through without copying.
-    outCount = n;
-    if (inPoints)
-    {
-      output->SetPoints(inPoints);
-    }
-    else
-    {
-      vtkNew<vtkPoints> empty;
-      empty->SetDataType(outPointsType);
-      output->SetPoints(empty);
-    }
-    for (size_t a = 0; a < specs.size(); ++a)
-    {
-      if (arrays[a])
-      {
-        output->GetPointData()->AddArray(arrays[a]);
-      }
-      else
-      {
-        vtkSmartPointer<vtkDataArray> empty;
-        empty.TakeReference(vtkDataArray::CreateDataArray(specs[a].Type));
-        empty->SetName(specs[a].Name.c_str());
-        empty->SetNumberOfComponents(specs[a].Components);
-        output->GetPointData()->AddArray(empty);
-      }
-    }
+    PassThrough(inPoints, plan, output);
   }
   else
   {
-    // Order the points by destination (counting sort); dropped points go nowhere.
-    std::vector<int> sendCounts(P, 0);
-    for (vtkIdType i = 0; i < n; ++i)
-    {
-      if (owner[i] >= 0)
-      {
-        ++sendCounts[owner[i]];
-      }
-    }
-    std::vector<vtkIdType> start(P + 1, 0);
-    for (int r = 0; r < P; ++r)
-    {
-      start[r + 1] = start[r] + sendCounts[r];
-    }
-    std::vector<vtkIdType> order(static_cast<size_t>(start[P]));
-    {
-      std::vector<vtkIdType> fill(start.begin(), start.end() - 1);
-      for (vtkIdType i = 0; i < n; ++i)
-      {
-        if (owner[i] >= 0)
-        {
-          order[fill[owner[i]]++] = i;
-        }
-      }
-    }
     // Already partitioned but with dropped points: compact locally, no communication (the
     // other ranks may not be in this branch at all).
-    const bool localOnly = P == 1 || stats.Skipped;
-    std::vector<int> recvCounts(P, 0);
-    if (!localOnly)
-    {
-      MPI_Alltoall(sendCounts.data(), 1, MPI_INT, recvCounts.data(), 1, MPI_INT, comm);
-    }
-    else
-    {
-      recvCounts = sendCounts;
-    }
-    for (int r = 0; r < P; ++r)
-    {
-      outCount += recvCounts[r];
-      if (r != rank)
-      {
-        stats.Sent += sendCounts[r];
-        stats.Received += recvCounts[r];
-      }
-    }
-
+    const Exchange exchange(owner, P, comm, P == 1 || stats.Skipped);
+    exchange.Count(rank, stats.Sent, stats.Received);
     // Byte counts must fit MPI's int counts; agree on that before exchanging anything.
-    size_t rowBytes = 3 * static_cast<size_t>(vtkDataArray::GetDataTypeSize(outPointsType));
-    for (const auto& s : specs)
-    {
-      rowBytes = std::max(
-        rowBytes, static_cast<size_t>(s.Components) * vtkDataArray::GetDataTypeSize(s.Type));
-    }
-    bool fits = true;
-    long long totalRecv = 0;
-    long long totalSend = 0;
-    for (int r = 0; r < P; ++r)
-    {
-      totalSend += static_cast<long long>(sendCounts[r]) * static_cast<long long>(rowBytes);
-      totalRecv += static_cast<long long>(recvCounts[r]) * static_cast<long long>(rowBytes);
-    }
-    fits = localOnly || (totalSend <= INT_MAX && totalRecv <= INT_MAX);
-    if (!localOnly && !vtkParaVizPartition::AllTrue(fits, controller))
+    if (!exchange.Fits(RowBytes(plan), controller))
     {
       error = "an array to exchange exceeds 2 GiB on a rank; use more ranks";
       output->Initialize();
       return false;
     }
-
-    // Exchanges one array (tuples of `tupleBytes`) in the destination order.
-    auto exchange = [&](vtkDataArray* in, vtkDataArray* out, int tupleBytes)
-    {
-      std::vector<char> sendBuffer(static_cast<size_t>(start[P]) * tupleBytes + 1);
-      if (in)
-      {
-        const char* base = static_cast<const char*>(in->GetVoidPointer(0));
-        for (size_t k = 0; k < order.size(); ++k)
-        {
-          std::memcpy(sendBuffer.data() + k * tupleBytes,
-            base + order[k] * tupleBytes,
-            static_cast<size_t>(tupleBytes));
-        }
-      }
-      char* recvBase = outCount > 0 ? static_cast<char*>(out->GetVoidPointer(0)) : nullptr;
-      if (localOnly)
-      {
-        if (outCount > 0)
-        {
-          std::memcpy(recvBase, sendBuffer.data(), static_cast<size_t>(outCount) * tupleBytes);
-        }
-        return;
-      }
-      std::vector<int> sc(P), sd(P), rc(P), rd(P);
-      int soff = 0;
-      int roff = 0;
-      for (int r = 0; r < P; ++r)
-      {
-        sc[r] = sendCounts[r] * tupleBytes;
-        sd[r] = soff;
-        soff += sc[r];
-        rc[r] = recvCounts[r] * tupleBytes;
-        rd[r] = roff;
-        roff += rc[r];
-      }
-      char dummy = 0;
-      MPI_Alltoallv(sendBuffer.data(),
-        sc.data(),
-        sd.data(),
-        MPI_BYTE,
-        recvBase ? recvBase : &dummy,
-        rc.data(),
-        rd.data(),
-        MPI_BYTE,
-        comm);
-    };
-
-    vtkNew<vtkPoints> points;
-    points->SetDataType(outPointsType);
-    points->SetNumberOfPoints(outCount);
-    exchange(inPoints ? inPoints->GetData() : nullptr,
-      points->GetData(),
-      3 * vtkDataArray::GetDataTypeSize(outPointsType));
-    output->SetPoints(points);
-    for (size_t a = 0; a < specs.size(); ++a)
-    {
-      vtkSmartPointer<vtkDataArray> out;
-      out.TakeReference(vtkDataArray::CreateDataArray(specs[a].Type));
-      out->SetName(specs[a].Name.c_str());
-      out->SetNumberOfComponents(specs[a].Components);
-      out->SetNumberOfTuples(outCount);
-      exchange(arrays[a], out, specs[a].Components * vtkDataArray::GetDataTypeSize(specs[a].Type));
-      output->GetPointData()->AddArray(out);
-    }
+    MoveArrays(inPoints, plan, exchange, output);
   }
-
-  // One vertex cell per point.
-  vtkNew<vtkIdTypeArray> offsets;
-  vtkNew<vtkIdTypeArray> connectivity;
-  offsets->SetNumberOfValues(outCount + 1);
-  connectivity->SetNumberOfValues(outCount);
-  for (vtkIdType i = 0; i < outCount; ++i)
-  {
-    offsets->SetValue(i, i);
-    connectivity->SetValue(i, i);
-  }
-  offsets->SetValue(outCount, outCount);
-  vtkNew<vtkCellArray> verts;
-  verts->SetData(offsets, connectivity);
-  output->SetVerts(verts);
-
+  AddVertexCells(output);
   if (result)
   {
     *result = stats;
@@ -571,83 +627,28 @@ int vtkParaVizPartition::RequestData(vtkInformation*,
 
   const int P = NumberOfRanks(this->Controller);
   const int rank = LocalRank(this->Controller);
-
+  std::string error;
   std::array<int, 3> dims;
-  const int* g = this->GridDimensions;
-  if (g[0] == 0 && g[1] == 0 && g[2] == 0)
+  if (!ChooseGrid(this->GridDimensions, P, dims, error))
   {
-    dims = paraviz::FactorGrid(P);
-  }
-  else
-  {
-    if (g[0] < 1 || g[1] < 1 || g[2] < 1)
-    {
-      vtkErrorMacro("GridDimensions " << g[0] << " " << g[1] << " " << g[2]
-                                      << " is invalid: use 0 0 0 (automatic) or three ints >= 1.");
-      return 0;
-    }
-    dims = { g[0], g[1], g[2] };
-  }
-  if (static_cast<long long>(dims[0]) * dims[1] * dims[2] != P)
-  {
-    vtkErrorMacro("GridDimensions " << dims[0] << "x" << dims[1] << "x" << dims[2] << " = "
-                                    << static_cast<long long>(dims[0]) * dims[1] * dims[2]
-                                    << " boxes, but there are " << P
-                                    << " ranks: the product must equal the number of ranks "
-                                       "(box b is owned by rank b). Use 0 0 0 for automatic.");
+    vtkErrorMacro(<< error);
     return 0;
   }
 
+  // Input that already carries ParaViz metadata for this grid (e.g. a ParaViz reader's output)
+  // keeps its decomposition when DomainBounds is automatic, so it stays in place.
   const double* db = this->DomainBounds;
   const bool userBounds = db[0] < db[1] && db[2] < db[3] && db[4] < db[5];
-
-  // Input that already carries ParaViz metadata for this grid (e.g. a ParaViz reader's output)
-  // keeps its decomposition when DomainBounds is automatic, so it stays in place. Decided
-  // collectively: every rank must have the same metadata.
   paraviz::Decomposition d;
-  bool reuse = false;
   double inputGhost = 0.0;
-  if (!userBounds)
-  {
-    paraviz::Decomposition given;
-    int givenBox = -1;
-    bool mine = input && paraviz::metadata::Read(input, given, givenBox, &inputGhost) &&
-      given.GetDims() == dims;
-    double sums[2] = { 0.0, 0.0 };
-    if (mine)
-    {
-      double weight = 1.0;
-      for (int a = 0; a < 3; ++a)
-      {
-        for (double c : given.GetCuts(a))
-        {
-          sums[0] += weight * c;
-          weight += 1.0;
-        }
-      }
-      sums[1] = -sums[0];
-    }
-    reuse = vtkParaVizPartition::AllTrue(mine, this->Controller);
-    const MPI_Comm comm = paraviz::mpiutil::ControllerComm(this->Controller);
-    if (reuse && P > 1 && comm != MPI_COMM_NULL)
-    {
-      double mins[2];
-      MPI_Allreduce(sums, mins, 2, MPI_DOUBLE, MPI_MIN, comm);
-      reuse = mins[0] == -mins[1]; // min == max of the cut checksums: same cuts everywhere
-    }
-    if (reuse)
-    {
-      d = given;
-    }
-  }
-  if (!reuse)
+  if (userBounds || !ReuseInputDecomposition(input, dims, this->Controller, d, inputGhost))
   {
     double bounds[6];
     if (userBounds)
     {
       std::copy(db, db + 6, bounds);
     }
-    else if (!vtkParaVizPartition::GlobalBounds(input, this->Controller, bounds))
+    else if (!paraviz::mpiutil::GlobalBounds(input, this->Controller, bounds))
     {
       // No finite point anywhere: any valid domain will do.
       const double unit[6] = { 0, 1, 0, 1, 0, 1 };
@@ -662,7 +663,6 @@ int vtkParaVizPartition::RequestData(vtkInformation*,
     inputGhost = 0.0;
   }
 
-  std::string error;
   ExchangeResult stats;
   if (!vtkParaVizPartition::Redistribute(input, d, this->Controller, output, error, &stats))
   {
@@ -688,8 +688,8 @@ int vtkParaVizPartition::RequestData(vtkInformation*,
   double ghost = this->GhostWidth;
   if (ghost < 0)
   {
-    ghost = std::max(
-      inputGhost, vtkParaVizPartition::GlobalArrayMax(output, "radius", this->Controller));
+    ghost =
+      std::max(inputGhost, paraviz::mpiutil::GlobalArrayMax(output, "radius", this->Controller));
   }
   paraviz::metadata::Attach(output, d, rank, ghost);
 

@@ -27,8 +27,10 @@
  * GhostWidth: how far a sphere may reach beyond its box. A negative value (default) means
  * automatic: the global maximum of a point array named "radius" if there is one, else 0.
  *
- * The static helpers (not wrapped) are shared with the ParaViz readers, which use the same code
- * to finish a parallel read with the atoms of their own box.
+ * The static helpers Redistribute and PadBounds (not wrapped) are shared with the ParaViz readers
+ * (vtkParaVizAtomReader), which use the same code to finish a parallel read with the atoms of
+ * their own box. The collective helpers they use (AllTrue, GlobalBounds, GlobalArrayMax, ...) are
+ * in paraviz::mpiutil (ParaViz::Common, vtkParaVizMPIUtilities.h).
  */
 #ifndef vtkParaVizPartition_h
 #define vtkParaVizPartition_h
@@ -129,22 +131,6 @@ public:
     vtkPolyData* output,
     std::string& error,
     ExchangeResult* result = nullptr);
-
-  /**
-   * Collective. Global bounds of the finite points of `input` over all ranks. Returns false when
-   * there is no finite point anywhere.
-   */
-  static bool GlobalBounds(vtkPointSet* input,
-    vtkMultiProcessController* controller,
-    double bounds[6]);
-
-  /// Collective. Global maximum of the 1-component point array `name` (-1 if absent everywhere).
-  static double GlobalArrayMax(vtkPointSet* input,
-    const char* name,
-    vtkMultiProcessController* controller);
-
-  /// Collective. Logical AND of `flag` over all ranks.
-  static bool AllTrue(bool flag, vtkMultiProcessController* controller);
 
   /// Widens empty axes (min >= max) of finite bounds by 0.5 on each side, in place.
   static void PadBounds(double bounds[6]);

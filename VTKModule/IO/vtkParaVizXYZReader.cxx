@@ -1,24 +1,22 @@
-// ParaViz: XYZ / extended XYZ reader (see the header for the format and the parallel semantics).
+// ParaViz: XYZ / extended XYZ reader (see the header for the format; vtkParaVizAtomReader does
+// the parallel read).
 #include "vtkParaVizXYZReader.h"
 
-#include "vtkParaVizReaderUtilities.h"
+#include "vtkParaVizAtomFormat.h"
 
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkIdTypeArray.h"
-#include "vtkInformation.h"
-#include "vtkInformationVector.h"
 #include "vtkIntArray.h"
-#include "vtkMultiProcessController.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
-#include "vtkStreamingDemandDrivenPipeline.h"
+#include "vtkSmartPointer.h"
 #include "vtkStringArray.h"
 
-
+#include <algorithm>
 #include <map>
 #include <sstream>
 #include <string>
@@ -26,14 +24,11 @@
 #include <vector>
 
 vtkStandardNewMacro(vtkParaVizXYZReader);
-vtkCxxSetObjectMacro(vtkParaVizXYZReader, Controller, vtkMultiProcessController);
 
 namespace
 {
-using paraviz::reader::LineReader;
-using paraviz::reader::Token;
-
-constexpr long long IndexStride = 1024;
+using paraviz::text::Quote;
+using paraviz::text::Token;
 
 /// One property of the Properties= key (or of the implied plain-XYZ layout).
 struct Property
@@ -61,78 +56,73 @@ struct Frame
   int TokensPerLine = 0;
   bool HaveLattice = false;
   double Lattice[9] = { 0, 0, 0, 0, 0, 0, 0, 0, 0 };
+
+  double Domain[6] = { 0, 0, 0, 0, 0, 0 }; // bounding box of the lattice cell
   bool HaveTime = false;
   double Time = 0;
-  long long AtomsLine = 0;
-  std::vector<long long> LineIndex;
+  paraviz::text::LineIndex Atoms; // the atom lines
 };
 
-std::string Quote(const char* text, size_t length)
+/// A line that is one non-negative integer (the atom count that starts a frame).
+bool IsCountLine(const std::string& line)
 {
-  std::string s(text, std::min<size_t>(length, 80));
-  if (length > 80)
-  {
-    s += "...";
-  }
-  return "'" + s + "'";
+  const std::vector<std::string> words = paraviz::text::Split(line);
+  long long n;
+  return words.size() == 1 && paraviz::text::ParseInteger(words[0], n) && n >= 0;
 }
 
-/// Parses key=value pairs (values optionally in double quotes; bare keys allowed).
-bool ParseComment(const std::string& c, std::map<std::string, std::string>& kv, std::string& why)
+/// The species and the types they get (1, 2, ... in order of first appearance in the file).
+struct SpeciesTable
 {
-  size_t i = 0;
-  const size_t n = c.size();
-  while (i < n)
+  std::vector<std::string> Symbols;
+  std::unordered_map<std::string, int> Type;
+
+  void Add(const std::string& symbol)
   {
-    while (i < n && (c[i] == ' ' || c[i] == '\t'))
+    if (!this->Type.count(symbol))
     {
-      ++i;
+      this->Symbols.push_back(symbol);
+      this->Type[symbol] = static_cast<int>(this->Symbols.size());
     }
-    if (i >= n)
-    {
-      break;
-    }
-    size_t k = i;
-    while (i < n && c[i] != '=' && c[i] != ' ' && c[i] != '\t')
-    {
-      ++i;
-    }
-    std::string key = c.substr(k, i - k);
-    std::string value;
-    if (i < n && c[i] == '=')
-    {
-      ++i;
-      if (i < n && (c[i] == '"' || c[i] == '\''))
-      {
-        const char q = c[i++];
-        const size_t e = c.find(q, i);
-        if (e == std::string::npos)
-        {
-          why = "unterminated quote in the value of '" + key + "'";
-          return false;
-        }
-        value = c.substr(i, e - i);
-        i = e + 1;
-      }
-      else
-      {
-        const size_t b = i;
-        while (i < n && c[i] != ' ' && c[i] != '\t')
-        {
-          ++i;
-        }
-        value = c.substr(b, i - b);
-      }
-    }
-    // Keys are case-insensitive in extended XYZ; normalise the ones we use.
-    std::string lower = key;
-    for (auto& ch : lower)
-    {
-      ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
-    }
-    kv[lower] = value;
   }
-  return true;
+};
+
+/// The XYZ format: its index, and how to read one step.
+class XYZFormat final : public paraviz::AtomFormat
+{
+  std::vector<Frame> Frames;
+  SpeciesTable Species; // of the whole file
+
+public:
+  bool IndexFile(const std::string& file, std::vector<Step>& steps, Messages& messages) override;
+  bool ReadAtoms(const AtomShare& share, vtkPolyData* atoms, std::string& error) const override;
+};
+
+/// The species is the S:1 column named species if there is one, else the first S:1 column;
+/// other S columns are skipped.
+void ChooseSpecies(std::vector<Property>& properties)
+{
+  bool haveSpecies = false;
+  for (auto& prop : properties)
+  {
+    if (prop.Type == 'S' && prop.Role != Property::Positions)
+    {
+      prop.Role = !haveSpecies && prop.Columns == 1 ? Property::Species : Property::Skipped;
+      haveSpecies = haveSpecies || prop.Role == Property::Species;
+    }
+  }
+  for (auto& prop : properties)
+  {
+    if (prop.Name == "species" && prop.Type == 'S' && prop.Columns == 1 &&
+      prop.Role != Property::Species)
+    {
+      for (auto& other : properties)
+      {
+        other.Role = other.Role == Property::Species ? Property::Skipped : other.Role;
+      }
+      prop.Role = Property::Species;
+    }
+  }
 }
 
 /// Fills `frame.Properties` from a Properties= value.
@@ -151,17 +141,18 @@ bool ParseProperties(const std::string& spec, Frame& frame, std::string& why)
     return false;
   }
   int token = 0;
-  bool haveSpecies = false;
+  bool havePos = false;
   for (size_t p = 0; p < parts.size(); p += 3)
   {
     Property prop;
     prop.Name = parts[p];
+    const std::string entry = parts[p + 1] + ":" + parts[p + 2];
     long long count = 0;
     if (parts[p + 1].size() != 1 ||
       std::string("SRIL").find(parts[p + 1][0]) == std::string::npos ||
-      !paraviz::reader::ParseInteger(parts[p + 2], count) || count < 1 || count > 9)
+      !paraviz::text::ParseInteger(parts[p + 2], count) || count < 1 || count > 9)
     {
-      why = "Properties entry '" + parts[p] + ":" + parts[p + 1] + ":" + parts[p + 2] +
+      why = "Properties entry '" + parts[p] + ":" + entry +
         "': expected name:S|R|I|L:count (count 1-9)";
       return false;
     }
@@ -173,46 +164,15 @@ bool ParseProperties(const std::string& spec, Frame& frame, std::string& why)
     {
       if (prop.Type != 'R' || prop.Columns != 3)
       {
-        why = "Properties: 'pos' must be R:3, found " + parts[p + 1] + ":" + parts[p + 2];
+        why = "Properties: 'pos' must be R:3, found " + entry;
         return false;
       }
       prop.Role = Property::Positions;
-    }
-    else if (prop.Type == 'S')
-    {
-      if (!haveSpecies && prop.Columns == 1)
-      {
-        prop.Role = Property::Species;
-        haveSpecies = true;
-      }
-      else
-      {
-        prop.Role = Property::Skipped;
-      }
+      havePos = true;
     }
     frame.Properties.push_back(prop);
   }
-  // The species is the column named species if there is one.
-  for (auto& prop : frame.Properties)
-  {
-    if (prop.Name == "species" && prop.Type == 'S' && prop.Columns == 1 &&
-      prop.Role != Property::Species)
-    {
-      for (auto& other : frame.Properties)
-      {
-        if (other.Role == Property::Species)
-        {
-          other.Role = Property::Skipped;
-        }
-      }
-      prop.Role = Property::Species;
-    }
-  }
-  bool havePos = false;
-  for (const auto& prop : frame.Properties)
-  {
-    havePos = havePos || prop.Role == Property::Positions;
-  }
+  ChooseSpecies(frame.Properties);
   if (!havePos)
   {
     why = "Properties='" + spec + "' has no pos:R:3";
@@ -222,206 +182,233 @@ bool ParseProperties(const std::string& spec, Frame& frame, std::string& why)
   return true;
 }
 
-bool ParseLogical(const Token& t, int& v)
+/// Bounding box of the parallelepiped spanned by the three lattice vectors from the origin.
+void LatticeDomain(const double lattice[9], double domain[6])
 {
-  const std::string s = t.Str();
-  if (s == "T" || s == "t" || s == "True" || s == "true" || s == "TRUE" || s == "1")
+  std::fill(domain, domain + 6, 0.0);
+  for (int corner = 1; corner < 8; ++corner)
   {
-    v = 1;
-    return true;
+    double p[3] = { 0, 0, 0 };
+    for (int v = 0; v < 3; ++v)
+    {
+      for (int a = 0; corner & (1 << v) && a < 3; ++a)
+      {
+        p[a] += lattice[3 * v + a];
+      }
+    }
+    for (int a = 0; a < 3; ++a)
+    {
+      domain[2 * a] = std::min(domain[2 * a], p[a]);
+      domain[2 * a + 1] = std::max(domain[2 * a + 1], p[a]);
+    }
   }
-  if (s == "F" || s == "f" || s == "False" || s == "false" || s == "FALSE" || s == "0")
-  {
-    v = 0;
-    return true;
-  }
-  return false;
 }
-} // namespace
 
-struct vtkParaVizXYZReader::vtkInternals
+/// The Lattice=, Properties= and Time= keys of a comment line into `frame`.
+bool ParseComment(Frame& frame, std::string& why)
 {
-  std::string IndexedFile;
-  long long IndexedSize = -1;
-  long long IndexedMTime = -1;
-  bool IndexValid = false;
-  std::vector<Frame> Frames;
-  std::vector<double> Times;
-  std::vector<std::string> Species;
-  std::unordered_map<std::string, int> SpeciesType;
-
-  bool Index(const std::string& file, std::string& error, std::string& warning);
-};
-
-//------------------------------------------------------------------------------
-bool vtkParaVizXYZReader::vtkInternals::Index(const std::string& file,
-  std::string& error,
-  std::string& warning)
-{
-  this->Frames.clear();
-  this->Times.clear();
-  this->Species.clear();
-  this->SpeciesType.clear();
-  this->IndexValid = false;
-  LineReader reader;
-  if (!reader.Open(file))
+  std::map<std::string, std::string> kv;
+  if (frame.Comment.find('=') != std::string::npos &&
+    !paraviz::text::ParseKeyValues(frame.Comment, kv, why))
   {
-    error = "cannot open '" + file + "'";
     return false;
   }
-  auto where = [&](long long line) { return file + ":" + std::to_string(line) + ": "; };
-  std::string line;
-  std::vector<Token> tokens;
-  bool skipped = false;
-  while (reader.Next(line))
+  if (kv.count("properties"))
   {
-    paraviz::reader::Tokenize(line.c_str(), line.size(), tokens);
-    if (tokens.empty())
+    frame.Extended = true;
+    if (!ParseProperties(kv["properties"], frame, why))
     {
-      continue; // blank lines between frames / at the end
-    }
-    Frame frame;
-    frame.CountLine = reader.GetLineNumber();
-    long long n = -1;
-    if (tokens.size() != 1 || !paraviz::reader::ParseInteger(tokens[0], n) || n < 0)
-    {
-      error = where(frame.CountLine) + "expected the number of atoms (one non-negative integer) " +
-        "starting frame " + std::to_string(this->Frames.size()) + ", found " +
-        Quote(line.c_str(), line.size());
       return false;
+    }
+  }
+  if (kv.count("lattice"))
+  {
+    const std::vector<std::string> values = paraviz::text::Split(kv["lattice"]);
+    bool ok = values.size() == 9;
+    for (size_t i = 0; ok && i < 9; ++i)
+    {
+      ok = paraviz::text::ParseDouble(values[i], frame.Lattice[i]);
+    }
+    if (!ok)
+    {
+      why = "expected Lattice=\"9 numbers\", found Lattice=\"" + kv["lattice"] + "\"";
+      return false;
+    }
+    frame.HaveLattice = true;
+    LatticeDomain(frame.Lattice, frame.Domain);
+  }
+  if (kv.count("time"))
+  {
+    frame.HaveTime = paraviz::text::ParseDouble(kv["time"], frame.Time);
+  }
+  return true;
+}
+
+/// Plain XYZ: the layout `species x y z [column5 ...]` of a frame's first atom line.
+void ImplyPlainProperties(size_t tokens, Frame& frame)
+{
+  frame.Properties.push_back({ "species", 'S', 1, 0, Property::Species });
+  frame.Properties.push_back({ "pos", 'R', 3, 1, Property::Positions });
+  for (size_t c = 4; c < tokens; ++c)
+  {
+    frame.Properties.push_back(
+      { "column" + std::to_string(c + 1), 'R', 1, static_cast<int>(c), Property::Numeric });
+  }
+  frame.TokensPerLine = static_cast<int>(tokens);
+}
+
+/**
+ * One pass over an XYZ file that records its frames and the species (Run). On malformed input
+ * Run returns false with `Error` = "file:line: ...".
+ */
+class XYZIndexer : public paraviz::text::FileScan
+{
+public:
+  XYZIndexer(const std::string& file,
+    std::vector<Frame>& frames,
+    SpeciesTable& species,
+    std::string& error,
+    std::string& warning)
+    : FileScan(file, error)
+    , Frames(frames)
+    , Species(species)
+    , Warning(warning)
+  {
+  }
+
+  bool Run()
+  {
+    if (!this->Open())
+    {
+      return false;
+    }
+    while (this->Reader.Next(this->Line))
+    {
+      if (paraviz::text::Tokenize(this->Line.c_str(), this->Line.size(), this->Tokens) == 0)
+      {
+        continue; // blank lines between frames / at the end
+      }
+      Frame frame;
+      if (!this->Header(frame) || !this->AtomLines(frame))
+      {
+        return false;
+      }
+      this->Frames.push_back(std::move(frame));
+    }
+    if (this->Frames.empty())
+    {
+      this->Error = this->File + ": no frame found (empty file)";
+      return false;
+    }
+    return true;
+  }
+
+private:
+  /// The count line (in Line) and the comment line of a frame.
+  bool Header(Frame& frame)
+  {
+    frame.CountLine = this->Reader.GetLineNumber();
+    long long n = -1;
+    if (this->Tokens.size() != 1 || !paraviz::text::ParseInteger(this->Tokens[0], n) || n < 0)
+    {
+      return this->Fail(frame.CountLine,
+        "expected the number of atoms (one non-negative integer) starting frame " +
+          std::to_string(this->Frames.size()) + ", found " +
+          Quote(this->Line.c_str(), this->Line.size()));
     }
     frame.NumberOfAtoms = n;
-    if (!reader.Next(frame.Comment))
+    if (!this->Reader.Next(frame.Comment))
     {
-      error = where(frame.CountLine + 1) + "unexpected end of file, expected the comment line";
-      return false;
+      return this->Fail(frame.CountLine + 1, "unexpected end of file, expected the comment line");
     }
-    std::map<std::string, std::string> kv;
     std::string why;
-    if (frame.Comment.find('=') != std::string::npos && !ParseComment(frame.Comment, kv, why))
+    if (!ParseComment(frame, why))
     {
-      error = where(reader.GetLineNumber()) + why;
-      return false;
+      return this->Fail(this->Reader.GetLineNumber(), why);
     }
-    if (kv.count("properties"))
+    for (const auto& prop : frame.Properties)
     {
-      frame.Extended = true;
-      if (!ParseProperties(kv["properties"], frame, why))
+      if (prop.Role == Property::Skipped && !this->WarnedSkipped)
       {
-        error = where(reader.GetLineNumber()) + why;
-        return false;
+        this->Warning += "string property '" + prop.Name + "' is skipped. ";
+        this->WarnedSkipped = true;
       }
     }
-    if (kv.count("lattice"))
-    {
-      const std::vector<std::string> values = paraviz::reader::Split(kv["lattice"]);
-      bool ok = values.size() == 9;
-      for (size_t i = 0; ok && i < 9; ++i)
-      {
-        ok = paraviz::reader::ParseDouble(values[i], frame.Lattice[i]);
-      }
-      if (!ok)
-      {
-        error = where(reader.GetLineNumber()) + "expected Lattice=\"9 numbers\", found Lattice=\"" +
-          kv["lattice"] + "\"";
-        return false;
-      }
-      frame.HaveLattice = true;
-    }
-    if (kv.count("time"))
-    {
-      frame.HaveTime = paraviz::reader::ParseDouble(kv["time"], frame.Time);
-    }
-    frame.AtomsLine = reader.GetLineNumber() + 1;
-    frame.LineIndex.reserve(static_cast<size_t>(n / IndexStride + 1));
+    return true;
+  }
+
+  /// The atom lines of a frame: their offsets, column counts and species.
+  bool AtomLines(Frame& frame)
+  {
+    frame.Atoms.Start(this->Reader.GetLineNumber() + 1, frame.NumberOfAtoms);
+    int speciesToken = -1;
+    const std::string context = "count at line " + std::to_string(frame.CountLine);
     const char* text;
     size_t length;
-    int speciesToken = 0;
-    for (const auto& prop : frame.Properties)
+    for (long long k = 0; k < frame.NumberOfAtoms; ++k)
     {
-      if (prop.Role == Property::Species)
+      if (!this->NextAtomLine(frame.Atoms, k, context, text, length))
       {
-        speciesToken = prop.FirstToken;
-      }
-      if (prop.Role == Property::Skipped && !skipped)
-      {
-        warning += "string property '" + prop.Name + "' is skipped. ";
-        skipped = true;
-      }
-    }
-    bool haveSpecies = !frame.Extended;
-    for (const auto& prop : frame.Properties)
-    {
-      haveSpecies = haveSpecies || prop.Role == Property::Species;
-    }
-    for (long long k = 0; k < n; ++k)
-    {
-      if (!reader.Next(text, length))
-      {
-        error = where(reader.GetLineNumber() + 1) + "unexpected end of file after " +
-          std::to_string(k) + " of " + std::to_string(n) + " atom lines (count at line " +
-          std::to_string(frame.CountLine) + ")";
         return false;
       }
-      if (k % IndexStride == 0)
-      {
-        frame.LineIndex.push_back(reader.GetOffset());
-      }
-      paraviz::reader::Tokenize(text, length, tokens);
+      paraviz::text::Tokenize(text, length, this->Tokens);
       if (!frame.Extended && k == 0)
       {
-        // Plain XYZ: species x y z, then any extra columns.
-        if (tokens.size() < 4)
+        if (this->Tokens.size() < 4)
         {
-          error = where(reader.GetLineNumber()) + "expected 'species x y z', found " +
-            Quote(text, length);
-          return false;
+          return this->Fail(
+            this->Reader.GetLineNumber(), "expected 'species x y z', found " + Quote(text, length));
         }
-        frame.Properties.push_back({ "species", 'S', 1, 0, Property::Species });
-        frame.Properties.push_back({ "pos", 'R', 3, 1, Property::Positions });
-        for (size_t c = 4; c < tokens.size(); ++c)
-        {
-          frame.Properties.push_back(
-            { "column" + std::to_string(c + 1), 'R', 1, static_cast<int>(c), Property::Numeric });
-        }
-        frame.TokensPerLine = static_cast<int>(tokens.size());
+        ImplyPlainProperties(this->Tokens.size(), frame);
       }
-      if (static_cast<int>(tokens.size()) != frame.TokensPerLine)
+      if (k == 0)
       {
-        error = where(reader.GetLineNumber()) + "expected " + std::to_string(frame.TokensPerLine) +
-          " columns" +
-          (frame.Extended ? " (from Properties=)" : " (as on the frame's first atom line)") +
-          ", found " + std::to_string(tokens.size()) + " in " + Quote(text, length);
-        return false;
-      }
-      if (haveSpecies)
-      {
-        const std::string symbol = tokens[speciesToken].Str();
-        if (!this->SpeciesType.count(symbol))
+        for (const auto& prop : frame.Properties)
         {
-          this->Species.push_back(symbol);
-          this->SpeciesType[symbol] = static_cast<int>(this->Species.size());
+          speciesToken = prop.Role == Property::Species ? prop.FirstToken : speciesToken;
         }
+      }
+      if (static_cast<int>(this->Tokens.size()) != frame.TokensPerLine)
+      {
+        return this->Fail(this->Reader.GetLineNumber(),
+          "expected " + std::to_string(frame.TokensPerLine) + " columns" +
+            (frame.Extended ? " (from Properties=)" : " (as on the frame's first atom line)") +
+            ", found " + std::to_string(this->Tokens.size()) + " in " + Quote(text, length));
+      }
+      if (speciesToken >= 0)
+      {
+        this->Species.Add(this->Tokens[speciesToken].Str());
       }
     }
-    this->Frames.push_back(std::move(frame));
+    return true;
   }
-  if (this->Frames.empty())
-  {
-    error = file + ": no frame found (empty file)";
-    return false;
-  }
+
+  std::vector<Frame>& Frames;
+  SpeciesTable& Species;
+  std::string& Warning;
+  bool WarnedSkipped = false;
+};
+
+/// The Time= values when every frame has one and they increase, else the frame indices.
+std::vector<double> TimesOf(const std::vector<Frame>& frames)
+{
   bool useTime = true;
-  for (size_t f = 0; f < this->Frames.size(); ++f)
+  for (size_t f = 0; f < frames.size(); ++f)
   {
-    useTime = useTime && this->Frames[f].HaveTime &&
-      (f == 0 || this->Frames[f].Time > this->Frames[f - 1].Time);
+    useTime = useTime && frames[f].HaveTime && (f == 0 || frames[f].Time > frames[f - 1].Time);
   }
-  for (size_t f = 0; f < this->Frames.size(); ++f)
+  std::vector<double> times;
+  for (size_t f = 0; f < frames.size(); ++f)
   {
-    this->Times.push_back(useTime ? this->Frames[f].Time : static_cast<double>(f));
+    times.push_back(useTime ? frames[f].Time : static_cast<double>(f));
   }
-  for (const auto& f : this->Frames)
+  return times;
+}
+
+/// Warns once that a non-orthogonal lattice is decomposed along its bounding box.
+void WarnNonOrthogonal(const std::vector<Frame>& frames, std::string& warning)
+{
+  for (const auto& f : frames)
   {
     const double* L = f.Lattice;
     if (f.HaveLattice &&
@@ -429,127 +416,45 @@ bool vtkParaVizXYZReader::vtkInternals::Index(const std::string& file,
     {
       warning += "non-orthogonal Lattice: kept in field data 'Lattice'; the decomposition uses "
                  "the cell's axis-aligned bounding box. ";
-      break;
+      return;
     }
   }
-  this->IndexValid = true;
-  return true;
 }
 
-//------------------------------------------------------------------------------
-vtkParaVizXYZReader::vtkParaVizXYZReader()
-  : Internals(new vtkInternals)
+/// The arrays of one read: one per numeric property, and type / atomic_number of the species.
+struct FrameArrays
 {
-  this->SetNumberOfInputPorts(0);
-  this->SetController(vtkMultiProcessController::GetGlobalController());
+  std::vector<vtkDataArray*> Properties; // null for positions, species and skipped ones
+  vtkIntArray* Type = nullptr;
+  vtkIntArray* AtomicNumber = nullptr;
+  bool HaveSpecies = false;
+};
+
+vtkIntArray* AddIntArray(const char* name, long long count, vtkPolyData* atoms)
+{
+  vtkNew<vtkIntArray> a;
+  a->SetName(name);
+  a->SetNumberOfTuples(count);
+  atoms->GetPointData()->AddArray(a);
+  return a;
 }
 
-//------------------------------------------------------------------------------
-vtkParaVizXYZReader::~vtkParaVizXYZReader()
+FrameArrays CreateArrays(const Frame& frame, long long count, vtkPolyData* atoms)
 {
-  this->SetFileName(nullptr);
-  this->SetController(nullptr);
-}
-
-//------------------------------------------------------------------------------
-int vtkParaVizXYZReader::GetNumberOfTimeSteps()
-{
-  return this->Internals->IndexValid ? static_cast<int>(this->Internals->Frames.size()) : 0;
-}
-
-//------------------------------------------------------------------------------
-int vtkParaVizXYZReader::CanReadFile(const char* filename)
-{
-  if (!filename)
-  {
-    return 0;
-  }
-  LineReader reader;
-  if (!reader.Open(filename))
-  {
-    return 0;
-  }
-  std::string line;
-  std::vector<Token> tokens;
-  while (reader.Next(line))
-  {
-    if (paraviz::reader::Tokenize(line.c_str(), line.size(), tokens) == 0)
-    {
-      continue;
-    }
-    long long n;
-    return tokens.size() == 1 && paraviz::reader::ParseInteger(tokens[0], n) && n >= 0 ? 1 : 0;
-  }
-  return 0;
-}
-
-//------------------------------------------------------------------------------
-int vtkParaVizXYZReader::RequestInformation(vtkInformation*,
-  vtkInformationVector**,
-  vtkInformationVector* outputVector)
-{
-  return paraviz::reader::RefreshIndex(this, this->FileName, this->Controller, *this->Internals,
-    outputVector->GetInformationObject(0));
-}
-
-//------------------------------------------------------------------------------
-int vtkParaVizXYZReader::RequestData(vtkInformation*,
-  vtkInformationVector**,
-  vtkInformationVector* outputVector)
-{
-  vtkInformation* outInfo = outputVector->GetInformationObject(0);
-  vtkPolyData* output = vtkPolyData::GetData(outInfo);
-  output->Initialize();
-  vtkInternals& in = *this->Internals;
-  if (!in.IndexValid || in.Frames.empty())
-  {
-    vtkErrorMacro("No valid index for '" << (this->FileName ? this->FileName : "(null)")
-                                         << "' (RequestInformation failed).");
-    return 0;
-  }
-  const size_t f = paraviz::reader::RequestedStep(outInfo, in.Times);
-  const Frame& frame = in.Frames[f];
-  const std::string file = this->FileName;
-  const paraviz::reader::PieceRequest request =
-    paraviz::reader::GetPieceRequest(outInfo, this->Controller);
-  long long first = 0;
-  long long last = 0;
-  request.Share(frame.NumberOfAtoms, first, last);
-  const long long count = last - first;
-
-  // Arrays, one per numeric property, plus type / atomic_number from the species.
-  vtkNew<vtkPolyData> local;
-  vtkNew<vtkPoints> points;
-  points->SetDataType(VTK_DOUBLE);
-  points->SetNumberOfPoints(count);
-  local->SetPoints(points);
-  std::vector<vtkDataArray*> arrays(frame.Properties.size(), nullptr);
-  vtkIntArray* typeArray = nullptr;
-  vtkIntArray* zArray = nullptr;
-  bool haveSpecies = false;
-  auto hasProperty = [&](const char* name)
-  {
-    for (const auto& p : frame.Properties)
-    {
-      if (p.Name == name && p.Role != Property::Skipped && p.Role != Property::Species)
-      {
-        return true;
-      }
-    }
-    return false;
-  };
+  FrameArrays arrays;
+  arrays.Properties.assign(frame.Properties.size(), nullptr);
+  bool numericType = false;
+  bool numericZ = false;
   for (size_t p = 0; p < frame.Properties.size(); ++p)
   {
     const Property& prop = frame.Properties[p];
-    if (prop.Role == Property::Species)
-    {
-      haveSpecies = true;
-      continue;
-    }
+    arrays.HaveSpecies = arrays.HaveSpecies || prop.Role == Property::Species;
     if (prop.Role != Property::Numeric)
     {
       continue;
     }
+    numericType = numericType || prop.Name == "type";
+    numericZ = numericZ || prop.Name == "atomic_number";
     vtkSmartPointer<vtkDataArray> array;
     if (prop.Type == 'R')
     {
@@ -566,217 +471,90 @@ int vtkParaVizXYZReader::RequestData(vtkInformation*,
     array->SetName(prop.Name.c_str());
     array->SetNumberOfComponents(prop.Columns);
     array->SetNumberOfTuples(count);
-    local->GetPointData()->AddArray(array);
-    arrays[p] = array;
+    atoms->GetPointData()->AddArray(array);
+    arrays.Properties[p] = array;
   }
-  if (haveSpecies)
+  // A numeric property of the same name wins over the species' arrays.
+  if (arrays.HaveSpecies && !numericType)
   {
-    if (!hasProperty("type"))
-    {
-      vtkNew<vtkIntArray> a;
-      a->SetName("type");
-      a->SetNumberOfTuples(count);
-      local->GetPointData()->AddArray(a);
-      typeArray = a;
-    }
-    if (!hasProperty("atomic_number"))
-    {
-      vtkNew<vtkIntArray> a;
-      a->SetName("atomic_number");
-      a->SetNumberOfTuples(count);
-      local->GetPointData()->AddArray(a);
-      zArray = a;
-    }
+    arrays.Type = AddIntArray("type", count, atoms);
   }
+  if (arrays.HaveSpecies && !numericZ)
+  {
+    arrays.AtomicNumber = AddIntArray("atomic_number", count, atoms);
+  }
+  return arrays;
+}
 
-  std::string error;
-  bool ok = true;
-  LineReader reader;
-  if (count > 0)
+/// Parses token `t` of a property of type R, I or L; `expected` names what it should be.
+bool ParseValue(const Token& t, char type, double& dv, long long& iv, const char*& expected)
+{
+  if (type == 'R')
   {
-    const long long k0 = first / IndexStride;
-    if (!reader.Open(file) ||
-      !reader.Seek(frame.LineIndex[static_cast<size_t>(k0)], frame.AtomsLine + k0 * IndexStride))
-    {
-      error = "cannot open '" + file + "' for reading";
-      ok = false;
-    }
-    const char* text = nullptr;
-    size_t length = 0;
-    for (long long skip = k0 * IndexStride; ok && skip < first; ++skip)
-    {
-      ok = reader.Next(text, length);
-    }
-    if (!ok && error.empty())
-    {
-      error = file + ": the file changed since it was indexed; reload it";
-    }
-    std::vector<Token> tokens;
-    std::vector<int> zOfType(in.Species.size() + 1, 0);
-    for (size_t s = 0; s < in.Species.size(); ++s)
-    {
-      zOfType[s + 1] = paraviz::reader::AtomicNumber(in.Species[s]);
-    }
-    for (long long i = 0; ok && i < count; ++i)
-    {
-      if (!reader.Next(text, length) ||
-        static_cast<int>(paraviz::reader::Tokenize(text, length, tokens)) != frame.TokensPerLine)
-      {
-        error = file + ":" + std::to_string(reader.GetLineNumber()) +
-          ": the file changed since it was indexed; reload it";
-        ok = false;
-        break;
-      }
-      for (size_t p = 0; ok && p < frame.Properties.size(); ++p)
-      {
-        const Property& prop = frame.Properties[p];
-        if (prop.Role == Property::Skipped)
-        {
-          continue;
-        }
-        if (prop.Role == Property::Species)
-        {
-          auto it = in.SpeciesType.find(tokens[prop.FirstToken].Str());
-          if (it == in.SpeciesType.end())
-          {
-            error = file + ":" + std::to_string(reader.GetLineNumber()) +
-              ": the file changed since it was indexed; reload it";
-            ok = false;
-            break;
-          }
-          if (typeArray)
-          {
-            typeArray->SetValue(i, it->second);
-          }
-          if (zArray)
-          {
-            zArray->SetValue(i, zOfType[it->second]);
-          }
-          continue;
-        }
-        for (int c = 0; c < prop.Columns; ++c)
-        {
-          const Token& t = tokens[prop.FirstToken + c];
-          double dv = 0;
-          long long iv = 0;
-          int lv = 0;
-          bool good = false;
-          const char* expected = "a number";
-          if (prop.Type == 'R')
-          {
-            good = paraviz::reader::ParseDouble(t, dv);
-          }
-          else if (prop.Type == 'I')
-          {
-            good = paraviz::reader::ParseInteger(t, iv);
-            dv = static_cast<double>(iv);
-            expected = "an integer";
-          }
-          else
-          {
-            good = ParseLogical(t, lv);
-            dv = lv;
-            expected = "a logical (T or F)";
-          }
-          if (!good)
-          {
-            error = file + ":" + std::to_string(reader.GetLineNumber()) + ": column " +
-              std::to_string(prop.FirstToken + c + 1) + " ('" + prop.Name +
-              (prop.Columns > 1 ? "[" + std::to_string(c) + "]" : std::string()) + "'): expected " +
-              expected + ", found " + Quote(t.Begin, t.Length);
-            ok = false;
-            break;
-          }
-          if (prop.Role == Property::Positions)
-          {
-            points->GetData()->SetComponent(i, c, dv);
-          }
-          else if (prop.Type == 'I' && prop.Name == "id")
-          {
-            static_cast<vtkIdTypeArray*>(arrays[p])->SetTypedComponent(
-              i, c, static_cast<vtkIdType>(iv));
-          }
-          else if (prop.Type == 'I')
-          {
-            static_cast<vtkIntArray*>(arrays[p])->SetTypedComponent(i, c, static_cast<int>(iv));
-          }
-          else
-          {
-            arrays[p]->SetComponent(i, c, dv);
-          }
-        }
-      }
-    }
+    expected = "a number";
+    return paraviz::text::ParseDouble(t, dv);
   }
+  if (type == 'I')
+  {
+    expected = "an integer";
+    const bool good = paraviz::text::ParseInteger(t, iv);
+    dv = static_cast<double>(iv);
+    return good;
+  }
+  expected = "a logical (T or F)";
+  int lv = 0;
+  const bool good = paraviz::text::ParseLogical(t, lv);
+  dv = lv;
+  return good;
+}
 
-  const bool allOk = request.Parallel ? vtkParaVizPartition::AllTrue(ok, request.Controller) : ok;
-  if (!allOk)
+/// Stores component c of property `prop` of atom i.
+void StoreValue(const Property& prop,
+  vtkDataArray* array,
+  vtkPoints* points,
+  vtkIdType i,
+  int c,
+  double dv,
+  long long iv)
+{
+  if (prop.Role == Property::Positions)
   {
-    if (!ok)
-    {
-      vtkErrorMacro(<< error);
-    }
-    else
-    {
-      vtkErrorMacro(<< file << ": another rank failed to parse its share of frame " << f
-                    << " (see its error); output is empty.");
-    }
-    output->Initialize();
-    return 0;
+    points->GetData()->SetComponent(i, c, dv);
   }
+  else if (prop.Type == 'I' && prop.Name == "id")
+  {
+    static_cast<vtkIdTypeArray*>(array)->SetTypedComponent(i, c, static_cast<vtkIdType>(iv));
+  }
+  else if (prop.Type == 'I')
+  {
+    static_cast<vtkIntArray*>(array)->SetTypedComponent(i, c, static_cast<int>(iv));
+  }
+  else
+  {
+    array->SetComponent(i, c, dv);
+  }
+}
 
-  double domain[6];
-  const double* domainPtr = nullptr;
-  if (frame.HaveLattice)
+/// "column 3 ('pos[1]'): expected a number, found 'x'"
+std::string ValueError(const Property& prop, int c, const char* expected, const Token& t)
+{
+  return "column " + std::to_string(prop.FirstToken + c + 1) + " ('" + prop.Name +
+    (prop.Columns > 1 ? "[" + std::to_string(c) + "]" : std::string()) + "'): expected " +
+    expected + ", found " + Quote(t.Begin, t.Length);
+}
+
+/// ParaVizSpecies (the symbols, entry t-1 = type t; when the frame has a species) and Lattice.
+void AddXYZFieldData(const Frame& frame, const SpeciesTable* species, vtkFieldData* fd)
+{
+  if (species)
   {
-    // Bounding box of the parallelepiped spanned by the three lattice vectors from the origin.
-    for (int a = 0; a < 3; ++a)
+    vtkNew<vtkStringArray> symbols;
+    symbols->SetName("ParaVizSpecies");
+    for (const auto& s : species->Symbols)
     {
-      domain[2 * a] = 0;
-      domain[2 * a + 1] = 0;
+      symbols->InsertNextValue(s);
     }
-    for (int corner = 1; corner < 8; ++corner)
-    {
-      double p[3] = { 0, 0, 0 };
-      for (int v = 0; v < 3; ++v)
-      {
-        if (corner & (1 << v))
-        {
-          for (int a = 0; a < 3; ++a)
-          {
-            p[a] += frame.Lattice[3 * v + a];
-          }
-        }
-      }
-      for (int a = 0; a < 3; ++a)
-      {
-        domain[2 * a] = std::min(domain[2 * a], p[a]);
-        domain[2 * a + 1] = std::max(domain[2 * a + 1], p[a]);
-      }
-    }
-    domainPtr = domain;
-  }
-  std::string warning;
-  if (!paraviz::reader::FinishRead(local, domainPtr, request, output, error, warning))
-  {
-    vtkErrorMacro(<< file << ": " << error);
-    output->Initialize();
-    return 0;
-  }
-  if (!warning.empty())
-  {
-    vtkWarningMacro(<< file << ": " << warning);
-  }
-  vtkFieldData* fd = output->GetFieldData();
-  if (haveSpecies)
-  {
-    vtkNew<vtkStringArray> species;
-    species->SetName("ParaVizSpecies");
-    for (const auto& s : in.Species)
-    {
-      species->InsertNextValue(s);
-    }
-    fd->AddArray(species);
+    fd->AddArray(symbols);
   }
   if (frame.HaveLattice)
   {
@@ -786,15 +564,107 @@ int vtkParaVizXYZReader::RequestData(vtkInformation*,
     lattice->InsertNextTuple(frame.Lattice);
     fd->AddArray(lattice);
   }
-  output->GetInformation()->Set(vtkDataObject::DATA_TIME_STEP(), in.Times[f]);
-  return 1;
+}
+} // namespace
+
+//------------------------------------------------------------------------------
+bool XYZFormat::IndexFile(const std::string& file, std::vector<Step>& steps, Messages& messages)
+{
+  this->Frames.clear();
+  this->Species = SpeciesTable();
+  XYZIndexer indexer(file, this->Frames, this->Species, messages.Error, messages.Warning);
+  const bool indexed = indexer.Run();
+  std::vector<double> times;
+  if (indexed)
+  {
+    times = TimesOf(this->Frames);
+    WarnNonOrthogonal(this->Frames, messages.Warning);
+  }
+  // The domain: the bounding box of the lattice cell, else the atoms' global bounds.
+  for (size_t f = 0; f < times.size(); ++f)
+  {
+    const Frame& frame = this->Frames[f];
+    const double* domain = frame.HaveLattice ? frame.Domain : nullptr;
+    steps.push_back({ times[f], &frame.Atoms, "frame " + std::to_string(f), domain });
+  }
+  return indexed;
 }
 
 //------------------------------------------------------------------------------
-void vtkParaVizXYZReader::PrintSelf(ostream& os, vtkIndent indent)
+bool XYZFormat::ReadAtoms(const AtomShare& share, vtkPolyData* atoms, std::string& error) const
 {
-  this->Superclass::PrintSelf(os, indent);
-  os << indent << "FileName: " << (this->FileName ? this->FileName : "(none)") << "\n";
-  os << indent << "Controller: " << this->Controller << "\n";
-  os << indent << "NumberOfTimeSteps: " << this->GetNumberOfTimeSteps() << "\n";
+  const Frame& frame = this->Frames[share.Step];
+  const long long count = share.Count;
+  vtkPoints* points = atoms->GetPoints();
+  paraviz::text::LineReader& lines = share.Lines;
+  const std::string& file = share.File;
+  const FrameArrays arrays = CreateArrays(frame, count, atoms);
+  AddXYZFieldData(frame, arrays.HaveSpecies ? &this->Species : nullptr, atoms->GetFieldData());
+  std::vector<int> zOfType(this->Species.Symbols.size() + 1, 0);
+  for (size_t s = 0; s < this->Species.Symbols.size(); ++s)
+  {
+    zOfType[s + 1] = paraviz::text::AtomicNumber(this->Species.Symbols[s]);
+  }
+
+  const auto where = [&]() { return file + ":" + std::to_string(lines.GetLineNumber()) + ": "; };
+  std::vector<Token> tokens;
+  const char* text = nullptr;
+  size_t length = 0;
+  for (long long i = 0; i < count; ++i)
+  {
+    if (!lines.Next(text, length) ||
+      static_cast<int>(paraviz::text::Tokenize(text, length, tokens)) != frame.TokensPerLine)
+    {
+      error = where() + "the file changed since it was indexed; reload it";
+      return false;
+    }
+    for (size_t p = 0; p < frame.Properties.size(); ++p)
+    {
+      const Property& prop = frame.Properties[p];
+      if (prop.Role == Property::Species)
+      {
+        auto it = this->Species.Type.find(tokens[prop.FirstToken].Str());
+        if (it == this->Species.Type.end())
+        {
+          error = where() + "the file changed since it was indexed; reload it";
+          return false;
+        }
+        if (arrays.Type)
+        {
+          arrays.Type->SetValue(i, it->second);
+        }
+        if (arrays.AtomicNumber)
+        {
+          arrays.AtomicNumber->SetValue(i, zOfType[it->second]);
+        }
+        continue;
+      }
+      for (int c = 0; prop.Role != Property::Skipped && c < prop.Columns; ++c)
+      {
+        const Token& t = tokens[prop.FirstToken + c];
+        double dv = 0;
+        long long iv = 0;
+        const char* expected = nullptr;
+        if (!ParseValue(t, prop.Type, dv, iv, expected))
+        {
+          error = where() + ValueError(prop, c, expected, t);
+          return false;
+        }
+        StoreValue(prop, arrays.Properties[p], points, i, c, dv, iv);
+      }
+    }
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
+vtkParaVizXYZReader::vtkParaVizXYZReader()
+{
+  this->SetFormat(std::unique_ptr<paraviz::AtomFormat>(new XYZFormat));
+}
+
+//------------------------------------------------------------------------------
+int vtkParaVizXYZReader::CanReadFile(const char* filename)
+{
+  return FirstLineLooksRight(filename, IsCountLine);
 }

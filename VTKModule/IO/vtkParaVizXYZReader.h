@@ -20,62 +20,31 @@
  *
  * Time values: the `Time=` key when every frame has one and they increase, else the frame index.
  *
- * Parallel reading and decomposition as in vtkParaVizLAMMPSReader: the domain is the bounding box
- * of the lattice cell (origin 0) when there is a Lattice, else the global bounds of the atoms.
- * Malformed input gives an error naming the file, the line and what was expected, and an empty
- * output.
+ * Parallel reading, indexing and errors as in vtkParaVizAtomReader: the domain is the bounding
+ * box of the lattice cell (origin 0) when there is a Lattice, else the global bounds of the atoms.
  */
 #ifndef vtkParaVizXYZReader_h
 #define vtkParaVizXYZReader_h
 
 #include "ParaVizIOModule.h" // for export macro
-#include "vtkPolyDataAlgorithm.h"
+#include "vtkParaVizAtomReader.h"
 
-#include <memory> // for std::unique_ptr
-
-class vtkMultiProcessController;
-
-class PARAVIZIO_EXPORT vtkParaVizXYZReader : public vtkPolyDataAlgorithm
+class PARAVIZIO_EXPORT vtkParaVizXYZReader : public vtkParaVizAtomReader
 {
 public:
   static vtkParaVizXYZReader* New();
-  vtkTypeMacro(vtkParaVizXYZReader, vtkPolyDataAlgorithm);
-  void PrintSelf(ostream& os, vtkIndent indent) override;
-
-  ///@{
-  /// The XYZ / extended XYZ file.
-  vtkSetFilePathMacro(FileName);
-  vtkGetFilePathMacro(FileName);
-  ///@}
-
-  ///@{
-  /// The controller used for parallel reads (default: the global controller).
-  virtual void SetController(vtkMultiProcessController*);
-  vtkGetObjectMacro(Controller, vtkMultiProcessController);
-  ///@}
-
-  /// Number of frames found by the last RequestInformation (0 before or on error).
-  int GetNumberOfTimeSteps();
+  vtkTypeMacro(vtkParaVizXYZReader, vtkParaVizAtomReader);
 
   /// Whether the file looks like XYZ (its first non-blank line is one integer).
   static int CanReadFile(const char* filename);
 
 protected:
   vtkParaVizXYZReader();
-  ~vtkParaVizXYZReader() override;
-
-  int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
-  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
-
-  char* FileName = nullptr;
-  vtkMultiProcessController* Controller = nullptr;
+  ~vtkParaVizXYZReader() override = default;
 
 private:
   vtkParaVizXYZReader(const vtkParaVizXYZReader&) = delete;
   void operator=(const vtkParaVizXYZReader&) = delete;
-
-  struct vtkInternals;
-  std::unique_ptr<vtkInternals> Internals;
 };
 
 #endif

@@ -1,0 +1,71 @@
+// ParaViz: one file format of vtkParaVizAtomReader (private to ParaViz::IO, not wrapped).
+//
+// A reader's format indexes a file and parses atom lines; vtkParaVizAtomReader does everything
+// else (the index refresh, the time step, the piece share and the seek to it, the collective
+// error check, the exchange and the metadata). vtkParaVizLAMMPSReader.cxx and
+// vtkParaVizXYZReader.cxx each define one.
+#ifndef vtkParaVizAtomFormat_h
+#define vtkParaVizAtomFormat_h
+
+#include "AtomText.h"
+
+#include <string>
+#include <vector>
+
+class vtkPolyData;
+
+namespace paraviz
+{
+class AtomFormat
+{
+public:
+  /// What the reader needs to know about one indexed step.
+  struct Step
+  {
+    /// Its time value (the steps' times increase).
+    double Time = 0;
+    /// Where the step's atom lines are (owned by the format's index).
+    const text::LineIndex* AtomLines = nullptr;
+    /// How errors name the step, e.g. "timestep 1000" or "frame 2".
+    std::string Label;
+    /// Domain xmin xmax ... zmax to cut (owned by the format); null: the atoms' global bounds.
+    const double* Domain = nullptr;
+  };
+
+  virtual ~AtomFormat() = default;
+
+  /// One rank's share of a step: the next Count atom lines of step Step of File, from Lines
+  /// (positioned on the first of them; not opened when Count is 0).
+  struct AtomShare
+  {
+    const std::string& File;
+    size_t Step;
+    text::LineReader& Lines;
+    long long Count;
+  };
+
+  /// What went wrong ("file:line: what was expected"), and what the user should know.
+  struct Messages
+  {
+    std::string Error;
+    std::string Warning;
+  };
+
+  /**
+   * Scans `file` (every rank calls it, no communication) and fills `steps`, one per time step,
+   * in increasing time (at least one; their pointers stay valid until the next IndexFile).
+   * False with `messages.Error` on malformed input.
+   */
+  virtual bool IndexFile(const std::string& file, std::vector<Step>& steps, Messages& messages) = 0;
+
+  /**
+   * Parses the lines of `share` into `atoms`, whose points (VTK_DOUBLE, share.Count of them) the
+   * reader has made: the positions, and every point array the step has with share.Count tuples
+   * (even when it is 0), plus the step's field data. False with `error` ("file:line: ...") on a
+   * malformed line.
+   */
+  virtual bool ReadAtoms(const AtomShare& share, vtkPolyData* atoms, std::string& error) const = 0;
+};
+} // namespace paraviz
+
+#endif

@@ -1,0 +1,401 @@
+// ParaViz: what the particle readers share: index refresh, time-step choice, the piece share,
+// the seek to it, the collective error check and the end of a read (see the header).
+#include "vtkParaVizAtomReader.h"
+
+#include "Decomposition.h"
+#include "vtkParaVizAtomFormat.h"
+#include "vtkParaVizMPIUtilities.h"
+#include "vtkParaVizMetadata.h"
+#include "vtkParaVizPartition.h"
+
+#include "vtkDataArray.h"
+#include "vtkFieldData.h"
+#include "vtkIdList.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkMultiProcessController.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkSmartPointer.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
+
+#include <algorithm>
+
+#include <sys/stat.h>
+
+vtkCxxSetObjectMacro(vtkParaVizAtomReader, Controller, vtkMultiProcessController);
+
+namespace
+{
+/// How this rank reads: the piece request, and whether it is a collective parallel read.
+struct PieceRequest
+{
+  int Piece = 0;
+  int NumberOfPieces = 1;
+  /// True when the pieces are exactly the controller's ranks: each rank parses 1/P of the atom
+  /// lines and one exchange sends atoms to their owners. Otherwise every piece parses all lines
+  /// and keeps those of its own box (correct for any piece request, no communication).
+  bool Parallel = false;
+  vtkMultiProcessController* Controller = nullptr;
+
+  /// The atom lines [first, last) of `n` this rank parses.
+  void Share(long long n, long long& first, long long& last) const
+  {
+    first = this->Parallel ? n * this->Piece / this->NumberOfPieces : 0;
+    last = this->Parallel ? n * (this->Piece + 1) / this->NumberOfPieces : n;
+  }
+};
+
+PieceRequest GetPieceRequest(vtkInformation* outInfo, vtkMultiProcessController* c)
+{
+  PieceRequest r;
+  if (outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER()))
+  {
+    r.Piece = outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER());
+  }
+  if (outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES()))
+  {
+    r.NumberOfPieces = outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES());
+  }
+  r.NumberOfPieces = std::max(r.NumberOfPieces, 1);
+  r.Piece = std::max(0, std::min(r.Piece, r.NumberOfPieces - 1));
+  r.Controller = c;
+  r.Parallel = r.NumberOfPieces > 1 && c && c->GetNumberOfProcesses() == r.NumberOfPieces &&
+    c->GetLocalProcessId() == r.Piece;
+  return r;
+}
+
+/// The requested step: the last one whose time is <= the requested time (0 without a request).
+size_t RequestedStep(vtkInformation* outInfo, const std::vector<double>& times)
+{
+  size_t f = 0;
+  if (outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP()))
+  {
+    const double t = outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP());
+    while (f + 1 < times.size() && times[f + 1] <= t)
+    {
+      ++f;
+    }
+  }
+  return f;
+}
+
+/// Copies the points (and point arrays) of `in` listed in `ids` into `out`.
+void ExtractPoints(vtkPolyData* in, vtkIdList* ids, vtkPolyData* out)
+{
+  vtkNew<vtkPoints> points;
+  points->SetDataType(in->GetPoints() ? in->GetPoints()->GetDataType() : VTK_DOUBLE);
+  if (in->GetPoints())
+  {
+    points->GetData()->SetNumberOfTuples(ids->GetNumberOfIds());
+    in->GetPoints()->GetData()->GetTuples(ids, points->GetData());
+  }
+  out->SetPoints(points);
+  vtkPointData* pd = in->GetPointData();
+  for (int a = 0; a < pd->GetNumberOfArrays(); ++a)
+  {
+    vtkDataArray* array = pd->GetArray(a);
+    if (!array)
+    {
+      continue;
+    }
+    vtkSmartPointer<vtkDataArray> copy;
+    copy.TakeReference(array->NewInstance());
+    copy->SetName(array->GetName());
+    copy->SetNumberOfComponents(array->GetNumberOfComponents());
+    copy->SetNumberOfTuples(ids->GetNumberOfIds());
+    array->GetTuples(ids, copy);
+    out->GetPointData()->AddArray(copy);
+  }
+}
+
+/**
+ * Serial read (any piece request, no communication): every piece parsed all atoms; writes into
+ * `output` those of box `piece` of `d`, with vertex cells. Counts the dropped (non-finite) atoms.
+ */
+bool KeepOwnBox(vtkPolyData* local,
+  const paraviz::Decomposition& d,
+  int piece,
+  const double bounds[6],
+  vtkPolyData* output,
+  vtkParaVizPartition::ExchangeResult& stats,
+  std::string& error)
+{
+  vtkNew<vtkIdList> keep;
+  for (vtkIdType i = 0; i < local->GetNumberOfPoints(); ++i)
+  {
+    double p[3];
+    local->GetPoint(i, p);
+    const int owner = d.OwnerOf(p);
+    if (owner < 0)
+    {
+      ++stats.GlobalDropped;
+    }
+    else if (owner == piece)
+    {
+      keep->InsertNextId(i);
+    }
+  }
+  vtkNew<vtkPolyData> selected;
+  ExtractPoints(local, keep, selected);
+  // P = 1 without a controller: only builds the vertex cells (nothing to move).
+  paraviz::Decomposition single;
+  single.SetUniform(
+    { 1, 1, 1 }, { bounds[0], bounds[1], bounds[2], bounds[3], bounds[4], bounds[5] });
+  return vtkParaVizPartition::Redistribute(selected, single, nullptr, output, error, nullptr);
+}
+
+/**
+ * Ends a read: `local` holds the atoms this rank parsed. Writes into `output` the atoms of this
+ * piece's box of FactorGrid(NumberOfPieces) over `domain` (nullptr: the global bounds of the
+ * atoms), with vertex cells and the ParaViz metadata. Collective in parallel mode.
+ */
+bool FinishRead(vtkPolyData* local,
+  const double* domain,
+  const PieceRequest& request,
+  vtkPolyData* output,
+  std::string& error,
+  std::string& warning)
+{
+  double bounds[6] = { 0, 1, 0, 1, 0, 1 };
+  vtkMultiProcessController* c = request.Parallel ? request.Controller : nullptr;
+  if (domain)
+  {
+    std::copy(domain, domain + 6, bounds);
+  }
+  else if (!paraviz::mpiutil::GlobalBounds(local, c, bounds))
+  {
+    const double unit[6] = { 0, 1, 0, 1, 0, 1 };
+    std::copy(unit, unit + 6, bounds);
+  }
+  vtkParaVizPartition::PadBounds(bounds);
+  paraviz::Decomposition d;
+  if (!d.SetUniform(paraviz::FactorGrid(request.NumberOfPieces),
+        { bounds[0], bounds[1], bounds[2], bounds[3], bounds[4], bounds[5] }))
+  {
+    error = "cannot build the decomposition: " + d.GetError();
+    return false;
+  }
+  vtkParaVizPartition::ExchangeResult stats;
+  const bool moved = request.Parallel
+    ? vtkParaVizPartition::Redistribute(local, d, c, output, error, &stats)
+    : KeepOwnBox(local, d, request.Piece, bounds, output, stats, error);
+  if (!moved)
+  {
+    return false;
+  }
+  if (stats.GlobalDropped > 0)
+  {
+    warning +=
+      "dropped " + std::to_string(stats.GlobalDropped) + " atom(s) with non-finite coordinates. ";
+  }
+  warning += stats.Warning;
+  // Serial mode: every piece parsed all atoms, so the maximum over `local` is global.
+  const double ghost =
+    std::max(0.0, paraviz::mpiutil::GlobalArrayMax(request.Parallel ? output : local, "radius", c));
+  paraviz::metadata::Attach(output, d, request.Piece, ghost);
+  return true;
+}
+} // namespace
+
+struct vtkParaVizAtomReader::vtkInternals
+{
+  std::string IndexedFile;
+  long long IndexedSize = -1;
+  long long IndexedMTime = -1;
+  bool IndexValid = false;
+  std::vector<double> Times;
+  std::vector<paraviz::AtomFormat::Step> Steps;
+  std::unique_ptr<paraviz::AtomFormat> Format;
+};
+
+//------------------------------------------------------------------------------
+vtkParaVizAtomReader::vtkParaVizAtomReader()
+  : Internals(new vtkInternals)
+{
+  this->SetNumberOfInputPorts(0);
+  this->SetController(vtkMultiProcessController::GetGlobalController());
+}
+
+//------------------------------------------------------------------------------
+vtkParaVizAtomReader::~vtkParaVizAtomReader()
+{
+  this->SetFileName(nullptr);
+  this->SetController(nullptr);
+}
+
+//------------------------------------------------------------------------------
+void vtkParaVizAtomReader::SetFormat(std::unique_ptr<paraviz::AtomFormat> format)
+{
+  this->Internals->Format = std::move(format);
+  this->Internals->IndexValid = false;
+  this->Modified();
+}
+
+//------------------------------------------------------------------------------
+int vtkParaVizAtomReader::FirstLineLooksRight(const char* filename,
+  bool (*looksRight)(const std::string& line))
+{
+  std::string line;
+  return filename && paraviz::text::FirstNonBlankLine(filename, line) && looksRight(line) ? 1 : 0;
+}
+
+//------------------------------------------------------------------------------
+int vtkParaVizAtomReader::GetNumberOfTimeSteps()
+{
+  return this->Internals->IndexValid ? static_cast<int>(this->Internals->Times.size()) : 0;
+}
+
+//------------------------------------------------------------------------------
+int vtkParaVizAtomReader::RequestInformation(vtkInformation*,
+  vtkInformationVector**,
+  vtkInformationVector* outputVector)
+{
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  vtkInternals& in = *this->Internals;
+  if (!in.Format)
+  {
+    vtkErrorMacro("No file format: use a subclass (vtkParaVizLAMMPSReader, vtkParaVizXYZReader).");
+    return 0;
+  }
+  if (!this->FileName || !*this->FileName)
+  {
+    vtkErrorMacro("FileName is not set.");
+    return 0;
+  }
+  const std::string file = this->FileName;
+  struct stat st;
+  if (stat(file.c_str(), &st) != 0)
+  {
+    vtkErrorMacro("Cannot open '" << file << "': no such file.");
+    in.IndexValid = false;
+    return 0;
+  }
+  if (!in.IndexValid || in.IndexedFile != file ||
+    in.IndexedSize != static_cast<long long>(st.st_size) ||
+    in.IndexedMTime != static_cast<long long>(st.st_mtime))
+  {
+    in.IndexValid = false;
+    in.IndexedFile = file;
+    in.IndexedSize = static_cast<long long>(st.st_size);
+    in.IndexedMTime = static_cast<long long>(st.st_mtime);
+    in.Times.clear();
+    in.Steps.clear();
+    paraviz::AtomFormat::Messages messages;
+    if (!in.Format->IndexFile(file, in.Steps, messages) || in.Steps.empty())
+    {
+      vtkErrorMacro(<< (messages.Error.empty() ? file + ": no time step found" : messages.Error));
+      return 0;
+    }
+    for (const auto& step : in.Steps)
+    {
+      in.Times.push_back(step.Time);
+    }
+    in.IndexValid = true;
+    const int rank = this->Controller ? this->Controller->GetLocalProcessId() : 0;
+    if (!messages.Warning.empty() && rank == 0)
+    {
+      vtkWarningMacro(<< file << ": " << messages.Warning);
+    }
+  }
+  outInfo->Set(vtkStreamingDemandDrivenPipeline::TIME_STEPS(),
+    in.Times.data(),
+    static_cast<int>(in.Times.size()));
+  double range[2] = { in.Times.front(), in.Times.back() };
+  outInfo->Set(vtkStreamingDemandDrivenPipeline::TIME_RANGE(), range, 2);
+  outInfo->Set(vtkAlgorithm::CAN_HANDLE_PIECE_REQUEST(), 1);
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+int vtkParaVizAtomReader::RequestData(vtkInformation*,
+  vtkInformationVector**,
+  vtkInformationVector* outputVector)
+{
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  vtkPolyData* output = vtkPolyData::GetData(outInfo);
+  output->Initialize();
+  vtkInternals& in = *this->Internals;
+  if (!in.IndexValid || in.Times.empty())
+  {
+    vtkErrorMacro("No valid index for '" << (this->FileName ? this->FileName : "(null)")
+                                         << "' (RequestInformation failed).");
+    return 0;
+  }
+  const size_t step = RequestedStep(outInfo, in.Times);
+  const paraviz::AtomFormat::Step& layout = in.Steps[step];
+  const std::string file = this->FileName;
+  const PieceRequest request = GetPieceRequest(outInfo, this->Controller);
+  long long first = 0;
+  long long last = 0;
+  request.Share(layout.AtomLines->GetNumberOfLines(), first, last);
+
+  // This rank's share: seek to its first line, let the format parse the lines.
+  vtkNew<vtkPolyData> local;
+  vtkNew<vtkPoints> points;
+  points->SetDataType(VTK_DOUBLE);
+  points->SetNumberOfPoints(last - first);
+  local->SetPoints(points);
+  paraviz::text::LineReader lines;
+  std::string error;
+  bool ok = true;
+  if (last > first && !lines.Open(file))
+  {
+    error = "cannot open '" + file + "' for reading";
+    ok = false;
+  }
+  else if (last > first && !layout.AtomLines->SeekTo(lines, first))
+  {
+    error = file + ": the file changed since it was indexed; reload it";
+    ok = false;
+  }
+  ok = ok && in.Format->ReadAtoms({ file, step, lines, last - first }, local, error);
+
+  // Every rank learns whether all ranks parsed their share before anyone exchanges.
+  const bool allOk = request.Parallel ? paraviz::mpiutil::AllTrue(ok, request.Controller) : ok;
+  if (!allOk)
+  {
+    if (!ok)
+    {
+      vtkErrorMacro(<< error);
+    }
+    else
+    {
+      vtkErrorMacro(<< file << ": another rank failed to parse its share of " << layout.Label
+                    << " (see its error); output is empty.");
+    }
+    output->Initialize();
+    return 0;
+  }
+
+  std::string warning;
+  if (!FinishRead(local, layout.Domain, request, output, error, warning))
+  {
+    vtkErrorMacro(<< file << ": " << error);
+    output->Initialize();
+    return 0;
+  }
+  if (!warning.empty())
+  {
+    vtkWarningMacro(<< file << ": " << warning);
+  }
+  // The format's field data, after the decomposition metadata.
+  vtkFieldData* fd = local->GetFieldData();
+  for (int a = 0; a < fd->GetNumberOfArrays(); ++a)
+  {
+    output->GetFieldData()->AddArray(fd->GetAbstractArray(a));
+  }
+  output->GetInformation()->Set(vtkDataObject::DATA_TIME_STEP(), in.Times[step]);
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+void vtkParaVizAtomReader::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "FileName: " << (this->FileName ? this->FileName : "(none)") << "\n";
+  os << indent << "Controller: " << this->Controller << "\n";
+  os << indent << "NumberOfTimeSteps: " << this->GetNumberOfTimeSteps() << "\n";
+}

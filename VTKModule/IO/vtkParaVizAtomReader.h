@@ -1,0 +1,94 @@
+/**
+ * @class   vtkParaVizAtomReader
+ * @brief   Base of the ParaViz particle readers: reads the atoms of one time step of a text file
+ *          in parallel and ends with every rank holding the atoms of its own box.
+ *
+ * A subclass knows one file format: its constructor hands the reader a paraviz::AtomFormat
+ * (vtkParaVizAtomFormat.h) with three pure virtual hooks:
+ * - IndexFile: scans the whole file once and returns one time value per step;
+ * - GetStepLayout: where a step's atom lines are (a paraviz::text::LineIndex), what to call the
+ *   step in errors and which domain to cut;
+ * - ReadAtoms: parses consecutive atom lines of a step into points and point arrays (and adds the
+ *   step's field data).
+ *
+ * This class does the rest, identically for every format:
+ * - RequestInformation: (re)indexes the file when its name, size or modification time changed
+ *   (every rank scans the file itself, no collective), publishes TIME_STEPS, TIME_RANGE and
+ *   CAN_HANDLE_PIECE_REQUEST. Errors name the file; rank 0 reports the index warnings.
+ * - RequestData: picks the step (the last one whose time is <= the requested time) and this
+ *   piece's share of its atom lines. When the piece request matches the ranks of the controller
+ *   (parallel read) each rank parses 1/P of the lines, one allreduce checks that every rank
+ *   parsed its share (a rank that did not names the file and line, the others say that another
+ *   rank failed), and one all-to-all exchange (vtkParaVizPartition::Redistribute) leaves every
+ *   rank with the atoms of its box of paraviz::FactorGrid(P) over the step's domain (or the atoms'
+ *   global bounds). Any other piece request is served without communication: the piece parses
+ *   all lines and keeps the atoms of its box. The output has one vertex cell per atom, the
+ *   ParaViz decomposition metadata (vtkParaVizMetadata.h, ghost width = the largest "radius"),
+ *   the subclass's field data and DATA_TIME_STEP. Any error gives an empty output.
+ */
+#ifndef vtkParaVizAtomReader_h
+#define vtkParaVizAtomReader_h
+
+#include "ParaVizIOModule.h" // for export macro
+#include "vtkPolyDataAlgorithm.h"
+
+#include <memory> // for std::unique_ptr
+#include <string> // for FirstLineLooksRight
+
+class vtkMultiProcessController;
+#ifndef __VTK_WRAP__
+namespace paraviz
+{
+class AtomFormat;
+}
+#endif
+
+class PARAVIZIO_EXPORT vtkParaVizAtomReader : public vtkPolyDataAlgorithm
+{
+public:
+  vtkAbstractTypeMacro(vtkParaVizAtomReader, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /// The file to read.
+  vtkSetFilePathMacro(FileName);
+  vtkGetFilePathMacro(FileName);
+  ///@}
+
+  ///@{
+  /// The controller used for parallel reads (default: the global controller).
+  virtual void SetController(vtkMultiProcessController*);
+  vtkGetObjectMacro(Controller, vtkMultiProcessController);
+  ///@}
+
+  /// Number of time steps found by the last RequestInformation (0 before or on error).
+  int GetNumberOfTimeSteps();
+
+protected:
+  vtkParaVizAtomReader();
+  ~vtkParaVizAtomReader() override;
+
+  int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+#ifndef __VTK_WRAP__
+  /// The subclass's format (its constructor sets it; the reader owns it).
+  void SetFormat(std::unique_ptr<paraviz::AtomFormat> format);
+
+  /// For the subclasses' CanReadFile: 1 when the first non-blank line of `filename` satisfies
+  /// `looksRight`, else 0 (also when it cannot be read).
+  static int FirstLineLooksRight(const char* filename, bool (*looksRight)(const std::string& line));
+#endif
+
+  char* FileName = nullptr;
+  vtkMultiProcessController* Controller = nullptr;
+
+private:
+  vtkParaVizAtomReader(const vtkParaVizAtomReader&) = delete;
+  void operator=(const vtkParaVizAtomReader&) = delete;
+
+  struct vtkInternals;
+  std::unique_ptr<vtkInternals> Internals;
+};
+
+#endif

@@ -1,0 +1,466 @@
+// ParaViz: text handling of the atom readers (see AtomText.h).
+#include "AtomText.h"
+
+#include <algorithm>
+#include <cctype>
+#include <cerrno>
+#include <cstdlib>
+#include <cstring>
+
+#include <sys/types.h>
+
+namespace paraviz
+{
+namespace text
+{
+
+//------------------------------------------------------------------------------
+LineReader::~LineReader()
+{
+  this->Close();
+}
+
+//------------------------------------------------------------------------------
+bool LineReader::Open(const std::string& name)
+{
+  this->Close();
+  this->File = std::fopen(name.c_str(), "rb");
+  this->Offset = 0;
+  this->NextOffset = 0;
+  this->LineNumber = 0;
+  return this->File != nullptr;
+}
+
+//------------------------------------------------------------------------------
+void LineReader::Close()
+{
+  if (this->File)
+  {
+    std::fclose(this->File);
+    this->File = nullptr;
+  }
+  std::free(this->Buffer);
+  this->Buffer = nullptr;
+  this->Capacity = 0;
+}
+
+//------------------------------------------------------------------------------
+bool LineReader::Seek(long long offset, long long line)
+{
+  if (!this->File || fseeko(this->File, static_cast<off_t>(offset), SEEK_SET) != 0)
+  {
+    return false;
+  }
+  this->NextOffset = offset;
+  this->LineNumber = line - 1;
+  return true;
+}
+
+//------------------------------------------------------------------------------
+bool LineReader::Next(const char*& text, size_t& length)
+{
+  if (!this->File)
+  {
+    return false;
+  }
+  const ssize_t n = getline(&this->Buffer, &this->Capacity, this->File);
+  if (n < 0)
+  {
+    return false;
+  }
+  this->Offset = this->NextOffset;
+  this->NextOffset += n;
+  ++this->LineNumber;
+  size_t len = static_cast<size_t>(n);
+  while (len > 0 && (this->Buffer[len - 1] == '\n' || this->Buffer[len - 1] == '\r'))
+  {
+    --len;
+  }
+  this->Buffer[len] = '\0';
+  text = this->Buffer;
+  length = len;
+  return true;
+}
+
+//------------------------------------------------------------------------------
+bool LineReader::Next(std::string& line)
+{
+  const char* text;
+  size_t length;
+  if (!this->Next(text, length))
+  {
+    return false;
+  }
+  line.assign(text, length);
+  return true;
+}
+
+//------------------------------------------------------------------------------
+void LineIndex::Start(long long firstLine, long long numberOfLines)
+{
+  this->FirstLine = firstLine;
+  this->NumberOfLines = numberOfLines;
+  this->Offsets.clear();
+  this->Offsets.reserve(static_cast<size_t>(std::max(0LL, numberOfLines) / Stride + 1));
+}
+
+//------------------------------------------------------------------------------
+void LineIndex::Record(long long k, long long offset)
+{
+  if (k % Stride == 0)
+  {
+    this->Offsets.push_back(offset);
+  }
+}
+
+//------------------------------------------------------------------------------
+bool LineIndex::SeekTo(LineReader& reader, long long k) const
+{
+  const long long block = k / Stride;
+  if (k < 0 || block >= static_cast<long long>(this->Offsets.size()) ||
+    !reader.Seek(this->Offsets[static_cast<size_t>(block)], this->FirstLine + block * Stride))
+  {
+    return false;
+  }
+  const char* text = nullptr;
+  size_t length = 0;
+  for (long long skip = block * Stride; skip < k; ++skip)
+  {
+    if (!reader.Next(text, length))
+    {
+      return false;
+    }
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
+size_t Tokenize(const char* text, size_t length, std::vector<Token>& tokens)
+{
+  tokens.clear();
+  size_t i = 0;
+  while (i < length)
+  {
+    while (i < length && (text[i] == ' ' || text[i] == '\t'))
+    {
+      ++i;
+    }
+    if (i >= length)
+    {
+      break;
+    }
+    const size_t b = i;
+    while (i < length && text[i] != ' ' && text[i] != '\t')
+    {
+      ++i;
+    }
+    tokens.push_back({ text + b, i - b });
+  }
+  return tokens.size();
+}
+
+//------------------------------------------------------------------------------
+std::vector<std::string> Split(const std::string& line)
+{
+  std::vector<Token> tokens;
+  Tokenize(line.c_str(), line.size(), tokens);
+  std::vector<std::string> result;
+  for (const auto& t : tokens)
+  {
+    result.push_back(t.Str());
+  }
+  return result;
+}
+
+namespace
+{
+/// Copies a token into `local` (NUL-terminated); false when it is empty or does not fit.
+template <size_t N>
+bool CopyToken(const Token& t, char (&local)[N])
+{
+  if (t.Length == 0 || t.Length >= N)
+  {
+    return false;
+  }
+  std::memcpy(local, t.Begin, t.Length);
+  local[t.Length] = '\0';
+  return true;
+}
+} // namespace
+
+//------------------------------------------------------------------------------
+bool ParseDouble(const Token& t, double& value)
+{
+  char local[64];
+  if (!CopyToken(t, local))
+  {
+    return false;
+  }
+  for (size_t i = 0; i < t.Length; ++i)
+  {
+    if (local[i] == 'd' || local[i] == 'D')
+    {
+      local[i] = 'e';
+    }
+  }
+  char* end = nullptr;
+  errno = 0;
+  value = std::strtod(local, &end);
+  return end == local + t.Length && errno != ERANGE;
+}
+
+//------------------------------------------------------------------------------
+bool ParseInteger(const Token& t, long long& value)
+{
+  char local[32];
+  if (!CopyToken(t, local))
+  {
+    return false;
+  }
+  char* end = nullptr;
+  errno = 0;
+  value = std::strtoll(local, &end, 10);
+  return end == local + t.Length && errno != ERANGE;
+}
+
+//------------------------------------------------------------------------------
+bool ParseDouble(const std::string& s, double& value)
+{
+  return ParseDouble(Token{ s.c_str(), s.size() }, value);
+}
+
+//------------------------------------------------------------------------------
+bool ParseInteger(const std::string& s, long long& value)
+{
+  return ParseInteger(Token{ s.c_str(), s.size() }, value);
+}
+
+//------------------------------------------------------------------------------
+bool ParseLogical(const Token& t, int& value)
+{
+  static const char* const truths[] = { "T", "t", "True", "true", "TRUE", "1" };
+  static const char* const falsehoods[] = { "F", "f", "False", "false", "FALSE", "0" };
+  const std::string s = t.Str();
+  for (const char* word : truths)
+  {
+    if (s == word)
+    {
+      value = 1;
+      return true;
+    }
+  }
+  for (const char* word : falsehoods)
+  {
+    if (s == word)
+    {
+      value = 0;
+      return true;
+    }
+  }
+  return false;
+}
+
+//------------------------------------------------------------------------------
+bool ParseKeyValues(const std::string& c,
+  std::map<std::string, std::string>& values,
+  std::string& why)
+{
+  size_t i = 0;
+  const size_t n = c.size();
+  auto blank = [&](size_t k) { return c[k] == ' ' || c[k] == '\t'; };
+  while (i < n)
+  {
+    while (i < n && blank(i))
+    {
+      ++i;
+    }
+    if (i >= n)
+    {
+      break;
+    }
+    const size_t k = i;
+    while (i < n && c[i] != '=' && !blank(i))
+    {
+      ++i;
+    }
+    std::string key = c.substr(k, i - k);
+    std::string value;
+    if (i < n && c[i] == '=')
+    {
+      ++i;
+      if (i < n && (c[i] == '"' || c[i] == '\''))
+      {
+        const char q = c[i++];
+        const size_t e = c.find(q, i);
+        if (e == std::string::npos)
+        {
+          why = "unterminated quote in the value of '" + key + "'";
+          return false;
+        }
+        value = c.substr(i, e - i);
+        i = e + 1;
+      }
+      else
+      {
+        const size_t b = i;
+        while (i < n && !blank(i))
+        {
+          ++i;
+        }
+        value = c.substr(b, i - b);
+      }
+    }
+    for (auto& ch : key)
+    {
+      ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+    }
+    values[key] = value;
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
+std::string Quote(const char* text, size_t length)
+{
+  std::string s(text, std::min<size_t>(length, 80));
+  if (length > 80)
+  {
+    s += "...";
+  }
+  return "'" + s + "'";
+}
+
+//------------------------------------------------------------------------------
+std::string Ordinal(size_t i)
+{
+  const size_t n = i + 1;
+  const char* suffix = "th";
+  if (n % 100 < 11 || n % 100 > 13)
+  {
+    suffix = n % 10 == 1 ? "st" : n % 10 == 2 ? "nd" : n % 10 == 3 ? "rd" : "th";
+  }
+  return std::to_string(n) + suffix;
+}
+
+//------------------------------------------------------------------------------
+FileScan::FileScan(const std::string& file, std::string& error)
+  : File(file)
+  , Error(error)
+{
+}
+
+//------------------------------------------------------------------------------
+bool FileScan::Open()
+{
+  if (!this->Reader.Open(this->File))
+  {
+    this->Error = "cannot open '" + this->File + "'";
+    return false;
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
+bool FileScan::Fail(long long line, const std::string& what)
+{
+  this->Error = this->File + ":" + std::to_string(line) + ": " + what;
+  return false;
+}
+
+//------------------------------------------------------------------------------
+std::string FileScan::Found() const
+{
+  return Quote(this->Line.c_str(), this->Line.size());
+}
+
+//------------------------------------------------------------------------------
+bool FileScan::NextAtomLine(LineIndex& index,
+  long long k,
+  const std::string& context,
+  const char*& text,
+  size_t& length)
+{
+  if (!this->Reader.Next(text, length))
+  {
+    return this->Fail(this->Reader.GetLineNumber() + 1,
+      "unexpected end of file after " + std::to_string(k) + " of " +
+        std::to_string(index.GetNumberOfLines()) + " atom lines (" + context + ")");
+  }
+  index.Record(k, this->Reader.GetOffset());
+  return true;
+}
+
+//------------------------------------------------------------------------------
+bool FirstNonBlankLine(const std::string& file, std::string& line)
+{
+  LineReader reader;
+  if (!reader.Open(file))
+  {
+    return false;
+  }
+  while (reader.Next(line))
+  {
+    if (line.find_first_not_of(" \t") != std::string::npos)
+    {
+      return true;
+    }
+  }
+  return false;
+}
+
+//------------------------------------------------------------------------------
+const std::vector<Element>& Elements()
+{
+  // clang-format off
+  static const std::vector<Element> table = {
+    { "H", 1 },   { "He", 2 },  { "Li", 3 },  { "Be", 4 },  { "B", 5 },   { "C", 6 },
+    { "N", 7 },   { "O", 8 },   { "F", 9 },   { "Ne", 10 }, { "Na", 11 }, { "Mg", 12 },
+    { "Al", 13 }, { "Si", 14 }, { "P", 15 },  { "S", 16 },  { "Cl", 17 }, { "Ar", 18 },
+    { "K", 19 },  { "Ca", 20 }, { "Sc", 21 }, { "Ti", 22 }, { "V", 23 },  { "Cr", 24 },
+    { "Mn", 25 }, { "Fe", 26 }, { "Co", 27 }, { "Ni", 28 }, { "Cu", 29 }, { "Zn", 30 },
+    { "Ga", 31 }, { "Ge", 32 }, { "As", 33 }, { "Se", 34 }, { "Br", 35 }, { "Kr", 36 },
+    { "Rb", 37 }, { "Sr", 38 }, { "Y", 39 },  { "Zr", 40 }, { "Nb", 41 }, { "Mo", 42 },
+    { "Tc", 43 }, { "Ru", 44 }, { "Rh", 45 }, { "Pd", 46 }, { "Ag", 47 }, { "Cd", 48 },
+    { "In", 49 }, { "Sn", 50 }, { "Sb", 51 }, { "Te", 52 }, { "I", 53 },  { "Xe", 54 },
+    { "Cs", 55 }, { "Ba", 56 }, { "La", 57 }, { "Ce", 58 }, { "Pr", 59 }, { "Nd", 60 },
+    { "Pm", 61 }, { "Sm", 62 }, { "Eu", 63 }, { "Gd", 64 }, { "Tb", 65 }, { "Dy", 66 },
+    { "Ho", 67 }, { "Er", 68 }, { "Tm", 69 }, { "Yb", 70 }, { "Lu", 71 }, { "Hf", 72 },
+    { "Ta", 73 }, { "W", 74 },  { "Re", 75 }, { "Os", 76 }, { "Ir", 77 }, { "Pt", 78 },
+    { "Au", 79 }, { "Hg", 80 }, { "Tl", 81 }, { "Pb", 82 }, { "Bi", 83 }, { "Po", 84 },
+    { "At", 85 }, { "Rn", 86 }, { "Fr", 87 }, { "Ra", 88 }, { "Ac", 89 }, { "Th", 90 },
+    { "Pa", 91 }, { "U", 92 },
+  };
+  // clang-format on
+  return table;
+}
+
+//------------------------------------------------------------------------------
+int AtomicNumber(const std::string& symbol)
+{
+  for (const Element& e : Elements())
+  {
+    const size_t n = std::strlen(e.Symbol);
+    bool same = symbol.size() == n;
+    for (size_t i = 0; same && i < n; ++i)
+    {
+      same = std::tolower(static_cast<unsigned char>(symbol[i])) ==
+        std::tolower(static_cast<unsigned char>(e.Symbol[i]));
+    }
+    if (same)
+    {
+      return e.AtomicNumber;
+    }
+  }
+  return 0;
+}
+
+//------------------------------------------------------------------------------
+const char* ElementSymbol(int z)
+{
+  const std::vector<Element>& table = Elements();
+  return z >= 1 && z <= static_cast<int>(table.size()) ? table[static_cast<size_t>(z - 1)].Symbol
+                                                       : nullptr;
+}
+
+} // namespace text
+} // namespace paraviz
