@@ -1,5 +1,11 @@
-# ParaViz data tests: the LAMMPS / XYZ readers and the partition filter as MPI programs at
-# several rank counts, and the pvbatch demo at small size.
+# ParaViz data tests: the readers' VTK-free text handling (GoogleTest), the LAMMPS / XYZ readers
+# and the partition filter as MPI programs at several rank counts, and the pvbatch demo at small
+# size.
+
+# src/io/AtomText (no VTK, no MPI): line reader, line index, tokens, numbers, element table.
+add_executable(paraviz_atomtext_tests TestAtomText.cxx)
+target_link_libraries(paraviz_atomtext_tests PRIVATE paraviz_atomtext GTest::gtest GTest::gtest_main)
+gtest_discover_tests(paraviz_atomtext_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "data")
 #
 # They link the ParaViz I/O module (VTKModule/IO, target ParaViz::IO, built by the plugin build in
 # cmake/ParaVizPlugin.cmake). Skipped with a message when the plugin is not built.
