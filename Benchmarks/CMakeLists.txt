@@ -1,5 +1,5 @@
-# Benchmarks (owned by the benchmark engineer): paraviz-bench, the program behind the paper's
-# Figures 3-5 and the error-vs-time comparison, and its quick-mode CTest test.
+# Benchmarks: paraviz-bench, the program behind the paper's Figures 3-5 and the error-vs-time
+# comparison, and its quick-mode CTest tests.
 #
 # paraviz-bench links the OSMesa sphere renderer (paraviz_render) and ParaView's bundled IceT
 # core + MPI layer (never IceT's GL layer: ParaView's GL is GLX, the renderer's is OSMesa).
@@ -11,22 +11,10 @@ set(_paraviz_bench_sources
   "${CMAKE_CURRENT_SOURCE_DIR}/ImageError.cxx"
   "${CMAKE_CURRENT_SOURCE_DIR}/CostModel.cxx")
 
-set(_paraviz_bench_ready TRUE)
-foreach (_src IN LISTS _paraviz_bench_sources)
-  if (NOT EXISTS "${_src}")
-    set(_paraviz_bench_ready FALSE)
-  endif ()
-endforeach ()
-# The renderer and its scene generator come from src/render (another owner): wait for them.
-if (NOT TARGET paraviz_render OR NOT EXISTS "${PROJECT_SOURCE_DIR}/src/render/Scene.h")
-  set(_paraviz_bench_ready FALSE)
-endif ()
+# ParaView's IceT core and MPI layer are optional parts of a ParaView build: no IceT, no bench.
 if (NOT TARGET ParaView::vtkIceTCore OR NOT TARGET ParaView::vtkIceTMPI)
   message(STATUS "paraviz-bench: ParaView's IceT targets not found; the benchmark is not built")
-  set(_paraviz_bench_ready FALSE)
-endif ()
-
-if (_paraviz_bench_ready)
+else ()
   # IceT's headers: take them from ParaView::icet's include directories without linking that
   # interface target (it would pull in vtkIceTGL and with it VTK's OpenGL).
   get_target_property(_paraviz_icet_includes ParaView::icet INTERFACE_INCLUDE_DIRECTORIES)
@@ -40,9 +28,6 @@ if (_paraviz_bench_ready)
   target_compile_options(paraviz_bench PRIVATE -Wall -Wextra)
 
   if (PARAVIZ_BUILD_TESTING)
-    # The top level calls enable_testing() after add_subdirectory(Benchmarks); without this
-    # call the add_test() below would be dropped silently.
-    enable_testing()
     # Quick mode on 4 ranks (a 2x2x1 grid): every compositor must reproduce the serial render
     # of all atoms exactly where it should (spheres inside their boxes: ParaViz, ZBuffer,
     # IceT-depth and IceT-ordered identical to the reference, zero differing pixels). A second

@@ -1,11 +1,12 @@
 #!/usr/bin/env bash
 # Shared settings of the benchmark scripts (scripts/bench-*.sh); sourced, not run.
 # BUILD_DIR: the CMake build holding bin/paraviz-bench (default: build/). OUT_DIR: where CSV and
-# PNG results go (default: docs/bench/).
+# PNG results go (default: out/bench/, git-ignored; scripts/bench-publish.sh copies what
+# docs/benchmarks.md shows into docs/bench/).
 set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 BUILD_DIR="${BUILD_DIR:-$ROOT/build}"
-OUT_DIR="${OUT_DIR:-$ROOT/docs/bench}"
+OUT_DIR="${OUT_DIR:-$ROOT/out/bench}"
 BENCH="$BUILD_DIR/bin/paraviz-bench"
 # Debian's python3 (python3-matplotlib, python3-numpy); a python3 earlier on PATH may lack them.
 PYTHON="${PYTHON:-/usr/bin/python3}"
