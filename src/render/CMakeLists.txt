@@ -1,9 +1,11 @@
-# paraviz_render: the headless OSMesa sphere renderer, image I/O and the synthetic MD scene.
+# paraviz_render: the headless OSMesa sphere renderer, image I/O, the synthetic MD scene, and
+# the option table and MPI setup of the MPI programs (ProgramOptions.h).
 # Never link this into the ParaView plugin (ParaView renders through GLX; two GL stacks collide).
 find_package(ZLIB REQUIRED)
 
 add_library(paraviz_render STATIC
   ImageIO.cxx
+  ProgramOptions.cxx
   Scene.cxx
   SphereRenderer.cxx)
 target_include_directories(paraviz_render PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")

@@ -1,0 +1,36 @@
+// paraviz-bench's three modes. Each returns the program's exit code (0 ok, 1 failure, 2 bad
+// arguments) and is called on every rank; RunMPIProgram hands rank 0's code to all ranks.
+//
+//   RunCalibrate (--calibrate FILE)  unit costs measured on ranks 0-1, written to FILE
+//   RunModel     (--model FILE)      projected counts and times of ParaViz and ZBuffer (rank 0)
+//   RunExperiment (default)          render, composite with every compositor, report, --check
+#ifndef paraviz_bench_BenchModes_h
+#define paraviz_bench_BenchModes_h
+
+#include "BenchOptions.h"
+#include "ProgramOptions.h"
+
+#include <string>
+#include <vector>
+
+namespace paraviz
+{
+namespace bench
+{
+
+int RunCalibrate(const MPIProgram& mpi, const Options& opt);
+int RunModel(const MPIProgram& mpi, const Options& opt);
+int RunExperiment(const MPIProgram& mpi, const Options& opt);
+
+// Summaries shared by the modes' tables and CSV files.
+/// Median of v; NaN when v is empty.
+double Median(std::vector<double> v);
+/// The largest (or smallest) value of v; NaN when v is empty or holds a NaN.
+double Worst(const std::vector<double>& v, bool largest);
+/// v rounded to an integer ("NA" for NaN).
+std::string Count(double v);
+
+} // namespace bench
+} // namespace paraviz
+
+#endif

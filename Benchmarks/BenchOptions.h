@@ -1,0 +1,76 @@
+// paraviz-bench's options: the compositors it compares, what the command line sets, and the option
+// table (paraviz::ProgramOptions) that parses it. The modes (BenchModes.h) only read Options.
+#ifndef paraviz_bench_BenchOptions_h
+#define paraviz_bench_BenchOptions_h
+
+#include "ProgramOptions.h"
+#include "Compositor.h"
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace paraviz
+{
+namespace bench
+{
+
+enum class Kind
+{
+  ParaViz,
+  ZBuffer,
+  IceTDepth,
+  IceTOrdered
+};
+
+const char* KindName(Kind k);
+/// "ParaViz", "ZBuffer", "IceT-depth" or "IceT-ordered" -> k; false for anything else.
+bool ParseKind(const std::string& s, Kind& k);
+inline bool IsIceT(Kind k)
+{
+  return k == Kind::IceTDepth || k == Kind::IceTOrdered;
+}
+
+struct Options
+{
+  double AtomsPerRank = 64000;
+  double TotalAtoms = 0;
+  paraviz::SpanEncoding Encoding = paraviz::SpanEncoding::Runs;
+  int Frames = 5;
+  int Warmup = 1;
+  int Repeat = 1;
+  int RenderRepeat = 1;
+  int Width = 1024;
+  int Height = 768;
+  std::string Csv;
+  std::string FrameCsv;
+  std::string ImagePrefix;
+  std::vector<Kind> Compositors{ Kind::ParaViz, Kind::ZBuffer, Kind::IceTDepth, Kind::IceTOrdered };
+  bool Straddle = false;
+  bool Quick = false;
+  bool Check = false;
+  bool Reference = true;
+  bool RenderInTurn = false;
+  bool CsvHeader = true;
+  bool ReverseOrder = false;
+  std::array<int, 3> Grid{ { 0, 0, 0 } };
+  std::uint64_t Seed = 1;
+  double Hfov = 50;
+  std::string CalibrateFile;
+  std::string ModelFile;
+  std::string CostsFile;
+  std::vector<int> ModelRanks;
+};
+
+/// --quick's defaults (4096 atoms per rank, 256 x 192, 3 frames). Applied before parsing, so
+/// options given with --quick override them wherever they stand.
+void ApplyQuickDefaults(Options& o);
+
+/// Adds every paraviz-bench option to `table`; parsing writes into `o` (which must outlive it).
+void AddBenchOptions(paraviz::ProgramOptions& table, Options& o);
+
+} // namespace bench
+} // namespace paraviz
+
+#endif
