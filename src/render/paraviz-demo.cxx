@@ -11,6 +11,7 @@
 #include "Decomposition.h"
 #include "FrameStats.h"
 #include "ImageIO.h"
+#include "ProgramOptions.h"
 #include "Scene.h"
 #include "SphereRenderer.h"
 
@@ -20,9 +21,8 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <cstring>
 #include <fstream>
-#include <sstream>
+#include <limits>
 #include <string>
 #include <thread>
 #include <vector>
@@ -48,138 +48,59 @@ struct Options
   int Threads = 0; // llvmpipe threads per rank; 0: LP_NUM_THREADS if set, else cores / local ranks
 };
 
-void Usage()
+/// The option table; parsing writes into `o` (which must outlive it).
+void AddDemoOptions(paraviz::ProgramOptions& t, Options& o)
 {
-  std::printf(
-    "usage: mpirun -np P paraviz-demo [options]\n"
-    "  --atoms-per-rank N  mean atoms per box/rank (default 64000)\n"
-    "  --width W --height H image size (default 1024x768)\n"
-    "  --frames F          frames with a moving camera (default 5; medians are reported)\n"
-    "  --grid AxBxC        box grid (default: paraviz::FactorGrid(P))\n"
-    "  --out FILE          ParaViz image of the last frame, .png or .ppm ('' = none)\n"
-    "  --csv FILE          append one line per compositor (header written to a new file)\n"
-    "  --seed S            scene seed (default 1)\n"
-    "  --offset X          shift the whole domain by (X, X, X) (e.g. 1e7)\n"
-    "  --straddle          keep spheres that straddle box faces (compositing then is not exact)\n"
-    "  --no-reference      skip the serial reference render on rank 0\n"
-    "  --no-skip-empty     empty sub-images still take part in the exchange\n"
-    "  --check             exit 1 if a composited image differs from the serial render\n"
-    "  --threads N         llvmpipe render threads per rank (sets LP_NUM_THREADS; default: the\n"
-    "                      environment's LP_NUM_THREADS, else cores / ranks on this node)\n");
-}
-
-bool ParseGrid(const char* s, std::array<int, 3>& g)
-{
-  return std::sscanf(s, "%dx%dx%d", &g[0], &g[1], &g[2]) == 3 && g[0] > 0 && g[1] > 0 && g[2] > 0;
-}
-
-/// 0: ok, 1: error (message printed by rank 0), 2: --help.
-int Parse(int argc, char** argv, Options& o, std::string& error)
-{
-  for (int i = 1; i < argc; ++i)
+  const int most = std::numeric_limits<int>::max();
+  t.AddDouble("--atoms-per-rank", "N", "mean atoms per box/rank (default 64000)", o.AtomsPerRank, 1);
+  t.AddInt("--width", "W", "image width (default 1024)", o.Width, 1, 16384);
+  t.AddInt("--height", "H", "image height (default 768)", o.Height, 1, 16384);
+  t.AddInt("--frames", "F", "frames with a moving camera (default 5; medians are reported)",
+    o.Frames, 1, most);
+  t.AddGrid("--grid", "box grid (default: paraviz::FactorGrid(P))", o.Grid);
+  // File names that may be empty ('' = none).
+  auto text = [](std::string& target)
   {
-    const std::string a = argv[i];
-    auto value = [&](const char*& v)
+    return [&target](const std::string& v)
     {
-      if (i + 1 >= argc)
-      {
-        error = a + " needs a value";
-        return false;
-      }
-      v = argv[++i];
-      return true;
+      target = v;
+      return std::string();
     };
-    const char* v = nullptr;
-    if (a == "--help" || a == "-h")
+  };
+  t.AddValue("--out", "FILE", "ParaViz image of the last frame, .png or .ppm ('' = none)",
+    text(o.Out));
+  t.AddValue("--csv", "FILE", "append one line per compositor (header written to a new file)",
+    text(o.Csv));
+  t.AddValue("--seed", "S", "scene seed (default 1)",
+    [&o](const std::string& v)
     {
-      return 2;
-    }
-    else if (a == "--atoms-per-rank" && value(v))
-    {
-      o.AtomsPerRank = std::atof(v);
-      if (!(o.AtomsPerRank >= 1))
+      char* end = nullptr;
+      const unsigned long long x = std::strtoull(v.c_str(), &end, 10);
+      if (v.empty() || *end != '\0')
       {
-        error = "--atoms-per-rank must be >= 1";
+        return std::string("--seed needs a non-negative integer");
       }
-    }
-    else if (a == "--width" && value(v))
+      o.Seed = x;
+      return std::string();
+    });
+  t.AddValue("--offset", "X", "shift the whole domain by (X, X, X) (e.g. 1e7)",
+    [&o](const std::string& v)
     {
-      o.Width = std::atoi(v);
-    }
-    else if (a == "--height" && value(v))
-    {
-      o.Height = std::atoi(v);
-    }
-    else if (a == "--frames" && value(v))
-    {
-      o.Frames = std::atoi(v);
-      if (o.Frames < 1)
-      {
-        error = "--frames must be >= 1";
-      }
-    }
-    else if (a == "--grid" && value(v))
-    {
-      if (!ParseGrid(v, o.Grid))
-      {
-        error = std::string("bad --grid '") + v + "' (want e.g. 2x2x1)";
-      }
-    }
-    else if (a == "--out" && value(v))
-    {
-      o.Out = v;
-    }
-    else if (a == "--csv" && value(v))
-    {
-      o.Csv = v;
-    }
-    else if (a == "--seed" && value(v))
-    {
-      o.Seed = std::strtoull(v, nullptr, 10);
-    }
-    else if (a == "--offset" && value(v))
-    {
-      o.Offset = std::atof(v);
-    }
-    else if (a == "--straddle")
-    {
-      o.Straddle = true;
-    }
-    else if (a == "--no-reference")
-    {
-      o.Reference = false;
-    }
-    else if (a == "--no-skip-empty")
-    {
-      o.SkipEmpty = false;
-    }
-    else if (a == "--threads" && value(v))
-    {
-      o.Threads = std::atoi(v);
-      if (o.Threads < 1)
-      {
-        error = "--threads must be >= 1";
-      }
-    }
-    else if (a == "--check")
-    {
-      o.Check = true;
-    }
-    else if (error.empty())
-    {
-      error = "unknown option '" + a + "'";
-    }
-    if (!error.empty())
-    {
-      return 1;
-    }
-  }
-  if (o.Width < 1 || o.Height < 1 || o.Width > 16384 || o.Height > 16384)
-  {
-    error = "image size must be 1..16384 per side";
-    return 1;
-  }
-  return 0;
+      return std::string(
+        paraviz::ProgramOptions::ParseDouble(v, o.Offset) ? "" : "--offset needs a number");
+    });
+  t.AddFlag("--straddle", "keep spheres that straddle box faces (compositing then is not exact)",
+    [&o] { o.Straddle = true; });
+  t.AddFlag("--no-reference", "skip the serial reference render on rank 0",
+    [&o] { o.Reference = false; });
+  t.AddFlag("--no-skip-empty", "empty sub-images still take part in the exchange",
+    [&o] { o.SkipEmpty = false; });
+  t.AddFlag("--check", "exit 1 if a composited image differs from the serial render",
+    [&o] { o.Check = true; });
+  t.AddInt("--threads", "N",
+    "llvmpipe render threads per rank (sets LP_NUM_THREADS; default: the\n"
+    "environment's LP_NUM_THREADS, else cores / ranks on this node)",
+    o.Threads, 1, most);
 }
 
 double Median(std::vector<double> v)
@@ -226,334 +147,357 @@ struct Series
   }
 };
 
-} // namespace
-
-int main(int argc, char** argv)
+/// llvmpipe reads LP_NUM_THREADS when the first context is created: decide before the renderer
+/// is initialised. Several ranks per node each running one thread per core oversubscribe the
+/// cores badly, so the default is cores / ranks on this node.
+void SetRenderThreads(const paraviz::MPIProgram& mpi, int requested)
 {
-  MPI_Init(&argc, &argv);
-  int rank = 0, size = 1;
-  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
-  MPI_Comm_size(MPI_COMM_WORLD, &size);
-  const int root = 0;
-
-  Options opt;
-  std::string error;
-  const int parsed = Parse(argc, argv, opt, error);
-  if (parsed != 0)
+  if (requested <= 0 && std::getenv("LP_NUM_THREADS"))
   {
-    if (rank == 0)
-    {
-      if (parsed == 1)
-      {
-        std::fprintf(stderr, "paraviz-demo: %s\n", error.c_str());
-      }
-      Usage();
-    }
-    MPI_Finalize();
-    return parsed == 1 ? 1 : 0;
+    return;
   }
-  const std::array<int, 3> grid = opt.Grid[0] > 0 ? opt.Grid : paraviz::FactorGrid(size);
+  int threads = requested;
+  if (threads <= 0)
+  {
+    MPI_Comm node;
+    MPI_Comm_split_type(mpi.Comm, MPI_COMM_TYPE_SHARED, mpi.Rank, MPI_INFO_NULL, &node);
+    int local = 1;
+    MPI_Comm_size(node, &local);
+    MPI_Comm_free(&node);
+    const unsigned cores = std::thread::hardware_concurrency();
+    threads = std::max(1, static_cast<int>(cores > 0 ? cores : 1) / std::max(local, 1));
+  }
+  setenv("LP_NUM_THREADS", std::to_string(threads).c_str(), 1);
+}
+
+/// One demo run. Initialize() and Run() are collective; Report() is the root's.
+class Demo
+{
+public:
+  Demo(const paraviz::MPIProgram& mpi, const Options& opt)
+    : Mpi(mpi)
+    , Opt(opt)
+  {
+  }
+  /// Grid, scene, renderer; the header lines on the root. 0, or the exit code to stop with.
+  int Initialize();
+  /// Every frame rendered and composited by both compositors. False if anything failed.
+  bool Run();
+  /// Root: the table, the CSV lines, the image, --check. Returns the exit code.
+  int Report() const;
+
+private:
+  bool BuildScene();
+  void PrintHeader() const;
+  bool CompositeBoth(const paraviz::Camera& camera, double renderSeconds, bool compare);
+  bool OpenCsv(std::ofstream& csv) const;
+  void ReportSeries(int m, const char* gridText, std::ofstream& csv) const;
+
+  static constexpr int Root = 0;
+  const paraviz::MPIProgram& Mpi;
+  const Options& Opt;
+  std::array<int, 3> Grid{ { 0, 0, 0 } };
+  paraviz::Decomposition Decomp;
+  paraviz::Scene TheScene;
+  paraviz::CompositeLayout Layout; // identity BoxOfRank
+  paraviz::Atoms Mine, All;
+  unsigned long long AtomsMax = 0, AtomsTotal = 0;
+  paraviz::SphereRenderer Renderer;
+  Series AllSeries[2];
+  const paraviz::CompositeMode Modes[2] = { paraviz::CompositeMode::ParaViz,
+    paraviz::CompositeMode::ZBuffer };
+  paraviz::SubImage Rendered, Work, Reference, LastParaViz;
+};
+
+/// Unit-cube boxes; the domain is the grid of them (shifted by --offset). False (the root says
+/// why) if the grid does not match the ranks or the scene cannot be made.
+bool Demo::BuildScene()
+{
+  const int size = this->Mpi.Size;
+  const bool root = this->Mpi.Rank == Root;
+  const std::array<int, 3> grid = this->Opt.Grid[0] > 0 ? this->Opt.Grid : paraviz::FactorGrid(size);
+  this->Grid = grid;
   if (grid[0] * grid[1] * grid[2] != size)
   {
-    if (rank == 0)
+    if (root)
     {
-      std::fprintf(stderr,
-        "paraviz-demo: grid %dx%dx%d has %d boxes but there are %d ranks\n",
-        grid[0],
-        grid[1],
-        grid[2],
-        grid[0] * grid[1] * grid[2],
-        size);
+      std::fprintf(stderr, "paraviz-demo: grid %dx%dx%d has %d boxes but there are %d ranks\n",
+        grid[0], grid[1], grid[2], grid[0] * grid[1] * grid[2], size);
     }
-    MPI_Finalize();
-    return 1;
+    return false;
   }
-
-  // Unit-cube boxes; the domain is the grid of them (shifted by --offset).
-  paraviz::Decomposition decomposition;
-  const double o = opt.Offset;
-  decomposition.SetUniform(grid, { o, o + grid[0], o, o + grid[1], o, o + grid[2] });
+  const double o = this->Opt.Offset;
+  this->Decomp.SetUniform(grid, { o, o + grid[0], o, o + grid[1], o, o + grid[2] });
   paraviz::SceneParameters params;
-  params.AtomsPerBox = opt.AtomsPerRank;
-  params.Seed = opt.Seed;
-  params.KeepInside = !opt.Straddle;
-  paraviz::Scene scene;
-  if (!decomposition.IsValid() || !scene.Initialize(decomposition, params))
+  params.AtomsPerBox = this->Opt.AtomsPerRank;
+  params.Seed = this->Opt.Seed;
+  params.KeepInside = !this->Opt.Straddle;
+  if (!this->Decomp.IsValid() || !this->TheScene.Initialize(this->Decomp, params))
   {
-    if (rank == 0)
+    if (root)
     {
-      std::fprintf(stderr,
-        "paraviz-demo: %s\n",
-        decomposition.IsValid() ? scene.GetError().c_str() : decomposition.GetError().c_str());
+      std::fprintf(stderr, "paraviz-demo: %s\n",
+        this->Decomp.IsValid() ? this->TheScene.GetError().c_str()
+                               : this->Decomp.GetError().c_str());
     }
-    MPI_Finalize();
+    return false;
+  }
+  return true;
+}
+
+int Demo::Initialize()
+{
+  if (!this->BuildScene())
+  {
     return 1;
   }
-  paraviz::CompositeLayout layout; // identity BoxOfRank
-  layout.Root = root;
-  layout.SkipEmpty = opt.SkipEmpty;
-  const paraviz::Atoms atoms = scene.GetBoxAtoms(rank);
-  const unsigned long long myAtoms = atoms.Size();
-  unsigned long long atomsMax = 0, atomsTotal = 0;
-  MPI_Reduce(&myAtoms, &atomsMax, 1, MPI_UNSIGNED_LONG_LONG, MPI_MAX, root, MPI_COMM_WORLD);
-  MPI_Reduce(&myAtoms, &atomsTotal, 1, MPI_UNSIGNED_LONG_LONG, MPI_SUM, root, MPI_COMM_WORLD);
-  paraviz::Atoms all;
-  if (rank == root && opt.Reference)
+  const int rank = this->Mpi.Rank;
+  this->Layout.Root = Root;
+  this->Layout.SkipEmpty = this->Opt.SkipEmpty;
+  this->Mine = this->TheScene.GetBoxAtoms(rank);
+  const unsigned long long myAtoms = this->Mine.Size();
+  MPI_Reduce(&myAtoms, &this->AtomsMax, 1, MPI_UNSIGNED_LONG_LONG, MPI_MAX, Root, this->Mpi.Comm);
+  MPI_Reduce(&myAtoms, &this->AtomsTotal, 1, MPI_UNSIGNED_LONG_LONG, MPI_SUM, Root, this->Mpi.Comm);
+  if (rank == Root && this->Opt.Reference)
   {
-    all = scene.GetAllAtoms();
+    this->All = this->TheScene.GetAllAtoms();
   }
-
-  // llvmpipe reads LP_NUM_THREADS when the first context is created: decide before Initialize.
-  // Several ranks per node each running one thread per core oversubscribe the cores badly.
-  if (opt.Threads > 0 || !std::getenv("LP_NUM_THREADS"))
+  SetRenderThreads(this->Mpi, this->Opt.Threads);
+  const bool ok = this->Renderer.Initialize(this->Opt.Width, this->Opt.Height);
+  if (!this->Mpi.AllTrue(ok))
   {
-    int threads = opt.Threads;
-    if (threads <= 0)
-    {
-      MPI_Comm node;
-      MPI_Comm_split_type(MPI_COMM_WORLD, MPI_COMM_TYPE_SHARED, rank, MPI_INFO_NULL, &node);
-      int local = 1;
-      MPI_Comm_size(node, &local);
-      MPI_Comm_free(&node);
-      const unsigned cores = std::thread::hardware_concurrency();
-      threads = std::max(1, static_cast<int>(cores > 0 ? cores : 1) / std::max(local, 1));
-    }
-    setenv("LP_NUM_THREADS", std::to_string(threads).c_str(), 1);
-  }
-  paraviz::SphereRenderer renderer;
-  int ok = renderer.Initialize(opt.Width, opt.Height) ? 1 : 0;
-  int allOk = 0;
-  MPI_Allreduce(&ok, &allOk, 1, MPI_INT, MPI_MIN, MPI_COMM_WORLD);
-  if (!allOk)
-  {
-    std::fprintf(stderr,
-      "paraviz-demo: rank %d: renderer: %s\n",
-      rank,
-      ok ? "(failed on another rank)" : renderer.GetError().c_str());
-    MPI_Finalize();
+    std::fprintf(stderr, "paraviz-demo: rank %d: renderer: %s\n", rank,
+      ok ? "(failed on another rank)" : this->Renderer.GetError().c_str());
     return 1;
   }
-  if (rank == root)
+  if (rank == Root)
   {
-    const char* threads = std::getenv("LP_NUM_THREADS");
-    std::printf("paraviz-demo: P=%d grid=%dx%dx%d atoms total=%llu (mean %.0f/rank, max %llu) "
-                "lattice %dx%dx%d image %dx%d frames=%d%s\n",
-      size,
-      grid[0],
-      grid[1],
-      grid[2],
-      atomsTotal,
-      double(atomsTotal) / size,
-      atomsMax,
-      scene.GetLatticeDims()[0],
-      scene.GetLatticeDims()[1],
-      scene.GetLatticeDims()[2],
-      opt.Width,
-      opt.Height,
-      opt.Frames,
-      opt.Straddle ? " (straddling spheres)" : "");
-    std::printf("renderer: %s, LP_NUM_THREADS=%s per rank\n",
-      renderer.GetGLInfo().c_str(),
-      threads ? threads : "(unset)");
+    this->PrintHeader();
   }
+  return 0;
+}
 
-  const std::array<double, 6> bounds = scene.GetSphereBounds();
-  Series series[2];
-  const paraviz::CompositeMode modes[2] = { paraviz::CompositeMode::ParaViz,
-    paraviz::CompositeMode::ZBuffer };
-  paraviz::SubImage rendered, work, reference, lastParaViz;
+void Demo::PrintHeader() const
+{
+  const std::array<int, 3>& grid = this->Grid;
+  const int size = this->Mpi.Size;
+  const char* threads = std::getenv("LP_NUM_THREADS");
+  std::printf("paraviz-demo: P=%d grid=%dx%dx%d atoms total=%llu (mean %.0f/rank, max %llu) "
+              "lattice %dx%dx%d image %dx%d frames=%d%s\n",
+    size, grid[0], grid[1], grid[2], this->AtomsTotal, double(this->AtomsTotal) / size,
+    this->AtomsMax, this->TheScene.GetLatticeDims()[0], this->TheScene.GetLatticeDims()[1],
+    this->TheScene.GetLatticeDims()[2], this->Opt.Width, this->Opt.Height, this->Opt.Frames,
+    this->Opt.Straddle ? " (straddling spheres)" : "");
+  std::printf("renderer: %s, LP_NUM_THREADS=%s per rank\n", this->Renderer.GetGLInfo().c_str(),
+    threads ? threads : "(unset)");
+}
+
+bool Demo::Run()
+{
+  const int rank = this->Mpi.Rank;
+  const std::array<double, 6> bounds = this->TheScene.GetSphereBounds();
   bool failed = false;
-  for (int frame = 0; frame < opt.Frames && !failed; ++frame)
+  for (int frame = 0; frame < this->Opt.Frames && !failed; ++frame)
   {
     const paraviz::Camera camera = paraviz::OrbitCamera(bounds, 30.0 + 20.0 * frame, 25.0, 30.0);
-    MPI_Barrier(MPI_COMM_WORLD);
+    MPI_Barrier(this->Mpi.Comm);
     const double t0 = MPI_Wtime();
-    ok = renderer.Render(camera, atoms, rendered, true) ? 1 : 0;
+    const bool ok = this->Renderer.Render(camera, this->Mine, this->Rendered, true);
     const double renderSeconds = MPI_Wtime() - t0;
-    MPI_Allreduce(&ok, &allOk, 1, MPI_INT, MPI_MIN, MPI_COMM_WORLD);
-    if (!allOk)
+    if (!this->Mpi.AllTrue(ok))
     {
       if (!ok)
       {
         std::fprintf(
-          stderr, "paraviz-demo: rank %d: render: %s\n", rank, renderer.GetError().c_str());
+          stderr, "paraviz-demo: rank %d: render: %s\n", rank, this->Renderer.GetError().c_str());
       }
-      failed = true;
-      break;
+      return false;
     }
-    if (rank == root && opt.Reference)
+    if (rank == Root && this->Opt.Reference &&
+      !this->Renderer.Render(camera, this->All, this->Reference, false))
     {
-      if (!renderer.Render(camera, all, reference, false))
-      {
-        std::fprintf(stderr, "paraviz-demo: reference render: %s\n", renderer.GetError().c_str());
-        failed = true; // the other ranks learn it through the composite results below
-      }
+      std::fprintf(
+        stderr, "paraviz-demo: reference render: %s\n", this->Renderer.GetError().c_str());
+      failed = true; // the other ranks learn it through the composite results below
     }
-    for (int m = 0; m < 2; ++m)
-    {
-      // The same sub-image for both compositors; ParaViz gets its color only.
-      work.Width = rendered.Width;
-      work.Height = rendered.Height;
-      work.Color = rendered.Color;
-      work.Begin = rendered.Begin;
-      work.End = rendered.End;
-      if (modes[m] == paraviz::CompositeMode::ZBuffer)
-      {
-        work.Depth = rendered.Depth;
-      }
-      else
-      {
-        work.Depth.clear();
-      }
-      paraviz::FrameStats stats;
-      stats.RenderSeconds = renderSeconds;
-      MPI_Barrier(MPI_COMM_WORLD);
-      std::string why;
-      if (!paraviz::Composite(modes[m],
-            MPI_COMM_WORLD,
-            decomposition,
-            layout,
-            camera.GetViewpoint(),
-            work,
-            stats,
-            &why))
-      {
-        if (rank == root)
-        {
-          std::fprintf(stderr, "paraviz-demo: %s\n", why.c_str());
-        }
-        failed = true;
-        break;
-      }
-      const paraviz::GlobalFrameStats g = paraviz::ReduceFrameStats(MPI_COMM_WORLD, stats, root);
-      if (rank == root)
-      {
-        series[m].Add(g);
-        if (opt.Reference && !failed)
-        {
-          series[m].AddDifference(paraviz::CompareImages(work, reference));
-        }
-        if (m == 0)
-        {
-          lastParaViz = work;
-        }
-      }
-    }
+    failed = !this->CompositeBoth(camera, renderSeconds, this->Opt.Reference && !failed) || failed;
     int f = failed ? 1 : 0, anyFailed = 0;
-    MPI_Allreduce(&f, &anyFailed, 1, MPI_INT, MPI_MAX, MPI_COMM_WORLD);
+    MPI_Allreduce(&f, &anyFailed, 1, MPI_INT, MPI_MAX, this->Mpi.Comm);
     failed = anyFailed != 0;
   }
+  return !failed;
+}
 
-  int exitCode = failed ? 1 : 0;
-  if (rank == root && !failed)
+/// The same sub-image composited by ParaViz (its color only) and by ZBuffer; the root records
+/// the statistics and (if `compare`) the differences from the reference. False if a composite
+/// failed.
+bool Demo::CompositeBoth(const paraviz::Camera& camera, double renderSeconds, bool compare)
+{
+  const bool root = this->Mpi.Rank == Root;
+  for (int m = 0; m < 2; ++m)
   {
-    char gridText[64];
-    std::snprintf(gridText, sizeof(gridText), "%dx%dx%d", grid[0], grid[1], grid[2]);
-    std::printf("\n%-8s %4s %-9s %10s %10s %9s %10s %12s %12s %14s %8s %12s %10s %8s\n",
-      "composit",
-      "P",
-      "grid",
-      "atoms/rank",
-      "image",
-      "render_s",
-      "composite",
-      "exchange_s",
-      "bytes_max",
-      "bytes_total",
-      "messages",
-      "px_merged",
-      "diff_frac",
-      "max_diff");
-    bool newCsv = false;
-    std::ofstream csv;
-    if (!opt.Csv.empty())
+    paraviz::SubImage& work = this->Work;
+    work.Width = this->Rendered.Width;
+    work.Height = this->Rendered.Height;
+    work.Color = this->Rendered.Color;
+    work.Begin = this->Rendered.Begin;
+    work.End = this->Rendered.End;
+    if (this->Modes[m] == paraviz::CompositeMode::ZBuffer)
     {
-      std::ifstream probe(opt.Csv);
-      newCsv = !probe.good() || probe.peek() == std::ifstream::traits_type::eof();
-      csv.open(opt.Csv, std::ios::app);
-      if (!csv)
-      {
-        std::fprintf(stderr, "paraviz-demo: cannot write %s\n", opt.Csv.c_str());
-        exitCode = 1;
-      }
-      else if (newCsv)
-      {
-        csv << "compositor,P,grid,atoms_per_rank_mean,atoms_per_rank_max,width,height,frames,"
-               "render_s,composite_s,exchange_s,merge_s,bytes_sent_max,bytes_sent_total,"
-               "messages,pixels_merged,diff_fraction,max_channel_diff\n";
-      }
+      work.Depth = this->Rendered.Depth;
     }
-    for (int m = 0; m < 2; ++m)
+    else
     {
-      const Series& s = series[m];
-      char image[32], diff[32], maxd[16];
-      std::snprintf(image, sizeof(image), "%dx%d", opt.Width, opt.Height);
-      if (s.Compared)
-      {
-        std::snprintf(diff, sizeof(diff), "%.3g", s.WorstFraction);
-        std::snprintf(maxd, sizeof(maxd), "%d", s.WorstChannel);
-      }
-      else
-      {
-        std::snprintf(diff, sizeof(diff), "n/a");
-        std::snprintf(maxd, sizeof(maxd), "n/a");
-      }
-      std::printf(
-        "%-8s %4d %-9s %10.0f %10s %9.4f %10.5f %12.5f %12.0f %14.0f %8.0f %12.0f %10s %8s\n",
-        paraviz::CompositeModeName(modes[m]),
-        size,
-        gridText,
-        double(atomsTotal) / size,
-        image,
-        Median(s.Render),
-        Median(s.Composite),
-        Median(s.Exchange),
-        Median(s.BytesMax),
-        Median(s.BytesTotal),
-        Median(s.Messages),
-        Median(s.Merged),
-        diff,
-        maxd);
-      if (csv.is_open() && csv)
-      {
-        csv << paraviz::CompositeModeName(modes[m]) << "," << size << "," << gridText << ","
-            << double(atomsTotal) / size << "," << atomsMax << "," << opt.Width << "," << opt.Height
-            << "," << opt.Frames << "," << Median(s.Render) << "," << Median(s.Composite) << ","
-            << Median(s.Exchange) << "," << Median(s.Merge) << ","
-            << std::llround(Median(s.BytesMax)) << "," << std::llround(Median(s.BytesTotal)) << ","
-            << std::llround(Median(s.Messages)) << "," << std::llround(Median(s.Merged)) << ","
-            << (s.Compared ? s.WorstFraction : -1) << "," << (s.Compared ? s.WorstChannel : -1)
-            << "\n";
-      }
-      if (opt.Check && (!s.Compared || s.WorstPixels > 0))
-      {
-        exitCode = 1;
-      }
+      work.Depth.clear();
     }
-    std::printf("(medians over %d frames; render_s and composite times are the max over ranks; "
-                "diff = worst frame vs the serial render of all atoms on rank %d)\n",
-      opt.Frames,
-      root);
-    if (!opt.Out.empty())
+    paraviz::FrameStats stats;
+    stats.RenderSeconds = renderSeconds;
+    MPI_Barrier(this->Mpi.Comm);
+    std::string why;
+    if (!paraviz::Composite(this->Modes[m], this->Mpi.Comm, this->Decomp, this->Layout,
+          camera.GetViewpoint(), work, stats, &why))
     {
-      std::string why;
-      if (!paraviz::WriteImage(opt.Out, lastParaViz, { 38, 40, 48 }, &why))
+      if (root)
       {
         std::fprintf(stderr, "paraviz-demo: %s\n", why.c_str());
-        exitCode = 1;
       }
-      else
-      {
-        std::printf("wrote %s (ParaViz image of the last frame)\n", opt.Out.c_str());
-      }
+      return false;
     }
-    if (opt.Check)
+    const paraviz::GlobalFrameStats g = paraviz::ReduceFrameStats(this->Mpi.Comm, stats, Root);
+    if (root)
     {
-      std::printf("check: %s\n",
-        exitCode == 0 ? "composited images identical to the serial render" : "FAILED");
+      this->AllSeries[m].Add(g);
+      if (compare)
+      {
+        this->AllSeries[m].AddDifference(paraviz::CompareImages(work, this->Reference));
+      }
+      if (m == 0)
+      {
+        this->LastParaViz = work;
+      }
     }
   }
-  MPI_Bcast(&exitCode, 1, MPI_INT, root, MPI_COMM_WORLD);
-  MPI_Finalize();
+  return true;
+}
+
+/// Root: a new or empty --csv file gets the header line. False if the file cannot be written.
+bool Demo::OpenCsv(std::ofstream& csv) const
+{
+  std::ifstream probe(this->Opt.Csv);
+  const bool newCsv = !probe.good() || probe.peek() == std::ifstream::traits_type::eof();
+  csv.open(this->Opt.Csv, std::ios::app);
+  if (!csv)
+  {
+    std::fprintf(stderr, "paraviz-demo: cannot write %s\n", this->Opt.Csv.c_str());
+    return false;
+  }
+  if (newCsv)
+  {
+    csv << "compositor,P,grid,atoms_per_rank_mean,atoms_per_rank_max,width,height,frames,"
+           "render_s,composite_s,exchange_s,merge_s,bytes_sent_max,bytes_sent_total,"
+           "messages,pixels_merged,diff_fraction,max_channel_diff\n";
+  }
+  return true;
+}
+
+/// Root: one table line (and CSV line) of compositor m.
+void Demo::ReportSeries(int m, const char* gridText, std::ofstream& csv) const
+{
+  const Series& s = this->AllSeries[m];
+  const Options& opt = this->Opt;
+  const int size = this->Mpi.Size;
+  char image[32], diff[32], maxd[16];
+  std::snprintf(image, sizeof(image), "%dx%d", opt.Width, opt.Height);
+  if (s.Compared)
+  {
+    std::snprintf(diff, sizeof(diff), "%.3g", s.WorstFraction);
+    std::snprintf(maxd, sizeof(maxd), "%d", s.WorstChannel);
+  }
+  else
+  {
+    std::snprintf(diff, sizeof(diff), "n/a");
+    std::snprintf(maxd, sizeof(maxd), "n/a");
+  }
+  std::printf("%-8s %4d %-9s %10.0f %10s %9.4f %10.5f %12.5f %12.0f %14.0f %8.0f %12.0f %10s %8s\n",
+    paraviz::CompositeModeName(this->Modes[m]), size, gridText, double(this->AtomsTotal) / size,
+    image, Median(s.Render), Median(s.Composite), Median(s.Exchange), Median(s.BytesMax),
+    Median(s.BytesTotal), Median(s.Messages), Median(s.Merged), diff, maxd);
+  if (csv.is_open() && csv)
+  {
+    csv << paraviz::CompositeModeName(this->Modes[m]) << "," << size << "," << gridText << ","
+        << double(this->AtomsTotal) / size << "," << this->AtomsMax << "," << opt.Width << ","
+        << opt.Height << "," << opt.Frames << "," << Median(s.Render) << ","
+        << Median(s.Composite) << "," << Median(s.Exchange) << "," << Median(s.Merge) << ","
+        << std::llround(Median(s.BytesMax)) << "," << std::llround(Median(s.BytesTotal)) << ","
+        << std::llround(Median(s.Messages)) << "," << std::llround(Median(s.Merged)) << ","
+        << (s.Compared ? s.WorstFraction : -1) << "," << (s.Compared ? s.WorstChannel : -1)
+        << "\n";
+  }
+}
+
+int Demo::Report() const
+{
+  const Options& opt = this->Opt;
+  int exitCode = 0;
+  char gridText[64];
+  std::snprintf(gridText, sizeof(gridText), "%dx%dx%d", this->Grid[0], this->Grid[1], this->Grid[2]);
+  std::printf("\n%-8s %4s %-9s %10s %10s %9s %10s %12s %12s %14s %8s %12s %10s %8s\n", "composit",
+    "P", "grid", "atoms/rank", "image", "render_s", "composite", "exchange_s", "bytes_max",
+    "bytes_total", "messages", "px_merged", "diff_frac", "max_diff");
+  std::ofstream csv;
+  if (!opt.Csv.empty() && !this->OpenCsv(csv))
+  {
+    exitCode = 1;
+  }
+  for (int m = 0; m < 2; ++m)
+  {
+    this->ReportSeries(m, gridText, csv);
+    const Series& s = this->AllSeries[m];
+    if (opt.Check && (!s.Compared || s.WorstPixels > 0))
+    {
+      exitCode = 1;
+    }
+  }
+  std::printf("(medians over %d frames; render_s and composite times are the max over ranks; "
+              "diff = worst frame vs the serial render of all atoms on rank %d)\n",
+    opt.Frames, Root);
+  if (!opt.Out.empty())
+  {
+    std::string why;
+    if (!paraviz::WriteImage(opt.Out, this->LastParaViz, { 38, 40, 48 }, &why))
+    {
+      std::fprintf(stderr, "paraviz-demo: %s\n", why.c_str());
+      exitCode = 1;
+    }
+    else
+    {
+      std::printf("wrote %s (ParaViz image of the last frame)\n", opt.Out.c_str());
+    }
+  }
+  if (opt.Check)
+  {
+    std::printf("check: %s\n",
+      exitCode == 0 ? "composited images identical to the serial render" : "FAILED");
+  }
   return exitCode;
+}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+  Options opt;
+  paraviz::ProgramOptions table("paraviz-demo", "usage: mpirun -np P paraviz-demo [options]");
+  AddDemoOptions(table, opt);
+  return paraviz::RunMPIProgram(argc, argv, table, 1,
+    [&opt](const paraviz::MPIProgram& mpi)
+    {
+      Demo demo(mpi, opt);
+      int code = demo.Initialize();
+      if (code == 0)
+      {
+        code = demo.Run() ? 0 : 1;
+      }
+      return (code == 0 && mpi.Rank == 0) ? demo.Report() : code;
+    });
 }
