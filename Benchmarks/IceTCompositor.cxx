@@ -268,6 +268,50 @@ const char* IceTErrorName(IceTEnum e)
   }
 }
 
+/// The bounding rectangle {x, y, width, height} of image's non-empty pixels; left as it is
+/// (all zero) for an empty image.
+void ValidPixelViewport(const SubImage& image, IceTInt viewport[4])
+{
+  if (!image.IsEmpty())
+  {
+    const int w = image.Width;
+    const int y0 = image.Begin / w;
+    const int y1 = (image.End - 1) / w;
+    int x0 = w;
+    int x1 = -1;
+    const uint32_t* c = image.Color.data();
+    for (int y = y0; y <= y1; ++y)
+    {
+      const uint32_t* row = c + static_cast<std::size_t>(y) * w;
+      int a = 0;
+      while (a < x0 && IsEmptyPixel(row[a]))
+      {
+        ++a;
+      }
+      if (a < x0)
+      {
+        x0 = a;
+      }
+      int b = w - 1;
+      while (b > x1 && IsEmptyPixel(row[b]))
+      {
+        --b;
+      }
+      if (b > x1)
+      {
+        x1 = b;
+      }
+    }
+    if (x1 >= x0)
+    {
+      viewport[0] = x0;
+      viewport[1] = y0;
+      viewport[2] = x1 - x0 + 1;
+      viewport[3] = y1 - y0 + 1;
+    }
+  }
+}
+
 } // namespace
 
 struct IceTCompositor::Internals
@@ -448,44 +492,7 @@ bool IceTCompositor::Composite(Mode mode, const SubImage& image, const std::vect
   // gives IceT the projected bounds of the rank's data instead (a superset of this rectangle);
   // no bounding box is set here, so IceT uses exactly this rectangle.
   IceTInt viewport[4] = { 0, 0, 0, 0 };
-  if (!image.IsEmpty())
-  {
-    const int w = in.Width;
-    const int y0 = image.Begin / w;
-    const int y1 = (image.End - 1) / w;
-    int x0 = w;
-    int x1 = -1;
-    const uint32_t* c = image.Color.data();
-    for (int y = y0; y <= y1; ++y)
-    {
-      const uint32_t* row = c + static_cast<std::size_t>(y) * w;
-      int a = 0;
-      while (a < x0 && IsEmptyPixel(row[a]))
-      {
-        ++a;
-      }
-      if (a < x0)
-      {
-        x0 = a;
-      }
-      int b = w - 1;
-      while (b > x1 && IsEmptyPixel(row[b]))
-      {
-        --b;
-      }
-      if (b > x1)
-      {
-        x1 = b;
-      }
-    }
-    if (x1 >= x0)
-    {
-      viewport[0] = x0;
-      viewport[1] = y0;
-      viewport[2] = x1 - x0 + 1;
-      viewport[3] = y1 - y0 + 1;
-    }
-  }
+  ValidPixelViewport(image, viewport);
   IceTImage out = icetCompositeImage(image.Color.data(),
     mode == Mode::Depth ? static_cast<const IceTVoid*>(image.Depth.data()) : nullptr, viewport,
     identity, identity, background);
