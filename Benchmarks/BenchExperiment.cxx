@@ -60,8 +60,8 @@ struct Series
 /// Atoms of this rank's box, and how many of them reach out of it (the cause of ParaViz's error).
 struct AtomCounts
 {
-  unsigned long long Total = 0;       // all boxes
-  unsigned long long Straddling = 0;  // all boxes
+  unsigned long long Total = 0;      // all boxes
+  unsigned long long Straddling = 0; // all boxes
   unsigned long long MaxPerRank = 0;
   double PerRank = 0;
 };
@@ -132,10 +132,10 @@ public:
 
 private:
   bool RenderFrame(const Camera& cam, double& renderSeconds);
-  bool CompositeFrame(int f, int rep, const Viewpoint& vp, const std::vector<int>& order,
-    double renderSeconds);
-  void Record(Series& s, int f, int rep, const GlobalFrameStats& g, double icetTime,
-    const SubImage& final);
+  bool CompositeFrame(
+    int f, int rep, const Viewpoint& vp, const std::vector<int>& order, double renderSeconds);
+  void Record(
+    Series& s, int f, int rep, const GlobalFrameStats& g, double icetTime, const SubImage& final);
   void PrintTable() const;
   bool WriteCsv() const;
   std::vector<std::string> CheckProblems() const;
@@ -331,8 +331,8 @@ bool Experiment::CompositeFrame(
     else
     {
       MPI_Barrier(comm);
-      ok = this->IceT.Composite(s.Which == Kind::IceTDepth ? IceTCompositor::Mode::Depth
-                                                           : IceTCompositor::Mode::Ordered,
+      ok = this->IceT.Composite(
+        s.Which == Kind::IceTDepth ? IceTCompositor::Mode::Depth : IceTCompositor::Mode::Ordered,
         this->Sub, order, &this->Result, st, &error);
       final = &this->Result;
     }
@@ -371,8 +371,8 @@ bool Experiment::CompositeFrame(
 
 /// Rank 0, timed frames: one composite's numbers into s, the frame line, the frame CSV row,
 /// the images of the last frame.
-void Experiment::Record(Series& s, int f, int rep, const GlobalFrameStats& g, double icetTime,
-  const SubImage& final)
+void Experiment::Record(
+  Series& s, int f, int rep, const GlobalFrameStats& g, double icetTime, const SubImage& final)
 {
   const Options& opt = this->Opt;
   const bool isIceT = IsIceT(s.Which);
@@ -402,26 +402,26 @@ void Experiment::Record(Series& s, int f, int rep, const GlobalFrameStats& g, do
   s.Psnr.push_back(opt.Reference ? e.PSNR : nan);
   s.IceTTime.push_back(isIceT ? icetTime : nan);
   std::cerr << "[bench] frame " << f + 1 << "/" << opt.Frames << "." << rep << " " << std::setw(12)
-            << KindName(s.Which) << " integration " << std::setprecision(4)
-            << g.CompositeSecondsMax << " s, sent max " << g.BytesSentMax << " B, err "
+            << KindName(s.Which) << " integration " << std::setprecision(4) << g.CompositeSecondsMax
+            << " s, sent max " << g.BytesSentMax << " B, err "
             << (opt.Reference ? FormatNumber(e.Fraction) : "NA") << "\n";
   if (this->FrameCsv.is_open())
   {
     this->FrameCsv << KindName(s.Which) << "," << this->Mpi.Size << ","
                    << this->TheSetup.GridString() << "," << f << "," << rep << ","
-                   << FormatNumber(g.RenderSecondsMax) << ","
-                   << FormatNumber(g.CompositeSecondsMax) << "," << g.BytesSentMax << ","
-                   << g.BytesSentTotal << "," << g.BytesReceivedMax << "," << g.MessagesTotal
-                   << "," << (isIceT ? "NA" : std::to_string(g.PixelsMergedTotal)) << ","
+                   << FormatNumber(g.RenderSecondsMax) << "," << FormatNumber(g.CompositeSecondsMax)
+                   << "," << g.BytesSentMax << "," << g.BytesSentTotal << "," << g.BytesReceivedMax
+                   << "," << g.MessagesTotal << ","
+                   << (isIceT ? "NA" : std::to_string(g.PixelsMergedTotal)) << ","
                    << FormatNumber(s.ErrFraction.back()) << "," << FormatNumber(s.ErrMax.back())
-                   << "," << FormatNumber(s.Psnr.back()) << ","
-                   << FormatNumber(s.IceTTime.back()) << "\n";
+                   << "," << FormatNumber(s.Psnr.back()) << "," << FormatNumber(s.IceTTime.back())
+                   << "\n";
   }
   if (!opt.ImagePrefix.empty() && f == opt.Frames - 1 && rep == 0)
   {
     std::string why;
-    if (!WriteImage(opt.ImagePrefix + "-" + KindName(s.Which) + ".png", final,
-          { { 255, 255, 255 } }, &why))
+    if (!WriteImage(
+          opt.ImagePrefix + "-" + KindName(s.Which) + ".png", final, { { 255, 255, 255 } }, &why))
     {
       std::cerr << "paraviz-bench: " << why << "\n";
     }
@@ -466,8 +466,8 @@ void Experiment::PrintTable() const
     spread << std::setprecision(3) << "[" << Worst(s.Integration, false) << " - "
            << Worst(s.Integration, true) << "]";
     std::cout << std::left << std::setw(13) << KindName(s.Which) << std::right
-              << std::setprecision(4) << std::setw(10) << Median(s.Render) << std::setw(11)
-              << integ << std::setw(22) << spread.str() << std::setw(8) << std::setprecision(3)
+              << std::setprecision(4) << std::setw(10) << Median(s.Render) << std::setw(11) << integ
+              << std::setw(22) << spread.str() << std::setw(8) << std::setprecision(3)
               << integ / zbIntegration << std::setw(12) << Count(sent) << std::setw(8)
               << sent / zbBytes << std::setw(13) << Count(Median(s.SentTotal)) << std::setw(12)
               << Count(Median(s.RecvMax)) << std::setw(7) << Count(Median(s.Messages))
@@ -503,8 +503,7 @@ bool Experiment::WriteCsv() const
         << Count(Median(s.SentMax)) << "," << Count(Median(s.SentTotal)) << ","
         << Count(Median(s.RecvMax)) << "," << Count(Median(s.Messages)) << ","
         << Count(Median(s.Pixels)) << "," << FormatNumber(Worst(s.ErrFraction, true)) << ","
-        << FormatNumber(Worst(s.ErrMax, true)) << "," << FormatNumber(Worst(s.Psnr, false))
-        << "\n";
+        << FormatNumber(Worst(s.ErrMax, true)) << "," << FormatNumber(Worst(s.Psnr, false)) << "\n";
   }
   return static_cast<bool>(csv);
 }
@@ -582,8 +581,9 @@ int Experiment::Report()
     if (problems.empty())
     {
       std::cerr << "paraviz-bench: check passed (" << this->AllSeries.size() << " compositors, "
-                << this->Opt.Frames << " frames, reference coverage >= "
-                << FormatNumber(100 * this->WorstCoverage, 3) << "%)\n";
+                << this->Opt.Frames
+                << " frames, reference coverage >= " << FormatNumber(100 * this->WorstCoverage, 3)
+                << "%)\n";
     }
     else
     {

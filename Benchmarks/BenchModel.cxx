@@ -77,15 +77,14 @@ bool RenderCalibrationImages(const Options& opt, SubImage& front, SubImage& back
     renderer.Render(cam, setup.TheScene.GetBoxAtoms(1), back, true);
   if (!ok)
   {
-    std::cerr << "paraviz-bench: calibration render failed: " << why << renderer.GetError()
-              << "\n";
+    std::cerr << "paraviz-bench: calibration render failed: " << why << renderer.GetError() << "\n";
   }
   return ok;
 }
 
 /// Rank 0: one CSV row and one stdout line of a projected compositor at P ranks.
-void ReportModelRow(std::ostream& csv, const char* name, int P, const Setup& setup,
-  double perRank, const Options& opt, const std::vector<ModelFrame>& frames)
+void ReportModelRow(std::ostream& csv, const char* name, int P, const Setup& setup, double perRank,
+  const Options& opt, const std::vector<ModelFrame>& frames)
 {
   std::vector<double> t, smax, stot, rmax, msg, pix, act;
   for (const ModelFrame& m : frames)
@@ -195,8 +194,8 @@ int RunCalibrate(const MPIProgram& mpi, const Options& opt)
     }
     std::cout << "unit costs: latency " << c.Latency << " s, " << c.Byte << " s/byte ("
               << (c.Byte > 0 ? 1e-9 / c.Byte : 0) << " GB/s), merge by rank " << c.MergeRank
-              << " s/pixel, merge by depth " << c.MergeDepth << " s/pixel, span scan "
-              << c.SpanScan << " s/pixel\n";
+              << " s/pixel, merge by depth " << c.MergeDepth << " s/pixel, span scan " << c.SpanScan
+              << " s/pixel\n";
   }
   return code;
 }

@@ -85,8 +85,8 @@ std::string ParseModelRanks(const std::string& v, std::vector<int>& out)
 // The options of one experiment: system, frames, images, compositors.
 void AddExperimentOptions(ProgramOptions& t, Options& o)
 {
-  t.AddDouble("--atoms-per-rank", "N", "atoms in every box (weak scaling; default 64000)",
-    o.AtomsPerRank, 1);
+  t.AddDouble(
+    "--atoms-per-rank", "N", "atoms in every box (weak scaling; default 64000)", o.AtomsPerRank, 1);
   t.AddDouble("--total-atoms", "N",
     "fixed system of N atoms split over the P boxes (strong scaling)", o.TotalAtoms, 1);
   t.AddInt("--frames", "K", "timed frames, the camera orbiting (default 5)", o.Frames, 1, 16384);

@@ -3,8 +3,8 @@
 #ifndef paraviz_bench_BenchOptions_h
 #define paraviz_bench_BenchOptions_h
 
-#include "ProgramOptions.h"
 #include "Compositor.h"
+#include "ProgramOptions.h"
 
 #include <array>
 #include <cstdint>

@@ -29,8 +29,8 @@ void ProgramOptions::AddFlag(
   this->Options.push_back(Option{ name, std::string(), help, std::move(set), nullptr });
 }
 
-void ProgramOptions::AddValue(const std::string& name, const std::string& valueName,
-  const std::string& help, ValueParser parse)
+void ProgramOptions::AddValue(
+  const std::string& name, const std::string& valueName, const std::string& help, ValueParser parse)
 {
   this->Options.push_back(Option{ name, valueName, help, nullptr, std::move(parse) });
 }

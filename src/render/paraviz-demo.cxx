@@ -52,7 +52,8 @@ struct Options
 void AddDemoOptions(paraviz::ProgramOptions& t, Options& o)
 {
   const int most = std::numeric_limits<int>::max();
-  t.AddDouble("--atoms-per-rank", "N", "mean atoms per box/rank (default 64000)", o.AtomsPerRank, 1);
+  t.AddDouble(
+    "--atoms-per-rank", "N", "mean atoms per box/rank (default 64000)", o.AtomsPerRank, 1);
   t.AddInt("--width", "W", "image width (default 1024)", o.Width, 1, 16384);
   t.AddInt("--height", "H", "image height (default 768)", o.Height, 1, 16384);
   t.AddInt("--frames", "F", "frames with a moving camera (default 5; medians are reported)",
@@ -67,10 +68,10 @@ void AddDemoOptions(paraviz::ProgramOptions& t, Options& o)
       return std::string();
     };
   };
-  t.AddValue("--out", "FILE", "ParaViz image of the last frame, .png or .ppm ('' = none)",
-    text(o.Out));
-  t.AddValue("--csv", "FILE", "append one line per compositor (header written to a new file)",
-    text(o.Csv));
+  t.AddValue(
+    "--out", "FILE", "ParaViz image of the last frame, .png or .ppm ('' = none)", text(o.Out));
+  t.AddValue(
+    "--csv", "FILE", "append one line per compositor (header written to a new file)", text(o.Csv));
   t.AddValue("--seed", "S", "scene seed (default 1)",
     [&o](const std::string& v)
     {
@@ -91,8 +92,8 @@ void AddDemoOptions(paraviz::ProgramOptions& t, Options& o)
     });
   t.AddFlag("--straddle", "keep spheres that straddle box faces (compositing then is not exact)",
     [&o] { o.Straddle = true; });
-  t.AddFlag("--no-reference", "skip the serial reference render on rank 0",
-    [&o] { o.Reference = false; });
+  t.AddFlag(
+    "--no-reference", "skip the serial reference render on rank 0", [&o] { o.Reference = false; });
   t.AddFlag("--no-skip-empty", "empty sub-images still take part in the exchange",
     [&o] { o.SkipEmpty = false; });
   t.AddFlag("--check", "exit 1 if a composited image differs from the serial render",
@@ -215,7 +216,8 @@ bool Demo::BuildScene()
 {
   const int size = this->Mpi.Size;
   const bool root = this->Mpi.Rank == Root;
-  const std::array<int, 3> grid = this->Opt.Grid[0] > 0 ? this->Opt.Grid : paraviz::FactorGrid(size);
+  const std::array<int, 3> grid =
+    this->Opt.Grid[0] > 0 ? this->Opt.Grid : paraviz::FactorGrid(size);
   this->Grid = grid;
   if (grid[0] * grid[1] * grid[2] != size)
   {
@@ -426,12 +428,11 @@ void Demo::ReportSeries(int m, const char* gridText, std::ofstream& csv) const
   {
     csv << paraviz::CompositeModeName(this->Modes[m]) << "," << size << "," << gridText << ","
         << double(this->AtomsTotal) / size << "," << this->AtomsMax << "," << opt.Width << ","
-        << opt.Height << "," << opt.Frames << "," << Median(s.Render) << ","
-        << Median(s.Composite) << "," << Median(s.Exchange) << "," << Median(s.Merge) << ","
+        << opt.Height << "," << opt.Frames << "," << Median(s.Render) << "," << Median(s.Composite)
+        << "," << Median(s.Exchange) << "," << Median(s.Merge) << ","
         << std::llround(Median(s.BytesMax)) << "," << std::llround(Median(s.BytesTotal)) << ","
         << std::llround(Median(s.Messages)) << "," << std::llround(Median(s.Merged)) << ","
-        << (s.Compared ? s.WorstFraction : -1) << "," << (s.Compared ? s.WorstChannel : -1)
-        << "\n";
+        << (s.Compared ? s.WorstFraction : -1) << "," << (s.Compared ? s.WorstChannel : -1) << "\n";
   }
 }
 
@@ -440,7 +441,8 @@ int Demo::Report() const
   const Options& opt = this->Opt;
   int exitCode = 0;
   char gridText[64];
-  std::snprintf(gridText, sizeof(gridText), "%dx%dx%d", this->Grid[0], this->Grid[1], this->Grid[2]);
+  std::snprintf(
+    gridText, sizeof(gridText), "%dx%dx%d", this->Grid[0], this->Grid[1], this->Grid[2]);
   std::printf("\n%-8s %4s %-9s %10s %10s %9s %10s %12s %12s %14s %8s %12s %10s %8s\n", "composit",
     "P", "grid", "atoms/rank", "image", "render_s", "composite", "exchange_s", "bytes_max",
     "bytes_total", "messages", "px_merged", "diff_frac", "max_diff");
@@ -476,8 +478,8 @@ int Demo::Report() const
   }
   if (opt.Check)
   {
-    std::printf("check: %s\n",
-      exitCode == 0 ? "composited images identical to the serial render" : "FAILED");
+    std::printf(
+      "check: %s\n", exitCode == 0 ? "composited images identical to the serial render" : "FAILED");
   }
   return exitCode;
 }
