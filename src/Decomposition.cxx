@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 namespace paraviz
@@ -154,6 +155,23 @@ int Decomposition::OwnerOf(const double p[3]) const
     ijk[a] = std::min(std::max(this->SlabOf(a, p[a]), 0), this->Dims[a] - 1);
   }
   return this->BoxIndex(ijk);
+}
+
+std::array<double, 6> Decomposition::OwnedRegion(int box) const
+{
+  const double inf = std::numeric_limits<double>::infinity();
+  std::array<double, 6> region{ { inf, -inf, inf, -inf, inf, -inf } };
+  if (!this->Valid || box < 0 || box >= this->GetNumberOfBoxes())
+  {
+    return region;
+  }
+  const auto ijk = this->BoxCoords(box);
+  for (int a = 0; a < 3; ++a)
+  {
+    region[2 * a] = ijk[a] == 0 ? -inf : this->Cuts[a][ijk[a]];
+    region[2 * a + 1] = ijk[a] == this->Dims[a] - 1 ? inf : this->Cuts[a][ijk[a] + 1];
+  }
+  return region;
 }
 
 } // namespace paraviz

@@ -70,6 +70,15 @@ public:
   /// Returns -1 for a non-finite point.
   int OwnerOf(const double p[3]) const;
 
+  /**
+   * The region box `box` owns, {xlo,xhi,ylo,yhi,zlo,zhi}: a point p belongs to it exactly when
+   * lo <= p[a] < hi on every axis a. Interior faces are the box's cuts; a face on the domain
+   * boundary is -inf (lower) or +inf (upper), so the regions of all boxes tile the whole space
+   * and a point's region is that of OwnerOf(p) (same half-open rule as SlabOf: a point on a cut
+   * belongs to the box above it). An invalid box gives an empty region (lo = +inf, hi = -inf).
+   */
+  std::array<double, 6> OwnedRegion(int box) const;
+
 private:
   bool Valid = false;
   std::string Error;

@@ -3,6 +3,7 @@
 find_package(ZLIB REQUIRED)
 
 add_library(paraviz_render STATIC
+  Ghosts.cxx
   ImageIO.cxx
   Scene.cxx
   SphereRenderer.cxx)

@@ -1,5 +1,7 @@
 #include "Scene.h"
 
+#include "Ghosts.h"
+
 #include <algorithm>
 #include <cmath>
 #include <sstream>
@@ -251,6 +253,18 @@ Atoms Scene::GetBoxAtoms(int box) const
   Atoms atoms;
   this->GetBoxAtoms(box, atoms);
   return atoms;
+}
+
+void Scene::GetBoxAtomsWithGhosts(int box, double ghostWidth, Atoms& atoms) const
+{
+  this->GetBoxAtoms(box, atoms);
+  const double sourceWidth = ghostWidth > 0 ? ghostWidth : this->GetMaxRadius();
+  Atoms neighbour;
+  for (int source : GhostSourceBoxes(this->Decomp, box, sourceWidth))
+  {
+    this->GetBoxAtoms(source, neighbour);
+    AppendGhostAtoms(this->Decomp, box, neighbour, ghostWidth, atoms);
+  }
 }
 
 Atoms Scene::GetAllAtoms() const

@@ -60,6 +60,12 @@ public:
   /// The atoms of one box, in lattice order (k, j, i). Empty for a box index out of range.
   void GetBoxAtoms(int box, Atoms& atoms) const;
   Atoms GetBoxAtoms(int box) const;
+  /// The atoms of one box followed by ghost copies of the other boxes' atoms that reach into its
+  /// owned region (AppendGhostAtoms over the boxes of GhostSourceBoxes, in box order). ghostWidth:
+  /// the rule is GetMaxRadius(); <= 0 uses each atom's radius. What a box renders with
+  /// SphereRenderer::SetClipRegion(Decomposition::OwnedRegion(box)) for an exact image when
+  /// spheres straddle box faces (KeepInside false).
+  void GetBoxAtomsWithGhosts(int box, double ghostWidth, Atoms& atoms) const;
   /// All atoms, box 0 first, then box 1, ... (each box in its own order): the serial reference.
   Atoms GetAllAtoms() const;
 

@@ -92,7 +92,7 @@ struct Instance
 {
   float Rect[4];  // x0 y0 x1 y1: screen rectangle that covers the visible part of the sphere
   float Geo[4];   // pcx pcy dr qz: see the fragment shader
-  float Depth[4]; // dc - near, dc, radius, 0
+  float Depth[4]; // dc - near, dc, radius, dc - focal distance
   unsigned char Color[4];
 };
 static_assert(sizeof(Instance) == 52, "Instance must be tightly packed");
@@ -142,7 +142,27 @@ uniform vec2 uViewport;
 uniform float uPixel;    // perspective: tan per pixel; parallel: world units per pixel
 uniform int uParallel;
 uniform float uDepthA;   // perspective: far/(far-near); parallel: 1/(far-near)
+uniform int uClip;       // 1: keep only first hits inside the owned region (see ClipToRegion)
+uniform vec3 uRight;     // camera axes, world components
+uniform vec3 uUp;
+uniform vec3 uForward;
+uniform float uFocalDistance;
+uniform vec3 uClipLo;    // owned region relative to the focal point, lo <= x < hi
+uniform vec3 uClipHi;
 layout(location = 0) out vec4 fragColor;
+
+// The pixel's ray as X(delta) = P + delta * Dw, world axes, relative to the focal point, delta =
+// depth minus focal distance. P and Dw depend on the pixel and the uniforms only (the same for
+// every sphere on every rank); delta is the hit's. True when the hit lies in the owned region.
+bool InOwnedRegion(vec2 w, float delta)
+{
+  vec2 uv = (w - 0.5 * uViewport) * uPixel;
+  vec3 lateral = uv.x * uRight + uv.y * uUp;
+  vec3 P = uParallel != 0 ? lateral : uFocalDistance * lateral;
+  vec3 Dw = uParallel != 0 ? uForward : lateral + uForward;
+  vec3 X = P + delta * Dw;
+  return all(greaterThanEqual(X, uClipLo)) && all(lessThan(X, uClipHi));
+}
 void main()
 {
   vec2 w = gl_FragCoord.xy;
@@ -183,6 +203,12 @@ void main()
     z = uDepthA * dn / (vDepth.y - H.z);
   }
   if (z >= 1.0)
+  {
+    discard;
+  }
+  // The first hit alone decides: outside the region the sphere leaves this pixel to the others
+  // (never its back hit, which the box owning the first hit hides).
+  if (uClip != 0 && !InOwnedRegion(w, vDepth.w - H.z))
   {
     discard;
   }
@@ -261,6 +287,14 @@ bool PerspectiveRange(double ex, double dc, double r, double n, double& lo, doub
   return any;
 }
 
+/// A plane offset as the shader compares it: float, infinities as +-FLT_MAX (every finite hit
+/// is then inside an unbounded face). Monotonic, so the float planes keep the cuts' order.
+float ClipPlane(double offset)
+{
+  const double big = std::numeric_limits<float>::max();
+  return static_cast<float>(std::min(std::max(offset, -big), big));
+}
+
 } // namespace
 
 //------------------------------------------------------------------------------------------------
@@ -284,6 +318,15 @@ struct SphereRenderer::Internals
   GLint LocParallel = -1;
   GLint LocDepthA = -1;
   GLint LocPoints = -1;
+  GLint LocClip = -1;
+  GLint LocRight = -1;
+  GLint LocUp = -1;
+  GLint LocForward = -1;
+  GLint LocFocalDistance = -1;
+  GLint LocClipLo = -1;
+  GLint LocClipHi = -1;
+  bool Clip = false;
+  std::array<double, 6> ClipRegion{};
   std::vector<Instance> Points; // atoms drawn as point sprites (small, fully inside the image)
   std::vector<Instance> Quads;  // the others (big ones, or crossing the image border)
   std::size_t Drawn = 0;
@@ -395,6 +438,13 @@ struct SphereRenderer::Internals
     this->LocParallel = glGetUniformLocation(this->Program, "uParallel");
     this->LocDepthA = glGetUniformLocation(this->Program, "uDepthA");
     this->LocPoints = glGetUniformLocation(this->Program, "uPoints");
+    this->LocClip = glGetUniformLocation(this->Program, "uClip");
+    this->LocRight = glGetUniformLocation(this->Program, "uRight");
+    this->LocUp = glGetUniformLocation(this->Program, "uUp");
+    this->LocForward = glGetUniformLocation(this->Program, "uForward");
+    this->LocFocalDistance = glGetUniformLocation(this->Program, "uFocalDistance");
+    this->LocClipLo = glGetUniformLocation(this->Program, "uClipLo");
+    this->LocClipHi = glGetUniformLocation(this->Program, "uClipHi");
 
     GLfloat sizes[2] = { 1, 1 };
     glGetFloatv(GL_POINT_SIZE_RANGE, sizes);
@@ -459,6 +509,30 @@ struct SphereRenderer::Internals
     this->Width = width;
     this->Height = height;
     return this->CheckGL("framebuffer setup");
+  }
+
+  /// The clip uniforms: camera axes and focal distance (as float, the same on every rank for
+  /// the same camera) and the region's planes relative to the focal point, rounded once from
+  /// double (so two boxes sharing a cut get the same float plane, however far from the origin).
+  void SetClipUniforms(const Camera& camera, const Vec3& R, const Vec3& U, const Vec3& F,
+    double focalDistance)
+  {
+    glUniform1i(this->LocClip, this->Clip ? 1 : 0);
+    glUniform3f(this->LocRight, static_cast<float>(R.X), static_cast<float>(R.Y),
+      static_cast<float>(R.Z));
+    glUniform3f(
+      this->LocUp, static_cast<float>(U.X), static_cast<float>(U.Y), static_cast<float>(U.Z));
+    glUniform3f(this->LocForward, static_cast<float>(F.X), static_cast<float>(F.Y),
+      static_cast<float>(F.Z));
+    glUniform1f(this->LocFocalDistance, static_cast<float>(focalDistance));
+    float lo[3], hi[3];
+    for (int a = 0; a < 3; ++a)
+    {
+      lo[a] = ClipPlane(this->ClipRegion[2 * a] - camera.FocalPoint[a]);
+      hi[a] = ClipPlane(this->ClipRegion[2 * a + 1] - camera.FocalPoint[a]);
+    }
+    glUniform3fv(this->LocClipLo, 1, lo);
+    glUniform3fv(this->LocClipHi, 1, hi);
   }
 
   void Destroy()
@@ -533,6 +607,32 @@ void SphereRenderer::SetPointSprites(bool on)
 bool SphereRenderer::GetPointSprites() const
 {
   return this->Impl->PointSprites;
+}
+
+bool SphereRenderer::SetClipRegion(const std::array<double, 6>& region)
+{
+  for (int a = 0; a < 3; ++a)
+  {
+    if (std::isnan(region[2 * a]) || std::isnan(region[2 * a + 1]))
+    {
+      this->Impl->Error = "SetClipRegion: NaN bound";
+      return false;
+    }
+  }
+  this->Impl->Clip = true;
+  this->Impl->ClipRegion = region;
+  return true;
+}
+
+void SphereRenderer::RemoveClipRegion()
+{
+  this->Impl->Clip = false;
+}
+
+bool SphereRenderer::GetClipRegion(std::array<double, 6>& region) const
+{
+  region = this->Impl->ClipRegion;
+  return this->Impl->Clip;
 }
 
 const SphereRenderer::Timings& SphereRenderer::GetLastTimings() const
@@ -723,7 +823,7 @@ bool SphereRenderer::Render(const Camera& camera,
     inst.Depth[0] = static_cast<float>(dcn);
     inst.Depth[1] = static_cast<float>(dc);
     inst.Depth[2] = static_cast<float>(r);
-    inst.Depth[3] = 0;
+    inst.Depth[3] = static_cast<float>(dfz);
     inst.Color[0] = atoms.Colors[3 * i];
     inst.Color[1] = atoms.Colors[3 * i + 1];
     inst.Color[2] = atoms.Colors[3 * i + 2];
@@ -756,6 +856,7 @@ bool SphereRenderer::Render(const Camera& camera,
     glUniform1i(I.LocParallel, camera.Parallel ? 1 : 0);
     glUniform1f(I.LocDepthA,
       static_cast<float>(camera.Parallel ? 1.0 / (farD - nearD) : farD / (farD - nearD)));
+    I.SetClipUniforms(camera, R, U, F, focalDistance);
     glBindBuffer(GL_ARRAY_BUFFER, I.VBO);
     glBufferData(GL_ARRAY_BUFFER,
       static_cast<GLsizeiptr>(I.Drawn * sizeof(Instance)),

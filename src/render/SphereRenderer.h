@@ -95,6 +95,56 @@ public:
   bool GetPointSprites() const;
   ///@}
 
+  ///@{
+  /**
+   * Box clip for exact compositing of spheres that straddle box faces (off by default).
+   *
+   * region = {xlo,xhi,ylo,yhi,zlo,zhi}, usually Decomposition::OwnedRegion(box) (infinite on
+   * faces that lie on the domain boundary). A fragment is kept only where the pixel ray's FIRST
+   * hit on the sphere satisfies lo <= x < hi on every axis; otherwise it is discarded, and the
+   * sphere leaves that pixel to the spheres behind it (its back hit is never used). Each rank
+   * draws its own atoms plus ghost copies of the neighbours' atoms that reach into its box
+   * (Ghosts.h) with its own region as the clip.
+   *
+   * Why every visible surface point is then drawn by exactly one box, and the visibility-rank
+   * order is exact (no depth needed):
+   *  - Same float hit point everywhere. The shader places the hit on the pixel's ray as
+   *    X = P + delta * Dw, relative to the camera's focal point: P and Dw come from the pixel
+   *    and the camera uniforms only, delta (hit depth minus focal distance) from the sphere's
+   *    instance record, which the CPU computes in double from the same atom (the owner's copy
+   *    and a ghost are equal). Same shader, same inputs: every rank holding the sphere gets
+   *    the same float X at a given pixel.
+   *  - Same float planes everywhere. Each plane is rounded once, float(cut - focal point)
+   *    computed in double (infinite faces as +-FLT_MAX), so two boxes that share a cut compare
+   *    against the same float, and rounding is monotonic, so the float planes keep the cuts'
+   *    order. The half-open tests lo <= X < hi then split the float line of each axis into
+   *    disjoint intervals that cover it (as SlabOf splits the reals: a hit on a cut belongs to
+   *    the box above), and their products tile float space: each non-NaN X is inside exactly
+   *    one box's region. Exclusive: at most one box keeps it. Complete: the box that does holds
+   *    the sphere, because X lies within the radius (plus float error, covered by the ghost
+   *    width's slack) of the sphere's center, so the sphere reaches into that box and is its
+   *    own atom or one of its ghosts. The precision does not depend on where the domain is:
+   *    only offsets from the focal point reach the GPU.
+   *  - Order. Along one ray each coordinate of X is monotonic in delta (float a*b+c is monotonic
+   *    in a), so the boxes met along a ray, with every rounding, move away from the eye's cell
+   *    one slab at a time per axis, as on an exact ray; their visibility ranks (Table 1) grow
+   *    strictly along the ray. At a pixel the box owning the front-most hit therefore has a
+   *    lower rank than every other box with a fragment there, and within that box the depth
+   *    test picks that hit as the serial render does. A ray exactly parallel to a cut plane
+   *    (edge-on, Dw[a] == 0) has a constant X[a]: the whole ray is in one slab, whatever the
+   *    order of the slabs on that axis.
+   *  Left to chance: only exact depth ties between two different spheres (as in any renderer)
+   *  and, where the eye lies within float rounding of a cut plane, hits closer to the eye than
+   *  that rounding (far inside the near plane in practice).
+   *
+   * SetClipRegion returns false (and keeps the previous state) for a NaN bound.
+   */
+  bool SetClipRegion(const std::array<double, 6>& region);
+  void RemoveClipRegion();
+  /// True when a clip region is set (then region is filled).
+  bool GetClipRegion(std::array<double, 6>& region) const;
+  ///@}
+
   /// Atoms drawn by the last Render (those not culled as entirely off-screen or clipped).
   std::size_t GetNumberOfDrawnAtoms() const;
 

@@ -1,0 +1,78 @@
+#include "Ghosts.h"
+
+#include <algorithm>
+
+namespace paraviz
+{
+
+bool CenterWithinReach(const std::array<double, 6>& region, const double p[3], double reach)
+{
+  for (int a = 0; a < 3; ++a)
+  {
+    if (!(p[a] >= region[2 * a] - reach && p[a] <= region[2 * a + 1] + reach))
+    {
+      return false;
+    }
+  }
+  return true;
+}
+
+std::vector<int> GhostSourceBoxes(const Decomposition& d, int box, double ghostWidth)
+{
+  std::vector<int> boxes;
+  if (!d.IsValid() || box < 0 || box >= d.GetNumberOfBoxes())
+  {
+    return boxes;
+  }
+  const double reach = std::max(ghostWidth, 0.0) * (1 + GhostWidthSlack);
+  const std::array<double, 6> region = d.OwnedRegion(box);
+  const std::array<int, 3>& dims = d.GetDims();
+  int first[3], last[3];
+  for (int a = 0; a < 3; ++a)
+  {
+    // Slabs that meet [lo - reach, hi + reach] (OwnerOf clamps, so the ends extend outwards).
+    first[a] = std::max(d.SlabOf(a, region[2 * a] - reach), 0);
+    last[a] = std::min(d.SlabOf(a, region[2 * a + 1] + reach), dims[a] - 1);
+  }
+  for (int k = first[2]; k <= last[2]; ++k)
+  {
+    for (int j = first[1]; j <= last[1]; ++j)
+    {
+      for (int i = first[0]; i <= last[0]; ++i)
+      {
+        const int b = d.BoxIndex({ { i, j, k } });
+        if (b != box)
+        {
+          boxes.push_back(b);
+        }
+      }
+    }
+  }
+  return boxes;
+}
+
+std::size_t AppendGhostAtoms(
+  const Decomposition& d, int box, const Atoms& candidates, double ghostWidth, Atoms& out)
+{
+  if (!d.IsValid() || box < 0 || box >= d.GetNumberOfBoxes() || !candidates.IsConsistent())
+  {
+    return 0;
+  }
+  const std::array<double, 6> region = d.OwnedRegion(box);
+  std::size_t added = 0;
+  for (std::size_t i = 0; i < candidates.Size(); ++i)
+  {
+    const double* p = &candidates.Positions[3 * i];
+    const double width = ghostWidth > 0 ? ghostWidth : candidates.Radii[i];
+    if (d.OwnerOf(p) == box || !CenterWithinReach(region, p, width * (1 + GhostWidthSlack)))
+    {
+      continue;
+    }
+    const unsigned char* c = &candidates.Colors[3 * i];
+    out.Add(p[0], p[1], p[2], candidates.Radii[i], c[0], c[1], c[2]);
+    ++added;
+  }
+  return added;
+}
+
+} // namespace paraviz
