@@ -9,21 +9,27 @@ add_executable(TestCompositeParity TestCompositeParity.cxx)
 target_link_libraries(TestCompositeParity PRIVATE paraviz_render paraviz_core MPI::MPI_CXX)
 target_compile_options(TestCompositeParity PRIVATE -Wall -Wextra)
 
-# paraviz_add_mpi_parity_test(<np> <grid> [extra args...]): test mpi_parity_np<np>_<grid>[_suffix]
-function (paraviz_add_mpi_parity_test np grid suffix)
-  set(name "mpi_parity_np${np}_${grid}")
+# paraviz_add_mpi_test(<prefix> <target> <np> <grid> <suffix> [extra args...]): test
+# <prefix>_np<np>_<grid>[_suffix] running <target> --grid <grid> on <np> ranks.
+function (paraviz_add_mpi_test prefix target np grid suffix)
+  set(name "${prefix}_np${np}_${grid}")
   if (suffix)
     set(name "${name}_${suffix}")
   endif ()
   add_test(NAME "${name}"
     COMMAND ${PARAVIZ_MPIEXEC} ${PARAVIZ_MPIEXEC_FLAGS} -np ${np}
-      $<TARGET_FILE:TestCompositeParity> --grid ${grid} ${ARGN})
+      $<TARGET_FILE:${target}> --grid ${grid} ${ARGN})
   # One llvmpipe thread per rank: the ranks already oversubscribe the cores.
   set_tests_properties("${name}" PROPERTIES
     ENVIRONMENT "LP_NUM_THREADS=1"
     PROCESSORS ${np}
     TIMEOUT 300
     LABELS "MPI")
+endfunction ()
+
+# paraviz_add_mpi_parity_test(<np> <grid> [extra args...]): test mpi_parity_np<np>_<grid>[_suffix]
+function (paraviz_add_mpi_parity_test np grid suffix)
+  paraviz_add_mpi_test(mpi_parity TestCompositeParity ${np} ${grid} "${suffix}" ${ARGN})
 endfunction ()
 
 paraviz_add_mpi_parity_test(1 auto "")
@@ -44,6 +50,26 @@ paraviz_add_mpi_parity_test(12 2x3x2 "root5" --root 5)
 # Every box takes part in the exchange even when its sub-image is empty (Table 2 as written).
 paraviz_add_mpi_parity_test(5 auto "noskip" --no-skip-empty)
 paraviz_add_mpi_parity_test(8 2x2x2 "noskip_permuted" --no-skip-empty --permute --root 2)
+
+# Spheres that straddle box faces: ghosts + box clip must composite by visibility rank to exactly
+# the serial render (both span encodings), while the approximate mode must not (see the source).
+add_executable(TestExactStraddle TestExactStraddle.cxx)
+target_link_libraries(TestExactStraddle PRIVATE paraviz_render paraviz_core MPI::MPI_CXX)
+target_compile_options(TestExactStraddle PRIVATE -Wall -Wextra)
+function (paraviz_add_mpi_exact_test np grid suffix)
+  paraviz_add_mpi_test(mpi_exact TestExactStraddle ${np} ${grid} "${suffix}" ${ARGN})
+endfunction ()
+paraviz_add_mpi_exact_test(1 auto "")
+paraviz_add_mpi_exact_test(2 auto "")
+paraviz_add_mpi_exact_test(2 1x1x2 "permuted" --permute)
+paraviz_add_mpi_exact_test(3 auto "")
+paraviz_add_mpi_exact_test(3 1x3x1 "")
+paraviz_add_mpi_exact_test(6 auto "")
+paraviz_add_mpi_exact_test(6 1x2x3 "permuted" --permute)
+paraviz_add_mpi_exact_test(8 auto "")
+paraviz_add_mpi_exact_test(8 4x1x2 "")
+paraviz_add_mpi_exact_test(12 auto "")
+paraviz_add_mpi_exact_test(12 2x3x2 "permuted" --permute)
 
 # The core demo end to end (small): exits non-zero unless both composited images equal the serial
 # render (--check); also writes its PNG and CSV.

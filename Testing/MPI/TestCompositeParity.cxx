@@ -21,6 +21,7 @@
 #include "Decomposition.h"
 #include "FrameStats.h"
 #include "ImageIO.h"
+#include "MPITestSupport.h"
 #include "Scene.h"
 #include "SphereRenderer.h"
 
@@ -36,25 +37,13 @@
 #include <vector>
 
 using namespace paraviz;
+using namespace paraviz::test;
 
 namespace
 {
 
 int Rank = 0;
 int Size = 1;
-int Failures = 0;
-
-#define ROOT_CHECK(cond, ...)                                                                      \
-  do                                                                                               \
-  {                                                                                                \
-    if (!(cond))                                                                                   \
-    {                                                                                              \
-      ++Failures;                                                                                  \
-      std::printf("  FAIL [%s:%d] %s: ", __FILE__, __LINE__, #cond);                               \
-      std::printf(__VA_ARGS__);                                                                    \
-      std::printf("\n");                                                                           \
-    }                                                                                              \
-  } while (0)
 
 struct Options
 {
@@ -90,26 +79,6 @@ struct Case
   /// Identical: the serial render must cover at least this fraction of the image.
   double MinCovered = 0.02;
 };
-
-std::array<double, 3> Center(const std::array<double, 6>& b)
-{
-  return { 0.5 * (b[0] + b[1]), 0.5 * (b[2] + b[3]), 0.5 * (b[4] + b[5]) };
-}
-
-Camera LookAt(const std::array<double, 3>& eye,
-  const std::array<double, 3>& focal,
-  const std::array<double, 3>& up,
-  double angle,
-  const std::array<double, 6>& bounds)
-{
-  Camera c;
-  c.Position = eye;
-  c.FocalPoint = focal;
-  c.ViewUp = up;
-  c.ViewAngle = angle;
-  c.ResetClippingRange(bounds);
-  return c;
-}
 
 /// Runs one case on every rank; checks on the root.
 void RunCase(const Case& c, const CompositeLayout& layout, SphereRenderer& renderer)
@@ -301,12 +270,7 @@ bool ParseOptions(int argc, char** argv, Options& o, std::string& error)
     ++i;
     if (a == "--grid")
     {
-      if (std::strcmp(v, "auto") == 0)
-      {
-        o.Grid = { 0, 0, 0 };
-      }
-      else if (std::sscanf(v, "%dx%dx%d", &o.Grid[0], &o.Grid[1], &o.Grid[2]) != 3 ||
-        o.Grid[0] < 1 || o.Grid[1] < 1 || o.Grid[2] < 1)
+      if (!ParseGrid(v, o.Grid))
       {
         error = std::string("bad --grid ") + v;
         return false;
@@ -395,23 +359,7 @@ int main(int argc, char** argv)
   }
   const int rootBox = layout.BoxOfRank.empty() ? layout.Root : layout.BoxOfRank[layout.Root];
 
-  // Boxes of different sizes (non-uniform cuts) over a domain of roughly 1.6 x 1.2 x 1.0 per box.
-  auto makeCuts = [&](double offset)
-  {
-    std::array<std::vector<double>, 3> cuts;
-    const double unit[3] = { 1.6, 1.2, 1.0 };
-    for (int a = 0; a < 3; ++a)
-    {
-      double x = offset;
-      cuts[a].push_back(x);
-      for (int i = 0; i < dims[a]; ++i)
-      {
-        x += unit[a] * (1.0 + 0.25 * ((i + a) % 3) / 2.0);
-        cuts[a].push_back(x);
-      }
-    }
-    return cuts;
-  };
+  auto makeCuts = [&](double offset) { return NonUniformCuts(dims, offset); };
   Decomposition decomp, offsetDecomp;
   SceneParameters params;
   params.AtomsPerBox = opt.AtomsPerBox;
