@@ -9,10 +9,12 @@
 //    projection: at most 0.5% differing pixels (float rounding moves a few silhouette pixels; a
 //    precision loss would smear whole spheres, i.e. tens of percent);
 //  - everything else is exact (determinism, empty images, PNG round trip, scene partition).
+#include "Decomposition.h"
 #include "ImageIO.h"
 #include "Scene.h"
 #include "SphereRenderer.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -343,6 +345,155 @@ void TestScene()
   CHECK(!straddle.Initialize(Decomposition(), p), "invalid decomposition accepted");
 }
 
+// Decomposition::OwnedRegion against OwnerOf, and the ghosts of Scene::GetBoxAtomsWithGhosts:
+// own atoms first, then every other box's atom whose sphere reaches into the region, no atom
+// twice, none that the box owns.
+void TestOwnedRegionAndGhosts(double offset)
+{
+  Decomposition d;
+  d.SetCuts({ { { offset - 1, offset + 0.7, offset + 2.1, offset + 3 },
+    { offset, offset + 1.3, offset + 2.2 }, { offset - 0.5, offset + 0.4, offset + 1.5 } } });
+  std::uint64_t state = 12345;
+  auto uniform = [&state]()
+  {
+    state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+    return static_cast<double>(state >> 11) / 9007199254740992.0;
+  };
+  int misplaced = 0;
+  for (int t = 0; t < 2000; ++t)
+  {
+    double p[3];
+    for (int a = 0; a < 3; ++a)
+    {
+      const std::vector<double>& c = d.GetCuts(a);
+      // A third of the coordinates exactly on a cut, the others anywhere around the domain.
+      p[a] = t % 3 == a ? c[t % c.size()] : c.front() - 1 + (c.back() - c.front() + 2) * uniform();
+    }
+    int inside = 0, in = -1;
+    for (int b = 0; b < d.GetNumberOfBoxes(); ++b)
+    {
+      const std::array<double, 6> r = d.OwnedRegion(b);
+      bool contains = true;
+      for (int a = 0; a < 3; ++a)
+      {
+        contains = contains && r[2 * a] <= p[a] && p[a] < r[2 * a + 1];
+      }
+      inside += contains ? 1 : 0;
+      in = contains ? b : in;
+    }
+    misplaced += (inside != 1 || in != d.OwnerOf(p)) ? 1 : 0;
+  }
+  CHECK(misplaced == 0, "offset %g: %d points not in exactly the OwnerOf box's region", offset,
+    misplaced);
+  CHECK(d.OwnedRegion(0)[0] == -HUGE_VAL && d.OwnedRegion(d.GetNumberOfBoxes() - 1)[5] == HUGE_VAL,
+    "boundary faces must be unbounded");
+
+  SceneParameters q;
+  q.AtomsPerBox = 150;
+  q.KeepInside = false;
+  q.RadiusA = 0.45;
+  Scene scene;
+  CHECK(scene.Initialize(d, q), "%s", scene.GetError().c_str());
+  const Atoms all = scene.GetAllAtoms();
+  std::size_t ghostsTotal = 0;
+  for (int b = 0; b < d.GetNumberOfBoxes(); ++b)
+  {
+    const Atoms own = scene.GetBoxAtoms(b);
+    Atoms with, perAtom;
+    scene.GetBoxAtomsWithGhosts(b, scene.GetMaxRadius(), with);
+    scene.GetBoxAtomsWithGhosts(b, 0, perAtom);
+    std::set<std::tuple<double, double, double>> listed;
+    bool prefix = with.Size() >= own.Size(), ownedGhost = false;
+    for (std::size_t i = 0; i < with.Size(); ++i)
+    {
+      const double* p = &with.Positions[3 * i];
+      listed.insert({ p[0], p[1], p[2] });
+      prefix = prefix && (i >= own.Size() || std::equal(p, p + 3, &own.Positions[3 * i]));
+      ownedGhost = ownedGhost || (i >= own.Size() && d.OwnerOf(p) == b);
+    }
+    ghostsTotal += with.Size() - own.Size();
+    const std::array<double, 6> r = d.OwnedRegion(b);
+    std::size_t missing = 0;
+    for (std::size_t i = 0; i < all.Size(); ++i)
+    {
+      // Exact sphere-box test: distance from the center to the region <= radius.
+      double d2 = 0;
+      for (int a = 0; a < 3; ++a)
+      {
+        const double x = all.Positions[3 * i + a];
+        const double e = std::max({ r[2 * a] - x, x - r[2 * a + 1], 0.0 });
+        d2 += e * e;
+      }
+      const double* p = &all.Positions[3 * i];
+      missing += d2 <= double(all.Radii[i]) * all.Radii[i] && !listed.count({ p[0], p[1], p[2] });
+    }
+    CHECK(prefix && !ownedGhost && listed.size() == with.Size() && missing == 0 &&
+        perAtom.Size() <= with.Size() && perAtom.Size() >= own.Size(),
+      "offset %g box %d: own first %d, an own atom as ghost %d, %zu distinct of %zu, %zu reaching "
+      "spheres missing, per-atom %zu",
+      offset, b, prefix, ownedGhost, listed.size(), with.Size(), missing, perAtom.Size());
+  }
+  CHECK(ghostsTotal > 0, "no ghosts in a straddling scene");
+}
+
+// The box clip: one sphere straddling the cut x = c of two boxes. Every pixel the unclipped
+// sphere covers is covered, with the same color, by exactly one of the two clipped renders, for
+// oblique and edge-on views, the eye on the cut plane, and a pixel column whose rays lie exactly
+// in the plane (odd width, focal point on the plane), at the origin and 1e7 away.
+void TestBoxClip(SphereRenderer& r, double c)
+{
+  Decomposition d;
+  d.SetCuts({ { { c - 2, c, c + 2 }, { -2, 2 }, { -2, 2 } } });
+  Atoms one;
+  one.Add(c + 0.3, 0.1, -0.05, 1.0f, 200, 120, 60);
+  std::vector<std::pair<std::string, Camera>> cams;
+  Camera cam;
+  cam.Position = { c - 3, -4, 2 };
+  cam.FocalPoint = { c, 0, 0 };
+  cam.ViewUp = { 0, 0, 1 };
+  cam.ClippingRange = { 0.5, 20 };
+  cams.push_back({ "oblique", cam });
+  cam.Position = { c, -5, 0.5 };
+  cams.push_back({ "eye-on-plane", cam });
+  cam.Parallel = true;
+  cam.ParallelScale = 1.5;
+  cams.push_back({ "parallel-in-plane", cam });
+  cam.Position = { c + 2, -4, 1 };
+  cams.push_back({ "parallel-oblique", cam });
+  for (const auto& named : cams)
+  {
+    SubImage whole, part[2];
+    r.RemoveClipRegion();
+    bool ok = r.Render(named.second, one, whole, false);
+    for (int b = 0; b < 2; ++b)
+    {
+      ok = ok && r.SetClipRegion(d.OwnedRegion(b)) && r.Render(named.second, one, part[b], false);
+    }
+    r.RemoveClipRegion();
+    CHECK(ok, "%s", r.GetError().c_str());
+    if (!ok)
+    {
+      continue;
+    }
+    long long covered = 0, wrong = 0, split[2] = { 0, 0 };
+    for (int i = 0; i < whole.NumberOfPixels(); ++i)
+    {
+      const bool in[2] = { !IsEmptyPixel(part[0].Color[i]), !IsEmptyPixel(part[1].Color[i]) };
+      const std::uint32_t kept = in[0] ? part[0].Color[i] : part[1].Color[i];
+      covered += IsEmptyPixel(whole.Color[i]) ? 0 : 1;
+      split[0] += in[0];
+      split[1] += in[1];
+      wrong += IsEmptyPixel(whole.Color[i]) ? (in[0] || in[1]) : (in[0] == in[1] || kept != whole.Color[i]);
+    }
+    CHECK(wrong == 0 && covered > 1000 && split[0] > 0 && split[1] > 0,
+      "clip at %g, %s: %lld of %lld covered pixels not drawn by exactly one box (%lld + %lld)", c,
+      named.first.c_str(), wrong, covered, split[0], split[1]);
+  }
+  std::array<double, 6> region;
+  CHECK(!r.GetClipRegion(region) && !r.SetClipRegion({ { 0, NAN, 0, 1, 0, 1 } }),
+    "clip state / NaN bound");
+}
+
 void TestImageIO(SphereRenderer& r, const std::string& dir)
 {
   Atoms one;
@@ -398,6 +549,10 @@ int main(int argc, char** argv)
   TestPrecision(r);
   TestErrorsAndContexts(W, H);
   TestScene();
+  TestOwnedRegionAndGhosts(0);
+  TestOwnedRegionAndGhosts(1e7);
+  TestBoxClip(r, 0);
+  TestBoxClip(r, 1e7);
   TestImageIO(r, dir);
   std::printf("TestRenderer: %d failed checks -> %s\n", Failures, Failures ? "FAILED" : "PASSED");
   return Failures ? 1 : 0;
