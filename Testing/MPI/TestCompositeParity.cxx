@@ -495,25 +495,11 @@ int main(int argc, char** argv)
       { "empty-frame", &decomp, LookAt(eye, away, { 0, 0, 1 }, 30, sb), boxAtoms, Expect::Empty });
   }
   {
-    // Seeded random views: eyes anywhere in the domain grown by its size on every side (often
-    // inside it), looking at a random point of the domain.
-    std::uint64_t state = 0x9e3779b97f4a7c15ULL * static_cast<std::uint64_t>(Size + 11);
-    auto uniform = [&state]()
+    // Seeded random views (often inside the domain).
+    const std::vector<Camera> views = RandomViews(db, sb, 4, static_cast<std::uint64_t>(Size + 11));
+    for (std::size_t k = 0; k < views.size(); ++k)
     {
-      state = state * 6364136223846793005ULL + 1442695040888963407ULL;
-      return static_cast<double>(state >> 11) / 9007199254740992.0;
-    };
-    for (int k = 0; k < 4; ++k)
-    {
-      std::array<double, 3> eye, look;
-      for (int a = 0; a < 3; ++a)
-      {
-        eye[a] = db[2 * a] - ext[a] + 3 * ext[a] * uniform();
-        look[a] = db[2 * a] + ext[a] * uniform();
-      }
-      const double angle = 40 + 40 * uniform();
-      const std::array<double, 3> up{ { 0.3, -0.2, 1.0 } };
-      Case rc{ "random-" + std::to_string(k), &decomp, LookAt(eye, look, up, angle, sb), boxAtoms };
+      Case rc{ "random-" + std::to_string(k), &decomp, views[k], boxAtoms };
       rc.MinCovered = 0; // any view, even a sparse one, must match
       cases.push_back(rc);
     }

@@ -74,15 +74,19 @@ struct Outcome
 };
 
 /// Composites a copy of `rendered` by visibility rank with `encoding`; false on failure.
-bool CompositeCopy(const SubImage& rendered, const Decomposition& d, CompositeLayout layout,
-  SpanEncoding encoding, const Camera& cam, SubImage& result)
+bool CompositeCopy(const SubImage& rendered,
+  const Decomposition& d,
+  CompositeLayout layout,
+  SpanEncoding encoding,
+  const Camera& cam,
+  SubImage& result)
 {
   result = rendered;
   layout.Encoding = encoding;
   FrameStats local;
   std::string why;
-  const bool ok =
-    Composite(CompositeMode::ParaViz, MPI_COMM_WORLD, d, layout, cam.GetViewpoint(), result, local, &why);
+  const bool ok = Composite(
+    CompositeMode::ParaViz, MPI_COMM_WORLD, d, layout, cam.GetViewpoint(), result, local, &why);
   if (!ok && Rank == layout.Root)
   {
     std::printf("  compositing (%s) failed: %s\n", SpanEncodingName(encoding), why.c_str());
@@ -91,8 +95,11 @@ bool CompositeCopy(const SubImage& rendered, const Decomposition& d, CompositeLa
 }
 
 /// Renders the case on every rank (exact and approximate), composites, compares on the root.
-bool RunCase(const Case& c, const CompositeLayout& layout, const Options& opt,
-  SphereRenderer& renderer, Outcome& out)
+bool RunCase(const Case& c,
+  const CompositeLayout& layout,
+  const Options& opt,
+  SphereRenderer& renderer,
+  Outcome& out)
 {
   const Scene& scene = *c.Source;
   const Decomposition& d = scene.GetDecomposition();
@@ -110,8 +117,8 @@ bool RunCase(const Case& c, const CompositeLayout& layout, const Options& opt,
   ok = ok && renderer.Render(c.Cam, own, approximate, false) ? 1 : 0;
   if (!ok)
   {
-    std::printf("rank %d: case %s: render failed: %s\n", Rank, c.Name.c_str(),
-      renderer.GetError().c_str());
+    std::printf(
+      "rank %d: case %s: render failed: %s\n", Rank, c.Name.c_str(), renderer.GetError().c_str());
   }
   int allOk = 0;
   MPI_Allreduce(&ok, &allOk, 1, MPI_INT, MPI_MIN, MPI_COMM_WORLD);
@@ -122,8 +129,7 @@ bool RunCase(const Case& c, const CompositeLayout& layout, const Options& opt,
     return false;
   }
   SubImage results[3];
-  const bool composited =
-    CompositeCopy(exact, d, layout, SpanEncoding::Span, c.Cam, results[0]) &&
+  const bool composited = CompositeCopy(exact, d, layout, SpanEncoding::Span, c.Cam, results[0]) &&
     CompositeCopy(exact, d, layout, SpanEncoding::Runs, c.Cam, results[1]) &&
     CompositeCopy(approximate, d, layout, SpanEncoding::Runs, c.Cam, results[2]);
   if (!composited || Rank != layout.Root)
@@ -134,8 +140,8 @@ bool RunCase(const Case& c, const CompositeLayout& layout, const Options& opt,
   SubImage reference;
   if (!renderer.Render(c.Cam, scene.GetAllAtoms(), reference, false))
   {
-    std::printf("  case %s: reference render failed: %s\n", c.Name.c_str(),
-      renderer.GetError().c_str());
+    std::printf(
+      "  case %s: reference render failed: %s\n", c.Name.c_str(), renderer.GetError().c_str());
     return false;
   }
   if (!opt.SaveDirectory.empty())
@@ -154,15 +160,26 @@ bool RunCase(const Case& c, const CompositeLayout& layout, const Options& opt,
   out.ApproximateDiff = approx.DifferingPixels;
   std::printf("  %-20s %3dx%-3d atoms %5zu ghosts %5lld covered %5lld | exact diff span %lld runs "
               "%lld | approximate diff %lld\n",
-    c.Name.c_str(), W, H, scene.GetAllAtoms().Size(), allGhosts, covered, span.DifferingPixels,
-    runs.DifferingPixels, approx.DifferingPixels);
+    c.Name.c_str(),
+    W,
+    H,
+    scene.GetAllAtoms().Size(),
+    allGhosts,
+    covered,
+    span.DifferingPixels,
+    runs.DifferingPixels,
+    approx.DifferingPixels);
   ROOT_CHECK(span.SameSize && runs.SameSize, "case %s: image sizes differ", c.Name.c_str());
   ROOT_CHECK(span.Identical() && runs.Identical(),
     "case %s: exact compositing differs from the serial render in %lld (span) / %lld (runs) "
     "pixels",
-    c.Name.c_str(), span.DifferingPixels, runs.DifferingPixels);
+    c.Name.c_str(),
+    span.DifferingPixels,
+    runs.DifferingPixels);
   ROOT_CHECK(covered >= 1 && covered >= c.MinCovered * reference.NumberOfPixels(),
-    "case %s: only %lld pixels covered, the view misses the atoms", c.Name.c_str(), covered);
+    "case %s: only %lld pixels covered, the view misses the atoms",
+    c.Name.c_str(),
+    covered);
   ROOT_CHECK(Size == 1 || allGhosts > 0, "case %s: no ghost atoms at all", c.Name.c_str());
   return true;
 }
@@ -247,6 +264,16 @@ Camera AxisCamera(const Scene& s, int axis, bool parallel, double aspect)
   return c;
 }
 
+/// Eye inside the domain at fractions `eye` of its bounds, looking at fractions `look`.
+Camera InsideCamera(const Scene& s,
+  const std::array<double, 3>& eye,
+  const std::array<double, 3>& look)
+{
+  const std::array<double, 6> db = s.GetDecomposition().GetBounds();
+  return LookAt(
+    FractionPoint(db, eye), FractionPoint(db, look), { 0, 0, 1 }, 70, s.GetSphereBounds());
+}
+
 /// The cameras that use the cut planes: eye on the split cut looking across it and along it.
 void AddCutPlaneCases(const std::string& prefix, const Scene& s, std::vector<Case>& cases)
 {
@@ -256,7 +283,7 @@ void AddCutPlaneCases(const std::string& prefix, const Scene& s, std::vector<Cas
   double cut = 0;
   const int axis = SplitAxis(s.GetDecomposition(), cut);
   const int next = (axis + 1) % 3, third = (axis + 2) % 3;
-  std::array<double, 3> eye{ { db[0] + 0.3 * ext[0], db[2] + 0.45 * ext[1], db[4] + 0.55 * ext[2] } };
+  std::array<double, 3> eye = FractionPoint(db, { 0.3, 0.45, 0.55 });
   eye[axis] = cut;
   std::array<double, 3> across = Center(db);
   across[axis] = cut + 0.3 * ext[axis] + 0.2;
@@ -301,15 +328,13 @@ std::vector<Case> MakeCases(const Scene& scene, const Scene& offsetScene, const 
   const double aspect = opt.Width / static_cast<double>(opt.Height);
   cases.push_back({ "outside", &scene, OrbitCamera(sb, 35, 28, 30) });
   cases.push_back({ "outside-below", &scene, OrbitCamera(sb, 200, -40, 30) });
-  const std::array<double, 3> eye{ { db[0] + 0.37 * ext[0], db[2] + 0.41 * ext[1],
-    db[4] + 0.53 * ext[2] } };
-  const std::array<double, 3> look{ { db[0] + 0.9 * ext[0], db[2] + 0.8 * ext[1],
-    db[4] + 0.2 * ext[2] } };
-  cases.push_back({ "inside", &scene, LookAt(eye, look, { 0, 0, 1 }, 70, sb) });
+  cases.push_back(
+    { "inside", &scene, InsideCamera(scene, { 0.37, 0.41, 0.53 }, { 0.9, 0.8, 0.2 }) });
   AddCutPlaneCases("", scene, cases);
   for (int a = 0; a < 3; ++a)
   {
-    cases.push_back({ std::string("axis-") + "xyz"[a], &scene, AxisCamera(scene, a, false, aspect) });
+    cases.push_back(
+      { std::string("axis-") + "xyz"[a], &scene, AxisCamera(scene, a, false, aspect) });
     cases.push_back(
       { std::string("parallel-") + "xyz"[a], &scene, AxisCamera(scene, a, true, aspect) });
   }
@@ -320,35 +345,19 @@ std::vector<Case> MakeCases(const Scene& scene, const Scene& offsetScene, const 
   cases.push_back({ "parallel-oblique", &scene, oblique });
 
   const std::array<double, 6> osb = offsetScene.GetSphereBounds();
-  const std::array<double, 6> odb = offsetScene.GetDecomposition().GetBounds();
   cases.push_back({ "offset-outside", &offsetScene, OrbitCamera(osb, 120, 30, 30) });
-  const std::array<double, 3> oeye{ { odb[0] + 0.61 * ext[0], odb[2] + 0.33 * ext[1],
-    odb[4] + 0.47 * ext[2] } };
-  const std::array<double, 3> olook{ { odb[0] + 0.1 * ext[0], odb[2] + 0.9 * ext[1],
-    odb[4] + 0.7 * ext[2] } };
-  cases.push_back({ "offset-inside", &offsetScene, LookAt(oeye, olook, { 0, 0, 1 }, 70, osb) });
+  cases.push_back({ "offset-inside",
+    &offsetScene,
+    InsideCamera(offsetScene, { 0.61, 0.33, 0.47 }, { 0.1, 0.9, 0.7 }) });
   AddCutPlaneCases("offset-", offsetScene, cases);
   cases.push_back({ "offset-parallel-z", &offsetScene, AxisCamera(offsetScene, 2, true, aspect) });
   cases.push_back(RayInPlaneCase("offset-", offsetScene, opt.Height));
 
-  // Seeded random views: eyes anywhere in the domain grown by its size on every side.
-  std::uint64_t state = 0x9e3779b97f4a7c15ULL * static_cast<std::uint64_t>(Size + 5);
-  auto uniform = [&state]()
+  // Seeded random views (often inside the domain).
+  const std::vector<Camera> views = RandomViews(db, sb, 3, static_cast<std::uint64_t>(Size + 5));
+  for (std::size_t k = 0; k < views.size(); ++k)
   {
-    state = state * 6364136223846793005ULL + 1442695040888963407ULL;
-    return static_cast<double>(state >> 11) / 9007199254740992.0;
-  };
-  for (int k = 0; k < 3; ++k)
-  {
-    std::array<double, 3> reye, rlook;
-    for (int a = 0; a < 3; ++a)
-    {
-      reye[a] = db[2 * a] - ext[a] + 3 * ext[a] * uniform();
-      rlook[a] = db[2 * a] + ext[a] * uniform();
-    }
-    const double angle = 40 + 40 * uniform();
-    Case rc{ "random-" + std::to_string(k), &scene,
-      LookAt(reye, rlook, { 0.3, -0.2, 1.0 }, angle, sb) };
+    Case rc{ "random-" + std::to_string(k), &scene, views[k] };
     rc.MinCovered = 0;
     cases.push_back(rc);
   }
@@ -361,8 +370,11 @@ std::vector<Case> MakeCases(const Scene& scene, const Scene& offsetScene, const 
  * and after): every cut has the same, known neighbourhood whatever the grid, with jittered A
  * spheres from both sides poking across it.
  */
-bool MakeStraddlingScene(const std::array<int, 3>& dims, double offset,
-  const SceneParameters& params, Decomposition& d, Scene& scene)
+bool MakeStraddlingScene(const std::array<int, 3>& dims,
+  double offset,
+  const SceneParameters& params,
+  Decomposition& d,
+  Scene& scene)
 {
   std::array<std::vector<double>, 3> cuts = NonUniformCuts(dims, offset);
   if (!d.SetCuts(cuts) || !scene.Initialize(d, params))
@@ -396,7 +408,8 @@ int main(int argc, char** argv)
   {
     if (Rank == 0)
     {
-      std::fprintf(stderr, "TestExactStraddle: %s\n",
+      std::fprintf(stderr,
+        "TestExactStraddle: %s\n",
         parsed ? "the grid does not have one box per rank" : error.c_str());
     }
     MPI_Finalize();
@@ -434,15 +447,25 @@ int main(int argc, char** argv)
   MPI_Allreduce(&ok, &allOk, 1, MPI_INT, MPI_MIN, MPI_COMM_WORLD);
   if (!allOk)
   {
-    std::fprintf(stderr, "rank %d: setup failed: %s%s%s\n", Rank, decomp.GetError().c_str(),
-      scene.GetError().c_str(), renderer.GetError().c_str());
+    std::fprintf(stderr,
+      "rank %d: setup failed: %s%s%s\n",
+      Rank,
+      decomp.GetError().c_str(),
+      scene.GetError().c_str(),
+      renderer.GetError().c_str());
     MPI_Finalize();
     return 1;
   }
   if (Rank == layout.Root)
   {
-    std::printf("TestExactStraddle: P=%d grid %dx%dx%d, %s BoxOfRank, image %dx%d, %s\n", Size,
-      dims[0], dims[1], dims[2], opt.Permute ? "rotated" : "identity", opt.Width, opt.Height,
+    std::printf("TestExactStraddle: P=%d grid %dx%dx%d, %s BoxOfRank, image %dx%d, %s\n",
+      Size,
+      dims[0],
+      dims[1],
+      dims[2],
+      opt.Permute ? "rotated" : "identity",
+      opt.Width,
+      opt.Height,
       renderer.GetGLInfo().c_str());
   }
 
@@ -470,7 +493,9 @@ int main(int argc, char** argv)
   MPI_Bcast(&verdict, 1, MPI_INT, layout.Root, MPI_COMM_WORLD);
   if (Rank == layout.Root)
   {
-    std::printf("TestExactStraddle: %zu cases, %d failed checks -> %s\n", cases.size(), verdict,
+    std::printf("TestExactStraddle: %zu cases, %d failed checks -> %s\n",
+      cases.size(),
+      verdict,
       verdict == 0 ? "PASSED" : "FAILED");
   }
   MPI_Finalize();

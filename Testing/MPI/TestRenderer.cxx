@@ -352,7 +352,8 @@ void TestOwnedRegionAndGhosts(double offset)
 {
   Decomposition d;
   d.SetCuts({ { { offset - 1, offset + 0.7, offset + 2.1, offset + 3 },
-    { offset, offset + 1.3, offset + 2.2 }, { offset - 0.5, offset + 0.4, offset + 1.5 } } });
+    { offset, offset + 1.3, offset + 2.2 },
+    { offset - 0.5, offset + 0.4, offset + 1.5 } } });
   std::uint64_t state = 12345;
   auto uniform = [&state]()
   {
@@ -383,7 +384,9 @@ void TestOwnedRegionAndGhosts(double offset)
     }
     misplaced += (inside != 1 || in != d.OwnerOf(p)) ? 1 : 0;
   }
-  CHECK(misplaced == 0, "offset %g: %d points not in exactly the OwnerOf box's region", offset,
+  CHECK(misplaced == 0,
+    "offset %g: %d points not in exactly the OwnerOf box's region",
+    offset,
     misplaced);
   CHECK(d.OwnedRegion(0)[0] == -HUGE_VAL && d.OwnedRegion(d.GetNumberOfBoxes() - 1)[5] == HUGE_VAL,
     "boundary faces must be unbounded");
@@ -431,7 +434,14 @@ void TestOwnedRegionAndGhosts(double offset)
         perAtom.Size() <= with.Size() && perAtom.Size() >= own.Size(),
       "offset %g box %d: own first %d, an own atom as ghost %d, %zu distinct of %zu, %zu reaching "
       "spheres missing, per-atom %zu",
-      offset, b, prefix, ownedGhost, listed.size(), with.Size(), missing, perAtom.Size());
+      offset,
+      b,
+      prefix,
+      ownedGhost,
+      listed.size(),
+      with.Size(),
+      missing,
+      perAtom.Size());
   }
   CHECK(ghostsTotal > 0, "no ghosts in a straddling scene");
 }
@@ -483,11 +493,17 @@ void TestBoxClip(SphereRenderer& r, double c)
       covered += IsEmptyPixel(whole.Color[i]) ? 0 : 1;
       split[0] += in[0];
       split[1] += in[1];
-      wrong += IsEmptyPixel(whole.Color[i]) ? (in[0] || in[1]) : (in[0] == in[1] || kept != whole.Color[i]);
+      wrong += IsEmptyPixel(whole.Color[i]) ? (in[0] || in[1])
+                                            : (in[0] == in[1] || kept != whole.Color[i]);
     }
     CHECK(wrong == 0 && covered > 1000 && split[0] > 0 && split[1] > 0,
-      "clip at %g, %s: %lld of %lld covered pixels not drawn by exactly one box (%lld + %lld)", c,
-      named.first.c_str(), wrong, covered, split[0], split[1]);
+      "clip at %g, %s: %lld of %lld covered pixels not drawn by exactly one box (%lld + %lld)",
+      c,
+      named.first.c_str(),
+      wrong,
+      covered,
+      split[0],
+      split[1]);
   }
   std::array<double, 6> region;
   CHECK(!r.GetClipRegion(region) && !r.SetClipRegion({ { 0, NAN, 0, 1, 0, 1 } }),

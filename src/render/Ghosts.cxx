@@ -51,8 +51,11 @@ std::vector<int> GhostSourceBoxes(const Decomposition& d, int box, double ghostW
   return boxes;
 }
 
-std::size_t AppendGhostAtoms(
-  const Decomposition& d, int box, const Atoms& candidates, double ghostWidth, Atoms& out)
+std::size_t AppendGhostAtoms(const Decomposition& d,
+  int box,
+  const Atoms& candidates,
+  double ghostWidth,
+  Atoms& out)
 {
   if (!d.IsValid() || box < 0 || box >= d.GetNumberOfBoxes() || !candidates.IsConsistent())
   {

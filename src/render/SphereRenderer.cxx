@@ -514,16 +514,19 @@ struct SphereRenderer::Internals
   /// The clip uniforms: camera axes and focal distance (as float, the same on every rank for
   /// the same camera) and the region's planes relative to the focal point, rounded once from
   /// double (so two boxes sharing a cut get the same float plane, however far from the origin).
-  void SetClipUniforms(const Camera& camera, const Vec3& R, const Vec3& U, const Vec3& F,
+  void SetClipUniforms(const Camera& camera,
+    const Vec3& R,
+    const Vec3& U,
+    const Vec3& F,
     double focalDistance)
   {
     glUniform1i(this->LocClip, this->Clip ? 1 : 0);
-    glUniform3f(this->LocRight, static_cast<float>(R.X), static_cast<float>(R.Y),
-      static_cast<float>(R.Z));
+    glUniform3f(
+      this->LocRight, static_cast<float>(R.X), static_cast<float>(R.Y), static_cast<float>(R.Z));
     glUniform3f(
       this->LocUp, static_cast<float>(U.X), static_cast<float>(U.Y), static_cast<float>(U.Z));
-    glUniform3f(this->LocForward, static_cast<float>(F.X), static_cast<float>(F.Y),
-      static_cast<float>(F.Z));
+    glUniform3f(
+      this->LocForward, static_cast<float>(F.X), static_cast<float>(F.Y), static_cast<float>(F.Z));
     glUniform1f(this->LocFocalDistance, static_cast<float>(focalDistance));
     float lo[3], hi[3];
     for (int a = 0; a < 3; ++a)
