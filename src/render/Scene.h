@@ -29,8 +29,9 @@ struct SceneParameters
   double RadiusA = 0.30;
   double RadiusB = 0.20;
   /// true: an atom is kept only if its whole sphere, grown by Gap lattice spacings, lies inside
-  /// the box that owns its center (the condition under which compositing by visibility rank is
-  /// exact). false: every site is kept and spheres may straddle box faces.
+  /// the box that owns its center (the condition under which compositing each box's own atoms by
+  /// visibility rank is exact). false: every site is kept and spheres may straddle box faces;
+  /// exact then needs ghosts and the box clip (GetBoxAtomsWithGhosts).
   bool KeepInside = true;
   double Gap = 0.02;
 };

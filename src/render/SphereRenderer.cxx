@@ -142,7 +142,7 @@ uniform vec2 uViewport;
 uniform float uPixel;    // perspective: tan per pixel; parallel: world units per pixel
 uniform int uParallel;
 uniform float uDepthA;   // perspective: far/(far-near); parallel: 1/(far-near)
-uniform int uClip;       // 1: keep only first hits inside the owned region (see ClipToRegion)
+uniform int uClip;       // 1: keep only first hits inside the owned region (SetClipRegion)
 uniform vec3 uRight;     // camera axes, world components
 uniform vec3 uUp;
 uniform vec3 uForward;
