@@ -4,6 +4,7 @@
 find_package(ZLIB REQUIRED)
 
 add_library(paraviz_render STATIC
+  Ghosts.cxx
   ImageIO.cxx
   ProgramOptions.cxx
   Scene.cxx
