@@ -2,11 +2,15 @@
 # the two compositors and per-frame statistics. MPI only, no VTK, no GL.
 add_library(paraviz_core STATIC
   Camera.cxx
+  CompositeMessage.cxx
   Compositor.cxx
+  CoverageMask.cxx
   Decomposition.cxx
   FrameStats.cxx
   ReductionSchedule.cxx
   SubImage.cxx
+  SwapExchange.cxx
+  SwapSchedule.cxx
   VisibilityRank.cxx)
 target_include_directories(paraviz_core PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(paraviz_core PUBLIC MPI::MPI_CXX)

@@ -38,6 +38,32 @@ enum class SpanEncoding
 const char* SpanEncodingName(SpanEncoding encoding);
 
 /**
+ * How the partial images meet. Tree is Table 2: log P steps funnel everything into box 0, then
+ * one hand-off to the root. Swap is a visibility-ordered binary swap over the same contiguous
+ * groups (SwapSchedule.h): every rank ends with about 1/P of the final image, then one gather
+ * to the root. Auto picks one per frame with ChooseExchange; FrameStats::Exchange says which ran.
+ */
+enum class CompositeExchange
+{
+  Tree = 0,
+  Swap = 1,
+  Auto = 2
+};
+
+const char* CompositeExchangeName(CompositeExchange exchange);
+
+/**
+ * Auto's rule, the same on every rank: Swap when
+ *   ranks >= 4 (below that the tree's root receives at most two partial images),
+ *   2 * activeRanks >= ranks (with SkipEmpty the tree leaves idle ranks out, the swap does not:
+ *     activeRanks is the number of non-empty sub-images, or ranks when unknown), and
+ *   pixels >= 4096 * ranks (each rank's piece at least 4096 pixels, so that the swap's
+ *     P log P messages are not latency-bound where the tree sends P - 1);
+ * Tree otherwise.
+ */
+CompositeExchange ChooseExchange(int ranks, int activeRanks, long long pixels);
+
+/**
  * How the boxes of a Decomposition map onto the ranks of a communicator.
  *
  * BoxOfRank[r] is the box (i + Px*(j + Py*k)) that MPI rank r renders; empty means identity
@@ -45,7 +71,8 @@ const char* SpanEncodingName(SpanEncoding encoding);
  * boxes of the grid. Root is the rank that receives the final image.
  * SkipEmpty leaves ranks whose sub-image is empty this frame out of the exchange (one
  * MPI_Allgather of a byte per rank tells every rank who is active); without it every box takes
- * part exactly as in Table 2. Encoding says what of a span is sent (see SpanEncoding).
+ * part exactly as in Table 2 (the swap exchange always keeps every rank in; SkipEmpty then only
+ * informs Auto's choice). Encoding says what of a span is sent (see SpanEncoding).
  */
 struct CompositeLayout
 {
@@ -53,6 +80,12 @@ struct CompositeLayout
   int Root = 0;
   bool SkipEmpty = true;
   SpanEncoding Encoding = SpanEncoding::Runs;
+  /// Tree (the default), Swap, or Auto (ChooseExchange per frame).
+  CompositeExchange Exchange = CompositeExchange::Tree;
+  /// Occlusion-aware sending (ParaViz mode; ignored for ZBuffer): before a back group sends to
+  /// a front group the front group sends its coverage of those pixels (CoverageMask.h) and the
+  /// back group sends only the pixels it leaves uncovered. Same image, fewer pixels travel.
+  bool OcclusionMasks = false;
 };
 
 /**

@@ -44,6 +44,17 @@ GlobalFrameStats ReduceFrameStats(MPI_Comm comm, const FrameStats& local, int ro
   g.BytesReceivedTotal = countsSum[1];
   g.MessagesTotal = countsSum[2];
   g.PixelsMergedTotal = countsSum[3];
+
+  const unsigned long long exchange[4] = { local.MaskBytesSent, local.MaskMessagesSent,
+    local.PixelsSent, local.FinalBytesReceived };
+  unsigned long long exchangeMax[4] = { 0, 0, 0, 0 }, exchangeSum[4] = { 0, 0, 0, 0 };
+  MPI_Reduce(exchange, exchangeMax, 4, MPI_UNSIGNED_LONG_LONG, MPI_MAX, root, comm);
+  MPI_Reduce(exchange, exchangeSum, 4, MPI_UNSIGNED_LONG_LONG, MPI_SUM, root, comm);
+  g.Exchange = local.Exchange;
+  g.MaskBytesSentTotal = exchangeSum[0];
+  g.MaskMessagesTotal = exchangeSum[1];
+  g.PixelsSentTotal = exchangeSum[2];
+  g.FinalBytesReceivedMax = exchangeMax[3];
   return g;
 }
 

@@ -28,6 +28,11 @@ struct FrameStats
   std::uint64_t PixelsMerged = 0;
   int VisibilityRank = -1; ///< this rank's rank for the frame (ParaViz mode)
   int Steps = 0;           ///< reduction steps this rank took part in
+  int Exchange = 0;        ///< which exchange ran: 0 tree, 1 swap (CompositeExchange)
+  std::uint64_t MaskBytesSent = 0;      ///< coverage masks (also counted in BytesSent)
+  std::uint64_t MaskMessagesSent = 0;   ///< coverage masks (also counted in MessagesSent)
+  std::uint64_t PixelsSent = 0;         ///< pixel values sent, final image included
+  std::uint64_t FinalBytesReceived = 0; ///< of BytesReceived: the final gather / hand-off
 
   void Reset() { *this = FrameStats(); }
 };
@@ -47,6 +52,11 @@ struct GlobalFrameStats
   std::uint64_t BytesReceivedTotal = 0;
   std::uint64_t MessagesTotal = 0;
   std::uint64_t PixelsMergedTotal = 0;
+  int Exchange = 0; ///< which exchange ran (same on every rank): 0 tree, 1 swap
+  std::uint64_t MaskBytesSentTotal = 0;
+  std::uint64_t MaskMessagesTotal = 0;
+  std::uint64_t PixelsSentTotal = 0;
+  std::uint64_t FinalBytesReceivedMax = 0; ///< what the root received from the final gather
 
   /// One line, "key=value" pairs, for logs.
   std::string ToString() const;

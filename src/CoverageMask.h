@@ -1,0 +1,43 @@
+// ParaViz core: coverage masks for occlusion-aware sending.
+#ifndef paraviz_CoverageMask_h
+#define paraviz_CoverageMask_h
+
+#include <cstddef>
+#include <cstdint>
+#include <utility>
+#include <vector>
+
+namespace paraviz
+{
+
+/// A half-open interval [first, second) of pixel indices.
+using PixelInterval = std::pair<int, int>;
+
+/**
+ * Run-length encodes which pixels of [begin, end) of `color` are covered (non-empty).
+ *
+ * Input: color points at pixel 0 of an image; [begin, end) is the range to describe.
+ * Output: appended to `out`, alternating run lengths "uncovered, covered, uncovered, covered,
+ * ..." starting at `begin` with an uncovered run (0 when pixel `begin` is covered); the trailing
+ * uncovered run is left out, so the count is always even. A dense image gives two words.
+ */
+void EncodeCoverage(const uint32_t* color, int begin, int end, std::vector<uint32_t>& out);
+
+/**
+ * Decodes EncodeCoverage's runs for the range [begin, end) into the covered intervals (sorted,
+ * disjoint, absolute pixel indices). Returns false, with `covered` unspecified, when the runs
+ * are malformed (odd count, a covered run of length 0 after the first pair, or past `end`).
+ */
+bool DecodeCoverage(
+  const uint32_t* runs, size_t count, int begin, int end, std::vector<PixelInterval>& covered);
+
+/**
+ * The sub-intervals of [begin, end) that `covered` (sorted, disjoint) leaves out, in order.
+ * Without covered intervals this is [begin, end) itself (nothing when begin >= end).
+ */
+std::vector<PixelInterval> UncoveredIntervals(
+  int begin, int end, const std::vector<PixelInterval>& covered);
+
+} // namespace paraviz
+
+#endif
