@@ -23,3 +23,9 @@ foreach (_case IN ITEMS "1;1;1;1" "2;2;1;1" "3;3;1;1" "5;5;1;1" "6;3;2;1" "7;1;1
   set_tests_properties(core_composite_np${_np}_${_px}x${_py}x${_pz} PROPERTIES
     PROCESSORS ${_np} TIMEOUT 300 PASS_REGULAR_EXPRESSION "PASSED")
 endforeach ()
+
+# The swap exchange and occlusion-aware sending: the schedule and the coverage masks as pure
+# functions, then over MPI (pixel-identical to a serial cast, exact byte/pixel counts).
+add_executable(paraviz_exchange_tests TestSwapSchedule.cxx)
+target_link_libraries(paraviz_exchange_tests PRIVATE paraviz_core GTest::gtest GTest::gtest_main)
+gtest_discover_tests(paraviz_exchange_tests DISCOVERY_TIMEOUT 60)

@@ -1,0 +1,315 @@
+// Swap schedule (binary swap with folding), coverage masks and Auto's rule: pure functions.
+#include "Compositor.h"
+#include "CoverageMask.h"
+#include "SwapSchedule.h"
+
+#include <gtest/gtest.h>
+
+#include <random>
+#include <set>
+#include <sstream>
+
+using paraviz::PixelInterval;
+using paraviz::SwapPlan;
+using paraviz::SwapSchedule;
+using paraviz::SwapStep;
+
+namespace
+{
+
+std::array<int, 3> CoordsOf(const std::array<int, 3>& dims, int b)
+{
+  return { b % dims[0], (b / dims[0]) % dims[1], b / (dims[0] * dims[1]) };
+}
+
+/// The boxes of a group in a step on `axis`: [lo, hi] along it, everything on the axes before,
+/// the box's own slab on the axes after.
+std::set<int> GroupBoxes(const std::array<int, 3>& dims, const std::array<int, 3>& c, int axis,
+  int lo, int hi)
+{
+  std::set<int> boxes;
+  const int P = dims[0] * dims[1] * dims[2];
+  for (int b = 0; b < P; ++b)
+  {
+    const auto o = CoordsOf(dims, b);
+    bool in = o[axis] >= lo && o[axis] <= hi;
+    for (int a = axis + 1; a < 3; ++a)
+    {
+      in = in && o[a] == c[a];
+    }
+    if (in)
+    {
+      boxes.insert(b);
+    }
+  }
+  return boxes;
+}
+
+/// Checks one step of box b against its partner's matching step; "" when they agree.
+std::string CheckPair(const std::array<int, 3>& dims, int b, const SwapStep& s, const SwapStep& q)
+{
+  std::ostringstream err;
+  const auto c = CoordsOf(dims, b), pc = CoordsOf(dims, s.Partner);
+  for (int a = 0; a < 3; ++a)
+  {
+    if (a != s.Axis && c[a] != pc[a])
+    {
+      err << "partner " << s.Partner << " differs off axis " << s.Axis;
+    }
+  }
+  if (q.Axis != s.Axis || q.Lo != s.PartnerLo || q.Hi != s.PartnerHi || q.PartnerLo != s.Lo ||
+    q.PartnerHi != s.Hi)
+  {
+    err << "the partner's step disagrees on the groups";
+  }
+  if (s.Hi + 1 != s.PartnerLo && s.PartnerHi + 1 != s.Lo)
+  {
+    err << "groups [" << s.Lo << "," << s.Hi << "] and [" << s.PartnerLo << "," << s.PartnerHi
+        << "] are not adjacent";
+  }
+  const bool fold = (s.Type == SwapStep::FoldSend && q.Type == SwapStep::FoldReceive) ||
+    (s.Type == SwapStep::FoldReceive && q.Type == SwapStep::FoldSend);
+  if (!fold && !(s.Type == SwapStep::Exchange && q.Type == SwapStep::Exchange))
+  {
+    err << "step kinds do not match";
+  }
+  if (s.Type == SwapStep::Exchange &&
+    (s.SendBegin != q.KeepBegin || s.SendEnd != q.KeepEnd || s.KeepBegin != q.SendBegin ||
+      s.KeepEnd != q.SendEnd))
+  {
+    err << "the halves do not swap";
+  }
+  if (s.Type == SwapStep::FoldSend && (s.SendBegin != q.KeepBegin || s.SendEnd != q.KeepEnd))
+  {
+    err << "the folded region is not the receiver's";
+  }
+  return err.str();
+}
+
+/**
+ * Runs every box's steps, a pair at a time when both are at their matching step (a deadlock
+ * shows as boxes left with steps), tracking the set of boxes merged into each box's region:
+ * every merge must join exactly the groups its step names (contiguous along one axis), every
+ * holder ends with all boxes, and every pixel of [0, pixels) lies in exactly one piece.
+ */
+std::string CheckGrid(const std::array<int, 3>& dims, int pixels)
+{
+  const int P = dims[0] * dims[1] * dims[2];
+  std::vector<SwapPlan> plans(P);
+  for (int b = 0; b < P; ++b)
+  {
+    plans[b] = SwapSchedule(dims, b, pixels);
+  }
+  std::vector<std::set<int>> holds(P);
+  std::vector<size_t> next(P, 0);
+  for (int b = 0; b < P; ++b)
+  {
+    holds[b].insert(b);
+  }
+  for (bool progress = true; progress;)
+  {
+    progress = false;
+    for (int b = 0; b < P; ++b)
+    {
+      if (next[b] >= plans[b].Steps.size())
+      {
+        continue;
+      }
+      const SwapStep& s = plans[b].Steps[next[b]];
+      const int p = s.Partner;
+      if (p < 0 || p >= P || next[p] >= plans[p].Steps.size() ||
+        plans[p].Steps[next[p]].Partner != b)
+      {
+        continue;
+      }
+      const SwapStep& q = plans[p].Steps[next[p]];
+      const std::string err = CheckPair(dims, b, s, q);
+      if (!err.empty())
+      {
+        return "box " + std::to_string(b) + ": " + err;
+      }
+      if (holds[b] != GroupBoxes(dims, CoordsOf(dims, b), s.Axis, s.Lo, s.Hi) ||
+        holds[p] != GroupBoxes(dims, CoordsOf(dims, p), q.Axis, q.Lo, q.Hi))
+      {
+        return "box " + std::to_string(b) + " does not hold the group its step names";
+      }
+      std::set<int> merged = holds[b];
+      merged.insert(holds[p].begin(), holds[p].end());
+      holds[b] = holds[p] = merged;
+      ++next[b];
+      ++next[p];
+      progress = true;
+    }
+  }
+  std::vector<int> owners(pixels, 0);
+  for (int b = 0; b < P; ++b)
+  {
+    if (next[b] != plans[b].Steps.size())
+    {
+      return "box " + std::to_string(b) + " is stuck (deadlock)";
+    }
+    const bool folded = !plans[b].Steps.empty() && plans[b].Steps.back().Type == SwapStep::FoldSend;
+    if (plans[b].HoldsPiece == folded)
+    {
+      return "box " + std::to_string(b) + " holds a piece after folding away (or none without)";
+    }
+    if (plans[b].HoldsPiece)
+    {
+      if (static_cast<int>(holds[b].size()) != P)
+      {
+        return "holder " + std::to_string(b) + " misses boxes";
+      }
+      for (int px = plans[b].PieceBegin; px < plans[b].PieceEnd; ++px)
+      {
+        ++owners[px];
+      }
+    }
+  }
+  for (int px = 0; px < pixels; ++px)
+  {
+    if (owners[px] != 1)
+    {
+      return "pixel " + std::to_string(px) + " is in " + std::to_string(owners[px]) + " pieces";
+    }
+  }
+  return "";
+}
+
+TEST(SwapSchedule, EveryGridUpTo6x6x6)
+{
+  for (int px = 1; px <= 6; ++px)
+  {
+    for (int py = 1; py <= 6; ++py)
+    {
+      for (int pz = 1; pz <= 6; ++pz)
+      {
+        for (int pixels : { 0, 3, 1001 })
+        {
+          EXPECT_EQ(CheckGrid({ px, py, pz }, pixels), "")
+            << px << "x" << py << "x" << pz << " over " << pixels << " pixels";
+        }
+      }
+    }
+  }
+}
+
+TEST(SwapSchedule, PowerOfTwoPiecesAreEqualAndLevelsLogarithmic)
+{
+  const std::array<int, 3> dims{ 4, 2, 2 };
+  for (int b = 0; b < 16; ++b)
+  {
+    const SwapPlan plan = SwapSchedule(dims, b, 1600);
+    ASSERT_TRUE(plan.HoldsPiece);
+    EXPECT_EQ(plan.PieceEnd - plan.PieceBegin, 100);
+    EXPECT_EQ(plan.Steps.size(), 4u);
+  }
+}
+
+TEST(SwapSchedule, OddRowFoldsIntoItsNeighbour)
+{
+  // 5 x 1 x 1: box 1 folds into box 0, then the four groups {0,1}, {2}, {3}, {4} swap.
+  const SwapPlan p1 = SwapSchedule({ 5, 1, 1 }, 1, 100);
+  ASSERT_EQ(p1.Steps.size(), 1u);
+  EXPECT_EQ(p1.Steps[0].Type, SwapStep::FoldSend);
+  EXPECT_EQ(p1.Steps[0].Partner, 0);
+  EXPECT_FALSE(p1.HoldsPiece);
+  const SwapPlan p0 = SwapSchedule({ 5, 1, 1 }, 0, 100);
+  ASSERT_EQ(p0.Steps.size(), 3u);
+  EXPECT_EQ(p0.Steps[0].Type, SwapStep::FoldReceive);
+  EXPECT_EQ(p0.Steps[1].Partner, 2);
+  EXPECT_EQ(p0.Steps[1].Lo, 0);
+  EXPECT_EQ(p0.Steps[1].Hi, 1);
+  EXPECT_EQ(p0.Steps[2].Partner, 3);
+  EXPECT_EQ(p0.Steps[2].PartnerLo, 3);
+  EXPECT_EQ(p0.Steps[2].PartnerHi, 4);
+}
+
+TEST(CoverageMask, RoundTripOnRandomImages)
+{
+  std::mt19937 rng(7);
+  for (int trial = 0; trial < 200; ++trial)
+  {
+    const int n = 1 + static_cast<int>(rng() % 300);
+    std::vector<uint32_t> color(n);
+    const unsigned density = rng() % 5;
+    for (auto& c : color)
+    {
+      c = (rng() % 5) < density ? 0xff000000u | (rng() & 0xffffffu) : 0u;
+    }
+    const int begin = static_cast<int>(rng() % n), end = begin + static_cast<int>(rng() % (n - begin + 1));
+    std::vector<uint32_t> runs;
+    paraviz::EncodeCoverage(color.data(), begin, end, runs);
+    ASSERT_EQ(runs.size() % 2, 0u);
+    std::vector<PixelInterval> covered;
+    ASSERT_TRUE(paraviz::DecodeCoverage(runs.data(), runs.size(), begin, end, covered));
+    std::vector<char> isCovered(n, 0);
+    for (const auto& c : covered)
+    {
+      for (int p = c.first; p < c.second; ++p)
+      {
+        isCovered[p] = 1;
+      }
+    }
+    for (const auto& u : paraviz::UncoveredIntervals(begin, end, covered))
+    {
+      for (int p = u.first; p < u.second; ++p)
+      {
+        EXPECT_FALSE(isCovered[p]);
+        isCovered[p] = 2;
+      }
+    }
+    for (int p = 0; p < n; ++p)
+    {
+      const bool inside = p >= begin && p < end;
+      const bool full = (color[p] >> 24) != 0;
+      EXPECT_EQ(isCovered[p], !inside ? 0 : (full ? 1 : 2)) << "pixel " << p;
+    }
+  }
+}
+
+TEST(CoverageMask, DenseIsTwoWordsEmptyIsNone)
+{
+  std::vector<uint32_t> dense(1000, 0xff112233u), empty(1000, 0u), runs;
+  paraviz::EncodeCoverage(dense.data(), 10, 990, runs);
+  EXPECT_EQ(runs, (std::vector<uint32_t>{ 0, 980 }));
+  runs.clear();
+  paraviz::EncodeCoverage(empty.data(), 0, 1000, runs);
+  EXPECT_TRUE(runs.empty());
+}
+
+TEST(CoverageMask, MalformedRunsAreRefused)
+{
+  std::vector<PixelInterval> covered;
+  const uint32_t odd[] = { 1, 2, 3 };
+  EXPECT_FALSE(paraviz::DecodeCoverage(odd, 3, 0, 100, covered));
+  const uint32_t past[] = { 10, 95 };
+  EXPECT_FALSE(paraviz::DecodeCoverage(past, 2, 0, 100, covered));
+  const uint32_t zeroRun[] = { 0, 5, 0, 5 };
+  EXPECT_FALSE(paraviz::DecodeCoverage(zeroRun, 4, 0, 100, covered));
+  const uint32_t emptyCovered[] = { 3, 0 };
+  EXPECT_FALSE(paraviz::DecodeCoverage(emptyCovered, 2, 0, 100, covered));
+  const uint32_t fine[] = { 0, 5, 3, 2 };
+  EXPECT_TRUE(paraviz::DecodeCoverage(fine, 4, 20, 100, covered));
+  EXPECT_EQ(covered, (std::vector<PixelInterval>{ { 20, 25 }, { 28, 30 } }));
+}
+
+TEST(ChooseExchange, DocumentedRule)
+{
+  using paraviz::ChooseExchange;
+  using paraviz::CompositeExchange;
+  const long long image = 1024LL * 768;
+  EXPECT_EQ(ChooseExchange(1, 1, image), CompositeExchange::Tree);
+  EXPECT_EQ(ChooseExchange(3, 3, image), CompositeExchange::Tree);
+  EXPECT_EQ(ChooseExchange(4, 4, image), CompositeExchange::Swap);
+  EXPECT_EQ(ChooseExchange(8, 8, image), CompositeExchange::Swap);
+  EXPECT_EQ(ChooseExchange(8, 4, image), CompositeExchange::Swap);
+  EXPECT_EQ(ChooseExchange(8, 3, image), CompositeExchange::Tree);
+  EXPECT_EQ(ChooseExchange(8, 8, 4096LL * 8), CompositeExchange::Swap);
+  EXPECT_EQ(ChooseExchange(8, 8, 4096LL * 8 - 1), CompositeExchange::Tree);
+  EXPECT_EQ(ChooseExchange(256, 256, image), CompositeExchange::Tree);
+  EXPECT_STREQ(paraviz::CompositeExchangeName(CompositeExchange::Swap), "swap");
+  EXPECT_STREQ(paraviz::CompositeExchangeName(CompositeExchange::Tree), "tree");
+  EXPECT_STREQ(paraviz::CompositeExchangeName(CompositeExchange::Auto), "auto");
+}
+
+} // namespace
