@@ -29,3 +29,17 @@ endforeach ()
 add_executable(paraviz_exchange_tests TestSwapSchedule.cxx)
 target_link_libraries(paraviz_exchange_tests PRIVATE paraviz_core GTest::gtest GTest::gtest_main)
 gtest_discover_tests(paraviz_exchange_tests DISCOVERY_TIMEOUT 60)
+add_executable(paraviz_exchange_mpi_test TestExchangeMPI.cxx)
+target_link_libraries(paraviz_exchange_mpi_test PRIVATE paraviz_core)
+foreach (_case IN ITEMS "1;1;1;1" "2;2;1;1" "3;1;1;3" "5;5;1;1" "6;2;3;1" "7;1;7;1" "8;2;2;2"
+                        "12;3;2;2" "12;2;3;2" "16;4;2;2")
+  list(GET _case 0 _np)
+  list(GET _case 1 _px)
+  list(GET _case 2 _py)
+  list(GET _case 3 _pz)
+  add_test(NAME core_exchange_np${_np}_${_px}x${_py}x${_pz}
+    COMMAND ${PARAVIZ_MPIEXEC} ${PARAVIZ_MPIEXEC_FLAGS} -np ${_np}
+            $<TARGET_FILE:paraviz_exchange_mpi_test> ${_px} ${_py} ${_pz})
+  set_tests_properties(core_exchange_np${_np}_${_px}x${_py}x${_pz} PROPERTIES
+    PROCESSORS ${_np} TIMEOUT 300 PASS_REGULAR_EXPRESSION "PASSED")
+endforeach ()

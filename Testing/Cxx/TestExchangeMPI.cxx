@@ -1,0 +1,460 @@
+// The swap exchange and occlusion-aware sending over MPI, independent of any GL: every rank
+// ray-casts the spheres of its own box on the CPU (exact, deterministic), the sub-images are
+// composited by tree + masks, swap, swap + masks (both encodings, both modes, idle ranks kept or
+// left out, a permuted box->rank map with the root in the middle), and rank 0 compares each
+// result with a ray-cast of all spheres at once: it must be pixel-identical. Exact counts: the
+// swap's messages, the masks' messages, the bytes the root receives from the gather, and on a
+// dense scene the pixels that travel.
+//
+// Usage: paraviz_exchange_mpi_test Px Py Pz
+#include "Compositor.h"
+#include "CpuRayCast.h"
+#include "SwapSchedule.h"
+
+#include <mpi.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <random>
+#include <string>
+#include <vector>
+
+namespace
+{
+using raycast::Cast;
+using raycast::Sphere;
+using raycast::SpheresOf;
+
+int failures = 0;
+
+void Expect(bool ok, int rank, const std::string& what)
+{
+  if (!ok)
+  {
+    ++failures;
+    if (rank == 0)
+    {
+      std::fprintf(stderr, "FAIL: %s\n", what.c_str());
+    }
+  }
+}
+
+unsigned long long SumOver(MPI_Comm comm, unsigned long long v)
+{
+  unsigned long long total = 0;
+  MPI_Allreduce(&v, &total, 1, MPI_UNSIGNED_LONG_LONG, MPI_SUM, comm);
+  return total;
+}
+
+/// Distance along one axis from the viewer's slab to [lo, hi].
+int AxisDistance(int viewer, int lo, int hi)
+{
+  return std::max(0, std::max(lo - viewer, viewer - hi));
+}
+
+/// What the swap schedule implies for a frame: messages of pixels, masks, pieces.
+struct SwapCounts
+{
+  unsigned long long PixelMessages = 0; ///< steps' pixel messages plus the gather's
+  unsigned long long MaskMessages = 0;  ///< one per pair whose receiving side is in front
+  unsigned long long GatherSources = 0; ///< holders other than the root
+  unsigned long long FrontPixels = 0;   ///< pixels of the regions the front sides send
+};
+
+SwapCounts CountSwap(const paraviz::Decomposition& d, const std::array<int, 3>& viewer, int pixels,
+  int rootBox)
+{
+  SwapCounts c;
+  for (int b = 0; b < d.GetNumberOfBoxes(); ++b)
+  {
+    const paraviz::SwapPlan plan = paraviz::SwapSchedule(d.GetDims(), b, pixels);
+    for (const paraviz::SwapStep& s : plan.Steps)
+    {
+      const bool front = AxisDistance(viewer[s.Axis], s.Lo, s.Hi) <
+        AxisDistance(viewer[s.Axis], s.PartnerLo, s.PartnerHi);
+      c.PixelMessages += s.Type == paraviz::SwapStep::FoldReceive ? 0 : 1;
+      c.MaskMessages += front && s.Type != paraviz::SwapStep::FoldSend ? 1 : 0;
+      c.FrontPixels += front && s.Type != paraviz::SwapStep::FoldReceive
+        ? static_cast<unsigned long long>(s.SendEnd - s.SendBegin)
+        : 0;
+    }
+    c.GatherSources += plan.HoldsPiece && b != rootBox ? 1 : 0;
+  }
+  c.PixelMessages += c.GatherSources;
+  return c;
+}
+
+/// The result on the root, shipped to rank 0 when the root is elsewhere.
+void ShipToZero(MPI_Comm comm, int me, int root, paraviz::SubImage& img)
+{
+  if (root == 0)
+  {
+    return;
+  }
+  const int n = img.NumberOfPixels();
+  if (me == root)
+  {
+    MPI_Send(img.Color.data(), n, MPI_UINT32_T, 0, 7, comm);
+  }
+  else if (me == 0)
+  {
+    MPI_Recv(img.Color.data(), n, MPI_UINT32_T, root, 7, comm, MPI_STATUS_IGNORE);
+  }
+}
+
+/// Non-empty pixels and runs of non-empty pixels of an image.
+std::pair<long long, long long> Content(const paraviz::SubImage& img)
+{
+  long long full = 0, runs = 0;
+  for (int p = 0; p < img.NumberOfPixels(); ++p)
+  {
+    const bool on = !paraviz::IsEmptyPixel(img.Color[p]);
+    full += on ? 1 : 0;
+    runs += on && (p == 0 || paraviz::IsEmptyPixel(img.Color[p - 1])) ? 1 : 0;
+  }
+  return { full, runs };
+}
+
+struct Config
+{
+  const char* Name;
+  paraviz::CompositeExchange Exchange;
+  bool Masks;
+  paraviz::CompositeMode Mode;
+};
+
+const Config Configs[] = {
+  { "tree", paraviz::CompositeExchange::Tree, false, paraviz::CompositeMode::ParaViz },
+  { "tree+masks", paraviz::CompositeExchange::Tree, true, paraviz::CompositeMode::ParaViz },
+  { "swap", paraviz::CompositeExchange::Swap, false, paraviz::CompositeMode::ParaViz },
+  { "swap+masks", paraviz::CompositeExchange::Swap, true, paraviz::CompositeMode::ParaViz },
+  { "swap-zbuffer", paraviz::CompositeExchange::Swap, true, paraviz::CompositeMode::ZBuffer },
+  { "auto+masks", paraviz::CompositeExchange::Auto, true, paraviz::CompositeMode::ParaViz },
+};
+
+/// What one composite gave, summed over ranks (and the root's own numbers).
+struct Outcome
+{
+  unsigned long long PixelsSent = 0, Messages = 0, MaskMessages = 0, MaskBytes = 0;
+  unsigned long long BytesSent = 0, BytesReceived = 0, RootFinalBytes = 0;
+  int Exchange = -1;
+};
+
+/**
+ * Composites `local` (this rank's sub-image) with config/layout and checks the result against
+ * reference on rank 0. Returns the counts.
+ */
+Outcome CompositeAndCompare(MPI_Comm comm, const paraviz::Decomposition& d,
+  const paraviz::Viewpoint& viewpoint, const Config& config, const paraviz::CompositeLayout& layout,
+  paraviz::SubImage img, const paraviz::SubImage& reference, const std::string& label)
+{
+  int me = 0;
+  MPI_Comm_rank(comm, &me);
+  paraviz::FrameStats stats;
+  std::string error;
+  const bool ok = paraviz::Composite(config.Mode, comm, d, layout, viewpoint, img, stats, &error);
+  Expect(ok, me, label + ": " + error);
+  Outcome o;
+  o.PixelsSent = SumOver(comm, stats.PixelsSent);
+  o.Messages = SumOver(comm, stats.MessagesSent);
+  o.MaskMessages = SumOver(comm, stats.MaskMessagesSent);
+  o.MaskBytes = SumOver(comm, stats.MaskBytesSent);
+  o.BytesSent = SumOver(comm, stats.BytesSent);
+  o.BytesReceived = SumOver(comm, stats.BytesReceived);
+  o.RootFinalBytes = SumOver(comm, me == layout.Root ? stats.FinalBytesReceived : 0);
+  o.Exchange = stats.Exchange;
+  Expect(o.BytesSent == o.BytesReceived, me, label + ": bytes sent and received differ");
+  Expect(config.Masks || o.MaskMessages == 0, me, label + ": masks sent with masks off");
+  ShipToZero(comm, me, layout.Root, img);
+  int diff = 0;
+  if (me == 0)
+  {
+    for (int p = 0; p < img.NumberOfPixels(); ++p)
+    {
+      diff += img.Color[p] != reference.Color[p] ? 1 : 0;
+    }
+  }
+  MPI_Bcast(&diff, 1, MPI_INT, 0, comm);
+  Expect(diff == 0, me, label + ": " + std::to_string(diff) + " pixels differ from the serial render");
+  return o;
+}
+
+/**
+ * One ray-cast scene: every config over 8 variants (encoding, permuted map with the root in the
+ * middle, SkipEmpty), each pixel-identical to the serial cast, with the exact counts the
+ * schedule implies and masks never sending more pixels than the same exchange without them.
+ */
+void RunCase(MPI_Comm comm, const paraviz::Decomposition& d, const paraviz::Camera& cam,
+  const std::string& name, int spheresPerBox, const std::vector<int>& emptyBoxes)
+{
+  int me = 0, size = 0;
+  MPI_Comm_rank(comm, &me);
+  MPI_Comm_size(comm, &size);
+  const int W = 72, H = 54;
+  auto isEmptyBox = [&](int b) {
+    return std::find(emptyBoxes.begin(), emptyBoxes.end(), b) != emptyBoxes.end();
+  };
+  std::vector<Sphere> all;
+  for (int b = 0; b < size; ++b)
+  {
+    if (!isEmptyBox(b))
+    {
+      const auto s = SpheresOf(d, b, spheresPerBox);
+      all.insert(all.end(), s.begin(), s.end());
+    }
+  }
+  paraviz::SubImage reference;
+  reference.Resize(W, H, false);
+  if (me == 0)
+  {
+    Cast(cam, all, reference);
+  }
+  const auto content = Content(reference);
+  // This rank's sub-image for the identity map and for the reversed one, with depth.
+  paraviz::SubImage images[2];
+  for (int perm = 0; perm < 2; ++perm)
+  {
+    const int box = perm ? size - 1 - me : me;
+    images[perm].Resize(W, H, true);
+    if (!isEmptyBox(box))
+    {
+      Cast(cam, SpheresOf(d, box, spheresPerBox), images[perm]);
+    }
+  }
+  paraviz::SubImage probe = images[0];
+  probe.ComputeSpan();
+  const int active = static_cast<int>(SumOver(comm, probe.IsEmpty() ? 0 : 1));
+  const auto viewer = paraviz::ViewerCell(d, cam.GetViewpoint());
+  for (int variant = 0; variant < 8; ++variant)
+  {
+    Outcome out[6];
+    for (int c = 0; c < 6; ++c)
+    {
+      const Config& config = Configs[c];
+      paraviz::CompositeLayout layout;
+      layout.Encoding = (variant & 1) ? paraviz::SpanEncoding::Span : paraviz::SpanEncoding::Runs;
+      layout.SkipEmpty = (variant & 4) != 0;
+      layout.Exchange = config.Exchange;
+      layout.OcclusionMasks = config.Masks;
+      const int perm = (variant >> 1) & 1;
+      if (perm)
+      {
+        for (int r = 0; r < size; ++r)
+        {
+          layout.BoxOfRank.push_back(size - 1 - r);
+        }
+        layout.Root = size / 2;
+      }
+      const int rootBox = perm ? size - 1 - layout.Root : layout.Root;
+      paraviz::SubImage img = images[perm];
+      if (config.Mode == paraviz::CompositeMode::ParaViz)
+      {
+        img.Depth.clear();
+      }
+      const std::string label = name + " " + config.Name + " " +
+        paraviz::SpanEncodingName(layout.Encoding) + " permuted=" + std::to_string(perm) +
+        " skipEmpty=" + std::to_string(layout.SkipEmpty);
+      out[c] = CompositeAndCompare(comm, d, cam.GetViewpoint(), config, layout, img, reference, label);
+      const auto expected = config.Exchange == paraviz::CompositeExchange::Auto
+        ? paraviz::ChooseExchange(size, layout.SkipEmpty && size > 1 ? active : size, W * H)
+        : config.Exchange;
+      Expect(out[c].Exchange == static_cast<int>(expected), me, label + ": another exchange ran");
+      const bool masks = config.Masks && config.Mode == paraviz::CompositeMode::ParaViz;
+      if (expected == paraviz::CompositeExchange::Swap)
+      {
+        const SwapCounts counts = CountSwap(d, viewer, W * H, rootBox);
+        const unsigned long long maskMessages = masks ? counts.MaskMessages : 0;
+        Expect(out[c].MaskMessages == maskMessages, me,
+          label + ": " + std::to_string(out[c].MaskMessages) + " masks");
+        Expect(out[c].Messages == counts.PixelMessages + maskMessages, me,
+          label + ": " + std::to_string(out[c].Messages) + " messages");
+        // The gather delivers about one image: its pixels, a header per piece, and with runs
+        // 8 bytes per run (a piece boundary splits at most one run per piece).
+        const unsigned long long perPixel = config.Mode == paraviz::CompositeMode::ZBuffer ? 8 : 4;
+        const unsigned long long bound = layout.Encoding == paraviz::SpanEncoding::Runs
+          ? perPixel * content.first + 32 * counts.GatherSources +
+            8 * (content.second + counts.GatherSources)
+          : perPixel * W * H + 32 * counts.GatherSources;
+        if (me == 0)
+        {
+          Expect(out[c].RootFinalBytes <= bound, me,
+            label + ": the root received " + std::to_string(out[c].RootFinalBytes) +
+              " bytes from the gather, more than " + std::to_string(bound));
+        }
+      }
+      else if (masks)
+      {
+        const int takingPart = layout.SkipEmpty && size > 1 ? active : size;
+        Expect(out[c].MaskMessages == static_cast<unsigned long long>(std::max(takingPart - 1, 0)),
+          me, label + ": " + std::to_string(out[c].MaskMessages) + " masks in the tree");
+      }
+    }
+    Expect(out[1].PixelsSent <= out[0].PixelsSent, me, name + ": tree+masks sends more pixels");
+    Expect(out[3].PixelsSent <= out[2].PixelsSent, me, name + ": swap+masks sends more pixels");
+  }
+}
+
+/**
+ * A dense scene: every box's sub-image covers every pixel (its own color), seen by a parallel
+ * projection along (s, s, s): the box at the viewer's corner wins everywhere. Exact counts:
+ * with masks the tree's front receivers get nothing (every pixel travels at most once, in the
+ * hand-off), the swap's back halves never travel, and each mask of a dense image is one run.
+ */
+void RunDenseCase(MPI_Comm comm, const paraviz::Decomposition& d, double s)
+{
+  int me = 0, size = 0;
+  MPI_Comm_rank(comm, &me);
+  MPI_Comm_size(comm, &size);
+  const int W = 64, H = 48, N = W * H;
+  auto colorOf = [](int box) {
+    return 0xff000000u | ((static_cast<uint32_t>(box) * 2654435761u) & 0xfefefeu) | 0x010101u;
+  };
+  paraviz::Viewpoint viewpoint;
+  viewpoint.Parallel = true;
+  viewpoint.Direction = { s, s, s };
+  const auto viewer = paraviz::ViewerCell(d, viewpoint);
+  const int frontBox = s > 0 ? 0 : size - 1;
+  paraviz::SubImage reference, local;
+  reference.Resize(W, H, false);
+  local.Resize(W, H, false);
+  std::fill(reference.Color.begin(), reference.Color.end(), colorOf(frontBox));
+  std::fill(local.Color.begin(), local.Color.end(), colorOf(me));
+  const std::string name = std::string("dense s=") + (s > 0 ? "+1" : "-1");
+  for (int root : { 0, size - 1 })
+  {
+    for (int c = 0; c < 4; ++c)
+    {
+      const Config& config = Configs[c];
+      paraviz::CompositeLayout layout;
+      layout.SkipEmpty = false;
+      layout.Root = root;
+      layout.Exchange = config.Exchange;
+      layout.OcclusionMasks = config.Masks;
+      const std::string label = name + " root=" + std::to_string(root) + " " + config.Name;
+      const Outcome o = CompositeAndCompare(comm, d, viewpoint, config, layout, local, reference, label);
+      if (c == 1)
+      {
+        // Every receiver of the tree is nearer than its sender when s > 0.
+        Expect(o.PixelsSent == (s > 0 ? (root != 0 ? N : 0) : o.PixelsSent), me,
+          label + ": " + std::to_string(o.PixelsSent) + " pixels sent");
+        Expect(o.MaskBytes == static_cast<unsigned long long>(size - 1) * (s > 0 ? 40 : 32), me,
+          label + ": " + std::to_string(o.MaskBytes) + " mask bytes");
+      }
+      if (c == 3)
+      {
+        const SwapCounts counts = CountSwap(d, viewer, N, root);
+        const paraviz::SwapPlan rootPlan = paraviz::SwapSchedule(d.GetDims(), root, N);
+        const unsigned long long gathered =
+          N - (rootPlan.HoldsPiece ? rootPlan.PieceEnd - rootPlan.PieceBegin : 0);
+        Expect(o.PixelsSent == counts.FrontPixels + gathered, me,
+          label + ": " + std::to_string(o.PixelsSent) + " pixels sent, expected " +
+            std::to_string(counts.FrontPixels + gathered));
+        Expect(o.MaskBytes == counts.MaskMessages * 40, me, label + ": mask bytes");
+        // Each dense piece is one run: 32 + 8 bytes of framing and 4 per pixel.
+        Expect(o.RootFinalBytes == 4 * gathered + 40 * counts.GatherSources, me,
+          label + ": the root received " + std::to_string(o.RootFinalBytes) + " from the gather");
+      }
+    }
+  }
+}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+  MPI_Init(&argc, &argv);
+  int me = 0, size = 0;
+  MPI_Comm_rank(MPI_COMM_WORLD, &me);
+  MPI_Comm_size(MPI_COMM_WORLD, &size);
+  std::array<int, 3> dims = paraviz::FactorGrid(size);
+  if (argc == 4)
+  {
+    dims = { std::atoi(argv[1]), std::atoi(argv[2]), std::atoi(argv[3]) };
+  }
+  // Non-uniform cuts: widths vary by box.
+  std::array<std::vector<double>, 3> cuts;
+  for (int a = 0; a < 3; ++a)
+  {
+    cuts[a].push_back(-2.0);
+    for (int i = 0; i < dims[a]; ++i)
+    {
+      cuts[a].push_back(cuts[a].back() + 4.0 / dims[a] * (0.6 + 0.8 * ((i * 5 + a) % 3) / 2.0));
+    }
+  }
+  paraviz::Decomposition d;
+  if (!d.SetCuts(cuts) || d.GetNumberOfBoxes() != size)
+  {
+    if (me == 0)
+    {
+      std::fprintf(stderr, "grid %dx%dx%d does not fit %d ranks\n", dims[0], dims[1], dims[2], size);
+    }
+    MPI_Finalize();
+    return 2;
+  }
+  const auto b = d.GetBounds();
+  const std::array<double, 3> c{ 0.5 * (b[0] + b[1]), 0.5 * (b[2] + b[3]), 0.5 * (b[4] + b[5]) };
+  auto camera = [&](std::array<double, 3> eye, std::array<double, 3> focal, double angle,
+                  bool parallel) {
+    paraviz::Camera cam;
+    cam.Position = eye;
+    cam.FocalPoint = focal;
+    cam.ViewAngle = angle;
+    cam.Parallel = parallel;
+    cam.ParallelScale = 3.0;
+    cam.ResetClippingRange(b);
+    return cam;
+  };
+  RunCase(MPI_COMM_WORLD, d, camera({ c[0] + 3.1, c[1] + 2.3, c[2] + 5.2 }, c, 45, false),
+    "outside", 30, {});
+  RunCase(MPI_COMM_WORLD, d, camera({ c[0] + 0.31, c[1] - 0.27, c[2] + 0.45 }, c, 100, false),
+    "inside", 30, {});
+  RunCase(MPI_COMM_WORLD, d,
+    camera({ d.GetCuts(0)[dims[0] > 1 ? 1 : 0], c[1] + 0.2, c[2] + 6.0 }, c, 45, false), "on-cut",
+    30, {});
+  RunCase(MPI_COMM_WORLD, d, camera({ c[0] + 3.0, c[1] - 4.0, c[2] + 5.0 }, c, 45, true),
+    "parallel", 30, {});
+  // Idle ranks: every other box empty, random patterns, the row of the eye idle but its end.
+  std::vector<int> everyOther;
+  for (int bx = 1; bx < size; bx += 2)
+  {
+    everyOther.push_back(bx);
+  }
+  RunCase(MPI_COMM_WORLD, d, camera({ c[0] + 3.1, c[1] + 2.3, c[2] + 5.2 }, c, 45, false),
+    "empty-ranks", 30, everyOther);
+  for (int seed = 0; seed < 2; ++seed)
+  {
+    std::mt19937 rng(seed);
+    std::vector<int> idle;
+    for (int bx = 0; bx < size; ++bx)
+    {
+      if (rng() % 2)
+      {
+        idle.push_back(bx);
+      }
+    }
+    const std::array<double, 3> eye = seed % 2
+      ? std::array<double, 3>{ c[0] + 0.31, c[1] - 0.27, c[2] + 0.45 }
+      : std::array<double, 3>{ b[0] + 0.2, b[2] + 0.3, b[5] + 4.0 };
+    RunCase(MPI_COMM_WORLD, d,
+      camera(eye, { c[0] + 1.0, c[1] + 0.9, c[2] - 0.7 }, seed % 2 ? 110 : 50, false),
+      "random-idle-" + std::to_string(seed), 30, idle);
+  }
+  paraviz::Camera away = camera({ c[0] + 3.1, c[1] + 2.3, c[2] + 5.2 }, c, 45, false);
+  away.FocalPoint = { away.Position[0] + 3.1, away.Position[1] + 2.3, away.Position[2] + 5.2 };
+  away.ClippingRange = { 0.1, 100 };
+  RunCase(MPI_COMM_WORLD, d, away, "looking-away", 6, {});
+  RunDenseCase(MPI_COMM_WORLD, d, 1.0);
+  RunDenseCase(MPI_COMM_WORLD, d, -1.0);
+
+  int all = 0;
+  MPI_Allreduce(&failures, &all, 1, MPI_INT, MPI_SUM, MPI_COMM_WORLD);
+  if (me == 0)
+  {
+    std::printf("%s: %d ranks, grid %dx%dx%d, %d failures\n", all ? "FAILED" : "PASSED", size,
+      dims[0], dims[1], dims[2], all);
+  }
+  MPI_Finalize();
+  return all ? 1 : 0;
+}
