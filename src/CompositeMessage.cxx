@@ -89,8 +89,8 @@ size_t PackRuns(const SubImage& image, int begin, int end,
 }
 
 /// Sends [begin, end) of the span encoding without copying (header + colors + depths).
-void SendSpanInPlace(MPI_Comm comm, int dest, int tag, const SubImage& image, const Header& h,
-  FrameStats& stats)
+void SendSpanInPlace(
+  MPI_Comm comm, int dest, int tag, const SubImage& image, const Header& h, FrameStats& stats)
 {
   const int n = h.End - h.Begin;
   int lengths[3] = { static_cast<int>(sizeof(Header)), 0, 0 };
@@ -153,7 +153,8 @@ long long IntegrateMessage(SubImage& image, const Header& h, const uint32_t* pay
   {
     return payloadWords == 0 ? 0 : -1;
   }
-  auto integrate = [&](const uint32_t* color, const float* depth, int begin, int end) {
+  auto integrate = [&](const uint32_t* color, const float* depth, int begin, int end)
+  {
     if (withDepth)
     {
       IntegrateByDepth(image, color, depth, begin, end);

@@ -139,11 +139,45 @@ bool HandOffToRoot(MPI_Comm comm, int holder, int root, bool withDepth, SpanEnco
 }
 
 /**
- * The Table-2 tree (ReductionSchedule.h), with occlusion masks when `masks`: before a step the
- * receiver sends the sender its coverage when it is in front (an empty mask otherwise), and the
- * sender leaves the covered pixels out. Inputs as Composite's, plus the active boxes (nullptr:
- * all) and the viewer cell. Output: the final image on layout.Root; false with a note in problems
- * when a message did not fit.
+ * Where, along `axis`, the tree's receiver group ends when the box at `coords` sends to it: the
+ * nearest lower index whose box (x stage), row (y stage) or plane (z stage) has an active box
+ * (every index is a member without `active`). The receiver has merged every member from itself
+ * up to that one.
+ */
+int PreviousMemberIndex(const std::array<int, 3>& dims, const std::vector<char>* active,
+  const std::array<int, 3>& coords, int axis)
+{
+  for (int c = coords[axis] - 1; c > 0; --c)
+  {
+    if (!active)
+    {
+      return c;
+    }
+    for (size_t b = 0; b < active->size(); ++b)
+    {
+      const int i = static_cast<int>(b);
+      const std::array<int, 3> o{ i % dims[0], (i / dims[0]) % dims[1], i / (dims[0] * dims[1]) };
+      bool member = (*active)[b] != 0 && o[axis] == c;
+      for (int a = axis + 1; a < 3; ++a)
+      {
+        member = member && o[a] == coords[a];
+      }
+      if (member)
+      {
+        return c;
+      }
+    }
+  }
+  return 0;
+}
+
+/**
+ * The Table-2 tree (ReductionSchedule.h), with occlusion masks when `masks`: before a step in
+ * which the receiver is in front it sends the sender its coverage, and the sender leaves the
+ * covered pixels out (both sides know the two groups, so no message says which is in front).
+ * Inputs as Composite's, plus the active boxes (nullptr: all) and the viewer cell.
+ * Output: the final image on layout.Root; false with a note in problems when a message did not
+ * fit.
  */
 bool CompositeByTree(CompositeMode mode, MPI_Comm comm, const Decomposition& decomposition,
   const CompositeLayout& layout, const std::array<int, 3>& viewer,
@@ -180,7 +214,13 @@ bool CompositeByTree(CompositeMode mode, MPI_Comm comm, const Decomposition& dec
     const int R = message::GroupRank(dims, viewer, coords, axis, hullEnd);
     if (step.Type == ReductionStep::Send)
     {
-      if (masks && !message::ReceiveCoverage(comm, partner, buffer, covered, stats))
+      // The receiver's group ends at the member of this stage just before this box.
+      const auto pc = decomposition.BoxCoords(step.Partner);
+      const int receiverEnd = PreviousMemberIndex(dims, activeMask, coords, axis);
+      const bool receiverFront = R > message::GroupRank(dims, viewer, pc, axis, receiverEnd);
+      covered.clear();
+      if (masks && receiverFront &&
+        !message::ReceiveCoverage(comm, partner, buffer, covered, stats))
       {
         ok = false;
         problems << "rank " << partner << " sent a malformed coverage mask; ";
@@ -198,8 +238,10 @@ bool CompositeByTree(CompositeMode mode, MPI_Comm comm, const Decomposition& dec
       // its rank does not depend on where the group ends, and above it the sender is in front
       // whatever its extent, so the sender's own box gives the same comparison.
       const auto pc = decomposition.BoxCoords(step.Partner);
-      const bool front = R < message::GroupRank(dims, viewer, pc, axis, pc[axis]);
-      message::SendCoverage(comm, partner, image, 0, N, front, scratch, stats);
+      if (R < message::GroupRank(dims, viewer, pc, axis, pc[axis]))
+      {
+        message::SendCoverage(comm, partner, image, 0, N, true, scratch, stats);
+      }
     }
     int senderHull = hullEnd;
     if (!message::ReceiveAndIntegrate(comm, partner, message::ReduceTag, image, withDepth, R,

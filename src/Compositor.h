@@ -89,10 +89,11 @@ struct CompositeLayout
 };
 
 /**
- * Composites one frame.
+ * Composites one frame, by the tree or the swap exchange (layout.Exchange; stats.Exchange says
+ * which ran), with or without occlusion masks (layout.OcclusionMasks).
  *
  * comm should be private to the compositor (MPI_Comm_dup it once, not per frame): its messages
- * use two fixed tags and must not mix with the application's traffic.
+ * use three fixed tags and must not mix with the application's traffic.
  *
  * Input: on every rank of comm, `image` holds that rank's sub-image (rendered with the common
  * camera; Depth filled for ZBuffer mode), `viewpoint` is the same everywhere.

@@ -43,7 +43,8 @@ bool SwapSendPixels(SwapContext& c, int partner, const SubImage& image, int begi
   int rank, bool masked, MPI_Request* request)
 {
   c.Covered.clear();
-  const bool ok = !masked || message::ReceiveCoverage(c.Comm, partner, c.Buffer, c.Covered, c.Stats);
+  const bool ok =
+    !masked || message::ReceiveCoverage(c.Comm, partner, c.Buffer, c.Covered, c.Stats);
   const double t = MPI_Wtime();
   const message::PixelMessage what{ rank, 0, c.WithDepth, c.Encoding };
   message::SendPixels(c.Comm, partner, message::ReduceTag, image, begin, end,
@@ -62,8 +63,8 @@ bool RunSwapStep(SwapContext& c, const SwapStep& step, int partner, int R, int R
   const bool front = R < Rp;
   if (step.Type == SwapStep::FoldSend)
   {
-    return SwapSendPixels(c, partner, image, step.SendBegin, step.SendEnd, R, c.Masks && !front,
-      nullptr);
+    return SwapSendPixels(
+      c, partner, image, step.SendBegin, step.SendEnd, R, c.Masks && !front, nullptr);
   }
   if (c.Masks && front)
   {
@@ -77,8 +78,8 @@ bool RunSwapStep(SwapContext& c, const SwapStep& step, int partner, int R, int R
     ok = SwapSendPixels(
       c, partner, image, step.SendBegin, step.SendEnd, R, c.Masks && !front, &request);
   }
-  ok = message::ReceiveAndIntegrate(c.Comm, partner, message::ReduceTag, image, c.WithDepth, R,
-         c.Buffer, c.Stats) &&
+  ok = message::ReceiveAndIntegrate(
+         c.Comm, partner, message::ReduceTag, image, c.WithDepth, R, c.Buffer, c.Stats) &&
     ok;
   const double t = MPI_Wtime();
   MPI_Wait(&request, MPI_STATUS_IGNORE);
@@ -103,8 +104,8 @@ void ClearOutside(SubImage& image, int begin, int end)
  * everything outside its own piece (all of it when it holds none) and takes what arrives.
  * There are prod_a (largest power of two <= dims[a]) pieces.
  */
-bool GatherPieces(SwapContext& c, const std::array<int, 3>& dims, const SwapPlan& plan, int root,
-  SubImage& image)
+bool GatherPieces(
+  SwapContext& c, const std::array<int, 3>& dims, const SwapPlan& plan, int root, SubImage& image)
 {
   int me = 0;
   MPI_Comm_rank(c.Comm, &me);
@@ -142,8 +143,8 @@ bool GatherPieces(SwapContext& c, const std::array<int, 3>& dims, const SwapPlan
   bool ok = true;
   for (int p = 0; p < pieces; ++p)
   {
-    ok = message::ReceiveAndIntegrate(c.Comm, MPI_ANY_SOURCE, message::FinalTag, image,
-           c.WithDepth, INT_MAX, c.Buffer, c.Stats, nullptr, true) &&
+    ok = message::ReceiveAndIntegrate(c.Comm, MPI_ANY_SOURCE, message::FinalTag, image, c.WithDepth,
+           INT_MAX, c.Buffer, c.Stats, nullptr, true) &&
       ok;
   }
   image.ComputeSpan();

@@ -38,7 +38,8 @@ bool ScheduleSwapAxis(const std::array<int, 3>& dims, const std::array<int, 3>& 
   const int pos = coords[axis];
   const int m = LargestPowerOfTwoAtMost(n);
   const int extra = n - m;
-  auto boxAt = [&](int p) {
+  auto boxAt = [&](int p)
+  {
     std::array<int, 3> c = coords;
     c[axis] = p;
     return c[0] + dims[0] * (c[1] + dims[1] * c[2]);

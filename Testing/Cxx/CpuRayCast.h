@@ -49,7 +49,8 @@ inline std::vector<Sphere> SpheresOf(const paraviz::Decomposition& d, int b, int
 }
 
 /// Ray-casts spheres with the camera: nearest hit's color; depth = t / far in [0, 1].
-inline void Cast(const paraviz::Camera& cam, const std::vector<Sphere>& spheres, paraviz::SubImage& img)
+inline void Cast(
+  const paraviz::Camera& cam, const std::vector<Sphere>& spheres, paraviz::SubImage& img)
 {
   std::array<double, 3> f, r, up;
   cam.GetFrame(f, r, up);

@@ -63,8 +63,8 @@ struct SwapCounts
   unsigned long long FrontPixels = 0;   ///< pixels of the regions the front sides send
 };
 
-SwapCounts CountSwap(const paraviz::Decomposition& d, const std::array<int, 3>& viewer, int pixels,
-  int rootBox)
+SwapCounts CountSwap(
+  const paraviz::Decomposition& d, const std::array<int, 3>& viewer, int pixels, int rootBox)
 {
   SwapCounts c;
   for (int b = 0; b < d.GetNumberOfBoxes(); ++b)
@@ -177,7 +177,8 @@ Outcome CompositeAndCompare(MPI_Comm comm, const paraviz::Decomposition& d,
     }
   }
   MPI_Bcast(&diff, 1, MPI_INT, 0, comm);
-  Expect(diff == 0, me, label + ": " + std::to_string(diff) + " pixels differ from the serial render");
+  Expect(
+    diff == 0, me, label + ": " + std::to_string(diff) + " pixels differ from the serial render");
   return o;
 }
 
@@ -193,9 +194,8 @@ void RunCase(MPI_Comm comm, const paraviz::Decomposition& d, const paraviz::Came
   MPI_Comm_rank(comm, &me);
   MPI_Comm_size(comm, &size);
   const int W = 72, H = 54;
-  auto isEmptyBox = [&](int b) {
-    return std::find(emptyBoxes.begin(), emptyBoxes.end(), b) != emptyBoxes.end();
-  };
+  auto isEmptyBox = [&](int b)
+  { return std::find(emptyBoxes.begin(), emptyBoxes.end(), b) != emptyBoxes.end(); };
   std::vector<Sphere> all;
   for (int b = 0; b < size; ++b)
   {
@@ -256,7 +256,8 @@ void RunCase(MPI_Comm comm, const paraviz::Decomposition& d, const paraviz::Came
       const std::string label = name + " " + config.Name + " " +
         paraviz::SpanEncodingName(layout.Encoding) + " permuted=" + std::to_string(perm) +
         " skipEmpty=" + std::to_string(layout.SkipEmpty);
-      out[c] = CompositeAndCompare(comm, d, cam.GetViewpoint(), config, layout, img, reference, label);
+      out[c] =
+        CompositeAndCompare(comm, d, cam.GetViewpoint(), config, layout, img, reference, label);
       const auto expected = config.Exchange == paraviz::CompositeExchange::Auto
         ? paraviz::ChooseExchange(size, layout.SkipEmpty && size > 1 ? active : size, W * H)
         : config.Exchange;
@@ -287,7 +288,8 @@ void RunCase(MPI_Comm comm, const paraviz::Decomposition& d, const paraviz::Came
       else if (masks)
       {
         const int takingPart = layout.SkipEmpty && size > 1 ? active : size;
-        Expect(out[c].MaskMessages == static_cast<unsigned long long>(std::max(takingPart - 1, 0)),
+        // At most one mask per tree step (only where the receiver is in front).
+        Expect(out[c].MaskMessages <= static_cast<unsigned long long>(std::max(takingPart - 1, 0)),
           me, label + ": " + std::to_string(out[c].MaskMessages) + " masks in the tree");
       }
     }
@@ -308,9 +310,8 @@ void RunDenseCase(MPI_Comm comm, const paraviz::Decomposition& d, double s)
   MPI_Comm_rank(comm, &me);
   MPI_Comm_size(comm, &size);
   const int W = 64, H = 48, N = W * H;
-  auto colorOf = [](int box) {
-    return 0xff000000u | ((static_cast<uint32_t>(box) * 2654435761u) & 0xfefefeu) | 0x010101u;
-  };
+  auto colorOf = [](int box)
+  { return 0xff000000u | ((static_cast<uint32_t>(box) * 2654435761u) & 0xfefefeu) | 0x010101u; };
   paraviz::Viewpoint viewpoint;
   viewpoint.Parallel = true;
   viewpoint.Direction = { s, s, s };
@@ -333,13 +334,17 @@ void RunDenseCase(MPI_Comm comm, const paraviz::Decomposition& d, double s)
       layout.Exchange = config.Exchange;
       layout.OcclusionMasks = config.Masks;
       const std::string label = name + " root=" + std::to_string(root) + " " + config.Name;
-      const Outcome o = CompositeAndCompare(comm, d, viewpoint, config, layout, local, reference, label);
+      const Outcome o =
+        CompositeAndCompare(comm, d, viewpoint, config, layout, local, reference, label);
       if (c == 1)
       {
         // Every receiver of the tree is nearer than its sender when s > 0.
         Expect(o.PixelsSent == (s > 0 ? (root != 0 ? N : 0) : o.PixelsSent), me,
           label + ": " + std::to_string(o.PixelsSent) + " pixels sent");
-        Expect(o.MaskBytes == static_cast<unsigned long long>(size - 1) * (s > 0 ? 40 : 32), me,
+        // s > 0: one dense mask (header + one run) per step; s < 0: no receiver is in front.
+        Expect(o.MaskMessages == static_cast<unsigned long long>(s > 0 ? size - 1 : 0), me,
+          label + ": " + std::to_string(o.MaskMessages) + " masks");
+        Expect(o.MaskBytes == 40 * o.MaskMessages, me,
           label + ": " + std::to_string(o.MaskBytes) + " mask bytes");
       }
       if (c == 3)
@@ -388,15 +393,17 @@ int main(int argc, char** argv)
   {
     if (me == 0)
     {
-      std::fprintf(stderr, "grid %dx%dx%d does not fit %d ranks\n", dims[0], dims[1], dims[2], size);
+      std::fprintf(
+        stderr, "grid %dx%dx%d does not fit %d ranks\n", dims[0], dims[1], dims[2], size);
     }
     MPI_Finalize();
     return 2;
   }
   const auto b = d.GetBounds();
   const std::array<double, 3> c{ 0.5 * (b[0] + b[1]), 0.5 * (b[2] + b[3]), 0.5 * (b[4] + b[5]) };
-  auto camera = [&](std::array<double, 3> eye, std::array<double, 3> focal, double angle,
-                  bool parallel) {
+  auto camera =
+    [&](std::array<double, 3> eye, std::array<double, 3> focal, double angle, bool parallel)
+  {
     paraviz::Camera cam;
     cam.Position = eye;
     cam.FocalPoint = focal;
@@ -440,6 +447,31 @@ int main(int argc, char** argv)
     RunCase(MPI_COMM_WORLD, d,
       camera(eye, { c[0] + 1.0, c[1] + 0.9, c[2] - 0.7 }, seed % 2 ? 110 : 50, false),
       "random-idle-" + std::to_string(seed), 30, idle);
+  }
+  // The eye in an idle slab between two active ones: the tree's receiver and sender are as far
+  // from it (tied ranks), and both sides must agree that no mask travels.
+  for (int a = 0; a < 3; ++a)
+  {
+    if (dims[a] < 3)
+    {
+      continue;
+    }
+    std::vector<int> idle;
+    for (int bx = 0; bx < size; ++bx)
+    {
+      if (d.BoxCoords(bx)[a] == 1)
+      {
+        idle.push_back(bx);
+      }
+    }
+    std::array<int, 3> ijk{ 0, 0, 0 };
+    ijk[a] = 1;
+    const auto bb = d.GetBoxBounds(d.BoxIndex(ijk));
+    const std::array<double, 3> eye{ 0.5 * (bb[0] + bb[1]), 0.5 * (bb[2] + bb[3]),
+      0.5 * (bb[4] + bb[5]) };
+    RunCase(MPI_COMM_WORLD, d,
+      camera(eye, { eye[0] + 0.3, eye[1] + 0.2, eye[2] - 1.0 }, 120, false),
+      "eye-in-idle-slab-" + std::to_string(a), 30, idle);
   }
   paraviz::Camera away = camera({ c[0] + 3.1, c[1] + 2.3, c[2] + 5.2 }, c, 45, false);
   away.FocalPoint = { away.Position[0] + 3.1, away.Position[1] + 2.3, away.Position[2] + 5.2 };

@@ -24,8 +24,8 @@ std::array<int, 3> CoordsOf(const std::array<int, 3>& dims, int b)
 
 /// The boxes of a group in a step on `axis`: [lo, hi] along it, everything on the axes before,
 /// the box's own slab on the axes after.
-std::set<int> GroupBoxes(const std::array<int, 3>& dims, const std::array<int, 3>& c, int axis,
-  int lo, int hi)
+std::set<int> GroupBoxes(
+  const std::array<int, 3>& dims, const std::array<int, 3>& c, int axis, int lo, int hi)
 {
   std::set<int> boxes;
   const int P = dims[0] * dims[1] * dims[2];
@@ -236,7 +236,8 @@ TEST(CoverageMask, RoundTripOnRandomImages)
     {
       c = (rng() % 5) < density ? 0xff000000u | (rng() & 0xffffffu) : 0u;
     }
-    const int begin = static_cast<int>(rng() % n), end = begin + static_cast<int>(rng() % (n - begin + 1));
+    const int begin = static_cast<int>(rng() % n),
+              end = begin + static_cast<int>(rng() % (n - begin + 1));
     std::vector<uint32_t> runs;
     paraviz::EncodeCoverage(color.data(), begin, end, runs);
     ASSERT_EQ(runs.size() % 2, 0u);
