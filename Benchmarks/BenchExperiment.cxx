@@ -1,9 +1,12 @@
 // paraviz-bench's default mode: the same sub-images composited by ParaViz, the global Z-buffer
 // tree and IceT.
 //
-// Every rank renders the atoms of its own box with the OSMesa sphere renderer; then, after a
-// barrier, each compositor in turn composites those very sub-images, so integration time is
-// measured alone. Over K frames the camera orbits the domain; times are medians over the frames.
+// Every rank renders the atoms of its own box with the OSMesa sphere renderer (exact mode, the
+// default: plus ghosts of the neighbours' atoms within the largest radius, clipped to its owned
+// region; --approximate: its own atoms only, the paper's mode; see RankAtoms in BenchScene.h);
+// then, after a barrier, each compositor in turn composites those very sub-images, so integration
+// time is measured alone. ZBuffer and IceT composite the same sub-images as ParaViz (ghosts +
+// clip keep depth compositing exact); the serial reference is all atoms, no clip. Over K frames the camera orbits the domain; times are medians over the frames.
 // Rank 0 also renders all atoms serially and every composited image is compared with it.
 #include "BenchModes.h"
 #include "BenchScene.h"
@@ -55,7 +58,29 @@ struct Series
   Kind Which;
   std::vector<double> Render, Integration, SentMax, SentTotal, RecvMax, Messages, Pixels;
   std::vector<double> ErrFraction, ErrMax, Psnr, IceTTime;
+  std::vector<double> DiffPixels, Frame, GhostMean, GhostMax, GhostSeconds;
 };
+
+/// Ghost atoms of one frame over the ranks (rank 0's copy of the reductions).
+struct GhostStats
+{
+  double Mean = 0;
+  double Max = 0;
+  double SecondsMax = 0;
+};
+
+GhostStats ReduceGhostStats(const MPIProgram& mpi, const RankAtoms& atoms)
+{
+  const double mine[2] = { static_cast<double>(atoms.Ghosts), atoms.GhostSeconds };
+  double sum = 0, most[2] = { 0, 0 };
+  MPI_Reduce(&mine[0], &sum, 1, MPI_DOUBLE, MPI_SUM, 0, mpi.Comm);
+  MPI_Reduce(mine, most, 2, MPI_DOUBLE, MPI_MAX, 0, mpi.Comm);
+  GhostStats g;
+  g.Mean = sum / mpi.Size;
+  g.Max = most[0];
+  g.SecondsMax = most[1];
+  return g;
+}
 
 /// Atoms of this rank's box, and how many of them reach out of it (the cause of ParaViz's error).
 struct AtomCounts
@@ -139,12 +164,16 @@ private:
   void PrintTable() const;
   bool WriteCsv() const;
   std::vector<std::string> CheckProblems() const;
+  void CheckCompositor(const Series& s, std::vector<std::string>& problems) const;
+  const char* ModeName() const { return this->Opt.Approximate ? "approximate" : "exact"; }
 
   const MPIProgram& Mpi;
   const Options& Opt;
   Setup TheSetup;
-  Atoms Mine, All;
+  RankAtoms Mine;
+  Atoms All;
   AtomCounts Counts;
+  GhostStats Ghosts; // of the frame being composited (rank 0)
   SphereRenderer Renderer;
   bool NeedIceT = false;
   IceTCompositor IceT;
@@ -175,10 +204,13 @@ int Experiment::Initialize()
     return 2;
   }
   const int W = this->Opt.Width, H = this->Opt.Height;
-  this->Mine = this->TheSetup.TheScene.GetBoxAtoms(rank);
-  this->Counts = CountAtoms(this->Mpi, this->TheSetup, this->Mine);
+  LoadRankAtoms(this->TheSetup, rank, !this->Opt.Approximate, this->Mine);
+  SelectRenderAtoms(this->TheSetup, this->Mine);
+  this->Ghosts = ReduceGhostStats(this->Mpi, this->Mine);
+  this->Counts = CountAtoms(this->Mpi, this->TheSetup, this->Mine.Own);
 
-  const bool okInit = this->Renderer.Initialize(W, H);
+  const bool okInit = this->Renderer.Initialize(W, H) &&
+    ApplyRankClip(this->TheSetup, this->Mine, this->Renderer);
   if (!this->Mpi.AllTrue(okInit))
   {
     std::cerr << "paraviz-bench: rank " << rank << ": renderer: " << this->Renderer.GetError()
@@ -203,9 +235,17 @@ int Experiment::Initialize()
     const AtomCounts& c = this->Counts;
     std::cerr << "[bench] P=" << this->Mpi.Size << " grid=" << this->TheSetup.GridString()
               << " atoms=" << c.Total << " (" << c.PerRank << " per rank, max " << c.MaxPerRank
-              << ") straddling=" << c.Straddling << " image=" << W << "x" << H
-              << " frames=" << this->Opt.Frames << " (+" << this->Opt.Warmup << " warm-up)"
-              << (this->Opt.Straddle ? " straddle" : " in-box") << "\n";
+              << ") image=" << W << "x" << H << " frames=" << this->Opt.Frames << " (+"
+              << this->Opt.Warmup << " warm-up)\n";
+    std::cerr << "[bench] scene "
+              << (this->Opt.Straddle ? "straddle: box faces on lattice planes"
+                                     : "in-box: box faces between lattice planes")
+              << ", straddling=" << c.Straddling << " spheres cross box faces\n";
+    std::cerr << "[bench] mode "
+              << (this->Opt.Approximate ? "approximate (own atoms, no clip)"
+                                        : "exact (own atoms + ghosts, clip to the owned region)")
+              << ", ghost atoms per rank " << this->Ghosts.Mean << " (max " << this->Ghosts.Max
+              << ")\n";
     std::cerr << "[bench] renderer: " << this->Renderer.GetGLInfo() << "\n";
     if (this->NeedIceT)
     {
@@ -215,14 +255,16 @@ int Experiment::Initialize()
   }
   for (Kind k : this->Opt.Compositors)
   {
-    this->AllSeries.push_back(Series{ k, {}, {}, {}, {}, {}, {}, {}, {}, {}, {}, {} });
+    this->AllSeries.push_back(Series{});
+    this->AllSeries.back().Which = k;
   }
   if (rank == 0 && !this->Opt.FrameCsv.empty())
   {
     this->FrameCsv.open(this->Opt.FrameCsv);
     this->FrameCsv << "compositor,P,grid,frame,repeat,render_s,integration_s,bytes_sent_max,"
                       "bytes_sent_total,bytes_recv_max,messages,pixels_merged,err_fraction,"
-                      "err_max,psnr,icet_composite_s\n";
+                      "err_max,psnr,icet_composite_s,mode,diff_pixels,ghost_atoms_mean,"
+                      "ghost_atoms_max,ghost_s\n";
   }
   return 0;
 }
@@ -240,7 +282,7 @@ bool Experiment::RenderFrame(const Camera& cam, double& renderSeconds)
     for (int k = 0; k < this->Opt.RenderRepeat; ++k)
     {
       const double t0 = MPI_Wtime();
-      if (!this->Renderer.Render(cam, this->Mine, this->Sub, true))
+      if (!this->Renderer.Render(cam, this->Mine.Render, this->Sub, true))
       {
         return 0;
       }
@@ -248,6 +290,8 @@ bool Experiment::RenderFrame(const Camera& cam, double& renderSeconds)
     }
     return 1;
   };
+  SelectRenderAtoms(this->TheSetup, this->Mine); // this frame's ghosts (a new time step's)
+  this->Ghosts = ReduceGhostStats(this->Mpi, this->Mine);
   SleepyBarrier(comm);
   if (this->Opt.RenderInTurn)
   {
@@ -266,7 +310,9 @@ bool Experiment::RenderFrame(const Camera& cam, double& renderSeconds)
   }
   if (this->Mpi.Rank == 0 && this->Opt.Reference)
   {
-    renderOk = renderOk && this->Renderer.Render(cam, this->All, this->Reference, false);
+    this->Renderer.RemoveClipRegion(); // the reference: all atoms, no clip
+    renderOk = renderOk && this->Renderer.Render(cam, this->All, this->Reference, false) &&
+      ApplyRankClip(this->TheSetup, this->Mine, this->Renderer);
     this->WorstCoverage = std::min(this->WorstCoverage, Coverage(this->Reference));
   }
   SleepyBarrier(comm); // the others sleep while rank 0 renders the reference
@@ -401,6 +447,11 @@ void Experiment::Record(
   s.ErrMax.push_back(opt.Reference ? e.MaxChannel : nan);
   s.Psnr.push_back(opt.Reference ? e.PSNR : nan);
   s.IceTTime.push_back(isIceT ? icetTime : nan);
+  s.DiffPixels.push_back(opt.Reference ? static_cast<double>(e.DifferingPixels) : nan);
+  s.Frame.push_back(g.RenderSecondsMax + g.CompositeSecondsMax);
+  s.GhostMean.push_back(this->Ghosts.Mean);
+  s.GhostMax.push_back(this->Ghosts.Max);
+  s.GhostSeconds.push_back(this->Ghosts.SecondsMax);
   std::cerr << "[bench] frame " << f + 1 << "/" << opt.Frames << "." << rep << " " << std::setw(12)
             << KindName(s.Which) << " integration " << std::setprecision(4) << g.CompositeSecondsMax
             << " s, sent max " << g.BytesSentMax << " B, err "
@@ -415,7 +466,9 @@ void Experiment::Record(
                    << (isIceT ? "NA" : std::to_string(g.PixelsMergedTotal)) << ","
                    << FormatNumber(s.ErrFraction.back()) << "," << FormatNumber(s.ErrMax.back())
                    << "," << FormatNumber(s.Psnr.back()) << "," << FormatNumber(s.IceTTime.back())
-                   << "\n";
+                   << "," << this->ModeName() << "," << Count(s.DiffPixels.back()) << ","
+                   << FormatNumber(this->Ghosts.Mean) << "," << Count(this->Ghosts.Max) << ","
+                   << FormatNumber(this->Ghosts.SecondsMax) << "\n";
   }
   if (!opt.ImagePrefix.empty() && f == opt.Frames - 1 && rep == 0)
   {
@@ -450,7 +503,10 @@ void Experiment::PrintTable() const
   std::cout << "paraviz-bench: P=" << this->Mpi.Size << " grid=" << this->TheSetup.GridString()
             << " atoms/rank=" << this->Counts.PerRank << " image=" << this->Opt.Width << "x"
             << this->Opt.Height << " frames=" << this->Opt.Frames
-            << (this->Opt.Straddle ? " (straddling spheres)" : "") << "\n";
+            << (this->Opt.Straddle ? " (straddling spheres)" : "") << " " << this->ModeName()
+            << " mode, ghost atoms/rank " << Median(this->AllSeries.front().GhostMean) << " (max "
+            << Count(Median(this->AllSeries.front().GhostMax)) << ", selected in "
+            << FormatNumber(Median(this->AllSeries.front().GhostSeconds), 3) << " s)\n";
   std::cout << std::left << std::setw(13) << "compositor" << std::right << std::setw(10)
             << "render_s" << std::setw(11) << "integr_s" << std::setw(22) << "[min - max]"
             << std::setw(8) << "vs ZB" << std::setw(12) << "sent_max" << std::setw(8) << "vs ZB"
@@ -493,7 +549,8 @@ bool Experiment::WriteCsv() const
   {
     csv << "compositor,P,grid,atoms_per_rank,width,height,render_s,integration_s,"
            "bytes_sent_max,bytes_sent_total,bytes_recv_max,messages,pixels_merged,"
-           "err_fraction,err_max,psnr\n";
+           "err_fraction,err_max,psnr,mode,diff_pixels_max,frame_s,ghost_atoms_mean,"
+           "ghost_atoms_max,ghost_s\n";
   }
   for (const Series& s : this->AllSeries)
   {
@@ -503,7 +560,10 @@ bool Experiment::WriteCsv() const
         << Count(Median(s.SentMax)) << "," << Count(Median(s.SentTotal)) << ","
         << Count(Median(s.RecvMax)) << "," << Count(Median(s.Messages)) << ","
         << Count(Median(s.Pixels)) << "," << FormatNumber(Worst(s.ErrFraction, true)) << ","
-        << FormatNumber(Worst(s.ErrMax, true)) << "," << FormatNumber(Worst(s.Psnr, false)) << "\n";
+        << FormatNumber(Worst(s.ErrMax, true)) << "," << FormatNumber(Worst(s.Psnr, false)) << ","
+        << this->ModeName() << "," << Count(Worst(s.DiffPixels, true)) << ","
+        << FormatNumber(Median(s.Frame)) << "," << FormatNumber(Median(s.GhostMean)) << ","
+        << Count(Median(s.GhostMax)) << "," << FormatNumber(Median(s.GhostSeconds)) << "\n";
   }
   return static_cast<bool>(csv);
 }
@@ -538,29 +598,53 @@ std::vector<std::string> Experiment::CheckProblems() const
   {
     problems.push_back("no sphere crosses a box face in the straddling scene");
   }
+  if (opt.Straddle && !opt.Approximate && !(Worst(this->AllSeries.front().GhostMax, true) > 0))
+  {
+    problems.push_back("exact mode found no ghost atoms in the straddling scene");
+  }
   for (const Series& s : this->AllSeries)
   {
-    const double ef = Worst(s.ErrFraction, true);
-    const bool depth = s.Which == Kind::ZBuffer || s.Which == Kind::IceTDepth;
-    // Exact where exactness is owed: every compositor for in-box spheres (visibility order is
-    // exact there), the depth compositors always (per-pixel nearest fragment, like the serial
-    // depth test).
-    if ((depth || !opt.Straddle) && !(ef == 0))
-    {
-      problems.push_back(std::string(KindName(s.Which)) + " differs from the serial render in " +
-        FormatNumber(100 * ef, 3) + "% of the pixels");
-    }
-    // With straddling spheres the ordering compositors may only be wrong where spheres reach
-    // across box faces: a small fraction of the image. 5% of all pixels is far above what the
-    // quick scene's face crossings can cover and far below what a lost or misordered sub-image
-    // would cost.
-    if (!depth && opt.Straddle && !(ef <= 0.05))
-    {
-      problems.push_back(std::string(KindName(s.Which)) + " differs in " +
-        FormatNumber(100 * ef, 3) + "% of the pixels (more than box-face crossings explain)");
-    }
+    this->CheckCompositor(s, problems);
   }
   return problems;
+}
+
+/// Rank 0, --check: what compositor s owes. Exact mode (ghosts + clip): every compositor, any
+/// scene, 0 differing pixels in every frame. --approximate: exact where exactness is owed, every
+/// compositor for in-box spheres (visibility order is exact there) and the depth compositors
+/// always (per-pixel nearest fragment, like the serial depth test); with straddling spheres the
+/// ordering compositors must show the box-face error (some pixels, proof that the scene tests
+/// what exact mode fixes) and may only be wrong there: 5% of all pixels is far above what the
+/// quick scene's face crossings can cover and far below what a lost or misordered sub-image would
+/// cost.
+void Experiment::CheckCompositor(const Series& s, std::vector<std::string>& problems) const
+{
+  const Options& opt = this->Opt;
+  const double ef = Worst(s.ErrFraction, true);
+  const double pixels = Worst(s.DiffPixels, true);
+  const std::size_t frames = s.DiffPixels.size();
+  const std::size_t badFrames = static_cast<std::size_t>(std::count_if(
+    s.DiffPixels.begin(), s.DiffPixels.end(), [](double p) { return !(p == 0); }));
+  const bool depth = s.Which == Kind::ZBuffer || s.Which == Kind::IceTDepth;
+  const bool owed = !opt.Approximate || depth || !opt.Straddle;
+  const std::string name = KindName(s.Which);
+  if (owed && !(ef == 0))
+  {
+    problems.push_back(name + " differs from the serial render in " + Count(pixels) +
+      " pixels (" + FormatNumber(100 * ef, 3) + "%) in its worst frame, " +
+      std::to_string(badFrames) + " of " + std::to_string(frames) + " composites differ (" +
+      this->ModeName() + " mode)");
+  }
+  if (!owed && !(ef > 0))
+  {
+    problems.push_back(name + " shows no box-face error in the approximate straddling scene");
+  }
+  if (!owed && !(ef <= 0.05))
+  {
+    problems.push_back(
+      name + " differs in " + FormatNumber(100 * ef, 3) + "% of the pixels (more than box-face " +
+      "crossings explain)");
+  }
 }
 
 int Experiment::Report()
@@ -580,8 +664,8 @@ int Experiment::Report()
     }
     if (problems.empty())
     {
-      std::cerr << "paraviz-bench: check passed (" << this->AllSeries.size() << " compositors, "
-                << this->Opt.Frames
+      std::cerr << "paraviz-bench: check passed (" << this->ModeName() << " mode, "
+                << this->AllSeries.size() << " compositors, " << this->Opt.Frames
                 << " frames, reference coverage >= " << FormatNumber(100 * this->WorstCoverage, 3)
                 << "%)\n";
     }

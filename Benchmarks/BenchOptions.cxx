@@ -128,6 +128,11 @@ void AddExperimentOptions(ProgramOptions& t, Options& o)
     "radii 0.45/0.40 spacings and box faces on lattice planes, so spheres\n"
     "cross box faces (default: every sphere inside its box)",
     [&o] { o.Straddle = true; });
+  t.AddFlag("--approximate",
+    "the paper's mode: every rank renders its own atoms only, no clip\n"
+    "(default: exact, own atoms + ghosts within the largest radius,\n"
+    "clipped to the rank's owned region; every compositor is exact)",
+    [&o] { o.Approximate = true; });
 }
 
 // Where results go, and how the frames are rendered.
@@ -180,8 +185,10 @@ void AddModelAndCheckOptions(ProgramOptions& t, Options& o)
   t.AddFlag("--quick", "4096 atoms per rank, 256 x 192, 3 frames (for the test suite)", [] {});
   t.AddFlag("--check",
     "exit 1 unless every compositor gives the reference image where it\n"
-    "must (all four for in-box spheres; ZBuffer and IceT-depth when\n"
-    "spheres straddle box faces)",
+    "must, in every frame (exact mode: all four, 0 differing pixels;\n"
+    "--approximate: all four for in-box spheres, ZBuffer and IceT-depth\n"
+    "when spheres straddle box faces, where ParaViz and IceT-ordered\n"
+    "must show the box-face error)",
     [&o] { o.Check = true; });
 }
 

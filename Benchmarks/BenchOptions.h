@@ -48,6 +48,8 @@ struct Options
   std::string ImagePrefix;
   std::vector<Kind> Compositors{ Kind::ParaViz, Kind::ZBuffer, Kind::IceTDepth, Kind::IceTOrdered };
   bool Straddle = false;
+  /// --approximate: the paper's mode (own atoms, no clip); default exact (ghosts + box clip).
+  bool Approximate = false;
   bool Quick = false;
   bool Check = false;
   bool Reference = true;

@@ -1,5 +1,9 @@
 #include "BenchScene.h"
 
+#include "Ghosts.h"
+
+#include <mpi.h>
+
 #include <cmath>
 #include <sstream>
 
@@ -15,6 +19,35 @@ std::string Setup::GridString() const
   s << d[0] << "x" << d[1] << "x" << d[2];
   return s.str();
 }
+
+namespace
+{
+
+/// The cuts of d with every interior cut moved to the nearest position half-way between two
+/// lattice planes (onPlanes false: i + 0 spacings from the domain's low face) or to the nearest
+/// lattice plane (onPlanes true: i + 0.5 spacings). The domain's faces stay.
+std::array<std::vector<double>, 3> LatticeCuts(
+  const Decomposition& d, const std::array<double, 3>& spacing, bool onPlanes)
+{
+  // Tolerance for a cut that lies on a half-way position up to rounding (the uniform cuts of a
+  // whole number of sites per box): it keeps the straddling cut half a spacing above it.
+  const double eps = 1e-9;
+  std::array<std::vector<double>, 3> cuts;
+  for (int a = 0; a < 3; ++a)
+  {
+    cuts[a] = d.GetCuts(a);
+    const double lo = cuts[a].front();
+    for (std::size_t i = 1; i + 1 < cuts[a].size(); ++i)
+    {
+      const double x = (cuts[a][i] - lo) / spacing[a];
+      const double k = onPlanes ? std::floor(x + eps) + 0.5 : std::floor(x + 0.5);
+      cuts[a][i] = lo + k * spacing[a];
+    }
+  }
+  return cuts;
+}
+
+} // namespace
 
 bool BuildSetup(const SetupOptions& o, Setup& setup, std::string* error)
 {
@@ -73,31 +106,65 @@ bool BuildSetup(const SetupOptions& o, Setup& setup, std::string* error)
   {
     return fail(setup.TheScene.GetError());
   }
-  if (o.Straddle)
+  // Put every interior cut on the lattice, so that each scene is what it says for any atom
+  // count (the uniform cuts fall anywhere between lattice planes when the sites per box are not
+  // a whole number): half-way between two lattice planes for the in-box scene (the nearest sphere
+  // then keeps 0.5 - 0.30 - 0.05 spacings from the face), on a lattice plane for the straddling
+  // one (the atoms of that plane sit on the face, within the jitter, and their spheres reach
+  // into both boxes). The lattice does not change: it depends on the domain and the grid only.
+  if (!setup.Decomp.SetCuts(LatticeCuts(setup.Decomp, setup.TheScene.GetSpacing(), o.Straddle)))
   {
-    // Move every interior cut onto a lattice plane: atoms then sit on the faces (within the
-    // jitter) and their spheres reach into the neighbouring boxes.
-    std::array<std::vector<double>, 3> cuts;
-    const std::array<double, 3> spacing = setup.TheScene.GetSpacing();
-    for (int a = 0; a < 3; ++a)
-    {
-      cuts[a] = setup.Decomp.GetCuts(a);
-      for (std::size_t i = 1; i + 1 < cuts[a].size(); ++i)
-      {
-        cuts[a][i] += 0.5 * spacing[a];
-      }
-    }
-    if (!setup.Decomp.SetCuts(cuts))
-    {
-      return fail("straddling decomposition: " + setup.Decomp.GetError());
-    }
-    if (!setup.TheScene.Initialize(setup.Decomp, sp))
-    {
-      return fail(setup.TheScene.GetError());
-    }
+    return fail("the box faces cannot be put on the lattice (too few atoms per box?): " +
+      setup.Decomp.GetError());
+  }
+  if (!setup.TheScene.Initialize(setup.Decomp, sp))
+  {
+    return fail(setup.TheScene.GetError());
   }
   setup.SphereBounds = setup.TheScene.GetSphereBounds();
   return true;
+}
+
+void LoadRankAtoms(const Setup& setup, int box, bool exact, RankAtoms& atoms)
+{
+  const Scene& scene = setup.TheScene;
+  atoms.Exact = exact;
+  atoms.Box = box;
+  scene.GetBoxAtoms(box, atoms.Own);
+  atoms.Candidates.Clear();
+  if (exact)
+  {
+    Atoms one;
+    for (int source : GhostSourceBoxes(setup.Decomp, box, scene.GetMaxRadius()))
+    {
+      scene.GetBoxAtoms(source, one);
+      atoms.Candidates.Append(one);
+    }
+  }
+}
+
+void SelectRenderAtoms(const Setup& setup, RankAtoms& atoms)
+{
+  atoms.Render = atoms.Own;
+  atoms.Ghosts = 0;
+  atoms.GhostSeconds = 0;
+  if (atoms.Exact)
+  {
+    const double t0 = MPI_Wtime();
+    atoms.Ghosts = AppendGhostAtoms(setup.Decomp, atoms.Box, atoms.Candidates,
+      setup.TheScene.GetMaxRadius(), atoms.Render);
+    atoms.GhostSeconds = MPI_Wtime() - t0;
+  }
+}
+
+bool ApplyRankClip(const Setup& setup, const RankAtoms& atoms, SphereRenderer& renderer)
+{
+  if (!atoms.Exact)
+  {
+    renderer.RemoveClipRegion();
+    return true;
+  }
+  return renderer.SetClipRegion(setup.Decomp.OwnedRegion(atoms.Box));
 }
 
 Camera FrameCamera(const Setup& setup, int frame, int frames, int width, int height,

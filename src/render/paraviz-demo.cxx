@@ -4,9 +4,16 @@
 // frames with an orbiting camera; medians are reported, and both final images are compared with a
 // serial render of all atoms on the root.
 //
+// Exact by default: every rank also renders ghost copies of the other boxes' atoms that reach
+// into its box (ghost width = the largest radius) and clips its render to its owned region
+// (Scene::GetBoxAtomsWithGhosts, SphereRenderer::SetClipRegion), so both composited images equal
+// the serial render even when spheres straddle box faces (--straddle). --approximate renders the
+// own atoms only, without a clip (the paper's mode: exact only when no sphere leaves its box).
+//
 //   mpirun -np 4 paraviz-demo [--atoms-per-rank N] [--width W] [--height H] [--frames F]
 //          [--grid PxxPyxPz] [--out image.png] [--csv file] [--seed S] [--offset X]
-//          [--straddle] [--no-reference] [--no-skip-empty] [--check] [--threads N]
+//          [--straddle] [--approximate] [--no-reference] [--no-skip-empty] [--check]
+//          [--threads N]
 #include "Compositor.h"
 #include "Decomposition.h"
 #include "FrameStats.h"
@@ -42,6 +49,7 @@ struct Options
   std::uint64_t Seed = 1;
   double Offset = 0;
   bool Straddle = false;
+  bool Approximate = false;
   bool Reference = true;
   bool SkipEmpty = true;
   bool Check = false;
@@ -90,8 +98,11 @@ void AddDemoOptions(paraviz::ProgramOptions& t, Options& o)
       return std::string(
         paraviz::ProgramOptions::ParseDouble(v, o.Offset) ? "" : "--offset needs a number");
     });
-  t.AddFlag("--straddle", "keep spheres that straddle box faces (compositing then is not exact)",
+  t.AddFlag("--straddle", "keep spheres that straddle box faces (exact: ghosts + clip handle them)",
     [&o] { o.Straddle = true; });
+  t.AddFlag("--approximate",
+    "own atoms only, no clip (the paper's mode; not exact with --straddle)",
+    [&o] { o.Approximate = true; });
   t.AddFlag(
     "--no-reference", "skip the serial reference render on rank 0", [&o] { o.Reference = false; });
   t.AddFlag("--no-skip-empty", "empty sub-images still take part in the exchange",
@@ -189,6 +200,8 @@ public:
 
 private:
   bool BuildScene();
+  /// Exact mode: the renderer clips to this rank's owned region. False on a bad region.
+  bool ApplyClip();
   void PrintHeader() const;
   bool CompositeBoth(const paraviz::Camera& camera, double renderSeconds, bool compare);
   bool OpenCsv(std::ofstream& csv) const;
@@ -202,7 +215,7 @@ private:
   paraviz::Scene TheScene;
   paraviz::CompositeLayout Layout; // identity BoxOfRank
   paraviz::Atoms Mine, All;
-  unsigned long long AtomsMax = 0, AtomsTotal = 0;
+  unsigned long long AtomsMax = 0, AtomsTotal = 0, GhostsMax = 0, GhostsTotal = 0;
   paraviz::SphereRenderer Renderer;
   Series AllSeries[2];
   const paraviz::CompositeMode Modes[2] = { paraviz::CompositeMode::ParaViz,
@@ -247,6 +260,11 @@ bool Demo::BuildScene()
   return true;
 }
 
+bool Demo::ApplyClip()
+{
+  return this->Opt.Approximate || this->Renderer.SetClipRegion(this->Decomp.OwnedRegion(this->Mpi.Rank));
+}
+
 int Demo::Initialize()
 {
   if (!this->BuildScene())
@@ -257,15 +275,26 @@ int Demo::Initialize()
   this->Layout.Root = Root;
   this->Layout.SkipEmpty = this->Opt.SkipEmpty;
   this->Mine = this->TheScene.GetBoxAtoms(rank);
-  const unsigned long long myAtoms = this->Mine.Size();
-  MPI_Reduce(&myAtoms, &this->AtomsMax, 1, MPI_UNSIGNED_LONG_LONG, MPI_MAX, Root, this->Mpi.Comm);
-  MPI_Reduce(&myAtoms, &this->AtomsTotal, 1, MPI_UNSIGNED_LONG_LONG, MPI_SUM, Root, this->Mpi.Comm);
+  const unsigned long long own[2] = { this->Mine.Size(), 0 };
+  if (!this->Opt.Approximate)
+  {
+    this->TheScene.GetBoxAtomsWithGhosts(rank, this->TheScene.GetMaxRadius(), this->Mine);
+  }
+  const unsigned long long counts[2] = { own[0], this->Mine.Size() - own[0] };
+  unsigned long long most[2] = { 0, 0 }, sums[2] = { 0, 0 };
+  MPI_Reduce(counts, most, 2, MPI_UNSIGNED_LONG_LONG, MPI_MAX, Root, this->Mpi.Comm);
+  MPI_Reduce(counts, sums, 2, MPI_UNSIGNED_LONG_LONG, MPI_SUM, Root, this->Mpi.Comm);
+  this->AtomsMax = most[0];
+  this->AtomsTotal = sums[0];
+  this->GhostsMax = most[1];
+  this->GhostsTotal = sums[1];
   if (rank == Root && this->Opt.Reference)
   {
     this->All = this->TheScene.GetAllAtoms();
   }
   SetRenderThreads(this->Mpi, this->Opt.Threads);
-  const bool ok = this->Renderer.Initialize(this->Opt.Width, this->Opt.Height);
+  const bool ok = this->Renderer.Initialize(this->Opt.Width, this->Opt.Height) &&
+    this->ApplyClip();
   if (!this->Mpi.AllTrue(ok))
   {
     std::fprintf(stderr, "paraviz-demo: rank %d: renderer: %s\n", rank,
@@ -290,6 +319,10 @@ void Demo::PrintHeader() const
     this->AtomsMax, this->TheScene.GetLatticeDims()[0], this->TheScene.GetLatticeDims()[1],
     this->TheScene.GetLatticeDims()[2], this->Opt.Width, this->Opt.Height, this->Opt.Frames,
     this->Opt.Straddle ? " (straddling spheres)" : "");
+  std::printf("mode: %s, ghost atoms per rank %.0f (max %llu)\n",
+    this->Opt.Approximate ? "approximate (own atoms, no clip)"
+                          : "exact (own atoms + ghosts, clip to the owned region)",
+    double(this->GhostsTotal) / size, this->GhostsMax);
   std::printf("renderer: %s, LP_NUM_THREADS=%s per rank\n", this->Renderer.GetGLInfo().c_str(),
     threads ? threads : "(unset)");
 }
@@ -315,8 +348,13 @@ bool Demo::Run()
       }
       return false;
     }
-    if (rank == Root && this->Opt.Reference &&
-      !this->Renderer.Render(camera, this->All, this->Reference, false))
+    if (rank == Root && this->Opt.Reference)
+    {
+      this->Renderer.RemoveClipRegion(); // the reference: all atoms, no clip
+      const bool referenceOk = this->Renderer.Render(camera, this->All, this->Reference, false);
+      failed = !this->ApplyClip() || !referenceOk;
+    }
+    if (failed)
     {
       std::fprintf(
         stderr, "paraviz-demo: reference render: %s\n", this->Renderer.GetError().c_str());
@@ -397,7 +435,8 @@ bool Demo::OpenCsv(std::ofstream& csv) const
   {
     csv << "compositor,P,grid,atoms_per_rank_mean,atoms_per_rank_max,width,height,frames,"
            "render_s,composite_s,exchange_s,merge_s,bytes_sent_max,bytes_sent_total,"
-           "messages,pixels_merged,diff_fraction,max_channel_diff\n";
+           "messages,pixels_merged,diff_fraction,max_channel_diff,mode,ghost_atoms_mean,"
+           "ghost_atoms_max,diff_pixels\n";
   }
   return true;
 }
@@ -432,7 +471,10 @@ void Demo::ReportSeries(int m, const char* gridText, std::ofstream& csv) const
         << "," << Median(s.Exchange) << "," << Median(s.Merge) << ","
         << std::llround(Median(s.BytesMax)) << "," << std::llround(Median(s.BytesTotal)) << ","
         << std::llround(Median(s.Messages)) << "," << std::llround(Median(s.Merged)) << ","
-        << (s.Compared ? s.WorstFraction : -1) << "," << (s.Compared ? s.WorstChannel : -1) << "\n";
+        << (s.Compared ? s.WorstFraction : -1) << "," << (s.Compared ? s.WorstChannel : -1) << ","
+        << (opt.Approximate ? "approximate" : "exact") << ","
+        << double(this->GhostsTotal) / size << "," << this->GhostsMax << ","
+        << (s.Compared ? s.WorstPixels : -1) << "\n";
   }
 }
 
