@@ -52,5 +52,55 @@ else ()
     set_tests_properties(bench_quick_np4 bench_quick_straddle_np4
       bench_check_detects_wrong_order_np4 PROPERTIES
       TIMEOUT 120 PROCESSORS 2 LABELS "bench;mpi")
+
+    # Exact mode (the default: ghosts + owned-region clip) with straddling spheres: 0 differing
+    # pixels for every compositor in every frame, both span encodings, at 2, 3, 6, 8 and 12
+    # ranks (grids 2x1x1, 3x1x1, 3x2x1, 2x2x2, 3x2x2). Smaller frames than --quick keep 12 ranks
+    # on two cores short.
+    set(_paraviz_bench_exact_tests)
+    foreach (_np 2 3 6 8 12)
+      foreach (_encoding span runs)
+        set(_name bench_straddle_exact_${_encoding}_np${_np})
+        add_test(NAME ${_name}
+          COMMAND ${PARAVIZ_MPIEXEC} ${PARAVIZ_MPIEXEC_FLAGS} -np ${_np}
+            $<TARGET_FILE:paraviz_bench> --quick --straddle --check --encoding ${_encoding}
+            --atoms-per-rank 2000 --width 192 --height 144)
+        list(APPEND _paraviz_bench_exact_tests ${_name})
+      endforeach ()
+    endforeach ()
+    # The negative control: the same command in the paper's mode must show the box-face error
+    # (--check then requires ParaViz and IceT-ordered to differ from the serial render).
+    add_test(NAME bench_straddle_approximate_differs_np4
+      COMMAND ${PARAVIZ_MPIEXEC} ${PARAVIZ_MPIEXEC_FLAGS} -np 4 $<TARGET_FILE:paraviz_bench>
+        --quick --straddle --check --approximate --atoms-per-rank 2000 --width 192 --height 144)
+    # A count that is not a cube (3000 = 14.42^3: 29 sites along the two boxes of an axis, so the
+    # uniform cuts would fall on lattice planes): the in-box scene must have no straddling
+    # sphere and the straddling scene many (--check fails otherwise), both exact.
+    add_test(NAME bench_noncube_inbox_np8
+      COMMAND ${PARAVIZ_MPIEXEC} ${PARAVIZ_MPIEXEC_FLAGS} -np 8 $<TARGET_FILE:paraviz_bench>
+        --quick --check --atoms-per-rank 3000 --width 192 --height 144)
+    add_test(NAME bench_noncube_straddle_np8
+      COMMAND ${PARAVIZ_MPIEXEC} ${PARAVIZ_MPIEXEC_FLAGS} -np 8 $<TARGET_FILE:paraviz_bench>
+        --quick --straddle --check --atoms-per-rank 3000 --width 192 --height 144)
+    set_tests_properties(${_paraviz_bench_exact_tests} bench_straddle_approximate_differs_np4
+      bench_noncube_inbox_np8 bench_noncube_straddle_np8 PROPERTIES
+      ENVIRONMENT "LP_NUM_THREADS=1" TIMEOUT 300 PROCESSORS 2 LABELS "bench;mpi")
+    # paraviz-demo, exact by default: both composited images equal the serial render with
+    # straddling spheres (--check: 0 differing pixels).
+    if (TARGET paraviz-demo)
+      add_test(NAME bench_demo_straddle_exact_np4
+        COMMAND ${PARAVIZ_MPIEXEC} ${PARAVIZ_MPIEXEC_FLAGS} -np 4 $<TARGET_FILE:paraviz-demo>
+          --straddle --check --atoms-per-rank 3000 --width 192 --height 144 --frames 3 --out "")
+      # ... and its --approximate must not (the negative control: the check reports FAILED).
+      add_test(NAME bench_demo_straddle_approximate_differs_np4
+        COMMAND ${PARAVIZ_MPIEXEC} ${PARAVIZ_MPIEXEC_FLAGS} -np 4 $<TARGET_FILE:paraviz-demo>
+          --straddle --check --approximate --atoms-per-rank 3000 --width 192 --height 144
+          --frames 3 --out "")
+      set_tests_properties(bench_demo_straddle_approximate_differs_np4 PROPERTIES
+        PASS_REGULAR_EXPRESSION "check: FAILED")
+      set_tests_properties(bench_demo_straddle_exact_np4
+        bench_demo_straddle_approximate_differs_np4 PROPERTIES
+        ENVIRONMENT "LP_NUM_THREADS=1" TIMEOUT 300 PROCESSORS 2 LABELS "bench;mpi")
+    endif ()
   endif ()
 endif ()

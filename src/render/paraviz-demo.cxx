@@ -247,6 +247,13 @@ bool Demo::BuildScene()
   params.AtomsPerBox = this->Opt.AtomsPerRank;
   params.Seed = this->Opt.Seed;
   params.KeepInside = !this->Opt.Straddle;
+  if (this->Opt.Straddle)
+  {
+    // paraviz-bench's straddling radii (0.45 / 0.40 spacings): spheres on a face reach well into
+    // the neighbouring box, so --approximate shows the box-face error.
+    params.RadiusA = 0.45;
+    params.RadiusB = 0.40;
+  }
   if (!this->Decomp.IsValid() || !this->TheScene.Initialize(this->Decomp, params))
   {
     if (root)
