@@ -314,76 +314,113 @@ def strong(out, name="strong"):
     print("wrote", os.path.join(out, name + ".png"), os.path.join(out, name + "-table.md"))
 
 
-def error(out):
-    rows = read(os.path.join(out, "error.csv"))
-    if not rows:
-        sys.exit("plot_bench: no error.csv in " + out)
-    fig, axes = plt.subplots(1, 2, figsize=(13, 5))
-    for scene, fill in (("inbox", "full"), ("straddle", "none")):
-        for c in COMPOSITORS:
-            rs = [r for r in rows if r["scene"] == scene and r["compositor"] == c]
-            if not rs:
-                continue
-            x = [num(r["integration_s"]) for r in rs]
-            y = [num(r["err_fraction"]) for r in rs]
-            # Exact images have error 0: shown at the bottom edge of the log axis.
-            y = [v if v > 0 else 1e-7 for v in y]
-            axes[0].scatter(x, y, color=COLORS[c], marker=MARKERS[c], s=60,
-                            facecolors=COLORS[c] if fill == "full" else "none",
-                            label=f"{c}, {'in-box' if scene == 'inbox' else 'straddling'}")
-            for r, xi, yi in zip(rs, x, y):
-                axes[0].annotate("P=" + r["P"], (xi, yi), fontsize=6, xytext=(3, 3),
-                                 textcoords="offset points")
-            ps = [num(r["psnr"]) for r in rs]
-            ps = [min(v, 99.0) for v in ps]
-            axes[1].scatter(x, ps, color=COLORS[c], marker=MARKERS[c], s=60,
-                            facecolors=COLORS[c] if fill == "full" else "none")
+def mode_of(r):
+    """A row's mode; rows written before exact mode existed are the paper's approximate mode."""
+    return r.get("mode") or "approximate"
+
+
+def error_scatter(axes, rows):
+    """Error (left) and PSNR (right) against integration time: filled exact, hollow approximate."""
+    for mode in ("exact", "approximate"):
+        for scene in ("inbox", "straddle"):
+            for c in COMPOSITORS:
+                rs = [r for r in rows if r["scene"] == scene and r["compositor"] == c
+                      and mode_of(r) == mode]
+                if not rs:
+                    continue
+                x = [num(r["integration_s"]) for r in rs]
+                # Exact images have error 0: shown at the bottom edge of the log axis.
+                y = [max(num(r["err_fraction"]), 1e-7) for r in rs]
+                style = dict(color=COLORS[c], marker=MARKERS[c],
+                             s=60 if scene == "straddle" else 25,
+                             facecolors=COLORS[c] if mode == "exact" else "none")
+                axes[0].scatter(x, y, label=f"{c}, {mode}, "
+                                f"{'in-box' if scene == 'inbox' else 'straddling'}", **style)
+                for r, xi, yi in zip(rs, x, y):
+                    axes[0].annotate("P=" + r["P"], (xi, yi), fontsize=6, xytext=(3, 3),
+                                     textcoords="offset points")
+                ps = [min(num(r["psnr"]), 99.0) for r in rs]
+                axes[1].scatter(x, ps, **style)
     axes[0].set_xscale("log")
     axes[0].set_yscale("log")
     axes[0].set_ylim(5e-8, 1)
     axes[0].set_xlabel("integration time (s), median over frames")
     axes[0].set_ylabel("fraction of pixels differing from the serial render (worst frame)\n"
                        "(exact = 0, drawn at 1e-7)")
-    axes[0].legend(fontsize=7)
+    axes[0].legend(fontsize=5, ncol=2)
     axes[0].grid(True, which="both", alpha=0.3)
     axes[1].set_xscale("log")
     axes[1].set_xlabel("integration time (s)")
     axes[1].set_ylabel("PSNR (dB), worst frame (identical = inf, drawn at 99)")
     axes[1].grid(True, which="both", alpha=0.3)
-    fig.suptitle("Error against integration time (filled: spheres inside boxes; hollow: "
-                 "spheres straddling box faces)")
-    fig.tight_layout()
-    fig.savefig(os.path.join(out, "error.png"), dpi=90)
-    # Where ParaViz differs from the serial render with straddling spheres (largest P kept).
-    Ps = sorted({int(r["P"]) for r in rows})
-    ref = os.path.join(out, "error-straddle-%d-reference.png" % Ps[-1])
-    pv = os.path.join(out, "error-straddle-%d-ParaViz.png" % Ps[-1])
-    if os.path.exists(ref) and os.path.exists(pv):
-        import numpy as np
-        a = plt.imread(ref)[:, :, :3]
-        b = plt.imread(pv)[:, :, :3]
-        diff = np.abs(a - b).max(axis=2) > 0
-        gray = a.mean(axis=2)
+
+
+def error_diff(out, P):
+    """Where ParaViz differs from the serial render, straddling spheres at P, both modes."""
+    ref = os.path.join(out, "error-straddle-approximate-%d-reference.png" % P)
+    shots = [(m, os.path.join(out, "error-straddle-%s-%d-ParaViz.png" % (m, P)))
+             for m in ("approximate", "exact")]
+    if not os.path.exists(ref) or not all(os.path.exists(f) for _, f in shots):
+        return
+    import numpy as np
+    a = plt.imread(ref)[:, :, :3]
+    gray = a.mean(axis=2)
+    fig, ax = plt.subplots(1, 2, figsize=(12, 4.6))
+    for x, (mode, path) in zip(ax, shots):
+        diff = np.abs(a - plt.imread(path)[:, :, :3]).max(axis=2) > 0
         shown = np.stack([gray, gray, gray], axis=2) * 0.6 + 0.4
         shown[diff] = [1.0, 0.0, 0.0]
-        fig2, ax2 = plt.subplots(1, 2, figsize=(12, 4.6))
-        ax2[0].imshow(b)
-        ax2[0].set_title("ParaViz, straddling spheres, P = %d" % Ps[-1])
-        ax2[1].imshow(shown)
-        ax2[1].set_title("red: %d pixels differ from the serial render (%.3f%%)"
-                         % (int(diff.sum()), 100.0 * diff.mean()))
-        for x in ax2:
-            x.axis("off")
-        fig2.tight_layout()
-        fig2.subplots_adjust(top=0.9)
-        fig2.savefig(os.path.join(out, "error-diff.png"), dpi=80)
-    header = ["scene", "compositor", "P", "grid", "integration_s", "bytes_sent_max",
-              "err_fraction", "err_max", "psnr"]
+        x.imshow(shown)
+        x.set_title("ParaViz %s, P = %d: %d pixels differ (red, %.3f%%)"
+                    % (mode, P, int(diff.sum()), 100.0 * diff.mean()), fontsize=9)
+        x.axis("off")
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, "error-diff.png"), dpi=60)
+
+
+def exact_cost_rows(rows):
+    """ParaViz exact against approximate, per scene and P: what exactness costs."""
+    out = []
+    for scene in ("inbox", "straddle"):
+        for P in sorted({int(r["P"]) for r in rows}):
+            pick = {mode_of(r): r for r in rows if r["scene"] == scene and int(r["P"]) == P
+                    and r["compositor"] == "ParaViz"}
+            if "exact" not in pick or "approximate" not in pick:
+                continue
+            e, a = pick["exact"], pick["approximate"]
+            out.append([scene, P, num(e["ghost_atoms_mean"]), num(e["ghost_s"]),
+                        num(a["diff_pixels_max"]), num(e["diff_pixels_max"]),
+                        num(a["render_s"]), num(e["render_s"]),
+                        num(a["integration_s"]), num(e["integration_s"]),
+                        num(a["frame_s"]), num(e["frame_s"]),
+                        num(e["frame_s"]) / num(a["frame_s"])])
+    return out
+
+
+def error(out):
+    rows = read(os.path.join(out, "error.csv"))
+    if not rows:
+        sys.exit("plot_bench: no error.csv in " + out)
+    fig, axes = plt.subplots(1, 2, figsize=(13, 5))
+    error_scatter(axes, rows)
+    fig.suptitle("Error against integration time (filled: exact, hollow: approximate; large: "
+                 "spheres straddling box faces, small: inside their boxes)")
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, "error.png"), dpi=90)
+    error_diff(out, max(int(r["P"]) for r in rows))
+    header = ["scene", "mode", "compositor", "P", "grid", "render_s", "integration_s",
+              "frame_s", "bytes_sent_max", "diff_pixels_max", "err_fraction", "psnr"]
+    cost = ["scene", "P", "ghosts/rank", "ghost_s", "diff px approx", "diff px exact",
+            "render approx", "render exact", "integr approx", "integr exact",
+            "frame approx", "frame exact", "frame exact/approx"]
     with open(os.path.join(out, "error-table.md"), "w") as f:
-        f.write(table(header, [[r["scene"], r["compositor"], r["P"], r["grid"],
-                                num(r["integration_s"]), num(r["bytes_sent_max"]),
-                                num(r["err_fraction"]), num(r["err_max"]), num(r["psnr"])]
-                               for r in rows]))
+        f.write(table(header, [[r["scene"], mode_of(r), r["compositor"], r["P"], r["grid"],
+                                num(r["render_s"]), num(r["integration_s"]),
+                                num(r.get("frame_s")), num(r["bytes_sent_max"]),
+                                num(r.get("diff_pixels_max")), num(r["err_fraction"]),
+                                num(r["psnr"])] for r in rows]))
+        f.write("\n")
+        f.write(table(cost, exact_cost_rows(rows)))
     print("wrote", os.path.join(out, "error.png"), os.path.join(out, "error-table.md"))
 
 

@@ -1,41 +1,49 @@
 #!/usr/bin/env bash
-# Error against run time: the same runs with spheres inside their boxes and with spheres
-# straddling box faces (radii 0.45/0.40 lattice spacings, faces on lattice planes), P = 8 and 16,
-# 64,000 atoms per rank, 1024x768, 5 frames; every compositor's image compared with a serial
-# render of all atoms. Results: $OUT_DIR/error.csv, error-frames.csv, error.png.
+# Error against run time, exact against approximate: the same scenes and cameras with spheres
+# inside their boxes (inbox) and with spheres straddling box faces (straddle: radii 0.45/0.40
+# lattice spacings, faces on lattice planes), each run in paraviz-bench's exact mode (the
+# default: own atoms + ghosts within the largest radius, clipped to the rank's owned region) and
+# with --approximate (the paper's mode: own atoms, no clip), one after the other; P = 4 and 8,
+# 64,000 atoms per rank, 1024x768, 5 frames x 3 repeats. Ranks render in turn, each keeping its
+# fastest of 3 renders (render times free of oversubscription). Every compositor's image is
+# compared with a serial render of all atoms (no clip).
+# Results: $OUT_DIR/error.csv (one row per scene, mode, P, compositor: the paraviz-bench --csv
+# columns after a scene column), error-frames.csv, error.png, error-diff.png, error-table.md.
 # Usage: scripts/bench-error.sh [P ...]
 source "$(dirname "$0")/bench-common.sh"
-PS=("$@"); [ ${#PS[@]} -gt 0 ] || PS=(8 16)
+PS=("$@"); [ ${#PS[@]} -gt 0 ] || PS=(4 8)
 FRAMES="${FRAMES:-5}"
 ATOMS="${ATOMS:-64000}"
 machine_note > "$OUT_DIR/error.note"
-rm -f "$OUT_DIR/error.csv"
-echo "scene,compositor,P,grid,atoms_per_rank,width,height,render_s,integration_s,bytes_sent_max,bytes_sent_total,bytes_recv_max,messages,pixels_merged,err_fraction,err_max,psnr" \
-  > "$OUT_DIR/error.csv"
-frames=()
+rm -f "$OUT_DIR/error.csv" "$OUT_DIR/error-frames.csv"
+# append_rows SRC DST SCENE: SRC's rows (and, for a new DST, its header) with a scene column.
+append_rows() {
+  [ -s "$2" ] || head -1 "$1" | sed 's/^/scene,/' > "$2"
+  tail -n +2 "$1" | sed "s/^/$3,/" >> "$2"
+  rm -f "$1"
+}
 for p in "${PS[@]}"; do
   for scene in inbox straddle; do
-    flag=(); [ $scene = straddle ] && flag=(--straddle)
-    run_bench "$p" --atoms-per-rank "$ATOMS" --frames "$FRAMES" --repeat "${REPEAT:-3}" "${flag[@]}" \
-      --csv "$OUT_DIR/error-$scene-$p.csv" --frame-csv "$OUT_DIR/error-frames-$scene-$p.csv" \
-      --images "$OUT_DIR/error-$scene-$p"
-    tail -n +2 "$OUT_DIR/error-$scene-$p.csv" | sed "s/^/$scene,/" >> "$OUT_DIR/error.csv"
-    rm -f "$OUT_DIR/error-$scene-$p.csv"
-    frames+=("$OUT_DIR/error-frames-$scene-$p.csv")
+    for mode in exact approximate; do
+      flag=(); [ $scene = straddle ] && flag+=(--straddle)
+      [ $mode = approximate ] && flag+=(--approximate)
+      run_bench "$p" --atoms-per-rank "$ATOMS" --frames "$FRAMES" --repeat "${REPEAT:-3}" \
+        --render-in-turn --render-repeat "${RENDER_REPEAT:-3}" "${flag[@]}" \
+        --csv "$OUT_DIR/error-$scene-$mode-$p.csv" \
+        --frame-csv "$OUT_DIR/error-frames-$scene-$mode-$p.csv" \
+        --images "$OUT_DIR/error-$scene-$mode-$p"
+      append_rows "$OUT_DIR/error-$scene-$mode-$p.csv" "$OUT_DIR/error.csv" $scene
+      append_rows "$OUT_DIR/error-frames-$scene-$mode-$p.csv" "$OUT_DIR/error-frames.csv" $scene
+    done
   done
 done
-{ head -1 "${frames[0]}" | sed 's/^/scene,/'
-  for f in "${frames[@]}"; do
-    scene=$(basename "$f" | sed -E 's/error-frames-([a-z]+)-.*/\1/')
-    tail -n +2 "$f" | sed "s/^/$scene,/"
-  done; } > "$OUT_DIR/error-frames.csv"
-rm -f "${frames[@]}"
-# Keep the straddling reference and ParaViz image of the largest P (plot_bench.py draws their
-# difference); the in-box images equal the reference and IceT-depth/ZBuffer always do.
+# Keep the straddling reference and the ParaViz images of both modes at the largest P
+# (plot_bench.py draws where each differs from the reference); the others are not shown.
 last="${PS[-1]}"
 for f in "$OUT_DIR"/error-inbox-*.png "$OUT_DIR"/error-straddle-*.png; do
   case "$(basename "$f")" in
-    "error-straddle-$last-reference.png"|"error-straddle-$last-ParaViz.png") ;;
+    "error-straddle-approximate-$last-reference.png"|"error-straddle-approximate-$last-ParaViz.png"|\
+"error-straddle-exact-$last-ParaViz.png") ;;
     *) rm -f "$f" ;;
   esac
 done
