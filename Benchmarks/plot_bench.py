@@ -378,22 +378,52 @@ def error_diff(out, P):
     fig.savefig(os.path.join(out, "error-diff.png"), dpi=60)
 
 
+def med(rs, column):
+    """Median of a column over rows."""
+    vals = sorted(num(r[column]) for r in rs)
+    n = len(vals)
+    return vals[n // 2] if n % 2 else 0.5 * (vals[n // 2 - 1] + vals[n // 2])
+
+
+def error_rows(rows):
+    """One row per scene, mode, P and compositor: times and bytes as medians over the rounds,
+    differing pixels and error fraction of the worst round, PSNR of the worst round."""
+    out = []
+    keys = []
+    for r in rows:
+        k = (r["scene"], mode_of(r), int(r["P"]), r["compositor"])
+        if k not in keys:
+            keys.append(k)
+    for scene, mode, P, c in keys:
+        rs = [r for r in rows if (r["scene"], mode_of(r), int(r["P"]), r["compositor"])
+              == (scene, mode, P, c)]
+        out.append([scene, mode, c, P, rs[0]["grid"], med(rs, "render_s"),
+                    med(rs, "integration_s"), med(rs, "frame_s"), med(rs, "bytes_sent_max"),
+                    max(num(r["diff_pixels_max"]) for r in rs),
+                    max(num(r["err_fraction"]) for r in rs), min(num(r["psnr"]) for r in rs)])
+    return out
+
+
 def exact_cost_rows(rows):
-    """ParaViz exact against approximate, per scene and P: what exactness costs."""
+    """ParaViz exact against approximate, per scene and P: what exactness costs (medians over
+    the rounds of scripts/bench-error.sh; differing pixels: the worst round)."""
     out = []
     for scene in ("inbox", "straddle"):
         for P in sorted({int(r["P"]) for r in rows}):
-            pick = {mode_of(r): r for r in rows if r["scene"] == scene and int(r["P"]) == P
-                    and r["compositor"] == "ParaViz"}
-            if "exact" not in pick or "approximate" not in pick:
-                continue
+            pick = {m: [r for r in rows if r["scene"] == scene and int(r["P"]) == P
+                        and r["compositor"] == "ParaViz" and mode_of(r) == m]
+                    for m in ("exact", "approximate")}
             e, a = pick["exact"], pick["approximate"]
-            out.append([scene, P, num(e["ghost_atoms_mean"]), num(e["ghost_s"]),
-                        num(a["diff_pixels_max"]), num(e["diff_pixels_max"]),
-                        num(a["render_s"]), num(e["render_s"]),
-                        num(a["integration_s"]), num(e["integration_s"]),
-                        num(a["frame_s"]), num(e["frame_s"]),
-                        num(e["frame_s"]) / num(a["frame_s"])])
+            if not e or not a:
+                continue
+            out.append([scene, P, len(e), med(e, "ghost_atoms_mean"), med(e, "ghost_s"),
+                        max(num(r["diff_pixels_max"]) for r in a),
+                        max(num(r["diff_pixels_max"]) for r in e),
+                        med(a, "render_s"), med(e, "render_s"),
+                        med(a, "integration_s"), med(e, "integration_s"),
+                        med(a, "frame_s"), med(e, "frame_s"),
+                        med(e, "frame_s") / med(a, "frame_s"),
+                        (med(e, "frame_s") + med(e, "ghost_s")) / med(a, "frame_s")])
     return out
 
 
@@ -410,15 +440,12 @@ def error(out):
     error_diff(out, max(int(r["P"]) for r in rows))
     header = ["scene", "mode", "compositor", "P", "grid", "render_s", "integration_s",
               "frame_s", "bytes_sent_max", "diff_pixels_max", "err_fraction", "psnr"]
-    cost = ["scene", "P", "ghosts/rank", "ghost_s", "diff px approx", "diff px exact",
+    cost = ["scene", "P", "rounds", "ghosts/rank", "ghost_s", "diff px approx", "diff px exact",
             "render approx", "render exact", "integr approx", "integr exact",
-            "frame approx", "frame exact", "frame exact/approx"]
+            "frame approx", "frame exact", "frame exact/approx",
+            "(frame + ghost_s) exact/approx"]
     with open(os.path.join(out, "error-table.md"), "w") as f:
-        f.write(table(header, [[r["scene"], mode_of(r), r["compositor"], r["P"], r["grid"],
-                                num(r["render_s"]), num(r["integration_s"]),
-                                num(r.get("frame_s")), num(r["bytes_sent_max"]),
-                                num(r.get("diff_pixels_max")), num(r["err_fraction"]),
-                                num(r["psnr"])] for r in rows]))
+        f.write(table(header, error_rows(rows)))
         f.write("\n")
         f.write(table(cost, exact_cost_rows(rows)))
     print("wrote", os.path.join(out, "error.png"), os.path.join(out, "error-table.md"))

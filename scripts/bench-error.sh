@@ -3,12 +3,15 @@
 # inside their boxes (inbox) and with spheres straddling box faces (straddle: radii 0.45/0.40
 # lattice spacings, faces on lattice planes), each run in paraviz-bench's exact mode (the
 # default: own atoms + ghosts within the largest radius, clipped to the rank's owned region) and
-# with --approximate (the paper's mode: own atoms, no clip), one after the other; P = 4 and 8,
-# 64,000 atoms per rank, 1024x768, 5 frames x 3 repeats. Ranks render in turn, each keeping its
-# fastest of 3 renders (render times free of oversubscription). Every compositor's image is
-# compared with a serial render of all atoms (no clip).
-# Results: $OUT_DIR/error.csv (one row per scene, mode, P, compositor: the paraviz-bench --csv
-# columns after a scene column), error-frames.csv, error.png, error-diff.png, error-table.md.
+# with --approximate (the paper's mode: own atoms, no clip), one after the other, in ROUNDS
+# rounds (default 3; the order of the two modes alternates from round to round, so a load change
+# on the shared machine does not favour one mode); P = 4 and 8, 64,000 atoms per rank, 1024x768,
+# 5 frames x 3 repeats. Ranks render in turn, each keeping its fastest of 3 renders (render times
+# free of oversubscription). Every compositor's image is compared with a serial render of all
+# atoms (no clip).
+# Results: $OUT_DIR/error.csv (one row per scene, round, mode, P, compositor: the paraviz-bench
+# --csv columns after scene and round columns), error-frames.csv, error.png, error-diff.png,
+# error-table.md (medians over the rounds).
 # Usage: scripts/bench-error.sh [P ...]
 source "$(dirname "$0")/bench-common.sh"
 PS=("$@"); [ ${#PS[@]} -gt 0 ] || PS=(4 8)
@@ -16,24 +19,30 @@ FRAMES="${FRAMES:-5}"
 ATOMS="${ATOMS:-64000}"
 machine_note > "$OUT_DIR/error.note"
 rm -f "$OUT_DIR/error.csv" "$OUT_DIR/error-frames.csv"
-# append_rows SRC DST SCENE: SRC's rows (and, for a new DST, its header) with a scene column.
+ROUNDS="${ROUNDS:-3}"
+# append_rows SRC DST SCENE ROUND: SRC's rows (and, for a new DST, its header) after scene and
+# round columns.
 append_rows() {
-  [ -s "$2" ] || head -1 "$1" | sed 's/^/scene,/' > "$2"
-  tail -n +2 "$1" | sed "s/^/$3,/" >> "$2"
+  [ -s "$2" ] || head -1 "$1" | sed 's/^/scene,round,/' > "$2"
+  tail -n +2 "$1" | sed "s/^/$3,$4,/" >> "$2"
   rm -f "$1"
 }
 for p in "${PS[@]}"; do
   for scene in inbox straddle; do
-    for mode in exact approximate; do
-      flag=(); [ $scene = straddle ] && flag+=(--straddle)
-      [ $mode = approximate ] && flag+=(--approximate)
-      run_bench "$p" --atoms-per-rank "$ATOMS" --frames "$FRAMES" --repeat "${REPEAT:-3}" \
-        --render-in-turn --render-repeat "${RENDER_REPEAT:-3}" "${flag[@]}" \
-        --csv "$OUT_DIR/error-$scene-$mode-$p.csv" \
-        --frame-csv "$OUT_DIR/error-frames-$scene-$mode-$p.csv" \
-        --images "$OUT_DIR/error-$scene-$mode-$p"
-      append_rows "$OUT_DIR/error-$scene-$mode-$p.csv" "$OUT_DIR/error.csv" $scene
-      append_rows "$OUT_DIR/error-frames-$scene-$mode-$p.csv" "$OUT_DIR/error-frames.csv" $scene
+    for round in $(seq 1 "$ROUNDS"); do
+      modes=(exact approximate); [ $((round % 2)) = 0 ] && modes=(approximate exact)
+      for mode in "${modes[@]}"; do
+        flag=(); [ $scene = straddle ] && flag+=(--straddle)
+        [ $mode = approximate ] && flag+=(--approximate)
+        run_bench "$p" --atoms-per-rank "$ATOMS" --frames "$FRAMES" --repeat "${REPEAT:-3}" \
+          --render-in-turn --render-repeat "${RENDER_REPEAT:-3}" "${flag[@]}" \
+          --csv "$OUT_DIR/error-$scene-$mode-$p.csv" \
+          --frame-csv "$OUT_DIR/error-frames-$scene-$mode-$p.csv" \
+          --images "$OUT_DIR/error-$scene-$mode-$p"
+        append_rows "$OUT_DIR/error-$scene-$mode-$p.csv" "$OUT_DIR/error.csv" $scene $round
+        append_rows "$OUT_DIR/error-frames-$scene-$mode-$p.csv" "$OUT_DIR/error-frames.csv" \
+          $scene $round
+      done
     done
   done
 done
