@@ -27,7 +27,6 @@
 #include <limits>
 #include <sstream>
 
-#include <unistd.h>
 
 namespace paraviz
 {
@@ -36,21 +35,6 @@ namespace bench
 
 namespace
 {
-
-/// A barrier whose waiting ranks sleep instead of spinning: with more ranks than cores, ranks
-/// spinning in MPI_Barrier would steal the core of the rank that is rendering.
-void SleepyBarrier(MPI_Comm comm)
-{
-  MPI_Request request;
-  MPI_Ibarrier(comm, &request);
-  int done = 0;
-  MPI_Test(&request, &done, MPI_STATUS_IGNORE);
-  while (!done)
-  {
-    usleep(200);
-    MPI_Test(&request, &done, MPI_STATUS_IGNORE);
-  }
-}
 
 /// What rank 0 keeps of one compositor over the timed frames.
 struct Series
@@ -187,15 +171,8 @@ private:
 int Experiment::Initialize()
 {
   const int rank = this->Mpi.Rank;
-  SetupOptions so;
-  so.Ranks = this->Mpi.Size;
-  so.Grid = this->Opt.Grid;
-  so.AtomsPerRank = this->Opt.AtomsPerRank;
-  so.TotalAtoms = this->Opt.TotalAtoms;
-  so.Straddle = this->Opt.Straddle;
-  so.Seed = this->Opt.Seed;
   std::string error;
-  if (!BuildSetup(so, this->TheSetup, &error))
+  if (!BuildSetup(MakeSetupOptions(this->Mpi, this->Opt), this->TheSetup, &error))
   {
     if (rank == 0)
     {

@@ -3,11 +3,13 @@
 //
 //   RunCalibrate (--calibrate FILE)  unit costs measured on ranks 0-1, written to FILE
 //   RunModel     (--model FILE)      projected counts and times of ParaViz and ZBuffer (rank 0)
+//   RunRenderCost (--render-cost)    exact against approximate render time, side by side
 //   RunExperiment (default)          render, composite with every compositor, report, --check
 #ifndef paraviz_bench_BenchModes_h
 #define paraviz_bench_BenchModes_h
 
 #include "BenchOptions.h"
+#include "BenchScene.h"
 #include "ProgramOptions.h"
 
 #include <string>
@@ -21,6 +23,13 @@ namespace bench
 int RunCalibrate(const MPIProgram& mpi, const Options& opt);
 int RunModel(const MPIProgram& mpi, const Options& opt);
 int RunExperiment(const MPIProgram& mpi, const Options& opt);
+int RunRenderCost(const MPIProgram& mpi, const Options& opt);
+
+/// The scene options of a run on mpi.Size ranks.
+SetupOptions MakeSetupOptions(const MPIProgram& mpi, const Options& opt);
+/// A barrier whose waiting ranks sleep instead of spinning: with more ranks than cores, ranks
+/// spinning in MPI_Barrier would steal the core of the rank that is rendering.
+void SleepyBarrier(MPI_Comm comm);
 
 // Summaries shared by the modes' tables and CSV files.
 /// Median of v; NaN when v is empty.

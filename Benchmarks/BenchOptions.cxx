@@ -133,6 +133,11 @@ void AddExperimentOptions(ProgramOptions& t, Options& o)
     "(default: exact, own atoms + ghosts within the largest radius,\n"
     "clipped to the rank's owned region; every compositor is exact)",
     [&o] { o.Approximate = true; });
+  t.AddFlag("--render-cost",
+    "instead of compositing: every rank renders its exact and its\n"
+    "approximate atom set alternately, in turn, fastest of --render-repeat\n"
+    "each, per frame; prints (and --csv writes) both times and their ratio",
+    [&o] { o.RenderCost = true; });
 }
 
 // Where results go, and how the frames are rendered.

@@ -50,6 +50,8 @@ struct Options
   bool Straddle = false;
   /// --approximate: the paper's mode (own atoms, no clip); default exact (ghosts + box clip).
   bool Approximate = false;
+  /// --render-cost: time exact against approximate renders side by side (RunRenderCost).
+  bool RenderCost = false;
   bool Quick = false;
   bool Check = false;
   bool Reference = true;

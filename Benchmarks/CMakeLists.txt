@@ -9,6 +9,7 @@ set(_paraviz_bench_sources
   "${CMAKE_CURRENT_SOURCE_DIR}/BenchOptions.cxx"
   "${CMAKE_CURRENT_SOURCE_DIR}/BenchExperiment.cxx"
   "${CMAKE_CURRENT_SOURCE_DIR}/BenchModel.cxx"
+  "${CMAKE_CURRENT_SOURCE_DIR}/BenchRenderCost.cxx"
   "${CMAKE_CURRENT_SOURCE_DIR}/IceTCompositor.cxx"
   "${CMAKE_CURRENT_SOURCE_DIR}/BenchScene.cxx"
   "${CMAKE_CURRENT_SOURCE_DIR}/ImageError.cxx"

@@ -29,6 +29,10 @@ int main(int argc, char** argv)
       {
         return RunModel(mpi, opt);
       }
+      if (opt.RenderCost)
+      {
+        return RunRenderCost(mpi, opt);
+      }
       return RunExperiment(mpi, opt);
     });
 }

@@ -427,6 +427,48 @@ def exact_cost_rows(rows):
     return out
 
 
+def best_cost_rows(frames):
+    """ParaViz exact against approximate from the fastest samples: per frame (camera) the
+    minimum over rounds and repeats of render_s, integration_s and their sum, then the median
+    over the frames of those minima (load on a shared machine only ever adds time)."""
+    def best(rs, f, column):
+        return min(column(r) for r in rs if int(r["frame"]) == f)
+
+    out = []
+    render = lambda r: num(r["render_s"])
+    integ = lambda r: num(r["integration_s"])
+    frame = lambda r: num(r["render_s"]) + num(r["integration_s"])
+    for scene in ("inbox", "straddle"):
+        for P in sorted({int(r["P"]) for r in frames}):
+            pick = {m: [r for r in frames if r["scene"] == scene and int(r["P"]) == P
+                        and r["compositor"] == "ParaViz" and mode_of(r) == m]
+                    for m in ("exact", "approximate")}
+            e, a = pick["exact"], pick["approximate"]
+            if not e or not a:
+                continue
+            fs = sorted({int(r["frame"]) for r in e} & {int(r["frame"]) for r in a})
+            cols = []
+            for column in (render, integ, frame):
+                be = sorted(best(e, f, column) for f in fs)
+                ba = sorted(best(a, f, column) for f in fs)
+                cols += [ba[len(ba) // 2], be[len(be) // 2]]
+            out.append([scene, P, len(fs)] + cols + [cols[5] / cols[4]])
+    return out
+
+
+def render_cost_rows(rows):
+    """paraviz-bench --render-cost runs: medians over the frames, per scene and P."""
+    out = []
+    for scene in ("inbox", "straddle"):
+        for P in sorted({int(r["P"]) for r in rows}):
+            rs = [r for r in rows if r["scene"] == scene and int(r["P"]) == P]
+            if rs:
+                out.append([scene, P, len(rs), med(rs, "ghost_atoms_mean"),
+                            med(rs, "render_approx_s"), med(rs, "render_exact_s"),
+                            med(rs, "ratio")])
+    return out
+
+
 def error(out):
     rows = read(os.path.join(out, "error.csv"))
     if not rows:
@@ -448,6 +490,19 @@ def error(out):
         f.write(table(header, error_rows(rows)))
         f.write("\n")
         f.write(table(cost, exact_cost_rows(rows)))
+        frames = read(os.path.join(out, "error-frames.csv"))
+        if frames:
+            f.write("\n")
+            f.write(table(["scene", "P", "frames", "best render approx", "best render exact",
+                           "best integr approx", "best integr exact", "best frame approx",
+                           "best frame exact", "best frame exact/approx"],
+                          best_cost_rows(frames)))
+        cost_rows = read(os.path.join(out, "error-render-cost.csv"))
+        if cost_rows:
+            f.write("\n")
+            f.write(table(["scene", "P", "frames", "ghosts/rank", "render approx",
+                           "render exact", "render exact/approx"],
+                          render_cost_rows(cost_rows)))
     print("wrote", os.path.join(out, "error.png"), os.path.join(out, "error-table.md"))
 
 

@@ -10,8 +10,8 @@
 # free of oversubscription). Every compositor's image is compared with a serial render of all
 # atoms (no clip).
 # Results: $OUT_DIR/error.csv (one row per scene, round, mode, P, compositor: the paraviz-bench
-# --csv columns after scene and round columns), error-frames.csv, error.png, error-diff.png,
-# error-table.md (medians over the rounds).
+# --csv columns after scene and round columns), error-frames.csv, error-render-cost.csv (the
+# --render-cost runs), error.png, error-diff.png, error-table.md (medians over the rounds).
 # Usage: scripts/bench-error.sh [P ...]
 source "$(dirname "$0")/bench-common.sh"
 PS=("$@"); [ ${#PS[@]} -gt 0 ] || PS=(4 8)
@@ -44,6 +44,23 @@ for p in "${PS[@]}"; do
           $scene $round
       done
     done
+  done
+done
+# Render time of exact against approximate mode side by side in one run per scene and P (the
+# ranks in turn, the two atom sets alternately, fastest of 5 renders each per frame): the
+# rounds above compare separate runs, whose render times a shared machine's load moves more
+# than exact mode does.
+rm -f "$OUT_DIR/error-render-cost.csv"
+for p in "${PS[@]}"; do
+  for scene in inbox straddle; do
+    flag=(); [ $scene = straddle ] && flag+=(--straddle)
+    run_bench "$p" --render-cost --atoms-per-rank "$ATOMS" --frames "$FRAMES" \
+      --render-repeat "${COST_RENDER_REPEAT:-5}" "${flag[@]}" \
+      --csv "$OUT_DIR/error-render-cost-$scene-$p.csv"
+    f="$OUT_DIR/error-render-cost-$scene-$p.csv"
+    [ -s "$OUT_DIR/error-render-cost.csv" ] || head -1 "$f" > "$OUT_DIR/error-render-cost.csv"
+    tail -n +2 "$f" >> "$OUT_DIR/error-render-cost.csv"
+    rm -f "$f"
   done
 done
 # Keep the straddling reference and the ParaViz images of both modes at the largest P
