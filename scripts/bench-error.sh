@@ -17,9 +17,10 @@ source "$(dirname "$0")/bench-common.sh"
 PS=("$@"); [ ${#PS[@]} -gt 0 ] || PS=(4 8)
 FRAMES="${FRAMES:-5}"
 ATOMS="${ATOMS:-64000}"
-machine_note > "$OUT_DIR/error.note"
-rm -f "$OUT_DIR/error.csv" "$OUT_DIR/error-frames.csv"
+machine_note >> "$OUT_DIR/error.note"
 ROUNDS="${ROUNDS:-3}"
+# ROUNDS=0: only the --render-cost runs (the rounds' results in OUT_DIR stay).
+[ "$ROUNDS" = 0 ] || rm -f "$OUT_DIR/error.csv" "$OUT_DIR/error-frames.csv"
 # append_rows SRC DST SCENE ROUND: SRC's rows (and, for a new DST, its header) after scene and
 # round columns.
 append_rows() {
