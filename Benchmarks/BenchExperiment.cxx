@@ -53,9 +53,26 @@ void SleepyBarrier(MPI_Comm comm)
 struct Series
 {
   Kind Which;
+  ExchangeConfig Config; // ParaViz's exchange and masks (others: the tree, no masks)
+  std::string Name;      // ConfigName(Which, Config)
   std::vector<double> Render, Integration, SentMax, SentTotal, RecvMax, Messages, Pixels;
   std::vector<double> ErrFraction, ErrMax, Psnr, IceTTime;
+  // The exchange that ran (0 tree, 1 swap; NaN for IceT), mask traffic, pixels sent, what the
+  // root received (all of it, and of the final gather), the final image's non-empty pixels.
+  std::vector<double> Swap, MaskBytes, MaskMessages, PixelsSent, RootRecv, FinalRecv, PixelsFinal;
 };
+
+/// "tree" or "swap" when every frame ran that exchange, "mixed" otherwise, "NA" for IceT.
+std::string ExchangeRan(const std::vector<double>& swap)
+{
+  if (swap.empty() || std::isnan(swap.front()))
+  {
+    return "NA";
+  }
+  const bool anySwap = std::count(swap.begin(), swap.end(), 1.0) > 0;
+  const bool anyTree = std::count(swap.begin(), swap.end(), 0.0) > 0;
+  return anySwap && anyTree ? "mixed" : (anySwap ? "swap" : "tree");
+}
 
 /// Atoms of this rank's box, and how many of them reach out of it (the cause of ParaViz's error).
 struct AtomCounts
@@ -134,8 +151,8 @@ private:
   bool RenderFrame(const Camera& cam, double& renderSeconds);
   bool CompositeFrame(
     int f, int rep, const Viewpoint& vp, const std::vector<int>& order, double renderSeconds);
-  void Record(
-    Series& s, int f, int rep, const GlobalFrameStats& g, double icetTime, const SubImage& final);
+  void Record(Series& s, int f, int rep, const FrameStats& rootStats, const GlobalFrameStats& g,
+    double icetTime, const SubImage& final);
   void PrintTable() const;
   bool WriteCsv() const;
   std::vector<std::string> CheckProblems() const;
@@ -215,14 +232,23 @@ int Experiment::Initialize()
   }
   for (Kind k : this->Opt.Compositors)
   {
-    this->AllSeries.push_back(Series{ k, {}, {}, {}, {}, {}, {}, {}, {}, {}, {}, {} });
+    for (const ExchangeConfig& c : ExchangeConfigs(this->Opt, k))
+    {
+      Series s;
+      s.Which = k;
+      s.Config = c;
+      s.Name = ConfigName(k, c);
+      this->AllSeries.push_back(s);
+    }
   }
   if (rank == 0 && !this->Opt.FrameCsv.empty())
   {
     this->FrameCsv.open(this->Opt.FrameCsv);
     this->FrameCsv << "compositor,P,grid,frame,repeat,render_s,integration_s,bytes_sent_max,"
                       "bytes_sent_total,bytes_recv_max,messages,pixels_merged,err_fraction,"
-                      "err_max,psnr,icet_composite_s\n";
+                      "err_max,psnr,icet_composite_s,exchange,masks,mask_bytes_total,"
+                      "mask_messages,pixels_sent_total,bytes_recv_root,final_bytes_recv,"
+                      "pixels_final\n";
   }
   return 0;
 }
@@ -323,6 +349,8 @@ bool Experiment::CompositeFrame(
       this->Work = this->Sub; // untimed copy: the compositor overwrites its input
       CompositeLayout layout;
       layout.Encoding = this->Opt.Encoding;
+      layout.Exchange = s.Config.Exchange;
+      layout.OcclusionMasks = s.Config.Masks;
       MPI_Barrier(comm);
       ok = Composite(s.Which == Kind::ParaViz ? CompositeMode::ParaViz : CompositeMode::ZBuffer,
         comm, this->TheSetup.Decomp, layout, vp, this->Work, st, &error);
@@ -340,7 +368,7 @@ bool Experiment::CompositeFrame(
     {
       if (!ok)
       {
-        std::cerr << "paraviz-bench: rank " << this->Mpi.Rank << ": " << KindName(s.Which)
+        std::cerr << "paraviz-bench: rank " << this->Mpi.Rank << ": " << s.Name
                   << " failed: " << error << "\n";
       }
       return false;
@@ -363,7 +391,7 @@ bool Experiment::CompositeFrame(
     }
     if (this->Mpi.Rank == 0 && f >= 0)
     {
-      this->Record(s, f, rep, g, icetTime, *final);
+      this->Record(s, f, rep, st, g, icetTime, *final);
     }
   }
   return true;
@@ -371,8 +399,8 @@ bool Experiment::CompositeFrame(
 
 /// Rank 0, timed frames: one composite's numbers into s, the frame line, the frame CSV row,
 /// the images of the last frame.
-void Experiment::Record(
-  Series& s, int f, int rep, const GlobalFrameStats& g, double icetTime, const SubImage& final)
+void Experiment::Record(Series& s, int f, int rep, const FrameStats& rootStats,
+  const GlobalFrameStats& g, double icetTime, const SubImage& final)
 {
   const Options& opt = this->Opt;
   const bool isIceT = IsIceT(s.Which);
@@ -382,8 +410,7 @@ void Experiment::Record(
     e = MeasureImageError(final, this->Reference);
     if (!e.Valid)
     {
-      std::cerr << "paraviz-bench: " << KindName(s.Which)
-                << " produced an image of the wrong size\n";
+      std::cerr << "paraviz-bench: " << s.Name << " produced an image of the wrong size\n";
       e.Fraction = 1;
       e.MaxChannel = 255;
       e.PSNR = 0;
@@ -401,13 +428,20 @@ void Experiment::Record(
   s.ErrMax.push_back(opt.Reference ? e.MaxChannel : nan);
   s.Psnr.push_back(opt.Reference ? e.PSNR : nan);
   s.IceTTime.push_back(isIceT ? icetTime : nan);
+  s.Swap.push_back(isIceT ? nan : static_cast<double>(g.Exchange));
+  s.MaskBytes.push_back(isIceT ? nan : static_cast<double>(g.MaskBytesSentTotal));
+  s.MaskMessages.push_back(isIceT ? nan : static_cast<double>(g.MaskMessagesTotal));
+  s.PixelsSent.push_back(isIceT ? nan : static_cast<double>(g.PixelsSentTotal));
+  s.RootRecv.push_back(static_cast<double>(rootStats.BytesReceived));
+  s.FinalRecv.push_back(isIceT ? nan : static_cast<double>(g.FinalBytesReceivedMax));
+  s.PixelsFinal.push_back(std::round(Coverage(final) * final.NumberOfPixels()));
   std::cerr << "[bench] frame " << f + 1 << "/" << opt.Frames << "." << rep << " " << std::setw(12)
-            << KindName(s.Which) << " integration " << std::setprecision(4) << g.CompositeSecondsMax
+            << s.Name << " integration " << std::setprecision(4) << g.CompositeSecondsMax
             << " s, sent max " << g.BytesSentMax << " B, err "
             << (opt.Reference ? FormatNumber(e.Fraction) : "NA") << "\n";
   if (this->FrameCsv.is_open())
   {
-    this->FrameCsv << KindName(s.Which) << "," << this->Mpi.Size << ","
+    this->FrameCsv << s.Name << "," << this->Mpi.Size << ","
                    << this->TheSetup.GridString() << "," << f << "," << rep << ","
                    << FormatNumber(g.RenderSecondsMax) << "," << FormatNumber(g.CompositeSecondsMax)
                    << "," << g.BytesSentMax << "," << g.BytesSentTotal << "," << g.BytesReceivedMax
@@ -415,13 +449,16 @@ void Experiment::Record(
                    << (isIceT ? "NA" : std::to_string(g.PixelsMergedTotal)) << ","
                    << FormatNumber(s.ErrFraction.back()) << "," << FormatNumber(s.ErrMax.back())
                    << "," << FormatNumber(s.Psnr.back()) << "," << FormatNumber(s.IceTTime.back())
-                   << "\n";
+                   << "," << ExchangeRan(s.Swap) << "," << (s.Config.Masks ? "on" : "off")
+                   << "," << Count(s.MaskBytes.back()) << "," << Count(s.MaskMessages.back())
+                   << "," << Count(s.PixelsSent.back()) << "," << Count(s.RootRecv.back()) << ","
+                   << Count(s.FinalRecv.back()) << "," << Count(s.PixelsFinal.back()) << "\n";
   }
   if (!opt.ImagePrefix.empty() && f == opt.Frames - 1 && rep == 0)
   {
     std::string why;
     if (!WriteImage(
-          opt.ImagePrefix + "-" + KindName(s.Which) + ".png", final, { { 255, 255, 255 } }, &why))
+          opt.ImagePrefix + "-" + s.Name + ".png", final, { { 255, 255, 255 } }, &why))
     {
       std::cerr << "paraviz-bench: " << why << "\n";
     }
@@ -451,12 +488,13 @@ void Experiment::PrintTable() const
             << " atoms/rank=" << this->Counts.PerRank << " image=" << this->Opt.Width << "x"
             << this->Opt.Height << " frames=" << this->Opt.Frames
             << (this->Opt.Straddle ? " (straddling spheres)" : "") << "\n";
-  std::cout << std::left << std::setw(13) << "compositor" << std::right << std::setw(10)
+  std::cout << std::left << std::setw(19) << "compositor" << std::right << std::setw(10)
             << "render_s" << std::setw(11) << "integr_s" << std::setw(22) << "[min - max]"
             << std::setw(8) << "vs ZB" << std::setw(12) << "sent_max" << std::setw(8) << "vs ZB"
             << std::setw(13) << "sent_total" << std::setw(12) << "recv_max" << std::setw(7)
             << "msgs" << std::setw(11) << "pixels" << std::setw(10) << "err_frac" << std::setw(8)
-            << "errmax" << std::setw(8) << "psnr"
+            << "errmax" << std::setw(8) << "psnr" << std::setw(7) << "exch" << std::setw(12)
+            << "root_recv" << std::setw(10) << "px_final"
             << "\n";
   for (const Series& s : this->AllSeries)
   {
@@ -465,7 +503,7 @@ void Experiment::PrintTable() const
     std::ostringstream spread;
     spread << std::setprecision(3) << "[" << Worst(s.Integration, false) << " - "
            << Worst(s.Integration, true) << "]";
-    std::cout << std::left << std::setw(13) << KindName(s.Which) << std::right
+    std::cout << std::left << std::setw(19) << s.Name << std::right
               << std::setprecision(4) << std::setw(10) << Median(s.Render) << std::setw(11) << integ
               << std::setw(22) << spread.str() << std::setw(8) << std::setprecision(3)
               << integ / zbIntegration << std::setw(12) << Count(sent) << std::setw(8)
@@ -474,7 +512,9 @@ void Experiment::PrintTable() const
               << std::setw(11) << Count(Median(s.Pixels)) << std::setw(10)
               << FormatNumber(Worst(s.ErrFraction, true), 3) << std::setw(8)
               << FormatNumber(Worst(s.ErrMax, true), 3) << std::setw(8)
-              << FormatNumber(Worst(s.Psnr, false), 4) << "\n";
+              << FormatNumber(Worst(s.Psnr, false), 4) << std::setw(7) << ExchangeRan(s.Swap)
+              << std::setw(12) << Count(Median(s.RootRecv)) << std::setw(10)
+              << Count(Median(s.PixelsFinal)) << "\n";
   }
   std::cout << "(times: medians over frames, max over ranks; bytes/messages/pixels: medians; "
                "errors: worst frame; IceT pixels merged: not exposed by IceT)\n";
@@ -493,17 +533,22 @@ bool Experiment::WriteCsv() const
   {
     csv << "compositor,P,grid,atoms_per_rank,width,height,render_s,integration_s,"
            "bytes_sent_max,bytes_sent_total,bytes_recv_max,messages,pixels_merged,"
-           "err_fraction,err_max,psnr\n";
+           "err_fraction,err_max,psnr,exchange,masks,mask_bytes_total,mask_messages,"
+           "pixels_sent_total,bytes_recv_root,final_bytes_recv,pixels_final\n";
   }
   for (const Series& s : this->AllSeries)
   {
-    csv << KindName(s.Which) << "," << this->Mpi.Size << "," << this->TheSetup.GridString() << ","
+    csv << s.Name << "," << this->Mpi.Size << "," << this->TheSetup.GridString() << ","
         << FormatNumber(this->Counts.PerRank, 8) << "," << opt.Width << "," << opt.Height << ","
         << FormatNumber(Median(s.Render)) << "," << FormatNumber(Median(s.Integration)) << ","
         << Count(Median(s.SentMax)) << "," << Count(Median(s.SentTotal)) << ","
         << Count(Median(s.RecvMax)) << "," << Count(Median(s.Messages)) << ","
         << Count(Median(s.Pixels)) << "," << FormatNumber(Worst(s.ErrFraction, true)) << ","
-        << FormatNumber(Worst(s.ErrMax, true)) << "," << FormatNumber(Worst(s.Psnr, false)) << "\n";
+        << FormatNumber(Worst(s.ErrMax, true)) << "," << FormatNumber(Worst(s.Psnr, false)) << ","
+        << ExchangeRan(s.Swap) << "," << (s.Config.Masks ? "on" : "off") << ","
+        << Count(Median(s.MaskBytes)) << "," << Count(Median(s.MaskMessages)) << ","
+        << Count(Median(s.PixelsSent)) << "," << Count(Median(s.RootRecv)) << ","
+        << Count(Median(s.FinalRecv)) << "," << Count(Median(s.PixelsFinal)) << "\n";
   }
   return static_cast<bool>(csv);
 }
@@ -547,8 +592,15 @@ std::vector<std::string> Experiment::CheckProblems() const
     // depth test).
     if ((depth || !opt.Straddle) && !(ef == 0))
     {
-      problems.push_back(std::string(KindName(s.Which)) + " differs from the serial render in " +
+      problems.push_back(s.Name + " differs from the serial render in " +
         FormatNumber(100 * ef, 3) + "% of the pixels");
+    }
+    // A row that asked for the tree or the swap must have run it in every frame.
+    const CompositeExchange asked = s.Config.Exchange;
+    if (s.Which == Kind::ParaViz && asked != CompositeExchange::Auto &&
+      ExchangeRan(s.Swap) != CompositeExchangeName(asked))
+    {
+      problems.push_back(s.Name + " ran the " + ExchangeRan(s.Swap) + " exchange");
     }
     // With straddling spheres the ordering compositors may only be wrong where spheres reach
     // across box faces: a small fraction of the image. 5% of all pixels is far above what the
@@ -556,7 +608,7 @@ std::vector<std::string> Experiment::CheckProblems() const
     // would cost.
     if (!depth && opt.Straddle && !(ef <= 0.05))
     {
-      problems.push_back(std::string(KindName(s.Which)) + " differs in " +
+      problems.push_back(s.Name + " differs in " +
         FormatNumber(100 * ef, 3) + "% of the pixels (more than box-face crossings explain)");
     }
   }

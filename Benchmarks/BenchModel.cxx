@@ -86,9 +86,10 @@ bool RenderCalibrationImages(const Options& opt, SubImage& front, SubImage& back
 void ReportModelRow(std::ostream& csv, const char* name, int P, const Setup& setup, double perRank,
   const Options& opt, const std::vector<ModelFrame>& frames)
 {
-  std::vector<double> t, smax, stot, rmax, msg, pix, act;
+  std::vector<double> t, smax, stot, rmax, msg, pix, act, root;
   for (const ModelFrame& m : frames)
   {
+    root.push_back(static_cast<double>(m.RootReceived));
     t.push_back(m.IntegrationSeconds);
     smax.push_back(static_cast<double>(m.BytesSentMax));
     stot.push_back(static_cast<double>(m.BytesSentTotal));
@@ -100,9 +101,10 @@ void ReportModelRow(std::ostream& csv, const char* name, int P, const Setup& set
   csv << name << "," << P << "," << setup.GridString() << "," << FormatNumber(perRank, 8) << ","
       << opt.Width << "," << opt.Height << "," << FormatNumber(Median(t)) << ","
       << Count(Median(smax)) << "," << Count(Median(stot)) << "," << Count(Median(rmax)) << ","
-      << Count(Median(msg)) << "," << Count(Median(pix)) << "," << Count(Median(act)) << "\n";
+      << Count(Median(msg)) << "," << Count(Median(pix)) << "," << Count(Median(act)) << ","
+      << Count(Median(root)) << "\n";
   std::cout << "  P=" << std::setw(5) << P << " " << std::setw(8) << setup.GridString() << " "
-            << std::setw(8) << name << " integration " << std::setprecision(4) << Median(t)
+            << std::setw(12) << name << " integration " << std::setprecision(4) << Median(t)
             << " s, bytes sent max " << Count(Median(smax)) << "\n";
 }
 
@@ -129,7 +131,7 @@ int ProjectModel(const Options& opt)
     return 1;
   }
   csv << "compositor,P,grid,atoms_per_rank,width,height,integration_s,bytes_sent_max,"
-         "bytes_sent_total,bytes_recv_max,messages,pixels_merged,active_boxes\n";
+         "bytes_sent_total,bytes_recv_max,messages,pixels_merged,active_boxes,bytes_recv_root\n";
   std::cout << "MODEL (projection, not a measurement): costs from " << opt.CostsFile << "\n";
   for (int P : opt.ModelRanks)
   {
@@ -146,15 +148,19 @@ int ProjectModel(const Options& opt)
       return 2;
     }
     const double perRank = opt.TotalAtoms > 0 ? opt.TotalAtoms / P : opt.AtomsPerRank;
-    for (int zb = 0; zb < 2; ++zb)
+    // 0 ParaViz (tree), 1 ZBuffer (tree), 2 ParaViz-swap.
+    for (int which = 0; which < 3; ++which)
     {
       std::vector<ModelFrame> frames;
       for (int f = 0; f < opt.Frames; ++f)
       {
         const Camera cam = FrameCamera(setup, f, opt.Frames, opt.Width, opt.Height, opt.Hfov);
-        frames.push_back(ModelComposite(setup, cam, opt.Width, opt.Height, zb == 1, costs));
+        frames.push_back(which == 2
+            ? ModelSwapComposite(setup, cam, opt.Width, opt.Height, costs)
+            : ModelComposite(setup, cam, opt.Width, opt.Height, which == 1, costs));
       }
-      ReportModelRow(csv, zb ? "ZBuffer" : "ParaViz", P, setup, perRank, opt, frames);
+      const char* names[3] = { "ParaViz", "ZBuffer", "ParaViz-swap" };
+      ReportModelRow(csv, names[which], P, setup, perRank, opt, frames);
     }
   }
   return 0;

@@ -36,6 +36,32 @@ bool ParseKind(const std::string& s, Kind& k)
   return false;
 }
 
+std::vector<ExchangeConfig> ExchangeConfigs(const Options& o, Kind k)
+{
+  if (k != Kind::ParaViz)
+  {
+    return { ExchangeConfig{} };
+  }
+  std::vector<ExchangeConfig> configs;
+  for (CompositeExchange e : o.Exchanges)
+  {
+    for (bool m : o.Masks)
+    {
+      configs.push_back(ExchangeConfig{ e, m });
+    }
+  }
+  return configs;
+}
+
+std::string ConfigName(Kind k, const ExchangeConfig& c)
+{
+  if (k != Kind::ParaViz || (c.Exchange == CompositeExchange::Tree && !c.Masks))
+  {
+    return KindName(k);
+  }
+  return std::string("ParaViz-") + CompositeExchangeName(c.Exchange) + (c.Masks ? "-masks" : "");
+}
+
 void ApplyQuickDefaults(Options& o)
 {
   o.Quick = true;
@@ -80,6 +106,64 @@ std::string ParseModelRanks(const std::string& v, std::vector<int>& out)
     out.push_back(x);
   }
   return "";
+}
+
+// --exchange LIST: tree, swap, auto, each once, in the order given.
+std::string ParseExchanges(const std::string& v, std::vector<CompositeExchange>& out)
+{
+  out.clear();
+  for (const std::string& item : ProgramOptions::SplitList(v))
+  {
+    CompositeExchange e = CompositeExchange::Tree;
+    if (item == "swap")
+    {
+      e = CompositeExchange::Swap;
+    }
+    else if (item == "auto")
+    {
+      e = CompositeExchange::Auto;
+    }
+    else if (item != "tree")
+    {
+      return "unknown exchange '" + item + "' (use tree, swap, auto)";
+    }
+    if (std::find(out.begin(), out.end(), e) == out.end())
+    {
+      out.push_back(e);
+    }
+  }
+  return out.empty() ? "--exchange needs at least one of tree, swap, auto" : "";
+}
+
+// --masks LIST: off, on, each once, in the order given.
+std::string ParseMasks(const std::string& v, std::vector<bool>& out)
+{
+  out.clear();
+  for (const std::string& item : ProgramOptions::SplitList(v))
+  {
+    if (item != "on" && item != "off")
+    {
+      return "unknown --masks value '" + item + "' (use off, on)";
+    }
+    if (std::find(out.begin(), out.end(), item == "on") == out.end())
+    {
+      out.push_back(item == "on");
+    }
+  }
+  return out.empty() ? "--masks needs off, on or off,on" : "";
+}
+
+// How ParaViz's partial images meet: exchange and occlusion masks, each a list.
+void AddExchangeOptions(ProgramOptions& t, Options& o)
+{
+  t.AddValue("--exchange", "LIST",
+    "ParaViz's exchange, comma-separated, of tree (Table 2; the default),\n"
+    "swap (visibility-ordered binary swap), auto (ChooseExchange per\n"
+    "frame); one ParaViz row per exchange and --masks value",
+    [&o](const std::string& v) { return ParseExchanges(v, o.Exchanges); });
+  t.AddValue("--masks", "LIST",
+    "ParaViz's occlusion masks: off (the default), on, or off,on (both)",
+    [&o](const std::string& v) { return ParseMasks(v, o.Masks); });
 }
 
 // The options of one experiment: system, frames, images, compositors.
@@ -192,6 +276,7 @@ void AddBenchOptions(ProgramOptions& table, Options& o)
   AddExperimentOptions(table, o);
   AddOutputOptions(table, o);
   AddModelAndCheckOptions(table, o);
+  AddExchangeOptions(table, o);
 }
 
 } // namespace bench

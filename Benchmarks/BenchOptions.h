@@ -61,7 +61,25 @@ struct Options
   std::string ModelFile;
   std::string CostsFile;
   std::vector<int> ModelRanks;
+  /// --exchange / --masks: every ParaViz entry of Compositors becomes one row per exchange and
+  /// mask setting (ExchangeConfigs), in that order.
+  std::vector<paraviz::CompositeExchange> Exchanges{ paraviz::CompositeExchange::Tree };
+  std::vector<bool> Masks{ false };
 };
+
+/// A ParaViz configuration: which exchange, and whether occlusion masks travel.
+struct ExchangeConfig
+{
+  paraviz::CompositeExchange Exchange = paraviz::CompositeExchange::Tree;
+  bool Masks = false;
+};
+
+/// The rows one compositor gives: ParaViz one per --exchange x --masks, the others one.
+std::vector<ExchangeConfig> ExchangeConfigs(const Options& o, Kind k);
+
+/// A row's name: "ParaViz" for the tree without masks (the paper's compositor), otherwise
+/// "ParaViz-<tree|swap|auto>[-masks]"; the other compositors by KindName.
+std::string ConfigName(Kind k, const ExchangeConfig& c);
 
 /// --quick's defaults (4096 atoms per rank, 256 x 192, 3 frames). Applied before parsing, so
 /// options given with --quick override them wherever they stand.

@@ -49,8 +49,19 @@ else ()
         --quick --check --frames 1 --compositors IceT-ordered --reverse-order)
     set_tests_properties(bench_check_detects_wrong_order_np4 PROPERTIES
       PASS_REGULAR_EXPRESSION "CHECK FAILED: IceT-ordered differs from the serial render")
+    # Every exchange (tree, swap, Auto) with and without occlusion masks, one row each, on the
+    # same sub-images at 3, 5 (primes: folding) and 8 ranks: each must give the serial render
+    # exactly, and tree/swap rows must report the exchange they asked for.
+    set(_paraviz_bench_exchange_tests)
+    foreach (_np 3 5 8)
+      add_test(NAME bench_exchanges_np${_np}
+        COMMAND ${PARAVIZ_MPIEXEC} ${PARAVIZ_MPIEXEC_FLAGS} -np ${_np} $<TARGET_FILE:paraviz_bench>
+          --quick --check --compositors ParaViz,ZBuffer --exchange tree,swap,auto --masks off,on
+          --csv "${CMAKE_CURRENT_BINARY_DIR}/bench_exchanges_np${_np}.csv")
+      list(APPEND _paraviz_bench_exchange_tests bench_exchanges_np${_np})
+    endforeach ()
     set_tests_properties(bench_quick_np4 bench_quick_straddle_np4
-      bench_check_detects_wrong_order_np4 PROPERTIES
+      bench_check_detects_wrong_order_np4 ${_paraviz_bench_exchange_tests} PROPERTIES
       TIMEOUT 120 PROCESSORS 2 LABELS "bench;mpi")
   endif ()
 endif ()

@@ -1,6 +1,7 @@
 #include "CostModel.h"
 
 #include "ReductionSchedule.h"
+#include "SwapSchedule.h"
 #include "SubImage.h"
 
 #include <algorithm>
@@ -285,18 +286,13 @@ Span ProjectBox(const Camera& cam, int width, int height, const std::array<doubl
   return { iy0 * width + ix0, iy1 * width + ix1 + 1 };
 }
 
-} // namespace
-
-ModelFrame ModelComposite(const Setup& setup, const Camera& camera, int width, int height,
-  bool zbuffer, const UnitCosts& costs)
+/// Every box's projected span: its bounds grown by the largest radius, projected.
+std::vector<Span> ProjectedSpans(const Setup& setup, const Camera& camera, int width, int height)
 {
-  ModelFrame m;
   const Decomposition& d = setup.Decomp;
-  const int P = d.GetNumberOfBoxes();
   const double r = setup.TheScene.GetMaxRadius();
-  std::vector<Span> own(P);
-  std::vector<char> active(P, 0);
-  for (int box = 0; box < P; ++box)
+  std::vector<Span> own(d.GetNumberOfBoxes());
+  for (int box = 0; box < d.GetNumberOfBoxes(); ++box)
   {
     std::array<double, 6> b = d.GetBoxBounds(box);
     for (int a = 0; a < 3; ++a)
@@ -305,6 +301,41 @@ ModelFrame ModelComposite(const Setup& setup, const Camera& camera, int width, i
       b[2 * a + 1] += r;
     }
     own[box] = ProjectBox(camera, width, height, b);
+  }
+  return own;
+}
+
+Span Intersect(const Span& a, long long begin, long long end)
+{
+  const Span s{ std::max(a.Begin, begin), std::min(a.End, end) };
+  return s.Length() > 0 ? s : Span{};
+}
+
+/// Message counts and the per-box byte totals into m (max, total, root's received).
+void SummarizeBytes(ModelFrame& m, const std::vector<std::uint64_t>& sent,
+  const std::vector<std::uint64_t>& received)
+{
+  for (std::size_t box = 0; box < sent.size(); ++box)
+  {
+    m.BytesSentMax = std::max(m.BytesSentMax, sent[box]);
+    m.BytesSentTotal += sent[box];
+    m.BytesReceivedMax = std::max(m.BytesReceivedMax, received[box]);
+  }
+  m.RootReceived = received.empty() ? 0 : received[0];
+}
+
+} // namespace
+
+ModelFrame ModelComposite(const Setup& setup, const Camera& camera, int width, int height,
+  bool zbuffer, const UnitCosts& costs)
+{
+  ModelFrame m;
+  const Decomposition& d = setup.Decomp;
+  const int P = d.GetNumberOfBoxes();
+  const std::vector<Span> own = ProjectedSpans(setup, camera, width, height);
+  std::vector<char> active(P, 0);
+  for (int box = 0; box < P; ++box)
+  {
     active[box] = own[box].Length() > 0 ? 1 : 0;
     m.ActiveBoxes += active[box];
   }
@@ -367,12 +398,105 @@ ModelFrame ModelComposite(const Setup& setup, const Camera& camera, int width, i
       m.IntegrationSeconds += costs.MessageSeconds(static_cast<double>(bytes));
     }
   }
+  SummarizeBytes(m, sent, received);
+  return m;
+}
+
+ModelFrame ModelSwapComposite(
+  const Setup& setup, const Camera& camera, int width, int height, const UnitCosts& costs)
+{
+  ModelFrame m;
+  const Decomposition& d = setup.Decomp;
+  const int P = d.GetNumberOfBoxes();
+  const long long pixels = static_cast<long long>(width) * height;
+  std::vector<Span> span = ProjectedSpans(setup, camera, width, height);
+  std::vector<SwapPlan> plans(P);
+  std::vector<std::size_t> next(P, 0);
+  std::vector<double> t(P, 0);
+  std::vector<std::uint64_t> sent(P, 0), received(P, 0);
+  const double gatherSteps = P > 1 ? std::ceil(std::log2(static_cast<double>(P))) : 0.0;
   for (int box = 0; box < P; ++box)
   {
-    m.BytesSentMax = std::max(m.BytesSentMax, sent[box]);
-    m.BytesSentTotal += sent[box];
-    m.BytesReceivedMax = std::max(m.BytesReceivedMax, received[box]);
+    m.ActiveBoxes += span[box].Length() > 0 ? 1 : 0;
+    plans[box] = SwapSchedule(d.GetDims(), box, static_cast<int>(pixels));
+    t[box] = costs.SpanScan * static_cast<double>(pixels - span[box].Length()) +
+      costs.Latency * gatherSteps;
+    if (P > 1)
+    {
+      sent[box] += 1; // the allgather byte
+      received[box] += static_cast<std::uint64_t>(P - 1);
+      m.Messages += 1;
+    }
   }
+  // One message from `from` (its span cut to [begin, end)) to `to`, merged there.
+  auto transfer = [&](int from, int to, long long begin, long long end)
+  {
+    const Span part = Intersect(span[from], begin, end);
+    const std::uint64_t bytes = 32 + 4 * static_cast<std::uint64_t>(part.Length());
+    sent[from] += bytes;
+    received[to] += bytes;
+    m.Messages += 1;
+    m.PixelsMerged += static_cast<std::uint64_t>(part.Length());
+    return std::make_pair(part, costs.MessageSeconds(static_cast<double>(bytes)) +
+        costs.MergeRank * static_cast<double>(part.Length()));
+  };
+  // Partners meet in schedule order: repeat until no box has a step left whose partner is there.
+  for (bool progress = true; progress;)
+  {
+    progress = false;
+    for (int a = 0; a < P; ++a)
+    {
+      if (next[a] >= plans[a].Steps.size())
+      {
+        continue;
+      }
+      const SwapStep& sa = plans[a].Steps[next[a]];
+      const int b = sa.Partner;
+      if (next[b] >= plans[b].Steps.size() || plans[b].Steps[next[b]].Partner != a)
+      {
+        continue;
+      }
+      const SwapStep& sb = plans[b].Steps[next[b]];
+      const double start = std::max(t[a], t[b]);
+      if (sa.Type == SwapStep::Exchange)
+      {
+        const auto ab = transfer(a, b, sa.SendBegin, sa.SendEnd);
+        const auto ba = transfer(b, a, sb.SendBegin, sb.SendEnd);
+        span[a] = Unite(Intersect(span[a], sa.KeepBegin, sa.KeepEnd), ba.first);
+        span[b] = Unite(Intersect(span[b], sb.KeepBegin, sb.KeepEnd), ab.first);
+        t[a] = start + ba.second;
+        t[b] = start + ab.second;
+      }
+      else
+      {
+        const int from = sa.Type == SwapStep::FoldSend ? a : b;
+        const int to = from == a ? b : a;
+        const SwapStep& ss = from == a ? sa : sb;
+        const auto x = transfer(from, to, ss.SendBegin, ss.SendEnd);
+        span[to] = Unite(span[to], x.first);
+        t[to] = start + x.second;
+        t[from] = start + x.second;
+      }
+      ++next[a];
+      ++next[b];
+      progress = true;
+    }
+  }
+  // The final gather: every holder's piece of its span to rank 0 (rank 0's own is local).
+  double done = 0;
+  for (int box = 0; box < P; ++box)
+  {
+    if (!plans[box].HoldsPiece || box == 0)
+    {
+      done = std::max(done, t[box]);
+      continue;
+    }
+    const auto x = transfer(box, 0, plans[box].PieceBegin, plans[box].PieceEnd);
+    m.PixelsMerged -= static_cast<std::uint64_t>(x.first.Length()); // copied, not merged
+    done = std::max(done, t[box] + costs.MessageSeconds(32.0 + 4.0 * x.first.Length()));
+  }
+  m.IntegrationSeconds = done;
+  SummarizeBytes(m, sent, received);
   return m;
 }
 

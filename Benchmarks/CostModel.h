@@ -1,4 +1,5 @@
-// ParaViz benchmarks: a cost model of the two tree compositors (ParaViz and the global Z-buffer),
+// ParaViz benchmarks: a cost model of the two tree compositors (ParaViz and the global Z-buffer)
+// and of ParaViz's swap exchange,
 // calibrated from measured per-message, per-byte and per-pixel costs, to project the paper's
 // scaling curves to rank counts this machine cannot run. Everything here is labelled a model.
 #ifndef paraviz_bench_CostModel_h
@@ -59,6 +60,7 @@ struct ModelFrame
   std::uint64_t Messages = 0;
   std::uint64_t PixelsMerged = 0;
   int ActiveBoxes = 0;
+  std::uint64_t RootReceived = 0; ///< bytes rank 0 (the root) received
 };
 
 /**
@@ -72,6 +74,17 @@ struct ModelFrame
  */
 ModelFrame ModelComposite(const Setup& setup, const Camera& camera, int width, int height,
   bool zbuffer, const UnitCosts& costs);
+
+/**
+ * The visibility-ordered binary swap (the core's SwapSchedule, folding included) on the same
+ * projected spans, ParaViz mode: in every step a box sends the part of its accumulated span
+ * (the union of its group's spans, cut to the region it still holds) that lies in the half it
+ * gives away, as a 32-byte header plus 4 bytes per pixel, and merges what it receives; partners
+ * meet when both are ready. Then every holder sends its piece's share of its span to rank 0
+ * (the final gather). Occlusion masks are not modelled (the spans carry no coverage).
+ */
+ModelFrame ModelSwapComposite(
+  const Setup& setup, const Camera& camera, int width, int height, const UnitCosts& costs);
 
 } // namespace bench
 } // namespace paraviz

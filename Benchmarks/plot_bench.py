@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Plots and Markdown tables of paraviz-bench results (Debian's python3-matplotlib).
 
-usage: plot_bench.py weak|strong|error|paraview OUT_DIR
+usage: plot_bench.py weak|strong|error|paraview|swap OUT_DIR
        plot_bench.py strong OUT_DIR strong-paper    (the --paper run of bench-strong.sh)
 
 Reads the CSV files the scripts/bench-*.sh scripts wrote into OUT_DIR and writes OUT_DIR/<name>.png
@@ -397,15 +397,114 @@ def paraview(out):
     print("wrote", os.path.join(out, "paraview-table.md"))
 
 
+SWAP_CONFIGS = ["ParaViz", "ParaViz-tree-masks", "ParaViz-swap", "ParaViz-swap-masks",
+                "ParaViz-auto", "ParaViz-auto-masks", "ZBuffer", "IceT-depth", "IceT-ordered"]
+SWAP_STYLE = {"ParaViz": ("tab:blue", "o", "-"), "ParaViz-tree-masks": ("tab:blue", "o", ":"),
+              "ParaViz-swap": ("tab:orange", "D", "-"),
+              "ParaViz-swap-masks": ("tab:orange", "D", ":"),
+              "ParaViz-auto": ("tab:olive", "x", "-"), "ParaViz-auto-masks": ("tab:olive", "x", ":"),
+              "ZBuffer": ("tab:red", "s", "-"), "IceT-depth": ("tab:green", "^", "-"),
+              "IceT-ordered": ("tab:purple", "v", "-")}
+SWAP_MODEL = {"ParaViz": "ParaViz (tree)", "ParaViz-swap": "ParaViz-swap"}
+
+
+def swap_targets(rows):
+    """Per P and ParaViz configuration: the issue's four ratios against IceT and the image."""
+    out = []
+    for P in sorted({int(r["P"]) for r in rows}):
+        at = {r["compositor"]: r for r in rows if int(r["P"]) == P}
+        ordered, depth = at.get("IceT-ordered"), at.get("IceT-depth")
+        if not ordered or not depth:
+            continue
+        fastest = min(num(ordered["integration_s"]), num(depth["integration_s"]))
+        for c in SWAP_CONFIGS[:6]:
+            r = at.get(c)
+            if not r:
+                continue
+            final = 4 * num(r["pixels_final"])
+            out.append([P, c, r["exchange"],
+                        num(r["bytes_sent_max"]) / num(ordered["bytes_sent_max"]),
+                        num(r["bytes_sent_total"]) / num(ordered["bytes_sent_total"]),
+                        num(r["integration_s"]) / fastest,
+                        num(r["bytes_recv_root"]) / final if final else float("nan"),
+                        num(r["err_fraction"])])
+    return out
+
+
+def swap(out):
+    """OUT_DIR/{inbox,straddle}/weak*.csv of scripts/bench-swap.sh -> swap.png, swap-table.md."""
+    scenes = [s for s in ("inbox", "straddle") if read(os.path.join(out, s, "weak.csv"))]
+    if not scenes:
+        sys.exit("plot_bench: no inbox/weak.csv or straddle/weak.csv in " + out)
+    columns = [("bytes_sent_max", "bytes sent, busiest rank"),
+               ("bytes_sent_total", "bytes sent, all ranks"),
+               ("integration_s", "integration time (s), median (oversubscribed)")]
+    fig, axes = plt.subplots(len(scenes), 3, figsize=(17, 5 * len(scenes)), squeeze=False)
+    md = []
+    for i, scene in enumerate(scenes):
+        rows = read(os.path.join(out, scene, "weak.csv"))
+        model = read(os.path.join(out, scene, "weak-model.csv"))
+        for j, (column, label) in enumerate(columns):
+            ax = axes[i][j]
+            for c in SWAP_CONFIGS:
+                rs = sorted(by(rows, "compositor", c), key=lambda r: int(r["P"]))
+                if rs:
+                    color, marker, style = SWAP_STYLE[c]
+                    ax.plot([int(r["P"]) for r in rs], [num(r[column]) for r in rs], style,
+                            color=color, marker=marker, label=c)
+            for c, name in SWAP_MODEL.items():
+                rs = [r for r in sorted(by(model, "compositor", c), key=lambda r: int(r["P"]))
+                      if int(r["P"]) >= 8]
+                if rs:
+                    ax.plot([int(r["P"]) for r in rs], [num(r[column]) for r in rs], "--",
+                            color=SWAP_STYLE[c][0], alpha=0.5, label=f"{name} MODEL, spans")
+            ax.set_xscale("log", base=2)
+            ax.set_yscale("log")
+            ax.set_xlabel("ranks P")
+            ax.set_ylabel(label)
+            ax.set_title(f"{scene}: {label}")
+            ax.grid(True, which="both", alpha=0.3)
+            ax.legend(fontsize=6)
+        header = ["P", "compositor", "exchange", "integration_s", "bytes_sent_max",
+                  "bytes_sent_total", "mask_bytes_total", "bytes_recv_root", "pixels_final",
+                  "err_fraction"]
+        md.append(f"### {scene}: measured\n\n")
+        md.append(table(header, [[r[h] if h in ("compositor", "exchange") else num(r[h])
+                                  for h in header]
+                                 for r in sorted(rows, key=lambda r: int(r["P"]))]))
+        md.append(f"\n### {scene}: targets (ratios; met when <= 1, <= 0.5, <= 0.35, <= 1.25, 0)\n\n")
+        md.append(table(["P", "ParaViz config", "exchange ran", "sent max / IceT-ordered",
+                         "total / IceT-ordered", "time / faster IceT",
+                         "root recv / (4 B x pixels_final)", "err_fraction"],
+                        swap_targets(rows)))
+        if model:
+            md.append(f"\n### {scene}: MODEL (projection on projected spans, no masks)\n\n")
+            mh = ["P", "grid", "compositor", "integration_s", "bytes_sent_max",
+                  "bytes_sent_total", "bytes_recv_root"]
+            md.append(table(mh, [[int(r["P"]), r["grid"], r["compositor"], num(r["integration_s"]),
+                                  num(r["bytes_sent_max"]), num(r["bytes_sent_total"]),
+                                  num(r.get("bytes_recv_root", "NA"))]
+                                 for r in model if int(r["P"]) >= 8]))
+        md.append("\n")
+    fig.suptitle("Exchanges side by side, weak scaling, %s atoms per rank, %sx%s" % (
+        rows[0]["atoms_per_rank"], rows[0]["width"], rows[0]["height"]))
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, "swap.png"), dpi=70)
+    with open(os.path.join(out, "swap-table.md"), "w") as f:
+        f.write("".join(md))
+    print("wrote", os.path.join(out, "swap.png"), os.path.join(out, "swap-table.md"))
+
+
 def main():
-    if len(sys.argv) not in (3, 4) or sys.argv[1] not in ("weak", "strong", "error", "paraview"):
+    if len(sys.argv) not in (3, 4) or sys.argv[1] not in ("weak", "strong", "error", "paraview",
+                                                        "swap"):
         sys.exit(__doc__)
     if sys.argv[1] == "strong":
         strong(sys.argv[2], sys.argv[3] if len(sys.argv) == 4 else "strong")
         return
     if len(sys.argv) != 3:
         sys.exit(__doc__)
-    {"weak": weak, "error": error, "paraview": paraview}[sys.argv[1]](sys.argv[2])
+    {"weak": weak, "error": error, "paraview": paraview, "swap": swap}[sys.argv[1]](sys.argv[2])
 
 
 if __name__ == "__main__":
