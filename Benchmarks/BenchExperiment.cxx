@@ -40,9 +40,14 @@ namespace
 struct Series
 {
   Kind Which;
+  ExchangeConfig Config; // ParaViz's exchange and masks (others: the tree, no masks)
+  std::string Name;      // ConfigName(Which, Config)
   std::vector<double> Render, Integration, SentMax, SentTotal, RecvMax, Messages, Pixels;
   std::vector<double> ErrFraction, ErrMax, Psnr, IceTTime;
   std::vector<double> DiffPixels, Frame, GhostMean, GhostMax, GhostSeconds;
+  // The exchange that ran (0 tree, 1 swap; NaN for IceT), mask traffic, pixels sent, what the
+  // root received (all of it, and of the final gather), the final image's non-empty pixels.
+  std::vector<double> Swap, MaskBytes, MaskMessages, PixelsSent, RootRecv, FinalRecv, PixelsFinal;
 };
 
 /// Ghost atoms of one frame over the ranks (rank 0's copy of the reductions).
@@ -64,6 +69,18 @@ GhostStats ReduceGhostStats(const MPIProgram& mpi, const RankAtoms& atoms)
   g.Max = most[0];
   g.SecondsMax = most[1];
   return g;
+}
+
+/// "tree" or "swap" when every frame ran that exchange, "mixed" otherwise, "NA" for IceT.
+std::string ExchangeRan(const std::vector<double>& swap)
+{
+  if (swap.empty() || std::isnan(swap.front()))
+  {
+    return "NA";
+  }
+  const bool anySwap = std::count(swap.begin(), swap.end(), 1.0) > 0;
+  const bool anyTree = std::count(swap.begin(), swap.end(), 0.0) > 0;
+  return anySwap && anyTree ? "mixed" : (anySwap ? "swap" : "tree");
 }
 
 /// Atoms of this rank's box, and how many of them reach out of it (the cause of ParaViz's error).
@@ -143,8 +160,8 @@ private:
   bool RenderFrame(const Camera& cam, double& renderSeconds);
   bool CompositeFrame(
     int f, int rep, const Viewpoint& vp, const std::vector<int>& order, double renderSeconds);
-  void Record(
-    Series& s, int f, int rep, const GlobalFrameStats& g, double icetTime, const SubImage& final);
+  void Record(Series& s, int f, int rep, const FrameStats& rootStats, const GlobalFrameStats& g,
+    double icetTime, const SubImage& final);
   void PrintTable() const;
   bool WriteCsv() const;
   std::vector<std::string> CheckProblems() const;
@@ -232,8 +249,14 @@ int Experiment::Initialize()
   }
   for (Kind k : this->Opt.Compositors)
   {
-    this->AllSeries.push_back(Series{});
-    this->AllSeries.back().Which = k;
+    for (const ExchangeConfig& c : ExchangeConfigs(this->Opt, k))
+    {
+      Series s;
+      s.Which = k;
+      s.Config = c;
+      s.Name = ConfigName(k, c);
+      this->AllSeries.push_back(s);
+    }
   }
   if (rank == 0 && !this->Opt.FrameCsv.empty())
   {
@@ -241,7 +264,8 @@ int Experiment::Initialize()
     this->FrameCsv << "compositor,P,grid,frame,repeat,render_s,integration_s,bytes_sent_max,"
                       "bytes_sent_total,bytes_recv_max,messages,pixels_merged,err_fraction,"
                       "err_max,psnr,icet_composite_s,mode,diff_pixels,ghost_atoms_mean,"
-                      "ghost_atoms_max,ghost_s\n";
+                      "ghost_atoms_max,ghost_s,exchange,masks,mask_bytes_total,mask_messages,"
+                      "pixels_sent_total,bytes_recv_root,final_bytes_recv,pixels_final\n";
   }
   return 0;
 }
@@ -346,6 +370,8 @@ bool Experiment::CompositeFrame(
       this->Work = this->Sub; // untimed copy: the compositor overwrites its input
       CompositeLayout layout;
       layout.Encoding = this->Opt.Encoding;
+      layout.Exchange = s.Config.Exchange;
+      layout.OcclusionMasks = s.Config.Masks;
       MPI_Barrier(comm);
       ok = Composite(s.Which == Kind::ParaViz ? CompositeMode::ParaViz : CompositeMode::ZBuffer,
         comm, this->TheSetup.Decomp, layout, vp, this->Work, st, &error);
@@ -363,7 +389,7 @@ bool Experiment::CompositeFrame(
     {
       if (!ok)
       {
-        std::cerr << "paraviz-bench: rank " << this->Mpi.Rank << ": " << KindName(s.Which)
+        std::cerr << "paraviz-bench: rank " << this->Mpi.Rank << ": " << s.Name
                   << " failed: " << error << "\n";
       }
       return false;
@@ -386,7 +412,7 @@ bool Experiment::CompositeFrame(
     }
     if (this->Mpi.Rank == 0 && f >= 0)
     {
-      this->Record(s, f, rep, g, icetTime, *final);
+      this->Record(s, f, rep, st, g, icetTime, *final);
     }
   }
   return true;
@@ -394,8 +420,8 @@ bool Experiment::CompositeFrame(
 
 /// Rank 0, timed frames: one composite's numbers into s, the frame line, the frame CSV row,
 /// the images of the last frame.
-void Experiment::Record(
-  Series& s, int f, int rep, const GlobalFrameStats& g, double icetTime, const SubImage& final)
+void Experiment::Record(Series& s, int f, int rep, const FrameStats& rootStats,
+  const GlobalFrameStats& g, double icetTime, const SubImage& final)
 {
   const Options& opt = this->Opt;
   const bool isIceT = IsIceT(s.Which);
@@ -405,8 +431,7 @@ void Experiment::Record(
     e = MeasureImageError(final, this->Reference);
     if (!e.Valid)
     {
-      std::cerr << "paraviz-bench: " << KindName(s.Which)
-                << " produced an image of the wrong size\n";
+      std::cerr << "paraviz-bench: " << s.Name << " produced an image of the wrong size\n";
       e.Fraction = 1;
       e.MaxChannel = 255;
       e.PSNR = 0;
@@ -429,13 +454,20 @@ void Experiment::Record(
   s.GhostMean.push_back(this->Ghosts.Mean);
   s.GhostMax.push_back(this->Ghosts.Max);
   s.GhostSeconds.push_back(this->Ghosts.SecondsMax);
+  s.Swap.push_back(isIceT ? nan : static_cast<double>(g.Exchange));
+  s.MaskBytes.push_back(isIceT ? nan : static_cast<double>(g.MaskBytesSentTotal));
+  s.MaskMessages.push_back(isIceT ? nan : static_cast<double>(g.MaskMessagesTotal));
+  s.PixelsSent.push_back(isIceT ? nan : static_cast<double>(g.PixelsSentTotal));
+  s.RootRecv.push_back(static_cast<double>(rootStats.BytesReceived));
+  s.FinalRecv.push_back(isIceT ? nan : static_cast<double>(g.FinalBytesReceivedMax));
+  s.PixelsFinal.push_back(std::round(Coverage(final) * final.NumberOfPixels()));
   std::cerr << "[bench] frame " << f + 1 << "/" << opt.Frames << "." << rep << " " << std::setw(12)
-            << KindName(s.Which) << " integration " << std::setprecision(4) << g.CompositeSecondsMax
+            << s.Name << " integration " << std::setprecision(4) << g.CompositeSecondsMax
             << " s, sent max " << g.BytesSentMax << " B, err "
             << (opt.Reference ? FormatNumber(e.Fraction) : "NA") << "\n";
   if (this->FrameCsv.is_open())
   {
-    this->FrameCsv << KindName(s.Which) << "," << this->Mpi.Size << ","
+    this->FrameCsv << s.Name << "," << this->Mpi.Size << ","
                    << this->TheSetup.GridString() << "," << f << "," << rep << ","
                    << FormatNumber(g.RenderSecondsMax) << "," << FormatNumber(g.CompositeSecondsMax)
                    << "," << g.BytesSentMax << "," << g.BytesSentTotal << "," << g.BytesReceivedMax
@@ -445,13 +477,17 @@ void Experiment::Record(
                    << "," << FormatNumber(s.Psnr.back()) << "," << FormatNumber(s.IceTTime.back())
                    << "," << this->ModeName() << "," << Count(s.DiffPixels.back()) << ","
                    << FormatNumber(this->Ghosts.Mean) << "," << Count(this->Ghosts.Max) << ","
-                   << FormatNumber(this->Ghosts.SecondsMax) << "\n";
+                   << FormatNumber(this->Ghosts.SecondsMax)
+                   << "," << ExchangeRan(s.Swap) << "," << (s.Config.Masks ? "on" : "off")
+                   << "," << Count(s.MaskBytes.back()) << "," << Count(s.MaskMessages.back())
+                   << "," << Count(s.PixelsSent.back()) << "," << Count(s.RootRecv.back()) << ","
+                   << Count(s.FinalRecv.back()) << "," << Count(s.PixelsFinal.back()) << "\n";
   }
   if (!opt.ImagePrefix.empty() && f == opt.Frames - 1 && rep == 0)
   {
     std::string why;
     if (!WriteImage(
-          opt.ImagePrefix + "-" + KindName(s.Which) + ".png", final, { { 255, 255, 255 } }, &why))
+          opt.ImagePrefix + "-" + s.Name + ".png", final, { { 255, 255, 255 } }, &why))
     {
       std::cerr << "paraviz-bench: " << why << "\n";
     }
@@ -484,12 +520,13 @@ void Experiment::PrintTable() const
             << " mode, ghost atoms/rank " << Median(this->AllSeries.front().GhostMean) << " (max "
             << Count(Median(this->AllSeries.front().GhostMax)) << ", selected in "
             << FormatNumber(Median(this->AllSeries.front().GhostSeconds), 3) << " s)\n";
-  std::cout << std::left << std::setw(13) << "compositor" << std::right << std::setw(10)
+  std::cout << std::left << std::setw(19) << "compositor" << std::right << std::setw(10)
             << "render_s" << std::setw(11) << "integr_s" << std::setw(22) << "[min - max]"
             << std::setw(8) << "vs ZB" << std::setw(12) << "sent_max" << std::setw(8) << "vs ZB"
             << std::setw(13) << "sent_total" << std::setw(12) << "recv_max" << std::setw(7)
             << "msgs" << std::setw(11) << "pixels" << std::setw(10) << "err_frac" << std::setw(8)
-            << "errmax" << std::setw(8) << "psnr"
+            << "errmax" << std::setw(8) << "psnr" << std::setw(7) << "exch" << std::setw(12)
+            << "root_recv" << std::setw(10) << "px_final"
             << "\n";
   for (const Series& s : this->AllSeries)
   {
@@ -498,7 +535,7 @@ void Experiment::PrintTable() const
     std::ostringstream spread;
     spread << std::setprecision(3) << "[" << Worst(s.Integration, false) << " - "
            << Worst(s.Integration, true) << "]";
-    std::cout << std::left << std::setw(13) << KindName(s.Which) << std::right
+    std::cout << std::left << std::setw(19) << s.Name << std::right
               << std::setprecision(4) << std::setw(10) << Median(s.Render) << std::setw(11) << integ
               << std::setw(22) << spread.str() << std::setw(8) << std::setprecision(3)
               << integ / zbIntegration << std::setw(12) << Count(sent) << std::setw(8)
@@ -507,7 +544,9 @@ void Experiment::PrintTable() const
               << std::setw(11) << Count(Median(s.Pixels)) << std::setw(10)
               << FormatNumber(Worst(s.ErrFraction, true), 3) << std::setw(8)
               << FormatNumber(Worst(s.ErrMax, true), 3) << std::setw(8)
-              << FormatNumber(Worst(s.Psnr, false), 4) << "\n";
+              << FormatNumber(Worst(s.Psnr, false), 4) << std::setw(7) << ExchangeRan(s.Swap)
+              << std::setw(12) << Count(Median(s.RootRecv)) << std::setw(10)
+              << Count(Median(s.PixelsFinal)) << "\n";
   }
   std::cout << "(times: medians over frames, max over ranks; bytes/messages/pixels: medians; "
                "errors: worst frame; IceT pixels merged: not exposed by IceT)\n";
@@ -527,11 +566,12 @@ bool Experiment::WriteCsv() const
     csv << "compositor,P,grid,atoms_per_rank,width,height,render_s,integration_s,"
            "bytes_sent_max,bytes_sent_total,bytes_recv_max,messages,pixels_merged,"
            "err_fraction,err_max,psnr,mode,diff_pixels_max,frame_s,ghost_atoms_mean,"
-           "ghost_atoms_max,ghost_s\n";
+           "ghost_atoms_max,ghost_s,exchange,masks,mask_bytes_total,mask_messages,"
+           "pixels_sent_total,bytes_recv_root,final_bytes_recv,pixels_final\n";
   }
   for (const Series& s : this->AllSeries)
   {
-    csv << KindName(s.Which) << "," << this->Mpi.Size << "," << this->TheSetup.GridString() << ","
+    csv << s.Name << "," << this->Mpi.Size << "," << this->TheSetup.GridString() << ","
         << FormatNumber(this->Counts.PerRank, 8) << "," << opt.Width << "," << opt.Height << ","
         << FormatNumber(Median(s.Render)) << "," << FormatNumber(Median(s.Integration)) << ","
         << Count(Median(s.SentMax)) << "," << Count(Median(s.SentTotal)) << ","
@@ -540,7 +580,11 @@ bool Experiment::WriteCsv() const
         << FormatNumber(Worst(s.ErrMax, true)) << "," << FormatNumber(Worst(s.Psnr, false)) << ","
         << this->ModeName() << "," << Count(Worst(s.DiffPixels, true)) << ","
         << FormatNumber(Median(s.Frame)) << "," << FormatNumber(Median(s.GhostMean)) << ","
-        << Count(Median(s.GhostMax)) << "," << FormatNumber(Median(s.GhostSeconds)) << "\n";
+        << Count(Median(s.GhostMax)) << "," << FormatNumber(Median(s.GhostSeconds)) << ","
+        << ExchangeRan(s.Swap) << "," << (s.Config.Masks ? "on" : "off") << ","
+        << Count(Median(s.MaskBytes)) << "," << Count(Median(s.MaskMessages)) << ","
+        << Count(Median(s.PixelsSent)) << "," << Count(Median(s.RootRecv)) << ","
+        << Count(Median(s.FinalRecv)) << "," << Count(Median(s.PixelsFinal)) << "\n";
   }
   return static_cast<bool>(csv);
 }
@@ -582,6 +626,13 @@ std::vector<std::string> Experiment::CheckProblems() const
   for (const Series& s : this->AllSeries)
   {
     this->CheckCompositor(s, problems);
+    // A row that asked for the tree or the swap must have run it in every frame.
+    const CompositeExchange asked = s.Config.Exchange;
+    if (s.Which == Kind::ParaViz && asked != CompositeExchange::Auto &&
+      ExchangeRan(s.Swap) != CompositeExchangeName(asked))
+    {
+      problems.push_back(s.Name + " ran the " + ExchangeRan(s.Swap) + " exchange");
+    }
   }
   return problems;
 }
@@ -604,7 +655,7 @@ void Experiment::CheckCompositor(const Series& s, std::vector<std::string>& prob
     s.DiffPixels.begin(), s.DiffPixels.end(), [](double p) { return !(p == 0); }));
   const bool depth = s.Which == Kind::ZBuffer || s.Which == Kind::IceTDepth;
   const bool owed = !opt.Approximate || depth || !opt.Straddle;
-  const std::string name = KindName(s.Which);
+  const std::string& name = s.Name;
   if (owed && !(ef == 0))
   {
     problems.push_back(name + " differs from the serial render in " + Count(pixels) +
