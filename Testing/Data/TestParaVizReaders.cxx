@@ -202,6 +202,189 @@ double Field(vtkPolyData* pd, const char* name, int i)
   const int nc = a->GetNumberOfComponents();
   return a->GetComponent(i / nc, i % nc);
 }
+
+/// The first `lines` lines of `text`.
+std::string FirstLines(const std::string& text, int lines)
+{
+  size_t end = 0;
+  for (int n = 0; n < lines && end != std::string::npos; ++n)
+  {
+    end = text.find('\n', end);
+    end = end == std::string::npos ? end : end + 1;
+  }
+  return end == std::string::npos ? text : text.substr(0, end);
+}
+
+/// A dump block of timestep `step` (id type x y z, positions Pos(id, t)).
+std::string PlainBlock(long long step, int t, const std::string& boxLines = OrthoLines)
+{
+  return Block(step,
+    OrthoHeader,
+    boxLines,
+    { "id", "type", "x", "y", "z" },
+    [t](const std::string& col, int id)
+    {
+      double p[3];
+      Pos(id, t, p);
+      if (col == "id" || col == "type")
+      {
+        return std::to_string(col == "id" ? id : TypeOf(id));
+      }
+      return Fmt(p[col[0] - 'x']);
+    });
+}
+
+/// An extended XYZ frame (species pos id, Lattice 10 x 20 x 2) of Pos(id, t) shifted into it.
+std::string XYZFrame(int t, int atoms = NAtoms)
+{
+  std::ostringstream s;
+  s << NAtoms << "\nLattice=\"10.0 0.0 0.0 0.0 20.0 0.0 0.0 0.0 2.0\" "
+    << "Properties=species:S:1:pos:R:3:id:I:1\n";
+  for (int id = 1; id <= atoms; ++id)
+  {
+    double p[3];
+    Pos(id, t, p);
+    s << (id % 2 ? "Al" : "O") << " " << Fmt(p[0] + 5) << " " << Fmt(p[1]) << " "
+      << Fmt(p[2] - 1) << " " << id << "\n";
+  }
+  return s.str();
+}
+
+/// A test file written and opened by a reader that records its messages.
+template<typename Reader>
+struct OpenedFile
+{
+  /// Writes `text` to `name` and opens it; its time steps must be `times`.
+  OpenedFile(vtkMultiProcessController* controller,
+    const std::string& name,
+    const std::string& text,
+    const std::vector<double>& times)
+    : C(controller)
+    , Name(name)
+  {
+    WriteFile(this->C, name, text);
+    Observe(this->File, this->Messages);
+    this->File->SetFileName(name.c_str());
+    this->File->UpdateInformation();
+    vtkInformation* info = this->File->GetOutputInformation(0);
+    const int n = info->Length(vtkStreamingDemandDrivenPipeline::TIME_STEPS());
+    const double* ts = info->Get(vtkStreamingDemandDrivenPipeline::TIME_STEPS());
+    bool same = n == static_cast<int>(times.size());
+    for (int i = 0; same && i < n; ++i)
+    {
+      same = ts[i] == times[i];
+    }
+    PVT_CHECK(same, name << ": " << n << " time steps, not the " << times.size() << " expected");
+  }
+
+  /// Rank 0 (only) was warned once with `expect`.
+  void CheckOneWarning(const std::string& expect) const
+  {
+    const std::string& w = this->Messages->Warnings;
+    const size_t at = w.find(expect);
+    const bool once = at != std::string::npos && w.find(expect, at + 1) == std::string::npos;
+    PVT_CHECK((this->C->GetLocalProcessId() == 0) == once,
+      this->Name << ": expected one warning '" << expect << "' (on rank 0), got '" << w << "'");
+  }
+
+  /**
+   * Reads time `time`: without `error`, checks the atoms of step `t` (in `domain`, shifted by
+   * `shift`) and that no error was reported; with `error`, checks that every rank reports it
+   * (with the file name) and the output is empty.
+   */
+  void CheckStep(double time,
+    int t,
+    const double domain[6],
+    const double shift[3],
+    const std::string& error = "")
+  {
+    const std::string where = this->Name + " t=" + std::to_string(time);
+    this->Messages->Errors.clear();
+    vtkSmartPointer<vtkPolyData> out = ReadParallel(this->File.Get(), this->C, time);
+    const std::string& e = this->Messages->Errors;
+    if (!error.empty())
+    {
+      PVT_CHECK(out->GetNumberOfPoints() == 0 && e.find(error) != std::string::npos &&
+          e.find(this->Name) != std::string::npos,
+        where << ": expected an error with '" << error << "' and an empty output, got '" << e
+              << "'");
+      return;
+    }
+    CheckRead(
+      this->C,
+      out,
+      domain,
+      [t, shift](int id, double q[3])
+      {
+        Pos(id, t, q);
+        for (int a = 0; a < 3; ++a)
+        {
+          q[a] += shift[a];
+        }
+      },
+      where.c_str());
+    PVT_CHECK(e.empty(), where << ": unexpected errors " << e);
+  }
+
+  vtkMultiProcessController* C;
+  std::string Name;
+  vtkNew<Reader> File;
+  vtkNew<MessageObserver> Messages;
+};
+
+/**
+ * A dump and an XYZ file that end inside their last step (a simulation killed while writing):
+ * every complete step reads, the cut one is left out with one warning naming file:line. A
+ * malformed step in the middle errors only when it is the step asked for.
+ */
+void CheckIncompleteAndMalformedSteps(vtkMultiProcessController* c, const std::string& prefix)
+{
+  const double cell[6] = { -5, 5, 0, 20, 1, 3 };
+  const double lattice[6] = { 0, 10, 0, 20, 0, 2 };
+  const double none[3] = { 0, 0, 0 };
+  const double inLattice[3] = { 5, 0, -1 };
+  {
+    // 66 lines a block: the third one stops after 10 of its 57 atom lines (line 151).
+    OpenedFile<vtkParaVizLAMMPSReader> f(c,
+      prefix + "cut.dump",
+      PlainBlock(0, 0) + PlainBlock(100, 1) + FirstLines(PlainBlock(200, 2), 19),
+      { 0, 100 });
+    f.CheckOneWarning(f.Name + ":152: unexpected end of file after 10 of 57 atom lines");
+    f.CheckStep(0, 0, cell, none);
+    f.CheckStep(100, 1, cell, none);
+  }
+  {
+    // The y bounds of the second block (its line 7, line 73 of the file) are malformed.
+    OpenedFile<vtkParaVizLAMMPSReader> f(c,
+      prefix + "middle.dump",
+      PlainBlock(0, 0) + PlainBlock(100, 1, "-5.0 5.0\n0.0\n1.0 3.0\n") + PlainBlock(200, 2),
+      { 0, 100, 200 });
+    f.CheckStep(0, 0, cell, none);
+    f.CheckStep(200, 2, cell, none);
+    f.CheckStep(100, 1, cell, none, f.Name + ":73: expected 2 numbers (lo hi) for the y box bounds");
+    f.CheckStep(0, 0, cell, none);
+  }
+  {
+    // 59 lines a frame: the third frame stops after 20 of its atom lines (line 140).
+    OpenedFile<vtkParaVizXYZReader> f(
+      c, prefix + "cut.extxyz", XYZFrame(0) + XYZFrame(1) + XYZFrame(2, 20), { 0, 1 });
+    f.CheckOneWarning(f.Name + ":141: unexpected end of file after 20 of 57 atom lines");
+    f.CheckStep(0, 0, lattice, inLattice);
+    f.CheckStep(1, 1, lattice, inLattice);
+  }
+  {
+    // The second frame's 5th atom line (line 66) lacks a column.
+    const std::string frame = XYZFrame(1);
+    const std::string bad =
+      FirstLines(frame, 6) + "Al 1.0 2.0 3\n" + frame.substr(FirstLines(frame, 7).size());
+    OpenedFile<vtkParaVizXYZReader> f(
+      c, prefix + "middle.extxyz", XYZFrame(0) + bad + XYZFrame(2), { 0, 1, 2 });
+    f.CheckStep(2, 2, lattice, inLattice);
+    f.CheckStep(
+      1, 1, lattice, inLattice, f.Name + ":66: expected 5 columns (from Properties=), found 4");
+    f.CheckStep(0, 0, lattice, inLattice);
+  }
+}
 } // namespace
 
 int main(int argc, char* argv[])
@@ -792,6 +975,9 @@ int main(int argc, char* argv[])
       "1\nLattice=\"1 0 0 0 1 0\" Properties=species:S:1:pos:R:3\nAl 0 0 0\n",
       ":2: expected Lattice=\"9 numbers\"");
   }
+
+  // 9. Incomplete last steps, malformed steps in the middle.
+  CheckIncompleteAndMalformedSteps(c, prefix);
 
   const long long failures = SumAll(c, Failures());
   if (rank == 0)

@@ -30,6 +30,9 @@ public:
     std::string Label;
     /// Domain xmin xmax ... zmax to cut (owned by the format); null: the atoms' global bounds.
     const double* Domain = nullptr;
+    /// Not empty for a malformed step ("file:line: what"): the reader reports it, on every rank,
+    /// when this step is the one asked for; the other steps read normally.
+    std::string Error;
   };
 
   virtual ~AtomFormat() = default;
@@ -54,7 +57,9 @@ public:
   /**
    * Scans `file` (every rank calls it, no communication) and fills `steps`, one per time step,
    * in increasing time (at least one; their pointers stay valid until the next IndexFile).
-   * False with `messages.Error` on malformed input.
+   * A malformed step in the middle is kept with its Step::Error; an incomplete last step (the
+   * file ends inside it) is left out with a `messages.Warning` naming file and line. False with
+   * `messages.Error` when no step can be found.
    */
   virtual bool IndexFile(const std::string& file, std::vector<Step>& steps, Messages& messages) = 0;
 

@@ -297,7 +297,9 @@ int vtkParaVizAtomReader::RequestInformation(vtkInformation*,
     const int rank = this->Controller ? this->Controller->GetLocalProcessId() : 0;
     if (!messages.Warning.empty() && rank == 0)
     {
-      vtkWarningMacro(<< file << ": " << messages.Warning);
+      // Warnings that name a line start with the file name already.
+      const bool named = messages.Warning.compare(0, file.size() + 1, file + ":") == 0;
+      vtkWarningMacro(<< (named ? "" : file + ": ") << messages.Warning);
     }
   }
   outInfo->Set(vtkStreamingDemandDrivenPipeline::TIME_STEPS(),
@@ -327,6 +329,12 @@ int vtkParaVizAtomReader::RequestData(vtkInformation*,
   const size_t step = RequestedStep(outInfo, in.Times);
   const paraviz::AtomFormat::Step& layout = in.Steps[step];
   const std::string file = this->FileName;
+  if (!layout.Error.empty())
+  {
+    // The same index on every rank: every rank reports it, nobody waits for a collective.
+    vtkErrorMacro(<< layout.Error);
+    return 0;
+  }
   const PieceRequest request = GetPieceRequest(outInfo, this->Controller);
   long long first = 0;
   long long last = 0;

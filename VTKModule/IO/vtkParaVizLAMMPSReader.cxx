@@ -43,6 +43,7 @@ struct Frame
   double Bounds[6] = { 0, 0, 0, 0, 0, 0 }; // axis-aligned bounding box of the cell
   std::vector<std::string> Columns;
   paraviz::text::LineIndex Atoms; // the atom lines
+  std::string Error;              // not empty: a malformed block ("file:line: what")
 };
 
 /// The LAMMPS format: its index, and how to read one step.
@@ -87,6 +88,13 @@ bool IsBoxBoundsItem(const std::vector<std::string>& words)
 bool IsAtomsItem(const std::vector<std::string>& words)
 {
   return !words.empty() && words[0] == "ATOMS";
+}
+
+/// `ITEM: TIMESTEP`, the line that starts a block.
+bool IsTimestepLine(const std::string& line)
+{
+  const std::vector<std::string> words = paraviz::text::Split(line);
+  return words.size() == 2 && words[0] == "ITEM:" && words[1] == "TIMESTEP";
 }
 
 /// A line whose first word starts with `ITEM:`.
@@ -190,14 +198,20 @@ void SetBox(const double raw[3][3], Frame& frame)
 
 /**
  * One pass over a dump file that records its blocks (Run). Works on the current line (`Line`,
- * its `Tokens`); on malformed input Run returns false with `Error` = "file:line: ...".
+ * its `Tokens`). A malformed block is recorded with its Frame::Error and the scan goes on at the
+ * next `ITEM: TIMESTEP`; a block that the end of the file cuts off is dropped with a `Warning`.
+ * Run returns false with `Error` = "file:line: ..." when no block can be kept.
  */
 class DumpIndexer : public paraviz::text::FileScan
 {
 public:
-  DumpIndexer(const std::string& file, std::vector<Frame>& frames, std::string& error)
+  DumpIndexer(const std::string& file,
+    std::vector<Frame>& frames,
+    std::string& error,
+    std::string& warning)
     : FileScan(file, error)
     , Frames(frames)
+    , Warning(warning)
   {
   }
 
@@ -211,17 +225,19 @@ public:
     {
       this->Pending = false;
       paraviz::text::Tokenize(this->Line.c_str(), this->Line.size(), this->Tokens);
-      if (!this->Tokens.empty() && !this->Item()) // blank lines between items are tolerated
+      // Blank lines between items are tolerated.
+      if (!this->Tokens.empty() && !this->Item() && !this->Recover())
       {
         return false;
       }
     }
     if (this->InFrame)
     {
-      return this->Fail(this->Reader.GetLineNumber() + 1,
+      this->FailAtEnd(this->Reader.GetLineNumber() + 1,
         "unexpected end of file in the block of timestep " +
           std::to_string(this->Current.Timestep) + " (line " +
           std::to_string(this->Current.StartLine) + "): expected ITEM: ATOMS");
+      return this->Recover();
     }
     if (this->Frames.empty())
     {
@@ -233,6 +249,41 @@ public:
   }
 
 private:
+  /**
+   * After a failed item (Error set): a block cut off by the end of the file is dropped when
+   * complete blocks precede it (Warning). A malformed block is kept with its error (text found
+   * after a complete block marks that block, whose atom count is wrong) and the scan resumes at
+   * the next `ITEM: TIMESTEP`. False when nothing before the failure can be kept.
+   */
+  bool Recover()
+  {
+    if (this->Truncated)
+    {
+      return this->DropIncompleteEnd(this->Frames.size(), this->Warning);
+    }
+    if (this->InFrame)
+    {
+      this->Current.Error = this->Error;
+      this->Frames.push_back(this->Current);
+      this->InFrame = false;
+    }
+    else if (!this->Frames.empty())
+    {
+      this->Frames.back().Error = this->Error;
+    }
+    else
+    {
+      return false;
+    }
+    this->Error.clear();
+    this->Pending = IsTimestepLine(this->Line);
+    while (!this->Pending && this->Reader.Next(this->Line))
+    {
+      this->Pending = IsTimestepLine(this->Line);
+    }
+    return true;
+  }
+
   /// The `ITEM:` line in Line: dispatches on its words.
   bool Item()
   {
@@ -394,6 +445,7 @@ private:
       }
       if (length >= 5 && std::strncmp(text, "ITEM:", 5) == 0)
       {
+        this->Line.assign(text, length); // where Recover resumes
         return this->Fail(this->Reader.GetLineNumber(),
           "expected atom line " + std::to_string(k + 1) + " of " +
             std::to_string(frame.NumberOfAtoms) + ", found " + Quote(text, length));
@@ -421,7 +473,7 @@ private:
   {
     if (!this->Reader.Next(this->Line))
     {
-      return this->Fail(this->Reader.GetLineNumber() + 1,
+      return this->FailAtEnd(this->Reader.GetLineNumber() + 1,
         std::string("unexpected end of file, expected ") + expected);
     }
     return true;
@@ -443,6 +495,7 @@ private:
   }
 
   std::vector<Frame>& Frames;
+  std::string& Warning;
   bool Pending = false; // Line holds a line not yet processed
   bool InFrame = false;
   long long ItemLine = 0;
@@ -643,7 +696,7 @@ void AddLAMMPSFieldData(const Frame& frame, vtkFieldData* fd)
 bool LAMMPSFormat::IndexFile(const std::string& file, std::vector<Step>& steps, Messages& messages)
 {
   this->Frames.clear();
-  if (!DumpIndexer(file, this->Frames, messages.Error).Run())
+  if (!DumpIndexer(file, this->Frames, messages.Error, messages.Warning).Run())
   {
     this->Frames.clear();
     return false;
@@ -653,8 +706,11 @@ bool LAMMPSFormat::IndexFile(const std::string& file, std::vector<Step>& steps, 
   for (size_t f = 0; f < times.size(); ++f)
   {
     const Frame& frame = this->Frames[f];
-    steps.push_back(
-      { times[f], &frame.Atoms, "timestep " + std::to_string(frame.Timestep), frame.Bounds });
+    steps.push_back({ times[f],
+      &frame.Atoms,
+      "timestep " + std::to_string(frame.Timestep),
+      frame.Bounds,
+      frame.Error });
   }
   return true;
 }

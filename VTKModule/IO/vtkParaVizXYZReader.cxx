@@ -49,7 +49,7 @@ struct Property
 struct Frame
 {
   long long CountLine = 0;
-  long long NumberOfAtoms = 0;
+  long long NumberOfAtoms = -1; // -1 until the count line is read
   std::string Comment;
   bool Extended = false;
   std::vector<Property> Properties;
@@ -61,6 +61,7 @@ struct Frame
   bool HaveTime = false;
   double Time = 0;
   paraviz::text::LineIndex Atoms; // the atom lines
+  std::string Error;              // not empty: a malformed frame ("file:line: what")
 };
 
 /// A line that is one non-negative integer (the atom count that starts a frame).
@@ -258,8 +259,10 @@ void ImplyPlainProperties(size_t tokens, Frame& frame)
 }
 
 /**
- * One pass over an XYZ file that records its frames and the species (Run). On malformed input
- * Run returns false with `Error` = "file:line: ...".
+ * One pass over an XYZ file that records its frames and the species (Run). A malformed frame is
+ * recorded with its Frame::Error and the scan goes on after its atom lines (or stops, when its
+ * count line is what is wrong); a frame that the end of the file cuts off is dropped with a
+ * `Warning`. Run returns false with `Error` = "file:line: ..." when no frame can be kept.
  */
 class XYZIndexer : public paraviz::text::FileScan
 {
@@ -291,7 +294,15 @@ public:
       Frame frame;
       if (!this->Header(frame) || !this->AtomLines(frame))
       {
-        return false;
+        if (!this->Recover(frame))
+        {
+          return false;
+        }
+        if (frame.NumberOfAtoms < 0)
+        {
+          break; // without a count the next frame cannot be found
+        }
+        continue;
       }
       this->Frames.push_back(std::move(frame));
     }
@@ -304,6 +315,39 @@ public:
   }
 
 private:
+  /**
+   * After `frame` failed (Error set): a frame cut off by the end of the file is dropped when
+   * complete frames precede it (Warning); otherwise, after at least one frame, or when its atom
+   * lines can be skipped, `frame` is kept with its error and the reader is moved past its atom
+   * lines. False when nothing can be kept.
+   */
+  bool Recover(Frame& frame)
+  {
+    if (!this->Truncated && frame.NumberOfAtoms >= 0)
+    {
+      const long long last = frame.CountLine + 1 + frame.NumberOfAtoms;
+      while (this->Reader.GetLineNumber() < last && this->Reader.Next(this->Line))
+      {
+      }
+      if (this->Reader.GetLineNumber() < last)
+      {
+        this->Truncated = true; // malformed and cut off: as cut off, named by its first error
+      }
+    }
+    if (this->Truncated)
+    {
+      return this->DropIncompleteEnd(this->Frames.size(), this->Warning);
+    }
+    if (frame.NumberOfAtoms < 0 && this->Frames.empty())
+    {
+      return false;
+    }
+    frame.Error = this->Error;
+    this->Error.clear();
+    this->Frames.push_back(frame);
+    return true;
+  }
+
   /// The count line (in Line) and the comment line of a frame.
   bool Header(Frame& frame)
   {
@@ -319,7 +363,8 @@ private:
     frame.NumberOfAtoms = n;
     if (!this->Reader.Next(frame.Comment))
     {
-      return this->Fail(frame.CountLine + 1, "unexpected end of file, expected the comment line");
+      return this->FailAtEnd(
+        frame.CountLine + 1, "unexpected end of file, expected the comment line");
     }
     std::string why;
     if (!ParseComment(frame, why))
@@ -585,7 +630,7 @@ bool XYZFormat::IndexFile(const std::string& file, std::vector<Step>& steps, Mes
   {
     const Frame& frame = this->Frames[f];
     const double* domain = frame.HaveLattice ? frame.Domain : nullptr;
-    steps.push_back({ times[f], &frame.Atoms, "frame " + std::to_string(f), domain });
+    steps.push_back({ times[f], &frame.Atoms, "frame " + std::to_string(f), domain, frame.Error });
   }
   return indexed;
 }

@@ -368,6 +368,25 @@ bool FileScan::Fail(long long line, const std::string& what)
 }
 
 //------------------------------------------------------------------------------
+bool FileScan::FailAtEnd(long long line, const std::string& what)
+{
+  this->Truncated = true;
+  return this->Fail(line, what);
+}
+
+//------------------------------------------------------------------------------
+bool FileScan::DropIncompleteEnd(size_t completeSteps, std::string& warning)
+{
+  if (!this->Truncated || completeSteps == 0)
+  {
+    return false;
+  }
+  warning += this->Error + "; this incomplete last step is left out of the time steps. ";
+  this->Error.clear();
+  return true;
+}
+
+//------------------------------------------------------------------------------
 std::string FileScan::Found() const
 {
   return Quote(this->Line.c_str(), this->Line.size());
@@ -382,7 +401,7 @@ bool FileScan::NextAtomLine(LineIndex& index,
 {
   if (!this->Reader.Next(text, length))
   {
-    return this->Fail(this->Reader.GetLineNumber() + 1,
+    return this->FailAtEnd(this->Reader.GetLineNumber() + 1,
       "unexpected end of file after " + std::to_string(k) + " of " +
         std::to_string(index.GetNumberOfLines()) + " atom lines (" + context + ")");
   }

@@ -134,12 +134,20 @@ public:
   bool Open();
   /// Sets the error to "file:line: what"; returns false.
   bool Fail(long long line, const std::string& what);
+  /// As Fail, for input that ends too early: also sets Truncated.
+  bool FailAtEnd(long long line, const std::string& what);
+  /**
+   * After a failure: when the file ended inside the last step (Truncated) and `completeSteps`
+   * steps before it are whole, moves the error into `warning` (the incomplete step is left out)
+   * and returns true. Otherwise false, the error kept.
+   */
+  bool DropIncompleteEnd(size_t completeSteps, std::string& warning);
   /// The current line, quoted for an error message.
   std::string Found() const;
   /**
    * Reads line k of the block of lines that `index` describes into `text` / `length` and records
    * its offset. False at end of file, with the error "unexpected end of file after k of N atom
-   * lines (<context>)".
+   * lines (<context>)" (Truncated).
    */
   bool NextAtomLine(LineIndex& index,
     long long k,
@@ -153,6 +161,8 @@ protected:
   LineReader Reader;
   std::string Line;
   std::vector<Token> Tokens;
+  /// The last failure was the end of the file inside a step.
+  bool Truncated = false;
 };
 
 /// `text` in single quotes for an error message, cut to 80 characters ("...").
