@@ -145,7 +145,10 @@ def color_atoms(display, source, color_by="type", categorical=None, preset="Turb
     categorical=True) get one distinct color per value, others the `preset` color map."""
     simple = _simple()
     if color_by is None:
-        simple.ColorBy(display, None)
+        # Solid color. Not ColorBy(display, None): in 5.11 it looks up the display's current
+        # association, "NONE" when nothing was colored yet, and raises "invalid association
+        # string 'NONE'" (a dump with only x y z columns).
+        display.ColorArrayName = ["POINTS", ""]
         return None
     if color_by not in _point_arrays(source):
         raise ValueError("no point array %r to color by (have %s)"

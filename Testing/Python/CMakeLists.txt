@@ -104,3 +104,8 @@ paraviz_python_test(paraviz_render_manager_np4 4
   ${_driver} -- ${_mpi} -np 4 $<TARGET_FILE:TestParaVizRenderManager> ParaViz)
 paraviz_python_test(paraviz_render_manager_zbuffer_np3 3
   ${_driver} -- ${_mpi} -np 3 $<TARGET_FILE:TestParaVizRenderManager> ZBuffer)
+
+# paraviz.md.show_atoms(color_by=None) (solid color) on a dump with only x y z columns.
+paraviz_python_test(paraviz_pvbatch_solid_np2 2
+  ${_driver} --expect "solid color test passed" -- ${_mpi} -np 2 -x PARAVIZ_PLUGIN_DIR
+  -x LP_NUM_THREADS "${PARAVIZ_PVBATCH}" --disable-xdisplay-test "${_dir}/test_pvbatch_solid.py")
