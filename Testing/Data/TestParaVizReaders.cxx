@@ -234,9 +234,12 @@ std::string PlainBlock(long long step, int t, const std::string& boxLines = Orth
     });
 }
 
-/// An extended XYZ frame (species pos id, Lattice 10 x 20 x 2) of Pos(id, t) shifted into it.
-std::string XYZFrame(int t, int atoms = NAtoms)
+/// An extended XYZ frame (species pos id, Lattice 10 x 20 x 2) of Pos(id, t) shifted into it
+/// (`inCell`) or not (x from -5, z from 1: partly outside the cell, as unwrapped output).
+std::string XYZFrame(int t, int atoms = NAtoms, bool inCell = true)
 {
+  const double dx = inCell ? 5 : 0;
+  const double dz = inCell ? -1 : 0;
   std::ostringstream s;
   s << NAtoms << "\nLattice=\"10.0 0.0 0.0 0.0 20.0 0.0 0.0 0.0 2.0\" "
     << "Properties=species:S:1:pos:R:3:id:I:1\n";
@@ -244,8 +247,8 @@ std::string XYZFrame(int t, int atoms = NAtoms)
   {
     double p[3];
     Pos(id, t, p);
-    s << (id % 2 ? "Al" : "O") << " " << Fmt(p[0] + 5) << " " << Fmt(p[1]) << " "
-      << Fmt(p[2] - 1) << " " << id << "\n";
+    s << (id % 2 ? "Al" : "O") << " " << Fmt(p[0] + dx) << " " << Fmt(p[1]) << " "
+      << Fmt(p[2] + dz) << " " << id << "\n";
   }
   return s.str();
 }
@@ -331,6 +334,41 @@ struct OpenedFile
   vtkNew<Reader> File;
   vtkNew<MessageObserver> Messages;
 };
+
+/// The union of `cell` and the positions of atoms 1..NAtoms given by `position`.
+std::vector<double> UnionWithAtoms(const double cell[6],
+  const std::function<void(int, double[3])>& position)
+{
+  std::vector<double> u(cell, cell + 6);
+  for (int id = 1; id <= NAtoms; ++id)
+  {
+    double p[3];
+    position(id, p);
+    for (int a = 0; a < 3; ++a)
+    {
+      u[2 * a] = std::min(u[2 * a], p[a]);
+      u[2 * a + 1] = std::max(u[2 * a + 1], p[a]);
+    }
+  }
+  return u;
+}
+
+/**
+ * An extended XYZ file whose atoms lie partly outside its Lattice cell (negative coordinates,
+ * as in unwrapped output): the decomposition covers the cell and the atoms, so every atom is
+ * inside its rank's box.
+ */
+void CheckAtomsOutsideTheLattice(vtkMultiProcessController* c, const std::string& prefix)
+{
+  const double lattice[6] = { 0, 10, 0, 20, 0, 2 };
+  const double none[3] = { 0, 0, 0 };
+  const std::vector<double> domain =
+    UnionWithAtoms(lattice, [](int id, double q[3]) { Pos(id, 0, q); });
+  PVT_CHECK(domain[0] < 0 && domain[5] > 2, "outside.extxyz: the atoms do not leave the cell");
+  OpenedFile<vtkParaVizXYZReader> f(
+    c, prefix + "outside.extxyz", XYZFrame(0, NAtoms, false) + XYZFrame(1, NAtoms, false), { 0, 1 });
+  f.CheckStep(0, 0, domain.data(), none);
+}
 
 /**
  * A dump and an XYZ file that end inside their last step (a simulation killed while writing):
@@ -546,14 +584,16 @@ int main(int argc, char* argv[])
       c, out, cell, [](int id, double q[3]) { Pos(id, 0, q); }, "scaled, CRLF");
   }
 
-  // 3. Unwrapped coordinates (xu yu zu), some atoms outside the box (nearest box), image flags.
+  // 3. Unwrapped coordinates (xu yu zu), some atoms outside the box (the domain covers them), image flags.
   {
     const std::string name = prefix + "unwrapped.lammps";
     const std::vector<std::string> cols = { "xu", "yu", "zu", "id", "type", "ix" };
     auto unwrapped = [](int id, double q[3])
     {
       Pos(id, 0, q);
-      q[0] += 10.0 * ((id % 5) - 2); // image flag (id % 5) - 2
+      // Image flag (id % 5) - 2, and a small offset that keeps atoms off the cuts of the domain,
+      // which the atoms' extent sets here (no tie between OwnerOf and the test's floor).
+      q[0] += 10.0 * ((id % 5) - 2) + (id % 7) / 32.0;
     };
     WriteFile(c,
       name,
@@ -578,7 +618,9 @@ int main(int argc, char* argv[])
     vtkNew<vtkParaVizLAMMPSReader> reader;
     reader->SetFileName(name.c_str());
     vtkSmartPointer<vtkPolyData> out = ReadParallel(reader.Get(), c);
-    CheckRead(c, out, cell, unwrapped, "unwrapped");
+    // The decomposition covers the box and the atoms outside it.
+    const std::vector<double> domain = UnionWithAtoms(cell, unwrapped);
+    CheckRead(c, out, domain.data(), unwrapped, "unwrapped");
     auto* ix = vtkIntArray::SafeDownCast(out->GetPointData()->GetArray("ix"));
     PVT_CHECK(ix, "unwrapped: ix is not an int array");
   }
@@ -978,6 +1020,8 @@ int main(int argc, char* argv[])
 
   // 9. Incomplete last steps, malformed steps in the middle.
   CheckIncompleteAndMalformedSteps(c, prefix);
+  // 10. Atoms outside their cell.
+  CheckAtomsOutsideTheLattice(c, prefix);
 
   const long long failures = SumAll(c, Failures());
   if (rank == 0)

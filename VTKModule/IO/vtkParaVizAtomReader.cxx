@@ -149,8 +149,9 @@ bool KeepOwnBox(vtkPolyData* local,
 
 /**
  * Ends a read: `local` holds the atoms this rank parsed. Writes into `output` the atoms of this
- * piece's box of FactorGrid(NumberOfPieces) over `domain` (nullptr: the global bounds of the
- * atoms), with vertex cells and the ParaViz metadata. Collective in parallel mode.
+ * piece's box of FactorGrid(NumberOfPieces) over the union of `domain` (the cell; nullptr: none)
+ * and the global bounds of the atoms (unwrapped output lies outside its cell), with vertex cells
+ * and the ParaViz metadata. Collective in parallel mode.
  */
 bool FinishRead(vtkPolyData* local,
   const double* domain,
@@ -161,14 +162,16 @@ bool FinishRead(vtkPolyData* local,
 {
   double bounds[6] = { 0, 1, 0, 1, 0, 1 };
   vtkMultiProcessController* c = request.Parallel ? request.Controller : nullptr;
-  if (domain)
+  double atoms[6];
+  const bool haveAtoms = paraviz::mpiutil::GlobalBounds(local, c, atoms);
+  if (domain || haveAtoms)
   {
-    std::copy(domain, domain + 6, bounds);
+    std::copy(domain ? domain : atoms, (domain ? domain : atoms) + 6, bounds);
   }
-  else if (!paraviz::mpiutil::GlobalBounds(local, c, bounds))
+  for (int a = 0; haveAtoms && a < 3; ++a)
   {
-    const double unit[6] = { 0, 1, 0, 1, 0, 1 };
-    std::copy(unit, unit + 6, bounds);
+    bounds[2 * a] = std::min(bounds[2 * a], atoms[2 * a]);
+    bounds[2 * a + 1] = std::max(bounds[2 * a + 1], atoms[2 * a + 1]);
   }
   vtkParaVizPartition::PadBounds(bounds);
   paraviz::Decomposition d;

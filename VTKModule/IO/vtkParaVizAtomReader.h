@@ -20,8 +20,8 @@
  *   (parallel read) each rank parses 1/P of the lines, one allreduce checks that every rank
  *   parsed its share (a rank that did not names the file and line, the others say that another
  *   rank failed), and one all-to-all exchange (vtkParaVizPartition::Redistribute) leaves every
- *   rank with the atoms of its box of paraviz::FactorGrid(P) over the step's domain (or the atoms'
- *   global bounds). Any other piece request is served without communication: the piece parses
+ *   rank with the atoms of its box of paraviz::FactorGrid(P) over the union of the step's cell
+ *   (if any) and the atoms' global bounds. Any other piece request is served without communication: the piece parses
  *   all lines and keeps the atoms of its box. The output has one vertex cell per atom, the
  *   ParaViz decomposition metadata (vtkParaVizMetadata.h, ghost width = the largest "radius"),
  *   the subclass's field data and DATA_TIME_STEP. Any error gives an empty output.
