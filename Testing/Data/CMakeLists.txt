@@ -34,7 +34,8 @@ foreach (_np IN ITEMS 1 2 3 4 6)
 endforeach ()
 
 # Readers: the test writes its own files (prefixed by the rank count) into its working directory.
-foreach (_np IN ITEMS 1 2 3 4)
+# 16 ranks (oversubscribed): the bytes each rank reads.
+foreach (_np IN ITEMS 1 2 3 4 16)
   add_test(NAME paraviz_readers_np${_np}
     COMMAND ${_paraviz_data_mpiexec} -np ${_np} $<TARGET_FILE:TestParaVizReaders>
     WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")

@@ -105,6 +105,63 @@ TEST(AtomTextLineIndex, SeeksToAnyLineOfABlock)
   EXPECT_FALSE(index.SeekTo(seeker, 4096)); // beyond the recorded strides
 }
 
+TEST(AtomTextLineIndex, PackedForAnotherRankSeeksTheSameAndCountsBytes)
+{
+  std::string text;
+  for (int k = 0; k < 3000; ++k)
+  {
+    text += "atom " + std::to_string(k) + "\n";
+  }
+  const std::string path = WriteFile("packed.txt", text);
+  LineIndex index;
+  LineReader reader;
+  ASSERT_TRUE(reader.Open(path));
+  index.Start(1, 3000);
+  std::string line;
+  for (long long k = 0; k < 3000; ++k)
+  {
+    ASSERT_TRUE(reader.Next(line));
+    index.Record(k, reader.GetOffset());
+  }
+  index.SetEndOffset(reader.GetNextOffset());
+  EXPECT_EQ(reader.GetBytesRead(), static_cast<long long>(text.size()));
+  EXPECT_EQ(index.GetNumberOfBytes(), static_cast<long long>(text.size()));
+
+  Packer packer;
+  packer.Put(42);
+  index.Transfer(packer);
+  packer.Put(std::string("tail"));
+  packer.Put(std::vector<std::string>{ "a", "", "bc" });
+  Unpacker unpacker(packer.Data);
+  int answer = 0;
+  LineIndex copy;
+  std::string tail;
+  std::vector<std::string> words;
+  unpacker.Get(answer);
+  copy.Transfer(unpacker);
+  unpacker.Get(tail);
+  unpacker.Get(words);
+  ASSERT_TRUE(unpacker.Ok());
+  EXPECT_EQ(answer, 42);
+  EXPECT_EQ(tail, "tail");
+  EXPECT_EQ(words, (std::vector<std::string>{ "a", "", "bc" }));
+  EXPECT_EQ(copy.GetNumberOfLines(), 3000);
+  EXPECT_EQ(copy.GetNumberOfBytes(), index.GetNumberOfBytes());
+  LineReader seeker;
+  ASSERT_TRUE(seeker.Open(path));
+  ASSERT_TRUE(copy.SeekTo(seeker, 2048));
+  ASSERT_TRUE(seeker.Next(line));
+  EXPECT_EQ(line, "atom 2048");
+  EXPECT_EQ(seeker.GetBytesRead(), static_cast<long long>(line.size() + 1)); // no line skipped
+
+  // A truncated message: Ok() turns false, nothing is read past the end.
+  Unpacker shortened(packer.Data.substr(0, 10));
+  LineIndex broken;
+  shortened.Get(answer);
+  broken.Transfer(shortened);
+  EXPECT_FALSE(shortened.Ok());
+}
+
 TEST(AtomTextLineIndex, FileShorterThanIndexed)
 {
   const std::string path = WriteFile("short.txt", "a\nb\n");

@@ -370,6 +370,64 @@ void CheckAtomsOutsideTheLattice(vtkMultiProcessController* c, const std::string
   f.CheckStep(0, 0, domain.data(), none);
 }
 
+/// Sum over the ranks of a reader counter.
+long long SumCounter(vtkMultiProcessController* c, vtkTypeInt64 value)
+{
+  return SumAll(c, static_cast<long long>(value));
+}
+
+/**
+ * The bytes the readers read (their own counters): rank 0 indexes the file once (the others
+ * read nothing for it), and a time step costs the ranks together at most 1.3x its atom lines,
+ * also when playing through the steps and back.
+ */
+void CheckBytesRead(vtkMultiProcessController* c, const std::string& prefix)
+{
+  const int P = c->GetNumberOfProcesses();
+  const int atoms = 40000; // 2,500 lines a rank at 16 ranks
+  const std::string name = prefix + "bytes.dump";
+  std::ostringstream text;
+  for (int t = 0; t < 3; ++t)
+  {
+    text << "ITEM: TIMESTEP\n" << 10 * t << "\nITEM: NUMBER OF ATOMS\n" << atoms << "\n"
+         << OrthoHeader << "\n" << OrthoLines << "ITEM: ATOMS id type x y z\n";
+    for (int id = 1; id <= atoms; ++id)
+    {
+      double p[3];
+      Pos(id, t, p);
+      text << id << " " << TypeOf(id) << " " << Fmt(p[0]) << " " << Fmt(p[1]) << " " << Fmt(p[2])
+           << "\n";
+    }
+  }
+  WriteFile(c, name, text.str());
+  const long long fileSize = static_cast<long long>(text.str().size());
+  vtkNew<vtkParaVizLAMMPSReader> reader;
+  reader->SetFileName(name.c_str());
+  const std::vector<double> times = { 0.0, 20.0, 10.0, 0.0 };
+  for (size_t k = 0; k < times.size(); ++k)
+  {
+    const double time = times[k];
+    vtkSmartPointer<vtkPolyData> out = ReadParallel(reader.Get(), c, time);
+    const long long indexBytes = SumCounter(c, reader->GetBytesReadForIndex());
+    const long long stepBytes = SumCounter(c, reader->GetBytesReadForStep());
+    const long long step = reader->GetStepBytes();
+    const long long points = SumAll(c, out->GetNumberOfPoints());
+    PVT_CHECK(indexBytes == fileSize && reader->GetBytesReadForIndex() == (Rank() ? 0 : fileSize),
+      "bytes t=" << time << ": " << indexBytes << " bytes read to index (this rank "
+                 << reader->GetBytesReadForIndex() << "), expected the file once (" << fileSize
+                 << ") on rank 0");
+    PVT_CHECK(step > 0 && step < fileSize / 3 && stepBytes <= 1.3 * step && points == atoms,
+      "bytes t=" << time << ": the " << P << " ranks read " << stepBytes
+                 << " bytes for a step of " << step << " (at most 1.3x), " << points << " atoms");
+    if (Rank() == 0 && k == 0)
+    {
+      std::cout << "bytes on " << P << " ranks: index " << indexBytes << " (file " << fileSize
+                << "), step " << stepBytes << " for " << step << " (" << double(stepBytes) / step
+                << "x)" << std::endl;
+    }
+  }
+}
+
 /**
  * A dump and an XYZ file that end inside their last step (a simulation killed while writing):
  * every complete step reads, the cut one is left out with one warning naming file:line. A
@@ -1022,6 +1080,8 @@ int main(int argc, char* argv[])
   CheckIncompleteAndMalformedSteps(c, prefix);
   // 10. Atoms outside their cell.
   CheckAtomsOutsideTheLattice(c, prefix);
+  // 11. Bytes read: one index, each step's byte range read about once.
+  CheckBytesRead(c, prefix);
 
   const long long failures = SumAll(c, Failures());
   if (rank == 0)

@@ -64,6 +64,25 @@ bool AllTrue(bool flag, vtkMultiProcessController* controller)
 }
 
 //------------------------------------------------------------------------------
+void BroadcastString(std::string& data, int root, vtkMultiProcessController* controller)
+{
+  const MPI_Comm comm = CollectiveComm(controller);
+  if (comm == MPI_COMM_NULL)
+  {
+    return;
+  }
+  unsigned long long size = data.size();
+  MPI_Bcast(&size, 1, MPI_UNSIGNED_LONG_LONG, root, comm);
+  data.resize(static_cast<size_t>(size));
+  const unsigned long long piece = 1ULL << 30;
+  for (unsigned long long at = 0; at < size; at += piece)
+  {
+    const int n = static_cast<int>(std::min(piece, size - at));
+    MPI_Bcast(&data[static_cast<size_t>(at)], n, MPI_CHAR, root, comm);
+  }
+}
+
+//------------------------------------------------------------------------------
 bool AllEqual(double value, vtkMultiProcessController* controller)
 {
   const MPI_Comm comm = CollectiveComm(controller);

@@ -40,6 +40,12 @@ PARAVIZCOMMON_EXPORT long long GlobalSum(long long value, vtkMultiProcessControl
 PARAVIZCOMMON_EXPORT std::vector<std::string> AllGatherStrings(const std::string& mine,
   vtkMultiProcessController* controller);
 
+/// Replaces `data` on every rank by rank `root`'s (two broadcasts: the size, then the bytes;
+/// messages over 2 GiB are sent in pieces).
+PARAVIZCOMMON_EXPORT void BroadcastString(std::string& data,
+  int root,
+  vtkMultiProcessController* controller);
+
 /// Global bounds xmin xmax ymin ymax zmin zmax of the finite points of `input` (may be null)
 /// over all ranks. False when there is no finite point anywhere.
 PARAVIZCOMMON_EXPORT bool GlobalBounds(vtkPointSet* input,

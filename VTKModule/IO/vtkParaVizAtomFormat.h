@@ -52,16 +52,25 @@ public:
   {
     std::string Error;
     std::string Warning;
+    /// Bytes IndexFile read from the file.
+    long long BytesRead = 0;
   };
 
   /**
-   * Scans `file` (every rank calls it, no communication) and fills `steps`, one per time step,
+   * Scans `file` (one rank calls it, no communication; the reader sends the index to the others
+   * with Pack / Unpack) and fills `steps`, one per time step,
    * in increasing time (at least one; their pointers stay valid until the next IndexFile).
    * A malformed step in the middle is kept with its Step::Error; an incomplete last step (the
    * file ends inside it) is left out with a `messages.Warning` naming file and line. False with
    * `messages.Error` when no step can be found.
    */
   virtual bool IndexFile(const std::string& file, std::vector<Step>& steps, Messages& messages) = 0;
+
+  /// Appends the index that IndexFile built to `packer`.
+  virtual void Pack(text::Packer& packer) const = 0;
+  /// Replaces the index by one that Pack wrote and fills `steps` as IndexFile would have; false
+  /// when `unpacker` runs out (a truncated message).
+  virtual bool Unpack(text::Unpacker& unpacker, std::vector<Step>& steps) = 0;
 
   /**
    * Parses the lines of `share` into `atoms`, whose points (VTK_DOUBLE, share.Count of them) the

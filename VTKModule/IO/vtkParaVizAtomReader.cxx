@@ -40,12 +40,30 @@ struct PieceRequest
   bool Parallel = false;
   vtkMultiProcessController* Controller = nullptr;
 
-  /// The atom lines [first, last) of `n` this rank parses.
+  /// The atom lines [first, last) of `n` this rank parses: one contiguous byte range of the
+  /// step. The ranges start at lines the index records (multiples of LineIndex::Stride), so a
+  /// rank reads no line before its own.
   void Share(long long n, long long& first, long long& last) const
   {
-    first = this->Parallel ? n * this->Piece / this->NumberOfPieces : 0;
-    last = this->Parallel ? n * (this->Piece + 1) / this->NumberOfPieces : n;
+    first = this->Parallel ? StrideStart(n, this->Piece, this->NumberOfPieces) : 0;
+    last = this->Parallel ? StrideStart(n, this->Piece + 1, this->NumberOfPieces) : n;
   }
+
+  /// n * p / P rounded to the nearest multiple of the index stride (n for p = P).
+  static long long StrideStart(long long n, int p, int P)
+  {
+    const long long stride = paraviz::text::LineIndex::Stride;
+    const long long even = n * p / P;
+    return p >= P ? n : std::min(n, (even + stride / 2) / stride * stride);
+  }
+};
+
+/// What rank 0 tells the others in RequestInformation: the first byte of the message.
+enum IndexNews : char
+{
+  SameIndex = 'S', // the file did not change: keep the index
+  NewIndex = 'N',  // followed by the packed index
+  IndexError = 'E' // followed by the error message
 };
 
 PieceRequest GetPieceRequest(vtkInformation* outInfo, vtkMultiProcessController* c)
@@ -212,6 +230,70 @@ struct vtkParaVizAtomReader::vtkInternals
   std::vector<double> Times;
   std::vector<paraviz::AtomFormat::Step> Steps;
   std::unique_ptr<paraviz::AtomFormat> Format;
+
+  /**
+   * On the rank that indexes (rank 0, or every rank without an MPI controller): re-indexes
+   * `file` when its name, size or modification time changed. Returns the news for the other
+   * ranks (IndexNews, then the packed index or the error); `bytes` = bytes read, `warning` =
+   * what rank 0 reports.
+   */
+  std::string Refresh(const std::string& file, long long& bytes, std::string& warning)
+  {
+    struct stat st;
+    if (stat(file.c_str(), &st) != 0)
+    {
+      this->IndexValid = false;
+      return std::string(1, IndexError) + ("Cannot open '" + file + "': no such file.");
+    }
+    const long long size = static_cast<long long>(st.st_size);
+    const long long mtime = static_cast<long long>(st.st_mtime);
+    if (this->IndexValid && this->IndexedFile == file && this->IndexedSize == size &&
+      this->IndexedMTime == mtime)
+    {
+      return std::string(1, SameIndex);
+    }
+    this->IndexValid = false;
+    this->IndexedFile = file;
+    this->IndexedSize = size;
+    this->IndexedMTime = mtime;
+    this->Steps.clear();
+    paraviz::AtomFormat::Messages messages;
+    const bool ok = this->Format->IndexFile(file, this->Steps, messages) && !this->Steps.empty();
+    bytes = messages.BytesRead;
+    warning = messages.Warning;
+    if (!ok)
+    {
+      return std::string(1, IndexError) +
+        (messages.Error.empty() ? file + ": no time step found" : messages.Error);
+    }
+    this->IndexValid = true;
+    paraviz::text::Packer packer;
+    packer.Put(NewIndex);
+    this->Format->Pack(packer);
+    return packer.Data;
+  }
+
+  /// On the other ranks: takes rank 0's news. False with `error` when there is no index.
+  bool Receive(const std::string& news, const std::string& file, std::string& error)
+  {
+    if (!news.empty() && news[0] == NewIndex)
+    {
+      paraviz::text::Unpacker unpacker(news);
+      char kind;
+      unpacker.Get(kind);
+      this->Steps.clear();
+      this->IndexValid = this->Format->Unpack(unpacker, this->Steps) && !this->Steps.empty();
+      this->IndexedFile = file;
+    }
+    else if (news.empty() || news[0] != SameIndex)
+    {
+      this->IndexValid = false;
+      error = news.empty() ? std::string("no index") : news.substr(1);
+      return false;
+    }
+    error = this->IndexValid ? "" : file + ": the index received from rank 0 is incomplete";
+    return this->IndexValid;
+  }
 };
 
 //------------------------------------------------------------------------------
@@ -269,40 +351,41 @@ int vtkParaVizAtomReader::RequestInformation(vtkInformation*,
     return 0;
   }
   const std::string file = this->FileName;
-  struct stat st;
-  if (stat(file.c_str(), &st) != 0)
+  // Rank 0 indexes the file (only when it changed) and sends the index to the others: one
+  // broadcast, so the file is read once for its index whatever the number of ranks.
+  vtkMultiProcessController* c = this->Controller;
+  const bool shared = c && c->GetNumberOfProcesses() > 1 &&
+    paraviz::mpiutil::ControllerComm(c) != MPI_COMM_NULL;
+  const bool root = !shared || c->GetLocalProcessId() == 0;
+  std::string news;
+  std::string warning;
+  long long bytes = 0;
+  if (root)
   {
-    vtkErrorMacro("Cannot open '" << file << "': no such file.");
-    in.IndexValid = false;
+    news = in.Refresh(file, bytes, warning);
+  }
+  paraviz::mpiutil::BroadcastString(news, 0, shared ? c : nullptr);
+  std::string error;
+  const bool ok = root ? news[0] != IndexError : in.Receive(news, file, error);
+  if (!ok)
+  {
+    vtkErrorMacro(<< (root ? news.substr(1) : error));
     return 0;
   }
-  if (!in.IndexValid || in.IndexedFile != file ||
-    in.IndexedSize != static_cast<long long>(st.st_size) ||
-    in.IndexedMTime != static_cast<long long>(st.st_mtime))
+  if (news[0] == NewIndex)
   {
-    in.IndexValid = false;
-    in.IndexedFile = file;
-    in.IndexedSize = static_cast<long long>(st.st_size);
-    in.IndexedMTime = static_cast<long long>(st.st_mtime);
+    this->BytesReadForIndex += bytes;
     in.Times.clear();
-    in.Steps.clear();
-    paraviz::AtomFormat::Messages messages;
-    if (!in.Format->IndexFile(file, in.Steps, messages) || in.Steps.empty())
-    {
-      vtkErrorMacro(<< (messages.Error.empty() ? file + ": no time step found" : messages.Error));
-      return 0;
-    }
     for (const auto& step : in.Steps)
     {
       in.Times.push_back(step.Time);
     }
-    in.IndexValid = true;
-    const int rank = this->Controller ? this->Controller->GetLocalProcessId() : 0;
-    if (!messages.Warning.empty() && rank == 0)
+    const bool first = !c || c->GetLocalProcessId() == 0;
+    if (!warning.empty() && first)
     {
       // Warnings that name a line start with the file name already.
-      const bool named = messages.Warning.compare(0, file.size() + 1, file + ":") == 0;
-      vtkWarningMacro(<< (named ? "" : file + ": ") << messages.Warning);
+      const bool named = warning.compare(0, file.size() + 1, file + ":") == 0;
+      vtkWarningMacro(<< (named ? "" : file + ": ") << warning);
     }
   }
   outInfo->Set(vtkStreamingDemandDrivenPipeline::TIME_STEPS(),
@@ -363,6 +446,8 @@ int vtkParaVizAtomReader::RequestData(vtkInformation*,
     ok = false;
   }
   ok = ok && in.Format->ReadAtoms({ file, step, lines, last - first }, local, error);
+  this->BytesReadForStep = lines.GetBytesRead();
+  this->StepBytes = layout.AtomLines->GetNumberOfBytes();
 
   // Every rank learns whether all ranks parsed their share before anyone exchanges.
   const bool allOk = request.Parallel ? paraviz::mpiutil::AllTrue(ok, request.Controller) : ok;
@@ -409,4 +494,7 @@ void vtkParaVizAtomReader::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "FileName: " << (this->FileName ? this->FileName : "(none)") << "\n";
   os << indent << "Controller: " << this->Controller << "\n";
   os << indent << "NumberOfTimeSteps: " << this->GetNumberOfTimeSteps() << "\n";
+  os << indent << "BytesReadForIndex: " << this->BytesReadForIndex << "\n";
+  os << indent << "BytesReadForStep: " << this->BytesReadForStep << "\n";
+  os << indent << "StepBytes: " << this->StepBytes << "\n";
 }

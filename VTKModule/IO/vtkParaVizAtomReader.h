@@ -12,14 +12,17 @@
  *   step's field data).
  *
  * This class does the rest, identically for every format:
- * - RequestInformation: (re)indexes the file when its name, size or modification time changed
- *   (every rank scans the file itself, no collective), publishes TIME_STEPS, TIME_RANGE and
- *   CAN_HANDLE_PIECE_REQUEST. Errors name the file; rank 0 reports the index warnings.
+ * - RequestInformation: rank 0 (re)indexes the file when its name, size or modification time
+ *   changed and broadcasts the index (collective over the controller's ranks when it is an MPI
+ *   controller of several; otherwise every rank indexes itself), publishes TIME_STEPS,
+ *   TIME_RANGE and CAN_HANDLE_PIECE_REQUEST. Errors name the file; rank 0 reports the index
+ *   warnings.
  * - RequestData: picks the step (the last one whose time is <= the requested time) and this
  *   piece's share of its atom lines. When the piece request matches the ranks of the controller
- *   (parallel read) each rank parses 1/P of the lines, one allreduce checks that every rank
- *   parsed its share (a rank that did not names the file and line, the others say that another
- *   rank failed), and one all-to-all exchange (vtkParaVizPartition::Redistribute) leaves every
+ *   (parallel read) each rank parses about 1/P of the lines, one contiguous byte range that
+ *   starts at a line the index records (so the ranks together read the step about once), one
+ *   allreduce checks that every rank parsed its share (a rank that did not names the file and
+ *   line, the others say that another rank failed), and one all-to-all exchange (vtkParaVizPartition::Redistribute) leaves every
  *   rank with the atoms of its box of paraviz::FactorGrid(P) over the union of the step's cell
  *   (if any) and the atoms' global bounds. Any other piece request is served without communication: the piece parses
  *   all lines and keeps the atoms of its box. The output has one vertex cell per atom, the
@@ -64,6 +67,16 @@ public:
   /// Number of time steps found by the last RequestInformation (0 before or on error).
   int GetNumberOfTimeSteps();
 
+  ///@{
+  /// This rank's read counters. BytesReadForIndex: all bytes it read to index files, since the
+  /// reader was made (rank 0 indexes, so 0 on the others; one index per file, not per time
+  /// step). BytesReadForStep: bytes it read in the last RequestData (its byte range of the
+  /// step). StepBytes: the size of that step's atom lines.
+  vtkGetMacro(BytesReadForIndex, vtkTypeInt64);
+  vtkGetMacro(BytesReadForStep, vtkTypeInt64);
+  vtkGetMacro(StepBytes, vtkTypeInt64);
+  ///@}
+
 protected:
   vtkParaVizAtomReader();
   ~vtkParaVizAtomReader() override;
@@ -82,6 +95,9 @@ protected:
 
   char* FileName = nullptr;
   vtkMultiProcessController* Controller = nullptr;
+  vtkTypeInt64 BytesReadForIndex = 0;
+  vtkTypeInt64 BytesReadForStep = 0;
+  vtkTypeInt64 StepBytes = 0;
 
 private:
   vtkParaVizAtomReader(const vtkParaVizAtomReader&) = delete;

@@ -51,8 +51,13 @@ class LAMMPSFormat final : public paraviz::AtomFormat
 {
   std::vector<Frame> Frames; // the blocks, in file order
 
+  /// The steps of Frames (and the warnings about their times and cells).
+  void MakeSteps(std::vector<Step>& steps, std::string& warning) const;
+
 public:
   bool IndexFile(const std::string& file, std::vector<Step>& steps, Messages& messages) override;
+  void Pack(paraviz::text::Packer& p) const override;
+  bool Unpack(paraviz::text::Unpacker& u, std::vector<Step>& steps) override;
   bool ReadAtoms(const AtomShare& share, vtkPolyData* atoms, std::string& error) const override;
 };
 
@@ -502,6 +507,24 @@ private:
   Frame Current;
 };
 
+/// Packs (Packer, const Frame) or unpacks (Unpacker, Frame) a block of the index.
+template<typename Archive, typename FrameType>
+void TransferFrame(Archive& a, FrameType& f)
+{
+  a.Io(f.Timestep);
+  a.Io(f.StartLine);
+  a.Io(f.NumberOfAtoms);
+  a.Io(f.HaveBox);
+  a.Io(f.Triclinic);
+  a.Io(f.Boundary);
+  a.Io(f.Box);
+  a.Io(f.Tilt);
+  a.Io(f.Bounds);
+  a.Io(f.Columns);
+  f.Atoms.Transfer(a);
+  a.Io(f.Error);
+}
+
 /// The timestep numbers as times; the block indices (with a warning) when they do not increase.
 std::vector<double> TimesOf(const std::vector<Frame>& frames, std::string& warning)
 {
@@ -696,13 +719,38 @@ void AddLAMMPSFieldData(const Frame& frame, vtkFieldData* fd)
 bool LAMMPSFormat::IndexFile(const std::string& file, std::vector<Step>& steps, Messages& messages)
 {
   this->Frames.clear();
-  if (!DumpIndexer(file, this->Frames, messages.Error, messages.Warning).Run())
+  DumpIndexer indexer(file, this->Frames, messages.Error, messages.Warning);
+  const bool indexed = indexer.Run();
+  messages.BytesRead = indexer.GetBytesRead();
+  if (!indexed)
   {
     this->Frames.clear();
     return false;
   }
-  const std::vector<double> times = TimesOf(this->Frames, messages.Warning);
-  WarnTriclinic(this->Frames, messages.Warning);
+  this->MakeSteps(steps, messages.Warning);
+  return true;
+}
+
+//------------------------------------------------------------------------------
+void LAMMPSFormat::Pack(paraviz::text::Packer& p) const
+{
+  paraviz::text::TransferAll(p, this->Frames, [](auto& a, auto& f) { TransferFrame(a, f); });
+}
+
+//------------------------------------------------------------------------------
+bool LAMMPSFormat::Unpack(paraviz::text::Unpacker& u, std::vector<Step>& steps)
+{
+  paraviz::text::TransferAll(u, this->Frames, [](auto& a, auto& f) { TransferFrame(a, f); });
+  std::string warning; // rank 0 reports the warnings
+  this->MakeSteps(steps, warning);
+  return u.Ok();
+}
+
+//------------------------------------------------------------------------------
+void LAMMPSFormat::MakeSteps(std::vector<Step>& steps, std::string& warning) const
+{
+  const std::vector<double> times = TimesOf(this->Frames, warning);
+  WarnTriclinic(this->Frames, warning);
   for (size_t f = 0; f < times.size(); ++f)
   {
     const Frame& frame = this->Frames[f];
@@ -712,7 +760,6 @@ bool LAMMPSFormat::IndexFile(const std::string& file, std::vector<Step>& steps, 
       frame.Bounds,
       frame.Error });
   }
-  return true;
 }
 
 //------------------------------------------------------------------------------

@@ -94,8 +94,13 @@ class XYZFormat final : public paraviz::AtomFormat
   std::vector<Frame> Frames;
   SpeciesTable Species; // of the whole file
 
+  /// The steps of Frames (and the warning about non-orthogonal cells).
+  void MakeSteps(std::vector<Step>& steps, std::string& warning) const;
+
 public:
   bool IndexFile(const std::string& file, std::vector<Step>& steps, Messages& messages) override;
+  void Pack(paraviz::text::Packer& p) const override;
+  bool Unpack(paraviz::text::Unpacker& u, std::vector<Step>& steps) override;
   bool ReadAtoms(const AtomShare& share, vtkPolyData* atoms, std::string& error) const override;
 };
 
@@ -434,6 +439,34 @@ private:
   bool WarnedSkipped = false;
 };
 
+/// Packs (Packer, const Frame) or unpacks (Unpacker, Frame) a frame of the index.
+template<typename Archive, typename FrameType>
+void TransferFrame(Archive& a, FrameType& f)
+{
+  a.Io(f.CountLine);
+  a.Io(f.NumberOfAtoms);
+  a.Io(f.Comment);
+  a.Io(f.Extended);
+  paraviz::text::TransferAll(a,
+    f.Properties,
+    [](auto& b, auto& prop)
+    {
+      b.Io(prop.Name);
+      b.Io(prop.Type);
+      b.Io(prop.Columns);
+      b.Io(prop.FirstToken);
+      b.Io(prop.Role);
+    });
+  a.Io(f.TokensPerLine);
+  a.Io(f.HaveLattice);
+  a.Io(f.Lattice);
+  a.Io(f.Domain);
+  a.Io(f.HaveTime);
+  a.Io(f.Time);
+  f.Atoms.Transfer(a);
+  a.Io(f.Error);
+}
+
 /// The Time= values when every frame has one and they increase, else the frame indices.
 std::vector<double> TimesOf(const std::vector<Frame>& frames)
 {
@@ -619,20 +652,49 @@ bool XYZFormat::IndexFile(const std::string& file, std::vector<Step>& steps, Mes
   this->Species = SpeciesTable();
   XYZIndexer indexer(file, this->Frames, this->Species, messages.Error, messages.Warning);
   const bool indexed = indexer.Run();
-  std::vector<double> times;
+  messages.BytesRead = indexer.GetBytesRead();
   if (indexed)
   {
-    times = TimesOf(this->Frames);
-    WarnNonOrthogonal(this->Frames, messages.Warning);
+    this->MakeSteps(steps, messages.Warning);
   }
-  // The domain: the bounding box of the lattice cell, else the atoms' global bounds.
+  return indexed;
+}
+
+//------------------------------------------------------------------------------
+void XYZFormat::MakeSteps(std::vector<Step>& steps, std::string& warning) const
+{
+  const std::vector<double> times = TimesOf(this->Frames);
+  WarnNonOrthogonal(this->Frames, warning);
+  // The cell: the bounding box of the lattice, if any (the reader adds the atoms' bounds).
   for (size_t f = 0; f < times.size(); ++f)
   {
     const Frame& frame = this->Frames[f];
     const double* domain = frame.HaveLattice ? frame.Domain : nullptr;
     steps.push_back({ times[f], &frame.Atoms, "frame " + std::to_string(f), domain, frame.Error });
   }
-  return indexed;
+}
+
+//------------------------------------------------------------------------------
+void XYZFormat::Pack(paraviz::text::Packer& p) const
+{
+  p.Put(this->Species.Symbols);
+  paraviz::text::TransferAll(p, this->Frames, [](auto& a, auto& f) { TransferFrame(a, f); });
+}
+
+//------------------------------------------------------------------------------
+bool XYZFormat::Unpack(paraviz::text::Unpacker& u, std::vector<Step>& steps)
+{
+  std::vector<std::string> symbols;
+  u.Get(symbols);
+  this->Species = SpeciesTable();
+  for (const auto& symbol : symbols)
+  {
+    this->Species.Add(symbol);
+  }
+  paraviz::text::TransferAll(u, this->Frames, [](auto& a, auto& f) { TransferFrame(a, f); });
+  std::string warning; // rank 0 reports the warnings
+  this->MakeSteps(steps, warning);
+  return u.Ok();
 }
 
 //------------------------------------------------------------------------------

@@ -28,6 +28,7 @@ bool LineReader::Open(const std::string& name)
   this->Offset = 0;
   this->NextOffset = 0;
   this->LineNumber = 0;
+  this->BytesRead = 0;
   return this->File != nullptr;
 }
 
@@ -70,6 +71,7 @@ bool LineReader::Next(const char*& text, size_t& length)
   }
   this->Offset = this->NextOffset;
   this->NextOffset += n;
+  this->BytesRead += n;
   ++this->LineNumber;
   size_t len = static_cast<size_t>(n);
   while (len > 0 && (this->Buffer[len - 1] == '\n' || this->Buffer[len - 1] == '\r'))
@@ -111,6 +113,24 @@ void LineIndex::Record(long long k, long long offset)
   {
     this->Offsets.push_back(offset);
   }
+}
+
+//------------------------------------------------------------------------------
+void LineIndex::Transfer(Packer& p) const
+{
+  p.Put(this->FirstLine);
+  p.Put(this->NumberOfLines);
+  p.Put(this->EndOffset);
+  p.Put(this->Offsets);
+}
+
+//------------------------------------------------------------------------------
+void LineIndex::Transfer(Unpacker& u)
+{
+  u.Get(this->FirstLine);
+  u.Get(this->NumberOfLines);
+  u.Get(this->EndOffset);
+  u.Get(this->Offsets);
 }
 
 //------------------------------------------------------------------------------
@@ -406,6 +426,10 @@ bool FileScan::NextAtomLine(LineIndex& index,
         std::to_string(index.GetNumberOfLines()) + " atom lines (" + context + ")");
   }
   index.Record(k, this->Reader.GetOffset());
+  if (k + 1 == index.GetNumberOfLines())
+  {
+    index.SetEndOffset(this->Reader.GetNextOffset());
+  }
   return true;
 }
 

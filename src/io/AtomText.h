@@ -13,10 +13,13 @@
 #ifndef paraviz_AtomText_h
 #define paraviz_AtomText_h
 
+#include <algorithm>
 #include <cstddef>
 #include <cstdio>
+#include <cstring>
 #include <map>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 namespace paraviz
@@ -49,6 +52,8 @@ public:
   long long GetOffset() const { return this->Offset; }
   long long GetLineNumber() const { return this->LineNumber; }
   long long GetNextOffset() const { return this->NextOffset; }
+  /// Bytes of the lines read since Open (end-of-line characters included).
+  long long GetBytesRead() const { return this->BytesRead; }
 
 private:
   FILE* File = nullptr;
@@ -57,7 +62,128 @@ private:
   long long Offset = 0;
   long long NextOffset = 0;
   long long LineNumber = 0;
+  long long BytesRead = 0;
 };
+
+/// Appends values to a byte string (one rank's index, to broadcast): trivially copyable values,
+/// strings and vectors of either. Read back in the same order with Unpacker. Io is Put, so that
+/// one template `Transfer(archive, object)` can both pack (Packer) and unpack (Unpacker).
+class Packer
+{
+public:
+  template<typename T>
+  void Io(const T& v)
+  {
+    this->Put(v);
+  }
+  template<typename T>
+  void Put(const T& v)
+  {
+    static_assert(std::is_trivially_copyable<T>::value, "Put: plain values only");
+    this->Data.append(reinterpret_cast<const char*>(&v), sizeof(T));
+  }
+  void Put(const std::string& s)
+  {
+    this->Put(static_cast<unsigned long long>(s.size()));
+    this->Data.append(s);
+  }
+  template<typename T>
+  void Put(const std::vector<T>& v)
+  {
+    this->Put(static_cast<unsigned long long>(v.size()));
+    for (const T& x : v)
+    {
+      this->Put(x);
+    }
+  }
+  std::string Data;
+};
+
+/// Reads what a Packer wrote; Ok() turns false (and values stay as they were) past the end.
+class Unpacker
+{
+public:
+  explicit Unpacker(const std::string& data)
+    : Data(data)
+  {
+  }
+  template<typename T>
+  void Io(T& v)
+  {
+    this->Get(v);
+  }
+  template<typename T>
+  void Get(T& v)
+  {
+    static_assert(std::is_trivially_copyable<T>::value, "Get: plain values only");
+    if (this->Take(sizeof(T)))
+    {
+      std::memcpy(&v, this->Data.data() + this->Position - sizeof(T), sizeof(T));
+    }
+  }
+  void Get(std::string& s)
+  {
+    unsigned long long n = 0;
+    this->Get(n);
+    if (this->Take(n))
+    {
+      s.assign(this->Data, this->Position - n, n);
+    }
+  }
+  template<typename T>
+  void Get(std::vector<T>& v)
+  {
+    unsigned long long n = 0;
+    this->Get(n);
+    v.clear();
+    for (unsigned long long i = 0; this->Good && i < n; ++i)
+    {
+      v.emplace_back();
+      this->Get(v.back());
+    }
+  }
+  bool Ok() const { return this->Good; }
+  /// Whether `n` more items (of at least a byte each) can follow.
+  bool CanHold(unsigned long long n) const
+  {
+    return this->Good && n <= this->Data.size() - this->Position;
+  }
+
+private:
+  bool Take(unsigned long long n)
+  {
+    this->Good = this->Good && n <= this->Data.size() - this->Position;
+    this->Position += this->Good ? n : 0;
+    return this->Good;
+  }
+  const std::string& Data;
+  size_t Position = 0;
+  bool Good = true;
+};
+
+/// Packs the items of `v`, each with `transfer(packer, item)`, after their count.
+template<typename T, typename F>
+void TransferAll(Packer& p, const std::vector<T>& v, F transfer)
+{
+  p.Put(static_cast<unsigned long long>(v.size()));
+  for (const T& x : v)
+  {
+    transfer(p, x);
+  }
+}
+
+/// Unpacks what TransferAll(Packer&, ...) wrote into `v`.
+template<typename T, typename F>
+void TransferAll(Unpacker& u, std::vector<T>& v, F transfer)
+{
+  unsigned long long n = 0;
+  u.Get(n);
+  v.assign(u.CanHold(n) ? n : 0, T());
+  for (T& x : v)
+  {
+    transfer(u, x);
+  }
+}
 
 /**
  * Where the lines of a block (e.g. the atom lines of one time step) are: their count, the number
@@ -74,9 +200,20 @@ public:
   void Start(long long firstLine, long long numberOfLines);
   /// Records line k (0-based within the block) starting at byte `offset`; call for k = 0, 1, ...
   void Record(long long k, long long offset);
+  /// Records where the block ends (the byte after its last line).
+  void SetEndOffset(long long offset) { this->EndOffset = offset; }
 
   long long GetNumberOfLines() const { return this->NumberOfLines; }
   long long GetFirstLine() const { return this->FirstLine; }
+  /// The block's size in bytes (0 before its end is recorded).
+  long long GetNumberOfBytes() const
+  {
+    return this->Offsets.empty() ? 0 : std::max(0LL, this->EndOffset - this->Offsets[0]);
+  }
+
+  /// The index, for another rank: packs it (Packer) or replaces it by a packed one (Unpacker).
+  void Transfer(Packer& p) const;
+  void Transfer(Unpacker& u);
 
   /// Makes line k of the block the next line `reader` reads. False when the seek fails or the
   /// file ends before line k (it changed since it was indexed).
@@ -85,6 +222,7 @@ public:
 private:
   long long FirstLine = 0;
   long long NumberOfLines = 0;
+  long long EndOffset = 0;
   std::vector<long long> Offsets;
 };
 
@@ -144,9 +282,11 @@ public:
   bool DropIncompleteEnd(size_t completeSteps, std::string& warning);
   /// The current line, quoted for an error message.
   std::string Found() const;
+  /// Bytes read from the file so far.
+  long long GetBytesRead() const { return this->Reader.GetBytesRead(); }
   /**
    * Reads line k of the block of lines that `index` describes into `text` / `length` and records
-   * its offset. False at end of file, with the error "unexpected end of file after k of N atom
+   * its offset (and the block's end after its last line). False at end of file, with the error "unexpected end of file after k of N atom
    * lines (<context>)" (Truncated).
    */
   bool NextAtomLine(LineIndex& index,
