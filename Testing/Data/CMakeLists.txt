@@ -24,6 +24,11 @@ foreach (_paraviz_test IN ITEMS TestParaVizPartition TestParaVizReaders)
     ParaViz::IO ParaViz::Common VTK::ParallelMPI VTK::mpi VTK::CommonDataModel)
 endforeach ()
 
+# Not a test: one parallel read measured per rank (times, byte counters, peak memory).
+add_executable(MeasureParaVizRead MeasureParaVizRead.cxx)
+target_link_libraries(MeasureParaVizRead PRIVATE
+  ParaViz::IO VTK::ParallelMPI VTK::CommonDataModel VTK::CommonSystem)
+
 # Partition: every atom on exactly one rank, inside its box, arrays intact, metadata right.
 foreach (_np IN ITEMS 1 2 3 4 6)
   add_test(NAME paraviz_partition_np${_np}
