@@ -1,0 +1,102 @@
+"""pvbatch measurement (not registered as a test: it fails today, see docs/data.md): does a
+system far from the origin render as at the origin?
+
+Run:  python3 paraviz_test_driver.py -- [mpirun -np N] pvbatch --disable-xdisplay-test
+      measure_pvbatch_far.py [--out DIR]      (with PARAVIZ_PLUGIN_DIR set)
+
+Writes the same random glass (ATOMS atoms in a 30 A cube, two types) as three LAMMPS dumps: at
+the origin and shifted by 1e6 A and 1e9 A (positions with 6 decimals, exact in double precision
+up to 1e9). Each is read with the ParaViz LAMMPS reader (double-precision points), shown with
+`paraviz.md.show_atoms` (Point Gaussian spheres) in a ParaViz Render View with the camera shifted
+by the same amount, and the images are compared with the one at the origin: at most MAX_MOVED of
+the pixels may differ by more than 24/255. On several ranks it also checks that the view
+composited with ParaViz and that the visibility order of the ranks is the same as at the origin.
+"""
+import argparse
+import os
+import sys
+import tempfile
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import paraviz_testing as T  # noqa: E402
+
+T.setup_paths()
+import numpy as np  # noqa: E402
+from paraview import servermanager  # noqa: E402
+from paraview import simple  # noqa: E402
+import paraviz  # noqa: E402
+import paraviz.md as md  # noqa: E402
+
+ATOMS = 20000
+SIDE = 30.0
+SHIFTS = (0.0, 1e6, 1e9)
+MAX_MOVED = 0.0005  # 0.05% of the pixels
+
+parser = argparse.ArgumentParser()
+parser.add_argument("--out", default=None, help="directory for the images")
+args = parser.parse_args()
+failures = []
+
+
+def write_dump(path, pos, types, shift):
+    with open(path, "w") as f:
+        f.write("ITEM: TIMESTEP\n0\nITEM: NUMBER OF ATOMS\n%d\n" % len(pos))
+        f.write("ITEM: BOX BOUNDS pp pp pp\n")
+        for _ in range(3):
+            f.write("%.6f %.6f\n" % (shift, shift + SIDE))
+        f.write("ITEM: ATOMS id type x y z\n")
+        for i, (p, t) in enumerate(zip(pos, types)):
+            f.write("%d %d %.6f %.6f %.6f\n" % (i + 1, t, p[0] + shift, p[1] + shift, p[2] + shift))
+
+
+def render(path, shift):
+    atoms = md.open_atoms(path)
+    view = paraviz.CreateParaVizRenderView(Compositor="ParaViz")
+    T.style_view(view, (400, 300))
+    display, _ = md.show_atoms(atoms, view, color_by="type", radii={1: 0.6, 2: 0.9})
+    view.CameraPosition = [shift + 72.0, shift + 55.0, shift + 64.0]
+    view.CameraFocalPoint = [shift + 15.0, shift + 15.0, shift + 15.0]
+    view.CameraViewUp = [0.0, 1.0, 0.0]
+    view.CameraViewAngle = 30
+    img = T.capture(view)
+    stats = paraviz.GetFrameStatistics(view)
+    simple.Delete(view)
+    return img, stats
+
+
+rng = np.random.default_rng(11)
+pos = rng.random((ATOMS, 3)) * SIDE
+types = 1 + (rng.random(ATOMS) < 0.4).astype(int)
+tmp = tempfile.mkdtemp(prefix="paraviz_far_")
+paraviz.LoadParaViz()
+images = {}
+for shift in SHIFTS:
+    path = os.path.join(tmp, "glass_%g.dump" % shift)
+    write_dump(path, pos, types, shift)  # pvbatch runs the script on rank 0 only
+    img, stats = render(path, shift)
+    images[shift] = (img, stats)
+    if servermanager.ActiveConnection.GetNumberOfDataPartitions() > 1 and \
+            stats.get("compositor") != "ParaViz":
+        failures.append("shift %g: not composited by ParaViz: %s" % (shift, stats))
+    if args.out:
+        os.makedirs(args.out, exist_ok=True)
+        T.save_png(img, os.path.join(args.out, "far_%g.png" % shift))
+
+ref, ref_stats = images[0.0]
+for shift in SHIFTS[1:]:
+    img, stats = images[shift]
+    moved, fg = T.compare(img, ref)
+    print("shift %g: %.4f%% of the pixels moved (%d sphere pixels at the origin)"
+          % (shift, 100 * moved, fg))
+    if fg < 5000 or moved > MAX_MOVED:
+        failures.append("shift %g: %.4f%% of the pixels moved (at most %.2f%%)"
+                        % (shift, 100 * moved, 100 * MAX_MOVED))
+    if stats.get("order") != ref_stats.get("order"):
+        failures.append("shift %g: rank order %s, at the origin %s"
+                        % (shift, stats.get("order"), ref_stats.get("order")))
+
+if failures:
+    for f in failures:
+        print("FAILURE:", f)
+    sys.exit(1)
+print("far from the origin test passed")
