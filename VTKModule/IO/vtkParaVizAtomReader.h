@@ -4,10 +4,10 @@
  *          in parallel and ends with every rank holding the atoms of its own box.
  *
  * A subclass knows one file format: its constructor hands the reader a paraviz::AtomFormat
- * (vtkParaVizAtomFormat.h) with three pure virtual hooks:
- * - IndexFile: scans the whole file once and returns one time value per step;
- * - GetStepLayout: where a step's atom lines are (a paraviz::text::LineIndex), what to call the
- *   step in errors and which domain to cut;
+ * (vtkParaVizAtomFormat.h) with four pure virtual hooks:
+ * - IndexFile: scans the whole file once and returns its steps (time value, where the atom lines
+ *   are, a label for errors, the cell, or the error of a malformed step);
+ * - Pack / Unpack: the index as bytes, so that rank 0 alone reads the file to index it;
  * - ReadAtoms: parses consecutive atom lines of a step into points and point arrays (and adds the
  *   step's field data).
  *
