@@ -24,6 +24,11 @@ foreach (_paraviz_test IN ITEMS TestParaVizPartition TestParaVizReaders)
     ParaViz::IO ParaViz::Common VTK::ParallelMPI VTK::mpi VTK::CommonDataModel)
 endforeach ()
 
+# Not a test: one parallel read measured per rank (times, byte counters, peak memory).
+add_executable(MeasureParaVizRead MeasureParaVizRead.cxx)
+target_link_libraries(MeasureParaVizRead PRIVATE
+  ParaViz::IO VTK::ParallelMPI VTK::CommonDataModel VTK::CommonSystem)
+
 # Partition: every atom on exactly one rank, inside its box, arrays intact, metadata right.
 foreach (_np IN ITEMS 1 2 3 4 6)
   add_test(NAME paraviz_partition_np${_np}
@@ -34,7 +39,8 @@ foreach (_np IN ITEMS 1 2 3 4 6)
 endforeach ()
 
 # Readers: the test writes its own files (prefixed by the rank count) into its working directory.
-foreach (_np IN ITEMS 1 2 3 4)
+# 16 ranks (oversubscribed): the bytes each rank reads.
+foreach (_np IN ITEMS 1 2 3 4 16)
   add_test(NAME paraviz_readers_np${_np}
     COMMAND ${_paraviz_data_mpiexec} -np ${_np} $<TARGET_FILE:TestParaVizReaders>
     WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")

@@ -49,7 +49,7 @@ struct Property
 struct Frame
 {
   long long CountLine = 0;
-  long long NumberOfAtoms = 0;
+  long long NumberOfAtoms = -1; // -1 until the count line is read
   std::string Comment;
   bool Extended = false;
   std::vector<Property> Properties;
@@ -61,6 +61,7 @@ struct Frame
   bool HaveTime = false;
   double Time = 0;
   paraviz::text::LineIndex Atoms; // the atom lines
+  std::string Error;              // not empty: a malformed frame ("file:line: what")
 };
 
 /// A line that is one non-negative integer (the atom count that starts a frame).
@@ -93,8 +94,13 @@ class XYZFormat final : public paraviz::AtomFormat
   std::vector<Frame> Frames;
   SpeciesTable Species; // of the whole file
 
+  /// The steps of Frames (and the warning about non-orthogonal cells).
+  void MakeSteps(std::vector<Step>& steps, std::string& warning) const;
+
 public:
   bool IndexFile(const std::string& file, std::vector<Step>& steps, Messages& messages) override;
+  void Pack(paraviz::text::Packer& p) const override;
+  bool Unpack(paraviz::text::Unpacker& u, std::vector<Step>& steps) override;
   bool ReadAtoms(const AtomShare& share, vtkPolyData* atoms, std::string& error) const override;
 };
 
@@ -258,8 +264,10 @@ void ImplyPlainProperties(size_t tokens, Frame& frame)
 }
 
 /**
- * One pass over an XYZ file that records its frames and the species (Run). On malformed input
- * Run returns false with `Error` = "file:line: ...".
+ * One pass over an XYZ file that records its frames and the species (Run). A malformed frame is
+ * recorded with its Frame::Error and the scan goes on after its atom lines (or stops, when its
+ * count line is what is wrong); a frame that the end of the file cuts off is dropped with a
+ * `Warning`. Run returns false with `Error` = "file:line: ..." when no frame can be kept.
  */
 class XYZIndexer : public paraviz::text::FileScan
 {
@@ -291,7 +299,15 @@ public:
       Frame frame;
       if (!this->Header(frame) || !this->AtomLines(frame))
       {
-        return false;
+        if (!this->Recover(frame))
+        {
+          return false;
+        }
+        if (frame.NumberOfAtoms < 0)
+        {
+          break; // without a count the next frame cannot be found
+        }
+        continue;
       }
       this->Frames.push_back(std::move(frame));
     }
@@ -304,6 +320,39 @@ public:
   }
 
 private:
+  /**
+   * After `frame` failed (Error set): a frame cut off by the end of the file is dropped when
+   * complete frames precede it (Warning); otherwise, after at least one frame, or when its atom
+   * lines can be skipped, `frame` is kept with its error and the reader is moved past its atom
+   * lines. False when nothing can be kept.
+   */
+  bool Recover(Frame& frame)
+  {
+    if (!this->Truncated && frame.NumberOfAtoms >= 0)
+    {
+      const long long last = frame.CountLine + 1 + frame.NumberOfAtoms;
+      while (this->Reader.GetLineNumber() < last && this->Reader.Next(this->Line))
+      {
+      }
+      if (this->Reader.GetLineNumber() < last)
+      {
+        this->Truncated = true; // malformed and cut off: as cut off, named by its first error
+      }
+    }
+    if (this->Truncated)
+    {
+      return this->DropIncompleteEnd(this->Frames.size(), this->Warning);
+    }
+    if (frame.NumberOfAtoms < 0 && this->Frames.empty())
+    {
+      return false;
+    }
+    frame.Error = this->Error;
+    this->Error.clear();
+    this->Frames.push_back(frame);
+    return true;
+  }
+
   /// The count line (in Line) and the comment line of a frame.
   bool Header(Frame& frame)
   {
@@ -319,7 +368,8 @@ private:
     frame.NumberOfAtoms = n;
     if (!this->Reader.Next(frame.Comment))
     {
-      return this->Fail(frame.CountLine + 1, "unexpected end of file, expected the comment line");
+      return this->FailAtEnd(
+        frame.CountLine + 1, "unexpected end of file, expected the comment line");
     }
     std::string why;
     if (!ParseComment(frame, why))
@@ -388,6 +438,34 @@ private:
   std::string& Warning;
   bool WarnedSkipped = false;
 };
+
+/// Packs (Packer, const Frame) or unpacks (Unpacker, Frame) a frame of the index.
+template<typename Archive, typename FrameType>
+void TransferFrame(Archive& a, FrameType& f)
+{
+  a.Io(f.CountLine);
+  a.Io(f.NumberOfAtoms);
+  a.Io(f.Comment);
+  a.Io(f.Extended);
+  paraviz::text::TransferAll(a,
+    f.Properties,
+    [](auto& b, auto& prop)
+    {
+      b.Io(prop.Name);
+      b.Io(prop.Type);
+      b.Io(prop.Columns);
+      b.Io(prop.FirstToken);
+      b.Io(prop.Role);
+    });
+  a.Io(f.TokensPerLine);
+  a.Io(f.HaveLattice);
+  a.Io(f.Lattice);
+  a.Io(f.Domain);
+  a.Io(f.HaveTime);
+  a.Io(f.Time);
+  f.Atoms.Transfer(a);
+  a.Io(f.Error);
+}
 
 /// The Time= values when every frame has one and they increase, else the frame indices.
 std::vector<double> TimesOf(const std::vector<Frame>& frames)
@@ -574,20 +652,49 @@ bool XYZFormat::IndexFile(const std::string& file, std::vector<Step>& steps, Mes
   this->Species = SpeciesTable();
   XYZIndexer indexer(file, this->Frames, this->Species, messages.Error, messages.Warning);
   const bool indexed = indexer.Run();
-  std::vector<double> times;
+  messages.BytesRead = indexer.GetBytesRead();
   if (indexed)
   {
-    times = TimesOf(this->Frames);
-    WarnNonOrthogonal(this->Frames, messages.Warning);
+    this->MakeSteps(steps, messages.Warning);
   }
-  // The domain: the bounding box of the lattice cell, else the atoms' global bounds.
+  return indexed;
+}
+
+//------------------------------------------------------------------------------
+void XYZFormat::MakeSteps(std::vector<Step>& steps, std::string& warning) const
+{
+  const std::vector<double> times = TimesOf(this->Frames);
+  WarnNonOrthogonal(this->Frames, warning);
+  // The cell: the bounding box of the lattice, if any (the reader adds the atoms' bounds).
   for (size_t f = 0; f < times.size(); ++f)
   {
     const Frame& frame = this->Frames[f];
     const double* domain = frame.HaveLattice ? frame.Domain : nullptr;
-    steps.push_back({ times[f], &frame.Atoms, "frame " + std::to_string(f), domain });
+    steps.push_back({ times[f], &frame.Atoms, "frame " + std::to_string(f), domain, frame.Error });
   }
-  return indexed;
+}
+
+//------------------------------------------------------------------------------
+void XYZFormat::Pack(paraviz::text::Packer& p) const
+{
+  p.Put(this->Species.Symbols);
+  paraviz::text::TransferAll(p, this->Frames, [](auto& a, auto& f) { TransferFrame(a, f); });
+}
+
+//------------------------------------------------------------------------------
+bool XYZFormat::Unpack(paraviz::text::Unpacker& u, std::vector<Step>& steps)
+{
+  std::vector<std::string> symbols;
+  u.Get(symbols);
+  this->Species = SpeciesTable();
+  for (const auto& symbol : symbols)
+  {
+    this->Species.Add(symbol);
+  }
+  paraviz::text::TransferAll(u, this->Frames, [](auto& a, auto& f) { TransferFrame(a, f); });
+  std::string warning; // rank 0 reports the warnings
+  this->MakeSteps(steps, warning);
+  return u.Ok();
 }
 
 //------------------------------------------------------------------------------

@@ -28,6 +28,7 @@ bool LineReader::Open(const std::string& name)
   this->Offset = 0;
   this->NextOffset = 0;
   this->LineNumber = 0;
+  this->BytesRead = 0;
   return this->File != nullptr;
 }
 
@@ -70,6 +71,7 @@ bool LineReader::Next(const char*& text, size_t& length)
   }
   this->Offset = this->NextOffset;
   this->NextOffset += n;
+  this->BytesRead += n;
   ++this->LineNumber;
   size_t len = static_cast<size_t>(n);
   while (len > 0 && (this->Buffer[len - 1] == '\n' || this->Buffer[len - 1] == '\r'))
@@ -111,6 +113,24 @@ void LineIndex::Record(long long k, long long offset)
   {
     this->Offsets.push_back(offset);
   }
+}
+
+//------------------------------------------------------------------------------
+void LineIndex::Transfer(Packer& p) const
+{
+  p.Put(this->FirstLine);
+  p.Put(this->NumberOfLines);
+  p.Put(this->EndOffset);
+  p.Put(this->Offsets);
+}
+
+//------------------------------------------------------------------------------
+void LineIndex::Transfer(Unpacker& u)
+{
+  u.Get(this->FirstLine);
+  u.Get(this->NumberOfLines);
+  u.Get(this->EndOffset);
+  u.Get(this->Offsets);
 }
 
 //------------------------------------------------------------------------------
@@ -368,6 +388,25 @@ bool FileScan::Fail(long long line, const std::string& what)
 }
 
 //------------------------------------------------------------------------------
+bool FileScan::FailAtEnd(long long line, const std::string& what)
+{
+  this->Truncated = true;
+  return this->Fail(line, what);
+}
+
+//------------------------------------------------------------------------------
+bool FileScan::DropIncompleteEnd(size_t completeSteps, std::string& warning)
+{
+  if (!this->Truncated || completeSteps == 0)
+  {
+    return false;
+  }
+  warning += this->Error + "; this incomplete last step is left out of the time steps. ";
+  this->Error.clear();
+  return true;
+}
+
+//------------------------------------------------------------------------------
 std::string FileScan::Found() const
 {
   return Quote(this->Line.c_str(), this->Line.size());
@@ -382,11 +421,15 @@ bool FileScan::NextAtomLine(LineIndex& index,
 {
   if (!this->Reader.Next(text, length))
   {
-    return this->Fail(this->Reader.GetLineNumber() + 1,
+    return this->FailAtEnd(this->Reader.GetLineNumber() + 1,
       "unexpected end of file after " + std::to_string(k) + " of " +
         std::to_string(index.GetNumberOfLines()) + " atom lines (" + context + ")");
   }
   index.Record(k, this->Reader.GetOffset());
+  if (k + 1 == index.GetNumberOfLines())
+  {
+    index.SetEndOffset(this->Reader.GetNextOffset());
+  }
   return true;
 }
 
