@@ -1,4 +1,5 @@
-# The ParaViz plugin: the server-manager XML of the view and of the readers/filter, the three VTK
+# The ParaViz plugin: the server-manager XML of the view, of the sphere representation and of the
+# readers/filter, the three VTK
 # modules under VTKModule/ (Common, Rendering, IO), and the Python helper package Plugin/paraviz/.
 set(_paraviz_modules_dir "${CMAKE_CURRENT_SOURCE_DIR}/../VTKModule")
 
@@ -13,6 +14,7 @@ paraview_add_plugin(ParaViz
     "${_paraviz_modules_dir}/IO/vtk.module"
   SERVER_MANAGER_XML
     "${CMAKE_CURRENT_SOURCE_DIR}/ParaVizViews.xml"
+    "${CMAKE_CURRENT_SOURCE_DIR}/ParaVizRepresentations.xml"
     "${CMAKE_CURRENT_SOURCE_DIR}/ParaVizData.xml")
 
 # Ship the Python package next to ParaViz.so: with the plugin directory on PYTHONPATH (or

@@ -1,7 +1,8 @@
 # ParaViz::Rendering: the ParaViz Render View (vtkParaVizRenderView), its
 # vtkPVSynchronizedRenderer (vtkParaVizSynchronizedRenderer) owning the ParaViz
 # vtkSynchronizedRenderers (vtkParaVizImageCompositor), the render manager for plain VTK MPI
-# programs and the statistics information object. What the core needs from VTK objects is in
+# programs, the statistics information object and the "ParaViz Spheres" representation
+# (vtkParaVizSphereRepresentation and its ray-cast vtkParaVizSphereMapper). What the core needs from VTK objects is in
 # vtkParaVizCoreAdapters (the layout logic itself is the core's, src/Layout.h).
 vtk_module_add_module(ParaViz::Rendering
   CLASSES
@@ -9,6 +10,8 @@ vtk_module_add_module(ParaViz::Rendering
     vtkParaVizImageCompositor
     vtkParaVizRenderManager
     vtkParaVizRenderView
+    vtkParaVizSphereMapper
+    vtkParaVizSphereRepresentation
     vtkParaVizSynchronizedRenderer
   SOURCES vtkParaVizCoreAdapters.cxx
   PRIVATE_HEADERS vtkParaVizCoreAdapters.h)

@@ -1,0 +1,68 @@
+<ServerManagerConfiguration>
+  <ProxyGroup name="representations">
+    <!-- The sphere representation: ParaView's SurfaceRepresentation (all its colouring and
+         material properties) with vtkParaVizSphereRepresentation's ray-cast sphere mappers. -->
+    <RepresentationProxy name="ParaVizSpheresRepresentation"
+                         class="vtkParaVizSphereRepresentation"
+                         processes="client|renderserver|dataserver"
+                         base_proxygroup="representations"
+                         base_proxyname="SurfaceRepresentation">
+      <Documentation short_help="Every point drawn as a ray-cast sphere with true depth.">
+        Draws every point as a sphere ray-cast in the fragment shader: true silhouette, normal
+        and depth, so touching spheres intersect as spheres and depth compositing is exact.
+        Radius from a point array (SphereRadiusArray) or the constant SphereRadius. Radii that
+        are zero, negative or NaN are refused with an error. In the ParaViz Render View spheres
+        are clipped to the rank's box when the data carries ghost atoms.
+      </Documentation>
+      <StringVectorProperty name="SphereRadiusArray"
+                            command="SetSphereRadiusArray"
+                            number_of_elements="1"
+                            default_values="radius">
+        <ArrayListDomain name="array_list" none_string="None (constant radius)">
+          <RequiredProperties>
+            <Property name="Input" function="Input" />
+          </RequiredProperties>
+        </ArrayListDomain>
+        <Documentation>
+          Point array with the radius of each sphere (first component). "radius" by default
+          when the data has it. Choose "None (constant radius)" to use SphereRadius.
+        </Documentation>
+      </StringVectorProperty>
+      <DoubleVectorProperty name="SphereRadius"
+                            command="SetSphereRadius"
+                            number_of_elements="1"
+                            default_values="1.0">
+        <DoubleRangeDomain name="range" min="0" />
+        <Documentation>
+          Radius of every sphere (world units) when no radius array is used.
+        </Documentation>
+      </DoubleVectorProperty>
+    </RepresentationProxy>
+
+    <Extension name="GeometryRepresentation">
+      <Documentation>
+        Adds "ParaViz Spheres" to the Representation combo box of every geometry
+        representation.
+      </Documentation>
+      <RepresentationType subproxy="ParaVizSpheresRepresentation"
+                          text="ParaViz Spheres"
+                          subtype="Surface" />
+      <SubProxy>
+        <Proxy name="ParaVizSpheresRepresentation"
+               proxygroup="representations"
+               proxyname="ParaVizSpheresRepresentation" />
+        <ShareProperties subproxy="SurfaceRepresentation">
+          <Exception name="Input" />
+          <Exception name="Visibility" />
+          <Exception name="Representation" />
+        </ShareProperties>
+        <ExposedProperties>
+          <PropertyGroup label="ParaViz Spheres">
+            <Property name="SphereRadiusArray" />
+            <Property name="SphereRadius" />
+          </PropertyGroup>
+        </ExposedProperties>
+      </SubProxy>
+    </Extension>
+  </ProxyGroup>
+</ServerManagerConfiguration>

@@ -1,0 +1,109 @@
+/**
+ * @class   vtkParaVizSphereMapper
+ * @brief   Draws every point of its input as a ray-cast sphere (impostor) with true depth.
+ *
+ * Input: a vtkPolyData or a composite dataset of vtkPolyData leaves (what ParaView's geometry
+ * representation delivers); every point is a sphere (cells are ignored), the leaves are merged.
+ * Each sphere is one camera-facing triangle around its projected silhouette; the fragment shader
+ * intersects the pixel's ray with the sphere and writes the first hit's colour (ParaView's
+ * colouring: solid, by array through the lookup table, categorical), normal (lighting) and depth
+ * (gl_FragDepth), so touching spheres intersect as spheres do and depth compositing (ZBuffer,
+ * IceT) is exact. Built on VTK's vtkOpenGLSphereMapper (its shaders, with the changes below).
+ * Parts of a sphere in front of the near plane or behind the far plane are discarded.
+ *
+ * Radius: the point array RadiusArrayName when set and present, else the constant Radius.
+ * Radii that are zero, negative, NaN or infinite are refused: the mapper reports an error
+ * naming the array and the number of bad values (once per data change) and draws nothing.
+ *
+ * Box clip (SetClipRegion, for exact compositing of spheres that straddle box faces, same rule
+ * as the core renderer's paraviz::SphereRenderer::SetClipRegion): a fragment is kept only where
+ * the ray's FIRST hit X satisfies lo <= X < hi on every axis (model coordinates). X is computed
+ * in float relative to a local origin (the camera's focal point) from the sphere's own inputs
+ * only, and the planes are rounded once, float(plane - origin) in double, so every rank holding
+ * a sphere (owner or ghost copy) computes the same X and compares it with the same planes: each
+ * first hit is kept by exactly one rank's region.
+ *
+ * GetBounds() includes the radii (centers +- largest radius), so IceT's per-rank image bounds
+ * and the renderer's clipping range contain whole spheres.
+ */
+#ifndef vtkParaVizSphereMapper_h
+#define vtkParaVizSphereMapper_h
+
+#include "ParaVizRenderingModule.h" // for export macro
+#include "vtkMapper.h"
+#include "vtkSmartPointer.h" // for vtkSmartPointer
+
+class vtkPolyData;
+
+class PARAVIZRENDERING_EXPORT vtkParaVizSphereMapper : public vtkMapper
+{
+public:
+  static vtkParaVizSphereMapper* New();
+  vtkTypeMacro(vtkParaVizSphereMapper, vtkMapper);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /// Point array holding each sphere's radius (any numeric type, first component). nullptr or
+  /// an array the data does not have: every sphere gets Radius. Default nullptr.
+  vtkSetStringMacro(RadiusArrayName);
+  vtkGetStringMacro(RadiusArrayName);
+  ///@}
+
+  ///@{
+  /// Radius of every sphere when no radius array is used (world units). Default 1.
+  vtkSetMacro(Radius, double);
+  vtkGetMacro(Radius, double);
+  ///@}
+
+  ///@{
+  /**
+   * The box clip (see the class description): region = {xlo,xhi,ylo,yhi,zlo,zhi}, usually
+   * paraviz::Decomposition::OwnedRegion(box) (+-inf on domain-boundary faces). Off by default.
+   * A NaN bound is refused (returns false, previous state kept).
+   */
+  bool SetClipRegion(const double region[6]);
+  void RemoveClipRegion();
+  /// True when a clip region is set (then region is filled).
+  bool GetClipRegion(double region[6]) const;
+  ///@}
+
+  /**
+   * Largest radius of the current input (0 when there is nothing to draw or the radii were
+   * refused). Prepares the input (merge, radius check) if it changed.
+   */
+  double GetLargestRadius();
+
+  /// True when the last input was refused for bad radii (see the class description).
+  bool GetRadiiRefused();
+
+  /// Bounds of the spheres (centers +- largest radius).
+  double* GetBounds() override;
+  void GetBounds(double bounds[6]) override { this->vtkAbstractMapper3D::GetBounds(bounds); }
+
+  void Render(vtkRenderer* ren, vtkActor* act) override;
+  void ReleaseGraphicsResources(vtkWindow* window) override;
+
+protected:
+  vtkParaVizSphereMapper();
+  ~vtkParaVizSphereMapper() override;
+
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+
+  /// The merged, checked polydata to draw (with a float radius array), rebuilt only when the
+  /// input or the radius settings changed; nullptr when there is nothing to draw.
+  vtkPolyData* Prepare();
+
+  char* RadiusArrayName = nullptr;
+  double Radius = 1.0;
+  bool Clip = false;
+  double ClipRegion[6] = { 0, 0, 0, 0, 0, 0 };
+
+private:
+  vtkParaVizSphereMapper(const vtkParaVizSphereMapper&) = delete;
+  void operator=(const vtkParaVizSphereMapper&) = delete;
+
+  class vtkInternals;
+  vtkInternals* Internals;
+};
+
+#endif

@@ -1,0 +1,147 @@
+#include "vtkParaVizSphereRepresentation.h"
+
+#include "vtkParaVizMetadata.h"
+#include "vtkParaVizRenderView.h"
+#include "vtkParaVizSphereMapper.h"
+
+#include <vtkCompositeDataIterator.h>
+#include <vtkCompositeDataSet.h>
+#include <vtkDataSetAttributes.h>
+#include <vtkInformation.h>
+#include <vtkObjectFactory.h>
+#include <vtkPVView.h>
+#include <vtkPointData.h>
+#include <vtkPolyData.h>
+#include <vtkSmartPointer.h>
+
+vtkStandardNewMacro(vtkParaVizSphereRepresentation);
+
+//------------------------------------------------------------------------------
+vtkParaVizSphereRepresentation::vtkParaVizSphereRepresentation()
+{
+  // Replace the superclass's composite polydata mappers by sphere mappers, then let it connect
+  // them again (as ParaView's Examples/Plugins/Representation does).
+  this->Mapper->Delete();
+  this->LODMapper->Delete();
+  this->Mapper = vtkParaVizSphereMapper::New();
+  this->LODMapper = vtkParaVizSphereMapper::New();
+  this->SetupDefaults();
+  this->SuppressLOD = true;
+  this->SetSphereRadiusArray("radius");
+}
+
+//------------------------------------------------------------------------------
+vtkParaVizSphereRepresentation::~vtkParaVizSphereRepresentation() = default;
+
+//------------------------------------------------------------------------------
+vtkParaVizSphereMapper* vtkParaVizSphereRepresentation::SphereMapper(vtkMapper* mapper)
+{
+  return vtkParaVizSphereMapper::SafeDownCast(mapper);
+}
+
+//------------------------------------------------------------------------------
+void vtkParaVizSphereRepresentation::SetSphereRadiusArray(const char* name)
+{
+  for (vtkMapper* m : { this->Mapper, this->LODMapper })
+  {
+    this->SphereMapper(m)->SetRadiusArrayName(name && name[0] ? name : nullptr);
+  }
+  this->MarkModified();
+}
+
+//------------------------------------------------------------------------------
+void vtkParaVizSphereRepresentation::SetSphereRadius(double radius)
+{
+  for (vtkMapper* m : { this->Mapper, this->LODMapper })
+  {
+    this->SphereMapper(m)->SetRadius(radius);
+  }
+  this->MarkModified();
+}
+
+//------------------------------------------------------------------------------
+bool vtkParaVizSphereRepresentation::AddToView(vtkView* view)
+{
+  this->InParaVizView = vtkParaVizRenderView::SafeDownCast(view) != nullptr;
+  return this->Superclass::AddToView(view);
+}
+
+//------------------------------------------------------------------------------
+bool vtkParaVizSphereRepresentation::RemoveFromView(vtkView* view)
+{
+  this->InParaVizView = false;
+  return this->Superclass::RemoveFromView(view);
+}
+
+//------------------------------------------------------------------------------
+int vtkParaVizSphereRepresentation::ProcessViewRequest(
+  vtkInformationRequestKey* request_type, vtkInformation* inInfo, vtkInformation* outInfo)
+{
+  if (!this->Superclass::ProcessViewRequest(request_type, inInfo, outInfo))
+  {
+    return 0;
+  }
+  if (request_type == vtkPVView::REQUEST_RENDER())
+  {
+    this->UpdateClip(vtkPVView::GetDeliveredPiece(inInfo, this));
+  }
+  return 1;
+}
+
+namespace
+{
+/// The first non-empty polydata of `data` (itself or a leaf).
+vtkPolyData* FirstPolyData(vtkDataObject* data)
+{
+  if (auto* pd = vtkPolyData::SafeDownCast(data))
+  {
+    return pd;
+  }
+  auto* cd = vtkCompositeDataSet::SafeDownCast(data);
+  if (!cd)
+  {
+    return nullptr;
+  }
+  vtkSmartPointer<vtkCompositeDataIterator> it;
+  it.TakeReference(cd->NewIterator());
+  for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
+  {
+    auto* pd = vtkPolyData::SafeDownCast(it->GetCurrentDataObject());
+    if (pd && pd->GetNumberOfPoints() > 0)
+    {
+      return pd;
+    }
+  }
+  return nullptr;
+}
+} // namespace
+
+//------------------------------------------------------------------------------
+void vtkParaVizSphereRepresentation::UpdateClip(vtkDataObject* data)
+{
+  vtkPolyData* pd = this->InParaVizView ? FirstPolyData(data) : nullptr;
+  paraviz::Decomposition decomposition;
+  int box = -1;
+  this->Clipping = pd && pd->GetPointData()->GetAbstractArray(vtkDataSetAttributes::GhostArrayName()) &&
+    paraviz::metadata::Read(pd, decomposition, box);
+  for (vtkMapper* m : { this->Mapper, this->LODMapper })
+  {
+    if (this->Clipping)
+    {
+      const std::array<double, 6> region = decomposition.OwnedRegion(box);
+      this->SphereMapper(m)->SetClipRegion(region.data());
+    }
+    else
+    {
+      this->SphereMapper(m)->RemoveClipRegion();
+    }
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkParaVizSphereRepresentation::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "InParaVizView: " << this->InParaVizView << endl;
+  os << indent << "Clipping: " << this->Clipping << endl;
+}

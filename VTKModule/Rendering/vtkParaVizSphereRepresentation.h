@@ -1,0 +1,72 @@
+/**
+ * @class   vtkParaVizSphereRepresentation
+ * @brief   Geometry representation drawing every point as a ray-cast sphere ("ParaViz Spheres").
+ *
+ * A vtkGeometryRepresentationWithFaces (as ParaView's Surface representation, so colouring, lookup tables, opacity, lighting properties work as
+ * for any ParaView representation) whose mappers are vtkParaVizSphereMapper: every point of the
+ * data is a sphere with true silhouette, normal and depth. It is the "ParaViz Spheres" entry of
+ * the Representation combo box (Plugin/ParaVizRepresentations.xml extends ParaView's
+ * GeometryRepresentation with it). The radius comes from a point array (SetSphereRadiusArray,
+ * "radius" by default when the data has it) or is the constant SetSphereRadius. Bad radii
+ * (zero, negative, NaN) are refused by the mapper with an error naming the array and the count.
+ * No LOD (decimation would drop spheres).
+ *
+ * In the ParaViz Render View, on a rank whose point data carries ghost atoms (VTK's ghost array,
+ * vtkDataSetAttributes::GhostArrayName()) and ParaViz decomposition metadata
+ * (vtkParaVizMetadata.h), the spheres are clipped to the rank's owned region
+ * (paraviz::Decomposition::OwnedRegion of its box; see vtkParaVizSphereMapper::SetClipRegion):
+ * each visible sphere point is then drawn by exactly one rank and every compositor is exact for
+ * spheres that straddle box faces. Without ghosts a clip would leave holes, so whole spheres are
+ * drawn. In any other view nothing is clipped.
+ */
+#ifndef vtkParaVizSphereRepresentation_h
+#define vtkParaVizSphereRepresentation_h
+
+#include "ParaVizRenderingModule.h" // for export macro
+#include "vtkGeometryRepresentationWithFaces.h"
+
+class vtkParaVizSphereMapper;
+
+class PARAVIZRENDERING_EXPORT vtkParaVizSphereRepresentation : public vtkGeometryRepresentationWithFaces
+{
+public:
+  static vtkParaVizSphereRepresentation* New();
+  vtkTypeMacro(vtkParaVizSphereRepresentation, vtkGeometryRepresentationWithFaces);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  /// Point array of the radii; a name the data does not have (or nullptr) uses SphereRadius.
+  void SetSphereRadiusArray(const char* name);
+
+  /// Radius of every sphere when no radius array is used (world units).
+  void SetSphereRadius(double radius);
+
+  /// LOD is always suppressed (decimated points would drop spheres).
+  void SetSuppressLOD(bool) override {}
+
+  int ProcessViewRequest(vtkInformationRequestKey* request_type, vtkInformation* inInfo,
+    vtkInformation* outInfo) override;
+
+  /// True when the last render clipped this rank's spheres to its owned region.
+  vtkGetMacro(Clipping, bool);
+
+protected:
+  vtkParaVizSphereRepresentation();
+  ~vtkParaVizSphereRepresentation() override;
+
+  bool AddToView(vtkView* view) override;
+  bool RemoveFromView(vtkView* view) override;
+
+  /// Sets or removes the mappers' box clip for the delivered `data` (see class description).
+  void UpdateClip(vtkDataObject* data);
+
+  bool InParaVizView = false;
+  bool Clipping = false;
+
+private:
+  vtkParaVizSphereRepresentation(const vtkParaVizSphereRepresentation&) = delete;
+  void operator=(const vtkParaVizSphereRepresentation&) = delete;
+
+  vtkParaVizSphereMapper* SphereMapper(vtkMapper* mapper);
+};
+
+#endif
