@@ -104,3 +104,17 @@ paraviz_python_test(paraviz_render_manager_np4 4
   ${_driver} -- ${_mpi} -np 4 $<TARGET_FILE:TestParaVizRenderManager> ParaViz)
 paraviz_python_test(paraviz_render_manager_zbuffer_np3 3
   ${_driver} -- ${_mpi} -np 3 $<TARGET_FILE:TestParaVizRenderManager> ZBuffer)
+
+# The "ParaViz Spheres" representation (ray-cast sphere impostors): the intersection curve and
+# written depth of two spheres in the stock Render View (Point Gaussian as the control that must
+# fail), then for N > 1 the ParaViz Render View in ParaViz, ZBuffer and IceT modes against the
+# stock view with every atom on rank 0 (0 differing pixels), for spheres inside their boxes and
+# for straddling spheres with ghost atoms (box clip), and the refusal of bad radii.
+foreach (n IN ITEMS 1 2 4)
+  paraviz_python_test(paraviz_pvbatch_spheres_np${n} ${n}
+    ${_driver} --expect "spheres test passed"
+    --expect "3 of 10 radii in point array 'radius' are zero, negative or NaN" --
+    ${_mpi} -np ${n} -x PARAVIZ_PLUGIN_DIR -x LP_NUM_THREADS
+    "${PARAVIZ_PVBATCH}" --disable-xdisplay-test "${_dir}/test_pvbatch_spheres.py")
+  set_tests_properties(paraviz_pvbatch_spheres_np${n} PROPERTIES TIMEOUT 600)
+endforeach ()
