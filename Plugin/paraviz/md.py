@@ -1,8 +1,10 @@
 """ParaViz helpers for molecular-dynamics data in pvbatch / pvpython.
 
-Every atom is drawn as a sphere (Point Gaussian representation, Sphere shader) whose radius comes
-from its atom type through a documented, overridable table, colored by type or by any point
-array::
+Every atom is drawn as a sphere whose radius comes from its atom type through a documented,
+overridable table, colored by type or by any point array. By default the spheres are the plugin's
+"ParaViz Spheres" representation (ray-cast, true depth: touching atoms intersect as spheres);
+``show_atoms(..., representation="Point Gaussian")`` draws ParaView's flat Point Gaussian
+"Sphere" splats instead::
 
     from paraview.simple import *
     import paraviz, paraviz.md as md
@@ -22,7 +24,8 @@ Radius of an atom (world units, Angstrom for the samples), first rule that appli
 3. Otherwise ``DEFAULT_RADIUS`` for every atom.
 
 Every radius is multiplied by ``scale``. The radii are written to a point array ``radius`` by a
-Calculator, the spheres are scaled by that array (ScaleByArray, no transfer function), and a
+Calculator, the spheres take their radius from that array (ParaViz Spheres: SphereRadiusArray;
+Point Gaussian: ScaleByArray, no transfer function), and a
 ParaViz Partition filter after it records the largest radius as the decomposition's ghost width
 (for reader output that is already partitioned it moves nothing).
 """
@@ -169,8 +172,12 @@ def color_atoms(display, source, color_by="type", categorical=None, preset="Turb
     return lut
 
 
+#: Representations show_atoms can draw atoms with.
+REPRESENTATIONS = ("ParaViz Spheres", "Point Gaussian")
+
+
 def show_atoms(source, view=None, color_by="type", radii=None, types=None, scale=1.0,
-               categorical=None, partition=True):
+               categorical=None, partition=True, representation="ParaViz Spheres"):
     """Shows `source` (atoms as points) as spheres in `view` (default: the active view).
 
     color_by: point array to color by ('type', 'grain', 'vx', ...; None for a solid color).
@@ -179,8 +186,13 @@ def show_atoms(source, view=None, color_by="type", radii=None, types=None, scale
     scale: multiplies every radius. categorical: force/disable one color per value.
     partition: put a ParaViz Partition after the radius Calculator (records the largest
     radius as ghost width; moves nothing when the input is already partitioned).
+    representation: "ParaViz Spheres" (default: ray-cast spheres, true depth) or
+    "Point Gaussian" (ParaView's flat Sphere splats).
 
     Returns (display, last pipeline proxy)."""
+    if representation not in REPRESENTATIONS:
+        raise ValueError("representation %r: use one of %s"
+                         % (representation, ", ".join(REPRESENTATIONS)))
     simple = _simple()
     view = view or simple.GetActiveViewOrCreate("RenderView")
     array, table = radius_table(source, radii, types)
@@ -196,12 +208,15 @@ def show_atoms(source, view=None, color_by="type", radii=None, types=None, scale
                                "(or pass partition=False)")
         last = factory(Input=calc)
     display = simple.Show(last, view)
-    display.SetRepresentationType("Point Gaussian")
-    display.ShaderPreset = "Sphere"
-    display.GaussianRadius = 1.0
-    display.ScaleByArray = 1
-    display.SetScaleArray = ["POINTS", "radius"]
-    display.UseScaleFunction = 0
+    display.SetRepresentationType(representation)
+    if representation == "Point Gaussian":
+        display.ShaderPreset = "Sphere"
+        display.GaussianRadius = 1.0
+        display.ScaleByArray = 1
+        display.SetScaleArray = ["POINTS", "radius"]
+        display.UseScaleFunction = 0
+    else:
+        display.SphereRadiusArray = "radius"
     color_atoms(display, last, color_by, categorical)
     return display, last
 

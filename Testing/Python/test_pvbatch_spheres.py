@@ -393,6 +393,26 @@ print("np=%d bad radii: foreground_px=%d (nothing may be drawn)" % (N, fg))
 if fg != 0:
     failures.append("bad radii: %d pixels drawn" % fg)
 
+# 6. paraviz.md.show_atoms: ParaViz Spheres by default, Point Gaussian on request.
+import paraviz.md as md  # noqa: E402
+for asked, expected in ((None, REPRESENTATION), ("Point Gaussian", "Point Gaussian")):
+    v = paraviz.CreateParaVizRenderView()
+    T.style_view(v)
+    kwargs = {} if asked is None else {"representation": asked}
+    display, _ = md.show_atoms(T.make_source("partitioned", N), v, color_by="box", scale=0.03,
+                               **kwargs)
+    simple.Render(v)
+    T.set_camera(v, T.CAMERAS[0])
+    _, fg = T.compare(T.capture(v), T.capture(v))
+    print("np=%d show_atoms(%s): %s, foreground_px=%d" % (N, kwargs, display.Representation, fg))
+    if display.Representation != expected or fg < 300:
+        failures.append("show_atoms(%s): %s, %d foreground" % (kwargs, display.Representation, fg))
+try:
+    md.show_atoms(T.make_source("partitioned", N), v, representation="Spheres")
+    failures.append("show_atoms accepted representation='Spheres'")
+except ValueError as e:
+    print("show_atoms refused a bad representation:", e)
+
 if failures:
     print("FAILED:\n  " + "\n  ".join(failures))
     sys.exit(1)
