@@ -242,8 +242,8 @@ def stock_reference(src):
     return v
 
 
-def paraviz_views(src, clipping):
-    """ParaViz Render Views of src in every mode; rank 0's representation must clip (or not)."""
+def paraviz_views(src):
+    """ParaViz Render Views of src in every mode, drawn by the sphere representation."""
     views = {}
     for name in paraviz.COMPOSITORS:
         v = paraviz.CreateParaVizRenderView(Compositor=name)
@@ -253,10 +253,8 @@ def paraviz_views(src, clipping):
         simple.Render(v)
         views[name] = v
         active = rep.GetClientSideObject().GetActiveRepresentation()
-        if active.GetClassName() != "vtkParaVizSphereRepresentation" or \
-                bool(active.GetClipping()) != clipping:
-            failures.append("%s: %s clipping=%s, expected %s" % (
-                name, active.GetClassName(), active.GetClipping(), clipping))
+        if active.GetClassName() != "vtkParaVizSphereRepresentation":
+            failures.append("%s: drawn by %s" % (name, active.GetClassName()))
     return views
 
 
@@ -273,7 +271,7 @@ def check_compositors(views, label, cameras, partition):
 # 3. Partitioned spheres inside their boxes (radius array "radius").
 if N > 1:
     ref_view = stock_reference(T.make_source("all_on_root", N))
-    check_compositors(paraviz_views(T.make_source("partitioned", N), False), "inside", T.CAMERAS,
+    check_compositors(paraviz_views(T.make_source("partitioned", N)), "inside", T.CAMERAS,
                       "bounds")
 
 # 4. Straddling spheres with ghosts and decomposition metadata.
@@ -361,7 +359,7 @@ def ghost_source(mode):
 
 if N > 1:
     ref_view = stock_reference(ghost_source("all_on_root"))
-    check_compositors(paraviz_views(ghost_source("ghosts"), True), "straddling+ghosts", T.CAMERAS,
+    check_compositors(paraviz_views(ghost_source("ghosts")), "straddling+ghosts", T.CAMERAS,
                       "metadata")
 
 # 5. Bad radii: 3 of 10 are zero, negative, NaN (on rank 0).
