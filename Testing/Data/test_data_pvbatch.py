@@ -11,7 +11,7 @@ Checks, under pvbatch on NP ranks:
 - ParaVizPartition: GridDimensions Nx1x1 keeps every atom; a grid whose product is not N gives an
   empty output; DomainBounds and GhostWidth reach the filter;
 - paraviz.md: the radius table (Al 1.21, O 0.66 from ELEMENT_RADII; overrides by type and by
-  symbol), the radius array the Calculator makes, the Point Gaussian display settings.
+  symbol), the radius array the Calculator makes, the display settings (ParaViz Spheres by radius).
 Prints "data pvbatch test: passed" when all hold.
 """
 import argparse
@@ -127,8 +127,8 @@ rr = last.PointData["radius"].GetRange()
 check(abs(rr[0] - 1.32) < 1e-6 and abs(rr[1] - 2.42) < 1e-6, "radius range %s" % (rr,))
 gw = last.FieldData["ParaVizGhostWidth"].GetRange()
 check(abs(gw[0] - 2.42) < 1e-6, "ghost width after show_atoms %s, expected 2.42" % (gw,))
-check(display.ShaderPreset == "Sphere" and display.ScaleByArray == 1 and
-      list(display.SetScaleArray) == ["POINTS", "radius"], "display settings")
+check(display.Representation == "ParaViz Spheres" and display.SphereRadiusArray == "radius",
+      "display settings %s %s" % (display.Representation, display.SphereRadiusArray))
 check(display.ColorArrayName[1] == "grain", "colored by %s" % display.ColorArrayName)
 Render(view)
 stats = paraviz.GetFrameStatistics(view)
