@@ -60,7 +60,11 @@ view.CameraPosition = [45, 38, 52]
 view.CameraFocalPoint = [10, 10, 10]
 view.CameraViewUp = [0, 1, 0]
 try:
-    display, last = md.show_atoms(atoms, view, color_by=None, radii=None)
+    # Point Gaussian, as when this test was written: its flat shading keeps a white sphere grey,
+    # which the pixel check below relies on. (ParaViz Spheres are lit by ParaView's warm/cool
+    # light kit and, measured here, also leave one off-grey pixel per sphere: a separate defect.)
+    display, last = md.show_atoms(atoms, view, color_by=None, radii=None,
+                                  representation="Point Gaussian")
 except Exception as e:  # the bug: RuntimeError: invalid association string 'NONE'
     display, last = None, None
     failures.append("show_atoms(color_by=None) raised %s: %s" % (type(e).__name__, e))

@@ -164,7 +164,11 @@ def check_pair(view, label, expect_fail=False):
 
 # 1. One rank's view of the pair: stock Render View (all on rank 0).
 pair = pair_source(split=False)
-for representation in (REPRESENTATION, "Point Gaussian"):
+# Point Gaussian is the control that must fail the checks. Run it at one and two ranks only: in
+# the stock view it asks for ordered compositing, and with more ranks than points (2 spheres, all
+# on rank 0) stock ParaView 5.11's k-d tree redistribution (vtkDIYKdTreeUtilities::GenerateCuts)
+# aborts every rank ("-2147483648 0.0 0.0"). The tests at np1 and np2 run the control.
+for representation in (REPRESENTATION, "Point Gaussian") if N <= 2 else (REPRESENTATION,):
     v = simple.CreateView("RenderView")
     T.style_view(v, SIZE)
     show_pair(pair, v, representation)
