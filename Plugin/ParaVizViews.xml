@@ -35,6 +35,38 @@
           untouched (it may redistribute points with a k-d tree for Point Gaussian).
         </Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="Exchange"
+                         command="SetExchange"
+                         number_of_elements="1"
+                         default_values="0"
+                         panel_visibility="advanced">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Tree" />
+          <Entry value="1" text="Swap" />
+          <Entry value="2" text="Auto" />
+        </EnumerationDomain>
+        <Documentation>
+          How the ParaViz and ZBuffer compositors bring the ranks' partial images together.
+          Tree (default): the paper's reduction tree, everything funnels into one rank in log P
+          steps. Swap: a visibility-ordered binary swap, every rank ends with a piece of the
+          final image, then one gather. Auto: Swap from 4 ranks on when enough ranks have
+          something in view and the image is large enough, Tree otherwise (chosen per frame).
+          The image is the same; the statistics' "exchange" says which ran.
+        </Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="OcclusionMasks"
+                         command="SetOcclusionMasks"
+                         number_of_elements="1"
+                         default_values="0"
+                         panel_visibility="advanced">
+        <BooleanDomain name="bool" />
+        <Documentation>
+          Occlusion-aware sending (ParaViz compositor only): before a group of ranks behind
+          sends its pixels to a group in front, the front group sends a coverage mask of the
+          pixels it already fills, and only the uncovered pixels travel. Same image, fewer pixels
+          sent, one small message more per step ("mask_bytes" in the statistics). Off by default.
+        </Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="EffectiveCompositor"
                          command="GetEffectiveCompositor"
                          information_only="1"
@@ -61,8 +93,9 @@
           Statistics of the last composited frame as "key=value" pairs: frame, compositor, ranks,
           width, height, partition, render_s, composite_s, exchange_s, merge_s (maxima over the
           ranks, seconds), bytes_sent, bytes_received, messages, pixels_merged (totals over the
-          ranks) and order (the ranks front to back). In client-server mode the client asks the
-          render-server root. Python: paraviz.GetFrameStatistics(view).
+          ranks), order (the ranks front to back), exchange ("tree" or "swap"), mask_bytes,
+          and where the frame's time went (capture_s, span_s, statistics_s, paste_s, frame_s;
+          see docs/plugin.md). In client-server mode the client asks the render-server root. Python: paraviz.GetFrameStatistics(view).
         </Documentation>
       </StringVectorProperty>
       <StringVectorProperty name="PartitionStatus"
@@ -78,6 +111,8 @@
       </StringVectorProperty>
       <PropertyGroup label="ParaViz">
         <Property name="Compositor" />
+        <Property name="Exchange" />
+        <Property name="OcclusionMasks" />
       </PropertyGroup>
     </RenderViewProxy>
   </ProxyGroup>

@@ -1,5 +1,8 @@
 #include "FrameStats.h"
 
+#include "Compositor.h" // CompositeExchangeName
+
+#include <algorithm>
 #include <sstream>
 
 namespace paraviz
@@ -27,6 +30,18 @@ const std::vector<StatisticKey>& StatisticKeys()
     { Statistic::PixelsMerged, "pixels_merged", StatisticType::Integer },
     { Statistic::VisibilityRank, "visibility_rank", StatisticType::Integer },
     { Statistic::Order, "order", StatisticType::RankList },
+    { Statistic::Exchange, "exchange", StatisticType::Name },
+    { Statistic::MaskBytes, "mask_bytes", StatisticType::Integer },
+    { Statistic::MaskMessages, "mask_messages", StatisticType::Integer },
+    { Statistic::PixelsSent, "pixels_sent", StatisticType::Integer },
+    { Statistic::FinalBytes, "final_bytes_received", StatisticType::Integer },
+    { Statistic::SpanSeconds, "span_s", StatisticType::Seconds },
+    { Statistic::CaptureSeconds, "capture_s", StatisticType::Seconds },
+    { Statistic::PixelsRead, "pixels_read", StatisticType::Integer },
+    { Statistic::Culled, "culled", StatisticType::Integer },
+    { Statistic::StatisticsSeconds, "statistics_s", StatisticType::Seconds },
+    { Statistic::PasteSeconds, "paste_s", StatisticType::Seconds },
+    { Statistic::FrameSeconds, "frame_s", StatisticType::Seconds },
     { Statistic::Reason, "reason", StatisticType::Text },
   };
   return keys;
@@ -85,7 +100,16 @@ void FrameStats::Write(StatisticsLine& line) const
     .Add(Statistic::BytesReceived, this->BytesReceived)
     .Add(Statistic::Messages, this->MessagesSent)
     .Add(Statistic::PixelsMerged, this->PixelsMerged)
-    .Add(Statistic::VisibilityRank, this->VisibilityRank);
+    .Add(Statistic::VisibilityRank, this->VisibilityRank)
+    .Add(Statistic::Exchange, CompositeExchangeName(static_cast<CompositeExchange>(this->Exchange)))
+    .Add(Statistic::MaskBytes, this->MaskBytesSent)
+    .Add(Statistic::MaskMessages, this->MaskMessagesSent)
+    .Add(Statistic::PixelsSent, this->PixelsSent)
+    .Add(Statistic::FinalBytes, this->FinalBytesReceived)
+    .Add(Statistic::SpanSeconds, this->SpanSeconds)
+    .Add(Statistic::CaptureSeconds, this->CaptureSeconds)
+    .Add(Statistic::PixelsRead, this->PixelsRead)
+    .Add(Statistic::Culled, this->Culled);
 }
 
 void GlobalFrameStats::Write(StatisticsLine& line) const
@@ -97,7 +121,16 @@ void GlobalFrameStats::Write(StatisticsLine& line) const
     .Add(Statistic::BytesSent, this->BytesSentTotal)
     .Add(Statistic::BytesReceived, this->BytesReceivedTotal)
     .Add(Statistic::Messages, this->MessagesTotal)
-    .Add(Statistic::PixelsMerged, this->PixelsMergedTotal);
+    .Add(Statistic::PixelsMerged, this->PixelsMergedTotal)
+    .Add(Statistic::Exchange, CompositeExchangeName(static_cast<CompositeExchange>(this->Exchange)))
+    .Add(Statistic::MaskBytes, this->MaskBytesSentTotal)
+    .Add(Statistic::MaskMessages, this->MaskMessagesTotal)
+    .Add(Statistic::PixelsSent, this->PixelsSentTotal)
+    .Add(Statistic::FinalBytes, this->FinalBytesReceivedMax)
+    .Add(Statistic::SpanSeconds, this->SpanSecondsMax)
+    .Add(Statistic::CaptureSeconds, this->CaptureSecondsMax)
+    .Add(Statistic::PixelsRead, this->PixelsReadTotal)
+    .Add(Statistic::Culled, this->CulledRanks);
 }
 
 std::string GlobalFrameStats::ToString() const
@@ -108,43 +141,70 @@ std::string GlobalFrameStats::ToString() const
   return line.str();
 }
 
+namespace
+{
+/// The numbers of one rank that ReduceFrameStats gathers, in the order of the two halves:
+/// the first NumberOfMaxima are reduced by max, the rest by sum. Counts travel as doubles
+/// (exact below 2^53).
+constexpr int NumberOfMaxima = 7;
+constexpr int NumberOfValues = 16;
+
+std::vector<double> Pack(const FrameStats& s)
+{
+  return { s.RenderSeconds, s.CompositeSeconds, s.ExchangeSeconds, s.MergeSeconds,
+    s.SpanSeconds, s.CaptureSeconds, static_cast<double>(s.FinalBytesReceived),
+    static_cast<double>(s.BytesSent), static_cast<double>(s.BytesReceived),
+    static_cast<double>(s.MessagesSent), static_cast<double>(s.PixelsMerged),
+    static_cast<double>(s.MaskBytesSent), static_cast<double>(s.MaskMessagesSent),
+    static_cast<double>(s.PixelsSent), static_cast<double>(s.PixelsRead),
+    static_cast<double>(s.Culled) };
+}
+} // namespace
+
 GlobalFrameStats ReduceFrameStats(MPI_Comm comm, const FrameStats& local, int root)
 {
-  const double times[5] = { local.RenderSeconds, local.CompositeSeconds, local.ExchangeSeconds,
-    local.MergeSeconds, local.SpanSeconds };
-  double timesMax[5] = { 0, 0, 0, 0, 0 };
-  MPI_Reduce(times, timesMax, 5, MPI_DOUBLE, MPI_MAX, root, comm);
-
-  const unsigned long long counts[4] = { local.BytesSent, local.BytesReceived, local.MessagesSent,
-    local.PixelsMerged };
-  unsigned long long countsMax[4] = { 0, 0, 0, 0 }, countsSum[4] = { 0, 0, 0, 0 };
-  MPI_Reduce(counts, countsMax, 4, MPI_UNSIGNED_LONG_LONG, MPI_MAX, root, comm);
-  MPI_Reduce(counts, countsSum, 4, MPI_UNSIGNED_LONG_LONG, MPI_SUM, root, comm);
-
+  // One collective per frame: every rank's values onto the root, reduced there.
+  int ranks = 1, rank = 0;
+  MPI_Comm_size(comm, &ranks);
+  MPI_Comm_rank(comm, &rank);
+  const std::vector<double> mine = Pack(local);
+  std::vector<double> all(rank == root ? static_cast<size_t>(ranks) * NumberOfValues : 0);
+  MPI_Gather(mine.data(), NumberOfValues, MPI_DOUBLE, all.data(), NumberOfValues, MPI_DOUBLE,
+    root, comm);
+  std::vector<double> v(NumberOfValues, 0.0);
+  std::vector<double> bytesMax(2, 0.0); // the maxima of BytesSent and BytesReceived
+  for (int r = 0; r < (rank == root ? ranks : 0); ++r)
+  {
+    const double* row = all.data() + static_cast<size_t>(r) * NumberOfValues;
+    for (int i = 0; i < NumberOfValues; ++i)
+    {
+      v[i] = i < NumberOfMaxima ? std::max(v[i], row[i]) : v[i] + row[i];
+    }
+    bytesMax[0] = std::max(bytesMax[0], row[NumberOfMaxima]);
+    bytesMax[1] = std::max(bytesMax[1], row[NumberOfMaxima + 1]);
+  }
+  const auto count = [](double x) { return static_cast<std::uint64_t>(x + 0.5); };
   GlobalFrameStats g;
-  MPI_Comm_size(comm, &g.Ranks);
-  g.RenderSecondsMax = timesMax[0];
-  g.CompositeSecondsMax = timesMax[1];
-  g.ExchangeSecondsMax = timesMax[2];
-  g.MergeSecondsMax = timesMax[3];
-  g.SpanSecondsMax = timesMax[4];
-  g.BytesSentMax = countsMax[0];
-  g.BytesSentTotal = countsSum[0];
-  g.BytesReceivedMax = countsMax[1];
-  g.BytesReceivedTotal = countsSum[1];
-  g.MessagesTotal = countsSum[2];
-  g.PixelsMergedTotal = countsSum[3];
-
-  const unsigned long long exchange[4] = { local.MaskBytesSent, local.MaskMessagesSent,
-    local.PixelsSent, local.FinalBytesReceived };
-  unsigned long long exchangeMax[4] = { 0, 0, 0, 0 }, exchangeSum[4] = { 0, 0, 0, 0 };
-  MPI_Reduce(exchange, exchangeMax, 4, MPI_UNSIGNED_LONG_LONG, MPI_MAX, root, comm);
-  MPI_Reduce(exchange, exchangeSum, 4, MPI_UNSIGNED_LONG_LONG, MPI_SUM, root, comm);
+  g.Ranks = ranks;
+  g.RenderSecondsMax = v[0];
+  g.CompositeSecondsMax = v[1];
+  g.ExchangeSecondsMax = v[2];
+  g.MergeSecondsMax = v[3];
+  g.SpanSecondsMax = v[4];
+  g.CaptureSecondsMax = v[5];
+  g.FinalBytesReceivedMax = count(v[6]);
+  g.BytesSentTotal = count(v[7]);
+  g.BytesReceivedTotal = count(v[8]);
+  g.MessagesTotal = count(v[9]);
+  g.PixelsMergedTotal = count(v[10]);
+  g.MaskBytesSentTotal = count(v[11]);
+  g.MaskMessagesTotal = count(v[12]);
+  g.PixelsSentTotal = count(v[13]);
+  g.PixelsReadTotal = count(v[14]);
+  g.CulledRanks = static_cast<int>(count(v[15]));
+  g.BytesSentMax = count(bytesMax[0]);
+  g.BytesReceivedMax = count(bytesMax[1]);
   g.Exchange = local.Exchange;
-  g.MaskBytesSentTotal = exchangeSum[0];
-  g.MaskMessagesTotal = exchangeSum[1];
-  g.PixelsSentTotal = exchangeSum[2];
-  g.FinalBytesReceivedMax = exchangeMax[3];
   return g;
 }
 

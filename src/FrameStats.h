@@ -39,6 +39,18 @@ enum class Statistic
   PixelsMerged,     ///< FrameStats::PixelsMerged (total over ranks)
   VisibilityRank,   ///< FrameStats::VisibilityRank (per-rank line)
   Order,            ///< the ranks front to back, comma separated
+  Exchange,         ///< CompositeExchangeName() of the exchange that ran ("Tree", "Swap")
+  MaskBytes,        ///< FrameStats::MaskBytesSent (total over ranks)
+  MaskMessages,     ///< FrameStats::MaskMessagesSent (total over ranks)
+  PixelsSent,       ///< FrameStats::PixelsSent (total over ranks)
+  FinalBytes,       ///< FrameStats::FinalBytesReceived (max over ranks: the root's)
+  SpanSeconds,      ///< FrameStats::SpanSeconds (max over ranks)
+  CaptureSeconds,   ///< FrameStats::CaptureSeconds: reading the sub-image back (max over ranks)
+  PixelsRead,       ///< FrameStats::PixelsRead (total over ranks)
+  Culled,           ///< ranks with nothing in view (FrameStats::Culled, total over ranks)
+  StatisticsSeconds, ///< the root's time in ReduceFrameStats (the plugin's frame line)
+  PasteSeconds,     ///< the root's time pasting the final image back on screen
+  FrameSeconds,     ///< the root's time from the start of rendering to the end of the paste
   Reason            ///< why the view fell back to IceT; free text, always the last key
 };
 
@@ -109,11 +121,16 @@ struct FrameStats
   std::uint64_t MaskMessagesSent = 0;   ///< coverage masks (also counted in MessagesSent)
   std::uint64_t PixelsSent = 0;         ///< pixel values sent, final image included
   std::uint64_t FinalBytesReceived = 0; ///< of BytesReceived: the final gather / hand-off
+  double CaptureSeconds = 0;   ///< filled in by the caller: reading the rendering back
+  std::uint64_t PixelsRead = 0; ///< filled in by the caller: pixels read back this frame
+  int Culled = 0;              ///< filled in by the caller: 1 when nothing it drew was in view
 
   void Reset() { *this = FrameStats(); }
 
   /// Appends render_s, wait_s, composite_s, exchange_s, merge_s, bytes_sent, bytes_received,
-  /// messages, pixels_merged and visibility_rank (this rank's numbers).
+  /// messages, pixels_merged, visibility_rank, exchange, mask_bytes, mask_messages,
+  /// pixels_sent, final_bytes_received, span_s, capture_s, pixels_read and culled (this
+  /// rank's numbers).
   void Write(StatisticsLine& line) const;
 };
 
@@ -137,16 +154,21 @@ struct GlobalFrameStats
   std::uint64_t MaskMessagesTotal = 0;
   std::uint64_t PixelsSentTotal = 0;
   std::uint64_t FinalBytesReceivedMax = 0; ///< what the root received from the final gather
+  double CaptureSecondsMax = 0;
+  std::uint64_t PixelsReadTotal = 0;
+  int CulledRanks = 0;
 
   /// Appends render_s, composite_s, exchange_s, merge_s (maxima over the ranks), bytes_sent,
-  /// bytes_received, messages, pixels_merged (totals over the ranks).
+  /// bytes_received, messages, pixels_merged (totals over the ranks), exchange, mask_bytes,
+  /// mask_messages, pixels_sent (totals), final_bytes_received, span_s, capture_s (maxima),
+  /// pixels_read and culled (totals).
   void Write(StatisticsLine& line) const;
 
   /// "ranks=..." then what Write() appends: one line for logs.
   std::string ToString() const;
 };
 
-/// Collective over comm: max/total of every rank's stats onto `root`.
+/// Collective over comm: max/total of every rank's stats onto `root` (one MPI_Gather).
 GlobalFrameStats ReduceFrameStats(MPI_Comm comm, const FrameStats& local, int root = 0);
 
 } // namespace paraviz

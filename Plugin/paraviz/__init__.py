@@ -25,6 +25,9 @@ PLUGIN_PATH = os.path.join(PLUGIN_DIR, "ParaViz.so")
 #: names (paraviz::CompositeModeName, src/Compositor.h), then the view's IceT.
 COMPOSITORS = ("ParaViz", "ZBuffer", "IceT")
 
+#: Values of the view's Exchange property, in value order (paraviz::CompositeExchange).
+EXCHANGES = ("Tree", "Swap", "Auto")
+
 #: The keys of the statistics strings and how their values are written, in order: a mirror of
 #: the core's table (paraviz::StatisticKeys(), src/FrameStats.cxx). The CTest test
 #: paraviz_statistics_keys fails when the two differ.
@@ -48,6 +51,18 @@ STATISTICS_KEYS = (
     ("pixels_merged", "integer"),
     ("visibility_rank", "integer"),
     ("order", "ranks"),
+    ("exchange", "name"),
+    ("mask_bytes", "integer"),
+    ("mask_messages", "integer"),
+    ("pixels_sent", "integer"),
+    ("final_bytes_received", "integer"),
+    ("span_s", "seconds"),
+    ("capture_s", "seconds"),
+    ("pixels_read", "integer"),
+    ("culled", "integer"),
+    ("statistics_s", "seconds"),
+    ("paste_s", "seconds"),
+    ("frame_s", "seconds"),
     ("reason", "text"),
 )
 
@@ -121,7 +136,10 @@ def GetFrameStatistics(view):
     """Last frame's statistics of a ParaViz Render View as a dict: compositor, ranks, width,
     height, partition, render_s, composite_s, exchange_s, merge_s (maxima over ranks, seconds),
     bytes_sent, bytes_received, messages, pixels_merged (totals over ranks), order (ranks front
-    to back). In client-server mode they come from the render-server root."""
+    to back), exchange ('tree' or 'swap'), mask_bytes, mask_messages, pixels_sent (totals),
+    the breakdown of the frame (span_s, capture_s: maxima; statistics_s, paste_s, frame_s: the
+    root's), pixels_read and culled (totals). In client-server mode they come from the
+    render-server root."""
     return ParseStatistics(GetFrameStatisticsString(view))
 
 

@@ -3,13 +3,25 @@
 
 #include "vtkParaVizMetadata.h"
 
+#include <vtkActor.h>
 #include <vtkCamera.h>
 #include <vtkCompositeDataIterator.h>
 #include <vtkCompositeDataSet.h>
+#include <vtkDataArray.h>
 #include <vtkDataSet.h>
+#include <vtkMath.h>
+#include <vtkMatrix4x4.h>
+#include <vtkPiecewiseFunction.h>
+#include <vtkPointData.h>
+#include <vtkPointGaussianMapper.h>
+#include <vtkProp.h>
+#include <vtkPropCollection.h>
+#include <vtkProperty.h>
+#include <vtkRenderer.h>
 #include <vtkSmartPointer.h>
 
 #include <algorithm>
+#include <cmath>
 
 namespace paraviz
 {
@@ -151,5 +163,168 @@ Viewpoint ViewpointOf(vtkCamera* camera)
     viewpoint.Direction[a] = d[a];
   }
   return viewpoint;
+}
+} // namespace paraviz
+
+namespace paraviz
+{
+namespace
+{
+/// The largest |value| a piecewise function takes (its nodes bound it).
+double MaxAbsNode(vtkPiecewiseFunction* f)
+{
+  double m = 0;
+  const double* nodes = f->GetDataPointer(); // x0 y0 x1 y1 ...
+  for (int i = 0, n = f->GetSize(); i < n; ++i)
+  {
+    m = std::max(m, std::abs(nodes[2 * i + 1]));
+  }
+  return m;
+}
+
+/// The largest |component| of the named point array over a dataset or composite's leaves;
+/// -1 when no leaf has it.
+double MaxAbsPointValue(vtkDataObject* data, const char* name, int component)
+{
+  double m = -1;
+  auto visit = [&](vtkDataSet* ds) {
+    vtkDataArray* a = ds ? ds->GetPointData()->GetArray(name) : nullptr;
+    if (a && a->GetNumberOfTuples() > 0)
+    {
+      double range[2];
+      a->GetRange(range, std::min(std::max(component, 0), a->GetNumberOfComponents() - 1));
+      m = std::max({ m, std::abs(range[0]), std::abs(range[1]) });
+    }
+  };
+  if (auto* cds = vtkCompositeDataSet::SafeDownCast(data))
+  {
+    vtkSmartPointer<vtkCompositeDataIterator> it;
+    it.TakeReference(cds->NewIterator());
+    for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
+    {
+      visit(vtkDataSet::SafeDownCast(it->GetCurrentDataObject()));
+    }
+  }
+  else
+  {
+    visit(vtkDataSet::SafeDownCast(data));
+  }
+  return m;
+}
+
+/// World distance a Point Gaussian mapper draws beyond its points: the splat radius (scale
+/// factor times the largest scale) times the triangle scale.
+double SplatReach(vtkPointGaussianMapper* mapper)
+{
+  double scale = 1;
+  if (mapper->GetScaleArray() && mapper->GetScaleArray()[0])
+  {
+    const double value = MaxAbsPointValue(
+      mapper->GetInputDataObject(0, 0), mapper->GetScaleArray(), mapper->GetScaleArrayComponent());
+    if (value >= 0)
+    {
+      scale = mapper->GetScaleFunction() ? MaxAbsNode(mapper->GetScaleFunction()) : value;
+    }
+  }
+  return std::abs(mapper->GetScaleFactor()) * scale *
+    std::max(1.0, static_cast<double>(mapper->GetTriangleScale()));
+}
+
+/// Grows `rect` (in pixels, floating point) by the projection of the 8 corners of `b`; false
+/// when a corner lies on or behind the eye plane.
+bool AddProjectedBox(const double b[6], vtkMatrix4x4* worldToClip, int width, int height,
+  double rect[4])
+{
+  for (int c = 0; c < 8; ++c)
+  {
+    const double p[4] = { b[c & 1], b[2 + ((c >> 1) & 1)], b[4 + ((c >> 2) & 1)], 1.0 };
+    double q[4];
+    worldToClip->MultiplyPoint(p, q);
+    if (q[3] <= 1e-12)
+    {
+      return false;
+    }
+    const double x = 0.5 * (q[0] / q[3] + 1.0) * width;
+    const double y = 0.5 * (q[1] / q[3] + 1.0) * height;
+    rect[0] = std::min(rect[0], x);
+    rect[1] = std::min(rect[1], y);
+    rect[2] = std::max(rect[2], x);
+    rect[3] = std::max(rect[3], y);
+  }
+  return true;
+}
+} // namespace
+
+PixelRectangle DrawnRectangle(vtkRenderer* renderer, int width, int height)
+{
+  PixelRectangle whole;
+  whole.X1 = width;
+  whole.Y1 = height;
+  vtkCamera* camera = renderer ? renderer->GetActiveCamera() : nullptr;
+  if (!camera || width <= 0 || height <= 0)
+  {
+    return whole;
+  }
+  vtkMatrix4x4* worldToClip =
+    camera->GetCompositeProjectionTransformMatrix(renderer->GetTiledAspectRatio(), -1, 1);
+  double rect[4] = { VTK_DOUBLE_MAX, VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX };
+  double marginPixels = 2; // rasterization rounding
+  vtkPropCollection* props = renderer->GetViewProps();
+  vtkCollectionSimpleIterator pit;
+  props->InitTraversal(pit);
+  while (vtkProp* prop = props->GetNextProp(pit))
+  {
+    if (!prop->GetVisibility())
+    {
+      continue;
+    }
+    const double* bounds = prop->GetUseBounds() ? prop->GetBounds() : nullptr;
+    if (!bounds)
+    {
+      return whole; // draws somewhere we cannot tell
+    }
+    if (!vtkMath::AreBoundsInitialized(bounds))
+    {
+      continue; // nothing to draw
+    }
+    double b[6];
+    std::copy(bounds, bounds + 6, b);
+    if (auto* actor = vtkActor::SafeDownCast(prop))
+    {
+      vtkProperty* property = actor->GetProperty();
+      marginPixels = std::max(marginPixels,
+        2.0 + std::max(property->GetPointSize(), property->GetLineWidth()));
+      if (auto* gaussian = vtkPointGaussianMapper::SafeDownCast(actor->GetMapper()))
+      {
+        const double reach = SplatReach(gaussian);
+        for (int a = 0; a < 3; ++a)
+        {
+          b[2 * a] -= reach;
+          b[2 * a + 1] += reach;
+        }
+      }
+    }
+    if (!AddProjectedBox(b, worldToClip, width, height, rect))
+    {
+      return whole;
+    }
+  }
+  PixelRectangle r;
+  if (rect[0] > rect[2])
+  {
+    return r; // no visible prop with data
+  }
+  const auto clamp = [](double v, int hi) {
+    return static_cast<int>(std::min(std::max(v, 0.0), static_cast<double>(hi)));
+  };
+  r.X0 = clamp(std::floor(rect[0] - marginPixels), width);
+  r.Y0 = clamp(std::floor(rect[1] - marginPixels), height);
+  r.X1 = clamp(std::ceil(rect[2] + marginPixels), width);
+  r.Y1 = clamp(std::ceil(rect[3] + marginPixels), height);
+  if (r.IsEmpty())
+  {
+    r = PixelRectangle(); // outside the frustum's sides
+  }
+  return r;
 }
 } // namespace paraviz

@@ -5,6 +5,8 @@
 //   point bounds, decomposition metadata of vtkParaVizMetadata.h and whether it is consistent),
 //   which layout::Resolve() (src/Layout.h) turns into the partition of every rank.
 // - ViewpointOf(): a vtkCamera -> the core's Viewpoint (eye point or view direction).
+// - DrawnRectangle(): the pixels of a renderer's viewport that its visible props can draw to
+//   (the compositor reads back only these).
 // The controller -> MPI communicator step is paraviz::mpiutil::ControllerComm
 // (vtkParaVizMPIUtilities.h).
 #ifndef vtkParaVizCoreAdapters_h
@@ -17,6 +19,7 @@
 
 class vtkCamera;
 class vtkDataObject;
+class vtkRenderer;
 
 namespace paraviz
 {
@@ -28,6 +31,31 @@ LocalPiece Describe(const std::vector<vtkDataObject*>& data);
 
 /// The viewpoint of a camera (default Viewpoint for nullptr).
 Viewpoint ViewpointOf(vtkCamera* camera);
+
+/**
+ * A pixel rectangle [X0, X1) x [Y0, Y1) of a width x height viewport image (rows bottom to
+ * top). Empty when X0 >= X1 or Y0 >= Y1.
+ */
+struct PixelRectangle
+{
+  int X0 = 0, Y0 = 0, X1 = 0, Y1 = 0;
+  bool IsEmpty() const { return this->X0 >= this->X1 || this->Y0 >= this->Y1; }
+  long long NumberOfPixels() const
+  {
+    return this->IsEmpty() ? 0 : static_cast<long long>(this->X1 - this->X0) * (this->Y1 - this->Y0);
+  }
+};
+
+/**
+ * Input: a renderer whose camera is set for the frame and the size of its viewport image.
+ * Output: a rectangle holding every pixel the renderer's visible props can draw: the 8 corners
+ * of each prop's bounds, grown by what a mapper draws beyond its points (the largest splat of a
+ * vtkPointGaussianMapper, a few pixels for point sizes and line widths), projected with the
+ * camera and clamped to the image. Empty when nothing visible is in view (the frustum's sides,
+ * behind the eye). The whole image when it cannot tell: a visible prop without bounds or not
+ * using them, or a box reaching behind the eye plane (the eye inside it).
+ */
+PixelRectangle DrawnRectangle(vtkRenderer* renderer, int width, int height);
 } // namespace paraviz
 
 #endif

@@ -13,10 +13,13 @@
 #include <vtkMultiProcessController.h>
 #include <vtkNew.h>
 #include <vtkObjectFactory.h>
+#include <vtkOpenGLRenderWindow.h>
 #include <vtkOpenGLRenderer.h>
 #include <vtkPVLogger.h>
 #include <vtkRenderWindow.h>
 #include <vtkUnsignedCharArray.h>
+
+#include <algorithm>
 
 #include <string>
 
@@ -31,15 +34,23 @@ public:
   paraviz::SubImage Image;
   /// Image.Color as the base class's vtkRawImage data (SetArray without ownership).
   vtkNew<vtkUnsignedCharArray> Pixels;
+  /// What ReadRectangle reads into: the rectangle's rows in Image.Color (not owned) when they
+  /// are whole rows, otherwise its own buffer (kept between frames).
+  vtkNew<vtkUnsignedCharArray> RectanglePixels;
   MPI_Comm Comm = MPI_COMM_NULL;
   vtkMultiProcessController* CommOf = nullptr;
   std::string GlobalStats;
   std::string LocalStats;
   bool ErrorReported = false;
+  /// CaptureFrame's numbers for the next Composite (CaptureSeconds, PixelsRead, Culled).
+  paraviz::FrameStats Capture;
+  /// When the last Composite returned (MPI_Wtime; 0 when it failed).
+  double CompositeEnd = 0;
 
   ~vtkInternals()
   {
     this->Pixels->Initialize(); // forget Image.Color before it goes
+    this->RectanglePixels->Initialize();
     this->FreeComm();
   }
 
@@ -94,6 +105,32 @@ void LogFrame(paraviz::CompositeMode mode, const paraviz::FrameStats& stats)
   vtkVLogF(
     verbosity, "PARAVIZ_PIXELS_MERGED: %llu", static_cast<unsigned long long>(stats.PixelsMerged));
   vtkVLogF(verbosity, "PARAVIZ_VISIBILITY_RANK: %d", stats.VisibilityRank);
+  vtkVLogF(verbosity, "PARAVIZ_CAPTURE_TIME: %f", stats.CaptureSeconds);
+  vtkVLogF(verbosity, "PARAVIZ_PIXELS_READ: %llu", static_cast<unsigned long long>(stats.PixelsRead));
+  vtkVLogF(verbosity, "PARAVIZ_EXCHANGE: %s",
+    paraviz::CompositeExchangeName(static_cast<paraviz::CompositeExchange>(stats.Exchange)));
+  vtkVLogF(
+    verbosity, "PARAVIZ_MASK_BYTES: %llu", static_cast<unsigned long long>(stats.MaskBytesSent));
+}
+
+/// Clears every pixel of `image` outside `keep` (all of them when keep is empty).
+void ClearOutside(paraviz::SubImage& image, const paraviz::PixelRectangle& keep)
+{
+  uint32_t* color = image.Color.data();
+  const int w = image.Width;
+  if (keep.IsEmpty())
+  {
+    std::fill(color, color + image.NumberOfPixels(), 0u);
+    return;
+  }
+  std::fill(color, color + static_cast<size_t>(keep.Y0) * w, 0u);
+  for (int y = keep.Y0; y < keep.Y1; ++y)
+  {
+    uint32_t* row = color + static_cast<size_t>(y) * w;
+    std::fill(row, row + keep.X0, 0u);
+    std::fill(row + keep.X1, row + w, 0u);
+  }
+  std::fill(color + static_cast<size_t>(keep.Y1) * w, color + image.NumberOfPixels(), 0u);
 }
 
 /// This rank's statistics line: frame, compositor, rank, then FrameStats::Write.
@@ -134,6 +171,7 @@ vtkParaVizImageCompositor::vtkParaVizImageCompositor()
   : Internals(new vtkInternals())
 {
   this->Internals->Pixels->SetNumberOfComponents(4);
+  this->Internals->RectanglePixels->SetNumberOfComponents(4);
 }
 
 //------------------------------------------------------------------------------
@@ -208,6 +246,23 @@ void vtkParaVizImageCompositor::HandleStartRender()
 }
 
 //------------------------------------------------------------------------------
+void vtkParaVizImageCompositor::HandleEndRender()
+{
+  this->Internals->CompositeEnd = 0;
+  this->Superclass::HandleEndRender(); // composites, then pastes the image back on the root
+  vtkInternals& internals = *this->Internals;
+  if (internals.CompositeEnd > 0 &&
+    this->ParallelController->GetLocalProcessId() == this->RootProcessId)
+  {
+    const double end = MPI_Wtime();
+    paraviz::StatisticsLine line;
+    line.Add(paraviz::Statistic::PasteSeconds, end - internals.CompositeEnd)
+      .Add(paraviz::Statistic::FrameSeconds, end - this->RenderStart);
+    internals.GlobalStats += " " + line.str();
+  }
+}
+
+//------------------------------------------------------------------------------
 void vtkParaVizImageCompositor::MasterEndRender()
 {
   this->CompositeFrame();
@@ -222,6 +277,7 @@ void vtkParaVizImageCompositor::SlaveEndRender()
 //------------------------------------------------------------------------------
 bool vtkParaVizImageCompositor::CaptureFrame()
 {
+  const double t0 = MPI_Wtime();
   // The pixel rectangle of vtkRawImage::Capture: the renderer's viewport in the window.
   double viewport[4];
   this->Renderer->GetViewport(viewport);
@@ -231,8 +287,17 @@ bool vtkParaVizImageCompositor::CaptureFrame()
   const int x1 = static_cast<int>(size[0] * viewport[2]) - 1;
   const int y1 = static_cast<int>(size[1] * viewport[3]) - 1;
   paraviz::SubImage& image = this->PrepareSubImage(x1 - x0 + 1, y1 - y0 + 1);
+  paraviz::FrameStats& capture = this->Internals->Capture;
+  capture.Reset();
 
-  // Color only (the base class's glReadPixels of RGBA, straight into the sub-image).
+  if (this->ReadDrawnRectangleOnly && !image.HasDepth() && !this->Renderer->GetSelector() &&
+    vtkOpenGLRenderWindow::SafeDownCast(this->Renderer->GetRenderWindow()))
+  {
+    this->CaptureDrawnRectangle(x0, y0);
+    capture.CaptureSeconds = MPI_Wtime() - t0;
+    return true;
+  }
+  // The whole viewport: the base class's glReadPixels of RGBA, straight into the sub-image.
   this->Image.Initialize(image.Width, image.Height, this->Internals->Pixels);
   this->Image.MarkInValid();
   vtkRawImage& captured = this->CaptureRenderedImage();
@@ -248,7 +313,60 @@ bool vtkParaVizImageCompositor::CaptureFrame()
     // ZBuffer mode only: the depth buffer of the same pixel rectangle.
     this->Renderer->GetRenderWindow()->GetZbufferData(x0, y0, x1, y1, image.Depth.data());
   }
+  capture.PixelsRead = static_cast<std::uint64_t>(image.NumberOfPixels());
+  capture.CaptureSeconds = MPI_Wtime() - t0;
   return true;
+}
+
+//------------------------------------------------------------------------------
+void vtkParaVizImageCompositor::ReadRectangle(const paraviz::PixelRectangle& r, int x0, int y0)
+{
+  paraviz::SubImage& image = this->Internals->Image;
+  auto* window = vtkOpenGLRenderWindow::SafeDownCast(this->Renderer->GetRenderWindow());
+  const int front = 0; // the frame being rendered (not yet shown)
+  const int right = this->Renderer->GetActiveCamera()->GetLeftEye() == 0 ? 1 : 0;
+  uint32_t* first = image.Color.data() + static_cast<size_t>(r.Y0) * image.Width + r.X0;
+  const int w = r.X1 - r.X0;
+  vtkUnsignedCharArray* target = this->Internals->RectanglePixels;
+  if (w == image.Width)
+  {
+    // Whole rows: read straight into their place in the sub-image (not owned, no copy).
+    target->SetArray(reinterpret_cast<unsigned char*>(first), r.NumberOfPixels() * 4, 1);
+  }
+  window->GetRGBACharPixelData(
+    x0 + r.X0, y0 + r.Y0, x0 + r.X1 - 1, y0 + r.Y1 - 1, front, target, right);
+  const auto* read = reinterpret_cast<const uint32_t*>(target->GetPointer(0));
+  if (read != first)
+  {
+    // Part of each row: the rectangle's rows into their place (the rectangle's pixels only).
+    for (int y = 0; y < r.Y1 - r.Y0; ++y)
+    {
+      std::copy(read + static_cast<size_t>(y) * w, read + static_cast<size_t>(y + 1) * w,
+        first + static_cast<size_t>(y) * image.Width);
+    }
+  }
+  if (w == image.Width)
+  {
+    target->Initialize(); // forget the sub-image's pixels
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkParaVizImageCompositor::CaptureDrawnRectangle(int x0, int y0)
+{
+  paraviz::SubImage& image = this->Internals->Image;
+  const paraviz::PixelRectangle r =
+    paraviz::DrawnRectangle(this->Renderer, image.Width, image.Height);
+  ClearOutside(image, r);
+  if (!r.IsEmpty())
+  {
+    this->ReadRectangle(r, x0, y0);
+  }
+  this->Internals->Capture.PixelsRead = static_cast<std::uint64_t>(r.NumberOfPixels());
+  this->Internals->Capture.Culled = r.IsEmpty() ? 1 : 0;
+  // What the base class and the client-server synchronizer read on the root.
+  this->Image.Initialize(image.Width, image.Height, this->Internals->Pixels);
+  this->Image.MarkValid();
 }
 
 //------------------------------------------------------------------------------
@@ -303,6 +421,8 @@ bool vtkParaVizImageCompositor::Composite(
     }
   }
 
+  const paraviz::FrameStats capture = internals.Capture; // CaptureFrame's (none otherwise)
+  internals.Capture.Reset();
   paraviz::FrameStats stats;
   stats.RenderSeconds = renderSeconds;
   if (this->BarrierBeforeCompositing)
@@ -312,6 +432,8 @@ bool vtkParaVizImageCompositor::Composite(
     stats.WaitSeconds = MPI_Wtime() - t0;
   }
   internals.Layout.Root = this->RootProcessId;
+  internals.Layout.Exchange = static_cast<paraviz::CompositeExchange>(this->Exchange);
+  internals.Layout.OcclusionMasks = this->OcclusionMasks;
   std::string error;
   if (!paraviz::Composite(internals.Mode, comm, internals.InUse.Boxes, internals.Layout,
         viewpoint, internals.Image, stats, &error))
@@ -323,6 +445,11 @@ bool vtkParaVizImageCompositor::Composite(
     }
     return false;
   }
+  // The core resets stats: the caller's numbers go in after it.
+  stats.CaptureSeconds = capture.CaptureSeconds;
+  stats.PixelsRead = capture.PixelsRead;
+  stats.Culled = capture.Culled;
+  const double statisticsStart = MPI_Wtime();
   const paraviz::GlobalFrameStats global =
     paraviz::ReduceFrameStats(comm, stats, internals.Layout.Root);
   ++this->FrameCount;
@@ -333,9 +460,14 @@ bool vtkParaVizImageCompositor::Composite(
   {
     internals.GlobalStats = GlobalStatistics(
       this->FrameCount, internals.Mode, internals.Image, internals.InUse, global, viewpoint);
+    internals.GlobalStats += " " +
+      paraviz::StatisticsLine()
+        .Add(paraviz::Statistic::StatisticsSeconds, MPI_Wtime() - statisticsStart)
+        .str();
     vtkVLogF(
       PARAVIEW_LOG_RENDERING_VERBOSITY(), "PARAVIZ_FRAME: %s", internals.GlobalStats.c_str());
   }
+  internals.CompositeEnd = MPI_Wtime();
   return true;
 }
 
@@ -345,6 +477,9 @@ void vtkParaVizImageCompositor::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "CompositeMode: " << paraviz::CompositeModeName(this->Internals->Mode) << endl;
   os << indent << "BarrierBeforeCompositing: " << this->BarrierBeforeCompositing << endl;
+  os << indent << "Exchange: " << this->Exchange << endl;
+  os << indent << "OcclusionMasks: " << this->OcclusionMasks << endl;
+  os << indent << "ReadDrawnRectangleOnly: " << this->ReadDrawnRectangleOnly << endl;
   os << indent << "FrameCount: " << this->FrameCount << endl;
   os << indent << "LastFrameStatistics: " << this->Internals->GlobalStats << endl;
 }

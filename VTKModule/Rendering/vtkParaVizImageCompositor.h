@@ -7,7 +7,10 @@
  * vtkParaVizRenderManager drives one directly (automatic event handling off).
  *
  * Every frame each rank's rendering lands in the compositor's own sub-image (kept between
- * frames: RGBA only in ParaViz mode, RGBA plus the float depth buffer in ZBuffer mode), and
+ * frames: RGBA only in ParaViz mode, RGBA plus the float depth buffer in ZBuffer mode). As a
+ * synchronizer in ParaViz mode only the pixels its visible props can draw are read back
+ * (paraviz::DrawnRectangle: the projection of their bounds grown by the splat radius, the
+ * rest of the sub-image is cleared); a rank with nothing in view reads nothing back. Then
  * Composite() hands it to paraviz::Composite() over a duplicate of the controller's MPI
  * communicator. As a synchronizer, the base class's capture writes straight into the sub-image
  * and the root's final image is where the base class (or the client-server synchronizer) reads
@@ -28,6 +31,7 @@
 namespace paraviz
 {
 enum class CompositeMode;
+struct PixelRectangle;
 struct SubImage;
 struct Viewpoint;
 namespace layout
@@ -53,6 +57,29 @@ public:
   vtkSetMacro(BarrierBeforeCompositing, bool);
   vtkGetMacro(BarrierBeforeCompositing, bool);
   vtkBooleanMacro(BarrierBeforeCompositing, bool);
+  ///@}
+
+  ///@{
+  /**
+   * The exchange of the core (paraviz::CompositeExchange: 0 Tree, the default, 1 Swap, 2 Auto)
+   * and its occlusion-aware sending (off by default), passed to paraviz::Composite every
+   * frame. Must be the same on every rank. The exchange that ran is in the statistics.
+   */
+  vtkSetClampMacro(Exchange, int, 0, 2);
+  vtkGetMacro(Exchange, int);
+  vtkSetMacro(OcclusionMasks, bool);
+  vtkGetMacro(OcclusionMasks, bool);
+  vtkBooleanMacro(OcclusionMasks, bool);
+  ///@}
+
+  ///@{
+  /**
+   * Read back only the pixels the visible props can draw (on by default; ParaViz mode as a
+   * synchronizer). Off reads the whole viewport every frame; the image is the same.
+   */
+  vtkSetMacro(ReadDrawnRectangleOnly, bool);
+  vtkGetMacro(ReadDrawnRectangleOnly, bool);
+  vtkBooleanMacro(ReadDrawnRectangleOnly, bool);
   ///@}
 
 #ifndef __VTK_WRAP__
@@ -110,6 +137,8 @@ protected:
   ~vtkParaVizImageCompositor() override;
 
   void HandleStartRender() override;
+  /// Times the paste of the final image on the root (statistics paste_s and frame_s).
+  void HandleEndRender() override;
   void MasterEndRender() override;
   void SlaveEndRender() override;
 
@@ -117,8 +146,15 @@ protected:
   void CompositeFrame();
   /// Captures the rendered frame into the sub-image (see the class description).
   bool CaptureFrame();
+  /// Reads the drawn rectangle of the frame into the sub-image and clears the rest of it.
+  void CaptureDrawnRectangle(int x0, int y0);
+  /// Reads the rectangle r of the viewport at (x0, y0) of the window into the sub-image.
+  void ReadRectangle(const paraviz::PixelRectangle& r, int x0, int y0);
 
   bool BarrierBeforeCompositing = true;
+  int Exchange = 0;
+  bool OcclusionMasks = false;
+  bool ReadDrawnRectangleOnly = true;
   int FrameCount = 0;
   double RenderStart = 0;
 

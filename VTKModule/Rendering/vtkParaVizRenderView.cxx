@@ -94,6 +94,33 @@ void vtkParaVizRenderView::SetCompositor(int compositor)
 }
 
 //------------------------------------------------------------------------------
+void vtkParaVizRenderView::SetExchange(int exchange)
+{
+  if (exchange < 0 || exchange > 2)
+  {
+    vtkErrorMacro("Invalid exchange " << exchange << " (0 = Tree, 1 = Swap, 2 = Auto); ignored.");
+    return;
+  }
+  if (this->Exchange != exchange)
+  {
+    this->Exchange = exchange;
+    this->ApplyCompositor();
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkParaVizRenderView::SetOcclusionMasks(bool masks)
+{
+  if (this->OcclusionMasks != masks)
+  {
+    this->OcclusionMasks = masks;
+    this->ApplyCompositor();
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
 int vtkParaVizRenderView::GetEffectiveCompositor()
 {
   return this->EffectiveCompositor;
@@ -203,6 +230,8 @@ void vtkParaVizRenderView::ApplyCompositor()
     return;
   }
   compositor->SetCompositeMode(static_cast<paraviz::CompositeMode>(this->EffectiveCompositor));
+  compositor->SetExchange(this->Exchange);
+  compositor->SetOcclusionMasks(this->OcclusionMasks);
   // Not valid (or not known yet): the compositor falls back to the trivial partition itself.
   compositor->SetPartition(this->Internals->Partition);
   this->ParaVizSynchronizedRenderer->SetUseParaViz(true);
@@ -282,5 +311,7 @@ void vtkParaVizRenderView::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "Compositor: " << this->Compositor << endl;
   os << indent << "EffectiveCompositor: " << this->EffectiveCompositor << endl;
+  os << indent << "Exchange: " << this->Exchange << endl;
+  os << indent << "OcclusionMasks: " << this->OcclusionMasks << endl;
   os << indent << "PartitionStatus: " << this->PartitionStatus << endl;
 }

@@ -63,6 +63,18 @@ public:
   vtkGetMacro(Compositor, int);
   ///@}
 
+  ///@{
+  /**
+   * How the ParaViz and ZBuffer compositors exchange the partial images: 0 Tree (the default),
+   * 1 Swap, 2 Auto (paraviz::CompositeExchange), and occlusion-aware sending (ParaViz mode, off
+   * by default). Passed to the core every frame; set on every process.
+   */
+  void SetExchange(int exchange);
+  vtkGetMacro(Exchange, int);
+  void SetOcclusionMasks(bool masks);
+  vtkGetMacro(OcclusionMasks, bool);
+  ///@}
+
   /**
    * The compositor really used for the next frame: ICET when ParaViz was requested but the data
    * is not spatially partitioned one box per rank (see GetPartitionStatus()).
@@ -80,7 +92,8 @@ public:
    * Last frame's statistics, "key=value" pairs separated by spaces: frame, compositor, ranks,
    * width, height, partition, render_s, composite_s, exchange_s, merge_s (maxima over ranks),
    * bytes_sent, bytes_received, messages, pixels_merged (totals over ranks), order (ranks front
-   * to back). On a client connected to a server this asks the render-server root.
+   * to back), exchange and mask_bytes, and the breakdown of the frame (capture_s, span_s,
+   * statistics_s, paste_s, frame_s; see docs/plugin.md). On a client connected to a server this asks the render-server root.
    * "compositor=IceT" (no numbers) when IceT composited the last frame.
    */
   const char* GetLastFrameStatistics();
@@ -107,6 +120,8 @@ protected:
   void ApplyCompositor();
 
   int Compositor = 0; ///< paraviz::CompositeMode::ParaViz
+  int Exchange = 0;   ///< paraviz::CompositeExchange::Tree
+  bool OcclusionMasks = false;
   int EffectiveCompositor = 0;
   bool RequestedOrderedCompositing = false;
   bool PartitionKnown = false;
