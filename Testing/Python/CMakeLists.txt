@@ -104,3 +104,11 @@ paraviz_python_test(paraviz_render_manager_np4 4
   ${_driver} -- ${_mpi} -np 4 $<TARGET_FILE:TestParaVizRenderManager> ParaViz)
 paraviz_python_test(paraviz_render_manager_zbuffer_np3 3
   ${_driver} -- ${_mpi} -np 3 $<TARGET_FILE:TestParaVizRenderManager> ZBuffer)
+
+# What a frame leaves out: a camera that sees one box (the other ranks read nothing back), a far
+# camera (only the projected rectangles are read back), and the Exchange / OcclusionMasks
+# properties (Swap with masks, Auto), each against a serial render.
+paraviz_python_test(paraviz_pvbatch_viewrect_np4 4
+  ${_driver} --expect "viewrect test passed" -- ${_mpi} -np 4 -x PARAVIZ_PLUGIN_DIR
+  -x LP_NUM_THREADS "${PARAVIZ_PVBATCH}" --disable-xdisplay-test
+  "${_dir}/test_pvbatch_viewrect.py")
