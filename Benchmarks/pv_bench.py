@@ -15,10 +15,13 @@ horizontal view angle, 20 degrees elevation, orbiting 30 degrees over the frames
 
 Prints one CSV row (header with --header) on stdout of rank 0:
 view,P,grid,atoms_per_rank,width,height,setup_s,first_image_s,frame_s,frame_s_min,frame_s_max,
-composite_s,bytes_sent,messages,remote,compositor_used
+composite_s,bytes_sent,messages,remote,compositor_used,render_s,capture_s,wait_s,span_s,
+statistics_s,paste_s,view_frame_s,pixels_read,culled
 frame_s: median wall time of a Render() on rank 0 over the frames. composite_s, bytes_sent,
-messages: the plugin's statistics (medians); NA where the compositor is ParaView's IceT (its
-ICET_COMPOSITE_TIME comes from the rendering log, see scripts/bench-paraview.sh).
+messages and the breakdown render_s .. culled: the plugin's statistics (medians; see
+docs/plugin.md); NA where the compositor is ParaView's IceT (its ICET_COMPOSITE_TIME comes from
+the rendering log, see scripts/bench-paraview.sh). view_frame_s is the statistics' frame_s: the
+root's time from the start of rendering to the end of the paste.
 """
 import argparse
 import builtins
@@ -81,6 +84,11 @@ if piece < nboxes:
 '''
 
 
+#: The plugin's per-frame breakdown (statistics keys, docs/plugin.md), in the CSV's order.
+BREAKDOWN = ("render_s", "capture_s", "wait_s", "span_s", "statistics_s", "paste_s", "frame_s",
+             "pixels_read", "culled")
+
+
 def factor_grid(p):
     f, n, q = [], p, 2
     while q * q <= n:
@@ -129,6 +137,8 @@ def main():
     ap.add_argument("--size", type=int, nargs=2, default=[1024, 768])
     ap.add_argument("--header", action="store_true")
     ap.add_argument("--image", default=None, help="PNG of the last frame")
+    ap.add_argument("--exchange", default="Tree", choices=["Tree", "Swap", "Auto"])
+    ap.add_argument("--masks", action="store_true", help="OcclusionMasks on")
     a = ap.parse_args()
 
     P = servermanager.ActiveConnection.GetNumberOfDataPartitions()
@@ -146,7 +156,8 @@ def main():
     setup_s = time.time() - t0
 
     if plugin:
-        view = paraviz.CreateParaVizRenderView(Compositor=a.view)
+        view = paraviz.CreateParaVizRenderView(Compositor=a.view, Exchange=a.exchange,
+                                               OcclusionMasks=int(a.masks))
     else:
         view = simple.CreateView("RenderView")
     view.ViewSize = list(a.size)
@@ -183,6 +194,7 @@ def main():
     sys.stderr.write("PVBENCH-FRAMES-BEGIN\n")
     sys.stderr.flush()
     walls, comps, bytes_, msgs = [], [], [], []
+    parts = {k: [] for k in BREAKDOWN}
     used = "IceT" if not plugin else None
     for f in range(a.frames):
         pos, fp, up, angle = camera(dims, f, a.frames, a.size[0], a.size[1])
@@ -197,6 +209,8 @@ def main():
             comps.append(st.get("composite_s", float("nan")))
             bytes_.append(st.get("bytes_sent", float("nan")))
             msgs.append(st.get("messages", float("nan")))
+            for k in BREAKDOWN:
+                parts[k].append(st.get(k, float("nan")))
     sys.stderr.write("PVBENCH-FRAMES-END\n")
     sys.stderr.flush()
     remote = int(view.GetClientSideObject().GetRemoteRenderingAvailable())
@@ -208,12 +222,14 @@ def main():
 
     if a.header:
         print("view,P,grid,atoms_per_rank,width,height,setup_s,first_image_s,frame_s,frame_s_min,"
-              "frame_s_max,composite_s,bytes_sent,messages,remote,compositor_used")
+              "frame_s_max,composite_s,bytes_sent,messages,remote,compositor_used," +
+              ",".join("view_frame_s" if k == "frame_s" else k for k in BREAKDOWN))
     print(",".join([a.view, str(P), "%dx%dx%d" % tuple(dims), str(n ** 3), str(a.size[0]),
                     str(a.size[1]), f(setup_s), f(first_s), f(median(walls)), f(builtins.min(walls)),
                     f(builtins.max(walls)), f(median(comps) if comps else None),
                     f(median(bytes_) if bytes_ else None), f(median(msgs) if msgs else None),
-                    str(remote), str(used)]))
+                    str(remote), str(used)] +
+                   [f(median(parts[k]) if parts[k] else None) for k in BREAKDOWN]))
     sys.stdout.flush()
 
 

@@ -5,12 +5,20 @@
 # k-d tree first). One pvbatch run per view on NP ranks (default 4), each under its own Xvfb;
 # IceT's per-frame ICET_COMPOSITE_TIME is read from ParaView's rendering log
 # (PARAVIEW_LOG_RENDERING_VERBOSITY=INFO). Needs the plugin built (PARAVIZ_BUILD_PLUGIN=ON).
+# The plugin's views also report where their frame goes (render_s, capture_s, wait_s, span_s,
+# composite_s, statistics_s, paste_s, view_frame_s: medians of the statistics, docs/plugin.md).
+# At the end a table compares the views side by side: frame and first-image times and their
+# ratios to IceT and to the stock view (measured in the same run: compare ratios, not times,
+# on a busy machine). EXCHANGE (Tree, Swap, Auto) and MASKS=1 set the ParaViz view's exchange.
 # Results: $OUT_DIR/paraview.csv, paraview-table.md, paraview-<view>.png.
 # Usage: scripts/bench-paraview.sh [NP]
 source "$(dirname "$0")/bench-common.sh"
 NP="${1:-4}"
 ATOMS="${ATOMS:-64000}"
 FRAMES="${FRAMES:-5}"
+EXCHANGE="${EXCHANGE:-Tree}"
+MASKS_ARG=""
+[ "${MASKS:-0}" = 1 ] && MASKS_ARG="--masks"
 PLUGIN_DIR="${PARAVIZ_PLUGIN_DIR:-$BUILD_DIR/lib/paraview-5.11/plugins/ParaViz}"
 if [ ! -f "$PLUGIN_DIR/ParaViz.so" ]; then
   echo "bench-paraview: no ParaViz.so in $PLUGIN_DIR (build with PARAVIZ_BUILD_PLUGIN=ON)" >&2
@@ -19,7 +27,7 @@ fi
 XVFB_RUN="$ROOT/Testing/Python/xvfb_run.py"
 machine_note > "$OUT_DIR/paraview.note"
 out="$OUT_DIR/paraview.csv"
-echo "view,P,grid,atoms_per_rank,width,height,setup_s,first_image_s,frame_s,frame_s_min,frame_s_max,composite_s,bytes_sent,messages,remote,compositor_used,icet_composite_s" > "$out"
+echo "view,P,grid,atoms_per_rank,width,height,setup_s,first_image_s,frame_s,frame_s_min,frame_s_max,composite_s,bytes_sent,messages,remote,compositor_used,render_s,capture_s,wait_s,span_s,statistics_s,paste_s,view_frame_s,pixels_read,culled,icet_composite_s" > "$out"
 for view in ParaViz ZBuffer IceT Stock; do
   log="$OUT_DIR/paraview-$view.log"
   echo "+ mpirun -np $NP pvbatch pv_bench.py --view $view" >&2
@@ -28,6 +36,7 @@ for view in ParaViz ZBuffer IceT Stock; do
       -x PARAVIEW_LOG_RENDERING_VERBOSITY -x DISPLAY \
       pvbatch --disable-xdisplay-test "$ROOT/Benchmarks/pv_bench.py" --view "$view" \
       --atoms-per-rank "$ATOMS" --frames "$FRAMES" --image "$OUT_DIR/paraview-$view.png" \
+      $( [ "$view" = Stock ] || echo --exchange "$EXCHANGE" $MASKS_ARG ) \
       > "$log.out" 2> "$log" || { echo "bench-paraview: $view failed, see $log" >&2; continue; }
   row=$(grep -E "^$view," "$log.out" | tail -1)
   # Median of the ICET_COMPOSITE_TIME lines logged between the frame markers (all ranks).
@@ -49,6 +58,32 @@ PY
   echo "$row,$icet"
   rm -f "$log" "$log.out"
 done
+# The side-by-side table (stdout): where each view's frame goes, and the ratios.
+"$PYTHON" - "$out" <<'PY'
+import csv, sys
+rows = {r["view"]: r for r in csv.DictReader(open(sys.argv[1]))}
+def num(r, k):
+    try:
+        return float(r[k])
+    except (KeyError, ValueError, TypeError):
+        return None
+cols = ("frame_s", "first_image_s", "render_s", "capture_s", "wait_s", "composite_s",
+        "statistics_s", "paste_s", "view_frame_s", "icet_composite_s")
+print("\n%-8s " % "view" + " ".join("%13s" % c for c in cols))
+for v, r in rows.items():
+    print("%-8s " % v + " ".join("%13s" % ("-" if num(r, c) is None else "%.4f" % num(r, c))
+                                for c in cols))
+pv = rows.get("ParaViz")
+for other in ("IceT", "Stock"):
+    o = rows.get(other)
+    if pv and o and num(pv, "frame_s") and num(o, "frame_s"):
+        print("ParaViz frame / %s frame: %.3f" % (other, num(pv, "frame_s") / num(o, "frame_s")))
+st = rows.get("Stock")
+if pv and st and num(pv, "first_image_s") and num(st, "first_image_s"):
+    print("Stock first image / ParaViz first image: %.2fx" %
+          (num(st, "first_image_s") / num(pv, "first_image_s")))
+print("(one run, all views on the same machine; times are noise on a busy machine, compare ratios)")
+PY
 # Two images are enough for the docs (the plugin's views give the same picture).
 rm -f "$OUT_DIR/paraview-ZBuffer.png" "$OUT_DIR/paraview-IceT.png"
 "$PYTHON" "$ROOT/Benchmarks/plot_bench.py" paraview "$OUT_DIR"
