@@ -170,30 +170,36 @@ namespace paraviz
 {
 namespace
 {
-/// The largest |value| a piecewise function takes (its nodes bound it).
-double MaxAbsNode(vtkPiecewiseFunction* f)
+/// The largest |f(x)| over x in [lo, hi]: f is monotone between its nodes, so the ends and the
+/// nodes inside bound it.
+double MaxAbsOver(vtkPiecewiseFunction* f, double lo, double hi)
 {
-  double m = 0;
+  double m = std::max(std::abs(f->GetValue(lo)), std::abs(f->GetValue(hi)));
   const double* nodes = f->GetDataPointer(); // x0 y0 x1 y1 ...
   for (int i = 0, n = f->GetSize(); i < n; ++i)
   {
-    m = std::max(m, std::abs(nodes[2 * i + 1]));
+    if (nodes[2 * i] >= lo && nodes[2 * i] <= hi)
+    {
+      m = std::max(m, std::abs(nodes[2 * i + 1]));
+    }
   }
   return m;
 }
 
-/// The largest |component| of the named point array over a dataset or composite's leaves;
-/// -1 when no leaf has it.
-double MaxAbsPointValue(vtkDataObject* data, const char* name, int component)
+/// The range [lo, hi] of a component of the named point array over a dataset or composite's
+/// leaves; false when no leaf has it.
+bool PointValueRange(vtkDataObject* data, const char* name, int component, double range[2])
 {
-  double m = -1;
+  bool found = false;
   auto visit = [&](vtkDataSet* ds) {
     vtkDataArray* a = ds ? ds->GetPointData()->GetArray(name) : nullptr;
     if (a && a->GetNumberOfTuples() > 0)
     {
-      double range[2];
-      a->GetRange(range, std::min(std::max(component, 0), a->GetNumberOfComponents() - 1));
-      m = std::max({ m, std::abs(range[0]), std::abs(range[1]) });
+      double r[2];
+      a->GetRange(r, std::min(std::max(component, 0), a->GetNumberOfComponents() - 1));
+      range[0] = found ? std::min(range[0], r[0]) : r[0];
+      range[1] = found ? std::max(range[1], r[1]) : r[1];
+      found = true;
     }
   };
   if (auto* cds = vtkCompositeDataSet::SafeDownCast(data))
@@ -209,22 +215,23 @@ double MaxAbsPointValue(vtkDataObject* data, const char* name, int component)
   {
     visit(vtkDataSet::SafeDownCast(data));
   }
-  return m;
+  return found;
 }
 
 /// World distance a Point Gaussian mapper draws beyond its points: the splat radius (scale
-/// factor times the largest scale) times the triangle scale.
+/// factor times the largest scale: of the scale array's values, through the scale function
+/// when there is one) times the triangle scale.
 double SplatReach(vtkPointGaussianMapper* mapper)
 {
   double scale = 1;
-  if (mapper->GetScaleArray() && mapper->GetScaleArray()[0])
+  double range[2];
+  if (mapper->GetScaleArray() && mapper->GetScaleArray()[0] &&
+    PointValueRange(mapper->GetInputDataObject(0, 0), mapper->GetScaleArray(),
+      mapper->GetScaleArrayComponent(), range))
   {
-    const double value = MaxAbsPointValue(
-      mapper->GetInputDataObject(0, 0), mapper->GetScaleArray(), mapper->GetScaleArrayComponent());
-    if (value >= 0)
-    {
-      scale = mapper->GetScaleFunction() ? MaxAbsNode(mapper->GetScaleFunction()) : value;
-    }
+    scale = mapper->GetScaleFunction()
+      ? MaxAbsOver(mapper->GetScaleFunction(), range[0], range[1])
+      : std::max(std::abs(range[0]), std::abs(range[1]));
   }
   return std::abs(mapper->GetScaleFactor()) * scale *
     std::max(1.0, static_cast<double>(mapper->GetTriangleScale()));
