@@ -100,8 +100,12 @@ void FrameStats::Write(StatisticsLine& line) const
     .Add(Statistic::BytesReceived, this->BytesReceived)
     .Add(Statistic::Messages, this->MessagesSent)
     .Add(Statistic::PixelsMerged, this->PixelsMerged)
-    .Add(Statistic::VisibilityRank, this->VisibilityRank)
-    .Add(Statistic::Exchange, CompositeExchangeName(static_cast<CompositeExchange>(this->Exchange)))
+    .Add(Statistic::VisibilityRank, this->VisibilityRank);
+}
+
+void FrameStats::WriteDetails(StatisticsLine& line) const
+{
+  line.Add(Statistic::Exchange, CompositeExchangeName(static_cast<CompositeExchange>(this->Exchange)))
     .Add(Statistic::MaskBytes, this->MaskBytesSent)
     .Add(Statistic::MaskMessages, this->MaskMessagesSent)
     .Add(Statistic::PixelsSent, this->PixelsSent)
@@ -121,8 +125,12 @@ void GlobalFrameStats::Write(StatisticsLine& line) const
     .Add(Statistic::BytesSent, this->BytesSentTotal)
     .Add(Statistic::BytesReceived, this->BytesReceivedTotal)
     .Add(Statistic::Messages, this->MessagesTotal)
-    .Add(Statistic::PixelsMerged, this->PixelsMergedTotal)
-    .Add(Statistic::Exchange, CompositeExchangeName(static_cast<CompositeExchange>(this->Exchange)))
+    .Add(Statistic::PixelsMerged, this->PixelsMergedTotal);
+}
+
+void GlobalFrameStats::WriteDetails(StatisticsLine& line) const
+{
+  line.Add(Statistic::Exchange, CompositeExchangeName(static_cast<CompositeExchange>(this->Exchange)))
     .Add(Statistic::MaskBytes, this->MaskBytesSentTotal)
     .Add(Statistic::MaskMessages, this->MaskMessagesTotal)
     .Add(Statistic::PixelsSent, this->PixelsSentTotal)

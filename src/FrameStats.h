@@ -128,10 +128,11 @@ struct FrameStats
   void Reset() { *this = FrameStats(); }
 
   /// Appends render_s, wait_s, composite_s, exchange_s, merge_s, bytes_sent, bytes_received,
-  /// messages, pixels_merged, visibility_rank, exchange, mask_bytes, mask_messages,
-  /// pixels_sent, final_bytes_received, span_s, capture_s, pixels_read and culled (this
-  /// rank's numbers).
+  /// messages, pixels_merged and visibility_rank (this rank's numbers).
   void Write(StatisticsLine& line) const;
+  /// Appends exchange, mask_bytes, mask_messages, pixels_sent, final_bytes_received, span_s,
+  /// capture_s, pixels_read and culled (this rank's numbers).
+  void WriteDetails(StatisticsLine& line) const;
 };
 
 /// Statistics of one frame over all ranks, valid on the root of ReduceFrameStats.
@@ -159,10 +160,11 @@ struct GlobalFrameStats
   int CulledRanks = 0;
 
   /// Appends render_s, composite_s, exchange_s, merge_s (maxima over the ranks), bytes_sent,
-  /// bytes_received, messages, pixels_merged (totals over the ranks), exchange, mask_bytes,
-  /// mask_messages, pixels_sent (totals), final_bytes_received, span_s, capture_s (maxima),
-  /// pixels_read and culled (totals).
+  /// bytes_received, messages, pixels_merged (totals over the ranks).
   void Write(StatisticsLine& line) const;
+  /// Appends exchange, mask_bytes, mask_messages, pixels_sent (totals), final_bytes_received,
+  /// span_s, capture_s (maxima), pixels_read and culled (totals).
+  void WriteDetails(StatisticsLine& line) const;
 
   /// "ranks=..." then what Write() appends: one line for logs.
   std::string ToString() const;

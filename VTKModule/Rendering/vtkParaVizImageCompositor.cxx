@@ -142,6 +142,7 @@ std::string LocalStatistics(
     .Add(paraviz::Statistic::Compositor, paraviz::CompositeModeName(mode))
     .Add(paraviz::Statistic::Rank, rank);
   stats.Write(line);
+  stats.WriteDetails(line);
   return line.str();
 }
 
@@ -159,6 +160,7 @@ std::string GlobalStatistics(int frame, paraviz::CompositeMode mode, const parav
     .Add(paraviz::Statistic::Height, image.Height)
     .Add(paraviz::Statistic::Partition, paraviz::layout::SourceName(partition.From));
   global.Write(line);
+  global.WriteDetails(line);
   line.Add(paraviz::Statistic::Order, paraviz::layout::FrontToBack(partition, viewpoint));
   return line.str();
 }
