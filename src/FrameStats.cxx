@@ -32,7 +32,7 @@ const std::vector<StatisticKey>& StatisticKeys()
     { Statistic::Order, "order", StatisticType::RankList },
     { Statistic::Exchange, "exchange", StatisticType::Name },
     { Statistic::MaskBytes, "mask_bytes", StatisticType::Integer },
-    { Statistic::MaskMessages, "mask_messages", StatisticType::Integer },
+    { Statistic::MaskMessages, "masks_sent", StatisticType::Integer },
     { Statistic::PixelsSent, "pixels_sent", StatisticType::Integer },
     { Statistic::FinalBytes, "final_bytes_received", StatisticType::Integer },
     { Statistic::SpanSeconds, "span_s", StatisticType::Seconds },

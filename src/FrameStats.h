@@ -130,7 +130,7 @@ struct FrameStats
   /// Appends render_s, wait_s, composite_s, exchange_s, merge_s, bytes_sent, bytes_received,
   /// messages, pixels_merged and visibility_rank (this rank's numbers).
   void Write(StatisticsLine& line) const;
-  /// Appends exchange, mask_bytes, mask_messages, pixels_sent, final_bytes_received, span_s,
+  /// Appends exchange, mask_bytes, masks_sent, pixels_sent, final_bytes_received, span_s,
   /// capture_s, pixels_read and culled (this rank's numbers).
   void WriteDetails(StatisticsLine& line) const;
 };
@@ -162,7 +162,7 @@ struct GlobalFrameStats
   /// Appends render_s, composite_s, exchange_s, merge_s (maxima over the ranks), bytes_sent,
   /// bytes_received, messages, pixels_merged (totals over the ranks).
   void Write(StatisticsLine& line) const;
-  /// Appends exchange, mask_bytes, mask_messages, pixels_sent (totals), final_bytes_received,
+  /// Appends exchange, mask_bytes, masks_sent, pixels_sent (totals), final_bytes_received,
   /// span_s, capture_s (maxima), pixels_read and culled (totals).
   void WriteDetails(StatisticsLine& line) const;
 

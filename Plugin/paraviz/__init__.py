@@ -53,7 +53,7 @@ STATISTICS_KEYS = (
     ("order", "ranks"),
     ("exchange", "name"),
     ("mask_bytes", "integer"),
-    ("mask_messages", "integer"),
+    ("masks_sent", "integer"),
     ("pixels_sent", "integer"),
     ("final_bytes_received", "integer"),
     ("span_s", "seconds"),
@@ -136,7 +136,7 @@ def GetFrameStatistics(view):
     """Last frame's statistics of a ParaViz Render View as a dict: compositor, ranks, width,
     height, partition, render_s, composite_s, exchange_s, merge_s (maxima over ranks, seconds),
     bytes_sent, bytes_received, messages, pixels_merged (totals over ranks), order (ranks front
-    to back), exchange ('tree' or 'swap'), mask_bytes, mask_messages, pixels_sent (totals),
+    to back), exchange ('tree' or 'swap'), mask_bytes, masks_sent, pixels_sent (totals),
     the breakdown of the frame (span_s, capture_s: maxima; statistics_s, paste_s, frame_s: the
     root's), pixels_read and culled (totals). In client-server mode they come from the
     render-server root."""

@@ -80,7 +80,7 @@ view.OcclusionMasks = 1
 stats = frame(T.CAMERAS[0], "swap+masks", 500)
 if stats.get("exchange") != "swap":
     failures.append("Exchange=Swap: the statistics say %r ran" % stats.get("exchange"))
-if not stats.get("mask_bytes", 0) > 0 or not stats.get("mask_messages", 0) > 0:
+if not stats.get("mask_bytes", 0) > 0 or not stats.get("masks_sent", 0) > 0:
     failures.append("OcclusionMasks on: no mask sent (%s)" % stats)
 for key in ("capture_s", "span_s", "statistics_s", "paste_s", "frame_s"):
     if key not in stats:
