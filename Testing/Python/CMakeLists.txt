@@ -123,3 +123,10 @@ foreach (n IN ITEMS 1 2 4)
     "${PARAVIZ_PVBATCH}" --disable-xdisplay-test "${_dir}/test_pvbatch_spheres.py")
   set_tests_properties(paraviz_pvbatch_spheres_np${n} PROPERTIES TIMEOUT 600)
 endforeach ()
+# What a frame leaves out: a camera that sees one box (the other ranks read nothing back), a far
+# camera (only the projected rectangles are read back), and the Exchange / OcclusionMasks
+# properties (Swap with masks, Auto), each against a serial render.
+paraviz_python_test(paraviz_pvbatch_viewrect_np4 4
+  ${_driver} --expect "viewrect test passed" -- ${_mpi} -np 4 -x PARAVIZ_PLUGIN_DIR
+  -x LP_NUM_THREADS "${PARAVIZ_PVBATCH}" --disable-xdisplay-test
+  "${_dir}/test_pvbatch_viewrect.py")
