@@ -77,6 +77,24 @@ out.GetPointData().AddArray(radius)
 '''
 
 
+def factor_grid(p):
+    """paraviz::FactorGrid in Python: prime factors, largest first, each multiplying the currently
+    smallest axis (ties to x, y, z)."""
+    f, n, d = [], p, 2
+    while d * d <= n:
+        while n % d == 0:
+            f.append(d)
+            n //= d
+        d += 1
+    if n > 1:
+        f.append(n)
+    dims = [1, 1, 1]
+    for q in sorted(f, reverse=True):
+        a = dims.index(sorted(dims)[0])  # not min(): pvbatch's min is a global (MPI) min
+        dims[a] *= q
+    return dims
+
+
 def setup_paths():
     """Makes `import paraviz` work from the build tree (PARAVIZ_PLUGIN_DIR)."""
     d = os.environ.get("PARAVIZ_PLUGIN_DIR")

@@ -339,25 +339,9 @@ if MODE != "all_on_root":
 '''
 
 
-def factor(p):
-    f, n, d = [], p, 2
-    while d * d <= n:
-        while n % d == 0:
-            f.append(d)
-            n //= d
-        d += 1
-    if n > 1:
-        f.append(n)
-    dims = [1, 1, 1]
-    for q in sorted(f, reverse=True):
-        a = dims.index(sorted(dims)[0])  # not min(): pvbatch's min is a global (MPI) min
-        dims[a] *= q
-    return dims
-
-
 def ghost_source(mode):
     src = simple.ProgrammableSource(OutputDataSetType="vtkPolyData")
-    src.Script = GHOST_SCRIPT % {"nboxes": N, "mode": mode, "dims": factor(N)}
+    src.Script = GHOST_SCRIPT % {"nboxes": N, "mode": mode, "dims": T.factor_grid(N)}
     return src
 
 
