@@ -17,8 +17,11 @@
         time step whose time is the LAMMPS timestep number. In parallel every rank parses 1/P of
         the atom lines and one exchange leaves each rank with the atoms of its own box
         (FactorGrid(P) over the box bounds); atoms outside the box go to the nearest box. Every
-        atom is a vertex cell, ready for Point Gaussian spheres. Malformed files give an error
-        naming the file and line, and an empty output.
+        atom is a vertex cell, ready for Point Gaussian spheres. Every atom gets a sphere
+        radius, the float point array radius (see the Atom Radius properties; the covalent
+        radii of Cordero et al. 2008 by default), and the decomposition's ghost width is the
+        largest radius. Malformed files give an error naming the file and line, and an empty
+        output.
       </Documentation>
       <StringVectorProperty name="FileName"
                             animateable="0"
@@ -40,8 +43,48 @@
           when they do not increase).
         </Documentation>
       </DoubleVectorProperty>
+      <StringVectorProperty name="TypeElements"
+                            command="SetTypeElements"
+                            number_of_elements="1"
+                            default_values="">
+        <Documentation>
+          The element of each atom type, as type:symbol pairs separated by blanks, commas or
+          semicolons, e.g. "1:Al 2:O". Atoms whose element the file does not give (in an
+          element column of symbols or an atomic_number column) take the element of their
+          type, and with it the element's covalent radius.
+          Empty (default): no type has an element. A pair that cannot be read ("1:Xx", "a:Al")
+          is an error naming it; a type of the data that gets no element or radius falls to
+          the default radius 1 with one warning naming the type.
+        </Documentation>
+      </StringVectorProperty>
+      <StringVectorProperty name="TypeRadii"
+                            command="SetTypeRadii"
+                            number_of_elements="1"
+                            default_values="">
+        <Documentation>
+          Radius overrides, as key:radius pairs: the key is an atom type ("1:1.2 2:0.7") or an
+          element symbol ("O:0.7", replacing that element's covalent radius); both kinds may be
+          mixed. A type's entry wins over everything else (the file's radius column included).
+          Radii must be positive numbers; anything else is an error naming the pair. Empty
+          (default): the radius column of the file if it has one, else the covalent radii.
+        </Documentation>
+      </StringVectorProperty>
+      <DoubleVectorProperty name="RadiusScale"
+                            command="SetRadiusScale"
+                            number_of_elements="1"
+                            default_values="1.0">
+        <DoubleRangeDomain name="range" min="0" />
+        <Documentation>
+          Multiplies every radius (default 1). Must be positive.
+        </Documentation>
+      </DoubleVectorProperty>
       <PropertyGroup label="File">
         <Property name="FileName" />
+      </PropertyGroup>
+      <PropertyGroup label="Atom Radius">
+        <Property name="TypeElements" />
+        <Property name="TypeRadii" />
+        <Property name="RadiusScale" />
       </PropertyGroup>
       <Hints>
         <ReaderFactory extensions="lammpstrj dump lammps"
@@ -62,8 +105,10 @@
         types. Each frame is a time step (Time= values when every frame has one, else the frame
         index). In parallel every rank parses 1/P of the atom lines and one exchange leaves
         each rank with the atoms of its box (FactorGrid(P) over the lattice cell's bounding box,
-        or over the atoms' bounds without a lattice). Malformed files give an error naming the
-        file and line, and an empty output.
+        or over the atoms' bounds without a lattice). Every atom gets a sphere radius, the
+        float point array radius (see the Atom Radius properties; the covalent radii of
+        Cordero et al. 2008 by default), and the decomposition's ghost width is the largest
+        radius. Malformed files give an error naming the file and line, and an empty output.
       </Documentation>
       <StringVectorProperty name="FileName"
                             animateable="0"
@@ -85,8 +130,48 @@
           increase, else the frame indices 0, 1, 2, ...
         </Documentation>
       </DoubleVectorProperty>
+      <StringVectorProperty name="TypeElements"
+                            command="SetTypeElements"
+                            number_of_elements="1"
+                            default_values="">
+        <Documentation>
+          The element of each atom type, as type:symbol pairs separated by blanks, commas or
+          semicolons, e.g. "1:Al 2:O" (the types are the species' numbers 1, 2, ... in order
+          of first appearance). Atoms whose species is not an element symbol take the element
+          of their type, and with it the element's covalent radius.
+          Empty (default): no type has an element. A pair that cannot be read ("1:Xx", "a:Al")
+          is an error naming it; a type of the data that gets no element or radius falls to
+          the default radius 1 with one warning naming the type.
+        </Documentation>
+      </StringVectorProperty>
+      <StringVectorProperty name="TypeRadii"
+                            command="SetTypeRadii"
+                            number_of_elements="1"
+                            default_values="">
+        <Documentation>
+          Radius overrides, as key:radius pairs: the key is an atom type ("1:1.2 2:0.7") or an
+          element symbol ("O:0.7", replacing that element's covalent radius); both kinds may be
+          mixed. A type's entry wins over everything else (the file's radius column included).
+          Radii must be positive numbers; anything else is an error naming the pair. Empty
+          (default): the radius column of the file if it has one, else the covalent radii.
+        </Documentation>
+      </StringVectorProperty>
+      <DoubleVectorProperty name="RadiusScale"
+                            command="SetRadiusScale"
+                            number_of_elements="1"
+                            default_values="1.0">
+        <DoubleRangeDomain name="range" min="0" />
+        <Documentation>
+          Multiplies every radius (default 1). Must be positive.
+        </Documentation>
+      </DoubleVectorProperty>
       <PropertyGroup label="File">
         <Property name="FileName" />
+      </PropertyGroup>
+      <PropertyGroup label="Atom Radius">
+        <Property name="TypeElements" />
+        <Property name="TypeRadii" />
+        <Property name="RadiusScale" />
       </PropertyGroup>
       <Hints>
         <ReaderFactory extensions="xyz extxyz"

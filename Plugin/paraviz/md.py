@@ -23,28 +23,46 @@ Radius of an atom (world units, Angstrom for the samples), first rule that appli
    the table.
 3. Otherwise ``DEFAULT_RADIUS`` for every atom.
 
-Every radius is multiplied by ``scale``. The radii are written to a point array ``radius`` by a
-Calculator, the spheres take their radius from that array (ParaViz Spheres: SphereRadiusArray;
-Point Gaussian: ScaleByArray, no transfer function), and a
-ParaViz Partition filter after it records the largest radius as the decomposition's ghost width
-(for reader output that is already partitioned it moves nothing).
+Every radius is multiplied by ``scale``.
+
+On a ParaViz reader (``ParaVizLAMMPSReader``, ``ParaVizXYZReader``) the reader computes the radii
+itself: ``show_atoms`` sets its ``TypeElements`` (from ``types``), ``TypeRadii`` (from ``radii``)
+and ``RadiusScale`` (from ``scale``) properties, and the spheres take the reader's point array
+``radius``; the reader's metadata already has the largest radius as ghost width, so nothing is
+added to the pipeline. The reader applies the rules per atom: a type without an entry in
+``radii`` still gets its element's radius, and a ``radius`` column of the file is used (times
+``scale``) for the atoms that no type entry covers (docs/data.md, "Atom radii").
+
+On any other source the radii are written to a point array ``radius`` by a Calculator, the
+spheres take their radius from that array (ParaViz Spheres: SphereRadiusArray; Point Gaussian:
+ScaleByArray, no transfer function), and a ParaViz Partition filter after it records the largest
+radius as the decomposition's ghost width (for data that is already partitioned it moves
+nothing).
+
+``ELEMENT_RADII`` holds the same numbers as the readers' C++ table (src/io/AtomText.cxx; the
+test paraviz_element_radii compares them).
 """
 
 from __future__ import print_function
 
-#: Sphere radii by element symbol (Angstrom): single-bond covalent radii of Cordero et al.,
-#: "Covalent radii revisited", Dalton Trans. 2008, 2832-2838. Al + O = 1.87, close to the
-#: Al-O bond (1.9) of the alumina samples, so neighbouring spheres touch. Edit or override with
-#: show_atoms(..., radii={'O': 1.4}).
+#: Sphere radii by element symbol (Angstrom), H to U: single-bond covalent radii of Cordero et
+#: al., "Covalent radii revisited", Dalton Trans. 2008, 2832-2838 (C sp3; Mn, Fe, Co low spin).
+#: Al + O = 1.87, close to the Al-O bond (1.9) of the alumina samples, so neighbouring spheres
+#: touch. The ParaViz readers use the same table (src/io/AtomText.cxx; a test compares the two).
+#: Override with show_atoms(..., radii={'O': 1.4}).
 ELEMENT_RADII = {
     "H": 0.31, "He": 0.28, "Li": 1.28, "Be": 0.96, "B": 0.84, "C": 0.76, "N": 0.71, "O": 0.66,
     "F": 0.57, "Ne": 0.58, "Na": 1.66, "Mg": 1.41, "Al": 1.21, "Si": 1.11, "P": 1.07, "S": 1.05,
     "Cl": 1.02, "Ar": 1.06, "K": 2.03, "Ca": 1.76, "Sc": 1.70, "Ti": 1.60, "V": 1.53, "Cr": 1.39,
-    "Mn": 1.39, "Fe": 1.32, "Co": 1.26, "Ni": 1.24, "Cu": 1.32, "Zn": 1.22, "Ga": 1.22,
-    "Ge": 1.20, "As": 1.19, "Se": 1.20, "Br": 1.20, "Kr": 1.16, "Rb": 2.20, "Sr": 1.95,
-    "Y": 1.90, "Zr": 1.75, "Nb": 1.64, "Mo": 1.54, "Ag": 1.45, "Cd": 1.44, "In": 1.42,
-    "Sn": 1.39, "Sb": 1.39, "Te": 1.38, "I": 1.39, "Xe": 1.40, "Cs": 2.44, "Ba": 2.15,
-    "Hf": 1.75, "Ta": 1.70, "W": 1.62, "Pt": 1.36, "Au": 1.36, "Pb": 1.46, "U": 1.96,
+    "Mn": 1.39, "Fe": 1.32, "Co": 1.26, "Ni": 1.24, "Cu": 1.32, "Zn": 1.22, "Ga": 1.22, "Ge": 1.20,
+    "As": 1.19, "Se": 1.20, "Br": 1.20, "Kr": 1.16, "Rb": 2.20, "Sr": 1.95, "Y": 1.90, "Zr": 1.75,
+    "Nb": 1.64, "Mo": 1.54, "Tc": 1.47, "Ru": 1.46, "Rh": 1.42, "Pd": 1.39, "Ag": 1.45, "Cd": 1.44,
+    "In": 1.42, "Sn": 1.39, "Sb": 1.39, "Te": 1.38, "I": 1.39, "Xe": 1.40, "Cs": 2.44, "Ba": 2.15,
+    "La": 2.07, "Ce": 2.04, "Pr": 2.03, "Nd": 2.01, "Pm": 1.99, "Sm": 1.98, "Eu": 1.98, "Gd": 1.96,
+    "Tb": 1.94, "Dy": 1.92, "Ho": 1.92, "Er": 1.89, "Tm": 1.90, "Yb": 1.87, "Lu": 1.87, "Hf": 1.75,
+    "Ta": 1.70, "W": 1.62, "Re": 1.51, "Os": 1.44, "Ir": 1.41, "Pt": 1.36, "Au": 1.36, "Hg": 1.32,
+    "Tl": 1.45, "Pb": 1.46, "Bi": 1.48, "Po": 1.40, "At": 1.50, "Rn": 1.50, "Fr": 2.60, "Ra": 2.21,
+    "Ac": 2.15, "Th": 2.06, "Pa": 2.00, "U": 1.96,
 }
 
 #: Radius for atoms whose element is unknown (world units).
@@ -175,6 +193,51 @@ def color_atoms(display, source, color_by="type", categorical=None, preset="Turb
     return lut
 
 
+#: The ParaViz readers, which give every atom its radius themselves.
+PARAVIZ_READERS = ("ParaVizLAMMPSReader", "ParaVizXYZReader")
+
+
+def is_paraviz_reader(source):
+    """Whether `source` is a ParaViz reader proxy (it computes the point array ``radius``)."""
+    get_name = getattr(source, "GetXMLName", None)
+    return callable(get_name) and get_name() in PARAVIZ_READERS
+
+
+def reader_radius_properties(radii=None, types=None, scale=1.0):
+    """The ParaViz reader properties for show_atoms' `radii`, `types` and `scale`:
+    {"TypeElements": "1:Al 2:O", "TypeRadii": "1:0.6 O:1.4", "RadiusScale": 2.0}."""
+    elements = " ".join("%d:%s" % (int(t), s) for t, s in sorted((types or {}).items()))
+    overrides = sorted((radii or {}).items(),
+                       key=lambda kv: (str(kv[0]), 0) if isinstance(kv[0], str) else ("", kv[0]))
+    pairs = " ".join("%s:%r" % (k if isinstance(k, str) else int(k), float(r))
+                     for k, r in overrides)
+    return {"TypeElements": elements, "TypeRadii": pairs, "RadiusScale": float(scale)}
+
+
+def set_reader_radii(reader, radii=None, types=None, scale=1.0):
+    """Sets a ParaViz reader's TypeElements, TypeRadii and RadiusScale from show_atoms'
+    arguments (see reader_radius_properties)."""
+    for name, value in reader_radius_properties(radii, types, scale).items():
+        setattr(reader, name, value)
+
+
+def _radius_calculator(source, radii, types, scale, partition):
+    """The Calculator (and ParaViz Partition) that give a non-reader source its radius array."""
+    simple = _simple()
+    array, table = radius_table(source, radii, types)
+    calc = simple.Calculator(Input=source)
+    calc.AttributeType = "Point Data"
+    calc.ResultArrayName = "radius"
+    calc.Function = radius_expression(array, table, scale)
+    if not partition:
+        return calc
+    factory = _factory("ParaVizPartition")
+    if factory is None:
+        raise RuntimeError("ParaVizPartition is not loaded: call paraviz.LoadParaViz() first "
+                           "(or pass partition=False)")
+    return factory(Input=calc)
+
+
 #: Representations show_atoms can draw atoms with.
 REPRESENTATIONS = ("ParaViz Spheres", "Point Gaussian")
 
@@ -188,28 +251,24 @@ def show_atoms(source, view=None, color_by="type", radii=None, types=None, scale
     types: type value -> element symbol ({1: 'Al', 2: 'O'}) for LAMMPS types.
     scale: multiplies every radius. categorical: force/disable one color per value.
     partition: put a ParaViz Partition after the radius Calculator (records the largest
-    radius as ghost width; moves nothing when the input is already partitioned).
+    radius as ghost width; moves nothing when the input is already partitioned). Not used for
+    a ParaViz reader, which computes the radii and the ghost width itself.
     representation: "ParaViz Spheres" (default: ray-cast spheres, true depth) or
     "Point Gaussian" (ParaView's flat Sphere splats).
 
-    Returns (display, last pipeline proxy)."""
+    Returns (display, last pipeline proxy): the reader itself for a ParaViz reader (whose
+    TypeElements, TypeRadii and RadiusScale it sets), else the Calculator or the Partition."""
     if representation not in REPRESENTATIONS:
         raise ValueError("representation %r: use one of %s"
                          % (representation, ", ".join(REPRESENTATIONS)))
     simple = _simple()
     view = view or simple.GetActiveViewOrCreate("RenderView")
-    array, table = radius_table(source, radii, types)
-    calc = simple.Calculator(Input=source)
-    calc.AttributeType = "Point Data"
-    calc.ResultArrayName = "radius"
-    calc.Function = radius_expression(array, table, scale)
-    last = calc
-    if partition:
-        factory = _factory("ParaVizPartition")
-        if factory is None:
-            raise RuntimeError("ParaVizPartition is not loaded: call paraviz.LoadParaViz() first "
-                               "(or pass partition=False)")
-        last = factory(Input=calc)
+    if is_paraviz_reader(source):
+        set_reader_radii(source, radii, types, scale)
+        source.UpdatePipeline()
+        last = source
+    else:
+        last = _radius_calculator(source, radii, types, scale, partition)
     display = simple.Show(last, view)
     display.SetRepresentationType(representation)
     if representation == "Point Gaussian":

@@ -78,7 +78,7 @@ info = reader.GetDataInformation()
 check(info.GetNumberOfPoints() == 12000, "%d atoms, expected 12000" % info.GetNumberOfPoints())
 check(info.GetNumberOfCells() == 12000, "%d vertex cells, expected 12000" % info.GetNumberOfCells())
 arrays = sorted(reader.PointData.keys())
-check(arrays == ["grain", "id", "type", "vx", "vy", "vz"], "arrays %s" % arrays)
+check(arrays == ["grain", "id", "radius", "type", "vx", "vy", "vz"], "arrays %s" % arrays)
 check(reader.PointData["type"].GetRange() == (1.0, 2.0), "type range")
 check(reader.PointData["grain"].GetRange() == (1.0, 27.0), "grain range")
 field = [reader.FieldData.GetArray(i).GetName() for i in range(len(reader.FieldData))]
@@ -89,8 +89,45 @@ for name in ("ParaVizGridDimensions", "ParaVizBox", "ParaVizCutsX", "ParaVizGhos
 xyz = ParaVizXYZReader(FileName=extxyz)
 xyz.UpdatePipeline()
 check(xyz.GetDataInformation().GetNumberOfPoints() == 12000, "extxyz atoms")
-check(sorted(xyz.PointData.keys()) == ["atomic_number", "grain", "id", "type"],
+check(sorted(xyz.PointData.keys()) == ["atomic_number", "grain", "id", "radius", "type"],
       "extxyz arrays %s" % sorted(xyz.PointData.keys()))
+
+
+def near(a, b):
+    return all(abs(x - y) < 1e-6 for x, y in zip(a, b))
+
+
+def radius_and_ghost(source, time=0.0):
+    """(radius range, ghost width) of a reader's output over all ranks."""
+    source.UpdatePipeline(time)
+    r = source.PointData["radius"]
+    return (r.GetRange() if r is not None else None,
+            source.FieldData["ParaVizGhostWidth"].GetRange()[0])
+
+
+# The readers' radius (TypeElements, TypeRadii, RadiusScale; docs/data.md "Atom radii").
+rr, gw = radius_and_ghost(xyz)
+check(near(rr, (0.66, 1.21)) and abs(gw - 1.21) < 1e-6,
+      "extxyz radius from the species: %s, ghost %s (expected O 0.66, Al 1.21)" % (rr, gw))
+rr, gw = radius_and_ghost(reader, 1000.0)
+check(near(rr, (1.0, 1.0)) and abs(gw - 1.0) < 1e-6,
+      "LAMMPS types without elements: radius %s, ghost %s (expected 1)" % (rr, gw))
+reader.TypeElements = "1:Al 2:O"
+rr, gw = radius_and_ghost(reader, 1000.0)
+check(near(rr, (0.66, 1.21)) and abs(gw - 1.21) < 1e-6,
+      "TypeElements 1:Al 2:O: radius %s, ghost %s" % (rr, gw))
+reader.TypeRadii = "O:0.5, 1:0.9"
+reader.RadiusScale = 2.0
+rr, gw = radius_and_ghost(reader, 1000.0)
+check(near(rr, (1.0, 1.8)) and abs(gw - 1.8) < 1e-6,
+      "TypeRadii O:0.5 1:0.9 x 2: radius %s, ghost %s (expected 1.0 1.8)" % (rr, gw))
+reader.TypeElements = "1:Xx"
+reader.UpdatePipeline(1000.0)
+check(reader.GetDataInformation().GetNumberOfPoints() == 0,
+      "TypeElements 1:Xx was not refused (%d atoms)" % reader.GetDataInformation().GetNumberOfPoints())
+reader.TypeElements = ""
+reader.TypeRadii = ""
+reader.RadiusScale = 1.0
 
 # Partition filter.
 p = ParaVizPartition(Input=reader, GridDimensions=[N, 1, 1])

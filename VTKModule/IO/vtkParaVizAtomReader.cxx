@@ -2,6 +2,7 @@
 // the seek to it, the collective error check and the end of a read (see the header).
 #include "vtkParaVizAtomReader.h"
 
+#include "AtomRadius.h"
 #include "Decomposition.h"
 #include "vtkParaVizAtomFormat.h"
 #include "vtkParaVizMPIUtilities.h"
@@ -10,6 +11,7 @@
 
 #include "vtkDataArray.h"
 #include "vtkFieldData.h"
+#include "vtkFloatArray.h"
 #include "vtkIdList.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
@@ -22,6 +24,10 @@
 #include "vtkStreamingDemandDrivenPipeline.h"
 
 #include <algorithm>
+#include <cmath>
+#include <set>
+#include <sstream>
+#include <unordered_map>
 
 #include <sys/stat.h>
 
@@ -296,6 +302,126 @@ struct vtkParaVizAtomReader::vtkInternals
   }
 };
 
+namespace
+{
+/**
+ * Adds the float point array "radius" to `atoms` (one rank's parsed share) by `rules`, from the
+ * point arrays "type", "atomic_number" or "element" and "radius" when the file has them (a file
+ * "radius" column is replaced by the float result). Returns the types that fell to the default
+ * radius while the user gave a type map, as blank-separated numbers.
+ */
+std::string AddRadiusArray(vtkPolyData* atoms, const paraviz::radius::Rules& rules)
+{
+  vtkPointData* pd = atoms->GetPointData();
+  vtkDataArray* type = pd->GetArray("type");
+  vtkDataArray* z = pd->GetArray("atomic_number") ? pd->GetArray("atomic_number")
+                                                  : pd->GetArray("element");
+  vtkDataArray* file = pd->GetArray("radius");
+  const vtkIdType n = atoms->GetNumberOfPoints();
+  vtkNew<vtkFloatArray> radius;
+  radius->SetName("radius");
+  radius->SetNumberOfTuples(n);
+  std::set<long long> missing;
+  // Without a file radius the radius depends on (type, atomic number) only: computed once each.
+  std::unordered_map<long long, float> memo;
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    paraviz::radius::Atom atom;
+    atom.HasType = type != nullptr;
+    atom.Type = type ? std::llround(type->GetComponent(i, 0)) : 0;
+    atom.AtomicNumber = z ? static_cast<int>(std::lround(z->GetComponent(i, 0))) : 0;
+    atom.HasFileRadius = file != nullptr;
+    atom.FileRadius = file ? file->GetComponent(i, 0) : 0.0;
+    const long long key = atom.Type * 128 + std::max(0, std::min(atom.AtomicNumber, 127));
+    const auto hit = file ? memo.end() : memo.find(key);
+    if (hit != memo.end())
+    {
+      radius->SetValue(i, hit->second);
+      continue;
+    }
+    bool known = true;
+    const float r = static_cast<float>(rules.Radius(atom, &known));
+    if (!known && atom.HasType && rules.HasTypeMap())
+    {
+      missing.insert(atom.Type);
+    }
+    if (!file)
+    {
+      memo.emplace(key, r);
+    }
+    radius->SetValue(i, r);
+  }
+  pd->RemoveArray("radius");
+  pd->AddArray(radius);
+  std::ostringstream s;
+  for (long long t : missing)
+  {
+    s << t << " ";
+  }
+  return s.str();
+}
+
+/**
+ * The radius warning of one read, for rank 0 (empty when there is nothing to say): the types of
+ * `missing` (every rank's AddRadiusArray result) and a type map without a "type" column.
+ */
+std::string RadiusWarning(const std::vector<std::string>& missing,
+  const paraviz::radius::Rules& rules,
+  bool haveTypes)
+{
+  std::set<long long> types;
+  for (const std::string& rank : missing)
+  {
+    std::istringstream in(rank);
+    long long t;
+    while (in >> t)
+    {
+      types.insert(t);
+    }
+  }
+  std::string warning = paraviz::radius::MissingTypesWarning(types, rules.GetScale());
+  if (rules.HasTypeMap() && !haveTypes)
+  {
+    warning = "the file has no 'type' column: the entries by type of TypeElements / TypeRadii "
+              "do not apply";
+  }
+  return warning;
+}
+} // namespace
+
+//------------------------------------------------------------------------------
+bool vtkParaVizAtomReader::ParseRadiusRules(paraviz::radius::Rules& rules)
+{
+  std::string error;
+  if (!rules.Parse(this->TypeElements ? this->TypeElements : "",
+        this->TypeRadii ? this->TypeRadii : "", this->RadiusScale, error))
+  {
+    vtkErrorMacro(<< error);
+    return false;
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
+void vtkParaVizAtomReader::AddRadius(vtkPolyData* local,
+  const paraviz::radius::Rules& rules,
+  vtkMultiProcessController* parallel,
+  int piece)
+{
+  const std::string missing = AddRadiusArray(local, rules);
+  // Every rank's missing types, so that one rank warns about all of them (collective).
+  const std::vector<std::string> all = parallel
+    ? paraviz::mpiutil::AllGatherStrings(missing, parallel)
+    : std::vector<std::string>{ missing };
+  const std::string warning =
+    RadiusWarning(all, rules, local->GetPointData()->GetArray("type") != nullptr);
+  if (piece == 0 && !warning.empty() && warning != this->LastRadiusWarning)
+  {
+    vtkWarningMacro(<< (this->FileName ? this->FileName : "") << ": " << warning);
+  }
+  this->LastRadiusWarning = warning;
+}
+
 //------------------------------------------------------------------------------
 vtkParaVizAtomReader::vtkParaVizAtomReader()
   : Internals(new vtkInternals)
@@ -308,6 +434,8 @@ vtkParaVizAtomReader::vtkParaVizAtomReader()
 vtkParaVizAtomReader::~vtkParaVizAtomReader()
 {
   this->SetFileName(nullptr);
+  this->SetTypeElements(nullptr);
+  this->SetTypeRadii(nullptr);
   this->SetController(nullptr);
 }
 
@@ -421,6 +549,11 @@ int vtkParaVizAtomReader::RequestData(vtkInformation*,
     vtkErrorMacro(<< layout.Error);
     return 0;
   }
+  paraviz::radius::Rules radiusRules;
+  if (!this->ParseRadiusRules(radiusRules))
+  {
+    return 0;
+  }
   const PieceRequest request = GetPieceRequest(outInfo, this->Controller);
   long long first = 0;
   long long last = 0;
@@ -466,6 +599,10 @@ int vtkParaVizAtomReader::RequestData(vtkInformation*,
     return 0;
   }
 
+  // The radius before the exchange, so that it travels with the atoms.
+  this->AddRadius(
+    local, radiusRules, request.Parallel ? request.Controller : nullptr, request.Piece);
+
   std::string warning;
   if (!FinishRead(local, layout.Domain, request, output, error, warning))
   {
@@ -492,6 +629,9 @@ void vtkParaVizAtomReader::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "FileName: " << (this->FileName ? this->FileName : "(none)") << "\n";
+  os << indent << "TypeElements: " << (this->TypeElements ? this->TypeElements : "(none)") << "\n";
+  os << indent << "TypeRadii: " << (this->TypeRadii ? this->TypeRadii : "(none)") << "\n";
+  os << indent << "RadiusScale: " << this->RadiusScale << "\n";
   os << indent << "Controller: " << this->Controller << "\n";
   os << indent << "NumberOfTimeSteps: " << this->GetNumberOfTimeSteps() << "\n";
   os << indent << "BytesReadForIndex: " << this->BytesReadForIndex << "\n";

@@ -24,10 +24,19 @@
  *   allreduce checks that every rank parsed its share (a rank that did not names the file and
  *   line, the others say that another rank failed), and one all-to-all exchange (vtkParaVizPartition::Redistribute) leaves every
  *   rank with the atoms of its box of paraviz::FactorGrid(P) over the union of the step's cell
- *   (if any) and the atoms' global bounds. Any other piece request is served without communication: the piece parses
+ *   (if any) and the atoms' global bounds. Before that exchange every atom gets its sphere radius
+ *   (the float point array "radius", so it travels with the atom) from TypeElements, TypeRadii,
+ *   RadiusScale, the file's columns and the covalent-radius table (src/io/AtomRadius.h). Any other piece request is served without communication: the piece parses
  *   all lines and keeps the atoms of its box. The output has one vertex cell per atom, the
  *   ParaViz decomposition metadata (vtkParaVizMetadata.h, ghost width = the largest "radius"),
  *   the subclass's field data and DATA_TIME_STEP. Any error gives an empty output.
+ *
+ * The radius of an atom, first rule that applies, times RadiusScale: (1) TypeRadii's entry for
+ * its type; (2) the file's own `radius` column; (3) its element's radius (TypeRadii's entry for
+ * the symbol, else the element's covalent radius, Cordero et al. 2008), the element coming from
+ * an `element` / `atomic_number` column or the XYZ species, else from TypeElements by type;
+ * (4) 1.0. When the user gave a type map and some types fall to (4), rank 0 warns once, naming
+ * them. A property that cannot be parsed is an error naming it and the token (empty output).
  */
 #ifndef vtkParaVizAtomReader_h
 #define vtkParaVizAtomReader_h
@@ -36,13 +45,17 @@
 #include "vtkPolyDataAlgorithm.h"
 
 #include <memory> // for std::unique_ptr
-#include <string> // for FirstLineLooksRight
+#include <string> // for FirstLineLooksRight, LastRadiusWarning
 
 class vtkMultiProcessController;
 #ifndef __VTK_WRAP__
 namespace paraviz
 {
 class AtomFormat;
+namespace radius
+{
+class Rules;
+}
 }
 #endif
 
@@ -62,6 +75,26 @@ public:
   /// The controller used for parallel reads (default: the global controller).
   virtual void SetController(vtkMultiProcessController*);
   vtkGetObjectMacro(Controller, vtkMultiProcessController);
+  ///@}
+
+  ///@{
+  /// The element of each atom type, e.g. "1:Al 2:O" (blank-, comma- or semicolon-separated
+  /// type:symbol pairs; default empty). Used for atoms whose element the file does not give.
+  vtkSetStringMacro(TypeElements);
+  vtkGetStringMacro(TypeElements);
+  ///@}
+
+  ///@{
+  /// Radius overrides by type and/or by element symbol, e.g. "1:1.2 2:0.7" or "O:0.7"
+  /// (positive numbers; default empty: the covalent radii).
+  vtkSetStringMacro(TypeRadii);
+  vtkGetStringMacro(TypeRadii);
+  ///@}
+
+  ///@{
+  /// Multiplies every radius (positive; default 1).
+  vtkSetMacro(RadiusScale, double);
+  vtkGetMacro(RadiusScale, double);
   ///@}
 
   /// Number of time steps found by the last RequestInformation (0 before or on error).
@@ -94,6 +127,9 @@ protected:
 #endif
 
   char* FileName = nullptr;
+  char* TypeElements = nullptr;
+  char* TypeRadii = nullptr;
+  double RadiusScale = 1.0;
   vtkMultiProcessController* Controller = nullptr;
   vtkTypeInt64 BytesReadForIndex = 0;
   vtkTypeInt64 BytesReadForStep = 0;
@@ -103,8 +139,22 @@ private:
   vtkParaVizAtomReader(const vtkParaVizAtomReader&) = delete;
   void operator=(const vtkParaVizAtomReader&) = delete;
 
+#ifndef __VTK_WRAP__
+  /// Parses TypeElements, TypeRadii and RadiusScale into `rules`; false (vtkErrorMacro naming
+  /// the property and the token) when one cannot be parsed.
+  bool ParseRadiusRules(paraviz::radius::Rules& rules);
+  /// Gives every atom of `local` (this rank's share) its "radius"; piece 0 warns once about the
+  /// types that fell to the default radius. Collective over `parallel` when it is not null.
+  void AddRadius(vtkPolyData* local,
+    const paraviz::radius::Rules& rules,
+    vtkMultiProcessController* parallel,
+    int piece);
+#endif
+
   struct vtkInternals;
   std::unique_ptr<vtkInternals> Internals;
+  /// The last radius warning, not repeated for every time step.
+  std::string LastRadiusWarning;
 };
 
 #endif

@@ -7,7 +7,7 @@
 // - ParseDouble / ParseInteger / ParseLogical: strict whole-token parsing.
 // - ParseKeyValues: the key=value pairs of an extended XYZ comment line.
 // - Quote / Ordinal / FirstNonBlankLine: the pieces of error messages and file sniffing.
-// - The element table: symbol <-> atomic number.
+// - The element table: symbol <-> atomic number, and each element's covalent radius.
 //
 // Used by the VTK readers in VTKModule/IO; unit tests in Testing/Data/TestAtomText.cxx.
 #ifndef paraviz_AtomText_h
@@ -318,6 +318,10 @@ struct Element
 {
   const char* Symbol;
   int AtomicNumber;
+  /// Single-bond covalent radius in Angstrom: Cordero et al., "Covalent radii revisited",
+  /// Dalton Trans. 2008, 2832-2838 (C: sp3; Mn, Fe, Co: low spin). The ParaViz readers' default
+  /// sphere radius; Plugin/paraviz/md.py ELEMENT_RADII holds the same numbers (a test compares).
+  double CovalentRadius;
 };
 /// The elements H (1) to U (92), in order of atomic number.
 const std::vector<Element>& Elements();
@@ -325,6 +329,8 @@ const std::vector<Element>& Elements();
 int AtomicNumber(const std::string& symbol);
 /// Symbol of atomic number z; nullptr when z is not in the table.
 const char* ElementSymbol(int z);
+/// Covalent radius of atomic number z (Angstrom); 0 when z is not in the table.
+double CovalentRadius(int z);
 
 } // namespace text
 } // namespace paraviz
