@@ -6,6 +6,21 @@
 add_executable(paraviz_atomtext_tests TestAtomText.cxx)
 target_link_libraries(paraviz_atomtext_tests PRIVATE paraviz_atomtext GTest::gtest GTest::gtest_main)
 gtest_discover_tests(paraviz_atomtext_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "data")
+
+# One table of covalent radii: the readers' (src/io/AtomText.cxx) and paraviz.md's must agree.
+add_executable(PrintElementRadii PrintElementRadii.cxx)
+target_link_libraries(PrintElementRadii PRIVATE paraviz_atomtext)
+find_program(PARAVIZ_PYTHON3 NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if (NOT PARAVIZ_PYTHON3)
+  find_program(PARAVIZ_PYTHON3 NAMES python3)
+endif ()
+if (PARAVIZ_PYTHON3)
+  add_test(NAME paraviz_element_radii
+    COMMAND "${PARAVIZ_PYTHON3}" "${CMAKE_CURRENT_SOURCE_DIR}/check_element_radii.py"
+      $<TARGET_FILE:PrintElementRadii> "${PROJECT_SOURCE_DIR}/Plugin/paraviz/md.py")
+  set_tests_properties(paraviz_element_radii PROPERTIES TIMEOUT 60 LABELS "data"
+    PASS_REGULAR_EXPRESSION "element radii \\(92 elements\\): passed")
+endif ()
 #
 # They link the ParaViz I/O module (VTKModule/IO, target ParaViz::IO, built by the plugin build in
 # cmake/ParaVizPlugin.cmake). Skipped with a message when the plugin is not built.
@@ -50,10 +65,6 @@ foreach (_np IN ITEMS 1 2 3 4 16)
 endforeach ()
 
 # The sample-data generator must reproduce the committed samples' shape (atom counts, columns).
-find_program(PARAVIZ_PYTHON3 NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
-if (NOT PARAVIZ_PYTHON3)
-  find_program(PARAVIZ_PYTHON3 NAMES python3)
-endif ()
 if (PARAVIZ_PYTHON3)
   add_test(NAME paraviz_data_generator
     COMMAND "${PARAVIZ_PYTHON3}" "${PROJECT_SOURCE_DIR}/Data/generate_alumina.py" --check

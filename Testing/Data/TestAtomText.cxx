@@ -1,6 +1,8 @@
 // Unit tests of the readers' VTK-free text handling (src/io/AtomText): line reading with offsets
 // and CRLF, the line index and its seeks, tokens, strict numbers, key=value comments, the
-// element table and the indexers' error format.
+// element table with its covalent radii, the indexers' error format, and the atom radius rules
+// (src/io/AtomRadius: the TypeElements / TypeRadii maps, their refusals, the precedence).
+#include "AtomRadius.h"
 #include "AtomText.h"
 
 #include <gtest/gtest.h>
@@ -372,4 +374,148 @@ TEST(AtomTextElements, TableAndLookups)
   }
   EXPECT_EQ(ElementSymbol(0), nullptr);
   EXPECT_EQ(ElementSymbol(93), nullptr);
+}
+
+TEST(AtomTextElements, CovalentRadii)
+{
+  // Cordero et al. 2008, single bond (C sp3; Mn, Fe, Co low spin).
+  EXPECT_DOUBLE_EQ(CovalentRadius(1), 0.31);
+  EXPECT_DOUBLE_EQ(CovalentRadius(6), 0.76);
+  EXPECT_DOUBLE_EQ(CovalentRadius(8), 0.66);
+  EXPECT_DOUBLE_EQ(CovalentRadius(13), 1.21);
+  EXPECT_DOUBLE_EQ(CovalentRadius(26), 1.32);
+  EXPECT_DOUBLE_EQ(CovalentRadius(46), 1.39);
+  EXPECT_DOUBLE_EQ(CovalentRadius(87), 2.60);
+  EXPECT_DOUBLE_EQ(CovalentRadius(92), 1.96);
+  EXPECT_EQ(CovalentRadius(0), 0.0);
+  EXPECT_EQ(CovalentRadius(93), 0.0);
+  for (const Element& e : Elements())
+  {
+    EXPECT_GT(e.CovalentRadius, 0.25) << e.Symbol;
+    EXPECT_LT(e.CovalentRadius, 2.7) << e.Symbol;
+  }
+}
+
+namespace
+{
+using paraviz::radius::Atom;
+using paraviz::radius::DefaultRadius;
+using paraviz::radius::Rules;
+
+Atom Typed(long long type, int z = 0)
+{
+  Atom a;
+  a.HasType = true;
+  a.Type = type;
+  a.AtomicNumber = z;
+  return a;
+}
+
+/// Parses and expects success.
+Rules Parsed(const std::string& elements, const std::string& radii, double scale = 1.0)
+{
+  Rules rules;
+  std::string error;
+  EXPECT_TRUE(rules.Parse(elements, radii, scale, error)) << error;
+  EXPECT_EQ(error, "");
+  return rules;
+}
+
+/// Parses and expects a refusal whose message holds every one of `parts`.
+void ExpectRefused(const std::string& elements,
+  const std::string& radii,
+  double scale,
+  const std::vector<std::string>& parts)
+{
+  Rules rules = Parsed("1:Al", "");
+  std::string error;
+  EXPECT_FALSE(rules.Parse(elements, radii, scale, error))
+    << "'" << elements << "' '" << radii << "' " << scale;
+  for (const std::string& part : parts)
+  {
+    EXPECT_NE(error.find(part), std::string::npos) << "'" << part << "' not in: " << error;
+  }
+  // A refused parse leaves the rules as they were.
+  EXPECT_EQ(rules.GetTypeElements().size(), 1u);
+  EXPECT_EQ(rules.GetTypeElements().at(1), 13);
+}
+} // namespace
+
+TEST(AtomRadius, ParsesTheMaps)
+{
+  Rules r = Parsed("1:Al 2:O", "");
+  EXPECT_EQ(r.GetTypeElements(), (std::map<long long, int>{ { 1, 13 }, { 2, 8 } }));
+  // Commas, semicolons, blanks around ':', case-insensitive symbols.
+  r = Parsed(" 1 : al, 2:O;3:fe\t", "O:0.7, 1: 1.2 ;2:7e-1");
+  EXPECT_EQ(r.GetTypeElements(), (std::map<long long, int>{ { 1, 13 }, { 2, 8 }, { 3, 26 } }));
+  EXPECT_EQ(r.GetTypeRadii(), (std::map<long long, double>{ { 1, 1.2 }, { 2, 0.7 } }));
+  EXPECT_EQ(r.GetElementRadii(), (std::map<int, double>{ { 8, 0.7 } }));
+  r = Parsed("", "", 2.5);
+  EXPECT_TRUE(r.GetTypeElements().empty());
+  EXPECT_FALSE(r.HasTypeMap());
+  EXPECT_EQ(r.GetScale(), 2.5);
+  EXPECT_TRUE(Parsed("", "2:0.5").HasTypeMap());
+  EXPECT_FALSE(Parsed("", "O:0.5").HasTypeMap());
+}
+
+TEST(AtomRadius, RefusesWhatItCannotRead)
+{
+  ExpectRefused("1:Xx", "", 1, { "TypeElements", "'1:Xx'", "'Xx' is not an element symbol" });
+  ExpectRefused("a:Al", "", 1, { "TypeElements", "'a:Al'", "'a' is not an atom type" });
+  ExpectRefused("1:Al 2", "", 1, { "TypeElements", "'2'", "not one key:value pair" });
+  ExpectRefused("1:Al:O", "", 1, { "TypeElements", "'1:Al:O'" });
+  ExpectRefused("1:Al 1:O", "", 1, { "TypeElements", "'1:O'", "twice" });
+  ExpectRefused("", "1:0", 1, { "TypeRadii", "'1:0'", "not a positive radius" });
+  ExpectRefused("", "1:-0.5", 1, { "TypeRadii", "'1:-0.5'", "not a positive radius" });
+  ExpectRefused("", "O:nan", 1, { "TypeRadii", "'O:nan'", "not a positive radius" });
+  ExpectRefused("", "O:inf", 1, { "TypeRadii", "'O:inf'" });
+  ExpectRefused("", "1:big", 1, { "TypeRadii", "'1:big'" });
+  ExpectRefused("", "a:0.7", 1, { "TypeRadii", "'a:0.7'", "neither an atom type" });
+  ExpectRefused("", "O:0.7 o:0.8", 1, { "TypeRadii", "'o:0.8'", "twice" });
+  ExpectRefused("", "", 0, { "RadiusScale", "not a positive number" });
+  ExpectRefused("", "", -1, { "RadiusScale" });
+  ExpectRefused("", "", std::nan(""), { "RadiusScale" });
+}
+
+TEST(AtomRadius, Precedence)
+{
+  const Rules r = Parsed("1:Al 2:O 4:Fe", "1:0.9 Fe:2.0", 2.0);
+  bool known = false;
+  // 1. The type's entry, over the element column and the file radius.
+  Atom a = Typed(1, 8);
+  a.HasFileRadius = true;
+  a.FileRadius = 5.0;
+  EXPECT_DOUBLE_EQ(r.Radius(a, &known), 1.8);
+  EXPECT_TRUE(known);
+  // 2. The file's radius column, over the element.
+  a = Typed(2, 8);
+  a.HasFileRadius = true;
+  a.FileRadius = 0.25;
+  EXPECT_DOUBLE_EQ(r.Radius(a), 0.5);
+  // 3. The element: the file's atomic number wins over TypeElements (type 2 is O).
+  EXPECT_DOUBLE_EQ(r.Radius(Typed(2, 13)), 2 * 1.21);
+  EXPECT_DOUBLE_EQ(r.Radius(Typed(2)), 2 * 0.66);
+  EXPECT_DOUBLE_EQ(r.Radius(Typed(4)), 2 * 2.0); // Fe by symbol
+  Atom untyped;
+  untyped.AtomicNumber = 26;
+  EXPECT_DOUBLE_EQ(r.Radius(untyped), 2 * 2.0);
+  // 4. Nothing known: the default radius, and `known` says so.
+  EXPECT_DOUBLE_EQ(r.Radius(Typed(3), &known), 2 * DefaultRadius);
+  EXPECT_FALSE(known);
+  EXPECT_DOUBLE_EQ(r.Radius(Atom(), &known), 2 * DefaultRadius);
+  EXPECT_FALSE(known);
+  // Without any rule: the covalent radius of the file's element, else 1.
+  const Rules none = Parsed("", "");
+  EXPECT_DOUBLE_EQ(none.Radius(Typed(1, 13)), 1.21);
+  EXPECT_DOUBLE_EQ(none.Radius(Typed(1)), DefaultRadius);
+}
+
+TEST(AtomRadius, MissingTypesWarning)
+{
+  EXPECT_EQ(paraviz::radius::MissingTypesWarning({}, 1.0), "");
+  const std::string one = paraviz::radius::MissingTypesWarning({ 3 }, 1.0);
+  EXPECT_NE(one.find("type 3 has no element in TypeElements"), std::string::npos) << one;
+  const std::string two = paraviz::radius::MissingTypesWarning({ 5, 3 }, 0.5);
+  EXPECT_NE(two.find("types 3 5 have"), std::string::npos) << two;
+  EXPECT_NE(two.find("radius 0.5"), std::string::npos) << two;
 }

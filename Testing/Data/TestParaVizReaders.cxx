@@ -6,7 +6,8 @@
 // and checks the atom count, the positions, the arrays, the time steps, ownership of the boxes and
 // the metadata. On one rank it also reads 4 pieces one after the other (the no-communication
 // path). Malformed files must give an error naming the file and line, and an empty output, on
-// every rank, without hanging.
+// every rank, without hanging. Every atom's "radius" follows TypeElements / TypeRadii /
+// RadiusScale, the element and radius columns and the covalent-radius table; bad maps are refused.
 #include "ParaVizDataTestUtilities.h"
 #include "vtkParaVizLAMMPSReader.h"
 #include "vtkParaVizPartition.h"
@@ -14,6 +15,7 @@
 
 #include <vtkDoubleArray.h>
 #include <vtkFieldData.h>
+#include <vtkFloatArray.h>
 #include <vtkInformation.h>
 #include <vtkIntArray.h>
 #include <vtkPoints.h>
@@ -482,6 +484,179 @@ void CheckIncompleteAndMalformedSteps(vtkMultiProcessController* c, const std::s
   }
 }
 } // namespace
+
+/**
+ * Reads `name` (written from `text`) with the radius properties `elements`, `radii`, `scale`
+ * and checks every atom's float "radius" against expected(id), the ghost width (the global
+ * largest radius) and the warnings: one warning containing `warning` on rank 0 when it is not
+ * empty, no warning otherwise.
+ */
+template<typename Reader>
+void CheckRadii(vtkMultiProcessController* c,
+  const std::string& name,
+  const std::string& text,
+  const char* elements,
+  const char* radii,
+  double scale,
+  const std::function<double(int)>& expected,
+  const std::string& warning = std::string())
+{
+  WriteFile(c, name, text);
+  vtkNew<Reader> reader;
+  vtkNew<MessageObserver> messages;
+  Observe(reader, messages);
+  reader->SetFileName(name.c_str());
+  reader->SetTypeElements(elements);
+  reader->SetTypeRadii(radii);
+  reader->SetRadiusScale(scale);
+  vtkSmartPointer<vtkPolyData> out = ReadParallel(reader.Get(), c);
+  const std::string where = name + " (" + elements + " | " + radii + ")";
+  PVT_CHECK(messages->Errors.empty(), where << ": error " << messages->Errors);
+  vtkFloatArray* r = vtkFloatArray::SafeDownCast(out->GetPointData()->GetArray("radius"));
+  vtkDataArray* ids = out->GetPointData()->GetArray("id");
+  PVT_CHECK(r && ids, where << ": no float radius array or no id array");
+  double largest = 0;
+  for (int id = 1; id <= NAtoms; ++id)
+  {
+    largest = std::max(largest, expected(id));
+  }
+  int bad = 0;
+  for (vtkIdType i = 0; r && ids && i < out->GetNumberOfPoints(); ++i)
+  {
+    const int id = static_cast<int>(ids->GetComponent(i, 0));
+    const double want = expected(id);
+    if (std::fabs(r->GetValue(i) - want) > 1e-6 && bad++ < 3)
+    {
+      PVT_CHECK(false, where << ": atom " << id << " radius " << r->GetValue(i) << ", expected "
+                             << want);
+    }
+  }
+  PVT_CHECK(SumAll(c, out->GetNumberOfPoints()) == NAtoms, where << ": atoms lost");
+  const double ghost = Field(out, "ParaVizGhostWidth", 0);
+  PVT_CHECK(std::fabs(ghost - largest) < 1e-6,
+    where << ": ghost width " << ghost << ", expected the largest radius " << largest);
+  if (warning.empty())
+  {
+    PVT_CHECK(messages->Warnings.empty(), where << ": unexpected warning " << messages->Warnings);
+    return;
+  }
+  const std::string& w = messages->Warnings;
+  const size_t at = w.find(warning);
+  const bool once = at != std::string::npos && w.find(warning, at + 1) == std::string::npos;
+  PVT_CHECK((c->GetLocalProcessId() == 0) == once,
+    where << ": expected one warning '" << warning << "' on rank 0, got '" << w << "'");
+}
+
+/// A radius property that cannot be parsed: an error naming `expect` on every rank, empty output.
+template<typename Reader>
+void CheckRadiusRefused(vtkMultiProcessController* c,
+  const std::string& name,
+  const char* elements,
+  const char* radii,
+  double scale,
+  const std::string& expect)
+{
+  vtkNew<Reader> reader;
+  vtkNew<MessageObserver> messages;
+  Observe(reader, messages);
+  reader->SetFileName(name.c_str());
+  reader->SetTypeElements(elements);
+  reader->SetTypeRadii(radii);
+  reader->SetRadiusScale(scale);
+  vtkSmartPointer<vtkPolyData> out = ReadParallel(reader.Get(), c);
+  PVT_CHECK(out->GetNumberOfPoints() == 0, name << ": output not empty after '" << expect << "'");
+  PVT_CHECK(messages->Errors.find(expect) != std::string::npos,
+    name << ": expected an error containing \"" << expect << "\", got '" << messages->Errors
+         << "'");
+}
+
+/// A dump with the columns `columns` (positions Pos(id, 0)); `value(column, id)` for the others.
+std::string ColumnsDump(const std::vector<std::string>& columns,
+  const std::function<std::string(const std::string&, int)>& value)
+{
+  return Block(0,
+    OrthoHeader,
+    OrthoLines,
+    columns,
+    [&value](const std::string& col, int id)
+    {
+      double p[3];
+      Pos(id, 0, p);
+      if (col == "x" || col == "y" || col == "z")
+      {
+        return Fmt(p[col[0] - 'x']);
+      }
+      return col == "id" ? std::to_string(id) : value(col, id);
+    });
+}
+
+/// Radii of the LAMMPS reader: types + TypeElements, element and atomic_number columns, a
+/// radius column, overrides, the scale, the warning for a type without element; refusals.
+void CheckLAMMPSRadii(vtkMultiProcessController* c, const std::string& prefix)
+{
+  const std::string typed = prefix + "radius_types.dump";
+  const auto byType = [](double r1, double r2, double r3)
+  { return [=](int id) { return TypeOf(id) == 1 ? r1 : TypeOf(id) == 2 ? r2 : r3; }; };
+  CheckRadii<vtkParaVizLAMMPSReader>(c, typed, PlainBlock(0, 0), "", "", 1, byType(1, 1, 1));
+  CheckRadii<vtkParaVizLAMMPSReader>(c, typed, PlainBlock(0, 0), "1:Al 2:O", "", 1,
+    byType(1.21, 0.66, 1.0), "type 3 has no element in TypeElements");
+  CheckRadii<vtkParaVizLAMMPSReader>(c, typed, PlainBlock(0, 0), "1:Al, 2:O", "3:0.5 O:0.7", 2,
+    byType(2.42, 1.4, 1.0));
+  const char* symbols[] = { "", "Al", "O", "Fe" };
+  const std::string element = prefix + "radius_element.dump";
+  CheckRadii<vtkParaVizLAMMPSReader>(c, element,
+    ColumnsDump({ "id", "element", "x", "y", "z" },
+      [&symbols](const std::string&, int id) { return std::string(symbols[TypeOf(id)]); }),
+    "", "", 1, byType(1.21, 0.66, 1.32));
+  const std::string number = prefix + "radius_atomic_number.dump";
+  CheckRadii<vtkParaVizLAMMPSReader>(c, number,
+    ColumnsDump({ "id", "type", "atomic_number", "x", "y", "z" },
+      [](const std::string& col, int id)
+      { return std::to_string(col == "type" ? TypeOf(id) : TypeOf(id) == 1 ? 13 : 8); }),
+    "1:Fe 2:Fe 3:Fe", "", 1, byType(1.21, 0.66, 0.66)); // the column wins over TypeElements
+  const std::string own = prefix + "radius_column.dump";
+  CheckRadii<vtkParaVizLAMMPSReader>(c, own,
+    ColumnsDump({ "id", "type", "radius", "x", "y", "z" },
+      [](const std::string& col, int id)
+      { return col == "type" ? std::to_string(TypeOf(id)) : Fmt(0.25 * TypeOf(id)); }),
+    "1:Al 2:O 3:O", "1:0.3", 2, byType(0.6, 1.0, 1.5)); // the file's radii, type 1 overridden
+
+  CheckRadiusRefused<vtkParaVizLAMMPSReader>(c, typed, "1:Xx", "", 1,
+    "TypeElements: cannot read '1:Xx': 'Xx' is not an element symbol");
+  CheckRadiusRefused<vtkParaVizLAMMPSReader>(c, typed, "a:Al", "", 1,
+    "TypeElements: cannot read 'a:Al': 'a' is not an atom type");
+  CheckRadiusRefused<vtkParaVizLAMMPSReader>(c, typed, "", "O:-1", 1,
+    "TypeRadii: cannot read 'O:-1': '-1' is not a positive radius");
+  CheckRadiusRefused<vtkParaVizLAMMPSReader>(c, typed, "", "1:nan", 1,
+    "TypeRadii: cannot read '1:nan'");
+  CheckRadiusRefused<vtkParaVizLAMMPSReader>(c, typed, "", "", 0, "RadiusScale: 0 is not");
+}
+
+/// Radii of the XYZ reader: the species (an element, or a symbol that is not one, typed by
+/// first appearance), symbol overrides, TypeElements for the non-element species.
+void CheckXYZRadii(vtkMultiProcessController* c, const std::string& prefix)
+{
+  // Species by id: Al, O, X (X is no element), so Al is type 1, O type 2, X type 3 (first
+  // appearance in the file).
+  const std::string name = prefix + "radius_species.xyz";
+  std::ostringstream e;
+  e << NAtoms << "\nProperties=species:S:1:pos:R:3:id:I:1\n";
+  const char* species[] = { "Al", "O", "X" };
+  for (int id = 1; id <= NAtoms; ++id)
+  {
+    double p[3];
+    Pos(id, 0, p);
+    e << species[(id - 1) % 3] << " " << Fmt(p[0]) << " " << Fmt(p[1]) << " " << Fmt(p[2]) << " "
+      << id << "\n";
+  }
+  const auto bySpecies = [](double al, double o, double x)
+  { return [=](int id) { return (id - 1) % 3 == 0 ? al : (id - 1) % 3 == 1 ? o : x; }; };
+  CheckRadii<vtkParaVizXYZReader>(c, name, e.str(), "", "", 1, bySpecies(1.21, 0.66, 1.0));
+  CheckRadii<vtkParaVizXYZReader>(c, name, e.str(), "3:Fe", "Al:2", 0.5,
+    bySpecies(1.0, 0.33, 0.66));
+  CheckRadii<vtkParaVizXYZReader>(c, name, e.str(), "1:O", "", 1, bySpecies(1.21, 0.66, 1.0),
+    "type 3 has no element");
+}
 
 int main(int argc, char* argv[])
 {
@@ -1082,6 +1257,9 @@ int main(int argc, char* argv[])
   CheckAtomsOutsideTheLattice(c, prefix);
   // 11. Bytes read: one index, each step's byte range read about once.
   CheckBytesRead(c, prefix);
+  // 12. Radii: the maps, the columns, the table, the scale, the ghost width; refusals.
+  CheckLAMMPSRadii(c, prefix);
+  CheckXYZRadii(c, prefix);
 
   const long long failures = SumAll(c, Failures());
   if (rank == 0)

@@ -10,6 +10,9 @@ Checks, under pvbatch on NP ranks:
   decomposition metadata in the field data;
 - ParaVizPartition: GridDimensions Nx1x1 keeps every atom; a grid whose product is not N gives an
   empty output; DomainBounds and GhostWidth reach the filter;
+- the readers' float point array radius (docs/data.md "Atom radii"): the XYZ species' covalent
+  radii, 1 for LAMMPS types without element, TypeElements, TypeRadii by symbol and type,
+  RadiusScale, the ghost width (the largest radius), and TypeElements "1:Xx" refused;
 - paraviz.md: the radius table (Al 1.21, O 0.66 from ELEMENT_RADII; overrides by type and by
   symbol), the radius array the Calculator makes, the display settings (ParaViz Spheres by radius).
 Prints "data pvbatch test: passed" when all hold.
@@ -123,8 +126,8 @@ check(near(rr, (1.0, 1.8)) and abs(gw - 1.8) < 1e-6,
       "TypeRadii O:0.5 1:0.9 x 2: radius %s, ghost %s (expected 1.0 1.8)" % (rr, gw))
 reader.TypeElements = "1:Xx"
 reader.UpdatePipeline(1000.0)
-check(reader.GetDataInformation().GetNumberOfPoints() == 0,
-      "TypeElements 1:Xx was not refused (%d atoms)" % reader.GetDataInformation().GetNumberOfPoints())
+refused = reader.GetDataInformation().GetNumberOfPoints()
+check(refused == 0, "TypeElements 1:Xx was not refused (%d atoms)" % refused)
 reader.TypeElements = ""
 reader.TypeRadii = ""
 reader.RadiusScale = 1.0
