@@ -519,3 +519,39 @@ TEST(AtomRadius, MissingTypesWarning)
   EXPECT_NE(two.find("types 3 5 have"), std::string::npos) << two;
   EXPECT_NE(two.find("radius 0.5"), std::string::npos) << two;
 }
+
+TEST(AtomTextSniffing, XYZTextOrNot)
+{
+  // XYZ text: plain, extended, numeric species, CRLF, leading blank lines, an empty frame.
+  EXPECT_TRUE(LooksLikeXYZ("3\ncomment\nAl 0 0 0\nO 1 0 0\nO 0 1 0\n"));
+  EXPECT_TRUE(LooksLikeXYZ("2\r\n\r\nC 0.0 0.0 0.0\r\nH 1.09 0 0\r\n"));
+  EXPECT_TRUE(LooksLikeXYZ("\n  \n1\nwater\n8 0 0 0\n"));
+  EXPECT_TRUE(LooksLikeXYZ("0\nempty frame\n"));
+  EXPECT_TRUE(LooksLikeXYZ(
+    "1\nLattice=\"1 0 0 0 1 0 0 0 1\" Properties=pos:R:3:species:S:1\n0 0 0 Al\n"));
+  EXPECT_TRUE(LooksLikeXYZ("2\n10 10 10\nAl 0 0 0\nO 1 1 1\n")); // species not a number
+  // Not XYZ: binary, a count that is not one integer, no atom line, bad atom lines.
+  EXPECT_FALSE(LooksLikeXYZ(std::string("\x01\x00\x00\x00\x03\x00\x00\x00", 8)));
+  EXPECT_FALSE(LooksLikeXYZ(""));
+  EXPECT_FALSE(LooksLikeXYZ("3 3 3\n0 1 2 0 1 2 0 1 2\n"));  // PLOT3D single grid
+  EXPECT_FALSE(LooksLikeXYZ("-1\ncomment\nAl 0 0 0\n"));
+  EXPECT_FALSE(LooksLikeXYZ("2\ncomment\n"));
+  EXPECT_FALSE(LooksLikeXYZ("2\ncomment\nAl 0 0\n"));
+  EXPECT_FALSE(LooksLikeXYZ("2\ncomment\nAl zero 0 0\n"));
+  // PLOT3D ASCII multi-grid files: grid count, dimensions, numbers.
+  EXPECT_FALSE(LooksLikeXYZ("1\n2 2 2\n0.0 1.0 0.0 1.0 0.0 1.0 0.0 1.0\n"));
+  EXPECT_FALSE(LooksLikeXYZ("2\n2 2 1 3 2 1\n0 1 0 1 0 1 2 0 1 2\n"));
+  EXPECT_FALSE(LooksLikeXYZ("2\n2 2 1\n3 2 1\n0 1 0 1\n"));
+  EXPECT_FALSE(LooksLikeXYZ("1\n4 3\n0 1 2 3 0 1 2 3 0 1 2 3\n")); // 2D
+}
+
+TEST(AtomTextSniffing, ReadHead)
+{
+  const std::string path = WriteFile("head.txt", "0123456789");
+  std::string head;
+  ASSERT_TRUE(ReadHead(path, 4, head));
+  EXPECT_EQ(head, "0123");
+  ASSERT_TRUE(ReadHead(path, 100, head));
+  EXPECT_EQ(head, "0123456789");
+  EXPECT_FALSE(ReadHead(path + ".missing", 4, head));
+}

@@ -85,10 +85,19 @@ paraviz_python_test(paraviz_client_server_np3 3
   ${_driver} -- "${PARAVIZ_PVPYTHON}" "${_dir}/test_client_server.py" --np 3
   --mpiexec "${PARAVIZ_MPIEXEC}" "--mpiflags=${_mpiflags}" --pvserver "${PARAVIZ_PVSERVER}")
 
+# *.xyz: the ParaViz XYZ reader is offered for XYZ text and not for PLOT3D files (pvpython, and
+# in the GUI client's own reader factory).
+paraviz_python_test(paraviz_xyz_reader_choice 1
+  ${_driver} --expect "xyz reader choice: passed" --
+  "${PARAVIZ_PVPYTHON}" "${_dir}/test_xyz_reader_choice.py")
+
 # GUI: the paraview client loads the plugin, creates the view, selects the compositor, saves.
 if (PARAVIZ_PARAVIEW)
   paraviz_python_test(paraviz_gui_np1 1
     ${_driver} -- "${PARAVIZ_PVPYTHON}" "${_dir}/test_gui.py" "${PARAVIZ_PARAVIEW}")
+  paraviz_python_test(paraviz_gui_xyz_np1 1
+    ${_driver} --expect "gui xyz test: passed" --
+    "${PARAVIZ_PVPYTHON}" "${_dir}/test_gui_xyz.py" "${PARAVIZ_PARAVIEW}")
 else ()
   message(STATUS "paraview (GUI) not found: paraviz_gui_np1 is not registered.")
 endif ()

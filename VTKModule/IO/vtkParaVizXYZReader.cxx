@@ -64,14 +64,6 @@ struct Frame
   std::string Error;              // not empty: a malformed frame ("file:line: what")
 };
 
-/// A line that is one non-negative integer (the atom count that starts a frame).
-bool IsCountLine(const std::string& line)
-{
-  const std::vector<std::string> words = paraviz::text::Split(line);
-  long long n;
-  return words.size() == 1 && paraviz::text::ParseInteger(words[0], n) && n >= 0;
-}
-
 /// The species and the types they get (1, 2, ... in order of first appearance in the file).
 struct SpeciesTable
 {
@@ -773,5 +765,10 @@ vtkParaVizXYZReader::vtkParaVizXYZReader()
 //------------------------------------------------------------------------------
 int vtkParaVizXYZReader::CanReadFile(const char* filename)
 {
-  return FirstLineLooksRight(filename, IsCountLine);
+  // The first 64 KiB decide: the count line, the comment and the first atom line.
+  std::string head;
+  return filename && paraviz::text::ReadHead(filename, 65536, head) &&
+      paraviz::text::LooksLikeXYZ(head)
+    ? 1
+    : 0;
 }

@@ -35,7 +35,12 @@ public:
   static vtkParaVizXYZReader* New();
   vtkTypeMacro(vtkParaVizXYZReader, vtkParaVizAtomReader);
 
-  /// Whether the file looks like XYZ (its first non-blank line is one integer).
+  /**
+   * Whether the file is XYZ text (paraviz::text::LooksLikeXYZ on its first 64 KiB): a count
+   * line, a comment line and an atom line `species x y z ...` (or any columns after an extended
+   * XYZ comment). Binary files and PLOT3D ASCII grids (which also use *.xyz) are not. ParaView's
+   * reader factory calls it to decide whether to offer this reader for a file.
+   */
   static int CanReadFile(const char* filename);
 
 protected:

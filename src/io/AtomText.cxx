@@ -452,6 +452,125 @@ bool FirstNonBlankLine(const std::string& file, std::string& line)
 }
 
 //------------------------------------------------------------------------------
+bool ReadHead(const std::string& file, size_t maxBytes, std::string& head)
+{
+  FILE* f = std::fopen(file.c_str(), "rb");
+  if (!f)
+  {
+    return false;
+  }
+  head.assign(maxBytes, '\0');
+  head.resize(std::fread(&head[0], 1, maxBytes, f));
+  std::fclose(f);
+  return true;
+}
+
+namespace
+{
+/// The lines of `head` without their end-of-line characters (the last one may be cut off).
+std::vector<std::string> HeadLines(const std::string& head)
+{
+  std::vector<std::string> lines;
+  size_t b = 0;
+  while (b < head.size())
+  {
+    const size_t e = head.find('\n', b);
+    std::string line = head.substr(b, e == std::string::npos ? std::string::npos : e - b);
+    while (!line.empty() && line.back() == '\r')
+    {
+      line.pop_back();
+    }
+    lines.push_back(line);
+    b = e == std::string::npos ? head.size() : e + 1;
+  }
+  return lines;
+}
+
+/// Whether every word of `words` is an integer of at least 1.
+bool AllPositiveIntegers(const std::vector<std::string>& words)
+{
+  for (const std::string& w : words)
+  {
+    long long v = 0;
+    if (!ParseInteger(w, v) || v < 1)
+    {
+      return false;
+    }
+  }
+  return !words.empty();
+}
+
+/// Whether every word of `words` is a number.
+bool AllNumbers(const std::vector<std::string>& words)
+{
+  for (const std::string& w : words)
+  {
+    double v = 0;
+    if (!ParseDouble(w, v))
+    {
+      return false;
+    }
+  }
+  return !words.empty();
+}
+
+/// PLOT3D ASCII multi-grid: the count is the number of grids, the next line their dimensions
+/// (2 or 3 positive integers per grid, or one grid's per line), then numbers.
+bool LooksLikePLOT3D(long long grids,
+  const std::vector<std::string>& second,
+  const std::vector<std::string>& third)
+{
+  const long long n = static_cast<long long>(second.size());
+  const bool dimensions = AllPositiveIntegers(second) &&
+    (n == 2 || n == 3 || n == 2 * grids || n == 3 * grids);
+  return dimensions && AllNumbers(third);
+}
+} // namespace
+
+//------------------------------------------------------------------------------
+bool LooksLikeXYZ(const std::string& head)
+{
+  if (head.find('\0') != std::string::npos)
+  {
+    return false; // binary
+  }
+  const std::vector<std::string> all = HeadLines(head);
+  size_t first = 0;
+  while (first < all.size() && all[first].find_first_not_of(" \t") == std::string::npos)
+  {
+    ++first;
+  }
+  const std::vector<std::string> count =
+    first < all.size() ? Split(all[first]) : std::vector<std::string>();
+  long long atoms = -1;
+  if (count.size() != 1 || !ParseInteger(count[0], atoms) || atoms < 0)
+  {
+    return false;
+  }
+  if (atoms == 0)
+  {
+    return true;
+  }
+  if (first + 2 >= all.size())
+  {
+    return false; // no atom line in the head
+  }
+  const std::string& comment = all[first + 1];
+  const std::vector<std::string> atom = Split(all[first + 2]);
+  std::map<std::string, std::string> keys;
+  std::string why;
+  if (ParseKeyValues(comment, keys, why) && keys.count("properties"))
+  {
+    return !atom.empty(); // extended XYZ: the columns are the Properties'
+  }
+  if (LooksLikePLOT3D(atoms, Split(comment), atom))
+  {
+    return false;
+  }
+  return atom.size() >= 4 && AllNumbers({ atom[1], atom[2], atom[3] });
+}
+
+//------------------------------------------------------------------------------
 const std::vector<Element>& Elements()
 {
   // clang-format off

@@ -6,7 +6,8 @@
 // - Tokenize / Split: blank-separated tokens (space, tab).
 // - ParseDouble / ParseInteger / ParseLogical: strict whole-token parsing.
 // - ParseKeyValues: the key=value pairs of an extended XYZ comment line.
-// - Quote / Ordinal / FirstNonBlankLine: the pieces of error messages and file sniffing.
+// - Quote / Ordinal / FirstNonBlankLine / ReadHead / LooksLikeXYZ: the pieces of error messages
+//   and file sniffing.
 // - The element table: symbol <-> atomic number, and each element's covalent radius.
 //
 // Used by the VTK readers in VTKModule/IO; unit tests in Testing/Data/TestAtomText.cxx.
@@ -312,6 +313,18 @@ std::string Ordinal(size_t i);
 /// The first line of `file` that holds more than blanks. False when there is none or the file
 /// cannot be opened.
 bool FirstNonBlankLine(const std::string& file, std::string& line);
+/// The first `maxBytes` bytes of `file` (fewer when it is shorter). False when it cannot be
+/// opened. Cheap whatever the file (no line reading: a binary file may have no line end).
+bool ReadHead(const std::string& file, size_t maxBytes, std::string& head);
+/**
+ * Whether `head` (the start of a file, ReadHead) is XYZ text: after blank lines, a count line
+ * (one non-negative integer), a comment line, and (count > 0) a first atom line that is
+ * `species x y z ...` (three numbers after the species), or anything non-blank when the comment
+ * is an extended XYZ one (`Properties=`). False for binary data (a NUL byte) and for a PLOT3D
+ * ASCII multi-grid file, which also starts with a count (the number of grids), then grid
+ * dimensions (2 or 3 positive integers per grid) and numbers.
+ */
+bool LooksLikeXYZ(const std::string& head);
 
 /// One chemical element.
 struct Element
