@@ -96,8 +96,8 @@ if (PARAVIZ_PARAVIEW)
   paraviz_python_test(paraviz_gui_np1 1
     ${_driver} -- "${PARAVIZ_PVPYTHON}" "${_dir}/test_gui.py" "${PARAVIZ_PARAVIEW}")
   paraviz_python_test(paraviz_gui_xyz_np1 1
-    ${_driver} --expect "gui xyz test: passed" --
-    "${PARAVIZ_PVPYTHON}" "${_dir}/test_gui_xyz.py" "${PARAVIZ_PARAVIEW}")
+    ${_driver} --expect "gui xyz reader choice: passed" --
+    "${PARAVIZ_PVPYTHON}" "${_dir}/test_xyz_reader_choice.py" --gui "${PARAVIZ_PARAVIEW}")
 else ()
   message(STATUS "paraview (GUI) not found: paraviz_gui_np1 is not registered.")
 endif ()

@@ -1,7 +1,10 @@
 """Which readers ParaView offers for *.xyz files, with the ParaViz plugin loaded.
 
-Run: pvpython test_xyz_reader_choice.py [--out DIR]   (PARAVIZ_PLUGIN_DIR set; also imported by
-gui_xyz_script.py, which runs check_reader_choice() inside the paraview client.)
+Run (PARAVIZ_PLUGIN_DIR set, under an X display):
+  pvpython test_xyz_reader_choice.py                   the checks in pvpython;
+  pvpython test_xyz_reader_choice.py --gui PARAVIEW    the same checks inside the paraview client
+    (paraview --dr --script=this file --exit: the client's own reader factory, the one that
+    File > Open asks); the client writes its lines to $PARAVIZ_GUI_OUT/result.txt.
 
 *.xyz is claimed by three readers in ParaView 5.11: PLOT3D (P3DReader), the stock XMol reader
 (xyzreader) and the ParaViz XYZ reader. The reader factory (vtkSMReaderFactory) lists, for a
@@ -78,16 +81,67 @@ def check_reader_choice():
     return lines, failures
 
 
-if __name__ == "__main__":
-    sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-    import paraviz_testing as T
-    T.setup_paths()
-    import paraviz
-    paraviz.LoadParaViz()
-    lines, failures = check_reader_choice()
+def report(lines, failures, label):
+    """Prints the lines and failures and the verdict; returns the exit code."""
     for line in lines:
         print(line)
     for f in failures:
         print("FAIL:", f)
-    print("xyz reader choice: %s" % ("FAILED" if failures else "passed"))
-    sys.exit(1 if failures else 0)
+    print("%s: %s" % (label, "FAILED" if failures else "passed"))
+    return 1 if failures else 0
+
+
+def run_in_client(paraview):
+    """Runs this file as the client's --script and checks what it wrote (exit code)."""
+    import subprocess
+    out = tempfile.mkdtemp(prefix="paraviz_gui_xyz_")
+    env = dict(os.environ, PARAVIZ_GUI_OUT=out, PARAVIZ_TESTING_DIR=HERE)
+    # --dr: no user settings (a first-start dialog would block the script).
+    command = [paraview, "--dr", "--script=" + os.path.join(HERE, "test_xyz_reader_choice.py"),
+               "--exit"]
+    try:
+        code = subprocess.call(command, env=env, timeout=120)
+    except subprocess.TimeoutExpired:
+        code = 124
+    result = os.path.join(out, "result.txt")
+    lines = open(result).read().splitlines() if os.path.exists(result) else []
+    failures = [line[len("FAIL: "):] for line in lines if line.startswith("FAIL: ")]
+    if "status=OK" not in lines:
+        failures.append("the client's script did not finish (paraview exit code %d)" % code)
+    for label in ("xyz_text", "extxyz_text", "plot3d_ascii", "plot3d_binary"):
+        if not any(line.startswith(label + ": offered") for line in lines):
+            failures.append("the client listed no readers for %s" % label)
+    return report([line for line in lines if not line.startswith("FAIL: ")], failures,
+                  "gui xyz reader choice")
+
+
+def load_and_check():
+    """Loads the plugin (from PARAVIZ_PLUGIN_DIR) and runs check_reader_choice()."""
+    sys.path.insert(0, HERE)
+    import paraviz_testing as T
+    T.setup_paths()
+    import paraviz
+    paraviz.LoadParaViz()
+    return check_reader_choice()
+
+
+def run_as_client_script(out):
+    """Inside the paraview client: the checks, written to OUT/result.txt (never raises)."""
+    try:
+        lines, failures = load_and_check()
+        lines += ["FAIL: " + f for f in failures] + ["status=OK"]
+    except Exception as e:  # noqa: BLE001 - reported to the runner
+        import traceback
+        lines = ["status=ERROR %s" % e, traceback.format_exc().replace("\n", " | ")]
+    with open(os.path.join(out, "result.txt"), "w") as f:
+        f.write("\n".join(lines) + "\n")
+
+
+# The client runs --script files with a __name__ of its own and no __file__.
+HERE = os.environ.get("PARAVIZ_TESTING_DIR") or os.path.dirname(os.path.abspath(__file__))
+if os.environ.get("PARAVIZ_GUI_OUT"):
+    run_as_client_script(os.environ["PARAVIZ_GUI_OUT"])
+elif __name__ == "__main__":
+    if "--gui" in sys.argv:
+        sys.exit(run_in_client(sys.argv[sys.argv.index("--gui") + 1]))
+    sys.exit(report(*load_and_check(), label="xyz reader choice"))
