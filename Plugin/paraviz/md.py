@@ -16,7 +16,8 @@ overridable table, colored by type or by any point array. By default the spheres
 
 Radius of an atom (world units, Angstrom for the samples), first rule that applies:
 
-1. ``radii`` keyed by the value of the type array (``{1: 0.6, 2: 1.4}``) is used as is.
+1. ``radii`` keyed by the value of the type array (``{1: 0.6, 2: 1.4}``) is used as is (a type
+   without an entry falls to the rules below; on the Calculator path only through ``types``).
 2. With an ``atomic_number`` array (XYZ reader) or an ``element`` column (LAMMPS reader, atomic
    numbers), or with ``types`` mapping type values to element symbols (``{1: 'Al', 2: 'O'}``):
    ``ELEMENT_RADII[symbol]``, where entries of ``radii`` keyed by symbol (``{'O': 1.2}``) override
@@ -29,9 +30,9 @@ On a ParaViz reader (``ParaVizLAMMPSReader``, ``ParaVizXYZReader``) the reader c
 itself: ``show_atoms`` sets its ``TypeElements`` (from ``types``), ``TypeRadii`` (from ``radii``)
 and ``RadiusScale`` (from ``scale``) properties, and the spheres take the reader's point array
 ``radius``; the reader's metadata already has the largest radius as ghost width, so nothing is
-added to the pipeline. The reader applies the rules per atom: a type without an entry in
-``radii`` still gets its element's radius, and a ``radius`` column of the file is used (times
-``scale``) for the atoms that no type entry covers (docs/data.md, "Atom radii").
+added to the pipeline. The reader applies the rules per atom, with one addition: a ``radius``
+column of the file is used (times ``scale``) for the atoms that no type entry covers
+(docs/data.md, "Atom radii").
 
 On any other source the radii are written to a point array ``radius`` by a Calculator, the
 spheres take their radius from that array (ParaViz Spheres: SphereRadiusArray; Point Gaussian:
@@ -124,7 +125,13 @@ def radius_table(source, radii=None, types=None):
     by_value = {k: float(v) for k, v in radii.items() if not isinstance(k, str)}
     by_symbol = {k: v for k, v in radii.items() if isinstance(k, str)}
     if by_value and "type" in arrays:
-        return "type", by_value
+        # Per type, as the ParaViz readers do: a type without an entry still gets its element.
+        lo, hi = _int_range(source, "type")
+        symbols = dict(types or {})
+        table = {t: element_radius(symbols[t], by_symbol) if t in symbols else DEFAULT_RADIUS
+                 for t in range(lo, hi + 1) if hi - lo < 4096}
+        table.update(by_value)
+        return "type", table
     for name in ("atomic_number", "element"):
         if name in arrays:
             lo, hi = _int_range(source, name)

@@ -153,6 +153,8 @@ array, table = md.radius_table(reader, types={1: "Al", 2: "O"})
 check(array == "type" and table == {1: 1.21, 2: 0.66}, "radius table %s %s" % (array, table))
 array, table = md.radius_table(reader, radii={1: 0.5, 2: 1.5})
 check(table == {1: 0.5, 2: 1.5}, "radii by type not used: %s" % table)
+array, table = md.radius_table(reader, radii={1: 0.5}, types={1: "Al", 2: "O"})
+check(table == {1: 0.5, 2: 0.66}, "a type without radius did not get its element: %s" % table)
 array, table = md.radius_table(xyz, radii={"O": 1.4})
 check(array == "atomic_number" and table.get(8) == 1.4 and table.get(13) == 1.21,
       "radius table by atomic number %s %s" % (array, table))

@@ -20,6 +20,10 @@
  * `LAMMPSTilt` (xy xz yz; zeros for orthogonal boxes), `LAMMPSBoundary` (e.g. "pp pp pp"), plus
  * the ParaViz decomposition metadata (vtkParaVizMetadata.h).
  *
+ * Every atom gets a sphere radius (float point array `radius`) as vtkParaVizAtomReader says:
+ * from `TypeRadii`, a `radius` column, the element (an `element` column, an `atomic_number`
+ * column, else `TypeElements` by `type`) and the covalent-radius table, times `RadiusScale`.
+ *
  * Parallel reading, indexing and errors as in vtkParaVizAtomReader; the domain is the
  * axis-aligned bounding box of the cell (atoms outside, e.g. unwrapped ones, go to the nearest
  * box).

@@ -20,6 +20,10 @@
  *
  * Time values: the `Time=` key when every frame has one and they increase, else the frame index.
  *
+ * Every atom gets a sphere radius (float point array `radius`) as vtkParaVizAtomReader says: the
+ * species' covalent radius by default (`TypeElements` by type for species that are not element
+ * symbols; `TypeRadii`, a `radius:R:1` property and `RadiusScale` as documented there).
+ *
  * Parallel reading, indexing and errors as in vtkParaVizAtomReader: the domain is the bounding
  * box of the lattice cell (origin 0) when there is a Lattice, else the global bounds of the atoms.
  */
