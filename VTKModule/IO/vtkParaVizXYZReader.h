@@ -20,6 +20,10 @@
  *
  * Time values: the `Time=` key when every frame has one and they increase, else the frame index.
  *
+ * Every atom gets a sphere radius (float point array `radius`) as vtkParaVizAtomReader says: the
+ * species' covalent radius by default (`TypeElements` by type for species that are not element
+ * symbols; `TypeRadii`, a `radius:R:1` property and `RadiusScale` as documented there).
+ *
  * Parallel reading, indexing and errors as in vtkParaVizAtomReader: the domain is the bounding
  * box of the lattice cell (origin 0) when there is a Lattice, else the global bounds of the atoms.
  */
@@ -35,7 +39,12 @@ public:
   static vtkParaVizXYZReader* New();
   vtkTypeMacro(vtkParaVizXYZReader, vtkParaVizAtomReader);
 
-  /// Whether the file looks like XYZ (its first non-blank line is one integer).
+  /**
+   * Whether the file is XYZ text (paraviz::text::LooksLikeXYZ on its first 64 KiB): a count
+   * line, a comment line and an atom line `species x y z ...` (or any columns after an extended
+   * XYZ comment). Binary files and PLOT3D ASCII grids (which also use *.xyz) are not. ParaView's
+   * reader factory calls it to decide whether to offer this reader for a file.
+   */
   static int CanReadFile(const char* filename);
 
 protected:

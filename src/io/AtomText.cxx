@@ -452,26 +452,152 @@ bool FirstNonBlankLine(const std::string& file, std::string& line)
 }
 
 //------------------------------------------------------------------------------
+bool ReadHead(const std::string& file, size_t maxBytes, std::string& head)
+{
+  FILE* f = std::fopen(file.c_str(), "rb");
+  if (!f)
+  {
+    return false;
+  }
+  head.assign(maxBytes, '\0');
+  head.resize(std::fread(&head[0], 1, maxBytes, f));
+  std::fclose(f);
+  return true;
+}
+
+namespace
+{
+/// The lines of `head` without their end-of-line characters (the last one may be cut off).
+std::vector<std::string> HeadLines(const std::string& head)
+{
+  std::vector<std::string> lines;
+  size_t b = 0;
+  while (b < head.size())
+  {
+    const size_t e = head.find('\n', b);
+    std::string line = head.substr(b, e == std::string::npos ? std::string::npos : e - b);
+    while (!line.empty() && line.back() == '\r')
+    {
+      line.pop_back();
+    }
+    lines.push_back(line);
+    b = e == std::string::npos ? head.size() : e + 1;
+  }
+  return lines;
+}
+
+/// Whether every word of `words` is an integer of at least 1.
+bool AllPositiveIntegers(const std::vector<std::string>& words)
+{
+  for (const std::string& w : words)
+  {
+    long long v = 0;
+    if (!ParseInteger(w, v) || v < 1)
+    {
+      return false;
+    }
+  }
+  return !words.empty();
+}
+
+/// Whether every word of `words` is a number.
+bool AllNumbers(const std::vector<std::string>& words)
+{
+  for (const std::string& w : words)
+  {
+    double v = 0;
+    if (!ParseDouble(w, v))
+    {
+      return false;
+    }
+  }
+  return !words.empty();
+}
+
+/// PLOT3D ASCII multi-grid: the count is the number of grids, the next line their dimensions
+/// (2 or 3 positive integers per grid, or one grid's per line), then numbers.
+bool LooksLikePLOT3D(long long grids,
+  const std::vector<std::string>& second,
+  const std::vector<std::string>& third)
+{
+  const long long n = static_cast<long long>(second.size());
+  const bool dimensions = AllPositiveIntegers(second) &&
+    (n == 2 || n == 3 || n == 2 * grids || n == 3 * grids);
+  return dimensions && AllNumbers(third);
+}
+} // namespace
+
+//------------------------------------------------------------------------------
+bool LooksLikeXYZ(const std::string& head)
+{
+  if (head.find('\0') != std::string::npos)
+  {
+    return false; // binary
+  }
+  const std::vector<std::string> all = HeadLines(head);
+  size_t first = 0;
+  while (first < all.size() && all[first].find_first_not_of(" \t") == std::string::npos)
+  {
+    ++first;
+  }
+  const std::vector<std::string> count =
+    first < all.size() ? Split(all[first]) : std::vector<std::string>();
+  long long atoms = -1;
+  if (count.size() != 1 || !ParseInteger(count[0], atoms) || atoms < 0)
+  {
+    return false;
+  }
+  if (atoms == 0)
+  {
+    return true;
+  }
+  if (first + 2 >= all.size())
+  {
+    return false; // no atom line in the head
+  }
+  const std::string& comment = all[first + 1];
+  const std::vector<std::string> atom = Split(all[first + 2]);
+  std::map<std::string, std::string> keys;
+  std::string why;
+  if (ParseKeyValues(comment, keys, why) && keys.count("properties"))
+  {
+    return !atom.empty(); // extended XYZ: the columns are the Properties'
+  }
+  if (LooksLikePLOT3D(atoms, Split(comment), atom))
+  {
+    return false;
+  }
+  return atom.size() >= 4 && AllNumbers({ atom[1], atom[2], atom[3] });
+}
+
+//------------------------------------------------------------------------------
 const std::vector<Element>& Elements()
 {
   // clang-format off
   static const std::vector<Element> table = {
-    { "H", 1 },   { "He", 2 },  { "Li", 3 },  { "Be", 4 },  { "B", 5 },   { "C", 6 },
-    { "N", 7 },   { "O", 8 },   { "F", 9 },   { "Ne", 10 }, { "Na", 11 }, { "Mg", 12 },
-    { "Al", 13 }, { "Si", 14 }, { "P", 15 },  { "S", 16 },  { "Cl", 17 }, { "Ar", 18 },
-    { "K", 19 },  { "Ca", 20 }, { "Sc", 21 }, { "Ti", 22 }, { "V", 23 },  { "Cr", 24 },
-    { "Mn", 25 }, { "Fe", 26 }, { "Co", 27 }, { "Ni", 28 }, { "Cu", 29 }, { "Zn", 30 },
-    { "Ga", 31 }, { "Ge", 32 }, { "As", 33 }, { "Se", 34 }, { "Br", 35 }, { "Kr", 36 },
-    { "Rb", 37 }, { "Sr", 38 }, { "Y", 39 },  { "Zr", 40 }, { "Nb", 41 }, { "Mo", 42 },
-    { "Tc", 43 }, { "Ru", 44 }, { "Rh", 45 }, { "Pd", 46 }, { "Ag", 47 }, { "Cd", 48 },
-    { "In", 49 }, { "Sn", 50 }, { "Sb", 51 }, { "Te", 52 }, { "I", 53 },  { "Xe", 54 },
-    { "Cs", 55 }, { "Ba", 56 }, { "La", 57 }, { "Ce", 58 }, { "Pr", 59 }, { "Nd", 60 },
-    { "Pm", 61 }, { "Sm", 62 }, { "Eu", 63 }, { "Gd", 64 }, { "Tb", 65 }, { "Dy", 66 },
-    { "Ho", 67 }, { "Er", 68 }, { "Tm", 69 }, { "Yb", 70 }, { "Lu", 71 }, { "Hf", 72 },
-    { "Ta", 73 }, { "W", 74 },  { "Re", 75 }, { "Os", 76 }, { "Ir", 77 }, { "Pt", 78 },
-    { "Au", 79 }, { "Hg", 80 }, { "Tl", 81 }, { "Pb", 82 }, { "Bi", 83 }, { "Po", 84 },
-    { "At", 85 }, { "Rn", 86 }, { "Fr", 87 }, { "Ra", 88 }, { "Ac", 89 }, { "Th", 90 },
-    { "Pa", 91 }, { "U", 92 },
+    { "H", 1, 0.31 },    { "He", 2, 0.28 },   { "Li", 3, 1.28 },   { "Be", 4, 0.96 },
+    { "B", 5, 0.84 },    { "C", 6, 0.76 },    { "N", 7, 0.71 },    { "O", 8, 0.66 },
+    { "F", 9, 0.57 },    { "Ne", 10, 0.58 },  { "Na", 11, 1.66 },  { "Mg", 12, 1.41 },
+    { "Al", 13, 1.21 },  { "Si", 14, 1.11 },  { "P", 15, 1.07 },   { "S", 16, 1.05 },
+    { "Cl", 17, 1.02 },  { "Ar", 18, 1.06 },  { "K", 19, 2.03 },   { "Ca", 20, 1.76 },
+    { "Sc", 21, 1.70 },  { "Ti", 22, 1.60 },  { "V", 23, 1.53 },   { "Cr", 24, 1.39 },
+    { "Mn", 25, 1.39 },  { "Fe", 26, 1.32 },  { "Co", 27, 1.26 },  { "Ni", 28, 1.24 },
+    { "Cu", 29, 1.32 },  { "Zn", 30, 1.22 },  { "Ga", 31, 1.22 },  { "Ge", 32, 1.20 },
+    { "As", 33, 1.19 },  { "Se", 34, 1.20 },  { "Br", 35, 1.20 },  { "Kr", 36, 1.16 },
+    { "Rb", 37, 2.20 },  { "Sr", 38, 1.95 },  { "Y", 39, 1.90 },   { "Zr", 40, 1.75 },
+    { "Nb", 41, 1.64 },  { "Mo", 42, 1.54 },  { "Tc", 43, 1.47 },  { "Ru", 44, 1.46 },
+    { "Rh", 45, 1.42 },  { "Pd", 46, 1.39 },  { "Ag", 47, 1.45 },  { "Cd", 48, 1.44 },
+    { "In", 49, 1.42 },  { "Sn", 50, 1.39 },  { "Sb", 51, 1.39 },  { "Te", 52, 1.38 },
+    { "I", 53, 1.39 },   { "Xe", 54, 1.40 },  { "Cs", 55, 2.44 },  { "Ba", 56, 2.15 },
+    { "La", 57, 2.07 },  { "Ce", 58, 2.04 },  { "Pr", 59, 2.03 },  { "Nd", 60, 2.01 },
+    { "Pm", 61, 1.99 },  { "Sm", 62, 1.98 },  { "Eu", 63, 1.98 },  { "Gd", 64, 1.96 },
+    { "Tb", 65, 1.94 },  { "Dy", 66, 1.92 },  { "Ho", 67, 1.92 },  { "Er", 68, 1.89 },
+    { "Tm", 69, 1.90 },  { "Yb", 70, 1.87 },  { "Lu", 71, 1.87 },  { "Hf", 72, 1.75 },
+    { "Ta", 73, 1.70 },  { "W", 74, 1.62 },   { "Re", 75, 1.51 },  { "Os", 76, 1.44 },
+    { "Ir", 77, 1.41 },  { "Pt", 78, 1.36 },  { "Au", 79, 1.36 },  { "Hg", 80, 1.32 },
+    { "Tl", 81, 1.45 },  { "Pb", 82, 1.46 },  { "Bi", 83, 1.48 },  { "Po", 84, 1.40 },
+    { "At", 85, 1.50 },  { "Rn", 86, 1.50 },  { "Fr", 87, 2.60 },  { "Ra", 88, 2.21 },
+    { "Ac", 89, 2.15 },  { "Th", 90, 2.06 },  { "Pa", 91, 2.00 },  { "U", 92, 1.96 },
   };
   // clang-format on
   return table;
@@ -497,12 +623,29 @@ int AtomicNumber(const std::string& symbol)
   return 0;
 }
 
+namespace
+{
+/// The table's entry for atomic number z; nullptr when z is not in the table.
+const Element* ElementOf(int z)
+{
+  const std::vector<Element>& table = Elements();
+  return z >= 1 && z <= static_cast<int>(table.size()) ? &table[static_cast<size_t>(z - 1)]
+                                                       : nullptr;
+}
+} // namespace
+
 //------------------------------------------------------------------------------
 const char* ElementSymbol(int z)
 {
-  const std::vector<Element>& table = Elements();
-  return z >= 1 && z <= static_cast<int>(table.size()) ? table[static_cast<size_t>(z - 1)].Symbol
-                                                       : nullptr;
+  const Element* e = ElementOf(z);
+  return e ? e->Symbol : nullptr;
+}
+
+//------------------------------------------------------------------------------
+double CovalentRadius(int z)
+{
+  const Element* e = ElementOf(z);
+  return e ? e->CovalentRadius : 0.0;
 }
 
 } // namespace text

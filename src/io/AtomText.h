@@ -6,8 +6,9 @@
 // - Tokenize / Split: blank-separated tokens (space, tab).
 // - ParseDouble / ParseInteger / ParseLogical: strict whole-token parsing.
 // - ParseKeyValues: the key=value pairs of an extended XYZ comment line.
-// - Quote / Ordinal / FirstNonBlankLine: the pieces of error messages and file sniffing.
-// - The element table: symbol <-> atomic number.
+// - Quote / Ordinal / FirstNonBlankLine / ReadHead / LooksLikeXYZ: the pieces of error messages
+//   and file sniffing.
+// - The element table: symbol <-> atomic number, and each element's covalent radius.
 //
 // Used by the VTK readers in VTKModule/IO; unit tests in Testing/Data/TestAtomText.cxx.
 #ifndef paraviz_AtomText_h
@@ -312,12 +313,28 @@ std::string Ordinal(size_t i);
 /// The first line of `file` that holds more than blanks. False when there is none or the file
 /// cannot be opened.
 bool FirstNonBlankLine(const std::string& file, std::string& line);
+/// The first `maxBytes` bytes of `file` (fewer when it is shorter). False when it cannot be
+/// opened. Cheap whatever the file (no line reading: a binary file may have no line end).
+bool ReadHead(const std::string& file, size_t maxBytes, std::string& head);
+/**
+ * Whether `head` (the start of a file, ReadHead) is XYZ text: after blank lines, a count line
+ * (one non-negative integer), a comment line, and (count > 0) a first atom line that is
+ * `species x y z ...` (three numbers after the species), or anything non-blank when the comment
+ * is an extended XYZ one (`Properties=`). False for binary data (a NUL byte) and for a PLOT3D
+ * ASCII multi-grid file, which also starts with a count (the number of grids), then grid
+ * dimensions (2 or 3 positive integers per grid) and numbers.
+ */
+bool LooksLikeXYZ(const std::string& head);
 
 /// One chemical element.
 struct Element
 {
   const char* Symbol;
   int AtomicNumber;
+  /// Single-bond covalent radius in Angstrom: Cordero et al., "Covalent radii revisited",
+  /// Dalton Trans. 2008, 2832-2838 (C: sp3; Mn, Fe, Co: low spin). The ParaViz readers' default
+  /// sphere radius; Plugin/paraviz/md.py ELEMENT_RADII holds the same numbers (a test compares).
+  double CovalentRadius;
 };
 /// The elements H (1) to U (92), in order of atomic number.
 const std::vector<Element>& Elements();
@@ -325,6 +342,8 @@ const std::vector<Element>& Elements();
 int AtomicNumber(const std::string& symbol);
 /// Symbol of atomic number z; nullptr when z is not in the table.
 const char* ElementSymbol(int z);
+/// Covalent radius of atomic number z (Angstrom); 0 when z is not in the table.
+double CovalentRadius(int z);
 
 } // namespace text
 } // namespace paraviz
