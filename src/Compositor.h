@@ -98,6 +98,9 @@ struct CompositeLayout
   /// a front group the front group sends its coverage of those pixels (CoverageMask.h) and the
   /// back group sends only the pixels it leaves uncovered. Same image, fewer pixels travel.
   bool OcclusionMasks = false;
+  /// Swap with Runs encoding: exchange the rows in InterlacedRows order (SwapSchedule.h), so
+  /// every half and piece holds rows from all over the screen and the sends are balanced.
+  bool Interlace = true;
 };
 
 /**

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <climits>
+#include <type_traits>
 
 namespace paraviz
 {
@@ -87,6 +88,37 @@ bool RunSwapStep(SwapContext& c, const SwapStep& step, int partner, int R, int R
   return ok;
 }
 
+/**
+ * Moves row r of image to row rows[r] (toInterlaced) or row rows[r] back to row r, through
+ * scratch (color, then depth when present), and recomputes the span. The image's buffers stay
+ * the same vectors (the plugin captures into them).
+ */
+void SwapPermuteRows(SubImage& image, const std::vector<int>& rows, bool toInterlaced,
+  std::vector<uint32_t>& scratch)
+{
+  const size_t w = static_cast<size_t>(image.Width);
+  auto permute = [&](auto* data)
+  {
+    using T = std::remove_pointer_t<decltype(data)>;
+    static_assert(sizeof(T) == sizeof(uint32_t), "4-byte pixels");
+    scratch.resize(image.Color.size());
+    T* copy = reinterpret_cast<T*>(scratch.data());
+    std::copy(data, data + image.Color.size(), copy);
+    for (size_t r = 0; r < rows.size(); ++r)
+    {
+      const size_t from = toInterlaced ? r : static_cast<size_t>(rows[r]);
+      const size_t to = toInterlaced ? static_cast<size_t>(rows[r]) : r;
+      std::copy(copy + from * w, copy + (from + 1) * w, data + to * w);
+    }
+  };
+  permute(image.Color.data());
+  if (image.HasDepth())
+  {
+    permute(image.Depth.data());
+  }
+  image.ComputeSpan();
+}
+
 /// Empties every pixel of image outside [begin, end) (depth back to 1).
 void ClearOutside(SubImage& image, int begin, int end)
 {
@@ -121,16 +153,7 @@ bool GatherPieces(
     }
     return true;
   }
-  int pieces = 1;
-  for (int a = 0; a < 3; ++a)
-  {
-    int m = 1;
-    while (m * 2 <= dims[a])
-    {
-      m *= 2;
-    }
-    pieces *= m;
-  }
+  int pieces = SwapPieceCount(dims);
   if (plan.HoldsPiece)
   {
     ClearOutside(image, plan.PieceBegin, plan.PieceEnd);
@@ -170,6 +193,22 @@ bool CompositeBySwap(CompositeMode mode, MPI_Comm comm, const Decomposition& dec
   SwapContext c{ comm, withDepth, layout.OcclusionMasks && !withDepth,
     static_cast<int>(layout.Encoding), stats, buffer, scratch, maskScratch, {} };
   const SwapPlan plan = SwapSchedule(dims, myBox, image.NumberOfPixels());
+  // Interlacing pays only where empty pixels cost nothing (runs); a span would grow to the
+  // whole image.
+  const bool interlace = layout.Interlace && layout.Encoding == SpanEncoding::Runs &&
+    !plan.Steps.empty() && image.Height > 1;
+  static thread_local std::vector<int> rows;
+  static thread_local int rowsPieces = 0;
+  if (interlace)
+  {
+    const int pieces = SwapPieceCount(dims);
+    if (rows.size() != static_cast<size_t>(image.Height) || rowsPieces != pieces)
+    {
+      rows = InterlacedRows(image.Height, pieces);
+      rowsPieces = pieces;
+    }
+    SwapPermuteRows(image, rows, true, scratch);
+  }
   bool ok = true;
   for (const SwapStep& step : plan.Steps)
   {
@@ -187,6 +226,10 @@ bool CompositeBySwap(CompositeMode mode, MPI_Comm comm, const Decomposition& dec
   {
     ok = false;
     problems << "a piece of the final image did not fit; ";
+  }
+  if (interlace && me == layout.Root)
+  {
+    SwapPermuteRows(image, rows, false, scratch);
   }
   return ok;
 }

@@ -19,7 +19,9 @@ namespace paraviz
  * with layout.OcclusionMasks (ParaViz mode) the front one first sends its coverage of the half it
  * keeps and the back one leaves the covered pixels out. ZBuffer mode swaps colors and depths and
  * takes the nearer pixel. Afterwards every piece holder sends its piece (layout.Encoding) to
- * layout.Root, which so receives about one image.
+ * layout.Root, which so receives about one image. With layout.Interlace and Runs encoding the
+ * rows are exchanged in InterlacedRows order (every rank permutes its image before the first
+ * step, the root permutes the final image back), which balances what each rank sends.
  *
  * Input: the span of `image` is computed; viewer is ViewerCell of the frame's viewpoint.
  * Output: on layout.Root the final image with its span; elsewhere `image` is unspecified.

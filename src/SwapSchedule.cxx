@@ -1,5 +1,7 @@
 #include "SwapSchedule.h"
 
+#include <algorithm>
+
 namespace paraviz
 {
 namespace
@@ -104,6 +106,29 @@ SwapPlan SwapSchedule(const std::array<int, 3>& dims, int box, int pixels)
   plan.PieceBegin = begin;
   plan.PieceEnd = end;
   return plan;
+}
+
+int SwapPieceCount(const std::array<int, 3>& dims)
+{
+  return LargestPowerOfTwoAtMost(dims[0]) * LargestPowerOfTwoAtMost(dims[1]) *
+    LargestPowerOfTwoAtMost(dims[2]);
+}
+
+std::vector<int> InterlacedRows(int height, int pieces)
+{
+  std::vector<int> rows(static_cast<size_t>(std::max(height, 0)));
+  const int k = std::max(pieces, 1);
+  // Rows of class c (r mod k) start after those of classes 0 .. c-1.
+  std::vector<int> start(static_cast<size_t>(k) + 1, 0);
+  for (int c = 0; c < k; ++c)
+  {
+    start[c + 1] = start[c] + (c < height ? (height - c + k - 1) / k : 0);
+  }
+  for (int r = 0; r < height; ++r)
+  {
+    rows[r] = start[r % k] + r / k;
+  }
+  return rows;
 }
 
 } // namespace paraviz

@@ -61,6 +61,21 @@ struct SwapPlan
  */
 SwapPlan SwapSchedule(const std::array<int, 3>& dims, int box, int pixels);
 
+/// The number of pieces the swap leaves (prod over the axes of the largest power of two <=
+/// dims[a]): the holders of the final image before the gather.
+int SwapPieceCount(const std::array<int, 3>& dims);
+
+/**
+ * The interlaced row order of the swap (IceT interlaces images for the same reason): row r of a
+ * `height`-row image goes to row InterlacedRows(height, pieces)[r], rows sorted by (r mod
+ * pieces, r / pieces). Every contiguous range of the interlaced image (each half the swap keeps,
+ * each final piece) then holds rows spread evenly over the screen, so a box whose pixels fill a
+ * band of the screen splits them evenly between the two halves of every step instead of sending
+ * all of them one way: the busiest sender sends about half as much. A permutation of 0..height-1;
+ * the identity when pieces <= 1.
+ */
+std::vector<int> InterlacedRows(int height, int pieces);
+
 } // namespace paraviz
 
 #endif

@@ -117,6 +117,19 @@ std::pair<long long, long long> Content(const paraviz::SubImage& img)
   return { full, runs };
 }
 
+/// Content of img with its rows in the swap's interlaced order (what the gather's runs see).
+std::pair<long long, long long> InterlacedContent(const paraviz::SubImage& img, int pieces)
+{
+  const std::vector<int> rows = paraviz::InterlacedRows(img.Height, pieces);
+  paraviz::SubImage moved = img;
+  for (int r = 0; r < img.Height; ++r)
+  {
+    std::copy(img.Color.begin() + r * img.Width, img.Color.begin() + (r + 1) * img.Width,
+      moved.Color.begin() + rows[r] * img.Width);
+  }
+  return Content(moved);
+}
+
 struct Config
 {
   const char* Name;
@@ -212,6 +225,7 @@ void RunCase(MPI_Comm comm, const paraviz::Decomposition& d, const paraviz::Came
     Cast(cam, all, reference);
   }
   const auto content = Content(reference);
+  const auto interlacedContent = InterlacedContent(reference, paraviz::SwapPieceCount(d.GetDims()));
   // This rank's sub-image for the identity map and for the reversed one, with depth.
   paraviz::SubImage images[2];
   for (int perm = 0; perm < 2; ++perm)
@@ -238,6 +252,7 @@ void RunCase(MPI_Comm comm, const paraviz::Decomposition& d, const paraviz::Came
       layout.SkipEmpty = (variant & 4) != 0;
       layout.Exchange = config.Exchange;
       layout.OcclusionMasks = config.Masks;
+      layout.Interlace = (variant & 4) == 0;
       const int perm = (variant >> 1) & 1;
       if (perm)
       {
@@ -255,7 +270,8 @@ void RunCase(MPI_Comm comm, const paraviz::Decomposition& d, const paraviz::Came
       }
       const std::string label = name + " " + config.Name + " " +
         paraviz::SpanEncodingName(layout.Encoding) + " permuted=" + std::to_string(perm) +
-        " skipEmpty=" + std::to_string(layout.SkipEmpty);
+        " skipEmpty=" + std::to_string(layout.SkipEmpty) +
+        " interlace=" + std::to_string(layout.Interlace);
       out[c] =
         CompositeAndCompare(comm, d, cam.GetViewpoint(), config, layout, img, reference, label);
       const auto expected = config.Exchange == paraviz::CompositeExchange::Auto
@@ -274,9 +290,10 @@ void RunCase(MPI_Comm comm, const paraviz::Decomposition& d, const paraviz::Came
         // The gather delivers about one image: its pixels, a header per piece, and with runs
         // 8 bytes per run (a piece boundary splits at most one run per piece).
         const unsigned long long perPixel = config.Mode == paraviz::CompositeMode::ZBuffer ? 8 : 4;
+        const auto& seen = layout.Interlace && size > 1 ? interlacedContent : content;
         const unsigned long long bound = layout.Encoding == paraviz::SpanEncoding::Runs
           ? perPixel * content.first + 32 * counts.GatherSources +
-            8 * (content.second + counts.GatherSources)
+            8 * (seen.second + counts.GatherSources)
           : perPixel * W * H + 32 * counts.GatherSources;
         if (me == 0)
         {

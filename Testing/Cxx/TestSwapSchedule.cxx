@@ -3,6 +3,8 @@
 #include "CoverageMask.h"
 #include "SwapSchedule.h"
 
+#include <algorithm>
+
 #include <gtest/gtest.h>
 
 #include <random>
@@ -12,6 +14,8 @@
 using paraviz::PixelInterval;
 using paraviz::SwapPlan;
 using paraviz::SwapSchedule;
+using paraviz::SwapPieceCount;
+using paraviz::InterlacedRows;
 using paraviz::SwapStep;
 
 namespace
@@ -222,6 +226,50 @@ TEST(SwapSchedule, OddRowFoldsIntoItsNeighbour)
   EXPECT_EQ(p0.Steps[2].Partner, 3);
   EXPECT_EQ(p0.Steps[2].PartnerLo, 3);
   EXPECT_EQ(p0.Steps[2].PartnerHi, 4);
+}
+
+TEST(SwapSchedule, PieceCountIsTheProductOfPowersOfTwo)
+{
+  EXPECT_EQ(SwapPieceCount({ 1, 1, 1 }), 1);
+  EXPECT_EQ(SwapPieceCount({ 4, 2, 2 }), 16);
+  EXPECT_EQ(SwapPieceCount({ 7, 1, 1 }), 4);
+  EXPECT_EQ(SwapPieceCount({ 3, 5, 6 }), 2 * 4 * 4);
+}
+
+TEST(SwapSchedule, InterlacedRowsArePermutationsThatSpreadEveryHalf)
+{
+  for (int height : { 1, 2, 7, 48, 54, 768, 1080 })
+  {
+    for (int pieces : { 1, 2, 4, 16, 64, 1024 })
+    {
+      const std::vector<int> rows = InterlacedRows(height, pieces);
+      ASSERT_EQ(rows.size(), static_cast<size_t>(height));
+      std::vector<int> seen(height, 0);
+      for (int r : rows)
+      {
+        ASSERT_GE(r, 0);
+        ASSERT_LT(r, height);
+        ++seen[r];
+      }
+      EXPECT_EQ(std::count(seen.begin(), seen.end(), 1), height) << height << " " << pieces;
+      if (pieces == 1)
+      {
+        EXPECT_EQ(rows[height - 1], height - 1);
+      }
+    }
+  }
+  // Each half of the interlaced image holds rows from the whole screen: of any band of 64
+  // consecutive screen rows, the first interlaced half gets 32 (16 pieces: blocks of 8).
+  const std::vector<int> rows = InterlacedRows(768, 16);
+  for (int band = 0; band + 64 <= 768; band += 64)
+  {
+    int first = 0;
+    for (int r = band; r < band + 64; ++r)
+    {
+      first += rows[r] < 384 ? 1 : 0;
+    }
+    EXPECT_EQ(first, 32) << "band " << band;
+  }
 }
 
 TEST(CoverageMask, RoundTripOnRandomImages)
