@@ -71,16 +71,18 @@ GhostStats ReduceGhostStats(const MPIProgram& mpi, const RankAtoms& atoms)
   return g;
 }
 
-/// "tree" or "swap" when every frame ran that exchange, "mixed" otherwise, "NA" for IceT.
-std::string ExchangeRan(const std::vector<double>& swap)
+/// The exchange's name ("tree", "swap", "direct") when every frame ran that one, "mixed"
+/// otherwise, "NA" for IceT.
+std::string ExchangeRan(const std::vector<double>& ran)
 {
-  if (swap.empty() || std::isnan(swap.front()))
+  if (ran.empty() || std::isnan(ran.front()))
   {
     return "NA";
   }
-  const bool anySwap = std::count(swap.begin(), swap.end(), 1.0) > 0;
-  const bool anyTree = std::count(swap.begin(), swap.end(), 0.0) > 0;
-  return anySwap && anyTree ? "mixed" : (anySwap ? "swap" : "tree");
+  const bool same = std::count(ran.begin(), ran.end(), ran.front()) ==
+    static_cast<std::ptrdiff_t>(ran.size());
+  return same ? CompositeExchangeName(static_cast<CompositeExchange>(static_cast<int>(ran.front())))
+              : "mixed";
 }
 
 /// Atoms of this rank's box, and how many of them reach out of it (the cause of ParaViz's error).

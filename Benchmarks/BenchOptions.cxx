@@ -108,7 +108,7 @@ std::string ParseModelRanks(const std::string& v, std::vector<int>& out)
   return "";
 }
 
-// --exchange LIST: tree, swap, auto, each once, in the order given.
+// --exchange LIST: tree, swap, direct, auto, each once, in the order given.
 std::string ParseExchanges(const std::string& v, std::vector<CompositeExchange>& out)
 {
   out.clear();
@@ -123,16 +123,20 @@ std::string ParseExchanges(const std::string& v, std::vector<CompositeExchange>&
     {
       e = CompositeExchange::Auto;
     }
+    else if (item == "direct")
+    {
+      e = CompositeExchange::Direct;
+    }
     else if (item != "tree")
     {
-      return "unknown exchange '" + item + "' (use tree, swap, auto)";
+      return "unknown exchange '" + item + "' (use tree, swap, direct, auto)";
     }
     if (std::find(out.begin(), out.end(), e) == out.end())
     {
       out.push_back(e);
     }
   }
-  return out.empty() ? "--exchange needs at least one of tree, swap, auto" : "";
+  return out.empty() ? "--exchange needs at least one of tree, swap, direct, auto" : "";
 }
 
 // --masks LIST: off, on, each once, in the order given.
@@ -158,8 +162,10 @@ void AddExchangeOptions(ProgramOptions& t, Options& o)
 {
   t.AddValue("--exchange", "LIST",
     "ParaViz's exchange, comma-separated, of tree (Table 2; the default),\n"
-    "swap (visibility-ordered binary swap), auto (ChooseExchange per\n"
-    "frame); one ParaViz row per exchange and --masks value",
+    "swap (visibility-ordered binary swap), direct (coverage scan in\n"
+    "visibility order, then only the visible pixels to the root; masks\n"
+    "always), auto (ChooseExchange per frame); one ParaViz row per\n"
+    "exchange and --masks value",
     [&o](const std::string& v) { return ParseExchanges(v, o.Exchanges); });
   t.AddValue("--masks", "LIST",
     "ParaViz's occlusion masks: off (the default), on, or off,on (both)",

@@ -5,6 +5,7 @@ add_library(paraviz_core STATIC
   CompositeMessage.cxx
   Compositor.cxx
   CoverageMask.cxx
+  DirectExchange.cxx
   Decomposition.cxx
   FrameStats.cxx
   Layout.cxx

@@ -303,6 +303,23 @@ void SendCoverage(MPI_Comm comm, int dest, const SubImage& image, int begin, int
   stats.ExchangeSeconds += MPI_Wtime() - t0;
 }
 
+void SendIntervals(MPI_Comm comm, int dest, const std::vector<PixelInterval>& covered, int width,
+  int height, std::vector<uint32_t>& scratch, FrameStats& stats, MPI_Request* request)
+{
+  const double t0 = MPI_Wtime();
+  const int begin = covered.empty() ? 0 : covered.front().first;
+  const int end = covered.empty() ? 0 : covered.back().second;
+  Header h{ 0, begin, end, width, height, 0, 0, 2 };
+  scratch.resize(HeaderWords);
+  EncodeIntervals(covered, scratch);
+  std::memcpy(scratch.data(), &h, sizeof(Header));
+  const std::uint64_t before = stats.BytesSent;
+  SendPacked(comm, dest, MaskTag, scratch, scratch.size(), stats, request);
+  stats.MaskMessagesSent += 1;
+  stats.MaskBytesSent += stats.BytesSent - before;
+  stats.ExchangeSeconds += MPI_Wtime() - t0;
+}
+
 bool ReceiveCoverage(MPI_Comm comm, int source, std::vector<uint32_t>& buffer,
   std::vector<PixelInterval>& covered, FrameStats& stats)
 {

@@ -86,6 +86,14 @@ bool ReceiveAndIntegrate(MPI_Comm comm, int source, int tag, SubImage& image, bo
 void SendCoverage(MPI_Comm comm, int dest, const SubImage& image, int begin, int end, bool covers,
   std::vector<uint32_t>& scratch, FrameStats& stats);
 
+/**
+ * A coverage mask made of intervals (sorted, disjoint) instead of an image's pixels, in
+ * SendCoverage's format (ReceiveCoverage reads it) for an image of width x height. With
+ * `request` an MPI_Isend (scratch must stay untouched until it completes). Counted as a mask.
+ */
+void SendIntervals(MPI_Comm comm, int dest, const std::vector<PixelInterval>& covered, int width,
+  int height, std::vector<uint32_t>& scratch, FrameStats& stats, MPI_Request* request);
+
 /// The sending side: receives a coverage mask from source into covered intervals. False when
 /// the message is malformed.
 bool ReceiveCoverage(MPI_Comm comm, int source, std::vector<uint32_t>& buffer,

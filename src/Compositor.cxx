@@ -1,6 +1,7 @@
 #include "Compositor.h"
 
 #include "CompositeMessage.h"
+#include "DirectExchange.h"
 #include "ReductionSchedule.h"
 #include "SwapExchange.h"
 
@@ -295,6 +296,8 @@ const char* CompositeExchangeName(CompositeExchange exchange)
   {
     case CompositeExchange::Swap:
       return "swap";
+    case CompositeExchange::Direct:
+      return "direct";
     case CompositeExchange::Auto:
       return "auto";
     default:
@@ -344,7 +347,8 @@ bool Composite(CompositeMode mode, MPI_Comm comm, const Decomposition& decomposi
   // Who has anything to show this frame, so that idle ranks stay out of the tree (the swap
   // keeps them in, so it needs the flags only to choose).
   std::vector<char> active;
-  if (layout.SkipEmpty && size > 1 && layout.Exchange != CompositeExchange::Swap)
+  if (layout.SkipEmpty && size > 1 && layout.Exchange != CompositeExchange::Swap &&
+    layout.Exchange != CompositeExchange::Direct)
   {
     active = GatherActiveBoxes(comm, layout, image, stats);
   }
@@ -355,15 +359,28 @@ bool Composite(CompositeMode mode, MPI_Comm comm, const Decomposition& decomposi
   {
     exchange = ChooseExchange(size, static_cast<int>(activeCount), image.NumberOfPixels());
   }
+  if (exchange == CompositeExchange::Direct && mode == CompositeMode::ZBuffer)
+  {
+    exchange = CompositeExchange::Swap; // depth images cannot be masked by coverage
+  }
   stats.Exchange = static_cast<int>(exchange);
 
   const auto viewer = ViewerCell(decomposition, viewpoint);
   stats.VisibilityRank = VisibilityRank(decomposition.BoxCoords(myBox), viewer);
   std::ostringstream problems;
-  const bool ok = exchange == CompositeExchange::Swap
-    ? CompositeBySwap(mode, comm, decomposition, layout, viewer, image, stats, problems)
-    : CompositeByTree(mode, comm, decomposition, layout, viewer,
+  bool ok = false;
+  switch (exchange)
+  {
+    case CompositeExchange::Swap:
+      ok = CompositeBySwap(mode, comm, decomposition, layout, viewer, image, stats, problems);
+      break;
+    case CompositeExchange::Direct:
+      ok = CompositeByDirectSend(comm, decomposition, layout, viewer, image, stats, problems);
+      break;
+    default:
+      ok = CompositeByTree(mode, comm, decomposition, layout, viewer,
         active.empty() ? nullptr : &active, image, stats, problems);
+  }
 
   stats.CompositeSeconds = MPI_Wtime() - start;
   if (!ok && error)

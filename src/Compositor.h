@@ -53,13 +53,17 @@ const char* SpanEncodingName(SpanEncoding encoding);
  * How the partial images meet. Tree is Table 2: log P steps funnel everything into box 0, then
  * one hand-off to the root. Swap is a visibility-ordered binary swap over the same contiguous
  * groups (SwapSchedule.h): every rank ends with about 1/P of the final image, then one gather
- * to the root. Auto picks one per frame with ChooseExchange; FrameStats::Exchange says which ran.
+ * to the root. Direct (DirectExchange.h, ParaViz mode only; ZBuffer runs Swap instead) first
+ * scans the coverage masks in visibility order, then every rank sends the root only the pixels
+ * it shows in the final image: each final pixel travels once. Auto picks Tree or Swap per frame
+ * with ChooseExchange; FrameStats::Exchange says which ran.
  */
 enum class CompositeExchange
 {
   Tree = 0,
   Swap = 1,
-  Auto = 2
+  Auto = 2,
+  Direct = 3
 };
 
 const char* CompositeExchangeName(CompositeExchange exchange);

@@ -79,4 +79,59 @@ std::vector<PixelInterval> UncoveredIntervals(
   return out;
 }
 
+void CoveredIntervals(const uint32_t* color, int begin, int end, std::vector<PixelInterval>& covered)
+{
+  covered.clear();
+  int p = begin;
+  while (p < end)
+  {
+    while (p < end && IsEmptyPixel(color[p]))
+    {
+      ++p;
+    }
+    if (p == end)
+    {
+      return;
+    }
+    const int s = p;
+    while (p < end && !IsEmptyPixel(color[p]))
+    {
+      ++p;
+    }
+    covered.emplace_back(s, p);
+  }
+}
+
+void UniteIntervals(const std::vector<PixelInterval>& a, const std::vector<PixelInterval>& b,
+  std::vector<PixelInterval>& out)
+{
+  out.clear();
+  out.reserve(a.size() + b.size());
+  size_t i = 0, j = 0;
+  while (i < a.size() || j < b.size())
+  {
+    const PixelInterval& next =
+      j == b.size() || (i < a.size() && a[i].first <= b[j].first) ? a[i++] : b[j++];
+    if (!out.empty() && next.first <= out.back().second)
+    {
+      out.back().second = std::max(out.back().second, next.second);
+    }
+    else
+    {
+      out.push_back(next);
+    }
+  }
+}
+
+void EncodeIntervals(const std::vector<PixelInterval>& intervals, std::vector<uint32_t>& out)
+{
+  int p = intervals.empty() ? 0 : intervals.front().first;
+  for (const PixelInterval& c : intervals)
+  {
+    out.push_back(static_cast<uint32_t>(c.first - p));
+    out.push_back(static_cast<uint32_t>(c.second - c.first));
+    p = c.second;
+  }
+}
+
 } // namespace paraviz

@@ -38,6 +38,26 @@ bool DecodeCoverage(
 std::vector<PixelInterval> UncoveredIntervals(
   int begin, int end, const std::vector<PixelInterval>& covered);
 
+/**
+ * The covered intervals of an image's pixels [begin, end): its runs of non-empty pixels, in
+ * order (what EncodeCoverage describes, as intervals). Replaces the contents of `covered`.
+ */
+void CoveredIntervals(const uint32_t* color, int begin, int end, std::vector<PixelInterval>& covered);
+
+/**
+ * The union of two sorted, disjoint interval lists, sorted and disjoint (touching intervals
+ * merged). `out` must not alias a or b.
+ */
+void UniteIntervals(const std::vector<PixelInterval>& a, const std::vector<PixelInterval>& b,
+  std::vector<PixelInterval>& out);
+
+/**
+ * EncodeCoverage's runs for covered intervals (sorted, disjoint, non-empty) instead of an image,
+ * starting at intervals.front().first (the range [first start, last end), which is what the
+ * decoder must be given). Appends to `out`; nothing for no intervals.
+ */
+void EncodeIntervals(const std::vector<PixelInterval>& intervals, std::vector<uint32_t>& out);
+
 } // namespace paraviz
 
 #endif

@@ -145,7 +145,22 @@ const Config Configs[] = {
   { "swap+masks", paraviz::CompositeExchange::Swap, true, paraviz::CompositeMode::ParaViz },
   { "swap-zbuffer", paraviz::CompositeExchange::Swap, true, paraviz::CompositeMode::ZBuffer },
   { "auto+masks", paraviz::CompositeExchange::Auto, true, paraviz::CompositeMode::ParaViz },
+  { "direct", paraviz::CompositeExchange::Direct, true, paraviz::CompositeMode::ParaViz },
+  { "direct-zbuffer", paraviz::CompositeExchange::Direct, false, paraviz::CompositeMode::ZBuffer },
 };
+const int NumberOfConfigs = static_cast<int>(sizeof(Configs) / sizeof(Configs[0]));
+
+/// Masks the direct exchange's coverage scan sends over P ranks: position v sends in every
+/// round d = 1, 2, 4, ... with v + d < P.
+unsigned long long DirectScanMasks(int P)
+{
+  unsigned long long n = 0;
+  for (int d = 1; d < P; d *= 2)
+  {
+    n += static_cast<unsigned long long>(P - d);
+  }
+  return n;
+}
 
 /// What one composite gave, summed over ranks (and the root's own numbers).
 struct Outcome
@@ -243,8 +258,8 @@ void RunCase(MPI_Comm comm, const paraviz::Decomposition& d, const paraviz::Came
   const auto viewer = paraviz::ViewerCell(d, cam.GetViewpoint());
   for (int variant = 0; variant < 8; ++variant)
   {
-    Outcome out[6];
-    for (int c = 0; c < 6; ++c)
+    Outcome out[NumberOfConfigs];
+    for (int c = 0; c < NumberOfConfigs; ++c)
     {
       const Config& config = Configs[c];
       paraviz::CompositeLayout layout;
@@ -274,9 +289,14 @@ void RunCase(MPI_Comm comm, const paraviz::Decomposition& d, const paraviz::Came
         " interlace=" + std::to_string(layout.Interlace);
       out[c] =
         CompositeAndCompare(comm, d, cam.GetViewpoint(), config, layout, img, reference, label);
-      const auto expected = config.Exchange == paraviz::CompositeExchange::Auto
+      auto expected = config.Exchange == paraviz::CompositeExchange::Auto
         ? paraviz::ChooseExchange(size, layout.SkipEmpty && size > 1 ? active : size, W * H)
         : config.Exchange;
+      if (expected == paraviz::CompositeExchange::Direct &&
+        config.Mode == paraviz::CompositeMode::ZBuffer)
+      {
+        expected = paraviz::CompositeExchange::Swap;
+      }
       Expect(out[c].Exchange == static_cast<int>(expected), me, label + ": another exchange ran");
       const bool masks = config.Masks && config.Mode == paraviz::CompositeMode::ParaViz;
       if (expected == paraviz::CompositeExchange::Swap)
@@ -301,6 +321,18 @@ void RunCase(MPI_Comm comm, const paraviz::Decomposition& d, const paraviz::Came
             label + ": the root received " + std::to_string(out[c].RootFinalBytes) +
               " bytes from the gather, more than " + std::to_string(bound));
         }
+      }
+      else if (expected == paraviz::CompositeExchange::Direct)
+      {
+        // Each final pixel travels at most once (the reference is on rank 0); one pixel message
+        // per rank but the root, and the scan's masks.
+        Expect(me != 0 || out[c].PixelsSent <= static_cast<unsigned long long>(content.first), me,
+          label + ": " + std::to_string(out[c].PixelsSent) + " pixels sent for " +
+            std::to_string(content.first) + " in the final image");
+        Expect(out[c].MaskMessages == DirectScanMasks(size), me,
+          label + ": " + std::to_string(out[c].MaskMessages) + " masks");
+        Expect(out[c].Messages == DirectScanMasks(size) + static_cast<unsigned long long>(size - 1),
+          me, label + ": " + std::to_string(out[c].Messages) + " messages");
       }
       else if (masks)
       {
@@ -342,7 +374,7 @@ void RunDenseCase(MPI_Comm comm, const paraviz::Decomposition& d, double s)
   const std::string name = std::string("dense s=") + (s > 0 ? "+1" : "-1");
   for (int root : { 0, size - 1 })
   {
-    for (int c = 0; c < 4; ++c)
+    for (int c : { 0, 1, 2, 3, 6 })
     {
       const Config& config = Configs[c];
       paraviz::CompositeLayout layout;
@@ -377,6 +409,18 @@ void RunDenseCase(MPI_Comm comm, const paraviz::Decomposition& d, double s)
         // Each dense piece is one run: 32 + 8 bytes of framing and 4 per pixel.
         Expect(o.RootFinalBytes == 4 * gathered + 40 * counts.GatherSources, me,
           label + ": the root received " + std::to_string(o.RootFinalBytes) + " from the gather");
+      }
+      if (c == 6)
+      {
+        // The front box shows every pixel: only it sends pixels (none when it is the root), as
+        // one run; every other message is a header; every mask is one dense run.
+        const unsigned long long shown = root == frontBox ? 0 : N;
+        Expect(o.PixelsSent == shown, me,
+          label + ": " + std::to_string(o.PixelsSent) + " pixels sent, expected " +
+            std::to_string(shown));
+        Expect(o.RootFinalBytes == 4 * shown + 32 * (size - 1) + (shown ? 8 : 0), me,
+          label + ": the root received " + std::to_string(o.RootFinalBytes));
+        Expect(o.MaskBytes == 40 * DirectScanMasks(size), me, label + ": mask bytes");
       }
     }
   }

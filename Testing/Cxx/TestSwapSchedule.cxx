@@ -1,6 +1,7 @@
 // Swap schedule (binary swap with folding), coverage masks and Auto's rule: pure functions.
 #include "Compositor.h"
 #include "CoverageMask.h"
+#include "DirectExchange.h"
 #include "SwapSchedule.h"
 
 #include <algorithm>
@@ -270,6 +271,85 @@ TEST(SwapSchedule, InterlacedRowsArePermutationsThatSpreadEveryHalf)
     }
     EXPECT_EQ(first, 32) << "band " << band;
   }
+}
+
+TEST(CoverageMask, IntervalsUniteEncodeAndDecode)
+{
+  std::mt19937 rng(7);
+  for (int trial = 0; trial < 200; ++trial)
+  {
+    const int n = 1 + static_cast<int>(rng() % 300);
+    std::vector<uint32_t> a(n), b(n);
+    for (int p = 0; p < n; ++p)
+    {
+      a[p] = rng() % 3 == 0 ? 0xff000000u : 0u;
+      b[p] = rng() % 4 == 0 ? 0xff000000u : 0u;
+    }
+    std::vector<PixelInterval> ia, ib, both;
+    paraviz::CoveredIntervals(a.data(), 0, n, ia);
+    paraviz::CoveredIntervals(b.data(), 0, n, ib);
+    paraviz::UniteIntervals(ia, ib, both);
+    // The union covers exactly the pixels covered in a or b, as sorted, separated intervals.
+    std::vector<char> covered(n, 0);
+    for (size_t i = 0; i < both.size(); ++i)
+    {
+      ASSERT_LT(both[i].first, both[i].second);
+      if (i > 0)
+      {
+        ASSERT_LT(both[i - 1].second, both[i].first);
+      }
+      std::fill(covered.begin() + both[i].first, covered.begin() + both[i].second, 1);
+    }
+    for (int p = 0; p < n; ++p)
+    {
+      ASSERT_EQ(covered[p] != 0, (a[p] | b[p]) != 0) << "pixel " << p;
+    }
+    // EncodeIntervals gives the runs DecodeCoverage reads back over [first, last).
+    std::vector<uint32_t> runs;
+    paraviz::EncodeIntervals(both, runs);
+    std::vector<PixelInterval> back;
+    const int begin = both.empty() ? 0 : both.front().first;
+    const int end = both.empty() ? 0 : both.back().second;
+    ASSERT_TRUE(paraviz::DecodeCoverage(runs.data(), runs.size(), begin, end, back));
+    EXPECT_EQ(back, both);
+  }
+}
+
+TEST(DirectExchange, FrontToBackOrderPutsEveryOccluderFirst)
+{
+  // For every viewer cell of a 3 x 2 x 4 grid (inside and outside), a box that lies between the
+  // viewer and another box along every axis (so it can hide it) comes first.
+  const std::array<int, 3> dims{ 3, 2, 4 };
+  auto between = [](int e, int x, int c) { return (e <= x && x <= c) || (c <= x && x <= e); };
+  for (int vx = -1; vx <= 3; ++vx)
+    for (int vy = -1; vy <= 2; ++vy)
+      for (int vz = -1; vz <= 4; ++vz)
+      {
+        const std::array<int, 3> viewer{ vx, vy, vz };
+        const std::vector<int> order = paraviz::FrontToBackBoxes(dims, viewer);
+        ASSERT_EQ(order.size(), 24u);
+        std::vector<int> position(24, -1);
+        for (int v = 0; v < 24; ++v)
+        {
+          position[order[v]] = v;
+        }
+        ASSERT_EQ(std::count(position.begin(), position.end(), -1), 0);
+        for (int b = 0; b < 24; ++b)
+          for (int c = 0; c < 24; ++c)
+          {
+            const std::array<int, 3> pb{ b % 3, (b / 3) % 2, b / 6 }, pc{ c % 3, (c / 3) % 2,
+              c / 6 };
+            bool nearer = b != c;
+            for (int a = 0; a < 3; ++a)
+            {
+              nearer = nearer && between(viewer[a], pb[a], pc[a]);
+            }
+            if (nearer)
+            {
+              EXPECT_LT(position[b], position[c]) << b << " before " << c;
+            }
+          }
+      }
 }
 
 TEST(CoverageMask, RoundTripOnRandomImages)

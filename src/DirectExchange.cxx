@@ -1,0 +1,123 @@
+#include "DirectExchange.h"
+
+#include "CompositeMessage.h"
+#include "VisibilityRank.h"
+
+#include <algorithm>
+#include <climits>
+
+namespace paraviz
+{
+namespace
+{
+
+/**
+ * The exclusive coverage scan of CompositeByDirectSend over the ranks in front-to-back order
+ * (`rankAt[v]` is the MPI rank at position v). Input: `own`, this rank's covered intervals.
+ * Output: `front`, the union over the positions before `position`. False when a mask was
+ * malformed.
+ */
+bool DirectCoverageScan(MPI_Comm comm, const std::vector<int>& rankAt, int position,
+  const std::vector<PixelInterval>& own, int width, int height, std::vector<PixelInterval>& front,
+  FrameStats& stats)
+{
+  static thread_local std::vector<uint32_t> scratch, buffer;
+  std::vector<PixelInterval> window = own, received, merged;
+  front.clear();
+  const int P = static_cast<int>(rankAt.size());
+  bool ok = true;
+  for (int d = 1; d < P; d *= 2)
+  {
+    ++stats.Steps;
+    MPI_Request request = MPI_REQUEST_NULL;
+    if (position + d < P)
+    {
+      message::SendIntervals(
+        comm, rankAt[position + d], window, width, height, scratch, stats, &request);
+    }
+    if (position - d >= 0)
+    {
+      ok = message::ReceiveCoverage(comm, rankAt[position - d], buffer, received, stats) && ok;
+      UniteIntervals(front, received, merged);
+      front.swap(merged);
+      UniteIntervals(window, received, merged);
+    }
+    const double t = MPI_Wtime();
+    MPI_Wait(&request, MPI_STATUS_IGNORE);
+    stats.ExchangeSeconds += MPI_Wtime() - t;
+    if (position - d >= 0)
+    {
+      window.swap(merged); // only now: the send above may still have read `window`'s encoding
+    }
+  }
+  return ok;
+}
+
+} // namespace
+
+std::vector<int> FrontToBackBoxes(const std::array<int, 3>& dims, const std::array<int, 3>& viewer)
+{
+  const int P = dims[0] * dims[1] * dims[2];
+  std::vector<std::pair<int, int>> keyed(static_cast<size_t>(std::max(P, 0)));
+  for (int b = 0; b < P; ++b)
+  {
+    const std::array<int, 3> ijk{ b % dims[0], (b / dims[0]) % dims[1], b / (dims[0] * dims[1]) };
+    keyed[b] = { VisibilityRank(ijk, viewer), b };
+  }
+  std::sort(keyed.begin(), keyed.end());
+  std::vector<int> boxes(keyed.size());
+  for (size_t v = 0; v < keyed.size(); ++v)
+  {
+    boxes[v] = keyed[v].second;
+  }
+  return boxes;
+}
+
+bool CompositeByDirectSend(MPI_Comm comm, const Decomposition& decomposition,
+  const CompositeLayout& layout, const std::array<int, 3>& viewer, SubImage& image,
+  FrameStats& stats, std::ostringstream& problems)
+{
+  int me = 0, size = 0;
+  MPI_Comm_rank(comm, &me);
+  MPI_Comm_size(comm, &size);
+  const std::vector<int> rankOfBox = message::RankOfBox(layout.BoxOfRank, size);
+  const std::vector<int> order = FrontToBackBoxes(decomposition.GetDims(), viewer);
+  std::vector<int> rankAt(order.size());
+  int position = 0;
+  for (size_t v = 0; v < order.size(); ++v)
+  {
+    rankAt[v] = rankOfBox[order[v]];
+    position = rankAt[v] == me ? static_cast<int>(v) : position;
+  }
+
+  std::vector<PixelInterval> own, front;
+  CoveredIntervals(image.Color.data(), image.Begin, image.End, own);
+  bool ok = DirectCoverageScan(comm, rankAt, position, own, image.Width, image.Height, front, stats);
+  if (!ok)
+  {
+    problems << "a coverage mask of the direct exchange did not fit; ";
+  }
+
+  static thread_local std::vector<uint32_t> scratch, buffer;
+  if (me != layout.Root)
+  {
+    const double t = MPI_Wtime();
+    const message::PixelMessage what{ position, 0, false, 1 };
+    message::SendPixels(comm, layout.Root, message::FinalTag, image, image.Begin, image.End,
+      &front, what, scratch, stats);
+    stats.ExchangeSeconds += MPI_Wtime() - t;
+    return ok;
+  }
+  for (int p = 1; p < size; ++p)
+  {
+    if (!message::ReceiveAndIntegrate(comm, MPI_ANY_SOURCE, message::FinalTag, image, false,
+          position, buffer, stats, nullptr, true))
+    {
+      ok = false;
+      problems << "a message of the direct exchange did not fit; ";
+    }
+  }
+  return ok;
+}
+
+} // namespace paraviz
