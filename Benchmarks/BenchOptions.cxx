@@ -45,6 +45,11 @@ std::vector<ExchangeConfig> ExchangeConfigs(const Options& o, Kind k)
   std::vector<ExchangeConfig> configs;
   for (CompositeExchange e : o.Exchanges)
   {
+    if (e == CompositeExchange::Direct)
+    {
+      configs.push_back(ExchangeConfig{ e, true }); // its coverage scan is its masks: one row
+      continue;
+    }
     for (bool m : o.Masks)
     {
       configs.push_back(ExchangeConfig{ e, m });
@@ -59,7 +64,8 @@ std::string ConfigName(Kind k, const ExchangeConfig& c)
   {
     return KindName(k);
   }
-  return std::string("ParaViz-") + CompositeExchangeName(c.Exchange) + (c.Masks ? "-masks" : "");
+  const bool masksInName = c.Masks && c.Exchange != CompositeExchange::Direct;
+  return std::string("ParaViz-") + CompositeExchangeName(c.Exchange) + (masksInName ? "-masks" : "");
 }
 
 void ApplyQuickDefaults(Options& o)

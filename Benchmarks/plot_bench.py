@@ -517,11 +517,13 @@ def paraview(out):
 
 
 SWAP_CONFIGS = ["ParaViz", "ParaViz-tree-masks", "ParaViz-swap", "ParaViz-swap-masks",
-                "ParaViz-auto", "ParaViz-auto-masks", "ZBuffer", "IceT-depth", "IceT-ordered"]
+                "ParaViz-auto", "ParaViz-auto-masks", "ParaViz-direct", "ZBuffer", "IceT-depth",
+                "IceT-ordered"]
 SWAP_STYLE = {"ParaViz": ("tab:blue", "o", "-"), "ParaViz-tree-masks": ("tab:blue", "o", ":"),
               "ParaViz-swap": ("tab:orange", "D", "-"),
               "ParaViz-swap-masks": ("tab:orange", "D", ":"),
               "ParaViz-auto": ("tab:olive", "x", "-"), "ParaViz-auto-masks": ("tab:olive", "x", ":"),
+              "ParaViz-direct": ("black", "*", "-"),
               "ZBuffer": ("tab:red", "s", "-"), "IceT-depth": ("tab:green", "^", "-"),
               "IceT-ordered": ("tab:purple", "v", "-")}
 SWAP_MODEL = {"ParaViz": "ParaViz (tree)", "ParaViz-swap": "ParaViz-swap"}
@@ -536,7 +538,7 @@ def swap_targets(rows):
         if not ordered or not depth:
             continue
         fastest = min(num(ordered["integration_s"]), num(depth["integration_s"]))
-        for c in SWAP_CONFIGS[:6]:
+        for c in SWAP_CONFIGS[:7]:
             r = at.get(c)
             if not r:
                 continue
