@@ -148,18 +148,18 @@ int ProjectModel(const Options& opt)
       return 2;
     }
     const double perRank = opt.TotalAtoms > 0 ? opt.TotalAtoms / P : opt.AtomsPerRank;
-    // 0 ParaViz (tree), 1 ZBuffer (tree), 2 ParaViz-swap.
-    for (int which = 0; which < 3; ++which)
+    // 0 ParaViz (tree), 1 ZBuffer (tree), 2 ParaViz-swap, 3 ParaViz-direct.
+    for (int which = 0; which < 4; ++which)
     {
       std::vector<ModelFrame> frames;
       for (int f = 0; f < opt.Frames; ++f)
       {
         const Camera cam = FrameCamera(setup, f, opt.Frames, opt.Width, opt.Height, opt.Hfov);
-        frames.push_back(which == 2
-            ? ModelSwapComposite(setup, cam, opt.Width, opt.Height, costs)
-            : ModelComposite(setup, cam, opt.Width, opt.Height, which == 1, costs));
+        frames.push_back(which == 3 ? ModelDirectComposite(setup, cam, opt.Width, opt.Height, costs)
+            : which == 2 ? ModelSwapComposite(setup, cam, opt.Width, opt.Height, costs)
+                         : ModelComposite(setup, cam, opt.Width, opt.Height, which == 1, costs));
       }
-      const char* names[3] = { "ParaViz", "ZBuffer", "ParaViz-swap" };
+      const char* names[4] = { "ParaViz", "ZBuffer", "ParaViz-swap", "ParaViz-direct" };
       ReportModelRow(csv, names[which], P, setup, perRank, opt, frames);
     }
   }

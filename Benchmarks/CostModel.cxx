@@ -1,8 +1,11 @@
 #include "CostModel.h"
 
+#include "CoverageMask.h"
+#include "DirectExchange.h"
 #include "ReductionSchedule.h"
 #include "SwapSchedule.h"
 #include "SubImage.h"
+#include "VisibilityRank.h"
 
 #include <algorithm>
 #include <cmath>
@@ -246,8 +249,15 @@ Span Unite(const Span& a, const Span& b)
   return { std::min(a.Begin, b.Begin), std::max(a.End, b.End) };
 }
 
-/// Span of the screen rectangle of a world-space box, for a perspective VTK-style camera.
-Span ProjectBox(const Camera& cam, int width, int height, const std::array<double, 6>& b)
+/// A screen rectangle of pixels [X0, X1] x [Y0, Y1] (inclusive); empty when X0 > X1.
+struct Rect
+{
+  long long X0 = 0, X1 = -1, Y0 = 0, Y1 = -1;
+  bool Empty() const { return X0 > X1 || Y0 > Y1; }
+};
+
+/// Screen rectangle of a world-space box, for a perspective VTK-style camera.
+Rect ProjectRect(const Camera& cam, int width, int height, const std::array<double, 6>& b)
 {
   std::array<double, 3> f, right, up;
   cam.GetFrame(f, right, up);
@@ -264,7 +274,7 @@ Span ProjectBox(const Camera& cam, int width, int height, const std::array<doubl
     const double z = v[0] * f[0] + v[1] * f[1] + v[2] * f[2];
     if (z <= cam.ClippingRange[0])
     {
-      return { 0, static_cast<long long>(width) * height }; // reaches past the eye: all of it
+      return { 0, width - 1, 0, height - 1 }; // reaches past the eye: all of it
     }
     const double xn = (v[0] * right[0] + v[1] * right[1] + v[2] * right[2]) / (z * t * aspect);
     const double yn = (v[0] * up[0] + v[1] * up[1] + v[2] * up[2]) / (z * t);
@@ -279,28 +289,40 @@ Span ProjectBox(const Camera& cam, int width, int height, const std::array<doubl
   const long long iy0 = std::max(0LL, static_cast<long long>(std::floor(y0)));
   const long long iy1 =
     std::min(static_cast<long long>(height) - 1, static_cast<long long>(std::ceil(y1)));
-  if (ix0 > ix1 || iy0 > iy1)
+  return { ix0, ix1, iy0, iy1 };
+}
+
+/// Span of ProjectRect's rectangle.
+Span ProjectBox(const Camera& cam, int width, int height, const std::array<double, 6>& b)
+{
+  const Rect r = ProjectRect(cam, width, height, b);
+  if (r.Empty())
   {
     return {};
   }
-  return { iy0 * width + ix0, iy1 * width + ix1 + 1 };
+  return { r.Y0 * width + r.X0, r.Y1 * width + r.X1 + 1 };
+}
+
+/// A box's bounds grown by the largest radius (what its spheres can reach).
+std::array<double, 6> PaddedBox(const Setup& setup, int box)
+{
+  const double r = setup.TheScene.GetMaxRadius();
+  std::array<double, 6> b = setup.Decomp.GetBoxBounds(box);
+  for (int a = 0; a < 3; ++a)
+  {
+    b[2 * a] -= r;
+    b[2 * a + 1] += r;
+  }
+  return b;
 }
 
 /// Every box's projected span: its bounds grown by the largest radius, projected.
 std::vector<Span> ProjectedSpans(const Setup& setup, const Camera& camera, int width, int height)
 {
-  const Decomposition& d = setup.Decomp;
-  const double r = setup.TheScene.GetMaxRadius();
-  std::vector<Span> own(d.GetNumberOfBoxes());
-  for (int box = 0; box < d.GetNumberOfBoxes(); ++box)
+  std::vector<Span> own(setup.Decomp.GetNumberOfBoxes());
+  for (int box = 0; box < setup.Decomp.GetNumberOfBoxes(); ++box)
   {
-    std::array<double, 6> b = d.GetBoxBounds(box);
-    for (int a = 0; a < 3; ++a)
-    {
-      b[2 * a] -= r;
-      b[2 * a + 1] += r;
-    }
-    own[box] = ProjectBox(camera, width, height, b);
+    own[box] = ProjectBox(camera, width, height, PaddedBox(setup, box));
   }
   return own;
 }
@@ -494,6 +516,115 @@ ModelFrame ModelSwapComposite(
     const auto x = transfer(box, 0, plans[box].PieceBegin, plans[box].PieceEnd);
     m.PixelsMerged -= static_cast<std::uint64_t>(x.first.Length()); // copied, not merged
     done = std::max(done, t[box] + costs.MessageSeconds(32.0 + 4.0 * x.first.Length()));
+  }
+  m.IntegrationSeconds = done;
+  SummarizeBytes(m, sent, received);
+  return m;
+}
+
+namespace
+{
+
+/// The pixels of a rectangle as covered intervals (one per row) of a width-wide image.
+std::vector<PixelInterval> DirectRectIntervals(const Rect& r, int width)
+{
+  std::vector<PixelInterval> out;
+  for (long long y = r.Empty() ? 1 : r.Y0; y <= r.Y1 && !r.Empty(); ++y)
+  {
+    out.emplace_back(static_cast<int>(y * width + r.X0), static_cast<int>(y * width + r.X1 + 1));
+  }
+  return out;
+}
+
+long long DirectCovered(const std::vector<PixelInterval>& c)
+{
+  long long n = 0;
+  for (const PixelInterval& i : c)
+  {
+    n += i.second - i.first;
+  }
+  return n;
+}
+
+} // namespace
+
+ModelFrame ModelDirectComposite(
+  const Setup& setup, const Camera& camera, int width, int height, const UnitCosts& costs)
+{
+  ModelFrame m;
+  const Decomposition& d = setup.Decomp;
+  const int P = d.GetNumberOfBoxes();
+  const long long pixels = static_cast<long long>(width) * height;
+  const std::vector<int> order = FrontToBackBoxes(d.GetDims(), ViewerCell(d, camera.GetViewpoint()));
+  std::vector<std::vector<PixelInterval>> own(P), window(P), front(P);
+  std::vector<double> t(P, 0);
+  std::vector<std::uint64_t> sent(P, 0), received(P, 0);
+  for (int v = 0; v < P; ++v)
+  {
+    const Rect r = ProjectRect(camera, width, height, PaddedBox(setup, order[v]));
+    own[v] = DirectRectIntervals(r, width);
+    window[v] = own[v];
+    m.ActiveBoxes += own[v].empty() ? 0 : 1;
+    t[v] = costs.SpanScan * static_cast<double>(pixels - DirectCovered(own[v]));
+  }
+  // The coverage scan: round d, position v sends its window to v + d (header + 8 B per run).
+  std::vector<PixelInterval> merged;
+  for (int step = 1; step < P; step *= 2)
+  {
+    std::vector<std::vector<PixelInterval>> nextWindow = window;
+    std::vector<double> nextT = t;
+    for (int v = step; v < P; ++v)
+    {
+      const std::uint64_t bytes = 32 + 8 * static_cast<std::uint64_t>(window[v - step].size());
+      sent[order[v - step]] += bytes;
+      received[order[v]] += bytes;
+      m.Messages += 1;
+      nextT[v] = std::max(t[v], t[v - step]) + costs.MessageSeconds(static_cast<double>(bytes));
+      UniteIntervals(front[v], window[v - step], merged);
+      front[v].swap(merged);
+      UniteIntervals(window[v], window[v - step], nextWindow[v]);
+    }
+    window.swap(nextWindow);
+    t.swap(nextT);
+  }
+  // The direct send: each position's rectangle less its front coverage, to the root (box 0,
+  // rank 0), which takes the messages as they arrive.
+  std::vector<std::pair<double, int>> arrivals;
+  std::vector<std::uint64_t> bytesOf(P, 0), pixelsOf(P, 0);
+  for (int v = 0; v < P; ++v)
+  {
+    if (order[v] == 0)
+    {
+      continue;
+    }
+    long long shown = 0, runs = 0;
+    for (const PixelInterval& u : own[v])
+    {
+      for (const PixelInterval& w : UncoveredIntervals(u.first, u.second, front[v]))
+      {
+        shown += w.second - w.first;
+        runs += 1;
+      }
+    }
+    bytesOf[v] = 32 + 8 * static_cast<std::uint64_t>(runs) + 4 * static_cast<std::uint64_t>(shown);
+    pixelsOf[v] = static_cast<std::uint64_t>(shown);
+    sent[order[v]] += bytesOf[v];
+    received[0] += bytesOf[v];
+    m.Messages += 1;
+    arrivals.emplace_back(t[v] + costs.MessageSeconds(static_cast<double>(bytesOf[v])), v);
+  }
+  std::sort(arrivals.begin(), arrivals.end());
+  double done = 0;
+  for (int v = 0; v < P; ++v)
+  {
+    done = order[v] == 0 ? t[v] : done;
+  }
+  for (const auto& a : arrivals)
+  {
+    // Each receive occupies the root for a message latency, then its pixels are copied.
+    done = std::max(done, a.first) + costs.Latency +
+      costs.MergeRank * static_cast<double>(pixelsOf[a.second]);
+    m.PixelsMerged += pixelsOf[a.second];
   }
   m.IntegrationSeconds = done;
   SummarizeBytes(m, sent, received);

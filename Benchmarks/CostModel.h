@@ -1,5 +1,5 @@
 // ParaViz benchmarks: a cost model of the two tree compositors (ParaViz and the global Z-buffer)
-// and of ParaViz's swap exchange,
+// and of ParaViz's swap and direct exchanges,
 // calibrated from measured per-message, per-byte and per-pixel costs, to project the paper's
 // scaling curves to rank counts this machine cannot run. Everything here is labelled a model.
 #ifndef paraviz_bench_CostModel_h
@@ -84,6 +84,17 @@ ModelFrame ModelComposite(const Setup& setup, const Camera& camera, int width, i
  * (the final gather). Occlusion masks are not modelled (the spans carry no coverage).
  */
 ModelFrame ModelSwapComposite(
+  const Setup& setup, const Camera& camera, int width, int height, const UnitCosts& costs);
+
+/**
+ * The direct exchange (DirectExchange.h) on the projected rectangles, each box taken as dense
+ * (its rectangle fully covered, so the coverage masks are one run per row and occlusion is
+ * what the rectangles give: an optimistic bound for sparse boxes): the coverage scan in
+ * front-to-back order (32 bytes + 8 per run per mask, partners meet when both are ready), then
+ * every box but box 0 sends rank 0 its rectangle less the front coverage (32 + 8 per run + 4
+ * per pixel); rank 0 takes them in order of arrival, copying each pixel once.
+ */
+ModelFrame ModelDirectComposite(
   const Setup& setup, const Camera& camera, int width, int height, const UnitCosts& costs);
 
 } // namespace bench

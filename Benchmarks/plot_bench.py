@@ -526,7 +526,8 @@ SWAP_STYLE = {"ParaViz": ("tab:blue", "o", "-"), "ParaViz-tree-masks": ("tab:blu
               "ParaViz-direct": ("black", "*", "-"),
               "ZBuffer": ("tab:red", "s", "-"), "IceT-depth": ("tab:green", "^", "-"),
               "IceT-ordered": ("tab:purple", "v", "-")}
-SWAP_MODEL = {"ParaViz": "ParaViz (tree)", "ParaViz-swap": "ParaViz-swap"}
+SWAP_MODEL = {"ParaViz": "ParaViz (tree)", "ParaViz-swap": "ParaViz-swap",
+              "ParaViz-direct": "ParaViz-direct"}
 
 
 def swap_targets(rows):
@@ -599,7 +600,7 @@ def swap(out):
                          "root recv / (4 B x pixels_final)", "err_fraction"],
                         swap_targets(rows)))
         if model:
-            md.append(f"\n### {scene}: MODEL (projection on projected spans, no masks)\n\n")
+            md.append(f"\n### {scene}: MODEL (projection on projected spans; direct: dense rectangles)\n\n")
             mh = ["P", "grid", "compositor", "integration_s", "bytes_sent_max",
                   "bytes_sent_total", "bytes_recv_root"]
             md.append(table(mh, [[int(r["P"]), r["grid"], r["compositor"], num(r["integration_s"]),
