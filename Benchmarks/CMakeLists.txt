@@ -50,14 +50,15 @@ else ()
         --quick --check --frames 1 --compositors IceT-ordered --reverse-order)
     set_tests_properties(bench_check_detects_wrong_order_np4 PROPERTIES
       PASS_REGULAR_EXPRESSION "CHECK FAILED: IceT-ordered differs from the serial render")
-    # Every exchange (tree, swap, Auto) with and without occlusion masks, one row each, on the
+    # Every exchange (tree, swap, direct, Auto) with and without occlusion masks, one row each
+    # (direct: one row, its scan is its masks), on the
     # same sub-images at 3, 5 (primes: folding) and 8 ranks: each must give the serial render
     # exactly, and tree/swap rows must report the exchange they asked for.
     set(_paraviz_bench_exchange_tests)
     foreach (_np 3 5 8)
       add_test(NAME bench_exchanges_np${_np}
         COMMAND ${PARAVIZ_MPIEXEC} ${PARAVIZ_MPIEXEC_FLAGS} -np ${_np} $<TARGET_FILE:paraviz_bench>
-          --quick --check --compositors ParaViz,ZBuffer --exchange tree,swap,auto --masks off,on
+          --quick --check --compositors ParaViz,ZBuffer --exchange tree,swap,direct,auto --masks off,on
           --csv "${CMAKE_CURRENT_BINARY_DIR}/bench_exchanges_np${_np}.csv")
       list(APPEND _paraviz_bench_exchange_tests bench_exchanges_np${_np})
     endforeach ()
@@ -76,7 +77,7 @@ else ()
         add_test(NAME ${_name}
           COMMAND ${PARAVIZ_MPIEXEC} ${PARAVIZ_MPIEXEC_FLAGS} -np ${_np}
             $<TARGET_FILE:paraviz_bench> --quick --straddle --check --encoding ${_encoding}
-            --atoms-per-rank 2000 --width 192 --height 144)
+            --exchange tree,swap,direct --atoms-per-rank 2000 --width 192 --height 144)
         list(APPEND _paraviz_bench_exact_tests ${_name})
       endforeach ()
     endforeach ()
