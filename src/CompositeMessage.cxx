@@ -282,6 +282,39 @@ bool ReceiveAndIntegrate(MPI_Comm comm, int source, int tag, SubImage& image, bo
   return true;
 }
 
+namespace
+{
+
+/**
+ * Sends a mask message: scratch holds the header words, then the mask's run lengths as words;
+ * they travel as varints (PackVarints) right behind the 32-byte header. Counted as a mask.
+ */
+void SendMask(MPI_Comm comm, int dest, std::vector<uint32_t>& scratch, FrameStats& stats,
+  MPI_Request* request)
+{
+  static thread_local std::vector<uint8_t> packed;
+  packed.assign(reinterpret_cast<const uint8_t*>(scratch.data()),
+    reinterpret_cast<const uint8_t*>(scratch.data() + HeaderWords));
+  PackVarints(scratch.data() + HeaderWords, scratch.size() - HeaderWords, packed);
+  scratch.resize((packed.size() + sizeof(uint32_t) - 1) / sizeof(uint32_t));
+  std::memcpy(scratch.data(), packed.data(), packed.size());
+  const int bytes = static_cast<int>(packed.size());
+  if (request)
+  {
+    MPI_Isend(scratch.data(), bytes, MPI_BYTE, dest, MaskTag, comm, request);
+  }
+  else
+  {
+    MPI_Send(scratch.data(), bytes, MPI_BYTE, dest, MaskTag, comm);
+  }
+  stats.MessagesSent += 1;
+  stats.BytesSent += static_cast<std::uint64_t>(bytes);
+  stats.MaskMessagesSent += 1;
+  stats.MaskBytesSent += static_cast<std::uint64_t>(bytes);
+}
+
+} // namespace
+
 void SendCoverage(MPI_Comm comm, int dest, const SubImage& image, int begin, int end, bool covers,
   std::vector<uint32_t>& scratch, FrameStats& stats)
 {
@@ -296,10 +329,7 @@ void SendCoverage(MPI_Comm comm, int dest, const SubImage& image, int begin, int
   scratch.resize(HeaderWords);
   EncodeCoverage(image.Color.data(), begin, end, scratch);
   std::memcpy(scratch.data(), &h, sizeof(Header));
-  const std::uint64_t before = stats.BytesSent;
-  SendPacked(comm, dest, MaskTag, scratch, scratch.size(), stats, nullptr);
-  stats.MaskMessagesSent += 1;
-  stats.MaskBytesSent += stats.BytesSent - before;
+  SendMask(comm, dest, scratch, stats, nullptr);
   stats.ExchangeSeconds += MPI_Wtime() - t0;
 }
 
@@ -313,10 +343,7 @@ void SendIntervals(MPI_Comm comm, int dest, const std::vector<PixelInterval>& co
   scratch.resize(HeaderWords);
   EncodeIntervals(covered, scratch);
   std::memcpy(scratch.data(), &h, sizeof(Header));
-  const std::uint64_t before = stats.BytesSent;
-  SendPacked(comm, dest, MaskTag, scratch, scratch.size(), stats, request);
-  stats.MaskMessagesSent += 1;
-  stats.MaskBytesSent += stats.BytesSent - before;
+  SendMask(comm, dest, scratch, stats, request);
   stats.ExchangeSeconds += MPI_Wtime() - t0;
 }
 
@@ -328,9 +355,11 @@ bool ReceiveCoverage(MPI_Comm comm, int source, std::vector<uint32_t>& buffer,
   const Header* h = ReceiveMessage(comm, source, MaskTag, buffer, bytes, stats);
   stats.ExchangeSeconds += MPI_Wtime() - t0;
   covered.clear();
+  static thread_local std::vector<uint32_t> runs;
   return h && h->Encoding == 2 &&
-    DecodeCoverage(buffer.data() + HeaderWords, (bytes - sizeof(Header)) / sizeof(uint32_t),
-      h->Begin, h->End, covered);
+    UnpackVarints(reinterpret_cast<const uint8_t*>(buffer.data()) + sizeof(Header),
+      static_cast<size_t>(bytes) - sizeof(Header), runs) &&
+    DecodeCoverage(runs.data(), runs.size(), h->Begin, h->End, covered);
 }
 
 std::vector<int> RankOfBox(const std::vector<int>& boxOfRank, int size)

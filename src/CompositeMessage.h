@@ -24,7 +24,7 @@ const int MaskTag = 0x5058;
 /**
  * Every message is one MPI message: this header, then the payload. Pixel messages carry the color
  * span, then (ZBuffer only) the depth span (Encoding Span), or runs "skip, count, colors[,
- * depths]" (Encoding Runs). Mask messages carry EncodeCoverage's runs over [Begin, End).
+ * depths]" (Encoding Runs). Mask messages carry EncodeCoverage's runs over [Begin, End) as varints.
  * Eight ints keep the pixel payload 8-byte aligned in the receive buffer.
  */
 struct Header
@@ -80,8 +80,9 @@ bool ReceiveAndIntegrate(MPI_Comm comm, int source, int tag, SubImage& image, bo
 
 /**
  * Occlusion-aware sending, receiving side: sends dest the coverage of image over [begin, end)
- * (clipped to its span), run-length encoded; with covers == false an empty mask ("nothing is
- * covered, send everything"). Counted in BytesSent/MessagesSent and MaskBytesSent/MaskMessagesSent.
+ * (clipped to its span), run-length encoded, the runs as varints behind the header
+ * (PackVarints); with covers == false an empty mask ("nothing is covered, send everything").
+ * Counted in BytesSent/MessagesSent and MaskBytesSent/MaskMessagesSent.
  */
 void SendCoverage(MPI_Comm comm, int dest, const SubImage& image, int begin, int end, bool covers,
   std::vector<uint32_t>& scratch, FrameStats& stats);

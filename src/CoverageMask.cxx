@@ -134,4 +134,44 @@ void EncodeIntervals(const std::vector<PixelInterval>& intervals, std::vector<ui
   }
 }
 
+void PackVarints(const uint32_t* values, size_t count, std::vector<uint8_t>& out)
+{
+  for (size_t i = 0; i < count; ++i)
+  {
+    uint32_t v = values[i];
+    while (v >= 0x80u)
+    {
+      out.push_back(static_cast<uint8_t>(v | 0x80u));
+      v >>= 7;
+    }
+    out.push_back(static_cast<uint8_t>(v));
+  }
+}
+
+bool UnpackVarints(const uint8_t* bytes, size_t count, std::vector<uint32_t>& out)
+{
+  out.clear();
+  uint64_t v = 0;
+  int shift = 0;
+  for (size_t i = 0; i < count; ++i)
+  {
+    v |= static_cast<uint64_t>(bytes[i] & 0x7fu) << shift;
+    if ((bytes[i] & 0x80u) == 0)
+    {
+      if (v > 0xffffffffull)
+      {
+        return false;
+      }
+      out.push_back(static_cast<uint32_t>(v));
+      v = 0;
+      shift = 0;
+    }
+    else if ((shift += 7) > 28)
+    {
+      return false;
+    }
+  }
+  return shift == 0;
+}
+
 } // namespace paraviz

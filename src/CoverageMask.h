@@ -58,6 +58,15 @@ void UniteIntervals(const std::vector<PixelInterval>& a, const std::vector<Pixel
  */
 void EncodeIntervals(const std::vector<PixelInterval>& intervals, std::vector<uint32_t>& out);
 
+/**
+ * The wire form of mask runs: each value as a little-endian base-128 varint (7 bits per byte,
+ * high bit set on all but the last byte), so the short runs of a mask cost one or two bytes
+ * instead of four. PackVarints appends to `out`; UnpackVarints replaces `out` and returns false
+ * when the bytes end inside a value or a value does not fit 32 bits.
+ */
+void PackVarints(const uint32_t* values, size_t count, std::vector<uint8_t>& out);
+bool UnpackVarints(const uint8_t* bytes, size_t count, std::vector<uint32_t>& out);
+
 } // namespace paraviz
 
 #endif

@@ -54,6 +54,18 @@ int AxisDistance(int viewer, int lo, int hi)
   return std::max(0, std::max(lo - viewer, viewer - hi));
 }
 
+/// Bytes of a mask message over a fully covered range of n pixels: the header, then the runs
+/// (0, n) as varints (PackVarints: 7 bits per byte).
+unsigned long long DenseMaskBytes(unsigned long long n)
+{
+  unsigned long long varint = 1;
+  for (; n >= 128; n >>= 7)
+  {
+    ++varint;
+  }
+  return 32 + 1 + varint;
+}
+
 /// What the swap schedule implies for a frame: messages of pixels, masks, pieces.
 struct SwapCounts
 {
@@ -61,6 +73,7 @@ struct SwapCounts
   unsigned long long MaskMessages = 0;  ///< one per pair whose receiving side is in front
   unsigned long long GatherSources = 0; ///< holders other than the root
   unsigned long long FrontPixels = 0;   ///< pixels of the regions the front sides send
+  unsigned long long DenseMaskBytes = 0; ///< of those masks when every image is dense
 };
 
 SwapCounts CountSwap(
@@ -76,6 +89,9 @@ SwapCounts CountSwap(
         AxisDistance(viewer[s.Axis], s.PartnerLo, s.PartnerHi);
       c.PixelMessages += s.Type == paraviz::SwapStep::FoldReceive ? 0 : 1;
       c.MaskMessages += front && s.Type != paraviz::SwapStep::FoldSend ? 1 : 0;
+      c.DenseMaskBytes += front && s.Type != paraviz::SwapStep::FoldSend
+        ? DenseMaskBytes(static_cast<unsigned long long>(s.KeepEnd - s.KeepBegin))
+        : 0;
       c.FrontPixels += front && s.Type != paraviz::SwapStep::FoldReceive
         ? static_cast<unsigned long long>(s.SendEnd - s.SendBegin)
         : 0;
@@ -390,10 +406,11 @@ void RunDenseCase(MPI_Comm comm, const paraviz::Decomposition& d, double s)
         // Every receiver of the tree is nearer than its sender when s > 0.
         Expect(o.PixelsSent == (s > 0 ? (root != 0 ? N : 0) : o.PixelsSent), me,
           label + ": " + std::to_string(o.PixelsSent) + " pixels sent");
-        // s > 0: one dense mask (header + one run) per step; s < 0: no receiver is in front.
+        // s > 0: one dense mask (header + one run, as varints) per step; s < 0: no receiver is
+        // in front.
         Expect(o.MaskMessages == static_cast<unsigned long long>(s > 0 ? size - 1 : 0), me,
           label + ": " + std::to_string(o.MaskMessages) + " masks");
-        Expect(o.MaskBytes == 40 * o.MaskMessages, me,
+        Expect(o.MaskBytes == DenseMaskBytes(N) * o.MaskMessages, me,
           label + ": " + std::to_string(o.MaskBytes) + " mask bytes");
       }
       if (c == 3)
@@ -405,7 +422,9 @@ void RunDenseCase(MPI_Comm comm, const paraviz::Decomposition& d, double s)
         Expect(o.PixelsSent == counts.FrontPixels + gathered, me,
           label + ": " + std::to_string(o.PixelsSent) + " pixels sent, expected " +
             std::to_string(counts.FrontPixels + gathered));
-        Expect(o.MaskBytes == counts.MaskMessages * 40, me, label + ": mask bytes");
+        Expect(o.MaskBytes == counts.DenseMaskBytes, me,
+          label + ": " + std::to_string(o.MaskBytes) + " mask bytes, expected " +
+            std::to_string(counts.DenseMaskBytes));
         // Each dense piece is one run: 32 + 8 bytes of framing and 4 per pixel.
         Expect(o.RootFinalBytes == 4 * gathered + 40 * counts.GatherSources, me,
           label + ": the root received " + std::to_string(o.RootFinalBytes) + " from the gather");
@@ -420,7 +439,8 @@ void RunDenseCase(MPI_Comm comm, const paraviz::Decomposition& d, double s)
             std::to_string(shown));
         Expect(o.RootFinalBytes == 4 * shown + 32 * (size - 1) + (shown ? 8 : 0), me,
           label + ": the root received " + std::to_string(o.RootFinalBytes));
-        Expect(o.MaskBytes == 40 * DirectScanMasks(size), me, label + ": mask bytes");
+        Expect(o.MaskBytes == DenseMaskBytes(N) * DirectScanMasks(size), me,
+          label + ": " + std::to_string(o.MaskBytes) + " mask bytes");
       }
     }
   }

@@ -406,6 +406,24 @@ TEST(CoverageMask, DenseIsTwoWordsEmptyIsNone)
   EXPECT_TRUE(runs.empty());
 }
 
+TEST(CoverageMask, VarintsRoundTripAndRefuseTruncation)
+{
+  const std::vector<uint32_t> values{ 0, 1, 127, 128, 300, 16383, 16384, 2097151, 2097152,
+    268435455, 268435456, 0xffffffffu };
+  std::vector<uint8_t> bytes;
+  paraviz::PackVarints(values.data(), values.size(), bytes);
+  // 1 byte below 2^7, 2 below 2^14, 3 below 2^21, 4 below 2^28, else 5.
+  EXPECT_EQ(bytes.size(), 3u * 1 + 3 * 2 + 2 * 3 + 2 * 4 + 2 * 5);
+  std::vector<uint32_t> back;
+  ASSERT_TRUE(paraviz::UnpackVarints(bytes.data(), bytes.size(), back));
+  EXPECT_EQ(back, values);
+  EXPECT_FALSE(paraviz::UnpackVarints(bytes.data(), bytes.size() - 1, back));
+  const std::vector<uint8_t> tooLong{ 0xff, 0xff, 0xff, 0xff, 0xff, 0x01 };
+  EXPECT_FALSE(paraviz::UnpackVarints(tooLong.data(), tooLong.size(), back));
+  const std::vector<uint8_t> tooBig{ 0xff, 0xff, 0xff, 0xff, 0x7f };
+  EXPECT_FALSE(paraviz::UnpackVarints(tooBig.data(), tooBig.size(), back));
+}
+
 TEST(CoverageMask, MalformedRunsAreRefused)
 {
   std::vector<PixelInterval> covered;
