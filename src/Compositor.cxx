@@ -305,13 +305,20 @@ const char* CompositeExchangeName(CompositeExchange exchange)
   }
 }
 
-CompositeExchange ChooseExchange(int ranks, int activeRanks, long long pixels)
+CompositeExchange ChooseExchange(
+  CompositeMode mode, int ranks, int activeRanks, long long pixels)
 {
-  const bool enoughRanks = ranks >= 4;
+  if (ranks < 4)
+  {
+    return CompositeExchange::Tree;
+  }
+  if (mode == CompositeMode::ParaViz)
+  {
+    return CompositeExchange::Direct;
+  }
   const bool mostlyActive = 2LL * activeRanks >= ranks;
   const bool bigPieces = pixels >= 4096LL * ranks;
-  return enoughRanks && mostlyActive && bigPieces ? CompositeExchange::Swap
-                                                  : CompositeExchange::Tree;
+  return mostlyActive && bigPieces ? CompositeExchange::Swap : CompositeExchange::Tree;
 }
 
 bool Composite(CompositeMode mode, MPI_Comm comm, const Decomposition& decomposition,
@@ -357,7 +364,7 @@ bool Composite(CompositeMode mode, MPI_Comm comm, const Decomposition& decomposi
   CompositeExchange exchange = layout.Exchange;
   if (exchange == CompositeExchange::Auto)
   {
-    exchange = ChooseExchange(size, static_cast<int>(activeCount), image.NumberOfPixels());
+    exchange = ChooseExchange(mode, size, static_cast<int>(activeCount), image.NumberOfPixels());
   }
   if (exchange == CompositeExchange::Direct && mode == CompositeMode::ZBuffer)
   {

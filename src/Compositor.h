@@ -55,8 +55,8 @@ const char* SpanEncodingName(SpanEncoding encoding);
  * groups (SwapSchedule.h): every rank ends with about 1/P of the final image, then one gather
  * to the root. Direct (DirectExchange.h, ParaViz mode only; ZBuffer runs Swap instead) first
  * scans the coverage masks in visibility order, then every rank sends the root only the pixels
- * it shows in the final image: each final pixel travels once. Auto picks Tree or Swap per frame
- * with ChooseExchange; FrameStats::Exchange says which ran.
+ * it shows in the final image: each final pixel travels once. Auto picks one per frame with
+ * ChooseExchange; FrameStats::Exchange says which ran.
  */
 enum class CompositeExchange
 {
@@ -69,15 +69,18 @@ enum class CompositeExchange
 const char* CompositeExchangeName(CompositeExchange exchange);
 
 /**
- * Auto's rule, the same on every rank: Swap when
- *   ranks >= 4 (below that the tree's root receives at most two partial images),
- *   2 * activeRanks >= ranks (with SkipEmpty the tree leaves idle ranks out, the swap does not:
- *     activeRanks is the number of non-empty sub-images, or ranks when unknown), and
- *   pixels >= 4096 * ranks (each rank's piece at least 4096 pixels, so that the swap's
- *     P log P messages are not latency-bound where the tree sends P - 1);
- * Tree otherwise.
+ * Auto's rule, the same on every rank. Below 4 ranks: Tree (its root receives at most two
+ * partial images). From 4 ranks on:
+ *   ParaViz mode: Direct (each final pixel travels at most once; it had the lowest busiest
+ *     sender, total and root bytes of all exchanges at P = 8, 16, 32 in both benchmark scenes,
+ *     docs/benchmarks.md; idle ranks cost it one header-sized mask per round);
+ *   ZBuffer mode: Swap when 2 * activeRanks >= ranks (with SkipEmpty the tree leaves idle ranks
+ *     out, the swap does not: activeRanks is the number of non-empty sub-images, or ranks when
+ *     unknown) and pixels >= 4096 * ranks (each rank's piece at least 4096 pixels, so that the
+ *     swap's P log P messages are not latency-bound where the tree sends P - 1); Tree otherwise.
  */
-CompositeExchange ChooseExchange(int ranks, int activeRanks, long long pixels);
+CompositeExchange ChooseExchange(
+  CompositeMode mode, int ranks, int activeRanks, long long pixels);
 
 /**
  * How the boxes of a Decomposition map onto the ranks of a communicator.

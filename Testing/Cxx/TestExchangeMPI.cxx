@@ -306,7 +306,8 @@ void RunCase(MPI_Comm comm, const paraviz::Decomposition& d, const paraviz::Came
       out[c] =
         CompositeAndCompare(comm, d, cam.GetViewpoint(), config, layout, img, reference, label);
       auto expected = config.Exchange == paraviz::CompositeExchange::Auto
-        ? paraviz::ChooseExchange(size, layout.SkipEmpty && size > 1 ? active : size, W * H)
+        ? paraviz::ChooseExchange(
+            config.Mode, size, layout.SkipEmpty && size > 1 ? active : size, W * H)
         : config.Exchange;
       if (expected == paraviz::CompositeExchange::Direct &&
         config.Mode == paraviz::CompositeMode::ZBuffer)
@@ -347,7 +348,13 @@ void RunCase(MPI_Comm comm, const paraviz::Decomposition& d, const paraviz::Came
             std::to_string(content.first) + " in the final image");
         Expect(out[c].MaskMessages == DirectScanMasks(size), me,
           label + ": " + std::to_string(out[c].MaskMessages) + " masks");
-        Expect(out[c].Messages == DirectScanMasks(size) + static_cast<unsigned long long>(size - 1),
+        // Auto with SkipEmpty first gathers the active flags (one message per rank).
+        const unsigned long long flags =
+          config.Exchange == paraviz::CompositeExchange::Auto && layout.SkipEmpty && size > 1
+          ? static_cast<unsigned long long>(size)
+          : 0;
+        Expect(out[c].Messages ==
+            DirectScanMasks(size) + static_cast<unsigned long long>(size - 1) + flags,
           me, label + ": " + std::to_string(out[c].Messages) + " messages");
       }
       else if (masks)

@@ -444,16 +444,25 @@ TEST(ChooseExchange, DocumentedRule)
 {
   using paraviz::ChooseExchange;
   using paraviz::CompositeExchange;
+  using paraviz::CompositeMode;
   const long long image = 1024LL * 768;
-  EXPECT_EQ(ChooseExchange(1, 1, image), CompositeExchange::Tree);
-  EXPECT_EQ(ChooseExchange(3, 3, image), CompositeExchange::Tree);
-  EXPECT_EQ(ChooseExchange(4, 4, image), CompositeExchange::Swap);
-  EXPECT_EQ(ChooseExchange(8, 8, image), CompositeExchange::Swap);
-  EXPECT_EQ(ChooseExchange(8, 4, image), CompositeExchange::Swap);
-  EXPECT_EQ(ChooseExchange(8, 3, image), CompositeExchange::Tree);
-  EXPECT_EQ(ChooseExchange(8, 8, 4096LL * 8), CompositeExchange::Swap);
-  EXPECT_EQ(ChooseExchange(8, 8, 4096LL * 8 - 1), CompositeExchange::Tree);
-  EXPECT_EQ(ChooseExchange(256, 256, image), CompositeExchange::Tree);
+  const CompositeMode Z = CompositeMode::ZBuffer, V = CompositeMode::ParaViz;
+  EXPECT_EQ(ChooseExchange(Z, 1, 1, image), CompositeExchange::Tree);
+  EXPECT_EQ(ChooseExchange(Z, 3, 3, image), CompositeExchange::Tree);
+  EXPECT_EQ(ChooseExchange(Z, 4, 4, image), CompositeExchange::Swap);
+  EXPECT_EQ(ChooseExchange(Z, 8, 8, image), CompositeExchange::Swap);
+  EXPECT_EQ(ChooseExchange(Z, 8, 4, image), CompositeExchange::Swap);
+  EXPECT_EQ(ChooseExchange(Z, 8, 3, image), CompositeExchange::Tree);
+  EXPECT_EQ(ChooseExchange(Z, 8, 8, 4096LL * 8), CompositeExchange::Swap);
+  EXPECT_EQ(ChooseExchange(Z, 8, 8, 4096LL * 8 - 1), CompositeExchange::Tree);
+  EXPECT_EQ(ChooseExchange(Z, 256, 256, image), CompositeExchange::Tree);
+  // ParaViz mode: the direct exchange from 4 ranks on, whatever the activity and image size.
+  EXPECT_EQ(ChooseExchange(V, 1, 1, image), CompositeExchange::Tree);
+  EXPECT_EQ(ChooseExchange(V, 3, 3, image), CompositeExchange::Tree);
+  EXPECT_EQ(ChooseExchange(V, 4, 4, image), CompositeExchange::Direct);
+  EXPECT_EQ(ChooseExchange(V, 8, 1, 4096), CompositeExchange::Direct);
+  EXPECT_EQ(ChooseExchange(V, 1024, 1024, image), CompositeExchange::Direct);
+  EXPECT_STREQ(paraviz::CompositeExchangeName(CompositeExchange::Direct), "direct");
   EXPECT_STREQ(paraviz::CompositeExchangeName(CompositeExchange::Swap), "swap");
   EXPECT_STREQ(paraviz::CompositeExchangeName(CompositeExchange::Tree), "tree");
   EXPECT_STREQ(paraviz::CompositeExchangeName(CompositeExchange::Auto), "auto");
