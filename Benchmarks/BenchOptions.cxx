@@ -45,6 +45,11 @@ std::vector<ExchangeConfig> ExchangeConfigs(const Options& o, Kind k)
   std::vector<ExchangeConfig> configs;
   for (CompositeExchange e : o.Exchanges)
   {
+    if (e == CompositeExchange::Direct)
+    {
+      configs.push_back(ExchangeConfig{ e, true }); // its coverage scan is its masks: one row
+      continue;
+    }
     for (bool m : o.Masks)
     {
       configs.push_back(ExchangeConfig{ e, m });
@@ -59,7 +64,8 @@ std::string ConfigName(Kind k, const ExchangeConfig& c)
   {
     return KindName(k);
   }
-  return std::string("ParaViz-") + CompositeExchangeName(c.Exchange) + (c.Masks ? "-masks" : "");
+  const bool masksInName = c.Masks && c.Exchange != CompositeExchange::Direct;
+  return std::string("ParaViz-") + CompositeExchangeName(c.Exchange) + (masksInName ? "-masks" : "");
 }
 
 void ApplyQuickDefaults(Options& o)
@@ -108,7 +114,7 @@ std::string ParseModelRanks(const std::string& v, std::vector<int>& out)
   return "";
 }
 
-// --exchange LIST: tree, swap, auto, each once, in the order given.
+// --exchange LIST: tree, swap, direct, auto, each once, in the order given.
 std::string ParseExchanges(const std::string& v, std::vector<CompositeExchange>& out)
 {
   out.clear();
@@ -123,16 +129,20 @@ std::string ParseExchanges(const std::string& v, std::vector<CompositeExchange>&
     {
       e = CompositeExchange::Auto;
     }
+    else if (item == "direct")
+    {
+      e = CompositeExchange::Direct;
+    }
     else if (item != "tree")
     {
-      return "unknown exchange '" + item + "' (use tree, swap, auto)";
+      return "unknown exchange '" + item + "' (use tree, swap, direct, auto)";
     }
     if (std::find(out.begin(), out.end(), e) == out.end())
     {
       out.push_back(e);
     }
   }
-  return out.empty() ? "--exchange needs at least one of tree, swap, auto" : "";
+  return out.empty() ? "--exchange needs at least one of tree, swap, direct, auto" : "";
 }
 
 // --masks LIST: off, on, each once, in the order given.
@@ -158,8 +168,10 @@ void AddExchangeOptions(ProgramOptions& t, Options& o)
 {
   t.AddValue("--exchange", "LIST",
     "ParaViz's exchange, comma-separated, of tree (Table 2; the default),\n"
-    "swap (visibility-ordered binary swap), auto (ChooseExchange per\n"
-    "frame); one ParaViz row per exchange and --masks value",
+    "swap (visibility-ordered binary swap), direct (coverage scan in\n"
+    "visibility order, then only the visible pixels to the root; masks\n"
+    "always), auto (ChooseExchange per frame); one ParaViz row per\n"
+    "exchange and --masks value",
     [&o](const std::string& v) { return ParseExchanges(v, o.Exchanges); });
   t.AddValue("--masks", "LIST",
     "ParaViz's occlusion masks: off (the default), on, or off,on (both)",

@@ -517,14 +517,17 @@ def paraview(out):
 
 
 SWAP_CONFIGS = ["ParaViz", "ParaViz-tree-masks", "ParaViz-swap", "ParaViz-swap-masks",
-                "ParaViz-auto", "ParaViz-auto-masks", "ZBuffer", "IceT-depth", "IceT-ordered"]
+                "ParaViz-auto", "ParaViz-auto-masks", "ParaViz-direct", "ZBuffer", "IceT-depth",
+                "IceT-ordered"]
 SWAP_STYLE = {"ParaViz": ("tab:blue", "o", "-"), "ParaViz-tree-masks": ("tab:blue", "o", ":"),
               "ParaViz-swap": ("tab:orange", "D", "-"),
               "ParaViz-swap-masks": ("tab:orange", "D", ":"),
               "ParaViz-auto": ("tab:olive", "x", "-"), "ParaViz-auto-masks": ("tab:olive", "x", ":"),
+              "ParaViz-direct": ("black", "*", "-"),
               "ZBuffer": ("tab:red", "s", "-"), "IceT-depth": ("tab:green", "^", "-"),
               "IceT-ordered": ("tab:purple", "v", "-")}
-SWAP_MODEL = {"ParaViz": "ParaViz (tree)", "ParaViz-swap": "ParaViz-swap"}
+SWAP_MODEL = {"ParaViz": "ParaViz (tree)", "ParaViz-swap": "ParaViz-swap",
+              "ParaViz-direct": "ParaViz-direct"}
 
 
 def swap_targets(rows):
@@ -536,7 +539,7 @@ def swap_targets(rows):
         if not ordered or not depth:
             continue
         fastest = min(num(ordered["integration_s"]), num(depth["integration_s"]))
-        for c in SWAP_CONFIGS[:6]:
+        for c in SWAP_CONFIGS[:7]:
             r = at.get(c)
             if not r:
                 continue
@@ -597,7 +600,7 @@ def swap(out):
                          "root recv / (4 B x pixels_final)", "err_fraction"],
                         swap_targets(rows)))
         if model:
-            md.append(f"\n### {scene}: MODEL (projection on projected spans, no masks)\n\n")
+            md.append(f"\n### {scene}: MODEL (projection on projected spans; direct: dense rectangles)\n\n")
             mh = ["P", "grid", "compositor", "integration_s", "bytes_sent_max",
                   "bytes_sent_total", "bytes_recv_root"]
             md.append(table(mh, [[int(r["P"]), r["grid"], r["compositor"], num(r["integration_s"]),

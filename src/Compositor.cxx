@@ -1,6 +1,7 @@
 #include "Compositor.h"
 
 #include "CompositeMessage.h"
+#include "DirectExchange.h"
 #include "ReductionSchedule.h"
 #include "SwapExchange.h"
 
@@ -295,6 +296,8 @@ const char* CompositeExchangeName(CompositeExchange exchange)
   {
     case CompositeExchange::Swap:
       return "swap";
+    case CompositeExchange::Direct:
+      return "direct";
     case CompositeExchange::Auto:
       return "auto";
     default:
@@ -302,13 +305,20 @@ const char* CompositeExchangeName(CompositeExchange exchange)
   }
 }
 
-CompositeExchange ChooseExchange(int ranks, int activeRanks, long long pixels)
+CompositeExchange ChooseExchange(
+  CompositeMode mode, int ranks, int activeRanks, long long pixels)
 {
-  const bool enoughRanks = ranks >= 4;
+  if (ranks < 4)
+  {
+    return CompositeExchange::Tree;
+  }
+  if (mode == CompositeMode::ParaViz)
+  {
+    return CompositeExchange::Direct;
+  }
   const bool mostlyActive = 2LL * activeRanks >= ranks;
   const bool bigPieces = pixels >= 4096LL * ranks;
-  return enoughRanks && mostlyActive && bigPieces ? CompositeExchange::Swap
-                                                  : CompositeExchange::Tree;
+  return mostlyActive && bigPieces ? CompositeExchange::Swap : CompositeExchange::Tree;
 }
 
 bool Composite(CompositeMode mode, MPI_Comm comm, const Decomposition& decomposition,
@@ -344,7 +354,8 @@ bool Composite(CompositeMode mode, MPI_Comm comm, const Decomposition& decomposi
   // Who has anything to show this frame, so that idle ranks stay out of the tree (the swap
   // keeps them in, so it needs the flags only to choose).
   std::vector<char> active;
-  if (layout.SkipEmpty && size > 1 && layout.Exchange != CompositeExchange::Swap)
+  if (layout.SkipEmpty && size > 1 && layout.Exchange != CompositeExchange::Swap &&
+    layout.Exchange != CompositeExchange::Direct)
   {
     active = GatherActiveBoxes(comm, layout, image, stats);
   }
@@ -353,17 +364,30 @@ bool Composite(CompositeMode mode, MPI_Comm comm, const Decomposition& decomposi
   CompositeExchange exchange = layout.Exchange;
   if (exchange == CompositeExchange::Auto)
   {
-    exchange = ChooseExchange(size, static_cast<int>(activeCount), image.NumberOfPixels());
+    exchange = ChooseExchange(mode, size, static_cast<int>(activeCount), image.NumberOfPixels());
+  }
+  if (exchange == CompositeExchange::Direct && mode == CompositeMode::ZBuffer)
+  {
+    exchange = CompositeExchange::Swap; // depth images cannot be masked by coverage
   }
   stats.Exchange = static_cast<int>(exchange);
 
   const auto viewer = ViewerCell(decomposition, viewpoint);
   stats.VisibilityRank = VisibilityRank(decomposition.BoxCoords(myBox), viewer);
   std::ostringstream problems;
-  const bool ok = exchange == CompositeExchange::Swap
-    ? CompositeBySwap(mode, comm, decomposition, layout, viewer, image, stats, problems)
-    : CompositeByTree(mode, comm, decomposition, layout, viewer,
+  bool ok = false;
+  switch (exchange)
+  {
+    case CompositeExchange::Swap:
+      ok = CompositeBySwap(mode, comm, decomposition, layout, viewer, image, stats, problems);
+      break;
+    case CompositeExchange::Direct:
+      ok = CompositeByDirectSend(comm, decomposition, layout, viewer, image, stats, problems);
+      break;
+    default:
+      ok = CompositeByTree(mode, comm, decomposition, layout, viewer,
         active.empty() ? nullptr : &active, image, stats, problems);
+  }
 
   stats.CompositeSeconds = MPI_Wtime() - start;
   if (!ok && error)

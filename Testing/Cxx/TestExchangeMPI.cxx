@@ -54,6 +54,18 @@ int AxisDistance(int viewer, int lo, int hi)
   return std::max(0, std::max(lo - viewer, viewer - hi));
 }
 
+/// Bytes of a mask message over a fully covered range of n pixels: the header, then the runs
+/// (0, n) as varints (PackVarints: 7 bits per byte).
+unsigned long long DenseMaskBytes(unsigned long long n)
+{
+  unsigned long long varint = 1;
+  for (; n >= 128; n >>= 7)
+  {
+    ++varint;
+  }
+  return 32 + 1 + varint;
+}
+
 /// What the swap schedule implies for a frame: messages of pixels, masks, pieces.
 struct SwapCounts
 {
@@ -61,6 +73,7 @@ struct SwapCounts
   unsigned long long MaskMessages = 0;  ///< one per pair whose receiving side is in front
   unsigned long long GatherSources = 0; ///< holders other than the root
   unsigned long long FrontPixels = 0;   ///< pixels of the regions the front sides send
+  unsigned long long DenseMaskBytes = 0; ///< of those masks when every image is dense
 };
 
 SwapCounts CountSwap(
@@ -76,6 +89,9 @@ SwapCounts CountSwap(
         AxisDistance(viewer[s.Axis], s.PartnerLo, s.PartnerHi);
       c.PixelMessages += s.Type == paraviz::SwapStep::FoldReceive ? 0 : 1;
       c.MaskMessages += front && s.Type != paraviz::SwapStep::FoldSend ? 1 : 0;
+      c.DenseMaskBytes += front && s.Type != paraviz::SwapStep::FoldSend
+        ? DenseMaskBytes(static_cast<unsigned long long>(s.KeepEnd - s.KeepBegin))
+        : 0;
       c.FrontPixels += front && s.Type != paraviz::SwapStep::FoldReceive
         ? static_cast<unsigned long long>(s.SendEnd - s.SendBegin)
         : 0;
@@ -117,6 +133,19 @@ std::pair<long long, long long> Content(const paraviz::SubImage& img)
   return { full, runs };
 }
 
+/// Content of img with its rows in the swap's interlaced order (what the gather's runs see).
+std::pair<long long, long long> InterlacedContent(const paraviz::SubImage& img, int pieces)
+{
+  const std::vector<int> rows = paraviz::InterlacedRows(img.Height, pieces);
+  paraviz::SubImage moved = img;
+  for (int r = 0; r < img.Height; ++r)
+  {
+    std::copy(img.Color.begin() + r * img.Width, img.Color.begin() + (r + 1) * img.Width,
+      moved.Color.begin() + rows[r] * img.Width);
+  }
+  return Content(moved);
+}
+
 struct Config
 {
   const char* Name;
@@ -132,7 +161,22 @@ const Config Configs[] = {
   { "swap+masks", paraviz::CompositeExchange::Swap, true, paraviz::CompositeMode::ParaViz },
   { "swap-zbuffer", paraviz::CompositeExchange::Swap, true, paraviz::CompositeMode::ZBuffer },
   { "auto+masks", paraviz::CompositeExchange::Auto, true, paraviz::CompositeMode::ParaViz },
+  { "direct", paraviz::CompositeExchange::Direct, true, paraviz::CompositeMode::ParaViz },
+  { "direct-zbuffer", paraviz::CompositeExchange::Direct, false, paraviz::CompositeMode::ZBuffer },
 };
+const int NumberOfConfigs = static_cast<int>(sizeof(Configs) / sizeof(Configs[0]));
+
+/// Masks the direct exchange's coverage scan sends over P ranks: position v sends in every
+/// round d = 1, 2, 4, ... with v + d < P.
+unsigned long long DirectScanMasks(int P)
+{
+  unsigned long long n = 0;
+  for (int d = 1; d < P; d *= 2)
+  {
+    n += static_cast<unsigned long long>(P - d);
+  }
+  return n;
+}
 
 /// What one composite gave, summed over ranks (and the root's own numbers).
 struct Outcome
@@ -212,6 +256,7 @@ void RunCase(MPI_Comm comm, const paraviz::Decomposition& d, const paraviz::Came
     Cast(cam, all, reference);
   }
   const auto content = Content(reference);
+  const auto interlacedContent = InterlacedContent(reference, paraviz::SwapPieceCount(d.GetDims()));
   // This rank's sub-image for the identity map and for the reversed one, with depth.
   paraviz::SubImage images[2];
   for (int perm = 0; perm < 2; ++perm)
@@ -229,8 +274,8 @@ void RunCase(MPI_Comm comm, const paraviz::Decomposition& d, const paraviz::Came
   const auto viewer = paraviz::ViewerCell(d, cam.GetViewpoint());
   for (int variant = 0; variant < 8; ++variant)
   {
-    Outcome out[6];
-    for (int c = 0; c < 6; ++c)
+    Outcome out[NumberOfConfigs];
+    for (int c = 0; c < NumberOfConfigs; ++c)
     {
       const Config& config = Configs[c];
       paraviz::CompositeLayout layout;
@@ -238,6 +283,7 @@ void RunCase(MPI_Comm comm, const paraviz::Decomposition& d, const paraviz::Came
       layout.SkipEmpty = (variant & 4) != 0;
       layout.Exchange = config.Exchange;
       layout.OcclusionMasks = config.Masks;
+      layout.Interlace = (variant & 4) == 0;
       const int perm = (variant >> 1) & 1;
       if (perm)
       {
@@ -255,12 +301,19 @@ void RunCase(MPI_Comm comm, const paraviz::Decomposition& d, const paraviz::Came
       }
       const std::string label = name + " " + config.Name + " " +
         paraviz::SpanEncodingName(layout.Encoding) + " permuted=" + std::to_string(perm) +
-        " skipEmpty=" + std::to_string(layout.SkipEmpty);
+        " skipEmpty=" + std::to_string(layout.SkipEmpty) +
+        " interlace=" + std::to_string(layout.Interlace);
       out[c] =
         CompositeAndCompare(comm, d, cam.GetViewpoint(), config, layout, img, reference, label);
-      const auto expected = config.Exchange == paraviz::CompositeExchange::Auto
-        ? paraviz::ChooseExchange(size, layout.SkipEmpty && size > 1 ? active : size, W * H)
+      auto expected = config.Exchange == paraviz::CompositeExchange::Auto
+        ? paraviz::ChooseExchange(
+            config.Mode, size, layout.SkipEmpty && size > 1 ? active : size, W * H)
         : config.Exchange;
+      if (expected == paraviz::CompositeExchange::Direct &&
+        config.Mode == paraviz::CompositeMode::ZBuffer)
+      {
+        expected = paraviz::CompositeExchange::Swap;
+      }
       Expect(out[c].Exchange == static_cast<int>(expected), me, label + ": another exchange ran");
       const bool masks = config.Masks && config.Mode == paraviz::CompositeMode::ParaViz;
       if (expected == paraviz::CompositeExchange::Swap)
@@ -274,9 +327,10 @@ void RunCase(MPI_Comm comm, const paraviz::Decomposition& d, const paraviz::Came
         // The gather delivers about one image: its pixels, a header per piece, and with runs
         // 8 bytes per run (a piece boundary splits at most one run per piece).
         const unsigned long long perPixel = config.Mode == paraviz::CompositeMode::ZBuffer ? 8 : 4;
+        const auto& seen = layout.Interlace && size > 1 ? interlacedContent : content;
         const unsigned long long bound = layout.Encoding == paraviz::SpanEncoding::Runs
           ? perPixel * content.first + 32 * counts.GatherSources +
-            8 * (content.second + counts.GatherSources)
+            8 * (seen.second + counts.GatherSources)
           : perPixel * W * H + 32 * counts.GatherSources;
         if (me == 0)
         {
@@ -284,6 +338,24 @@ void RunCase(MPI_Comm comm, const paraviz::Decomposition& d, const paraviz::Came
             label + ": the root received " + std::to_string(out[c].RootFinalBytes) +
               " bytes from the gather, more than " + std::to_string(bound));
         }
+      }
+      else if (expected == paraviz::CompositeExchange::Direct)
+      {
+        // Each final pixel travels at most once (the reference is on rank 0); one pixel message
+        // per rank but the root, and the scan's masks.
+        Expect(me != 0 || out[c].PixelsSent <= static_cast<unsigned long long>(content.first), me,
+          label + ": " + std::to_string(out[c].PixelsSent) + " pixels sent for " +
+            std::to_string(content.first) + " in the final image");
+        Expect(out[c].MaskMessages == DirectScanMasks(size), me,
+          label + ": " + std::to_string(out[c].MaskMessages) + " masks");
+        // Auto with SkipEmpty first gathers the active flags (one message per rank).
+        const unsigned long long flags =
+          config.Exchange == paraviz::CompositeExchange::Auto && layout.SkipEmpty && size > 1
+          ? static_cast<unsigned long long>(size)
+          : 0;
+        Expect(out[c].Messages ==
+            DirectScanMasks(size) + static_cast<unsigned long long>(size - 1) + flags,
+          me, label + ": " + std::to_string(out[c].Messages) + " messages");
       }
       else if (masks)
       {
@@ -325,7 +397,7 @@ void RunDenseCase(MPI_Comm comm, const paraviz::Decomposition& d, double s)
   const std::string name = std::string("dense s=") + (s > 0 ? "+1" : "-1");
   for (int root : { 0, size - 1 })
   {
-    for (int c = 0; c < 4; ++c)
+    for (int c : { 0, 1, 2, 3, 6 })
     {
       const Config& config = Configs[c];
       paraviz::CompositeLayout layout;
@@ -341,10 +413,11 @@ void RunDenseCase(MPI_Comm comm, const paraviz::Decomposition& d, double s)
         // Every receiver of the tree is nearer than its sender when s > 0.
         Expect(o.PixelsSent == (s > 0 ? (root != 0 ? N : 0) : o.PixelsSent), me,
           label + ": " + std::to_string(o.PixelsSent) + " pixels sent");
-        // s > 0: one dense mask (header + one run) per step; s < 0: no receiver is in front.
+        // s > 0: one dense mask (header + one run, as varints) per step; s < 0: no receiver is
+        // in front.
         Expect(o.MaskMessages == static_cast<unsigned long long>(s > 0 ? size - 1 : 0), me,
           label + ": " + std::to_string(o.MaskMessages) + " masks");
-        Expect(o.MaskBytes == 40 * o.MaskMessages, me,
+        Expect(o.MaskBytes == DenseMaskBytes(N) * o.MaskMessages, me,
           label + ": " + std::to_string(o.MaskBytes) + " mask bytes");
       }
       if (c == 3)
@@ -356,10 +429,25 @@ void RunDenseCase(MPI_Comm comm, const paraviz::Decomposition& d, double s)
         Expect(o.PixelsSent == counts.FrontPixels + gathered, me,
           label + ": " + std::to_string(o.PixelsSent) + " pixels sent, expected " +
             std::to_string(counts.FrontPixels + gathered));
-        Expect(o.MaskBytes == counts.MaskMessages * 40, me, label + ": mask bytes");
+        Expect(o.MaskBytes == counts.DenseMaskBytes, me,
+          label + ": " + std::to_string(o.MaskBytes) + " mask bytes, expected " +
+            std::to_string(counts.DenseMaskBytes));
         // Each dense piece is one run: 32 + 8 bytes of framing and 4 per pixel.
         Expect(o.RootFinalBytes == 4 * gathered + 40 * counts.GatherSources, me,
           label + ": the root received " + std::to_string(o.RootFinalBytes) + " from the gather");
+      }
+      if (c == 6)
+      {
+        // The front box shows every pixel: only it sends pixels (none when it is the root), as
+        // one run; every other message is a header; every mask is one dense run.
+        const unsigned long long shown = root == frontBox ? 0 : N;
+        Expect(o.PixelsSent == shown, me,
+          label + ": " + std::to_string(o.PixelsSent) + " pixels sent, expected " +
+            std::to_string(shown));
+        Expect(o.RootFinalBytes == 4 * shown + 32 * (size - 1) + (shown ? 8 : 0), me,
+          label + ": the root received " + std::to_string(o.RootFinalBytes));
+        Expect(o.MaskBytes == DenseMaskBytes(N) * DirectScanMasks(size), me,
+          label + ": " + std::to_string(o.MaskBytes) + " mask bytes");
       }
     }
   }

@@ -1,7 +1,10 @@
 // Swap schedule (binary swap with folding), coverage masks and Auto's rule: pure functions.
 #include "Compositor.h"
 #include "CoverageMask.h"
+#include "DirectExchange.h"
 #include "SwapSchedule.h"
+
+#include <algorithm>
 
 #include <gtest/gtest.h>
 
@@ -12,6 +15,8 @@
 using paraviz::PixelInterval;
 using paraviz::SwapPlan;
 using paraviz::SwapSchedule;
+using paraviz::SwapPieceCount;
+using paraviz::InterlacedRows;
 using paraviz::SwapStep;
 
 namespace
@@ -224,6 +229,129 @@ TEST(SwapSchedule, OddRowFoldsIntoItsNeighbour)
   EXPECT_EQ(p0.Steps[2].PartnerHi, 4);
 }
 
+TEST(SwapSchedule, PieceCountIsTheProductOfPowersOfTwo)
+{
+  EXPECT_EQ(SwapPieceCount({ 1, 1, 1 }), 1);
+  EXPECT_EQ(SwapPieceCount({ 4, 2, 2 }), 16);
+  EXPECT_EQ(SwapPieceCount({ 7, 1, 1 }), 4);
+  EXPECT_EQ(SwapPieceCount({ 3, 5, 6 }), 2 * 4 * 4);
+}
+
+TEST(SwapSchedule, InterlacedRowsArePermutationsThatSpreadEveryHalf)
+{
+  for (int height : { 1, 2, 7, 48, 54, 768, 1080 })
+  {
+    for (int pieces : { 1, 2, 4, 16, 64, 1024 })
+    {
+      const std::vector<int> rows = InterlacedRows(height, pieces);
+      ASSERT_EQ(rows.size(), static_cast<size_t>(height));
+      std::vector<int> seen(height, 0);
+      for (int r : rows)
+      {
+        ASSERT_GE(r, 0);
+        ASSERT_LT(r, height);
+        ++seen[r];
+      }
+      EXPECT_EQ(std::count(seen.begin(), seen.end(), 1), height) << height << " " << pieces;
+      if (pieces == 1)
+      {
+        EXPECT_EQ(rows[height - 1], height - 1);
+      }
+    }
+  }
+  // Each half of the interlaced image holds rows from the whole screen: of any band of 64
+  // consecutive screen rows, the first interlaced half gets 32 (16 pieces: blocks of 8).
+  const std::vector<int> rows = InterlacedRows(768, 16);
+  for (int band = 0; band + 64 <= 768; band += 64)
+  {
+    int first = 0;
+    for (int r = band; r < band + 64; ++r)
+    {
+      first += rows[r] < 384 ? 1 : 0;
+    }
+    EXPECT_EQ(first, 32) << "band " << band;
+  }
+}
+
+TEST(CoverageMask, IntervalsUniteEncodeAndDecode)
+{
+  std::mt19937 rng(7);
+  for (int trial = 0; trial < 200; ++trial)
+  {
+    const int n = 1 + static_cast<int>(rng() % 300);
+    std::vector<uint32_t> a(n), b(n);
+    for (int p = 0; p < n; ++p)
+    {
+      a[p] = rng() % 3 == 0 ? 0xff000000u : 0u;
+      b[p] = rng() % 4 == 0 ? 0xff000000u : 0u;
+    }
+    std::vector<PixelInterval> ia, ib, both;
+    paraviz::CoveredIntervals(a.data(), 0, n, ia);
+    paraviz::CoveredIntervals(b.data(), 0, n, ib);
+    paraviz::UniteIntervals(ia, ib, both);
+    // The union covers exactly the pixels covered in a or b, as sorted, separated intervals.
+    std::vector<char> covered(n, 0);
+    for (size_t i = 0; i < both.size(); ++i)
+    {
+      ASSERT_LT(both[i].first, both[i].second);
+      if (i > 0)
+      {
+        ASSERT_LT(both[i - 1].second, both[i].first);
+      }
+      std::fill(covered.begin() + both[i].first, covered.begin() + both[i].second, 1);
+    }
+    for (int p = 0; p < n; ++p)
+    {
+      ASSERT_EQ(covered[p] != 0, (a[p] | b[p]) != 0) << "pixel " << p;
+    }
+    // EncodeIntervals gives the runs DecodeCoverage reads back over [first, last).
+    std::vector<uint32_t> runs;
+    paraviz::EncodeIntervals(both, runs);
+    std::vector<PixelInterval> back;
+    const int begin = both.empty() ? 0 : both.front().first;
+    const int end = both.empty() ? 0 : both.back().second;
+    ASSERT_TRUE(paraviz::DecodeCoverage(runs.data(), runs.size(), begin, end, back));
+    EXPECT_EQ(back, both);
+  }
+}
+
+TEST(DirectExchange, FrontToBackOrderPutsEveryOccluderFirst)
+{
+  // For every viewer cell of a 3 x 2 x 4 grid (inside and outside), a box that lies between the
+  // viewer and another box along every axis (so it can hide it) comes first.
+  const std::array<int, 3> dims{ 3, 2, 4 };
+  auto between = [](int e, int x, int c) { return (e <= x && x <= c) || (c <= x && x <= e); };
+  for (int vx = -1; vx <= 3; ++vx)
+    for (int vy = -1; vy <= 2; ++vy)
+      for (int vz = -1; vz <= 4; ++vz)
+      {
+        const std::array<int, 3> viewer{ vx, vy, vz };
+        const std::vector<int> order = paraviz::FrontToBackBoxes(dims, viewer);
+        ASSERT_EQ(order.size(), 24u);
+        std::vector<int> position(24, -1);
+        for (int v = 0; v < 24; ++v)
+        {
+          position[order[v]] = v;
+        }
+        ASSERT_EQ(std::count(position.begin(), position.end(), -1), 0);
+        for (int b = 0; b < 24; ++b)
+          for (int c = 0; c < 24; ++c)
+          {
+            const std::array<int, 3> pb{ b % 3, (b / 3) % 2, b / 6 }, pc{ c % 3, (c / 3) % 2,
+              c / 6 };
+            bool nearer = b != c;
+            for (int a = 0; a < 3; ++a)
+            {
+              nearer = nearer && between(viewer[a], pb[a], pc[a]);
+            }
+            if (nearer)
+            {
+              EXPECT_LT(position[b], position[c]) << b << " before " << c;
+            }
+          }
+      }
+}
+
 TEST(CoverageMask, RoundTripOnRandomImages)
 {
   std::mt19937 rng(7);
@@ -278,6 +406,24 @@ TEST(CoverageMask, DenseIsTwoWordsEmptyIsNone)
   EXPECT_TRUE(runs.empty());
 }
 
+TEST(CoverageMask, VarintsRoundTripAndRefuseTruncation)
+{
+  const std::vector<uint32_t> values{ 0, 1, 127, 128, 300, 16383, 16384, 2097151, 2097152,
+    268435455, 268435456, 0xffffffffu };
+  std::vector<uint8_t> bytes;
+  paraviz::PackVarints(values.data(), values.size(), bytes);
+  // 1 byte below 2^7, 2 below 2^14, 3 below 2^21, 4 below 2^28, else 5.
+  EXPECT_EQ(bytes.size(), 3u * 1 + 3 * 2 + 2 * 3 + 2 * 4 + 2 * 5);
+  std::vector<uint32_t> back;
+  ASSERT_TRUE(paraviz::UnpackVarints(bytes.data(), bytes.size(), back));
+  EXPECT_EQ(back, values);
+  EXPECT_FALSE(paraviz::UnpackVarints(bytes.data(), bytes.size() - 1, back));
+  const std::vector<uint8_t> tooLong{ 0xff, 0xff, 0xff, 0xff, 0xff, 0x01 };
+  EXPECT_FALSE(paraviz::UnpackVarints(tooLong.data(), tooLong.size(), back));
+  const std::vector<uint8_t> tooBig{ 0xff, 0xff, 0xff, 0xff, 0x7f };
+  EXPECT_FALSE(paraviz::UnpackVarints(tooBig.data(), tooBig.size(), back));
+}
+
 TEST(CoverageMask, MalformedRunsAreRefused)
 {
   std::vector<PixelInterval> covered;
@@ -298,16 +444,25 @@ TEST(ChooseExchange, DocumentedRule)
 {
   using paraviz::ChooseExchange;
   using paraviz::CompositeExchange;
+  using paraviz::CompositeMode;
   const long long image = 1024LL * 768;
-  EXPECT_EQ(ChooseExchange(1, 1, image), CompositeExchange::Tree);
-  EXPECT_EQ(ChooseExchange(3, 3, image), CompositeExchange::Tree);
-  EXPECT_EQ(ChooseExchange(4, 4, image), CompositeExchange::Swap);
-  EXPECT_EQ(ChooseExchange(8, 8, image), CompositeExchange::Swap);
-  EXPECT_EQ(ChooseExchange(8, 4, image), CompositeExchange::Swap);
-  EXPECT_EQ(ChooseExchange(8, 3, image), CompositeExchange::Tree);
-  EXPECT_EQ(ChooseExchange(8, 8, 4096LL * 8), CompositeExchange::Swap);
-  EXPECT_EQ(ChooseExchange(8, 8, 4096LL * 8 - 1), CompositeExchange::Tree);
-  EXPECT_EQ(ChooseExchange(256, 256, image), CompositeExchange::Tree);
+  const CompositeMode Z = CompositeMode::ZBuffer, V = CompositeMode::ParaViz;
+  EXPECT_EQ(ChooseExchange(Z, 1, 1, image), CompositeExchange::Tree);
+  EXPECT_EQ(ChooseExchange(Z, 3, 3, image), CompositeExchange::Tree);
+  EXPECT_EQ(ChooseExchange(Z, 4, 4, image), CompositeExchange::Swap);
+  EXPECT_EQ(ChooseExchange(Z, 8, 8, image), CompositeExchange::Swap);
+  EXPECT_EQ(ChooseExchange(Z, 8, 4, image), CompositeExchange::Swap);
+  EXPECT_EQ(ChooseExchange(Z, 8, 3, image), CompositeExchange::Tree);
+  EXPECT_EQ(ChooseExchange(Z, 8, 8, 4096LL * 8), CompositeExchange::Swap);
+  EXPECT_EQ(ChooseExchange(Z, 8, 8, 4096LL * 8 - 1), CompositeExchange::Tree);
+  EXPECT_EQ(ChooseExchange(Z, 256, 256, image), CompositeExchange::Tree);
+  // ParaViz mode: the direct exchange from 4 ranks on, whatever the activity and image size.
+  EXPECT_EQ(ChooseExchange(V, 1, 1, image), CompositeExchange::Tree);
+  EXPECT_EQ(ChooseExchange(V, 3, 3, image), CompositeExchange::Tree);
+  EXPECT_EQ(ChooseExchange(V, 4, 4, image), CompositeExchange::Direct);
+  EXPECT_EQ(ChooseExchange(V, 8, 1, 4096), CompositeExchange::Direct);
+  EXPECT_EQ(ChooseExchange(V, 1024, 1024, image), CompositeExchange::Direct);
+  EXPECT_STREQ(paraviz::CompositeExchangeName(CompositeExchange::Direct), "direct");
   EXPECT_STREQ(paraviz::CompositeExchangeName(CompositeExchange::Swap), "swap");
   EXPECT_STREQ(paraviz::CompositeExchangeName(CompositeExchange::Tree), "tree");
   EXPECT_STREQ(paraviz::CompositeExchangeName(CompositeExchange::Auto), "auto");
