@@ -351,24 +351,23 @@ bool Composite(CompositeMode mode, MPI_Comm comm, const Decomposition& decomposi
   image.ComputeSpan();
   stats.SpanSeconds = MPI_Wtime() - t;
 
-  // Who has anything to show this frame, so that idle ranks stay out of the tree (the swap
-  // keeps them in, so it needs the flags only to choose).
+  CompositeExchange exchange = layout.Exchange;
+  if (exchange == CompositeExchange::Direct && mode == CompositeMode::ZBuffer)
+  {
+    exchange = CompositeExchange::Swap; // depth images cannot be masked by coverage
+  }
+  // Who has anything to show this frame, so that idle ranks stay out of the tree and the direct
+  // exchange (the swap keeps them in, so it needs the flags only to choose).
   std::vector<char> active;
-  if (layout.SkipEmpty && size > 1 && layout.Exchange != CompositeExchange::Swap &&
-    layout.Exchange != CompositeExchange::Direct)
+  if (layout.SkipEmpty && size > 1 && exchange != CompositeExchange::Swap)
   {
     active = GatherActiveBoxes(comm, layout, image, stats);
   }
   const long long activeCount =
     active.empty() ? size : std::count(active.begin(), active.end(), static_cast<char>(1));
-  CompositeExchange exchange = layout.Exchange;
   if (exchange == CompositeExchange::Auto)
   {
     exchange = ChooseExchange(mode, size, static_cast<int>(activeCount), image.NumberOfPixels());
-  }
-  if (exchange == CompositeExchange::Direct && mode == CompositeMode::ZBuffer)
-  {
-    exchange = CompositeExchange::Swap; // depth images cannot be masked by coverage
   }
   stats.Exchange = static_cast<int>(exchange);
 
@@ -382,7 +381,8 @@ bool Composite(CompositeMode mode, MPI_Comm comm, const Decomposition& decomposi
       ok = CompositeBySwap(mode, comm, decomposition, layout, viewer, image, stats, problems);
       break;
     case CompositeExchange::Direct:
-      ok = CompositeByDirectSend(comm, decomposition, layout, viewer, image, stats, problems);
+      ok = CompositeByDirectSend(comm, decomposition, layout, viewer,
+        active.empty() ? nullptr : &active, image, stats, problems);
       break;
     default:
       ok = CompositeByTree(mode, comm, decomposition, layout, viewer,

@@ -74,25 +74,38 @@ std::vector<int> FrontToBackBoxes(const std::array<int, 3>& dims, const std::arr
 }
 
 bool CompositeByDirectSend(MPI_Comm comm, const Decomposition& decomposition,
-  const CompositeLayout& layout, const std::array<int, 3>& viewer, SubImage& image,
-  FrameStats& stats, std::ostringstream& problems)
+  const CompositeLayout& layout, const std::array<int, 3>& viewer,
+  const std::vector<char>* activeBoxes, SubImage& image, FrameStats& stats,
+  std::ostringstream& problems)
 {
   int me = 0, size = 0;
   MPI_Comm_rank(comm, &me);
   MPI_Comm_size(comm, &size);
   const std::vector<int> rankOfBox = message::RankOfBox(layout.BoxOfRank, size);
-  const std::vector<int> order = FrontToBackBoxes(decomposition.GetDims(), viewer);
-  std::vector<int> rankAt(order.size());
-  int position = 0;
-  for (size_t v = 0; v < order.size(); ++v)
+  // The ranks that take part, front to back; this rank's position among them (-1: idle).
+  std::vector<int> rankAt;
+  int position = -1;
+  for (int box : FrontToBackBoxes(decomposition.GetDims(), viewer))
   {
-    rankAt[v] = rankOfBox[order[v]];
-    position = rankAt[v] == me ? static_cast<int>(v) : position;
+    if (activeBoxes && !(*activeBoxes)[box])
+    {
+      continue;
+    }
+    position = rankOfBox[box] == me ? static_cast<int>(rankAt.size()) : position;
+    rankAt.push_back(rankOfBox[box]);
+  }
+  if (position < 0 && me != layout.Root)
+  {
+    return true; // idle this frame: nothing to show, nothing to mask
   }
 
   std::vector<PixelInterval> own, front;
-  CoveredIntervals(image.Color.data(), image.Begin, image.End, own);
-  bool ok = DirectCoverageScan(comm, rankAt, position, own, image.Width, image.Height, front, stats);
+  bool ok = true;
+  if (position >= 0)
+  {
+    CoveredIntervals(image.Color.data(), image.Begin, image.End, own);
+    ok = DirectCoverageScan(comm, rankAt, position, own, image.Width, image.Height, front, stats);
+  }
   if (!ok)
   {
     problems << "a coverage mask of the direct exchange did not fit; ";
@@ -108,10 +121,12 @@ bool CompositeByDirectSend(MPI_Comm comm, const Decomposition& decomposition,
     stats.ExchangeSeconds += MPI_Wtime() - t;
     return ok;
   }
-  for (int p = 1; p < size; ++p)
+  // The root (active or not) hears from every other rank that takes part.
+  const int senders = static_cast<int>(rankAt.size()) - (position >= 0 ? 1 : 0);
+  for (int p = 0; p < senders; ++p)
   {
     if (!message::ReceiveAndIntegrate(comm, MPI_ANY_SOURCE, message::FinalTag, image, false,
-          position, buffer, stats, nullptr, true))
+          position >= 0 ? position : INT_MAX, buffer, stats, nullptr, true))
     {
       ok = false;
       problems << "a message of the direct exchange did not fit; ";

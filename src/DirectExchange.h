@@ -34,7 +34,9 @@ std::vector<int> FrontToBackBoxes(const std::array<int, 3>& dims, const std::arr
  *
  * Each final pixel travels once (none when the root shows it); the root receives about one
  * image; the masks are the only other traffic (at most ceil(log2 P) per rank, tiny for dense
- * images, larger for sparse ones). Every rank takes part (SkipEmpty does not apply).
+ * images, larger for sparse ones). With `activeBoxes` (SkipEmpty: the boxes whose sub-image is
+ * non-empty this frame, by box index) only active boxes take part in the scan and the send; an
+ * idle rank sends nothing (the root still receives, from every active rank but itself).
  *
  * Input: the span of `image` is computed; viewer is ViewerCell of the frame's viewpoint.
  * Output: on layout.Root the final image with its span; elsewhere `image` is unchanged.
@@ -42,8 +44,9 @@ std::vector<int> FrontToBackBoxes(const std::array<int, 3>& dims, const std::arr
  * a note in problems when a message did not fit.
  */
 bool CompositeByDirectSend(MPI_Comm comm, const Decomposition& decomposition,
-  const CompositeLayout& layout, const std::array<int, 3>& viewer, SubImage& image,
-  FrameStats& stats, std::ostringstream& problems);
+  const CompositeLayout& layout, const std::array<int, 3>& viewer,
+  const std::vector<char>* activeBoxes, SubImage& image, FrameStats& stats,
+  std::ostringstream& problems);
 
 } // namespace paraviz
 

@@ -271,6 +271,15 @@ void RunCase(MPI_Comm comm, const paraviz::Decomposition& d, const paraviz::Came
   paraviz::SubImage probe = images[0];
   probe.ComputeSpan();
   const int active = static_cast<int>(SumOver(comm, probe.IsEmpty() ? 0 : 1));
+  // Whether the root (rank 0 for the identity map, size / 2 for the reversed one) has pixels.
+  bool rootActive[2];
+  for (int perm = 0; perm < 2; ++perm)
+  {
+    paraviz::SubImage p = images[perm];
+    p.ComputeSpan();
+    const int root = perm ? size / 2 : 0;
+    rootActive[perm] = SumOver(comm, me == root && !p.IsEmpty() ? 1 : 0) > 0;
+  }
   const auto viewer = paraviz::ViewerCell(d, cam.GetViewpoint());
   for (int variant = 0; variant < 8; ++variant)
   {
@@ -346,15 +355,16 @@ void RunCase(MPI_Comm comm, const paraviz::Decomposition& d, const paraviz::Came
         Expect(me != 0 || out[c].PixelsSent <= static_cast<unsigned long long>(content.first), me,
           label + ": " + std::to_string(out[c].PixelsSent) + " pixels sent for " +
             std::to_string(content.first) + " in the final image");
-        Expect(out[c].MaskMessages == DirectScanMasks(size), me,
+        // With SkipEmpty the active flags are gathered first (one message per rank) and only
+        // the active ranks scan and send (the root receives, active or not).
+        const bool skip = layout.SkipEmpty && size > 1;
+        const unsigned long long flags = skip ? static_cast<unsigned long long>(size) : 0;
+        const int takingPart = skip ? active : size;
+        const int senders = takingPart - (!skip || rootActive[perm] ? 1 : 0);
+        Expect(out[c].MaskMessages == DirectScanMasks(takingPart), me,
           label + ": " + std::to_string(out[c].MaskMessages) + " masks");
-        // Auto with SkipEmpty first gathers the active flags (one message per rank).
-        const unsigned long long flags =
-          config.Exchange == paraviz::CompositeExchange::Auto && layout.SkipEmpty && size > 1
-          ? static_cast<unsigned long long>(size)
-          : 0;
         Expect(out[c].Messages ==
-            DirectScanMasks(size) + static_cast<unsigned long long>(size - 1) + flags,
+            DirectScanMasks(takingPart) + static_cast<unsigned long long>(senders) + flags,
           me, label + ": " + std::to_string(out[c].Messages) + " messages");
       }
       else if (masks)
