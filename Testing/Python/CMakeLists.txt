@@ -130,3 +130,12 @@ paraviz_python_test(paraviz_pvbatch_viewrect_np4 4
   ${_driver} --expect "viewrect test passed" -- ${_mpi} -np 4 -x PARAVIZ_PLUGIN_DIR
   -x LP_NUM_THREADS "${PARAVIZ_PVBATCH}" --disable-xdisplay-test
   "${_dir}/test_pvbatch_viewrect.py")
+# Far from the origin: the same glass at the origin and shifted by 1e6 A and 1e9 A renders the
+# same image (at most 0.05% of the pixels differ) with ParaViz Spheres, in the ParaViz view on 2
+# ranks (ParaViz compositing, same rank order) and in the stock Render View on 1 rank.
+paraviz_python_test(paraviz_pvbatch_far_np2 2
+  ${_driver} --expect "far from the origin test passed" -- ${_mpi} -np 2 -x PARAVIZ_PLUGIN_DIR
+  -x LP_NUM_THREADS "${PARAVIZ_PVBATCH}" --disable-xdisplay-test "${_dir}/test_pvbatch_far.py")
+paraviz_python_test(paraviz_pvbatch_far_stock_np1 1
+  ${_driver} --expect "far from the origin test passed" -- "${PARAVIZ_PVBATCH}"
+  --disable-xdisplay-test "${_dir}/test_pvbatch_far.py" --view stock)

@@ -14,13 +14,16 @@
 #include <vtkObjectFactory.h>
 #include <vtkOpenGLHelper.h>
 #include <vtkOpenGLSphereMapper.h>
+#include <vtkOpenGLVertexBufferObject.h>
 #include <vtkPointData.h>
+#include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkRenderer.h>
 #include <vtkShader.h>
 #include <vtkShaderProgram.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -156,6 +159,54 @@ float ClipPlane(double offset)
   const double big = std::numeric_limits<float>::max();
   return static_cast<float>(std::min(std::max(offset, -big), big));
 }
+
+/**
+ * The local origin of a frame (model coordinates): the camera's focal point in model
+ * coordinates rounded to a multiple of Q, the power of two at or above 4 x the camera distance
+ * (0 while the focal point lies within Q/2 of the model origin, so data near the origin keeps
+ * its coordinates). Input: the camera and the actor only, so every rank gets the same origin
+ * and the same floats for a sphere (the box clip's exactness needs that); it changes only when
+ * the focal point moves by about Q or the distance by a factor of 2, so the local VBO is
+ * rebuilt rarely. Visible spheres then lie within about Q of the origin, and their float
+ * coordinates relative to it are as precise as at the model origin.
+ */
+std::array<double, 3> LocalOriginOf(vtkCamera* camera, vtkActor* act)
+{
+  std::array<double, 3> origin{ { 0, 0, 0 } };
+  double focal[4] = { 0, 0, 0, 1 };
+  camera->GetFocalPoint(focal);
+  vtkNew<vtkMatrix4x4> worldToModel;
+  vtkMatrix4x4::Invert(act->GetMatrix(), worldToModel);
+  double model[4];
+  worldToModel->MultiplyPoint(focal, model);
+  const double distance = camera->GetDistance();
+  if (!(distance > 0) || !std::isfinite(distance) || !(model[3] != 0))
+  {
+    return origin;
+  }
+  const double q = std::ldexp(1.0, std::ilogb(distance) + 3); // >= 4 x distance
+  for (int a = 0; a < 3; ++a)
+  {
+    const double o = q * std::nearbyint(model[a] / model[3] / q);
+    origin[a] = std::isfinite(o) ? o : 0.0;
+  }
+  return origin;
+}
+
+/// Local coordinates (model minus origin) -> view coordinates: view x actor x T(origin), in
+/// double, so the large translations cancel before anything is rounded to float.
+void LocalToView(
+  vtkCamera* camera, vtkActor* act, const std::array<double, 3>& origin, vtkMatrix4x4* result)
+{
+  vtkNew<vtkMatrix4x4> shift;
+  for (int a = 0; a < 3; ++a)
+  {
+    shift->SetElement(a, 3, origin[a]);
+  }
+  vtkNew<vtkMatrix4x4> modelToView;
+  vtkMatrix4x4::Multiply4x4(camera->GetModelViewTransformMatrix(), act->GetMatrix(), modelToView);
+  vtkMatrix4x4::Multiply4x4(modelToView, shift, result);
+}
 } // namespace
 
 /**
@@ -171,9 +222,16 @@ public:
 
   bool Clip = false;
   double ClipRegion[6] = { 0, 0, 0, 0, 0, 0 };
+  /// The model point that local (VBO) coordinate 0 stands for (see LocalOriginOf).
+  std::array<double, 3> LocalOrigin{ { 0, 0, 0 } };
 
 protected:
-  vtkParaVizSphereImpostorMapper() = default;
+  vtkParaVizSphereImpostorMapper()
+  {
+    // The VBO holds local coordinates already; VTK's own shift would not reach the impostor
+    // shaders (vtkOpenGLSphereMapper sets MCVCMatrix without it).
+    this->SetVBOShiftScaleMethod(vtkOpenGLVertexBufferObject::DISABLE_SHIFT_SCALE);
+  }
 
   void GetShaderTemplate(
     std::map<vtkShader::Type, vtkShader*> shaders, vtkRenderer* ren, vtkActor* act) override
@@ -196,33 +254,34 @@ protected:
   void SetCameraShaderParameters(vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* act) override
   {
     this->Superclass::SetCameraShaderParameters(cellBO, ren, act);
-    this->SetClipUniforms(cellBO.Program, ren, act);
+    vtkNew<vtkMatrix4x4> localToView;
+    LocalToView(ren->GetActiveCamera(), act, this->LocalOrigin, localToView);
+    vtkShaderProgram* program = cellBO.Program;
+    if (program->IsUniformUsed("MCVCMatrix"))
+    {
+      // OpenGL wants the transpose of VTK's row-major matrix (as vtkOpenGLCamera's).
+      vtkNew<vtkMatrix4x4> transposed;
+      vtkMatrix4x4::Transpose(localToView, transposed);
+      program->SetUniformMatrix("MCVCMatrix", transposed);
+    }
+    this->SetClipUniforms(program, localToView);
   }
 
   /**
-   * The clip uniforms: view coordinates -> model coordinates relative to the local origin O
-   * (the focal point in model coordinates), computed in double and rounded once, and the
-   * region's planes as float(plane - O). Only the camera, the actor and the region enter, so
-   * every rank gets the same floats.
+   * The clip uniforms: view coordinates -> local coordinates (model minus LocalOrigin), the
+   * inverse of localToView computed in double and rounded once, and the region's planes as
+   * float(plane - LocalOrigin). Only the camera, the actor, the origin (itself a function of
+   * the camera) and the region enter, so every rank gets the same floats.
    */
-  void SetClipUniforms(vtkShaderProgram* program, vtkRenderer* ren, vtkActor* act)
+  void SetClipUniforms(vtkShaderProgram* program, vtkMatrix4x4* localToView)
   {
     program->SetUniformi("paravizClip", this->Clip ? 1 : 0);
     if (!this->Clip)
     {
       return;
     }
-    vtkCamera* camera = ren->GetActiveCamera();
-    vtkNew<vtkMatrix4x4> modelToView;
-    vtkMatrix4x4::Multiply4x4(camera->GetModelViewTransformMatrix(), act->GetMatrix(), modelToView);
-    vtkNew<vtkMatrix4x4> viewToModel;
-    vtkMatrix4x4::Invert(modelToView, viewToModel);
-    vtkNew<vtkMatrix4x4> worldToModel;
-    vtkMatrix4x4::Invert(act->GetMatrix(), worldToModel);
-    double focal[4] = { 0, 0, 0, 1 };
-    camera->GetFocalPoint(focal);
-    double origin[4];
-    worldToModel->MultiplyPoint(focal, origin);
+    vtkNew<vtkMatrix4x4> viewToLocal;
+    vtkMatrix4x4::Invert(localToView, viewToLocal);
     const char* rows[3] = { "paravizToLocal0", "paravizToLocal1", "paravizToLocal2" };
     float translation[3], lo[3], hi[3];
     for (int a = 0; a < 3; ++a)
@@ -230,12 +289,12 @@ protected:
       float row[3];
       for (int c = 0; c < 3; ++c)
       {
-        row[c] = static_cast<float>(viewToModel->GetElement(a, c));
+        row[c] = static_cast<float>(viewToLocal->GetElement(a, c));
       }
       program->SetUniform3f(rows[a], row);
-      translation[a] = static_cast<float>(viewToModel->GetElement(a, 3) - origin[a] / origin[3]);
-      lo[a] = ClipPlane(this->ClipRegion[2 * a] - origin[a] / origin[3]);
-      hi[a] = ClipPlane(this->ClipRegion[2 * a + 1] - origin[a] / origin[3]);
+      translation[a] = static_cast<float>(viewToLocal->GetElement(a, 3));
+      lo[a] = ClipPlane(this->ClipRegion[2 * a] - this->LocalOrigin[a]);
+      hi[a] = ClipPlane(this->ClipRegion[2 * a + 1] - this->LocalOrigin[a]);
     }
     program->SetUniform3f("paravizToLocalT", translation);
     program->SetUniform3f("paravizClipLo", lo);
@@ -256,7 +315,56 @@ public:
   vtkTimeStamp PreparedTime;
   double LargestRadius = 0.0;
   bool Refused = false;
+  /// Prepared with float points relative to LocalOrigin (nullptr while the origin is 0).
+  vtkSmartPointer<vtkPolyData> Local;
+  std::array<double, 3> LocalOrigin{ { 0, 0, 0 } };
+  vtkTimeStamp LocalTime;
+
+  vtkPolyData* Localize(const std::array<double, 3>& origin);
 };
+
+//------------------------------------------------------------------------------
+/**
+ * What the impostors draw for a local origin: Prepared itself for origin 0, else a shallow copy
+ * whose points are float(p - origin), the difference taken in double (rebuilt when Prepared or
+ * the origin changes). Input: Prepared (not null) and the origin; output: the polydata to draw.
+ */
+vtkPolyData* vtkParaVizSphereMapper::vtkInternals::Localize(const std::array<double, 3>& origin)
+{
+  if (origin == std::array<double, 3>{ { 0, 0, 0 } })
+  {
+    this->Local = nullptr;
+    this->LocalOrigin = origin;
+    return this->Prepared;
+  }
+  if (this->Local && this->LocalOrigin == origin && this->LocalTime > this->PreparedTime)
+  {
+    return this->Local;
+  }
+  vtkPoints* source = this->Prepared->GetPoints();
+  const vtkIdType n = source->GetNumberOfPoints();
+  vtkNew<vtkFloatArray> coordinates;
+  coordinates->SetNumberOfComponents(3);
+  coordinates->SetNumberOfTuples(n);
+  float* out = coordinates->GetPointer(0);
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    double p[3];
+    source->GetPoint(i, p);
+    for (int a = 0; a < 3; ++a)
+    {
+      out[3 * i + a] = static_cast<float>(p[a] - origin[a]);
+    }
+  }
+  vtkNew<vtkPoints> points;
+  points->SetData(coordinates);
+  this->Local = vtkSmartPointer<vtkPolyData>::New();
+  this->Local->ShallowCopy(this->Prepared);
+  this->Local->SetPoints(points);
+  this->LocalOrigin = origin;
+  this->LocalTime.Modified();
+  return this->Local;
+}
 
 vtkStandardNewMacro(vtkParaVizSphereMapper);
 
@@ -465,20 +573,24 @@ void vtkParaVizSphereMapper::Render(vtkRenderer* ren, vtkActor* act)
   {
     return;
   }
-  vtkParaVizSphereImpostorMapper* impostors = this->Internals->Impostors;
+  vtkInternals& I = *this->Internals;
+  vtkParaVizSphereImpostorMapper* impostors = I.Impostors;
+  const std::array<double, 3> origin = LocalOriginOf(ren->GetActiveCamera(), act);
+  vtkPolyData* drawn = I.Localize(origin);
   // Colouring (lookup table, scalar visibility, colour array, scalar mode, ...) and clipping
   // planes as ParaView set them on this mapper.
   impostors->vtkMapper::ShallowCopy(this);
   // One colour per sphere (per point): vtkOpenGLSphereMapper has no colour-texture path.
   impostors->SetInterpolateScalarsBeforeMapping(0);
-  if (impostors->GetInputDataObject(0, 0) != prepared)
+  if (impostors->GetInputDataObject(0, 0) != drawn)
   {
-    impostors->SetInputDataObject(prepared);
+    impostors->SetInputDataObject(drawn);
   }
   impostors->SetScaleArray(PreparedRadiusName);
   // Uniforms only (set at every draw): no shader or buffer rebuild when the region changes.
   impostors->Clip = this->Clip;
   std::copy(this->ClipRegion, this->ClipRegion + 6, impostors->ClipRegion);
+  impostors->LocalOrigin = origin;
   impostors->Render(ren, act);
 }
 

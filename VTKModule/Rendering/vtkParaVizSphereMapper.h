@@ -18,10 +18,18 @@
  * Box clip (SetClipRegion, for exact compositing of spheres that straddle box faces, same rule
  * as the core renderer's paraviz::SphereRenderer::SetClipRegion): a fragment is kept only where
  * the ray's FIRST hit X satisfies lo <= X < hi on every axis (model coordinates). X is computed
- * in float relative to a local origin (the camera's focal point) from the sphere's own inputs
- * only, and the planes are rounded once, float(plane - origin) in double, so every rank holding
- * a sphere (owner or ghost copy) computes the same X and compares it with the same planes: each
- * first hit is kept by exactly one rank's region.
+ * in float relative to the local origin (below) from the sphere's own inputs only, and the
+ * planes are rounded once, float(plane - origin) in double, so every rank holding a sphere
+ * (owner or ghost copy) computes the same X and compares it with the same planes: each first
+ * hit is kept by exactly one rank's region.
+ *
+ * Far from the origin: the GPU gets float positions relative to a local origin O, p - O taken
+ * in double on the CPU, and O is folded into the model-view matrix in double (view x actor x
+ * T(O), rounded to float once), so a system at 1e9 renders as at the origin. O depends on the
+ * camera only (its focal point rounded to a multiple of the power of two Q >= 4 x the camera
+ * distance; 0 while the focal point is within Q/2 of the origin), so it is the same on every
+ * rank; the local copy of the points (12 bytes a sphere) is rebuilt when O or the input
+ * changes. VTK's own VBO shift-scale is off (vtkOpenGLSphereMapper's shaders ignore it).
  *
  * GetBounds() includes the radii (centers +- largest radius), so IceT's per-rank image bounds
  * and the renderer's clipping range contain whole spheres.

@@ -1,16 +1,18 @@
-"""pvbatch measurement (not registered as a test: it fails today, see docs/data.md): does a
-system far from the origin render as at the origin?
+"""pvbatch test: a system far from the origin renders as at the origin.
 
 Run:  python3 paraviz_test_driver.py -- [mpirun -np N] pvbatch --disable-xdisplay-test
-      measure_pvbatch_far.py [--out DIR]      (with PARAVIZ_PLUGIN_DIR set)
+      test_pvbatch_far.py [--view paraviz|stock] [--representation R] [--out DIR]
+      (with PARAVIZ_PLUGIN_DIR set)
 
 Writes the same random glass (ATOMS atoms in a 30 A cube, two types) as three LAMMPS dumps: at
 the origin and shifted by 1e6 A and 1e9 A (positions with 6 decimals, exact in double precision
-up to 1e9). Each is read with the ParaViz LAMMPS reader (double-precision points), shown with
-`paraviz.md.show_atoms` (Point Gaussian spheres) in a ParaViz Render View with the camera shifted
-by the same amount, and the images are compared with the one at the origin: at most MAX_MOVED of
-the pixels may differ by more than 24/255. On several ranks it also checks that the view
-composited with ParaViz and that the visibility order of the ranks is the same as at the origin.
+up to 1e9). Each is read with the ParaViz LAMMPS reader (double-precision points) and shown with
+`paraviz.md.show_atoms` (R: "ParaViz Spheres" by default, or "Point Gaussian") in a ParaViz
+Render View (--view paraviz, default) or ParaView's own Render View (--view stock), with the
+camera shifted by the same amount. The images are compared with the one at the origin: at most
+MAX_MOVED of the pixels may differ by more than 24/255. In the ParaViz view on several ranks it
+also checks that the view composited with ParaViz and that the visibility order of the ranks is
+the same as at the origin. --report-only prints the numbers and never fails (measurements).
 """
 import argparse
 import os
@@ -33,9 +35,13 @@ SHIFTS = (0.0, 1e6, 1e9)
 MAX_MOVED = 0.0005  # 0.05% of the pixels
 
 parser = argparse.ArgumentParser()
+parser.add_argument("--view", choices=("paraviz", "stock"), default="paraviz")
+parser.add_argument("--representation", default="ParaViz Spheres")
+parser.add_argument("--report-only", action="store_true")
 parser.add_argument("--out", default=None, help="directory for the images")
 args = parser.parse_args()
 failures = []
+ranks = servermanager.ActiveConnection.GetNumberOfDataPartitions()
 
 
 def write_dump(path, pos, types, shift):
@@ -49,17 +55,24 @@ def write_dump(path, pos, types, shift):
             f.write("%d %d %.6f %.6f %.6f\n" % (i + 1, t, p[0] + shift, p[1] + shift, p[2] + shift))
 
 
+def make_view():
+    if args.view == "stock":
+        return simple.CreateView("RenderView")
+    return paraviz.CreateParaVizRenderView(Compositor="ParaViz")
+
+
 def render(path, shift):
     atoms = md.open_atoms(path)
-    view = paraviz.CreateParaVizRenderView(Compositor="ParaViz")
+    view = make_view()
     T.style_view(view, (400, 300))
-    display, _ = md.show_atoms(atoms, view, color_by="type", radii={1: 0.6, 2: 0.9})
+    display, _ = md.show_atoms(atoms, view, color_by="type", radii={1: 0.6, 2: 0.9},
+                               representation=args.representation)
     view.CameraPosition = [shift + 72.0, shift + 55.0, shift + 64.0]
     view.CameraFocalPoint = [shift + 15.0, shift + 15.0, shift + 15.0]
     view.CameraViewUp = [0.0, 1.0, 0.0]
     view.CameraViewAngle = 30
     img = T.capture(view)
-    stats = paraviz.GetFrameStatistics(view)
+    stats = paraviz.GetFrameStatistics(view) if args.view == "paraviz" else {}
     simple.Delete(view)
     return img, stats
 
@@ -69,34 +82,38 @@ pos = rng.random((ATOMS, 3)) * SIDE
 types = 1 + (rng.random(ATOMS) < 0.4).astype(int)
 tmp = tempfile.mkdtemp(prefix="paraviz_far_")
 paraviz.LoadParaViz()
+print("far: %d rank(s), %s view, %s" % (ranks, args.view, args.representation))
 images = {}
 for shift in SHIFTS:
     path = os.path.join(tmp, "glass_%g.dump" % shift)
     write_dump(path, pos, types, shift)  # pvbatch runs the script on rank 0 only
     img, stats = render(path, shift)
+    os.remove(path)
     images[shift] = (img, stats)
-    if servermanager.ActiveConnection.GetNumberOfDataPartitions() > 1 and \
-            stats.get("compositor") != "ParaViz":
+    if args.view == "paraviz" and ranks > 1 and stats.get("compositor") != "ParaViz":
         failures.append("shift %g: not composited by ParaViz: %s" % (shift, stats))
     if args.out:
         os.makedirs(args.out, exist_ok=True)
         T.save_png(img, os.path.join(args.out, "far_%g.png" % shift))
+os.rmdir(tmp)
 
 ref, ref_stats = images[0.0]
+_, ref_fg = T.compare(ref, ref)
 for shift in SHIFTS[1:]:
     img, stats = images[shift]
-    moved, fg = T.compare(img, ref)
-    print("shift %g: %.4f%% of the pixels moved (%d sphere pixels at the origin)"
-          % (shift, 100 * moved, fg))
-    if fg < 5000 or moved > MAX_MOVED:
+    moved, _ = T.compare(img, ref)
+    _, fg = T.compare(img, img)
+    print("shift %g: %.4f%% of the pixels moved (%d sphere pixels, %d at the origin)"
+          % (shift, 100 * moved, fg, ref_fg))
+    if ref_fg < 5000 or moved > MAX_MOVED:
         failures.append("shift %g: %.4f%% of the pixels moved (at most %.2f%%)"
                         % (shift, 100 * moved, 100 * MAX_MOVED))
     if stats.get("order") != ref_stats.get("order"):
         failures.append("shift %g: rank order %s, at the origin %s"
                         % (shift, stats.get("order"), ref_stats.get("order")))
 
-if failures:
+if failures and not args.report_only:
     for f in failures:
         print("FAILURE:", f)
     sys.exit(1)
-print("far from the origin test passed")
+print("far from the origin test passed" if not failures else "far: measured (report only)")
