@@ -246,6 +246,56 @@ TEST(VisibilityRank, FarEyeAndHugeOffsetAgreeWithTheOriginCase)
   }
 }
 
+TEST(VisibilityRank, EyeOneUlpBesideACutAt1e9)
+{
+  // A 3x2x2 grid of 15 A boxes 1e9 A from the origin (one axis at -1e9): an eye one ulp
+  // (1.2e-7 A) below, on, and one ulp above every interior cut must land in the right slab,
+  // and no line of sight from it may pass a box of lower or equal rank behind another.
+  const double o = 1e9;
+  Decomposition g;
+  ASSERT_TRUE(g.SetUniform({ 3, 2, 2 }, { o, o + 45, o, o + 30, -o - 30, -o }));
+  EXPECT_EQ(g.GetCuts(0)[1], o + 15);
+  EXPECT_EQ(g.GetCuts(2)[1], -o - 15);
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const std::array<double, 3> middle{ { o + 22.5, o + 15, -o - 15 } };
+  const std::array<double, 3> outside{ { o - 40, o + 70, -o + 25 } };
+  int eyes = 0;
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    const auto& cuts = g.GetCuts(axis);
+    for (size_t i = 1; i + 1 < cuts.size(); ++i)
+    {
+      const double c = cuts[i];
+      const double beside[3] = { std::nextafter(c, -HUGE_VAL), c, std::nextafter(c, HUGE_VAL) };
+      const int slab[3] = { static_cast<int>(i) - 1, static_cast<int>(i), static_cast<int>(i) };
+      ASSERT_TRUE(beside[0] < c && c < beside[2] && beside[2] - beside[0] < 1e-6);
+      for (const auto& base : { middle, outside })
+        for (int k = 0; k < 3; ++k)
+        {
+          Viewpoint v;
+          v.Position = base;
+          v.Position[axis] = beside[k];
+          const auto viewer = paraviz::ViewerCell(g, v);
+          EXPECT_EQ(viewer[axis], slab[k]) << "axis " << axis << " cut " << c << " eye " << k;
+          for (int b = 0; b < g.GetNumberOfBoxes(); ++b)
+          {
+            const auto bb = g.GetBoxBounds(b);
+            std::array<double, 3> d;
+            for (int a = 0; a < 3; ++a)
+            {
+              d[a] = bb[2 * a] + unit(rng) * (bb[2 * a + 1] - bb[2 * a]) - v.Position[a];
+            }
+            const std::string err = CheckRay(g, viewer, v.Position, d, 0.0);
+            ASSERT_TRUE(err.empty()) << "axis " << axis << " eye " << k << ": " << err;
+          }
+          ++eyes;
+        }
+    }
+  }
+  EXPECT_EQ(eyes, 2 * 3 * (2 + 1 + 1));
+}
+
 TEST(VisibilityRank, CameraGivesEyeOrDirection)
 {
   paraviz::Camera c;
