@@ -90,6 +90,29 @@ std::string CheckRay(const Decomposition& g, const std::array<int, 3>& viewer,
   return std::string();
 }
 
+/// CheckRay for one line of sight from `eye` through a random point of every box; the first
+/// error, or an empty text.
+std::string CheckRaysThroughEveryBox(const Decomposition& g, const std::array<int, 3>& viewer,
+  const std::array<double, 3>& eye, std::mt19937& rng)
+{
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  for (int b = 0; b < g.GetNumberOfBoxes(); ++b)
+  {
+    const auto bb = g.GetBoxBounds(b);
+    std::array<double, 3> d;
+    for (int a = 0; a < 3; ++a)
+    {
+      d[a] = bb[2 * a] + unit(rng) * (bb[2 * a + 1] - bb[2 * a]) - eye[a];
+    }
+    const std::string err = CheckRay(g, viewer, eye, d, 0.0);
+    if (!err.empty())
+    {
+      return err;
+    }
+  }
+  return std::string();
+}
+
 /// Non-uniform cuts over [0,1]^3 scaled per axis, offset by `offset`.
 Decomposition MakeGrid(const std::array<int, 3>& dims, std::mt19937& rng, double offset)
 {
@@ -162,20 +185,10 @@ TEST(VisibilityRank, PerspectiveNoBoxOccludesALowerOrEqualRank)
               Viewpoint v;
               v.Position = { ex, ey, ez };
               const auto viewer = paraviz::ViewerCell(g, v);
-              // One line of sight through a random point of every box.
-              for (int b = 0; b < g.GetNumberOfBoxes(); ++b)
-              {
-                const auto bb = g.GetBoxBounds(b);
-                std::array<double, 3> d;
-                for (int a = 0; a < 3; ++a)
-                {
-                  d[a] = bb[2 * a] + unit(rng) * (bb[2 * a + 1] - bb[2 * a]) - v.Position[a];
-                }
-                const std::string err = CheckRay(g, viewer, v.Position, d, 0.0);
-                ++rays;
-                ASSERT_TRUE(err.empty()) << "grid " << px << "x" << py << "x" << pz << " eye ("
-                                         << ex << "," << ey << "," << ez << "): " << err;
-              }
+              const std::string err = CheckRaysThroughEveryBox(g, viewer, v.Position, rng);
+              rays += g.GetNumberOfBoxes();
+              ASSERT_TRUE(err.empty()) << "grid " << px << "x" << py << "x" << pz << " eye ("
+                                       << ex << "," << ey << "," << ez << "): " << err;
             }
       }
   EXPECT_GT(rays, 100000);
@@ -257,7 +270,6 @@ TEST(VisibilityRank, EyeOneUlpBesideACutAt1e9)
   EXPECT_EQ(g.GetCuts(0)[1], o + 15);
   EXPECT_EQ(g.GetCuts(2)[1], -o - 15);
   std::mt19937 rng(7);
-  std::uniform_real_distribution<double> unit(0.0, 1.0);
   const std::array<double, 3> middle{ { o + 22.5, o + 15, -o - 15 } };
   const std::array<double, 3> outside{ { o - 40, o + 70, -o + 25 } };
   int eyes = 0;
@@ -278,17 +290,8 @@ TEST(VisibilityRank, EyeOneUlpBesideACutAt1e9)
           v.Position[axis] = beside[k];
           const auto viewer = paraviz::ViewerCell(g, v);
           EXPECT_EQ(viewer[axis], slab[k]) << "axis " << axis << " cut " << c << " eye " << k;
-          for (int b = 0; b < g.GetNumberOfBoxes(); ++b)
-          {
-            const auto bb = g.GetBoxBounds(b);
-            std::array<double, 3> d;
-            for (int a = 0; a < 3; ++a)
-            {
-              d[a] = bb[2 * a] + unit(rng) * (bb[2 * a + 1] - bb[2 * a]) - v.Position[a];
-            }
-            const std::string err = CheckRay(g, viewer, v.Position, d, 0.0);
-            ASSERT_TRUE(err.empty()) << "axis " << axis << " eye " << k << ": " << err;
-          }
+          const std::string err = CheckRaysThroughEveryBox(g, viewer, v.Position, rng);
+          ASSERT_TRUE(err.empty()) << "axis " << axis << " eye " << k << ": " << err;
           ++eyes;
         }
     }
