@@ -2,12 +2,18 @@
 //
 // usage: mpirun -np P MeasureParaVizRead FILE
 // Prints per rank: index and read times, the reader's byte counters, the bytes the process read
-// from files (/proc/self/io rchar), the atoms it holds and its peak resident memory (VmHWM).
+// from files (/proc/self/io rchar), the atoms it holds, its resident memory before the read
+// (VmRSS), its peak resident memory (VmHWM), the bytes of the atoms' own arrays in the output
+// (points and point arrays; vertex cells apart) and the ratio (VmHWM - VmRSS before) / own arrays.
 #include "vtkParaVizLAMMPSReader.h"
 #include "vtkParaVizXYZReader.h"
 
 #include <vtkMPIController.h>
+#include <vtkCellArray.h>
+#include <vtkDataArray.h>
 #include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkSmartPointer.h>
 #include <vtkTimerLog.h>
@@ -34,6 +40,32 @@ long long ProcValue(const char* file, const std::string& key)
   }
   return 0;
 }
+
+/// Bytes of a data array's values (its size, not its capacity).
+long long ArrayBytes(vtkDataArray* a)
+{
+  return a ? static_cast<long long>(a->GetNumberOfValues()) * a->GetDataTypeSize() : 0;
+}
+
+/// Bytes of the atoms' own arrays of `atoms`: the points and every point array.
+long long OwnArrayBytes(vtkPolyData* atoms)
+{
+  long long bytes = atoms->GetPoints() ? ArrayBytes(atoms->GetPoints()->GetData()) : 0;
+  vtkPointData* pd = atoms->GetPointData();
+  for (int i = 0; i < pd->GetNumberOfArrays(); ++i)
+  {
+    bytes += ArrayBytes(pd->GetArray(i));
+  }
+  return bytes;
+}
+
+/// Bytes of the vertex cells (offsets and connectivity).
+long long VertexCellBytes(vtkPolyData* atoms)
+{
+  vtkCellArray* verts = atoms->GetVerts();
+  return verts ? ArrayBytes(verts->GetOffsetsArray()) + ArrayBytes(verts->GetConnectivityArray())
+               : 0;
+}
 }
 
 int main(int argc, char* argv[])
@@ -56,6 +88,7 @@ int main(int argc, char* argv[])
   }
   reader->SetFileName(file.c_str());
   const long long rchar0 = ProcValue("/proc/self/io", "rchar:");
+  const long long rss0 = ProcValue("/proc/self/status", "VmRSS:"); // KiB
   c->Barrier();
   const double t0 = vtkTimerLog::GetUniversalTime();
   reader->UpdateInformation();
@@ -65,12 +98,19 @@ int main(int argc, char* argv[])
   c->Barrier();
   const double t2 = vtkTimerLog::GetUniversalTime();
   const long long rchar = ProcValue("/proc/self/io", "rchar:") - rchar0;
+  const long long hwm = ProcValue("/proc/self/status", "VmHWM:"); // KiB
+  vtkPolyData* atoms = reader->GetOutput();
+  const long long own = OwnArrayBytes(atoms);
   std::ostringstream s;
+  s.setf(std::ios::fixed);
+  s.precision(2);
   s << "rank " << rank << "/" << P << ": index " << t1 - t0 << " s, read " << t2 - t1
     << " s, index bytes " << reader->GetBytesReadForIndex() << ", step bytes "
     << reader->GetBytesReadForStep() << " of " << reader->GetStepBytes() << ", rchar " << rchar
-    << ", atoms " << reader->GetOutput()->GetNumberOfPoints() << ", VmHWM "
-    << ProcValue("/proc/self/status", "VmHWM:") / 1024 << " MiB\n";
+    << ", atoms " << atoms->GetNumberOfPoints() << ", VmRSS before " << rss0 / 1024
+    << " MiB, VmHWM " << hwm / 1024 << " MiB, own arrays " << own / 1048576.0
+    << " MiB (+ vertex cells " << VertexCellBytes(atoms) / 1048576.0 << " MiB), (VmHWM - before) "
+    << "/ own arrays " << (own > 0 ? (hwm - rss0) * 1024.0 / own : 0.0) << "\n";
   for (int r = 0; r < P; ++r)
   {
     c->Barrier();
