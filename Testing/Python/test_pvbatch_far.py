@@ -9,10 +9,11 @@ the origin and shifted by 1e6 A and 1e9 A (positions with 6 decimals, exact in d
 up to 1e9). Each is read with the ParaViz LAMMPS reader (double-precision points) and shown with
 `paraviz.md.show_atoms` (R: "ParaViz Spheres" by default, or "Point Gaussian") in a ParaViz
 Render View (--view paraviz, default) or ParaView's own Render View (--view stock), with the
-camera shifted by the same amount. The images are compared with the one at the origin: at most
-MAX_MOVED of the pixels may differ by more than 24/255. In the ParaViz view on several ranks it
-also checks that the view composited with ParaViz and that the visibility order of the ranks is
-the same as at the origin. --report-only prints the numbers and never fails (measurements).
+camera shifted by the same amount, for two cameras (CAMERAS). The images are compared with the
+one at the origin: at most MAX_MOVED of the pixels may differ by more than 24/255. In the
+ParaViz view on several ranks it also checks that the view composited with ParaViz and that the
+visibility order of the ranks is the same as at the origin. --report-only prints the numbers and
+never fails (measurements).
 """
 import argparse
 import os
@@ -33,6 +34,11 @@ ATOMS = 20000
 SIDE = 30.0
 SHIFTS = (0.0, 1e6, 1e9)
 MAX_MOVED = 0.0005  # 0.05% of the pixels
+# (position, focal point) relative to the shift: near, then 3x as far (the cube a third as
+# large), whose camera distance gives ParaViz Spheres another local origin at 1e6 and 1e9.
+CAMERAS = (((72.0, 55.0, 64.0), (15.0, 15.0, 15.0)),
+           ((186.0, 135.0, 162.0), (15.0, 15.0, 15.0)))
+MIN_FOREGROUND = (5000, 1500)  # sphere pixels the origin's image must have, per camera
 
 parser = argparse.ArgumentParser()
 parser.add_argument("--view", choices=("paraviz", "stock"), default="paraviz")
@@ -62,19 +68,23 @@ def make_view():
 
 
 def render(path, shift):
+    """The images of the CAMERAS (one view, so the second frame moves the mapper's local
+    origin) and the frame statistics of each."""
     atoms = md.open_atoms(path)
     view = make_view()
     T.style_view(view, (400, 300))
     display, _ = md.show_atoms(atoms, view, color_by="type", radii={1: 0.6, 2: 0.9},
                                representation=args.representation)
-    view.CameraPosition = [shift + 72.0, shift + 55.0, shift + 64.0]
-    view.CameraFocalPoint = [shift + 15.0, shift + 15.0, shift + 15.0]
-    view.CameraViewUp = [0.0, 1.0, 0.0]
-    view.CameraViewAngle = 30
-    img = T.capture(view)
-    stats = paraviz.GetFrameStatistics(view) if args.view == "paraviz" else {}
+    shots = []
+    for position, focal in CAMERAS:
+        view.CameraPosition = [shift + x for x in position]
+        view.CameraFocalPoint = [shift + x for x in focal]
+        view.CameraViewUp = [0.0, 1.0, 0.0]
+        view.CameraViewAngle = 30
+        img = T.capture(view)
+        shots.append((img, paraviz.GetFrameStatistics(view) if args.view == "paraviz" else {}))
     simple.Delete(view)
-    return img, stats
+    return shots
 
 
 rng = np.random.default_rng(11)
@@ -87,30 +97,33 @@ images = {}
 for shift in SHIFTS:
     path = os.path.join(tmp, "glass_%g.dump" % shift)
     write_dump(path, pos, types, shift)  # pvbatch runs the script on rank 0 only
-    img, stats = render(path, shift)
+    shots = render(path, shift)
     os.remove(path)
-    images[shift] = (img, stats)
-    if args.view == "paraviz" and ranks > 1 and stats.get("compositor") != "ParaViz":
-        failures.append("shift %g: not composited by ParaViz: %s" % (shift, stats))
-    if args.out:
-        os.makedirs(args.out, exist_ok=True)
-        T.save_png(img, os.path.join(args.out, "far_%g.png" % shift))
+    images[shift] = shots
+    for c, (img, stats) in enumerate(shots):
+        if args.view == "paraviz" and ranks > 1 and stats.get("compositor") != "ParaViz":
+            failures.append("shift %g camera %d: not composited by ParaViz: %s"
+                            % (shift, c, stats))
+        if args.out:
+            os.makedirs(args.out, exist_ok=True)
+            T.save_png(img, os.path.join(args.out, "far_%g_camera%d.png" % (shift, c)))
 os.rmdir(tmp)
 
-ref, ref_stats = images[0.0]
-_, ref_fg = T.compare(ref, ref)
-for shift in SHIFTS[1:]:
-    img, stats = images[shift]
-    moved, _ = T.compare(img, ref)
-    _, fg = T.compare(img, img)
-    print("shift %g: %.4f%% of the pixels moved (%d sphere pixels, %d at the origin)"
-          % (shift, 100 * moved, fg, ref_fg))
-    if ref_fg < 5000 or moved > MAX_MOVED:
-        failures.append("shift %g: %.4f%% of the pixels moved (at most %.2f%%)"
-                        % (shift, 100 * moved, 100 * MAX_MOVED))
-    if stats.get("order") != ref_stats.get("order"):
-        failures.append("shift %g: rank order %s, at the origin %s"
-                        % (shift, stats.get("order"), ref_stats.get("order")))
+for c in range(len(CAMERAS)):
+    ref, ref_stats = images[0.0][c]
+    _, ref_fg = T.compare(ref, ref)
+    for shift in SHIFTS[1:]:
+        img, stats = images[shift][c]
+        moved, _ = T.compare(img, ref)
+        _, fg = T.compare(img, img)
+        print("shift %g camera %d: %.4f%% of the pixels moved (%d sphere pixels, %d at the origin)"
+              % (shift, c, 100 * moved, fg, ref_fg))
+        if ref_fg < MIN_FOREGROUND[c] or moved > MAX_MOVED:
+            failures.append("shift %g camera %d: %.4f%% of the pixels moved (at most %.2f%%)"
+                            % (shift, c, 100 * moved, 100 * MAX_MOVED))
+        if stats.get("order") != ref_stats.get("order"):
+            failures.append("shift %g camera %d: rank order %s, at the origin %s"
+                            % (shift, c, stats.get("order"), ref_stats.get("order")))
 
 if failures and not args.report_only:
     for f in failures:

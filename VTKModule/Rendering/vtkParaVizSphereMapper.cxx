@@ -15,6 +15,7 @@
 #include <vtkOpenGLHelper.h>
 #include <vtkOpenGLSphereMapper.h>
 #include <vtkOpenGLVertexBufferObject.h>
+#include <vtkPlaneCollection.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
@@ -575,7 +576,11 @@ void vtkParaVizSphereMapper::Render(vtkRenderer* ren, vtkActor* act)
   }
   vtkInternals& I = *this->Internals;
   vtkParaVizSphereImpostorMapper* impostors = I.Impostors;
-  const std::array<double, 3> origin = LocalOriginOf(ren->GetActiveCamera(), act);
+  // VTK's clipping planes (vtkMapper::AddClippingPlane) are applied to the VBO's coordinates
+  // in model space: with such planes the points keep their own coordinates (origin 0).
+  const bool planes = this->ClippingPlanes && this->ClippingPlanes->GetNumberOfItems() > 0;
+  const std::array<double, 3> origin =
+    planes ? std::array<double, 3>{ { 0, 0, 0 } } : LocalOriginOf(ren->GetActiveCamera(), act);
   vtkPolyData* drawn = I.Localize(origin);
   // Colouring (lookup table, scalar visibility, colour array, scalar mode, ...) and clipping
   // planes as ParaView set them on this mapper.

@@ -30,6 +30,8 @@
  * distance; 0 while the focal point is within Q/2 of the origin), so it is the same on every
  * rank; the local copy of the points (12 bytes a sphere) is rebuilt when O or the input
  * changes. VTK's own VBO shift-scale is off (vtkOpenGLSphereMapper's shaders ignore it).
+ * With VTK clipping planes on the mapper (vtkMapper::AddClippingPlane) the
+ * origin stays 0, as VTK applies those planes to the VBO's coordinates.
  *
  * GetBounds() includes the radii (centers +- largest radius), so IceT's per-rank image bounds
  * and the renderer's clipping range contain whole spheres.
