@@ -1,0 +1,132 @@
+"""pvbatch test: a system far from the origin renders as at the origin.
+
+Run:  python3 paraviz_test_driver.py -- [mpirun -np N] pvbatch --disable-xdisplay-test
+      test_pvbatch_far.py [--view paraviz|stock] [--representation R] [--out DIR]
+      (with PARAVIZ_PLUGIN_DIR set)
+
+Writes the same random glass (ATOMS atoms in a 30 A cube, two types) as three LAMMPS dumps: at
+the origin and shifted by 1e6 A and 1e9 A (positions with 6 decimals, exact in double precision
+up to 1e9). Each is read with the ParaViz LAMMPS reader (double-precision points) and shown with
+`paraviz.md.show_atoms` (R: "ParaViz Spheres" by default, or "Point Gaussian") in a ParaViz
+Render View (--view paraviz, default) or ParaView's own Render View (--view stock), with the
+camera shifted by the same amount, for two cameras (CAMERAS). The images are compared with the
+one at the origin: at most MAX_MOVED of the pixels may differ by more than 24/255. In the
+ParaViz view on several ranks it also checks that the view composited with ParaViz and that the
+visibility order of the ranks is the same as at the origin. --report-only prints the numbers and
+never fails (measurements).
+"""
+import argparse
+import os
+import sys
+import tempfile
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import paraviz_testing as T  # noqa: E402
+
+T.setup_paths()
+import numpy as np  # noqa: E402
+from paraview import servermanager  # noqa: E402
+from paraview import simple  # noqa: E402
+import paraviz  # noqa: E402
+import paraviz.md as md  # noqa: E402
+
+ATOMS = 20000
+SIDE = 30.0
+SHIFTS = (0.0, 1e6, 1e9)
+MAX_MOVED = 0.0005  # 0.05% of the pixels
+# (position, focal point) relative to the shift: near, then 3x as far (the cube a third as
+# large), whose camera distance gives ParaViz Spheres another local origin at 1e6 and 1e9.
+CAMERAS = (((72.0, 55.0, 64.0), (15.0, 15.0, 15.0)),
+           ((186.0, 135.0, 162.0), (15.0, 15.0, 15.0)))
+MIN_FOREGROUND = (5000, 1500)  # sphere pixels the origin's image must have, per camera
+
+parser = argparse.ArgumentParser()
+parser.add_argument("--view", choices=("paraviz", "stock"), default="paraviz")
+parser.add_argument("--representation", default="ParaViz Spheres")
+parser.add_argument("--report-only", action="store_true")
+parser.add_argument("--out", default=None, help="directory for the images")
+args = parser.parse_args()
+failures = []
+ranks = servermanager.ActiveConnection.GetNumberOfDataPartitions()
+
+
+def write_dump(path, pos, types, shift):
+    with open(path, "w") as f:
+        f.write("ITEM: TIMESTEP\n0\nITEM: NUMBER OF ATOMS\n%d\n" % len(pos))
+        f.write("ITEM: BOX BOUNDS pp pp pp\n")
+        for _ in range(3):
+            f.write("%.6f %.6f\n" % (shift, shift + SIDE))
+        f.write("ITEM: ATOMS id type x y z\n")
+        for i, (p, t) in enumerate(zip(pos, types)):
+            f.write("%d %d %.6f %.6f %.6f\n" % (i + 1, t, p[0] + shift, p[1] + shift, p[2] + shift))
+
+
+def make_view():
+    if args.view == "stock":
+        return simple.CreateView("RenderView")
+    return paraviz.CreateParaVizRenderView(Compositor="ParaViz")
+
+
+def render(path, shift):
+    """The images of the CAMERAS (one view, so the second frame moves the mapper's local
+    origin) and the frame statistics of each."""
+    atoms = md.open_atoms(path)
+    view = make_view()
+    T.style_view(view, (400, 300))
+    display, _ = md.show_atoms(atoms, view, color_by="type", radii={1: 0.6, 2: 0.9},
+                               representation=args.representation)
+    shots = []
+    for position, focal in CAMERAS:
+        view.CameraPosition = [shift + x for x in position]
+        view.CameraFocalPoint = [shift + x for x in focal]
+        view.CameraViewUp = [0.0, 1.0, 0.0]
+        view.CameraViewAngle = 30
+        img = T.capture(view)
+        shots.append((img, paraviz.GetFrameStatistics(view) if args.view == "paraviz" else {}))
+    simple.Delete(view)
+    return shots
+
+
+rng = np.random.default_rng(11)
+pos = rng.random((ATOMS, 3)) * SIDE
+types = 1 + (rng.random(ATOMS) < 0.4).astype(int)
+tmp = tempfile.mkdtemp(prefix="paraviz_far_")
+paraviz.LoadParaViz()
+print("far: %d rank(s), %s view, %s" % (ranks, args.view, args.representation))
+images = {}
+for shift in SHIFTS:
+    path = os.path.join(tmp, "glass_%g.dump" % shift)
+    write_dump(path, pos, types, shift)  # pvbatch runs the script on rank 0 only
+    shots = render(path, shift)
+    os.remove(path)
+    images[shift] = shots
+    for c, (img, stats) in enumerate(shots):
+        if args.view == "paraviz" and ranks > 1 and stats.get("compositor") != "ParaViz":
+            failures.append("shift %g camera %d: not composited by ParaViz: %s"
+                            % (shift, c, stats))
+        if args.out:
+            os.makedirs(args.out, exist_ok=True)
+            T.save_png(img, os.path.join(args.out, "far_%g_camera%d.png" % (shift, c)))
+os.rmdir(tmp)
+
+for c in range(len(CAMERAS)):
+    ref, ref_stats = images[0.0][c]
+    _, ref_fg = T.compare(ref, ref)
+    for shift in SHIFTS[1:]:
+        img, stats = images[shift][c]
+        moved, _ = T.compare(img, ref)
+        _, fg = T.compare(img, img)
+        print("shift %g camera %d: %.4f%% of the pixels moved (%d sphere pixels, %d at the origin)"
+              % (shift, c, 100 * moved, fg, ref_fg))
+        if ref_fg < MIN_FOREGROUND[c] or moved > MAX_MOVED:
+            failures.append("shift %g camera %d: %.4f%% of the pixels moved (at most %.2f%%)"
+                            % (shift, c, 100 * moved, 100 * MAX_MOVED))
+        if stats.get("order") != ref_stats.get("order"):
+            failures.append("shift %g camera %d: rank order %s, at the origin %s"
+                            % (shift, c, stats.get("order"), ref_stats.get("order")))
+
+if failures and not args.report_only:
+    for f in failures:
+        print("FAILURE:", f)
+    sys.exit(1)
+print("far from the origin test passed" if not failures else "far: measured (report only)")
