@@ -46,6 +46,7 @@
       <Hints>
         <ReaderFactory extensions="lammpstrj dump lammps"
                        file_description="LAMMPS Text Dump (ParaViz)" />
+        <RepresentationType view="ParaVizRenderView" type="ParaViz Spheres" />
       </Hints>
     </SourceProxy>
 
@@ -91,6 +92,7 @@
       <Hints>
         <ReaderFactory extensions="xyz extxyz"
                        file_description="XYZ / Extended XYZ (ParaViz)" />
+        <RepresentationType view="ParaVizRenderView" type="ParaViz Spheres" />
       </Hints>
     </SourceProxy>
   </ProxyGroup>

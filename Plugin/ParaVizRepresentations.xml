@@ -18,11 +18,17 @@
                             command="SetSphereRadiusArray"
                             number_of_elements="1"
                             default_values="radius">
-        <ArrayListDomain name="array_list" none_string="None (constant radius)">
+        <!-- Default: "radius" when the data has it, else None. A represented-array domain never
+             falls back to the first array, and its attribute type is one that point data here
+             never carries, so the active scalars (the readers' "type") are never taken for
+             radii. -->
+        <RepresentedArrayListDomain name="array_list"
+                                    attribute_type="RationalWeights"
+                                    none_string="None (constant radius)">
           <RequiredProperties>
             <Property name="Input" function="Input" />
           </RequiredProperties>
-        </ArrayListDomain>
+        </RepresentedArrayListDomain>
         <Documentation>
           Point array with the radius of each sphere (first component). "radius" by default
           when the data has it. Choose "None (constant radius)" to use SphereRadius.
