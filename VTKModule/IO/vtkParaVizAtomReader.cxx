@@ -483,6 +483,10 @@ int vtkParaVizAtomReader::RequestData(vtkInformation*,
   {
     output->GetFieldData()->AddArray(fd->GetAbstractArray(a));
   }
+  if (output->GetPointData()->GetArray("type"))
+  {
+    output->GetPointData()->SetActiveScalars("type");
+  }
   output->GetInformation()->Set(vtkDataObject::DATA_TIME_STEP(), in.Times[step]);
   return 1;
 }
