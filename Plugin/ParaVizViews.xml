@@ -109,10 +109,27 @@
           processes that composite (pvbatch root; the server root in client-server mode).
         </Documentation>
       </StringVectorProperty>
+      <StringVectorProperty name="FrameStatistics"
+                            label="Frame Statistics"
+                            number_of_elements="1"
+                            default_values=""
+                            panel_visibility="default">
+        <Hints>
+          <Widget type="multi_line" />
+        </Hints>
+        <Documentation>
+          Read-only: the statistics of the last frame, one "key=value" pair per line (the keys
+          of LastFrameStatistics). The view sets it on the client after every render (in
+          client-server mode it asks the render-server root); it has no command, so typing into
+          the field changes nothing and the next render replaces the text. Select and copy it
+          from the Properties panel.
+        </Documentation>
+      </StringVectorProperty>
       <PropertyGroup label="ParaViz">
         <Property name="Compositor" />
         <Property name="Exchange" />
         <Property name="OcclusionMasks" />
+        <Property name="FrameStatistics" />
       </PropertyGroup>
     </RenderViewProxy>
   </ProxyGroup>

@@ -23,8 +23,11 @@
 #include <vtkSMProxy.h>
 #include <vtkSMProxyIterator.h>
 #include <vtkSMProxyManager.h>
+#include <vtkSMPropertyHelper.h>
 #include <vtkSMSession.h>
+#include <vtkSMSessionProxyManager.h>
 
+#include <sstream>
 #include <vector>
 
 // The Compositor property's values (Plugin/ParaVizViews.xml): the core's modes, then IceT.
@@ -266,6 +269,35 @@ const char* vtkParaVizRenderView::GetLocalFrameStatistics()
 }
 
 //------------------------------------------------------------------------------
+vtkSMProxy* vtkParaVizRenderView::FindViewProxy()
+{
+  auto* smSession = vtkSMSession::SafeDownCast(this->GetSession());
+  if (!smSession)
+  {
+    return nullptr; // a server process: no proxies here
+  }
+  vtkSMSessionProxyManager* pxm = smSession->GetSessionProxyManager();
+  if (this->Internals->ProxyID == 0 && pxm)
+  {
+    vtkNew<vtkSMProxyIterator> iter;
+    iter->SetSessionProxyManager(pxm);
+    iter->SetModeToOneGroup();
+    for (iter->Begin("views"); !iter->IsAtEnd(); iter->Next())
+    {
+      vtkSMProxy* proxy = iter->GetProxy();
+      if (proxy && proxy->GetClientSideObject() == this)
+      {
+        this->Internals->ProxyID = proxy->GetGlobalID();
+        break;
+      }
+    }
+  }
+  return this->Internals->ProxyID
+    ? vtkSMProxy::SafeDownCast(smSession->GetRemoteObject(this->Internals->ProxyID))
+    : nullptr;
+}
+
+//------------------------------------------------------------------------------
 const char* vtkParaVizRenderView::GetLastFrameStatistics()
 {
   vtkPVSession* session = this->GetSession();
@@ -273,27 +305,12 @@ const char* vtkParaVizRenderView::GetLastFrameStatistics()
     session->GetController(vtkPVSession::RENDER_SERVER_ROOT))
   {
     // Client-server: the numbers are on the render-server root.
-    auto* smSession = vtkSMSession::SafeDownCast(session);
-    if (smSession && this->Internals->ProxyID == 0)
-    {
-      vtkNew<vtkSMProxyIterator> iter;
-      iter->SetSessionProxyManager(smSession->GetSessionProxyManager());
-      iter->SetModeToOneGroup();
-      for (iter->Begin("views"); !iter->IsAtEnd(); iter->Next())
-      {
-        vtkSMProxy* proxy = iter->GetProxy();
-        if (proxy && proxy->GetClientSideObject() == this)
-        {
-          this->Internals->ProxyID = proxy->GetGlobalID();
-          break;
-        }
-      }
-    }
-    if (smSession && this->Internals->ProxyID != 0)
+    vtkSMProxy* proxy = this->FindViewProxy();
+    if (proxy)
     {
       vtkNew<vtkPVParaVizStatisticsInformation> info;
-      smSession->GatherInformation(
-        vtkPVSession::RENDER_SERVER_ROOT, info, this->Internals->ProxyID);
+      proxy->GetSession()->GatherInformation(
+        vtkPVSession::RENDER_SERVER_ROOT, info, proxy->GetGlobalID());
       this->Statistics = info->GetStatistics();
       return this->Statistics.c_str();
     }
@@ -303,6 +320,65 @@ const char* vtkParaVizRenderView::GetLastFrameStatistics()
     return this->Statistics.c_str();
   }
   return this->GetLocalFrameStatistics();
+}
+
+//------------------------------------------------------------------------------
+std::string vtkParaVizRenderView::FormatStatisticsLines(const std::string& line)
+{
+  // A token that starts with a known "key=" begins a new line; a text key (reason) keeps the
+  // rest of the line, spaces included.
+  std::istringstream tokens(line);
+  std::string token;
+  std::string text;
+  bool inText = false;
+  while (tokens >> token)
+  {
+    const paraviz::StatisticKey* key = nullptr;
+    for (const paraviz::StatisticKey& k : paraviz::StatisticKeys())
+    {
+      const std::string prefix = std::string(k.Name) + "=";
+      if (token.compare(0, prefix.size(), prefix) == 0)
+      {
+        key = &k;
+        break;
+      }
+    }
+    if (!text.empty())
+    {
+      text += (key && !inText) ? "\n" : " ";
+    }
+    text += token;
+    inText = inText || (key && key->Type == paraviz::StatisticType::Text);
+  }
+  return text;
+}
+
+//------------------------------------------------------------------------------
+void vtkParaVizRenderView::PublishFrameStatistics()
+{
+  vtkSMProxy* proxy = this->FindViewProxy();
+  vtkSMProperty* property = proxy ? proxy->GetProperty("FrameStatistics") : nullptr;
+  if (!property)
+  {
+    return; // a server process, or a view proxy without the panel property
+  }
+  // Only the client's copy of the property changes (it has no command): nothing is pushed to
+  // the servers; the Properties panel's text field follows the property.
+  vtkSMPropertyHelper(property).Set(FormatStatisticsLines(this->GetLastFrameStatistics()).c_str());
+}
+
+//------------------------------------------------------------------------------
+void vtkParaVizRenderView::StillRender()
+{
+  this->Superclass::StillRender();
+  this->PublishFrameStatistics();
+}
+
+//------------------------------------------------------------------------------
+void vtkParaVizRenderView::InteractiveRender()
+{
+  this->Superclass::InteractiveRender();
+  this->PublishFrameStatistics();
 }
 
 //------------------------------------------------------------------------------

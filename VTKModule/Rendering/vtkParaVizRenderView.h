@@ -35,6 +35,7 @@
 #include <string> // for std::string
 
 class vtkParaVizSynchronizedRenderer;
+class vtkSMProxy;
 
 class PARAVIZRENDERING_EXPORT vtkParaVizRenderView : public vtkPVRenderView
 {
@@ -104,6 +105,24 @@ public:
   const char* GetLocalFrameStatistics();
 
   /**
+   * `line` (statistics as GetLastFrameStatistics() writes them) with one "key=value" pair per
+   * line, as the view's FrameStatistics property shows them.
+   */
+  static std::string FormatStatisticsLines(const std::string& line);
+
+  ///@{
+  /**
+   * Overridden to publish the frame's statistics after every render, on the process that holds
+   * the view proxy (the client; the pvbatch root): its "FrameStatistics" property (the
+   * read-only text of the view's Properties panel) gets FormatStatisticsLines() of
+   * GetLastFrameStatistics(). In client-server mode that is one information request to the
+   * render-server root per frame.
+   */
+  void StillRender() override;
+  void InteractiveRender() override;
+  ///@}
+
+  /**
    * Overridden to find where the boxes come from (collective, only when the data changes) and
    * to turn off the request for ordered compositing (k-d tree redistribution).
    */
@@ -114,6 +133,11 @@ protected:
   ~vtkParaVizRenderView() override;
 
   void UpdatePartition();
+  /// The proxy of this view in this process's session (the client, the pvbatch root); nullptr
+  /// on server processes and for views that are not registered.
+  vtkSMProxy* FindViewProxy();
+  /// Sets the proxy's FrameStatistics property (see StillRender()).
+  void PublishFrameStatistics();
   /// The IceT fallback, decided here only: ICET when ParaViz is asked for but the data is not
   /// spatially partitioned one box per rank (warned once), else the requested compositor.
   int ChooseCompositor();
