@@ -85,6 +85,18 @@ paraviz_python_test(paraviz_client_server_np3 3
   ${_driver} -- "${PARAVIZ_PVPYTHON}" "${_dir}/test_client_server.py" --np 3
   --mpiexec "${PARAVIZ_MPIEXEC}" "--mpiflags=${_mpiflags}" --pvserver "${PARAVIZ_PVSERVER}")
 
+# What a GUI user gets with no choices (the proxies the client uses, through paraview.simple):
+# a dump shown in a ParaViz Render View is ParaViz Spheres by radius coloured by type, the
+# panel's Compositor and FrameStatistics, the statistics after each render; pvbatch and
+# client-server (pvserver -np 3).
+paraviz_python_test(paraviz_gui_defaults_np3 3
+  ${_driver} --expect "gui defaults test passed" -- ${_mpi} -np 3 -x PARAVIZ_PLUGIN_DIR
+  -x LP_NUM_THREADS "${PARAVIZ_PVBATCH}" --disable-xdisplay-test "${_dir}/test_gui_defaults.py")
+paraviz_python_test(paraviz_gui_defaults_client_server_np3 3
+  ${_driver} --expect "gui defaults test passed" -- "${PARAVIZ_PVPYTHON}"
+  "${_dir}/test_gui_defaults.py" --server 3 --mpiexec "${PARAVIZ_MPIEXEC}" "--mpiflags=${_mpiflags}"
+  --pvserver "${PARAVIZ_PVSERVER}")
+
 # GUI: the paraview client loads the plugin, creates the view, selects the compositor, saves.
 if (PARAVIZ_PARAVIEW)
   paraviz_python_test(paraviz_gui_np1 1

@@ -354,7 +354,7 @@ std::string vtkParaVizRenderView::FormatStatisticsLines(const std::string& line)
 }
 
 //------------------------------------------------------------------------------
-void vtkParaVizRenderView::PublishFrameStatistics()
+void vtkParaVizRenderView::PublishFrameStatistics(bool distributed)
 {
   vtkSMProxy* proxy = this->FindViewProxy();
   vtkSMProperty* property = proxy ? proxy->GetProperty("FrameStatistics") : nullptr;
@@ -362,23 +362,39 @@ void vtkParaVizRenderView::PublishFrameStatistics()
   {
     return; // a server process, or a view proxy without the panel property
   }
+  vtkPVSession* session = this->GetSession();
+  const bool clientOnly = !distributed &&
+    vtkProcessModule::GetProcessType() == vtkProcessModule::PROCESS_CLIENT && session &&
+    session->GetController(vtkPVSession::RENDER_SERVER_ROOT);
+  // A client-server frame drawn on the client composited nothing: the render-server root
+  // would report an older frame.
+  const std::string line = clientOnly
+    ? paraviz::StatisticsLine()
+        .Add(paraviz::Statistic::Compositor, "none")
+        .Add(paraviz::Statistic::Reason,
+          "rendered on the client: the data is below the Remote Render Threshold (set it to 0 "
+          "in Settings, Render View)")
+        .str()
+    : std::string(this->GetLastFrameStatistics());
   // Only the client's copy of the property changes (it has no command): nothing is pushed to
   // the servers; the Properties panel's text field follows the property.
-  vtkSMPropertyHelper(property).Set(FormatStatisticsLines(this->GetLastFrameStatistics()).c_str());
+  vtkSMPropertyHelper(property).Set(FormatStatisticsLines(line).c_str());
 }
 
 //------------------------------------------------------------------------------
 void vtkParaVizRenderView::StillRender()
 {
   this->Superclass::StillRender();
-  this->PublishFrameStatistics();
+  this->PublishFrameStatistics(this->GetUseDistributedRenderingForRender());
 }
 
 //------------------------------------------------------------------------------
 void vtkParaVizRenderView::InteractiveRender()
 {
   this->Superclass::InteractiveRender();
-  this->PublishFrameStatistics();
+  this->PublishFrameStatistics(this->GetUseLODForInteractiveRender()
+      ? this->GetUseDistributedRenderingForLODRender()
+      : this->GetUseDistributedRenderingForRender());
 }
 
 //------------------------------------------------------------------------------

@@ -116,7 +116,8 @@ public:
    * the view proxy (the client; the pvbatch root): its "FrameStatistics" property (the
    * read-only text of the view's Properties panel) gets FormatStatisticsLines() of
    * GetLastFrameStatistics(). In client-server mode that is one information request to the
-   * render-server root per frame.
+   * render-server root per frame; a frame the client drew alone (data below the Remote Render
+   * Threshold) reads "compositor=none" and the reason.
    */
   void StillRender() override;
   void InteractiveRender() override;
@@ -136,8 +137,9 @@ protected:
   /// The proxy of this view in this process's session (the client, the pvbatch root); nullptr
   /// on server processes and for views that are not registered.
   vtkSMProxy* FindViewProxy();
-  /// Sets the proxy's FrameStatistics property (see StillRender()).
-  void PublishFrameStatistics();
+  /// Sets the proxy's FrameStatistics property (see StillRender()); `distributed`: whether the
+  /// frame was rendered by the server ranks (false: a client-server client drew it alone).
+  void PublishFrameStatistics(bool distributed);
   /// The IceT fallback, decided here only: ICET when ParaViz is asked for but the data is not
   /// spatially partitioned one box per rank (warned once), else the requested compositor.
   int ChooseCompositor();

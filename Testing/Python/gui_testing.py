@@ -1,0 +1,117 @@
+"""Helpers of the GUI-path tests (test_gui_defaults.py, test_gui_workflow.py) and of
+scripts/gui-screenshots.py: the sample dump as a user opens it, the camera of its pictures,
+and a pvserver for a client.
+
+PVServer starts `mpirun -np N pvserver` for a test client (pvpython or the paraview GUI) and
+stops it:
+
+    with PVServer(np=3, mpiexec="mpirun", mpiflags="--oversubscribe") as server:
+        simple.Connect("localhost", server.port)     # or paraview --url=server.url
+        ...
+    print(server.log_text)
+
+The server gets a free port, --disable-xdisplay-test and the variables the plugin tests need
+(PARAVIZ_PLUGIN_DIR, DISPLAY, LP_NUM_THREADS). The client's own Open MPI / PMIx variables are
+kept away from mpirun (pvpython is itself an MPI singleton).
+"""
+import os
+import shlex
+import socket
+import subprocess
+import tempfile
+import time
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+SOURCE_DIR = os.path.dirname(os.path.dirname(HERE))
+ALUMINA = os.path.join(SOURCE_DIR, "Data", "alumina.lammpstrj")
+
+#: Radius of each LAMMPS type of the alumina sample (Al, O; Angstrom).
+ALUMINA_RADII = {1: 1.21, 2: 0.66}
+
+#: The camera of the GUI pictures and tests (position, focal point, view up, view angle):
+#: the alumina box (0 .. 52.65 A) from a corner, all three ranks' boxes in view.
+CAMERA = ((130.0, 95.0, 150.0), (26.3, 26.3, 26.3), (0.0, 1.0, 0.0), 30.0)
+
+_MPI_PREFIXES = ("OMPI_", "PMIX_", "OPAL_", "PRTE_", "HYDRA_", "PMI_")
+
+
+def dump_with_radius(path):
+    """Writes the alumina sample with one more column, radius (ALUMINA_RADII by type): what a
+    LAMMPS user gets from `dump custom ... radius`. Returns path."""
+    with open(ALUMINA) as src, open(path, "w") as out:
+        columns = None
+        for line in src:
+            if line.startswith("ITEM: ATOMS"):
+                columns = line.split()[2:]
+                out.write(line.rstrip("\n") + " radius\n")
+            elif line.startswith("ITEM:"):
+                columns = None
+                out.write(line)
+            elif columns:
+                atom_type = int(line.split()[columns.index("type")])
+                out.write("%s %.3f\n" % (line.rstrip("\n"), ALUMINA_RADII[atom_type]))
+            else:
+                out.write(line)
+    return path
+
+
+def set_camera(view):
+    position, focal_point, view_up, angle = CAMERA
+    view.CameraPosition = list(position)
+    view.CameraFocalPoint = list(focal_point)
+    view.CameraViewUp = list(view_up)
+    view.CameraViewAngle = angle
+    view.CameraParallelProjection = 0
+
+
+def free_port():
+    with socket.socket() as s:
+        s.bind(("localhost", 0))
+        return s.getsockname()[1]
+
+
+class PVServer:
+    def __init__(self, np=3, mpiexec="mpirun", mpiflags="--oversubscribe", pvserver="pvserver",
+                 wait_s=60):
+        self.port = free_port()
+        self.url = "cs://localhost:%d" % self.port
+        self.cmd = [mpiexec] + shlex.split(mpiflags) + [
+            "-np", str(np), "-x", "PARAVIZ_PLUGIN_DIR", "-x", "DISPLAY", "-x", "LP_NUM_THREADS",
+            pvserver, "--disable-xdisplay-test", "--server-port=%d" % self.port]
+        self.wait_s = wait_s
+        self.process = None
+        self.log_text = ""
+        self._log = None
+
+    def __enter__(self):
+        os.environ.setdefault("LP_NUM_THREADS", "1")
+        self._log = tempfile.NamedTemporaryFile("w+", suffix=".log", delete=False)
+        env = {k: v for k, v in os.environ.items() if not k.startswith(_MPI_PREFIXES)}
+        self.process = subprocess.Popen(self.cmd, stdout=self._log, stderr=subprocess.STDOUT,
+                                        env=env)
+        deadline = time.time() + self.wait_s
+        while time.time() < deadline:
+            time.sleep(0.1)
+            if "Accepting connection" in self._read_log():
+                return self
+            if self.process.poll() is not None:
+                break
+        self.__exit__(None, None, None)
+        raise RuntimeError("pvserver did not start:\n" + self.log_text)
+
+    def _read_log(self):
+        with open(self._log.name) as f:
+            return f.read()
+
+    def __exit__(self, *exc):
+        time.sleep(0.5)
+        if self.process.poll() is None:
+            self.process.terminate()
+            try:
+                self.process.wait(timeout=20)
+            except subprocess.TimeoutExpired:
+                self.process.kill()
+                self.process.wait()
+        self.log_text = self._read_log()
+        os.remove(self._log.name)
+        return False
