@@ -1,5 +1,5 @@
 """Helpers of the GUI-path tests (test_gui_defaults.py, test_gui_workflow.py) and of
-scripts/gui-screenshots.py: the sample dump as a user opens it, the camera of its pictures,
+scripts/gui-screenshots.py: the sample dump and its types, the camera of its pictures,
 and a pvserver for a client.
 
 PVServer starts `mpirun -np N pvserver` for a test client (pvpython or the paraview GUI) and
@@ -25,34 +25,15 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 SOURCE_DIR = os.path.dirname(os.path.dirname(HERE))
 ALUMINA = os.path.join(SOURCE_DIR, "Data", "alumina.lammpstrj")
 
-#: Radius of each LAMMPS type of the alumina sample (Al, O; Angstrom).
-ALUMINA_RADII = {1: 1.21, 2: 0.66}
+#: The reader's TypeElements for the alumina sample (what the user types in the reader's panel):
+#: with it every atom gets its element's covalent radius.
+ALUMINA_TYPES = "1:Al 2:O"
 
 #: The camera of the GUI pictures and tests (position, focal point, view up, view angle):
 #: the alumina box (0 .. 52.65 A) from a corner, all three ranks' boxes in view.
 CAMERA = ((130.0, 95.0, 150.0), (26.3, 26.3, 26.3), (0.0, 1.0, 0.0), 30.0)
 
 _MPI_PREFIXES = ("OMPI_", "PMIX_", "OPAL_", "PRTE_", "HYDRA_", "PMI_")
-
-
-def dump_with_radius(path):
-    """Writes the alumina sample with one more column, radius (ALUMINA_RADII by type): what a
-    LAMMPS user gets from `dump custom ... radius`. Returns path."""
-    with open(ALUMINA) as src, open(path, "w") as out:
-        columns = None
-        for line in src:
-            if line.startswith("ITEM: ATOMS"):
-                columns = line.split()[2:]
-                out.write(line.rstrip("\n") + " radius\n")
-            elif line.startswith("ITEM:"):
-                columns = None
-                out.write(line)
-            elif columns:
-                atom_type = int(line.split()[columns.index("type")])
-                out.write("%s %.3f\n" % (line.rstrip("\n"), ALUMINA_RADII[atom_type]))
-            else:
-                out.write(line)
-    return path
 
 
 def set_camera(view):

@@ -5,7 +5,8 @@ usage: mpirun -np 3 pvbatch test_gui_defaults.py                      (pvbatch)
        pvpython test_gui_defaults.py --server 3 --mpiexec M [--mpiflags F] [--pvserver P]
                                                                      (client-server)
 Checks:
-- a LAMMPS dump with a radius column, shown in a ParaViz Render View: Representation
+- the alumina LAMMPS dump (reader property TypeElements "1:Al 2:O"; the reader then gives every
+  atom a radius), shown in a ParaViz Render View: Representation
   'ParaViz Spheres', SphereRadiusArray 'radius', ColorArrayName ('POINTS', 'type'); in the stock
   Render View the same reader keeps ParaView's default (Surface): the hint is for the ParaViz view.
 - data whose active scalars are not radii (a Calculator's 'type' on a sphere's points):
@@ -21,7 +22,6 @@ Checks:
 import argparse
 import os
 import sys
-import tempfile
 
 here = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, here)
@@ -96,10 +96,9 @@ def run(ranks, client_server):
     from paraview import simple
     import paraviz
     paraviz.LoadParaViz()
-    dump = G.dump_with_radius(os.path.join(tempfile.mkdtemp(prefix="paraviz_gui_"),
-                                           "alumina_radius.lammpstrj"))
-    reader = simple.OpenDataFile(dump)
+    reader = simple.OpenDataFile(G.ALUMINA)
     check("OpenDataFile reader", reader.GetXMLName(), "ParaVizLAMMPSReader")
+    reader.TypeElements = G.ALUMINA_TYPES
 
     view = simple.CreateView("ParaVizRenderView")
     rep = simple.Show(reader, view)
@@ -117,7 +116,6 @@ def run(ranks, client_server):
     other = simple.Show(calc, view)
     check("SphereRadiusArray without a radius array", other.SphereRadiusArray,
           "None (constant radius)")
-    os.remove(dump)
 
 
 if args.server:
