@@ -101,8 +101,16 @@ paraviz_python_test(paraviz_gui_defaults_client_server_np3 3
 if (PARAVIZ_PARAVIEW)
   paraviz_python_test(paraviz_gui_np1 1
     ${_driver} -- "${PARAVIZ_PVPYTHON}" "${_dir}/test_gui.py" "${PARAVIZ_PARAVIEW}")
+  # The user's clicks in the paraview client connected to pvserver -np 3 (open, TypeElements,
+  # Apply, convert the view, representation, colouring, screenshot) against pvbatch -np 3's
+  # image of the same file and camera.
+  paraviz_python_test(paraviz_gui_workflow_np3 3
+    ${_driver} --expect "gui workflow test passed" -- "${PARAVIZ_PVPYTHON}"
+    "${_dir}/test_gui_workflow.py" --paraview "${PARAVIZ_PARAVIEW}" --pvbatch "${PARAVIZ_PVBATCH}"
+    --pvserver "${PARAVIZ_PVSERVER}" --mpiexec "${PARAVIZ_MPIEXEC}" "--mpiflags=${_mpiflags}")
+  set_tests_properties(paraviz_gui_workflow_np3 PROPERTIES TIMEOUT 600)
 else ()
-  message(STATUS "paraview (GUI) not found: paraviz_gui_np1 is not registered.")
+  message(STATUS "paraview (GUI) not found: the GUI tests are not registered.")
 endif ()
 
 # vtkParaVizRenderManager in a plain VTK MPI program (also the C++ example of docs/plugin.md).

@@ -33,7 +33,7 @@ ALUMINA_TYPES = "1:Al 2:O"
 #: the alumina box (0 .. 52.65 A) from a corner, all three ranks' boxes in view.
 CAMERA = ((130.0, 95.0, 150.0), (26.3, 26.3, 26.3), (0.0, 1.0, 0.0), 30.0)
 
-_MPI_PREFIXES = ("OMPI_", "PMIX_", "OPAL_", "PRTE_", "HYDRA_", "PMI_")
+MPI_PREFIXES = ("OMPI_", "PMIX_", "OPAL_", "PRTE_", "HYDRA_", "PMI_")
 
 
 def set_camera(view):
@@ -43,6 +43,46 @@ def set_camera(view):
     view.CameraViewUp = list(view_up)
     view.CameraViewAngle = angle
     view.CameraParallelProjection = 0
+
+
+#: Size of the compared screenshots (pixels).
+IMAGE_SIZE = (480, 360)
+#: The view background of the compared pictures (the GUI's palette is not pvbatch's).
+BACKGROUND = (0.32, 0.34, 0.43)
+#: What the user picks in the Coloring combo box.
+COLOR_ARRAY = "grain"
+
+
+def load_plugin(simple, path):
+    """Tools > Manage Plugins > Load New, on the client and, when connected, on the server."""
+    from paraview import servermanager
+    simple.LoadPlugin(path, remote=False, ns=None)
+    if servermanager.ActiveConnection.IsRemote():
+        simple.LoadPlugin(path, remote=True, ns=None)
+
+
+def open_alumina(simple):
+    """File > Open the sample, type its elements into TypeElements, Apply."""
+    reader = simple.OpenDataFile(ALUMINA)
+    reader.TypeElements = ALUMINA_TYPES
+    reader.UpdatePipeline()
+    return reader
+
+
+def style_and_save(simple, reader, view, path):
+    """In the ParaViz Render View: the eye icon (Show), the Representation combo box, the
+    Coloring combo box, the scalar bar toggle off, the view's background and orientation axes,
+    the camera, then File > Save Screenshot at IMAGE_SIZE. Returns the representation."""
+    rep = simple.Show(reader, view)
+    rep.SetRepresentationType("ParaViz Spheres")
+    simple.ColorBy(rep, ("POINTS", COLOR_ARRAY))
+    rep.SetScalarBarVisibility(view, False)
+    view.OrientationAxesVisibility = 0
+    view.UseColorPaletteForBackground = 0
+    view.Background = list(BACKGROUND)
+    set_camera(view)
+    simple.SaveScreenshot(path, view, ImageResolution=list(IMAGE_SIZE), TransparentBackground=0)
+    return rep
 
 
 def free_port():
@@ -67,7 +107,7 @@ class PVServer:
     def __enter__(self):
         os.environ.setdefault("LP_NUM_THREADS", "1")
         self._log = tempfile.NamedTemporaryFile("w+", suffix=".log", delete=False)
-        env = {k: v for k, v in os.environ.items() if not k.startswith(_MPI_PREFIXES)}
+        env = {k: v for k, v in os.environ.items() if not k.startswith(MPI_PREFIXES)}
         self.process = subprocess.Popen(self.cmd, stdout=self._log, stderr=subprocess.STDOUT,
                                         env=env)
         deadline = time.time() + self.wait_s
