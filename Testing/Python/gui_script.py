@@ -5,18 +5,12 @@ import os
 import sys
 
 out = os.environ["PARAVIZ_GUI_OUT"]
-lines = []
+sys.path.insert(0, os.environ["PARAVIZ_PLUGIN_DIR"])
+sys.path.insert(0, os.path.dirname(os.path.abspath(os.environ["PARAVIZ_TESTING_DIR"] + "/x")))
+import gui_testing  # noqa: E402
 
 
-def note(text):
-    lines.append(text)
-    with open(os.path.join(out, "progress.txt"), "a") as f:
-        f.write(text + "\n")
-
-
-try:
-    sys.path.insert(0, os.environ["PARAVIZ_PLUGIN_DIR"])
-    sys.path.insert(0, os.path.dirname(os.path.abspath(os.environ["PARAVIZ_TESTING_DIR"] + "/x")))
+def steps(note):
     from paraview import simple
     import paraviz
     note("step=import")
@@ -49,10 +43,6 @@ try:
     simple.SaveScreenshot(os.path.join(out, "view.png"), view, ImageResolution=[300, 240])
     note("xml_name=%s" % view.GetXMLName())
     note("stats=%s" % paraviz.GetFrameStatisticsString(view))
-    note("status=OK")
-except Exception as e:  # noqa: BLE001 - reported to the runner
-    import traceback
-    note("status=ERROR %s" % e)
-    note(traceback.format_exc().replace("\n", " | "))
-with open(os.path.join(out, "result.txt"), "w") as f:
-    f.write("\n".join(lines) + "\n")
+
+
+gui_testing.run_in_gui(steps)

@@ -53,6 +53,30 @@ BACKGROUND = (0.32, 0.34, 0.43)
 COLOR_ARRAY = "grain"
 
 
+def run_in_gui(steps):
+    """Runs steps(note) as the paraview GUI's --script: note(text) records a "key=value" line
+    (also appended at once to $PARAVIZ_GUI_OUT/progress.txt, to see how far a hung client got);
+    at the end $PARAVIZ_GUI_OUT/result.txt holds the lines and status=OK, or status=ERROR and
+    the traceback."""
+    out = os.environ["PARAVIZ_GUI_OUT"]
+    lines = []
+
+    def note(text):
+        lines.append(text)
+        with open(os.path.join(out, "progress.txt"), "a") as f:
+            f.write(text + "\n")
+
+    try:
+        steps(note)
+        note("status=OK")
+    except Exception as e:  # noqa: BLE001 - reported to the runner
+        import traceback
+        note("status=ERROR %s" % e)
+        note(traceback.format_exc().replace("\n", " | "))
+    with open(os.path.join(out, "result.txt"), "w") as f:
+        f.write("\n".join(lines) + "\n")
+
+
 def load_plugin(simple, path):
     """Tools > Manage Plugins > Load New, on the client and, when connected, on the server."""
     from paraview import servermanager
@@ -67,6 +91,18 @@ def open_alumina(simple):
     reader.TypeElements = ALUMINA_TYPES
     reader.UpdatePipeline()
     return reader
+
+
+def convert_view(simple, old):
+    """The view frame's "Convert To..." > ParaViz Render View: the old view goes, a new one
+    takes its cell of the layout and becomes the active view. Returns it."""
+    layout = simple.GetLayout(old)
+    cell = layout.GetViewLocation(old)
+    simple.Delete(old)
+    view = simple.CreateView("ParaVizRenderView")
+    layout.AssignView(cell, view)
+    simple.SetActiveView(view)
+    return view
 
 
 def style_and_save(simple, reader, view, path):
