@@ -31,7 +31,8 @@
         </RepresentedArrayListDomain>
         <Documentation>
           Point array with the radius of each sphere (first component). "radius" by default
-          when the data has it. Choose "None (constant radius)" to use SphereRadius.
+          when the data has it (the ParaViz readers always give it), else "None (constant
+          radius)", which uses SphereRadius; never the active scalars by default.
         </Documentation>
       </StringVectorProperty>
       <DoubleVectorProperty name="SphereRadius"
