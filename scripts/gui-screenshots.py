@@ -169,8 +169,7 @@ class Xvfb:
         return self
 
     def __exit__(self, *exc):
-        self.process.terminate()
-        self.process.wait(timeout=10)
+        G.stop(self.process, 10)
         return False
 
 
@@ -200,12 +199,7 @@ def shoot(stage, height, args, work):
             time.sleep(args.settle)  # the event loop paints the window
             return read_xwd(os.path.join(args.fbdir, "Xvfb_screen0"))
         finally:
-            client.terminate()
-            try:
-                client.wait(timeout=20)
-            except subprocess.TimeoutExpired:
-                client.kill()
-                client.wait()
+            G.stop(client)
 
 
 def main():

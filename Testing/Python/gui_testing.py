@@ -121,6 +121,18 @@ def style_and_save(simple, reader, view, path):
     return rep
 
 
+def stop(process, timeout=20):
+    """Terminates `process` (a subprocess.Popen this program started), kills it after
+    `timeout` seconds."""
+    if process.poll() is None:
+        process.terminate()
+    try:
+        process.wait(timeout=timeout)
+    except subprocess.TimeoutExpired:
+        process.kill()
+        process.wait()
+
+
 def free_port():
     with socket.socket() as s:
         s.bind(("localhost", 0))
@@ -162,13 +174,7 @@ class PVServer:
 
     def __exit__(self, *exc):
         time.sleep(0.5)
-        if self.process.poll() is None:
-            self.process.terminate()
-            try:
-                self.process.wait(timeout=20)
-            except subprocess.TimeoutExpired:
-                self.process.kill()
-                self.process.wait()
+        stop(self.process)
         self.log_text = self._read_log()
         os.remove(self._log.name)
         return False
