@@ -97,6 +97,12 @@ paraviz_python_test(paraviz_gui_defaults_client_server_np3 3
   "${_dir}/test_gui_defaults.py" --server 3 --mpiexec "${PARAVIZ_MPIEXEC}" "--mpiflags=${_mpiflags}"
   --pvserver "${PARAVIZ_PVSERVER}")
 
+# *.xyz: the ParaViz XYZ reader is offered for XYZ text and not for PLOT3D files (pvpython, and
+# in the GUI client's own reader factory).
+paraviz_python_test(paraviz_xyz_reader_choice 1
+  ${_driver} --expect "xyz reader choice: passed" --
+  "${PARAVIZ_PVPYTHON}" "${_dir}/test_xyz_reader_choice.py")
+
 # GUI: the paraview client loads the plugin, creates the view, selects the compositor, saves.
 if (PARAVIZ_PARAVIEW)
   paraviz_python_test(paraviz_gui_np1 1
@@ -109,6 +115,9 @@ if (PARAVIZ_PARAVIEW)
     "${_dir}/test_gui_workflow.py" --paraview "${PARAVIZ_PARAVIEW}" --pvbatch "${PARAVIZ_PVBATCH}"
     --pvserver "${PARAVIZ_PVSERVER}" --mpiexec "${PARAVIZ_MPIEXEC}" "--mpiflags=${_mpiflags}")
   set_tests_properties(paraviz_gui_workflow_np3 PROPERTIES TIMEOUT 600)
+  paraviz_python_test(paraviz_gui_xyz_np1 1
+    ${_driver} --expect "gui xyz reader choice: passed" --
+    "${PARAVIZ_PVPYTHON}" "${_dir}/test_xyz_reader_choice.py" --gui "${PARAVIZ_PARAVIEW}")
 else ()
   message(STATUS "paraview (GUI) not found: the GUI tests are not registered.")
 endif ()
