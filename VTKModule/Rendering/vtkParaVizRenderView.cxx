@@ -20,10 +20,10 @@
 #include <vtkProcessModule.h>
 #include <vtkRenderViewBase.h>
 #include <vtkRenderer.h>
+#include <vtkSMPropertyHelper.h>
 #include <vtkSMProxy.h>
 #include <vtkSMProxyIterator.h>
 #include <vtkSMProxyManager.h>
-#include <vtkSMPropertyHelper.h>
 #include <vtkSMSession.h>
 #include <vtkSMSessionProxyManager.h>
 
@@ -376,8 +376,8 @@ void vtkParaVizRenderView::PublishFrameStatistics(bool distributed)
           "in Settings, Render View)")
         .str()
     : std::string(this->GetLastFrameStatistics());
-  // Only the client's copy of the property changes (it has no command): nothing is pushed to
-  // the servers; the Properties panel's text field follows the property.
+  // The property has no command: the servers do nothing with it (its value travels with the
+  // proxy's next state push, if any); the Properties panel's text field follows it.
   vtkSMPropertyHelper(property).Set(FormatStatisticsLines(line).c_str());
 }
 
