@@ -85,6 +85,18 @@ paraviz_python_test(paraviz_client_server_np3 3
   ${_driver} -- "${PARAVIZ_PVPYTHON}" "${_dir}/test_client_server.py" --np 3
   --mpiexec "${PARAVIZ_MPIEXEC}" "--mpiflags=${_mpiflags}" --pvserver "${PARAVIZ_PVSERVER}")
 
+# What a GUI user gets with no choices (the proxies the client uses, through paraview.simple):
+# a dump shown in a ParaViz Render View is ParaViz Spheres by radius coloured by type, the
+# panel's Compositor and FrameStatistics, the statistics after each render; pvbatch and
+# client-server (pvserver -np 3).
+paraviz_python_test(paraviz_gui_defaults_np3 3
+  ${_driver} --expect "gui defaults test passed" -- ${_mpi} -np 3 -x PARAVIZ_PLUGIN_DIR
+  -x LP_NUM_THREADS "${PARAVIZ_PVBATCH}" --disable-xdisplay-test "${_dir}/test_gui_defaults.py")
+paraviz_python_test(paraviz_gui_defaults_client_server_np3 3
+  ${_driver} --expect "gui defaults test passed" -- "${PARAVIZ_PVPYTHON}"
+  "${_dir}/test_gui_defaults.py" --server 3 --mpiexec "${PARAVIZ_MPIEXEC}" "--mpiflags=${_mpiflags}"
+  --pvserver "${PARAVIZ_PVSERVER}")
+
 # *.xyz: the ParaViz XYZ reader is offered for XYZ text and not for PLOT3D files (pvpython, and
 # in the GUI client's own reader factory).
 paraviz_python_test(paraviz_xyz_reader_choice 1
@@ -95,11 +107,19 @@ paraviz_python_test(paraviz_xyz_reader_choice 1
 if (PARAVIZ_PARAVIEW)
   paraviz_python_test(paraviz_gui_np1 1
     ${_driver} -- "${PARAVIZ_PVPYTHON}" "${_dir}/test_gui.py" "${PARAVIZ_PARAVIEW}")
+  # The user's clicks in the paraview client connected to pvserver -np 3 (open, TypeElements,
+  # Apply, convert the view, representation, colouring, screenshot) against pvbatch -np 3's
+  # image of the same file and camera.
+  paraviz_python_test(paraviz_gui_workflow_np3 3
+    ${_driver} --expect "gui workflow test passed" -- "${PARAVIZ_PVPYTHON}"
+    "${_dir}/test_gui_workflow.py" --paraview "${PARAVIZ_PARAVIEW}" --pvbatch "${PARAVIZ_PVBATCH}"
+    --pvserver "${PARAVIZ_PVSERVER}" --mpiexec "${PARAVIZ_MPIEXEC}" "--mpiflags=${_mpiflags}")
+  set_tests_properties(paraviz_gui_workflow_np3 PROPERTIES TIMEOUT 600)
   paraviz_python_test(paraviz_gui_xyz_np1 1
     ${_driver} --expect "gui xyz reader choice: passed" --
     "${PARAVIZ_PVPYTHON}" "${_dir}/test_xyz_reader_choice.py" --gui "${PARAVIZ_PARAVIEW}")
 else ()
-  message(STATUS "paraview (GUI) not found: paraviz_gui_np1 is not registered.")
+  message(STATUS "paraview (GUI) not found: the GUI tests are not registered.")
 endif ()
 
 # vtkParaVizRenderManager in a plain VTK MPI program (also the C++ example of docs/plugin.md).
