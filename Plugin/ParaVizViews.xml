@@ -38,19 +38,23 @@
       <IntVectorProperty name="Exchange"
                          command="SetExchange"
                          number_of_elements="1"
-                         default_values="0"
+                         default_values="2"
                          panel_visibility="advanced">
         <EnumerationDomain name="enum">
           <Entry value="0" text="Tree" />
           <Entry value="1" text="Swap" />
           <Entry value="2" text="Auto" />
+          <Entry value="3" text="Direct" />
         </EnumerationDomain>
         <Documentation>
           How the ParaViz and ZBuffer compositors bring the ranks' partial images together.
-          Tree (default): the paper's reduction tree, everything funnels into one rank in log P
-          steps. Swap: a visibility-ordered binary swap, every rank ends with a piece of the
-          final image, then one gather. Auto: Swap from 4 ranks on when enough ranks have
-          something in view and the image is large enough, Tree otherwise (chosen per frame).
+          Tree: the paper's reduction tree, everything funnels into one rank in log P steps.
+          Swap: a visibility-ordered binary swap, every rank ends with a piece of the final
+          image, then one gather. Direct (ParaViz compositor; ZBuffer runs Swap): a coverage
+          scan in visibility order, then every rank sends the root only the pixels it shows,
+          so each final pixel travels once. Auto (default, chosen per frame): Tree below 4
+          ranks; from 4 ranks on Direct for the ParaViz compositor, and for ZBuffer Swap when
+          enough ranks have something in view and the image is large enough, else Tree.
           The image is the same; the statistics' "exchange" says which ran.
         </Documentation>
       </IntVectorProperty>

@@ -26,7 +26,7 @@ PLUGIN_PATH = os.path.join(PLUGIN_DIR, "ParaViz.so")
 COMPOSITORS = ("ParaViz", "ZBuffer", "IceT")
 
 #: Values of the view's Exchange property, in value order (paraviz::CompositeExchange).
-EXCHANGES = ("Tree", "Swap", "Auto")
+EXCHANGES = ("Tree", "Swap", "Auto", "Direct")
 
 #: The keys of the statistics strings and how their values are written, in order: a mirror of
 #: the core's table (paraviz::StatisticKeys(), src/FrameStats.cxx). The CTest test

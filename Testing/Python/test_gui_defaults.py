@@ -14,8 +14,8 @@ Checks:
 - the view's panel: Compositor and FrameStatistics are in the ParaViz property group with
   default panel visibility; FrameStatistics is a multi-line text (not information-only, which
   the panel would skip).
-- client-server, with the stock Remote Render Threshold: FrameStatistics says the client drew
-  the frame (compositor=none and the reason); with the threshold 0 (the Settings click):
+- client-server, with the stock Remote Render Threshold (20 MB): the ParaViz view keeps it at 0
+  and renders on the server, so with no Settings click:
 - after a render, FrameStatistics holds the frame's statistics one key=value per line, equal to
   LastFrameStatistics (compositor ParaViz, 3 ranks, messages > 0), and it follows the next render.
 """
@@ -68,15 +68,13 @@ def check_panel(view):
 
 
 def check_statistics(view, paraviz, ranks, client_server):
-    """FrameStatistics after a render: LastFrameStatistics one pair per line. A client with the
-    stock Remote Render Threshold (20 MB) draws this small data set itself: the text says so."""
+    """FrameStatistics after a render: LastFrameStatistics one pair per line. Client-server with
+    the stock Remote Render Threshold (20 MB, far above this small data set): the ParaViz view
+    still renders on the server and composites (it keeps the threshold at 0)."""
     from paraview import simple
     if client_server:
-        simple.Render(view)
-        local = paraviz.ParseStatistics(" ".join(view.FrameStatistics.split("\n")))
-        check("FrameStatistics, rendered on the client", local.get("compositor"), "none")
-        check("... and why", "Remote Render Threshold" in local.get("reason", ""), True)
-        view.RemoteRenderThreshold = 0  # Settings > Render View > Remote Render Threshold
+        check("stock Remote Render Threshold kept at 0 by the view",
+              view.GetClientSideObject().GetRemoteRenderingThreshold(), 0.0)
     simple.Render(view)
     text = view.FrameStatistics
     line = paraviz.GetFrameStatisticsString(view)

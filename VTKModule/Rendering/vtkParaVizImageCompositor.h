@@ -61,11 +61,12 @@ public:
 
   ///@{
   /**
-   * The exchange of the core (paraviz::CompositeExchange: 0 Tree, the default, 1 Swap, 2 Auto)
+   * The exchange of the core (paraviz::CompositeExchange: 0 Tree, 1 Swap, 2 Auto, the default,
+   * 3 Direct)
    * and its occlusion-aware sending (off by default), passed to paraviz::Composite every
    * frame. Must be the same on every rank. The exchange that ran is in the statistics.
    */
-  vtkSetClampMacro(Exchange, int, 0, 2);
+  vtkSetClampMacro(Exchange, int, 0, 3);
   vtkGetMacro(Exchange, int);
   vtkSetMacro(OcclusionMasks, bool);
   vtkGetMacro(OcclusionMasks, bool);
@@ -152,7 +153,7 @@ protected:
   void ReadRectangle(const paraviz::PixelRectangle& r, int x0, int y0);
 
   bool BarrierBeforeCompositing = true;
-  int Exchange = 0;
+  int Exchange = 2;
   bool OcclusionMasks = false;
   bool ReadDrawnRectangleOnly = true;
   int FrameCount = 0;

@@ -97,11 +97,18 @@ void vtkParaVizRenderView::SetCompositor(int compositor)
 }
 
 //------------------------------------------------------------------------------
+void vtkParaVizRenderView::SetRemoteRenderingThreshold(double)
+{
+  this->Superclass::SetRemoteRenderingThreshold(0.0);
+}
+
+//------------------------------------------------------------------------------
 void vtkParaVizRenderView::SetExchange(int exchange)
 {
-  if (exchange < 0 || exchange > 2)
+  if (exchange < 0 || exchange > 3)
   {
-    vtkErrorMacro("Invalid exchange " << exchange << " (0 = Tree, 1 = Swap, 2 = Auto); ignored.");
+    vtkErrorMacro("Invalid exchange " << exchange
+                                      << " (0 = Tree, 1 = Swap, 2 = Auto, 3 = Direct); ignored.");
     return;
   }
   if (this->Exchange != exchange)

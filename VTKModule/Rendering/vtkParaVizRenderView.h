@@ -64,11 +64,20 @@ public:
   vtkGetMacro(Compositor, int);
   ///@}
 
+  /**
+   * The view always renders where the data is, whatever ParaView's Remote Render Threshold
+   * (Settings > Render View) says: the value is stored as 0. Drawing "small" data on the client
+   * would gather every atom there and composite nothing, which is not what a ParaViz view is
+   * for (the stock default, 20 MB, is about 500,000 atoms).
+   */
+  void SetRemoteRenderingThreshold(double) override;
+
   ///@{
   /**
-   * How the ParaViz and ZBuffer compositors exchange the partial images: 0 Tree (the default),
-   * 1 Swap, 2 Auto (paraviz::CompositeExchange), and occlusion-aware sending (ParaViz mode, off
-   * by default). Passed to the core every frame; set on every process.
+   * How the ParaViz and ZBuffer compositors exchange the partial images: 0 Tree, 1 Swap,
+   * 2 Auto (the default), 3 Direct (paraviz::CompositeExchange), and occlusion-aware sending
+   * for Tree and Swap (ParaViz mode, off by default). Passed to the core every frame; set on
+   * every process.
    */
   void SetExchange(int exchange);
   vtkGetMacro(Exchange, int);
@@ -146,7 +155,7 @@ protected:
   void ApplyCompositor();
 
   int Compositor = 0; ///< paraviz::CompositeMode::ParaViz
-  int Exchange = 0;   ///< paraviz::CompositeExchange::Tree
+  int Exchange = 2;   ///< paraviz::CompositeExchange::Auto
   bool OcclusionMasks = false;
   int EffectiveCompositor = 0;
   bool RequestedOrderedCompositing = false;
