@@ -54,7 +54,7 @@
           scan in visibility order, then every rank sends the root only the pixels it shows,
           so each final pixel travels once. Auto (default, chosen per frame): Tree below 4
           ranks; from 4 ranks on Direct for the ParaViz compositor, and for ZBuffer Swap when
-          enough ranks have something in view and the image is large enough, else Tree.
+          every rank has something in view and the image is large enough, else Tree.
           The image is the same; the statistics' "exchange" says which ran.
         </Documentation>
       </IntVectorProperty>

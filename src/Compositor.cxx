@@ -316,9 +316,9 @@ CompositeExchange ChooseExchange(
   {
     return CompositeExchange::Direct;
   }
-  const bool mostlyActive = 2LL * activeRanks >= ranks;
+  const bool allActive = activeRanks >= ranks;
   const bool bigPieces = pixels >= 4096LL * ranks;
-  return mostlyActive && bigPieces ? CompositeExchange::Swap : CompositeExchange::Tree;
+  return allActive && bigPieces ? CompositeExchange::Swap : CompositeExchange::Tree;
 }
 
 bool Composite(CompositeMode mode, MPI_Comm comm, const Decomposition& decomposition,

@@ -74,9 +74,9 @@ const char* CompositeExchangeName(CompositeExchange exchange);
  *   ParaViz mode: Direct (each final pixel travels at most once; it had the lowest busiest
  *     sender, total and root bytes of all exchanges at P = 8, 16, 32 in both benchmark scenes,
  *     docs/benchmarks.md; idle ranks cost it one header-sized mask per round);
- *   ZBuffer mode: Swap when 2 * activeRanks >= ranks (with SkipEmpty the tree leaves idle ranks
- *     out, the swap does not: activeRanks is the number of non-empty sub-images, or ranks when
- *     unknown) and pixels >= 4096 * ranks (each rank's piece at least 4096 pixels, so that the
+ *   ZBuffer mode: Swap when activeRanks == ranks (with SkipEmpty the tree leaves idle ranks
+ *     out, the swap does not, so any idle rank keeps the tree: activeRanks is the number of
+ *     non-empty sub-images, or ranks when unknown) and pixels >= 4096 * ranks (each rank's piece at least 4096 pixels, so that the
  *     swap's P log P messages are not latency-bound where the tree sends P - 1); Tree otherwise.
  */
 CompositeExchange ChooseExchange(

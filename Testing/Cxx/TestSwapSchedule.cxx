@@ -451,7 +451,7 @@ TEST(ChooseExchange, DocumentedRule)
   EXPECT_EQ(ChooseExchange(Z, 3, 3, image), CompositeExchange::Tree);
   EXPECT_EQ(ChooseExchange(Z, 4, 4, image), CompositeExchange::Swap);
   EXPECT_EQ(ChooseExchange(Z, 8, 8, image), CompositeExchange::Swap);
-  EXPECT_EQ(ChooseExchange(Z, 8, 4, image), CompositeExchange::Swap);
+  EXPECT_EQ(ChooseExchange(Z, 8, 7, image), CompositeExchange::Tree); // an idle rank: the tree
   EXPECT_EQ(ChooseExchange(Z, 8, 3, image), CompositeExchange::Tree);
   EXPECT_EQ(ChooseExchange(Z, 8, 8, 4096LL * 8), CompositeExchange::Swap);
   EXPECT_EQ(ChooseExchange(Z, 8, 8, 4096LL * 8 - 1), CompositeExchange::Tree);

@@ -198,11 +198,16 @@ def check_stats(label, mode, width, height, viewer_box=None):
         failures.append("%s: order %s does not start with the viewer's box %d"
                         % (label, s["order"], viewer_box))
     # Only the ranks with atoms send sub-images: at most (active - 1) point-to-point messages
-    # plus one activity allgather per rank.
+    # plus one activity allgather per rank; the direct exchange (Auto's choice for ParaViz from 4
+    # ranks) adds the masks of its coverage scan among the active ranks only.
     active = 3 if N >= 3 else N
-    if not (0 < s.get("messages", 0) <= N + active - 1):
-        failures.append("%s: messages=%s, expected 1..%d (empty ranks idle)"
-                        % (label, s.get("messages"), N + active - 1))
+    scan = 0  # (this module's `sum` is VTK's parallel one)
+    for d in (1, 2, 4, 8, 16):
+        scan += active - d if d < active else 0
+    bound = N + active - 1 + (scan if s.get("exchange") == "direct" else 0)
+    if not (0 < s.get("messages", 0) <= bound):
+        failures.append("%s: messages=%s, expected 1..%d (empty ranks idle, %s)"
+                        % (label, s.get("messages"), bound, s.get("exchange")))
 
 
 for cam in cameras:
