@@ -4,16 +4,23 @@
 // atom must move), each atom's arrays being functions of its global id. After the partition:
 // every atom is on exactly one rank, inside that rank's box, with its arrays intact, and the
 // metadata (grid, box = rank, uniform cuts over the global bounds, ghost width = max radius) is
-// right. Then: re-partitioning the output exchanges nothing; explicit grids; a wrong grid is a
-// clear error; NaN atoms are dropped and counted; atoms outside DomainBounds go to the nearest box.
+// right. Every output also holds ghost copies (the ghost width is the largest radius): exactly
+// the atoms of other boxes within the ghost width of this rank's region, marked DUPLICATEPOINT,
+// with their arrays intact, counted in the statistics. Then: re-partitioning the output moves no
+// owned atom and does not double the ghosts (with ghost width 0 it passes the points through);
+// explicit grids; a wrong grid is a clear error; NaN atoms are dropped and counted; atoms outside
+// DomainBounds go to the nearest box; a ghost width wider than a box warns and stays exact.
 #include "ParaVizDataTestUtilities.h"
 #include "vtkParaVizPartition.h"
 
 #include <vtkCellArray.h>
+#include <vtkDataSetAttributes.h>
 #include <vtkDoubleArray.h>
 #include <vtkFloatArray.h>
 #include <vtkIntArray.h>
+#include <vtkIdList.h>
 #include <vtkPoints.h>
+#include <vtkUnsignedCharArray.h>
 
 #include <algorithm>
 #include <limits>
@@ -107,8 +114,8 @@ vtkSmartPointer<vtkPolyData> MakeAtoms(long long first, long long n, int nanAtom
   return pd;
 }
 
-/// Checks every atom's arrays against its id, and that the ids over all ranks are [0, total).
-void CheckAtoms(vtkMultiProcessController* c, vtkPolyData* out, long long total, const char* where)
+/// Checks every atom's position and arrays against its id.
+void CheckArrays(vtkPolyData* out, const char* where)
 {
   auto* ids = vtkIdTypeArray::SafeDownCast(out->GetPointData()->GetArray("id"));
   auto* type = vtkIntArray::SafeDownCast(out->GetPointData()->GetArray("type"));
@@ -139,7 +146,65 @@ void CheckAtoms(vtkMultiProcessController* c, vtkPolyData* out, long long total,
       PVT_CHECK(false, where << ": atom " << id << " arrived with wrong position or arrays");
     }
   }
-  std::vector<long long> all = AllGatherIds(c, out, "id");
+}
+
+/// The ghost array of `out` (null when it has none).
+vtkUnsignedCharArray* GhostsOf(vtkPolyData* out)
+{
+  return vtkUnsignedCharArray::SafeDownCast(
+    out->GetPointData()->GetArray(vtkDataSetAttributes::GhostArrayName()));
+}
+
+/// The points of `out` whose ghost value is (ghosts) or is not (!ghosts) DUPLICATEPOINT, with
+/// their arrays (the ghost array left out) and one vertex cell each.
+vtkSmartPointer<vtkPolyData> Part(vtkPolyData* out, bool ghosts)
+{
+  vtkUnsignedCharArray* flags = GhostsOf(out);
+  vtkNew<vtkIdList> ids;
+  for (vtkIdType i = 0; i < out->GetNumberOfPoints(); ++i)
+  {
+    const bool ghost = flags && flags->GetValue(i) == vtkDataSetAttributes::DUPLICATEPOINT;
+    if (ghost == ghosts)
+    {
+      ids->InsertNextId(i);
+    }
+  }
+  auto part = vtkSmartPointer<vtkPolyData>::New();
+  vtkNew<vtkPoints> points;
+  points->SetDataType(VTK_DOUBLE);
+  points->SetNumberOfPoints(ids->GetNumberOfIds());
+  vtkNew<vtkCellArray> verts;
+  for (vtkIdType k = 0; k < ids->GetNumberOfIds(); ++k)
+  {
+    points->SetPoint(k, out->GetPoint(ids->GetId(k)));
+    verts->InsertNextCell(1, &k);
+  }
+  part->SetPoints(points);
+  part->SetVerts(verts);
+  vtkPointData* pd = out->GetPointData();
+  for (int a = 0; a < pd->GetNumberOfArrays(); ++a)
+  {
+    vtkDataArray* array = pd->GetArray(a);
+    if (array && array != flags)
+    {
+      vtkSmartPointer<vtkDataArray> copy;
+      copy.TakeReference(array->NewInstance());
+      copy->SetName(array->GetName());
+      copy->SetNumberOfComponents(array->GetNumberOfComponents());
+      copy->SetNumberOfTuples(ids->GetNumberOfIds());
+      array->GetTuples(ids, copy);
+      part->GetPointData()->AddArray(copy);
+    }
+  }
+  return part;
+}
+
+/// Checks the owned atoms: arrays intact, and the ids over all ranks are [0, total) once each.
+void CheckAtoms(vtkMultiProcessController* c, vtkPolyData* out, long long total, const char* where)
+{
+  vtkSmartPointer<vtkPolyData> owned = Part(out, false);
+  CheckArrays(owned, where);
+  std::vector<long long> all = AllGatherIds(c, owned, "id");
   std::sort(all.begin(), all.end());
   PVT_CHECK(static_cast<long long>(all.size()) == total,
     where << ": " << all.size() << " atoms over all ranks, expected " << total);
@@ -151,6 +216,80 @@ void CheckAtoms(vtkMultiProcessController* c, vtkPolyData* out, long long total,
   PVT_CHECK(exact,
     where << ": the ids over all ranks are not exactly 0.." << total - 1
           << " once each (lost or duplicated atoms)");
+}
+/**
+ * The ghosts of `out` on `rank` are exactly the atoms (ids [0, total)) that another box owns
+ * and whose position lies within `width` (times 1 + 1e-3, the filter's slack) of this rank's
+ * owned region, closed; each once, marked DUPLICATEPOINT, arrays intact; the counters and the
+ * field-data statistics agree. Returns this rank's ghost count.
+ */
+long long CheckGhosts(vtkMultiProcessController* c,
+  vtkParaVizPartition* partition,
+  long long total,
+  double width,
+  const char* where)
+{
+  vtkPolyData* out = partition->GetOutput();
+  paraviz::Decomposition d;
+  int box = -1;
+  if (!paraviz::metadata::Read(out, d, box))
+  {
+    PVT_CHECK(false, where << ": no metadata");
+    return 0;
+  }
+  vtkUnsignedCharArray* flags = GhostsOf(out);
+  PVT_CHECK((flags != nullptr) == (width > 0),
+    where << ": ghost array " << (flags ? "present" : "absent") << " with ghost width " << width);
+  int badValues = 0;
+  for (vtkIdType i = 0; flags && i < flags->GetNumberOfTuples(); ++i)
+  {
+    const int v = flags->GetValue(i);
+    badValues += (v != 0 && v != vtkDataSetAttributes::DUPLICATEPOINT) ? 1 : 0;
+  }
+  PVT_CHECK(badValues == 0, where << ": " << badValues << " ghost values not 0/DUPLICATEPOINT");
+  PVT_CHECK(out->GetNumberOfVerts() == out->GetNumberOfPoints(),
+    where << ": " << out->GetNumberOfVerts() << " vertex cells for " << out->GetNumberOfPoints()
+          << " points");
+
+  // Expected: a direct test of every atom against this rank's grown owned region.
+  std::set<long long> expected;
+  const std::array<double, 6> region = d.OwnedRegion(box);
+  const double reach = width * (1 + 1e-3);
+  for (long long id = 0; width > 0 && c->GetNumberOfProcesses() > 1 && id < total; ++id)
+  {
+    double p[3];
+    PositionOf(id, p);
+    bool within = d.OwnerOf(p) != box;
+    for (int a = 0; a < 3 && within; ++a)
+    {
+      within = p[a] >= region[2 * a] - reach && p[a] <= region[2 * a + 1] + reach;
+    }
+    if (within)
+    {
+      expected.insert(id);
+    }
+  }
+  vtkSmartPointer<vtkPolyData> ghosts = Part(out, true);
+  CheckArrays(ghosts, where);
+  std::multiset<long long> got;
+  auto* ids = vtkIdTypeArray::SafeDownCast(ghosts->GetPointData()->GetArray("id"));
+  for (vtkIdType i = 0; ids && i < ids->GetNumberOfTuples(); ++i)
+  {
+    got.insert(ids->GetValue(i));
+  }
+  const std::multiset<long long> want(expected.begin(), expected.end());
+  PVT_CHECK(got == want,
+    where << ": " << got.size() << " ghosts, expected exactly the " << want.size()
+          << " atoms of other boxes within " << width << " of box " << box);
+  const long long count = static_cast<long long>(got.size());
+  PVT_CHECK(partition->GetNumberOfGhostPoints() == count,
+    where << ": NumberOfGhostPoints " << partition->GetNumberOfGhostPoints() << " != " << count);
+  vtkIdType fdGhosts = -1;
+  double fdSeconds = -1;
+  PVT_CHECK(paraviz::metadata::ReadGhostStatistics(out, fdGhosts, fdSeconds) &&
+      fdGhosts == count && fdSeconds >= 0 && fdSeconds == partition->GetExchangeSeconds(),
+    where << ": field-data ghost statistics " << fdGhosts << " / " << fdSeconds << " s");
+  return count;
 }
 } // namespace
 
@@ -188,8 +327,15 @@ int main(int argc, char* argv[])
     PVT_CHECK(messages.Get()->Errors.empty(), "automatic: unexpected error " << messages->Errors);
     const std::array<int, 3> dims = paraviz::FactorGrid(P);
     paraviz::Decomposition d = CheckMetadata(out, dims, domain, rank, "automatic");
-    CheckOwnership(out, d, domain, rank, "automatic");
+    CheckOwnership(Part(out, false), d, domain, rank, "automatic");
     CheckAtoms(controller, out, total, "automatic");
+    const long long ghosts = CheckGhosts(controller, partition, total, RadiusOf(2), "automatic");
+    PVT_CHECK(messages->Warnings.find("Ghost width") == std::string::npos,
+      "automatic: unexpected ghost width warning '" << messages->Warnings << "'");
+    if (P > 1)
+    {
+      PVT_CHECK(SumAll(controller, ghosts) > 0, "automatic: no ghosts at all");
+    }
     double ghost = -1;
     int box = -1;
     paraviz::metadata::Read(out, d, box, &ghost);
@@ -211,19 +357,47 @@ int main(int argc, char* argv[])
         SumAll(controller, partition->GetNumberOfPointsSent()) > 0, "automatic: nothing was sent");
     }
 
-    // 2. Partitioning the result again leaves it in place: no exchange, same points.
+    // 2. Partitioning the result again moves no owned atom and does not double the ghosts:
+    // the input's ghosts are dropped and the same ones come back (one exchange, ghosts only).
     vtkNew<vtkParaVizPartition> again;
     again->SetInputData(out);
     again->Update();
-    PVT_CHECK(again->GetExchangeSkipped() == 1, "in place: the exchange was not skipped");
-    PVT_CHECK(again->GetNumberOfPointsSent() == 0 && again->GetNumberOfPointsReceived() == 0,
-      "in place: sent " << again->GetNumberOfPointsSent() << " received "
-                        << again->GetNumberOfPointsReceived());
-    PVT_CHECK(again->GetOutput()->GetPoints() == out->GetPoints(),
-      "in place: the points were copied instead of passed through");
-    PVT_CHECK(again->GetOutput()->GetNumberOfPoints() == out->GetNumberOfPoints(),
-      "in place: point count changed");
+    PVT_CHECK(again->GetExchangeSkipped() == 1, "in place: owned atoms were exchanged");
+    PVT_CHECK(again->GetNumberOfInputGhostsDropped() == ghosts,
+      "in place: dropped " << again->GetNumberOfInputGhostsDropped() << " input ghosts, expected "
+                           << ghosts);
+    PVT_CHECK(again->GetNumberOfPointsReceived() == ghosts,
+      "in place: received " << again->GetNumberOfPointsReceived() << ", expected only the "
+                            << ghosts << " ghosts");
+    PVT_CHECK(Part(again->GetOutput(), false)->GetNumberOfPoints() ==
+        Part(out, false)->GetNumberOfPoints(),
+      "in place: owned point count changed");
     CheckAtoms(controller, again->GetOutput(), total, "in place");
+    PVT_CHECK(CheckGhosts(controller, again, total, RadiusOf(2), "in place") == ghosts,
+      "in place: ghost count changed (doubled or lost)");
+  }
+
+  // 2b. Ghost width 0: no ghost array, and partitioning again passes the points through.
+  {
+    vtkNew<vtkParaVizPartition> flat;
+    flat->SetInputData(MakeAtoms(first, mine, 0));
+    flat->SetGhostWidth(0);
+    flat->Update();
+    CheckGhosts(controller, flat, total, 0, "width 0");
+    vtkPolyData* out = flat->GetOutput();
+    vtkNew<vtkParaVizPartition> again;
+    again->SetInputData(out);
+    again->SetGhostWidth(0);
+    again->Update();
+    PVT_CHECK(again->GetExchangeSkipped() == 1, "width 0 in place: the exchange was not skipped");
+    PVT_CHECK(again->GetNumberOfPointsSent() == 0 && again->GetNumberOfPointsReceived() == 0,
+      "width 0 in place: sent " << again->GetNumberOfPointsSent() << " received "
+                                << again->GetNumberOfPointsReceived());
+    PVT_CHECK(again->GetOutput()->GetPoints() == out->GetPoints(),
+      "width 0 in place: the points were copied instead of passed through");
+    PVT_CHECK(again->GetOutput()->GetNumberOfPoints() == out->GetNumberOfPoints(),
+      "width 0 in place: point count changed");
+    CheckAtoms(controller, again->GetOutput(), total, "width 0 in place");
   }
 
   // 3. Every explicit grid with P boxes (e.g. 1x1xP, Px1x1, and a 2D one when P factors).
@@ -253,8 +427,10 @@ int main(int argc, char* argv[])
       partition->Update();
       paraviz::Decomposition d =
         CheckMetadata(partition->GetOutput(), g, domain, rank, name.str().c_str());
-      CheckOwnership(partition->GetOutput(), d, domain, rank, name.str().c_str());
+      CheckOwnership(Part(partition->GetOutput(), false), d, domain, rank, name.str().c_str());
       CheckAtoms(controller, partition->GetOutput(), total, name.str().c_str());
+      // Thin boxes (e.g. 1x6x1 over 6 units) are narrower than the ghost width.
+      CheckGhosts(controller, partition, total, RadiusOf(2), name.str().c_str());
     }
   }
 
@@ -282,12 +458,13 @@ int main(int argc, char* argv[])
     vtkPolyData* out = partition->GetOutput();
     paraviz::Decomposition d =
       CheckMetadata(out, paraviz::FactorGrid(P), small, rank, "domain bounds");
-    CheckOwnership(out, d, small, rank, "domain bounds");
+    CheckOwnership(Part(out, false), d, small, rank, "domain bounds");
     CheckAtoms(controller, out, total, "domain bounds");
     double ghost = -1;
     int box = -1;
     paraviz::metadata::Read(out, d, box, &ghost);
     PVT_CHECK(ghost == 0.25, "domain bounds: explicit ghost width not kept: " << ghost);
+    CheckGhosts(controller, partition, total, 0.25, "domain bounds");
   }
 
   // 6. Empty input on every rank but the last: the arrays still arrive everywhere.
@@ -299,8 +476,36 @@ int main(int argc, char* argv[])
     vtkPolyData* out = partition->GetOutput();
     paraviz::Decomposition d =
       CheckMetadata(out, paraviz::FactorGrid(P), domain, rank, "one rank holds all");
-    CheckOwnership(out, d, domain, rank, "one rank holds all");
+    CheckOwnership(Part(out, false), d, domain, rank, "one rank holds all");
     CheckAtoms(controller, out, total, "one rank holds all");
+    CheckGhosts(controller, partition, total, RadiusOf(2), "one rank holds all");
+  }
+
+  // 7. A ghost width 1.5 times the narrowest box: a warning naming both widths (rank 0), and
+  // still exactly the atoms within reach, from boxes beyond the face neighbours too.
+  {
+    const std::array<int, 3> dims = paraviz::FactorGrid(P);
+    double narrowest = 1e300;
+    for (int a = 0; a < 3; ++a)
+    {
+      narrowest = dims[a] > 1 ? std::min(narrowest, (domain[2 * a + 1] - domain[2 * a]) / dims[a])
+                              : narrowest;
+    }
+    const double width = P > 1 ? 1.5 * narrowest : 3.0;
+    vtkNew<MessageObserver> messages;
+    vtkNew<vtkParaVizPartition> partition;
+    Observe(partition, messages);
+    partition->SetInputData(MakeAtoms(first, mine, 0));
+    partition->SetGhostWidth(width);
+    partition->Update();
+    CheckAtoms(controller, partition->GetOutput(), total, "wide ghosts");
+    CheckGhosts(controller, partition, total, width, "wide ghosts");
+    std::ostringstream widthText;
+    widthText << "Ghost width " << width << " is larger than the narrowest box (" << narrowest;
+    const bool warned = messages->Warnings.find(widthText.str()) != std::string::npos;
+    PVT_CHECK(warned == (P > 1 && rank == 0),
+      "wide ghosts: expected " << (P > 1 && rank == 0 ? "a" : "no") << " warning '"
+                               << widthText.str() << "', got '" << messages->Warnings << "'");
   }
 
   const long long failures = SumAll(controller, Failures());

@@ -7,6 +7,12 @@
 //   "ParaVizCutsX|Y|Z"       vtkDoubleArray, P_a + 1 increasing cut positions per axis
 //   "ParaVizGhostWidth"      vtkDoubleArray, 1 value: how far (world units) this rank's geometry
 //                            may reach beyond its box (the largest sphere radius); 0 if unknown
+//
+// Ghost statistics (optional, of the data update that made the ghosts; the ParaViz Render View
+// reports them per frame as ghost_atoms and ghost_exchange_s):
+//   "ParaVizGhostAtoms"            vtkIdTypeArray, 1 value: ghost copies this rank holds
+//   "ParaVizGhostExchangeSeconds"  vtkDoubleArray, 1 value: wall time of the exchange that
+//                                  brought them (owned and ghost atoms, one all-to-all)
 #ifndef vtkParaVizMetadata_h
 #define vtkParaVizMetadata_h
 
@@ -15,6 +21,7 @@
 #include <vtkDataObject.h>
 #include <vtkDoubleArray.h>
 #include <vtkFieldData.h>
+#include <vtkIdTypeArray.h>
 #include <vtkIntArray.h>
 #include <vtkNew.h>
 
@@ -38,6 +45,46 @@ inline const char* CutsName(int axis)
 inline const char* GhostWidthName()
 {
   return "ParaVizGhostWidth";
+}
+
+inline const char* GhostAtomsName()
+{
+  return "ParaVizGhostAtoms";
+}
+inline const char* GhostExchangeSecondsName()
+{
+  return "ParaVizGhostExchangeSeconds";
+}
+
+/// Attaches the ghost statistics of this rank to `data`'s field data (replacing older ones).
+inline void AttachGhostStatistics(vtkDataObject* data, vtkIdType ghosts, double seconds)
+{
+  vtkNew<vtkIdTypeArray> count;
+  count->SetName(GhostAtomsName());
+  count->SetNumberOfValues(1);
+  count->SetValue(0, ghosts);
+  data->GetFieldData()->AddArray(count);
+  vtkNew<vtkDoubleArray> time;
+  time->SetName(GhostExchangeSecondsName());
+  time->SetNumberOfValues(1);
+  time->SetValue(0, seconds);
+  data->GetFieldData()->AddArray(time);
+}
+
+/// Reads the ghost statistics back; false (outputs untouched) when `data` has none.
+inline bool ReadGhostStatistics(vtkDataObject* data, vtkIdType& ghosts, double& seconds)
+{
+  vtkFieldData* fd = data ? data->GetFieldData() : nullptr;
+  auto* count = fd ? vtkIdTypeArray::SafeDownCast(fd->GetAbstractArray(GhostAtomsName())) : nullptr;
+  auto* time =
+    fd ? vtkDoubleArray::SafeDownCast(fd->GetAbstractArray(GhostExchangeSecondsName())) : nullptr;
+  if (!count || !time || count->GetNumberOfValues() != 1 || time->GetNumberOfValues() != 1)
+  {
+    return false;
+  }
+  ghosts = count->GetValue(0);
+  seconds = time->GetValue(0);
+  return true;
 }
 
 /// Attaches the decomposition and this rank's box to `data`'s field data.

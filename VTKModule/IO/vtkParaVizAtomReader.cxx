@@ -10,7 +10,6 @@
 
 #include "vtkDataArray.h"
 #include "vtkFieldData.h"
-#include "vtkIdList.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkMultiProcessController.h"
@@ -100,69 +99,19 @@ size_t RequestedStep(vtkInformation* outInfo, const std::vector<double>& times)
   return f;
 }
 
-/// Copies the points (and point arrays) of `in` listed in `ids` into `out`.
-void ExtractPoints(vtkPolyData* in, vtkIdList* ids, vtkPolyData* out)
-{
-  vtkNew<vtkPoints> points;
-  points->SetDataType(in->GetPoints() ? in->GetPoints()->GetDataType() : VTK_DOUBLE);
-  if (in->GetPoints())
-  {
-    points->GetData()->SetNumberOfTuples(ids->GetNumberOfIds());
-    in->GetPoints()->GetData()->GetTuples(ids, points->GetData());
-  }
-  out->SetPoints(points);
-  vtkPointData* pd = in->GetPointData();
-  for (int a = 0; a < pd->GetNumberOfArrays(); ++a)
-  {
-    vtkDataArray* array = pd->GetArray(a);
-    if (!array)
-    {
-      continue;
-    }
-    vtkSmartPointer<vtkDataArray> copy;
-    copy.TakeReference(array->NewInstance());
-    copy->SetName(array->GetName());
-    copy->SetNumberOfComponents(array->GetNumberOfComponents());
-    copy->SetNumberOfTuples(ids->GetNumberOfIds());
-    array->GetTuples(ids, copy);
-    out->GetPointData()->AddArray(copy);
-  }
-}
-
 /**
  * Serial read (any piece request, no communication): every piece parsed all atoms; writes into
- * `output` those of box `piece` of `d`, with vertex cells. Counts the dropped (non-finite) atoms.
+ * `output` those of box `piece` of `d` and, with ghostWidth > 0, the ghost copies it needs.
  */
 bool KeepOwnBox(vtkPolyData* local,
   const paraviz::Decomposition& d,
   int piece,
-  const double bounds[6],
+  double ghostWidth,
   vtkPolyData* output,
   vtkParaVizPartition::ExchangeResult& stats,
   std::string& error)
 {
-  vtkNew<vtkIdList> keep;
-  for (vtkIdType i = 0; i < local->GetNumberOfPoints(); ++i)
-  {
-    double p[3];
-    local->GetPoint(i, p);
-    const int owner = d.OwnerOf(p);
-    if (owner < 0)
-    {
-      ++stats.GlobalDropped;
-    }
-    else if (owner == piece)
-    {
-      keep->InsertNextId(i);
-    }
-  }
-  vtkNew<vtkPolyData> selected;
-  ExtractPoints(local, keep, selected);
-  // P = 1 without a controller: only builds the vertex cells (nothing to move).
-  paraviz::Decomposition single;
-  single.SetUniform(
-    { 1, 1, 1 }, { bounds[0], bounds[1], bounds[2], bounds[3], bounds[4], bounds[5] });
-  return vtkParaVizPartition::Redistribute(selected, single, nullptr, output, error, nullptr);
+  return vtkParaVizPartition::ExtractBox(local, d, piece, ghostWidth, output, error, &stats);
 }
 
 /**
@@ -199,10 +148,13 @@ bool FinishRead(vtkPolyData* local,
     error = "cannot build the decomposition: " + d.GetError();
     return false;
   }
+  // Ghost width: the largest "radius" (collective; in serial mode every piece parsed all atoms,
+  // so `local`'s maximum is global), else 0. Ghost copies travel in the same exchange.
+  const double ghost = std::max(0.0, paraviz::mpiutil::GlobalArrayMax(local, "radius", c));
   vtkParaVizPartition::ExchangeResult stats;
   const bool moved = request.Parallel
-    ? vtkParaVizPartition::Redistribute(local, d, c, output, error, &stats)
-    : KeepOwnBox(local, d, request.Piece, bounds, output, stats, error);
+    ? vtkParaVizPartition::Redistribute(local, d, c, output, error, &stats, ghost)
+    : KeepOwnBox(local, d, request.Piece, ghost, output, stats, error);
   if (!moved)
   {
     return false;
@@ -213,10 +165,8 @@ bool FinishRead(vtkPolyData* local,
       "dropped " + std::to_string(stats.GlobalDropped) + " atom(s) with non-finite coordinates. ";
   }
   warning += stats.Warning;
-  // Serial mode: every piece parsed all atoms, so the maximum over `local` is global.
-  const double ghost =
-    std::max(0.0, paraviz::mpiutil::GlobalArrayMax(request.Parallel ? output : local, "radius", c));
   paraviz::metadata::Attach(output, d, request.Piece, ghost);
+  paraviz::metadata::AttachGhostStatistics(output, stats.Ghosts, stats.Seconds);
   return true;
 }
 } // namespace

@@ -7,6 +7,7 @@
 
 #include "vtkCellArray.h"
 #include "vtkDataArray.h"
+#include "vtkDataSetAttributes.h"
 #include "vtkFieldData.h"
 #include "vtkIdTypeArray.h"
 #include "vtkInformation.h"
@@ -19,12 +20,15 @@
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
+#include "vtkUnsignedCharArray.h"
 
 #include <algorithm>
 #include <array>
+#include <chrono>
 #include <climits>
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <sstream>
 #include <vector>
 
@@ -107,7 +111,8 @@ struct ArrayPlan
   }
 };
 
-/// The numeric, named point arrays of `input`; the others are named in `warning`.
+/// The numeric, named point arrays of `input` but its ghost array; the others are named in
+/// `warning`.
 ArrayPlan CollectArrays(vtkPointSet* input, std::string& warning)
 {
   ArrayPlan plan;
@@ -124,6 +129,11 @@ ArrayPlan CollectArrays(vtkPointSet* input, std::string& warning)
   {
     vtkAbstractArray* abstract = pd->GetAbstractArray(i);
     vtkDataArray* array = vtkDataArray::SafeDownCast(abstract);
+    if (abstract && abstract->GetName() &&
+      std::strcmp(abstract->GetName(), vtkDataSetAttributes::GhostArrayName()) == 0)
+    {
+      continue; // ghosts are recomputed, never carried
+    }
     if (!array || !array->GetName())
     {
       if (abstract)
@@ -212,14 +222,33 @@ void PassThrough(vtkPoints* inPoints, const ArrayPlan& plan, vtkPolyData* output
 }
 
 /**
- * The all-to-all move of tuples to their owners. Built from the owner of every input point (-1:
- * dropped); `LocalOnly` (one rank, or data already in place but with dropped points) compacts
- * locally without communicating.
+ * What to send: one entry per copy of an input point, Dest[k] the rank (box) it goes to,
+ * Source[k] the input point, Ghost[k] 1 for a ghost copy (a box that does not own the point),
+ * 0 for the owner's copy. A point can have one owner entry and any number of ghost entries.
+ */
+struct SendList
+{
+  std::vector<int> Dest;
+  std::vector<vtkIdType> Source;
+  std::vector<unsigned char> Ghost;
+
+  void Add(int dest, vtkIdType source, bool ghost)
+  {
+    this->Dest.push_back(dest);
+    this->Source.push_back(source);
+    this->Ghost.push_back(ghost ? 1 : 0);
+  }
+};
+
+/**
+ * The all-to-all move of point copies to their ranks, built from a SendList. `LocalOnly` (one
+ * rank, or data already in place with nothing to exchange) compacts locally without
+ * communicating; then every entry must go to rank 0 of a one-rank exchange or to `self`.
  */
 class Exchange
 {
 public:
-  Exchange(const std::vector<int>& owner, int P, MPI_Comm comm, bool localOnly)
+  Exchange(const SendList& sends, int P, MPI_Comm comm, bool localOnly)
     : P(P)
     , Comm(comm)
     , LocalOnly(localOnly)
@@ -227,26 +256,23 @@ public:
     , RecvCounts(P, 0)
     , Start(P + 1, 0)
   {
-    // Order the points by destination (counting sort).
-    for (int o : owner)
+    // Order the entries by destination (counting sort, stable).
+    for (int o : sends.Dest)
     {
-      if (o >= 0)
-      {
-        ++this->SendCounts[o];
-      }
+      ++this->SendCounts[o];
     }
     for (int r = 0; r < P; ++r)
     {
       this->Start[r + 1] = this->Start[r] + this->SendCounts[r];
     }
     this->Order.resize(static_cast<size_t>(this->Start[P]));
+    this->Ghost.resize(this->Order.size());
     std::vector<vtkIdType> fill(this->Start.begin(), this->Start.end() - 1);
-    for (size_t i = 0; i < owner.size(); ++i)
+    for (size_t k = 0; k < sends.Dest.size(); ++k)
     {
-      if (owner[i] >= 0)
-      {
-        this->Order[fill[owner[i]]++] = static_cast<vtkIdType>(i);
-      }
+      const vtkIdType slot = fill[sends.Dest[k]]++;
+      this->Order[slot] = sends.Source[k];
+      this->Ghost[slot] = sends.Ghost[k];
     }
     if (localOnly)
     {
@@ -310,12 +336,31 @@ public:
           static_cast<size_t>(tupleBytes));
       }
     }
+    this->Send(sendBuffer.data(), out, tupleBytes);
+  }
+
+  /// Collective. The ghost flags of the copies this rank receives, as VTK ghost values
+  /// (vtkDataSetAttributes::DUPLICATEPOINT for a ghost copy, 0 for an owned point).
+  void MoveGhostFlags(vtkUnsignedCharArray* out) const
+  {
+    std::vector<char> sendBuffer(this->Ghost.size() + 1);
+    for (size_t k = 0; k < this->Ghost.size(); ++k)
+    {
+      sendBuffer[k] = static_cast<char>(this->Ghost[k] ? vtkDataSetAttributes::DUPLICATEPOINT : 0);
+    }
+    this->Send(sendBuffer.data(), out, 1);
+  }
+
+private:
+  /// Collective. Sends the packed tuples (in destination order) and receives into `out`.
+  void Send(const char* sendBuffer, vtkDataArray* out, int tupleBytes) const
+  {
     char* recvBase = this->OutCount > 0 ? static_cast<char*>(out->GetVoidPointer(0)) : nullptr;
     if (this->LocalOnly)
     {
       if (this->OutCount > 0)
       {
-        std::memcpy(recvBase, sendBuffer.data(), static_cast<size_t>(this->OutCount) * tupleBytes);
+        std::memcpy(recvBase, sendBuffer, static_cast<size_t>(this->OutCount) * tupleBytes);
       }
       return;
     }
@@ -332,7 +377,7 @@ public:
       roff += rc[r];
     }
     char dummy = 0;
-    MPI_Alltoallv(sendBuffer.data(),
+    MPI_Alltoallv(sendBuffer,
       sc.data(),
       sd.data(),
       MPI_BYTE,
@@ -343,7 +388,6 @@ public:
       this->Comm);
   }
 
-private:
   int P;
   MPI_Comm Comm;
   bool LocalOnly;
@@ -351,6 +395,7 @@ private:
   std::vector<int> RecvCounts;
   std::vector<vtkIdType> Start;
   std::vector<vtkIdType> Order;
+  std::vector<unsigned char> Ghost;
   vtkIdType OutCount = 0;
 };
 
@@ -391,6 +436,121 @@ void MoveArrays(vtkPoints* inPoints,
     exchange.Move(plan.Arrays[a], out, spec.Components * vtkDataArray::GetDataTypeSize(spec.Type));
     output->GetPointData()->AddArray(out);
   }
+}
+
+/// A ghost array (vtkDataSetAttributes::GhostArrayName()) of `n` zeros: no point is a ghost.
+vtkSmartPointer<vtkUnsignedCharArray> NewGhostArray(vtkIdType n)
+{
+  auto ghosts = vtkSmartPointer<vtkUnsignedCharArray>::New();
+  ghosts->SetName(vtkDataSetAttributes::GhostArrayName());
+  ghosts->SetNumberOfTuples(n);
+  ghosts->FillValue(0);
+  return ghosts;
+}
+
+/// Whether point i of `input` is a ghost copy (DUPLICATEPOINT in the input's ghost array).
+bool IsInputGhost(vtkUnsignedCharArray* ghosts, vtkIdType i)
+{
+  return ghosts && (ghosts->GetValue(i) & vtkDataSetAttributes::DUPLICATEPOINT) != 0;
+}
+
+/**
+ * Relative slack added to the ghost width, as in the core renderer (src/render/Ghosts.h,
+ * GhostWidthSlack): the shader places a sphere's hit point in float, so a hit may lie a hair
+ * outside the exact sphere. A ghost that does not reach is harmless (the clip discards it).
+ */
+constexpr double GhostWidthSlack = 1e-3;
+
+/**
+ * Input: the decomposition, a finite point p, its owner box and reach (> 0).
+ * Output: appended to `boxes`, every other box whose owned region (Decomposition::OwnedRegion:
+ * half-open, infinite on the domain's outer faces) grown by reach contains p (closed). The test
+ * is separable per axis, so each axis gives a range of slabs (checked exactly, not only the face
+ * neighbours: a reach wider than a box takes in boxes further away).
+ */
+void GhostBoxes(const paraviz::Decomposition& d,
+  const double p[3],
+  double reach,
+  int owner,
+  std::vector<int>& boxes)
+{
+  const double inf = std::numeric_limits<double>::infinity();
+  std::array<int, 3> first{}, last{};
+  for (int a = 0; a < 3; ++a)
+  {
+    const std::vector<double>& c = d.GetCuts(a);
+    const int n = d.GetDims()[a];
+    // Candidates: SlabOf brackets the slabs (clamped: the end slabs reach to infinity); one
+    // below covers a point exactly at reach.
+    const int lo = std::min(std::max(d.SlabOf(a, p[a] - reach) - 1, 0), n - 1);
+    const int hi = std::min(std::max(d.SlabOf(a, p[a] + reach), 0), n - 1);
+    first[a] = n;
+    last[a] = -1;
+    for (int i = lo; i <= hi; ++i)
+    {
+      const double slabLo = i == 0 ? -inf : c[i];
+      const double slabHi = i == n - 1 ? inf : c[i + 1];
+      if (p[a] >= slabLo - reach && p[a] <= slabHi + reach)
+      {
+        first[a] = std::min(first[a], i);
+        last[a] = std::max(last[a], i);
+      }
+    }
+  }
+  for (int k = first[2]; k <= last[2]; ++k)
+  {
+    for (int j = first[1]; j <= last[1]; ++j)
+    {
+      for (int i = first[0]; i <= last[0]; ++i)
+      {
+        const int b = d.BoxIndex({ { i, j, k } });
+        if (b != owner)
+        {
+          boxes.push_back(b);
+        }
+      }
+    }
+  }
+}
+
+/**
+ * The narrowest box of `d` along an axis that is cut (more than one slab), with that axis
+ * (0, 1, 2); +inf and -1 when no axis is cut.
+ */
+double NarrowestBox(const paraviz::Decomposition& d, int& axis)
+{
+  double narrowest = std::numeric_limits<double>::infinity();
+  axis = -1;
+  for (int a = 0; a < 3; ++a)
+  {
+    const std::vector<double>& c = d.GetCuts(a);
+    for (size_t i = 0; d.GetDims()[a] > 1 && i + 1 < c.size(); ++i)
+    {
+      if (c[i + 1] - c[i] < narrowest)
+      {
+        narrowest = c[i + 1] - c[i];
+        axis = a;
+      }
+    }
+  }
+  return narrowest;
+}
+
+/// The warning for a ghost width wider than a box ("" when it is not).
+std::string GhostWidthWarning(const paraviz::Decomposition& d, double ghostWidth)
+{
+  int axis = -1;
+  const double narrowest = NarrowestBox(d, axis);
+  if (!(ghostWidth > narrowest))
+  {
+    return std::string();
+  }
+  std::ostringstream s;
+  s << "Ghost width " << ghostWidth << " is larger than the narrowest box (" << narrowest
+    << " along " << "xyz"[axis] << "): ghost atoms then come from boxes beyond the face "
+    << "neighbours too. The image stays exact, but many atoms are copied; use fewer ranks "
+    << "along that axis or smaller radii. ";
+  return s.str();
 }
 
 /// One vertex cell per point of `output`.
@@ -545,13 +705,105 @@ void vtkParaVizPartition::PadBounds(double bounds[6])
 }
 
 //------------------------------------------------------------------------------
+namespace
+{
+/**
+ * Input: `input`'s points, the decomposition, this rank, the reach of the ghosts (<= 0: none)
+ * and `onlyBox` (-1: every box; otherwise only the copies for that box, sent to slot 0).
+ * Output: one owner copy of every finite point that is not an input ghost (input ghosts are
+ * dropped: they are recomputed) plus its ghost copies; stats.Dropped (non-finite points),
+ * stats.InputGhosts; `inPlace` whether every owner copy stays on `rank`.
+ */
+SendList PlanSends(vtkPointSet* input,
+  const paraviz::Decomposition& d,
+  int rank,
+  double reach,
+  int onlyBox,
+  vtkParaVizPartition::ExchangeResult& stats,
+  bool& inPlace)
+{
+  SendList sends;
+  inPlace = true;
+  const vtkIdType n = input ? input->GetNumberOfPoints() : 0;
+  auto* inputGhosts = n > 0 ? vtkUnsignedCharArray::SafeDownCast(input->GetPointData()->GetArray(
+                                vtkDataSetAttributes::GhostArrayName()))
+                            : nullptr;
+  std::vector<int> boxes;
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    if (IsInputGhost(inputGhosts, i))
+    {
+      ++stats.InputGhosts;
+      continue;
+    }
+    double p[3];
+    input->GetPoint(i, p);
+    const int owner = IsFinite(p) ? d.OwnerOf(p) : -1;
+    if (owner < 0)
+    {
+      ++stats.Dropped;
+      continue;
+    }
+    inPlace = inPlace && owner == rank;
+    boxes.assign(1, owner);
+    if (reach > 0)
+    {
+      GhostBoxes(d, p, reach, owner, boxes);
+    }
+    for (size_t k = 0; k < boxes.size(); ++k)
+    {
+      if (onlyBox < 0 || boxes[k] == onlyBox)
+      {
+        sends.Add(onlyBox < 0 ? boxes[k] : 0, i, k > 0);
+      }
+    }
+  }
+  return sends;
+}
+
+/**
+ * Collective unless `exchange` is local. Writes into `output` the points and arrays of `plan`
+ * that `exchange` brings to this rank, their ghost array when `withGhostArray`, and the vertex
+ * cells; counts the ghosts in stats.Ghosts.
+ */
+void BuildOutput(vtkPoints* inPoints,
+  const ArrayPlan& plan,
+  const Exchange& exchange,
+  bool withGhostArray,
+  vtkPolyData* output,
+  vtkParaVizPartition::ExchangeResult& stats)
+{
+  MoveArrays(inPoints, plan, exchange, output);
+  if (withGhostArray)
+  {
+    vtkSmartPointer<vtkUnsignedCharArray> ghosts = NewGhostArray(exchange.GetOutCount());
+    exchange.MoveGhostFlags(ghosts);
+    for (vtkIdType i = 0; i < ghosts->GetNumberOfTuples(); ++i)
+    {
+      stats.Ghosts += ghosts->GetValue(i) != 0 ? 1 : 0;
+    }
+    output->GetPointData()->AddArray(ghosts);
+  }
+  AddVertexCells(output);
+}
+
+double Now()
+{
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
+    .count();
+}
+} // namespace
+
+//------------------------------------------------------------------------------
 bool vtkParaVizPartition::Redistribute(vtkPointSet* input,
   const paraviz::Decomposition& d,
   vtkMultiProcessController* controller,
   vtkPolyData* output,
   std::string& error,
-  ExchangeResult* result)
+  ExchangeResult* result,
+  double ghostWidth)
 {
+  const double start = Now();
   ExchangeResult stats;
   error.clear();
   output->Initialize();
@@ -570,31 +822,32 @@ bool vtkParaVizPartition::Redistribute(vtkPointSet* input,
     return false;
   }
 
-  // Owner of every point; -1 for non-finite points (dropped).
-  std::vector<int> owner(static_cast<size_t>(n));
-  bool localInPlace = true;
-  for (vtkIdType i = 0; i < n; ++i)
-  {
-    double p[3];
-    inPoints->GetPoint(i, p);
-    owner[i] = IsFinite(p) ? d.OwnerOf(p) : -1;
-    stats.Dropped += owner[i] < 0 ? 1 : 0;
-    localInPlace = localInPlace && (owner[i] < 0 || owner[i] == rank);
-  }
+  // Owner copy and ghost copies of every point (ghosts only with more than one box).
+  const bool ghosts = ghostWidth > 0 && P > 1;
+  bool inPlace = true;
+  const SendList sends =
+    PlanSends(input, d, rank, ghosts ? ghostWidth * (1 + GhostWidthSlack) : 0, -1, stats, inPlace);
   stats.GlobalDropped =
     static_cast<vtkIdType>(paraviz::mpiutil::GlobalSum(stats.Dropped, controller));
-  stats.Skipped = AllTrue(localInPlace, controller);
+  stats.Skipped = AllTrue(inPlace, controller);
 
-  if (stats.Skipped && stats.Dropped == 0)
+  // Already partitioned and no ghosts wanted: nothing travels (the same answer on every rank).
+  const bool communicate = P > 1 && !(stats.Skipped && !ghosts);
+  if (!communicate && stats.Dropped == 0 && stats.InputGhosts == 0)
   {
-    // Already partitioned: pass the points and arrays through without copying.
+    // Pass the points and arrays through without copying.
     PassThrough(inPoints, plan, output);
+    if (ghostWidth > 0)
+    {
+      output->GetPointData()->AddArray(NewGhostArray(output->GetNumberOfPoints()));
+    }
+    AddVertexCells(output);
   }
   else
   {
-    // Already partitioned but with dropped points: compact locally, no communication (the
-    // other ranks may not be in this branch at all).
-    const Exchange exchange(owner, P, comm, P == 1 || stats.Skipped);
+    // Without communication (one rank, or in place with points to drop) this compacts
+    // locally: the other ranks may not be in this branch at all.
+    const Exchange exchange(sends, P, comm, !communicate);
     exchange.Count(rank, stats.Sent, stats.Received);
     // Byte counts must fit MPI's int counts; agree on that before exchanging anything.
     if (!exchange.Fits(RowBytes(plan), controller))
@@ -603,9 +856,53 @@ bool vtkParaVizPartition::Redistribute(vtkPointSet* input,
       output->Initialize();
       return false;
     }
-    MoveArrays(inPoints, plan, exchange, output);
+    BuildOutput(inPoints, plan, exchange, ghostWidth > 0, output, stats);
   }
-  AddVertexCells(output);
+  stats.GlobalGhosts =
+    static_cast<vtkIdType>(paraviz::mpiutil::GlobalSum(stats.Ghosts, controller));
+  if (ghosts && rank == 0)
+  {
+    stats.Warning += GhostWidthWarning(d, ghostWidth);
+  }
+  stats.Seconds = Now() - start;
+  if (result)
+  {
+    *result = stats;
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
+bool vtkParaVizPartition::ExtractBox(vtkPointSet* input,
+  const paraviz::Decomposition& d,
+  int box,
+  double ghostWidth,
+  vtkPolyData* output,
+  std::string& error,
+  ExchangeResult* result)
+{
+  const double start = Now();
+  ExchangeResult stats;
+  error.clear();
+  output->Initialize();
+  if (!d.IsValid() || box < 0 || box >= d.GetNumberOfBoxes())
+  {
+    error = "invalid decomposition or box for ExtractBox";
+    return false;
+  }
+  ArrayPlan plan = CollectArrays(input, stats.Warning);
+  bool inPlace = true;
+  const double reach = ghostWidth > 0 ? ghostWidth * (1 + GhostWidthSlack) : 0;
+  const SendList sends = PlanSends(input, d, box, reach, box, stats, inPlace);
+  const Exchange exchange(sends, 1, MPI_COMM_NULL, true);
+  BuildOutput(input ? input->GetPoints() : nullptr, plan, exchange, ghostWidth > 0, output, stats);
+  stats.GlobalDropped = stats.Dropped;
+  stats.GlobalGhosts = stats.Ghosts;
+  if (ghostWidth > 0 && box == 0)
+  {
+    stats.Warning += GhostWidthWarning(d, ghostWidth);
+  }
+  stats.Seconds = Now() - start;
   if (result)
   {
     *result = stats;
@@ -624,6 +921,9 @@ int vtkParaVizPartition::RequestData(vtkInformation*,
   this->NumberOfPointsReceived = 0;
   this->NumberOfPointsDropped = 0;
   this->ExchangeSkipped = 0;
+  this->NumberOfGhostPoints = 0;
+  this->NumberOfInputGhostsDropped = 0;
+  this->ExchangeSeconds = 0;
 
   const int P = NumberOfRanks(this->Controller);
   const int rank = LocalRank(this->Controller);
@@ -663,8 +963,16 @@ int vtkParaVizPartition::RequestData(vtkInformation*,
     inputGhost = 0.0;
   }
 
+  // The ghost width must be known before the exchange: it decides which copies travel.
+  double ghost = this->GhostWidth;
+  if (ghost < 0)
+  {
+    ghost =
+      std::max(inputGhost, paraviz::mpiutil::GlobalArrayMax(input, "radius", this->Controller));
+  }
   ExchangeResult stats;
-  if (!vtkParaVizPartition::Redistribute(input, d, this->Controller, output, error, &stats))
+  if (!vtkParaVizPartition::Redistribute(
+        input, d, this->Controller, output, error, &stats, ghost))
   {
     vtkErrorMacro("Partition failed: " << error);
     output->Initialize();
@@ -684,19 +992,16 @@ int vtkParaVizPartition::RequestData(vtkInformation*,
     // Keep the input's field data (e.g. the reader's box), then (re)attach the metadata.
     output->GetFieldData()->PassData(input->GetFieldData());
   }
-
-  double ghost = this->GhostWidth;
-  if (ghost < 0)
-  {
-    ghost =
-      std::max(inputGhost, paraviz::mpiutil::GlobalArrayMax(output, "radius", this->Controller));
-  }
   paraviz::metadata::Attach(output, d, rank, ghost);
+  paraviz::metadata::AttachGhostStatistics(output, stats.Ghosts, stats.Seconds);
 
   this->NumberOfPointsSent = stats.Sent;
   this->NumberOfPointsReceived = stats.Received;
   this->NumberOfPointsDropped = stats.Dropped;
   this->ExchangeSkipped = stats.Skipped ? 1 : 0;
+  this->NumberOfGhostPoints = stats.Ghosts;
+  this->NumberOfInputGhostsDropped = stats.InputGhosts;
+  this->ExchangeSeconds = stats.Seconds;
   return 1;
 }
 
@@ -718,4 +1023,7 @@ void vtkParaVizPartition::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "NumberOfPointsReceived: " << this->NumberOfPointsReceived << "\n";
   os << indent << "NumberOfPointsDropped: " << this->NumberOfPointsDropped << "\n";
   os << indent << "ExchangeSkipped: " << this->ExchangeSkipped << "\n";
+  os << indent << "NumberOfGhostPoints: " << this->NumberOfGhostPoints << "\n";
+  os << indent << "NumberOfInputGhostsDropped: " << this->NumberOfInputGhostsDropped << "\n";
+  os << indent << "ExchangeSeconds: " << this->ExchangeSeconds << "\n";
 }

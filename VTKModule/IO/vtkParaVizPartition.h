@@ -10,10 +10,24 @@
  * output.
  *
  * Semantics:
- * - One all-to-all exchange per execution. The filter executes when its input or its properties
- *   change, never because the camera moved, so rendering frames never move data.
- * - If every rank already holds only points of its own box (checked with one allreduce), nothing
- *   is exchanged and the input points and arrays are passed through (shallow copies).
+ * - One all-to-all exchange per execution, for the owned atoms and the ghost atoms together. The
+ *   filter executes when its input or its properties change (time step, radii), never because
+ *   the camera moved, so rendering frames never move data and ghosts are never recomputed per
+ *   frame.
+ * - Ghost atoms: with a ghost width w > 0 and more than one box, every rank also receives a copy
+ *   of every atom of another box whose position lies within w (closed, plus a relative slack of
+ *   1e-3 for the shader's float hit points) of its own region (Decomposition::OwnedRegion: the
+ *   half-open rule of Decomposition::SlabOf; only interior faces, no periodic images). Each atom
+ *   is tested against every box's grown region, so a w wider than a box (a warning names both
+ *   widths) takes ghosts from non-adjacent boxes too and the image stays exact. The copies are
+ *   marked in VTK's ghost array (vtkDataSetAttributes::GhostArrayName(), value
+ *   vtkDataSetAttributes::DUPLICATEPOINT; 0 for owned points), so that filters and statistics
+ *   downstream count every atom once. The ghost array is present exactly when w > 0.
+ * - Input ghosts (DUPLICATEPOINT in the input's ghost array, e.g. a ParaViz reader's output) are
+ *   dropped before redistributing and recomputed: never doubled. Other ghost bits are not kept.
+ * - If every rank already holds only points of its own box (checked with one allreduce), no
+ *   owned point travels: with w = 0 (or one rank) nothing is exchanged and the input points and
+ *   arrays are passed through (shallow copies); with w > 0 one exchange carries the ghosts only.
  * - With DomainBounds automatic, input that already carries ParaViz metadata for the same grid
  *   (the output of a ParaViz reader or of another partition) keeps that decomposition (its cuts
  *   and ghost width), so it stays in place; otherwise the domain is the input's global bounds.
@@ -25,9 +39,14 @@
  *   metadata of vtkParaVizMetadata.h (grid, this rank's box, the cuts, the ghost width).
  *
  * GhostWidth: how far a sphere may reach beyond its box. A negative value (default) means
- * automatic: the global maximum of a point array named "radius" if there is one, else 0.
+ * automatic: the global maximum of a point array named "radius" if there is one (and at least the
+ * ghost width of an input decomposition that is kept), else 0.
  *
- * The static helpers Redistribute and PadBounds (not wrapped) are shared with the ParaViz readers
+ * Statistics: the ghost count of this rank and the time of the exchange go into the output's
+ * field data (paraviz::metadata::AttachGhostStatistics), from where the ParaViz Render View
+ * reports them per frame (ghost_atoms, ghost_exchange_s).
+ *
+ * The static helpers Redistribute, ExtractBox and PadBounds (not wrapped) are shared with the ParaViz readers
  * (vtkParaVizAtomReader), which use the same code to finish a parallel read with the atoms of
  * their own box. The collective helpers they use (AllTrue, GlobalBounds, GlobalArrayMax, ...) are
  * in paraviz::mpiutil (ParaViz::Common, vtkParaVizMPIUtilities.h).
@@ -106,6 +125,16 @@ public:
   vtkGetMacro(ExchangeSkipped, int);
   ///@}
 
+  ///@{
+  /**
+   * Also of the last execution on this rank: ghost copies in the output, input ghosts dropped
+   * (recomputed), and the wall time of the exchange (owned and ghost atoms, seconds).
+   */
+  vtkGetMacro(NumberOfGhostPoints, vtkIdType);
+  vtkGetMacro(NumberOfInputGhostsDropped, vtkIdType);
+  vtkGetMacro(ExchangeSeconds, double);
+  ///@}
+
 #ifndef __VTK_WRAP__
   /// What Redistribute did on this rank.
   struct ExchangeResult
@@ -114,20 +143,41 @@ public:
     vtkIdType Received = 0;
     vtkIdType Dropped = 0;       ///< non-finite points dropped on this rank
     vtkIdType GlobalDropped = 0; ///< summed over all ranks
-    bool Skipped = false;        ///< already partitioned: nothing exchanged
-    std::string Warning;         ///< e.g. arrays that could not travel
+    bool Skipped = false;        ///< already partitioned: no owned point moved
+    vtkIdType Ghosts = 0;        ///< ghost copies in this rank's output
+    vtkIdType GlobalGhosts = 0;  ///< summed over all ranks
+    vtkIdType InputGhosts = 0;   ///< input ghost points dropped on this rank (recomputed)
+    double Seconds = 0;          ///< wall time of the whole call on this rank
+    std::string Warning;         ///< e.g. arrays that could not travel, ghost width > a box
   };
 
   /**
    * Collective over `controller` (all ranks must call it). Moves the points of `input` (its
    * points and point-data arrays; cells are ignored) to the rank owning their box of `d`
    * (box b -> rank b; d must have exactly as many boxes as ranks) and writes this rank's points
-   * with one vertex cell each into `output`. Returns false with `error` set on every rank when it
-   * cannot (mismatched rank count, arrays that differ between ranks).
+   * with one vertex cell each into `output`. With ghostWidth > 0 the same exchange also brings
+   * the ghost copies of the class description (and the output gets the ghost array). Input ghost
+   * points are dropped. ghostWidth must be the same on every rank. Returns false with `error`
+   * set on every rank when it cannot (mismatched rank count, arrays that differ between ranks).
    */
   static bool Redistribute(vtkPointSet* input,
     const paraviz::Decomposition& d,
     vtkMultiProcessController* controller,
+    vtkPolyData* output,
+    std::string& error,
+    ExchangeResult* result = nullptr,
+    double ghostWidth = 0.0);
+
+  /**
+   * Not collective (for a piece that holds every atom, e.g. a serial read): writes into `output`
+   * the points of `input` that box `box` of `d` owns plus, with ghostWidth > 0, the ghost copies
+   * box `box` would receive from Redistribute, with the ghost array and one vertex cell each.
+   * Input ghosts are dropped. False with `error` for an invalid d or box.
+   */
+  static bool ExtractBox(vtkPointSet* input,
+    const paraviz::Decomposition& d,
+    int box,
+    double ghostWidth,
     vtkPolyData* output,
     std::string& error,
     ExchangeResult* result = nullptr);
@@ -152,6 +202,9 @@ protected:
   vtkIdType NumberOfPointsReceived = 0;
   vtkIdType NumberOfPointsDropped = 0;
   int ExchangeSkipped = 0;
+  vtkIdType NumberOfGhostPoints = 0;
+  vtkIdType NumberOfInputGhostsDropped = 0;
+  double ExchangeSeconds = 0;
 
 private:
   vtkParaVizPartition(const vtkParaVizPartition&) = delete;
