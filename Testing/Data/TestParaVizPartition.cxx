@@ -219,7 +219,7 @@ void CheckAtoms(vtkMultiProcessController* c, vtkPolyData* out, long long total,
 }
 /**
  * The ghosts of `out` on `rank` are exactly the atoms (ids [0, total)) that another box owns
- * and whose position lies within `width` (times 1 + 1e-3, the filter's slack) of this rank's
+ * and whose position lies within `width` (times 1 + 1e-6, the filter's slack) of this rank's
  * owned region, closed; each once, marked DUPLICATEPOINT, arrays intact; the counters and the
  * field-data statistics agree. Returns this rank's ghost count.
  */
@@ -254,7 +254,7 @@ long long CheckGhosts(vtkMultiProcessController* c,
   // Expected: a direct test of every atom against this rank's grown owned region.
   std::set<long long> expected;
   const std::array<double, 6> region = d.OwnedRegion(box);
-  const double reach = width * (1 + 1e-3);
+  const double reach = width * (1 + 1e-6);
   for (long long id = 0; width > 0 && c->GetNumberOfProcesses() > 1 && id < total; ++id)
   {
     double p[3];

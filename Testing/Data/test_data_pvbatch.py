@@ -102,7 +102,13 @@ check(bad.GetDataInformation().GetNumberOfPoints() == 0,
       "a %dx1x1 grid on %d ranks did not give an empty output" % (N + 1, N))
 p2 = ParaVizPartition(Input=reader, DomainBounds=[10, 40, 10, 40, 10, 40], GhostWidth=0.75)
 p2.UpdatePipeline(0.0)
-check(p2.GetDataInformation().GetNumberOfPoints() == 12000, "DomainBounds lost atoms")
+# With GhostWidth > 0 the output also holds ghost copies (vtkGhostType = DUPLICATEPOINT, which
+# ParaView's data information counts): every atom must be owned exactly once.
+merged = servermanager.Fetch(p2)
+ghosts = merged.GetPointData().GetArray("vtkGhostType")
+owned = sum(1 for i in range(merged.GetNumberOfPoints()) if ghosts.GetValue(i) == 0)
+check(owned == 12000, "DomainBounds lost atoms (%d owned)" % owned)
+check(N == 1 or merged.GetNumberOfPoints() > owned, "DomainBounds: no ghost atoms")
 g = p2.FieldData["ParaVizGhostWidth"].GetRange()
 check(g == (0.75, 0.75), "GhostWidth %s, expected 0.75" % (g,))
 cx = p2.FieldData["ParaVizCutsX"].GetRange()

@@ -455,11 +455,14 @@ bool IsInputGhost(vtkUnsignedCharArray* ghosts, vtkIdType i)
 }
 
 /**
- * Relative slack added to the ghost width, as in the core renderer (src/render/Ghosts.h,
- * GhostWidthSlack): the shader places a sphere's hit point in float, so a hit may lie a hair
- * outside the exact sphere. A ghost that does not reach is harmless (the clip discards it).
+ * Relative slack added to the ghost width (the core renderer's src/render/Ghosts.h uses 1e-3):
+ * the shader places a sphere's hit point in float, so a hit may lie a hair outside the exact
+ * sphere; a ghost that does not reach is harmless (the clip discards it). Here it stays 1e-6 so
+ * that the ghosts' centres remain inside the view's check of the metadata (points within the
+ * ghost width of their box, with a rounding margin of 1e-6 of the domain's diagonal,
+ * src/Layout.cxx) for any ghost width up to that diagonal.
  */
-constexpr double GhostWidthSlack = 1e-3;
+constexpr double GhostWidthSlack = 1e-6;
 
 /**
  * Input: the decomposition, a finite point p, its owner box and reach (> 0).

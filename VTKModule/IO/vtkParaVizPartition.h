@@ -16,7 +16,7 @@
  *   frame.
  * - Ghost atoms: with a ghost width w > 0 and more than one box, every rank also receives a copy
  *   of every atom of another box whose position lies within w (closed, plus a relative slack of
- *   1e-3 for the shader's float hit points) of its own region (Decomposition::OwnedRegion: the
+ *   1e-6 for the shader's float hit points) of its own region (Decomposition::OwnedRegion: the
  *   half-open rule of Decomposition::SlabOf; only interior faces, no periodic images). Each atom
  *   is tested against every box's grown region, so a w wider than a box (a warning names both
  *   widths) takes ghosts from non-adjacent boxes too and the image stays exact. The copies are
