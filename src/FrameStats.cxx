@@ -42,6 +42,8 @@ const std::vector<StatisticKey>& StatisticKeys()
     { Statistic::StatisticsSeconds, "statistics_s", StatisticType::Seconds },
     { Statistic::PasteSeconds, "paste_s", StatisticType::Seconds },
     { Statistic::FrameSeconds, "frame_s", StatisticType::Seconds },
+    { Statistic::GhostAtoms, "ghost_atoms", StatisticType::Integer },
+    { Statistic::GhostExchangeSeconds, "ghost_exchange_s", StatisticType::Seconds },
     { Statistic::Reason, "reason", StatisticType::Text },
   };
   return keys;
@@ -113,7 +115,9 @@ void FrameStats::WriteDetails(StatisticsLine& line) const
     .Add(Statistic::SpanSeconds, this->SpanSeconds)
     .Add(Statistic::CaptureSeconds, this->CaptureSeconds)
     .Add(Statistic::PixelsRead, this->PixelsRead)
-    .Add(Statistic::Culled, this->Culled);
+    .Add(Statistic::Culled, this->Culled)
+    .Add(Statistic::GhostAtoms, this->GhostAtoms)
+    .Add(Statistic::GhostExchangeSeconds, this->GhostExchangeSeconds);
 }
 
 void GlobalFrameStats::Write(StatisticsLine& line) const
@@ -138,7 +142,9 @@ void GlobalFrameStats::WriteDetails(StatisticsLine& line) const
     .Add(Statistic::SpanSeconds, this->SpanSecondsMax)
     .Add(Statistic::CaptureSeconds, this->CaptureSecondsMax)
     .Add(Statistic::PixelsRead, this->PixelsReadTotal)
-    .Add(Statistic::Culled, this->CulledRanks);
+    .Add(Statistic::Culled, this->CulledRanks)
+    .Add(Statistic::GhostAtoms, this->GhostAtomsTotal)
+    .Add(Statistic::GhostExchangeSeconds, this->GhostExchangeSecondsMax);
 }
 
 std::string GlobalFrameStats::ToString() const
@@ -154,18 +160,19 @@ namespace
 /// The numbers of one rank that ReduceFrameStats gathers, in the order of the two halves:
 /// the first NumberOfMaxima are reduced by max, the rest by sum. Counts travel as doubles
 /// (exact below 2^53).
-constexpr int NumberOfMaxima = 7;
-constexpr int NumberOfValues = 16;
+constexpr int NumberOfMaxima = 8;
+constexpr int NumberOfValues = 18;
 
 std::vector<double> Pack(const FrameStats& s)
 {
   return { s.RenderSeconds, s.CompositeSeconds, s.ExchangeSeconds, s.MergeSeconds,
     s.SpanSeconds, s.CaptureSeconds, static_cast<double>(s.FinalBytesReceived),
-    static_cast<double>(s.BytesSent), static_cast<double>(s.BytesReceived),
-    static_cast<double>(s.MessagesSent), static_cast<double>(s.PixelsMerged),
-    static_cast<double>(s.MaskBytesSent), static_cast<double>(s.MaskMessagesSent),
-    static_cast<double>(s.PixelsSent), static_cast<double>(s.PixelsRead),
-    static_cast<double>(s.Culled) };
+    s.GhostExchangeSeconds, static_cast<double>(s.BytesSent),
+    static_cast<double>(s.BytesReceived), static_cast<double>(s.MessagesSent),
+    static_cast<double>(s.PixelsMerged), static_cast<double>(s.MaskBytesSent),
+    static_cast<double>(s.MaskMessagesSent), static_cast<double>(s.PixelsSent),
+    static_cast<double>(s.PixelsRead), static_cast<double>(s.Culled),
+    static_cast<double>(s.GhostAtoms) };
 }
 } // namespace
 
@@ -201,15 +208,17 @@ GlobalFrameStats ReduceFrameStats(MPI_Comm comm, const FrameStats& local, int ro
   g.SpanSecondsMax = v[4];
   g.CaptureSecondsMax = v[5];
   g.FinalBytesReceivedMax = count(v[6]);
-  g.BytesSentTotal = count(v[7]);
-  g.BytesReceivedTotal = count(v[8]);
-  g.MessagesTotal = count(v[9]);
-  g.PixelsMergedTotal = count(v[10]);
-  g.MaskBytesSentTotal = count(v[11]);
-  g.MaskMessagesTotal = count(v[12]);
-  g.PixelsSentTotal = count(v[13]);
-  g.PixelsReadTotal = count(v[14]);
-  g.CulledRanks = static_cast<int>(count(v[15]));
+  g.GhostExchangeSecondsMax = v[7];
+  g.BytesSentTotal = count(v[8]);
+  g.BytesReceivedTotal = count(v[9]);
+  g.MessagesTotal = count(v[10]);
+  g.PixelsMergedTotal = count(v[11]);
+  g.MaskBytesSentTotal = count(v[12]);
+  g.MaskMessagesTotal = count(v[13]);
+  g.PixelsSentTotal = count(v[14]);
+  g.PixelsReadTotal = count(v[15]);
+  g.CulledRanks = static_cast<int>(count(v[16]));
+  g.GhostAtomsTotal = count(v[17]);
   g.BytesSentMax = count(bytesMax[0]);
   g.BytesReceivedMax = count(bytesMax[1]);
   g.Exchange = local.Exchange;

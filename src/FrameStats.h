@@ -51,6 +51,8 @@ enum class Statistic
   StatisticsSeconds, ///< the root's time in ReduceFrameStats (the plugin's frame line)
   PasteSeconds,     ///< the root's time pasting the final image back on screen
   FrameSeconds,     ///< the root's time from the start of rendering to the end of the paste
+  GhostAtoms,       ///< FrameStats::GhostAtoms: ghost copies drawn (per rank / total over ranks)
+  GhostExchangeSeconds, ///< FrameStats::GhostExchangeSeconds (per rank / max over ranks)
   Reason            ///< why the view fell back to IceT; free text, always the last key
 };
 
@@ -124,6 +126,11 @@ struct FrameStats
   double CaptureSeconds = 0;   ///< filled in by the caller: reading the rendering back
   std::uint64_t PixelsRead = 0; ///< filled in by the caller: pixels read back this frame
   int Culled = 0;              ///< filled in by the caller: 1 when nothing it drew was in view
+  /// Filled in by the caller: ghost atoms in the data this rank drew, and the wall time of the
+  /// data update's exchange that brought them (the last time step / radius change, not this
+  /// frame; 0 when the data carries no ghost statistics).
+  std::uint64_t GhostAtoms = 0;
+  double GhostExchangeSeconds = 0;
 
   void Reset() { *this = FrameStats(); }
 
@@ -131,7 +138,7 @@ struct FrameStats
   /// messages, pixels_merged and visibility_rank (this rank's numbers).
   void Write(StatisticsLine& line) const;
   /// Appends exchange, mask_bytes, masks_sent, pixels_sent, final_bytes_received, span_s,
-  /// capture_s, pixels_read and culled (this rank's numbers).
+  /// capture_s, pixels_read, culled, ghost_atoms and ghost_exchange_s (this rank's numbers).
   void WriteDetails(StatisticsLine& line) const;
 };
 
@@ -158,12 +165,15 @@ struct GlobalFrameStats
   double CaptureSecondsMax = 0;
   std::uint64_t PixelsReadTotal = 0;
   int CulledRanks = 0;
+  std::uint64_t GhostAtomsTotal = 0;
+  double GhostExchangeSecondsMax = 0;
 
   /// Appends render_s, composite_s, exchange_s, merge_s (maxima over the ranks), bytes_sent,
   /// bytes_received, messages, pixels_merged (totals over the ranks).
   void Write(StatisticsLine& line) const;
   /// Appends exchange, mask_bytes, masks_sent, pixels_sent (totals), final_bytes_received,
-  /// span_s, capture_s (maxima), pixels_read and culled (totals).
+  /// span_s, capture_s (maxima), pixels_read, culled, ghost_atoms (totals) and
+  /// ghost_exchange_s (maximum).
   void WriteDetails(StatisticsLine& line) const;
 
   /// "ranks=..." then what Write() appends: one line for logs.

@@ -63,6 +63,8 @@ STATISTICS_KEYS = (
     ("statistics_s", "seconds"),
     ("paste_s", "seconds"),
     ("frame_s", "seconds"),
+    ("ghost_atoms", "integer"),
+    ("ghost_exchange_s", "seconds"),
     ("reason", "text"),
 )
 

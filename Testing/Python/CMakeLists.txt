@@ -130,3 +130,20 @@ paraviz_python_test(paraviz_pvbatch_viewrect_np4 4
   ${_driver} --expect "viewrect test passed" -- ${_mpi} -np 4 -x PARAVIZ_PLUGIN_DIR
   -x LP_NUM_THREADS "${PARAVIZ_PVBATCH}" --disable-xdisplay-test
   "${_dir}/test_pvbatch_viewrect.py")
+
+# Exact parity on data nobody tuned: a LAMMPS dump of random atoms whose spheres straddle every
+# cut face, through the ParaViz LAMMPS reader, a radius Calculator and the ParaViz Partition
+# (ghost atoms), drawn with ParaViz Spheres in the ParaViz Render View, against the one-rank
+# render of the same representation: 0 differing pixels for nine cameras (outside, inside a
+# box, on a cut plane, along each axis, parallel), the ghost statistics, no re-execution on
+# camera moves. One pvbatch run per rank count (7 and 8 oversubscribe), and client-server.
+foreach (n IN ITEMS 2 3 4 6 7 8)
+  paraviz_python_test(paraviz_pvbatch_exact_np${n} ${n}
+    ${_driver} --expect "exact test passed on ${n} rank(s)" --
+    ${_mpi} -np ${n} -x PARAVIZ_PLUGIN_DIR -x LP_NUM_THREADS
+    "${PARAVIZ_PVBATCH}" --disable-xdisplay-test "${_dir}/test_pvbatch_exact.py")
+endforeach ()
+paraviz_python_test(paraviz_client_server_exact_np3 3
+  ${_driver} --expect "exact test passed on 3 rank(s)" --
+  "${PARAVIZ_PVPYTHON}" "${_dir}/test_pvbatch_exact.py" --server-np 3
+  --mpiexec "${PARAVIZ_MPIEXEC}" "--mpiflags=${_mpiflags}" --pvserver "${PARAVIZ_PVSERVER}")

@@ -22,6 +22,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <set>
 
 namespace paraviz
 {
@@ -333,5 +334,62 @@ PixelRectangle DrawnRectangle(vtkRenderer* renderer, int width, int height)
     r = PixelRectangle(); // outside the frustum's sides
   }
   return r;
+}
+
+namespace
+{
+/**
+ * Adds the ghost statistics of `data` (itself, else its leaves) to `total`, once per statistics
+ * array: the representations of one pipeline (e.g. the active one and a hidden surface) deliver
+ * datasets that share their field-data arrays, listed in `counted`.
+ */
+void AddGhostStatistics(vtkDataObject* data, GhostStatistics& total, std::set<void*>& counted)
+{
+  vtkIdType atoms = 0;
+  double seconds = 0;
+  if (metadata::ReadGhostStatistics(data, atoms, seconds))
+  {
+    if (counted.insert(data->GetFieldData()->GetAbstractArray(metadata::GhostAtomsName())).second)
+    {
+      total.Atoms += static_cast<std::uint64_t>(std::max<vtkIdType>(atoms, 0));
+      total.ExchangeSeconds = std::max(total.ExchangeSeconds, seconds);
+    }
+    return;
+  }
+  auto* cd = vtkCompositeDataSet::SafeDownCast(data);
+  if (!cd)
+  {
+    return;
+  }
+  vtkSmartPointer<vtkCompositeDataIterator> it;
+  it.TakeReference(cd->NewIterator());
+  for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
+  {
+    AddGhostStatistics(it->GetCurrentDataObject(), total, counted);
+  }
+}
+} // namespace
+
+GhostStatistics GhostStatisticsOf(vtkRenderer* renderer)
+{
+  GhostStatistics total;
+  vtkPropCollection* props = renderer ? renderer->GetViewProps() : nullptr;
+  if (!props)
+  {
+    return total;
+  }
+  std::set<void*> counted;
+  vtkCollectionSimpleIterator pit;
+  props->InitTraversal(pit);
+  while (vtkProp* prop = props->GetNextProp(pit))
+  {
+    auto* actor = vtkActor::SafeDownCast(prop);
+    vtkMapper* mapper = actor && actor->GetVisibility() ? actor->GetMapper() : nullptr;
+    if (mapper && mapper->GetNumberOfInputPorts() > 0 && mapper->GetNumberOfInputConnections(0) > 0)
+    {
+      AddGhostStatistics(mapper->GetInputDataObject(0, 0), total, counted);
+    }
+  }
+  return total;
 }
 } // namespace paraviz

@@ -15,6 +15,7 @@
 #include "Layout.h"
 #include "VisibilityRank.h"
 
+#include <cstdint>
 #include <vector>
 
 class vtkCamera;
@@ -56,6 +57,21 @@ struct PixelRectangle
  * using them, or a box reaching behind the eye plane (the eye inside it).
  */
 PixelRectangle DrawnRectangle(vtkRenderer* renderer, int width, int height);
+
+/// The ghost statistics of the data a renderer draws (vtkParaVizMetadata.h).
+struct GhostStatistics
+{
+  std::uint64_t Atoms = 0;     ///< summed over the visible actors' inputs (each source once)
+  double ExchangeSeconds = 0; ///< the largest exchange time among them
+};
+
+/**
+ * Input: a renderer (may be null). Output: the ghost statistics (paraviz::metadata::
+ * ReadGhostStatistics) of the input data of its visible actors' mappers, read from a dataset's
+ * field data or, for a composite dataset, from itself or else each of its leaves. Zero when
+ * none carries them.
+ */
+GhostStatistics GhostStatisticsOf(vtkRenderer* renderer);
 } // namespace paraviz
 
 #endif

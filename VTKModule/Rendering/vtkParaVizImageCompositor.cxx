@@ -451,6 +451,9 @@ bool vtkParaVizImageCompositor::Composite(
   stats.CaptureSeconds = capture.CaptureSeconds;
   stats.PixelsRead = capture.PixelsRead;
   stats.Culled = capture.Culled;
+  const paraviz::GhostStatistics ghosts = paraviz::GhostStatisticsOf(this->Renderer);
+  stats.GhostAtoms = ghosts.Atoms;
+  stats.GhostExchangeSeconds = ghosts.ExchangeSeconds;
   const double statisticsStart = MPI_Wtime();
   const paraviz::GlobalFrameStats global =
     paraviz::ReduceFrameStats(comm, stats, internals.Layout.Root);

@@ -1,0 +1,301 @@
+"""Exact parity of "ParaViz Spheres" in the ParaViz Render View on data nobody tuned.
+
+Run:  mpirun -np N pvbatch --disable-xdisplay-test test_pvbatch_exact.py [--out DIR]
+ or:  pvpython test_pvbatch_exact.py --server-np N --mpiexec MPIRUN [--mpiflags "..."]
+      --pvserver PVSERVER           (client-server: starts `mpirun -np N pvserver` itself)
+
+Writes a LAMMPS dump of random atoms in a non-cubic cell (radii by type, 0.35 to 0.65, so
+spheres straddle every cut face of every grid; a few atoms lie exactly on the cuts x = 4, 6, 8,
+y = 5, z = 4), reads it with the ParaViz LAMMPS reader, gives every atom a radius with a
+Calculator, partitions it (ParaViz Partition: ghost atoms within the largest radius) and shows
+it with ParaViz Spheres in the ParaViz Render View (ParaViz compositor; box clip). The
+reference is the same representation in the stock Render View with every atom on rank 0 (the
+same numbers, parsed from the same text): a one-rank render. Cameras: outside, the eye inside
+box 0, the eye on the first x cut plane (twice), looking along x, y (through the x = 6 plane)
+and z, parallel projection along y and oblique.
+
+Tolerance: 0 differing pixels (any channel, any amount). The only allowed difference would be an
+exact depth tie between two different spheres (which one a rank draws first is order dependent);
+random positions make such ties measure-zero and no two atoms coincide, so none is allowed.
+Also checked: remote rendering happened, compositor=ParaViz with the metadata partition,
+ghost_atoms equals the ghosts the partition made (all ranks) and ghost_exchange_s stays the same
+in every frame (camera moves never re-execute the pipeline; in pvbatch also the partition's
+output MTime), and a radius change re-executes the partition (new ghosts) and stays exact.
+"""
+import argparse
+import builtins
+import os
+import shlex
+import socket
+import subprocess
+import sys
+import tempfile
+import time
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import paraviz_testing as T  # noqa: E402
+
+T.setup_paths()
+import numpy as np  # noqa: E402
+
+parser = argparse.ArgumentParser()
+parser.add_argument("--out", default=None, help="directory for the images")
+parser.add_argument("--server-np", type=int, default=0, help="client-server with N server ranks")
+parser.add_argument("--mpiexec", default="mpirun")
+parser.add_argument("--mpiflags", default="--oversubscribe")
+parser.add_argument("--pvserver", default="pvserver")
+args = parser.parse_args()
+
+SIZE = (240, 200)
+CELL = (0.0, 12.0, 0.0, 10.0, 0.0, 8.0)
+ATOMS = 700
+RADIUS = "0.2 + 0.15 * type"  # 0.35, 0.5, 0.65 for types 1, 2, 3
+LARGER_RADIUS = "0.25 + 0.2 * type"
+ON_CUTS = [(4.0, 2.5, 1.5), (6.0, 7.5, 6.5), (8.0, 5.0, 4.0), (6.0, 5.0, 2.0), (2.0, 5.0, 4.0),
+           (10.0, 3.0, 4.0), (6.0, 5.0, 4.0)]
+
+
+def start_server(n):
+    """Starts `mpirun -np n pvserver` on a free port and connects; returns the process."""
+    with socket.socket() as s:
+        s.bind(("localhost", 0))
+        port = s.getsockname()[1]
+    cmd = [args.mpiexec] + shlex.split(args.mpiflags) + [
+        "-np", str(n), "-x", "PARAVIZ_PLUGIN_DIR", "-x", "DISPLAY", "-x", "LP_NUM_THREADS",
+        args.pvserver, "--disable-xdisplay-test", "--server-port=%d" % port]
+    log = tempfile.NamedTemporaryFile("w+", suffix=".log", delete=False)
+    # pvpython is an MPI singleton itself: keep its MPI variables away from mpirun.
+    env = {k: v for k, v in os.environ.items()
+           if not k.startswith(("OMPI_", "PMIX_", "OPAL_", "PRTE_", "HYDRA_", "PMI_"))}
+    proc = subprocess.Popen(cmd, stdout=log, stderr=subprocess.STDOUT, env=env)
+    deadline = time.time() + 60
+    while "Accepting connection" not in open(log.name).read():
+        if proc.poll() is not None or time.time() > deadline:
+            raise RuntimeError("pvserver did not start: " + open(log.name).read()[-2000:])
+        time.sleep(0.1)
+    from paraview import simple
+    simple.Connect("localhost", port)
+    return proc
+
+
+server = start_server(args.server_np) if args.server_np else None
+from paraview import servermanager  # noqa: E402
+from paraview import simple  # noqa: E402
+import paraviz  # noqa: E402
+
+paraviz.LoadParaViz()
+N = servermanager.ActiveConnection.GetNumberOfDataPartitions()
+DIMS = T.factor_grid(N)
+BOX0 = [(CELL[2 * a + 1] - CELL[2 * a]) / DIMS[a] for a in range(3)]  # box 0's extent
+XCUT = CELL[0] + BOX0[0] if DIMS[0] > 1 else 6.0
+CENTER = [0.5 * (CELL[2 * a] + CELL[2 * a + 1]) for a in range(3)]
+# (name, position, focal point, view up, parallel projection)
+CAMERAS = [
+    ("outside", (26.0, 19.0, 22.0), CENTER, (0, 1, 0), 0),
+    ("inside box 0", (0.5 * BOX0[0], 0.5 * BOX0[1], 0.5 * BOX0[2]), CENTER, (0, 0, 1), 0),
+    ("on the x cut", (XCUT, 1.0, 4.0), (XCUT, 9.0, 2.0), (1, 0, 0), 0),
+    ("on the x cut, oblique", (XCUT, 0.5, 7.5), (XCUT + 3.0, 9.0, 3.0), (0, 0, 1), 0),
+    ("along x", (34.0, 5.2, 4.1), (6.0, 5.2, 4.1), (0, 0, 1), 0),
+    ("along y", (6.0, 34.0, 4.05), (6.0, 5.0, 4.05), (0, 0, 1), 0),
+    ("along z", (6.05, 5.1, 34.0), (6.05, 5.1, 4.0), (0, 1, 0), 0),
+    ("parallel along y", (6.0, -20.0, 4.0), (6.0, 5.0, 4.0), (0, 0, 1), 1),
+    ("parallel oblique", (-10.0, 20.0, 15.0), CENTER, (0, 0, 1), 1),
+]
+
+
+def write_dump(path, npy):
+    """The dump (written here, on the process that runs the script) and the same numbers as
+    .npy for the reference (parsed back from the text, so both sides hold the same doubles)."""
+    rng = np.random.default_rng(11)
+    lo = np.array(CELL[0::2])
+    hi = np.array(CELL[1::2])
+    x = np.concatenate([lo + (hi - lo) * rng.random((ATOMS, 3)), np.array(ON_CUTS)])
+    types = np.concatenate([1 + rng.integers(0, 3, ATOMS), 1 + np.arange(len(ON_CUTS)) % 3])
+    # No sphere may hold a camera's eye (the eye would see the inside of a sphere).
+    eyes = np.array([c[1] for c in CAMERAS if not c[4]])
+    gap = np.linalg.norm(x[:, None, :] - eyes[None, :, :], axis=2).min(axis=1)
+    keep = gap > 0.25 + 0.2 * types + 0.3
+    x, types = x[keep], types[keep]
+    lines = ["%d %d %.5f %.5f %.5f" % (i + 1, t, p[0], p[1], p[2])
+             for i, (t, p) in enumerate(zip(types, x))]
+    with open(path, "w") as f:
+        f.write("ITEM: TIMESTEP\n0\nITEM: NUMBER OF ATOMS\n%d\n" % len(lines))
+        f.write("ITEM: BOX BOUNDS pp pp pp\n%g %g\n%g %g\n%g %g\n" % CELL)
+        f.write("ITEM: ATOMS id type x y z\n" + "\n".join(lines) + "\n")
+    parsed = np.array([[float(v) for v in ln.split()[1:]] for ln in lines])
+    np.save(npy, parsed)
+    return len(lines)
+
+
+REFERENCE_SCRIPT = r'''
+import numpy as np
+from vtkmodules.vtkCommonCore import vtkPoints, vtkIntArray, VTK_DOUBLE
+from vtkmodules.vtkCommonDataModel import vtkCellArray
+from vtkmodules.vtkCommonExecutionModel import vtkStreamingDemandDrivenPipeline as sddp
+info = self.GetOutputInformation(0)
+piece = info.Get(sddp.UPDATE_PIECE_NUMBER()) if info.Has(sddp.UPDATE_PIECE_NUMBER()) else 0
+a = np.load(%(path)r) if piece == 0 else np.zeros((0, 4))
+pts = vtkPoints()
+pts.SetDataType(VTK_DOUBLE)
+t = vtkIntArray(); t.SetName("type")
+verts = vtkCellArray()
+for n, row in enumerate(a):
+    pts.InsertNextPoint(float(row[1]), float(row[2]), float(row[3]))
+    t.InsertNextValue(int(row[0]))
+    verts.InsertNextCell(1)
+    verts.InsertCellPoint(n)
+out = self.GetOutput()
+out.SetPoints(pts)
+out.SetVerts(verts)
+out.GetPointData().AddArray(t)
+'''
+
+
+def with_radius(source, expression):
+    calc = simple.Calculator(Input=source)
+    calc.AttributeType = "Point Data"
+    calc.ResultArrayName = "radius"
+    calc.Function = expression
+    return calc
+
+
+def show(source, view):
+    rep = simple.Show(source, view)
+    rep.SetRepresentationType("ParaViz Spheres")
+    rep.SphereRadiusArray = "radius"
+    simple.ColorBy(rep, ("POINTS", "type"))
+    lut = simple.GetColorTransferFunction("type")
+    lut.ApplyPreset("Jet", True)
+    lut.RescaleTransferFunction(0.0, 3.0)
+    lut.AutomaticRescaleRangeMode = "Never"
+    rep.SetScalarBarVisibility(view, False)
+    return rep
+
+
+def set_camera(view, cam):
+    _, pos, fp, up, parallel = cam
+    view.CameraPosition = list(pos)
+    view.CameraFocalPoint = list(fp)
+    view.CameraViewUp = list(up)
+    view.CameraViewAngle = 50
+    view.CameraParallelProjection = parallel
+    view.CameraParallelScale = 7.0
+
+
+def differing(a, b):
+    """Pixels that differ in any channel by any amount, and the reference's foreground."""
+    if a.shape != b.shape:
+        return a.size, 0
+    d = np.abs(a.astype(int) - b.astype(int)).max(axis=2)
+    return int((d > 0).sum()), T.compare(b, b)[1]
+
+
+def ghosts_made(source):
+    """Ghost atoms in `source`'s output over all ranks, and the owned ones."""
+    data = servermanager.Fetch(source)
+    flags = data.GetPointData().GetArray("vtkGhostType")
+    n = data.GetNumberOfPoints()
+    ghosts = builtins.sum(1 for i in range(n) if flags.GetValue(i)) if flags else 0
+    return ghosts, n - ghosts
+
+
+def output_mtime(proxy):
+    """The MTime of rank 0's output of `proxy` (pvbatch only; None in client-server)."""
+    if server:
+        return None
+    return proxy.GetClientSideObject().GetOutputDataObject(0).GetMTime()
+
+
+def check_cameras(view, ref_view, ghosts, label, cameras, failures):
+    """Every camera: ParaViz image == reference; statistics; returns the ghost_exchange_s seen."""
+    seen = set()
+    for cam in cameras:
+        set_camera(view, cam)
+        set_camera(ref_view, cam)
+        img = T.capture(view)
+        ref = T.capture(ref_view)
+        bad, fg = differing(img, ref)
+        stats = paraviz.GetFrameStatistics(view)
+        name = label + cam[0]
+        print("np=%d %-26s differing_px=%d foreground_px=%d ghost_atoms=%s ghost_exchange_s=%s"
+              % (N, name, bad, fg, stats.get("ghost_atoms"), stats.get("ghost_exchange_s")))
+        if args.out:
+            stem = os.path.join(args.out, "exact_np%d_%s" % (N, name.replace(" ", "_")))
+            T.save_png(img, stem.replace(",", "") + ".png")
+            T.save_png(ref, stem.replace(",", "") + "_reference.png")
+        if bad != 0:
+            failures.append("%s: %d pixels differ from the one-rank render" % (name, bad))
+        if fg < 200:
+            failures.append("%s: reference nearly empty (%d px)" % (name, fg))
+        if N > 1:
+            want = {"compositor": "ParaViz", "partition": "metadata", "ghost_atoms": ghosts}
+            for k, w in want.items():
+                if stats.get(k) != w:
+                    failures.append("%s: %s=%s, expected %s" % (name, k, stats.get(k), w))
+            seen.add(stats.get("ghost_exchange_s"))
+    return seen
+
+
+def main():
+    # Everything is local here: the reference's ProgrammableSource script runs in pvbatch's
+    # __main__ namespace and would overwrite module globals.
+    failures = []
+    tmp = tempfile.mkdtemp(prefix="paraviz_exact_")
+    dump = os.path.join(tmp, "atoms.dump")
+    npy = os.path.join(tmp, "atoms.npy")
+    total = write_dump(dump, npy)
+
+    reader = simple.ParaVizLAMMPSReader(FileName=dump)
+    calc = with_radius(reader, RADIUS)
+    partitioned = simple.ParaVizPartition(Input=calc)
+    view = paraviz.CreateParaVizRenderView(Compositor="ParaViz")
+    ref_src = simple.ProgrammableSource(OutputDataSetType="vtkPolyData")
+    ref_src.Script = REFERENCE_SCRIPT % {"path": npy}
+    ref_calc = with_radius(ref_src, RADIUS)
+    ref_view = simple.CreateView("RenderView")
+    for v, src in ((view, partitioned), (ref_view, ref_calc)):
+        T.style_view(v, SIZE)
+        v.RemoteRenderThreshold = 0  # client-server: render on the server
+        show(src, v)
+        simple.Render(v)
+
+    ghosts, owned = ghosts_made(partitioned)
+    print("np=%d grid %s: %d atoms, %d owned, %d ghosts" % (N, DIMS, total, owned, ghosts))
+    if owned != total:
+        failures.append("%d owned atoms, expected %d" % (owned, total))
+    if N > 1 and ghosts == 0:
+        failures.append("no ghost atoms")
+    if N > 1 and not view.GetClientSideObject().GetRemoteRenderingAvailable():
+        failures.append("no remote rendering: nothing was composited")
+
+    mtimes = (output_mtime(reader), output_mtime(partitioned))
+    seen = check_cameras(view, ref_view, ghosts, "", CAMERAS, failures)
+    if N > 1 and (len(seen) != 1 or not builtins.all(s is not None and s > 0 for s in seen)):
+        failures.append("ghost_exchange_s changed between camera moves (re-executed?): %s" % seen)
+    if (output_mtime(reader), output_mtime(partitioned)) != mtimes:
+        failures.append("the reader or the partition re-executed on a camera move")
+
+    # Larger radii: the pipeline re-executes, ghosts are recomputed, still exact.
+    calc.Function = LARGER_RADIUS
+    ref_calc.Function = LARGER_RADIUS
+    before = ghosts
+    ghosts, owned = ghosts_made(partitioned)
+    print("np=%d larger radii: %d owned, %d ghosts (were %d)" % (N, owned, ghosts, before))
+    if N > 1 and not ghosts > before:
+        failures.append("larger radii: %d ghosts, expected more than %d" % (ghosts, before))
+    seen2 = check_cameras(view, ref_view, ghosts, "larger radii, ", CAMERAS[:2], failures)
+    if N > 1 and seen2 & seen:
+        failures.append("larger radii: the ghost exchange time did not change (no re-execution)")
+    return failures
+
+
+failures = main()
+if server:
+    simple.Disconnect()
+    time.sleep(0.5)
+    server.terminate()
+    server.wait(timeout=30)
+if failures:
+    print("FAILED:\n  " + "\n  ".join(failures))
+    sys.exit(1)
+print("exact test passed on %d rank(s)" % N)
