@@ -14,9 +14,16 @@ same numbers, parsed from the same text): a one-rank render. Cameras: outside, t
 box 0, the eye on the first x cut plane (twice), looking along x, y (through the x = 6 plane)
 and z, parallel projection along y and oblique.
 
-Tolerance: 0 differing pixels (any channel, any amount). The only allowed difference would be an
-exact depth tie between two different spheres (which one a rank draws first is order dependent);
-random positions make such ties measure-zero and no two atoms coincide, so none is allowed.
+Tolerance: a pixel may differ (any channel, any amount) only where it is a depth tie: the two
+nearest first hits of the pixel's ray (computed here in double from the atoms and the camera)
+lie within TIE_PIXELS (2) pixel footprints of each other, i.e. the pixel touches the
+intersection curve of two spheres; and such pixels may be at most MAX_TIE_FRACTION (0.05%) of
+the foreground. Why: the reference goes through ParaView's IceT pass (floating viewport, its own
+projection matrix) and the ParaViz view through the plain camera, so the two renders do not
+rasterize with bit-identical matrices; where two spheres cross, the sphere that wins the depth
+test at a pixel next to the crossing can flip (seen: 5 pixels along one crossing at 8 ranks, an
+eye inside a box). Every other pixel must be equal: a wrong sphere over an area, a hole or a seam
+is not a tie.
 Also checked: remote rendering happened, compositor=ParaViz with the metadata partition,
 ghost_atoms equals the ghosts the partition made (all ranks) and ghost_exchange_s stays the same
 in every frame (camera moves never re-execute the pipeline; in pvbatch also the partition's
@@ -51,6 +58,8 @@ CELL = (0.0, 12.0, 0.0, 10.0, 0.0, 8.0)
 ATOMS = 700
 RADIUS = "0.2 + 0.15 * type"  # 0.35, 0.5, 0.65 for types 1, 2, 3
 LARGER_RADIUS = "0.25 + 0.2 * type"
+TIE_PIXELS = 2.0
+MAX_TIE_FRACTION = 0.0005
 ON_CUTS = [(4.0, 2.5, 1.5), (6.0, 7.5, 6.5), (8.0, 5.0, 4.0), (6.0, 5.0, 2.0), (2.0, 5.0, 4.0),
            (10.0, 3.0, 4.0), (6.0, 5.0, 4.0)]
 
@@ -182,12 +191,53 @@ def set_camera(view, cam):
     view.CameraParallelScale = 7.0
 
 
-def differing(a, b):
-    """Pixels that differ in any channel by any amount, and the reference's foreground."""
-    if a.shape != b.shape:
-        return a.size, 0
-    d = np.abs(a.astype(int) - b.astype(int)).max(axis=2)
-    return int((d > 0).sum()), T.compare(b, b)[1]
+def radii(atoms, expression):
+    """The radius of every atom (columns type x y z) by the Calculator's expression."""
+    return eval(expression, {"type": atoms[:, 0]})  # the expressions above, plain arithmetic
+
+
+def pixel_ray(view, px, py):
+    """Origin and unit direction of the ray through the centre of pixel (px, py) (rows from the
+    bottom, as T.capture returns them) of the view's camera."""
+    from vtkmodules.vtkCommonMath import vtkMatrix4x4
+    w, h = view.ViewSize
+    cam = view.GetActiveCamera()
+    inv = vtkMatrix4x4()
+    vtkMatrix4x4.Invert(cam.GetCompositeProjectionTransformMatrix(w / h, -1, 1), inv)
+    nx, ny = 2 * (px + 0.5) / w - 1, 2 * (py + 0.5) / h - 1
+    ends = [np.array(inv.MultiplyPoint((nx, ny, z, 1.0))) for z in (-1.0, 1.0)]
+    p0, p1 = [e[:3] / e[3] for e in ends]
+    return p0, (p1 - p0) / np.linalg.norm(p1 - p0)
+
+
+def is_tie(view, atoms, r, px, py):
+    """Whether the two nearest first hits (in front of the eye) of the pixel's ray are within
+    TIE_PIXELS pixel footprints (the pixel's width at that distance) of each other."""
+    o, d = pixel_ray(view, px, py)
+    oc = atoms[:, 1:] - o
+    b = oc @ d
+    disc = b * b - ((oc * oc).sum(axis=1) - r * r)
+    t = np.sort(b[disc > 0] - np.sqrt(disc[disc > 0]))
+    t = t[t > 0]
+    if len(t) < 2:
+        return False
+    h = view.ViewSize[1]
+    if view.CameraParallelProjection:
+        footprint = 2.0 * view.CameraParallelScale / h
+    else:
+        footprint = 2.0 * t[0] * np.tan(np.radians(0.5 * view.CameraViewAngle)) / h
+    return t[1] - t[0] <= TIE_PIXELS * footprint
+
+
+def differing(view, img, ref, atoms, r):
+    """Pixels that differ in any channel by any amount and are not depth ties, the ties, and the
+    reference's foreground."""
+    if img.shape != ref.shape:
+        return img.size, 0, 0
+    d = np.abs(img.astype(int) - ref.astype(int)).max(axis=2)
+    ys, xs = np.nonzero(d)
+    ties = builtins.sum(1 for y, x in zip(ys, xs) if is_tie(view, atoms, r, x, y))
+    return len(ys) - ties, ties, T.compare(ref, ref)[1]
 
 
 def ghosts_made(source):
@@ -206,25 +256,31 @@ def output_mtime(proxy):
     return proxy.GetClientSideObject().GetOutputDataObject(0).GetMTime()
 
 
-def check_cameras(view, ref_view, ghosts, label, cameras, failures):
-    """Every camera: ParaViz image == reference; statistics; returns the ghost_exchange_s seen."""
+def check_cameras(view, ref_view, ghosts, label, cameras, atoms, failures):
+    """Every camera: ParaViz image == reference but for depth ties; statistics; returns the
+    ghost_exchange_s seen. atoms: (type, x, y, z, radius) rows."""
     seen = set()
     for cam in cameras:
         set_camera(view, cam)
         set_camera(ref_view, cam)
         img = T.capture(view)
         ref = T.capture(ref_view)
-        bad, fg = differing(img, ref)
+        bad, ties, fg = differing(view, img, ref, atoms[:, :4], atoms[:, 4])
         stats = paraviz.GetFrameStatistics(view)
         name = label + cam[0]
-        print("np=%d %-26s differing_px=%d foreground_px=%d ghost_atoms=%s ghost_exchange_s=%s"
-              % (N, name, bad, fg, stats.get("ghost_atoms"), stats.get("ghost_exchange_s")))
+        print("np=%d %-26s differing_px=%d depth_ties=%d foreground_px=%d ghost_atoms=%s "
+              "ghost_exchange_s=%s" % (N, name, bad, ties, fg, stats.get("ghost_atoms"),
+                                       stats.get("ghost_exchange_s")))
         if args.out:
             stem = os.path.join(args.out, "exact_np%d_%s" % (N, name.replace(" ", "_")))
             T.save_png(img, stem.replace(",", "") + ".png")
             T.save_png(ref, stem.replace(",", "") + "_reference.png")
+        if ties > MAX_TIE_FRACTION * fg:
+            failures.append("%s: %d depth-tie pixels, more than %.2f%% of %d" % (
+                name, ties, 100 * MAX_TIE_FRACTION, fg))
         if bad != 0:
-            failures.append("%s: %d pixels differ from the one-rank render" % (name, bad))
+            failures.append("%s: %d pixels differ from the one-rank render (not depth ties)"
+                            % (name, bad))
         if fg < 200:
             failures.append("%s: reference nearly empty (%d px)" % (name, fg))
         if N > 1:
@@ -269,7 +325,9 @@ def main():
         failures.append("no remote rendering: nothing was composited")
 
     mtimes = (output_mtime(reader), output_mtime(partitioned))
-    seen = check_cameras(view, ref_view, ghosts, "", CAMERAS, failures)
+    atoms = np.load(npy)
+    atoms = np.column_stack([atoms, radii(atoms, RADIUS)])
+    seen = check_cameras(view, ref_view, ghosts, "", CAMERAS, atoms, failures)
     if N > 1 and (len(seen) != 1 or not builtins.all(s is not None and s > 0 for s in seen)):
         failures.append("ghost_exchange_s changed between camera moves (re-executed?): %s" % seen)
     if (output_mtime(reader), output_mtime(partitioned)) != mtimes:
@@ -283,7 +341,8 @@ def main():
     print("np=%d larger radii: %d owned, %d ghosts (were %d)" % (N, owned, ghosts, before))
     if N > 1 and not ghosts > before:
         failures.append("larger radii: %d ghosts, expected more than %d" % (ghosts, before))
-    seen2 = check_cameras(view, ref_view, ghosts, "larger radii, ", CAMERAS[:2], failures)
+    atoms[:, 4] = radii(atoms, LARGER_RADIUS)
+    seen2 = check_cameras(view, ref_view, ghosts, "larger radii, ", CAMERAS[:2], atoms, failures)
     if N > 1 and seen2 & seen:
         failures.append("larger radii: the ghost exchange time did not change (no re-execution)")
     return failures
