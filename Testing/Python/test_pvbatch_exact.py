@@ -12,7 +12,8 @@ it with ParaViz Spheres in the ParaViz Render View (ParaViz compositor; box clip
 reference is the same representation in the stock Render View with every atom on rank 0 (the
 same numbers, parsed from the same text): a one-rank render. Cameras: outside, the eye inside
 box 0, the eye on the first x cut plane (twice), looking along x, y (through the x = 6 plane)
-and z, parallel projection along y and oblique.
+and z, parallel projection along y and oblique; then ZBuffer and IceT modes (depth compositing of
+the same clipped spheres; IceT limits each rank's image to its props' bounds) outside and along z.
 
 Tolerance: a pixel may differ (any channel, any amount) only where it is a depth tie: the two
 nearest first hits of the pixel's ray (computed here in double from the atoms and the camera)
@@ -267,7 +268,8 @@ def check_cameras(view, ref_view, ghosts, label, cameras, atoms, failures):
         ref = T.capture(ref_view)
         bad, ties, fg = differing(view, img, ref, atoms[:, :4], atoms[:, 4])
         stats = paraviz.GetFrameStatistics(view)
-        name = label + cam[0]
+        name = label + cam[0] + ("" if str(view.Compositor).strip("'") == "ParaViz"
+                                 else " (%s)" % str(view.Compositor).strip("'"))
         print("np=%d %-26s differing_px=%d depth_ties=%d foreground_px=%d ghost_atoms=%s "
               "ghost_exchange_s=%s" % (N, name, bad, ties, fg, stats.get("ghost_atoms"),
                                        stats.get("ghost_exchange_s")))
@@ -283,8 +285,9 @@ def check_cameras(view, ref_view, ghosts, label, cameras, atoms, failures):
                             % (name, bad))
         if fg < 200:
             failures.append("%s: reference nearly empty (%d px)" % (name, fg))
-        if N > 1:
-            want = {"compositor": "ParaViz", "partition": "metadata", "ghost_atoms": ghosts}
+        mode = str(view.Compositor).strip("'")
+        if N > 1 and mode != "IceT":  # IceT mode reports no statistics
+            want = {"compositor": mode, "partition": "metadata", "ghost_atoms": ghosts}
             for k, w in want.items():
                 if stats.get(k) != w:
                     failures.append("%s: %s=%s, expected %s" % (name, k, stats.get(k), w))
@@ -332,6 +335,15 @@ def main():
         failures.append("ghost_exchange_s changed between camera moves (re-executed?): %s" % seen)
     if (output_mtime(reader), output_mtime(partitioned)) != mtimes:
         failures.append("the reader or the partition re-executed on a camera move")
+
+    # Depth compositing of the same clipped spheres (ZBuffer, IceT: IceT limits each rank's
+    # image to the projected bounds of its props, which hold whole spheres); the cameras that
+    # see the spheres protruding from the domain's faces.
+    for mode in ("ZBuffer", "IceT"):
+        view.Compositor = mode
+        seen |= check_cameras(view, ref_view, ghosts, "", [CAMERAS[0], CAMERAS[6]], atoms,
+                              failures)
+    view.Compositor = "ParaViz"
 
     # Larger radii: the pipeline re-executes, ghosts are recomputed, still exact.
     calc.Function = LARGER_RADIUS
