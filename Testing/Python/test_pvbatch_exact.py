@@ -13,7 +13,9 @@ reference is the same representation in the stock Render View with every atom on
 same numbers, parsed from the same text): a one-rank render. Cameras: outside, the eye inside
 box 0, the eye on the first x cut plane (twice), looking along x, y (through the x = 6 plane)
 and z, parallel projection along y and oblique; then ZBuffer and IceT modes (depth compositing of
-the same clipped spheres; IceT limits each rank's image to its props' bounds) outside and along z.
+the same clipped spheres; IceT limits each rank's image to its props' bounds) outside and along z,
+and Point Gaussian splats at the edges of the ranks' data in IceT mode against ParaViz mode
+(IceT's image bounds must hold whole splats: vtkParaVizPointGaussianMapper).
 
 Tolerance: a pixel may differ (any channel, any amount) only where it is a depth tie: the two
 nearest first hits of the pixel's ray (computed here in double from the atoms and the camera)
@@ -295,6 +297,47 @@ def check_cameras(view, ref_view, ghosts, label, cameras, atoms, failures):
     return seen
 
 
+SPLAT_SCRIPT = r'''
+from vtkmodules.vtkCommonCore import vtkPoints
+from vtkmodules.vtkCommonExecutionModel import vtkStreamingDemandDrivenPipeline as sddp
+info = self.GetOutputInformation(0)
+piece = info.Get(sddp.UPDATE_PIECE_NUMBER()) if info.Has(sddp.UPDATE_PIECE_NUMBER()) else 0
+pts = vtkPoints()
+if piece == 0:
+    pts.InsertNextPoint(0.0, 0.0, 0.0)
+    pts.InsertNextPoint(6.0, 0.0, 0.0)
+self.GetOutput().SetPoints(pts)
+'''
+
+
+def check_point_gaussian_edges(failures):
+    """Point Gaussian splats (radius 1) at the edges of the ranks' data, partitioned: IceT mode
+    limits each rank's image to the projected bounds of its props, which must hold the whole
+    splats (vtkParaVizPointGaussianMapper); the IceT image must equal the ParaViz one."""
+    src = simple.ProgrammableSource(OutputDataSetType="vtkPolyData")
+    src.Script = SPLAT_SCRIPT
+    view = paraviz.CreateParaVizRenderView(Compositor="ParaViz")
+    T.style_view(view, SIZE)
+    view.RemoteRenderThreshold = 0
+    rep = simple.Show(simple.ParaVizPartition(Input=src), view)
+    rep.SetRepresentationType("Point Gaussian")
+    rep.ShaderPreset = "Sphere"
+    rep.GaussianRadius = 1.0
+    simple.Render(view)
+    set_camera(view, ("splats", (3.0, 0.5, 14.0), (3.0, 0.0, 0.0), (0, 1, 0), 0))
+    images = {}
+    for mode in ("ParaViz", "IceT"):
+        view.Compositor = mode
+        images[mode] = T.capture(view)
+    d = np.abs(images["ParaViz"].astype(int) - images["IceT"].astype(int)).max(axis=2)
+    fg = T.compare(images["ParaViz"], images["ParaViz"])[1]
+    print("np=%d Point Gaussian edges: IceT differs from ParaViz on %d px, foreground_px=%d"
+          % (N, int((d > 0).sum()), fg))
+    if int((d > 0).sum()) != 0 or fg < 1000:  # two splats of about 15 px radius
+        failures.append("Point Gaussian edges: IceT image differs on %d px (foreground %d): "
+                        "splats cut to the points' bounds" % (int((d > 0).sum()), fg))
+
+
 def main():
     # Everything is local here: the reference's ProgrammableSource script runs in pvbatch's
     # __main__ namespace and would overwrite module globals.
@@ -344,6 +387,8 @@ def main():
         seen |= check_cameras(view, ref_view, ghosts, "", [CAMERAS[0], CAMERAS[6]], atoms,
                               failures)
     view.Compositor = "ParaViz"
+    if N > 1:
+        check_point_gaussian_edges(failures)
 
     # Larger radii: the pipeline re-executes, ghosts are recomputed, still exact.
     calc.Function = LARGER_RADIUS

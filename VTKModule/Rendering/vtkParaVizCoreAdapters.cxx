@@ -219,24 +219,6 @@ bool PointValueRange(vtkDataObject* data, const char* name, int component, doubl
   return found;
 }
 
-/// World distance a Point Gaussian mapper draws beyond its points: the splat radius (scale
-/// factor times the largest scale: of the scale array's values, through the scale function
-/// when there is one) times the triangle scale.
-double SplatReach(vtkPointGaussianMapper* mapper)
-{
-  double scale = 1;
-  double range[2];
-  if (mapper->GetScaleArray() && mapper->GetScaleArray()[0] &&
-    PointValueRange(mapper->GetInputDataObject(0, 0), mapper->GetScaleArray(),
-      mapper->GetScaleArrayComponent(), range))
-  {
-    scale = mapper->GetScaleFunction()
-      ? MaxAbsOver(mapper->GetScaleFunction(), range[0], range[1])
-      : std::max(std::abs(range[0]), std::abs(range[1]));
-  }
-  return std::abs(mapper->GetScaleFactor()) * scale *
-    std::max(1.0, static_cast<double>(mapper->GetTriangleScale()));
-}
 
 /// Grows `rect` (in pixels, floating point) by the projection of the 8 corners of `b`; false
 /// when a corner lies on or behind the eye plane.
@@ -262,6 +244,22 @@ bool AddProjectedBox(const double b[6], vtkMatrix4x4* worldToClip, int width, in
   return true;
 }
 } // namespace
+
+double PointGaussianReach(vtkPointGaussianMapper* mapper)
+{
+  double scale = 1;
+  double range[2];
+  if (mapper->GetScaleArray() && mapper->GetScaleArray()[0] &&
+    PointValueRange(mapper->GetInputDataObject(0, 0), mapper->GetScaleArray(),
+      mapper->GetScaleArrayComponent(), range))
+  {
+    scale = mapper->GetScaleFunction()
+      ? MaxAbsOver(mapper->GetScaleFunction(), range[0], range[1])
+      : std::max(std::abs(range[0]), std::abs(range[1]));
+  }
+  return std::abs(mapper->GetScaleFactor()) * scale *
+    std::max(1.0, static_cast<double>(mapper->GetTriangleScale()));
+}
 
 PixelRectangle DrawnRectangle(vtkRenderer* renderer, int width, int height)
 {
@@ -304,7 +302,7 @@ PixelRectangle DrawnRectangle(vtkRenderer* renderer, int width, int height)
         2.0 + std::max(property->GetPointSize(), property->GetLineWidth()));
       if (auto* gaussian = vtkPointGaussianMapper::SafeDownCast(actor->GetMapper()))
       {
-        const double reach = SplatReach(gaussian);
+        const double reach = PointGaussianReach(gaussian);
         for (int a = 0; a < 3; ++a)
         {
           b[2 * a] -= reach;

@@ -20,6 +20,7 @@
 
 class vtkCamera;
 class vtkDataObject;
+class vtkPointGaussianMapper;
 class vtkRenderer;
 
 namespace paraviz
@@ -57,6 +58,13 @@ struct PixelRectangle
  * using them, or a box reaching behind the eye plane (the eye inside it).
  */
 PixelRectangle DrawnRectangle(vtkRenderer* renderer, int width, int height);
+
+/**
+ * World distance a Point Gaussian mapper draws beyond its points: the splat radius (scale
+ * factor times the largest scale: of the scale array's values over its input, through the scale
+ * function when there is one) times the triangle scale (at least 1).
+ */
+double PointGaussianReach(vtkPointGaussianMapper* mapper);
 
 /// The ghost statistics of the data a renderer draws (vtkParaVizMetadata.h).
 struct GhostStatistics
