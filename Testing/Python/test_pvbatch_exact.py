@@ -379,17 +379,6 @@ def main():
     if (output_mtime(reader), output_mtime(partitioned)) != mtimes:
         failures.append("the reader or the partition re-executed on a camera move")
 
-    # Depth compositing of the same clipped spheres (ZBuffer, IceT: IceT limits each rank's
-    # image to the projected bounds of its props, which hold whole spheres); the cameras that
-    # see the spheres protruding from the domain's faces.
-    for mode in ("ZBuffer", "IceT"):
-        view.Compositor = mode
-        seen |= check_cameras(view, ref_view, ghosts, "", [CAMERAS[0], CAMERAS[6]], atoms,
-                              failures)
-    view.Compositor = "ParaViz"
-    if N > 1:
-        check_point_gaussian_edges(failures)
-
     # Larger radii: the pipeline re-executes, ghosts are recomputed, still exact.
     calc.Function = LARGER_RADIUS
     ref_calc.Function = LARGER_RADIUS
@@ -402,6 +391,17 @@ def main():
     seen2 = check_cameras(view, ref_view, ghosts, "larger radii, ", CAMERAS[:2], atoms, failures)
     if N > 1 and seen2 & seen:
         failures.append("larger radii: the ghost exchange time did not change (no re-execution)")
+
+    # Last (they switch compositors and add a view): depth compositing of the same clipped
+    # spheres (ZBuffer, IceT: IceT limits each rank's image to the projected bounds of its
+    # props, which hold whole spheres) for the cameras that see spheres protruding from the
+    # domain's faces; then Point Gaussian splats at the edges of the ranks' data.
+    for mode in ("ZBuffer", "IceT"):
+        view.Compositor = mode
+        check_cameras(view, ref_view, ghosts, "larger radii, ", [CAMERAS[0], CAMERAS[6]], atoms,
+                      failures)
+    if N > 1:
+        check_point_gaussian_edges(failures)
     return failures
 
 
