@@ -22,6 +22,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <set>
 
 namespace paraviz
 {
@@ -218,24 +219,6 @@ bool PointValueRange(vtkDataObject* data, const char* name, int component, doubl
   return found;
 }
 
-/// World distance a Point Gaussian mapper draws beyond its points: the splat radius (scale
-/// factor times the largest scale: of the scale array's values, through the scale function
-/// when there is one) times the triangle scale.
-double SplatReach(vtkPointGaussianMapper* mapper)
-{
-  double scale = 1;
-  double range[2];
-  if (mapper->GetScaleArray() && mapper->GetScaleArray()[0] &&
-    PointValueRange(mapper->GetInputDataObject(0, 0), mapper->GetScaleArray(),
-      mapper->GetScaleArrayComponent(), range))
-  {
-    scale = mapper->GetScaleFunction()
-      ? MaxAbsOver(mapper->GetScaleFunction(), range[0], range[1])
-      : std::max(std::abs(range[0]), std::abs(range[1]));
-  }
-  return std::abs(mapper->GetScaleFactor()) * scale *
-    std::max(1.0, static_cast<double>(mapper->GetTriangleScale()));
-}
 
 /// Grows `rect` (in pixels, floating point) by the projection of the 8 corners of `b`; false
 /// when a corner lies on or behind the eye plane.
@@ -261,6 +244,22 @@ bool AddProjectedBox(const double b[6], vtkMatrix4x4* worldToClip, int width, in
   return true;
 }
 } // namespace
+
+double PointGaussianReach(vtkPointGaussianMapper* mapper)
+{
+  double scale = 1;
+  double range[2];
+  if (mapper->GetScaleArray() && mapper->GetScaleArray()[0] &&
+    PointValueRange(mapper->GetInputDataObject(0, 0), mapper->GetScaleArray(),
+      mapper->GetScaleArrayComponent(), range))
+  {
+    scale = mapper->GetScaleFunction()
+      ? MaxAbsOver(mapper->GetScaleFunction(), range[0], range[1])
+      : std::max(std::abs(range[0]), std::abs(range[1]));
+  }
+  return std::abs(mapper->GetScaleFactor()) * scale *
+    std::max(1.0, static_cast<double>(mapper->GetTriangleScale()));
+}
 
 PixelRectangle DrawnRectangle(vtkRenderer* renderer, int width, int height)
 {
@@ -303,7 +302,7 @@ PixelRectangle DrawnRectangle(vtkRenderer* renderer, int width, int height)
         2.0 + std::max(property->GetPointSize(), property->GetLineWidth()));
       if (auto* gaussian = vtkPointGaussianMapper::SafeDownCast(actor->GetMapper()))
       {
-        const double reach = SplatReach(gaussian);
+        const double reach = PointGaussianReach(gaussian);
         for (int a = 0; a < 3; ++a)
         {
           b[2 * a] -= reach;
@@ -333,5 +332,62 @@ PixelRectangle DrawnRectangle(vtkRenderer* renderer, int width, int height)
     r = PixelRectangle(); // outside the frustum's sides
   }
   return r;
+}
+
+namespace
+{
+/**
+ * Adds the ghost statistics of `data` (itself, else its leaves) to `total`, once per statistics
+ * array: the representations of one pipeline (e.g. the active one and a hidden surface) deliver
+ * datasets that share their field-data arrays, listed in `counted`.
+ */
+void AddGhostStatistics(vtkDataObject* data, GhostStatistics& total, std::set<void*>& counted)
+{
+  vtkIdType atoms = 0;
+  double seconds = 0;
+  if (metadata::ReadGhostStatistics(data, atoms, seconds))
+  {
+    if (counted.insert(data->GetFieldData()->GetAbstractArray(metadata::GhostAtomsName())).second)
+    {
+      total.Atoms += static_cast<std::uint64_t>(std::max<vtkIdType>(atoms, 0));
+      total.ExchangeSeconds = std::max(total.ExchangeSeconds, seconds);
+    }
+    return;
+  }
+  auto* cd = vtkCompositeDataSet::SafeDownCast(data);
+  if (!cd)
+  {
+    return;
+  }
+  vtkSmartPointer<vtkCompositeDataIterator> it;
+  it.TakeReference(cd->NewIterator());
+  for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
+  {
+    AddGhostStatistics(it->GetCurrentDataObject(), total, counted);
+  }
+}
+} // namespace
+
+GhostStatistics GhostStatisticsOf(vtkRenderer* renderer)
+{
+  GhostStatistics total;
+  vtkPropCollection* props = renderer ? renderer->GetViewProps() : nullptr;
+  if (!props)
+  {
+    return total;
+  }
+  std::set<void*> counted;
+  vtkCollectionSimpleIterator pit;
+  props->InitTraversal(pit);
+  while (vtkProp* prop = props->GetNextProp(pit))
+  {
+    auto* actor = vtkActor::SafeDownCast(prop);
+    vtkMapper* mapper = actor && actor->GetVisibility() ? actor->GetMapper() : nullptr;
+    if (mapper && mapper->GetNumberOfInputPorts() > 0 && mapper->GetNumberOfInputConnections(0) > 0)
+    {
+      AddGhostStatistics(mapper->GetInputDataObject(0, 0), total, counted);
+    }
+  }
+  return total;
 }
 } // namespace paraviz
