@@ -5,7 +5,12 @@
 #include "Decomposition.h"
 #include "vtkParaVizMetadata.h"
 
+#include <vtkCellArray.h>
 #include <vtkCommand.h>
+#include <vtkDataSetAttributes.h>
+#include <vtkFieldData.h>
+#include <vtkPoints.h>
+#include <vtkUnsignedCharArray.h>
 #include <vtkDataArray.h>
 #include <vtkIdTypeArray.h>
 #include <vtkMPI.h>
@@ -147,6 +152,47 @@ inline int ExpectedBox(const std::array<int, 3>& dims, const double b[6], const 
     ijk[a] = std::max(0, std::min(dims[a] - 1, i));
   }
   return ijk[0] + dims[0] * (ijk[1] + dims[1] * ijk[2]);
+}
+
+/**
+ * The owned atoms of `in`: its points whose vtkGhostType is 0 (all of them without that array),
+ * with every point-data array except vtkGhostType, the field data, and one vertex cell each.
+ * The readers' and the partition's output also holds ghost copies of the neighbours' atoms
+ * (vtkGhostType DUPLICATEPOINT); checks about "each atom once, in its box" need the owned ones.
+ * *ghosts gets the number of ghost points left out.
+ */
+inline vtkSmartPointer<vtkPolyData> OwnedAtoms(vtkPolyData* in, vtkIdType* ghosts = nullptr)
+{
+  auto out = vtkSmartPointer<vtkPolyData>::New();
+  const vtkIdType n = in->GetNumberOfPoints();
+  auto* flags = vtkUnsignedCharArray::SafeDownCast(
+    in->GetPointData()->GetArray(vtkDataSetAttributes::GhostArrayName()));
+  vtkNew<vtkPoints> points;
+  points->SetDataType(in->GetPoints() ? in->GetPoints()->GetDataType() : VTK_FLOAT);
+  out->GetPointData()->CopyAllOn();
+  out->GetPointData()->CopyFieldOff(vtkDataSetAttributes::GhostArrayName());
+  out->GetPointData()->CopyAllocate(in->GetPointData(), n);
+  vtkNew<vtkCellArray> verts;
+  vtkIdType left = 0;
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    if (flags && flags->GetValue(i) != 0)
+    {
+      ++left;
+      continue;
+    }
+    const vtkIdType j = points->InsertNextPoint(in->GetPoint(i));
+    out->GetPointData()->CopyData(in->GetPointData(), i, j);
+    verts->InsertNextCell(1, &j);
+  }
+  out->SetPoints(points);
+  out->SetVerts(verts);
+  out->GetFieldData()->ShallowCopy(in->GetFieldData());
+  if (ghosts)
+  {
+    *ghosts = left;
+  }
+  return out;
 }
 
 /// Checks the metadata against an expected grid and uniform domain; returns the decomposition.

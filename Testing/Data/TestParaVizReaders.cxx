@@ -101,11 +101,13 @@ std::string Block(long long step,
 const char* OrthoHeader = "ITEM: BOX BOUNDS pp pp pp";
 const char* OrthoLines = "-5.0 5.0\n0.0 20.0\n1.0 3.0\n";
 
-/// Reads with the piece request matching the ranks; returns the output (a shallow copy).
+/// Reads with the piece request matching the ranks; returns the owned atoms of the output (the
+/// ghost copies of neighbours' atoms left out: OwnedAtoms), *ghosts their number.
 template<typename Reader>
 vtkSmartPointer<vtkPolyData> ReadParallel(Reader* reader,
   vtkMultiProcessController* c,
-  double time = -1)
+  double time = -1,
+  vtkIdType* ghosts = nullptr)
 {
   if (time >= 0)
   {
@@ -115,9 +117,7 @@ vtkSmartPointer<vtkPolyData> ReadParallel(Reader* reader,
   {
     reader->UpdatePiece(c->GetLocalProcessId(), c->GetNumberOfProcesses(), 0);
   }
-  auto out = vtkSmartPointer<vtkPolyData>::New();
-  out->ShallowCopy(reader->GetOutput());
-  return out;
+  return OwnedAtoms(reader->GetOutput(), ghosts);
 }
 
 /// Checks atoms 1..NAtoms over all ranks: each once, in its box, position = expected(id).
@@ -535,9 +535,15 @@ void CheckRadii(vtkMultiProcessController* c,
   const double ghost = Field(out, "ParaVizGhostWidth", 0);
   PVT_CHECK(std::fabs(ghost - largest) < 1e-6,
     where << ": ghost width " << ghost << ", expected the largest radius " << largest);
+  // On many ranks the test's small cell gives boxes narrower than the largest radius: the
+  // reader then says so (ghosts from beyond the face neighbours), which is not a radius warning.
+  const bool onlyWideGhosts = messages->Warnings.find("is larger than the narrowest box") !=
+      std::string::npos &&
+    messages->Warnings.find("Warning", messages->Warnings.find("Warning") + 1) == std::string::npos;
   if (warning.empty())
   {
-    PVT_CHECK(messages->Warnings.empty(), where << ": unexpected warning " << messages->Warnings);
+    PVT_CHECK(messages->Warnings.empty() || onlyWideGhosts,
+      where << ": unexpected warning " << messages->Warnings);
     return;
   }
   const std::string& w = messages->Warnings;
@@ -753,13 +759,14 @@ int main(int argc, char* argv[])
         where << ": LAMMPSTimestep " << Field(out, "LAMMPSTimestep", 0));
       // The reader's output is already partitioned: a partition filter after it moves nothing
       // and keeps the reader's decomposition (the box, not the atoms' bounds).
+      // (With radii it adds ghosts again, in an exchange of ghosts only.)
       vtkNew<vtkParaVizPartition> partition;
       partition->SetInputData(out);
       partition->Update();
-      PVT_CHECK(partition->GetExchangeSkipped() == 1 &&
-          partition->GetOutput()->GetNumberOfPoints() == out->GetNumberOfPoints(),
-        where << ": partition after the reader exchanged (skipped "
-              << partition->GetExchangeSkipped() << ")");
+      PVT_CHECK(OwnedAtoms(partition->GetOutput())->GetNumberOfPoints() == out->GetNumberOfPoints(),
+        where << ": the partition after the reader moved owned atoms ("
+              << OwnedAtoms(partition->GetOutput())->GetNumberOfPoints() << " owned, "
+              << out->GetNumberOfPoints() << " read)");
       CheckMetadata(partition->GetOutput(), paraviz::FactorGrid(P), cell, rank,
         (where + " partition after reader").c_str());
     }
@@ -975,7 +982,8 @@ int main(int argc, char* argv[])
       for (int piece = 0; piece < 4; ++piece)
       {
         reader->UpdatePiece(piece, 4, 0);
-        vtkPolyData* o = reader->GetOutput();
+        vtkSmartPointer<vtkPolyData> owned = OwnedAtoms(reader->GetOutput());
+        vtkPolyData* o = owned;
         paraviz::Decomposition d = CheckMetadata(o, dims, cell, piece, "4 pieces");
         CheckOwnership(o, d, cell, piece, "4 pieces");
         for (vtkIdType i = 0; i < o->GetNumberOfPoints(); ++i)

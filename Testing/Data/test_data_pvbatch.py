@@ -72,16 +72,31 @@ for ext, xml in ((".lammpstrj", "ParaVizLAMMPSReader"), (".dump", "ParaVizLAMMPS
     if r is not None:
         Delete(r)
 
+def owned_atoms(proxy, time=None):
+    """Atoms of proxy's output counted once: the points whose vtkGhostType is 0 (the readers and
+    the partition also deliver ghost copies of the neighbours' atoms, which ParaView's data
+    information counts too)."""
+    data = servermanager.Fetch(proxy)
+    flags = data.GetPointData().GetArray("vtkGhostType")
+    if flags is None:
+        return data.GetNumberOfPoints()
+    return sum(1 for i in range(data.GetNumberOfPoints()) if flags.GetValue(i) == 0)
+
+
 reader = ParaVizLAMMPSReader(FileName=lammps)
 reader.UpdatePipelineInformation()
 check(list(reader.TimestepValues) == [0.0, 1000.0, 2000.0],
       "time steps %s, expected 0 1000 2000" % list(reader.TimestepValues))
 reader.UpdatePipeline(1000.0)
 info = reader.GetDataInformation()
-check(info.GetNumberOfPoints() == 12000, "%d atoms, expected 12000" % info.GetNumberOfPoints())
-check(info.GetNumberOfCells() == 12000, "%d vertex cells, expected 12000" % info.GetNumberOfCells())
+owned = owned_atoms(reader)
+check(owned == 12000, "%d atoms, expected 12000" % owned)
+check(info.GetNumberOfCells() == info.GetNumberOfPoints(),
+      "%d vertex cells for %d points" % (info.GetNumberOfCells(), info.GetNumberOfPoints()))
+check(N == 1 or info.GetNumberOfPoints() > owned, "no ghost atoms on %d ranks" % N)
 arrays = sorted(reader.PointData.keys())
-check(arrays == ["grain", "id", "radius", "type", "vx", "vy", "vz"], "arrays %s" % arrays)
+check(arrays == ["grain", "id", "radius", "type", "vtkGhostType", "vx", "vy", "vz"],
+      "arrays %s" % arrays)
 check(reader.PointData["type"].GetRange() == (1.0, 2.0), "type range")
 check(reader.PointData["grain"].GetRange() == (1.0, 27.0), "grain range")
 field = [reader.FieldData.GetArray(i).GetName() for i in range(len(reader.FieldData))]
@@ -91,8 +106,9 @@ for name in ("ParaVizGridDimensions", "ParaVizBox", "ParaVizCutsX", "ParaVizGhos
 
 xyz = ParaVizXYZReader(FileName=extxyz)
 xyz.UpdatePipeline()
-check(xyz.GetDataInformation().GetNumberOfPoints() == 12000, "extxyz atoms")
-check(sorted(xyz.PointData.keys()) == ["atomic_number", "grain", "id", "radius", "type"],
+check(owned_atoms(xyz) == 12000, "extxyz atoms")
+check(sorted(xyz.PointData.keys()) ==
+      ["atomic_number", "grain", "id", "radius", "type", "vtkGhostType"],
       "extxyz arrays %s" % sorted(xyz.PointData.keys()))
 
 
@@ -135,7 +151,7 @@ reader.RadiusScale = 1.0
 # Partition filter.
 p = ParaVizPartition(Input=reader, GridDimensions=[N, 1, 1])
 p.UpdatePipeline(0.0)
-check(p.GetDataInformation().GetNumberOfPoints() == 12000, "partition %dx1x1 lost atoms" % N)
+check(owned_atoms(p) == 12000, "partition %dx1x1 lost atoms" % N)
 bad = ParaVizPartition(Input=reader, GridDimensions=[N + 1, 1, 1])
 bad.UpdatePipeline(0.0)
 check(bad.GetDataInformation().GetNumberOfPoints() == 0,

@@ -126,8 +126,15 @@ write_dump(dump, cart)  # pvbatch runs the script on rank 0 only
 
 atoms = simple.ParaVizLAMMPSReader(FileName=dump)
 atoms.UpdatePipeline(0.0)
-npts = atoms.GetDataInformation().GetNumberOfPoints()
-print("points:", npts, "times:", list(atoms.TimestepValues))
+# Atoms counted once: the reader also delivers ghost copies of the neighbours' atoms
+# (vtkGhostType DUPLICATEPOINT), which ParaView's data information counts too.
+fetched = servermanager.Fetch(atoms)
+flags = fetched.GetPointData().GetArray("vtkGhostType")
+npts = fetched.GetNumberOfPoints()
+if flags is not None:
+    npts = len([i for i in range(fetched.GetNumberOfPoints()) if flags.GetValue(i) == 0])
+print("points:", npts, "(owned),", fetched.GetNumberOfPoints() - npts, "ghosts, times:",
+      list(atoms.TimestepValues))
 if npts != ATOMS:
     failures.append("reader delivered %d points, expected %d" % (npts, ATOMS))
 if list(atoms.TimestepValues) != [0.0, 100.0]:

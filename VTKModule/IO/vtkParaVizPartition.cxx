@@ -966,12 +966,14 @@ int vtkParaVizPartition::RequestData(vtkInformation*,
     inputGhost = 0.0;
   }
 
-  // The ghost width must be known before the exchange: it decides which copies travel.
+  // The ghost width must be known before the exchange: it decides which copies travel. With a
+  // "radius" array the radii as they are now decide (a Calculator between a reader and this
+  // filter may have changed them, so the reader's width is stale); else the input's width.
   double ghost = this->GhostWidth;
   if (ghost < 0)
   {
-    ghost =
-      std::max(inputGhost, paraviz::mpiutil::GlobalArrayMax(input, "radius", this->Controller));
+    const double radius = paraviz::mpiutil::GlobalArrayMax(input, "radius", this->Controller);
+    ghost = radius >= 0 ? radius : inputGhost;
   }
   ExchangeResult stats;
   if (!vtkParaVizPartition::Redistribute(

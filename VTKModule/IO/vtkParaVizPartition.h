@@ -39,8 +39,9 @@
  *   metadata of vtkParaVizMetadata.h (grid, this rank's box, the cuts, the ghost width).
  *
  * GhostWidth: how far a sphere may reach beyond its box. A negative value (default) means
- * automatic: the global maximum of a point array named "radius" if there is one (and at least the
- * ghost width of an input decomposition that is kept), else 0.
+ * automatic: the global maximum of a point array named "radius" if there is one (the radii as
+ * they are now, even if an input decomposition that is kept recorded another width), else the
+ * ghost width of an input decomposition that is kept, else 0.
  *
  * Statistics: the ghost count of this rank and the time of the exchange go into the output's
  * field data (paraviz::metadata::AttachGhostStatistics), from where the ParaViz Render View
