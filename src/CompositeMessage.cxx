@@ -123,21 +123,28 @@ void SendSpanInPlace(
   }
 }
 
+/// Sends `bytes` bytes of data (blocking, or MPI_Isend with request) and counts them.
+void SendBytes(MPI_Comm comm, int dest, int tag, const void* data, int bytes, FrameStats& stats,
+  MPI_Request* request)
+{
+  if (request)
+  {
+    MPI_Isend(data, bytes, MPI_BYTE, dest, tag, comm, request);
+  }
+  else
+  {
+    MPI_Send(data, bytes, MPI_BYTE, dest, tag, comm);
+  }
+  stats.MessagesSent += 1;
+  stats.BytesSent += static_cast<std::uint64_t>(bytes);
+}
+
 /// Sends words of scratch (blocking, or MPI_Isend with request) and counts them.
 void SendPacked(MPI_Comm comm, int dest, int tag, const std::vector<uint32_t>& scratch,
   size_t words, FrameStats& stats, MPI_Request* request)
 {
-  const int bytes = static_cast<int>(words * sizeof(uint32_t));
-  if (request)
-  {
-    MPI_Isend(scratch.data(), bytes, MPI_BYTE, dest, tag, comm, request);
-  }
-  else
-  {
-    MPI_Send(scratch.data(), bytes, MPI_BYTE, dest, tag, comm);
-  }
-  stats.MessagesSent += 1;
-  stats.BytesSent += static_cast<std::uint64_t>(bytes);
+  SendBytes(comm, dest, tag, scratch.data(), static_cast<int>(words * sizeof(uint32_t)), stats,
+    request);
 }
 
 /**
@@ -299,16 +306,7 @@ void SendMask(MPI_Comm comm, int dest, std::vector<uint32_t>& scratch, FrameStat
   scratch.resize((packed.size() + sizeof(uint32_t) - 1) / sizeof(uint32_t));
   std::memcpy(scratch.data(), packed.data(), packed.size());
   const int bytes = static_cast<int>(packed.size());
-  if (request)
-  {
-    MPI_Isend(scratch.data(), bytes, MPI_BYTE, dest, MaskTag, comm, request);
-  }
-  else
-  {
-    MPI_Send(scratch.data(), bytes, MPI_BYTE, dest, MaskTag, comm);
-  }
-  stats.MessagesSent += 1;
-  stats.BytesSent += static_cast<std::uint64_t>(bytes);
+  SendBytes(comm, dest, MaskTag, scratch.data(), bytes, stats, request);
   stats.MaskMessagesSent += 1;
   stats.MaskBytesSent += static_cast<std::uint64_t>(bytes);
 }
