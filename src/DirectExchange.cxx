@@ -40,15 +40,13 @@ bool DirectCoverageScan(MPI_Comm comm, const std::vector<int>& rankAt, int posit
       ok = message::ReceiveCoverage(comm, rankAt[position - d], buffer, received, stats) && ok;
       UniteIntervals(front, received, merged);
       front.swap(merged);
+      // The send above travels from its own encoding in scratch: window may change now.
       UniteIntervals(window, received, merged);
+      window.swap(merged);
     }
     const double t = MPI_Wtime();
     MPI_Wait(&request, MPI_STATUS_IGNORE);
     stats.ExchangeSeconds += MPI_Wtime() - t;
-    if (position - d >= 0)
-    {
-      window.swap(merged); // only now: the send above may still have read `window`'s encoding
-    }
   }
   return ok;
 }
