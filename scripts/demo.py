@@ -131,13 +131,7 @@ def main():
     atoms.UpdatePipeline()
     read_s = time.time() - t0
     info = atoms.GetDataInformation()
-    # Atoms counted once: the reader also delivers ghost copies of the neighbours' atoms
-    # (vtkGhostType != 0), which ParaView's data information counts too.
-    fetched = servermanager.Fetch(atoms)
-    flags = fetched.GetPointData().GetArray("vtkGhostType")
-    n_atoms = fetched.GetNumberOfPoints()
-    if flags is not None:
-        n_atoms -= sum(1 for i in range(fetched.GetNumberOfPoints()) if flags.GetValue(i) != 0)
+    n_atoms = md.count_atoms(atoms)[0]  # each atom once (not its ghost copies)
     bounds = info.GetBounds()
     center = [(bounds[2 * i] + bounds[2 * i + 1]) / 2 for i in range(3)]
     diag = math.sqrt(sum((bounds[2 * i + 1] - bounds[2 * i]) ** 2 for i in range(3)))

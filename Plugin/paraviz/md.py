@@ -290,6 +290,19 @@ def show_atoms(source, view=None, color_by="type", radii=None, types=None, scale
     return display, last
 
 
+def count_atoms(source):
+    """(owned, ghosts) of source's output over all ranks: the ParaViz readers and the partition
+    filter also deliver ghost copies of the neighbours' atoms (vtkGhostType != 0), which
+    ParaView's data information counts too; owned counts every atom once. Fetches the output to
+    the client: for tests, demos and moderate sizes."""
+    from paraview import servermanager
+    data = servermanager.Fetch(source)
+    n = data.GetNumberOfPoints()
+    flags = data.GetPointData().GetArray("vtkGhostType")
+    ghosts = 0 if flags is None else len([i for i in range(n) if flags.GetValue(i) != 0])
+    return n - ghosts, ghosts
+
+
 def open_atoms(path):
     """Opens a LAMMPS dump (*.lammpstrj, *.dump, *.lammps) or XYZ (*.xyz, *.extxyz) file with
     the ParaViz readers (already partitioned, one box per rank)."""

@@ -72,15 +72,9 @@ for ext, xml in ((".lammpstrj", "ParaVizLAMMPSReader"), (".dump", "ParaVizLAMMPS
     if r is not None:
         Delete(r)
 
-def owned_atoms(proxy, time=None):
-    """Atoms of proxy's output counted once: the points whose vtkGhostType is 0 (the readers and
-    the partition also deliver ghost copies of the neighbours' atoms, which ParaView's data
-    information counts too)."""
-    data = servermanager.Fetch(proxy)
-    flags = data.GetPointData().GetArray("vtkGhostType")
-    if flags is None:
-        return data.GetNumberOfPoints()
-    return sum(1 for i in range(data.GetNumberOfPoints()) if flags.GetValue(i) == 0)
+def owned_atoms(proxy):
+    """Atoms of proxy's output counted once (md.count_atoms: not their ghost copies)."""
+    return md.count_atoms(proxy)[0]
 
 
 reader = ParaVizLAMMPSReader(FileName=lammps)
@@ -160,11 +154,9 @@ p2 = ParaVizPartition(Input=reader, DomainBounds=[10, 40, 10, 40, 10, 40], Ghost
 p2.UpdatePipeline(0.0)
 # With GhostWidth > 0 the output also holds ghost copies (vtkGhostType = DUPLICATEPOINT, which
 # ParaView's data information counts): every atom must be owned exactly once.
-merged = servermanager.Fetch(p2)
-ghosts = merged.GetPointData().GetArray("vtkGhostType")
-owned = sum(1 for i in range(merged.GetNumberOfPoints()) if ghosts.GetValue(i) == 0)
+owned, ghost_copies = md.count_atoms(p2)
 check(owned == 12000, "DomainBounds lost atoms (%d owned)" % owned)
-check(N == 1 or merged.GetNumberOfPoints() > owned, "DomainBounds: no ghost atoms")
+check(N == 1 or ghost_copies > 0, "DomainBounds: no ghost atoms")
 g = p2.FieldData["ParaVizGhostWidth"].GetRange()
 check(g == (0.75, 0.75), "GhostWidth %s, expected 0.75" % (g,))
 cx = p2.FieldData["ParaVizCutsX"].GetRange()

@@ -31,6 +31,7 @@ import numpy as np  # noqa: E402
 from paraview import servermanager  # noqa: E402
 from paraview import simple  # noqa: E402
 import paraviz  # noqa: E402
+import paraviz.md as md  # noqa: E402
 
 # Fraction of pixels that may differ by more than 24/255: rasterization ties between equally
 # deep splat fragments (measured 0 at 5 ranks for these cameras). IceT: flat splat depth ties,
@@ -126,15 +127,8 @@ write_dump(dump, cart)  # pvbatch runs the script on rank 0 only
 
 atoms = simple.ParaVizLAMMPSReader(FileName=dump)
 atoms.UpdatePipeline(0.0)
-# Atoms counted once: the reader also delivers ghost copies of the neighbours' atoms
-# (vtkGhostType DUPLICATEPOINT), which ParaView's data information counts too.
-fetched = servermanager.Fetch(atoms)
-flags = fetched.GetPointData().GetArray("vtkGhostType")
-npts = fetched.GetNumberOfPoints()
-if flags is not None:
-    npts = len([i for i in range(fetched.GetNumberOfPoints()) if flags.GetValue(i) == 0])
-print("points:", npts, "(owned),", fetched.GetNumberOfPoints() - npts, "ghosts, times:",
-      list(atoms.TimestepValues))
+npts, nghosts = md.count_atoms(atoms)  # each atom once, and its ghost copies
+print("points:", npts, "(owned),", nghosts, "ghosts, times:", list(atoms.TimestepValues))
 if npts != ATOMS:
     failures.append("reader delivered %d points, expected %d" % (npts, ATOMS))
 if list(atoms.TimestepValues) != [0.0, 100.0]:
