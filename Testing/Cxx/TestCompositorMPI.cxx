@@ -7,6 +7,7 @@
 // Usage: paraviz_compositor_mpi_test [Px Py Pz]   (default: FactorGrid of the rank count)
 #include "Camera.h"
 #include "Compositor.h"
+#include "CoreMPITestSupport.h"
 #include "CpuRayCast.h"
 #include "Decomposition.h"
 
@@ -25,26 +26,13 @@ using raycast::Cast;
 using raycast::Sphere;
 using raycast::SpheresOf;
 
-int failures = 0;
-
-void Expect(bool ok, int rank, const std::string& what)
-{
-  if (!ok)
-  {
-    ++failures;
-    if (rank == 0)
-    {
-      std::fprintf(stderr, "FAIL: %s\n", what.c_str());
-    }
-  }
-}
-
+using coretest::Expect;
 /**
  * One scene: composite with both modes (and with idle ranks left out or kept, and a permuted
  * box->rank map) and compare with the serial cast on rank 0.
  */
 void RunCase(MPI_Comm comm, const paraviz::Decomposition& d, const paraviz::Camera& cam,
-  const char* name, int spheresPerBox, const std::vector<int>& emptyBoxes)
+             const char* name, int spheresPerBox, const std::vector<int>& emptyBoxes)
 {
   int me = 0, size = 0;
   MPI_Comm_rank(comm, &me);
@@ -77,7 +65,8 @@ void RunCase(MPI_Comm comm, const paraviz::Decomposition& d, const paraviz::Came
   unsigned long long pixelsMerged[2][2] = { { 0, 0 }, { 0, 0 } };
   for (int variant = 0; variant < 8; ++variant)
   {
-    for (paraviz::CompositeMode mode : { paraviz::CompositeMode::ParaViz, paraviz::CompositeMode::ZBuffer })
+    for (paraviz::CompositeMode mode :
+         { paraviz::CompositeMode::ParaViz, paraviz::CompositeMode::ZBuffer })
     {
       paraviz::CompositeLayout layout;
       layout.SkipEmpty = (variant & 1) != 0;
@@ -109,8 +98,9 @@ void RunCase(MPI_Comm comm, const paraviz::Decomposition& d, const paraviz::Came
       const bool ok =
         paraviz::Composite(mode, comm, d, layout, cam.GetViewpoint(), img, stats, &error);
       const std::string label = std::string(name) + " " + paraviz::CompositeModeName(mode) +
-        " skipEmpty=" + std::to_string(layout.SkipEmpty) + " permuted=" + std::to_string((variant >> 1) & 1) + " encoding=" +
-        paraviz::SpanEncodingName(layout.Encoding);
+        " skipEmpty=" + std::to_string(layout.SkipEmpty) +
+        " permuted=" + std::to_string((variant >> 1) & 1) +
+        " encoding=" + paraviz::SpanEncodingName(layout.Encoding);
       Expect(ok, me, label + ": " + error);
       // Ship the result to rank 0 when the root is elsewhere, then compare there.
       if (layout.Root != 0)
@@ -134,7 +124,8 @@ void RunCase(MPI_Comm comm, const paraviz::Decomposition& d, const paraviz::Came
         }
       }
       MPI_Bcast(&diff, 1, MPI_INT, 0, comm);
-      Expect(diff == 0, me, label + ": " + std::to_string(diff) + " pixels differ from the serial render");
+      Expect(diff == 0, me,
+             label + ": " + std::to_string(diff) + " pixels differ from the serial render");
       // Every box but box 0 sends exactly once, plus one final message when box 0's rank is not
       // the root (checked with every rank taking part; idle ones stay out otherwise).
       unsigned long long sent = stats.MessagesSent, total = 0;
@@ -150,8 +141,9 @@ void RunCase(MPI_Comm comm, const paraviz::Decomposition& d, const paraviz::Came
         mergedTotal;
       if (!layout.SkipEmpty && size > 1)
       {
-        Expect(total == static_cast<unsigned long long>(size - 1 + (layout.Root != box0Rank ? 1 : 0)),
-          me, label + ": " + std::to_string(total) + " messages");
+        Expect(total ==
+                 static_cast<unsigned long long>(size - 1 + (layout.Root != box0Rank ? 1 : 0)),
+               me, label + ": " + std::to_string(total) + " messages");
       }
     }
   }
@@ -164,12 +156,12 @@ void RunCase(MPI_Comm comm, const paraviz::Decomposition& d, const paraviz::Came
     for (int enc = 0; enc < 2; ++enc)
     {
       Expect(bytesSent[0][enc] < bytesSent[1][enc], me,
-        std::string(name) + ": ParaViz does not send fewer bytes than ZBuffer");
+             std::string(name) + ": ParaViz does not send fewer bytes than ZBuffer");
     }
     for (int m = 0; m < 2; ++m)
     {
       Expect(bytesSent[m][1] <= bytesSent[m][0], me,
-        std::string(name) + ": runs send more bytes than spans");
+             std::string(name) + ": runs send more bytes than spans");
     }
   }
 }
@@ -205,7 +197,8 @@ int main(int argc, char** argv)
     {
       if (me == 0)
       {
-        std::fprintf(stderr, "grid %dx%dx%d does not fit %d ranks\n", dims[0], dims[1], dims[2], size);
+        std::fprintf(stderr, "grid %dx%dx%d does not fit %d ranks\n", dims[0], dims[1], dims[2],
+                     size);
       }
       MPI_Finalize();
       return 2;
@@ -233,10 +226,12 @@ int main(int argc, char** argv)
       cam.Position = v.Eye;
       cam.FocalPoint = { c[0], c[1], c[2] };
       cam.ViewUp = { 0, 1, 0 };
-      const double dist = std::sqrt((v.Eye[0] - c[0]) * (v.Eye[0] - c[0]) +
-        (v.Eye[1] - c[1]) * (v.Eye[1] - c[1]) + (v.Eye[2] - c[2]) * (v.Eye[2] - c[2]));
-      cam.ViewAngle = std::string(v.Name) == "far" ? 2.0 * std::atan(3.0 / dist) * 180.0 / M_PI
-                                                  : (std::string(v.Name) == "inside" ? 100.0 : 45.0);
+      const double dist =
+        std::sqrt((v.Eye[0] - c[0]) * (v.Eye[0] - c[0]) + (v.Eye[1] - c[1]) * (v.Eye[1] - c[1]) +
+                  (v.Eye[2] - c[2]) * (v.Eye[2] - c[2]));
+      cam.ViewAngle = std::string(v.Name) == "far"
+        ? 2.0 * std::atan(3.0 / dist) * 180.0 / M_PI
+        : (std::string(v.Name) == "inside" ? 100.0 : 45.0);
       cam.Parallel = v.Parallel;
       cam.ParallelScale = 3.0;
       cam.ResetClippingRange(b);
@@ -253,7 +248,8 @@ int main(int argc, char** argv)
     cam.Position = { c[0] + 3.1, c[1] + 2.3, c[2] + 5.2 };
     cam.FocalPoint = { c[0], c[1], c[2] };
     cam.ResetClippingRange(b);
-    RunCase(MPI_COMM_WORLD, d, cam, offset != 0 ? "empty-ranks+offset" : "empty-ranks", 30, empties);
+    RunCase(MPI_COMM_WORLD, d, cam, offset != 0 ? "empty-ranks+offset" : "empty-ranks", 30,
+            empties);
     // Random idle patterns with eyes inside and outside: idle boxes change which boxes meet in
     // the reduced exchange, and group ranks must still order every merge front to back.
     for (int seed = 0; seed < 6; ++seed)
@@ -308,22 +304,15 @@ int main(int argc, char** argv)
     paraviz::FrameStats stats;
     std::string error;
     const bool ok = paraviz::Composite(paraviz::CompositeMode::ParaViz, MPI_COMM_WORLD, wrong, {},
-      paraviz::Viewpoint(), img, stats, &error);
-    Expect(!ok && error.find("ranks") != std::string::npos, me, "mismatched grid accepted: " + error);
+                                       paraviz::Viewpoint(), img, stats, &error);
+    Expect(!ok && error.find("ranks") != std::string::npos, me,
+           "mismatched grid accepted: " + error);
     paraviz::Decomposition right;
     right.SetUniform(paraviz::FactorGrid(size), { 0, 1, 0, 1, 0, 1 });
     const bool ok2 = paraviz::Composite(paraviz::CompositeMode::ZBuffer, MPI_COMM_WORLD, right, {},
-      paraviz::Viewpoint(), img, stats, &error);
+                                        paraviz::Viewpoint(), img, stats, &error);
     Expect(!ok2 && error.find("depth") != std::string::npos, me, "ZBuffer without depth accepted");
   }
 
-  int all = 0;
-  MPI_Allreduce(&failures, &all, 1, MPI_INT, MPI_SUM, MPI_COMM_WORLD);
-  if (me == 0)
-  {
-    std::printf("%s: %d ranks, grid %dx%dx%d, %d failures\n", all ? "FAILED" : "PASSED", size,
-      dims[0], dims[1], dims[2], all);
-  }
-  MPI_Finalize();
-  return all ? 1 : 0;
+  return coretest::FinishMPITest(dims);
 }

@@ -8,6 +8,7 @@
 //
 // Usage: paraviz_exchange_mpi_test Px Py Pz
 #include "Compositor.h"
+#include "CoreMPITestSupport.h"
 #include "CpuRayCast.h"
 #include "SwapSchedule.h"
 
@@ -27,26 +28,8 @@ using raycast::Cast;
 using raycast::Sphere;
 using raycast::SpheresOf;
 
-int failures = 0;
-
-void Expect(bool ok, int rank, const std::string& what)
-{
-  if (!ok)
-  {
-    ++failures;
-    if (rank == 0)
-    {
-      std::fprintf(stderr, "FAIL: %s\n", what.c_str());
-    }
-  }
-}
-
-unsigned long long SumOver(MPI_Comm comm, unsigned long long v)
-{
-  unsigned long long total = 0;
-  MPI_Allreduce(&v, &total, 1, MPI_UNSIGNED_LONG_LONG, MPI_SUM, comm);
-  return total;
-}
+using coretest::Expect;
+using coretest::SumOver;
 
 /// Distance along one axis from the viewer's slab to [lo, hi].
 int AxisDistance(int viewer, int lo, int hi)
@@ -69,15 +52,15 @@ unsigned long long DenseMaskBytes(unsigned long long n)
 /// What the swap schedule implies for a frame: messages of pixels, masks, pieces.
 struct SwapCounts
 {
-  unsigned long long PixelMessages = 0; ///< steps' pixel messages plus the gather's
-  unsigned long long MaskMessages = 0;  ///< one per pair whose receiving side is in front
-  unsigned long long GatherSources = 0; ///< holders other than the root
-  unsigned long long FrontPixels = 0;   ///< pixels of the regions the front sides send
+  unsigned long long PixelMessages = 0;  ///< steps' pixel messages plus the gather's
+  unsigned long long MaskMessages = 0;   ///< one per pair whose receiving side is in front
+  unsigned long long GatherSources = 0;  ///< holders other than the root
+  unsigned long long FrontPixels = 0;    ///< pixels of the regions the front sides send
   unsigned long long DenseMaskBytes = 0; ///< of those masks when every image is dense
 };
 
-SwapCounts CountSwap(
-  const paraviz::Decomposition& d, const std::array<int, 3>& viewer, int pixels, int rootBox)
+SwapCounts CountSwap(const paraviz::Decomposition& d, const std::array<int, 3>& viewer, int pixels,
+                     int rootBox)
 {
   SwapCounts c;
   for (int b = 0; b < d.GetNumberOfBoxes(); ++b)
@@ -141,7 +124,7 @@ std::pair<long long, long long> InterlacedContent(const paraviz::SubImage& img, 
   for (int r = 0; r < img.Height; ++r)
   {
     std::copy(img.Color.begin() + r * img.Width, img.Color.begin() + (r + 1) * img.Width,
-      moved.Color.begin() + rows[r] * img.Width);
+              moved.Color.begin() + rows[r] * img.Width);
   }
   return Content(moved);
 }
@@ -191,8 +174,9 @@ struct Outcome
  * reference on rank 0. Returns the counts.
  */
 Outcome CompositeAndCompare(MPI_Comm comm, const paraviz::Decomposition& d,
-  const paraviz::Viewpoint& viewpoint, const Config& config, const paraviz::CompositeLayout& layout,
-  paraviz::SubImage img, const paraviz::SubImage& reference, const std::string& label)
+                            const paraviz::Viewpoint& viewpoint, const Config& config,
+                            const paraviz::CompositeLayout& layout, paraviz::SubImage img,
+                            const paraviz::SubImage& reference, const std::string& label)
 {
   int me = 0;
   MPI_Comm_rank(comm, &me);
@@ -221,8 +205,8 @@ Outcome CompositeAndCompare(MPI_Comm comm, const paraviz::Decomposition& d,
     }
   }
   MPI_Bcast(&diff, 1, MPI_INT, 0, comm);
-  Expect(
-    diff == 0, me, label + ": " + std::to_string(diff) + " pixels differ from the serial render");
+  Expect(diff == 0, me,
+         label + ": " + std::to_string(diff) + " pixels differ from the serial render");
   return o;
 }
 
@@ -232,7 +216,7 @@ Outcome CompositeAndCompare(MPI_Comm comm, const paraviz::Decomposition& d,
  * schedule implies and masks never sending more pixels than the same exchange without them.
  */
 void RunCase(MPI_Comm comm, const paraviz::Decomposition& d, const paraviz::Camera& cam,
-  const std::string& name, int spheresPerBox, const std::vector<int>& emptyBoxes)
+             const std::string& name, int spheresPerBox, const std::vector<int>& emptyBoxes)
 {
   int me = 0, size = 0;
   MPI_Comm_rank(comm, &me);
@@ -315,11 +299,11 @@ void RunCase(MPI_Comm comm, const paraviz::Decomposition& d, const paraviz::Came
       out[c] =
         CompositeAndCompare(comm, d, cam.GetViewpoint(), config, layout, img, reference, label);
       auto expected = config.Exchange == paraviz::CompositeExchange::Auto
-        ? paraviz::ChooseExchange(
-            config.Mode, size, layout.SkipEmpty && size > 1 ? active : size, W * H)
+        ? paraviz::ChooseExchange(config.Mode, size, layout.SkipEmpty && size > 1 ? active : size,
+                                  W * H)
         : config.Exchange;
       if (expected == paraviz::CompositeExchange::Direct &&
-        config.Mode == paraviz::CompositeMode::ZBuffer)
+          config.Mode == paraviz::CompositeMode::ZBuffer)
       {
         expected = paraviz::CompositeExchange::Swap;
       }
@@ -330,9 +314,9 @@ void RunCase(MPI_Comm comm, const paraviz::Decomposition& d, const paraviz::Came
         const SwapCounts counts = CountSwap(d, viewer, W * H, rootBox);
         const unsigned long long maskMessages = masks ? counts.MaskMessages : 0;
         Expect(out[c].MaskMessages == maskMessages, me,
-          label + ": " + std::to_string(out[c].MaskMessages) + " masks");
+               label + ": " + std::to_string(out[c].MaskMessages) + " masks");
         Expect(out[c].Messages == counts.PixelMessages + maskMessages, me,
-          label + ": " + std::to_string(out[c].Messages) + " messages");
+               label + ": " + std::to_string(out[c].Messages) + " messages");
         // The gather delivers about one image: its pixels, a header per piece, and with runs
         // 8 bytes per run (a piece boundary splits at most one run per piece).
         const unsigned long long perPixel = config.Mode == paraviz::CompositeMode::ZBuffer ? 8 : 4;
@@ -344,8 +328,8 @@ void RunCase(MPI_Comm comm, const paraviz::Decomposition& d, const paraviz::Came
         if (me == 0)
         {
           Expect(out[c].RootFinalBytes <= bound, me,
-            label + ": the root received " + std::to_string(out[c].RootFinalBytes) +
-              " bytes from the gather, more than " + std::to_string(bound));
+                 label + ": the root received " + std::to_string(out[c].RootFinalBytes) +
+                   " bytes from the gather, more than " + std::to_string(bound));
         }
       }
       else if (expected == paraviz::CompositeExchange::Direct)
@@ -353,8 +337,8 @@ void RunCase(MPI_Comm comm, const paraviz::Decomposition& d, const paraviz::Came
         // Each final pixel travels at most once (the reference is on rank 0); one pixel message
         // per rank but the root, and the scan's masks.
         Expect(me != 0 || out[c].PixelsSent <= static_cast<unsigned long long>(content.first), me,
-          label + ": " + std::to_string(out[c].PixelsSent) + " pixels sent for " +
-            std::to_string(content.first) + " in the final image");
+               label + ": " + std::to_string(out[c].PixelsSent) + " pixels sent for " +
+                 std::to_string(content.first) + " in the final image");
         // With SkipEmpty the active flags are gathered first (one message per rank) and only
         // the active ranks scan and send (the root receives, active or not).
         const bool skip = layout.SkipEmpty && size > 1;
@@ -362,17 +346,17 @@ void RunCase(MPI_Comm comm, const paraviz::Decomposition& d, const paraviz::Came
         const int takingPart = skip ? active : size;
         const int senders = takingPart - (!skip || rootActive[perm] ? 1 : 0);
         Expect(out[c].MaskMessages == DirectScanMasks(takingPart), me,
-          label + ": " + std::to_string(out[c].MaskMessages) + " masks");
+               label + ": " + std::to_string(out[c].MaskMessages) + " masks");
         Expect(out[c].Messages ==
-            DirectScanMasks(takingPart) + static_cast<unsigned long long>(senders) + flags,
-          me, label + ": " + std::to_string(out[c].Messages) + " messages");
+                 DirectScanMasks(takingPart) + static_cast<unsigned long long>(senders) + flags,
+               me, label + ": " + std::to_string(out[c].Messages) + " messages");
       }
       else if (masks)
       {
         const int takingPart = layout.SkipEmpty && size > 1 ? active : size;
         // At most one mask per tree step (only where the receiver is in front).
         Expect(out[c].MaskMessages <= static_cast<unsigned long long>(std::max(takingPart - 1, 0)),
-          me, label + ": " + std::to_string(out[c].MaskMessages) + " masks in the tree");
+               me, label + ": " + std::to_string(out[c].MaskMessages) + " masks in the tree");
       }
     }
     Expect(out[1].PixelsSent <= out[0].PixelsSent, me, name + ": tree+masks sends more pixels");
@@ -422,13 +406,13 @@ void RunDenseCase(MPI_Comm comm, const paraviz::Decomposition& d, double s)
       {
         // Every receiver of the tree is nearer than its sender when s > 0.
         Expect(o.PixelsSent == (s > 0 ? (root != 0 ? N : 0) : o.PixelsSent), me,
-          label + ": " + std::to_string(o.PixelsSent) + " pixels sent");
+               label + ": " + std::to_string(o.PixelsSent) + " pixels sent");
         // s > 0: one dense mask (header + one run, as varints) per step; s < 0: no receiver is
         // in front.
         Expect(o.MaskMessages == static_cast<unsigned long long>(s > 0 ? size - 1 : 0), me,
-          label + ": " + std::to_string(o.MaskMessages) + " masks");
+               label + ": " + std::to_string(o.MaskMessages) + " masks");
         Expect(o.MaskBytes == DenseMaskBytes(N) * o.MaskMessages, me,
-          label + ": " + std::to_string(o.MaskBytes) + " mask bytes");
+               label + ": " + std::to_string(o.MaskBytes) + " mask bytes");
       }
       if (c == 3)
       {
@@ -437,14 +421,15 @@ void RunDenseCase(MPI_Comm comm, const paraviz::Decomposition& d, double s)
         const unsigned long long gathered =
           N - (rootPlan.HoldsPiece ? rootPlan.PieceEnd - rootPlan.PieceBegin : 0);
         Expect(o.PixelsSent == counts.FrontPixels + gathered, me,
-          label + ": " + std::to_string(o.PixelsSent) + " pixels sent, expected " +
-            std::to_string(counts.FrontPixels + gathered));
+               label + ": " + std::to_string(o.PixelsSent) + " pixels sent, expected " +
+                 std::to_string(counts.FrontPixels + gathered));
         Expect(o.MaskBytes == counts.DenseMaskBytes, me,
-          label + ": " + std::to_string(o.MaskBytes) + " mask bytes, expected " +
-            std::to_string(counts.DenseMaskBytes));
+               label + ": " + std::to_string(o.MaskBytes) + " mask bytes, expected " +
+                 std::to_string(counts.DenseMaskBytes));
         // Each dense piece is one run: 32 + 8 bytes of framing and 4 per pixel.
         Expect(o.RootFinalBytes == 4 * gathered + 40 * counts.GatherSources, me,
-          label + ": the root received " + std::to_string(o.RootFinalBytes) + " from the gather");
+               label + ": the root received " + std::to_string(o.RootFinalBytes) +
+                 " from the gather");
       }
       if (c == 6)
       {
@@ -452,12 +437,12 @@ void RunDenseCase(MPI_Comm comm, const paraviz::Decomposition& d, double s)
         // one run; every other message is a header; every mask is one dense run.
         const unsigned long long shown = root == frontBox ? 0 : N;
         Expect(o.PixelsSent == shown, me,
-          label + ": " + std::to_string(o.PixelsSent) + " pixels sent, expected " +
-            std::to_string(shown));
+               label + ": " + std::to_string(o.PixelsSent) + " pixels sent, expected " +
+                 std::to_string(shown));
         Expect(o.RootFinalBytes == 4 * shown + 32 * (size - 1) + (shown ? 8 : 0), me,
-          label + ": the root received " + std::to_string(o.RootFinalBytes));
+               label + ": the root received " + std::to_string(o.RootFinalBytes));
         Expect(o.MaskBytes == DenseMaskBytes(N) * DirectScanMasks(size), me,
-          label + ": " + std::to_string(o.MaskBytes) + " mask bytes");
+               label + ": " + std::to_string(o.MaskBytes) + " mask bytes");
       }
     }
   }
@@ -491,8 +476,8 @@ int main(int argc, char** argv)
   {
     if (me == 0)
     {
-      std::fprintf(
-        stderr, "grid %dx%dx%d does not fit %d ranks\n", dims[0], dims[1], dims[2], size);
+      std::fprintf(stderr, "grid %dx%dx%d does not fit %d ranks\n", dims[0], dims[1], dims[2],
+                   size);
     }
     MPI_Finalize();
     return 2;
@@ -512,14 +497,14 @@ int main(int argc, char** argv)
     return cam;
   };
   RunCase(MPI_COMM_WORLD, d, camera({ c[0] + 3.1, c[1] + 2.3, c[2] + 5.2 }, c, 45, false),
-    "outside", 30, {});
+          "outside", 30, {});
   RunCase(MPI_COMM_WORLD, d, camera({ c[0] + 0.31, c[1] - 0.27, c[2] + 0.45 }, c, 100, false),
-    "inside", 30, {});
+          "inside", 30, {});
   RunCase(MPI_COMM_WORLD, d,
-    camera({ d.GetCuts(0)[dims[0] > 1 ? 1 : 0], c[1] + 0.2, c[2] + 6.0 }, c, 45, false), "on-cut",
-    30, {});
+          camera({ d.GetCuts(0)[dims[0] > 1 ? 1 : 0], c[1] + 0.2, c[2] + 6.0 }, c, 45, false),
+          "on-cut", 30, {});
   RunCase(MPI_COMM_WORLD, d, camera({ c[0] + 3.0, c[1] - 4.0, c[2] + 5.0 }, c, 45, true),
-    "parallel", 30, {});
+          "parallel", 30, {});
   // Idle ranks: every other box empty, random patterns, the row of the eye idle but its end.
   std::vector<int> everyOther;
   for (int bx = 1; bx < size; bx += 2)
@@ -527,7 +512,7 @@ int main(int argc, char** argv)
     everyOther.push_back(bx);
   }
   RunCase(MPI_COMM_WORLD, d, camera({ c[0] + 3.1, c[1] + 2.3, c[2] + 5.2 }, c, 45, false),
-    "empty-ranks", 30, everyOther);
+          "empty-ranks", 30, everyOther);
   for (int seed = 0; seed < 2; ++seed)
   {
     std::mt19937 rng(seed);
@@ -543,8 +528,8 @@ int main(int argc, char** argv)
       ? std::array<double, 3>{ c[0] + 0.31, c[1] - 0.27, c[2] + 0.45 }
       : std::array<double, 3>{ b[0] + 0.2, b[2] + 0.3, b[5] + 4.0 };
     RunCase(MPI_COMM_WORLD, d,
-      camera(eye, { c[0] + 1.0, c[1] + 0.9, c[2] - 0.7 }, seed % 2 ? 110 : 50, false),
-      "random-idle-" + std::to_string(seed), 30, idle);
+            camera(eye, { c[0] + 1.0, c[1] + 0.9, c[2] - 0.7 }, seed % 2 ? 110 : 50, false),
+            "random-idle-" + std::to_string(seed), 30, idle);
   }
   // The eye in an idle slab between two active ones: the tree's receiver and sender are as far
   // from it (tied ranks), and both sides must agree that no mask travels.
@@ -566,10 +551,10 @@ int main(int argc, char** argv)
     ijk[a] = 1;
     const auto bb = d.GetBoxBounds(d.BoxIndex(ijk));
     const std::array<double, 3> eye{ 0.5 * (bb[0] + bb[1]), 0.5 * (bb[2] + bb[3]),
-      0.5 * (bb[4] + bb[5]) };
+                                     0.5 * (bb[4] + bb[5]) };
     RunCase(MPI_COMM_WORLD, d,
-      camera(eye, { eye[0] + 0.3, eye[1] + 0.2, eye[2] - 1.0 }, 120, false),
-      "eye-in-idle-slab-" + std::to_string(a), 30, idle);
+            camera(eye, { eye[0] + 0.3, eye[1] + 0.2, eye[2] - 1.0 }, 120, false),
+            "eye-in-idle-slab-" + std::to_string(a), 30, idle);
   }
   paraviz::Camera away = camera({ c[0] + 3.1, c[1] + 2.3, c[2] + 5.2 }, c, 45, false);
   away.FocalPoint = { away.Position[0] + 3.1, away.Position[1] + 2.3, away.Position[2] + 5.2 };
@@ -578,13 +563,5 @@ int main(int argc, char** argv)
   RunDenseCase(MPI_COMM_WORLD, d, 1.0);
   RunDenseCase(MPI_COMM_WORLD, d, -1.0);
 
-  int all = 0;
-  MPI_Allreduce(&failures, &all, 1, MPI_INT, MPI_SUM, MPI_COMM_WORLD);
-  if (me == 0)
-  {
-    std::printf("%s: %d ranks, grid %dx%dx%d, %d failures\n", all ? "FAILED" : "PASSED", size,
-      dims[0], dims[1], dims[2], all);
-  }
-  MPI_Finalize();
-  return all ? 1 : 0;
+  return coretest::FinishMPITest(dims);
 }
