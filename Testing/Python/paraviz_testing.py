@@ -110,6 +110,41 @@ def make_source(mode, nboxes):
     return src
 
 
+SERIAL_ATOMS_SCRIPT = r'''
+import numpy as np
+from vtkmodules.vtkCommonCore import vtkPoints, vtkIntArray, VTK_DOUBLE
+from vtkmodules.vtkCommonDataModel import vtkCellArray
+from vtkmodules.vtkCommonExecutionModel import vtkStreamingDemandDrivenPipeline as sddp
+info = self.GetOutputInformation(0)
+piece = info.Get(sddp.UPDATE_PIECE_NUMBER()) if info.Has(sddp.UPDATE_PIECE_NUMBER()) else 0
+a = np.load(%(path)r)
+a = (a if %(step)r is None else a[%(step)r]) if piece == 0 else np.zeros((0, 4))
+pts = vtkPoints()
+pts.SetDataType(VTK_DOUBLE)
+t = vtkIntArray(); t.SetName("type")
+verts = vtkCellArray()
+for n, row in enumerate(a):
+    pts.InsertNextPoint(float(row[0]), float(row[1]), float(row[2]))
+    t.InsertNextValue(int(row[3]))
+    verts.InsertNextCell(1)
+    verts.InsertCellPoint(n)
+out = self.GetOutput()
+out.SetPoints(pts)
+out.SetVerts(verts)
+out.GetPointData().AddArray(t)
+'''
+
+
+def serial_atoms_source(npy_path, step=None):
+    """The serial reference: a Programmable Source that puts every atom of `npy_path` (rows x, y,
+    z, type; with `step`, the step-th of a stack of such tables) on piece 0 (double points, an
+    int `type` array, one vertex per atom) and nothing on the other pieces."""
+    from paraview import simple
+    src = simple.ProgrammableSource(OutputDataSetType="vtkPolyData")
+    src.Script = SERIAL_ATOMS_SCRIPT % {"path": npy_path, "step": step}
+    return src
+
+
 def show_spheres(src, view, representation="Point Gaussian", nboxes=8):
     from paraview import simple
     rep = simple.Show(src, view)

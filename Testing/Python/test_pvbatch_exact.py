@@ -135,32 +135,8 @@ def write_dump(path, npy):
         f.write("ITEM: BOX BOUNDS pp pp pp\n%g %g\n%g %g\n%g %g\n" % CELL)
         f.write("ITEM: ATOMS id type x y z\n" + "\n".join(lines) + "\n")
     parsed = np.array([[float(v) for v in ln.split()[1:]] for ln in lines])
-    np.save(npy, parsed)
+    np.save(npy, parsed[:, [1, 2, 3, 0]])  # x, y, z, type
     return len(lines)
-
-
-REFERENCE_SCRIPT = r'''
-import numpy as np
-from vtkmodules.vtkCommonCore import vtkPoints, vtkIntArray, VTK_DOUBLE
-from vtkmodules.vtkCommonDataModel import vtkCellArray
-from vtkmodules.vtkCommonExecutionModel import vtkStreamingDemandDrivenPipeline as sddp
-info = self.GetOutputInformation(0)
-piece = info.Get(sddp.UPDATE_PIECE_NUMBER()) if info.Has(sddp.UPDATE_PIECE_NUMBER()) else 0
-a = np.load(%(path)r) if piece == 0 else np.zeros((0, 4))
-pts = vtkPoints()
-pts.SetDataType(VTK_DOUBLE)
-t = vtkIntArray(); t.SetName("type")
-verts = vtkCellArray()
-for n, row in enumerate(a):
-    pts.InsertNextPoint(float(row[1]), float(row[2]), float(row[3]))
-    t.InsertNextValue(int(row[0]))
-    verts.InsertNextCell(1)
-    verts.InsertCellPoint(n)
-out = self.GetOutput()
-out.SetPoints(pts)
-out.SetVerts(verts)
-out.GetPointData().AddArray(t)
-'''
 
 
 def with_radius(source, expression):
@@ -351,8 +327,7 @@ def main():
     calc = with_radius(reader, RADIUS)
     partitioned = simple.ParaVizPartition(Input=calc)
     view = paraviz.CreateParaVizRenderView(Compositor="ParaViz")
-    ref_src = simple.ProgrammableSource(OutputDataSetType="vtkPolyData")
-    ref_src.Script = REFERENCE_SCRIPT % {"path": npy}
+    ref_src = T.serial_atoms_source(npy)
     ref_calc = with_radius(ref_src, RADIUS)
     ref_view = simple.CreateView("RenderView")
     for v, src in ((view, partitioned), (ref_view, ref_calc)):

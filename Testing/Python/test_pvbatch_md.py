@@ -83,29 +83,6 @@ def write_dump(path, cart_path):
     np.save(cart_path, np.stack(steps))
 
 
-REFERENCE_SCRIPT = r'''
-import numpy as np
-from vtkmodules.vtkCommonCore import vtkPoints, vtkIntArray
-from vtkmodules.vtkCommonDataModel import vtkCellArray
-from vtkmodules.vtkCommonExecutionModel import vtkStreamingDemandDrivenPipeline as sddp
-info = self.GetOutputInformation(0)
-piece = info.Get(sddp.UPDATE_PIECE_NUMBER()) if info.Has(sddp.UPDATE_PIECE_NUMBER()) else 0
-a = np.load(%(path)r)[%(step)d] if piece == 0 else np.zeros((0, 4))
-pts = vtkPoints()
-t = vtkIntArray(); t.SetName("type")
-verts = vtkCellArray()
-for n, p in enumerate(a):
-    pts.InsertNextPoint(float(p[0]), float(p[1]), float(p[2]))
-    t.InsertNextValue(int(p[3]))
-    verts.InsertNextCell(1)
-    verts.InsertCellPoint(n)
-out = self.GetOutput()
-out.SetPoints(pts)
-out.SetVerts(verts)
-out.GetPointData().AddArray(t)
-'''
-
-
 def show(src, view):
     rep = simple.Show(src, view)
     rep.SetRepresentationType("Point Gaussian")
@@ -136,9 +113,7 @@ if list(atoms.TimestepValues) != [0.0, 100.0]:
 
 refs = []
 for step in (0, 1):
-    src = simple.ProgrammableSource(OutputDataSetType="vtkPolyData")
-    src.Script = REFERENCE_SCRIPT % {"path": cart, "step": step}
-    refs.append(src)
+    refs.append(T.serial_atoms_source(cart, step))
 
 view = paraviz.CreateParaVizRenderView(Compositor="ParaViz")
 T.style_view(view, (240, 200))
