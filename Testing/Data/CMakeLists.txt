@@ -31,8 +31,9 @@ endif ()
 
 set(_paraviz_data_mpiexec ${PARAVIZ_MPIEXEC} ${PARAVIZ_MPIEXEC_FLAGS})
 
-foreach (_paraviz_test IN ITEMS TestParaVizPartition TestParaVizReaders)
-  add_executable(${_paraviz_test} ${_paraviz_test}.cxx ParaVizDataTestUtilities.h)
+foreach (_paraviz_test IN ITEMS TestParaVizPartition TestParaVizReaders TestParaVizReadMemory)
+  add_executable(${_paraviz_test} ${_paraviz_test}.cxx ParaVizDataTestUtilities.h
+    ParaVizReadMemory.h)
   target_include_directories(${_paraviz_test} PRIVATE
     "${CMAKE_CURRENT_SOURCE_DIR}")
   target_link_libraries(${_paraviz_test} PRIVATE
@@ -40,7 +41,7 @@ foreach (_paraviz_test IN ITEMS TestParaVizPartition TestParaVizReaders)
 endforeach ()
 
 # Not a test: one parallel read measured per rank (times, byte counters, peak memory).
-add_executable(MeasureParaVizRead MeasureParaVizRead.cxx)
+add_executable(MeasureParaVizRead MeasureParaVizRead.cxx ParaVizReadMemory.h)
 target_link_libraries(MeasureParaVizRead PRIVATE
   ParaViz::IO VTK::ParallelMPI VTK::CommonDataModel VTK::CommonSystem)
 
@@ -62,6 +63,17 @@ foreach (_np IN ITEMS 1 2 3 4 16)
   set_tests_properties(paraviz_readers_np${_np} PROPERTIES
     PROCESSORS ${_np} TIMEOUT 120 LABELS "data;mpi"
     PASS_REGULAR_EXPRESSION "TestParaVizReaders on ${_np} rank\\(s\\): passed")
+endforeach ()
+
+# Memory: the peak of a parallel read of 800,000 atoms (written by the test into its working
+# directory, ~46 MB, deleted after) at most 2x the atoms' own arrays on every rank (issue 11).
+foreach (_np IN ITEMS 2 4)
+  add_test(NAME paraviz_read_memory_np${_np}
+    COMMAND ${_paraviz_data_mpiexec} -np ${_np} $<TARGET_FILE:TestParaVizReadMemory> 800000
+    WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
+  set_tests_properties(paraviz_read_memory_np${_np} PROPERTIES
+    PROCESSORS ${_np} TIMEOUT 120 LABELS "data;mpi"
+    PASS_REGULAR_EXPRESSION "TestParaVizReadMemory on ${_np} rank\\(s\\), 800000 atoms: passed")
 endforeach ()
 
 # The sample-data generator must reproduce the committed samples' shape (atom counts, columns).

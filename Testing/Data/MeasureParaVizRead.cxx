@@ -5,68 +5,22 @@
 // from files (/proc/self/io rchar), the atoms it holds, its resident memory before the read
 // (VmRSS), its peak resident memory (VmHWM), the bytes of the atoms' own arrays in the output
 // (points and point arrays; vertex cells apart) and the ratio (VmHWM - VmRSS before) / own arrays.
+#include "ParaVizReadMemory.h"
 #include "vtkParaVizLAMMPSReader.h"
 #include "vtkParaVizXYZReader.h"
 
 #include <vtkMPIController.h>
-#include <vtkCellArray.h>
-#include <vtkDataArray.h>
 #include <vtkNew.h>
-#include <vtkPointData.h>
-#include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkSmartPointer.h>
 #include <vtkTimerLog.h>
 
 #include <cstdio>
-#include <fstream>
 #include <iostream>
 #include <sstream>
 #include <string>
 
-namespace
-{
-/// The value of `key` in a /proc/self file ("rchar:", "VmHWM:"), 0 when absent.
-long long ProcValue(const char* file, const std::string& key)
-{
-  std::ifstream in(file);
-  std::string line;
-  while (std::getline(in, line))
-  {
-    if (line.compare(0, key.size(), key) == 0)
-    {
-      return std::stoll(line.substr(key.size()));
-    }
-  }
-  return 0;
-}
-
-/// Bytes of a data array's values (its size, not its capacity).
-long long ArrayBytes(vtkDataArray* a)
-{
-  return a ? static_cast<long long>(a->GetNumberOfValues()) * a->GetDataTypeSize() : 0;
-}
-
-/// Bytes of the atoms' own arrays of `atoms`: the points and every point array.
-long long OwnArrayBytes(vtkPolyData* atoms)
-{
-  long long bytes = atoms->GetPoints() ? ArrayBytes(atoms->GetPoints()->GetData()) : 0;
-  vtkPointData* pd = atoms->GetPointData();
-  for (int i = 0; i < pd->GetNumberOfArrays(); ++i)
-  {
-    bytes += ArrayBytes(pd->GetArray(i));
-  }
-  return bytes;
-}
-
-/// Bytes of the vertex cells (offsets and connectivity).
-long long VertexCellBytes(vtkPolyData* atoms)
-{
-  vtkCellArray* verts = atoms->GetVerts();
-  return verts ? ArrayBytes(verts->GetOffsetsArray()) + ArrayBytes(verts->GetConnectivityArray())
-               : 0;
-}
-}
+using namespace paraviz_test;
 
 int main(int argc, char* argv[])
 {
@@ -111,14 +65,7 @@ int main(int argc, char* argv[])
     << " MiB, VmHWM " << hwm / 1024 << " MiB, own arrays " << own / 1048576.0
     << " MiB (+ vertex cells " << VertexCellBytes(atoms) / 1048576.0 << " MiB), (VmHWM - before) "
     << "/ own arrays " << (own > 0 ? (hwm - rss0) * 1024.0 / own : 0.0) << "\n";
-  for (int r = 0; r < P; ++r)
-  {
-    c->Barrier();
-    if (r == rank)
-    {
-      std::cout << s.str() << std::flush;
-    }
-  }
+  PrintInRankOrder(c, s.str());
   c->Finalize();
   return 0;
 }

@@ -141,6 +141,28 @@ inline long long SumAll(vtkMultiProcessController* c, long long v)
   return s;
 }
 
+/// Starts an MPI test program on `c` (made the global controller; this rank in Rank()).
+inline void StartMPITest(vtkMPIController* c, int* argc, char*** argv)
+{
+  c->Initialize(argc, argv);
+  vtkMultiProcessController::SetGlobalController(c);
+  Rank() = c->GetLocalProcessId();
+}
+
+/// Ends an MPI test program: rank 0 prints "`what`: passed" (or FAILED) with the failures of all
+/// ranks; finalizes `c`. Returns the exit code.
+inline int FinishMPITest(vtkMPIController* c, const std::string& what)
+{
+  const long long failures = SumAll(c, Failures());
+  if (c->GetLocalProcessId() == 0)
+  {
+    std::cout << what << ": " << (failures ? "FAILED" : "passed") << " (" << failures
+              << " failure(s))" << std::endl;
+  }
+  c->Finalize();
+  return failures ? 1 : 0;
+}
+
 /// Independent owner computation (floor-based) for checking the decomposition's OwnerOf.
 inline int ExpectedBox(const std::array<int, 3>& dims, const double b[6], const double p[3])
 {

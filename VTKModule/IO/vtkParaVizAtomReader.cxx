@@ -108,7 +108,8 @@ size_t RequestedStep(vtkInformation* outInfo, const std::vector<double>& times)
 
 /**
  * Serial read (any piece request, no communication): every piece parsed all atoms; writes into
- * `output` those of box `piece` of `d` and, with ghostWidth > 0, the ghost copies it needs.
+ * `output` those of box `piece` of `d` and, with ghostWidth > 0, the ghost copies it needs;
+ * frees `local`'s points and arrays on the way.
  */
 bool KeepOwnBox(vtkPolyData* local,
   const paraviz::Decomposition& d,
@@ -118,14 +119,16 @@ bool KeepOwnBox(vtkPolyData* local,
   vtkParaVizPartition::ExchangeResult& stats,
   std::string& error)
 {
-  return vtkParaVizPartition::ExtractBox(local, d, piece, ghostWidth, output, error, &stats);
+  return vtkParaVizPartition::ExtractBox(local, d, piece, ghostWidth, output, error, &stats, true);
 }
 
 /**
  * Ends a read: `local` holds the atoms this rank parsed. Writes into `output` the atoms of this
  * piece's box of FactorGrid(NumberOfPieces) over the union of `domain` (the cell; nullptr: none)
  * and the global bounds of the atoms (unwrapped output lies outside its cell), with vertex cells
- * and the ParaViz metadata. Collective in parallel mode.
+ * and the ParaViz metadata. Collective in parallel mode. `local`'s points and point arrays are
+ * freed one by one as they travel (its field data stays): the peak memory of a read is the
+ * parsed share plus one array of the output, not both whole (docs/data.md, "Measured read").
  */
 bool FinishRead(vtkPolyData* local,
   const double* domain,
@@ -160,7 +163,7 @@ bool FinishRead(vtkPolyData* local,
   const double ghost = std::max(0.0, paraviz::mpiutil::GlobalArrayMax(local, "radius", c));
   vtkParaVizPartition::ExchangeResult stats;
   const bool moved = request.Parallel
-    ? vtkParaVizPartition::Redistribute(local, d, c, output, error, &stats, ghost)
+    ? vtkParaVizPartition::Redistribute(local, d, c, output, error, &stats, ghost, true)
     : KeepOwnBox(local, d, request.Piece, ghost, output, stats, error);
   if (!moved)
   {
@@ -510,12 +513,15 @@ int vtkParaVizAtomReader::RequestData(vtkInformation*,
   long long last = 0;
   request.Share(layout.AtomLines->GetNumberOfLines(), first, last);
 
-  // This rank's share: seek to its first line, let the format parse the lines.
+  // This rank's share: seek to its first line, let the format parse the lines. `local` alone
+  // holds its points and arrays, so that the exchange frees each one as soon as it has travelled.
   vtkNew<vtkPolyData> local;
-  vtkNew<vtkPoints> points;
-  points->SetDataType(VTK_DOUBLE);
-  points->SetNumberOfPoints(last - first);
-  local->SetPoints(points);
+  {
+    vtkNew<vtkPoints> points;
+    points->SetDataType(VTK_DOUBLE);
+    points->SetNumberOfPoints(last - first);
+    local->SetPoints(points);
+  }
   paraviz::text::LineReader lines;
   std::string error;
   bool ok = true;

@@ -20,6 +20,7 @@
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
+#include "vtkTypeInt32Array.h"
 #include "vtkUnsignedCharArray.h"
 
 #include <algorithm>
@@ -30,6 +31,7 @@
 #include <cstring>
 #include <limits>
 #include <sstream>
+#include <utility>
 #include <vector>
 
 vtkStandardNewMacro(vtkParaVizPartition);
@@ -238,23 +240,38 @@ struct SendList
     this->Source.push_back(source);
     this->Ghost.push_back(ghost ? 1 : 0);
   }
+
+  void Swap(SendList& other)
+  {
+    this->Dest.swap(other.Dest);
+    this->Source.swap(other.Source);
+    this->Ghost.swap(other.Ghost);
+  }
 };
 
 /**
  * The all-to-all move of point copies to their ranks, built from a SendList. `LocalOnly` (one
  * rank, or data already in place with nothing to exchange) compacts locally without
  * communicating; then every entry must go to rank 0 of a one-rank exchange or to `self`.
+ *
+ * Memory: the order of the entries (9 bytes each) is all it keeps. An array travels in rounds of
+ * at most about RoundBytes per rank (the same number of rounds on every rank, each round one
+ * MPI_Alltoallv of a slice of every destination's tuples), packed into one round's send buffer and
+ * received in place into the output array: no full-size send buffer. Locally the tuples are copied
+ * straight from the input to the output.
  */
 class Exchange
 {
 public:
-  Exchange(const SendList& sends, int P, MPI_Comm comm, bool localOnly)
+  /// Consumes `sends` (freed before the constructor returns). Collective unless `localOnly`.
+  Exchange(SendList&& sends, int P, MPI_Comm comm, bool localOnly)
     : P(P)
     , Comm(comm)
     , LocalOnly(localOnly)
     , SendCounts(P, 0)
     , RecvCounts(P, 0)
     , Start(P + 1, 0)
+    , RecvStart(P + 1, 0)
   {
     // Order the entries by destination (counting sort, stable).
     for (int o : sends.Dest)
@@ -274,6 +291,7 @@ public:
       this->Order[slot] = sends.Source[k];
       this->Ghost[slot] = sends.Ghost[k];
     }
+    SendList().Swap(sends);
     if (localOnly)
     {
       this->RecvCounts = this->SendCounts;
@@ -284,7 +302,14 @@ public:
     }
     for (int r = 0; r < P; ++r)
     {
-      this->OutCount += this->RecvCounts[r];
+      this->RecvStart[r + 1] = this->RecvStart[r] + this->RecvCounts[r];
+    }
+    this->OutCount = this->RecvStart[P];
+    if (!localOnly)
+    {
+      // The most tuples any rank sends or receives decides the rounds (the same on every rank).
+      long long mine = std::max<long long>(this->Start[P], this->OutCount);
+      MPI_Allreduce(&mine, &this->MostTuples, 1, MPI_LONG_LONG, MPI_MAX, comm);
     }
   }
 
@@ -325,67 +350,77 @@ public:
   /// which holds GetOutCount() tuples.
   void Move(vtkDataArray* in, vtkDataArray* out, int tupleBytes) const
   {
-    std::vector<char> sendBuffer(static_cast<size_t>(this->Start[this->P]) * tupleBytes + 1);
-    if (in)
-    {
-      const char* base = static_cast<const char*>(in->GetVoidPointer(0));
-      for (size_t k = 0; k < this->Order.size(); ++k)
-      {
-        std::memcpy(sendBuffer.data() + k * tupleBytes,
-          base + this->Order[k] * tupleBytes,
-          static_cast<size_t>(tupleBytes));
-      }
-    }
-    this->Send(sendBuffer.data(), out, tupleBytes);
+    const char* base = in ? static_cast<const char*>(in->GetVoidPointer(0)) : nullptr;
+    const size_t bytes = static_cast<size_t>(tupleBytes);
+    this->Send([&](size_t k, char* to) { std::memcpy(to, base + this->Order[k] * bytes, bytes); },
+      out, tupleBytes);
   }
 
   /// Collective. The ghost flags of the copies this rank receives, as VTK ghost values
   /// (vtkDataSetAttributes::DUPLICATEPOINT for a ghost copy, 0 for an owned point).
   void MoveGhostFlags(vtkUnsignedCharArray* out) const
   {
-    std::vector<char> sendBuffer(this->Ghost.size() + 1);
-    for (size_t k = 0; k < this->Ghost.size(); ++k)
-    {
-      sendBuffer[k] = static_cast<char>(this->Ghost[k] ? vtkDataSetAttributes::DUPLICATEPOINT : 0);
-    }
-    this->Send(sendBuffer.data(), out, 1);
+    this->Send([this](size_t k, char* to)
+      { *to = static_cast<char>(this->Ghost[k] ? vtkDataSetAttributes::DUPLICATEPOINT : 0); },
+      out, 1);
   }
 
 private:
-  /// Collective. Sends the packed tuples (in destination order) and receives into `out`.
-  void Send(const char* sendBuffer, vtkDataArray* out, int tupleBytes) const
+  /// The most bytes a rank packs for one round of an array (about; the slices are rounded).
+  static constexpr long long RoundBytes = 4 << 20;
+
+  /// The first of `count` tuples in round `j` of `rounds`.
+  static long long Slice(long long count, long long j, long long rounds)
+  {
+    return count * j / rounds;
+  }
+
+  /// Collective unless local. `pack(k, to)` writes the tuple of entry k (in destination order)
+  /// at `to`; the tuples this rank receives land in `out` in the order of their source ranks.
+  template <typename Pack>
+  void Send(Pack pack, vtkDataArray* out, int tupleBytes) const
   {
     char* recvBase = this->OutCount > 0 ? static_cast<char*>(out->GetVoidPointer(0)) : nullptr;
     if (this->LocalOnly)
     {
-      if (this->OutCount > 0)
+      for (size_t k = 0; k < this->Order.size(); ++k)
       {
-        std::memcpy(recvBase, sendBuffer, static_cast<size_t>(this->OutCount) * tupleBytes);
+        pack(k, recvBase + k * tupleBytes);
       }
       return;
     }
+    const long long rounds =
+      std::max(1LL, (this->MostTuples * tupleBytes + RoundBytes - 1) / RoundBytes);
     std::vector<int> sc(this->P), sd(this->P), rc(this->P), rd(this->P);
-    int soff = 0;
-    int roff = 0;
-    for (int r = 0; r < this->P; ++r)
-    {
-      sc[r] = this->SendCounts[r] * tupleBytes;
-      sd[r] = soff;
-      soff += sc[r];
-      rc[r] = this->RecvCounts[r] * tupleBytes;
-      rd[r] = roff;
-      roff += rc[r];
-    }
+    std::vector<char> buffer;
     char dummy = 0;
-    MPI_Alltoallv(sendBuffer,
-      sc.data(),
-      sd.data(),
-      MPI_BYTE,
-      recvBase ? recvBase : &dummy,
-      rc.data(),
-      rd.data(),
-      MPI_BYTE,
-      this->Comm);
+    for (long long j = 0; j < rounds; ++j)
+    {
+      int soff = 0;
+      for (int r = 0; r < this->P; ++r)
+      {
+        const long long send = this->SendCounts[r];
+        const long long recv = this->RecvCounts[r];
+        sc[r] =
+          static_cast<int>((Slice(send, j + 1, rounds) - Slice(send, j, rounds)) * tupleBytes);
+        sd[r] = soff;
+        soff += sc[r];
+        rc[r] =
+          static_cast<int>((Slice(recv, j + 1, rounds) - Slice(recv, j, rounds)) * tupleBytes);
+        rd[r] = static_cast<int>((this->RecvStart[r] + Slice(recv, j, rounds)) * tupleBytes);
+      }
+      buffer.resize(static_cast<size_t>(soff) + 1);
+      for (int r = 0; r < this->P; ++r)
+      {
+        const long long first = this->Start[r] + Slice(this->SendCounts[r], j, rounds);
+        for (int i = 0; i * tupleBytes < sc[r]; ++i)
+        {
+          pack(static_cast<size_t>(first + i), buffer.data() + sd[r] + i * tupleBytes);
+        }
+      }
+      MPI_Alltoallv(buffer.data(), sc.data(), sd.data(), MPI_BYTE, recvBase ? recvBase : &dummy,
+        rc.data(), rd.data(), MPI_BYTE, this->Comm);
+    }
   }
 
   int P;
@@ -394,9 +429,11 @@ private:
   std::vector<int> SendCounts;
   std::vector<int> RecvCounts;
   std::vector<vtkIdType> Start;
+  std::vector<vtkIdType> RecvStart;
   std::vector<vtkIdType> Order;
   std::vector<unsigned char> Ghost;
   vtkIdType OutCount = 0;
+  long long MostTuples = 0;
 };
 
 /// The largest tuple in bytes among the points and the arrays of `plan`.
@@ -411,11 +448,30 @@ size_t RowBytes(const ArrayPlan& plan)
   return rowBytes;
 }
 
-/// Collective. Moves the points and arrays of `plan` to their owners into `output`.
+/// Removes `array` from the point data of `owner` (the exchange's input handed over).
+void Release(vtkPointSet* owner, vtkAbstractArray* array)
+{
+  vtkPointData* pd = owner->GetPointData();
+  for (int i = 0; array && i < pd->GetNumberOfArrays(); ++i)
+  {
+    if (pd->GetAbstractArray(i) == array)
+    {
+      pd->RemoveArray(i);
+      return;
+    }
+  }
+}
+
+/**
+ * Collective. Moves the points and arrays of `plan` to their owners into `output`. With
+ * `release` (the input, handed over) each input array is removed from it as soon as it has
+ * travelled, so that input and output overlap by one array at a time.
+ */
 void MoveArrays(vtkPoints* inPoints,
   const ArrayPlan& plan,
   const Exchange& exchange,
-  vtkPolyData* output)
+  vtkPolyData* output,
+  vtkPointSet* release)
 {
   const vtkIdType outCount = exchange.GetOutCount();
   vtkNew<vtkPoints> points;
@@ -425,6 +481,10 @@ void MoveArrays(vtkPoints* inPoints,
     points->GetData(),
     3 * vtkDataArray::GetDataTypeSize(plan.PointsType));
   output->SetPoints(points);
+  if (release)
+  {
+    release->SetPoints(nullptr);
+  }
   for (size_t a = 0; a < plan.Specs.size(); ++a)
   {
     const ArraySpec& spec = plan.Specs[a];
@@ -435,6 +495,10 @@ void MoveArrays(vtkPoints* inPoints,
     out->SetNumberOfTuples(outCount);
     exchange.Move(plan.Arrays[a], out, spec.Components * vtkDataArray::GetDataTypeSize(spec.Type));
     output->GetPointData()->AddArray(out);
+    if (release)
+    {
+      Release(release, plan.Arrays[a]);
+    }
   }
 }
 
@@ -556,23 +620,41 @@ std::string GhostWidthWarning(const paraviz::Decomposition& d, double ghostWidth
   return s.str();
 }
 
-/// One vertex cell per point of `output`.
-void AddVertexCells(vtkPolyData* output)
+/// One vertex cell per point of `output`, with offsets and connectivity of type `IdArray`.
+template <typename IdArray>
+void FillVertexCells(vtkPolyData* output)
 {
   const vtkIdType n = output->GetNumberOfPoints();
-  vtkNew<vtkIdTypeArray> offsets;
-  vtkNew<vtkIdTypeArray> connectivity;
+  vtkNew<IdArray> offsets;
+  vtkNew<IdArray> connectivity;
   offsets->SetNumberOfValues(n + 1);
   connectivity->SetNumberOfValues(n);
   for (vtkIdType i = 0; i < n; ++i)
   {
-    offsets->SetValue(i, i);
-    connectivity->SetValue(i, i);
+    offsets->SetValue(i, static_cast<typename IdArray::ValueType>(i));
+    connectivity->SetValue(i, static_cast<typename IdArray::ValueType>(i));
   }
-  offsets->SetValue(n, n);
+  offsets->SetValue(n, static_cast<typename IdArray::ValueType>(n));
   vtkNew<vtkCellArray> verts;
   verts->SetData(offsets, connectivity);
   output->SetVerts(verts);
+}
+
+/**
+ * One vertex cell per point of `output` (Surface and Point Gaussian representations draw the
+ * cells, not the points). 32-bit storage (vtkCellArray::Use32BitStorage: 8 bytes a point instead
+ * of 16) while the point ids fit, else 64-bit.
+ */
+void AddVertexCells(vtkPolyData* output)
+{
+  if (output->GetNumberOfPoints() < VTK_TYPE_INT32_MAX)
+  {
+    FillVertexCells<vtkTypeInt32Array>(output);
+  }
+  else
+  {
+    FillVertexCells<vtkIdTypeArray>(output);
+  }
 }
 
 /// Whether `d` can be served by the ranks of `controller`; the reason in `error` if not.
@@ -766,17 +848,19 @@ SendList PlanSends(vtkPointSet* input,
 
 /**
  * Collective unless `exchange` is local. Writes into `output` the points and arrays of `plan`
- * that `exchange` brings to this rank, their ghost array when `withGhostArray`, and the vertex
- * cells; counts the ghosts in stats.Ghosts.
+ * that `exchange` brings to this rank and their ghost array when `withGhostArray` (the vertex
+ * cells come after, once the exchange is freed); counts the ghosts in stats.Ghosts. `release`:
+ * see MoveArrays.
  */
 void BuildOutput(vtkPoints* inPoints,
   const ArrayPlan& plan,
   const Exchange& exchange,
   bool withGhostArray,
   vtkPolyData* output,
-  vtkParaVizPartition::ExchangeResult& stats)
+  vtkParaVizPartition::ExchangeResult& stats,
+  vtkPointSet* release)
 {
-  MoveArrays(inPoints, plan, exchange, output);
+  MoveArrays(inPoints, plan, exchange, output, release);
   if (withGhostArray)
   {
     vtkSmartPointer<vtkUnsignedCharArray> ghosts = NewGhostArray(exchange.GetOutCount());
@@ -787,7 +871,6 @@ void BuildOutput(vtkPoints* inPoints,
     }
     output->GetPointData()->AddArray(ghosts);
   }
-  AddVertexCells(output);
 }
 
 double Now()
@@ -804,7 +887,8 @@ bool vtkParaVizPartition::Redistribute(vtkPointSet* input,
   vtkPolyData* output,
   std::string& error,
   ExchangeResult* result,
-  double ghostWidth)
+  double ghostWidth,
+  bool releaseInput)
 {
   const double start = Now();
   ExchangeResult stats;
@@ -828,7 +912,7 @@ bool vtkParaVizPartition::Redistribute(vtkPointSet* input,
   // Owner copy and ghost copies of every point (ghosts only with more than one box).
   const bool ghosts = ghostWidth > 0 && P > 1;
   bool inPlace = true;
-  const SendList sends =
+  SendList sends =
     PlanSends(input, d, rank, ghosts ? ghostWidth * (1 + GhostWidthSlack) : 0, -1, stats, inPlace);
   stats.GlobalDropped =
     static_cast<vtkIdType>(paraviz::mpiutil::GlobalSum(stats.Dropped, controller));
@@ -839,18 +923,18 @@ bool vtkParaVizPartition::Redistribute(vtkPointSet* input,
   if (!communicate && stats.Dropped == 0 && stats.InputGhosts == 0)
   {
     // Pass the points and arrays through without copying.
+    SendList().Swap(sends);
     PassThrough(inPoints, plan, output);
     if (ghostWidth > 0)
     {
       output->GetPointData()->AddArray(NewGhostArray(output->GetNumberOfPoints()));
     }
-    AddVertexCells(output);
   }
   else
   {
     // Without communication (one rank, or in place with points to drop) this compacts
     // locally: the other ranks may not be in this branch at all.
-    const Exchange exchange(sends, P, comm, !communicate);
+    const Exchange exchange(std::move(sends), P, comm, !communicate);
     exchange.Count(rank, stats.Sent, stats.Received);
     // Byte counts must fit MPI's int counts; agree on that before exchanging anything.
     if (!exchange.Fits(RowBytes(plan), controller))
@@ -859,8 +943,11 @@ bool vtkParaVizPartition::Redistribute(vtkPointSet* input,
       output->Initialize();
       return false;
     }
-    BuildOutput(inPoints, plan, exchange, ghostWidth > 0, output, stats);
+    BuildOutput(
+      inPoints, plan, exchange, ghostWidth > 0, output, stats, releaseInput ? input : nullptr);
   }
+  // After the exchange is freed (its order is 9 bytes a copy).
+  AddVertexCells(output);
   stats.GlobalGhosts =
     static_cast<vtkIdType>(paraviz::mpiutil::GlobalSum(stats.Ghosts, controller));
   if (ghosts && rank == 0)
@@ -882,7 +969,8 @@ bool vtkParaVizPartition::ExtractBox(vtkPointSet* input,
   double ghostWidth,
   vtkPolyData* output,
   std::string& error,
-  ExchangeResult* result)
+  ExchangeResult* result,
+  bool releaseInput)
 {
   const double start = Now();
   ExchangeResult stats;
@@ -896,9 +984,13 @@ bool vtkParaVizPartition::ExtractBox(vtkPointSet* input,
   ArrayPlan plan = CollectArrays(input, stats.Warning);
   bool inPlace = true;
   const double reach = ghostWidth > 0 ? ghostWidth * (1 + GhostWidthSlack) : 0;
-  const SendList sends = PlanSends(input, d, box, reach, box, stats, inPlace);
-  const Exchange exchange(sends, 1, MPI_COMM_NULL, true);
-  BuildOutput(input ? input->GetPoints() : nullptr, plan, exchange, ghostWidth > 0, output, stats);
+  {
+    const Exchange exchange(
+      PlanSends(input, d, box, reach, box, stats, inPlace), 1, MPI_COMM_NULL, true);
+    BuildOutput(input ? input->GetPoints() : nullptr, plan, exchange, ghostWidth > 0, output, stats,
+      releaseInput ? input : nullptr);
+  }
+  AddVertexCells(output);
   stats.GlobalDropped = stats.Dropped;
   stats.GlobalGhosts = stats.Ghosts;
   if (ghostWidth > 0 && box == 0)

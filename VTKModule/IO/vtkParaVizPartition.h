@@ -35,8 +35,9 @@
  *   A point exactly on an interior cut belongs to the box above the cut.
  * - Points with a non-finite coordinate (NaN/Inf) are dropped; a warning gives the count.
  * - Every point-data array is kept (numeric arrays; string arrays are dropped with a warning).
- * - The output is vtkPolyData with one vertex cell per point, and carries the decomposition
- *   metadata of vtkParaVizMetadata.h (grid, this rank's box, the cuts, the ghost width).
+ * - The output is vtkPolyData with one vertex cell per point (32-bit cell storage while the
+ *   point ids fit), and carries the decomposition metadata of vtkParaVizMetadata.h (grid, this
+ *   rank's box, the cuts, the ghost width).
  *
  * GhostWidth: how far a sphere may reach beyond its box. A negative value (default) means
  * automatic: the global maximum of a point array named "radius" if there is one (the radii as
@@ -160,6 +161,11 @@ public:
    * the ghost copies of the class description (and the output gets the ghost array). Input ghost
    * points are dropped. ghostWidth must be the same on every rank. Returns false with `error`
    * set on every rank when it cannot (mismatched rank count, arrays that differ between ranks).
+   *
+   * releaseInput: the caller hands `input` over (a reader's parsed share): its points and each of
+   * its exchanged point arrays are removed from it as soon as they have travelled (its field data
+   * stays), so that at the peak input and output overlap by one array, not by all of them. The
+   * exchange never holds a full-size send buffer (an array travels in rounds of a few MiB).
    */
   static bool Redistribute(vtkPointSet* input,
     const paraviz::Decomposition& d,
@@ -167,13 +173,15 @@ public:
     vtkPolyData* output,
     std::string& error,
     ExchangeResult* result = nullptr,
-    double ghostWidth = 0.0);
+    double ghostWidth = 0.0,
+    bool releaseInput = false);
 
   /**
    * Not collective (for a piece that holds every atom, e.g. a serial read): writes into `output`
    * the points of `input` that box `box` of `d` owns plus, with ghostWidth > 0, the ghost copies
    * box `box` would receive from Redistribute, with the ghost array and one vertex cell each.
-   * Input ghosts are dropped. False with `error` for an invalid d or box.
+   * Input ghosts are dropped. False with `error` for an invalid d or box. releaseInput: as for
+   * Redistribute.
    */
   static bool ExtractBox(vtkPointSet* input,
     const paraviz::Decomposition& d,
@@ -181,7 +189,8 @@ public:
     double ghostWidth,
     vtkPolyData* output,
     std::string& error,
-    ExchangeResult* result = nullptr);
+    ExchangeResult* result = nullptr,
+    bool releaseInput = false);
 
   /// Widens empty axes (min >= max) of finite bounds by 0.5 on each side, in place.
   static void PadBounds(double bounds[6]);
