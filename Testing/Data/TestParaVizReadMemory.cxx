@@ -16,8 +16,9 @@
 // whole read (parsed share, exchange buffers and order, vertex cells, allocator slack) may hold
 // at most one more copy of the atoms' arrays at its peak. Before the fix (the parsed share kept
 // whole until the exchange returned, a full-size send buffer per array, 64-bit vertex cells) the
-// ratio was 2.3. A warm-up read of a small file comes first, so that one-time costs of the
-// process (MPI's shared-memory buffers, VTK's lazy initialisation) are not counted as the read's.
+// test measured 2.47-2.49 (2 and 4 ranks), after it 1.58-1.65. A warm-up read of a small file
+// comes first, so that one-time costs of the process (MPI's shared-memory buffers, VTK's lazy
+// initialisation) are not counted as the read's.
 // The atom count keeps every rank's arrays at >= 10 MiB up to 4 ranks, so that a few hundred KiB
 // of fixed cost do not move the ratio.
 #include "ParaVizDataTestUtilities.h"
