@@ -9,6 +9,7 @@ add_library(paraviz_core STATIC
   Decomposition.cxx
   FrameStats.cxx
   Layout.cxx
+  LocalOrigin.cxx
   ReductionSchedule.cxx
   SubImage.cxx
   SwapExchange.cxx

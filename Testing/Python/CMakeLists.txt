@@ -168,6 +168,16 @@ paraviz_python_test(paraviz_pvbatch_far_np2 2
 paraviz_python_test(paraviz_pvbatch_far_stock_np1 1
   ${_driver} --expect "far from the origin test passed" -- "${PARAVIZ_PVBATCH}"
   --disable-xdisplay-test "${_dir}/test_pvbatch_far.py" --view stock)
+# The same with Point Gaussian (vtkParaVizPointGaussianMapper's local origin), plus an opacity
+# array and (stock view) hardware selection against the origin's.
+paraviz_python_test(paraviz_pvbatch_far_gaussian_np2 2
+  ${_driver} --expect "far from the origin test passed" -- ${_mpi} -np 2 -x PARAVIZ_PLUGIN_DIR
+  -x LP_NUM_THREADS "${PARAVIZ_PVBATCH}" --disable-xdisplay-test "${_dir}/test_pvbatch_far.py"
+  --representation "Point Gaussian")
+paraviz_python_test(paraviz_pvbatch_far_gaussian_stock_np1 1
+  ${_driver} --expect "far from the origin test passed" -- "${PARAVIZ_PVBATCH}"
+  --disable-xdisplay-test "${_dir}/test_pvbatch_far.py" --view stock
+  --representation "Point Gaussian")
 
 # Exact parity on data nobody tuned: a LAMMPS dump of random atoms whose spheres straddle every
 # cut face, through the ParaViz LAMMPS reader, a radius Calculator and the ParaViz Partition

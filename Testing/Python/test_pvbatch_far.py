@@ -12,8 +12,12 @@ Render View (--view paraviz, default) or ParaView's own Render View (--view stoc
 camera shifted by the same amount, for two cameras (CAMERAS). The images are compared with the
 one at the origin: at most MAX_MOVED of the pixels may differ by more than 24/255. In the
 ParaViz view on several ranks it also checks that the view composited with ParaViz and that the
-visibility order of the ranks is the same as at the origin. --report-only prints the numbers and
-never fails (measurements).
+visibility order of the ranks is the same as at the origin. With Point Gaussian, at the first
+camera it also checks the opacity array (OpacityByArray on `type` through a transfer function:
+the image against the origin's, same threshold) and hardware selection (SelectSurfacePoints in a
+rectangle around the image centre: the same atoms, by id, as at the origin, at least
+MIN_SELECTED; in the stock view only, as selection in the ParaViz view finds no atoms even at
+the origin). --report-only prints the numbers and never fails (measurements).
 """
 import argparse
 import os
@@ -39,6 +43,8 @@ MAX_MOVED = 0.0005  # 0.05% of the pixels
 CAMERAS = (((72.0, 55.0, 64.0), (15.0, 15.0, 15.0)),
            ((186.0, 135.0, 162.0), (15.0, 15.0, 15.0)))
 MIN_FOREGROUND = (5000, 1500)  # sphere pixels the origin's image must have, per camera
+SELECT_RECTANGLE = [150, 100, 250, 200]  # pixels of the 400x300 image, around its centre
+MIN_SELECTED = 50
 
 parser = argparse.ArgumentParser()
 parser.add_argument("--view", choices=("paraviz", "stock"), default="paraviz")
@@ -83,8 +89,39 @@ def render(path, shift):
         view.CameraViewAngle = 30
         img = T.capture(view)
         shots.append((img, paraviz.GetFrameStatistics(view) if args.view == "paraviz" else {}))
+    extras = {}
+    if args.representation == "Point Gaussian":
+        extras = point_gaussian_extras(atoms, display, view, shift)
     simple.Delete(view)
-    return shots
+    return shots, extras
+
+
+def selected_ids(extracted):
+    """The sorted `id` values of the atoms a selection extracted (fetched to this process)."""
+    data = servermanager.Fetch(extracted)
+    ids = data.GetPointData().GetArray("id") if data is not None else None
+    return sorted(int(ids.GetTuple1(i)) for i in range(ids.GetNumberOfTuples())) if ids else []
+
+
+def point_gaussian_extras(atoms, display, view, shift):
+    """At the first camera: the image with an opacity array, and the number of atoms that
+    hardware selection finds in SELECT_RECTANGLE."""
+    position, focal = CAMERAS[0]
+    view.CameraPosition = [shift + x for x in position]
+    view.CameraFocalPoint = [shift + x for x in focal]
+    display.OpacityByArray = 1
+    display.OpacityArray = ["POINTS", "type"]
+    display.OpacityTransferFunction.Points = [1.0, 0.25, 0.5, 0.0, 2.0, 0.9, 0.5, 0.0]
+    opacity = T.capture(view)
+    display.OpacityByArray = 0
+    simple.Render(view)
+    simple.SelectSurfacePoints(Rectangle=SELECT_RECTANGLE, View=view)
+    extracted = simple.ExtractSelection(Input=atoms)
+    extracted.UpdatePipeline()
+    selected = selected_ids(extracted)
+    simple.Delete(extracted)
+    simple.ClearSelection(atoms)
+    return {"opacity": opacity, "selected": selected}
 
 
 rng = np.random.default_rng(11)
@@ -94,12 +131,19 @@ tmp = tempfile.mkdtemp(prefix="paraviz_far_")
 paraviz.LoadParaViz()
 print("far: %d rank(s), %s view, %s" % (ranks, args.view, args.representation))
 images = {}
-for shift in SHIFTS:
+measures = {}
+# Point Gaussian: hardware selection in the first view of a pvbatch process finds more points
+# than in every later one (measured: 470 atoms at the origin in the first view, 274 in a second
+# view at the origin, same data and camera, with or without the local origin), so a first view
+# at the origin is rendered and discarded: every shift is then compared in the same state.
+warm_up = (0.0,) if args.representation == "Point Gaussian" else ()
+for shift in warm_up + SHIFTS:
     path = os.path.join(tmp, "glass_%g.dump" % shift)
     write_dump(path, pos, types, shift)  # pvbatch runs the script on rank 0 only
-    shots = render(path, shift)
+    shots, extras = render(path, shift)
     os.remove(path)
     images[shift] = shots
+    measures[shift] = extras
     for c, (img, stats) in enumerate(shots):
         if args.view == "paraviz" and ranks > 1 and stats.get("compositor") != "ParaViz":
             failures.append("shift %g camera %d: not composited by ParaViz: %s"
@@ -124,6 +168,27 @@ for c in range(len(CAMERAS)):
         if stats.get("order") != ref_stats.get("order"):
             failures.append("shift %g camera %d: rank order %s, at the origin %s"
                             % (shift, c, stats.get("order"), ref_stats.get("order")))
+
+if args.representation == "Point Gaussian":
+    ref = measures[0.0]
+    _, ref_fg = T.compare(ref["opacity"], ref["opacity"])
+    for shift in SHIFTS[1:]:
+        m = measures[shift]
+        moved, _ = T.compare(m["opacity"], ref["opacity"])
+        print("shift %g opacity array: %.4f%% of the pixels moved (%d splat pixels at the "
+              "origin); selection: %d atoms (%d at the origin, %d of them the same)"
+              % (shift, 100 * moved, ref_fg, len(m["selected"]), len(ref["selected"]),
+                 len(set(m["selected"]) & set(ref["selected"]))))
+        if ref_fg < MIN_FOREGROUND[0] or moved > MAX_MOVED:
+            failures.append("shift %g opacity array: %.4f%% of the pixels moved"
+                            % (shift, 100 * moved))
+        # Hardware selection in the ParaViz view finds nothing, at the origin too (its
+        # compositor does not carry the selection passes): checked in the stock view only.
+        if args.view == "stock" and (len(ref["selected"]) < MIN_SELECTED
+                                     or m["selected"] != ref["selected"]):
+            failures.append("shift %g selection: %d atoms, at the origin %d (the same ones, "
+                            "at least %d)" % (shift, len(m["selected"]), len(ref["selected"]),
+                                              MIN_SELECTED))
 
 if failures and not args.report_only:
     for f in failures:

@@ -1,6 +1,7 @@
 // ParaViz VTK adapters: what the core needs, made from VTK objects (see vtkParaVizCoreAdapters.h).
 #include "vtkParaVizCoreAdapters.h"
 
+#include "LocalOrigin.h"
 #include "vtkParaVizMetadata.h"
 
 #include <vtkActor.h>
@@ -9,11 +10,16 @@
 #include <vtkCompositeDataSet.h>
 #include <vtkDataArray.h>
 #include <vtkDataSet.h>
+#include <vtkFloatArray.h>
+#include <vtkMapper.h>
 #include <vtkMath.h>
 #include <vtkMatrix4x4.h>
+#include <vtkNew.h>
 #include <vtkPiecewiseFunction.h>
+#include <vtkPlaneCollection.h>
 #include <vtkPointData.h>
 #include <vtkPointGaussianMapper.h>
+#include <vtkPoints.h>
 #include <vtkProp.h>
 #include <vtkPropCollection.h>
 #include <vtkProperty.h>
@@ -48,9 +54,9 @@ void AddBounds(LocalPiece& piece, const double b[6])
 // One leaf or plain dataset. `inherited` is metadata found on an enclosing composite dataset.
 struct MetadataState
 {
-  bool Any = false;       // some non-empty dataset had metadata
-  bool Missing = false;   // some non-empty dataset had none
-  bool Conflict = false;  // two datasets disagree
+  bool Any = false;      // some non-empty dataset had metadata
+  bool Missing = false;  // some non-empty dataset had none
+  bool Conflict = false; // two datasets disagree
   Decomposition D;
   int Box = -1;
   double Ghost = 0;
@@ -82,7 +88,7 @@ void Note(MetadataState& st, bool has, const Decomposition& d, int box, double g
 }
 
 void VisitDataSet(vtkDataSet* ds, LocalPiece& piece, MetadataState& st, bool inheritedHas,
-  const Decomposition& inherited, int inheritedBox, double inheritedGhost)
+                  const Decomposition& inherited, int inheritedBox, double inheritedGhost)
 {
   if (!ds || ds->GetNumberOfPoints() == 0)
   {
@@ -130,7 +136,7 @@ LocalPiece Describe(const std::vector<vtkDataObject*>& data)
       for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
       {
         VisitDataSet(vtkDataSet::SafeDownCast(it->GetCurrentDataObject()), piece, st, outerHas,
-          outer, outerBox, outerGhost);
+                     outer, outerBox, outerGhost);
       }
     }
   }
@@ -192,7 +198,8 @@ double MaxAbsOver(vtkPiecewiseFunction* f, double lo, double hi)
 bool PointValueRange(vtkDataObject* data, const char* name, int component, double range[2])
 {
   bool found = false;
-  auto visit = [&](vtkDataSet* ds) {
+  auto visit = [&](vtkDataSet* ds)
+  {
     vtkDataArray* a = ds ? ds->GetPointData()->GetArray(name) : nullptr;
     if (a && a->GetNumberOfTuples() > 0)
     {
@@ -219,11 +226,10 @@ bool PointValueRange(vtkDataObject* data, const char* name, int component, doubl
   return found;
 }
 
-
 /// Grows `rect` (in pixels, floating point) by the projection of the 8 corners of `b`; false
 /// when a corner lies on or behind the eye plane.
 bool AddProjectedBox(const double b[6], vtkMatrix4x4* worldToClip, int width, int height,
-  double rect[4])
+                     double rect[4])
 {
   for (int c = 0; c < 8; ++c)
   {
@@ -250,15 +256,66 @@ double PointGaussianReach(vtkPointGaussianMapper* mapper)
   double scale = 1;
   double range[2];
   if (mapper->GetScaleArray() && mapper->GetScaleArray()[0] &&
-    PointValueRange(mapper->GetInputDataObject(0, 0), mapper->GetScaleArray(),
-      mapper->GetScaleArrayComponent(), range))
+      PointValueRange(mapper->GetInputDataObject(0, 0), mapper->GetScaleArray(),
+                      mapper->GetScaleArrayComponent(), range))
   {
-    scale = mapper->GetScaleFunction()
-      ? MaxAbsOver(mapper->GetScaleFunction(), range[0], range[1])
-      : std::max(std::abs(range[0]), std::abs(range[1]));
+    scale = mapper->GetScaleFunction() ? MaxAbsOver(mapper->GetScaleFunction(), range[0], range[1])
+                                       : std::max(std::abs(range[0]), std::abs(range[1]));
   }
   return std::abs(mapper->GetScaleFactor()) * scale *
     std::max(1.0, static_cast<double>(mapper->GetTriangleScale()));
+}
+
+std::array<double, 3> LocalOriginOf(vtkCamera* camera, vtkActor* actor, vtkMapper* mapper)
+{
+  vtkPlaneCollection* planes = mapper->GetClippingPlanes();
+  if (planes && planes->GetNumberOfItems() > 0)
+  {
+    return { { 0, 0, 0 } };
+  }
+  double focal[4] = { 0, 0, 0, 1 };
+  camera->GetFocalPoint(focal);
+  vtkNew<vtkMatrix4x4> worldToModel;
+  vtkMatrix4x4::Invert(actor->GetMatrix(), worldToModel);
+  double model[4];
+  worldToModel->MultiplyPoint(focal, model);
+  if (!(model[3] != 0))
+  {
+    return { { 0, 0, 0 } };
+  }
+  return LocalOrigin({ { model[0] / model[3], model[1] / model[3], model[2] / model[3] } },
+                     camera->GetDistance());
+}
+
+void LocalToWorld(vtkActor* actor, const std::array<double, 3>& origin, vtkMatrix4x4* result)
+{
+  vtkNew<vtkMatrix4x4> shift;
+  for (int a = 0; a < 3; ++a)
+  {
+    shift->SetElement(a, 3, origin[a]);
+  }
+  vtkMatrix4x4::Multiply4x4(actor->GetMatrix(), shift, result);
+}
+
+vtkSmartPointer<vtkPoints> LocalPoints(vtkPoints* points, const std::array<double, 3>& origin)
+{
+  const vtkIdType n = points->GetNumberOfPoints();
+  vtkNew<vtkFloatArray> coordinates;
+  coordinates->SetNumberOfComponents(3);
+  coordinates->SetNumberOfTuples(n);
+  float* out = coordinates->GetPointer(0);
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    double p[3];
+    points->GetPoint(i, p);
+    for (int a = 0; a < 3; ++a)
+    {
+      out[3 * i + a] = static_cast<float>(p[a] - origin[a]);
+    }
+  }
+  auto local = vtkSmartPointer<vtkPoints>::New();
+  local->SetData(coordinates);
+  return local;
 }
 
 PixelRectangle DrawnRectangle(vtkRenderer* renderer, int width, int height)
@@ -298,8 +355,8 @@ PixelRectangle DrawnRectangle(vtkRenderer* renderer, int width, int height)
     if (auto* actor = vtkActor::SafeDownCast(prop))
     {
       vtkProperty* property = actor->GetProperty();
-      marginPixels = std::max(marginPixels,
-        2.0 + std::max(property->GetPointSize(), property->GetLineWidth()));
+      marginPixels =
+        std::max(marginPixels, 2.0 + std::max(property->GetPointSize(), property->GetLineWidth()));
       if (auto* gaussian = vtkPointGaussianMapper::SafeDownCast(actor->GetMapper()))
       {
         const double reach = PointGaussianReach(gaussian);
@@ -320,9 +377,8 @@ PixelRectangle DrawnRectangle(vtkRenderer* renderer, int width, int height)
   {
     return r; // no visible prop with data
   }
-  const auto clamp = [](double v, int hi) {
-    return static_cast<int>(std::min(std::max(v, 0.0), static_cast<double>(hi)));
-  };
+  const auto clamp = [](double v, int hi)
+  { return static_cast<int>(std::min(std::max(v, 0.0), static_cast<double>(hi))); };
   r.X0 = clamp(std::floor(rect[0] - marginPixels), width);
   r.Y0 = clamp(std::floor(rect[1] - marginPixels), height);
   r.X1 = clamp(std::ceil(rect[2] + marginPixels), width);

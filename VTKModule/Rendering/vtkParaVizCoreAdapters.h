@@ -15,12 +15,19 @@
 #include "Layout.h"
 #include "VisibilityRank.h"
 
+#include <vtkSmartPointer.h>
+
+#include <array>
 #include <cstdint>
 #include <vector>
 
+class vtkActor;
 class vtkCamera;
 class vtkDataObject;
+class vtkMapper;
+class vtkMatrix4x4;
 class vtkPointGaussianMapper;
+class vtkPoints;
 class vtkRenderer;
 
 namespace paraviz
@@ -44,7 +51,8 @@ struct PixelRectangle
   bool IsEmpty() const { return this->X0 >= this->X1 || this->Y0 >= this->Y1; }
   long long NumberOfPixels() const
   {
-    return this->IsEmpty() ? 0 : static_cast<long long>(this->X1 - this->X0) * (this->Y1 - this->Y0);
+    return this->IsEmpty() ? 0
+                           : static_cast<long long>(this->X1 - this->X0) * (this->Y1 - this->Y0);
   }
 };
 
@@ -66,10 +74,26 @@ PixelRectangle DrawnRectangle(vtkRenderer* renderer, int width, int height);
  */
 double PointGaussianReach(vtkPointGaussianMapper* mapper);
 
+/**
+ * The local origin of a frame for a mapper drawing an actor (paraviz::LocalOrigin,
+ * src/LocalOrigin.h): the camera's focal point taken into the actor's model coordinates (its
+ * matrix inverted, in double) and the camera distance. The same on every rank for the same
+ * camera and actor. 0 when the mapper has VTK clipping planes (vtkMapper::AddClippingPlane),
+ * which VTK applies to the vertex buffer's coordinates in model space.
+ */
+std::array<double, 3> LocalOriginOf(vtkCamera* camera, vtkActor* actor, vtkMapper* mapper);
+
+/// Local coordinates (model minus origin) -> world coordinates: actor matrix x T(origin), in
+/// double, so a product with the camera's matrices cancels the large translations exactly.
+void LocalToWorld(vtkActor* actor, const std::array<double, 3>& origin, vtkMatrix4x4* result);
+
+/// Float points float(p - origin), each difference taken in double, in the order of points.
+vtkSmartPointer<vtkPoints> LocalPoints(vtkPoints* points, const std::array<double, 3>& origin);
+
 /// The ghost statistics of the data a renderer draws (vtkParaVizMetadata.h).
 struct GhostStatistics
 {
-  std::uint64_t Atoms = 0;     ///< summed over the visible actors' inputs (each source once)
+  std::uint64_t Atoms = 0;    ///< summed over the visible actors' inputs (each source once)
   double ExchangeSeconds = 0; ///< the largest exchange time among them
 };
 

@@ -10,8 +10,22 @@
  *
  * RegisterOverride() (called once when the ParaViz Rendering library loads) makes
  * vtkPointGaussianMapper::New() return this class, so ParaView's Point Gaussian representation
- * uses it in every view of a process that loaded the plugin: it draws exactly as before, only
- * its bounds (IceT's image bounds, the clipping range) hold the whole splats.
+ * uses it in every view of a process that loaded the plugin: near the origin it draws exactly as
+ * before, only its bounds (IceT's image bounds, the clipping range) hold the whole splats.
+ *
+ * Far from the origin: VTK's Point Gaussian helpers upload float(p) and set the model-view
+ * matrix from the camera, so a system at 1e6 A moved 11.5% of the pixels (ulp 0.06 A), at 1e9
+ * 45%. Render() draws with the camera-derived local origin O of vtkParaVizSphereMapper
+ * (paraviz::LocalOriginOf, src/LocalOrigin.h: the same O for both, on every rank): when O is
+ * not 0 an internal vtkOpenGLPointGaussianMapper with this mapper's settings draws a copy of the
+ * input whose points are float(p - O) (the difference in double; the same structure, point data
+ * and cells, so colouring, scale and opacity arrays and selection ids are unchanged), remade
+ * only when O or the input changes, through an internal actor that shares the user's actor's
+ * property, textures, shader property and render-pass keys and whose matrix is actor x T(O):
+ * VTK's helper multiplies a non-identity actor matrix with the camera's in double, so the large
+ * translations cancel before anything is rounded to float. The user's actor is not touched.
+ * With O = 0 (data near the origin, or VTK clipping planes on the mapper) it is the
+ * superclass's own Render().
  */
 #ifndef vtkParaVizPointGaussianMapper_h
 #define vtkParaVizPointGaussianMapper_h
@@ -33,15 +47,25 @@ public:
   /// Makes vtkPointGaussianMapper::New() create this class (idempotent).
   static void RegisterOverride();
 
+  /// Draws with the local origin (see the class description).
+  void Render(vtkRenderer* ren, vtkActor* act) override;
+  void ReleaseGraphicsResources(vtkWindow* window) override;
+  /// Hardware selection: answered by whichever mapper drew the last frame.
+  void ProcessSelectorPixelBuffers(vtkHardwareSelector* sel,
+                                   std::vector<unsigned int>& pixeloffsets, vtkProp* prop) override;
+
 protected:
-  vtkParaVizPointGaussianMapper() = default;
-  ~vtkParaVizPointGaussianMapper() override = default;
+  vtkParaVizPointGaussianMapper();
+  ~vtkParaVizPointGaussianMapper() override;
 
 private:
   vtkParaVizPointGaussianMapper(const vtkParaVizPointGaussianMapper&) = delete;
   void operator=(const vtkParaVizPointGaussianMapper&) = delete;
 
   double SplatBounds[6] = { 1, -1, 1, -1, 1, -1 };
+
+  class vtkInternals;
+  vtkInternals* Internals;
 };
 
 #endif

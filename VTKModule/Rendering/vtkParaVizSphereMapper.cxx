@@ -1,5 +1,7 @@
 #include "vtkParaVizSphereMapper.h"
 
+#include "vtkParaVizCoreAdapters.h"
+
 #include <vtkActor.h>
 #include <vtkAppendPolyData.h>
 #include <vtkCamera.h>
@@ -161,52 +163,14 @@ float ClipPlane(double offset)
   return static_cast<float>(std::min(std::max(offset, -big), big));
 }
 
-/**
- * The local origin of a frame (model coordinates): the camera's focal point in model
- * coordinates rounded to a multiple of Q, the power of two at or above 4 x the camera distance
- * (0 while the focal point lies within Q/2 of the model origin, so data near the origin keeps
- * its coordinates). Input: the camera and the actor only, so every rank gets the same origin
- * and the same floats for a sphere (the box clip's exactness needs that); it changes only when
- * the focal point moves by about Q or the distance by a factor of 2, so the local VBO is
- * rebuilt rarely. Visible spheres then lie within about Q of the origin, and their float
- * coordinates relative to it are as precise as at the model origin.
- */
-std::array<double, 3> LocalOriginOf(vtkCamera* camera, vtkActor* act)
-{
-  std::array<double, 3> origin{ { 0, 0, 0 } };
-  double focal[4] = { 0, 0, 0, 1 };
-  camera->GetFocalPoint(focal);
-  vtkNew<vtkMatrix4x4> worldToModel;
-  vtkMatrix4x4::Invert(act->GetMatrix(), worldToModel);
-  double model[4];
-  worldToModel->MultiplyPoint(focal, model);
-  const double distance = camera->GetDistance();
-  if (!(distance > 0) || !std::isfinite(distance) || !(model[3] != 0))
-  {
-    return origin;
-  }
-  const double q = std::ldexp(1.0, std::ilogb(distance) + 3); // >= 4 x distance
-  for (int a = 0; a < 3; ++a)
-  {
-    const double o = q * std::nearbyint(model[a] / model[3] / q);
-    origin[a] = std::isfinite(o) ? o : 0.0;
-  }
-  return origin;
-}
-
 /// Local coordinates (model minus origin) -> view coordinates: view x actor x T(origin), in
 /// double, so the large translations cancel before anything is rounded to float.
-void LocalToView(
-  vtkCamera* camera, vtkActor* act, const std::array<double, 3>& origin, vtkMatrix4x4* result)
+void LocalToView(vtkCamera* camera, vtkActor* act, const std::array<double, 3>& origin,
+                 vtkMatrix4x4* result)
 {
-  vtkNew<vtkMatrix4x4> shift;
-  for (int a = 0; a < 3; ++a)
-  {
-    shift->SetElement(a, 3, origin[a]);
-  }
-  vtkNew<vtkMatrix4x4> modelToView;
-  vtkMatrix4x4::Multiply4x4(camera->GetModelViewTransformMatrix(), act->GetMatrix(), modelToView);
-  vtkMatrix4x4::Multiply4x4(modelToView, shift, result);
+  vtkNew<vtkMatrix4x4> localToWorld;
+  paraviz::LocalToWorld(act, origin, localToWorld);
+  vtkMatrix4x4::Multiply4x4(camera->GetModelViewTransformMatrix(), localToWorld, result);
 }
 } // namespace
 
@@ -223,7 +187,7 @@ public:
 
   bool Clip = false;
   double ClipRegion[6] = { 0, 0, 0, 0, 0, 0 };
-  /// The model point that local (VBO) coordinate 0 stands for (see LocalOriginOf).
+  /// The model point that local (VBO) coordinate 0 stands for (see paraviz::LocalOriginOf).
   std::array<double, 3> LocalOrigin{ { 0, 0, 0 } };
 
 protected:
@@ -234,15 +198,15 @@ protected:
     this->SetVBOShiftScaleMethod(vtkOpenGLVertexBufferObject::DISABLE_SHIFT_SCALE);
   }
 
-  void GetShaderTemplate(
-    std::map<vtkShader::Type, vtkShader*> shaders, vtkRenderer* ren, vtkActor* act) override
+  void GetShaderTemplate(std::map<vtkShader::Type, vtkShader*> shaders, vtkRenderer* ren,
+                         vtkActor* act) override
   {
     this->Superclass::GetShaderTemplate(shaders, ren, act);
     shaders[vtkShader::Geometry]->SetSource(ImpostorGS);
   }
 
-  void ReplaceShaderValues(
-    std::map<vtkShader::Type, vtkShader*> shaders, vtkRenderer* ren, vtkActor* act) override
+  void ReplaceShaderValues(std::map<vtkShader::Type, vtkShader*> shaders, vtkRenderer* ren,
+                           vtkActor* act) override
   {
     // Ours first: the superclass then finds its own tags only (Depth::Impl is gone).
     std::string fs = shaders[vtkShader::Fragment]->GetSource();
@@ -342,26 +306,9 @@ vtkPolyData* vtkParaVizSphereMapper::vtkInternals::Localize(const std::array<dou
   {
     return this->Local;
   }
-  vtkPoints* source = this->Prepared->GetPoints();
-  const vtkIdType n = source->GetNumberOfPoints();
-  vtkNew<vtkFloatArray> coordinates;
-  coordinates->SetNumberOfComponents(3);
-  coordinates->SetNumberOfTuples(n);
-  float* out = coordinates->GetPointer(0);
-  for (vtkIdType i = 0; i < n; ++i)
-  {
-    double p[3];
-    source->GetPoint(i, p);
-    for (int a = 0; a < 3; ++a)
-    {
-      out[3 * i + a] = static_cast<float>(p[a] - origin[a]);
-    }
-  }
-  vtkNew<vtkPoints> points;
-  points->SetData(coordinates);
   this->Local = vtkSmartPointer<vtkPolyData>::New();
   this->Local->ShallowCopy(this->Prepared);
-  this->Local->SetPoints(points);
+  this->Local->SetPoints(paraviz::LocalPoints(this->Prepared->GetPoints(), origin));
   this->LocalOrigin = origin;
   this->LocalTime.Modified();
   return this->Local;
@@ -481,8 +428,8 @@ vtkIdType CountBadRadii(vtkFloatArray* radii)
 vtkPolyData* vtkParaVizSphereMapper::Prepare()
 {
   vtkInternals& I = *this->Internals;
-  vtkDataObject* input = this->GetNumberOfInputConnections(0) ? this->GetInputDataObject(0, 0)
-                                                              : nullptr;
+  vtkDataObject* input =
+    this->GetNumberOfInputConnections(0) ? this->GetInputDataObject(0, 0) : nullptr;
   if (input && I.PreparedTime > input->GetMTime() && I.PreparedTime > this->GetMTime())
   {
     return I.Prepared;
@@ -497,9 +444,8 @@ vtkPolyData* vtkParaVizSphereMapper::Prepare()
     return nullptr;
   }
   const vtkIdType n = merged->GetNumberOfPoints();
-  vtkDataArray* source = this->RadiusArrayName
-    ? merged->GetPointData()->GetArray(this->RadiusArrayName)
-    : nullptr;
+  vtkDataArray* source =
+    this->RadiusArrayName ? merged->GetPointData()->GetArray(this->RadiusArrayName) : nullptr;
   vtkNew<vtkFloatArray> radii;
   radii->SetName(PreparedRadiusName);
   radii->SetNumberOfValues(n);
@@ -576,11 +522,8 @@ void vtkParaVizSphereMapper::Render(vtkRenderer* ren, vtkActor* act)
   }
   vtkInternals& I = *this->Internals;
   vtkParaVizSphereImpostorMapper* impostors = I.Impostors;
-  // VTK's clipping planes (vtkMapper::AddClippingPlane) are applied to the VBO's coordinates
-  // in model space: with such planes the points keep their own coordinates (origin 0).
-  const bool planes = this->ClippingPlanes && this->ClippingPlanes->GetNumberOfItems() > 0;
-  const std::array<double, 3> origin =
-    planes ? std::array<double, 3>{ { 0, 0, 0 } } : LocalOriginOf(ren->GetActiveCamera(), act);
+  // 0 with VTK clipping planes: they apply to the VBO's coordinates in model space.
+  const std::array<double, 3> origin = paraviz::LocalOriginOf(ren->GetActiveCamera(), act, this);
   vtkPolyData* drawn = I.Localize(origin);
   // Colouring (lookup table, scalar visibility, colour array, scalar mode, ...) and clipping
   // planes as ParaView set them on this mapper.

@@ -2,14 +2,14 @@
  * @class   vtkParaVizSphereRepresentation
  * @brief   Geometry representation drawing every point as a ray-cast sphere ("ParaViz Spheres").
  *
- * A vtkGeometryRepresentationWithFaces (as ParaView's Surface representation, so colouring, lookup tables, opacity, lighting properties work as
- * for any ParaView representation) whose mappers are vtkParaVizSphereMapper: every point of the
- * data is a sphere with true silhouette, normal and depth. It is the "ParaViz Spheres" entry of
- * the Representation combo box (Plugin/ParaVizRepresentations.xml extends ParaView's
- * GeometryRepresentation with it). The radius comes from a point array (SetSphereRadiusArray,
- * "radius" by default when the data has it) or is the constant SetSphereRadius. Bad radii
- * (zero, negative, NaN) are refused by the mapper with an error naming the array and the count.
- * No LOD (decimation would drop spheres).
+ * A vtkGeometryRepresentationWithFaces (as ParaView's Surface representation, so colouring, lookup
+ * tables, opacity, lighting properties work as for any ParaView representation) whose mappers are
+ * vtkParaVizSphereMapper: every point of the data is a sphere with true silhouette, normal and
+ * depth. It is the "ParaViz Spheres" entry of the Representation combo box
+ * (Plugin/ParaVizRepresentations.xml extends ParaView's GeometryRepresentation with it). The radius
+ * comes from a point array (SetSphereRadiusArray, "radius" by default when the data has it) or is
+ * the constant SetSphereRadius. Bad radii (zero, negative, NaN) are refused by the mapper with an
+ * error naming the array and the count. No LOD (decimation would drop spheres).
  *
  * In the ParaViz Render View, on a rank whose point data carries ghost atoms (VTK's ghost array,
  * vtkDataSetAttributes::GhostArrayName()) and ParaViz decomposition metadata
@@ -27,7 +27,8 @@
 
 class vtkParaVizSphereMapper;
 
-class PARAVIZRENDERING_EXPORT vtkParaVizSphereRepresentation : public vtkGeometryRepresentationWithFaces
+class PARAVIZRENDERING_EXPORT vtkParaVizSphereRepresentation
+  : public vtkGeometryRepresentationWithFaces
 {
 public:
   static vtkParaVizSphereRepresentation* New();
@@ -43,8 +44,14 @@ public:
   /// LOD is always suppressed (decimated points would drop spheres).
   void SetSuppressLOD(bool) override {}
 
+  /// No-op: the sphere mappers have no selection id arrays. vtkGeometryRepresentation's version
+  /// casts the mapper to vtkCompositePolyDataMapper2 unchecked; vtkPVRenderView::PostSelect
+  /// calls it on every representation of the view after a hardware selection, so with the
+  /// plugin loaded every selection (of any representation) crashed there.
+  void SetArrayIdNames(const char*, const char*) override {}
+
   int ProcessViewRequest(vtkInformationRequestKey* request_type, vtkInformation* inInfo,
-    vtkInformation* outInfo) override;
+                         vtkInformation* outInfo) override;
 
   /// True when the last render clipped this rank's spheres to its owned region.
   vtkGetMacro(Clipping, bool);

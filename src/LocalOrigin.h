@@ -1,0 +1,25 @@
+// ParaViz core: the local origin that keeps far-off data precise on a float GPU.
+#ifndef paraviz_LocalOrigin_h
+#define paraviz_LocalOrigin_h
+
+#include <array>
+
+namespace paraviz
+{
+
+/**
+ * The local origin of a frame (model coordinates) for drawing float positions p - O: the
+ * camera's focal point in model coordinates rounded to a multiple of Q, the power of two at or
+ * above 4 x the camera distance; 0 while the focal point lies within Q/2 of the model origin (so
+ * data near the origin keeps its own coordinates), and 0 for a distance that is not positive
+ * and finite. Inputs: the focal point in model coordinates and the camera distance only, so
+ * every rank gets the same origin and the same floats for a point; it changes only when the
+ * focal point moves by about Q or the distance by a factor of 2, so a local copy of the points
+ * is remade rarely. Visible points then lie within about Q of the origin, and their float
+ * coordinates relative to it are as precise as at the model origin.
+ */
+std::array<double, 3> LocalOrigin(const std::array<double, 3>& focalModel, double distance);
+
+} // namespace paraviz
+
+#endif
