@@ -174,6 +174,23 @@
         <Property name="TypeRadii" />
         <Property name="RadiusScale" />
       </PropertyGroup>
+    </SourceProxy>
+
+    <!-- The XYZ reader as the reader factory knows it. ParaView 5.11's vtkSMReaderFactory keeps
+         its readers in a std::map keyed by proxy name + group and takes, for a file, the first
+         whose ReaderFactory hint matches and whose CanReadFile accepts it (OpenDataFile), or
+         lists them in that order (the GUI's "Open Data With..." chooser, whose first entry is
+         selected). *.xyz is also claimed by P3DReader (PLOT3D) and xyzreader, which accept every
+         file; "AtomXYZReader" sorts before both, so an XYZ text file opens with this reader,
+         while vtkParaVizXYZReader::CanReadFile refuses PLOT3D files, which go on to P3DReader.
+         The label is the same, so paraview.simple's ParaVizXYZReader() creates this proxy; the
+         properties come from "ParaVizXYZReader" above, the old name, kept for state files and
+         without any Hints (the first Hints element is the one ParaView reads). -->
+    <SourceProxy name="AtomXYZReader"
+                 class="vtkParaVizXYZReader"
+                 label="ParaViz XYZ Reader"
+                 base_proxygroup="sources"
+                 base_proxyname="ParaVizXYZReader">
       <Hints>
         <ReaderFactory extensions="xyz extxyz"
                        file_description="XYZ / Extended XYZ (ParaViz)" />

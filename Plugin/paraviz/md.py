@@ -26,7 +26,7 @@ Radius of an atom (world units, Angstrom for the samples), first rule that appli
 
 Every radius is multiplied by ``scale``.
 
-On a ParaViz reader (``ParaVizLAMMPSReader``, ``ParaVizXYZReader``) the reader computes the radii
+On a ParaViz reader (``ParaVizLAMMPSReader``, ``AtomXYZReader``) the reader computes the radii
 itself: ``show_atoms`` sets its ``TypeElements`` (from ``types``), ``TypeRadii`` (from ``radii``)
 and ``RadiusScale`` (from ``scale``) properties, and the spheres take the reader's point array
 ``radius``; the reader's metadata already has the largest radius as ghost width, so nothing is
@@ -200,8 +200,10 @@ def color_atoms(display, source, color_by="type", categorical=None, preset="Turb
     return lut
 
 
-#: The ParaViz readers, which give every atom its radius themselves.
-PARAVIZ_READERS = ("ParaVizLAMMPSReader", "ParaVizXYZReader")
+#: The XML names of the ParaViz readers, which give every atom its radius themselves: the XYZ
+#: reader is AtomXYZReader (so that the reader factory tries it first for *.xyz); its old name
+#: ParaVizXYZReader is still defined for state files.
+PARAVIZ_READERS = ("ParaVizLAMMPSReader", "AtomXYZReader", "ParaVizXYZReader")
 
 
 def is_paraviz_reader(source):
@@ -305,7 +307,8 @@ def count_atoms(source):
 
 def open_atoms(path):
     """Opens a LAMMPS dump (*.lammpstrj, *.dump, *.lammps) or XYZ (*.xyz, *.extxyz) file with
-    the ParaViz readers (already partitioned, one box per rank)."""
+    the ParaViz readers (already partitioned, one box per rank). paraview.simple's
+    ParaVizXYZReader() (named after the label) makes the AtomXYZReader proxy."""
     lower = path.lower()
     if lower.endswith((".xyz", ".extxyz")):
         factory = _factory("ParaVizXYZReader")

@@ -50,22 +50,18 @@ lammps = os.path.join(args.data_dir, "alumina.lammpstrj")
 extxyz = os.path.join(args.data_dir, "alumina.extxyz")
 
 # ReaderFactory: the ParaViz readers are offered for every extension, and OpenDataFile picks
-# them, except for *.xyz, which stock ParaView's PLOT3D reader also claims and, registered first,
-# wins in OpenDataFile (the GUI asks which reader to use; Python: md.open_atoms or
-# ParaVizXYZReader(FileName=...)).
+# them (*.xyz too: the XYZ reader's XML name, AtomXYZReader, sorts before PLOT3D's P3DReader).
 factory = servermanager.vtkSMProxyManager.GetProxyManager().GetReaderFactory()
 session = servermanager.ActiveConnection.Session
 for ext, xml in ((".lammpstrj", "ParaVizLAMMPSReader"), (".dump", "ParaVizLAMMPSReader"),
-                 (".lammps", "ParaVizLAMMPSReader"), (".xyz", "ParaVizXYZReader"),
-                 (".extxyz", "ParaVizXYZReader")):
+                 (".lammps", "ParaVizLAMMPSReader"), (".xyz", "AtomXYZReader"),
+                 (".extxyz", "AtomXYZReader")):
     path = os.path.join(args.work, "sample" + ext)
     shutil.copyfile(lammps if xml == "ParaVizLAMMPSReader" else extxyz, path)
     readers = factory.GetReaders(path, session)
     offered = [readers.GetString(i) for i in range(readers.GetNumberOfStrings())]
     check(xml in offered, "the reader factory does not offer %s for *%s (offers %s)"
           % (xml, ext, offered))
-    if ext == ".xyz":
-        continue
     r = OpenDataFile(path)
     name = r.GetXMLName() if r is not None else None
     check(name == xml, "OpenDataFile(*%s) gave %s, expected %s" % (ext, name, xml))

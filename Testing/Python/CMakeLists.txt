@@ -97,8 +97,9 @@ paraviz_python_test(paraviz_gui_defaults_client_server_np3 3
   "${_dir}/test_gui_defaults.py" --server 3 --mpiexec "${PARAVIZ_MPIEXEC}" "--mpiflags=${_mpiflags}"
   --pvserver "${PARAVIZ_PVSERVER}")
 
-# *.xyz: the ParaViz XYZ reader is offered for XYZ text and not for PLOT3D files (pvpython, and
-# in the GUI client's own reader factory).
+# *.xyz: the ParaViz XYZ reader (AtomXYZReader) is offered first and picked by OpenDataFile for
+# XYZ text, and not offered for PLOT3D files (pvpython, and in the GUI client's own reader
+# factory); a state file of its old name ParaVizXYZReader still loads.
 paraviz_python_test(paraviz_xyz_reader_choice 1
   ${_driver} --expect "xyz reader choice: passed" --
   "${PARAVIZ_PVPYTHON}" "${_dir}/test_xyz_reader_choice.py")
@@ -118,6 +119,11 @@ if (PARAVIZ_PARAVIEW)
   paraviz_python_test(paraviz_gui_xyz_np1 1
     ${_driver} --expect "gui xyz reader choice: passed" --
     "${PARAVIZ_PVPYTHON}" "${_dir}/test_xyz_reader_choice.py" --gui "${PARAVIZ_PARAVIEW}")
+  # File > Open of *.xyz as clicked (QtTesting events: Open, the file, OK in the reader chooser,
+  # File > Save State): XYZ text opens with the ParaViz XYZ reader, PLOT3D files with P3DReader.
+  paraviz_python_test(paraviz_gui_xyz_open_np1 1
+    ${_driver} --expect "gui xyz open test passed" --
+    "${Python3_EXECUTABLE}" "${_dir}/test_gui_xyz_open.py" --paraview "${PARAVIZ_PARAVIEW}")
 else ()
   message(STATUS "paraview (GUI) not found: the GUI tests are not registered.")
 endif ()

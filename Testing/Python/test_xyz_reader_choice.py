@@ -7,17 +7,23 @@ Run (PARAVIZ_PLUGIN_DIR set, under an X display):
     File > Open asks); the client writes its lines to $PARAVIZ_GUI_OUT/result.txt.
 
 *.xyz is claimed by three readers in ParaView 5.11: PLOT3D (P3DReader), the stock XMol reader
-(xyzreader) and the ParaViz XYZ reader. The reader factory (vtkSMReaderFactory) lists, for a
-file, every reader whose ReaderFactory hint matches the extension and whose VTK class's
-CanReadFile accepts the file (a class without CanReadFile, as the two stock ones, accepts every
-file); the GUI's File > Open shows that list in its "Open Data With..." chooser when it holds
-more than one reader, and paraview.simple.OpenDataFile takes the first of the list.
+(xyzreader) and the ParaViz XYZ reader, whose XML name is AtomXYZReader (label "ParaViz XYZ
+Reader"; the old name ParaVizXYZReader stays defined, without reader hints, for state files).
+The reader factory (vtkSMReaderFactory) lists, for a file, every reader whose ReaderFactory hint
+matches the extension and whose VTK class's CanReadFile accepts the file (a class without
+CanReadFile, as the two stock ones, accepts every file), in the order of proxy name + group;
+paraview.simple.OpenDataFile takes the first, and the GUI's "Open Data With..." chooser selects
+the first.
 
 Checks, for XYZ text (plain and extended) and for PLOT3D-looking files (ASCII multi-grid and
 binary) named *.xyz:
-- XYZ text: the factory offers ParaVizXYZReader (vtkParaVizXYZReader::CanReadFile accepts it);
-- PLOT3D: ParaVizXYZReader is not offered (CanReadFile refuses it), P3DReader still is;
-- the reader the user picks for the XYZ text reads it: 3 atoms, radius O 0.66 and H 0.31.
+- XYZ text: the factory offers AtomXYZReader first (vtkParaVizXYZReader::CanReadFile accepts it)
+  and OpenDataFile opens it with AtomXYZReader;
+- PLOT3D: the ParaViz reader is not offered (CanReadFile refuses it), OpenDataFile picks
+  P3DReader;
+- paraview.simple.ParaVizXYZReader(FileName=...) makes an AtomXYZReader that reads the XYZ text:
+  3 atoms, radius O 0.66 and H 0.31;
+- a state file saved with the old name (ParaVizXYZReader) loads and reads the same 3 atoms.
 Prints each file's offered readers and OpenDataFile's pick; "xyz reader choice: passed" when all
 checks hold.
 """
@@ -25,6 +31,9 @@ import os
 import struct
 import sys
 import tempfile
+
+NEW_NAME = "AtomXYZReader"  # the XML name the reader factory knows
+OLD_NAME = "ParaVizXYZReader"  # the name before, kept for state files
 
 
 def write_files(directory):
@@ -61,24 +70,50 @@ def check_reader_choice():
         if picked is not None:
             simple.Delete(picked)
         lines.append("%s: offered %s; OpenDataFile picks %s" % (label, " ".join(names), pick))
-        offered = "ParaVizXYZReader" in names
-        if is_xyz and not offered:
-            failures.append("%s (XYZ text): ParaVizXYZReader not offered" % label)
+        offered = [n for n in names if n in (NEW_NAME, OLD_NAME)]
+        if is_xyz and (names[:1] != [NEW_NAME] or pick != NEW_NAME):
+            failures.append("%s (XYZ text): offered %s, OpenDataFile picks %s (expected %s "
+                            "first and picked)" % (label, names, pick, NEW_NAME))
+        if OLD_NAME in names:
+            failures.append("%s: the old name %s is offered too" % (label, OLD_NAME))
         if not is_xyz and offered:
-            failures.append("%s (PLOT3D): ParaVizXYZReader offered" % label)
-        if not is_xyz and "P3DReader" not in names:
-            failures.append("%s (PLOT3D): the PLOT3D reader is not offered" % label)
+            failures.append("%s (PLOT3D): the ParaViz reader is offered" % label)
+        if not is_xyz and pick != "P3DReader":
+            failures.append("%s (PLOT3D): OpenDataFile picks %s, not P3DReader" % (label, pick))
     path = os.path.join(work, "xyz_text.xyz")
     reader = simple.ParaVizXYZReader(FileName=path)
+    lines.append("ParaVizXYZReader() makes %s" % reader.GetXMLName())
+    if reader.GetXMLName() != NEW_NAME:
+        failures.append("ParaVizXYZReader() makes %s, not %s" % (reader.GetXMLName(), NEW_NAME))
+    check_water(reader, "ParaVizXYZReader()", lines, failures)
+    # A state file of the old name: save one, rename the proxy type, load it.
+    state = os.path.join(work, "old.pvsm")
+    simple.SaveState(state)
+    simple.Delete(reader)
+    with open(state) as f:
+        text = f.read()
+    with open(state, "w") as f:
+        f.write(text.replace('type="%s"' % NEW_NAME, 'type="%s"' % OLD_NAME))
+    simple.LoadState(state)
+    old = [p for p in simple.GetSources().values() if p.GetXMLName() == OLD_NAME]
+    lines.append("state with %s: %d reader(s) loaded" % (OLD_NAME, len(old)))
+    if len(old) != 1:
+        failures.append("the state file with %s loaded %d such readers" % (OLD_NAME, len(old)))
+    else:
+        check_water(old[0], "the old-name reader of the state file", lines, failures)
+    for p in list(simple.GetSources().values()):
+        simple.Delete(p)
+    return lines, failures
+
+
+def check_water(reader, what, lines, failures):
+    """Appends a failure unless `reader` reads the water molecule: 3 atoms, radii 0.31-0.66."""
     reader.UpdatePipeline()
     n = reader.GetDataInformation().GetNumberOfPoints()
     r = reader.PointData["radius"].GetRange() if "radius" in reader.PointData.keys() else None
-    lines.append("ParaVizXYZReader on xyz_text: %d atoms, radius range %s" % (n, r))
+    lines.append("%s on xyz_text: %d atoms, radius range %s" % (what, n, r))
     if n != 3 or r is None or abs(r[0] - 0.31) > 1e-6 or abs(r[1] - 0.66) > 1e-6:
-        failures.append("ParaVizXYZReader read %d atoms, radius %s (expected 3, 0.31..0.66)"
-                        % (n, r))
-    simple.Delete(reader)
-    return lines, failures
+        failures.append("%s read %d atoms, radius %s (expected 3, 0.31..0.66)" % (what, n, r))
 
 
 def report(lines, failures, label):
