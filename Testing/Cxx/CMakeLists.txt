@@ -2,6 +2,7 @@
 add_executable(paraviz_core_tests
   TestDecomposition.cxx
   TestLayout.cxx
+  TestLocalOrigin.cxx
   TestVisibilityRank.cxx
   TestReductionSchedule.cxx
   TestSubImage.cxx)
