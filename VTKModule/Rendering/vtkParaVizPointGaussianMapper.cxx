@@ -291,4 +291,7 @@ void vtkParaVizPointGaussianMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "SplatBounds: " << this->SplatBounds[0] << " " << this->SplatBounds[1] << " "
      << this->SplatBounds[2] << " " << this->SplatBounds[3] << " " << this->SplatBounds[4] << " "
      << this->SplatBounds[5] << "\n";
+  const vtkInternals& I = *this->Internals;
+  os << indent << "LocalOrigin: " << I.LocalOrigin[0] << " " << I.LocalOrigin[1] << " "
+     << I.LocalOrigin[2] << (I.FarDrawn ? " (last frame drawn with it)" : " (not in use)") << "\n";
 }
