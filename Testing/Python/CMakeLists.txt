@@ -97,8 +97,9 @@ paraviz_python_test(paraviz_gui_defaults_client_server_np3 3
   "${_dir}/test_gui_defaults.py" --server 3 --mpiexec "${PARAVIZ_MPIEXEC}" "--mpiflags=${_mpiflags}"
   --pvserver "${PARAVIZ_PVSERVER}")
 
-# *.xyz: the ParaViz XYZ reader is offered for XYZ text and not for PLOT3D files (pvpython, and
-# in the GUI client's own reader factory).
+# *.xyz: the ParaViz XYZ reader (AtomXYZReader) is offered first and picked by OpenDataFile for
+# XYZ text, and not offered for PLOT3D files (pvpython, and in the GUI client's own reader
+# factory); a state file of its old name ParaVizXYZReader still loads.
 paraviz_python_test(paraviz_xyz_reader_choice 1
   ${_driver} --expect "xyz reader choice: passed" --
   "${PARAVIZ_PVPYTHON}" "${_dir}/test_xyz_reader_choice.py")
@@ -118,6 +119,11 @@ if (PARAVIZ_PARAVIEW)
   paraviz_python_test(paraviz_gui_xyz_np1 1
     ${_driver} --expect "gui xyz reader choice: passed" --
     "${PARAVIZ_PVPYTHON}" "${_dir}/test_xyz_reader_choice.py" --gui "${PARAVIZ_PARAVIEW}")
+  # File > Open of *.xyz as clicked (QtTesting events: Open, the file, OK in the reader chooser,
+  # File > Save State): XYZ text opens with the ParaViz XYZ reader, PLOT3D files with P3DReader.
+  paraviz_python_test(paraviz_gui_xyz_open_np1 1
+    ${_driver} --expect "gui xyz open test passed" --
+    "${Python3_EXECUTABLE}" "${_dir}/test_gui_xyz_open.py" --paraview "${PARAVIZ_PARAVIEW}")
 else ()
   message(STATUS "paraview (GUI) not found: the GUI tests are not registered.")
 endif ()
@@ -168,6 +174,16 @@ paraviz_python_test(paraviz_pvbatch_far_np2 2
 paraviz_python_test(paraviz_pvbatch_far_stock_np1 1
   ${_driver} --expect "far from the origin test passed" -- "${PARAVIZ_PVBATCH}"
   --disable-xdisplay-test "${_dir}/test_pvbatch_far.py" --view stock)
+# The same with Point Gaussian (vtkParaVizPointGaussianMapper's local origin), plus an opacity
+# array and (stock view) hardware selection against the origin's.
+paraviz_python_test(paraviz_pvbatch_far_gaussian_np2 2
+  ${_driver} --expect "far from the origin test passed" -- ${_mpi} -np 2 -x PARAVIZ_PLUGIN_DIR
+  -x LP_NUM_THREADS "${PARAVIZ_PVBATCH}" --disable-xdisplay-test "${_dir}/test_pvbatch_far.py"
+  --representation "Point Gaussian")
+paraviz_python_test(paraviz_pvbatch_far_gaussian_stock_np1 1
+  ${_driver} --expect "far from the origin test passed" -- "${PARAVIZ_PVBATCH}"
+  --disable-xdisplay-test "${_dir}/test_pvbatch_far.py" --view stock
+  --representation "Point Gaussian")
 
 # Exact parity on data nobody tuned: a LAMMPS dump of random atoms whose spheres straddle every
 # cut face, through the ParaViz LAMMPS reader, a radius Calculator and the ParaViz Partition
