@@ -14,21 +14,28 @@
 #include <iostream>
 #include <limits>
 #include <sstream>
+#include <utility>
 
 namespace paraviz
 {
 namespace bench
 {
 
-double Median(std::vector<double> v)
+double Quantile(std::vector<double> v, double q)
 {
   if (v.empty())
   {
     return std::numeric_limits<double>::quiet_NaN();
   }
   std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+  const double h = (v.size() - 1) * std::min(std::max(q, 0.0), 1.0);
+  const std::size_t i = static_cast<std::size_t>(h);
+  return i + 1 < v.size() ? v[i] + (h - i) * (v[i + 1] - v[i]) : v[i];
+}
+
+double Median(std::vector<double> v)
+{
+  return Quantile(std::move(v), 0.5);
 }
 
 double Worst(const std::vector<double>& v, bool largest)
@@ -84,7 +91,7 @@ bool RenderCalibrationImages(const Options& opt, SubImage& front, SubImage& back
 
 /// Rank 0: one CSV row and one stdout line of a projected compositor at P ranks.
 void ReportModelRow(std::ostream& csv, const char* name, int P, const Setup& setup, double perRank,
-  const Options& opt, const std::vector<ModelFrame>& frames)
+                    const Options& opt, const std::vector<ModelFrame>& frames)
 {
   std::vector<double> t, smax, stot, rmax, msg, pix, act, root;
   for (const ModelFrame& m : frames)
@@ -156,8 +163,9 @@ int ProjectModel(const Options& opt)
       {
         const Camera cam = FrameCamera(setup, f, opt.Frames, opt.Width, opt.Height, opt.Hfov);
         frames.push_back(which == 3 ? ModelDirectComposite(setup, cam, opt.Width, opt.Height, costs)
-            : which == 2 ? ModelSwapComposite(setup, cam, opt.Width, opt.Height, costs)
-                         : ModelComposite(setup, cam, opt.Width, opt.Height, which == 1, costs));
+                           : which == 2
+                           ? ModelSwapComposite(setup, cam, opt.Width, opt.Height, costs)
+                           : ModelComposite(setup, cam, opt.Width, opt.Height, which == 1, costs));
       }
       const char* names[4] = { "ParaViz", "ZBuffer", "ParaViz-swap", "ParaViz-direct" };
       ReportModelRow(csv, names[which], P, setup, perRank, opt, frames);

@@ -34,6 +34,9 @@ void SleepyBarrier(MPI_Comm comm);
 // Summaries shared by the modes' tables and CSV files.
 /// Median of v; NaN when v is empty.
 double Median(std::vector<double> v);
+/// The q-quantile of v (0 <= q <= 1, linear between order statistics: Quantile(v, 0.5) is the
+/// median); NaN when v is empty.
+double Quantile(std::vector<double> v, double q);
 /// The largest (or smallest) value of v; NaN when v is empty or holds a NaN.
 double Worst(const std::vector<double>& v, bool largest);
 /// v rounded to an integer ("NA" for NaN).

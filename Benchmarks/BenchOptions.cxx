@@ -230,9 +230,10 @@ void AddExperimentOptions(ProgramOptions& t, Options& o)
     "clipped to the rank's owned region; every compositor is exact)",
     [&o] { o.Approximate = true; });
   t.AddFlag("--render-cost",
-    "instead of compositing: every rank renders its exact and its\n"
-    "approximate atom set alternately, in turn, fastest of --render-repeat\n"
-    "each, per frame; prints (and --csv writes) both times and their ratio",
+    "exact against approximate frame time (render + ParaViz composite)\n"
+    "side by side: per camera --repeat pairs of frames, one of each mode\n"
+    "back to back (order alternating); prints medians and the per-pair\n"
+    "ratio's median and quartiles (--csv per camera, --frame-csv per pair)",
     [&o] { o.RenderCost = true; });
 }
 

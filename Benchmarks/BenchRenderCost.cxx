@@ -1,18 +1,29 @@
-// paraviz-bench --render-cost: what exact mode's ghosts and clip cost in render time, measured
-// side by side in one run. Every rank renders, for every frame's camera, its exact atom set
-// (own atoms + ghosts, clipped to its owned region) and its approximate one (own atoms, no clip)
-// alternately (the order swapped from repeat to repeat), --render-repeat times each, keeping the
-// fastest of each; the ranks take turns while the others sleep, so a render has one core to
-// itself and a load change on a shared machine hits both modes alike. Rank 0 prints, per frame,
-// the max over ranks of each mode's time and their ratio (and writes them to --csv).
+// paraviz-bench --render-cost: what exact mode costs per frame (render + composite), measured
+// side by side in one run so that the noise of a shared machine cancels. For every frame's
+// camera, --repeat pairs of frames are run back to back: one frame of the approximate atom set
+// (own atoms, no clip) and one of the exact set (own atoms + ghosts, clipped to the owned
+// region), the order swapped from pair to pair. A frame is what a view does: every rank renders
+// (fastest of --render-repeat; with --render-in-turn the ranks take turns while the others
+// sleep, so that each render has a core to itself on an oversubscribed machine), then, after a
+// barrier, the ParaViz compositor composites the sub-images (the first --exchange and --masks
+// entries). render = max over ranks, composite = max over ranks of the integration time, frame =
+// render + composite. Rank 0 prints, per camera and over all pairs, the medians of both modes and
+// the median and interquartile range of the per-pair ratios exact/approximate, and checks both
+// composited images of each camera against a serial render (exact: 0 differing pixels owed).
 #include "BenchModes.h"
 #include "BenchScene.h"
 #include "ImageError.h"
 
+#include "Compositor.h"
+#include "FrameStats.h"
+
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <iomanip>
 #include <iostream>
+#include <limits>
+#include <string>
 #include <vector>
 
 #include <unistd.h>
@@ -50,9 +61,12 @@ SetupOptions MakeSetupOptions(const MPIProgram& mpi, const Options& opt)
 namespace
 {
 
+const double NaN = std::numeric_limits<double>::quiet_NaN();
+const char* const ModeNames[2] = { "approximate", "exact" };
+
 /// Fastest of `repeat` renders of atoms (with its clip) into image; HUGE_VAL on failure.
 double FastestRender(const Setup& setup, const RankAtoms& atoms, const Camera& cam, int repeat,
-  SphereRenderer& renderer, SubImage& image)
+                     SphereRenderer& renderer, SubImage& image)
 {
   double best = HUGE_VAL;
   for (int k = 0; k < repeat; ++k)
@@ -67,106 +81,375 @@ double FastestRender(const Setup& setup, const RankAtoms& atoms, const Camera& c
   return best;
 }
 
-/// Collective: this rank's fastest approximate and exact render times of one camera, in turn
-/// with the other ranks (seconds[0] approximate, seconds[1] exact). False if a render failed.
-bool TimeBothModes(const MPIProgram& mpi, const Setup& setup, const RankAtoms (&sets)[2],
-  const Camera& cam, int repeat, SphereRenderer& renderer, double (&seconds)[2])
+/// One frame's times, max over ranks (rank 0's copy).
+struct FrameTime
 {
-  SubImage image;
-  seconds[0] = seconds[1] = HUGE_VAL;
-  for (int r = 0; r < mpi.Size; ++r)
+  double Render = 0;
+  double Composite = 0;
+  double Frame() const { return this->Render + this->Composite; }
+};
+
+/// What rank 0 keeps of one camera, or of all of them: per mode (0 approximate, 1 exact) the
+/// frame times, per pair the ratios exact/approximate, the worst differing pixels.
+struct CostSeries
+{
+  std::vector<double> Render[2], Composite[2], Frame[2];
+  std::vector<double> FrameRatio, RenderRatio;
+  double DiffPixels[2] = { NaN, NaN };
+
+  void AddPair(const FrameTime (&t)[2])
   {
-    if (r == mpi.Rank)
+    for (int m = 0; m < 2; ++m)
     {
-      for (int k = 0; k < repeat; ++k)
+      this->Render[m].push_back(t[m].Render);
+      this->Composite[m].push_back(t[m].Composite);
+      this->Frame[m].push_back(t[m].Frame());
+    }
+    this->FrameRatio.push_back(t[1].Frame() / t[0].Frame());
+    this->RenderRatio.push_back(t[1].Render / t[0].Render);
+  }
+  void Append(const CostSeries& o)
+  {
+    for (int m = 0; m < 2; ++m)
+    {
+      this->Render[m].insert(this->Render[m].end(), o.Render[m].begin(), o.Render[m].end());
+      this->Composite[m].insert(this->Composite[m].end(), o.Composite[m].begin(),
+                                o.Composite[m].end());
+      this->Frame[m].insert(this->Frame[m].end(), o.Frame[m].begin(), o.Frame[m].end());
+      this->DiffPixels[m] = std::isnan(this->DiffPixels[m])
+        ? o.DiffPixels[m]
+        : std::max(this->DiffPixels[m], o.DiffPixels[m]);
+    }
+    this->FrameRatio.insert(this->FrameRatio.end(), o.FrameRatio.begin(), o.FrameRatio.end());
+    this->RenderRatio.insert(this->RenderRatio.end(), o.RenderRatio.begin(), o.RenderRatio.end());
+  }
+};
+
+/// One --render-cost run. Initialize() and Run() are collective; Report() is rank 0's.
+class RenderCost
+{
+public:
+  RenderCost(const MPIProgram& mpi, const Options& opt)
+    : Mpi(mpi)
+    , Opt(opt)
+  {
+  }
+  /// Geometry, both atom sets, renderer. Returns 0, or the exit code to stop with.
+  int Initialize();
+  /// Warm-up and timed cameras. False when a render or a composite failed (on every rank).
+  bool Run();
+  /// Rank 0: the table on stdout, --csv, --frame-csv, --check. Returns 0 or 1.
+  int Report();
+
+private:
+  bool RenderSet(int m, const Camera& cam, double& seconds);
+  bool TimeFrame(int m, const Camera& cam, const Viewpoint& vp, FrameTime& t);
+  void PrintRow(const std::string& label, const CostSeries& s) const;
+  void WriteCsvRow(std::ostream& csv, const std::string& label, const CostSeries& s) const;
+  const char* SceneName() const { return this->Opt.Straddle ? "straddle" : "inbox"; }
+
+  const MPIProgram& Mpi;
+  const Options& Opt;
+  Setup TheSetup;
+  RankAtoms Sets[2]; // approximate, exact
+  Atoms All;         // rank 0: the serial reference's atoms
+  SphereRenderer Renderer;
+  SubImage Image, Reference;
+  double GhostMean = 0, GhostMax = 0, GhostSecondsMax = 0;
+  std::string Exchange; // the exchange that ran last
+  std::vector<CostSeries> Cameras;
+  std::ofstream PairCsv;
+};
+
+int RenderCost::Initialize()
+{
+  std::string error;
+  if (!BuildSetup(MakeSetupOptions(this->Mpi, this->Opt), this->TheSetup, &error))
+  {
+    if (this->Mpi.Rank == 0)
+    {
+      std::cerr << "paraviz-bench: " << error << "\n";
+    }
+    return 2;
+  }
+  for (int m = 0; m < 2; ++m)
+  {
+    LoadRankAtoms(this->TheSetup, this->Mpi.Rank, m == 1, this->Sets[m]);
+    SelectRenderAtoms(this->TheSetup, this->Sets[m]);
+  }
+  if (!this->Mpi.AllTrue(this->Renderer.Initialize(this->Opt.Width, this->Opt.Height)))
+  {
+    std::cerr << "paraviz-bench: rank " << this->Mpi.Rank
+              << ": renderer: " << this->Renderer.GetError() << "\n";
+    return 1;
+  }
+  if (this->Mpi.Rank == 0 && this->Opt.Reference)
+  {
+    this->All = this->TheSetup.TheScene.GetAllAtoms();
+  }
+  const double mine[2] = { static_cast<double>(this->Sets[1].Ghosts), this->Sets[1].GhostSeconds };
+  double sum = 0, most[2] = { 0, 0 };
+  MPI_Reduce(&mine[0], &sum, 1, MPI_DOUBLE, MPI_SUM, 0, this->Mpi.Comm);
+  MPI_Reduce(mine, most, 2, MPI_DOUBLE, MPI_MAX, 0, this->Mpi.Comm);
+  this->GhostMean = sum / this->Mpi.Size;
+  this->GhostMax = most[0];
+  this->GhostSecondsMax = most[1];
+  if (this->Mpi.Rank == 0)
+  {
+    std::cout << "paraviz-bench --render-cost: P=" << this->Mpi.Size
+              << " grid=" << this->TheSetup.GridString() << " " << this->SceneName() << " "
+              << this->Opt.Width << "x" << this->Opt.Height << ", " << this->Opt.Repeat
+              << " pairs per camera, ranks render "
+              << (this->Opt.RenderInTurn ? "in turn" : "at once") << ", ghost atoms/rank "
+              << this->GhostMean << " (max " << this->GhostMax << ", selected in "
+              << FormatNumber(this->GhostSecondsMax, 3) << " s)\n"
+              << "camera frame_approx frame_exact ratio [q1 - q3] render_approx render_exact "
+                 "composite_approx composite_exact diffpx_approx diffpx_exact\n";
+    if (!this->Opt.FrameCsv.empty())
+    {
+      this->PairCsv.open(this->Opt.FrameCsv);
+      this->PairCsv << "P,grid,scene,frame,pair,first,render_approx_s,composite_approx_s,"
+                       "render_exact_s,composite_exact_s,frame_ratio\n";
+    }
+  }
+  return 0;
+}
+
+/// Collective: this rank's sub-image of set m into Image (fastest of --render-repeat, in turn
+/// with the other ranks for --render-in-turn, all at once otherwise); seconds: this rank's time.
+bool RenderCost::RenderSet(int m, const Camera& cam, double& seconds)
+{
+  const int repeat = this->Opt.RenderRepeat;
+  auto render = [&]
+  {
+    seconds =
+      FastestRender(this->TheSetup, this->Sets[m], cam, repeat, this->Renderer, this->Image);
+  };
+  SleepyBarrier(this->Mpi.Comm);
+  if (this->Opt.RenderInTurn)
+  {
+    for (int r = 0; r < this->Mpi.Size; ++r)
+    {
+      if (r == this->Mpi.Rank)
       {
-        for (int i = 0; i < 2; ++i)
+        render();
+      }
+      SleepyBarrier(this->Mpi.Comm);
+    }
+  }
+  else
+  {
+    render();
+  }
+  if (!this->Mpi.AllTrue(std::isfinite(seconds)))
+  {
+    std::cerr << "paraviz-bench: rank " << this->Mpi.Rank
+              << ": render failed: " << this->Renderer.GetError() << "\n";
+    return false;
+  }
+  return true;
+}
+
+/// Collective: one frame of set m (render, then composite after a barrier); t: max over ranks
+/// (rank 0). Rank 0's Image then holds the composited image.
+bool RenderCost::TimeFrame(int m, const Camera& cam, const Viewpoint& vp, FrameTime& t)
+{
+  FrameStats st;
+  if (!this->RenderSet(m, cam, st.RenderSeconds))
+  {
+    return false;
+  }
+  CompositeLayout layout;
+  layout.Encoding = this->Opt.Encoding;
+  layout.Exchange = this->Opt.Exchanges.front();
+  layout.OcclusionMasks = this->Opt.Masks.front();
+  std::string error;
+  MPI_Barrier(this->Mpi.Comm);
+  const bool ok = Composite(CompositeMode::ParaViz, this->Mpi.Comm, this->TheSetup.Decomp, layout,
+                            vp, this->Image, st, &error);
+  if (!this->Mpi.AllTrue(ok))
+  {
+    std::cerr << "paraviz-bench: rank " << this->Mpi.Rank << ": composite failed: " << error
+              << "\n";
+    return false;
+  }
+  const GlobalFrameStats g = ReduceFrameStats(this->Mpi.Comm, st, 0);
+  t.Render = g.RenderSecondsMax;
+  t.Composite = g.CompositeSecondsMax;
+  this->Exchange = CompositeExchangeName(static_cast<CompositeExchange>(g.Exchange));
+  return true;
+}
+
+bool RenderCost::Run()
+{
+  const Options& opt = this->Opt;
+  for (int f = -opt.Warmup; f < opt.Frames; ++f)
+  {
+    const Camera cam =
+      FrameCamera(this->TheSetup, std::max(f, 0), opt.Frames, opt.Width, opt.Height, opt.Hfov);
+    const Viewpoint vp = cam.GetViewpoint();
+    const bool reference = f >= 0 && opt.Reference;
+    if (reference && this->Mpi.Rank == 0)
+    {
+      // The serial reference: all atoms, no clip (untimed; the others sleep meanwhile).
+      this->Renderer.RemoveClipRegion();
+      if (!this->Renderer.Render(cam, this->All, this->Reference, false))
+      {
+        std::cerr << "paraviz-bench: reference render failed: " << this->Renderer.GetError()
+                  << "\n";
+        this->Reference = SubImage();
+      }
+    }
+    CostSeries s;
+    for (int k = 0; k < opt.Repeat; ++k)
+    {
+      FrameTime t[2];
+      for (int i = 0; i < 2; ++i)
+      {
+        const int m = (k + i) % 2; // approximate first in even pairs, exact first in odd ones
+        if (!this->TimeFrame(m, cam, vp, t[m]))
         {
-          const int m = (k + i) % 2; // approximate first on even repeats, exact first on odd
-          seconds[m] = std::min(seconds[m], FastestRender(setup, sets[m], cam, 1, renderer, image));
+          return false;
+        }
+        if (reference && k < 2 && this->Mpi.Rank == 0)
+        {
+          const ImageError e = MeasureImageError(this->Image, this->Reference);
+          const double px = e.Valid ? static_cast<double>(e.DifferingPixels) : HUGE_VAL;
+          s.DiffPixels[m] = std::isnan(s.DiffPixels[m]) ? px : std::max(s.DiffPixels[m], px);
+        }
+      }
+      if (f >= 0 && this->Mpi.Rank == 0)
+      {
+        s.AddPair(t);
+        if (this->PairCsv.is_open())
+        {
+          this->PairCsv << this->Mpi.Size << "," << this->TheSetup.GridString() << ","
+                        << this->SceneName() << "," << f << "," << k << "," << ModeNames[k % 2]
+                        << "," << FormatNumber(t[0].Render) << "," << FormatNumber(t[0].Composite)
+                        << "," << FormatNumber(t[1].Render) << "," << FormatNumber(t[1].Composite)
+                        << "," << FormatNumber(s.FrameRatio.back()) << "\n";
         }
       }
     }
-    SleepyBarrier(mpi.Comm);
+    if (f >= 0 && this->Mpi.Rank == 0)
+    {
+      this->Cameras.push_back(s);
+      this->PrintRow(std::to_string(f), s);
+    }
   }
-  return mpi.AllTrue(std::isfinite(seconds[0]) && std::isfinite(seconds[1]));
+  return true;
+}
+
+void RenderCost::PrintRow(const std::string& label, const CostSeries& s) const
+{
+  std::cout << std::left << std::setw(6) << label << std::right << std::setprecision(4)
+            << std::setw(10) << Median(s.Frame[0]) << std::setw(10) << Median(s.Frame[1])
+            << std::setw(9) << Median(s.FrameRatio) << "  [" << std::setw(6)
+            << Quantile(s.FrameRatio, 0.25) << " - " << std::setw(6) << Quantile(s.FrameRatio, 0.75)
+            << "]" << std::setw(10) << Median(s.Render[0]) << std::setw(10) << Median(s.Render[1])
+            << std::setw(11) << Median(s.Composite[0]) << std::setw(11) << Median(s.Composite[1])
+            << std::setw(8) << Count(s.DiffPixels[0]) << std::setw(8) << Count(s.DiffPixels[1])
+            << "\n";
+}
+
+void RenderCost::WriteCsvRow(std::ostream& csv, const std::string& label, const CostSeries& s) const
+{
+  csv << this->Mpi.Size << "," << this->TheSetup.GridString() << "," << this->SceneName() << ","
+      << label << "," << s.FrameRatio.size() << "," << (this->Opt.RenderInTurn ? "yes" : "no")
+      << "," << this->Exchange << "," << FormatNumber(this->GhostMean) << ","
+      << Count(this->GhostMax) << "," << FormatNumber(this->GhostSecondsMax) << ","
+      << FormatNumber(Median(s.Render[0])) << "," << FormatNumber(Median(s.Render[1])) << ","
+      << FormatNumber(Median(s.Composite[0])) << "," << FormatNumber(Median(s.Composite[1])) << ","
+      << FormatNumber(Median(s.Frame[0])) << "," << FormatNumber(Median(s.Frame[1])) << ","
+      << FormatNumber(Median(s.FrameRatio)) << "," << FormatNumber(Quantile(s.FrameRatio, 0.25))
+      << "," << FormatNumber(Quantile(s.FrameRatio, 0.75)) << ","
+      << FormatNumber(Median(s.RenderRatio)) << "," << Count(s.DiffPixels[0]) << ","
+      << Count(s.DiffPixels[1]) << "\n";
+}
+
+int RenderCost::Report()
+{
+  CostSeries all;
+  for (const CostSeries& s : this->Cameras)
+  {
+    all.Append(s);
+  }
+  this->PrintRow("all", all);
+  std::cout << "(columns: camera, frame_approx_s, frame_exact_s, median of the per-pair ratios "
+               "exact/approx [quartiles], render approx, render exact, composite approx, "
+               "composite exact (medians, max over ranks), differing pixels approx, exact; "
+               "exchange "
+            << this->Exchange << ")\n";
+  int code = 0;
+  if (!this->Opt.Csv.empty())
+  {
+    std::ofstream csv(this->Opt.Csv);
+    csv << "P,grid,scene,frame,pairs,render_in_turn,exchange,ghost_atoms_mean,ghost_atoms_max,"
+           "ghost_s,render_approx_s,render_exact_s,composite_approx_s,composite_exact_s,"
+           "frame_approx_s,frame_exact_s,frame_ratio,frame_ratio_q1,frame_ratio_q3,"
+           "render_ratio,diff_pixels_approx,diff_pixels_exact\n";
+    for (std::size_t f = 0; f < this->Cameras.size(); ++f)
+    {
+      this->WriteCsvRow(csv, std::to_string(f), this->Cameras[f]);
+    }
+    this->WriteCsvRow(csv, "all", all);
+    if (!csv)
+    {
+      std::cerr << "paraviz-bench: cannot write " << this->Opt.Csv << "\n";
+      code = 1;
+    }
+  }
+  if (this->Opt.Check)
+  {
+    // Exact mode owes the serial image in every camera; the times must be real numbers.
+    std::vector<std::string> problems;
+    if (!this->Opt.Reference)
+    {
+      problems.push_back("--check needs the reference render (drop --no-reference)");
+    }
+    else if (!(all.DiffPixels[1] == 0))
+    {
+      problems.push_back("exact mode differs from the serial render in " +
+                         Count(all.DiffPixels[1]) + " pixels in its worst camera");
+    }
+    if (!std::all_of(all.FrameRatio.begin(), all.FrameRatio.end(),
+                     [](double r) { return r > 0 && std::isfinite(r); }))
+    {
+      problems.push_back("a frame time ratio is not a positive number");
+    }
+    if (this->Opt.Straddle && !(this->GhostMax > 0))
+    {
+      problems.push_back("exact mode found no ghost atoms in the straddling scene");
+    }
+    for (const std::string& p : problems)
+    {
+      std::cerr << "paraviz-bench: CHECK FAILED: " << p << "\n";
+    }
+    if (problems.empty())
+    {
+      std::cerr << "paraviz-bench: check passed (--render-cost, " << all.FrameRatio.size()
+                << " pairs, exact mode 0 differing pixels)\n";
+    }
+    code = problems.empty() ? code : 1;
+  }
+  return code;
 }
 
 } // namespace
 
 int RunRenderCost(const MPIProgram& mpi, const Options& opt)
 {
-  Setup setup;
-  std::string error;
-  if (!BuildSetup(MakeSetupOptions(mpi, opt), setup, &error))
+  RenderCost run(mpi, opt);
+  const int code = run.Initialize();
+  if (code != 0)
   {
-    if (mpi.Rank == 0)
-    {
-      std::cerr << "paraviz-bench: " << error << "\n";
-    }
-    return 2;
+    return code;
   }
-  RankAtoms sets[2]; // approximate, exact
-  for (int m = 0; m < 2; ++m)
+  if (!run.Run())
   {
-    LoadRankAtoms(setup, mpi.Rank, m == 1, sets[m]);
-    SelectRenderAtoms(setup, sets[m]);
-  }
-  SphereRenderer renderer;
-  if (!mpi.AllTrue(renderer.Initialize(opt.Width, opt.Height)))
-  {
-    std::cerr << "paraviz-bench: rank " << mpi.Rank << ": renderer: " << renderer.GetError()
-              << "\n";
     return 1;
   }
-  double ghosts = static_cast<double>(sets[1].Ghosts), ghostsSum = 0, ghostsMax = 0;
-  MPI_Reduce(&ghosts, &ghostsSum, 1, MPI_DOUBLE, MPI_SUM, 0, mpi.Comm);
-  MPI_Reduce(&ghosts, &ghostsMax, 1, MPI_DOUBLE, MPI_MAX, 0, mpi.Comm);
-  std::ofstream csv;
-  if (mpi.Rank == 0)
-  {
-    std::cout << "paraviz-bench --render-cost: P=" << mpi.Size << " grid=" << setup.GridString()
-              << (opt.Straddle ? " straddle" : " in-box") << " ghost atoms/rank "
-              << ghostsSum / mpi.Size << " (max " << ghostsMax << ")\n"
-              << "frame render_approx_s render_exact_s exact/approx (max over ranks)\n";
-    if (!opt.Csv.empty())
-    {
-      csv.open(opt.Csv);
-      csv << "P,grid,scene,frame,render_approx_s,render_exact_s,ratio,ghost_atoms_mean,"
-             "ghost_atoms_max\n";
-    }
-  }
-  std::vector<double> ratios;
-  for (int f = -opt.Warmup; f < opt.Frames; ++f)
-  {
-    const Camera cam =
-      FrameCamera(setup, std::max(f, 0), opt.Frames, opt.Width, opt.Height, opt.Hfov);
-    double mine[2], most[2] = { 0, 0 };
-    if (!TimeBothModes(mpi, setup, sets, cam, opt.RenderRepeat, renderer, mine))
-    {
-      std::cerr << "paraviz-bench: rank " << mpi.Rank << ": render failed\n";
-      return 1;
-    }
-    MPI_Reduce(mine, most, 2, MPI_DOUBLE, MPI_MAX, 0, mpi.Comm);
-    if (mpi.Rank == 0 && f >= 0)
-    {
-      ratios.push_back(most[1] / most[0]);
-      std::cout << f << " " << most[0] << " " << most[1] << " " << ratios.back() << "\n";
-      if (csv.is_open())
-      {
-        csv << mpi.Size << "," << setup.GridString() << "," << (opt.Straddle ? "straddle" : "inbox")
-            << "," << f << "," << FormatNumber(most[0]) << "," << FormatNumber(most[1]) << ","
-            << FormatNumber(ratios.back()) << "," << FormatNumber(ghostsSum / mpi.Size) << ","
-            << Count(ghostsMax) << "\n";
-      }
-    }
-  }
-  if (mpi.Rank == 0)
-  {
-    std::cout << "median exact/approx render time ratio " << FormatNumber(Median(ratios), 4)
-              << "\n";
-  }
-  return 0;
+  return mpi.Rank == 0 ? run.Report() : 0;
 }
 
 } // namespace bench
