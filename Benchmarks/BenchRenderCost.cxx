@@ -24,6 +24,7 @@
 #include <iostream>
 #include <limits>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <unistd.h>
@@ -79,6 +80,22 @@ double FastestRender(const Setup& setup, const RankAtoms& atoms, const Camera& c
     best = std::min(best, MPI_Wtime() - t0);
   }
   return best;
+}
+
+/// A distribution-free confidence interval of the median of v, about 95%: the order statistics
+/// j and k (1-based) with j = floor((n - 1.96 sqrt(n)) / 2), k = ceil(1 + (n + 1.96 sqrt(n)) / 2)
+/// (the normal approximation of the binomial; clamped to 1..n). NaN for an empty v.
+std::pair<double, double> MedianInterval(std::vector<double> v)
+{
+  if (v.empty())
+  {
+    return { NaN, NaN };
+  }
+  std::sort(v.begin(), v.end());
+  const double n = static_cast<double>(v.size()), w = 1.96 * std::sqrt(n);
+  const double j = std::max(1.0, std::floor(0.5 * (n - w)));
+  const double k = std::min(n, std::ceil(1 + 0.5 * (n + w)));
+  return { v[static_cast<std::size_t>(j) - 1], v[static_cast<std::size_t>(k) - 1] };
 }
 
 /// One frame's times, max over ranks (rank 0's copy).
@@ -142,8 +159,8 @@ public:
   int Report();
 
 private:
-  bool RenderSet(int m, const Camera& cam, double& seconds);
-  bool TimeFrame(int m, const Camera& cam, const Viewpoint& vp, FrameTime& t);
+  bool RenderPair(int first, const Camera& cam, double (&seconds)[2]);
+  bool TimePair(int first, const Camera& cam, const Viewpoint& vp, FrameTime (&t)[2]);
   void PrintRow(const std::string& label, const CostSeries& s) const;
   void WriteCsvRow(std::ostream& csv, const std::string& label, const CostSeries& s) const;
   const char* SceneName() const { return this->Opt.Straddle ? "straddle" : "inbox"; }
@@ -154,7 +171,7 @@ private:
   RankAtoms Sets[2]; // approximate, exact
   Atoms All;         // rank 0: the serial reference's atoms
   SphereRenderer Renderer;
-  SubImage Image, Reference;
+  SubImage Images[2], Reference; // per mode
   double GhostMean = 0, GhostMax = 0, GhostSecondsMax = 0;
   std::string Exchange; // the exchange that ran last
   std::vector<CostSeries> Cameras;
@@ -203,7 +220,8 @@ int RenderCost::Initialize()
               << (this->Opt.RenderInTurn ? "in turn" : "at once") << ", ghost atoms/rank "
               << this->GhostMean << " (max " << this->GhostMax << ", selected in "
               << FormatNumber(this->GhostSecondsMax, 3) << " s)\n"
-              << "camera frame_approx frame_exact ratio [q1 - q3] render_approx render_exact "
+              << "camera frame_approx frame_exact ratio [q1 - q3] (95% CI of the median) "
+                 "render_approx render_exact "
                  "composite_approx composite_exact diffpx_approx diffpx_exact\n";
     if (!this->Opt.FrameCsv.empty())
     {
@@ -215,15 +233,17 @@ int RenderCost::Initialize()
   return 0;
 }
 
-/// Collective: this rank's sub-image of set m into Image (fastest of --render-repeat, in turn
-/// with the other ranks for --render-in-turn, all at once otherwise); seconds: this rank's time.
-bool RenderCost::RenderSet(int m, const Camera& cam, double& seconds)
+/// Collective: this rank's sub-images of both sets, `first` first, into Images (fastest of
+/// --render-repeat each); seconds[m]: this rank's times. With --render-in-turn the ranks take
+/// turns, each rendering its two sets back to back while the others sleep; otherwise all ranks
+/// render set `first` at once, then the other one.
+bool RenderCost::RenderPair(int first, const Camera& cam, double (&seconds)[2])
 {
   const int repeat = this->Opt.RenderRepeat;
-  auto render = [&]
+  auto render = [&](int m)
   {
-    seconds =
-      FastestRender(this->TheSetup, this->Sets[m], cam, repeat, this->Renderer, this->Image);
+    seconds[m] =
+      FastestRender(this->TheSetup, this->Sets[m], cam, repeat, this->Renderer, this->Images[m]);
   };
   SleepyBarrier(this->Mpi.Comm);
   if (this->Opt.RenderInTurn)
@@ -232,16 +252,19 @@ bool RenderCost::RenderSet(int m, const Camera& cam, double& seconds)
     {
       if (r == this->Mpi.Rank)
       {
-        render();
+        render(first);
+        render(1 - first);
       }
       SleepyBarrier(this->Mpi.Comm);
     }
   }
   else
   {
-    render();
+    render(first);
+    SleepyBarrier(this->Mpi.Comm);
+    render(1 - first);
   }
-  if (!this->Mpi.AllTrue(std::isfinite(seconds)))
+  if (!this->Mpi.AllTrue(std::isfinite(seconds[0]) && std::isfinite(seconds[1])))
   {
     std::cerr << "paraviz-bench: rank " << this->Mpi.Rank
               << ": render failed: " << this->Renderer.GetError() << "\n";
@@ -250,33 +273,40 @@ bool RenderCost::RenderSet(int m, const Camera& cam, double& seconds)
   return true;
 }
 
-/// Collective: one frame of set m (render, then composite after a barrier); t: max over ranks
-/// (rank 0). Rank 0's Image then holds the composited image.
-bool RenderCost::TimeFrame(int m, const Camera& cam, const Viewpoint& vp, FrameTime& t)
+/// Collective: one pair of frames, `first` first: both renders (RenderPair), then the two
+/// composites after a barrier each; t[m]: max over ranks (rank 0). Rank 0's Images then hold
+/// the composited images.
+bool RenderCost::TimePair(int first, const Camera& cam, const Viewpoint& vp, FrameTime (&t)[2])
 {
-  FrameStats st;
-  if (!this->RenderSet(m, cam, st.RenderSeconds))
+  double seconds[2];
+  if (!this->RenderPair(first, cam, seconds))
   {
     return false;
   }
+  FrameStats st[2];
+  st[0].RenderSeconds = seconds[0];
+  st[1].RenderSeconds = seconds[1];
   CompositeLayout layout;
   layout.Encoding = this->Opt.Encoding;
   layout.Exchange = this->Opt.Exchanges.front();
   layout.OcclusionMasks = this->Opt.Masks.front();
-  std::string error;
-  MPI_Barrier(this->Mpi.Comm);
-  const bool ok = Composite(CompositeMode::ParaViz, this->Mpi.Comm, this->TheSetup.Decomp, layout,
-                            vp, this->Image, st, &error);
-  if (!this->Mpi.AllTrue(ok))
+  for (int m : { first, 1 - first })
   {
-    std::cerr << "paraviz-bench: rank " << this->Mpi.Rank << ": composite failed: " << error
-              << "\n";
-    return false;
+    std::string error;
+    MPI_Barrier(this->Mpi.Comm);
+    const bool ok = Composite(CompositeMode::ParaViz, this->Mpi.Comm, this->TheSetup.Decomp, layout,
+                              vp, this->Images[m], st[m], &error);
+    if (!this->Mpi.AllTrue(ok))
+    {
+      std::cerr << "paraviz-bench: rank " << this->Mpi.Rank << ": composite failed: " << error
+                << "\n";
+      return false;
+    }
+    const GlobalFrameStats g = ReduceFrameStats(this->Mpi.Comm, st[m], 0);
+    t[m].Render = g.RenderSecondsMax;
+    t[m].Composite = g.CompositeSecondsMax;
+    this->Exchange = CompositeExchangeName(static_cast<CompositeExchange>(g.Exchange));
   }
-  const GlobalFrameStats g = ReduceFrameStats(this->Mpi.Comm, st, 0);
-  t.Render = g.RenderSecondsMax;
-  t.Composite = g.CompositeSecondsMax;
-  this->Exchange = CompositeExchangeName(static_cast<CompositeExchange>(g.Exchange));
   return true;
 }
 
@@ -304,19 +334,15 @@ bool RenderCost::Run()
     for (int k = 0; k < opt.Repeat; ++k)
     {
       FrameTime t[2];
-      for (int i = 0; i < 2; ++i)
+      if (!this->TimePair(k % 2, cam, vp, t)) // approximate first in even pairs
       {
-        const int m = (k + i) % 2; // approximate first in even pairs, exact first in odd ones
-        if (!this->TimeFrame(m, cam, vp, t[m]))
-        {
-          return false;
-        }
-        if (reference && k < 2 && this->Mpi.Rank == 0)
-        {
-          const ImageError e = MeasureImageError(this->Image, this->Reference);
-          const double px = e.Valid ? static_cast<double>(e.DifferingPixels) : HUGE_VAL;
-          s.DiffPixels[m] = std::isnan(s.DiffPixels[m]) ? px : std::max(s.DiffPixels[m], px);
-        }
+        return false;
+      }
+      for (int m = 0; m < 2 && reference && k < 2 && this->Mpi.Rank == 0; ++m)
+      {
+        const ImageError e = MeasureImageError(this->Images[m], this->Reference);
+        const double px = e.Valid ? static_cast<double>(e.DifferingPixels) : HUGE_VAL;
+        s.DiffPixels[m] = std::isnan(s.DiffPixels[m]) ? px : std::max(s.DiffPixels[m], px);
       }
       if (f >= 0 && this->Mpi.Rank == 0)
       {
@@ -342,11 +368,13 @@ bool RenderCost::Run()
 
 void RenderCost::PrintRow(const std::string& label, const CostSeries& s) const
 {
+  const std::pair<double, double> ci = MedianInterval(s.FrameRatio);
   std::cout << std::left << std::setw(6) << label << std::right << std::setprecision(4)
             << std::setw(10) << Median(s.Frame[0]) << std::setw(10) << Median(s.Frame[1])
             << std::setw(9) << Median(s.FrameRatio) << "  [" << std::setw(6)
             << Quantile(s.FrameRatio, 0.25) << " - " << std::setw(6) << Quantile(s.FrameRatio, 0.75)
-            << "]" << std::setw(10) << Median(s.Render[0]) << std::setw(10) << Median(s.Render[1])
+            << "]  (" << std::setw(6) << ci.first << " - " << std::setw(6) << ci.second << ")"
+            << std::setw(10) << Median(s.Render[0]) << std::setw(10) << Median(s.Render[1])
             << std::setw(11) << Median(s.Composite[0]) << std::setw(11) << Median(s.Composite[1])
             << std::setw(8) << Count(s.DiffPixels[0]) << std::setw(8) << Count(s.DiffPixels[1])
             << "\n";
@@ -354,17 +382,28 @@ void RenderCost::PrintRow(const std::string& label, const CostSeries& s) const
 
 void RenderCost::WriteCsvRow(std::ostream& csv, const std::string& label, const CostSeries& s) const
 {
+  const std::pair<double, double> ci = MedianInterval(s.FrameRatio);
+  const double values[] = { Median(s.Render[0]),
+                            Median(s.Render[1]),
+                            Median(s.Composite[0]),
+                            Median(s.Composite[1]),
+                            Median(s.Frame[0]),
+                            Median(s.Frame[1]),
+                            Median(s.FrameRatio),
+                            Quantile(s.FrameRatio, 0.25),
+                            Quantile(s.FrameRatio, 0.75),
+                            ci.first,
+                            ci.second,
+                            Median(s.RenderRatio) };
   csv << this->Mpi.Size << "," << this->TheSetup.GridString() << "," << this->SceneName() << ","
       << label << "," << s.FrameRatio.size() << "," << (this->Opt.RenderInTurn ? "yes" : "no")
       << "," << this->Exchange << "," << FormatNumber(this->GhostMean) << ","
-      << Count(this->GhostMax) << "," << FormatNumber(this->GhostSecondsMax) << ","
-      << FormatNumber(Median(s.Render[0])) << "," << FormatNumber(Median(s.Render[1])) << ","
-      << FormatNumber(Median(s.Composite[0])) << "," << FormatNumber(Median(s.Composite[1])) << ","
-      << FormatNumber(Median(s.Frame[0])) << "," << FormatNumber(Median(s.Frame[1])) << ","
-      << FormatNumber(Median(s.FrameRatio)) << "," << FormatNumber(Quantile(s.FrameRatio, 0.25))
-      << "," << FormatNumber(Quantile(s.FrameRatio, 0.75)) << ","
-      << FormatNumber(Median(s.RenderRatio)) << "," << Count(s.DiffPixels[0]) << ","
-      << Count(s.DiffPixels[1]) << "\n";
+      << Count(this->GhostMax) << "," << FormatNumber(this->GhostSecondsMax);
+  for (double v : values)
+  {
+    csv << "," << FormatNumber(v);
+  }
+  csv << "," << Count(s.DiffPixels[0]) << "," << Count(s.DiffPixels[1]) << "\n";
 }
 
 int RenderCost::Report()
@@ -375,10 +414,10 @@ int RenderCost::Report()
     all.Append(s);
   }
   this->PrintRow("all", all);
-  std::cout << "(columns: camera, frame_approx_s, frame_exact_s, median of the per-pair ratios "
-               "exact/approx [quartiles], render approx, render exact, composite approx, "
-               "composite exact (medians, max over ranks), differing pixels approx, exact; "
-               "exchange "
+  std::cout << "(columns: camera, frame_approx_s, frame_exact_s, median of the per-pair "
+               "ratios exact/approx [quartiles] (its ~95% confidence interval), render approx, "
+               "render exact, composite approx, composite exact (medians, max over ranks), "
+               "differing pixels approx, exact; exchange "
             << this->Exchange << ")\n";
   int code = 0;
   if (!this->Opt.Csv.empty())
@@ -387,6 +426,7 @@ int RenderCost::Report()
     csv << "P,grid,scene,frame,pairs,render_in_turn,exchange,ghost_atoms_mean,ghost_atoms_max,"
            "ghost_s,render_approx_s,render_exact_s,composite_approx_s,composite_exact_s,"
            "frame_approx_s,frame_exact_s,frame_ratio,frame_ratio_q1,frame_ratio_q3,"
+           "frame_ratio_ci_lo,frame_ratio_ci_hi,"
            "render_ratio,diff_pixels_approx,diff_pixels_exact\n";
     for (std::size_t f = 0; f < this->Cameras.size(); ++f)
     {
@@ -416,6 +456,11 @@ int RenderCost::Report()
                      [](double r) { return r > 0 && std::isfinite(r); }))
     {
       problems.push_back("a frame time ratio is not a positive number");
+    }
+    if (this->Opt.Reference && this->Opt.Straddle && !(all.DiffPixels[0] > 0))
+    {
+      // The negative control: the comparison must see the box-face error of approximate mode.
+      problems.push_back("approximate mode shows no box-face error in the straddling scene");
     }
     if (this->Opt.Straddle && !(this->GhostMax > 0))
     {

@@ -95,6 +95,19 @@ else ()
     add_test(NAME bench_noncube_straddle_np8
       COMMAND ${PARAVIZ_MPIEXEC} ${PARAVIZ_MPIEXEC_FLAGS} -np 8 $<TARGET_FILE:paraviz_bench>
         --quick --straddle --check --atoms-per-rank 3000 --width 192 --height 144)
+    # --render-cost (exact against approximate frame time, side by side) with straddling
+    # spheres: every exact composite equals the serial render and every approximate one shows
+    # the box-face error (--check), ranks rendering at once (2) and in turn (4, direct exchange).
+    add_test(NAME bench_render_cost_exact_np2
+      COMMAND ${PARAVIZ_MPIEXEC} ${PARAVIZ_MPIEXEC_FLAGS} -np 2 $<TARGET_FILE:paraviz_bench>
+        --quick --straddle --check --render-cost --repeat 2 --atoms-per-rank 2000 --width 192
+        --height 144)
+    add_test(NAME bench_render_cost_exact_np4
+      COMMAND ${PARAVIZ_MPIEXEC} ${PARAVIZ_MPIEXEC_FLAGS} -np 4 $<TARGET_FILE:paraviz_bench>
+        --quick --straddle --check --render-cost --repeat 2 --render-in-turn --exchange direct
+        --atoms-per-rank 2000 --width 192 --height 144)
+    list(APPEND _paraviz_bench_exact_tests bench_render_cost_exact_np2
+      bench_render_cost_exact_np4)
     set_tests_properties(${_paraviz_bench_exact_tests} bench_straddle_approximate_differs_np4
       bench_noncube_inbox_np8 bench_noncube_straddle_np8 PROPERTIES
       ENVIRONMENT "LP_NUM_THREADS=1" TIMEOUT 300 PROCESSORS 2 LABELS "bench;mpi")
