@@ -457,21 +457,48 @@ def best_cost_rows(frames):
 
 
 def render_cost_rows(rows):
-    """paraviz-bench --render-cost runs: medians over the frames, per scene and P."""
+    """paraviz-bench --render-cost runs, one row per scene and P: its "all" row (medians over
+    every camera's pairs, the per-pair ratio's median, quartiles and ~95% confidence interval
+    of the median)."""
     out = []
     for scene in ("inbox", "straddle"):
         for P in sorted({int(r["P"]) for r in rows}):
-            rs = [r for r in rows if r["scene"] == scene and int(r["P"]) == P]
-            if rs:
-                out.append([scene, P, len(rs), med(rs, "ghost_atoms_mean"),
-                            med(rs, "render_approx_s"), med(rs, "render_exact_s"),
-                            med(rs, "ratio")])
+            rs = [r for r in rows if r["scene"] == scene and int(r["P"]) == P
+                  and r["frame"] == "all"]
+            for r in rs:
+                out.append([scene, P, r["render_in_turn"], r["pairs"], r["exchange"],
+                            r["ghost_atoms_mean"], r["ghost_s"], r["render_approx_s"],
+                            r["render_exact_s"], r["composite_approx_s"],
+                            r["composite_exact_s"], r["frame_approx_s"], r["frame_exact_s"],
+                            r["frame_ratio"],
+                            "%.3g - %.3g" % (num(r["frame_ratio_q1"]), num(r["frame_ratio_q3"])),
+                            "%.3g - %.3g" % (num(r["frame_ratio_ci_lo"]),
+                                             num(r["frame_ratio_ci_hi"])),
+                            r["diff_pixels_approx"], r["diff_pixels_exact"]])
     return out
 
 
+RENDER_COST_HEADER = ["scene", "P", "in turn", "pairs", "exchange", "ghosts/rank", "ghost_s",
+                      "render approx", "render exact", "composite approx", "composite exact",
+                      "frame approx", "frame exact", "frame exact/approx (median of pairs)",
+                      "quartiles", "~95% CI", "diff px approx", "diff px exact"]
+
+
+def error_cost(out):
+    """error-cost-table.md from error-render-cost.csv alone (ROUNDS=0 runs)."""
+    cost_rows = read(os.path.join(out, "error-render-cost.csv"))
+    if cost_rows:
+        with open(os.path.join(out, "error-cost-table.md"), "w") as f:
+            f.write(table(RENDER_COST_HEADER, render_cost_rows(cost_rows)))
+        print("wrote", os.path.join(out, "error-cost-table.md"))
+
+
 def error(out):
+    error_cost(out)
     rows = read(os.path.join(out, "error.csv"))
     if not rows:
+        if os.path.exists(os.path.join(out, "error-render-cost.csv")):
+            return
         sys.exit("plot_bench: no error.csv in " + out)
     fig, axes = plt.subplots(1, 2, figsize=(13, 5))
     error_scatter(axes, rows)
@@ -497,12 +524,6 @@ def error(out):
                            "best integr approx", "best integr exact", "best frame approx",
                            "best frame exact", "best frame exact/approx"],
                           best_cost_rows(frames)))
-        cost_rows = read(os.path.join(out, "error-render-cost.csv"))
-        if cost_rows:
-            f.write("\n")
-            f.write(table(["scene", "P", "frames", "ghosts/rank", "render approx",
-                           "render exact", "render exact/approx"],
-                          render_cost_rows(cost_rows)))
     print("wrote", os.path.join(out, "error.png"), os.path.join(out, "error-table.md"))
 
 

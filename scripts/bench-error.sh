@@ -11,14 +11,18 @@
 # atoms (no clip).
 # Results: $OUT_DIR/error.csv (one row per scene, round, mode, P, compositor: the paraviz-bench
 # --csv columns after scene and round columns), error-frames.csv, error-render-cost.csv (the
-# --render-cost runs), error.png, error-diff.png, error-table.md (medians over the rounds).
-# Usage: scripts/bench-error.sh [P ...]
+# --render-cost runs: one row per scene, P and camera, and an "all" row), error-render-cost-
+# pairs.csv (one row per pair of frames), error.png, error-diff.png, error-table.md (medians
+# over the rounds).
+# Usage: scripts/bench-error.sh [P ...]   (ROUNDS=0: only the --render-cost runs; COST_PS="2 4
+# 8": their P values, default the same as the rounds'; PAIRS: pairs per camera, default 8)
 source "$(dirname "$0")/bench-common.sh"
 PS=("$@"); [ ${#PS[@]} -gt 0 ] || PS=(4 8)
 FRAMES="${FRAMES:-5}"
 ATOMS="${ATOMS:-64000}"
 machine_note >> "$OUT_DIR/error.note"
 ROUNDS="${ROUNDS:-3}"
+read -r -a COST_PS <<< "${COST_PS:-}"
 # ROUNDS=0: only the --render-cost runs (the rounds' results in OUT_DIR stay).
 [ "$ROUNDS" = 0 ] || rm -f "$OUT_DIR/error.csv" "$OUT_DIR/error-frames.csv"
 # append_rows SRC DST SCENE ROUND: SRC's rows (and, for a new DST, its header) after scene and
@@ -47,21 +51,28 @@ for p in "${PS[@]}"; do
     done
   done
 done
-# Render time of exact against approximate mode side by side in one run per scene and P (the
-# ranks in turn, the two atom sets alternately, fastest of 5 renders each per frame): the
-# rounds above compare separate runs, whose render times a shared machine's load moves more
-# than exact mode does.
-rm -f "$OUT_DIR/error-render-cost.csv"
-for p in "${PS[@]}"; do
+# Frame time (render + composite) of exact against approximate mode side by side in one run per
+# scene and P (paraviz-bench --render-cost): per camera PAIRS pairs of frames, one of each mode
+# back to back (each rank renders its two atom sets one after the other), the order alternating;
+# the ranks render at once when there is a core per rank, in turn otherwise; the composite is
+# the view's default exchange (auto). The rounds above compare separate runs, whose times a
+# shared machine's load moves more than exact mode does; the pairs cancel that.
+rm -f "$OUT_DIR/error-render-cost.csv" "$OUT_DIR/error-render-cost-pairs.csv"
+[ ${#COST_PS[@]} -gt 0 ] || COST_PS=("${PS[@]}")
+for p in "${COST_PS[@]}"; do
   for scene in inbox straddle; do
     flag=(); [ $scene = straddle ] && flag+=(--straddle)
+    [ "$p" -gt "$(nproc)" ] && flag+=(--render-in-turn)
     run_bench "$p" --render-cost --atoms-per-rank "$ATOMS" --frames "$FRAMES" \
-      --render-repeat "${COST_RENDER_REPEAT:-5}" "${flag[@]}" \
-      --csv "$OUT_DIR/error-render-cost-$scene-$p.csv"
-    f="$OUT_DIR/error-render-cost-$scene-$p.csv"
-    [ -s "$OUT_DIR/error-render-cost.csv" ] || head -1 "$f" > "$OUT_DIR/error-render-cost.csv"
-    tail -n +2 "$f" >> "$OUT_DIR/error-render-cost.csv"
-    rm -f "$f"
+      --repeat "${PAIRS:-8}" --exchange auto "${flag[@]}" \
+      --csv "$OUT_DIR/error-render-cost-$scene-$p.csv" \
+      --frame-csv "$OUT_DIR/error-render-cost-pairs-$scene-$p.csv"
+    for kind in render-cost render-cost-pairs; do
+      f="$OUT_DIR/error-$kind-$scene-$p.csv"
+      [ -s "$OUT_DIR/error-$kind.csv" ] || head -1 "$f" > "$OUT_DIR/error-$kind.csv"
+      tail -n +2 "$f" >> "$OUT_DIR/error-$kind.csv"
+      rm -f "$f"
+    done
   done
 done
 # Keep the straddling reference and the ParaViz images of both modes at the largest P
