@@ -6,8 +6,9 @@
 // region; --approximate: its own atoms only, the paper's mode; see RankAtoms in BenchScene.h);
 // then, after a barrier, each compositor in turn composites those very sub-images, so integration
 // time is measured alone. ZBuffer and IceT composite the same sub-images as ParaViz (ghosts +
-// clip keep depth compositing exact); the serial reference is all atoms, no clip. Over K frames the camera orbits the domain; times are medians over the frames.
-// Rank 0 also renders all atoms serially and every composited image is compared with it.
+// clip keep depth compositing exact); the serial reference is all atoms, no clip. Over K frames the
+// camera orbits the domain; times are medians over the frames. Rank 0 also renders all atoms
+// serially and every composited image is compared with it.
 #include "BenchModes.h"
 #include "BenchScene.h"
 #include "IceTCompositor.h"
@@ -26,7 +27,6 @@
 #include <iostream>
 #include <limits>
 #include <sstream>
-
 
 namespace paraviz
 {
@@ -79,8 +79,8 @@ std::string ExchangeRan(const std::vector<double>& ran)
   {
     return "NA";
   }
-  const bool same = std::count(ran.begin(), ran.end(), ran.front()) ==
-    static_cast<std::ptrdiff_t>(ran.size());
+  const bool same =
+    std::count(ran.begin(), ran.end(), ran.front()) == static_cast<std::ptrdiff_t>(ran.size());
   return same ? CompositeExchangeName(static_cast<CompositeExchange>(static_cast<int>(ran.front())))
               : "mixed";
 }
@@ -160,10 +160,10 @@ public:
 
 private:
   bool RenderFrame(const Camera& cam, double& renderSeconds);
-  bool CompositeFrame(
-    int f, int rep, const Viewpoint& vp, const std::vector<int>& order, double renderSeconds);
+  bool CompositeFrame(int f, int rep, const Viewpoint& vp, const std::vector<int>& order,
+                      double renderSeconds);
   void Record(Series& s, int f, int rep, const FrameStats& rootStats, const GlobalFrameStats& g,
-    double icetTime, const SubImage& final);
+              double icetTime, const SubImage& final);
   void PrintTable() const;
   bool WriteCsv() const;
   std::vector<std::string> CheckProblems() const;
@@ -201,12 +201,12 @@ int Experiment::Initialize()
   }
   const int W = this->Opt.Width, H = this->Opt.Height;
   LoadRankAtoms(this->TheSetup, rank, !this->Opt.Approximate, this->Mine);
-  SelectRenderAtoms(this->TheSetup, this->Mine);
+  SelectRenderAtomsTimed(this->Mpi, this->TheSetup, this->Opt.RenderInTurn, this->Mine);
   this->Ghosts = ReduceGhostStats(this->Mpi, this->Mine);
   this->Counts = CountAtoms(this->Mpi, this->TheSetup, this->Mine.Own);
 
-  const bool okInit = this->Renderer.Initialize(W, H) &&
-    ApplyRankClip(this->TheSetup, this->Mine, this->Renderer);
+  const bool okInit =
+    this->Renderer.Initialize(W, H) && ApplyRankClip(this->TheSetup, this->Mine, this->Renderer);
   if (!this->Mpi.AllTrue(okInit))
   {
     std::cerr << "paraviz-bench: rank " << rank << ": renderer: " << this->Renderer.GetError()
@@ -293,8 +293,8 @@ bool Experiment::RenderFrame(const Camera& cam, double& renderSeconds)
     }
     return 1;
   };
-  SelectRenderAtoms(this->TheSetup, this->Mine); // this frame's ghosts (a new time step's)
-  this->Ghosts = ReduceGhostStats(this->Mpi, this->Mine);
+  // The ghosts were selected once (Initialize): the frames are one time step seen from K
+  // cameras, and ghosts change with the time step, not with the camera (as in the data path).
   SleepyBarrier(comm);
   if (this->Opt.RenderInTurn)
   {
@@ -356,8 +356,8 @@ bool Experiment::Run()
 }
 
 /// Collective: Sub composited once by every compositor; rank 0 records the timed frames.
-bool Experiment::CompositeFrame(
-  int f, int rep, const Viewpoint& vp, const std::vector<int>& order, double renderSeconds)
+bool Experiment::CompositeFrame(int f, int rep, const Viewpoint& vp, const std::vector<int>& order,
+                                double renderSeconds)
 {
   const MPI_Comm comm = this->Mpi.Comm;
   for (Series& s : this->AllSeries)
@@ -376,15 +376,15 @@ bool Experiment::CompositeFrame(
       layout.OcclusionMasks = s.Config.Masks;
       MPI_Barrier(comm);
       ok = Composite(s.Which == Kind::ParaViz ? CompositeMode::ParaViz : CompositeMode::ZBuffer,
-        comm, this->TheSetup.Decomp, layout, vp, this->Work, st, &error);
+                     comm, this->TheSetup.Decomp, layout, vp, this->Work, st, &error);
       final = &this->Work;
     }
     else
     {
       MPI_Barrier(comm);
-      ok = this->IceT.Composite(
-        s.Which == Kind::IceTDepth ? IceTCompositor::Mode::Depth : IceTCompositor::Mode::Ordered,
-        this->Sub, order, &this->Result, st, &error);
+      ok = this->IceT.Composite(s.Which == Kind::IceTDepth ? IceTCompositor::Mode::Depth
+                                                           : IceTCompositor::Mode::Ordered,
+                                this->Sub, order, &this->Result, st, &error);
       final = &this->Result;
     }
     if (!this->Mpi.AllTrue(ok))
@@ -423,7 +423,7 @@ bool Experiment::CompositeFrame(
 /// Rank 0, timed frames: one composite's numbers into s, the frame line, the frame CSV row,
 /// the images of the last frame.
 void Experiment::Record(Series& s, int f, int rep, const FrameStats& rootStats,
-  const GlobalFrameStats& g, double icetTime, const SubImage& final)
+                        const GlobalFrameStats& g, double icetTime, const SubImage& final)
 {
   const Options& opt = this->Opt;
   const bool isIceT = IsIceT(s.Which);
@@ -469,32 +469,31 @@ void Experiment::Record(Series& s, int f, int rep, const FrameStats& rootStats,
             << (opt.Reference ? FormatNumber(e.Fraction) : "NA") << "\n";
   if (this->FrameCsv.is_open())
   {
-    this->FrameCsv << s.Name << "," << this->Mpi.Size << ","
-                   << this->TheSetup.GridString() << "," << f << "," << rep << ","
-                   << FormatNumber(g.RenderSecondsMax) << "," << FormatNumber(g.CompositeSecondsMax)
-                   << "," << g.BytesSentMax << "," << g.BytesSentTotal << "," << g.BytesReceivedMax
-                   << "," << g.MessagesTotal << ","
+    this->FrameCsv << s.Name << "," << this->Mpi.Size << "," << this->TheSetup.GridString() << ","
+                   << f << "," << rep << "," << FormatNumber(g.RenderSecondsMax) << ","
+                   << FormatNumber(g.CompositeSecondsMax) << "," << g.BytesSentMax << ","
+                   << g.BytesSentTotal << "," << g.BytesReceivedMax << "," << g.MessagesTotal << ","
                    << (isIceT ? "NA" : std::to_string(g.PixelsMergedTotal)) << ","
                    << FormatNumber(s.ErrFraction.back()) << "," << FormatNumber(s.ErrMax.back())
                    << "," << FormatNumber(s.Psnr.back()) << "," << FormatNumber(s.IceTTime.back())
                    << "," << this->ModeName() << "," << Count(s.DiffPixels.back()) << ","
                    << FormatNumber(this->Ghosts.Mean) << "," << Count(this->Ghosts.Max) << ","
-                   << FormatNumber(this->Ghosts.SecondsMax)
-                   << "," << ExchangeRan(s.Swap) << "," << (s.Config.Masks ? "on" : "off")
-                   << "," << Count(s.MaskBytes.back()) << "," << Count(s.MaskMessages.back())
-                   << "," << Count(s.PixelsSent.back()) << "," << Count(s.RootRecv.back()) << ","
-                   << Count(s.FinalRecv.back()) << "," << Count(s.PixelsFinal.back()) << "\n";
+                   << FormatNumber(this->Ghosts.SecondsMax) << "," << ExchangeRan(s.Swap) << ","
+                   << (s.Config.Masks ? "on" : "off") << "," << Count(s.MaskBytes.back()) << ","
+                   << Count(s.MaskMessages.back()) << "," << Count(s.PixelsSent.back()) << ","
+                   << Count(s.RootRecv.back()) << "," << Count(s.FinalRecv.back()) << ","
+                   << Count(s.PixelsFinal.back()) << "\n";
   }
   if (!opt.ImagePrefix.empty() && f == opt.Frames - 1 && rep == 0)
   {
     std::string why;
-    if (!WriteImage(
-          opt.ImagePrefix + "-" + s.Name + ".png", final, { { 255, 255, 255 } }, &why))
+    if (!WriteImage(opt.ImagePrefix + "-" + s.Name + ".png", final, { { 255, 255, 255 } }, &why))
     {
       std::cerr << "paraviz-bench: " << why << "\n";
     }
     if (opt.Reference && &s == &this->AllSeries.front() &&
-      !WriteImage(opt.ImagePrefix + "-reference.png", this->Reference, { { 255, 255, 255 } }, &why))
+        !WriteImage(opt.ImagePrefix + "-reference.png", this->Reference, { { 255, 255, 255 } },
+                    &why))
     {
       std::cerr << "paraviz-bench: " << why << "\n";
     }
@@ -537,13 +536,13 @@ void Experiment::PrintTable() const
     std::ostringstream spread;
     spread << std::setprecision(3) << "[" << Worst(s.Integration, false) << " - "
            << Worst(s.Integration, true) << "]";
-    std::cout << std::left << std::setw(19) << s.Name << std::right
-              << std::setprecision(4) << std::setw(10) << Median(s.Render) << std::setw(11) << integ
-              << std::setw(22) << spread.str() << std::setw(8) << std::setprecision(3)
-              << integ / zbIntegration << std::setw(12) << Count(sent) << std::setw(8)
-              << sent / zbBytes << std::setw(13) << Count(Median(s.SentTotal)) << std::setw(12)
-              << Count(Median(s.RecvMax)) << std::setw(7) << Count(Median(s.Messages))
-              << std::setw(11) << Count(Median(s.Pixels)) << std::setw(10)
+    std::cout << std::left << std::setw(19) << s.Name << std::right << std::setprecision(4)
+              << std::setw(10) << Median(s.Render) << std::setw(11) << integ << std::setw(22)
+              << spread.str() << std::setw(8) << std::setprecision(3) << integ / zbIntegration
+              << std::setw(12) << Count(sent) << std::setw(8) << sent / zbBytes << std::setw(13)
+              << Count(Median(s.SentTotal)) << std::setw(12) << Count(Median(s.RecvMax))
+              << std::setw(7) << Count(Median(s.Messages)) << std::setw(11)
+              << Count(Median(s.Pixels)) << std::setw(10)
               << FormatNumber(Worst(s.ErrFraction, true), 3) << std::setw(8)
               << FormatNumber(Worst(s.ErrMax, true), 3) << std::setw(8)
               << FormatNumber(Worst(s.Psnr, false), 4) << std::setw(7) << ExchangeRan(s.Swap)
@@ -604,18 +603,18 @@ std::vector<std::string> Experiment::CheckProblems() const
   if (this->WorstCoverage < 0.02)
   {
     problems.push_back("the reference image covers only " +
-      FormatNumber(100 * this->WorstCoverage, 3) + "% of the pixels");
+                       FormatNumber(100 * this->WorstCoverage, 3) + "% of the pixels");
   }
   if (!opt.Straddle && this->Counts.Straddling != 0)
   {
-    problems.push_back(
-      std::to_string(this->Counts.Straddling) + " spheres cross box faces in the in-box scene");
+    problems.push_back(std::to_string(this->Counts.Straddling) +
+                       " spheres cross box faces in the in-box scene");
   }
   if (this->IceTByteMismatches > 0)
   {
     problems.push_back("the bytes counted on IceT's communicator differ from IceT's "
                        "ICET_BYTES_SENT in " +
-      std::to_string(this->IceTByteMismatches) + " composites");
+                       std::to_string(this->IceTByteMismatches) + " composites");
   }
   if (opt.Straddle && this->Counts.Straddling == 0)
   {
@@ -631,7 +630,7 @@ std::vector<std::string> Experiment::CheckProblems() const
     // A row that asked for the tree or the swap must have run it in every frame.
     const CompositeExchange asked = s.Config.Exchange;
     if (s.Which == Kind::ParaViz && asked != CompositeExchange::Auto &&
-      ExchangeRan(s.Swap) != CompositeExchangeName(asked))
+        ExchangeRan(s.Swap) != CompositeExchangeName(asked))
     {
       problems.push_back(s.Name + " ran the " + ExchangeRan(s.Swap) + " exchange");
     }
@@ -653,17 +652,17 @@ void Experiment::CheckCompositor(const Series& s, std::vector<std::string>& prob
   const double ef = Worst(s.ErrFraction, true);
   const double pixels = Worst(s.DiffPixels, true);
   const std::size_t frames = s.DiffPixels.size();
-  const std::size_t badFrames = static_cast<std::size_t>(std::count_if(
-    s.DiffPixels.begin(), s.DiffPixels.end(), [](double p) { return !(p == 0); }));
+  const std::size_t badFrames = static_cast<std::size_t>(
+    std::count_if(s.DiffPixels.begin(), s.DiffPixels.end(), [](double p) { return !(p == 0); }));
   const bool depth = s.Which == Kind::ZBuffer || s.Which == Kind::IceTDepth;
   const bool owed = !opt.Approximate || depth || !opt.Straddle;
   const std::string& name = s.Name;
   if (owed && !(ef == 0))
   {
-    problems.push_back(name + " differs from the serial render in " + Count(pixels) +
-      " pixels (" + FormatNumber(100 * ef, 3) + "%) in its worst frame, " +
-      std::to_string(badFrames) + " of " + std::to_string(frames) + " composites differ (" +
-      this->ModeName() + " mode)");
+    problems.push_back(name + " differs from the serial render in " + Count(pixels) + " pixels (" +
+                       FormatNumber(100 * ef, 3) + "%) in its worst frame, " +
+                       std::to_string(badFrames) + " of " + std::to_string(frames) +
+                       " composites differ (" + this->ModeName() + " mode)");
   }
   if (!owed && !(ef > 0))
   {
@@ -671,9 +670,8 @@ void Experiment::CheckCompositor(const Series& s, std::vector<std::string>& prob
   }
   if (!owed && !(ef <= 0.05))
   {
-    problems.push_back(
-      name + " differs in " + FormatNumber(100 * ef, 3) + "% of the pixels (more than box-face " +
-      "crossings explain)");
+    problems.push_back(name + " differs in " + FormatNumber(100 * ef, 3) +
+                       "% of the pixels (more than box-face " + "crossings explain)");
   }
 }
 

@@ -47,6 +47,23 @@ void SleepyBarrier(MPI_Comm comm)
   }
 }
 
+void SelectRenderAtomsTimed(const MPIProgram& mpi, const Setup& setup, bool inTurn,
+                            RankAtoms& atoms)
+{
+  SleepyBarrier(mpi.Comm);
+  for (int r = 0; r < (inTurn ? mpi.Size : 1); ++r)
+  {
+    if (!inTurn || r == mpi.Rank)
+    {
+      SelectRenderAtoms(setup, atoms);
+    }
+    if (inTurn)
+    {
+      SleepyBarrier(mpi.Comm);
+    }
+  }
+}
+
 SetupOptions MakeSetupOptions(const MPIProgram& mpi, const Options& opt)
 {
   SetupOptions so;
@@ -192,7 +209,7 @@ int RenderCost::Initialize()
   for (int m = 0; m < 2; ++m)
   {
     LoadRankAtoms(this->TheSetup, this->Mpi.Rank, m == 1, this->Sets[m]);
-    SelectRenderAtoms(this->TheSetup, this->Sets[m]);
+    SelectRenderAtomsTimed(this->Mpi, this->TheSetup, this->Opt.RenderInTurn, this->Sets[m]);
   }
   if (!this->Mpi.AllTrue(this->Renderer.Initialize(this->Opt.Width, this->Opt.Height)))
   {

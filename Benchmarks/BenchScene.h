@@ -72,8 +72,8 @@ struct RankAtoms
 /// Fills atoms.Own (and, exact, atoms.Candidates) for `box` of the setup's scene.
 void LoadRankAtoms(const Setup& setup, int box, bool exact, RankAtoms& atoms);
 /// atoms.Render = atoms.Own, followed (exact) by the ghosts selected from atoms.Candidates; the
-/// selection (not the copy of Own) is timed into GhostSeconds. Run once per frame, as a
-/// simulation would after every time step.
+/// selection (not the copy of Own) is timed into GhostSeconds. Run once per time step, as the
+/// data path refreshes its ghosts (the bench's frames are one time step seen from K cameras).
 void SelectRenderAtoms(const Setup& setup, RankAtoms& atoms);
 /// The renderer's clip for atoms: the owned region (exact) or none. False on a bad region.
 bool ApplyRankClip(const Setup& setup, const RankAtoms& atoms, SphereRenderer& renderer);

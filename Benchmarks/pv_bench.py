@@ -10,7 +10,8 @@ Scene: a Px x Py x Pz grid of unit boxes (the core's FactorGrid(N)), box b on ra
 rock-salt-like simple-cubic lattice of n^3 sites (n = round(atoms_per_rank^(1/3))), jitter
 +-0.05 spacing, radii 0.30 / 0.20 spacing alternating (the geometry of paraviz-bench's in-box
 scene), generated on its own rank by a Programmable Source. Point Gaussian spheres (shader
-preset "Sphere", radius from the "radius" array). Camera as in paraviz-bench: 50 degree
+preset "Sphere", radius from the "radius" array), or with --representation "ParaViz Spheres"
+the plugin's ray-cast spheres (SphereRadiusArray "radius"). Camera as in paraviz-bench: 50 degree
 horizontal view angle, 20 degrees elevation, orbiting 30 degrees over the frames.
 
 Prints one CSV row (header with --header) on stdout of rank 0:
@@ -139,6 +140,8 @@ def main():
     ap.add_argument("--image", default=None, help="PNG of the last frame")
     ap.add_argument("--exchange", default="Tree", choices=["Tree", "Swap", "Auto"])
     ap.add_argument("--masks", action="store_true", help="OcclusionMasks on")
+    ap.add_argument("--representation", default="Point Gaussian",
+                    choices=["Point Gaussian", "ParaViz Spheres"])
     a = ap.parse_args()
 
     P = servermanager.ActiveConnection.GetNumberOfDataPartitions()
@@ -178,6 +181,9 @@ def main():
         rep.ScaleTransferFunction.Points = [0.0, 0.0, 0.5, 0.0, 1.0, 1.0, 0.5, 0.0]
     except AttributeError:
         pass
+    if a.representation != "Point Gaussian":  # the plugin's ray-cast spheres, same radii
+        rep.SetRepresentationType(a.representation)
+        rep.SphereRadiusArray = "radius"
     simple.ColorBy(rep, ("POINTS", "box"))
     lut = simple.GetColorTransferFunction("box")
     lut.ApplyPreset("Jet", True)

@@ -9,7 +9,8 @@
 # composite_s, statistics_s, paste_s, view_frame_s: medians of the statistics, docs/plugin.md).
 # At the end a table compares the views side by side: frame and first-image times and their
 # ratios to IceT and to the stock view (measured in the same run: compare ratios, not times,
-# on a busy machine). EXCHANGE (Tree, Swap, Auto) and MASKS=1 set the ParaViz view's exchange.
+# on a busy machine). EXCHANGE (Tree, Swap, Auto) and MASKS=1 set the ParaViz view's exchange;
+# REPRESENTATION="ParaViz Spheres" draws the plugin's ray-cast spheres instead of Point Gaussian.
 # Results: $OUT_DIR/paraview.csv, paraview-table.md, paraview-<view>.png.
 # Usage: scripts/bench-paraview.sh [NP]
 source "$(dirname "$0")/bench-common.sh"
@@ -17,6 +18,7 @@ NP="${1:-4}"
 ATOMS="${ATOMS:-64000}"
 FRAMES="${FRAMES:-5}"
 EXCHANGE="${EXCHANGE:-Tree}"
+REPRESENTATION="${REPRESENTATION:-Point Gaussian}"  # or "ParaViz Spheres" (every view)
 MASKS_ARG=""
 [ "${MASKS:-0}" = 1 ] && MASKS_ARG="--masks"
 PLUGIN_DIR="${PARAVIZ_PLUGIN_DIR:-$BUILD_DIR/lib/paraview-5.11/plugins/ParaViz}"
@@ -37,6 +39,7 @@ for view in ParaViz ZBuffer IceT Stock; do
       pvbatch --disable-xdisplay-test "$ROOT/Benchmarks/pv_bench.py" --view "$view" \
       --atoms-per-rank "$ATOMS" --frames "$FRAMES" --image "$OUT_DIR/paraview-$view.png" \
       $( [ "$view" = Stock ] || echo --exchange "$EXCHANGE" $MASKS_ARG ) \
+      --representation "$REPRESENTATION" \
       > "$log.out" 2> "$log" || { echo "bench-paraview: $view failed, see $log" >&2; continue; }
   row=$(grep -E "^$view," "$log.out" | tail -1)
   # Median of the ICET_COMPOSITE_TIME lines logged between the frame markers (all ranks).

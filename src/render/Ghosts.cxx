@@ -51,23 +51,23 @@ std::vector<int> GhostSourceBoxes(const Decomposition& d, int box, double ghostW
   return boxes;
 }
 
-std::size_t AppendGhostAtoms(const Decomposition& d,
-  int box,
-  const Atoms& candidates,
-  double ghostWidth,
-  Atoms& out)
+std::size_t AppendGhostAtoms(const Decomposition& d, int box, const Atoms& candidates,
+                             double ghostWidth, Atoms& out)
 {
   if (!d.IsValid() || box < 0 || box >= d.GetNumberOfBoxes() || !candidates.IsConsistent())
   {
     return 0;
   }
   const std::array<double, 6> region = d.OwnedRegion(box);
+  const double fixedReach = ghostWidth * (1 + GhostWidthSlack);
   std::size_t added = 0;
   for (std::size_t i = 0; i < candidates.Size(); ++i)
   {
     const double* p = &candidates.Positions[3 * i];
-    const double width = ghostWidth > 0 ? ghostWidth : candidates.Radii[i];
-    if (d.OwnerOf(p) == box || !CenterWithinReach(region, p, width * (1 + GhostWidthSlack)))
+    const double reach = ghostWidth > 0 ? fixedReach : candidates.Radii[i] * (1 + GhostWidthSlack);
+    // The reach test first: six comparisons reject most candidates (a neighbour box's atoms
+    // beyond the ghost width), before OwnerOf's three binary searches.
+    if (!CenterWithinReach(region, p, reach) || d.OwnerOf(p) == box)
     {
       continue;
     }
