@@ -30,8 +30,9 @@ SetupOptions MakeSetupOptions(const MPIProgram& mpi, const Options& opt);
 /// A barrier whose waiting ranks sleep instead of spinning: with more ranks than cores, ranks
 /// spinning in MPI_Barrier would steal the core of the rank that is rendering.
 void SleepyBarrier(MPI_Comm comm);
-/// Collective: SelectRenderAtoms on every rank (its GhostSeconds timed), in turn with the other
-/// ranks when inTurn (each selection then has a core to itself, as a render does).
+/// Collective: SelectRenderAtoms on every rank, GhostSeconds the fastest of 3 selections (the
+/// first pays for cold caches: 0.07 s against 0.001 s for 448,000 candidates), in turn with the
+/// other ranks when inTurn (each selection then has a core to itself, as a render does).
 void SelectRenderAtomsTimed(const MPIProgram& mpi, const Setup& setup, bool inTurn,
                             RankAtoms& atoms);
 

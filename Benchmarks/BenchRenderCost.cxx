@@ -55,7 +55,13 @@ void SelectRenderAtomsTimed(const MPIProgram& mpi, const Setup& setup, bool inTu
   {
     if (!inTurn || r == mpi.Rank)
     {
-      SelectRenderAtoms(setup, atoms);
+      double fastest = HUGE_VAL;
+      for (int k = 0; k < 3; ++k)
+      {
+        SelectRenderAtoms(setup, atoms);
+        fastest = std::min(fastest, atoms.GhostSeconds);
+      }
+      atoms.GhostSeconds = fastest;
     }
     if (inTurn)
     {

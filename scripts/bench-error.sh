@@ -15,7 +15,8 @@
 # pairs.csv (one row per pair of frames), error.png, error-diff.png, error-table.md (medians
 # over the rounds).
 # Usage: scripts/bench-error.sh [P ...]   (ROUNDS=0: only the --render-cost runs; COST_PS="2 4
-# 8": their P values, default the same as the rounds'; PAIRS: pairs per camera, default 8)
+# 8": their P values, default the same as the rounds'; PAIRS: pairs per camera, default 8;
+# COST_RENDER_REPEAT: renders per frame and mode, fastest kept, default 1)
 source "$(dirname "$0")/bench-common.sh"
 PS=("$@"); [ ${#PS[@]} -gt 0 ] || PS=(4 8)
 FRAMES="${FRAMES:-5}"
@@ -64,7 +65,8 @@ for p in "${COST_PS[@]}"; do
     flag=(); [ $scene = straddle ] && flag+=(--straddle)
     [ "$p" -gt "$(nproc)" ] && flag+=(--render-in-turn)
     run_bench "$p" --render-cost --atoms-per-rank "$ATOMS" --frames "$FRAMES" \
-      --repeat "${PAIRS:-8}" --exchange auto "${flag[@]}" \
+      --repeat "${PAIRS:-8}" --render-repeat "${COST_RENDER_REPEAT:-1}" --exchange auto \
+      "${flag[@]}" \
       --csv "$OUT_DIR/error-render-cost-$scene-$p.csv" \
       --frame-csv "$OUT_DIR/error-render-cost-pairs-$scene-$p.csv"
     for kind in render-cost render-cost-pairs; do

@@ -3,7 +3,8 @@
 # preset Sphere) in the same view, on the same scene and camera path (Benchmarks/pv_bench.py):
 # NP pvbatch ranks (default 4) x ATOMS atoms per rank (default 500,000: 2,000,000 atoms at 4
 # ranks), FRAMES frames per run (default 6), VIEW (default ParaViz: the plugin's Render View with
-# its ParaViz compositor, EXCHANGE default Auto; or ZBuffer, IceT, Stock). ROUNDS rounds (default
+# its ParaViz compositor, EXCHANGE default Auto; or ZBuffer, IceT, Stock), SIZE="W H" (default
+# "1024 768"). ROUNDS rounds (default
 # 3), each running both representations one after the other, the order alternating from round
 # to round so that a load change on a shared machine hits both alike; every run under its own
 # Xvfb. Results: $OUT_DIR/spheres.csv (pv_bench.py's row after representation and round
@@ -17,6 +18,7 @@ FRAMES="${FRAMES:-6}"
 ROUNDS="${ROUNDS:-3}"
 VIEW="${VIEW:-ParaViz}"
 EXCHANGE="${EXCHANGE:-Auto}"
+read -r -a SIZE <<< "${SIZE:-1024 768}"  # image width and height
 PLUGIN_DIR="${PARAVIZ_PLUGIN_DIR:-$BUILD_DIR/lib/paraview-5.11/plugins/ParaViz}"
 if [ ! -f "$PLUGIN_DIR/ParaViz.so" ]; then
   echo "bench-spheres: no ParaViz.so in $PLUGIN_DIR (build with PARAVIZ_BUILD_PLUGIN=ON)" >&2
@@ -31,12 +33,12 @@ for round in $(seq 1 "$ROUNDS"); do
   for rep in "${reps[@]}"; do
     log="$OUT_DIR/spheres-run.log"
     echo "+ mpirun -np $NP pvbatch pv_bench.py --view $VIEW --representation '$rep'" \
-      "--atoms-per-rank $ATOMS --frames $FRAMES (round $round)" | tee -a "$OUT_DIR/bench.log" >&2
+      "--atoms-per-rank $ATOMS --frames $FRAMES --size ${SIZE[*]} (round $round)" | tee -a "$OUT_DIR/bench.log" >&2
     PARAVIZ_PLUGIN_DIR="$PLUGIN_DIR" \
       "$PYTHON" "$ROOT/Testing/Python/xvfb_run.py" -- "${MPIEXEC[@]}" -np "$NP" \
         -x PARAVIZ_PLUGIN_DIR -x DISPLAY \
         pvbatch --disable-xdisplay-test "$ROOT/Benchmarks/pv_bench.py" --view "$VIEW" \
-        --atoms-per-rank "$ATOMS" --frames "$FRAMES" --representation "$rep" \
+        --atoms-per-rank "$ATOMS" --frames "$FRAMES" --representation "$rep" --size "${SIZE[@]}" \
         $( [ "$VIEW" = Stock ] || echo --exchange "$EXCHANGE" ) --header \
         > "$log.out" 2> "$log" || { echo "bench-spheres: '$rep' failed, see $log" >&2; exit 1; }
     [ -s "$out" ] || grep -m1 "^view," "$log.out" | sed 's/^/representation,round,/' > "$out"
