@@ -135,10 +135,18 @@ struct CostSeries
 {
   std::vector<double> Render[2], Composite[2], Frame[2];
   std::vector<double> FrameRatio, RenderRatio;
+  /// Per pair: the largest over ranks of a rank's own exact/approximate render time ratio (its
+  /// two renders back to back, so the machine's load cancels best there), and the frame ratio
+  /// bound it gives: (RankRatioMax x render approx + composite exact) / frame approx. The
+  /// slowest exact render is at most RankRatioMax x the slowest approximate one, so this bounds
+  /// the frame ratio from above, with the composites' noise weighed by their share of a frame.
+  std::vector<double> RankRatioMax, Bound;
   double DiffPixels[2] = { NaN, NaN };
 
-  void AddPair(const FrameTime (&t)[2])
+  void AddPair(const FrameTime (&t)[2], double rankRatioMax)
   {
+    this->RankRatioMax.push_back(rankRatioMax);
+    this->Bound.push_back((rankRatioMax * t[0].Render + t[1].Composite) / t[0].Frame());
     for (int m = 0; m < 2; ++m)
     {
       this->Render[m].push_back(t[m].Render);
@@ -162,6 +170,9 @@ struct CostSeries
     }
     this->FrameRatio.insert(this->FrameRatio.end(), o.FrameRatio.begin(), o.FrameRatio.end());
     this->RenderRatio.insert(this->RenderRatio.end(), o.RenderRatio.begin(), o.RenderRatio.end());
+    this->RankRatioMax.insert(this->RankRatioMax.end(), o.RankRatioMax.begin(),
+                              o.RankRatioMax.end());
+    this->Bound.insert(this->Bound.end(), o.Bound.begin(), o.Bound.end());
   }
 };
 
@@ -183,7 +194,8 @@ public:
 
 private:
   bool RenderPair(int first, const Camera& cam, double (&seconds)[2]);
-  bool TimePair(int first, const Camera& cam, const Viewpoint& vp, FrameTime (&t)[2]);
+  bool TimePair(int first, const Camera& cam, const Viewpoint& vp, FrameTime (&t)[2],
+                double& rankRatioMax);
   void PrintRow(const std::string& label, const CostSeries& s) const;
   void WriteCsvRow(std::ostream& csv, const std::string& label, const CostSeries& s) const;
   const char* SceneName() const { return this->Opt.Straddle ? "straddle" : "inbox"; }
@@ -245,12 +257,14 @@ int RenderCost::Initialize()
               << FormatNumber(this->GhostSecondsMax, 3) << " s)\n"
               << "camera frame_approx frame_exact ratio [q1 - q3] (95% CI of the median) "
                  "render_approx render_exact "
-                 "composite_approx composite_exact diffpx_approx diffpx_exact\n";
+                 "composite_approx composite_exact diffpx_approx diffpx_exact "
+                 "rank_render_ratio_max bound (95% CI)\n";
     if (!this->Opt.FrameCsv.empty())
     {
       this->PairCsv.open(this->Opt.FrameCsv);
       this->PairCsv << "P,grid,scene,frame,pair,first,render_approx_s,composite_approx_s,"
-                       "render_exact_s,composite_exact_s,frame_ratio\n";
+                       "render_exact_s,composite_exact_s,frame_ratio,rank_render_ratio_max,"
+                       "frame_ratio_bound\n";
     }
   }
   return 0;
@@ -299,13 +313,17 @@ bool RenderCost::RenderPair(int first, const Camera& cam, double (&seconds)[2])
 /// Collective: one pair of frames, `first` first: both renders (RenderPair), then the two
 /// composites after a barrier each; t[m]: max over ranks (rank 0). Rank 0's Images then hold
 /// the composited images.
-bool RenderCost::TimePair(int first, const Camera& cam, const Viewpoint& vp, FrameTime (&t)[2])
+bool RenderCost::TimePair(int first, const Camera& cam, const Viewpoint& vp, FrameTime (&t)[2],
+                          double& rankRatioMax)
 {
   double seconds[2];
   if (!this->RenderPair(first, cam, seconds))
   {
     return false;
   }
+  const double ratio = seconds[1] / seconds[0];
+  rankRatioMax = 0;
+  MPI_Reduce(&ratio, &rankRatioMax, 1, MPI_DOUBLE, MPI_MAX, 0, this->Mpi.Comm);
   FrameStats st[2];
   st[0].RenderSeconds = seconds[0];
   st[1].RenderSeconds = seconds[1];
@@ -357,7 +375,8 @@ bool RenderCost::Run()
     for (int k = 0; k < opt.Repeat; ++k)
     {
       FrameTime t[2];
-      if (!this->TimePair(k % 2, cam, vp, t)) // approximate first in even pairs
+      double rankRatioMax = 0;
+      if (!this->TimePair(k % 2, cam, vp, t, rankRatioMax)) // approximate first in even pairs
       {
         return false;
       }
@@ -369,14 +388,16 @@ bool RenderCost::Run()
       }
       if (f >= 0 && this->Mpi.Rank == 0)
       {
-        s.AddPair(t);
+        s.AddPair(t, rankRatioMax);
         if (this->PairCsv.is_open())
         {
           this->PairCsv << this->Mpi.Size << "," << this->TheSetup.GridString() << ","
                         << this->SceneName() << "," << f << "," << k << "," << ModeNames[k % 2]
                         << "," << FormatNumber(t[0].Render) << "," << FormatNumber(t[0].Composite)
                         << "," << FormatNumber(t[1].Render) << "," << FormatNumber(t[1].Composite)
-                        << "," << FormatNumber(s.FrameRatio.back()) << "\n";
+                        << "," << FormatNumber(s.FrameRatio.back()) << ","
+                        << FormatNumber(s.RankRatioMax.back()) << ","
+                        << FormatNumber(s.Bound.back()) << "\n";
         }
       }
     }
@@ -400,7 +421,9 @@ void RenderCost::PrintRow(const std::string& label, const CostSeries& s) const
             << std::setw(10) << Median(s.Render[0]) << std::setw(10) << Median(s.Render[1])
             << std::setw(11) << Median(s.Composite[0]) << std::setw(11) << Median(s.Composite[1])
             << std::setw(8) << Count(s.DiffPixels[0]) << std::setw(8) << Count(s.DiffPixels[1])
-            << "\n";
+            << std::setw(9) << Median(s.RankRatioMax) << std::setw(9) << Median(s.Bound) << "  ("
+            << std::setw(6) << MedianInterval(s.Bound).first << " - " << std::setw(6)
+            << MedianInterval(s.Bound).second << ")\n";
 }
 
 void RenderCost::WriteCsvRow(std::ostream& csv, const std::string& label, const CostSeries& s) const
@@ -417,7 +440,11 @@ void RenderCost::WriteCsvRow(std::ostream& csv, const std::string& label, const 
                             Quantile(s.FrameRatio, 0.75),
                             ci.first,
                             ci.second,
-                            Median(s.RenderRatio) };
+                            Median(s.RenderRatio),
+                            Median(s.RankRatioMax),
+                            Median(s.Bound),
+                            MedianInterval(s.Bound).first,
+                            MedianInterval(s.Bound).second };
   csv << this->Mpi.Size << "," << this->TheSetup.GridString() << "," << this->SceneName() << ","
       << label << "," << s.FrameRatio.size() << "," << (this->Opt.RenderInTurn ? "yes" : "no")
       << "," << this->Exchange << "," << FormatNumber(this->GhostMean) << ","
@@ -440,7 +467,8 @@ int RenderCost::Report()
   std::cout << "(columns: camera, frame_approx_s, frame_exact_s, median of the per-pair "
                "ratios exact/approx [quartiles] (its ~95% confidence interval), render approx, "
                "render exact, composite approx, composite exact (medians, max over ranks), "
-               "differing pixels approx, exact; exchange "
+               "differing pixels approx, exact, the largest rank's own render ratio, the frame "
+               "ratio bound it gives (and its CI); exchange "
             << this->Exchange << ")\n";
   int code = 0;
   if (!this->Opt.Csv.empty())
@@ -450,7 +478,8 @@ int RenderCost::Report()
            "ghost_s,render_approx_s,render_exact_s,composite_approx_s,composite_exact_s,"
            "frame_approx_s,frame_exact_s,frame_ratio,frame_ratio_q1,frame_ratio_q3,"
            "frame_ratio_ci_lo,frame_ratio_ci_hi,"
-           "render_ratio,diff_pixels_approx,diff_pixels_exact\n";
+           "render_ratio,rank_render_ratio_max,frame_ratio_bound,frame_ratio_bound_ci_lo,"
+           "frame_ratio_bound_ci_hi,diff_pixels_approx,diff_pixels_exact\n";
     for (std::size_t f = 0; f < this->Cameras.size(); ++f)
     {
       this->WriteCsvRow(csv, std::to_string(f), this->Cameras[f]);

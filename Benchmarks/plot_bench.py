@@ -474,6 +474,9 @@ def render_cost_rows(rows):
                             "%.3g - %.3g" % (num(r["frame_ratio_q1"]), num(r["frame_ratio_q3"])),
                             "%.3g - %.3g" % (num(r["frame_ratio_ci_lo"]),
                                              num(r["frame_ratio_ci_hi"])),
+                            r["rank_render_ratio_max"], r["frame_ratio_bound"],
+                            "%.3g - %.3g" % (num(r["frame_ratio_bound_ci_lo"]),
+                                             num(r["frame_ratio_bound_ci_hi"])),
                             r["diff_pixels_approx"], r["diff_pixels_exact"]])
     return out
 
@@ -481,7 +484,8 @@ def render_cost_rows(rows):
 RENDER_COST_HEADER = ["scene", "P", "in turn", "pairs", "exchange", "ghosts/rank", "ghost_s",
                       "render approx", "render exact", "composite approx", "composite exact",
                       "frame approx", "frame exact", "frame exact/approx (median of pairs)",
-                      "quartiles", "~95% CI", "diff px approx", "diff px exact"]
+                      "quartiles", "~95% CI", "largest rank's own render ratio",
+                      "frame ratio bound", "bound ~95% CI", "diff px approx", "diff px exact"]
 
 
 def error_cost(out):
