@@ -3,6 +3,7 @@
 
 usage: plot_bench.py weak|strong|error|paraview|swap OUT_DIR
        plot_bench.py strong OUT_DIR strong-paper    (the --paper run of bench-strong.sh)
+       plot_bench.py error-pool DIR [DIR ...]       (--render-cost pairs of several runs pooled)
 
 Reads the CSV files the scripts/bench-*.sh scripts wrote into OUT_DIR and writes OUT_DIR/<name>.png
 and OUT_DIR/<name>-table.md. Model rows (from paraviz-bench --model) are drawn dashed and
@@ -642,7 +643,38 @@ def swap(out):
     print("wrote", os.path.join(out, "swap.png"), os.path.join(out, "swap-table.md"))
 
 
+def median_interval(v):
+    """~95% distribution-free confidence interval of the median (paraviz-bench's MedianInterval:
+    order statistics floor((n - 1.96 sqrt n) / 2) and ceil(1 + (n + 1.96 sqrt n) / 2))."""
+    v = sorted(v)
+    n, w = len(v), 1.96 * math.sqrt(len(v))
+    j = max(1, math.floor((n - w) / 2))
+    k = min(n, math.ceil(1 + (n + w) / 2))
+    return v[j - 1], v[k - 1]
+
+
+
+def error_pool(dirs):
+    """The per-pair frame ratios exact/approximate of several --render-cost runs
+    (error-render-cost-pairs.csv in each of dirs) pooled per scene and P: median and ~95%
+    confidence interval of the median. Printed as a Markdown table."""
+    pooled = {}
+    for d in dirs:
+        for r in read(os.path.join(d, "error-render-cost-pairs.csv")):
+            pooled.setdefault((r["scene"], int(r["P"])), []).append(num(r["frame_ratio"]))
+    rows = []
+    for (scene, P), v in sorted(pooled.items()):
+        lo, hi = median_interval(v)
+        rows.append([scene, P, len(v), "%.3f" % med([{"x": x} for x in v], "x"),
+                     "%.3f - %.3f" % (lo, hi)])
+    print(table(["scene", "P", "pairs (runs pooled)", "frame exact/approx (median of pairs)",
+                 "~95% CI of the median"], rows), end="")
+
+
 def main():
+    if len(sys.argv) >= 3 and sys.argv[1] == "error-pool":
+        error_pool(sys.argv[2:])
+        return
     if len(sys.argv) not in (3, 4) or sys.argv[1] not in ("weak", "strong", "error", "paraview",
                                                         "swap"):
         sys.exit(__doc__)
