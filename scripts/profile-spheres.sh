@@ -26,10 +26,10 @@ for rep in "Point Gaussian" "ParaViz Spheres"; do
     -- "$PYTHON" "$ROOT/Testing/Python/xvfb_run.py" -- pvbatch --disable-xdisplay-test \
     "$ROOT/Benchmarks/pv_bench.py" --view ParaViz --atoms-per-rank "$ATOMS" --frames 20 \
     --representation "$rep" --header > "$base.out" 2> "$base.err"
-  perf report -i "$base.data" --no-children --sort comm,dso -g none -q 2>/dev/null | head -12 \
+  perf report -i "$base.data" --no-children --sort comm,dso -g none -q 2>/dev/null | sed -n '1,12p' \
     > "$base-dso.txt"
   perf report -i "$base.data" --no-children --sort comm,dso,sym -g none -q 2>/dev/null \
-    | head -40 > "$base-sym.txt"
+    | sed -n '1,40p' > "$base-sym.txt"
   perf report -i "$base.data" --stdio --no-children --sort comm -g none 2>/dev/null \
     | grep -E "Samples|Event count|%" > "$base-total.txt"
   rm -f "$base.data" "$base.data.old"
