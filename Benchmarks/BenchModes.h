@@ -30,10 +30,18 @@ SetupOptions MakeSetupOptions(const MPIProgram& mpi, const Options& opt);
 /// A barrier whose waiting ranks sleep instead of spinning: with more ranks than cores, ranks
 /// spinning in MPI_Barrier would steal the core of the rank that is rendering.
 void SleepyBarrier(MPI_Comm comm);
+/// Collective: SelectRenderAtoms on every rank, GhostSeconds the fastest of 3 selections (the
+/// first pays for cold caches: 0.07 s against 0.001 s for 448,000 candidates), in turn with the
+/// other ranks when inTurn (each selection then has a core to itself, as a render does).
+void SelectRenderAtomsTimed(const MPIProgram& mpi, const Setup& setup, bool inTurn,
+                            RankAtoms& atoms);
 
 // Summaries shared by the modes' tables and CSV files.
 /// Median of v; NaN when v is empty.
 double Median(std::vector<double> v);
+/// The q-quantile of v (0 <= q <= 1, linear between order statistics: Quantile(v, 0.5) is the
+/// median); NaN when v is empty.
+double Quantile(std::vector<double> v, double q);
 /// The largest (or smallest) value of v; NaN when v is empty or holds a NaN.
 double Worst(const std::vector<double>& v, bool largest);
 /// v rounded to an integer ("NA" for NaN).

@@ -3,6 +3,7 @@
 
 usage: plot_bench.py weak|strong|error|paraview|swap OUT_DIR
        plot_bench.py strong OUT_DIR strong-paper    (the --paper run of bench-strong.sh)
+       plot_bench.py error-pool DIR [DIR ...]       (--render-cost pairs of several runs pooled)
 
 Reads the CSV files the scripts/bench-*.sh scripts wrote into OUT_DIR and writes OUT_DIR/<name>.png
 and OUT_DIR/<name>-table.md. Model rows (from paraviz-bench --model) are drawn dashed and
@@ -457,21 +458,52 @@ def best_cost_rows(frames):
 
 
 def render_cost_rows(rows):
-    """paraviz-bench --render-cost runs: medians over the frames, per scene and P."""
+    """paraviz-bench --render-cost runs, one row per scene and P: its "all" row (medians over
+    every camera's pairs, the per-pair ratio's median, quartiles and ~95% confidence interval
+    of the median)."""
     out = []
     for scene in ("inbox", "straddle"):
         for P in sorted({int(r["P"]) for r in rows}):
-            rs = [r for r in rows if r["scene"] == scene and int(r["P"]) == P]
-            if rs:
-                out.append([scene, P, len(rs), med(rs, "ghost_atoms_mean"),
-                            med(rs, "render_approx_s"), med(rs, "render_exact_s"),
-                            med(rs, "ratio")])
+            rs = [r for r in rows if r["scene"] == scene and int(r["P"]) == P
+                  and r["frame"] == "all"]
+            for r in rs:
+                out.append([scene, P, r["render_in_turn"], r["pairs"], r["exchange"],
+                            r["ghost_atoms_mean"], r["ghost_s"], r["render_approx_s"],
+                            r["render_exact_s"], r["composite_approx_s"],
+                            r["composite_exact_s"], r["frame_approx_s"], r["frame_exact_s"],
+                            r["frame_ratio"],
+                            "%.3g - %.3g" % (num(r["frame_ratio_q1"]), num(r["frame_ratio_q3"])),
+                            "%.3g - %.3g" % (num(r["frame_ratio_ci_lo"]),
+                                             num(r["frame_ratio_ci_hi"])),
+                            r["rank_render_ratio_max"], r["frame_ratio_bound"],
+                            "%.3g - %.3g" % (num(r["frame_ratio_bound_ci_lo"]),
+                                             num(r["frame_ratio_bound_ci_hi"])),
+                            r["diff_pixels_approx"], r["diff_pixels_exact"]])
     return out
 
 
+RENDER_COST_HEADER = ["scene", "P", "in turn", "pairs", "exchange", "ghosts/rank", "ghost_s",
+                      "render approx", "render exact", "composite approx", "composite exact",
+                      "frame approx", "frame exact", "frame exact/approx (median of pairs)",
+                      "quartiles", "~95% CI", "largest rank's own render ratio",
+                      "frame ratio bound", "bound ~95% CI", "diff px approx", "diff px exact"]
+
+
+def error_cost(out):
+    """error-cost-table.md from error-render-cost.csv alone (ROUNDS=0 runs)."""
+    cost_rows = read(os.path.join(out, "error-render-cost.csv"))
+    if cost_rows:
+        with open(os.path.join(out, "error-cost-table.md"), "w") as f:
+            f.write(table(RENDER_COST_HEADER, render_cost_rows(cost_rows)))
+        print("wrote", os.path.join(out, "error-cost-table.md"))
+
+
 def error(out):
+    error_cost(out)
     rows = read(os.path.join(out, "error.csv"))
     if not rows:
+        if os.path.exists(os.path.join(out, "error-render-cost.csv")):
+            return
         sys.exit("plot_bench: no error.csv in " + out)
     fig, axes = plt.subplots(1, 2, figsize=(13, 5))
     error_scatter(axes, rows)
@@ -497,12 +529,6 @@ def error(out):
                            "best integr approx", "best integr exact", "best frame approx",
                            "best frame exact", "best frame exact/approx"],
                           best_cost_rows(frames)))
-        cost_rows = read(os.path.join(out, "error-render-cost.csv"))
-        if cost_rows:
-            f.write("\n")
-            f.write(table(["scene", "P", "frames", "ghosts/rank", "render approx",
-                           "render exact", "render exact/approx"],
-                          render_cost_rows(cost_rows)))
     print("wrote", os.path.join(out, "error.png"), os.path.join(out, "error-table.md"))
 
 
@@ -617,7 +643,38 @@ def swap(out):
     print("wrote", os.path.join(out, "swap.png"), os.path.join(out, "swap-table.md"))
 
 
+def median_interval(v):
+    """~95% distribution-free confidence interval of the median (paraviz-bench's MedianInterval:
+    order statistics floor((n - 1.96 sqrt n) / 2) and ceil(1 + (n + 1.96 sqrt n) / 2))."""
+    v = sorted(v)
+    n, w = len(v), 1.96 * math.sqrt(len(v))
+    j = max(1, math.floor((n - w) / 2))
+    k = min(n, math.ceil(1 + (n + w) / 2))
+    return v[j - 1], v[k - 1]
+
+
+
+def error_pool(dirs):
+    """The per-pair frame ratios exact/approximate of several --render-cost runs
+    (error-render-cost-pairs.csv in each of dirs) pooled per scene and P: median and ~95%
+    confidence interval of the median. Printed as a Markdown table."""
+    pooled = {}
+    for d in dirs:
+        for r in read(os.path.join(d, "error-render-cost-pairs.csv")):
+            pooled.setdefault((r["scene"], int(r["P"])), []).append(num(r["frame_ratio"]))
+    rows = []
+    for (scene, P), v in sorted(pooled.items()):
+        lo, hi = median_interval(v)
+        rows.append([scene, P, len(v), "%.3f" % med([{"x": x} for x in v], "x"),
+                     "%.3f - %.3f" % (lo, hi)])
+    print(table(["scene", "P", "pairs (runs pooled)", "frame exact/approx (median of pairs)",
+                 "~95% CI of the median"], rows), end="")
+
+
 def main():
+    if len(sys.argv) >= 3 and sys.argv[1] == "error-pool":
+        error_pool(sys.argv[2:])
+        return
     if len(sys.argv) not in (3, 4) or sys.argv[1] not in ("weak", "strong", "error", "paraview",
                                                         "swap"):
         sys.exit(__doc__)
