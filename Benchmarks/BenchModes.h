@@ -10,6 +10,7 @@
 
 #include "BenchOptions.h"
 #include "BenchScene.h"
+#include "IdleWait.h"
 #include "ProgramOptions.h"
 
 #include <string>
@@ -27,9 +28,8 @@ int RunRenderCost(const MPIProgram& mpi, const Options& opt);
 
 /// The scene options of a run on mpi.Size ranks.
 SetupOptions MakeSetupOptions(const MPIProgram& mpi, const Options& opt);
-/// A barrier whose waiting ranks sleep instead of spinning: with more ranks than cores, ranks
-/// spinning in MPI_Barrier would steal the core of the rank that is rendering.
-void SleepyBarrier(MPI_Comm comm);
+// SleepyBarrier (src/IdleWait.h): with more ranks than cores, ranks spinning in MPI_Barrier
+// would steal the core of the rank that is rendering.
 
 // Summaries shared by the modes' tables and CSV files.
 /// Median of v; NaN when v is empty.

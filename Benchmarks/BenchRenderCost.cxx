@@ -15,25 +15,10 @@
 #include <iostream>
 #include <vector>
 
-#include <unistd.h>
-
 namespace paraviz
 {
 namespace bench
 {
-
-void SleepyBarrier(MPI_Comm comm)
-{
-  MPI_Request request;
-  MPI_Ibarrier(comm, &request);
-  int done = 0;
-  MPI_Test(&request, &done, MPI_STATUS_IGNORE);
-  while (!done)
-  {
-    usleep(200);
-    MPI_Test(&request, &done, MPI_STATUS_IGNORE);
-  }
-}
 
 SetupOptions MakeSetupOptions(const MPIProgram& mpi, const Options& opt)
 {

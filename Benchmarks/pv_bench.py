@@ -16,12 +16,13 @@ horizontal view angle, 20 degrees elevation, orbiting 30 degrees over the frames
 Prints one CSV row (header with --header) on stdout of rank 0:
 view,P,grid,atoms_per_rank,width,height,setup_s,first_image_s,frame_s,frame_s_min,frame_s_max,
 composite_s,bytes_sent,messages,remote,compositor_used,render_s,capture_s,wait_s,span_s,
-statistics_s,paste_s,view_frame_s,pixels_read,culled
+statistics_s,paste_s,view_frame_s,pixels_read,culled,sync_s,display_s,view_render_s
 frame_s: median wall time of a Render() on rank 0 over the frames. composite_s, bytes_sent,
 messages and the breakdown render_s .. culled: the plugin's statistics (medians; see
 docs/plugin.md); NA where the compositor is ParaView's IceT (its ICET_COMPOSITE_TIME comes from
 the rendering log, see scripts/bench-paraview.sh). view_frame_s is the statistics' frame_s: the
-root's time from the start of rendering to the end of the paste.
+root's time from the start of rendering to the end of the paste; sync_s (before it), display_s
+(after it) and view_render_s (the view's whole render call on the root) complete it.
 """
 import argparse
 import builtins
@@ -86,7 +87,7 @@ if piece < nboxes:
 
 #: The plugin's per-frame breakdown (statistics keys, docs/plugin.md), in the CSV's order.
 BREAKDOWN = ("render_s", "capture_s", "wait_s", "span_s", "statistics_s", "paste_s", "frame_s",
-             "pixels_read", "culled")
+             "pixels_read", "culled", "sync_s", "display_s", "view_render_s")
 
 
 def factor_grid(p):

@@ -6,7 +6,8 @@
 # IceT's per-frame ICET_COMPOSITE_TIME is read from ParaView's rendering log
 # (PARAVIEW_LOG_RENDERING_VERBOSITY=INFO). Needs the plugin built (PARAVIZ_BUILD_PLUGIN=ON).
 # The plugin's views also report where their frame goes (render_s, capture_s, wait_s, span_s,
-# composite_s, statistics_s, paste_s, view_frame_s: medians of the statistics, docs/plugin.md).
+# composite_s, statistics_s, paste_s, view_frame_s, sync_s, display_s, view_render_s: medians of
+# the statistics, docs/plugin.md).
 # At the end a table compares the views side by side: frame and first-image times and their
 # ratios to IceT and to the stock view (measured in the same run: compare ratios, not times,
 # on a busy machine). EXCHANGE (Tree, Swap, Auto) and MASKS=1 set the ParaViz view's exchange.
@@ -27,7 +28,7 @@ fi
 XVFB_RUN="$ROOT/Testing/Python/xvfb_run.py"
 machine_note > "$OUT_DIR/paraview.note"
 out="$OUT_DIR/paraview.csv"
-echo "view,P,grid,atoms_per_rank,width,height,setup_s,first_image_s,frame_s,frame_s_min,frame_s_max,composite_s,bytes_sent,messages,remote,compositor_used,render_s,capture_s,wait_s,span_s,statistics_s,paste_s,view_frame_s,pixels_read,culled,icet_composite_s" > "$out"
+echo "view,P,grid,atoms_per_rank,width,height,setup_s,first_image_s,frame_s,frame_s_min,frame_s_max,composite_s,bytes_sent,messages,remote,compositor_used,render_s,capture_s,wait_s,span_s,statistics_s,paste_s,view_frame_s,pixels_read,culled,sync_s,display_s,view_render_s,icet_composite_s" > "$out"
 for view in ParaViz ZBuffer IceT Stock; do
   log="$OUT_DIR/paraview-$view.log"
   echo "+ mpirun -np $NP pvbatch pv_bench.py --view $view" >&2
@@ -67,8 +68,9 @@ def num(r, k):
         return float(r[k])
     except (KeyError, ValueError, TypeError):
         return None
-cols = ("frame_s", "first_image_s", "render_s", "capture_s", "wait_s", "composite_s",
-        "statistics_s", "paste_s", "view_frame_s", "icet_composite_s")
+cols = ("frame_s", "first_image_s", "sync_s", "render_s", "capture_s", "composite_s",
+        "statistics_s", "paste_s", "view_frame_s", "display_s", "view_render_s",
+        "icet_composite_s")
 print("\n%-8s " % "view" + " ".join("%13s" % c for c in cols))
 for v, r in rows.items():
     print("%-8s " % v + " ".join("%13s" % ("-" if num(r, c) is None else "%.4f" % num(r, c))

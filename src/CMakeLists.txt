@@ -8,6 +8,7 @@ add_library(paraviz_core STATIC
   DirectExchange.cxx
   Decomposition.cxx
   FrameStats.cxx
+  IdleWait.cxx
   Layout.cxx
   ReductionSchedule.cxx
   SubImage.cxx

@@ -39,9 +39,13 @@ const std::vector<StatisticKey>& StatisticKeys()
     { Statistic::CaptureSeconds, "capture_s", StatisticType::Seconds },
     { Statistic::PixelsRead, "pixels_read", StatisticType::Integer },
     { Statistic::Culled, "culled", StatisticType::Integer },
+    { Statistic::Rendered, "rendered", StatisticType::Integer },
     { Statistic::StatisticsSeconds, "statistics_s", StatisticType::Seconds },
     { Statistic::PasteSeconds, "paste_s", StatisticType::Seconds },
     { Statistic::FrameSeconds, "frame_s", StatisticType::Seconds },
+    { Statistic::SyncSeconds, "sync_s", StatisticType::Seconds },
+    { Statistic::DisplaySeconds, "display_s", StatisticType::Seconds },
+    { Statistic::ViewRenderSeconds, "view_render_s", StatisticType::Seconds },
     { Statistic::GhostAtoms, "ghost_atoms", StatisticType::Integer },
     { Statistic::GhostExchangeSeconds, "ghost_exchange_s", StatisticType::Seconds },
     { Statistic::Reason, "reason", StatisticType::Text },
@@ -107,7 +111,8 @@ void FrameStats::Write(StatisticsLine& line) const
 
 void FrameStats::WriteDetails(StatisticsLine& line) const
 {
-  line.Add(Statistic::Exchange, CompositeExchangeName(static_cast<CompositeExchange>(this->Exchange)))
+  line
+    .Add(Statistic::Exchange, CompositeExchangeName(static_cast<CompositeExchange>(this->Exchange)))
     .Add(Statistic::MaskBytes, this->MaskBytesSent)
     .Add(Statistic::MaskMessages, this->MaskMessagesSent)
     .Add(Statistic::PixelsSent, this->PixelsSent)
@@ -116,6 +121,7 @@ void FrameStats::WriteDetails(StatisticsLine& line) const
     .Add(Statistic::CaptureSeconds, this->CaptureSeconds)
     .Add(Statistic::PixelsRead, this->PixelsRead)
     .Add(Statistic::Culled, this->Culled)
+    .Add(Statistic::Rendered, this->Rendered)
     .Add(Statistic::GhostAtoms, this->GhostAtoms)
     .Add(Statistic::GhostExchangeSeconds, this->GhostExchangeSeconds);
 }
@@ -134,7 +140,8 @@ void GlobalFrameStats::Write(StatisticsLine& line) const
 
 void GlobalFrameStats::WriteDetails(StatisticsLine& line) const
 {
-  line.Add(Statistic::Exchange, CompositeExchangeName(static_cast<CompositeExchange>(this->Exchange)))
+  line
+    .Add(Statistic::Exchange, CompositeExchangeName(static_cast<CompositeExchange>(this->Exchange)))
     .Add(Statistic::MaskBytes, this->MaskBytesSentTotal)
     .Add(Statistic::MaskMessages, this->MaskMessagesTotal)
     .Add(Statistic::PixelsSent, this->PixelsSentTotal)
@@ -143,6 +150,7 @@ void GlobalFrameStats::WriteDetails(StatisticsLine& line) const
     .Add(Statistic::CaptureSeconds, this->CaptureSecondsMax)
     .Add(Statistic::PixelsRead, this->PixelsReadTotal)
     .Add(Statistic::Culled, this->CulledRanks)
+    .Add(Statistic::Rendered, this->RenderedRanks)
     .Add(Statistic::GhostAtoms, this->GhostAtomsTotal)
     .Add(Statistic::GhostExchangeSeconds, this->GhostExchangeSecondsMax);
 }
@@ -161,18 +169,29 @@ namespace
 /// the first NumberOfMaxima are reduced by max, the rest by sum. Counts travel as doubles
 /// (exact below 2^53).
 constexpr int NumberOfMaxima = 8;
-constexpr int NumberOfValues = 18;
+constexpr int NumberOfValues = 19;
 
 std::vector<double> Pack(const FrameStats& s)
 {
-  return { s.RenderSeconds, s.CompositeSeconds, s.ExchangeSeconds, s.MergeSeconds,
-    s.SpanSeconds, s.CaptureSeconds, static_cast<double>(s.FinalBytesReceived),
-    s.GhostExchangeSeconds, static_cast<double>(s.BytesSent),
-    static_cast<double>(s.BytesReceived), static_cast<double>(s.MessagesSent),
-    static_cast<double>(s.PixelsMerged), static_cast<double>(s.MaskBytesSent),
-    static_cast<double>(s.MaskMessagesSent), static_cast<double>(s.PixelsSent),
-    static_cast<double>(s.PixelsRead), static_cast<double>(s.Culled),
-    static_cast<double>(s.GhostAtoms) };
+  return { s.RenderSeconds,
+           s.CompositeSeconds,
+           s.ExchangeSeconds,
+           s.MergeSeconds,
+           s.SpanSeconds,
+           s.CaptureSeconds,
+           static_cast<double>(s.FinalBytesReceived),
+           s.GhostExchangeSeconds,
+           static_cast<double>(s.BytesSent),
+           static_cast<double>(s.BytesReceived),
+           static_cast<double>(s.MessagesSent),
+           static_cast<double>(s.PixelsMerged),
+           static_cast<double>(s.MaskBytesSent),
+           static_cast<double>(s.MaskMessagesSent),
+           static_cast<double>(s.PixelsSent),
+           static_cast<double>(s.PixelsRead),
+           static_cast<double>(s.Culled),
+           static_cast<double>(s.GhostAtoms),
+           static_cast<double>(s.Rendered) };
 }
 } // namespace
 
@@ -184,8 +203,8 @@ GlobalFrameStats ReduceFrameStats(MPI_Comm comm, const FrameStats& local, int ro
   MPI_Comm_rank(comm, &rank);
   const std::vector<double> mine = Pack(local);
   std::vector<double> all(rank == root ? static_cast<size_t>(ranks) * NumberOfValues : 0);
-  MPI_Gather(mine.data(), NumberOfValues, MPI_DOUBLE, all.data(), NumberOfValues, MPI_DOUBLE,
-    root, comm);
+  MPI_Gather(mine.data(), NumberOfValues, MPI_DOUBLE, all.data(), NumberOfValues, MPI_DOUBLE, root,
+             comm);
   std::vector<double> v(NumberOfValues, 0.0);
   std::vector<double> bytesMax(2, 0.0); // the maxima of BytesSent and BytesReceived
   for (int r = 0; r < (rank == root ? ranks : 0); ++r)
@@ -219,6 +238,7 @@ GlobalFrameStats ReduceFrameStats(MPI_Comm comm, const FrameStats& local, int ro
   g.PixelsReadTotal = count(v[15]);
   g.CulledRanks = static_cast<int>(count(v[16]));
   g.GhostAtomsTotal = count(v[17]);
+  g.RenderedRanks = static_cast<int>(count(v[18]));
   g.BytesSentMax = count(bytesMax[0]);
   g.BytesReceivedMax = count(bytesMax[1]);
   g.Exchange = local.Exchange;

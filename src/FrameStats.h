@@ -20,40 +20,45 @@ namespace paraviz
  */
 enum class Statistic
 {
-  Frame,            ///< frames composited so far
-  Compositor,       ///< CompositeModeName(), or the view's "IceT" / "none" / "unknown ..."
-  Requested,        ///< the compositor the user asked for (IceT fallback)
-  Rank,             ///< this rank (per-rank line)
-  Ranks,            ///< ranks that composited
-  Width,            ///< of the composited image
-  Height,           ///< of the composited image
-  Partition,        ///< layout::SourceName(), or "valid" / "invalid" (IceT line)
-  RenderSeconds,    ///< FrameStats::RenderSeconds (max over ranks in the reduced line)
-  WaitSeconds,      ///< FrameStats::WaitSeconds (per-rank line)
-  CompositeSeconds, ///< FrameStats::CompositeSeconds (max over ranks)
-  ExchangeSeconds,  ///< FrameStats::ExchangeSeconds (max over ranks)
-  MergeSeconds,     ///< FrameStats::MergeSeconds (max over ranks)
-  BytesSent,        ///< FrameStats::BytesSent (total over ranks)
-  BytesReceived,    ///< FrameStats::BytesReceived (total over ranks)
-  Messages,         ///< FrameStats::MessagesSent (total over ranks)
-  PixelsMerged,     ///< FrameStats::PixelsMerged (total over ranks)
-  VisibilityRank,   ///< FrameStats::VisibilityRank (per-rank line)
-  Order,            ///< the ranks front to back, comma separated
-  Exchange,         ///< CompositeExchangeName() of the exchange that ran ("Tree", "Swap")
-  MaskBytes,        ///< FrameStats::MaskBytesSent (total over ranks)
-  MaskMessages,     ///< FrameStats::MaskMessagesSent (total over ranks)
-  PixelsSent,       ///< FrameStats::PixelsSent (total over ranks)
-  FinalBytes,       ///< FrameStats::FinalBytesReceived (max over ranks: the root's)
-  SpanSeconds,      ///< FrameStats::SpanSeconds (max over ranks)
-  CaptureSeconds,   ///< FrameStats::CaptureSeconds: reading the sub-image back (max over ranks)
-  PixelsRead,       ///< FrameStats::PixelsRead (total over ranks)
-  Culled,           ///< ranks with nothing in view (FrameStats::Culled, total over ranks)
+  Frame,             ///< frames composited so far
+  Compositor,        ///< CompositeModeName(), or the view's "IceT" / "none" / "unknown ..."
+  Requested,         ///< the compositor the user asked for (IceT fallback)
+  Rank,              ///< this rank (per-rank line)
+  Ranks,             ///< ranks that composited
+  Width,             ///< of the composited image
+  Height,            ///< of the composited image
+  Partition,         ///< layout::SourceName(), or "valid" / "invalid" (IceT line)
+  RenderSeconds,     ///< FrameStats::RenderSeconds (max over ranks in the reduced line)
+  WaitSeconds,       ///< FrameStats::WaitSeconds (per-rank line)
+  CompositeSeconds,  ///< FrameStats::CompositeSeconds (max over ranks)
+  ExchangeSeconds,   ///< FrameStats::ExchangeSeconds (max over ranks)
+  MergeSeconds,      ///< FrameStats::MergeSeconds (max over ranks)
+  BytesSent,         ///< FrameStats::BytesSent (total over ranks)
+  BytesReceived,     ///< FrameStats::BytesReceived (total over ranks)
+  Messages,          ///< FrameStats::MessagesSent (total over ranks)
+  PixelsMerged,      ///< FrameStats::PixelsMerged (total over ranks)
+  VisibilityRank,    ///< FrameStats::VisibilityRank (per-rank line)
+  Order,             ///< the ranks front to back, comma separated
+  Exchange,          ///< CompositeExchangeName() of the exchange that ran ("Tree", "Swap")
+  MaskBytes,         ///< FrameStats::MaskBytesSent (total over ranks)
+  MaskMessages,      ///< FrameStats::MaskMessagesSent (total over ranks)
+  PixelsSent,        ///< FrameStats::PixelsSent (total over ranks)
+  FinalBytes,        ///< FrameStats::FinalBytesReceived (max over ranks: the root's)
+  SpanSeconds,       ///< FrameStats::SpanSeconds (max over ranks)
+  CaptureSeconds,    ///< FrameStats::CaptureSeconds: reading the sub-image back (max over ranks)
+  PixelsRead,        ///< FrameStats::PixelsRead (total over ranks)
+  Culled,            ///< ranks with nothing in view (FrameStats::Culled, total over ranks)
+  Rendered,          ///< ranks that drew a prop (FrameStats::Rendered, total over ranks)
   StatisticsSeconds, ///< the root's time in ReduceFrameStats (the plugin's frame line)
-  PasteSeconds,     ///< the root's time pasting the final image back on screen
-  FrameSeconds,     ///< the root's time from the start of rendering to the end of the paste
-  GhostAtoms,       ///< FrameStats::GhostAtoms: ghost copies drawn (per rank / total over ranks)
+  PasteSeconds,      ///< the root's time pasting the final image back on screen
+  FrameSeconds,      ///< the root's time from the start of rendering to the end of the paste
+  SyncSeconds,       ///< the root's time from the view's render call to the start of rendering
+  DisplaySeconds,    ///< the root's time from the end of the paste to the end of the view's render
+  ViewRenderSeconds, ///< the root's whole render call of the view (sync_s + frame_s + display_s
+                     ///< + the end-of-frame wait)
+  GhostAtoms,        ///< FrameStats::GhostAtoms: ghost copies drawn (per rank / total over ranks)
   GhostExchangeSeconds, ///< FrameStats::GhostExchangeSeconds (per rank / max over ranks)
-  Reason            ///< why the view fell back to IceT; free text, always the last key
+  Reason                ///< why the view fell back to IceT; free text, always the last key
 };
 
 /// How a statistic's value is written.
@@ -116,16 +121,19 @@ struct FrameStats
   std::uint64_t BytesReceived = 0;
   std::uint64_t MessagesSent = 0;
   std::uint64_t PixelsMerged = 0;
-  int VisibilityRank = -1; ///< this rank's rank for the frame (ParaViz mode)
-  int Steps = 0;           ///< reduction steps this rank took part in
-  int Exchange = 0;        ///< which exchange ran: 0 tree, 1 swap (CompositeExchange)
+  int VisibilityRank = -1;              ///< this rank's rank for the frame (ParaViz mode)
+  int Steps = 0;                        ///< reduction steps this rank took part in
+  int Exchange = 0;                     ///< which exchange ran: 0 tree, 1 swap (CompositeExchange)
   std::uint64_t MaskBytesSent = 0;      ///< coverage masks (also counted in BytesSent)
   std::uint64_t MaskMessagesSent = 0;   ///< coverage masks (also counted in MessagesSent)
   std::uint64_t PixelsSent = 0;         ///< pixel values sent, final image included
   std::uint64_t FinalBytesReceived = 0; ///< of BytesReceived: the final gather / hand-off
-  double CaptureSeconds = 0;   ///< filled in by the caller: reading the rendering back
-  std::uint64_t PixelsRead = 0; ///< filled in by the caller: pixels read back this frame
-  int Culled = 0;              ///< filled in by the caller: 1 when nothing it drew was in view
+  double CaptureSeconds = 0;            ///< filled in by the caller: reading the rendering back
+  std::uint64_t PixelsRead = 0;         ///< filled in by the caller: pixels read back this frame
+  int Culled = 0; ///< filled in by the caller: 1 when nothing it drew was in view
+  /// Filled in by the caller: 1 when its renderer drew at least one prop this frame (0 when the
+  /// view frustum culled them all, or when the caller does not tell).
+  int Rendered = 0;
   /// Filled in by the caller: ghost atoms in the data this rank drew, and the wall time of the
   /// data update's exchange that brought them (the last time step / radius change, not this
   /// frame; 0 when the data carries no ghost statistics).
@@ -138,7 +146,8 @@ struct FrameStats
   /// messages, pixels_merged and visibility_rank (this rank's numbers).
   void Write(StatisticsLine& line) const;
   /// Appends exchange, mask_bytes, masks_sent, pixels_sent, final_bytes_received, span_s,
-  /// capture_s, pixels_read, culled, ghost_atoms and ghost_exchange_s (this rank's numbers).
+  /// capture_s, pixels_read, culled, rendered, ghost_atoms and ghost_exchange_s (this rank's
+  /// numbers).
   void WriteDetails(StatisticsLine& line) const;
 };
 
@@ -165,6 +174,7 @@ struct GlobalFrameStats
   double CaptureSecondsMax = 0;
   std::uint64_t PixelsReadTotal = 0;
   int CulledRanks = 0;
+  int RenderedRanks = 0;
   std::uint64_t GhostAtomsTotal = 0;
   double GhostExchangeSecondsMax = 0;
 
@@ -172,7 +182,7 @@ struct GlobalFrameStats
   /// bytes_received, messages, pixels_merged (totals over the ranks).
   void Write(StatisticsLine& line) const;
   /// Appends exchange, mask_bytes, masks_sent, pixels_sent (totals), final_bytes_received,
-  /// span_s, capture_s (maxima), pixels_read, culled, ghost_atoms (totals) and
+  /// span_s, capture_s (maxima), pixels_read, culled, rendered, ghost_atoms (totals) and
   /// ghost_exchange_s (maximum).
   void WriteDetails(StatisticsLine& line) const;
 

@@ -60,9 +60,13 @@ STATISTICS_KEYS = (
     ("capture_s", "seconds"),
     ("pixels_read", "integer"),
     ("culled", "integer"),
+    ("rendered", "integer"),
     ("statistics_s", "seconds"),
     ("paste_s", "seconds"),
     ("frame_s", "seconds"),
+    ("sync_s", "seconds"),
+    ("display_s", "seconds"),
+    ("view_render_s", "seconds"),
     ("ghost_atoms", "integer"),
     ("ghost_exchange_s", "seconds"),
     ("reason", "text"),
@@ -139,8 +143,8 @@ def GetFrameStatistics(view):
     height, partition, render_s, composite_s, exchange_s, merge_s (maxima over ranks, seconds),
     bytes_sent, bytes_received, messages, pixels_merged (totals over ranks), order (ranks front
     to back), exchange ('tree' or 'swap'), mask_bytes, masks_sent, pixels_sent (totals),
-    the breakdown of the frame (span_s, capture_s: maxima; statistics_s, paste_s, frame_s: the
-    root's), pixels_read and culled (totals). In client-server mode they come from the
+    the breakdown of the frame (span_s, capture_s: maxima; statistics_s, paste_s, frame_s,
+    sync_s, display_s, view_render_s: the root's), pixels_read and culled (totals). In client-server mode they come from the
     render-server root."""
     return ParseStatistics(GetFrameStatisticsString(view))
 

@@ -6,9 +6,12 @@ Run:  mpirun -np 4 pvbatch --disable-xdisplay-test test_pvbatch_viewrect.py
 Spheres partitioned one box per rank (2x2x1 boxes at 4 ranks), ParaViz compositor, against a
 serial render of the same atoms (all on rank 0, IceT), with the parity test's threshold:
 - "onebox": a narrow camera that sees only box 0: the other ranks' boxes are outside the view
-  frustum, so they read nothing back (statistics culled = N - 1) and the image is exact;
+  frustum, so they read nothing back (statistics culled = N - 1) and draw nothing either (the
+  renderer's frustum culler drops their props before any draw call: rendered = 1), and the
+  image is exact;
 - "far": a camera far away, the data a small part of the image: every rank reads back only
-  its projected rectangle (pixels_read well under N x width x height), the image is exact;
+  its projected rectangle (pixels_read well under N x width x height), every rank draws
+  (rendered = N), the image is exact;
 - Exchange = Swap with OcclusionMasks on (and Auto): the image is exact and the statistics say
   which exchange ran and how many mask bytes travelled.
 """
@@ -67,10 +70,15 @@ if stats.get("culled") != N - 1:
     failures.append("onebox: %s ranks culled, expected %d" % (stats.get("culled"), N - 1))
 if not 0 < stats.get("pixels_read", 0) <= PIXELS:
     failures.append("onebox: %s pixels read, expected one rank's at most" % stats.get("pixels_read"))
+if stats.get("rendered") != 1:
+    failures.append("onebox: %s ranks drew a prop, expected 1 (the culled ones draw nothing)"
+                    % stats.get("rendered"))
 
 stats = frame(FAR, "far", 100)
 if stats.get("culled") != 0:
     failures.append("far: %s ranks culled, expected none" % stats.get("culled"))
+if stats.get("rendered") != N:
+    failures.append("far: %s ranks drew a prop, expected %d" % (stats.get("rendered"), N))
 if not 0 < stats.get("pixels_read", 0) < 0.25 * N * PIXELS:
     failures.append("far: %s pixels read of %d: not the projected rectangles"
                     % (stats.get("pixels_read"), N * PIXELS))
@@ -82,7 +90,8 @@ if stats.get("exchange") != "swap":
     failures.append("Exchange=Swap: the statistics say %r ran" % stats.get("exchange"))
 if not stats.get("mask_bytes", 0) > 0 or not stats.get("masks_sent", 0) > 0:
     failures.append("OcclusionMasks on: no mask sent (%s)" % stats)
-for key in ("capture_s", "span_s", "statistics_s", "paste_s", "frame_s"):
+for key in ("capture_s", "span_s", "statistics_s", "paste_s", "frame_s", "sync_s", "display_s",
+            "view_render_s"):
     if key not in stats:
         failures.append("statistics lack %s: %s" % (key, stats))
 

@@ -5,10 +5,13 @@
 
 #include "Compositor.h"
 #include "FrameStats.h"
+#include "IdleWait.h"
 #include "Layout.h"
 #include "SubImage.h"
 
 #include <vtkCamera.h>
+#include <vtkCuller.h>
+#include <vtkCullerCollection.h>
 #include <vtkLogger.h>
 #include <vtkMultiProcessController.h>
 #include <vtkNew.h>
@@ -17,11 +20,14 @@
 #include <vtkOpenGLRenderer.h>
 #include <vtkPVLogger.h>
 #include <vtkRenderWindow.h>
+#include <vtkSmartPointer.h>
 #include <vtkUnsignedCharArray.h>
 
 #include <algorithm>
 
 #include <string>
+
+class vtkParaVizFrustumCuller;
 
 class vtkParaVizImageCompositor::vtkInternals
 {
@@ -42,10 +48,17 @@ public:
   std::string GlobalStats;
   std::string LocalStats;
   bool ErrorReported = false;
-  /// CaptureFrame's numbers for the next Composite (CaptureSeconds, PixelsRead, Culled).
+  /// CaptureFrame's numbers for the next Composite (CaptureSeconds, PixelsRead, Culled,
+  /// Rendered).
   paraviz::FrameStats Capture;
   /// When the last Composite returned (MPI_Wtime; 0 when it failed).
   double CompositeEnd = 0;
+  /// Takes the props of a frame with nothing in view off the draw list (SetRenderer installs it).
+  vtkSmartPointer<vtkParaVizFrustumCuller> Culler;
+  /// When the root's paste ended (MPI_Wtime; 0 before the first frame).
+  double PasteEnd = 0;
+  /// A frame was composited since the last FinishViewFrame (the same on every rank).
+  bool ViewFramePending = false;
 
   ~vtkInternals()
   {
@@ -99,20 +112,73 @@ void LogFrame(paraviz::CompositeMode mode, const paraviz::FrameStats& stats)
   vtkVLogF(verbosity, "PARAVIZ_MERGE_TIME: %f", stats.MergeSeconds);
   vtkVLogF(verbosity, "PARAVIZ_BYTES_SENT: %llu", static_cast<unsigned long long>(stats.BytesSent));
   vtkVLogF(verbosity, "PARAVIZ_BYTES_RECEIVED: %llu",
-    static_cast<unsigned long long>(stats.BytesReceived));
-  vtkVLogF(
-    verbosity, "PARAVIZ_MESSAGES_SENT: %llu", static_cast<unsigned long long>(stats.MessagesSent));
-  vtkVLogF(
-    verbosity, "PARAVIZ_PIXELS_MERGED: %llu", static_cast<unsigned long long>(stats.PixelsMerged));
+           static_cast<unsigned long long>(stats.BytesReceived));
+  vtkVLogF(verbosity, "PARAVIZ_MESSAGES_SENT: %llu",
+           static_cast<unsigned long long>(stats.MessagesSent));
+  vtkVLogF(verbosity, "PARAVIZ_PIXELS_MERGED: %llu",
+           static_cast<unsigned long long>(stats.PixelsMerged));
   vtkVLogF(verbosity, "PARAVIZ_VISIBILITY_RANK: %d", stats.VisibilityRank);
   vtkVLogF(verbosity, "PARAVIZ_CAPTURE_TIME: %f", stats.CaptureSeconds);
-  vtkVLogF(verbosity, "PARAVIZ_PIXELS_READ: %llu", static_cast<unsigned long long>(stats.PixelsRead));
+  vtkVLogF(verbosity, "PARAVIZ_PIXELS_READ: %llu",
+           static_cast<unsigned long long>(stats.PixelsRead));
   vtkVLogF(verbosity, "PARAVIZ_EXCHANGE: %s",
-    paraviz::CompositeExchangeName(static_cast<paraviz::CompositeExchange>(stats.Exchange)));
-  vtkVLogF(
-    verbosity, "PARAVIZ_MASK_BYTES: %llu", static_cast<unsigned long long>(stats.MaskBytesSent));
+           paraviz::CompositeExchangeName(static_cast<paraviz::CompositeExchange>(stats.Exchange)));
+  vtkVLogF(verbosity, "PARAVIZ_MASK_BYTES: %llu",
+           static_cast<unsigned long long>(stats.MaskBytesSent));
 }
 
+/// The renderer's viewport in window pixels: x0, y0, width, height (vtkRawImage::Capture's).
+void ViewportPixels(vtkRenderer* renderer, int pixels[4])
+{
+  double viewport[4];
+  renderer->GetViewport(viewport);
+  const int* size = renderer->GetVTKWindow()->GetActualSize();
+  pixels[0] = static_cast<int>(size[0] * viewport[0]);
+  pixels[1] = static_cast<int>(size[1] * viewport[1]);
+  pixels[2] = static_cast<int>(size[0] * viewport[2]) - pixels[0];
+  pixels[3] = static_cast<int>(size[1] * viewport[3]) - pixels[1];
+}
+} // namespace
+
+/// Drops every prop of a frame whose drawn rectangle (paraviz::DrawnRectangle: the projected
+/// bounds of the visible props) is empty, i.e. a rank with nothing in the view frustum draws
+/// nothing. The renderer's own vtkFrustumCoverageCuller tests bounding spheres, which keeps a
+/// box just outside a narrow frustum. Installed by the compositor on its renderer; culls only
+/// while the compositor reads back drawn rectangles (the frame's readback would read nothing).
+class vtkParaVizFrustumCuller : public vtkCuller
+{
+public:
+  static vtkParaVizFrustumCuller* New();
+  vtkTypeMacro(vtkParaVizFrustumCuller, vtkCuller);
+  vtkParaVizImageCompositor* Compositor = nullptr; ///< not reference counted (owns this)
+
+  double Cull(vtkRenderer* renderer, vtkProp** props, int& count, int& initialized) override
+  {
+    double total = 0;
+    for (int i = 0; i < count; ++i)
+    {
+      total += initialized ? props[i]->GetRenderTimeMultiplier() : 1.0;
+    }
+    if (count > 0 && this->Compositor && this->Compositor->CullsFrame(renderer))
+    {
+      count = 0;
+      total = 0;
+    }
+    return total;
+  }
+
+protected:
+  vtkParaVizFrustumCuller() = default;
+  ~vtkParaVizFrustumCuller() override = default;
+
+private:
+  vtkParaVizFrustumCuller(const vtkParaVizFrustumCuller&) = delete;
+  void operator=(const vtkParaVizFrustumCuller&) = delete;
+};
+vtkStandardNewMacro(vtkParaVizFrustumCuller);
+
+namespace
+{
 /// Clears every pixel of `image` outside `keep` (all of them when keep is empty).
 void ClearOutside(paraviz::SubImage& image, const paraviz::PixelRectangle& keep)
 {
@@ -134,8 +200,8 @@ void ClearOutside(paraviz::SubImage& image, const paraviz::PixelRectangle& keep)
 }
 
 /// This rank's statistics line: frame, compositor, rank, then FrameStats::Write.
-std::string LocalStatistics(
-  int frame, paraviz::CompositeMode mode, int rank, const paraviz::FrameStats& stats)
+std::string LocalStatistics(int frame, paraviz::CompositeMode mode, int rank,
+                            const paraviz::FrameStats& stats)
 {
   paraviz::StatisticsLine line;
   line.Add(paraviz::Statistic::Frame, frame)
@@ -149,8 +215,9 @@ std::string LocalStatistics(
 /// The root's statistics line: frame, compositor, ranks, image size, partition, then
 /// GlobalFrameStats::Write, then the ranks front to back.
 std::string GlobalStatistics(int frame, paraviz::CompositeMode mode, const paraviz::SubImage& image,
-  const paraviz::layout::Partition& partition, const paraviz::GlobalFrameStats& global,
-  const paraviz::Viewpoint& viewpoint)
+                             const paraviz::layout::Partition& partition,
+                             const paraviz::GlobalFrameStats& global,
+                             const paraviz::Viewpoint& viewpoint)
 {
   paraviz::StatisticsLine line;
   line.Add(paraviz::Statistic::Frame, frame)
@@ -179,6 +246,7 @@ vtkParaVizImageCompositor::vtkParaVizImageCompositor()
 //------------------------------------------------------------------------------
 vtkParaVizImageCompositor::~vtkParaVizImageCompositor()
 {
+  this->SetRenderer(nullptr); // takes the culler off the renderer
   delete this->Internals;
 }
 
@@ -229,7 +297,7 @@ paraviz::SubImage& vtkParaVizImageCompositor::PrepareSubImage(int width, int hei
     image.Resize(width, height, withDepth);
     // The base class captures into Pixels: point it at the new pixels (not owned).
     this->Internals->Pixels->SetArray(reinterpret_cast<unsigned char*>(image.Color.data()),
-      static_cast<vtkIdType>(image.Color.size()) * 4, /*save=*/1);
+                                      static_cast<vtkIdType>(image.Color.size()) * 4, /*save=*/1);
   }
   return image;
 }
@@ -238,6 +306,46 @@ paraviz::SubImage& vtkParaVizImageCompositor::PrepareSubImage(int width, int hei
 vtkUnsignedCharArray* vtkParaVizImageCompositor::GetSubImagePixels()
 {
   return this->Internals->Pixels;
+}
+
+//------------------------------------------------------------------------------
+void vtkParaVizImageCompositor::SetRenderer(vtkRenderer* renderer)
+{
+  vtkInternals& internals = *this->Internals;
+  if (this->Renderer && internals.Culler)
+  {
+    this->Renderer->GetCullers()->RemoveItem(internals.Culler);
+  }
+  this->Superclass::SetRenderer(renderer);
+  if (this->Renderer)
+  {
+    if (!internals.Culler)
+    {
+      internals.Culler.TakeReference(vtkParaVizFrustumCuller::New());
+      internals.Culler->Compositor = this;
+    }
+    this->Renderer->GetCullers()->AddItem(internals.Culler);
+  }
+}
+
+//------------------------------------------------------------------------------
+bool vtkParaVizImageCompositor::ReadsDrawnRectangle()
+{
+  return this->ReadDrawnRectangleOnly && this->Renderer &&
+    this->Internals->Mode != paraviz::CompositeMode::ZBuffer && !this->Renderer->GetSelector() &&
+    vtkOpenGLRenderWindow::SafeDownCast(this->Renderer->GetRenderWindow());
+}
+
+//------------------------------------------------------------------------------
+bool vtkParaVizImageCompositor::CullsFrame(vtkRenderer* renderer)
+{
+  if (renderer != this->Renderer || !this->GetParallelRendering() || !this->ReadsDrawnRectangle())
+  {
+    return false;
+  }
+  int viewport[4];
+  ViewportPixels(renderer, viewport);
+  return paraviz::DrawnRectangle(renderer, viewport[2], viewport[3]).IsEmpty();
 }
 
 //------------------------------------------------------------------------------
@@ -254,12 +362,41 @@ void vtkParaVizImageCompositor::HandleEndRender()
   this->Superclass::HandleEndRender(); // composites, then pastes the image back on the root
   vtkInternals& internals = *this->Internals;
   if (internals.CompositeEnd > 0 &&
-    this->ParallelController->GetLocalProcessId() == this->RootProcessId)
+      this->ParallelController->GetLocalProcessId() == this->RootProcessId)
   {
     const double end = MPI_Wtime();
+    internals.PasteEnd = end;
     paraviz::StatisticsLine line;
     line.Add(paraviz::Statistic::PasteSeconds, end - internals.CompositeEnd)
       .Add(paraviz::Statistic::FrameSeconds, end - this->RenderStart);
+    internals.GlobalStats += " " + line.str();
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkParaVizImageCompositor::FinishViewFrame(double viewStart, double renderEnd)
+{
+  vtkInternals& internals = *this->Internals;
+  if (!internals.ViewFramePending)
+  {
+    return; // nothing composited since the last call, on any rank
+  }
+  internals.ViewFramePending = false;
+  // Every rank composited, so every rank has the communicator and comes here once per frame.
+  // The ranks that finished first wait asleep while the root pastes and displays the image:
+  // they would otherwise spin in ParaView's next MPI receive on the cores the root needs.
+  MPI_Comm comm = internals.GetComm(this->ParallelController);
+  if (comm != MPI_COMM_NULL)
+  {
+    paraviz::SleepyBarrier(comm);
+  }
+  if (this->ParallelController->GetLocalProcessId() == this->RootProcessId &&
+      internals.PasteEnd > 0)
+  {
+    paraviz::StatisticsLine line;
+    line.Add(paraviz::Statistic::SyncSeconds, this->RenderStart - viewStart)
+      .Add(paraviz::Statistic::DisplaySeconds, renderEnd - internals.PasteEnd)
+      .Add(paraviz::Statistic::ViewRenderSeconds, MPI_Wtime() - viewStart);
     internals.GlobalStats += " " + line.str();
   }
 }
@@ -281,19 +418,20 @@ bool vtkParaVizImageCompositor::CaptureFrame()
 {
   const double t0 = MPI_Wtime();
   // The pixel rectangle of vtkRawImage::Capture: the renderer's viewport in the window.
-  double viewport[4];
-  this->Renderer->GetViewport(viewport);
-  const int* size = this->Renderer->GetVTKWindow()->GetActualSize();
-  const int x0 = static_cast<int>(size[0] * viewport[0]);
-  const int y0 = static_cast<int>(size[1] * viewport[1]);
-  const int x1 = static_cast<int>(size[0] * viewport[2]) - 1;
-  const int y1 = static_cast<int>(size[1] * viewport[3]) - 1;
-  paraviz::SubImage& image = this->PrepareSubImage(x1 - x0 + 1, y1 - y0 + 1);
+  int viewport[4];
+  ViewportPixels(this->Renderer, viewport);
+  const int x0 = viewport[0];
+  const int y0 = viewport[1];
+  const int x1 = x0 + viewport[2] - 1;
+  const int y1 = y0 + viewport[3] - 1;
+  paraviz::SubImage& image = this->PrepareSubImage(viewport[2], viewport[3]);
   paraviz::FrameStats& capture = this->Internals->Capture;
   capture.Reset();
+  // Props the frame drew after the renderer's culling (vtkFrustumCoverageCuller drops those
+  // outside the view frustum before any draw call).
+  capture.Rendered = this->Renderer->GetNumberOfPropsRendered() > 0 ? 1 : 0;
 
-  if (this->ReadDrawnRectangleOnly && !image.HasDepth() && !this->Renderer->GetSelector() &&
-    vtkOpenGLRenderWindow::SafeDownCast(this->Renderer->GetRenderWindow()))
+  if (this->ReadsDrawnRectangle())
   {
     this->CaptureDrawnRectangle(x0, y0);
     capture.CaptureSeconds = MPI_Wtime() - t0;
@@ -304,7 +442,7 @@ bool vtkParaVizImageCompositor::CaptureFrame()
   this->Image.MarkInValid();
   vtkRawImage& captured = this->CaptureRenderedImage();
   if (captured.GetRawPtr() != this->Internals->Pixels.GetPointer() ||
-    captured.GetWidth() != image.Width || captured.GetHeight() != image.Height)
+      captured.GetWidth() != image.Width || captured.GetHeight() != image.Height)
   {
     vtkErrorMacro("The captured image is not the " << image.Width << "x" << image.Height
                                                    << " sub-image; nothing composited.");
@@ -335,8 +473,8 @@ void vtkParaVizImageCompositor::ReadRectangle(const paraviz::PixelRectangle& r, 
     // Whole rows: read straight into their place in the sub-image (not owned, no copy).
     target->SetArray(reinterpret_cast<unsigned char*>(first), r.NumberOfPixels() * 4, 1);
   }
-  window->GetRGBACharPixelData(
-    x0 + r.X0, y0 + r.Y0, x0 + r.X1 - 1, y0 + r.Y1 - 1, front, target, right);
+  window->GetRGBACharPixelData(x0 + r.X0, y0 + r.Y0, x0 + r.X1 - 1, y0 + r.Y1 - 1, front, target,
+                               right);
   const auto* read = reinterpret_cast<const uint32_t*>(target->GetPointer(0));
   if (read != first)
   {
@@ -344,7 +482,7 @@ void vtkParaVizImageCompositor::ReadRectangle(const paraviz::PixelRectangle& r, 
     for (int y = 0; y < r.Y1 - r.Y0; ++y)
     {
       std::copy(read + static_cast<size_t>(y) * w, read + static_cast<size_t>(y + 1) * w,
-        first + static_cast<size_t>(y) * image.Width);
+                first + static_cast<size_t>(y) * image.Width);
     }
   }
   if (w == image.Width)
@@ -390,8 +528,7 @@ void vtkParaVizImageCompositor::CompositeFrame()
 }
 
 //------------------------------------------------------------------------------
-bool vtkParaVizImageCompositor::Composite(
-  const paraviz::Viewpoint& viewpoint, double renderSeconds)
+bool vtkParaVizImageCompositor::Composite(const paraviz::Viewpoint& viewpoint, double renderSeconds)
 {
   vtkInternals& internals = *this->Internals;
   MPI_Comm comm = internals.GetComm(this->ParallelController);
@@ -415,7 +552,7 @@ bool vtkParaVizImageCompositor::Composite(
     internals.Layout.BoxOfRank = internals.InUse.BoxOfRank;
     internals.InUseStale = false;
     if (internals.Mode == paraviz::CompositeMode::ParaViz &&
-      !paraviz::layout::OrdersByVisibility(internals.InUse) && !internals.ErrorReported)
+        !paraviz::layout::OrdersByVisibility(internals.InUse) && !internals.ErrorReported)
     {
       vtkErrorMacro("ParaViz compositing without a spatial decomposition: the image may be "
                     "wrong. Use the ZBuffer or IceT compositor for this data.");
@@ -430,15 +567,15 @@ bool vtkParaVizImageCompositor::Composite(
   if (this->BarrierBeforeCompositing)
   {
     const double t0 = MPI_Wtime();
-    MPI_Barrier(comm);
+    paraviz::SleepyBarrier(comm); // who is done sleeps: the others may share its core
     stats.WaitSeconds = MPI_Wtime() - t0;
   }
   internals.Layout.Root = this->RootProcessId;
   internals.Layout.Exchange = static_cast<paraviz::CompositeExchange>(this->Exchange);
   internals.Layout.OcclusionMasks = this->OcclusionMasks;
   std::string error;
-  if (!paraviz::Composite(internals.Mode, comm, internals.InUse.Boxes, internals.Layout,
-        viewpoint, internals.Image, stats, &error))
+  if (!paraviz::Composite(internals.Mode, comm, internals.InUse.Boxes, internals.Layout, viewpoint,
+                          internals.Image, stats, &error))
   {
     if (!internals.ErrorReported)
     {
@@ -451,6 +588,7 @@ bool vtkParaVizImageCompositor::Composite(
   stats.CaptureSeconds = capture.CaptureSeconds;
   stats.PixelsRead = capture.PixelsRead;
   stats.Culled = capture.Culled;
+  stats.Rendered = capture.Rendered;
   const paraviz::GhostStatistics ghosts = paraviz::GhostStatisticsOf(this->Renderer);
   stats.GhostAtoms = ghosts.Atoms;
   stats.GhostExchangeSeconds = ghosts.ExchangeSeconds;
@@ -463,16 +601,17 @@ bool vtkParaVizImageCompositor::Composite(
   internals.LocalStats = LocalStatistics(this->FrameCount, internals.Mode, rank, stats);
   if (rank == internals.Layout.Root)
   {
-    internals.GlobalStats = GlobalStatistics(
-      this->FrameCount, internals.Mode, internals.Image, internals.InUse, global, viewpoint);
+    internals.GlobalStats = GlobalStatistics(this->FrameCount, internals.Mode, internals.Image,
+                                             internals.InUse, global, viewpoint);
     internals.GlobalStats += " " +
       paraviz::StatisticsLine()
         .Add(paraviz::Statistic::StatisticsSeconds, MPI_Wtime() - statisticsStart)
         .str();
-    vtkVLogF(
-      PARAVIEW_LOG_RENDERING_VERBOSITY(), "PARAVIZ_FRAME: %s", internals.GlobalStats.c_str());
+    vtkVLogF(PARAVIEW_LOG_RENDERING_VERBOSITY(), "PARAVIZ_FRAME: %s",
+             internals.GlobalStats.c_str());
   }
   internals.CompositeEnd = MPI_Wtime();
+  internals.ViewFramePending = true;
   return true;
 }
 

@@ -2,9 +2,10 @@
  * @class   vtkParaVizImageCompositor
  * @brief   vtkSynchronizedRenderers that composites the ranks' sub-images with the ParaViz core.
  *
- * The ParaViz counterpart of ParaView's vtkIceTSynchronizedRenderers: vtkParaVizSynchronizedRenderer
- * (the view's vtkPVSynchronizedRenderer) owns one and makes it the active parallel synchronizer;
- * vtkParaVizRenderManager drives one directly (automatic event handling off).
+ * The ParaViz counterpart of ParaView's vtkIceTSynchronizedRenderers:
+ * vtkParaVizSynchronizedRenderer (the view's vtkPVSynchronizedRenderer) owns one and makes it the
+ * active parallel synchronizer; vtkParaVizRenderManager drives one directly (automatic event
+ * handling off).
  *
  * Every frame each rank's rendering lands in the compositor's own sub-image (kept between
  * frames: RGBA only in ParaViz mode, RGBA plus the float depth buffer in ZBuffer mode). As a
@@ -51,8 +52,9 @@ public:
   ///@{
   /**
    * Put a barrier between rendering and compositing so that the composite time does not include
-   * waiting for slower ranks to finish rendering (the wait is reported separately). On by
-   * default.
+   * waiting for slower ranks to finish rendering (the wait is reported separately). The ranks
+   * that wait sleep (paraviz::SleepyBarrier) rather than spin, leaving their cores to the ranks
+   * still rendering. On by default.
    */
   vtkSetMacro(BarrierBeforeCompositing, bool);
   vtkGetMacro(BarrierBeforeCompositing, bool);
@@ -122,6 +124,17 @@ public:
 #endif
 
   /**
+   * Called by the view on every rank when its render call (StillRender, InteractiveRender)
+   * returned, `viewStart` and `renderEnd` being MPI_Wtime at its start and at the end of the
+   * superclass's render. When a frame was composited since the last call (the same on every
+   * rank): waits for every rank in a barrier whose waiting ranks sleep (the ranks done first
+   * would otherwise spin in ParaView's next receive on the cores the root still needs to paste
+   * and display), then on the root appends sync_s, display_s and view_render_s to the
+   * statistics. Collective over the controller in that case; does nothing otherwise.
+   */
+  void FinishViewFrame(double viewStart, double renderEnd);
+
+  /**
    * Last frame's statistics as "key=value" pairs separated by spaces, complete on the root of
    * the composite (the other ranks only know their own numbers). Empty before the first frame.
    */
@@ -129,6 +142,18 @@ public:
 
   /// This rank's own numbers for the last frame, same format.
   const char* GetLastLocalFrameStatistics();
+
+  /**
+   * Whether `renderer` (this compositor's) draws nothing this frame: while the compositor reads
+   * back drawn rectangles (ParaViz mode, ReadDrawnRectangleOnly, parallel rendering on, no
+   * selection), when the visible props' drawn rectangle (paraviz::DrawnRectangle) is empty, as
+   * for a rank whose box is outside the view frustum. The compositor puts a culler on its
+   * renderer (SetRenderer()) that then takes every prop off the frame's draw list.
+   */
+  bool CullsFrame(vtkRenderer* renderer);
+
+  /// Overridden to put the culler of CullsFrame() on the renderer (and take it off the old one).
+  void SetRenderer(vtkRenderer* renderer) override;
 
   /// Number of frames composited so far.
   vtkGetMacro(FrameCount, int);
@@ -145,6 +170,9 @@ protected:
 
   /// As a synchronizer: captures the frame into the sub-image and composites it.
   void CompositeFrame();
+  /// Whether the frame's capture reads only the drawn rectangle (the conditions of CullsFrame()
+  /// but parallel rendering).
+  bool ReadsDrawnRectangle();
   /// Captures the rendered frame into the sub-image (see the class description).
   bool CaptureFrame();
   /// Reads the drawn rectangle of the frame into the sub-image and clears the rest of it.

@@ -32,9 +32,19 @@
 
 // The Compositor property's values (Plugin/ParaVizViews.xml): the core's modes, then IceT.
 static_assert(static_cast<int>(paraviz::CompositeMode::ParaViz) == 0 &&
-    static_cast<int>(paraviz::CompositeMode::ZBuffer) == 1 &&
-    vtkParaVizRenderView::ICET == paraviz::NumberOfCompositeModes,
-  "the view's compositor values are the core's modes followed by IceT");
+                static_cast<int>(paraviz::CompositeMode::ZBuffer) == 1 &&
+                vtkParaVizRenderView::ICET == paraviz::NumberOfCompositeModes,
+              "the view's compositor values are the core's modes followed by IceT");
+
+namespace
+{
+/// Sets vtkSMProxy::DoNotModifyProperty (protected; a pointer to member named through a
+/// subclass is the legal way to reach it).
+struct ProxyModifyFlag : public vtkSMProxy
+{
+  static int& Of(vtkSMProxy* proxy) { return proxy->*(&ProxyModifyFlag::DoNotModifyProperty); }
+};
+} // namespace
 
 class vtkParaVizRenderView::vtkInternals
 {
@@ -176,7 +186,7 @@ void vtkParaVizRenderView::UpdatePartition()
   {
     auto* repr = vtkPVDataRepresentation::SafeDownCast(this->GetRepresentation(i));
     if (!repr || !repr->GetVisibility() || repr->GetNumberOfInputPorts() < 1 ||
-      repr->GetNumberOfInputConnections(0) < 1)
+        repr->GetNumberOfInputConnections(0) < 1)
     {
       continue;
     }
@@ -192,7 +202,7 @@ void vtkParaVizRenderView::UpdatePartition()
     this->WarnedFallback = false; // warn again if it becomes invalid later
   }
   vtkVLogF(PARAVIEW_LOG_RENDERING_VERBOSITY(), "ParaViz partition: %s",
-    this->PartitionStatus.c_str());
+           this->PartitionStatus.c_str());
 }
 
 //------------------------------------------------------------------------------
@@ -200,7 +210,7 @@ int vtkParaVizRenderView::ChooseCompositor()
 {
   const bool paraviz = this->Compositor == static_cast<int>(paraviz::CompositeMode::ParaViz);
   if (!paraviz || !this->ParaVizSynchronizedRenderer->GetImageCompositor() ||
-    !this->PartitionKnown || this->Internals->Partition.Valid)
+      !this->PartitionKnown || this->Internals->Partition.Valid)
   {
     return this->Compositor;
   }
@@ -209,8 +219,9 @@ int vtkParaVizRenderView::ChooseCompositor()
     this->WarnedFallback = true;
     if (vtkProcessModule::GetProcessModule()->GetPartitionId() == 0)
     {
-      vtkWarningMacro("ParaViz Render View: the visible data is not spatially partitioned "
-                      "one box per rank ("
+      vtkWarningMacro(
+        "ParaViz Render View: the visible data is not spatially partitioned "
+        "one box per rank ("
         << this->Internals->Partition.Reason
         << "), so visibility-rank compositing cannot order it. Compositing with IceT instead; "
            "the image is correct. Partition the data with ParaViz's partition filter to use "
@@ -309,15 +320,15 @@ const char* vtkParaVizRenderView::GetLastFrameStatistics()
 {
   vtkPVSession* session = this->GetSession();
   if (vtkProcessModule::GetProcessType() == vtkProcessModule::PROCESS_CLIENT && session &&
-    session->GetController(vtkPVSession::RENDER_SERVER_ROOT))
+      session->GetController(vtkPVSession::RENDER_SERVER_ROOT))
   {
     // Client-server: the numbers are on the render-server root.
     vtkSMProxy* proxy = this->FindViewProxy();
     if (proxy)
     {
       vtkNew<vtkPVParaVizStatisticsInformation> info;
-      proxy->GetSession()->GatherInformation(
-        vtkPVSession::RENDER_SERVER_ROOT, info, proxy->GetGlobalID());
+      proxy->GetSession()->GatherInformation(vtkPVSession::RENDER_SERVER_ROOT, info,
+                                             proxy->GetGlobalID());
       this->Statistics = info->GetStatistics();
       return this->Statistics.c_str();
     }
@@ -379,29 +390,50 @@ void vtkParaVizRenderView::PublishFrameStatistics(bool distributed)
     ? paraviz::StatisticsLine()
         .Add(paraviz::Statistic::Compositor, "none")
         .Add(paraviz::Statistic::Reason,
-          "rendered on the client: the data is below the Remote Render Threshold (set it to 0 "
-          "in Settings, Render View)")
+             "rendered on the client: the data is below the Remote Render Threshold (set it to 0 "
+             "in Settings, Render View)")
         .str()
     : std::string(this->GetLastFrameStatistics());
-  // The property has no command: the servers do nothing with it (its value travels with the
-  // proxy's next state push, if any); the Properties panel's text field follows it.
+  // The property has no command: the servers do nothing with it. Its ModifiedEvent still
+  // fires (the Properties panel's text field follows it), but the proxy does not flag it
+  // modified: the next property push (Python's camera change) would otherwise mark the view
+  // dirty, and the next render would first run a view Update on every rank (the
+  // representations' update pass and its collectives), every frame.
+  int& doNotModify = ProxyModifyFlag::Of(proxy);
+  const int saved = doNotModify;
+  doNotModify = 1;
   vtkSMPropertyHelper(property).Set(FormatStatisticsLines(line).c_str());
+  doNotModify = saved;
+}
+
+//------------------------------------------------------------------------------
+void vtkParaVizRenderView::FinishFrame(double start)
+{
+  if (vtkParaVizImageCompositor* compositor =
+        this->ParaVizSynchronizedRenderer->GetImageCompositor())
+  {
+    compositor->FinishViewFrame(start, MPI_Wtime());
+  }
 }
 
 //------------------------------------------------------------------------------
 void vtkParaVizRenderView::StillRender()
 {
+  const double start = MPI_Wtime();
   this->Superclass::StillRender();
+  this->FinishFrame(start);
   this->PublishFrameStatistics(this->GetUseDistributedRenderingForRender());
 }
 
 //------------------------------------------------------------------------------
 void vtkParaVizRenderView::InteractiveRender()
 {
+  const double start = MPI_Wtime();
   this->Superclass::InteractiveRender();
+  this->FinishFrame(start);
   this->PublishFrameStatistics(this->GetUseLODForInteractiveRender()
-      ? this->GetUseDistributedRenderingForLODRender()
-      : this->GetUseDistributedRenderingForRender());
+                                 ? this->GetUseDistributedRenderingForLODRender()
+                                 : this->GetUseDistributedRenderingForRender());
 }
 
 //------------------------------------------------------------------------------

@@ -5,11 +5,11 @@
  * A full vtkPVRenderView (everything a Render View does still works) with one more choice, the
  * compositor: one of the core's paraviz::CompositeMode values (Compositor.h) or, on top of them,
  * ParaView's IceT:
- * - ParaViz (0, the default): visibility-rank compositing of color-only sub-images (no depth buffer is
- *   read back or sent). Needs the visible data to be spatially partitioned, one box per rank:
- *   the boxes come from ParaViz's decomposition metadata (vtkParaVizMetadata.h) or, when that is
- *   absent, are inferred from the ranks' local bounds. If neither gives a valid partition the
- *   view warns once and composites with IceT instead (the image stays correct).
+ * - ParaViz (0, the default): visibility-rank compositing of color-only sub-images (no depth buffer
+ * is read back or sent). Needs the visible data to be spatially partitioned, one box per rank: the
+ * boxes come from ParaViz's decomposition metadata (vtkParaVizMetadata.h) or, when that is absent,
+ * are inferred from the ranks' local bounds. If neither gives a valid partition the view warns once
+ * and composites with IceT instead (the image stays correct).
  * - ZBuffer (1): the paper's global Z-buffer tree (color + depth), from the core.
  * - ICET (2): ParaView's own IceT synchronizer (depth compositing).
  *
@@ -29,8 +29,8 @@
 #ifndef vtkParaVizRenderView_h
 #define vtkParaVizRenderView_h
 
-#include "vtkPVRenderView.h"
 #include "ParaVizRenderingModule.h" // for export macro
+#include "vtkPVRenderView.h"
 
 #include <string> // for std::string
 
@@ -103,7 +103,8 @@ public:
    * width, height, partition, render_s, composite_s, exchange_s, merge_s (maxima over ranks),
    * bytes_sent, bytes_received, messages, pixels_merged (totals over ranks), order (ranks front
    * to back), exchange and mask_bytes, and the breakdown of the frame (capture_s, span_s,
-   * statistics_s, paste_s, frame_s; see docs/plugin.md). On a client connected to a server this asks the render-server root.
+   * statistics_s, paste_s, frame_s, sync_s, display_s, view_render_s; see docs/plugin.md). On
+   * a client connected to a server this asks the render-server root.
    * "compositor=IceT" (no numbers) when IceT composited the last frame.
    */
   const char* GetLastFrameStatistics();
@@ -121,12 +122,14 @@ public:
 
   ///@{
   /**
-   * Overridden to publish the frame's statistics after every render, on the process that holds
-   * the view proxy (the client; the pvbatch root): its "FrameStatistics" property (the
-   * read-only text of the view's Properties panel) gets FormatStatisticsLines() of
-   * GetLastFrameStatistics(). In client-server mode that is one information request to the
-   * render-server root per frame; a frame the client drew alone (data below the Remote Render
-   * Threshold) reads "compositor=none" and the reason.
+   * Overridden to finish the frame (FinishFrame(): the ranks wait asleep for the root, which
+   * adds sync_s, display_s and view_render_s to the statistics) and to publish the frame's
+   * statistics after every render, on the process that holds the view proxy (the client; the
+   * pvbatch root): its "FrameStatistics" property (the read-only text of the view's Properties
+   * panel) gets FormatStatisticsLines() of GetLastFrameStatistics(), without marking the view
+   * proxy modified (which would make the next render update the view first). In client-server mode
+   * that is one information request to the render-server root per frame; a frame the client drew
+   * alone (data below the Remote Render Threshold) reads "compositor=none" and the reason.
    */
   void StillRender() override;
   void InteractiveRender() override;
@@ -149,6 +152,9 @@ protected:
   /// Sets the proxy's FrameStatistics property (see StillRender()); `distributed`: whether the
   /// frame was rendered by the server ranks (false: a client-server client drew it alone).
   void PublishFrameStatistics(bool distributed);
+  /// After a render call that began at `start` (MPI_Wtime), on every process: the compositor's
+  /// end-of-frame wait and view timings (vtkParaVizImageCompositor::FinishViewFrame).
+  void FinishFrame(double start);
   /// The IceT fallback, decided here only: ICET when ParaViz is asked for but the data is not
   /// spatially partitioned one box per rank (warned once), else the requested compositor.
   int ChooseCompositor();
