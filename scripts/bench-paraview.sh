@@ -10,7 +10,8 @@
 # the statistics, docs/plugin.md).
 # At the end a table compares the views side by side: frame and first-image times and their
 # ratios to IceT and to the stock view (measured in the same run: compare ratios, not times,
-# on a busy machine). EXCHANGE (Tree, Swap, Auto) and MASKS=1 set the ParaViz view's exchange.
+# on a busy machine). EXCHANGE (Tree, Swap, Auto) and MASKS=1 set the ParaViz view's exchange;
+# VIEWS (default "ParaViz ZBuffer IceT Stock") the views to run.
 # Results: $OUT_DIR/paraview.csv, paraview-table.md, paraview-<view>.png.
 # Usage: scripts/bench-paraview.sh [NP]
 source "$(dirname "$0")/bench-common.sh"
@@ -29,7 +30,7 @@ XVFB_RUN="$ROOT/Testing/Python/xvfb_run.py"
 machine_note > "$OUT_DIR/paraview.note"
 out="$OUT_DIR/paraview.csv"
 echo "view,P,grid,atoms_per_rank,width,height,setup_s,first_image_s,frame_s,frame_s_min,frame_s_max,composite_s,bytes_sent,messages,remote,compositor_used,render_s,capture_s,wait_s,span_s,statistics_s,paste_s,view_frame_s,pixels_read,culled,sync_s,display_s,view_render_s,icet_composite_s" > "$out"
-for view in ParaViz ZBuffer IceT Stock; do
+for view in ${VIEWS:-ParaViz ZBuffer IceT Stock}; do
   log="$OUT_DIR/paraview-$view.log"
   echo "+ mpirun -np $NP pvbatch pv_bench.py --view $view" >&2
   PARAVIZ_PLUGIN_DIR="$PLUGIN_DIR" PARAVIEW_LOG_RENDERING_VERBOSITY=INFO \
