@@ -383,12 +383,13 @@ void vtkParaVizImageCompositor::FinishViewFrame(double viewStart, double renderE
   }
   internals.ViewFramePending = false;
   // Every rank composited, so every rank has the communicator and comes here once per frame.
-  // The ranks that finished first wait asleep while the root pastes and displays the image:
-  // they would otherwise spin in ParaView's next MPI receive on the cores the root needs.
+  // The other ranks wait asleep while the root pastes and displays the image (they would
+  // otherwise spin in ParaView's next MPI receive on the cores the root needs); the root does
+  // not wait.
   MPI_Comm comm = internals.GetComm(this->ParallelController);
   if (comm != MPI_COMM_NULL)
   {
-    paraviz::SleepyBarrier(comm);
+    paraviz::SleepyRelease(comm, this->RootProcessId);
   }
   if (this->ParallelController->GetLocalProcessId() == this->RootProcessId &&
       internals.PasteEnd > 0)
@@ -567,7 +568,9 @@ bool vtkParaVizImageCompositor::Composite(const paraviz::Viewpoint& viewpoint, d
   if (this->BarrierBeforeCompositing)
   {
     const double t0 = MPI_Wtime();
-    paraviz::SleepyBarrier(comm); // who is done sleeps: the others may share its core
+    // Who is done sleeps (the others may share its core); the root, whose rendering is
+    // usually the slowest, passes as soon as the last message is there.
+    paraviz::SleepyRootBarrier(comm, this->RootProcessId);
     stats.WaitSeconds = MPI_Wtime() - t0;
   }
   internals.Layout.Root = this->RootProcessId;
