@@ -144,8 +144,8 @@ def GetFrameStatistics(view):
     bytes_sent, bytes_received, messages, pixels_merged (totals over ranks), order (ranks front
     to back), exchange ('tree' or 'swap'), mask_bytes, masks_sent, pixels_sent (totals),
     the breakdown of the frame (span_s, capture_s: maxima; statistics_s, paste_s, frame_s,
-    sync_s, display_s, view_render_s: the root's), pixels_read and culled (totals). In client-server mode they come from the
-    render-server root."""
+    sync_s, display_s, view_render_s: the root's), pixels_read, culled and rendered (totals).
+    In client-server mode they come from the render-server root."""
     return ParseStatistics(GetFrameStatisticsString(view))
 
 
