@@ -11,7 +11,8 @@
  * frames: RGBA only in ParaViz mode, RGBA plus the float depth buffer in ZBuffer mode). As a
  * synchronizer in ParaViz mode only the pixels its visible props can draw are read back
  * (paraviz::DrawnRectangle: the projection of their bounds grown by the splat radius, the
- * rest of the sub-image is cleared); a rank with nothing in view reads nothing back. Then
+ * rest of the sub-image is cleared); a rank with nothing in view reads nothing back and, through
+ * the culler the compositor puts on its renderer (CullsFrame()), draws nothing either. Then
  * Composite() hands it to paraviz::Composite() over a duplicate of the controller's MPI
  * communicator. As a synchronizer, the base class's capture writes straight into the sub-image
  * and the root's final image is where the base class (or the client-server synchronizer) reads
@@ -53,7 +54,7 @@ public:
   /**
    * Put a barrier between rendering and compositing so that the composite time does not include
    * waiting for slower ranks to finish rendering (the wait is reported separately). The ranks
-   * that wait sleep (paraviz::SleepyBarrier) rather than spin, leaving their cores to the ranks
+   * that wait sleep (paraviz::SleepyRootBarrier) rather than spin, leaving their cores to the ranks
    * still rendering. On by default.
    */
   vtkSetMacro(BarrierBeforeCompositing, bool);
@@ -127,10 +128,10 @@ public:
    * Called by the view on every rank when its render call (StillRender, InteractiveRender)
    * returned, `viewStart` and `renderEnd` being MPI_Wtime at its start and at the end of the
    * superclass's render. When a frame was composited since the last call (the same on every
-   * rank): waits for every rank in a barrier whose waiting ranks sleep (the ranks done first
+   * rank): the other ranks sleep until the root releases them (paraviz::SleepyRelease; they
    * would otherwise spin in ParaView's next receive on the cores the root still needs to paste
-   * and display), then on the root appends sync_s, display_s and view_render_s to the
-   * statistics. Collective over the controller in that case; does nothing otherwise.
+   * and display; the root does not wait), then the root appends sync_s, display_s and view_render_s
+   * to the statistics. Collective over the controller in that case; does nothing otherwise.
    */
   void FinishViewFrame(double viewStart, double renderEnd);
 
