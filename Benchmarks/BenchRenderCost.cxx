@@ -27,25 +27,10 @@
 #include <utility>
 #include <vector>
 
-#include <unistd.h>
-
 namespace paraviz
 {
 namespace bench
 {
-
-void SleepyBarrier(MPI_Comm comm)
-{
-  MPI_Request request;
-  MPI_Ibarrier(comm, &request);
-  int done = 0;
-  MPI_Test(&request, &done, MPI_STATUS_IGNORE);
-  while (!done)
-  {
-    usleep(200);
-    MPI_Test(&request, &done, MPI_STATUS_IGNORE);
-  }
-}
 
 void SelectRenderAtomsTimed(const MPIProgram& mpi, const Setup& setup, bool inTurn,
                             RankAtoms& atoms)
