@@ -264,8 +264,11 @@ def check_cameras(view, ref_view, ghosts, label, cameras, atoms, failures):
         if fg < 200:
             failures.append("%s: reference nearly empty (%d px)" % (name, fg))
         mode = str(view.Compositor).strip("'")
-        if N > 1 and mode != "IceT":  # IceT mode reports no statistics
-            want = {"compositor": mode, "partition": "metadata", "ghost_atoms": ghosts}
+        if N > 1:
+            # IceT mode has no core statistics, but the ghosts (reduced at the view's update).
+            want = {"compositor": mode, "ghost_atoms": ghosts}
+            if mode != "IceT":
+                want["partition"] = "metadata"
             for k, w in want.items():
                 if stats.get(k) != w:
                     failures.append("%s: %s=%s, expected %s" % (name, k, stats.get(k), w))
@@ -346,7 +349,7 @@ def main():
         failures.append("no remote rendering: nothing was composited")
 
     mtimes = (output_mtime(reader), output_mtime(partitioned))
-    atoms = np.load(npy)
+    atoms = np.load(npy)[:, [3, 0, 1, 2]]  # (type, x, y, z) rows, as the tie check takes them
     atoms = np.column_stack([atoms, radii(atoms, RADIUS)])
     seen = check_cameras(view, ref_view, ghosts, "", CAMERAS, atoms, failures)
     if N > 1 and (len(seen) != 1 or not builtins.all(s is not None and s > 0 for s in seen)):

@@ -426,22 +426,34 @@ void AddGhostStatistics(vtkDataObject* data, GhostStatistics& total, std::set<vo
 
 GhostStatistics GhostStatisticsOf(vtkRenderer* renderer)
 {
-  GhostStatistics total;
+  std::vector<vtkDataObject*> data;
   vtkPropCollection* props = renderer ? renderer->GetViewProps() : nullptr;
-  if (!props)
-  {
-    return total;
-  }
-  std::set<void*> counted;
   vtkCollectionSimpleIterator pit;
-  props->InitTraversal(pit);
-  while (vtkProp* prop = props->GetNextProp(pit))
+  if (props)
+  {
+    props->InitTraversal(pit);
+  }
+  while (vtkProp* prop = props ? props->GetNextProp(pit) : nullptr)
   {
     auto* actor = vtkActor::SafeDownCast(prop);
     vtkMapper* mapper = actor && actor->GetVisibility() ? actor->GetMapper() : nullptr;
     if (mapper && mapper->GetNumberOfInputPorts() > 0 && mapper->GetNumberOfInputConnections(0) > 0)
     {
-      AddGhostStatistics(mapper->GetInputDataObject(0, 0), total, counted);
+      data.push_back(mapper->GetInputDataObject(0, 0));
+    }
+  }
+  return GhostStatisticsOf(data);
+}
+
+GhostStatistics GhostStatisticsOf(const std::vector<vtkDataObject*>& data)
+{
+  GhostStatistics total;
+  std::set<void*> counted;
+  for (vtkDataObject* d : data)
+  {
+    if (d)
+    {
+      AddGhostStatistics(d, total, counted);
     }
   }
   return total;

@@ -104,6 +104,9 @@ struct GhostStatistics
  * none carries them.
  */
 GhostStatistics GhostStatisticsOf(vtkRenderer* renderer);
+
+/// The same statistics of a list of data objects (null entries skipped), each source once.
+GhostStatistics GhostStatisticsOf(const std::vector<vtkDataObject*>& data);
 } // namespace paraviz
 
 #endif

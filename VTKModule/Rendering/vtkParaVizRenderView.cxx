@@ -50,6 +50,9 @@ class vtkParaVizRenderView::vtkInternals
 {
 public:
   paraviz::layout::Partition Partition; ///< of the last Update (not valid before)
+  /// Ghost copies summed over the ranks, the slowest ghost exchange (of the last Update): the
+  /// IceT path reports them (the core's compositor reduces its own per frame).
+  paraviz::GhostStatistics Ghosts;
   vtkTypeUInt32 ProxyID = 0;
 };
 
@@ -195,6 +198,10 @@ void vtkParaVizRenderView::UpdatePartition()
   // Collective: one MPI_Allgather of a few numbers per rank (plus the cuts when the data carries
   // decomposition metadata). Update() runs when the data changes, not per frame.
   this->Internals->Partition = paraviz::layout::Resolve(comm, paraviz::layout::Describe(data));
+  const paraviz::GhostStatistics ghosts = paraviz::GhostStatisticsOf(data);
+  MPI_Allreduce(&ghosts.Atoms, &this->Internals->Ghosts.Atoms, 1, MPI_UINT64_T, MPI_SUM, comm);
+  MPI_Allreduce(&ghosts.ExchangeSeconds, &this->Internals->Ghosts.ExchangeSeconds, 1, MPI_DOUBLE,
+                MPI_MAX, comm);
   this->PartitionKnown = true;
   this->PartitionStatus = paraviz::layout::Status(this->Internals->Partition);
   if (this->Internals->Partition.Valid)
@@ -272,7 +279,9 @@ const char* vtkParaVizRenderView::GetLocalFrameStatistics()
     paraviz::StatisticsLine line;
     line.Add(paraviz::Statistic::Compositor, GetCompositorName(ICET))
       .Add(paraviz::Statistic::Requested, GetCompositorName(this->Compositor))
-      .Add(paraviz::Statistic::Partition, partition.Valid ? "valid" : "invalid");
+      .Add(paraviz::Statistic::Partition, partition.Valid ? "valid" : "invalid")
+      .Add(paraviz::Statistic::GhostAtoms, this->Internals->Ghosts.Atoms)
+      .Add(paraviz::Statistic::GhostExchangeSeconds, this->Internals->Ghosts.ExchangeSeconds);
     if (!partition.Valid && !partition.Reason.empty())
     {
       line.Add(paraviz::Statistic::Reason, partition.Reason);
