@@ -709,18 +709,8 @@ int Experiment::Report()
 
 int RunExperiment(const MPIProgram& mpi, const Options& opt)
 {
-  // IceT's context and MPI communicators are released with `run`, before MPI_Finalize.
-  Experiment run(mpi, opt);
-  const int code = run.Initialize();
-  if (code != 0)
-  {
-    return code;
-  }
-  if (!run.Run())
-  {
-    return 1;
-  }
-  return mpi.Rank == 0 ? run.Report() : 0;
+  // IceT's context and MPI communicators are released with the run object, before MPI_Finalize.
+  return RunModeObject<Experiment>(mpi, opt);
 }
 
 } // namespace bench

@@ -26,6 +26,27 @@ int RunModel(const MPIProgram& mpi, const Options& opt);
 int RunExperiment(const MPIProgram& mpi, const Options& opt);
 int RunRenderCost(const MPIProgram& mpi, const Options& opt);
 
+/**
+ * The driver of a mode with a run object (RunExperiment, RunRenderCost): constructs Mode(mpi,
+ * opt), then Initialize() (its non-zero code is returned), Run() (false: 1), and Report() on
+ * rank 0 (its code; 0 elsewhere). The run object is destroyed before MPI_Finalize.
+ */
+template <class Mode>
+int RunModeObject(const MPIProgram& mpi, const Options& opt)
+{
+  Mode run(mpi, opt);
+  const int code = run.Initialize();
+  if (code != 0)
+  {
+    return code;
+  }
+  if (!run.Run())
+  {
+    return 1;
+  }
+  return mpi.Rank == 0 ? run.Report() : 0;
+}
+
 /// The scene options of a run on mpi.Size ranks.
 SetupOptions MakeSetupOptions(const MPIProgram& mpi, const Options& opt);
 // SleepyBarrier (src/IdleWait.h): with more ranks than cores, ranks spinning in MPI_Barrier

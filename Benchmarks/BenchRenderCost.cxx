@@ -521,17 +521,7 @@ int RenderCost::Report()
 
 int RunRenderCost(const MPIProgram& mpi, const Options& opt)
 {
-  RenderCost run(mpi, opt);
-  const int code = run.Initialize();
-  if (code != 0)
-  {
-    return code;
-  }
-  if (!run.Run())
-  {
-    return 1;
-  }
-  return mpi.Rank == 0 ? run.Report() : 0;
+  return RunModeObject<RenderCost>(mpi, opt);
 }
 
 } // namespace bench
