@@ -97,9 +97,12 @@
           Statistics of the last composited frame as "key=value" pairs: frame, compositor, ranks,
           width, height, partition, render_s, composite_s, exchange_s, merge_s (maxima over the
           ranks, seconds), bytes_sent, bytes_received, messages, pixels_merged (totals over the
-          ranks), order (the ranks front to back), exchange ("tree" or "swap"), mask_bytes,
-          and where the frame's time went (capture_s, span_s, statistics_s, paste_s, frame_s;
-          see docs/plugin.md). In client-server mode the client asks the render-server root. Python: paraviz.GetFrameStatistics(view).
+          ranks), order (the ranks front to back), exchange ("tree", "swap" or "direct"),
+          mask_bytes, the ghosts (ghost_atoms, ghost_exchange_s; also in IceT mode), the ranks
+          that drew (rendered) and where the frame's time went (sync_s, capture_s, span_s,
+          statistics_s, paste_s, display_s, frame_s, view_render_s; every key in
+          docs/plugin.md). In client-server mode the client asks the render-server root.
+          Python: paraviz.GetFrameStatistics(view).
         </Documentation>
       </StringVectorProperty>
       <StringVectorProperty name="PartitionStatus"
