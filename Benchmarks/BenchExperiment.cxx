@@ -685,19 +685,11 @@ int Experiment::Report()
   }
   if (this->Opt.Check)
   {
-    const std::vector<std::string> problems = this->CheckProblems();
-    for (const std::string& p : problems)
-    {
-      std::cerr << "paraviz-bench: CHECK FAILED: " << p << "\n";
-    }
-    if (problems.empty())
-    {
-      std::cerr << "paraviz-bench: check passed (" << this->ModeName() << " mode, "
-                << this->AllSeries.size() << " compositors, " << this->Opt.Frames
-                << " frames, reference coverage >= " << FormatNumber(100 * this->WorstCoverage, 3)
-                << "%)\n";
-    }
-    else
+    const std::string passed = std::string(this->ModeName()) + " mode, " +
+      std::to_string(this->AllSeries.size()) + " compositors, " +
+      std::to_string(this->Opt.Frames) + " frames, reference coverage >= " +
+      FormatNumber(100 * this->WorstCoverage, 3) + "%";
+    if (ReportCheck(this->CheckProblems(), passed) != 0)
     {
       code = 1;
     }

@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <iomanip>
 #include <iostream>
@@ -61,6 +62,26 @@ std::string Count(double v)
   std::ostringstream s;
   s << std::fixed << std::setprecision(0) << v;
   return s.str();
+}
+
+int ReportCheck(const std::vector<std::string>& problems, const std::string& passed)
+{
+  std::cout.flush();
+  std::vector<std::string> lines;
+  for (const std::string& p : problems)
+  {
+    lines.push_back("paraviz-bench: CHECK FAILED: " + p + "\n");
+  }
+  if (problems.empty())
+  {
+    lines.push_back("paraviz-bench: check passed (" + passed + ")\n");
+  }
+  for (const std::string& line : lines)
+  {
+    std::fwrite(line.data(), 1, line.size(), stderr);
+  }
+  std::fflush(stderr);
+  return problems.empty() ? 0 : 1;
 }
 
 namespace

@@ -68,6 +68,15 @@ double Worst(const std::vector<double>& v, bool largest);
 /// v rounded to an integer ("NA" for NaN).
 std::string Count(double v);
 
+/**
+ * Rank 0, --check: prints "paraviz-bench: CHECK FAILED: <p>" for every problem p, or
+ * "paraviz-bench: check passed (<passed>)" when there is none, on stderr, and returns 0 (passed)
+ * or 1. Standard output (the table) is flushed first and every line leaves in one write: mpirun
+ * forwards a rank's stdout and stderr through separate pipes, and a line written piece by piece
+ * can be split by the other stream (the tests match these lines with regular expressions).
+ */
+int ReportCheck(const std::vector<std::string>& problems, const std::string& passed);
+
 } // namespace bench
 } // namespace paraviz
 

@@ -503,16 +503,9 @@ int RenderCost::Report()
     {
       problems.push_back("exact mode found no ghost atoms in the straddling scene");
     }
-    for (const std::string& p : problems)
-    {
-      std::cerr << "paraviz-bench: CHECK FAILED: " << p << "\n";
-    }
-    if (problems.empty())
-    {
-      std::cerr << "paraviz-bench: check passed (--render-cost, " << all.FrameRatio.size()
-                << " pairs, exact mode 0 differing pixels)\n";
-    }
-    code = problems.empty() ? code : 1;
+    const std::string passed = "--render-cost, " + std::to_string(all.FrameRatio.size()) +
+      " pairs, exact mode 0 differing pixels";
+    code = ReportCheck(problems, passed) != 0 ? 1 : code;
   }
   return code;
 }
