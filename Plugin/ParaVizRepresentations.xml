@@ -44,6 +44,20 @@
           Radius of every sphere (world units) when no radius array is used.
         </Documentation>
       </DoubleVectorProperty>
+      <IntVectorProperty name="SphereOcclusionCulling"
+                         command="SetSphereOcclusionCulling"
+                         number_of_elements="1"
+                         default_values="1"
+                         panel_visibility="advanced">
+        <BooleanDomain name="bool" />
+        <Documentation>
+          Occlusion pre-pass: before the spheres are ray-cast, a depth-only pass draws a
+          triangle inside each sphere's great disk, and fragments of spheres that lie wholly
+          behind that depth are discarded before any shading. The image is the same; in dense
+          systems far fewer fragments are shaded. Left out automatically for selections,
+          translucent spheres, clipping planes and multisampled windows.
+        </Documentation>
+      </IntVectorProperty>
     </RepresentationProxy>
 
     <Extension name="GeometryRepresentation">
@@ -67,6 +81,7 @@
           <PropertyGroup label="ParaViz Spheres">
             <Property name="SphereRadiusArray" />
             <Property name="SphereRadius" />
+            <Property name="SphereOcclusionCulling" />
           </PropertyGroup>
         </ExposedProperties>
       </SubProxy>

@@ -1,5 +1,6 @@
 # paraviz_core: decomposition, visibility rank, reduction schedule, sub-image integration,
-# the two compositors, where the boxes come from (Layout) and per-frame statistics. MPI only, no VTK, no GL.
+# the two compositors, where the boxes come from (Layout), per-frame statistics and the
+# occlusion test of sphere impostors (SphereCulling). MPI only, no VTK, no GL.
 add_library(paraviz_core STATIC
   Camera.cxx
   CompositeMessage.cxx
@@ -12,6 +13,7 @@ add_library(paraviz_core STATIC
   Layout.cxx
   LocalOrigin.cxx
   ReductionSchedule.cxx
+  SphereCulling.cxx
   SubImage.cxx
   SwapExchange.cxx
   SwapSchedule.cxx

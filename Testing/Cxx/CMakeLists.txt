@@ -5,6 +5,7 @@ add_executable(paraviz_core_tests
   TestLocalOrigin.cxx
   TestVisibilityRank.cxx
   TestReductionSchedule.cxx
+  TestSphereCulling.cxx
   TestSubImage.cxx)
 target_link_libraries(paraviz_core_tests PRIVATE paraviz_core GTest::gtest GTest::gtest_main)
 gtest_discover_tests(paraviz_core_tests DISCOVERY_TIMEOUT 60)

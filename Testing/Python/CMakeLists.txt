@@ -140,6 +140,17 @@ paraviz_python_test(paraviz_render_manager_np4 4
 paraviz_python_test(paraviz_render_manager_zbuffer_np3 3
   ${_driver} -- ${_mpi} -np 3 $<TARGET_FILE:TestParaVizRenderManager> ZBuffer)
 
+# vtkParaVizSphereMapper's occlusion culling in a plain VTK window: the same image as without
+# culling (0 differing pixels) for several cameras, the far origin and a clip region, fewer than
+# half of a dense system's spheres drawn; no culling for translucent spheres; specular on/off.
+add_executable(TestParaVizSphereCulling Cxx/TestParaVizSphereCulling.cxx)
+target_link_libraries(TestParaVizSphereCulling PRIVATE
+  ParaViz::Rendering VTK::CommonCore VTK::CommonDataModel VTK::IOImage VTK::RenderingCore
+  VTK::RenderingOpenGL2)
+vtk_module_autoinit(TARGETS TestParaVizSphereCulling MODULES VTK::RenderingOpenGL2)
+paraviz_python_test(paraviz_sphere_culling_np1 1
+  ${_driver} --expect "sphere culling test: passed" -- $<TARGET_FILE:TestParaVizSphereCulling>)
+
 # paraviz.md.show_atoms(color_by=None) (solid color) on a dump with only x y z columns.
 paraviz_python_test(paraviz_pvbatch_solid_np2 2
   ${_driver} --expect "solid color test passed" -- ${_mpi} -np 2 -x PARAVIZ_PLUGIN_DIR

@@ -2,39 +2,60 @@
 
 #include "vtkParaVizCoreAdapters.h"
 
+#include "SphereCulling.h"
+
 #include <vtkActor.h>
 #include <vtkAppendPolyData.h>
 #include <vtkCamera.h>
 #include <vtkCompositeDataIterator.h>
 #include <vtkCompositeDataSet.h>
 #include <vtkDataArray.h>
+#include <vtkDoubleArray.h>
 #include <vtkFloatArray.h>
 #include <vtkInformation.h>
 #include <vtkMath.h>
 #include <vtkMatrix4x4.h>
 #include <vtkNew.h>
 #include <vtkObjectFactory.h>
+#include <vtkOpenGLCamera.h>
 #include <vtkOpenGLHelper.h>
+#include <vtkOpenGLRenderWindow.h>
 #include <vtkOpenGLSphereMapper.h>
+#include <vtkOpenGLState.h>
 #include <vtkOpenGLVertexBufferObject.h>
+#include <vtkOpenGLVertexBufferObjectGroup.h>
 #include <vtkPlaneCollection.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
+#include <vtkProperty.h>
 #include <vtkRenderer.h>
 #include <vtkShader.h>
 #include <vtkShaderProgram.h>
+#include <vtk_glew.h>
 
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <limits>
 #include <sstream>
+#include <vector>
 
 namespace
 {
 /// Name of the float radius array the impostor mapper reads (added to the prepared polydata).
 const char* const PreparedRadiusName = "ParaVizSphereRadius";
+
+/// Occlusion culling (see vtkParaVizSphereMapper::DrawCulled): at most MaxCullRounds depth
+/// reads; each round draws the nearest 1 / RoundFraction of the spheres left, at least
+/// MinCullRound; the spheres are grouped about SpheresPerGroup a group for the first test.
+const int MaxCullRounds = 10;
+const std::size_t RoundFraction = 8;
+const std::size_t MinCullRound = 2048;
+const int SpheresPerGroup = 64;
+/// Depth tolerance of the guess which spheres show (paraviz::SphereShows): the buffer holds the
+/// GPU's float depth of the very hit the CPU recomputes in double.
+const double ShowsTolerance = 1e-5;
 
 /// Geometry shader: one camera-facing triangle per sphere whose incircle is the sphere's
 /// silhouette in the plane through its center (perspective: radius r d / sqrt(d^2 - r^2) at
@@ -155,6 +176,29 @@ const char* const HitAndClip = R"(
   gl_FragDepth = 0.5 * zNDC + 0.5;
 )";
 
+/**
+ * The fragment shader without the per-light specular terms of VTK's light kit and positional
+ * lights ("sf = sign(df)*pow(...)", "specular += (sf * lightColorN)"), for a material whose
+ * specular is 0: their sum is multiplied by specularIntensity = 0, but the shader cannot know
+ * that and a software rasterizer pays for every pow. The image is the same.
+ */
+std::string WithoutSpecularTerms(const std::string& fs)
+{
+  std::istringstream in(fs);
+  std::string out, line;
+  while (std::getline(in, line))
+  {
+    const bool term = line.find("sf = sign(df)*pow(") != std::string::npos ||
+      line.find("specular += (sf * lightColor") != std::string::npos;
+    if (!term)
+    {
+      out += line;
+      out += '\n';
+    }
+  }
+  return out;
+}
+
 /// A plane offset as the shader compares it: float, infinities as +-FLT_MAX (every finite hit
 /// is then inside an unbounded face). Monotonic, so the float planes keep the cuts' order.
 float ClipPlane(double offset)
@@ -189,6 +233,21 @@ public:
   double ClipRegion[6] = { 0, 0, 0, 0, 0, 0 };
   /// The model point that local (VBO) coordinate 0 stands for (see paraviz::LocalOriginOf).
   std::array<double, 3> LocalOrigin{ { 0, 0, 0 } };
+  /// True when the current shader was built for a material without specular.
+  bool BuiltWithoutSpecular = false;
+  /// The spheres (point indices) the next Render draws; nullptr: all of them.
+  const std::vector<std::uint32_t>* Subset = nullptr;
+
+  void ReleaseGraphicsResources(vtkWindow* window) override
+  {
+    if (this->SubsetBuffer != 0 && window)
+    {
+      static_cast<vtkOpenGLRenderWindow*>(window)->MakeCurrent();
+      glDeleteBuffers(1, &this->SubsetBuffer);
+    }
+    this->SubsetBuffer = 0;
+    this->Superclass::ReleaseGraphicsResources(window);
+  }
 
 protected:
   vtkParaVizSphereImpostorMapper()
@@ -214,6 +273,20 @@ protected:
     vtkShaderProgram::Substitute(fs, "//VTK::Depth::Impl", HitAndClip);
     shaders[vtkShader::Fragment]->SetSource(fs);
     this->Superclass::ReplaceShaderValues(shaders, ren, act);
+    this->BuiltWithoutSpecular = act->GetProperty()->GetSpecular() == 0.0;
+    if (this->BuiltWithoutSpecular)
+    {
+      shaders[vtkShader::Fragment]->SetSource(
+        WithoutSpecularTerms(shaders[vtkShader::Fragment]->GetSource()));
+    }
+  }
+
+  /// Also when the material's specular turns zero or non-zero (the shader then leaves the
+  /// specular terms out or has them).
+  bool GetNeedToRebuildShaders(vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* act) override
+  {
+    return this->Superclass::GetNeedToRebuildShaders(cellBO, ren, act) ||
+      this->BuiltWithoutSpecular != (act->GetProperty()->GetSpecular() == 0.0);
   }
 
   void SetCameraShaderParameters(vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* act) override
@@ -266,7 +339,35 @@ protected:
     program->SetUniform3f("paravizClipHi", hi);
   }
 
+  /// All points (vtkOpenGLSphereMapper's glDrawArrays), or only Subset's, as indexed points.
+  void RenderPieceDraw(vtkRenderer* ren, vtkActor* act) override
+  {
+    if (!this->Subset)
+    {
+      this->Superclass::RenderPieceDraw(ren, act);
+      return;
+    }
+    if (this->Subset->empty() || this->VBOs->GetNumberOfTuples("vertexMC") == 0)
+    {
+      return;
+    }
+    this->UpdateShaders(this->Primitives[PrimitiveTris], ren, act);
+    if (this->SubsetBuffer == 0)
+    {
+      glGenBuffers(1, &this->SubsetBuffer);
+    }
+    // Bound with the mapper's vertex array bound, then unbound again: the vertex array keeps
+    // no element buffer for the plain draws.
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, this->SubsetBuffer);
+    glBufferData(GL_ELEMENT_ARRAY_BUFFER, this->Subset->size() * sizeof(std::uint32_t),
+                 this->Subset->data(), GL_STREAM_DRAW);
+    glDrawElements(GL_POINTS, static_cast<GLsizei>(this->Subset->size()), GL_UNSIGNED_INT, nullptr);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, 0);
+  }
+
 private:
+  GLuint SubsetBuffer = 0;
+
   vtkParaVizSphereImpostorMapper(const vtkParaVizSphereImpostorMapper&) = delete;
   void operator=(const vtkParaVizSphereImpostorMapper&) = delete;
 };
@@ -284,6 +385,19 @@ public:
   vtkSmartPointer<vtkPolyData> Local;
   std::array<double, 3> LocalOrigin{ { 0, 0, 0 } };
   vtkTimeStamp LocalTime;
+
+  /// Occlusion culling (see DrawCulled): the spheres the last render found not hidden, for the
+  /// polydata LikelyFor at LikelyTime; the viewport's depth.
+  std::vector<std::uint32_t> Likely;
+  vtkPolyData* LikelyFor = nullptr;
+  vtkMTimeType LikelyTime = 0;
+  std::vector<float> Depth;
+  paraviz::SphereGroups Groups; ///< of LikelyFor's spheres
+  /// Spheres the last render drew and the spheres it had (statistics, tests).
+  vtkIdType Drawn = 0;
+  vtkIdType Spheres = 0;
+  /// Set when reading the depth back failed once (culling is then left out for good).
+  bool CullingFailed = false;
 
   vtkPolyData* Localize(const std::array<double, 3>& origin);
 };
@@ -512,6 +626,246 @@ double* vtkParaVizSphereMapper::GetBounds()
   return this->Bounds;
 }
 
+namespace
+{
+/// The cull view of a draw: the impostors' own matrices in double (local -> view as
+/// SetCameraShaderParameters sets MCVCMatrix, view -> clip as vtkOpenGLCamera gives the
+/// shaders' VCDCMatrix). False without an OpenGL camera.
+bool MakeCullView(vtkRenderer* ren, vtkActor* act, const std::array<double, 3>& origin,
+                  paraviz::SphereCullView& view)
+{
+  auto* camera = vtkOpenGLCamera::SafeDownCast(ren->GetActiveCamera());
+  if (!camera)
+  {
+    return false;
+  }
+  vtkMatrix4x4* wcvc = nullptr;
+  vtkMatrix4x4* vcdc = nullptr;
+  vtkMatrix4x4* wcdc = nullptr;
+  vtkMatrix3x3* normals = nullptr;
+  camera->GetKeyMatrices(ren, wcvc, normals, vcdc, wcdc);
+  vtkNew<vtkMatrix4x4> localToView;
+  LocalToView(camera, act, origin, localToView);
+  for (int i = 0; i < 4; ++i)
+  {
+    for (int j = 0; j < 4; ++j)
+    {
+      view.LocalToView[4 * i + j] = localToView->GetElement(i, j);
+      view.ViewToClip[4 * i + j] = vcdc->GetElement(j, i); // OpenGL's transpose back
+    }
+  }
+  view.Parallel = camera->GetParallelProjection() != 0;
+  return true;
+}
+
+/// The depth of the viewport (x, y, width, height) of the framebuffer being drawn into, as
+/// window depths in [0, 1], row 0 at the bottom. False (and depth unchanged) on a GL error.
+bool ReadDepth(vtkOpenGLState* state, int x, int y, int width, int height,
+               std::vector<float>& depth)
+{
+  depth.resize(static_cast<std::size_t>(width) * height);
+  unsigned int drawFramebuffer = 0, drawBuffer = 0;
+  state->GetCurrentDrawFramebufferState(drawFramebuffer, drawBuffer);
+  state->PushReadFramebufferBinding();
+  state->vtkglBindFramebuffer(GL_READ_FRAMEBUFFER, drawFramebuffer);
+  while (glGetError() != GL_NO_ERROR)
+  {
+  }
+  glPixelStorei(GL_PACK_ALIGNMENT, 4);
+  glReadPixels(x, y, width, height, GL_DEPTH_COMPONENT, GL_FLOAT, depth.data());
+  const bool ok = glGetError() == GL_NO_ERROR;
+  state->PopReadFramebufferBinding();
+  return ok;
+}
+
+/// f(p) with p the float or double values of `points` (false: other types, f not called).
+template <class F>
+bool WithPoints(vtkDataArray* points, F&& f)
+{
+  if (auto* a = vtkFloatArray::SafeDownCast(points))
+  {
+    f(a->GetPointer(0));
+    return true;
+  }
+  if (auto* a = vtkDoubleArray::SafeDownCast(points))
+  {
+    f(a->GetPointer(0));
+    return true;
+  }
+  return false;
+}
+} // namespace
+
+//------------------------------------------------------------------------------
+/**
+ * Occlusion culling (the two-phase scheme of GPU occlusion culling, with the test on the CPU):
+ * first the spheres that the previous render found not hidden (Likely) are drawn; then, in up to
+ * MaxCullRounds rounds, the viewport's depth is read back, the spheres not drawn yet that
+ * paraviz::SphereHidden finds hidden behind it are dropped (src/SphereCulling.h: no pixel center
+ * of the rectangle around the silhouette whose ray meets the sphere, or the sphere's nearest
+ * point strictly behind the depth at every one of them), and the nearer half of the rest (by
+ * nearest-point depth) is drawn; the last round draws all that is left. A sphere dropped would
+ * have failed the depth test at every fragment, and later draws only bring the depth nearer, so
+ * the image is the one of drawing them all (up to the order of exactly equal depths). At the
+ * end the depth is read again and the drawn spheres that show in it (paraviz::SphereShows) become
+ * the next render's Likely. llvmpipe shades every fragment of a shader that writes gl_FragDepth,
+ * hidden or not, so in a dense system this removes most of the work. Left out (returns false,
+ * nothing drawn) when OcclusionCulling is off, for a selection pass, a translucent actor, VTK
+ * clipping planes, multisampling, no depth test or depth writes, a projection that is neither
+ * perspective nor parallel, or after a depth read failed once. Input: the polydata the impostors
+ * draw (with the prepared radii) and their local origin; output: true when the spheres were drawn.
+ */
+bool vtkParaVizSphereMapper::DrawCulled(vtkRenderer* ren, vtkActor* act, vtkPolyData* drawn,
+                                        const std::array<double, 3>& origin)
+{
+  vtkInternals& I = *this->Internals;
+  auto* window = vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow());
+  const bool planes = this->ClippingPlanes && this->ClippingPlanes->GetNumberOfItems() > 0;
+  auto* radii = vtkFloatArray::SafeDownCast(drawn->GetPointData()->GetArray(PreparedRadiusName));
+  const vtkIdType n = drawn->GetNumberOfPoints();
+  if (!this->OcclusionCulling || I.CullingFailed || !window || !radii || ren->GetSelector() ||
+      planes || act->IsRenderingTranslucentPolygonalGeometry() ||
+      act->GetProperty()->GetOpacity() < 1.0 || n > static_cast<vtkIdType>(UINT32_MAX))
+  {
+    return false;
+  }
+  vtkOpenGLState* state = window->GetState();
+  unsigned char depthMask = 0;
+  state->vtkglGetBooleanv(GL_DEPTH_WRITEMASK, &depthMask);
+  int sampleBuffers = 0;
+  state->vtkglGetIntegerv(GL_SAMPLE_BUFFERS, &sampleBuffers);
+  int width = 0, height = 0, x = 0, y = 0;
+  ren->GetTiledSizeAndOrigin(&width, &height, &x, &y);
+  paraviz::SphereCullView view;
+  if (!state->GetEnumState(GL_DEPTH_TEST) || !depthMask || sampleBuffers > 0 || width <= 0 ||
+      height <= 0 || !MakeCullView(ren, act, origin, view))
+  {
+    return false;
+  }
+  view.Width = width;
+  view.Height = height;
+  if (!paraviz::PrepareSphereCullView(view))
+  {
+    return false;
+  }
+  vtkDataArray* points = drawn->GetPoints()->GetData();
+  const float* r = radii->GetPointer(0);
+  if (I.LikelyFor != drawn || I.LikelyTime != drawn->GetMTime())
+  {
+    I.Likely.clear();
+    if (!WithPoints(points,
+                    [&](const auto* p)
+                    { paraviz::BuildSphereGroups(p, r, 0.0f, n, SpheresPerGroup, I.Groups); }))
+    {
+      return false; // neither float nor double points
+    }
+    I.LikelyFor = drawn;
+    I.LikelyTime = drawn->GetMTime();
+  }
+  I.Depth.resize(static_cast<std::size_t>(width) * height); // ReadDepth keeps this size
+  view.Depth = I.Depth.data();
+  vtkParaVizSphereImpostorMapper* impostors = I.Impostors;
+  // (1) The spheres that showed last time.
+  impostors->Subset = &I.Likely;
+  impostors->Render(ren, act);
+  std::vector<std::uint32_t> drawnNow = I.Likely;
+  // (2) The others, front to back in rounds, each culled against the depth of all drawn before.
+  std::vector<char> skip(n, 0);
+  for (std::uint32_t i : I.Likely)
+  {
+    skip[i] = 1;
+  }
+  std::vector<std::uint32_t> left, round;
+  std::vector<float> nearest;
+  for (int k = 0; k == 0 || !left.empty(); ++k)
+  {
+    if (!ReadDepth(state, x, y, width, height, I.Depth))
+    {
+      I.CullingFailed = true;
+      vtkWarningMacro("ParaViz Spheres: reading the depth buffer back failed; occlusion culling "
+                      "is left out from now on.");
+      if (k == 0)
+      {
+        for (vtkIdType i = 0; i < n; ++i)
+        {
+          if (!skip[i])
+          {
+            left.push_back(static_cast<std::uint32_t>(i));
+          }
+        }
+      }
+      round.swap(left);
+      left.clear();
+    }
+    else
+    {
+      if (k == 0)
+      {
+        WithPoints(
+          points,
+          [&](const auto* p)
+          { paraviz::CollectUnhiddenSpheres(view, I.Groups, p, r, 0.0f, skip, left, &nearest); });
+      }
+      else
+      {
+        WithPoints(points,
+                   [&](const auto* p)
+                   { paraviz::KeepUnhiddenSpheres(view, p, r, 0.0f, left, &nearest); });
+      }
+      const std::size_t take = std::max(left.size() / RoundFraction, MinCullRound);
+      if (k + 1 == MaxCullRounds || take >= left.size())
+      {
+        round.swap(left);
+        left.clear();
+      }
+      else
+      {
+        // The nearest `take` by nearest-point depth.
+        std::vector<std::pair<float, std::uint32_t>> order(left.size());
+        for (std::size_t i = 0; i < left.size(); ++i)
+        {
+          order[i] = { nearest[i], left[i] };
+        }
+        std::nth_element(order.begin(), order.begin() + take, order.end());
+        round.resize(take);
+        left.resize(order.size() - take);
+        for (std::size_t i = 0; i < order.size(); ++i)
+        {
+          (i < take ? round[i] : left[i - take]) = order[i].second;
+        }
+      }
+    }
+    impostors->Subset = &round;
+    impostors->Render(ren, act);
+    drawnNow.insert(drawnNow.end(), round.begin(), round.end());
+  }
+  impostors->Subset = nullptr;
+  I.Drawn = static_cast<vtkIdType>(drawnNow.size());
+  I.Spheres = n;
+  // The next render's first spheres: those drawn now that show in the finished depth.
+  if (!I.CullingFailed && ReadDepth(state, x, y, width, height, I.Depth))
+  {
+    WithPoints(points,
+               [&](const auto* p)
+               { paraviz::KeepShowingSpheres(view, p, r, 0.0f, ShowsTolerance, drawnNow); });
+  }
+  std::sort(drawnNow.begin(), drawnNow.end());
+  I.Likely.swap(drawnNow);
+  return true;
+}
+
+//------------------------------------------------------------------------------
+vtkIdType vtkParaVizSphereMapper::GetNumberOfDrawnSpheres() const
+{
+  return this->Internals->Drawn;
+}
+
+//------------------------------------------------------------------------------
+vtkIdType vtkParaVizSphereMapper::GetNumberOfSpheres() const
+{
+  return this->Internals->Spheres;
+}
+
 //------------------------------------------------------------------------------
 void vtkParaVizSphereMapper::Render(vtkRenderer* ren, vtkActor* act)
 {
@@ -539,7 +893,11 @@ void vtkParaVizSphereMapper::Render(vtkRenderer* ren, vtkActor* act)
   impostors->Clip = this->Clip;
   std::copy(this->ClipRegion, this->ClipRegion + 6, impostors->ClipRegion);
   impostors->LocalOrigin = origin;
-  impostors->Render(ren, act);
+  if (!this->DrawCulled(ren, act, drawn, origin))
+  {
+    impostors->Render(ren, act);
+    I.Drawn = I.Spheres = drawn->GetNumberOfPoints();
+  }
 }
 
 //------------------------------------------------------------------------------
@@ -556,4 +914,5 @@ void vtkParaVizSphereMapper::PrintSelf(ostream& os, vtkIndent indent)
      << endl;
   os << indent << "Radius: " << this->Radius << endl;
   os << indent << "Clip: " << this->Clip << endl;
+  os << indent << "OcclusionCulling: " << this->OcclusionCulling << endl;
 }

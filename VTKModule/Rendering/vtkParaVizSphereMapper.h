@@ -29,8 +29,8 @@
  * camera only (paraviz::LocalOriginOf, the rule of src/LocalOrigin.h that
  * vtkParaVizPointGaussianMapper uses too: the focal point rounded to a multiple of a power of two
  * Q of 4 to 8 x the camera distance; 0 while the focal point is within Q/2 of the origin), so it
- * is the same on every rank; the local copy of the points (12 bytes a sphere) is rebuilt when O or the input
- * changes. VTK's own VBO shift-scale is off (vtkOpenGLSphereMapper's shaders ignore it).
+ * is the same on every rank; the local copy of the points (12 bytes a sphere) is rebuilt when O or
+ * the input changes. VTK's own VBO shift-scale is off (vtkOpenGLSphereMapper's shaders ignore it).
  * With VTK clipping planes on the mapper (vtkMapper::AddClippingPlane) the
  * origin stays 0, as VTK applies those planes to the VBO's coordinates.
  *
@@ -43,6 +43,8 @@
 #include "ParaVizRenderingModule.h" // for export macro
 #include "vtkMapper.h"
 #include "vtkSmartPointer.h" // for vtkSmartPointer
+
+#include <array> // for std::array
 
 class vtkPolyData;
 
@@ -78,6 +80,23 @@ public:
   bool GetClipRegion(double region[6]) const;
   ///@}
 
+  ///@{
+  /**
+   * Occlusion culling (on by default): each render first draws the spheres the previous render
+   * found visible, reads the depth back, and draws of the others only those not wholly hidden
+   * behind it (paraviz::SphereHidden, src/SphereCulling.h). The image is the same as drawing
+   * all spheres; in dense systems far fewer fragments are shaded. Left out automatically for
+   * selection, translucency, VTK clipping planes and multisampling.
+   */
+  vtkSetMacro(OcclusionCulling, bool);
+  vtkGetMacro(OcclusionCulling, bool);
+  vtkBooleanMacro(OcclusionCulling, bool);
+  ///@}
+
+  /// Spheres the last render drew (after occlusion culling) and spheres it had.
+  vtkIdType GetNumberOfDrawnSpheres() const;
+  vtkIdType GetNumberOfSpheres() const;
+
   /**
    * Largest radius of the current input (0 when there is nothing to draw or the radii were
    * refused). Prepares the input (merge, radius check) if it changed.
@@ -103,11 +122,15 @@ protected:
   /// The merged, checked polydata to draw (with a float radius array), rebuilt only when the
   /// input or the radius settings changed; nullptr when there is nothing to draw.
   vtkPolyData* Prepare();
+  /// The occlusion-culled draw of one render (see the .cxx); false: not used, nothing drawn.
+  bool DrawCulled(vtkRenderer* ren, vtkActor* act, vtkPolyData* drawn,
+                  const std::array<double, 3>& origin);
 
   char* RadiusArrayName = nullptr;
   double Radius = 1.0;
   bool Clip = false;
   double ClipRegion[6] = { 0, 0, 0, 0, 0, 0 };
+  bool OcclusionCulling = true;
 
 private:
   vtkParaVizSphereMapper(const vtkParaVizSphereMapper&) = delete;

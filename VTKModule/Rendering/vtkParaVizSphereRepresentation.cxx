@@ -60,6 +60,16 @@ void vtkParaVizSphereRepresentation::SetSphereRadius(double radius)
 }
 
 //------------------------------------------------------------------------------
+void vtkParaVizSphereRepresentation::SetSphereOcclusionCulling(bool on)
+{
+  for (vtkMapper* m : { this->Mapper, this->LODMapper })
+  {
+    this->SphereMapper(m)->SetOcclusionCulling(on);
+  }
+  this->Modified();
+}
+
+//------------------------------------------------------------------------------
 bool vtkParaVizSphereRepresentation::AddToView(vtkView* view)
 {
   this->InParaVizView = vtkParaVizRenderView::SafeDownCast(view) != nullptr;

@@ -41,6 +41,10 @@ public:
   /// Radius of every sphere when no radius array is used (world units).
   void SetSphereRadius(double radius);
 
+  /// The mappers' occlusion pre-pass (vtkParaVizSphereMapper::SetOcclusionCulling), on by
+  /// default: the same image, fewer shaded fragments in dense systems.
+  void SetSphereOcclusionCulling(bool on);
+
   /// LOD is always suppressed (decimated points would drop spheres).
   void SetSuppressLOD(bool) override {}
 

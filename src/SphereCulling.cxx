@@ -1,0 +1,607 @@
+#include "SphereCulling.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+
+namespace paraviz
+{
+
+namespace
+{
+
+/// y = A x for the row-major 4x4 A and the point x = (x0, x1, x2, 1).
+void TransformPoint(const double A[16], const double x[3], double y[4])
+{
+  for (int i = 0; i < 4; ++i)
+  {
+    y[i] = A[4 * i] * x[0] + A[4 * i + 1] * x[1] + A[4 * i + 2] * x[2] + A[4 * i + 3];
+  }
+}
+
+/// Window position (pixels, relative to the viewport) of view point x; false behind the eye.
+bool WindowOf(const SphereCullView& v, const double x[3], double w[2])
+{
+  double c[4];
+  TransformPoint(v.ViewToClip, x, c);
+  if (!(c[3] > 0))
+  {
+    return false;
+  }
+  w[0] = (0.5 * c[0] / c[3] + 0.5) * v.Width;
+  w[1] = (0.5 * c[1] / c[3] + 0.5) * v.Height;
+  return std::isfinite(w[0]) && std::isfinite(w[1]);
+}
+
+/// The pixel-center range [first, last] inside [lo - margin, hi + margin], clamped to [0, size).
+void PixelRange(double lo, double hi, double margin, int size, int& first, int& last)
+{
+  first = static_cast<int>(std::max(std::ceil(lo - 0.5 - margin), 0.0));
+  last = static_cast<int>(std::min(std::floor(hi - 0.5 + margin), size - 1.0));
+}
+
+/// Inverse of the row-major 4x4 A (Gauss-Jordan with partial pivoting); false if singular.
+bool Invert4(const double A[16], double inv[16])
+{
+  double m[4][8];
+  for (int i = 0; i < 4; ++i)
+  {
+    for (int j = 0; j < 4; ++j)
+    {
+      m[i][j] = A[4 * i + j];
+      m[i][j + 4] = i == j ? 1 : 0;
+    }
+  }
+  for (int c = 0; c < 4; ++c)
+  {
+    int p = c;
+    for (int i = c + 1; i < 4; ++i)
+    {
+      p = std::fabs(m[i][c]) > std::fabs(m[p][c]) ? i : p;
+    }
+    if (!(std::fabs(m[p][c]) > 0))
+    {
+      return false;
+    }
+    std::swap(m[p], m[c]);
+    const double d = m[c][c];
+    for (int j = 0; j < 8; ++j)
+    {
+      m[c][j] /= d;
+    }
+    for (int i = 0; i < 4; ++i)
+    {
+      if (i != c)
+      {
+        const double f = m[i][c];
+        for (int j = 0; j < 8; ++j)
+        {
+          m[i][j] -= f * m[c][j];
+        }
+      }
+    }
+  }
+  for (int i = 0; i < 4; ++i)
+  {
+    for (int j = 0; j < 4; ++j)
+    {
+      inv[4 * i + j] = m[i][j + 4];
+    }
+  }
+  return true;
+}
+
+} // namespace
+
+bool PrepareSphereCullView(SphereCullView& v)
+{
+  v.Prepared = false;
+  double inv[16];
+  if (v.Width <= 0 || v.Height <= 0 || !Invert4(v.ViewToClip, inv))
+  {
+    return false;
+  }
+  // Window (X, Y) -> ndc (2 X / W - 1, 2 Y / H - 1); view point of ndc (x, y, z) =
+  // (inv (x, y, z, 1)).xyz / w, affine in X and Y only when w does not depend on x and y.
+  const double scale = std::fabs(inv[15]) + std::fabs(inv[14]);
+  if (!(std::fabs(inv[12]) <= 1e-12 * scale && std::fabs(inv[13]) <= 1e-12 * scale))
+  {
+    return false;
+  }
+  for (int end = 0; end < 2; ++end)
+  {
+    const double z = end == 0 ? -1.0 : 1.0;
+    const double w = inv[14] * z + inv[15];
+    if (!(std::fabs(w) > 0))
+    {
+      return false;
+    }
+    for (int a = 0; a < 3; ++a)
+    {
+      // Coefficients of 1, X and Y.
+      const double k0 = (-inv[4 * a] - inv[4 * a + 1] + inv[4 * a + 2] * z + inv[4 * a + 3]) / w;
+      const double kx = 2.0 * inv[4 * a] / (v.Width * w);
+      const double ky = 2.0 * inv[4 * a + 1] / (v.Height * w);
+      double(&out)[3][3] = end == 0 ? v.RayStart : v.RayDir;
+      out[0][a] = end == 0 ? k0 : k0 - v.RayStart[0][a];
+      out[1][a] = end == 0 ? kx : kx - v.RayStart[1][a];
+      out[2][a] = end == 0 ? ky : ky - v.RayStart[2][a];
+    }
+  }
+  // The near plane's view z, a hair nearer the camera (so that "in front of it" is certain).
+  v.NearZ = v.RayStart[0][2] + 0.5 * v.Width * v.RayStart[1][2] + 0.5 * v.Height * v.RayStart[2][2];
+  v.NearZ += 1e-6 * std::fabs(v.NearZ);
+  v.Prepared = std::isfinite(v.NearZ);
+  return v.Prepared;
+}
+
+namespace
+{
+
+/// Where a sphere can show: its view center, its nearest point's window depth and the pixel
+/// rectangle [X0, X1] x [Y0, Y1] around its silhouette (see the header).
+struct Footprint
+{
+  enum
+  {
+    Undecided, ///< the test cannot decide (behind the eye, near plane, too large, NaN)
+    NoPixel,   ///< no pixel center of the viewport: the impostor makes no fragment
+    Pixels     ///< the rectangle below
+  } Kind = Undecided;
+  double C[3] = { 0, 0, 0 };
+  double R = 0;
+  double FrontDepth = 0;
+  int X0 = 0, X1 = -1, Y0 = 0, Y1 = -1;
+};
+
+/// The geometry shader's construction, replayed in double (see the header).
+Footprint FootprintOf(const SphereCullView& v, const float p[3], float radius)
+{
+  Footprint fp;
+  if (!v.Prepared)
+  {
+    return fp;
+  }
+  const double local[3] = { p[0], p[1], p[2] };
+  const double r = radius;
+  double c4[4];
+  TransformPoint(v.LocalToView, local, c4);
+  const double c[3] = { c4[0], c4[1], c4[2] };
+  if (c[2] - r > v.NearZ)
+  {
+    fp.Kind = Footprint::NoPixel; // wholly in front of the near plane (or behind the eye)
+    return fp;
+  }
+  double across[3] = { 1, 0, 0 };
+  double up[3] = { 0, 1, 0 };
+  double s = r;
+  // The point of the sphere nearest to the camera plane: window depth grows with -z, so no hit
+  // of the sphere has a smaller window depth (the point nearest to the eye would not do: off the
+  // view axis a hit can lie nearer to the camera plane than it).
+  const double front[3] = { c[0], c[1], c[2] + r };
+  if (!v.Parallel)
+  {
+    const double d = std::sqrt(c[0] * c[0] + c[1] * c[1] + c[2] * c[2]);
+    // The geometry shader drops spheres with d <= r (in float): near that, let it decide.
+    if (!(d > r * (1 + 1e-5)) || !std::isfinite(d))
+    {
+      return fp;
+    }
+    const double dir[3] = { -c[0] / d, -c[1] / d, -c[2] / d };
+    // up = normalize(dir x e_x) = (0, dir_z, -dir_y) / |.|; across = up x dir.
+    const double n = std::sqrt(dir[1] * dir[1] + dir[2] * dir[2]);
+    if (!(n > 1e-3))
+    {
+      return fp;
+    }
+    up[0] = 0;
+    up[1] = dir[2] / n;
+    up[2] = -dir[1] / n;
+    across[0] = up[1] * dir[2] - up[2] * dir[1];
+    across[1] = up[2] * dir[0] - up[0] * dir[2];
+    across[2] = up[0] * dir[1] - up[1] * dir[0];
+    s = r * d / std::sqrt(std::max(d * d - r * r, 1e-6 * d * d));
+  }
+  double f[4];
+  TransformPoint(v.ViewToClip, front, f);
+  if (!(f[3] > 0) || !(f[2] >= -f[3]))
+  {
+    return fp; // behind the eye or in front of the near plane
+  }
+  fp.FrontDepth = 0.5 * f[2] / f[3] + 0.5;
+  if (!std::isfinite(fp.FrontDepth))
+  {
+    fp.FrontDepth = 0;
+    return fp;
+  }
+  // The window rectangle of the square c +- s across +- s up around the silhouette.
+  double lo[2] = { HUGE_VAL, HUGE_VAL };
+  double hi[2] = { -HUGE_VAL, -HUGE_VAL };
+  for (int k = 0; k < 4; ++k)
+  {
+    const double a = (k & 1) ? s : -s;
+    const double b = (k & 2) ? s : -s;
+    const double corner[3] = { c[0] + a * across[0] + b * up[0], c[1] + a * across[1] + b * up[1],
+                               c[2] + a * across[2] + b * up[2] };
+    double w[2];
+    if (!WindowOf(v, corner, w))
+    {
+      return fp;
+    }
+    for (int i = 0; i < 2; ++i)
+    {
+      lo[i] = std::min(lo[i], w[i]);
+      hi[i] = std::max(hi[i], w[i]);
+    }
+  }
+  PixelRange(lo[0], hi[0], v.Margin, v.Width, fp.X0, fp.X1);
+  PixelRange(lo[1], hi[1], v.Margin, v.Height, fp.Y0, fp.Y1);
+  std::copy(c, c + 3, fp.C);
+  fp.R = r;
+  if (fp.X1 < fp.X0 || fp.Y1 < fp.Y0)
+  {
+    fp.Kind = Footprint::NoPixel;
+  }
+  else if (fp.X1 - fp.X0 < v.MaxSpan && fp.Y1 - fp.Y0 < v.MaxSpan)
+  {
+    fp.Kind = Footprint::Pixels;
+  }
+  return fp;
+}
+
+/// The ray through pixel center (X, Y): start o (near plane) and direction u (to the far plane).
+void PixelRay(const SphereCullView& v, double X, double Y, double o[3], double u[3])
+{
+  for (int a = 0; a < 3; ++a)
+  {
+    o[a] = v.RayStart[0][a] + X * v.RayStart[1][a] + Y * v.RayStart[2][a];
+    u[a] = v.RayDir[0][a] + X * v.RayDir[1][a] + Y * v.RayDir[2][a];
+  }
+}
+
+double Dot(const double a[3], const double b[3])
+{
+  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
+
+} // namespace
+
+bool SphereHidden(const SphereCullView& v, const float p[3], float radius, double* nearest)
+{
+  const Footprint fp = FootprintOf(v, p, radius);
+  if (nearest)
+  {
+    *nearest = fp.FrontDepth;
+  }
+  if (fp.Kind != Footprint::Pixels)
+  {
+    return fp.Kind == Footprint::NoPixel;
+  }
+  const double reach = fp.R * (1 + 1e-4);
+  for (int y = fp.Y0; y <= fp.Y1; ++y)
+  {
+    const float* row = v.Depth + static_cast<std::int64_t>(y) * v.Width;
+    for (int x = fp.X0; x <= fp.X1; ++x)
+    {
+      if (fp.FrontDepth > row[x])
+      {
+        continue; // hidden at this pixel, whether the ray meets the sphere or not
+      }
+      // Squared distance of the center from the pixel's ray: |w|^2 - (w.u)^2 / |u|^2.
+      double o[3], u[3];
+      PixelRay(v, x + 0.5, y + 0.5, o, u);
+      const double w[3] = { fp.C[0] - o[0], fp.C[1] - o[1], fp.C[2] - o[2] };
+      const double wu = Dot(w, u);
+      if (!(Dot(w, w) - wu * wu / Dot(u, u) > reach * reach))
+      {
+        return false; // the ray meets the sphere, and nothing hides it there
+      }
+    }
+  }
+  return true;
+}
+
+bool SphereShows(const SphereCullView& v, const float p[3], float radius, double tolerance)
+{
+  const Footprint fp = FootprintOf(v, p, radius);
+  if (fp.Kind != Footprint::Pixels)
+  {
+    return fp.Kind == Footprint::Undecided;
+  }
+  double toClip[4];
+  for (int y = fp.Y0; y <= fp.Y1; ++y)
+  {
+    const float* row = v.Depth + static_cast<std::int64_t>(y) * v.Width;
+    for (int x = fp.X0; x <= fp.X1; ++x)
+    {
+      if (fp.FrontDepth > row[x] + tolerance)
+      {
+        continue;
+      }
+      // The ray's first hit: o + t u with |o + t u - c| = r.
+      double o[3], u[3];
+      PixelRay(v, x + 0.5, y + 0.5, o, u);
+      const double w[3] = { fp.C[0] - o[0], fp.C[1] - o[1], fp.C[2] - o[2] };
+      const double wu = Dot(w, u), uu = Dot(u, u);
+      const double disc = wu * wu - uu * (Dot(w, w) - fp.R * fp.R);
+      if (!(disc >= 0))
+      {
+        continue;
+      }
+      const double t = (wu - std::sqrt(disc)) / uu;
+      const double hit[3] = { o[0] + t * u[0], o[1] + t * u[1], o[2] + t * u[2] };
+      TransformPoint(v.ViewToClip, hit, toClip);
+      if (!(0.5 * toClip[2] / toClip[3] + 0.5 > row[x] + tolerance))
+      {
+        return true;
+      }
+    }
+  }
+  return false;
+}
+
+namespace
+{
+template <class Real>
+void KeepUnhidden(const SphereCullView& view, const Real* points, const float* radii, float radius,
+                  std::vector<std::uint32_t>& indices, std::vector<float>* nearest)
+{
+  std::size_t kept = 0;
+  if (nearest)
+  {
+    nearest->resize(indices.size());
+  }
+  for (std::size_t k = 0; k < indices.size(); ++k)
+  {
+    const std::uint32_t i = indices[k];
+    const Real* q = points + 3 * static_cast<std::int64_t>(i);
+    const float p[3] = { static_cast<float>(q[0]), static_cast<float>(q[1]),
+                         static_cast<float>(q[2]) };
+    double depth = 0;
+    if (!SphereHidden(view, p, radii ? radii[i] : radius, &depth))
+    {
+      if (nearest)
+      {
+        (*nearest)[kept] = static_cast<float>(depth);
+      }
+      indices[kept++] = i;
+    }
+  }
+  indices.resize(kept);
+  if (nearest)
+  {
+    nearest->resize(kept);
+  }
+}
+
+template <class Real>
+void KeepShowing(const SphereCullView& view, const Real* points, const float* radii, float radius,
+                 double tolerance, std::vector<std::uint32_t>& indices)
+{
+  auto hidden = [&](std::uint32_t i)
+  {
+    const Real* q = points + 3 * static_cast<std::int64_t>(i);
+    const float p[3] = { static_cast<float>(q[0]), static_cast<float>(q[1]),
+                         static_cast<float>(q[2]) };
+    return !SphereShows(view, p, radii ? radii[i] : radius, tolerance);
+  };
+  indices.erase(std::remove_if(indices.begin(), indices.end(), hidden), indices.end());
+}
+} // namespace
+
+namespace
+{
+template <class Real>
+void BuildGroups(const Real* points, const float* radii, float radius, std::int64_t n, int perGroup,
+                 SphereGroups& g)
+{
+  g = SphereGroups();
+  perGroup = std::max(perGroup, 1);
+  // The grid: about n / perGroup cells over the bounds of the finite centers.
+  double lo[3] = { HUGE_VAL, HUGE_VAL, HUGE_VAL }, hi[3] = { -HUGE_VAL, -HUGE_VAL, -HUGE_VAL };
+  for (std::int64_t i = 0; i < n; ++i)
+  {
+    const Real* p = points + 3 * i;
+    if (std::isfinite(p[0]) && std::isfinite(p[1]) && std::isfinite(p[2]))
+    {
+      for (int a = 0; a < 3; ++a)
+      {
+        lo[a] = std::min(lo[a], static_cast<double>(p[a]));
+        hi[a] = std::max(hi[a], static_cast<double>(p[a]));
+      }
+    }
+  }
+  const double cells = std::max(1.0, static_cast<double>(n) / perGroup);
+  double extent[3], volume = 1;
+  for (int a = 0; a < 3; ++a)
+  {
+    extent[a] = hi[a] > lo[a] ? hi[a] - lo[a] : 0.0;
+  }
+  const double largest = std::max({ extent[0], extent[1], extent[2], 1e-30 });
+  for (int a = 0; a < 3; ++a)
+  {
+    volume *= std::max(extent[a], 1e-3 * largest);
+  }
+  const double edge = std::cbrt(volume / cells);
+  std::int64_t dims[3];
+  for (int a = 0; a < 3; ++a)
+  {
+    dims[a] = std::max<std::int64_t>(
+      1, std::min<std::int64_t>(static_cast<std::int64_t>(extent[a] / edge) + 1, 1 << 20));
+  }
+  // Cell of every sphere (the last key: centers that are not finite), counting sort.
+  const std::int64_t keys = dims[0] * dims[1] * dims[2] + 1;
+  std::vector<std::int64_t> key(n);
+  std::vector<std::uint32_t> count(keys + 1, 0);
+  for (std::int64_t i = 0; i < n; ++i)
+  {
+    const Real* p = points + 3 * i;
+    std::int64_t k = keys - 1;
+    if (std::isfinite(p[0]) && std::isfinite(p[1]) && std::isfinite(p[2]))
+    {
+      std::int64_t c[3];
+      for (int a = 0; a < 3; ++a)
+      {
+        const double t = extent[a] > 0 ? (p[a] - lo[a]) / extent[a] * dims[a] : 0.0;
+        c[a] = std::min<std::int64_t>(std::max<std::int64_t>(static_cast<std::int64_t>(t), 0),
+                                      dims[a] - 1);
+      }
+      k = c[0] + dims[0] * (c[1] + dims[1] * c[2]);
+    }
+    key[i] = k;
+    ++count[k + 1];
+  }
+  for (std::int64_t k = 0; k < keys; ++k)
+  {
+    count[k + 1] += count[k];
+  }
+  g.Order.resize(n);
+  {
+    std::vector<std::uint32_t> next(count.begin(), count.end() - 1);
+    for (std::int64_t i = 0; i < n; ++i)
+    {
+      g.Order[next[key[i]]++] = static_cast<std::uint32_t>(i);
+    }
+  }
+  // Groups: each cell, cut into runs of at most perGroup; each with its ball.
+  for (std::int64_t k = 0; k < keys; ++k)
+  {
+    for (std::uint32_t b = count[k]; b < count[k + 1]; b += perGroup)
+    {
+      const std::uint32_t e = std::min<std::uint32_t>(b + perGroup, count[k + 1]);
+      double blo[3] = { HUGE_VAL, HUGE_VAL, HUGE_VAL },
+             bhi[3] = { -HUGE_VAL, -HUGE_VAL, -HUGE_VAL };
+      for (std::uint32_t j = b; j < e; ++j)
+      {
+        const Real* p = points + 3 * static_cast<std::int64_t>(g.Order[j]);
+        for (int a = 0; a < 3; ++a)
+        {
+          // float, as the culling tests see the points
+          const double x = static_cast<float>(p[a]);
+          blo[a] = std::min(blo[a], x);
+          bhi[a] = std::max(bhi[a], x);
+        }
+      }
+      float center[3];
+      for (int a = 0; a < 3; ++a)
+      {
+        center[a] = static_cast<float>(0.5 * (blo[a] + bhi[a]));
+      }
+      double reach = 0;
+      bool finite = k + 1 < keys;
+      for (std::uint32_t j = b; j < e; ++j)
+      {
+        const std::uint32_t i = g.Order[j];
+        const Real* p = points + 3 * static_cast<std::int64_t>(i);
+        double d2 = 0;
+        for (int a = 0; a < 3; ++a)
+        {
+          const double d = static_cast<double>(static_cast<float>(p[a])) - center[a];
+          d2 += d * d;
+        }
+        const double ri = radii ? radii[i] : radius;
+        finite = finite && std::isfinite(ri);
+        reach = std::max(reach, std::sqrt(d2) + ri);
+      }
+      g.Begin.push_back(b);
+      for (int a = 0; a < 3; ++a)
+      {
+        g.Center.push_back(finite ? center[a] : NAN);
+      }
+      // Rounded up, so that the float ball still holds every member.
+      g.Radius.push_back(finite ? static_cast<float>(reach * (1 + 1e-5) + 1e-30) : NAN);
+    }
+  }
+  g.Begin.push_back(static_cast<std::uint32_t>(n));
+}
+
+template <class Real>
+void CollectUnhidden(const SphereCullView& view, const SphereGroups& g, const Real* points,
+                     const float* radii, float radius, const std::vector<char>& skip,
+                     std::vector<std::uint32_t>& visible, std::vector<float>* nearest)
+{
+  for (std::size_t k = 0; k < g.Size(); ++k)
+  {
+    if (SphereHidden(view, &g.Center[3 * k], g.Radius[k]))
+    {
+      continue;
+    }
+    for (std::uint32_t j = g.Begin[k]; j < g.Begin[k + 1]; ++j)
+    {
+      const std::uint32_t i = g.Order[j];
+      if (skip[i])
+      {
+        continue;
+      }
+      const Real* q = points + 3 * static_cast<std::int64_t>(i);
+      const float p[3] = { static_cast<float>(q[0]), static_cast<float>(q[1]),
+                           static_cast<float>(q[2]) };
+      double depth = 0;
+      if (!SphereHidden(view, p, radii ? radii[i] : radius, &depth))
+      {
+        visible.push_back(i);
+        if (nearest)
+        {
+          nearest->push_back(static_cast<float>(depth));
+        }
+      }
+    }
+  }
+}
+} // namespace
+
+void BuildSphereGroups(const float* points, const float* radii, float radius, std::int64_t n,
+                       int perGroup, SphereGroups& groups)
+{
+  BuildGroups(points, radii, radius, n, perGroup, groups);
+}
+
+void BuildSphereGroups(const double* points, const float* radii, float radius, std::int64_t n,
+                       int perGroup, SphereGroups& groups)
+{
+  BuildGroups(points, radii, radius, n, perGroup, groups);
+}
+
+void CollectUnhiddenSpheres(const SphereCullView& view, const SphereGroups& groups,
+                            const float* points, const float* radii, float radius,
+                            const std::vector<char>& skip, std::vector<std::uint32_t>& visible,
+                            std::vector<float>* nearest)
+{
+  CollectUnhidden(view, groups, points, radii, radius, skip, visible, nearest);
+}
+
+void CollectUnhiddenSpheres(const SphereCullView& view, const SphereGroups& groups,
+                            const double* points, const float* radii, float radius,
+                            const std::vector<char>& skip, std::vector<std::uint32_t>& visible,
+                            std::vector<float>* nearest)
+{
+  CollectUnhidden(view, groups, points, radii, radius, skip, visible, nearest);
+}
+
+void KeepShowingSpheres(const SphereCullView& view, const float* points, const float* radii,
+                        float radius, double tolerance, std::vector<std::uint32_t>& indices)
+{
+  KeepShowing(view, points, radii, radius, tolerance, indices);
+}
+
+void KeepShowingSpheres(const SphereCullView& view, const double* points, const float* radii,
+                        float radius, double tolerance, std::vector<std::uint32_t>& indices)
+{
+  KeepShowing(view, points, radii, radius, tolerance, indices);
+}
+
+void KeepUnhiddenSpheres(const SphereCullView& view, const float* points, const float* radii,
+                         float radius, std::vector<std::uint32_t>& indices,
+                         std::vector<float>* nearest)
+{
+  KeepUnhidden(view, points, radii, radius, indices, nearest);
+}
+
+void KeepUnhiddenSpheres(const SphereCullView& view, const double* points, const float* radii,
+                         float radius, std::vector<std::uint32_t>& indices,
+                         std::vector<float>* nearest)
+{
+  KeepUnhidden(view, points, radii, radius, indices, nearest);
+}
+
+} // namespace paraviz

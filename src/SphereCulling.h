@@ -1,0 +1,148 @@
+// Occlusion culling of ray-cast sphere impostors against a depth buffer, on the CPU.
+//
+// A sphere impostor (vtkParaVizSphereMapper's geometry shader: a camera-facing triangle around
+// the sphere's silhouette, the fragment shader ray-casting the sphere and writing the hit's
+// depth) can only show at the pixel centers inside its silhouette, and no hit of the sphere is
+// nearer than its nearest point. So a sphere is hidden, and need not be drawn, when its nearest
+// point (below) lies strictly behind the depth buffer at every pixel center of a rectangle that
+// contains its silhouette and whose ray meets the sphere, or when there is no such pixel center.
+// Drawing only the spheres that are not hidden then gives the same image as drawing all of them
+// (each fragment left out would have failed the depth test), while a software rasterizer, which
+// must shade every fragment of a shader that writes its own depth, shades far fewer.
+//
+// The test replays the geometry shader's construction in double: view position c = M p (M the
+// local-to-view matrix), perspective: d = |c|, dir = -c / d, up = normalize(dir x e_x),
+// across = up x dir, silhouette circle of radius s = r d / sqrt(d^2 - r^2) around c in the plane
+// normal to dir; parallel: across = e_x, up = e_y, s = r. The sphere's "nearest point" is
+// c + r e_z, the point nearest to the camera plane (view coordinates look down -z): window depth
+// grows with -z, so no hit of the sphere has a smaller window depth. The rectangle is the
+// window-space bounding box of the square c +- s across +- s up (which contains the circle),
+// widened by Margin pixels against the GPU's float arithmetic; of its pixel centers only those
+// whose ray passes within r (1 + 1e-4) of the center count (a superset of the pixels where the
+// shader's float hit test succeeds). Anything the test cannot decide (behind the eye, crossing the
+// near plane, a rectangle wider or taller than MaxSpan pixels, non-finite values) counts as not
+// hidden.
+#ifndef paraviz_SphereCulling_h
+#define paraviz_SphereCulling_h
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace paraviz
+{
+
+/// What the spheres are tested against: the camera of the draw and its depth buffer.
+struct SphereCullView
+{
+  /// Local (vertex buffer) coordinates -> view coordinates, row-major 4x4 (affine).
+  double LocalToView[16];
+  /// View coordinates -> clip coordinates (the projection), row-major 4x4.
+  double ViewToClip[16];
+  bool Parallel = false;
+  /// The viewport in pixels; Depth holds Width x Height window depths in [0, 1], row 0 at the
+  /// bottom (as glReadPixels returns them).
+  int Width = 0;
+  int Height = 0;
+  const float* Depth = nullptr;
+  /// Rectangles wider or taller than this (pixels) are not tested (counted as not hidden).
+  int MaxSpan = 32;
+  /// Widening of the rectangle, in pixels, on every side.
+  double Margin = 0.01;
+
+  /// Filled by PrepareSphereCullView: the ray through the center of pixel (i, j) starts at
+  /// RayStart[0] + (i + 0.5) RayStart[1] + (j + 0.5) RayStart[2] (view coordinates, on the near
+  /// plane) and runs along RayDir[0] + (i + 0.5) RayDir[1] + (j + 0.5) RayDir[2] (to the far
+  /// plane).
+  double RayStart[3][3];
+  double RayDir[3][3];
+  /// The near plane's view z (a sphere wholly on the camera's side of it makes no fragment).
+  double NearZ = 0;
+  bool Prepared = false;
+};
+
+/**
+ * Fills the rays of view (from ViewToClip, Width and Height). False when ViewToClip cannot be
+ * inverted or its inverse does not map window positions to view positions affinely (a
+ * projection that is neither perspective nor parallel); the view must not be used then.
+ */
+bool PrepareSphereCullView(SphereCullView& view);
+
+/**
+ * True when sphere (p, r) (local coordinates) is hidden behind view.Depth (prepared): no pixel
+ * center of the rectangle around its silhouette has a ray passing within r (1 + 1e-4) of its
+ * center, or the sphere's nearest point lies strictly behind the depth at every such pixel.
+ * nearest (optional): the window depth of the nearest point, 0 where the test cannot decide.
+ */
+bool SphereHidden(const SphereCullView& view, const float p[3], float r, double* nearest = nullptr);
+
+/**
+ * True when sphere (p, r) may show in view.Depth: at some pixel center of its rectangle whose
+ * ray meets it, the ray's first hit on it is not behind the depth by more than tolerance
+ * (window depth units), or the test cannot decide. For choosing which spheres to draw first
+ * next time (a guess: it decides nothing about the image).
+ */
+bool SphereShows(const SphereCullView& view, const float p[3], float r, double tolerance);
+
+/// The entries i of `indices` whose sphere SphereShows (in place, in order); points as in
+/// KeepUnhiddenSpheres.
+void KeepShowingSpheres(const SphereCullView& view, const float* points, const float* radii,
+                        float radius, double tolerance, std::vector<std::uint32_t>& indices);
+void KeepShowingSpheres(const SphereCullView& view, const double* points, const float* radii,
+                        float radius, double tolerance, std::vector<std::uint32_t>& indices);
+
+/**
+ * Keeps the entries i of `indices` whose sphere (points[3 i ...], radii[i], or `radius` for all
+ * when radii is nullptr) is not hidden, in place and in order; with `nearest`, its entries
+ * become the kept spheres' nearest-point depths (see SphereHidden), parallel to indices. Points
+ * given in double are rounded to float first, as a vertex buffer holds them.
+ */
+void KeepUnhiddenSpheres(const SphereCullView& view, const float* points, const float* radii,
+                         float radius, std::vector<std::uint32_t>& indices,
+                         std::vector<float>* nearest = nullptr);
+void KeepUnhiddenSpheres(const SphereCullView& view, const double* points, const float* radii,
+                         float radius, std::vector<std::uint32_t>& indices,
+                         std::vector<float>* nearest = nullptr);
+
+/**
+ * Spheres grouped in space for culling many at once: the spheres sorted by the cell of a
+ * uniform grid over their centers (about PerGroup spheres a cell; a fuller cell is cut into
+ * runs of PerGroup), each group with a ball that contains every member sphere. A group whose
+ * ball is hidden has all its members hidden (a ball inside another has its silhouette inside
+ * the other's and its nearest point no nearer), so one test can drop a whole group.
+ */
+struct SphereGroups
+{
+  /// Sphere indices, group by group; group g is Order[Begin[g] .. Begin[g + 1]).
+  std::vector<std::uint32_t> Order;
+  std::vector<std::uint32_t> Begin;
+  /// Group g's ball: Center[3 g .. 3 g + 2] (float, the spheres' own coordinates), Radius[g].
+  std::vector<float> Center;
+  std::vector<float> Radius;
+  std::size_t Size() const { return this->Radius.size(); }
+};
+
+/// Groups the n spheres (points, radii or the one `radius`; NaN centers go to a group of
+/// their own whose ball is NaN, never found hidden). perGroup >= 1.
+void BuildSphereGroups(const float* points, const float* radii, float radius, std::int64_t n,
+                       int perGroup, SphereGroups& groups);
+void BuildSphereGroups(const double* points, const float* radii, float radius, std::int64_t n,
+                       int perGroup, SphereGroups& groups);
+
+/**
+ * The spheres of `groups` with skip[i] == 0 that are not hidden (SphereHidden), appended to
+ * `visible` in group order, and with `nearest` their nearest-point depths (parallel to visible).
+ * A group whose ball is hidden is dropped with one test.
+ */
+void CollectUnhiddenSpheres(const SphereCullView& view, const SphereGroups& groups,
+                            const float* points, const float* radii, float radius,
+                            const std::vector<char>& skip, std::vector<std::uint32_t>& visible,
+                            std::vector<float>* nearest = nullptr);
+void CollectUnhiddenSpheres(const SphereCullView& view, const SphereGroups& groups,
+                            const double* points, const float* radii, float radius,
+                            const std::vector<char>& skip, std::vector<std::uint32_t>& visible,
+                            std::vector<float>* nearest = nullptr);
+
+} // namespace paraviz
+
+#endif
