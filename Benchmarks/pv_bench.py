@@ -141,6 +141,8 @@ def main():
     ap.add_argument("--image", default=None, help="PNG of the last frame")
     ap.add_argument("--exchange", default="Tree", choices=["Tree", "Swap", "Auto"])
     ap.add_argument("--masks", action="store_true", help="OcclusionMasks on")
+    ap.add_argument("--sphere-culling", default="auto", choices=["off", "on", "auto"],
+                    help="ParaViz Spheres' SphereOcclusionCulling (default auto)")
     ap.add_argument("--representation", default="Point Gaussian",
                     choices=["Point Gaussian", "ParaViz Spheres"])
     a = ap.parse_args()
@@ -185,6 +187,7 @@ def main():
     if a.representation != "Point Gaussian":  # the plugin's ray-cast spheres, same radii
         rep.SetRepresentationType(a.representation)
         rep.SphereRadiusArray = "radius"
+        rep.SphereOcclusionCulling = {"off": 0, "on": 1, "auto": 2}[a.sphere_culling]
     simple.ColorBy(rep, ("POINTS", "box"))
     lut = simple.GetColorTransferFunction("box")
     lut.ApplyPreset("Jet", True)

@@ -47,14 +47,19 @@
       <IntVectorProperty name="SphereOcclusionCulling"
                          command="SetSphereOcclusionCulling"
                          number_of_elements="1"
-                         default_values="1"
+                         default_values="2"
                          panel_visibility="advanced">
-        <BooleanDomain name="bool" />
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Off" />
+          <Entry value="1" text="On" />
+          <Entry value="2" text="Auto" />
+        </EnumerationDomain>
         <Documentation>
-          Occlusion pre-pass: before the spheres are ray-cast, a depth-only pass draws a
-          triangle inside each sphere's great disk, and fragments of spheres that lie wholly
-          behind that depth are discarded before any shading. The image is the same; in dense
-          systems far fewer fragments are shaded. Left out automatically for selections,
+          Occlusion culling: each render first draws the spheres that showed last time, reads
+          the depth back and draws of the other spheres only those not wholly hidden behind it
+          (an exact test on the CPU). The image is the same; in dense systems far fewer spheres
+          are shaded. Auto (the default) culls when the OpenGL renderer is a software rasterizer
+          (Mesa llvmpipe, softpipe, SWR), where it pays most. Left out for selections,
           translucent spheres, clipping planes and multisampled windows.
         </Documentation>
       </IntVectorProperty>

@@ -10,6 +10,7 @@
 # Xvfb. Results: $OUT_DIR/spheres.csv (pv_bench.py's row after representation and round
 # columns), spheres-table.md (medians over the rounds, and the per-round ratio
 # Spheres / Point Gaussian), spheres.note (machine and load).
+# NOCULL=1 adds a third run a round: ParaViz Spheres with SphereOcclusionCulling off.
 # Usage: scripts/bench-spheres.sh [NP]
 source "$(dirname "$0")/bench-common.sh"
 NP="${1:-4}"
@@ -29,8 +30,12 @@ out="$OUT_DIR/spheres.csv"
 rm -f "$out"
 for round in $(seq 1 "$ROUNDS"); do
   reps=("Point Gaussian" "ParaViz Spheres")
-  [ $((round % 2)) = 0 ] && reps=("ParaViz Spheres" "Point Gaussian")
+  [ "${NOCULL:-0}" = 1 ] && reps+=("ParaViz Spheres (no culling)")
+  [ $((round % 2)) = 0 ] && reps=("${reps[@]:1}" "${reps[0]}")
   for rep in "${reps[@]}"; do
+    culling=auto
+    representation="$rep"
+    if [ "$rep" = "ParaViz Spheres (no culling)" ]; then culling=off; representation="ParaViz Spheres"; fi
     log="$OUT_DIR/spheres-run.log"
     echo "+ mpirun -np $NP pvbatch pv_bench.py --view $VIEW --representation '$rep'" \
       "--atoms-per-rank $ATOMS --frames $FRAMES --size ${SIZE[*]} (round $round)" | tee -a "$OUT_DIR/bench.log" >&2
@@ -38,7 +43,8 @@ for round in $(seq 1 "$ROUNDS"); do
       "$PYTHON" "$ROOT/Testing/Python/xvfb_run.py" -- "${MPIEXEC[@]}" -np "$NP" \
         -x PARAVIZ_PLUGIN_DIR -x DISPLAY \
         pvbatch --disable-xdisplay-test "$ROOT/Benchmarks/pv_bench.py" --view "$VIEW" \
-        --atoms-per-rank "$ATOMS" --frames "$FRAMES" --representation "$rep" --size "${SIZE[@]}" \
+        --atoms-per-rank "$ATOMS" --frames "$FRAMES" --representation "$representation" \
+        --sphere-culling "$culling" --size "${SIZE[@]}" \
         $( [ "$VIEW" = Stock ] || echo --exchange "$EXCHANGE" ) --header \
         > "$log.out" 2> "$log" || { echo "bench-spheres: '$rep' failed, see $log" >&2; exit 1; }
     [ -s "$out" ] || grep -m1 "^view," "$log.out" | sed 's/^/representation,round,/' > "$out"
@@ -59,24 +65,27 @@ def num(r, c):
         return float(r[c])
     except (KeyError, ValueError):
         return float("nan")
-reps = ("Point Gaussian", "ParaViz Spheres")
+reps = [r for r in ("Point Gaussian", "ParaViz Spheres", "ParaViz Spheres (no culling)")
+        if any(row["representation"] == r for row in rows)]
 lines = ["| representation | rounds | " + " | ".join(cols) + " |",
          "|" + "---|" * (len(cols) + 2)]
 for rep in reps:
     rs = [r for r in rows if r["representation"] == rep]
     lines.append("| %s | %d | " % (rep, len(rs)) + " | ".join(
         "%.4g" % statistics.median(num(r, c) for r in rs) for c in cols) + " |")
-ratios = {c: [] for c in cols}
-for rnd in sorted({r["round"] for r in rows}):
-    pair = {r["representation"]: r for r in rows if r["round"] == rnd}
-    if all(p in pair for p in reps):
-        for c in cols:
-            ratios[c].append(num(pair[reps[1]], c) / num(pair[reps[0]], c))
-lines.append("| Spheres / Point Gaussian (median of the rounds' ratios) | %d | " %
-             len(ratios["frame_s"]) + " | ".join(
-                 "%.3g" % statistics.median(ratios[c]) if ratios[c] else "NA" for c in cols) + " |")
-lines.append("| (the rounds' ratios) | | " + " | ".join(
-    ", ".join("%.3g" % x for x in ratios[c]) for c in cols) + " |")
+for rep in reps[1:]:
+    ratios = {c: [] for c in cols}
+    for rnd in sorted({r["round"] for r in rows}):
+        pair = {r["representation"]: r for r in rows if r["round"] == rnd}
+        if rep in pair and reps[0] in pair:
+            for c in cols:
+                ratios[c].append(num(pair[rep], c) / num(pair[reps[0]], c))
+    lines.append("| %s / Point Gaussian (median of the rounds' ratios) | %d | " %
+                 (rep, len(ratios["frame_s"])) + " | ".join(
+                     "%.3g" % statistics.median(ratios[c]) if ratios[c] else "NA"
+                     for c in cols) + " |")
+    lines.append("| (the rounds' ratios) | | " + " | ".join(
+        ", ".join("%.3g" % x for x in ratios[c]) for c in cols) + " |")
 open(sys.argv[2], "w").write("\n".join(lines) + "\n")
 print("\n".join(lines))
 PY

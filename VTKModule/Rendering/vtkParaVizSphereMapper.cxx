@@ -398,6 +398,10 @@ public:
   vtkIdType Spheres = 0;
   /// Set when reading the depth back failed once (culling is then left out for good).
   bool CullingFailed = false;
+  /// Whether the last render culled; the window whose renderer was asked and its answer.
+  bool Culled = false;
+  vtkOpenGLRenderWindow* RendererOf = nullptr;
+  bool SoftwareRenderer = false;
 
   vtkPolyData* Localize(const std::array<double, 3>& origin);
 };
@@ -710,7 +714,7 @@ bool WithPoints(vtkDataArray* points, F&& f)
  * end the depth is read again and the drawn spheres that show in it (paraviz::SphereShows) become
  * the next render's Likely. llvmpipe shades every fragment of a shader that writes gl_FragDepth,
  * hidden or not, so in a dense system this removes most of the work. Left out (returns false,
- * nothing drawn) when OcclusionCulling is off, for a selection pass, a translucent actor, VTK
+ * nothing drawn) when OcclusionCulling does not want it (CullingWanted), for a selection pass, a translucent actor, VTK
  * clipping planes, multisampling, no depth test or depth writes, a projection that is neither
  * perspective nor parallel, or after a depth read failed once. Input: the polydata the impostors
  * draw (with the prepared radii) and their local origin; output: true when the spheres were drawn.
@@ -723,7 +727,8 @@ bool vtkParaVizSphereMapper::DrawCulled(vtkRenderer* ren, vtkActor* act, vtkPoly
   const bool planes = this->ClippingPlanes && this->ClippingPlanes->GetNumberOfItems() > 0;
   auto* radii = vtkFloatArray::SafeDownCast(drawn->GetPointData()->GetArray(PreparedRadiusName));
   const vtkIdType n = drawn->GetNumberOfPoints();
-  if (!this->OcclusionCulling || I.CullingFailed || !window || !radii || ren->GetSelector() ||
+  I.Culled = false;
+  if (!window || !this->CullingWanted(window) || I.CullingFailed || !radii || ren->GetSelector() ||
       planes || act->IsRenderingTranslucentPolygonalGeometry() ||
       act->GetProperty()->GetOpacity() < 1.0 || n > static_cast<vtkIdType>(UINT32_MAX))
   {
@@ -842,6 +847,7 @@ bool vtkParaVizSphereMapper::DrawCulled(vtkRenderer* ren, vtkActor* act, vtkPoly
   impostors->Subset = nullptr;
   I.Drawn = static_cast<vtkIdType>(drawnNow.size());
   I.Spheres = n;
+  I.Culled = true;
   // The next render's first spheres: those drawn now that show in the finished depth.
   if (!I.CullingFailed && ReadDepth(state, x, y, width, height, I.Depth))
   {
@@ -852,6 +858,33 @@ bool vtkParaVizSphereMapper::DrawCulled(vtkRenderer* ren, vtkActor* act, vtkPoly
   std::sort(drawnNow.begin(), drawnNow.end());
   I.Likely.swap(drawnNow);
   return true;
+}
+
+//------------------------------------------------------------------------------
+bool vtkParaVizSphereMapper::CullingWanted(vtkOpenGLRenderWindow* window)
+{
+  if (this->OcclusionCulling != CullingAuto)
+  {
+    return this->OcclusionCulling == CullingOn;
+  }
+  vtkInternals& I = *this->Internals;
+  if (I.RendererOf != window)
+  {
+    // Mesa's software rasterizers: llvmpipe, softpipe, swr ("SWR", "OpenSWR").
+    const char* name = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
+    const std::string renderer = name ? name : "";
+    I.SoftwareRenderer = renderer.find("llvmpipe") != std::string::npos ||
+      renderer.find("softpipe") != std::string::npos ||
+      renderer.find("SWR") != std::string::npos;
+    I.RendererOf = window;
+  }
+  return I.SoftwareRenderer;
+}
+
+//------------------------------------------------------------------------------
+bool vtkParaVizSphereMapper::GetLastRenderCulled() const
+{
+  return this->Internals->Culled;
 }
 
 //------------------------------------------------------------------------------

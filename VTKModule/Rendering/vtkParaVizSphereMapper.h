@@ -46,6 +46,7 @@
 
 #include <array> // for std::array
 
+class vtkOpenGLRenderWindow;
 class vtkPolyData;
 
 class PARAVIZRENDERING_EXPORT vtkParaVizSphereMapper : public vtkMapper
@@ -82,16 +83,29 @@ public:
 
   ///@{
   /**
-   * Occlusion culling (on by default): each render first draws the spheres the previous render
-   * found visible, reads the depth back, and draws of the others only those not wholly hidden
-   * behind it (paraviz::SphereHidden, src/SphereCulling.h). The image is the same as drawing
-   * all spheres; in dense systems far fewer fragments are shaded. Left out automatically for
+   * Occlusion culling: each render first draws the spheres the previous render found visible,
+   * reads the depth back, and draws of the others only those not wholly hidden behind it
+   * (paraviz::SphereHidden, src/SphereCulling.h). The image is the same as drawing all spheres.
+   * It pays where a shader that writes its depth costs the most, a software rasterizer (llvmpipe
+   * shades every fragment of such a shader); on a GPU the depth reads and the CPU test may cost
+   * more than they save (not measured). CullingOff, CullingOn, or CullingAuto (the default): on
+   * when the OpenGL renderer is Mesa's llvmpipe, softpipe or SWR. Left out in any mode for
    * selection, translucency, VTK clipping planes and multisampling.
    */
-  vtkSetMacro(OcclusionCulling, bool);
-  vtkGetMacro(OcclusionCulling, bool);
-  vtkBooleanMacro(OcclusionCulling, bool);
+  enum
+  {
+    CullingOff = 0,
+    CullingOn = 1,
+    CullingAuto = 2
+  };
+  vtkSetClampMacro(OcclusionCulling, int, CullingOff, CullingAuto);
+  vtkGetMacro(OcclusionCulling, int);
+  void OcclusionCullingOn() { this->SetOcclusionCulling(CullingOn); }
+  void OcclusionCullingOff() { this->SetOcclusionCulling(CullingOff); }
   ///@}
+
+  /// True when the last render culled (the mode allowed it and nothing excluded it).
+  bool GetLastRenderCulled() const;
 
   /// Spheres the last render drew (after occlusion culling) and spheres it had.
   vtkIdType GetNumberOfDrawnSpheres() const;
@@ -122,6 +136,8 @@ protected:
   /// The merged, checked polydata to draw (with a float radius array), rebuilt only when the
   /// input or the radius settings changed; nullptr when there is nothing to draw.
   vtkPolyData* Prepare();
+  /// OcclusionCulling's answer for this window (Auto: a software rasterizer).
+  bool CullingWanted(vtkOpenGLRenderWindow* window);
   /// The occlusion-culled draw of one render (see the .cxx); false: not used, nothing drawn.
   bool DrawCulled(vtkRenderer* ren, vtkActor* act, vtkPolyData* drawn,
                   const std::array<double, 3>& origin);
@@ -130,7 +146,7 @@ protected:
   double Radius = 1.0;
   bool Clip = false;
   double ClipRegion[6] = { 0, 0, 0, 0, 0, 0 };
-  bool OcclusionCulling = true;
+  int OcclusionCulling = CullingAuto;
 
 private:
   vtkParaVizSphereMapper(const vtkParaVizSphereMapper&) = delete;

@@ -60,11 +60,11 @@ void vtkParaVizSphereRepresentation::SetSphereRadius(double radius)
 }
 
 //------------------------------------------------------------------------------
-void vtkParaVizSphereRepresentation::SetSphereOcclusionCulling(bool on)
+void vtkParaVizSphereRepresentation::SetSphereOcclusionCulling(int mode)
 {
   for (vtkMapper* m : { this->Mapper, this->LODMapper })
   {
-    this->SphereMapper(m)->SetOcclusionCulling(on);
+    this->SphereMapper(m)->SetOcclusionCulling(mode);
   }
   this->Modified();
 }

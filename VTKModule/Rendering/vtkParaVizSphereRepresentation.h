@@ -41,9 +41,10 @@ public:
   /// Radius of every sphere when no radius array is used (world units).
   void SetSphereRadius(double radius);
 
-  /// The mappers' occlusion pre-pass (vtkParaVizSphereMapper::SetOcclusionCulling), on by
-  /// default: the same image, fewer shaded fragments in dense systems.
-  void SetSphereOcclusionCulling(bool on);
+  /// The mappers' occlusion culling (vtkParaVizSphereMapper::SetOcclusionCulling: 0 off, 1 on,
+  /// 2 auto, the default: on with a software rasterizer): the same image, far fewer spheres
+  /// shaded in dense systems.
+  void SetSphereOcclusionCulling(int mode);
 
   /// LOD is always suppressed (decimated points would drop spheres).
   void SetSuppressLOD(bool) override {}

@@ -11,7 +11,8 @@
 // and with a box clip region. For each frame the image with OcclusionCulling on must equal the
 // image with it off (0 differing pixels: a sphere left out fails the depth test at every pixel,
 // so only the order of exactly equal depths could change the result, and there are none in a
-// jittered system). The outside camera must draw fewer than half of the spheres. Translucent
+// jittered system). The outside camera must draw fewer than half of the spheres. Auto culls
+// exactly when the renderer is llvmpipe. Translucent
 // spheres are drawn without culling (all drawn). Specular: 0 leaves the specular terms out of
 // the shader; turning it on must change the image and turning it off again must give back the
 // first image exactly. Needs an X display (GLX).
@@ -231,10 +232,20 @@ int main(int argc, char* argv[])
   const std::vector<unsigned char> clipCulled = Capture(win);
   Check(Differing(clipPlain, clipCulled) == 0, "culling gives the same image with a clip region");
   mapper->RemoveClipRegion();
+  // Auto (the default) culls with llvmpipe, the renderer of these tests.
+  mapper->SetOcclusionCulling(vtkParaVizSphereMapper::CullingAuto);
+  Capture(win);
+  const std::string renderer = win->ReportCapabilities();
+  const bool software = renderer.find("llvmpipe") != std::string::npos;
+  Check(mapper->GetLastRenderCulled() == software,
+        std::string("Auto culls exactly with a software rasterizer (") +
+          (software ? "llvmpipe" : "not llvmpipe") + ")");
+  mapper->OcclusionCullingOn();
   // Translucent spheres: no culling.
   actor->GetProperty()->SetOpacity(0.5);
   Capture(win);
-  Check(mapper->GetNumberOfDrawnSpheres() == mapper->GetNumberOfSpheres(),
+  Check(mapper->GetNumberOfDrawnSpheres() == mapper->GetNumberOfSpheres() &&
+          !mapper->GetLastRenderCulled(),
         "translucent spheres are all drawn (no culling)");
   actor->GetProperty()->SetOpacity(1);
   // Specular 0 leaves its terms out of the shader; on and off again rebuild it.
