@@ -19,20 +19,6 @@ void TransformPoint(const double A[16], const double x[3], double y[4])
   }
 }
 
-/// Window position (pixels, relative to the viewport) of view point x; false behind the eye.
-bool WindowOf(const SphereCullView& v, const double x[3], double w[2])
-{
-  double c[4];
-  TransformPoint(v.ViewToClip, x, c);
-  if (!(c[3] > 0))
-  {
-    return false;
-  }
-  w[0] = (0.5 * c[0] / c[3] + 0.5) * v.Width;
-  w[1] = (0.5 * c[1] / c[3] + 0.5) * v.Height;
-  return std::isfinite(w[0]) && std::isfinite(w[1]);
-}
-
 /// The pixel-center range [first, last] inside [lo - margin, hi + margin], clamped to [0, size).
 void PixelRange(double lo, double hi, double margin, int size, int& first, int& last)
 {
@@ -178,7 +164,6 @@ Footprint FootprintOf(const SphereCullView& v, const float p[3], float radius)
   // The point of the sphere nearest to the camera plane: window depth grows with -z, so no hit
   // of the sphere has a smaller window depth (the point nearest to the eye would not do: off the
   // view axis a hit can lie nearer to the camera plane than it).
-  const double front[3] = { c[0], c[1], c[2] + r };
   if (!v.Parallel)
   {
     const double d = std::sqrt(c[0] * c[0] + c[1] * c[1] + c[2] * c[2]);
@@ -202,8 +187,17 @@ Footprint FootprintOf(const SphereCullView& v, const float p[3], float radius)
     across[2] = up[0] * dir[1] - up[1] * dir[0];
     s = r * d / std::sqrt(std::max(d * d - r * r, 1e-6 * d * d));
   }
-  double f[4];
-  TransformPoint(v.ViewToClip, front, f);
+  // Clip coordinates by linearity: the center's, and the images of across, up and e_z.
+  const double* P = v.ViewToClip;
+  double pc[4], pa[4], pu[4];
+  for (int i = 0; i < 4; ++i)
+  {
+    const double* row = P + 4 * i;
+    pc[i] = row[0] * c[0] + row[1] * c[1] + row[2] * c[2] + row[3];
+    pa[i] = row[0] * across[0] + row[1] * across[1] + row[2] * across[2];
+    pu[i] = row[0] * up[0] + row[1] * up[1] + row[2] * up[2];
+  }
+  const double f[4] = { pc[0] + r * P[2], pc[1] + r * P[6], pc[2] + r * P[10], pc[3] + r * P[14] };
   if (!(f[3] > 0) || !(f[2] >= -f[3]))
   {
     return fp; // behind the eye or in front of the near plane
@@ -221,18 +215,21 @@ Footprint FootprintOf(const SphereCullView& v, const float p[3], float radius)
   {
     const double a = (k & 1) ? s : -s;
     const double b = (k & 2) ? s : -s;
-    const double corner[3] = { c[0] + a * across[0] + b * up[0], c[1] + a * across[1] + b * up[1],
-                               c[2] + a * across[2] + b * up[2] };
-    double w[2];
-    if (!WindowOf(v, corner, w))
+    const double w = pc[3] + a * pa[3] + b * pu[3];
+    if (!(w > 0))
+    {
+      return fp; // a corner behind the eye
+    }
+    const double x = (0.5 * (pc[0] + a * pa[0] + b * pu[0]) / w + 0.5) * v.Width;
+    const double y = (0.5 * (pc[1] + a * pa[1] + b * pu[1]) / w + 0.5) * v.Height;
+    if (!std::isfinite(x) || !std::isfinite(y))
     {
       return fp;
     }
-    for (int i = 0; i < 2; ++i)
-    {
-      lo[i] = std::min(lo[i], w[i]);
-      hi[i] = std::max(hi[i], w[i]);
-    }
+    lo[0] = std::min(lo[0], x);
+    hi[0] = std::max(hi[0], x);
+    lo[1] = std::min(lo[1], y);
+    hi[1] = std::max(hi[1], y);
   }
   PixelRange(lo[0], hi[0], v.Margin, v.Width, fp.X0, fp.X1);
   PixelRange(lo[1], hi[1], v.Margin, v.Height, fp.Y0, fp.Y1);

@@ -79,7 +79,6 @@ void main()
   int i = 0;
   vec4 center = gl_in[0].gl_Position;
   float r = radiusVCVSOutput[0];
-  radiusVCGSOutput = r;
   vec4 across = vec4(1.0, 0.0, 0.0, 0.0);
   vec4 up = vec4(0.0, 1.0, 0.0, 0.0);
   float grow = 1.0;
@@ -95,22 +94,26 @@ void main()
     across = vec4(cross(up.xyz, dir), 0.0);
     grow = d / sqrt(max(d * d - r * r, 1.0e-6 * d * d));
   }
-  //VTK::PrimID::Impl
-  //VTK::Clip::Impl
-  //VTK::Color::Impl
-  centerVCGSOutput = center.xyz / center.w;
-  //VTK::Picking::Impl
-  // An equilateral triangle whose incircle has radius s: corners at 2s from the center.
+  // An equilateral triangle whose incircle has radius s: corners at 2s from the center. Every
+  // output is written before each EmitVertex (GLSL leaves them undefined after it), the
+  // per-sphere ones the same for the three corners.
   float s = grow * r;
-  vertexVCGSOutput = center + s * (-1.7320508 * across - up);
-  gl_Position = VCDCMatrix * vertexVCGSOutput;
-  EmitVertex();
-  vertexVCGSOutput = center + s * (1.7320508 * across - up);
-  gl_Position = VCDCMatrix * vertexVCGSOutput;
-  EmitVertex();
-  vertexVCGSOutput = center + s * (2.0 * up);
-  gl_Position = VCDCMatrix * vertexVCGSOutput;
-  EmitVertex();
+  vec4 corner[3];
+  corner[0] = center + s * (-1.7320508 * across - up);
+  corner[1] = center + s * (1.7320508 * across - up);
+  corner[2] = center + s * (2.0 * up);
+  for (int k = 0; k < 3; ++k)
+  {
+    //VTK::PrimID::Impl
+    //VTK::Clip::Impl
+    //VTK::Color::Impl
+    //VTK::Picking::Impl
+    radiusVCGSOutput = r;
+    centerVCGSOutput = center.xyz / center.w;
+    vertexVCGSOutput = corner[k];
+    gl_Position = VCDCMatrix * corner[k];
+    EmitVertex();
+  }
   EndPrimitive();
 }
 )";
@@ -199,6 +202,36 @@ std::string WithoutSpecularTerms(const std::string& fs)
   return out;
 }
 
+/**
+ * The per-sphere inputs of the fragment shader made flat (no interpolation: the geometry shader
+ * gives all three corners the same radius, center and colour, so the values are the same; a
+ * software rasterizer saves setting up and interpolating eight floats a fragment). Each pair of
+ * declarations (geometry output, fragment input) is changed only when both are found, as the
+ * qualifiers must match.
+ */
+void FlatPerSphereInputs(std::map<vtkShader::Type, vtkShader*>& shaders)
+{
+  std::string gs = shaders[vtkShader::Geometry]->GetSource();
+  std::string fs = shaders[vtkShader::Fragment]->GetSource();
+  const char* const pairs[][2] = {
+    { "out float radiusVCGSOutput;", "in float radiusVCVSOutput;" },
+    { "out vec3 centerVCGSOutput;", "in vec3 centerVCVSOutput;" },
+    { "out vec4 vertexColorGSOutput;", "in vec4 vertexColorVSOutput;" },
+  };
+  for (const auto& pair : pairs)
+  {
+    const std::size_t g = gs.find(pair[0]), f = fs.find(pair[1]);
+    if (g != std::string::npos && f != std::string::npos && (g == 0 || gs[g - 1] == '\n') &&
+        (f == 0 || fs[f - 1] == '\n'))
+    {
+      gs.insert(g, "flat ");
+      fs.insert(f, "flat ");
+    }
+  }
+  shaders[vtkShader::Geometry]->SetSource(gs);
+  shaders[vtkShader::Fragment]->SetSource(fs);
+}
+
 /// A plane offset as the shader compares it: float, infinities as +-FLT_MAX (every finite hit
 /// is then inside an unbounded face). Monotonic, so the float planes keep the cuts' order.
 float ClipPlane(double offset)
@@ -273,6 +306,7 @@ protected:
     vtkShaderProgram::Substitute(fs, "//VTK::Depth::Impl", HitAndClip);
     shaders[vtkShader::Fragment]->SetSource(fs);
     this->Superclass::ReplaceShaderValues(shaders, ren, act);
+    FlatPerSphereInputs(shaders);
     this->BuiltWithoutSpecular = act->GetProperty()->GetSpecular() == 0.0;
     if (this->BuiltWithoutSpecular)
     {
@@ -714,10 +748,11 @@ bool WithPoints(vtkDataArray* points, F&& f)
  * end the depth is read again and the drawn spheres that show in it (paraviz::SphereShows) become
  * the next render's Likely. llvmpipe shades every fragment of a shader that writes gl_FragDepth,
  * hidden or not, so in a dense system this removes most of the work. Left out (returns false,
- * nothing drawn) when OcclusionCulling does not want it (CullingWanted), for a selection pass, a translucent actor, VTK
- * clipping planes, multisampling, no depth test or depth writes, a projection that is neither
- * perspective nor parallel, or after a depth read failed once. Input: the polydata the impostors
- * draw (with the prepared radii) and their local origin; output: true when the spheres were drawn.
+ * nothing drawn) when OcclusionCulling does not want it (CullingWanted), for a selection pass, a
+ * translucent actor, VTK clipping planes, multisampling, no depth test or depth writes, a
+ * projection that is neither perspective nor parallel, or after a depth read failed once. Input:
+ * the polydata the impostors draw (with the prepared radii) and their local origin; output: true
+ * when the spheres were drawn.
  */
 bool vtkParaVizSphereMapper::DrawCulled(vtkRenderer* ren, vtkActor* act, vtkPolyData* drawn,
                                         const std::array<double, 3>& origin)
@@ -874,8 +909,7 @@ bool vtkParaVizSphereMapper::CullingWanted(vtkOpenGLRenderWindow* window)
     const char* name = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
     const std::string renderer = name ? name : "";
     I.SoftwareRenderer = renderer.find("llvmpipe") != std::string::npos ||
-      renderer.find("softpipe") != std::string::npos ||
-      renderer.find("SWR") != std::string::npos;
+      renderer.find("softpipe") != std::string::npos || renderer.find("SWR") != std::string::npos;
     I.RendererOf = window;
   }
   return I.SoftwareRenderer;
