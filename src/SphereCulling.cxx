@@ -26,6 +26,14 @@ void PixelRange(double lo, double hi, double margin, int size, int& first, int& 
   last = static_cast<int>(std::min(std::floor(hi - 0.5 + margin), size - 1.0));
 }
 
+/// Pixels whose ray passes within InnerFraction r of the center are decided by the window depth
+/// of the ray's first hit on the sphere, which must lie more than HitMargin behind the depth
+/// (the GPU computes it in float: there the hit is well conditioned, d hit / d offset <= 2.1, and
+/// its rounding stays far below the margin); the rim band outside is decided by the nearest
+/// point only.
+const double InnerFraction = 0.9;
+const double HitMargin = 1e-5;
+
 /// Inverse of the row-major 4x4 A (Gauss-Jordan with partial pivoting); false if singular.
 bool Invert4(const double A[16], double inv[16])
 {
@@ -124,26 +132,10 @@ bool PrepareSphereCullView(SphereCullView& v)
 namespace
 {
 
-/// Where a sphere can show: its view center, its nearest point's window depth and the pixel
-/// rectangle [X0, X1] x [Y0, Y1] around its silhouette (see the header).
-struct Footprint
-{
-  enum
-  {
-    Undecided, ///< the test cannot decide (behind the eye, near plane, too large, NaN)
-    NoPixel,   ///< no pixel center of the viewport: the impostor makes no fragment
-    Pixels     ///< the rectangle below
-  } Kind = Undecided;
-  double C[3] = { 0, 0, 0 };
-  double R = 0;
-  double FrontDepth = 0;
-  int X0 = 0, X1 = -1, Y0 = 0, Y1 = -1;
-};
-
 /// The geometry shader's construction, replayed in double (see the header).
-Footprint FootprintOf(const SphereCullView& v, const float p[3], float radius)
+SphereFootprint FootprintOf(const SphereCullView& v, const float p[3], float radius)
 {
-  Footprint fp;
+  SphereFootprint fp;
   if (!v.Prepared)
   {
     return fp;
@@ -155,7 +147,7 @@ Footprint FootprintOf(const SphereCullView& v, const float p[3], float radius)
   const double c[3] = { c4[0], c4[1], c4[2] };
   if (c[2] - r > v.NearZ)
   {
-    fp.Kind = Footprint::NoPixel; // wholly in front of the near plane (or behind the eye)
+    fp.Kind = SphereFootprint::NoPixel; // wholly in front of the near plane (or behind the eye)
     return fp;
   }
   double across[3] = { 1, 0, 0 };
@@ -237,11 +229,11 @@ Footprint FootprintOf(const SphereCullView& v, const float p[3], float radius)
   fp.R = r;
   if (fp.X1 < fp.X0 || fp.Y1 < fp.Y0)
   {
-    fp.Kind = Footprint::NoPixel;
+    fp.Kind = SphereFootprint::NoPixel;
   }
   else if (fp.X1 - fp.X0 < v.MaxSpan && fp.Y1 - fp.Y0 < v.MaxSpan)
   {
-    fp.Kind = Footprint::Pixels;
+    fp.Kind = SphereFootprint::Pixels;
   }
   return fp;
 }
@@ -265,16 +257,28 @@ double Dot(const double a[3], const double b[3])
 
 bool SphereHidden(const SphereCullView& v, const float p[3], float radius, double* nearest)
 {
-  const Footprint fp = FootprintOf(v, p, radius);
+  const SphereFootprint fp = FootprintOf(v, p, radius);
   if (nearest)
   {
     *nearest = fp.FrontDepth;
   }
-  if (fp.Kind != Footprint::Pixels)
+  return FootprintHidden(v, fp);
+}
+
+SphereFootprint SphereFootprintOf(const SphereCullView& view, const float p[3], float r)
+{
+  return FootprintOf(view, p, r);
+}
+
+bool FootprintHidden(const SphereCullView& v, const SphereFootprint& fp)
+{
+  if (fp.Kind != SphereFootprint::Pixels)
   {
-    return fp.Kind == Footprint::NoPixel;
+    return fp.Kind == SphereFootprint::NoPixel;
   }
-  const double reach = fp.R * (1 + 1e-4);
+  const double reach2 = fp.R * fp.R * (1 + 2e-4);
+  const double inner2 = fp.R * fp.R * InnerFraction * InnerFraction;
+  double toClip[4];
   for (int y = fp.Y0; y <= fp.Y1; ++y)
   {
     const float* row = v.Depth + static_cast<std::int64_t>(y) * v.Width;
@@ -288,10 +292,23 @@ bool SphereHidden(const SphereCullView& v, const float p[3], float radius, doubl
       double o[3], u[3];
       PixelRay(v, x + 0.5, y + 0.5, o, u);
       const double w[3] = { fp.C[0] - o[0], fp.C[1] - o[1], fp.C[2] - o[2] };
-      const double wu = Dot(w, u);
-      if (!(Dot(w, w) - wu * wu / Dot(u, u) > reach * reach))
+      const double wu = Dot(w, u), uu = Dot(u, u), ww = Dot(w, w);
+      const double dist2 = ww - wu * wu / uu;
+      if (dist2 > reach2)
       {
-        return false; // the ray meets the sphere, and nothing hides it there
+        continue; // the ray misses the sphere
+      }
+      if (!(dist2 <= inner2))
+      {
+        return false; // near the rim (or NaN): nearest point not behind the depth, undecided
+      }
+      // Well inside the silhouette the hit is well conditioned: its own window depth decides.
+      const double t = (wu - std::sqrt(std::max(wu * wu - uu * (ww - fp.R * fp.R), 0.0))) / uu;
+      const double hit[3] = { o[0] + t * u[0], o[1] + t * u[1], o[2] + t * u[2] };
+      TransformPoint(v.ViewToClip, hit, toClip);
+      if (!(0.5 * toClip[2] / toClip[3] + 0.5 > row[x] + HitMargin))
+      {
+        return false; // the ray's first hit is not behind the depth here
       }
     }
   }
@@ -300,10 +317,10 @@ bool SphereHidden(const SphereCullView& v, const float p[3], float radius, doubl
 
 bool SphereShows(const SphereCullView& v, const float p[3], float radius, double tolerance)
 {
-  const Footprint fp = FootprintOf(v, p, radius);
-  if (fp.Kind != Footprint::Pixels)
+  const SphereFootprint fp = FootprintOf(v, p, radius);
+  if (fp.Kind != SphereFootprint::Pixels)
   {
-    return fp.Kind == Footprint::Undecided;
+    return fp.Kind == SphereFootprint::Undecided;
   }
   double toClip[4];
   for (int y = fp.Y0; y <= fp.Y1; ++y)
@@ -515,7 +532,7 @@ void BuildGroups(const Real* points, const float* radii, float radius, std::int6
 template <class Real>
 void CollectUnhidden(const SphereCullView& view, const SphereGroups& g, const Real* points,
                      const float* radii, float radius, const std::vector<char>& skip,
-                     std::vector<std::uint32_t>& visible, std::vector<float>* nearest)
+                     std::vector<SphereFootprint>& visible)
 {
   for (std::size_t k = 0; k < g.Size(); ++k)
   {
@@ -533,14 +550,11 @@ void CollectUnhidden(const SphereCullView& view, const SphereGroups& g, const Re
       const Real* q = points + 3 * static_cast<std::int64_t>(i);
       const float p[3] = { static_cast<float>(q[0]), static_cast<float>(q[1]),
                            static_cast<float>(q[2]) };
-      double depth = 0;
-      if (!SphereHidden(view, p, radii ? radii[i] : radius, &depth))
+      SphereFootprint fp = FootprintOf(view, p, radii ? radii[i] : radius);
+      if (!FootprintHidden(view, fp))
       {
-        visible.push_back(i);
-        if (nearest)
-        {
-          nearest->push_back(static_cast<float>(depth));
-        }
+        fp.Index = i;
+        visible.push_back(fp);
       }
     }
   }
@@ -561,18 +575,24 @@ void BuildSphereGroups(const double* points, const float* radii, float radius, s
 
 void CollectUnhiddenSpheres(const SphereCullView& view, const SphereGroups& groups,
                             const float* points, const float* radii, float radius,
-                            const std::vector<char>& skip, std::vector<std::uint32_t>& visible,
-                            std::vector<float>* nearest)
+                            const std::vector<char>& skip, std::vector<SphereFootprint>& visible)
 {
-  CollectUnhidden(view, groups, points, radii, radius, skip, visible, nearest);
+  CollectUnhidden(view, groups, points, radii, radius, skip, visible);
 }
 
 void CollectUnhiddenSpheres(const SphereCullView& view, const SphereGroups& groups,
                             const double* points, const float* radii, float radius,
-                            const std::vector<char>& skip, std::vector<std::uint32_t>& visible,
-                            std::vector<float>* nearest)
+                            const std::vector<char>& skip, std::vector<SphereFootprint>& visible)
 {
-  CollectUnhidden(view, groups, points, radii, radius, skip, visible, nearest);
+  CollectUnhidden(view, groups, points, radii, radius, skip, visible);
+}
+
+void KeepUnhiddenFootprints(const SphereCullView& view, std::vector<SphereFootprint>& footprints)
+{
+  footprints.erase(std::remove_if(footprints.begin(), footprints.end(),
+                                  [&](const SphereFootprint& fp)
+                                  { return FootprintHidden(view, fp); }),
+                   footprints.end());
 }
 
 void KeepShowingSpheres(const SphereCullView& view, const float* points, const float* radii,

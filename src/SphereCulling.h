@@ -5,7 +5,8 @@
 // depth) can only show at the pixel centers inside its silhouette, and no hit of the sphere is
 // nearer than its nearest point. So a sphere is hidden, and need not be drawn, when its nearest
 // point (below) lies strictly behind the depth buffer at every pixel center of a rectangle that
-// contains its silhouette and whose ray meets the sphere, or when there is no such pixel center.
+// contains its silhouette and whose ray meets the sphere, or when there is no such pixel center;
+// where a ray passes well inside the silhouette the hit itself is compared (SphereHidden).
 // Drawing only the spheres that are not hidden then gives the same image as drawing all of them
 // (each fragment left out would have failed the depth test), while a software rasterizer, which
 // must shade every fragment of a shader that writes its own depth, shades far fewer.
@@ -69,9 +70,39 @@ struct SphereCullView
 bool PrepareSphereCullView(SphereCullView& view);
 
 /**
- * True when sphere (p, r) (local coordinates) is hidden behind view.Depth (prepared): no pixel
- * center of the rectangle around its silhouette has a ray passing within r (1 + 1e-4) of its
- * center, or the sphere's nearest point lies strictly behind the depth at every such pixel.
+ * Where a sphere can show in a view (the part of the test that does not depend on the depth, so
+ * that rounds of culling in one frame compute it once): its view center C and radius R, its
+ * nearest point's window depth, and the pixel rectangle [X0, X1] x [Y0, Y1] around its
+ * silhouette; Index is the caller's (the sphere's index).
+ */
+struct SphereFootprint
+{
+  enum : std::uint8_t
+  {
+    Undecided, ///< the test cannot decide (behind the eye, near plane, too large, NaN)
+    NoPixel,   ///< no pixel center of the viewport, or wholly in front of the near plane
+    Pixels     ///< the rectangle below
+  } Kind = Undecided;
+  double C[3] = { 0, 0, 0 };
+  double R = 0;
+  double FrontDepth = 0; ///< 0 where undecided
+  int X0 = 0, X1 = -1, Y0 = 0, Y1 = -1;
+  std::uint32_t Index = 0;
+};
+
+SphereFootprint SphereFootprintOf(const SphereCullView& view, const float p[3], float r);
+/// SphereHidden for a footprint of view (view.Depth may have changed since).
+bool FootprintHidden(const SphereCullView& view, const SphereFootprint& footprint);
+/// The footprints not hidden behind view.Depth (in place, in order).
+void KeepUnhiddenFootprints(const SphereCullView& view, std::vector<SphereFootprint>& footprints);
+
+/**
+ * True when sphere (p, r) (local coordinates) is hidden behind view.Depth (prepared): at every
+ * pixel center of the rectangle around its silhouette whose ray passes within r (1 + 1e-4) of
+ * its center, the sphere's nearest point lies strictly behind the depth, or (rays within 0.9 r
+ * of the center, where the hit is well conditioned) the ray's first hit on the sphere lies more
+ * than 1e-5 (window depth) behind it; or there is no such pixel; or the sphere lies wholly on
+ * the camera's side of the near plane.
  * nearest (optional): the window depth of the nearest point, 0 where the test cannot decide.
  */
 bool SphereHidden(const SphereCullView& view, const float p[3], float r, double* nearest = nullptr);
@@ -130,18 +161,16 @@ void BuildSphereGroups(const double* points, const float* radii, float radius, s
                        int perGroup, SphereGroups& groups);
 
 /**
- * The spheres of `groups` with skip[i] == 0 that are not hidden (SphereHidden), appended to
- * `visible` in group order, and with `nearest` their nearest-point depths (parallel to visible).
- * A group whose ball is hidden is dropped with one test.
+ * The footprints (Index: the sphere) of the spheres of `groups` with skip[i] == 0 that are not
+ * hidden (SphereHidden), appended to `visible` in group order. A group whose ball is hidden is
+ * dropped with one test.
  */
 void CollectUnhiddenSpheres(const SphereCullView& view, const SphereGroups& groups,
                             const float* points, const float* radii, float radius,
-                            const std::vector<char>& skip, std::vector<std::uint32_t>& visible,
-                            std::vector<float>* nearest = nullptr);
+                            const std::vector<char>& skip, std::vector<SphereFootprint>& visible);
 void CollectUnhiddenSpheres(const SphereCullView& view, const SphereGroups& groups,
                             const double* points, const float* radii, float radius,
-                            const std::vector<char>& skip, std::vector<std::uint32_t>& visible,
-                            std::vector<float>* nearest = nullptr);
+                            const std::vector<char>& skip, std::vector<SphereFootprint>& visible);
 
 } // namespace paraviz
 

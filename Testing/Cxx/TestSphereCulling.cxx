@@ -333,11 +333,18 @@ TEST(SphereCulling, GroupsFindTheSameBalls)
   }
   std::vector<char> skip(n, 0);
   skip[0] = 1; // skipped balls are left out
+  std::vector<paraviz::SphereFootprint> footprints;
+  paraviz::CollectUnhiddenSpheres(v, groups, points.data(), radii.data(), 0, skip, footprints);
   std::vector<std::uint32_t> collected;
-  std::vector<float> nearest;
-  paraviz::CollectUnhiddenSpheres(v, groups, points.data(), radii.data(), 0, skip, collected,
-                                  &nearest);
-  EXPECT_EQ(collected.size(), nearest.size());
+  for (const paraviz::SphereFootprint& fp : footprints)
+  {
+    collected.push_back(fp.Index);
+    // The footprint is the sphere's own, and still not hidden.
+    const paraviz::SphereFootprint again =
+      paraviz::SphereFootprintOf(v, &points[3 * fp.Index], radii[fp.Index]);
+    EXPECT_EQ(again.FrontDepth, fp.FrontDepth);
+    EXPECT_FALSE(paraviz::FootprintHidden(v, fp));
+  }
   std::sort(collected.begin(), collected.end());
   each.erase(std::remove(each.begin(), each.end(), 0u), each.end());
   EXPECT_EQ(collected, each);

@@ -815,65 +815,59 @@ bool vtkParaVizSphereMapper::DrawCulled(vtkRenderer* ren, vtkActor* act, vtkPoly
   {
     skip[i] = 1;
   }
-  std::vector<std::uint32_t> left, round;
-  std::vector<float> nearest;
+  // Footprints are computed once a frame (they do not depend on the depth).
+  std::vector<paraviz::SphereFootprint> left;
+  std::vector<std::uint32_t> round;
   for (int k = 0; k == 0 || !left.empty(); ++k)
   {
+    round.clear();
     if (!ReadDepth(state, x, y, width, height, I.Depth))
     {
       I.CullingFailed = true;
       vtkWarningMacro("ParaViz Spheres: reading the depth buffer back failed; occlusion culling "
                       "is left out from now on.");
-      if (k == 0)
+      for (const paraviz::SphereFootprint& fp : left)
       {
-        for (vtkIdType i = 0; i < n; ++i)
+        round.push_back(fp.Index);
+      }
+      for (vtkIdType i = 0; k == 0 && i < n; ++i)
+      {
+        if (!skip[i])
         {
-          if (!skip[i])
-          {
-            left.push_back(static_cast<std::uint32_t>(i));
-          }
+          round.push_back(static_cast<std::uint32_t>(i));
         }
       }
-      round.swap(left);
       left.clear();
     }
     else
     {
       if (k == 0)
       {
-        WithPoints(
-          points,
-          [&](const auto* p)
-          { paraviz::CollectUnhiddenSpheres(view, I.Groups, p, r, 0.0f, skip, left, &nearest); });
-      }
-      else
-      {
         WithPoints(points,
                    [&](const auto* p)
-                   { paraviz::KeepUnhiddenSpheres(view, p, r, 0.0f, left, &nearest); });
-      }
-      const std::size_t take = std::max(left.size() / RoundFraction, MinCullRound);
-      if (k + 1 == MaxCullRounds || take >= left.size())
-      {
-        round.swap(left);
-        left.clear();
+                   { paraviz::CollectUnhiddenSpheres(view, I.Groups, p, r, 0.0f, skip, left); });
       }
       else
       {
-        // The nearest `take` by nearest-point depth.
-        std::vector<std::pair<float, std::uint32_t>> order(left.size());
-        for (std::size_t i = 0; i < left.size(); ++i)
-        {
-          order[i] = { nearest[i], left[i] };
-        }
-        std::nth_element(order.begin(), order.begin() + take, order.end());
-        round.resize(take);
-        left.resize(order.size() - take);
-        for (std::size_t i = 0; i < order.size(); ++i)
-        {
-          (i < take ? round[i] : left[i - take]) = order[i].second;
-        }
+        paraviz::KeepUnhiddenFootprints(view, left);
       }
+      std::size_t take = std::max(left.size() / RoundFraction, MinCullRound);
+      if (k + 1 == MaxCullRounds || take >= left.size())
+      {
+        take = left.size();
+      }
+      else
+      {
+        // The nearest `take` by nearest-point depth first.
+        std::nth_element(left.begin(), left.begin() + take, left.end(),
+                         [](const paraviz::SphereFootprint& a, const paraviz::SphereFootprint& b)
+                         { return a.FrontDepth < b.FrontDepth; });
+      }
+      for (std::size_t i = 0; i < take; ++i)
+      {
+        round.push_back(left[i].Index);
+      }
+      left.erase(left.begin(), left.begin() + take);
     }
     impostors->Subset = &round;
     impostors->Render(ren, act);
