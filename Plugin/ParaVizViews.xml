@@ -71,6 +71,21 @@
           sent, one small message more per step ("mask_bytes" in the statistics). Off by default.
         </Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="PasteNonEmptyRectangleOnly"
+                         command="SetPasteNonEmptyRectangleOnly"
+                         number_of_elements="1"
+                         default_values="1"
+                         panel_visibility="advanced">
+        <BooleanDomain name="bool" />
+        <Documentation>
+          ParaViz and ZBuffer compositors: paste the final image and run the antialiasing pass
+          (FXAA) only inside the rectangle that holds its non-empty pixels; the rest of the
+          view is the cleared background, which FXAA leaves as it is. The same picture; with a
+          software renderer (Mesa's llvmpipe) FXAA over a whole 1024 x 768 view takes about
+          35 ms. Off: the whole view, as ParaView's IceT path does ("pixels_pasted" in the
+          statistics).
+        </Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="EffectiveCompositor"
                          command="GetEffectiveCompositor"
                          information_only="1"
@@ -136,6 +151,7 @@
         <Property name="Compositor" />
         <Property name="Exchange" />
         <Property name="OcclusionMasks" />
+        <Property name="PasteNonEmptyRectangleOnly" />
         <Property name="FrameStatistics" />
       </PropertyGroup>
     </RenderViewProxy>

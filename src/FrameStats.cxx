@@ -46,6 +46,7 @@ const std::vector<StatisticKey>& StatisticKeys()
     { Statistic::SyncSeconds, "sync_s", StatisticType::Seconds },
     { Statistic::DisplaySeconds, "display_s", StatisticType::Seconds },
     { Statistic::ViewRenderSeconds, "view_render_s", StatisticType::Seconds },
+    { Statistic::PixelsPasted, "pixels_pasted", StatisticType::Integer },
     { Statistic::GhostAtoms, "ghost_atoms", StatisticType::Integer },
     { Statistic::GhostExchangeSeconds, "ghost_exchange_s", StatisticType::Seconds },
     { Statistic::Reason, "reason", StatisticType::Text },

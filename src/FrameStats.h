@@ -56,6 +56,8 @@ enum class Statistic
   DisplaySeconds,    ///< the root's time from the end of the paste to the end of the view's render
   ViewRenderSeconds, ///< the root's whole render call of the view (sync_s + frame_s + display_s
                      ///< + the end-of-frame wait)
+  PixelsPasted,      ///< pixels of the root's paste and FXAA (the final image's non-empty
+                     ///< rectangle; the whole image when the plugin pastes it all)
   GhostAtoms,        ///< FrameStats::GhostAtoms: ghost copies drawn (per rank / total over ranks)
   GhostExchangeSeconds, ///< FrameStats::GhostExchangeSeconds (per rank / max over ranks)
   Reason                ///< why the view fell back to IceT; free text, always the last key

@@ -67,6 +67,7 @@ STATISTICS_KEYS = (
     ("sync_s", "seconds"),
     ("display_s", "seconds"),
     ("view_render_s", "seconds"),
+    ("pixels_pasted", "integer"),
     ("ghost_atoms", "integer"),
     ("ghost_exchange_s", "seconds"),
     ("reason", "text"),

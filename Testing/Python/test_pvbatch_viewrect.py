@@ -13,7 +13,11 @@ serial render of the same atoms (all on rank 0, IceT), with the parity test's th
   its projected rectangle (pixels_read well under N x width x height), every rank draws
   (rendered = N), the image is exact;
 - Exchange = Swap with OcclusionMasks on (and Auto): the image is exact and the statistics say
-  which exchange ran and how many mask bytes travelled.
+  which exchange ran and how many mask bytes travelled;
+- "paste": with FXAA on, the far camera's image pasted and antialiased only in its non-empty
+  rectangle (PasteNonEmptyRectangleOnly, the default; statistics pixels_pasted well under the
+  view's pixels) is bit for bit the image of the whole paste (the property off: pixels_pasted
+  = all of them), and so is the near camera's.
 """
 import os
 import sys
@@ -102,6 +106,37 @@ stats = frame(T.CAMERAS[0], "auto", 500)
 # whose coverage scan sends masks whatever OcclusionMasks says.
 if stats.get("exchange") != "direct" or not stats.get("mask_bytes", 0) > 0:
     failures.append("Exchange=Auto at 4 ranks: expected direct with its masks: %s" % stats)
+
+# The paste of the non-empty rectangle against the whole paste, FXAA on: the same pixels.
+view.UseFXAA = 1
+for cam, label in ((FAR, "far"), (T.CAMERAS[0], "near")):
+    T.set_camera(view, cam)
+    view.CameraViewAngle = ANGLES.get(cam[0], 40)
+    images, pasted = {}, {}
+    for on in (1, 0):
+        view.PasteNonEmptyRectangleOnly = on
+        images[on] = T.capture(view)
+        pasted[on] = paraviz.GetFrameStatistics(view).get("pixels_pasted")
+    same = int((images[0] != images[1]).any(axis=2).sum())
+    print("np=%d paste %-5s pixels_pasted=%s (whole: %s) differing_px=%d"
+          % (N, label, pasted[1], pasted[0], same))
+    if same:
+        failures.append("paste %s: %d pixels differ between the rectangle's paste and the whole "
+                        "paste" % (label, same))
+    if pasted[0] != PIXELS:
+        failures.append("paste %s, property off: pixels_pasted %s, expected %d"
+                        % (label, pasted[0], PIXELS))
+    if not 0 < (pasted[1] or 0) < (0.25 if label == "far" else 1.0) * PIXELS:
+        failures.append("paste %s: pixels_pasted %s of %d: not the non-empty rectangle"
+                        % (label, pasted[1], PIXELS))
+    if label == "near":
+        # FXAA really ran in both (the comparison is not between two unfiltered images).
+        view.UseFXAA = 0
+        plain = T.capture(view)
+        view.UseFXAA = 1
+        if not (plain != images[1]).any():
+            failures.append("paste near: FXAA changed nothing; the check compares nothing")
+view.PasteNonEmptyRectangleOnly = 1
 
 if failures:
     print("viewrect test FAILED:\n  " + "\n  ".join(failures))

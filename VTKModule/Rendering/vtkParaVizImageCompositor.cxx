@@ -12,12 +12,16 @@
 #include <vtkCamera.h>
 #include <vtkCuller.h>
 #include <vtkCullerCollection.h>
+#include <vtkFXAAOptions.h>
 #include <vtkLogger.h>
 #include <vtkMultiProcessController.h>
 #include <vtkNew.h>
 #include <vtkObjectFactory.h>
 #include <vtkOpenGLRenderWindow.h>
+#include <vtkOpenGLFXAAFilter.h>
 #include <vtkOpenGLRenderer.h>
+#include <vtkOpenGLState.h>
+#include <vtk_glew.h>
 #include <vtkPVLogger.h>
 #include <vtkRenderWindow.h>
 #include <vtkSmartPointer.h>
@@ -59,6 +63,12 @@ public:
   double PasteEnd = 0;
   /// A frame was composited since the last FinishViewFrame (the same on every rank).
   bool ViewFramePending = false;
+  /// Pixels the root's last paste drew (-1: no paste this frame).
+  long long PixelsPasted = -1;
+  /// The renderer's FXAA setting at the start of the frame (the base class turns it off while
+  /// rendering and keeps its own copy private), and the filter of the scissored paste.
+  bool UseFXAA = false;
+  vtkSmartPointer<vtkOpenGLFXAAFilter> FXAAFilter;
 
   ~vtkInternals()
   {
@@ -125,6 +135,58 @@ void LogFrame(paraviz::CompositeMode mode, const paraviz::FrameStats& stats)
            paraviz::CompositeExchangeName(static_cast<paraviz::CompositeExchange>(stats.Exchange)));
   vtkVLogF(verbosity, "PARAVIZ_MASK_BYTES: %llu",
            static_cast<unsigned long long>(stats.MaskBytesSent));
+}
+
+/// The smallest rectangle holding every pixel of `image` that is not 0 (transparent black);
+/// empty when there is none. Rows from both ends, then each row's first and last such pixel.
+paraviz::PixelRectangle NonZeroRectangle(const paraviz::SubImage& image)
+{
+  paraviz::PixelRectangle r;
+  const int w = image.Width;
+  const uint32_t* color = image.Color.data();
+  auto zeroRow = [&](int y) {
+    const uint32_t* row = color + static_cast<size_t>(y) * w;
+    return std::all_of(row, row + w, [](uint32_t p) { return p == 0; });
+  };
+  int y0 = 0, y1 = image.Height;
+  while (y0 < y1 && zeroRow(y0))
+  {
+    ++y0;
+  }
+  while (y1 > y0 && zeroRow(y1 - 1))
+  {
+    --y1;
+  }
+  if (y0 == y1)
+  {
+    return r;
+  }
+  int x0 = w, x1 = 0;
+  for (int y = y0; y < y1; ++y)
+  {
+    const uint32_t* row = color + static_cast<size_t>(y) * w;
+    for (int x = 0; x < x0; ++x)
+    {
+      if (row[x] != 0)
+      {
+        x0 = x;
+        break;
+      }
+    }
+    for (int x = w - 1; x >= x1; --x)
+    {
+      if (row[x] != 0)
+      {
+        x1 = x + 1;
+        break;
+      }
+    }
+  }
+  r.X0 = x0;
+  r.X1 = std::max(x1, x0);
+  r.Y0 = y0;
+  r.Y1 = y1;
+  return r;
 }
 
 /// The renderer's viewport in window pixels: x0, y0, width, height (vtkRawImage::Capture's).
@@ -351,6 +413,7 @@ bool vtkParaVizImageCompositor::CullsFrame(vtkRenderer* renderer)
 //------------------------------------------------------------------------------
 void vtkParaVizImageCompositor::HandleStartRender()
 {
+  this->Internals->UseFXAA = this->Renderer && this->Renderer->GetUseFXAA();
   this->Superclass::HandleStartRender();
   this->RenderStart = MPI_Wtime();
 }
@@ -359,6 +422,7 @@ void vtkParaVizImageCompositor::HandleStartRender()
 void vtkParaVizImageCompositor::HandleEndRender()
 {
   this->Internals->CompositeEnd = 0;
+  this->Internals->PixelsPasted = -1;
   this->Superclass::HandleEndRender(); // composites, then pastes the image back on the root
   vtkInternals& internals = *this->Internals;
   if (internals.CompositeEnd > 0 &&
@@ -369,7 +433,110 @@ void vtkParaVizImageCompositor::HandleEndRender()
     paraviz::StatisticsLine line;
     line.Add(paraviz::Statistic::PasteSeconds, end - internals.CompositeEnd)
       .Add(paraviz::Statistic::FrameSeconds, end - this->RenderStart);
+    if (internals.PixelsPasted >= 0)
+    {
+      line.Add(paraviz::Statistic::PixelsPasted, internals.PixelsPasted);
+    }
     internals.GlobalStats += " " + line.str();
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkParaVizImageCompositor::PushImageToScreen()
+{
+  vtkInternals& internals = *this->Internals;
+  vtkRawImage& raw = this->Image;
+  const paraviz::SubImage& image = internals.Image;
+  vtkOpenGLRenderer* renderer = this->Renderer;
+  auto* window =
+    renderer ? vtkOpenGLRenderWindow::SafeDownCast(renderer->GetRenderWindow()) : nullptr;
+  int size[2] = { 0, 0 }, low[2] = { 0, 0 };
+  if (renderer)
+  {
+    renderer->GetTiledSizeAndOrigin(&size[0], &size[1], &low[0], &low[1]);
+  }
+  // Only the compositor's own final image, pasted 1:1 (no tiles, no magnified screenshot),
+  // outside selection: otherwise the base class's whole paste.
+  if (!this->PasteNonEmptyRectangleOnly || !window || !raw.IsValid() ||
+      raw.GetRawPtr() != internals.Pixels.GetPointer() || raw.GetWidth() != image.Width ||
+      raw.GetHeight() != image.Height || size[0] != image.Width || size[1] != image.Height ||
+      renderer->GetSelector())
+  {
+    if (raw.IsValid())
+    {
+      internals.PixelsPasted = static_cast<long long>(raw.GetWidth()) * raw.GetHeight();
+    }
+    this->Superclass::PushImageToScreen();
+    return;
+  }
+  paraviz::PixelRectangle r = NonZeroRectangle(image);
+  if (!r.IsEmpty())
+  {
+    // FXAA changes a pixel only where its 4 neighbours differ from it: 1 pixel would do.
+    const int grow = 2;
+    r.X0 = std::max(r.X0 - grow, 0);
+    r.Y0 = std::max(r.Y0 - grow, 0);
+    r.X1 = std::min(r.X1 + grow, image.Width);
+    r.Y1 = std::min(r.Y1 + grow, image.Height);
+  }
+  vtkOpenGLState* state = window->GetState();
+  // What the base class's vtkRawImage::PushToViewport does, the quad under the scissor box.
+  state->vtkglEnable(GL_SCISSOR_TEST);
+  state->vtkglViewport(low[0], low[1], size[0], size[1]);
+  state->vtkglScissor(low[0], low[1], size[0], size[1]);
+  renderer->Clear();
+  // The clear (and the draw below) may leave OpenGL's scissor state other than the state's
+  // cache says (seen: the test off, the cache on, and FXAA then ran on every pixel): read it.
+  state->ResetEnumState(GL_SCISSOR_TEST);
+  const bool scissorTest = state->GetEnumState(GL_SCISSOR_TEST);
+  auto scissor = [&](bool whole) {
+    state->ResetEnumState(GL_SCISSOR_TEST);
+    state->ResetGLScissorState();
+    state->vtkglEnable(GL_SCISSOR_TEST);
+    if (whole)
+    {
+      state->vtkglScissor(low[0], low[1], size[0], size[1]);
+    }
+    else
+    {
+      state->vtkglScissor(low[0] + r.X0, low[1] + r.Y0, r.X1 - r.X0, r.Y1 - r.Y0);
+    }
+  };
+  if (!r.IsEmpty())
+  {
+    scissor(false);
+    raw.PushToFrameBuffer(renderer, /*blend=*/this->GetFixBackground());
+  }
+  internals.PixelsPasted = r.NumberOfPixels();
+  if (internals.UseFXAA)
+  {
+    vtkFXAAOptions* options = renderer->GetFXAAOptions();
+    // FXAA leaves a plain background as it is only when its contrast test cannot pass between
+    // equal neighbours (a positive hard threshold).
+    const bool plain = !renderer->GetGradientBackground() && !renderer->GetTexturedBackground() &&
+      (!options || options->GetHardContrastThreshold() > 0);
+    if (!plain)
+    {
+      internals.PixelsPasted = static_cast<long long>(size[0]) * size[1];
+    }
+    if (!plain || !r.IsEmpty())
+    {
+      if (!internals.FXAAFilter)
+      {
+        internals.FXAAFilter = vtkSmartPointer<vtkOpenGLFXAAFilter>::New();
+      }
+      internals.FXAAFilter->UpdateConfiguration(options);
+      // The filter copies the whole viewport and draws its quad over it: the same texture
+      // coordinates as the base class's, only fewer fragments.
+      scissor(!plain);
+      internals.FXAAFilter->Execute(renderer);
+    }
+  }
+  // As the base class leaves it: the viewport's scissor box, the test as the clear left it.
+  scissor(true);
+  if (!scissorTest)
+  {
+    state->vtkglDisable(GL_SCISSOR_TEST);
   }
 }
 
@@ -627,6 +794,7 @@ void vtkParaVizImageCompositor::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Exchange: " << this->Exchange << endl;
   os << indent << "OcclusionMasks: " << this->OcclusionMasks << endl;
   os << indent << "ReadDrawnRectangleOnly: " << this->ReadDrawnRectangleOnly << endl;
+  os << indent << "PasteNonEmptyRectangleOnly: " << this->PasteNonEmptyRectangleOnly << endl;
   os << indent << "FrameCount: " << this->FrameCount << endl;
   os << indent << "LastFrameStatistics: " << this->Internals->GlobalStats << endl;
 }

@@ -86,6 +86,26 @@ public:
   vtkBooleanMacro(ReadDrawnRectangleOnly, bool);
   ///@}
 
+  ///@{
+  /**
+   * Paste and antialias only the final image's non-empty rectangle on the root (on by default).
+   * The base class's paste clears the viewport, draws the whole image over it and runs FXAA (on
+   * by default in ParaView) over the whole viewport; with llvmpipe the FXAA pass alone is about
+   * 35 ms at 1024 x 768. Here the viewport is still cleared whole, but the image's quad and the
+   * FXAA quad are drawn under a scissor box that holds every pixel of the final image that is
+   * not 0 (transparent black), grown by 2 pixels: outside it the image adds nothing to the
+   * background, and FXAA leaves every pixel whose 4 neighbours have the same color unchanged
+   * (its contrast test), so the picture is the same. FXAA still reads the whole viewport, so the
+   * pixels inside see the same neighbours. Falls back to the whole paste when the image is not
+   * the compositor's own of the viewport's size (tiles, magnified screenshots), during
+   * selection, and keeps FXAA whole with a gradient or textured background or a zero
+   * HardContrastThreshold. The statistics' pixels_pasted is the rectangle's pixel count.
+   */
+  vtkSetMacro(PasteNonEmptyRectangleOnly, bool);
+  vtkGetMacro(PasteNonEmptyRectangleOnly, bool);
+  vtkBooleanMacro(PasteNonEmptyRectangleOnly, bool);
+  ///@}
+
 #ifndef __VTK_WRAP__
   ///@{
   /// The compositing mode (ParaViz by default). Must be the same on every rank.
@@ -167,6 +187,8 @@ protected:
   /// Times the paste of the final image on the root (statistics paste_s and frame_s).
   void HandleEndRender() override;
   void MasterEndRender() override;
+  /// The root's paste (see SetPasteNonEmptyRectangleOnly()).
+  void PushImageToScreen() override;
   void SlaveEndRender() override;
 
   /// As a synchronizer: captures the frame into the sub-image and composites it.
@@ -185,6 +207,7 @@ protected:
   int Exchange = 2;
   bool OcclusionMasks = false;
   bool ReadDrawnRectangleOnly = true;
+  bool PasteNonEmptyRectangleOnly = true;
   int FrameCount = 0;
   double RenderStart = 0;
 

@@ -144,6 +144,17 @@ void vtkParaVizRenderView::SetOcclusionMasks(bool masks)
 }
 
 //------------------------------------------------------------------------------
+void vtkParaVizRenderView::SetPasteNonEmptyRectangleOnly(bool paste)
+{
+  if (this->PasteNonEmptyRectangleOnly != paste)
+  {
+    this->PasteNonEmptyRectangleOnly = paste;
+    this->ApplyCompositor();
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
 int vtkParaVizRenderView::GetEffectiveCompositor()
 {
   return this->EffectiveCompositor;
@@ -252,6 +263,7 @@ void vtkParaVizRenderView::ApplyCompositor()
   // ParaView 5.11 build that redistribution even loses data, see docs/plugin.md). IceT then
   // composites by depth, which is exact for the opaque spheres this view is made for.
   this->NeedsOrderedCompositing = false;
+  compositor->SetPasteNonEmptyRectangleOnly(this->PasteNonEmptyRectangleOnly);
   if (this->EffectiveCompositor == ICET)
   {
     this->ParaVizSynchronizedRenderer->SetUseParaViz(false);
@@ -453,5 +465,6 @@ void vtkParaVizRenderView::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "EffectiveCompositor: " << this->EffectiveCompositor << endl;
   os << indent << "Exchange: " << this->Exchange << endl;
   os << indent << "OcclusionMasks: " << this->OcclusionMasks << endl;
+  os << indent << "PasteNonEmptyRectangleOnly: " << this->PasteNonEmptyRectangleOnly << endl;
   os << indent << "PartitionStatus: " << this->PartitionStatus << endl;
 }

@@ -85,6 +85,16 @@ public:
   vtkGetMacro(OcclusionMasks, bool);
   ///@}
 
+  ///@{
+  /**
+   * Paste the final image and run FXAA only inside its non-empty rectangle on the root (on by
+   * default; the same picture, see vtkParaVizImageCompositor::SetPasteNonEmptyRectangleOnly).
+   * Off pastes and antialiases the whole viewport as ParaView's synchronizers do.
+   */
+  void SetPasteNonEmptyRectangleOnly(bool paste);
+  vtkGetMacro(PasteNonEmptyRectangleOnly, bool);
+  ///@}
+
   /**
    * The compositor really used for the next frame: ICET when ParaViz was requested but the data
    * is not spatially partitioned one box per rank (see GetPartitionStatus()).
@@ -163,6 +173,7 @@ protected:
   int Compositor = 0; ///< paraviz::CompositeMode::ParaViz
   int Exchange = 2;   ///< paraviz::CompositeExchange::Auto
   bool OcclusionMasks = false;
+  bool PasteNonEmptyRectangleOnly = true;
   int EffectiveCompositor = 0;
   bool RequestedOrderedCompositing = false;
   bool PartitionKnown = false;
