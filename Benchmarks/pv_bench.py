@@ -17,13 +17,16 @@ horizontal view angle, 20 degrees elevation, orbiting 30 degrees over the frames
 Prints one CSV row (header with --header) on stdout of rank 0:
 view,P,grid,atoms_per_rank,width,height,setup_s,first_image_s,frame_s,frame_s_min,frame_s_max,
 composite_s,bytes_sent,messages,remote,compositor_used,render_s,capture_s,wait_s,span_s,
-statistics_s,paste_s,view_frame_s,pixels_read,culled,sync_s,display_s,view_render_s
+statistics_s,paste_s,view_frame_s,pixels_read,culled,sync_s,display_s,view_render_s,
+pixels_pasted
 frame_s: median wall time of a Render() on rank 0 over the frames. composite_s, bytes_sent,
 messages and the breakdown render_s .. culled: the plugin's statistics (medians; see
 docs/plugin.md); NA where the compositor is ParaView's IceT (its ICET_COMPOSITE_TIME comes from
 the rendering log, see scripts/bench-paraview.sh). view_frame_s is the statistics' frame_s: the
 root's time from the start of rendering to the end of the paste; sync_s (before it), display_s
-(after it) and view_render_s (the view's whole render call on the root) complete it.
+(after it) and view_render_s (the view's whole render call on the root) complete it;
+pixels_pasted: the pixels the root pasted and antialiased (the final image's non-empty
+rectangle, PasteNonEmptyRectangleOnly; --whole-paste turns that off).
 """
 import argparse
 import builtins
@@ -88,7 +91,7 @@ if piece < nboxes:
 
 #: The plugin's per-frame breakdown (statistics keys, docs/plugin.md), in the CSV's order.
 BREAKDOWN = ("render_s", "capture_s", "wait_s", "span_s", "statistics_s", "paste_s", "frame_s",
-             "pixels_read", "culled", "sync_s", "display_s", "view_render_s")
+             "pixels_read", "culled", "sync_s", "display_s", "view_render_s", "pixels_pasted")
 
 
 def factor_grid(p):
@@ -141,6 +144,8 @@ def main():
     ap.add_argument("--image", default=None, help="PNG of the last frame")
     ap.add_argument("--exchange", default="Tree", choices=["Tree", "Swap", "Auto"])
     ap.add_argument("--masks", action="store_true", help="OcclusionMasks on")
+    ap.add_argument("--whole-paste", action="store_true",
+                    help="PasteNonEmptyRectangleOnly off: paste and FXAA the whole view")
     ap.add_argument("--representation", default="Point Gaussian",
                     choices=["Point Gaussian", "ParaViz Spheres"])
     a = ap.parse_args()
@@ -162,6 +167,8 @@ def main():
     if plugin:
         view = paraviz.CreateParaVizRenderView(Compositor=a.view, Exchange=a.exchange,
                                                OcclusionMasks=int(a.masks))
+        if a.whole_paste:
+            view.PasteNonEmptyRectangleOnly = 0
     else:
         view = simple.CreateView("RenderView")
     view.ViewSize = list(a.size)

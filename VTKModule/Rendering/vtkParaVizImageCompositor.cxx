@@ -30,8 +30,44 @@
 #include <algorithm>
 
 #include <string>
+#include <vector>
 
 class vtkParaVizFrustumCuller;
+
+/// vtkOpenGLFXAAFilter::Execute once for several scissor boxes: the viewport is copied once
+/// (the same texture and texture coordinates for every box), then the filter's quad is drawn
+/// under each box. Without the filter's GPU timer queries (only its benchmark output uses them).
+class vtkParaVizFXAAFilter : public vtkOpenGLFXAAFilter
+{
+public:
+  static vtkParaVizFXAAFilter* New();
+  vtkTypeMacro(vtkParaVizFXAAFilter, vtkOpenGLFXAAFilter);
+
+  /// `scissor(i)` sets the i-th box, i < boxes.
+  template <typename Scissor>
+  void ExecuteInBoxes(vtkOpenGLRenderer* renderer, size_t boxes, Scissor scissor)
+  {
+    this->Renderer = renderer;
+    this->Prepare();
+    this->LoadInput();
+    for (size_t i = 0; i < boxes; ++i)
+    {
+      scissor(i);
+      this->ApplyFilter();
+    }
+    this->Finalize();
+    this->Renderer = nullptr;
+  }
+
+protected:
+  vtkParaVizFXAAFilter() = default;
+  ~vtkParaVizFXAAFilter() override = default;
+
+private:
+  vtkParaVizFXAAFilter(const vtkParaVizFXAAFilter&) = delete;
+  void operator=(const vtkParaVizFXAAFilter&) = delete;
+};
+vtkStandardNewMacro(vtkParaVizFXAAFilter);
 
 class vtkParaVizImageCompositor::vtkInternals
 {
@@ -68,7 +104,8 @@ public:
   /// The renderer's FXAA setting at the start of the frame (the base class turns it off while
   /// rendering and keeps its own copy private), and the filter of the scissored paste.
   bool UseFXAA = false;
-  vtkSmartPointer<vtkOpenGLFXAAFilter> FXAAFilter;
+  vtkSmartPointer<vtkParaVizFXAAFilter> FXAAFilter;
+  std::vector<paraviz::PixelRectangle> Bands; ///< the paste's FXAA boxes (kept between frames)
 
   ~vtkInternals()
   {
@@ -137,57 +174,79 @@ void LogFrame(paraviz::CompositeMode mode, const paraviz::FrameStats& stats)
            static_cast<unsigned long long>(stats.MaskBytesSent));
 }
 
-/// The smallest rectangle holding every pixel of `image` that is not 0 (transparent black);
-/// empty when there is none. Rows from both ends, then each row's first and last such pixel.
-paraviz::PixelRectangle NonZeroRectangle(const paraviz::SubImage& image)
+/**
+ * Where `image` is not 0 (transparent black), grown by `grow` pixels: `bounds` the smallest
+ * rectangle holding every such pixel, and `bands` one rectangle per `bandRows` rows (bottom to
+ * top, empty bands left out) holding every pixel of those rows within `grow` pixels (x and y) of
+ * such a pixel. Empty when there is none. One scan: each row from both ends.
+ */
+void NonZeroBands(const paraviz::SubImage& image, int grow, int bandRows,
+                  paraviz::PixelRectangle& bounds, std::vector<paraviz::PixelRectangle>& bands)
 {
-  paraviz::PixelRectangle r;
-  const int w = image.Width;
-  const uint32_t* color = image.Color.data();
-  auto zeroRow = [&](int y) {
-    const uint32_t* row = color + static_cast<size_t>(y) * w;
-    return std::all_of(row, row + w, [](uint32_t p) { return p == 0; });
-  };
-  int y0 = 0, y1 = image.Height;
-  while (y0 < y1 && zeroRow(y0))
+  const int w = image.Width, h = image.Height;
+  bounds = paraviz::PixelRectangle();
+  bands.clear();
+  std::vector<int> rowX0(h, w), rowX1(h, 0); // the row's non-zero pixels [X0, X1); X0 = w: none
+  for (int y = 0; y < h; ++y)
   {
-    ++y0;
-  }
-  while (y1 > y0 && zeroRow(y1 - 1))
-  {
-    --y1;
-  }
-  if (y0 == y1)
-  {
-    return r;
-  }
-  int x0 = w, x1 = 0;
-  for (int y = y0; y < y1; ++y)
-  {
-    const uint32_t* row = color + static_cast<size_t>(y) * w;
-    for (int x = 0; x < x0; ++x)
+    const uint32_t* row = image.Color.data() + static_cast<size_t>(y) * w;
+    const uint32_t* first = std::find_if(row, row + w, [](uint32_t p) { return p != 0; });
+    if (first == row + w)
     {
-      if (row[x] != 0)
-      {
-        x0 = x;
-        break;
-      }
+      continue;
     }
-    for (int x = w - 1; x >= x1; --x)
+    const uint32_t* last = row + w - 1;
+    while (*last == 0)
     {
-      if (row[x] != 0)
-      {
-        x1 = x + 1;
-        break;
-      }
+      --last;
     }
+    rowX0[y] = static_cast<int>(first - row);
+    rowX1[y] = static_cast<int>(last - row) + 1;
   }
-  r.X0 = x0;
-  r.X1 = std::max(x1, x0);
-  r.Y0 = y0;
-  r.Y1 = y1;
-  return r;
+  for (int y0 = 0; y0 < h; y0 += bandRows)
+  {
+    const int y1 = std::min(y0 + bandRows, h);
+    paraviz::PixelRectangle band;
+    band.X0 = w;
+    for (int y = std::max(y0 - grow, 0); y < std::min(y1 + grow, h); ++y)
+    {
+      band.X0 = std::min(band.X0, rowX0[y]);
+      band.X1 = std::max(band.X1, rowX1[y]);
+    }
+    if (band.X0 >= band.X1)
+    {
+      continue;
+    }
+    band.X0 = std::max(band.X0 - grow, 0);
+    band.X1 = std::min(band.X1 + grow, w);
+    band.Y0 = y0;
+    band.Y1 = y1;
+    bands.push_back(band);
+    if (bounds.IsEmpty())
+    {
+      bounds = band;
+    }
+    bounds.X0 = std::min(bounds.X0, band.X0);
+    bounds.X1 = std::max(bounds.X1, band.X1);
+    bounds.Y1 = band.Y1;
+  }
+  // The bands are whole bandRows rows: bring the bounds' rows to the grown non-zero rows.
+  if (!bounds.IsEmpty())
+  {
+    int first = 0, last = h - 1;
+    while (rowX0[first] >= w)
+    {
+      ++first;
+    }
+    while (rowX0[last] >= w)
+    {
+      --last;
+    }
+    bounds.Y0 = std::max(first - grow, 0);
+    bounds.Y1 = std::min(last + 1 + grow, h);
+  }
 }
+
 
 /// The renderer's viewport in window pixels: x0, y0, width, height (vtkRawImage::Capture's).
 void ViewportPixels(vtkRenderer* renderer, int pixels[4])
@@ -469,16 +528,10 @@ void vtkParaVizImageCompositor::PushImageToScreen()
     this->Superclass::PushImageToScreen();
     return;
   }
-  paraviz::PixelRectangle r = NonZeroRectangle(image);
-  if (!r.IsEmpty())
-  {
-    // FXAA changes a pixel only where its 4 neighbours differ from it: 1 pixel would do.
-    const int grow = 2;
-    r.X0 = std::max(r.X0 - grow, 0);
-    r.Y0 = std::max(r.Y0 - grow, 0);
-    r.X1 = std::min(r.X1 + grow, image.Width);
-    r.Y1 = std::min(r.Y1 + grow, image.Height);
-  }
+  // FXAA changes a pixel only where one of its 4 neighbours differs from it: 1 pixel would do.
+  paraviz::PixelRectangle r;
+  std::vector<paraviz::PixelRectangle>& bands = internals.Bands;
+  NonZeroBands(image, /*grow=*/2, /*bandRows=*/16, r, bands);
   vtkOpenGLState* state = window->GetState();
   // What the base class's vtkRawImage::PushToViewport does, the quad under the scissor box.
   state->vtkglEnable(GL_SCISSOR_TEST);
@@ -489,22 +542,18 @@ void vtkParaVizImageCompositor::PushImageToScreen()
   // cache says (seen: the test off, the cache on, and FXAA then ran on every pixel): read it.
   state->ResetEnumState(GL_SCISSOR_TEST);
   const bool scissorTest = state->GetEnumState(GL_SCISSOR_TEST);
-  auto scissor = [&](bool whole) {
+  auto scissor = [&](const paraviz::PixelRectangle& box) {
     state->ResetEnumState(GL_SCISSOR_TEST);
     state->ResetGLScissorState();
     state->vtkglEnable(GL_SCISSOR_TEST);
-    if (whole)
-    {
-      state->vtkglScissor(low[0], low[1], size[0], size[1]);
-    }
-    else
-    {
-      state->vtkglScissor(low[0] + r.X0, low[1] + r.Y0, r.X1 - r.X0, r.Y1 - r.Y0);
-    }
+    state->vtkglScissor(low[0] + box.X0, low[1] + box.Y0, box.X1 - box.X0, box.Y1 - box.Y0);
   };
+  paraviz::PixelRectangle whole;
+  whole.X1 = size[0];
+  whole.Y1 = size[1];
   if (!r.IsEmpty())
   {
-    scissor(false);
+    scissor(r);
     raw.PushToFrameBuffer(renderer, /*blend=*/this->GetFixBackground());
   }
   internals.PixelsPasted = r.NumberOfPixels();
@@ -523,17 +572,21 @@ void vtkParaVizImageCompositor::PushImageToScreen()
     {
       if (!internals.FXAAFilter)
       {
-        internals.FXAAFilter = vtkSmartPointer<vtkOpenGLFXAAFilter>::New();
+        internals.FXAAFilter = vtkSmartPointer<vtkParaVizFXAAFilter>::New();
       }
       internals.FXAAFilter->UpdateConfiguration(options);
       // The filter copies the whole viewport and draws its quad over it: the same texture
       // coordinates as the base class's, only fewer fragments.
-      scissor(!plain);
-      internals.FXAAFilter->Execute(renderer);
+      if (!plain)
+      {
+        bands.assign(1, whole);
+      }
+      internals.FXAAFilter->ExecuteInBoxes(
+        renderer, bands.size(), [&](size_t i) { scissor(bands[i]); });
     }
   }
   // As the base class leaves it: the viewport's scissor box, the test as the clear left it.
-  scissor(true);
+  scissor(whole);
   if (!scissorTest)
   {
     state->vtkglDisable(GL_SCISSOR_TEST);

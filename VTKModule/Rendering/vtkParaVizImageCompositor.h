@@ -88,18 +88,19 @@ public:
 
   ///@{
   /**
-   * Paste and antialias only the final image's non-empty rectangle on the root (on by default).
+   * Paste and antialias only the final image's non-empty pixels on the root (on by default).
    * The base class's paste clears the viewport, draws the whole image over it and runs FXAA (on
    * by default in ParaView) over the whole viewport; with llvmpipe the FXAA pass alone is about
-   * 35 ms at 1024 x 768. Here the viewport is still cleared whole, but the image's quad and the
-   * FXAA quad are drawn under a scissor box that holds every pixel of the final image that is
-   * not 0 (transparent black), grown by 2 pixels: outside it the image adds nothing to the
-   * background, and FXAA leaves every pixel whose 4 neighbours have the same color unchanged
-   * (its contrast test), so the picture is the same. FXAA still reads the whole viewport, so the
-   * pixels inside see the same neighbours. Falls back to the whole paste when the image is not
+   * 40 ms at 1024 x 768. Here the viewport is still cleared whole, but the image's quad is drawn
+   * under a scissor box that holds every pixel of the final image that is not 0 (transparent
+   * black), grown by 2 pixels, and the FXAA quad under one box per 16 rows holding the pixels
+   * within 2 pixels of such a pixel: elsewhere the image adds nothing to the background, and
+   * FXAA leaves every pixel whose 4 neighbours have its color unchanged (its contrast test), so
+   * the picture is the same. FXAA still copies the whole viewport once, so the pixels inside see
+   * the same neighbours at the same texture coordinates. Falls back to the whole paste when the image is not
    * the compositor's own of the viewport's size (tiles, magnified screenshots), during
    * selection, and keeps FXAA whole with a gradient or textured background or a zero
-   * HardContrastThreshold. The statistics' pixels_pasted is the rectangle's pixel count.
+   * HardContrastThreshold. The statistics' pixels_pasted is the pasted box's pixel count.
    */
   vtkSetMacro(PasteNonEmptyRectangleOnly, bool);
   vtkGetMacro(PasteNonEmptyRectangleOnly, bool);
