@@ -17,15 +17,15 @@
 #include <vtkMultiProcessController.h>
 #include <vtkNew.h>
 #include <vtkObjectFactory.h>
-#include <vtkOpenGLRenderWindow.h>
 #include <vtkOpenGLFXAAFilter.h>
+#include <vtkOpenGLRenderWindow.h>
 #include <vtkOpenGLRenderer.h>
 #include <vtkOpenGLState.h>
-#include <vtk_glew.h>
 #include <vtkPVLogger.h>
 #include <vtkRenderWindow.h>
 #include <vtkSmartPointer.h>
 #include <vtkUnsignedCharArray.h>
+#include <vtk_glew.h>
 
 #include <algorithm>
 
@@ -246,7 +246,6 @@ void NonZeroBands(const paraviz::SubImage& image, int grow, int bandRows,
     bounds.Y1 = std::min(last + 1 + grow, h);
   }
 }
-
 
 /// The renderer's viewport in window pixels: x0, y0, width, height (vtkRawImage::Capture's).
 void ViewportPixels(vtkRenderer* renderer, int pixels[4])
@@ -542,7 +541,8 @@ void vtkParaVizImageCompositor::PushImageToScreen()
   // cache says (seen: the test off, the cache on, and FXAA then ran on every pixel): read it.
   state->ResetEnumState(GL_SCISSOR_TEST);
   const bool scissorTest = state->GetEnumState(GL_SCISSOR_TEST);
-  auto scissor = [&](const paraviz::PixelRectangle& box) {
+  auto scissor = [&](const paraviz::PixelRectangle& box)
+  {
     state->ResetEnumState(GL_SCISSOR_TEST);
     state->ResetGLScissorState();
     state->vtkglEnable(GL_SCISSOR_TEST);
@@ -581,8 +581,8 @@ void vtkParaVizImageCompositor::PushImageToScreen()
       {
         bands.assign(1, whole);
       }
-      internals.FXAAFilter->ExecuteInBoxes(
-        renderer, bands.size(), [&](size_t i) { scissor(bands[i]); });
+      internals.FXAAFilter->ExecuteInBoxes(renderer, bands.size(),
+                                           [&](size_t i) { scissor(bands[i]); });
     }
   }
   // As the base class leaves it: the viewport's scissor box, the test as the clear left it.

@@ -97,8 +97,8 @@ public:
    * within 2 pixels of such a pixel: elsewhere the image adds nothing to the background, and
    * FXAA leaves every pixel whose 4 neighbours have its color unchanged (its contrast test), so
    * the picture is the same. FXAA still copies the whole viewport once, so the pixels inside see
-   * the same neighbours at the same texture coordinates. Falls back to the whole paste when the image is not
-   * the compositor's own of the viewport's size (tiles, magnified screenshots), during
+   * the same neighbours at the same texture coordinates. Falls back to the whole paste when the
+   * image is not the compositor's own of the viewport's size (tiles, magnified screenshots), during
    * selection, and keeps FXAA whole with a gradient or textured background or a zero
    * HardContrastThreshold. The statistics' pixels_pasted is the pasted box's pixel count.
    */
