@@ -123,5 +123,6 @@ print("(all views on the same machine, interleaved; times are noise on a busy ma
       "compare ratios)")
 PY
 # Two images are enough for the docs (the plugin's views give the same picture).
-rm -f "$OUT_DIR/paraview-ZBuffer.png" "$OUT_DIR/paraview-IceT.png" "$OUT_DIR/paraview-ParaVizWhole.png"
+rm -f "$OUT_DIR/paraview-ZBuffer.png" "$OUT_DIR/paraview-IceT.png" \
+  "$OUT_DIR/paraview-ParaVizWhole.png"
 "$PYTHON" "$ROOT/Benchmarks/plot_bench.py" paraview "$OUT_DIR"

@@ -14,10 +14,10 @@ serial render of the same atoms (all on rank 0, IceT), with the parity test's th
   (rendered = N), the image is exact;
 - Exchange = Swap with OcclusionMasks on (and Auto): the image is exact and the statistics say
   which exchange ran and how many mask bytes travelled;
-- "paste": with FXAA on, the far camera's image pasted and antialiased only in its non-empty
-  rectangle and FXAA in 16-row boxes (PasteNonEmptyRectangleOnly, the default; pixels_pasted well under the
-  view's pixels) is bit for bit the image of the whole paste (the property off: pixels_pasted
-  = all of them), and so is the near camera's.
+- "paste": with FXAA on, the far camera's image pasted only in its non-empty rectangle and
+  antialiased in 16-row boxes (PasteNonEmptyRectangleOnly, the default; pixels_pasted well
+  under the view's pixels) is bit for bit the image of the whole paste (the property off:
+  pixels_pasted = all of them), and so is the near camera's.
 """
 import os
 import sys
