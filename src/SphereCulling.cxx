@@ -356,50 +356,20 @@ bool SphereShows(const SphereCullView& v, const float p[3], float radius, double
 
 namespace
 {
-template <class Real>
-void KeepUnhidden(const SphereCullView& view, const Real* points, const float* radii, float radius,
-                  std::vector<std::uint32_t>& indices, std::vector<float>* nearest)
+/// Keeps the entries i of indices for which keep(p, r) holds, p the sphere's point rounded to
+/// float (as a vertex buffer holds it), r its radius (in place, in order).
+template <class Real, class Keep>
+void KeepIf(const Real* points, const float* radii, float radius,
+            std::vector<std::uint32_t>& indices, Keep&& keep)
 {
-  std::size_t kept = 0;
-  if (nearest)
-  {
-    nearest->resize(indices.size());
-  }
-  for (std::size_t k = 0; k < indices.size(); ++k)
-  {
-    const std::uint32_t i = indices[k];
-    const Real* q = points + 3 * static_cast<std::int64_t>(i);
-    const float p[3] = { static_cast<float>(q[0]), static_cast<float>(q[1]),
-                         static_cast<float>(q[2]) };
-    double depth = 0;
-    if (!SphereHidden(view, p, radii ? radii[i] : radius, &depth))
-    {
-      if (nearest)
-      {
-        (*nearest)[kept] = static_cast<float>(depth);
-      }
-      indices[kept++] = i;
-    }
-  }
-  indices.resize(kept);
-  if (nearest)
-  {
-    nearest->resize(kept);
-  }
-}
-
-template <class Real>
-void KeepShowing(const SphereCullView& view, const Real* points, const float* radii, float radius,
-                 double tolerance, std::vector<std::uint32_t>& indices)
-{
-  auto hidden = [&](std::uint32_t i)
+  auto drop = [&](std::uint32_t i)
   {
     const Real* q = points + 3 * static_cast<std::int64_t>(i);
     const float p[3] = { static_cast<float>(q[0]), static_cast<float>(q[1]),
                          static_cast<float>(q[2]) };
-    return !SphereShows(view, p, radii ? radii[i] : radius, tolerance);
+    return !keep(p, radii ? radii[i] : radius);
   };
-  indices.erase(std::remove_if(indices.begin(), indices.end(), hidden), indices.end());
+  indices.erase(std::remove_if(indices.begin(), indices.end(), drop), indices.end());
 }
 } // namespace
 
@@ -598,27 +568,29 @@ void KeepUnhiddenFootprints(const SphereCullView& view, std::vector<SphereFootpr
 void KeepShowingSpheres(const SphereCullView& view, const float* points, const float* radii,
                         float radius, double tolerance, std::vector<std::uint32_t>& indices)
 {
-  KeepShowing(view, points, radii, radius, tolerance, indices);
+  KeepIf(points, radii, radius, indices,
+         [&](const float* p, float r) { return SphereShows(view, p, r, tolerance); });
 }
 
 void KeepShowingSpheres(const SphereCullView& view, const double* points, const float* radii,
                         float radius, double tolerance, std::vector<std::uint32_t>& indices)
 {
-  KeepShowing(view, points, radii, radius, tolerance, indices);
+  KeepIf(points, radii, radius, indices,
+         [&](const float* p, float r) { return SphereShows(view, p, r, tolerance); });
 }
 
 void KeepUnhiddenSpheres(const SphereCullView& view, const float* points, const float* radii,
-                         float radius, std::vector<std::uint32_t>& indices,
-                         std::vector<float>* nearest)
+                         float radius, std::vector<std::uint32_t>& indices)
 {
-  KeepUnhidden(view, points, radii, radius, indices, nearest);
+  KeepIf(points, radii, radius, indices,
+         [&](const float* p, float r) { return !SphereHidden(view, p, r); });
 }
 
 void KeepUnhiddenSpheres(const SphereCullView& view, const double* points, const float* radii,
-                         float radius, std::vector<std::uint32_t>& indices,
-                         std::vector<float>* nearest)
+                         float radius, std::vector<std::uint32_t>& indices)
 {
-  KeepUnhidden(view, points, radii, radius, indices, nearest);
+  KeepIf(points, radii, radius, indices,
+         [&](const float* p, float r) { return !SphereHidden(view, p, r); });
 }
 
 } // namespace paraviz

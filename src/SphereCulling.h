@@ -124,16 +124,13 @@ void KeepShowingSpheres(const SphereCullView& view, const double* points, const 
 
 /**
  * Keeps the entries i of `indices` whose sphere (points[3 i ...], radii[i], or `radius` for all
- * when radii is nullptr) is not hidden, in place and in order; with `nearest`, its entries
- * become the kept spheres' nearest-point depths (see SphereHidden), parallel to indices. Points
- * given in double are rounded to float first, as a vertex buffer holds them.
+ * when radii is nullptr) is not hidden, in place and in order. Points given in double are
+ * rounded to float first, as a vertex buffer holds them.
  */
 void KeepUnhiddenSpheres(const SphereCullView& view, const float* points, const float* radii,
-                         float radius, std::vector<std::uint32_t>& indices,
-                         std::vector<float>* nearest = nullptr);
+                         float radius, std::vector<std::uint32_t>& indices);
 void KeepUnhiddenSpheres(const SphereCullView& view, const double* points, const float* radii,
-                         float radius, std::vector<std::uint32_t>& indices,
-                         std::vector<float>* nearest = nullptr);
+                         float radius, std::vector<std::uint32_t>& indices);
 
 /**
  * Spheres grouped in space for culling many at once: the spheres sorted by the cell of a

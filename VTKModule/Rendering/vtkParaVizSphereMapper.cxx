@@ -706,8 +706,9 @@ bool ReadDepth(vtkOpenGLState* state, int x, int y, int width, int height,
   state->GetCurrentDrawFramebufferState(drawFramebuffer, drawBuffer);
   state->PushReadFramebufferBinding();
   state->vtkglBindFramebuffer(GL_READ_FRAMEBUFFER, drawFramebuffer);
-  while (glGetError() != GL_NO_ERROR)
+  for (int i = 0; i < 16 && glGetError() != GL_NO_ERROR; ++i)
   {
+    // errors left by earlier calls are not this read's
   }
   glPixelStorei(GL_PACK_ALIGNMENT, 4);
   glReadPixels(x, y, width, height, GL_DEPTH_COMPONENT, GL_FLOAT, depth.data());
