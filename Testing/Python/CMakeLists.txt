@@ -151,6 +151,15 @@ vtk_module_autoinit(TARGETS TestParaVizSphereCulling MODULES VTK::RenderingOpenG
 paraviz_python_test(paraviz_sphere_culling_np1 1
   ${_driver} --expect "sphere culling test: passed" -- $<TARGET_FILE:TestParaVizSphereCulling>)
 
+# Hardware selection in the ParaViz Render View at 2 and 3 ranks, every Compositor, Point Gaussian
+# and ParaViz Spheres, against a numpy ray cast (rank 0's first-hit atoms; IceT mode found none
+# before the selection passes were composited by the core's ZBuffer compositor).
+foreach (_np 2 3)
+  paraviz_python_test(paraviz_pvbatch_select_np${_np} ${_np}
+    ${_driver} --expect "select test passed" -- ${_mpi} -np ${_np} -x PARAVIZ_PLUGIN_DIR
+    -x LP_NUM_THREADS "${PARAVIZ_PVBATCH}" --disable-xdisplay-test "${_dir}/test_pvbatch_select.py")
+endforeach ()
+
 # paraviz.md.show_atoms(color_by=None) (solid color) on a dump with only x y z columns.
 paraviz_python_test(paraviz_pvbatch_solid_np2 2
   ${_driver} --expect "solid color test passed" -- ${_mpi} -np 2 -x PARAVIZ_PLUGIN_DIR

@@ -438,6 +438,27 @@ void vtkParaVizRenderView::FinishFrame(double start)
 }
 
 //------------------------------------------------------------------------------
+void vtkParaVizRenderView::Render(bool interactive, bool skip_rendering)
+{
+  vtkParaVizImageCompositor* compositor = this->ParaVizSynchronizedRenderer->GetImageCompositor();
+  const bool selecting = this->GetMakingSelection() && compositor;
+  if (selecting != this->SelectionCompositing)
+  {
+    this->SelectionCompositing = selecting;
+    if (selecting)
+    {
+      compositor->SetCompositeMode(paraviz::CompositeMode::ZBuffer);
+      this->ParaVizSynchronizedRenderer->SetUseParaViz(true);
+    }
+    else
+    {
+      this->ApplyCompositor();
+    }
+  }
+  this->Superclass::Render(interactive, skip_rendering);
+}
+
+//------------------------------------------------------------------------------
 void vtkParaVizRenderView::StillRender()
 {
   const double start = MPI_Wtime();

@@ -155,6 +155,16 @@ protected:
   vtkParaVizRenderView();
   ~vtkParaVizRenderView() override;
 
+  /**
+   * Hardware selection (vtkPVRenderView::Select renders with MakingSelection set, then the
+   * selector's passes, whose colours are ids): with several ranks the passes are composited by
+   * the core's ZBuffer compositor whatever the Compositor, as ids need the nearest fragment per
+   * pixel, and inside this view ParaView's own IceT path returned empty selections (0 points
+   * found with 2 ranks, where ZBuffer found them). The next render that makes no selection puts
+   * the chosen compositor back.
+   */
+  void Render(bool interactive, bool skip_rendering) override;
+
   void UpdatePartition();
   /// The proxy of this view in this process's session (the client, the pvbatch root); nullptr
   /// on server processes and for views that are not registered.
@@ -170,8 +180,9 @@ protected:
   int ChooseCompositor();
   void ApplyCompositor();
 
-  int Compositor = 0; ///< paraviz::CompositeMode::ParaViz
-  int Exchange = 2;   ///< paraviz::CompositeExchange::Auto
+  bool SelectionCompositing = false; ///< the ZBuffer compositor is on for a selection
+  int Compositor = 0;                ///< paraviz::CompositeMode::ParaViz
+  int Exchange = 2;                  ///< paraviz::CompositeExchange::Auto
   bool OcclusionMasks = false;
   bool PasteNonEmptyRectangleOnly = true;
   int EffectiveCompositor = 0;
