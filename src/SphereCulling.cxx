@@ -255,20 +255,47 @@ double Dot(const double a[3], const double b[3])
 
 } // namespace
 
-bool SphereHidden(const SphereCullView& v, const float p[3], float radius, double* nearest)
+bool SphereHidden(const SphereCullView& v, const float p[3], float radius)
 {
-  const SphereFootprint fp = FootprintOf(v, p, radius);
-  if (nearest)
-  {
-    *nearest = fp.FrontDepth;
-  }
-  return FootprintHidden(v, fp);
+  return FootprintHidden(v, FootprintOf(v, p, radius));
 }
 
 SphereFootprint SphereFootprintOf(const SphereCullView& view, const float p[3], float r)
 {
   return FootprintOf(view, p, r);
 }
+
+namespace
+{
+/// The ray through pixel (x, y)'s center against footprint fp: the squared distance of the
+/// sphere's center from the ray, and where that is at most hitDist2 (<= R^2) the window depth
+/// of the ray's first hit on the sphere (else NaN: not computed).
+struct PixelRayHit
+{
+  double Dist2;
+  double Depth;
+};
+PixelRayHit RayHit(const SphereCullView& v, const SphereFootprint& fp, int x, int y,
+                   double hitDist2)
+{
+  double o[3], u[3];
+  PixelRay(v, x + 0.5, y + 0.5, o, u);
+  const double w[3] = { fp.C[0] - o[0], fp.C[1] - o[1], fp.C[2] - o[2] };
+  const double wu = Dot(w, u), uu = Dot(u, u), ww = Dot(w, w);
+  PixelRayHit h{ ww - wu * wu / uu, NAN };
+  if (!(h.Dist2 <= hitDist2))
+  {
+    return h;
+  }
+  // |o + t u - c| = R: the first root; disc = wu^2 - uu (ww - R^2) = uu (R^2 - Dist2).
+  const double t = (wu - std::sqrt(std::max(wu * wu - uu * (ww - fp.R * fp.R), 0.0))) / uu;
+  const double hit[3] = { o[0] + t * u[0], o[1] + t * u[1], o[2] + t * u[2] };
+  double c[4];
+  TransformPoint(v.ViewToClip, hit, c);
+  h.Depth = 0.5 * c[2] / c[3] + 0.5;
+  return h;
+}
+} // namespace
 
 bool FootprintHidden(const SphereCullView& v, const SphereFootprint& fp)
 {
@@ -278,7 +305,6 @@ bool FootprintHidden(const SphereCullView& v, const SphereFootprint& fp)
   }
   const double reach2 = fp.R * fp.R * (1 + 2e-4);
   const double inner2 = fp.R * fp.R * InnerFraction * InnerFraction;
-  double toClip[4];
   for (int y = fp.Y0; y <= fp.Y1; ++y)
   {
     const float* row = v.Depth + static_cast<std::int64_t>(y) * v.Width;
@@ -288,25 +314,17 @@ bool FootprintHidden(const SphereCullView& v, const SphereFootprint& fp)
       {
         continue; // hidden at this pixel, whether the ray meets the sphere or not
       }
-      // Squared distance of the center from the pixel's ray: |w|^2 - (w.u)^2 / |u|^2.
-      double o[3], u[3];
-      PixelRay(v, x + 0.5, y + 0.5, o, u);
-      const double w[3] = { fp.C[0] - o[0], fp.C[1] - o[1], fp.C[2] - o[2] };
-      const double wu = Dot(w, u), uu = Dot(u, u), ww = Dot(w, w);
-      const double dist2 = ww - wu * wu / uu;
-      if (dist2 > reach2)
+      const PixelRayHit h = RayHit(v, fp, x, y, inner2);
+      if (h.Dist2 > reach2)
       {
         continue; // the ray misses the sphere
       }
-      if (!(dist2 <= inner2))
+      if (!(h.Dist2 <= inner2))
       {
         return false; // near the rim (or NaN): nearest point not behind the depth, undecided
       }
       // Well inside the silhouette the hit is well conditioned: its own window depth decides.
-      const double t = (wu - std::sqrt(std::max(wu * wu - uu * (ww - fp.R * fp.R), 0.0))) / uu;
-      const double hit[3] = { o[0] + t * u[0], o[1] + t * u[1], o[2] + t * u[2] };
-      TransformPoint(v.ViewToClip, hit, toClip);
-      if (!(0.5 * toClip[2] / toClip[3] + 0.5 > row[x] + HitMargin))
+      if (!(h.Depth > row[x] + HitMargin))
       {
         return false; // the ray's first hit is not behind the depth here
       }
@@ -322,7 +340,6 @@ bool SphereShows(const SphereCullView& v, const float p[3], float radius, double
   {
     return fp.Kind == SphereFootprint::Undecided;
   }
-  double toClip[4];
   for (int y = fp.Y0; y <= fp.Y1; ++y)
   {
     const float* row = v.Depth + static_cast<std::int64_t>(y) * v.Width;
@@ -332,20 +349,8 @@ bool SphereShows(const SphereCullView& v, const float p[3], float radius, double
       {
         continue;
       }
-      // The ray's first hit: o + t u with |o + t u - c| = r.
-      double o[3], u[3];
-      PixelRay(v, x + 0.5, y + 0.5, o, u);
-      const double w[3] = { fp.C[0] - o[0], fp.C[1] - o[1], fp.C[2] - o[2] };
-      const double wu = Dot(w, u), uu = Dot(u, u);
-      const double disc = wu * wu - uu * (Dot(w, w) - fp.R * fp.R);
-      if (!(disc >= 0))
-      {
-        continue;
-      }
-      const double t = (wu - std::sqrt(disc)) / uu;
-      const double hit[3] = { o[0] + t * u[0], o[1] + t * u[1], o[2] + t * u[2] };
-      TransformPoint(v.ViewToClip, hit, toClip);
-      if (!(0.5 * toClip[2] / toClip[3] + 0.5 > row[x] + tolerance))
+      const PixelRayHit h = RayHit(v, fp, x, y, fp.R * fp.R);
+      if (h.Dist2 <= fp.R * fp.R && !(h.Depth > row[x] + tolerance))
       {
         return true;
       }

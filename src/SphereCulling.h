@@ -103,9 +103,8 @@ void KeepUnhiddenFootprints(const SphereCullView& view, std::vector<SphereFootpr
  * of the center, where the hit is well conditioned) the ray's first hit on the sphere lies more
  * than 1e-5 (window depth) behind it; or there is no such pixel; or the sphere lies wholly on
  * the camera's side of the near plane.
- * nearest (optional): the window depth of the nearest point, 0 where the test cannot decide.
  */
-bool SphereHidden(const SphereCullView& view, const float p[3], float r, double* nearest = nullptr);
+bool SphereHidden(const SphereCullView& view, const float p[3], float r);
 
 /**
  * True when sphere (p, r) may show in view.Depth: at some pixel center of its rectangle whose

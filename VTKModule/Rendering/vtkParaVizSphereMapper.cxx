@@ -742,8 +742,9 @@ bool WithPoints(vtkDataArray* points, F&& f)
  * MaxCullRounds rounds, the viewport's depth is read back, the spheres not drawn yet that
  * paraviz::SphereHidden finds hidden behind it are dropped (src/SphereCulling.h: no pixel center
  * of the rectangle around the silhouette whose ray meets the sphere, or the sphere's nearest
- * point strictly behind the depth at every one of them), and the nearer half of the rest (by
- * nearest-point depth) is drawn; the last round draws all that is left. A sphere dropped would
+ * point strictly behind the depth at every one of them), and the nearest 1 / RoundFraction of
+ * the rest (by nearest-point depth, at least MinCullRound) is drawn; the last round draws all
+ * that is left. A sphere dropped would
  * have failed the depth test at every fragment, and later draws only bring the depth nearer, so
  * the image is the one of drawing them all (up to the order of exactly equal depths). At the
  * end the depth is read again and the drawn spheres that show in it (paraviz::SphereShows) become
