@@ -128,42 +128,46 @@ uniform vec3 paravizClipLo;
 uniform vec3 paravizClipHi;
 //VTK::Normal::Dec)";
 
-/// Fragment: the ray-sphere hit (as vtkOpenGLSphereMapper computes it: eye moved to 3 radii
-/// from the sphere against float noise, unit sphere), then the box clip on the first hit in
-/// model coordinates relative to the local origin, then the depth (discarded outside
-/// [near, far]). invertedDepth is -1 in the back-face pass of translucent spheres.
+/// Fragment: the ray-sphere hit, then the box clip on the first hit in model coordinates
+/// relative to the local origin, then the depth (discarded outside [near, far]). The hit is taken
+/// from the ray's closest approach to the center (w: center minus its projection on the ray), so
+/// r^2 - |w|^2 errs by the rounding of the center's coordinates, not of their squares (what
+/// b^2 - |c|^2 + r^2 would lose for far spheres; vtkOpenGLSphereMapper moves the eye to 3 radii
+/// from the sphere instead), and the unit normal is (hit - center) / r without a normalize; a
+/// software rasterizer shades every fragment, so every operation here counts. invertedDepth is
+/// -1 in the back-face pass of translucent spheres (the far hit, the normal turned inward).
 const char* const HitAndClip = R"(
-  vec3 EyePos;
-  vec3 EyeDir;
+  float sphereR = radiusVCVSOutput;
+  vec3 sphereC = centerVCVSOutput;
+  vec3 hitVC;
   if (cameraParallel != 0)
   {
-    EyePos = vec3(vertexVC.x, vertexVC.y, vertexVC.z + 3.0 * radiusVCVSOutput);
-    EyeDir = vec3(0.0, 0.0, -1.0);
+    vec2 w = vertexVC.xy - sphereC.xy;
+    float s2 = sphereR * sphereR - dot(w, w);
+    if (s2 < 0.0)
+    {
+      discard;
+    }
+    hitVC = vec3(vertexVC.xy, sphereC.z + invertedDepth * sqrt(s2));
   }
   else
   {
-    EyeDir = normalize(vertexVC.xyz);
-    EyePos = vec3(0.0, 0.0, 0.0);
-    if (length(vertexVC.xyz) > 3.0 * radiusVCVSOutput)
+    vec3 D = vertexVC.xyz * inversesqrt(dot(vertexVC.xyz, vertexVC.xyz));
+    float b = dot(D, sphereC);
+    vec3 w = sphereC - b * D;
+    float s2 = sphereR * sphereR - dot(w, w);
+    if (s2 < 0.0)
     {
-      EyePos = vertexVC.xyz - 3.0 * radiusVCVSOutput * EyeDir;
+      discard;
     }
+    hitVC = (b - invertedDepth * sqrt(s2)) * D;
   }
-  vec3 q = (EyePos - centerVCVSOutput) / radiusVCVSOutput;
-  float b = dot(q, EyeDir);
-  float disc = b * b - (dot(q, q) - 1.0);
-  if (disc < 0.0)
-  {
-    discard;
-  }
-  float t = -b - invertedDepth * sqrt(disc);
-  vec3 normalVCVSOutput = normalize(q + t * EyeDir);
-  vertexVC.xyz = normalVCVSOutput * radiusVCVSOutput + centerVCVSOutput;
+  vec3 normalVCVSOutput = (hitVC - sphereC) / sphereR;
+  vertexVC.xyz = hitVC;
   if (paravizClip != 0)
   {
-    vec3 h = vertexVC.xyz;
-    vec3 X = vec3(dot(paravizToLocal0, h), dot(paravizToLocal1, h), dot(paravizToLocal2, h)) +
-      paravizToLocalT;
+    vec3 X = vec3(dot(paravizToLocal0, hitVC), dot(paravizToLocal1, hitVC),
+      dot(paravizToLocal2, hitVC)) + paravizToLocalT;
     if (any(lessThan(X, paravizClipLo)) || any(greaterThanEqual(X, paravizClipHi)))
     {
       discard;
