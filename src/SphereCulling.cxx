@@ -125,12 +125,99 @@ bool PrepareSphereCullView(SphereCullView& v)
   // The near plane's view z, a hair nearer the camera (so that "in front of it" is certain).
   v.NearZ = v.RayStart[0][2] + 0.5 * v.Width * v.RayStart[1][2] + 0.5 * v.Height * v.RayStart[2][2];
   v.NearZ += 1e-6 * std::fabs(v.NearZ);
+  const double* P = v.ViewToClip;
+  const bool rows = P[1] == 0 && P[4] == 0 && P[8] == 0 && P[9] == 0 && P[12] == 0 && P[13] == 0 &&
+    P[0] != 0 && P[5] != 0;
+  v.StandardForm = rows &&
+    (v.Parallel ? P[2] == 0 && P[6] == 0 && P[14] == 0 && P[15] == 1
+                : P[3] == 0 && P[7] == 0 && P[14] == -1 && P[15] == 0);
   v.Prepared = std::isfinite(v.NearZ);
   return v.Prepared;
 }
 
 namespace
 {
+/// The footprint's rectangle from the window bounds lo, hi of the sphere (view center c,
+/// radius r), its kind, C and R (FrontDepth already set).
+void SetRectangle(const SphereCullView& v, const double c[3], double r, const double lo[2],
+                  const double hi[2], SphereFootprint& fp)
+{
+  PixelRange(lo[0], hi[0], v.Margin, v.Width, fp.X0, fp.X1);
+  PixelRange(lo[1], hi[1], v.Margin, v.Height, fp.Y0, fp.Y1);
+  std::copy(c, c + 3, fp.C);
+  fp.R = r;
+  if (fp.X1 < fp.X0 || fp.Y1 < fp.Y0)
+  {
+    fp.Kind = SphereFootprint::NoPixel;
+  }
+  else if (fp.X1 - fp.X0 < v.MaxSpan && fp.Y1 - fp.Y0 < v.MaxSpan)
+  {
+    fp.Kind = SphereFootprint::Pixels;
+  }
+}
+
+/// A sphere's radius is grown by this factor for its rectangle: the rectangle must hold every
+/// pixel center whose ray passes within r (1 + 1e-4) of the center (FootprintHidden counts those).
+const double RectangleGrowth = 1 + 1e-4;
+
+/**
+ * The footprint for a projection of StandardForm, the sphere at view center c, radius r: the
+ * window bounds of the silhouette of the sphere of radius r RectangleGrowth. Perspective
+ * (w = -z): for screen axis a the planes through the eye that contain the other screen axis and
+ * touch the sphere cut the screen at u = a / -z = (-c_a c_z +- r sqrt(c_a^2 + c_z^2 - r^2)) /
+ * (c_z^2 - r^2), and ndc_a = P_aa u - P_a2; parallel: ndc_a = P_aa (c_a +- r) + P_a3.
+ */
+SphereFootprint StandardFootprint(const SphereCullView& v, const double c[3], double r)
+{
+  SphereFootprint fp;
+  const double* P = v.ViewToClip;
+  // The nearest point c + r e_z: in front of the eye and not in front of the near plane.
+  const double zf = c[2] + r;
+  const double fz = P[10] * zf + P[11];
+  const double fw = v.Parallel ? 1.0 : -zf;
+  if (!(fw > 0) || !(fz >= -fw))
+  {
+    return fp;
+  }
+  fp.FrontDepth = 0.5 * fz / fw + 0.5;
+  if (!std::isfinite(fp.FrontDepth))
+  {
+    fp.FrontDepth = 0;
+    return fp;
+  }
+  const double g = r * RectangleGrowth;
+  const double den = c[2] * c[2] - g * g;
+  if (!v.Parallel && !(den > 0 && c[2] < 0))
+  {
+    return fp; // the grown sphere reaches the eye's plane
+  }
+  const double size[2] = { static_cast<double>(v.Width), static_cast<double>(v.Height) };
+  double lo[2], hi[2];
+  for (int a = 0; a < 2; ++a)
+  {
+    const double scale = P[5 * a];
+    double n0, n1;
+    if (v.Parallel)
+    {
+      n0 = scale * (c[a] - g) + P[4 * a + 3];
+      n1 = scale * (c[a] + g) + P[4 * a + 3];
+    }
+    else
+    {
+      const double t = g * std::sqrt(c[a] * c[a] + den);
+      n0 = scale * (-c[a] * c[2] - t) / den - P[4 * a + 2];
+      n1 = scale * (-c[a] * c[2] + t) / den - P[4 * a + 2];
+    }
+    lo[a] = (0.5 * std::min(n0, n1) + 0.5) * size[a];
+    hi[a] = (0.5 * std::max(n0, n1) + 0.5) * size[a];
+    if (!std::isfinite(lo[a]) || !std::isfinite(hi[a]))
+    {
+      return fp;
+    }
+  }
+  SetRectangle(v, c, r, lo, hi, fp);
+  return fp;
+}
 
 /// The geometry shader's construction, replayed in double (see the header).
 SphereFootprint FootprintOf(const SphereCullView& v, const float p[3], float radius)
@@ -149,6 +236,10 @@ SphereFootprint FootprintOf(const SphereCullView& v, const float p[3], float rad
   {
     fp.Kind = SphereFootprint::NoPixel; // wholly in front of the near plane (or behind the eye)
     return fp;
+  }
+  if (v.StandardForm)
+  {
+    return StandardFootprint(v, c, r);
   }
   double across[3] = { 1, 0, 0 };
   double up[3] = { 0, 1, 0 };
@@ -223,18 +314,7 @@ SphereFootprint FootprintOf(const SphereCullView& v, const float p[3], float rad
     lo[1] = std::min(lo[1], y);
     hi[1] = std::max(hi[1], y);
   }
-  PixelRange(lo[0], hi[0], v.Margin, v.Width, fp.X0, fp.X1);
-  PixelRange(lo[1], hi[1], v.Margin, v.Height, fp.Y0, fp.Y1);
-  std::copy(c, c + 3, fp.C);
-  fp.R = r;
-  if (fp.X1 < fp.X0 || fp.Y1 < fp.Y0)
-  {
-    fp.Kind = SphereFootprint::NoPixel;
-  }
-  else if (fp.X1 - fp.X0 < v.MaxSpan && fp.Y1 - fp.Y0 < v.MaxSpan)
-  {
-    fp.Kind = SphereFootprint::Pixels;
-  }
+  SetRectangle(v, c, r, lo, hi, fp);
   return fp;
 }
 
@@ -335,7 +415,11 @@ bool FootprintHidden(const SphereCullView& v, const SphereFootprint& fp)
 
 bool SphereShows(const SphereCullView& v, const float p[3], float radius, double tolerance)
 {
-  const SphereFootprint fp = FootprintOf(v, p, radius);
+  return FootprintShows(v, FootprintOf(v, p, radius), tolerance);
+}
+
+bool FootprintShows(const SphereCullView& v, const SphereFootprint& fp, double tolerance)
+{
   if (fp.Kind != SphereFootprint::Pixels)
   {
     return fp.Kind == SphereFootprint::Undecided;
@@ -504,35 +588,110 @@ void BuildGroups(const Real* points, const float* radii, float radius, std::int6
   g.Begin.push_back(static_cast<std::uint32_t>(n));
 }
 
+/// The sphere of points[3 i ...] rounded to float (as a vertex buffer holds it) and its radius.
+template <class Real>
+SphereFootprint FootprintOfSphere(const SphereCullView& view, const Real* points,
+                                  const float* radii, float radius, std::uint32_t i)
+{
+  const Real* q = points + 3 * static_cast<std::int64_t>(i);
+  const float p[3] = { static_cast<float>(q[0]), static_cast<float>(q[1]),
+                       static_cast<float>(q[2]) };
+  SphereFootprint fp = FootprintOf(view, p, radii ? radii[i] : radius);
+  fp.Index = i;
+  return fp;
+}
+
+/// Group g's spheres with skip[i] == 0 that are not hidden, appended to `visible`.
+template <class Real>
+void OpenGroup(const SphereCullView& view, const SphereGroups& g, const Real* points,
+               const float* radii, float radius, const std::vector<char>& skip, std::uint32_t k,
+               std::vector<SphereFootprint>& visible)
+{
+  for (std::uint32_t j = g.Begin[k]; j < g.Begin[k + 1]; ++j)
+  {
+    const std::uint32_t i = g.Order[j];
+    if (!skip[i])
+    {
+      const SphereFootprint fp = FootprintOfSphere(view, points, radii, radius, i);
+      if (!FootprintHidden(view, fp))
+      {
+        visible.push_back(fp);
+      }
+    }
+  }
+}
+
 template <class Real>
 void CollectUnhidden(const SphereCullView& view, const SphereGroups& g, const Real* points,
                      const float* radii, float radius, const std::vector<char>& skip,
                      std::vector<SphereFootprint>& visible)
 {
-  for (std::size_t k = 0; k < g.Size(); ++k)
+  std::vector<SphereFootprint> balls;
+  CollectUnhiddenGroups(view, g, skip, balls);
+  for (const SphereFootprint& ball : balls)
   {
-    if (SphereHidden(view, &g.Center[3 * k], g.Radius[k]))
+    OpenGroup(view, g, points, radii, radius, skip, ball.Index, visible);
+  }
+}
+
+/// How many spheres candidate fp stands for (a group's ball: its group's size).
+std::size_t CandidateWeight(const SphereGroups& g, const SphereFootprint& fp)
+{
+  return fp.Group ? g.Begin[fp.Index + 1] - g.Begin[fp.Index] : 1;
+}
+
+template <class Real>
+bool CullRound(const SphereCullView& view, const SphereGroups& g, const Real* points,
+               const float* radii, float radius, const std::vector<char>& skip,
+               const CullRoundRule& rule, SphereCullRounds& rounds,
+               std::vector<std::uint32_t>& draw)
+{
+  draw.clear();
+  std::vector<SphereFootprint>& left = rounds.Left;
+  if (rounds.Round++ == 0)
+  {
+    left.clear();
+    CollectUnhiddenGroups(view, g, skip, left);
+  }
+  else
+  {
+    KeepUnhiddenFootprints(view, left);
+  }
+  std::size_t weight = 0;
+  for (const SphereFootprint& fp : left)
+  {
+    weight += CandidateWeight(g, fp);
+  }
+  // The nearest candidates standing for about max(weight / Fraction, MinRound) spheres.
+  const std::size_t want =
+    std::max(weight / std::max<std::size_t>(rule.Fraction, 1), rule.MinRound);
+  std::size_t take = left.size();
+  if (rounds.Round < rule.MaxRounds && want < weight)
+  {
+    take = std::max<std::size_t>(
+      1, static_cast<std::size_t>(static_cast<double>(left.size()) * want / weight));
+    std::nth_element(left.begin(), left.begin() + take, left.end(),
+                     [](const SphereFootprint& a, const SphereFootprint& b)
+                     { return a.FrontDepth < b.FrontDepth; });
+  }
+  const std::size_t opened = rounds.Taken.size();
+  for (std::size_t c = 0; c < take; ++c)
+  {
+    if (left[c].Group)
     {
-      continue;
+      OpenGroup(view, g, points, radii, radius, skip, left[c].Index, rounds.Taken);
     }
-    for (std::uint32_t j = g.Begin[k]; j < g.Begin[k + 1]; ++j)
+    else
     {
-      const std::uint32_t i = g.Order[j];
-      if (skip[i])
-      {
-        continue;
-      }
-      const Real* q = points + 3 * static_cast<std::int64_t>(i);
-      const float p[3] = { static_cast<float>(q[0]), static_cast<float>(q[1]),
-                           static_cast<float>(q[2]) };
-      SphereFootprint fp = FootprintOf(view, p, radii ? radii[i] : radius);
-      if (!FootprintHidden(view, fp))
-      {
-        fp.Index = i;
-        visible.push_back(fp);
-      }
+      rounds.Taken.push_back(left[c]);
     }
   }
+  for (std::size_t c = opened; c < rounds.Taken.size(); ++c)
+  {
+    draw.push_back(rounds.Taken[c].Index);
+  }
+  left.erase(left.begin(), left.begin() + take);
+  return !left.empty();
 }
 } // namespace
 
@@ -560,6 +719,86 @@ void CollectUnhiddenSpheres(const SphereCullView& view, const SphereGroups& grou
                             const std::vector<char>& skip, std::vector<SphereFootprint>& visible)
 {
   CollectUnhidden(view, groups, points, radii, radius, skip, visible);
+}
+
+void CollectUnhiddenGroups(const SphereCullView& view, const SphereGroups& g,
+                           const std::vector<char>& skip, std::vector<SphereFootprint>& balls)
+{
+  for (std::uint32_t k = 0; k < g.Size(); ++k)
+  {
+    bool open = false;
+    for (std::uint32_t j = g.Begin[k]; j < g.Begin[k + 1] && !open; ++j)
+    {
+      open = !skip[g.Order[j]];
+    }
+    if (!open)
+    {
+      continue;
+    }
+    SphereFootprint ball = FootprintOf(view, &g.Center[3 * k], g.Radius[k]);
+    if (!FootprintHidden(view, ball))
+    {
+      ball.Index = k;
+      ball.Group = true;
+      balls.push_back(ball);
+    }
+  }
+}
+
+bool NextCullRound(const SphereCullView& view, const SphereGroups& groups, const float* points,
+                   const float* radii, float radius, const std::vector<char>& skip,
+                   const CullRoundRule& rule, SphereCullRounds& rounds,
+                   std::vector<std::uint32_t>& draw)
+{
+  return CullRound(view, groups, points, radii, radius, skip, rule, rounds, draw);
+}
+
+bool NextCullRound(const SphereCullView& view, const SphereGroups& groups, const double* points,
+                   const float* radii, float radius, const std::vector<char>& skip,
+                   const CullRoundRule& rule, SphereCullRounds& rounds,
+                   std::vector<std::uint32_t>& draw)
+{
+  return CullRound(view, groups, points, radii, radius, skip, rule, rounds, draw);
+}
+
+void RemainingCullSpheres(const SphereGroups& g, const std::vector<char>& skip,
+                          const SphereCullRounds& rounds, std::vector<std::uint32_t>& out)
+{
+  if (rounds.Round == 0)
+  {
+    for (std::size_t i = 0; i < skip.size(); ++i)
+    {
+      if (!skip[i])
+      {
+        out.push_back(static_cast<std::uint32_t>(i));
+      }
+    }
+    return;
+  }
+  for (const SphereFootprint& fp : rounds.Left)
+  {
+    if (!fp.Group)
+    {
+      out.push_back(fp.Index);
+      continue;
+    }
+    for (std::uint32_t j = g.Begin[fp.Index]; j < g.Begin[fp.Index + 1]; ++j)
+    {
+      if (!skip[g.Order[j]])
+      {
+        out.push_back(g.Order[j]);
+      }
+    }
+  }
+}
+
+void KeepShowingFootprints(const SphereCullView& view, double tolerance,
+                           std::vector<SphereFootprint>& footprints)
+{
+  footprints.erase(std::remove_if(footprints.begin(), footprints.end(),
+                                  [&](const SphereFootprint& fp)
+                                  { return !FootprintShows(view, fp, tolerance); }),
+                   footprints.end());
 }
 
 void KeepUnhiddenFootprints(const SphereCullView& view, std::vector<SphereFootprint>& footprints)

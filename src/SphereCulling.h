@@ -11,13 +11,19 @@
 // (each fragment left out would have failed the depth test), while a software rasterizer, which
 // must shade every fragment of a shader that writes its own depth, shades far fewer.
 //
-// The test replays the geometry shader's construction in double: view position c = M p (M the
-// local-to-view matrix), perspective: d = |c|, dir = -c / d, up = normalize(dir x e_x),
-// across = up x dir, silhouette circle of radius s = r d / sqrt(d^2 - r^2) around c in the plane
-// normal to dir; parallel: across = e_x, up = e_y, s = r. The sphere's "nearest point" is
+// The rectangle: for OpenGL's frustum and orthographic projections (SphereCullView::StandardForm)
+// the window bounding box of the silhouette of the sphere grown by 1e-4 r, in closed form (per
+// screen axis the two planes through the eye tangent to the sphere; "2D Polyhedral Bounds of a
+// Clipped, Perspective-Projected 3D Sphere", Mara and McGuire, JCGT 2013); for any other
+// projection the test replays the geometry shader's construction in double: view position
+// c = M p (M the local-to-view matrix), perspective: d = |c|, dir = -c / d,
+// up = normalize(dir x e_x), across = up x dir, silhouette circle of radius
+// s = r d / sqrt(d^2 - r^2) around c in the plane normal to dir; parallel: across = e_x,
+// up = e_y, s = r, and the rectangle is the window bounding box of the square c +- s across
+// +- s up. Either contains every pixel center whose ray passes within r (1 + 1e-4) of the
+// center. The sphere's "nearest point" is
 // c + r e_z, the point nearest to the camera plane (view coordinates look down -z): window depth
-// grows with -z, so no hit of the sphere has a smaller window depth. The rectangle is the
-// window-space bounding box of the square c +- s across +- s up (which contains the circle),
+// grows with -z, so no hit of the sphere has a smaller window depth. The rectangle is
 // widened by Margin pixels against the GPU's float arithmetic; of its pixel centers only those
 // whose ray passes within r (1 + 1e-4) of the center count (a superset of the pixels where the
 // shader's float hit test succeeds). Anything the test cannot decide (behind the eye, crossing the
@@ -59,6 +65,10 @@ struct SphereCullView
   double RayDir[3][3];
   /// The near plane's view z (a sphere wholly on the camera's side of it makes no fragment).
   double NearZ = 0;
+  /// Set by PrepareSphereCullView when ViewToClip is OpenGL's frustum (perspective, possibly
+  /// off-center) or orthographic form (clip x from view x and z only, y from y and z, w = -z or
+  /// 1): the rectangle is then the silhouette's own bounding box, in closed form.
+  bool StandardForm = false;
   bool Prepared = false;
 };
 
@@ -88,6 +98,8 @@ struct SphereFootprint
   double FrontDepth = 0; ///< 0 where undecided
   int X0 = 0, X1 = -1, Y0 = 0, Y1 = -1;
   std::uint32_t Index = 0;
+  /// The footprint of a group's ball (SphereGroups; Index: the group), not of a sphere.
+  bool Group = false;
 };
 
 SphereFootprint SphereFootprintOf(const SphereCullView& view, const float p[3], float r);
@@ -105,6 +117,12 @@ void KeepUnhiddenFootprints(const SphereCullView& view, std::vector<SphereFootpr
  * the camera's side of the near plane.
  */
 bool SphereHidden(const SphereCullView& view, const float p[3], float r);
+
+/// SphereShows for a footprint of view (view.Depth may have changed since).
+bool FootprintShows(const SphereCullView& view, const SphereFootprint& footprint, double tolerance);
+/// The footprints that FootprintShows (in place, in order).
+void KeepShowingFootprints(const SphereCullView& view, double tolerance,
+                           std::vector<SphereFootprint>& footprints);
 
 /**
  * True when sphere (p, r) may show in view.Depth: at some pixel center of its rectangle whose
@@ -167,6 +185,68 @@ void CollectUnhiddenSpheres(const SphereCullView& view, const SphereGroups& grou
 void CollectUnhiddenSpheres(const SphereCullView& view, const SphereGroups& groups,
                             const double* points, const float* radii, float radius,
                             const std::vector<char>& skip, std::vector<SphereFootprint>& visible);
+
+/**
+ * The balls of the groups that have a sphere with skip[i] == 0 and are not hidden, appended to
+ * `balls` as footprints with Group set (Index: the group).
+ */
+void CollectUnhiddenGroups(const SphereCullView& view, const SphereGroups& groups,
+                           const std::vector<char>& skip, std::vector<SphereFootprint>& balls);
+
+/**
+ * How the rounds of one frame's culling are cut: at most MaxRounds; each takes the nearest
+ * 1 / Fraction of what is left (counting a group's ball as its spheres), at least MinRound
+ * spheres; the last takes all.
+ */
+struct CullRoundRule
+{
+  int MaxRounds = 10;
+  std::size_t Fraction = 8;
+  std::size_t MinRound = 2048;
+};
+
+/**
+ * The state of one frame's culling rounds (see NextCullRound): Left the candidates not drawn yet
+ * (footprints of spheres and of group balls), Taken the footprints of the spheres the rounds
+ * gave to draw, Round the number of rounds so far.
+ */
+struct SphereCullRounds
+{
+  std::vector<SphereFootprint> Left;
+  std::vector<SphereFootprint> Taken;
+  int Round = 0;
+};
+
+/**
+ * One round of occlusion culling, to be called after every draw with view.Depth the depth of all
+ * drawn so far (the caller draws `draw` between calls; the first call's depth is that of the
+ * spheres with skip[i] != 0, drawn before).
+ *
+ * The first round collects the balls of the groups not hidden (CollectUnhiddenGroups); every
+ * round drops the candidates now hidden, then takes the nearest by FrontDepth (rule): a sphere
+ * taken is to be drawn; a group taken is opened, its spheres with skip[i] == 0 not hidden being
+ * drawn. A group's spheres are thus tested one by one only when the group is among the nearest
+ * of a round: before that, holes in the depth (spheres revealed since the previous frame, not
+ * yet drawn) keep many balls from being found hidden; after the round that draws the nearest,
+ * most are. Output: `draw` (replaced) the sphere indices to draw now, their footprints appended
+ * to rounds.Taken. Returns true while candidates are left (call again after drawing).
+ */
+bool NextCullRound(const SphereCullView& view, const SphereGroups& groups, const float* points,
+                   const float* radii, float radius, const std::vector<char>& skip,
+                   const CullRoundRule& rule, SphereCullRounds& rounds,
+                   std::vector<std::uint32_t>& draw);
+bool NextCullRound(const SphereCullView& view, const SphereGroups& groups, const double* points,
+                   const float* radii, float radius, const std::vector<char>& skip,
+                   const CullRoundRule& rule, SphereCullRounds& rounds,
+                   std::vector<std::uint32_t>& draw);
+
+/**
+ * Every sphere the rounds have not given to draw yet, appended to `out` (with skip[i] == 0:
+ * before the first round all of them; after it the spheres of Left and of its groups), for a
+ * caller that cannot go on culling (its depth read failed).
+ */
+void RemainingCullSpheres(const SphereGroups& groups, const std::vector<char>& skip,
+                          const SphereCullRounds& rounds, std::vector<std::uint32_t>& out);
 
 } // namespace paraviz
 

@@ -24,6 +24,9 @@ struct TestCamera
   bool Parallel = false;
   double Fovy = 40, Scale = 1, Near = 0.5, Far = 20;
   int W = 96, H = 72;
+  /// Off-center window (as VTK's window center or a tile gives): the view axis meets the
+  /// screen at ndc (-OffX, -OffY); P[2], P[6] (perspective) or P[3], P[7] (parallel).
+  double OffX = 0, OffY = 0;
 
   void Projection(double P[16]) const
   {
@@ -33,6 +36,8 @@ struct TestCamera
     {
       P[0] = 1 / (this->Scale * aspect);
       P[5] = 1 / this->Scale;
+      P[3] = this->OffX;
+      P[7] = this->OffY;
       P[10] = -2 / (this->Far - this->Near);
       P[11] = -(this->Far + this->Near) / (this->Far - this->Near);
       P[15] = 1;
@@ -42,6 +47,8 @@ struct TestCamera
       const double t = std::tan(this->Fovy * M_PI / 360);
       P[0] = 1 / (t * aspect);
       P[5] = 1 / t;
+      P[2] = this->OffX;
+      P[6] = this->OffY;
       P[10] = -(this->Far + this->Near) / (this->Far - this->Near);
       P[11] = -2 * this->Far * this->Near / (this->Far - this->Near);
       P[14] = -1;
@@ -65,8 +72,8 @@ struct TestCamera
     const double aspect = static_cast<double>(W) / H;
     if (this->Parallel)
     {
-      o[0] = x * this->Scale * aspect;
-      o[1] = y * this->Scale;
+      o[0] = (x - this->OffX) * this->Scale * aspect;
+      o[1] = (y - this->OffY) * this->Scale;
       o[2] = 0;
       u[0] = 0;
       u[1] = 0;
@@ -75,7 +82,7 @@ struct TestCamera
     }
     const double t = std::tan(this->Fovy * M_PI / 360);
     o[0] = o[1] = o[2] = 0;
-    const double d[3] = { x * t * aspect, y * t, -1 };
+    const double d[3] = { (x + this->OffX) * t * aspect, (y + this->OffY) * t, -1 };
     const double l = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
     for (int a = 0; a < 3; ++a)
     {
@@ -349,6 +356,156 @@ TEST(SphereCulling, GroupsFindTheSameBalls)
   each.erase(std::remove(each.begin(), each.end(), 0u), each.end());
   EXPECT_EQ(collected, each);
   EXPECT_LT(each.size(), balls.size() / 2);
+}
+
+// The closed-form rectangles of OpenGL's frustum and orthographic projections (StandardForm),
+// centered and off-center (the window center of a tile), both projections: the same nearest
+// point as the geometry shader's construction (the general path); every pixel center whose ray
+// passes within r (1 + 1e-4) of the center lies in the rectangle even with no margin (checked on
+// the whole viewport: a ball just off screen has none); the rectangle exceeds the general one by
+// at most a pixel (the 1e-4 growth) and is smaller for many perspective balls (the general
+// square around the silhouette circle is loose off axis); and what it finds hidden is behind
+// the ray-cast depth, at least as many balls as the general one finds.
+TEST(SphereCulling, ClosedFormRectanglesHoldEveryPixelTheRayMeets)
+{
+  for (int c = 0; c < 4; ++c)
+  {
+    TestCamera cam;
+    cam.Parallel = c % 2 == 1;
+    cam.Scale = 2.5;
+    cam.Fovy = 60;
+    cam.OffX = c >= 2 ? 0.6 : 0;
+    cam.OffY = c >= 2 ? -0.35 : 0;
+    const double center[3] = { 0.5, -0.4, -5 };
+    const std::vector<Ball> balls = Cloud(1200, 4, center, 0.1, 0.45, 31 + c);
+    std::vector<float> depth;
+    std::vector<int> first;
+    Cast(cam, balls, 0, depth, first);
+    paraviz::SphereCullView closed = ViewOf(cam, 0, depth);
+    ASSERT_TRUE(closed.StandardForm) << c;
+    paraviz::SphereCullView general = closed;
+    general.StandardForm = false;
+    paraviz::SphereCullView tight = closed;
+    tight.Margin = 0;
+    int hiddenClosed = 0, hiddenGeneral = 0, smaller = 0, met = 0;
+    for (const Ball& b : balls)
+    {
+      const paraviz::SphereFootprint fc = paraviz::SphereFootprintOf(closed, b.P, b.R);
+      const paraviz::SphereFootprint fg = paraviz::SphereFootprintOf(general, b.P, b.R);
+      const paraviz::SphereFootprint ft = paraviz::SphereFootprintOf(tight, b.P, b.R);
+      EXPECT_NEAR(fc.FrontDepth, fg.FrontDepth, 1e-12);
+      if (fc.Kind == paraviz::SphereFootprint::Pixels &&
+          fg.Kind == paraviz::SphereFootprint::Pixels)
+      {
+        EXPECT_GE(fc.X0, fg.X0 - 1);
+        EXPECT_LE(fc.X1, fg.X1 + 1);
+        EXPECT_GE(fc.Y0, fg.Y0 - 1);
+        EXPECT_LE(fc.Y1, fg.Y1 + 1);
+        smaller += (fc.X1 - fc.X0) * (fc.Y1 - fc.Y0) < (fg.X1 - fg.X0) * (fg.Y1 - fg.Y0);
+      }
+      if (ft.Kind != paraviz::SphereFootprint::Undecided)
+      {
+        // Slightly inside r (1 + 1e-4): a pixel center on the grown silhouette is a tie.
+        const double reach = double(b.R) * (1 + 0.999e-4);
+        for (int j = 0; j < cam.H; ++j)
+        {
+          for (int i = 0; i < cam.W; ++i)
+          {
+            double o[3], u[3];
+            cam.Ray(i, j, o, u);
+            const double q[3] = { b.P[0] - o[0], b.P[1] - o[1], b.P[2] - o[2] };
+            const double t = q[0] * u[0] + q[1] * u[1] + q[2] * u[2];
+            const double d2 = q[0] * q[0] + q[1] * q[1] + q[2] * q[2] - t * t;
+            if (t > 0 && d2 <= reach * reach)
+            {
+              ++met;
+              const bool in = ft.Kind == paraviz::SphereFootprint::Pixels && i >= ft.X0 &&
+                i <= ft.X1 && j >= ft.Y0 && j <= ft.Y1;
+              ASSERT_TRUE(in) << "case " << c << ": pixel " << i << " " << j << " outside " << ft.X0
+                              << ".." << ft.X1 << " x " << ft.Y0 << ".." << ft.Y1;
+            }
+          }
+        }
+      }
+      hiddenClosed += paraviz::FootprintHidden(closed, fc);
+      hiddenGeneral += paraviz::FootprintHidden(general, fg);
+    }
+    EXPECT_GT(met, 10000) << c;
+    if (!cam.Parallel)
+    {
+      EXPECT_GT(smaller, static_cast<int>(balls.size()) / 10) << c;
+    }
+    EXPECT_GT(hiddenGeneral, static_cast<int>(balls.size()) / 3) << c;
+    EXPECT_GE(hiddenClosed, hiddenGeneral) << c;
+    EXPECT_EQ(CheckHiddenIsBehind(cam, balls, 0, depth), hiddenClosed) << c;
+  }
+}
+
+// The rounds of one frame (NextCullRound), replayed on the CPU: each round's spheres are "drawn"
+// into the ray-cast depth; the depth after the last round equals the depth of all balls, every
+// ball is drawn at most once, the skipped ones never, and most balls are never drawn.
+TEST(SphereCulling, CullRoundsGiveTheImageOfAllBalls)
+{
+  for (bool parallel : { false, true })
+  {
+    TestCamera cam;
+    cam.Parallel = parallel;
+    cam.Scale = 2.5;
+    const double center[3] = { 0.3, -0.2, -6 };
+    const std::vector<Ball> balls = Cloud(2500, 4, center, 0.15, 0.4, parallel ? 41 : 43);
+    std::vector<float> points, radii;
+    for (const Ball& b : balls)
+    {
+      points.insert(points.end(), b.P, b.P + 3);
+      radii.push_back(b.R);
+    }
+    const std::int64_t n = static_cast<std::int64_t>(balls.size());
+    paraviz::SphereGroups groups;
+    paraviz::BuildSphereGroups(points.data(), radii.data(), 0, n, 16, groups);
+    // "Drawn before the rounds": a few balls, skipped by the rounds.
+    std::vector<char> skip(n, 0);
+    std::vector<Ball> drawn;
+    for (std::int64_t i = 0; i < n; i += 7)
+    {
+      skip[i] = 1;
+      drawn.push_back(balls[i]);
+    }
+    std::vector<float> depth, all;
+    std::vector<int> first;
+    Cast(cam, balls, 0, all, first);
+    paraviz::CullRoundRule rule;
+    rule.MinRound = 64;
+    paraviz::SphereCullRounds rounds;
+    std::vector<std::uint32_t> draw;
+    std::vector<int> times(n, 0);
+    int calls = 0;
+    for (bool more = true; more; ++calls)
+    {
+      Cast(cam, drawn, 0, depth, first);
+      paraviz::SphereCullView v = ViewOf(cam, 0, depth);
+      more =
+        paraviz::NextCullRound(v, groups, points.data(), radii.data(), 0, skip, rule, rounds, draw);
+      for (std::uint32_t i : draw)
+      {
+        ++times[i];
+        drawn.push_back(balls[i]);
+      }
+      ASSERT_LE(calls, rule.MaxRounds);
+    }
+    Cast(cam, drawn, 0, depth, first);
+    EXPECT_EQ(depth, all) << (parallel ? "parallel" : "perspective");
+    int once = 0;
+    for (std::int64_t i = 0; i < n; ++i)
+    {
+      EXPECT_LE(times[i], skip[i] ? 0 : 1) << i;
+      once += times[i];
+    }
+    EXPECT_EQ(static_cast<std::size_t>(once), rounds.Taken.size());
+    EXPECT_LT(once, static_cast<int>(n) / 2);
+    std::vector<std::uint32_t> rest;
+    paraviz::RemainingCullSpheres(groups, skip, rounds, rest);
+    EXPECT_TRUE(rest.empty());
+  }
 }
 
 // What the test cannot decide counts as not hidden: a ball holding the eye, a ball crossing

@@ -17,16 +17,19 @@ the same clipped spheres; IceT limits each rank's image to its props' bounds) ou
 and Point Gaussian splats at the edges of the ranks' data in IceT mode against ParaViz mode
 (IceT's image bounds must hold whole splats: vtkParaVizPointGaussianMapper).
 
-Tolerance: a pixel may differ (any channel, any amount) only where it is a depth tie: the two
-nearest first hits of the pixel's ray (computed here in double from the atoms and the camera)
-lie within TIE_PIXELS (2) pixel footprints of each other, i.e. the pixel touches the
-intersection curve of two spheres; and such pixels may be at most MAX_TIE_FRACTION (0.05%) of
-the foreground. Why: the reference goes through ParaView's IceT pass (floating viewport, its own
-projection matrix) and the ParaViz view through the plain camera, so the two renders do not
-rasterize with bit-identical matrices; where two spheres cross, the sphere that wins the depth
-test at a pixel next to the crossing can flip (seen: 5 pixels along one crossing at 8 ranks, an
-eye inside a box). Every other pixel must be equal: a wrong sphere over an area, a hole or a seam
-is not a tie.
+Tolerance: a pixel may differ (any channel, any amount) only where it is a depth tie: the pixel
+touches the intersection curve of the two spheres its ray hits first, computed here in double
+from the atoms and the camera: either their two first hits lie within TIE_PIXELS (2) pixel
+footprints of each other, or each of the two is the nearest hit at some ray within CURVE_PIXELS
+(1) pixel of the pixel centre (where both are hit near their rims the depths change by more than
+a footprint per pixel, and the curve still runs through the pixel); and such pixels may be at
+most MAX_TIE_FRACTION (0.05%) of the foreground. Why: the reference goes through ParaView's IceT
+pass (floating viewport, its own projection matrix) and the ParaViz view through the plain
+camera, so the two renders do not rasterize with bit-identical matrices; where two spheres
+cross, the sphere that wins the depth test at a pixel next to the crossing can flip (seen: 5
+pixels along one crossing at 8 ranks, an eye inside a box, larger radii: two spheres hit near
+their rims, so 3 of the 5 lie more than 2 footprints apart in depth). Every other pixel must be
+equal: a wrong sphere over an area, a hole or a seam is not a tie.
 Also checked: remote rendering happened, compositor=ParaViz with the metadata partition,
 ghost_atoms equals the ghosts the partition made (all ranks) and ghost_exchange_s stays the same
 in every frame (camera moves never re-execute the pipeline; in pvbatch also the partition's
@@ -62,6 +65,7 @@ ATOMS = 700
 RADIUS = "0.2 + 0.15 * type"  # 0.35, 0.5, 0.65 for types 1, 2, 3
 LARGER_RADIUS = "0.25 + 0.2 * type"
 TIE_PIXELS = 2.0
+CURVE_PIXELS = 1.0
 MAX_TIE_FRACTION = 0.0005
 ON_CUTS = [(4.0, 2.5, 1.5), (6.0, 7.5, 6.5), (8.0, 5.0, 4.0), (6.0, 5.0, 2.0), (2.0, 5.0, 4.0),
            (10.0, 3.0, 4.0), (6.0, 5.0, 4.0)]
@@ -189,15 +193,28 @@ def pixel_ray(view, px, py):
     return p0, (p1 - p0) / np.linalg.norm(p1 - p0)
 
 
-def is_tie(view, atoms, r, px, py):
-    """Whether the two nearest first hits (in front of the eye) of the pixel's ray are within
-    TIE_PIXELS pixel footprints (the pixel's width at that distance) of each other."""
+def first_hits(view, atoms, r, px, py):
+    """Atom indices and distances of the pixel ray's first hits in front of the eye, nearest
+    first; (px, py) may be fractional (pixel centres at integers)."""
     o, d = pixel_ray(view, px, py)
     oc = atoms[:, 1:] - o
     b = oc @ d
     disc = b * b - ((oc * oc).sum(axis=1) - r * r)
-    t = np.sort(b[disc > 0] - np.sqrt(disc[disc > 0]))
-    t = t[t > 0]
+    idx = np.nonzero(disc > 0)[0]
+    t = b[idx] - np.sqrt(disc[idx])
+    keep = t > 0
+    idx, t = idx[keep], t[keep]
+    order = np.argsort(t)
+    return idx[order], t[order]
+
+
+def is_tie(view, atoms, r, px, py):
+    """Whether the pixel touches the intersection curve of the two spheres its ray hits first:
+    their first hits lie within TIE_PIXELS pixel footprints (the pixel's width at that distance)
+    of each other, or, where the two surfaces meet at a steep angle to the screen (both hit near
+    their rims, where depth changes fast from pixel to pixel), each of the two is the nearest hit
+    somewhere within CURVE_PIXELS of the pixel centre (a 5 x 5 grid of rays)."""
+    idx, t = first_hits(view, atoms, r, px, py)
     if len(t) < 2:
         return False
     h = view.ViewSize[1]
@@ -205,7 +222,16 @@ def is_tie(view, atoms, r, px, py):
         footprint = 2.0 * view.CameraParallelScale / h
     else:
         footprint = 2.0 * t[0] * np.tan(np.radians(0.5 * view.CameraViewAngle)) / h
-    return t[1] - t[0] <= TIE_PIXELS * footprint
+    if t[1] - t[0] <= TIE_PIXELS * footprint:
+        return True
+    pair = (idx[0], idx[1])
+    nearest = set()
+    for dx in np.linspace(-CURVE_PIXELS, CURVE_PIXELS, 5):
+        for dy in np.linspace(-CURVE_PIXELS, CURVE_PIXELS, 5):
+            near, _ = first_hits(view, atoms, r, px + dx, py + dy)
+            if len(near) >= 2 and set(near[:2]) == set(pair):
+                nearest.add(near[0])
+    return len(nearest) == 2
 
 
 def differing(view, img, ref, atoms, r):

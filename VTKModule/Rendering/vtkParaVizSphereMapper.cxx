@@ -821,59 +821,30 @@ bool vtkParaVizSphereMapper::DrawCulled(vtkRenderer* ren, vtkActor* act, vtkPoly
   {
     skip[i] = 1;
   }
-  // Footprints are computed once a frame (they do not depend on the depth).
-  std::vector<paraviz::SphereFootprint> left;
+  paraviz::SphereCullRounds rounds;
+  paraviz::CullRoundRule rule;
+  rule.MaxRounds = MaxCullRounds;
+  rule.Fraction = RoundFraction;
+  rule.MinRound = MinCullRound;
   std::vector<std::uint32_t> round;
-  for (int k = 0; k == 0 || !left.empty(); ++k)
+  for (bool more = true; more;)
   {
-    round.clear();
-    if (!ReadDepth(state, x, y, width, height, I.Depth))
+    if (ReadDepth(state, x, y, width, height, I.Depth))
+    {
+      WithPoints(points,
+                 [&](const auto* p) {
+                   more =
+                     paraviz::NextCullRound(view, I.Groups, p, r, 0.0f, skip, rule, rounds, round);
+                 });
+    }
+    else
     {
       I.CullingFailed = true;
       vtkWarningMacro("ParaViz Spheres: reading the depth buffer back failed; occlusion culling "
                       "is left out from now on.");
-      for (const paraviz::SphereFootprint& fp : left)
-      {
-        round.push_back(fp.Index);
-      }
-      for (vtkIdType i = 0; k == 0 && i < n; ++i)
-      {
-        if (!skip[i])
-        {
-          round.push_back(static_cast<std::uint32_t>(i));
-        }
-      }
-      left.clear();
-    }
-    else
-    {
-      if (k == 0)
-      {
-        WithPoints(points,
-                   [&](const auto* p)
-                   { paraviz::CollectUnhiddenSpheres(view, I.Groups, p, r, 0.0f, skip, left); });
-      }
-      else
-      {
-        paraviz::KeepUnhiddenFootprints(view, left);
-      }
-      std::size_t take = std::max(left.size() / RoundFraction, MinCullRound);
-      if (k + 1 == MaxCullRounds || take >= left.size())
-      {
-        take = left.size();
-      }
-      else
-      {
-        // The nearest `take` by nearest-point depth first.
-        std::nth_element(left.begin(), left.begin() + take, left.end(),
-                         [](const paraviz::SphereFootprint& a, const paraviz::SphereFootprint& b)
-                         { return a.FrontDepth < b.FrontDepth; });
-      }
-      for (std::size_t i = 0; i < take; ++i)
-      {
-        round.push_back(left[i].Index);
-      }
-      left.erase(left.begin(), left.begin() + take);
+      round.clear();
+      paraviz::RemainingCullSpheres(I.Groups, skip, rounds, round);
+      more = false;
     }
     impostors->Subset = &round;
     impostors->Render(ren, act);
@@ -883,12 +854,19 @@ bool vtkParaVizSphereMapper::DrawCulled(vtkRenderer* ren, vtkActor* act, vtkPoly
   I.Drawn = static_cast<vtkIdType>(drawnNow.size());
   I.Spheres = n;
   I.Culled = true;
-  // The next render's first spheres: those drawn now that show in the finished depth.
+  // The next render's first spheres: those drawn now that show in the finished depth (the
+  // rounds' spheres by the footprints they were culled with).
   if (!I.CullingFailed && ReadDepth(state, x, y, width, height, I.Depth))
   {
     WithPoints(points,
                [&](const auto* p)
-               { paraviz::KeepShowingSpheres(view, p, r, 0.0f, ShowsTolerance, drawnNow); });
+               { paraviz::KeepShowingSpheres(view, p, r, 0.0f, ShowsTolerance, I.Likely); });
+    paraviz::KeepShowingFootprints(view, ShowsTolerance, rounds.Taken);
+    drawnNow = I.Likely;
+    for (const paraviz::SphereFootprint& fp : rounds.Taken)
+    {
+      drawnNow.push_back(fp.Index);
+    }
   }
   std::sort(drawnNow.begin(), drawnNow.end());
   I.Likely.swap(drawnNow);
