@@ -33,7 +33,7 @@ void ClipToContent(const SubImage& image, int& begin, int& end)
 
 /// Appends one run "skip, count, colors[, depths]" of pixels [s, e) at word w of scratch.
 void AppendRun(const SubImage& image, bool withDepth, int previousEnd, int s, int e,
-  std::vector<uint32_t>& scratch, size_t& w)
+               std::vector<uint32_t>& scratch, size_t& w)
 {
   scratch[w++] = static_cast<uint32_t>(s - previousEnd);
   scratch[w++] = static_cast<uint32_t>(e - s);
@@ -52,12 +52,16 @@ void AppendRun(const SubImage& image, bool withDepth, int previousEnd, int s, in
  * Returns the number of words; *pixels gets the number of pixels packed.
  */
 size_t PackRuns(const SubImage& image, int begin, int end,
-  const std::vector<PixelInterval>* covered, bool onlyNonEmpty, bool withDepth,
-  std::vector<uint32_t>& scratch, std::uint64_t& pixels)
+                const std::vector<PixelInterval>* covered, bool onlyNonEmpty, bool withDepth,
+                std::vector<uint32_t>& scratch, std::uint64_t& pixels)
 {
   // Worst case: alternating pixels, (skip, count, color[, depth]) per pixel.
   const size_t n = static_cast<size_t>(std::max(end - begin, 0));
-  scratch.resize(HeaderWords + n * (withDepth ? 4 : 3) / 2 + 4);
+  const size_t most = HeaderWords + n * (withDepth ? 4 : 3) / 2 + 4;
+  if (scratch.size() < most)
+  {
+    scratch.resize(most); // grown only: a resize up fills the new words with zeros
+  }
   size_t w = HeaderWords;
   int previousEnd = begin;
   const std::vector<PixelInterval> none;
@@ -66,20 +70,13 @@ size_t PackRuns(const SubImage& image, int begin, int end,
     int p = u.first;
     while (p < u.second)
     {
-      int s = p;
-      while (onlyNonEmpty && s < u.second && IsEmptyPixel(image.Color[s]))
-      {
-        ++s;
-      }
+      const int s = onlyNonEmpty ? NextPixelOfKind(image.Color.data(), p, u.second, true) : p;
       if (s == u.second)
       {
         break;
       }
-      int e = s + 1;
-      while (e < u.second && !(onlyNonEmpty && IsEmptyPixel(image.Color[e])))
-      {
-        ++e;
-      }
+      const int e =
+        onlyNonEmpty ? NextPixelOfKind(image.Color.data(), s + 1, u.second, false) : u.second;
       AppendRun(image, withDepth, previousEnd, s, e, scratch, w);
       pixels += static_cast<std::uint64_t>(e - s);
       previousEnd = p = e;
@@ -89,8 +86,8 @@ size_t PackRuns(const SubImage& image, int begin, int end,
 }
 
 /// Sends [begin, end) of the span encoding without copying (header + colors + depths).
-void SendSpanInPlace(
-  MPI_Comm comm, int dest, int tag, const SubImage& image, const Header& h, FrameStats& stats)
+void SendSpanInPlace(MPI_Comm comm, int dest, int tag, const SubImage& image, const Header& h,
+                     FrameStats& stats)
 {
   const int n = h.End - h.Begin;
   int lengths[3] = { static_cast<int>(sizeof(Header)), 0, 0 };
@@ -125,7 +122,7 @@ void SendSpanInPlace(
 
 /// Sends `bytes` bytes of data (blocking, or MPI_Isend with request) and counts them.
 void SendBytes(MPI_Comm comm, int dest, int tag, const void* data, int bytes, FrameStats& stats,
-  MPI_Request* request)
+               MPI_Request* request)
 {
   if (request)
   {
@@ -141,10 +138,10 @@ void SendBytes(MPI_Comm comm, int dest, int tag, const void* data, int bytes, Fr
 
 /// Sends words of scratch (blocking, or MPI_Isend with request) and counts them.
 void SendPacked(MPI_Comm comm, int dest, int tag, const std::vector<uint32_t>& scratch,
-  size_t words, FrameStats& stats, MPI_Request* request)
+                size_t words, FrameStats& stats, MPI_Request* request)
 {
   SendBytes(comm, dest, tag, scratch.data(), static_cast<int>(words * sizeof(uint32_t)), stats,
-    request);
+            request);
 }
 
 /**
@@ -153,7 +150,7 @@ void SendPacked(MPI_Comm comm, int dest, int tag, const std::vector<uint32_t>& s
  * integrated, or -1 when the payload does not match its header (nothing is read out of bounds).
  */
 long long IntegrateMessage(SubImage& image, const Header& h, const uint32_t* payload,
-  size_t payloadWords, bool withDepth, int localRank)
+                           size_t payloadWords, bool withDepth, int localRank)
 {
   const long long n = static_cast<long long>(h.End) - h.Begin;
   if (n <= 0)
@@ -199,7 +196,7 @@ long long IntegrateMessage(SubImage& image, const Header& h, const uint32_t* pay
       return -1;
     }
     integrate(payload + w, reinterpret_cast<const float*>(payload + w + count),
-      static_cast<int>(pos), static_cast<int>(pos + count));
+              static_cast<int>(pos), static_cast<int>(pos + count));
     w += count * perPixel;
     pos += count;
     merged += count;
@@ -210,13 +207,13 @@ long long IntegrateMessage(SubImage& image, const Header& h, const uint32_t* pay
 } // namespace
 
 void SendPixels(MPI_Comm comm, int dest, int tag, const SubImage& image, int begin, int end,
-  const std::vector<PixelInterval>* covered, const PixelMessage& what,
-  std::vector<uint32_t>& scratch, FrameStats& stats, MPI_Request* request)
+                const std::vector<PixelInterval>* covered, const PixelMessage& what,
+                std::vector<uint32_t>& scratch, FrameStats& stats, MPI_Request* request)
 {
   ClipToContent(image, begin, end);
   const bool runs = what.Encoding != 0 || covered != nullptr;
-  Header h{ what.VisibilityRank, begin, end, image.Width, image.Height, what.WithDepth ? 1 : 0,
-    what.HullEnd, runs ? 1 : 0 };
+  Header h{ what.VisibilityRank,    begin,        end,         image.Width, image.Height,
+            what.WithDepth ? 1 : 0, what.HullEnd, runs ? 1 : 0 };
   if (!runs && !request)
   {
     SendSpanInPlace(comm, dest, tag, image, h, stats);
@@ -225,8 +222,8 @@ void SendPixels(MPI_Comm comm, int dest, int tag, const SubImage& image, int beg
   size_t words = 0;
   if (runs)
   {
-    words = PackRuns(
-      image, begin, end, covered, what.Encoding != 0, what.WithDepth, scratch, stats.PixelsSent);
+    words = PackRuns(image, begin, end, covered, what.Encoding != 0, what.WithDepth, scratch,
+                     stats.PixelsSent);
   }
   else
   {
@@ -244,8 +241,37 @@ void SendPixels(MPI_Comm comm, int dest, int tag, const SubImage& image, int beg
   SendPacked(comm, dest, tag, scratch, words, stats, request);
 }
 
+void SendPixelRuns(MPI_Comm comm, int dest, int tag, const SubImage& image,
+                   const std::vector<PixelInterval>& runs, const PixelMessage& what,
+                   std::vector<uint32_t>& scratch, FrameStats& stats)
+{
+  const int begin = runs.empty() ? 0 : runs.front().first;
+  const int end = runs.empty() ? 0 : runs.back().second;
+  const Header h{ what.VisibilityRank,    begin,        end, image.Width, image.Height,
+                  what.WithDepth ? 1 : 0, what.HullEnd, 1 };
+  size_t words = HeaderWords;
+  for (const PixelInterval& u : runs)
+  {
+    words += 2 + static_cast<size_t>(u.second - u.first) * (what.WithDepth ? 2 : 1);
+  }
+  if (scratch.size() < words)
+  {
+    scratch.resize(words);
+  }
+  size_t w = HeaderWords;
+  int previousEnd = begin;
+  for (const PixelInterval& u : runs)
+  {
+    AppendRun(image, what.WithDepth, previousEnd, u.first, u.second, scratch, w);
+    stats.PixelsSent += static_cast<std::uint64_t>(u.second - u.first);
+    previousEnd = u.second;
+  }
+  std::memcpy(scratch.data(), &h, sizeof(Header));
+  SendPacked(comm, dest, tag, scratch, w, stats, nullptr);
+}
+
 const Header* ReceiveMessage(MPI_Comm comm, int source, int tag, std::vector<uint32_t>& buffer,
-  int& bytes, FrameStats& stats, bool final)
+                             int& bytes, FrameStats& stats, bool final)
 {
   MPI_Status status;
   MPI_Probe(source, tag, comm, &status);
@@ -262,7 +288,8 @@ const Header* ReceiveMessage(MPI_Comm comm, int source, int tag, std::vector<uin
 }
 
 bool ReceiveAndIntegrate(MPI_Comm comm, int source, int tag, SubImage& image, bool withDepth,
-  int localRank, std::vector<uint32_t>& buffer, FrameStats& stats, int* hullEnd, bool final)
+                         int localRank, std::vector<uint32_t>& buffer, FrameStats& stats,
+                         int* hullEnd, bool final)
 {
   const double t0 = MPI_Wtime();
   int bytes = 0;
@@ -270,7 +297,7 @@ bool ReceiveAndIntegrate(MPI_Comm comm, int source, int tag, SubImage& image, bo
   const double t1 = MPI_Wtime();
   stats.ExchangeSeconds += t1 - t0;
   if (!h || h->Width != image.Width || h->Height != image.Height ||
-    (h->HasDepth != 0) != withDepth || h->Begin < 0 || h->End > image.NumberOfPixels())
+      (h->HasDepth != 0) != withDepth || h->Begin < 0 || h->End > image.NumberOfPixels())
   {
     return false;
   }
@@ -278,8 +305,9 @@ bool ReceiveAndIntegrate(MPI_Comm comm, int source, int tag, SubImage& image, bo
   {
     *hullEnd = h->HullEnd;
   }
-  const long long merged = IntegrateMessage(image, *h, buffer.data() + HeaderWords,
-    (bytes - sizeof(Header)) / sizeof(uint32_t), withDepth, localRank);
+  const long long merged =
+    IntegrateMessage(image, *h, buffer.data() + HeaderWords,
+                     (bytes - sizeof(Header)) / sizeof(uint32_t), withDepth, localRank);
   stats.MergeSeconds += MPI_Wtime() - t1;
   if (merged < 0)
   {
@@ -297,11 +325,11 @@ namespace
  * they travel as varints (PackVarints) right behind the 32-byte header. Counted as a mask.
  */
 void SendMask(MPI_Comm comm, int dest, std::vector<uint32_t>& scratch, FrameStats& stats,
-  MPI_Request* request)
+              MPI_Request* request)
 {
   static thread_local std::vector<uint8_t> packed;
   packed.assign(reinterpret_cast<const uint8_t*>(scratch.data()),
-    reinterpret_cast<const uint8_t*>(scratch.data() + HeaderWords));
+                reinterpret_cast<const uint8_t*>(scratch.data() + HeaderWords));
   PackVarints(scratch.data() + HeaderWords, scratch.size() - HeaderWords, packed);
   scratch.resize((packed.size() + sizeof(uint32_t) - 1) / sizeof(uint32_t));
   std::memcpy(scratch.data(), packed.data(), packed.size());
@@ -314,7 +342,7 @@ void SendMask(MPI_Comm comm, int dest, std::vector<uint32_t>& scratch, FrameStat
 } // namespace
 
 void SendCoverage(MPI_Comm comm, int dest, const SubImage& image, int begin, int end, bool covers,
-  std::vector<uint32_t>& scratch, FrameStats& stats)
+                  std::vector<uint32_t>& scratch, FrameStats& stats)
 {
   const double t0 = MPI_Wtime();
   begin = std::max(begin, image.Begin);
@@ -332,7 +360,8 @@ void SendCoverage(MPI_Comm comm, int dest, const SubImage& image, int begin, int
 }
 
 void SendIntervals(MPI_Comm comm, int dest, const std::vector<PixelInterval>& covered, int width,
-  int height, std::vector<uint32_t>& scratch, FrameStats& stats, MPI_Request* request)
+                   int height, std::vector<uint32_t>& scratch, FrameStats& stats,
+                   MPI_Request* request)
 {
   const double t0 = MPI_Wtime();
   const int begin = covered.empty() ? 0 : covered.front().first;
@@ -346,7 +375,7 @@ void SendIntervals(MPI_Comm comm, int dest, const std::vector<PixelInterval>& co
 }
 
 bool ReceiveCoverage(MPI_Comm comm, int source, std::vector<uint32_t>& buffer,
-  std::vector<PixelInterval>& covered, FrameStats& stats)
+                     std::vector<PixelInterval>& covered, FrameStats& stats)
 {
   const double t0 = MPI_Wtime();
   int bytes = 0;
@@ -356,7 +385,7 @@ bool ReceiveCoverage(MPI_Comm comm, int source, std::vector<uint32_t>& buffer,
   static thread_local std::vector<uint32_t> runs;
   return h && h->Encoding == 2 &&
     UnpackVarints(reinterpret_cast<const uint8_t*>(buffer.data()) + sizeof(Header),
-      static_cast<size_t>(bytes) - sizeof(Header), runs) &&
+                  static_cast<size_t>(bytes) - sizeof(Header), runs) &&
     DecodeCoverage(runs.data(), runs.size(), h->Begin, h->End, covered);
 }
 
@@ -371,7 +400,7 @@ std::vector<int> RankOfBox(const std::vector<int>& boxOfRank, int size)
 }
 
 int GroupRank(const std::array<int, 3>& dims, const std::array<int, 3>& viewer,
-  const std::array<int, 3>& coords, int axis, int hullEnd)
+              const std::array<int, 3>& coords, int axis, int hullEnd)
 {
   auto distance = [](int e, int lo, int hi) { return std::max(0, std::max(lo - e, e - hi)); };
   int rank = 0;

@@ -61,13 +61,24 @@ struct PixelMessage
  * pixels sent in stats.
  */
 void SendPixels(MPI_Comm comm, int dest, int tag, const SubImage& image, int begin, int end,
-  const std::vector<PixelInterval>* covered, const PixelMessage& what,
-  std::vector<uint32_t>& scratch, FrameStats& stats, MPI_Request* request = nullptr);
+                const std::vector<PixelInterval>* covered, const PixelMessage& what,
+                std::vector<uint32_t>& scratch, FrameStats& stats, MPI_Request* request = nullptr);
+
+/**
+ * Sends exactly the pixels of `runs` (sorted, disjoint intervals of image's non-empty pixels, as
+ * CoveredIntervals gives them, less what need not travel) to dest as one message in the runs
+ * encoding: the bytes SendPixels would send for the same pixels, without scanning the image for
+ * them (only the runs' pixels are read). The header's span is the runs' extent. Blocking; counts
+ * as SendPixels does.
+ */
+void SendPixelRuns(MPI_Comm comm, int dest, int tag, const SubImage& image,
+                   const std::vector<PixelInterval>& runs, const PixelMessage& what,
+                   std::vector<uint32_t>& scratch, FrameStats& stats);
 
 /// Receives one message into buffer; returns its header (payload follows it) or nullptr when
 /// the message is too short to hold one. final: counted in FinalBytesReceived too.
 const Header* ReceiveMessage(MPI_Comm comm, int source, int tag, std::vector<uint32_t>& buffer,
-  int& bytes, FrameStats& stats, bool final = false);
+                             int& bytes, FrameStats& stats, bool final = false);
 
 /**
  * Receives a pixel message from source and integrates it into image: Table 3 with the two group
@@ -75,8 +86,8 @@ const Header* ReceiveMessage(MPI_Comm comm, int source, int tag, std::vector<uin
  * does not fit the image; *hullEnd gets the sender's HullEnd when given.
  */
 bool ReceiveAndIntegrate(MPI_Comm comm, int source, int tag, SubImage& image, bool withDepth,
-  int localRank, std::vector<uint32_t>& buffer, FrameStats& stats, int* hullEnd = nullptr,
-  bool final = false);
+                         int localRank, std::vector<uint32_t>& buffer, FrameStats& stats,
+                         int* hullEnd = nullptr, bool final = false);
 
 /**
  * Occlusion-aware sending, receiving side: sends dest the coverage of image over [begin, end)
@@ -85,7 +96,7 @@ bool ReceiveAndIntegrate(MPI_Comm comm, int source, int tag, SubImage& image, bo
  * Counted in BytesSent/MessagesSent and MaskBytesSent/MaskMessagesSent.
  */
 void SendCoverage(MPI_Comm comm, int dest, const SubImage& image, int begin, int end, bool covers,
-  std::vector<uint32_t>& scratch, FrameStats& stats);
+                  std::vector<uint32_t>& scratch, FrameStats& stats);
 
 /**
  * A coverage mask made of intervals (sorted, disjoint) instead of an image's pixels, in
@@ -93,12 +104,13 @@ void SendCoverage(MPI_Comm comm, int dest, const SubImage& image, int begin, int
  * `request` an MPI_Isend (scratch must stay untouched until it completes). Counted as a mask.
  */
 void SendIntervals(MPI_Comm comm, int dest, const std::vector<PixelInterval>& covered, int width,
-  int height, std::vector<uint32_t>& scratch, FrameStats& stats, MPI_Request* request);
+                   int height, std::vector<uint32_t>& scratch, FrameStats& stats,
+                   MPI_Request* request);
 
 /// The sending side: receives a coverage mask from source into covered intervals. False when
 /// the message is malformed.
 bool ReceiveCoverage(MPI_Comm comm, int source, std::vector<uint32_t>& buffer,
-  std::vector<PixelInterval>& covered, FrameStats& stats);
+                     std::vector<PixelInterval>& covered, FrameStats& stats);
 
 /// The inverse of CompositeLayout::BoxOfRank (empty: identity) for a communicator of `size`.
 std::vector<int> RankOfBox(const std::vector<int>& boxOfRank, int size);
@@ -114,7 +126,7 @@ std::vector<int> RankOfBox(const std::vector<int>& boxOfRank, int size);
  * not: see the "idle-row-of-the-eye" case of the MPI test).
  */
 int GroupRank(const std::array<int, 3>& dims, const std::array<int, 3>& viewer,
-  const std::array<int, 3>& coords, int axis, int hullEnd);
+              const std::array<int, 3>& coords, int axis, int hullEnd);
 
 } // namespace message
 } // namespace paraviz

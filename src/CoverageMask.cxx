@@ -32,8 +32,8 @@ void EncodeCoverage(const uint32_t* color, int begin, int end, std::vector<uint3
   }
 }
 
-bool DecodeCoverage(
-  const uint32_t* runs, size_t count, int begin, int end, std::vector<PixelInterval>& covered)
+bool DecodeCoverage(const uint32_t* runs, size_t count, int begin, int end,
+                    std::vector<PixelInterval>& covered)
 {
   covered.clear();
   if (count % 2 != 0)
@@ -55,8 +55,8 @@ bool DecodeCoverage(
   return true;
 }
 
-std::vector<PixelInterval> UncoveredIntervals(
-  int begin, int end, const std::vector<PixelInterval>& covered)
+std::vector<PixelInterval> UncoveredIntervals(int begin, int end,
+                                              const std::vector<PixelInterval>& covered)
 {
   std::vector<PixelInterval> out;
   int p = begin;
@@ -79,31 +79,25 @@ std::vector<PixelInterval> UncoveredIntervals(
   return out;
 }
 
-void CoveredIntervals(const uint32_t* color, int begin, int end, std::vector<PixelInterval>& covered)
+void CoveredIntervals(const uint32_t* color, int begin, int end,
+                      std::vector<PixelInterval>& covered)
 {
   covered.clear();
   int p = begin;
   while (p < end)
   {
-    while (p < end && IsEmptyPixel(color[p]))
-    {
-      ++p;
-    }
-    if (p == end)
+    const int s = NextPixelOfKind(color, p, end, true);
+    if (s == end)
     {
       return;
     }
-    const int s = p;
-    while (p < end && !IsEmptyPixel(color[p]))
-    {
-      ++p;
-    }
+    p = NextPixelOfKind(color, s + 1, end, false);
     covered.emplace_back(s, p);
   }
 }
 
 void UniteIntervals(const std::vector<PixelInterval>& a, const std::vector<PixelInterval>& b,
-  std::vector<PixelInterval>& out)
+                    std::vector<PixelInterval>& out)
 {
   out.clear();
   out.reserve(a.size() + b.size());
@@ -119,6 +113,33 @@ void UniteIntervals(const std::vector<PixelInterval>& a, const std::vector<Pixel
     else
     {
       out.push_back(next);
+    }
+  }
+}
+
+void SubtractIntervals(const std::vector<PixelInterval>& a, const std::vector<PixelInterval>& b,
+                       std::vector<PixelInterval>& out)
+{
+  out.clear();
+  size_t j = 0;
+  for (const PixelInterval& u : a)
+  {
+    int p = u.first;
+    while (j < b.size() && b[j].second <= p)
+    {
+      ++j; // b[j] ends before what is left of u
+    }
+    for (size_t k = j; k < b.size() && b[k].first < u.second; ++k)
+    {
+      if (b[k].first > p)
+      {
+        out.emplace_back(p, b[k].first);
+      }
+      p = std::max(p, b[k].second);
+    }
+    if (p < u.second)
+    {
+      out.emplace_back(p, u.second);
     }
   }
 }

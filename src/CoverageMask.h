@@ -28,28 +28,36 @@ void EncodeCoverage(const uint32_t* color, int begin, int end, std::vector<uint3
  * disjoint, absolute pixel indices). Returns false, with `covered` unspecified, when the runs
  * are malformed (odd count, a covered run of length 0 after the first pair, or past `end`).
  */
-bool DecodeCoverage(
-  const uint32_t* runs, size_t count, int begin, int end, std::vector<PixelInterval>& covered);
+bool DecodeCoverage(const uint32_t* runs, size_t count, int begin, int end,
+                    std::vector<PixelInterval>& covered);
 
 /**
  * The sub-intervals of [begin, end) that `covered` (sorted, disjoint) leaves out, in order.
  * Without covered intervals this is [begin, end) itself (nothing when begin >= end).
  */
-std::vector<PixelInterval> UncoveredIntervals(
-  int begin, int end, const std::vector<PixelInterval>& covered);
+std::vector<PixelInterval> UncoveredIntervals(int begin, int end,
+                                              const std::vector<PixelInterval>& covered);
 
 /**
  * The covered intervals of an image's pixels [begin, end): its runs of non-empty pixels, in
  * order (what EncodeCoverage describes, as intervals). Replaces the contents of `covered`.
  */
-void CoveredIntervals(const uint32_t* color, int begin, int end, std::vector<PixelInterval>& covered);
+void CoveredIntervals(const uint32_t* color, int begin, int end,
+                      std::vector<PixelInterval>& covered);
 
 /**
  * The union of two sorted, disjoint interval lists, sorted and disjoint (touching intervals
  * merged). `out` must not alias a or b.
  */
 void UniteIntervals(const std::vector<PixelInterval>& a, const std::vector<PixelInterval>& b,
-  std::vector<PixelInterval>& out);
+                    std::vector<PixelInterval>& out);
+
+/**
+ * The parts of `a` outside `b` (both sorted, disjoint), sorted and disjoint: a \ b. `out` must
+ * not alias a or b.
+ */
+void SubtractIntervals(const std::vector<PixelInterval>& a, const std::vector<PixelInterval>& b,
+                       std::vector<PixelInterval>& out);
 
 /**
  * EncodeCoverage's runs for covered intervals (sorted, disjoint, non-empty) instead of an image,

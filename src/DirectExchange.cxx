@@ -18,8 +18,8 @@ namespace
  * malformed.
  */
 bool DirectCoverageScan(MPI_Comm comm, const std::vector<int>& rankAt, int position,
-  const std::vector<PixelInterval>& own, int width, int height, std::vector<PixelInterval>& front,
-  FrameStats& stats)
+                        const std::vector<PixelInterval>& own, int width, int height,
+                        std::vector<PixelInterval>& front, FrameStats& stats)
 {
   static thread_local std::vector<uint32_t> scratch, buffer;
   std::vector<PixelInterval> window = own, received, merged;
@@ -32,8 +32,8 @@ bool DirectCoverageScan(MPI_Comm comm, const std::vector<int>& rankAt, int posit
     MPI_Request request = MPI_REQUEST_NULL;
     if (position + d < P)
     {
-      message::SendIntervals(
-        comm, rankAt[position + d], window, width, height, scratch, stats, &request);
+      message::SendIntervals(comm, rankAt[position + d], window, width, height, scratch, stats,
+                             &request);
     }
     if (position - d >= 0)
     {
@@ -72,9 +72,9 @@ std::vector<int> FrontToBackBoxes(const std::array<int, 3>& dims, const std::arr
 }
 
 bool CompositeByDirectSend(MPI_Comm comm, const Decomposition& decomposition,
-  const CompositeLayout& layout, const std::array<int, 3>& viewer,
-  const std::vector<char>* activeBoxes, SubImage& image, FrameStats& stats,
-  std::ostringstream& problems)
+                           const CompositeLayout& layout, const std::array<int, 3>& viewer,
+                           const std::vector<char>* activeBoxes, SubImage& image, FrameStats& stats,
+                           std::ostringstream& problems)
 {
   int me = 0, size = 0;
   MPI_Comm_rank(comm, &me);
@@ -113,9 +113,12 @@ bool CompositeByDirectSend(MPI_Comm comm, const Decomposition& decomposition,
   if (me != layout.Root)
   {
     const double t = MPI_Wtime();
+    // What this rank shows: its non-empty runs outside the front coverage (no second scan).
+    std::vector<PixelInterval> shown;
+    SubtractIntervals(own, front, shown);
     const message::PixelMessage what{ position, 0, false, 1 };
-    message::SendPixels(comm, layout.Root, message::FinalTag, image, image.Begin, image.End,
-      &front, what, scratch, stats);
+    message::SendPixelRuns(comm, layout.Root, message::FinalTag, image, shown, what, scratch,
+                           stats);
     stats.ExchangeSeconds += MPI_Wtime() - t;
     return ok;
   }
@@ -124,7 +127,8 @@ bool CompositeByDirectSend(MPI_Comm comm, const Decomposition& decomposition,
   for (int p = 0; p < senders; ++p)
   {
     if (!message::ReceiveAndIntegrate(comm, MPI_ANY_SOURCE, message::FinalTag, image, false,
-          position >= 0 ? position : INT_MAX, buffer, stats, nullptr, true))
+                                      position >= 0 ? position : INT_MAX, buffer, stats, nullptr,
+                                      true))
     {
       ok = false;
       problems << "a message of the direct exchange did not fit; ";

@@ -31,11 +31,7 @@ void SubImage::Clear()
 void SubImage::ComputeSpan()
 {
   const int n = this->NumberOfPixels();
-  int b = 0;
-  while (b < n && IsEmptyPixel(this->Color[b]))
-  {
-    ++b;
-  }
+  int b = NextPixelOfKind(this->Color.data(), 0, n, true);
   int e = n;
   while (e > b && IsEmptyPixel(this->Color[e - 1]))
   {
@@ -71,19 +67,17 @@ void UniteSpan(SubImage& local, int begin, int end)
 } // namespace
 
 int IntegrateByRank(SubImage& local, int localRank, const uint32_t* receivedColor, int begin,
-  int end, int receivedRank)
+                    int end, int receivedRank)
 {
   uint32_t* dst = local.Color.data() + begin;
   const int n = end - begin;
   if (localRank < receivedRank)
   {
-    // Local is in front: received pixels only fill the local holes.
+    // Local is in front: received pixels only fill the local holes. (Written as a select that
+    // stores every pixel, which the compiler vectorizes; a conditional store it does not.)
     for (int p = 0; p < n; ++p)
     {
-      if (IsEmptyPixel(dst[p]))
-      {
-        dst[p] = receivedColor[p];
-      }
+      dst[p] = IsEmptyPixel(dst[p]) ? receivedColor[p] : dst[p];
     }
   }
   else
@@ -91,10 +85,7 @@ int IntegrateByRank(SubImage& local, int localRank, const uint32_t* receivedColo
     // Received is in front (or tied: equal ranks never overlap): its opaque pixels win.
     for (int p = 0; p < n; ++p)
     {
-      if (!IsEmptyPixel(receivedColor[p]))
-      {
-        dst[p] = receivedColor[p];
-      }
+      dst[p] = IsEmptyPixel(receivedColor[p]) ? dst[p] : receivedColor[p];
     }
   }
   UniteSpan(local, begin, end);
@@ -102,18 +93,16 @@ int IntegrateByRank(SubImage& local, int localRank, const uint32_t* receivedColo
 }
 
 void IntegrateByDepth(SubImage& local, const uint32_t* receivedColor, const float* receivedDepth,
-  int begin, int end)
+                      int begin, int end)
 {
   uint32_t* color = local.Color.data() + begin;
   float* depth = local.Depth.data() + begin;
   const int n = end - begin;
   for (int p = 0; p < n; ++p)
   {
-    if (receivedDepth[p] < depth[p])
-    {
-      depth[p] = receivedDepth[p];
-      color[p] = receivedColor[p];
-    }
+    const bool nearer = receivedDepth[p] < depth[p];
+    depth[p] = nearer ? receivedDepth[p] : depth[p];
+    color[p] = nearer ? receivedColor[p] : color[p];
   }
   UniteSpan(local, begin, end);
 }

@@ -42,6 +42,36 @@ inline bool IsEmptyPixel(uint32_t rgba)
 }
 
 /**
+ * The first pixel index in [p, end) that is non-empty (nonEmpty true) or empty (false), end when
+ * there is none. Tests 16 pixels at a time (a count the compiler vectorizes), then pixel by pixel
+ * inside the block that holds the answer: the scans of the composite step (spans, coverage
+ * intervals, run packing) read every pixel of the span once, and most blocks of a dense or an
+ * empty region are all of one kind.
+ */
+inline int NextPixelOfKind(const uint32_t* color, int p, int end, bool nonEmpty)
+{
+  const int block = 16;
+  while (end - p >= block)
+  {
+    int n = 0;
+    for (int k = 0; k < block; ++k)
+    {
+      n += (color[p + k] >> 24) != 0;
+    }
+    if (nonEmpty ? n != 0 : n != block)
+    {
+      break;
+    }
+    p += block;
+  }
+  while (p < end && IsEmptyPixel(color[p]) == nonEmpty)
+  {
+    ++p;
+  }
+  return p;
+}
+
+/**
  * Table 3. Integrates `received` pixels (the span [begin, end) of a sub-image of the same size,
  * with visibility rank receivedRank) into `local` (visibility rank localRank). Where the local
  * image is in front (localRank < receivedRank) only its empty pixels take the received pixel;
@@ -50,14 +80,14 @@ inline bool IsEmptyPixel(uint32_t rgba)
  * the span (pixel `begin`), not at pixel 0.
  */
 int IntegrateByRank(SubImage& local, int localRank, const uint32_t* receivedColor, int begin,
-  int end, int receivedRank);
+                    int end, int receivedRank);
 
 /**
  * The Z-buffer baseline: for every pixel of the span the nearer (smaller depth) of the two wins;
  * on equal depth the local pixel stays. Both color and depth of the winner are kept.
  */
 void IntegrateByDepth(SubImage& local, const uint32_t* receivedColor, const float* receivedDepth,
-  int begin, int end);
+                      int begin, int end);
 
 } // namespace paraviz
 

@@ -12,11 +12,11 @@
 #include <set>
 #include <sstream>
 
+using paraviz::InterlacedRows;
 using paraviz::PixelInterval;
+using paraviz::SwapPieceCount;
 using paraviz::SwapPlan;
 using paraviz::SwapSchedule;
-using paraviz::SwapPieceCount;
-using paraviz::InterlacedRows;
 using paraviz::SwapStep;
 
 namespace
@@ -29,8 +29,8 @@ std::array<int, 3> CoordsOf(const std::array<int, 3>& dims, int b)
 
 /// The boxes of a group in a step on `axis`: [lo, hi] along it, everything on the axes before,
 /// the box's own slab on the axes after.
-std::set<int> GroupBoxes(
-  const std::array<int, 3>& dims, const std::array<int, 3>& c, int axis, int lo, int hi)
+std::set<int> GroupBoxes(const std::array<int, 3>& dims, const std::array<int, 3>& c, int axis,
+                         int lo, int hi)
 {
   std::set<int> boxes;
   const int P = dims[0] * dims[1] * dims[2];
@@ -63,7 +63,7 @@ std::string CheckPair(const std::array<int, 3>& dims, int b, const SwapStep& s, 
     }
   }
   if (q.Axis != s.Axis || q.Lo != s.PartnerLo || q.Hi != s.PartnerHi || q.PartnerLo != s.Lo ||
-    q.PartnerHi != s.Hi)
+      q.PartnerHi != s.Hi)
   {
     err << "the partner's step disagrees on the groups";
   }
@@ -79,8 +79,8 @@ std::string CheckPair(const std::array<int, 3>& dims, int b, const SwapStep& s, 
     err << "step kinds do not match";
   }
   if (s.Type == SwapStep::Exchange &&
-    (s.SendBegin != q.KeepBegin || s.SendEnd != q.KeepEnd || s.KeepBegin != q.SendBegin ||
-      s.KeepEnd != q.SendEnd))
+      (s.SendBegin != q.KeepBegin || s.SendEnd != q.KeepEnd || s.KeepBegin != q.SendBegin ||
+       s.KeepEnd != q.SendEnd))
   {
     err << "the halves do not swap";
   }
@@ -123,7 +123,7 @@ std::string CheckGrid(const std::array<int, 3>& dims, int pixels)
       const SwapStep& s = plans[b].Steps[next[b]];
       const int p = s.Partner;
       if (p < 0 || p >= P || next[p] >= plans[p].Steps.size() ||
-        plans[p].Steps[next[p]].Partner != b)
+          plans[p].Steps[next[p]].Partner != b)
       {
         continue;
       }
@@ -134,7 +134,7 @@ std::string CheckGrid(const std::array<int, 3>& dims, int pixels)
         return "box " + std::to_string(b) + ": " + err;
       }
       if (holds[b] != GroupBoxes(dims, CoordsOf(dims, b), s.Axis, s.Lo, s.Hi) ||
-        holds[p] != GroupBoxes(dims, CoordsOf(dims, p), q.Axis, q.Lo, q.Hi))
+          holds[p] != GroupBoxes(dims, CoordsOf(dims, p), q.Axis, q.Lo, q.Hi))
       {
         return "box " + std::to_string(b) + " does not hold the group its step names";
       }
@@ -315,6 +315,74 @@ TEST(CoverageMask, IntervalsUniteEncodeAndDecode)
   }
 }
 
+// Images made of runs (1 to 100 pixels, alpha 1 to 255 where non-empty), so that the 16-pixel
+// blocks of NextPixelOfKind are often all of one kind and often mixed: the block scan, the
+// coverage intervals built on it and SubtractIntervals agree with a pixel-by-pixel reading.
+TEST(CoverageMask, BlockScanAndSubtractionMatchPixelByPixel)
+{
+  std::mt19937 rng(11);
+  auto runsImage = [&rng](int n)
+  {
+    std::vector<uint32_t> c(n, 0);
+    bool on = rng() % 2 == 0;
+    for (int p = 0; p < n;)
+    {
+      const int len = 1 + static_cast<int>(rng() % 100);
+      for (int k = p; k < std::min(n, p + len); ++k)
+      {
+        c[k] = on ? ((1 + rng() % 255) << 24) | (rng() & 0xffffffu) : (rng() & 0xffffffu);
+      }
+      p += len;
+      on = !on;
+    }
+    return c;
+  };
+  for (int trial = 0; trial < 300; ++trial)
+  {
+    const int n = 1 + static_cast<int>(rng() % 3000);
+    const std::vector<uint32_t> a = runsImage(n), b = runsImage(n);
+    for (int probe = 0; probe < 20; ++probe)
+    {
+      const int p = static_cast<int>(rng() % n);
+      const int end = p + static_cast<int>(rng() % (n - p + 1));
+      for (bool nonEmpty : { true, false })
+      {
+        int q = p;
+        while (q < end && paraviz::IsEmptyPixel(a[q]) == nonEmpty)
+        {
+          ++q;
+        }
+        ASSERT_EQ(paraviz::NextPixelOfKind(a.data(), p, end, nonEmpty), q) << p << " " << end;
+      }
+    }
+    const int begin = static_cast<int>(rng() % n);
+    std::vector<PixelInterval> ia, ib, diff;
+    paraviz::CoveredIntervals(a.data(), begin, n, ia);
+    paraviz::CoveredIntervals(b.data(), 0, n, ib);
+    paraviz::SubtractIntervals(ia, ib, diff);
+    std::vector<char> inA(n, 0), inDiff(n, 0);
+    for (const PixelInterval& u : ia)
+    {
+      ASSERT_LT(u.first, u.second);
+      std::fill(inA.begin() + u.first, inA.begin() + u.second, 1);
+    }
+    for (size_t i = 0; i < diff.size(); ++i)
+    {
+      ASSERT_LT(diff[i].first, diff[i].second);
+      if (i > 0)
+      {
+        ASSERT_LE(diff[i - 1].second, diff[i].first);
+      }
+      std::fill(inDiff.begin() + diff[i].first, inDiff.begin() + diff[i].second, 1);
+    }
+    for (int p = 0; p < n; ++p)
+    {
+      ASSERT_EQ(inA[p] != 0, p >= begin && !paraviz::IsEmptyPixel(a[p])) << "pixel " << p;
+      ASSERT_EQ(inDiff[p] != 0, inA[p] && paraviz::IsEmptyPixel(b[p])) << "pixel " << p;
+    }
+  }
+}
+
 TEST(DirectExchange, FrontToBackOrderPutsEveryOccluderFirst)
 {
   // For every viewer cell of a 3 x 2 x 4 grid (inside and outside), a box that lies between the
@@ -337,8 +405,8 @@ TEST(DirectExchange, FrontToBackOrderPutsEveryOccluderFirst)
         for (int b = 0; b < 24; ++b)
           for (int c = 0; c < 24; ++c)
           {
-            const std::array<int, 3> pb{ b % 3, (b / 3) % 2, b / 6 }, pc{ c % 3, (c / 3) % 2,
-              c / 6 };
+            const std::array<int, 3> pb{ b % 3, (b / 3) % 2, b / 6 },
+              pc{ c % 3, (c / 3) % 2, c / 6 };
             bool nearer = b != c;
             for (int a = 0; a < 3; ++a)
             {
@@ -408,8 +476,8 @@ TEST(CoverageMask, DenseIsTwoWordsEmptyIsNone)
 
 TEST(CoverageMask, VarintsRoundTripAndRefuseTruncation)
 {
-  const std::vector<uint32_t> values{ 0, 1, 127, 128, 300, 16383, 16384, 2097151, 2097152,
-    268435455, 268435456, 0xffffffffu };
+  const std::vector<uint32_t> values{ 0,     1,       127,     128,       300,       16383,
+                                      16384, 2097151, 2097152, 268435455, 268435456, 0xffffffffu };
   std::vector<uint8_t> bytes;
   paraviz::PackVarints(values.data(), values.size(), bytes);
   // 1 byte below 2^7, 2 below 2^14, 3 below 2^21, 4 below 2^28, else 5.
