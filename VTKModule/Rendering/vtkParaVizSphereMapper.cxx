@@ -714,7 +714,10 @@ bool ReadDepth(vtkOpenGLState* state, int x, int y, int width, int height,
   {
     // errors left by earlier calls are not this read's
   }
-  glPixelStorei(GL_PACK_ALIGNMENT, 4);
+  // Through the state cache: a raw glPixelStorei would leave VTK believing its own alignment
+  // (1) still holds, and VTK's later RGB reads of rows that are not a multiple of 4 bytes (a
+  // screenshot of a window 310 pixels wide) would then overrun their buffers.
+  state->vtkglPixelStorei(GL_PACK_ALIGNMENT, 4);
   glReadPixels(x, y, width, height, GL_DEPTH_COMPONENT, GL_FLOAT, depth.data());
   const bool ok = glGetError() == GL_NO_ERROR;
   state->PopReadFramebufferBinding();

@@ -8,7 +8,7 @@
 // colours by a categorical array). Cameras, each rendered as a short camera path (3 frames, the
 // first without a previous frame's visible set): outside and oblique, along an axis, parallel
 // projection, the eye inside the system, the system 1e6 away from the origin (local origin),
-// and with a box clip region. For each frame the image with OcclusionCulling on must equal the
+// and with a box clip region, after a window resize and in a part viewport. For each frame the image with OcclusionCulling on must equal the
 // image with it off (0 differing pixels: a sphere left out fails the depth test at every pixel,
 // so only the order of exactly equal depths could change the result, and there are none in a
 // jittered system). The outside camera must draw fewer than half of the spheres. Auto culls
@@ -232,6 +232,35 @@ int main(int argc, char* argv[])
   const std::vector<unsigned char> clipCulled = Capture(win);
   Check(Differing(clipPlain, clipCulled) == 0, "culling gives the same image with a clip region");
   mapper->RemoveClipRegion();
+  // A window resize (another aspect) and then a renderer viewport that is only part of the
+  // window (split views, tiles): the first culled frame after each change starts from the
+  // previous size's visible set and must still give the image without culling.
+  bool resized = true;
+  for (int step = 0; step < 2; ++step)
+  {
+    if (step == 0)
+    {
+      win->SetSize(Height + 70, Width - 50);
+    }
+    else
+    {
+      ren->SetViewport(0.15, 0.1, 0.8, 0.95);
+    }
+    mapper->OcclusionCullingOn();
+    const std::vector<unsigned char> after = Capture(win);
+    mapper->OcclusionCullingOff();
+    const std::vector<unsigned char> plainAfter = Capture(win);
+    const int diff = Differing(plainAfter, after);
+    if (diff != 0)
+    {
+      std::printf("  %s: %d pixels differ\n", step == 0 ? "resized" : "part viewport", diff);
+      resized = false;
+    }
+    resized = resized && after.size() == std::size_t(3) * win->GetSize()[0] * win->GetSize()[1];
+  }
+  Check(resized, "culling gives the same image after a resize and in a part viewport");
+  ren->SetViewport(0, 0, 1, 1);
+  win->SetSize(Width, Height);
   // Auto (the default) culls with llvmpipe, the renderer of these tests.
   mapper->SetOcclusionCulling(vtkParaVizSphereMapper::CullingAuto);
   Capture(win);
