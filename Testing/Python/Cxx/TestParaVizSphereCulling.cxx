@@ -8,14 +8,15 @@
 // colours by a categorical array). Cameras, each rendered as a short camera path (3 frames, the
 // first without a previous frame's visible set): outside and oblique, along an axis, parallel
 // projection, the eye inside the system, the system 1e6 away from the origin (local origin),
-// and with a box clip region, after a window resize and in a part viewport. For each frame the image with OcclusionCulling on must equal the
-// image with it off (0 differing pixels: a sphere left out fails the depth test at every pixel,
-// so only the order of exactly equal depths could change the result, and there are none in a
-// jittered system). The outside camera must draw fewer than half of the spheres. Auto culls
-// exactly when the renderer is llvmpipe. Translucent
-// spheres are drawn without culling (all drawn). Specular: 0 leaves the specular terms out of
-// the shader; turning it on must change the image and turning it off again must give back the
-// first image exactly. Needs an X display (GLX).
+// and with a box clip region, after a window resize (310 x 250: RGB rows that are not a
+// multiple of 4 bytes) and in a part viewport. For each frame the image with OcclusionCulling on
+// must equal the image with it off (0 differing pixels: a sphere left out fails the depth test
+// at every pixel, so only the order of exactly equal depths could change the result, and there
+// are none in a jittered system). The outside camera must draw fewer than half of the spheres.
+// Auto culls exactly when the renderer is llvmpipe. Translucent spheres are drawn without
+// culling (all drawn). Specular: 0 leaves the specular terms out of the shader; turning it on
+// must change the image and turning it off again must give back the first image exactly. Needs
+// an X display (GLX).
 #include "vtkParaVizSphereMapper.h"
 
 #include <vtkActor.h>
