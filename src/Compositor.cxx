@@ -46,7 +46,7 @@ namespace
 {
 
 bool ValidateLayout(MPI_Comm comm, const Decomposition& d, const CompositeLayout& layout,
-  CompositeMode mode, const SubImage& image, std::string& why)
+                    CompositeMode mode, const SubImage& image, std::string& why)
 {
   int size = 0;
   MPI_Comm_size(comm, &size);
@@ -70,7 +70,7 @@ bool ValidateLayout(MPI_Comm comm, const Decomposition& d, const CompositeLayout
     msg << "root rank " << layout.Root << " is not in the communicator (size " << size << ")";
   }
   else if (image.Width <= 0 || image.Height <= 0 ||
-    static_cast<int>(image.Color.size()) != image.NumberOfPixels())
+           static_cast<int>(image.Color.size()) != image.NumberOfPixels())
   {
     msg << "the sub-image is " << image.Width << "x" << image.Height << " with "
         << image.Color.size() << " color values";
@@ -104,7 +104,7 @@ bool ValidateLayout(MPI_Comm comm, const Decomposition& d, const CompositeLayout
  * sent and received agree). One collective, counted as one message.
  */
 std::vector<char> GatherActiveBoxes(MPI_Comm comm, const CompositeLayout& layout,
-  const SubImage& image, FrameStats& stats)
+                                    const SubImage& image, FrameStats& stats)
 {
   int size = 0;
   MPI_Comm_size(comm, &size);
@@ -129,8 +129,8 @@ std::vector<char> GatherActiveBoxes(MPI_Comm comm, const CompositeLayout& layout
  * Nothing happens when the holder is the root. holder < 0: nothing is left (the root clears).
  */
 bool HandOffToRoot(MPI_Comm comm, int holder, int root, bool withDepth, SpanEncoding encoding,
-  SubImage& image, std::vector<uint32_t>& buffer, std::vector<uint32_t>& scratch,
-  FrameStats& stats)
+                   SubImage& image, std::vector<uint32_t>& buffer, std::vector<uint32_t>& scratch,
+                   FrameStats& stats)
 {
   int me = 0;
   MPI_Comm_rank(comm, &me);
@@ -144,7 +144,7 @@ bool HandOffToRoot(MPI_Comm comm, int holder, int root, bool withDepth, SpanEnco
   {
     message::PixelMessage what{ 0, 0, withDepth, static_cast<int>(encoding) };
     message::SendPixels(comm, root, message::FinalTag, image, 0, image.NumberOfPixels(), nullptr,
-      what, scratch, stats);
+                        what, scratch, stats);
     stats.ExchangeSeconds += MPI_Wtime() - t;
   }
   else if (me == root)
@@ -153,7 +153,7 @@ bool HandOffToRoot(MPI_Comm comm, int holder, int root, bool withDepth, SpanEnco
     if (holder >= 0)
     {
       ok = message::ReceiveAndIntegrate(comm, holder, message::FinalTag, image, withDepth, INT_MAX,
-        buffer, stats, nullptr, true);
+                                        buffer, stats, nullptr, true);
     }
   }
   return ok;
@@ -166,7 +166,7 @@ bool HandOffToRoot(MPI_Comm comm, int holder, int root, bool withDepth, SpanEnco
  * up to that one.
  */
 int PreviousMemberIndex(const std::array<int, 3>& dims, const std::vector<char>* active,
-  const std::array<int, 3>& coords, int axis)
+                        const std::array<int, 3>& coords, int axis)
 {
   for (int c = coords[axis] - 1; c > 0; --c)
   {
@@ -201,9 +201,9 @@ int PreviousMemberIndex(const std::array<int, 3>& dims, const std::vector<char>*
  * fit.
  */
 bool CompositeByTree(CompositeMode mode, MPI_Comm comm, const Decomposition& decomposition,
-  const CompositeLayout& layout, const std::array<int, 3>& viewer,
-  const std::vector<char>* activeMask, SubImage& image, FrameStats& stats,
-  std::ostringstream& problems)
+                     const CompositeLayout& layout, const std::array<int, 3>& viewer,
+                     const std::vector<char>* activeMask, SubImage& image, FrameStats& stats,
+                     std::ostringstream& problems)
 {
   int me = 0, size = 0;
   MPI_Comm_rank(comm, &me);
@@ -241,7 +241,7 @@ bool CompositeByTree(CompositeMode mode, MPI_Comm comm, const Decomposition& dec
       const bool receiverFront = R > message::GroupRank(dims, viewer, pc, axis, receiverEnd);
       covered.clear();
       if (masks && receiverFront &&
-        !message::ReceiveCoverage(comm, partner, buffer, covered, stats))
+          !message::ReceiveCoverage(comm, partner, buffer, covered, stats))
       {
         ok = false;
         problems << "rank " << partner << " sent a malformed coverage mask; ";
@@ -249,7 +249,7 @@ bool CompositeByTree(CompositeMode mode, MPI_Comm comm, const Decomposition& dec
       const double t = MPI_Wtime();
       message::PixelMessage what{ R, hullEnd, withDepth, static_cast<int>(layout.Encoding) };
       message::SendPixels(comm, partner, message::ReduceTag, image, 0, N,
-        covered.empty() ? nullptr : &covered, what, scratch, stats);
+                          covered.empty() ? nullptr : &covered, what, scratch, stats);
       stats.ExchangeSeconds += MPI_Wtime() - t;
       continue;
     }
@@ -266,7 +266,7 @@ bool CompositeByTree(CompositeMode mode, MPI_Comm comm, const Decomposition& dec
     }
     int senderHull = hullEnd;
     if (!message::ReceiveAndIntegrate(comm, partner, message::ReduceTag, image, withDepth, R,
-          buffer, stats, &senderHull))
+                                      buffer, stats, &senderHull))
     {
       ok = false;
       problems << "rank " << partner << " sent a sub-image that does not match this rank's "
@@ -279,8 +279,8 @@ bool CompositeByTree(CompositeMode mode, MPI_Comm comm, const Decomposition& dec
   // The merged image ends on the first active box; hand it to the root if that is elsewhere.
   const int holderBox = ReductionRoot(dims, activeMask);
   const int holder = holderBox < 0 ? -1 : rankOfBox[holderBox];
-  if (!HandOffToRoot(comm, holder, layout.Root, withDepth, layout.Encoding, image, buffer,
-        scratch, stats))
+  if (!HandOffToRoot(comm, holder, layout.Root, withDepth, layout.Encoding, image, buffer, scratch,
+                     stats))
   {
     ok = false;
     problems << "the final image from rank " << holder << " does not match; ";
@@ -305,8 +305,7 @@ const char* CompositeExchangeName(CompositeExchange exchange)
   }
 }
 
-CompositeExchange ChooseExchange(
-  CompositeMode mode, int ranks, int activeRanks, long long pixels)
+CompositeExchange ChooseExchange(CompositeMode mode, int ranks, int activeRanks, long long pixels)
 {
   if (ranks < 4)
   {
@@ -322,8 +321,8 @@ CompositeExchange ChooseExchange(
 }
 
 bool Composite(CompositeMode mode, MPI_Comm comm, const Decomposition& decomposition,
-  const CompositeLayout& layout, const Viewpoint& viewpoint, SubImage& image, FrameStats& stats,
-  std::string* error)
+               const CompositeLayout& layout, const Viewpoint& viewpoint, SubImage& image,
+               FrameStats& stats, std::string* error)
 {
   const double start = MPI_Wtime();
   const double render = stats.RenderSeconds;
@@ -356,10 +355,18 @@ bool Composite(CompositeMode mode, MPI_Comm comm, const Decomposition& decomposi
   {
     exchange = CompositeExchange::Swap; // depth images cannot be masked by coverage
   }
+  if (exchange == CompositeExchange::Auto && mode == CompositeMode::ParaViz)
+  {
+    // The rule does not look at the active ranks in ParaViz mode: decide now, so that the
+    // direct exchange can gather the activity itself (with each rank's covered rectangle).
+    exchange = ChooseExchange(mode, size, size, image.NumberOfPixels());
+  }
   // Who has anything to show this frame, so that idle ranks stay out of the tree and the direct
-  // exchange (the swap keeps them in, so it needs the flags only to choose).
+  // exchange (the swap keeps them in, so it needs the flags only to choose). The direct
+  // exchange gathers it itself, with the rectangles its masks are cut to.
   std::vector<char> active;
-  if (layout.SkipEmpty && size > 1 && exchange != CompositeExchange::Swap)
+  const bool skipEmpty = layout.SkipEmpty && size > 1;
+  if (skipEmpty && exchange != CompositeExchange::Swap && exchange != CompositeExchange::Direct)
   {
     active = GatherActiveBoxes(comm, layout, image, stats);
   }
@@ -381,12 +388,12 @@ bool Composite(CompositeMode mode, MPI_Comm comm, const Decomposition& decomposi
       ok = CompositeBySwap(mode, comm, decomposition, layout, viewer, image, stats, problems);
       break;
     case CompositeExchange::Direct:
-      ok = CompositeByDirectSend(comm, decomposition, layout, viewer,
-        active.empty() ? nullptr : &active, image, stats, problems);
+      ok = CompositeByDirectSend(comm, decomposition, layout, viewer, skipEmpty, image, stats,
+                                 problems);
       break;
     default:
       ok = CompositeByTree(mode, comm, decomposition, layout, viewer,
-        active.empty() ? nullptr : &active, image, stats, problems);
+                           active.empty() ? nullptr : &active, image, stats, problems);
   }
 
   stats.CompositeSeconds = MPI_Wtime() - start;

@@ -11,6 +11,80 @@ namespace paraviz
 namespace
 {
 
+/// A covered rectangle in pixels: columns X0..X1, rows Y0..Y1 (inclusive); X0 > X1 when empty.
+struct DirectRectangle
+{
+  int X0 = 1, X1 = 0, Y0 = 1, Y1 = 0;
+  bool IsEmpty() const { return this->X0 > this->X1; }
+};
+static_assert(sizeof(DirectRectangle) == 4 * sizeof(int), "gathered as 4 MPI_INT");
+
+/// The bounding rectangle of `covered` (sorted intervals of pixel indices, rows of `width`).
+DirectRectangle DirectCoveredRectangle(const std::vector<PixelInterval>& covered, int width)
+{
+  DirectRectangle r;
+  if (covered.empty() || width <= 0)
+  {
+    return r;
+  }
+  r.X0 = width - 1;
+  r.X1 = 0;
+  r.Y0 = covered.front().first / width;
+  r.Y1 = (covered.back().second - 1) / width;
+  for (const PixelInterval& u : covered)
+  {
+    const int ya = u.first / width, yb = (u.second - 1) / width;
+    r.X0 = std::min(r.X0, ya == yb ? u.first % width : 0);
+    r.X1 = std::max(r.X1, ya == yb ? (u.second - 1) % width : width - 1);
+  }
+  return r;
+}
+
+/**
+ * The rows the masks of a round may be cut to: for every row, the hull [lo, hi] of the columns
+ * of `rects` that hold it (lo > hi: none). Input: the rectangles of the positions that can still
+ * use the mask.
+ */
+struct DirectRowHull
+{
+  int Width = 0;
+  std::vector<std::pair<int, int>> Rows;
+
+  void Build(const std::vector<DirectRectangle>& rects, size_t from, int width, int height)
+  {
+    this->Width = width;
+    this->Rows.assign(static_cast<size_t>(std::max(height, 0)), { width, -1 });
+    for (size_t v = from; v < rects.size(); ++v)
+    {
+      const DirectRectangle& r = rects[v];
+      for (int y = std::max(r.Y0, 0); !r.IsEmpty() && y <= r.Y1 && y < height; ++y)
+      {
+        this->Rows[y].first = std::min(this->Rows[y].first, r.X0);
+        this->Rows[y].second = std::max(this->Rows[y].second, r.X1);
+      }
+    }
+  }
+
+  /// Whether interval u meets the hull (conservative for intervals across rows).
+  bool Meets(const PixelInterval& u) const
+  {
+    const int ya = u.first / this->Width, yb = (u.second - 1) / this->Width;
+    if (ya == yb)
+    {
+      const auto& h = this->Rows[ya];
+      return u.first % this->Width <= h.second && (u.second - 1) % this->Width >= h.first;
+    }
+    for (int y = ya; y <= yb; ++y)
+    {
+      if (this->Rows[y].first <= this->Rows[y].second)
+      {
+        return true;
+      }
+    }
+    return false;
+  }
+};
+
 /**
  * The exclusive coverage scan of CompositeByDirectSend over the ranks in front-to-back order
  * (`rankAt[v]` is the MPI rank at position v). Input: `own`, this rank's covered intervals.
@@ -19,10 +93,12 @@ namespace
  */
 bool DirectCoverageScan(MPI_Comm comm, const std::vector<int>& rankAt, int position,
                         const std::vector<PixelInterval>& own, int width, int height,
+                        const std::vector<DirectRectangle>* rects,
                         std::vector<PixelInterval>& front, FrameStats& stats)
 {
   static thread_local std::vector<uint32_t> scratch, buffer;
-  std::vector<PixelInterval> window = own, received, merged;
+  std::vector<PixelInterval> window = own, received, merged, cut;
+  DirectRowHull hull;
   front.clear();
   const int P = static_cast<int>(rankAt.size());
   bool ok = true;
@@ -32,7 +108,22 @@ bool DirectCoverageScan(MPI_Comm comm, const std::vector<int>& rankAt, int posit
     MPI_Request request = MPI_REQUEST_NULL;
     if (position + d < P)
     {
-      message::SendIntervals(comm, rankAt[position + d], window, width, height, scratch, stats,
+      const std::vector<PixelInterval>* mask = &window;
+      if (rects)
+      {
+        // Only positions >= position + d use this mask (directly or forwarded).
+        hull.Build(*rects, static_cast<size_t>(position + d), width, height);
+        cut.clear();
+        for (const PixelInterval& u : window)
+        {
+          if (hull.Meets(u))
+          {
+            cut.push_back(u);
+          }
+        }
+        mask = &cut;
+      }
+      message::SendIntervals(comm, rankAt[position + d], *mask, width, height, scratch, stats,
                              &request);
     }
     if (position - d >= 0)
@@ -73,36 +164,57 @@ std::vector<int> FrontToBackBoxes(const std::array<int, 3>& dims, const std::arr
 
 bool CompositeByDirectSend(MPI_Comm comm, const Decomposition& decomposition,
                            const CompositeLayout& layout, const std::array<int, 3>& viewer,
-                           const std::vector<char>* activeBoxes, SubImage& image, FrameStats& stats,
+                           bool skipEmpty, SubImage& image, FrameStats& stats,
                            std::ostringstream& problems)
 {
   int me = 0, size = 0;
   MPI_Comm_rank(comm, &me);
   MPI_Comm_size(comm, &size);
   const std::vector<int> rankOfBox = message::RankOfBox(layout.BoxOfRank, size);
-  // The ranks that take part, front to back; this rank's position among them (-1: idle).
+  std::vector<PixelInterval> own, front;
+  CoveredIntervals(image.Color.data(), image.Begin, image.End, own);
+  // With skipEmpty: every rank's covered rectangle (one collective, counted as one message of
+  // 16 bytes to each other rank); an empty one marks an idle rank.
+  std::vector<DirectRectangle> rectOfRank;
+  if (skipEmpty)
+  {
+    const double t = MPI_Wtime();
+    const DirectRectangle mine = DirectCoveredRectangle(own, image.Width);
+    rectOfRank.resize(static_cast<size_t>(size));
+    MPI_Allgather(&mine, 4, MPI_INT, rectOfRank.data(), 4, MPI_INT, comm);
+    stats.ExchangeSeconds += MPI_Wtime() - t;
+    stats.MessagesSent += 1;
+    stats.BytesSent += static_cast<std::uint64_t>(size - 1) * sizeof(DirectRectangle);
+    stats.BytesReceived += static_cast<std::uint64_t>(size - 1) * sizeof(DirectRectangle);
+  }
+  // The ranks that take part, front to back, their rectangles; this rank's position (-1: idle).
   std::vector<int> rankAt;
+  std::vector<DirectRectangle> rectAt;
   int position = -1;
   for (int box : FrontToBackBoxes(decomposition.GetDims(), viewer))
   {
-    if (activeBoxes && !(*activeBoxes)[box])
+    const int rank = rankOfBox[box];
+    if (skipEmpty && rectOfRank[rank].IsEmpty())
     {
       continue;
     }
-    position = rankOfBox[box] == me ? static_cast<int>(rankAt.size()) : position;
-    rankAt.push_back(rankOfBox[box]);
+    position = rank == me ? static_cast<int>(rankAt.size()) : position;
+    rankAt.push_back(rank);
+    if (skipEmpty)
+    {
+      rectAt.push_back(rectOfRank[rank]);
+    }
   }
   if (position < 0 && me != layout.Root)
   {
     return true; // idle this frame: nothing to show, nothing to mask
   }
 
-  std::vector<PixelInterval> own, front;
   bool ok = true;
   if (position >= 0)
   {
-    CoveredIntervals(image.Color.data(), image.Begin, image.End, own);
-    ok = DirectCoverageScan(comm, rankAt, position, own, image.Width, image.Height, front, stats);
+    ok = DirectCoverageScan(comm, rankAt, position, own, image.Width, image.Height,
+                            skipEmpty ? &rectAt : nullptr, front, stats);
   }
   if (!ok)
   {

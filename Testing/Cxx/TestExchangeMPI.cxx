@@ -265,6 +265,16 @@ void RunCase(MPI_Comm comm, const paraviz::Decomposition& d, const paraviz::Came
     rootActive[perm] = SumOver(comm, me == root && !p.IsEmpty() ? 1 : 0) > 0;
   }
   const auto viewer = paraviz::ViewerCell(d, cam.GetViewpoint());
+  // The direct exchange's mask bytes per variant: with SkipEmpty (variants 4-7) its masks are
+  // cut to the rectangles of the ranks that can use them, so never larger than without (0-3).
+  unsigned long long directMaskBytes[8] = {};
+  int directConfig = 0;
+  for (int c = 0; c < NumberOfConfigs; ++c)
+  {
+    const bool direct = Configs[c].Exchange == paraviz::CompositeExchange::Direct &&
+      Configs[c].Mode == paraviz::CompositeMode::ParaViz;
+    directConfig = direct ? c : directConfig;
+  }
   for (int variant = 0; variant < 8; ++variant)
   {
     Outcome out[NumberOfConfigs];
@@ -361,6 +371,14 @@ void RunCase(MPI_Comm comm, const paraviz::Decomposition& d, const paraviz::Came
     }
     Expect(out[1].PixelsSent <= out[0].PixelsSent, me, name + ": tree+masks sends more pixels");
     Expect(out[3].PixelsSent <= out[2].PixelsSent, me, name + ": swap+masks sends more pixels");
+    directMaskBytes[variant] = out[directConfig].MaskBytes;
+  }
+  for (int variant = 0; variant < 4; ++variant)
+  {
+    Expect(directMaskBytes[variant | 4] <= directMaskBytes[variant], me,
+           name + ": the direct exchange's masks cut to the rectangles weigh " +
+             std::to_string(directMaskBytes[variant | 4]) + " bytes, more than the " +
+             std::to_string(directMaskBytes[variant]) + " of the whole masks");
   }
 }
 
