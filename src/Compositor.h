@@ -76,11 +76,11 @@ const char* CompositeExchangeName(CompositeExchange exchange);
  *     docs/benchmarks.md; idle ranks cost it one header-sized mask per round);
  *   ZBuffer mode: Swap when activeRanks == ranks (with SkipEmpty the tree leaves idle ranks
  *     out, the swap does not, so any idle rank keeps the tree: activeRanks is the number of
- *     non-empty sub-images, or ranks when unknown) and pixels >= 4096 * ranks (each rank's piece at least 4096 pixels, so that the
- *     swap's P log P messages are not latency-bound where the tree sends P - 1); Tree otherwise.
+ *     non-empty sub-images, or ranks when unknown) and pixels >= 4096 * ranks (each rank's piece at
+ * least 4096 pixels, so that the swap's P log P messages are not latency-bound where the tree sends
+ * P - 1); Tree otherwise.
  */
-CompositeExchange ChooseExchange(
-  CompositeMode mode, int ranks, int activeRanks, long long pixels);
+CompositeExchange ChooseExchange(CompositeMode mode, int ranks, int activeRanks, long long pixels);
 
 /**
  * How the boxes of a Decomposition map onto the ranks of a communicator.
@@ -89,9 +89,10 @@ CompositeExchange ChooseExchange(
  * (rank r renders box r). It must be a bijection between the ranks of the communicator and the
  * boxes of the grid. Root is the rank that receives the final image.
  * SkipEmpty leaves ranks whose sub-image is empty this frame out of the exchange (one
- * MPI_Allgather of a byte per rank tells every rank who is active); without it every box takes
- * part exactly as in Table 2 (the swap exchange always keeps every rank in; SkipEmpty then only
- * informs Auto's choice). Encoding says what of a span is sent (see SpanEncoding).
+ * MPI_Allgather of a byte per rank tells every rank who is active; the direct exchange gathers
+ * each rank's covered rectangle instead, 16 bytes, and cuts its masks to them); without it every
+ * box takes part exactly as in Table 2 (the swap exchange always keeps every rank in; SkipEmpty
+ * then only informs Auto's choice). Encoding says what of a span is sent (see SpanEncoding).
  */
 struct CompositeLayout
 {
@@ -127,8 +128,8 @@ struct CompositeLayout
  * scan of the frame): callers leave Begin/End alone.
  */
 bool Composite(CompositeMode mode, MPI_Comm comm, const Decomposition& decomposition,
-  const CompositeLayout& layout, const Viewpoint& viewpoint, SubImage& image, FrameStats& stats,
-  std::string* error = nullptr);
+               const CompositeLayout& layout, const Viewpoint& viewpoint, SubImage& image,
+               FrameStats& stats, std::string* error = nullptr);
 
 } // namespace paraviz
 
