@@ -17,10 +17,7 @@ void ClipToContent(const SubImage& image, int& begin, int& end)
 {
   begin = std::max(begin, image.Begin);
   end = std::min(end, image.End);
-  while (begin < end && IsEmptyPixel(image.Color[begin]))
-  {
-    ++begin;
-  }
+  begin = NextPixelOfKind(image.Color.data(), begin, end, true);
   while (end > begin && IsEmptyPixel(image.Color[end - 1]))
   {
     --end;

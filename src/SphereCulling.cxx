@@ -137,6 +137,29 @@ bool PrepareSphereCullView(SphereCullView& v)
 
 namespace
 {
+/**
+ * fp.FrontDepth: the window depth of the sphere's point nearest to the camera plane, c + r e_z
+ * (view center c, radius r). False, with the footprint left Undecided, when that point is behind
+ * the eye or in front of the near plane, or its depth is not finite (FrontDepth 0 then).
+ */
+bool SetFrontDepth(const SphereCullView& v, const double c[3], double r, SphereFootprint& fp)
+{
+  const double* P = v.ViewToClip;
+  const double z = P[8] * c[0] + P[9] * c[1] + P[10] * c[2] + P[11] + r * P[10];
+  const double w = P[12] * c[0] + P[13] * c[1] + P[14] * c[2] + P[15] + r * P[14];
+  if (!(w > 0) || !(z >= -w))
+  {
+    return false;
+  }
+  fp.FrontDepth = 0.5 * z / w + 0.5;
+  if (!std::isfinite(fp.FrontDepth))
+  {
+    fp.FrontDepth = 0;
+    return false;
+  }
+  return true;
+}
+
 /// The footprint's rectangle from the window bounds lo, hi of the sphere (view center c,
 /// radius r), its kind, C and R (FrontDepth already set).
 void SetRectangle(const SphereCullView& v, const double c[3], double r, const double lo[2],
@@ -170,21 +193,11 @@ const double RectangleGrowth = 1 + 1e-4;
 SphereFootprint StandardFootprint(const SphereCullView& v, const double c[3], double r)
 {
   SphereFootprint fp;
+  if (!SetFrontDepth(v, c, r, fp))
+  {
+    return fp;
+  }
   const double* P = v.ViewToClip;
-  // The nearest point c + r e_z: in front of the eye and not in front of the near plane.
-  const double zf = c[2] + r;
-  const double fz = P[10] * zf + P[11];
-  const double fw = v.Parallel ? 1.0 : -zf;
-  if (!(fw > 0) || !(fz >= -fw))
-  {
-    return fp;
-  }
-  fp.FrontDepth = 0.5 * fz / fw + 0.5;
-  if (!std::isfinite(fp.FrontDepth))
-  {
-    fp.FrontDepth = 0;
-    return fp;
-  }
   const double g = r * RectangleGrowth;
   const double den = c[2] * c[2] - g * g;
   if (!v.Parallel && !(den > 0 && c[2] < 0))
@@ -280,15 +293,8 @@ SphereFootprint FootprintOf(const SphereCullView& v, const float p[3], float rad
     pa[i] = row[0] * across[0] + row[1] * across[1] + row[2] * across[2];
     pu[i] = row[0] * up[0] + row[1] * up[1] + row[2] * up[2];
   }
-  const double f[4] = { pc[0] + r * P[2], pc[1] + r * P[6], pc[2] + r * P[10], pc[3] + r * P[14] };
-  if (!(f[3] > 0) || !(f[2] >= -f[3]))
+  if (!SetFrontDepth(v, c, r, fp))
   {
-    return fp; // behind the eye or in front of the near plane
-  }
-  fp.FrontDepth = 0.5 * f[2] / f[3] + 0.5;
-  if (!std::isfinite(fp.FrontDepth))
-  {
-    fp.FrontDepth = 0;
     return fp;
   }
   // The window rectangle of the square c +- s across +- s up around the silhouette.
