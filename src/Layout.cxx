@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <numeric>
 #include <sstream>
 #include <utility>
@@ -199,6 +200,8 @@ const char* SourceName(Source s)
       return "bounds";
     case Source::Trivial:
       return "none";
+    case Source::Subdomains:
+      return "subdomains";
     default:
       return "invalid";
   }
@@ -238,6 +241,93 @@ double Hash(const Decomposition& d)
     }
   }
   return static_cast<double>(static_cast<std::uint32_t>(h ^ (h >> 32)));
+}
+
+Partition FromSubdomains(const std::vector<std::array<double, 6>>& subdomains)
+{
+  Partition r;
+  const int n = static_cast<int>(subdomains.size());
+  std::ostringstream why;
+  for (int i = 0; i < n; ++i)
+  {
+    for (int a = 0; a < 3; ++a)
+    {
+      const double lo = subdomains[i][2 * a], hi = subdomains[i][2 * a + 1];
+      if (!(std::isfinite(lo) && std::isfinite(hi) && lo < hi))
+      {
+        why << "rank " << i << "'s sub-domain is empty or not finite along " << "xyz"[a];
+        r.Reason = why.str();
+        return r;
+      }
+    }
+  }
+  if (n == 0)
+  {
+    r.Reason = "no ranks";
+    return r;
+  }
+  // Per axis: the distinct lower faces, then the largest upper face, as the cuts.
+  std::array<std::vector<double>, 3> cuts;
+  std::vector<std::array<int, 3>> slab(n);
+  for (int a = 0; a < 3; ++a)
+  {
+    double top = -std::numeric_limits<double>::infinity();
+    for (const auto& s : subdomains)
+    {
+      cuts[a].push_back(s[2 * a]);
+      top = std::max(top, s[2 * a + 1]);
+    }
+    std::sort(cuts[a].begin(), cuts[a].end());
+    cuts[a].erase(std::unique(cuts[a].begin(), cuts[a].end()), cuts[a].end());
+    cuts[a].push_back(top);
+    for (int i = 0; i < n; ++i)
+    {
+      const auto it = std::lower_bound(cuts[a].begin(), cuts[a].end(), subdomains[i][2 * a]);
+      const int k = static_cast<int>(it - cuts[a].begin());
+      slab[i][a] = k;
+      if (cuts[a][k + 1] != subdomains[i][2 * a + 1])
+      {
+        why << "rank " << i << "'s sub-domain ends at " << subdomains[i][2 * a + 1] << " along "
+            << "xyz"[a] << ", not at the next cut " << cuts[a][k + 1]
+            << ": the sub-domains are not a grid (a recursive bisection such as LAMMPS "
+               "comm_style tiled, or overlapping regions)";
+        r.Reason = why.str();
+        return r;
+      }
+    }
+  }
+  Decomposition d;
+  if (!d.SetCuts(cuts))
+  {
+    r.Reason = "the sub-domains' cuts are invalid: " + d.GetError();
+    return r;
+  }
+  std::vector<int> boxOfRank(n);
+  std::vector<int> rankOfBox(d.GetNumberOfBoxes(), -1);
+  for (int i = 0; i < n; ++i)
+  {
+    boxOfRank[i] = d.BoxIndex(slab[i]);
+    if (rankOfBox[boxOfRank[i]] >= 0)
+    {
+      why << "ranks " << rankOfBox[boxOfRank[i]] << " and " << i << " share box "
+          << boxOfRank[i] << " of the " << d.GetDims()[0] << "x" << d.GetDims()[1] << "x"
+          << d.GetDims()[2] << " grid the sub-domains span: they are not a grid of one box "
+          << "per rank (a recursive bisection such as LAMMPS comm_style tiled?)";
+      r.Reason = why.str();
+      return r;
+    }
+    rankOfBox[boxOfRank[i]] = i;
+  }
+  if (d.GetNumberOfBoxes() != n)
+  {
+    why << "the " << n << " sub-domains span a " << d.GetDims()[0] << "x" << d.GetDims()[1]
+        << "x" << d.GetDims()[2] << " grid of " << d.GetNumberOfBoxes()
+        << " boxes, some with no rank: they are not a grid (a recursive bisection such as "
+           "LAMMPS comm_style tiled?)";
+    r.Reason = why.str();
+    return r;
+  }
+  return Accepted(Source::Subdomains, d, std::move(boxOfRank));
 }
 
 Partition Trivial(int ranks)

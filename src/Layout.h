@@ -11,6 +11,7 @@
 
 #include <mpi.h>
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -49,10 +50,12 @@ enum class Source
   None,     ///< no valid decomposition
   Metadata, ///< ParaViz decomposition metadata on the data
   Bounds,   ///< inferred from the ranks' local bounds
-  Trivial   ///< not spatially ordered (Z-buffer compositing only)
+  Trivial,  ///< not spatially ordered (Z-buffer compositing only)
+  Subdomains ///< the sub-domains a simulation gives its ranks (FromSubdomains)
 };
 
-/// "metadata", "bounds", "none" (Trivial) or "invalid" (None): the `partition` statistic.
+/// "metadata", "bounds", "subdomains", "none" (Trivial) or "invalid" (None): the `partition`
+/// statistic.
 const char* SourceName(Source s);
 
 /**
@@ -93,6 +96,17 @@ Partition FromMetadata(const std::vector<RankRow>& rows, const Decomposition& me
  * (empty ranks take the boxes left over). No rank with data: the trivial grid, From Bounds.
  */
 Partition FromBounds(const std::vector<RankRow>& rows);
+
+/**
+ * Input: subdomains[r] = {xlo, xhi, ylo, yhi, zlo, zhi}, the region a simulation gives rank r
+ * (LAMMPS's sublo/subhi, one allgather). Output: the grid they form, its cuts (per axis the
+ * distinct lower faces and the largest upper face) and the box of every rank. Faces are compared
+ * exactly: a simulation computes a face shared by two ranks with the same expression on both.
+ * Not valid, with a reason naming the first offending rank, when a region is empty or not
+ * finite, when an upper face is not the next cut, or when two ranks share a box or a box has
+ * no rank (a recursive bisection, LAMMPS `comm_style tiled`, overlapping regions).
+ */
+Partition FromSubdomains(const std::vector<std::array<double, 6>>& subdomains);
 
 /**
  * A partition for Z-buffer compositing of data that is not spatially ordered: any valid grid

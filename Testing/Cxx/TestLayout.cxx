@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <array>
+#include <cmath>
 #include <vector>
 
 namespace layout = paraviz::layout;
@@ -246,4 +247,82 @@ TEST(Vocabulary, StatisticsLinesUseTheKeys)
     "frame=2 compositor=ParaViz render_s=0 composite_s=0 exchange_s=0 merge_s=0 bytes_sent=10 "
     "bytes_received=0 messages=4 pixels_merged=0 order=2,0,1");
   EXPECT_EQ(g.ToString().rfind("ranks=3 render_s=0 ", 0), 0u) << g.ToString();
+}
+
+namespace
+{
+/// The sub-domains of a 3x2x1 grid with uneven cuts (as after LAMMPS `balance ... shift`),
+/// listed in LAMMPS `processors ... map cart` order: rank r is not box r.
+std::vector<std::array<double, 6>> ShuffledGrid(std::vector<int>& boxOfRank)
+{
+  const std::array<std::vector<double>, 3> cuts{ { { -1.5, 0.25, 0.3, 7 }, { 0, 0.1 + 0.2, 2 },
+    { -3, 3 } } };
+  const std::vector<int> order{ 4, 0, 5, 2, 1, 3 }; // rank -> box
+  std::vector<std::array<double, 6>> sub;
+  for (int box : order)
+  {
+    const int i = box % 3, j = box / 3;
+    sub.push_back({ cuts[0][i], cuts[0][i + 1], cuts[1][j], cuts[1][j + 1], -3, 3 });
+  }
+  boxOfRank = order;
+  return sub;
+}
+} // namespace
+
+TEST(Layout, FromSubdomainsGivesTheGridAndTheBoxOfEveryRank)
+{
+  std::vector<int> expected;
+  const auto sub = ShuffledGrid(expected);
+  const layout::Partition p = layout::FromSubdomains(sub);
+  ASSERT_TRUE(p.Valid) << p.Reason;
+  EXPECT_EQ(p.From, layout::Source::Subdomains);
+  EXPECT_EQ(p.Boxes.GetDims(), (std::array<int, 3>{ { 3, 2, 1 } }));
+  EXPECT_EQ(p.BoxOfRank, expected);
+  EXPECT_EQ(p.Boxes.GetCuts(0), (std::vector<double>{ -1.5, 0.25, 0.3, 7 }));
+  EXPECT_EQ(p.Boxes.GetCuts(1), (std::vector<double>{ 0, 0.1 + 0.2, 2 }));
+  for (int r = 0; r < 6; ++r)
+  {
+    const auto b = p.Boxes.GetBoxBounds(p.BoxOfRank[r]);
+    for (int k = 0; k < 6; ++k)
+    {
+      EXPECT_EQ(b[k], sub[r][k]) << "rank " << r << " bound " << k;
+    }
+  }
+  // One rank: one box.
+  const layout::Partition one = layout::FromSubdomains({ { 0, 1, 0, 1, 0, 1 } });
+  ASSERT_TRUE(one.Valid) << one.Reason;
+  EXPECT_EQ(one.Boxes.GetNumberOfBoxes(), 1);
+  // A prime count along one axis (5x1x1).
+  std::vector<std::array<double, 6>> flat;
+  for (int i = 0; i < 5; ++i)
+  {
+    flat.push_back({ 0.1 * i, 0.1 * (i + 1), 0, 1, 0, 1 });
+  }
+  const layout::Partition five = layout::FromSubdomains(flat);
+  ASSERT_TRUE(five.Valid) << five.Reason;
+  EXPECT_EQ(five.Boxes.GetDims(), (std::array<int, 3>{ { 5, 1, 1 } }));
+}
+
+TEST(Layout, FromSubdomainsRefusesWhatIsNotAGrid)
+{
+  // A recursive bisection (LAMMPS comm_style tiled): x cut at 1, then each half cut in y at a
+  // different place. Four regions, but no 2x2 grid.
+  const std::vector<std::array<double, 6>> rcb{ { 0, 1, 0, 0.4, 0, 1 }, { 0, 1, 0.4, 1, 0, 1 },
+    { 1, 2, 0, 0.7, 0, 1 }, { 1, 2, 0.7, 1, 0, 1 } };
+  const layout::Partition p = layout::FromSubdomains(rcb);
+  EXPECT_FALSE(p.Valid);
+  EXPECT_NE(p.Reason.find("not a grid"), std::string::npos) << p.Reason;
+  // Two ranks on one region.
+  const layout::Partition twice =
+    layout::FromSubdomains({ { 0, 1, 0, 1, 0, 1 }, { 0, 1, 0, 1, 0, 1 } });
+  EXPECT_FALSE(twice.Valid);
+  EXPECT_NE(twice.Reason.find("share box"), std::string::npos) << twice.Reason;
+  // Overlapping regions.
+  const layout::Partition overlap =
+    layout::FromSubdomains({ { 0, 1.2, 0, 1, 0, 1 }, { 1, 2, 0, 1, 0, 1 } });
+  EXPECT_FALSE(overlap.Valid);
+  // An empty or NaN region.
+  EXPECT_FALSE(layout::FromSubdomains({ { 0, 0, 0, 1, 0, 1 } }).Valid);
+  EXPECT_FALSE(layout::FromSubdomains({ { 0, std::nan(""), 0, 1, 0, 1 } }).Valid);
+  EXPECT_FALSE(layout::FromSubdomains({}).Valid);
 }
