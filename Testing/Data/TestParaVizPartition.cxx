@@ -9,7 +9,9 @@
 // with their arrays intact, counted in the statistics. Then: re-partitioning the output moves no
 // owned atom and does not double the ghosts (with ghost width 0 it passes the points through);
 // explicit grids; a wrong grid is a clear error; NaN atoms are dropped and counted; atoms outside
-// DomainBounds go to the nearest box; a ghost width wider than a box warns and stays exact.
+// DomainBounds go to the nearest box; a ghost width wider than a box warns and stays exact;
+// AddGhosts (in situ) keeps every rank's atoms where they are, boxes mapped to ranks in reverse,
+// and brings exactly the ghosts of its box.
 #include "ParaVizDataTestUtilities.h"
 #include "vtkParaVizPartition.h"
 
@@ -506,6 +508,85 @@ int main(int argc, char* argv[])
     PVT_CHECK(warned == (P > 1 && rank == 0),
       "wide ghosts: expected " << (P > 1 && rank == 0 ? "a" : "no") << " warning '"
                                << widthText.str() << "', got '" << messages->Warnings << "'");
+  }
+
+  // 7. AddGhosts (in situ: the atoms stay where a simulation put them). The boxes are given to
+  // the ranks in reverse (rank r renders box P-1-r, as LAMMPS's `map cart` may), and the atoms
+  // of every rank lie anywhere, most outside its box (drift past the sub-domain, taken to the
+  // extreme). Every rank keeps exactly its own atoms as owned ones, arrays intact; its ghosts
+  // are exactly the other ranks' atoms within the ghost width of its box's owned region.
+  {
+    paraviz::Decomposition d;
+    d.SetUniform(paraviz::FactorGrid(P), { { 0, 10, 0, 6, 0, 4 } });
+    std::vector<int> boxOfRank(P);
+    for (int r = 0; r < P; ++r)
+    {
+      boxOfRank[r] = P - 1 - r;
+    }
+    const double width = 0.8;
+    vtkSmartPointer<vtkPolyData> in = MakeAtoms(first, mine, 1);
+    vtkNew<vtkPolyData> out;
+    std::string error;
+    vtkParaVizPartition::ExchangeResult stats;
+    const bool ok = vtkParaVizPartition::AddGhosts(
+      in, d, boxOfRank, controller, out, error, &stats, width);
+    PVT_CHECK(ok, "AddGhosts: " << error);
+    CheckArrays(out, "AddGhosts");
+    PVT_CHECK(stats.Dropped == 1, "AddGhosts: dropped " << stats.Dropped << ", expected 1 (NaN)");
+    vtkSmartPointer<vtkPolyData> owned = Part(out, false);
+    std::vector<long long> ownedIds;
+    auto* ids = vtkIdTypeArray::SafeDownCast(owned->GetPointData()->GetArray("id"));
+    for (vtkIdType i = 0; ids && i < ids->GetNumberOfTuples(); ++i)
+    {
+      ownedIds.push_back(ids->GetValue(i));
+    }
+    std::sort(ownedIds.begin(), ownedIds.end());
+    bool same = static_cast<long long>(ownedIds.size()) == mine;
+    for (size_t i = 0; same && i < ownedIds.size(); ++i)
+    {
+      same = ownedIds[i] == first + static_cast<long long>(i);
+    }
+    PVT_CHECK(same, "AddGhosts: rank " << rank << " owns " << ownedIds.size()
+                                       << " atoms, expected its own " << mine << " (moved or lost)");
+    std::set<long long> expected;
+    const std::array<double, 6> region = d.OwnedRegion(boxOfRank[rank]);
+    const double reach = width * (1 + 1e-6);
+    for (long long id = 0; P > 1 && id < total; ++id)
+    {
+      if (id >= first && id < first + mine)
+      {
+        continue;
+      }
+      double q[3];
+      PositionOf(id, q);
+      bool inside = true;
+      for (int a = 0; a < 3; ++a)
+      {
+        inside = inside && q[a] >= region[2 * a] - reach && q[a] <= region[2 * a + 1] + reach;
+      }
+      if (inside)
+      {
+        expected.insert(id);
+      }
+    }
+    vtkSmartPointer<vtkPolyData> ghosts = Part(out, true);
+    auto* gids = vtkIdTypeArray::SafeDownCast(ghosts->GetPointData()->GetArray("id"));
+    std::multiset<long long> got;
+    for (vtkIdType i = 0; gids && i < gids->GetNumberOfTuples(); ++i)
+    {
+      got.insert(gids->GetValue(i));
+    }
+    PVT_CHECK(got == std::multiset<long long>(expected.begin(), expected.end()),
+      "AddGhosts: rank " << rank << " has " << got.size() << " ghosts, expected "
+                         << expected.size());
+    PVT_CHECK(P == 1 || SumAll(controller, static_cast<long long>(got.size())) > 0,
+      "AddGhosts: no ghosts at all");
+    // A map that is not one-to-one is an error on every rank.
+    std::vector<int> bad(P, 0);
+    vtkNew<vtkPolyData> none;
+    PVT_CHECK(P == 1 ||
+        !vtkParaVizPartition::AddGhosts(in, d, bad, controller, none, error, nullptr, width),
+      "AddGhosts: a map with two ranks on box 0 was accepted");
   }
 
   const long long failures = SumAll(controller, Failures());

@@ -794,7 +794,10 @@ namespace
 {
 /**
  * Input: `input`'s points, the decomposition, this rank, the reach of the ghosts (<= 0: none)
- * and `onlyBox` (-1: every box; otherwise only the copies for that box, sent to slot 0).
+ * and `onlyBox` (-1: every box; otherwise only the copies for that box, sent to slot 0);
+ * `rankOfBox` (null: box b is rank b) the rank that holds each box, and `keepBox` (-1: the
+ * owner copy goes to the box that contains the point) the box whose rank keeps every point as
+ * its owner copy (AddGhosts: the points stay where a simulation put them).
  * Output: one owner copy of every finite point that is not an input ghost (input ghosts are
  * dropped: they are recomputed) plus its ghost copies; stats.Dropped (non-finite points),
  * stats.InputGhosts; `inPlace` whether every owner copy stays on `rank`.
@@ -805,7 +808,9 @@ SendList PlanSends(vtkPointSet* input,
   double reach,
   int onlyBox,
   vtkParaVizPartition::ExchangeResult& stats,
-  bool& inPlace)
+  bool& inPlace,
+  const std::vector<int>* rankOfBox = nullptr,
+  int keepBox = -1)
 {
   SendList sends;
   inPlace = true;
@@ -823,13 +828,14 @@ SendList PlanSends(vtkPointSet* input,
     }
     double p[3];
     input->GetPoint(i, p);
-    const int owner = IsFinite(p) ? d.OwnerOf(p) : -1;
+    const int owner = !IsFinite(p) ? -1 : keepBox >= 0 ? keepBox : d.OwnerOf(p);
     if (owner < 0)
     {
       ++stats.Dropped;
       continue;
     }
-    inPlace = inPlace && owner == rank;
+    const auto destination = [rankOfBox](int box) { return rankOfBox ? (*rankOfBox)[box] : box; };
+    inPlace = inPlace && destination(owner) == rank;
     boxes.assign(1, owner);
     if (reach > 0)
     {
@@ -839,7 +845,7 @@ SendList PlanSends(vtkPointSet* input,
     {
       if (onlyBox < 0 || boxes[k] == onlyBox)
       {
-        sends.Add(onlyBox < 0 ? boxes[k] : 0, i, k > 0);
+        sends.Add(onlyBox < 0 ? destination(boxes[k]) : 0, i, k > 0);
       }
     }
   }
@@ -881,15 +887,24 @@ double Now()
 } // namespace
 
 //------------------------------------------------------------------------------
-bool vtkParaVizPartition::Redistribute(vtkPointSet* input,
+namespace
+{
+/**
+ * Collective. Redistribute (boxOfRank null: every point moves to the rank of its box, box b on
+ * rank b) and AddGhosts (boxOfRank[r] the box of rank r: every point stays, only ghost copies
+ * travel) in one body.
+ */
+bool ExchangePoints(vtkPointSet* input,
   const paraviz::Decomposition& d,
   vtkMultiProcessController* controller,
   vtkPolyData* output,
   std::string& error,
-  ExchangeResult* result,
+  vtkParaVizPartition::ExchangeResult* result,
   double ghostWidth,
-  bool releaseInput)
+  bool releaseInput,
+  const std::vector<int>* boxOfRank)
 {
+  using ExchangeResult = vtkParaVizPartition::ExchangeResult;
   const double start = Now();
   ExchangeResult stats;
   error.clear();
@@ -900,6 +915,26 @@ bool vtkParaVizPartition::Redistribute(vtkPointSet* input,
   if (!CheckRanks(d, controller, comm, error))
   {
     return false;
+  }
+  std::vector<int> rankOfBox;
+  int keepBox = -1;
+  if (boxOfRank)
+  {
+    rankOfBox.assign(P, -1);
+    for (int r = 0; boxOfRank->size() == static_cast<size_t>(P) && r < P; ++r)
+    {
+      const int b = (*boxOfRank)[r];
+      if (b >= 0 && b < P && rankOfBox[b] < 0)
+      {
+        rankOfBox[b] = r;
+      }
+    }
+    if (std::find(rankOfBox.begin(), rankOfBox.end(), -1) != rankOfBox.end())
+    {
+      error = "the box of every rank must be a one-to-one map of the ranks onto the boxes";
+      return false;
+    }
+    keepBox = (*boxOfRank)[rank];
   }
   const vtkIdType n = input ? input->GetNumberOfPoints() : 0;
   vtkPoints* inPoints = input ? input->GetPoints() : nullptr;
@@ -912,8 +947,8 @@ bool vtkParaVizPartition::Redistribute(vtkPointSet* input,
   // Owner copy and ghost copies of every point (ghosts only with more than one box).
   const bool ghosts = ghostWidth > 0 && P > 1;
   bool inPlace = true;
-  SendList sends =
-    PlanSends(input, d, rank, ghosts ? ghostWidth * (1 + GhostWidthSlack) : 0, -1, stats, inPlace);
+  SendList sends = PlanSends(input, d, rank, ghosts ? ghostWidth * (1 + GhostWidthSlack) : 0, -1,
+    stats, inPlace, boxOfRank ? &rankOfBox : nullptr, keepBox);
   stats.GlobalDropped =
     static_cast<vtkIdType>(paraviz::mpiutil::GlobalSum(stats.Dropped, controller));
   stats.Skipped = AllTrue(inPlace, controller);
@@ -960,6 +995,35 @@ bool vtkParaVizPartition::Redistribute(vtkPointSet* input,
     *result = stats;
   }
   return true;
+}
+} // namespace
+
+//------------------------------------------------------------------------------
+bool vtkParaVizPartition::Redistribute(vtkPointSet* input,
+  const paraviz::Decomposition& d,
+  vtkMultiProcessController* controller,
+  vtkPolyData* output,
+  std::string& error,
+  ExchangeResult* result,
+  double ghostWidth,
+  bool releaseInput)
+{
+  return ExchangePoints(
+    input, d, controller, output, error, result, ghostWidth, releaseInput, nullptr);
+}
+
+//------------------------------------------------------------------------------
+bool vtkParaVizPartition::AddGhosts(vtkPointSet* input,
+  const paraviz::Decomposition& d,
+  const std::vector<int>& boxOfRank,
+  vtkMultiProcessController* controller,
+  vtkPolyData* output,
+  std::string& error,
+  ExchangeResult* result,
+  double ghostWidth)
+{
+  return ExchangePoints(
+    input, d, controller, output, error, result, ghostWidth, false, &boxOfRank);
 }
 
 //------------------------------------------------------------------------------

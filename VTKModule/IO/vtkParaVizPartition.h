@@ -61,6 +61,7 @@
 
 #ifndef __VTK_WRAP__
 #include <string> // for the helpers' error strings
+#include <vector> // for AddGhosts' box of every rank
 #endif
 
 class vtkMultiProcessController;
@@ -175,6 +176,26 @@ public:
     ExchangeResult* result = nullptr,
     double ghostWidth = 0.0,
     bool releaseInput = false);
+
+  /**
+   * Collective over `controller`. For points that stay where a simulation put them (in situ):
+   * rank r renders box boxOfRank[r] of `d` (a one-to-one map of the ranks onto the boxes) and
+   * keeps every finite point of its `input` as an owned point, even one that sits outside its
+   * box (an MD code lets atoms drift past their sub-domain between re-neighbourings); with
+   * ghostWidth > 0 each point also sends a ghost copy to every other box whose region
+   * (Decomposition::OwnedRegion grown by ghostWidth, as in Redistribute) contains it, the box
+   * that contains it included. With box-clipped spheres every sphere is then drawn exactly once
+   * in total, each part by the box it lies in, and no owned point moves. Output and errors as
+   * Redistribute (the output always has the ghost array when ghostWidth > 0).
+   */
+  static bool AddGhosts(vtkPointSet* input,
+    const paraviz::Decomposition& d,
+    const std::vector<int>& boxOfRank,
+    vtkMultiProcessController* controller,
+    vtkPolyData* output,
+    std::string& error,
+    ExchangeResult* result = nullptr,
+    double ghostWidth = 0.0);
 
   /**
    * Not collective (for a piece that holds every atom, e.g. a serial read): writes into `output`
