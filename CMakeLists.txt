@@ -50,6 +50,12 @@ if (PARAVIZ_BUILD_PLUGIN)
   include(cmake/ParaVizPlugin.cmake)
 endif ()
 
+# In situ: paraviz-lammps, LAMMPS through Catalyst (InSitu/CMakeLists.txt; needs the plugin).
+set(PARAVIZ_HAVE_INSITU OFF)
+if (PARAVIZ_BUILD_PLUGIN)
+  add_subdirectory(InSitu)
+endif ()
+
 # Tests are registered from Benchmarks/ and Testing/: enable them before either is added.
 if (PARAVIZ_BUILD_TESTING)
   enable_testing()

@@ -26,5 +26,8 @@ add_library(ParaViz::core ALIAS paraviz_core)
 # The atom readers' text handling, VTK-free (src/io/CMakeLists.txt).
 add_subdirectory(io)
 
+# The command line of the in situ driver, VTK-free (src/insitu/CMakeLists.txt).
+add_subdirectory(insitu)
+
 # The headless sphere renderer and demo programs (src/render/CMakeLists.txt).
 add_subdirectory(render)

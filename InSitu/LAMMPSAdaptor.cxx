@@ -1,0 +1,355 @@
+#include "LAMMPSAdaptor.h"
+
+#include "Layout.h"
+#include "vtkParaVizMetadata.h"
+#include "vtkParaVizPartition.h"
+
+#include "library.h" // LAMMPS C library
+
+#include <vtkCPDataDescription.h>
+#include <vtkCPInputDataDescription.h>
+#include <vtkCPProcessor.h>
+#include <vtkDoubleArray.h>
+#include <vtkFieldData.h>
+#include <vtkFloatArray.h>
+#include <vtkIntArray.h>
+#include <vtkMultiProcessController.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkTypeInt64Array.h>
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+
+namespace paraviz
+{
+namespace insitu
+{
+namespace
+{
+const char* FixId = "paraviz_insitu";
+
+double Now()
+{
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
+    .count();
+}
+
+/// The owned atoms of this rank: points, id, type, radius and (when LAMMPS has them) velocity.
+vtkSmartPointer<vtkPolyData> OwnedAtoms(void* lmp,
+  int nlocal,
+  const int* tag,
+  double** x,
+  const std::vector<double>& typeRadius)
+{
+  auto atoms = vtkSmartPointer<vtkPolyData>::New();
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(nlocal);
+  auto* xyz = static_cast<vtkDoubleArray*>(points->GetData())->GetPointer(0);
+  vtkNew<vtkIntArray> id;
+  id->SetName("id");
+  id->SetNumberOfValues(nlocal);
+  vtkNew<vtkIntArray> type;
+  type->SetName("type");
+  type->SetNumberOfValues(nlocal);
+  vtkNew<vtkFloatArray> radius;
+  radius->SetName("radius");
+  radius->SetNumberOfValues(nlocal);
+  const int* types = static_cast<const int*>(lammps_extract_atom(lmp, "type"));
+  const int ntypes = static_cast<int>(typeRadius.size()) - 1;
+  for (int i = 0; i < nlocal; ++i)
+  {
+    for (int a = 0; a < 3; ++a)
+    {
+      xyz[3 * i + a] = x[i][a];
+    }
+    id->SetValue(i, tag[i]);
+    const int t = types ? types[i] : 1;
+    type->SetValue(i, t);
+    radius->SetValue(i, static_cast<float>(t >= 1 && t <= ntypes ? typeRadius[t] : DefaultRadius));
+  }
+  atoms->SetPoints(points);
+  atoms->GetPointData()->AddArray(id);
+  atoms->GetPointData()->AddArray(type);
+  atoms->GetPointData()->AddArray(radius);
+  if (auto** v = static_cast<double**>(lammps_extract_atom(lmp, "v")))
+  {
+    vtkNew<vtkDoubleArray> velocity;
+    velocity->SetName("velocity");
+    velocity->SetNumberOfComponents(3);
+    velocity->SetNumberOfTuples(nlocal);
+    for (int i = 0; i < nlocal; ++i)
+    {
+      velocity->SetTypedTuple(i, v[i]);
+    }
+    atoms->GetPointData()->AddArray(velocity);
+  }
+  return atoms;
+}
+
+/// Collective: the sub-domain of every rank (sublo/subhi, one allgather).
+std::vector<std::array<double, 6>> AllSubdomains(void* lmp, MPI_Comm comm, int size)
+{
+  const double* lo = static_cast<const double*>(lammps_extract_global(lmp, "sublo"));
+  const double* hi = static_cast<const double*>(lammps_extract_global(lmp, "subhi"));
+  std::array<double, 6> mine{ { lo[0], hi[0], lo[1], hi[1], lo[2], hi[2] } };
+  std::vector<std::array<double, 6>> all(size);
+  MPI_Allgather(mine.data(), 6, MPI_DOUBLE, all.data(), 6, MPI_DOUBLE, comm);
+  return all;
+}
+
+/// How far the points of `atoms` lie outside `box` (finite bounds), at most.
+double FarthestOutside(vtkPolyData* atoms, const std::array<double, 6>& box)
+{
+  double far = 0;
+  const vtkIdType n = atoms->GetNumberOfPoints();
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    double p[3];
+    atoms->GetPoint(i, p);
+    for (int a = 0; a < 3; ++a)
+    {
+      far = std::max(far, std::max(box[2 * a] - p[a], p[a] - box[2 * a + 1]));
+    }
+  }
+  return far;
+}
+
+void AddScalar(vtkPolyData* data, const char* name, double value)
+{
+  vtkNew<vtkDoubleArray> a;
+  a->SetName(name);
+  a->SetNumberOfValues(1);
+  a->SetValue(0, value);
+  data->GetFieldData()->AddArray(a);
+}
+} // namespace
+
+LAMMPSAdaptor::LAMMPSAdaptor(
+  void* lmp, MPI_Comm comm, const Options& options, vtkCPProcessor* processor)
+  : LAMMPS(lmp)
+  , Comm(comm)
+  , Opts(options)
+  , Processor(processor)
+{
+  MPI_Comm_rank(comm, &this->Rank);
+  MPI_Comm_size(comm, &this->Size);
+}
+
+std::string LAMMPSAdaptor::Attach()
+{
+  if (!lammps_extract_setting(this->LAMMPS, "box_exist"))
+  {
+    return "the input has not defined the simulation box (create_box, read_data, read_restart) "
+           "before its first run or loop: paraviz-lammps attaches its output there";
+  }
+  const int ntypes = lammps_extract_setting(this->LAMMPS, "ntypes");
+  const std::string error = TypeRadiusTable(this->Opts, ntypes, this->TypeRadius);
+  if (!error.empty())
+  {
+    return error;
+  }
+  this->MaxRadius = 0;
+  for (int t = 1; t <= ntypes; ++t)
+  {
+    this->MaxRadius = std::max(this->MaxRadius, this->TypeRadius[t]);
+  }
+  std::ostringstream fix;
+  fix << "fix " << FixId << " all external pf/callback " << this->Opts.Every << " 1";
+  lammps_command(this->LAMMPS, fix.str().c_str());
+  lammps_set_fix_external_callback(this->LAMMPS, FixId, &LAMMPSAdaptor::Callback, this);
+  return "";
+}
+
+void LAMMPSAdaptor::Callback(
+  void* self, int64_t step, int nlocal, int* tag, double** x, double** f)
+{
+  // The fix adds f to the forces: no force of ours.
+  for (int i = 0; i < nlocal; ++i)
+  {
+    f[i][0] = f[i][1] = f[i][2] = 0.0;
+  }
+  static_cast<LAMMPSAdaptor*>(self)->Output(step, nlocal, tag, x);
+}
+
+void LAMMPSAdaptor::Output(int64_t step, int nlocal, const int* tag, double** x)
+{
+  // A run's setup calls back for the step the previous run ended on: that one is out already.
+  // A failed output stops the outputs (the driver ends the run after it).
+  if (step == this->LastStep || this->FailedStep >= 0)
+  {
+    return;
+  }
+  this->LastStep = step;
+  const double start = Now();
+  vtkSmartPointer<vtkPolyData> owned = OwnedAtoms(this->LAMMPS, nlocal, tag, x, this->TypeRadius);
+
+  // The simulation's decomposition, unless the box is tilted or the sub-domains are no grid.
+  layout::Partition grid;
+  if (lammps_extract_setting(this->LAMMPS, "triclinic"))
+  {
+    grid.Reason = "the simulation box is triclinic (tilted sub-domains)";
+  }
+  else
+  {
+    grid = layout::FromSubdomains(AllSubdomains(this->LAMMPS, this->Comm, this->Size));
+  }
+  auto atoms = vtkSmartPointer<vtkPolyData>::New();
+  std::string error;
+  vtkParaVizPartition::ExchangeResult exchange;
+  vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
+  if (grid.Valid)
+  {
+    this->LastLayoutWarning.clear();
+    if (!vtkParaVizPartition::AddGhosts(owned, grid.Boxes, grid.BoxOfRank, controller, atoms,
+          error, &exchange, this->Size > 1 ? this->MaxRadius : 0.0))
+    {
+      grid.Valid = false;
+      grid.Reason = error;
+    }
+  }
+  if (grid.Valid)
+  {
+    // How far this rank's geometry reaches beyond its box: the largest radius plus the farthest
+    // centre outside it (atoms drift past their sub-domain between re-neighbourings).
+    const int box = grid.BoxOfRank[this->Rank];
+    double far = FarthestOutside(atoms, grid.Boxes.GetBoxBounds(box));
+    MPI_Allreduce(MPI_IN_PLACE, &far, 1, MPI_DOUBLE, MPI_MAX, this->Comm);
+    paraviz::metadata::Attach(atoms, grid.Boxes, box, this->MaxRadius + far);
+    paraviz::metadata::AttachGhostStatistics(atoms, exchange.Ghosts, exchange.Seconds);
+  }
+  else
+  {
+    // Depth compositing needs neither ghosts nor metadata: the owned atoms, one vertex each.
+    atoms = vtkSmartPointer<vtkPolyData>::New();
+    const layout::Partition trivial = layout::Trivial(this->Size);
+    vtkParaVizPartition::AddGhosts(
+      owned, trivial.Boxes, trivial.BoxOfRank, controller, atoms, error, nullptr, 0.0);
+    if (this->Rank == 0 && grid.Reason != this->LastLayoutWarning)
+    {
+      std::cerr << "paraviz-lammps: warning: step " << step << ": " << grid.Reason
+                << "; ParaViz cannot order these sub-domains by visibility, so the atoms go to "
+                   "Catalyst without decomposition metadata and the ParaViz view composites them "
+                   "with depth (its fallback)"
+                << std::endl;
+    }
+    this->LastLayoutWarning = grid.Reason;
+  }
+  owned = nullptr;
+  double boxlo[3], boxhi[3], xy, yz, xz;
+  int periodic[3], changing;
+  lammps_extract_box(this->LAMMPS, boxlo, boxhi, &xy, &yz, &xz, periodic, &changing);
+  vtkNew<vtkDoubleArray> simBox;
+  simBox->SetName("LAMMPSBox");
+  simBox->SetNumberOfValues(6);
+  for (int a = 0; a < 3; ++a)
+  {
+    simBox->SetValue(2 * a, boxlo[a]);
+    simBox->SetValue(2 * a + 1, boxhi[a]);
+  }
+  atoms->GetFieldData()->AddArray(simBox);
+  AddScalar(atoms, "LAMMPSStep", static_cast<double>(step));
+  AddScalar(atoms, "LAMMPSNumberOfTypes", static_cast<double>(this->TypeRadius.size() - 1));
+  const double ghostDone = Now();
+
+  // Catalyst.
+  const double* dt = static_cast<const double*>(lammps_extract_global(this->LAMMPS, "dt"));
+  vtkNew<vtkCPDataDescription> description;
+  description->AddInput("atoms");
+  description->SetTimeData(dt ? *dt * static_cast<double>(step) : static_cast<double>(step),
+    static_cast<vtkIdType>(step));
+  int ok = 1;
+  if (this->Processor->RequestDataDescription(description))
+  {
+    description->GetInputDescriptionByName("atoms")->SetGrid(atoms);
+    ok = this->Processor->CoProcess(description);
+  }
+  const double end = Now();
+  MPI_Allreduce(MPI_IN_PLACE, &ok, 1, MPI_INT, MPI_MIN, this->Comm);
+  if (!ok)
+  {
+    // This LAMMPS has no exceptions and no way to end a run from a callback: stop here, every
+    // rank saying why, rather than simulate on without the outputs asked for.
+    this->FailedStep = step;
+    std::cerr << "paraviz-lammps: rank " << this->Rank << ": error: the Catalyst script failed "
+              << "at step " << step << " (its Python error is printed above by rank 0); "
+              << "stopping the run" << std::endl;
+    MPI_Barrier(this->Comm);
+    MPI_Abort(this->Comm, 3);
+  }
+  long long ghosts = 0;
+  if (auto* g = atoms->GetPointData()->GetArray(vtkDataSetAttributes::GhostArrayName()))
+  {
+    for (vtkIdType i = 0; i < g->GetNumberOfTuples(); ++i)
+    {
+      ghosts += g->GetTuple1(i) != 0 ? 1 : 0;
+    }
+  }
+  this->Timings.push_back({ step, nlocal, ghosts, ghostDone - start, end - ghostDone, end - start });
+}
+
+void LAMMPSAdaptor::Summary(const std::string& csvPath)
+{
+  // Maxima over ranks of every timing, sums of the atom counts.
+  const size_t n = this->Timings.size();
+  std::vector<double> times(3 * n), counts(2 * n);
+  for (size_t i = 0; i < n; ++i)
+  {
+    times[3 * i] = this->Timings[i].Ghost;
+    times[3 * i + 1] = this->Timings[i].Catalyst;
+    times[3 * i + 2] = this->Timings[i].Total;
+    counts[2 * i] = static_cast<double>(this->Timings[i].Atoms);
+    counts[2 * i + 1] = static_cast<double>(this->Timings[i].Ghosts);
+  }
+  MPI_Allreduce(MPI_IN_PLACE, times.data(), static_cast<int>(times.size()), MPI_DOUBLE, MPI_MAX,
+    this->Comm);
+  MPI_Allreduce(MPI_IN_PLACE, counts.data(), static_cast<int>(counts.size()), MPI_DOUBLE, MPI_SUM,
+    this->Comm);
+  if (this->Rank != 0)
+  {
+    return;
+  }
+  std::ostringstream table;
+  table << "step,atoms,ghosts,ghosts_s,catalyst_s,output_s\n";
+  for (size_t i = 0; i < n; ++i)
+  {
+    table << this->Timings[i].Step << "," << static_cast<long long>(counts[2 * i]) << ","
+          << static_cast<long long>(counts[2 * i + 1]) << "," << std::setprecision(6)
+          << times[3 * i] << "," << times[3 * i + 1] << "," << times[3 * i + 2] << "\n";
+  }
+  if (!csvPath.empty())
+  {
+    std::ofstream(csvPath) << table.str();
+  }
+  std::vector<double> later;
+  for (size_t i = 1; i < n; ++i)
+  {
+    later.push_back(times[3 * i + 2]);
+  }
+  std::sort(later.begin(), later.end());
+  std::cout << "paraviz-lammps: " << n << " output(s) on " << this->Size << " rank(s)";
+  if (n > 0)
+  {
+    std::cout << "; first " << std::fixed << std::setprecision(3) << times[2]
+              << " s (Catalyst and ParaView set-up)";
+  }
+  if (!later.empty())
+  {
+    std::cout << ", then median " << later[later.size() / 2] << " s, min " << later.front()
+              << " s per output (max over ranks)";
+  }
+  std::cout << std::endl;
+}
+
+} // namespace insitu
+} // namespace paraviz

@@ -1,0 +1,217 @@
+"""ParaViz in situ: what a Catalyst script run by ``paraviz-lammps`` needs to show the atoms.
+
+The driver (InSitu/paraviz-lammps.cxx) hands Catalyst, on channel ``atoms``, each rank's own
+LAMMPS atoms (point arrays id, type, radius, velocity; ghost copies of neighbouring atoms marked
+in vtkGhostType) with the simulation's decomposition as ParaViz metadata, and the field data
+``LAMMPSBox`` (xlo xhi ylo yhi zlo zhi), ``LAMMPSStep`` and ``LAMMPSNumberOfTypes``. The shipped
+script InSitu/scripts/paraviz_atoms.py is these helpers in a few lines::
+
+    from paraview.simple import *
+    import paraviz.insitu as insitu
+    atoms = TrivialProducer(registrationName="atoms")
+    state = insitu.Frames(atoms)           # settings from the environment (see settings())
+    def catalyst_execute(info):
+        state.output(info.timestep)        # render once, write the PNG, log the statistics
+
+The serial reference render of the tests (Testing/InSitu/render_reference.py) calls the same
+``setup``/``render`` on atoms read from a LAMMPS dump, so the two images differ only by what the
+compositing does.
+"""
+
+import os
+import time
+
+#: Environment variables the helpers read, with their defaults and meaning.
+SETTINGS = {
+    "PARAVIZ_IMAGES": ("images", "folder for the PNGs (made if missing; '' writes none)"),
+    "PARAVIZ_IMAGE_SIZE": ("1024x768", "image size WxH in pixels"),
+    "PARAVIZ_CAMERA": ("30,20,1", "azimuth,elevation (degrees) and zoom of the camera around "
+                                  "the simulation box, looking at its centre, z up"),
+    "PARAVIZ_COLOR_BY": ("type", "point array to colour by (type: one colour per LAMMPS type)"),
+    "PARAVIZ_COMPOSITOR": ("ParaViz", "the ParaViz view's Compositor: ParaViz, ZBuffer, IceT"),
+    "PARAVIZ_PNG_COMPRESSION": ("1", "zlib level of the PNGs, 0-9 (LAMMPS dump image uses 9)"),
+    "PARAVIZ_STATS": ("", "CSV file of per-frame statistics (default IMAGES/frames.csv)"),
+    "PARAVIZ_INSITU_IDS": ("", "folder: every rank writes its owned atom ids per step (tests)"),
+}
+
+
+def settings(env=None):
+    """The settings, from `env` (default os.environ) with the SETTINGS defaults."""
+    env = os.environ if env is None else env
+    s = {key: env.get(key, default) for key, (default, _) in SETTINGS.items()}
+    try:
+        w, h = (int(v) for v in s["PARAVIZ_IMAGE_SIZE"].lower().split("x"))
+        az, el, zoom = (float(v) for v in s["PARAVIZ_CAMERA"].split(","))
+        level = int(s["PARAVIZ_PNG_COMPRESSION"])
+    except ValueError as e:
+        raise ValueError("ParaViz in situ: bad PARAVIZ_IMAGE_SIZE (%r), PARAVIZ_CAMERA (%r) or "
+                         "PARAVIZ_PNG_COMPRESSION (%r): %s"
+                         % (s["PARAVIZ_IMAGE_SIZE"], s["PARAVIZ_CAMERA"],
+                            s["PARAVIZ_PNG_COMPRESSION"], e))
+    if w < 1 or h < 1 or zoom <= 0 or not 0 <= level <= 9:
+        raise ValueError("ParaViz in situ: image size, zoom or PNG compression out of range")
+    return {"images": s["PARAVIZ_IMAGES"], "size": [w, h], "camera": (az, el, zoom),
+            "color_by": s["PARAVIZ_COLOR_BY"] or None, "compositor": s["PARAVIZ_COMPOSITOR"],
+            "compression": level, "stats": s["PARAVIZ_STATS"], "ids": s["PARAVIZ_INSITU_IDS"]}
+
+
+def field_value(source, name, count=1):
+    """Field data `name` of `source`'s local output (the same on every rank), as a list."""
+    data = source.GetClientSideObject().GetOutputDataObject(0)
+    array = data.GetFieldData().GetArray(name) if data is not None else None
+    if array is None:
+        return None
+    return [array.GetValue(i) for i in range(min(count, array.GetNumberOfValues()))]
+
+
+def setup(source, size, compositor="ParaViz", color_by="type", ntypes=1):
+    """A ParaViz Render View of `size` showing `source` as ParaViz Spheres of point array
+    ``radius``; `color_by` ``type`` gives each of the types 1..ntypes its own colour (the same
+    colours whatever types a step holds), another array the Turbo map, None white.
+    Returns (view, display)."""
+    from paraview import simple
+    import paraviz
+    from paraviz import md
+    view = paraviz.CreateParaVizRenderView(Compositor=compositor)
+    view.ViewSize = list(size)
+    view.OrientationAxesVisibility = 0
+    view.Background = [0.1, 0.1, 0.15]
+    display = simple.Show(source, view)
+    display.SetRepresentationType("ParaViz Spheres")
+    display.SphereRadiusArray = "radius"
+    if color_by is None:
+        display.ColorArrayName = ["POINTS", ""]
+    elif color_by == "type":
+        simple.ColorBy(display, ("POINTS", "type"))
+        lut = simple.GetColorTransferFunction("type")
+        values = list(range(1, int(ntypes) + 1))
+        lut.InterpretValuesAsCategories = 1
+        lut.Annotations = [x for v in values for x in (str(v), str(v))]
+        lut.IndexedColors = [c for rgb in md.distinct_colors(len(values)) for c in rgb]
+    else:
+        md.color_atoms(display, source, color_by)
+    return view, display
+
+
+def place_camera(view, box, azimuth=30.0, elevation=20.0, zoom=1.0):
+    """Looks at the centre of `box` (xlo xhi ylo yhi zlo zhi) from the -y side, z up, turned by
+    `azimuth` and `elevation` (degrees), the whole box in view, then zoomed by `zoom`."""
+    camera = view.GetActiveCamera()
+    centre = [0.5 * (box[2 * a] + box[2 * a + 1]) for a in range(3)]
+    camera.SetFocalPoint(centre)
+    camera.SetPosition(centre[0], centre[1] - 1.0, centre[2])
+    camera.SetViewUp(0, 0, 1)
+    view.ResetCamera(box, False)
+    camera.Azimuth(azimuth)
+    camera.Elevation(elevation)
+    camera.OrthogonalizeViewUp()
+    view.ResetCamera(box, False)
+    camera.Zoom(zoom)
+
+
+def render_png(view, path, compression=1):
+    """Renders `view` once at its own size and writes the composited image to `path` (PNG,
+    zlib level `compression`) from rank 0. Collective: every rank calls it."""
+    from paraview import simple
+    simple.Render(view)
+    return write_last_image(view, path, compression)
+
+
+def write_last_image(view, path, compression=1):
+    """Writes the image of the last render (the root's window, the composited image) to
+    `path` on rank 0 without rendering again; other ranks do nothing. Returns the seconds."""
+    from paraview import servermanager
+    from paraview.vtk.vtkRenderingCore import vtkWindowToImageFilter
+    from paraview.vtk.vtkIOImage import vtkPNGWriter
+    start = time.time()
+    if servermanager.vtkProcessModule.GetProcessModule().GetPartitionId() != 0:
+        return 0.0
+    grab = vtkWindowToImageFilter()
+    grab.SetInput(view.GetRenderWindow())
+    grab.SetInputBufferTypeToRGB()
+    grab.ReadFrontBufferOff()
+    grab.ShouldRerenderOff()
+    grab.Update()
+    writer = vtkPNGWriter()
+    writer.SetCompressionLevel(compression)
+    writer.SetFileName(path)
+    writer.SetInputData(grab.GetOutput())
+    writer.Write()
+    return time.time() - start
+
+
+def write_owned_ids(source, folder, step):
+    """Every rank writes the ids of its owned atoms (ghost copies left out) to
+    FOLDER/ids-STEP-RANK.txt, one per line: the tests check none is lost or doubled."""
+    from paraview import servermanager
+    from paraview.vtk.util.numpy_support import vtk_to_numpy
+    import numpy
+    rank = servermanager.vtkProcessModule.GetProcessModule().GetPartitionId()
+    data = source.GetClientSideObject().GetOutputDataObject(0)
+    ids = vtk_to_numpy(data.GetPointData().GetArray("id"))
+    ghosts = data.GetPointData().GetArray("vtkGhostType")
+    if ghosts is not None:
+        ids = ids[vtk_to_numpy(ghosts) == 0]
+    os.makedirs(folder, exist_ok=True)
+    numpy.savetxt(os.path.join(folder, "ids-%d-%d.txt" % (step, rank)), ids, fmt="%d")
+
+
+class Frames(object):
+    """The output of every Catalyst call: on the first call the view (settings()), the camera
+    from LAMMPSBox; then per call one render at the image size, IMAGES/atoms_STEP.png from
+    rank 0 and a line of frame statistics (IMAGES/frames.csv)."""
+
+    def __init__(self, source, env=None):
+        self.source = source
+        self.settings = settings(env)
+        self.view = None
+        self.stats_file = None
+
+    def _start(self):
+        s = self.settings
+        ntypes = field_value(self.source, "LAMMPSNumberOfTypes") or [1]
+        self.view, self.display = setup(self.source, s["size"], s["compositor"], s["color_by"],
+                                        int(ntypes[0]))
+        box = field_value(self.source, "LAMMPSBox", 6)
+        if box is None:
+            raise RuntimeError("ParaViz in situ: channel 'atoms' has no LAMMPSBox field data "
+                               "(run this script with paraviz-lammps)")
+        place_camera(self.view, box, *s["camera"])
+        if s["images"]:
+            os.makedirs(s["images"], exist_ok=True)
+
+    def _log(self, step, write_s, frame_s):
+        import paraviz
+        from paraview import servermanager
+        if servermanager.vtkProcessModule.GetProcessModule().GetPartitionId() != 0:
+            return
+        path = self.settings["stats"] or (os.path.join(self.settings["images"], "frames.csv")
+                                          if self.settings["images"] else "")
+        if not path:
+            return
+        stats = paraviz.GetFrameStatistics(self.view)
+        keys = ("compositor", "partition", "ranks", "render_s", "composite_s", "bytes_sent",
+                "messages", "ghost_atoms")
+        new = self.stats_file is None
+        if new:
+            self.stats_file = open(path, "w")
+            self.stats_file.write("step,frame_s,png_s," + ",".join(keys) + "\n")
+        self.stats_file.write("%d,%.6f,%.6f,%s\n" % (step, frame_s, write_s,
+                                                     ",".join(str(stats.get(k, "")) for k in keys)))
+        self.stats_file.flush()
+
+    def output(self, step):
+        """Renders and writes step `step` (collective)."""
+        if self.view is None:
+            self._start()
+        s = self.settings
+        if s["ids"]:
+            write_owned_ids(self.source, s["ids"], step)
+        from paraview import simple
+        start = time.time()
+        simple.Render(self.view)
+        write_s = 0.0
+        if s["images"]:
+            write_s = write_last_image(self.view, os.path.join(s["images"], "atoms_%06d.png"
+                                                               % step), s["compression"])
+        self._log(step, write_s, time.time() - start)
