@@ -10,4 +10,8 @@ if (PARAVIZ_BUILD_PLUGIN)
   add_subdirectory(Data)
   # pvbatch / pvserver / GUI tests of the plugin.
   add_subdirectory(Python)
+  # In situ: paraviz-lammps against LAMMPS's own dumps (needs liblammps-dev and pvbatch).
+  if (PARAVIZ_HAVE_INSITU AND PARAVIZ_PVBATCH)
+    add_subdirectory(InSitu)
+  endif ()
 endif ()

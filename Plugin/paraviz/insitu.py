@@ -72,6 +72,9 @@ def setup(source, size, compositor="ParaViz", color_by="type", ntypes=1):
     from paraview import simple
     import paraviz
     from paraviz import md
+    # paraview.simple.Render resets the camera at a process's first render, to the bounds of
+    # what each process shows (ghost copies included in situ): the camera is place_camera's.
+    simple._DisableFirstRenderCameraReset()
     view = paraviz.CreateParaVizRenderView(Compositor=compositor)
     view.ViewSize = list(size)
     view.OrientationAxesVisibility = 0

@@ -3,8 +3,10 @@
 
 usage: xvfb_run.py [--] command args...
 
-Starts `Xvfb :N -listen tcp -screen 0 1280x1024x24` on a free display number, waits until it
-accepts connections, runs the command with DISPLAY=localhost:N (a TCP display fails less often
+Starts `Xvfb :N -noreset -listen tcp -screen 0 1280x1024x24` on a free display number (-noreset:
+Xvfb otherwise resets when its last client disconnects and drops connections meanwhile, which
+hits commands that start several X clients one after another), waits until it accepts
+connections, runs the command with DISPLAY=localhost:N (a TCP display fails less often
 than the Unix socket on these machines), stops Xvfb and returns the command's exit status.
 """
 import os
@@ -33,8 +35,8 @@ def main(argv):
         return 2
     for attempt in range(3):
         n = free_display()
-        xvfb = subprocess.Popen(["Xvfb", ":%d" % n, "-listen", "tcp", "-nolisten", "unix",
-                                 "-screen", "0", "1280x1024x24"],
+        xvfb = subprocess.Popen(["Xvfb", ":%d" % n, "-noreset", "-listen", "tcp", "-nolisten",
+                                 "unix", "-screen", "0", "1280x1024x24"],
                                 stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
         ok = False
         for _ in range(100):

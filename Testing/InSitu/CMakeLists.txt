@@ -1,0 +1,30 @@
+# In situ tests (label insitu): paraviz-lammps runs Testing/InSitu/in.insitu with the shipped
+# Catalyst script at 1, 2, 3, 4, 6 and 8 ranks (default LAMMPS grids, `map cart` putting box b on
+# another rank than b, a one-off `balance` and a moving `fix balance`); every output image must
+# equal a serial render of LAMMPS's own dump of the same step (no pixel off by more than 24/255)
+# and the ranks must hand Catalyst exactly LAMMPS's atoms (run_insitu.py, check_insitu.py).
+set(_dir "${CMAKE_CURRENT_SOURCE_DIR}")
+set(_driver "${Python3_EXECUTABLE}" "${_dir}/../Python/paraviz_test_driver.py")
+set(_mpi ${PARAVIZ_MPIEXEC} ${PARAVIZ_MPIEXEC_FLAGS})
+list(JOIN _mpi " " _mpi_line)
+
+function (paraviz_insitu_test name ranks)
+  add_test(NAME ${name}
+    COMMAND ${_driver} --expect "insitu: PASSED" -- "${Python3_EXECUTABLE}"
+      "${_dir}/run_insitu.py" --np ${ranks} --mpi "${_mpi_line}"
+      --driver $<TARGET_FILE:paraviz-lammps> --pvbatch "${PARAVIZ_PVBATCH}"
+      --plugin-dir "${PARAVIZ_PLUGIN_DIR}" --work "${CMAKE_CURRENT_BINARY_DIR}/${name}" ${ARGN})
+  set_tests_properties(${name} PROPERTIES
+    PROCESSORS ${ranks}
+    TIMEOUT 400
+    LABELS "insitu;plugin"
+    PASS_REGULAR_EXPRESSION "driver: PASSED"
+    FAIL_REGULAR_EXPRESSION "driver: FAILED")
+endfunction ()
+
+paraviz_insitu_test(paraviz_insitu_np1 1)
+paraviz_insitu_test(paraviz_insitu_np2 2)
+paraviz_insitu_test(paraviz_insitu_np3 3)
+paraviz_insitu_test(paraviz_insitu_np4_balance 4 --var balance yes)
+paraviz_insitu_test(paraviz_insitu_np6_xyz_balance 6 --var map xyz --var balance yes)
+paraviz_insitu_test(paraviz_insitu_np8_fix_balance 8 --var fixbalance yes)

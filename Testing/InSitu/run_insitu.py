@@ -1,0 +1,61 @@
+#!/usr/bin/env python3
+"""One in situ test: paraviz-lammps on N ranks, then check_insitu.py in pvbatch on one rank.
+
+usage: run_insitu.py --np N --mpi "MPIEXEC FLAGS" --driver paraviz-lammps --pvbatch PVBATCH
+                     --work DIR --plugin-dir DIR [--var NAME VALUE]...
+
+Runs Testing/InSitu/in.insitu through paraviz-lammps with the shipped Catalyst script
+(InSitu/scripts/paraviz_atoms.py) in a fresh DIR, then checks every output against LAMMPS's own
+dump of the same steps (check_insitu.py). Prints "insitu: PASSED" or "insitu: FAILED".
+"""
+import argparse
+import os
+import shutil
+import subprocess
+import sys
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+SCRIPT = os.path.join(HERE, "..", "..", "InSitu", "scripts", "paraviz_atoms.py")
+RADIUS = "1:0.5,2:0.35"
+SIZE = "480x360"
+CAMERA = "30,25,1.1"
+
+
+def main():
+    p = argparse.ArgumentParser()
+    p.add_argument("--np", type=int, required=True)
+    p.add_argument("--mpi", required=True)
+    p.add_argument("--driver", required=True)
+    p.add_argument("--pvbatch", required=True)
+    p.add_argument("--work", required=True)
+    p.add_argument("--plugin-dir", required=True)
+    p.add_argument("--var", nargs=2, action="append", default=[])
+    a = p.parse_args()
+    shutil.rmtree(a.work, ignore_errors=True)
+    os.makedirs(a.work)
+    env = dict(os.environ, PARAVIZ_IMAGES="images", PARAVIZ_INSITU_IDS="ids",
+               PARAVIZ_IMAGE_SIZE=SIZE, PARAVIZ_CAMERA=CAMERA, LP_NUM_THREADS="1",
+               PYTHONPATH=os.pathsep.join(filter(None, [a.plugin_dir,
+                                                        os.environ.get("PYTHONPATH")])))
+    mpi = a.mpi.split() + ["-np", str(a.np), "-x", "LP_NUM_THREADS", "-x", "PYTHONPATH"]
+    run = mpi + [a.driver, "-in", os.path.join(HERE, "in.insitu"), "-catalyst",
+                 os.path.abspath(SCRIPT), "-every", "50", "-radius", RADIUS, "-log", "none",
+                 "-screen", "none"]
+    for name, value in a.var:
+        run += ["-var", name, value]
+    print("run_insitu: " + " ".join(run), flush=True)
+    rc = subprocess.call(run, cwd=a.work, env=env)
+    if rc != 0:
+        print("run_insitu: paraviz-lammps exited with %d" % rc)
+        print("insitu: FAILED")
+        return 1
+    check = [a.pvbatch, "--disable-xdisplay-test", os.path.join(HERE, "check_insitu.py"),
+             "--dump", "dump.atoms", "--images", "images", "--ids", "ids", "--ranks", str(a.np),
+             "--ntypes", "2", "--radius", RADIUS, "--size", SIZE, "--camera", CAMERA]
+    rc = subprocess.call(check, cwd=a.work, env=env)
+    print("insitu: %s" % ("PASSED" if rc == 0 else "FAILED"))
+    return 0 if rc == 0 else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())
