@@ -24,11 +24,14 @@
 #include <array>
 #include <chrono>
 #include <cmath>
+#include <csignal>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <sstream>
+#include <thread>
 
 namespace paraviz
 {
@@ -210,7 +213,6 @@ void LAMMPSAdaptor::Output(int64_t step, int nlocal, const int* tag, double** x)
   vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
   if (grid.Valid)
   {
-    this->LastLayoutWarning.clear();
     if (!vtkParaVizPartition::AddGhosts(owned, grid.Boxes, grid.BoxOfRank, controller, atoms,
           error, &exchange, this->Size > 1 ? this->MaxRadius : 0.0))
     {
@@ -235,15 +237,10 @@ void LAMMPSAdaptor::Output(int64_t step, int nlocal, const int* tag, double** x)
     const layout::Partition trivial = layout::Trivial(this->Size);
     vtkParaVizPartition::AddGhosts(
       owned, trivial.Boxes, trivial.BoxOfRank, controller, atoms, error, nullptr, 0.0);
-    if (this->Rank == 0 && grid.Reason != this->LastLayoutWarning)
-    {
-      std::cerr << "paraviz-lammps: warning: step " << step << ": " << grid.Reason
-                << "; ParaViz cannot order these sub-domains by visibility, so the atoms go to "
-                   "Catalyst without decomposition metadata and the ParaViz view composites them "
-                   "with depth (its fallback)"
-                << std::endl;
-    }
-    this->LastLayoutWarning = grid.Reason;
+    // The ParaViz view warns once, with this reason first, and composites with depth.
+    paraviz::metadata::AttachNotPartitioned(atoms,
+      "in situ from LAMMPS: " + grid.Reason + ": ParaViz cannot order these sub-domains by "
+        "visibility, and moving atoms to other ranks is what in situ avoids");
   }
   owned = nullptr;
   double boxlo[3], boxhi[3], xy, yz, xz;
@@ -280,12 +277,24 @@ void LAMMPSAdaptor::Output(int64_t step, int nlocal, const int* tag, double** x)
   {
     // This LAMMPS has no exceptions and no way to end a run from a callback: stop here, every
     // rank saying why, rather than simulate on without the outputs asked for.
+    // Every rank knows (the allreduce above), so all end together, as LAMMPS's own
+    // Error::all does: MPI_Finalize, then exit.
     this->FailedStep = step;
-    std::cerr << "paraviz-lammps: rank " << this->Rank << ": error: the Catalyst script failed "
-              << "at step " << step << " (its Python error is printed above by rank 0); "
-              << "stopping the run" << std::endl;
+    std::ostringstream s;
+    s << "paraviz-lammps: rank " << this->Rank << ": error: the Catalyst script failed at step "
+      << step << " (its Python error is printed above by rank 0); stopping the run\n";
+    std::cerr << s.str() << std::flush;
     MPI_Barrier(this->Comm);
-    MPI_Abort(this->Comm, 3);
+    MPI_Finalize();
+    // mpirun kills the other ranks as soon as one exits non-zero: let their lines get out
+    // first, and be killed quietly (ParaView's logger prints a stack trace on SIGTERM).
+    std::signal(SIGTERM, SIG_DFL);
+    if (this->Rank == 0)
+    {
+      std::this_thread::sleep_for(std::chrono::milliseconds(500));
+    }
+    std::fflush(nullptr);
+    std::_Exit(3); // not exit(): the driver's at-exit message is for LAMMPS's errors
   }
   long long ghosts = 0;
   if (auto* g = atoms->GetPointData()->GetArray(vtkDataSetAttributes::GhostArrayName()))

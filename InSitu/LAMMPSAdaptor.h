@@ -16,7 +16,8 @@
 // - field data LAMMPSBox (boxlo/boxhi, 6 doubles), LAMMPSStep, LAMMPSNumberOfTypes for the
 //   script's camera and colours.
 // A triclinic box or sub-domains that are not a grid (comm_style tiled) get no metadata and no
-// ghosts: the view then composites with depth; rank 0 warns once, naming why.
+// ghosts but the reason (metadata::AttachNotPartitioned): the ParaViz view then composites with
+// depth (IceT) and warns once, naming it.
 // Timings of every output (adaptor, ghosts, Catalyst) are kept and printed by Summary().
 #ifndef paraviz_LAMMPSAdaptor_h
 #define paraviz_LAMMPSAdaptor_h
@@ -69,7 +70,6 @@ private:
   double MaxRadius = 0;
   int64_t LastStep = -1;
   int64_t FailedStep = -1;
-  std::string LastLayoutWarning;
 
   struct Timing
   {

@@ -7,7 +7,8 @@
 //
 // Exit status: 0 done; 2 bad command line or unreadable files (a message on every rank);
 // 3 the Catalyst script failed to load or to run (every rank says so; a failure during the run
-// stops it with MPI_Abort, since this LAMMPS cannot be interrupted inside a run);
+// ends every rank there with MPI_Finalize and exit, as LAMMPS's own errors do, since this LAMMPS
+// cannot be interrupted inside a run);
 // 4 the input cannot be attached to. A LAMMPS error ends the run the way LAMMPS does (this
 // LAMMPS is built without exceptions): its ERROR message, then exit or MPI_Abort, non-zero.
 #include "InSituOptions.h"
@@ -47,7 +48,10 @@ int Rank(MPI_Comm comm)
 /// Every rank prints `message` (prefixed with its rank) to stderr.
 void SayOnEveryRank(MPI_Comm comm, const std::string& message)
 {
-  std::cerr << "paraviz-lammps: rank " << Rank(comm) << ": error: " << message << std::endl;
+  // One write per rank, so that the ranks' lines do not interleave.
+  std::ostringstream s;
+  s << "paraviz-lammps: rank " << Rank(comm) << ": error: " << message << "\n";
+  std::cerr << s.str() << std::flush;
 }
 
 /// Collective: whether `ok` holds on every rank.
@@ -92,9 +96,27 @@ bool Readable(const std::string& path)
   return access(path.c_str(), R_OK) == 0;
 }
 
+/// This rank's number and whether the driver itself is ending the process (for AtExit).
+int ExitRank = 0;
+bool DriverExit = false;
+
+/// LAMMPS (built without exceptions) ends the process on an error with MPI_Finalize + exit:
+/// say so on every rank that gets here, since LAMMPS prints its ERROR line on rank 0 only.
+void AtExit()
+{
+  if (!DriverExit)
+  {
+    std::ostringstream s;
+    s << "paraviz-lammps: rank " << ExitRank << ": error: LAMMPS ended the run (its ERROR "
+      << "message is on rank 0's screen, or in the log file with -screen none)\n";
+    std::cerr << s.str() << std::flush;
+  }
+}
+
 /// Ends ParaView (which finalizes MPI when it started it) and MPI.
 int Finish(vtkCPProcessor* processor, int status)
 {
+  DriverExit = true;
   if (processor)
   {
     processor->RemoveAllPipelines();
@@ -185,6 +207,16 @@ int main(int argc, char* argv[])
     return 2;
   }
 
+  const char* display = std::getenv("DISPLAY");
+  if (!AllTrue(display && *display, world))
+  {
+    SayOnEveryRank(world,
+      "DISPLAY is not set: this ParaView renders through GLX and needs an X server on every "
+      "node (headless: `Xvfb :1 -noreset -screen 0 1280x1024x24 &` and `mpirun -x DISPLAY=:1`)");
+    MPI_Finalize();
+    return 2;
+  }
+
   // ParaView, the plugin on every rank, then the user's script.
   InitializeParaView(argv[0]);
   vtkCPProcessor* processor = vtkCPProcessor::New();
@@ -206,6 +238,8 @@ int main(int argc, char* argv[])
     return Finish(processor, 3);
   }
   processor->AddPipeline(pipeline);
+  // Catalyst imports a V2 script at its first CoProcess: a script that does not even parse fails
+  // at the first output (step 0 of the first run), before the simulation has advanced.
 
   // LAMMPS on a duplicate of the world communicator: the set-up commands one at a time, up to
   // the first command that runs steps or loops; there the output fix goes in, and the rest of
@@ -220,6 +254,8 @@ int main(int argc, char* argv[])
     largv.push_back(&a[0]);
   }
   largv.push_back(nullptr);
+  ExitRank = rank;
+  std::atexit(AtExit);
   void* lmp = lammps_open(static_cast<int>(largs.size()), largv.data(), lammpsComm, nullptr);
   paraviz::insitu::LAMMPSAdaptor adaptor(lmp, world, options, processor);
   int restLine = 0;

@@ -519,6 +519,11 @@ Partition Resolve(MPI_Comm comm, const LocalPiece& piece)
     fromBounds.Reason = "decomposition metadata unusable (" + metadataReason +
       "); local bounds unusable (" + fromBounds.Reason + ")";
   }
+  if (!fromBounds.Valid && !piece.NotPartitioned.empty())
+  {
+    // The producer's own reason (the same on every rank) comes first: it knows why.
+    fromBounds.Reason = piece.NotPartitioned + "; " + fromBounds.Reason;
+  }
   return fromBounds;
 }
 

@@ -30,6 +30,10 @@ struct LocalPiece
   Decomposition Metadata;        ///< valid if HasMetadata
   int Box = -1;                  ///< this rank's box in Metadata
   double GhostWidth = 0.0;       ///< largest ghost width of the metadata
+  /// Why the producer of the data could give no decomposition metadata (ParaViz's in situ
+  /// adaptor: a tilted box, sub-domains that are no grid); the same on every rank. It leads
+  /// the reason of a partition that is not valid.
+  std::string NotPartitioned;
 };
 
 /// What Resolve() gathers about one rank: a LocalPiece with the metadata reduced to its Hash().

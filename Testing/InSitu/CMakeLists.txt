@@ -1,6 +1,7 @@
 # In situ tests (label insitu): paraviz-lammps runs Testing/InSitu/in.insitu with the shipped
 # Catalyst script at 1, 2, 3, 4, 6 and 8 ranks (default LAMMPS grids, `map cart` putting box b on
-# another rank than b, a one-off `balance` and a moving `fix balance`); every output image must
+# another rank than b, a one-off `balance` and a moving `fix balance`, and a recursive bisection
+# that falls back to IceT); every output image must
 # equal a serial render of LAMMPS's own dump of the same step (no pixel off by more than 24/255)
 # and the ranks must hand Catalyst exactly LAMMPS's atoms (run_insitu.py, check_insitu.py).
 set(_dir "${CMAKE_CURRENT_SOURCE_DIR}")
@@ -10,7 +11,7 @@ list(JOIN _mpi " " _mpi_line)
 
 function (paraviz_insitu_test name ranks)
   add_test(NAME ${name}
-    COMMAND ${_driver} --expect "insitu: PASSED" -- "${Python3_EXECUTABLE}"
+    COMMAND ${_driver} --expect "insitu: PASSED" ${PARAVIZ_INSITU_EXPECT} -- "${Python3_EXECUTABLE}"
       "${_dir}/run_insitu.py" --np ${ranks} --mpi "${_mpi_line}"
       --driver $<TARGET_FILE:paraviz-lammps> --pvbatch "${PARAVIZ_PVBATCH}"
       --plugin-dir "${PARAVIZ_PLUGIN_DIR}" --work "${CMAKE_CURRENT_BINARY_DIR}/${name}" ${ARGN})
@@ -28,3 +29,20 @@ paraviz_insitu_test(paraviz_insitu_np3 3)
 paraviz_insitu_test(paraviz_insitu_np4_balance 4 --var balance yes)
 paraviz_insitu_test(paraviz_insitu_np6_xyz_balance 6 --var map xyz --var balance yes)
 paraviz_insitu_test(paraviz_insitu_np8_fix_balance 8 --var fixbalance yes)
+# comm_style tiled with a recursive bisection at 3 ranks: sub-domains that are no grid. The view
+# falls back to IceT with one warning that names the simulation's reason; the images stay exact.
+set(PARAVIZ_INSITU_EXPECT --expect-count "Compositing with IceT instead" 1
+  --expect "in situ from LAMMPS: rank")
+paraviz_insitu_test(paraviz_insitu_np3_tiled_fallback 3 --var tiled yes --fallback)
+unset(PARAVIZ_INSITU_EXPECT)
+
+# Bad input at 3 ranks: -every 0, missing files, a LAMMPS error, a broken Catalyst script, no
+# DISPLAY. Each ends with a non-zero status and its message on every rank, none hangs.
+add_test(NAME paraviz_insitu_errors_np3
+  COMMAND ${_driver} --expect "insitu errors: PASSED" -- "${Python3_EXECUTABLE}"
+    "${_dir}/test_insitu_errors.py" --np 3 --mpi "${_mpi_line}"
+    --driver $<TARGET_FILE:paraviz-lammps> --plugin-dir "${PARAVIZ_PLUGIN_DIR}"
+    --work "${CMAKE_CURRENT_BINARY_DIR}/paraviz_insitu_errors_np3")
+set_tests_properties(paraviz_insitu_errors_np3 PROPERTIES
+  PROCESSORS 3 TIMEOUT 900 LABELS "insitu;plugin"
+  PASS_REGULAR_EXPRESSION "driver: PASSED" FAIL_REGULAR_EXPRESSION "driver: FAILED")

@@ -12,7 +12,8 @@ run at the same steps as the outputs):
 - the owned atom ids the ranks handed Catalyst (DIR/ids-STEP-RANK.txt) are exactly the dumped
   ids: none lost, none twice;
 - frames.csv lists every output step once and (N > 1) says the ParaViz compositor composited N
-  ranks from the decomposition metadata, with ghost atoms.
+  ranks from the decomposition metadata, with ghost atoms (--fallback: IceT composited, the
+  partition invalid, for sub-domains that are no grid).
 Prints "insitu check: PASSED" or "insitu check: FAILED" and what failed.
 """
 import argparse
@@ -103,6 +104,8 @@ def main():
     p.add_argument("--radius", required=True)
     p.add_argument("--size", default="480x360")
     p.add_argument("--camera", default="30,20,1")
+    p.add_argument("--fallback", action="store_true",
+                   help="the sub-domains are no grid: expect IceT and no ghosts")
     a = p.parse_args()
     paraviz.LoadParaViz()
     radius = {int(t): float(r) for t, r in (x.split(":") for x in a.radius.split(","))}
@@ -166,6 +169,11 @@ def main():
             r = dict(zip(head, row))
             if a.ranks == 1:
                 continue  # nothing to composite: the view keeps no compositing statistics
+            if a.fallback:
+                if r["compositor"] != "IceT" or r["partition"] != "invalid":
+                    fail("step %s: compositor %s, partition %s: expected the IceT fallback"
+                         % (r["step"], r["compositor"], r["partition"]))
+                continue
             if r["compositor"] != "ParaViz" or r["partition"] != "metadata" or \
                     int(r["ranks"]) != a.ranks:
                 fail("step %s: compositor %s, partition %s, ranks %s: expected ParaViz from the "

@@ -2,7 +2,7 @@
 """One in situ test: paraviz-lammps on N ranks, then check_insitu.py in pvbatch on one rank.
 
 usage: run_insitu.py --np N --mpi "MPIEXEC FLAGS" --driver paraviz-lammps --pvbatch PVBATCH
-                     --work DIR --plugin-dir DIR [--var NAME VALUE]...
+                     --work DIR --plugin-dir DIR [--fallback] [--var NAME VALUE]...
 
 Runs Testing/InSitu/in.insitu through paraviz-lammps with the shipped Catalyst script
 (InSitu/scripts/paraviz_atoms.py) in a fresh DIR, then checks every output against LAMMPS's own
@@ -30,6 +30,7 @@ def main():
     p.add_argument("--work", required=True)
     p.add_argument("--plugin-dir", required=True)
     p.add_argument("--var", nargs=2, action="append", default=[])
+    p.add_argument("--fallback", action="store_true")
     a = p.parse_args()
     shutil.rmtree(a.work, ignore_errors=True)
     os.makedirs(a.work)
@@ -51,7 +52,8 @@ def main():
         return 1
     check = [a.pvbatch, "--disable-xdisplay-test", os.path.join(HERE, "check_insitu.py"),
              "--dump", "dump.atoms", "--images", "images", "--ids", "ids", "--ranks", str(a.np),
-             "--ntypes", "2", "--radius", RADIUS, "--size", SIZE, "--camera", CAMERA]
+             "--ntypes", "2", "--radius", RADIUS, "--size", SIZE, "--camera", CAMERA] + \
+        (["--fallback"] if a.fallback else [])
     rc = subprocess.call(check, cwd=a.work, env=env)
     print("insitu: %s" % ("PASSED" if rc == 0 else "FAILED"))
     return 0 if rc == 0 else 1

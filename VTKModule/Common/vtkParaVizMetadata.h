@@ -24,6 +24,9 @@
 #include <vtkIdTypeArray.h>
 #include <vtkIntArray.h>
 #include <vtkNew.h>
+#include <vtkStringArray.h>
+
+#include <string>
 
 namespace paraviz
 {
@@ -54,6 +57,31 @@ inline const char* GhostAtomsName()
 inline const char* GhostExchangeSecondsName()
 {
   return "ParaVizGhostExchangeSeconds";
+}
+
+/// Optional: why the producer could give no decomposition metadata (vtkStringArray, 1 value),
+/// e.g. the in situ adaptor for a triclinic box; the ParaViz Render View names it when it falls
+/// back to depth compositing.
+inline const char* NotPartitionedName()
+{
+  return "ParaVizNotPartitioned";
+}
+
+/// Attaches the reason (replacing an older one).
+inline void AttachNotPartitioned(vtkDataObject* data, const std::string& reason)
+{
+  vtkNew<vtkStringArray> why;
+  why->SetName(NotPartitionedName());
+  why->InsertNextValue(reason);
+  data->GetFieldData()->AddArray(why);
+}
+
+/// The reason attached by AttachNotPartitioned, or "" when there is none.
+inline std::string ReadNotPartitioned(vtkDataObject* data)
+{
+  vtkFieldData* fd = data ? data->GetFieldData() : nullptr;
+  auto* why = fd ? vtkStringArray::SafeDownCast(fd->GetAbstractArray(NotPartitionedName())) : nullptr;
+  return why && why->GetNumberOfValues() > 0 ? why->GetValue(0) : std::string();
 }
 
 /// Attaches the ghost statistics of this rank to `data`'s field data (replacing older ones).

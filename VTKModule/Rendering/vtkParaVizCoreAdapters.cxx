@@ -121,6 +121,10 @@ LocalPiece Describe(const std::vector<vtkDataObject*>& data)
     {
       continue;
     }
+    if (piece.NotPartitioned.empty())
+    {
+      piece.NotPartitioned = metadata::ReadNotPartitioned(obj);
+    }
     Decomposition outer;
     int outerBox = -1;
     double outerGhost = 0;
