@@ -10,6 +10,12 @@ add_executable(paraviz_core_tests
 target_link_libraries(paraviz_core_tests PRIVATE paraviz_core GTest::gtest GTest::gtest_main)
 gtest_discover_tests(paraviz_core_tests DISCOVERY_TIMEOUT 60)
 
+# The in situ driver's command line and input split (VTK-free, src/insitu).
+add_executable(paraviz_insitu_options_tests TestInSituOptions.cxx)
+target_link_libraries(paraviz_insitu_options_tests PRIVATE paraviz_insitu_options GTest::gtest
+  GTest::gtest_main)
+gtest_discover_tests(paraviz_insitu_options_tests DISCOVERY_TIMEOUT 60)
+
 # The compositors over MPI with a CPU ray caster (no GL): pixel-identical to a serial cast.
 # Each test names its rank count and grid; the rank counts cover 1, primes, odd and even.
 add_executable(paraviz_compositor_mpi_test TestCompositorMPI.cxx)
