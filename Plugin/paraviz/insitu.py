@@ -85,12 +85,19 @@ def setup(source, size, compositor="ParaViz", color_by="type", ntypes=1):
     if color_by is None:
         display.ColorArrayName = ["POINTS", ""]
     elif color_by == "type":
+        # One colour per type as a discretized map (a table lookup per atom): a categorical map
+        # (annotations) finds each atom's colour through vtkVariant comparisons, which took a
+        # third of an output step's colour mapping at 250,000 atoms a rank.
         simple.ColorBy(display, ("POINTS", "type"))
         lut = simple.GetColorTransferFunction("type")
-        values = list(range(1, int(ntypes) + 1))
-        lut.InterpretValuesAsCategories = 1
-        lut.Annotations = [x for v in values for x in (str(v), str(v))]
-        lut.IndexedColors = [c for rgb in md.distinct_colors(len(values)) for c in rgb]
+        n = max(1, int(ntypes))
+        lut.InterpretValuesAsCategories = 0
+        lut.RGBPoints = [x for t, rgb in enumerate(md.distinct_colors(n), 1)
+                         for edge in (t - 0.5, t + 0.5 - 1e-6) for x in (edge,) + tuple(rgb)]
+        lut.Discretize = 1
+        lut.NumberOfTableValues = n
+        lut.AutomaticRescaleRangeMode = "Never"
+        lut.RescaleTransferFunction(0.5, n + 0.5 - 1e-6)
     else:
         md.color_atoms(display, source, color_by)
     return view, display
@@ -162,18 +169,29 @@ def write_owned_ids(source, folder, step):
 class Frames(object):
     """The output of every Catalyst call: on the first call the view (settings()), the camera
     from LAMMPSBox; then per call one render at the image size, IMAGES/atoms_STEP.png from
-    rank 0 and a line of frame statistics (IMAGES/frames.csv)."""
+    rank 0 and a line of frame statistics (IMAGES/frames.csv: output_s the whole call on rank 0,
+    update_s the representations taking the new atoms, png_s the capture and PNG, then the
+    view's statistics of the frame, paraviz.STATISTICS_KEYS)."""
 
     def __init__(self, source, env=None):
         self.source = source
         self.settings = settings(env)
         self.view = None
         self.stats_file = None
+        self.shown = None
 
     def _start(self):
         s = self.settings
         ntypes = field_value(self.source, "LAMMPSNumberOfTypes") or [1]
-        self.view, self.display = setup(self.source, s["size"], s["compositor"], s["color_by"],
+        # The view shows a second producer that takes each step's atoms at the VTK level: when
+        # Catalyst marks its channel's producer modified, the server manager updates the domains
+        # of every property that depends on it, which gathers the data information (bounds and
+        # the range of every array): 0.18 s an output at 256,000 atoms a rank, for nothing the
+        # view needs. paraviz-lammps's channel stays the pipeline's source for anything else.
+        from paraview import simple
+        self.shown = simple.TrivialProducer(registrationName="atoms (ParaViz view)")
+        self.shown.GetClientSideObject().SetOutput(self._atoms())
+        self.view, self.display = setup(self.shown, s["size"], s["compositor"], s["color_by"],
                                         int(ntypes[0]))
         box = field_value(self.source, "LAMMPSBox", 6)
         if box is None:
@@ -183,7 +201,18 @@ class Frames(object):
         if s["images"]:
             os.makedirs(s["images"], exist_ok=True)
 
-    def _log(self, step, write_s, frame_s):
+    def _atoms(self):
+        return self.source.GetClientSideObject().GetOutputDataObject(0)
+
+    def _update(self):
+        """The view's representation takes this step's atoms (VTK level; see _start)."""
+        self.shown.GetClientSideObject().SetOutput(self._atoms())
+        representation = self.display.GetClientSideObject()
+        representation.MarkModified()
+        representation.Update()
+        self.view.GetClientSideObject().Update()
+
+    def _log(self, step, write_s, frame_s, update_s):
         import paraviz
         from paraview import servermanager
         if servermanager.vtkProcessModule.GetProcessModule().GetPartitionId() != 0:
@@ -194,27 +223,32 @@ class Frames(object):
             return
         stats = paraviz.GetFrameStatistics(self.view)
         keys = ("compositor", "partition", "ranks", "render_s", "composite_s", "bytes_sent",
-                "messages", "ghost_atoms")
+                "messages", "ghost_atoms", "sync_s", "capture_s", "paste_s", "display_s",
+                "view_render_s", "culled", "rendered")
         new = self.stats_file is None
         if new:
             self.stats_file = open(path, "w")
-            self.stats_file.write("step,frame_s,png_s," + ",".join(keys) + "\n")
-        self.stats_file.write("%d,%.6f,%.6f,%s\n" % (step, frame_s, write_s,
-                                                     ",".join(str(stats.get(k, "")) for k in keys)))
+            self.stats_file.write("step,output_s,update_s,png_s," + ",".join(keys) + "\n")
+        self.stats_file.write("%d,%.6f,%.6f,%.6f,%s\n"
+                              % (step, frame_s, update_s, write_s,
+                                 ",".join(str(stats.get(k, "")) for k in keys)))
         self.stats_file.flush()
 
     def output(self, step):
         """Renders and writes step `step` (collective)."""
-        if self.view is None:
+        first = self.view is None
+        if first:
             self._start()
         s = self.settings
         if s["ids"]:
             write_owned_ids(self.source, s["ids"], step)
-        from paraview import simple
         start = time.time()
-        simple.Render(self.view)
+        if not first:
+            self._update()
+        update_s = time.time() - start
+        self.view.StillRender()
         write_s = 0.0
         if s["images"]:
             write_s = write_last_image(self.view, os.path.join(s["images"], "atoms_%06d.png"
                                                                % step), s["compression"])
-        self._log(step, write_s, time.time() - start)
+        self._log(step, write_s, time.time() - start, update_s)
