@@ -194,6 +194,10 @@ void LAMMPSAdaptor::Output(int64_t step, int nlocal, const int* tag, double** x)
     return;
   }
   this->LastStep = step;
+  // Ranks arrive when their share of the step is done: what one waits here for the slowest is
+  // the simulation's imbalance, timed apart from the output's own work.
+  const double arrived = Now();
+  MPI_Barrier(this->Comm);
   const double start = Now();
   vtkSmartPointer<vtkPolyData> owned = OwnedAtoms(this->LAMMPS, nlocal, tag, x, this->TypeRadius);
 
@@ -304,19 +308,22 @@ void LAMMPSAdaptor::Output(int64_t step, int nlocal, const int* tag, double** x)
       ghosts += g->GetTuple1(i) != 0 ? 1 : 0;
     }
   }
-  this->Timings.push_back({ step, nlocal, ghosts, ghostDone - start, end - ghostDone, end - start });
+  this->Timings.push_back(
+    { step, nlocal, ghosts, start - arrived, ghostDone - start, end - ghostDone, end - start });
 }
 
 void LAMMPSAdaptor::Summary(const std::string& csvPath)
 {
   // Maxima over ranks of every timing, sums of the atom counts.
   const size_t n = this->Timings.size();
-  std::vector<double> times(3 * n), counts(2 * n);
+  constexpr size_t k = 4;
+  std::vector<double> times(k * n), counts(2 * n);
   for (size_t i = 0; i < n; ++i)
   {
-    times[3 * i] = this->Timings[i].Ghost;
-    times[3 * i + 1] = this->Timings[i].Catalyst;
-    times[3 * i + 2] = this->Timings[i].Total;
+    times[k * i] = this->Timings[i].Ghost;
+    times[k * i + 1] = this->Timings[i].Catalyst;
+    times[k * i + 2] = this->Timings[i].Total;
+    times[k * i + 3] = this->Timings[i].Wait;
     counts[2 * i] = static_cast<double>(this->Timings[i].Atoms);
     counts[2 * i + 1] = static_cast<double>(this->Timings[i].Ghosts);
   }
@@ -329,12 +336,13 @@ void LAMMPSAdaptor::Summary(const std::string& csvPath)
     return;
   }
   std::ostringstream table;
-  table << "step,atoms,ghosts,ghosts_s,catalyst_s,output_s\n";
+  table << "step,atoms,ghosts,wait_s,ghosts_s,catalyst_s,output_s\n";
   for (size_t i = 0; i < n; ++i)
   {
     table << this->Timings[i].Step << "," << static_cast<long long>(counts[2 * i]) << ","
           << static_cast<long long>(counts[2 * i + 1]) << "," << std::setprecision(6)
-          << times[3 * i] << "," << times[3 * i + 1] << "," << times[3 * i + 2] << "\n";
+          << times[k * i + 3] << "," << times[k * i] << "," << times[k * i + 1] << ","
+          << times[k * i + 2] << "\n";
   }
   if (!csvPath.empty())
   {
@@ -343,7 +351,7 @@ void LAMMPSAdaptor::Summary(const std::string& csvPath)
   std::vector<double> later;
   for (size_t i = 1; i < n; ++i)
   {
-    later.push_back(times[3 * i + 2]);
+    later.push_back(times[k * i + 2]);
   }
   std::sort(later.begin(), later.end());
   std::cout << "paraviz-lammps: " << n << " output(s) on " << this->Size << " rank(s)";

@@ -18,7 +18,8 @@
 // A triclinic box or sub-domains that are not a grid (comm_style tiled) get no metadata and no
 // ghosts but the reason (metadata::AttachNotPartitioned): the ParaViz view then composites with
 // depth (IceT) and warns once, naming it.
-// Timings of every output (adaptor, ghosts, Catalyst) are kept and printed by Summary().
+// Timings of every output are kept and printed by Summary(): the wait at the entry barrier (the
+// simulation's imbalance), the ghosts and metadata, Catalyst, and the output without the wait.
 #ifndef paraviz_LAMMPSAdaptor_h
 #define paraviz_LAMMPSAdaptor_h
 
@@ -76,6 +77,7 @@ private:
     int64_t Step;
     long long Atoms;  ///< owned atoms on this rank
     long long Ghosts; ///< ghost copies on this rank
+    double Wait;      ///< waiting at the entry barrier for the slowest rank, s
     double Ghost;     ///< the sub-domain gather and ghost exchange, s
     double Catalyst;  ///< CoProcess, s
     double Total;     ///< the whole callback, s

@@ -6,8 +6,9 @@ usage: insitu_table.py DIR NP WxH EVERY
 Reads DIR/{none,dumpimage,paraviz}/ (log.lammps, run.log, and paraviz's timings.csv and
 images/frames.csv) and prints a Markdown table:
 - per output step: dump image's Output time (max over ranks, less the run without images, over
-  the outputs) against paraviz-lammps's output time (max over ranks; median of the outputs after
-  the first, the first apart: ParaView and Catalyst start-up);
+  the outputs; it includes waiting in its merge for the slowest rank) against paraviz-lammps's
+  output time (max over ranks, from its entry barrier on; median of the outputs after the first,
+  the first apart: ParaView and Catalyst start-up), and the same with the wait at the barrier;
 - bytes composited per frame: dump image's merge, counted from LAMMPS's Image::merge (src/
   image.cpp: P - 1 messages of W x H x (3 + 8) bytes, RGB and a double depth) against the
   ParaViz view's bytes_sent (median, measured);
@@ -51,6 +52,7 @@ def main():
     first = float(rows[0]["output_s"])
     later = [float(r["output_s"]) for r in rows[1:]]
     pv_per = statistics.median(later) if later else float("nan")
+    with_wait = statistics.median(float(r["output_s"]) + float(r["wait_s"]) for r in rows[1:])
     frames = list(csv.DictReader(open(os.path.join(d, "paraviz", "images", "frames.csv"))))
     sent = statistics.median(int(r["bytes_sent"]) for r in frames[1:] or frames)
     render = statistics.median(float(r["render_s"]) for r in frames[1:] or frames)
@@ -66,6 +68,8 @@ def main():
     print("| outputs | %d | %d (+ step 0's first call apart) | |" % (outputs, len(later)))
     print("| time per output step (s, max over ranks) | %.3f | %.3f | %.2f |"
           % (dump_per, pv_per, pv_per / dump_per))
+    print("| the same with the wait for the slowest rank at entry (s) | (in the above) | %.3f | "
+          "%.2f |" % (with_wait, with_wait / dump_per))
     print("| first output (s) | (in the above) | %.2f | |" % first)
     print("| bytes composited per frame | %s (counted: %d x %d x %d x 11 B) | %s (measured) | "
           "%.3f |" % (format(merge, ","), np_ - 1, w, h, format(int(sent), ","), sent / merge))

@@ -30,6 +30,8 @@ SETTINGS = {
     "PARAVIZ_COLOR_BY": ("type", "point array to colour by (type: one colour per LAMMPS type)"),
     "PARAVIZ_COMPOSITOR": ("ParaViz", "the ParaViz view's Compositor: ParaViz, ZBuffer, IceT"),
     "PARAVIZ_PNG_COMPRESSION": ("1", "zlib level of the PNGs, 0-9 (LAMMPS dump image uses 9)"),
+    "PARAVIZ_FXAA": ("0", "1: ParaView's FXAA anti-aliasing (about 0.04 s a 1024x768 frame with "
+                          "Mesa's llvmpipe; LAMMPS dump image has none)"),
     "PARAVIZ_STATS": ("", "CSV file of per-frame statistics (default IMAGES/frames.csv)"),
     "PARAVIZ_INSITU_IDS": ("", "folder: every rank writes its owned atom ids per step (tests)"),
 }
@@ -52,7 +54,8 @@ def settings(env=None):
         raise ValueError("ParaViz in situ: image size, zoom or PNG compression out of range")
     return {"images": s["PARAVIZ_IMAGES"], "size": [w, h], "camera": (az, el, zoom),
             "color_by": s["PARAVIZ_COLOR_BY"] or None, "compositor": s["PARAVIZ_COMPOSITOR"],
-            "compression": level, "stats": s["PARAVIZ_STATS"], "ids": s["PARAVIZ_INSITU_IDS"]}
+            "compression": level, "stats": s["PARAVIZ_STATS"], "ids": s["PARAVIZ_INSITU_IDS"],
+            "fxaa": s["PARAVIZ_FXAA"] == "1"}
 
 
 def field_value(source, name, count=1):
@@ -64,9 +67,9 @@ def field_value(source, name, count=1):
     return [array.GetValue(i) for i in range(min(count, array.GetNumberOfValues()))]
 
 
-def setup(source, size, compositor="ParaViz", color_by="type", ntypes=1):
+def setup(source, size, compositor="ParaViz", color_by="type", ntypes=1, fxaa=False):
     """A ParaViz Render View of `size` showing `source` as ParaViz Spheres of point array
-    ``radius``; `color_by` ``type`` gives each of the types 1..ntypes its own colour (the same
+    ``radius``, FXAA only with `fxaa`; `color_by` ``type`` gives each of the types 1..ntypes its own colour (the same
     colours whatever types a step holds), another array the Turbo map, None white.
     Returns (view, display)."""
     from paraview import simple
@@ -79,6 +82,7 @@ def setup(source, size, compositor="ParaViz", color_by="type", ntypes=1):
     view.ViewSize = list(size)
     view.OrientationAxesVisibility = 0
     view.Background = [0.1, 0.1, 0.15]
+    view.UseFXAA = 1 if fxaa else 0
     display = simple.Show(source, view)
     display.SetRepresentationType("ParaViz Spheres")
     display.SphereRadiusArray = "radius"
@@ -192,7 +196,7 @@ class Frames(object):
         self.shown = simple.TrivialProducer(registrationName="atoms (ParaViz view)")
         self.shown.GetClientSideObject().SetOutput(self._atoms())
         self.view, self.display = setup(self.shown, s["size"], s["compositor"], s["color_by"],
-                                        int(ntypes[0]))
+                                        int(ntypes[0]), s["fxaa"])
         box = field_value(self.source, "LAMMPSBox", 6)
         if box is None:
             raise RuntimeError("ParaViz in situ: channel 'atoms' has no LAMMPSBox field data "
