@@ -23,13 +23,15 @@ import sys
 
 import numpy
 from paraview.simple import Render, TrivialProducer
-from paraview.vtk.util.numpy_support import numpy_to_vtk, vtk_to_numpy
+from paraview.vtk.util.numpy_support import numpy_to_vtk
 from paraview.vtk.vtkCommonCore import vtkIdTypeArray, vtkPoints
 from paraview.vtk.vtkCommonDataModel import vtkCellArray, vtkPolyData
-from paraview.vtk.vtkIOImage import vtkPNGReader
 
 import paraviz
 import paraviz.insitu as insitu
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "Python"))
+from paraviz_testing import read_png  # noqa: E402
 
 failures = []
 
@@ -84,16 +86,6 @@ def polydata(ids, types, xyz, radius):
     return pd
 
 
-def read_png(path):
-    r = vtkPNGReader()
-    r.SetFileName(path)
-    r.Update()
-    img = r.GetOutput()
-    w, h, _ = img.GetDimensions()
-    a = vtk_to_numpy(img.GetPointData().GetScalars())
-    return a.reshape(h, w, -1)[:, :, :3].astype(int)
-
-
 def main():
     p = argparse.ArgumentParser()
     p.add_argument("--dump", required=True)
@@ -134,7 +126,7 @@ def main():
         if not os.path.exists(mine):
             fail("step %d: no in situ image %s" % (step, mine))
             continue
-        x, y = read_png(mine), read_png(ref)
+        x, y = read_png(mine).astype(int), read_png(ref).astype(int)
         if x.shape != y.shape:
             fail("step %d: image sizes differ: %s vs %s" % (step, x.shape, y.shape))
             continue

@@ -215,22 +215,27 @@ def capture(view, size=None):
     that drives the view (pvbatch root / the client)."""
     import tempfile
     from paraview import simple
-    from vtkmodules.vtkIOImage import vtkPNGReader
-    from vtkmodules.util.numpy_support import vtk_to_numpy
     fd, path = tempfile.mkstemp(suffix=".png", prefix="paraviz_")
     os.close(fd)
     try:
         simple.SaveScreenshot(path, view, ImageResolution=list(size or view.ViewSize),
                               TransparentBackground=0)
-        r = vtkPNGReader()
-        r.SetFileName(path)
-        r.Update()
-        img = r.GetOutput()
-        w, h, _ = img.GetDimensions()
-        arr = vtk_to_numpy(img.GetPointData().GetScalars())
-        return arr.reshape(h, w, -1)[:, :, :3].copy()
+        return read_png(path)
     finally:
         os.remove(path)
+
+
+def read_png(path):
+    """The RGB pixels of a PNG file as a uint8 numpy array (h, w, 3)."""
+    from vtkmodules.vtkIOImage import vtkPNGReader
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+    r = vtkPNGReader()
+    r.SetFileName(path)
+    r.Update()
+    img = r.GetOutput()
+    w, h, _ = img.GetDimensions()
+    arr = vtk_to_numpy(img.GetPointData().GetScalars())
+    return arr.reshape(h, w, -1)[:, :, :3].copy()
 
 
 def compare(a, b, tol=24):
