@@ -46,3 +46,17 @@ add_test(NAME paraviz_insitu_errors_np3
 set_tests_properties(paraviz_insitu_errors_np3 PROPERTIES
   PROCESSORS 3 TIMEOUT 900 LABELS "insitu;plugin"
   PASS_REGULAR_EXPRESSION "driver: PASSED" FAIL_REGULAR_EXPRESSION "driver: FAILED")
+
+# Catalyst Live, the visualization side made by hand in pvpython (the GUI's Catalyst > Connect):
+# the running simulation's pipeline appears there, and Live does not stall the simulation.
+find_program(PARAVIZ_PVPYTHON_INSITU NAMES pvpython)
+if (PARAVIZ_PVPYTHON_INSITU)
+  add_test(NAME paraviz_insitu_live_np2
+    COMMAND ${_driver} --expect "insitu live: PASSED" -- "${PARAVIZ_PVPYTHON_INSITU}"
+      "${_dir}/test_insitu_live.py" --np 2 --mpi "${_mpi_line}"
+      --driver $<TARGET_FILE:paraviz-lammps> --plugin-dir "${PARAVIZ_PLUGIN_DIR}"
+      --work "${CMAKE_CURRENT_BINARY_DIR}/paraviz_insitu_live_np2")
+  set_tests_properties(paraviz_insitu_live_np2 PROPERTIES
+    PROCESSORS 2 TIMEOUT 400 LABELS "insitu;plugin"
+    PASS_REGULAR_EXPRESSION "driver: PASSED" FAIL_REGULAR_EXPRESSION "driver: FAILED")
+endif ()
