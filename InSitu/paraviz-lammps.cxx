@@ -261,8 +261,7 @@ int main(int argc, char* argv[])
   int restLine = 0;
   for (const auto& command : paraviz::insitu::Commands(input))
   {
-    if (paraviz::insitu::NeedsTheFix(command.Word) &&
-      (lammps_extract_setting(lmp, "box_exist") || command.Word != "include"))
+    if (paraviz::insitu::SplitBefore(command.Word, lammps_extract_setting(lmp, "box_exist") != 0))
     {
       restLine = command.Line;
       break;

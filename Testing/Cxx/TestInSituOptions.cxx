@@ -102,6 +102,19 @@ TEST(InSituOptions, CommandsJoinContinuationsAndDropComments)
   EXPECT_FALSE(insitu::NeedsTheFix("dump"));
 }
 
+TEST(InSituOptions, TheFixGoesInAtTheFirstFlowCommandOnceTheBoxExists)
+{
+  EXPECT_FALSE(insitu::SplitBefore("pair_style", false));
+  EXPECT_FALSE(insitu::SplitBefore("pair_style", true));
+  EXPECT_FALSE(insitu::SplitBefore("if", false)); // if "${restart}" then "read_restart ..."
+  EXPECT_FALSE(insitu::SplitBefore("include", false));
+  EXPECT_TRUE(insitu::SplitBefore("if", true));
+  EXPECT_TRUE(insitu::SplitBefore("include", true));
+  EXPECT_TRUE(insitu::SplitBefore("run", true));
+  EXPECT_TRUE(insitu::SplitBefore("label", true));
+  EXPECT_TRUE(insitu::SplitBefore("label", false)); // a loop before the box: said to the user
+}
+
 TEST(InSituOptions, TheRemainderKeepsTheLineNumbers)
 {
   const std::string text = "a\nb\nlabel loop\nrun 1\njump SELF loop\n";

@@ -34,6 +34,11 @@ paraviz_insitu_test(paraviz_insitu_np8_fix_balance 8 --var fixbalance yes)
 set(PARAVIZ_INSITU_EXPECT --expect-count "Compositing with IceT instead" 1
   --expect "in situ from LAMMPS: rank")
 paraviz_insitu_test(paraviz_insitu_np3_tiled_fallback 3 --var tiled yes --fallback)
+# A triclinic box (xy = 2) on 3 ranks along x: tilted sub-domains, the other fallback.
+set(PARAVIZ_INSITU_EXPECT --expect-count "Compositing with IceT instead" 1
+  --expect "in situ from LAMMPS: the simulation box is triclinic")
+paraviz_insitu_test(paraviz_insitu_np3_triclinic_fallback 3 --var triclinic yes --var px 3
+  --var py 1 --var pz 1 --fallback)
 unset(PARAVIZ_INSITU_EXPECT)
 
 # Bad input at 3 ranks: -every 0, missing files, a LAMMPS error, a broken Catalyst script, no

@@ -51,7 +51,16 @@ def read_dump(path):
         if lines[i].startswith("ITEM: TIMESTEP"):
             step = int(lines[i + 1])
             n = int(lines[i + 3])
-            box = [float(v) for k in range(3) for v in lines[i + 5 + k].split()[:2]]
+            bounds = [[float(v) for v in lines[i + 5 + k].split()] for k in range(3)]
+            box = [v for b in bounds for v in b[:2]]
+            if len(bounds[0]) == 3:
+                # A triclinic box: the dump gives the bounding box and the tilts; the camera
+                # uses boxlo/boxhi (LAMMPS's lammps_extract_box), as the driver does.
+                xy, xz, yz = bounds[0][2], bounds[1][2], bounds[2][2]
+                box[0] -= min(0.0, xy, xz, xy + xz)
+                box[1] -= max(0.0, xy, xz, xy + xz)
+                box[2] -= min(0.0, yz)
+                box[3] -= max(0.0, yz)
             cols = lines[i + 8].split()[2:]
             rows = numpy.array([l.split() for l in lines[i + 9:i + 9 + n]], dtype=float)
             c = {name: k for k, name in enumerate(cols)}

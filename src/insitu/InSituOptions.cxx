@@ -296,6 +296,15 @@ bool NeedsTheFix(const std::string& word)
   return flow.count(word) > 0;
 }
 
+bool SplitBefore(const std::string& word, bool boxExists)
+{
+  if (!NeedsTheFix(word))
+  {
+    return false;
+  }
+  return boxExists || !(word == "include" || word == "if" || word == "python");
+}
+
 std::string RemainderFrom(const std::string& text, int line)
 {
   std::string out;

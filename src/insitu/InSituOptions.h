@@ -72,6 +72,15 @@ std::vector<Command> Commands(const std::string& text);
 bool NeedsTheFix(const std::string& word);
 
 /**
+ * Whether the driver attaches its fix before command `word`, running the rest of the input as a
+ * file from there: at the first command that NeedsTheFix once the simulation box exists. Before
+ * the box exists `include`, `if` and `python` run as single commands (an input may choose
+ * between read_data and read_restart with an `if`, or include its set-up); any other such
+ * command before the box gives true, and the driver then says the box must come first.
+ */
+bool SplitBefore(const std::string& word, bool boxExists);
+
+/**
  * The rest of `text` from line `line` (1-based) on, with the lines before it blanked, so that
  * LAMMPS's line numbers and `jump SELF label` stay those of the user's file.
  */
