@@ -13,7 +13,9 @@ images/frames.csv) and prints a Markdown table:
   image.cpp: P - 1 messages of W x H x (3 + 8) bytes, RGB and a double depth) against the
   ParaViz view's bytes_sent (median, measured);
 - the simulation's slowdown: each run's loop time over the loop time without images (LAMMPS
-  times its loop after the run's set-up, where step 0's output and ParaViz's first call fall);
+  times its loop after the run's set-up, where step 0's output and ParaViz's first call fall),
+  and, steadier on a shared machine, 1 + the outputs inside the loop times the time per output
+  over the loop time without images;
 - peak memory per rank (largest over ranks, /usr/bin/time).
 """
 import csv
@@ -78,6 +80,9 @@ def main():
     print("| simulation slowdown (loop / loop without images) | %.2fx | %.2fx (the first call "
           "is in the run's set-up, before the loop) | |"
           % (dump["loop"] / none["loop"], pv["loop"] / none["loop"]))
+    print("| simulation slowdown from the per-output times (1 + outputs x time / loop without "
+          "images) | %.2fx | %.2fx | |" % (1 + (outputs - 1) * dump_per / none["loop"],
+                                          1 + (outputs - 1) * pv_per / none["loop"]))
     print("| peak memory per rank (MB, largest rank) | %.0f (none: %.0f) | %.0f | %.2f |"
           % (peak_rss(os.path.join(d, "dumpimage", "run.log")) / 1024,
              peak_rss(os.path.join(d, "none", "run.log")) / 1024,

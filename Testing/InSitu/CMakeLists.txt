@@ -29,6 +29,9 @@ paraviz_insitu_test(paraviz_insitu_np3 3)
 paraviz_insitu_test(paraviz_insitu_np4_balance 4 --var balance yes)
 paraviz_insitu_test(paraviz_insitu_np6_xyz_balance 6 --var map xyz --var balance yes)
 paraviz_insitu_test(paraviz_insitu_np8_fix_balance 8 --var fixbalance yes)
+# The same steps as a label / next / jump SELF loop of three runs (the rest of the input runs as a
+# file, so SELF is the file LAMMPS reads).
+paraviz_insitu_test(paraviz_insitu_np2_loop 2 --var loop yes)
 # comm_style tiled with a recursive bisection at 3 ranks: sub-domains that are no grid. The view
 # falls back to IceT with one warning that names the simulation's reason; the images stay exact.
 set(PARAVIZ_INSITU_EXPECT --expect-count "Compositing with IceT instead" 1
