@@ -107,8 +107,9 @@ void AtExit()
   if (!DriverExit)
   {
     std::ostringstream s;
-    s << "paraviz-lammps: rank " << ExitRank << ": error: LAMMPS ended the run (its ERROR "
-      << "message is on rank 0's screen, or in the log file with -screen none)\n";
+    s << "paraviz-lammps: rank " << ExitRank << ": error: LAMMPS ended the run before the "
+      << "input was done (its ERROR message is on rank 0's screen, or in the log file with "
+      << "-screen none; or the input's quit command)\n";
     std::cerr << s.str() << std::flush;
   }
 }
