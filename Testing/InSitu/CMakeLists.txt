@@ -44,27 +44,27 @@ paraviz_insitu_test(paraviz_insitu_np3_triclinic_fallback 3 --var triclinic yes 
   --var py 1 --var pz 1 --fallback)
 unset(PARAVIZ_INSITU_EXPECT)
 
+# A test script of Testing/InSitu run by INTERPRETER with the common arguments at RANKS ranks,
+# passing when its output says "EXPECT: PASSED".
+function (paraviz_insitu_script_test name ranks interpreter script expect)
+  add_test(NAME ${name}
+    COMMAND ${_driver} --expect "${expect}: PASSED" -- "${interpreter}" "${_dir}/${script}"
+      --np ${ranks} --mpi "${_mpi_line}" --driver $<TARGET_FILE:paraviz-lammps>
+      --plugin-dir "${PARAVIZ_PLUGIN_DIR}" --work "${CMAKE_CURRENT_BINARY_DIR}/${name}")
+  set_tests_properties(${name} PROPERTIES
+    PROCESSORS ${ranks} TIMEOUT 900 LABELS "insitu;plugin"
+    PASS_REGULAR_EXPRESSION "driver: PASSED" FAIL_REGULAR_EXPRESSION "driver: FAILED")
+endfunction ()
+
 # Bad input at 3 ranks: -every 0, missing files, a LAMMPS error, a broken Catalyst script, no
 # DISPLAY. Each ends with a non-zero status and its message on every rank, none hangs.
-add_test(NAME paraviz_insitu_errors_np3
-  COMMAND ${_driver} --expect "insitu errors: PASSED" -- "${Python3_EXECUTABLE}"
-    "${_dir}/test_insitu_errors.py" --np 3 --mpi "${_mpi_line}"
-    --driver $<TARGET_FILE:paraviz-lammps> --plugin-dir "${PARAVIZ_PLUGIN_DIR}"
-    --work "${CMAKE_CURRENT_BINARY_DIR}/paraviz_insitu_errors_np3")
-set_tests_properties(paraviz_insitu_errors_np3 PROPERTIES
-  PROCESSORS 3 TIMEOUT 900 LABELS "insitu;plugin"
-  PASS_REGULAR_EXPRESSION "driver: PASSED" FAIL_REGULAR_EXPRESSION "driver: FAILED")
+paraviz_insitu_script_test(paraviz_insitu_errors_np3 3 "${Python3_EXECUTABLE}"
+  test_insitu_errors.py "insitu errors")
 
 # Catalyst Live, the visualization side made by hand in pvpython (the GUI's Catalyst > Connect):
 # the running simulation's pipeline appears there, and Live does not stall the simulation.
 find_program(PARAVIZ_PVPYTHON_INSITU NAMES pvpython)
 if (PARAVIZ_PVPYTHON_INSITU)
-  add_test(NAME paraviz_insitu_live_np2
-    COMMAND ${_driver} --expect "insitu live: PASSED" -- "${PARAVIZ_PVPYTHON_INSITU}"
-      "${_dir}/test_insitu_live.py" --np 2 --mpi "${_mpi_line}"
-      --driver $<TARGET_FILE:paraviz-lammps> --plugin-dir "${PARAVIZ_PLUGIN_DIR}"
-      --work "${CMAKE_CURRENT_BINARY_DIR}/paraviz_insitu_live_np2")
-  set_tests_properties(paraviz_insitu_live_np2 PROPERTIES
-    PROCESSORS 2 TIMEOUT 400 LABELS "insitu;plugin"
-    PASS_REGULAR_EXPRESSION "driver: PASSED" FAIL_REGULAR_EXPRESSION "driver: FAILED")
+  paraviz_insitu_script_test(paraviz_insitu_live_np2 2 "${PARAVIZ_PVPYTHON_INSITU}"
+    test_insitu_live.py "insitu live")
 endif ()

@@ -8,39 +8,30 @@ Runs Testing/InSitu/in.insitu through paraviz-lammps with the shipped Catalyst s
 (InSitu/scripts/paraviz_atoms.py) in a fresh DIR, then checks every output against LAMMPS's own
 dump of the same steps (check_insitu.py). Prints "insitu: PASSED" or "insitu: FAILED".
 """
-import argparse
 import os
-import shutil
 import subprocess
 import sys
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-SCRIPT = os.path.join(HERE, "..", "..", "InSitu", "scripts", "paraviz_atoms.py")
+from insitu_testing import HERE, INPUT, SCRIPT, fresh, parser
+
 RADIUS = "1:0.5,2:0.35"
 SIZE = "480x360"
 CAMERA = "30,25,1.1"
 
 
 def main():
-    p = argparse.ArgumentParser()
-    p.add_argument("--np", type=int, required=True)
-    p.add_argument("--mpi", required=True)
-    p.add_argument("--driver", required=True)
+    p = parser()
     p.add_argument("--pvbatch", required=True)
-    p.add_argument("--work", required=True)
-    p.add_argument("--plugin-dir", required=True)
     p.add_argument("--var", nargs=2, action="append", default=[])
     p.add_argument("--fallback", action="store_true")
     a = p.parse_args()
-    shutil.rmtree(a.work, ignore_errors=True)
-    os.makedirs(a.work)
+    fresh(a.work)
     env = dict(os.environ, PARAVIZ_IMAGES="images", PARAVIZ_INSITU_IDS="ids",
                PARAVIZ_IMAGE_SIZE=SIZE, PARAVIZ_CAMERA=CAMERA, LP_NUM_THREADS="1",
                PYTHONPATH=os.pathsep.join(filter(None, [a.plugin_dir,
                                                         os.environ.get("PYTHONPATH")])))
     mpi = a.mpi.split() + ["-np", str(a.np), "-x", "LP_NUM_THREADS", "-x", "PYTHONPATH"]
-    run = mpi + [a.driver, "-in", os.path.join(HERE, "in.insitu"), "-catalyst",
-                 os.path.abspath(SCRIPT), "-every", "50", "-radius", RADIUS, "-log", "none",
+    run = mpi + [a.driver, "-in", INPUT, "-catalyst", SCRIPT, "-every", "50", "-radius", RADIUS, "-log", "none",
                  "-screen", "none"]
     for name, value in a.var:
         run += ["-var", name, value]

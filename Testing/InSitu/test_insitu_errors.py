@@ -9,27 +9,16 @@ Cases: -every 0; a missing input file; a missing Catalyst script; a LAMMPS error
 (an unknown pair style); a Catalyst script that does not parse; one that raises at step 50;
 no DISPLAY. Prints "insitu errors: PASSED" or "insitu errors: FAILED".
 """
-import argparse
 import os
-import shutil
 import subprocess
 import sys
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-GOOD_SCRIPT = os.path.join(HERE, "..", "..", "InSitu", "scripts", "paraviz_atoms.py")
-INPUT = os.path.join(HERE, "in.insitu")
+from insitu_testing import INPUT, SCRIPT as GOOD_SCRIPT, fresh, parser
 
 
 def main():
-    p = argparse.ArgumentParser()
-    p.add_argument("--np", type=int, required=True)
-    p.add_argument("--mpi", required=True)
-    p.add_argument("--driver", required=True)
-    p.add_argument("--plugin-dir", required=True)
-    p.add_argument("--work", required=True)
-    a = p.parse_args()
-    shutil.rmtree(a.work, ignore_errors=True)
-    os.makedirs(a.work)
+    a = parser().parse_args()
+    fresh(a.work)
     w = lambda name: os.path.join(a.work, name)  # noqa: E731
     with open(w("bad_pair.in"), "w") as f:
         f.write(open(INPUT).read().replace("pair_style lj/cut 2.5", "pair_style nosuchstyle 2.5"))

@@ -10,9 +10,7 @@ usage: pvpython test_insitu_live.py --np N --mpi "MPIEXEC FLAGS" --driver paravi
 Prints "insitu live: PASSED" or "insitu live: FAILED". (Extracting the data to this side, as the
 GUI does when a live source is shown, is not exercised: it needs the GUI's event loop.)
 """
-import argparse
 import os
-import shutil
 import socket
 import subprocess
 import sys
@@ -21,9 +19,8 @@ import time
 from paraview import servermanager as sm
 from paraview import simple  # noqa: F401  (its import connects the builtin session the link needs)
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-SCRIPT = os.path.join(HERE, "..", "..", "InSitu", "scripts", "paraviz_atoms.py")
-INPUT = os.path.join(HERE, "..", "..", "InSitu", "examples", "in.melt")
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from insitu_testing import EXAMPLE as INPUT, SCRIPT, fresh, parser  # noqa: E402
 
 
 def free_port():
@@ -33,15 +30,8 @@ def free_port():
 
 
 def main():
-    p = argparse.ArgumentParser()
-    p.add_argument("--np", type=int, required=True)
-    p.add_argument("--mpi", required=True)
-    p.add_argument("--driver", required=True)
-    p.add_argument("--plugin-dir", required=True)
-    p.add_argument("--work", required=True)
-    a = p.parse_args()
-    shutil.rmtree(a.work, ignore_errors=True)
-    os.makedirs(a.work)
+    a = parser().parse_args()
+    fresh(a.work)
     port = free_port()
     link = sm.ConnectToCatalyst("localhost", port)
     link.InvokeCommand("Initialize")  # the GUI's connect does this; ConnectToCatalyst does not
@@ -56,7 +46,7 @@ def main():
     cmd = a.mpi.split() + ["-np", str(a.np), "-x", "DISPLAY", "-x", "PARAVIZ_LIVE",
                            "-x", "PARAVIZ_IMAGES",
                            "-x", "PARAVIZ_IMAGE_SIZE", "-x", "LP_NUM_THREADS", "-x", "PYTHONPATH",
-                           a.driver, "-in", INPUT, "-catalyst", os.path.abspath(SCRIPT),
+                           a.driver, "-in", INPUT, "-catalyst", SCRIPT,
                            "-every", "20", "-var", "n", "8", "-var", "steps", "200",
                            "-var", "every", "20", "-log", "none", "-screen", "none"]
     print("insitu live: listening on port %d; %s" % (port, " ".join(cmd)), flush=True)
