@@ -168,7 +168,11 @@ std::string LAMMPSAdaptor::Attach()
     this->MaxRadius = std::max(this->MaxRadius, this->TypeRadius[t]);
   }
   std::ostringstream fix;
-  fix << "fix " << FixId << " all external pf/callback " << this->Opts.Every << " 1";
+  // Napply = Ncall: the fix adds its force array only at the steps it calls back, right after
+  // Callback zeroed it (an atom created between calls would otherwise bring uninitialized
+  // values into the forces every step).
+  fix << "fix " << FixId << " all external pf/callback " << this->Opts.Every << " "
+      << this->Opts.Every;
   lammps_command(this->LAMMPS, fix.str().c_str());
   lammps_set_fix_external_callback(this->LAMMPS, FixId, &LAMMPSAdaptor::Callback, this);
   return "";

@@ -18,7 +18,7 @@ struct Options
 {
   std::string Input;                   ///< -in FILE: the LAMMPS input, unchanged
   std::string Script;                  ///< -catalyst FILE.py: the Catalyst (V2) script
-  long long Every = 100;               ///< -every N: an output every N steps (and at step 0)
+  long long Every = 100;               ///< -every N: an output at the steps that are multiples of N
   std::string TypeRadii;               ///< -radius 1:0.5,2:0.4 as "1:0.5 2:0.4"
   std::string TypeElements;            ///< -elements 1:Cu,2:Zr as "1:Cu 2:Zr"
   double RadiusScale = 1.0;            ///< -radius-scale S
