@@ -35,6 +35,9 @@ else ()
 endif ()
 paraviz_insitu_test(paraviz_insitu_np6_xyz_balance 6 --var map xyz --var balance yes)
 paraviz_insitu_test(paraviz_insitu_np8_fix_balance 8 --var fixbalance yes)
+# Axis-aligned: the camera looks along +y, so the x and z cut planes of the 2x2x2 grid are seen
+# edge-on (every straddling sphere on them is cut by a face in view).
+paraviz_insitu_test(paraviz_insitu_np8_edge_on 8 --camera 0,0,1)
 # The same steps as a label / next / jump SELF loop of three runs (the rest of the input runs as a
 # file, so SELF is the file LAMMPS reads).
 paraviz_insitu_test(paraviz_insitu_np2_loop 2 --var loop yes)

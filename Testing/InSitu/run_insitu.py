@@ -24,13 +24,14 @@ def main():
     p.add_argument("--pvbatch", required=True)
     p.add_argument("--var", nargs=2, action="append", default=[])
     p.add_argument("--fallback", action="store_true")
+    p.add_argument("--camera", default=CAMERA, help="azimuth,elevation,zoom (PARAVIZ_CAMERA)")
     p.add_argument("--lmp", help="LAMMPS's own lmp: run the same input with it too; its dump "
                                  "must equal paraviz-lammps's byte for byte (the fix adds no "
                                  "force, the driver changes nothing in the simulation)")
     a = p.parse_args()
     fresh(a.work)
     env = dict(os.environ, PARAVIZ_IMAGES="images", PARAVIZ_INSITU_IDS="ids",
-               PARAVIZ_IMAGE_SIZE=SIZE, PARAVIZ_CAMERA=CAMERA, LP_NUM_THREADS="1",
+               PARAVIZ_IMAGE_SIZE=SIZE, PARAVIZ_CAMERA=a.camera, LP_NUM_THREADS="1",
                PYTHONPATH=os.pathsep.join(filter(None, [a.plugin_dir,
                                                         os.environ.get("PYTHONPATH")])))
     mpi = a.mpi.split() + ["-np", str(a.np), "-x", "LP_NUM_THREADS", "-x", "PYTHONPATH"]
@@ -61,7 +62,7 @@ def main():
             return 1
     check = [a.pvbatch, "--disable-xdisplay-test", os.path.join(HERE, "check_insitu.py"),
              "--dump", "dump.atoms", "--images", "images", "--ids", "ids", "--ranks", str(a.np),
-             "--ntypes", "2", "--radius", RADIUS, "--size", SIZE, "--camera", CAMERA] + \
+             "--ntypes", "2", "--radius", RADIUS, "--size", SIZE, "--camera", a.camera] + \
         (["--fallback"] if a.fallback else [])
     rc = subprocess.call(check, cwd=a.work, env=env)
     print("insitu: %s" % ("PASSED" if rc == 0 else "FAILED"))
