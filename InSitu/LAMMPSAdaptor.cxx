@@ -292,6 +292,10 @@ void LAMMPSAdaptor::Output(int64_t step, int nlocal, const int* tag, double** x)
     s << "paraviz-lammps: rank " << this->Rank << ": error: the Catalyst script failed at step "
       << step << " (its Python error is printed above by rank 0); stopping the run\n";
     std::cerr << s.str() << std::flush;
+    if (this->BeforeExit)
+    {
+      this->BeforeExit(); // before the barrier: mpirun may kill this rank once others exit
+    }
     MPI_Barrier(this->Comm);
     MPI_Finalize();
     // mpirun kills the other ranks as soon as one exits non-zero: let their lines get out

@@ -28,6 +28,7 @@
 #include <mpi.h>
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -54,6 +55,9 @@ public:
   /// Collective. The timing table of the outputs (rank 0 prints it), written to `csvPath` too
   /// when it is not empty.
   void Summary(const std::string& csvPath);
+
+  /// Run just before a failed output ends the process (which skips at-exit handlers).
+  std::function<void()> BeforeExit;
 
   /// The fix external callback (LAMMPS_SMALLBIG signature).
   static void Callback(void* self, int64_t step, int nlocal, int* tag, double** x, double** f);

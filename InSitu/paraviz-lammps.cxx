@@ -99,11 +99,16 @@ bool Readable(const std::string& path)
 /// This rank's number and whether the driver itself is ending the process (for AtExit).
 int ExitRank = 0;
 bool DriverExit = false;
+std::string RestFile; ///< the rest of the input, on rank 0 (removed at exit, LAMMPS's too)
 
 /// LAMMPS (built without exceptions) ends the process on an error with MPI_Finalize + exit:
 /// say so on every rank that gets here, since LAMMPS prints its ERROR line on rank 0 only.
 void AtExit()
 {
+  if (!RestFile.empty())
+  {
+    std::remove(RestFile.c_str());
+  }
   if (!DriverExit)
   {
     std::ostringstream s;
@@ -117,7 +122,7 @@ void AtExit()
 /// Ends ParaView (which finalizes MPI when it started it) and MPI.
 int Finish(vtkCPProcessor* processor, int status)
 {
-  DriverExit = true;
+  DriverExit = true; // AtExit still removes RestFile
   if (processor)
   {
     processor->RemoveAllPipelines();
@@ -259,6 +264,12 @@ int main(int argc, char* argv[])
   std::atexit(AtExit);
   void* lmp = lammps_open(static_cast<int>(largs.size()), largv.data(), lammpsComm, nullptr);
   paraviz::insitu::LAMMPSAdaptor adaptor(lmp, world, options, processor);
+  adaptor.BeforeExit = [] {
+    if (!RestFile.empty())
+    {
+      std::remove(RestFile.c_str());
+    }
+  };
   int restLine = 0;
   for (const auto& command : paraviz::insitu::Commands(input))
   {
@@ -284,6 +295,7 @@ int main(int argc, char* argv[])
     if (rank == 0)
     {
       const int fd = mkstemps(name, 3);
+      RestFile = fd >= 0 ? name : "";
       const std::string rest = paraviz::insitu::RemainderFrom(input, restLine);
       ok = fd >= 0 && write(fd, rest.data(), rest.size()) == static_cast<ssize_t>(rest.size());
       if (fd >= 0)
@@ -301,10 +313,6 @@ int main(int argc, char* argv[])
     else
     {
       lammps_file(lmp, name);
-      if (rank == 0)
-      {
-        std::remove(name);
-      }
     }
   }
   const char* csv = std::getenv("PARAVIZ_INSITU_TIMINGS");
