@@ -290,7 +290,10 @@ int main(int argc, char* argv[])
   else if (restLine > 0)
   {
     // Rank 0 reads the file (LAMMPS reads input on rank 0 only); its name goes to every rank.
-    char name[] = "/tmp/paraviz-lammps-XXXXXX.in";
+    // It is made in $TMPDIR (default /tmp).
+    char name[4096] = { 0 };
+    const char* tmp = std::getenv("TMPDIR");
+    std::snprintf(name, sizeof(name), "%s/paraviz-lammps-XXXXXX.in", tmp && *tmp ? tmp : "/tmp");
     int ok = 1;
     if (rank == 0)
     {
@@ -307,7 +310,8 @@ int main(int argc, char* argv[])
     MPI_Bcast(name, sizeof(name), MPI_CHAR, 0, world);
     if (!ok)
     {
-      SayOnEveryRank(world, "cannot write the rest of the input to a temporary file in /tmp");
+      SayOnEveryRank(world,
+        "cannot write the rest of the input to a temporary file in $TMPDIR (default /tmp)");
       status = 2;
     }
     else

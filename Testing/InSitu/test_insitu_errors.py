@@ -7,7 +7,7 @@ usage: test_insitu_errors.py --np N --mpi "MPIEXEC FLAGS" --driver paraviz-lammp
 
 Cases: -every 0; a missing input file; a missing Catalyst script; a LAMMPS error in the input
 (an unknown pair style); a Catalyst script that does not parse; one that raises at step 50;
-no DISPLAY. Prints "insitu errors: PASSED" or "insitu errors: FAILED".
+no DISPLAY. No case may leave the driver's rest-of-input file in TMPDIR. Prints "insitu errors: PASSED" or "insitu errors: FAILED".
 """
 import os
 import subprocess
@@ -30,8 +30,10 @@ def main():
                 "def catalyst_execute(info):\n"
                 "    if info.timestep >= 50:\n"
                 "        raise RuntimeError('broken at step %d' % info.timestep)\n")
+    tmp = w("tmp")  # the driver's rest-of-input files: none may be left behind
+    os.makedirs(tmp)
     env = dict(os.environ, PARAVIZ_IMAGES="images", LP_NUM_THREADS="1",
-               PYTHONPATH=a.plugin_dir)
+               PYTHONPATH=a.plugin_dir, TMPDIR=tmp)
     no_display = dict(env)
     no_display.pop("DISPLAY", None)
     # (name, arguments, environment, expected status or None for any non-zero, text on every
@@ -57,7 +59,7 @@ def main():
     failures = 0
     for name, args, case_env, status, every_rank, once in cases:
         cmd = a.mpi.split() + ["-np", str(a.np), "-x", "PYTHONPATH", "-x", "LP_NUM_THREADS",
-                               a.driver] + args
+                               "-x", "TMPDIR", a.driver] + args
         try:
             r = subprocess.run(cmd, cwd=a.work, env=case_env, stdout=subprocess.PIPE,
                                stderr=subprocess.STDOUT, timeout=120)
@@ -66,12 +68,14 @@ def main():
             out, rc = "", None
         ranks = sum(1 for k in range(a.np)
                     if ("paraviz-lammps: rank %d: %s" % (k, every_rank)) in out)
+        left = os.listdir(tmp)
         ok = rc is not None and rc != 0 and (status is None or rc == status) and \
-            ranks == a.np and (once is None or once in out)
-        print("insitu errors: %-15s exit %s, message on %d of %d ranks%s: %s"
+            ranks == a.np and (once is None or once in out) and not left
+        print("insitu errors: %-15s exit %s, message on %d of %d ranks%s%s: %s"
               % (name, "hung (killed after 120 s)" if rc is None else rc, ranks, a.np,
                  "" if once is None else ", %r %s" % (once, "shown" if once in out else
                                                      "missing"),
+                 ", left in TMPDIR: %s" % " ".join(left) if left else "",
                  "ok" if ok else "WRONG"))
         if not ok:
             failures += 1
