@@ -308,16 +308,9 @@ void LAMMPSAdaptor::Output(int64_t step, int nlocal, const int* tag, double** x)
     std::fflush(nullptr);
     std::_Exit(3); // not exit(): the driver's at-exit message is for LAMMPS's errors
   }
-  long long ghosts = 0;
-  if (auto* g = atoms->GetPointData()->GetArray(vtkDataSetAttributes::GhostArrayName()))
-  {
-    for (vtkIdType i = 0; i < g->GetNumberOfTuples(); ++i)
-    {
-      ghosts += g->GetTuple1(i) != 0 ? 1 : 0;
-    }
-  }
-  this->Timings.push_back(
-    { step, nlocal, ghosts, start - arrived, ghostDone - start, end - ghostDone, end - start });
+  // AddGhosts counted this rank's ghost copies (none in the fallback: exchange stays empty).
+  this->Timings.push_back({ step, nlocal, static_cast<long long>(exchange.Ghosts), start - arrived,
+    ghostDone - start, end - ghostDone, end - start });
 }
 
 void LAMMPSAdaptor::Summary(const std::string& csvPath)
