@@ -111,19 +111,19 @@ std::vector<std::array<double, 6>> AllSubdomains(void* lmp, MPI_Comm comm, int s
   return all;
 }
 
-/// How far the points of `atoms` lie outside `box` (finite bounds), at most.
+/// How far the points of `atoms` lie outside `box` (finite bounds), at most: from the bounds
+/// the polydata keeps (the view asks for them too).
 double FarthestOutside(vtkPolyData* atoms, const std::array<double, 6>& box)
 {
-  double far = 0;
-  const vtkIdType n = atoms->GetNumberOfPoints();
-  for (vtkIdType i = 0; i < n; ++i)
+  if (atoms->GetNumberOfPoints() == 0)
   {
-    double p[3];
-    atoms->GetPoint(i, p);
-    for (int a = 0; a < 3; ++a)
-    {
-      far = std::max(far, std::max(box[2 * a] - p[a], p[a] - box[2 * a + 1]));
-    }
+    return 0.0;
+  }
+  const double* b = atoms->GetBounds();
+  double far = 0;
+  for (int a = 0; a < 3; ++a)
+  {
+    far = std::max(far, std::max(box[2 * a] - b[2 * a], b[2 * a + 1] - box[2 * a + 1]));
   }
   return far;
 }

@@ -303,27 +303,18 @@ Partition FromSubdomains(const std::vector<std::array<double, 6>>& subdomains)
     return r;
   }
   std::vector<int> boxOfRank(n);
-  std::vector<int> rankOfBox(d.GetNumberOfBoxes(), -1);
   for (int i = 0; i < n; ++i)
   {
     boxOfRank[i] = d.BoxIndex(slab[i]);
-    if (rankOfBox[boxOfRank[i]] >= 0)
-    {
-      why << "ranks " << rankOfBox[boxOfRank[i]] << " and " << i << " share box "
-          << boxOfRank[i] << " of the " << d.GetDims()[0] << "x" << d.GetDims()[1] << "x"
-          << d.GetDims()[2] << " grid the sub-domains span: they are not a grid of one box "
-          << "per rank (a recursive bisection such as LAMMPS comm_style tiled?)";
-      r.Reason = why.str();
-      return r;
-    }
-    rankOfBox[boxOfRank[i]] = i;
   }
-  if (d.GetNumberOfBoxes() != n)
+  // Every rank holds a box: FillEmptyRanks only checks that the map is one-to-one and onto.
+  std::string reason;
+  if (!FillEmptyRanks(boxOfRank, d.GetNumberOfBoxes(), reason))
   {
-    why << "the " << n << " sub-domains span a " << d.GetDims()[0] << "x" << d.GetDims()[1]
-        << "x" << d.GetDims()[2] << " grid of " << d.GetNumberOfBoxes()
-        << " boxes, some with no rank: they are not a grid (a recursive bisection such as "
-           "LAMMPS comm_style tiled?)";
+    why << "the ranks do not each hold one box of the " << d.GetDims()[0] << "x"
+        << d.GetDims()[1] << "x" << d.GetDims()[2]
+        << " grid the sub-domains span (they share boxes or leave some out: " << reason
+        << "): they are not a grid (a recursive bisection such as LAMMPS comm_style tiled?)";
     r.Reason = why.str();
     return r;
   }

@@ -58,6 +58,12 @@ def settings(env=None):
             "fxaa": s["PARAVIZ_FXAA"] == "1"}
 
 
+def rank():
+    """This process's rank (0 in a serial run)."""
+    from paraview import servermanager
+    return servermanager.vtkProcessModule.GetProcessModule().GetPartitionId()
+
+
 def field_value(source, name, count=1):
     """Field data `name` of `source`'s local output (the same on every rank), as a list."""
     data = source.GetClientSideObject().GetOutputDataObject(0)
@@ -134,11 +140,10 @@ def render_png(view, path, compression=1):
 def write_last_image(view, path, compression=1):
     """Writes the image of the last render (the root's window, the composited image) to
     `path` on rank 0 without rendering again; other ranks do nothing. Returns the seconds."""
-    from paraview import servermanager
     from paraview.vtk.vtkRenderingCore import vtkWindowToImageFilter
     from paraview.vtk.vtkIOImage import vtkPNGWriter
     start = time.time()
-    if servermanager.vtkProcessModule.GetProcessModule().GetPartitionId() != 0:
+    if rank() != 0:
         return 0.0
     grab = vtkWindowToImageFilter()
     grab.SetInput(view.GetRenderWindow())
@@ -157,17 +162,15 @@ def write_last_image(view, path, compression=1):
 def write_owned_ids(source, folder, step):
     """Every rank writes the ids of its owned atoms (ghost copies left out) to
     FOLDER/ids-STEP-RANK.txt, one per line: the tests check none is lost or doubled."""
-    from paraview import servermanager
     from paraview.vtk.util.numpy_support import vtk_to_numpy
     import numpy
-    rank = servermanager.vtkProcessModule.GetProcessModule().GetPartitionId()
     data = source.GetClientSideObject().GetOutputDataObject(0)
     ids = vtk_to_numpy(data.GetPointData().GetArray("id"))
     ghosts = data.GetPointData().GetArray("vtkGhostType")
     if ghosts is not None:
         ids = ids[vtk_to_numpy(ghosts) == 0]
     os.makedirs(folder, exist_ok=True)
-    numpy.savetxt(os.path.join(folder, "ids-%d-%d.txt" % (step, rank)), ids, fmt="%d")
+    numpy.savetxt(os.path.join(folder, "ids-%d-%d.txt" % (step, rank())), ids, fmt="%d")
 
 
 class Frames(object):
@@ -218,8 +221,7 @@ class Frames(object):
 
     def _log(self, step, write_s, frame_s, update_s):
         import paraviz
-        from paraview import servermanager
-        if servermanager.vtkProcessModule.GetProcessModule().GetPartitionId() != 0:
+        if rank() != 0:
             return
         path = self.settings["stats"] or (os.path.join(self.settings["images"], "frames.csv")
                                           if self.settings["images"] else "")

@@ -819,6 +819,7 @@ SendList PlanSends(vtkPointSet* input,
                                 vtkDataSetAttributes::GhostArrayName()))
                             : nullptr;
   std::vector<int> boxes;
+  const auto destination = [rankOfBox](int box) { return rankOfBox ? (*rankOfBox)[box] : box; };
   for (vtkIdType i = 0; i < n; ++i)
   {
     if (IsInputGhost(inputGhosts, i))
@@ -834,7 +835,6 @@ SendList PlanSends(vtkPointSet* input,
       ++stats.Dropped;
       continue;
     }
-    const auto destination = [rankOfBox](int box) { return rankOfBox ? (*rankOfBox)[box] : box; };
     inPlace = inPlace && destination(owner) == rank;
     boxes.assign(1, owner);
     if (reach > 0)
