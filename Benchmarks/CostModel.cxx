@@ -555,7 +555,7 @@ ModelFrame ModelDirectComposite(
   const Decomposition& d = setup.Decomp;
   const int P = d.GetNumberOfBoxes();
   const long long pixels = static_cast<long long>(width) * height;
-  const std::vector<int> order = FrontToBackBoxes(d.GetDims(), ViewerCell(d, camera.GetViewpoint()));
+  const std::vector<int> order = FrontToBackBoxes(d, camera.GetViewpoint());
   std::vector<std::vector<PixelInterval>> own(P), window(P), front(P);
   std::vector<double> t(P, 0);
   std::vector<std::uint64_t> sent(P, 0), received(P, 0);

@@ -2,6 +2,7 @@
 # the two compositors, where the boxes come from (Layout), per-frame statistics and the
 # occlusion test of sphere impostors (SphereCulling). MPI only, no VTK, no GL.
 add_library(paraviz_core STATIC
+  BisectionExchange.cxx
   Camera.cxx
   CompositeMessage.cxx
   Compositor.cxx

@@ -1,6 +1,7 @@
 #include "CompositeMessage.h"
 
 #include <algorithm>
+#include <climits>
 #include <cstring>
 
 namespace paraviz
@@ -417,6 +418,47 @@ int GroupRank(const std::array<int, 3>& dims, const std::array<int, 3>& viewer,
     }
   }
   return rank;
+}
+
+ExchangeRanks RanksOf(MPI_Comm comm, const std::vector<int>& boxOfRank)
+{
+  ExchangeRanks r;
+  MPI_Comm_rank(comm, &r.Me);
+  MPI_Comm_size(comm, &r.Size);
+  r.RankOfBox = RankOfBox(boxOfRank, r.Size);
+  r.MyBox = boxOfRank.empty() ? r.Me : boxOfRank[r.Me];
+  return r;
+}
+
+bool HandOffToRoot(MPI_Comm comm, int holder, int root, bool withDepth, int encoding,
+                   SubImage& image, std::vector<uint32_t>& buffer, std::vector<uint32_t>& scratch,
+                   FrameStats& stats)
+{
+  int me = 0;
+  MPI_Comm_rank(comm, &me);
+  if (holder == root)
+  {
+    return true;
+  }
+  const double t = MPI_Wtime();
+  bool ok = true;
+  if (me == holder)
+  {
+    PixelMessage what{ 0, 0, withDepth, encoding };
+    SendPixels(comm, root, FinalTag, image, 0, image.NumberOfPixels(), nullptr, what, scratch,
+               stats);
+    stats.ExchangeSeconds += MPI_Wtime() - t;
+  }
+  else if (me == root)
+  {
+    image.Clear();
+    if (holder >= 0)
+    {
+      ok = ReceiveAndIntegrate(comm, holder, FinalTag, image, withDepth, INT_MAX, buffer, stats,
+                               nullptr, true);
+    }
+  }
+  return ok;
 }
 
 } // namespace message

@@ -112,8 +112,28 @@ void SendIntervals(MPI_Comm comm, int dest, const std::vector<PixelInterval>& co
 bool ReceiveCoverage(MPI_Comm comm, int source, std::vector<uint32_t>& buffer,
                      std::vector<PixelInterval>& covered, FrameStats& stats);
 
+/**
+ * The final hand-off of a tree reduction: the holder of the merged image sends it to the root,
+ * which clears its own image and takes everything received ("behind all": local rank INT_MAX).
+ * Nothing happens when the holder is the root. holder < 0: nothing is left (the root clears).
+ */
+bool HandOffToRoot(MPI_Comm comm, int holder, int root, bool withDepth, int encoding,
+                   SubImage& image, std::vector<uint32_t>& buffer, std::vector<uint32_t>& scratch,
+                   FrameStats& stats);
+
 /// The inverse of CompositeLayout::BoxOfRank (empty: identity) for a communicator of `size`.
 std::vector<int> RankOfBox(const std::vector<int>& boxOfRank, int size);
+
+/// Where an exchange starts from: this rank, the communicator's size, the rank of every box
+/// and this rank's box (boxOfRank: CompositeLayout::BoxOfRank, empty for the identity).
+struct ExchangeRanks
+{
+  int Me = 0;
+  int Size = 0;
+  std::vector<int> RankOfBox;
+  int MyBox = 0;
+};
+ExchangeRanks RanksOf(MPI_Comm comm, const std::vector<int>& boxOfRank);
 
 /**
  * The visibility rank of a partially merged group (the paper's Table 3 "min" rule, made exact

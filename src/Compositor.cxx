@@ -1,5 +1,6 @@
 #include "Compositor.h"
 
+#include "BisectionExchange.h"
 #include "CompositeMessage.h"
 #include "DirectExchange.h"
 #include "ReductionSchedule.h"
@@ -57,8 +58,8 @@ bool ValidateLayout(MPI_Comm comm, const Decomposition& d, const CompositeLayout
   }
   else if (d.GetNumberOfBoxes() != size)
   {
-    msg << "the grid has " << d.GetNumberOfBoxes() << " boxes (" << d.GetDims()[0] << "x"
-        << d.GetDims()[1] << "x" << d.GetDims()[2] << ") but the communicator has " << size
+    msg << "the decomposition has " << d.GetNumberOfBoxes() << " boxes (" << d.Describe()
+        << ") but the communicator has " << size
         << " ranks; ParaViz needs exactly one box per rank";
   }
   else if (!layout.BoxOfRank.empty() && static_cast<int>(layout.BoxOfRank.size()) != size)
@@ -124,42 +125,6 @@ std::vector<char> GatherActiveBoxes(MPI_Comm comm, const CompositeLayout& layout
 }
 
 /**
- * The final hand-off of the tree: the holder of the merged image sends it to the root, which
- * clears its own image and takes everything received ("behind all": local rank INT_MAX).
- * Nothing happens when the holder is the root. holder < 0: nothing is left (the root clears).
- */
-bool HandOffToRoot(MPI_Comm comm, int holder, int root, bool withDepth, SpanEncoding encoding,
-                   SubImage& image, std::vector<uint32_t>& buffer, std::vector<uint32_t>& scratch,
-                   FrameStats& stats)
-{
-  int me = 0;
-  MPI_Comm_rank(comm, &me);
-  if (holder == root)
-  {
-    return true;
-  }
-  const double t = MPI_Wtime();
-  bool ok = true;
-  if (me == holder)
-  {
-    message::PixelMessage what{ 0, 0, withDepth, static_cast<int>(encoding) };
-    message::SendPixels(comm, root, message::FinalTag, image, 0, image.NumberOfPixels(), nullptr,
-                        what, scratch, stats);
-    stats.ExchangeSeconds += MPI_Wtime() - t;
-  }
-  else if (me == root)
-  {
-    image.Clear();
-    if (holder >= 0)
-    {
-      ok = message::ReceiveAndIntegrate(comm, holder, message::FinalTag, image, withDepth, INT_MAX,
-                                        buffer, stats, nullptr, true);
-    }
-  }
-  return ok;
-}
-
-/**
  * Where, along `axis`, the tree's receiver group ends when the box at `coords` sends to it: the
  * nearest lower index whose box (x stage), row (y stage) or plane (z stage) has an active box
  * (every index is a member without `active`). The receiver has merged every member from itself
@@ -205,11 +170,9 @@ bool CompositeByTree(CompositeMode mode, MPI_Comm comm, const Decomposition& dec
                      const std::vector<char>* activeMask, SubImage& image, FrameStats& stats,
                      std::ostringstream& problems)
 {
-  int me = 0, size = 0;
-  MPI_Comm_rank(comm, &me);
-  MPI_Comm_size(comm, &size);
-  const std::vector<int> rankOfBox = message::RankOfBox(layout.BoxOfRank, size);
-  const int myBox = layout.BoxOfRank.empty() ? me : layout.BoxOfRank[me];
+  const message::ExchangeRanks ranks = message::RanksOf(comm, layout.BoxOfRank);
+  const std::vector<int>& rankOfBox = ranks.RankOfBox;
+  const int myBox = ranks.MyBox;
   const bool withDepth = mode == CompositeMode::ZBuffer;
   const bool masks = layout.OcclusionMasks && !withDepth;
   const auto& dims = decomposition.GetDims();
@@ -279,8 +242,8 @@ bool CompositeByTree(CompositeMode mode, MPI_Comm comm, const Decomposition& dec
   // The merged image ends on the first active box; hand it to the root if that is elsewhere.
   const int holderBox = ReductionRoot(dims, activeMask);
   const int holder = holderBox < 0 ? -1 : rankOfBox[holderBox];
-  if (!HandOffToRoot(comm, holder, layout.Root, withDepth, layout.Encoding, image, buffer, scratch,
-                     stats))
+  if (!message::HandOffToRoot(comm, holder, layout.Root, withDepth,
+                              static_cast<int>(layout.Encoding), image, buffer, scratch, stats))
   {
     ok = false;
     problems << "the final image from rank " << holder << " does not match; ";
@@ -350,6 +313,11 @@ bool Composite(CompositeMode mode, MPI_Comm comm, const Decomposition& decomposi
   image.ComputeSpan();
   stats.SpanSeconds = MPI_Wtime() - t;
 
+  // A bisection has no grid lines to fold along: its tree exchange (BisectionExchange.h)
+  // serves Tree and Swap; the direct exchange needs only the order.
+  const bool grid = decomposition.IsGrid();
+  const auto onGrid = [grid](CompositeExchange e)
+  { return !grid && e == CompositeExchange::Swap ? CompositeExchange::Tree : e; };
   CompositeExchange exchange = layout.Exchange;
   if (exchange == CompositeExchange::Direct && mode == CompositeMode::ZBuffer)
   {
@@ -361,6 +329,7 @@ bool Composite(CompositeMode mode, MPI_Comm comm, const Decomposition& decomposi
     // direct exchange can gather the activity itself (with each rank's covered rectangle).
     exchange = ChooseExchange(mode, size, size, image.NumberOfPixels());
   }
+  exchange = onGrid(exchange);
   // Who has anything to show this frame, so that idle ranks stay out of the tree and the direct
   // exchange (the swap keeps them in, so it needs the flags only to choose). The direct
   // exchange gathers it itself, with the rectangles its masks are cut to.
@@ -374,12 +343,19 @@ bool Composite(CompositeMode mode, MPI_Comm comm, const Decomposition& decomposi
     active.empty() ? size : std::count(active.begin(), active.end(), static_cast<char>(1));
   if (exchange == CompositeExchange::Auto)
   {
-    exchange = ChooseExchange(mode, size, static_cast<int>(activeCount), image.NumberOfPixels());
+    exchange =
+      onGrid(ChooseExchange(mode, size, static_cast<int>(activeCount), image.NumberOfPixels()));
   }
   stats.Exchange = static_cast<int>(exchange);
 
-  const auto viewer = ViewerCell(decomposition, viewpoint);
-  stats.VisibilityRank = VisibilityRank(decomposition.BoxCoords(myBox), viewer);
+  const std::vector<int> frontToBack = FrontToBackBoxes(decomposition, viewpoint);
+  const std::array<int, 3> viewer =
+    grid ? ViewerCell(decomposition, viewpoint) : std::array<int, 3>{};
+  stats.VisibilityRank = grid
+    ? VisibilityRank(decomposition.BoxCoords(myBox), viewer)
+    : static_cast<int>(std::find(frontToBack.begin(), frontToBack.end(), myBox) -
+                       frontToBack.begin());
+  const std::vector<char>* activeMask = active.empty() ? nullptr : &active;
   std::ostringstream problems;
   bool ok = false;
   switch (exchange)
@@ -388,12 +364,13 @@ bool Composite(CompositeMode mode, MPI_Comm comm, const Decomposition& decomposi
       ok = CompositeBySwap(mode, comm, decomposition, layout, viewer, image, stats, problems);
       break;
     case CompositeExchange::Direct:
-      ok = CompositeByDirectSend(comm, decomposition, layout, viewer, skipEmpty, image, stats,
-                                 problems);
+      ok = CompositeByDirectSend(comm, frontToBack, layout, skipEmpty, image, stats, problems);
       break;
     default:
-      ok = CompositeByTree(mode, comm, decomposition, layout, viewer,
-                           active.empty() ? nullptr : &active, image, stats, problems);
+      ok = grid ? CompositeByTree(mode, comm, decomposition, layout, viewer, activeMask, image,
+                                  stats, problems)
+                : CompositeByBisection(mode, comm, decomposition, layout, frontToBack, activeMask,
+                                       image, stats, problems);
   }
 
   stats.CompositeSeconds = MPI_Wtime() - start;

@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
+#include <numeric>
 #include <sstream>
 
 namespace paraviz
@@ -62,8 +64,8 @@ bool Decomposition::SetUniform(const std::array<int, 3>& dims, const std::array<
     if (!std::isfinite(lo) || !std::isfinite(hi) || !(hi > lo))
     {
       std::ostringstream msg;
-      msg << "domain bounds on axis " << "xyz"[a] << " must be finite with max > min (got [" << lo
-          << ", " << hi << "])";
+      msg << "domain bounds on axis "
+          << "xyz"[a] << " must be finite with max > min (got [" << lo << ", " << hi << "])";
       this->Valid = false;
       this->Error = msg.str();
       return false;
@@ -106,13 +108,274 @@ bool Decomposition::SetCuts(const std::array<std::vector<double>, 3>& cuts)
   {
     this->Dims[a] = static_cast<int>(cuts[a].size()) - 1;
   }
+  this->Nodes.clear();
+  this->Regions.clear();
   this->Valid = true;
   this->Error.clear();
   return true;
 }
 
+bool Decomposition::Invalid(const std::string& why)
+{
+  this->Valid = false;
+  this->Error = why;
+  this->Nodes.clear();
+  this->Regions.clear();
+  return false;
+}
+
+bool Decomposition::SetBisection(const std::array<double, 6>& bounds,
+                                 const std::vector<BisectionNode>& nodes)
+{
+  for (int a = 0; a < 3; ++a)
+  {
+    if (!std::isfinite(bounds[2 * a]) || !std::isfinite(bounds[2 * a + 1]) ||
+        !(bounds[2 * a + 1] > bounds[2 * a]))
+    {
+      return this->Invalid("a bisection needs finite domain bounds with max > min on every axis");
+    }
+  }
+  if (nodes.empty())
+  {
+    return this->Invalid("a bisection needs at least one node");
+  }
+  const int n = static_cast<int>(nodes.size());
+  const int leaves = (n + 1) / 2;
+  const double inf = std::numeric_limits<double>::infinity();
+  std::vector<std::array<double, 6>> regions(static_cast<size_t>(leaves));
+  std::vector<char> seenNode(n, 0), seenBox(leaves, 0);
+  // Walk from the root with each node's part of the domain; a node reached twice is no tree.
+  struct Visit
+  {
+    int Node;
+    std::array<double, 6> Part;
+  };
+  std::vector<Visit> stack{ { 0, bounds } };
+  while (!stack.empty())
+  {
+    const Visit v = stack.back();
+    stack.pop_back();
+    if (v.Node < 0 || v.Node >= n || seenNode[v.Node])
+    {
+      return this->Invalid("the bisection's nodes do not form a tree rooted at node 0");
+    }
+    seenNode[v.Node] = 1;
+    const BisectionNode& node = nodes[v.Node];
+    if (node.Axis < 0)
+    {
+      if (node.Box < 0 || node.Box >= leaves || seenBox[node.Box])
+      {
+        return this->Invalid("the bisection's leaves must hold the boxes 0..N-1 once each");
+      }
+      seenBox[node.Box] = 1;
+      std::array<double, 6> region = v.Part;
+      for (int a = 0; a < 6; ++a)
+      {
+        // Faces on the domain's boundary reach to infinity (as a grid's OwnedRegion).
+        if (region[a] == bounds[a])
+        {
+          region[a] = a % 2 == 0 ? -inf : inf;
+        }
+      }
+      regions[node.Box] = region;
+      continue;
+    }
+    if (node.Axis > 2 || !std::isfinite(node.Split) || !(node.Split > v.Part[2 * node.Axis]) ||
+        !(node.Split < v.Part[2 * node.Axis + 1]))
+    {
+      std::ostringstream why;
+      why << "split " << v.Node << " of the bisection is not a plane strictly inside its part of "
+          << "the domain (axis " << node.Axis << ", at " << node.Split << ")";
+      return this->Invalid(why.str());
+    }
+    Visit low{ node.Low, v.Part }, high{ node.High, v.Part };
+    low.Part[2 * node.Axis + 1] = node.Split;
+    high.Part[2 * node.Axis] = node.Split;
+    stack.push_back(high);
+    stack.push_back(low);
+  }
+  if (std::find(seenNode.begin(), seenNode.end(), 0) != seenNode.end() || n % 2 == 0)
+  {
+    return this->Invalid("the bisection has nodes outside its tree");
+  }
+  this->Nodes = nodes;
+  this->TreeBounds = bounds;
+  this->Regions = std::move(regions);
+  this->Dims = { { 0, 0, 0 } };
+  for (auto& c : this->Cuts)
+  {
+    c.clear();
+  }
+  this->Valid = true;
+  this->Error.clear();
+  return true;
+}
+
+int Decomposition::GetNumberOfBoxes() const
+{
+  return this->IsGrid() ? this->Dims[0] * this->Dims[1] * this->Dims[2]
+                        : static_cast<int>(this->Regions.size());
+}
+
+std::string Decomposition::Describe() const
+{
+  std::ostringstream s;
+  if (this->IsGrid())
+  {
+    s << this->Dims[0] << "x" << this->Dims[1] << "x" << this->Dims[2];
+  }
+  else
+  {
+    s << "bisection of " << this->GetNumberOfBoxes();
+  }
+  return s.str();
+}
+
+void Decomposition::BoxesWithinReach(const double p[3], double reach, std::vector<int>& boxes) const
+{
+  if (!this->Valid || !std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]))
+  {
+    return;
+  }
+  if (!this->IsGrid())
+  {
+    // Down the tree: a side is taken when p lies within reach of its half-space (closed).
+    const size_t first = boxes.size();
+    std::vector<int> stack{ 0 };
+    while (!stack.empty())
+    {
+      const BisectionNode& node = this->Nodes[stack.back()];
+      stack.pop_back();
+      if (node.Axis < 0)
+      {
+        boxes.push_back(node.Box);
+        continue;
+      }
+      if (p[node.Axis] >= node.Split - reach)
+      {
+        stack.push_back(node.High);
+      }
+      if (p[node.Axis] <= node.Split + reach)
+      {
+        stack.push_back(node.Low);
+      }
+    }
+    std::sort(boxes.begin() + static_cast<std::ptrdiff_t>(first), boxes.end());
+    return;
+  }
+  const double inf = std::numeric_limits<double>::infinity();
+  std::array<int, 3> first{}, last{};
+  for (int a = 0; a < 3; ++a)
+  {
+    const std::vector<double>& c = this->Cuts[a];
+    const int n = this->Dims[a];
+    // Candidates: SlabOf brackets the slabs (clamped: the end slabs reach to infinity); one
+    // below covers a point exactly at reach. Each is then checked exactly.
+    const int lo = std::min(std::max(this->SlabOf(a, p[a] - reach) - 1, 0), n - 1);
+    const int hi = std::min(std::max(this->SlabOf(a, p[a] + reach), 0), n - 1);
+    first[a] = n;
+    last[a] = -1;
+    for (int i = lo; i <= hi; ++i)
+    {
+      const double slabLo = i == 0 ? -inf : c[i];
+      const double slabHi = i == n - 1 ? inf : c[i + 1];
+      if (p[a] >= slabLo - reach && p[a] <= slabHi + reach)
+      {
+        first[a] = std::min(first[a], i);
+        last[a] = std::max(last[a], i);
+      }
+    }
+  }
+  for (int k = first[2]; k <= last[2]; ++k)
+  {
+    for (int j = first[1]; j <= last[1]; ++j)
+    {
+      for (int i = first[0]; i <= last[0]; ++i)
+      {
+        boxes.push_back(this->BoxIndex({ { i, j, k } }));
+      }
+    }
+  }
+}
+
+std::vector<double> Decomposition::Pack() const
+{
+  std::vector<double> packed;
+  if (!this->Valid)
+  {
+    return packed;
+  }
+  if (this->IsGrid())
+  {
+    packed.push_back(0.0);
+    for (int a = 0; a < 3; ++a)
+    {
+      packed.push_back(this->Dims[a]);
+    }
+    for (int a = 0; a < 3; ++a)
+    {
+      packed.insert(packed.end(), this->Cuts[a].begin(), this->Cuts[a].end());
+    }
+    return packed;
+  }
+  packed.push_back(1.0);
+  packed.insert(packed.end(), this->TreeBounds.begin(), this->TreeBounds.end());
+  for (const BisectionNode& n : this->Nodes)
+  {
+    packed.insert(packed.end(),
+                  { static_cast<double>(n.Axis), n.Split, static_cast<double>(n.Low),
+                    static_cast<double>(n.High), static_cast<double>(n.Box) });
+  }
+  return packed;
+}
+
+bool Decomposition::Unpack(const std::vector<double>& v)
+{
+  const auto whole = [](double x)
+  { return std::isfinite(x) && x == std::floor(x) && std::fabs(x) < 1e9; };
+  if (v.size() >= 4 && v[0] == 0.0)
+  {
+    std::array<std::vector<double>, 3> cuts;
+    size_t at = 4;
+    for (int a = 0; a < 3; ++a)
+    {
+      if (!whole(v[1 + a]) || v[1 + a] < 1 || at + static_cast<size_t>(v[1 + a]) + 1 > v.size())
+      {
+        return this->Invalid("a packed grid is malformed");
+      }
+      const size_t m = static_cast<size_t>(v[1 + a]) + 1;
+      cuts[a].assign(v.begin() + static_cast<std::ptrdiff_t>(at),
+                     v.begin() + static_cast<std::ptrdiff_t>(at + m));
+      at += m;
+    }
+    return at == v.size() ? this->SetCuts(cuts) : this->Invalid("a packed grid is malformed");
+  }
+  if (v.size() >= 12 && v[0] == 1.0 && (v.size() - 7) % 5 == 0)
+  {
+    std::array<double, 6> bounds;
+    std::copy(v.begin() + 1, v.begin() + 7, bounds.begin());
+    std::vector<BisectionNode> nodes((v.size() - 7) / 5);
+    for (size_t i = 0; i < nodes.size(); ++i)
+    {
+      const double* f = &v[7 + 5 * i];
+      if (!whole(f[0]) || !whole(f[2]) || !whole(f[3]) || !whole(f[4]))
+      {
+        return this->Invalid("a packed bisection is malformed");
+      }
+      nodes[i] = { static_cast<int>(f[0]), f[1], static_cast<int>(f[2]), static_cast<int>(f[3]),
+                   static_cast<int>(f[4]) };
+    }
+    return this->SetBisection(bounds, nodes);
+  }
+  return this->Invalid("not a packed decomposition");
+}
+
 std::array<double, 6> Decomposition::GetBounds() const
 {
+  if (!this->IsGrid())
+  {
+    return this->TreeBounds;
+  }
   std::array<double, 6> b{};
   for (int a = 0; a < 3; ++a)
   {
@@ -124,6 +387,15 @@ std::array<double, 6> Decomposition::GetBounds() const
 
 std::array<double, 6> Decomposition::GetBoxBounds(int box) const
 {
+  if (!this->IsGrid())
+  {
+    std::array<double, 6> b = this->OwnedRegion(box);
+    for (int a = 0; a < 6; ++a)
+    {
+      b[a] = std::isinf(b[a]) ? this->TreeBounds[a] : b[a];
+    }
+    return b;
+  }
   const auto ijk = this->BoxCoords(box);
   std::array<double, 6> b{};
   for (int a = 0; a < 3; ++a)
@@ -145,6 +417,20 @@ int Decomposition::SlabOf(int axis, double x) const
 
 int Decomposition::OwnerOf(const double p[3]) const
 {
+  if (!this->IsGrid())
+  {
+    if (!this->Valid || !std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]))
+    {
+      return -1;
+    }
+    int at = 0;
+    while (this->Nodes[at].Axis >= 0)
+    {
+      const BisectionNode& node = this->Nodes[at];
+      at = p[node.Axis] < node.Split ? node.Low : node.High;
+    }
+    return this->Nodes[at].Box;
+  }
   std::array<int, 3> ijk{};
   for (int a = 0; a < 3; ++a)
   {
@@ -165,6 +451,10 @@ std::array<double, 6> Decomposition::OwnedRegion(int box) const
   {
     return region;
   }
+  if (!this->IsGrid())
+  {
+    return this->Regions[box];
+  }
   const auto ijk = this->BoxCoords(box);
   for (int a = 0; a < 3; ++a)
   {
@@ -172,6 +462,143 @@ std::array<double, 6> Decomposition::OwnedRegion(int box) const
     region[2 * a + 1] = ijk[a] == this->Dims[a] - 1 ? inf : this->Cuts[a][ijk[a] + 1];
   }
   return region;
+}
+
+namespace
+{
+/**
+ * RecogniseBisection's search for one split: input the boxes `set` (indices into `boxes`, at least
+ * two); output the axis, the plane and the members below it, the most even split over all axes
+ * (ties: lower axis, then lower plane). False when no plane separates the set.
+ */
+bool BisectionSplitOf(const std::vector<std::array<double, 6>>& boxes, const std::vector<int>& set,
+                      bool strict, int& axis, double& plane, std::vector<int>& below)
+{
+  const size_t n = set.size();
+  size_t best = n; // |below - above| of the best split so far
+  std::vector<int> sorted = set;
+  for (int a = 0; a < 3; ++a)
+  {
+    std::sort(sorted.begin(), sorted.end(),
+              [&](int x, int y) {
+                return boxes[x][2 * a] < boxes[y][2 * a] ||
+                  (boxes[x][2 * a] == boxes[y][2 * a] && x < y);
+              });
+    double reach = -std::numeric_limits<double>::infinity(); // max upper face of the prefix
+    for (size_t k = 1; k < n; ++k)
+    {
+      reach = std::max(reach, boxes[sorted[k - 1]][2 * a + 1]);
+      const double next = boxes[sorted[k]][2 * a];
+      const bool separates = strict ? reach < next : reach <= next;
+      const size_t uneven = k > n - k ? 2 * k - n : n - 2 * k;
+      if (separates && uneven < best)
+      {
+        best = uneven;
+        axis = a;
+        plane = reach == next ? next : 0.5 * (reach + next);
+        below.assign(sorted.begin(), sorted.begin() + static_cast<std::ptrdiff_t>(k));
+      }
+    }
+  }
+  return best < n;
+}
+} // namespace
+
+bool RecogniseBisection(const std::vector<std::array<double, 6>>& boxes, bool strict,
+                        std::vector<BisectionNode>& nodes, std::array<double, 6>& bounds,
+                        std::string& why)
+{
+  nodes.clear();
+  why.clear();
+  if (boxes.empty())
+  {
+    why = "no boxes";
+    return false;
+  }
+  const double inf = std::numeric_limits<double>::infinity();
+  bounds = { { inf, -inf, inf, -inf, inf, -inf } };
+  for (size_t i = 0; i < boxes.size(); ++i)
+  {
+    for (int a = 0; a < 3; ++a)
+    {
+      const double lo = boxes[i][2 * a], hi = boxes[i][2 * a + 1];
+      if (!std::isfinite(lo) || !std::isfinite(hi) || lo > hi)
+      {
+        std::ostringstream s;
+        s << "box " << i << " is empty or not finite along "
+          << "xyz"[a];
+        why = s.str();
+        return false;
+      }
+      bounds[2 * a] = std::min(bounds[2 * a], lo);
+      bounds[2 * a + 1] = std::max(bounds[2 * a + 1], hi);
+    }
+  }
+  for (int a = 0; a < 3; ++a)
+  {
+    // A flat union (all points in one plane) still needs a domain with volume.
+    if (!(bounds[2 * a + 1] > bounds[2 * a]))
+    {
+      const double pad = 0.5 * (1 + std::fabs(bounds[2 * a]));
+      bounds[2 * a] -= pad;
+      bounds[2 * a + 1] += pad;
+    }
+  }
+  // Build top-down: node `at` splits `set`; its children are appended.
+  std::vector<int> all(boxes.size());
+  std::iota(all.begin(), all.end(), 0);
+  std::function<bool(int, const std::vector<int>&)> build = [&](int at, const std::vector<int>& set)
+  {
+    if (set.size() == 1)
+    {
+      nodes[at].Box = set[0];
+      return true;
+    }
+    int axis = -1;
+    double plane = 0;
+    std::vector<int> below;
+    if (!BisectionSplitOf(boxes, set, strict, axis, plane, below))
+    {
+      std::ostringstream s;
+      s << "no plane separates the " << set.size() << " boxes";
+      for (size_t k = 0; k < set.size() && k < 8; ++k)
+      {
+        s << (k == 0 ? " " : ", ") << set[k];
+      }
+      s << (set.size() > 8 ? ", ..." : "")
+        << " without crossing one (they overlap or interlock): not a recursive bisection";
+      why = s.str();
+      return false;
+    }
+    std::vector<char> isBelow(boxes.size(), 0);
+    for (int b : below)
+    {
+      isBelow[b] = 1;
+    }
+    std::vector<int> above;
+    for (int b : set)
+    {
+      if (!isBelow[b])
+      {
+        above.push_back(b);
+      }
+    }
+    std::sort(below.begin(), below.end());
+    const int low = static_cast<int>(nodes.size());
+    nodes.resize(nodes.size() + 2);
+    nodes[at].Axis = axis;
+    nodes[at].Split = plane;
+    nodes[at].Low = low;
+    nodes[at].High = low + 1;
+    return build(low, below) && build(low + 1, above);
+  };
+  nodes.resize(1);
+  if (!build(0, all))
+  {
+    nodes.clear();
+    return false;
+  }
+  return true;
 }
 
 } // namespace paraviz

@@ -1,4 +1,5 @@
-// ParaViz core: spatial decomposition of a domain into a Px x Py x Pz grid of boxes.
+// ParaViz core: spatial decomposition of a domain into boxes: a Px x Py x Pz grid, or the leaves
+// of a recursive bisection (a k-d tree of axis-aligned splits).
 // No VTK in here: this file is shared by the VTK adapters, the benchmarks and the tests.
 #ifndef paraviz_Decomposition_h
 #define paraviz_Decomposition_h
@@ -21,11 +22,31 @@ namespace paraviz
 std::array<int, 3> FactorGrid(int P);
 
 /**
- * A Px x Py x Pz grid of axis-aligned boxes over a domain.
+ * One node of a bisection tree. A split (Axis 0, 1 or 2) divides its region at Split: the part
+ * below (x[Axis] < Split) is node Low, the part at or above it node High (the half-open rule of
+ * Decomposition::SlabOf). A leaf (Axis -1) is box Box.
+ */
+struct BisectionNode
+{
+  int Axis = -1;
+  double Split = 0.0;
+  int Low = -1;
+  int High = -1;
+  int Box = -1;
+};
+
+/**
+ * Boxes over a domain: a Px x Py x Pz grid, or the leaves of a bisection tree.
  *
- * Cuts[a] holds Dims[a] + 1 strictly increasing positions along axis a: box i spans
+ * Grid: Cuts[a] holds Dims[a] + 1 strictly increasing positions along axis a: box i spans
  * [Cuts[a][i], Cuts[a][i+1]]. Box (i,j,k) has the linear index i + Px*(j + Py*k), which is also its
  * MPI rank unless a caller supplies another mapping.
+ *
+ * Bisection: node 0 is the root; every split cuts its region in two at a plane strictly inside
+ * it; box b is the leaf with Box == b (every box 0..N-1 exactly once). A grid is a bisection too,
+ * but keeps its own form: its visibility order (Table 1), reduction (Table 2) and swap use the
+ * grid's coordinates. The grid accessors (GetDims, GetCuts, SlabOf, BoxIndex, BoxCoords) are for
+ * grids only (IsGrid()); everything else works for both.
  */
 class Decomposition
 {
@@ -37,16 +58,45 @@ public:
   bool SetUniform(const std::array<int, 3>& dims, const std::array<double, 6>& bounds);
   /// Arbitrary per-axis cuts (each Dims[a]+1 strictly increasing finite values).
   bool SetCuts(const std::array<std::vector<double>, 3>& cuts);
+  /**
+   * A bisection tree over the finite domain `bounds`. Returns false (object invalid, GetError
+   * says why) unless node 0 is the root of a tree using every node once, every split is finite
+   * and strictly inside its node's part of the domain, and the leaves hold the boxes 0..N-1
+   * exactly once.
+   */
+  bool SetBisection(const std::array<double, 6>& bounds, const std::vector<BisectionNode>& nodes);
 
   bool IsValid() const { return this->Valid; }
   /// Why the last Set* failed (empty when valid).
   const std::string& GetError() const { return this->Error; }
+  /// A grid (SetUniform, SetCuts) rather than a bisection tree (SetBisection).
+  bool IsGrid() const { return this->Nodes.empty(); }
+  /// The tree of a bisection (empty for a grid).
+  const std::vector<BisectionNode>& GetBisection() const { return this->Nodes; }
+  /// "2x2x1" for a grid, "bisection of 7" for a tree: the layout in the `partition` statistic.
+  std::string Describe() const;
 
+  /// Grid only: {Px, Py, Pz} ({0, 0, 0} for a bisection).
   const std::array<int, 3>& GetDims() const { return this->Dims; }
-  int GetNumberOfBoxes() const { return this->Dims[0] * this->Dims[1] * this->Dims[2]; }
+  int GetNumberOfBoxes() const;
+  /// Grid only.
   const std::vector<double>& GetCuts(int axis) const { return this->Cuts[axis]; }
   std::array<double, 6> GetBounds() const;
+  /// The box's part of the domain (its owned region clipped to GetBounds()).
   std::array<double, 6> GetBoxBounds(int box) const;
+
+  /**
+   * Every box whose owned region (OwnedRegion) grown by reach >= 0 contains p (closed), in
+   * increasing box order, appended to `boxes`: the boxes a sphere of radius <= reach centred at p
+   * can reach into (the ghost rule, one for the whole code). The test is separable per axis, so it
+   * is exact for any reach, also one wider than a box. Nothing for a non-finite p.
+   */
+  void BoxesWithinReach(const double p[3], double reach, std::vector<int>& boxes) const;
+
+  /// The whole decomposition as doubles (kind, then dims and cuts or bounds and nodes) for one
+  /// MPI message or one field-data array; Unpack() is its inverse (false: not a valid one).
+  std::vector<double> Pack() const;
+  bool Unpack(const std::vector<double>& packed);
 
   int BoxIndex(const std::array<int, 3>& ijk) const
   {
@@ -55,7 +105,7 @@ public:
   std::array<int, 3> BoxCoords(int box) const
   {
     return { box % this->Dims[0], (box / this->Dims[0]) % this->Dims[1],
-      box / (this->Dims[0] * this->Dims[1]) };
+             box / (this->Dims[0] * this->Dims[1]) };
   }
 
   /**
@@ -66,8 +116,8 @@ public:
    */
   int SlabOf(int axis, double x) const;
 
-  /// The owning box of a point, clamped into the grid (points outside go to the nearest box).
-  /// Returns -1 for a non-finite point.
+  /// The owning box of a point, clamped into the grid (points outside go to the nearest box;
+  /// for a bisection the tree's regions cover all space). Returns -1 for a non-finite point.
   int OwnerOf(const double p[3]) const;
 
   /**
@@ -80,11 +130,31 @@ public:
   std::array<double, 6> OwnedRegion(int box) const;
 
 private:
+  bool Invalid(const std::string& why);
+
   bool Valid = false;
   std::string Error;
   std::array<int, 3> Dims{ { 0, 0, 0 } };
   std::array<std::vector<double>, 3> Cuts;
+  // Bisection: the tree, its domain and every box's owned region (infinite outer faces).
+  std::vector<BisectionNode> Nodes;
+  std::array<double, 6> TreeBounds{ { 0, 0, 0, 0, 0, 0 } };
+  std::vector<std::array<double, 6>> Regions;
 };
+
+/**
+ * Recognises a bisection in a set of boxes ({xlo,xhi,...} each, e.g. the ranks' sub-domains or
+ * point bounds): splits the set recursively by axis-aligned planes that cross no box (a box
+ * lies entirely on one side: hi <= plane <= lo of the boxes above, or hi < lo with `strict`,
+ * for point bounds whose faces are not shared), the most even split first (ties: lower axis).
+ * A split between touching boxes lies on their common face, between separated ones half-way.
+ * Input box i becomes box i of the tree. Returns false with a reason naming a set of boxes that
+ * no plane separates (overlapping or interlocking boxes, e.g. a pinwheel), or a non-finite box.
+ * `bounds` is the domain for SetBisection (the boxes' union).
+ */
+bool RecogniseBisection(const std::vector<std::array<double, 6>>& boxes, bool strict,
+                        std::vector<BisectionNode>& nodes, std::array<double, 6>& bounds,
+                        std::string& why);
 
 } // namespace paraviz
 

@@ -144,27 +144,8 @@ bool DirectCoverageScan(MPI_Comm comm, const std::vector<int>& rankAt, int posit
 
 } // namespace
 
-std::vector<int> FrontToBackBoxes(const std::array<int, 3>& dims, const std::array<int, 3>& viewer)
-{
-  const int P = dims[0] * dims[1] * dims[2];
-  std::vector<std::pair<int, int>> keyed(static_cast<size_t>(std::max(P, 0)));
-  for (int b = 0; b < P; ++b)
-  {
-    const std::array<int, 3> ijk{ b % dims[0], (b / dims[0]) % dims[1], b / (dims[0] * dims[1]) };
-    keyed[b] = { VisibilityRank(ijk, viewer), b };
-  }
-  std::sort(keyed.begin(), keyed.end());
-  std::vector<int> boxes(keyed.size());
-  for (size_t v = 0; v < keyed.size(); ++v)
-  {
-    boxes[v] = keyed[v].second;
-  }
-  return boxes;
-}
-
-bool CompositeByDirectSend(MPI_Comm comm, const Decomposition& decomposition,
-                           const CompositeLayout& layout, const std::array<int, 3>& viewer,
-                           bool skipEmpty, SubImage& image, FrameStats& stats,
+bool CompositeByDirectSend(MPI_Comm comm, const std::vector<int>& frontToBack,
+                           const CompositeLayout& layout, bool skipEmpty, SubImage& image, FrameStats& stats,
                            std::ostringstream& problems)
 {
   int me = 0, size = 0;
@@ -191,7 +172,7 @@ bool CompositeByDirectSend(MPI_Comm comm, const Decomposition& decomposition,
   std::vector<int> rankAt;
   std::vector<DirectRectangle> rectAt;
   int position = -1;
-  for (int box : FrontToBackBoxes(decomposition.GetDims(), viewer))
+  for (int box : frontToBack)
   {
     const int rank = rankOfBox[box];
     if (skipEmpty && rectOfRank[rank].IsEmpty())

@@ -13,13 +13,6 @@ namespace paraviz
 {
 
 /**
- * The front-to-back order of the boxes for a viewer cell: box indices sorted by (visibility
- * rank, box index). Boxes of equal visibility rank never cover the same pixel (no ray passes
- * through two boxes that are not ordered along every axis), so any order among them is exact.
- */
-std::vector<int> FrontToBackBoxes(const std::array<int, 3>& dims, const std::array<int, 3>& viewer);
-
-/**
  * Composites one frame by the direct exchange (Composite calls it for CompositeExchange::Direct
  * in ParaViz mode, after validating the layout and computing the span).
  *
@@ -28,7 +21,7 @@ std::vector<int> FrontToBackBoxes(const std::array<int, 3>& dims, const std::arr
  *    rank's covered rectangle (the bounding box of those intervals; empty for an idle rank):
  *    only ranks with pixels take part below, and the masks are cut to the rectangles of the
  *    ranks that can still use them.
- * 1. Order: position v of this rank's box in FrontToBackBoxes (of the active boxes).
+ * 1. Order: position v of this rank's box in `frontToBack` (of the active boxes).
  * 2. Coverage scan (Hillis-Steele, exclusive): in rounds d = 1, 2, 4, ... < P the rank at
  *    position v sends the union of the coverage it holds for positions [v-d+1, v] to position
  *    v+d and receives that of [v-2d+1, v-d] from position v-d. After ceil(log2 P) rounds each
@@ -45,16 +38,16 @@ std::vector<int> FrontToBackBoxes(const std::array<int, 3>& dims, const std::arr
  * rank sends nothing but its empty rectangle (the root still receives, from every active rank
  * but itself).
  *
- * Input: the span of `image` is computed; viewer is ViewerCell of the frame's viewpoint.
+ * Input: the span of `image` is computed; frontToBack is FrontToBackBoxes of the frame's
+ * viewpoint (any decomposition: it needs only the order).
  * Output: on layout.Root the final image with its span; elsewhere `image` is unchanged.
  * stats counts everything sent and received (masks in their own fields too; the gather of the
  * rectangles as one message, as Composite's activity flags are). Returns false with a note in
  * problems when a message did not fit.
  */
-bool CompositeByDirectSend(MPI_Comm comm, const Decomposition& decomposition,
-                           const CompositeLayout& layout, const std::array<int, 3>& viewer,
-                           bool skipEmpty, SubImage& image, FrameStats& stats,
-                           std::ostringstream& problems);
+bool CompositeByDirectSend(MPI_Comm comm, const std::vector<int>& frontToBack,
+                           const CompositeLayout& layout, bool skipEmpty, SubImage& image,
+                           FrameStats& stats, std::ostringstream& problems);
 
 } // namespace paraviz
 

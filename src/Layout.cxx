@@ -44,9 +44,9 @@ RankRow UnpackRow(const double* v)
 }
 
 /**
- * Collective: every rank gets the decomposition of rank `root` (dims then the cuts of each
- * axis, one MPI_Bcast of the count and one of the values). Returns false when what arrives is
- * not a valid decomposition.
+ * Collective: every rank gets the decomposition of rank `root` (Decomposition::Pack, one
+ * MPI_Bcast of the count and one of the values). Returns false when what arrives is not a valid
+ * decomposition.
  */
 bool BroadcastDecomposition(MPI_Comm comm, int root, const Decomposition& mine, Decomposition& d)
 {
@@ -55,34 +55,13 @@ bool BroadcastDecomposition(MPI_Comm comm, int root, const Decomposition& mine, 
   std::vector<double> packed;
   if (rank == root)
   {
-    for (int a = 0; a < 3; ++a)
-    {
-      packed.push_back(mine.GetDims()[a]);
-    }
-    for (int a = 0; a < 3; ++a)
-    {
-      const auto& c = mine.GetCuts(a);
-      packed.insert(packed.end(), c.begin(), c.end());
-    }
+    packed = mine.Pack();
   }
   int count = static_cast<int>(packed.size());
   MPI_Bcast(&count, 1, MPI_INT, root, comm);
   packed.resize(count);
   MPI_Bcast(packed.data(), count, MPI_DOUBLE, root, comm);
-  std::array<std::vector<double>, 3> cuts;
-  size_t at = 3;
-  bool ok = count >= 3;
-  for (int a = 0; a < 3 && ok; ++a)
-  {
-    const size_t m = static_cast<size_t>(packed[a]) + 1;
-    ok = at + m <= packed.size();
-    if (ok)
-    {
-      cuts[a].assign(packed.begin() + at, packed.begin() + at + m);
-      at += m;
-    }
-  }
-  return ok && d.SetCuts(cuts);
+  return d.Unpack(packed);
 }
 
 /// Why a rank with data cannot use the metadata (empty when it can).
@@ -125,11 +104,12 @@ std::string PointsOutsideBoxes(const std::vector<RankRow>& rows, const Decomposi
     for (int a = 0; a < 3; ++a)
     {
       if (rows[i].Bounds[2 * a] < box[2 * a] - tol ||
-        rows[i].Bounds[2 * a + 1] > box[2 * a + 1] + tol)
+          rows[i].Bounds[2 * a + 1] > box[2 * a + 1] + tol)
       {
         std::ostringstream s;
         s << "rank " << i << "'s data reaches beyond its box " << rows[i].Box
-          << " by more than the ghost width " << rows[i].GhostWidth << " along axis " << "xyz"[a];
+          << " by more than the ghost width " << rows[i].GhostWidth << " along axis "
+          << "xyz"[a];
         return s.str();
       }
     }
@@ -143,11 +123,12 @@ std::string PointsOutsideBoxes(const std::vector<RankRow>& rows, const Decomposi
  * every rank i with data.
  */
 std::vector<double> SlabsAlong(int axis, const std::vector<RankRow>& rows,
-  const std::vector<int>& withData, std::vector<std::array<int, 3>>& slab)
+                               const std::vector<int>& withData,
+                               std::vector<std::array<int, 3>>& slab)
 {
   std::vector<int> order = withData;
   std::sort(order.begin(), order.end(),
-    [&](int x, int y) { return rows[x].Bounds[2 * axis] < rows[y].Bounds[2 * axis]; });
+            [&](int x, int y) { return rows[x].Bounds[2 * axis] < rows[y].Bounds[2 * axis]; });
   double hi = rows[order[0]].Bounds[2 * axis + 1];
   const double domainLo = rows[order[0]].Bounds[2 * axis];
   double domainHi = hi;
@@ -188,6 +169,61 @@ Partition Accepted(Source from, const Decomposition& boxes, std::vector<int> box
   p.BoxOfRank = std::move(boxOfRank);
   return p;
 }
+/**
+ * A bisection partition (RecogniseBisection) of the boxes boxes[k] held by the ranks members[k];
+ * the other ranks of the n (without data) get leaves of their own beyond the domain's upper x
+ * face, split off one after the other, where no point lies. Not valid with the recogniser's
+ * reason when the boxes are no bisection.
+ */
+Partition BisectionOf(const std::vector<std::array<double, 6>>& boxes,
+                      const std::vector<int>& members, int n, bool strict, Source from)
+{
+  Partition r;
+  std::vector<BisectionNode> tree;
+  std::array<double, 6> bounds{};
+  if (!RecogniseBisection(boxes, strict, tree, bounds, r.Reason))
+  {
+    return r;
+  }
+  const int M = static_cast<int>(members.size());
+  const int E = n - M;
+  std::vector<int> boxOfRank(n, -1);
+  for (int k = 0; k < M; ++k)
+  {
+    boxOfRank[members[k]] = k;
+  }
+  std::vector<BisectionNode> nodes(static_cast<size_t>(2 * E));
+  const double hi = bounds[1];
+  const double pad = std::max(1e-6 * (bounds[1] - bounds[0]), 1e-9 * (1 + std::fabs(hi)));
+  for (int j = 0; j < E; ++j)
+  {
+    // Chain node j splits off empty leaf E-1-j at hi + (E-j) pads, above everything before it.
+    nodes[j].Axis = 0;
+    nodes[j].Split = hi + (E - j) * pad;
+    nodes[j].Low = j + 1 < E ? j + 1 : 2 * E;
+    nodes[j].High = E + (E - 1 - j);
+    nodes[E + j].Box = M + j;
+  }
+  for (BisectionNode node : tree)
+  {
+    node.Low += node.Axis >= 0 ? 2 * E : 0;
+    node.High += node.Axis >= 0 ? 2 * E : 0;
+    nodes.push_back(node);
+  }
+  bounds[1] = E > 0 ? hi + (E + 1) * pad : hi;
+  int next = M;
+  for (int i = 0; i < n; ++i)
+  {
+    boxOfRank[i] = boxOfRank[i] < 0 ? next++ : boxOfRank[i];
+  }
+  Decomposition d;
+  if (!d.SetBisection(bounds, nodes))
+  {
+    r.Reason = "the recognised bisection is invalid: " + d.GetError();
+    return r;
+  }
+  return Accepted(from, d, std::move(boxOfRank));
+}
 } // namespace
 
 const char* SourceName(Source s)
@@ -213,17 +249,15 @@ std::string Status(const Partition& p)
   {
     return "invalid: " + p.Reason;
   }
-  std::ostringstream s;
-  s << SourceName(p.From) << " " << p.Boxes.GetDims()[0] << "x" << p.Boxes.GetDims()[1] << "x"
-    << p.Boxes.GetDims()[2];
-  return s.str();
+  return std::string(SourceName(p.From)) + " " + p.Boxes.Describe();
 }
 
 double Hash(const Decomposition& d)
 {
-  // FNV-1a over dims and cut values, folded to 32 bits (exact in a double).
+  // FNV-1a over the packed decomposition, folded to 32 bits (exact in a double).
   std::uint64_t h = 1469598103934665603ULL;
-  auto mix = [&h](const void* p, size_t n) {
+  auto mix = [&h](const void* p, size_t n)
+  {
     const unsigned char* c = static_cast<const unsigned char*>(p);
     for (size_t i = 0; i < n; ++i)
     {
@@ -231,19 +265,17 @@ double Hash(const Decomposition& d)
       h *= 1099511628211ULL;
     }
   };
-  for (int a = 0; a < 3; ++a)
+  for (double v : d.Pack())
   {
-    const int n = d.GetDims()[a];
-    mix(&n, sizeof(n));
-    for (double v : d.GetCuts(a))
-    {
-      mix(&v, sizeof(v));
-    }
+    mix(&v, sizeof(v));
   }
   return static_cast<double>(static_cast<std::uint32_t>(h ^ (h >> 32)));
 }
 
-Partition FromSubdomains(const std::vector<std::array<double, 6>>& subdomains)
+namespace
+{
+/// FromSubdomains for a grid only (not valid: the reason).
+Partition GridFromSubdomains(const std::vector<std::array<double, 6>>& subdomains)
 {
   Partition r;
   const int n = static_cast<int>(subdomains.size());
@@ -255,7 +287,8 @@ Partition FromSubdomains(const std::vector<std::array<double, 6>>& subdomains)
       const double lo = subdomains[i][2 * a], hi = subdomains[i][2 * a + 1];
       if (!(std::isfinite(lo) && std::isfinite(hi) && lo < hi))
       {
-        why << "rank " << i << "'s sub-domain is empty or not finite along " << "xyz"[a];
+        why << "rank " << i << "'s sub-domain is empty or not finite along "
+            << "xyz"[a];
         r.Reason = why.str();
         return r;
       }
@@ -311,14 +344,36 @@ Partition FromSubdomains(const std::vector<std::array<double, 6>>& subdomains)
   std::string reason;
   if (!FillEmptyRanks(boxOfRank, d.GetNumberOfBoxes(), reason))
   {
-    why << "the ranks do not each hold one box of the " << d.GetDims()[0] << "x"
-        << d.GetDims()[1] << "x" << d.GetDims()[2]
+    why << "the ranks do not each hold one box of the " << d.GetDims()[0] << "x" << d.GetDims()[1]
+        << "x" << d.GetDims()[2]
         << " grid the sub-domains span (they share boxes or leave some out: " << reason
         << "): they are not a grid (a recursive bisection such as LAMMPS comm_style tiled?)";
     r.Reason = why.str();
     return r;
   }
   return Accepted(Source::Subdomains, d, std::move(boxOfRank));
+}
+} // namespace
+
+Partition FromSubdomains(const std::vector<std::array<double, 6>>& subdomains)
+{
+  Partition grid = GridFromSubdomains(subdomains);
+  if (grid.Valid || subdomains.empty() ||
+      grid.Reason.find("empty or not finite") != std::string::npos)
+  {
+    return grid;
+  }
+  // Not a grid: a recursive bisection (LAMMPS comm_style tiled) still orders by visibility.
+  std::vector<int> members(subdomains.size());
+  std::iota(members.begin(), members.end(), 0);
+  const int n = static_cast<int>(subdomains.size());
+  Partition tree = BisectionOf(subdomains, members, n, false, Source::Subdomains);
+  if (!tree.Valid)
+  {
+    tree.Reason = "the sub-domains are neither a grid (" + grid.Reason +
+      ") nor a recursive bisection (" + tree.Reason + ")";
+  }
+  return tree;
 }
 
 Partition Trivial(int ranks)
@@ -451,10 +506,22 @@ Partition FromBounds(const std::vector<RankRow>& rows)
   }
   if (!FillEmptyRanks(boxOfRank, d.GetNumberOfBoxes(), r.Reason))
   {
+    // Not a grid: the boxes may still be the leaves of a bisection (a k-d tree, RCB).
+    std::vector<std::array<double, 6>> boxes;
+    for (int i : withData)
+    {
+      boxes.push_back({ { rows[i].Bounds[0], rows[i].Bounds[1], rows[i].Bounds[2],
+                          rows[i].Bounds[3], rows[i].Bounds[4], rows[i].Bounds[5] } });
+    }
+    Partition tree = BisectionOf(boxes, withData, n, true, Source::Bounds);
+    if (tree.Valid)
+    {
+      return tree;
+    }
     std::ostringstream s;
-    s << "the ranks' local bounds do not form a grid of disjoint boxes, one per rank ("
+    s << "the ranks' local bounds form neither a grid of disjoint boxes, one per rank ("
       << d.GetDims()[0] << "x" << d.GetDims()[1] << "x" << d.GetDims()[2]
-      << " slabs found: " << r.Reason << ")";
+      << " slabs found: " << r.Reason << "), nor a recursive bisection (" << tree.Reason << ")";
     r.Reason = s.str();
     return r;
   }
@@ -527,12 +594,15 @@ std::vector<int> FrontToBack(const Partition& p, const Viewpoint& v)
   {
     return order;
   }
-  std::vector<int> vr(n);
-  for (int i = 0; i < n; ++i)
+  // Position of every box in the one visibility order; ranks sorted by it (ties by rank id).
+  const std::vector<int> boxes = FrontToBackBoxes(p.Boxes, v);
+  std::vector<int> key(boxes.size());
+  for (size_t i = 0; i < boxes.size(); ++i)
   {
-    vr[i] = VisibilityRank(p.Boxes, p.BoxOfRank[i], v);
+    key[boxes[i]] = p.Boxes.IsGrid() ? VisibilityRank(p.Boxes, boxes[i], v) : static_cast<int>(i);
   }
-  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return vr[a] < vr[b]; });
+  std::stable_sort(order.begin(), order.end(),
+                   [&](int a, int b) { return key[p.BoxOfRank[a]] < key[p.BoxOfRank[b]]; });
   return order;
 }
 

@@ -75,7 +75,8 @@ struct Partition
   std::vector<int> BoxOfRank;
 };
 
-/// "metadata 2x2x1", "bounds 3x1x1" (source and grid) or "invalid: <reason>".
+/// "metadata 2x2x1", "bounds 3x1x1", "subdomains bisection of 7" (source and
+/// Decomposition::Describe) or "invalid: <reason>".
 std::string Status(const Partition& p);
 
 /**
@@ -97,7 +98,10 @@ Partition FromMetadata(const std::vector<RankRow>& rows, const Decomposition& me
 /**
  * Input: one row per rank. Output: per axis the ranks' point intervals merged into slabs, cuts
  * half-way between slabs; valid when the slabs form a grid with one rank with data per box
- * (empty ranks take the boxes left over). No rank with data: the trivial grid, From Bounds.
+ * (empty ranks take the boxes left over). Otherwise the ranks' bounds recognised as the leaves
+ * of a bisection (RecogniseBisection, strict: separated by a gap, splits half-way), the ranks
+ * without data on leaves of their own beyond the domain: what ParaView's RedistributeDataSet
+ * (a k-d tree) leaves. No rank with data: the trivial grid, From Bounds.
  */
 Partition FromBounds(const std::vector<RankRow>& rows);
 
@@ -108,7 +112,9 @@ Partition FromBounds(const std::vector<RankRow>& rows);
  * exactly: a simulation computes a face shared by two ranks with the same expression on both.
  * Not valid, with a reason naming the first offending rank, when a region is empty or not
  * finite, when an upper face is not the next cut, or when two ranks share a box or a box has
- * no rank (a recursive bisection, LAMMPS `comm_style tiled`, overlapping regions).
+ * no rank. Regions that are no grid but a recursive bisection (LAMMPS `comm_style tiled` with
+ * `balance rcb`) give a bisection with the shared faces as its splits; overlapping or
+ * interlocking regions are not valid, with both reasons.
  */
 Partition FromSubdomains(const std::vector<std::array<double, 6>>& subdomains);
 

@@ -1,6 +1,8 @@
 #include "VisibilityRank.h"
 
+#include <algorithm>
 #include <cstdlib>
+#include <utility>
 
 namespace paraviz
 {
@@ -31,7 +33,62 @@ int VisibilityRank(const std::array<int, 3>& ijk, const std::array<int, 3>& view
 
 int VisibilityRank(const Decomposition& d, int box, const Viewpoint& v)
 {
-  return VisibilityRank(d.BoxCoords(box), ViewerCell(d, v));
+  if (d.IsGrid())
+  {
+    return VisibilityRank(d.BoxCoords(box), ViewerCell(d, v));
+  }
+  const std::vector<int> order = FrontToBackBoxes(d, v);
+  return static_cast<int>(std::find(order.begin(), order.end(), box) - order.begin());
+}
+
+std::vector<int> FrontToBackBoxes(const std::array<int, 3>& dims, const std::array<int, 3>& viewer)
+{
+  const int P = dims[0] * dims[1] * dims[2];
+  std::vector<std::pair<int, int>> keyed(static_cast<size_t>(std::max(P, 0)));
+  for (int b = 0; b < P; ++b)
+  {
+    const std::array<int, 3> ijk{ b % dims[0], (b / dims[0]) % dims[1], b / (dims[0] * dims[1]) };
+    keyed[b] = { VisibilityRank(ijk, viewer), b };
+  }
+  std::sort(keyed.begin(), keyed.end());
+  std::vector<int> boxes(keyed.size());
+  for (size_t v = 0; v < keyed.size(); ++v)
+  {
+    boxes[v] = keyed[v].second;
+  }
+  return boxes;
+}
+
+std::vector<int> FrontToBackBoxes(const Decomposition& d, const Viewpoint& v)
+{
+  std::vector<int> order;
+  if (!d.IsValid())
+  {
+    return order;
+  }
+  if (d.IsGrid())
+  {
+    return FrontToBackBoxes(d.GetDims(), ViewerCell(d, v));
+  }
+  const std::vector<BisectionNode>& nodes = d.GetBisection();
+  order.reserve(static_cast<size_t>(d.GetNumberOfBoxes()));
+  std::vector<int> stack{ 0 };
+  while (!stack.empty())
+  {
+    const BisectionNode& node = nodes[stack.back()];
+    stack.pop_back();
+    if (node.Axis < 0)
+    {
+      order.push_back(node.Box);
+      continue;
+    }
+    const double dir = v.Direction[node.Axis];
+    const bool highFirst = v.Parallel ? dir < 0 : v.Position[node.Axis] >= node.Split;
+    // The stack pops the near side first.
+    stack.push_back(highFirst ? node.Low : node.High);
+    stack.push_back(highFirst ? node.High : node.Low);
+  }
+  return order;
 }
 
 } // namespace paraviz

@@ -1,5 +1,6 @@
 # Unit tests of the ParaViz core: pure functions, no MPI launcher needed.
 add_executable(paraviz_core_tests
+  TestBisection.cxx
   TestDecomposition.cxx
   TestLayout.cxx
   TestLocalOrigin.cxx
@@ -30,6 +31,15 @@ foreach (_case IN ITEMS "1;1;1;1" "2;2;1;1" "3;3;1;1" "5;5;1;1" "6;3;2;1" "7;1;1
     COMMAND ${PARAVIZ_MPIEXEC} ${PARAVIZ_MPIEXEC_FLAGS} -np ${_np}
             $<TARGET_FILE:paraviz_compositor_mpi_test> ${_px} ${_py} ${_pz})
   set_tests_properties(core_composite_np${_np}_${_px}x${_py}x${_pz} PROPERTIES
+    PROCESSORS ${_np} TIMEOUT 300 PASS_REGULAR_EXPRESSION "PASSED")
+endforeach ()
+
+# The same over random bisection (k-d tree) layouts, every exchange, at 2 to 8 ranks.
+foreach (_np IN ITEMS 2 3 4 5 7 8)
+  add_test(NAME core_composite_bisection_np${_np}
+    COMMAND ${PARAVIZ_MPIEXEC} ${PARAVIZ_MPIEXEC_FLAGS} -np ${_np}
+            $<TARGET_FILE:paraviz_compositor_mpi_test> bisection)
+  set_tests_properties(core_composite_bisection_np${_np} PROPERTIES
     PROCESSORS ${_np} TIMEOUT 300 PASS_REGULAR_EXPRESSION "PASSED")
 endforeach ()
 

@@ -38,10 +38,10 @@ inline unsigned long long SumOver(MPI_Comm comm, unsigned long long v)
 
 /**
  * Sums the failures over MPI_COMM_WORLD, prints "PASSED|FAILED: <P> ranks, grid AxBxC, <n>
- * failures" on rank 0 (the line CTest's PASS_REGULAR_EXPRESSION looks for), finalizes MPI and
+ * failures" (or the `layout` named instead of the grid) on rank 0 (the line CTest's PASS_REGULAR_EXPRESSION looks for), finalizes MPI and
  * returns the process exit code.
  */
-inline int FinishMPITest(const std::array<int, 3>& dims)
+inline int FinishMPITest(const std::array<int, 3>& dims, const std::string& layout = "")
 {
   int me = 0, size = 0, all = 0;
   MPI_Comm_rank(MPI_COMM_WORLD, &me);
@@ -49,8 +49,16 @@ inline int FinishMPITest(const std::array<int, 3>& dims)
   MPI_Allreduce(&Failures, &all, 1, MPI_INT, MPI_SUM, MPI_COMM_WORLD);
   if (me == 0)
   {
-    std::printf("%s: %d ranks, grid %dx%dx%d, %d failures\n", all ? "FAILED" : "PASSED", size,
-                dims[0], dims[1], dims[2], all);
+    if (layout.empty())
+    {
+      std::printf("%s: %d ranks, grid %dx%dx%d, %d failures\n", all ? "FAILED" : "PASSED", size,
+                  dims[0], dims[1], dims[2], all);
+    }
+    else
+    {
+      std::printf("%s: %d ranks, %s, %d failures\n", all ? "FAILED" : "PASSED", size,
+                  layout.c_str(), all);
+    }
   }
   MPI_Finalize();
   return all ? 1 : 0;

@@ -4,7 +4,13 @@
 // image must be pixel-identical (the nearest hit along a pixel's ray is in the front-most box
 // that the ray hits), and so must the Z-buffer image.
 //
+// The same for a bisection (k-d tree) layout: random trees of one leaf per rank, with the tree
+// exchange, the direct exchange, the swap (which a bisection runs as its tree) and Auto, with
+// and without occlusion masks.
+//
 // Usage: paraviz_compositor_mpi_test [Px Py Pz]   (default: FactorGrid of the rank count)
+//        paraviz_compositor_mpi_test bisection    (random bisection trees over the ranks)
+#include "BisectionTestSupport.h"
 #include "Camera.h"
 #include "Compositor.h"
 #include "CoreMPITestSupport.h"
@@ -63,12 +69,20 @@ void RunCase(MPI_Comm comm, const paraviz::Decomposition& d, const paraviz::Came
   // Bytes sent over all ranks, per [mode][encoding], summed over the variants.
   unsigned long long bytesSent[2][2] = { { 0, 0 }, { 0, 0 } };
   unsigned long long pixelsMerged[2][2] = { { 0, 0 }, { 0, 0 } };
-  for (int variant = 0; variant < 8; ++variant)
+  // A grid runs the Table-2 tree here (the other exchanges: TestExchangeMPI); a bisection every
+  // exchange, each with and without occlusion masks (variant bit 3).
+  const bool tree = !d.IsGrid();
+  for (int variant = 0; variant < (tree ? 64 : 8); ++variant)
   {
     for (paraviz::CompositeMode mode :
          { paraviz::CompositeMode::ParaViz, paraviz::CompositeMode::ZBuffer })
     {
       paraviz::CompositeLayout layout;
+      const paraviz::CompositeExchange exchanges[4] = { paraviz::CompositeExchange::Tree,
+        paraviz::CompositeExchange::Direct, paraviz::CompositeExchange::Swap,
+        paraviz::CompositeExchange::Auto };
+      layout.Exchange = exchanges[(variant >> 4) & 3];
+      layout.OcclusionMasks = (variant & 8) != 0;
       layout.SkipEmpty = (variant & 1) != 0;
       layout.Encoding = (variant & 4) ? paraviz::SpanEncoding::Span : paraviz::SpanEncoding::Runs;
       if (variant & 2)
@@ -100,7 +114,11 @@ void RunCase(MPI_Comm comm, const paraviz::Decomposition& d, const paraviz::Came
       const std::string label = std::string(name) + " " + paraviz::CompositeModeName(mode) +
         " skipEmpty=" + std::to_string(layout.SkipEmpty) +
         " permuted=" + std::to_string((variant >> 1) & 1) +
-        " encoding=" + paraviz::SpanEncodingName(layout.Encoding);
+        " encoding=" + paraviz::SpanEncodingName(layout.Encoding) +
+        " exchange=" + paraviz::CompositeExchangeName(layout.Exchange) +
+        " masks=" + std::to_string(layout.OcclusionMasks) + " (ran " +
+        paraviz::CompositeExchangeName(static_cast<paraviz::CompositeExchange>(stats.Exchange)) +
+        ")";
       Expect(ok, me, label + ": " + error);
       // Ship the result to rank 0 when the root is elsewhere, then compare there.
       if (layout.Root != 0)
@@ -133,13 +151,22 @@ void RunCase(MPI_Comm comm, const paraviz::Decomposition& d, const paraviz::Came
       const int box0Rank = layout.BoxOfRank.empty() ? 0 : size - 1;
       unsigned long long bytes = stats.BytesSent, bytesTotal = 0;
       MPI_Allreduce(&bytes, &bytesTotal, 1, MPI_UNSIGNED_LONG_LONG, MPI_SUM, comm);
+      // The byte comparisons below are between modes of the same exchange: the tree's, plain.
+      const bool plainTree = layout.Exchange == paraviz::CompositeExchange::Tree &&
+        !layout.OcclusionMasks;
       bytesSent[mode == paraviz::CompositeMode::ZBuffer][static_cast<int>(layout.Encoding)] +=
-        bytesTotal;
+        plainTree ? bytesTotal : 0;
       unsigned long long merged = stats.PixelsMerged, mergedTotal = 0;
       MPI_Allreduce(&merged, &mergedTotal, 1, MPI_UNSIGNED_LONG_LONG, MPI_SUM, comm);
       pixelsMerged[mode == paraviz::CompositeMode::ZBuffer][static_cast<int>(layout.Encoding)] +=
-        mergedTotal;
-      if (!layout.SkipEmpty && size > 1)
+        plainTree ? mergedTotal : 0;
+      const bool ranTree = stats.Exchange == static_cast<int>(paraviz::CompositeExchange::Tree);
+      int ranTreeEverywhere = ranTree ? 1 : 0;
+      MPI_Allreduce(MPI_IN_PLACE, &ranTreeEverywhere, 1, MPI_INT, MPI_MIN, comm);
+      // A bisection never runs the swap (no grid lines to fold along): its tree serves it.
+      Expect(!tree || stats.Exchange != static_cast<int>(paraviz::CompositeExchange::Swap), me,
+             label + ": a bisection ran the swap");
+      if (!layout.SkipEmpty && size > 1 && ranTreeEverywhere && !layout.OcclusionMasks)
       {
         Expect(total ==
                  static_cast<unsigned long long>(size - 1 + (layout.Root != box0Rank ? 1 : 0)),
@@ -166,6 +193,21 @@ void RunCase(MPI_Comm comm, const paraviz::Decomposition& d, const paraviz::Came
   }
 }
 
+/// `eye` moved onto the first interior cut plane: the grid's x = cuts[0][1], a bisection's root
+/// split (unchanged when there is none).
+std::array<double, 3> OnFirstCut(const paraviz::Decomposition& d, std::array<double, 3> eye)
+{
+  if (d.IsGrid())
+  {
+    eye[0] = d.GetCuts(0)[d.GetDims()[0] > 1 ? 1 : 0];
+  }
+  else if (!d.IsGrid() && d.GetBisection()[0].Axis >= 0)
+  {
+    eye[d.GetBisection()[0].Axis] = d.GetBisection()[0].Split;
+  }
+  return eye;
+}
+
 } // namespace
 
 int main(int argc, char** argv)
@@ -175,13 +217,17 @@ int main(int argc, char** argv)
   MPI_Comm_rank(MPI_COMM_WORLD, &me);
   MPI_Comm_size(MPI_COMM_WORLD, &size);
   std::array<int, 3> dims = paraviz::FactorGrid(size);
+  const bool bisection = argc == 2 && std::string(argv[1]) == "bisection";
   if (argc == 4)
   {
     dims = { std::atoi(argv[1]), std::atoi(argv[2]), std::atoi(argv[3]) };
   }
   const double O = 1e7; // the whole scene sits 1e7 from the origin in some cases
-  for (double offset : { 0.0, O })
+  // A grid twice (at the origin and offset); a bisection: three random trees, one offset.
+  const int layouts = bisection ? 3 : 2;
+  for (int which = 0; which < layouts; ++which)
   {
+    const double offset = which == 1 ? O : 0.0;
     paraviz::Decomposition d;
     // Non-uniform cuts: widths vary by box.
     std::array<std::vector<double>, 3> cuts;
@@ -193,7 +239,13 @@ int main(int argc, char** argv)
         cuts[a].push_back(cuts[a].back() + 4.0 / dims[a] * (0.7 + 0.6 * ((i * 7 + a) % 3) / 2.0));
       }
     }
-    if (!d.SetCuts(cuts) || d.GetNumberOfBoxes() != size)
+    if (bisection)
+    {
+      std::mt19937 rng(100 + which);
+      d = coretest::RandomBisection(size, { offset - 2.0, offset + 2.0, offset - 1.5,
+        offset + 2.5, offset - 2.0, offset + 1.0 }, rng);
+    }
+    if ((!bisection && !d.SetCuts(cuts)) || d.GetNumberOfBoxes() != size)
     {
       if (me == 0)
       {
@@ -215,8 +267,9 @@ int main(int argc, char** argv)
       { "outside", { c[0] + 3.1, c[1] + 2.3, c[2] + 5.2 }, false },
       { "outside-below", { c[0] - 4.0, c[1] - 6.0, c[2] - 1.5 }, false },
       { "inside", { c[0] + 0.31, c[1] - 0.27, c[2] + 0.45 }, false },
-      // Exactly on an interior cut plane when there is one (x = cuts[0][1]).
-      { "on-cut", { d.GetCuts(0)[dims[0] > 1 ? 1 : 0], c[1] + 0.2, c[2] + 6.0 }, false },
+      // Exactly on an interior cut plane when there is one (x = cuts[0][1]; a bisection: on the
+      // root's split plane, looking across it).
+      { "on-cut", OnFirstCut(d, { c[0], c[1] + 0.2, c[2] + 6.0 }), false },
       { "far", { c[0] + 2e6, c[1] + 1.5e6, c[2] + 3e6 }, false },
       { "parallel", { c[0] + 3.0, c[1] - 4.0, c[2] + 5.0 }, true },
     };
@@ -274,7 +327,7 @@ int main(int argc, char** argv)
     // The case where group ranks taken from the active members only would go wrong: the eye is
     // in box (0,0,0), the boxes of its row are idle except the last, and the line of sight runs
     // through that last box (row 0) and then into row 1, whose box 0 is active and near.
-    if (dims[0] >= 2 && dims[1] >= 2)
+    if (!bisection && dims[0] >= 2 && dims[1] >= 2)
     {
       std::vector<int> idle;
       for (int i = 0; i + 1 < dims[0]; ++i)
@@ -314,5 +367,5 @@ int main(int argc, char** argv)
     Expect(!ok2 && error.find("depth") != std::string::npos, me, "ZBuffer without depth accepted");
   }
 
-  return coretest::FinishMPITest(dims);
+  return coretest::FinishMPITest(dims, bisection ? "bisection trees" : "");
 }

@@ -162,14 +162,21 @@ TEST(Layout, FromBoundsRefusesOverlapsAndFillsEmptyRanks)
   layout::Partition p =
     layout::FromBounds({ Holding({ 0, 1.2, 0, 1, 0, 1 }), Holding({ 0.8, 2, 0, 1, 0, 1 }) });
   EXPECT_FALSE(p.Valid);
-  EXPECT_NE(p.Reason.find("do not form a grid"), std::string::npos) << p.Reason;
+  EXPECT_NE(p.Reason.find("form neither a grid"), std::string::npos) << p.Reason;
+  EXPECT_NE(p.Reason.find("not a recursive bisection"), std::string::npos) << p.Reason;
   EXPECT_EQ(layout::Status(p).rfind("invalid: ", 0), 0u);
 
-  // Two ranks with data in two slabs, one empty rank: 2 boxes for 3 ranks.
+  // Two ranks with data in two slabs, one empty rank: 2 grid boxes for 3 ranks, so a
+  // bisection whose third leaf (the empty rank's) lies beyond the data.
   p = layout::FromBounds(
     { Holding({ 0, 0.9, 0, 1, 0, 1 }), RankRow(), Holding({ 1.1, 2, 0, 1, 0, 1 }) });
-  EXPECT_FALSE(p.Valid);
-  EXPECT_NE(p.Reason.find("2 boxes for 3 ranks"), std::string::npos) << p.Reason;
+  ASSERT_TRUE(p.Valid) << p.Reason;
+  EXPECT_EQ(layout::Status(p), "bounds bisection of 3");
+  EXPECT_EQ(p.BoxOfRank, (std::vector<int>{ 0, 2, 1 }));
+  EXPECT_GT(p.Boxes.OwnedRegion(2)[0], 2.0);
+  const double right[3] = { 1.95, 0.5, 0.5 }, left[3] = { 0.1, 0.5, 0.5 };
+  EXPECT_EQ(p.Boxes.OwnerOf(right), 1);
+  EXPECT_EQ(p.Boxes.OwnerOf(left), 0);
 
   // No rank has data: the trivial grid, from the bounds.
   p = layout::FromBounds({ RankRow(), RankRow(), RankRow() });
@@ -303,15 +310,35 @@ TEST(Layout, FromSubdomainsGivesTheGridAndTheBoxOfEveryRank)
   EXPECT_EQ(five.Boxes.GetDims(), (std::array<int, 3>{ { 5, 1, 1 } }));
 }
 
-TEST(Layout, FromSubdomainsRefusesWhatIsNotAGrid)
+TEST(Layout, FromSubdomainsGivesABisectionForWhatIsNoGrid)
 {
   // A recursive bisection (LAMMPS comm_style tiled): x cut at 1, then each half cut in y at a
-  // different place. Four regions, but no 2x2 grid.
+  // different place. Four regions, no 2x2 grid: a bisection with the shared faces as splits.
   const std::vector<std::array<double, 6>> rcb{ { 0, 1, 0, 0.4, 0, 1 }, { 0, 1, 0.4, 1, 0, 1 },
     { 1, 2, 0, 0.7, 0, 1 }, { 1, 2, 0.7, 1, 0, 1 } };
   const layout::Partition p = layout::FromSubdomains(rcb);
+  ASSERT_TRUE(p.Valid) << p.Reason;
+  EXPECT_EQ(layout::Status(p), "subdomains bisection of 4");
+  EXPECT_EQ(p.BoxOfRank, (std::vector<int>{ 0, 1, 2, 3 }));
+  for (int r = 0; r < 4; ++r)
+  {
+    EXPECT_EQ(p.Boxes.GetBoxBounds(r), rcb[r]) << "rank " << r;
+  }
+  // An eye left of x = 1 and above y = 0.7 sees the left half first, its upper box first.
+  paraviz::Viewpoint v;
+  v.Position = { 0.5, 0.9, 5 };
+  EXPECT_EQ(layout::FrontToBack(p, v), (std::vector<int>{ 1, 0, 3, 2 }));
+}
+
+TEST(Layout, FromSubdomainsRefusesWhatIsNoGridNorBisection)
+{
+  // A pinwheel: four regions around a central one, no plane splits them.
+  const std::vector<std::array<double, 6>> pinwheel{ { 0, 2, 0, 1, 0, 1 }, { 2, 3, 0, 2, 0, 1 },
+    { 1, 3, 2, 3, 0, 1 }, { 0, 1, 1, 3, 0, 1 }, { 1, 2, 1, 2, 0, 1 } };
+  const layout::Partition p = layout::FromSubdomains(pinwheel);
   EXPECT_FALSE(p.Valid);
-  EXPECT_NE(p.Reason.find("not a grid"), std::string::npos) << p.Reason;
+  EXPECT_NE(p.Reason.find("neither a grid"), std::string::npos) << p.Reason;
+  EXPECT_NE(p.Reason.find("not a recursive bisection"), std::string::npos) << p.Reason;
   // Two ranks on one region.
   const layout::Partition twice =
     layout::FromSubdomains({ { 0, 1, 0, 1, 0, 1 }, { 0, 1, 0, 1, 0, 1 } });

@@ -2,6 +2,7 @@
 // passes through must have strictly increasing ranks, i.e. no box can occlude one of lower or
 // equal rank. Grids 1x1x1 .. 5x5x5, non-uniform cuts, eyes outside, inside, on every cut plane.
 #include "Camera.h"
+#include "RayOrder.h"
 #include "VisibilityRank.h"
 
 #include <gtest/gtest.h>
@@ -17,77 +18,12 @@ using paraviz::Viewpoint;
 namespace
 {
 
-/// Entry/exit parameters of the ray o + t d in box b (slab method); false if it misses.
-bool Clip(const std::array<double, 6>& b, const std::array<double, 3>& o,
-  const std::array<double, 3>& d, double& t0, double& t1)
-{
-  t0 = -HUGE_VAL;
-  t1 = HUGE_VAL;
-  for (int a = 0; a < 3; ++a)
-  {
-    if (d[a] == 0)
-    {
-      if (o[a] < b[2 * a] || o[a] > b[2 * a + 1])
-      {
-        return false;
-      }
-      continue;
-    }
-    double lo = (b[2 * a] - o[a]) / d[a], hi = (b[2 * a + 1] - o[a]) / d[a];
-    if (lo > hi)
-    {
-      std::swap(lo, hi);
-    }
-    t0 = std::max(t0, lo);
-    t1 = std::min(t1, hi);
-  }
-  return t1 > t0;
-}
-
-/**
- * Walks the ray from t = tStart and returns an error text if a box with a lower or equal rank
- * lies behind another box along it. Touching a box in a single point or along a face (zero
- * length inside) does not count as passing through it.
- */
+/// CheckRayOrder with the grid's visibility rank for `viewer` as the key.
 std::string CheckRay(const Decomposition& g, const std::array<int, 3>& viewer,
   const std::array<double, 3>& o, const std::array<double, 3>& d, double tStart)
 {
-  struct Hit
-  {
-    double Enter;
-    int Box;
-  };
-  std::vector<Hit> hits;
-  double dl = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
-  const auto bounds = g.GetBounds();
-  const double scale = std::max({ bounds[1] - bounds[0], bounds[3] - bounds[2], bounds[5] - bounds[4] });
-  for (int b = 0; b < g.GetNumberOfBoxes(); ++b)
-  {
-    double t0, t1;
-    if (!Clip(g.GetBoxBounds(b), o, d, t0, t1))
-    {
-      continue;
-    }
-    t0 = std::max(t0, tStart);
-    if ((t1 - t0) * dl > 1e-9 * scale)
-    {
-      hits.push_back({ t0, b });
-    }
-  }
-  std::sort(hits.begin(), hits.end(), [](const Hit& x, const Hit& y) { return x.Enter < y.Enter; });
-  for (size_t h = 1; h < hits.size(); ++h)
-  {
-    const int front = paraviz::VisibilityRank(g.BoxCoords(hits[h - 1].Box), viewer);
-    const int back = paraviz::VisibilityRank(g.BoxCoords(hits[h].Box), viewer);
-    if (back <= front)
-    {
-      std::ostringstream s;
-      s << "box " << hits[h].Box << " (rank " << back << ") lies behind box " << hits[h - 1].Box
-        << " (rank " << front << ") along the ray";
-      return s.str();
-    }
-  }
-  return std::string();
+  return coretest::CheckRayOrder(
+    g, [&](int box) { return paraviz::VisibilityRank(g.BoxCoords(box), viewer); }, o, d, tStart);
 }
 
 /// CheckRay for one line of sight from `eye` through a random point of every box; the first
@@ -198,21 +134,15 @@ TEST(VisibilityRank, ParallelProjectionNoBoxOccludesALowerOrEqualRank)
 {
   std::mt19937 rng(777);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
-  const double comps[] = { -1.0, -0.3, 0.0, 0.45, 1.0 };
   for (int px = 1; px <= 5; ++px)
     for (int py = 1; py <= 5; ++py)
       for (int pz = 1; pz <= 5; ++pz)
       {
         const Decomposition g = MakeGrid({ px, py, pz }, rng, 3.0);
         const auto bounds = g.GetBounds();
-        for (double dx : comps)
-          for (double dy : comps)
-            for (double dz : comps)
-            {
-              if (dx == 0 && dy == 0 && dz == 0)
-              {
-                continue;
-              }
+        for (const auto& dir : coretest::ParallelDirections())
+        {
+          const double dx = dir[0], dy = dir[1], dz = dir[2];
               Viewpoint v;
               v.Parallel = true;
               v.Direction = { dx, dy, dz };

@@ -2,9 +2,14 @@
 // output (as field data) and that the ParaViz Render View reads. Header-only, one contract.
 //
 // Field data arrays (all present or none):
-//   "ParaVizGridDimensions"  vtkIntArray, 3 values: Px Py Pz
-//   "ParaVizBox"             vtkIntArray, 1 value: the box this rank owns (i + Px*(j + Py*k))
-//   "ParaVizCutsX|Y|Z"       vtkDoubleArray, P_a + 1 increasing cut positions per axis
+//   "ParaVizGridDimensions"  vtkIntArray, 3 values: Px Py Pz (0 0 0 for a bisection)
+//   "ParaVizBox"             vtkIntArray, 1 value: the box this rank owns (i + Px*(j + Py*k) in
+//                            a grid, the leaf's box number in a bisection)
+//   "ParaVizCutsX|Y|Z"       vtkDoubleArray, P_a + 1 increasing cut positions per axis (grid)
+//   "ParaVizBisection"       vtkDoubleArray (bisection, instead of the cuts): the domain
+//                            xmin xmax ymin ymax zmin zmax, then per node of the tree (node 0 the
+//                            root) axis split low high box; axis -1 for a leaf
+//                            (paraviz::Decomposition::Pack without its leading kind)
 //   "ParaVizGhostWidth"      vtkDoubleArray, 1 value: how far (world units) this rank's geometry
 //                            may reach beyond its box (the largest sphere radius); 0 if unknown
 //
@@ -48,6 +53,10 @@ inline const char* CutsName(int axis)
 inline const char* GhostWidthName()
 {
   return "ParaVizGhostWidth";
+}
+inline const char* BisectionName()
+{
+  return "ParaVizBisection";
 }
 
 inline const char* GhostAtomsName()
@@ -132,7 +141,27 @@ inline void Attach(vtkDataObject* data, const Decomposition& d, int box, double 
   boxArray->SetNumberOfValues(1);
   boxArray->SetValue(0, box);
   fd->AddArray(boxArray);
-  for (int a = 0; a < 3; ++a)
+  for (int a = 0; a < 3 && !d.IsGrid(); ++a)
+  {
+    fd->RemoveArray(CutsName(a));
+  }
+  if (!d.IsGrid())
+  {
+    const std::vector<double> packed = d.Pack();
+    vtkNew<vtkDoubleArray> tree;
+    tree->SetName(BisectionName());
+    tree->SetNumberOfValues(static_cast<vtkIdType>(packed.size()) - 1);
+    for (size_t i = 1; i < packed.size(); ++i)
+    {
+      tree->SetValue(static_cast<vtkIdType>(i - 1), packed[i]);
+    }
+    fd->AddArray(tree);
+  }
+  else
+  {
+    fd->RemoveArray(BisectionName());
+  }
+  for (int a = 0; a < 3 && d.IsGrid(); ++a)
   {
     vtkNew<vtkDoubleArray> cuts;
     cuts->SetName(CutsName(a));
@@ -166,23 +195,39 @@ inline bool Read(vtkDataObject* data, Decomposition& d, int& box, double* ghostW
   {
     return false;
   }
-  std::array<std::vector<double>, 3> cuts;
-  for (int a = 0; a < 3; ++a)
+  Decomposition result;
+  auto* tree = vtkDoubleArray::SafeDownCast(fd->GetAbstractArray(BisectionName()));
+  if (tree)
   {
-    auto* c = vtkDoubleArray::SafeDownCast(fd->GetAbstractArray(CutsName(a)));
-    if (!c || c->GetNumberOfValues() != grid->GetValue(a) + 1)
+    std::vector<double> packed{ 1.0 };
+    for (vtkIdType i = 0; i < tree->GetNumberOfValues(); ++i)
+    {
+      packed.push_back(tree->GetValue(i));
+    }
+    if (!result.Unpack(packed))
     {
       return false;
     }
-    for (vtkIdType i = 0; i < c->GetNumberOfValues(); ++i)
-    {
-      cuts[a].push_back(c->GetValue(i));
-    }
   }
-  Decomposition result;
-  if (!result.SetCuts(cuts))
+  else
   {
-    return false;
+    std::array<std::vector<double>, 3> cuts;
+    for (int a = 0; a < 3; ++a)
+    {
+      auto* c = vtkDoubleArray::SafeDownCast(fd->GetAbstractArray(CutsName(a)));
+      if (!c || c->GetNumberOfValues() != grid->GetValue(a) + 1)
+      {
+        return false;
+      }
+      for (vtkIdType i = 0; i < c->GetNumberOfValues(); ++i)
+      {
+        cuts[a].push_back(c->GetValue(i));
+      }
+    }
+    if (!result.SetCuts(cuts))
+    {
+      return false;
+    }
   }
   const int b = boxArray->GetValue(0);
   if (b < 0 || b >= result.GetNumberOfBoxes())

@@ -529,58 +529,6 @@ bool IsInputGhost(vtkUnsignedCharArray* ghosts, vtkIdType i)
 constexpr double GhostWidthSlack = 1e-6;
 
 /**
- * Input: the decomposition, a finite point p, its owner box and reach (> 0).
- * Output: appended to `boxes`, every other box whose owned region (Decomposition::OwnedRegion:
- * half-open, infinite on the domain's outer faces) grown by reach contains p (closed). The test
- * is separable per axis, so each axis gives a range of slabs (checked exactly, not only the face
- * neighbours: a reach wider than a box takes in boxes further away).
- */
-void GhostBoxes(const paraviz::Decomposition& d,
-  const double p[3],
-  double reach,
-  int owner,
-  std::vector<int>& boxes)
-{
-  const double inf = std::numeric_limits<double>::infinity();
-  std::array<int, 3> first{}, last{};
-  for (int a = 0; a < 3; ++a)
-  {
-    const std::vector<double>& c = d.GetCuts(a);
-    const int n = d.GetDims()[a];
-    // Candidates: SlabOf brackets the slabs (clamped: the end slabs reach to infinity); one
-    // below covers a point exactly at reach.
-    const int lo = std::min(std::max(d.SlabOf(a, p[a] - reach) - 1, 0), n - 1);
-    const int hi = std::min(std::max(d.SlabOf(a, p[a] + reach), 0), n - 1);
-    first[a] = n;
-    last[a] = -1;
-    for (int i = lo; i <= hi; ++i)
-    {
-      const double slabLo = i == 0 ? -inf : c[i];
-      const double slabHi = i == n - 1 ? inf : c[i + 1];
-      if (p[a] >= slabLo - reach && p[a] <= slabHi + reach)
-      {
-        first[a] = std::min(first[a], i);
-        last[a] = std::max(last[a], i);
-      }
-    }
-  }
-  for (int k = first[2]; k <= last[2]; ++k)
-  {
-    for (int j = first[1]; j <= last[1]; ++j)
-    {
-      for (int i = first[0]; i <= last[0]; ++i)
-      {
-        const int b = d.BoxIndex({ { i, j, k } });
-        if (b != owner)
-        {
-          boxes.push_back(b);
-        }
-      }
-    }
-  }
-}
-
-/**
  * The narrowest box of `d` along an axis that is cut (more than one slab), with that axis
  * (0, 1, 2); +inf and -1 when no axis is cut.
  */
@@ -588,14 +536,17 @@ double NarrowestBox(const paraviz::Decomposition& d, int& axis)
 {
   double narrowest = std::numeric_limits<double>::infinity();
   axis = -1;
-  for (int a = 0; a < 3; ++a)
+  for (int b = 0; b < d.GetNumberOfBoxes(); ++b)
   {
-    const std::vector<double>& c = d.GetCuts(a);
-    for (size_t i = 0; d.GetDims()[a] > 1 && i + 1 < c.size(); ++i)
+    const std::array<double, 6> region = d.OwnedRegion(b);
+    const std::array<double, 6> box = d.GetBoxBounds(b);
+    for (int a = 0; a < 3; ++a)
     {
-      if (c[i + 1] - c[i] < narrowest)
+      // Only axes the box is cut along (a face that is not the domain's).
+      const bool cut = std::isfinite(region[2 * a]) || std::isfinite(region[2 * a + 1]);
+      if (cut && box[2 * a + 1] - box[2 * a] < narrowest)
       {
-        narrowest = c[i + 1] - c[i];
+        narrowest = box[2 * a + 1] - box[2 * a];
         axis = a;
       }
     }
@@ -672,8 +623,8 @@ bool CheckRanks(const paraviz::Decomposition& d,
   if (d.GetNumberOfBoxes() != P)
   {
     std::ostringstream s;
-    s << "the decomposition has " << d.GetNumberOfBoxes() << " boxes (" << d.GetDims()[0] << "x"
-      << d.GetDims()[1] << "x" << d.GetDims()[2] << ") but there are " << P
+    s << "the decomposition has " << d.GetNumberOfBoxes() << " boxes (" << d.Describe()
+      << ") but there are " << P
       << " ranks; box b is owned by rank b, so they must be equal";
     error = s.str();
     return false;
@@ -839,7 +790,9 @@ SendList PlanSends(vtkPointSet* input,
     boxes.assign(1, owner);
     if (reach > 0)
     {
-      GhostBoxes(d, p, reach, owner, boxes);
+      // The ghost rule (Decomposition::BoxesWithinReach), the owner already listed first.
+      d.BoxesWithinReach(p, reach, boxes);
+      boxes.erase(std::remove(boxes.begin() + 1, boxes.end(), owner), boxes.end());
     }
     for (size_t k = 0; k < boxes.size(); ++k)
     {

@@ -26,26 +26,18 @@ std::vector<int> GhostSourceBoxes(const Decomposition& d, int box, double ghostW
   }
   const double reach = std::max(ghostWidth, 0.0) * (1 + GhostWidthSlack);
   const std::array<double, 6> region = d.OwnedRegion(box);
-  const std::array<int, 3>& dims = d.GetDims();
-  int first[3], last[3];
-  for (int a = 0; a < 3; ++a)
+  // Every box whose own region comes within reach of box's (closed; infinite outer faces).
+  for (int b = 0; b < d.GetNumberOfBoxes(); ++b)
   {
-    // Slabs that meet [lo - reach, hi + reach] (OwnerOf clamps, so the ends extend outwards).
-    first[a] = std::max(d.SlabOf(a, region[2 * a] - reach), 0);
-    last[a] = std::min(d.SlabOf(a, region[2 * a + 1] + reach), dims[a] - 1);
-  }
-  for (int k = first[2]; k <= last[2]; ++k)
-  {
-    for (int j = first[1]; j <= last[1]; ++j)
+    const std::array<double, 6> other = d.OwnedRegion(b);
+    bool near = b != box;
+    for (int a = 0; a < 3 && near; ++a)
     {
-      for (int i = first[0]; i <= last[0]; ++i)
-      {
-        const int b = d.BoxIndex({ { i, j, k } });
-        if (b != box)
-        {
-          boxes.push_back(b);
-        }
-      }
+      near = other[2 * a] <= region[2 * a + 1] + reach && other[2 * a + 1] >= region[2 * a] - reach;
+    }
+    if (near)
+    {
+      boxes.push_back(b);
     }
   }
   return boxes;
