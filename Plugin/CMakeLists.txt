@@ -3,6 +3,22 @@
 # modules under VTKModule/ (Common, Rendering, IO), and the Python helper package Plugin/paraviz/.
 set(_paraviz_modules_dir "${CMAKE_CURRENT_SOURCE_DIR}/../VTKModule")
 
+# "ParaViz Spheres" wherever ParaView offers Point Gaussian: one Extension per representation,
+# all from one template.
+file(READ "${CMAKE_CURRENT_SOURCE_DIR}/ParaVizSpheresExtension.xml.in" _paraviz_extension)
+set(_paraviz_extensions "<ServerManagerConfiguration>\n  <ProxyGroup name=\"representations\">\n")
+foreach (PARAVIZ_EXTENDED IN ITEMS GeometryRepresentation UnstructuredGridRepresentation
+                                   StructuredGridRepresentation UniformGridRepresentation)
+  string(CONFIGURE "${_paraviz_extension}" _paraviz_one @ONLY)
+  string(APPEND _paraviz_extensions "${_paraviz_one}")
+endforeach ()
+string(APPEND _paraviz_extensions "  </ProxyGroup>\n</ServerManagerConfiguration>\n")
+set(_paraviz_extensions_xml "${CMAKE_CURRENT_BINARY_DIR}/ParaVizSpheresExtensions.xml")
+file(WRITE "${_paraviz_extensions_xml}.tmp" "${_paraviz_extensions}")
+configure_file("${_paraviz_extensions_xml}.tmp" "${_paraviz_extensions_xml}" COPYONLY)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
+  "${CMAKE_CURRENT_SOURCE_DIR}/ParaVizSpheresExtension.xml.in")
+
 paraview_add_plugin(ParaViz
   REQUIRED_ON_SERVER
   REQUIRED_ON_CLIENT
@@ -15,6 +31,7 @@ paraview_add_plugin(ParaViz
   SERVER_MANAGER_XML
     "${CMAKE_CURRENT_SOURCE_DIR}/ParaVizViews.xml"
     "${CMAKE_CURRENT_SOURCE_DIR}/ParaVizRepresentations.xml"
+    "${_paraviz_extensions_xml}"
     "${CMAKE_CURRENT_SOURCE_DIR}/ParaVizData.xml")
 
 # Ship the Python package next to ParaViz.so: with the plugin directory on PYTHONPATH (or

@@ -78,6 +78,23 @@
           Multiplies every radius (default 1). Must be positive.
         </Documentation>
       </DoubleVectorProperty>
+      <IntVectorProperty name="Balance"
+                         command="SetBalance"
+                         number_of_elements="1"
+                         default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Uniform" />
+          <Entry value="1" text="Slabs" />
+          <Entry value="2" text="Bisection" />
+        </EnumerationDomain>
+        <Documentation>
+          How the atoms are cut into the ranks' boxes as they are read. Uniform (default): a
+          grid of equal boxes over the cell. Slabs: that grid with the same number of atoms in
+          every slab along each axis. Bisection: a k-d tree with the same number of atoms on
+          every rank (a nanoparticle or a slab in vacuum keeps every rank busy). The balanced
+          cuts come from a sample of at most 262,144 of the step's atoms, recomputed per step.
+        </Documentation>
+      </IntVectorProperty>
       <PropertyGroup label="File">
         <Property name="FileName" />
       </PropertyGroup>
@@ -85,6 +102,9 @@
         <Property name="TypeElements" />
         <Property name="TypeRadii" />
         <Property name="RadiusScale" />
+      </PropertyGroup>
+      <PropertyGroup label="Decomposition">
+        <Property name="Balance" />
       </PropertyGroup>
       <Hints>
         <ReaderFactory extensions="lammpstrj dump lammps"
@@ -166,6 +186,23 @@
           Multiplies every radius (default 1). Must be positive.
         </Documentation>
       </DoubleVectorProperty>
+      <IntVectorProperty name="Balance"
+                         command="SetBalance"
+                         number_of_elements="1"
+                         default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Uniform" />
+          <Entry value="1" text="Slabs" />
+          <Entry value="2" text="Bisection" />
+        </EnumerationDomain>
+        <Documentation>
+          How the atoms are cut into the ranks' boxes as they are read. Uniform (default): a
+          grid of equal boxes over the cell. Slabs: that grid with the same number of atoms in
+          every slab along each axis. Bisection: a k-d tree with the same number of atoms on
+          every rank (a nanoparticle or a slab in vacuum keeps every rank busy). The balanced
+          cuts come from a sample of at most 262,144 of the step's atoms, recomputed per step.
+        </Documentation>
+      </IntVectorProperty>
       <PropertyGroup label="File">
         <Property name="FileName" />
       </PropertyGroup>
@@ -173,6 +210,9 @@
         <Property name="TypeElements" />
         <Property name="TypeRadii" />
         <Property name="RadiusScale" />
+      </PropertyGroup>
+      <PropertyGroup label="Decomposition">
+        <Property name="Balance" />
       </PropertyGroup>
     </SourceProxy>
 
@@ -227,6 +267,28 @@
           points and their point arrays are used; cells are replaced by one vertex per point.
         </Documentation>
       </InputProperty>
+      <IntVectorProperty name="Balance"
+                         command="SetBalance"
+                         number_of_elements="1"
+                         default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Uniform" />
+          <Entry value="1" text="Slabs" />
+          <Entry value="2" text="Bisection" />
+          <Entry value="3" text="Keep" />
+        </EnumerationDomain>
+        <Documentation>
+          How the domain is cut. Uniform (default): a grid of equal boxes. Slabs: a grid whose
+          cuts along each axis give every slab the same number of atoms (like LAMMPS balance
+          shift). Bisection: a k-d tree with the same number of atoms on every rank, at any rank
+          count (Grid Dimensions is then not used); a nanoparticle or a slab in vacuum keeps every
+          rank busy. Keep: no atom moves; the boxes are recognised from the ranks' bounds (a grid,
+          or a bisection such as the k-d tree of Redistribute DataSet) and only the ghost atoms
+          travel; data with no such layout is redistributed by Bisection, with a warning. The
+          balanced cuts come from a sample of at most 262,144 atoms; they are recomputed when
+          the input changes, never when the camera moves.
+        </Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="GridDimensions"
                          command="SetGridDimensions"
                          number_of_elements="3"
@@ -244,7 +306,7 @@
                             number_of_elements="6"
                             default_values="0 -1 0 -1 0 -1">
         <Documentation>
-          The domain xmin xmax ymin ymax zmin zmax that is cut uniformly. When any min is not
+          The domain xmin xmax ymin ymax zmin zmax that is cut. When any min is not
           less than its max (default 0 -1 0 -1 0 -1) the global bounds of the input over all
           ranks are used, recomputed whenever the input changes. Points outside the domain go to
           the nearest box.
@@ -261,6 +323,7 @@
         </Documentation>
       </DoubleVectorProperty>
       <PropertyGroup label="Decomposition">
+        <Property name="Balance" />
         <Property name="GridDimensions" />
         <Property name="DomainBounds" />
         <Property name="GhostWidth" />

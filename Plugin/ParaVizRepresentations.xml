@@ -1,7 +1,9 @@
 <ServerManagerConfiguration>
   <ProxyGroup name="representations">
     <!-- The sphere representation: ParaView's SurfaceRepresentation (all its colouring and
-         material properties) with vtkParaVizSphereRepresentation's ray-cast sphere mappers. -->
+         material properties) with vtkParaVizSphereRepresentation's ray-cast sphere mappers.
+         ParaVizSpheresExtension.xml.in adds it to every representation that offers Point
+         Gaussian (Plugin/CMakeLists.txt writes one Extension per representation). -->
     <RepresentationProxy name="ParaVizSpheresRepresentation"
                          class="vtkParaVizSphereRepresentation"
                          processes="client|renderserver|dataserver"
@@ -64,32 +66,5 @@
         </Documentation>
       </IntVectorProperty>
     </RepresentationProxy>
-
-    <Extension name="GeometryRepresentation">
-      <Documentation>
-        Adds "ParaViz Spheres" to the Representation combo box of every geometry
-        representation.
-      </Documentation>
-      <RepresentationType subproxy="ParaVizSpheresRepresentation"
-                          text="ParaViz Spheres"
-                          subtype="Surface" />
-      <SubProxy>
-        <Proxy name="ParaVizSpheresRepresentation"
-               proxygroup="representations"
-               proxyname="ParaVizSpheresRepresentation" />
-        <ShareProperties subproxy="SurfaceRepresentation">
-          <Exception name="Input" />
-          <Exception name="Visibility" />
-          <Exception name="Representation" />
-        </ShareProperties>
-        <ExposedProperties>
-          <PropertyGroup label="ParaViz Spheres">
-            <Property name="SphereRadiusArray" />
-            <Property name="SphereRadius" />
-            <Property name="SphereOcclusionCulling" />
-          </PropertyGroup>
-        </ExposedProperties>
-      </SubProxy>
-    </Extension>
   </ProxyGroup>
 </ServerManagerConfiguration>

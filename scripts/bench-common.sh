@@ -37,3 +37,17 @@ run_bench() {
 machine_note() {
   echo "# $(date -u +%FT%TZ) $(nproc) cores, $(uname -r), load $(cut -d' ' -f1-3 /proc/loadavg)"
 }
+
+# start_xvfb: when DISPLAY is unset, starts Xvfb (-noreset: it would drop connections whenever
+# its last client left) on a free-ish display, exports DISPLAY and kills it on exit.
+start_xvfb() {
+  if [ -n "${DISPLAY:-}" ]; then
+    return
+  fi
+  local display=$((200 + $$ % 300))
+  Xvfb ":$display" -noreset -screen 0 1280x1024x24 >/dev/null 2>&1 &
+  XVFB_PID=$!
+  trap 'kill $XVFB_PID 2>/dev/null || true' EXIT
+  export DISPLAY=":$display"
+  sleep 1
+}

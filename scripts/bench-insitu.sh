@@ -27,14 +27,7 @@ dir="$OUT_DIR/insitu-$N"
 rm -rf "$dir"
 mkdir -p "$dir"
 machine_note > "$dir/machine.note"
-if [ -z "${DISPLAY:-}" ]; then
-  display=$((200 + $$ % 300))
-  Xvfb ":$display" -noreset -screen 0 1280x1024x24 >/dev/null 2>&1 &
-  xvfb=$!
-  trap 'kill $xvfb 2>/dev/null || true' EXIT
-  export DISPLAY=":$display"
-  sleep 1
-fi
+start_xvfb
 width="${SIZE%x*}"
 height="${SIZE#*x}"
 vars=(-var n "$N" -var steps "$STEPS" -var every "$EVERY" -var size "$width")

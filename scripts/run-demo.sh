@@ -59,7 +59,7 @@ mpi_flags=(--oversubscribe)
 
 # Xvfb picks a free display itself (-displayfd), so parallel runs never collide.
 display_file="$(mktemp)"
-Xvfb -displayfd 3 -screen 0 1280x1024x24 -nolisten tcp 3> "$display_file" > "$out/xvfb.log" 2>&1 &
+Xvfb -displayfd 3 -noreset -screen 0 1280x1024x24 -nolisten tcp 3> "$display_file" > "$out/xvfb.log" 2>&1 &
 xvfb_pid=$!
 cleanup() { kill "$xvfb_pid" 2> /dev/null || true; rm -f "$display_file"; }
 trap cleanup EXIT

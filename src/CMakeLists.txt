@@ -2,6 +2,7 @@
 # the two compositors, where the boxes come from (Layout), per-frame statistics and the
 # occlusion test of sphere impostors (SphereCulling). MPI only, no VTK, no GL.
 add_library(paraviz_core STATIC
+  Balance.cxx
   BisectionExchange.cxx
   Camera.cxx
   CompositeMessage.cxx
@@ -13,6 +14,7 @@ add_library(paraviz_core STATIC
   IdleWait.cxx
   Layout.cxx
   LocalOrigin.cxx
+  PixelSide.cxx
   ReductionSchedule.cxx
   SphereCulling.cxx
   SubImage.cxx

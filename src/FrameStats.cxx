@@ -49,6 +49,10 @@ const std::vector<StatisticKey>& StatisticKeys()
     { Statistic::PixelsPasted, "pixels_pasted", StatisticType::Integer },
     { Statistic::GhostAtoms, "ghost_atoms", StatisticType::Integer },
     { Statistic::GhostExchangeSeconds, "ghost_exchange_s", StatisticType::Seconds },
+    { Statistic::Layout, "layout", StatisticType::Name },
+    { Statistic::Atoms, "atoms", StatisticType::Integer },
+    { Statistic::AtomsMax, "atoms_max", StatisticType::Integer },
+    { Statistic::RenderMeanSeconds, "render_mean_s", StatisticType::Seconds },
     { Statistic::Reason, "reason", StatisticType::Text },
   };
   return keys;
@@ -124,7 +128,8 @@ void FrameStats::WriteDetails(StatisticsLine& line) const
     .Add(Statistic::Culled, this->Culled)
     .Add(Statistic::Rendered, this->Rendered)
     .Add(Statistic::GhostAtoms, this->GhostAtoms)
-    .Add(Statistic::GhostExchangeSeconds, this->GhostExchangeSeconds);
+    .Add(Statistic::GhostExchangeSeconds, this->GhostExchangeSeconds)
+    .Add(Statistic::Atoms, this->Atoms);
 }
 
 void GlobalFrameStats::Write(StatisticsLine& line) const
@@ -153,7 +158,10 @@ void GlobalFrameStats::WriteDetails(StatisticsLine& line) const
     .Add(Statistic::Culled, this->CulledRanks)
     .Add(Statistic::Rendered, this->RenderedRanks)
     .Add(Statistic::GhostAtoms, this->GhostAtomsTotal)
-    .Add(Statistic::GhostExchangeSeconds, this->GhostExchangeSecondsMax);
+    .Add(Statistic::GhostExchangeSeconds, this->GhostExchangeSecondsMax)
+    .Add(Statistic::Atoms, this->AtomsTotal)
+    .Add(Statistic::AtomsMax, this->AtomsMax)
+    .Add(Statistic::RenderMeanSeconds, this->RenderSecondsMean);
 }
 
 std::string GlobalFrameStats::ToString() const
@@ -169,8 +177,8 @@ namespace
 /// The numbers of one rank that ReduceFrameStats gathers, in the order of the two halves:
 /// the first NumberOfMaxima are reduced by max, the rest by sum. Counts travel as doubles
 /// (exact below 2^53).
-constexpr int NumberOfMaxima = 8;
-constexpr int NumberOfValues = 19;
+constexpr int NumberOfMaxima = 9;
+constexpr int NumberOfValues = 22;
 
 std::vector<double> Pack(const FrameStats& s)
 {
@@ -182,6 +190,7 @@ std::vector<double> Pack(const FrameStats& s)
            s.CaptureSeconds,
            static_cast<double>(s.FinalBytesReceived),
            s.GhostExchangeSeconds,
+           static_cast<double>(s.Atoms),
            static_cast<double>(s.BytesSent),
            static_cast<double>(s.BytesReceived),
            static_cast<double>(s.MessagesSent),
@@ -192,7 +201,9 @@ std::vector<double> Pack(const FrameStats& s)
            static_cast<double>(s.PixelsRead),
            static_cast<double>(s.Culled),
            static_cast<double>(s.GhostAtoms),
-           static_cast<double>(s.Rendered) };
+           static_cast<double>(s.Rendered),
+           static_cast<double>(s.Atoms),
+           s.RenderSeconds };
 }
 } // namespace
 
@@ -229,17 +240,20 @@ GlobalFrameStats ReduceFrameStats(MPI_Comm comm, const FrameStats& local, int ro
   g.CaptureSecondsMax = v[5];
   g.FinalBytesReceivedMax = count(v[6]);
   g.GhostExchangeSecondsMax = v[7];
-  g.BytesSentTotal = count(v[8]);
-  g.BytesReceivedTotal = count(v[9]);
-  g.MessagesTotal = count(v[10]);
-  g.PixelsMergedTotal = count(v[11]);
-  g.MaskBytesSentTotal = count(v[12]);
-  g.MaskMessagesTotal = count(v[13]);
-  g.PixelsSentTotal = count(v[14]);
-  g.PixelsReadTotal = count(v[15]);
-  g.CulledRanks = static_cast<int>(count(v[16]));
-  g.GhostAtomsTotal = count(v[17]);
-  g.RenderedRanks = static_cast<int>(count(v[18]));
+  g.AtomsMax = count(v[8]);
+  g.BytesSentTotal = count(v[9]);
+  g.BytesReceivedTotal = count(v[10]);
+  g.MessagesTotal = count(v[11]);
+  g.PixelsMergedTotal = count(v[12]);
+  g.MaskBytesSentTotal = count(v[13]);
+  g.MaskMessagesTotal = count(v[14]);
+  g.PixelsSentTotal = count(v[15]);
+  g.PixelsReadTotal = count(v[16]);
+  g.CulledRanks = static_cast<int>(count(v[17]));
+  g.GhostAtomsTotal = count(v[18]);
+  g.RenderedRanks = static_cast<int>(count(v[19]));
+  g.AtomsTotal = count(v[20]);
+  g.RenderSecondsMean = v[21] / ranks;
   g.BytesSentMax = count(bytesMax[0]);
   g.BytesReceivedMax = count(bytesMax[1]);
   g.Exchange = local.Exchange;

@@ -60,6 +60,10 @@ enum class Statistic
                      ///< rectangle; the whole image when the plugin pastes it all)
   GhostAtoms,        ///< FrameStats::GhostAtoms: ghost copies drawn (per rank / total over ranks)
   GhostExchangeSeconds, ///< FrameStats::GhostExchangeSeconds (per rank / max over ranks)
+  Layout,               ///< the boxes: "2x2x1" (a grid), "bisection" (a k-d tree), "none"
+  Atoms,                ///< FrameStats::Atoms: owned atoms drawn (per rank / total over ranks)
+  AtomsMax,             ///< the largest FrameStats::Atoms of a rank (reduced line)
+  RenderMeanSeconds,    ///< FrameStats::RenderSeconds averaged over the ranks (reduced line)
   Reason                ///< why the view fell back to IceT; free text, always the last key
 };
 
@@ -141,6 +145,9 @@ struct FrameStats
   /// frame; 0 when the data carries no ghost statistics).
   std::uint64_t GhostAtoms = 0;
   double GhostExchangeSeconds = 0;
+  /// Filled in by the caller: the atoms this rank draws, ghost copies not counted (the load of
+  /// the rank: atoms_max over atoms / ranks is the imbalance of the decomposition).
+  std::uint64_t Atoms = 0;
 
   void Reset() { *this = FrameStats(); }
 
@@ -148,8 +155,8 @@ struct FrameStats
   /// messages, pixels_merged and visibility_rank (this rank's numbers).
   void Write(StatisticsLine& line) const;
   /// Appends exchange, mask_bytes, masks_sent, pixels_sent, final_bytes_received, span_s,
-  /// capture_s, pixels_read, culled, rendered, ghost_atoms and ghost_exchange_s (this rank's
-  /// numbers).
+  /// capture_s, pixels_read, culled, rendered, ghost_atoms, ghost_exchange_s and atoms (this
+  /// rank's numbers).
   void WriteDetails(StatisticsLine& line) const;
 };
 
@@ -179,13 +186,16 @@ struct GlobalFrameStats
   int RenderedRanks = 0;
   std::uint64_t GhostAtomsTotal = 0;
   double GhostExchangeSecondsMax = 0;
+  std::uint64_t AtomsTotal = 0;
+  std::uint64_t AtomsMax = 0;
+  double RenderSecondsMean = 0;
 
   /// Appends render_s, composite_s, exchange_s, merge_s (maxima over the ranks), bytes_sent,
   /// bytes_received, messages, pixels_merged (totals over the ranks).
   void Write(StatisticsLine& line) const;
   /// Appends exchange, mask_bytes, masks_sent, pixels_sent (totals), final_bytes_received,
-  /// span_s, capture_s (maxima), pixels_read, culled, rendered, ghost_atoms (totals) and
-  /// ghost_exchange_s (maximum).
+  /// span_s, capture_s (maxima), pixels_read, culled, rendered, ghost_atoms (totals),
+  /// ghost_exchange_s (maximum), atoms (total), atoms_max and render_mean_s.
   void WriteDetails(StatisticsLine& line) const;
 
   /// "ranks=..." then what Write() appends: one line for logs.

@@ -243,6 +243,15 @@ const char* SourceName(Source s)
   }
 }
 
+std::string LayoutName(const Partition& p)
+{
+  if (!p.Valid || p.From == Source::Trivial)
+  {
+    return "none";
+  }
+  return p.Boxes.IsGrid() ? p.Boxes.Describe() : "bisection";
+}
+
 std::string Status(const Partition& p)
 {
   if (!p.Valid)

@@ -228,9 +228,10 @@ class Frames(object):
         if not path:
             return
         stats = paraviz.GetFrameStatistics(self.view)
-        keys = ("compositor", "partition", "ranks", "render_s", "composite_s", "bytes_sent",
-                "messages", "ghost_atoms", "sync_s", "capture_s", "paste_s", "display_s",
-                "view_render_s", "culled", "rendered")
+        keys = ("compositor", "partition", "layout", "ranks", "render_s", "render_mean_s",
+                "composite_s", "bytes_sent", "messages", "ghost_atoms", "atoms", "atoms_max",
+                "sync_s", "capture_s", "paste_s", "display_s", "view_render_s", "culled",
+                "rendered")
         new = self.stats_file is None
         if new:
             self.stats_file = open(path, "w")

@@ -1,5 +1,6 @@
 # Unit tests of the ParaViz core: pure functions, no MPI launcher needed.
 add_executable(paraviz_core_tests
+  TestBalance.cxx
   TestBisection.cxx
   TestDecomposition.cxx
   TestLayout.cxx

@@ -5,6 +5,7 @@
 // uneven splits), eyes outside, inside every box and exactly on every split plane, parallel
 // projections along and across the split normals.
 #include "BisectionTestSupport.h"
+#include "PixelSide.h"
 #include "RayOrder.h"
 #include "VisibilityRank.h"
 
@@ -382,4 +383,49 @@ TEST(Bisection, FarEyeAndHugeOffsetGiveTheSameOrder)
   v.Position = { 3e6, -2e6, 5e6 };
   vFar.Position = { 3e6 + O, -2e6 + O, 5e6 + O };
   EXPECT_EQ(paraviz::FrontToBackBoxes(d, v), paraviz::FrontToBackBoxes(far, vFar));
+}
+
+TEST(Bisection, FacesSeenEdgeOnAreDecidedByThePixel)
+{
+  // A toy camera: window 64 x 48 at (10, 20); NDC (x, y) at depth 0 unprojects to the model
+  // point E + (x, y, -1) (perspective, eye E) or O + (2x, 3y, 0) (parallel along -z).
+  const std::array<double, 6> region{ { 1.0, 2.0, -HUGE_VAL, 5.0, 0.0, 3.0 } };
+  const std::array<double, 4> viewport{ { 10, 20, 64, 48 } };
+  const auto ndcOf = [&](double wx, double wy)
+  {
+    return std::array<double, 2>{ 2 * (wx - viewport[0]) / viewport[2] - 1,
+                                  2 * (wy - viewport[1]) / viewport[3] - 1 };
+  };
+  Viewpoint v;
+  v.Position = { 1.0, 0.3, 7.0 }; // on the x = 1 face only
+  const std::array<double, 3>& e = v.Position;
+  const std::array<std::array<double, 3>, 3> persp{
+    { { e[0], e[1], e[2] - 1 }, { e[0] + 1, e[1], e[2] - 1 }, { e[0], e[1] + 1, e[2] - 1 } }
+  };
+  auto faces = paraviz::PixelSideFaces(v, region, persp, viewport);
+  for (int f = 0; f < 6; ++f)
+  {
+    EXPECT_EQ(faces[f].ByPixel, f == 0) << "face " << f;
+  }
+  for (double wx = 10.5; wx < 74; wx += 1.0)
+  {
+    const double dirX = ndcOf(wx, 30.5)[0]; // the ray's direction along x
+    const double side = faces[0].A * wx + faces[0].B * 30.5 + faces[0].C;
+    EXPECT_NEAR(side, dirX, 1e-12);
+  }
+  // Parallel along -z: every face of x and y is seen edge-on, z's are not.
+  v.Parallel = true;
+  v.Direction = { 0, 0, -1 };
+  const std::array<double, 3> o{ { 1.5, 4.0, 9.0 } };
+  const std::array<std::array<double, 3>, 3> flat{
+    { o, { o[0] + 2, o[1], o[2] }, { o[0], o[1] + 3, o[2] } }
+  };
+  faces = paraviz::PixelSideFaces(v, region, flat, viewport);
+  EXPECT_TRUE(faces[0].ByPixel && faces[1].ByPixel && faces[3].ByPixel);
+  EXPECT_FALSE(faces[2].ByPixel); // infinite
+  EXPECT_FALSE(faces[4].ByPixel || faces[5].ByPixel);
+  const double wx = 40.5, wy = 33.5;
+  const auto n = ndcOf(wx, wy);
+  EXPECT_NEAR(faces[1].A * wx + faces[1].B * wy + faces[1].C, o[0] + 2 * n[0] - region[1], 1e-12);
+  EXPECT_NEAR(faces[3].A * wx + faces[3].B * wy + faces[3].C, o[1] + 3 * n[1] - region[3], 1e-12);
 }

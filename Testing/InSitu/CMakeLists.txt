@@ -41,11 +41,12 @@ paraviz_insitu_test(paraviz_insitu_np8_edge_on 8 --camera 0,0,1)
 # The same steps as a label / next / jump SELF loop of three runs (the rest of the input runs as a
 # file, so SELF is the file LAMMPS reads).
 paraviz_insitu_test(paraviz_insitu_np2_loop 2 --var loop yes)
-# comm_style tiled with a recursive bisection at 3 ranks: sub-domains that are no grid. The view
-# falls back to IceT with one warning that names the simulation's reason; the images stay exact.
-set(PARAVIZ_INSITU_EXPECT --expect-count "Compositing with IceT instead" 1
-  --expect "in situ from LAMMPS: rank")
-paraviz_insitu_test(paraviz_insitu_np3_tiled_fallback 3 --var tiled yes --fallback)
+# comm_style tiled with a recursive bisection (balance rcb) at 3 and 5 ranks: sub-domains that
+# are no grid but a bisection, composited by visibility order (layout=bisection in every frame),
+# exact, no IceT fallback.
+set(PARAVIZ_INSITU_EXPECT --expect-count "Compositing with IceT instead" 0)
+paraviz_insitu_test(paraviz_insitu_np3_tiled 3 --var tiled yes --layout bisection)
+paraviz_insitu_test(paraviz_insitu_np5_tiled 5 --var tiled yes --layout bisection)
 # A triclinic box (xy = 2) on 3 ranks along x: tilted sub-domains, the other fallback.
 set(PARAVIZ_INSITU_EXPECT --expect-count "Compositing with IceT instead" 1
   --expect "in situ from LAMMPS: the simulation box is triclinic")

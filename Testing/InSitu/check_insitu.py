@@ -105,6 +105,7 @@ def main():
     p.add_argument("--radius", required=True)
     p.add_argument("--size", default="480x360")
     p.add_argument("--camera", default="30,20,1")
+    p.add_argument("--layout", help="the layout every frame must show (frames.csv)")
     p.add_argument("--fallback", action="store_true",
                    help="the sub-domains are no grid: expect IceT and no ghosts")
     a = p.parse_args()
@@ -180,6 +181,8 @@ def main():
                 fail("step %s: compositor %s, partition %s, ranks %s: expected ParaViz from the "
                      "metadata on %d ranks" % (r["step"], r["compositor"], r["partition"],
                                               r["ranks"], a.ranks))
+            if a.layout and r.get("layout") != a.layout:
+                fail("step %s: layout %s, expected %s" % (r["step"], r.get("layout"), a.layout))
             if a.ranks > 1 and int(r["ghost_atoms"]) <= 0:
                 fail("step %s: no ghost atoms on %d ranks" % (r["step"], a.ranks))
         steps = [int(r[0]) for r in rows[1:]]

@@ -24,6 +24,7 @@ def main():
     p.add_argument("--pvbatch", required=True)
     p.add_argument("--var", nargs=2, action="append", default=[])
     p.add_argument("--fallback", action="store_true")
+    p.add_argument("--layout", help="the layout statistic every frame must show (e.g. bisection)")
     p.add_argument("--camera", default=CAMERA, help="azimuth,elevation,zoom (PARAVIZ_CAMERA)")
     p.add_argument("--lmp", help="LAMMPS's own lmp: run the same input with it too; its dump "
                                  "must equal paraviz-lammps's byte for byte (the fix adds no "
@@ -63,7 +64,7 @@ def main():
     check = [a.pvbatch, "--disable-xdisplay-test", os.path.join(HERE, "check_insitu.py"),
              "--dump", "dump.atoms", "--images", "images", "--ids", "ids", "--ranks", str(a.np),
              "--ntypes", "2", "--radius", RADIUS, "--size", SIZE, "--camera", a.camera] + \
-        (["--fallback"] if a.fallback else [])
+        (["--fallback"] if a.fallback else []) + (["--layout", a.layout] if a.layout else [])
     rc = subprocess.call(check, cwd=a.work, env=env)
     print("insitu: %s" % ("PASSED" if rc == 0 else "FAILED"))
     return 0 if rc == 0 else 1

@@ -217,6 +217,17 @@ foreach (n IN ITEMS 2 3 4 6 7 8)
     ${_mpi} -np ${n} -x PARAVIZ_PLUGIN_DIR -x LP_NUM_THREADS
     "${PARAVIZ_PVBATCH}" --disable-xdisplay-test "${_dir}/test_pvbatch_exact.py")
 endforeach ()
+# Balanced and kept decompositions, exact: a nanoparticle in vacuum partitioned by Bisection
+# (k-d tree, equal atoms per rank) and Slabs, and ParaView's Redistribute DataSet kept in place
+# (Balance Keep), against the one-rank render for eight cameras (eyes on the first split
+# included); the IceT fallback never triggers, layout= names the layout, Bisection's busiest
+# rank holds at most 1% more than the mean.
+foreach (n IN ITEMS 2 3 4 6 7 8)
+  paraviz_python_test(paraviz_pvbatch_balance_np${n} ${n}
+    ${_driver} --expect "balance test passed on ${n} rank(s)" --
+    ${_mpi} -np ${n} -x PARAVIZ_PLUGIN_DIR -x LP_NUM_THREADS
+    "${PARAVIZ_PVBATCH}" --disable-xdisplay-test "${_dir}/test_pvbatch_balance.py")
+endforeach ()
 paraviz_python_test(paraviz_client_server_exact_np3 3
   ${_driver} --expect "exact test passed on 3 rank(s)" --
   "${PARAVIZ_PVPYTHON}" "${_dir}/test_pvbatch_exact.py" --server-np 3

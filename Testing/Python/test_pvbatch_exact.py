@@ -47,6 +47,8 @@ import time
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import paraviz_testing as T  # noqa: E402
+import exact_testing as E  # noqa: E402
+from exact_testing import MAX_TIE_FRACTION, differing, radii, set_camera, show, with_radius  # noqa: E402,E501
 
 T.setup_paths()
 import numpy as np  # noqa: E402
@@ -64,9 +66,6 @@ CELL = (0.0, 12.0, 0.0, 10.0, 0.0, 8.0)
 ATOMS = 700
 RADIUS = "0.2 + 0.15 * type"  # 0.35, 0.5, 0.65 for types 1, 2, 3
 LARGER_RADIUS = "0.25 + 0.2 * type"
-TIE_PIXELS = 2.0
-CURVE_PIXELS = 1.0
-MAX_TIE_FRACTION = 0.0005
 ON_CUTS = [(4.0, 2.5, 1.5), (6.0, 7.5, 6.5), (8.0, 5.0, 4.0), (6.0, 5.0, 2.0), (2.0, 5.0, 4.0),
            (10.0, 3.0, 4.0), (6.0, 5.0, 4.0)]
 
@@ -132,117 +131,7 @@ def write_dump(path, npy):
     gap = np.linalg.norm(x[:, None, :] - eyes[None, :, :], axis=2).min(axis=1)
     keep = gap > 0.25 + 0.2 * types + 0.3
     x, types = x[keep], types[keep]
-    lines = ["%d %d %.5f %.5f %.5f" % (i + 1, t, p[0], p[1], p[2])
-             for i, (t, p) in enumerate(zip(types, x))]
-    with open(path, "w") as f:
-        f.write("ITEM: TIMESTEP\n0\nITEM: NUMBER OF ATOMS\n%d\n" % len(lines))
-        f.write("ITEM: BOX BOUNDS pp pp pp\n%g %g\n%g %g\n%g %g\n" % CELL)
-        f.write("ITEM: ATOMS id type x y z\n" + "\n".join(lines) + "\n")
-    parsed = np.array([[float(v) for v in ln.split()[1:]] for ln in lines])
-    np.save(npy, parsed[:, [1, 2, 3, 0]])  # x, y, z, type
-    return len(lines)
-
-
-def with_radius(source, expression):
-    calc = simple.Calculator(Input=source)
-    calc.AttributeType = "Point Data"
-    calc.ResultArrayName = "radius"
-    calc.Function = expression
-    return calc
-
-
-def show(source, view):
-    rep = simple.Show(source, view)
-    rep.SetRepresentationType("ParaViz Spheres")
-    rep.SphereRadiusArray = "radius"
-    simple.ColorBy(rep, ("POINTS", "type"))
-    lut = simple.GetColorTransferFunction("type")
-    lut.ApplyPreset("Jet", True)
-    lut.RescaleTransferFunction(0.0, 3.0)
-    lut.AutomaticRescaleRangeMode = "Never"
-    rep.SetScalarBarVisibility(view, False)
-    return rep
-
-
-def set_camera(view, cam):
-    _, pos, fp, up, parallel = cam
-    view.CameraPosition = list(pos)
-    view.CameraFocalPoint = list(fp)
-    view.CameraViewUp = list(up)
-    view.CameraViewAngle = 50
-    view.CameraParallelProjection = parallel
-    view.CameraParallelScale = 7.0
-
-
-def radii(atoms, expression):
-    """The radius of every atom (columns type x y z) by the Calculator's expression."""
-    return eval(expression, {"type": atoms[:, 0]})  # the expressions above, plain arithmetic
-
-
-def pixel_ray(view, px, py):
-    """Origin and unit direction of the ray through the centre of pixel (px, py) (rows from the
-    bottom, as T.capture returns them) of the view's camera."""
-    from vtkmodules.vtkCommonMath import vtkMatrix4x4
-    w, h = view.ViewSize
-    cam = view.GetActiveCamera()
-    inv = vtkMatrix4x4()
-    vtkMatrix4x4.Invert(cam.GetCompositeProjectionTransformMatrix(w / h, -1, 1), inv)
-    nx, ny = 2 * (px + 0.5) / w - 1, 2 * (py + 0.5) / h - 1
-    ends = [np.array(inv.MultiplyPoint((nx, ny, z, 1.0))) for z in (-1.0, 1.0)]
-    p0, p1 = [e[:3] / e[3] for e in ends]
-    return p0, (p1 - p0) / np.linalg.norm(p1 - p0)
-
-
-def first_hits(view, atoms, r, px, py):
-    """Atom indices and distances of the pixel ray's first hits in front of the eye, nearest
-    first; (px, py) may be fractional (pixel centres at integers)."""
-    o, d = pixel_ray(view, px, py)
-    oc = atoms[:, 1:] - o
-    b = oc @ d
-    disc = b * b - ((oc * oc).sum(axis=1) - r * r)
-    idx = np.nonzero(disc > 0)[0]
-    t = b[idx] - np.sqrt(disc[idx])
-    keep = t > 0
-    idx, t = idx[keep], t[keep]
-    order = np.argsort(t)
-    return idx[order], t[order]
-
-
-def is_tie(view, atoms, r, px, py):
-    """Whether the pixel touches the intersection curve of the two spheres its ray hits first:
-    their first hits lie within TIE_PIXELS pixel footprints (the pixel's width at that distance)
-    of each other, or, where the two surfaces meet at a steep angle to the screen (both hit near
-    their rims, where depth changes fast from pixel to pixel), each of the two is the nearest hit
-    somewhere within CURVE_PIXELS of the pixel centre (a 5 x 5 grid of rays)."""
-    idx, t = first_hits(view, atoms, r, px, py)
-    if len(t) < 2:
-        return False
-    h = view.ViewSize[1]
-    if view.CameraParallelProjection:
-        footprint = 2.0 * view.CameraParallelScale / h
-    else:
-        footprint = 2.0 * t[0] * np.tan(np.radians(0.5 * view.CameraViewAngle)) / h
-    if t[1] - t[0] <= TIE_PIXELS * footprint:
-        return True
-    pair = (idx[0], idx[1])
-    nearest = set()
-    for dx in np.linspace(-CURVE_PIXELS, CURVE_PIXELS, 5):
-        for dy in np.linspace(-CURVE_PIXELS, CURVE_PIXELS, 5):
-            near, _ = first_hits(view, atoms, r, px + dx, py + dy)
-            if len(near) >= 2 and set(near[:2]) == set(pair):
-                nearest.add(near[0])
-    return len(nearest) == 2
-
-
-def differing(view, img, ref, atoms, r):
-    """Pixels that differ in any channel by any amount and are not depth ties, the ties, and the
-    reference's foreground."""
-    if img.shape != ref.shape:
-        return img.size, 0, 0
-    d = np.abs(img.astype(int) - ref.astype(int)).max(axis=2)
-    ys, xs = np.nonzero(d)
-    ties = builtins.sum(1 for y, x in zip(ys, xs) if is_tie(view, atoms, r, x, y))
-    return len(ys) - ties, ties, T.compare(ref, ref)[1]
+    return E.write_dump(path, npy, x, types, CELL)
 
 
 def ghosts_made(source):

@@ -24,6 +24,7 @@
 #include "vtkStreamingDemandDrivenPipeline.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <set>
 #include <sstream>
@@ -111,31 +112,23 @@ size_t RequestedStep(vtkInformation* outInfo, const std::vector<double>& times)
  * `output` those of box `piece` of `d` and, with ghostWidth > 0, the ghost copies it needs;
  * frees `local`'s points and arrays on the way.
  */
-bool KeepOwnBox(vtkPolyData* local,
-  const paraviz::Decomposition& d,
-  int piece,
-  double ghostWidth,
-  vtkPolyData* output,
-  vtkParaVizPartition::ExchangeResult& stats,
-  std::string& error)
+bool KeepOwnBox(vtkPolyData* local, const paraviz::Decomposition& d, int piece, double ghostWidth,
+                vtkPolyData* output, vtkParaVizPartition::ExchangeResult& stats, std::string& error)
 {
   return vtkParaVizPartition::ExtractBox(local, d, piece, ghostWidth, output, error, &stats, true);
 }
 
 /**
  * Ends a read: `local` holds the atoms this rank parsed. Writes into `output` the atoms of this
- * piece's box of FactorGrid(NumberOfPieces) over the union of `domain` (the cell; nullptr: none)
+ * piece's box of FactorGrid(NumberOfPieces), cut by `balance` (the reader's Balance), over the
+ * union of `domain` (the cell; nullptr: none)
  * and the global bounds of the atoms (unwrapped output lies outside its cell), with vertex cells
  * and the ParaViz metadata. Collective in parallel mode. `local`'s points and point arrays are
  * freed one by one as they travel (its field data stays): the peak memory of a read is the
  * parsed share plus one array of the output, not both whole (docs/data.md, "Measured read").
  */
-bool FinishRead(vtkPolyData* local,
-  const double* domain,
-  const PieceRequest& request,
-  vtkPolyData* output,
-  std::string& error,
-  std::string& warning)
+bool FinishRead(vtkPolyData* local, const double* domain, const PieceRequest& request, int balance,
+                vtkPolyData* output, std::string& error, std::string& warning)
 {
   double bounds[6] = { 0, 1, 0, 1, 0, 1 };
   vtkMultiProcessController* c = request.Parallel ? request.Controller : nullptr;
@@ -152,10 +145,20 @@ bool FinishRead(vtkPolyData* local,
   }
   vtkParaVizPartition::PadBounds(bounds);
   paraviz::Decomposition d;
-  if (!d.SetUniform(paraviz::FactorGrid(request.NumberOfPieces),
-        { bounds[0], bounds[1], bounds[2], bounds[3], bounds[4], bounds[5] }))
+  const std::array<double, 6> cut{ { bounds[0], bounds[1], bounds[2], bounds[3], bounds[4],
+                                     bounds[5] } };
+  const std::array<int, 3> grid = paraviz::FactorGrid(request.NumberOfPieces);
+  if (balance == 0 && !d.SetUniform(grid, cut))
   {
     error = "cannot build the decomposition: " + d.GetError();
+    return false;
+  }
+  // Balanced: cut where the parsed atoms are (collective in parallel; in serial mode every
+  // piece parsed all of them, so its own sample is the whole one and all pieces agree).
+  if (balance != 0 &&
+      !vtkParaVizPartition::BalancedDecomposition(local, balance, grid, request.NumberOfPieces, cut,
+                                                  c, d, error))
+  {
     return false;
   }
   // Ghost width: the largest "radius" (collective; in serial mode every piece parsed all atoms,
@@ -208,7 +211,7 @@ struct vtkParaVizAtomReader::vtkInternals
     const long long size = static_cast<long long>(st.st_size);
     const long long mtime = static_cast<long long>(st.st_mtime);
     if (this->IndexValid && this->IndexedFile == file && this->IndexedSize == size &&
-      this->IndexedMTime == mtime)
+        this->IndexedMTime == mtime)
     {
       return std::string(1, SameIndex);
     }
@@ -268,8 +271,8 @@ std::string AddRadiusArray(vtkPolyData* atoms, const paraviz::radius::Rules& rul
 {
   vtkPointData* pd = atoms->GetPointData();
   vtkDataArray* type = pd->GetArray("type");
-  vtkDataArray* z = pd->GetArray("atomic_number") ? pd->GetArray("atomic_number")
-                                                  : pd->GetArray("element");
+  vtkDataArray* z =
+    pd->GetArray("atomic_number") ? pd->GetArray("atomic_number") : pd->GetArray("element");
   vtkDataArray* file = pd->GetArray("radius");
   const vtkIdType n = atoms->GetNumberOfPoints();
   vtkNew<vtkFloatArray> radius;
@@ -320,8 +323,7 @@ std::string AddRadiusArray(vtkPolyData* atoms, const paraviz::radius::Rules& rul
  * `missing` (every rank's AddRadiusArray result) and a type map without a "type" column.
  */
 std::string RadiusWarning(const std::vector<std::string>& missing,
-  const paraviz::radius::Rules& rules,
-  bool haveTypes)
+                          const paraviz::radius::Rules& rules, bool haveTypes)
 {
   std::set<long long> types;
   for (const std::string& rank : missing)
@@ -348,7 +350,7 @@ bool vtkParaVizAtomReader::ParseRadiusRules(paraviz::radius::Rules& rules)
 {
   std::string error;
   if (!rules.Parse(this->TypeElements ? this->TypeElements : "",
-        this->TypeRadii ? this->TypeRadii : "", this->RadiusScale, error))
+                   this->TypeRadii ? this->TypeRadii : "", this->RadiusScale, error))
   {
     vtkErrorMacro(<< error);
     return false;
@@ -357,10 +359,8 @@ bool vtkParaVizAtomReader::ParseRadiusRules(paraviz::radius::Rules& rules)
 }
 
 //------------------------------------------------------------------------------
-void vtkParaVizAtomReader::AddRadius(vtkPolyData* local,
-  const paraviz::radius::Rules& rules,
-  vtkMultiProcessController* parallel,
-  int piece)
+void vtkParaVizAtomReader::AddRadius(vtkPolyData* local, const paraviz::radius::Rules& rules,
+                                     vtkMultiProcessController* parallel, int piece)
 {
   const std::string missing = AddRadiusArray(local, rules);
   // Every rank's missing types, so that one rank warns about all of them (collective).
@@ -403,7 +403,7 @@ void vtkParaVizAtomReader::SetFormat(std::unique_ptr<paraviz::AtomFormat> format
 
 //------------------------------------------------------------------------------
 int vtkParaVizAtomReader::FirstLineLooksRight(const char* filename,
-  bool (*looksRight)(const std::string& line))
+                                              bool (*looksRight)(const std::string& line))
 {
   std::string line;
   return filename && paraviz::text::FirstNonBlankLine(filename, line) && looksRight(line) ? 1 : 0;
@@ -416,9 +416,8 @@ int vtkParaVizAtomReader::GetNumberOfTimeSteps()
 }
 
 //------------------------------------------------------------------------------
-int vtkParaVizAtomReader::RequestInformation(vtkInformation*,
-  vtkInformationVector**,
-  vtkInformationVector* outputVector)
+int vtkParaVizAtomReader::RequestInformation(vtkInformation*, vtkInformationVector**,
+                                             vtkInformationVector* outputVector)
 {
   vtkInformation* outInfo = outputVector->GetInformationObject(0);
   vtkInternals& in = *this->Internals;
@@ -436,8 +435,8 @@ int vtkParaVizAtomReader::RequestInformation(vtkInformation*,
   // Rank 0 indexes the file (only when it changed) and sends the index to the others: one
   // broadcast, so the file is read once for its index whatever the number of ranks.
   vtkMultiProcessController* c = this->Controller;
-  const bool shared = c && c->GetNumberOfProcesses() > 1 &&
-    paraviz::mpiutil::ControllerComm(c) != MPI_COMM_NULL;
+  const bool shared =
+    c && c->GetNumberOfProcesses() > 1 && paraviz::mpiutil::ControllerComm(c) != MPI_COMM_NULL;
   const bool root = !shared || c->GetLocalProcessId() == 0;
   std::string news;
   std::string warning;
@@ -470,9 +469,8 @@ int vtkParaVizAtomReader::RequestInformation(vtkInformation*,
       vtkWarningMacro(<< (named ? "" : file + ": ") << warning);
     }
   }
-  outInfo->Set(vtkStreamingDemandDrivenPipeline::TIME_STEPS(),
-    in.Times.data(),
-    static_cast<int>(in.Times.size()));
+  outInfo->Set(vtkStreamingDemandDrivenPipeline::TIME_STEPS(), in.Times.data(),
+               static_cast<int>(in.Times.size()));
   double range[2] = { in.Times.front(), in.Times.back() };
   outInfo->Set(vtkStreamingDemandDrivenPipeline::TIME_RANGE(), range, 2);
   outInfo->Set(vtkAlgorithm::CAN_HANDLE_PIECE_REQUEST(), 1);
@@ -480,9 +478,8 @@ int vtkParaVizAtomReader::RequestInformation(vtkInformation*,
 }
 
 //------------------------------------------------------------------------------
-int vtkParaVizAtomReader::RequestData(vtkInformation*,
-  vtkInformationVector**,
-  vtkInformationVector* outputVector)
+int vtkParaVizAtomReader::RequestData(vtkInformation*, vtkInformationVector**,
+                                      vtkInformationVector* outputVector)
 {
   vtkInformation* outInfo = outputVector->GetInformationObject(0);
   vtkPolyData* output = vtkPolyData::GetData(outInfo);
@@ -557,11 +554,11 @@ int vtkParaVizAtomReader::RequestData(vtkInformation*,
   }
 
   // The radius before the exchange, so that it travels with the atoms.
-  this->AddRadius(
-    local, radiusRules, request.Parallel ? request.Controller : nullptr, request.Piece);
+  this->AddRadius(local, radiusRules, request.Parallel ? request.Controller : nullptr,
+                  request.Piece);
 
   std::string warning;
-  if (!FinishRead(local, layout.Domain, request, output, error, warning))
+  if (!FinishRead(local, layout.Domain, request, this->Balance, output, error, warning))
   {
     vtkErrorMacro(<< file << ": " << error);
     output->Initialize();
@@ -593,6 +590,7 @@ void vtkParaVizAtomReader::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "TypeElements: " << (this->TypeElements ? this->TypeElements : "(none)") << "\n";
   os << indent << "TypeRadii: " << (this->TypeRadii ? this->TypeRadii : "(none)") << "\n";
   os << indent << "RadiusScale: " << this->RadiusScale << "\n";
+  os << indent << "Balance: " << this->Balance << "\n";
   os << indent << "Controller: " << this->Controller << "\n";
   os << indent << "NumberOfTimeSteps: " << this->GetNumberOfTimeSteps() << "\n";
   os << indent << "BytesReadForIndex: " << this->BytesReadForIndex << "\n";

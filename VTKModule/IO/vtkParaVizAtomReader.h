@@ -97,6 +97,16 @@ public:
   vtkGetMacro(RadiusScale, double);
   ///@}
 
+  ///@{
+  /**
+   * How the read atoms are cut into the pieces' boxes (vtkParaVizPartition's Balance): 0
+   * Uniform (default: FactorGrid(pieces) of equal boxes), 1 Slabs (that grid with equal atoms
+   * per slab), 2 Bisection (a k-d tree with equal atoms per piece). Other values: Uniform.
+   */
+  vtkSetClampMacro(Balance, int, 0, 2);
+  vtkGetMacro(Balance, int);
+  ///@}
+
   /// Number of time steps found by the last RequestInformation (0 before or on error).
   int GetNumberOfTimeSteps();
 
@@ -130,6 +140,7 @@ protected:
   char* TypeElements = nullptr;
   char* TypeRadii = nullptr;
   double RadiusScale = 1.0;
+  int Balance = 0;
   vtkMultiProcessController* Controller = nullptr;
   vtkTypeInt64 BytesReadForIndex = 0;
   vtkTypeInt64 BytesReadForStep = 0;

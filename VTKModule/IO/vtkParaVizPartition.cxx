@@ -1,7 +1,9 @@
 // ParaViz: spatial partitioning of point data onto the ranks that own the boxes.
 #include "vtkParaVizPartition.h"
 
+#include "Balance.h"
 #include "Decomposition.h"
+#include "Layout.h"
 #include "vtkParaVizMPIUtilities.h"
 #include "vtkParaVizMetadata.h"
 
@@ -30,6 +32,7 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <numeric>
 #include <sstream>
 #include <utility>
 #include <vector>
@@ -64,7 +67,7 @@ struct ArraySpec
   int Components;
 };
 
-/// What travels: the points' data type and the numeric point arrays, in the input's order
+/// What travels: the points' data type and the numeric point arrays, ordered by name
 /// (Arrays[a] is null on a rank that has no data and adopted the others' arrays).
 struct ArrayPlan
 {
@@ -105,9 +108,8 @@ struct ArrayPlan
       }
       const size_t c2 = item.rfind(':');
       const size_t c1 = item.rfind(':', c2 - 1);
-      this->Specs.push_back({ item.substr(0, c1),
-        std::stoi(item.substr(c1 + 1, c2 - c1 - 1)),
-        std::stoi(item.substr(c2 + 1)) });
+      this->Specs.push_back({ item.substr(0, c1), std::stoi(item.substr(c1 + 1, c2 - c1 - 1)),
+                              std::stoi(item.substr(c2 + 1)) });
       this->Arrays.push_back(nullptr);
     }
   }
@@ -132,7 +134,7 @@ ArrayPlan CollectArrays(vtkPointSet* input, std::string& warning)
     vtkAbstractArray* abstract = pd->GetAbstractArray(i);
     vtkDataArray* array = vtkDataArray::SafeDownCast(abstract);
     if (abstract && abstract->GetName() &&
-      std::strcmp(abstract->GetName(), vtkDataSetAttributes::GhostArrayName()) == 0)
+        std::strcmp(abstract->GetName(), vtkDataSetAttributes::GhostArrayName()) == 0)
     {
       continue; // ghosts are recomputed, never carried
     }
@@ -149,17 +151,27 @@ ArrayPlan CollectArrays(vtkPointSet* input, std::string& warning)
       { array->GetName(), array->GetDataType(), array->GetNumberOfComponents() });
     plan.Arrays.push_back(array);
   }
-  return plan;
+  // By name: ranks whose producer added the arrays in different orders (Redistribute DataSet
+  // does) still exchange them in the same order.
+  std::vector<size_t> order(plan.Arrays.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(),
+                   [&plan](size_t x, size_t y) { return plan.Specs[x].Name < plan.Specs[y].Name; });
+  ArrayPlan sorted = plan;
+  for (size_t k = 0; k < order.size(); ++k)
+  {
+    sorted.Specs[k] = plan.Specs[order[k]];
+    sorted.Arrays[k] = plan.Arrays[order[k]];
+  }
+  return sorted;
 }
 
 /**
  * Collective. The arrays of the ranks that have points (n > 0) must agree; a rank without points
  * adopts theirs, so every rank builds the same output arrays. False with `error` otherwise.
  */
-bool AgreeOnArrays(ArrayPlan& plan,
-  vtkIdType n,
-  vtkMultiProcessController* controller,
-  std::string& error)
+bool AgreeOnArrays(ArrayPlan& plan, vtkIdType n, vtkMultiProcessController* controller,
+                   std::string& error)
 {
   if (NumberOfRanks(controller) <= 1)
   {
@@ -353,14 +365,15 @@ public:
     const char* base = in ? static_cast<const char*>(in->GetVoidPointer(0)) : nullptr;
     const size_t bytes = static_cast<size_t>(tupleBytes);
     this->Send([&](size_t k, char* to) { std::memcpy(to, base + this->Order[k] * bytes, bytes); },
-      out, tupleBytes);
+               out, tupleBytes);
   }
 
   /// Collective. The ghost flags of the copies this rank receives, as VTK ghost values
   /// (vtkDataSetAttributes::DUPLICATEPOINT for a ghost copy, 0 for an owned point).
   void MoveGhostFlags(vtkUnsignedCharArray* out) const
   {
-    this->Send([this](size_t k, char* to)
+    this->Send(
+      [this](size_t k, char* to)
       { *to = static_cast<char>(this->Ghost[k] ? vtkDataSetAttributes::DUPLICATEPOINT : 0); },
       out, 1);
   }
@@ -419,7 +432,7 @@ private:
         }
       }
       MPI_Alltoallv(buffer.data(), sc.data(), sd.data(), MPI_BYTE, recvBase ? recvBase : &dummy,
-        rc.data(), rd.data(), MPI_BYTE, this->Comm);
+                    rc.data(), rd.data(), MPI_BYTE, this->Comm);
     }
   }
 
@@ -467,19 +480,15 @@ void Release(vtkPointSet* owner, vtkAbstractArray* array)
  * `release` (the input, handed over) each input array is removed from it as soon as it has
  * travelled, so that input and output overlap by one array at a time.
  */
-void MoveArrays(vtkPoints* inPoints,
-  const ArrayPlan& plan,
-  const Exchange& exchange,
-  vtkPolyData* output,
-  vtkPointSet* release)
+void MoveArrays(vtkPoints* inPoints, const ArrayPlan& plan, const Exchange& exchange,
+                vtkPolyData* output, vtkPointSet* release)
 {
   const vtkIdType outCount = exchange.GetOutCount();
   vtkNew<vtkPoints> points;
   points->SetDataType(plan.PointsType);
   points->SetNumberOfPoints(outCount);
-  exchange.Move(inPoints ? inPoints->GetData() : nullptr,
-    points->GetData(),
-    3 * vtkDataArray::GetDataTypeSize(plan.PointsType));
+  exchange.Move(inPoints ? inPoints->GetData() : nullptr, points->GetData(),
+                3 * vtkDataArray::GetDataTypeSize(plan.PointsType));
   output->SetPoints(points);
   if (release)
   {
@@ -565,7 +574,8 @@ std::string GhostWidthWarning(const paraviz::Decomposition& d, double ghostWidth
   }
   std::ostringstream s;
   s << "Ghost width " << ghostWidth << " is larger than the narrowest box (" << narrowest
-    << " along " << "xyz"[axis] << "): ghost atoms then come from boxes beyond the face "
+    << " along "
+    << "xyz"[axis] << "): ghost atoms then come from boxes beyond the face "
     << "neighbours too. The image stays exact, but many atoms are copied; use fewer ranks "
     << "along that axis or smaller radii. ";
   return s.str();
@@ -609,10 +619,8 @@ void AddVertexCells(vtkPolyData* output)
 }
 
 /// Whether `d` can be served by the ranks of `controller`; the reason in `error` if not.
-bool CheckRanks(const paraviz::Decomposition& d,
-  vtkMultiProcessController* controller,
-  MPI_Comm comm,
-  std::string& error)
+bool CheckRanks(const paraviz::Decomposition& d, vtkMultiProcessController* controller,
+                MPI_Comm comm, std::string& error)
 {
   const int P = NumberOfRanks(controller);
   if (!d.IsValid())
@@ -624,8 +632,7 @@ bool CheckRanks(const paraviz::Decomposition& d,
   {
     std::ostringstream s;
     s << "the decomposition has " << d.GetNumberOfBoxes() << " boxes (" << d.Describe()
-      << ") but there are " << P
-      << " ranks; box b is owned by rank b, so they must be equal";
+      << ") but there are " << P << " ranks; box b is owned by rank b, so they must be equal";
     error = s.str();
     return false;
   }
@@ -674,11 +681,9 @@ bool ChooseGrid(const int g[3], int P, std::array<int, 3>& dims, std::string& er
  * same cuts (e.g. a ParaViz reader's output); then `d` and `ghost` are that decomposition and
  * its ghost width.
  */
-bool ReuseInputDecomposition(vtkPointSet* input,
-  const std::array<int, 3>& dims,
-  vtkMultiProcessController* controller,
-  paraviz::Decomposition& d,
-  double& ghost)
+bool ReuseInputDecomposition(vtkPointSet* input, const std::array<int, 3>& dims,
+                             vtkMultiProcessController* controller, paraviz::Decomposition& d,
+                             double& ghost)
 {
   paraviz::Decomposition given;
   int givenBox = -1;
@@ -704,6 +709,100 @@ bool ReuseInputDecomposition(vtkPointSet* input,
     d = given;
   }
   return reuse;
+}
+
+/**
+ * vtkParaVizPartition::BalancedDecomposition (see the header); `boxes` the leaves of a
+ * Bisection.
+ */
+bool BalancedCut(vtkPointSet* input, paraviz::balance::Balance balance,
+                 const std::array<int, 3>& dims, int boxes, const std::array<double, 6>& bounds,
+                 vtkMultiProcessController* controller, paraviz::Decomposition& d,
+                 std::string& error)
+{
+  const vtkIdType n = input ? input->GetNumberOfPoints() : 0;
+  auto* ghosts = n > 0 ? vtkUnsignedCharArray::SafeDownCast(
+                           input->GetPointData()->GetArray(vtkDataSetAttributes::GhostArrayName()))
+                       : nullptr;
+  std::vector<vtkIdType> usable;
+  usable.reserve(static_cast<size_t>(n));
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    double p[3];
+    input->GetPoint(i, p);
+    if (IsFinite(p) && !IsInputGhost(ghosts, i))
+    {
+      usable.push_back(i);
+    }
+  }
+  const long long total = static_cast<long long>(
+    paraviz::mpiutil::GlobalSum(static_cast<vtkIdType>(usable.size()), controller));
+  const long long stride = paraviz::balance::SampleStride(total, paraviz::balance::MaxSample);
+  std::vector<double> local;
+  for (size_t k = 0; k < usable.size(); k += static_cast<size_t>(stride))
+  {
+    double p[3];
+    input->GetPoint(usable[k], p);
+    local.insert(local.end(), p, p + 3);
+  }
+  const MPI_Comm comm = paraviz::mpiutil::ControllerComm(controller);
+  const std::vector<double> sample = comm == MPI_COMM_NULL || NumberOfRanks(controller) <= 1
+    ? local
+    : paraviz::balance::GatherSample(comm, local);
+  const bool ok = balance == paraviz::balance::Balance::Slabs
+    ? paraviz::balance::BalancedSlabs(sample, dims, bounds, d)
+    : paraviz::balance::BalancedBisection(sample, boxes, bounds, d);
+  if (!ok)
+  {
+    error = std::string("Cannot build the ") + paraviz::balance::BalanceName(balance) +
+      " decomposition: " + d.GetError();
+  }
+  return ok;
+}
+/**
+ * Collective (Balance Keep). The layout the ranks' data already has: the bounds of every rank's
+ * finite, non-ghost points recognised as a grid or a bisection (layout::Resolve without
+ * metadata: layout::FromBounds). False with the reason when they form neither; one rank: its
+ * bounds as one box.
+ */
+bool KeptLayout(vtkPointSet* input, vtkMultiProcessController* controller,
+                paraviz::Decomposition& d, std::vector<int>& boxOfRank, std::string& why)
+{
+  paraviz::layout::LocalPiece piece;
+  auto* ghosts = input ? vtkUnsignedCharArray::SafeDownCast(
+                           input->GetPointData()->GetArray(vtkDataSetAttributes::GhostArrayName()))
+                       : nullptr;
+  double* b = piece.Bounds;
+  for (vtkIdType i = 0; input && i < input->GetNumberOfPoints(); ++i)
+  {
+    double p[3];
+    input->GetPoint(i, p);
+    if (!IsFinite(p) || IsInputGhost(ghosts, i))
+    {
+      continue;
+    }
+    for (int a = 0; a < 3; ++a)
+    {
+      b[2 * a] = piece.HasData ? std::min(b[2 * a], p[a]) : p[a];
+      b[2 * a + 1] = piece.HasData ? std::max(b[2 * a + 1], p[a]) : p[a];
+    }
+    piece.HasData = true;
+  }
+  const MPI_Comm comm = paraviz::mpiutil::ControllerComm(controller);
+  if (NumberOfRanks(controller) == 1 || comm == MPI_COMM_NULL)
+  {
+    double bounds[6] = { 0, 1, 0, 1, 0, 1 };
+    std::copy(b, b + (piece.HasData ? 6 : 0), bounds);
+    vtkParaVizPartition::PadBounds(bounds);
+    boxOfRank.assign(1, 0);
+    return d.SetUniform({ { 1, 1, 1 } },
+                        { { bounds[0], bounds[1], bounds[2], bounds[3], bounds[4], bounds[5] } });
+  }
+  const paraviz::layout::Partition p = paraviz::layout::Resolve(comm, piece);
+  why = p.Reason;
+  d = p.Boxes;
+  boxOfRank = p.BoxOfRank;
+  return p.Valid;
 }
 } // namespace
 
@@ -753,15 +852,9 @@ namespace
  * dropped: they are recomputed) plus its ghost copies; stats.Dropped (non-finite points),
  * stats.InputGhosts; `inPlace` whether every owner copy stays on `rank`.
  */
-SendList PlanSends(vtkPointSet* input,
-  const paraviz::Decomposition& d,
-  int rank,
-  double reach,
-  int onlyBox,
-  vtkParaVizPartition::ExchangeResult& stats,
-  bool& inPlace,
-  const std::vector<int>* rankOfBox = nullptr,
-  int keepBox = -1)
+SendList PlanSends(vtkPointSet* input, const paraviz::Decomposition& d, int rank, double reach,
+                   int onlyBox, vtkParaVizPartition::ExchangeResult& stats, bool& inPlace,
+                   const std::vector<int>* rankOfBox = nullptr, int keepBox = -1)
 {
   SendList sends;
   inPlace = true;
@@ -811,13 +904,9 @@ SendList PlanSends(vtkPointSet* input,
  * cells come after, once the exchange is freed); counts the ghosts in stats.Ghosts. `release`:
  * see MoveArrays.
  */
-void BuildOutput(vtkPoints* inPoints,
-  const ArrayPlan& plan,
-  const Exchange& exchange,
-  bool withGhostArray,
-  vtkPolyData* output,
-  vtkParaVizPartition::ExchangeResult& stats,
-  vtkPointSet* release)
+void BuildOutput(vtkPoints* inPoints, const ArrayPlan& plan, const Exchange& exchange,
+                 bool withGhostArray, vtkPolyData* output,
+                 vtkParaVizPartition::ExchangeResult& stats, vtkPointSet* release)
 {
   MoveArrays(inPoints, plan, exchange, output, release);
   if (withGhostArray)
@@ -834,8 +923,7 @@ void BuildOutput(vtkPoints* inPoints,
 
 double Now()
 {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
-    .count();
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 } // namespace
 
@@ -847,15 +935,10 @@ namespace
  * rank b) and AddGhosts (boxOfRank[r] the box of rank r: every point stays, only ghost copies
  * travel) in one body.
  */
-bool ExchangePoints(vtkPointSet* input,
-  const paraviz::Decomposition& d,
-  vtkMultiProcessController* controller,
-  vtkPolyData* output,
-  std::string& error,
-  vtkParaVizPartition::ExchangeResult* result,
-  double ghostWidth,
-  bool releaseInput,
-  const std::vector<int>* boxOfRank)
+bool ExchangePoints(vtkPointSet* input, const paraviz::Decomposition& d,
+                    vtkMultiProcessController* controller, vtkPolyData* output, std::string& error,
+                    vtkParaVizPartition::ExchangeResult* result, double ghostWidth,
+                    bool releaseInput, const std::vector<int>* boxOfRank)
 {
   using ExchangeResult = vtkParaVizPartition::ExchangeResult;
   const double start = Now();
@@ -901,7 +984,7 @@ bool ExchangePoints(vtkPointSet* input,
   const bool ghosts = ghostWidth > 0 && P > 1;
   bool inPlace = true;
   SendList sends = PlanSends(input, d, rank, ghosts ? ghostWidth * (1 + GhostWidthSlack) : 0, -1,
-    stats, inPlace, boxOfRank ? &rankOfBox : nullptr, keepBox);
+                             stats, inPlace, boxOfRank ? &rankOfBox : nullptr, keepBox);
   stats.GlobalDropped =
     static_cast<vtkIdType>(paraviz::mpiutil::GlobalSum(stats.Dropped, controller));
   stats.Skipped = AllTrue(inPlace, controller);
@@ -931,8 +1014,8 @@ bool ExchangePoints(vtkPointSet* input,
       output->Initialize();
       return false;
     }
-    BuildOutput(
-      inPoints, plan, exchange, ghostWidth > 0, output, stats, releaseInput ? input : nullptr);
+    BuildOutput(inPoints, plan, exchange, ghostWidth > 0, output, stats,
+                releaseInput ? input : nullptr);
   }
   // After the exchange is freed (its order is 9 bytes a copy).
   AddVertexCells(output);
@@ -952,42 +1035,44 @@ bool ExchangePoints(vtkPointSet* input,
 } // namespace
 
 //------------------------------------------------------------------------------
-bool vtkParaVizPartition::Redistribute(vtkPointSet* input,
-  const paraviz::Decomposition& d,
-  vtkMultiProcessController* controller,
-  vtkPolyData* output,
-  std::string& error,
-  ExchangeResult* result,
-  double ghostWidth,
-  bool releaseInput)
+bool vtkParaVizPartition::BalancedDecomposition(vtkPointSet* input, int balance,
+                                                const std::array<int, 3>& dims, int boxes,
+                                                const std::array<double, 6>& bounds,
+                                                vtkMultiProcessController* controller,
+                                                paraviz::Decomposition& d, std::string& error)
 {
-  return ExchangePoints(
-    input, d, controller, output, error, result, ghostWidth, releaseInput, nullptr);
+  if (balance != 1 && balance != 2)
+  {
+    error = "BalancedDecomposition: Balance must be 1 (Slabs) or 2 (Bisection)";
+    return false;
+  }
+  return BalancedCut(input, static_cast<paraviz::balance::Balance>(balance), dims, boxes, bounds,
+                     controller, d, error);
 }
 
 //------------------------------------------------------------------------------
-bool vtkParaVizPartition::AddGhosts(vtkPointSet* input,
-  const paraviz::Decomposition& d,
-  const std::vector<int>& boxOfRank,
-  vtkMultiProcessController* controller,
-  vtkPolyData* output,
-  std::string& error,
-  ExchangeResult* result,
-  double ghostWidth)
+bool vtkParaVizPartition::Redistribute(vtkPointSet* input, const paraviz::Decomposition& d,
+                                       vtkMultiProcessController* controller, vtkPolyData* output,
+                                       std::string& error, ExchangeResult* result,
+                                       double ghostWidth, bool releaseInput)
 {
-  return ExchangePoints(
-    input, d, controller, output, error, result, ghostWidth, false, &boxOfRank);
+  return ExchangePoints(input, d, controller, output, error, result, ghostWidth, releaseInput,
+                        nullptr);
 }
 
 //------------------------------------------------------------------------------
-bool vtkParaVizPartition::ExtractBox(vtkPointSet* input,
-  const paraviz::Decomposition& d,
-  int box,
-  double ghostWidth,
-  vtkPolyData* output,
-  std::string& error,
-  ExchangeResult* result,
-  bool releaseInput)
+bool vtkParaVizPartition::AddGhosts(vtkPointSet* input, const paraviz::Decomposition& d,
+                                    const std::vector<int>& boxOfRank,
+                                    vtkMultiProcessController* controller, vtkPolyData* output,
+                                    std::string& error, ExchangeResult* result, double ghostWidth)
+{
+  return ExchangePoints(input, d, controller, output, error, result, ghostWidth, false, &boxOfRank);
+}
+
+//------------------------------------------------------------------------------
+bool vtkParaVizPartition::ExtractBox(vtkPointSet* input, const paraviz::Decomposition& d, int box,
+                                     double ghostWidth, vtkPolyData* output, std::string& error,
+                                     ExchangeResult* result, bool releaseInput)
 {
   const double start = Now();
   ExchangeResult stats;
@@ -1002,10 +1087,10 @@ bool vtkParaVizPartition::ExtractBox(vtkPointSet* input,
   bool inPlace = true;
   const double reach = ghostWidth > 0 ? ghostWidth * (1 + GhostWidthSlack) : 0;
   {
-    const Exchange exchange(
-      PlanSends(input, d, box, reach, box, stats, inPlace), 1, MPI_COMM_NULL, true);
+    const Exchange exchange(PlanSends(input, d, box, reach, box, stats, inPlace), 1, MPI_COMM_NULL,
+                            true);
     BuildOutput(input ? input->GetPoints() : nullptr, plan, exchange, ghostWidth > 0, output, stats,
-      releaseInput ? input : nullptr);
+                releaseInput ? input : nullptr);
   }
   AddVertexCells(output);
   stats.GlobalDropped = stats.Dropped;
@@ -1023,9 +1108,8 @@ bool vtkParaVizPartition::ExtractBox(vtkPointSet* input,
 }
 
 //------------------------------------------------------------------------------
-int vtkParaVizPartition::RequestData(vtkInformation*,
-  vtkInformationVector** inputVector,
-  vtkInformationVector* outputVector)
+int vtkParaVizPartition::RequestData(vtkInformation*, vtkInformationVector** inputVector,
+                                     vtkInformationVector* outputVector)
 {
   vtkPointSet* input = vtkPointSet::GetData(inputVector[0], 0);
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
@@ -1040,20 +1124,50 @@ int vtkParaVizPartition::RequestData(vtkInformation*,
   const int P = NumberOfRanks(this->Controller);
   const int rank = LocalRank(this->Controller);
   std::string error;
-  std::array<int, 3> dims;
-  if (!ChooseGrid(this->GridDimensions, P, dims, error))
+  if (this->Balance < 0 || this->Balance > 3)
+  {
+    vtkErrorMacro("Balance " << this->Balance
+                             << " is invalid: use 0 (Uniform), 1 (Slabs), 2 (Bisection) or 3 "
+                                "(Keep).");
+    return 0;
+  }
+  auto balance = static_cast<paraviz::balance::Balance>(this->Balance);
+  // Keep: the data stays where it is if its ranks' bounds form a grid or a bisection.
+  paraviz::Decomposition d;
+  std::vector<int> keptBoxOfRank;
+  if (balance == paraviz::balance::Balance::Keep)
+  {
+    std::string why;
+    if (!KeptLayout(input, this->Controller, d, keptBoxOfRank, why))
+    {
+      if (rank == 0)
+      {
+        vtkWarningMacro("Balance Keep: the ranks' data has no layout ParaViz can order ("
+                        << why << "); redistributing it by Bisection instead.");
+      }
+      balance = paraviz::balance::Balance::Bisection;
+      keptBoxOfRank.clear();
+    }
+  }
+  const bool keep = !keptBoxOfRank.empty();
+  const bool bisection = balance == paraviz::balance::Balance::Bisection;
+  std::array<int, 3> dims{ { P, 1, 1 } };
+  if (!bisection && !ChooseGrid(this->GridDimensions, P, dims, error))
   {
     vtkErrorMacro(<< error);
     return 0;
   }
 
   // Input that already carries ParaViz metadata for this grid (e.g. a ParaViz reader's output)
-  // keeps its decomposition when DomainBounds is automatic, so it stays in place.
+  // keeps its decomposition when DomainBounds is automatic and the cut is uniform, so it stays
+  // in place.
   const double* db = this->DomainBounds;
   const bool userBounds = db[0] < db[1] && db[2] < db[3] && db[4] < db[5];
-  paraviz::Decomposition d;
+  const bool uniform = balance == paraviz::balance::Balance::Uniform;
   double inputGhost = 0.0;
-  if (userBounds || !ReuseInputDecomposition(input, dims, this->Controller, d, inputGhost))
+  if (!keep &&
+      (userBounds || !uniform ||
+       !ReuseInputDecomposition(input, dims, this->Controller, d, inputGhost)))
   {
     double bounds[6];
     if (userBounds)
@@ -1067,9 +1181,16 @@ int vtkParaVizPartition::RequestData(vtkInformation*,
       std::copy(unit, unit + 6, bounds);
     }
     vtkParaVizPartition::PadBounds(bounds);
-    if (!d.SetUniform(dims, { bounds[0], bounds[1], bounds[2], bounds[3], bounds[4], bounds[5] }))
+    const std::array<double, 6> domain{ { bounds[0], bounds[1], bounds[2], bounds[3], bounds[4],
+                                          bounds[5] } };
+    if (uniform && !d.SetUniform(dims, domain))
     {
       vtkErrorMacro("Cannot build the decomposition: " << d.GetError());
+      return 0;
+    }
+    if (!uniform && !BalancedCut(input, balance, dims, P, domain, this->Controller, d, error))
+    {
+      vtkErrorMacro(<< error);
       return 0;
     }
     inputGhost = 0.0;
@@ -1085,8 +1206,11 @@ int vtkParaVizPartition::RequestData(vtkInformation*,
     ghost = radius >= 0 ? radius : inputGhost;
   }
   ExchangeResult stats;
-  if (!vtkParaVizPartition::Redistribute(
-        input, d, this->Controller, output, error, &stats, ghost))
+  const bool exchanged = keep
+    ? vtkParaVizPartition::AddGhosts(input, d, keptBoxOfRank, this->Controller, output, error,
+                                     &stats, ghost)
+    : vtkParaVizPartition::Redistribute(input, d, this->Controller, output, error, &stats, ghost);
+  if (!exchanged)
   {
     vtkErrorMacro("Partition failed: " << error);
     output->Initialize();
@@ -1098,15 +1222,15 @@ int vtkParaVizPartition::RequestData(vtkInformation*,
   }
   if (stats.GlobalDropped > 0 && rank == 0)
   {
-    vtkWarningMacro(
-      "Dropped " << stats.GlobalDropped << " point(s) with non-finite (NaN/Inf) coordinates.");
+    vtkWarningMacro("Dropped " << stats.GlobalDropped
+                               << " point(s) with non-finite (NaN/Inf) coordinates.");
   }
   if (input)
   {
     // Keep the input's field data (e.g. the reader's box), then (re)attach the metadata.
     output->GetFieldData()->PassData(input->GetFieldData());
   }
-  paraviz::metadata::Attach(output, d, rank, ghost);
+  paraviz::metadata::Attach(output, d, keep ? keptBoxOfRank[rank] : rank, ghost);
   paraviz::metadata::AttachGhostStatistics(output, stats.Ghosts, stats.Seconds);
 
   this->NumberOfPointsSent = stats.Sent;
@@ -1125,6 +1249,7 @@ void vtkParaVizPartition::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "GridDimensions: " << this->GridDimensions[0] << " " << this->GridDimensions[1]
      << " " << this->GridDimensions[2] << "\n";
+  os << indent << "Balance: " << this->Balance << "\n";
   os << indent << "DomainBounds:";
   for (int i = 0; i < 6; ++i)
   {

@@ -1,11 +1,22 @@
 /**
  * @class   vtkParaVizPartition
- * @brief   Moves every point to the MPI rank that owns its box on a Px x Py x Pz grid.
+ * @brief   Moves every point to the MPI rank that owns its box of a grid or a bisection.
  *
  * vtkParaVizPartition spatially decomposes point data (atoms) for the ParaViz Render View. The
- * domain (`DomainBounds`, by default the global bounds of the input) is cut uniformly into
- * `GridDimensions` boxes (0 0 0: paraviz::FactorGrid of the number of ranks). Box
- * b = i + Px*(j + Py*k) is owned by MPI rank b, so the product of the grid dimensions must equal
+ * domain (`DomainBounds`, by default the global bounds of the input) is cut, by `Balance`:
+ * - Uniform (default): into `GridDimensions` equal boxes (0 0 0: paraviz::FactorGrid of the
+ *   number of ranks);
+ * - Slabs: into a `GridDimensions` grid whose cuts along each axis give every slab the same
+ *   number of atoms (paraviz::balance::BalancedSlabs, like LAMMPS `balance shift`);
+ * - Bisection: into a k-d tree with the same number of atoms in every leaf, one leaf per rank
+ *   at any rank count (paraviz::balance::BalancedBisection; GridDimensions is not used);
+ * - Keep: no atom moves: the boxes are the ranks' own, recognised from their point bounds
+ *   (paraviz::layout::FromBounds: a grid or a bisection such as RedistributeDataSet's k-d tree),
+ *   and only ghost atoms travel (AddGhosts); data with no such layout is redistributed by
+ *   Bisection instead, with a warning.
+ * The balanced cuts come from a sample of at most paraviz::balance::MaxSample atoms (every
+ * k-th atom of every rank, gathered on all ranks): exact counts below that size, within about
+ * 1% above it. Box b is owned by MPI rank b, so the product of the grid dimensions must equal
  * the number of ranks of the controller; otherwise the filter reports an error and produces no
  * output.
  *
@@ -60,6 +71,7 @@
 #include "vtkPolyDataAlgorithm.h"
 
 #ifndef __VTK_WRAP__
+#include <array>  // for BalancedDecomposition's grid and bounds
 #include <string> // for the helpers' error strings
 #include <vector> // for AddGhosts' box of every rank
 #endif
@@ -91,7 +103,16 @@ public:
 
   ///@{
   /**
-   * Domain xmin xmax ymin ymax zmin zmax that is cut uniformly. If any min >= max (default
+   * How the domain is cut: 0 Uniform (default), 1 Slabs, 2 Bisection, 3 Keep
+   * (paraviz::balance::Balance). Other values are an error.
+   */
+  vtkSetMacro(Balance, int);
+  vtkGetMacro(Balance, int);
+  ///@}
+
+  ///@{
+  /**
+   * Domain xmin xmax ymin ymax zmin zmax that is cut. If any min >= max (default
    * 0 -1 0 -1 0 -1), the global bounds of the input are used (an axis of zero extent is widened
    * by 0.5 on each side).
    */
@@ -213,6 +234,17 @@ public:
     ExchangeResult* result = nullptr,
     bool releaseInput = false);
 
+  /**
+   * Collective over `controller` (null: this rank alone, e.g. a serial read where every piece
+   * holds all atoms). The decomposition of Balance `balance` (1 Slabs: a `dims` grid; 2
+   * Bisection: `boxes` leaves) over `bounds`, cut from a sample of every k-th finite, non-ghost
+   * point of `input` on every rank (k such that at most paraviz::balance::MaxSample points are
+   * gathered, on every rank). False with `error`.
+   */
+  static bool BalancedDecomposition(vtkPointSet* input, int balance,
+    const std::array<int, 3>& dims, int boxes, const std::array<double, 6>& bounds,
+    vtkMultiProcessController* controller, paraviz::Decomposition& d, std::string& error);
+
   /// Widens empty axes (min >= max) of finite bounds by 0.5 on each side, in place.
   static void PadBounds(double bounds[6]);
 #endif
@@ -225,6 +257,7 @@ protected:
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   int GridDimensions[3] = { 0, 0, 0 };
+  int Balance = 0;
   double DomainBounds[6] = { 0, -1, 0, -1, 0, -1 };
   double GhostWidth = -1.0;
   vtkMultiProcessController* Controller = nullptr;

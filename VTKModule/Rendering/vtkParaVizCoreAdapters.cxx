@@ -28,6 +28,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <set>
 
 namespace paraviz
@@ -397,21 +398,13 @@ PixelRectangle DrawnRectangle(vtkRenderer* renderer, int width, int height)
 namespace
 {
 /**
- * Adds the ghost statistics of `data` (itself, else its leaves) to `total`, once per statistics
- * array: the representations of one pipeline (e.g. the active one and a hidden surface) deliver
- * datasets that share their field-data arrays, listed in `counted`.
+ * Calls visit(data); when it returns false and `data` is a composite dataset, goes on with each
+ * of its blocks (depth first).
  */
-void AddGhostStatistics(vtkDataObject* data, GhostStatistics& total, std::set<void*>& counted)
+void VisitBlocks(vtkDataObject* data, const std::function<bool(vtkDataObject*)>& visit)
 {
-  vtkIdType atoms = 0;
-  double seconds = 0;
-  if (metadata::ReadGhostStatistics(data, atoms, seconds))
+  if (visit(data))
   {
-    if (counted.insert(data->GetFieldData()->GetAbstractArray(metadata::GhostAtomsName())).second)
-    {
-      total.Atoms += static_cast<std::uint64_t>(std::max<vtkIdType>(atoms, 0));
-      total.ExchangeSeconds = std::max(total.ExchangeSeconds, seconds);
-    }
     return;
   }
   auto* cd = vtkCompositeDataSet::SafeDownCast(data);
@@ -423,8 +416,49 @@ void AddGhostStatistics(vtkDataObject* data, GhostStatistics& total, std::set<vo
   it.TakeReference(cd->NewIterator());
   for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
   {
-    AddGhostStatistics(it->GetCurrentDataObject(), total, counted);
+    VisitBlocks(it->GetCurrentDataObject(), visit);
   }
+}
+
+/// Adds the points of `data` (a dataset, or the leaves of a composite one) not yet counted.
+void AddPoints(vtkDataObject* data, GhostStatistics& total, std::set<void*>& counted)
+{
+  VisitBlocks(data,
+              [&](vtkDataObject* d)
+              {
+                auto* ds = vtkDataSet::SafeDownCast(d);
+                if (ds && counted.insert(ds).second)
+                {
+                  total.Points += static_cast<std::uint64_t>(ds->GetNumberOfPoints());
+                }
+                return ds != nullptr;
+              });
+}
+
+/**
+ * Adds the ghost statistics of `data` (itself, else its leaves) to `total`, once per statistics
+ * array: the representations of one pipeline (e.g. the active one and a hidden surface) deliver
+ * datasets that share their field-data arrays, listed in `counted`.
+ */
+void AddGhostStatistics(vtkDataObject* data, GhostStatistics& total, std::set<void*>& counted)
+{
+  VisitBlocks(
+    data,
+    [&](vtkDataObject* d)
+    {
+      vtkIdType atoms = 0;
+      double seconds = 0;
+      if (!metadata::ReadGhostStatistics(d, atoms, seconds))
+      {
+        return false;
+      }
+      if (counted.insert(d->GetFieldData()->GetAbstractArray(metadata::GhostAtomsName())).second)
+      {
+        total.Atoms += static_cast<std::uint64_t>(std::max<vtkIdType>(atoms, 0));
+        total.ExchangeSeconds = std::max(total.ExchangeSeconds, seconds);
+      }
+      return true;
+    });
 }
 } // namespace
 
@@ -452,12 +486,13 @@ GhostStatistics GhostStatisticsOf(vtkRenderer* renderer)
 GhostStatistics GhostStatisticsOf(const std::vector<vtkDataObject*>& data)
 {
   GhostStatistics total;
-  std::set<void*> counted;
+  std::set<void*> counted, countedPoints;
   for (vtkDataObject* d : data)
   {
     if (d)
     {
       AddGhostStatistics(d, total, counted);
+      AddPoints(d, total, countedPoints);
     }
   }
   return total;

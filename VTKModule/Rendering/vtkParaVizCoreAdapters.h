@@ -95,6 +95,7 @@ struct GhostStatistics
 {
   std::uint64_t Atoms = 0;    ///< summed over the visible actors' inputs (each source once)
   double ExchangeSeconds = 0; ///< the largest exchange time among them
+  std::uint64_t Points = 0;   ///< the points of those inputs (each dataset once), ghosts included
 };
 
 /**

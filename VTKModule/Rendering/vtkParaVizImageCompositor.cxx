@@ -345,7 +345,8 @@ std::string GlobalStatistics(int frame, paraviz::CompositeMode mode, const parav
     .Add(paraviz::Statistic::Ranks, global.Ranks)
     .Add(paraviz::Statistic::Width, image.Width)
     .Add(paraviz::Statistic::Height, image.Height)
-    .Add(paraviz::Statistic::Partition, paraviz::layout::SourceName(partition.From));
+    .Add(paraviz::Statistic::Partition, paraviz::layout::SourceName(partition.From))
+    .Add(paraviz::Statistic::Layout, paraviz::layout::LayoutName(partition));
   global.Write(line);
   global.WriteDetails(line);
   line.Add(paraviz::Statistic::Order, paraviz::layout::FrontToBack(partition, viewpoint));
@@ -815,6 +816,7 @@ bool vtkParaVizImageCompositor::Composite(const paraviz::Viewpoint& viewpoint, d
   const paraviz::GhostStatistics ghosts = paraviz::GhostStatisticsOf(this->Renderer);
   stats.GhostAtoms = ghosts.Atoms;
   stats.GhostExchangeSeconds = ghosts.ExchangeSeconds;
+  stats.Atoms = ghosts.Points > ghosts.Atoms ? ghosts.Points - ghosts.Atoms : 0;
   const double statisticsStart = MPI_Wtime();
   const paraviz::GlobalFrameStats global =
     paraviz::ReduceFrameStats(comm, stats, internals.Layout.Root);

@@ -2,6 +2,7 @@
 
 #include "vtkParaVizCoreAdapters.h"
 
+#include "PixelSide.h"
 #include "SphereCulling.h"
 
 #include <vtkActor.h>
@@ -126,6 +127,7 @@ uniform vec3 paravizToLocal2;
 uniform vec3 paravizToLocalT;
 uniform vec3 paravizClipLo;
 uniform vec3 paravizClipHi;
+uniform vec4 paravizSide[6];
 //VTK::Normal::Dec)";
 
 /// Fragment: the ray-sphere hit, then the box clip on the first hit in model coordinates
@@ -168,7 +170,17 @@ const char* const HitAndClip = R"(
   {
     vec3 X = vec3(dot(paravizToLocal0, hitVC), dot(paravizToLocal1, hitVC),
       dot(paravizToLocal2, hitVC)) + paravizToLocalT;
-    if (any(lessThan(X, paravizClipLo)) || any(greaterThanEqual(X, paravizClipHi)))
+    bvec3 below = lessThan(X, paravizClipLo);
+    bvec3 above = greaterThanEqual(X, paravizClipHi);
+    // A face seen edge-on is decided by the pixel alone (paraviz::PixelSideFaces).
+    for (int a = 0; a < 3; ++a)
+    {
+      vec4 lo = paravizSide[2 * a];
+      vec4 hi = paravizSide[2 * a + 1];
+      below[a] = lo.w != 0.0 ? dot(lo.xy, gl_FragCoord.xy) + lo.z < 0.0 : below[a];
+      above[a] = hi.w != 0.0 ? dot(hi.xy, gl_FragCoord.xy) + hi.z >= 0.0 : above[a];
+    }
+    if (any(below) || any(above))
     {
       discard;
     }
@@ -341,6 +353,72 @@ protected:
       program->SetUniformMatrix("MCVCMatrix", transposed);
     }
     this->SetClipUniforms(program, localToView);
+    this->SetPixelSideUniforms(program, ren, act, localToView);
+  }
+
+  /**
+   * The faces of the clip region a viewer sees edge-on, decided per pixel (paraviz::PixelSide):
+   * the eye (model coordinates, in double) exactly on a face's plane, or a parallel projection
+   * along it. paravizSide[f] = (A, B, C, 1) for such a face f, (0, 0, 0, 0) otherwise.
+   */
+  void SetPixelSideUniforms(vtkShaderProgram* program, vtkRenderer* ren, vtkActor* act,
+                            vtkMatrix4x4* localToView)
+  {
+    float sides[6][4] = {};
+    if (this->Clip)
+    {
+      vtkCamera* camera = ren->GetActiveCamera();
+      vtkNew<vtkMatrix4x4> modelToWorld, worldToModel;
+      act->GetMatrix(modelToWorld);
+      vtkMatrix4x4::Invert(modelToWorld, worldToModel);
+      paraviz::Viewpoint v;
+      v.Parallel = camera->GetParallelProjection() != 0;
+      const double* eye = camera->GetPosition();
+      const double* dir = camera->GetDirectionOfProjection();
+      const double e[4] = { eye[0], eye[1], eye[2], 1.0 }, d[4] = { dir[0], dir[1], dir[2], 0.0 };
+      double em[4], dm[4];
+      worldToModel->MultiplyPoint(e, em);
+      worldToModel->MultiplyPoint(d, dm);
+      for (int a = 0; a < 3; ++a)
+      {
+        v.Position[a] = act->GetIsIdentity() ? eye[a] : em[a] / em[3];
+        v.Direction[a] = act->GetIsIdentity() ? dir[a] : dm[a];
+      }
+      // NDC (0,0), (1,0), (0,1) at depth 0 back to model coordinates.
+      vtkNew<vtkMatrix4x4> localToClip, clipToLocal;
+      vtkMatrix4x4::Multiply4x4(
+        camera->GetProjectionTransformMatrix(ren->GetTiledAspectRatio(), -1, 1), localToView,
+        localToClip);
+      vtkMatrix4x4::Invert(localToClip, clipToLocal);
+      std::array<std::array<double, 3>, 3> onScreen;
+      const double ndc[3][4] = { { 0, 0, 0, 1 }, { 1, 0, 0, 1 }, { 0, 1, 0, 1 } };
+      for (int k = 0; k < 3; ++k)
+      {
+        double q[4];
+        clipToLocal->MultiplyPoint(ndc[k], q);
+        for (int a = 0; a < 3; ++a)
+        {
+          onScreen[k][a] = q[a] / q[3] + this->LocalOrigin[a];
+        }
+      }
+      int width = 0, height = 0, x = 0, y = 0;
+      ren->GetTiledSizeAndOrigin(&width, &height, &x, &y);
+      std::array<double, 6> region;
+      std::copy(this->ClipRegion, this->ClipRegion + 6, region.begin());
+      const std::array<paraviz::PixelSide, 6> faces = paraviz::PixelSideFaces(
+        v, region, onScreen, { { double(x), double(y), double(width), double(height) } });
+      for (int f = 0; f < 6; ++f)
+      {
+        if (faces[f].ByPixel)
+        {
+          sides[f][0] = static_cast<float>(faces[f].A);
+          sides[f][1] = static_cast<float>(faces[f].B);
+          sides[f][2] = static_cast<float>(faces[f].C);
+          sides[f][3] = 1.0f;
+        }
+      }
+    }
+    program->SetUniform4fv("paravizSide", 6, sides);
   }
 
   /**
