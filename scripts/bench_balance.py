@@ -9,8 +9,10 @@ a cubic cell four particle diameters wide, plus a second particle an eighth as l
 quarters: most of the cell is empty. Written once as a LAMMPS dump, then read three times by the
 ParaViz LAMMPS reader with Balance Uniform, Slabs and Bisection, each shown as ParaViz Spheres in
 its own ParaViz Render View (the others hidden) and rendered over the same orbit of FRAMES
-frames (a full turn). Per layout: the frame statistics of every frame (render_s of the slowest
-rank, render_mean_s, atoms_max, atoms, composite_s, view_render_s: the root's whole render call)
+frames (a full turn), with the spheres' occlusion culling on (Auto, the default here) and, for
+Uniform and Bisection, off (every sphere shaded). Per layout: the frame statistics of every frame (render_s of the slowest
+rank, render_mean_s, capture_s: reading the image back, where llvmpipe finishes drawing,
+atoms_max, atoms, composite_s, view_render_s: the root's whole render call, the frame time)
 into DIR/frames.csv, and the medians into DIR/table.md with the ratios against Uniform. The
 reads are timed too (read_s: the reader's update, parsing and cutting included).
 """
@@ -61,8 +63,10 @@ with open(dump, "w") as f:
 del x, parts
 
 rows, medians = [], {}
-keys = ("render_s", "render_mean_s", "atoms_max", "atoms", "composite_s", "view_render_s")
-for balance in ("Uniform", "Slabs", "Bisection"):
+keys = ("render_s", "render_mean_s", "capture_s", "atoms_max", "atoms", "composite_s",
+        "view_render_s")
+for balance, culling in (("Uniform", 2), ("Slabs", 2), ("Bisection", 2), ("Uniform", 0),
+                         ("Bisection", 0)):
     reader = simple.ParaVizLAMMPSReader(FileName=dump, TypeRadii="1:1.3", Balance=balance)
     t = time.time()
     reader.UpdatePipeline()
@@ -73,43 +77,47 @@ for balance in ("Uniform", "Slabs", "Bisection"):
     view.RemoteRenderThreshold = 0
     rep = simple.Show(reader, view)
     rep.SetRepresentationType("ParaViz Spheres")
+    rep.SphereOcclusionCulling = culling
     simple.Render(view)  # first frame: shaders, buffers
     got = {k: [] for k in keys}
     for i in range(a.frames):
         phi = 2 * math.pi * i / a.frames
-        view.CameraFocalPoint = [0.4 * L] * 3
-        view.CameraPosition = [0.4 * L + 1.6 * L * math.cos(phi), 0.4 * L + 0.9 * L,
-                               0.4 * L + 1.6 * L * math.sin(phi)]
+        view.CameraFocalPoint = [0.5 * L] * 3
+        view.CameraPosition = [0.5 * L + 1.1 * L * math.cos(phi), 0.5 * L + 0.5 * L,
+                               0.5 * L + 1.1 * L * math.sin(phi)]
         view.CameraViewUp = [0, 1, 0]
         view.CameraViewAngle = 30
         simple.Render(view)
         s = paraviz.GetFrameStatistics(view)
-        rows.append([balance, i] + [s.get(k) for k in keys])
+        rows.append([balance, culling, i] + [s.get(k) for k in keys])
         for k in keys:
             got[k].append(float(s.get(k, 0)))
-    medians[balance] = {k: statistics.median(v) for k, v in got.items()}
-    medians[balance]["read_s"] = read_s
-    medians[balance]["layout"] = paraviz.GetFrameStatistics(view).get("layout")
-    simple.SaveScreenshot(os.path.join(a.out, "frame-%s.png" % balance.lower()), view,
-                          ImageResolution=[W, H])
+    label = (balance, culling)
+    medians[label] = {k: statistics.median(v) for k, v in got.items()}
+    medians[label]["read_s"] = read_s
+    medians[label]["layout"] = paraviz.GetFrameStatistics(view).get("layout")
+    if culling:
+        simple.SaveScreenshot(os.path.join(a.out, "frame-%s.png" % balance.lower()), view,
+                              ImageResolution=[W, H])
     simple.Delete(rep)
     simple.Delete(view)
     simple.Delete(reader)
 
 with open(os.path.join(a.out, "frames.csv"), "w") as f:
-    f.write("balance,frame," + ",".join(keys) + "\n")
+    f.write("balance,culling,frame," + ",".join(keys) + "\n")
     for r in rows:
         f.write(",".join(str(v) for v in r) + "\n")
-u = medians["Uniform"]
-lines = ["| Balance | layout | atoms_max / mean | render_s (slowest rank) | vs Uniform | "
-         "render_mean_s | composite_s | view_render_s | vs Uniform | read_s |",
-         "|---|---|---|---|---|---|---|---|---|---|"]
-for b, m in medians.items():
+lines = ["| Balance | occlusion culling | layout | atoms_max / mean | render_s (slowest rank) | "
+         "render_mean_s | capture_s (slowest) | composite_s | view_render_s (frame) | "
+         "vs Uniform | read_s |",
+         "|---|---|---|---|---|---|---|---|---|---|---|"]
+for (b, culling), m in medians.items():
+    u = medians[("Uniform", culling)]
     imb = m["atoms_max"] * N / builtins.max(m["atoms"], 1)
-    lines.append("| %s | %s | %.2f | %.4f | %.2fx | %.4f | %.4f | %.4f | %.2fx | %.2f |" % (
-        b, m["layout"], imb, m["render_s"], m["render_s"] / u["render_s"], m["render_mean_s"],
-        m["composite_s"], m["view_render_s"], m["view_render_s"] / u["view_render_s"],
-        m["read_s"]))
+    lines.append("| %s | %s | %s | %.2f | %.4f | %.4f | %.4f | %.4f | %.4f | %.2fx | %.2f |" % (
+        b, "Auto" if culling else "Off", m["layout"], imb, m["render_s"], m["render_mean_s"],
+        m["capture_s"], m["composite_s"], m["view_render_s"],
+        m["view_render_s"] / u["view_render_s"], m["read_s"]))
 table = "\n".join(lines) + "\n"
 with open(os.path.join(a.out, "table.md"), "w") as f:
     f.write("%d ranks, %d atoms (%.0f A particle in a %.0f A cell), %dx%d, median of %d "
