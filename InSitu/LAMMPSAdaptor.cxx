@@ -101,10 +101,12 @@ vtkSmartPointer<vtkPolyData> OwnedAtoms(void* lmp,
 }
 
 /// Collective: the sub-domain of every rank (sublo/subhi, one allgather).
-std::vector<std::array<double, 6>> AllSubdomains(void* lmp, MPI_Comm comm, int size)
+std::vector<std::array<double, 6>> AllSubdomains(void* lmp, MPI_Comm comm, int size, bool lamda)
 {
-  const double* lo = static_cast<const double*>(lammps_extract_global(lmp, "sublo"));
-  const double* hi = static_cast<const double*>(lammps_extract_global(lmp, "subhi"));
+  const double* lo =
+    static_cast<const double*>(lammps_extract_global(lmp, lamda ? "sublo_lambda" : "sublo"));
+  const double* hi =
+    static_cast<const double*>(lammps_extract_global(lmp, lamda ? "subhi_lambda" : "subhi"));
   std::array<double, 6> mine{ { lo[0], hi[0], lo[1], hi[1], lo[2], hi[2] } };
   std::vector<std::array<double, 6>> all(size);
   MPI_Allgather(mine.data(), 6, MPI_DOUBLE, all.data(), 6, MPI_DOUBLE, comm);
@@ -205,15 +207,29 @@ void LAMMPSAdaptor::Output(int64_t step, int nlocal, const int* tag, double** x)
   const double start = Now();
   vtkSmartPointer<vtkPolyData> owned = OwnedAtoms(this->LAMMPS, nlocal, tag, x, this->TypeRadius);
 
-  // The simulation's decomposition, unless the box is tilted or the sub-domains are no grid.
-  layout::Partition grid;
-  if (lammps_extract_setting(this->LAMMPS, "triclinic"))
+  // The simulation's decomposition: a grid or a bisection of its sub-domains; for a tilted
+  // (triclinic) box the grid LAMMPS cuts in its lamda (fractional) coordinates, made a
+  // parallelepiped grid of the box's cell.
+  const bool triclinic = lammps_extract_setting(this->LAMMPS, "triclinic") != 0;
+  layout::Partition grid =
+    layout::FromSubdomains(AllSubdomains(this->LAMMPS, this->Comm, this->Size, triclinic));
+  if (grid.Valid && triclinic && !grid.Boxes.IsGrid())
   {
-    grid.Reason = "the simulation box is triclinic (tilted sub-domains)";
+    grid.Valid = false;
+    grid.Reason = "the simulation box is triclinic and its sub-domains are no grid (a tilted "
+                  "recursive bisection)";
   }
-  else
+  else if (grid.Valid && triclinic)
   {
-    grid = layout::FromSubdomains(AllSubdomains(this->LAMMPS, this->Comm, this->Size));
+    double lo[3], hi[3], xy, yz, xz;
+    int periodic[3], changing;
+    lammps_extract_box(this->LAMMPS, lo, hi, &xy, &yz, &xz, periodic, &changing);
+    if (!grid.Boxes.SetCell({ { lo[0], lo[1], lo[2] } },
+          { { { hi[0] - lo[0], 0, 0 }, { xy, hi[1] - lo[1], 0 }, { xz, yz, hi[2] - lo[2] } } }))
+    {
+      grid.Valid = false;
+      grid.Reason = "the triclinic box is degenerate: " + grid.Boxes.GetError();
+    }
   }
   auto atoms = vtkSmartPointer<vtkPolyData>::New();
   std::string error;

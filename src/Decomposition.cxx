@@ -110,6 +110,7 @@ bool Decomposition::SetCuts(const std::array<std::vector<double>, 3>& cuts)
   }
   this->Nodes.clear();
   this->Regions.clear();
+  this->CellSet = false;
   this->Valid = true;
   this->Error.clear();
   return true;
@@ -121,8 +122,105 @@ bool Decomposition::Invalid(const std::string& why)
   this->Error = why;
   this->Nodes.clear();
   this->Regions.clear();
+  this->CellSet = false;
   return false;
 }
+
+bool Decomposition::SetCell(const std::array<double, 3>& origin,
+                            const std::array<std::array<double, 3>, 3>& edges)
+{
+  if (!this->Valid || !this->IsGrid())
+  {
+    return this->Invalid("a cell needs a valid grid (SetUniform or SetCuts first)");
+  }
+  const auto& a = edges[0];
+  const auto& b = edges[1];
+  const auto& c = edges[2];
+  // Columns A, B, C: x = origin + H f. Its inverse by cofactors (rows: B x C, C x A, A x B).
+  const std::array<std::array<double, 3>, 3> cross{
+    { { b[1] * c[2] - b[2] * c[1], b[2] * c[0] - b[0] * c[2], b[0] * c[1] - b[1] * c[0] },
+      { c[1] * a[2] - c[2] * a[1], c[2] * a[0] - c[0] * a[2], c[0] * a[1] - c[1] * a[0] },
+      { a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0] } }
+  };
+  const double det = a[0] * cross[0][0] + a[1] * cross[0][1] + a[2] * cross[0][2];
+  const auto norm = [](const std::array<double, 3>& v)
+  { return std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]); };
+  const double scale = norm(a) * norm(b) * norm(c);
+  bool finite = std::isfinite(det) && std::isfinite(scale);
+  for (int k = 0; k < 3; ++k)
+  {
+    finite = finite && std::isfinite(origin[k]);
+  }
+  if (!finite || !(std::fabs(det) > 1e-9 * scale))
+  {
+    return this->Invalid("the cell's edge vectors are not finite or nearly coplanar");
+  }
+  this->CellOrigin = origin;
+  this->CellEdges = edges;
+  for (int r = 0; r < 3; ++r)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      this->Inverse[r][k] = cross[r][k] / det;
+    }
+    this->InverseRowNorm[r] = norm(this->Inverse[r]);
+  }
+  this->CellSet = true;
+  return true;
+}
+
+std::array<double, 3> Decomposition::ToGrid(const double p[3]) const
+{
+  if (!this->CellSet)
+  {
+    return { { p[0], p[1], p[2] } };
+  }
+  const double d[3] = { p[0] - this->CellOrigin[0], p[1] - this->CellOrigin[1],
+                        p[2] - this->CellOrigin[2] };
+  std::array<double, 3> f{};
+  for (int r = 0; r < 3; ++r)
+  {
+    f[r] = this->Inverse[r][0] * d[0] + this->Inverse[r][1] * d[1] + this->Inverse[r][2] * d[2];
+  }
+  return f;
+}
+
+std::array<double, 3> Decomposition::DirectionToGrid(const std::array<double, 3>& d) const
+{
+  if (!this->CellSet)
+  {
+    return d;
+  }
+  std::array<double, 3> f{};
+  for (int r = 0; r < 3; ++r)
+  {
+    f[r] = this->Inverse[r][0] * d[0] + this->Inverse[r][1] * d[1] + this->Inverse[r][2] * d[2];
+  }
+  return f;
+}
+
+namespace
+{
+/// The Cartesian bounds of the grid-coordinate box `g` mapped through the cell (8 corners).
+std::array<double, 6> CellBounds(const std::array<double, 6>& g, const std::array<double, 3>& o,
+                                 const std::array<std::array<double, 3>, 3>& e)
+{
+  const double inf = std::numeric_limits<double>::infinity();
+  std::array<double, 6> b{ { inf, -inf, inf, -inf, inf, -inf } };
+  for (int corner = 0; corner < 8; ++corner)
+  {
+    const double f[3] = { g[(corner & 1) ? 1 : 0], g[(corner & 2) ? 3 : 2],
+                          g[(corner & 4) ? 5 : 4] };
+    for (int a = 0; a < 3; ++a)
+    {
+      const double x = o[a] + f[0] * e[0][a] + f[1] * e[1][a] + f[2] * e[2][a];
+      b[2 * a] = std::min(b[2 * a], x);
+      b[2 * a + 1] = std::max(b[2 * a + 1], x);
+    }
+  }
+  return b;
+}
+} // namespace
 
 bool Decomposition::SetBisection(const std::array<double, 6>& bounds,
                                  const std::vector<BisectionNode>& nodes)
@@ -199,6 +297,7 @@ bool Decomposition::SetBisection(const std::array<double, 6>& bounds,
     return this->Invalid("the bisection has nodes outside its tree");
   }
   this->Nodes = nodes;
+  this->CellSet = false;
   this->TreeBounds = bounds;
   this->Regions = std::move(regions);
   this->Dims = { { 0, 0, 0 } };
@@ -222,7 +321,8 @@ std::string Decomposition::Describe() const
   std::ostringstream s;
   if (this->IsGrid())
   {
-    s << this->Dims[0] << "x" << this->Dims[1] << "x" << this->Dims[2];
+    s << this->Dims[0] << "x" << this->Dims[1] << "x" << this->Dims[2]
+      << (this->CellSet ? " cell" : "");
   }
   else
   {
@@ -264,22 +364,26 @@ void Decomposition::BoxesWithinReach(const double p[3], double reach, std::vecto
     return;
   }
   const double inf = std::numeric_limits<double>::infinity();
+  // In grid coordinates; a parallelepiped's faces are as far from a point as its grid
+  // coordinate's distance over GridReach (the inverse cell's row norm).
+  const std::array<double, 3> g = this->ToGrid(p);
   std::array<int, 3> first{}, last{};
   for (int a = 0; a < 3; ++a)
   {
     const std::vector<double>& c = this->Cuts[a];
     const int n = this->Dims[a];
+    const double r = reach * this->GridReach(a);
     // Candidates: SlabOf brackets the slabs (clamped: the end slabs reach to infinity); one
     // below covers a point exactly at reach. Each is then checked exactly.
-    const int lo = std::min(std::max(this->SlabOf(a, p[a] - reach) - 1, 0), n - 1);
-    const int hi = std::min(std::max(this->SlabOf(a, p[a] + reach), 0), n - 1);
+    const int lo = std::min(std::max(this->SlabOf(a, g[a] - r) - 1, 0), n - 1);
+    const int hi = std::min(std::max(this->SlabOf(a, g[a] + r), 0), n - 1);
     first[a] = n;
     last[a] = -1;
     for (int i = lo; i <= hi; ++i)
     {
       const double slabLo = i == 0 ? -inf : c[i];
       const double slabHi = i == n - 1 ? inf : c[i + 1];
-      if (p[a] >= slabLo - reach && p[a] <= slabHi + reach)
+      if (g[a] >= slabLo - r && g[a] <= slabHi + r)
       {
         first[a] = std::min(first[a], i);
         last[a] = std::max(last[a], i);
@@ -307,7 +411,7 @@ std::vector<double> Decomposition::Pack() const
   }
   if (this->IsGrid())
   {
-    packed.push_back(0.0);
+    packed.push_back(this->CellSet ? 2.0 : 0.0);
     for (int a = 0; a < 3; ++a)
     {
       packed.push_back(this->Dims[a]);
@@ -315,6 +419,14 @@ std::vector<double> Decomposition::Pack() const
     for (int a = 0; a < 3; ++a)
     {
       packed.insert(packed.end(), this->Cuts[a].begin(), this->Cuts[a].end());
+    }
+    if (this->CellSet)
+    {
+      packed.insert(packed.end(), this->CellOrigin.begin(), this->CellOrigin.end());
+      for (const auto& e : this->CellEdges)
+      {
+        packed.insert(packed.end(), e.begin(), e.end());
+      }
     }
     return packed;
   }
@@ -333,8 +445,9 @@ bool Decomposition::Unpack(const std::vector<double>& v)
 {
   const auto whole = [](double x)
   { return std::isfinite(x) && x == std::floor(x) && std::fabs(x) < 1e9; };
-  if (v.size() >= 4 && v[0] == 0.0)
+  if (v.size() >= 4 && (v[0] == 0.0 || v[0] == 2.0))
   {
+    const bool cell = v[0] == 2.0;
     std::array<std::vector<double>, 3> cuts;
     size_t at = 4;
     for (int a = 0; a < 3; ++a)
@@ -348,7 +461,24 @@ bool Decomposition::Unpack(const std::vector<double>& v)
                      v.begin() + static_cast<std::ptrdiff_t>(at + m));
       at += m;
     }
-    return at == v.size() ? this->SetCuts(cuts) : this->Invalid("a packed grid is malformed");
+    if (at + (cell ? 12 : 0) != v.size() || !this->SetCuts(cuts))
+    {
+      return this->Invalid("a packed grid is malformed");
+    }
+    if (!cell)
+    {
+      return true;
+    }
+    std::array<double, 3> origin;
+    std::array<std::array<double, 3>, 3> edges;
+    std::copy(v.begin() + static_cast<std::ptrdiff_t>(at),
+              v.begin() + static_cast<std::ptrdiff_t>(at + 3), origin.begin());
+    for (int e = 0; e < 3; ++e)
+    {
+      std::copy(v.begin() + static_cast<std::ptrdiff_t>(at + 3 + 3 * e),
+                v.begin() + static_cast<std::ptrdiff_t>(at + 6 + 3 * e), edges[e].begin());
+    }
+    return this->SetCell(origin, edges);
   }
   if (v.size() >= 12 && v[0] == 1.0 && (v.size() - 7) % 5 == 0)
   {
@@ -382,7 +512,7 @@ std::array<double, 6> Decomposition::GetBounds() const
     b[2 * a] = this->Cuts[a].front();
     b[2 * a + 1] = this->Cuts[a].back();
   }
-  return b;
+  return this->CellSet ? CellBounds(b, this->CellOrigin, this->CellEdges) : b;
 }
 
 std::array<double, 6> Decomposition::GetBoxBounds(int box) const
@@ -403,7 +533,29 @@ std::array<double, 6> Decomposition::GetBoxBounds(int box) const
     b[2 * a] = this->Cuts[a][ijk[a]];
     b[2 * a + 1] = this->Cuts[a][ijk[a] + 1];
   }
-  return b;
+  return this->CellSet ? CellBounds(b, this->CellOrigin, this->CellEdges) : b;
+}
+
+std::array<double, 6> Decomposition::GetReachBounds(int box, double reach) const
+{
+  if (!this->CellSet)
+  {
+    std::array<double, 6> b = this->GetBoxBounds(box);
+    for (int a = 0; a < 3; ++a)
+    {
+      b[2 * a] -= reach;
+      b[2 * a + 1] += reach;
+    }
+    return b;
+  }
+  const auto ijk = this->BoxCoords(box);
+  std::array<double, 6> g{};
+  for (int a = 0; a < 3; ++a)
+  {
+    g[2 * a] = this->Cuts[a][ijk[a]] - reach * this->GridReach(a);
+    g[2 * a + 1] = this->Cuts[a][ijk[a] + 1] + reach * this->GridReach(a);
+  }
+  return CellBounds(g, this->CellOrigin, this->CellEdges);
 }
 
 int Decomposition::SlabOf(int axis, double x) const
@@ -438,7 +590,11 @@ int Decomposition::OwnerOf(const double p[3]) const
     {
       return -1;
     }
-    ijk[a] = std::min(std::max(this->SlabOf(a, p[a]), 0), this->Dims[a] - 1);
+  }
+  const std::array<double, 3> g = this->ToGrid(p);
+  for (int a = 0; a < 3; ++a)
+  {
+    ijk[a] = std::min(std::max(this->SlabOf(a, g[a]), 0), this->Dims[a] - 1);
   }
   return this->BoxIndex(ijk);
 }

@@ -42,6 +42,14 @@ struct BisectionNode
  * [Cuts[a][i], Cuts[a][i+1]]. Box (i,j,k) has the linear index i + Px*(j + Py*k), which is also its
  * MPI rank unless a caller supplies another mapping.
  *
+ * Parallelepiped grid (SetCell after SetUniform/SetCuts): the same grid in the fractional
+ * coordinates f of a cell, x = Origin + f0 A + f1 B + f2 C (a triclinic simulation box and the
+ * grid LAMMPS builds in its lamda coordinates). Cuts, SlabOf and OwnedRegion are then fractional
+ * ("grid coordinates": ToGrid maps a point there); GetBounds and GetBoxBounds stay Cartesian
+ * (the axis-aligned bounds of the parallelepipeds). An affine map keeps planes planes, so every
+ * rule of the axis-aligned grid (visibility order, reduction, clip, ghosts) holds in grid
+ * coordinates.
+ *
  * Bisection: node 0 is the root; every split cuts its region in two at a plane strictly inside
  * it; box b is the leaf with Box == b (every box 0..N-1 exactly once). A grid is a bisection too,
  * but keeps its own form: its visibility order (Table 1), reduction (Table 2) and swap use the
@@ -65,6 +73,24 @@ public:
    * exactly once.
    */
   bool SetBisection(const std::array<double, 6>& bounds, const std::vector<BisectionNode>& nodes);
+  /**
+   * Makes the current grid a parallelepiped grid: its cuts become fractional coordinates of
+   * the cell with corner `origin` and edge vectors edges[0..2] (A, B, C). False (object
+   * invalid) for a bisection or a degenerate cell (edges not finite or nearly coplanar).
+   */
+  bool SetCell(const std::array<double, 3>& origin,
+               const std::array<std::array<double, 3>, 3>& edges);
+  /// A parallelepiped grid (SetCell).
+  bool HasCell() const { return this->CellSet; }
+  const std::array<double, 3>& GetCellOrigin() const { return this->CellOrigin; }
+  const std::array<std::array<double, 3>, 3>& GetCellEdges() const { return this->CellEdges; }
+  /// A model point in grid coordinates (fractional for a cell; itself otherwise).
+  std::array<double, 3> ToGrid(const double p[3]) const;
+  /// A direction in grid coordinates (the cell's inverse linear map; itself otherwise).
+  std::array<double, 3> DirectionToGrid(const std::array<double, 3>& d) const;
+  /// How far a Cartesian distance reaches along grid axis a: |row a of the inverse cell| (1
+  /// without a cell); a sphere of radius r reaches grid planes within r * GridReach(a).
+  double GridReach(int axis) const { return this->CellSet ? this->InverseRowNorm[axis] : 1.0; }
 
   bool IsValid() const { return this->Valid; }
   /// Why the last Set* failed (empty when valid).
@@ -73,7 +99,8 @@ public:
   bool IsGrid() const { return this->Nodes.empty(); }
   /// The tree of a bisection (empty for a grid).
   const std::vector<BisectionNode>& GetBisection() const { return this->Nodes; }
-  /// "2x2x1" for a grid, "bisection of 7" for a tree: the layout in the `partition` statistic.
+  /// "2x2x1" for a grid ("2x2x1 cell" for a parallelepiped one), "bisection of 7" for a tree:
+  /// the layout in the `partition` statistic.
   std::string Describe() const;
 
   /// Grid only: {Px, Py, Pz} ({0, 0, 0} for a bisection).
@@ -84,6 +111,10 @@ public:
   std::array<double, 6> GetBounds() const;
   /// The box's part of the domain (its owned region clipped to GetBounds()).
   std::array<double, 6> GetBoxBounds(int box) const;
+  /// The Cartesian bounds of every point within Cartesian distance `reach` of each face plane
+  /// of the box (what BoxesWithinReach lets in as ghosts): GetBoxBounds grown by reach, or for a
+  /// parallelepiped the bounds of its fractional box grown by reach * GridReach per axis.
+  std::array<double, 6> GetReachBounds(int box, double reach) const;
 
   /**
    * Every box whose owned region (OwnedRegion) grown by reach >= 0 contains p (closed), in
@@ -140,6 +171,12 @@ private:
   std::vector<BisectionNode> Nodes;
   std::array<double, 6> TreeBounds{ { 0, 0, 0, 0, 0, 0 } };
   std::vector<std::array<double, 6>> Regions;
+  // Parallelepiped grid: the cell and its inverse (grid coordinates = Inverse (x - Origin)).
+  bool CellSet = false;
+  std::array<double, 3> CellOrigin{ { 0, 0, 0 } };
+  std::array<std::array<double, 3>, 3> CellEdges{};
+  std::array<std::array<double, 3>, 3> Inverse{};
+  std::array<double, 3> InverseRowNorm{ { 1, 1, 1 } };
 };
 
 /**

@@ -99,12 +99,11 @@ std::string PointsOutsideBoxes(const std::vector<RankRow>& rows, const Decomposi
     {
       continue;
     }
-    const auto box = metadata.GetBoxBounds(rows[i].Box);
-    const double tol = rows[i].GhostWidth + eps;
+    // Where its ghosts may lie: within the ghost width of each face (of a parallelepiped too).
+    const auto box = metadata.GetReachBounds(rows[i].Box, rows[i].GhostWidth + eps);
     for (int a = 0; a < 3; ++a)
     {
-      if (rows[i].Bounds[2 * a] < box[2 * a] - tol ||
-          rows[i].Bounds[2 * a + 1] > box[2 * a + 1] + tol)
+      if (rows[i].Bounds[2 * a] < box[2 * a] || rows[i].Bounds[2 * a + 1] > box[2 * a + 1])
       {
         std::ostringstream s;
         s << "rank " << i << "'s data reaches beyond its box " << rows[i].Box
@@ -249,7 +248,13 @@ std::string LayoutName(const Partition& p)
   {
     return "none";
   }
-  return p.Boxes.IsGrid() ? p.Boxes.Describe() : "bisection";
+  if (!p.Boxes.IsGrid())
+  {
+    return "bisection";
+  }
+  const auto& d = p.Boxes.GetDims();
+  return std::to_string(d[0]) + "x" + std::to_string(d[1]) + "x" + std::to_string(d[2]) +
+    (p.Boxes.HasCell() ? "-cell" : "");
 }
 
 std::string Status(const Partition& p)

@@ -75,8 +75,8 @@ struct Partition
   std::vector<int> BoxOfRank;
 };
 
-/// The `layout` statistic: "2x2x1" for a grid, "bisection" for a k-d tree, "none" for the
-/// trivial partition and one that is not valid.
+/// The `layout` statistic (one word): "2x2x1" for a grid, "2x2x1-cell" for a parallelepiped
+/// grid, "bisection" for a k-d tree, "none" for the trivial partition and one that is not valid.
 std::string LayoutName(const Partition& p);
 
 /// "metadata 2x2x1", "bounds 3x1x1", "subdomains bisection of 7" (source and

@@ -18,7 +18,14 @@ std::array<PixelSide, 6> PixelSideFaces(const Viewpoint& v, const std::array<dou
   {
     const int a = f / 2;
     const double plane = region[f];
-    const bool edgeOn = v.Parallel ? v.Direction[a] == 0.0 : v.Position[a] == plane;
+    // On the plane up to the rounding of a change of coordinates (a tilted cell's fractional
+    // ones): the order and the per-pixel side then agree (docs/design.md).
+    const double tolerance = 1e-12 * (1.0 + std::fabs(plane) + std::fabs(v.Position[a]));
+    const bool edgeOn = v.Parallel ? std::fabs(v.Direction[a]) <= 1e-12 * std::sqrt(
+                                       v.Direction[0] * v.Direction[0] +
+                                       v.Direction[1] * v.Direction[1] +
+                                       v.Direction[2] * v.Direction[2])
+                                   : std::fabs(v.Position[a] - plane) <= tolerance;
     if (!std::isfinite(plane) || !edgeOn)
     {
       continue;

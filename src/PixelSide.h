@@ -30,8 +30,10 @@ struct PixelSide
 /**
  * The six faces of `region` ({xlo, xhi, ylo, yhi, zlo, zhi}, infinite faces allowed: never by
  * pixel) for viewer `v` (the eye or the view direction, in the region's coordinates). A face is
- * ByPixel when it is finite and the eye lies exactly on its plane (perspective) or the view
- * direction has exactly no component along its normal (parallel). Then f comes from `onScreen`:
+ * ByPixel when it is finite and the eye lies on its plane (perspective) or the view direction
+ * has no component along its normal (parallel), both up to 1e-12 relative (the rounding of a
+ * change of coordinates, e.g. into a tilted cell's fractions; an eye that close to the plane
+ * sees no ray cross it anywhere but at the eye). Then f comes from `onScreen`:
  * the points, in the region's coordinates, that the NDC positions (0,0), (1,0) and (0,1) of one
  * depth unproject to (a perspective ray's direction or a parallel ray's position is affine in
  * NDC at a fixed depth), and `viewport` = {x, y, width, height} of the renderer in window pixels.

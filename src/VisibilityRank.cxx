@@ -9,17 +9,21 @@ namespace paraviz
 
 std::array<int, 3> ViewerCell(const Decomposition& d, const Viewpoint& v)
 {
+  // In grid coordinates (a parallelepiped grid's fractional ones: an affine map keeps the
+  // planes, the order of the slabs along a ray and the side a direction comes from).
+  const std::array<double, 3> eye = d.ToGrid(v.Position.data());
+  const std::array<double, 3> dir = d.DirectionToGrid(v.Direction);
   std::array<int, 3> cell{};
   for (int a = 0; a < 3; ++a)
   {
     if (v.Parallel)
     {
       // The viewer sits at infinity opposite to the view direction.
-      cell[a] = v.Direction[a] < 0 ? d.GetDims()[a] : -1;
+      cell[a] = dir[a] < 0 ? d.GetDims()[a] : -1;
     }
     else
     {
-      cell[a] = d.SlabOf(a, v.Position[a]);
+      cell[a] = d.SlabOf(a, eye[a]);
     }
   }
   return cell;

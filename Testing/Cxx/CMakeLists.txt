@@ -2,6 +2,7 @@
 add_executable(paraviz_core_tests
   TestBalance.cxx
   TestBisection.cxx
+  TestParallelepiped.cxx
   TestDecomposition.cxx
   TestLayout.cxx
   TestLocalOrigin.cxx

@@ -251,7 +251,8 @@ inline paraviz::Decomposition CheckMetadata(vtkPolyData* out,
   return d;
 }
 
-/// Every point of `out` lies in box `box` of `d` (closed box) or, outside the domain, clamps to it.
+/// Every point of `out` lies in box `box` of `d` (closed box) or, outside the domain, clamps to it;
+/// for a parallelepiped grid `dom` and the test are in its fractional coordinates.
 inline void CheckOwnership(vtkPolyData* out,
   const paraviz::Decomposition& d,
   const double dom[6],
@@ -267,7 +268,9 @@ inline void CheckOwnership(vtkPolyData* out,
   {
     double p[3];
     out->GetPoint(i, p);
-    const int expected = ExpectedBox(d.GetDims(), dom, p);
+    // In the decomposition's grid coordinates (a tilted cell's fractions; else the point).
+    const std::array<double, 3> g = d.ToGrid(p);
+    const int expected = ExpectedBox(d.GetDims(), dom, g.data());
     if (expected != box || d.OwnerOf(p) != box)
     {
       if (bad++ < 3)

@@ -372,6 +372,49 @@ void CheckAtomsOutsideTheLattice(vtkMultiProcessController* c, const std::string
   f.CheckStep(0, 0, domain.data(), none);
 }
 
+/**
+ * An extended XYZ file with a non-orthogonal Lattice (b tilted by 30 degrees towards a, c
+ * towards b): cut into parallelepipeds in the lattice's fractional coordinates, every atom on
+ * the rank of the parallelepiped that holds it, the metadata carrying the cell (origin 0).
+ */
+void CheckTiltedLattice(vtkMultiProcessController* c, const std::string& prefix)
+{
+  const double L[9] = { 10, 0, 0, 5.7735, 10, 0, 0, 2.5, 4 };
+  std::ostringstream text;
+  text << NAtoms << "\nLattice=\"";
+  for (int i = 0; i < 9; ++i)
+  {
+    text << (i ? " " : "") << L[i];
+  }
+  text << "\" Properties=species:S:1:pos:R:3:id:I:1\n";
+  for (int id = 1; id <= NAtoms; ++id)
+  {
+    // Fractions spread over the cell (Pos's box is 10 x 20 x 2 from (-5, 0, 1)).
+    double p[3];
+    Pos(id, 0, p);
+    const double f[3] = { (p[0] + 5) / 10, p[1] / 20, (p[2] - 1) / 2 };
+    text << (id % 2 ? "Al" : "O");
+    for (int a = 0; a < 3; ++a)
+    {
+      text << " " << Fmt(f[0] * L[a] + f[1] * L[3 + a] + f[2] * L[6 + a]);
+    }
+    text << " " << id << "\n";
+  }
+  const std::string name = prefix + "tilted.extxyz";
+  WriteFile(c, name, text.str());
+  vtkNew<vtkParaVizXYZReader> reader;
+  reader->SetFileName(name.c_str());
+  vtkSmartPointer<vtkPolyData> out = ReadParallel(reader.Get(), c);
+  const double unit[6] = { 0, 1, 0, 1, 0, 1 };
+  paraviz::Decomposition d = CheckMetadata(
+    out, paraviz::FactorGrid(c->GetNumberOfProcesses()), unit, c->GetLocalProcessId(), "tilted");
+  PVT_CHECK(d.HasCell() && d.GetCellOrigin() == (std::array<double, 3>{ { 0, 0, 0 } }) &&
+      d.GetCellEdges()[1][0] == L[3] && d.GetCellEdges()[2][1] == L[7],
+    "tilted: the metadata has no cell, or not the lattice's");
+  CheckOwnership(out, d, unit, c->GetLocalProcessId(), "tilted");
+  PVT_CHECK(SumAll(c, out->GetNumberOfPoints()) >= NAtoms, "tilted: atoms lost");
+}
+
 /// Sum over the ranks of a reader counter.
 long long SumCounter(vtkMultiProcessController* c, vtkTypeInt64 value)
 {
@@ -865,7 +908,8 @@ int main(int argc, char* argv[])
     PVT_CHECK(ix, "unwrapped: ix is not an int array");
   }
 
-  // 4. Triclinic box with scaled coordinates: x = xlo + xs lx + ys xy + zs xz, ...
+  // 4. Triclinic box with scaled coordinates: x = xlo + xs lx + ys xy + zs xz, ..., cut into
+  //    parallelepipeds (the cell's fractional coordinates)
   {
     const std::string name = prefix + "triclinic.lammpstrj";
     const double xy = 2.0, xz = -1.0, yz = 0.5;
@@ -918,13 +962,22 @@ int main(int argc, char* argv[])
     Observe(reader, messages);
     reader->SetFileName(name.c_str());
     vtkSmartPointer<vtkPolyData> out = ReadParallel(reader.Get(), c);
-    const double bbox[6] = { -5 + std::min({ 0.0, xy, xz, xy + xz }),
-      5 + std::max({ 0.0, xy, xz, xy + xz }),
-      std::min(0.0, yz),
-      20 + std::max(0.0, yz),
-      1,
-      3 };
-    CheckRead(c, out, bbox, expected, "triclinic");
+    // Cut in the cell's fractional coordinates (every atom inside: [0, 1]^3), a parallelepiped
+    // grid with the cell's corner and edges.
+    const double unit[6] = { 0, 1, 0, 1, 0, 1 };
+    CheckRead(c, out, unit, expected, "triclinic");
+    paraviz::Decomposition tilted;
+    int tiltedBox = -1;
+    PVT_CHECK(paraviz::metadata::Read(out, tilted, tiltedBox) && tilted.HasCell(),
+      "triclinic: no parallelepiped grid in the metadata");
+    if (tilted.HasCell())
+    {
+      const std::array<std::array<double, 3>, 3> edges{ { { { 10, 0, 0 } }, { { xy, 20, 0 } },
+        { { xz, yz, 2 } } } };
+      PVT_CHECK(tilted.GetCellOrigin() == (std::array<double, 3>{ { -5, 0, 1 } }) &&
+          tilted.GetCellEdges() == edges,
+        "triclinic: the cell's corner or edges are wrong");
+    }
     PVT_CHECK(Field(out, "LAMMPSTilt", 0) == xy && Field(out, "LAMMPSTilt", 1) == xz &&
         Field(out, "LAMMPSTilt", 2) == yz,
       "triclinic: LAMMPSTilt wrong");
@@ -932,11 +985,8 @@ int main(int argc, char* argv[])
         Field(out, "LAMMPSBox", 3) == 20,
       "triclinic: LAMMPSBox wrong: " << Field(out, "LAMMPSBox", 0) << " "
                                      << Field(out, "LAMMPSBox", 1));
-    if (rank == 0)
-    {
-      PVT_CHECK(messages->Warnings.find("triclinic") != std::string::npos,
-        "triclinic: no warning about the tilt: '" << messages->Warnings << "'");
-    }
+    PVT_CHECK(messages->Warnings.empty(),
+      "triclinic: a warning about a cell that is read as it is: '" << messages->Warnings << "'");
     auto* boundary =
       vtkStringArray::SafeDownCast(out->GetFieldData()->GetAbstractArray("LAMMPSBoundary"));
     PVT_CHECK(boundary && boundary->GetValue(0) == "pp pp ff", "triclinic: LAMMPSBoundary");
@@ -1261,8 +1311,9 @@ int main(int argc, char* argv[])
 
   // 9. Incomplete last steps, malformed steps in the middle.
   CheckIncompleteAndMalformedSteps(c, prefix);
-  // 10. Atoms outside their cell.
+  // 10. Atoms outside their cell; a tilted lattice.
   CheckAtomsOutsideTheLattice(c, prefix);
+  CheckTiltedLattice(c, prefix);
   // 11. Bytes read: one index, each step's byte range read about once.
   CheckBytesRead(c, prefix);
   // 12. Radii: the maps, the columns, the table, the scale, the ghost width; refusals.

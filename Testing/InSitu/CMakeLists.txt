@@ -47,11 +47,12 @@ paraviz_insitu_test(paraviz_insitu_np2_loop 2 --var loop yes)
 set(PARAVIZ_INSITU_EXPECT --expect-count "Compositing with IceT instead" 0)
 paraviz_insitu_test(paraviz_insitu_np3_tiled 3 --var tiled yes --layout bisection)
 paraviz_insitu_test(paraviz_insitu_np5_tiled 5 --var tiled yes --layout bisection)
-# A triclinic box (xy = 2) on 3 ranks along x: tilted sub-domains, the other fallback.
-set(PARAVIZ_INSITU_EXPECT --expect-count "Compositing with IceT instead" 1
-  --expect "in situ from LAMMPS: the simulation box is triclinic")
-paraviz_insitu_test(paraviz_insitu_np3_triclinic_fallback 3 --var triclinic yes --var px 3
-  --var py 1 --var pz 1 --fallback)
+# A triclinic box (xy = 2): LAMMPS cuts it in lamda coordinates, ParaViz composites the
+# parallelepipeds (layout 3x1x1-cell, 2x2x1-cell) by visibility order, exact, no fallback.
+paraviz_insitu_test(paraviz_insitu_np3_triclinic 3 --var triclinic yes --var px 3
+  --var py 1 --var pz 1 --layout 3x1x1-cell)
+paraviz_insitu_test(paraviz_insitu_np4_triclinic 4 --var triclinic yes --var px 2
+  --var py 2 --var pz 1 --layout 2x2x1-cell)
 unset(PARAVIZ_INSITU_EXPECT)
 
 # A test script of Testing/InSitu run by INTERPRETER with the common arguments at RANKS ranks,

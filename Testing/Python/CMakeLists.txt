@@ -217,6 +217,16 @@ foreach (n IN ITEMS 2 3 4 6 7 8)
     ${_mpi} -np ${n} -x PARAVIZ_PLUGIN_DIR -x LP_NUM_THREADS
     "${PARAVIZ_PVBATCH}" --disable-xdisplay-test "${_dir}/test_pvbatch_exact.py")
 endforeach ()
+# A triclinic cell cut into parallelepipeds (its fractional coordinates), exact: a LAMMPS dump
+# tilted by xy, xz and yz read by the ParaViz LAMMPS reader, ParaViz Spheres clipped to the tilted
+# faces, against the one-rank render for nine cameras (along each edge, the eye on a tilted cut).
+foreach (n IN ITEMS 2 3 4 6 7 8)
+  paraviz_python_test(paraviz_pvbatch_triclinic_np${n} ${n}
+    ${_driver} --expect "triclinic test passed on ${n} rank(s)" --
+    ${_mpi} -np ${n} -x PARAVIZ_PLUGIN_DIR -x LP_NUM_THREADS
+    "${PARAVIZ_PVBATCH}" --disable-xdisplay-test "${_dir}/test_pvbatch_triclinic.py")
+endforeach ()
+
 # Balanced and kept decompositions, exact: a nanoparticle in vacuum partitioned by Bisection
 # (k-d tree, equal atoms per rank) and Slabs, and ParaView's Redistribute DataSet kept in place
 # (Balance Keep), against the one-rank render for eight cameras (eyes on the first split

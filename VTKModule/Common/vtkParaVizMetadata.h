@@ -10,6 +10,10 @@
 //                            xmin xmax ymin ymax zmin zmax, then per node of the tree (node 0 the
 //                            root) axis split low high box; axis -1 for a leaf
 //                            (paraviz::Decomposition::Pack without its leading kind)
+//   "ParaVizCell"            vtkDoubleArray, 12 values (optional, a grid only): the cuts are
+//                            fractional coordinates of the parallelepiped cell with this corner
+//                            (3 values) and these edge vectors A, B, C (3 x 3 values), a
+//                            triclinic simulation box: x = corner + f0 A + f1 B + f2 C
 //   "ParaVizGhostWidth"      vtkDoubleArray, 1 value: how far (world units) this rank's geometry
 //                            may reach beyond its box (the largest sphere radius); 0 if unknown
 //
@@ -57,6 +61,10 @@ inline const char* GhostWidthName()
 inline const char* BisectionName()
 {
   return "ParaVizBisection";
+}
+inline const char* CellName()
+{
+  return "ParaVizCell";
 }
 
 inline const char* GhostAtomsName()
@@ -161,6 +169,22 @@ inline void Attach(vtkDataObject* data, const Decomposition& d, int box, double 
   {
     fd->RemoveArray(BisectionName());
   }
+  fd->RemoveArray(CellName());
+  if (d.HasCell())
+  {
+    vtkNew<vtkDoubleArray> cell;
+    cell->SetName(CellName());
+    cell->SetNumberOfValues(12);
+    for (int k = 0; k < 3; ++k)
+    {
+      cell->SetValue(k, d.GetCellOrigin()[k]);
+      for (int e = 0; e < 3; ++e)
+      {
+        cell->SetValue(3 + 3 * e + k, d.GetCellEdges()[e][k]);
+      }
+    }
+    fd->AddArray(cell);
+  }
   for (int a = 0; a < 3 && d.IsGrid(); ++a)
   {
     vtkNew<vtkDoubleArray> cuts;
@@ -227,6 +251,24 @@ inline bool Read(vtkDataObject* data, Decomposition& d, int& box, double* ghostW
     if (!result.SetCuts(cuts))
     {
       return false;
+    }
+    auto* cell = vtkDoubleArray::SafeDownCast(fd->GetAbstractArray(CellName()));
+    if (cell)
+    {
+      std::array<double, 3> origin;
+      std::array<std::array<double, 3>, 3> edges;
+      for (int k = 0; k < 3 && cell->GetNumberOfValues() == 12; ++k)
+      {
+        origin[k] = cell->GetValue(k);
+        for (int e = 0; e < 3; ++e)
+        {
+          edges[e][k] = cell->GetValue(3 + 3 * e + k);
+        }
+      }
+      if (cell->GetNumberOfValues() != 12 || !result.SetCell(origin, edges))
+      {
+        return false;
+      }
     }
   }
   const int b = boxArray->GetValue(0);

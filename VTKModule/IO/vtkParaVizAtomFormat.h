@@ -33,6 +33,9 @@ public:
     /// Not empty for a malformed step ("file:line: what"): the reader reports it, on every rank,
     /// when this step is the one asked for; the other steps read normally.
     std::string Error;
+    /// A tilted (parallelepiped) cell, cut in its fractional coordinates: the corner (3 values),
+    /// then the edge vectors A, B, C (3 x 3); owned by the format; null: cut Domain as it is.
+    const double* Cell = nullptr;
   };
 
   virtual ~AtomFormat() = default;

@@ -118,6 +118,62 @@ bool KeepOwnBox(vtkPolyData* local, const paraviz::Decomposition& d, int piece, 
   return vtkParaVizPartition::ExtractBox(local, d, piece, ghostWidth, output, error, &stats, true);
 }
 
+/// The corner and the edge vectors of a cell given as 12 values (AtomFormat::Step::Cell).
+std::array<double, 3> CellCorner(const double* cell)
+{
+  return { { cell[0], cell[1], cell[2] } };
+}
+std::array<std::array<double, 3>, 3> CellEdges(const double* cell)
+{
+  return { { { { cell[3], cell[4], cell[5] } },
+             { { cell[6], cell[7], cell[8] } },
+             { { cell[9], cell[10], cell[11] } } } };
+}
+
+/**
+ * For a tilted cell (AtomFormat::Step::Cell): `cut` = the fractional box to cut, [0, 1]^3
+ * grown to the fractional bounds of the atoms (atoms outside the cell: unwrapped output), over
+ * all ranks (collective when `c` is set). False for a degenerate cell.
+ */
+bool TiltedCut(vtkPointSet* local, const double* cell, vtkMultiProcessController* c,
+               std::array<double, 6>& cut)
+{
+  paraviz::Decomposition unit;
+  if (!unit.SetUniform({ { 1, 1, 1 } }, { { 0, 1, 0, 1, 0, 1 } }) ||
+      !unit.SetCell(CellCorner(cell), CellEdges(cell)))
+  {
+    return false;
+  }
+  // The lower ends negated, so that one max-reduction gives both ends.
+  double ends[6] = { 0, 1, 0, 1, 0, 1 };
+  for (vtkIdType i = 0; local && i < local->GetNumberOfPoints(); ++i)
+  {
+    double p[3];
+    local->GetPoint(i, p);
+    if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]))
+    {
+      continue;
+    }
+    const std::array<double, 3> f = unit.ToGrid(p);
+    for (int a = 0; a < 3; ++a)
+    {
+      ends[2 * a] = std::max(ends[2 * a], -f[a]);
+      ends[2 * a + 1] = std::max(ends[2 * a + 1], f[a]);
+    }
+  }
+  const MPI_Comm comm = paraviz::mpiutil::ControllerComm(c);
+  if (c && comm != MPI_COMM_NULL)
+  {
+    MPI_Allreduce(MPI_IN_PLACE, ends, 6, MPI_DOUBLE, MPI_MAX, comm);
+  }
+  for (int a = 0; a < 3; ++a)
+  {
+    cut[2 * a] = -ends[2 * a];
+    cut[2 * a + 1] = ends[2 * a + 1];
+  }
+  return true;
+}
+
 /**
  * Ends a read: `local` holds the atoms this rank parsed. Writes into `output` the atoms of this
  * piece's box of FactorGrid(NumberOfPieces), cut by `balance` (the reader's Balance), over the
@@ -127,8 +183,9 @@ bool KeepOwnBox(vtkPolyData* local, const paraviz::Decomposition& d, int piece, 
  * freed one by one as they travel (its field data stays): the peak memory of a read is the
  * parsed share plus one array of the output, not both whole (docs/data.md, "Measured read").
  */
-bool FinishRead(vtkPolyData* local, const double* domain, const PieceRequest& request, int balance,
-                vtkPolyData* output, std::string& error, std::string& warning)
+bool FinishRead(vtkPolyData* local, const double* domain, const double* cell,
+                const PieceRequest& request, int balance, vtkPolyData* output, std::string& error,
+                std::string& warning)
 {
   double bounds[6] = { 0, 1, 0, 1, 0, 1 };
   vtkMultiProcessController* c = request.Parallel ? request.Controller : nullptr;
@@ -145,12 +202,24 @@ bool FinishRead(vtkPolyData* local, const double* domain, const PieceRequest& re
   }
   vtkParaVizPartition::PadBounds(bounds);
   paraviz::Decomposition d;
-  const std::array<double, 6> cut{ { bounds[0], bounds[1], bounds[2], bounds[3], bounds[4],
-                                     bounds[5] } };
+  std::array<double, 6> cut{ { bounds[0], bounds[1], bounds[2], bounds[3], bounds[4], bounds[5] } };
   const std::array<int, 3> grid = paraviz::FactorGrid(request.NumberOfPieces);
+  // A tilted cell is cut uniformly in its fractional coordinates (the balanced cuts stay
+  // axis-aligned).
+  const bool tilted = cell && balance == 0;
+  if (tilted && !TiltedCut(local, cell, c, cut))
+  {
+    error = "the tilted cell is degenerate (its edge vectors are nearly coplanar)";
+    return false;
+  }
   if (balance == 0 && !d.SetUniform(grid, cut))
   {
     error = "cannot build the decomposition: " + d.GetError();
+    return false;
+  }
+  if (tilted && !d.SetCell(CellCorner(cell), CellEdges(cell)))
+  {
+    error = "cannot build the decomposition of the tilted cell: " + d.GetError();
     return false;
   }
   // Balanced: cut where the parsed atoms are (collective in parallel; in serial mode every
@@ -558,7 +627,8 @@ int vtkParaVizAtomReader::RequestData(vtkInformation*, vtkInformationVector**,
                   request.Piece);
 
   std::string warning;
-  if (!FinishRead(local, layout.Domain, request, this->Balance, output, error, warning))
+  if (!FinishRead(local, layout.Domain, layout.Cell, request, this->Balance, output, error,
+                  warning))
   {
     vtkErrorMacro(<< file << ": " << error);
     output->Initialize();

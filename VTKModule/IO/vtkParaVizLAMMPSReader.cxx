@@ -38,9 +38,10 @@ struct Frame
   bool HaveBox = false;
   bool Triclinic = false;
   std::string Boundary;
-  double Box[6] = { 0, 0, 0, 0, 0, 0 };    // the cell: xlo xhi ylo yhi zlo zhi
-  double Tilt[3] = { 0, 0, 0 };            // xy xz yz
-  double Bounds[6] = { 0, 0, 0, 0, 0, 0 }; // axis-aligned bounding box of the cell
+  double Box[6] = { 0, 0, 0, 0, 0, 0 };                     // the cell: xlo xhi ylo yhi zlo zhi
+  double Tilt[3] = { 0, 0, 0 };                             // xy xz yz
+  double Bounds[6] = { 0, 0, 0, 0, 0, 0 };                  // axis-aligned bounding box of the cell
+  double Cell[12] = { 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0 }; // corner, A, B, C (triclinic)
   std::vector<std::string> Columns;
   paraviz::text::LineIndex Atoms; // the atom lines
   std::string Error;              // not empty: a malformed block ("file:line: what")
@@ -122,10 +123,8 @@ bool IsIntColumn(const std::string& c)
 }
 
 /// Chooses the position columns; returns false if there is no complete triple.
-bool PlanColumns(const std::vector<std::string>& columns,
-  std::vector<Role>& roles,
-  PositionMode& mode,
-  std::string& positionNames)
+bool PlanColumns(const std::vector<std::string>& columns, std::vector<Role>& roles,
+                 PositionMode& mode, std::string& positionNames)
 {
   static const char* const triples[4][3] = {
     { "x", "y", "z" }, { "xu", "yu", "zu" }, { "xs", "ys", "zs" }, { "xsu", "ysu", "zsu" }
@@ -188,6 +187,21 @@ void SetBox(const double raw[3][3], Frame& frame)
     frame.Box[3] = raw[1][1] - std::max(0.0, yz);
     frame.Box[4] = raw[2][0];
     frame.Box[5] = raw[2][1];
+    // The parallelepiped (LAMMPS Howto triclinic): corner (xlo, ylo, zlo), A = (lx, 0, 0),
+    // B = (xy, ly, 0), C = (xz, yz, lz).
+    const double cell[12] = { frame.Box[0],
+                              frame.Box[2],
+                              frame.Box[4],
+                              frame.Box[1] - frame.Box[0],
+                              0,
+                              0,
+                              xy,
+                              frame.Box[3] - frame.Box[2],
+                              0,
+                              xz,
+                              yz,
+                              frame.Box[5] - frame.Box[4] };
+    std::copy(cell, cell + 12, frame.Cell);
   }
   for (int a = 0; a < 3; ++a)
   {
@@ -210,10 +224,8 @@ void SetBox(const double raw[3][3], Frame& frame)
 class DumpIndexer : public paraviz::text::FileScan
 {
 public:
-  DumpIndexer(const std::string& file,
-    std::vector<Frame>& frames,
-    std::string& error,
-    std::string& warning)
+  DumpIndexer(const std::string& file, std::vector<Frame>& frames, std::string& error,
+              std::string& warning)
     : FileScan(file, error)
     , Frames(frames)
     , Warning(warning)
@@ -239,9 +251,9 @@ public:
     if (this->InFrame)
     {
       this->FailAtEnd(this->Reader.GetLineNumber() + 1,
-        "unexpected end of file in the block of timestep " +
-          std::to_string(this->Current.Timestep) + " (line " +
-          std::to_string(this->Current.StartLine) + "): expected ITEM: ATOMS");
+                      "unexpected end of file in the block of timestep " +
+                        std::to_string(this->Current.Timestep) + " (line " +
+                        std::to_string(this->Current.StartLine) + "): expected ITEM: ATOMS");
       return this->Recover();
     }
     if (this->Frames.empty())
@@ -294,8 +306,8 @@ private:
   {
     if (this->Tokens[0].Str() != "ITEM:")
     {
-      return this->Fail(
-        this->Reader.GetLineNumber(), "expected an 'ITEM:' line, found " + this->Found());
+      return this->Fail(this->Reader.GetLineNumber(),
+                        "expected an 'ITEM:' line, found " + this->Found());
     }
     std::vector<std::string> words;
     for (size_t i = 1; i < this->Tokens.size(); ++i)
@@ -311,8 +323,8 @@ private:
       IsNumberOfAtomsItem(words) || IsBoxBoundsItem(words) || IsAtomsItem(words);
     if (!this->InFrame && blockItem)
     {
-      return this->Fail(
-        this->ItemLine, "expected 'ITEM: TIMESTEP' to start a block, found " + this->Found());
+      return this->Fail(this->ItemLine,
+                        "expected 'ITEM: TIMESTEP' to start a block, found " + this->Found());
     }
     if (IsNumberOfAtomsItem(words))
     {
@@ -335,8 +347,9 @@ private:
     if (this->InFrame)
     {
       return this->Fail(this->ItemLine,
-        "new ITEM: TIMESTEP, but the block of timestep " + std::to_string(this->Current.Timestep) +
-          " (line " + std::to_string(this->Current.StartLine) + ") has no ITEM: ATOMS section");
+                        "new ITEM: TIMESTEP, but the block of timestep " +
+                          std::to_string(this->Current.Timestep) + " (line " +
+                          std::to_string(this->Current.StartLine) + ") has no ITEM: ATOMS section");
     }
     this->Current = Frame();
     this->InFrame = true;
@@ -353,8 +366,8 @@ private:
     if (this->Current.NumberOfAtoms < 0)
     {
       return this->Fail(this->Reader.GetLineNumber(),
-        "expected a non-negative number of atoms, found " +
-          std::to_string(this->Current.NumberOfAtoms));
+                        "expected a non-negative number of atoms, found " +
+                          std::to_string(this->Current.NumberOfAtoms));
     }
     return true;
   }
@@ -378,8 +391,8 @@ private:
     const char* layout = frame.Triclinic ? "lo hi tilt" : "lo hi";
     for (int a = 0; a < 3; ++a)
     {
-      if (!this->NextLine(
-            frame.Triclinic ? "a box bounds line 'lo hi tilt'" : "a box bounds line 'lo hi'"))
+      if (!this->NextLine(frame.Triclinic ? "a box bounds line 'lo hi tilt'"
+                                          : "a box bounds line 'lo hi'"))
       {
         return false;
       }
@@ -392,8 +405,8 @@ private:
       if (!ok)
       {
         return this->Fail(this->Reader.GetLineNumber(),
-          "expected " + std::to_string(expected) + " numbers (" + layout + ") for the " + "xyz"[a] +
-            " box bounds, found " + this->Found());
+                          "expected " + std::to_string(expected) + " numbers (" + layout +
+                            ") for the " + "xyz"[a] + " box bounds, found " + this->Found());
       }
     }
     SetBox(raw, frame);
@@ -402,7 +415,8 @@ private:
       if (!(frame.Box[2 * a] < frame.Box[2 * a + 1]))
       {
         return this->Fail(this->Reader.GetLineNumber() - 2 + a,
-          std::string("the ") + "xyz"[a] + " box bounds are empty or reversed (lo >= hi)");
+                          std::string("the ") + "xyz"[a] +
+                            " box bounds are empty or reversed (lo >= hi)");
       }
     }
     frame.HaveBox = true;
@@ -415,9 +429,9 @@ private:
     if (frame.NumberOfAtoms < 0 || !frame.HaveBox)
     {
       return this->Fail(this->ItemLine,
-        std::string("ITEM: ATOMS before ") +
-          (frame.NumberOfAtoms < 0 ? "ITEM: NUMBER OF ATOMS" : "ITEM: BOX BOUNDS") +
-          " in the block of timestep " + std::to_string(frame.Timestep));
+                        std::string("ITEM: ATOMS before ") +
+                          (frame.NumberOfAtoms < 0 ? "ITEM: NUMBER OF ATOMS" : "ITEM: BOX BOUNDS") +
+                          " in the block of timestep " + std::to_string(frame.Timestep));
     }
     frame.Columns.assign(words.begin() + 1, words.end());
     for (size_t a = 0; a < frame.Columns.size(); ++a)
@@ -436,7 +450,8 @@ private:
     if (!PlanColumns(frame.Columns, roles, mode, names))
     {
       return this->Fail(this->ItemLine,
-        "expected position columns (x y z, xu yu zu, xs ys zs or xsu ysu zsu) in " + this->Found());
+                        "expected position columns (x y z, xu yu zu, xs ys zs or xsu ysu zsu) in " +
+                          this->Found());
     }
     frame.Atoms.Start(this->ItemLine + 1, frame.NumberOfAtoms);
     const std::string context = "ITEM: ATOMS at line " + std::to_string(this->ItemLine);
@@ -452,8 +467,8 @@ private:
       {
         this->Line.assign(text, length); // where Recover resumes
         return this->Fail(this->Reader.GetLineNumber(),
-          "expected atom line " + std::to_string(k + 1) + " of " +
-            std::to_string(frame.NumberOfAtoms) + ", found " + Quote(text, length));
+                          "expected atom line " + std::to_string(k + 1) + " of " +
+                            std::to_string(frame.NumberOfAtoms) + ", found " + Quote(text, length));
       }
     }
     this->Frames.push_back(frame);
@@ -479,7 +494,7 @@ private:
     if (!this->Reader.Next(this->Line))
     {
       return this->FailAtEnd(this->Reader.GetLineNumber() + 1,
-        std::string("unexpected end of file, expected ") + expected);
+                             std::string("unexpected end of file, expected ") + expected);
     }
     return true;
   }
@@ -493,8 +508,8 @@ private:
     paraviz::text::Tokenize(this->Line.c_str(), this->Line.size(), this->Tokens);
     if (this->Tokens.size() != 1 || !paraviz::text::ParseInteger(this->Tokens[0], value))
     {
-      return this->Fail(
-        this->Reader.GetLineNumber(), std::string("expected ") + what + ", found " + this->Found());
+      return this->Fail(this->Reader.GetLineNumber(),
+                        std::string("expected ") + what + ", found " + this->Found());
     }
     return true;
   }
@@ -508,7 +523,7 @@ private:
 };
 
 /// Packs (Packer, const Frame) or unpacks (Unpacker, Frame) a block of the index.
-template<typename Archive, typename FrameType>
+template <typename Archive, typename FrameType>
 void TransferFrame(Archive& a, FrameType& f)
 {
   a.Io(f.Timestep);
@@ -520,6 +535,7 @@ void TransferFrame(Archive& a, FrameType& f)
   a.Io(f.Box);
   a.Io(f.Tilt);
   a.Io(f.Bounds);
+  a.Io(f.Cell);
   a.Io(f.Columns);
   f.Atoms.Transfer(a);
   a.Io(f.Error);
@@ -546,30 +562,10 @@ std::vector<double> TimesOf(const std::vector<Frame>& frames, std::string& warni
   return times;
 }
 
-/// Warns once that a triclinic cell is decomposed along its bounding box.
-void WarnTriclinic(const std::vector<Frame>& frames, std::string& warning)
-{
-  for (const auto& f : frames)
-  {
-    if (f.Triclinic)
-    {
-      std::ostringstream s;
-      s << "triclinic box (xy xz yz = " << f.Tilt[0] << " " << f.Tilt[1] << " " << f.Tilt[2]
-        << " at timestep " << f.Timestep
-        << "): the tilt is kept in field data LAMMPSTilt; the decomposition uses the cell's "
-           "axis-aligned bounding box. ";
-      warning += s.str();
-      return;
-    }
-  }
-}
-
 /// One array per non-position column of `frame`, `count` tuples, added to `atoms`; null for
 /// the position columns.
-std::vector<vtkDataArray*> CreateColumnArrays(const Frame& frame,
-  const std::vector<Role>& roles,
-  long long count,
-  vtkPolyData* atoms)
+std::vector<vtkDataArray*> CreateColumnArrays(const Frame& frame, const std::vector<Role>& roles,
+                                              long long count, vtkPolyData* atoms)
 {
   std::vector<vtkDataArray*> arrays(frame.Columns.size(), nullptr);
   for (size_t c = 0; c < frame.Columns.size(); ++c)
@@ -605,12 +601,9 @@ std::vector<vtkDataArray*> CreateColumnArrays(const Frame& frame,
  * Parses the tokens of atom `i` into its column arrays and `pos`. Returns the index of the first
  * malformed column (-1 when all are good) and what it should have held in `expected`.
  */
-int ParseAtomColumns(const std::vector<Role>& roles,
-  const std::vector<Token>& tokens,
-  const std::vector<vtkDataArray*>& arrays,
-  vtkIdType i,
-  double pos[3],
-  const char*& expected)
+int ParseAtomColumns(const std::vector<Role>& roles, const std::vector<Token>& tokens,
+                     const std::vector<vtkDataArray*>& arrays, vtkIdType i, double pos[3],
+                     const char*& expected)
 {
   for (size_t c = 0; c < roles.size(); ++c)
   {
@@ -750,15 +743,15 @@ bool LAMMPSFormat::Unpack(paraviz::text::Unpacker& u, std::vector<Step>& steps)
 void LAMMPSFormat::MakeSteps(std::vector<Step>& steps, std::string& warning) const
 {
   const std::vector<double> times = TimesOf(this->Frames, warning);
-  WarnTriclinic(this->Frames, warning);
   for (size_t f = 0; f < times.size(); ++f)
   {
     const Frame& frame = this->Frames[f];
-    steps.push_back({ times[f],
-      &frame.Atoms,
-      "timestep " + std::to_string(frame.Timestep),
-      frame.Bounds,
-      frame.Error });
+    const bool tilted =
+      frame.Triclinic && (frame.Tilt[0] != 0 || frame.Tilt[1] != 0 || frame.Tilt[2] != 0);
+    Step step{ times[f], &frame.Atoms, "timestep " + std::to_string(frame.Timestep), frame.Bounds };
+    step.Cell = tilted ? frame.Cell : nullptr;
+    step.Error = frame.Error;
+    steps.push_back(step);
   }
 }
 

@@ -56,6 +56,7 @@ struct Frame
   int TokensPerLine = 0;
   bool HaveLattice = false;
   double Lattice[9] = { 0, 0, 0, 0, 0, 0, 0, 0, 0 };
+  double Cell[12] = { 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0 }; // origin 0, then the three vectors
 
   double Domain[6] = { 0, 0, 0, 0, 0, 0 }; // bounding box of the lattice cell
   bool HaveTime = false;
@@ -86,7 +87,7 @@ class XYZFormat final : public paraviz::AtomFormat
   std::vector<Frame> Frames;
   SpeciesTable Species; // of the whole file
 
-  /// The steps of Frames (and the warning about non-orthogonal cells).
+  /// The steps of Frames (a non-orthogonal Lattice as a tilted cell).
   void MakeSteps(std::vector<Step>& steps, std::string& warning) const;
 
 public:
@@ -112,7 +113,7 @@ void ChooseSpecies(std::vector<Property>& properties)
   for (auto& prop : properties)
   {
     if (prop.Name == "species" && prop.Type == 'S' && prop.Columns == 1 &&
-      prop.Role != Property::Species)
+        prop.Role != Property::Species)
     {
       for (auto& other : properties)
       {
@@ -147,8 +148,8 @@ bool ParseProperties(const std::string& spec, Frame& frame, std::string& why)
     const std::string entry = parts[p + 1] + ":" + parts[p + 2];
     long long count = 0;
     if (parts[p + 1].size() != 1 ||
-      std::string("SRIL").find(parts[p + 1][0]) == std::string::npos ||
-      !paraviz::text::ParseInteger(parts[p + 2], count) || count < 1 || count > 9)
+        std::string("SRIL").find(parts[p + 1][0]) == std::string::npos ||
+        !paraviz::text::ParseInteger(parts[p + 2], count) || count < 1 || count > 9)
     {
       why = "Properties entry '" + parts[p] + ":" + entry +
         "': expected name:S|R|I|L:count (count 1-9)";
@@ -207,7 +208,7 @@ bool ParseComment(Frame& frame, std::string& why)
 {
   std::map<std::string, std::string> kv;
   if (frame.Comment.find('=') != std::string::npos &&
-    !paraviz::text::ParseKeyValues(frame.Comment, kv, why))
+      !paraviz::text::ParseKeyValues(frame.Comment, kv, why))
   {
     return false;
   }
@@ -234,6 +235,7 @@ bool ParseComment(Frame& frame, std::string& why)
     }
     frame.HaveLattice = true;
     LatticeDomain(frame.Lattice, frame.Domain);
+    std::copy(frame.Lattice, frame.Lattice + 9, frame.Cell + 3);
   }
   if (kv.count("time"))
   {
@@ -264,11 +266,8 @@ void ImplyPlainProperties(size_t tokens, Frame& frame)
 class XYZIndexer : public paraviz::text::FileScan
 {
 public:
-  XYZIndexer(const std::string& file,
-    std::vector<Frame>& frames,
-    SpeciesTable& species,
-    std::string& error,
-    std::string& warning)
+  XYZIndexer(const std::string& file, std::vector<Frame>& frames, SpeciesTable& species,
+             std::string& error, std::string& warning)
     : FileScan(file, error)
     , Frames(frames)
     , Species(species)
@@ -353,15 +352,15 @@ private:
     if (this->Tokens.size() != 1 || !paraviz::text::ParseInteger(this->Tokens[0], n) || n < 0)
     {
       return this->Fail(frame.CountLine,
-        "expected the number of atoms (one non-negative integer) starting frame " +
-          std::to_string(this->Frames.size()) + ", found " +
-          Quote(this->Line.c_str(), this->Line.size()));
+                        "expected the number of atoms (one non-negative integer) starting frame " +
+                          std::to_string(this->Frames.size()) + ", found " +
+                          Quote(this->Line.c_str(), this->Line.size()));
     }
     frame.NumberOfAtoms = n;
     if (!this->Reader.Next(frame.Comment))
     {
-      return this->FailAtEnd(
-        frame.CountLine + 1, "unexpected end of file, expected the comment line");
+      return this->FailAtEnd(frame.CountLine + 1,
+                             "unexpected end of file, expected the comment line");
     }
     std::string why;
     if (!ParseComment(frame, why))
@@ -398,8 +397,8 @@ private:
       {
         if (this->Tokens.size() < 4)
         {
-          return this->Fail(
-            this->Reader.GetLineNumber(), "expected 'species x y z', found " + Quote(text, length));
+          return this->Fail(this->Reader.GetLineNumber(),
+                            "expected 'species x y z', found " + Quote(text, length));
         }
         ImplyPlainProperties(this->Tokens.size(), frame);
       }
@@ -412,7 +411,8 @@ private:
       }
       if (static_cast<int>(this->Tokens.size()) != frame.TokensPerLine)
       {
-        return this->Fail(this->Reader.GetLineNumber(),
+        return this->Fail(
+          this->Reader.GetLineNumber(),
           "expected " + std::to_string(frame.TokensPerLine) + " columns" +
             (frame.Extended ? " (from Properties=)" : " (as on the frame's first atom line)") +
             ", found " + std::to_string(this->Tokens.size()) + " in " + Quote(text, length));
@@ -432,26 +432,26 @@ private:
 };
 
 /// Packs (Packer, const Frame) or unpacks (Unpacker, Frame) a frame of the index.
-template<typename Archive, typename FrameType>
+template <typename Archive, typename FrameType>
 void TransferFrame(Archive& a, FrameType& f)
 {
   a.Io(f.CountLine);
   a.Io(f.NumberOfAtoms);
   a.Io(f.Comment);
   a.Io(f.Extended);
-  paraviz::text::TransferAll(a,
-    f.Properties,
-    [](auto& b, auto& prop)
-    {
-      b.Io(prop.Name);
-      b.Io(prop.Type);
-      b.Io(prop.Columns);
-      b.Io(prop.FirstToken);
-      b.Io(prop.Role);
-    });
+  paraviz::text::TransferAll(a, f.Properties,
+                             [](auto& b, auto& prop)
+                             {
+                               b.Io(prop.Name);
+                               b.Io(prop.Type);
+                               b.Io(prop.Columns);
+                               b.Io(prop.FirstToken);
+                               b.Io(prop.Role);
+                             });
   a.Io(f.TokensPerLine);
   a.Io(f.HaveLattice);
   a.Io(f.Lattice);
+  a.Io(f.Cell);
   a.Io(f.Domain);
   a.Io(f.HaveTime);
   a.Io(f.Time);
@@ -473,22 +473,6 @@ std::vector<double> TimesOf(const std::vector<Frame>& frames)
     times.push_back(useTime ? frames[f].Time : static_cast<double>(f));
   }
   return times;
-}
-
-/// Warns once that a non-orthogonal lattice is decomposed along its bounding box.
-void WarnNonOrthogonal(const std::vector<Frame>& frames, std::string& warning)
-{
-  for (const auto& f : frames)
-  {
-    const double* L = f.Lattice;
-    if (f.HaveLattice &&
-      (L[1] != 0 || L[2] != 0 || L[3] != 0 || L[5] != 0 || L[6] != 0 || L[7] != 0))
-    {
-      warning += "non-orthogonal Lattice: kept in field data 'Lattice'; the decomposition uses "
-                 "the cell's axis-aligned bounding box. ";
-      return;
-    }
-  }
 }
 
 /// The arrays of one read: one per numeric property, and type / atomic_number of the species.
@@ -579,13 +563,8 @@ bool ParseValue(const Token& t, char type, double& dv, long long& iv, const char
 }
 
 /// Stores component c of property `prop` of atom i.
-void StoreValue(const Property& prop,
-  vtkDataArray* array,
-  vtkPoints* points,
-  vtkIdType i,
-  int c,
-  double dv,
-  long long iv)
+void StoreValue(const Property& prop, vtkDataArray* array, vtkPoints* points, vtkIdType i, int c,
+                double dv, long long iv)
 {
   if (prop.Role == Property::Positions)
   {
@@ -653,16 +632,21 @@ bool XYZFormat::IndexFile(const std::string& file, std::vector<Step>& steps, Mes
 }
 
 //------------------------------------------------------------------------------
-void XYZFormat::MakeSteps(std::vector<Step>& steps, std::string& warning) const
+void XYZFormat::MakeSteps(std::vector<Step>& steps, std::string&) const
 {
   const std::vector<double> times = TimesOf(this->Frames);
-  WarnNonOrthogonal(this->Frames, warning);
-  // The cell: the bounding box of the lattice, if any (the reader adds the atoms' bounds).
+  // The cell: the bounding box of the lattice, if any (the reader adds the atoms' bounds); a
+  // non-orthogonal lattice is cut in its fractional coordinates.
   for (size_t f = 0; f < times.size(); ++f)
   {
     const Frame& frame = this->Frames[f];
     const double* domain = frame.HaveLattice ? frame.Domain : nullptr;
-    steps.push_back({ times[f], &frame.Atoms, "frame " + std::to_string(f), domain, frame.Error });
+    const double* L = frame.Lattice;
+    const bool tilted = frame.HaveLattice &&
+      (L[1] != 0 || L[2] != 0 || L[3] != 0 || L[5] != 0 || L[6] != 0 || L[7] != 0);
+    Step step{ times[f], &frame.Atoms, "frame " + std::to_string(f), domain, frame.Error };
+    step.Cell = tilted ? frame.Cell : nullptr;
+    steps.push_back(step);
   }
 }
 
@@ -712,7 +696,7 @@ bool XYZFormat::ReadAtoms(const AtomShare& share, vtkPolyData* atoms, std::strin
   for (long long i = 0; i < count; ++i)
   {
     if (!lines.Next(text, length) ||
-      static_cast<int>(paraviz::text::Tokenize(text, length, tokens)) != frame.TokensPerLine)
+        static_cast<int>(paraviz::text::Tokenize(text, length, tokens)) != frame.TokensPerLine)
     {
       error = where() + "the file changed since it was indexed; reload it";
       return false;

@@ -280,6 +280,9 @@ public:
 
   bool Clip = false;
   double ClipRegion[6] = { 0, 0, 0, 0, 0, 0 };
+  /// Model -> the clip region's coordinates: g = ToGrid (x - GridOrigin) (identity: model).
+  double ToGrid[9] = { 1, 0, 0, 0, 1, 0, 0, 0, 1 };
+  double GridOrigin[3] = { 0, 0, 0 };
   /// The model point that local (VBO) coordinate 0 stands for (see paraviz::LocalOriginOf).
   std::array<double, 3> LocalOrigin{ { 0, 0, 0 } };
   /// True when the current shader was built for a material without specular.
@@ -401,6 +404,13 @@ protected:
           onScreen[k][a] = q[a] / q[3] + this->LocalOrigin[a];
         }
       }
+      // All of it in the clip region's coordinates.
+      v.Position = this->GridPoint(v.Position.data());
+      v.Direction = this->GridVector(v.Direction.data());
+      for (auto& q : onScreen)
+      {
+        q = this->GridPoint(q.data());
+      }
       int width = 0, height = 0, x = 0, y = 0;
       ren->GetTiledSizeAndOrigin(&width, &height, &x, &y);
       std::array<double, 6> region;
@@ -421,11 +431,31 @@ protected:
     program->SetUniform4fv("paravizSide", 6, sides);
   }
 
+  /// A model vector / point in the clip region's coordinates.
+  std::array<double, 3> GridVector(const double v[3]) const
+  {
+    std::array<double, 3> g{};
+    for (int r = 0; r < 3; ++r)
+    {
+      g[r] = this->ToGrid[3 * r] * v[0] + this->ToGrid[3 * r + 1] * v[1] +
+        this->ToGrid[3 * r + 2] * v[2];
+    }
+    return g;
+  }
+  std::array<double, 3> GridPoint(const double x[3]) const
+  {
+    const double d[3] = { x[0] - this->GridOrigin[0], x[1] - this->GridOrigin[1],
+                          x[2] - this->GridOrigin[2] };
+    return this->GridVector(d);
+  }
+
   /**
-   * The clip uniforms: view coordinates -> local coordinates (model minus LocalOrigin), the
-   * inverse of localToView computed in double and rounded once, and the region's planes as
-   * float(plane - LocalOrigin). Only the camera, the actor, the origin (itself a function of
-   * the camera) and the region enter, so every rank gets the same floats.
+   * The clip uniforms: view coordinates -> the region's coordinates relative to those of the
+   * local origin (ToGrid times the inverse of localToView, computed in double and rounded
+   * once; without a grid, local coordinates: model minus LocalOrigin), and the region's planes
+   * as float(plane - the local origin's coordinate). Only the camera, the actor, the origin
+   * (itself a function of the camera), the grid and the region enter, so every rank gets the
+   * same floats.
    */
   void SetClipUniforms(vtkShaderProgram* program, vtkMatrix4x4* localToView)
   {
@@ -437,18 +467,25 @@ protected:
     vtkNew<vtkMatrix4x4> viewToLocal;
     vtkMatrix4x4::Invert(localToView, viewToLocal);
     const char* rows[3] = { "paravizToLocal0", "paravizToLocal1", "paravizToLocal2" };
+    const double local[3] = { this->LocalOrigin[0], this->LocalOrigin[1], this->LocalOrigin[2] };
+    const std::array<double, 3> reference = this->GridPoint(local);
+    const double t[3] = { viewToLocal->GetElement(0, 3), viewToLocal->GetElement(1, 3),
+                          viewToLocal->GetElement(2, 3) };
+    const std::array<double, 3> shift = this->GridVector(t);
     float translation[3], lo[3], hi[3];
     for (int a = 0; a < 3; ++a)
     {
       float row[3];
       for (int c = 0; c < 3; ++c)
       {
-        row[c] = static_cast<float>(viewToLocal->GetElement(a, c));
+        const double column[3] = { viewToLocal->GetElement(0, c), viewToLocal->GetElement(1, c),
+                                   viewToLocal->GetElement(2, c) };
+        row[c] = static_cast<float>(this->GridVector(column)[a]);
       }
       program->SetUniform3f(rows[a], row);
-      translation[a] = static_cast<float>(viewToLocal->GetElement(a, 3));
-      lo[a] = ClipPlane(this->ClipRegion[2 * a] - this->LocalOrigin[a]);
-      hi[a] = ClipPlane(this->ClipRegion[2 * a + 1] - this->LocalOrigin[a]);
+      translation[a] = static_cast<float>(shift[a]);
+      lo[a] = ClipPlane(this->ClipRegion[2 * a] - reference[a]);
+      hi[a] = ClipPlane(this->ClipRegion[2 * a + 1] - reference[a]);
     }
     program->SetUniform3f("paravizToLocalT", translation);
     program->SetUniform3f("paravizClipLo", lo);
@@ -602,6 +639,30 @@ void vtkParaVizSphereMapper::RemoveClipRegion()
 }
 
 //------------------------------------------------------------------------------
+void vtkParaVizSphereMapper::SetClipGrid(const double toGrid[9], const double origin[3])
+{
+  if (!this->ClipGrid || !std::equal(toGrid, toGrid + 9, this->ClipToGrid) ||
+      !std::equal(origin, origin + 3, this->ClipGridOrigin))
+  {
+    std::copy(toGrid, toGrid + 9, this->ClipToGrid);
+    std::copy(origin, origin + 3, this->ClipGridOrigin);
+    this->ClipGrid = true;
+    this->Modified();
+  }
+}
+
+void vtkParaVizSphereMapper::RemoveClipGrid()
+{
+  if (this->ClipGrid)
+  {
+    const double identity[9] = { 1, 0, 0, 0, 1, 0, 0, 0, 1 };
+    std::copy(identity, identity + 9, this->ClipToGrid);
+    std::fill(this->ClipGridOrigin, this->ClipGridOrigin + 3, 0.0);
+    this->ClipGrid = false;
+    this->Modified();
+  }
+}
+
 bool vtkParaVizSphereMapper::GetClipRegion(double region[6]) const
 {
   std::copy(this->ClipRegion, this->ClipRegion + 6, region);
@@ -1018,6 +1079,8 @@ void vtkParaVizSphereMapper::Render(vtkRenderer* ren, vtkActor* act)
   // Uniforms only (set at every draw): no shader or buffer rebuild when the region changes.
   impostors->Clip = this->Clip;
   std::copy(this->ClipRegion, this->ClipRegion + 6, impostors->ClipRegion);
+  std::copy(this->ClipToGrid, this->ClipToGrid + 9, impostors->ToGrid);
+  std::copy(this->ClipGridOrigin, this->ClipGridOrigin + 3, impostors->GridOrigin);
   impostors->LocalOrigin = origin;
   if (!this->DrawCulled(ren, act, drawn, origin))
   {
@@ -1040,5 +1103,6 @@ void vtkParaVizSphereMapper::PrintSelf(ostream& os, vtkIndent indent)
      << endl;
   os << indent << "Radius: " << this->Radius << endl;
   os << indent << "Clip: " << this->Clip << endl;
+  os << indent << "ClipGrid: " << this->ClipGrid << endl;
   os << indent << "OcclusionCulling: " << this->OcclusionCulling << endl;
 }

@@ -79,6 +79,13 @@ public:
   void RemoveClipRegion();
   /// True when a clip region is set (then region is filled).
   bool GetClipRegion(double region[6]) const;
+  /**
+   * The clip region's coordinates when they are not the model's: g = toGrid (x - origin), a
+   * parallelepiped grid's fractional coordinates (paraviz::Decomposition::ToGrid; toGrid row
+   * major, 9 values). Without it (default, RemoveClipGrid) the region is in model coordinates.
+   */
+  void SetClipGrid(const double toGrid[9], const double origin[3]);
+  void RemoveClipGrid();
   ///@}
 
   ///@{
@@ -146,6 +153,9 @@ protected:
   double Radius = 1.0;
   bool Clip = false;
   double ClipRegion[6] = { 0, 0, 0, 0, 0, 0 };
+  bool ClipGrid = false;
+  double ClipToGrid[9] = { 1, 0, 0, 0, 1, 0, 0, 0, 1 };
+  double ClipGridOrigin[3] = { 0, 0, 0 };
   int OcclusionCulling = CullingAuto;
 
 private:

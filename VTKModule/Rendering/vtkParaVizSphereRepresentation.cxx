@@ -84,8 +84,9 @@ bool vtkParaVizSphereRepresentation::RemoveFromView(vtkView* view)
 }
 
 //------------------------------------------------------------------------------
-int vtkParaVizSphereRepresentation::ProcessViewRequest(
-  vtkInformationRequestKey* request_type, vtkInformation* inInfo, vtkInformation* outInfo)
+int vtkParaVizSphereRepresentation::ProcessViewRequest(vtkInformationRequestKey* request_type,
+                                                       vtkInformation* inInfo,
+                                                       vtkInformation* outInfo)
 {
   if (!this->Superclass::ProcessViewRequest(request_type, inInfo, outInfo))
   {
@@ -132,7 +133,8 @@ void vtkParaVizSphereRepresentation::UpdateClip(vtkDataObject* data)
   vtkPolyData* pd = this->InParaVizView ? FirstPolyData(data) : nullptr;
   paraviz::Decomposition decomposition;
   int box = -1;
-  this->Clipping = pd && pd->GetPointData()->GetAbstractArray(vtkDataSetAttributes::GhostArrayName()) &&
+  this->Clipping = pd &&
+    pd->GetPointData()->GetAbstractArray(vtkDataSetAttributes::GhostArrayName()) &&
     paraviz::metadata::Read(pd, decomposition, box);
   for (vtkMapper* m : { this->Mapper, this->LODMapper })
   {
@@ -140,10 +142,31 @@ void vtkParaVizSphereRepresentation::UpdateClip(vtkDataObject* data)
     {
       const std::array<double, 6> region = decomposition.OwnedRegion(box);
       this->SphereMapper(m)->SetClipRegion(region.data());
+      if (decomposition.HasCell())
+      {
+        // The region is in the cell's fractional coordinates: columns of the inverse cell.
+        double toGrid[9];
+        for (int k = 0; k < 3; ++k)
+        {
+          std::array<double, 3> axis{ { 0, 0, 0 } };
+          axis[k] = 1.0;
+          const std::array<double, 3> column = decomposition.DirectionToGrid(axis);
+          for (int r = 0; r < 3; ++r)
+          {
+            toGrid[3 * r + k] = column[r];
+          }
+        }
+        this->SphereMapper(m)->SetClipGrid(toGrid, decomposition.GetCellOrigin().data());
+      }
+      else
+      {
+        this->SphereMapper(m)->RemoveClipGrid();
+      }
     }
     else
     {
       this->SphereMapper(m)->RemoveClipRegion();
+      this->SphereMapper(m)->RemoveClipGrid();
     }
   }
 }
