@@ -150,8 +150,9 @@ def GetFrameStatistics(view):
     to back), exchange ('tree' or 'swap'), mask_bytes, masks_sent, pixels_sent (totals),
     the breakdown of the frame (span_s, capture_s: maxima; statistics_s, paste_s, frame_s,
     sync_s, display_s, view_render_s: the root's), pixels_read, culled and rendered (totals),
-    layout (the boxes: '2x2x1', 'bisection'), atoms (drawn, ghosts not counted: total),
-    atoms_max (the busiest rank's) and render_mean_s (render_s averaged over the ranks).
+    layout (the boxes: '2x2x1', '2x2x1-cell' for a tilted cell, 'bisection'), atoms (drawn,
+    ghosts not counted: total), atoms_max (the busiest rank's) and render_mean_s (render_s
+    averaged over the ranks).
     In client-server mode they come from the render-server root."""
     return ParseStatistics(GetFrameStatisticsString(view))
 
