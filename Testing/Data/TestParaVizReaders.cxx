@@ -73,11 +73,9 @@ std::string Fmt(double v)
 }
 
 /// A LAMMPS block. `value(column, id)` gives the text of each column.
-std::string Block(long long step,
-  const std::string& boxHeader,
-  const std::string& boxLines,
-  const std::vector<std::string>& columns,
-  const std::function<std::string(const std::string&, int)>& value)
+std::string Block(long long step, const std::string& boxHeader, const std::string& boxLines,
+                  const std::vector<std::string>& columns,
+                  const std::function<std::string(const std::string&, int)>& value)
 {
   std::ostringstream s;
   s << "ITEM: TIMESTEP\n" << step << "\nITEM: NUMBER OF ATOMS\n" << NAtoms << "\n";
@@ -103,11 +101,9 @@ const char* OrthoLines = "-5.0 5.0\n0.0 20.0\n1.0 3.0\n";
 
 /// Reads with the piece request matching the ranks; returns the owned atoms of the output (the
 /// ghost copies of neighbours' atoms left out: OwnedAtoms), *ghosts their number.
-template<typename Reader>
-vtkSmartPointer<vtkPolyData> ReadParallel(Reader* reader,
-  vtkMultiProcessController* c,
-  double time = -1,
-  vtkIdType* ghosts = nullptr)
+template <typename Reader>
+vtkSmartPointer<vtkPolyData> ReadParallel(Reader* reader, vtkMultiProcessController* c,
+                                          double time = -1, vtkIdType* ghosts = nullptr)
 {
   if (time >= 0)
   {
@@ -121,11 +117,8 @@ vtkSmartPointer<vtkPolyData> ReadParallel(Reader* reader,
 }
 
 /// Checks atoms 1..NAtoms over all ranks: each once, in its box, position = expected(id).
-void CheckRead(vtkMultiProcessController* c,
-  vtkPolyData* out,
-  const double domain[6],
-  const std::function<void(int, double[3])>& expected,
-  const char* where)
+void CheckRead(vtkMultiProcessController* c, vtkPolyData* out, const double domain[6],
+               const std::function<void(int, double[3])>& expected, const char* where)
 {
   const int P = c->GetNumberOfProcesses();
   paraviz::Decomposition d =
@@ -145,12 +138,12 @@ void CheckRead(vtkMultiProcessController* c,
     out->GetPoint(i, p);
     expected(id, q);
     if ((std::fabs(p[0] - q[0]) > 1e-6 || std::fabs(p[1] - q[1]) > 1e-6 ||
-          std::fabs(p[2] - q[2]) > 1e-6) &&
-      bad++ < 3)
+         std::fabs(p[2] - q[2]) > 1e-6) &&
+        bad++ < 3)
     {
       PVT_CHECK(false,
-        where << ": atom " << id << " at (" << p[0] << ", " << p[1] << ", " << p[2]
-              << ") expected (" << q[0] << ", " << q[1] << ", " << q[2] << ")");
+                where << ": atom " << id << " at (" << p[0] << ", " << p[1] << ", " << p[2]
+                      << ") expected (" << q[0] << ", " << q[1] << ", " << q[2] << ")");
     }
   }
   std::vector<long long> all = AllGatherIds(c, out, "id");
@@ -161,17 +154,15 @@ void CheckRead(vtkMultiProcessController* c,
     exact = all[i] == static_cast<long long>(i + 1);
   }
   PVT_CHECK(exact,
-    where << ": " << all.size() << " atoms over all ranks; expected ids 1.." << NAtoms
-          << " once each");
+            where << ": " << all.size() << " atoms over all ranks; expected ids 1.." << NAtoms
+                  << " once each");
 }
 
 /// Reads a malformed file: must fail with `expect` (and the file name) in the error, empty
 /// output, on every rank.
-template<typename Reader>
-void CheckMalformed(vtkMultiProcessController* c,
-  const std::string& name,
-  const std::string& text,
-  const std::string& expect)
+template <typename Reader>
+void CheckMalformed(vtkMultiProcessController* c, const std::string& name, const std::string& text,
+                    const std::string& expect)
 {
   WriteFile(c, name, text);
   vtkNew<Reader> reader;
@@ -187,8 +178,8 @@ void CheckMalformed(vtkMultiProcessController* c,
     messages->Errors.find(name) != std::string::npos;
   const bool other = messages->Errors.find("another rank failed") != std::string::npos;
   PVT_CHECK(named || other,
-    name << ": expected an error containing '" << expect << "' and the file name, got '"
-         << messages->Errors << "'");
+            name << ": expected an error containing '" << expect << "' and the file name, got '"
+                 << messages->Errors << "'");
   const long long namedAnywhere = SumAll(c, named ? 1 : 0);
   PVT_CHECK(namedAnywhere >= 1, name << ": no rank named the problem '" << expect << "'");
 }
@@ -220,20 +211,17 @@ std::string FirstLines(const std::string& text, int lines)
 /// A dump block of timestep `step` (id type x y z, positions Pos(id, t)).
 std::string PlainBlock(long long step, int t, const std::string& boxLines = OrthoLines)
 {
-  return Block(step,
-    OrthoHeader,
-    boxLines,
-    { "id", "type", "x", "y", "z" },
-    [t](const std::string& col, int id)
-    {
-      double p[3];
-      Pos(id, t, p);
-      if (col == "id" || col == "type")
-      {
-        return std::to_string(col == "id" ? id : TypeOf(id));
-      }
-      return Fmt(p[col[0] - 'x']);
-    });
+  return Block(step, OrthoHeader, boxLines, { "id", "type", "x", "y", "z" },
+               [t](const std::string& col, int id)
+               {
+                 double p[3];
+                 Pos(id, t, p);
+                 if (col == "id" || col == "type")
+                 {
+                   return std::to_string(col == "id" ? id : TypeOf(id));
+                 }
+                 return Fmt(p[col[0] - 'x']);
+               });
 }
 
 /// An extended XYZ frame (species pos id, Lattice 10 x 20 x 2) of Pos(id, t) shifted into it
@@ -249,21 +237,19 @@ std::string XYZFrame(int t, int atoms = NAtoms, bool inCell = true)
   {
     double p[3];
     Pos(id, t, p);
-    s << (id % 2 ? "Al" : "O") << " " << Fmt(p[0] + dx) << " " << Fmt(p[1]) << " "
-      << Fmt(p[2] + dz) << " " << id << "\n";
+    s << (id % 2 ? "Al" : "O") << " " << Fmt(p[0] + dx) << " " << Fmt(p[1]) << " " << Fmt(p[2] + dz)
+      << " " << id << "\n";
   }
   return s.str();
 }
 
 /// A test file written and opened by a reader that records its messages.
-template<typename Reader>
+template <typename Reader>
 struct OpenedFile
 {
   /// Writes `text` to `name` and opens it; its time steps must be `times`.
-  OpenedFile(vtkMultiProcessController* controller,
-    const std::string& name,
-    const std::string& text,
-    const std::vector<double>& times)
+  OpenedFile(vtkMultiProcessController* controller, const std::string& name,
+             const std::string& text, const std::vector<double>& times)
     : C(controller)
     , Name(name)
   {
@@ -289,7 +275,8 @@ struct OpenedFile
     const size_t at = w.find(expect);
     const bool once = at != std::string::npos && w.find(expect, at + 1) == std::string::npos;
     PVT_CHECK((this->C->GetLocalProcessId() == 0) == once,
-      this->Name << ": expected one warning '" << expect << "' (on rank 0), got '" << w << "'");
+              this->Name << ": expected one warning '" << expect << "' (on rank 0), got '" << w
+                         << "'");
   }
 
   /**
@@ -297,11 +284,8 @@ struct OpenedFile
    * `shift`) and that no error was reported; with `error`, checks that every rank reports it
    * (with the file name) and the output is empty.
    */
-  void CheckStep(double time,
-    int t,
-    const double domain[6],
-    const double shift[3],
-    const std::string& error = "")
+  void CheckStep(double time, int t, const double domain[6], const double shift[3],
+                 const std::string& error = "")
   {
     const std::string where = this->Name + " t=" + std::to_string(time);
     this->Messages->Errors.clear();
@@ -310,15 +294,13 @@ struct OpenedFile
     if (!error.empty())
     {
       PVT_CHECK(out->GetNumberOfPoints() == 0 && e.find(error) != std::string::npos &&
-          e.find(this->Name) != std::string::npos,
-        where << ": expected an error with '" << error << "' and an empty output, got '" << e
-              << "'");
+                  e.find(this->Name) != std::string::npos,
+                where << ": expected an error with '" << error << "' and an empty output, got '"
+                      << e << "'");
       return;
     }
     CheckRead(
-      this->C,
-      out,
-      domain,
+      this->C, out, domain,
       [t, shift](int id, double q[3])
       {
         Pos(id, t, q);
@@ -339,7 +321,7 @@ struct OpenedFile
 
 /// The union of `cell` and the positions of atoms 1..NAtoms given by `position`.
 std::vector<double> UnionWithAtoms(const double cell[6],
-  const std::function<void(int, double[3])>& position)
+                                   const std::function<void(int, double[3])>& position)
 {
   std::vector<double> u(cell, cell + 6);
   for (int id = 1; id <= NAtoms; ++id)
@@ -367,8 +349,9 @@ void CheckAtomsOutsideTheLattice(vtkMultiProcessController* c, const std::string
   const std::vector<double> domain =
     UnionWithAtoms(lattice, [](int id, double q[3]) { Pos(id, 0, q); });
   PVT_CHECK(domain[0] < 0 && domain[5] > 2, "outside.extxyz: the atoms do not leave the cell");
-  OpenedFile<vtkParaVizXYZReader> f(
-    c, prefix + "outside.extxyz", XYZFrame(0, NAtoms, false) + XYZFrame(1, NAtoms, false), { 0, 1 });
+  OpenedFile<vtkParaVizXYZReader> f(c, prefix + "outside.extxyz",
+                                    XYZFrame(0, NAtoms, false) + XYZFrame(1, NAtoms, false),
+                                    { 0, 1 });
   f.CheckStep(0, 0, domain.data(), none);
 }
 
@@ -406,13 +389,66 @@ void CheckTiltedLattice(vtkMultiProcessController* c, const std::string& prefix)
   reader->SetFileName(name.c_str());
   vtkSmartPointer<vtkPolyData> out = ReadParallel(reader.Get(), c);
   const double unit[6] = { 0, 1, 0, 1, 0, 1 };
-  paraviz::Decomposition d = CheckMetadata(
-    out, paraviz::FactorGrid(c->GetNumberOfProcesses()), unit, c->GetLocalProcessId(), "tilted");
+  paraviz::Decomposition d = CheckMetadata(out, paraviz::FactorGrid(c->GetNumberOfProcesses()),
+                                           unit, c->GetLocalProcessId(), "tilted");
   PVT_CHECK(d.HasCell() && d.GetCellOrigin() == (std::array<double, 3>{ { 0, 0, 0 } }) &&
-      d.GetCellEdges()[1][0] == L[3] && d.GetCellEdges()[2][1] == L[7],
-    "tilted: the metadata has no cell, or not the lattice's");
+              d.GetCellEdges()[1][0] == L[3] && d.GetCellEdges()[2][1] == L[7],
+            "tilted: the metadata has no cell, or not the lattice's");
   CheckOwnership(out, d, unit, c->GetLocalProcessId(), "tilted");
   PVT_CHECK(SumAll(c, out->GetNumberOfPoints()) >= NAtoms, "tilted: atoms lost");
+}
+
+/**
+ * Atoms with NaN coordinates: the warning names the file and step and the count over all ranks,
+ * on rank 0 only, once (reading the step again, e.g. for another pipeline request, says nothing
+ * new; another step with drops says it again).
+ */
+void CheckDroppedAtomsWarnOnce(vtkMultiProcessController* c, const std::string& prefix)
+{
+  std::ostringstream text;
+  for (int t = 0; t < 2; ++t)
+  {
+    text << "ITEM: TIMESTEP\n"
+         << t << "\nITEM: NUMBER OF ATOMS\n"
+         << NAtoms << "\n"
+         << OrthoHeader << "\n"
+         << OrthoLines << "ITEM: ATOMS id type x y z\n";
+    for (int id = 1; id <= NAtoms; ++id)
+    {
+      double p[3];
+      Pos(id, t, p);
+      text << id << " " << TypeOf(id) << " " << (id % 5 == 0 ? std::string("nan") : Fmt(p[0]))
+           << " " << Fmt(p[1]) << " " << Fmt(p[2]) << "\n";
+    }
+  }
+  const std::string name = prefix + "nan.dump";
+  WriteFile(c, name, text.str());
+  vtkNew<vtkParaVizLAMMPSReader> reader;
+  vtkNew<MessageObserver> messages;
+  Observe(reader, messages);
+  reader->SetFileName(name.c_str());
+  const auto count = [&](const std::string& what)
+  {
+    size_t n = 0;
+    for (size_t at = messages->Warnings.find(what); at != std::string::npos;
+         at = messages->Warnings.find(what, at + 1))
+    {
+      ++n;
+    }
+    return n;
+  };
+  ReadParallel(reader.Get(), c, 0.0);
+  reader->Modified(); // the same step once more
+  ReadParallel(reader.Get(), c, 0.0);
+  const std::string dropped = "dropped " + std::to_string(NAtoms / 5) + " atom(s)";
+  const size_t want = c->GetLocalProcessId() == 0 ? 1 : 0;
+  PVT_CHECK(count(dropped) == want && count("timestep 0") == want,
+            "nan.dump: " << count(dropped) << " warnings '" << dropped
+                         << "' for timestep 0 on rank " << c->GetLocalProcessId() << ", expected "
+                         << want << ": '" << messages->Warnings << "'");
+  ReadParallel(reader.Get(), c, 1.0);
+  PVT_CHECK(count(dropped) == 2 * want && count("timestep 1") == want,
+            "nan.dump: timestep 1's warning missing or repeated: '" << messages->Warnings << "'");
 }
 
 /// Sum over the ranks of a reader counter.
@@ -434,8 +470,11 @@ void CheckBytesRead(vtkMultiProcessController* c, const std::string& prefix)
   std::ostringstream text;
   for (int t = 0; t < 3; ++t)
   {
-    text << "ITEM: TIMESTEP\n" << 10 * t << "\nITEM: NUMBER OF ATOMS\n" << atoms << "\n"
-         << OrthoHeader << "\n" << OrthoLines << "ITEM: ATOMS id type x y z\n";
+    text << "ITEM: TIMESTEP\n"
+         << 10 * t << "\nITEM: NUMBER OF ATOMS\n"
+         << atoms << "\n"
+         << OrthoHeader << "\n"
+         << OrthoLines << "ITEM: ATOMS id type x y z\n";
     for (int id = 1; id <= atoms; ++id)
     {
       double p[3];
@@ -458,12 +497,13 @@ void CheckBytesRead(vtkMultiProcessController* c, const std::string& prefix)
     const long long step = reader->GetStepBytes();
     const long long points = SumAll(c, out->GetNumberOfPoints());
     PVT_CHECK(indexBytes == fileSize && reader->GetBytesReadForIndex() == (Rank() ? 0 : fileSize),
-      "bytes t=" << time << ": " << indexBytes << " bytes read to index (this rank "
-                 << reader->GetBytesReadForIndex() << "), expected the file once (" << fileSize
-                 << ") on rank 0");
+              "bytes t=" << time << ": " << indexBytes << " bytes read to index (this rank "
+                         << reader->GetBytesReadForIndex() << "), expected the file once ("
+                         << fileSize << ") on rank 0");
     PVT_CHECK(step > 0 && step < fileSize / 3 && stepBytes <= 1.3 * step && points == atoms,
-      "bytes t=" << time << ": the " << P << " ranks read " << stepBytes
-                 << " bytes for a step of " << step << " (at most 1.3x), " << points << " atoms");
+              "bytes t=" << time << ": the " << P << " ranks read " << stepBytes
+                         << " bytes for a step of " << step << " (at most 1.3x), " << points
+                         << " atoms");
     if (Rank() == 0 && k == 0)
     {
       std::cout << "bytes on " << P << " ranks: index " << indexBytes << " (file " << fileSize
@@ -486,29 +526,29 @@ void CheckIncompleteAndMalformedSteps(vtkMultiProcessController* c, const std::s
   const double inLattice[3] = { 5, 0, -1 };
   {
     // 66 lines a block: the third one stops after 10 of its 57 atom lines (line 151).
-    OpenedFile<vtkParaVizLAMMPSReader> f(c,
-      prefix + "cut.dump",
-      PlainBlock(0, 0) + PlainBlock(100, 1) + FirstLines(PlainBlock(200, 2), 19),
-      { 0, 100 });
+    OpenedFile<vtkParaVizLAMMPSReader> f(
+      c, prefix + "cut.dump",
+      PlainBlock(0, 0) + PlainBlock(100, 1) + FirstLines(PlainBlock(200, 2), 19), { 0, 100 });
     f.CheckOneWarning(f.Name + ":152: unexpected end of file after 10 of 57 atom lines");
     f.CheckStep(0, 0, cell, none);
     f.CheckStep(100, 1, cell, none);
   }
   {
     // The y bounds of the second block (its line 7, line 73 of the file) are malformed.
-    OpenedFile<vtkParaVizLAMMPSReader> f(c,
-      prefix + "middle.dump",
+    OpenedFile<vtkParaVizLAMMPSReader> f(
+      c, prefix + "middle.dump",
       PlainBlock(0, 0) + PlainBlock(100, 1, "-5.0 5.0\n0.0\n1.0 3.0\n") + PlainBlock(200, 2),
       { 0, 100, 200 });
     f.CheckStep(0, 0, cell, none);
     f.CheckStep(200, 2, cell, none);
-    f.CheckStep(100, 1, cell, none, f.Name + ":73: expected 2 numbers (lo hi) for the y box bounds");
+    f.CheckStep(100, 1, cell, none,
+                f.Name + ":73: expected 2 numbers (lo hi) for the y box bounds");
     f.CheckStep(0, 0, cell, none);
   }
   {
     // 59 lines a frame: the third frame stops after 20 of its atom lines (line 140).
-    OpenedFile<vtkParaVizXYZReader> f(
-      c, prefix + "cut.extxyz", XYZFrame(0) + XYZFrame(1) + XYZFrame(2, 20), { 0, 1 });
+    OpenedFile<vtkParaVizXYZReader> f(c, prefix + "cut.extxyz",
+                                      XYZFrame(0) + XYZFrame(1) + XYZFrame(2, 20), { 0, 1 });
     f.CheckOneWarning(f.Name + ":141: unexpected end of file after 20 of 57 atom lines");
     f.CheckStep(0, 0, lattice, inLattice);
     f.CheckStep(1, 1, lattice, inLattice);
@@ -518,11 +558,11 @@ void CheckIncompleteAndMalformedSteps(vtkMultiProcessController* c, const std::s
     const std::string frame = XYZFrame(1);
     const std::string bad =
       FirstLines(frame, 6) + "Al 1.0 2.0 3\n" + frame.substr(FirstLines(frame, 7).size());
-    OpenedFile<vtkParaVizXYZReader> f(
-      c, prefix + "middle.extxyz", XYZFrame(0) + bad + XYZFrame(2), { 0, 1, 2 });
+    OpenedFile<vtkParaVizXYZReader> f(c, prefix + "middle.extxyz", XYZFrame(0) + bad + XYZFrame(2),
+                                      { 0, 1, 2 });
     f.CheckStep(2, 2, lattice, inLattice);
-    f.CheckStep(
-      1, 1, lattice, inLattice, f.Name + ":66: expected 5 columns (from Properties=), found 4");
+    f.CheckStep(1, 1, lattice, inLattice,
+                f.Name + ":66: expected 5 columns (from Properties=), found 4");
     f.CheckStep(0, 0, lattice, inLattice);
   }
 }
@@ -534,15 +574,11 @@ void CheckIncompleteAndMalformedSteps(vtkMultiProcessController* c, const std::s
  * largest radius) and the warnings: one warning containing `warning` on rank 0 when it is not
  * empty, no warning otherwise.
  */
-template<typename Reader>
-void CheckRadii(vtkMultiProcessController* c,
-  const std::string& name,
-  const std::string& text,
-  const char* elements,
-  const char* radii,
-  double scale,
-  const std::function<double(int)>& expected,
-  const std::string& warning = std::string())
+template <typename Reader>
+void CheckRadii(vtkMultiProcessController* c, const std::string& name, const std::string& text,
+                const char* elements, const char* radii, double scale,
+                const std::function<double(int)>& expected,
+                const std::string& warning = std::string())
 {
   WriteFile(c, name, text);
   vtkNew<Reader> reader;
@@ -570,40 +606,36 @@ void CheckRadii(vtkMultiProcessController* c,
     const double want = expected(id);
     if (std::fabs(r->GetValue(i) - want) > 1e-6 && bad++ < 3)
     {
-      PVT_CHECK(false, where << ": atom " << id << " radius " << r->GetValue(i) << ", expected "
-                             << want);
+      PVT_CHECK(false,
+                where << ": atom " << id << " radius " << r->GetValue(i) << ", expected " << want);
     }
   }
   PVT_CHECK(SumAll(c, out->GetNumberOfPoints()) == NAtoms, where << ": atoms lost");
   const double ghost = Field(out, "ParaVizGhostWidth", 0);
   PVT_CHECK(std::fabs(ghost - largest) < 1e-6,
-    where << ": ghost width " << ghost << ", expected the largest radius " << largest);
+            where << ": ghost width " << ghost << ", expected the largest radius " << largest);
   // On many ranks the test's small cell gives boxes narrower than the largest radius: the
   // reader then says so (ghosts from beyond the face neighbours), which is not a radius warning.
-  const bool onlyWideGhosts = messages->Warnings.find("is larger than the narrowest box") !=
-      std::string::npos &&
+  const bool onlyWideGhosts =
+    messages->Warnings.find("is larger than the narrowest box") != std::string::npos &&
     messages->Warnings.find("Warning", messages->Warnings.find("Warning") + 1) == std::string::npos;
   if (warning.empty())
   {
     PVT_CHECK(messages->Warnings.empty() || onlyWideGhosts,
-      where << ": unexpected warning " << messages->Warnings);
+              where << ": unexpected warning " << messages->Warnings);
     return;
   }
   const std::string& w = messages->Warnings;
   const size_t at = w.find(warning);
   const bool once = at != std::string::npos && w.find(warning, at + 1) == std::string::npos;
   PVT_CHECK((c->GetLocalProcessId() == 0) == once,
-    where << ": expected one warning '" << warning << "' on rank 0, got '" << w << "'");
+            where << ": expected one warning '" << warning << "' on rank 0, got '" << w << "'");
 }
 
 /// A radius property that cannot be parsed: an error naming `expect` on every rank, empty output.
-template<typename Reader>
-void CheckRadiusRefused(vtkMultiProcessController* c,
-  const std::string& name,
-  const char* elements,
-  const char* radii,
-  double scale,
-  const std::string& expect)
+template <typename Reader>
+void CheckRadiusRefused(vtkMultiProcessController* c, const std::string& name, const char* elements,
+                        const char* radii, double scale, const std::string& expect)
 {
   vtkNew<Reader> reader;
   vtkNew<MessageObserver> messages;
@@ -615,28 +647,25 @@ void CheckRadiusRefused(vtkMultiProcessController* c,
   vtkSmartPointer<vtkPolyData> out = ReadParallel(reader.Get(), c);
   PVT_CHECK(out->GetNumberOfPoints() == 0, name << ": output not empty after '" << expect << "'");
   PVT_CHECK(messages->Errors.find(expect) != std::string::npos,
-    name << ": expected an error containing \"" << expect << "\", got '" << messages->Errors
-         << "'");
+            name << ": expected an error containing \"" << expect << "\", got '" << messages->Errors
+                 << "'");
 }
 
 /// A dump with the columns `columns` (positions Pos(id, 0)); `value(column, id)` for the others.
 std::string ColumnsDump(const std::vector<std::string>& columns,
-  const std::function<std::string(const std::string&, int)>& value)
+                        const std::function<std::string(const std::string&, int)>& value)
 {
-  return Block(0,
-    OrthoHeader,
-    OrthoLines,
-    columns,
-    [&value](const std::string& col, int id)
-    {
-      double p[3];
-      Pos(id, 0, p);
-      if (col == "x" || col == "y" || col == "z")
-      {
-        return Fmt(p[col[0] - 'x']);
-      }
-      return col == "id" ? std::to_string(id) : value(col, id);
-    });
+  return Block(0, OrthoHeader, OrthoLines, columns,
+               [&value](const std::string& col, int id)
+               {
+                 double p[3];
+                 Pos(id, 0, p);
+                 if (col == "x" || col == "y" || col == "z")
+                 {
+                   return Fmt(p[col[0] - 'x']);
+                 }
+                 return col == "id" ? std::to_string(id) : value(col, id);
+               });
 }
 
 /// Radii of the LAMMPS reader: types + TypeElements, element and atomic_number columns, a
@@ -644,40 +673,46 @@ std::string ColumnsDump(const std::vector<std::string>& columns,
 void CheckLAMMPSRadii(vtkMultiProcessController* c, const std::string& prefix)
 {
   const std::string typed = prefix + "radius_types.dump";
-  const auto byType = [](double r1, double r2, double r3)
-  { return [=](int id) { return TypeOf(id) == 1 ? r1 : TypeOf(id) == 2 ? r2 : r3; }; };
+  const auto byType = [](double r1, double r2, double r3) {
+    return [=](int id) { return TypeOf(id) == 1 ? r1 : TypeOf(id) == 2 ? r2 : r3; };
+  };
   CheckRadii<vtkParaVizLAMMPSReader>(c, typed, PlainBlock(0, 0), "", "", 1, byType(1, 1, 1));
   CheckRadii<vtkParaVizLAMMPSReader>(c, typed, PlainBlock(0, 0), "1:Al 2:O", "", 1,
-    byType(1.21, 0.66, 1.0), "type 3 has no element in TypeElements");
+                                     byType(1.21, 0.66, 1.0),
+                                     "type 3 has no element in TypeElements");
   CheckRadii<vtkParaVizLAMMPSReader>(c, typed, PlainBlock(0, 0), "1:Al, 2:O", "3:0.5 O:0.7", 2,
-    byType(2.42, 1.4, 1.0));
+                                     byType(2.42, 1.4, 1.0));
   const char* symbols[] = { "", "Al", "O", "Fe" };
   const std::string element = prefix + "radius_element.dump";
   CheckRadii<vtkParaVizLAMMPSReader>(c, element,
-    ColumnsDump({ "id", "element", "x", "y", "z" },
-      [&symbols](const std::string&, int id) { return std::string(symbols[TypeOf(id)]); }),
-    "", "", 1, byType(1.21, 0.66, 1.32));
+                                     ColumnsDump({ "id", "element", "x", "y", "z" },
+                                                 [&symbols](const std::string&, int id)
+                                                 { return std::string(symbols[TypeOf(id)]); }),
+                                     "", "", 1, byType(1.21, 0.66, 1.32));
   const std::string number = prefix + "radius_atomic_number.dump";
-  CheckRadii<vtkParaVizLAMMPSReader>(c, number,
+  CheckRadii<vtkParaVizLAMMPSReader>(
+    c, number,
     ColumnsDump({ "id", "type", "atomic_number", "x", "y", "z" },
-      [](const std::string& col, int id)
-      { return std::to_string(col == "type" ? TypeOf(id) : TypeOf(id) == 1 ? 13 : 8); }),
+                [](const std::string& col, int id) {
+                  return std::to_string(col == "type" ? TypeOf(id) : TypeOf(id) == 1 ? 13 : 8);
+                }),
     "1:Fe 2:Fe 3:Fe", "", 1, byType(1.21, 0.66, 0.66)); // the column wins over TypeElements
   const std::string own = prefix + "radius_column.dump";
-  CheckRadii<vtkParaVizLAMMPSReader>(c, own,
+  CheckRadii<vtkParaVizLAMMPSReader>(
+    c, own,
     ColumnsDump({ "id", "type", "radius", "x", "y", "z" },
-      [](const std::string& col, int id)
-      { return col == "type" ? std::to_string(TypeOf(id)) : Fmt(0.25 * TypeOf(id)); }),
+                [](const std::string& col, int id)
+                { return col == "type" ? std::to_string(TypeOf(id)) : Fmt(0.25 * TypeOf(id)); }),
     "1:Al 2:O 3:O", "1:0.3", 2, byType(0.6, 1.0, 1.5)); // the file's radii, type 1 overridden
 
-  CheckRadiusRefused<vtkParaVizLAMMPSReader>(c, typed, "1:Xx", "", 1,
-    "TypeElements: cannot read '1:Xx': 'Xx' is not an element symbol");
-  CheckRadiusRefused<vtkParaVizLAMMPSReader>(c, typed, "a:Al", "", 1,
-    "TypeElements: cannot read 'a:Al': 'a' is not an atom type");
-  CheckRadiusRefused<vtkParaVizLAMMPSReader>(c, typed, "", "O:-1", 1,
-    "TypeRadii: cannot read 'O:-1': '-1' is not a positive radius");
+  CheckRadiusRefused<vtkParaVizLAMMPSReader>(
+    c, typed, "1:Xx", "", 1, "TypeElements: cannot read '1:Xx': 'Xx' is not an element symbol");
+  CheckRadiusRefused<vtkParaVizLAMMPSReader>(
+    c, typed, "a:Al", "", 1, "TypeElements: cannot read 'a:Al': 'a' is not an atom type");
+  CheckRadiusRefused<vtkParaVizLAMMPSReader>(
+    c, typed, "", "O:-1", 1, "TypeRadii: cannot read 'O:-1': '-1' is not a positive radius");
   CheckRadiusRefused<vtkParaVizLAMMPSReader>(c, typed, "", "1:nan", 1,
-    "TypeRadii: cannot read '1:nan'");
+                                             "TypeRadii: cannot read '1:nan'");
   CheckRadiusRefused<vtkParaVizLAMMPSReader>(c, typed, "", "", 0, "RadiusScale: 0 is not");
 }
 
@@ -698,13 +733,14 @@ void CheckXYZRadii(vtkMultiProcessController* c, const std::string& prefix)
     e << species[(id - 1) % 3] << " " << Fmt(p[0]) << " " << Fmt(p[1]) << " " << Fmt(p[2]) << " "
       << id << "\n";
   }
-  const auto bySpecies = [](double al, double o, double x)
-  { return [=](int id) { return (id - 1) % 3 == 0 ? al : (id - 1) % 3 == 1 ? o : x; }; };
+  const auto bySpecies = [](double al, double o, double x) {
+    return [=](int id) { return (id - 1) % 3 == 0 ? al : (id - 1) % 3 == 1 ? o : x; };
+  };
   CheckRadii<vtkParaVizXYZReader>(c, name, e.str(), "", "", 1, bySpecies(1.21, 0.66, 1.0));
   CheckRadii<vtkParaVizXYZReader>(c, name, e.str(), "3:Fe", "Al:2", 0.5,
-    bySpecies(1.0, 0.33, 0.66));
+                                  bySpecies(1.0, 0.33, 0.66));
   CheckRadii<vtkParaVizXYZReader>(c, name, e.str(), "1:O", "", 1, bySpecies(1.21, 0.66, 1.0),
-    "type 3 has no element");
+                                  "type 3 has no element");
 }
 
 int main(int argc, char* argv[])
@@ -726,32 +762,29 @@ int main(int argc, char* argv[])
     std::string text = "ITEM: UNITS\nmetal\n";
     for (int t = 0; t < 3; ++t)
     {
-      text += Block(100 * t,
-        OrthoHeader,
-        OrthoLines,
-        cols,
-        [t](const std::string& col, int id)
-        {
-          double p[3];
-          Pos(id, t, p);
-          if (col == "x" || col == "y" || col == "z")
-          {
-            return Fmt(p[col[0] - 'x']);
-          }
-          if (col == "id")
-          {
-            return std::to_string(id);
-          }
-          if (col == "type")
-          {
-            return std::to_string(TypeOf(id));
-          }
-          if (col == "vx")
-          {
-            return Fmt(VxOf(id, t));
-          }
-          return Fmt(-0.5 * TypeOf(id)); // q
-        });
+      text += Block(100 * t, OrthoHeader, OrthoLines, cols,
+                    [t](const std::string& col, int id)
+                    {
+                      double p[3];
+                      Pos(id, t, p);
+                      if (col == "x" || col == "y" || col == "z")
+                      {
+                        return Fmt(p[col[0] - 'x']);
+                      }
+                      if (col == "id")
+                      {
+                        return std::to_string(id);
+                      }
+                      if (col == "type")
+                      {
+                        return std::to_string(TypeOf(id));
+                      }
+                      if (col == "vx")
+                      {
+                        return Fmt(VxOf(id, t));
+                      }
+                      return Fmt(-0.5 * TypeOf(id)); // q
+                    });
       if (t == 0)
       {
         text += "ITEM: TIME\n0.0\n";
@@ -764,7 +797,7 @@ int main(int argc, char* argv[])
     reader->SetFileName(name.c_str());
     reader->UpdateInformation();
     PVT_CHECK(reader->GetNumberOfTimeSteps() == 3,
-      "custom: " << reader->GetNumberOfTimeSteps() << " time steps, expected 3");
+              "custom: " << reader->GetNumberOfTimeSteps() << " time steps, expected 3");
     vtkInformation* info = reader->GetOutputInformation(0);
     const int nt = info->Length(vtkStreamingDemandDrivenPipeline::TIME_STEPS());
     PVT_CHECK(nt == 3, "custom: TIME_STEPS has " << nt << " values");
@@ -772,10 +805,10 @@ int main(int argc, char* argv[])
     {
       const double* ts = info->Get(vtkStreamingDemandDrivenPipeline::TIME_STEPS());
       PVT_CHECK(ts[0] == 0 && ts[1] == 100 && ts[2] == 200,
-        "custom: time values " << ts[0] << " " << ts[1] << " " << ts[2]);
+                "custom: time values " << ts[0] << " " << ts[1] << " " << ts[2]);
     }
     PVT_CHECK(info->Get(vtkAlgorithm::CAN_HANDLE_PIECE_REQUEST()) == 1,
-      "custom: CAN_HANDLE_PIECE_REQUEST not set");
+              "custom: CAN_HANDLE_PIECE_REQUEST not set");
     for (int t = 0; t < 3; ++t)
     {
       std::string where = "custom t=" + std::to_string(t);
@@ -788,18 +821,18 @@ int main(int argc, char* argv[])
       auto* vx = vtkDoubleArray::SafeDownCast(out->GetPointData()->GetArray("vx"));
       auto* q = vtkDoubleArray::SafeDownCast(out->GetPointData()->GetArray("q"));
       PVT_CHECK(type && ids && vx && q,
-        where << ": arrays id (vtkIdType), type (int), vx, q "
-                 "(double) expected");
+                where << ": arrays id (vtkIdType), type (int), vx, q "
+                         "(double) expected");
       PVT_CHECK(!out->GetPointData()->GetArray("x"), where << ": x became an array");
       for (vtkIdType i = 0; type && ids && vx && q && i < out->GetNumberOfPoints(); ++i)
       {
         const int id = static_cast<int>(ids->GetValue(i));
         PVT_CHECK(type->GetValue(i) == TypeOf(id) && vx->GetValue(i) == VxOf(id, t) &&
-            q->GetValue(i) == -0.5 * TypeOf(id),
-          where << ": arrays of atom " << id << " wrong");
+                    q->GetValue(i) == -0.5 * TypeOf(id),
+                  where << ": arrays of atom " << id << " wrong");
       }
       PVT_CHECK(Field(out, "LAMMPSTimestep", 0) == 100.0 * t,
-        where << ": LAMMPSTimestep " << Field(out, "LAMMPSTimestep", 0));
+                where << ": LAMMPSTimestep " << Field(out, "LAMMPSTimestep", 0));
       // The reader's output is already partitioned: a partition filter after it moves nothing
       // and keeps the reader's decomposition (the box, not the atoms' bounds).
       // (With radii it adds ghosts again, in an exchange of ghosts only.)
@@ -807,11 +840,11 @@ int main(int argc, char* argv[])
       partition->SetInputData(out);
       partition->Update();
       PVT_CHECK(OwnedAtoms(partition->GetOutput())->GetNumberOfPoints() == out->GetNumberOfPoints(),
-        where << ": the partition after the reader moved owned atoms ("
-              << OwnedAtoms(partition->GetOutput())->GetNumberOfPoints() << " owned, "
-              << out->GetNumberOfPoints() << " read)");
+                where << ": the partition after the reader moved owned atoms ("
+                      << OwnedAtoms(partition->GetOutput())->GetNumberOfPoints() << " owned, "
+                      << out->GetNumberOfPoints() << " read)");
       CheckMetadata(partition->GetOutput(), paraviz::FactorGrid(P), cell, rank,
-        (where + " partition after reader").c_str());
+                    (where + " partition after reader").c_str());
     }
     PVT_CHECK(messages->Errors.empty(), "custom: unexpected errors " << messages->Errors);
   }
@@ -820,30 +853,26 @@ int main(int argc, char* argv[])
   {
     const std::string name = prefix + "scaled.dump";
     const std::vector<std::string> cols = { "type", "id", "xs", "ys", "zs" };
-    WriteFile(c,
-      name,
-      Block(7,
-        OrthoHeader,
-        OrthoLines,
-        cols,
-        [](const std::string& col, int id)
-        {
-          double p[3];
-          Pos(id, 0, p);
-          if (col == "xs")
-          {
-            return Fmt((p[0] + 5) / 10);
-          }
-          if (col == "ys")
-          {
-            return Fmt(p[1] / 20);
-          }
-          if (col == "zs")
-          {
-            return Fmt((p[2] - 1) / 2);
-          }
-          return std::to_string(col == "id" ? id : TypeOf(id));
-        }));
+    WriteFile(c, name,
+              Block(7, OrthoHeader, OrthoLines, cols,
+                    [](const std::string& col, int id)
+                    {
+                      double p[3];
+                      Pos(id, 0, p);
+                      if (col == "xs")
+                      {
+                        return Fmt((p[0] + 5) / 10);
+                      }
+                      if (col == "ys")
+                      {
+                        return Fmt(p[1] / 20);
+                      }
+                      if (col == "zs")
+                      {
+                        return Fmt((p[2] - 1) / 2);
+                      }
+                      return std::to_string(col == "id" ? id : TypeOf(id));
+                    }));
     vtkNew<vtkParaVizLAMMPSReader> reader;
     reader->SetFileName(name.c_str());
     vtkSmartPointer<vtkPolyData> out = ReadParallel(reader.Get(), c);
@@ -867,7 +896,8 @@ int main(int argc, char* argv[])
       c, out, cell, [](int id, double q[3]) { Pos(id, 0, q); }, "scaled, CRLF");
   }
 
-  // 3. Unwrapped coordinates (xu yu zu), some atoms outside the box (the domain covers them), image flags.
+  // 3. Unwrapped coordinates (xu yu zu), some atoms outside the box (the domain covers them), image
+  // flags.
   {
     const std::string name = prefix + "unwrapped.lammps";
     const std::vector<std::string> cols = { "xu", "yu", "zu", "id", "type", "ix" };
@@ -878,26 +908,22 @@ int main(int argc, char* argv[])
       // which the atoms' extent sets here (no tie between OwnerOf and the test's floor).
       q[0] += 10.0 * ((id % 5) - 2) + (id % 7) / 32.0;
     };
-    WriteFile(c,
-      name,
-      Block(0,
-        OrthoHeader,
-        OrthoLines,
-        cols,
-        [&](const std::string& col, int id)
-        {
-          double p[3];
-          unwrapped(id, p);
-          if (col == "xu" || col == "yu" || col == "zu")
-          {
-            return Fmt(p[col[0] - 'x']);
-          }
-          if (col == "ix")
-          {
-            return std::to_string((id % 5) - 2);
-          }
-          return std::to_string(col == "id" ? id : TypeOf(id));
-        }));
+    WriteFile(c, name,
+              Block(0, OrthoHeader, OrthoLines, cols,
+                    [&](const std::string& col, int id)
+                    {
+                      double p[3];
+                      unwrapped(id, p);
+                      if (col == "xu" || col == "yu" || col == "zu")
+                      {
+                        return Fmt(p[col[0] - 'x']);
+                      }
+                      if (col == "ix")
+                      {
+                        return std::to_string((id % 5) - 2);
+                      }
+                      return std::to_string(col == "id" ? id : TypeOf(id));
+                    }));
     vtkNew<vtkParaVizLAMMPSReader> reader;
     reader->SetFileName(name.c_str());
     vtkSmartPointer<vtkPolyData> out = ReadParallel(reader.Get(), c);
@@ -941,22 +967,19 @@ int main(int argc, char* argv[])
       q[1] = 0 + r[1] * 20 + r[2] * yz;
       q[2] = 1 + r[2] * 2;
     };
-    WriteFile(c,
-      name,
-      Block(3,
-        "ITEM: BOX BOUNDS xy xz yz pp pp ff",
-        lines.str(),
-        { "id", "type", "xs", "ys", "zs" },
-        [&](const std::string& col, int id)
-        {
-          double s[3];
-          scaled(id, s);
-          if (col[0] == 'x' || col[0] == 'y' || col[0] == 'z')
-          {
-            return Fmt(s[col[0] - 'x']);
-          }
-          return std::to_string(col == "id" ? id : TypeOf(id));
-        }));
+    WriteFile(c, name,
+              Block(3, "ITEM: BOX BOUNDS xy xz yz pp pp ff", lines.str(),
+                    { "id", "type", "xs", "ys", "zs" },
+                    [&](const std::string& col, int id)
+                    {
+                      double s[3];
+                      scaled(id, s);
+                      if (col[0] == 'x' || col[0] == 'y' || col[0] == 'z')
+                      {
+                        return Fmt(s[col[0] - 'x']);
+                      }
+                      return std::to_string(col == "id" ? id : TypeOf(id));
+                    }));
     vtkNew<vtkParaVizLAMMPSReader> reader;
     vtkNew<MessageObserver> messages;
     Observe(reader, messages);
@@ -969,24 +992,26 @@ int main(int argc, char* argv[])
     paraviz::Decomposition tilted;
     int tiltedBox = -1;
     PVT_CHECK(paraviz::metadata::Read(out, tilted, tiltedBox) && tilted.HasCell(),
-      "triclinic: no parallelepiped grid in the metadata");
+              "triclinic: no parallelepiped grid in the metadata");
     if (tilted.HasCell())
     {
-      const std::array<std::array<double, 3>, 3> edges{ { { { 10, 0, 0 } }, { { xy, 20, 0 } },
-        { { xz, yz, 2 } } } };
+      const std::array<std::array<double, 3>, 3> edges{
+        { { { 10, 0, 0 } }, { { xy, 20, 0 } }, { { xz, yz, 2 } } }
+      };
       PVT_CHECK(tilted.GetCellOrigin() == (std::array<double, 3>{ { -5, 0, 1 } }) &&
-          tilted.GetCellEdges() == edges,
-        "triclinic: the cell's corner or edges are wrong");
+                  tilted.GetCellEdges() == edges,
+                "triclinic: the cell's corner or edges are wrong");
     }
     PVT_CHECK(Field(out, "LAMMPSTilt", 0) == xy && Field(out, "LAMMPSTilt", 1) == xz &&
-        Field(out, "LAMMPSTilt", 2) == yz,
-      "triclinic: LAMMPSTilt wrong");
+                Field(out, "LAMMPSTilt", 2) == yz,
+              "triclinic: LAMMPSTilt wrong");
     PVT_CHECK(Field(out, "LAMMPSBox", 0) == -5 && Field(out, "LAMMPSBox", 1) == 5 &&
-        Field(out, "LAMMPSBox", 3) == 20,
-      "triclinic: LAMMPSBox wrong: " << Field(out, "LAMMPSBox", 0) << " "
-                                     << Field(out, "LAMMPSBox", 1));
+                Field(out, "LAMMPSBox", 3) == 20,
+              "triclinic: LAMMPSBox wrong: " << Field(out, "LAMMPSBox", 0) << " "
+                                             << Field(out, "LAMMPSBox", 1));
     PVT_CHECK(messages->Warnings.empty(),
-      "triclinic: a warning about a cell that is read as it is: '" << messages->Warnings << "'");
+              "triclinic: a warning about a cell that is read as it is: '" << messages->Warnings
+                                                                           << "'");
     auto* boundary =
       vtkStringArray::SafeDownCast(out->GetFieldData()->GetAbstractArray("LAMMPSBoundary"));
     PVT_CHECK(boundary && boundary->GetValue(0) == "pp pp ff", "triclinic: LAMMPSBoundary");
@@ -995,22 +1020,18 @@ int main(int argc, char* argv[])
   // 5. element column; serial piece-by-piece reading (no communication) on one rank.
   {
     const std::string name = prefix + "element.dump";
-    WriteFile(c,
-      name,
-      Block(0,
-        OrthoHeader,
-        OrthoLines,
-        { "id", "element", "x", "y", "z" },
-        [](const std::string& col, int id)
-        {
-          double p[3];
-          Pos(id, 0, p);
-          if (col == "element")
-          {
-            return std::string(id % 2 ? "Al" : "O");
-          }
-          return col == "id" ? std::to_string(id) : Fmt(p[col[0] - 'x']);
-        }));
+    WriteFile(c, name,
+              Block(0, OrthoHeader, OrthoLines, { "id", "element", "x", "y", "z" },
+                    [](const std::string& col, int id)
+                    {
+                      double p[3];
+                      Pos(id, 0, p);
+                      if (col == "element")
+                      {
+                        return std::string(id % 2 ? "Al" : "O");
+                      }
+                      return col == "id" ? std::to_string(id) : Fmt(p[col[0] - 'x']);
+                    }));
     vtkNew<vtkParaVizLAMMPSReader> reader;
     reader->SetFileName(name.c_str());
     vtkSmartPointer<vtkPolyData> out = ReadParallel(reader.Get(), c);
@@ -1062,9 +1083,9 @@ int main(int argc, char* argv[])
         const int id = 1 + k;
         double p[3];
         Pos(id, t, p);
-        s << (id % 3 == 0      ? "O"
-                 : id % 3 == 1 ? "Al"
-                               : "Xx")
+        s << (id % 3 == 0     ? "O"
+                : id % 3 == 1 ? "Al"
+                              : "Xx")
           << " " << Fmt(p[0]) << " " << Fmt(p[1]) << "\t" << Fmt(p[2]) << " " << id << "\n";
       }
     }
@@ -1076,7 +1097,7 @@ int main(int argc, char* argv[])
     reader->SetFileName(name.c_str());
     reader->UpdateInformation();
     PVT_CHECK(reader->GetNumberOfTimeSteps() == 2,
-      "plain xyz: " << reader->GetNumberOfTimeSteps() << " frames");
+              "plain xyz: " << reader->GetNumberOfTimeSteps() << " frames");
     for (int t = 0; t < 2; ++t)
     {
       vtkSmartPointer<vtkPolyData> out = ReadParallel(reader.Get(), c, t);
@@ -1115,7 +1136,7 @@ int main(int argc, char* argv[])
       auto* species =
         vtkStringArray::SafeDownCast(out->GetFieldData()->GetAbstractArray("ParaVizSpecies"));
       PVT_CHECK(type && z && species && species->GetNumberOfValues() == 3,
-        where << ": type / atomic_number / ParaVizSpecies missing");
+                where << ": type / atomic_number / ParaVizSpecies missing");
       for (vtkIdType i = 0; type && z && species && i < out->GetNumberOfPoints(); ++i)
       {
         const int id = static_cast<int>(ids->GetValue(i));
@@ -1123,11 +1144,11 @@ int main(int argc, char* argv[])
         const int expectedType = id % 3 == 1 ? 1 : id % 3 == 2 ? 2 : 3;
         const int expectedZ = id % 3 == 1 ? 13 : id % 3 == 2 ? 0 : 8;
         PVT_CHECK(type->GetValue(i) == expectedType && z->GetValue(i) == expectedZ &&
-            species->GetValue(type->GetValue(i) - 1) ==
-              (id % 3 == 1      ? "Al"
-                  : id % 3 == 2 ? "Xx"
-                                : "O"),
-          where << ": species of atom " << id);
+                    species->GetValue(type->GetValue(i) - 1) ==
+                      (id % 3 == 1     ? "Al"
+                         : id % 3 == 2 ? "Xx"
+                                       : "O"),
+                  where << ": species of atom " << id);
       }
     }
     PVT_CHECK(messages->Errors.empty(), "plain xyz: unexpected errors " << messages->Errors);
@@ -1161,17 +1182,15 @@ int main(int argc, char* argv[])
     vtkInformation* info = reader->GetOutputInformation(0);
     const double* ts = info->Get(vtkStreamingDemandDrivenPipeline::TIME_STEPS());
     PVT_CHECK(info->Length(vtkStreamingDemandDrivenPipeline::TIME_STEPS()) == 2 && ts[0] == 0.5 &&
-        ts[1] == 1.5,
-      "extxyz: time values from Time= expected 0.5 1.5");
+                ts[1] == 1.5,
+              "extxyz: time values from Time= expected 0.5 1.5");
     const double lattice[6] = { 0, 10, 0, 20, 0, 2 };
     for (int t = 0; t < 2; ++t)
     {
       const std::string where = "extxyz t=" + std::to_string(t);
       vtkSmartPointer<vtkPolyData> out = ReadParallel(reader.Get(), c, 0.5 + t);
       CheckRead(
-        c,
-        out,
-        lattice,
+        c, out, lattice,
         [t](int id, double q[3])
         {
           Pos(id, t, q);
@@ -1183,40 +1202,37 @@ int main(int argc, char* argv[])
       auto* fixed = vtkIntArray::SafeDownCast(out->GetPointData()->GetArray("fixed"));
       auto* ids = vtkIdTypeArray::SafeDownCast(out->GetPointData()->GetArray("id"));
       PVT_CHECK(vel && vel->GetNumberOfComponents() == 3 && fixed && ids,
-        where << ": vel (3 doubles), fixed (int), id (vtkIdType) expected");
+                where << ": vel (3 doubles), fixed (int), id (vtkIdType) expected");
       PVT_CHECK(!out->GetPointData()->GetAbstractArray("label"), where << ": label not skipped");
       for (vtkIdType i = 0; vel && fixed && ids && i < out->GetNumberOfPoints(); ++i)
       {
         const int id = static_cast<int>(ids->GetValue(i));
         PVT_CHECK(vel->GetComponent(i, 0) == id && vel->GetComponent(i, 1) == -id &&
-            vel->GetComponent(i, 2) == t && fixed->GetValue(i) == (id % 4 == 0 ? 1 : 0),
-          where << ": arrays of atom " << id);
+                    vel->GetComponent(i, 2) == t && fixed->GetValue(i) == (id % 4 == 0 ? 1 : 0),
+                  where << ": arrays of atom " << id);
       }
       PVT_CHECK(Field(out, "Lattice", 4) == 20, where << ": Lattice field data");
     }
     if (rank == 0)
     {
       PVT_CHECK(messages->Warnings.find("label") != std::string::npos,
-        "extxyz: no warning about the skipped string property");
+                "extxyz: no warning about the skipped string property");
     }
   }
 
   // 8. Malformed files: clear errors, empty output, no hang.
   {
-    const std::string good = Block(0,
-      OrthoHeader,
-      OrthoLines,
-      { "id", "type", "x", "y", "z" },
-      [](const std::string& col, int id)
-      {
-        double p[3];
-        Pos(id, 0, p);
-        if (col == "id" || col == "type")
-        {
-          return std::to_string(col == "id" ? id : TypeOf(id));
-        }
-        return Fmt(p[col[0] - 'x']);
-      });
+    const std::string good = Block(0, OrthoHeader, OrthoLines, { "id", "type", "x", "y", "z" },
+                                   [](const std::string& col, int id)
+                                   {
+                                     double p[3];
+                                     Pos(id, 0, p);
+                                     if (col == "id" || col == "type")
+                                     {
+                                       return std::to_string(col == "id" ? id : TypeOf(id));
+                                     }
+                                     return Fmt(p[col[0] - 'x']);
+                                   });
     auto replaceLine = [](const std::string& text, int line, const std::string& with)
     {
       std::istringstream in(text);
@@ -1236,42 +1252,33 @@ int main(int argc, char* argv[])
       return out.str();
     };
     // Line 10 is the first atom line; line 40 one in the middle.
-    CheckMalformed<vtkParaVizLAMMPSReader>(c,
-      prefix + "bad_short.dump",
-      replaceLine(good, 40, "12 1 0.5 0.5"),
-      ":40: expected 5 values (id type x y z), found 4");
-    CheckMalformed<vtkParaVizLAMMPSReader>(c,
-      prefix + "bad_number.dump",
-      replaceLine(good, 40, "12 1 0.5 abc 1.5"),
-      ":40: column 'y' (4th): expected a number");
-    CheckMalformed<vtkParaVizLAMMPSReader>(c,
-      prefix + "bad_int.dump",
-      replaceLine(good, 10, "12 1.5 0.5 0.5 1.5"),
-      ":10: column 'type' (2nd): expected an integer");
-    CheckMalformed<vtkParaVizLAMMPSReader>(c,
-      prefix + "bad_count.dump",
-      replaceLine(good, 4, "60") + good,
-      ":67: expected atom line 58 of 60");
-    CheckMalformed<vtkParaVizLAMMPSReader>(c,
-      prefix + "bad_truncated.dump",
-      good.substr(0, good.size() / 2),
-      "unexpected end of file after");
-    CheckMalformed<vtkParaVizLAMMPSReader>(c,
-      prefix + "bad_box.dump",
-      replaceLine(good, 7, "0.0"),
-      ":7: expected 2 numbers (lo hi) for the y box bounds");
-    CheckMalformed<vtkParaVizLAMMPSReader>(c,
-      prefix + "bad_columns.dump",
-      replaceLine(good, 9, "ITEM: ATOMS id type x y q"),
-      ":9: expected position columns");
-    CheckMalformed<vtkParaVizLAMMPSReader>(c,
-      prefix + "bad_header.dump",
-      replaceLine(good, 2, "zero"),
-      ":2: expected the timestep number");
-    CheckMalformed<vtkParaVizLAMMPSReader>(
-      c, prefix + "bad_empty.dump", "", "no 'ITEM: TIMESTEP' block found");
-    CheckMalformed<vtkParaVizLAMMPSReader>(
-      c, prefix + "bad_garbage.dump", "hello world\n1 2 3\n", ":1: expected an 'ITEM:' line");
+    CheckMalformed<vtkParaVizLAMMPSReader>(c, prefix + "bad_short.dump",
+                                           replaceLine(good, 40, "12 1 0.5 0.5"),
+                                           ":40: expected 5 values (id type x y z), found 4");
+    CheckMalformed<vtkParaVizLAMMPSReader>(c, prefix + "bad_number.dump",
+                                           replaceLine(good, 40, "12 1 0.5 abc 1.5"),
+                                           ":40: column 'y' (4th): expected a number");
+    CheckMalformed<vtkParaVizLAMMPSReader>(c, prefix + "bad_int.dump",
+                                           replaceLine(good, 10, "12 1.5 0.5 0.5 1.5"),
+                                           ":10: column 'type' (2nd): expected an integer");
+    CheckMalformed<vtkParaVizLAMMPSReader>(c, prefix + "bad_count.dump",
+                                           replaceLine(good, 4, "60") + good,
+                                           ":67: expected atom line 58 of 60");
+    CheckMalformed<vtkParaVizLAMMPSReader>(c, prefix + "bad_truncated.dump",
+                                           good.substr(0, good.size() / 2),
+                                           "unexpected end of file after");
+    CheckMalformed<vtkParaVizLAMMPSReader>(c, prefix + "bad_box.dump", replaceLine(good, 7, "0.0"),
+                                           ":7: expected 2 numbers (lo hi) for the y box bounds");
+    CheckMalformed<vtkParaVizLAMMPSReader>(c, prefix + "bad_columns.dump",
+                                           replaceLine(good, 9, "ITEM: ATOMS id type x y q"),
+                                           ":9: expected position columns");
+    CheckMalformed<vtkParaVizLAMMPSReader>(c, prefix + "bad_header.dump",
+                                           replaceLine(good, 2, "zero"),
+                                           ":2: expected the timestep number");
+    CheckMalformed<vtkParaVizLAMMPSReader>(c, prefix + "bad_empty.dump", "",
+                                           "no 'ITEM: TIMESTEP' block found");
+    CheckMalformed<vtkParaVizLAMMPSReader>(c, prefix + "bad_garbage.dump", "hello world\n1 2 3\n",
+                                           ":1: expected an 'ITEM:' line");
     {
       vtkNew<vtkParaVizLAMMPSReader> reader;
       vtkNew<MessageObserver> messages;
@@ -1279,32 +1286,26 @@ int main(int argc, char* argv[])
       reader->SetFileName((prefix + "no_such_file.dump").c_str());
       reader->UpdatePiece(rank, P, 0);
       PVT_CHECK(messages->Errors.find("no_such_file.dump") != std::string::npos &&
-          reader->GetOutput()->GetNumberOfPoints() == 0,
-        "missing file: expected an error naming it, got '" << messages->Errors << "'");
+                  reader->GetOutput()->GetNumberOfPoints() == 0,
+                "missing file: expected an error naming it, got '" << messages->Errors << "'");
     }
     std::ostringstream x;
     x << "4\ncomment\nAl 0 0 0\nO 1 1 1\nO 1 2\nAl 2 2 2\n";
-    CheckMalformed<vtkParaVizXYZReader>(c,
-      prefix + "bad_cols.xyz",
-      x.str(),
-      ":5: expected 4 columns (as on the frame's first atom line), found 3");
     CheckMalformed<vtkParaVizXYZReader>(
-      c, prefix + "bad_count.xyz", "four\ncomment\nAl 0 0 0\n", ":1: expected the number of atoms");
-    CheckMalformed<vtkParaVizXYZReader>(c,
-      prefix + "bad_short.xyz",
-      "3\ncomment\nAl 0 0 0\n",
-      ":4: unexpected end of file after 1 of 3 atom lines");
-    CheckMalformed<vtkParaVizXYZReader>(c,
-      prefix + "bad_value.xyz",
-      "2\nc\nAl 0 0 0\nO 1 x 1\n",
-      ":4: column 3 ('pos[1]'): expected a number, found 'x'");
-    CheckMalformed<vtkParaVizXYZReader>(c,
-      prefix + "bad_props.xyz",
-      "1\nProperties=species:S:1:velo:R:3\nAl 0 0 0\n",
-      ":2: Properties='species:S:1:velo:R:3' has "
-      "no pos:R:3");
-    CheckMalformed<vtkParaVizXYZReader>(c,
-      prefix + "bad_lattice.xyz",
+      c, prefix + "bad_cols.xyz", x.str(),
+      ":5: expected 4 columns (as on the frame's first atom line), found 3");
+    CheckMalformed<vtkParaVizXYZReader>(c, prefix + "bad_count.xyz", "four\ncomment\nAl 0 0 0\n",
+                                        ":1: expected the number of atoms");
+    CheckMalformed<vtkParaVizXYZReader>(c, prefix + "bad_short.xyz", "3\ncomment\nAl 0 0 0\n",
+                                        ":4: unexpected end of file after 1 of 3 atom lines");
+    CheckMalformed<vtkParaVizXYZReader>(c, prefix + "bad_value.xyz", "2\nc\nAl 0 0 0\nO 1 x 1\n",
+                                        ":4: column 3 ('pos[1]'): expected a number, found 'x'");
+    CheckMalformed<vtkParaVizXYZReader>(c, prefix + "bad_props.xyz",
+                                        "1\nProperties=species:S:1:velo:R:3\nAl 0 0 0\n",
+                                        ":2: Properties='species:S:1:velo:R:3' has "
+                                        "no pos:R:3");
+    CheckMalformed<vtkParaVizXYZReader>(
+      c, prefix + "bad_lattice.xyz",
       "1\nLattice=\"1 0 0 0 1 0\" Properties=species:S:1:pos:R:3\nAl 0 0 0\n",
       ":2: expected Lattice=\"9 numbers\"");
   }
@@ -1314,6 +1315,7 @@ int main(int argc, char* argv[])
   // 10. Atoms outside their cell; a tilted lattice.
   CheckAtomsOutsideTheLattice(c, prefix);
   CheckTiltedLattice(c, prefix);
+  CheckDroppedAtomsWarnOnce(c, prefix);
   // 11. Bytes read: one index, each step's byte range read about once.
   CheckBytesRead(c, prefix);
   // 12. Radii: the maps, the columns, the table, the scale, the ghost width; refusals.

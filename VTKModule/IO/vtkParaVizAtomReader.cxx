@@ -634,10 +634,14 @@ int vtkParaVizAtomReader::RequestData(vtkInformation*, vtkInformationVector**,
     output->Initialize();
     return 0;
   }
-  if (!warning.empty())
+  // Counts are summed over the ranks: piece 0 says it, once per file, step and text (a
+  // re-execution for the same step says nothing new).
+  const std::string said = file + ": " + layout.Label + ": " + warning;
+  if (!warning.empty() && request.Piece == 0 && said != this->LastReadWarning)
   {
-    vtkWarningMacro(<< file << ": " << warning);
+    vtkWarningMacro(<< file << " (" << layout.Label << "): " << warning);
   }
+  this->LastReadWarning = warning.empty() ? std::string() : said;
   // The format's field data, after the decomposition metadata.
   vtkFieldData* fd = local->GetFieldData();
   for (int a = 0; a < fd->GetNumberOfArrays(); ++a)

@@ -45,7 +45,7 @@
 #include "vtkPolyDataAlgorithm.h"
 
 #include <memory> // for std::unique_ptr
-#include <string> // for FirstLineLooksRight, LastRadiusWarning
+#include <string> // for FirstLineLooksRight, LastRadiusWarning, LastReadWarning
 
 class vtkMultiProcessController;
 #ifndef __VTK_WRAP__
@@ -166,6 +166,8 @@ private:
   std::unique_ptr<vtkInternals> Internals;
   /// The last radius warning, not repeated for every time step.
   std::string LastRadiusWarning;
+  /// The last read's warning with its file and step: said once, on piece 0.
+  std::string LastReadWarning;
 };
 
 #endif
