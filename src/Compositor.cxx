@@ -348,7 +348,11 @@ bool Composite(CompositeMode mode, MPI_Comm comm, const Decomposition& decomposi
   }
   stats.Exchange = static_cast<int>(exchange);
 
-  const std::vector<int> frontToBack = FrontToBackBoxes(decomposition, viewpoint);
+  // The box order, for what needs it: the direct exchange and a bisection (the grid's tree and
+  // swap use the viewer cell).
+  const std::vector<int> frontToBack = !grid || exchange == CompositeExchange::Direct
+    ? FrontToBackBoxes(decomposition, viewpoint)
+    : std::vector<int>();
   const std::array<int, 3> viewer =
     grid ? ViewerCell(decomposition, viewpoint) : std::array<int, 3>{};
   stats.VisibilityRank = grid

@@ -252,9 +252,10 @@ std::string LayoutName(const Partition& p)
   {
     return "bisection";
   }
-  const auto& d = p.Boxes.GetDims();
-  return std::to_string(d[0]) + "x" + std::to_string(d[1]) + "x" + std::to_string(d[2]) +
-    (p.Boxes.HasCell() ? "-cell" : "");
+  // Describe()'s "2x2x1" or "2x2x1 cell", as one word.
+  std::string name = p.Boxes.Describe();
+  std::replace(name.begin(), name.end(), ' ', '-');
+  return name;
 }
 
 std::string Status(const Partition& p)
