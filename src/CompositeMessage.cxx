@@ -13,6 +13,12 @@ namespace
 
 const size_t HeaderWords = sizeof(Header) / sizeof(uint32_t);
 
+/// Header::HasDepth of a pixel message: bit 0 depths, bit 1 blended pixels.
+int PixelKind(const PixelMessage& what, const SubImage& image)
+{
+  return (what.WithDepth ? 1 : 0) | (image.Blend ? 2 : 0);
+}
+
 /// [begin, end) clipped to the image's span and trimmed to its first/last non-empty pixel.
 void ClipToContent(const SubImage& image, int& begin, int& end)
 {
@@ -98,7 +104,7 @@ void SendSpanInPlace(MPI_Comm comm, int dest, int tag, const SubImage& image, co
     lengths[1] = n * static_cast<int>(sizeof(uint32_t));
     MPI_Get_address(image.Color.data() + h.Begin, &displs[1]);
     parts = 2;
-    if (h.HasDepth)
+    if (h.HasDepth & 1)
     {
       lengths[2] = n * static_cast<int>(sizeof(float));
       MPI_Get_address(image.Depth.data() + h.Begin, &displs[2]);
@@ -211,7 +217,7 @@ void SendPixels(MPI_Comm comm, int dest, int tag, const SubImage& image, int beg
   ClipToContent(image, begin, end);
   const bool runs = what.Encoding != 0 || covered != nullptr;
   Header h{ what.VisibilityRank,    begin,        end,         image.Width, image.Height,
-            what.WithDepth ? 1 : 0, what.HullEnd, runs ? 1 : 0 };
+            PixelKind(what, image), what.HullEnd, runs ? 1 : 0 };
   if (!runs && !request)
   {
     SendSpanInPlace(comm, dest, tag, image, h, stats);
@@ -246,7 +252,7 @@ void SendPixelRuns(MPI_Comm comm, int dest, int tag, const SubImage& image,
   const int begin = runs.empty() ? 0 : runs.front().first;
   const int end = runs.empty() ? 0 : runs.back().second;
   const Header h{ what.VisibilityRank,    begin,        end, image.Width, image.Height,
-                  what.WithDepth ? 1 : 0, what.HullEnd, 1 };
+                  PixelKind(what, image), what.HullEnd, 1 };
   size_t words = HeaderWords;
   for (const PixelInterval& u : runs)
   {
@@ -295,7 +301,8 @@ bool ReceiveAndIntegrate(MPI_Comm comm, int source, int tag, SubImage& image, bo
   const double t1 = MPI_Wtime();
   stats.ExchangeSeconds += t1 - t0;
   if (!h || h->Width != image.Width || h->Height != image.Height ||
-      (h->HasDepth != 0) != withDepth || h->Begin < 0 || h->End > image.NumberOfPixels())
+      (h->HasDepth & 1) != (withDepth ? 1 : 0) || ((h->HasDepth & 2) != 0) != image.Blend ||
+      h->Begin < 0 || h->End > image.NumberOfPixels())
   {
     return false;
   }
@@ -351,7 +358,7 @@ void SendCoverage(MPI_Comm comm, int dest, const SubImage& image, int begin, int
   }
   Header h{ 0, begin, end, image.Width, image.Height, 0, 0, 2 };
   scratch.resize(HeaderWords);
-  EncodeCoverage(image.Color.data(), begin, end, scratch);
+  EncodeCoverage(image.Color.data(), begin, end, scratch, image.HidingAlpha());
   std::memcpy(scratch.data(), &h, sizeof(Header));
   SendMask(comm, dest, scratch, stats, nullptr);
   stats.ExchangeSeconds += MPI_Wtime() - t0;

@@ -34,7 +34,7 @@ struct Header
   int End;
   int Width;
   int Height;
-  int HasDepth;
+  int HasDepth; ///< bit 0: depths follow the colours; bit 1: the sender's SubImage::Blend
   int HullEnd;  ///< last index along the step's axis that the sender's group covers
   int Encoding; ///< SpanEncoding of the payload
 };

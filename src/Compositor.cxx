@@ -80,6 +80,11 @@ bool ValidateLayout(MPI_Comm comm, const Decomposition& d, const CompositeLayout
   {
     msg << "the Z-buffer compositor needs a depth value per pixel";
   }
+  else if (mode == CompositeMode::ZBuffer && image.Blend)
+  {
+    msg << "the Z-buffer compositor cannot blend translucent sub-images (one depth per pixel "
+           "does not order the layers behind it); use the ParaViz compositor";
+  }
   else if (!layout.BoxOfRank.empty())
   {
     std::vector<char> seen(size, 0);

@@ -119,7 +119,9 @@ struct CompositeLayout
  * use three fixed tags and must not mix with the application's traffic.
  *
  * Input: on every rank of comm, `image` holds that rank's sub-image (rendered with the common
- * camera; Depth filled for ZBuffer mode), `viewpoint` is the same everywhere.
+ * camera; Depth filled for ZBuffer mode), `viewpoint` is the same everywhere. image.Blend
+ * (translucent frames, ParaViz mode only; the same on every rank) composites premultiplied
+ * pixels front to back by "over" in every exchange (SubImage.h); off, Table 3 as the paper.
  * Output: on layout.Root `image` holds the final image (its span set; empty pixels have alpha 0);
  * on other ranks `image` is left in an unspecified state. `stats` gets this rank's counts and
  * timings (RenderSeconds and WaitSeconds are kept as passed in). Returns false with a message in

@@ -7,25 +7,18 @@
 namespace paraviz
 {
 
-void EncodeCoverage(const uint32_t* color, int begin, int end, std::vector<uint32_t>& out)
+void EncodeCoverage(const uint32_t* color, int begin, int end, std::vector<uint32_t>& out,
+                    uint32_t minAlpha)
 {
   int p = begin;
   while (p < end)
   {
-    int s = p;
-    while (s < end && IsEmptyPixel(color[s]))
-    {
-      ++s;
-    }
+    const int s = NextPixelOfKind(color, p, end, true, minAlpha);
     if (s == end)
     {
       return;
     }
-    int e = s + 1;
-    while (e < end && !IsEmptyPixel(color[e]))
-    {
-      ++e;
-    }
+    const int e = NextPixelOfKind(color, s + 1, end, false, minAlpha);
     out.push_back(static_cast<uint32_t>(s - p));
     out.push_back(static_cast<uint32_t>(e - s));
     p = e;
@@ -80,18 +73,18 @@ std::vector<PixelInterval> UncoveredIntervals(int begin, int end,
 }
 
 void CoveredIntervals(const uint32_t* color, int begin, int end,
-                      std::vector<PixelInterval>& covered)
+                      std::vector<PixelInterval>& covered, uint32_t minAlpha)
 {
   covered.clear();
   int p = begin;
   while (p < end)
   {
-    const int s = NextPixelOfKind(color, p, end, true);
+    const int s = NextPixelOfKind(color, p, end, true, minAlpha);
     if (s == end)
     {
       return;
     }
-    p = NextPixelOfKind(color, s + 1, end, false);
+    p = NextPixelOfKind(color, s + 1, end, false, minAlpha);
     covered.emplace_back(s, p);
   }
 }

@@ -14,14 +14,16 @@ namespace paraviz
 using PixelInterval = std::pair<int, int>;
 
 /**
- * Run-length encodes which pixels of [begin, end) of `color` are covered (non-empty).
+ * Run-length encodes which pixels of [begin, end) of `color` are covered: alpha >= minAlpha
+ * (1: non-empty; SubImage::HidingAlpha() for the pixels that hide what is behind them).
  *
  * Input: color points at pixel 0 of an image; [begin, end) is the range to describe.
  * Output: appended to `out`, alternating run lengths "uncovered, covered, uncovered, covered,
  * ..." starting at `begin` with an uncovered run (0 when pixel `begin` is covered); the trailing
  * uncovered run is left out, so the count is always even. A dense image gives two words.
  */
-void EncodeCoverage(const uint32_t* color, int begin, int end, std::vector<uint32_t>& out);
+void EncodeCoverage(const uint32_t* color, int begin, int end, std::vector<uint32_t>& out,
+                    uint32_t minAlpha = 1);
 
 /**
  * Decodes EncodeCoverage's runs for the range [begin, end) into the covered intervals (sorted,
@@ -39,11 +41,12 @@ std::vector<PixelInterval> UncoveredIntervals(int begin, int end,
                                               const std::vector<PixelInterval>& covered);
 
 /**
- * The covered intervals of an image's pixels [begin, end): its runs of non-empty pixels, in
- * order (what EncodeCoverage describes, as intervals). Replaces the contents of `covered`.
+ * The covered intervals of an image's pixels [begin, end): its runs of pixels of alpha >=
+ * minAlpha (1: non-empty), in order (what EncodeCoverage describes, as intervals). Replaces the
+ * contents of `covered`.
  */
 void CoveredIntervals(const uint32_t* color, int begin, int end,
-                      std::vector<PixelInterval>& covered);
+                      std::vector<PixelInterval>& covered, uint32_t minAlpha = 1);
 
 /**
  * The union of two sorted, disjoint interval lists, sorted and disjoint (touching intervals

@@ -142,18 +142,58 @@ bool DirectCoverageScan(MPI_Comm comm, const std::vector<int>& rankAt, int posit
   return ok;
 }
 
+/**
+ * The root's side of the direct exchange with SubImage::Blend: the shown pixels of different
+ * ranks overlap now (a translucent pixel lets the ones behind it through), and "over" needs
+ * them in order. Input: rankAt, the ranks that take part front to back; image, the root's own
+ * rendering. The root takes the messages rank by rank in that order (its own pixels at its own
+ * position), each behind all it holds. Output: the final image in `image`.
+ */
+bool DirectBlendAtRoot(MPI_Comm comm, const std::vector<int>& rankAt, int me, SubImage& image,
+                       FrameStats& stats, std::ostringstream& problems)
+{
+  static thread_local std::vector<uint32_t> buffer, mine;
+  const int begin = image.Begin, end = image.End;
+  mine.assign(image.Color.begin() + begin, image.Color.begin() + end);
+  image.Clear();
+  bool ok = true;
+  for (size_t v = 0; v < rankAt.size(); ++v)
+  {
+    if (rankAt[v] == me)
+    {
+      const double t = MPI_Wtime();
+      IntegrateByRank(image, -1, mine.data(), begin, end, static_cast<int>(v));
+      stats.MergeSeconds += MPI_Wtime() - t;
+      stats.PixelsMerged += static_cast<std::uint64_t>(end - begin);
+    }
+    else if (!message::ReceiveAndIntegrate(comm, rankAt[v], message::FinalTag, image, false, -1,
+                                           buffer, stats, nullptr, true))
+    {
+      ok = false;
+      problems << "a message of the direct exchange did not fit; ";
+    }
+  }
+  return ok;
+}
+
 } // namespace
 
 bool CompositeByDirectSend(MPI_Comm comm, const std::vector<int>& frontToBack,
-                           const CompositeLayout& layout, bool skipEmpty, SubImage& image, FrameStats& stats,
-                           std::ostringstream& problems)
+                           const CompositeLayout& layout, bool skipEmpty, SubImage& image,
+                           FrameStats& stats, std::ostringstream& problems)
 {
   int me = 0, size = 0;
   MPI_Comm_rank(comm, &me);
   MPI_Comm_size(comm, &size);
   const std::vector<int> rankOfBox = message::RankOfBox(layout.BoxOfRank, size);
-  std::vector<PixelInterval> own, front;
+  // own: what this rank may show (its non-empty pixels); hides: what hides the ranks behind
+  // it (the same pixels, or with Blend only its pixels of alpha 255).
+  std::vector<PixelInterval> own, front, hides;
   CoveredIntervals(image.Color.data(), image.Begin, image.End, own);
+  if (image.Blend)
+  {
+    CoveredIntervals(image.Color.data(), image.Begin, image.End, hides, image.HidingAlpha());
+  }
   // With skipEmpty: every rank's covered rectangle (one collective, counted as one message of
   // 16 bytes to each other rank); an empty one marks an idle rank.
   std::vector<DirectRectangle> rectOfRank;
@@ -194,8 +234,8 @@ bool CompositeByDirectSend(MPI_Comm comm, const std::vector<int>& frontToBack,
   bool ok = true;
   if (position >= 0)
   {
-    ok = DirectCoverageScan(comm, rankAt, position, own, image.Width, image.Height,
-                            skipEmpty ? &rectAt : nullptr, front, stats);
+    ok = DirectCoverageScan(comm, rankAt, position, image.Blend ? hides : own, image.Width,
+                            image.Height, skipEmpty ? &rectAt : nullptr, front, stats);
   }
   if (!ok)
   {
@@ -214,6 +254,10 @@ bool CompositeByDirectSend(MPI_Comm comm, const std::vector<int>& frontToBack,
                            stats);
     stats.ExchangeSeconds += MPI_Wtime() - t;
     return ok;
+  }
+  if (image.Blend)
+  {
+    return DirectBlendAtRoot(comm, rankAt, me, image, stats, problems) && ok;
   }
   // The root (active or not) hears from every other rank that takes part.
   const int senders = static_cast<int>(rankAt.size()) - (position >= 0 ? 1 : 0);

@@ -33,6 +33,11 @@ namespace paraviz
  *    outside `front`: exactly the pixels it shows in the final image. The root integrates them
  *    by Table 3 with the positions as ranks (the pixels of different senders are disjoint).
  *
+ * With SubImage::Blend (translucent frames) `front` holds only the pixels of alpha 255 before
+ * this rank, the shown pixels of different ranks may overlap, and the root takes the messages
+ * in visibility order, each behind what it holds ("over"); a pixel behind an opaque pixel of a
+ * nearer rank still stays home.
+ *
  * Each final pixel travels once (none when the root shows it); the root receives about one
  * image; the masks and the rectangles (16 bytes a rank) are the only other traffic. An idle
  * rank sends nothing but its empty rectangle (the root still receives, from every active rank

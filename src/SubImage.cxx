@@ -71,7 +71,24 @@ int IntegrateByRank(SubImage& local, int localRank, const uint32_t* receivedColo
 {
   uint32_t* dst = local.Color.data() + begin;
   const int n = end - begin;
-  if (localRank < receivedRank)
+  if (local.Blend)
+  {
+    if (localRank < receivedRank)
+    {
+      for (int p = 0; p < n; ++p)
+      {
+        dst[p] = OverPixel(dst[p], receivedColor[p]);
+      }
+    }
+    else
+    {
+      for (int p = 0; p < n; ++p)
+      {
+        dst[p] = OverPixel(receivedColor[p], dst[p]);
+      }
+    }
+  }
+  else if (localRank < receivedRank)
   {
     // Local is in front: received pixels only fill the local holes. (Written as a select that
     // stores every pixel, which the compiler vectorizes; a conditional store it does not.)

@@ -4,7 +4,8 @@
 // left out, a permuted box->rank map with the root in the middle), and rank 0 compares each
 // result with a ray-cast of all spheres at once: it must be pixel-identical. Exact counts: the
 // swap's messages, the masks' messages, the bytes the root receives from the gather, and on a
-// dense scene the pixels that travel.
+// dense scene the pixels that travel. Translucent frames (RunBlendCase): every exchange blends
+// in visibility order, up to rounding, against a serial front-to-back cast.
 //
 // Usage: paraviz_exchange_mpi_test Px Py Pz
 #include "Compositor.h"
@@ -169,6 +170,23 @@ struct Outcome
   int Exchange = -1;
 };
 
+/// The spheres of every box but emptyBoxes (translucent: with raycast::Translucent's opacities).
+std::vector<Sphere> AllSpheres(const paraviz::Decomposition& d, int spheresPerBox,
+                               const std::vector<int>& emptyBoxes, bool translucent)
+{
+  std::vector<Sphere> all;
+  for (int b = 0; b < d.GetNumberOfBoxes(); ++b)
+  {
+    if (std::find(emptyBoxes.begin(), emptyBoxes.end(), b) == emptyBoxes.end())
+    {
+      const auto s = translucent ? raycast::Translucent(SpheresOf(d, b, spheresPerBox))
+                                 : SpheresOf(d, b, spheresPerBox);
+      all.insert(all.end(), s.begin(), s.end());
+    }
+  }
+  return all;
+}
+
 /**
  * Composites `local` (this rank's sub-image) with config/layout and checks the result against
  * reference on rank 0. Returns the counts.
@@ -224,15 +242,7 @@ void RunCase(MPI_Comm comm, const paraviz::Decomposition& d, const paraviz::Came
   const int W = 72, H = 54;
   auto isEmptyBox = [&](int b)
   { return std::find(emptyBoxes.begin(), emptyBoxes.end(), b) != emptyBoxes.end(); };
-  std::vector<Sphere> all;
-  for (int b = 0; b < size; ++b)
-  {
-    if (!isEmptyBox(b))
-    {
-      const auto s = SpheresOf(d, b, spheresPerBox);
-      all.insert(all.end(), s.begin(), s.end());
-    }
-  }
+  const std::vector<Sphere> all = AllSpheres(d, spheresPerBox, emptyBoxes, false);
   paraviz::SubImage reference;
   reference.Resize(W, H, false);
   if (me == 0)
@@ -468,6 +478,145 @@ void RunDenseCase(MPI_Comm comm, const paraviz::Decomposition& d, double s)
 
 } // namespace
 
+/**
+ * Translucent frames (SubImage::Blend): every rank casts its box's translucent spheres front to
+ * back (CastBlended), and every exchange of ParaViz mode (tree, swap, direct, with and without
+ * masks, both encodings, the permuted map with the root in the middle, idle ranks left out or
+ * kept) must give the serial cast of all spheres up to rounding: each "over" rounds once (at
+ * most half a level), and a pixel meets at most a few dozen of them here on either side, so no
+ * channel may differ by more than MaxBlendError levels. Masks and the direct exchange may
+ * leave out only pixels behind alpha 255 (and no image may change for it), so they must send no
+ * more pixels than the same exchange without masks (the direct one: than the tree). Also: the
+ * Z-buffer compositor refuses blended images.
+ */
+void RunBlendCase(MPI_Comm comm, const paraviz::Decomposition& d, const paraviz::Camera& cam,
+                  const std::string& name, const std::vector<int>& emptyBoxes)
+{
+  const int MaxBlendError = 3;
+  int me = 0, size = 0;
+  MPI_Comm_rank(comm, &me);
+  MPI_Comm_size(comm, &size);
+  const int W = 72, H = 54;
+  auto isEmptyBox = [&](int b)
+  { return std::find(emptyBoxes.begin(), emptyBoxes.end(), b) != emptyBoxes.end(); };
+  const std::vector<Sphere> all = AllSpheres(d, 30, emptyBoxes, true);
+  paraviz::SubImage reference;
+  reference.Resize(W, H, false);
+  if (me == 0)
+  {
+    raycast::CastBlended(cam, all, reference);
+  }
+  long long translucentPixels = 0;
+  for (uint32_t p : reference.Color)
+  {
+    translucentPixels += (p >> 24) != 0 && (p >> 24) != 255 ? 1 : 0;
+  }
+  paraviz::SubImage images[2];
+  for (int perm = 0; perm < 2; ++perm)
+  {
+    const int box = perm ? size - 1 - me : me;
+    images[perm].Resize(W, H, false);
+    images[perm].Blend = true;
+    if (!isEmptyBox(box))
+    {
+      raycast::CastBlended(cam, raycast::Translucent(SpheresOf(d, box, 30)), images[perm]);
+    }
+  }
+  struct BlendConfig
+  {
+    const char* Name;
+    paraviz::CompositeExchange Exchange;
+    bool Masks;
+  };
+  const BlendConfig configs[] = {
+    { "tree", paraviz::CompositeExchange::Tree, false },
+    { "tree+masks", paraviz::CompositeExchange::Tree, true },
+    { "swap", paraviz::CompositeExchange::Swap, false },
+    { "swap+masks", paraviz::CompositeExchange::Swap, true },
+    { "direct", paraviz::CompositeExchange::Direct, true },
+  };
+  for (int variant = 0; variant < 8; ++variant)
+  {
+    // Pixels sent without masks: by the tree (what the direct exchange must not exceed) and by
+    // each exchange (what its masked run must not exceed).
+    unsigned long long treePixels = 0, unmaskedPixels = 0;
+    for (const BlendConfig& config : configs)
+    {
+      paraviz::CompositeLayout layout;
+      layout.Encoding = (variant & 1) ? paraviz::SpanEncoding::Span : paraviz::SpanEncoding::Runs;
+      layout.SkipEmpty = (variant & 4) != 0;
+      layout.Exchange = config.Exchange;
+      layout.OcclusionMasks = config.Masks;
+      const int perm = (variant >> 1) & 1;
+      if (perm)
+      {
+        for (int r = 0; r < size; ++r)
+        {
+          layout.BoxOfRank.push_back(size - 1 - r);
+        }
+        layout.Root = size / 2;
+      }
+      paraviz::SubImage img = images[perm];
+      const std::string label = name + " blend " + config.Name + " " +
+        paraviz::SpanEncodingName(layout.Encoding) + " permuted=" + std::to_string(perm) +
+        " skipEmpty=" + std::to_string(layout.SkipEmpty);
+      paraviz::FrameStats stats;
+      std::string error;
+      const bool ok = paraviz::Composite(paraviz::CompositeMode::ParaViz, comm, d, layout,
+                                         cam.GetViewpoint(), img, stats, &error);
+      Expect(ok, me, label + ": " + error);
+      const unsigned long long pixels = SumOver(comm, stats.PixelsSent);
+      treePixels =
+        config.Exchange == paraviz::CompositeExchange::Tree && !config.Masks ? pixels : treePixels;
+      const unsigned long long bound =
+        config.Exchange == paraviz::CompositeExchange::Direct ? treePixels : unmaskedPixels;
+      Expect(!config.Masks || pixels <= bound, me,
+             label + ": " + std::to_string(pixels) + " pixels sent, more than the " +
+               std::to_string(bound) + " without masks");
+      unmaskedPixels = pixels;
+      ShipToZero(comm, me, layout.Root, img);
+      int worst = 0;
+      long long off = 0;
+      if (me == 0)
+      {
+        for (int p = 0; p < img.NumberOfPixels(); ++p)
+        {
+          int e = 0;
+          for (int c = 0; c < 4; ++c)
+          {
+            const int a = (img.Color[p] >> (8 * c)) & 0xff,
+                      b = (reference.Color[p] >> (8 * c)) & 0xff;
+            e = std::max(e, std::abs(a - b));
+          }
+          worst = std::max(worst, e);
+          off += e > 0 ? 1 : 0;
+        }
+      }
+      MPI_Bcast(&worst, 1, MPI_INT, 0, comm);
+      Expect(worst <= MaxBlendError, me,
+             label + ": a channel differs by " + std::to_string(worst) +
+               " levels from the serial "
+               "cast (" +
+               std::to_string(off) + " pixels off)");
+      if (me == 0 && variant == 0)
+      {
+        std::printf("%s: %lld translucent pixels, %llu pixels sent, worst %d levels, %lld pixels "
+                    "off by rounding\n",
+                    label.c_str(), translucentPixels, pixels, worst, off);
+      }
+    }
+  }
+  paraviz::SubImage z = images[0];
+  z.Resize(W, H, true);
+  z.Blend = true;
+  paraviz::FrameStats stats;
+  std::string error;
+  const bool refused = !paraviz::Composite(paraviz::CompositeMode::ZBuffer, comm, d, {},
+                                           cam.GetViewpoint(), z, stats, &error);
+  Expect(refused && error.find("translucent") != std::string::npos, me,
+         name + ": the Z-buffer compositor took blended sub-images");
+}
+
 int main(int argc, char** argv)
 {
   MPI_Init(&argc, &argv);
@@ -580,6 +729,12 @@ int main(int argc, char** argv)
   RunCase(MPI_COMM_WORLD, d, away, "looking-away", 6, {});
   RunDenseCase(MPI_COMM_WORLD, d, 1.0);
   RunDenseCase(MPI_COMM_WORLD, d, -1.0);
+  RunBlendCase(MPI_COMM_WORLD, d, camera({ c[0] + 3.1, c[1] + 2.3, c[2] + 5.2 }, c, 45, false),
+               "outside", {});
+  RunBlendCase(MPI_COMM_WORLD, d, camera({ c[0] + 0.31, c[1] - 0.27, c[2] + 0.45 }, c, 100, false),
+               "inside", {});
+  RunBlendCase(MPI_COMM_WORLD, d, camera({ c[0] + 3.0, c[1] - 4.0, c[2] + 5.0 }, c, 45, true),
+               "parallel", everyOther);
 
   return coretest::FinishMPITest(dims);
 }

@@ -3,6 +3,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+
 using paraviz::IntegrateByDepth;
 using paraviz::IntegrateByRank;
 using paraviz::SubImage;
@@ -13,7 +16,8 @@ const uint32_t Red = 0xff0000ffu;
 const uint32_t Green = 0xff00ff00u;
 const uint32_t Blue = 0xffff0000u;
 
-SubImage Make(int w, int h, std::initializer_list<std::pair<int, uint32_t>> pixels, bool depth = false)
+SubImage Make(int w, int h, std::initializer_list<std::pair<int, uint32_t>> pixels,
+              bool depth = false)
 {
   SubImage s;
   s.Resize(w, h, depth);
@@ -101,11 +105,63 @@ TEST(SubImage, DepthBaselineNearestWins)
   recv.Depth[1] = 0.2f; // equal depth: local stays
   recv.Depth[2] = 0.9f;
   IntegrateByDepth(local, recv.Color.data() + recv.Begin, recv.Depth.data() + recv.Begin,
-    recv.Begin, recv.End);
+                   recv.Begin, recv.End);
   EXPECT_EQ(local.Color[0], Green);
   EXPECT_FLOAT_EQ(local.Depth[0], 0.4f);
   EXPECT_EQ(local.Color[1], Red);
   EXPECT_EQ(local.Color[2], Green);
   EXPECT_EQ(local.Color[3], 0u);
   EXPECT_EQ(local.End, 3);
+}
+
+TEST(SubImage, OverPixelRoundsEveryChannelToNearest)
+{
+  // Every front alpha, a spread of back values: each channel is front + round(back * (255 -
+  // alpha) / 255), computed here in double; an empty front gives back, an opaque one front.
+  for (uint32_t a = 0; a <= 255; ++a)
+  {
+    for (uint32_t b = 0; b <= 255; b += 3)
+    {
+      const uint32_t cf = a / 2; // premultiplied: a colour never exceeds its alpha
+      const uint32_t front = (a << 24) | (cf << 16) | (cf << 8) | (a / 3);
+      const uint32_t back = (b << 24) | (b / 2 << 16) | (b << 8) | (b / 4);
+      const uint32_t out = paraviz::OverPixel(front, back);
+      for (int c = 0; c < 4; ++c)
+      {
+        const double f = (front >> (8 * c)) & 0xffu, k = (back >> (8 * c)) & 0xffu;
+        const double want = std::min(255.0, f + std::floor(k * (255.0 - a) / 255.0 + 0.5));
+        ASSERT_EQ((out >> (8 * c)) & 0xffu, static_cast<uint32_t>(want))
+          << "alpha " << a << " back " << b << " channel " << c;
+      }
+    }
+  }
+  EXPECT_EQ(paraviz::OverPixel(0u, Green), Green);
+  EXPECT_EQ(paraviz::OverPixel(Red, Green), Red);
+  // Saturation instead of a carry into the next channel for colours above their alpha.
+  EXPECT_EQ(paraviz::OverPixel(0x80ff0000u, 0xffff0000u), 0xffff0000u);
+}
+
+TEST(SubImage, BlendIntegratesByOverInRankOrder)
+{
+  const uint32_t halfRed = 0x8000007fu; // alpha 128, premultiplied red 127
+  SubImage local = Make(4, 1, { { 0, halfRed }, { 1, Red } });
+  local.Blend = true;
+  SubImage recv = Make(4, 1, { { 0, Green }, { 1, Green }, { 2, halfRed } });
+  // Local in front: half red over green, opaque red stays, the hole takes the received pixel.
+  IntegrateByRank(local, 0, recv.Color.data() + recv.Begin, recv.Begin, recv.End, 1);
+  EXPECT_EQ(local.Color[0], paraviz::OverPixel(halfRed, Green));
+  EXPECT_EQ(local.Color[0], 0xff007f7fu); // R 127, G and A from green: round(255 * 127 / 255)
+  EXPECT_EQ(local.Color[1], Red);
+  EXPECT_EQ(local.Color[2], halfRed);
+  // Received in front: it goes over what is there.
+  SubImage back = Make(4, 1, { { 0, Green } });
+  back.Blend = true;
+  IntegrateByRank(back, 3, &halfRed, 0, 1, 2);
+  EXPECT_EQ(back.Color[0], paraviz::OverPixel(halfRed, Green));
+  // Hiding: only alpha 255 with Blend, any pixel without.
+  EXPECT_EQ(back.HidingAlpha(), 255u);
+  const uint32_t row[4] = { halfRed, Red, 0u, halfRed };
+  EXPECT_EQ(paraviz::NextPixelOfKind(row, 0, 4, true, back.HidingAlpha()), 1);
+  EXPECT_EQ(paraviz::NextPixelOfKind(row, 0, 4, true), 0);
+  EXPECT_EQ(paraviz::NextPixelOfKind(row, 1, 4, false, back.HidingAlpha()), 2);
 }
