@@ -86,6 +86,22 @@
           statistics).
         </Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="ExactTranslucency"
+                         command="SetExactTranslucency"
+                         number_of_elements="1"
+                         default_values="1"
+                         panel_visibility="advanced">
+        <BooleanDomain name="bool" />
+        <Documentation>
+          Blend translucent geometry exactly (on by default): depth peeling goes on until a
+          pass finds no layer left (each pass peels the nearest and the farthest layer), so
+          every layer of every pixel is blended in depth order. Each rank's sub-image is then
+          exact for its box, and the ParaViz compositor's blend of them in visibility order
+          equals a one-rank render. Off: at most "Maximum Number Of Peels" passes (the Render
+          View's property, 4 by default), faster for deep scenes, but the layers left over are
+          blended unsorted, and how many are left depends on the number of ranks.
+        </Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="EffectiveCompositor"
                          command="GetEffectiveCompositor"
                          information_only="1"
@@ -152,6 +168,7 @@
         <Property name="Exchange" />
         <Property name="OcclusionMasks" />
         <Property name="PasteNonEmptyRectangleOnly" />
+        <Property name="ExactTranslucency" />
         <Property name="FrameStatistics" />
       </PropertyGroup>
     </RenderViewProxy>

@@ -53,6 +53,7 @@ const std::vector<StatisticKey>& StatisticKeys()
     { Statistic::Atoms, "atoms", StatisticType::Integer },
     { Statistic::AtomsMax, "atoms_max", StatisticType::Integer },
     { Statistic::RenderMeanSeconds, "render_mean_s", StatisticType::Seconds },
+    { Statistic::Blend, "blend", StatisticType::Integer },
     { Statistic::Reason, "reason", StatisticType::Text },
   };
   return keys;

@@ -64,6 +64,7 @@ enum class Statistic
   Atoms,                ///< FrameStats::Atoms: owned atoms drawn (per rank / total over ranks)
   AtomsMax,             ///< the largest FrameStats::Atoms of a rank (reduced line)
   RenderMeanSeconds,    ///< FrameStats::RenderSeconds averaged over the ranks (reduced line)
+  Blend,                ///< 1: a translucent frame, blended by "over" (SubImage::Blend); 0: opaque
   Reason                ///< why the view fell back to IceT; free text, always the last key
 };
 

@@ -74,6 +74,7 @@ STATISTICS_KEYS = (
     ("atoms", "integer"),
     ("atoms_max", "integer"),
     ("render_mean_s", "seconds"),
+    ("blend", "integer"),
     ("reason", "text"),
 )
 

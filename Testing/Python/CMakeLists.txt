@@ -226,6 +226,16 @@ foreach (n IN ITEMS 2 3 4 6 7 8)
     ${_mpi} -np ${n} -x PARAVIZ_PLUGIN_DIR -x LP_NUM_THREADS
     "${PARAVIZ_PVBATCH}" --disable-xdisplay-test "${_dir}/test_pvbatch_triclinic.py")
 endforeach ()
+# Translucent ParaViz Spheres (opacity 0.2, 0.5, 0.8, per-atom opacity from the colour map, a
+# translucent layer over an opaque core; the IceT and ZBuffer modes hand translucent scenes to the
+# ParaViz compositor) blended in visibility order against the one-rank render: at most 0.01% of
+# the pixels more than 24/255 off; at one rank also against the stock Render View.
+foreach (n IN ITEMS 1 2 4 6 7 8)
+  paraviz_python_test(paraviz_pvbatch_translucent_np${n} ${n}
+    ${_driver} --expect "translucent test passed on ${n} rank(s)" --
+    ${_mpi} -np ${n} -x PARAVIZ_PLUGIN_DIR -x LP_NUM_THREADS
+    "${PARAVIZ_PVBATCH}" --disable-xdisplay-test "${_dir}/test_pvbatch_translucent.py")
+endforeach ()
 
 # Balanced and kept decompositions, exact: a nanoparticle in vacuum partitioned by Bisection
 # (k-d tree, equal atoms per rank) and Slabs, and ParaView's Redistribute DataSet kept in place

@@ -21,6 +21,19 @@ CURVE_PIXELS = 1.0
 MAX_TIE_FRACTION = 0.0005
 
 
+def start():
+    """The pvbatch tests' preamble: parses --out (a directory for the images), loads the ParaViz
+    plugin and returns (args, N), N the number of ranks (data partitions)."""
+    import argparse
+    parser = argparse.ArgumentParser()
+    parser.add_argument("--out", default=None, help="directory for the images")
+    args = parser.parse_args()
+    from paraview import servermanager
+    import paraviz
+    paraviz.LoadParaViz()
+    return args, servermanager.ActiveConnection.GetNumberOfDataPartitions()
+
+
 def with_radius(source, expression):
     from paraview import simple
     calc = simple.Calculator(Input=source)

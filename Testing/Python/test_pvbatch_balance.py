@@ -27,7 +27,6 @@ a grid), atoms= counts every atom once,
 Bisection's busiest rank holds at most 1% more than the mean (atoms_max against atoms / ranks;
 Uniform's imbalance is printed beside it), and Keep moves no owned atom (ExchangeSkipped).
 """
-import argparse
 import builtins
 import os
 import re
@@ -42,16 +41,11 @@ T.setup_paths()
 import numpy as np  # noqa: E402
 from exact_testing import differing, radii, set_camera, show, with_radius  # noqa: E402,E501
 
-parser = argparse.ArgumentParser()
-parser.add_argument("--out", default=None, help="directory for the images")
-args = parser.parse_args()
-
+args, N = E.start()
 from paraview import servermanager  # noqa: E402
 from paraview import simple  # noqa: E402
 import paraviz  # noqa: E402
 
-paraviz.LoadParaViz()
-N = servermanager.ActiveConnection.GetNumberOfDataPartitions()
 # Odd: the middle pixel column of a camera whose eye and focal point lie on a split plane looks
 # exactly along the plane (without the per-pixel rule for faces seen edge-on, PixelSide.h, the
 # Keep layout's first split showed 32 wrong pixels there).

@@ -20,7 +20,6 @@ atoms are counted once, and the parallelepipeds (equal volumes) hold equal atom 
 noise (busiest at most 1.15 of the mean; the same grid over the cell's axis-aligned bounding
 box is printed beside it: 1.62 at 3 ranks, 1.76 at 7).
 """
-import argparse
 import builtins
 import os
 import sys
@@ -33,16 +32,10 @@ T.setup_paths()
 import numpy as np  # noqa: E402
 import exact_testing as E  # noqa: E402
 
-parser = argparse.ArgumentParser()
-parser.add_argument("--out", default=None, help="directory for the images")
-args = parser.parse_args()
-
-from paraview import servermanager  # noqa: E402
+args, N = E.start()
 from paraview import simple  # noqa: E402
 import paraviz  # noqa: E402
 
-paraviz.LoadParaViz()
-N = servermanager.ActiveConnection.GetNumberOfDataPartitions()
 SIZE = (241, 201)
 LX, LY, LZ, XY, XZ, YZ = 12.0, 10.0, 8.0, 6.0, 3.0, -2.5
 EDGES = np.array([[LX, 0, 0], [XY, LY, 0], [XZ, YZ, LZ]])  # rows A, B, C

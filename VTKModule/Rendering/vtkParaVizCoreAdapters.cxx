@@ -483,6 +483,24 @@ GhostStatistics GhostStatisticsOf(vtkRenderer* renderer)
   return GhostStatisticsOf(data);
 }
 
+bool DrawsTranslucentGeometry(vtkRenderer* renderer)
+{
+  vtkPropCollection* props = renderer ? renderer->GetViewProps() : nullptr;
+  vtkCollectionSimpleIterator pit;
+  if (props)
+  {
+    props->InitTraversal(pit);
+  }
+  while (vtkProp* prop = props ? props->GetNextProp(pit) : nullptr)
+  {
+    if (prop->GetVisibility() && prop->HasTranslucentPolygonalGeometry())
+    {
+      return true;
+    }
+  }
+  return false;
+}
+
 GhostStatistics GhostStatisticsOf(const std::vector<vtkDataObject*>& data)
 {
   GhostStatistics total;

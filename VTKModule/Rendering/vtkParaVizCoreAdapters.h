@@ -108,6 +108,14 @@ GhostStatistics GhostStatisticsOf(vtkRenderer* renderer);
 
 /// The same statistics of a list of data objects (null entries skipped), each source once.
 GhostStatistics GhostStatisticsOf(const std::vector<vtkDataObject*>& data);
+
+/**
+ * Whether the renderer's last frame drew translucent geometry on this rank: a visible prop of
+ * its view props with HasTranslucentPolygonalGeometry() (an opacity below 1, colours with alpha
+ * below 1, ...). Such a frame leaves premultiplied colour + alpha over the transparent
+ * background, which the compositor blends (paraviz::SubImage::Blend). False for null.
+ */
+bool DrawsTranslucentGeometry(vtkRenderer* renderer);
 } // namespace paraviz
 
 #endif

@@ -88,6 +88,9 @@ public:
   std::string GlobalStats;
   std::string LocalStats;
   bool ErrorReported = false;
+  /// The translucent-frame warnings (ZBuffer mode; no visibility order), each given once.
+  bool WarnedBlendInZBuffer = false;
+  bool WarnedBlendUnordered = false;
   /// CaptureFrame's numbers for the next Composite (CaptureSeconds, PixelsRead, Culled,
   /// Rendered).
   paraviz::FrameStats Capture;
@@ -346,7 +349,8 @@ std::string GlobalStatistics(int frame, paraviz::CompositeMode mode, const parav
     .Add(paraviz::Statistic::Width, image.Width)
     .Add(paraviz::Statistic::Height, image.Height)
     .Add(paraviz::Statistic::Partition, paraviz::layout::SourceName(partition.From))
-    .Add(paraviz::Statistic::Layout, paraviz::layout::LayoutName(partition));
+    .Add(paraviz::Statistic::Layout, paraviz::layout::LayoutName(partition))
+    .Add(paraviz::Statistic::Blend, image.Blend ? 1 : 0);
   global.Write(line);
   global.WriteDetails(line);
   line.Add(paraviz::Statistic::Order, paraviz::layout::FrontToBack(partition, viewpoint));
@@ -750,7 +754,8 @@ void vtkParaVizImageCompositor::CompositeFrame()
 }
 
 //------------------------------------------------------------------------------
-bool vtkParaVizImageCompositor::Composite(const paraviz::Viewpoint& viewpoint, double renderSeconds)
+bool vtkParaVizImageCompositor::Composite(const paraviz::Viewpoint& viewpoint, double renderSeconds,
+                                          vtkRenderer* scene)
 {
   vtkInternals& internals = *this->Internals;
   MPI_Comm comm = internals.GetComm(this->ParallelController);
@@ -773,13 +778,6 @@ bool vtkParaVizImageCompositor::Composite(const paraviz::Viewpoint& viewpoint, d
     internals.InUse = paraviz::layout::ForCompositing(internals.Requested, size);
     internals.Layout.BoxOfRank = internals.InUse.BoxOfRank;
     internals.InUseStale = false;
-    if (internals.Mode == paraviz::CompositeMode::ParaViz &&
-        !paraviz::layout::OrdersByVisibility(internals.InUse) && !internals.ErrorReported)
-    {
-      vtkErrorMacro("ParaViz compositing without a spatial decomposition: the image may be "
-                    "wrong. Use the ZBuffer or IceT compositor for this data.");
-      internals.ErrorReported = true;
-    }
   }
 
   const paraviz::FrameStats capture = internals.Capture; // CaptureFrame's (none otherwise)
@@ -797,8 +795,9 @@ bool vtkParaVizImageCompositor::Composite(const paraviz::Viewpoint& viewpoint, d
   internals.Layout.Root = this->RootProcessId;
   internals.Layout.Exchange = static_cast<paraviz::CompositeExchange>(this->Exchange);
   internals.Layout.OcclusionMasks = this->OcclusionMasks;
+  const paraviz::CompositeMode mode = this->ChooseFrameMode(scene ? scene : this->Renderer);
   std::string error;
-  if (!paraviz::Composite(internals.Mode, comm, internals.InUse.Boxes, internals.Layout, viewpoint,
+  if (!paraviz::Composite(mode, comm, internals.InUse.Boxes, internals.Layout, viewpoint,
                           internals.Image, stats, &error))
   {
     if (!internals.ErrorReported)
@@ -822,12 +821,19 @@ bool vtkParaVizImageCompositor::Composite(const paraviz::Viewpoint& viewpoint, d
     paraviz::ReduceFrameStats(comm, stats, internals.Layout.Root);
   ++this->FrameCount;
 
-  LogFrame(internals.Mode, stats);
-  internals.LocalStats = LocalStatistics(this->FrameCount, internals.Mode, rank, stats);
+  LogFrame(mode, stats);
+  internals.LocalStats = LocalStatistics(this->FrameCount, mode, rank, stats);
   if (rank == internals.Layout.Root)
   {
-    internals.GlobalStats = GlobalStatistics(this->FrameCount, internals.Mode, internals.Image,
-                                             internals.InUse, global, viewpoint);
+    internals.GlobalStats =
+      GlobalStatistics(this->FrameCount, mode, internals.Image, internals.InUse, global, viewpoint);
+    if (mode != internals.Mode)
+    {
+      internals.GlobalStats += " " +
+        paraviz::StatisticsLine()
+          .Add(paraviz::Statistic::Requested, paraviz::CompositeModeName(internals.Mode))
+          .str();
+    }
     internals.GlobalStats += " " +
       paraviz::StatisticsLine()
         .Add(paraviz::Statistic::StatisticsSeconds, MPI_Wtime() - statisticsStart)
@@ -838,6 +844,49 @@ bool vtkParaVizImageCompositor::Composite(const paraviz::Viewpoint& viewpoint, d
   internals.CompositeEnd = MPI_Wtime();
   internals.ViewFramePending = true;
   return true;
+}
+
+//------------------------------------------------------------------------------
+paraviz::CompositeMode vtkParaVizImageCompositor::ChooseFrameMode(vtkRenderer* scene)
+{
+  vtkInternals& internals = *this->Internals;
+  MPI_Comm comm = internals.GetComm(this->ParallelController);
+  int translucent = paraviz::DrawsTranslucentGeometry(scene) ? 1 : 0;
+  MPI_Allreduce(MPI_IN_PLACE, &translucent, 1, MPI_INT, MPI_MAX, comm);
+  const bool ordered = paraviz::layout::OrdersByVisibility(internals.InUse);
+  internals.Image.Blend = translucent != 0;
+  const bool root = this->ParallelController->GetLocalProcessId() == this->RootProcessId;
+  if (!ordered && translucent && !internals.WarnedBlendUnordered)
+  {
+    internals.WarnedBlendUnordered = true;
+    if (root)
+    {
+      vtkWarningMacro("Translucent geometry on data without a spatial decomposition: no "
+                      "compositor can order the ranks' layers without moving the data, so they "
+                      "are blended in rank order (colours are approximate where the ranks' "
+                      "images overlap). Partition the data (ParaViz Partition) to blend it "
+                      "exactly.");
+    }
+  }
+  else if (!ordered && !translucent && internals.Mode == paraviz::CompositeMode::ParaViz &&
+           !internals.ErrorReported)
+  {
+    vtkErrorMacro("ParaViz compositing without a spatial decomposition: the image may be "
+                  "wrong. Use the ZBuffer or IceT compositor for this data.");
+    internals.ErrorReported = true;
+  }
+  if (internals.Image.Blend && internals.Mode == paraviz::CompositeMode::ZBuffer)
+  {
+    if (!internals.WarnedBlendInZBuffer && root)
+    {
+      vtkWarningMacro("The ZBuffer compositor cannot blend translucent geometry (one depth per "
+                      "pixel does not order the layers behind it): translucent frames are "
+                      "composited by the ParaViz compositor, in visibility order.");
+    }
+    internals.WarnedBlendInZBuffer = true;
+    return paraviz::CompositeMode::ParaViz;
+  }
+  return internals.Mode;
 }
 
 //------------------------------------------------------------------------------

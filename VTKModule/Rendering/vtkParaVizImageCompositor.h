@@ -141,8 +141,16 @@ public:
    * paraviz::ViewpointOf). On the root the sub-image then holds the final image (empty pixels
    * alpha 0). Records and logs the frame's statistics. Returns false on error (the same on
    * every rank).
+   *
+   * Translucent frames: when any rank's `scene` (default: the renderer this synchronizer
+   * serves) drew translucent geometry (paraviz::DrawsTranslucentGeometry; one MPI_Allreduce of
+   * an int decides it for all), the sub-images are premultiplied colour + alpha and are blended
+   * front to back by "over" (paraviz::SubImage::Blend), which needs the visibility order: in
+   * ZBuffer mode such frames are composited in ParaViz mode (one warning); without a spatial
+   * decomposition they are composited by depth as before, nearest layer only (one warning).
    */
-  bool Composite(const paraviz::Viewpoint& viewpoint, double renderSeconds);
+  bool Composite(const paraviz::Viewpoint& viewpoint, double renderSeconds,
+                 vtkRenderer* scene = nullptr);
 #endif
 
   /**
@@ -203,6 +211,10 @@ protected:
   void CaptureDrawnRectangle(int x0, int y0);
   /// Reads the rectangle r of the viewport at (x0, y0) of the window into the sub-image.
   void ReadRectangle(const paraviz::PixelRectangle& r, int x0, int y0);
+#ifndef __VTK_WRAP__
+  /// The frame's mode and the sub-image's Blend (collective; see Composite()).
+  paraviz::CompositeMode ChooseFrameMode(vtkRenderer* scene);
+#endif
 
   bool BarrierBeforeCompositing = true;
   int Exchange = 2;

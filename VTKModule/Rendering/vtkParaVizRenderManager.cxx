@@ -165,8 +165,8 @@ bool vtkParaVizRenderManager::CompositeFrame()
   paraviz::SubImage& image = this->ImageCompositor->PrepareSubImage(w, h);
   if (w > 0 && h > 0)
   {
-    this->RenderWindow->GetRGBACharPixelData(
-      0, 0, w - 1, h - 1, this->ChooseBuffer(), this->ImageCompositor->GetSubImagePixels());
+    this->RenderWindow->GetRGBACharPixelData(0, 0, w - 1, h - 1, this->ChooseBuffer(),
+                                             this->ImageCompositor->GetSubImagePixels());
     if (this->ImageCompositor->GetSubImagePixels()->GetVoidPointer(0) != image.Color.data())
     {
       vtkErrorMacro("The frame was not read into the " << w << "x" << h << " sub-image.");
@@ -180,7 +180,7 @@ bool vtkParaVizRenderManager::CompositeFrame()
   vtkRenderer* ren = this->RenderWindow->GetRenderers()->GetFirstRenderer();
   this->Timer->StartTimer();
   const bool ok = this->ImageCompositor->Composite(
-    paraviz::ViewpointOf(ren ? ren->GetActiveCamera() : nullptr), renderSeconds);
+    paraviz::ViewpointOf(ren ? ren->GetActiveCamera() : nullptr), renderSeconds, ren);
   this->Timer->StopTimer();
   this->ImageProcessingTime = this->Timer->GetElapsedTime();
   if (!ok || this->Controller->GetLocalProcessId() != this->RootProcessId)
@@ -188,20 +188,23 @@ bool vtkParaVizRenderManager::CompositeFrame()
     return ok;
   }
   // The root: the final image where ReadReducedImage() would have read the frame (the full
-  // image without image reduction, which the reduced one then shares), empty pixels (alpha 0)
-  // given the background back.
-  const unsigned char bg[4] = { static_cast<unsigned char>(this->SavedBackground[0] * 255 + 0.5),
-    static_cast<unsigned char>(this->SavedBackground[1] * 255 + 0.5),
-    static_cast<unsigned char>(this->SavedBackground[2] * 255 + 0.5), 255 };
+  // image without image reduction, which the reduced one then shares), over the background
+  // (premultiplied: empty pixels become the background, opaque ones stay, translucent ones
+  // blend).
+  uint32_t bg = 0xff000000u;
+  for (int c = 0; c < 3; ++c)
+  {
+    bg |= static_cast<uint32_t>(this->SavedBackground[c] * 255 + 0.5) << (8 * c);
+  }
   const bool reduced = this->ImageReductionFactor > 1;
   vtkUnsignedCharArray* target = reduced ? this->ReducedImage : this->FullImage;
   target->SetNumberOfComponents(4);
   target->SetNumberOfTuples(static_cast<vtkIdType>(w) * h);
   unsigned char* out = target->GetPointer(0);
-  const auto* in = reinterpret_cast<const unsigned char*>(image.Color.data());
   for (size_t i = 0, n = image.Color.size(); i < n; ++i)
   {
-    std::memcpy(out + 4 * i, paraviz::IsEmptyPixel(image.Color[i]) ? bg : in + 4 * i, 4);
+    const uint32_t px = paraviz::OverPixel(image.Color[i], bg);
+    std::memcpy(out + 4 * i, &px, 4);
   }
   if (!reduced)
   {
@@ -218,7 +221,6 @@ bool vtkParaVizRenderManager::CompositeFrame()
 void vtkParaVizRenderManager::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "CompositeMode: " << paraviz::CompositeModeName(this->GetCompositeMode())
-     << endl;
+  os << indent << "CompositeMode: " << paraviz::CompositeModeName(this->GetCompositeMode()) << endl;
   os << indent << "PartitionStatus: " << this->PartitionStatus << endl;
 }

@@ -72,6 +72,9 @@ vtkParaVizRenderView::vtkParaVizRenderView()
   this->SynchronizedRenderers = this->ParaVizSynchronizedRenderer;
   this->ParaVizSynchronizedRenderer->SetUseParaViz(true);
   this->SynchronizedRenderers->SetRenderer(renderer);
+  // Exact translucency: peel until a pass finds no fragment (occlusion ratio 0).
+  renderer->SetOcclusionRatio(0.0);
+  this->SetMaximumNumberOfPeels(this->MaximumNumberOfPeels);
   this->ApplyCompositor();
 }
 
@@ -144,6 +147,24 @@ void vtkParaVizRenderView::SetOcclusionMasks(bool masks)
 }
 
 //------------------------------------------------------------------------------
+void vtkParaVizRenderView::SetExactTranslucency(bool exact)
+{
+  if (this->ExactTranslucency != exact)
+  {
+    this->ExactTranslucency = exact;
+    this->SetMaximumNumberOfPeels(this->MaximumNumberOfPeels);
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkParaVizRenderView::SetMaximumNumberOfPeels(int peels)
+{
+  this->MaximumNumberOfPeels = peels;
+  this->Superclass::SetMaximumNumberOfPeels(this->ExactTranslucency ? ExactPeels : peels);
+}
+
+//------------------------------------------------------------------------------
 void vtkParaVizRenderView::SetPasteNonEmptyRectangleOnly(bool paste)
 {
   if (this->PasteNonEmptyRectangleOnly != paste)
@@ -174,7 +195,22 @@ void vtkParaVizRenderView::Update()
   // k-d tree redistribution of the points). ApplyCompositor() turns it off.
   this->RequestedOrderedCompositing = this->NeedsOrderedCompositing;
   this->UpdatePartition();
+  this->UpdateTranslucency();
   this->ApplyCompositor();
+}
+
+//------------------------------------------------------------------------------
+void vtkParaVizRenderView::UpdateTranslucency()
+{
+  MPI_Comm comm =
+    paraviz::mpiutil::ControllerComm(vtkProcessModule::GetProcessModule()->GetGlobalController());
+  if (!this->ParaVizSynchronizedRenderer->GetImageCompositor() || comm == MPI_COMM_NULL)
+  {
+    return; // this process does not composite
+  }
+  int translucent = paraviz::DrawsTranslucentGeometry(this->GetRenderer()) ? 1 : 0;
+  MPI_Allreduce(MPI_IN_PLACE, &translucent, 1, MPI_INT, MPI_MAX, comm);
+  this->TranslucentScene = translucent != 0;
 }
 
 //------------------------------------------------------------------------------
@@ -227,8 +263,23 @@ void vtkParaVizRenderView::UpdatePartition()
 int vtkParaVizRenderView::ChooseCompositor()
 {
   const bool paraviz = this->Compositor == static_cast<int>(paraviz::CompositeMode::ParaViz);
-  if (!paraviz || !this->ParaVizSynchronizedRenderer->GetImageCompositor() ||
-      !this->PartitionKnown || this->Internals->Partition.Valid)
+  const bool composites = this->ParaVizSynchronizedRenderer->GetImageCompositor() != nullptr;
+  if (composites && this->PartitionKnown && this->TranslucentScene)
+  {
+    if (!paraviz && !this->WarnedTranslucent && this->Internals->Partition.Valid &&
+        vtkProcessModule::GetProcessModule()->GetPartitionId() == 0)
+    {
+      vtkWarningMacro("ParaViz Render View: the " << GetCompositorName(this->Compositor)
+                                                  << " compositor cannot blend translucent "
+                                                     "geometry (it composites by depth, and no "
+                                                     "data moves between ranks); translucent "
+                                                     "scenes are composited by the ParaViz "
+                                                     "compositor, in visibility order.");
+    }
+    this->WarnedTranslucent = this->WarnedTranslucent || !paraviz;
+    return static_cast<int>(paraviz::CompositeMode::ParaViz);
+  }
+  if (!paraviz || !composites || !this->PartitionKnown || this->Internals->Partition.Valid)
   {
     return this->Compositor;
   }
@@ -303,6 +354,14 @@ const char* vtkParaVizRenderView::GetLocalFrameStatistics()
   else
   {
     this->Statistics = compositor->GetLastFrameStatistics();
+    if (this->EffectiveCompositor != this->Compositor && !this->Statistics.empty() &&
+        this->Statistics.find(" requested=") == std::string::npos)
+    {
+      this->Statistics += " " +
+        paraviz::StatisticsLine()
+          .Add(paraviz::Statistic::Requested, GetCompositorName(this->Compositor))
+          .str();
+    }
   }
   return this->Statistics.c_str();
 }
@@ -487,5 +546,7 @@ void vtkParaVizRenderView::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Exchange: " << this->Exchange << endl;
   os << indent << "OcclusionMasks: " << this->OcclusionMasks << endl;
   os << indent << "PasteNonEmptyRectangleOnly: " << this->PasteNonEmptyRectangleOnly << endl;
+  os << indent << "ExactTranslucency: " << this->ExactTranslucency << endl;
+  os << indent << "MaximumNumberOfPeels: " << this->MaximumNumberOfPeels << endl;
   os << indent << "PartitionStatus: " << this->PartitionStatus << endl;
 }

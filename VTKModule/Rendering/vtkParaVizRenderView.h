@@ -95,6 +95,21 @@ public:
   vtkGetMacro(PasteNonEmptyRectangleOnly, bool);
   ///@}
 
+  ///@{
+  /**
+   * Exact translucency (on by default): depth peeling runs until no layer is left
+   * (ExactPeels passes at most, more than any scene needs; the loop ends by itself when a
+   * pass finds nothing), whatever MaximumNumberOfPeels says; translucent sub-images are then
+   * exact for their boxes and their blend in visibility order equals a one-rank render. Off:
+   * MaximumNumberOfPeels applies (the layers left over are blended unsorted).
+   */
+  void SetExactTranslucency(bool exact);
+  vtkGetMacro(ExactTranslucency, bool);
+  /// The Render View's property; stored, applied unless ExactTranslucency is on.
+  void SetMaximumNumberOfPeels(int peels) override;
+  static constexpr int ExactPeels = 1 << 16;
+  ///@}
+
   /**
    * The compositor really used for the next frame: ICET when ParaViz was requested but the data
    * is not spatially partitioned one box per rank (see GetPartitionStatus()).
@@ -175,9 +190,17 @@ protected:
   /// After a render call that began at `start` (MPI_Wtime), on every process: the compositor's
   /// end-of-frame wait and view timings (vtkParaVizImageCompositor::FinishViewFrame).
   void FinishFrame(double start);
-  /// The IceT fallback, decided here only: ICET when ParaViz is asked for but the data is not
-  /// spatially partitioned one box per rank (warned once), else the requested compositor.
+  /**
+   * The compositor that runs, decided here only. A translucent scene (TranslucentScene) is
+   * composited by the ParaViz compositor, which blends in visibility order, whatever was asked
+   * for (IceT here composites by depth without moving data, which cannot blend; ZBuffer
+   * neither; warned once), on unpartitioned data too (its layers then blend in rank order; the
+   * compositor warns). Otherwise the IceT fallback: ICET when ParaViz is asked for but the data
+   * is not spatially partitioned one box per rank (warned once), else the requested compositor.
+   */
   int ChooseCompositor();
+  /// TranslucentScene from the renderer's visible props (collective; at Update()).
+  void UpdateTranslucency();
   void ApplyCompositor();
 
   bool SelectionCompositing = false; ///< the ZBuffer compositor is on for a selection
@@ -185,10 +208,14 @@ protected:
   int Exchange = 2;                  ///< paraviz::CompositeExchange::Auto
   bool OcclusionMasks = false;
   bool PasteNonEmptyRectangleOnly = true;
+  bool ExactTranslucency = true;
+  int MaximumNumberOfPeels = 4; ///< as the user set it
   int EffectiveCompositor = 0;
   bool RequestedOrderedCompositing = false;
   bool PartitionKnown = false;
   bool WarnedFallback = false;
+  bool TranslucentScene = false; ///< some rank's visible props draw translucent geometry
+  bool WarnedTranslucent = false;
   std::string PartitionStatus;
   std::string Statistics;
   /// this->SynchronizedRenderers as the ParaViz subclass it is.

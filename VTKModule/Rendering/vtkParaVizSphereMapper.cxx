@@ -31,8 +31,10 @@
 #include <vtkPolyData.h>
 #include <vtkProperty.h>
 #include <vtkRenderer.h>
+#include <vtkScalarsToColors.h>
 #include <vtkShader.h>
 #include <vtkShaderProgram.h>
+#include <vtkUnsignedCharArray.h>
 #include <vtk_glew.h>
 
 #include <algorithm>
@@ -1087,6 +1089,38 @@ void vtkParaVizSphereMapper::Render(vtkRenderer* ren, vtkActor* act)
     impostors->Render(ren, act);
     I.Drawn = I.Spheres = drawn->GetNumberOfPoints();
   }
+}
+
+//------------------------------------------------------------------------------
+bool vtkParaVizSphereMapper::HasOpaqueGeometry()
+{
+  vtkPolyData* prepared = this->ScalarVisibility ? this->Prepare() : nullptr;
+  int cellFlag = 0;
+  vtkAbstractArray* scalars = prepared
+    ? vtkAbstractMapper::GetAbstractScalars(prepared, this->ScalarMode, this->ArrayAccessMode,
+                                            this->ArrayId, this->ArrayName, cellFlag)
+    : nullptr;
+  if (!scalars)
+  {
+    return true;
+  }
+  auto* colors = vtkUnsignedCharArray::SafeDownCast(scalars);
+  const int components = scalars->GetNumberOfComponents();
+  if (colors && this->ColorMode != VTK_COLOR_MODE_MAP_SCALARS &&
+      (components == 4 || components == 2))
+  {
+    // Direct colours: opaque when every alpha is 255.
+    double range[2];
+    colors->GetRange(range, components - 1);
+    return range[0] >= 255.0;
+  }
+  return this->GetLookupTable()->IsOpaque(scalars, this->ColorMode, this->ArrayComponent) != 0;
+}
+
+//------------------------------------------------------------------------------
+bool vtkParaVizSphereMapper::HasTranslucentPolygonalGeometry()
+{
+  return !this->HasOpaqueGeometry();
 }
 
 //------------------------------------------------------------------------------

@@ -132,6 +132,14 @@ public:
   void GetBounds(double bounds[6]) override { this->vtkAbstractMapper3D::GetBounds(bounds); }
 
   void Render(vtkRenderer* ren, vtkActor* act) override;
+  /**
+   * vtkMapper's test of the colours (direct RGBA scalars with alpha below 255, a lookup table
+   * whose opacity mapping gives the scalars an alpha below 1) on the merged polydata the
+   * impostors draw: vtkMapper's own reads a vtkDataSet input only, and ParaView delivers a
+   * composite dataset, so per-atom opacity would be drawn as opaque.
+   */
+  bool HasOpaqueGeometry() override;
+  bool HasTranslucentPolygonalGeometry() override;
   void ReleaseGraphicsResources(vtkWindow* window) override;
 
 protected:
