@@ -72,6 +72,7 @@ paraviz_python_test(paraviz_pvbatch_nomigration_np3 3
 # The plugin comes from PV_PLUGIN_PATH here (passed to every rank).
 paraviz_python_test(paraviz_pvbatch_fallback_np3 3
   ${_driver} --expect-count "not spatially partitioned one box per rank" 1
+  --expect-count "no compositor can order the ranks' layers" 1
   --expect "plugin loaded from PV_PLUGIN_PATH" --
   ${_mpi} -np 3 -x PARAVIZ_PLUGIN_DIR -x LP_NUM_THREADS -x PV_PLUGIN_PATH
   "${PARAVIZ_PVBATCH}" --disable-xdisplay-test "${_dir}/test_pvbatch_fallback.py" --autoload)

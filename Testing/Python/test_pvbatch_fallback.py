@@ -3,7 +3,9 @@ in a ParaViz Render View with the ParaViz compositor. The view must warn once (t
 the warning), composite with IceT instead (statistics say compositor=IceT, partition invalid),
 and the image must equal a serial render of the same atoms (all on rank 0) within 1% of the
 pixels (IceT depth ties of flat Point Gaussian splats, see test_pvbatch_parity.py).
-Several renders and a data change (Update) must not repeat the warning.
+Several renders and a data change (Update) must not repeat the warning. Then translucent
+(opacity 0.5): the view blends the ranks' layers in rank order (one warning, counted) and the
+image holds the reference's foreground (IceT showed a blank image).
 With --autoload the plugin is not loaded by the script: it must come from PV_PLUGIN_PATH.
 """
 import os
@@ -61,6 +63,31 @@ src.Script = src.Script.replace("ATOMS = %d" % T.ATOMS_PER_BOX, "ATOMS = %d" % (
 simple.Render(view)
 if paraviz.GetFrameStatistics(view).get("compositor") != "IceT":
     failures.append("after update: not IceT")
+
+# Translucent: no compositor can order unpartitioned layers without moving the data, so the
+# view blends them in rank order (one warning, counted by the driver) instead of IceT's blank
+# image: the image must hold the reference's foreground (every layer is there). The atoms of
+# the reference again first.
+src.Script = src.Script.replace("ATOMS = %d" % (T.ATOMS_PER_BOX - 10), "ATOMS = %d" % T.ATOMS_PER_BOX)
+for v in (ref_view, view):
+    simple.GetDisplayProperties(src if v is view else ref_view.Representations[0].Input,
+                                view=v).Opacity = 0.5
+for cam in T.CAMERAS[:2]:
+    for v in (ref_view, view):
+        T.set_camera(v, cam)
+    ref = T.capture(ref_view)
+    img = T.capture(view)
+    frac, fg = T.compare(img, ref)
+    ref_fg = T.compare(ref, ref)[1]
+    stats = paraviz.GetFrameStatistics(view)
+    print("np=%d translucent camera=%s differing=%.5f foreground_px=%d reference_px=%d stats=%s"
+          % (N, cam[0], frac, fg, ref_fg, paraviz.GetFrameStatisticsString(view)))
+    if fg < 0.9 * ref_fg or ref_fg < 500:
+        failures.append("translucent %s: %d foreground pixels, the reference %d" % (
+            cam[0], fg, ref_fg))
+    if stats.get("compositor") != "ParaViz" or stats.get("blend") != 1:
+        failures.append("translucent %s: expected the ParaViz compositor blending, stats %s"
+                        % (cam[0], stats))
 
 if failures:
     print("FAILED:\n  " + "\n  ".join(failures))
