@@ -6,7 +6,8 @@
 //
 // The same for a bisection (k-d tree) layout: random trees of one leaf per rank, with the tree
 // exchange, the direct exchange, the swap (which a bisection runs as its tree) and Auto, with
-// and without occlusion masks.
+// and without occlusion masks. Every scene also translucent (RunBlendCase): every exchange
+// against a serial front-to-back cast, up to rounding.
 //
 // Usage: paraviz_compositor_mpi_test [Px Py Pz]   (default: FactorGrid of the rank count)
 //        paraviz_compositor_mpi_test bisection    (random bisection trees over the ranks)
@@ -19,6 +20,7 @@
 
 #include <mpi.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -33,6 +35,17 @@ using raycast::Sphere;
 using raycast::SpheresOf;
 
 using coretest::Expect;
+/// The reversed map: rank r renders box P-1-r, and a middle rank receives the image.
+void Reverse(paraviz::CompositeLayout& layout, int size)
+{
+  layout.BoxOfRank.resize(size);
+  for (int r = 0; r < size; ++r)
+  {
+    layout.BoxOfRank[r] = size - 1 - r;
+  }
+  layout.Root = size / 2;
+}
+
 /**
  * One scene: composite with both modes (and with idle ranks left out or kept, and a permuted
  * box->rank map) and compare with the serial cast on rank 0.
@@ -79,21 +92,16 @@ void RunCase(MPI_Comm comm, const paraviz::Decomposition& d, const paraviz::Came
     {
       paraviz::CompositeLayout layout;
       const paraviz::CompositeExchange exchanges[4] = { paraviz::CompositeExchange::Tree,
-        paraviz::CompositeExchange::Direct, paraviz::CompositeExchange::Swap,
-        paraviz::CompositeExchange::Auto };
+                                                        paraviz::CompositeExchange::Direct,
+                                                        paraviz::CompositeExchange::Swap,
+                                                        paraviz::CompositeExchange::Auto };
       layout.Exchange = exchanges[(variant >> 4) & 3];
       layout.OcclusionMasks = (variant & 8) != 0;
       layout.SkipEmpty = (variant & 1) != 0;
       layout.Encoding = (variant & 4) ? paraviz::SpanEncoding::Span : paraviz::SpanEncoding::Runs;
       if (variant & 2)
       {
-        // Reversed map: rank r renders box P-1-r, and a middle rank receives the image.
-        layout.BoxOfRank.resize(size);
-        for (int r = 0; r < size; ++r)
-        {
-          layout.BoxOfRank[r] = size - 1 - r;
-        }
-        layout.Root = size / 2;
+        Reverse(layout, size);
       }
       const int box = layout.BoxOfRank.empty() ? me : layout.BoxOfRank[me];
       bool empty = false;
@@ -152,8 +160,8 @@ void RunCase(MPI_Comm comm, const paraviz::Decomposition& d, const paraviz::Came
       unsigned long long bytes = stats.BytesSent, bytesTotal = 0;
       MPI_Allreduce(&bytes, &bytesTotal, 1, MPI_UNSIGNED_LONG_LONG, MPI_SUM, comm);
       // The byte comparisons below are between modes of the same exchange: the tree's, plain.
-      const bool plainTree = layout.Exchange == paraviz::CompositeExchange::Tree &&
-        !layout.OcclusionMasks;
+      const bool plainTree =
+        layout.Exchange == paraviz::CompositeExchange::Tree && !layout.OcclusionMasks;
       bytesSent[mode == paraviz::CompositeMode::ZBuffer][static_cast<int>(layout.Encoding)] +=
         plainTree ? bytesTotal : 0;
       unsigned long long merged = stats.PixelsMerged, mergedTotal = 0;
@@ -190,6 +198,93 @@ void RunCase(MPI_Comm comm, const paraviz::Decomposition& d, const paraviz::Came
       Expect(bytesSent[m][1] <= bytesSent[m][0], me,
              std::string(name) + ": runs send more bytes than spans");
     }
+  }
+}
+
+/**
+ * The scene translucent (SubImage::Blend, raycast::CastBlended): every exchange (tree, direct,
+ * swap, Auto; masks off and on; idle ranks left out or kept; the reversed map) must give the
+ * serial front-to-back cast up to rounding, at most MaxBlendError levels in a channel (each
+ * "over" rounds once, by at most half a level).
+ */
+void RunBlendCase(MPI_Comm comm, const paraviz::Decomposition& d, const paraviz::Camera& cam,
+                  const char* name, const std::vector<int>& emptyBoxes)
+{
+  const int MaxBlendError = 3;
+  int me = 0, size = 0;
+  MPI_Comm_rank(comm, &me);
+  MPI_Comm_size(comm, &size);
+  const int W = 72, H = 54;
+  auto isEmpty = [&](int b)
+  { return std::find(emptyBoxes.begin(), emptyBoxes.end(), b) != emptyBoxes.end(); };
+  std::vector<Sphere> all;
+  for (int b = 0; b < size; ++b)
+  {
+    const auto s = raycast::Translucent(SpheresOf(d, b, 30));
+    all.insert(all.end(), isEmpty(b) ? s.end() : s.begin(), s.end());
+  }
+  paraviz::SubImage reference;
+  reference.Resize(W, H, false);
+  if (me == 0)
+  {
+    raycast::CastBlended(cam, all, reference);
+  }
+  for (int variant = 0; variant < 32; ++variant)
+  {
+    const paraviz::CompositeExchange exchanges[4] = { paraviz::CompositeExchange::Tree,
+                                                      paraviz::CompositeExchange::Direct,
+                                                      paraviz::CompositeExchange::Swap,
+                                                      paraviz::CompositeExchange::Auto };
+    paraviz::CompositeLayout layout;
+    layout.Exchange = exchanges[variant >> 3];
+    layout.OcclusionMasks = (variant & 4) != 0;
+    layout.SkipEmpty = (variant & 1) != 0;
+    if (variant & 2)
+    {
+      Reverse(layout, size);
+    }
+    const int box = layout.BoxOfRank.empty() ? me : layout.BoxOfRank[me];
+    paraviz::SubImage img;
+    img.Resize(W, H, false);
+    img.Blend = true;
+    if (!isEmpty(box))
+    {
+      raycast::CastBlended(cam, raycast::Translucent(SpheresOf(d, box, 30)), img);
+    }
+    paraviz::FrameStats stats;
+    std::string error;
+    const bool ok = paraviz::Composite(paraviz::CompositeMode::ParaViz, comm, d, layout,
+                                       cam.GetViewpoint(), img, stats, &error);
+    const std::string label = std::string(name) +
+      " blend exchange=" + paraviz::CompositeExchangeName(layout.Exchange) +
+      " masks=" + std::to_string(layout.OcclusionMasks) +
+      " skipEmpty=" + std::to_string(layout.SkipEmpty) +
+      " permuted=" + std::to_string(variant >> 1 & 1);
+    Expect(ok, me, label + ": " + error);
+    if (layout.Root != 0)
+    {
+      if (me == layout.Root)
+      {
+        MPI_Send(img.Color.data(), W * H, MPI_UINT32_T, 0, 7, comm);
+      }
+      else if (me == 0)
+      {
+        MPI_Recv(img.Color.data(), W * H, MPI_UINT32_T, layout.Root, 7, comm, MPI_STATUS_IGNORE);
+      }
+    }
+    int worst = 0;
+    for (int p = 0; me == 0 && p < W * H; ++p)
+    {
+      for (int c = 0; c < 4; ++c)
+      {
+        const int x = (img.Color[p] >> (8 * c)) & 0xff, y = (reference.Color[p] >> (8 * c)) & 0xff;
+        worst = std::max(worst, std::abs(x - y));
+      }
+    }
+    MPI_Bcast(&worst, 1, MPI_INT, 0, comm);
+    Expect(worst <= MaxBlendError, me,
+           label + ": a channel differs by " + std::to_string(worst) +
+             " levels from the serial cast");
   }
 }
 
@@ -242,8 +337,10 @@ int main(int argc, char** argv)
     if (bisection)
     {
       std::mt19937 rng(100 + which);
-      d = coretest::RandomBisection(size, { offset - 2.0, offset + 2.0, offset - 1.5,
-        offset + 2.5, offset - 2.0, offset + 1.0 }, rng);
+      d = coretest::RandomBisection(
+        size,
+        { offset - 2.0, offset + 2.0, offset - 1.5, offset + 2.5, offset - 2.0, offset + 1.0 },
+        rng);
     }
     if ((!bisection && !d.SetCuts(cuts)) || d.GetNumberOfBoxes() != size)
     {
@@ -290,6 +387,7 @@ int main(int argc, char** argv)
       cam.ResetClippingRange(b);
       const std::string name = std::string(v.Name) + (offset != 0 ? "+offset" : "");
       RunCase(MPI_COMM_WORLD, d, cam, name.c_str(), 30, {});
+      RunBlendCase(MPI_COMM_WORLD, d, cam, name.c_str(), {});
     }
     // Empty ranks: every other box empty, and a frame where the camera looks away (all empty).
     std::vector<int> empties;
@@ -323,6 +421,7 @@ int main(int argc, char** argv)
       c2.ViewAngle = seed % 2 ? 110.0 : 50.0;
       c2.ResetClippingRange(b);
       RunCase(MPI_COMM_WORLD, d, c2, ("random-idle-" + std::to_string(seed)).c_str(), 30, idle);
+      RunBlendCase(MPI_COMM_WORLD, d, c2, ("random-idle-" + std::to_string(seed)).c_str(), idle);
     }
     // The case where group ranks taken from the active members only would go wrong: the eye is
     // in box (0,0,0), the boxes of its row are idle except the last, and the line of sight runs
