@@ -249,6 +249,10 @@ foreach (n IN ITEMS 2 3 4 6 7 8)
     ${_mpi} -np ${n} -x PARAVIZ_PLUGIN_DIR -x LP_NUM_THREADS
     "${PARAVIZ_PVBATCH}" --disable-xdisplay-test "${_dir}/test_pvbatch_balance.py")
 endforeach ()
+paraviz_python_test(paraviz_client_server_translucent_np3 3
+  ${_driver} --expect "translucent test passed on 3 rank(s)" --
+  "${PARAVIZ_PVPYTHON}" "${_dir}/test_pvbatch_translucent.py" --server-np 3
+  --mpiexec "${PARAVIZ_MPIEXEC}" "--mpiflags=${_mpiflags}" --pvserver "${PARAVIZ_PVSERVER}")
 paraviz_python_test(paraviz_client_server_exact_np3 3
   ${_driver} --expect "exact test passed on 3 rank(s)" --
   "${PARAVIZ_PVPYTHON}" "${_dir}/test_pvbatch_exact.py" --server-np 3

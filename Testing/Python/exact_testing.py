@@ -11,6 +11,7 @@ matrices). Every other pixel must be equal: a wrong sphere over an area, a hole 
 a tie.
 """
 import builtins
+import os
 
 import numpy as np
 
@@ -21,17 +22,72 @@ CURVE_PIXELS = 1.0
 MAX_TIE_FRACTION = 0.0005
 
 
-def start():
-    """The pvbatch tests' preamble: parses --out (a directory for the images), loads the ParaViz
-    plugin and returns (args, N), N the number of ranks (data partitions)."""
+def start_server(args):
+    """Starts `MPIEXEC MPIFLAGS -np args.server_np pvserver` on a free port and connects to it;
+    returns the process (stop it with stop_server)."""
+    import shlex
+    import socket
+    import subprocess
+    import tempfile
+    import time
+    with socket.socket() as s:
+        s.bind(("localhost", 0))
+        port = s.getsockname()[1]
+    cmd = [args.mpiexec] + shlex.split(args.mpiflags) + [
+        "-np", str(args.server_np), "-x", "PARAVIZ_PLUGIN_DIR", "-x", "DISPLAY", "-x",
+        "LP_NUM_THREADS", args.pvserver, "--disable-xdisplay-test", "--server-port=%d" % port]
+    log = tempfile.NamedTemporaryFile("w+", suffix=".log", delete=False)
+    # pvpython is an MPI singleton itself: keep its MPI variables away from mpirun.
+    env = {k: v for k, v in os.environ.items()
+           if not k.startswith(("OMPI_", "PMIX_", "OPAL_", "PRTE_", "HYDRA_", "PMI_"))}
+    proc = subprocess.Popen(cmd, stdout=log, stderr=subprocess.STDOUT, env=env)
+    deadline = time.time() + 60
+    while "Accepting connection" not in open(log.name).read():
+        if proc.poll() is not None or time.time() > deadline:
+            raise RuntimeError("pvserver did not start: " + open(log.name).read()[-2000:])
+        time.sleep(0.1)
+    from paraview import simple
+    simple.Connect("localhost", port)
+    return proc
+
+
+def stop_server(server):
+    """Disconnects from and stops what start_server started (nothing for None)."""
+    if server:
+        import time
+        from paraview import simple
+        simple.Disconnect()
+        time.sleep(0.5)
+        server.terminate()
+        server.wait(timeout=30)
+
+
+def parse_args():
+    """The pvbatch tests' options: --out (a directory for the images), and for client-server
+    runs under pvpython --server-np N (start `mpirun -np N pvserver` and connect), --mpiexec,
+    --mpiflags, --pvserver."""
     import argparse
     parser = argparse.ArgumentParser()
     parser.add_argument("--out", default=None, help="directory for the images")
-    args = parser.parse_args()
+    parser.add_argument("--server-np", type=int, default=0,
+                        help="client-server with N server ranks")
+    parser.add_argument("--mpiexec", default="mpirun")
+    parser.add_argument("--mpiflags", default="--oversubscribe")
+    parser.add_argument("--pvserver", default="pvserver")
+    return parser.parse_args()
+
+
+def start():
+    """The pvbatch tests' preamble: parses the options (parse_args), starts and connects to a
+    pvserver when --server-np asks for one, loads the ParaViz plugin (on the server too) and
+    returns (args, N, server): N the number of ranks (data partitions), server the pvserver
+    process or None."""
+    args = parse_args()
+    server = start_server(args) if args.server_np else None
     from paraview import servermanager
     import paraviz
     paraviz.LoadParaViz()
-    return args, servermanager.ActiveConnection.GetNumberOfDataPartitions()
+    return args, servermanager.ActiveConnection.GetNumberOfDataPartitions(), server
 
 
 def with_radius(source, expression):

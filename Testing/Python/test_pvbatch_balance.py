@@ -41,7 +41,7 @@ T.setup_paths()
 import numpy as np  # noqa: E402
 from exact_testing import differing, radii, set_camera, show, with_radius  # noqa: E402,E501
 
-args, N = E.start()
+args, N, _ = E.start()
 from paraview import servermanager  # noqa: E402
 from paraview import simple  # noqa: E402
 import paraviz  # noqa: E402

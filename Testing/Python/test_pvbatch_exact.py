@@ -35,15 +35,10 @@ ghost_atoms equals the ghosts the partition made (all ranks) and ghost_exchange_
 in every frame (camera moves never re-execute the pipeline; in pvbatch also the partition's
 output MTime), and a radius change re-executes the partition (new ghosts) and stays exact.
 """
-import argparse
 import builtins
 import os
-import shlex
-import socket
-import subprocess
 import sys
 import tempfile
-import time
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import paraviz_testing as T  # noqa: E402
@@ -53,13 +48,7 @@ from exact_testing import MAX_TIE_FRACTION, differing, radii, set_camera, show, 
 T.setup_paths()
 import numpy as np  # noqa: E402
 
-parser = argparse.ArgumentParser()
-parser.add_argument("--out", default=None, help="directory for the images")
-parser.add_argument("--server-np", type=int, default=0, help="client-server with N server ranks")
-parser.add_argument("--mpiexec", default="mpirun")
-parser.add_argument("--mpiflags", default="--oversubscribe")
-parser.add_argument("--pvserver", default="pvserver")
-args = parser.parse_args()
+args = E.parse_args()
 
 SIZE = (240, 200)
 CELL = (0.0, 12.0, 0.0, 10.0, 0.0, 8.0)
@@ -70,30 +59,7 @@ ON_CUTS = [(4.0, 2.5, 1.5), (6.0, 7.5, 6.5), (8.0, 5.0, 4.0), (6.0, 5.0, 2.0), (
            (10.0, 3.0, 4.0), (6.0, 5.0, 4.0)]
 
 
-def start_server(n):
-    """Starts `mpirun -np n pvserver` on a free port and connects; returns the process."""
-    with socket.socket() as s:
-        s.bind(("localhost", 0))
-        port = s.getsockname()[1]
-    cmd = [args.mpiexec] + shlex.split(args.mpiflags) + [
-        "-np", str(n), "-x", "PARAVIZ_PLUGIN_DIR", "-x", "DISPLAY", "-x", "LP_NUM_THREADS",
-        args.pvserver, "--disable-xdisplay-test", "--server-port=%d" % port]
-    log = tempfile.NamedTemporaryFile("w+", suffix=".log", delete=False)
-    # pvpython is an MPI singleton itself: keep its MPI variables away from mpirun.
-    env = {k: v for k, v in os.environ.items()
-           if not k.startswith(("OMPI_", "PMIX_", "OPAL_", "PRTE_", "HYDRA_", "PMI_"))}
-    proc = subprocess.Popen(cmd, stdout=log, stderr=subprocess.STDOUT, env=env)
-    deadline = time.time() + 60
-    while "Accepting connection" not in open(log.name).read():
-        if proc.poll() is not None or time.time() > deadline:
-            raise RuntimeError("pvserver did not start: " + open(log.name).read()[-2000:])
-        time.sleep(0.1)
-    from paraview import simple
-    simple.Connect("localhost", port)
-    return proc
-
-
-server = start_server(args.server_np) if args.server_np else None
+server = E.start_server(args) if args.server_np else None
 from paraview import servermanager  # noqa: E402
 from paraview import simple  # noqa: E402
 import paraviz  # noqa: E402
@@ -299,11 +265,7 @@ def main():
 
 
 failures = main()
-if server:
-    simple.Disconnect()
-    time.sleep(0.5)
-    server.terminate()
-    server.wait(timeout=30)
+E.stop_server(server)
 if failures:
     print("FAILED:\n  " + "\n  ".join(failures))
     sys.exit(1)

@@ -1,6 +1,8 @@
 """Translucent ParaViz Spheres composited in visibility order, against a one-rank render.
 
 Run:  mpirun -np N pvbatch --disable-xdisplay-test test_pvbatch_translucent.py [--out DIR]
+ or:  pvpython test_pvbatch_translucent.py --server-np N --mpiexec MPIRUN [--mpiflags "..."]
+      --pvserver PVSERVER           (client-server: starts `mpirun -np N pvserver` itself)
 
 Data: the LAMMPS dump of test_pvbatch_exact.py's kind (700 random atoms in a 12 x 10 x 8 cell,
 radii by type 0.35 to 0.65, so spheres straddle every cut face), read by the ParaViz LAMMPS
@@ -40,7 +42,7 @@ import exact_testing as E  # noqa: E402
 T.setup_paths()
 import numpy as np  # noqa: E402
 
-args, N = E.start()
+args, N, server = E.start()
 from paraview import simple  # noqa: E402
 import paraviz  # noqa: E402
 
@@ -209,6 +211,7 @@ def check_stock_view(failures):
 failures = main()
 if N == 1:
     check_stock_view(failures)
+E.stop_server(server)
 if failures:
     print("FAILED:\n  " + "\n  ".join(failures))
     sys.exit(1)

@@ -32,7 +32,7 @@ T.setup_paths()
 import numpy as np  # noqa: E402
 import exact_testing as E  # noqa: E402
 
-args, N = E.start()
+args, N, _ = E.start()
 from paraview import simple  # noqa: E402
 import paraviz  # noqa: E402
 
