@@ -174,7 +174,7 @@ paraviz_python_test(paraviz_pvbatch_solid_np2 2
 foreach (n IN ITEMS 1 2 4)
   paraviz_python_test(paraviz_pvbatch_spheres_np${n} ${n}
     ${_driver} --expect "spheres test passed"
-    --expect "3 of 10 radii in point array 'radius' are zero, negative or NaN" --
+    --expect "4 of 10 radii in point array 'radius' are zero, negative, NaN or infinite" --
     ${_mpi} -np ${n} -x PARAVIZ_PLUGIN_DIR -x LP_NUM_THREADS
     "${PARAVIZ_PVBATCH}" --disable-xdisplay-test "${_dir}/test_pvbatch_spheres.py")
   set_tests_properties(paraviz_pvbatch_spheres_np${n} PROPERTIES TIMEOUT 600)

@@ -18,7 +18,7 @@ Run:  mpirun -np N pvbatch --disable-xdisplay-test test_pvbatch_spheres.py [--ou
    (vtkGhostType = DUPLICATEPOINT) of the neighbours' atoms that reach into its box, with ParaViz
    decomposition metadata: the ParaViz view clips to the rank's owned region; ParaViz, ZBuffer
    and IceT against the stock view of the atoms without ghosts on rank 0: 0 differing pixels.
-5. Radii that are zero, negative or NaN: refused with an error naming the array and the count
+5. Radii that are zero, negative, NaN or infinite: refused with an error naming the array and the count
    (checked by the driver's --expect), nothing drawn.
 """
 import argparse
@@ -350,7 +350,7 @@ if N > 1:
     check_compositors(paraviz_views(ghost_source("ghosts")), "straddling+ghosts", T.CAMERAS,
                       "metadata")
 
-# 5. Bad radii: 3 of 10 are zero, negative, NaN (on rank 0).
+# 5. Bad radii: 4 of 10 are zero, negative, NaN, infinite (on rank 0).
 BAD_SCRIPT = r'''
 from vtkmodules.vtkCommonCore import vtkPoints, vtkFloatArray
 from vtkmodules.vtkCommonExecutionModel import vtkStreamingDemandDrivenPipeline as sddp
@@ -359,7 +359,7 @@ piece = info.Get(sddp.UPDATE_PIECE_NUMBER()) if info.Has(sddp.UPDATE_PIECE_NUMBE
 pts = vtkPoints()
 radius = vtkFloatArray(); radius.SetName("radius")
 if piece == 0:
-    for i, rr in enumerate([0.1, 0.0, 0.1, -0.2, 0.1, float("nan"), 0.1, 0.1, 0.1, 0.1]):
+    for i, rr in enumerate([0.1, 0.0, 0.1, -0.2, 0.1, float("nan"), 0.1, float("inf"), 0.1, 0.1]):
         pts.InsertNextPoint(0.1 * i, 0.0, 0.0)
         radius.InsertNextValue(rr)
 out = self.GetOutput()

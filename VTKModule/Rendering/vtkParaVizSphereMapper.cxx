@@ -551,6 +551,12 @@ public:
   /// Spheres the last render drew and the spheres it had (statistics, tests).
   vtkIdType Drawn = 0;
   vtkIdType Spheres = 0;
+  /// HasOpaqueGeometry's answer for the prepared polydata OpaqueFor, the lookup table's MTime
+  /// OpaqueLUTTime, computed at OpaqueTime.
+  bool Opaque = true;
+  vtkPolyData* OpaqueFor = nullptr;
+  vtkMTimeType OpaqueLUTTime = 0;
+  vtkTimeStamp OpaqueTime;
   /// Set when reading the depth back failed once (culling is then left out for good).
   bool CullingFailed = false;
   /// Whether the last render culled; the window whose renderer was asked and its answer.
@@ -763,9 +769,10 @@ vtkPolyData* vtkParaVizSphereMapper::Prepare()
     {
       what << "the constant radius " << this->Radius << " (" << n << " spheres)";
     }
-    vtkErrorMacro("ParaViz Spheres: " << what.str()
-                                      << " are zero, negative or NaN; nothing is drawn. Fix the "
-                                         "radii or choose another radius array or constant.");
+    vtkErrorMacro("ParaViz Spheres: "
+                  << what.str()
+                  << " are zero, negative, NaN or infinite; nothing is drawn. Fix "
+                     "the radii or choose another radius array or constant.");
     return nullptr;
   }
   vtkNew<vtkPolyData> prepared;
@@ -1094,7 +1101,26 @@ void vtkParaVizSphereMapper::Render(vtkRenderer* ren, vtkActor* act)
 //------------------------------------------------------------------------------
 bool vtkParaVizSphereMapper::HasOpaqueGeometry()
 {
+  // Asked several times a frame (every render pass): the answer is kept until the data, the
+  // mapper or its lookup table change (a table's IsOpaque may visit every scalar).
+  vtkInternals& I = *this->Internals;
   vtkPolyData* prepared = this->ScalarVisibility ? this->Prepare() : nullptr;
+  const vtkMTimeType lut = this->LookupTable ? this->LookupTable->GetMTime() : 0;
+  if (I.OpaqueFor == prepared && I.OpaqueTime > this->GetMTime() && I.OpaqueLUTTime == lut &&
+      (!prepared || I.OpaqueTime > prepared->GetMTime()))
+  {
+    return I.Opaque;
+  }
+  I.OpaqueFor = prepared;
+  I.OpaqueLUTTime = lut;
+  I.OpaqueTime.Modified();
+  I.Opaque = this->ColorsAreOpaque(prepared);
+  return I.Opaque;
+}
+
+//------------------------------------------------------------------------------
+bool vtkParaVizSphereMapper::ColorsAreOpaque(vtkPolyData* prepared)
+{
   int cellFlag = 0;
   vtkAbstractArray* scalars = prepared
     ? vtkAbstractMapper::GetAbstractScalars(prepared, this->ScalarMode, this->ArrayAccessMode,

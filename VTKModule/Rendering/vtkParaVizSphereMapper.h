@@ -167,6 +167,8 @@ protected:
   int OcclusionCulling = CullingAuto;
 
 private:
+  /// HasOpaqueGeometry's test of the colours of `prepared` (true for null).
+  bool ColorsAreOpaque(vtkPolyData* prepared);
   vtkParaVizSphereMapper(const vtkParaVizSphereMapper&) = delete;
   void operator=(const vtkParaVizSphereMapper&) = delete;
 
