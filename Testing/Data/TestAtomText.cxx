@@ -272,7 +272,10 @@ TEST(AtomTextMessages, QuoteAndOrdinal)
 {
   EXPECT_EQ(Quote("abc", 3), "'abc'");
   const std::string longLine(100, 'x');
-  EXPECT_EQ(Quote(longLine.c_str(), longLine.size()), "'" + std::string(80, 'x') + "...'");
+  EXPECT_EQ(Quote(longLine.c_str(), longLine.size()), "'" + std::string(40, 'x') + "...'");
+  // Binary bytes as \xNN (a NUL would end the message, control codes reach the terminal).
+  const char binary[] = { 'a', 0, '\x1b', '\xff', 'b' };
+  EXPECT_EQ(Quote(binary, 5), "'a\\x00\\x1b\\xffb'");
   const char* expected[] = { "1st", "2nd", "3rd", "4th" };
   for (size_t i = 0; i < 4; ++i)
   {

@@ -22,6 +22,8 @@
 #include <vtkStreamingDemandDrivenPipeline.h>
 #include <vtkStringArray.h>
 
+#include <vtksys/SystemTools.hxx>
+
 #include <algorithm>
 #include <cstdio>
 #include <functional>
@@ -565,6 +567,116 @@ void CheckIncompleteAndMalformedSteps(vtkMultiProcessController* c, const std::s
                 f.Name + ":66: expected 5 columns (from Properties=), found 4");
     f.CheckStep(0, 0, lattice, inLattice);
   }
+}
+
+/**
+ * Damaged endings and lines (docs/data.md "Damaged files"): NUL bytes after the last complete
+ * step (a crash artefact), junk after it or between steps, a line inserted inside a step, a
+ * directory. Complete steps always read; the damaged step's error names the damaged line;
+ * binary bytes are quoted as \xNN. Fails before the fix: the last step lost (NUL, junk), the
+ * inserted line reported where the step ends (:67, not :40), a directory read as an empty file.
+ */
+void CheckDamagedEndings(vtkMultiProcessController* c, const std::string& prefix)
+{
+  const double cell[6] = { -5, 5, 0, 20, 1, 3 };
+  const double lattice[6] = { 0, 10, 0, 20, 0, 2 };
+  const double none[3] = { 0, 0, 0 };
+  const double inLattice[3] = { 5, 0, -1 };
+  const std::string nuls(5000, '\0');
+  const std::string junk = std::string("crash junk \x01\x02\xff") + std::string(60, 'z') + "\n";
+  const std::string blocks = PlainBlock(0, 0) + PlainBlock(100, 1) + PlainBlock(200, 2);
+  {
+    // 3 blocks of 66 lines, then NUL bytes (line 199, byte blocks.size()).
+    OpenedFile<vtkParaVizLAMMPSReader> f(c, prefix + "nul.dump", blocks + nuls, { 0, 100, 200 });
+    f.CheckOneWarning(f.Name + ":199: NUL bytes from byte " + std::to_string(blocks.size()) +
+                      " on (a crash or a full disk leaves them): the last 5000 bytes are not read");
+    f.CheckStep(200, 2, cell, none);
+    f.CheckStep(0, 0, cell, none);
+  }
+  {
+    // The last block cut by the NUL bytes inside its 20th line: dropped with a warning.
+    const std::string cut = FirstLines(PlainBlock(200, 2), 19) + "12 1 0.5";
+    OpenedFile<vtkParaVizLAMMPSReader> f(
+      c, prefix + "nul_cut.dump", PlainBlock(0, 0) + PlainBlock(100, 1) + cut + nuls, { 0, 100 });
+    f.CheckOneWarning(f.Name + ":152: unexpected end of file after 10 of 57 atom lines");
+    f.CheckOneWarning(f.Name + ":152: NUL bytes from byte");
+    f.CheckStep(100, 1, cell, none);
+  }
+  {
+    // Binary junk after the last block: a warning quoting at most 40 bytes, \xNN for binary.
+    OpenedFile<vtkParaVizLAMMPSReader> f(c, prefix + "junk.dump", blocks + junk, { 0, 100, 200 });
+    f.CheckOneWarning(f.Name + ":199: skipped text that belongs to no block after the block of " +
+                      "timestep 200, up to the end of the file: 'crash junk \\x01\\x02\\xff" +
+                      std::string(26, 'z') + "...'");
+    f.CheckStep(200, 2, cell, none);
+  }
+  {
+    // Junk between two blocks: both read.
+    OpenedFile<vtkParaVizLAMMPSReader> f(c, prefix + "junk_between.dump",
+                                         PlainBlock(0, 0) + junk + "more\n" + PlainBlock(100, 1),
+                                         { 0, 100 });
+    f.CheckOneWarning(f.Name + ":67: skipped text that belongs to no block after the block of " +
+                      "timestep 0, up to the next ITEM: TIMESTEP (line 69)");
+    f.CheckStep(0, 0, cell, none);
+    f.CheckStep(100, 1, cell, none);
+  }
+  {
+    // A line inserted after the 30th atom line of the second block (line 66 + 9 + 31 = 106):
+    // that step's error names it; the others read.
+    const std::string second = PlainBlock(100, 1);
+    const std::string head = FirstLines(second, 39);
+    OpenedFile<vtkParaVizLAMMPSReader> f(c, prefix + "inserted.dump",
+                                         PlainBlock(0, 0) + head + "not an atom\n" +
+                                           second.substr(head.size()) + PlainBlock(200, 2),
+                                         { 0, 100, 200 });
+    f.CheckStep(100, 1, cell, none,
+                f.Name + ":106: expected 5 values (id type x y z), found 3 in 'not an atom'");
+    f.CheckStep(0, 0, cell, none);
+    f.CheckStep(200, 2, cell, none);
+  }
+  {
+    // A line cut short inside the first block, the block cut off there (a restart appended the
+    // next block): the error names the short line (40), not the ITEM: line (43) that follows.
+    const std::string first = PlainBlock(0, 0);
+    OpenedFile<vtkParaVizLAMMPSReader> f(
+      c, prefix + "short.dump",
+      FirstLines(first, 39) + "12 1 0.5\n" +
+        FirstLines(first.substr(FirstLines(first, 40).size()), 2) + PlainBlock(100, 1),
+      { 0, 100 });
+    f.CheckStep(0, 0, cell, none, f.Name + ":40: expected 5 values (id type x y z), found 3");
+    f.CheckStep(100, 1, cell, none);
+  }
+  const std::string frames = XYZFrame(0) + XYZFrame(1);
+  {
+    // 2 frames of 59 lines, then NUL bytes; then junk: both frames read.
+    OpenedFile<vtkParaVizXYZReader> f(c, prefix + "nul.extxyz", frames + nuls, { 0, 1 });
+    f.CheckOneWarning(f.Name + ":119: NUL bytes from byte " + std::to_string(frames.size()));
+    f.CheckStep(1, 1, lattice, inLattice);
+  }
+  {
+    OpenedFile<vtkParaVizXYZReader> f(c, prefix + "junk.extxyz", frames + junk, { 0, 1 });
+    f.CheckOneWarning(f.Name + ":119: skipped the end of the file, which is no XYZ frame (" +
+                      std::to_string(junk.size()) + " bytes from 'crash junk \\x01");
+    f.CheckStep(1, 1, lattice, inLattice);
+    f.CheckStep(0, 0, lattice, inLattice);
+  }
+  {
+    // An extra atom line after the last frame: that frame's count is wrong.
+    OpenedFile<vtkParaVizXYZReader> f(c, prefix + "extra.extxyz", frames + "Al 1 2 3 4\n",
+                                      { 0, 1 });
+    f.CheckStep(1, 1, lattice, inLattice,
+                f.Name + ":119: the frame of line 60 has more atom " + "lines than its count (57)");
+    f.CheckStep(0, 0, lattice, inLattice);
+  }
+  // A directory is not an empty file.
+  const std::string dir = prefix + "folder.dump";
+  if (c->GetLocalProcessId() == 0)
+  {
+    vtksys::SystemTools::MakeDirectory(dir);
+  }
+  c->Barrier();
+  CheckMalformed<vtkParaVizLAMMPSReader>(c, dir, "", "is a directory, not a file");
+  CheckMalformed<vtkParaVizXYZReader>(c, dir, "", "is a directory, not a file");
 }
 } // namespace
 
@@ -1312,6 +1424,7 @@ int main(int argc, char* argv[])
 
   // 9. Incomplete last steps, malformed steps in the middle.
   CheckIncompleteAndMalformedSteps(c, prefix);
+  CheckDamagedEndings(c, prefix);
   // 10. Atoms outside their cell; a tilted lattice.
   CheckAtomsOutsideTheLattice(c, prefix);
   CheckTiltedLattice(c, prefix);

@@ -10,9 +10,10 @@ read -r -a flags <<< "${PARAVIZ_MPIEXEC_FLAGS:---oversubscribe}"
 if [ "$(id -u)" = 0 ] && [[ " ${flags[*]} " != *" --allow-run-as-root "* ]]; then
   flags+=(--allow-run-as-root)
 fi
-# Xvfb picks a free display itself (-displayfd), so parallel runs never collide.
+# Xvfb picks a free display itself (-displayfd), so parallel runs never collide; -noreset keeps
+# it from dropping connections whenever its last client disconnects.
 display_file="$(mktemp)"
-Xvfb -displayfd 3 -screen 0 1280x1024x24 -nolisten tcp 3> "$display_file" > /dev/null 2>&1 &
+Xvfb -displayfd 3 -noreset -screen 0 1280x1024x24 -nolisten tcp 3> "$display_file" > /dev/null 2>&1 &
 xvfb_pid=$!
 cleanup() { kill "$xvfb_pid" 2> /dev/null || true; rm -f "$display_file"; }
 trap cleanup EXIT

@@ -215,6 +215,19 @@ void SetBox(const double raw[3][3], Frame& frame)
   }
 }
 
+/// "expected 5 values (id type x y z), found 4 in '...'"
+std::string ColumnCountError(const Frame& frame, size_t found, const char* text, size_t length)
+{
+  std::ostringstream s;
+  s << "expected " << frame.Columns.size() << " values (";
+  for (size_t c = 0; c < frame.Columns.size(); ++c)
+  {
+    s << (c ? " " : "") << frame.Columns[c];
+  }
+  s << "), found " << found << " in " << Quote(text, length);
+  return s.str();
+}
+
 /**
  * One pass over a dump file that records its blocks (Run). Works on the current line (`Line`,
  * its `Tokens`). A malformed block is recorded with its Frame::Error and the scan goes on at the
@@ -248,6 +261,7 @@ public:
         return false;
       }
     }
+    this->Warning += this->NulWarning();
     if (this->InFrame)
     {
       this->FailAtEnd(this->Reader.GetLineNumber() + 1,
@@ -286,19 +300,71 @@ private:
     }
     else if (!this->Frames.empty())
     {
-      this->Frames.back().Error = this->Error;
+      return this->AfterBlock();
     }
     else
     {
       return false;
     }
     this->Error.clear();
+    this->SkipToTimestep();
+    return true;
+  }
+
+  /**
+   * A line that is not an item after a complete block (Line, Tokens): with as many values as the
+   * block's atom lines it is one of them, so the block's atom count is wrong and the block keeps
+   * the error (naming its first atom line with another number of values, when there is one).
+   * Anything else (junk, NUL-free binary bytes, a partial line) belongs to no block: skipped to
+   * the next `ITEM: TIMESTEP` with a warning, and the block stays readable.
+   */
+  bool AfterBlock()
+  {
+    Frame& last = this->Frames.back();
+    const long long at = this->Reader.GetLineNumber();
+    if (this->Tokens.size() == last.Columns.size())
+    {
+      last.Error = this->Error;
+      std::string found;
+      if (const long long bad = this->FirstLineWithout(last.Columns.size(), last.Atoms,
+                                                       last.Atoms.GetNumberOfLines(), found))
+      {
+        std::vector<Token> tokens;
+        const size_t n = paraviz::text::Tokenize(found.c_str(), found.size(), tokens);
+        this->Fail(bad, ColumnCountError(last, n, found.c_str(), found.size()));
+        last.Error = this->Error;
+      }
+      else
+      {
+        last.Error = this->File + ":" + std::to_string(at) + ": the block of timestep " +
+          std::to_string(last.Timestep) + " (line " + std::to_string(last.StartLine) +
+          ") has more atom lines than its ITEM: NUMBER OF ATOMS (" +
+          std::to_string(last.NumberOfAtoms) + "), found " + this->Found();
+      }
+      this->Error.clear();
+      this->SkipToTimestep();
+      return true;
+    }
+    const std::string found = this->Found();
+    this->Error.clear();
+    this->SkipToTimestep();
+    this->Warning += this->File + ":" + std::to_string(at) + ": skipped text that belongs to no " +
+      "block after the block of timestep " + std::to_string(last.Timestep) + ", " +
+      (this->Pending ? "up to the next ITEM: TIMESTEP (line " +
+           std::to_string(this->Reader.GetLineNumber()) + ")"
+                     : std::string("up to the end of the file")) +
+      ": " + found + ". ";
+    return true;
+  }
+
+  /// Reads on until Line is an `ITEM: TIMESTEP` line (Pending) or the file ends.
+  void SkipToTimestep()
+  {
     this->Pending = IsTimestepLine(this->Line);
     while (!this->Pending && this->Reader.Next(this->Line))
     {
       this->Pending = IsTimestepLine(this->Line);
     }
-    return true;
   }
 
   /// The `ITEM:` line in Line: dispatches on its words.
@@ -466,9 +532,18 @@ private:
       if (length >= 5 && std::strncmp(text, "ITEM:", 5) == 0)
       {
         this->Line.assign(text, length); // where Recover resumes
-        return this->Fail(this->Reader.GetLineNumber(),
+        const long long at = this->Reader.GetLineNumber();
+        std::string found;
+        if (const long long bad =
+              this->FirstLineWithout(frame.Columns.size(), frame.Atoms, k, found))
+        {
+          std::vector<Token> tokens;
+          const size_t n = paraviz::text::Tokenize(found.c_str(), found.size(), tokens);
+          return this->Fail(bad, ColumnCountError(frame, n, found.c_str(), found.size()));
+        }
+        return this->Fail(at,
                           "expected atom line " + std::to_string(k + 1) + " of " +
-                            std::to_string(frame.NumberOfAtoms) + ", found " + Quote(text, length));
+                            std::to_string(frame.NumberOfAtoms) + ", found " + this->Found());
       }
     }
     this->Frames.push_back(frame);
@@ -655,19 +730,6 @@ int ParseAtomColumns(const std::vector<Role>& roles, const std::vector<Token>& t
     }
   }
   return -1;
-}
-
-/// "expected 5 values (id type x y z), found 4 in '...'"
-std::string ColumnCountError(const Frame& frame, size_t found, const char* text, size_t length)
-{
-  std::ostringstream s;
-  s << "expected " << frame.Columns.size() << " values (";
-  for (size_t c = 0; c < frame.Columns.size(); ++c)
-  {
-    s << (c ? " " : "") << frame.Columns[c];
-  }
-  s << "), found " << found << " in " << Quote(text, length);
-  return s.str();
 }
 
 /// Scaled coordinates (fractions of the cell, tilt included) to Cartesian, in place.

@@ -302,6 +302,7 @@ public:
       }
       this->Frames.push_back(std::move(frame));
     }
+    this->Warning += this->NulWarning();
     if (this->Frames.empty())
     {
       this->Error = this->File + ": no frame found (empty file)";
@@ -338,10 +339,41 @@ private:
     {
       return false;
     }
+    if (frame.NumberOfAtoms < 0)
+    {
+      this->AfterLastFrame();
+      return true;
+    }
     frame.Error = this->Error;
     this->Error.clear();
     this->Frames.push_back(frame);
     return true;
+  }
+
+  /**
+   * A line that is not a count line after a complete frame (Line, Tokens) ends the scan: with as
+   * many columns as that frame's atom lines it is one of them, so the frame's count is wrong and
+   * the frame keeps the error; anything else (junk, binary bytes) is left unread with a warning,
+   * the frames before it readable.
+   */
+  void AfterLastFrame()
+  {
+    Frame& last = this->Frames.back();
+    const long long at = this->Reader.GetLineNumber();
+    if (static_cast<int>(this->Tokens.size()) == last.TokensPerLine)
+    {
+      last.Error = this->File + ":" + std::to_string(at) + ": the frame of line " +
+        std::to_string(last.CountLine) + " has more atom lines than its count (" +
+        std::to_string(last.NumberOfAtoms) + "), found " + this->Found();
+    }
+    else
+    {
+      this->Warning += this->File + ":" + std::to_string(at) +
+        ": skipped the end of the file, which is no XYZ frame (" +
+        std::to_string(std::max(0LL, this->GetFileSize() - this->Reader.GetOffset())) +
+        " bytes from " + this->Found() + "). ";
+    }
+    this->Error.clear();
   }
 
   /// The count line (in Line) and the comment line of a frame.

@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <cstring>
 
+#include <sys/stat.h>
 #include <sys/types.h>
 
 namespace paraviz
@@ -54,6 +55,7 @@ bool LineReader::Seek(long long offset, long long line)
   }
   this->NextOffset = offset;
   this->LineNumber = line - 1;
+  this->AtNul = false;
   return true;
 }
 
@@ -64,10 +66,25 @@ bool LineReader::Next(const char*& text, size_t& length)
   {
     return false;
   }
+  if (this->AtNul)
+  {
+    return false;
+  }
   const ssize_t n = getline(&this->Buffer, &this->Capacity, this->File);
   if (n < 0)
   {
     return false;
+  }
+  if (this->StopAtNul)
+  {
+    const void* nul = std::memchr(this->Buffer, '\0', static_cast<size_t>(n));
+    if (nul)
+    {
+      this->AtNul = true;
+      this->NulOffset = this->NextOffset + (static_cast<const char*>(nul) - this->Buffer);
+      this->NulLine = this->LineNumber + 1;
+      return false;
+    }
   }
   this->Offset = this->NextOffset;
   this->NextOffset += n;
@@ -342,12 +359,21 @@ bool ParseKeyValues(const std::string& c,
 //------------------------------------------------------------------------------
 std::string Quote(const char* text, size_t length)
 {
-  std::string s(text, std::min<size_t>(length, 80));
-  if (length > 80)
+  static const char hex[] = "0123456789abcdef";
+  std::string s = "'";
+  for (size_t i = 0; i < std::min(length, QuoteLength); ++i)
   {
-    s += "...";
+    const unsigned char c = static_cast<unsigned char>(text[i]);
+    if (c >= 0x20 && c < 0x7f)
+    {
+      s += static_cast<char>(c);
+    }
+    else
+    {
+      s += std::string("\\x") + hex[c >> 4] + hex[c & 15];
+    }
   }
-  return "'" + s + "'";
+  return s + (length > QuoteLength ? "...'" : "'");
 }
 
 //------------------------------------------------------------------------------
@@ -372,12 +398,59 @@ FileScan::FileScan(const std::string& file, std::string& error)
 //------------------------------------------------------------------------------
 bool FileScan::Open()
 {
+  struct stat st;
+  if (::stat(this->File.c_str(), &st) == 0 && S_ISDIR(st.st_mode))
+  {
+    this->Error = "'" + this->File + "' is a directory, not a file";
+    return false;
+  }
   if (!this->Reader.Open(this->File))
   {
     this->Error = "cannot open '" + this->File + "'";
     return false;
   }
+  this->FileSize = static_cast<long long>(st.st_size);
+  this->Reader.SetStopAtNul(true);
   return true;
+}
+
+//------------------------------------------------------------------------------
+std::string FileScan::NulWarning() const
+{
+  const long long at = this->Reader.GetNulOffset();
+  if (at < 0)
+  {
+    return std::string();
+  }
+  return this->File + ":" + std::to_string(this->Reader.GetNulLine()) + ": NUL bytes from byte " +
+    std::to_string(at) + " on (a crash or a full disk leaves them): the last " +
+    std::to_string(std::max(0LL, this->FileSize - at)) + " bytes are not read. ";
+}
+
+//------------------------------------------------------------------------------
+long long FileScan::FirstLineWithout(size_t tokens, const LineIndex& index, long long lines,
+                                     std::string& found)
+{
+  const long long resumeOffset = this->Reader.GetNextOffset();
+  const long long resumeLine = this->Reader.GetLineNumber() + 1;
+  long long bad = 0;
+  std::vector<Token> words;
+  const char* text;
+  size_t length;
+  if (lines > 0 && index.SeekTo(this->Reader, 0))
+  {
+    for (long long k = 0; k < lines && this->Reader.Next(text, length); ++k)
+    {
+      if (Tokenize(text, length, words) != tokens)
+      {
+        bad = this->Reader.GetLineNumber();
+        found.assign(text, length);
+        break;
+      }
+    }
+  }
+  this->Reader.Seek(resumeOffset, resumeLine);
+  return bad;
 }
 
 //------------------------------------------------------------------------------

@@ -49,6 +49,15 @@ public:
   /// Reads the next line; `text` stays valid until the next call. False at end of file.
   bool Next(const char*& text, size_t& length);
   bool Next(std::string& line);
+  /**
+   * With `stop` on, a line that holds a NUL byte ends the file for Next (a crash or a full disk
+   * leaves preallocated NUL bytes after the last complete write); GetNulOffset() then says at
+   * which byte the first NUL is (-1 while none was met) and GetNulLine() the number of its line.
+   * Seek starts reading again.
+   */
+  void SetStopAtNul(bool stop) { this->StopAtNul = stop; }
+  long long GetNulOffset() const { return this->NulOffset; }
+  long long GetNulLine() const { return this->NulLine; }
 
   long long GetOffset() const { return this->Offset; }
   long long GetLineNumber() const { return this->LineNumber; }
@@ -64,6 +73,10 @@ private:
   long long NextOffset = 0;
   long long LineNumber = 0;
   long long BytesRead = 0;
+  bool StopAtNul = false;
+  bool AtNul = false;
+  long long NulOffset = -1;
+  long long NulLine = 0;
 };
 
 /// Appends values to a byte string (one rank's index, to broadcast): trivially copyable values,
@@ -269,8 +282,24 @@ class FileScan
 public:
   FileScan(const std::string& file, std::string& error);
 
-  /// Opens the file; false with the error "cannot open 'file'".
+  /**
+   * Opens the file for the scan (a line with a NUL byte ends it: LineReader::SetStopAtNul);
+   * false with the error "cannot open 'file'" or "'file' is a directory, not a file".
+   */
   bool Open();
+  /**
+   * Empty, or (when the scan stopped at NUL bytes) the warning "file:line: NUL bytes from byte B
+   * on (a crash can leave them): the last N bytes are not read. ".
+   */
+  std::string NulWarning() const;
+  /**
+   * Moves the reader to the first line of the block `index` describes, reads up to `lines` lines
+   * from there and returns the number of the first whose blank-separated token count is not
+   * `tokens` (0 when all have it), that line (unquoted) in `found`; the reader is then put back
+   * where it was. For telling where a block whose line count does not match its header went wrong.
+   */
+  long long FirstLineWithout(size_t tokens, const LineIndex& index, long long lines,
+                             std::string& found);
   /// Sets the error to "file:line: what"; returns false.
   bool Fail(long long line, const std::string& what);
   /// As Fail, for input that ends too early: also sets Truncated.
@@ -285,6 +314,8 @@ public:
   std::string Found() const;
   /// Bytes read from the file so far.
   long long GetBytesRead() const { return this->Reader.GetBytesRead(); }
+  /// The file's size in bytes (after Open).
+  long long GetFileSize() const { return this->FileSize; }
   /**
    * Reads line k of the block of lines that `index` describes into `text` / `length` and records
    * its offset (and the block's end after its last line). False at end of file, with the error "unexpected end of file after k of N atom
@@ -304,9 +335,15 @@ protected:
   std::vector<Token> Tokens;
   /// The last failure was the end of the file inside a step.
   bool Truncated = false;
+  long long FileSize = 0;
 };
 
-/// `text` in single quotes for an error message, cut to 80 characters ("...").
+/**
+ * `text` in single quotes for a message: at most QuoteLength bytes of it ("..." after them when
+ * there are more), bytes that are not printable ASCII written as \xNN (so binary junk neither
+ * ends the message at a NUL nor sends terminal control codes).
+ */
+constexpr size_t QuoteLength = 40;
 std::string Quote(const char* text, size_t length);
 /// "1st", "2nd", "3rd", "4th", ..., "11th", "12th", "13th", "21st" for index i = 0, 1, ...
 std::string Ordinal(size_t i);
