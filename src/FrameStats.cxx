@@ -54,6 +54,7 @@ const std::vector<StatisticKey>& StatisticKeys()
     { Statistic::AtomsMax, "atoms_max", StatisticType::Integer },
     { Statistic::RenderMeanSeconds, "render_mean_s", StatisticType::Seconds },
     { Statistic::Blend, "blend", StatisticType::Integer },
+    { Statistic::InputError, "input_error", StatisticType::Text },
     { Statistic::Reason, "reason", StatisticType::Text },
   };
   return keys;

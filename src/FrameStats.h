@@ -65,7 +65,9 @@ enum class Statistic
   AtomsMax,             ///< the largest FrameStats::Atoms of a rank (reduced line)
   RenderMeanSeconds,    ///< FrameStats::RenderSeconds averaged over the ranks (reduced line)
   Blend,                ///< 1: a translucent frame, blended by "over" (SubImage::Blend); 0: opaque
-  Reason                ///< why the view fell back to IceT; free text, always the last key
+  InputError,           ///< why a reader's step is empty (its error); free text
+  Reason                ///< why the view fell back to IceT; free text
+  // The text keys come last: each runs up to the next text key or the end of the line.
 };
 
 /// How a statistic's value is written.

@@ -75,6 +75,7 @@ STATISTICS_KEYS = (
     ("atoms_max", "integer"),
     ("render_mean_s", "seconds"),
     ("blend", "integer"),
+    ("input_error", "text"),
     ("reason", "text"),
 )
 
@@ -110,23 +111,23 @@ def CreateParaVizRenderView(**params):
 def ParseStatistics(text):
     """Parses the view's LastFrameStatistics string ("key=value key=value ...") into a dict, by
     the types of STATISTICS_KEYS: integers and seconds become int/float, 'order' a list of ranks
-    (front to back); a text key ('reason', a fallback explanation) is always the last key and
-    may contain spaces. Unknown keys stay strings."""
+    (front to back); the text keys ('input_error', a reader's error; 'reason', a fallback
+    explanation) come last, each running up to the next text key, and may contain spaces.
+    Unknown keys stay strings."""
     result = {}
     if not text:
         return result
-    tail = {}
-    for key, kind in STATISTICS_KEYS:
-        marker = " %s=" % key
-        if kind == "text" and marker in text:
-            text, tail[key] = text.split(marker, 1)
-    for item in text.split():
+    text = " " + text
+    starts = sorted((text.find(" %s=" % key), key) for key, kind in STATISTICS_KEYS
+                    if kind == "text" and " %s=" % key in text)
+    for (at, key), (end, _) in zip(starts, starts[1:] + [(len(text), None)]):
+        result[key] = text[at + len(key) + 2:end]
+    for item in text[:starts[0][0] if starts else len(text)].split():
         if "=" not in item:
             continue
         key, value = item.split("=", 1)
         convert = _CONVERT.get(_KEY_TYPES.get(key))
         result[key] = convert(value) if convert else value
-    result.update(tail)
     return result
 
 

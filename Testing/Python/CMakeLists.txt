@@ -227,6 +227,15 @@ foreach (n IN ITEMS 2 3 4 6 7 8)
     ${_mpi} -np ${n} -x PARAVIZ_PLUGIN_DIR -x LP_NUM_THREADS
     "${PARAVIZ_PVBATCH}" --disable-xdisplay-test "${_dir}/test_pvbatch_triclinic.py")
 endforeach ()
+# Damaged inputs in the ParaViz view (issue 20): a step that fails to read is drawn empty with its
+# error in the statistics (input_error), not as the step before; one bad radius (-0.5, infinite)
+# draws nothing on any rank, as on one rank (before: only the box holding it went blank).
+foreach (n IN ITEMS 1 4 8)
+  paraviz_python_test(paraviz_pvbatch_inputs_np${n} ${n}
+    ${_driver} --expect "inputs test passed on ${n} rank(s)" --
+    ${_mpi} -np ${n} -x PARAVIZ_PLUGIN_DIR -x LP_NUM_THREADS
+    "${PARAVIZ_PVBATCH}" --disable-xdisplay-test "${_dir}/test_pvbatch_inputs.py")
+endforeach ()
 # Translucent ParaViz Spheres (opacity 0.2, 0.5, 0.8, per-atom opacity from the colour map, a
 # translucent layer over an opaque core; the IceT and ZBuffer modes hand translucent scenes to the
 # ParaViz compositor) blended in visibility order against the one-rank render: at most 0.01% of

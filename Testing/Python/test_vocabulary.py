@@ -38,8 +38,9 @@ def main(printer, plugin_dir):
         elif not isinstance(parsed[key], types[kind]):
             problems.append("ParseStatistics made %r a %s, the core writes %s" % (
                 key, type(parsed[key]).__name__, kind))
-    if parsed.get("reason") != "free text, with spaces":
-        problems.append("ParseStatistics read reason=%r" % parsed.get("reason"))
+    for key, kind in core_keys:
+        if kind == "text" and parsed.get(key) != "free text, with spaces":
+            problems.append("ParseStatistics read %s=%r" % (key, parsed.get(key)))
 
     view_modes = core_modes + ["IceT"]
     if list(paraviz.COMPOSITORS) != view_modes:

@@ -22,6 +22,9 @@
 //   "ParaVizGhostAtoms"            vtkIdTypeArray, 1 value: ghost copies this rank holds
 //   "ParaVizGhostExchangeSeconds"  vtkDoubleArray, 1 value: wall time of the exchange that
 //                                  brought them (owned and ghost atoms, one all-to-all)
+//
+// Text (optional, vtkStringArray, 1 value): "ParaVizNotPartitioned" (why there is no
+// decomposition metadata), "ParaVizReadError" (why a reader's output is empty).
 #ifndef vtkParaVizMetadata_h
 #define vtkParaVizMetadata_h
 
@@ -84,21 +87,41 @@ inline const char* NotPartitionedName()
   return "ParaVizNotPartitioned";
 }
 
+/// Attaches `text` as the one value of the string array `name` (replacing an older one).
+inline void AttachText(vtkDataObject* data, const char* name, const std::string& text)
+{
+  vtkNew<vtkStringArray> array;
+  array->SetName(name);
+  array->InsertNextValue(text);
+  data->GetFieldData()->AddArray(array);
+}
+
+/// The text attached by AttachText under `name`, or "" when there is none.
+inline std::string ReadText(vtkDataObject* data, const char* name)
+{
+  vtkFieldData* fd = data ? data->GetFieldData() : nullptr;
+  auto* text = fd ? vtkStringArray::SafeDownCast(fd->GetAbstractArray(name)) : nullptr;
+  return text && text->GetNumberOfValues() > 0 ? text->GetValue(0) : std::string();
+}
+
 /// Attaches the reason (replacing an older one).
 inline void AttachNotPartitioned(vtkDataObject* data, const std::string& reason)
 {
-  vtkNew<vtkStringArray> why;
-  why->SetName(NotPartitionedName());
-  why->InsertNextValue(reason);
-  data->GetFieldData()->AddArray(why);
+  AttachText(data, NotPartitionedName(), reason);
 }
 
 /// The reason attached by AttachNotPartitioned, or "" when there is none.
 inline std::string ReadNotPartitioned(vtkDataObject* data)
 {
-  vtkFieldData* fd = data ? data->GetFieldData() : nullptr;
-  auto* why = fd ? vtkStringArray::SafeDownCast(fd->GetAbstractArray(NotPartitionedName())) : nullptr;
-  return why && why->GetNumberOfValues() > 0 ? why->GetValue(0) : std::string();
+  return ReadText(data, NotPartitionedName());
+}
+
+/// Optional: the error of the read that left this output empty (vtkStringArray, 1 value). The
+/// ParaViz readers attach it when a step fails; the ParaViz Render View reports it per frame as
+/// input_error, so that a failed step shows as such and not as an empty scene.
+inline const char* ReadErrorName()
+{
+  return "ParaVizReadError";
 }
 
 /// Attaches the ghost statistics of this rank to `data`'s field data (replacing older ones).

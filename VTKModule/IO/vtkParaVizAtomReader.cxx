@@ -108,6 +108,20 @@ size_t RequestedStep(vtkInformation* outInfo, const std::vector<double>& times)
 }
 
 /**
+ * The end of a failed RequestData (the error already reported): an empty output that carries
+ * the error as field data "ParaVizReadError" (the ParaViz view's statistics show it as
+ * input_error), and success for the executive. VTK's executive stops at an algorithm that
+ * returns 0 and leaves everything downstream as it was, so a view would go on showing the
+ * previous step's atoms as if this step had read.
+ */
+int EmptyAfterFailure(vtkPolyData* output, const std::string& error)
+{
+  output->Initialize();
+  paraviz::metadata::AttachText(output, paraviz::metadata::ReadErrorName(), error);
+  return 1;
+}
+
+/**
  * Serial read (any piece request, no communication): every piece parsed all atoms; writes into
  * `output` those of box `piece` of `d` and, with ghostWidth > 0, the ghost copies it needs;
  * frees `local`'s points and arrays on the way.
@@ -415,9 +429,8 @@ std::string RadiusWarning(const std::vector<std::string>& missing,
 } // namespace
 
 //------------------------------------------------------------------------------
-bool vtkParaVizAtomReader::ParseRadiusRules(paraviz::radius::Rules& rules)
+bool vtkParaVizAtomReader::ParseRadiusRules(paraviz::radius::Rules& rules, std::string& error)
 {
-  std::string error;
   if (!rules.Parse(this->TypeElements ? this->TypeElements : "",
                    this->TypeRadii ? this->TypeRadii : "", this->RadiusScale, error))
   {
@@ -556,9 +569,10 @@ int vtkParaVizAtomReader::RequestData(vtkInformation*, vtkInformationVector**,
   vtkInternals& in = *this->Internals;
   if (!in.IndexValid || in.Times.empty())
   {
-    vtkErrorMacro("No valid index for '" << (this->FileName ? this->FileName : "(null)")
-                                         << "' (RequestInformation failed).");
-    return 0;
+    const std::string error = std::string("No valid index for '") +
+      (this->FileName ? this->FileName : "(null)") + "' (RequestInformation failed).";
+    vtkErrorMacro(<< error);
+    return EmptyAfterFailure(output, error);
   }
   const size_t step = RequestedStep(outInfo, in.Times);
   const paraviz::AtomFormat::Step& layout = in.Steps[step];
@@ -567,12 +581,13 @@ int vtkParaVizAtomReader::RequestData(vtkInformation*, vtkInformationVector**,
   {
     // The same index on every rank: every rank reports it, nobody waits for a collective.
     vtkErrorMacro(<< layout.Error);
-    return 0;
+    return EmptyAfterFailure(output, layout.Error);
   }
   paraviz::radius::Rules radiusRules;
-  if (!this->ParseRadiusRules(radiusRules))
+  std::string radiusError;
+  if (!this->ParseRadiusRules(radiusRules, radiusError))
   {
-    return 0;
+    return EmptyAfterFailure(output, radiusError);
   }
   const PieceRequest request = GetPieceRequest(outInfo, this->Controller);
   long long first = 0;
@@ -618,8 +633,20 @@ int vtkParaVizAtomReader::RequestData(vtkInformation*, vtkInformationVector**,
       vtkErrorMacro(<< file << ": another rank failed to parse its share of " << layout.Label
                     << " (see its error); output is empty.");
     }
-    output->Initialize();
-    return 0;
+    // The output names the first failing rank's error on every rank (the view shows rank 0's).
+    if (request.Parallel)
+    {
+      for (const std::string& e :
+           paraviz::mpiutil::AllGatherStrings(ok ? std::string() : error, request.Controller))
+      {
+        if (!e.empty())
+        {
+          error = e;
+          break;
+        }
+      }
+    }
+    return EmptyAfterFailure(output, error);
   }
 
   // The radius before the exchange, so that it travels with the atoms.
@@ -631,8 +658,7 @@ int vtkParaVizAtomReader::RequestData(vtkInformation*, vtkInformationVector**,
                   warning))
   {
     vtkErrorMacro(<< file << ": " << error);
-    output->Initialize();
-    return 0;
+    return EmptyAfterFailure(output, file + ": " + error);
   }
   // Counts are summed over the ranks: piece 0 says it, once per file, step and text (a
   // re-execution for the same step says nothing new).

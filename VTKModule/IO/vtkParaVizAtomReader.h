@@ -22,14 +22,17 @@
  *   (parallel read) each rank parses about 1/P of the lines, one contiguous byte range that
  *   starts at a line the index records (so the ranks together read the step about once), one
  *   allreduce checks that every rank parsed its share (a rank that did not names the file and
- *   line, the others say that another rank failed), and one all-to-all exchange (vtkParaVizPartition::Redistribute) leaves every
- *   rank with the atoms of its box of paraviz::FactorGrid(P) over the union of the step's cell
- *   (if any) and the atoms' global bounds. Before that exchange every atom gets its sphere radius
- *   (the float point array "radius", so it travels with the atom) from TypeElements, TypeRadii,
- *   RadiusScale, the file's columns and the covalent-radius table (src/io/AtomRadius.h). Any other piece request is served without communication: the piece parses
- *   all lines and keeps the atoms of its box. The output has one vertex cell per atom, the
- *   ParaViz decomposition metadata (vtkParaVizMetadata.h, ghost width = the largest "radius"),
- *   the subclass's field data and DATA_TIME_STEP. Any error gives an empty output.
+ *   line, the others say that another rank failed), and one all-to-all exchange
+ * (vtkParaVizPartition::Redistribute) leaves every rank with the atoms of its box of
+ * paraviz::FactorGrid(P) over the union of the step's cell (if any) and the atoms' global bounds.
+ * Before that exchange every atom gets its sphere radius (the float point array "radius", so it
+ * travels with the atom) from TypeElements, TypeRadii, RadiusScale, the file's columns and the
+ * covalent-radius table (src/io/AtomRadius.h). Any other piece request is served without
+ * communication: the piece parses all lines and keeps the atoms of its box. The output has one
+ * vertex cell per atom, the ParaViz decomposition metadata (vtkParaVizMetadata.h, ghost width = the
+ * largest "radius"), the subclass's field data and DATA_TIME_STEP. Any error gives an empty output
+ * that carries the error (field data "ParaVizReadError", the view's input_error statistic) and
+ * returns success, so that what is downstream shows the failed step empty instead of the last one.
  *
  * The radius of an atom, first rule that applies, times RadiusScale: (1) TypeRadii's entry for
  * its type; (2) the file's own `radius` column; (3) its element's radius (TypeRadii's entry for
@@ -152,8 +155,8 @@ private:
 
 #ifndef __VTK_WRAP__
   /// Parses TypeElements, TypeRadii and RadiusScale into `rules`; false (vtkErrorMacro naming
-  /// the property and the token) when one cannot be parsed.
-  bool ParseRadiusRules(paraviz::radius::Rules& rules);
+  /// the property and the token, also in `error`) when one cannot be parsed.
+  bool ParseRadiusRules(paraviz::radius::Rules& rules, std::string& error);
   /// Gives every atom of `local` (this rank's share) its "radius"; piece 0 warns once about the
   /// types that fell to the default radius. Collective over `parallel` when it is not null.
   void AddRadius(vtkPolyData* local,

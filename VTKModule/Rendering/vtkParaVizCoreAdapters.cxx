@@ -215,19 +215,7 @@ bool PointValueRange(vtkDataObject* data, const char* name, int component, doubl
       found = true;
     }
   };
-  if (auto* cds = vtkCompositeDataSet::SafeDownCast(data))
-  {
-    vtkSmartPointer<vtkCompositeDataIterator> it;
-    it.TakeReference(cds->NewIterator());
-    for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
-    {
-      visit(vtkDataSet::SafeDownCast(it->GetCurrentDataObject()));
-    }
-  }
-  else
-  {
-    visit(vtkDataSet::SafeDownCast(data));
-  }
+  paraviz::ForEachDataSet(data, visit);
   return found;
 }
 
@@ -514,5 +502,22 @@ GhostStatistics GhostStatisticsOf(const std::vector<vtkDataObject*>& data)
     }
   }
   return total;
+}
+//------------------------------------------------------------------------------
+void ForEachDataSet(vtkDataObject* data, const std::function<void(vtkDataSet*)>& visit)
+{
+  if (auto* cds = vtkCompositeDataSet::SafeDownCast(data))
+  {
+    vtkSmartPointer<vtkCompositeDataIterator> it;
+    it.TakeReference(cds->NewIterator());
+    for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
+    {
+      visit(vtkDataSet::SafeDownCast(it->GetCurrentDataObject()));
+    }
+  }
+  else
+  {
+    visit(vtkDataSet::SafeDownCast(data));
+  }
 }
 } // namespace paraviz

@@ -19,11 +19,13 @@
 
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 class vtkActor;
 class vtkCamera;
 class vtkDataObject;
+class vtkDataSet;
 class vtkMapper;
 class vtkMatrix4x4;
 class vtkPointGaussianMapper;
@@ -116,6 +118,10 @@ GhostStatistics GhostStatisticsOf(const std::vector<vtkDataObject*>& data);
  * background, which the compositor blends (paraviz::SubImage::Blend). False for null.
  */
 bool DrawsTranslucentGeometry(vtkRenderer* renderer);
+
+/// Calls `visit` with `data` as a dataset, or with every leaf of a composite `data` (a leaf that
+/// is not a dataset as null).
+void ForEachDataSet(vtkDataObject* data, const std::function<void(vtkDataSet*)>& visit);
 } // namespace paraviz
 
 #endif

@@ -4,6 +4,7 @@
 #include "vtkParaVizCoreAdapters.h"
 #include "vtkParaVizImageCompositor.h"
 #include "vtkParaVizMPIUtilities.h"
+#include "vtkParaVizMetadata.h"
 #include "vtkParaVizSynchronizedRenderer.h"
 
 #include "Compositor.h"
@@ -54,6 +55,9 @@ public:
   /// IceT path reports them (the core's compositor reduces its own per frame).
   paraviz::GhostStatistics Ghosts;
   vtkTypeUInt32 ProxyID = 0;
+  /// The first error that a visible representation's input carries (a reader's failed step,
+  /// vtkParaVizMetadata.h ReadErrorName), of the last Update; "" when none.
+  std::string InputError;
 };
 
 vtkStandardNewMacro(vtkParaVizRenderView);
@@ -194,6 +198,15 @@ void vtkParaVizRenderView::Update()
   // What the representations asked for (Point Gaussian asks for ordered compositing, i.e. a
   // k-d tree redistribution of the points). ApplyCompositor() turns it off.
   this->RequestedOrderedCompositing = this->NeedsOrderedCompositing;
+  this->Internals->InputError.clear();
+  for (vtkDataObject* data : this->GetVisibleInputs())
+  {
+    const std::string error = paraviz::metadata::ReadText(data, paraviz::metadata::ReadErrorName());
+    if (!error.empty() && this->Internals->InputError.empty())
+    {
+      this->Internals->InputError = error;
+    }
+  }
   this->UpdatePartition();
   this->UpdateTranslucency();
   this->ApplyCompositor();
@@ -214,6 +227,23 @@ void vtkParaVizRenderView::UpdateTranslucency()
 }
 
 //------------------------------------------------------------------------------
+std::vector<vtkDataObject*> vtkParaVizRenderView::GetVisibleInputs()
+{
+  std::vector<vtkDataObject*> data;
+  for (int i = 0, n = this->GetNumberOfRepresentations(); i < n; ++i)
+  {
+    auto* repr = vtkPVDataRepresentation::SafeDownCast(this->GetRepresentation(i));
+    if (!repr || !repr->GetVisibility() || repr->GetNumberOfInputPorts() < 1 ||
+        repr->GetNumberOfInputConnections(0) < 1)
+    {
+      continue;
+    }
+    data.push_back(repr->GetInputDataObject(0, 0));
+  }
+  return data;
+}
+
+//------------------------------------------------------------------------------
 void vtkParaVizRenderView::UpdatePartition()
 {
   if (!this->ParaVizSynchronizedRenderer->GetImageCompositor())
@@ -230,18 +260,7 @@ void vtkParaVizRenderView::UpdatePartition()
     return;
   }
 
-  // The data of every visible representation, as this rank holds it.
-  std::vector<vtkDataObject*> data;
-  for (int i = 0, n = this->GetNumberOfRepresentations(); i < n; ++i)
-  {
-    auto* repr = vtkPVDataRepresentation::SafeDownCast(this->GetRepresentation(i));
-    if (!repr || !repr->GetVisibility() || repr->GetNumberOfInputPorts() < 1 ||
-        repr->GetNumberOfInputConnections(0) < 1)
-    {
-      continue;
-    }
-    data.push_back(repr->GetInputDataObject(0, 0));
-  }
+  const std::vector<vtkDataObject*> data = this->GetVisibleInputs();
   // Collective: one MPI_Allgather of a few numbers per rank (plus the cuts when the data carries
   // decomposition metadata). Update() runs when the data changes, not per frame.
   this->Internals->Partition = paraviz::layout::Resolve(comm, paraviz::layout::Describe(data));
@@ -363,6 +382,22 @@ const char* vtkParaVizRenderView::GetLocalFrameStatistics()
           .str();
     }
   }
+  if (!this->Internals->InputError.empty())
+  {
+    // Before reason: the text keys run up to the next one.
+    const std::string item = paraviz::StatisticsLine()
+                               .Add(paraviz::Statistic::InputError, this->Internals->InputError)
+                               .str();
+    const size_t reason = this->Statistics.find(" reason=");
+    if (reason == std::string::npos)
+    {
+      this->Statistics += (this->Statistics.empty() ? "" : " ") + item;
+    }
+    else
+    {
+      this->Statistics.insert(reason, " " + item);
+    }
+  }
   return this->Statistics.c_str();
 }
 
@@ -423,8 +458,8 @@ const char* vtkParaVizRenderView::GetLastFrameStatistics()
 //------------------------------------------------------------------------------
 std::string vtkParaVizRenderView::FormatStatisticsLines(const std::string& line)
 {
-  // A token that starts with a known "key=" begins a new line; a text key (reason) keeps the
-  // rest of the line, spaces included.
+  // A token that starts with a known "key=" begins a new line; a text key (input_error,
+  // reason) keeps the line up to the next text key, spaces included.
   std::istringstream tokens(line);
   std::string token;
   std::string text;
@@ -441,12 +476,13 @@ std::string vtkParaVizRenderView::FormatStatisticsLines(const std::string& line)
         break;
       }
     }
+    const bool textKey = key && key->Type == paraviz::StatisticType::Text;
     if (!text.empty())
     {
-      text += (key && !inText) ? "\n" : " ";
+      text += (key && (!inText || textKey)) ? "\n" : " ";
     }
     text += token;
-    inText = inText || (key && key->Type == paraviz::StatisticType::Text);
+    inText = inText || textKey;
   }
   return text;
 }

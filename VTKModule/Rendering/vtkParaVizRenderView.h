@@ -33,6 +33,7 @@
 #include "vtkPVRenderView.h"
 
 #include <string> // for std::string
+#include <vector> // for std::vector
 
 class vtkParaVizSynchronizedRenderer;
 class vtkSMProxy;
@@ -181,6 +182,8 @@ protected:
   void Render(bool interactive, bool skip_rendering) override;
 
   void UpdatePartition();
+  /// The input data of every visible representation, as this rank holds it.
+  std::vector<vtkDataObject*> GetVisibleInputs();
   /// The proxy of this view in this process's session (the client, the pvbatch root); nullptr
   /// on server processes and for views that are not registered.
   vtkSMProxy* FindViewProxy();

@@ -11,6 +11,7 @@
 #include <vtkCompositeDataIterator.h>
 #include <vtkCompositeDataSet.h>
 #include <vtkDataArray.h>
+#include <vtkDataSetAttributes.h>
 #include <vtkDoubleArray.h>
 #include <vtkFloatArray.h>
 #include <vtkInformation.h>
@@ -714,18 +715,49 @@ vtkSmartPointer<vtkPolyData> MergeLeaves(vtkDataObject* data)
   return append->GetOutput();
 }
 
+/// Whether `r` (as the GPU gets it: a float) is a radius a sphere can have.
+bool GoodRadius(double r)
+{
+  const float f = static_cast<float>(r);
+  return std::isfinite(f) && f > 0;
+}
+
 /// Number of radii that are not finite and positive.
-vtkIdType CountBadRadii(vtkFloatArray* radii)
+vtkIdType CountBadFloatRadii(vtkFloatArray* radii)
 {
   vtkIdType bad = 0;
   for (vtkIdType i = 0, n = radii->GetNumberOfValues(); i < n; ++i)
   {
-    const float r = radii->GetValue(i);
-    bad += (std::isfinite(r) && r > 0) ? 0 : 1;
+    bad += GoodRadius(radii->GetValue(i)) ? 0 : 1;
   }
   return bad;
 }
 } // namespace
+
+//------------------------------------------------------------------------------
+vtkIdType vtkParaVizSphereMapper::CountBadRadii(vtkDataObject* data, vtkIdType& total)
+{
+  total = 0;
+  vtkIdType bad = 0;
+  const auto count = [&](vtkDataSet* ds)
+  {
+    const vtkIdType n = ds ? ds->GetNumberOfPoints() : 0;
+    vtkDataArray* source =
+      this->RadiusArrayName && n ? ds->GetPointData()->GetArray(this->RadiusArrayName) : nullptr;
+    vtkUnsignedCharArray* ghosts = n ? ds->GetPointGhostArray() : nullptr;
+    for (vtkIdType i = 0; i < n; ++i)
+    {
+      if (ghosts && (ghosts->GetValue(i) & vtkDataSetAttributes::DUPLICATEPOINT))
+      {
+        continue; // another rank's atom: counted there
+      }
+      ++total;
+      bad += GoodRadius(source ? source->GetComponent(i, 0) : this->Radius) ? 0 : 1;
+    }
+  };
+  paraviz::ForEachDataSet(data, count);
+  return bad;
+}
 
 //------------------------------------------------------------------------------
 vtkPolyData* vtkParaVizSphereMapper::Prepare()
@@ -740,7 +772,11 @@ vtkPolyData* vtkParaVizSphereMapper::Prepare()
   I.PreparedTime.Modified();
   I.Prepared = nullptr;
   I.LargestRadius = 0.0;
-  I.Refused = false;
+  I.Refused = this->RefuseAll;
+  if (I.Refused)
+  {
+    return nullptr;
+  }
   vtkSmartPointer<vtkPolyData> merged = MergeLeaves(input);
   if (!merged || merged->GetNumberOfPoints() == 0)
   {
@@ -756,7 +792,12 @@ vtkPolyData* vtkParaVizSphereMapper::Prepare()
   {
     radii->SetValue(i, static_cast<float>(source ? source->GetComponent(i, 0) : this->Radius));
   }
-  const vtkIdType bad = CountBadRadii(radii);
+  const vtkIdType bad = CountBadFloatRadii(radii);
+  if (bad > 0 && !this->ReportBadRadii)
+  {
+    I.Refused = true; // the caller decides and reports over all ranks
+    return nullptr;
+  }
   if (bad > 0)
   {
     I.Refused = true;

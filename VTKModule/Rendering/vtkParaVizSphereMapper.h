@@ -13,7 +13,10 @@
  *
  * Radius: the point array RadiusArrayName when set and present, else the constant Radius.
  * Radii that are zero, negative, NaN or infinite are refused: the mapper reports an error
- * naming the array and the number of bad values (once per data change) and draws nothing.
+ * naming the array and the number of bad values (once per data change) and draws nothing. In a
+ * parallel view the refusal is collective (vtkParaVizSphereRepresentation counts the bad radii
+ * over all ranks and sets RefuseAll on every rank), so the image does not depend on which box
+ * holds the bad atom.
  *
  * Box clip (SetClipRegion, for exact compositing of spheres that straddle box faces, same rule
  * as the core renderer's paraviz::SphereRenderer::SetClipRegion): a fragment is kept only where
@@ -127,6 +130,26 @@ public:
   /// True when the last input was refused for bad radii (see the class description).
   bool GetRadiiRefused();
 
+  /**
+   * Radii of `data` (a dataset or the leaves of a composite one, by this mapper's
+   * RadiusArrayName / Radius) that are zero, negative, NaN or infinite; `total` gets the number
+   * of spheres. Ghost copies (vtkGhostType DUPLICATEPOINT) are left out, so that sums over the
+   * ranks count every atom once. What the mapper would refuse, for a caller to decide over all
+   * ranks.
+   */
+  vtkIdType CountBadRadii(vtkDataObject* data, vtkIdType& total);
+
+  /// When on, the mapper draws nothing and says nothing (some rank's radii were refused and the
+  /// caller reported it); off (the default) it checks its own input. Default false.
+  vtkSetMacro(RefuseAll, bool);
+  vtkGetMacro(RefuseAll, bool);
+
+  /// Whether the mapper reports the bad radii it refuses (an error, once per data change). Off
+  /// when a caller checks them over all ranks and reports them itself (the representation).
+  /// Default true.
+  vtkSetMacro(ReportBadRadii, bool);
+  vtkGetMacro(ReportBadRadii, bool);
+
   /// Bounds of the spheres (centers +- largest radius).
   double* GetBounds() override;
   void GetBounds(double bounds[6]) override { this->vtkAbstractMapper3D::GetBounds(bounds); }
@@ -159,6 +182,8 @@ protected:
 
   char* RadiusArrayName = nullptr;
   double Radius = 1.0;
+  bool RefuseAll = false;
+  bool ReportBadRadii = true;
   bool Clip = false;
   double ClipRegion[6] = { 0, 0, 0, 0, 0, 0 };
   bool ClipGrid = false;

@@ -1,5 +1,6 @@
 #include "vtkParaVizSphereRepresentation.h"
 
+#include "vtkParaVizMPIUtilities.h"
 #include "vtkParaVizMetadata.h"
 #include "vtkParaVizRenderView.h"
 #include "vtkParaVizSphereMapper.h"
@@ -8,11 +9,16 @@
 #include <vtkCompositeDataSet.h>
 #include <vtkDataSetAttributes.h>
 #include <vtkInformation.h>
+#include <vtkInformationVector.h>
+#include <vtkMultiProcessController.h>
 #include <vtkObjectFactory.h>
 #include <vtkPVView.h>
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
+#include <vtkProcessModule.h>
 #include <vtkSmartPointer.h>
+
+#include <sstream>
 
 vtkStandardNewMacro(vtkParaVizSphereRepresentation);
 
@@ -28,6 +34,10 @@ vtkParaVizSphereRepresentation::vtkParaVizSphereRepresentation()
   this->SetupDefaults();
   this->SuppressLOD = true;
   this->SetSphereRadiusArray("radius");
+  for (vtkMapper* m : { this->Mapper, this->LODMapper })
+  {
+    this->SphereMapper(m)->SetReportBadRadii(false); // RequestData reports, over all ranks
+  }
 }
 
 //------------------------------------------------------------------------------
@@ -67,6 +77,49 @@ void vtkParaVizSphereRepresentation::SetSphereOcclusionCulling(int mode)
     this->SphereMapper(m)->SetOcclusionCulling(mode);
   }
   this->Modified();
+}
+
+//------------------------------------------------------------------------------
+int vtkParaVizSphereRepresentation::RequestData(vtkInformation* request,
+                                                vtkInformationVector** inputVector,
+                                                vtkInformationVector* outputVector)
+{
+  if (!this->Superclass::RequestData(request, inputVector, outputVector))
+  {
+    return 0;
+  }
+  vtkDataObject* input = inputVector[0]->GetNumberOfInformationObjects()
+    ? vtkDataObject::GetData(inputVector[0], 0)
+    : nullptr;
+  vtkParaVizSphereMapper* mapper = this->SphereMapper(this->Mapper);
+  vtkIdType counts[2] = { 0, 0 }; // bad, total
+  counts[0] = input ? mapper->CountBadRadii(input, counts[1]) : 0;
+  vtkMultiProcessController* controller =
+    vtkProcessModule::GetProcessModule()->GetGlobalController();
+  const long long bad = paraviz::mpiutil::GlobalSum(counts[0], controller);
+  const long long total = paraviz::mpiutil::GlobalSum(counts[1], controller);
+  if (bad > 0 && (!controller || controller->GetLocalProcessId() == 0))
+  {
+    std::ostringstream what;
+    if (mapper->GetRadiusArrayName())
+    {
+      what << bad << " of " << total << " radii in point array '" << mapper->GetRadiusArrayName()
+           << "'";
+    }
+    else
+    {
+      what << "the constant radius " << mapper->GetRadius() << " (" << total << " spheres)";
+    }
+    vtkErrorMacro("ParaViz Spheres: " << what.str()
+                                      << " are zero, negative, NaN or infinite; nothing is drawn "
+                                         "on any rank. Fix the radii or choose another radius "
+                                         "array or constant.");
+  }
+  for (vtkMapper* m : { this->Mapper, this->LODMapper })
+  {
+    this->SphereMapper(m)->SetRefuseAll(bad > 0);
+  }
+  return 1;
 }
 
 //------------------------------------------------------------------------------

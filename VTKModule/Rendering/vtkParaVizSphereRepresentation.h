@@ -71,6 +71,16 @@ protected:
   /// Sets or removes the mappers' box clip for the delivered `data` (see class description).
   void UpdateClip(vtkDataObject* data);
 
+  /**
+   * The superclass's, then the collective radius check: the bad radii of this rank's input are
+   * summed over the ranks (two MPI_Allreduces of one number; every rank's representation runs
+   * its RequestData in the same data update), rank 0 reports the total once, and every rank's
+   * mappers refuse (RefuseAll) when it is not 0: one bad radius anywhere blanks the spheres
+   * everywhere, as it does on one rank, instead of only the box that holds it.
+   */
+  int RequestData(vtkInformation* request, vtkInformationVector** inputVector,
+                  vtkInformationVector* outputVector) override;
+
   bool InParaVizView = false;
   bool Clipping = false;
 
