@@ -107,7 +107,7 @@
         <Property name="Balance" />
       </PropertyGroup>
       <Hints>
-        <ReaderFactory extensions="lammpstrj dump lammps"
+        <ReaderFactory extensions="lammpstrj dump lammps lammpstrj.gz dump.gz lammps.gz"
                        file_description="LAMMPS Text Dump (ParaViz)" />
         <RepresentationType view="ParaVizRenderView" type="ParaViz Spheres" />
       </Hints>
@@ -232,7 +232,7 @@
                  base_proxygroup="sources"
                  base_proxyname="ParaVizXYZReader">
       <Hints>
-        <ReaderFactory extensions="xyz extxyz"
+        <ReaderFactory extensions="xyz extxyz xyz.gz extxyz.gz"
                        file_description="XYZ / Extended XYZ (ParaViz)" />
         <RepresentationType view="ParaVizRenderView" type="ParaViz Spheres" />
       </Hints>

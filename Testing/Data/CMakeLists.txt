@@ -3,8 +3,10 @@
 # size.
 
 # src/io/AtomText (no VTK, no MPI): line reader, line index, tokens, numbers, element table.
+find_package(ZLIB REQUIRED) # the tests write gzip files
 add_executable(paraviz_atomtext_tests TestAtomText.cxx)
-target_link_libraries(paraviz_atomtext_tests PRIVATE paraviz_atomtext GTest::gtest GTest::gtest_main)
+target_link_libraries(paraviz_atomtext_tests PRIVATE paraviz_atomtext ZLIB::ZLIB GTest::gtest
+  GTest::gtest_main)
 gtest_discover_tests(paraviz_atomtext_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "data")
 
 # One table of covalent radii: the readers' (src/io/AtomText.cxx) and paraviz.md's must agree.
@@ -37,7 +39,7 @@ foreach (_paraviz_test IN ITEMS TestParaVizPartition TestParaVizReaders TestPara
   target_include_directories(${_paraviz_test} PRIVATE
     "${CMAKE_CURRENT_SOURCE_DIR}")
   target_link_libraries(${_paraviz_test} PRIVATE
-    ParaViz::IO ParaViz::Common VTK::ParallelMPI VTK::mpi VTK::CommonDataModel)
+    ParaViz::IO ParaViz::Common VTK::ParallelMPI VTK::mpi VTK::CommonDataModel ZLIB::ZLIB)
 endforeach ()
 
 # Not a test: one parallel read measured per rank (times, byte counters, peak memory).

@@ -1,15 +1,21 @@
 // Unit tests of the readers' VTK-free text handling (src/io/AtomText): line reading with offsets
 // and CRLF, the line index and its seeks, tokens, strict numbers, key=value comments, the
 // element table with its covalent radii, the indexers' error format, and the atom radius rules
-// (src/io/AtomRadius: the TypeElements / TypeRadii maps, their refusals, the precedence).
+// (src/io/AtomRadius: the TypeElements / TypeRadii maps, their refusals, the precedence), and
+// gzip-compressed text read and sought as its text (src/io/GzipStream).
 #include "AtomRadius.h"
 #include "AtomText.h"
+#include "GzipStream.h"
 
 #include <gtest/gtest.h>
+#include <zlib.h>
 
 #include <cmath>
+#include <cstdio>
 #include <fstream>
+#include <iterator>
 #include <limits>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -557,4 +563,136 @@ TEST(AtomTextSniffing, ReadHead)
   ASSERT_TRUE(ReadHead(path, 100, head));
   EXPECT_EQ(head, "0123456789");
   EXPECT_FALSE(ReadHead(path + ".missing", 4, head));
+}
+
+namespace
+{
+/// Writes `text` gzip-compressed to `name` (in the test's temporary directory), as `members`
+/// concatenated gzip members (gzip's own way of appending).
+std::string WriteGzip(const std::string& name, const std::string& text, int members = 1)
+{
+  const std::string path = testing::TempDir() + "paraviz_atomtext_" + name;
+  std::remove(path.c_str());
+  const size_t part = text.size() / members + 1;
+  for (int m = 0; m < members; ++m)
+  {
+    gzFile out = gzopen(path.c_str(), "ab6");
+    const std::string piece = text.substr(std::min(text.size(), m * part), part);
+    gzwrite(out, piece.data(), static_cast<unsigned>(piece.size()));
+    gzclose(out);
+  }
+  return path;
+}
+
+/// Line i of NumberedLines (without its end of line).
+std::string NumberedLine(long long i)
+{
+  return std::to_string(i) + " " +
+    std::string(static_cast<size_t>(i * 7919 % 53), static_cast<char>('a' + i % 26));
+}
+
+/// A text of `lines` numbered lines of different lengths (about 30 bytes each).
+std::string NumberedLines(long long lines)
+{
+  std::string text;
+  for (long long i = 0; i < lines; ++i)
+  {
+    text += NumberedLine(i) + "\n";
+  }
+  return text;
+}
+
+/// Every line of `path` with its offset, read by a LineReader.
+std::vector<std::pair<long long, std::string>> AllLines(LineReader& reader, const std::string& path)
+{
+  std::vector<std::pair<long long, std::string>> lines;
+  EXPECT_TRUE(reader.Open(path));
+  std::string line;
+  while (reader.Next(line))
+  {
+    lines.emplace_back(reader.GetOffset(), line);
+  }
+  return lines;
+}
+} // namespace
+
+// A gzip file reads as its text: the same lines at the same offsets (of the text) as the plain
+// file, with access points about every GzipIndex::Span bytes recorded on the way.
+TEST(AtomTextGzip, ReadsAsItsText)
+{
+  const std::string text = NumberedLines(400000); // about 12 MB: two or three access points
+  const std::string plain = WriteFile("numbers.txt", text);
+  const std::string gz = WriteGzip("numbers.txt.gz", text);
+  EXPECT_TRUE(IsGzipFile(gz));
+  EXPECT_FALSE(IsGzipFile(plain));
+  LineReader a, b;
+  const auto expected = AllLines(a, plain);
+  const auto got = AllLines(b, gz);
+  ASSERT_EQ(got.size(), expected.size());
+  EXPECT_TRUE(got == expected);
+  EXPECT_EQ(a.GetGzipIndex(), nullptr);
+  ASSERT_NE(b.GetGzipIndex(), nullptr);
+  // One access point at the first deflate block boundary Span or more after the last one.
+  const long long spans = static_cast<long long>(text.size()) / GzipIndex::Span;
+  const long long points = static_cast<long long>(b.GetGzipIndex()->Points.size());
+  EXPECT_TRUE(points >= spans - 1 && points <= spans) << points << " access points";
+  for (const GzipAccessPoint& point : b.GetGzipIndex()->Points)
+  {
+    EXPECT_EQ(point.Window.size(), 32768u);
+  }
+  std::string head;
+  ASSERT_TRUE(ReadHead(gz, 100, head));
+  EXPECT_EQ(head, text.substr(0, 100));
+}
+
+// Another reader with the first one's access points (as another rank gets them) seeks to any
+// line, before, between and after the access points, backwards too, and reads what the plain
+// file holds there; several concatenated members read as one text.
+TEST(AtomTextGzip, SeeksThroughAccessPoints)
+{
+  const std::string text = NumberedLines(400000);
+  for (int members : { 1, 3 })
+  {
+    const std::string gz = WriteGzip("seek" + std::to_string(members) + ".txt.gz", text, members);
+    LineReader first;
+    const auto lines = AllLines(first, gz);
+    ASSERT_EQ(lines.size(), 400000u);
+    // The index travels as bytes.
+    Packer p;
+    first.GetGzipIndex()->Transfer(p);
+    auto index = std::make_shared<GzipIndex>();
+    Unpacker u(p.Data);
+    index->Transfer(u);
+    ASSERT_TRUE(u.Ok());
+    ASSERT_EQ(index->Points.size(), first.GetGzipIndex()->Points.size());
+    LineReader other;
+    other.UseGzipIndex(index);
+    ASSERT_TRUE(other.Open(gz));
+    for (size_t k : { 399999u, 7u, 250000u, 150000u, 150001u, 0u, 333333u, 100000u })
+    {
+      ASSERT_TRUE(other.Seek(lines[k].first, static_cast<long long>(k) + 1)) << k;
+      std::string line;
+      ASSERT_TRUE(other.Next(line)) << k;
+      EXPECT_EQ(line, lines[k].second) << "line " << k << " of " << members << " member(s)";
+      EXPECT_EQ(other.GetOffset(), lines[k].first);
+    }
+  }
+}
+
+// A gzip file cut inside its compressed data (a crash while compressing) reads up to the cut.
+TEST(AtomTextGzip, CutFileReadsUpToTheCut)
+{
+  const std::string text = NumberedLines(20000);
+  const std::string gz = WriteGzip("cut.txt.gz", text);
+  std::ifstream in(gz, std::ios::binary);
+  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string cut = WriteFile("cut.txt.gz.part", bytes.substr(0, bytes.size() / 2));
+  LineReader reader;
+  const auto lines = AllLines(reader, cut);
+  ASSERT_GT(lines.size(), 100u);
+  EXPECT_LT(lines.size(), 20000u);
+  for (size_t k = 0; k + 1 < lines.size(); ++k)
+  {
+    ASSERT_EQ(lines[k].second, NumberedLine(static_cast<long long>(k)));
+  }
 }

@@ -23,9 +23,11 @@
 #include <vtkStringArray.h>
 
 #include <vtksys/SystemTools.hxx>
+#include <zlib.h>
 
 #include <algorithm>
 #include <cstdio>
+#include <fstream>
 #include <functional>
 #include <iomanip>
 #include <iterator>
@@ -249,13 +251,17 @@ std::string XYZFrame(int t, int atoms = NAtoms, bool inCell = true)
 template <typename Reader>
 struct OpenedFile
 {
-  /// Writes `text` to `name` and opens it; its time steps must be `times`.
+  /// Writes `text` to `name` (unless `write` is false: the file is there) and opens it; its
+  /// time steps must be `times`.
   OpenedFile(vtkMultiProcessController* controller, const std::string& name,
-             const std::string& text, const std::vector<double>& times)
+             const std::string& text, const std::vector<double>& times, bool write = true)
     : C(controller)
     , Name(name)
   {
-    WriteFile(this->C, name, text);
+    if (write)
+    {
+      WriteFile(this->C, name, text);
+    }
     Observe(this->File, this->Messages);
     this->File->SetFileName(name.c_str());
     this->File->UpdateInformation();
@@ -677,6 +683,67 @@ void CheckDamagedEndings(vtkMultiProcessController* c, const std::string& prefix
   c->Barrier();
   CheckMalformed<vtkParaVizLAMMPSReader>(c, dir, "", "is a directory, not a file");
   CheckMalformed<vtkParaVizXYZReader>(c, dir, "", "is a directory, not a file");
+}
+
+/// Writes `text` gzip-compressed to `name` on rank 0 (zlib, as LAMMPS's dump custom/gz does).
+void WriteGzipFile(vtkMultiProcessController* c, const std::string& name, const std::string& text)
+{
+  if (c->GetLocalProcessId() == 0)
+  {
+    gzFile out = gzopen(name.c_str(), "wb6");
+    gzwrite(out, text.data(), static_cast<unsigned>(text.size()));
+    gzclose(out);
+  }
+  c->Barrier();
+}
+
+/**
+ * Compressed dumps (docs/data.md "Compressed files"): a gzip LAMMPS dump and a gzip extended XYZ
+ * file read as the plain ones, every step, with the same parallel byte-range reads (the index's
+ * access points travel with it); a damaged ending inside the compressed data keeps the complete
+ * steps. Before: "no 'ITEM: TIMESTEP' block found" on the binary bytes.
+ */
+void CheckCompressed(vtkMultiProcessController* c, const std::string& prefix)
+{
+  const double cell[6] = { -5, 5, 0, 20, 1, 3 };
+  const double lattice[6] = { 0, 10, 0, 20, 0, 2 };
+  const double none[3] = { 0, 0, 0 };
+  const double inLattice[3] = { 5, 0, -1 };
+  {
+    const std::string name = prefix + "plain.dump.gz";
+    WriteGzipFile(c, name, PlainBlock(0, 0) + PlainBlock(100, 1) + PlainBlock(200, 2));
+    OpenedFile<vtkParaVizLAMMPSReader> f(c, name, "", { 0, 100, 200 }, false);
+    f.CheckStep(100, 1, cell, none);
+    f.CheckStep(200, 2, cell, none);
+    f.CheckStep(0, 0, cell, none);
+  }
+  {
+    const std::string name = prefix + "frames.extxyz.gz";
+    WriteGzipFile(c, name, XYZFrame(0) + XYZFrame(1));
+    OpenedFile<vtkParaVizXYZReader> f(c, name, "", { 0, 1 }, false);
+    f.CheckStep(1, 1, lattice, inLattice);
+    f.CheckStep(0, 0, lattice, inLattice);
+  }
+  {
+    // The compressed data cut in its last third: the steps before the cut read.
+    const std::string whole = prefix + "whole.dump.gz";
+    WriteGzipFile(c, whole, PlainBlock(0, 0) + PlainBlock(100, 1) + PlainBlock(200, 2));
+    std::string bytes;
+    if (c->GetLocalProcessId() == 0)
+    {
+      std::ifstream in(whole, std::ios::binary);
+      bytes.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    }
+    WriteFile(c, prefix + "cut.dump.gz", bytes.substr(0, bytes.size() * 9 / 10));
+    vtkNew<vtkParaVizLAMMPSReader> reader;
+    vtkNew<MessageObserver> messages;
+    Observe(reader, messages);
+    reader->SetFileName((prefix + "cut.dump.gz").c_str());
+    reader->UpdateInformation();
+    const int n =
+      reader->GetOutputInformation(0)->Length(vtkStreamingDemandDrivenPipeline::TIME_STEPS());
+    PVT_CHECK(n == 2, "cut.dump.gz: " << n << " time steps, not the 2 complete ones");
+  }
 }
 } // namespace
 
@@ -1425,6 +1492,7 @@ int main(int argc, char* argv[])
   // 9. Incomplete last steps, malformed steps in the middle.
   CheckIncompleteAndMalformedSteps(c, prefix);
   CheckDamagedEndings(c, prefix);
+  CheckCompressed(c, prefix);
   // 10. Atoms outside their cell; a tilted lattice.
   CheckAtomsOutsideTheLattice(c, prefix);
   CheckTiltedLattice(c, prefix);

@@ -4,8 +4,9 @@ Run: Testing/Data/run_pvbatch.sh NP Testing/Data/test_data_pvbatch.py --plugin-d
 
 Checks, under pvbatch on NP ranks:
 - the reader factory offers the ParaViz LAMMPS reader for *.lammpstrj, *.dump, *.lammps and the
-  ParaViz XYZ reader for *.xyz, *.extxyz (ReaderFactory hints), and OpenDataFile picks them (but
-  for *.xyz, where stock ParaView's PLOT3D reader comes first);
+  ParaViz XYZ reader for *.xyz, *.extxyz (ReaderFactory hints), gzip-compressed too (*.dump.gz,
+  *.lammpstrj.gz, *.extxyz.gz), and OpenDataFile picks them (but for *.xyz, where stock
+  ParaView's PLOT3D reader comes first);
 - the alumina sample: 12000 atoms over all ranks, time steps 0 1000 2000, its arrays, the
   decomposition metadata in the field data;
 - ParaVizPartition: GridDimensions Nx1x1 keeps every atom; a grid whose product is not N gives an
@@ -18,6 +19,7 @@ Checks, under pvbatch on NP ranks:
 Prints "data pvbatch test: passed" when all hold.
 """
 import argparse
+import gzip
 import os
 import shutil
 import sys
@@ -55,9 +57,15 @@ factory = servermanager.vtkSMProxyManager.GetProxyManager().GetReaderFactory()
 session = servermanager.ActiveConnection.Session
 for ext, xml in ((".lammpstrj", "ParaVizLAMMPSReader"), (".dump", "ParaVizLAMMPSReader"),
                  (".lammps", "ParaVizLAMMPSReader"), (".xyz", "AtomXYZReader"),
-                 (".extxyz", "AtomXYZReader")):
+                 (".extxyz", "AtomXYZReader"), (".dump.gz", "ParaVizLAMMPSReader"),
+                 (".lammpstrj.gz", "ParaVizLAMMPSReader"), (".extxyz.gz", "AtomXYZReader")):
     path = os.path.join(args.work, "sample" + ext)
-    shutil.copyfile(lammps if xml == "ParaVizLAMMPSReader" else extxyz, path)
+    source = lammps if xml == "ParaVizLAMMPSReader" else extxyz
+    if ext.endswith(".gz"):
+        with open(source, "rb") as f, gzip.open(path, "wb") as out:
+            out.write(f.read())
+    else:
+        shutil.copyfile(source, path)
     readers = factory.GetReaders(path, session)
     offered = [readers.GetString(i) for i in range(readers.GetNumberOfStrings())]
     check(xml in offered, "the reader factory does not offer %s for *%s (offers %s)"

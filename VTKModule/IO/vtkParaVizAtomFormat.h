@@ -9,6 +9,7 @@
 
 #include "AtomText.h"
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -57,6 +58,9 @@ public:
     std::string Warning;
     /// Bytes IndexFile read from the file.
     long long BytesRead = 0;
+    /// For a gzip file: the access points that the index pass recorded (text::GzipIndex), for
+    /// the ranks' seeks; null for plain text.
+    std::shared_ptr<text::GzipIndex> Gzip;
   };
 
   /**

@@ -4,6 +4,7 @@
 
 #include "AtomRadius.h"
 #include "Decomposition.h"
+#include "GzipStream.h"
 #include "vtkParaVizAtomFormat.h"
 #include "vtkParaVizMPIUtilities.h"
 #include "vtkParaVizMetadata.h"
@@ -276,6 +277,8 @@ struct vtkParaVizAtomReader::vtkInternals
   std::vector<double> Times;
   std::vector<paraviz::AtomFormat::Step> Steps;
   std::unique_ptr<paraviz::AtomFormat> Format;
+  /// A gzip file's access points (from rank 0's index pass), for every seek; null: plain text.
+  std::shared_ptr<paraviz::text::GzipIndex> Gzip;
 
   /**
    * On the rank that indexes (rank 0, or every rank without an MPI controller): re-indexes
@@ -313,9 +316,15 @@ struct vtkParaVizAtomReader::vtkInternals
         (messages.Error.empty() ? file + ": no time step found" : messages.Error);
     }
     this->IndexValid = true;
+    this->Gzip = messages.Gzip;
     paraviz::text::Packer packer;
     packer.Put(NewIndex);
     this->Format->Pack(packer);
+    packer.Put(static_cast<char>(this->Gzip ? 1 : 0));
+    if (this->Gzip)
+    {
+      this->Gzip->Transfer(packer);
+    }
     return packer.Data;
   }
 
@@ -329,6 +338,15 @@ struct vtkParaVizAtomReader::vtkInternals
       unpacker.Get(kind);
       this->Steps.clear();
       this->IndexValid = this->Format->Unpack(unpacker, this->Steps) && !this->Steps.empty();
+      char gzip = 0;
+      unpacker.Get(gzip);
+      this->Gzip.reset();
+      if (gzip)
+      {
+        this->Gzip = std::make_shared<paraviz::text::GzipIndex>();
+        this->Gzip->Transfer(unpacker);
+      }
+      this->IndexValid = this->IndexValid && unpacker.Ok();
       this->IndexedFile = file;
     }
     else if (news.empty() || news[0] != SameIndex)
@@ -604,6 +622,7 @@ int vtkParaVizAtomReader::RequestData(vtkInformation*, vtkInformationVector**,
     local->SetPoints(points);
   }
   paraviz::text::LineReader lines;
+  lines.UseGzipIndex(in.Gzip);
   std::string error;
   bool ok = true;
   if (last > first && !lines.Open(file))

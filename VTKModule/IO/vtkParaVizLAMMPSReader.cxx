@@ -777,6 +777,7 @@ bool LAMMPSFormat::IndexFile(const std::string& file, std::vector<Step>& steps, 
   DumpIndexer indexer(file, this->Frames, messages.Error, messages.Warning);
   const bool indexed = indexer.Run();
   messages.BytesRead = indexer.GetBytesRead();
+  messages.Gzip = indexer.GetGzipIndex();
   if (!indexed)
   {
     this->Frames.clear();

@@ -368,10 +368,12 @@ private:
     }
     else
     {
+      const long long size = this->GetFileSize();
       this->Warning += this->File + ":" + std::to_string(at) +
         ": skipped the end of the file, which is no XYZ frame (" +
-        std::to_string(std::max(0LL, this->GetFileSize() - this->Reader.GetOffset())) +
-        " bytes from " + this->Found() + "). ";
+        (size < 0 ? std::string("the text")
+                  : std::to_string(std::max(0LL, size - this->Reader.GetOffset())) + " bytes") +
+        " from " + this->Found() + "). ";
     }
     this->Error.clear();
   }
@@ -656,6 +658,7 @@ bool XYZFormat::IndexFile(const std::string& file, std::vector<Step>& steps, Mes
   XYZIndexer indexer(file, this->Frames, this->Species, messages.Error, messages.Warning);
   const bool indexed = indexer.Run();
   messages.BytesRead = indexer.GetBytesRead();
+  messages.Gzip = indexer.GetGzipIndex();
   if (indexed)
   {
     this->MakeSteps(steps, messages.Warning);

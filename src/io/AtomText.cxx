@@ -1,6 +1,8 @@
 // ParaViz: text handling of the atom readers (see AtomText.h).
 #include "AtomText.h"
 
+#include "GzipStream.h"
+
 #include <algorithm>
 #include <cctype>
 #include <cerrno>
@@ -25,7 +27,19 @@ LineReader::~LineReader()
 bool LineReader::Open(const std::string& name)
 {
   this->Close();
-  this->File = std::fopen(name.c_str(), "rb");
+  this->Compressed = IsGzipFile(name);
+  if (this->Compressed)
+  {
+    if (!this->Gzip)
+    {
+      this->Gzip = std::make_shared<GzipIndex>();
+    }
+    this->File = OpenGzip(name, this->Gzip);
+  }
+  else
+  {
+    this->File = std::fopen(name.c_str(), "rb");
+  }
   this->Offset = 0;
   this->NextOffset = 0;
   this->LineNumber = 0;
@@ -409,7 +423,7 @@ bool FileScan::Open()
     this->Error = "cannot open '" + this->File + "'";
     return false;
   }
-  this->FileSize = static_cast<long long>(st.st_size);
+  this->FileSize = this->Reader.GetGzipIndex() ? -1 : static_cast<long long>(st.st_size);
   this->Reader.SetStopAtNul(true);
   return true;
 }
@@ -417,14 +431,24 @@ bool FileScan::Open()
 //------------------------------------------------------------------------------
 std::string FileScan::NulWarning() const
 {
+  std::string warning;
+  const std::shared_ptr<GzipIndex> gzip = this->Reader.GetGzipIndex();
+  if (gzip && gzip->DamagedAt >= 0)
+  {
+    warning = this->File + ": the compressed data is damaged after byte " +
+      std::to_string(gzip->DamagedAt) + " of its text; the rest is not read. ";
+  }
   const long long at = this->Reader.GetNulOffset();
   if (at < 0)
   {
-    return std::string();
+    return warning;
   }
-  return this->File + ":" + std::to_string(this->Reader.GetNulLine()) + ": NUL bytes from byte " +
-    std::to_string(at) + " on (a crash or a full disk leaves them): the last " +
-    std::to_string(std::max(0LL, this->FileSize - at)) + " bytes are not read. ";
+  return warning + this->File + ":" + std::to_string(this->Reader.GetNulLine()) +
+    ": NUL bytes from byte " + std::to_string(at) + " on (a crash or a full disk leaves them): " +
+    (this->FileSize < 0
+       ? std::string("the rest of the file is")
+       : "the last " + std::to_string(std::max(0LL, this->FileSize - at)) + " bytes are") +
+    " not read. ";
 }
 
 //------------------------------------------------------------------------------
@@ -527,7 +551,8 @@ bool FirstNonBlankLine(const std::string& file, std::string& line)
 //------------------------------------------------------------------------------
 bool ReadHead(const std::string& file, size_t maxBytes, std::string& head)
 {
-  FILE* f = std::fopen(file.c_str(), "rb");
+  FILE* f = IsGzipFile(file) ? OpenGzip(file, std::make_shared<GzipIndex>())
+                             : std::fopen(file.c_str(), "rb");
   if (!f)
   {
     return false;

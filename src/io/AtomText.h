@@ -19,6 +19,7 @@
 #include <cstdio>
 #include <cstring>
 #include <map>
+#include <memory>
 #include <string>
 #include <type_traits>
 #include <vector>
@@ -27,6 +28,7 @@ namespace paraviz
 {
 namespace text
 {
+class GzipIndex;
 
 /**
  * Reads a text file line by line. Next() returns each line without its end-of-line characters
@@ -41,8 +43,19 @@ public:
   LineReader& operator=(const LineReader&) = delete;
   ~LineReader();
 
-  /// Opens `name` (closing any open file). False when it cannot be opened.
+  /**
+   * Opens `name` (closing any open file). False when it cannot be opened. A gzip file is read
+   * as its uncompressed text (offsets and seeks too: GzipStream.h), through the access points
+   * of UseGzipIndex's index (a new, empty one when none was given), which the read fills.
+   */
   bool Open(const std::string& name);
+  /// The access points to use for the next gzip file opened (another rank's index pass).
+  void UseGzipIndex(const std::shared_ptr<GzipIndex>& index) { this->Gzip = index; }
+  /// The access points of the open file when it is gzip-compressed, else null.
+  std::shared_ptr<GzipIndex> GetGzipIndex() const
+  {
+    return this->Compressed ? this->Gzip : nullptr;
+  }
   void Close();
   /// Positions the reader so that the next line read starts at `offset` and is numbered `line`.
   bool Seek(long long offset, long long line);
@@ -75,6 +88,8 @@ private:
   long long BytesRead = 0;
   bool StopAtNul = false;
   bool AtNul = false;
+  bool Compressed = false;
+  std::shared_ptr<GzipIndex> Gzip;
   long long NulOffset = -1;
   long long NulLine = 0;
 };
@@ -289,7 +304,9 @@ public:
   bool Open();
   /**
    * Empty, or (when the scan stopped at NUL bytes) the warning "file:line: NUL bytes from byte B
-   * on (a crash can leave them): the last N bytes are not read. ".
+   * on (a crash can leave them): the last N bytes are not read. ", or (a gzip file whose
+   * compressed data is damaged) "file: the compressed data is damaged after byte B of its text;
+   * the rest is not read. ".
    */
   std::string NulWarning() const;
   /**
@@ -314,8 +331,10 @@ public:
   std::string Found() const;
   /// Bytes read from the file so far.
   long long GetBytesRead() const { return this->Reader.GetBytesRead(); }
-  /// The file's size in bytes (after Open).
+  /// The file's size in bytes (after Open); -1 for a gzip file (its text's size is not known).
   long long GetFileSize() const { return this->FileSize; }
+  /// The access points that the scan of a gzip file recorded (null for plain text).
+  std::shared_ptr<GzipIndex> GetGzipIndex() const { return this->Reader.GetGzipIndex(); }
   /**
    * Reads line k of the block of lines that `index` describes into `text` / `length` and records
    * its offset (and the block's end after its last line). False at end of file, with the error "unexpected end of file after k of N atom
@@ -350,8 +369,9 @@ std::string Ordinal(size_t i);
 /// The first line of `file` that holds more than blanks. False when there is none or the file
 /// cannot be opened.
 bool FirstNonBlankLine(const std::string& file, std::string& line);
-/// The first `maxBytes` bytes of `file` (fewer when it is shorter). False when it cannot be
-/// opened. Cheap whatever the file (no line reading: a binary file may have no line end).
+/// The first `maxBytes` bytes of `file` (fewer when it is shorter; of its text when it is
+/// gzip-compressed). False when it cannot be opened. Cheap whatever the file (no line reading: a
+/// binary file may have no line end).
 bool ReadHead(const std::string& file, size_t maxBytes, std::string& head);
 /**
  * Whether `head` (the start of a file, ReadHead) is XYZ text: after blank lines, a count line
