@@ -13,6 +13,7 @@ a malformed atom line (BAD_LINE), and shows it with ParaViz Spheres in a ParaViz
 2. One radius of -0.5 (and, separately, one infinite radius) on an atom in the middle of the
    system: nothing is drawn on any rank, as on one rank (before the fix only the box holding the
    atom went blank at 4 and 8 ranks); the error names the count over all ranks, once.
+3. One huge radius (1e4, 1e8) around the eye: the image of the other atoms, exactly (see below).
 Prints "inputs test passed on N rank(s)".
 """
 import os
@@ -125,6 +126,65 @@ for bad in (-0.5, "inf"):
     radius.Function = "0.7"
     fg = foreground(T.capture(view))
     check(fg >= MIN_FOREGROUND, "radius fixed after %s: only %d foreground pixels" % (bad, fg))
+    simple.Delete(display)
+    simple.Delete(radius)
+    simple.Delete(view)
+
+# 3. One huge radius (1e4, 1e8) on an atom in the middle. A sphere that holds the eye draws
+#    nothing (no first hit in front of it), so from a camera inside it the image must be that of
+#    the same atoms with a radius too small to reach a pixel centre (1e-9) on that atom: 0 pixels
+#    differ, for a camera outside the glass and one inside it, after a render from far away
+#    (Reset Camera, which frames the huge sphere), and again once the radius is ordinary. Before
+#    the fix the near plane (far / 1000) lay past every atom at 1e8 (115 foreground pixels left)
+#    and cut into the glass at 1e4, and stayed there after the radius was made ordinary.
+INSIDE = ((11.0, 12.0, 13.0), (2.0, 4.0, 3.0))
+
+
+def radius_view(function):
+    view = make_view()
+    view.ViewTime = 0
+    radius = simple.Calculator(Input=atoms, ResultArrayName="radius", Function=function)
+    display = simple.Show(radius, view)
+    display.SetRepresentationType("ParaViz Spheres")
+    display.SphereRadiusArray = "radius"
+    simple.ColorBy(display, None)  # solid: a colour map by radius would follow its range
+    return view, radius, display
+
+
+def shoot(view, camera):
+    view.CameraPosition = list(camera[0])
+    view.CameraFocalPoint = list(camera[1])
+    view.CameraViewUp = [0.0, 1.0, 0.0]
+    view.CameraViewAngle = 30
+    return T.capture(view)
+
+
+def huge(size):
+    return "(id==%d)*%g + (id!=%d)*0.7" % (BAD_ATOM, size, BAD_ATOM)
+
+
+view, radius, display = radius_view(huge(1e-9))
+reference = [shoot(view, cam) for cam in (CAMERA, INSIDE)]
+radius.Function = "0.7"
+ordinary = shoot(view, CAMERA)
+simple.Delete(display)
+simple.Delete(radius)
+simple.Delete(view)
+for size in (1e4, 1e8):
+    view, radius, display = radius_view(huge(size))
+    simple.ResetCamera(view)
+    T.capture(view)  # from far away: the huge sphere fills the frame
+    for cam, ref, name in zip((CAMERA, INSIDE), reference, ("outside", "inside")):
+        img = shoot(view, cam)
+        moved, fg = T.compare(img, ref, tol=24)
+        print("radius %g, camera %s: foreground_px=%d, %.4f%% of the pixels differ" % (
+            size, name, fg, 100 * moved), flush=True)
+        check(fg >= MIN_FOREGROUND and moved == 0,
+              "radius %g, camera %s: %d foreground pixels, %.4f%% differ from the image "
+              "without the huge sphere" % (size, name, fg, 100 * moved))
+    radius.Function = "0.7"
+    moved = T.compare(shoot(view, CAMERA), ordinary, tol=24)[0]
+    check(moved == 0, "radius %g made ordinary: %.4f%% of the pixels differ" % (size, 100 * moved))
     simple.Delete(display)
     simple.Delete(radius)
     simple.Delete(view)

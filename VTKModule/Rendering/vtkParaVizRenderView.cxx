@@ -5,13 +5,19 @@
 #include "vtkParaVizImageCompositor.h"
 #include "vtkParaVizMPIUtilities.h"
 #include "vtkParaVizMetadata.h"
+#include "vtkParaVizSphereMapper.h"
 #include "vtkParaVizSynchronizedRenderer.h"
 
 #include "Compositor.h"
 #include "FrameStats.h"
 #include "Layout.h"
 
+#include <vtkActor.h>
+#include <vtkCamera.h>
+#include <vtkCommand.h>
 #include <vtkDataObject.h>
+#include <vtkMath.h>
+#include <vtkMatrix4x4.h>
 #include <vtkMultiProcessController.h>
 #include <vtkNew.h>
 #include <vtkObjectFactory.h>
@@ -19,6 +25,7 @@
 #include <vtkPVLogger.h>
 #include <vtkPVSession.h>
 #include <vtkProcessModule.h>
+#include <vtkPropCollection.h>
 #include <vtkRenderViewBase.h>
 #include <vtkRenderer.h>
 #include <vtkSMPropertyHelper.h>
@@ -28,6 +35,8 @@
 #include <vtkSMSession.h>
 #include <vtkSMSessionProxyManager.h>
 
+#include <algorithm>
+#include <limits>
 #include <sstream>
 #include <vector>
 
@@ -80,6 +89,10 @@ vtkParaVizRenderView::vtkParaVizRenderView()
   renderer->SetOcclusionRatio(0.0);
   this->SetMaximumNumberOfPeels(this->MaximumNumberOfPeels);
   this->ApplyCompositor();
+  // After the synchronizers' own start-of-render handlers (priority 0), which bring the root's
+  // camera and clipping range to every rank.
+  renderer->AddObserver(vtkCommand::StartEvent, this, &vtkParaVizRenderView::ClipToVisibleSpheres,
+                        -1.0f);
 }
 
 //------------------------------------------------------------------------------
@@ -533,8 +546,85 @@ void vtkParaVizRenderView::FinishFrame(double start)
 }
 
 //------------------------------------------------------------------------------
+void vtkParaVizRenderView::ClipToVisibleSpheres()
+{
+  // Which processes draw this frame: all ranks of a distributed render (then collective), else
+  // this one alone, with all the data (pvbatch's root, the GUI's builtin session, a client).
+  const bool distributed = this->InteractiveRendering && this->GetUseLODForInteractiveRender()
+    ? this->GetUseDistributedRenderingForLODRender()
+    : this->GetUseDistributedRenderingForRender();
+  MPI_Comm comm = distributed
+    ? paraviz::mpiutil::ControllerComm(vtkProcessModule::GetProcessModule()->GetGlobalController())
+    : MPI_COMM_NULL;
+  vtkRenderer* renderer = this->GetRenderer();
+  vtkCamera* camera = renderer->GetActiveCamera();
+  // xmin, -xmax, ymin, -ymax, zmin, -zmax of what this rank draws now, reduced by MPI_MIN.
+  const double inf = std::numeric_limits<double>::infinity();
+  double seen[6] = { inf, inf, inf, inf, inf, inf };
+  const bool perspective = !camera->GetParallelProjection();
+  const double* eye = camera->GetPosition();
+  vtkCollectionSimpleIterator it;
+  vtkPropCollection* props = renderer->GetViewProps();
+  props->InitTraversal(it);
+  for (vtkProp* prop = props->GetNextProp(it); prop; prop = props->GetNextProp(it))
+  {
+    if (!prop->GetVisibility() || !prop->GetUseBounds())
+    {
+      continue;
+    }
+    auto* actor = vtkActor::SafeDownCast(prop);
+    auto* spheres = actor ? vtkParaVizSphereMapper::SafeDownCast(actor->GetMapper()) : nullptr;
+    double bounds[6];
+    vtkIdType leftOut = 0;
+    if (spheres && perspective && actor->GetMatrix()->IsIdentity())
+    {
+      if (!spheres->GetBoundsSeenFrom(eye, bounds, leftOut))
+      {
+        continue;
+      }
+    }
+    else if (const double* b = prop->GetBounds())
+    {
+      std::copy(b, b + 6, bounds);
+    }
+    else
+    {
+      continue;
+    }
+    if (!vtkMath::AreBoundsInitialized(bounds))
+    {
+      continue;
+    }
+    for (int a = 0; a < 6; ++a)
+    {
+      seen[a] = std::min(seen[a], a % 2 ? -bounds[a] : bounds[a]);
+    }
+  }
+  if (comm != MPI_COMM_NULL)
+  {
+    MPI_Allreduce(MPI_IN_PLACE, seen, 6, MPI_DOUBLE, MPI_MIN, comm);
+  }
+  if (!(seen[0] <= -seen[1] && seen[2] <= -seen[3] && seen[4] <= -seen[5]))
+  {
+    return; // nothing drawn anywhere
+  }
+  // The range of what is drawn now replaces the view's when the view's would cut it (its near
+  // plane beyond ours or its far plane before ours); otherwise the view's range stands.
+  double view[2];
+  camera->GetClippingRange(view);
+  const double bounds[6] = { seen[0], -seen[1], seen[2], -seen[3], seen[4], -seen[5] };
+  renderer->ResetCameraClippingRange(bounds);
+  const double* drawn = camera->GetClippingRange();
+  if (drawn[0] >= view[0] && drawn[1] <= view[1])
+  {
+    camera->SetClippingRange(view);
+  }
+}
+
+//------------------------------------------------------------------------------
 void vtkParaVizRenderView::Render(bool interactive, bool skip_rendering)
 {
+  this->InteractiveRendering = interactive;
   vtkParaVizImageCompositor* compositor = this->ParaVizSynchronizedRenderer->GetImageCompositor();
   const bool selecting = this->GetMakingSelection() && compositor;
   if (selecting != this->SelectionCompositing)

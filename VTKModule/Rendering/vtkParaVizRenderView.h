@@ -181,6 +181,20 @@ protected:
    */
   void Render(bool interactive, bool skip_rendering) override;
 
+  /**
+   * At the start of every render of the renderer, after the synchronizers brought the root's
+   * camera to every rank: the bounds of what the visible props draw now, over all ranks in a
+   * distributed render (one MPI_Allreduce of 6 numbers a frame), ParaViz spheres that contain
+   * the eye left out (they show nothing: no first hit in front of the eye; for a perspective
+   * camera, vtkParaVizSphereMapper::GetBoundsSeenFrom). When the view's clipping range would cut
+   * what they hold, the range is reset to them; otherwise the view's range stands. ParaView's
+   * range comes from bounds gathered at the last Update, which include the props' bounds of the
+   * frame before (the mappers get the new data later): one radius of 1e8 kept the near plane
+   * (far / 1000) past every atom in every later frame, even after the radius was fixed, and a
+   * sphere around the eye puts it there too.
+   */
+  void ClipToVisibleSpheres();
+
   void UpdatePartition();
   /// The input data of every visible representation, as this rank holds it.
   std::vector<vtkDataObject*> GetVisibleInputs();
@@ -207,6 +221,7 @@ protected:
   void ApplyCompositor();
 
   bool SelectionCompositing = false; ///< the ZBuffer compositor is on for a selection
+  bool InteractiveRendering = false; ///< the render in progress is an interactive one
   int Compositor = 0;                ///< paraviz::CompositeMode::ParaViz
   int Exchange = 2;                  ///< paraviz::CompositeExchange::Auto
   bool OcclusionMasks = false;

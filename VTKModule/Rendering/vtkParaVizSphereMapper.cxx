@@ -536,6 +536,11 @@ public:
   vtkSmartPointer<vtkPolyData> Prepared; ///< nullptr: nothing to draw (or refused)
   vtkTimeStamp PreparedTime;
   double LargestRadius = 0.0;
+  /// Of Prepared (GetBoundsSeenFrom): the centres' bounds, the largest radius of the ordinary
+  /// spheres, and the outsized ones (x, y, z, r: radius over 1/8 of the centres' diagonal).
+  std::array<double, 6> CentreBounds{ { 0, 0, 0, 0, 0, 0 } };
+  double OrdinaryRadius = 0.0;
+  std::vector<std::array<double, 4>> Outsized;
   bool Refused = false;
   /// Prepared with float points relative to LocalOrigin (nullptr while the origin is 0).
   vtkSmartPointer<vtkPolyData> Local;
@@ -821,6 +826,30 @@ vtkPolyData* vtkParaVizSphereMapper::Prepare()
   prepared->GetPointData()->AddArray(radii);
   I.LargestRadius = radii->GetRange(0)[1];
   I.Prepared = prepared;
+  I.Outsized.clear();
+  I.OrdinaryRadius = 0.0;
+  prepared->GetPoints()->GetBounds(I.CentreBounds.data());
+  double lo[3], hi[3];
+  for (int a = 0; a < 3; ++a)
+  {
+    lo[a] = I.CentreBounds[2 * a];
+    hi[a] = I.CentreBounds[2 * a + 1];
+  }
+  const double outsized = std::sqrt(vtkMath::Distance2BetweenPoints(lo, hi)) / 8;
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    const double r = radii->GetValue(i);
+    if (r > outsized)
+    {
+      double c[3];
+      prepared->GetPoint(i, c);
+      I.Outsized.push_back({ { c[0], c[1], c[2], r } });
+    }
+    else
+    {
+      I.OrdinaryRadius = std::max(I.OrdinaryRadius, r);
+    }
+  }
   return I.Prepared;
 }
 
@@ -855,6 +884,38 @@ double* vtkParaVizSphereMapper::GetBounds()
     this->Bounds[2 * a + 1] += r;
   }
   return this->Bounds;
+}
+
+//------------------------------------------------------------------------------
+bool vtkParaVizSphereMapper::GetBoundsSeenFrom(const double eye[3], double bounds[6],
+                                               vtkIdType& leftOut)
+{
+  leftOut = 0;
+  vtkMath::UninitializeBounds(bounds);
+  if (!this->Prepare())
+  {
+    return false;
+  }
+  const vtkInternals& I = *this->Internals;
+  for (int a = 0; a < 3; ++a)
+  {
+    bounds[2 * a] = I.CentreBounds[2 * a] - I.OrdinaryRadius;
+    bounds[2 * a + 1] = I.CentreBounds[2 * a + 1] + I.OrdinaryRadius;
+  }
+  for (const std::array<double, 4>& s : I.Outsized)
+  {
+    if (vtkMath::Distance2BetweenPoints(eye, s.data()) <= s[3] * s[3])
+    {
+      ++leftOut; // the eye is inside: no first hit in front of it
+      continue;
+    }
+    for (int a = 0; a < 3; ++a)
+    {
+      bounds[2 * a] = std::min(bounds[2 * a], s[a] - s[3]);
+      bounds[2 * a + 1] = std::max(bounds[2 * a + 1], s[a] + s[3]);
+    }
+  }
+  return true;
 }
 
 namespace
