@@ -188,23 +188,26 @@ paraviz_python_test(paraviz_pvbatch_viewrect_np4 4
   "${_dir}/test_pvbatch_viewrect.py")
 # Far from the origin: the same glass at the origin and shifted by 1e6 A and 1e9 A renders the
 # same image (at most 0.05% of the pixels differ) with ParaViz Spheres, in the ParaViz view on 2
-# ranks (ParaViz compositing, same rank order) and in the stock Render View on 1 rank.
+# ranks (ParaViz compositing, same rank order) and in the stock Render View on 1 rank; with
+# --far-camera also from 1e4 system sizes away through a narrow view angle (at most 1%, the
+# documented limit of float view-space depth there).
 paraviz_python_test(paraviz_pvbatch_far_np2 2
   ${_driver} --expect "far from the origin test passed" -- ${_mpi} -np 2 -x PARAVIZ_PLUGIN_DIR
-  -x LP_NUM_THREADS "${PARAVIZ_PVBATCH}" --disable-xdisplay-test "${_dir}/test_pvbatch_far.py")
+  -x LP_NUM_THREADS "${PARAVIZ_PVBATCH}" --disable-xdisplay-test "${_dir}/test_pvbatch_far.py"
+  --far-camera)
 paraviz_python_test(paraviz_pvbatch_far_stock_np1 1
   ${_driver} --expect "far from the origin test passed" -- "${PARAVIZ_PVBATCH}"
-  --disable-xdisplay-test "${_dir}/test_pvbatch_far.py" --view stock)
+  --disable-xdisplay-test "${_dir}/test_pvbatch_far.py" --view stock --far-camera)
 # The same with Point Gaussian (vtkParaVizPointGaussianMapper's local origin), plus an opacity
 # array and (stock view) hardware selection against the origin's.
 paraviz_python_test(paraviz_pvbatch_far_gaussian_np2 2
   ${_driver} --expect "far from the origin test passed" -- ${_mpi} -np 2 -x PARAVIZ_PLUGIN_DIR
   -x LP_NUM_THREADS "${PARAVIZ_PVBATCH}" --disable-xdisplay-test "${_dir}/test_pvbatch_far.py"
-  --representation "Point Gaussian")
+  --representation "Point Gaussian" --far-camera)
 paraviz_python_test(paraviz_pvbatch_far_gaussian_stock_np1 1
   ${_driver} --expect "far from the origin test passed" -- "${PARAVIZ_PVBATCH}"
   --disable-xdisplay-test "${_dir}/test_pvbatch_far.py" --view stock
-  --representation "Point Gaussian")
+  --representation "Point Gaussian" --far-camera)
 
 # Exact parity on data nobody tuned: a LAMMPS dump of random atoms whose spheres straddle every
 # cut face, through the ParaViz LAMMPS reader, a radius Calculator and the ParaViz Partition

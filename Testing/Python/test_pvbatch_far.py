@@ -9,8 +9,10 @@ the origin and shifted by 1e6 A and 1e9 A (positions with 6 decimals, exact in d
 up to 1e9). Each is read with the ParaViz LAMMPS reader (double-precision points) and shown with
 `paraviz.md.show_atoms` (R: "ParaViz Spheres" by default, or "Point Gaussian") in a ParaViz
 Render View (--view paraviz, default) or ParaView's own Render View (--view stock), with the
-camera shifted by the same amount, for two cameras (CAMERAS). The images are compared with the
-one at the origin: at most MAX_MOVED of the pixels may differ by more than 24/255. In the
+camera shifted by the same amount, for two cameras (CAMERAS; with --far-camera a third: the first
+seen from 1e4 system sizes away through a view angle that frames the same). The images are
+compared with the one at the origin: at most MAX_MOVED of the pixels may differ by more than
+24/255 (MAX_MOVED_FAR_CAMERA for the far camera, the documented limit there). In the
 ParaViz view on several ranks it also checks that the view composited with ParaViz and that the
 visibility order of the ranks is the same as at the origin. With Point Gaussian, at the first
 camera it also checks the opacity array (OpacityByArray on `type` through a transfer function:
@@ -37,12 +39,20 @@ import paraviz.md as md  # noqa: E402
 ATOMS = 20000
 SIDE = 30.0
 SHIFTS = (0.0, 1e6, 1e9)
-MAX_MOVED = 0.0005  # 0.05% of the pixels
+MAX_MOVED = [0.0005, 0.0005]  # 0.05% of the pixels, per camera
+# The far camera's limit: its view-space depth is a float about 3e5 A from the eye, so it is
+# rounded to 3e5 x 2^-24 = 0.018 A, which moves the contact lines of touching spheres by about a
+# tenth of a pixel (measured 0.43% ParaViz Spheres, 0.52% Point Gaussian at 1e6 A; 5.9% and 11.3%
+# while the local origin followed the camera distance instead of the view's extent).
+MAX_MOVED_FAR_CAMERA = 0.01
 # (position, focal point) relative to the shift: near, then 3x as far (the cube a third as
 # large), whose camera distance gives ParaViz Spheres another local origin at 1e6 and 1e9.
-CAMERAS = (((72.0, 55.0, 64.0), (15.0, 15.0, 15.0)),
-           ((186.0, 135.0, 162.0), (15.0, 15.0, 15.0)))
-MIN_FOREGROUND = (5000, 1500)  # sphere pixels the origin's image must have, per camera
+CAMERAS = [((72.0, 55.0, 64.0), (15.0, 15.0, 15.0), 30.0),
+           ((186.0, 135.0, 162.0), (15.0, 15.0, 15.0), 30.0)]
+MIN_FOREGROUND = [5000, 1500]  # sphere pixels the origin's image must have, per camera
+# --far-camera: also the first camera's view from 1e4 system sizes away (3e5 A) with a view angle
+# as narrow as frames the same (issue 20 item 10: a far camera with a telephoto lens).
+FAR_DISTANCE = 3.0e5
 SELECT_RECTANGLE = [150, 100, 250, 200]  # pixels of the 400x300 image, around its centre
 MIN_SELECTED = 50
 
@@ -50,8 +60,20 @@ parser = argparse.ArgumentParser()
 parser.add_argument("--view", choices=("paraviz", "stock"), default="paraviz")
 parser.add_argument("--representation", default="ParaViz Spheres")
 parser.add_argument("--report-only", action="store_true")
+parser.add_argument("--far-camera", action="store_true",
+                    help="add the first camera seen from FAR_DISTANCE with a narrow view angle")
 parser.add_argument("--out", default=None, help="directory for the images")
 args = parser.parse_args()
+if args.far_camera:
+    import math
+    (px, py, pz), focal, angle = CAMERAS[0]
+    d = [px - focal[0], py - focal[1], pz - focal[2]]
+    near = math.sqrt(sum(x * x for x in d))
+    far = [f + x * FAR_DISTANCE / near for f, x in zip(focal, d)]
+    narrow = 2 * math.degrees(math.atan(math.tan(math.radians(angle / 2)) * near / FAR_DISTANCE))
+    CAMERAS.append((tuple(far), focal, narrow))
+    MIN_FOREGROUND.append(MIN_FOREGROUND[0])
+    MAX_MOVED.append(MAX_MOVED_FAR_CAMERA)
 failures = []
 ranks = servermanager.ActiveConnection.GetNumberOfDataPartitions()
 
@@ -82,11 +104,11 @@ def render(path, shift):
     display, _ = md.show_atoms(atoms, view, color_by="type", radii={1: 0.6, 2: 0.9},
                                representation=args.representation)
     shots = []
-    for position, focal in CAMERAS:
+    for position, focal, angle in CAMERAS:
         view.CameraPosition = [shift + x for x in position]
         view.CameraFocalPoint = [shift + x for x in focal]
         view.CameraViewUp = [0.0, 1.0, 0.0]
-        view.CameraViewAngle = 30
+        view.CameraViewAngle = angle
         img = T.capture(view)
         shots.append((img, paraviz.GetFrameStatistics(view) if args.view == "paraviz" else {}))
     extras = {}
@@ -106,7 +128,8 @@ def selected_ids(extracted):
 def point_gaussian_extras(atoms, display, view, shift):
     """At the first camera: the image with an opacity array, and the number of atoms that
     hardware selection finds in SELECT_RECTANGLE."""
-    position, focal = CAMERAS[0]
+    position, focal, angle = CAMERAS[0]
+    view.CameraViewAngle = angle
     view.CameraPosition = [shift + x for x in position]
     view.CameraFocalPoint = [shift + x for x in focal]
     display.OpacityByArray = 1
@@ -162,9 +185,9 @@ for c in range(len(CAMERAS)):
         _, fg = T.compare(img, img)
         print("shift %g camera %d: %.4f%% of the pixels moved (%d sphere pixels, %d at the origin)"
               % (shift, c, 100 * moved, fg, ref_fg))
-        if ref_fg < MIN_FOREGROUND[c] or moved > MAX_MOVED:
+        if ref_fg < MIN_FOREGROUND[c] or moved > MAX_MOVED[c]:
             failures.append("shift %g camera %d: %.4f%% of the pixels moved (at most %.2f%%)"
-                            % (shift, c, 100 * moved, 100 * MAX_MOVED))
+                            % (shift, c, 100 * moved, 100 * MAX_MOVED[c]))
         if stats.get("order") != ref_stats.get("order"):
             failures.append("shift %g camera %d: rank order %s, at the origin %s"
                             % (shift, c, stats.get("order"), ref_stats.get("order")))
@@ -179,7 +202,7 @@ if args.representation == "Point Gaussian":
               "origin); selection: %d atoms (%d at the origin, %d of them the same)"
               % (shift, 100 * moved, ref_fg, len(m["selected"]), len(ref["selected"]),
                  len(set(m["selected"]) & set(ref["selected"]))))
-        if ref_fg < MIN_FOREGROUND[0] or moved > MAX_MOVED:
+        if ref_fg < MIN_FOREGROUND[0] or moved > MAX_MOVED[0]:
             failures.append("shift %g opacity array: %.4f%% of the pixels moved"
                             % (shift, 100 * moved))
         # Hardware selection in the ParaViz view finds nothing, at the origin too (its

@@ -259,6 +259,15 @@ double PointGaussianReach(vtkPointGaussianMapper* mapper)
     std::max(1.0, static_cast<double>(mapper->GetTriangleScale()));
 }
 
+double VisibleExtent(vtkCamera* camera)
+{
+  const double distance = camera->GetDistance();
+  const double halfHeight = camera->GetParallelProjection()
+    ? camera->GetParallelScale()
+    : distance * std::tan(vtkMath::RadiansFromDegrees(camera->GetViewAngle() / 2));
+  return halfHeight > 0 && halfHeight < distance ? halfHeight : distance;
+}
+
 std::array<double, 3> LocalOriginOf(vtkCamera* camera, vtkActor* actor, vtkMapper* mapper)
 {
   vtkPlaneCollection* planes = mapper->GetClippingPlanes();
@@ -277,7 +286,7 @@ std::array<double, 3> LocalOriginOf(vtkCamera* camera, vtkActor* actor, vtkMappe
     return { { 0, 0, 0 } };
   }
   return LocalOrigin({ { model[0] / model[3], model[1] / model[3], model[2] / model[3] } },
-                     camera->GetDistance());
+                     VisibleExtent(camera));
 }
 
 void LocalToWorld(vtkActor* actor, const std::array<double, 3>& origin, vtkMatrix4x4* result)

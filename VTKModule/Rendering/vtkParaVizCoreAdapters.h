@@ -77,9 +77,17 @@ PixelRectangle DrawnRectangle(vtkRenderer* renderer, int width, int height);
 double PointGaussianReach(vtkPointGaussianMapper* mapper);
 
 /**
+ * How far from the focal point what the camera shows reaches across the view: the half-height
+ * of the view at the focal distance (distance x tan(view angle / 2), or the parallel scale), at
+ * most the camera distance. A far camera with a narrow view angle shows a small region: its
+ * extent, not its distance, sets how precise the float coordinates must be.
+ */
+double VisibleExtent(vtkCamera* camera);
+
+/**
  * The local origin of a frame for a mapper drawing an actor (paraviz::LocalOrigin,
  * src/LocalOrigin.h): the camera's focal point taken into the actor's model coordinates (its
- * matrix inverted, in double) and the camera distance. The same on every rank for the same
+ * matrix inverted, in double) and the camera's VisibleExtent. The same on every rank for the same
  * camera and actor. 0 when the mapper has VTK clipping planes (vtkMapper::AddClippingPlane),
  * which VTK applies to the vertex buffer's coordinates in model space.
  */

@@ -31,7 +31,8 @@
  * T(O), rounded to float once), so a system at 1e9 renders as at the origin. O depends on the
  * camera only (paraviz::LocalOriginOf, the rule of src/LocalOrigin.h that
  * vtkParaVizPointGaussianMapper uses too: the focal point rounded to a multiple of a power of two
- * Q of 4 to 8 x the camera distance; 0 while the focal point is within Q/2 of the origin), so it
+ * Q of 4 to 8 x the view's extent, paraviz::VisibleExtent; 0 while the focal point is within Q/2
+ * of the origin), so it
  * is the same on every rank; the local copy of the points (12 bytes a sphere) is rebuilt when O or
  * the input changes. VTK's own VBO shift-scale is off (vtkOpenGLSphereMapper's shaders ignore it).
  * With VTK clipping planes on the mapper (vtkMapper::AddClippingPlane) the
