@@ -686,9 +686,8 @@ int Experiment::Report()
   if (this->Opt.Check)
   {
     const std::string passed = std::string(this->ModeName()) + " mode, " +
-      std::to_string(this->AllSeries.size()) + " compositors, " +
-      std::to_string(this->Opt.Frames) + " frames, reference coverage >= " +
-      FormatNumber(100 * this->WorstCoverage, 3) + "%";
+      std::to_string(this->AllSeries.size()) + " compositors, " + std::to_string(this->Opt.Frames) +
+      " frames, reference coverage >= " + FormatNumber(100 * this->WorstCoverage, 3) + "%";
     if (ReportCheck(this->CheckProblems(), passed) != 0)
     {
       code = 1;

@@ -26,8 +26,8 @@ namespace
 /// The cuts of d with every interior cut moved to the nearest position half-way between two
 /// lattice planes (onPlanes false: i + 0 spacings from the domain's low face) or to the nearest
 /// lattice plane (onPlanes true: i + 0.5 spacings). The domain's faces stay.
-std::array<std::vector<double>, 3> LatticeCuts(
-  const Decomposition& d, const std::array<double, 3>& spacing, bool onPlanes)
+std::array<std::vector<double>, 3> LatticeCuts(const Decomposition& d,
+                                               const std::array<double, 3>& spacing, bool onPlanes)
 {
   // Tolerance for a cut that lies on a half-way position up to rounding (the uniform cuts of a
   // whole number of sites per box): it keeps the straddling cut half a spacing above it.
@@ -69,7 +69,7 @@ bool BuildSetup(const SetupOptions& o, Setup& setup, std::string* error)
     grid = FactorGrid(o.Ranks);
   }
   if (grid[0] < 1 || grid[1] < 1 || grid[2] < 1 ||
-    static_cast<long long>(grid[0]) * grid[1] * grid[2] != o.Ranks)
+      static_cast<long long>(grid[0]) * grid[1] * grid[2] != o.Ranks)
   {
     std::ostringstream s;
     s << "grid " << grid[0] << "x" << grid[1] << "x" << grid[2] << " does not have " << o.Ranks
@@ -115,7 +115,7 @@ bool BuildSetup(const SetupOptions& o, Setup& setup, std::string* error)
   if (!setup.Decomp.SetCuts(LatticeCuts(setup.Decomp, setup.TheScene.GetSpacing(), o.Straddle)))
   {
     return fail("the box faces cannot be put on the lattice (too few atoms per box?): " +
-      setup.Decomp.GetError());
+                setup.Decomp.GetError());
   }
   if (!setup.TheScene.Initialize(setup.Decomp, sp))
   {
@@ -152,7 +152,7 @@ void SelectRenderAtoms(const Setup& setup, RankAtoms& atoms)
   {
     const double t0 = MPI_Wtime();
     atoms.Ghosts = AppendGhostAtoms(setup.Decomp, atoms.Box, atoms.Candidates,
-      setup.TheScene.GetMaxRadius(), atoms.Render);
+                                    setup.TheScene.GetMaxRadius(), atoms.Render);
     atoms.GhostSeconds = MPI_Wtime() - t0;
   }
 }
@@ -168,7 +168,7 @@ bool ApplyRankClip(const Setup& setup, const RankAtoms& atoms, SphereRenderer& r
 }
 
 Camera FrameCamera(const Setup& setup, int frame, int frames, int width, int height,
-  double hfovDegrees, double sweepDegrees, double elevationDegrees)
+                   double hfovDegrees, double sweepDegrees, double elevationDegrees)
 {
   const double deg = 3.14159265358979323846 / 180.0;
   const std::array<double, 6> b = setup.Decomp.GetBounds();
@@ -184,7 +184,7 @@ Camera FrameCamera(const Setup& setup, int frame, int frames, int width, int hei
   const double azimuth = (-90.0 + sweepDegrees * (t - 0.5)) * deg;
   const double elevation = elevationDegrees * deg;
   const double dir[3] = { std::cos(elevation) * std::cos(azimuth),
-    std::cos(elevation) * std::sin(azimuth), std::sin(elevation) };
+                          std::cos(elevation) * std::sin(azimuth), std::sin(elevation) };
   for (int a = 0; a < 3; ++a)
   {
     cam.Position[a] = cam.FocalPoint[a] + distance * dir[a];

@@ -88,7 +88,8 @@ bool ApplyRankClip(const Setup& setup, const RankAtoms& atoms, SphereRenderer& r
  * encloses every sphere. Identical on every rank.
  */
 Camera FrameCamera(const Setup& setup, int frame, int frames, int width, int height,
-  double hfovDegrees = 50.0, double sweepDegrees = 30.0, double elevationDegrees = 20.0);
+                   double hfovDegrees = 50.0, double sweepDegrees = 30.0,
+                   double elevationDegrees = 20.0);
 
 } // namespace bench
 } // namespace paraviz

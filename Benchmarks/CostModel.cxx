@@ -3,8 +3,8 @@
 #include "CoverageMask.h"
 #include "DirectExchange.h"
 #include "ReductionSchedule.h"
-#include "SwapSchedule.h"
 #include "SubImage.h"
+#include "SwapSchedule.h"
 #include "VisibilityRank.h"
 
 #include <algorithm>
@@ -142,8 +142,8 @@ UnitCosts Calibrate(MPI_Comm comm, const SubImage* front, const SubImage* back)
   MPI_Comm_size(comm, &size);
 
   // ---- ping-pong between ranks 0 and 1 -------------------------------------------------------
-  const std::vector<int> sizes{ 0, 1024, 16384, 131072, 524288, 1 << 20, 2 << 20, 3 << 20, 4 << 20,
-    6 << 20, 8 << 20 };
+  const std::vector<int> sizes{ 0,       1024,    16384,   131072,  524288, 1 << 20,
+                                2 << 20, 3 << 20, 4 << 20, 6 << 20, 8 << 20 };
   std::vector<double> oneWay;
   std::vector<char> buffer(8 << 20, 1);
   // Every round trip is timed on its own and the fastest one counts: on a shared, loaded
@@ -196,13 +196,13 @@ UnitCosts Calibrate(MPI_Comm comm, const SubImage* front, const SubImage* back)
       // Both branches of Table 3: the local image in front, then behind.
       local = *front;
       double t0 = MPI_Wtime();
-      IntegrateByRank(
-        local, trial % 2, back->Color.data() + back->Begin, back->Begin, back->End, 1 - trial % 2);
+      IntegrateByRank(local, trial % 2, back->Color.data() + back->Begin, back->Begin, back->End,
+                      1 - trial % 2);
       rankBest = std::min(rankBest, (MPI_Wtime() - t0) / n);
       local = *front;
       t0 = MPI_Wtime();
       IntegrateByDepth(local, back->Color.data() + back->Begin, back->Depth.data() + back->Begin,
-        back->Begin, back->End);
+                       back->Begin, back->End);
       depthBest = std::min(depthBest, (MPI_Wtime() - t0) / n);
       local.Clear();
       t0 = MPI_Wtime();
@@ -335,7 +335,7 @@ Span Intersect(const Span& a, long long begin, long long end)
 
 /// Message counts and the per-box byte totals into m (max, total, root's received).
 void SummarizeBytes(ModelFrame& m, const std::vector<std::uint64_t>& sent,
-  const std::vector<std::uint64_t>& received)
+                    const std::vector<std::uint64_t>& received)
 {
   for (std::size_t box = 0; box < sent.size(); ++box)
   {
@@ -349,7 +349,7 @@ void SummarizeBytes(ModelFrame& m, const std::vector<std::uint64_t>& sent,
 } // namespace
 
 ModelFrame ModelComposite(const Setup& setup, const Camera& camera, int width, int height,
-  bool zbuffer, const UnitCosts& costs)
+                          bool zbuffer, const UnitCosts& costs)
 {
   ModelFrame m;
   const Decomposition& d = setup.Decomp;
@@ -424,8 +424,8 @@ ModelFrame ModelComposite(const Setup& setup, const Camera& camera, int width, i
   return m;
 }
 
-ModelFrame ModelSwapComposite(
-  const Setup& setup, const Camera& camera, int width, int height, const UnitCosts& costs)
+ModelFrame ModelSwapComposite(const Setup& setup, const Camera& camera, int width, int height,
+                              const UnitCosts& costs)
 {
   ModelFrame m;
   const Decomposition& d = setup.Decomp;
@@ -459,8 +459,9 @@ ModelFrame ModelSwapComposite(
     received[to] += bytes;
     m.Messages += 1;
     m.PixelsMerged += static_cast<std::uint64_t>(part.Length());
-    return std::make_pair(part, costs.MessageSeconds(static_cast<double>(bytes)) +
-        costs.MergeRank * static_cast<double>(part.Length()));
+    return std::make_pair(part,
+                          costs.MessageSeconds(static_cast<double>(bytes)) +
+                            costs.MergeRank * static_cast<double>(part.Length()));
   };
   // Partners meet in schedule order: repeat until no box has a step left whose partner is there.
   for (bool progress = true; progress;)
@@ -548,8 +549,8 @@ long long DirectCovered(const std::vector<PixelInterval>& c)
 
 } // namespace
 
-ModelFrame ModelDirectComposite(
-  const Setup& setup, const Camera& camera, int width, int height, const UnitCosts& costs)
+ModelFrame ModelDirectComposite(const Setup& setup, const Camera& camera, int width, int height,
+                                const UnitCosts& costs)
 {
   ModelFrame m;
   const Decomposition& d = setup.Decomp;

@@ -73,7 +73,7 @@ struct ModelFrame
  * both partners are ready; the time is that of the critical path to box 0.
  */
 ModelFrame ModelComposite(const Setup& setup, const Camera& camera, int width, int height,
-  bool zbuffer, const UnitCosts& costs);
+                          bool zbuffer, const UnitCosts& costs);
 
 /**
  * The visibility-ordered binary swap (the core's SwapSchedule, folding included) on the same
@@ -83,8 +83,8 @@ ModelFrame ModelComposite(const Setup& setup, const Camera& camera, int width, i
  * meet when both are ready. Then every holder sends its piece's share of its span to rank 0
  * (the final gather). Occlusion masks are not modelled (the spans carry no coverage).
  */
-ModelFrame ModelSwapComposite(
-  const Setup& setup, const Camera& camera, int width, int height, const UnitCosts& costs);
+ModelFrame ModelSwapComposite(const Setup& setup, const Camera& camera, int width, int height,
+                              const UnitCosts& costs);
 
 /**
  * The direct exchange (DirectExchange.h) on the projected rectangles, each box taken as dense
@@ -94,8 +94,8 @@ ModelFrame ModelSwapComposite(
  * every box but box 0 sends rank 0 its rectangle less the front coverage (32 + 8 per run + 4
  * per pixel); rank 0 takes them in order of arrival, copying each pixel once.
  */
-ModelFrame ModelDirectComposite(
-  const Setup& setup, const Camera& camera, int width, int height, const UnitCosts& costs);
+ModelFrame ModelDirectComposite(const Setup& setup, const Camera& camera, int width, int height,
+                                const UnitCosts& costs);
 
 } // namespace bench
 } // namespace paraviz

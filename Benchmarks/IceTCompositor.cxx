@@ -141,15 +141,16 @@ void CRecv(IceTCommunicator self, void* buf, int count, IceTEnum type, int src, 
 }
 
 void CSendrecv(IceTCommunicator self, const void* sendbuf, int sendcount, IceTEnum sendtype,
-  int dest, int sendtag, void* recvbuf, int recvcount, IceTEnum recvtype, int src, int recvtag)
+               int dest, int sendtag, void* recvbuf, int recvcount, IceTEnum recvtype, int src,
+               int recvtag)
 {
   CountTo(self, dest, sendcount, sendtype);
   Data(self)->Inner->Sendrecv(Data(self)->Inner, sendbuf, sendcount, sendtype, dest, sendtag,
-    recvbuf, recvcount, recvtype, src, recvtag);
+                              recvbuf, recvcount, recvtype, src, recvtag);
 }
 
-void CGather(
-  IceTCommunicator self, const void* sendbuf, int sendcount, IceTEnum type, void* recvbuf, int root)
+void CGather(IceTCommunicator self, const void* sendbuf, int sendcount, IceTEnum type,
+             void* recvbuf, int root)
 {
   CountingData* d = Data(self);
   if (d->Inner->Comm_rank(d->Inner) != root)
@@ -160,7 +161,7 @@ void CGather(
 }
 
 void CGatherv(IceTCommunicator self, const void* sendbuf, int sendcount, IceTEnum type,
-  void* recvbuf, const int* recvcounts, const int* recvoffsets, int root)
+              void* recvbuf, const int* recvcounts, const int* recvoffsets, int root)
 {
   CountingData* d = Data(self);
   if (d->Inner->Comm_rank(d->Inner) != root)
@@ -170,22 +171,22 @@ void CGatherv(IceTCommunicator self, const void* sendbuf, int sendcount, IceTEnu
   d->Inner->Gatherv(d->Inner, sendbuf, sendcount, type, recvbuf, recvcounts, recvoffsets, root);
 }
 
-void CAllgather(
-  IceTCommunicator self, const void* sendbuf, int sendcount, IceTEnum type, void* recvbuf)
+void CAllgather(IceTCommunicator self, const void* sendbuf, int sendcount, IceTEnum type,
+                void* recvbuf)
 {
   CountToAllOthers(self, sendcount, type);
   Data(self)->Inner->Allgather(Data(self)->Inner, sendbuf, sendcount, type, recvbuf);
 }
 
-void CAlltoall(
-  IceTCommunicator self, const void* sendbuf, int sendcount, IceTEnum type, void* recvbuf)
+void CAlltoall(IceTCommunicator self, const void* sendbuf, int sendcount, IceTEnum type,
+               void* recvbuf)
 {
   CountToAllOthers(self, sendcount, type);
   Data(self)->Inner->Alltoall(Data(self)->Inner, sendbuf, sendcount, type, recvbuf);
 }
 
-IceTCommRequest CIsend(
-  IceTCommunicator self, const void* buf, int count, IceTEnum type, int dest, int tag)
+IceTCommRequest CIsend(IceTCommunicator self, const void* buf, int count, IceTEnum type, int dest,
+                       int tag)
 {
   CountTo(self, dest, count, type);
   return Data(self)->Inner->Isend(Data(self)->Inner, buf, count, type, dest, tag);
@@ -433,7 +434,7 @@ std::string IceTCompositor::GetSingleImageStrategyName() const
 }
 
 bool IceTCompositor::Composite(Mode mode, const SubImage& image, const std::vector<int>& order,
-  SubImage* result, FrameStats& stats, std::string* error)
+                               SubImage* result, FrameStats& stats, std::string* error)
 {
   Internals& in = *this->Impl;
   std::string msg;
@@ -442,7 +443,7 @@ bool IceTCompositor::Composite(Mode mode, const SubImage& image, const std::vect
     msg = "IceTCompositor::Composite before Initialize";
   }
   else if (image.Width != in.Width || image.Height != in.Height ||
-    static_cast<int>(image.Color.size()) != in.Width * in.Height)
+           static_cast<int>(image.Color.size()) != in.Width * in.Height)
   {
     msg = "IceTCompositor: sub-image size does not match the IceT context";
   }
@@ -493,7 +494,8 @@ bool IceTCompositor::Composite(Mode mode, const SubImage& image, const std::vect
   // no bounding box is set here, so IceT uses exactly this rectangle.
   IceTInt viewport[4] = { 0, 0, 0, 0 };
   ValidPixelViewport(image, viewport);
-  IceTImage out = icetCompositeImage(image.Color.data(),
+  IceTImage out = icetCompositeImage(
+    image.Color.data(),
     mode == Mode::Depth ? static_cast<const IceTVoid*>(image.Depth.data()) : nullptr, viewport,
     identity, identity, background);
   const double t1 = MPI_Wtime();
@@ -513,8 +515,8 @@ bool IceTCompositor::Composite(Mode mode, const SubImage& image, const std::vect
     messages += in.Counters.MessagesTo[static_cast<std::size_t>(r)];
   }
   std::uint64_t received = 0;
-  MPI_Reduce_scatter_block(
-    in.Counters.BytesTo.data(), &received, 1, MPI_UINT64_T, MPI_SUM, in.Comm);
+  MPI_Reduce_scatter_block(in.Counters.BytesTo.data(), &received, 1, MPI_UINT64_T, MPI_SUM,
+                           in.Comm);
 
   stats.CompositeSeconds = t1 - t0;
   stats.BytesSent = sent;
@@ -527,7 +529,7 @@ bool IceTCompositor::Composite(Mode mode, const SubImage& image, const std::vect
   if (in.Rank == 0 && !bad)
   {
     if (icetImageIsNull(out) || icetImageGetWidth(out) != in.Width ||
-      icetImageGetHeight(out) != in.Height)
+        icetImageGetHeight(out) != in.Height)
     {
       bad = 2;
     }
@@ -547,7 +549,7 @@ bool IceTCompositor::Composite(Mode mode, const SubImage& image, const std::vect
   {
     result->Resize(in.Width, in.Height, false);
     std::memcpy(result->Color.data(), icetImageGetColorcub(out),
-      static_cast<std::size_t>(in.Width) * in.Height * 4);
+                static_cast<std::size_t>(in.Width) * in.Height * 4);
     result->ComputeSpan();
   }
   return true;

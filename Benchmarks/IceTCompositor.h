@@ -61,7 +61,7 @@ public:
    * 0 because IceT does not expose it. Returns false with *error on a setup or IceT error.
    */
   bool Composite(Mode mode, const SubImage& image, const std::vector<int>& order, SubImage* result,
-    FrameStats& stats, std::string* error);
+                 FrameStats& stats, std::string* error);
 
   /// IceT's names of the strategies in use (valid after Initialize), e.g. "Sequential"/"Radix-k".
   std::string GetStrategyName() const;

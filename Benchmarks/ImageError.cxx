@@ -22,8 +22,8 @@ ImageError MeasureImageError(const SubImage& result, const SubImage& reference)
 {
   ImageError e;
   if (result.Width != reference.Width || result.Height != reference.Height ||
-    result.Color.size() != reference.Color.size() ||
-    static_cast<int>(result.Color.size()) != result.NumberOfPixels())
+      result.Color.size() != reference.Color.size() ||
+      static_cast<int>(result.Color.size()) != result.NumberOfPixels())
   {
     return e;
   }

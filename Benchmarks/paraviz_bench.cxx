@@ -19,20 +19,20 @@ int main(int argc, char** argv)
   ProgramOptions table("paraviz-bench", "usage: mpirun -np P paraviz-bench [options]");
   AddBenchOptions(table, opt);
   return RunMPIProgram(argc, argv, table, 2,
-    [&opt](const MPIProgram& mpi)
-    {
-      if (!opt.CalibrateFile.empty())
-      {
-        return RunCalibrate(mpi, opt);
-      }
-      if (!opt.ModelFile.empty())
-      {
-        return RunModel(mpi, opt);
-      }
-      if (opt.RenderCost)
-      {
-        return RunRenderCost(mpi, opt);
-      }
-      return RunExperiment(mpi, opt);
-    });
+                       [&opt](const MPIProgram& mpi)
+                       {
+                         if (!opt.CalibrateFile.empty())
+                         {
+                           return RunCalibrate(mpi, opt);
+                         }
+                         if (!opt.ModelFile.empty())
+                         {
+                           return RunModel(mpi, opt);
+                         }
+                         if (opt.RenderCost)
+                         {
+                           return RunRenderCost(mpi, opt);
+                         }
+                         return RunExperiment(mpi, opt);
+                       });
 }

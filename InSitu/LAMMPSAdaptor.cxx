@@ -43,16 +43,12 @@ const char* FixId = "paraviz_insitu";
 
 double Now()
 {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
-    .count();
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
 /// The owned atoms of this rank: points, id, type, radius and (when LAMMPS has them) velocity.
-vtkSmartPointer<vtkPolyData> OwnedAtoms(void* lmp,
-  int nlocal,
-  const int* tag,
-  double** x,
-  const std::vector<double>& typeRadius)
+vtkSmartPointer<vtkPolyData> OwnedAtoms(void* lmp, int nlocal, const int* tag, double** x,
+                                        const std::vector<double>& typeRadius)
 {
   auto atoms = vtkSmartPointer<vtkPolyData>::New();
   vtkNew<vtkPoints> points;
@@ -140,8 +136,8 @@ void AddScalar(vtkPolyData* data, const char* name, double value)
 }
 } // namespace
 
-LAMMPSAdaptor::LAMMPSAdaptor(
-  void* lmp, MPI_Comm comm, const Options& options, vtkCPProcessor* processor)
+LAMMPSAdaptor::LAMMPSAdaptor(void* lmp, MPI_Comm comm, const Options& options,
+                             vtkCPProcessor* processor)
   : LAMMPS(lmp)
   , Comm(comm)
   , Opts(options)
@@ -180,8 +176,7 @@ std::string LAMMPSAdaptor::Attach()
   return "";
 }
 
-void LAMMPSAdaptor::Callback(
-  void* self, int64_t step, int nlocal, int* tag, double** x, double** f)
+void LAMMPSAdaptor::Callback(void* self, int64_t step, int nlocal, int* tag, double** x, double** f)
 {
   // The fix adds f to the forces: no force of ours.
   for (int i = 0; i < nlocal; ++i)
@@ -224,7 +219,8 @@ void LAMMPSAdaptor::Output(int64_t step, int nlocal, const int* tag, double** x)
     double lo[3], hi[3], xy, yz, xz;
     int periodic[3], changing;
     lammps_extract_box(this->LAMMPS, lo, hi, &xy, &yz, &xz, periodic, &changing);
-    if (!grid.Boxes.SetCell({ { lo[0], lo[1], lo[2] } },
+    if (!grid.Boxes.SetCell(
+          { { lo[0], lo[1], lo[2] } },
           { { { hi[0] - lo[0], 0, 0 }, { xy, hi[1] - lo[1], 0 }, { xz, yz, hi[2] - lo[2] } } }))
     {
       grid.Valid = false;
@@ -237,8 +233,8 @@ void LAMMPSAdaptor::Output(int64_t step, int nlocal, const int* tag, double** x)
   vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
   if (grid.Valid)
   {
-    if (!vtkParaVizPartition::AddGhosts(owned, grid.Boxes, grid.BoxOfRank, controller, atoms,
-          error, &exchange, this->Size > 1 ? this->MaxRadius : 0.0))
+    if (!vtkParaVizPartition::AddGhosts(owned, grid.Boxes, grid.BoxOfRank, controller, atoms, error,
+                                        &exchange, this->Size > 1 ? this->MaxRadius : 0.0))
     {
       grid.Valid = false;
       grid.Reason = error;
@@ -259,11 +255,13 @@ void LAMMPSAdaptor::Output(int64_t step, int nlocal, const int* tag, double** x)
     // Depth compositing needs neither ghosts nor metadata: the owned atoms, one vertex each.
     atoms = vtkSmartPointer<vtkPolyData>::New();
     const layout::Partition trivial = layout::Trivial(this->Size);
-    vtkParaVizPartition::AddGhosts(
-      owned, trivial.Boxes, trivial.BoxOfRank, controller, atoms, error, nullptr, 0.0);
+    vtkParaVizPartition::AddGhosts(owned, trivial.Boxes, trivial.BoxOfRank, controller, atoms,
+                                   error, nullptr, 0.0);
     // The ParaViz view warns once, with this reason first, and composites with depth.
-    paraviz::metadata::AttachNotPartitioned(atoms,
-      "in situ from LAMMPS: " + grid.Reason + ": ParaViz cannot order these sub-domains by "
+    paraviz::metadata::AttachNotPartitioned(
+      atoms,
+      "in situ from LAMMPS: " + grid.Reason +
+        ": ParaViz cannot order these sub-domains by "
         "visibility, and moving atoms to other ranks is what in situ avoids");
   }
   owned = nullptr;
@@ -288,7 +286,7 @@ void LAMMPSAdaptor::Output(int64_t step, int nlocal, const int* tag, double** x)
   vtkNew<vtkCPDataDescription> description;
   description->AddInput("atoms");
   description->SetTimeData(dt ? *dt * static_cast<double>(step) : static_cast<double>(step),
-    static_cast<vtkIdType>(step));
+                           static_cast<vtkIdType>(step));
   int ok = 1;
   if (this->Processor->RequestDataDescription(description))
   {
@@ -326,7 +324,7 @@ void LAMMPSAdaptor::Output(int64_t step, int nlocal, const int* tag, double** x)
   }
   // AddGhosts counted this rank's ghost copies (none in the fallback: exchange stays empty).
   this->Timings.push_back({ step, nlocal, static_cast<long long>(exchange.Ghosts), start - arrived,
-    ghostDone - start, end - ghostDone, end - start });
+                            ghostDone - start, end - ghostDone, end - start });
 }
 
 void LAMMPSAdaptor::Summary(const std::string& csvPath)
@@ -345,9 +343,9 @@ void LAMMPSAdaptor::Summary(const std::string& csvPath)
     counts[2 * i + 1] = static_cast<double>(this->Timings[i].Ghosts);
   }
   MPI_Allreduce(MPI_IN_PLACE, times.data(), static_cast<int>(times.size()), MPI_DOUBLE, MPI_MAX,
-    this->Comm);
+                this->Comm);
   MPI_Allreduce(MPI_IN_PLACE, counts.data(), static_cast<int>(counts.size()), MPI_DOUBLE, MPI_SUM,
-    this->Comm);
+                this->Comm);
   if (this->Rank != 0)
   {
     return;

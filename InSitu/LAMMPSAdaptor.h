@@ -3,8 +3,9 @@
 // Input: a LAMMPS instance (C library handle) whose input has set up a system, the driver's
 // options and a Catalyst processor with the user's script. Attach() adds the output fix
 // (`fix paraviz_insitu all external pf/callback N N`, which adds no force); from then on, at
-// every step that is a multiple of N (step 0 included), every rank hands Catalyst, on channel "atoms", a vtkPolyData of the atoms
-// LAMMPS owns on that rank with point arrays id, type, radius and velocity, plus:
+// every step that is a multiple of N (step 0 included), every rank hands Catalyst, on channel
+// "atoms", a vtkPolyData of the atoms LAMMPS owns on that rank with point arrays id, type, radius
+// and velocity, plus:
 // - the ParaViz decomposition metadata (vtkParaVizMetadata.h) of the simulation's own sub-domains
 //   (layout::FromSubdomains of every rank's sublo/subhi: one allgather per output), so that the
 //   ParaViz Render View composites by visibility rank with no atom moved; box b need not be

@@ -167,8 +167,8 @@ void InitializeParaView(const char* argv0)
     argv.push_back(&a[0]);
   }
   argv.push_back(nullptr);
-  vtkInitializationHelper::Initialize(
-    static_cast<int>(args.size()), argv.data(), vtkProcessModule::PROCESS_BATCH);
+  vtkInitializationHelper::Initialize(static_cast<int>(args.size()), argv.data(),
+                                      vtkProcessModule::PROCESS_BATCH);
 }
 } // namespace
 
@@ -208,7 +208,8 @@ int main(int argc, char* argv[])
   if (!AllTrue(Readable(PluginPath()), world))
   {
     SayOnEveryRank(world,
-      "the ParaViz plugin is not at '" + PluginPath() + "' (set PARAVIZ_PLUGIN to ParaViz.so)");
+                   "the ParaViz plugin is not at '" + PluginPath() +
+                     "' (set PARAVIZ_PLUGIN to ParaViz.so)");
     MPI_Finalize();
     return 2;
   }
@@ -216,7 +217,8 @@ int main(int argc, char* argv[])
   const char* display = std::getenv("DISPLAY");
   if (!AllTrue(display && *display, world))
   {
-    SayOnEveryRank(world,
+    SayOnEveryRank(
+      world,
       "DISPLAY is not set: this ParaView renders through GLX and needs an X server on every "
       "node (headless: `Xvfb :1 -noreset -screen 0 1280x1024x24 &` and `mpirun -x DISPLAY=:1`)");
     MPI_Finalize();
@@ -239,8 +241,8 @@ int main(int argc, char* argv[])
   if (!AllTrue(imported, world))
   {
     SayOnEveryRank(world,
-      "the Catalyst script '" + options.Script +
-        "' failed to load (its Python error is printed above by rank 0)");
+                   "the Catalyst script '" + options.Script +
+                     "' failed to load (its Python error is printed above by rank 0)");
     return Finish(processor, 3);
   }
   processor->AddPipeline(pipeline);
@@ -264,7 +266,8 @@ int main(int argc, char* argv[])
   std::atexit(AtExit);
   void* lmp = lammps_open(static_cast<int>(largs.size()), largv.data(), lammpsComm, nullptr);
   paraviz::insitu::LAMMPSAdaptor adaptor(lmp, world, options, processor);
-  adaptor.BeforeExit = [] {
+  adaptor.BeforeExit = []
+  {
     if (!RestFile.empty())
     {
       std::remove(RestFile.c_str());
@@ -310,8 +313,8 @@ int main(int argc, char* argv[])
     MPI_Bcast(name, sizeof(name), MPI_CHAR, 0, world);
     if (!ok)
     {
-      SayOnEveryRank(world,
-        "cannot write the rest of the input to a temporary file in $TMPDIR (default /tmp)");
+      SayOnEveryRank(
+        world, "cannot write the rest of the input to a temporary file in $TMPDIR (default /tmp)");
       status = 2;
     }
     else

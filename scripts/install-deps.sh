@@ -14,6 +14,8 @@ PACKAGES=(
   libutfcpp-dev libx11-dev libgl-dev libeigen3-dev
   # MPI, the headless renderer, tests
   libopenmpi-dev openmpi-bin libosmesa6-dev googletest libgtest-dev
+  # one C++ style, checked by the test paraviz_clang_format
+  clang-format
   # in situ: LAMMPS as a library (paraviz-lammps) and its potentials
   lammps liblammps-dev lammps-data
   # headless X server for pvbatch/pvserver/paraview (Debian's ParaView renders through GLX)

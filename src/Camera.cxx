@@ -28,10 +28,11 @@ Viewpoint Camera::GetViewpoint() const
   return v;
 }
 
-bool Camera::GetFrame(
-  std::array<double, 3>& forward, std::array<double, 3>& right, std::array<double, 3>& up) const
+bool Camera::GetFrame(std::array<double, 3>& forward, std::array<double, 3>& right,
+                      std::array<double, 3>& up) const
 {
-  auto normalize = [](std::array<double, 3>& v) {
+  auto normalize = [](std::array<double, 3>& v)
+  {
     const double len = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
     if (!(len > 0) || !std::isfinite(len))
     {
@@ -53,13 +54,14 @@ bool Camera::GetFrame(
   }
   const auto& u = this->ViewUp;
   right = { forward[1] * u[2] - forward[2] * u[1], forward[2] * u[0] - forward[0] * u[2],
-    forward[0] * u[1] - forward[1] * u[0] };
+            forward[0] * u[1] - forward[1] * u[0] };
   if (!normalize(right))
   {
     return false;
   }
   up = { right[1] * forward[2] - right[2] * forward[1],
-    right[2] * forward[0] - right[0] * forward[2], right[0] * forward[1] - right[1] * forward[0] };
+         right[2] * forward[0] - right[0] * forward[2],
+         right[0] * forward[1] - right[1] * forward[0] };
   return true;
 }
 

@@ -31,7 +31,7 @@ struct Camera
   /// view up made orthogonal to it, Right = Forward x Up. False when the focal point equals the
   /// position or the view up is parallel to the view direction.
   bool GetFrame(std::array<double, 3>& forward, std::array<double, 3>& right,
-    std::array<double, 3>& up) const;
+                std::array<double, 3>& up) const;
 
   /// Sets a clipping range that encloses bounds {xmin,xmax,...} as seen from this camera, the way
   /// vtkRenderer::ResetCameraClippingRange does (near plane clamped to a small fraction of far).

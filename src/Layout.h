@@ -51,10 +51,10 @@ struct RankRow
 /// Where the boxes come from.
 enum class Source
 {
-  None,     ///< no valid decomposition
-  Metadata, ///< ParaViz decomposition metadata on the data
-  Bounds,   ///< inferred from the ranks' local bounds
-  Trivial,  ///< not spatially ordered (Z-buffer compositing only)
+  None,      ///< no valid decomposition
+  Metadata,  ///< ParaViz decomposition metadata on the data
+  Bounds,    ///< inferred from the ranks' local bounds
+  Trivial,   ///< not spatially ordered (Z-buffer compositing only)
   Subdomains ///< the sub-domains a simulation gives its ranks (FromSubdomains)
 };
 

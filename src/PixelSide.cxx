@@ -21,10 +21,9 @@ std::array<PixelSide, 6> PixelSideFaces(const Viewpoint& v, const std::array<dou
     // On the plane up to the rounding of a change of coordinates (a tilted cell's fractional
     // ones): the order and the per-pixel side then agree (docs/design.md).
     const double tolerance = 1e-12 * (1.0 + std::fabs(plane) + std::fabs(v.Position[a]));
-    const bool edgeOn = v.Parallel ? std::fabs(v.Direction[a]) <= 1e-12 * std::sqrt(
-                                       v.Direction[0] * v.Direction[0] +
-                                       v.Direction[1] * v.Direction[1] +
-                                       v.Direction[2] * v.Direction[2])
+    const bool edgeOn = v.Parallel ? std::fabs(v.Direction[a]) <= 1e-12 *
+          std::sqrt(v.Direction[0] * v.Direction[0] + v.Direction[1] * v.Direction[1] +
+                    v.Direction[2] * v.Direction[2])
                                    : std::fabs(v.Position[a] - plane) <= tolerance;
     if (!std::isfinite(plane) || !edgeOn)
     {

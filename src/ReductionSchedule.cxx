@@ -48,7 +48,7 @@ int PlaneRepresentative(const std::array<int, 3>& dims, const std::vector<char>*
  * box has sent (it is done).
  */
 bool ScheduleAxis(const std::vector<int>& members, int self, int axis,
-  std::vector<ReductionStep>& steps)
+                  std::vector<ReductionStep>& steps)
 {
   const int count = static_cast<int>(members.size());
   int level = 1;
@@ -72,13 +72,13 @@ bool ScheduleAxis(const std::vector<int>& members, int self, int axis,
 
 } // namespace
 
-std::vector<ReductionStep> ReductionSchedule(
-  const std::array<int, 3>& dims, int box, const std::vector<char>* active)
+std::vector<ReductionStep> ReductionSchedule(const std::array<int, 3>& dims, int box,
+                                             const std::vector<char>* active)
 {
   std::vector<ReductionStep> steps;
   const int P = dims[0] * dims[1] * dims[2];
   if (box < 0 || box >= P || (active && static_cast<int>(active->size()) != P) ||
-    !IsActive(active, box))
+      !IsActive(active, box))
   {
     return steps;
   }

@@ -40,8 +40,8 @@ struct ReductionStep
  * merge still joins two groups that are contiguous along one axis once empty boxes are removed.
  * With every box active the schedule is exactly Table 2. An inactive box gets no steps.
  */
-std::vector<ReductionStep> ReductionSchedule(
-  const std::array<int, 3>& dims, int box, const std::vector<char>* active = nullptr);
+std::vector<ReductionStep> ReductionSchedule(const std::array<int, 3>& dims, int box,
+                                             const std::vector<char>* active = nullptr);
 
 /// The box that holds the final image once the schedule has run: box 0 when every box is
 /// active, otherwise the first active box of the first active plane and row; -1 if none is active.

@@ -30,7 +30,7 @@ struct SwapContext
 /// The visibility rank of a swap group: [lo, hi] along axis, the whole grid on the axes before,
 /// its box's slab on the axes after.
 int SwapGroupRank(const std::array<int, 3>& dims, const std::array<int, 3>& viewer,
-  std::array<int, 3> coords, int axis, int lo, int hi)
+                  std::array<int, 3> coords, int axis, int lo, int hi)
 {
   coords[axis] = lo;
   return message::GroupRank(dims, viewer, coords, axis, hi);
@@ -41,7 +41,7 @@ int SwapGroupRank(const std::array<int, 3>& dims, const std::array<int, 3>& view
  * partner's mask arrives first). request: as SendPixels. False when the mask was malformed.
  */
 bool SwapSendPixels(SwapContext& c, int partner, const SubImage& image, int begin, int end,
-  int rank, bool masked, MPI_Request* request)
+                    int rank, bool masked, MPI_Request* request)
 {
   c.Covered.clear();
   const bool ok =
@@ -49,7 +49,7 @@ bool SwapSendPixels(SwapContext& c, int partner, const SubImage& image, int begi
   const double t = MPI_Wtime();
   const message::PixelMessage what{ rank, 0, c.WithDepth, c.Encoding };
   message::SendPixels(c.Comm, partner, message::ReduceTag, image, begin, end,
-    c.Covered.empty() ? nullptr : &c.Covered, what, c.Scratch, c.Stats, request);
+                      c.Covered.empty() ? nullptr : &c.Covered, what, c.Scratch, c.Stats, request);
   c.Stats.ExchangeSeconds += MPI_Wtime() - t;
   return ok;
 }
@@ -64,23 +64,23 @@ bool RunSwapStep(SwapContext& c, const SwapStep& step, int partner, int R, int R
   const bool front = R < Rp;
   if (step.Type == SwapStep::FoldSend)
   {
-    return SwapSendPixels(
-      c, partner, image, step.SendBegin, step.SendEnd, R, c.Masks && !front, nullptr);
+    return SwapSendPixels(c, partner, image, step.SendBegin, step.SendEnd, R, c.Masks && !front,
+                          nullptr);
   }
   if (c.Masks && front)
   {
-    message::SendCoverage(
-      c.Comm, partner, image, step.KeepBegin, step.KeepEnd, true, c.MaskScratch, c.Stats);
+    message::SendCoverage(c.Comm, partner, image, step.KeepBegin, step.KeepEnd, true, c.MaskScratch,
+                          c.Stats);
   }
   bool ok = true;
   MPI_Request request = MPI_REQUEST_NULL;
   if (step.Type == SwapStep::Exchange)
   {
-    ok = SwapSendPixels(
-      c, partner, image, step.SendBegin, step.SendEnd, R, c.Masks && !front, &request);
+    ok = SwapSendPixels(c, partner, image, step.SendBegin, step.SendEnd, R, c.Masks && !front,
+                        &request);
   }
-  ok = message::ReceiveAndIntegrate(
-         c.Comm, partner, message::ReduceTag, image, c.WithDepth, R, c.Buffer, c.Stats) &&
+  ok = message::ReceiveAndIntegrate(c.Comm, partner, message::ReduceTag, image, c.WithDepth, R,
+                                    c.Buffer, c.Stats) &&
     ok;
   const double t = MPI_Wtime();
   MPI_Wait(&request, MPI_STATUS_IGNORE);
@@ -94,7 +94,7 @@ bool RunSwapStep(SwapContext& c, const SwapStep& step, int partner, int R, int R
  * the same vectors (the plugin captures into them).
  */
 void SwapPermuteRows(SubImage& image, const std::vector<int>& rows, bool toInterlaced,
-  std::vector<uint32_t>& scratch)
+                     std::vector<uint32_t>& scratch)
 {
   const size_t w = static_cast<size_t>(image.Width);
   auto permute = [&](auto* data)
@@ -136,8 +136,8 @@ void ClearOutside(SubImage& image, int begin, int end)
  * everything outside its own piece (all of it when it holds none) and takes what arrives.
  * There are prod_a (largest power of two <= dims[a]) pieces.
  */
-bool GatherPieces(
-  SwapContext& c, const std::array<int, 3>& dims, const SwapPlan& plan, int root, SubImage& image)
+bool GatherPieces(SwapContext& c, const std::array<int, 3>& dims, const SwapPlan& plan, int root,
+                  SubImage& image)
 {
   int me = 0;
   MPI_Comm_rank(c.Comm, &me);
@@ -148,7 +148,7 @@ bool GatherPieces(
       const double t = MPI_Wtime();
       const message::PixelMessage what{ 0, 0, c.WithDepth, c.Encoding };
       message::SendPixels(c.Comm, root, message::FinalTag, image, plan.PieceBegin, plan.PieceEnd,
-        nullptr, what, c.Scratch, c.Stats);
+                          nullptr, what, c.Scratch, c.Stats);
       c.Stats.ExchangeSeconds += MPI_Wtime() - t;
     }
     return true;
@@ -167,7 +167,7 @@ bool GatherPieces(
   for (int p = 0; p < pieces; ++p)
   {
     ok = message::ReceiveAndIntegrate(c.Comm, MPI_ANY_SOURCE, message::FinalTag, image, c.WithDepth,
-           INT_MAX, c.Buffer, c.Stats, nullptr, true) &&
+                                      INT_MAX, c.Buffer, c.Stats, nullptr, true) &&
       ok;
   }
   image.ComputeSpan();
@@ -177,8 +177,8 @@ bool GatherPieces(
 } // namespace
 
 bool CompositeBySwap(CompositeMode mode, MPI_Comm comm, const Decomposition& decomposition,
-  const CompositeLayout& layout, const std::array<int, 3>& viewer, SubImage& image,
-  FrameStats& stats, std::ostringstream& problems)
+                     const CompositeLayout& layout, const std::array<int, 3>& viewer,
+                     SubImage& image, FrameStats& stats, std::ostringstream& problems)
 {
   int me = 0, size = 0;
   MPI_Comm_rank(comm, &me);
@@ -190,8 +190,15 @@ bool CompositeBySwap(CompositeMode mode, MPI_Comm comm, const Decomposition& dec
   const bool withDepth = mode == CompositeMode::ZBuffer;
 
   static thread_local std::vector<uint32_t> buffer, scratch, maskScratch;
-  SwapContext c{ comm, withDepth, layout.OcclusionMasks && !withDepth,
-    static_cast<int>(layout.Encoding), stats, buffer, scratch, maskScratch, {} };
+  SwapContext c{ comm,
+                 withDepth,
+                 layout.OcclusionMasks && !withDepth,
+                 static_cast<int>(layout.Encoding),
+                 stats,
+                 buffer,
+                 scratch,
+                 maskScratch,
+                 {} };
   const SwapPlan plan = SwapSchedule(dims, myBox, image.NumberOfPixels());
   // Interlacing pays only where empty pixels cost nothing (runs); a span would grow to the
   // whole image.

@@ -29,8 +29,8 @@ namespace paraviz
  * with a note in problems when a message did not fit.
  */
 bool CompositeBySwap(CompositeMode mode, MPI_Comm comm, const Decomposition& decomposition,
-  const CompositeLayout& layout, const std::array<int, 3>& viewer, SubImage& image,
-  FrameStats& stats, std::ostringstream& problems);
+                     const CompositeLayout& layout, const std::array<int, 3>& viewer,
+                     SubImage& image, FrameStats& stats, std::ostringstream& problems);
 
 } // namespace paraviz
 

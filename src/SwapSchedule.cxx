@@ -34,7 +34,7 @@ int SwapGroupHi(int q, int extra)
  * holds afterwards. Returns false when the box folded away (it holds nothing afterwards).
  */
 bool ScheduleSwapAxis(const std::array<int, 3>& dims, const std::array<int, 3>& coords, int axis,
-  int& begin, int& end, std::vector<SwapStep>& steps)
+                      int& begin, int& end, std::vector<SwapStep>& steps)
 {
   const int n = dims[axis];
   const int pos = coords[axis];
@@ -52,8 +52,17 @@ bool ScheduleSwapAxis(const std::array<int, 3>& dims, const std::array<int, 3>& 
     const bool sends = (pos % 2) != 0;
     const int partner = sends ? pos - 1 : pos + 1;
     // A fold sender gives its whole region away and keeps nothing; the receiver keeps it all.
-    SwapStep step{ sends ? SwapStep::FoldSend : SwapStep::FoldReceive, boxAt(partner), axis, pos,
-      pos, partner, partner, begin, end, end, end };
+    SwapStep step{ sends ? SwapStep::FoldSend : SwapStep::FoldReceive,
+                   boxAt(partner),
+                   axis,
+                   pos,
+                   pos,
+                   partner,
+                   partner,
+                   begin,
+                   end,
+                   end,
+                   end };
     if (sends)
     {
       step.KeepBegin = step.KeepEnd = begin;
@@ -71,10 +80,17 @@ bool ScheduleSwapAxis(const std::array<int, 3>& dims, const std::array<int, 3>& 
     const int block = q & ~(s - 1), partnerBlock = pq & ~(s - 1);
     const int mid = begin + (end - begin) / 2;
     const bool lower = (q & s) == 0;
-    SwapStep step{ SwapStep::Exchange, boxAt(SwapGroupLo(pq, extra)), axis,
-      SwapGroupLo(block, extra), SwapGroupHi(block + s - 1, extra),
-      SwapGroupLo(partnerBlock, extra), SwapGroupHi(partnerBlock + s - 1, extra),
-      lower ? begin : mid, lower ? mid : end, lower ? mid : begin, lower ? end : mid };
+    SwapStep step{ SwapStep::Exchange,
+                   boxAt(SwapGroupLo(pq, extra)),
+                   axis,
+                   SwapGroupLo(block, extra),
+                   SwapGroupHi(block + s - 1, extra),
+                   SwapGroupLo(partnerBlock, extra),
+                   SwapGroupHi(partnerBlock + s - 1, extra),
+                   lower ? begin : mid,
+                   lower ? mid : end,
+                   lower ? mid : begin,
+                   lower ? end : mid };
     steps.push_back(step);
     begin = step.KeepBegin;
     end = step.KeepEnd;
@@ -93,7 +109,7 @@ SwapPlan SwapSchedule(const std::array<int, 3>& dims, int box, int pixels)
     return plan;
   }
   const std::array<int, 3> coords{ box % dims[0], (box / dims[0]) % dims[1],
-    box / (dims[0] * dims[1]) };
+                                   box / (dims[0] * dims[1]) };
   int begin = 0, end = pixels;
   for (int axis = 0; axis < 3; ++axis)
   {

@@ -38,8 +38,8 @@ inline unsigned long long SumOver(MPI_Comm comm, unsigned long long v)
 
 /**
  * Sums the failures over MPI_COMM_WORLD, prints "PASSED|FAILED: <P> ranks, grid AxBxC, <n>
- * failures" (or the `layout` named instead of the grid) on rank 0 (the line CTest's PASS_REGULAR_EXPRESSION looks for), finalizes MPI and
- * returns the process exit code.
+ * failures" (or the `layout` named instead of the grid) on rank 0 (the line CTest's
+ * PASS_REGULAR_EXPRESSION looks for), finalizes MPI and returns the process exit code.
  */
 inline int FinishMPITest(const std::array<int, 3>& dims, const std::string& layout = "")
 {

@@ -36,7 +36,8 @@ int main()
   }
   for (int i = 0; i < paraviz::NumberOfCompositeModes; ++i)
   {
-    std::printf("compositor %s\n", paraviz::CompositeModeName(static_cast<paraviz::CompositeMode>(i)));
+    std::printf("compositor %s\n",
+                paraviz::CompositeModeName(static_cast<paraviz::CompositeMode>(i)));
   }
   std::printf("sample %s\n", sample.str().c_str());
   return 0;

@@ -26,7 +26,8 @@ TEST(FactorGrid, PowersOfTwoGrowWidthDepthHeightCyclically)
 {
   // The paper's weak-scaling sequence: width, then depth, then height doubles.
   const std::array<int, 3> expected[] = { { 1, 1, 1 }, { 2, 1, 1 }, { 2, 2, 1 }, { 2, 2, 2 },
-    { 4, 2, 2 }, { 4, 4, 2 }, { 4, 4, 4 }, { 8, 4, 4 }, { 8, 8, 4 }, { 8, 8, 8 }, { 16, 8, 8 } };
+                                          { 4, 2, 2 }, { 4, 4, 2 }, { 4, 4, 4 }, { 8, 4, 4 },
+                                          { 8, 8, 4 }, { 8, 8, 8 }, { 16, 8, 8 } };
   for (int n = 0; n <= 10; ++n)
   {
     EXPECT_EQ(FactorGrid(1 << n), expected[n]) << "P=" << (1 << n);
@@ -88,10 +89,10 @@ TEST(Decomposition, SlabTieRuleOnCutsAndOutside)
   ASSERT_TRUE(d.SetCuts({ std::vector<double>{ 0, 0.1, 5 }, { 0, 1 }, { -2, 0, 7, 8 } }));
   EXPECT_EQ(d.SlabOf(0, -1e300), -1);
   EXPECT_EQ(d.SlabOf(0, -1e-300), -1);
-  EXPECT_EQ(d.SlabOf(0, 0.0), 0);   // on the lower domain face: inside
-  EXPECT_EQ(d.SlabOf(0, 0.1), 1);   // exactly on an interior cut: the slab above
+  EXPECT_EQ(d.SlabOf(0, 0.0), 0); // on the lower domain face: inside
+  EXPECT_EQ(d.SlabOf(0, 0.1), 1); // exactly on an interior cut: the slab above
   EXPECT_EQ(d.SlabOf(0, std::nextafter(0.1, 0.0)), 0);
-  EXPECT_EQ(d.SlabOf(0, 5.0), 2);   // on the upper face: above the grid
+  EXPECT_EQ(d.SlabOf(0, 5.0), 2); // on the upper face: above the grid
   EXPECT_EQ(d.SlabOf(0, 1e300), 2);
   EXPECT_EQ(d.SlabOf(2, 0.0), 1);
   EXPECT_EQ(d.SlabOf(2, 7.0), 2);

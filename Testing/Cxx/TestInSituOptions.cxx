@@ -20,30 +20,32 @@ std::string ParseArgs(std::vector<const char*> args, insitu::Options& o)
 TEST(InSituOptions, ParsesTheDriversOptionsAndHandsTheRestToLAMMPS)
 {
   insitu::Options o;
-  const std::string e = ParseArgs({ "-in", "in.melt", "-catalyst", "s.py", "-every", "25",
-                                    "-var", "n", "4", "-radius", "1:0.5,2:0.4", "-elements",
-                                    "3:Cu", "-log", "none", "-var", "list", "a", "b", "-echo",
-                                    "screen", "-nocite" },
-    o);
+  const std::string e =
+    ParseArgs({ "-in",  "in.melt", "-catalyst",   "s.py",      "-every", "25",     "-var", "n",
+                "4",    "-radius", "1:0.5,2:0.4", "-elements", "3:Cu",   "-log",   "none", "-var",
+                "list", "a",       "b",           "-echo",     "screen", "-nocite" },
+              o);
   ASSERT_EQ(e, "");
   EXPECT_EQ(o.Input, "in.melt");
   EXPECT_EQ(o.Script, "s.py");
   EXPECT_EQ(o.Every, 25);
   EXPECT_EQ(o.TypeRadii, "1:0.5 2:0.4");
   EXPECT_EQ(o.TypeElements, "3:Cu");
-  EXPECT_EQ(o.LAMMPSArgs, (std::vector<std::string>{ "-var", "n", "4", "-log", "none", "-var",
-                            "list", "a", "b", "-echo", "screen", "-nocite" }));
+  EXPECT_EQ(o.LAMMPSArgs,
+            (std::vector<std::string>{ "-var", "n", "4", "-log", "none", "-var", "list", "a", "b",
+                                       "-echo", "screen", "-nocite" }));
 }
 
 TEST(InSituOptions, RefusesWhatCannotRun)
 {
   // A fresh Options each time: what one call set must not satisfy the next.
-  const auto parse = [](std::vector<const char*> args) {
+  const auto parse = [](std::vector<const char*> args)
+  {
     insitu::Options o;
     return ParseArgs(std::move(args), o);
   };
   EXPECT_NE(parse({ "-in", "x", "-catalyst", "s.py", "-every", "0" }).find("-every"),
-    std::string::npos);
+            std::string::npos);
   EXPECT_NE(parse({ "-in", "x", "-catalyst", "s.py", "-every", "ten" }), "");
   EXPECT_NE(parse({ "-catalyst", "s.py" }).find("-in"), std::string::npos);
   EXPECT_NE(parse({ "-in", "x" }).find("-catalyst"), std::string::npos);
@@ -59,10 +61,10 @@ TEST(InSituOptions, RefusesWhatCannotRun)
 TEST(InSituOptions, TypeRadiiComeFromRadiusThenElementThenTheDefault)
 {
   insitu::Options o;
-  ASSERT_EQ(ParseArgs({ "-in", "x", "-catalyst", "s", "-radius", "2:0.7", "-elements",
-                        "1:Cu,2:Zr", "-radius-scale", "2" },
-              o),
-    "");
+  ASSERT_EQ(ParseArgs({ "-in", "x", "-catalyst", "s", "-radius", "2:0.7", "-elements", "1:Cu,2:Zr",
+                        "-radius-scale", "2" },
+                      o),
+            "");
   std::vector<double> r;
   ASSERT_EQ(insitu::TypeRadiusTable(o, 3, r), "");
   ASSERT_EQ(r.size(), 4u);

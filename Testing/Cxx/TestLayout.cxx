@@ -35,8 +35,8 @@ paraviz::Decomposition TwoBoxes(double cut = 1.0)
 RankRow WithMetadata(const paraviz::Decomposition& d, int box, double inset = 0.1)
 {
   const auto b = d.GetBoxBounds(box);
-  RankRow row = Holding({ b[0] + inset, b[1] - inset, b[2] + inset, b[3] - inset, b[4] + inset,
-    b[5] - inset });
+  RankRow row =
+    Holding({ b[0] + inset, b[1] - inset, b[2] + inset, b[3] - inset, b[4] + inset, b[5] - inset });
   row.HasMetadata = true;
   row.Box = box;
   row.MetadataHash = layout::Hash(d);
@@ -102,8 +102,7 @@ TEST(Layout, FromMetadataGivesEmptyRanksTheBoxesLeftOver)
 {
   paraviz::Decomposition d;
   d.SetCuts({ { { 0, 1, 2, 3 }, { 0, 1 }, { 0, 1 } } });
-  const layout::Partition p =
-    layout::FromMetadata({ RankRow(), WithMetadata(d, 0), RankRow() }, d);
+  const layout::Partition p = layout::FromMetadata({ RankRow(), WithMetadata(d, 0), RankRow() }, d);
   ASSERT_TRUE(p.Valid) << p.Reason;
   EXPECT_EQ(p.BoxOfRank, (std::vector<int>{ 1, 0, 2 }));
 }
@@ -146,9 +145,9 @@ TEST(Layout, FromMetadataRefusesConflictsAndStrayPoints)
 TEST(Layout, FromBoundsFindsTheGridOfTheRanks)
 {
   // Four ranks in a 2x2x1 arrangement, listed in a scrambled order.
-  const layout::Partition p = layout::FromBounds({ Holding({ 1.1, 2, 0, 0.9, 0, 1 }),
-    Holding({ 0, 0.9, 1.1, 2, 0, 1 }), Holding({ 0, 0.9, 0, 0.9, 0, 1 }),
-    Holding({ 1.1, 2, 1.1, 2, 0, 1 }) });
+  const layout::Partition p =
+    layout::FromBounds({ Holding({ 1.1, 2, 0, 0.9, 0, 1 }), Holding({ 0, 0.9, 1.1, 2, 0, 1 }),
+                         Holding({ 0, 0.9, 0, 0.9, 0, 1 }), Holding({ 1.1, 2, 1.1, 2, 0, 1 }) });
   ASSERT_TRUE(p.Valid) << p.Reason;
   EXPECT_EQ(p.From, layout::Source::Bounds);
   EXPECT_EQ(layout::Status(p), "bounds 2x2x1");
@@ -250,7 +249,8 @@ TEST(Vocabulary, StatisticsLinesUseTheKeys)
   line.Add(paraviz::Statistic::Frame, 2).Add(paraviz::Statistic::Compositor, "ParaViz");
   g.Write(line);
   line.Add(paraviz::Statistic::Order, std::vector<int>{ 2, 0, 1 });
-  EXPECT_EQ(line.str(),
+  EXPECT_EQ(
+    line.str(),
     "frame=2 compositor=ParaViz render_s=0 composite_s=0 exchange_s=0 merge_s=0 bytes_sent=10 "
     "bytes_received=0 messages=4 pixels_merged=0 order=2,0,1");
   EXPECT_EQ(g.ToString().rfind("ranks=3 render_s=0 ", 0), 0u) << g.ToString();
@@ -262,8 +262,9 @@ namespace
 /// listed in LAMMPS `processors ... map cart` order: rank r is not box r.
 std::vector<std::array<double, 6>> ShuffledGrid(std::vector<int>& boxOfRank)
 {
-  const std::array<std::vector<double>, 3> cuts{ { { -1.5, 0.25, 0.3, 7 }, { 0, 0.1 + 0.2, 2 },
-    { -3, 3 } } };
+  const std::array<std::vector<double>, 3> cuts{
+    { { -1.5, 0.25, 0.3, 7 }, { 0, 0.1 + 0.2, 2 }, { -3, 3 } }
+  };
   const std::vector<int> order{ 4, 0, 5, 2, 1, 3 }; // rank -> box
   std::vector<std::array<double, 6>> sub;
   for (int box : order)
@@ -314,8 +315,9 @@ TEST(Layout, FromSubdomainsGivesABisectionForWhatIsNoGrid)
 {
   // A recursive bisection (LAMMPS comm_style tiled): x cut at 1, then each half cut in y at a
   // different place. Four regions, no 2x2 grid: a bisection with the shared faces as splits.
-  const std::vector<std::array<double, 6>> rcb{ { 0, 1, 0, 0.4, 0, 1 }, { 0, 1, 0.4, 1, 0, 1 },
-    { 1, 2, 0, 0.7, 0, 1 }, { 1, 2, 0.7, 1, 0, 1 } };
+  const std::vector<std::array<double, 6>> rcb{
+    { 0, 1, 0, 0.4, 0, 1 }, { 0, 1, 0.4, 1, 0, 1 }, { 1, 2, 0, 0.7, 0, 1 }, { 1, 2, 0.7, 1, 0, 1 }
+  };
   const layout::Partition p = layout::FromSubdomains(rcb);
   ASSERT_TRUE(p.Valid) << p.Reason;
   EXPECT_EQ(layout::Status(p), "subdomains bisection of 4");
@@ -333,8 +335,11 @@ TEST(Layout, FromSubdomainsGivesABisectionForWhatIsNoGrid)
 TEST(Layout, FromSubdomainsRefusesWhatIsNoGridNorBisection)
 {
   // A pinwheel: four regions around a central one, no plane splits them.
-  const std::vector<std::array<double, 6>> pinwheel{ { 0, 2, 0, 1, 0, 1 }, { 2, 3, 0, 2, 0, 1 },
-    { 1, 3, 2, 3, 0, 1 }, { 0, 1, 1, 3, 0, 1 }, { 1, 2, 1, 2, 0, 1 } };
+  const std::vector<std::array<double, 6>> pinwheel{ { 0, 2, 0, 1, 0, 1 },
+                                                     { 2, 3, 0, 2, 0, 1 },
+                                                     { 1, 3, 2, 3, 0, 1 },
+                                                     { 0, 1, 1, 3, 0, 1 },
+                                                     { 1, 2, 1, 2, 0, 1 } };
   const layout::Partition p = layout::FromSubdomains(pinwheel);
   EXPECT_FALSE(p.Valid);
   EXPECT_NE(p.Reason.find("neither a grid"), std::string::npos) << p.Reason;

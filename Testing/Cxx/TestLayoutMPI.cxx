@@ -51,7 +51,7 @@ void ExpectSameEverywhere(const layout::Partition& p)
 {
   const int n = Size();
   std::vector<double> mine{ static_cast<double>(p.From), p.Valid ? 1.0 : 0.0,
-    p.Valid ? layout::Hash(p.Boxes) : 0.0 };
+                            p.Valid ? layout::Hash(p.Boxes) : 0.0 };
   for (int b : p.BoxOfRank)
   {
     mine.push_back(b);
@@ -59,9 +59,9 @@ void ExpectSameEverywhere(const layout::Partition& p)
   mine.resize(3 + n, -2);
   std::vector<double> lo(mine.size()), hi(mine.size());
   MPI_Allreduce(mine.data(), lo.data(), static_cast<int>(mine.size()), MPI_DOUBLE, MPI_MIN,
-    MPI_COMM_WORLD);
+                MPI_COMM_WORLD);
   MPI_Allreduce(mine.data(), hi.data(), static_cast<int>(mine.size()), MPI_DOUBLE, MPI_MAX,
-    MPI_COMM_WORLD);
+                MPI_COMM_WORLD);
   EXPECT_EQ(lo, hi) << "the ranks disagree on the partition";
 }
 } // namespace
@@ -144,7 +144,7 @@ TEST(LayoutMPI, NeitherSourceGivesBothReasons)
   const layout::Partition p = layout::Resolve(MPI_COMM_WORLD, piece);
   EXPECT_FALSE(p.Valid);
   EXPECT_NE(p.Reason.find("decomposition metadata unusable (two ranks hold data of box 0"),
-    std::string::npos)
+            std::string::npos)
     << p.Reason;
   EXPECT_NE(p.Reason.find("local bounds unusable"), std::string::npos) << p.Reason;
   ExpectSameEverywhere(p);

@@ -66,10 +66,13 @@ std::string CheckGrid(const std::array<int, 3>& dims, const std::vector<char>* a
         }
         // The partner must list the matching receive.
         const auto& ps = steps[st.Partner];
-        const bool match = std::any_of(ps.begin(), ps.end(), [&](const ReductionStep& q) {
-          return q.Type == ReductionStep::Receive && q.Partner == b && q.Axis == st.Axis &&
-            q.Level == st.Level;
-        });
+        const bool match = std::any_of(ps.begin(), ps.end(),
+                                       [&](const ReductionStep& q)
+                                       {
+                                         return q.Type == ReductionStep::Receive &&
+                                           q.Partner == b && q.Axis == st.Axis &&
+                                           q.Level == st.Level;
+                                       });
         if (!match)
         {
           err << "box " << b << " sends to " << st.Partner << " which does not receive it";
@@ -112,7 +115,8 @@ std::string CheckGrid(const std::array<int, 3>& dims, const std::vector<char>* a
       holds[b].insert(b);
     }
   }
-  auto coord = [&](int b, int a) {
+  auto coord = [&](int b, int a)
+  {
     const int c[3] = { b % dims[0], (b / dims[0]) % dims[1], b / (dims[0] * dims[1]) };
     return c[a];
   };

@@ -20,7 +20,7 @@ namespace
 
 /// CheckRayOrder with the grid's visibility rank for `viewer` as the key.
 std::string CheckRay(const Decomposition& g, const std::array<int, 3>& viewer,
-  const std::array<double, 3>& o, const std::array<double, 3>& d, double tStart)
+                     const std::array<double, 3>& o, const std::array<double, 3>& d, double tStart)
 {
   return coretest::CheckRayOrder(
     g, [&](int box) { return paraviz::VisibilityRank(g.BoxCoords(box), viewer); }, o, d, tStart);
@@ -29,7 +29,7 @@ std::string CheckRay(const Decomposition& g, const std::array<int, 3>& viewer,
 /// CheckRay for one line of sight from `eye` through a random point of every box; the first
 /// error, or an empty text.
 std::string CheckRaysThroughEveryBox(const Decomposition& g, const std::array<int, 3>& viewer,
-  const std::array<double, 3>& eye, std::mt19937& rng)
+                                     const std::array<double, 3>& eye, std::mt19937& rng)
 {
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   for (int b = 0; b < g.GetNumberOfBoxes(); ++b)
@@ -123,8 +123,8 @@ TEST(VisibilityRank, PerspectiveNoBoxOccludesALowerOrEqualRank)
               const auto viewer = paraviz::ViewerCell(g, v);
               const std::string err = CheckRaysThroughEveryBox(g, viewer, v.Position, rng);
               rays += g.GetNumberOfBoxes();
-              ASSERT_TRUE(err.empty()) << "grid " << px << "x" << py << "x" << pz << " eye ("
-                                       << ex << "," << ey << "," << ez << "): " << err;
+              ASSERT_TRUE(err.empty()) << "grid " << px << "x" << py << "x" << pz << " eye (" << ex
+                                       << "," << ey << "," << ez << "): " << err;
             }
       }
   EXPECT_GT(rays, 100000);
@@ -143,26 +143,26 @@ TEST(VisibilityRank, ParallelProjectionNoBoxOccludesALowerOrEqualRank)
         for (const auto& dir : coretest::ParallelDirections())
         {
           const double dx = dir[0], dy = dir[1], dz = dir[2];
-              Viewpoint v;
-              v.Parallel = true;
-              v.Direction = { dx, dy, dz };
-              const auto viewer = paraviz::ViewerCell(g, v);
-              for (int b = 0; b < g.GetNumberOfBoxes(); ++b)
-              {
-                const auto bb = g.GetBoxBounds(b);
-                // A ray with the view direction through a random point of box b, started far
-                // behind the domain.
-                std::array<double, 3> o;
-                for (int a = 0; a < 3; ++a)
-                {
-                  o[a] = bb[2 * a] + unit(rng) * (bb[2 * a + 1] - bb[2 * a]) - 100.0 * v.Direction[a];
-                }
-                const std::string err = CheckRay(g, viewer, o, v.Direction, 0.0);
-                ASSERT_TRUE(err.empty()) << "grid " << px << "x" << py << "x" << pz << " dir ("
-                                         << dx << "," << dy << "," << dz << "): " << err
-                                         << " bounds " << bounds[0];
-              }
+          Viewpoint v;
+          v.Parallel = true;
+          v.Direction = { dx, dy, dz };
+          const auto viewer = paraviz::ViewerCell(g, v);
+          for (int b = 0; b < g.GetNumberOfBoxes(); ++b)
+          {
+            const auto bb = g.GetBoxBounds(b);
+            // A ray with the view direction through a random point of box b, started far
+            // behind the domain.
+            std::array<double, 3> o;
+            for (int a = 0; a < 3; ++a)
+            {
+              o[a] = bb[2 * a] + unit(rng) * (bb[2 * a + 1] - bb[2 * a]) - 100.0 * v.Direction[a];
             }
+            const std::string err = CheckRay(g, viewer, o, v.Direction, 0.0);
+            ASSERT_TRUE(err.empty())
+              << "grid " << px << "x" << py << "x" << pz << " dir (" << dx << "," << dy << "," << dz
+              << "): " << err << " bounds " << bounds[0];
+          }
+        }
       }
 }
 
@@ -174,8 +174,9 @@ TEST(VisibilityRank, FarEyeAndHugeOffsetAgreeWithTheOriginCase)
   Decomposition near, far;
   ASSERT_TRUE(near.SetUniform({ 4, 3, 5 }, { 0, 4, 0, 3, 0, 5 }));
   ASSERT_TRUE(far.SetUniform({ 4, 3, 5 }, { o, o + 4, o, o + 3, o, o + 5 }));
-  const std::array<double, 3> eyes[] = { { 2.0, -5e6, 2.5 }, { -5e6, 1.5, 5e6 },
-    { 1.0, 1.0, 1.0 }, { 2.0, 1.5, 4.9 }, { 4e6, 4e6, -4e6 } };
+  const std::array<double, 3> eyes[] = {
+    { 2.0, -5e6, 2.5 }, { -5e6, 1.5, 5e6 }, { 1.0, 1.0, 1.0 }, { 2.0, 1.5, 4.9 }, { 4e6, 4e6, -4e6 }
+  };
   for (const auto& e : eyes)
   {
     Viewpoint a, b;
@@ -245,7 +246,7 @@ TEST(VisibilityRank, CameraGivesEyeOrDirection)
   // Looking down -z: the top layer (k = 1) is in front.
   EXPECT_EQ(paraviz::ViewerCell(g, v), (std::array<int, 3>{ -1, -1, 2 }));
   EXPECT_LT(paraviz::VisibilityRank(g, g.BoxIndex({ 0, 0, 1 }), v),
-    paraviz::VisibilityRank(g, g.BoxIndex({ 0, 0, 0 }), v));
+            paraviz::VisibilityRank(g, g.BoxIndex({ 0, 0, 0 }), v));
 }
 
 TEST(Camera, ClippingRangeEnclosesBounds)

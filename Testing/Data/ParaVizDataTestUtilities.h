@@ -7,11 +7,9 @@
 
 #include <vtkCellArray.h>
 #include <vtkCommand.h>
+#include <vtkDataArray.h>
 #include <vtkDataSetAttributes.h>
 #include <vtkFieldData.h>
-#include <vtkPoints.h>
-#include <vtkUnsignedCharArray.h>
-#include <vtkDataArray.h>
 #include <vtkIdTypeArray.h>
 #include <vtkMPI.h>
 #include <vtkMPICommunicator.h>
@@ -19,8 +17,10 @@
 #include <vtkNew.h>
 #include <vtkObject.h>
 #include <vtkPointData.h>
+#include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkSmartPointer.h>
+#include <vtkUnsignedCharArray.h>
 
 #include <cmath>
 #include <cstdio>
@@ -89,9 +89,8 @@ inline MPI_Comm Comm(vtkMultiProcessController* c)
 }
 
 /// Writes a text file on rank 0; every rank waits until it exists.
-inline void WriteFile(vtkMultiProcessController* c,
-  const std::string& name,
-  const std::string& text)
+inline void WriteFile(vtkMultiProcessController* c, const std::string& name,
+                      const std::string& text)
 {
   if (c->GetLocalProcessId() == 0)
   {
@@ -102,9 +101,8 @@ inline void WriteFile(vtkMultiProcessController* c,
 }
 
 /// All values of a 1-component vtkIdType point array over all ranks (on every rank).
-inline std::vector<long long> AllGatherIds(vtkMultiProcessController* c,
-  vtkPolyData* pd,
-  const char* name)
+inline std::vector<long long> AllGatherIds(vtkMultiProcessController* c, vtkPolyData* pd,
+                                           const char* name)
 {
   std::vector<long long> mine;
   vtkDataArray* a = pd->GetPointData()->GetArray(name);
@@ -123,14 +121,8 @@ inline std::vector<long long> AllGatherIds(vtkMultiProcessController* c,
     total += counts[r];
   }
   std::vector<long long> all(static_cast<size_t>(total));
-  MPI_Allgatherv(mine.data(),
-    n,
-    MPI_LONG_LONG,
-    all.data(),
-    counts.data(),
-    displs.data(),
-    MPI_LONG_LONG,
-    Comm(c));
+  MPI_Allgatherv(mine.data(), n, MPI_LONG_LONG, all.data(), counts.data(), displs.data(),
+                 MPI_LONG_LONG, Comm(c));
   return all;
 }
 
@@ -218,11 +210,8 @@ inline vtkSmartPointer<vtkPolyData> OwnedAtoms(vtkPolyData* in, vtkIdType* ghost
 }
 
 /// Checks the metadata against an expected grid and uniform domain; returns the decomposition.
-inline paraviz::Decomposition CheckMetadata(vtkPolyData* out,
-  const std::array<int, 3>& dims,
-  const double bounds[6],
-  int rank,
-  const char* where)
+inline paraviz::Decomposition CheckMetadata(vtkPolyData* out, const std::array<int, 3>& dims,
+                                            const double bounds[6], int rank, const char* where)
 {
   paraviz::Decomposition d;
   int box = -1;
@@ -235,8 +224,8 @@ inline paraviz::Decomposition CheckMetadata(vtkPolyData* out,
   }
   PVT_CHECK(box == rank, where << ": box " << box << " != rank " << rank);
   PVT_CHECK(d.GetDims() == dims,
-    where << ": grid " << d.GetDims()[0] << "x" << d.GetDims()[1] << "x" << d.GetDims()[2]
-          << " expected " << dims[0] << "x" << dims[1] << "x" << dims[2]);
+            where << ": grid " << d.GetDims()[0] << "x" << d.GetDims()[1] << "x" << d.GetDims()[2]
+                  << " expected " << dims[0] << "x" << dims[1] << "x" << dims[2]);
   for (int a = 0; a < 3 && d.GetDims() == dims; ++a)
   {
     const auto& cuts = d.GetCuts(a);
@@ -244,8 +233,8 @@ inline paraviz::Decomposition CheckMetadata(vtkPolyData* out,
     {
       const double expected = bounds[2 * a] + (bounds[2 * a + 1] - bounds[2 * a]) * i / dims[a];
       PVT_CHECK(std::fabs(cuts[i] - expected) <= 1e-9 * (1 + std::fabs(expected)),
-        where << ": cut " << i << " of axis " << a << " is " << cuts[i] << ", expected "
-              << expected);
+                where << ": cut " << i << " of axis " << a << " is " << cuts[i] << ", expected "
+                      << expected);
     }
   }
   return d;
@@ -253,11 +242,8 @@ inline paraviz::Decomposition CheckMetadata(vtkPolyData* out,
 
 /// Every point of `out` lies in box `box` of `d` (closed box) or, outside the domain, clamps to it;
 /// for a parallelepiped grid `dom` and the test are in its fractional coordinates.
-inline void CheckOwnership(vtkPolyData* out,
-  const paraviz::Decomposition& d,
-  const double dom[6],
-  int box,
-  const char* where)
+inline void CheckOwnership(vtkPolyData* out, const paraviz::Decomposition& d, const double dom[6],
+                           int box, const char* where)
 {
   if (!d.IsValid())
   {
@@ -276,15 +262,15 @@ inline void CheckOwnership(vtkPolyData* out,
       if (bad++ < 3)
       {
         PVT_CHECK(false,
-          where << ": point " << i << " (" << p[0] << ", " << p[1] << ", " << p[2]
-                << ") belongs to box " << expected << " (OwnerOf " << d.OwnerOf(p)
-                << ") but is on rank " << box);
+                  where << ": point " << i << " (" << p[0] << ", " << p[1] << ", " << p[2]
+                        << ") belongs to box " << expected << " (OwnerOf " << d.OwnerOf(p)
+                        << ") but is on rank " << box);
       }
     }
   }
   PVT_CHECK(out->GetNumberOfVerts() == out->GetNumberOfPoints(),
-    where << ": " << out->GetNumberOfVerts() << " vertex cells for " << out->GetNumberOfPoints()
-          << " points");
+            where << ": " << out->GetNumberOfVerts() << " vertex cells for "
+                  << out->GetNumberOfPoints() << " points");
 }
 } // namespace paraviz_test
 

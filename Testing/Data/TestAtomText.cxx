@@ -261,8 +261,8 @@ TEST(AtomTextKeyValues, ExtendedXYZComment)
   std::map<std::string, std::string> kv;
   std::string why;
   ASSERT_TRUE(ParseKeyValues(
-    "Lattice=\"1 0 0 0 2 0 0 0 3\" Properties=species:S:1:pos:R:3 TIME=1.5 pbc='T T T' bare",
-    kv, why));
+    "Lattice=\"1 0 0 0 2 0 0 0 3\" Properties=species:S:1:pos:R:3 TIME=1.5 pbc='T T T' bare", kv,
+    why));
   EXPECT_EQ(kv["lattice"], "1 0 0 0 2 0 0 0 3");
   EXPECT_EQ(kv["properties"], "species:S:1:pos:R:3");
   EXPECT_EQ(kv["time"], "1.5"); // keys are case-insensitive
@@ -349,7 +349,8 @@ TEST(AtomTextFileScan, ErrorsNameFileAndLine)
 
   const std::string truncated = WriteFile("scan_short.txt", "3\na\n");
   EXPECT_FALSE(CountScan(truncated, error).Run(index));
-  EXPECT_EQ(error, truncated + ":3: unexpected end of file after 1 of 3 atom lines (count at line 1)");
+  EXPECT_EQ(error,
+            truncated + ":3: unexpected end of file after 1 of 3 atom lines (count at line 1)");
 
   const std::string bad = WriteFile("scan_bad.txt", "three\n");
   EXPECT_FALSE(CountScan(bad, error).Run(index));
@@ -431,10 +432,8 @@ Rules Parsed(const std::string& elements, const std::string& radii, double scale
 }
 
 /// Parses and expects a refusal whose message holds every one of `parts`.
-void ExpectRefused(const std::string& elements,
-  const std::string& radii,
-  double scale,
-  const std::vector<std::string>& parts)
+void ExpectRefused(const std::string& elements, const std::string& radii, double scale,
+                   const std::vector<std::string>& parts)
 {
   Rules rules = Parsed("1:Al", "");
   std::string error;
@@ -536,13 +535,13 @@ TEST(AtomTextSniffing, XYZTextOrNot)
   EXPECT_TRUE(LooksLikeXYZ("2\r\n\r\nC 0.0 0.0 0.0\r\nH 1.09 0 0\r\n"));
   EXPECT_TRUE(LooksLikeXYZ("\n  \n1\nwater\n8 0 0 0\n"));
   EXPECT_TRUE(LooksLikeXYZ("0\nempty frame\n"));
-  EXPECT_TRUE(LooksLikeXYZ(
-    "1\nLattice=\"1 0 0 0 1 0 0 0 1\" Properties=pos:R:3:species:S:1\n0 0 0 Al\n"));
+  EXPECT_TRUE(
+    LooksLikeXYZ("1\nLattice=\"1 0 0 0 1 0 0 0 1\" Properties=pos:R:3:species:S:1\n0 0 0 Al\n"));
   EXPECT_TRUE(LooksLikeXYZ("2\n10 10 10\nAl 0 0 0\nO 1 1 1\n")); // species not a number
   // Not XYZ: binary, a count that is not one integer, no atom line, bad atom lines.
   EXPECT_FALSE(LooksLikeXYZ(std::string("\x01\x00\x00\x00\x03\x00\x00\x00", 8)));
   EXPECT_FALSE(LooksLikeXYZ(""));
-  EXPECT_FALSE(LooksLikeXYZ("3 3 3\n0 1 2 0 1 2 0 1 2\n"));  // PLOT3D single grid
+  EXPECT_FALSE(LooksLikeXYZ("3 3 3\n0 1 2 0 1 2 0 1 2\n")); // PLOT3D single grid
   EXPECT_FALSE(LooksLikeXYZ("-1\ncomment\nAl 0 0 0\n"));
   EXPECT_FALSE(LooksLikeXYZ("2\ncomment\n"));
   EXPECT_FALSE(LooksLikeXYZ("2\ncomment\nAl 0 0\n"));

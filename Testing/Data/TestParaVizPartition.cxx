@@ -19,8 +19,8 @@
 #include <vtkDataSetAttributes.h>
 #include <vtkDoubleArray.h>
 #include <vtkFloatArray.h>
-#include <vtkIntArray.h>
 #include <vtkIdList.h>
+#include <vtkIntArray.h>
 #include <vtkPoints.h>
 #include <vtkUnsignedCharArray.h>
 
@@ -102,9 +102,8 @@ vtkSmartPointer<vtkPolyData> MakeAtoms(long long first, long long n, int nanAtom
     pts->InsertNextPoint(p);
     ids->InsertNextValue(static_cast<vtkIdType>(id));
     type->InsertNextValue(TypeOf(id < 0 ? 0 : id));
-    const float v[3] = {
-      static_cast<float>(id), static_cast<float>(-id), static_cast<float>(0.5 * id)
-    };
+    const float v[3] = { static_cast<float>(id), static_cast<float>(-id),
+                         static_cast<float>(0.5 * id) };
     vel->InsertNextTypedTuple(v);
     radius->InsertNextValue(RadiusOf(id < 0 ? 0 : id));
   }
@@ -123,7 +122,8 @@ void CheckArrays(vtkPolyData* out, const char* where)
   auto* type = vtkIntArray::SafeDownCast(out->GetPointData()->GetArray("type"));
   auto* vel = vtkFloatArray::SafeDownCast(out->GetPointData()->GetArray("vel"));
   auto* radius = vtkDoubleArray::SafeDownCast(out->GetPointData()->GetArray("radius"));
-  PVT_CHECK(ids && type && vel && radius,
+  PVT_CHECK(
+    ids && type && vel && radius,
     where << ": arrays missing or of the wrong type (id vtkIdType, type int, vel float, radius "
              "double)");
   if (!(ids && type && vel && radius))
@@ -209,15 +209,15 @@ void CheckAtoms(vtkMultiProcessController* c, vtkPolyData* out, long long total,
   std::vector<long long> all = AllGatherIds(c, owned, "id");
   std::sort(all.begin(), all.end());
   PVT_CHECK(static_cast<long long>(all.size()) == total,
-    where << ": " << all.size() << " atoms over all ranks, expected " << total);
+            where << ": " << all.size() << " atoms over all ranks, expected " << total);
   bool exact = static_cast<long long>(all.size()) == total;
   for (size_t i = 0; exact && i < all.size(); ++i)
   {
     exact = all[i] == static_cast<long long>(i);
   }
   PVT_CHECK(exact,
-    where << ": the ids over all ranks are not exactly 0.." << total - 1
-          << " once each (lost or duplicated atoms)");
+            where << ": the ids over all ranks are not exactly 0.." << total - 1
+                  << " once each (lost or duplicated atoms)");
 }
 /**
  * The ghosts of `out` on `rank` are exactly the atoms (ids [0, total)) that another box owns
@@ -225,11 +225,8 @@ void CheckAtoms(vtkMultiProcessController* c, vtkPolyData* out, long long total,
  * owned region, closed; each once, marked DUPLICATEPOINT, arrays intact; the counters and the
  * field-data statistics agree. Returns this rank's ghost count.
  */
-long long CheckGhosts(vtkMultiProcessController* c,
-  vtkParaVizPartition* partition,
-  long long total,
-  double width,
-  const char* where)
+long long CheckGhosts(vtkMultiProcessController* c, vtkParaVizPartition* partition, long long total,
+                      double width, const char* where)
 {
   vtkPolyData* out = partition->GetOutput();
   paraviz::Decomposition d;
@@ -241,7 +238,8 @@ long long CheckGhosts(vtkMultiProcessController* c,
   }
   vtkUnsignedCharArray* flags = GhostsOf(out);
   PVT_CHECK((flags != nullptr) == (width > 0),
-    where << ": ghost array " << (flags ? "present" : "absent") << " with ghost width " << width);
+            where << ": ghost array " << (flags ? "present" : "absent") << " with ghost width "
+                  << width);
   int badValues = 0;
   for (vtkIdType i = 0; flags && i < flags->GetNumberOfTuples(); ++i)
   {
@@ -250,8 +248,8 @@ long long CheckGhosts(vtkMultiProcessController* c,
   }
   PVT_CHECK(badValues == 0, where << ": " << badValues << " ghost values not 0/DUPLICATEPOINT");
   PVT_CHECK(out->GetNumberOfVerts() == out->GetNumberOfPoints(),
-    where << ": " << out->GetNumberOfVerts() << " vertex cells for " << out->GetNumberOfPoints()
-          << " points");
+            where << ": " << out->GetNumberOfVerts() << " vertex cells for "
+                  << out->GetNumberOfPoints() << " points");
 
   // Expected: a direct test of every atom against this rank's grown owned region.
   std::set<long long> expected;
@@ -281,16 +279,17 @@ long long CheckGhosts(vtkMultiProcessController* c,
   }
   const std::multiset<long long> want(expected.begin(), expected.end());
   PVT_CHECK(got == want,
-    where << ": " << got.size() << " ghosts, expected exactly the " << want.size()
-          << " atoms of other boxes within " << width << " of box " << box);
+            where << ": " << got.size() << " ghosts, expected exactly the " << want.size()
+                  << " atoms of other boxes within " << width << " of box " << box);
   const long long count = static_cast<long long>(got.size());
   PVT_CHECK(partition->GetNumberOfGhostPoints() == count,
-    where << ": NumberOfGhostPoints " << partition->GetNumberOfGhostPoints() << " != " << count);
+            where << ": NumberOfGhostPoints " << partition->GetNumberOfGhostPoints()
+                  << " != " << count);
   vtkIdType fdGhosts = -1;
   double fdSeconds = -1;
-  PVT_CHECK(paraviz::metadata::ReadGhostStatistics(out, fdGhosts, fdSeconds) &&
-      fdGhosts == count && fdSeconds >= 0 && fdSeconds == partition->GetExchangeSeconds(),
-    where << ": field-data ghost statistics " << fdGhosts << " / " << fdSeconds << " s");
+  PVT_CHECK(paraviz::metadata::ReadGhostStatistics(out, fdGhosts, fdSeconds) && fdGhosts == count &&
+              fdSeconds >= 0 && fdSeconds == partition->GetExchangeSeconds(),
+            where << ": field-data ghost statistics " << fdGhosts << " / " << fdSeconds << " s");
   return count;
 }
 } // namespace
@@ -333,7 +332,7 @@ int main(int argc, char* argv[])
     CheckAtoms(controller, out, total, "automatic");
     const long long ghosts = CheckGhosts(controller, partition, total, RadiusOf(2), "automatic");
     PVT_CHECK(messages->Warnings.find("Ghost width") == std::string::npos,
-      "automatic: unexpected ghost width warning '" << messages->Warnings << "'");
+              "automatic: unexpected ghost width warning '" << messages->Warnings << "'");
     if (P > 1)
     {
       PVT_CHECK(SumAll(controller, ghosts) > 0, "automatic: no ghosts at all");
@@ -342,21 +341,22 @@ int main(int argc, char* argv[])
     int box = -1;
     paraviz::metadata::Read(out, d, box, &ghost);
     PVT_CHECK(ghost == RadiusOf(2),
-      "automatic: ghost width " << ghost << " expected the largest "
-                                << "radius " << RadiusOf(2));
+              "automatic: ghost width " << ghost << " expected the largest "
+                                        << "radius " << RadiusOf(2));
     PVT_CHECK(partition->GetNumberOfPointsDropped() == (rank == 0 ? 2 : 0),
-      "automatic: dropped " << partition->GetNumberOfPointsDropped());
+              "automatic: dropped " << partition->GetNumberOfPointsDropped());
     if (rank == 0)
     {
       PVT_CHECK(messages->Warnings.find("Dropped 2 point") != std::string::npos,
-        "automatic: expected a warning about 2 NaN atoms, got '" << messages->Warnings << "'");
+                "automatic: expected a warning about 2 NaN atoms, got '" << messages->Warnings
+                                                                         << "'");
     }
     PVT_CHECK(partition->GetExchangeSkipped() == (P == 1 ? 1 : 0),
-      "automatic: exchange skipped = " << partition->GetExchangeSkipped());
+              "automatic: exchange skipped = " << partition->GetExchangeSkipped());
     if (P > 1)
     {
-      PVT_CHECK(
-        SumAll(controller, partition->GetNumberOfPointsSent()) > 0, "automatic: nothing was sent");
+      PVT_CHECK(SumAll(controller, partition->GetNumberOfPointsSent()) > 0,
+                "automatic: nothing was sent");
     }
 
     // 2. Partitioning the result again moves no owned atom and does not double the ghosts:
@@ -366,17 +366,17 @@ int main(int argc, char* argv[])
     again->Update();
     PVT_CHECK(again->GetExchangeSkipped() == 1, "in place: owned atoms were exchanged");
     PVT_CHECK(again->GetNumberOfInputGhostsDropped() == ghosts,
-      "in place: dropped " << again->GetNumberOfInputGhostsDropped() << " input ghosts, expected "
-                           << ghosts);
+              "in place: dropped " << again->GetNumberOfInputGhostsDropped()
+                                   << " input ghosts, expected " << ghosts);
     PVT_CHECK(again->GetNumberOfPointsReceived() == ghosts,
-      "in place: received " << again->GetNumberOfPointsReceived() << ", expected only the "
-                            << ghosts << " ghosts");
+              "in place: received " << again->GetNumberOfPointsReceived() << ", expected only the "
+                                    << ghosts << " ghosts");
     PVT_CHECK(Part(again->GetOutput(), false)->GetNumberOfPoints() ==
-        Part(out, false)->GetNumberOfPoints(),
-      "in place: owned point count changed");
+                Part(out, false)->GetNumberOfPoints(),
+              "in place: owned point count changed");
     CheckAtoms(controller, again->GetOutput(), total, "in place");
     PVT_CHECK(CheckGhosts(controller, again, total, RadiusOf(2), "in place") == ghosts,
-      "in place: ghost count changed (doubled or lost)");
+              "in place: ghost count changed (doubled or lost)");
   }
 
   // 2b. Ghost width 0: no ghost array, and partitioning again passes the points through.
@@ -393,12 +393,12 @@ int main(int argc, char* argv[])
     again->Update();
     PVT_CHECK(again->GetExchangeSkipped() == 1, "width 0 in place: the exchange was not skipped");
     PVT_CHECK(again->GetNumberOfPointsSent() == 0 && again->GetNumberOfPointsReceived() == 0,
-      "width 0 in place: sent " << again->GetNumberOfPointsSent() << " received "
-                                << again->GetNumberOfPointsReceived());
+              "width 0 in place: sent " << again->GetNumberOfPointsSent() << " received "
+                                        << again->GetNumberOfPointsReceived());
     PVT_CHECK(again->GetOutput()->GetPoints() == out->GetPoints(),
-      "width 0 in place: the points were copied instead of passed through");
+              "width 0 in place: the points were copied instead of passed through");
     PVT_CHECK(again->GetOutput()->GetNumberOfPoints() == out->GetNumberOfPoints(),
-      "width 0 in place: point count changed");
+              "width 0 in place: point count changed");
     CheckAtoms(controller, again->GetOutput(), total, "width 0 in place");
   }
 
@@ -445,7 +445,8 @@ int main(int argc, char* argv[])
     partition->SetGridDimensions(P + 1, 1, 1);
     partition->Update();
     PVT_CHECK(messages->Errors.find("must equal the number of ranks") != std::string::npos,
-      "wrong grid: expected an error about the rank count, got '" << messages->Errors << "'");
+              "wrong grid: expected an error about the rank count, got '" << messages->Errors
+                                                                          << "'");
     PVT_CHECK(partition->GetOutput()->GetNumberOfPoints() == 0, "wrong grid: output not empty");
   }
 
@@ -472,8 +473,8 @@ int main(int argc, char* argv[])
   // 6. Empty input on every rank but the last: the arrays still arrive everywhere.
   {
     vtkNew<vtkParaVizPartition> partition;
-    partition->SetInputData(
-      rank == P - 1 ? MakeAtoms(0, total, 0) : vtkSmartPointer<vtkPolyData>::New());
+    partition->SetInputData(rank == P - 1 ? MakeAtoms(0, total, 0)
+                                          : vtkSmartPointer<vtkPolyData>::New());
     partition->Update();
     vtkPolyData* out = partition->GetOutput();
     paraviz::Decomposition d =
@@ -506,8 +507,9 @@ int main(int argc, char* argv[])
     widthText << "Ghost width " << width << " is larger than the narrowest box (" << narrowest;
     const bool warned = messages->Warnings.find(widthText.str()) != std::string::npos;
     PVT_CHECK(warned == (P > 1 && rank == 0),
-      "wide ghosts: expected " << (P > 1 && rank == 0 ? "a" : "no") << " warning '"
-                               << widthText.str() << "', got '" << messages->Warnings << "'");
+              "wide ghosts: expected " << (P > 1 && rank == 0 ? "a" : "no") << " warning '"
+                                       << widthText.str() << "', got '" << messages->Warnings
+                                       << "'");
   }
 
   // 7. AddGhosts (in situ: the atoms stay where a simulation put them). The boxes are given to
@@ -528,8 +530,8 @@ int main(int argc, char* argv[])
     vtkNew<vtkPolyData> out;
     std::string error;
     vtkParaVizPartition::ExchangeResult stats;
-    const bool ok = vtkParaVizPartition::AddGhosts(
-      in, d, boxOfRank, controller, out, error, &stats, width);
+    const bool ok =
+      vtkParaVizPartition::AddGhosts(in, d, boxOfRank, controller, out, error, &stats, width);
     PVT_CHECK(ok, "AddGhosts: " << error);
     CheckArrays(out, "AddGhosts");
     PVT_CHECK(stats.Dropped == 1, "AddGhosts: dropped " << stats.Dropped << ", expected 1 (NaN)");
@@ -546,8 +548,9 @@ int main(int argc, char* argv[])
     {
       same = ownedIds[i] == first + static_cast<long long>(i);
     }
-    PVT_CHECK(same, "AddGhosts: rank " << rank << " owns " << ownedIds.size()
-                                       << " atoms, expected its own " << mine << " (moved or lost)");
+    PVT_CHECK(same,
+              "AddGhosts: rank " << rank << " owns " << ownedIds.size()
+                                 << " atoms, expected its own " << mine << " (moved or lost)");
     std::set<long long> expected;
     const std::array<double, 6> region = d.OwnedRegion(boxOfRank[rank]);
     const double reach = width * (1 + 1e-6);
@@ -577,14 +580,15 @@ int main(int argc, char* argv[])
       got.insert(gids->GetValue(i));
     }
     PVT_CHECK(got == std::multiset<long long>(expected.begin(), expected.end()),
-      "AddGhosts: rank " << rank << " has " << got.size() << " ghosts, expected "
-                         << expected.size());
+              "AddGhosts: rank " << rank << " has " << got.size() << " ghosts, expected "
+                                 << expected.size());
     PVT_CHECK(P == 1 || SumAll(controller, static_cast<long long>(got.size())) > 0,
-      "AddGhosts: no ghosts at all");
+              "AddGhosts: no ghosts at all");
     // A map that is not one-to-one is an error on every rank.
     std::vector<int> bad(P, 0);
     vtkNew<vtkPolyData> none;
-    PVT_CHECK(P == 1 ||
+    PVT_CHECK(
+      P == 1 ||
         !vtkParaVizPartition::AddGhosts(in, d, bad, controller, none, error, nullptr, width),
       "AddGhosts: a map with two ranks on box 0 was accepted");
   }

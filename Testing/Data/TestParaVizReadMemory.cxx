@@ -65,7 +65,7 @@ public:
       value = &value < v + 3 ? this->Where(this->Random) : this->Speed(this->Random);
     }
     std::snprintf(this->Text, sizeof(this->Text), "%lld %d %lld %.3f %.3f %.3f %.4f %.4f %.4f\n",
-      id, id % 5 < 2 ? 1 : 2, 1 + id % 64, v[0], v[1], v[2], v[3], v[4], v[5]);
+                  id, id % 5 < 2 ? 1 : 2, 1 + id % 64, v[0], v[1], v[2], v[3], v[4], v[5]);
     return this->Text;
   }
 
@@ -100,9 +100,9 @@ void WriteDump(vtkMultiProcessController* c, const std::string& name, long long 
     if (out)
     {
       std::fprintf(out,
-        "ITEM: TIMESTEP\n0\nITEM: NUMBER OF ATOMS\n%lld\nITEM: BOX BOUNDS pp pp pp\n"
-        "0.0 %.6f\n0.0 %.6f\n0.0 %.6f\nITEM: ATOMS id type grain x y z vx vy vz\n",
-        atoms, side, side, side);
+                   "ITEM: TIMESTEP\n0\nITEM: NUMBER OF ATOMS\n%lld\nITEM: BOX BOUNDS pp pp pp\n"
+                   "0.0 %.6f\n0.0 %.6f\n0.0 %.6f\nITEM: ATOMS id type grain x y z vx vy vz\n",
+                   atoms, side, side, side);
       for (long long id = 1; id <= atoms; ++id)
       {
         std::fputs(source.Line(id), out);
@@ -122,8 +122,10 @@ void CheckValues(vtkPolyData* out, long long atoms, int rank)
 {
   vtkPointData* pd = out->GetPointData();
   vtkDataArray* id = pd->GetArray("id");
-  vtkDataArray* columns[9] = { id, pd->GetArray("type"), pd->GetArray("grain"), nullptr, nullptr,
-    nullptr, pd->GetArray("vx"), pd->GetArray("vy"), pd->GetArray("vz") };
+  vtkDataArray* columns[9] = {
+    id,      pd->GetArray("type"), pd->GetArray("grain"), nullptr,           nullptr,
+    nullptr, pd->GetArray("vx"),   pd->GetArray("vy"),    pd->GetArray("vz")
+  };
   auto* ghosts =
     vtkUnsignedCharArray::SafeDownCast(pd->GetArray(vtkDataSetAttributes::GhostArrayName()));
   paraviz::Decomposition d;
@@ -134,7 +136,7 @@ void CheckValues(vtkPolyData* out, long long atoms, int rank)
     PVT_CHECK(a || a == columns[3] || a == columns[4] || a == columns[5], "an array is missing");
   }
   if (!id || !columns[1] || !columns[2] || !columns[6] || !columns[7] || !columns[8] || !ghosts ||
-    !d.IsValid())
+      !d.IsValid())
   {
     return;
   }
@@ -223,15 +225,15 @@ int main(int argc, char* argv[])
   PVT_CHECK(peak > 0 && before > 0, "VmHWM / VmRSS not readable from /proc/self/status");
   PVT_CHECK(SumAll(c, Owned(out)) == atoms, "the ranks do not own every atom once");
   PVT_CHECK(out->GetPointData()->GetArray("radius") &&
-      out->GetPointData()->GetArray(vtkDataSetAttributes::GhostArrayName()),
-    "the output lacks the radius or the ghost array");
+              out->GetPointData()->GetArray(vtkDataSetAttributes::GhostArrayName()),
+            "the output lacks the radius or the ghost array");
   PVT_CHECK(out->GetVerts() && out->GetVerts()->GetNumberOfCells() == out->GetNumberOfPoints(),
-    "not one vertex cell per atom");
+            "not one vertex cell per atom");
   CheckValues(out, atoms, rank);
   PVT_CHECK(own >= 10ll * 1048576 || P > 4, "too few atoms per rank for a meaningful ratio");
   PVT_CHECK(ratio <= 2.0,
-    "peak memory of the read " << (peak - before) / 1024.0 << " MiB = " << ratio
-                               << " x the atoms' own arrays (at most 2)");
+            "peak memory of the read " << (peak - before) / 1024.0 << " MiB = " << ratio
+                                       << " x the atoms' own arrays (at most 2)");
 
   std::ostringstream s;
   s.setf(std::ios::fixed);
@@ -250,6 +252,6 @@ int main(int argc, char* argv[])
     std::remove(large.c_str());
   }
   return FinishMPITest(controller,
-    "TestParaVizReadMemory on " + std::to_string(P) + " rank(s), " + std::to_string(atoms) +
-      " atoms");
+                       "TestParaVizReadMemory on " + std::to_string(P) + " rank(s), " +
+                         std::to_string(atoms) + " atoms");
 }

@@ -39,17 +39,15 @@ inline std::array<double, 3> Center(const std::array<double, 6>& b)
 
 /// The point at fractions f of the box `b` = {xmin,xmax,...}.
 inline std::array<double, 3> FractionPoint(const std::array<double, 6>& b,
-  const std::array<double, 3>& f)
+                                           const std::array<double, 3>& f)
 {
   return { b[0] + f[0] * (b[1] - b[0]), b[2] + f[1] * (b[3] - b[2]), b[4] + f[2] * (b[5] - b[4]) };
 }
 
 /// A perspective camera at eye looking at focal, clipping range around bounds.
-inline Camera LookAt(const std::array<double, 3>& eye,
-  const std::array<double, 3>& focal,
-  const std::array<double, 3>& up,
-  double angle,
-  const std::array<double, 6>& bounds)
+inline Camera LookAt(const std::array<double, 3>& eye, const std::array<double, 3>& focal,
+                     const std::array<double, 3>& up, double angle,
+                     const std::array<double, 6>& bounds)
 {
   Camera c;
   c.Position = eye;
@@ -64,9 +62,8 @@ inline Camera LookAt(const std::array<double, 3>& eye,
 /// every side (often inside it), looking at a random point of the domain, view angle 40-80
 /// degrees, clipping range around `sb`.
 inline std::vector<Camera> RandomViews(const std::array<double, 6>& db,
-  const std::array<double, 6>& sb,
-  int count,
-  std::uint64_t seed)
+                                       const std::array<double, 6>& sb, int count,
+                                       std::uint64_t seed)
 {
   std::uint64_t state = 0x9e3779b97f4a7c15ULL * seed;
   auto uniform = [&state]()
@@ -93,7 +90,7 @@ inline std::vector<Camera> RandomViews(const std::array<double, 6>& db,
 /// Boxes of different sizes (non-uniform cuts) over a domain of roughly 1.6 x 1.2 x 1.0 per box,
 /// starting at `offset` on every axis.
 inline std::array<std::vector<double>, 3> NonUniformCuts(const std::array<int, 3>& dims,
-  double offset)
+                                                         double offset)
 {
   std::array<std::vector<double>, 3> cuts;
   const double unit[3] = { 1.6, 1.2, 1.0 };

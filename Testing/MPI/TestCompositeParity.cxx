@@ -124,15 +124,12 @@ void RunCase(const Case& c, const CompositeLayout& layout, SphereRenderer& rende
     FrameStats local;
     std::string why;
     MPI_Barrier(MPI_COMM_WORLD);
-    const bool composited = Composite(
-      modes[m], MPI_COMM_WORLD, *c.Decomp, layout, c.Cam.GetViewpoint(), work, local, &why);
+    const bool composited = Composite(modes[m], MPI_COMM_WORLD, *c.Decomp, layout,
+                                      c.Cam.GetViewpoint(), work, local, &why);
     if (Rank == layout.Root)
     {
-      ROOT_CHECK(composited,
-        "case %s: %s compositing failed: %s",
-        c.Name.c_str(),
-        CompositeModeName(modes[m]),
-        why.c_str());
+      ROOT_CHECK(composited, "case %s: %s compositing failed: %s", c.Name.c_str(),
+                 CompositeModeName(modes[m]), why.c_str());
     }
     if (!composited)
     {
@@ -154,8 +151,8 @@ void RunCase(const Case& c, const CompositeLayout& layout, SphereRenderer& rende
   SubImage reference;
   if (!renderer.Render(c.Cam, all, reference, false))
   {
-    ROOT_CHECK(
-      false, "case %s: reference render failed: %s", c.Name.c_str(), renderer.GetError().c_str());
+    ROOT_CHECK(false, "case %s: reference render failed: %s", c.Name.c_str(),
+               renderer.GetError().c_str());
     return;
   }
   if (!SaveDirectory.empty())
@@ -170,23 +167,15 @@ void RunCase(const Case& c, const CompositeLayout& layout, SphereRenderer& rende
   const ImageDifference dz = CompareImages(results[1], reference);
   std::printf("  %-18s atoms %5zu senders %2d covered %5lld | ParaViz diff %4lld px (max %3d) "
               "sent %7llu B in %3llu msg | ZBuffer diff %4lld px (max %3d) sent %7llu B\n",
-    c.Name.c_str(),
-    all.Size(),
-    senders,
-    covered,
-    dp.DifferingPixels,
-    dp.MaxChannelDifference,
-    static_cast<unsigned long long>(stats[0].BytesSentTotal),
-    static_cast<unsigned long long>(stats[0].MessagesTotal),
-    dz.DifferingPixels,
-    dz.MaxChannelDifference,
-    static_cast<unsigned long long>(stats[1].BytesSentTotal));
+              c.Name.c_str(), all.Size(), senders, covered, dp.DifferingPixels,
+              dp.MaxChannelDifference, static_cast<unsigned long long>(stats[0].BytesSentTotal),
+              static_cast<unsigned long long>(stats[0].MessagesTotal), dz.DifferingPixels,
+              dz.MaxChannelDifference, static_cast<unsigned long long>(stats[1].BytesSentTotal));
   ROOT_CHECK(dp.SameSize && dz.SameSize, "case %s: image sizes differ", c.Name.c_str());
   ROOT_CHECK(dz.Identical(),
-    "case %s: ZBuffer image differs from the serial render in %lld "
-    "pixels",
-    c.Name.c_str(),
-    dz.DifferingPixels);
+             "case %s: ZBuffer image differs from the serial render in %lld "
+             "pixels",
+             c.Name.c_str(), dz.DifferingPixels);
   // The final span must describe the image: every pixel outside [Begin, End) empty.
   for (int m = 0; m < 2; ++m)
   {
@@ -196,52 +185,42 @@ void RunCase(const Case& c, const CompositeLayout& layout, SphereRenderer& rende
     {
       spanOk = (i >= r.Begin && i < r.End) || IsEmptyPixel(r.Color[i]);
     }
-    ROOT_CHECK(spanOk,
-      "case %s: %s final span [%d,%d) does not cover the non-empty pixels",
-      c.Name.c_str(),
-      CompositeModeName(modes[m]),
-      r.Begin,
-      r.End);
+    ROOT_CHECK(spanOk, "case %s: %s final span [%d,%d) does not cover the non-empty pixels",
+               c.Name.c_str(), CompositeModeName(modes[m]), r.Begin, r.End);
   }
   switch (c.Expected)
   {
     case Expect::Identical:
       ROOT_CHECK(dp.Identical(),
-        "case %s: ParaViz image differs from the serial render in %lld "
-        "pixels (max channel diff %d)",
-        c.Name.c_str(),
-        dp.DifferingPixels,
-        dp.MaxChannelDifference);
+                 "case %s: ParaViz image differs from the serial render in %lld "
+                 "pixels (max channel diff %d)",
+                 c.Name.c_str(), dp.DifferingPixels, dp.MaxChannelDifference);
       // Not a vacuous pass: the view must show a fair amount of atoms.
       ROOT_CHECK(covered >= 1 && covered >= c.MinCovered * reference.NumberOfPixels(),
-        "case %s: only %lld pixels covered, the view misses the atoms",
-        c.Name.c_str(),
-        covered);
+                 "case %s: only %lld pixels covered, the view misses the atoms", c.Name.c_str(),
+                 covered);
       if (senders > 0)
       {
         ROOT_CHECK(stats[0].BytesSentTotal < stats[1].BytesSentTotal,
-          "case %s: ParaViz sent %llu bytes, not fewer than ZBuffer's %llu",
-          c.Name.c_str(),
-          static_cast<unsigned long long>(stats[0].BytesSentTotal),
-          static_cast<unsigned long long>(stats[1].BytesSentTotal));
+                   "case %s: ParaViz sent %llu bytes, not fewer than ZBuffer's %llu",
+                   c.Name.c_str(), static_cast<unsigned long long>(stats[0].BytesSentTotal),
+                   static_cast<unsigned long long>(stats[1].BytesSentTotal));
         ROOT_CHECK(stats[0].MessagesTotal > 0, "case %s: ParaViz sent no message", c.Name.c_str());
       }
       break;
     case Expect::Empty:
-      ROOT_CHECK(
-        covered == 0, "case %s: the reference has %lld covered pixels", c.Name.c_str(), covered);
+      ROOT_CHECK(covered == 0, "case %s: the reference has %lld covered pixels", c.Name.c_str(),
+                 covered);
       ROOT_CHECK(dp.Identical() && CountCoveredPixels(results[0]) == 0 && results[0].IsEmpty(),
-        "case %s: the ParaViz image is not empty",
-        c.Name.c_str());
+                 "case %s: the ParaViz image is not empty", c.Name.c_str());
       ROOT_CHECK(CountCoveredPixels(results[1]) == 0 && results[1].IsEmpty(),
-        "case %s: the ZBuffer image is not empty",
-        c.Name.c_str());
+                 "case %s: the ZBuffer image is not empty", c.Name.c_str());
       break;
     case Expect::ParaVizDiffers:
       ROOT_CHECK(covered > 0, "case %s: nothing visible", c.Name.c_str());
       ROOT_CHECK(dp.SameSize && dp.DifferingPixels > 0,
-        "case %s: a straddling sphere should make ParaViz differ from the serial render",
-        c.Name.c_str());
+                 "case %s: a straddling sphere should make ParaViz differ from the serial render",
+                 c.Name.c_str());
       break;
   }
 }
@@ -330,12 +309,8 @@ int main(int argc, char** argv)
   {
     if (Rank == 0)
     {
-      std::fprintf(stderr,
-        "TestCompositeParity: grid %dx%dx%d does not have %d boxes\n",
-        dims[0],
-        dims[1],
-        dims[2],
-        Size);
+      std::fprintf(stderr, "TestCompositeParity: grid %dx%dx%d does not have %d boxes\n", dims[0],
+                   dims[1], dims[2], Size);
     }
     MPI_Finalize();
     return 1;
@@ -373,12 +348,8 @@ int main(int argc, char** argv)
   MPI_Allreduce(&ok, &allOk, 1, MPI_INT, MPI_MIN, MPI_COMM_WORLD);
   if (!allOk)
   {
-    std::fprintf(stderr,
-      "rank %d: setup failed: %s%s%s\n",
-      Rank,
-      decomp.GetError().c_str(),
-      scene.GetError().c_str(),
-      renderer.GetError().c_str());
+    std::fprintf(stderr, "rank %d: setup failed: %s%s%s\n", Rank, decomp.GetError().c_str(),
+                 scene.GetError().c_str(), renderer.GetError().c_str());
     MPI_Finalize();
     return 1;
   }
@@ -386,17 +357,9 @@ int main(int argc, char** argv)
   {
     std::printf("TestCompositeParity: P=%d grid %dx%dx%d, root rank %d (box %d), %s BoxOfRank, "
                 "SkipEmpty %s, image %dx%d, %s\n",
-      Size,
-      dims[0],
-      dims[1],
-      dims[2],
-      layout.Root,
-      rootBox,
-      opt.Permute ? "reversed" : "identity",
-      opt.SkipEmpty ? "on" : "off",
-      opt.Width,
-      opt.Height,
-      renderer.GetGLInfo().c_str());
+                Size, dims[0], dims[1], dims[2], layout.Root, rootBox,
+                opt.Permute ? "reversed" : "identity", opt.SkipEmpty ? "on" : "off", opt.Width,
+                opt.Height, renderer.GetGLInfo().c_str());
   }
 
   const std::array<double, 6> sb = scene.GetSphereBounds();
@@ -410,12 +373,10 @@ int main(int argc, char** argv)
   cases.push_back({ "outside", &decomp, OrbitCamera(sb, 35, 28, 30), boxAtoms });
   cases.push_back({ "outside-below", &decomp, OrbitCamera(sb, 200, -40, 30), boxAtoms });
   {
-    const std::array<double, 3> eye{
-      { db[0] + 0.37 * ext[0], db[2] + 0.41 * ext[1], db[4] + 0.53 * ext[2] }
-    };
-    const std::array<double, 3> look{
-      { db[0] + 0.9 * ext[0], db[2] + 0.8 * ext[1], db[4] + 0.2 * ext[2] }
-    };
+    const std::array<double, 3> eye{ { db[0] + 0.37 * ext[0], db[2] + 0.41 * ext[1],
+                                       db[4] + 0.53 * ext[2] } };
+    const std::array<double, 3> look{ { db[0] + 0.9 * ext[0], db[2] + 0.8 * ext[1],
+                                        db[4] + 0.2 * ext[2] } };
     cases.push_back({ "inside", &decomp, LookAt(eye, look, { 0, 0, 1 }, 70, sb), boxAtoms });
   }
   {
@@ -426,9 +387,8 @@ int main(int argc, char** argv)
       axis = dims[a] > dims[axis] ? a : axis;
     }
     const double cut = decomp.GetCuts(axis)[dims[axis] / 2];
-    std::array<double, 3> eye{
-      { db[0] + 0.3 * ext[0], db[2] + 0.45 * ext[1], db[4] + 0.55 * ext[2] }
-    };
+    std::array<double, 3> eye{ { db[0] + 0.3 * ext[0], db[2] + 0.45 * ext[1],
+                                 db[4] + 0.55 * ext[2] } };
     eye[axis] = cut;
     std::array<double, 3> look = ctr;
     look[axis] = cut + 0.3 * ext[axis] + 0.2;
@@ -457,12 +417,10 @@ int main(int argc, char** argv)
     const std::array<double, 6> odb = offsetDecomp.GetBounds();
     auto offsetAtoms = [&](int b) { return offsetScene.GetBoxAtoms(b); };
     cases.push_back({ "offset-1e7", &offsetDecomp, OrbitCamera(osb, 120, 30, 30), offsetAtoms });
-    const std::array<double, 3> eye{
-      { odb[0] + 0.61 * ext[0], odb[2] + 0.33 * ext[1], odb[4] + 0.47 * ext[2] }
-    };
-    const std::array<double, 3> look{
-      { odb[0] + 0.1 * ext[0], odb[2] + 0.9 * ext[1], odb[4] + 0.7 * ext[2] }
-    };
+    const std::array<double, 3> eye{ { odb[0] + 0.61 * ext[0], odb[2] + 0.33 * ext[1],
+                                       odb[4] + 0.47 * ext[2] } };
+    const std::array<double, 3> look{ { odb[0] + 0.1 * ext[0], odb[2] + 0.9 * ext[1],
+                                        odb[4] + 0.7 * ext[2] } };
     cases.push_back(
       { "offset-1e7-inside", &offsetDecomp, LookAt(eye, look, { 0, 0, 1 }, 70, osb), offsetAtoms });
   }
@@ -481,11 +439,8 @@ int main(int argc, char** argv)
     // A box without atoms (the middle one): its rank renders nothing.
     const int emptyBox = decomp.GetNumberOfBoxes() / 2;
     auto withHole = [&, emptyBox](int b) { return b == emptyBox ? Atoms() : scene.GetBoxAtoms(b); };
-    cases.push_back({ "empty-box",
-      &decomp,
-      OrbitCamera(sb, 10, 50, 30),
-      withHole,
-      Size == 1 ? Expect::Empty : Expect::Identical });
+    cases.push_back({ "empty-box", &decomp, OrbitCamera(sb, 10, 50, 30), withHole,
+                      Size == 1 ? Expect::Empty : Expect::Identical });
   }
   {
     // Looking away from the domain: nothing at all is visible.
@@ -535,11 +490,8 @@ int main(int argc, char** argv)
     auto straddle = [=](int box) { return box == boxA ? a : (box == boxB ? b : Atoms()); };
     std::array<double, 3> up{ { 0, 0, 0 } };
     up[third] = 1;
-    cases.push_back({ "control-straddle",
-      &decomp,
-      LookAt(eye, pa, up, 20, sb),
-      straddle,
-      Expect::ParaVizDiffers });
+    cases.push_back({ "control-straddle", &decomp, LookAt(eye, pa, up, 20, sb), straddle,
+                      Expect::ParaVizDiffers });
   }
 
   for (const Case& c : cases)
@@ -551,10 +503,8 @@ int main(int argc, char** argv)
   MPI_Bcast(&verdict, 1, MPI_INT, layout.Root, MPI_COMM_WORLD);
   if (Rank == layout.Root)
   {
-    std::printf("TestCompositeParity: %zu cases, %d failed checks -> %s\n",
-      cases.size(),
-      verdict,
-      verdict == 0 ? "PASSED" : "FAILED");
+    std::printf("TestCompositeParity: %zu cases, %d failed checks -> %s\n", cases.size(), verdict,
+                verdict == 0 ? "PASSED" : "FAILED");
   }
   MPI_Finalize();
   return verdict == 0 ? 0 : 1;

@@ -74,19 +74,15 @@ struct Outcome
 };
 
 /// Composites a copy of `rendered` by visibility rank with `encoding`; false on failure.
-bool CompositeCopy(const SubImage& rendered,
-  const Decomposition& d,
-  CompositeLayout layout,
-  SpanEncoding encoding,
-  const Camera& cam,
-  SubImage& result)
+bool CompositeCopy(const SubImage& rendered, const Decomposition& d, CompositeLayout layout,
+                   SpanEncoding encoding, const Camera& cam, SubImage& result)
 {
   result = rendered;
   layout.Encoding = encoding;
   FrameStats local;
   std::string why;
-  const bool ok = Composite(
-    CompositeMode::ParaViz, MPI_COMM_WORLD, d, layout, cam.GetViewpoint(), result, local, &why);
+  const bool ok = Composite(CompositeMode::ParaViz, MPI_COMM_WORLD, d, layout, cam.GetViewpoint(),
+                            result, local, &why);
   if (!ok && Rank == layout.Root)
   {
     std::printf("  compositing (%s) failed: %s\n", SpanEncodingName(encoding), why.c_str());
@@ -95,11 +91,8 @@ bool CompositeCopy(const SubImage& rendered,
 }
 
 /// Renders the case on every rank (exact and approximate), composites, compares on the root.
-bool RunCase(const Case& c,
-  const CompositeLayout& layout,
-  const Options& opt,
-  SphereRenderer& renderer,
-  Outcome& out)
+bool RunCase(const Case& c, const CompositeLayout& layout, const Options& opt,
+             SphereRenderer& renderer, Outcome& out)
 {
   const Scene& scene = *c.Source;
   const Decomposition& d = scene.GetDecomposition();
@@ -117,8 +110,8 @@ bool RunCase(const Case& c,
   ok = ok && renderer.Render(c.Cam, own, approximate, false) ? 1 : 0;
   if (!ok)
   {
-    std::printf(
-      "rank %d: case %s: render failed: %s\n", Rank, c.Name.c_str(), renderer.GetError().c_str());
+    std::printf("rank %d: case %s: render failed: %s\n", Rank, c.Name.c_str(),
+                renderer.GetError().c_str());
   }
   int allOk = 0;
   MPI_Allreduce(&ok, &allOk, 1, MPI_INT, MPI_MIN, MPI_COMM_WORLD);
@@ -140,8 +133,8 @@ bool RunCase(const Case& c,
   SubImage reference;
   if (!renderer.Render(c.Cam, scene.GetAllAtoms(), reference, false))
   {
-    std::printf(
-      "  case %s: reference render failed: %s\n", c.Name.c_str(), renderer.GetError().c_str());
+    std::printf("  case %s: reference render failed: %s\n", c.Name.c_str(),
+                renderer.GetError().c_str());
     return false;
   }
   if (!opt.SaveDirectory.empty())
@@ -160,26 +153,17 @@ bool RunCase(const Case& c,
   out.ApproximateDiff = approx.DifferingPixels;
   std::printf("  %-20s %3dx%-3d atoms %5zu ghosts %5lld covered %5lld | exact diff span %lld runs "
               "%lld | approximate diff %lld\n",
-    c.Name.c_str(),
-    W,
-    H,
-    scene.GetAllAtoms().Size(),
-    allGhosts,
-    covered,
-    span.DifferingPixels,
-    runs.DifferingPixels,
-    approx.DifferingPixels);
+              c.Name.c_str(), W, H, scene.GetAllAtoms().Size(), allGhosts, covered,
+              span.DifferingPixels, runs.DifferingPixels, approx.DifferingPixels);
   ROOT_CHECK(span.SameSize && runs.SameSize, "case %s: image sizes differ", c.Name.c_str());
-  ROOT_CHECK(span.Identical() && runs.Identical(),
+  ROOT_CHECK(
+    span.Identical() && runs.Identical(),
     "case %s: exact compositing differs from the serial render in %lld (span) / %lld (runs) "
     "pixels",
-    c.Name.c_str(),
-    span.DifferingPixels,
-    runs.DifferingPixels);
+    c.Name.c_str(), span.DifferingPixels, runs.DifferingPixels);
   ROOT_CHECK(covered >= 1 && covered >= c.MinCovered * reference.NumberOfPixels(),
-    "case %s: only %lld pixels covered, the view misses the atoms",
-    c.Name.c_str(),
-    covered);
+             "case %s: only %lld pixels covered, the view misses the atoms", c.Name.c_str(),
+             covered);
   ROOT_CHECK(Size == 1 || allGhosts > 0, "case %s: no ghost atoms at all", c.Name.c_str());
   return true;
 }
@@ -265,13 +249,12 @@ Camera AxisCamera(const Scene& s, int axis, bool parallel, double aspect)
 }
 
 /// Eye inside the domain at fractions `eye` of its bounds, looking at fractions `look`.
-Camera InsideCamera(const Scene& s,
-  const std::array<double, 3>& eye,
-  const std::array<double, 3>& look)
+Camera InsideCamera(const Scene& s, const std::array<double, 3>& eye,
+                    const std::array<double, 3>& look)
 {
   const std::array<double, 6> db = s.GetDecomposition().GetBounds();
-  return LookAt(
-    FractionPoint(db, eye), FractionPoint(db, look), { 0, 0, 1 }, 70, s.GetSphereBounds());
+  return LookAt(FractionPoint(db, eye), FractionPoint(db, look), { 0, 0, 1 }, 70,
+                s.GetSphereBounds());
 }
 
 /// The cameras that use the cut planes: eye on the split cut looking across it and along it.
@@ -346,9 +329,8 @@ std::vector<Case> MakeCases(const Scene& scene, const Scene& offsetScene, const 
 
   const std::array<double, 6> osb = offsetScene.GetSphereBounds();
   cases.push_back({ "offset-outside", &offsetScene, OrbitCamera(osb, 120, 30, 30) });
-  cases.push_back({ "offset-inside",
-    &offsetScene,
-    InsideCamera(offsetScene, { 0.61, 0.33, 0.47 }, { 0.1, 0.9, 0.7 }) });
+  cases.push_back({ "offset-inside", &offsetScene,
+                    InsideCamera(offsetScene, { 0.61, 0.33, 0.47 }, { 0.1, 0.9, 0.7 }) });
   AddCutPlaneCases("offset-", offsetScene, cases);
   cases.push_back({ "offset-parallel-z", &offsetScene, AxisCamera(offsetScene, 2, true, aspect) });
   cases.push_back(RayInPlaneCase("offset-", offsetScene, opt.Height));
@@ -370,11 +352,8 @@ std::vector<Case> MakeCases(const Scene& scene, const Scene& offsetScene, const 
  * and after): every cut has the same, known neighbourhood whatever the grid, with jittered A
  * spheres from both sides poking across it.
  */
-bool MakeStraddlingScene(const std::array<int, 3>& dims,
-  double offset,
-  const SceneParameters& params,
-  Decomposition& d,
-  Scene& scene)
+bool MakeStraddlingScene(const std::array<int, 3>& dims, double offset,
+                         const SceneParameters& params, Decomposition& d, Scene& scene)
 {
   std::array<std::vector<double>, 3> cuts = NonUniformCuts(dims, offset);
   if (!d.SetCuts(cuts) || !scene.Initialize(d, params))
@@ -408,9 +387,8 @@ int main(int argc, char** argv)
   {
     if (Rank == 0)
     {
-      std::fprintf(stderr,
-        "TestExactStraddle: %s\n",
-        parsed ? "the grid does not have one box per rank" : error.c_str());
+      std::fprintf(stderr, "TestExactStraddle: %s\n",
+                   parsed ? "the grid does not have one box per rank" : error.c_str());
     }
     MPI_Finalize();
     return 1;
@@ -447,26 +425,16 @@ int main(int argc, char** argv)
   MPI_Allreduce(&ok, &allOk, 1, MPI_INT, MPI_MIN, MPI_COMM_WORLD);
   if (!allOk)
   {
-    std::fprintf(stderr,
-      "rank %d: setup failed: %s%s%s\n",
-      Rank,
-      decomp.GetError().c_str(),
-      scene.GetError().c_str(),
-      renderer.GetError().c_str());
+    std::fprintf(stderr, "rank %d: setup failed: %s%s%s\n", Rank, decomp.GetError().c_str(),
+                 scene.GetError().c_str(), renderer.GetError().c_str());
     MPI_Finalize();
     return 1;
   }
   if (Rank == layout.Root)
   {
-    std::printf("TestExactStraddle: P=%d grid %dx%dx%d, %s BoxOfRank, image %dx%d, %s\n",
-      Size,
-      dims[0],
-      dims[1],
-      dims[2],
-      opt.Permute ? "rotated" : "identity",
-      opt.Width,
-      opt.Height,
-      renderer.GetGLInfo().c_str());
+    std::printf("TestExactStraddle: P=%d grid %dx%dx%d, %s BoxOfRank, image %dx%d, %s\n", Size,
+                dims[0], dims[1], dims[2], opt.Permute ? "rotated" : "identity", opt.Width,
+                opt.Height, renderer.GetGLInfo().c_str());
   }
 
   const std::vector<Case> cases = MakeCases(scene, offsetScene, opt);
@@ -484,8 +452,9 @@ int main(int argc, char** argv)
   if (Rank == layout.Root)
   {
     std::printf("  approximate mode (own atoms, no clip): %lld differing pixels over all cases\n",
-      approximateTotal);
-    ROOT_CHECK(Size == 1 || approximateTotal > 0,
+                approximateTotal);
+    ROOT_CHECK(
+      Size == 1 || approximateTotal > 0,
       "the approximate mode matched the serial render in every case: the scene does not test "
       "straddling spheres");
   }
@@ -493,10 +462,8 @@ int main(int argc, char** argv)
   MPI_Bcast(&verdict, 1, MPI_INT, layout.Root, MPI_COMM_WORLD);
   if (Rank == layout.Root)
   {
-    std::printf("TestExactStraddle: %zu cases, %d failed checks -> %s\n",
-      cases.size(),
-      verdict,
-      verdict == 0 ? "PASSED" : "FAILED");
+    std::printf("TestExactStraddle: %zu cases, %d failed checks -> %s\n", cases.size(), verdict,
+                verdict == 0 ? "PASSED" : "FAILED");
   }
   MPI_Finalize();
   return verdict == 0 ? 0 : 1;

@@ -73,10 +73,10 @@ void TestSilhouetteAndDepth(SphereRenderer& r, int W, int H)
   const int center = (H / 2) * W + W / 2;
   const double zw = f / (f - n) * (1 - n / (d - radius));
   CHECK(!IsEmptyPixel(img.Color[center]), "center pixel empty");
-  CHECK(
-    std::abs(img.Depth[center] - zw) < 2e-6, "center depth %.8f vs %.8f", img.Depth[center], zw);
-  CHECK(
-    (img.Color[center] >> 24) == 255, "alpha of a covered pixel is %u", img.Color[center] >> 24);
+  CHECK(std::abs(img.Depth[center] - zw) < 2e-6, "center depth %.8f vs %.8f", img.Depth[center],
+        zw);
+  CHECK((img.Color[center] >> 24) == 255, "alpha of a covered pixel is %u",
+        img.Color[center] >> 24);
   // Headlight on the sphere's front point: full diffuse + specular, so brighter than the color.
   CHECK((img.Color[center] & 0xff) >= 200, "center red %u", img.Color[center] & 0xffu);
   bool emptyOk = true;
@@ -89,10 +89,8 @@ void TestSilhouetteAndDepth(SphereRenderer& r, int W, int H)
   }
   CHECK(emptyOk, "empty pixels must be 0 with depth 1");
   CHECK(img.Begin < img.End && IsEmptyPixel(img.Color[img.Begin - 1]) &&
-      !IsEmptyPixel(img.Color[img.Begin]) && !IsEmptyPixel(img.Color[img.End - 1]),
-    "span [%d,%d)",
-    img.Begin,
-    img.End);
+          !IsEmptyPixel(img.Color[img.Begin]) && !IsEmptyPixel(img.Color[img.End - 1]),
+        "span [%d,%d)", img.Begin, img.End);
 
   // Determinism: the same call twice gives the same bytes.
   SubImage again;
@@ -108,22 +106,18 @@ void TestSilhouetteAndDepth(SphereRenderer& r, int W, int H)
   const long long coveredP = CountCoveredPixels(img);
   std::printf("parallel: covered %lld, analytic %.1f\n", coveredP, Pi * rp * rp);
   CHECK(std::abs(coveredP - Pi * rp * rp) <= Pi * rp + 4, "covered %lld", coveredP);
-  CHECK(std::abs(img.Depth[center] - (d - radius - n) / (f - n)) < 2e-6,
-    "parallel depth %.8f",
-    img.Depth[center]);
+  CHECK(std::abs(img.Depth[center] - (d - radius - n) / (f - n)) < 2e-6, "parallel depth %.8f",
+        img.Depth[center]);
 
   // A big sphere right in front of the eye: silhouette far larger than any point sprite
   // (hundreds of pixels of radius); the whole image is covered.
   CHECK(r.Render(OnAxis(1.5, angle, 0.1, 10), one, img, true), "%s", r.GetError().c_str());
   const double bigRho = std::tan(std::asin(radius / 1.5)) / pixel;
-  std::printf("near sphere: silhouette radius %.0f px, covered %lld of %d\n",
-    bigRho,
-    CountCoveredPixels(img),
-    W * H);
+  std::printf("near sphere: silhouette radius %.0f px, covered %lld of %d\n", bigRho,
+              CountCoveredPixels(img), W * H);
   CHECK(CountCoveredPixels(img) == static_cast<long long>(W) * H, "near sphere leaves holes");
-  CHECK(std::abs(img.Depth[center] - 10 / 9.9 * (1 - 0.1 / 0.5)) < 2e-6,
-    "near depth %.8f",
-    img.Depth[center]);
+  CHECK(std::abs(img.Depth[center] - 10 / 9.9 * (1 - 0.1 / 0.5)) < 2e-6, "near depth %.8f",
+        img.Depth[center]);
 
   // Cut by the near plane: the front cap is clipped away (no back faces), the rim remains.
   CHECK(r.Render(OnAxis(3.0, angle, 2.5, 10), one, img, true), "%s", r.GetError().c_str());
@@ -134,10 +128,10 @@ void TestSilhouetteAndDepth(SphereRenderer& r, int W, int H)
   Camera behind = OnAxis(5, angle, 1, 20);
   behind.FocalPoint = { 0, 0, 10 }; // looking away
   CHECK(r.Render(behind, one, img, true) && img.IsEmpty() && CountCoveredPixels(img) == 0,
-    "sphere behind the eye must not show");
+        "sphere behind the eye must not show");
   // The eye inside a sphere: the sphere is invisible (its front surface is behind the eye).
   CHECK(r.Render(OnAxis(0.5, angle, 0.01, 10), one, img, true) && img.IsEmpty(),
-    "eye inside the sphere");
+        "eye inside the sphere");
 }
 
 void TestPrecision(SphereRenderer& r)
@@ -156,10 +150,8 @@ void TestPrecision(SphereRenderer& r)
   SubImage i0, i1;
   CHECK(r.Render(c0, a0, i0, false) && r.Render(c1, a1, i1, false), "%s", r.GetError().c_str());
   ImageDifference diff = CompareImages(i0, i1);
-  std::printf("offset 1e7: %lld of %lld pixels differ (covered %lld)\n",
-    diff.DifferingPixels,
-    diff.Pixels,
-    CountCoveredPixels(i0));
+  std::printf("offset 1e7: %lld of %lld pixels differ (covered %lld)\n", diff.DifferingPixels,
+              diff.Pixels, CountCoveredPixels(i0));
   CHECK(CountCoveredPixels(i0) > i0.NumberOfPixels() / 20, "too few covered pixels");
   CHECK(diff.Fraction() <= 0.005, "offset image differs in %lld pixels", diff.DifferingPixels);
 
@@ -185,9 +177,9 @@ void TestPrecision(SphereRenderer& r)
       const bool b = r.Render(cam, a0, quads, true);
       r.SetPointSprites(true);
       CHECK(a && b && sprites.Color == quads.Color && sprites.Depth == quads.Depth &&
-          CountCoveredPixels(quads) > 0,
-        "point sprites and quads differ in %lld pixels",
-        CompareImages(sprites, quads).DifferingPixels);
+              CountCoveredPixels(quads) > 0,
+            "point sprites and quads differ in %lld pixels",
+            CompareImages(sprites, quads).DifferingPixels);
     }
   }
 
@@ -206,9 +198,7 @@ void TestPrecision(SphereRenderer& r)
   CHECK(r.Render(far, a0, i0, true) && r.Render(par, a0, i1, true), "%s", r.GetError().c_str());
   diff = CompareImages(i0, i1);
   std::printf("1e6 away vs parallel: %lld of %lld pixels differ (covered %lld)\n",
-    diff.DifferingPixels,
-    diff.Pixels,
-    CountCoveredPixels(i0));
+              diff.DifferingPixels, diff.Pixels, CountCoveredPixels(i0));
   CHECK(CountCoveredPixels(i0) > i0.NumberOfPixels() / 20, "too few covered pixels (far)");
   CHECK(diff.Fraction() <= 0.005, "far image differs in %lld pixels", diff.DifferingPixels);
   // Depth keeps resolving the scene 1e6 sizes away: the far image has many distinct depths.
@@ -223,7 +213,7 @@ void TestErrorsAndContexts(int W, int H)
   one.Add(0, 0, 0, 1, 255, 0, 0);
   SubImage img;
   CHECK(!r.Render(OnAxis(5, 30, 1, 10), one, img, false) && !r.GetError().empty(),
-    "render before Initialize must fail");
+        "render before Initialize must fail");
   CHECK(!r.Initialize(0, 10) && !r.GetError().empty(), "zero width must fail");
   CHECK(r.Initialize(W, H), "%s", r.GetError().c_str());
   Camera bad = OnAxis(5, 30, 1, 10);
@@ -238,8 +228,8 @@ void TestErrorsAndContexts(int W, int H)
   broken.Radii.push_back(1);
   CHECK(!r.Render(OnAxis(5, 30, 1, 10), broken, img, false), "inconsistent atoms must fail");
   CHECK(r.Render(OnAxis(5, 30, 1, 10), Atoms(), img, true) && img.IsEmpty() && img.Width == W &&
-      img.HasDepth(),
-    "no atoms: empty image");
+          img.HasDepth(),
+        "no atoms: empty image");
 
   // Two contexts in one process, used alternately, and a resize.
   SphereRenderer other;
@@ -252,7 +242,7 @@ void TestErrorsAndContexts(int W, int H)
   CHECK(r.Initialize(W + 10, H), "%s", r.GetError().c_str());
   r.Render(OnAxis(5, 30, 1, 10), one, c, false);
   CHECK(c.Width == W + 10 && CountCoveredPixels(c) == CountCoveredPixels(a),
-    "resize changed the sphere");
+        "resize changed the sphere");
 }
 
 void TestScene()
@@ -284,18 +274,13 @@ void TestScene()
       seen.insert(std::make_tuple(x[0], x[1], x[2]));
     }
   }
-  std::printf("scene: %zu atoms in %d boxes, lattice %dx%dx%d\n",
-    total,
-    d.GetNumberOfBoxes(),
-    s.GetLatticeDims()[0],
-    s.GetLatticeDims()[1],
-    s.GetLatticeDims()[2]);
+  std::printf("scene: %zu atoms in %d boxes, lattice %dx%dx%d\n", total, d.GetNumberOfBoxes(),
+              s.GetLatticeDims()[0], s.GetLatticeDims()[1], s.GetLatticeDims()[2]);
   CHECK(total == all.Size() && seen.size() == total, "box atoms do not partition the scene");
   CHECK(owned, "an atom is not in the box owning its center");
   CHECK(inside, "KeepInside let a sphere cross its box");
   CHECK(total > 0.6 * 500 * d.GetNumberOfBoxes() && total < 1.5 * 500 * d.GetNumberOfBoxes(),
-    "atom count %zu far from the target",
-    total);
+        "atom count %zu far from the target", total);
   Scene same, other;
   same.Initialize(d, p);
   SceneParameters q = p;
@@ -334,10 +319,7 @@ void TestScene()
   const int sites =
     straddle.GetLatticeDims()[0] * straddle.GetLatticeDims()[1] * straddle.GetLatticeDims()[2];
   CHECK(kept == static_cast<std::size_t>(sites) && crossing > 0,
-    "KeepInside=false: %zu atoms of %d sites, %zu crossing",
-    kept,
-    sites,
-    crossing);
+        "KeepInside=false: %zu atoms of %d sites, %zu crossing", kept, sites, crossing);
   // Bad input.
   q = p;
   q.AtomsPerBox = 0;
@@ -352,8 +334,8 @@ void TestOwnedRegionAndGhosts(double offset)
 {
   Decomposition d;
   d.SetCuts({ { { offset - 1, offset + 0.7, offset + 2.1, offset + 3 },
-    { offset, offset + 1.3, offset + 2.2 },
-    { offset - 0.5, offset + 0.4, offset + 1.5 } } });
+                { offset, offset + 1.3, offset + 2.2 },
+                { offset - 0.5, offset + 0.4, offset + 1.5 } } });
   std::uint64_t state = 12345;
   auto uniform = [&state]()
   {
@@ -384,12 +366,10 @@ void TestOwnedRegionAndGhosts(double offset)
     }
     misplaced += (inside != 1 || in != d.OwnerOf(p)) ? 1 : 0;
   }
-  CHECK(misplaced == 0,
-    "offset %g: %d points not in exactly the OwnerOf box's region",
-    offset,
-    misplaced);
+  CHECK(misplaced == 0, "offset %g: %d points not in exactly the OwnerOf box's region", offset,
+        misplaced);
   CHECK(d.OwnedRegion(0)[0] == -HUGE_VAL && d.OwnedRegion(d.GetNumberOfBoxes() - 1)[5] == HUGE_VAL,
-    "boundary faces must be unbounded");
+        "boundary faces must be unbounded");
 
   SceneParameters q;
   q.AtomsPerBox = 150;
@@ -430,18 +410,12 @@ void TestOwnedRegionAndGhosts(double offset)
       const double* p = &all.Positions[3 * i];
       missing += d2 <= double(all.Radii[i]) * all.Radii[i] && !listed.count({ p[0], p[1], p[2] });
     }
-    CHECK(prefix && !ownedGhost && listed.size() == with.Size() && missing == 0 &&
+    CHECK(
+      prefix && !ownedGhost && listed.size() == with.Size() && missing == 0 &&
         perAtom.Size() <= with.Size() && perAtom.Size() >= own.Size(),
       "offset %g box %d: own first %d, an own atom as ghost %d, %zu distinct of %zu, %zu reaching "
       "spheres missing, per-atom %zu",
-      offset,
-      b,
-      prefix,
-      ownedGhost,
-      listed.size(),
-      with.Size(),
-      missing,
-      perAtom.Size());
+      offset, b, prefix, ownedGhost, listed.size(), with.Size(), missing, perAtom.Size());
   }
   CHECK(ghostsTotal > 0, "no ghosts in a straddling scene");
 }
@@ -497,17 +471,12 @@ void TestBoxClip(SphereRenderer& r, double c)
                                             : (in[0] == in[1] || kept != whole.Color[i]);
     }
     CHECK(wrong == 0 && covered > 1000 && split[0] > 0 && split[1] > 0,
-      "clip at %g, %s: %lld of %lld covered pixels not drawn by exactly one box (%lld + %lld)",
-      c,
-      named.first.c_str(),
-      wrong,
-      covered,
-      split[0],
-      split[1]);
+          "clip at %g, %s: %lld of %lld covered pixels not drawn by exactly one box (%lld + %lld)",
+          c, named.first.c_str(), wrong, covered, split[0], split[1]);
   }
   std::array<double, 6> region;
   CHECK(!r.GetClipRegion(region) && !r.SetClipRegion({ { 0, NAN, 0, 1, 0, 1 } }),
-    "clip state / NaN bound");
+        "clip state / NaN bound");
 }
 
 void TestImageIO(SphereRenderer& r, const std::string& dir)
@@ -525,21 +494,21 @@ void TestImageIO(SphereRenderer& r, const std::string& dir)
   ToByteImage(img, bg, 3, expected);
   CHECK(ReadPNG(png, back, &err), "%s", err.c_str());
   CHECK(back.Width == img.Width && back.Height == img.Height && back.Channels == 3 &&
-      back.Pixels == expected.Pixels,
-    "PNG round trip differs");
+          back.Pixels == expected.Pixels,
+        "PNG round trip differs");
   // Top-left file pixel is the image's last row: empty there, so the background.
   CHECK(back.Pixels[0] == 7 && back.Pixels[1] == 8 && back.Pixels[2] == 9, "background");
   ByteImage rgba;
   ToByteImage(img, bg, 4, rgba);
   CHECK(WritePNG(png, rgba, &err) && ReadPNG(png, back, &err) && back.Channels == 4 &&
-      back.Pixels == rgba.Pixels,
-    "RGBA PNG round trip");
+          back.Pixels == rgba.Pixels,
+        "RGBA PNG round trip");
   std::FILE* fp = std::fopen(ppm.c_str(), "rb");
   char magic[3] = { 0, 0, 0 };
   int w = 0, h = 0, maxv = 0;
   CHECK(fp && std::fscanf(fp, "%2s %d %d %d", magic, &w, &h, &maxv) == 4 &&
-      std::string(magic) == "P6" && w == img.Width && h == img.Height && maxv == 255,
-    "PPM header");
+          std::string(magic) == "P6" && w == img.Width && h == img.Height && maxv == 255,
+        "PPM header");
   if (fp)
   {
     std::fclose(fp);

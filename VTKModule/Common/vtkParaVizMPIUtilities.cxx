@@ -112,7 +112,7 @@ long long GlobalSum(long long value, vtkMultiProcessController* controller)
 
 //------------------------------------------------------------------------------
 std::vector<std::string> AllGatherStrings(const std::string& mine,
-  vtkMultiProcessController* controller)
+                                          vtkMultiProcessController* controller)
 {
   const MPI_Comm comm = CollectiveComm(controller);
   if (comm == MPI_COMM_NULL)
@@ -131,8 +131,8 @@ std::vector<std::string> AllGatherStrings(const std::string& mine,
     total += lens[r];
   }
   std::vector<char> buffer(static_cast<size_t>(std::max(total, 1)));
-  MPI_Allgatherv(
-    mine.data(), len, MPI_CHAR, buffer.data(), lens.data(), displs.data(), MPI_CHAR, comm);
+  MPI_Allgatherv(mine.data(), len, MPI_CHAR, buffer.data(), lens.data(), displs.data(), MPI_CHAR,
+                 comm);
   std::vector<std::string> all(P);
   for (int r = 0; r < P; ++r)
   {
@@ -145,9 +145,8 @@ std::vector<std::string> AllGatherStrings(const std::string& mine,
 bool GlobalBounds(vtkPointSet* input, vtkMultiProcessController* controller, double bounds[6])
 {
   // mins and negated maxes, so a single MPI_MIN reduction does both.
-  double local[6] = {
-    VTK_DOUBLE_MAX, VTK_DOUBLE_MAX, VTK_DOUBLE_MAX, VTK_DOUBLE_MAX, VTK_DOUBLE_MAX, VTK_DOUBLE_MAX
-  };
+  double local[6] = { VTK_DOUBLE_MAX, VTK_DOUBLE_MAX, VTK_DOUBLE_MAX,
+                      VTK_DOUBLE_MAX, VTK_DOUBLE_MAX, VTK_DOUBLE_MAX };
   const vtkIdType n = input ? input->GetNumberOfPoints() : 0;
   for (vtkIdType i = 0; i < n; ++i)
   {

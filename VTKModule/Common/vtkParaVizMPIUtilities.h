@@ -37,26 +37,23 @@ PARAVIZCOMMON_EXPORT bool AllEqual(double value, vtkMultiProcessController* cont
 PARAVIZCOMMON_EXPORT long long GlobalSum(long long value, vtkMultiProcessController* controller);
 
 /// Every rank's `mine`, indexed by rank.
-PARAVIZCOMMON_EXPORT std::vector<std::string> AllGatherStrings(const std::string& mine,
-  vtkMultiProcessController* controller);
+PARAVIZCOMMON_EXPORT std::vector<std::string> AllGatherStrings(
+  const std::string& mine, vtkMultiProcessController* controller);
 
 /// Replaces `data` on every rank by rank `root`'s (two broadcasts: the size, then the bytes;
 /// messages over 2 GiB are sent in pieces).
-PARAVIZCOMMON_EXPORT void BroadcastString(std::string& data,
-  int root,
-  vtkMultiProcessController* controller);
+PARAVIZCOMMON_EXPORT void BroadcastString(std::string& data, int root,
+                                          vtkMultiProcessController* controller);
 
 /// Global bounds xmin xmax ymin ymax zmin zmax of the finite points of `input` (may be null)
 /// over all ranks. False when there is no finite point anywhere.
-PARAVIZCOMMON_EXPORT bool GlobalBounds(vtkPointSet* input,
-  vtkMultiProcessController* controller,
-  double bounds[6]);
+PARAVIZCOMMON_EXPORT bool GlobalBounds(vtkPointSet* input, vtkMultiProcessController* controller,
+                                       double bounds[6]);
 
 /// Global maximum of the finite values of the 1-component point array `name` of `input`
 /// (may be null); -1 when the array is absent everywhere.
-PARAVIZCOMMON_EXPORT double GlobalArrayMax(vtkPointSet* input,
-  const char* name,
-  vtkMultiProcessController* controller);
+PARAVIZCOMMON_EXPORT double GlobalArrayMax(vtkPointSet* input, const char* name,
+                                           vtkMultiProcessController* controller);
 } // namespace mpiutil
 } // namespace paraviz
 

@@ -159,10 +159,8 @@ private:
   bool ParseRadiusRules(paraviz::radius::Rules& rules, std::string& error);
   /// Gives every atom of `local` (this rank's share) its "radius"; piece 0 warns once about the
   /// types that fell to the default radius. Collective over `parallel` when it is not null.
-  void AddRadius(vtkPolyData* local,
-    const paraviz::radius::Rules& rules,
-    vtkMultiProcessController* parallel,
-    int piece);
+  void AddRadius(vtkPolyData* local, const paraviz::radius::Rules& rules,
+                 vtkMultiProcessController* parallel, int piece);
 #endif
 
   struct vtkInternals;

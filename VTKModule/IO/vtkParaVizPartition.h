@@ -59,10 +59,10 @@
  * field data (paraviz::metadata::AttachGhostStatistics), from where the ParaViz Render View
  * reports them per frame (ghost_atoms, ghost_exchange_s).
  *
- * The static helpers Redistribute, ExtractBox and PadBounds (not wrapped) are shared with the ParaViz readers
- * (vtkParaVizAtomReader), which use the same code to finish a parallel read with the atoms of
- * their own box. The collective helpers they use (AllTrue, GlobalBounds, GlobalArrayMax, ...) are
- * in paraviz::mpiutil (ParaViz::Common, vtkParaVizMPIUtilities.h).
+ * The static helpers Redistribute, ExtractBox and PadBounds (not wrapped) are shared with the
+ * ParaViz readers (vtkParaVizAtomReader), which use the same code to finish a parallel read with
+ * the atoms of their own box. The collective helpers they use (AllTrue, GlobalBounds,
+ * GlobalArrayMax, ...) are in paraviz::mpiutil (ParaViz::Common, vtkParaVizMPIUtilities.h).
  */
 #ifndef vtkParaVizPartition_h
 #define vtkParaVizPartition_h
@@ -189,14 +189,10 @@ public:
    * stays), so that at the peak input and output overlap by one array, not by all of them. The
    * exchange never holds a full-size send buffer (an array travels in rounds of a few MiB).
    */
-  static bool Redistribute(vtkPointSet* input,
-    const paraviz::Decomposition& d,
-    vtkMultiProcessController* controller,
-    vtkPolyData* output,
-    std::string& error,
-    ExchangeResult* result = nullptr,
-    double ghostWidth = 0.0,
-    bool releaseInput = false);
+  static bool Redistribute(vtkPointSet* input, const paraviz::Decomposition& d,
+                           vtkMultiProcessController* controller, vtkPolyData* output,
+                           std::string& error, ExchangeResult* result = nullptr,
+                           double ghostWidth = 0.0, bool releaseInput = false);
 
   /**
    * Collective over `controller`. For points that stay where a simulation put them (in situ):
@@ -209,14 +205,10 @@ public:
    * in total, each part by the box it lies in, and no owned point moves. Output and errors as
    * Redistribute (the output always has the ghost array when ghostWidth > 0).
    */
-  static bool AddGhosts(vtkPointSet* input,
-    const paraviz::Decomposition& d,
-    const std::vector<int>& boxOfRank,
-    vtkMultiProcessController* controller,
-    vtkPolyData* output,
-    std::string& error,
-    ExchangeResult* result = nullptr,
-    double ghostWidth = 0.0);
+  static bool AddGhosts(vtkPointSet* input, const paraviz::Decomposition& d,
+                        const std::vector<int>& boxOfRank, vtkMultiProcessController* controller,
+                        vtkPolyData* output, std::string& error, ExchangeResult* result = nullptr,
+                        double ghostWidth = 0.0);
 
   /**
    * Not collective (for a piece that holds every atom, e.g. a serial read): writes into `output`
@@ -225,14 +217,9 @@ public:
    * Input ghosts are dropped. False with `error` for an invalid d or box. releaseInput: as for
    * Redistribute.
    */
-  static bool ExtractBox(vtkPointSet* input,
-    const paraviz::Decomposition& d,
-    int box,
-    double ghostWidth,
-    vtkPolyData* output,
-    std::string& error,
-    ExchangeResult* result = nullptr,
-    bool releaseInput = false);
+  static bool ExtractBox(vtkPointSet* input, const paraviz::Decomposition& d, int box,
+                         double ghostWidth, vtkPolyData* output, std::string& error,
+                         ExchangeResult* result = nullptr, bool releaseInput = false);
 
   /**
    * Collective over `controller` (null: this rank alone, e.g. a serial read where every piece
@@ -241,9 +228,10 @@ public:
    * point of `input` on every rank (k such that at most paraviz::balance::MaxSample points are
    * gathered, on every rank). False with `error`.
    */
-  static bool BalancedDecomposition(vtkPointSet* input, int balance,
-    const std::array<int, 3>& dims, int boxes, const std::array<double, 6>& bounds,
-    vtkMultiProcessController* controller, paraviz::Decomposition& d, std::string& error);
+  static bool BalancedDecomposition(vtkPointSet* input, int balance, const std::array<int, 3>& dims,
+                                    int boxes, const std::array<double, 6>& bounds,
+                                    vtkMultiProcessController* controller,
+                                    paraviz::Decomposition& d, std::string& error);
 
   /// Widens empty axes (min >= max) of finite bounds by 0.5 on each side, in place.
   static void PadBounds(double bounds[6]);

@@ -23,7 +23,7 @@ void vtkPVParaVizStatisticsInformation::CopyFromObject(vtkObject* object)
   if (!view)
   {
     vtkErrorMacro("Expected a vtkParaVizRenderView, got "
-      << (object ? object->GetClassName() : "(none)"));
+                  << (object ? object->GetClassName() : "(none)"));
     this->Statistics.clear();
     return;
   }
@@ -44,8 +44,7 @@ void vtkPVParaVizStatisticsInformation::AddInformation(vtkPVInformation* other)
 void vtkPVParaVizStatisticsInformation::CopyToStream(vtkClientServerStream* stream)
 {
   stream->Reset();
-  *stream << vtkClientServerStream::Reply << this->Statistics.c_str()
-          << vtkClientServerStream::End;
+  *stream << vtkClientServerStream::Reply << this->Statistics.c_str() << vtkClientServerStream::End;
 }
 
 //------------------------------------------------------------------------------

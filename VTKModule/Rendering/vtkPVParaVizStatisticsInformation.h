@@ -9,8 +9,8 @@
 #ifndef vtkPVParaVizStatisticsInformation_h
 #define vtkPVParaVizStatisticsInformation_h
 
-#include "vtkPVInformation.h"
 #include "ParaVizRenderingModule.h" // for export macro
+#include "vtkPVInformation.h"
 
 #include <string> // for std::string
 

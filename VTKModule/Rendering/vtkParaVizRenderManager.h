@@ -18,8 +18,8 @@
 #ifndef vtkParaVizRenderManager_h
 #define vtkParaVizRenderManager_h
 
-#include "vtkParallelRenderManager.h"
 #include "ParaVizRenderingModule.h" // for export macro
+#include "vtkParallelRenderManager.h"
 
 #include <string> // for std::string
 
@@ -70,7 +70,10 @@ public:
   int SetDecompositionFromLocalBounds(const double bounds[6]);
 
   /// Where the boxes came from, or why there are none.
-  const char* GetPartitionStatus() { return this->PartitionStatus.c_str(); }
+  const char* GetPartitionStatus()
+  {
+    return this->PartitionStatus.c_str();
+  }
 
   /// Last frame's statistics (complete on the root), "key=value" pairs.
   const char* GetLastFrameStatistics();

@@ -8,8 +8,8 @@
  * depth. It is the "ParaViz Spheres" entry of the Representation combo box
  * (Plugin/ParaVizRepresentations.xml extends ParaView's GeometryRepresentation with it). The radius
  * comes from a point array (SetSphereRadiusArray, "radius" by default when the data has it) or is
- * the constant SetSphereRadius. Bad radii (zero, negative, NaN, infinite) are refused by the mapper with an
- * error naming the array and the count. No LOD (decimation would drop spheres).
+ * the constant SetSphereRadius. Bad radii (zero, negative, NaN, infinite) are refused by the mapper
+ * with an error naming the array and the count. No LOD (decimation would drop spheres).
  *
  * In the ParaViz Render View, on a rank whose point data carries ghost atoms (VTK's ghost array,
  * vtkDataSetAttributes::GhostArrayName()) and ParaViz decomposition metadata

@@ -41,7 +41,7 @@ void vtkParaVizSynchronizedRenderer::InitializeParaViz(vtkPVSession* session)
   vtkProcessModule* pm = vtkProcessModule::GetProcessModule();
   const auto type = vtkProcessModule::GetProcessType();
   if (type != vtkProcessModule::PROCESS_SERVER && type != vtkProcessModule::PROCESS_BATCH &&
-    type != vtkProcessModule::PROCESS_RENDER_SERVER)
+      type != vtkProcessModule::PROCESS_RENDER_SERVER)
   {
     return; // the client and the data server do not composite
   }
@@ -66,8 +66,7 @@ void vtkParaVizSynchronizedRenderer::InitializeParaViz(vtkPVSession* session)
   {
     // One rank: ParaView creates no parallel synchronizer; ours composites over one rank so
     // that the same code path (and statistics) serve every rank count.
-    sync->SetWriteBackImages(
-      type == vtkProcessModule::PROCESS_BATCH && pm->GetPartitionId() == 0);
+    sync->SetWriteBackImages(type == vtkProcessModule::PROCESS_BATCH && pm->GetPartitionId() == 0);
     sync->SetAutomaticEventHandling(this->CSSynchronizer == nullptr);
   }
   sync->SetImageReductionFactor(this->ImageReductionFactor);
@@ -92,9 +91,9 @@ void vtkParaVizSynchronizedRenderer::SetUseParaViz(bool use)
   {
     use = false; // nothing to composite on this process
   }
-  vtkSynchronizedRenderers* target =
-    use ? static_cast<vtkSynchronizedRenderers*>(this->ImageCompositor)
-        : this->DefaultSynchronizer.GetPointer();
+  vtkSynchronizedRenderers* target = use
+    ? static_cast<vtkSynchronizedRenderers*>(this->ImageCompositor)
+    : this->DefaultSynchronizer.GetPointer();
   this->UseParaViz = use;
   if (target == this->ParallelSynchronizer)
   {

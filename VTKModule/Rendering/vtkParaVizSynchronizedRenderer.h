@@ -13,9 +13,9 @@
 #ifndef vtkParaVizSynchronizedRenderer_h
 #define vtkParaVizSynchronizedRenderer_h
 
-#include "vtkPVSynchronizedRenderer.h"
 #include "ParaVizRenderingModule.h" // for export macro
-#include "vtkSmartPointer.h"       // for vtkSmartPointer
+#include "vtkPVSynchronizedRenderer.h"
+#include "vtkSmartPointer.h" // for vtkSmartPointer
 
 class vtkParaVizImageCompositor;
 class vtkPVSession;

@@ -44,10 +44,10 @@ std::string Pairs(const std::string& list)
 /// LAMMPS switches that take no value, one, or a variable count (-var NAME V1 V2 ...).
 int LAMMPSValues(const std::string& flag)
 {
-  static const std::set<std::string> none{ "-nocite", "-nc", "-nonbuf", "-nb", "-help",
-    "-skiprun", "-sr" };
-  static const std::set<std::string> two{ "-partition", "-p", "-reorder", "-ro", "-restart2data",
-    "-r2data", "-restart2dump", "-r2dump" };
+  static const std::set<std::string> none{ "-nocite", "-nc",      "-nonbuf", "-nb",
+                                           "-help",   "-skiprun", "-sr" };
+  static const std::set<std::string> two{ "-partition",    "-p",      "-reorder",      "-ro",
+                                          "-restart2data", "-r2data", "-restart2dump", "-r2dump" };
   if (none.count(flag))
   {
     return 0;
@@ -59,7 +59,8 @@ int LAMMPSValues(const std::string& flag)
 std::string Parse(int argc, const char* const* argv, Options& options)
 {
   std::ostringstream why;
-  auto value = [&](int& i, const std::string& flag, std::string& out) -> bool {
+  auto value = [&](int& i, const std::string& flag, std::string& out) -> bool
+  {
     if (i + 1 >= argc)
     {
       why << flag << " needs a value";
@@ -192,7 +193,8 @@ std::string TypeRadiusTable(const Options& options, int ntypes, std::vector<doub
   if (!rules.Parse(options.TypeElements, options.TypeRadii, options.RadiusScale, error))
   {
     // The reader's property names, as the user typed them here.
-    for (const auto& r : { std::make_pair(std::string("TypeElements"), std::string("-elements")),
+    for (const auto& r :
+         { std::make_pair(std::string("TypeElements"), std::string("-elements")),
            std::make_pair(std::string("TypeRadii"), std::string("-radius")),
            std::make_pair(std::string("RadiusScale"), std::string("-radius-scale")) })
     {
@@ -291,8 +293,9 @@ std::vector<Command> Commands(const std::string& text)
 
 bool NeedsTheFix(const std::string& word)
 {
-  static const std::set<std::string> flow{ "run", "minimize", "rerun", "label", "jump", "next",
-    "if", "include", "clear", "python", "temper", "prd", "tad", "neb" };
+  static const std::set<std::string> flow{ "run",    "minimize", "rerun",   "label", "jump",
+                                           "next",   "if",       "include", "clear", "python",
+                                           "temper", "prd",      "tad",     "neb" };
   return flow.count(word) > 0;
 }
 

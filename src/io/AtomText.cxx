@@ -169,7 +169,7 @@ bool LineIndex::SeekTo(LineReader& reader, long long k) const
 {
   const long long block = k / Stride;
   if (k < 0 || block >= static_cast<long long>(this->Offsets.size()) ||
-    !reader.Seek(this->Offsets[static_cast<size_t>(block)], this->FirstLine + block * Stride))
+      !reader.Seek(this->Offsets[static_cast<size_t>(block)], this->FirstLine + block * Stride))
   {
     return false;
   }
@@ -312,9 +312,8 @@ bool ParseLogical(const Token& t, int& value)
 }
 
 //------------------------------------------------------------------------------
-bool ParseKeyValues(const std::string& c,
-  std::map<std::string, std::string>& values,
-  std::string& why)
+bool ParseKeyValues(const std::string& c, std::map<std::string, std::string>& values,
+                    std::string& why)
 {
   size_t i = 0;
   const size_t n = c.size();
@@ -510,17 +509,15 @@ std::string FileScan::Found() const
 }
 
 //------------------------------------------------------------------------------
-bool FileScan::NextAtomLine(LineIndex& index,
-  long long k,
-  const std::string& context,
-  const char*& text,
-  size_t& length)
+bool FileScan::NextAtomLine(LineIndex& index, long long k, const std::string& context,
+                            const char*& text, size_t& length)
 {
   if (!this->Reader.Next(text, length))
   {
     return this->FailAtEnd(this->Reader.GetLineNumber() + 1,
-      "unexpected end of file after " + std::to_string(k) + " of " +
-        std::to_string(index.GetNumberOfLines()) + " atom lines (" + context + ")");
+                           "unexpected end of file after " + std::to_string(k) + " of " +
+                             std::to_string(index.GetNumberOfLines()) + " atom lines (" + context +
+                             ")");
   }
   index.Record(k, this->Reader.GetOffset());
   if (k + 1 == index.GetNumberOfLines())
@@ -614,13 +611,12 @@ bool AllNumbers(const std::vector<std::string>& words)
 
 /// PLOT3D ASCII multi-grid: the count is the number of grids, the next line their dimensions
 /// (2 or 3 positive integers per grid, or one grid's per line), then numbers.
-bool LooksLikePLOT3D(long long grids,
-  const std::vector<std::string>& second,
-  const std::vector<std::string>& third)
+bool LooksLikePLOT3D(long long grids, const std::vector<std::string>& second,
+                     const std::vector<std::string>& third)
 {
   const long long n = static_cast<long long>(second.size());
-  const bool dimensions = AllPositiveIntegers(second) &&
-    (n == 2 || n == 3 || n == 2 * grids || n == 3 * grids);
+  const bool dimensions =
+    AllPositiveIntegers(second) && (n == 2 || n == 3 || n == 2 * grids || n == 3 * grids);
   return dimensions && AllNumbers(third);
 }
 } // namespace

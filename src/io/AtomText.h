@@ -100,12 +100,12 @@ private:
 class Packer
 {
 public:
-  template<typename T>
+  template <typename T>
   void Io(const T& v)
   {
     this->Put(v);
   }
-  template<typename T>
+  template <typename T>
   void Put(const T& v)
   {
     static_assert(std::is_trivially_copyable<T>::value, "Put: plain values only");
@@ -116,7 +116,7 @@ public:
     this->Put(static_cast<unsigned long long>(s.size()));
     this->Data.append(s);
   }
-  template<typename T>
+  template <typename T>
   void Put(const std::vector<T>& v)
   {
     this->Put(static_cast<unsigned long long>(v.size()));
@@ -136,12 +136,12 @@ public:
     : Data(data)
   {
   }
-  template<typename T>
+  template <typename T>
   void Io(T& v)
   {
     this->Get(v);
   }
-  template<typename T>
+  template <typename T>
   void Get(T& v)
   {
     static_assert(std::is_trivially_copyable<T>::value, "Get: plain values only");
@@ -159,7 +159,7 @@ public:
       s.assign(this->Data, this->Position - n, n);
     }
   }
-  template<typename T>
+  template <typename T>
   void Get(std::vector<T>& v)
   {
     unsigned long long n = 0;
@@ -191,7 +191,7 @@ private:
 };
 
 /// Packs the items of `v`, each with `transfer(packer, item)`, after their count.
-template<typename T, typename F>
+template <typename T, typename F>
 void TransferAll(Packer& p, const std::vector<T>& v, F transfer)
 {
   p.Put(static_cast<unsigned long long>(v.size()));
@@ -202,7 +202,7 @@ void TransferAll(Packer& p, const std::vector<T>& v, F transfer)
 }
 
 /// Unpacks what TransferAll(Packer&, ...) wrote into `v`.
-template<typename T, typename F>
+template <typename T, typename F>
 void TransferAll(Unpacker& u, std::vector<T>& v, F transfer)
 {
   unsigned long long n = 0;
@@ -283,9 +283,8 @@ bool ParseLogical(const Token& t, int& value);
  * an empty value). Keys are lower-cased (extended XYZ keys are case-insensitive); a later key
  * replaces an earlier one. False with `why` set on an unterminated quote.
  */
-bool ParseKeyValues(const std::string& line,
-  std::map<std::string, std::string>& values,
-  std::string& why);
+bool ParseKeyValues(const std::string& line, std::map<std::string, std::string>& values,
+                    std::string& why);
 
 /**
  * The state of one indexing pass over a text file, for the readers' indexers to derive from:
@@ -337,14 +336,11 @@ public:
   std::shared_ptr<GzipIndex> GetGzipIndex() const { return this->Reader.GetGzipIndex(); }
   /**
    * Reads line k of the block of lines that `index` describes into `text` / `length` and records
-   * its offset (and the block's end after its last line). False at end of file, with the error "unexpected end of file after k of N atom
-   * lines (<context>)" (Truncated).
+   * its offset (and the block's end after its last line). False at end of file, with the error
+   * "unexpected end of file after k of N atom lines (<context>)" (Truncated).
    */
-  bool NextAtomLine(LineIndex& index,
-    long long k,
-    const std::string& context,
-    const char*& text,
-    size_t& length);
+  bool NextAtomLine(LineIndex& index, long long k, const std::string& context, const char*& text,
+                    size_t& length);
 
 protected:
   const std::string& File;

@@ -43,11 +43,8 @@ std::vector<int> GhostSourceBoxes(const Decomposition& d, int box, double ghostW
  * Copies are exact (same double positions), in the order of `candidates`. Returns the number of
  * ghosts appended.
  */
-std::size_t AppendGhostAtoms(const Decomposition& d,
-  int box,
-  const Atoms& candidates,
-  double ghostWidth,
-  Atoms& out);
+std::size_t AppendGhostAtoms(const Decomposition& d, int box, const Atoms& candidates,
+                             double ghostWidth, Atoms& out);
 
 } // namespace paraviz
 

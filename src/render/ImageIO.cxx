@@ -38,9 +38,8 @@ uint32_t GetU32(const unsigned char* p)
   return (uint32_t(p[0]) << 24) | (uint32_t(p[1]) << 16) | (uint32_t(p[2]) << 8) | uint32_t(p[3]);
 }
 
-void PutChunk(std::vector<unsigned char>& out,
-  const char type[4],
-  const std::vector<unsigned char>& data)
+void PutChunk(std::vector<unsigned char>& out, const char type[4],
+              const std::vector<unsigned char>& data)
 {
   PutU32(out, static_cast<uint32_t>(data.size()));
   const std::size_t start = out.size();
@@ -127,13 +126,11 @@ long long CountCoveredPixels(const SubImage& image)
   return n;
 }
 
-bool ToByteImage(const SubImage& image,
-  const std::array<unsigned char, 3>& background,
-  int channels,
-  ByteImage& out)
+bool ToByteImage(const SubImage& image, const std::array<unsigned char, 3>& background,
+                 int channels, ByteImage& out)
 {
   if ((channels != 3 && channels != 4) || image.Width < 0 || image.Height < 0 ||
-    image.Color.size() != static_cast<std::size_t>(image.Width) * image.Height)
+      image.Color.size() != static_cast<std::size_t>(image.Width) * image.Height)
   {
     return false;
   }
@@ -170,7 +167,7 @@ bool ToByteImage(const SubImage& image,
 bool WritePNG(const std::string& fileName, const ByteImage& image, std::string* error)
 {
   if ((image.Channels != 3 && image.Channels != 4) || image.Width < 1 || image.Height < 1 ||
-    image.Pixels.size() != static_cast<std::size_t>(image.Width) * image.Height * image.Channels)
+      image.Pixels.size() != static_cast<std::size_t>(image.Width) * image.Height * image.Channels)
   {
     return Fail(error, "WritePNG: invalid image (need width, height >= 1, 3 or 4 channels)");
   }
@@ -220,7 +217,7 @@ bool WritePNG(const std::string& fileName, const ByteImage& image, std::string* 
 bool WritePPM(const std::string& fileName, const ByteImage& image, std::string* error)
 {
   if ((image.Channels != 3 && image.Channels != 4) || image.Width < 1 || image.Height < 1 ||
-    image.Pixels.size() != static_cast<std::size_t>(image.Width) * image.Height * image.Channels)
+      image.Pixels.size() != static_cast<std::size_t>(image.Width) * image.Height * image.Channels)
   {
     return Fail(error, "WritePPM: invalid image (need width, height >= 1, 3 or 4 channels)");
   }
@@ -233,7 +230,7 @@ bool WritePPM(const std::string& fileName, const ByteImage& image, std::string* 
   if (image.Channels == 3)
   {
     out.write(reinterpret_cast<const char*>(image.Pixels.data()),
-      static_cast<std::streamsize>(image.Pixels.size()));
+              static_cast<std::streamsize>(image.Pixels.size()));
   }
   else
   {
@@ -252,10 +249,8 @@ bool WritePPM(const std::string& fileName, const ByteImage& image, std::string* 
   return true;
 }
 
-bool WriteImage(const std::string& fileName,
-  const SubImage& image,
-  const std::array<unsigned char, 3>& background,
-  std::string* error)
+bool WriteImage(const std::string& fileName, const SubImage& image,
+                const std::array<unsigned char, 3>& background, std::string* error)
 {
   ByteImage bytes;
   if (!ToByteImage(image, background, 3, bytes))
@@ -280,8 +275,8 @@ bool ReadPNG(const std::string& fileName, ByteImage& image, std::string* error)
   {
     return Fail(error, "ReadPNG: cannot open '" + fileName + "'");
   }
-  const std::vector<unsigned char> file(
-    (std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::vector<unsigned char> file((std::istreambuf_iterator<char>(in)),
+                                        std::istreambuf_iterator<char>());
   if (file.size() < 8 || std::memcmp(file.data(), PngSignature, 8) != 0)
   {
     return Fail(error, "ReadPNG: '" + fileName + "' is not a PNG file");
@@ -349,17 +344,17 @@ bool ReadPNG(const std::string& fileName, ByteImage& image, std::string* error)
       break;
   }
   if (depth != 8 || inChannels == 0 || interlace != 0 || width == 0 || height == 0 ||
-    width > 65536 || height > 65536)
+      width > 65536 || height > 65536)
   {
     return Fail(error,
-      "ReadPNG: unsupported PNG '" + fileName +
-        "' (only 8-bit gray/RGB/gray+alpha/RGBA, non-interlaced)");
+                "ReadPNG: unsupported PNG '" + fileName +
+                  "' (only 8-bit gray/RGB/gray+alpha/RGBA, non-interlaced)");
   }
   const std::size_t rowBytes = static_cast<std::size_t>(width) * inChannels;
   std::vector<unsigned char> raw((rowBytes + 1) * height);
   uLongf rawSize = static_cast<uLongf>(raw.size());
   if (uncompress(raw.data(), &rawSize, z.data(), static_cast<uLong>(z.size())) != Z_OK ||
-    rawSize != raw.size())
+      rawSize != raw.size())
   {
     return Fail(error, "ReadPNG: corrupt image data in '" + fileName + "'");
   }

@@ -44,10 +44,8 @@ struct ByteImage
  * channels 4 the RGBA bytes are kept as they are. Returns false for channels other than 3 or 4 or
  * an image whose Color array does not match its size.
  */
-bool ToByteImage(const SubImage& image,
-  const std::array<unsigned char, 3>& background,
-  int channels,
-  ByteImage& out);
+bool ToByteImage(const SubImage& image, const std::array<unsigned char, 3>& background,
+                 int channels, ByteImage& out);
 
 /// Writes an 8-bit RGB or RGBA PNG (zlib-compressed, filter type 0). False with *error on failure.
 bool WritePNG(const std::string& fileName, const ByteImage& image, std::string* error = nullptr);
@@ -55,10 +53,8 @@ bool WritePNG(const std::string& fileName, const ByteImage& image, std::string* 
 bool WritePPM(const std::string& fileName, const ByteImage& image, std::string* error = nullptr);
 
 /// Convenience: SubImage over a background, format chosen by the extension (.png or .ppm).
-bool WriteImage(const std::string& fileName,
-  const SubImage& image,
-  const std::array<unsigned char, 3>& background,
-  std::string* error = nullptr);
+bool WriteImage(const std::string& fileName, const SubImage& image,
+                const std::array<unsigned char, 3>& background, std::string* error = nullptr);
 
 /**
  * Reads a PNG of 8-bit gray, gray+alpha, RGB or RGBA, non-interlaced (what WritePNG and most tools

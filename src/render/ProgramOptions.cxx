@@ -23,84 +23,84 @@ ProgramOptions::ProgramOptions(std::string program, std::string usageLine)
 {
 }
 
-void ProgramOptions::AddFlag(
-  const std::string& name, const std::string& help, std::function<void()> set)
+void ProgramOptions::AddFlag(const std::string& name, const std::string& help,
+                             std::function<void()> set)
 {
   this->Options.push_back(Option{ name, std::string(), help, std::move(set), nullptr });
 }
 
-void ProgramOptions::AddValue(
-  const std::string& name, const std::string& valueName, const std::string& help, ValueParser parse)
+void ProgramOptions::AddValue(const std::string& name, const std::string& valueName,
+                              const std::string& help, ValueParser parse)
 {
   this->Options.push_back(Option{ name, valueName, help, nullptr, std::move(parse) });
 }
 
 void ProgramOptions::AddInt(const std::string& name, const std::string& valueName,
-  const std::string& help, int& target, int minimum, int maximum)
+                            const std::string& help, int& target, int minimum, int maximum)
 {
   this->AddValue(name, valueName, help,
-    [name, &target, minimum, maximum](const std::string& v)
-    {
-      int x = 0;
-      if (!ParseInt(v, x) || x < minimum || x > maximum)
-      {
-        return name + " needs an integer in [" + std::to_string(minimum) + ", " +
-          std::to_string(maximum) + "]";
-      }
-      target = x;
-      return std::string();
-    });
+                 [name, &target, minimum, maximum](const std::string& v)
+                 {
+                   int x = 0;
+                   if (!ParseInt(v, x) || x < minimum || x > maximum)
+                   {
+                     return name + " needs an integer in [" + std::to_string(minimum) + ", " +
+                       std::to_string(maximum) + "]";
+                   }
+                   target = x;
+                   return std::string();
+                 });
 }
 
 void ProgramOptions::AddDouble(const std::string& name, const std::string& valueName,
-  const std::string& help, double& target, double minimum)
+                               const std::string& help, double& target, double minimum)
 {
   this->AddValue(name, valueName, help,
-    [name, &target, minimum](const std::string& v)
-    {
-      double x = 0;
-      if (!ParseDouble(v, x) || !(x >= minimum))
-      {
-        std::ostringstream why;
-        why << name << " needs a number >= " << minimum;
-        return why.str();
-      }
-      target = x;
-      return std::string();
-    });
+                 [name, &target, minimum](const std::string& v)
+                 {
+                   double x = 0;
+                   if (!ParseDouble(v, x) || !(x >= minimum))
+                   {
+                     std::ostringstream why;
+                     why << name << " needs a number >= " << minimum;
+                     return why.str();
+                   }
+                   target = x;
+                   return std::string();
+                 });
 }
 
 void ProgramOptions::AddString(const std::string& name, const std::string& valueName,
-  const std::string& help, std::string& target)
+                               const std::string& help, std::string& target)
 {
   this->AddValue(name, valueName, help,
-    [name, &target](const std::string& v)
-    {
-      if (v.empty())
-      {
-        return name + " needs a file name";
-      }
-      target = v;
-      return std::string();
-    });
+                 [name, &target](const std::string& v)
+                 {
+                   if (v.empty())
+                   {
+                     return name + " needs a file name";
+                   }
+                   target = v;
+                   return std::string();
+                 });
 }
 
-void ProgramOptions::AddGrid(
-  const std::string& name, const std::string& help, std::array<int, 3>& target)
+void ProgramOptions::AddGrid(const std::string& name, const std::string& help,
+                             std::array<int, 3>& target)
 {
   this->AddValue(name, "PxxPyxPz", help,
-    [name, &target](const std::string& v)
-    {
-      int px = 0, py = 0, pz = 0;
-      char tail = 0;
-      if (std::sscanf(v.c_str(), "%dx%dx%d%c", &px, &py, &pz, &tail) != 3 || px < 1 || py < 1 ||
-        pz < 1)
-      {
-        return name + " needs PxxPyxPz, e.g. 2x2x1";
-      }
-      target = { { px, py, pz } };
-      return std::string();
-    });
+                 [name, &target](const std::string& v)
+                 {
+                   int px = 0, py = 0, pz = 0;
+                   char tail = 0;
+                   if (std::sscanf(v.c_str(), "%dx%dx%d%c", &px, &py, &pz, &tail) != 3 || px < 1 ||
+                       py < 1 || pz < 1)
+                   {
+                     return name + " needs PxxPyxPz, e.g. 2x2x1";
+                   }
+                   target = { { px, py, pz } };
+                   return std::string();
+                 });
 }
 
 const ProgramOptions::Option* ProgramOptions::Find(const std::string& name) const
@@ -193,7 +193,7 @@ bool ProgramOptions::ParseInt(const std::string& s, int& v)
   char* end = nullptr;
   const long x = std::strtol(s.c_str(), &end, 10);
   if (s.empty() || !end || *end != '\0' || x < std::numeric_limits<int>::min() ||
-    x > std::numeric_limits<int>::max())
+      x > std::numeric_limits<int>::max())
   {
     return false;
   }
@@ -234,7 +234,7 @@ int MPIProgram::Broadcast(int code, int root) const
 }
 
 int RunMPIProgram(int argc, char** argv, const ProgramOptions& options, int errorExitCode,
-  const std::function<int(const MPIProgram&)>& body)
+                  const std::function<int(const MPIProgram&)>& body)
 {
   MPI_Init(&argc, &argv);
   MPIProgram mpi;

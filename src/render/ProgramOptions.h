@@ -35,18 +35,18 @@ public:
   void AddFlag(const std::string& name, const std::string& help, std::function<void()> set);
   /// "--name VALUE". Help lines after the first start with '\n' in `help`.
   void AddValue(const std::string& name, const std::string& valueName, const std::string& help,
-    ValueParser parse);
+                ValueParser parse);
 
   // Shorthands for AddValue. The value must parse completely and lie in [minimum, maximum];
   // otherwise the message is "NAME needs an integer in [minimum, maximum]" or
   // "NAME needs a number >= minimum".
   void AddInt(const std::string& name, const std::string& valueName, const std::string& help,
-    int& target, int minimum, int maximum);
+              int& target, int minimum, int maximum);
   void AddDouble(const std::string& name, const std::string& valueName, const std::string& help,
-    double& target, double minimum);
+                 double& target, double minimum);
   /// Any non-empty value ("NAME needs a file name" otherwise).
   void AddString(const std::string& name, const std::string& valueName, const std::string& help,
-    std::string& target);
+                 std::string& target);
   /// PxxPyxPz, each factor >= 1 ("NAME needs PxxPyxPz, e.g. 2x2x1" otherwise).
   void AddGrid(const std::string& name, const std::string& help, std::array<int, 3>& target);
 
@@ -105,7 +105,7 @@ struct MPIProgram
 /// errorExitCode. Otherwise every rank runs body() and returns rank 0's result (broadcast).
 /// MPI_Finalize comes last, after everything body() created is gone.
 int RunMPIProgram(int argc, char** argv, const ProgramOptions& options, int errorExitCode,
-  const std::function<int(const MPIProgram&)>& body);
+                  const std::function<int(const MPIProgram&)>& body);
 
 } // namespace paraviz
 

@@ -23,23 +23,15 @@ std::uint64_t SplitMix64(std::uint64_t x)
 /// Uniform in [-1, 1), a pure function of (seed, key, channel).
 double HashSigned(std::uint64_t seed, std::uint64_t key, int channel)
 {
-  const std::uint64_t h = SplitMix64(
-    SplitMix64(seed * 0x2545f4914f6cdd1dULL + key) + static_cast<std::uint64_t>(channel));
+  const std::uint64_t h = SplitMix64(SplitMix64(seed * 0x2545f4914f6cdd1dULL + key) +
+                                     static_cast<std::uint64_t>(channel));
   return static_cast<double>(h >> 11) * (2.0 / 9007199254740992.0) - 1.0;
 }
 
-const unsigned char Palette[][3] = { { 215, 60, 50 },
-  { 50, 110, 215 },
-  { 60, 170, 70 },
-  { 230, 160, 30 },
-  { 150, 70, 190 },
-  { 40, 175, 175 },
-  { 200, 80, 140 },
-  { 140, 140, 40 },
-  { 90, 90, 200 },
-  { 180, 110, 60 },
-  { 100, 180, 120 },
-  { 170, 40, 80 } };
+const unsigned char Palette[][3] = { { 215, 60, 50 },  { 50, 110, 215 },  { 60, 170, 70 },
+                                     { 230, 160, 30 }, { 150, 70, 190 },  { 40, 175, 175 },
+                                     { 200, 80, 140 }, { 140, 140, 40 },  { 90, 90, 200 },
+                                     { 180, 110, 60 }, { 100, 180, 120 }, { 170, 40, 80 } };
 const int PaletteSize = sizeof(Palette) / sizeof(Palette[0]);
 
 } // namespace
@@ -150,16 +142,14 @@ std::array<double, 6> Scene::GetSphereBounds() const
   return b;
 }
 
-bool Scene::SiteAtom(const std::array<long long, 3>& ijk,
-  double p[3],
-  float& radius,
-  unsigned char rgb[3]) const
+bool Scene::SiteAtom(const std::array<long long, 3>& ijk, double p[3], float& radius,
+                     unsigned char rgb[3]) const
 {
   const std::array<double, 6> b = this->Decomp.GetBounds();
   const std::uint64_t key = static_cast<std::uint64_t>(ijk[0]) +
     static_cast<std::uint64_t>(this->Sites[0]) *
       (static_cast<std::uint64_t>(ijk[1]) +
-        static_cast<std::uint64_t>(this->Sites[1]) * static_cast<std::uint64_t>(ijk[2]));
+       static_cast<std::uint64_t>(this->Sites[1]) * static_cast<std::uint64_t>(ijk[2]));
   for (int a = 0; a < 3; ++a)
   {
     const double jitter = this->Params.Jitter * this->Unit * HashSigned(this->Params.Seed, key, a);
@@ -197,7 +187,7 @@ void Scene::GetBoxAtoms(int box, Atoms& atoms) const
 {
   atoms.Clear();
   if (!this->Decomp.IsValid() || box < 0 || box >= this->Decomp.GetNumberOfBoxes() ||
-    this->Unit <= 0)
+      this->Unit <= 0)
   {
     return;
   }
@@ -278,11 +268,8 @@ Atoms Scene::GetAllAtoms() const
   return all;
 }
 
-Camera OrbitCamera(const std::array<double, 6>& bounds,
-  double azimuth,
-  double elevation,
-  double viewAngle,
-  double distanceFactor)
+Camera OrbitCamera(const std::array<double, 6>& bounds, double azimuth, double elevation,
+                   double viewAngle, double distanceFactor)
 {
   const double deg = 3.14159265358979323846 / 180.0;
   Camera cam;
@@ -296,8 +283,8 @@ Camera OrbitCamera(const std::array<double, 6>& bounds,
   const double radius = std::sqrt(radius2);
   const double distance = distanceFactor * radius / std::sin(0.5 * viewAngle * deg);
   const double dir[3] = { std::cos(elevation * deg) * std::cos(azimuth * deg),
-    std::cos(elevation * deg) * std::sin(azimuth * deg),
-    std::sin(elevation * deg) };
+                          std::cos(elevation * deg) * std::sin(azimuth * deg),
+                          std::sin(elevation * deg) };
   for (int a = 0; a < 3; ++a)
   {
     cam.Position[a] = cam.FocalPoint[a] + distance * dir[a];

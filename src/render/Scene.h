@@ -71,10 +71,8 @@ public:
   Atoms GetAllAtoms() const;
 
 private:
-  bool SiteAtom(const std::array<long long, 3>& ijk,
-    double p[3],
-    float& radius,
-    unsigned char rgb[3]) const;
+  bool SiteAtom(const std::array<long long, 3>& ijk, double p[3], float& radius,
+                unsigned char rgb[3]) const;
 
   Decomposition Decomp;
   SceneParameters Params;
@@ -91,11 +89,8 @@ private:
  * looking along z). The distance makes the bounding sphere of `bounds` fill the vertical view
  * angle, times distanceFactor. The clipping range encloses `bounds`.
  */
-Camera OrbitCamera(const std::array<double, 6>& bounds,
-  double azimuth,
-  double elevation,
-  double viewAngle = 30.0,
-  double distanceFactor = 1.0);
+Camera OrbitCamera(const std::array<double, 6>& bounds, double azimuth, double elevation,
+                   double viewAngle = 30.0, double distanceFactor = 1.0);
 
 } // namespace paraviz
 

@@ -33,13 +33,8 @@ void Atoms::Reserve(std::size_t n)
   this->Colors.reserve(3 * n);
 }
 
-void Atoms::Add(double x,
-  double y,
-  double z,
-  float radius,
-  unsigned char r,
-  unsigned char g,
-  unsigned char b)
+void Atoms::Add(double x, double y, double z, float radius, unsigned char r, unsigned char g,
+                unsigned char b)
 {
   this->Positions.push_back(x);
   this->Positions.push_back(y);
@@ -378,20 +373,20 @@ struct SphereRenderer::Internals
   bool CreateContext()
   {
     const int attribs[] = { OSMESA_FORMAT,
-      OSMESA_RGBA,
-      OSMESA_DEPTH_BITS,
-      0,
-      OSMESA_STENCIL_BITS,
-      0,
-      OSMESA_ACCUM_BITS,
-      0,
-      OSMESA_PROFILE,
-      OSMESA_CORE_PROFILE,
-      OSMESA_CONTEXT_MAJOR_VERSION,
-      3,
-      OSMESA_CONTEXT_MINOR_VERSION,
-      3,
-      0 };
+                            OSMESA_RGBA,
+                            OSMESA_DEPTH_BITS,
+                            0,
+                            OSMESA_STENCIL_BITS,
+                            0,
+                            OSMESA_ACCUM_BITS,
+                            0,
+                            OSMESA_PROFILE,
+                            OSMESA_CORE_PROFILE,
+                            OSMESA_CONTEXT_MAJOR_VERSION,
+                            3,
+                            OSMESA_CONTEXT_MINOR_VERSION,
+                            3,
+                            0 };
     this->Context = OSMesaCreateContextAttribs(attribs, nullptr);
     if (!this->Context)
     {
@@ -514,19 +509,16 @@ struct SphereRenderer::Internals
   /// The clip uniforms: camera axes and focal distance (as float, the same on every rank for
   /// the same camera) and the region's planes relative to the focal point, rounded once from
   /// double (so two boxes sharing a cut get the same float plane, however far from the origin).
-  void SetClipUniforms(const Camera& camera,
-    const Vec3& R,
-    const Vec3& U,
-    const Vec3& F,
-    double focalDistance)
+  void SetClipUniforms(const Camera& camera, const Vec3& R, const Vec3& U, const Vec3& F,
+                       double focalDistance)
   {
     glUniform1i(this->LocClip, this->Clip ? 1 : 0);
-    glUniform3f(
-      this->LocRight, static_cast<float>(R.X), static_cast<float>(R.Y), static_cast<float>(R.Z));
-    glUniform3f(
-      this->LocUp, static_cast<float>(U.X), static_cast<float>(U.Y), static_cast<float>(U.Z));
-    glUniform3f(
-      this->LocForward, static_cast<float>(F.X), static_cast<float>(F.Y), static_cast<float>(F.Z));
+    glUniform3f(this->LocRight, static_cast<float>(R.X), static_cast<float>(R.Y),
+                static_cast<float>(R.Z));
+    glUniform3f(this->LocUp, static_cast<float>(U.X), static_cast<float>(U.Y),
+                static_cast<float>(U.Z));
+    glUniform3f(this->LocForward, static_cast<float>(F.X), static_cast<float>(F.Y),
+                static_cast<float>(F.Z));
     glUniform1f(this->LocFocalDistance, static_cast<float>(focalDistance));
     float lo[3], hi[3];
     for (int a = 0; a < 3; ++a)
@@ -673,10 +665,8 @@ bool SphereRenderer::Initialize(int width, int height)
   return I.CreateFramebuffer(width, height);
 }
 
-bool SphereRenderer::Render(const Camera& camera,
-  const Atoms& atoms,
-  SubImage& image,
-  bool withDepth)
+bool SphereRenderer::Render(const Camera& camera, const Atoms& atoms, SubImage& image,
+                            bool withDepth)
 {
   Internals& I = *this->Impl;
   I.Error.clear();
@@ -715,7 +705,7 @@ bool SphereRenderer::Render(const Camera& camera,
     return false;
   }
   if (!(farD > nearD) || !std::isfinite(farD) || !std::isfinite(nearD) ||
-    (!camera.Parallel && !(nearD > 0)))
+      (!camera.Parallel && !(nearD > 0)))
   {
     I.Error = "invalid camera clipping range (need 0 < near < far; near may be <= 0 only for "
               "a parallel projection)";
@@ -746,8 +736,8 @@ bool SphereRenderer::Render(const Camera& camera,
   for (std::size_t i = 0; i < n; ++i)
   {
     const Vec3 p{ atoms.Positions[3 * i] - camera.FocalPoint[0],
-      atoms.Positions[3 * i + 1] - camera.FocalPoint[1],
-      atoms.Positions[3 * i + 2] - camera.FocalPoint[2] };
+                  atoms.Positions[3 * i + 1] - camera.FocalPoint[1],
+                  atoms.Positions[3 * i + 2] - camera.FocalPoint[2] };
     const double r = atoms.Radii[i];
     if (!(r > 0) || !std::isfinite(r) || !std::isfinite(p.X + p.Y + p.Z))
     {
@@ -779,7 +769,7 @@ bool SphereRenderer::Render(const Camera& camera,
     {
       double glo, ghi, hlo, hhi;
       if (!PerspectiveRange(ex, dc, r, nearD, glo, ghi) ||
-        !PerspectiveRange(ey, dc, r, nearD, hlo, hhi))
+          !PerspectiveRange(ey, dc, r, nearD, hlo, hhi))
       {
         continue;
       }
@@ -858,24 +848,20 @@ bool SphereRenderer::Render(const Camera& camera,
     glUniform1f(I.LocPixel, static_cast<float>(pixel));
     glUniform1i(I.LocParallel, camera.Parallel ? 1 : 0);
     glUniform1f(I.LocDepthA,
-      static_cast<float>(camera.Parallel ? 1.0 / (farD - nearD) : farD / (farD - nearD)));
+                static_cast<float>(camera.Parallel ? 1.0 / (farD - nearD) : farD / (farD - nearD)));
     I.SetClipUniforms(camera, R, U, F, focalDistance);
     glBindBuffer(GL_ARRAY_BUFFER, I.VBO);
-    glBufferData(GL_ARRAY_BUFFER,
-      static_cast<GLsizeiptr>(I.Drawn * sizeof(Instance)),
-      nullptr,
-      GL_STREAM_DRAW);
+    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(I.Drawn * sizeof(Instance)), nullptr,
+                 GL_STREAM_DRAW);
     if (points > 0)
     {
-      glBufferSubData(
-        GL_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(points * sizeof(Instance)), I.Points.data());
+      glBufferSubData(GL_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(points * sizeof(Instance)),
+                      I.Points.data());
     }
     if (quads > 0)
     {
-      glBufferSubData(GL_ARRAY_BUFFER,
-        static_cast<GLintptr>(points * sizeof(Instance)),
-        static_cast<GLsizeiptr>(quads * sizeof(Instance)),
-        I.Quads.data());
+      glBufferSubData(GL_ARRAY_BUFFER, static_cast<GLintptr>(points * sizeof(Instance)),
+                      static_cast<GLsizeiptr>(quads * sizeof(Instance)), I.Quads.data());
     }
     // Points first, then quads; each group in atom order.
     if (points > 0)
@@ -896,7 +882,7 @@ bool SphereRenderer::Render(const Camera& camera,
   const Clock::time_point t2 = Clock::now();
 
   if (image.Width != W || image.Height != H || image.HasDepth() != withDepth ||
-    image.Color.size() != static_cast<std::size_t>(W) * H)
+      image.Color.size() != static_cast<std::size_t>(W) * H)
   {
     image.Resize(W, H, withDepth);
   }

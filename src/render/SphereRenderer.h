@@ -24,13 +24,8 @@ struct Atoms
   std::size_t Size() const { return this->Radii.size(); }
   void Clear();
   void Reserve(std::size_t n);
-  void Add(double x,
-    double y,
-    double z,
-    float radius,
-    unsigned char r,
-    unsigned char g,
-    unsigned char b);
+  void Add(double x, double y, double z, float radius, unsigned char r, unsigned char g,
+           unsigned char b);
   /// Appends all atoms of `other` (in their order) after the atoms already here.
   void Append(const Atoms& other);
   /// True when the three arrays have consistent sizes (3n, n, 3n).

@@ -60,12 +60,12 @@ struct Options
 void AddDemoOptions(paraviz::ProgramOptions& t, Options& o)
 {
   const int most = std::numeric_limits<int>::max();
-  t.AddDouble(
-    "--atoms-per-rank", "N", "mean atoms per box/rank (default 64000)", o.AtomsPerRank, 1);
+  t.AddDouble("--atoms-per-rank", "N", "mean atoms per box/rank (default 64000)", o.AtomsPerRank,
+              1);
   t.AddInt("--width", "W", "image width (default 1024)", o.Width, 1, 16384);
   t.AddInt("--height", "H", "image height (default 768)", o.Height, 1, 16384);
   t.AddInt("--frames", "F", "frames with a moving camera (default 5; medians are reported)",
-    o.Frames, 1, most);
+           o.Frames, 1, most);
   t.AddGrid("--grid", "box grid (default: paraviz::FactorGrid(P))", o.Grid);
   // File names that may be empty ('' = none).
   auto text = [](std::string& target)
@@ -76,43 +76,44 @@ void AddDemoOptions(paraviz::ProgramOptions& t, Options& o)
       return std::string();
     };
   };
-  t.AddValue(
-    "--out", "FILE", "ParaViz image of the last frame, .png or .ppm ('' = none)", text(o.Out));
-  t.AddValue(
-    "--csv", "FILE", "append one line per compositor (header written to a new file)", text(o.Csv));
+  t.AddValue("--out", "FILE", "ParaViz image of the last frame, .png or .ppm ('' = none)",
+             text(o.Out));
+  t.AddValue("--csv", "FILE", "append one line per compositor (header written to a new file)",
+             text(o.Csv));
   t.AddValue("--seed", "S", "scene seed (default 1)",
-    [&o](const std::string& v)
-    {
-      char* end = nullptr;
-      const unsigned long long x = std::strtoull(v.c_str(), &end, 10);
-      if (v.empty() || *end != '\0')
-      {
-        return std::string("--seed needs a non-negative integer");
-      }
-      o.Seed = x;
-      return std::string();
-    });
+             [&o](const std::string& v)
+             {
+               char* end = nullptr;
+               const unsigned long long x = std::strtoull(v.c_str(), &end, 10);
+               if (v.empty() || *end != '\0')
+               {
+                 return std::string("--seed needs a non-negative integer");
+               }
+               o.Seed = x;
+               return std::string();
+             });
   t.AddValue("--offset", "X", "shift the whole domain by (X, X, X) (e.g. 1e7)",
-    [&o](const std::string& v)
-    {
-      return std::string(
-        paraviz::ProgramOptions::ParseDouble(v, o.Offset) ? "" : "--offset needs a number");
-    });
+             [&o](const std::string& v)
+             {
+               return std::string(paraviz::ProgramOptions::ParseDouble(v, o.Offset)
+                                    ? ""
+                                    : "--offset needs a number");
+             });
   t.AddFlag("--straddle", "keep spheres that straddle box faces (exact: ghosts + clip handle them)",
-    [&o] { o.Straddle = true; });
+            [&o] { o.Straddle = true; });
   t.AddFlag("--approximate",
-    "own atoms only, no clip (the paper's mode; not exact with --straddle)",
-    [&o] { o.Approximate = true; });
-  t.AddFlag(
-    "--no-reference", "skip the serial reference render on rank 0", [&o] { o.Reference = false; });
+            "own atoms only, no clip (the paper's mode; not exact with --straddle)",
+            [&o] { o.Approximate = true; });
+  t.AddFlag("--no-reference", "skip the serial reference render on rank 0",
+            [&o] { o.Reference = false; });
   t.AddFlag("--no-skip-empty", "empty sub-images still take part in the exchange",
-    [&o] { o.SkipEmpty = false; });
+            [&o] { o.SkipEmpty = false; });
   t.AddFlag("--check", "exit 1 if a composited image differs from the serial render",
-    [&o] { o.Check = true; });
+            [&o] { o.Check = true; });
   t.AddInt("--threads", "N",
-    "llvmpipe render threads per rank (sets LP_NUM_THREADS; default: the\n"
-    "environment's LP_NUM_THREADS, else cores / ranks on this node)",
-    o.Threads, 1, most);
+           "llvmpipe render threads per rank (sets LP_NUM_THREADS; default: the\n"
+           "environment's LP_NUM_THREADS, else cores / ranks on this node)",
+           o.Threads, 1, most);
 }
 
 double Median(std::vector<double> v)
@@ -219,7 +220,7 @@ private:
   paraviz::SphereRenderer Renderer;
   Series AllSeries[2];
   const paraviz::CompositeMode Modes[2] = { paraviz::CompositeMode::ParaViz,
-    paraviz::CompositeMode::ZBuffer };
+                                            paraviz::CompositeMode::ZBuffer };
   paraviz::SubImage Rendered, Work, Reference, LastParaViz;
 };
 
@@ -237,7 +238,7 @@ bool Demo::BuildScene()
     if (root)
     {
       std::fprintf(stderr, "paraviz-demo: grid %dx%dx%d has %d boxes but there are %d ranks\n",
-        grid[0], grid[1], grid[2], grid[0] * grid[1] * grid[2], size);
+                   grid[0], grid[1], grid[2], grid[0] * grid[1] * grid[2], size);
     }
     return false;
   }
@@ -259,8 +260,8 @@ bool Demo::BuildScene()
     if (root)
     {
       std::fprintf(stderr, "paraviz-demo: %s\n",
-        this->Decomp.IsValid() ? this->TheScene.GetError().c_str()
-                               : this->Decomp.GetError().c_str());
+                   this->Decomp.IsValid() ? this->TheScene.GetError().c_str()
+                                          : this->Decomp.GetError().c_str());
     }
     return false;
   }
@@ -269,7 +270,8 @@ bool Demo::BuildScene()
 
 bool Demo::ApplyClip()
 {
-  return this->Opt.Approximate || this->Renderer.SetClipRegion(this->Decomp.OwnedRegion(this->Mpi.Rank));
+  return this->Opt.Approximate ||
+    this->Renderer.SetClipRegion(this->Decomp.OwnedRegion(this->Mpi.Rank));
 }
 
 int Demo::Initialize()
@@ -300,12 +302,11 @@ int Demo::Initialize()
     this->All = this->TheScene.GetAllAtoms();
   }
   SetRenderThreads(this->Mpi, this->Opt.Threads);
-  const bool ok = this->Renderer.Initialize(this->Opt.Width, this->Opt.Height) &&
-    this->ApplyClip();
+  const bool ok = this->Renderer.Initialize(this->Opt.Width, this->Opt.Height) && this->ApplyClip();
   if (!this->Mpi.AllTrue(ok))
   {
     std::fprintf(stderr, "paraviz-demo: rank %d: renderer: %s\n", rank,
-      ok ? "(failed on another rank)" : this->Renderer.GetError().c_str());
+                 ok ? "(failed on another rank)" : this->Renderer.GetError().c_str());
     return 1;
   }
   if (rank == Root)
@@ -322,16 +323,17 @@ void Demo::PrintHeader() const
   const char* threads = std::getenv("LP_NUM_THREADS");
   std::printf("paraviz-demo: P=%d grid=%dx%dx%d atoms total=%llu (mean %.0f/rank, max %llu) "
               "lattice %dx%dx%d image %dx%d frames=%d%s\n",
-    size, grid[0], grid[1], grid[2], this->AtomsTotal, double(this->AtomsTotal) / size,
-    this->AtomsMax, this->TheScene.GetLatticeDims()[0], this->TheScene.GetLatticeDims()[1],
-    this->TheScene.GetLatticeDims()[2], this->Opt.Width, this->Opt.Height, this->Opt.Frames,
-    this->Opt.Straddle ? " (straddling spheres)" : "");
+              size, grid[0], grid[1], grid[2], this->AtomsTotal, double(this->AtomsTotal) / size,
+              this->AtomsMax, this->TheScene.GetLatticeDims()[0],
+              this->TheScene.GetLatticeDims()[1], this->TheScene.GetLatticeDims()[2],
+              this->Opt.Width, this->Opt.Height, this->Opt.Frames,
+              this->Opt.Straddle ? " (straddling spheres)" : "");
   std::printf("mode: %s, ghost atoms per rank %.0f (max %llu)\n",
-    this->Opt.Approximate ? "approximate (own atoms, no clip)"
-                          : "exact (own atoms + ghosts, clip to the owned region)",
-    double(this->GhostsTotal) / size, this->GhostsMax);
+              this->Opt.Approximate ? "approximate (own atoms, no clip)"
+                                    : "exact (own atoms + ghosts, clip to the owned region)",
+              double(this->GhostsTotal) / size, this->GhostsMax);
   std::printf("renderer: %s, LP_NUM_THREADS=%s per rank\n", this->Renderer.GetGLInfo().c_str(),
-    threads ? threads : "(unset)");
+              threads ? threads : "(unset)");
 }
 
 bool Demo::Run()
@@ -350,8 +352,8 @@ bool Demo::Run()
     {
       if (!ok)
       {
-        std::fprintf(
-          stderr, "paraviz-demo: rank %d: render: %s\n", rank, this->Renderer.GetError().c_str());
+        std::fprintf(stderr, "paraviz-demo: rank %d: render: %s\n", rank,
+                     this->Renderer.GetError().c_str());
       }
       return false;
     }
@@ -363,8 +365,8 @@ bool Demo::Run()
     }
     if (failed)
     {
-      std::fprintf(
-        stderr, "paraviz-demo: reference render: %s\n", this->Renderer.GetError().c_str());
+      std::fprintf(stderr, "paraviz-demo: reference render: %s\n",
+                   this->Renderer.GetError().c_str());
       failed = true; // the other ranks learn it through the composite results below
     }
     failed = !this->CompositeBoth(camera, renderSeconds, this->Opt.Reference && !failed) || failed;
@@ -402,7 +404,7 @@ bool Demo::CompositeBoth(const paraviz::Camera& camera, double renderSeconds, bo
     MPI_Barrier(this->Mpi.Comm);
     std::string why;
     if (!paraviz::Composite(this->Modes[m], this->Mpi.Comm, this->Decomp, this->Layout,
-          camera.GetViewpoint(), work, stats, &why))
+                            camera.GetViewpoint(), work, stats, &why))
     {
       if (root)
       {
@@ -467,9 +469,10 @@ void Demo::ReportSeries(int m, const char* gridText, std::ofstream& csv) const
     std::snprintf(maxd, sizeof(maxd), "n/a");
   }
   std::printf("%-8s %4d %-9s %10.0f %10s %9.4f %10.5f %12.5f %12.0f %14.0f %8.0f %12.0f %10s %8s\n",
-    paraviz::CompositeModeName(this->Modes[m]), size, gridText, double(this->AtomsTotal) / size,
-    image, Median(s.Render), Median(s.Composite), Median(s.Exchange), Median(s.BytesMax),
-    Median(s.BytesTotal), Median(s.Messages), Median(s.Merged), diff, maxd);
+              paraviz::CompositeModeName(this->Modes[m]), size, gridText,
+              double(this->AtomsTotal) / size, image, Median(s.Render), Median(s.Composite),
+              Median(s.Exchange), Median(s.BytesMax), Median(s.BytesTotal), Median(s.Messages),
+              Median(s.Merged), diff, maxd);
   if (csv.is_open() && csv)
   {
     csv << paraviz::CompositeModeName(this->Modes[m]) << "," << size << "," << gridText << ","
@@ -479,9 +482,8 @@ void Demo::ReportSeries(int m, const char* gridText, std::ofstream& csv) const
         << std::llround(Median(s.BytesMax)) << "," << std::llround(Median(s.BytesTotal)) << ","
         << std::llround(Median(s.Messages)) << "," << std::llround(Median(s.Merged)) << ","
         << (s.Compared ? s.WorstFraction : -1) << "," << (s.Compared ? s.WorstChannel : -1) << ","
-        << (opt.Approximate ? "approximate" : "exact") << ","
-        << double(this->GhostsTotal) / size << "," << this->GhostsMax << ","
-        << (s.Compared ? s.WorstPixels : -1) << "\n";
+        << (opt.Approximate ? "approximate" : "exact") << "," << double(this->GhostsTotal) / size
+        << "," << this->GhostsMax << "," << (s.Compared ? s.WorstPixels : -1) << "\n";
   }
 }
 
@@ -490,11 +492,11 @@ int Demo::Report() const
   const Options& opt = this->Opt;
   int exitCode = 0;
   char gridText[64];
-  std::snprintf(
-    gridText, sizeof(gridText), "%dx%dx%d", this->Grid[0], this->Grid[1], this->Grid[2]);
+  std::snprintf(gridText, sizeof(gridText), "%dx%dx%d", this->Grid[0], this->Grid[1],
+                this->Grid[2]);
   std::printf("\n%-8s %4s %-9s %10s %10s %9s %10s %12s %12s %14s %8s %12s %10s %8s\n", "composit",
-    "P", "grid", "atoms/rank", "image", "render_s", "composite", "exchange_s", "bytes_max",
-    "bytes_total", "messages", "px_merged", "diff_frac", "max_diff");
+              "P", "grid", "atoms/rank", "image", "render_s", "composite", "exchange_s",
+              "bytes_max", "bytes_total", "messages", "px_merged", "diff_frac", "max_diff");
   std::ofstream csv;
   if (!opt.Csv.empty() && !this->OpenCsv(csv))
   {
@@ -511,7 +513,7 @@ int Demo::Report() const
   }
   std::printf("(medians over %d frames; render_s and composite times are the max over ranks; "
               "diff = worst frame vs the serial render of all atoms on rank %d)\n",
-    opt.Frames, Root);
+              opt.Frames, Root);
   if (!opt.Out.empty())
   {
     std::string why;
@@ -527,8 +529,8 @@ int Demo::Report() const
   }
   if (opt.Check)
   {
-    std::printf(
-      "check: %s\n", exitCode == 0 ? "composited images identical to the serial render" : "FAILED");
+    std::printf("check: %s\n",
+                exitCode == 0 ? "composited images identical to the serial render" : "FAILED");
   }
   return exitCode;
 }
@@ -541,14 +543,14 @@ int main(int argc, char** argv)
   paraviz::ProgramOptions table("paraviz-demo", "usage: mpirun -np P paraviz-demo [options]");
   AddDemoOptions(table, opt);
   return paraviz::RunMPIProgram(argc, argv, table, 1,
-    [&opt](const paraviz::MPIProgram& mpi)
-    {
-      Demo demo(mpi, opt);
-      int code = demo.Initialize();
-      if (code == 0)
-      {
-        code = demo.Run() ? 0 : 1;
-      }
-      return (code == 0 && mpi.Rank == 0) ? demo.Report() : code;
-    });
+                                [&opt](const paraviz::MPIProgram& mpi)
+                                {
+                                  Demo demo(mpi, opt);
+                                  int code = demo.Initialize();
+                                  if (code == 0)
+                                  {
+                                    code = demo.Run() ? 0 : 1;
+                                  }
+                                  return (code == 0 && mpi.Rank == 0) ? demo.Report() : code;
+                                });
 }

@@ -16,10 +16,12 @@
 #include <vtkActor.h>
 #include <vtkCamera.h>
 #include <vtkGlyph3DMapper.h>
+#include <vtkImageData.h>
 #include <vtkMPIController.h>
 #include <vtkMinimalStandardRandomSequence.h>
 #include <vtkNew.h>
 #include <vtkPNGWriter.h>
+#include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkProperty.h>
@@ -29,8 +31,6 @@
 #include <vtkSphereSource.h>
 #include <vtkUnsignedCharArray.h>
 #include <vtkWindowToImageFilter.h>
-#include <vtkImageData.h>
-#include <vtkPointData.h>
 
 #include <cmath>
 #include <cstdio>
@@ -75,8 +75,8 @@ vtkSmartPointer<vtkActor> MakeBoxActor(const paraviz::Decomposition& d, int box)
   auto actor = vtkSmartPointer<vtkActor>::New();
   actor->SetMapper(mapper);
   const double hue = (box % 7) / 7.0;
-  actor->GetProperty()->SetColor(
-    0.3 + 0.7 * hue, 0.9 - 0.6 * hue, 0.4 + 0.5 * std::fabs(0.5 - hue));
+  actor->GetProperty()->SetColor(0.3 + 0.7 * hue, 0.9 - 0.6 * hue,
+                                 0.4 + 0.5 * std::fabs(0.5 - hue));
   return actor;
 }
 
@@ -133,7 +133,7 @@ int main(int argc, char* argv[])
     if (rank == 0)
     {
       std::printf("ranks=%d mode=%s partition=%s\n", ranks, modeName.c_str(),
-        manager->GetPartitionStatus());
+                  manager->GetPartitionStatus());
       if (!partitioned)
       {
         status = 1;
@@ -177,8 +177,8 @@ int main(int argc, char* argv[])
       if (!ref || composited->GetNumberOfTuples() != n || ref->GetNumberOfTuples() != n)
       {
         std::printf("image sizes differ: composited %lld, reference %lld\n",
-          static_cast<long long>(composited->GetNumberOfTuples()),
-          static_cast<long long>(ref ? ref->GetNumberOfTuples() : -1));
+                    static_cast<long long>(composited->GetNumberOfTuples()),
+                    static_cast<long long>(ref ? ref->GetNumberOfTuples() : -1));
         status = 1;
       }
       else
@@ -199,7 +199,7 @@ int main(int argc, char* argv[])
         }
         const double fraction = static_cast<double>(differ) / n;
         std::printf("differing=%.5f foreground_px=%lld\n", fraction,
-          static_cast<long long>(foreground));
+                    static_cast<long long>(foreground));
         if (fraction > 0.005 || foreground < 500)
         {
           status = 1;
