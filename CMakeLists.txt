@@ -17,15 +17,25 @@ set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}"
 
 option(PARAVIZ_BUILD_PLUGIN "Build the ParaView plugin (needs paraview-dev)" ON)
 option(PARAVIZ_BUILD_TESTING "Build the tests" ON)
+# The VTK-free core alone (src/: compositing, decomposition, layout, statistics, sphere culling,
+# the readers' text handling, the in situ options) and its tests, with MPI, zlib and GoogleTest
+# only: what a simulation code that embeds the core builds. No ParaView, no OSMesa, no plugin,
+# no headless renderer, no benchmarks.
+option(PARAVIZ_CORE_ONLY "Build and test only the VTK-free core (MPI, zlib, GoogleTest)" OFF)
+if (PARAVIZ_CORE_ONLY)
+  set(PARAVIZ_BUILD_PLUGIN OFF)
+endif ()
 
 find_package(MPI REQUIRED COMPONENTS C CXX)
-find_package(PkgConfig REQUIRED)
-pkg_check_modules(OSMesa REQUIRED IMPORTED_TARGET osmesa)
+if (NOT PARAVIZ_CORE_ONLY)
+  find_package(PkgConfig REQUIRED)
+  pkg_check_modules(OSMesa REQUIRED IMPORTED_TARGET osmesa)
 
-# ParaView 5.11 (with its VTK and IceT). Ask for components: without them the config looks for
-# the Qt5 development packages, which the plugin does not need.
-find_package(ParaView 5.11 REQUIRED COMPONENTS RemotingCore RemotingServerManager RemotingViews
-  VTKExtensionsCore)
+  # ParaView 5.11 (with its VTK and IceT). Ask for components: without them the config looks
+  # for the Qt5 development packages, which the plugin does not need.
+  find_package(ParaView 5.11 REQUIRED COMPONENTS RemotingCore RemotingServerManager
+    RemotingViews VTKExtensionsCore)
+endif ()
 
 # MPI launcher for the MPI tests (oversubscribed: CI machines have 2 cores).
 set(PARAVIZ_MPIEXEC "${MPIEXEC_EXECUTABLE}")
@@ -62,7 +72,9 @@ if (PARAVIZ_BUILD_TESTING)
 endif ()
 
 # Benchmarks (programs that print tables; their quick mode is a test).
-add_subdirectory(Benchmarks)
+if (NOT PARAVIZ_CORE_ONLY)
+  add_subdirectory(Benchmarks)
+endif ()
 
 if (PARAVIZ_BUILD_TESTING)
   add_subdirectory(Testing)

@@ -3,11 +3,13 @@ include(GoogleTest)
 
 # Unit tests of the core (no MPI launcher needed).
 add_subdirectory(Cxx)
-# MPI tests, each at an explicit rank count.
-add_subdirectory(MPI)
-# Reader and partition tests (VTK).
+# MPI tests of the headless renderer, each at an explicit rank count (OSMesa).
+if (NOT PARAVIZ_CORE_ONLY)
+  add_subdirectory(MPI)
+endif ()
+# The readers' VTK-free text tests; with the plugin, the reader and partition tests (VTK).
+add_subdirectory(Data)
 if (PARAVIZ_BUILD_PLUGIN)
-  add_subdirectory(Data)
   # pvbatch / pvserver / GUI tests of the plugin.
   add_subdirectory(Python)
   # In situ: paraviz-lammps against LAMMPS's own dumps (needs liblammps-dev and pvbatch).

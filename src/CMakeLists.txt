@@ -32,5 +32,7 @@ add_subdirectory(io)
 # The command line of the in situ driver, VTK-free (src/insitu/CMakeLists.txt).
 add_subdirectory(insitu)
 
-# The headless sphere renderer and demo programs (src/render/CMakeLists.txt).
-add_subdirectory(render)
+# The headless sphere renderer and demo programs (src/render/CMakeLists.txt; OSMesa).
+if (NOT PARAVIZ_CORE_ONLY)
+  add_subdirectory(render)
+endif ()
