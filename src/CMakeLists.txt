@@ -11,6 +11,7 @@ add_library(paraviz_core STATIC
   DirectExchange.cxx
   Decomposition.cxx
   FrameStats.cxx
+  GhostRule.cxx
   IdleWait.cxx
   Layout.cxx
   LocalOrigin.cxx

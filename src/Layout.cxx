@@ -1,6 +1,8 @@
 // ParaViz core: where the boxes come from (see Layout.h).
 #include "Layout.h"
 
+#include "GhostRule.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -99,8 +101,9 @@ std::string PointsOutsideBoxes(const std::vector<RankRow>& rows, const Decomposi
     {
       continue;
     }
-    // Where its ghosts may lie: within the ghost width of each face (of a parallelepiped too).
-    const auto box = metadata.GetReachBounds(rows[i].Box, rows[i].GhostWidth + eps);
+    // Where its ghosts may lie: within the ghost rule's reach of each face (of a parallelepiped
+    // too).
+    const auto box = metadata.GetReachBounds(rows[i].Box, GhostReach(rows[i].GhostWidth) + eps);
     for (int a = 0; a < 3; ++a)
     {
       if (rows[i].Bounds[2 * a] < box[2 * a] || rows[i].Bounds[2 * a + 1] > box[2 * a + 1])

@@ -12,6 +12,7 @@
 // DomainBounds go to the nearest box; a ghost width wider than a box warns and stays exact;
 // AddGhosts (in situ) keeps every rank's atoms where they are, boxes mapped to ranks in reverse,
 // and brings exactly the ghosts of its box.
+#include "GhostRule.h"
 #include "ParaVizDataTestUtilities.h"
 #include "vtkParaVizPartition.h"
 
@@ -221,9 +222,9 @@ void CheckAtoms(vtkMultiProcessController* c, vtkPolyData* out, long long total,
 }
 /**
  * The ghosts of `out` on `rank` are exactly the atoms (ids [0, total)) that another box owns
- * and whose position lies within `width` (times 1 + 1e-6, the filter's slack) of this rank's
- * owned region, closed; each once, marked DUPLICATEPOINT, arrays intact; the counters and the
- * field-data statistics agree. Returns this rank's ghost count.
+ * and whose position lies within `width` (times 1 + GhostReachSlack, the ghost rule's slack) of
+ * this rank's owned region, closed; each once, marked DUPLICATEPOINT, arrays intact; the counters
+ * and the field-data statistics agree. Returns this rank's ghost count.
  */
 long long CheckGhosts(vtkMultiProcessController* c, vtkParaVizPartition* partition, long long total,
                       double width, const char* where)
@@ -254,7 +255,7 @@ long long CheckGhosts(vtkMultiProcessController* c, vtkParaVizPartition* partiti
   // Expected: a direct test of every atom against this rank's grown owned region.
   std::set<long long> expected;
   const std::array<double, 6> region = d.OwnedRegion(box);
-  const double reach = width * (1 + 1e-6);
+  const double reach = width * (1 + paraviz::GhostReachSlack);
   for (long long id = 0; width > 0 && c->GetNumberOfProcesses() > 1 && id < total; ++id)
   {
     double p[3];
@@ -553,7 +554,7 @@ int main(int argc, char* argv[])
                                  << " atoms, expected its own " << mine << " (moved or lost)");
     std::set<long long> expected;
     const std::array<double, 6> region = d.OwnedRegion(boxOfRank[rank]);
-    const double reach = width * (1 + 1e-6);
+    const double reach = width * (1 + paraviz::GhostReachSlack);
     for (long long id = 0; P > 1 && id < total; ++id)
     {
       if (id >= first && id < first + mine)

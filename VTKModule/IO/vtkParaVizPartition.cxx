@@ -3,6 +3,7 @@
 
 #include "Balance.h"
 #include "Decomposition.h"
+#include "GhostRule.h"
 #include "Layout.h"
 #include "vtkParaVizMPIUtilities.h"
 #include "vtkParaVizMetadata.h"
@@ -528,16 +529,6 @@ bool IsInputGhost(vtkUnsignedCharArray* ghosts, vtkIdType i)
 }
 
 /**
- * Relative slack added to the ghost width (the core renderer's src/render/Ghosts.h uses 1e-3):
- * the shader places a sphere's hit point in float, so a hit may lie a hair outside the exact
- * sphere; a ghost that does not reach is harmless (the clip discards it). Here it stays 1e-6 so
- * that the ghosts' centres remain inside the view's check of the metadata (points within the
- * ghost width of their box, with a rounding margin of 1e-6 of the domain's diagonal,
- * src/Layout.cxx) for any ghost width up to that diagonal.
- */
-constexpr double GhostWidthSlack = 1e-6;
-
-/**
  * The narrowest box of `d` along an axis that is cut (more than one slab), with that axis
  * (0, 1, 2); +inf and -1 when no axis is cut.
  */
@@ -983,7 +974,7 @@ bool ExchangePoints(vtkPointSet* input, const paraviz::Decomposition& d,
   // Owner copy and ghost copies of every point (ghosts only with more than one box).
   const bool ghosts = ghostWidth > 0 && P > 1;
   bool inPlace = true;
-  SendList sends = PlanSends(input, d, rank, ghosts ? ghostWidth * (1 + GhostWidthSlack) : 0, -1,
+  SendList sends = PlanSends(input, d, rank, ghosts ? paraviz::GhostReach(ghostWidth) : 0, -1,
                              stats, inPlace, boxOfRank ? &rankOfBox : nullptr, keepBox);
   stats.GlobalDropped =
     static_cast<vtkIdType>(paraviz::mpiutil::GlobalSum(stats.Dropped, controller));
@@ -1085,7 +1076,7 @@ bool vtkParaVizPartition::ExtractBox(vtkPointSet* input, const paraviz::Decompos
   }
   ArrayPlan plan = CollectArrays(input, stats.Warning);
   bool inPlace = true;
-  const double reach = ghostWidth > 0 ? ghostWidth * (1 + GhostWidthSlack) : 0;
+  const double reach = paraviz::GhostReach(ghostWidth);
   {
     const Exchange exchange(PlanSends(input, d, box, reach, box, stats, inPlace), 1, MPI_COMM_NULL,
                             true);
