@@ -15,5 +15,5 @@ vtk_module_add_module(ParaViz::Rendering
     vtkParaVizSphereMapper
     vtkParaVizSphereRepresentation
     vtkParaVizSynchronizedRenderer
-  SOURCES vtkParaVizCoreAdapters.cxx
-  PRIVATE_HEADERS vtkParaVizCoreAdapters.h)
+  SOURCES vtkParaVizCoreAdapters.cxx vtkParaVizSphereImpostorMapper.cxx
+  PRIVATE_HEADERS vtkParaVizCoreAdapters.h vtkParaVizSphereImpostorMapper.h)

@@ -299,6 +299,14 @@ void LocalToWorld(vtkActor* actor, const std::array<double, 3>& origin, vtkMatri
   vtkMatrix4x4::Multiply4x4(actor->GetMatrix(), shift, result);
 }
 
+void LocalToView(vtkCamera* camera, vtkActor* actor, const std::array<double, 3>& origin,
+                 vtkMatrix4x4* result)
+{
+  vtkNew<vtkMatrix4x4> localToWorld;
+  LocalToWorld(actor, origin, localToWorld);
+  vtkMatrix4x4::Multiply4x4(camera->GetModelViewTransformMatrix(), localToWorld, result);
+}
+
 vtkSmartPointer<vtkPoints> LocalPoints(vtkPoints* points, const std::array<double, 3>& origin)
 {
   const vtkIdType n = points->GetNumberOfPoints();

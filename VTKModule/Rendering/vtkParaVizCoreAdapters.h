@@ -97,6 +97,11 @@ std::array<double, 3> LocalOriginOf(vtkCamera* camera, vtkActor* actor, vtkMappe
 /// double, so a product with the camera's matrices cancels the large translations exactly.
 void LocalToWorld(vtkActor* actor, const std::array<double, 3>& origin, vtkMatrix4x4* result);
 
+/// Local coordinates (model minus origin) -> view coordinates: view x actor x T(origin), in
+/// double, so the large translations cancel before anything is rounded to float.
+void LocalToView(vtkCamera* camera, vtkActor* actor, const std::array<double, 3>& origin,
+                 vtkMatrix4x4* result);
+
 /// Float points float(p - origin), each difference taken in double, in the order of points.
 vtkSmartPointer<vtkPoints> LocalPoints(vtkPoints* points, const std::array<double, 3>& origin);
 

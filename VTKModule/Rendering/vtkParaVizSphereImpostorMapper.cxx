@@ -1,0 +1,474 @@
+// ParaViz: the impostor mapper of ParaViz Spheres (see the header), its shaders and uniforms.
+#include "vtkParaVizSphereImpostorMapper.h"
+
+#include "PixelSide.h"
+#include "SphereCulling.h"
+#include "vtkParaVizCoreAdapters.h"
+#include <vtkActor.h>
+#include <vtkAppendPolyData.h>
+#include <vtkCamera.h>
+#include <vtkCompositeDataIterator.h>
+#include <vtkCompositeDataSet.h>
+#include <vtkDataArray.h>
+#include <vtkDataSetAttributes.h>
+#include <vtkDoubleArray.h>
+#include <vtkFloatArray.h>
+#include <vtkInformation.h>
+#include <vtkMath.h>
+#include <vtkMatrix4x4.h>
+#include <vtkNew.h>
+#include <vtkObjectFactory.h>
+#include <vtkOpenGLCamera.h>
+#include <vtkOpenGLHelper.h>
+#include <vtkOpenGLRenderWindow.h>
+#include <vtkOpenGLSphereMapper.h>
+#include <vtkOpenGLState.h>
+#include <vtkOpenGLVertexBufferObject.h>
+#include <vtkOpenGLVertexBufferObjectGroup.h>
+#include <vtkPlaneCollection.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkProperty.h>
+#include <vtkRenderer.h>
+#include <vtkScalarsToColors.h>
+#include <vtkShader.h>
+#include <vtkShaderProgram.h>
+#include <vtkUnsignedCharArray.h>
+#include <vtk_glew.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <sstream>
+#include <vector>
+
+namespace
+{
+/// Geometry shader: one camera-facing triangle per sphere whose incircle is the sphere's
+/// silhouette in the plane through its center (perspective: radius r d / sqrt(d^2 - r^2) at
+/// distance d, larger than r; VTK's own triangle uses r and cuts off the rims of near spheres).
+/// Spheres that contain the eye are dropped (only their back faces would be visible).
+const char* const ImpostorGS = R"(//VTK::System::Dec
+//VTK::PrimID::Dec
+//VTK::Color::Dec
+layout(points) in;
+layout(triangle_strip, max_vertices = 3) out;
+uniform int cameraParallel;
+uniform mat4 VCDCMatrix;
+in float radiusVCVSOutput[];
+out float radiusVCGSOutput;
+out vec4 vertexVCGSOutput;
+out vec3 centerVCGSOutput;
+//VTK::Clip::Dec
+//VTK::Picking::Dec
+void main()
+{
+  int i = 0;
+  vec4 center = gl_in[0].gl_Position;
+  float r = radiusVCVSOutput[0];
+  vec4 across = vec4(1.0, 0.0, 0.0, 0.0);
+  vec4 up = vec4(0.0, 1.0, 0.0, 0.0);
+  float grow = 1.0;
+  if (cameraParallel == 0)
+  {
+    float d = length(center.xyz);
+    if (d <= r)
+    {
+      return;
+    }
+    vec3 dir = -center.xyz / d;
+    up = vec4(normalize(cross(dir, vec3(1.0, 0.0, 0.0))), 0.0);
+    across = vec4(cross(up.xyz, dir), 0.0);
+    grow = d / sqrt(max(d * d - r * r, 1.0e-6 * d * d));
+  }
+  // An equilateral triangle whose incircle has radius s: corners at 2s from the center. Every
+  // output is written before each EmitVertex (GLSL leaves them undefined after it), the
+  // per-sphere ones the same for the three corners.
+  float s = grow * r;
+  vec4 corner[3];
+  corner[0] = center + s * (-1.7320508 * across - up);
+  corner[1] = center + s * (1.7320508 * across - up);
+  corner[2] = center + s * (2.0 * up);
+  for (int k = 0; k < 3; ++k)
+  {
+    //VTK::PrimID::Impl
+    //VTK::Clip::Impl
+    //VTK::Color::Impl
+    //VTK::Picking::Impl
+    radiusVCGSOutput = r;
+    centerVCGSOutput = center.xyz / center.w;
+    vertexVCGSOutput = corner[k];
+    gl_Position = VCDCMatrix * corner[k];
+    EmitVertex();
+  }
+  EndPrimitive();
+}
+)";
+
+/// Fragment declarations of the box clip.
+const char* const ClipDeclarations = R"(uniform int paravizClip;
+uniform vec3 paravizToLocal0;
+uniform vec3 paravizToLocal1;
+uniform vec3 paravizToLocal2;
+uniform vec3 paravizToLocalT;
+uniform vec3 paravizClipLo;
+uniform vec3 paravizClipHi;
+uniform vec4 paravizSide[6];
+//VTK::Normal::Dec)";
+
+/// Fragment: the ray-sphere hit, then the box clip on the first hit in model coordinates
+/// relative to the local origin, then the depth (discarded outside [near, far]). The hit is taken
+/// from the ray's closest approach to the center (w: center minus its projection on the ray), so
+/// r^2 - |w|^2 errs by the rounding of the center's coordinates, not of their squares (what
+/// b^2 - |c|^2 + r^2 would lose for far spheres; vtkOpenGLSphereMapper moves the eye to 3 radii
+/// from the sphere instead), and the unit normal is (hit - center) / r without a normalize; a
+/// software rasterizer shades every fragment, so every operation here counts. invertedDepth is
+/// -1 in the back-face pass of translucent spheres (the far hit, the normal turned inward).
+const char* const HitAndClip = R"(
+  float sphereR = radiusVCVSOutput;
+  vec3 sphereC = centerVCVSOutput;
+  vec3 hitVC;
+  if (cameraParallel != 0)
+  {
+    vec2 w = vertexVC.xy - sphereC.xy;
+    float s2 = sphereR * sphereR - dot(w, w);
+    if (s2 < 0.0)
+    {
+      discard;
+    }
+    hitVC = vec3(vertexVC.xy, sphereC.z + invertedDepth * sqrt(s2));
+  }
+  else
+  {
+    vec3 D = vertexVC.xyz * inversesqrt(dot(vertexVC.xyz, vertexVC.xyz));
+    float b = dot(D, sphereC);
+    vec3 w = sphereC - b * D;
+    float s2 = sphereR * sphereR - dot(w, w);
+    if (s2 < 0.0)
+    {
+      discard;
+    }
+    hitVC = (b - invertedDepth * sqrt(s2)) * D;
+  }
+  vec3 normalVCVSOutput = (hitVC - sphereC) / sphereR;
+  vertexVC.xyz = hitVC;
+  if (paravizClip != 0)
+  {
+    vec3 X = vec3(dot(paravizToLocal0, hitVC), dot(paravizToLocal1, hitVC),
+      dot(paravizToLocal2, hitVC)) + paravizToLocalT;
+    bvec3 below = lessThan(X, paravizClipLo);
+    bvec3 above = greaterThanEqual(X, paravizClipHi);
+    // A face seen edge-on is decided by the pixel alone (paraviz::PixelSideFaces).
+    for (int a = 0; a < 3; ++a)
+    {
+      vec4 lo = paravizSide[2 * a];
+      vec4 hi = paravizSide[2 * a + 1];
+      below[a] = lo.w != 0.0 ? dot(lo.xy, gl_FragCoord.xy) + lo.z < 0.0 : below[a];
+      above[a] = hi.w != 0.0 ? dot(hi.xy, gl_FragCoord.xy) + hi.z >= 0.0 : above[a];
+    }
+    if (any(below) || any(above))
+    {
+      discard;
+    }
+  }
+  normalVCVSOutput *= invertedDepth;
+  vec4 pos = VCDCMatrix * vertexVC;
+  float zNDC = pos.z / pos.w;
+  if (zNDC < -1.0 || zNDC > 1.0)
+  {
+    discard;
+  }
+  gl_FragDepth = 0.5 * zNDC + 0.5;
+)";
+
+/**
+ * The fragment shader without the per-light specular terms of VTK's light kit and positional
+ * lights ("sf = sign(df)*pow(...)", "specular += (sf * lightColorN)"), for a material whose
+ * specular is 0: their sum is multiplied by specularIntensity = 0, but the shader cannot know
+ * that and a software rasterizer pays for every pow. The image is the same.
+ */
+std::string WithoutSpecularTerms(const std::string& fs)
+{
+  std::istringstream in(fs);
+  std::string out, line;
+  while (std::getline(in, line))
+  {
+    const bool term = line.find("sf = sign(df)*pow(") != std::string::npos ||
+      line.find("specular += (sf * lightColor") != std::string::npos;
+    if (!term)
+    {
+      out += line;
+      out += '\n';
+    }
+  }
+  return out;
+}
+
+/**
+ * The per-sphere inputs of the fragment shader made flat (no interpolation: the geometry shader
+ * gives all three corners the same radius, center and colour, so the values are the same; a
+ * software rasterizer saves setting up and interpolating eight floats a fragment). Each pair of
+ * declarations (geometry output, fragment input) is changed only when both are found, as the
+ * qualifiers must match.
+ */
+void FlatPerSphereInputs(std::map<vtkShader::Type, vtkShader*>& shaders)
+{
+  std::string gs = shaders[vtkShader::Geometry]->GetSource();
+  std::string fs = shaders[vtkShader::Fragment]->GetSource();
+  const char* const pairs[][2] = {
+    { "out float radiusVCGSOutput;", "in float radiusVCVSOutput;" },
+    { "out vec3 centerVCGSOutput;", "in vec3 centerVCVSOutput;" },
+    { "out vec4 vertexColorGSOutput;", "in vec4 vertexColorVSOutput;" },
+  };
+  for (const auto& pair : pairs)
+  {
+    const std::size_t g = gs.find(pair[0]), f = fs.find(pair[1]);
+    if (g != std::string::npos && f != std::string::npos && (g == 0 || gs[g - 1] == '\n') &&
+        (f == 0 || fs[f - 1] == '\n'))
+    {
+      gs.insert(g, "flat ");
+      fs.insert(f, "flat ");
+    }
+  }
+  shaders[vtkShader::Geometry]->SetSource(gs);
+  shaders[vtkShader::Fragment]->SetSource(fs);
+}
+
+/// A plane offset as the shader compares it: float, infinities as +-FLT_MAX (every finite hit
+/// is then inside an unbounded face). Monotonic, so the float planes keep the cuts' order.
+float ClipPlane(double offset)
+{
+  const double big = std::numeric_limits<float>::max();
+  return static_cast<float>(std::min(std::max(offset, -big), big));
+}
+} // namespace
+
+vtkStandardNewMacro(vtkParaVizSphereImpostorMapper);
+
+//------------------------------------------------------------------------------
+void vtkParaVizSphereImpostorMapper::ReleaseGraphicsResources(vtkWindow* window)
+{
+  if (this->SubsetBuffer != 0 && window)
+  {
+    static_cast<vtkOpenGLRenderWindow*>(window)->MakeCurrent();
+    glDeleteBuffers(1, &this->SubsetBuffer);
+  }
+  this->SubsetBuffer = 0;
+  this->Superclass::ReleaseGraphicsResources(window);
+}
+
+//------------------------------------------------------------------------------
+vtkParaVizSphereImpostorMapper::vtkParaVizSphereImpostorMapper()
+{
+  // The VBO holds local coordinates already; VTK's own shift would not reach the impostor
+  // shaders (vtkOpenGLSphereMapper sets MCVCMatrix without it).
+  this->SetVBOShiftScaleMethod(vtkOpenGLVertexBufferObject::DISABLE_SHIFT_SCALE);
+}
+
+//------------------------------------------------------------------------------
+void vtkParaVizSphereImpostorMapper::GetShaderTemplate(
+  std::map<vtkShader::Type, vtkShader*> shaders, vtkRenderer* ren, vtkActor* act)
+{
+  this->Superclass::GetShaderTemplate(shaders, ren, act);
+  shaders[vtkShader::Geometry]->SetSource(ImpostorGS);
+}
+
+//------------------------------------------------------------------------------
+void vtkParaVizSphereImpostorMapper::ReplaceShaderValues(
+  std::map<vtkShader::Type, vtkShader*> shaders, vtkRenderer* ren, vtkActor* act)
+{
+  // Ours first: the superclass then finds its own tags only (Depth::Impl is gone).
+  std::string fs = shaders[vtkShader::Fragment]->GetSource();
+  vtkShaderProgram::Substitute(fs, "//VTK::Normal::Dec", ClipDeclarations);
+  vtkShaderProgram::Substitute(fs, "//VTK::Depth::Impl", HitAndClip);
+  shaders[vtkShader::Fragment]->SetSource(fs);
+  this->Superclass::ReplaceShaderValues(shaders, ren, act);
+  FlatPerSphereInputs(shaders);
+  this->BuiltWithoutSpecular = act->GetProperty()->GetSpecular() == 0.0;
+  if (this->BuiltWithoutSpecular)
+  {
+    shaders[vtkShader::Fragment]->SetSource(
+      WithoutSpecularTerms(shaders[vtkShader::Fragment]->GetSource()));
+  }
+}
+
+//------------------------------------------------------------------------------
+bool vtkParaVizSphereImpostorMapper::GetNeedToRebuildShaders(vtkOpenGLHelper& cellBO,
+                                                             vtkRenderer* ren, vtkActor* act)
+{
+  return this->Superclass::GetNeedToRebuildShaders(cellBO, ren, act) ||
+    this->BuiltWithoutSpecular != (act->GetProperty()->GetSpecular() == 0.0);
+}
+
+//------------------------------------------------------------------------------
+void vtkParaVizSphereImpostorMapper::SetCameraShaderParameters(vtkOpenGLHelper& cellBO,
+                                                               vtkRenderer* ren, vtkActor* act)
+{
+  this->Superclass::SetCameraShaderParameters(cellBO, ren, act);
+  vtkNew<vtkMatrix4x4> localToView;
+  paraviz::LocalToView(ren->GetActiveCamera(), act, this->LocalOrigin, localToView);
+  vtkShaderProgram* program = cellBO.Program;
+  if (program->IsUniformUsed("MCVCMatrix"))
+  {
+    // OpenGL wants the transpose of VTK's row-major matrix (as vtkOpenGLCamera's).
+    vtkNew<vtkMatrix4x4> transposed;
+    vtkMatrix4x4::Transpose(localToView, transposed);
+    program->SetUniformMatrix("MCVCMatrix", transposed);
+  }
+  this->SetClipUniforms(program, localToView);
+  this->SetPixelSideUniforms(program, ren, act, localToView);
+}
+
+//------------------------------------------------------------------------------
+void vtkParaVizSphereImpostorMapper::SetPixelSideUniforms(vtkShaderProgram* program,
+                                                          vtkRenderer* ren, vtkActor* act,
+                                                          vtkMatrix4x4* localToView)
+{
+  float sides[6][4] = {};
+  if (this->Clip)
+  {
+    vtkCamera* camera = ren->GetActiveCamera();
+    vtkNew<vtkMatrix4x4> modelToWorld, worldToModel;
+    act->GetMatrix(modelToWorld);
+    vtkMatrix4x4::Invert(modelToWorld, worldToModel);
+    paraviz::Viewpoint v;
+    v.Parallel = camera->GetParallelProjection() != 0;
+    const double* eye = camera->GetPosition();
+    const double* dir = camera->GetDirectionOfProjection();
+    const double e[4] = { eye[0], eye[1], eye[2], 1.0 }, d[4] = { dir[0], dir[1], dir[2], 0.0 };
+    double em[4], dm[4];
+    worldToModel->MultiplyPoint(e, em);
+    worldToModel->MultiplyPoint(d, dm);
+    for (int a = 0; a < 3; ++a)
+    {
+      v.Position[a] = act->GetIsIdentity() ? eye[a] : em[a] / em[3];
+      v.Direction[a] = act->GetIsIdentity() ? dir[a] : dm[a];
+    }
+    // NDC (0,0), (1,0), (0,1) at depth 0 back to model coordinates.
+    vtkNew<vtkMatrix4x4> localToClip, clipToLocal;
+    vtkMatrix4x4::Multiply4x4(
+      camera->GetProjectionTransformMatrix(ren->GetTiledAspectRatio(), -1, 1), localToView,
+      localToClip);
+    vtkMatrix4x4::Invert(localToClip, clipToLocal);
+    std::array<std::array<double, 3>, 3> onScreen;
+    const double ndc[3][4] = { { 0, 0, 0, 1 }, { 1, 0, 0, 1 }, { 0, 1, 0, 1 } };
+    for (int k = 0; k < 3; ++k)
+    {
+      double q[4];
+      clipToLocal->MultiplyPoint(ndc[k], q);
+      for (int a = 0; a < 3; ++a)
+      {
+        onScreen[k][a] = q[a] / q[3] + this->LocalOrigin[a];
+      }
+    }
+    // All of it in the clip region's coordinates.
+    v.Position = this->GridPoint(v.Position.data());
+    v.Direction = this->GridVector(v.Direction.data());
+    for (auto& q : onScreen)
+    {
+      q = this->GridPoint(q.data());
+    }
+    int width = 0, height = 0, x = 0, y = 0;
+    ren->GetTiledSizeAndOrigin(&width, &height, &x, &y);
+    std::array<double, 6> region;
+    std::copy(this->ClipRegion, this->ClipRegion + 6, region.begin());
+    const std::array<paraviz::PixelSide, 6> faces = paraviz::PixelSideFaces(
+      v, region, onScreen, { { double(x), double(y), double(width), double(height) } });
+    for (int f = 0; f < 6; ++f)
+    {
+      if (faces[f].ByPixel)
+      {
+        sides[f][0] = static_cast<float>(faces[f].A);
+        sides[f][1] = static_cast<float>(faces[f].B);
+        sides[f][2] = static_cast<float>(faces[f].C);
+        sides[f][3] = 1.0f;
+      }
+    }
+  }
+  program->SetUniform4fv("paravizSide", 6, sides);
+}
+
+//------------------------------------------------------------------------------
+std::array<double, 3> vtkParaVizSphereImpostorMapper::GridVector(const double v[3]) const
+{
+  std::array<double, 3> g{};
+  for (int r = 0; r < 3; ++r)
+  {
+    g[r] =
+      this->ToGrid[3 * r] * v[0] + this->ToGrid[3 * r + 1] * v[1] + this->ToGrid[3 * r + 2] * v[2];
+  }
+  return g;
+}
+
+//------------------------------------------------------------------------------
+std::array<double, 3> vtkParaVizSphereImpostorMapper::GridPoint(const double x[3]) const
+{
+  const double d[3] = { x[0] - this->GridOrigin[0], x[1] - this->GridOrigin[1],
+                        x[2] - this->GridOrigin[2] };
+  return this->GridVector(d);
+}
+
+//------------------------------------------------------------------------------
+void vtkParaVizSphereImpostorMapper::SetClipUniforms(vtkShaderProgram* program,
+                                                     vtkMatrix4x4* localToView)
+{
+  program->SetUniformi("paravizClip", this->Clip ? 1 : 0);
+  if (!this->Clip)
+  {
+    return;
+  }
+  vtkNew<vtkMatrix4x4> viewToLocal;
+  vtkMatrix4x4::Invert(localToView, viewToLocal);
+  const char* rows[3] = { "paravizToLocal0", "paravizToLocal1", "paravizToLocal2" };
+  const double local[3] = { this->LocalOrigin[0], this->LocalOrigin[1], this->LocalOrigin[2] };
+  const std::array<double, 3> reference = this->GridPoint(local);
+  const double t[3] = { viewToLocal->GetElement(0, 3), viewToLocal->GetElement(1, 3),
+                        viewToLocal->GetElement(2, 3) };
+  const std::array<double, 3> shift = this->GridVector(t);
+  float translation[3], lo[3], hi[3];
+  for (int a = 0; a < 3; ++a)
+  {
+    float row[3];
+    for (int c = 0; c < 3; ++c)
+    {
+      const double column[3] = { viewToLocal->GetElement(0, c), viewToLocal->GetElement(1, c),
+                                 viewToLocal->GetElement(2, c) };
+      row[c] = static_cast<float>(this->GridVector(column)[a]);
+    }
+    program->SetUniform3f(rows[a], row);
+    translation[a] = static_cast<float>(shift[a]);
+    lo[a] = ClipPlane(this->ClipRegion[2 * a] - reference[a]);
+    hi[a] = ClipPlane(this->ClipRegion[2 * a + 1] - reference[a]);
+  }
+  program->SetUniform3f("paravizToLocalT", translation);
+  program->SetUniform3f("paravizClipLo", lo);
+  program->SetUniform3f("paravizClipHi", hi);
+}
+
+//------------------------------------------------------------------------------
+void vtkParaVizSphereImpostorMapper::RenderPieceDraw(vtkRenderer* ren, vtkActor* act)
+{
+  if (!this->Subset)
+  {
+    this->Superclass::RenderPieceDraw(ren, act);
+    return;
+  }
+  if (this->Subset->empty() || this->VBOs->GetNumberOfTuples("vertexMC") == 0)
+  {
+    return;
+  }
+  this->UpdateShaders(this->Primitives[PrimitiveTris], ren, act);
+  if (this->SubsetBuffer == 0)
+  {
+    glGenBuffers(1, &this->SubsetBuffer);
+  }
+  // Bound with the mapper's vertex array bound, then unbound again: the vertex array keeps
+  // no element buffer for the plain draws.
+  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, this->SubsetBuffer);
+  glBufferData(GL_ELEMENT_ARRAY_BUFFER, this->Subset->size() * sizeof(std::uint32_t),
+               this->Subset->data(), GL_STREAM_DRAW);
+  glDrawElements(GL_POINTS, static_cast<GLsizei>(this->Subset->size()), GL_UNSIGNED_INT, nullptr);
+  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, 0);
+}

@@ -1,0 +1,97 @@
+/**
+ * @class   vtkParaVizSphereImpostorMapper
+ * @brief   The polydata impostor mapper that vtkParaVizSphereMapper drives (private to it).
+ *
+ * One vtkPolyData input with a float radius array: vtkOpenGLSphereMapper with ParaViz's geometry
+ * shader (a camera-facing triangle whose incircle is the sphere's silhouette), the hit and box-clip
+ * fragment code, the clip uniforms, the per-pixel sides of faces seen edge-on, flat per-sphere
+ * inputs, the specular terms left out for a material without specular, and indexed draws of a
+ * subset of the spheres (occlusion culling). The shaders and their rationale are in the .cxx.
+ */
+#ifndef vtkParaVizSphereImpostorMapper_h
+#define vtkParaVizSphereImpostorMapper_h
+
+#include <vtkOpenGLSphereMapper.h>
+#include <vtkShader.h>
+#include <vtk_glew.h>
+
+#include <array>
+#include <cstdint>
+#include <map>
+#include <vector>
+
+class vtkActor;
+class vtkMatrix4x4;
+class vtkOpenGLHelper;
+class vtkRenderer;
+class vtkShaderProgram;
+class vtkWindow;
+
+class vtkParaVizSphereImpostorMapper : public vtkOpenGLSphereMapper
+{
+public:
+  static vtkParaVizSphereImpostorMapper* New();
+  vtkTypeMacro(vtkParaVizSphereImpostorMapper, vtkOpenGLSphereMapper);
+
+  bool Clip = false;
+  double ClipRegion[6] = { 0, 0, 0, 0, 0, 0 };
+  /// Model -> the clip region's coordinates: g = ToGrid (x - GridOrigin) (identity: model).
+  double ToGrid[9] = { 1, 0, 0, 0, 1, 0, 0, 0, 1 };
+  double GridOrigin[3] = { 0, 0, 0 };
+  /// The model point that local (VBO) coordinate 0 stands for (see paraviz::LocalOriginOf).
+  std::array<double, 3> LocalOrigin{ { 0, 0, 0 } };
+  /// True when the current shader was built for a material without specular.
+  bool BuiltWithoutSpecular = false;
+  /// The spheres (point indices) the next Render draws; nullptr: all of them.
+  const std::vector<std::uint32_t>* Subset = nullptr;
+
+  void ReleaseGraphicsResources(vtkWindow* window) override;
+
+protected:
+  vtkParaVizSphereImpostorMapper();
+
+  void GetShaderTemplate(std::map<vtkShader::Type, vtkShader*> shaders, vtkRenderer* ren,
+                         vtkActor* act) override;
+
+  void ReplaceShaderValues(std::map<vtkShader::Type, vtkShader*> shaders, vtkRenderer* ren,
+                           vtkActor* act) override;
+
+  /// Also when the material's specular turns zero or non-zero (the shader then leaves the
+  /// specular terms out or has them).
+  bool GetNeedToRebuildShaders(vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* act) override;
+
+  void SetCameraShaderParameters(vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* act) override;
+
+  /**
+   * The faces of the clip region a viewer sees edge-on, decided per pixel (paraviz::PixelSide):
+   * the eye (model coordinates, in double) exactly on a face's plane, or a parallel projection
+   * along it. paravizSide[f] = (A, B, C, 1) for such a face f, (0, 0, 0, 0) otherwise.
+   */
+  void SetPixelSideUniforms(vtkShaderProgram* program, vtkRenderer* ren, vtkActor* act,
+                            vtkMatrix4x4* localToView);
+
+  /// A model vector / point in the clip region's coordinates.
+  std::array<double, 3> GridVector(const double v[3]) const;
+  std::array<double, 3> GridPoint(const double x[3]) const;
+
+  /**
+   * The clip uniforms: view coordinates -> the region's coordinates relative to those of the
+   * local origin (ToGrid times the inverse of localToView, computed in double and rounded
+   * once; without a grid, local coordinates: model minus LocalOrigin), and the region's planes
+   * as float(plane - the local origin's coordinate). Only the camera, the actor, the origin
+   * (itself a function of the camera), the grid and the region enter, so every rank gets the
+   * same floats.
+   */
+  void SetClipUniforms(vtkShaderProgram* program, vtkMatrix4x4* localToView);
+
+  /// All points (vtkOpenGLSphereMapper's glDrawArrays), or only Subset's, as indexed points.
+  void RenderPieceDraw(vtkRenderer* ren, vtkActor* act) override;
+
+private:
+  GLuint SubsetBuffer = 0;
+
+  vtkParaVizSphereImpostorMapper(const vtkParaVizSphereImpostorMapper&) = delete;
+  void operator=(const vtkParaVizSphereImpostorMapper&) = delete;
+};
+
+#endif
