@@ -15,5 +15,7 @@ vtk_module_add_module(ParaViz::Rendering
     vtkParaVizSphereMapper
     vtkParaVizSphereRepresentation
     vtkParaVizSynchronizedRenderer
-  SOURCES vtkParaVizCoreAdapters.cxx vtkParaVizSphereImpostorMapper.cxx
-  PRIVATE_HEADERS vtkParaVizCoreAdapters.h vtkParaVizSphereImpostorMapper.h)
+  SOURCES vtkParaVizCoreAdapters.cxx vtkParaVizImageCompositorPaste.cxx
+    vtkParaVizSphereImpostorMapper.cxx
+  PRIVATE_HEADERS vtkParaVizCoreAdapters.h vtkParaVizImageCompositorInternals.h
+    vtkParaVizSphereImpostorMapper.h)
