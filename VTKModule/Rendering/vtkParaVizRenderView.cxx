@@ -575,10 +575,9 @@ void vtkParaVizRenderView::ClipToVisibleSpheres()
     auto* actor = vtkActor::SafeDownCast(prop);
     auto* spheres = actor ? vtkParaVizSphereMapper::SafeDownCast(actor->GetMapper()) : nullptr;
     double bounds[6];
-    vtkIdType leftOut = 0;
     if (spheres && perspective && actor->GetMatrix()->IsIdentity())
     {
-      if (!spheres->GetBoundsSeenFrom(eye, bounds, leftOut))
+      if (!spheres->GetBoundsSeenFrom(eye, bounds))
       {
         continue;
       }

@@ -415,10 +415,8 @@ double* vtkParaVizSphereMapper::GetBounds()
 }
 
 //------------------------------------------------------------------------------
-bool vtkParaVizSphereMapper::GetBoundsSeenFrom(const double eye[3], double bounds[6],
-                                               vtkIdType& leftOut)
+bool vtkParaVizSphereMapper::GetBoundsSeenFrom(const double eye[3], double bounds[6])
 {
-  leftOut = 0;
   vtkMath::UninitializeBounds(bounds);
   if (!this->Prepare())
   {
@@ -434,8 +432,7 @@ bool vtkParaVizSphereMapper::GetBoundsSeenFrom(const double eye[3], double bound
   {
     if (vtkMath::Distance2BetweenPoints(eye, s.data()) <= s[3] * s[3])
     {
-      ++leftOut; // the eye is inside: no first hit in front of it
-      continue;
+      continue; // the eye is inside: no first hit in front of it
     }
     for (int a = 0; a < 3; ++a)
     {

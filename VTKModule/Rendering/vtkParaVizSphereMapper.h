@@ -157,14 +157,14 @@ public:
   /**
    * Bounds of the spheres that can show anything to an eye at `eye` (model coordinates): a
    * sphere that contains the eye has no first hit in front of it and draws nothing (see the
-   * class description), so it is left out; `leftOut` gets how many were. Only outsized spheres
+   * class description), so it is left out. Only outsized spheres
    * (radius over 1/8 of the centres' bounding diagonal, listed once per data change) are tested,
    * the others are covered by the centres' bounds grown by their largest radius, so a frame
    * costs nothing for ordinary data. For the clipping range: one radius of 1e8 around an eye
    * inside the system would otherwise push the near plane (far / 1000) past every atom.
    * False when nothing is drawn.
    */
-  bool GetBoundsSeenFrom(const double eye[3], double bounds[6], vtkIdType& leftOut);
+  bool GetBoundsSeenFrom(const double eye[3], double bounds[6]);
   void GetBounds(double bounds[6]) override { this->vtkAbstractMapper3D::GetBounds(bounds); }
 
   void Render(vtkRenderer* ren, vtkActor* act) override;
