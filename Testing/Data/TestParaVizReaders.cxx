@@ -466,33 +466,88 @@ long long SumCounter(vtkMultiProcessController* c, vtkTypeInt64 value)
 }
 
 /**
- * The bytes the readers read (their own counters): rank 0 indexes the file once (the others
- * read nothing for it), and a time step costs the ranks together at most 1.3x its atom lines,
- * also when playing through the steps and back.
+ * A dump of `steps` blocks of `atoms` atoms at positions Pos(id, t), with `eol` line ends, an
+ * `ITEM: UNITS` item in each header when `units`, `between` written after every block but the
+ * last, and with `uneven` the x of the first third of the atoms padded with 40 zeros (so that
+ * an even split of the bytes is not one of the lines).
+ */
+std::string BigDump(int atoms, int steps, const std::string& eol = "\n", bool units = false,
+                    const std::string& between = "", bool uneven = false)
+{
+  std::ostringstream text;
+  for (int t = 0; t < steps; ++t)
+  {
+    text << (t ? between : "") << "ITEM: TIMESTEP" << eol << 10 * t << eol
+         << (units ? "ITEM: UNITS" + eol + "metal" + eol : "") << "ITEM: NUMBER OF ATOMS" << eol
+         << atoms << eol << OrthoHeader << eol << "-5.0 5.0" << eol << "0.0 20.0" << eol
+         << "1.0 3.0" << eol << "ITEM: ATOMS id type x y z" << eol;
+    for (int id = 1; id <= atoms; ++id)
+    {
+      double p[3];
+      Pos(id, t, p);
+      text << id << " " << TypeOf(id) << " " << Fmt(p[0])
+           << (uneven && id <= atoms / 3 ? std::string(40, '0') : "") << " " << Fmt(p[1]) << " "
+           << Fmt(p[2]) << eol;
+    }
+  }
+  return text.str();
+}
+
+/// Checks that the ranks' atoms of block `t` are ids 1..atoms once each at Pos(id, t).
+void CheckBigDumpAtoms(vtkMultiProcessController* c, vtkPolyData* out, int atoms, int t,
+                       const std::string& where)
+{
+  vtkDataArray* ids = out->GetPointData()->GetArray("id");
+  long long bad = 0;
+  for (vtkIdType i = 0; ids && i < out->GetNumberOfPoints(); ++i)
+  {
+    double p[3], q[3];
+    out->GetPoint(i, p);
+    Pos(static_cast<int>(ids->GetComponent(i, 0)), t, q);
+    bad += std::fabs(p[0] - q[0]) + std::fabs(p[1] - q[1]) + std::fabs(p[2] - q[2]) > 1e-6;
+  }
+  bad = SumAll(c, bad);
+  std::vector<long long> all = AllGatherIds(c, out, "id");
+  std::sort(all.begin(), all.end());
+  bool once = static_cast<int>(all.size()) == atoms;
+  for (size_t i = 0; once && i < all.size(); ++i)
+  {
+    once = all[i] == static_cast<long long>(i + 1);
+  }
+  PVT_CHECK(ids && once && bad == 0,
+            where << ": " << all.size() << " atoms over the ranks (expected ids 1.." << atoms
+                  << " once each), " << bad << " at the wrong position");
+}
+
+/// The bytes read for the index: the file once over the ranks (from their scans), plus at most
+/// `headers` bytes of block headers that rank 0 reads again; each rank about its 1/P.
+void CheckIndexBytes(vtkMultiProcessController* c, vtkParaVizAtomReader* reader, long long fileSize,
+                     long long headers, const std::string& where)
+{
+  const int P = c->GetNumberOfProcesses();
+  const long long mine = reader->GetBytesReadForIndex();
+  const long long all = SumCounter(c, mine);
+  const bool parallel = reader->GetIndexedFromScan();
+  const bool share = parallel && mine <= 1.3 * fileSize / P + headers;
+  PVT_CHECK(all >= fileSize && all <= fileSize + headers && share,
+            where << ": " << all << " bytes read to index (this rank " << mine << ", from the scan "
+                  << parallel << "), expected the file (" << fileSize << ") once"
+                  << ", about 1/P of it on each rank");
+}
+
+/**
+ * The bytes the readers read (their own counters): the index reads the file once (each rank its
+ * byte range, rank 0 the block headers once more), and a time step costs the ranks together at
+ * most 1.3x its atom lines, also when playing through the steps and back.
  */
 void CheckBytesRead(vtkMultiProcessController* c, const std::string& prefix)
 {
   const int P = c->GetNumberOfProcesses();
   const int atoms = 40000; // 2,500 lines a rank at 16 ranks
   const std::string name = prefix + "bytes.dump";
-  std::ostringstream text;
-  for (int t = 0; t < 3; ++t)
-  {
-    text << "ITEM: TIMESTEP\n"
-         << 10 * t << "\nITEM: NUMBER OF ATOMS\n"
-         << atoms << "\n"
-         << OrthoHeader << "\n"
-         << OrthoLines << "ITEM: ATOMS id type x y z\n";
-    for (int id = 1; id <= atoms; ++id)
-    {
-      double p[3];
-      Pos(id, t, p);
-      text << id << " " << TypeOf(id) << " " << Fmt(p[0]) << " " << Fmt(p[1]) << " " << Fmt(p[2])
-           << "\n";
-    }
-  }
-  WriteFile(c, name, text.str());
-  const long long fileSize = static_cast<long long>(text.str().size());
+  const std::string text = BigDump(atoms, 3);
+  WriteFile(c, name, text);
+  const long long fileSize = static_cast<long long>(text.size());
   vtkNew<vtkParaVizLAMMPSReader> reader;
   reader->SetFileName(name.c_str());
   const std::vector<double> times = { 0.0, 20.0, 10.0, 0.0 };
@@ -504,10 +559,7 @@ void CheckBytesRead(vtkMultiProcessController* c, const std::string& prefix)
     const long long stepBytes = SumCounter(c, reader->GetBytesReadForStep());
     const long long step = reader->GetStepBytes();
     const long long points = SumAll(c, out->GetNumberOfPoints());
-    PVT_CHECK(indexBytes == fileSize && reader->GetBytesReadForIndex() == (Rank() ? 0 : fileSize),
-              "bytes t=" << time << ": " << indexBytes << " bytes read to index (this rank "
-                         << reader->GetBytesReadForIndex() << "), expected the file once ("
-                         << fileSize << ") on rank 0");
+    CheckIndexBytes(c, reader, fileSize, 3 * 256, "bytes t=" + std::to_string(time));
     PVT_CHECK(step > 0 && step < fileSize / 3 && stepBytes <= 1.3 * step && points == atoms,
               "bytes t=" << time << ": the " << P << " ranks read " << stepBytes
                          << " bytes for a step of " << step << " (at most 1.3x), " << points
@@ -517,6 +569,69 @@ void CheckBytesRead(vtkMultiProcessController* c, const std::string& prefix)
       std::cout << "bytes on " << P << " ranks: index " << indexBytes << " (file " << fileSize
                 << "), step " << stepBytes << " for " << step << " (" << double(stepBytes) / step
                 << "x)" << std::endl;
+    }
+  }
+}
+
+/**
+ * The index from the ranks' scans (docs/data.md, "Index"): at any rank count a plain text dump is
+ * indexed from the ranks' scans of their byte ranges (GetIndexedFromScan), for LF and CRLF
+ * line ends, extra header items and no final line end, and reads the same atoms as on one rank;
+ * in a one-step file each rank's share is the byte range it scanned. A file whose lines do not
+ * fit its headers (text between blocks) is indexed by rank 0's serial pass, with the same result
+ * as on one rank.
+ */
+void CheckParallelIndex(vtkMultiProcessController* c, const std::string& prefix)
+{
+  const int P = c->GetNumberOfProcesses();
+  const int atoms = 30000;
+  struct Case
+  {
+    const char* Name;
+    int Steps;
+    std::string Text;
+    bool Parallel; // expected on P > 1 ranks
+  };
+  std::string cut = BigDump(atoms, 2, "\r\n", true);
+  cut.resize(cut.size() - 2); // no line end after the last line
+  const std::vector<Case> cases = {
+    { "one.dump", 1, BigDump(atoms, 1, "\n", false, "", true), true },
+    { "crlf.dump", 2, cut, true },
+    { "junk.dump", 2, BigDump(atoms, 2, "\n", false, "junk between the blocks\n"), false },
+  };
+  for (const Case& k : cases)
+  {
+    const std::string name = prefix + k.Name;
+    WriteFile(c, name, k.Text);
+    const long long fileSize = static_cast<long long>(k.Text.size());
+    vtkNew<vtkParaVizLAMMPSReader> reader;
+    reader->SetFileName(name.c_str());
+    for (int t = 0; t < k.Steps; ++t)
+    {
+      vtkSmartPointer<vtkPolyData> out = ReadParallel(reader.Get(), c, 10.0 * t);
+      const std::string where = std::string(k.Name) + " step " + std::to_string(t);
+      CheckBigDumpAtoms(c, out, atoms, t, where);
+      PVT_CHECK(reader->GetNumberOfTimeSteps() == k.Steps &&
+                  reader->GetIndexedFromScan() == k.Parallel,
+                where << ": " << reader->GetNumberOfTimeSteps() << " steps (expected " << k.Steps
+                      << "), from the scan " << reader->GetIndexedFromScan());
+      if (k.Parallel)
+      {
+        CheckIndexBytes(c, reader, fileSize, k.Steps * 256, where);
+      }
+    }
+    if (k.Steps == 1 && P > 1)
+    {
+      // Rank r > 0 reads exactly the bytes it scanned (rank 0: its range less the header, which
+      // it read twice), so they come from its node's page cache: the file is read from storage
+      // once.
+      const long long scanned = reader->GetBytesReadForIndex();
+      const long long read = reader->GetBytesReadForStep();
+      const bool same = Rank() ? read == scanned : read < scanned && scanned - read <= 512;
+      const long long all = SumCounter(c, read);
+      PVT_CHECK(same && all == reader->GetStepBytes(),
+                k.Name << ": this rank read " << read << " bytes of the step and scanned "
+                       << scanned << " for the index (expected the same bytes)");
     }
   }
 }
@@ -1499,6 +1614,7 @@ int main(int argc, char* argv[])
   CheckDroppedAtomsWarnOnce(c, prefix);
   // 11. Bytes read: one index, each step's byte range read about once.
   CheckBytesRead(c, prefix);
+  CheckParallelIndex(c, prefix);
   // 12. Radii: the maps, the columns, the table, the scale, the ghost width; refusals.
   CheckLAMMPSRadii(c, prefix);
   CheckXYZRadii(c, prefix);

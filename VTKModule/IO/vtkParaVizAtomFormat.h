@@ -8,6 +8,7 @@
 #define vtkParaVizAtomFormat_h
 
 #include "AtomText.h"
+#include "LineScan.h"
 
 #include <memory>
 #include <string>
@@ -72,6 +73,25 @@ public:
    * `messages.Error` when no step can be found.
    */
   virtual bool IndexFile(const std::string& file, std::vector<Step>& steps, Messages& messages) = 0;
+
+  /// The mark of the lines that the ranks' parallel scan of a plain text file records for
+  /// IndexFromScan (text::ScanRange); empty (the default): the format indexes serially only.
+  virtual std::string ScanMark() const { return std::string(); }
+  /**
+   * As IndexFile, on one rank, from the ranks' scan of the file's lines (`lines`, their marked
+   * lines and checkpoints): reads only the block headers, not every line. False when the scan
+   * cannot serve (anything IndexFile would report as an error or warning, lines that do not fit
+   * the headers): the reader then calls IndexFile, so damaged files keep its messages.
+   */
+  virtual bool IndexFromScan(const std::string& file, const text::FileLines& lines,
+                             std::vector<Step>& steps, Messages& messages)
+  {
+    (void)file;
+    (void)lines;
+    (void)steps;
+    (void)messages;
+    return false;
+  }
 
   /// Appends the index that IndexFile built to `packer`.
   virtual void Pack(text::Packer& packer) const = 0;

@@ -48,21 +48,14 @@ struct PieceRequest
   bool Parallel = false;
   vtkMultiProcessController* Controller = nullptr;
 
-  /// The atom lines [first, last) of `n` this rank parses: one contiguous byte range of the
-  /// step. The ranges start at lines the index records (multiples of LineIndex::Stride), so a
-  /// rank reads no line before its own.
-  void Share(long long n, long long& first, long long& last) const
+  /// The atom lines [first, last) of `index`'s block this rank parses: one contiguous byte range
+  /// of the step, starting at a line the index records (LineIndex::ShareStart), so a rank reads
+  /// no line before its own.
+  void Share(const paraviz::text::LineIndex& index, long long& first, long long& last) const
   {
-    first = this->Parallel ? StrideStart(n, this->Piece, this->NumberOfPieces) : 0;
-    last = this->Parallel ? StrideStart(n, this->Piece + 1, this->NumberOfPieces) : n;
-  }
-
-  /// n * p / P rounded to the nearest multiple of the index stride (n for p = P).
-  static long long StrideStart(long long n, int p, int P)
-  {
-    const long long stride = paraviz::text::LineIndex::Stride;
-    const long long even = n * p / P;
-    return p >= P ? n : std::min(n, (even + stride / 2) / stride * stride);
+    const long long n = index.GetNumberOfLines();
+    first = this->Parallel ? index.ShareStart(this->Piece, this->NumberOfPieces) : 0;
+    last = this->Parallel ? index.ShareStart(this->Piece + 1, this->NumberOfPieces) : n;
   }
 };
 
@@ -280,13 +273,16 @@ struct vtkParaVizAtomReader::vtkInternals
   /// A gzip file's access points (from rank 0's index pass), for every seek; null: plain text.
   std::shared_ptr<paraviz::text::GzipIndex> Gzip;
 
+  /// Whether the last index came from the ranks' scan of their byte ranges (else from the serial
+  /// pass of rank 0).
+  bool IndexedFromScan = false;
+
   /**
-   * On the rank that indexes (rank 0, or every rank without an MPI controller): re-indexes
-   * `file` when its name, size or modification time changed. Returns the news for the other
-   * ranks (IndexNews, then the packed index or the error); `bytes` = bytes read, `warning` =
-   * what rank 0 reports.
+   * On the rank that indexes (rank 0, or every rank without an MPI controller): whether `file`
+   * needs a new index (its name, size or modification time changed). Returns SameIndex, or
+   * IndexError followed by the message, or NewIndex (an index is to be made: Index).
    */
-  std::string Refresh(const std::string& file, long long& bytes, std::string& warning)
+  std::string Check(const std::string& file)
   {
     struct stat st;
     if (stat(file.c_str(), &st) != 0)
@@ -305,10 +301,32 @@ struct vtkParaVizAtomReader::vtkInternals
     this->IndexedFile = file;
     this->IndexedSize = size;
     this->IndexedMTime = mtime;
+    return std::string(1, NewIndex);
+  }
+
+  /**
+   * On the rank that indexes, after Check said NewIndex: indexes `file`, from the ranks' scan
+   * `lines` when there is one and it serves (AtomFormat::IndexFromScan), else with the serial
+   * pass. Returns the news for the other ranks (NewIndex and the packed index, or IndexError and
+   * the message); `bytes` += bytes read, `warning` = what rank 0 reports.
+   */
+  std::string Index(const std::string& file, const paraviz::text::FileLines* lines,
+                    long long& bytes, std::string& warning)
+  {
     this->Steps.clear();
     paraviz::AtomFormat::Messages messages;
-    const bool ok = this->Format->IndexFile(file, this->Steps, messages) && !this->Steps.empty();
-    bytes = messages.BytesRead;
+    this->IndexedFromScan = lines &&
+      this->Format->IndexFromScan(file, *lines, this->Steps, messages) && !this->Steps.empty();
+    bool ok = this->IndexedFromScan;
+    if (!ok)
+    {
+      const long long scanBytes = messages.BytesRead;
+      messages = paraviz::AtomFormat::Messages();
+      this->Steps.clear();
+      ok = this->Format->IndexFile(file, this->Steps, messages) && !this->Steps.empty();
+      messages.BytesRead += scanBytes;
+    }
+    bytes += messages.BytesRead;
     warning = messages.Warning;
     if (!ok)
     {
@@ -325,7 +343,52 @@ struct vtkParaVizAtomReader::vtkInternals
     {
       this->Gzip->Transfer(packer);
     }
+    packer.Put(static_cast<char>(this->IndexedFromScan ? 1 : 0));
     return packer.Data;
+  }
+
+  /**
+   * When Check said NewIndex for a plain text file, every rank of `c` (collective; null: this
+   * rank alone scans the whole file): scans its byte range of `file` (`size` bytes) for the
+   * format's marked lines and checkpoints and adds the bytes scanned to `bytes`; on rank 0,
+   * `lines` = all ranks' scans joined. False on rank 0 when the scan cannot serve as an index
+   * (then rank 0 indexes serially).
+   */
+  bool Scan(const std::string& file, long long size, vtkMultiProcessController* c,
+            paraviz::text::FileLines& lines, long long& bytes)
+  {
+    const int P = c ? c->GetNumberOfProcesses() : 1;
+    const int r = c ? c->GetLocalProcessId() : 0;
+    long long begin = 0;
+    long long end = 0;
+    paraviz::text::RangeOfRank(size, r, P, begin, end);
+    paraviz::text::RangeScan mine;
+    std::string error;
+    const bool scanned =
+      paraviz::text::ScanRange(file, begin, end, this->Format->ScanMark(), mine, error);
+    bytes += mine.End - mine.Begin;
+    paraviz::text::Packer packer;
+    packer.Put(static_cast<char>(scanned ? 1 : 0));
+    mine.Transfer(packer);
+    const std::vector<std::string> all = paraviz::mpiutil::AllGatherStrings(packer.Data, c);
+    if (r != 0)
+    {
+      return false;
+    }
+    std::vector<paraviz::text::RangeScan> ranges(all.size());
+    for (size_t q = 0; q < all.size(); ++q)
+    {
+      paraviz::text::Unpacker unpacker(all[q]);
+      char ok = 0;
+      unpacker.Get(ok);
+      ranges[q].Transfer(unpacker);
+      if (!ok || !unpacker.Ok())
+      {
+        return false;
+      }
+    }
+    std::string why;
+    return lines.Join(ranges, why) && lines.GetEnd() == size;
   }
 
   /// On the other ranks: takes rank 0's news. False with `error` when there is no index.
@@ -346,6 +409,9 @@ struct vtkParaVizAtomReader::vtkInternals
         this->Gzip = std::make_shared<paraviz::text::GzipIndex>();
         this->Gzip->Transfer(unpacker);
       }
+      char scanned = 0;
+      unpacker.Get(scanned);
+      this->IndexedFromScan = scanned != 0;
       this->IndexValid = this->IndexValid && unpacker.Ok();
       this->IndexedFile = file;
     }
@@ -510,6 +576,12 @@ int vtkParaVizAtomReader::FirstLineLooksRight(const char* filename,
 }
 
 //------------------------------------------------------------------------------
+bool vtkParaVizAtomReader::GetIndexedFromScan() const
+{
+  return this->Internals->IndexedFromScan;
+}
+
+//------------------------------------------------------------------------------
 int vtkParaVizAtomReader::GetNumberOfTimeSteps()
 {
   return this->Internals->IndexValid ? static_cast<int>(this->Internals->Times.size()) : 0;
@@ -543,9 +615,34 @@ int vtkParaVizAtomReader::RequestInformation(vtkInformation*, vtkInformationVect
   long long bytes = 0;
   if (root)
   {
-    news = in.Refresh(file, bytes, warning);
+    news = in.Check(file);
   }
-  paraviz::mpiutil::BroadcastString(news, 0, shared ? c : nullptr);
+  // A plain text file of a format that can index from marked lines is scanned by all ranks,
+  // each its byte range (docs/data.md, "Index"); rank 0 then reads only the block headers.
+  const bool scan = !in.Format->ScanMark().empty() && !paraviz::text::IsGzipFile(file);
+  if (scan && shared)
+  {
+    paraviz::mpiutil::BroadcastString(news, 0, c);
+  }
+  const bool indexing = !news.empty() && news[0] == NewIndex;
+  if (indexing)
+  {
+    paraviz::text::FileLines lines;
+    long long size = root ? in.IndexedSize : 0;
+    if (scan && shared)
+    {
+      MPI_Bcast(&size, 1, MPI_LONG_LONG, 0, paraviz::mpiutil::ControllerComm(c));
+    }
+    const bool scanned = scan && in.Scan(file, size, shared ? c : nullptr, lines, bytes);
+    if (root)
+    {
+      news = in.Index(file, scanned ? &lines : nullptr, bytes, warning);
+    }
+  }
+  if (!(scan && shared) || indexing)
+  {
+    paraviz::mpiutil::BroadcastString(news, 0, shared ? c : nullptr);
+  }
   std::string error;
   const bool ok = root ? news[0] != IndexError : in.Receive(news, file, error);
   if (!ok)
@@ -610,7 +707,7 @@ int vtkParaVizAtomReader::RequestData(vtkInformation*, vtkInformationVector**,
   const PieceRequest request = GetPieceRequest(outInfo, this->Controller);
   long long first = 0;
   long long last = 0;
-  request.Share(layout.AtomLines->GetNumberOfLines(), first, last);
+  request.Share(*layout.AtomLines, first, last);
 
   // This rank's share: seek to its first line, let the format parse the lines. `local` alone
   // holds its points and arrays, so that the exchange frees each one as soon as it has travelled.

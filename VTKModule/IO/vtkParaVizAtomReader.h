@@ -115,13 +115,20 @@ public:
 
   ///@{
   /// This rank's read counters. BytesReadForIndex: all bytes it read to index files, since the
-  /// reader was made (rank 0 indexes, so 0 on the others; one index per file, not per time
-  /// step). BytesReadForStep: bytes it read in the last RequestData (its byte range of the
-  /// step). StepBytes: the size of that step's atom lines.
+  /// reader was made (one index per file, not per time step): in a scan its byte range (plus
+  /// the block headers on rank 0), in a serial index pass the file on rank 0 and 0 on the
+  /// others. BytesReadForStep: bytes it read from the file in the last RequestData (its byte
+  /// range of the step).
+  /// StepBytes: the size of that step's atom lines.
   vtkGetMacro(BytesReadForIndex, vtkTypeInt64);
   vtkGetMacro(BytesReadForStep, vtkTypeInt64);
   vtkGetMacro(StepBytes, vtkTypeInt64);
   ///@}
+
+  /// Whether the last index was made from the ranks' scans of their byte ranges of the file (a
+  /// plain text LAMMPS dump whose lines fit its headers; on one rank, one range) rather than by
+  /// the serial pass that reads every line (gzip, XYZ, damaged files).
+  bool GetIndexedFromScan() const;
 
 protected:
   vtkParaVizAtomReader();

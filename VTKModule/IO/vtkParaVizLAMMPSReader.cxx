@@ -57,6 +57,9 @@ class LAMMPSFormat final : public paraviz::AtomFormat
 
 public:
   bool IndexFile(const std::string& file, std::vector<Step>& steps, Messages& messages) override;
+  std::string ScanMark() const override { return "ITEM:"; }
+  bool IndexFromScan(const std::string& file, const paraviz::text::FileLines& lines,
+                     std::vector<Step>& steps, Messages& messages) override;
   void Pack(paraviz::text::Packer& p) const override;
   bool Unpack(paraviz::text::Unpacker& u, std::vector<Step>& steps) override;
   bool ReadAtoms(const AtomShare& share, vtkPolyData* atoms, std::string& error) const override;
@@ -233,6 +236,12 @@ std::string ColumnCountError(const Frame& frame, size_t found, const char* text,
  * its `Tokens`). A malformed block is recorded with its Frame::Error and the scan goes on at the
  * next `ITEM: TIMESTEP`; a block that the end of the file cuts off is dropped with a `Warning`.
  * Run returns false with `Error` = "file:line: ..." when no block can be kept.
+ *
+ * With UseScan (the ranks' parallel scan of the file's lines), the pass reads the block headers
+ * only: a block's atom lines are where its count says, their checkpoints come from the scan and
+ * the reader jumps to the line after them. Anything that does not fit (an `ITEM:` line among the
+ * atom lines, fewer lines than the count, any error or warning) ends the pass with NeedsSerial
+ * set, for the serial pass to find and name.
  */
 class DumpIndexer : public paraviz::text::FileScan
 {
@@ -244,6 +253,11 @@ public:
     , Warning(warning)
   {
   }
+
+  /// Reads the headers only, the rest from `lines` (which must describe the same file).
+  void UseScan(const paraviz::text::FileLines* lines) { this->Scan = lines; }
+  /// After Run: the scan could not serve, index serially.
+  bool NeedsSerial() const { return this->Serial; }
 
   bool Run()
   {
@@ -288,6 +302,11 @@ private:
    */
   bool Recover()
   {
+    if (this->Scan)
+    {
+      this->Serial = true;
+      return false;
+    }
     if (this->Truncated)
     {
       return this->DropIncompleteEnd(this->Frames.size(), this->Warning);
@@ -520,6 +539,10 @@ private:
                           this->Found());
     }
     frame.Atoms.Start(this->ItemLine + 1, frame.NumberOfAtoms);
+    if (this->Scan)
+    {
+      return this->AtomsFromScan(frame);
+    }
     const std::string context = "ITEM: ATOMS at line " + std::to_string(this->ItemLine);
     const char* text;
     size_t length;
@@ -546,6 +569,48 @@ private:
                             std::to_string(frame.NumberOfAtoms) + ", found " + this->Found());
       }
     }
+    this->Frames.push_back(frame);
+    this->InFrame = false;
+    return true;
+  }
+
+  /**
+   * The atom lines of `frame` (lines ItemLine + 1 ... ItemLine + count) from the scan: their
+   * checkpoints, their end, and the reader moved to the line after them. With an `ITEM:` line
+   * among them or fewer lines in the file, NeedsSerial.
+   */
+  bool AtomsFromScan(Frame& frame)
+  {
+    const long long first = this->ItemLine + 1;
+    const long long last = this->ItemLine + frame.NumberOfAtoms;
+    const paraviz::text::LinePosition* next = this->Scan->NextMarkedAfter(this->ItemLine);
+    if (last > this->Scan->GetNumberOfLines() || (next && next->Line <= last))
+    {
+      this->Serial = true;
+      return false;
+    }
+    frame.Atoms.AddCheckpoint(0, this->Reader.GetNextOffset());
+    for (const paraviz::text::LinePosition& p : this->Scan->CheckpointsIn(first, last))
+    {
+      frame.Atoms.AddCheckpoint(p.Line - first, p.Offset);
+    }
+    // Normally the line after the block is the next block's ITEM: TIMESTEP, whose offset the
+    // scan knows; otherwise read on from the checkpoint before it.
+    const paraviz::text::LinePosition from = this->Scan->KnownAtOrBefore(last + 1);
+    if (!this->Reader.Seek(from.Offset, from.Line))
+    {
+      this->Serial = true;
+      return false;
+    }
+    for (long long l = from.Line; l <= last; ++l)
+    {
+      if (!this->Reader.Next(this->Line))
+      {
+        this->Serial = true;
+        return false;
+      }
+    }
+    frame.Atoms.SetEndOffset(this->Reader.GetNextOffset());
     this->Frames.push_back(frame);
     this->InFrame = false;
     return true;
@@ -591,6 +656,8 @@ private:
 
   std::vector<Frame>& Frames;
   std::string& Warning;
+  const paraviz::text::FileLines* Scan = nullptr;
+  bool Serial = false;
   bool Pending = false; // Line holds a line not yet processed
   bool InFrame = false;
   long long ItemLine = 0;
@@ -782,6 +849,43 @@ bool LAMMPSFormat::IndexFile(const std::string& file, std::vector<Step>& steps, 
   {
     this->Frames.clear();
     return false;
+  }
+  this->MakeSteps(steps, messages.Warning);
+  return true;
+}
+
+//------------------------------------------------------------------------------
+bool LAMMPSFormat::IndexFromScan(const std::string& file, const paraviz::text::FileLines& lines,
+                                 std::vector<Step>& steps, Messages& messages)
+{
+  this->Frames.clear();
+  Messages found;
+  DumpIndexer indexer(file, this->Frames, found.Error, found.Warning);
+  indexer.UseScan(&lines);
+  const bool indexed = indexer.Run();
+  messages.BytesRead += indexer.GetBytesRead();
+  if (!indexed || indexer.NeedsSerial() || !found.Error.empty() || !found.Warning.empty() ||
+      lines.GetEnd() != indexer.GetFileSize())
+  {
+    this->Frames.clear();
+    return false;
+  }
+  if (this->Frames.size() == 1)
+  {
+    // One block: rank p's share is the part of it that rank p scanned, so that it reads bytes
+    // that its scan has just brought into its node's page cache (the file is read from storage
+    // once).
+    paraviz::text::LineIndex& atoms = this->Frames[0].Atoms;
+    const long long first = atoms.GetFirstLine();
+    const long long n = atoms.GetNumberOfLines();
+    std::vector<long long> starts;
+    for (const long long line : lines.GetRangeStarts())
+    {
+      starts.push_back(std::max(0LL, std::min(n, line - first)));
+    }
+    starts[0] = 0;
+    starts.push_back(n);
+    atoms.SetShareStarts(starts);
   }
   this->MakeSteps(steps, messages.Warning);
   return true;

@@ -133,8 +133,12 @@ void LineIndex::Start(long long firstLine, long long numberOfLines)
 {
   this->FirstLine = firstLine;
   this->NumberOfLines = numberOfLines;
+  this->Lines.clear();
   this->Offsets.clear();
-  this->Offsets.reserve(static_cast<size_t>(std::max(0LL, numberOfLines) / Stride + 1));
+  this->ShareStarts.clear();
+  const size_t expected = static_cast<size_t>(std::max(0LL, numberOfLines) / Stride + 1);
+  this->Lines.reserve(expected);
+  this->Offsets.reserve(expected);
 }
 
 //------------------------------------------------------------------------------
@@ -142,8 +146,59 @@ void LineIndex::Record(long long k, long long offset)
 {
   if (k % Stride == 0)
   {
+    this->AddCheckpoint(k, offset);
+  }
+}
+
+//------------------------------------------------------------------------------
+void LineIndex::AddCheckpoint(long long k, long long offset)
+{
+  if (this->Lines.empty() ? k == 0 : k > this->Lines.back())
+  {
+    this->Lines.push_back(k);
     this->Offsets.push_back(offset);
   }
+}
+
+//------------------------------------------------------------------------------
+long long LineIndex::OffsetOf(long long k) const
+{
+  if (k == this->NumberOfLines)
+  {
+    return this->EndOffset;
+  }
+  const auto it = std::lower_bound(this->Lines.begin(), this->Lines.end(), k);
+  return it != this->Lines.end() && *it == k ? this->Offsets[it - this->Lines.begin()] : -1;
+}
+
+//------------------------------------------------------------------------------
+long long LineIndex::ShareStart(int p, int P) const
+{
+  const long long n = this->NumberOfLines;
+  if (p <= 0 || P <= 1 || n <= 0)
+  {
+    return p >= P ? n : 0;
+  }
+  if (p >= P)
+  {
+    return n;
+  }
+  if (this->ShareStarts.size() == static_cast<size_t>(P) + 1)
+  {
+    return this->ShareStarts[static_cast<size_t>(p)];
+  }
+  const long long even = static_cast<long long>(static_cast<long double>(n) * p / P);
+  long long best = n;
+  const auto it = std::lower_bound(this->Lines.begin(), this->Lines.end(), even);
+  if (it != this->Lines.end() && *it - even < best - even)
+  {
+    best = *it;
+  }
+  if (it != this->Lines.begin() && even - *(it - 1) <= best - even)
+  {
+    best = *(it - 1);
+  }
+  return best;
 }
 
 //------------------------------------------------------------------------------
@@ -152,7 +207,9 @@ void LineIndex::Transfer(Packer& p) const
   p.Put(this->FirstLine);
   p.Put(this->NumberOfLines);
   p.Put(this->EndOffset);
+  p.Put(this->Lines);
   p.Put(this->Offsets);
+  p.Put(this->ShareStarts);
 }
 
 //------------------------------------------------------------------------------
@@ -161,21 +218,32 @@ void LineIndex::Transfer(Unpacker& u)
   u.Get(this->FirstLine);
   u.Get(this->NumberOfLines);
   u.Get(this->EndOffset);
+  u.Get(this->Lines);
   u.Get(this->Offsets);
+  u.Get(this->ShareStarts);
+  if (this->Lines.size() != this->Offsets.size())
+  {
+    this->Lines.clear();
+    this->Offsets.clear();
+  }
 }
 
 //------------------------------------------------------------------------------
 bool LineIndex::SeekTo(LineReader& reader, long long k) const
 {
-  const long long block = k / Stride;
-  if (k < 0 || block >= static_cast<long long>(this->Offsets.size()) ||
-      !reader.Seek(this->Offsets[static_cast<size_t>(block)], this->FirstLine + block * Stride))
+  const auto it = std::upper_bound(this->Lines.begin(), this->Lines.end(), k);
+  if (k < 0 || k > this->NumberOfLines || it == this->Lines.begin())
+  {
+    return false;
+  }
+  const size_t c = static_cast<size_t>(it - this->Lines.begin()) - 1;
+  if (!reader.Seek(this->Offsets[c], this->FirstLine + this->Lines[c]))
   {
     return false;
   }
   const char* text = nullptr;
   size_t length = 0;
-  for (long long skip = block * Stride; skip < k; ++skip)
+  for (long long skip = this->Lines[c]; skip < k; ++skip)
   {
     if (!reader.Next(text, length))
     {

@@ -2,7 +2,8 @@
 //
 // - LineReader: buffered line reading with byte offsets and 1-based line numbers, so an index can
 //   remember where lines start and an error can name its line (LF and CRLF line ends).
-// - LineIndex: the byte offset of every Stride-th line of a block, to seek to any line of it.
+// - LineIndex: the byte offsets of lines of a block at most Stride apart, to seek to any line of
+// it.
 // - Tokenize / Split: blank-separated tokens (space, tab).
 // - ParseDouble / ParseInteger / ParseLogical: strict whole-token parsing.
 // - ParseKeyValues: the key=value pairs of an extended XYZ comment line.
@@ -216,9 +217,11 @@ void TransferAll(Unpacker& u, std::vector<T>& v, F transfer)
 
 /**
  * Where the lines of a block (e.g. the atom lines of one time step) are: their count, the number
- * of the first one, and the byte offset of lines 0, Stride, 2*Stride, ... Built while indexing
- * (Start, then Record for every line in order); SeekTo then positions a LineReader on any line of
- * the block with one seek and fewer than Stride reads.
+ * of the first one, and checkpoints, the byte offsets of some of its lines, at most Stride lines
+ * apart: lines 0, Stride, 2*Stride, ... when built while reading every line (Start, then Record
+ * for every line in order), or wherever a parallel scan found them (AddCheckpoint; LineScan.h).
+ * SeekTo then positions a LineReader on any line of the block with one seek and fewer than
+ * Stride reads; ShareStart splits the block among ranks at checkpoints.
  */
 class LineIndex
 {
@@ -229,8 +232,16 @@ public:
   void Start(long long firstLine, long long numberOfLines);
   /// Records line k (0-based within the block) starting at byte `offset`; call for k = 0, 1, ...
   void Record(long long k, long long offset);
+  /// Records that line k starts at byte `offset` (k above every checkpoint so far; line 0 first).
+  void AddCheckpoint(long long k, long long offset);
   /// Records where the block ends (the byte after its last line).
   void SetEndOffset(long long offset) { this->EndOffset = offset; }
+  /**
+   * Where the ranks' shares start when the block is read by `starts.size() - 1` ranks: rank p
+   * reads lines [starts[p], starts[p + 1]), each a checkpoint (0 first, the line count last).
+   * Without them (or for another rank count) ShareStart splits evenly.
+   */
+  void SetShareStarts(const std::vector<long long>& starts) { this->ShareStarts = starts; }
 
   long long GetNumberOfLines() const { return this->NumberOfLines; }
   long long GetFirstLine() const { return this->FirstLine; }
@@ -239,6 +250,15 @@ public:
   {
     return this->Offsets.empty() ? 0 : std::max(0LL, this->EndOffset - this->Offsets[0]);
   }
+  /// The byte offset of line k when it is a checkpoint (k = the line count: the block's end);
+  /// -1 otherwise.
+  long long OffsetOf(long long k) const;
+  /**
+   * The first line of rank p's share of the block among P ranks (0 for p = 0, the line count for
+   * p = P): SetShareStarts's when they are for P ranks, else the checkpoint nearest to
+   * lines * p / P (or the line count), so that a rank reads no line before its own.
+   */
+  long long ShareStart(int p, int P) const;
 
   /// The index, for another rank: packs it (Packer) or replaces it by a packed one (Unpacker).
   void Transfer(Packer& p) const;
@@ -252,7 +272,9 @@ private:
   long long FirstLine = 0;
   long long NumberOfLines = 0;
   long long EndOffset = 0;
-  std::vector<long long> Offsets;
+  std::vector<long long> Lines;   // the checkpoints' lines (0-based, increasing)
+  std::vector<long long> Offsets; // and where they start
+  std::vector<long long> ShareStarts;
 };
 
 /// A token: pointer into the line and its length.
