@@ -4,7 +4,8 @@
 
 # src/io/AtomText (no VTK, no MPI): line reader, line index, tokens, numbers, element table.
 find_package(ZLIB REQUIRED) # the tests write gzip files
-add_executable(paraviz_atomtext_tests TestAtomText.cxx TestLineScan.cxx)
+add_executable(paraviz_atomtext_tests TestAtomText.cxx TestLineScan.cxx TestLAMMPSDump.cxx
+  TestXYZIndex.cxx)
 target_link_libraries(paraviz_atomtext_tests PRIVATE paraviz_atomtext ZLIB::ZLIB GTest::gtest
   GTest::gtest_main)
 gtest_discover_tests(paraviz_atomtext_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "data")

@@ -6,6 +6,7 @@
 #include "AtomRadius.h"
 #include "AtomText.h"
 #include "GzipStream.h"
+#include "TextTestFiles.h"
 
 #include <gtest/gtest.h>
 #include <zlib.h>
@@ -23,13 +24,9 @@ using namespace paraviz::text;
 
 namespace
 {
-/// Writes `text` (bytes as given) to a fresh file in the test's temporary directory.
 std::string WriteFile(const std::string& name, const std::string& text)
 {
-  const std::string path = testing::TempDir() + "paraviz_atomtext_" + name;
-  std::ofstream out(path, std::ios::binary);
-  out << text;
-  return path;
+  return paraviz_test::WriteTextFile("atomtext_" + name, text);
 }
 
 Token T(const char* s)

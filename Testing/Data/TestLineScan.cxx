@@ -5,9 +5,10 @@
 #include "AtomText.h"
 #include "LineScan.h"
 
+#include "TextTestFiles.h"
+
 #include <gtest/gtest.h>
 
-#include <fstream>
 #include <string>
 #include <vector>
 
@@ -17,10 +18,7 @@ namespace
 {
 std::string WriteFile(const std::string& name, const std::string& text)
 {
-  const std::string path = testing::TempDir() + "paraviz_linescan_" + name;
-  std::ofstream out(path, std::ios::binary);
-  out << text;
-  return path;
+  return paraviz_test::WriteTextFile("linescan_" + name, text);
 }
 
 /// Every line of `path` as LineReader reads it: where it starts, and whether it is marked.

@@ -53,16 +53,7 @@ public:
   };
 
   /// What went wrong ("file:line: what was expected"), and what the user should know.
-  struct Messages
-  {
-    std::string Error;
-    std::string Warning;
-    /// Bytes IndexFile read from the file.
-    long long BytesRead = 0;
-    /// For a gzip file: the access points that the index pass recorded (text::GzipIndex), for
-    /// the ranks' seeks; null for plain text.
-    std::shared_ptr<text::GzipIndex> Gzip;
-  };
+  using Messages = text::IndexMessages;
 
   /**
    * Scans `file` (one rank calls it, no communication; the reader sends the index to the others

@@ -308,6 +308,18 @@ bool ParseLogical(const Token& t, int& value);
 bool ParseKeyValues(const std::string& line, std::map<std::string, std::string>& values,
                     std::string& why);
 
+/// What a format's index pass reports (the readers' indexers: LAMMPSDump.h, XYZIndex.h).
+struct IndexMessages
+{
+  std::string Error;   // "file:line: what" when nothing can be kept
+  std::string Warning; // what the user should know (a dropped incomplete step, skipped text, ...)
+  /// Bytes the pass read from the file.
+  long long BytesRead = 0;
+  /// For a gzip file, the access points that the pass recorded (for the ranks' seeks); null for
+  /// plain text.
+  std::shared_ptr<GzipIndex> Gzip;
+};
+
 /**
  * The state of one indexing pass over a text file, for the readers' indexers to derive from:
  * the file name, a LineReader on it, the current line and its tokens, and the error that Fail

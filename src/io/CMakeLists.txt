@@ -4,7 +4,8 @@
 # GzipStream.h, the ranks' parallel index pass over plain text: LineScan.h). No VTK, no MPI (zlib); the VTK readers (VTKModule/IO) link it privately,
 # Testing/Data/TestAtomText.cxx tests it.
 find_package(ZLIB REQUIRED)
-add_library(paraviz_atomtext STATIC AtomText.cxx AtomRadius.cxx GzipStream.cxx LineScan.cxx)
+add_library(paraviz_atomtext STATIC AtomText.cxx AtomRadius.cxx GzipStream.cxx LineScan.cxx
+  LAMMPSDump.cxx XYZIndex.cxx)
 target_link_libraries(paraviz_atomtext PRIVATE ZLIB::ZLIB)
 target_include_directories(paraviz_atomtext PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_compile_options(paraviz_atomtext PRIVATE -Wall -Wextra)

@@ -1,0 +1,40 @@
+// ParaViz: what the text unit tests (TestAtomText, TestLineScan, TestLAMMPSDump, TestXYZIndex)
+// share: writing a test file, reading one line of a block through its index.
+#ifndef paraviz_TextTestFiles_h
+#define paraviz_TextTestFiles_h
+
+#include "AtomText.h"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <string>
+
+namespace paraviz_test
+{
+/// Writes `text` (bytes as given) to a fresh file "paraviz_<name>" in the test's temporary
+/// directory; returns its path.
+inline std::string WriteTextFile(const std::string& name, const std::string& text)
+{
+  const std::string path = testing::TempDir() + "paraviz_" + name;
+  std::ofstream out(path, std::ios::binary);
+  out << text;
+  return path;
+}
+
+/// Line k of the block that `index` describes in `path`, as "number: text" ("(none)" when the
+/// seek or the read fails).
+inline std::string LineThroughIndex(const std::string& path, const paraviz::text::LineIndex& index,
+                                    long long k)
+{
+  paraviz::text::LineReader reader;
+  std::string line;
+  if (!reader.Open(path) || !index.SeekTo(reader, k) || !reader.Next(line))
+  {
+    return "(none)";
+  }
+  return std::to_string(reader.GetLineNumber()) + ": " + line;
+}
+} // namespace paraviz_test
+
+#endif
