@@ -6,5 +6,6 @@ vtk_module_add_module(ParaViz::IO
     vtkParaVizLAMMPSReader
     vtkParaVizPartition
     vtkParaVizXYZReader
-  PRIVATE_HEADERS vtkParaVizAtomFormat.h)
+  SOURCES vtkParaVizAtomIndex.cxx
+  PRIVATE_HEADERS vtkParaVizAtomFormat.h vtkParaVizAtomIndex.h)
 vtk_module_link(ParaViz::IO PRIVATE paraviz_atomtext)

@@ -4,8 +4,8 @@
 
 #include "AtomRadius.h"
 #include "Decomposition.h"
-#include "GzipStream.h"
 #include "vtkParaVizAtomFormat.h"
+#include "vtkParaVizAtomIndex.h"
 #include "vtkParaVizMPIUtilities.h"
 #include "vtkParaVizMetadata.h"
 #include "vtkParaVizPartition.h"
@@ -57,14 +57,6 @@ struct PieceRequest
     first = this->Parallel ? index.ShareStart(this->Piece, this->NumberOfPieces) : 0;
     last = this->Parallel ? index.ShareStart(this->Piece + 1, this->NumberOfPieces) : n;
   }
-};
-
-/// What rank 0 tells the others in RequestInformation: the first byte of the message.
-enum IndexNews : char
-{
-  SameIndex = 'S', // the file did not change: keep the index
-  NewIndex = 'N',  // followed by the packed index
-  IndexError = 'E' // followed by the error message
 };
 
 PieceRequest GetPieceRequest(vtkInformation* outInfo, vtkMultiProcessController* c)
@@ -261,169 +253,8 @@ bool FinishRead(vtkPolyData* local, const double* domain, const double* cell,
 }
 } // namespace
 
-struct vtkParaVizAtomReader::vtkInternals
+struct vtkParaVizAtomReader::vtkInternals : public paraviz::SharedAtomIndex
 {
-  std::string IndexedFile;
-  long long IndexedSize = -1;
-  long long IndexedMTime = -1;
-  bool IndexValid = false;
-  std::vector<double> Times;
-  std::vector<paraviz::AtomFormat::Step> Steps;
-  std::unique_ptr<paraviz::AtomFormat> Format;
-  /// A gzip file's access points (from rank 0's index pass), for every seek; null: plain text.
-  std::shared_ptr<paraviz::text::GzipIndex> Gzip;
-
-  /// Whether the last index came from the ranks' scan of their byte ranges (else from the serial
-  /// pass of rank 0).
-  bool IndexedFromScan = false;
-
-  /**
-   * On the rank that indexes (rank 0, or every rank without an MPI controller): whether `file`
-   * needs a new index (its name, size or modification time changed). Returns SameIndex, or
-   * IndexError followed by the message, or NewIndex (an index is to be made: Index).
-   */
-  std::string Check(const std::string& file)
-  {
-    struct stat st;
-    if (stat(file.c_str(), &st) != 0)
-    {
-      this->IndexValid = false;
-      return std::string(1, IndexError) + ("Cannot open '" + file + "': no such file.");
-    }
-    const long long size = static_cast<long long>(st.st_size);
-    const long long mtime = static_cast<long long>(st.st_mtime);
-    if (this->IndexValid && this->IndexedFile == file && this->IndexedSize == size &&
-        this->IndexedMTime == mtime)
-    {
-      return std::string(1, SameIndex);
-    }
-    this->IndexValid = false;
-    this->IndexedFile = file;
-    this->IndexedSize = size;
-    this->IndexedMTime = mtime;
-    return std::string(1, NewIndex);
-  }
-
-  /**
-   * On the rank that indexes, after Check said NewIndex: indexes `file`, from the ranks' scan
-   * `lines` when there is one and it serves (AtomFormat::IndexFromScan), else with the serial
-   * pass. Returns the news for the other ranks (NewIndex and the packed index, or IndexError and
-   * the message); `bytes` += bytes read, `warning` = what rank 0 reports.
-   */
-  std::string Index(const std::string& file, const paraviz::text::FileLines* lines,
-                    long long& bytes, std::string& warning)
-  {
-    this->Steps.clear();
-    paraviz::AtomFormat::Messages messages;
-    this->IndexedFromScan = lines &&
-      this->Format->IndexFromScan(file, *lines, this->Steps, messages) && !this->Steps.empty();
-    bool ok = this->IndexedFromScan;
-    if (!ok)
-    {
-      const long long scanBytes = messages.BytesRead;
-      messages = paraviz::AtomFormat::Messages();
-      this->Steps.clear();
-      ok = this->Format->IndexFile(file, this->Steps, messages) && !this->Steps.empty();
-      messages.BytesRead += scanBytes;
-    }
-    bytes += messages.BytesRead;
-    warning = messages.Warning;
-    if (!ok)
-    {
-      return std::string(1, IndexError) +
-        (messages.Error.empty() ? file + ": no time step found" : messages.Error);
-    }
-    this->IndexValid = true;
-    this->Gzip = messages.Gzip;
-    paraviz::text::Packer packer;
-    packer.Put(NewIndex);
-    this->Format->Pack(packer);
-    packer.Put(static_cast<char>(this->Gzip ? 1 : 0));
-    if (this->Gzip)
-    {
-      this->Gzip->Transfer(packer);
-    }
-    packer.Put(static_cast<char>(this->IndexedFromScan ? 1 : 0));
-    return packer.Data;
-  }
-
-  /**
-   * When Check said NewIndex for a plain text file, every rank of `c` (collective; null: this
-   * rank alone scans the whole file): scans its byte range of `file` (`size` bytes) for the
-   * format's marked lines and checkpoints and adds the bytes scanned to `bytes`; on rank 0,
-   * `lines` = all ranks' scans joined. False on rank 0 when the scan cannot serve as an index
-   * (then rank 0 indexes serially).
-   */
-  bool Scan(const std::string& file, long long size, vtkMultiProcessController* c,
-            paraviz::text::FileLines& lines, long long& bytes)
-  {
-    const int P = c ? c->GetNumberOfProcesses() : 1;
-    const int r = c ? c->GetLocalProcessId() : 0;
-    long long begin = 0;
-    long long end = 0;
-    paraviz::text::RangeOfRank(size, r, P, begin, end);
-    paraviz::text::RangeScan mine;
-    std::string error;
-    const bool scanned =
-      paraviz::text::ScanRange(file, begin, end, this->Format->ScanMark(), mine, error);
-    bytes += mine.End - mine.Begin;
-    paraviz::text::Packer packer;
-    packer.Put(static_cast<char>(scanned ? 1 : 0));
-    mine.Transfer(packer);
-    const std::vector<std::string> all = paraviz::mpiutil::AllGatherStrings(packer.Data, c);
-    if (r != 0)
-    {
-      return false;
-    }
-    std::vector<paraviz::text::RangeScan> ranges(all.size());
-    for (size_t q = 0; q < all.size(); ++q)
-    {
-      paraviz::text::Unpacker unpacker(all[q]);
-      char ok = 0;
-      unpacker.Get(ok);
-      ranges[q].Transfer(unpacker);
-      if (!ok || !unpacker.Ok())
-      {
-        return false;
-      }
-    }
-    std::string why;
-    return lines.Join(ranges, why) && lines.GetEnd() == size;
-  }
-
-  /// On the other ranks: takes rank 0's news. False with `error` when there is no index.
-  bool Receive(const std::string& news, const std::string& file, std::string& error)
-  {
-    if (!news.empty() && news[0] == NewIndex)
-    {
-      paraviz::text::Unpacker unpacker(news);
-      char kind;
-      unpacker.Get(kind);
-      this->Steps.clear();
-      this->IndexValid = this->Format->Unpack(unpacker, this->Steps) && !this->Steps.empty();
-      char gzip = 0;
-      unpacker.Get(gzip);
-      this->Gzip.reset();
-      if (gzip)
-      {
-        this->Gzip = std::make_shared<paraviz::text::GzipIndex>();
-        this->Gzip->Transfer(unpacker);
-      }
-      char scanned = 0;
-      unpacker.Get(scanned);
-      this->IndexedFromScan = scanned != 0;
-      this->IndexValid = this->IndexValid && unpacker.Ok();
-      this->IndexedFile = file;
-    }
-    else if (news.empty() || news[0] != SameIndex)
-    {
-      this->IndexValid = false;
-      error = news.empty() ? std::string("no index") : news.substr(1);
-      return false;
-    }
-    error = this->IndexValid ? "" : file + ": the index received from rank 0 is incomplete";
-    return this->IndexValid;
-  }
 };
 
 namespace
@@ -604,53 +435,17 @@ int vtkParaVizAtomReader::RequestInformation(vtkInformation*, vtkInformationVect
     return 0;
   }
   const std::string file = this->FileName;
-  // Rank 0 indexes the file (only when it changed) and sends the index to the others: one
-  // broadcast, so the file is read once for its index whatever the number of ranks.
   vtkMultiProcessController* c = this->Controller;
-  const bool shared =
-    c && c->GetNumberOfProcesses() > 1 && paraviz::mpiutil::ControllerComm(c) != MPI_COMM_NULL;
-  const bool root = !shared || c->GetLocalProcessId() == 0;
-  std::string news;
-  std::string warning;
+  bool changed = false;
   long long bytes = 0;
-  if (root)
-  {
-    news = in.Check(file);
-  }
-  // A plain text file of a format that can index from marked lines is scanned by all ranks,
-  // each its byte range (docs/data.md, "Index"); rank 0 then reads only the block headers.
-  const bool scan = !in.Format->ScanMark().empty() && !paraviz::text::IsGzipFile(file);
-  if (scan && shared)
-  {
-    paraviz::mpiutil::BroadcastString(news, 0, c);
-  }
-  const bool indexing = !news.empty() && news[0] == NewIndex;
-  if (indexing)
-  {
-    paraviz::text::FileLines lines;
-    long long size = root ? in.IndexedSize : 0;
-    if (scan && shared)
-    {
-      MPI_Bcast(&size, 1, MPI_LONG_LONG, 0, paraviz::mpiutil::ControllerComm(c));
-    }
-    const bool scanned = scan && in.Scan(file, size, shared ? c : nullptr, lines, bytes);
-    if (root)
-    {
-      news = in.Index(file, scanned ? &lines : nullptr, bytes, warning);
-    }
-  }
-  if (!(scan && shared) || indexing)
-  {
-    paraviz::mpiutil::BroadcastString(news, 0, shared ? c : nullptr);
-  }
+  std::string warning;
   std::string error;
-  const bool ok = root ? news[0] != IndexError : in.Receive(news, file, error);
-  if (!ok)
+  if (!in.Refresh(file, c, changed, bytes, warning, error))
   {
-    vtkErrorMacro(<< (root ? news.substr(1) : error));
+    vtkErrorMacro(<< error);
     return 0;
   }
-  if (news[0] == NewIndex)
+  if (changed)
   {
     this->BytesReadForIndex += bytes;
     in.Times.clear();
