@@ -16,6 +16,7 @@ add_library(paraviz_core STATIC
   Layout.cxx
   LocalOrigin.cxx
   PixelSide.cxx
+  PointTransport.cxx
   ReductionSchedule.cxx
   SphereCulling.cxx
   SubImage.cxx

@@ -56,6 +56,17 @@ foreach (_np IN ITEMS 1 2 3)
     PROCESSORS ${_np} TIMEOUT 120 PASS_REGULAR_EXPRESSION "layout MPI test: all ranks passed")
 endforeach ()
 
+# PointTransport (the point exchange's all-to-all, in rounds) at one to five ranks.
+add_executable(paraviz_point_transport_mpi_test TestPointTransportMPI.cxx)
+target_link_libraries(paraviz_point_transport_mpi_test PRIVATE paraviz_core GTest::gtest)
+foreach (_np IN ITEMS 1 2 3 5)
+  add_test(NAME core_point_transport_np${_np}
+    COMMAND ${PARAVIZ_MPIEXEC} ${PARAVIZ_MPIEXEC_FLAGS} -np ${_np}
+            $<TARGET_FILE:paraviz_point_transport_mpi_test>)
+  set_tests_properties(core_point_transport_np${_np} PROPERTIES
+    PROCESSORS ${_np} TIMEOUT 120 PASS_REGULAR_EXPRESSION "point transport MPI test: all ranks passed")
+endforeach ()
+
 # The core's statistics keys and compositor names, printed for the vocabulary test
 # (Testing/Python/test_vocabulary.py, registered in Testing/Python/CMakeLists.txt).
 add_executable(paraviz_vocabulary PrintVocabulary.cxx)

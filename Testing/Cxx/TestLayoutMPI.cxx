@@ -2,6 +2,7 @@
 // the same partition. Run under mpirun at any rank count; prints "layout MPI test: all ranks
 // passed" on rank 0 only when every test passed on every rank.
 #include "Layout.h"
+#include "MPIGTestMain.h"
 
 #include <gtest/gtest.h>
 #include <mpi.h>
@@ -14,19 +15,6 @@ namespace layout = paraviz::layout;
 
 namespace
 {
-int Rank()
-{
-  int r = 0;
-  MPI_Comm_rank(MPI_COMM_WORLD, &r);
-  return r;
-}
-
-int Size()
-{
-  int n = 1;
-  MPI_Comm_size(MPI_COMM_WORLD, &n);
-  return n;
-}
 
 /// N boxes along x over [0, N] x [0, 1] x [0, 1].
 paraviz::Decomposition Row(int n)
@@ -49,7 +37,7 @@ layout::LocalPiece Inside(int box)
 /// Fails on every rank unless `p` is the same everywhere (source, validity, grid, mapping).
 void ExpectSameEverywhere(const layout::Partition& p)
 {
-  const int n = Size();
+  const int n = paraviz_test::MPISize();
   std::vector<double> mine{ static_cast<double>(p.From), p.Valid ? 1.0 : 0.0,
                             p.Valid ? layout::Hash(p.Boxes) : 0.0 };
   for (int b : p.BoxOfRank)
@@ -68,10 +56,10 @@ void ExpectSameEverywhere(const layout::Partition& p)
 
 TEST(LayoutMPI, MetadataBoxesWinAndReachEveryRank)
 {
-  const int n = Size();
+  const int n = paraviz_test::MPISize();
   const paraviz::Decomposition d = Row(n);
   // Rank r renders box n-1-r: only the metadata knows that mapping.
-  const int box = n - 1 - Rank();
+  const int box = n - 1 - paraviz_test::MPIRank();
   layout::LocalPiece piece = Inside(box);
   piece.HasMetadata = true;
   piece.Metadata = d;
@@ -91,10 +79,10 @@ TEST(LayoutMPI, MetadataOnOneRankOnlyReachesTheOthers)
 {
   // Only the last rank has data (with metadata): the others get the cuts by broadcast and the
   // boxes left over.
-  const int n = Size();
+  const int n = paraviz_test::MPISize();
   const paraviz::Decomposition d = Row(n);
   layout::LocalPiece piece;
-  if (Rank() == n - 1)
+  if (paraviz_test::MPIRank() == n - 1)
   {
     piece = Inside(0);
     piece.HasMetadata = true;
@@ -111,18 +99,18 @@ TEST(LayoutMPI, MetadataOnOneRankOnlyReachesTheOthers)
 
 TEST(LayoutMPI, BoundsWithoutMetadata)
 {
-  const layout::Partition p = layout::Resolve(MPI_COMM_WORLD, Inside(Rank()));
+  const layout::Partition p = layout::Resolve(MPI_COMM_WORLD, Inside(paraviz_test::MPIRank()));
   ASSERT_TRUE(p.Valid) << p.Reason;
   EXPECT_EQ(p.From, layout::Source::Bounds);
-  EXPECT_EQ(p.Boxes.GetDims()[0], Size());
-  EXPECT_EQ(p.BoxOfRank[Rank()], Rank());
+  EXPECT_EQ(p.Boxes.GetDims()[0], paraviz_test::MPISize());
+  EXPECT_EQ(p.BoxOfRank[paraviz_test::MPIRank()], paraviz_test::MPIRank());
   ExpectSameEverywhere(p);
 }
 
 TEST(LayoutMPI, ConflictingMetadataFallsBackToBounds)
 {
-  layout::LocalPiece piece = Inside(Rank());
-  piece.MetadataConflict = Rank() == 0;
+  layout::LocalPiece piece = Inside(paraviz_test::MPIRank());
+  piece.MetadataConflict = paraviz_test::MPIRank() == 0;
   const layout::Partition p = layout::Resolve(MPI_COMM_WORLD, piece);
   ASSERT_TRUE(p.Valid) << p.Reason;
   EXPECT_EQ(p.From, layout::Source::Bounds);
@@ -131,12 +119,12 @@ TEST(LayoutMPI, ConflictingMetadataFallsBackToBounds)
 
 TEST(LayoutMPI, NeitherSourceGivesBothReasons)
 {
-  if (Size() < 2)
+  if (paraviz_test::MPISize() < 2)
   {
     GTEST_SKIP() << "needs two ranks";
   }
   // Every rank holds the same region, and carries metadata that puts it in box 0.
-  const paraviz::Decomposition d = Row(Size());
+  const paraviz::Decomposition d = Row(paraviz_test::MPISize());
   layout::LocalPiece piece = Inside(0);
   piece.HasMetadata = true;
   piece.Metadata = d;
@@ -152,20 +140,5 @@ TEST(LayoutMPI, NeitherSourceGivesBothReasons)
 
 int main(int argc, char** argv)
 {
-  MPI_Init(&argc, &argv);
-  ::testing::InitGoogleTest(&argc, argv);
-  if (Rank() != 0)
-  {
-    auto& listeners = ::testing::UnitTest::GetInstance()->listeners();
-    delete listeners.Release(listeners.default_result_printer());
-  }
-  int failed = RUN_ALL_TESTS() != 0 ? 1 : 0;
-  int anyFailed = 0;
-  MPI_Allreduce(&failed, &anyFailed, 1, MPI_INT, MPI_MAX, MPI_COMM_WORLD);
-  if (Rank() == 0)
-  {
-    std::printf("layout MPI test: %s\n", anyFailed ? "FAILED on some rank" : "all ranks passed");
-  }
-  MPI_Finalize();
-  return anyFailed;
+  return paraviz_test::RunMPIGTests(argc, argv, "layout MPI test");
 }

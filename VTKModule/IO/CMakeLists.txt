@@ -6,6 +6,6 @@ vtk_module_add_module(ParaViz::IO
     vtkParaVizLAMMPSReader
     vtkParaVizPartition
     vtkParaVizXYZReader
-  SOURCES vtkParaVizAtomIndex.cxx
-  PRIVATE_HEADERS vtkParaVizAtomFormat.h vtkParaVizAtomIndex.h)
+  SOURCES vtkParaVizAtomIndex.cxx vtkParaVizPointExchange.cxx
+  PRIVATE_HEADERS vtkParaVizAtomFormat.h vtkParaVizAtomIndex.h vtkParaVizPointExchange.h)
 vtk_module_link(ParaViz::IO PRIVATE paraviz_atomtext)
