@@ -40,7 +40,7 @@ ScaleByArray, no transfer function), and a ParaViz Partition filter after it rec
 radius as the decomposition's ghost width (for data that is already partitioned it moves
 nothing).
 
-``ELEMENT_RADII`` holds the same numbers as the readers' C++ table (src/io/AtomText.cxx; the
+``ELEMENT_RADII`` holds the same numbers as the readers' C++ table (src/io/Elements.cxx; the
 test paraviz_element_radii compares them).
 """
 

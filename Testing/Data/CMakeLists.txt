@@ -10,7 +10,7 @@ target_link_libraries(paraviz_atomtext_tests PRIVATE paraviz_atomtext ZLIB::ZLIB
   GTest::gtest_main)
 gtest_discover_tests(paraviz_atomtext_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "data")
 
-# One table of covalent radii: the readers' (src/io/AtomText.cxx) and paraviz.md's must agree.
+# One table of covalent radii: the readers' (src/io/Elements.cxx) and paraviz.md's must agree.
 add_executable(PrintElementRadii PrintElementRadii.cxx)
 target_link_libraries(PrintElementRadii PRIVATE paraviz_atomtext)
 find_program(PARAVIZ_PYTHON3 NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)

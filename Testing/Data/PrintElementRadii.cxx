@@ -3,6 +3,7 @@
 // Plugin/paraviz/md.py (ELEMENT_RADII, ELEMENTS, DEFAULT_RADIUS), so the two tables stay one.
 #include "AtomRadius.h"
 #include "AtomText.h"
+#include "Elements.h"
 
 #include <cstdio>
 

@@ -5,6 +5,7 @@
 // gzip-compressed text read and sought as its text (src/io/GzipStream).
 #include "AtomRadius.h"
 #include "AtomText.h"
+#include "Elements.h"
 #include "GzipStream.h"
 #include "TextTestFiles.h"
 

@@ -2,7 +2,7 @@
 
 Run: check_element_radii.py PRINT_ELEMENT_RADII MD_PY
 PRINT_ELEMENT_RADII is the program Testing/Data/PrintElementRadii.cxx (it prints the table of
-src/io/AtomText.cxx); MD_PY is Plugin/paraviz/md.py, loaded by path (no ParaView needed). The
+src/io/Elements.cxx); MD_PY is Plugin/paraviz/md.py, loaded by path (no ParaView needed). The
 symbols (ELEMENTS, in order of atomic number), the radii (ELEMENT_RADII) and DEFAULT_RADIUS must
 be the same. Prints "element radii: passed" when they are.
 """

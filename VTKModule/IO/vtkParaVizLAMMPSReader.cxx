@@ -2,6 +2,7 @@
 // the parallel read).
 #include "vtkParaVizLAMMPSReader.h"
 
+#include "Elements.h"
 #include "LAMMPSDump.h"
 #include "vtkParaVizAtomFormat.h"
 

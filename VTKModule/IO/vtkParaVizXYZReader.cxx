@@ -2,6 +2,7 @@
 // the parallel read).
 #include "vtkParaVizXYZReader.h"
 
+#include "Elements.h"
 #include "XYZIndex.h"
 #include "vtkParaVizAtomFormat.h"
 

@@ -9,13 +9,15 @@
 //   1. TypeRadii's entry for the atom's type;
 //   2. the file's own `radius` column;
 //   3. its element's radius: TypeRadii's entry for the symbol, else the covalent radius of the
-//      element table (AtomText.h). The element comes from the file (an `element` or
+//      element table (Elements.h). The element comes from the file (an `element` or
 //      `atomic_number` column, the XYZ species), else from TypeElements by type;
 //   4. DefaultRadius.
 // Pairs in the strings are separated by blanks, commas or semicolons; blanks around ':' are
 // allowed. Used by vtkParaVizAtomReader; unit tests in Testing/Data/TestAtomText.cxx.
 #ifndef paraviz_AtomRadius_h
 #define paraviz_AtomRadius_h
+
+#include "Elements.h"
 
 #include <map>
 #include <set>

@@ -2,14 +2,15 @@
 //
 // - LineReader: buffered line reading with byte offsets and 1-based line numbers, so an index can
 //   remember where lines start and an error can name its line (LF and CRLF line ends).
-// - LineIndex: the byte offsets of lines of a block at most Stride apart, to seek to any line of
-// it.
+// - LineIndex: the byte offsets of lines of a block at most Stride apart, to seek to any line
+//   of it and to split it among ranks.
 // - Tokenize / Split: blank-separated tokens (space, tab).
 // - ParseDouble / ParseInteger / ParseLogical: strict whole-token parsing.
 // - ParseKeyValues: the key=value pairs of an extended XYZ comment line.
 // - Quote / Ordinal / FirstNonBlankLine / ReadHead / LooksLikeXYZ: the pieces of error messages
 //   and file sniffing.
-// - The element table: symbol <-> atomic number, and each element's covalent radius.
+// - FileScan / IndexMessages: the base of the formats' index passes (LAMMPSDump.h, XYZIndex.h).
+// The element table is Elements.h, the ranks' scan of a file LineScan.h.
 //
 // Used by the VTK readers in VTKModule/IO; unit tests in Testing/Data/TestAtomText.cxx.
 #ifndef paraviz_AtomText_h
@@ -412,25 +413,6 @@ bool ReadHead(const std::string& file, size_t maxBytes, std::string& head);
  * dimensions (2 or 3 positive integers per grid) and numbers.
  */
 bool LooksLikeXYZ(const std::string& head);
-
-/// One chemical element.
-struct Element
-{
-  const char* Symbol;
-  int AtomicNumber;
-  /// Single-bond covalent radius in Angstrom: Cordero et al., "Covalent radii revisited",
-  /// Dalton Trans. 2008, 2832-2838 (C: sp3; Mn, Fe, Co: low spin). The ParaViz readers' default
-  /// sphere radius; Plugin/paraviz/md.py ELEMENT_RADII holds the same numbers (a test compares).
-  double CovalentRadius;
-};
-/// The elements H (1) to U (92), in order of atomic number.
-const std::vector<Element>& Elements();
-/// Atomic number of an element symbol (case-insensitive); 0 when it is not an element.
-int AtomicNumber(const std::string& symbol);
-/// Symbol of atomic number z; nullptr when z is not in the table.
-const char* ElementSymbol(int z);
-/// Covalent radius of atomic number z (Angstrom); 0 when z is not in the table.
-double CovalentRadius(int z);
 
 } // namespace text
 } // namespace paraviz

@@ -5,7 +5,7 @@
 # Testing/Data/TestAtomText.cxx tests it.
 find_package(ZLIB REQUIRED)
 add_library(paraviz_atomtext STATIC AtomText.cxx AtomRadius.cxx GzipStream.cxx LineScan.cxx
-  LAMMPSDump.cxx XYZIndex.cxx)
+  LAMMPSDump.cxx XYZIndex.cxx Elements.cxx)
 target_link_libraries(paraviz_atomtext PRIVATE ZLIB::ZLIB)
 target_include_directories(paraviz_atomtext PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_compile_options(paraviz_atomtext PRIVATE -Wall -Wextra)
