@@ -1,6 +1,8 @@
-# paraviz_core: decomposition, visibility rank, reduction schedule, sub-image integration,
-# the two compositors, where the boxes come from (Layout), per-frame statistics and the
-# occlusion test of sphere impostors (SphereCulling). MPI only, no VTK, no GL.
+# paraviz_core: decomposition, visibility rank, reduction schedule, sub-image integration, the
+# compositors and their exchanges, where the boxes come from (Layout), per-frame statistics, the
+# points' all-to-all (PointTransport), and in spheres/ what the sphere mappers share (the
+# occlusion test of sphere impostors, SphereCulling; the local origin, LocalOrigin). MPI only,
+# no VTK, no GL.
 add_library(paraviz_core STATIC
   Balance.cxx
   BisectionExchange.cxx
@@ -14,16 +16,18 @@ add_library(paraviz_core STATIC
   GhostRule.cxx
   IdleWait.cxx
   Layout.cxx
-  LocalOrigin.cxx
   PixelSide.cxx
   PointTransport.cxx
   ReductionSchedule.cxx
-  SphereCulling.cxx
   SubImage.cxx
   SwapExchange.cxx
   SwapSchedule.cxx
-  VisibilityRank.cxx)
-target_include_directories(paraviz_core PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+  VisibilityRank.cxx
+  spheres/LocalOrigin.cxx
+  spheres/SphereCullRounds.cxx
+  spheres/SphereCulling.cxx)
+target_include_directories(paraviz_core PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}"
+  "${CMAKE_CURRENT_SOURCE_DIR}/spheres")
 target_link_libraries(paraviz_core PUBLIC MPI::MPI_CXX)
 target_compile_options(paraviz_core PRIVATE -Wall -Wextra)
 add_library(ParaViz::core ALIAS paraviz_core)

@@ -1,4 +1,4 @@
-// paraviz::LocalOrigin (src/LocalOrigin.h): the local origin that both ParaViz mappers use.
+// paraviz::LocalOrigin (src/spheres/LocalOrigin.h): the local origin that both ParaViz mappers use.
 #include "LocalOrigin.h"
 
 #include <gtest/gtest.h>

@@ -1,5 +1,5 @@
-// The occlusion test of sphere impostors (src/SphereCulling.h) against an exact CPU ray cast:
-// a sphere the test finds hidden behind a depth buffer must lie strictly behind it at every
+// The occlusion test of sphere impostors (src/spheres/SphereCulling.h) against an exact CPU ray
+// cast: a sphere the test finds hidden behind a depth buffer must lie strictly behind it at every
 // pixel its ray meets, for perspective and parallel cameras, eyes outside and inside the
 // spheres' cloud, spheres off the view axis (where the point nearest to the eye is not the one
 // nearest to the camera plane), spheres crossing the near plane; and the test must find most

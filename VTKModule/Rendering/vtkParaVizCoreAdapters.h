@@ -86,9 +86,9 @@ double VisibleExtent(vtkCamera* camera);
 
 /**
  * The local origin of a frame for a mapper drawing an actor (paraviz::LocalOrigin,
- * src/LocalOrigin.h): the camera's focal point taken into the actor's model coordinates (its
- * matrix inverted, in double) and the camera's VisibleExtent. The same on every rank for the same
- * camera and actor. 0 when the mapper has VTK clipping planes (vtkMapper::AddClippingPlane),
+ * src/spheres/LocalOrigin.h): the camera's focal point taken into the actor's model coordinates
+ * (its matrix inverted, in double) and the camera's VisibleExtent. The same on every rank for the
+ * same camera and actor. 0 when the mapper has VTK clipping planes (vtkMapper::AddClippingPlane),
  * which VTK applies to the vertex buffer's coordinates in model space.
  */
 std::array<double, 3> LocalOriginOf(vtkCamera* camera, vtkActor* actor, vtkMapper* mapper);

@@ -16,8 +16,8 @@
  * Far from the origin: VTK's Point Gaussian helpers upload float(p) and set the model-view
  * matrix from the camera, so a system at 1e6 A moved 11.5% of the pixels (ulp 0.06 A), at 1e9
  * 45%. Render() draws with the camera-derived local origin O of vtkParaVizSphereMapper
- * (paraviz::LocalOriginOf, src/LocalOrigin.h: the same O for both, on every rank): when O is
- * not 0 an internal vtkOpenGLPointGaussianMapper with this mapper's settings draws a copy of the
+ * (paraviz::LocalOriginOf, src/spheres/LocalOrigin.h: the same O for both, on every rank): when O
+ * is not 0 an internal vtkOpenGLPointGaussianMapper with this mapper's settings draws a copy of the
  * input whose points are float(p - O) (the difference in double; the same structure, point data
  * and cells, so colouring, scale and opacity arrays and selection ids are unchanged), remade
  * only when O or the input changes, through an internal actor that shares the user's actor's

@@ -522,8 +522,8 @@ bool WithPoints(vtkDataArray* points, F&& f)
  * Occlusion culling (the two-phase scheme of GPU occlusion culling, with the test on the CPU):
  * first the spheres that the previous render found not hidden (Likely) are drawn; then, in up to
  * MaxCullRounds rounds, the viewport's depth is read back, the spheres not drawn yet that
- * paraviz::SphereHidden finds hidden behind it are dropped (src/SphereCulling.h: no pixel center
- * of the rectangle around the silhouette whose ray meets the sphere, or the sphere's nearest
+ * paraviz::SphereHidden finds hidden behind it are dropped (src/spheres/SphereCulling.h: no pixel
+ * center of the rectangle around the silhouette whose ray meets the sphere, or the sphere's nearest
  * point strictly behind the depth at every one of them), and the nearest 1 / RoundFraction of
  * the rest (by nearest-point depth, at least MinCullRound) is drawn; the last round draws all
  * that is left. A sphere dropped would

@@ -29,7 +29,7 @@
  * Far from the origin: the GPU gets float positions relative to a local origin O, p - O taken
  * in double on the CPU, and O is folded into the model-view matrix in double (view x actor x
  * T(O), rounded to float once), so a system at 1e9 renders as at the origin. O depends on the
- * camera only (paraviz::LocalOriginOf, the rule of src/LocalOrigin.h that
+ * camera only (paraviz::LocalOriginOf, the rule of src/spheres/LocalOrigin.h that
  * vtkParaVizPointGaussianMapper uses too: the focal point rounded to a multiple of a power of two
  * Q of 4 to 8 x the view's extent, paraviz::VisibleExtent; 0 while the focal point is within Q/2
  * of the origin), so it
@@ -96,12 +96,12 @@ public:
   /**
    * Occlusion culling: each render first draws the spheres the previous render found visible,
    * reads the depth back, and draws of the others only those not wholly hidden behind it
-   * (paraviz::SphereHidden, src/SphereCulling.h). The image is the same as drawing all spheres.
-   * It pays where a shader that writes its depth costs the most, a software rasterizer (llvmpipe
-   * shades every fragment of such a shader); on a GPU the depth reads and the CPU test may cost
-   * more than they save (not measured). CullingOff, CullingOn, or CullingAuto (the default): on
-   * when the OpenGL renderer is Mesa's llvmpipe, softpipe or SWR. Left out in any mode for
-   * selection, translucency, VTK clipping planes and multisampling.
+   * (paraviz::SphereHidden, src/spheres/SphereCulling.h). The image is the same as drawing all
+   * spheres. It pays where a shader that writes its depth costs the most, a software rasterizer
+   * (llvmpipe shades every fragment of such a shader); on a GPU the depth reads and the CPU test
+   * may cost more than they save (not measured). CullingOff, CullingOn, or CullingAuto (the
+   * default): on when the OpenGL renderer is Mesa's llvmpipe, softpipe or SWR. Left out in any mode
+   * for selection, translucency, VTK clipping planes and multisampling.
    */
   enum
   {

@@ -1,5 +1,5 @@
-// vtkParaVizSphereMapper's occlusion culling (src/SphereCulling.h) in a plain VTK window: the
-// image must be the one drawn without culling, pixel for pixel, while culling must leave most
+// vtkParaVizSphereMapper's occlusion culling (src/spheres/SphereCulling.h) in a plain VTK window:
+// the image must be the one drawn without culling, pixel for pixel, while culling must leave most
 // spheres of a dense system undrawn.
 //
 //   TestParaVizSphereCulling [out-prefix]
