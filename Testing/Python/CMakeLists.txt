@@ -34,6 +34,18 @@ function (paraviz_python_test name ranks)
     FAIL_REGULAR_EXPRESSION "driver: FAILED")
 endfunction ()
 
+# One pvbatch test per rank count: paraviz_<prefix>_np<n> runs Testing/Python/<script> (with
+# ARGS) under mpirun on n ranks and passes when it prints "<word> test passed on <n> rank(s)".
+function (paraviz_pvbatch_tests prefix script word)
+  cmake_parse_arguments(PARSE_ARGV 3 _t "" "" "RANKS;ARGS")
+  foreach (n IN LISTS _t_RANKS)
+    paraviz_python_test(paraviz_${prefix}_np${n} ${n}
+      ${_driver} --expect "${word} test passed on ${n} rank(s)" --
+      ${_mpi} -np ${n} -x PARAVIZ_PLUGIN_DIR -x LP_NUM_THREADS
+      "${PARAVIZ_PVBATCH}" --disable-xdisplay-test "${_dir}/${script}" ${_t_ARGS})
+  endforeach ()
+endfunction ()
+
 # One vocabulary: the core's statistics keys and compositor names against the Python parser
 # (Plugin/paraviz) and the view's XML; fails when one side changes alone. Plain Python 3.
 add_test(NAME paraviz_statistics_keys
@@ -215,52 +227,27 @@ paraviz_python_test(paraviz_pvbatch_far_gaussian_stock_np1 1
 # render of the same representation: 0 differing pixels for nine cameras (outside, inside a
 # box, on a cut plane, along each axis, parallel), the ghost statistics, no re-execution on
 # camera moves. One pvbatch run per rank count (7 and 8 oversubscribe), and client-server.
-foreach (n IN ITEMS 2 3 4 6 7 8)
-  paraviz_python_test(paraviz_pvbatch_exact_np${n} ${n}
-    ${_driver} --expect "exact test passed on ${n} rank(s)" --
-    ${_mpi} -np ${n} -x PARAVIZ_PLUGIN_DIR -x LP_NUM_THREADS
-    "${PARAVIZ_PVBATCH}" --disable-xdisplay-test "${_dir}/test_pvbatch_exact.py")
-endforeach ()
+paraviz_pvbatch_tests(pvbatch_exact test_pvbatch_exact.py exact RANKS 2 3 4 6 7 8)
 # A triclinic cell cut into parallelepipeds (its fractional coordinates), exact: a LAMMPS dump
 # tilted by xy, xz and yz read by the ParaViz LAMMPS reader, ParaViz Spheres clipped to the tilted
 # faces, against the one-rank render for nine cameras (along each edge, the eye on a tilted cut).
-foreach (n IN ITEMS 2 3 4 6 7 8)
-  paraviz_python_test(paraviz_pvbatch_triclinic_np${n} ${n}
-    ${_driver} --expect "triclinic test passed on ${n} rank(s)" --
-    ${_mpi} -np ${n} -x PARAVIZ_PLUGIN_DIR -x LP_NUM_THREADS
-    "${PARAVIZ_PVBATCH}" --disable-xdisplay-test "${_dir}/test_pvbatch_triclinic.py")
-endforeach ()
+paraviz_pvbatch_tests(pvbatch_triclinic test_pvbatch_triclinic.py triclinic RANKS 2 3 4 6 7 8)
 # Damaged inputs in the ParaViz view (issue 20): a step that fails to read is drawn empty with its
 # error in the statistics (input_error), not as the step before; one bad radius (-0.5, infinite)
 # draws nothing on any rank, as on one rank (before: only the box holding it went blank).
-foreach (n IN ITEMS 1 4 8)
-  paraviz_python_test(paraviz_pvbatch_inputs_np${n} ${n}
-    ${_driver} --expect "inputs test passed on ${n} rank(s)" --
-    ${_mpi} -np ${n} -x PARAVIZ_PLUGIN_DIR -x LP_NUM_THREADS
-    "${PARAVIZ_PVBATCH}" --disable-xdisplay-test "${_dir}/test_pvbatch_inputs.py")
-endforeach ()
+paraviz_pvbatch_tests(pvbatch_inputs test_pvbatch_inputs.py inputs RANKS 1 4 8)
 # Translucent ParaViz Spheres (opacity 0.2, 0.5, 0.8, per-atom opacity from the colour map, a
 # translucent layer over an opaque core; the IceT and ZBuffer modes hand translucent scenes to the
 # ParaViz compositor) blended in visibility order against the one-rank render: at most 0.01% of
 # the pixels more than 24/255 off; at one rank also against the stock Render View.
-foreach (n IN ITEMS 1 2 4 6 7 8)
-  paraviz_python_test(paraviz_pvbatch_translucent_np${n} ${n}
-    ${_driver} --expect "translucent test passed on ${n} rank(s)" --
-    ${_mpi} -np ${n} -x PARAVIZ_PLUGIN_DIR -x LP_NUM_THREADS
-    "${PARAVIZ_PVBATCH}" --disable-xdisplay-test "${_dir}/test_pvbatch_translucent.py")
-endforeach ()
+paraviz_pvbatch_tests(pvbatch_translucent test_pvbatch_translucent.py translucent RANKS 1 2 4 6 7 8)
 
 # Balanced and kept decompositions, exact: a nanoparticle in vacuum partitioned by Bisection
 # (k-d tree, equal atoms per rank) and Slabs, and ParaView's Redistribute DataSet kept in place
 # (Balance Keep), against the one-rank render for eight cameras (eyes on the first split
 # included); the IceT fallback never triggers, layout= names the layout, Bisection's busiest
 # rank holds at most 1% more than the mean.
-foreach (n IN ITEMS 2 3 4 6 7 8)
-  paraviz_python_test(paraviz_pvbatch_balance_np${n} ${n}
-    ${_driver} --expect "balance test passed on ${n} rank(s)" --
-    ${_mpi} -np ${n} -x PARAVIZ_PLUGIN_DIR -x LP_NUM_THREADS
-    "${PARAVIZ_PVBATCH}" --disable-xdisplay-test "${_dir}/test_pvbatch_balance.py")
-endforeach ()
+paraviz_pvbatch_tests(pvbatch_balance test_pvbatch_balance.py balance RANKS 2 3 4 6 7 8)
 paraviz_python_test(paraviz_client_server_translucent_np3 3
   ${_driver} --expect "translucent test passed on 3 rank(s)" --
   "${PARAVIZ_PVPYTHON}" "${_dir}/test_pvbatch_translucent.py" --server-np 3
