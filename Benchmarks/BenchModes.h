@@ -49,8 +49,8 @@ int RunModeObject(const MPIProgram& mpi, const Options& opt)
 
 /// The scene options of a run on mpi.Size ranks.
 SetupOptions MakeSetupOptions(const MPIProgram& mpi, const Options& opt);
-// SleepyBarrier (src/IdleWait.h): with more ranks than cores, ranks spinning in MPI_Barrier
-// would steal the core of the rank that is rendering.
+// SleepyBarrier (src/composite/IdleWait.h): with more ranks than cores, ranks spinning in
+// MPI_Barrier would steal the core of the rank that is rendering.
 /// Collective: SelectRenderAtoms on every rank, GhostSeconds the fastest of 3 selections (the
 /// first pays for cold caches: 0.07 s against 0.001 s for 448,000 candidates), in turn with the
 /// other ranks when inTurn (each selection then has a core to itself, as a render does).

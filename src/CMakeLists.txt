@@ -1,32 +1,35 @@
-# paraviz_core: decomposition, visibility rank, reduction schedule, sub-image integration, the
-# compositors and their exchanges, where the boxes come from (Layout), per-frame statistics, the
-# points' all-to-all (PointTransport), and in spheres/ what the sphere mappers share (the
-# occlusion test of sphere impostors, SphereCulling; the local origin, LocalOrigin). MPI only,
-# no VTK, no GL.
+# paraviz_core, MPI only, no VTK, no GL: decomposition, visibility rank, where the boxes come
+# from (Layout), per-frame statistics, the ghost rule, the points' all-to-all (PointTransport);
+# in composite/ the compositing (sub-images and their integration, messages, coverage masks,
+# reduction schedules, one file per exchange: TreeExchange, SwapExchange, DirectExchange,
+# BisectionExchange; Compositor.cxx validates, chooses and dispatches); in spheres/ what the
+# sphere mappers share (the occlusion test of sphere impostors, SphereCulling; LocalOrigin).
 add_library(paraviz_core STATIC
   Balance.cxx
-  BisectionExchange.cxx
   Camera.cxx
-  CompositeMessage.cxx
-  Compositor.cxx
-  CoverageMask.cxx
-  DirectExchange.cxx
   Decomposition.cxx
   FrameStats.cxx
   GhostRule.cxx
-  IdleWait.cxx
   Layout.cxx
   PixelSide.cxx
   PointTransport.cxx
-  ReductionSchedule.cxx
-  SubImage.cxx
-  SwapExchange.cxx
-  SwapSchedule.cxx
   VisibilityRank.cxx
+  composite/BisectionExchange.cxx
+  composite/CompositeMessage.cxx
+  composite/Compositor.cxx
+  composite/CoverageMask.cxx
+  composite/DirectExchange.cxx
+  composite/IdleWait.cxx
+  composite/ReductionSchedule.cxx
+  composite/SubImage.cxx
+  composite/SwapExchange.cxx
+  composite/SwapSchedule.cxx
+  composite/TreeExchange.cxx
   spheres/LocalOrigin.cxx
   spheres/SphereCullRounds.cxx
   spheres/SphereCulling.cxx)
 target_include_directories(paraviz_core PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}"
+  "${CMAKE_CURRENT_SOURCE_DIR}/composite"
   "${CMAKE_CURRENT_SOURCE_DIR}/spheres")
 target_link_libraries(paraviz_core PUBLIC MPI::MPI_CXX)
 target_compile_options(paraviz_core PRIVATE -Wall -Wextra)

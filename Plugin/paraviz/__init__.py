@@ -22,7 +22,7 @@ PLUGIN_DIR = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 PLUGIN_PATH = os.path.join(PLUGIN_DIR, "ParaViz.so")
 
 #: Values of the view's Compositor property, in value order: the core's paraviz::CompositeMode
-#: names (paraviz::CompositeModeName, src/Compositor.h), then the view's IceT.
+#: names (paraviz::CompositeModeName, src/composite/Compositor.h), then the view's IceT.
 COMPOSITORS = ("ParaViz", "ZBuffer", "IceT")
 
 #: Values of the view's Exchange property, in value order (paraviz::CompositeExchange).
