@@ -16,6 +16,7 @@ add_library(paraviz_core STATIC
   VisibilityRank.cxx
   composite/BisectionExchange.cxx
   composite/CompositeMessage.cxx
+  composite/CompositeTypes.cxx
   composite/Compositor.cxx
   composite/CoverageMask.cxx
   composite/DirectExchange.cxx

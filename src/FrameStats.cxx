@@ -1,6 +1,6 @@
 #include "FrameStats.h"
 
-#include "Compositor.h" // CompositeExchangeName
+#include "CompositeTypes.h" // CompositeExchangeName
 
 #include <algorithm>
 #include <sstream>

@@ -2,7 +2,13 @@
 #ifndef paraviz_BisectionExchange_h
 #define paraviz_BisectionExchange_h
 
-#include "Compositor.h"
+#include "CompositeTypes.h"
+#include "Decomposition.h"
+#include "FrameStats.h"
+#include "SubImage.h"
+#include "VisibilityRank.h"
+
+#include <mpi.h>
 
 #include <sstream>
 #include <vector>

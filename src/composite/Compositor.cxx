@@ -16,36 +16,6 @@ namespace paraviz
 
 namespace
 {
-/// CompositeModeName() and ParseCompositeMode(), indexed by the enum value.
-const char* const CompositeModeNames[NumberOfCompositeModes] = { "ParaViz", "ZBuffer" };
-}
-
-const char* CompositeModeName(CompositeMode mode)
-{
-  const int i = static_cast<int>(mode);
-  return i >= 0 && i < NumberOfCompositeModes ? CompositeModeNames[i] : "unknown";
-}
-
-bool ParseCompositeMode(const std::string& name, CompositeMode& mode)
-{
-  for (int i = 0; i < NumberOfCompositeModes; ++i)
-  {
-    if (name == CompositeModeNames[i])
-    {
-      mode = static_cast<CompositeMode>(i);
-      return true;
-    }
-  }
-  return false;
-}
-
-const char* SpanEncodingName(SpanEncoding encoding)
-{
-  return encoding == SpanEncoding::Runs ? "runs" : "span";
-}
-
-namespace
-{
 
 bool ValidateLayout(MPI_Comm comm, const Decomposition& d, const CompositeLayout& layout,
                     CompositeMode mode, const SubImage& image, std::string& why)
@@ -131,21 +101,6 @@ std::vector<char> GatherActiveBoxes(MPI_Comm comm, const CompositeLayout& layout
 }
 
 } // namespace
-
-const char* CompositeExchangeName(CompositeExchange exchange)
-{
-  switch (exchange)
-  {
-    case CompositeExchange::Swap:
-      return "swap";
-    case CompositeExchange::Direct:
-      return "direct";
-    case CompositeExchange::Auto:
-      return "auto";
-    default:
-      return "tree";
-  }
-}
 
 CompositeExchange ChooseExchange(CompositeMode mode, int ranks, int activeRanks, long long pixels)
 {

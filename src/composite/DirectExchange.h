@@ -3,7 +3,13 @@
 #ifndef paraviz_DirectExchange_h
 #define paraviz_DirectExchange_h
 
-#include "Compositor.h"
+#include "CompositeTypes.h"
+#include "Decomposition.h"
+#include "FrameStats.h"
+#include "SubImage.h"
+#include "VisibilityRank.h"
+
+#include <mpi.h>
 
 #include <array>
 #include <sstream>

@@ -2,7 +2,13 @@
 #ifndef paraviz_SwapExchange_h
 #define paraviz_SwapExchange_h
 
-#include "Compositor.h"
+#include "CompositeTypes.h"
+#include "Decomposition.h"
+#include "FrameStats.h"
+#include "SubImage.h"
+#include "VisibilityRank.h"
+
+#include <mpi.h>
 
 #include <array>
 #include <sstream>

@@ -4,7 +4,13 @@
 #ifndef paraviz_TreeExchange_h
 #define paraviz_TreeExchange_h
 
-#include "Compositor.h"
+#include "CompositeTypes.h"
+#include "Decomposition.h"
+#include "FrameStats.h"
+#include "SubImage.h"
+#include "VisibilityRank.h"
+
+#include <mpi.h>
 
 #include <array>
 #include <sstream>
