@@ -1,6 +1,10 @@
 // ParaViz: the impostor mapper of ParaViz Spheres (see the header), its shaders and uniforms.
 #include "vtkParaVizSphereImpostorMapper.h"
 
+#include "vtkParaVizSphereClipDec.h"    // generated from shaders/*.glsl
+#include "vtkParaVizSphereHitAndClip.h" // (VTKModule/Rendering/CMakeLists.txt)
+#include "vtkParaVizSphereImpostorGS.h"
+
 #include "PixelSide.h"
 #include "SphereCulling.h"
 #include "vtkParaVizCoreAdapters.h"
@@ -50,73 +54,10 @@ namespace
 /// silhouette in the plane through its center (perspective: radius r d / sqrt(d^2 - r^2) at
 /// distance d, larger than r; VTK's own triangle uses r and cuts off the rims of near spheres).
 /// Spheres that contain the eye are dropped (only their back faces would be visible).
-const char* const ImpostorGS = R"(//VTK::System::Dec
-//VTK::PrimID::Dec
-//VTK::Color::Dec
-layout(points) in;
-layout(triangle_strip, max_vertices = 3) out;
-uniform int cameraParallel;
-uniform mat4 VCDCMatrix;
-in float radiusVCVSOutput[];
-out float radiusVCGSOutput;
-out vec4 vertexVCGSOutput;
-out vec3 centerVCGSOutput;
-//VTK::Clip::Dec
-//VTK::Picking::Dec
-void main()
-{
-  int i = 0;
-  vec4 center = gl_in[0].gl_Position;
-  float r = radiusVCVSOutput[0];
-  vec4 across = vec4(1.0, 0.0, 0.0, 0.0);
-  vec4 up = vec4(0.0, 1.0, 0.0, 0.0);
-  float grow = 1.0;
-  if (cameraParallel == 0)
-  {
-    float d = length(center.xyz);
-    if (d <= r)
-    {
-      return;
-    }
-    vec3 dir = -center.xyz / d;
-    up = vec4(normalize(cross(dir, vec3(1.0, 0.0, 0.0))), 0.0);
-    across = vec4(cross(up.xyz, dir), 0.0);
-    grow = d / sqrt(max(d * d - r * r, 1.0e-6 * d * d));
-  }
-  // An equilateral triangle whose incircle has radius s: corners at 2s from the center. Every
-  // output is written before each EmitVertex (GLSL leaves them undefined after it), the
-  // per-sphere ones the same for the three corners.
-  float s = grow * r;
-  vec4 corner[3];
-  corner[0] = center + s * (-1.7320508 * across - up);
-  corner[1] = center + s * (1.7320508 * across - up);
-  corner[2] = center + s * (2.0 * up);
-  for (int k = 0; k < 3; ++k)
-  {
-    //VTK::PrimID::Impl
-    //VTK::Clip::Impl
-    //VTK::Color::Impl
-    //VTK::Picking::Impl
-    radiusVCGSOutput = r;
-    centerVCGSOutput = center.xyz / center.w;
-    vertexVCGSOutput = corner[k];
-    gl_Position = VCDCMatrix * corner[k];
-    EmitVertex();
-  }
-  EndPrimitive();
-}
-)";
+// (shaders/vtkParaVizSphereImpostorGS.glsl, compiled in as vtkParaVizSphereImpostorGS)
 
 /// Fragment declarations of the box clip.
-const char* const ClipDeclarations = R"(uniform int paravizClip;
-uniform vec3 paravizToLocal0;
-uniform vec3 paravizToLocal1;
-uniform vec3 paravizToLocal2;
-uniform vec3 paravizToLocalT;
-uniform vec3 paravizClipLo;
-uniform vec3 paravizClipHi;
-uniform vec4 paravizSide[6];
-//VTK::Normal::Dec)";
+// (shaders/vtkParaVizSphereClipDec.glsl, compiled in as vtkParaVizSphereClipDec)
 
 /// Fragment: the ray-sphere hit, then the box clip on the first hit in model coordinates
 /// relative to the local origin, then the depth (discarded outside [near, far]). The hit is taken
@@ -126,62 +67,7 @@ uniform vec4 paravizSide[6];
 /// from the sphere instead), and the unit normal is (hit - center) / r without a normalize; a
 /// software rasterizer shades every fragment, so every operation here counts. invertedDepth is
 /// -1 in the back-face pass of translucent spheres (the far hit, the normal turned inward).
-const char* const HitAndClip = R"(
-  float sphereR = radiusVCVSOutput;
-  vec3 sphereC = centerVCVSOutput;
-  vec3 hitVC;
-  if (cameraParallel != 0)
-  {
-    vec2 w = vertexVC.xy - sphereC.xy;
-    float s2 = sphereR * sphereR - dot(w, w);
-    if (s2 < 0.0)
-    {
-      discard;
-    }
-    hitVC = vec3(vertexVC.xy, sphereC.z + invertedDepth * sqrt(s2));
-  }
-  else
-  {
-    vec3 D = vertexVC.xyz * inversesqrt(dot(vertexVC.xyz, vertexVC.xyz));
-    float b = dot(D, sphereC);
-    vec3 w = sphereC - b * D;
-    float s2 = sphereR * sphereR - dot(w, w);
-    if (s2 < 0.0)
-    {
-      discard;
-    }
-    hitVC = (b - invertedDepth * sqrt(s2)) * D;
-  }
-  vec3 normalVCVSOutput = (hitVC - sphereC) / sphereR;
-  vertexVC.xyz = hitVC;
-  if (paravizClip != 0)
-  {
-    vec3 X = vec3(dot(paravizToLocal0, hitVC), dot(paravizToLocal1, hitVC),
-      dot(paravizToLocal2, hitVC)) + paravizToLocalT;
-    bvec3 below = lessThan(X, paravizClipLo);
-    bvec3 above = greaterThanEqual(X, paravizClipHi);
-    // A face seen edge-on is decided by the pixel alone (paraviz::PixelSideFaces).
-    for (int a = 0; a < 3; ++a)
-    {
-      vec4 lo = paravizSide[2 * a];
-      vec4 hi = paravizSide[2 * a + 1];
-      below[a] = lo.w != 0.0 ? dot(lo.xy, gl_FragCoord.xy) + lo.z < 0.0 : below[a];
-      above[a] = hi.w != 0.0 ? dot(hi.xy, gl_FragCoord.xy) + hi.z >= 0.0 : above[a];
-    }
-    if (any(below) || any(above))
-    {
-      discard;
-    }
-  }
-  normalVCVSOutput *= invertedDepth;
-  vec4 pos = VCDCMatrix * vertexVC;
-  float zNDC = pos.z / pos.w;
-  if (zNDC < -1.0 || zNDC > 1.0)
-  {
-    discard;
-  }
-  gl_FragDepth = 0.5 * zNDC + 0.5;
-)";
+// (shaders/vtkParaVizSphereHitAndClip.glsl, compiled in as vtkParaVizSphereHitAndClip)
 
 /**
  * The fragment shader without the per-light specular terms of VTK's light kit and positional
@@ -272,7 +158,7 @@ void vtkParaVizSphereImpostorMapper::GetShaderTemplate(
   std::map<vtkShader::Type, vtkShader*> shaders, vtkRenderer* ren, vtkActor* act)
 {
   this->Superclass::GetShaderTemplate(shaders, ren, act);
-  shaders[vtkShader::Geometry]->SetSource(ImpostorGS);
+  shaders[vtkShader::Geometry]->SetSource(vtkParaVizSphereImpostorGS);
 }
 
 //------------------------------------------------------------------------------
@@ -281,8 +167,8 @@ void vtkParaVizSphereImpostorMapper::ReplaceShaderValues(
 {
   // Ours first: the superclass then finds its own tags only (Depth::Impl is gone).
   std::string fs = shaders[vtkShader::Fragment]->GetSource();
-  vtkShaderProgram::Substitute(fs, "//VTK::Normal::Dec", ClipDeclarations);
-  vtkShaderProgram::Substitute(fs, "//VTK::Depth::Impl", HitAndClip);
+  vtkShaderProgram::Substitute(fs, "//VTK::Normal::Dec", vtkParaVizSphereClipDec);
+  vtkShaderProgram::Substitute(fs, "//VTK::Depth::Impl", vtkParaVizSphereHitAndClip);
   shaders[vtkShader::Fragment]->SetSource(fs);
   this->Superclass::ReplaceShaderValues(shaders, ren, act);
   FlatPerSphereInputs(shaders);
