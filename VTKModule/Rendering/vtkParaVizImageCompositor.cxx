@@ -175,10 +175,22 @@ vtkStandardNewMacro(vtkParaVizImageCompositor);
 
 //------------------------------------------------------------------------------
 vtkParaVizImageCompositor::vtkParaVizImageCompositor()
-  : Internals(new vtkInternals())
+  : Exchange(static_cast<int>(paraviz::CompositeExchange::Auto))
+  , Internals(new vtkInternals())
 {
   this->Internals->Pixels->SetNumberOfComponents(4);
   this->Internals->RectanglePixels->SetNumberOfComponents(4);
+}
+
+//------------------------------------------------------------------------------
+void vtkParaVizImageCompositor::SetExchange(int exchange)
+{
+  const int clamped = std::max(0, std::min(exchange, paraviz::NumberOfCompositeExchanges - 1));
+  if (this->Exchange != clamped)
+  {
+    this->Exchange = clamped;
+    this->Modified();
+  }
 }
 
 //------------------------------------------------------------------------------

@@ -69,7 +69,7 @@ public:
    * and its occlusion-aware sending (off by default), passed to paraviz::Composite every
    * frame. Must be the same on every rank. The exchange that ran is in the statistics.
    */
-  vtkSetClampMacro(Exchange, int, 0, 3);
+  void SetExchange(int exchange);
   vtkGetMacro(Exchange, int);
   vtkSetMacro(OcclusionMasks, bool);
   vtkGetMacro(OcclusionMasks, bool);
@@ -217,7 +217,7 @@ protected:
 #endif
 
   bool BarrierBeforeCompositing = true;
-  int Exchange = 2;
+  int Exchange; ///< a paraviz::CompositeExchange (Auto: the constructor)
   bool OcclusionMasks = false;
   bool ReadDrawnRectangleOnly = true;
   bool PasteNonEmptyRectangleOnly = true;

@@ -73,7 +73,8 @@ vtkStandardNewMacro(vtkParaVizRenderView);
 
 //------------------------------------------------------------------------------
 vtkParaVizRenderView::vtkParaVizRenderView()
-  : Internals(new vtkInternals())
+  : Exchange(static_cast<int>(paraviz::CompositeExchange::Auto))
+  , Internals(new vtkInternals())
 {
   // vtkPVRenderView's constructor made a stock vtkPVSynchronizedRenderer (not overridable: it
   // uses vtkStandardNewMacro). Replace it by ours before anything renders.
@@ -138,10 +139,15 @@ void vtkParaVizRenderView::SetRemoteRenderingThreshold(double)
 //------------------------------------------------------------------------------
 void vtkParaVizRenderView::SetExchange(int exchange)
 {
-  if (exchange < 0 || exchange > 3)
+  if (exchange < 0 || exchange >= paraviz::NumberOfCompositeExchanges)
   {
-    vtkErrorMacro("Invalid exchange " << exchange
-                                      << " (0 = Tree, 1 = Swap, 2 = Auto, 3 = Direct); ignored.");
+    std::ostringstream names;
+    for (int e = 0; e < paraviz::NumberOfCompositeExchanges; ++e)
+    {
+      names << (e ? ", " : "") << e << " = "
+            << paraviz::CompositeExchangeName(static_cast<paraviz::CompositeExchange>(e));
+    }
+    vtkErrorMacro("Invalid exchange " << exchange << " (" << names.str() << "); ignored.");
     return;
   }
   if (this->Exchange != exchange)

@@ -223,7 +223,7 @@ protected:
   bool SelectionCompositing = false; ///< the ZBuffer compositor is on for a selection
   bool InteractiveRendering = false; ///< the render in progress is an interactive one
   int Compositor = 0;                ///< paraviz::CompositeMode::ParaViz
-  int Exchange = 2;                  ///< paraviz::CompositeExchange::Auto
+  int Exchange;                      ///< a paraviz::CompositeExchange (Auto: the constructor)
   bool OcclusionMasks = false;
   bool PasteNonEmptyRectangleOnly = true;
   bool ExactTranslucency = true;

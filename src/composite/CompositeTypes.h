@@ -61,6 +61,11 @@ enum class CompositeExchange
   Direct = 3
 };
 
+/// Number of CompositeExchange values (0 .. NumberOfCompositeExchanges - 1): what an integer
+/// property that holds one (the view's Exchange) accepts.
+constexpr int NumberOfCompositeExchanges = 4;
+
+/// "tree", "swap", "auto" or "direct".
 const char* CompositeExchangeName(CompositeExchange exchange);
 
 /**
