@@ -102,6 +102,22 @@ StatisticsLine& StatisticsLine::Add(Statistic key, const std::vector<int>& ranks
   return *this;
 }
 
+void FrameStats::ResetCompositor()
+{
+  FrameStats fresh;
+  fresh.RenderSeconds = this->RenderSeconds;
+  fresh.WaitSeconds = this->WaitSeconds;
+  fresh.CaptureSeconds = this->CaptureSeconds;
+  fresh.PixelsRead = this->PixelsRead;
+  fresh.Culled = this->Culled;
+  fresh.Rendered = this->Rendered;
+  fresh.GhostAtoms = this->GhostAtoms;
+  fresh.GhostExchangeSeconds = this->GhostExchangeSeconds;
+  fresh.Atoms = this->Atoms;
+  *this = fresh;
+}
+
+//------------------------------------------------------------------------------
 void FrameStats::Write(StatisticsLine& line) const
 {
   line.Add(Statistic::RenderSeconds, this->RenderSeconds)

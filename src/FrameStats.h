@@ -153,6 +153,13 @@ struct FrameStats
   std::uint64_t Atoms = 0;
 
   void Reset() { *this = FrameStats(); }
+  /**
+   * Resets what Composite fills (span, exchange, merge and composite times, bytes, messages,
+   * pixels, visibility rank, steps, exchange, masks, final bytes) and keeps every field marked
+   * "filled in by the caller", so that each stage of a frame fills its own fields of the one
+   * record, in any order.
+   */
+  void ResetCompositor();
 
   /// Appends render_s, wait_s, composite_s, exchange_s, merge_s, bytes_sent, bytes_received,
   /// messages, pixels_merged and visibility_rank (this rank's numbers).

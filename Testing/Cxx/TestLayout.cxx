@@ -277,6 +277,39 @@ std::vector<std::array<double, 6>> ShuffledGrid(std::vector<int>& boxOfRank)
 }
 } // namespace
 
+TEST(Vocabulary, ResetCompositorKeepsWhatTheCallerFilled)
+{
+  // One record a frame: the caller's fields survive the compositor's reset, the compositor's go.
+  paraviz::FrameStats stats;
+  stats.RenderSeconds = 1;
+  stats.WaitSeconds = 2;
+  stats.CaptureSeconds = 3;
+  stats.PixelsRead = 4;
+  stats.Culled = 1;
+  stats.Rendered = 1;
+  stats.GhostAtoms = 5;
+  stats.GhostExchangeSeconds = 6;
+  stats.Atoms = 7;
+  stats.BytesSent = 8;
+  stats.CompositeSeconds = 9;
+  stats.VisibilityRank = 3;
+  stats.Exchange = 3;
+  stats.ResetCompositor();
+  EXPECT_EQ(stats.RenderSeconds, 1);
+  EXPECT_EQ(stats.WaitSeconds, 2);
+  EXPECT_EQ(stats.CaptureSeconds, 3);
+  EXPECT_EQ(stats.PixelsRead, 4u);
+  EXPECT_EQ(stats.Culled, 1);
+  EXPECT_EQ(stats.Rendered, 1);
+  EXPECT_EQ(stats.GhostAtoms, 5u);
+  EXPECT_EQ(stats.GhostExchangeSeconds, 6);
+  EXPECT_EQ(stats.Atoms, 7u);
+  EXPECT_EQ(stats.BytesSent, 0u);
+  EXPECT_EQ(stats.CompositeSeconds, 0);
+  EXPECT_EQ(stats.VisibilityRank, -1);
+  EXPECT_EQ(stats.Exchange, 0);
+}
+
 TEST(Layout, FromSubdomainsGivesTheGridAndTheBoxOfEveryRank)
 {
   std::vector<int> expected;

@@ -511,10 +511,15 @@ bool vtkParaVizImageCompositor::Composite(const paraviz::Viewpoint& viewpoint, d
     internals.InUseStale = false;
   }
 
-  const paraviz::FrameStats capture = internals.Capture; // CaptureFrame's (none otherwise)
+  // One record for the frame: the capture's fields (CaptureFrame's, none otherwise), the render
+  // time and the data's ghost statistics here, then the core's own fields in Composite.
+  paraviz::FrameStats stats = internals.Capture;
   internals.Capture.Reset();
-  paraviz::FrameStats stats;
   stats.RenderSeconds = renderSeconds;
+  const paraviz::GhostStatistics ghosts = paraviz::GhostStatisticsOf(this->Renderer);
+  stats.GhostAtoms = ghosts.Atoms;
+  stats.GhostExchangeSeconds = ghosts.ExchangeSeconds;
+  stats.Atoms = ghosts.Points > ghosts.Atoms ? ghosts.Points - ghosts.Atoms : 0;
   if (this->BarrierBeforeCompositing)
   {
     const double t0 = MPI_Wtime();
@@ -538,15 +543,6 @@ bool vtkParaVizImageCompositor::Composite(const paraviz::Viewpoint& viewpoint, d
     }
     return false;
   }
-  // The core resets stats: the caller's numbers go in after it.
-  stats.CaptureSeconds = capture.CaptureSeconds;
-  stats.PixelsRead = capture.PixelsRead;
-  stats.Culled = capture.Culled;
-  stats.Rendered = capture.Rendered;
-  const paraviz::GhostStatistics ghosts = paraviz::GhostStatisticsOf(this->Renderer);
-  stats.GhostAtoms = ghosts.Atoms;
-  stats.GhostExchangeSeconds = ghosts.ExchangeSeconds;
-  stats.Atoms = ghosts.Points > ghosts.Atoms ? ghosts.Points - ghosts.Atoms : 0;
   const double statisticsStart = MPI_Wtime();
   const paraviz::GlobalFrameStats global =
     paraviz::ReduceFrameStats(comm, stats, internals.Layout.Root);

@@ -122,11 +122,7 @@ bool Composite(CompositeMode mode, MPI_Comm comm, const Decomposition& decomposi
                FrameStats& stats, std::string* error)
 {
   const double start = MPI_Wtime();
-  const double render = stats.RenderSeconds;
-  const double wait = stats.WaitSeconds;
-  stats.Reset();
-  stats.RenderSeconds = render;
-  stats.WaitSeconds = wait;
+  stats.ResetCompositor();
 
   std::string why;
   if (!ValidateLayout(comm, decomposition, layout, mode, image, why))

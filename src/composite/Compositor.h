@@ -46,10 +46,10 @@ CompositeExchange ChooseExchange(CompositeMode mode, int ranks, int activeRanks,
  * pixels front to back by "over" in every exchange (SubImage.h); off, Table 3 as the paper.
  * Output: on layout.Root `image` holds the final image (its span set; empty pixels have alpha 0);
  * on other ranks `image` is left in an unspecified state. `stats` gets this rank's counts and
- * timings (RenderSeconds and WaitSeconds are kept as passed in). Returns false with a message in
- * *error (on every rank, before any communication) when the layout does not fit the communicator
- * or the image sizes/depth do not fit the mode. The span of `image` is computed here (the one
- * scan of the frame): callers leave Begin/End alone.
+ * timings (the fields the caller fills are kept: FrameStats::ResetCompositor). Returns false with a
+ * message in *error (on every rank, before any communication) when the layout does not fit the
+ * communicator or the image sizes/depth do not fit the mode. The span of `image` is computed here
+ * (the one scan of the frame): callers leave Begin/End alone.
  */
 bool Composite(CompositeMode mode, MPI_Comm comm, const Decomposition& decomposition,
                const CompositeLayout& layout, const Viewpoint& viewpoint, SubImage& image,
