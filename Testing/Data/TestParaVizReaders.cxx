@@ -862,6 +862,22 @@ void CheckCompressed(vtkMultiProcessController* c, const std::string& prefix)
 }
 } // namespace
 
+/// Reads `name` on every rank with the reader's three radius rules set, its messages observed.
+template <typename Reader>
+vtkSmartPointer<vtkPolyData> ReadWithRadiusRules(vtkMultiProcessController* c,
+                                                 const std::string& name, const char* elements,
+                                                 const char* radii, double scale,
+                                                 MessageObserver* messages)
+{
+  vtkNew<Reader> reader;
+  Observe(reader, messages);
+  reader->SetFileName(name.c_str());
+  reader->SetTypeElements(elements);
+  reader->SetTypeRadii(radii);
+  reader->SetRadiusScale(scale);
+  return ReadParallel(reader.Get(), c);
+}
+
 /**
  * Reads `name` (written from `text`) with the radius properties `elements`, `radii`, `scale`
  * and checks every atom's float "radius" against expected(id), the ghost width (the global
@@ -875,14 +891,9 @@ void CheckRadii(vtkMultiProcessController* c, const std::string& name, const std
                 const std::string& warning = std::string())
 {
   WriteFile(c, name, text);
-  vtkNew<Reader> reader;
   vtkNew<MessageObserver> messages;
-  Observe(reader, messages);
-  reader->SetFileName(name.c_str());
-  reader->SetTypeElements(elements);
-  reader->SetTypeRadii(radii);
-  reader->SetRadiusScale(scale);
-  vtkSmartPointer<vtkPolyData> out = ReadParallel(reader.Get(), c);
+  vtkSmartPointer<vtkPolyData> out =
+    ReadWithRadiusRules<Reader>(c, name, elements, radii, scale, messages);
   const std::string where = name + " (" + elements + " | " + radii + ")";
   PVT_CHECK(messages->Errors.empty(), where << ": error " << messages->Errors);
   vtkFloatArray* r = vtkFloatArray::SafeDownCast(out->GetPointData()->GetArray("radius"));
@@ -931,14 +942,9 @@ template <typename Reader>
 void CheckRadiusRefused(vtkMultiProcessController* c, const std::string& name, const char* elements,
                         const char* radii, double scale, const std::string& expect)
 {
-  vtkNew<Reader> reader;
   vtkNew<MessageObserver> messages;
-  Observe(reader, messages);
-  reader->SetFileName(name.c_str());
-  reader->SetTypeElements(elements);
-  reader->SetTypeRadii(radii);
-  reader->SetRadiusScale(scale);
-  vtkSmartPointer<vtkPolyData> out = ReadParallel(reader.Get(), c);
+  vtkSmartPointer<vtkPolyData> out =
+    ReadWithRadiusRules<Reader>(c, name, elements, radii, scale, messages);
   PVT_CHECK(out->GetNumberOfPoints() == 0, name << ": output not empty after '" << expect << "'");
   PVT_CHECK(messages->Errors.find(expect) != std::string::npos,
             name << ": expected an error containing \"" << expect << "\", got '" << messages->Errors
