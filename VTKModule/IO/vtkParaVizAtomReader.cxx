@@ -31,8 +31,6 @@
 #include <sstream>
 #include <unordered_map>
 
-#include <sys/stat.h>
-
 vtkCxxSetObjectMacro(vtkParaVizAtomReader, Controller, vtkMultiProcessController);
 
 namespace

@@ -135,15 +135,10 @@ bool CompositeByBisection(CompositeMode mode, MPI_Comm comm, const Decomposition
                << image.Width << "x" << image.Height << " image; ";
     }
   }
-  const int holderBox = groups[0].Holder;
-  const int holder = holderBox < 0 ? -1 : ranks.RankOfBox[holderBox];
-  if (!message::HandOffToRoot(comm, holder, layout.Root, withDepth,
-                              static_cast<int>(layout.Encoding), image, buffer, scratch, stats))
-  {
-    ok = false;
-    problems << "the final image from rank " << holder << " does not match; ";
-  }
-  return ok;
+  return message::HandOffToRoot(comm, groups[0].Holder, ranks.RankOfBox, layout.Root, withDepth,
+                                static_cast<int>(layout.Encoding), image, buffer, scratch, stats,
+                                problems) &&
+    ok;
 }
 
 } // namespace paraviz

@@ -437,10 +437,11 @@ ExchangeRanks RanksOf(MPI_Comm comm, const std::vector<int>& boxOfRank)
   return r;
 }
 
-bool HandOffToRoot(MPI_Comm comm, int holder, int root, bool withDepth, int encoding,
-                   SubImage& image, std::vector<uint32_t>& buffer, std::vector<uint32_t>& scratch,
-                   FrameStats& stats)
+bool HandOffToRoot(MPI_Comm comm, int holderBox, const std::vector<int>& rankOfBox, int root,
+                   bool withDepth, int encoding, SubImage& image, std::vector<uint32_t>& buffer,
+                   std::vector<uint32_t>& scratch, FrameStats& stats, std::ostringstream& problems)
 {
+  const int holder = holderBox < 0 ? -1 : rankOfBox[holderBox];
   int me = 0;
   MPI_Comm_rank(comm, &me);
   if (holder == root)
@@ -464,6 +465,10 @@ bool HandOffToRoot(MPI_Comm comm, int holder, int root, bool withDepth, int enco
       ok = ReceiveAndIntegrate(comm, holder, FinalTag, image, withDepth, INT_MAX, buffer, stats,
                                nullptr, true);
     }
+  }
+  if (!ok)
+  {
+    problems << "the final image from rank " << holder << " does not match; ";
   }
   return ok;
 }

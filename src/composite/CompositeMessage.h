@@ -9,6 +9,7 @@
 #include <mpi.h>
 
 #include <array>
+#include <sstream>
 #include <vector>
 
 namespace paraviz
@@ -113,13 +114,15 @@ bool ReceiveCoverage(MPI_Comm comm, int source, std::vector<uint32_t>& buffer,
                      std::vector<PixelInterval>& covered, FrameStats& stats);
 
 /**
- * The final hand-off of a tree reduction: the holder of the merged image sends it to the root,
- * which clears its own image and takes everything received ("behind all": local rank INT_MAX).
- * Nothing happens when the holder is the root. holder < 0: nothing is left (the root clears).
+ * The final hand-off of a tree reduction (the Table-2 tree and the bisection tree): the rank of
+ * box `holderBox` (rankOfBox) holds the merged image and sends it to `root`, which clears its own
+ * image and takes everything received ("behind all": local rank INT_MAX). Nothing happens when
+ * the holder is the root; holderBox < 0: nothing is left (the root clears). False, with a note in
+ * `problems`, when the image the root receives does not match.
  */
-bool HandOffToRoot(MPI_Comm comm, int holder, int root, bool withDepth, int encoding,
-                   SubImage& image, std::vector<uint32_t>& buffer, std::vector<uint32_t>& scratch,
-                   FrameStats& stats);
+bool HandOffToRoot(MPI_Comm comm, int holderBox, const std::vector<int>& rankOfBox, int root,
+                   bool withDepth, int encoding, SubImage& image, std::vector<uint32_t>& buffer,
+                   std::vector<uint32_t>& scratch, FrameStats& stats, std::ostringstream& problems);
 
 /// The inverse of CompositeLayout::BoxOfRank (empty: identity) for a communicator of `size`.
 std::vector<int> RankOfBox(const std::vector<int>& boxOfRank, int size);

@@ -122,15 +122,10 @@ bool CompositeByTree(CompositeMode mode, MPI_Comm comm, const Decomposition& dec
   }
 
   // The merged image ends on the first active box; hand it to the root if that is elsewhere.
-  const int holderBox = ReductionRoot(dims, activeMask);
-  const int holder = holderBox < 0 ? -1 : rankOfBox[holderBox];
-  if (!message::HandOffToRoot(comm, holder, layout.Root, withDepth,
-                              static_cast<int>(layout.Encoding), image, buffer, scratch, stats))
-  {
-    ok = false;
-    problems << "the final image from rank " << holder << " does not match; ";
-  }
-  return ok;
+  return message::HandOffToRoot(comm, ReductionRoot(dims, activeMask), rankOfBox, layout.Root,
+                                withDepth, static_cast<int>(layout.Encoding), image, buffer,
+                                scratch, stats, problems) &&
+    ok;
 }
 
 } // namespace paraviz
