@@ -41,17 +41,10 @@ std::string Block(long long step, int atoms, const std::string& extra = "",
 bool IndexFromScan(const std::string& path, long long size, int P,
                    std::vector<lammps::Frame>& frames, lammps::IndexMessages& messages)
 {
-  std::vector<text::RangeScan> ranges(P);
-  for (int r = 0; r < P; ++r)
-  {
-    long long begin, end;
-    text::RangeOfRank(size, r, P, begin, end);
-    std::string error;
-    EXPECT_TRUE(text::ScanRange(path, begin, end, "ITEM:", ranges[r], error)) << error;
-  }
+  std::vector<text::RangeScan> ranges;
   text::FileLines lines;
-  std::string why;
-  return lines.Join(ranges, why) && lammps::IndexDumpFromScan(path, lines, frames, messages);
+  return paraviz_test::ScanInRanges(path, size, P, lines, ranges) &&
+    lammps::IndexDumpFromScan(path, lines, frames, messages);
 }
 } // namespace
 

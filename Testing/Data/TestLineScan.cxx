@@ -39,22 +39,6 @@ void ReadAll(const std::string& path, std::vector<LinePosition>& all,
   }
 }
 
-/// Scans `path` (`size` bytes) in P ranges and joins them; false when Join refuses.
-bool ScanAndJoin(const std::string& path, long long size, int P, FileLines& lines,
-                 std::vector<RangeScan>& ranges)
-{
-  ranges.assign(P, RangeScan());
-  for (int r = 0; r < P; ++r)
-  {
-    long long begin, end;
-    RangeOfRank(size, r, P, begin, end);
-    std::string error;
-    EXPECT_TRUE(ScanRange(path, begin, end, "ITEM:", ranges[r], error)) << error;
-  }
-  std::string why;
-  return lines.Join(ranges, why);
-}
-
 /// Lines of very different lengths (1 to 5000 bytes), marked ones among them.
 std::string MixedText(const std::string& eol, bool finalEol)
 {
@@ -90,7 +74,8 @@ TEST(LineScan, JoinedRangesNumberTheLinesAsOneReader)
       {
         FileLines lines;
         std::vector<RangeScan> ranges;
-        ASSERT_TRUE(ScanAndJoin(path, static_cast<long long>(text.size()), P, lines, ranges));
+        ASSERT_TRUE(
+          paraviz_test::ScanInRanges(path, static_cast<long long>(text.size()), P, lines, ranges));
         EXPECT_EQ(lines.GetNumberOfLines(), 3000) << "P=" << P;
         EXPECT_EQ(lines.GetEnd(), static_cast<long long>(text.size()));
         ASSERT_EQ(lines.GetMarked().size(), marked.size()) << "P=" << P;
@@ -148,7 +133,8 @@ TEST(LineScan, EmptyFileTinyFileAndNulBytes)
     {
       FileLines lines;
       std::vector<RangeScan> ranges;
-      ASSERT_TRUE(ScanAndJoin(path, static_cast<long long>(text.size()), P, lines, ranges));
+      ASSERT_TRUE(
+        paraviz_test::ScanInRanges(path, static_cast<long long>(text.size()), P, lines, ranges));
       EXPECT_EQ(lines.GetNumberOfLines(), static_cast<long long>(all.size()))
         << "'" << text << "' P=" << P;
       EXPECT_EQ(lines.GetMarked().size(), marked.size());
@@ -161,7 +147,8 @@ TEST(LineScan, EmptyFileTinyFileAndNulBytes)
   const std::string path = WriteFile("nul.txt", text);
   FileLines lines;
   std::vector<RangeScan> ranges;
-  EXPECT_FALSE(ScanAndJoin(path, static_cast<long long>(text.size()), 3, lines, ranges));
+  EXPECT_FALSE(
+    paraviz_test::ScanInRanges(path, static_cast<long long>(text.size()), 3, lines, ranges));
   EXPECT_EQ(ranges[2].NulOffset, at);
   // A range scanned from another file size (the file grew between scans) does not join.
   ranges[1].Begin += 1;
@@ -273,7 +260,8 @@ TEST(LineScan, LinesLongerThanTheReadChunk)
   {
     FileLines lines;
     std::vector<RangeScan> ranges;
-    ASSERT_TRUE(ScanAndJoin(path, static_cast<long long>(text.size()), P, lines, ranges));
+    ASSERT_TRUE(
+      paraviz_test::ScanInRanges(path, static_cast<long long>(text.size()), P, lines, ranges));
     EXPECT_EQ(lines.GetNumberOfLines(), 5) << "P=" << P;
     ASSERT_EQ(lines.GetMarked().size(), 2u);
     EXPECT_EQ(lines.GetMarked()[1].Offset, all[3].Offset);

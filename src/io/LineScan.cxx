@@ -91,18 +91,6 @@ bool StartsWithMark(const char* text, size_t length, const std::string& mark)
     std::memcmp(text + b, mark.data(), mark.size()) == 0;
 }
 
-/// Packs or unpacks a list of line positions.
-template <typename Archive, typename List>
-void TransferPositions(Archive& a, List& list)
-{
-  TransferAll(a, list,
-              [](auto& archive, auto& p)
-              {
-                archive.Io(p.Line);
-                archive.Io(p.Offset);
-              });
-}
-
 bool ByLine(const LinePosition& a, const LinePosition& b)
 {
   return a.Line < b.Line;
@@ -116,8 +104,8 @@ void RangeScan::Transfer(Packer& p) const
   p.Put(this->End);
   p.Put(this->Lines);
   p.Put(this->NulOffset);
-  TransferPositions(p, this->Marked);
-  TransferPositions(p, this->Checkpoints);
+  p.Put(this->Marked); // LinePosition is a plain value
+  p.Put(this->Checkpoints);
 }
 
 //------------------------------------------------------------------------------
@@ -127,8 +115,8 @@ void RangeScan::Transfer(Unpacker& u)
   u.Get(this->End);
   u.Get(this->Lines);
   u.Get(this->NulOffset);
-  TransferPositions(u, this->Marked);
-  TransferPositions(u, this->Checkpoints);
+  u.Get(this->Marked);
+  u.Get(this->Checkpoints);
 }
 
 //------------------------------------------------------------------------------
