@@ -1,11 +1,11 @@
 <ServerManagerConfiguration>
   <ProxyGroup name="views">
-    <RenderViewProxy name="ParaVizRenderView"
-                     class="vtkParaVizRenderView"
-                     label="ParaViz Render View"
-                     processes="client|renderserver|dataserver"
-                     base_proxygroup="views"
-                     base_proxyname="RenderView">
+    <ParaVizRenderViewProxy name="ParaVizRenderView"
+                            class="vtkParaVizRenderView"
+                            label="ParaViz Render View"
+                            processes="client|renderserver|dataserver"
+                            base_proxygroup="views"
+                            base_proxyname="RenderView">
       <Documentation long_help="Render View whose parallel compositing orders the ranks by visibility rank (ParaViz)."
                      short_help="Render View with visibility-rank compositing.">
         A full Render View whose parallel image compositing is done by ParaViz. With the
@@ -171,6 +171,6 @@
         <Property name="ExactTranslucency" />
         <Property name="FrameStatistics" />
       </PropertyGroup>
-    </RenderViewProxy>
+    </ParaVizRenderViewProxy>
   </ProxyGroup>
 </ServerManagerConfiguration>

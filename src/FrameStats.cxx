@@ -82,24 +82,80 @@ const char* StatisticTypeName(StatisticType t)
   }
 }
 
-std::ostream& StatisticsLine::Key(Statistic key)
+FrameRecord& FrameRecord::Set(Statistic key, std::string value)
 {
-  if (this->Stream.tellp() > 0)
+  std::replace_if(
+    value.begin(), value.end(), [](char c) { return c == '\n' || c == '\r' || c == '\t'; }, ' ');
+  for (Entry& entry : this->Items)
   {
-    this->Stream << ' ';
+    if (entry.Key == key)
+    {
+      entry.Value = std::move(value);
+      return *this;
+    }
   }
-  this->Stream << StatisticName(key) << '=';
-  return this->Stream;
+  this->Items.push_back({ key, std::move(value) });
+  return *this;
 }
 
-StatisticsLine& StatisticsLine::Add(Statistic key, const std::vector<int>& ranks)
+FrameRecord& FrameRecord::Add(Statistic key, const std::vector<int>& ranks)
 {
-  std::ostream& s = this->Key(key);
+  std::ostringstream text;
   for (size_t i = 0; i < ranks.size(); ++i)
   {
-    s << (i ? "," : "") << ranks[i];
+    text << (i ? "," : "") << ranks[i];
+  }
+  return this->Set(key, text.str());
+}
+
+FrameRecord& FrameRecord::Add(const FrameRecord& other)
+{
+  for (const Entry& entry : other.Items)
+  {
+    this->Set(entry.Key, entry.Value);
   }
   return *this;
+}
+
+bool FrameRecord::Has(Statistic key) const
+{
+  return std::any_of(this->Items.begin(), this->Items.end(),
+                     [key](const Entry& entry) { return entry.Key == key; });
+}
+
+std::string FrameRecord::Get(Statistic key) const
+{
+  for (const Entry& entry : this->Items)
+  {
+    if (entry.Key == key)
+    {
+      return entry.Value;
+    }
+  }
+  return std::string();
+}
+
+std::string FrameRecord::Write(char separator) const
+{
+  std::string text;
+  for (const bool textKeys : { false, true })
+  {
+    for (const Entry& entry : this->Items)
+    {
+      if ((StatisticKeys()[static_cast<size_t>(entry.Key)].Type == StatisticType::Text) != textKeys)
+      {
+        continue;
+      }
+      if (!text.empty())
+      {
+        text += separator;
+      }
+      text += StatisticName(entry.Key);
+      text += '=';
+      text += entry.Value;
+    }
+  }
+  return text;
 }
 
 void FrameStats::ResetCompositor()
@@ -118,7 +174,7 @@ void FrameStats::ResetCompositor()
 }
 
 //------------------------------------------------------------------------------
-void FrameStats::Write(StatisticsLine& line) const
+void FrameStats::Write(FrameRecord& line) const
 {
   line.Add(Statistic::RenderSeconds, this->RenderSeconds)
     .Add(Statistic::WaitSeconds, this->WaitSeconds)
@@ -132,7 +188,7 @@ void FrameStats::Write(StatisticsLine& line) const
     .Add(Statistic::VisibilityRank, this->VisibilityRank);
 }
 
-void FrameStats::WriteDetails(StatisticsLine& line) const
+void FrameStats::WriteDetails(FrameRecord& line) const
 {
   line
     .Add(Statistic::Exchange, CompositeExchangeName(static_cast<CompositeExchange>(this->Exchange)))
@@ -150,7 +206,7 @@ void FrameStats::WriteDetails(StatisticsLine& line) const
     .Add(Statistic::Atoms, this->Atoms);
 }
 
-void GlobalFrameStats::Write(StatisticsLine& line) const
+void GlobalFrameStats::Write(FrameRecord& line) const
 {
   line.Add(Statistic::RenderSeconds, this->RenderSecondsMax)
     .Add(Statistic::CompositeSeconds, this->CompositeSecondsMax)
@@ -162,7 +218,7 @@ void GlobalFrameStats::Write(StatisticsLine& line) const
     .Add(Statistic::PixelsMerged, this->PixelsMergedTotal);
 }
 
-void GlobalFrameStats::WriteDetails(StatisticsLine& line) const
+void GlobalFrameStats::WriteDetails(FrameRecord& line) const
 {
   line
     .Add(Statistic::Exchange, CompositeExchangeName(static_cast<CompositeExchange>(this->Exchange)))
@@ -184,7 +240,7 @@ void GlobalFrameStats::WriteDetails(StatisticsLine& line) const
 
 std::string GlobalFrameStats::ToString() const
 {
-  StatisticsLine line;
+  FrameRecord line;
   line.Add(Statistic::Ranks, this->Ranks);
   this->Write(line);
   return line.str();

@@ -94,23 +94,53 @@ const char* StatisticName(Statistic s);
 /// "integer", "seconds", "name", "ranks" or "text".
 const char* StatisticTypeName(StatisticType t);
 
-/// Builds a statistics string: "key=value" pairs separated by single spaces.
-class StatisticsLine
+/**
+ * One frame's statistics: "key" = value entries in the order they were first set. Each stage of
+ * a frame sets its own keys (the compositor the reduced numbers, the paste its seconds, the view
+ * the requested compositor and any input error); the text is written from the entries when it is
+ * asked for, never parsed back.
+ */
+class FrameRecord
 {
 public:
-  template <typename T>
-  StatisticsLine& Add(Statistic key, const T& value)
+  struct Entry
   {
-    this->Key(key) << value;
-    return *this;
+    Statistic Key;
+    std::string Value; ///< as written (no line breaks or tabs: they become spaces)
+  };
+
+  /// Sets `key` to `value` as an ostream writes it: replaces the key's entry, or appends one.
+  template <typename T>
+  FrameRecord& Add(Statistic key, const T& value)
+  {
+    std::ostringstream text;
+    text << value;
+    return this->Set(key, text.str());
   }
-  /// A RankList value.
-  StatisticsLine& Add(Statistic key, const std::vector<int>& ranks);
-  std::string str() const { return this->Stream.str(); }
+  /// A RankList value: the integers separated by commas.
+  FrameRecord& Add(Statistic key, const std::vector<int>& ranks);
+  /// Sets `key` to the text `value` (replaces its entry, or appends one).
+  FrameRecord& Set(Statistic key, std::string value);
+  /// Sets every entry of `other` (in its order).
+  FrameRecord& Add(const FrameRecord& other);
+
+  bool Has(Statistic key) const;
+  /// The value of `key` as written, or "" when it is not set.
+  std::string Get(Statistic key) const;
+  const std::vector<Entry>& Entries() const { return this->Items; }
+  bool Empty() const { return this->Items.empty(); }
+  void Clear() { this->Items.clear(); }
+
+  /// "key=value" pairs separated by single spaces, the text keys (input_error, reason) after
+  /// the others: each runs up to the next text key or the end of the line (how
+  /// paraviz.ParseStatistics() reads a value with spaces).
+  std::string str() const { return this->Write(' '); }
+  /// The same pairs one a line (the view's FrameStatistics panel text).
+  std::string Lines() const { return this->Write('\n'); }
 
 private:
-  std::ostream& Key(Statistic key);
-  std::ostringstream Stream;
+  std::string Write(char separator) const;
+  std::vector<Entry> Items;
 };
 
 /**
@@ -163,11 +193,11 @@ struct FrameStats
 
   /// Appends render_s, wait_s, composite_s, exchange_s, merge_s, bytes_sent, bytes_received,
   /// messages, pixels_merged and visibility_rank (this rank's numbers).
-  void Write(StatisticsLine& line) const;
+  void Write(FrameRecord& line) const;
   /// Appends exchange, mask_bytes, masks_sent, pixels_sent, final_bytes_received, span_s,
   /// capture_s, pixels_read, culled, rendered, ghost_atoms, ghost_exchange_s and atoms (this
   /// rank's numbers).
-  void WriteDetails(StatisticsLine& line) const;
+  void WriteDetails(FrameRecord& line) const;
 };
 
 /// Statistics of one frame over all ranks, valid on the root of ReduceFrameStats.
@@ -202,11 +232,11 @@ struct GlobalFrameStats
 
   /// Appends render_s, composite_s, exchange_s, merge_s (maxima over the ranks), bytes_sent,
   /// bytes_received, messages, pixels_merged (totals over the ranks).
-  void Write(StatisticsLine& line) const;
+  void Write(FrameRecord& line) const;
   /// Appends exchange, mask_bytes, masks_sent, pixels_sent (totals), final_bytes_received,
   /// span_s, capture_s (maxima), pixels_read, culled, rendered, ghost_atoms (totals),
   /// ghost_exchange_s (maximum), atoms (total), atoms_max and render_mean_s.
-  void WriteDetails(StatisticsLine& line) const;
+  void WriteDetails(FrameRecord& line) const;
 
   /// "ranks=..." then what Write() appends: one line for logs.
   std::string ToString() const;

@@ -2,7 +2,7 @@
 // the Python package (Plugin/paraviz/__init__.py) and the view's XML (Plugin/ParaVizViews.xml):
 //   statistic <key> <type>     every paraviz::StatisticKeys() entry, in order
 //   compositor <name>          every paraviz::CompositeMode, in value order
-//   sample <statistics line>   a line with every key, written by paraviz::StatisticsLine
+//   sample <statistics line>   a line with every key, written by paraviz::FrameRecord
 #include "Compositor.h"
 #include "FrameStats.h"
 
@@ -11,7 +11,7 @@
 
 int main()
 {
-  paraviz::StatisticsLine sample;
+  paraviz::FrameRecord sample;
   for (const paraviz::StatisticKey& key : paraviz::StatisticKeys())
   {
     std::printf("statistic %s %s\n", key.Name, paraviz::StatisticTypeName(key.Type));

@@ -239,13 +239,13 @@ TEST(Vocabulary, StatisticKeysFollowTheEnumAndAreUnique)
   EXPECT_EQ(keys.back().Type, paraviz::StatisticType::Text); // free text only at the end
 }
 
-TEST(Vocabulary, StatisticsLinesUseTheKeys)
+TEST(Vocabulary, FrameRecordsUseTheKeys)
 {
   paraviz::GlobalFrameStats g;
   g.Ranks = 3;
   g.MessagesTotal = 4;
   g.BytesSentTotal = 10;
-  paraviz::StatisticsLine line;
+  paraviz::FrameRecord line;
   line.Add(paraviz::Statistic::Frame, 2).Add(paraviz::Statistic::Compositor, "ParaViz");
   g.Write(line);
   line.Add(paraviz::Statistic::Order, std::vector<int>{ 2, 0, 1 });
@@ -254,6 +254,34 @@ TEST(Vocabulary, StatisticsLinesUseTheKeys)
     "frame=2 compositor=ParaViz render_s=0 composite_s=0 exchange_s=0 merge_s=0 bytes_sent=10 "
     "bytes_received=0 messages=4 pixels_merged=0 order=2,0,1");
   EXPECT_EQ(g.ToString().rfind("ranks=3 render_s=0 ", 0), 0u) << g.ToString();
+}
+
+TEST(Vocabulary, FrameRecordSetsEachKeyOnceAndWritesTextKeysLast)
+{
+  // Stages set their own keys in any order; a key set again replaces its value in place, and
+  // the text keys are written last whatever their order (paraviz.ParseStatistics reads a text
+  // value up to the next text key), with line breaks inside them turned into spaces.
+  paraviz::FrameRecord record;
+  record.Add(paraviz::Statistic::Reason, "not\npartitioned")
+    .Add(paraviz::Statistic::Compositor, "IceT")
+    .Add(paraviz::Statistic::InputError, "bad line 3")
+    .Add(paraviz::Statistic::Frame, 1);
+  paraviz::FrameRecord later;
+  later.Add(paraviz::Statistic::Frame, 2).Add(paraviz::Statistic::PasteSeconds, 0.5);
+  record.Add(later);
+  EXPECT_EQ(record.str(),
+            "compositor=IceT frame=2 paste_s=0.5 reason=not partitioned input_error=bad line 3");
+  EXPECT_EQ(record.Lines(),
+            "compositor=IceT\nframe=2\npaste_s=0.5\nreason=not partitioned\n"
+            "input_error=bad line 3");
+  EXPECT_TRUE(record.Has(paraviz::Statistic::PasteSeconds));
+  EXPECT_FALSE(record.Has(paraviz::Statistic::Ranks));
+  EXPECT_EQ(record.Get(paraviz::Statistic::Frame), "2");
+  EXPECT_EQ(record.Get(paraviz::Statistic::Ranks), "");
+  EXPECT_EQ(record.Entries().size(), 5u);
+  record.Clear();
+  EXPECT_TRUE(record.Empty());
+  EXPECT_EQ(record.str(), "");
 }
 
 namespace

@@ -1,7 +1,8 @@
 # ParaViz::Rendering: the ParaViz Render View (vtkParaVizRenderView), its
 # vtkPVSynchronizedRenderer (vtkParaVizSynchronizedRenderer) owning the ParaViz
 # vtkSynchronizedRenderers (vtkParaVizImageCompositor), the render manager for plain VTK MPI
-# programs, the statistics information object and the "ParaViz Spheres" representation
+# programs, the view's server-manager proxy (vtkSMParaVizRenderViewProxy: publishes each
+# frame's record), the statistics information object and the "ParaViz Spheres" representation
 # (vtkParaVizSphereRepresentation and its ray-cast vtkParaVizSphereMapper), and the Point Gaussian
 # mapper override whose bounds include the splats (vtkParaVizPointGaussianMapper). What the core needs from VTK objects is in
 # vtkParaVizCoreAdapters (the layout logic itself is the core's, src/Layout.h).
@@ -26,6 +27,7 @@ vtk_module_add_module(ParaViz::Rendering
     vtkParaVizSphereMapper
     vtkParaVizSphereRepresentation
     vtkParaVizSynchronizedRenderer
+    vtkSMParaVizRenderViewProxy
   SOURCES vtkParaVizCoreAdapters.cxx vtkParaVizImageCompositorPaste.cxx
     vtkParaVizSphereImpostorMapper.cxx ${_paraviz_shader_sources}
   PRIVATE_HEADERS vtkParaVizCoreAdapters.h vtkParaVizImageCompositorInternals.h

@@ -2,6 +2,8 @@
 
 #include "vtkParaVizRenderView.h"
 
+#include "FrameStats.h"
+
 #include <vtkClientServerStream.h>
 #include <vtkObjectFactory.h>
 
@@ -9,6 +11,7 @@ vtkStandardNewMacro(vtkPVParaVizStatisticsInformation);
 
 //------------------------------------------------------------------------------
 vtkPVParaVizStatisticsInformation::vtkPVParaVizStatisticsInformation()
+  : Record(new paraviz::FrameRecord())
 {
   this->RootOnly = 1;
 }
@@ -24,41 +27,59 @@ void vtkPVParaVizStatisticsInformation::CopyFromObject(vtkObject* object)
   {
     vtkErrorMacro("Expected a vtkParaVizRenderView, got "
                   << (object ? object->GetClassName() : "(none)"));
-    this->Statistics.clear();
+    this->Record->Clear();
     return;
   }
-  this->Statistics = view->GetLocalFrameStatistics();
+  *this->Record = view->GetLocalFrameRecord();
 }
 
 //------------------------------------------------------------------------------
 void vtkPVParaVizStatisticsInformation::AddInformation(vtkPVInformation* other)
 {
   auto* info = vtkPVParaVizStatisticsInformation::SafeDownCast(other);
-  if (info && this->Statistics.empty())
+  if (info && this->Record->Empty())
   {
-    this->Statistics = info->Statistics;
+    *this->Record = *info->Record;
   }
 }
 
 //------------------------------------------------------------------------------
 void vtkPVParaVizStatisticsInformation::CopyToStream(vtkClientServerStream* stream)
 {
+  // Reply: the number of entries, then each entry's key (the Statistic's value) and value.
   stream->Reset();
-  *stream << vtkClientServerStream::Reply << this->Statistics.c_str() << vtkClientServerStream::End;
+  const auto& entries = this->Record->Entries();
+  *stream << vtkClientServerStream::Reply << static_cast<int>(entries.size());
+  for (const paraviz::FrameRecord::Entry& entry : entries)
+  {
+    *stream << static_cast<int>(entry.Key) << entry.Value.c_str();
+  }
+  *stream << vtkClientServerStream::End;
 }
 
 //------------------------------------------------------------------------------
 void vtkPVParaVizStatisticsInformation::CopyFromStream(const vtkClientServerStream* stream)
 {
-  const char* text = nullptr;
-  if (stream->GetArgument(0, 0, &text) && text)
+  this->Record->Clear();
+  const int keys = static_cast<int>(paraviz::StatisticKeys().size());
+  int count = -1;
+  bool ok = stream->GetArgument(0, 0, &count) && count >= 0 &&
+    stream->GetNumberOfArguments(0) == 1 + 2 * count;
+  for (int i = 0; ok && i < count; ++i)
   {
-    this->Statistics = text;
+    int key = -1;
+    const char* value = nullptr;
+    ok = stream->GetArgument(0, 1 + 2 * i, &key) && key >= 0 && key < keys &&
+      stream->GetArgument(0, 2 + 2 * i, &value) && value;
+    if (ok)
+    {
+      this->Record->Set(static_cast<paraviz::Statistic>(key), value);
+    }
   }
-  else
+  if (!ok)
   {
-    vtkErrorMacro("Error parsing the ParaViz statistics from the stream.");
-    this->Statistics.clear();
+    vtkErrorMacro("Error parsing the ParaViz frame record from the stream.");
+    this->Record->Clear();
   }
 }
 
@@ -66,5 +87,5 @@ void vtkPVParaVizStatisticsInformation::CopyFromStream(const vtkClientServerStre
 void vtkPVParaVizStatisticsInformation::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "Statistics: " << this->Statistics << endl;
+  os << indent << "Record: " << this->Record->str() << endl;
 }

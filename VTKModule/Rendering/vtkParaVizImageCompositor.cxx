@@ -135,27 +135,28 @@ void ClearOutside(paraviz::SubImage& image, const paraviz::PixelRectangle& keep)
   std::fill(color + static_cast<size_t>(keep.Y1) * w, color + image.NumberOfPixels(), 0u);
 }
 
-/// This rank's statistics line: frame, compositor, rank, then FrameStats::Write.
-std::string LocalStatistics(int frame, paraviz::CompositeMode mode, int rank,
-                            const paraviz::FrameStats& stats)
+/// This rank's record: frame, compositor, rank, then FrameStats::Write.
+paraviz::FrameRecord LocalStatistics(int frame, paraviz::CompositeMode mode, int rank,
+                                     const paraviz::FrameStats& stats)
 {
-  paraviz::StatisticsLine line;
+  paraviz::FrameRecord line;
   line.Add(paraviz::Statistic::Frame, frame)
     .Add(paraviz::Statistic::Compositor, paraviz::CompositeModeName(mode))
     .Add(paraviz::Statistic::Rank, rank);
   stats.Write(line);
   stats.WriteDetails(line);
-  return line.str();
+  return line;
 }
 
-/// The root's statistics line: frame, compositor, ranks, image size, partition, then
+/// The root's record: frame, compositor, ranks, image size, partition, then
 /// GlobalFrameStats::Write, then the ranks front to back.
-std::string GlobalStatistics(int frame, paraviz::CompositeMode mode, const paraviz::SubImage& image,
-                             const paraviz::layout::Partition& partition,
-                             const paraviz::GlobalFrameStats& global,
-                             const paraviz::Viewpoint& viewpoint)
+paraviz::FrameRecord GlobalStatistics(int frame, paraviz::CompositeMode mode,
+                                      const paraviz::SubImage& image,
+                                      const paraviz::layout::Partition& partition,
+                                      const paraviz::GlobalFrameStats& global,
+                                      const paraviz::Viewpoint& viewpoint)
 {
-  paraviz::StatisticsLine line;
+  paraviz::FrameRecord line;
   line.Add(paraviz::Statistic::Frame, frame)
     .Add(paraviz::Statistic::Compositor, paraviz::CompositeModeName(mode))
     .Add(paraviz::Statistic::Ranks, global.Ranks)
@@ -167,7 +168,7 @@ std::string GlobalStatistics(int frame, paraviz::CompositeMode mode, const parav
   global.Write(line);
   global.WriteDetails(line);
   line.Add(paraviz::Statistic::Order, paraviz::layout::FrontToBack(partition, viewpoint));
-  return line.str();
+  return line;
 }
 } // namespace
 
@@ -226,15 +227,23 @@ void vtkParaVizImageCompositor::SetPartition(const paraviz::layout::Partition& p
 }
 
 //------------------------------------------------------------------------------
+const paraviz::FrameRecord& vtkParaVizImageCompositor::GetLastFrameRecord() const
+{
+  return this->Internals->Global;
+}
+
+//------------------------------------------------------------------------------
 const char* vtkParaVizImageCompositor::GetLastFrameStatistics()
 {
-  return this->Internals->GlobalStats.c_str();
+  this->Internals->GlobalText = this->Internals->Global.str();
+  return this->Internals->GlobalText.c_str();
 }
 
 //------------------------------------------------------------------------------
 const char* vtkParaVizImageCompositor::GetLastLocalFrameStatistics()
 {
-  return this->Internals->LocalStats.c_str();
+  this->Internals->LocalText = this->Internals->Local.str();
+  return this->Internals->LocalText.c_str();
 }
 
 //------------------------------------------------------------------------------
@@ -318,14 +327,12 @@ void vtkParaVizImageCompositor::HandleEndRender()
   {
     const double end = MPI_Wtime();
     internals.PasteEnd = end;
-    paraviz::StatisticsLine line;
-    line.Add(paraviz::Statistic::PasteSeconds, end - internals.CompositeEnd)
+    internals.Global.Add(paraviz::Statistic::PasteSeconds, end - internals.CompositeEnd)
       .Add(paraviz::Statistic::FrameSeconds, end - this->RenderStart);
     if (internals.PixelsPasted >= 0)
     {
-      line.Add(paraviz::Statistic::PixelsPasted, internals.PixelsPasted);
+      internals.Global.Add(paraviz::Statistic::PixelsPasted, internals.PixelsPasted);
     }
-    internals.GlobalStats += " " + line.str();
   }
 }
 
@@ -350,11 +357,9 @@ void vtkParaVizImageCompositor::FinishViewFrame(double viewStart, double renderE
   if (this->ParallelController->GetLocalProcessId() == this->RootProcessId &&
       internals.PasteEnd > 0)
   {
-    paraviz::StatisticsLine line;
-    line.Add(paraviz::Statistic::SyncSeconds, this->RenderStart - viewStart)
+    internals.Global.Add(paraviz::Statistic::SyncSeconds, this->RenderStart - viewStart)
       .Add(paraviz::Statistic::DisplaySeconds, renderEnd - internals.PasteEnd)
       .Add(paraviz::Statistic::ViewRenderSeconds, MPI_Wtime() - viewStart);
-    internals.GlobalStats += " " + line.str();
   }
 }
 
@@ -549,24 +554,19 @@ bool vtkParaVizImageCompositor::Composite(const paraviz::Viewpoint& viewpoint, d
   ++this->FrameCount;
 
   LogFrame(mode, stats);
-  internals.LocalStats = LocalStatistics(this->FrameCount, mode, rank, stats);
+  internals.Local = LocalStatistics(this->FrameCount, mode, rank, stats);
   if (rank == internals.Layout.Root)
   {
-    internals.GlobalStats =
+    internals.Global =
       GlobalStatistics(this->FrameCount, mode, internals.Image, internals.InUse, global, viewpoint);
     if (mode != internals.Mode)
     {
-      internals.GlobalStats += " " +
-        paraviz::StatisticsLine()
-          .Add(paraviz::Statistic::Requested, paraviz::CompositeModeName(internals.Mode))
-          .str();
+      internals.Global.Add(paraviz::Statistic::Requested,
+                           paraviz::CompositeModeName(internals.Mode));
     }
-    internals.GlobalStats += " " +
-      paraviz::StatisticsLine()
-        .Add(paraviz::Statistic::StatisticsSeconds, MPI_Wtime() - statisticsStart)
-        .str();
+    internals.Global.Add(paraviz::Statistic::StatisticsSeconds, MPI_Wtime() - statisticsStart);
     vtkVLogF(PARAVIEW_LOG_RENDERING_VERBOSITY(), "PARAVIZ_FRAME: %s",
-             internals.GlobalStats.c_str());
+             internals.Global.str().c_str());
   }
   internals.CompositeEnd = MPI_Wtime();
   internals.ViewFramePending = true;
@@ -627,5 +627,5 @@ void vtkParaVizImageCompositor::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ReadDrawnRectangleOnly: " << this->ReadDrawnRectangleOnly << endl;
   os << indent << "PasteNonEmptyRectangleOnly: " << this->PasteNonEmptyRectangleOnly << endl;
   os << indent << "FrameCount: " << this->FrameCount << endl;
-  os << indent << "LastFrameStatistics: " << this->Internals->GlobalStats << endl;
+  os << indent << "LastFrameStatistics: " << this->Internals->Global.str() << endl;
 }

@@ -33,6 +33,7 @@
 namespace paraviz
 {
 enum class CompositeMode;
+class FrameRecord;
 struct PixelRectangle;
 struct SubImage;
 struct Viewpoint;
@@ -165,9 +166,13 @@ public:
   void FinishViewFrame(double viewStart, double renderEnd);
 
   /**
-   * Last frame's statistics as "key=value" pairs separated by spaces, complete on the root of
-   * the composite (the other ranks only know their own numbers). Empty before the first frame.
+   * Last frame's record, complete on the root of the composite (the other ranks only know
+   * their own numbers, GetLastLocalFrameStatistics()). Empty before the first frame.
    */
+#ifndef __VTK_WRAP__
+  const paraviz::FrameRecord& GetLastFrameRecord() const;
+#endif
+  /// GetLastFrameRecord() as "key=value" pairs separated by spaces (FrameRecord::str()).
   const char* GetLastFrameStatistics();
 
   /// This rank's own numbers for the last frame, same format.

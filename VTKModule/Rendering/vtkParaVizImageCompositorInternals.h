@@ -78,8 +78,12 @@ public:
   vtkNew<vtkUnsignedCharArray> RectanglePixels;
   MPI_Comm Comm = MPI_COMM_NULL;
   vtkMultiProcessController* CommOf = nullptr;
-  std::string GlobalStats;
-  std::string LocalStats;
+  /// The last frame's record: the reduced numbers on the root (each stage of the frame sets
+  /// its own keys), this rank's own numbers; and their text, written when asked for.
+  paraviz::FrameRecord Global;
+  paraviz::FrameRecord Local;
+  std::string GlobalText;
+  std::string LocalText;
   bool ErrorReported = false;
   /// The translucent-frame warnings (ZBuffer mode; no visibility order), each given once.
   bool WarnedBlendInZBuffer = false;

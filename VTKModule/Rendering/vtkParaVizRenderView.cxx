@@ -1,6 +1,5 @@
 #include "vtkParaVizRenderView.h"
 
-#include "vtkPVParaVizStatisticsInformation.h"
 #include "vtkParaVizCoreAdapters.h"
 #include "vtkParaVizImageCompositor.h"
 #include "vtkParaVizMPIUtilities.h"
@@ -23,17 +22,10 @@
 #include <vtkObjectFactory.h>
 #include <vtkPVDataRepresentation.h>
 #include <vtkPVLogger.h>
-#include <vtkPVSession.h>
 #include <vtkProcessModule.h>
 #include <vtkPropCollection.h>
 #include <vtkRenderViewBase.h>
 #include <vtkRenderer.h>
-#include <vtkSMPropertyHelper.h>
-#include <vtkSMProxy.h>
-#include <vtkSMProxyIterator.h>
-#include <vtkSMProxyManager.h>
-#include <vtkSMSession.h>
-#include <vtkSMSessionProxyManager.h>
 
 #include <algorithm>
 #include <limits>
@@ -46,16 +38,6 @@ static_assert(static_cast<int>(paraviz::CompositeMode::ParaViz) == 0 &&
                 vtkParaVizRenderView::ICET == paraviz::NumberOfCompositeModes,
               "the view's compositor values are the core's modes followed by IceT");
 
-namespace
-{
-/// Sets vtkSMProxy::DoNotModifyProperty (protected; a pointer to member named through a
-/// subclass is the legal way to reach it).
-struct ProxyModifyFlag : public vtkSMProxy
-{
-  static int& Of(vtkSMProxy* proxy) { return proxy->*(&ProxyModifyFlag::DoNotModifyProperty); }
-};
-} // namespace
-
 class vtkParaVizRenderView::vtkInternals
 {
 public:
@@ -63,7 +45,10 @@ public:
   /// Ghost copies summed over the ranks, the slowest ghost exchange (of the last Update): the
   /// IceT path reports them (the core's compositor reduces its own per frame).
   paraviz::GhostStatistics Ghosts;
-  vtkTypeUInt32 ProxyID = 0;
+  /// The record of the process that composited the last frame when that is not this one (a
+  /// client connected to a server; set by vtkSMParaVizRenderViewProxy after every render).
+  paraviz::FrameRecord Remote;
+  bool HasRemote = false;
   /// The first error that a visible representation's input carries (a reader's failed step,
   /// vtkParaVizMetadata.h ReadErrorName), of the last Update; "" when none.
   std::string InputError;
@@ -367,178 +352,66 @@ void vtkParaVizRenderView::ApplyCompositor()
 }
 
 //------------------------------------------------------------------------------
-const char* vtkParaVizRenderView::GetLocalFrameStatistics()
+paraviz::FrameRecord vtkParaVizRenderView::GetLocalFrameRecord()
 {
+  paraviz::FrameRecord record;
   vtkParaVizImageCompositor* compositor = this->ParaVizSynchronizedRenderer->GetImageCompositor();
   if (!compositor)
   {
-    this->Statistics = paraviz::StatisticsLine().Add(paraviz::Statistic::Compositor, "none").str();
+    record.Add(paraviz::Statistic::Compositor, "none");
   }
   else if (!this->ParaVizSynchronizedRenderer->GetUseParaViz())
   {
     const paraviz::layout::Partition& partition = this->Internals->Partition;
-    paraviz::StatisticsLine line;
-    line.Add(paraviz::Statistic::Compositor, GetCompositorName(ICET))
+    record.Add(paraviz::Statistic::Compositor, GetCompositorName(ICET))
       .Add(paraviz::Statistic::Requested, GetCompositorName(this->Compositor))
       .Add(paraviz::Statistic::Partition, partition.Valid ? "valid" : "invalid")
       .Add(paraviz::Statistic::GhostAtoms, this->Internals->Ghosts.Atoms)
       .Add(paraviz::Statistic::GhostExchangeSeconds, this->Internals->Ghosts.ExchangeSeconds);
     if (!partition.Valid && !partition.Reason.empty())
     {
-      line.Add(paraviz::Statistic::Reason, partition.Reason);
+      record.Add(paraviz::Statistic::Reason, partition.Reason);
     }
-    this->Statistics = line.str();
   }
   else
   {
-    this->Statistics = compositor->GetLastFrameStatistics();
-    if (this->EffectiveCompositor != this->Compositor && !this->Statistics.empty() &&
-        this->Statistics.find(" requested=") == std::string::npos)
+    record = compositor->GetLastFrameRecord();
+    if (this->EffectiveCompositor != this->Compositor && !record.Empty() &&
+        !record.Has(paraviz::Statistic::Requested))
     {
-      this->Statistics += " " +
-        paraviz::StatisticsLine()
-          .Add(paraviz::Statistic::Requested, GetCompositorName(this->Compositor))
-          .str();
+      record.Add(paraviz::Statistic::Requested, GetCompositorName(this->Compositor));
     }
   }
   if (!this->Internals->InputError.empty())
   {
-    // Before reason: the text keys run up to the next one.
-    const std::string item = paraviz::StatisticsLine()
-                               .Add(paraviz::Statistic::InputError, this->Internals->InputError)
-                               .str();
-    const size_t reason = this->Statistics.find(" reason=");
-    if (reason == std::string::npos)
-    {
-      this->Statistics += (this->Statistics.empty() ? "" : " ") + item;
-    }
-    else
-    {
-      this->Statistics.insert(reason, " " + item);
-    }
+    record.Add(paraviz::Statistic::InputError, this->Internals->InputError);
   }
+  return record;
+}
+
+//------------------------------------------------------------------------------
+const char* vtkParaVizRenderView::GetLocalFrameStatistics()
+{
+  this->Statistics = this->GetLocalFrameRecord().str();
   return this->Statistics.c_str();
 }
 
 //------------------------------------------------------------------------------
-vtkSMProxy* vtkParaVizRenderView::FindViewProxy()
+void vtkParaVizRenderView::SetRemoteFrameRecord(const paraviz::FrameRecord& record)
 {
-  auto* smSession = vtkSMSession::SafeDownCast(this->GetSession());
-  if (!smSession)
-  {
-    return nullptr; // a server process: no proxies here
-  }
-  vtkSMSessionProxyManager* pxm = smSession->GetSessionProxyManager();
-  if (this->Internals->ProxyID == 0 && pxm)
-  {
-    vtkNew<vtkSMProxyIterator> iter;
-    iter->SetSessionProxyManager(pxm);
-    iter->SetModeToOneGroup();
-    for (iter->Begin("views"); !iter->IsAtEnd(); iter->Next())
-    {
-      vtkSMProxy* proxy = iter->GetProxy();
-      if (proxy && proxy->GetClientSideObject() == this)
-      {
-        this->Internals->ProxyID = proxy->GetGlobalID();
-        break;
-      }
-    }
-  }
-  return this->Internals->ProxyID
-    ? vtkSMProxy::SafeDownCast(smSession->GetRemoteObject(this->Internals->ProxyID))
-    : nullptr;
+  this->Internals->Remote = record;
+  this->Internals->HasRemote = true;
 }
 
 //------------------------------------------------------------------------------
 const char* vtkParaVizRenderView::GetLastFrameStatistics()
 {
-  vtkPVSession* session = this->GetSession();
-  if (vtkProcessModule::GetProcessType() == vtkProcessModule::PROCESS_CLIENT && session &&
-      session->GetController(vtkPVSession::RENDER_SERVER_ROOT))
+  if (!this->Internals->HasRemote)
   {
-    // Client-server: the numbers are on the render-server root.
-    vtkSMProxy* proxy = this->FindViewProxy();
-    if (proxy)
-    {
-      vtkNew<vtkPVParaVizStatisticsInformation> info;
-      proxy->GetSession()->GatherInformation(vtkPVSession::RENDER_SERVER_ROOT, info,
-                                             proxy->GetGlobalID());
-      this->Statistics = info->GetStatistics();
-      return this->Statistics.c_str();
-    }
-    this->Statistics = paraviz::StatisticsLine()
-                         .Add(paraviz::Statistic::Compositor, "unknown (view proxy not found)")
-                         .str();
-    return this->Statistics.c_str();
+    return this->GetLocalFrameStatistics();
   }
-  return this->GetLocalFrameStatistics();
-}
-
-//------------------------------------------------------------------------------
-std::string vtkParaVizRenderView::FormatStatisticsLines(const std::string& line)
-{
-  // A token that starts with a known "key=" begins a new line; a text key (input_error,
-  // reason) keeps the line up to the next text key, spaces included.
-  std::istringstream tokens(line);
-  std::string token;
-  std::string text;
-  bool inText = false;
-  while (tokens >> token)
-  {
-    const paraviz::StatisticKey* key = nullptr;
-    for (const paraviz::StatisticKey& k : paraviz::StatisticKeys())
-    {
-      const std::string prefix = std::string(k.Name) + "=";
-      if (token.compare(0, prefix.size(), prefix) == 0)
-      {
-        key = &k;
-        break;
-      }
-    }
-    const bool textKey = key && key->Type == paraviz::StatisticType::Text;
-    if (!text.empty())
-    {
-      text += (key && (!inText || textKey)) ? "\n" : " ";
-    }
-    text += token;
-    inText = inText || textKey;
-  }
-  return text;
-}
-
-//------------------------------------------------------------------------------
-void vtkParaVizRenderView::PublishFrameStatistics(bool distributed)
-{
-  vtkSMProxy* proxy = this->FindViewProxy();
-  vtkSMProperty* property = proxy ? proxy->GetProperty("FrameStatistics") : nullptr;
-  if (!property)
-  {
-    return; // a server process, or a view proxy without the panel property
-  }
-  vtkPVSession* session = this->GetSession();
-  const bool clientOnly = !distributed &&
-    vtkProcessModule::GetProcessType() == vtkProcessModule::PROCESS_CLIENT && session &&
-    session->GetController(vtkPVSession::RENDER_SERVER_ROOT);
-  // A client-server frame drawn on the client composited nothing: the render-server root
-  // would report an older frame.
-  const std::string line = clientOnly
-    ? paraviz::StatisticsLine()
-        .Add(paraviz::Statistic::Compositor, "none")
-        .Add(paraviz::Statistic::Reason,
-             "rendered on the client: the data is below the Remote Render Threshold (set it to 0 "
-             "in Settings, Render View)")
-        .str()
-    : std::string(this->GetLastFrameStatistics());
-  // The property has no command: the servers do nothing with it. Its ModifiedEvent still
-  // fires (the Properties panel's text field follows it), but the proxy does not flag it
-  // modified: the next property push (Python's camera change) would otherwise mark the view
-  // dirty, and the next render would first run a view Update on every rank (the
-  // representations' update pass and its collectives), every frame.
-  int& doNotModify = ProxyModifyFlag::Of(proxy);
-  const int saved = doNotModify;
-  doNotModify = 1;
-  vtkSMPropertyHelper(property).Set(FormatStatisticsLines(line).c_str());
-  doNotModify = saved;
+  this->Statistics = this->Internals->Remote.str();
+  return this->Statistics.c_str();
 }
 
 //------------------------------------------------------------------------------
@@ -654,7 +527,6 @@ void vtkParaVizRenderView::StillRender()
   const double start = MPI_Wtime();
   this->Superclass::StillRender();
   this->FinishFrame(start);
-  this->PublishFrameStatistics(this->GetUseDistributedRenderingForRender());
 }
 
 //------------------------------------------------------------------------------
@@ -663,9 +535,6 @@ void vtkParaVizRenderView::InteractiveRender()
   const double start = MPI_Wtime();
   this->Superclass::InteractiveRender();
   this->FinishFrame(start);
-  this->PublishFrameStatistics(this->GetUseLODForInteractiveRender()
-                                 ? this->GetUseDistributedRenderingForLODRender()
-                                 : this->GetUseDistributedRenderingForRender());
 }
 
 //------------------------------------------------------------------------------

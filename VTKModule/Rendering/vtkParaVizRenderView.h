@@ -23,8 +23,9 @@
  * ordered compositing belongs in the stock Render View.
  *
  * After every render the last frame's statistics are available with GetLastFrameStatistics()
- * (the "LastFrameStatistics" information property; in client-server mode the client fetches
- * them from the render-server root).
+ * (the "LastFrameStatistics" information property). The view's server-manager proxy,
+ * vtkSMParaVizRenderViewProxy, publishes them after every render (the FrameStatistics panel
+ * text) and, on a client connected to a server, brings them from the render-server root.
  */
 #ifndef vtkParaVizRenderView_h
 #define vtkParaVizRenderView_h
@@ -36,7 +37,12 @@
 #include <vector> // for std::vector
 
 class vtkParaVizSynchronizedRenderer;
-class vtkSMProxy;
+#ifndef __VTK_WRAP__
+namespace paraviz
+{
+class FrameRecord;
+}
+#endif
 
 class PARAVIZRENDERING_EXPORT vtkParaVizRenderView : public vtkPVRenderView
 {
@@ -129,33 +135,35 @@ public:
    * width, height, partition, render_s, composite_s, exchange_s, merge_s (maxima over ranks),
    * bytes_sent, bytes_received, messages, pixels_merged (totals over ranks), order (ranks front
    * to back), exchange and mask_bytes, and the breakdown of the frame (capture_s, span_s,
-   * statistics_s, paste_s, frame_s, sync_s, display_s, view_render_s; see docs/plugin.md). On
-   * a client connected to a server this asks the render-server root.
-   * "compositor=IceT" (no numbers) when IceT composited the last frame.
+   * statistics_s, paste_s, frame_s, sync_s, display_s, view_render_s; see docs/plugin.md).
+   * "compositor=IceT" (no numbers) when IceT composited the last frame. On a client connected
+   * to a server, the render-server root's record that the view proxy brought after the last
+   * render (vtkSMParaVizRenderViewProxy); elsewhere GetLocalFrameStatistics().
    */
   const char* GetLastFrameStatistics();
 
   /**
-   * The statistics this process holds (no communication).
+   * The statistics this process holds (no communication): GetLocalFrameRecord() as text.
    */
   const char* GetLocalFrameStatistics();
 
+#ifndef __VTK_WRAP__
   /**
-   * `line` (statistics as GetLastFrameStatistics() writes them) with one "key=value" pair per
-   * line, as the view's FrameStatistics property shows them.
+   * The last frame's record on this process: the compositor's (the reduced numbers on the
+   * root), with the compositor that was asked for when another one ran and the input error of
+   * the last Update; the IceT path's own record when IceT composited.
    */
-  static std::string FormatStatisticsLines(const std::string& line);
+  paraviz::FrameRecord GetLocalFrameRecord();
+  /// The record of the process that composited the last frame when that is not this one (the
+  /// view proxy sets it on a client connected to a server): GetLastFrameStatistics() writes it.
+  void SetRemoteFrameRecord(const paraviz::FrameRecord& record);
+#endif
 
   ///@{
   /**
    * Overridden to finish the frame (FinishFrame(): the ranks wait asleep for the root, which
-   * adds sync_s, display_s and view_render_s to the statistics) and to publish the frame's
-   * statistics after every render, on the process that holds the view proxy (the client; the
-   * pvbatch root): its "FrameStatistics" property (the read-only text of the view's Properties
-   * panel) gets FormatStatisticsLines() of GetLastFrameStatistics(), without marking the view
-   * proxy modified (which would make the next render update the view first). In client-server mode
-   * that is one information request to the render-server root per frame; a frame the client drew
-   * alone (data below the Remote Render Threshold) reads "compositor=none" and the reason.
+   * adds sync_s, display_s and view_render_s to the statistics). The view proxy
+   * (vtkSMParaVizRenderViewProxy) publishes the frame's record after every render.
    */
   void StillRender() override;
   void InteractiveRender() override;
@@ -198,12 +206,6 @@ protected:
   void UpdatePartition();
   /// The input data of every visible representation, as this rank holds it.
   std::vector<vtkDataObject*> GetVisibleInputs();
-  /// The proxy of this view in this process's session (the client, the pvbatch root); nullptr
-  /// on server processes and for views that are not registered.
-  vtkSMProxy* FindViewProxy();
-  /// Sets the proxy's FrameStatistics property (see StillRender()); `distributed`: whether the
-  /// frame was rendered by the server ranks (false: a client-server client drew it alone).
-  void PublishFrameStatistics(bool distributed);
   /// After a render call that began at `start` (MPI_Wtime), on every process: the compositor's
   /// end-of-frame wait and view timings (vtkParaVizImageCompositor::FinishViewFrame).
   void FinishFrame(double start);
