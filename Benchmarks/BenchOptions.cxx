@@ -1,5 +1,7 @@
 #include "BenchOptions.h"
 
+#include "EnumNames.h"
+
 #include <algorithm>
 
 namespace paraviz
@@ -7,33 +9,22 @@ namespace paraviz
 namespace bench
 {
 
+namespace
+{
+const EnumName<Kind> KindNames[] = { { Kind::ParaViz, "ParaViz" },
+                                     { Kind::ZBuffer, "ZBuffer" },
+                                     { Kind::IceTDepth, "IceT-depth" },
+                                     { Kind::IceTOrdered, "IceT-ordered" } };
+} // namespace
+
 const char* KindName(Kind k)
 {
-  switch (k)
-  {
-    case Kind::ParaViz:
-      return "ParaViz";
-    case Kind::ZBuffer:
-      return "ZBuffer";
-    case Kind::IceTDepth:
-      return "IceT-depth";
-    case Kind::IceTOrdered:
-      return "IceT-ordered";
-  }
-  return "?";
+  return NameIn(KindNames, k, "?");
 }
 
 bool ParseKind(const std::string& s, Kind& k)
 {
-  for (Kind c : { Kind::ParaViz, Kind::ZBuffer, Kind::IceTDepth, Kind::IceTOrdered })
-  {
-    if (s == KindName(c))
-    {
-      k = c;
-      return true;
-    }
-  }
-  return false;
+  return ParseIn(KindNames, s, k);
 }
 
 std::vector<ExchangeConfig> ExchangeConfigs(const Options& o, Kind k)

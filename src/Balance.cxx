@@ -1,5 +1,7 @@
 #include "Balance.h"
 
+#include "EnumNames.h"
+
 #include <algorithm>
 #include <cmath>
 #include <numeric>
@@ -11,17 +13,11 @@ namespace balance
 
 const char* BalanceName(Balance b)
 {
-  switch (b)
-  {
-    case Balance::Slabs:
-      return "Slabs";
-    case Balance::Bisection:
-      return "Bisection";
-    case Balance::Keep:
-      return "Keep";
-    default:
-      return "Uniform";
-  }
+  static const EnumName<Balance> names[] = { { Balance::Uniform, "Uniform" },
+                                             { Balance::Slabs, "Slabs" },
+                                             { Balance::Bisection, "Bisection" },
+                                             { Balance::Keep, "Keep" } };
+  return NameIn(names, b, "Uniform");
 }
 
 namespace

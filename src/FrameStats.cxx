@@ -1,6 +1,7 @@
 #include "FrameStats.h"
 
 #include "CompositeTypes.h" // CompositeExchangeName
+#include "EnumNames.h"
 
 #include <algorithm>
 #include <sstream>
@@ -67,19 +68,11 @@ const char* StatisticName(Statistic s)
 
 const char* StatisticTypeName(StatisticType t)
 {
-  switch (t)
-  {
-    case StatisticType::Integer:
-      return "integer";
-    case StatisticType::Seconds:
-      return "seconds";
-    case StatisticType::Name:
-      return "name";
-    case StatisticType::RankList:
-      return "ranks";
-    default:
-      return "text";
-  }
+  static const EnumName<StatisticType> names[] = { { StatisticType::Integer, "integer" },
+                                                   { StatisticType::Seconds, "seconds" },
+                                                   { StatisticType::Name, "name" },
+                                                   { StatisticType::RankList, "ranks" } };
+  return NameIn(names, t, "text");
 }
 
 FrameRecord& FrameRecord::Set(Statistic key, std::string value)

@@ -1,6 +1,7 @@
 // ParaViz core: where the boxes come from (see Layout.h).
 #include "Layout.h"
 
+#include "EnumNames.h"
 #include "GhostRule.h"
 
 #include <algorithm>
@@ -230,19 +231,11 @@ Partition BisectionOf(const std::vector<std::array<double, 6>>& boxes,
 
 const char* SourceName(Source s)
 {
-  switch (s)
-  {
-    case Source::Metadata:
-      return "metadata";
-    case Source::Bounds:
-      return "bounds";
-    case Source::Trivial:
-      return "none";
-    case Source::Subdomains:
-      return "subdomains";
-    default:
-      return "invalid";
-  }
+  static const EnumName<Source> names[] = { { Source::Metadata, "metadata" },
+                                            { Source::Bounds, "bounds" },
+                                            { Source::Trivial, "none" },
+                                            { Source::Subdomains, "subdomains" } };
+  return NameIn(names, s, "invalid");
 }
 
 std::string LayoutName(const Partition& p)

@@ -53,9 +53,7 @@ void Reverse(paraviz::CompositeLayout& layout, int size)
 void RunCase(MPI_Comm comm, const paraviz::Decomposition& d, const paraviz::Camera& cam,
              const char* name, int spheresPerBox, const std::vector<int>& emptyBoxes)
 {
-  int me = 0, size = 0;
-  MPI_Comm_rank(comm, &me);
-  MPI_Comm_size(comm, &size);
+  const int me = coretest::RankOf(comm), size = coretest::SizeOf(comm);
   const int W = 72, H = 54;
 
   std::vector<Sphere> all;
@@ -211,12 +209,9 @@ void RunBlendCase(MPI_Comm comm, const paraviz::Decomposition& d, const paraviz:
                   const char* name, const std::vector<int>& emptyBoxes)
 {
   const int MaxBlendError = 3;
-  int me = 0, size = 0;
-  MPI_Comm_rank(comm, &me);
-  MPI_Comm_size(comm, &size);
+  const int me = coretest::RankOf(comm), size = coretest::SizeOf(comm);
   const int W = 72, H = 54;
-  auto isEmpty = [&](int b)
-  { return std::find(emptyBoxes.begin(), emptyBoxes.end(), b) != emptyBoxes.end(); };
+  auto isEmpty = [&](int b) { return coretest::Lists(emptyBoxes, b); };
   std::vector<Sphere> all;
   for (int b = 0; b < size; ++b)
   {
@@ -308,15 +303,9 @@ std::array<double, 3> OnFirstCut(const paraviz::Decomposition& d, std::array<dou
 int main(int argc, char** argv)
 {
   MPI_Init(&argc, &argv);
-  int me = 0, size = 0;
-  MPI_Comm_rank(MPI_COMM_WORLD, &me);
-  MPI_Comm_size(MPI_COMM_WORLD, &size);
-  std::array<int, 3> dims = paraviz::FactorGrid(size);
+  const int me = coretest::RankOf(MPI_COMM_WORLD), size = coretest::SizeOf(MPI_COMM_WORLD);
+  const std::array<int, 3> dims = coretest::GridOfArgs(argc, argv, size);
   const bool bisection = argc == 2 && std::string(argv[1]) == "bisection";
-  if (argc == 4)
-  {
-    dims = { std::atoi(argv[1]), std::atoi(argv[2]), std::atoi(argv[3]) };
-  }
   const double O = 1e7; // the whole scene sits 1e7 from the origin in some cases
   // A grid twice (at the origin and offset); a bisection: three random trees, one offset.
   const int layouts = bisection ? 3 : 2;
@@ -325,15 +314,8 @@ int main(int argc, char** argv)
     const double offset = which == 1 ? O : 0.0;
     paraviz::Decomposition d;
     // Non-uniform cuts: widths vary by box.
-    std::array<std::vector<double>, 3> cuts;
-    for (int a = 0; a < 3; ++a)
-    {
-      cuts[a].push_back(offset - 2.0);
-      for (int i = 0; i < dims[a]; ++i)
-      {
-        cuts[a].push_back(cuts[a].back() + 4.0 / dims[a] * (0.7 + 0.6 * ((i * 7 + a) % 3) / 2.0));
-      }
-    }
+    const std::array<std::vector<double>, 3> cuts =
+      coretest::UnevenCuts(dims, offset - 2.0, 4.0, 0.7, 0.6, 7);
     if (bisection)
     {
       std::mt19937 rng(100 + which);
@@ -344,13 +326,7 @@ int main(int argc, char** argv)
     }
     if ((!bisection && !d.SetCuts(cuts)) || d.GetNumberOfBoxes() != size)
     {
-      if (me == 0)
-      {
-        std::fprintf(stderr, "grid %dx%dx%d does not fit %d ranks\n", dims[0], dims[1], dims[2],
-                     size);
-      }
-      MPI_Finalize();
-      return 2;
+      return coretest::RefuseGrid(dims);
     }
     const auto b = d.GetBounds();
     const double c[3] = { 0.5 * (b[0] + b[1]), 0.5 * (b[2] + b[3]), 0.5 * (b[4] + b[5]) };
@@ -405,15 +381,7 @@ int main(int argc, char** argv)
     // the reduced exchange, and group ranks must still order every merge front to back.
     for (int seed = 0; seed < 6; ++seed)
     {
-      std::mt19937 rng(seed);
-      std::vector<int> idle;
-      for (int bx = 0; bx < size; ++bx)
-      {
-        if (rng() % 2)
-        {
-          idle.push_back(bx);
-        }
-      }
+      const std::vector<int> idle = coretest::RandomIdleBoxes(seed, size);
       paraviz::Camera c2;
       c2.Position = seed % 2 ? std::array<double, 3>{ c[0] + 0.31, c[1] - 0.27, c[2] + 0.45 }
                              : std::array<double, 3>{ b[0] + 0.2, b[2] + 0.3, b[5] + 4.0 };

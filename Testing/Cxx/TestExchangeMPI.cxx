@@ -236,12 +236,9 @@ Outcome CompositeAndCompare(MPI_Comm comm, const paraviz::Decomposition& d,
 void RunCase(MPI_Comm comm, const paraviz::Decomposition& d, const paraviz::Camera& cam,
              const std::string& name, int spheresPerBox, const std::vector<int>& emptyBoxes)
 {
-  int me = 0, size = 0;
-  MPI_Comm_rank(comm, &me);
-  MPI_Comm_size(comm, &size);
+  const int me = coretest::RankOf(comm), size = coretest::SizeOf(comm);
   const int W = 72, H = 54;
-  auto isEmptyBox = [&](int b)
-  { return std::find(emptyBoxes.begin(), emptyBoxes.end(), b) != emptyBoxes.end(); };
+  auto isEmptyBox = [&](int b) { return coretest::Lists(emptyBoxes, b); };
   const std::vector<Sphere> all = AllSpheres(d, spheresPerBox, emptyBoxes, false);
   paraviz::SubImage reference;
   reference.Resize(W, H, false);
@@ -400,9 +397,7 @@ void RunCase(MPI_Comm comm, const paraviz::Decomposition& d, const paraviz::Came
  */
 void RunDenseCase(MPI_Comm comm, const paraviz::Decomposition& d, double s)
 {
-  int me = 0, size = 0;
-  MPI_Comm_rank(comm, &me);
-  MPI_Comm_size(comm, &size);
+  const int me = coretest::RankOf(comm), size = coretest::SizeOf(comm);
   const int W = 64, H = 48, N = W * H;
   auto colorOf = [](int box)
   { return 0xff000000u | ((static_cast<uint32_t>(box) * 2654435761u) & 0xfefefeu) | 0x010101u; };
@@ -493,12 +488,9 @@ void RunBlendCase(MPI_Comm comm, const paraviz::Decomposition& d, const paraviz:
                   const std::string& name, const std::vector<int>& emptyBoxes)
 {
   const int MaxBlendError = 3;
-  int me = 0, size = 0;
-  MPI_Comm_rank(comm, &me);
-  MPI_Comm_size(comm, &size);
+  const int me = coretest::RankOf(comm), size = coretest::SizeOf(comm);
   const int W = 72, H = 54;
-  auto isEmptyBox = [&](int b)
-  { return std::find(emptyBoxes.begin(), emptyBoxes.end(), b) != emptyBoxes.end(); };
+  auto isEmptyBox = [&](int b) { return coretest::Lists(emptyBoxes, b); };
   const std::vector<Sphere> all = AllSpheres(d, 30, emptyBoxes, true);
   paraviz::SubImage reference;
   reference.Resize(W, H, false);
@@ -620,34 +612,14 @@ void RunBlendCase(MPI_Comm comm, const paraviz::Decomposition& d, const paraviz:
 int main(int argc, char** argv)
 {
   MPI_Init(&argc, &argv);
-  int me = 0, size = 0;
-  MPI_Comm_rank(MPI_COMM_WORLD, &me);
-  MPI_Comm_size(MPI_COMM_WORLD, &size);
-  std::array<int, 3> dims = paraviz::FactorGrid(size);
-  if (argc == 4)
-  {
-    dims = { std::atoi(argv[1]), std::atoi(argv[2]), std::atoi(argv[3]) };
-  }
+  const int me = coretest::RankOf(MPI_COMM_WORLD), size = coretest::SizeOf(MPI_COMM_WORLD);
+  const std::array<int, 3> dims = coretest::GridOfArgs(argc, argv, size);
   // Non-uniform cuts: widths vary by box.
-  std::array<std::vector<double>, 3> cuts;
-  for (int a = 0; a < 3; ++a)
-  {
-    cuts[a].push_back(-2.0);
-    for (int i = 0; i < dims[a]; ++i)
-    {
-      cuts[a].push_back(cuts[a].back() + 4.0 / dims[a] * (0.6 + 0.8 * ((i * 5 + a) % 3) / 2.0));
-    }
-  }
   paraviz::Decomposition d;
-  if (!d.SetCuts(cuts) || d.GetNumberOfBoxes() != size)
+  if (!d.SetCuts(coretest::UnevenCuts(dims, -2.0, 4.0, 0.6, 0.8, 5)) ||
+      d.GetNumberOfBoxes() != size)
   {
-    if (me == 0)
-    {
-      std::fprintf(stderr, "grid %dx%dx%d does not fit %d ranks\n", dims[0], dims[1], dims[2],
-                   size);
-    }
-    MPI_Finalize();
-    return 2;
+    return coretest::RefuseGrid(dims);
   }
   const auto b = d.GetBounds();
   const std::array<double, 3> c{ 0.5 * (b[0] + b[1]), 0.5 * (b[2] + b[3]), 0.5 * (b[4] + b[5]) };
@@ -682,15 +654,7 @@ int main(int argc, char** argv)
           "empty-ranks", 30, everyOther);
   for (int seed = 0; seed < 2; ++seed)
   {
-    std::mt19937 rng(seed);
-    std::vector<int> idle;
-    for (int bx = 0; bx < size; ++bx)
-    {
-      if (rng() % 2)
-      {
-        idle.push_back(bx);
-      }
-    }
+    const std::vector<int> idle = coretest::RandomIdleBoxes(seed, size);
     const std::array<double, 3> eye = seed % 2
       ? std::array<double, 3>{ c[0] + 0.31, c[1] - 0.27, c[2] + 0.45 }
       : std::array<double, 3>{ b[0] + 0.2, b[2] + 0.3, b[5] + 4.0 };

@@ -83,6 +83,23 @@ inline void Observe(vtkObject* o, MessageObserver* m)
   o->AddObserver(vtkCommand::WarningEvent, m);
 }
 
+/// A reader of one file with a MessageObserver on it: `reader->` reaches the reader,
+/// `reader.Messages` what it said.
+template <typename Reader>
+struct ObservedReader
+{
+  explicit ObservedReader(const std::string& fileName)
+  {
+    Observe(this->Algorithm, this->Messages);
+    this->Algorithm->SetFileName(fileName.c_str());
+  }
+  Reader* operator->() const { return this->Algorithm.Get(); }
+  operator Reader*() const { return this->Algorithm.Get(); }
+  Reader* Get() const { return this->Algorithm.Get(); }
+  vtkNew<Reader> Algorithm;
+  vtkNew<MessageObserver> Messages;
+};
+
 inline MPI_Comm Comm(vtkMultiProcessController* c)
 {
   return *vtkMPICommunicator::SafeDownCast(c->GetCommunicator())->GetMPIComm()->GetHandle();

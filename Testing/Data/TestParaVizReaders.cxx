@@ -169,21 +169,18 @@ void CheckMalformed(vtkMultiProcessController* c, const std::string& name, const
                     const std::string& expect)
 {
   WriteFile(c, name, text);
-  vtkNew<Reader> reader;
-  vtkNew<MessageObserver> messages;
-  Observe(reader, messages);
-  reader->SetFileName(name.c_str());
+  ObservedReader<Reader> reader(name);
   reader->UpdatePiece(c->GetLocalProcessId(), c->GetNumberOfProcesses(), 0);
   vtkPolyData* out = reader->GetOutput();
   PVT_CHECK(out->GetNumberOfPoints() == 0, name << ": output not empty after an error");
-  PVT_CHECK(!messages->Errors.empty(), name << ": no error reported");
+  PVT_CHECK(!reader.Messages->Errors.empty(), name << ": no error reported");
   // The rank whose share holds the bad line names it; the others say another rank failed.
-  const bool named = messages->Errors.find(expect) != std::string::npos &&
-    messages->Errors.find(name) != std::string::npos;
-  const bool other = messages->Errors.find("another rank failed") != std::string::npos;
+  const bool named = reader.Messages->Errors.find(expect) != std::string::npos &&
+    reader.Messages->Errors.find(name) != std::string::npos;
+  const bool other = reader.Messages->Errors.find("another rank failed") != std::string::npos;
   PVT_CHECK(named || other,
             name << ": expected an error containing '" << expect << "' and the file name, got '"
-                 << messages->Errors << "'");
+                 << reader.Messages->Errors << "'");
   const long long namedAnywhere = SumAll(c, named ? 1 : 0);
   PVT_CHECK(namedAnywhere >= 1, name << ": no rank named the problem '" << expect << "'");
 }
@@ -431,15 +428,12 @@ void CheckDroppedAtomsWarnOnce(vtkMultiProcessController* c, const std::string& 
   }
   const std::string name = prefix + "nan.dump";
   WriteFile(c, name, text.str());
-  vtkNew<vtkParaVizLAMMPSReader> reader;
-  vtkNew<MessageObserver> messages;
-  Observe(reader, messages);
-  reader->SetFileName(name.c_str());
+  ObservedReader<vtkParaVizLAMMPSReader> reader(name);
   const auto count = [&](const std::string& what)
   {
     size_t n = 0;
-    for (size_t at = messages->Warnings.find(what); at != std::string::npos;
-         at = messages->Warnings.find(what, at + 1))
+    for (size_t at = reader.Messages->Warnings.find(what); at != std::string::npos;
+         at = reader.Messages->Warnings.find(what, at + 1))
     {
       ++n;
     }
@@ -453,10 +447,11 @@ void CheckDroppedAtomsWarnOnce(vtkMultiProcessController* c, const std::string& 
   PVT_CHECK(count(dropped) == want && count("timestep 0") == want,
             "nan.dump: " << count(dropped) << " warnings '" << dropped
                          << "' for timestep 0 on rank " << c->GetLocalProcessId() << ", expected "
-                         << want << ": '" << messages->Warnings << "'");
+                         << want << ": '" << reader.Messages->Warnings << "'");
   ReadParallel(reader.Get(), c, 1.0);
   PVT_CHECK(count(dropped) == 2 * want && count("timestep 1") == want,
-            "nan.dump: timestep 1's warning missing or repeated: '" << messages->Warnings << "'");
+            "nan.dump: timestep 1's warning missing or repeated: '" << reader.Messages->Warnings
+                                                                    << "'");
 }
 
 /// Sum over the ranks of a reader counter.
@@ -850,10 +845,7 @@ void CheckCompressed(vtkMultiProcessController* c, const std::string& prefix)
       bytes.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
     }
     WriteFile(c, prefix + "cut.dump.gz", bytes.substr(0, bytes.size() * 9 / 10));
-    vtkNew<vtkParaVizLAMMPSReader> reader;
-    vtkNew<MessageObserver> messages;
-    Observe(reader, messages);
-    reader->SetFileName((prefix + "cut.dump.gz").c_str());
+    ObservedReader<vtkParaVizLAMMPSReader> reader(prefix + "cut.dump.gz");
     reader->UpdateInformation();
     const int n =
       reader->GetOutputInformation(0)->Length(vtkStreamingDemandDrivenPipeline::TIME_STEPS());
@@ -1091,10 +1083,7 @@ int main(int argc, char* argv[])
       }
     }
     WriteFile(c, name, text);
-    vtkNew<vtkParaVizLAMMPSReader> reader;
-    vtkNew<MessageObserver> messages;
-    Observe(reader, messages);
-    reader->SetFileName(name.c_str());
+    ObservedReader<vtkParaVizLAMMPSReader> reader(name);
     reader->UpdateInformation();
     PVT_CHECK(reader->GetNumberOfTimeSteps() == 3,
               "custom: " << reader->GetNumberOfTimeSteps() << " time steps, expected 3");
@@ -1146,7 +1135,8 @@ int main(int argc, char* argv[])
       CheckMetadata(partition->GetOutput(), paraviz::FactorGrid(P), cell, rank,
                     (where + " partition after reader").c_str());
     }
-    PVT_CHECK(messages->Errors.empty(), "custom: unexpected errors " << messages->Errors);
+    PVT_CHECK(reader.Messages->Errors.empty(),
+              "custom: unexpected errors " << reader.Messages->Errors);
   }
 
   // 2. Scaled coordinates (xs ys zs) in an orthogonal box.
@@ -1280,10 +1270,7 @@ int main(int argc, char* argv[])
                       }
                       return std::to_string(col == "id" ? id : TypeOf(id));
                     }));
-    vtkNew<vtkParaVizLAMMPSReader> reader;
-    vtkNew<MessageObserver> messages;
-    Observe(reader, messages);
-    reader->SetFileName(name.c_str());
+    ObservedReader<vtkParaVizLAMMPSReader> reader(name);
     vtkSmartPointer<vtkPolyData> out = ReadParallel(reader.Get(), c);
     // Cut in the cell's fractional coordinates (every atom inside: [0, 1]^3), a parallelepiped
     // grid with the cell's corner and edges.
@@ -1309,9 +1296,9 @@ int main(int argc, char* argv[])
                 Field(out, "LAMMPSBox", 3) == 20,
               "triclinic: LAMMPSBox wrong: " << Field(out, "LAMMPSBox", 0) << " "
                                              << Field(out, "LAMMPSBox", 1));
-    PVT_CHECK(messages->Warnings.empty(),
-              "triclinic: a warning about a cell that is read as it is: '" << messages->Warnings
-                                                                           << "'");
+    PVT_CHECK(reader.Messages->Warnings.empty(),
+              "triclinic: a warning about a cell that is read as it is: '"
+                << reader.Messages->Warnings << "'");
     auto* boundary =
       vtkStringArray::SafeDownCast(out->GetFieldData()->GetAbstractArray("LAMMPSBoundary"));
     PVT_CHECK(boundary && boundary->GetValue(0) == "pp pp ff", "triclinic: LAMMPSBoundary");
@@ -1391,10 +1378,7 @@ int main(int argc, char* argv[])
     }
     s << "\n";
     WriteFile(c, name, s.str());
-    vtkNew<vtkParaVizXYZReader> reader;
-    vtkNew<MessageObserver> messages;
-    Observe(reader, messages);
-    reader->SetFileName(name.c_str());
+    ObservedReader<vtkParaVizXYZReader> reader(name);
     reader->UpdateInformation();
     PVT_CHECK(reader->GetNumberOfTimeSteps() == 2,
               "plain xyz: " << reader->GetNumberOfTimeSteps() << " frames");
@@ -1451,7 +1435,8 @@ int main(int argc, char* argv[])
                   where << ": species of atom " << id);
       }
     }
-    PVT_CHECK(messages->Errors.empty(), "plain xyz: unexpected errors " << messages->Errors);
+    PVT_CHECK(reader.Messages->Errors.empty(),
+              "plain xyz: unexpected errors " << reader.Messages->Errors);
   }
 
   // 7. Extended XYZ: Lattice, Properties with vector, integer and logical columns, Time.
@@ -1474,10 +1459,7 @@ int main(int argc, char* argv[])
       }
     }
     WriteFile(c, name, s.str());
-    vtkNew<vtkParaVizXYZReader> reader;
-    vtkNew<MessageObserver> messages;
-    Observe(reader, messages);
-    reader->SetFileName(name.c_str());
+    ObservedReader<vtkParaVizXYZReader> reader(name);
     reader->UpdateInformation();
     vtkInformation* info = reader->GetOutputInformation(0);
     const double* ts = info->Get(vtkStreamingDemandDrivenPipeline::TIME_STEPS());
@@ -1515,7 +1497,7 @@ int main(int argc, char* argv[])
     }
     if (rank == 0)
     {
-      PVT_CHECK(messages->Warnings.find("label") != std::string::npos,
+      PVT_CHECK(reader.Messages->Warnings.find("label") != std::string::npos,
                 "extxyz: no warning about the skipped string property");
     }
   }
@@ -1551,43 +1533,41 @@ int main(int argc, char* argv[])
       }
       return out.str();
     };
-    // Line 10 is the first atom line; line 40 one in the middle.
-    CheckMalformed<vtkParaVizLAMMPSReader>(c, prefix + "bad_short.dump",
-                                           replaceLine(good, 40, "12 1 0.5 0.5"),
-                                           ":40: expected 5 values (id type x y z), found 4");
-    CheckMalformed<vtkParaVizLAMMPSReader>(c, prefix + "bad_number.dump",
-                                           replaceLine(good, 40, "12 1 0.5 abc 1.5"),
-                                           ":40: column 'y' (4th): expected a number");
-    CheckMalformed<vtkParaVizLAMMPSReader>(c, prefix + "bad_int.dump",
-                                           replaceLine(good, 10, "12 1.5 0.5 0.5 1.5"),
-                                           ":10: column 'type' (2nd): expected an integer");
-    CheckMalformed<vtkParaVizLAMMPSReader>(c, prefix + "bad_count.dump",
-                                           replaceLine(good, 4, "60") + good,
-                                           ":67: expected atom line 58 of 60");
-    CheckMalformed<vtkParaVizLAMMPSReader>(c, prefix + "bad_truncated.dump",
-                                           good.substr(0, good.size() / 2),
-                                           "unexpected end of file after");
-    CheckMalformed<vtkParaVizLAMMPSReader>(c, prefix + "bad_box.dump", replaceLine(good, 7, "0.0"),
-                                           ":7: expected 2 numbers (lo hi) for the y box bounds");
-    CheckMalformed<vtkParaVizLAMMPSReader>(c, prefix + "bad_columns.dump",
-                                           replaceLine(good, 9, "ITEM: ATOMS id type x y q"),
-                                           ":9: expected position columns");
-    CheckMalformed<vtkParaVizLAMMPSReader>(c, prefix + "bad_header.dump",
-                                           replaceLine(good, 2, "zero"),
-                                           ":2: expected the timestep number");
-    CheckMalformed<vtkParaVizLAMMPSReader>(c, prefix + "bad_empty.dump", "",
-                                           "no 'ITEM: TIMESTEP' block found");
-    CheckMalformed<vtkParaVizLAMMPSReader>(c, prefix + "bad_garbage.dump", "hello world\n1 2 3\n",
-                                           ":1: expected an 'ITEM:' line");
+    // Line 10 is the first atom line; line 40 one in the middle. Each damaged file: its name,
+    // its text, and what the error must say.
+    const struct
     {
-      vtkNew<vtkParaVizLAMMPSReader> reader;
-      vtkNew<MessageObserver> messages;
-      Observe(reader, messages);
-      reader->SetFileName((prefix + "no_such_file.dump").c_str());
+      const char* Name;
+      std::string Text;
+      const char* Expect;
+    } damaged[] = {
+      { "bad_short.dump", replaceLine(good, 40, "12 1 0.5 0.5"),
+        ":40: expected 5 values (id type x y z), found 4" },
+      { "bad_number.dump", replaceLine(good, 40, "12 1 0.5 abc 1.5"),
+        ":40: column 'y' (4th): expected a number" },
+      { "bad_int.dump", replaceLine(good, 10, "12 1.5 0.5 0.5 1.5"),
+        ":10: column 'type' (2nd): expected an integer" },
+      { "bad_count.dump", replaceLine(good, 4, "60") + good, ":67: expected atom line 58 of 60" },
+      { "bad_truncated.dump", good.substr(0, good.size() / 2), "unexpected end of file after" },
+      { "bad_box.dump", replaceLine(good, 7, "0.0"),
+        ":7: expected 2 numbers (lo hi) for the y box bounds" },
+      { "bad_columns.dump", replaceLine(good, 9, "ITEM: ATOMS id type x y q"),
+        ":9: expected position columns" },
+      { "bad_header.dump", replaceLine(good, 2, "zero"), ":2: expected the timestep number" },
+      { "bad_empty.dump", "", "no 'ITEM: TIMESTEP' block found" },
+      { "bad_garbage.dump", "hello world\n1 2 3\n", ":1: expected an 'ITEM:' line" },
+    };
+    for (const auto& d : damaged)
+    {
+      CheckMalformed<vtkParaVizLAMMPSReader>(c, prefix + d.Name, d.Text, d.Expect);
+    }
+    {
+      ObservedReader<vtkParaVizLAMMPSReader> reader(prefix + "no_such_file.dump");
       reader->UpdatePiece(rank, P, 0);
-      PVT_CHECK(messages->Errors.find("no_such_file.dump") != std::string::npos &&
+      PVT_CHECK(reader.Messages->Errors.find("no_such_file.dump") != std::string::npos &&
                   reader->GetOutput()->GetNumberOfPoints() == 0,
-                "missing file: expected an error naming it, got '" << messages->Errors << "'");
+                "missing file: expected an error naming it, got '" << reader.Messages->Errors
+                                                                   << "'");
     }
     std::ostringstream x;
     x << "4\ncomment\nAl 0 0 0\nO 1 1 1\nO 1 2\nAl 2 2 2\n";

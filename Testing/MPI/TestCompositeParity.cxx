@@ -17,15 +17,8 @@
 //                       [--width W] [--height H]
 //                       [--atoms-per-box N] [--save DIR]
 // Exit code 0 when every check passed on the root (the verdict is broadcast to all ranks).
-#include "Compositor.h"
-#include "Decomposition.h"
 #include "FrameStats.h"
-#include "ImageIO.h"
 #include "MPITestSupport.h"
-#include "Scene.h"
-#include "SphereRenderer.h"
-
-#include <mpi.h>
 
 #include <cmath>
 #include <cstdio>
@@ -42,20 +35,17 @@ using namespace paraviz::test;
 namespace
 {
 
-int Rank = 0;
-int Size = 1;
-
-struct Options
+/// The common options (--save DIR: <dir>/<case>-{paraviz,zbuffer,serial}.png), then this
+/// test's: --root R|last (-1: the last rank), --no-skip-empty.
+struct Options : CommonOptions
 {
-  std::array<int, 3> Grid{ { 0, 0, 0 } };
-  bool Permute = false;
   bool SkipEmpty = true;
-  int Root = 0; // -1: last rank
-  int Width = 192;
-  int Height = 144;
-  double AtomsPerBox = 300;
-  std::string
-    SaveDirectory; ///< when set, the root writes <dir>/<case>-{paraviz,zbuffer,serial}.png
+  int Root = 0;
+  Options()
+  {
+    Width = 192;
+    Height = 144;
+  }
 };
 
 std::string SaveDirectory;
@@ -225,96 +215,30 @@ void RunCase(const Case& c, const CompositeLayout& layout, SphereRenderer& rende
   }
 }
 
-bool ParseOptions(int argc, char** argv, Options& o, std::string& error)
-{
-  for (int i = 1; i < argc; ++i)
-  {
-    const std::string a = argv[i];
-    const char* v = i + 1 < argc ? argv[i + 1] : nullptr;
-    if (a == "--permute")
-    {
-      o.Permute = true;
-      continue;
-    }
-    if (a == "--no-skip-empty")
-    {
-      o.SkipEmpty = false;
-      continue;
-    }
-    if (!v)
-    {
-      error = "option '" + a + "' needs a value (or is unknown)";
-      return false;
-    }
-    ++i;
-    if (a == "--grid")
-    {
-      if (!ParseGrid(v, o.Grid))
-      {
-        error = std::string("bad --grid ") + v;
-        return false;
-      }
-    }
-    else if (a == "--root")
-    {
-      o.Root = std::strcmp(v, "last") == 0 ? -1 : std::atoi(v);
-    }
-    else if (a == "--width")
-    {
-      o.Width = std::atoi(v);
-    }
-    else if (a == "--height")
-    {
-      o.Height = std::atoi(v);
-    }
-    else if (a == "--save")
-    {
-      o.SaveDirectory = v;
-    }
-    else if (a == "--atoms-per-box")
-    {
-      o.AtomsPerBox = std::atof(v);
-    }
-    else
-    {
-      error = "unknown option '" + a + "'";
-      return false;
-    }
-  }
-  return true;
-}
-
 } // namespace
 
 int main(int argc, char** argv)
 {
-  MPI_Init(&argc, &argv);
-  MPI_Comm_rank(MPI_COMM_WORLD, &Rank);
-  MPI_Comm_size(MPI_COMM_WORLD, &Size);
+  InitMPITest(&argc, &argv);
 
   Options opt;
-  std::string error;
-  if (!ParseOptions(argc, argv, opt, error))
+  std::array<int, 3> dims;
+  const auto flag = [&opt](const std::string& a)
   {
-    if (Rank == 0)
-    {
-      std::fprintf(stderr, "TestCompositeParity: %s\n", error.c_str());
-    }
+    opt.SkipEmpty = opt.SkipEmpty && a != "--no-skip-empty";
+    return a == "--no-skip-empty";
+  };
+  const auto valued = [&opt](const std::string& a, const char* v)
+  {
+    opt.Root = a == "--root" ? (std::strcmp(v, "last") == 0 ? -1 : std::atoi(v)) : opt.Root;
+    return a == "--root";
+  };
+  if (!OptionsAndGrid("TestCompositeParity", argc, argv, opt, dims, flag, valued))
+  {
     MPI_Finalize();
     return 1;
   }
   SaveDirectory = opt.SaveDirectory;
-  const std::array<int, 3> dims = opt.Grid[0] > 0 ? opt.Grid : FactorGrid(Size);
-  if (dims[0] * dims[1] * dims[2] != Size)
-  {
-    if (Rank == 0)
-    {
-      std::fprintf(stderr, "TestCompositeParity: grid %dx%dx%d does not have %d boxes\n", dims[0],
-                   dims[1], dims[2], Size);
-    }
-    MPI_Finalize();
-    return 1;
-  }
 
   CompositeLayout layout;
   layout.Root = opt.Root < 0 ? Size - 1 : opt.Root;
@@ -343,14 +267,9 @@ int main(int argc, char** argv)
   const bool setup = decomp.SetCuts(makeCuts(0.0)) && offsetDecomp.SetCuts(makeCuts(1e7)) &&
     scene.Initialize(decomp, params) && offsetScene.Initialize(offsetDecomp, params);
   SphereRenderer renderer;
-  int ok = setup && renderer.Initialize(opt.Width, opt.Height) ? 1 : 0;
-  int allOk = 0;
-  MPI_Allreduce(&ok, &allOk, 1, MPI_INT, MPI_MIN, MPI_COMM_WORLD);
-  if (!allOk)
+  if (!SetupOnEveryRank(setup && renderer.Initialize(opt.Width, opt.Height),
+                        decomp.GetError() + scene.GetError() + renderer.GetError()))
   {
-    std::fprintf(stderr, "rank %d: setup failed: %s%s%s\n", Rank, decomp.GetError().c_str(),
-                 scene.GetError().c_str(), renderer.GetError().c_str());
-    MPI_Finalize();
     return 1;
   }
   if (Rank == layout.Root)
@@ -499,13 +418,5 @@ int main(int argc, char** argv)
     RunCase(c, layout, renderer);
   }
 
-  int verdict = Failures;
-  MPI_Bcast(&verdict, 1, MPI_INT, layout.Root, MPI_COMM_WORLD);
-  if (Rank == layout.Root)
-  {
-    std::printf("TestCompositeParity: %zu cases, %d failed checks -> %s\n", cases.size(), verdict,
-                verdict == 0 ? "PASSED" : "FAILED");
-  }
-  MPI_Finalize();
-  return verdict == 0 ? 0 : 1;
+  return FinishTest("TestCompositeParity", cases.size(), layout.Root);
 }

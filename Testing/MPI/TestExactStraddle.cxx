@@ -22,14 +22,7 @@
 //   TestExactStraddle [--grid AxBxC|auto] [--permute] [--width W] [--height H]
 //                     [--atoms-per-box N] [--save DIR]
 // Exit code 0 when every check passed on the root (the verdict is broadcast to all ranks).
-#include "Compositor.h"
-#include "Decomposition.h"
-#include "ImageIO.h"
 #include "MPITestSupport.h"
-#include "Scene.h"
-#include "SphereRenderer.h"
-
-#include <mpi.h>
 
 #include <cmath>
 #include <cstdio>
@@ -43,17 +36,10 @@ using namespace paraviz::test;
 namespace
 {
 
-int Rank = 0;
-int Size = 1;
-
-struct Options
+/// The common options; --save DIR writes <dir>/<case>-{exact,approximate,serial}.png.
+struct Options : CommonOptions
 {
-  std::array<int, 3> Grid{ { 0, 0, 0 } };
-  bool Permute = false;
-  int Width = 160;
-  int Height = 120;
-  double AtomsPerBox = 500;
-  std::string SaveDirectory; ///< the root writes <dir>/<case>-{exact,approximate,serial}.png
+  Options() { AtomsPerBox = 500; }
 };
 
 struct Case
@@ -165,47 +151,6 @@ bool RunCase(const Case& c, const CompositeLayout& layout, const Options& opt,
              "case %s: only %lld pixels covered, the view misses the atoms", c.Name.c_str(),
              covered);
   ROOT_CHECK(Size == 1 || allGhosts > 0, "case %s: no ghost atoms at all", c.Name.c_str());
-  return true;
-}
-
-bool ParseOptions(int argc, char** argv, Options& o, std::string& error)
-{
-  for (int i = 1; i < argc; ++i)
-  {
-    const std::string a = argv[i];
-    if (a == "--permute")
-    {
-      o.Permute = true;
-      continue;
-    }
-    const char* v = i + 1 < argc ? argv[++i] : nullptr;
-    if (!v)
-    {
-      error = "option '" + a + "' needs a value (or is unknown)";
-      return false;
-    }
-    if (a == "--grid" && ParseGrid(v, o.Grid))
-    {
-      continue;
-    }
-    if (a == "--width" || a == "--height")
-    {
-      (a == "--width" ? o.Width : o.Height) = std::atoi(v);
-    }
-    else if (a == "--atoms-per-box")
-    {
-      o.AtomsPerBox = std::atof(v);
-    }
-    else if (a == "--save")
-    {
-      o.SaveDirectory = v;
-    }
-    else
-    {
-      error = "bad option '" + a + " " + v + "'";
-      return false;
-    }
-  }
   return true;
 }
 
@@ -376,20 +321,11 @@ bool MakeStraddlingScene(const std::array<int, 3>& dims, double offset,
 
 int main(int argc, char** argv)
 {
-  MPI_Init(&argc, &argv);
-  MPI_Comm_rank(MPI_COMM_WORLD, &Rank);
-  MPI_Comm_size(MPI_COMM_WORLD, &Size);
+  InitMPITest(&argc, &argv);
   Options opt;
-  std::string error;
-  const bool parsed = ParseOptions(argc, argv, opt, error);
-  const std::array<int, 3> dims = opt.Grid[0] > 0 ? opt.Grid : FactorGrid(Size);
-  if (!parsed || dims[0] * dims[1] * dims[2] != Size)
+  std::array<int, 3> dims;
+  if (!OptionsAndGrid("TestExactStraddle", argc, argv, opt, dims))
   {
-    if (Rank == 0)
-    {
-      std::fprintf(stderr, "TestExactStraddle: %s\n",
-                   parsed ? "the grid does not have one box per rank" : error.c_str());
-    }
     MPI_Finalize();
     return 1;
   }
@@ -421,13 +357,8 @@ int main(int argc, char** argv)
   const bool setup = MakeStraddlingScene(dims, 0.0, params, decomp, scene) &&
     MakeStraddlingScene(dims, 1e7, params, offsetDecomp, offsetScene) &&
     renderer.Initialize(opt.Width, opt.Height);
-  int ok = setup ? 1 : 0, allOk = 0;
-  MPI_Allreduce(&ok, &allOk, 1, MPI_INT, MPI_MIN, MPI_COMM_WORLD);
-  if (!allOk)
+  if (!SetupOnEveryRank(setup, decomp.GetError() + scene.GetError() + renderer.GetError()))
   {
-    std::fprintf(stderr, "rank %d: setup failed: %s%s%s\n", Rank, decomp.GetError().c_str(),
-                 scene.GetError().c_str(), renderer.GetError().c_str());
-    MPI_Finalize();
     return 1;
   }
   if (Rank == layout.Root)
@@ -458,13 +389,5 @@ int main(int argc, char** argv)
       "the approximate mode matched the serial render in every case: the scene does not test "
       "straddling spheres");
   }
-  int verdict = Failures;
-  MPI_Bcast(&verdict, 1, MPI_INT, layout.Root, MPI_COMM_WORLD);
-  if (Rank == layout.Root)
-  {
-    std::printf("TestExactStraddle: %zu cases, %d failed checks -> %s\n", cases.size(), verdict,
-                verdict == 0 ? "PASSED" : "FAILED");
-  }
-  MPI_Finalize();
-  return verdict == 0 ? 0 : 1;
+  return FinishTest("TestExactStraddle", cases.size(), layout.Root);
 }

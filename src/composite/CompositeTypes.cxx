@@ -1,32 +1,35 @@
 // ParaViz core: the names of the compositing words (see CompositeTypes.h).
 #include "CompositeTypes.h"
 
+#include "EnumNames.h"
+
 namespace paraviz
 {
 
 namespace
 {
-/// CompositeModeName() and ParseCompositeMode(), indexed by the enum value.
-const char* const CompositeModeNames[NumberOfCompositeModes] = { "ParaViz", "ZBuffer" };
-}
+const EnumName<CompositeMode> CompositeModeNames[] = { { CompositeMode::ParaViz, "ParaViz" },
+                                                       { CompositeMode::ZBuffer, "ZBuffer" } };
+const EnumName<CompositeExchange> CompositeExchangeNames[] = { { CompositeExchange::Tree, "tree" },
+                                                               { CompositeExchange::Swap, "swap" },
+                                                               { CompositeExchange::Auto, "auto" },
+                                                               { CompositeExchange::Direct,
+                                                                 "direct" } };
+static_assert(sizeof(CompositeModeNames) / sizeof(CompositeModeNames[0]) == NumberOfCompositeModes,
+              "a name for every compositing mode");
+static_assert(sizeof(CompositeExchangeNames) / sizeof(CompositeExchangeNames[0]) ==
+                NumberOfCompositeExchanges,
+              "a name for every exchange");
+} // namespace
 
 const char* CompositeModeName(CompositeMode mode)
 {
-  const int i = static_cast<int>(mode);
-  return i >= 0 && i < NumberOfCompositeModes ? CompositeModeNames[i] : "unknown";
+  return NameIn(CompositeModeNames, mode, "unknown");
 }
 
 bool ParseCompositeMode(const std::string& name, CompositeMode& mode)
 {
-  for (int i = 0; i < NumberOfCompositeModes; ++i)
-  {
-    if (name == CompositeModeNames[i])
-    {
-      mode = static_cast<CompositeMode>(i);
-      return true;
-    }
-  }
-  return false;
+  return ParseIn(CompositeModeNames, name, mode);
 }
 
 const char* SpanEncodingName(SpanEncoding encoding)
@@ -36,17 +39,7 @@ const char* SpanEncodingName(SpanEncoding encoding)
 
 const char* CompositeExchangeName(CompositeExchange exchange)
 {
-  switch (exchange)
-  {
-    case CompositeExchange::Swap:
-      return "swap";
-    case CompositeExchange::Direct:
-      return "direct";
-    case CompositeExchange::Auto:
-      return "auto";
-    default:
-      return "tree";
-  }
+  return NameIn(CompositeExchangeNames, exchange, "tree");
 }
 
 } // namespace paraviz
