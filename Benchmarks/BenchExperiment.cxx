@@ -142,14 +142,10 @@ std::vector<int> IceTOrder(const Setup& setup, int size, const Viewpoint& vp, bo
 }
 
 /// One run of the default mode. Initialize() and Run() are collective; the reports are rank 0's.
-class Experiment
+class Experiment : ModeRun
 {
 public:
-  Experiment(const MPIProgram& mpi, const Options& opt)
-    : Mpi(mpi)
-    , Opt(opt)
-  {
-  }
+  using ModeRun::ModeRun;
 
   /// Geometry, renderer, IceT, the frame CSV. Returns 0, or the exit code to stop with.
   int Initialize();
@@ -170,8 +166,6 @@ private:
   void CheckCompositor(const Series& s, std::vector<std::string>& problems) const;
   const char* ModeName() const { return this->Opt.Approximate ? "approximate" : "exact"; }
 
-  const MPIProgram& Mpi;
-  const Options& Opt;
   Setup TheSetup;
   RankAtoms Mine;
   Atoms All;
@@ -295,22 +289,7 @@ bool Experiment::RenderFrame(const Camera& cam, double& renderSeconds)
   };
   // The ghosts were selected once (Initialize): the frames are one time step seen from K
   // cameras, and ghosts change with the time step, not with the camera (as in the data path).
-  SleepyBarrier(comm);
-  if (this->Opt.RenderInTurn)
-  {
-    for (int r = 0; r < this->Mpi.Size; ++r)
-    {
-      if (r == this->Mpi.Rank)
-      {
-        renderOk = renderTimed(renderSeconds);
-      }
-      SleepyBarrier(comm);
-    }
-  }
-  else
-  {
-    renderOk = renderTimed(renderSeconds);
-  }
+  RenderInTurn(this->Mpi, this->Opt.RenderInTurn, [&]() { renderOk = renderTimed(renderSeconds); });
   if (this->Mpi.Rank == 0 && this->Opt.Reference)
   {
     this->Renderer.RemoveClipRegion(); // the reference: all atoms, no clip
@@ -319,13 +298,7 @@ bool Experiment::RenderFrame(const Camera& cam, double& renderSeconds)
     this->WorstCoverage = std::min(this->WorstCoverage, Coverage(this->Reference));
   }
   SleepyBarrier(comm); // the others sleep while rank 0 renders the reference
-  if (!this->Mpi.AllTrue(renderOk != 0))
-  {
-    std::cerr << "paraviz-bench: rank " << this->Mpi.Rank
-              << ": render failed: " << this->Renderer.GetError() << "\n";
-    return false;
-  }
-  return true;
+  return AllRendered(this->Mpi, renderOk != 0, this->Renderer.GetError());
 }
 
 bool Experiment::Run()

@@ -34,6 +34,19 @@ double Quantile(std::vector<double> v, double q)
   return i + 1 < v.size() ? v[i] + (h - i) * (v[i + 1] - v[i]) : v[i];
 }
 
+bool AllRendered(const MPIProgram& mpi, bool ok, const std::string& error)
+{
+  if (mpi.AllTrue(ok))
+  {
+    return true;
+  }
+  if (!ok)
+  {
+    std::cerr << "paraviz-bench: rank " << mpi.Rank << ": render failed: " << error << "\n";
+  }
+  return false;
+}
+
 double Median(std::vector<double> v)
 {
   return Quantile(std::move(v), 0.5);

@@ -47,6 +47,45 @@ int RunModeObject(const MPIProgram& mpi, const Options& opt)
   return mpi.Rank == 0 ? run.Report() : 0;
 }
 
+/// What a mode's run object (RunModeObject) starts from: the program and its options.
+struct ModeRun
+{
+  ModeRun(const MPIProgram& mpi, const Options& opt)
+    : Mpi(mpi)
+    , Opt(opt)
+  {
+  }
+  const MPIProgram& Mpi;
+  const Options& Opt;
+};
+
+/**
+ * Collective: calls render() on every rank after a barrier; when inTurn, rank after rank with a
+ * barrier after each (the others sleep in SleepyBarrier, so each render has a core to itself).
+ */
+template <class Render>
+void RenderInTurn(const MPIProgram& mpi, bool inTurn, Render&& render)
+{
+  SleepyBarrier(mpi.Comm);
+  if (!inTurn)
+  {
+    render();
+    return;
+  }
+  for (int r = 0; r < mpi.Size; ++r)
+  {
+    if (r == mpi.Rank)
+    {
+      render();
+    }
+    SleepyBarrier(mpi.Comm);
+  }
+}
+
+/// Collective: whether the renders went well on every rank (`ok` here); a rank where they did
+/// not says so on stderr with the renderer's `error`.
+bool AllRendered(const MPIProgram& mpi, bool ok, const std::string& error);
+
 /// The scene options of a run on mpi.Size ranks.
 SetupOptions MakeSetupOptions(const MPIProgram& mpi, const Options& opt);
 // SleepyBarrier (src/composite/IdleWait.h): with more ranks than cores, ranks spinning in

@@ -37,12 +37,12 @@ struct Options
   double AtomsPerRank = 64000;
   double TotalAtoms = 0;
   paraviz::SpanEncoding Encoding = paraviz::SpanEncoding::Runs;
-  int Frames = 5;
-  int Warmup = 1;
-  int Repeat = 1;
-  int RenderRepeat = 1;
-  int Width = 1024;
-  int Height = 768;
+  int Frames = 5;       ///< --frames: timed frames, the camera orbiting
+  int Warmup = 1;       ///< --warmup: untimed frames first
+  int Repeat = 1;       ///< --repeat: composites a frame, the compositors taking turns
+  int RenderRepeat = 1; ///< --render-repeat: renders a frame (the fastest is kept)
+  int Width = 1024;     ///< --width
+  int Height = 768;     ///< --height
   std::string Csv;
   std::string FrameCsv;
   std::string ImagePrefix;

@@ -162,14 +162,10 @@ struct CostSeries
 };
 
 /// One --render-cost run. Initialize() and Run() are collective; Report() is rank 0's.
-class RenderCost
+class RenderCost : ModeRun
 {
 public:
-  RenderCost(const MPIProgram& mpi, const Options& opt)
-    : Mpi(mpi)
-    , Opt(opt)
-  {
-  }
+  using ModeRun::ModeRun;
   /// Geometry, both atom sets, renderer. Returns 0, or the exit code to stop with.
   int Initialize();
   /// Warm-up and timed cameras. False when a render or a composite failed (on every rank).
@@ -185,8 +181,6 @@ private:
   void WriteCsvRow(std::ostream& csv, const std::string& label, const CostSeries& s) const;
   const char* SceneName() const { return this->Opt.Straddle ? "straddle" : "inbox"; }
 
-  const MPIProgram& Mpi;
-  const Options& Opt;
   Setup TheSetup;
   RankAtoms Sets[2]; // approximate, exact
   Atoms All;         // rank 0: the serial reference's atoms
@@ -267,32 +261,22 @@ bool RenderCost::RenderPair(int first, const Camera& cam, double (&seconds)[2])
     seconds[m] =
       FastestRender(this->TheSetup, this->Sets[m], cam, repeat, this->Renderer, this->Images[m]);
   };
-  SleepyBarrier(this->Mpi.Comm);
   if (this->Opt.RenderInTurn)
   {
-    for (int r = 0; r < this->Mpi.Size; ++r)
-    {
-      if (r == this->Mpi.Rank)
-      {
-        render(first);
-        render(1 - first);
-      }
-      SleepyBarrier(this->Mpi.Comm);
-    }
+    RenderInTurn(this->Mpi, true,
+                 [&]()
+                 {
+                   render(first);
+                   render(1 - first);
+                 });
   }
   else
   {
-    render(first);
-    SleepyBarrier(this->Mpi.Comm);
-    render(1 - first);
+    RenderInTurn(this->Mpi, false, [&]() { render(first); });
+    RenderInTurn(this->Mpi, false, [&]() { render(1 - first); });
   }
-  if (!this->Mpi.AllTrue(std::isfinite(seconds[0]) && std::isfinite(seconds[1])))
-  {
-    std::cerr << "paraviz-bench: rank " << this->Mpi.Rank
-              << ": render failed: " << this->Renderer.GetError() << "\n";
-    return false;
-  }
-  return true;
+  return AllRendered(this->Mpi, std::isfinite(seconds[0]) && std::isfinite(seconds[1]),
+                     this->Renderer.GetError());
 }
 
 /// Collective: one pair of frames, `first` first: both renders (RenderPair), then the two

@@ -53,13 +53,13 @@ UnitCosts Calibrate(MPI_Comm comm, const SubImage* front, const SubImage* back);
 /// Projected counts and times of one compositor for one frame.
 struct ModelFrame
 {
-  double IntegrationSeconds = 0;
-  std::uint64_t BytesSentMax = 0;
+  double IntegrationSeconds = 0;  ///< messages and merges along the critical path
+  std::uint64_t BytesSentMax = 0; ///< the busiest sender's bytes
   std::uint64_t BytesSentTotal = 0;
-  std::uint64_t BytesReceivedMax = 0;
+  std::uint64_t BytesReceivedMax = 0; ///< the busiest receiver's bytes
   std::uint64_t Messages = 0;
-  std::uint64_t PixelsMerged = 0;
-  int ActiveBoxes = 0;
+  std::uint64_t PixelsMerged = 0; ///< pixels merged over all ranks
+  int ActiveBoxes = 0;            ///< boxes with a non-empty span
   std::uint64_t RootReceived = 0; ///< bytes rank 0 (the root) received
 };
 

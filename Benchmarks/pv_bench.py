@@ -94,22 +94,6 @@ BREAKDOWN = ("render_s", "capture_s", "wait_s", "span_s", "statistics_s", "paste
              "pixels_read", "culled", "sync_s", "display_s", "view_render_s", "pixels_pasted")
 
 
-def factor_grid(p):
-    f, n, q = [], p, 2
-    while q * q <= n:
-        while n % q == 0:
-            f.append(q)
-            n //= q
-        q += 1
-    if n > 1:
-        f.append(n)
-    dims = [1, 1, 1]
-    for x in sorted(f, reverse=True):
-        a = dims.index(builtins.min(dims))
-        dims[a] *= x
-    return dims
-
-
 def camera(dims, frame, frames, width, height, hfov=50.0, sweep=30.0, elevation=20.0):
     """paraviz-bench's FrameCamera (Benchmarks/BenchScene.cxx) in Python."""
     deg = math.pi / 180
@@ -153,11 +137,11 @@ def main():
     a = ap.parse_args()
 
     P = servermanager.ActiveConnection.GetNumberOfDataPartitions()
-    dims = factor_grid(P)
+    import paraviz  # the package's top level needs no plugin
+    dims = paraviz.FactorGrid(P)
     n = builtins.max(1, int(round(a.atoms_per_rank ** (1.0 / 3.0))))
     plugin = a.view != "Stock"
     if plugin:
-        import paraviz
         paraviz.LoadParaViz()
 
     t0 = time.time()
@@ -175,10 +159,7 @@ def main():
         view = simple.CreateView("RenderView")
     view.ViewSize = list(a.size)
     view.OrientationAxesVisibility = 0
-    try:
-        view.UseColorPaletteForBackground = 0
-    except AttributeError:
-        pass
+    view.UseColorPaletteForBackground = 0
     view.Background = [1, 1, 1]
     rep = simple.Show(src, view)
     rep.SetRepresentationType("Point Gaussian")

@@ -6,15 +6,4 @@
 # layout, machine.note).
 # Usage: scripts/bench-balance.sh [NP]      (OUT_DIR default out/bench)
 source "$(dirname "$0")/bench-common.sh"
-NP="${1:-4}"
-PLUGIN_DIR="${PARAVIZ_PLUGIN_DIR:-$BUILD_DIR/lib/paraview-5.11/plugins/ParaViz}"
-dir="$OUT_DIR/balance-$NP"
-rm -rf "$dir"
-mkdir -p "$dir"
-machine_note > "$dir/machine.note"
-start_xvfb
-export PARAVIZ_PLUGIN_DIR="$PLUGIN_DIR"
-"${MPIEXEC[@]}" -x PARAVIZ_PLUGIN_DIR -x DISPLAY -np "$NP" pvbatch --disable-xdisplay-test \
-  "$ROOT/scripts/bench_balance.py" --out "$dir" --atoms "${ATOMS:-400000}" \
-  --frames "${FRAMES:-12}" --size "${SIZE:-1024x768}" 2>"$dir/stderr.log"
-echo "bench-balance: $dir/table.md"
+run_pvbatch_bench balance "${1:-4}" "$ROOT/scripts/bench_balance.py" 400000 12 1024x768

@@ -34,20 +34,46 @@ run_bench() {
     | tee -a "$OUT_DIR/bench.log"
 }
 
+# run_pvbatch_bench NAME NP SCRIPT ATOMS FRAMES SIZE: a pvbatch benchmark (scripts/bench_NAME.py
+# style: --out DIR --atoms --frames --size) on NP ranks, its own Xvfb unless DISPLAY is set,
+# results in $OUT_DIR/NAME-NP/ (emptied first; machine.note, stderr.log and what the script
+# writes). ATOMS, FRAMES and SIZE are the defaults; the environment's ATOMS, FRAMES and SIZE win.
+run_pvbatch_bench() {
+  local name="$1" np="$2" script="$3"
+  local dir="$OUT_DIR/$name-$np"
+  rm -rf "$dir"
+  mkdir -p "$dir"
+  machine_note > "$dir/machine.note"
+  start_xvfb
+  export PARAVIZ_PLUGIN_DIR="${PARAVIZ_PLUGIN_DIR:-$BUILD_DIR/lib/paraview-5.11/plugins/ParaViz}"
+  "${MPIEXEC[@]}" -x PARAVIZ_PLUGIN_DIR -x DISPLAY -np "$np" pvbatch --disable-xdisplay-test \
+    "$script" --out "$dir" --atoms "${ATOMS:-$4}" --frames "${FRAMES:-$5}" --size "${SIZE:-$6}" \
+    2>"$dir/stderr.log"
+  echo "bench-$name: $dir/table.md"
+}
+
+# join_frame_csvs NAME P...: the per-frame CSVs of the runs at rank counts P
+# ($OUT_DIR/NAME-frames-P.csv, one header each) into $OUT_DIR/NAME-frames.csv (one header), then
+# the cost calibration ($OUT_DIR/costs.txt, on 2 ranks) when there is none yet.
+join_frame_csvs() {
+  local name="$1"; shift
+  local files=()
+  for p in "$@"; do files+=("$OUT_DIR/$name-frames-$p.csv"); done
+  awk 'FNR==1 && NR!=1 {next} {print}' "${files[@]}" > "$OUT_DIR/$name-frames.csv"
+  rm -f "${files[@]}"
+  [ -f "$OUT_DIR/costs.txt" ] || run_bench 2 --calibrate "$OUT_DIR/costs.txt"
+}
+
 machine_note() {
   echo "# $(date -u +%FT%TZ) $(nproc) cores, $(uname -r), load $(cut -d' ' -f1-3 /proc/loadavg)"
 }
 
-# start_xvfb: when DISPLAY is unset, starts Xvfb (-noreset: it would drop connections whenever
-# its last client left) on a free-ish display, exports DISPLAY and kills it on exit.
+# start_xvfb: when DISPLAY is unset, starts a private Xvfb (scripts/xvfb.sh), exports DISPLAY
+# and kills it on exit.
+# shellcheck source=xvfb.sh
+source "$(dirname "${BASH_SOURCE[0]}")/xvfb.sh"
 start_xvfb() {
-  if [ -n "${DISPLAY:-}" ]; then
-    return
+  if [ -z "${DISPLAY:-}" ]; then
+    start_private_xvfb || exit 2
   fi
-  local display=$((200 + $$ % 300))
-  Xvfb ":$display" -noreset -screen 0 1280x1024x24 >/dev/null 2>&1 &
-  XVFB_PID=$!
-  trap 'kill $XVFB_PID 2>/dev/null || true' EXIT
-  export DISPLAY=":$display"
-  sleep 1
 }

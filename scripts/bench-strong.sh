@@ -39,10 +39,7 @@ for p in "${PS[@]}"; do
     --csv "$OUT_DIR/$NAME.csv" "${hdr[@]}" --frame-csv "$OUT_DIR/$NAME-frames-$p.csv"
   first=0
 done
-awk 'FNR==1 && NR!=1 {next} {print}' $(for p in "${PS[@]}"; do echo "$OUT_DIR/$NAME-frames-$p.csv"; done) \
-  > "$OUT_DIR/$NAME-frames.csv"
-for p in "${PS[@]}"; do rm -f "$OUT_DIR/$NAME-frames-$p.csv"; done
-[ -f "$OUT_DIR/costs.txt" ] || run_bench 2 --calibrate "$OUT_DIR/costs.txt"
+join_frame_csvs "$NAME" "${PS[@]}"
 run_bench 1 --model "$OUT_DIR/$NAME-model.csv" --costs "$OUT_DIR/costs.txt" \
   --total-atoms "$TOTAL" --frames "$FRAMES" --model-ranks 1,2,4,8,16,32,64,128,256,512,1024
 if [ "$NAME" = strong ]; then

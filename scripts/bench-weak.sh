@@ -24,11 +24,7 @@ for p in "${PS[@]}"; do
     --csv "$OUT_DIR/weak.csv" "${hdr[@]}" --frame-csv "$OUT_DIR/weak-frames-$p.csv"
   first=0
 done
-# Per-frame rows of all runs in one file.
-awk 'FNR==1 && NR!=1 {next} {print}' $(for p in "${PS[@]}"; do echo "$OUT_DIR/weak-frames-$p.csv"; done) \
-  > "$OUT_DIR/weak-frames.csv"
-for p in "${PS[@]}"; do rm -f "$OUT_DIR/weak-frames-$p.csv"; done
-[ -f "$OUT_DIR/costs.txt" ] || run_bench 2 --calibrate "$OUT_DIR/costs.txt"
+join_frame_csvs weak "${PS[@]}"
 run_bench 1 --model "$OUT_DIR/weak-model.csv" --costs "$OUT_DIR/costs.txt" "${SCENE[@]}" \
   --atoms-per-rank "$ATOMS" --frames "$FRAMES" --model-ranks 1,2,4,8,16,32,64,128,256,512,1024
 "$PYTHON" "$ROOT/Benchmarks/plot_bench.py" weak "$OUT_DIR"

@@ -16,7 +16,6 @@ atoms_max, atoms, composite_s, view_render_s: the root's whole render call, the 
 into DIR/frames.csv, and the medians into DIR/table.md with the ratios against Uniform. The
 reads are timed too (read_s: the reader's update, parsing and cutting included).
 """
-import argparse
 import builtins
 import math
 import os
@@ -26,21 +25,15 @@ import time
 
 import numpy as np
 
-from paraview import servermanager, simple
+from paraview import simple
 
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, os.path.join(ROOT, "Testing", "Python"))
 sys.path.insert(0, os.environ.get("PARAVIZ_PLUGIN_DIR", ""))
 import paraviz  # noqa: E402
+import paraviz_testing as T  # noqa: E402
 
-p = argparse.ArgumentParser()
-p.add_argument("--out", required=True)
-p.add_argument("--atoms", type=int, default=400000)
-p.add_argument("--frames", type=int, default=12)
-p.add_argument("--size", default="1024x768")
-a = p.parse_args()
-paraviz.LoadParaViz()
-N = servermanager.ActiveConnection.GetNumberOfDataPartitions()
-W, H = (int(v) for v in a.size.split("x"))
-os.makedirs(a.out, exist_ok=True)
+a, N, W, H = T.pvbatch_bench_args(atoms=400000, frames=12, size="1024x768")
 
 DENSITY = 0.08
 R = (3 * a.atoms / (4 * math.pi * DENSITY)) ** (1.0 / 3.0)

@@ -24,7 +24,6 @@ of the first frame against a one-rank render of all atoms (a ParaViz Render View
 on rank 0, exact peeling): pixels more than 24/255 off and the largest difference. Results:
 DIR/table.md, DIR/frames.csv, one image per case.
 """
-import argparse
 import builtins
 import os
 import statistics
@@ -33,7 +32,7 @@ import time
 
 import numpy as np
 
-from paraview import servermanager, simple
+from paraview import simple
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, os.path.join(ROOT, "Testing", "Python"))
@@ -42,16 +41,7 @@ import paraviz  # noqa: E402
 import paraviz_testing as T  # noqa: E402
 import exact_testing as E  # noqa: E402
 
-p = argparse.ArgumentParser()
-p.add_argument("--out", required=True)
-p.add_argument("--atoms", type=int, default=30000)
-p.add_argument("--frames", type=int, default=6)
-p.add_argument("--size", default="800x600")
-a = p.parse_args()
-paraviz.LoadParaViz()
-N = servermanager.ActiveConnection.GetNumberOfDataPartitions()
-W, H = (int(v) for v in a.size.split("x"))
-os.makedirs(a.out, exist_ok=True)
+a, N, W, H = T.pvbatch_bench_args(atoms=30000, frames=6, size="800x600")
 
 L = (a.atoms / 0.6) ** (1.0 / 3.0)
 rng = np.random.default_rng(5)

@@ -44,6 +44,8 @@ import paraviz.md as md
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(HERE)
+sys.path.insert(0, os.path.join(ROOT, "Testing", "Python"))
+from paraviz_testing import read_png  # noqa: E402
 
 
 def parse_args():
@@ -102,14 +104,7 @@ def set_camera(view, center, distance, angle):
 
 def image_stats(path):
     """(fraction of non-background pixels, numpy RGB array) of a PNG written by SaveScreenshot."""
-    from vtkmodules.vtkIOImage import vtkPNGReader
-    from vtkmodules.util.numpy_support import vtk_to_numpy
-    r = vtkPNGReader()
-    r.SetFileName(path)
-    r.Update()
-    img = r.GetOutput()
-    w, h, _ = img.GetDimensions()
-    arr = vtk_to_numpy(img.GetPointData().GetScalars()).reshape(h, w, -1)[:, :, :3].astype(int)
+    arr = read_png(path).astype(int)
     bg = arr[0, 0]
     nonbg = (abs(arr - bg).sum(axis=2) > 0).mean()
     return float(nonbg), arr
@@ -139,11 +134,8 @@ def main():
     view = paraviz.CreateParaVizRenderView(Compositor="ParaViz")
     view.ViewSize = [a.width, a.height]
     view.OrientationAxesVisibility = 0
+    view.UseColorPaletteForBackground = 0
     view.Background = [0.1, 0.1, 0.14]
-    try:
-        view.UseColorPaletteForBackground = 0
-    except AttributeError:
-        pass
     display, pipeline = md.show_atoms(atoms, view, color_by=a.color_by, types=types)
     distance = 1.9 * diag
     # paraview.simple.Render resets the camera on the very first render of a session: do that

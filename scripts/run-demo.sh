@@ -57,19 +57,10 @@ mkdir -p "$out"
 mpi_flags=(--oversubscribe)
 [ "$(id -u)" = 0 ] && mpi_flags+=(--allow-run-as-root)
 
-# Xvfb picks a free display itself (-displayfd), so parallel runs never collide.
-display_file="$(mktemp)"
-Xvfb -displayfd 3 -noreset -screen 0 1280x1024x24 -nolisten tcp 3> "$display_file" > "$out/xvfb.log" 2>&1 &
-xvfb_pid=$!
-cleanup() { kill "$xvfb_pid" 2> /dev/null || true; rm -f "$display_file"; }
-trap cleanup EXIT
-for _ in $(seq 100); do
-  [ -s "$display_file" ] && break
-  sleep 0.1
-done
-[ -s "$display_file" ] || { echo "$(basename "$0"): Xvfb did not start" >&2; exit 2; }
-display=":$(head -n 1 "$display_file")"
-export DISPLAY="$display"
+# shellcheck source=xvfb.sh
+source "$root/scripts/xvfb.sh"
+start_private_xvfb "$out/xvfb.log" || exit 2
+display="$DISPLAY"
 export PYTHONPATH="$plugin_dir${PYTHONPATH:+:$PYTHONPATH}"
 export PARAVIEW_LOG_RENDERING_VERBOSITY=INFO
 

@@ -203,17 +203,17 @@ struct FrameStats
 /// Statistics of one frame over all ranks, valid on the root of ReduceFrameStats.
 struct GlobalFrameStats
 {
-  int Ranks = 0;
-  double RenderSecondsMax = 0;
+  int Ranks = 0;               ///< ranks that took part
+  double RenderSecondsMax = 0; ///< the slowest rank's render
   double CompositeSecondsMax = 0;
-  double ExchangeSecondsMax = 0;
+  double ExchangeSecondsMax = 0; ///< the longest time a rank spent in sends and receives
   double MergeSecondsMax = 0;
-  double SpanSecondsMax = 0;
-  std::uint64_t BytesSentMax = 0;
+  double SpanSecondsMax = 0;      ///< the longest span scan
+  std::uint64_t BytesSentMax = 0; ///< the busiest sender's bytes
   std::uint64_t BytesSentTotal = 0;
-  std::uint64_t BytesReceivedMax = 0;
+  std::uint64_t BytesReceivedMax = 0; ///< the busiest receiver's bytes (often the root's)
   std::uint64_t BytesReceivedTotal = 0;
-  std::uint64_t MessagesTotal = 0;
+  std::uint64_t MessagesTotal = 0; ///< point-to-point messages, masks included
   std::uint64_t PixelsMergedTotal = 0;
   int Exchange = 0; ///< which exchange ran (same on every rank): 0 tree, 1 swap
   std::uint64_t MaskBytesSentTotal = 0;

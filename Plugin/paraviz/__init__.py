@@ -108,6 +108,26 @@ def CreateParaVizRenderView(**params):
     return simple.CreateView("ParaVizRenderView", **params)
 
 
+def FactorGrid(p):
+    """The grid of boxes ParaViz makes for `p` ranks (paraviz::FactorGrid, src/Decomposition.cxx):
+    the prime factors of p, largest first, each multiplying the currently smallest axis (ties to
+    x, then y, then z). [Px, Py, Pz], e.g. FactorGrid(12) == [3, 2, 2]. The CTest test
+    paraviz_statistics_keys checks it against the core's for 1 to 100 ranks."""
+    factors, n, d = [], int(p), 2
+    while d * d <= n:
+        while n % d == 0:
+            factors.append(d)
+            n //= d
+        d += 1
+    if n > 1:
+        factors.append(n)
+    dims = [1, 1, 1]
+    for q in sorted(factors, reverse=True):
+        axis = dims.index(sorted(dims)[0])  # not min(): pvbatch's min can be numpy's or MPI's
+        dims[axis] *= q
+    return dims
+
+
 def ParseStatistics(text):
     """Parses the view's LastFrameStatistics string ("key=value key=value ...") into a dict, by
     the types of STATISTICS_KEYS: integers and seconds become int/float, 'order' a list of ranks

@@ -3,9 +3,12 @@
 //   statistic <key> <type>     every paraviz::StatisticKeys() entry, in order
 //   compositor <name>          every paraviz::CompositeMode, in value order
 //   sample <statistics line>   a line with every key, written by paraviz::FrameRecord
+//   grid <P> <Px> <Py> <Pz>    paraviz::FactorGrid(P) for P = 1 .. 100
 #include "Compositor.h"
+#include "Decomposition.h"
 #include "FrameStats.h"
 
+#include <array>
 #include <cstdio>
 #include <vector>
 
@@ -40,5 +43,10 @@ int main()
                 paraviz::CompositeModeName(static_cast<paraviz::CompositeMode>(i)));
   }
   std::printf("sample %s\n", sample.str().c_str());
+  for (int p = 1; p <= 100; ++p)
+  {
+    const std::array<int, 3> grid = paraviz::FactorGrid(p);
+    std::printf("grid %d %d %d %d\n", p, grid[0], grid[1], grid[2]);
+  }
   return 0;
 }

@@ -309,16 +309,16 @@ TEST(Vocabulary, ResetCompositorKeepsWhatTheCallerFilled)
 {
   // One record a frame: the caller's fields survive the compositor's reset, the compositor's go.
   paraviz::FrameStats stats;
-  stats.RenderSeconds = 1;
-  stats.WaitSeconds = 2;
-  stats.CaptureSeconds = 3;
-  stats.PixelsRead = 4;
-  stats.Culled = 1;
-  stats.Rendered = 1;
-  stats.GhostAtoms = 5;
-  stats.GhostExchangeSeconds = 6;
-  stats.Atoms = 7;
-  stats.BytesSent = 8;
+  stats.RenderSeconds = 1;        // the render pass
+  stats.WaitSeconds = 2;          // the barrier before compositing
+  stats.CaptureSeconds = 3;       // the capture (readback) ...
+  stats.PixelsRead = 4;           // ... and what it read
+  stats.Culled = 1;               // the frustum culler
+  stats.Rendered = 1;             // the renderer
+  stats.GhostAtoms = 5;           // the data's ghost statistics ...
+  stats.GhostExchangeSeconds = 6; // ... of its last update
+  stats.Atoms = 7;                // the data's owned atoms
+  stats.BytesSent = 8;            // Composite's own fields from here on
   stats.CompositeSeconds = 9;
   stats.VisibilityRank = 3;
   stats.Exchange = 3;

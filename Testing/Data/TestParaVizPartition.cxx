@@ -220,6 +220,19 @@ void CheckAtoms(vtkMultiProcessController* c, vtkPolyData* out, long long total,
             where << ": the ids over all ranks are not exactly 0.." << total - 1
                   << " once each (lost or duplicated atoms)");
 }
+
+/// A partitioned output of the automatic grid over `domain`: its metadata, every owned atom in
+/// its box, each of the `total` atoms once with its arrays. Returns the decomposition.
+paraviz::Decomposition CheckPartitioned(vtkMultiProcessController* c, vtkPolyData* out,
+                                        const double domain[6], long long total, const char* where)
+{
+  const int rank = c->GetLocalProcessId();
+  const paraviz::Decomposition d =
+    CheckMetadata(out, paraviz::FactorGrid(c->GetNumberOfProcesses()), domain, rank, where);
+  CheckOwnership(Part(out, false), d, domain, rank, where);
+  CheckAtoms(c, out, total, where);
+  return d;
+}
 /**
  * The ghosts of `out` on `rank` are exactly the atoms (ids [0, total)) that another box owns
  * and whose position lies within `width` (times 1 + GhostReachSlack, the ghost rule's slack) of
@@ -327,10 +340,7 @@ int main(int argc, char* argv[])
     partition->Update();
     vtkPolyData* out = partition->GetOutput();
     PVT_CHECK(messages.Get()->Errors.empty(), "automatic: unexpected error " << messages->Errors);
-    const std::array<int, 3> dims = paraviz::FactorGrid(P);
-    paraviz::Decomposition d = CheckMetadata(out, dims, domain, rank, "automatic");
-    CheckOwnership(Part(out, false), d, domain, rank, "automatic");
-    CheckAtoms(controller, out, total, "automatic");
+    paraviz::Decomposition d = CheckPartitioned(controller, out, domain, total, "automatic");
     const long long ghosts = CheckGhosts(controller, partition, total, RadiusOf(2), "automatic");
     PVT_CHECK(messages->Warnings.find("Ghost width") == std::string::npos,
               "automatic: unexpected ghost width warning '" << messages->Warnings << "'");
@@ -460,10 +470,7 @@ int main(int argc, char* argv[])
     partition->SetGhostWidth(0.25);
     partition->Update();
     vtkPolyData* out = partition->GetOutput();
-    paraviz::Decomposition d =
-      CheckMetadata(out, paraviz::FactorGrid(P), small, rank, "domain bounds");
-    CheckOwnership(Part(out, false), d, small, rank, "domain bounds");
-    CheckAtoms(controller, out, total, "domain bounds");
+    paraviz::Decomposition d = CheckPartitioned(controller, out, small, total, "domain bounds");
     double ghost = -1;
     int box = -1;
     paraviz::metadata::Read(out, d, box, &ghost);
@@ -478,10 +485,7 @@ int main(int argc, char* argv[])
                                           : vtkSmartPointer<vtkPolyData>::New());
     partition->Update();
     vtkPolyData* out = partition->GetOutput();
-    paraviz::Decomposition d =
-      CheckMetadata(out, paraviz::FactorGrid(P), domain, rank, "one rank holds all");
-    CheckOwnership(Part(out, false), d, domain, rank, "one rank holds all");
-    CheckAtoms(controller, out, total, "one rank holds all");
+    CheckPartitioned(controller, out, domain, total, "one rank holds all");
     CheckGhosts(controller, partition, total, RadiusOf(2), "one rank holds all");
   }
 

@@ -5,11 +5,7 @@
 #define paraviz_MPITestSupport_h
 
 #include "Camera.h"
-#include "Compositor.h"
 #include "Decomposition.h"
-#include "ImageIO.h"
-#include "Scene.h"
-#include "SphereRenderer.h"
 
 #include <mpi.h>
 
@@ -32,6 +28,13 @@ inline int Failures = 0;
 /// This process's rank and the number of ranks in MPI_COMM_WORLD (set by InitMPITest).
 inline int Rank = 0;
 inline int Size = 1;
+
+/// Not a vacuous pass: the serial render of case `name` must cover at least one pixel and the
+/// fraction `minCovered` of the image's `pixels` (the view must show a fair amount of atoms).
+#define ROOT_CHECK_COVERED(name, covered, minCovered, pixels)                                      \
+  ROOT_CHECK((covered) >= 1 && (covered) >= (minCovered) * (pixels),                               \
+             "case %s: only %lld pixels covered, the view misses the atoms", (name),               \
+             static_cast<long long>(covered))
 
 /// MPI_Init, then Rank and Size.
 inline void InitMPITest(int* argc, char*** argv)

@@ -17,12 +17,15 @@
 //                       [--width W] [--height H]
 //                       [--atoms-per-box N] [--save DIR]
 // Exit code 0 when every check passed on the root (the verdict is broadcast to all ranks).
+#include "Compositor.h"
+#include "Decomposition.h"
 #include "FrameStats.h"
+#include "ImageIO.h"
 #include "MPITestSupport.h"
+#include "Scene.h"
+#include "SphereRenderer.h"
 
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 #include <cstring>
 #include <functional>
 #include <sstream>
@@ -185,10 +188,7 @@ void RunCase(const Case& c, const CompositeLayout& layout, SphereRenderer& rende
                  "case %s: ParaViz image differs from the serial render in %lld "
                  "pixels (max channel diff %d)",
                  c.Name.c_str(), dp.DifferingPixels, dp.MaxChannelDifference);
-      // Not a vacuous pass: the view must show a fair amount of atoms.
-      ROOT_CHECK(covered >= 1 && covered >= c.MinCovered * reference.NumberOfPixels(),
-                 "case %s: only %lld pixels covered, the view misses the atoms", c.Name.c_str(),
-                 covered);
+      ROOT_CHECK_COVERED(c.Name.c_str(), covered, c.MinCovered, reference.NumberOfPixels());
       if (senders > 0)
       {
         ROOT_CHECK(stats[0].BytesSentTotal < stats[1].BytesSentTotal,

@@ -22,11 +22,14 @@
 //   TestExactStraddle [--grid AxBxC|auto] [--permute] [--width W] [--height H]
 //                     [--atoms-per-box N] [--save DIR]
 // Exit code 0 when every check passed on the root (the verdict is broadcast to all ranks).
+#include "Compositor.h"
+#include "Decomposition.h"
+#include "ImageIO.h"
 #include "MPITestSupport.h"
+#include "Scene.h"
+#include "SphereRenderer.h"
 
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 #include <string>
 #include <vector>
 
@@ -147,9 +150,7 @@ bool RunCase(const Case& c, const CompositeLayout& layout, const Options& opt,
     "case %s: exact compositing differs from the serial render in %lld (span) / %lld (runs) "
     "pixels",
     c.Name.c_str(), span.DifferingPixels, runs.DifferingPixels);
-  ROOT_CHECK(covered >= 1 && covered >= c.MinCovered * reference.NumberOfPixels(),
-             "case %s: only %lld pixels covered, the view misses the atoms", c.Name.c_str(),
-             covered);
+  ROOT_CHECK_COVERED(c.Name.c_str(), covered, c.MinCovered, reference.NumberOfPixels());
   ROOT_CHECK(Size == 1 || allGhosts > 0, "case %s: no ghost atoms at all", c.Name.c_str());
   return true;
 }

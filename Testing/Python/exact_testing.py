@@ -104,23 +104,11 @@ def show(source, view):
     rep = simple.Show(source, view)
     rep.SetRepresentationType("ParaViz Spheres")
     rep.SphereRadiusArray = "radius"
-    simple.ColorBy(rep, ("POINTS", "type"))
-    lut = simple.GetColorTransferFunction("type")
-    lut.ApplyPreset("Jet", True)
-    lut.RescaleTransferFunction(0.0, 3.0)
-    lut.AutomaticRescaleRangeMode = "Never"
-    rep.SetScalarBarVisibility(view, False)
-    return rep
+    return T.color_by_type(rep, view)
 
 
 def set_camera(view, cam):
-    _, pos, fp, up, parallel = cam
-    view.CameraPosition = list(pos)
-    view.CameraFocalPoint = list(fp)
-    view.CameraViewUp = list(up)
-    view.CameraViewAngle = 50
-    view.CameraParallelProjection = parallel
-    view.CameraParallelScale = 7.0
+    T.set_camera(view, cam, angle=50, parallel_scale=7.0)
 
 
 def radii(atoms, expression):

@@ -12,6 +12,20 @@ import sys
 ATOMS_PER_BOX = 80
 RADIUS = 0.03
 
+# The end of the Programmable Source scripts below: one vertex cell per point of `pts`, the
+# points and the point arrays in `arrays` into the output.
+POLYDATA_OUTPUT = r'''
+verts = vtkCellArray()
+for n in range(pts.GetNumberOfPoints()):
+    verts.InsertNextCell(1)
+    verts.InsertCellPoint(n)
+out = self.GetOutput()
+out.SetPoints(pts)
+out.SetVerts(verts)
+for array in arrays:
+    out.GetPointData().AddArray(array)
+'''
+
 # Sent to the Programmable Source (runs on every rank). MODE is substituted.
 SOURCE_SCRIPT = r'''
 import numpy as np
@@ -25,20 +39,7 @@ NBOXES = %(nboxes)d
 info = self.GetOutputInformation(0)
 piece = info.Get(sddp.UPDATE_PIECE_NUMBER()) if info.Has(sddp.UPDATE_PIECE_NUMBER()) else 0
 npieces = info.Get(sddp.UPDATE_NUMBER_OF_PIECES()) if info.Has(sddp.UPDATE_NUMBER_OF_PIECES()) else 1
-def factor(p):
-    f, n, d = [], p, 2
-    while d * d <= n:
-        while n %% d == 0:
-            f.append(d); n //= d
-        d += 1
-    if n > 1:
-        f.append(n)
-    dims = [1, 1, 1]
-    for q in sorted(f, reverse=True):
-        a = dims.index(min(dims))
-        dims[a] *= q
-    return dims
-dims = factor(NBOXES)
+dims = %(dims)r
 def box_atoms(b):
     i, j, k = b %% dims[0], (b // dims[0]) %% dims[1], b // (dims[0] * dims[1])
     lo = np.array([i / dims[0], j / dims[1], k / dims[2]]) + R
@@ -64,35 +65,28 @@ for b, p in mine:
         ids.InsertNextValue(b)
         owner.InsertNextValue(piece)
         radius.InsertNextValue(R * (0.5 + 0.5 * ((7 * n + b) %% 5) / 4.0))
-verts = vtkCellArray()
-for n in range(pts.GetNumberOfPoints()):
-    verts.InsertNextCell(1)
-    verts.InsertCellPoint(n)
-out = self.GetOutput()
-out.SetPoints(pts)
-out.SetVerts(verts)
-out.GetPointData().AddArray(ids)
-out.GetPointData().AddArray(owner)
-out.GetPointData().AddArray(radius)
-'''
+arrays = (ids, owner, radius)
+''' + POLYDATA_OUTPUT
 
 
-def factor_grid(p):
-    """paraviz::FactorGrid in Python: prime factors, largest first, each multiplying the currently
-    smallest axis (ties to x, y, z)."""
-    f, n, d = [], p, 2
-    while d * d <= n:
-        while n % d == 0:
-            f.append(d)
-            n //= d
-        d += 1
-    if n > 1:
-        f.append(n)
-    dims = [1, 1, 1]
-    for q in sorted(f, reverse=True):
-        a = dims.index(sorted(dims)[0])  # not min(): pvbatch's min is a global (MPI) min
-        dims[a] *= q
-    return dims
+def pvbatch_bench_args(atoms, frames, size):
+    """The command line of the pvbatch benchmarks (scripts/bench_*.py): --out DIR, --atoms,
+    --frames, --size WxH with these defaults. Loads the plugin, makes DIR. Returns the arguments,
+    the number of ranks, the width and the height."""
+    import argparse
+    from paraview import servermanager
+    import paraviz
+    p = argparse.ArgumentParser()
+    p.add_argument("--out", required=True)
+    p.add_argument("--atoms", type=int, default=atoms)
+    p.add_argument("--frames", type=int, default=frames)
+    p.add_argument("--size", default=size)
+    a = p.parse_args()
+    paraviz.LoadParaViz()
+    ranks = servermanager.ActiveConnection.GetNumberOfDataPartitions()
+    width, height = (int(v) for v in a.size.split("x"))
+    os.makedirs(a.out, exist_ok=True)
+    return a, ranks, width, height
 
 
 def setup_paths():
@@ -105,8 +99,9 @@ def setup_paths():
 def make_source(mode, nboxes):
     from paraview import simple
     src = simple.ProgrammableSource(OutputDataSetType="vtkPolyData")
+    import paraviz
     src.Script = SOURCE_SCRIPT % {"mode": mode, "atoms": ATOMS_PER_BOX, "radius": RADIUS,
-                                  "nboxes": nboxes}
+                                  "nboxes": nboxes, "dims": paraviz.FactorGrid(nboxes)}
     return src
 
 
@@ -122,17 +117,11 @@ a = (a if %(step)r is None else a[%(step)r]) if piece == 0 else np.zeros((0, 4))
 pts = vtkPoints()
 pts.SetDataType(VTK_DOUBLE)
 t = vtkIntArray(); t.SetName("type")
-verts = vtkCellArray()
-for n, row in enumerate(a):
+for row in a:
     pts.InsertNextPoint(float(row[0]), float(row[1]), float(row[2]))
     t.InsertNextValue(int(row[3]))
-    verts.InsertNextCell(1)
-    verts.InsertCellPoint(n)
-out = self.GetOutput()
-out.SetPoints(pts)
-out.SetVerts(verts)
-out.GetPointData().AddArray(t)
-'''
+arrays = (t,)
+''' + POLYDATA_OUTPUT
 
 
 def serial_atoms_source(npy_path, step=None):
@@ -184,10 +173,7 @@ def show_spheres(src, view, representation="Point Gaussian", nboxes=8):
 def style_view(view, size=(240, 200)):
     view.ViewSize = list(size)
     view.OrientationAxesVisibility = 0
-    try:
-        view.UseColorPaletteForBackground = 0
-    except AttributeError:
-        pass
+    view.UseColorPaletteForBackground = 0
     view.Background = [0.15, 0.15, 0.2]
 
 
@@ -200,14 +186,74 @@ CAMERAS = [
 ]
 
 
-def set_camera(view, cam):
+def set_camera(view, cam, angle=40, parallel_scale=0.9):
+    """Puts camera `cam` (name, position, focal point, view up, parallel: as in CAMERAS) on the
+    view, with this view angle (perspective) or parallel scale (parallel projection)."""
     _, pos, fp, up, parallel = cam
     view.CameraPosition = list(pos)
     view.CameraFocalPoint = list(fp)
     view.CameraViewUp = list(up)
-    view.CameraViewAngle = 40
+    view.CameraViewAngle = angle
     view.CameraParallelProjection = parallel
-    view.CameraParallelScale = 0.9
+    view.CameraParallelScale = parallel_scale
+
+
+def capture_pair(view, ref_view, cam):
+    """Both views under camera `cam` (set_camera), captured: (image, reference image, the
+    fraction of differing pixels and the image's foreground pixels, as compare() gives them)."""
+    for v in (ref_view, view):
+        set_camera(v, cam)
+    ref = capture(ref_view)
+    img = capture(view)
+    frac, fg = compare(img, ref)
+    return img, ref, frac, fg
+
+
+def color_by_type(rep, view):
+    """Colours `rep` by its point array `type` (1 to 3) with the Jet preset over 0-3, fixed (no
+    automatic rescale), no scalar bar: the same colours in every view of a comparison."""
+    from paraview import simple
+    simple.ColorBy(rep, ("POINTS", "type"))
+    lut = simple.GetColorTransferFunction("type")
+    lut.ApplyPreset("Jet", True)
+    lut.RescaleTransferFunction(0.0, 3.0)
+    lut.AutomaticRescaleRangeMode = "Never"
+    rep.SetScalarBarVisibility(view, False)
+    return rep
+
+
+def test_setup():
+    """The start of a pvbatch plugin test: --out DIR (optional, for the images), the plugin
+    loaded, the number of ranks printed. Returns the arguments and the number of ranks."""
+    import argparse
+    from paraview import servermanager
+    import paraviz
+    parser = argparse.ArgumentParser()
+    parser.add_argument("--out", default=None, help="directory for the images")
+    args = parser.parse_args()
+    paraviz.LoadParaViz()
+    ranks = servermanager.ActiveConnection.GetNumberOfDataPartitions()
+    print("ranks:", ranks)
+    return args, ranks
+
+
+def report(failures, passed):
+    """The end of a test: prints the failures and exits 1, or prints `passed`."""
+    if failures:
+        print("FAILED:\n  " + "\n  ".join(failures))
+        sys.exit(1)
+    print(passed)
+
+
+def dump_fixture(prefix, write_dump):
+    """A temporary directory (named after `prefix`) holding a LAMMPS dump and its atoms as a
+    numpy table, written by write_dump(dump_path, npy_path), which returns the number of atoms.
+    Returns the directory, the two paths and that number."""
+    import tempfile
+    tmp = tempfile.mkdtemp(prefix=prefix)
+    dump = os.path.join(tmp, "atoms.dump")
+    npy = os.path.join(tmp, "atoms.npy")
+    return tmp, dump, npy, write_dump(dump, npy)
 
 
 def capture(view, size=None):

@@ -31,7 +31,6 @@ import builtins
 import os
 import re
 import sys
-import tempfile
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import paraviz_testing as T  # noqa: E402
@@ -209,10 +208,7 @@ def shown(source, view):
 
 def main():
     failures = []
-    tmp = tempfile.mkdtemp(prefix="paraviz_balance_")
-    dump = os.path.join(tmp, "atoms.dump")
-    npy = os.path.join(tmp, "atoms.npy")
-    total = write_dump(dump, npy)
+    tmp, dump, npy, total = T.dump_fixture("paraviz_balance_", write_dump)
     atoms = np.load(npy)[:, [3, 0, 1, 2]]
     atoms = np.column_stack([atoms, radii(atoms, RADIUS)])
 
@@ -226,7 +222,7 @@ def main():
 
     reader = simple.ParaVizLAMMPSReader(FileName=dump)
     calc = with_radius(reader, RADIUS)
-    grid = "%dx%dx%d" % tuple(T.factor_grid(N))
+    grid = "%dx%dx%d" % tuple(paraviz.FactorGrid(N))
     uniform_view = paraviz.CreateParaVizRenderView(Compositor="ParaViz")
     T.style_view(uniform_view, SIZE)
     uniform_view.RemoteRenderThreshold = 0
@@ -277,8 +273,4 @@ def main():
     return failures
 
 
-failures = main()
-if failures:
-    print("FAILED:\n  " + "\n  ".join(failures))
-    sys.exit(1)
-print("balance test passed on %d rank(s)" % N)
+T.report(main(), "balance test passed on %d rank(s)" % N)

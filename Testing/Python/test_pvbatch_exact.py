@@ -38,7 +38,6 @@ output MTime), and a radius change re-executes the partition (new ghosts) and st
 import builtins
 import os
 import sys
-import tempfile
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import paraviz_testing as T  # noqa: E402
@@ -66,7 +65,7 @@ import paraviz  # noqa: E402
 
 paraviz.LoadParaViz()
 N = servermanager.ActiveConnection.GetNumberOfDataPartitions()
-DIMS = T.factor_grid(N)
+DIMS = paraviz.FactorGrid(N)
 BOX0 = [(CELL[2 * a + 1] - CELL[2 * a]) / DIMS[a] for a in range(3)]  # box 0's extent
 XCUT = CELL[0] + BOX0[0] if DIMS[0] > 1 else 6.0
 CENTER = [0.5 * (CELL[2 * a] + CELL[2 * a + 1]) for a in range(3)]
@@ -202,10 +201,7 @@ def main():
     # Everything is local here: the reference's ProgrammableSource script runs in pvbatch's
     # __main__ namespace and would overwrite module globals.
     failures = []
-    tmp = tempfile.mkdtemp(prefix="paraviz_exact_")
-    dump = os.path.join(tmp, "atoms.dump")
-    npy = os.path.join(tmp, "atoms.npy")
-    total = write_dump(dump, npy)
+    tmp, dump, npy, total = T.dump_fixture("paraviz_exact_", write_dump)
 
     reader = simple.ParaVizLAMMPSReader(FileName=dump)
     calc = with_radius(reader, RADIUS)

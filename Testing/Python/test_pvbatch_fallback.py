@@ -42,11 +42,7 @@ for v in (ref_view, view):
     simple.Render(v)
 
 for cam in T.CAMERAS[:2]:
-    for v in (ref_view, view):
-        T.set_camera(v, cam)
-    ref = T.capture(ref_view)
-    img = T.capture(view)
-    frac, fg = T.compare(img, ref)
+    img, ref, frac, fg = T.capture_pair(view, ref_view, cam)
     stats = paraviz.GetFrameStatistics(view)
     status = paraviz.GetPartitionStatus(view)
     print("np=%d camera=%s differing=%.5f foreground_px=%d partition=%r stats=%s"
@@ -73,11 +69,7 @@ for v in (ref_view, view):
     simple.GetDisplayProperties(src if v is view else ref_view.Representations[0].Input,
                                 view=v).Opacity = 0.5
 for cam in T.CAMERAS[:2]:
-    for v in (ref_view, view):
-        T.set_camera(v, cam)
-    ref = T.capture(ref_view)
-    img = T.capture(view)
-    frac, fg = T.compare(img, ref)
+    img, ref, frac, fg = T.capture_pair(view, ref_view, cam)
     ref_fg = T.compare(ref, ref)[1]
     stats = paraviz.GetFrameStatistics(view)
     print("np=%d translucent camera=%s differing=%.5f foreground_px=%d reference_px=%d stats=%s"

@@ -17,7 +17,6 @@ Also checks the point count, the statistics (compositor, 5 ranks, image size aft
 partition=metadata, messages > 0, a full rank order, empty ranks idle) and that the
 inside camera's order starts with the viewer's box.
 """
-import argparse
 import builtins
 import os
 import sys
@@ -28,7 +27,6 @@ import paraviz_testing as T  # noqa: E402
 
 T.setup_paths()
 import numpy as np  # noqa: E402
-from paraview import servermanager  # noqa: E402
 from paraview import simple  # noqa: E402
 import paraviz  # noqa: E402
 import paraviz.md as md  # noqa: E402
@@ -43,13 +41,7 @@ RADIUS = 0.15
 TILT = (3.0, -2.0, 1.5)  # xy xz yz
 CELL = (0.0, 30.0, 0.0, 20.0, 0.0, 25.0)  # xlo xhi ylo yhi zlo zhi
 
-parser = argparse.ArgumentParser()
-parser.add_argument("--out", default=None, help="directory for the images")
-args = parser.parse_args()
-
-paraviz.LoadParaViz()
-N = servermanager.ActiveConnection.GetNumberOfDataPartitions()
-print("ranks:", N)
+args, N = T.test_setup()
 failures = []
 
 
@@ -88,13 +80,7 @@ def show(src, view):
     rep.SetRepresentationType("Point Gaussian")
     rep.ShaderPreset = "Sphere"
     rep.GaussianRadius = RADIUS
-    simple.ColorBy(rep, ("POINTS", "type"))
-    lut = simple.GetColorTransferFunction("type")
-    lut.ApplyPreset("Jet", True)
-    lut.RescaleTransferFunction(0.0, 3.0)
-    lut.AutomaticRescaleRangeMode = "Never"
-    rep.SetScalarBarVisibility(view, False)
-    return rep
+    return T.color_by_type(rep, view)
 
 
 tmp = tempfile.mkdtemp(prefix="paraviz_md_")
@@ -134,13 +120,7 @@ cameras = [
 
 
 def set_camera(v, cam):
-    _, pos, fp, up, parallel = cam
-    v.CameraPosition = list(pos)
-    v.CameraFocalPoint = list(fp)
-    v.CameraViewUp = list(up)
-    v.CameraViewAngle = 30
-    v.CameraParallelProjection = parallel
-    v.CameraParallelScale = 0.6 * L
+    T.set_camera(v, cam, angle=30, parallel_scale=0.6 * L)
 
 
 def check(label, img, ref, threshold):

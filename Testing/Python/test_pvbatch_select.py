@@ -82,7 +82,7 @@ def cast_visible_atoms():
     """The reference, independent of ParaView's selection: the atoms whose sphere is the first
     hit of the ray through some pixel center (the camera of setup(), view angle vertical),
     every box's atoms as paraviz_testing places them, radius RADIUS."""
-    dims = T.factor_grid(N)
+    dims = paraviz.FactorGrid(N)
     boxes = []
     for b in range(N):  # as paraviz_testing.SOURCE_SCRIPT places them
         i, j, k = b % dims[0], (b // dims[0]) % dims[1], b // (dims[0] * dims[1])

@@ -21,7 +21,6 @@ Run:  mpirun -np N pvbatch --disable-xdisplay-test test_pvbatch_spheres.py [--ou
 5. Radii that are zero, negative, NaN or infinite: refused with an error naming the array and the count
    (checked by the driver's --expect), nothing drawn.
 """
-import argparse
 import math
 import os
 import sys
@@ -30,7 +29,6 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import paraviz_testing as T  # noqa: E402
 
 T.setup_paths()
-from paraview import servermanager  # noqa: E402
 from paraview import simple  # noqa: E402
 import paraviz  # noqa: E402
 
@@ -38,13 +36,7 @@ REPRESENTATION = "ParaViz Spheres"
 SIZE = (200, 200)
 TOLERANCE = 24
 
-parser = argparse.ArgumentParser()
-parser.add_argument("--out", default=None, help="directory for the images")
-args = parser.parse_args()
-
-paraviz.LoadParaViz()
-N = servermanager.ActiveConnection.GetNumberOfDataPartitions()
-print("ranks:", N)
+args, N = T.test_setup()
 failures = []
 
 # Two spheres of radius 0.5: A (value 0, red) at (-0.3, 0, 0), B (value 1, green) at
@@ -341,7 +333,7 @@ if MODE != "all_on_root":
 
 def ghost_source(mode):
     src = simple.ProgrammableSource(OutputDataSetType="vtkPolyData")
-    src.Script = GHOST_SCRIPT % {"nboxes": N, "mode": mode, "dims": T.factor_grid(N)}
+    src.Script = GHOST_SCRIPT % {"nboxes": N, "mode": mode, "dims": paraviz.FactorGrid(N)}
     return src
 
 

@@ -23,7 +23,6 @@ box is printed beside it: 1.62 at 3 ranks, 1.76 at 7).
 import builtins
 import os
 import sys
-import tempfile
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import paraviz_testing as T  # noqa: E402
@@ -69,7 +68,7 @@ def at(f):
 
 def first_cut():
     """(axis, fraction) of the first interior cut of FactorGrid(N) over [0, 1]^3."""
-    dims = T.factor_grid(N)
+    dims = paraviz.FactorGrid(N)
     for a in range(3):
         if dims[a] > 1:
             return a, 1.0 / dims[a]
@@ -102,10 +101,7 @@ def cameras():
 
 def main():
     failures = []
-    tmp = tempfile.mkdtemp(prefix="paraviz_triclinic_")
-    dump = os.path.join(tmp, "atoms.dump")
-    npy = os.path.join(tmp, "atoms.npy")
-    total = write_dump(dump, npy)
+    tmp, dump, npy, total = T.dump_fixture("paraviz_triclinic_", write_dump)
     atoms = np.load(npy)[:, [3, 0, 1, 2]]
     atoms = np.column_stack([atoms, E.radii(atoms, RADIUS)])
     view = paraviz.CreateParaVizRenderView(Compositor="ParaViz")
@@ -129,7 +125,7 @@ def main():
     bounds = [float(v) for a in range(3) for v in (xyz[:, a].min() - 1, xyz[:, a].max() + 1)]
     E.show(simple.ParaVizPartition(Input=radius, DomainBounds=bounds), box_view)
     simple.Render(box_view)
-    grid = "%dx%dx%d" % tuple(T.factor_grid(N))
+    grid = "%dx%dx%d" % tuple(paraviz.FactorGrid(N))
     for cam in cameras():
         for v in (view, ref_view, box_view):
             E.set_camera(v, cam)
@@ -168,7 +164,7 @@ def main():
     # The same grid over the cell's axis-aligned bounding box, for the balance it gives.
     x = atoms[:, 1:4]
     lo, hi = x.min(axis=0), x.max(axis=0)
-    dims = T.factor_grid(N)
+    dims = paraviz.FactorGrid(N)
     cells = np.minimum(((x - lo) / (hi - lo + 1e-12) * dims).astype(int), np.array(dims) - 1)
     counts = np.bincount(cells[:, 0] + dims[0] * (cells[:, 1] + dims[1] * cells[:, 2]),
                          minlength=N)
@@ -181,8 +177,4 @@ def main():
     return failures
 
 
-failures = main()
-if failures:
-    print("FAILED:\n  " + "\n  ".join(failures))
-    sys.exit(1)
-print("triclinic test passed on %d rank(s)" % N)
+T.report(main(), "triclinic test passed on %d rank(s)" % N)

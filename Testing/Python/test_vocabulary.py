@@ -1,7 +1,8 @@
 """One vocabulary: the core's statistics keys and compositor names (printed by the
 paraviz_vocabulary program) against the Python package's mirror of them
-(Plugin/paraviz/__init__.py: STATISTICS_KEYS, COMPOSITORS, ParseStatistics) and the view's
-Compositor enumeration (Plugin/ParaVizViews.xml). Fails when a key or a name is added, renamed,
+(Plugin/paraviz/__init__.py: STATISTICS_KEYS, COMPOSITORS, ParseStatistics), the core's grid of
+boxes for 1 to 100 ranks against paraviz.FactorGrid, and the view's Compositor enumeration
+(Plugin/ParaVizViews.xml). Fails when a key or a name is added, renamed,
 retyped or reordered on one side only.
 
     python3 test_vocabulary.py <paraviz_vocabulary> <Plugin dir>
@@ -22,6 +23,14 @@ def main(printer, plugin_dir):
     core_modes = [l.split()[1] for l in lines if l.startswith("compositor ")]
     sample = [l[len("sample "):] for l in lines if l.startswith("sample ")][0]
     problems = []
+
+    grids = [[int(v) for v in l.split()[1:5]] for l in lines if l.startswith("grid ")]
+    for p, *dims in grids:
+        if paraviz.FactorGrid(p) != dims:
+            problems.append("paraviz.FactorGrid(%d) = %s, the core's is %s" % (
+                p, paraviz.FactorGrid(p), dims))
+    if len(grids) != 100:
+        problems.append("the core printed %d grids, expected 100" % len(grids))
 
     python_keys = list(paraviz.STATISTICS_KEYS)
     if core_keys != python_keys:

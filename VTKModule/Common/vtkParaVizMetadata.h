@@ -44,48 +44,23 @@ namespace paraviz
 {
 namespace metadata
 {
-inline const char* GridName()
-{
-  return "ParaVizGridDimensions";
-}
-inline const char* BoxName()
-{
-  return "ParaVizBox";
-}
+// The field data arrays' names (the table above).
+inline constexpr char GridName[] = "ParaVizGridDimensions";
+inline constexpr char BoxName[] = "ParaVizBox";
 inline const char* CutsName(int axis)
 {
   static const char* names[3] = { "ParaVizCutsX", "ParaVizCutsY", "ParaVizCutsZ" };
   return names[axis];
 }
-inline const char* GhostWidthName()
-{
-  return "ParaVizGhostWidth";
-}
-inline const char* BisectionName()
-{
-  return "ParaVizBisection";
-}
-inline const char* CellName()
-{
-  return "ParaVizCell";
-}
-
-inline const char* GhostAtomsName()
-{
-  return "ParaVizGhostAtoms";
-}
-inline const char* GhostExchangeSecondsName()
-{
-  return "ParaVizGhostExchangeSeconds";
-}
-
+inline constexpr char GhostWidthName[] = "ParaVizGhostWidth";
+inline constexpr char BisectionName[] = "ParaVizBisection";
+inline constexpr char CellName[] = "ParaVizCell";
+inline constexpr char GhostAtomsName[] = "ParaVizGhostAtoms";
+inline constexpr char GhostExchangeSecondsName[] = "ParaVizGhostExchangeSeconds";
 /// Optional: why the producer could give no decomposition metadata (vtkStringArray, 1 value),
 /// e.g. the in situ adaptor for a triclinic box; the ParaViz Render View names it when it falls
 /// back to depth compositing.
-inline const char* NotPartitionedName()
-{
-  return "ParaVizNotPartitioned";
-}
+inline constexpr char NotPartitionedName[] = "ParaVizNotPartitioned";
 
 /// Attaches `text` as the one value of the string array `name` (replacing an older one).
 inline void AttachText(vtkDataObject* data, const char* name, const std::string& text)
@@ -107,33 +82,30 @@ inline std::string ReadText(vtkDataObject* data, const char* name)
 /// Attaches the reason (replacing an older one).
 inline void AttachNotPartitioned(vtkDataObject* data, const std::string& reason)
 {
-  AttachText(data, NotPartitionedName(), reason);
+  AttachText(data, NotPartitionedName, reason);
 }
 
 /// The reason attached by AttachNotPartitioned, or "" when there is none.
 inline std::string ReadNotPartitioned(vtkDataObject* data)
 {
-  return ReadText(data, NotPartitionedName());
+  return ReadText(data, NotPartitionedName);
 }
 
 /// Optional: the error of the read that left this output empty (vtkStringArray, 1 value). The
 /// ParaViz readers attach it when a step fails; the ParaViz Render View reports it per frame as
 /// input_error, so that a failed step shows as such and not as an empty scene.
-inline const char* ReadErrorName()
-{
-  return "ParaVizReadError";
-}
+inline constexpr char ReadErrorName[] = "ParaVizReadError";
 
 /// Attaches the ghost statistics of this rank to `data`'s field data (replacing older ones).
 inline void AttachGhostStatistics(vtkDataObject* data, vtkIdType ghosts, double seconds)
 {
   vtkNew<vtkIdTypeArray> count;
-  count->SetName(GhostAtomsName());
+  count->SetName(GhostAtomsName);
   count->SetNumberOfValues(1);
   count->SetValue(0, ghosts);
   data->GetFieldData()->AddArray(count);
   vtkNew<vtkDoubleArray> time;
-  time->SetName(GhostExchangeSecondsName());
+  time->SetName(GhostExchangeSecondsName);
   time->SetNumberOfValues(1);
   time->SetValue(0, seconds);
   data->GetFieldData()->AddArray(time);
@@ -143,9 +115,9 @@ inline void AttachGhostStatistics(vtkDataObject* data, vtkIdType ghosts, double 
 inline bool ReadGhostStatistics(vtkDataObject* data, vtkIdType& ghosts, double& seconds)
 {
   vtkFieldData* fd = data ? data->GetFieldData() : nullptr;
-  auto* count = fd ? vtkIdTypeArray::SafeDownCast(fd->GetAbstractArray(GhostAtomsName())) : nullptr;
+  auto* count = fd ? vtkIdTypeArray::SafeDownCast(fd->GetAbstractArray(GhostAtomsName)) : nullptr;
   auto* time =
-    fd ? vtkDoubleArray::SafeDownCast(fd->GetAbstractArray(GhostExchangeSecondsName())) : nullptr;
+    fd ? vtkDoubleArray::SafeDownCast(fd->GetAbstractArray(GhostExchangeSecondsName)) : nullptr;
   if (!count || !time || count->GetNumberOfValues() != 1 || time->GetNumberOfValues() != 1)
   {
     return false;
@@ -160,7 +132,7 @@ inline void Attach(vtkDataObject* data, const Decomposition& d, int box, double 
 {
   vtkFieldData* fd = data->GetFieldData();
   vtkNew<vtkIntArray> grid;
-  grid->SetName(GridName());
+  grid->SetName(GridName);
   grid->SetNumberOfValues(3);
   for (int a = 0; a < 3; ++a)
   {
@@ -168,7 +140,7 @@ inline void Attach(vtkDataObject* data, const Decomposition& d, int box, double 
   }
   fd->AddArray(grid);
   vtkNew<vtkIntArray> boxArray;
-  boxArray->SetName(BoxName());
+  boxArray->SetName(BoxName);
   boxArray->SetNumberOfValues(1);
   boxArray->SetValue(0, box);
   fd->AddArray(boxArray);
@@ -180,7 +152,7 @@ inline void Attach(vtkDataObject* data, const Decomposition& d, int box, double 
   {
     const std::vector<double> packed = d.Pack();
     vtkNew<vtkDoubleArray> tree;
-    tree->SetName(BisectionName());
+    tree->SetName(BisectionName);
     tree->SetNumberOfValues(static_cast<vtkIdType>(packed.size()) - 1);
     for (size_t i = 1; i < packed.size(); ++i)
     {
@@ -190,13 +162,13 @@ inline void Attach(vtkDataObject* data, const Decomposition& d, int box, double 
   }
   else
   {
-    fd->RemoveArray(BisectionName());
+    fd->RemoveArray(BisectionName);
   }
-  fd->RemoveArray(CellName());
+  fd->RemoveArray(CellName);
   if (d.HasCell())
   {
     vtkNew<vtkDoubleArray> cell;
-    cell->SetName(CellName());
+    cell->SetName(CellName);
     cell->SetNumberOfValues(12);
     for (int k = 0; k < 3; ++k)
     {
@@ -221,7 +193,7 @@ inline void Attach(vtkDataObject* data, const Decomposition& d, int box, double 
     fd->AddArray(cuts);
   }
   vtkNew<vtkDoubleArray> ghost;
-  ghost->SetName(GhostWidthName());
+  ghost->SetName(GhostWidthName);
   ghost->SetNumberOfValues(1);
   ghost->SetValue(0, ghostWidth);
   fd->AddArray(ghost);
@@ -236,14 +208,14 @@ inline bool Read(vtkDataObject* data, Decomposition& d, int& box, double* ghostW
     return false;
   }
   vtkFieldData* fd = data->GetFieldData();
-  auto* grid = vtkIntArray::SafeDownCast(fd->GetAbstractArray(GridName()));
-  auto* boxArray = vtkIntArray::SafeDownCast(fd->GetAbstractArray(BoxName()));
+  auto* grid = vtkIntArray::SafeDownCast(fd->GetAbstractArray(GridName));
+  auto* boxArray = vtkIntArray::SafeDownCast(fd->GetAbstractArray(BoxName));
   if (!grid || grid->GetNumberOfValues() != 3 || !boxArray || boxArray->GetNumberOfValues() != 1)
   {
     return false;
   }
   Decomposition result;
-  auto* tree = vtkDoubleArray::SafeDownCast(fd->GetAbstractArray(BisectionName()));
+  auto* tree = vtkDoubleArray::SafeDownCast(fd->GetAbstractArray(BisectionName));
   if (tree)
   {
     std::vector<double> packed{ 1.0 };
@@ -275,7 +247,7 @@ inline bool Read(vtkDataObject* data, Decomposition& d, int& box, double* ghostW
     {
       return false;
     }
-    auto* cell = vtkDoubleArray::SafeDownCast(fd->GetAbstractArray(CellName()));
+    auto* cell = vtkDoubleArray::SafeDownCast(fd->GetAbstractArray(CellName));
     if (cell)
     {
       std::array<double, 3> origin;
@@ -303,7 +275,7 @@ inline bool Read(vtkDataObject* data, Decomposition& d, int& box, double* ghostW
   box = b;
   if (ghostWidth)
   {
-    auto* g = vtkDoubleArray::SafeDownCast(fd->GetAbstractArray(GhostWidthName()));
+    auto* g = vtkDoubleArray::SafeDownCast(fd->GetAbstractArray(GhostWidthName));
     *ghostWidth = (g && g->GetNumberOfValues() == 1) ? g->GetValue(0) : 0.0;
   }
   return true;

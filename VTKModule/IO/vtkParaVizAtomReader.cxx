@@ -101,7 +101,7 @@ size_t RequestedStep(vtkInformation* outInfo, const std::vector<double>& times)
 int EmptyAfterFailure(vtkPolyData* output, const std::string& error)
 {
   output->Initialize();
-  paraviz::metadata::AttachText(output, paraviz::metadata::ReadErrorName(), error);
+  paraviz::metadata::AttachText(output, paraviz::metadata::ReadErrorName, error);
   return 1;
 }
 

@@ -152,9 +152,9 @@ protected:
   double RadiusScale = 1.0;
   int Balance = 0;
   vtkMultiProcessController* Controller = nullptr;
-  vtkTypeInt64 BytesReadForIndex = 0;
-  vtkTypeInt64 BytesReadForStep = 0;
-  vtkTypeInt64 StepBytes = 0;
+  vtkTypeInt64 BytesReadForIndex = 0; ///< this rank's bytes read to index the file
+  vtkTypeInt64 BytesReadForStep = 0;  ///< this rank's bytes read for the last step
+  vtkTypeInt64 StepBytes = 0;         ///< the last step's size in the file
 
 private:
   vtkParaVizAtomReader(const vtkParaVizAtomReader&) = delete;

@@ -29,9 +29,7 @@ vtkStandardNewMacro(vtkParaVizLAMMPSReader);
 namespace
 {
 using paraviz::lammps::Frame;
-using paraviz::lammps::PositionMode;
 using paraviz::lammps::Role;
-using paraviz::text::Quote;
 using paraviz::text::Token;
 
 /// The LAMMPS format: its index, and how to read one step.
@@ -237,7 +235,7 @@ bool LAMMPSFormat::ReadAtoms(const AtomShare& share, vtkPolyData* atoms, std::st
   paraviz::text::LineReader& lines = share.Lines;
   const Frame& frame = this->Frames[share.Step];
   std::vector<Role> roles;
-  PositionMode mode = PositionMode::Plain;
+  paraviz::lammps::PositionMode mode = paraviz::lammps::PositionMode::Plain;
   std::string positionNames;
   paraviz::lammps::PlanColumns(frame.Columns, roles, mode, positionNames);
   vtkPoints* points = atoms->GetPoints();
@@ -268,10 +266,10 @@ bool LAMMPSFormat::ReadAtoms(const AtomShare& share, vtkPolyData* atoms, std::st
     {
       const Token& t = tokens[bad];
       error = where() + "column '" + frame.Columns[bad] + "' (" + paraviz::text::Ordinal(bad) +
-        "): expected " + expected + ", found " + Quote(t.Begin, t.Length);
+        "): expected " + expected + ", found " + paraviz::text::Quote(t.Begin, t.Length);
       return false;
     }
-    if (mode == PositionMode::Scaled)
+    if (mode == paraviz::lammps::PositionMode::Scaled)
     {
       paraviz::lammps::Unscale(frame, pos);
     }

@@ -250,13 +250,14 @@ protected:
   double GhostWidth = -1.0;
   vtkMultiProcessController* Controller = nullptr;
 
-  vtkIdType NumberOfPointsSent = 0;
-  vtkIdType NumberOfPointsReceived = 0;
-  vtkIdType NumberOfPointsDropped = 0;
-  int ExchangeSkipped = 0;
-  vtkIdType NumberOfGhostPoints = 0;
-  vtkIdType NumberOfInputGhostsDropped = 0;
-  double ExchangeSeconds = 0;
+  // What the last RequestData did on this rank (the getters above).
+  vtkIdType NumberOfPointsSent = 0;         ///< owned points sent to other ranks
+  vtkIdType NumberOfPointsReceived = 0;     ///< owned points received from other ranks
+  vtkIdType NumberOfPointsDropped = 0;      ///< points with a NaN or infinite coordinate
+  int ExchangeSkipped = 0;                  ///< 1: every point was already on its owner
+  vtkIdType NumberOfGhostPoints = 0;        ///< ghost copies in the output
+  vtkIdType NumberOfInputGhostsDropped = 0; ///< input ghosts dropped (recomputed)
+  double ExchangeSeconds = 0;               ///< wall time of the exchange
 
 private:
   vtkParaVizPartition(const vtkParaVizPartition&) = delete;

@@ -29,17 +29,15 @@ vtkStandardNewMacro(vtkParaVizXYZReader);
 
 namespace
 {
-using paraviz::text::Quote;
 using paraviz::text::Token;
 using paraviz::xyz::Frame;
 using paraviz::xyz::Property;
-using paraviz::xyz::SpeciesTable;
 
 /// The XYZ format: its index, and how to read one step.
 class XYZFormat final : public paraviz::AtomFormat
 {
   std::vector<Frame> Frames;
-  SpeciesTable Species; // of the whole file
+  paraviz::xyz::SpeciesTable Species; // of the whole file
 
   /// The steps of Frames (a non-orthogonal Lattice as a tilted cell).
   void MakeSteps(std::vector<Step>& steps, std::string& warning) const;
@@ -143,11 +141,12 @@ std::string ValueError(const Property& prop, int c, const char* expected, const 
 {
   return "column " + std::to_string(prop.FirstToken + c + 1) + " ('" + prop.Name +
     (prop.Columns > 1 ? "[" + std::to_string(c) + "]" : std::string()) + "'): expected " +
-    expected + ", found " + Quote(t.Begin, t.Length);
+    expected + ", found " + paraviz::text::Quote(t.Begin, t.Length);
 }
 
 /// ParaVizSpecies (the symbols, entry t-1 = type t; when the frame has a species) and Lattice.
-void AddXYZFieldData(const Frame& frame, const SpeciesTable* species, vtkFieldData* fd)
+void AddXYZFieldData(const Frame& frame, const paraviz::xyz::SpeciesTable* species,
+                     vtkFieldData* fd)
 {
   if (species)
   {

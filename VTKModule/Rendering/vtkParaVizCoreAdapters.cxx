@@ -457,7 +457,7 @@ void AddGhostStatistics(vtkDataObject* data, GhostStatistics& total, std::set<vo
       {
         return false;
       }
-      if (counted.insert(d->GetFieldData()->GetAbstractArray(metadata::GhostAtomsName())).second)
+      if (counted.insert(d->GetFieldData()->GetAbstractArray(metadata::GhostAtomsName)).second)
       {
         total.Atoms += static_cast<std::uint64_t>(std::max<vtkIdType>(atoms, 0));
         total.ExchangeSeconds = std::max(total.ExchangeSeconds, seconds);

@@ -205,7 +205,7 @@ void vtkParaVizRenderView::Update()
   this->Internals->InputError.clear();
   for (vtkDataObject* data : this->GetVisibleInputs())
   {
-    const std::string error = paraviz::metadata::ReadText(data, paraviz::metadata::ReadErrorName());
+    const std::string error = paraviz::metadata::ReadText(data, paraviz::metadata::ReadErrorName);
     if (!error.empty() && this->Internals->InputError.empty())
     {
       this->Internals->InputError = error;

@@ -97,15 +97,16 @@ private:
 };
 
 /// Appends values to a byte string (one rank's index, to broadcast): trivially copyable values,
-/// strings and vectors of either. Read back in the same order with Unpacker. Io is Put, so that
-/// one template `Transfer(archive, object)` can both pack (Packer) and unpack (Unpacker).
+/// strings and vectors of either. Read back in the same order with Unpacker. Io is Put of each
+/// value in turn, so that one template `Transfer(archive, object)` can both pack (Packer) and
+/// unpack (Unpacker).
 class Packer
 {
 public:
-  template <typename T>
-  void Io(const T& v)
+  template <typename... T>
+  void Io(const T&... v)
   {
-    this->Put(v);
+    (this->Put(v), ...);
   }
   template <typename T>
   void Put(const T& v)
@@ -138,10 +139,10 @@ public:
     : Data(data)
   {
   }
-  template <typename T>
-  void Io(T& v)
+  template <typename... T>
+  void Io(T&... v)
   {
-    this->Get(v);
+    (this->Get(v), ...);
   }
   template <typename T>
   void Get(T& v)

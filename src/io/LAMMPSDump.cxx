@@ -529,17 +529,8 @@ private:
 template <typename Archive, typename FrameType>
 void TransferFrame(Archive& a, FrameType& f)
 {
-  a.Io(f.Timestep);
-  a.Io(f.StartLine);
-  a.Io(f.NumberOfAtoms);
-  a.Io(f.HaveBox);
-  a.Io(f.Triclinic);
-  a.Io(f.Boundary);
-  a.Io(f.Box);
-  a.Io(f.Tilt);
-  a.Io(f.Bounds);
-  a.Io(f.Cell);
-  a.Io(f.Columns);
+  a.Io(f.Timestep, f.StartLine, f.NumberOfAtoms, f.HaveBox, f.Triclinic, f.Boundary, f.Box, f.Tilt,
+       f.Bounds, f.Cell, f.Columns);
   f.Atoms.Transfer(a);
   a.Io(f.Error);
 }

@@ -385,26 +385,11 @@ private:
 template <typename Archive, typename FrameType>
 void TransferFrame(Archive& a, FrameType& f)
 {
-  a.Io(f.CountLine);
-  a.Io(f.NumberOfAtoms);
-  a.Io(f.Comment);
-  a.Io(f.Extended);
+  a.Io(f.CountLine, f.NumberOfAtoms, f.Comment, f.Extended);
   text::TransferAll(a, f.Properties,
                     [](auto& b, auto& prop)
-                    {
-                      b.Io(prop.Name);
-                      b.Io(prop.Type);
-                      b.Io(prop.Columns);
-                      b.Io(prop.FirstToken);
-                      b.Io(prop.Role);
-                    });
-  a.Io(f.TokensPerLine);
-  a.Io(f.HaveLattice);
-  a.Io(f.Lattice);
-  a.Io(f.Cell);
-  a.Io(f.Domain);
-  a.Io(f.HaveTime);
-  a.Io(f.Time);
+                    { b.Io(prop.Name, prop.Type, prop.Columns, prop.FirstToken, prop.Role); });
+  a.Io(f.TokensPerLine, f.HaveLattice, f.Lattice, f.Cell, f.Domain, f.HaveTime, f.Time);
   f.Atoms.Transfer(a);
   a.Io(f.Error);
 }

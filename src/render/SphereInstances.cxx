@@ -11,6 +11,15 @@ namespace render
 {
 namespace
 {
+/// out[0..3] = the four values as floats (an instance's attribute, vec4 in the shaders).
+void PutFloats(float out[4], double a, double b, double c, double d)
+{
+  out[0] = static_cast<float>(a);
+  out[1] = static_cast<float>(b);
+  out[2] = static_cast<float>(c);
+  out[3] = static_cast<float>(d);
+}
+
 /// Range of x/d over the disk of center (ex, dc) and radius r in the (x, d) plane, cut to d >= n.
 /// False when that part of the disk is empty.
 bool PerspectiveRange(double ex, double dc, double r, double n, double& lo, double& hi)
@@ -191,18 +200,9 @@ void MakeInstances(const Camera& camera, const ViewFrame& v, const Atoms& atoms,
     std::vector<Instance>& group = point ? points : quads;
     group.emplace_back();
     Instance& inst = group.back();
-    inst.Rect[0] = static_cast<float>(x0);
-    inst.Rect[1] = static_cast<float>(y0);
-    inst.Rect[2] = static_cast<float>(x1);
-    inst.Rect[3] = static_cast<float>(y1);
-    inst.Geo[0] = static_cast<float>(pcx);
-    inst.Geo[1] = static_cast<float>(pcy);
-    inst.Geo[2] = static_cast<float>(dr);
-    inst.Geo[3] = static_cast<float>(qz);
-    inst.Depth[0] = static_cast<float>(dcn);
-    inst.Depth[1] = static_cast<float>(dc);
-    inst.Depth[2] = static_cast<float>(r);
-    inst.Depth[3] = static_cast<float>(dfz);
+    PutFloats(inst.Rect, x0, y0, x1, y1);
+    PutFloats(inst.Geo, pcx, pcy, dr, qz);
+    PutFloats(inst.Depth, dcn, dc, r, dfz);
     inst.Color[0] = atoms.Colors[3 * i];
     inst.Color[1] = atoms.Colors[3 * i + 1];
     inst.Color[2] = atoms.Colors[3 * i + 2];

@@ -125,18 +125,25 @@ struct SphereRenderer::Internals
   GLuint FBO = 0;
   GLuint ColorRB = 0;
   GLuint DepthRB = 0;
-  GLint LocViewport = -1;
-  GLint LocPixel = -1;
-  GLint LocParallel = -1;
-  GLint LocDepthA = -1;
-  GLint LocPoints = -1;
-  GLint LocClip = -1;
-  GLint LocRight = -1;
-  GLint LocUp = -1;
-  GLint LocForward = -1;
-  GLint LocFocalDistance = -1;
-  GLint LocClipLo = -1;
-  GLint LocClipHi = -1;
+  /// The shaders' uniforms (SphereImpostor.{vert,frag}.glsl: uViewport, ...), their locations
+  /// in Loc.
+  enum Uniform
+  {
+    UViewport,      ///< vec2: the image size (both shaders)
+    UPixel,         ///< perspective: tan per pixel; parallel: world units per pixel
+    UParallel,      ///< 1: parallel projection
+    UDepthA,        ///< perspective: far/(far-near); parallel: 1/(far-near)
+    UPoints,        ///< 1: the vertex shader draws point sprites, 0: instanced quads
+    UClip,          ///< 1: keep only first hits inside the owned region
+    URight,         ///< the camera's axes, world components
+    UUp,            ///< (camera up)
+    UForward,       ///< (camera forward)
+    UFocalDistance, ///< eye to focal point
+    UClipLo,        ///< the owned region relative to the focal point, lo <= x < hi
+    UClipHi,        ///< (its upper corner)
+    NumberOfUniforms
+  };
+  GLint Loc[NumberOfUniforms] = {}; // set when the program links
   bool Clip = false;
   std::array<double, 6> ClipRegion{};
   std::vector<Instance> Points; // atoms drawn as point sprites (small, fully inside the image)
@@ -245,18 +252,14 @@ struct SphereRenderer::Internals
       this->Error = std::string("shader link failed: ") + log;
       return false;
     }
-    this->LocViewport = glGetUniformLocation(this->Program, "uViewport");
-    this->LocPixel = glGetUniformLocation(this->Program, "uPixel");
-    this->LocParallel = glGetUniformLocation(this->Program, "uParallel");
-    this->LocDepthA = glGetUniformLocation(this->Program, "uDepthA");
-    this->LocPoints = glGetUniformLocation(this->Program, "uPoints");
-    this->LocClip = glGetUniformLocation(this->Program, "uClip");
-    this->LocRight = glGetUniformLocation(this->Program, "uRight");
-    this->LocUp = glGetUniformLocation(this->Program, "uUp");
-    this->LocForward = glGetUniformLocation(this->Program, "uForward");
-    this->LocFocalDistance = glGetUniformLocation(this->Program, "uFocalDistance");
-    this->LocClipLo = glGetUniformLocation(this->Program, "uClipLo");
-    this->LocClipHi = glGetUniformLocation(this->Program, "uClipHi");
+    static const char* const uniformNames[NumberOfUniforms] = {
+      "uViewport", "uPixel", "uParallel", "uDepthA",        "uPoints", "uClip",
+      "uRight",    "uUp",    "uForward",  "uFocalDistance", "uClipLo", "uClipHi"
+    };
+    for (int u = 0; u < NumberOfUniforms; ++u)
+    {
+      this->Loc[u] = glGetUniformLocation(this->Program, uniformNames[u]);
+    }
 
     GLfloat sizes[2] = { 1, 1 };
     glGetFloatv(GL_POINT_SIZE_RANGE, sizes);
@@ -329,22 +332,22 @@ struct SphereRenderer::Internals
   void SetClipUniforms(const Camera& camera, const Vec3& R, const Vec3& U, const Vec3& F,
                        double focalDistance)
   {
-    glUniform1i(this->LocClip, this->Clip ? 1 : 0);
-    glUniform3f(this->LocRight, static_cast<float>(R.X), static_cast<float>(R.Y),
+    glUniform1i(this->Loc[UClip], this->Clip ? 1 : 0);
+    glUniform3f(this->Loc[URight], static_cast<float>(R.X), static_cast<float>(R.Y),
                 static_cast<float>(R.Z));
-    glUniform3f(this->LocUp, static_cast<float>(U.X), static_cast<float>(U.Y),
+    glUniform3f(this->Loc[UUp], static_cast<float>(U.X), static_cast<float>(U.Y),
                 static_cast<float>(U.Z));
-    glUniform3f(this->LocForward, static_cast<float>(F.X), static_cast<float>(F.Y),
+    glUniform3f(this->Loc[UForward], static_cast<float>(F.X), static_cast<float>(F.Y),
                 static_cast<float>(F.Z));
-    glUniform1f(this->LocFocalDistance, static_cast<float>(focalDistance));
+    glUniform1f(this->Loc[UFocalDistance], static_cast<float>(focalDistance));
     float lo[3], hi[3];
     for (int a = 0; a < 3; ++a)
     {
       lo[a] = ClipPlane(this->ClipRegion[2 * a] - camera.FocalPoint[a]);
       hi[a] = ClipPlane(this->ClipRegion[2 * a + 1] - camera.FocalPoint[a]);
     }
-    glUniform3fv(this->LocClipLo, 1, lo);
-    glUniform3fv(this->LocClipHi, 1, hi);
+    glUniform3fv(this->Loc[UClipLo], 1, lo);
+    glUniform3fv(this->Loc[UClipHi], 1, hi);
   }
 
   void Destroy()
@@ -505,10 +508,10 @@ void SphereRenderer::Internals::Draw(const Camera& camera, const ViewFrame& v)
   if (this->Drawn > 0)
   {
     glUseProgram(this->Program);
-    glUniform2f(this->LocViewport, static_cast<float>(W), static_cast<float>(H));
-    glUniform1f(this->LocPixel, static_cast<float>(pixel));
-    glUniform1i(this->LocParallel, camera.Parallel ? 1 : 0);
-    glUniform1f(this->LocDepthA,
+    glUniform2f(this->Loc[UViewport], static_cast<float>(W), static_cast<float>(H));
+    glUniform1f(this->Loc[UPixel], static_cast<float>(pixel));
+    glUniform1i(this->Loc[UParallel], camera.Parallel ? 1 : 0);
+    glUniform1f(this->Loc[UDepthA],
                 static_cast<float>(camera.Parallel ? 1.0 / (farD - nearD) : farD / (farD - nearD)));
     this->SetClipUniforms(camera, v.R, v.U, v.F, v.FocalDistance);
     glBindBuffer(GL_ARRAY_BUFFER, this->VBO);
@@ -528,13 +531,13 @@ void SphereRenderer::Internals::Draw(const Camera& camera, const ViewFrame& v)
     if (points > 0)
     {
       glEnable(GL_PROGRAM_POINT_SIZE);
-      glUniform1i(this->LocPoints, 1);
+      glUniform1i(this->Loc[UPoints], 1);
       glBindVertexArray(this->PointVAO);
       glDrawArrays(GL_POINTS, 0, static_cast<GLsizei>(points));
     }
     if (quads > 0)
     {
-      glUniform1i(this->LocPoints, 0);
+      glUniform1i(this->Loc[UPoints], 0);
       this->SetAttributes(this->QuadVAO, points, 1);
       glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, static_cast<GLsizei>(quads));
     }
