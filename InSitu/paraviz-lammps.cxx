@@ -170,6 +170,76 @@ void InitializeParaView(const char* argv0)
   vtkInitializationHelper::Initialize(static_cast<int>(args.size()), argv.data(),
                                       vtkProcessModule::PROCESS_BATCH);
 }
+
+/**
+ * Collective: reads the LAMMPS input on rank 0 into `input` and checks, on every rank, that the
+ * Catalyst script and the plugin can be read and that DISPLAY is set. False (every rank has
+ * said why) when one of them fails.
+ */
+bool ReadyToRun(const paraviz::insitu::Options& options, MPI_Comm world, std::string& input)
+{
+  if (!ReadOnRoot(options.Input, world, input))
+  {
+    SayOnEveryRank(world, "cannot read the LAMMPS input file '" + options.Input + "'");
+    return false;
+  }
+  if (!AllTrue(Readable(options.Script), world))
+  {
+    SayOnEveryRank(world, "cannot read the Catalyst script '" + options.Script + "'");
+    return false;
+  }
+  if (!AllTrue(Readable(PluginPath()), world))
+  {
+    SayOnEveryRank(world,
+                   "the ParaViz plugin is not at '" + PluginPath() +
+                     "' (set PARAVIZ_PLUGIN to ParaViz.so)");
+    return false;
+  }
+  const char* display = std::getenv("DISPLAY");
+  if (!AllTrue(display && *display, world))
+  {
+    SayOnEveryRank(
+      world,
+      "DISPLAY is not set: this ParaView renders through GLX and needs an X server on every "
+      "node (headless: `Xvfb :1 -noreset -screen 0 1280x1024x24 &` and `mpirun -x DISPLAY=:1`)");
+    return false;
+  }
+  return true;
+}
+
+/**
+ * Collective: runs the input from line `restLine` on as a file. Rank 0 writes it (LAMMPS reads
+ * input on rank 0 only) to $TMPDIR (default /tmp), removed at exit (RestFile); its name goes to
+ * every rank. Returns the exit status: 0, or 2 when the file could not be written.
+ */
+int RunRestOfInput(void* lmp, const std::string& input, int restLine, MPI_Comm world)
+{
+  char name[4096] = { 0 };
+  const char* tmp = std::getenv("TMPDIR");
+  std::snprintf(name, sizeof(name), "%s/paraviz-lammps-XXXXXX.in", tmp && *tmp ? tmp : "/tmp");
+  int ok = 1;
+  if (Rank(world) == 0)
+  {
+    const int fd = mkstemps(name, 3);
+    RestFile = fd >= 0 ? name : "";
+    const std::string rest = paraviz::insitu::RemainderFrom(input, restLine);
+    ok = fd >= 0 && write(fd, rest.data(), rest.size()) == static_cast<ssize_t>(rest.size());
+    if (fd >= 0)
+    {
+      close(fd);
+    }
+  }
+  MPI_Bcast(&ok, 1, MPI_INT, 0, world);
+  MPI_Bcast(name, sizeof(name), MPI_CHAR, 0, world);
+  if (!ok)
+  {
+    SayOnEveryRank(
+      world, "cannot write the rest of the input to a temporary file in $TMPDIR (default /tmp)");
+    return 2;
+  }
+  lammps_file(lmp, name);
+  return 0;
+}
 } // namespace
 
 int main(int argc, char* argv[])
@@ -193,34 +263,8 @@ int main(int argc, char* argv[])
     return parseError.empty() ? 0 : 2;
   }
   std::string input;
-  if (!ReadOnRoot(options.Input, world, input))
+  if (!ReadyToRun(options, world, input))
   {
-    SayOnEveryRank(world, "cannot read the LAMMPS input file '" + options.Input + "'");
-    MPI_Finalize();
-    return 2;
-  }
-  if (!AllTrue(Readable(options.Script), world))
-  {
-    SayOnEveryRank(world, "cannot read the Catalyst script '" + options.Script + "'");
-    MPI_Finalize();
-    return 2;
-  }
-  if (!AllTrue(Readable(PluginPath()), world))
-  {
-    SayOnEveryRank(world,
-                   "the ParaViz plugin is not at '" + PluginPath() +
-                     "' (set PARAVIZ_PLUGIN to ParaViz.so)");
-    MPI_Finalize();
-    return 2;
-  }
-
-  const char* display = std::getenv("DISPLAY");
-  if (!AllTrue(display && *display, world))
-  {
-    SayOnEveryRank(
-      world,
-      "DISPLAY is not set: this ParaView renders through GLX and needs an X server on every "
-      "node (headless: `Xvfb :1 -noreset -screen 0 1280x1024x24 &` and `mpirun -x DISPLAY=:1`)");
     MPI_Finalize();
     return 2;
   }
@@ -292,35 +336,7 @@ int main(int argc, char* argv[])
   }
   else if (restLine > 0)
   {
-    // Rank 0 reads the file (LAMMPS reads input on rank 0 only); its name goes to every rank.
-    // It is made in $TMPDIR (default /tmp).
-    char name[4096] = { 0 };
-    const char* tmp = std::getenv("TMPDIR");
-    std::snprintf(name, sizeof(name), "%s/paraviz-lammps-XXXXXX.in", tmp && *tmp ? tmp : "/tmp");
-    int ok = 1;
-    if (rank == 0)
-    {
-      const int fd = mkstemps(name, 3);
-      RestFile = fd >= 0 ? name : "";
-      const std::string rest = paraviz::insitu::RemainderFrom(input, restLine);
-      ok = fd >= 0 && write(fd, rest.data(), rest.size()) == static_cast<ssize_t>(rest.size());
-      if (fd >= 0)
-      {
-        close(fd);
-      }
-    }
-    MPI_Bcast(&ok, 1, MPI_INT, 0, world);
-    MPI_Bcast(name, sizeof(name), MPI_CHAR, 0, world);
-    if (!ok)
-    {
-      SayOnEveryRank(
-        world, "cannot write the rest of the input to a temporary file in $TMPDIR (default /tmp)");
-      status = 2;
-    }
-    else
-    {
-      lammps_file(lmp, name);
-    }
+    status = RunRestOfInput(lmp, input, restLine, world);
   }
   const char* csv = std::getenv("PARAVIZ_INSITU_TIMINGS");
   adaptor.Summary(csv ? csv : "");

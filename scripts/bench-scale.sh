@@ -1,0 +1,70 @@
+#!/usr/bin/env bash
+# A large MD system in ParaView (issue 22): the ParaViz Render View with ParaViz Spheres against
+# the stock Render View with Point Gaussian, same reader output, one pvbatch run per view on NP
+# ranks (default 4) at SIZE (default 1024x768), FRAMES frames per camera path (default 12):
+# time to the first image, the orbit, a zoom into one box, a view from inside, and the peak
+# memory of every rank (scripts/bench_scale.py). DATA is the dump (default: the alumina
+# generator's ATOMS atoms, default 16,777,216, written once to $OUT_DIR/scale/ if missing).
+# VIEWS (default "paraviz stock") and their order. Results: $OUT_DIR/scale-NP/ (one JSON and three
+# images per view, machine.note) and the table on stdout (and in table.md).
+# Usage: scripts/bench-scale.sh [NP]      (OUT_DIR default out/bench)
+source "$(dirname "$0")/bench-common.sh"
+NP="${1:-4}"
+ATOMS="${ATOMS:-16777216}"
+DATA="${DATA:-$OUT_DIR/scale/alumina-$ATOMS.lammpstrj}"
+if [ ! -f "$DATA" ]; then
+  mkdir -p "$(dirname "$DATA")"
+  echo "bench-scale: writing $DATA ($ATOMS atoms)" >&2
+  "$PYTHON" "$ROOT/Data/generate_alumina.py" --atoms "$ATOMS" --grains 512 --out "$DATA" >&2
+fi
+dir="$OUT_DIR/scale-$NP"
+rm -rf "$dir"
+mkdir -p "$dir"
+machine_note > "$dir/machine.note"
+echo "# $DATA: $(stat -c %s "$DATA") bytes" >> "$dir/machine.note"
+start_xvfb
+export PARAVIZ_PLUGIN_DIR="${PARAVIZ_PLUGIN_DIR:-$BUILD_DIR/lib/paraview-5.11/plugins/ParaViz}"
+read -r -a views <<< "${VIEWS:-paraviz stock}"
+for view in "${views[@]}"; do
+  echo "+ mpirun -np $NP pvbatch bench_scale.py --view $view" >&2
+  "${MPIEXEC[@]}" -x PARAVIZ_PLUGIN_DIR -x DISPLAY -np "$NP" pvbatch --disable-xdisplay-test \
+    "$ROOT/scripts/bench_scale.py" --data "$DATA" --view "$view" --out "$dir" \
+    --frames "${FRAMES:-12}" --size "${SIZE:-1024x768}" 2> "$dir/$view.log" | tee -a "$dir/run.log"
+done
+"$PYTHON" - "$dir" <<'PY' | tee "$dir/table.md"
+import json, os, sys
+d = sys.argv[1]
+runs = {}
+for v in ("paraviz", "stock"):
+    p = os.path.join(d, v + ".json")
+    if os.path.exists(p):
+        runs[v] = json.load(open(p))
+def cell(v, get):
+    try:
+        return get(runs[v])
+    except (KeyError, TypeError):
+        return None
+rows = [("first image (s)", lambda r: r["first_image_s"])]
+for path in ("orbit", "zoom", "inside"):
+    rows.append(("%s: median frame (s)" % path, lambda r, p=path: r[p]["frame_s"]))
+    rows.append(("%s: frames per second" % path, lambda r, p=path: r[p]["fps"]))
+rows.append(("peak memory, largest rank (MiB)", lambda r: max(r["peak_memory_mib"])))
+rows.append(("peak memory, all ranks (MiB)", lambda r: sum(r["peak_memory_mib"])))
+print("| | ParaViz view, ParaViz Spheres | stock view, Point Gaussian | ParaViz / stock |")
+print("|---|---|---|---|")
+for label, get in rows:
+    a, b = cell("paraviz", get), cell("stock", get)
+    f = lambda x: "NA" if x is None else ("%.3g" % x if x < 100 else "%.0f" % x)
+    ratio = "NA" if a is None or b is None or not b else "%.3f" % (a / b)
+    print("| %s | %s | %s | %s |" % (label, f(a), f(b), ratio))
+if "paraviz" in runs:
+    print()
+    print("ParaViz view, medians of the frame statistics (s; culled: ranks with nothing in view):")
+    print()
+    keys = ("render_s", "capture_s", "composite_s", "paste_s", "view_render_s", "culled")
+    print("| path | " + " | ".join(keys) + " |")
+    print("|---|" + "---|" * len(keys))
+    for path in ("orbit", "zoom", "inside"):
+        r = runs["paraviz"][path]
+        print("| %s | " % path + " | ".join("%.3g" % r[k] if k in r else "NA" for k in keys) + " |")
+PY

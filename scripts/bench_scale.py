@@ -1,0 +1,169 @@
+"""A large MD system in ParaView, the ParaViz Render View against the stock Render View
+(scripts/bench-scale.sh; issue 22: the paper's 16,777,216 atoms).
+
+Run: mpirun -np N pvbatch --disable-xdisplay-test scripts/bench_scale.py --data FILE
+         --view paraviz|stock --out DIR [--frames 12] [--size 1024x768]
+
+One view per run, so that each run's memory is its own: the ParaViz Render View with ParaViz
+Spheres, or the stock Render View with Point Gaussian (Sphere shader; what ParaView offers
+without the plugin), both showing the ParaViz LAMMPS reader's output (read partitioned, one box
+per rank, ghosts, element radii) through paraviz.md.show_atoms, coloured by type. Measured on
+the root, wall time around each Render():
+
+  first_image_s  from the reader's creation to the end of the first Render (the read, the ghost
+                 exchange, the first frame; for the stock view also its redistribution)
+  orbit          FRAMES frames, the camera turned 3 degrees about the view up between frames
+  zoom           FRAMES frames looking down -z at the centre of the first box through a 5-degree
+                 view, 1/4 of that box wide at its top: the other boxes of a Px x Py x 1 grid
+                 are outside the frustum
+  inside         FRAMES frames from the centre of the domain looking along +x, turning 3 degrees
+  memory         the peak resident memory (VmHWM) of every pvbatch process of the run (the
+                 root's siblings under the same mpirun), after the last frame
+
+For the ParaViz view also the medians of the frame statistics (render_s: the slowest rank's
+render, capture_s, composite_s, paste_s, view_render_s, culled: ranks with nothing in view).
+Writes DIR/<view>.json and DIR/<view>-{orbit,zoom,inside}.png.
+"""
+import argparse
+import json
+import math
+import os
+import statistics
+import sys
+import time
+
+from paraview import simple
+
+sys.path.insert(0, os.environ.get("PARAVIZ_PLUGIN_DIR", ""))
+import paraviz  # noqa: E402
+import paraviz.md as md  # noqa: E402
+
+BREAKDOWN = ("render_s", "capture_s", "composite_s", "paste_s", "view_render_s", "culled",
+             "rendered")
+
+
+def peak_memory_mib():
+    """VmHWM (MiB) of this process and of its siblings named pvbatch (the other ranks)."""
+    parent = os.getppid()
+    peaks = []
+    for pid in os.listdir("/proc"):
+        if not pid.isdigit():
+            continue
+        try:
+            with open("/proc/%s/status" % pid) as f:
+                status = dict(l.split(":", 1) for l in f if ":" in l)
+        except OSError:
+            continue
+        if status.get("Name", "").strip() == "pvbatch" and \
+                int(status.get("PPid", "0")) == parent and "VmHWM" in status:
+            peaks.append(int(status["VmHWM"].split()[0]) / 1024.0)
+    return sorted(peaks)
+
+
+def timed_frames(view, frames, move, stats):
+    """Renders `frames` frames, move(k) placing the camera before frame k; the wall times and,
+    for the ParaViz view, each frame's statistics."""
+    seconds, records = [], []
+    for k in range(frames):
+        move(k)
+        t0 = time.time()
+        simple.Render(view)
+        seconds.append(time.time() - t0)
+        if stats:
+            records.append(paraviz.GetFrameStatistics(view))
+    return seconds, records
+
+
+def summary(seconds, records):
+    out = {"frame_s": statistics.median(seconds), "frame_s_min": min(seconds),
+           "frame_s_max": max(seconds), "fps": 1.0 / statistics.median(seconds)}
+    for key in BREAKDOWN:
+        values = [r[key] for r in records if isinstance(r.get(key), (int, float))]
+        if values:
+            out[key] = statistics.median(values)
+    return out
+
+
+def main():
+    p = argparse.ArgumentParser()
+    p.add_argument("--data", required=True)
+    p.add_argument("--view", choices=("paraviz", "stock"), required=True)
+    p.add_argument("--out", required=True)
+    p.add_argument("--frames", type=int, default=12)
+    p.add_argument("--size", default="1024x768")
+    a = p.parse_args()
+    os.makedirs(a.out, exist_ok=True)
+    width, height = (int(v) for v in a.size.split("x"))
+    paraviz.LoadParaViz()
+    plugin_view = a.view == "paraviz"
+
+    t0 = time.time()
+    reader = md.open_atoms(a.data)
+    view = paraviz.CreateParaVizRenderView() if plugin_view else simple.CreateView("RenderView")
+    view.ViewSize = [width, height]
+    view.OrientationAxesVisibility = 0
+    view.UseColorPaletteForBackground = 0
+    view.Background = [1, 1, 1]
+    md.show_atoms(reader, view, representation="ParaViz Spheres" if plugin_view
+                  else "Point Gaussian")
+    simple.ResetCamera(view)
+    simple.Render(view)
+    result = {"view": a.view, "first_image_s": time.time() - t0, "width": width,
+              "height": height, "frames": a.frames}
+    info = reader.GetDataInformation()
+    result["points_with_ghosts"] = info.GetNumberOfPoints()
+    bounds = info.GetBounds()
+    centre = [0.5 * (bounds[2 * i] + bounds[2 * i + 1]) for i in range(3)]
+    extent = [bounds[2 * i + 1] - bounds[2 * i] for i in range(3)]
+    if plugin_view:
+        result["first_frame"] = paraviz.GetFrameStatistics(view)
+
+    cam = view.GetActiveCamera()
+    home = (list(cam.GetPosition()), list(cam.GetFocalPoint()), list(cam.GetViewUp()))
+
+    def orbit(k):
+        if k == 0:
+            cam.SetPosition(*home[0])
+            cam.SetFocalPoint(*home[1])
+            cam.SetViewUp(*home[2])
+            cam.Elevation(20)
+            cam.OrthogonalizeViewUp()
+        else:
+            cam.Azimuth(3)
+
+    # The first box of the grid: the reader's boxes are the core's FactorGrid of the ranks.
+    dims = paraviz.FactorGrid(simple.servermanager.ActiveConnection.GetNumberOfDataPartitions())
+    box_centre = [bounds[2 * i] + 0.5 * extent[i] / dims[i] for i in range(3)]
+    box_width = extent[0] / dims[0]
+
+    def zoom(k):
+        cam.SetFocalPoint(*box_centre)
+        distance = 0.25 * box_width / (2 * math.tan(math.radians(2.5)))
+        cam.SetPosition(box_centre[0], box_centre[1], bounds[5] + distance)
+        cam.SetViewUp(0, 1, 0)
+        cam.SetViewAngle(5)  # narrow: the frustum stays inside the box's column to its far end
+        cam.Roll(3 * k)
+
+    def inside(k):
+        cam.SetPosition(*centre)
+        angle = math.radians(3 * k)
+        cam.SetFocalPoint(centre[0] + math.cos(angle), centre[1] + math.sin(angle), centre[2])
+        cam.SetViewUp(0, 0, 1)
+        cam.SetViewAngle(60)
+
+    for name, move in (("orbit", orbit), ("zoom", zoom), ("inside", inside)):
+        seconds, records = timed_frames(view, a.frames, move, plugin_view)
+        result[name] = summary(seconds, records)
+        result[name]["frame_seconds"] = seconds
+        simple.SaveScreenshot(os.path.join(a.out, "%s-%s.png" % (a.view, name)), view,
+                              ImageResolution=[width, height], TransparentBackground=0)
+        print("%s %s: median frame %.3f s (%.2f fps)" % (a.view, name, result[name]["frame_s"],
+                                                       result[name]["fps"]), flush=True)
+    result["peak_memory_mib"] = peak_memory_mib()
+    with open(os.path.join(a.out, a.view + ".json"), "w") as f:
+        json.dump(result, f, indent=1)
+    print("%s: first image %.1f s, peak memory per rank %s MiB" % (
+        a.view, result["first_image_s"], ", ".join("%.0f" % m for m in result["peak_memory_mib"])))
+
+
+main()
