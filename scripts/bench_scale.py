@@ -11,7 +11,10 @@ per rank, ghosts, element radii) through paraviz.md.show_atoms, coloured by type
 the root, wall time around each Render():
 
   first_image_s  from the reader's creation to the end of the first Render (the read, the ghost
-                 exchange, the first frame; for the stock view also its redistribution)
+                 exchange, the first frame; for the stock view also its redistribution);
+                 of it read_s: the reader's update alone, show_s: md.show_atoms (Show, the
+                 representation type, the colours), reset_camera_s: ResetCamera (the bounds),
+                 first_render_s: the first Render (the view's update and the frame)
   orbit          FRAMES frames, the camera turned 3 degrees about the view up between frames
   zoom           FRAMES frames looking down -z at the centre of the first box through a 5-degree
                  view, 1/4 of that box wide at its top: the other boxes of a Px x Py x 1 grid
@@ -99,16 +102,24 @@ def main():
 
     t0 = time.time()
     reader = md.open_atoms(a.data)
+    md.set_reader_radii(reader)
+    reader.UpdatePipeline()  # the read: index, parse, partition, ghosts (every rank)
+    read_s = time.time() - t0
     view = paraviz.CreateParaVizRenderView() if plugin_view else simple.CreateView("RenderView")
     view.ViewSize = [width, height]
     view.OrientationAxesVisibility = 0
     view.UseColorPaletteForBackground = 0
     view.Background = [1, 1, 1]
+    t1 = time.time()
     md.show_atoms(reader, view, representation="ParaViz Spheres" if plugin_view
                   else "Point Gaussian")
+    t2 = time.time()
     simple.ResetCamera(view)
+    t3 = time.time()
     simple.Render(view)
-    result = {"view": a.view, "first_image_s": time.time() - t0, "width": width,
+    result = {"view": a.view, "first_image_s": time.time() - t0, "read_s": read_s,
+              "show_s": t2 - t1, "reset_camera_s": t3 - t2, "first_render_s": time.time() - t3,
+              "width": width,
               "height": height, "frames": a.frames}
     info = reader.GetDataInformation()
     result["points_with_ghosts"] = info.GetNumberOfPoints()
