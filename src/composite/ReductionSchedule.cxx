@@ -70,6 +70,28 @@ bool ScheduleAxis(const std::vector<int>& members, int self, int axis,
   return false;
 }
 
+/**
+ * The members of one axis of the reduction, in axis order: memberAt(n) for n = 0 .. count-1,
+ * the ones that are not -1 (no active box there). `self`: the position of `box` among them,
+ * -1 when it is not one.
+ */
+template <typename MemberAt>
+std::vector<int> AxisMembers(int count, MemberAt memberAt, int box, int& self)
+{
+  std::vector<int> members;
+  self = -1;
+  for (int n = 0; n < count; ++n)
+  {
+    const int member = memberAt(n);
+    if (member >= 0)
+    {
+      self = member == box ? static_cast<int>(members.size()) : self;
+      members.push_back(member);
+    }
+  }
+  return members;
+}
+
 } // namespace
 
 std::vector<ReductionStep> ReductionSchedule(const std::array<int, 3>& dims, int box,
@@ -82,65 +104,33 @@ std::vector<ReductionStep> ReductionSchedule(const std::array<int, 3>& dims, int
   {
     return steps;
   }
-  const int i = box % dims[0];
   const int j = (box / dims[0]) % dims[1];
   const int k = box / (dims[0] * dims[1]);
 
   // x: the active boxes of row (j,k).
-  std::vector<int> members;
   int self = -1;
-  for (int ii = 0; ii < dims[0]; ++ii)
-  {
-    const int b = BoxIndexOf(dims, ii, j, k);
-    if (IsActive(active, b))
+  std::vector<int> members = AxisMembers(
+    dims[0],
+    [&](int ii)
     {
-      if (ii == i)
-      {
-        self = static_cast<int>(members.size());
-      }
-      members.push_back(b);
-    }
-  }
+      const int b = BoxIndexOf(dims, ii, j, k);
+      return IsActive(active, b) ? b : -1;
+    },
+    box, self);
   if (ScheduleAxis(members, self, 0, steps))
   {
     return steps;
   }
-
   // y: the non-empty rows of plane k, each through its representative (this box is one).
-  members.clear();
-  self = -1;
-  for (int jj = 0; jj < dims[1]; ++jj)
-  {
-    const int rep = RowRepresentative(dims, active, jj, k);
-    if (rep >= 0)
-    {
-      if (rep == box)
-      {
-        self = static_cast<int>(members.size());
-      }
-      members.push_back(rep);
-    }
-  }
+  members = AxisMembers(
+    dims[1], [&](int jj) { return RowRepresentative(dims, active, jj, k); }, box, self);
   if (ScheduleAxis(members, self, 1, steps))
   {
     return steps;
   }
-
   // z: the non-empty planes.
-  members.clear();
-  self = -1;
-  for (int kk = 0; kk < dims[2]; ++kk)
-  {
-    const int rep = PlaneRepresentative(dims, active, kk);
-    if (rep >= 0)
-    {
-      if (rep == box)
-      {
-        self = static_cast<int>(members.size());
-      }
-      members.push_back(rep);
-    }
-  }
+  members = AxisMembers(
+    dims[2], [&](int kk) { return PlaneRepresentative(dims, active, kk); }, box, self);
   ScheduleAxis(members, self, 2, steps);
   return steps;
 }
