@@ -75,19 +75,29 @@ const char* StatisticTypeName(StatisticType t)
   return NameIn(names, t, "text");
 }
 
+std::size_t FrameRecord::IndexOf(Statistic key) const
+{
+  std::size_t i = 0;
+  while (i < this->Items.size() && this->Items[i].Key != key)
+  {
+    ++i;
+  }
+  return i;
+}
+
 FrameRecord& FrameRecord::Set(Statistic key, std::string value)
 {
   std::replace_if(
     value.begin(), value.end(), [](char c) { return c == '\n' || c == '\r' || c == '\t'; }, ' ');
-  for (Entry& entry : this->Items)
+  const std::size_t i = this->IndexOf(key);
+  if (i < this->Items.size())
   {
-    if (entry.Key == key)
-    {
-      entry.Value = std::move(value);
-      return *this;
-    }
+    this->Items[i].Value = std::move(value);
   }
-  this->Items.push_back({ key, std::move(value) });
+  else
+  {
+    this->Items.push_back({ key, std::move(value) });
+  }
   return *this;
 }
 
@@ -112,20 +122,13 @@ FrameRecord& FrameRecord::Add(const FrameRecord& other)
 
 bool FrameRecord::Has(Statistic key) const
 {
-  return std::any_of(this->Items.begin(), this->Items.end(),
-                     [key](const Entry& entry) { return entry.Key == key; });
+  return this->IndexOf(key) < this->Items.size();
 }
 
 std::string FrameRecord::Get(Statistic key) const
 {
-  for (const Entry& entry : this->Items)
-  {
-    if (entry.Key == key)
-    {
-      return entry.Value;
-    }
-  }
-  return std::string();
+  const std::size_t i = this->IndexOf(key);
+  return i < this->Items.size() ? this->Items[i].Value : std::string();
 }
 
 std::string FrameRecord::Write(char separator) const

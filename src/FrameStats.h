@@ -139,6 +139,8 @@ public:
   std::string Lines() const { return this->Write('\n'); }
 
 private:
+  /// The position of `key`'s entry in Items; Items.size() when it is not set.
+  std::size_t IndexOf(Statistic key) const;
   std::string Write(char separator) const;
   std::vector<Entry> Items;
 };
