@@ -334,6 +334,13 @@ void vtkParaVizSphereImpostorMapper::SetClipUniforms(vtkShaderProgram* program,
 }
 
 //------------------------------------------------------------------------------
+void vtkParaVizSphereImpostorMapper::BuildBufferObjects(vtkRenderer* ren, vtkActor* act)
+{
+  ++this->BufferBuilds;
+  this->Superclass::BuildBufferObjects(ren, act);
+}
+
+//------------------------------------------------------------------------------
 void vtkParaVizSphereImpostorMapper::RenderPieceDraw(vtkRenderer* ren, vtkActor* act)
 {
   if (!this->Subset)

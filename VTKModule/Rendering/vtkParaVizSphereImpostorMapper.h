@@ -44,6 +44,8 @@ public:
   bool BuiltWithoutSpecular = false;
   /// The spheres (point indices) the next Render draws; nullptr: all of them.
   const std::vector<std::uint32_t>* Subset = nullptr;
+  /// How many times the buffers (positions, radii, mapped colours) were built.
+  int BufferBuilds = 0;
 
   void ReleaseGraphicsResources(vtkWindow* window) override;
 
@@ -83,6 +85,9 @@ protected:
    * same floats.
    */
   void SetClipUniforms(vtkShaderProgram* program, vtkMatrix4x4* localToView);
+
+  /// vtkOpenGLSphereMapper's, counted in BufferBuilds.
+  void BuildBufferObjects(vtkRenderer* ren, vtkActor* act) override;
 
   /// All points (vtkOpenGLSphereMapper's glDrawArrays), or only Subset's, as indexed points.
   void RenderPieceDraw(vtkRenderer* ren, vtkActor* act) override;

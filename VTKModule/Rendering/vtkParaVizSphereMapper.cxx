@@ -74,6 +74,8 @@ public:
   vtkSmartPointer<vtkPolyData> Local;
   std::array<double, 3> LocalOrigin{ { 0, 0, 0 } };
   vtkTimeStamp LocalTime;
+  /// When Render last copied this mapper's colouring to Impostors.
+  vtkTimeStamp CopyTime;
 
   /// Occlusion culling (see DrawCulled): the spheres the last render found not hidden, for the
   /// polydata LikelyFor at LikelyTime; the viewport's depth.
@@ -690,6 +692,12 @@ vtkIdType vtkParaVizSphereMapper::GetNumberOfSpheres() const
 }
 
 //------------------------------------------------------------------------------
+int vtkParaVizSphereMapper::GetNumberOfBufferBuilds() const
+{
+  return this->Internals->Impostors->BufferBuilds;
+}
+
+//------------------------------------------------------------------------------
 void vtkParaVizSphereMapper::Render(vtkRenderer* ren, vtkActor* act)
 {
   vtkPolyData* prepared = this->Prepare();
@@ -703,10 +711,18 @@ void vtkParaVizSphereMapper::Render(vtkRenderer* ren, vtkActor* act)
   const std::array<double, 3> origin = paraviz::LocalOriginOf(ren->GetActiveCamera(), act, this);
   vtkPolyData* drawn = I.Localize(origin);
   // Colouring (lookup table, scalar visibility, colour array, scalar mode, ...) and clipping
-  // planes as ParaView set them on this mapper.
-  impostors->vtkMapper::ShallowCopy(this);
-  // One colour per sphere (per point): vtkOpenGLSphereMapper has no colour-texture path.
-  impostors->SetInterpolateScalarsBeforeMapping(0);
+  // planes as ParaView set them on this mapper, copied only when this mapper (or its table)
+  // changed: the copy sets InterpolateScalarsBeforeMapping back to ParaView's 1 and the line
+  // below to 0, and every such change makes the impostors rebuild their buffers and map all
+  // the scalars again (through a categorical table, a vtkVariant comparison per annotation per
+  // sphere), which at millions of spheres took more of a frame than drawing it.
+  if (I.CopyTime.GetMTime() < this->GetMTime())
+  {
+    impostors->vtkMapper::ShallowCopy(this);
+    // One colour per sphere (per point): vtkOpenGLSphereMapper has no colour-texture path.
+    impostors->SetInterpolateScalarsBeforeMapping(0);
+    I.CopyTime.Modified();
+  }
   if (impostors->GetInputDataObject(0, 0) != drawn)
   {
     impostors->SetInputDataObject(drawn);

@@ -123,6 +123,13 @@ public:
   vtkIdType GetNumberOfSpheres() const;
 
   /**
+   * How many times the sphere buffers (positions, radii and the colours mapped through the
+   * lookup table) have been built: once per change of the data, the colouring or the local
+   * origin, not once per frame.
+   */
+  int GetNumberOfBufferBuilds() const;
+
+  /**
    * Largest radius of the current input (0 when there is nothing to draw or the radii were
    * refused). Prepares the input (merge, radius check) if it changed.
    */

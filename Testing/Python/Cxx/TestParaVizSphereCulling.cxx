@@ -13,10 +13,11 @@
 // must equal the image with it off (0 differing pixels: a sphere left out fails the depth test
 // at every pixel, so only the order of exactly equal depths could change the result, and there
 // are none in a jittered system). The outside camera must draw fewer than half of the spheres.
-// Auto culls exactly when the renderer is llvmpipe. Translucent spheres are drawn without
-// culling (all drawn). Specular: 0 leaves the specular terms out of the shader; turning it on
-// must change the image and turning it off again must give back the first image exactly. Needs
-// an X display (GLX).
+// Camera-only frames must not rebuild the sphere buffers (nor map the colours again); a
+// change of the table or of the colouring must. Auto culls exactly when the renderer is llvmpipe.
+// Translucent spheres are drawn without culling (all drawn). Specular: 0 leaves the specular terms
+// out of the shader; turning it on must change the image and turning it off again must give back
+// the first image exactly. Needs an X display (GLX).
 #include "vtkParaVizSphereMapper.h"
 
 #include <vtkActor.h>
@@ -262,6 +263,30 @@ int main(int argc, char* argv[])
   Check(resized, "culling gives the same image after a resize and in a part viewport");
   ren->SetViewport(0, 0, 1, 1);
   win->SetSize(Width, Height);
+  // Frames that change only the camera build the buffers once (colours mapped once), with the
+  // mapper set up as ParaView sets it (InterpolateScalarsBeforeMapping on); a change of the
+  // table or of the colouring still reaches the image.
+  mapper->InterpolateScalarsBeforeMappingOn();
+  const std::vector<unsigned char> before = Capture(win);
+  const int builds = mapper->GetNumberOfBufferBuilds();
+  for (int f = 0; f < 3; ++f)
+  {
+    cam->Azimuth(5);
+    ren->ResetCameraClippingRange();
+    Capture(win);
+  }
+  cam->Azimuth(-15);
+  ren->ResetCameraClippingRange();
+  Check(Capture(win) == before && mapper->GetNumberOfBufferBuilds() == builds,
+        "camera-only frames build the buffers once (not once per frame)");
+  lut->SetTableValue(0, 0.1, 0.9, 0.2);
+  const std::vector<unsigned char> recoloured = Capture(win);
+  mapper->ScalarVisibilityOff();
+  const std::vector<unsigned char> plainColour = Capture(win);
+  mapper->ScalarVisibilityOn();
+  Check(Differing(before, recoloured) > 100 && Differing(recoloured, plainColour) > 100 &&
+          mapper->GetNumberOfBufferBuilds() == builds + 2,
+        "a table change and a colouring change each rebuild the buffers once");
   // Auto (the default) culls with llvmpipe, the renderer of these tests.
   mapper->SetOcclusionCulling(vtkParaVizSphereMapper::CullingAuto);
   Capture(win);
