@@ -568,6 +568,49 @@ void CheckBytesRead(vtkMultiProcessController* c, const std::string& prefix)
   }
 }
 
+/// Counts a reader's executions (its EndEvents).
+struct ExecutionCounter
+{
+  int Count = 0;
+  void Executed() { ++this->Count; }
+};
+
+/**
+ * A re-execution for the same step (an update without a time step, then one at that step's time,
+ * as a script's UpdatePipeline() before Show makes) hands out the last read: the reader executes
+ * again but reads nothing (StepsRead unchanged) and gives the same atoms; another step, a changed
+ * setting or a changed file read again.
+ */
+void CheckSameStepReadOnce(vtkMultiProcessController* c, const std::string& prefix)
+{
+  const int atoms = 4000;
+  const std::string name = prefix + "again.dump";
+  WriteFile(c, name, BigDump(atoms, 2));
+  vtkNew<vtkParaVizLAMMPSReader> reader;
+  reader->SetFileName(name.c_str());
+  ExecutionCounter runs;
+  reader->AddObserver(vtkCommand::EndEvent, &runs, &ExecutionCounter::Executed);
+  auto points = [&](double time)
+  { return SumAll(c, ReadParallel(reader.Get(), c, time)->GetNumberOfPoints()); };
+  const long long first = points(-1); // no time step in the request
+  const long long again = points(0.0);
+  PVT_CHECK(runs.Count == 2 && reader->GetStepsRead() == 1 && first == atoms && again == atoms,
+            "same step: " << runs.Count << " executions (expected 2), " << reader->GetStepsRead()
+                          << " steps read (expected 1), " << first << " and " << again
+                          << " atoms (expected " << atoms << ")");
+  const long long next = points(10.0);
+  reader->SetRadiusScale(2.0);
+  const long long scaled = points(10.0);
+  WriteFile(c, name, BigDump(atoms / 2, 2));
+  reader->Modified(); // ParaView's Reload Files
+  const long long rewritten = points(10.0);
+  PVT_CHECK(
+    reader->GetStepsRead() == 4 && next == atoms && scaled == atoms && rewritten == atoms / 2,
+    "another step, a setting, a rewritten file: " << reader->GetStepsRead()
+                                                  << " steps read (expected 4), atoms " << next
+                                                  << ", " << scaled << ", " << rewritten);
+}
+
 /**
  * The index from the ranks' scans (docs/data.md, "Index"): at any rank count a plain text dump is
  * indexed from the ranks' scans of their byte ranges (GetIndexedFromScan), for LF and CRLF
@@ -1600,6 +1643,7 @@ int main(int argc, char* argv[])
   CheckDroppedAtomsWarnOnce(c, prefix);
   // 11. Bytes read: one index, each step's byte range read about once.
   CheckBytesRead(c, prefix);
+  CheckSameStepReadOnce(c, prefix);
   CheckParallelIndex(c, prefix);
   // 12. Radii: the maps, the columns, the table, the scale, the ghost width; refusals.
   CheckLAMMPSRadii(c, prefix);

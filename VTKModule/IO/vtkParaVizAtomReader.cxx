@@ -253,6 +253,13 @@ bool FinishRead(vtkPolyData* local, const double* domain, const double* cell,
 
 struct vtkParaVizAtomReader::vtkInternals : public paraviz::SharedAtomIndex
 {
+  /// The last successful read (a shallow copy of the output: the same arrays) and what it was
+  /// read for: the reader's MTime (file name and every setting), the step and the pieces.
+  vtkSmartPointer<vtkPolyData> Last;
+  vtkMTimeType LastMTime = 0;
+  size_t LastStep = 0;
+  int LastPiece = -1;
+  int LastPieces = 0;
 };
 
 namespace
@@ -445,6 +452,7 @@ int vtkParaVizAtomReader::RequestInformation(vtkInformation*, vtkInformationVect
   }
   if (changed)
   {
+    in.Last = nullptr; // the file changed on disk: its steps are read anew
     this->BytesReadForIndex += bytes;
     in.Times.clear();
     for (const auto& step : in.Steps)
@@ -498,6 +506,20 @@ int vtkParaVizAtomReader::RequestData(vtkInformation*, vtkInformationVector**,
     return EmptyAfterFailure(output, radiusError);
   }
   const PieceRequest request = GetPieceRequest(outInfo, this->Controller);
+  // The executive runs a reader again when only the request's form changed (an update without
+  // a time step, then the view's update at that step's time: a script's UpdatePipeline() before
+  // Show). Nothing the output depends on changed, so the last read is handed out again, when
+  // every rank has it (the read is collective).
+  const bool same = in.Last && in.LastMTime == this->GetMTime() && in.LastStep == step &&
+    in.LastPiece == request.Piece && in.LastPieces == request.NumberOfPieces;
+  if (request.Parallel ? paraviz::mpiutil::AllTrue(same, request.Controller) : same)
+  {
+    output->ShallowCopy(in.Last);
+    output->GetInformation()->Set(vtkDataObject::DATA_TIME_STEP(), in.Times[step]);
+    return 1;
+  }
+  in.Last = nullptr; // its arrays go before the new ones are read
+  ++this->StepsRead;
   long long first = 0;
   long long last = 0;
   request.Share(*layout.AtomLines, first, last);
@@ -588,6 +610,12 @@ int vtkParaVizAtomReader::RequestData(vtkInformation*, vtkInformationVector**,
     output->GetPointData()->SetActiveScalars("type");
   }
   output->GetInformation()->Set(vtkDataObject::DATA_TIME_STEP(), in.Times[step]);
+  in.Last = vtkSmartPointer<vtkPolyData>::New();
+  in.Last->ShallowCopy(output);
+  in.LastMTime = this->GetMTime();
+  in.LastStep = step;
+  in.LastPiece = request.Piece;
+  in.LastPieces = request.NumberOfPieces;
   return 1;
 }
 

@@ -125,6 +125,12 @@ public:
   vtkGetMacro(StepBytes, vtkTypeInt64);
   ///@}
 
+  /// Steps read from the file since the reader was made. A re-execution for the step, pieces
+  /// and settings of the last successful read (the executive runs the reader again when only
+  /// the form of the request changed, e.g. an update without a time step and then one at that
+  /// step's time) hands out that read again and does not count.
+  vtkGetMacro(StepsRead, vtkTypeInt64);
+
   /// Whether the last index was made from the ranks' scans of their byte ranges of the file (a
   /// plain text LAMMPS dump whose lines fit its headers; on one rank, one range) rather than by
   /// the serial pass that reads every line (gzip, XYZ, damaged files).
@@ -155,6 +161,7 @@ protected:
   vtkTypeInt64 BytesReadForIndex = 0; ///< this rank's bytes read to index the file
   vtkTypeInt64 BytesReadForStep = 0;  ///< this rank's bytes read for the last step
   vtkTypeInt64 StepBytes = 0;         ///< the last step's size in the file
+  vtkTypeInt64 StepsRead = 0;         ///< steps read from the file (not handed out again)
 
 private:
   vtkParaVizAtomReader(const vtkParaVizAtomReader&) = delete;
