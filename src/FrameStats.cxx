@@ -55,6 +55,7 @@ const std::vector<StatisticKey>& StatisticKeys()
     { Statistic::AtomsMax, "atoms_max", StatisticType::Integer },
     { Statistic::RenderMeanSeconds, "render_mean_s", StatisticType::Seconds },
     { Statistic::Blend, "blend", StatisticType::Integer },
+    { Statistic::SpheresDrawn, "spheres_drawn", StatisticType::Integer },
     { Statistic::InputError, "input_error", StatisticType::Text },
     { Statistic::Reason, "reason", StatisticType::Text },
   };
@@ -166,6 +167,7 @@ void FrameStats::ResetCompositor()
   fresh.GhostAtoms = this->GhostAtoms;
   fresh.GhostExchangeSeconds = this->GhostExchangeSeconds;
   fresh.Atoms = this->Atoms;
+  fresh.SpheresDrawn = this->SpheresDrawn;
   *this = fresh;
 }
 
@@ -199,7 +201,8 @@ void FrameStats::WriteDetails(FrameRecord& line) const
     .Add(Statistic::Rendered, this->Rendered)
     .Add(Statistic::GhostAtoms, this->GhostAtoms)
     .Add(Statistic::GhostExchangeSeconds, this->GhostExchangeSeconds)
-    .Add(Statistic::Atoms, this->Atoms);
+    .Add(Statistic::Atoms, this->Atoms)
+    .Add(Statistic::SpheresDrawn, this->SpheresDrawn);
 }
 
 void GlobalFrameStats::Write(FrameRecord& line) const
@@ -231,7 +234,8 @@ void GlobalFrameStats::WriteDetails(FrameRecord& line) const
     .Add(Statistic::GhostExchangeSeconds, this->GhostExchangeSecondsMax)
     .Add(Statistic::Atoms, this->AtomsTotal)
     .Add(Statistic::AtomsMax, this->AtomsMax)
-    .Add(Statistic::RenderMeanSeconds, this->RenderSecondsMean);
+    .Add(Statistic::RenderMeanSeconds, this->RenderSecondsMean)
+    .Add(Statistic::SpheresDrawn, this->SpheresDrawnTotal);
 }
 
 std::string GlobalFrameStats::ToString() const
@@ -248,7 +252,7 @@ namespace
 /// the first NumberOfMaxima are reduced by max, the rest by sum. Counts travel as doubles
 /// (exact below 2^53).
 constexpr int NumberOfMaxima = 9;
-constexpr int NumberOfValues = 22;
+constexpr int NumberOfValues = 23;
 
 std::vector<double> Pack(const FrameStats& s)
 {
@@ -273,7 +277,8 @@ std::vector<double> Pack(const FrameStats& s)
            static_cast<double>(s.GhostAtoms),
            static_cast<double>(s.Rendered),
            static_cast<double>(s.Atoms),
-           s.RenderSeconds };
+           s.RenderSeconds,
+           static_cast<double>(s.SpheresDrawn) };
 }
 } // namespace
 
@@ -324,6 +329,7 @@ GlobalFrameStats ReduceFrameStats(MPI_Comm comm, const FrameStats& local, int ro
   g.RenderedRanks = static_cast<int>(count(v[19]));
   g.AtomsTotal = count(v[20]);
   g.RenderSecondsMean = v[21] / ranks;
+  g.SpheresDrawnTotal = count(v[22]);
   g.BytesSentMax = count(bytesMax[0]);
   g.BytesReceivedMax = count(bytesMax[1]);
   g.Exchange = local.Exchange;

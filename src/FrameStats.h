@@ -65,8 +65,10 @@ enum class Statistic
   AtomsMax,             ///< the largest FrameStats::Atoms of a rank (reduced line)
   RenderMeanSeconds,    ///< FrameStats::RenderSeconds averaged over the ranks (reduced line)
   Blend,                ///< 1: a translucent frame, blended by "over" (SubImage::Blend); 0: opaque
-  InputError,           ///< why a reader's step is empty (its error); free text
-  Reason                ///< why the view fell back to IceT; free text
+  SpheresDrawn, ///< FrameStats::SpheresDrawn: spheres drawn after occlusion culling (per rank /
+                ///< total over ranks)
+  InputError,   ///< why a reader's step is empty (its error); free text
+  Reason        ///< why the view fell back to IceT; free text
   // The text keys come last: each runs up to the next text key or the end of the line.
 };
 
@@ -183,6 +185,9 @@ struct FrameStats
   /// Filled in by the caller: the atoms this rank draws, ghost copies not counted (the load of
   /// the rank: atoms_max over atoms / ranks is the imbalance of the decomposition).
   std::uint64_t Atoms = 0;
+  /// Filled in by the caller: the spheres this rank's sphere mappers drew this frame, after
+  /// occlusion culling (ghost copies included; 0 for other representations).
+  std::uint64_t SpheresDrawn = 0;
 
   void Reset() { *this = FrameStats(); }
   /**
@@ -197,8 +202,8 @@ struct FrameStats
   /// messages, pixels_merged and visibility_rank (this rank's numbers).
   void Write(FrameRecord& line) const;
   /// Appends exchange, mask_bytes, masks_sent, pixels_sent, final_bytes_received, span_s,
-  /// capture_s, pixels_read, culled, rendered, ghost_atoms, ghost_exchange_s and atoms (this
-  /// rank's numbers).
+  /// capture_s, pixels_read, culled, rendered, ghost_atoms, ghost_exchange_s, atoms and
+  /// spheres_drawn (this rank's numbers).
   void WriteDetails(FrameRecord& line) const;
 };
 
@@ -231,13 +236,15 @@ struct GlobalFrameStats
   std::uint64_t AtomsTotal = 0;
   std::uint64_t AtomsMax = 0;
   double RenderSecondsMean = 0;
+  std::uint64_t SpheresDrawnTotal = 0;
 
   /// Appends render_s, composite_s, exchange_s, merge_s (maxima over the ranks), bytes_sent,
   /// bytes_received, messages, pixels_merged (totals over the ranks).
   void Write(FrameRecord& line) const;
   /// Appends exchange, mask_bytes, masks_sent, pixels_sent (totals), final_bytes_received,
   /// span_s, capture_s (maxima), pixels_read, culled, rendered, ghost_atoms (totals),
-  /// ghost_exchange_s (maximum), atoms (total), atoms_max and render_mean_s.
+  /// ghost_exchange_s (maximum), atoms (total), atoms_max, render_mean_s and spheres_drawn
+  /// (total).
   void WriteDetails(FrameRecord& line) const;
 
   /// "ranks=..." then what Write() appends: one line for logs.

@@ -75,6 +75,7 @@ STATISTICS_KEYS = (
     ("atoms_max", "integer"),
     ("render_mean_s", "seconds"),
     ("blend", "integer"),
+    ("spheres_drawn", "integer"),
     ("input_error", "text"),
     ("reason", "text"),
 )
@@ -174,7 +175,8 @@ def GetFrameStatistics(view):
     sync_s, display_s, view_render_s: the root's), pixels_read, culled and rendered (totals),
     layout (the boxes: '2x2x1', '2x2x1-cell' for a tilted cell, 'bisection'), atoms (drawn,
     ghosts not counted: total), atoms_max (the busiest rank's) and render_mean_s (render_s
-    averaged over the ranks).
+    averaged over the ranks), spheres_drawn (ParaViz Spheres drawn after occlusion culling,
+    ghost copies included: total).
     In client-server mode they come from the render-server root."""
     return ParseStatistics(GetFrameStatisticsString(view))
 

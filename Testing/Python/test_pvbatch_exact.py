@@ -31,7 +31,8 @@ pixels along one crossing at 8 ranks, an eye inside a box, larger radii: two sph
 their rims, so 3 of the 5 lie more than 2 footprints apart in depth). Every other pixel must be
 equal: a wrong sphere over an area, a hole or a seam is not a tie.
 Also checked: remote rendering happened, compositor=ParaViz with the metadata partition,
-ghost_atoms equals the ghosts the partition made (all ranks) and ghost_exchange_s stays the same
+ghost_atoms equals the ghosts the partition made (all ranks), spheres_drawn lies between 1 and the
+atoms plus their ghosts (occlusion culling may leave some out), ghost_exchange_s stays the same
 in every frame (camera moves never re-execute the pipeline; in pvbatch also the partition's
 output MTime), and a radius change re-executes the partition (new ghosts) and stays exact.
 """
@@ -149,6 +150,11 @@ def check_cameras(view, ref_view, ghosts, label, cameras, atoms, failures):
             want = {"compositor": mode, "ghost_atoms": ghosts}
             if mode != "IceT":
                 want["partition"] = "metadata"
+                # ParaViz Spheres after occlusion culling: some, and no more than there are.
+                drawn = stats.get("spheres_drawn", -1)
+                if not 0 < drawn <= len(atoms) + ghosts:
+                    failures.append("%s: spheres_drawn=%s, expected 1..%d (atoms and ghosts)"
+                                    % (name, drawn, len(atoms) + ghosts))
             for k, w in want.items():
                 if stats.get(k) != w:
                     failures.append("%s: %s=%s, expected %s" % (name, k, stats.get(k), w))

@@ -11,7 +11,7 @@ serial render of the same atoms (all on rank 0, IceT), with the parity test's th
   image is exact;
 - "far": a camera far away, the data a small part of the image: every rank reads back only
   its projected rectangle (pixels_read well under N x width x height), every rank draws
-  (rendered = N), the image is exact;
+  (rendered = N), the image is exact; spheres_drawn is 0 (Point Gaussian, not ParaViz Spheres);
 - Exchange = Swap with OcclusionMasks on (and Auto): the image is exact and the statistics say
   which exchange ran and how many mask bytes travelled;
 - "paste": with FXAA on, the far camera's image pasted only in its non-empty rectangle and
@@ -83,6 +83,9 @@ if stats.get("culled") != 0:
     failures.append("far: %s ranks culled, expected none" % stats.get("culled"))
 if stats.get("rendered") != N:
     failures.append("far: %s ranks drew a prop, expected %d" % (stats.get("rendered"), N))
+if stats.get("spheres_drawn") != 0:
+    failures.append("far: spheres_drawn=%s with Point Gaussian, expected 0 (ParaViz Spheres only)"
+                    % stats.get("spheres_drawn"))
 if not 0 < stats.get("pixels_read", 0) < 0.25 * N * PIXELS:
     failures.append("far: %s pixels read of %d: not the projected rectangles"
                     % (stats.get("pixels_read"), N * PIXELS))

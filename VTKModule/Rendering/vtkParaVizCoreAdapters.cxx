@@ -3,6 +3,7 @@
 
 #include "LocalOrigin.h"
 #include "vtkParaVizMetadata.h"
+#include "vtkParaVizSphereMapper.h"
 
 #include <vtkActor.h>
 #include <vtkCamera.h>
@@ -466,6 +467,28 @@ void AddGhostStatistics(vtkDataObject* data, GhostStatistics& total, std::set<vo
     });
 }
 } // namespace
+
+std::uint64_t SpheresDrawnSince(vtkRenderer* renderer, vtkMTimeType since)
+{
+  std::uint64_t drawn = 0;
+  vtkPropCollection* props = renderer ? renderer->GetViewProps() : nullptr;
+  vtkCollectionSimpleIterator pit;
+  if (props)
+  {
+    props->InitTraversal(pit);
+  }
+  while (vtkProp* prop = props ? props->GetNextProp(pit) : nullptr)
+  {
+    auto* actor = vtkActor::SafeDownCast(prop);
+    auto* spheres = vtkParaVizSphereMapper::SafeDownCast(
+      actor && actor->GetVisibility() ? actor->GetMapper() : nullptr);
+    if (spheres && spheres->GetLastRenderTime() > since)
+    {
+      drawn += static_cast<std::uint64_t>(spheres->GetNumberOfDrawnSpheres());
+    }
+  }
+  return drawn;
+}
 
 GhostStatistics GhostStatisticsOf(vtkRenderer* renderer)
 {

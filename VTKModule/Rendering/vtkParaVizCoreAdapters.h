@@ -125,6 +125,14 @@ GhostStatistics GhostStatisticsOf(vtkRenderer* renderer);
 GhostStatistics GhostStatisticsOf(const std::vector<vtkDataObject*>& data);
 
 /**
+ * The spheres that the ParaViz Spheres mappers (vtkParaVizSphereMapper) of the renderer's visible
+ * actors drew after occlusion culling, counting only the mappers whose last render came after
+ * `since` (a vtkTimeStamp value taken when the frame started; a mapper culled with its actor
+ * drew nothing this frame).
+ */
+std::uint64_t SpheresDrawnSince(vtkRenderer* renderer, vtkMTimeType since);
+
+/**
  * Whether the renderer's last frame drew translucent geometry on this rank: a visible prop of
  * its view props with HasTranslucentPolygonalGeometry() (an opacity below 1, colours with alpha
  * below 1, ...). Such a frame leaves premultiplied colour + alpha over the transparent

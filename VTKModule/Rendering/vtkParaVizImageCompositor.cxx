@@ -313,6 +313,7 @@ void vtkParaVizImageCompositor::HandleStartRender()
   this->Internals->UseFXAA = this->Renderer && this->Renderer->GetUseFXAA();
   this->Superclass::HandleStartRender();
   this->RenderStart = MPI_Wtime();
+  this->Internals->RenderStamp.Modified();
 }
 
 //------------------------------------------------------------------------------
@@ -525,6 +526,7 @@ bool vtkParaVizImageCompositor::Composite(const paraviz::Viewpoint& viewpoint, d
   stats.GhostAtoms = ghosts.Atoms;
   stats.GhostExchangeSeconds = ghosts.ExchangeSeconds;
   stats.Atoms = ghosts.Points > ghosts.Atoms ? ghosts.Points - ghosts.Atoms : 0;
+  stats.SpheresDrawn = paraviz::SpheresDrawnSince(this->Renderer, internals.RenderStamp);
   if (this->BarrierBeforeCompositing)
   {
     const double t0 = MPI_Wtime();

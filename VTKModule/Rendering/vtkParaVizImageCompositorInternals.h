@@ -18,6 +18,7 @@
 #include <vtkNew.h>
 #include <vtkOpenGLFXAAFilter.h>
 #include <vtkSmartPointer.h>
+#include <vtkTimeStamp.h>
 #include <vtkUnsignedCharArray.h>
 
 #include <mpi.h>
@@ -106,6 +107,8 @@ public:
   bool UseFXAA = false;
   vtkSmartPointer<vtkParaVizFXAAFilter> FXAAFilter;
   std::vector<paraviz::PixelRectangle> Bands; ///< the paste's FXAA boxes (kept between frames)
+  /// Taken when the frame's rendering started (the sphere mappers that drew after it count).
+  vtkTimeStamp RenderStamp;
 
   ~vtkInternals()
   {

@@ -74,8 +74,9 @@ public:
   vtkSmartPointer<vtkPolyData> Local;
   std::array<double, 3> LocalOrigin{ { 0, 0, 0 } };
   vtkTimeStamp LocalTime;
-  /// When Render last copied this mapper's colouring to Impostors.
+  /// When Render last copied this mapper's colouring to Impostors; when it last drew.
   vtkTimeStamp CopyTime;
+  vtkTimeStamp RenderTime;
 
   /// Occlusion culling (see DrawCulled): the spheres the last render found not hidden, for the
   /// polydata LikelyFor at LikelyTime; the viewport's depth.
@@ -698,6 +699,12 @@ int vtkParaVizSphereMapper::GetNumberOfBufferBuilds() const
 }
 
 //------------------------------------------------------------------------------
+vtkMTimeType vtkParaVizSphereMapper::GetLastRenderTime() const
+{
+  return this->Internals->RenderTime.GetMTime();
+}
+
+//------------------------------------------------------------------------------
 void vtkParaVizSphereMapper::Render(vtkRenderer* ren, vtkActor* act)
 {
   vtkPolyData* prepared = this->Prepare();
@@ -739,6 +746,7 @@ void vtkParaVizSphereMapper::Render(vtkRenderer* ren, vtkActor* act)
     impostors->Render(ren, act);
     I.Drawn = I.Spheres = drawn->GetNumberOfPoints();
   }
+  I.RenderTime.Modified();
 }
 
 //------------------------------------------------------------------------------

@@ -129,6 +129,10 @@ public:
    */
   int GetNumberOfBufferBuilds() const;
 
+  /// When Render last drew (a vtkTimeStamp's value, 0 before the first render): a frame's
+  /// statistics count GetNumberOfDrawnSpheres() only for the mappers that drew in that frame.
+  vtkMTimeType GetLastRenderTime() const;
+
   /**
    * Largest radius of the current input (0 when there is nothing to draw or the radii were
    * refused). Prepares the input (merge, radius check) if it changed.
