@@ -468,9 +468,12 @@ void AddGhostStatistics(vtkDataObject* data, GhostStatistics& total, std::set<vo
 }
 } // namespace
 
-std::uint64_t SpheresDrawnSince(vtkRenderer* renderer, vtkMTimeType since)
+namespace
 {
-  std::uint64_t drawn = 0;
+/// The mappers of the renderer's visible actors, in the order of its view props.
+std::vector<vtkMapper*> VisibleActorMappers(vtkRenderer* renderer)
+{
+  std::vector<vtkMapper*> mappers;
   vtkPropCollection* props = renderer ? renderer->GetViewProps() : nullptr;
   vtkCollectionSimpleIterator pit;
   if (props)
@@ -480,8 +483,21 @@ std::uint64_t SpheresDrawnSince(vtkRenderer* renderer, vtkMTimeType since)
   while (vtkProp* prop = props ? props->GetNextProp(pit) : nullptr)
   {
     auto* actor = vtkActor::SafeDownCast(prop);
-    auto* spheres = vtkParaVizSphereMapper::SafeDownCast(
-      actor && actor->GetVisibility() ? actor->GetMapper() : nullptr);
+    if (vtkMapper* mapper = actor && actor->GetVisibility() ? actor->GetMapper() : nullptr)
+    {
+      mappers.push_back(mapper);
+    }
+  }
+  return mappers;
+}
+} // namespace
+
+std::uint64_t SpheresDrawnSince(vtkRenderer* renderer, vtkMTimeType since)
+{
+  std::uint64_t drawn = 0;
+  for (vtkMapper* mapper : VisibleActorMappers(renderer))
+  {
+    auto* spheres = vtkParaVizSphereMapper::SafeDownCast(mapper);
     if (spheres && spheres->GetLastRenderTime() > since)
     {
       drawn += static_cast<std::uint64_t>(spheres->GetNumberOfDrawnSpheres());
@@ -493,17 +509,9 @@ std::uint64_t SpheresDrawnSince(vtkRenderer* renderer, vtkMTimeType since)
 GhostStatistics GhostStatisticsOf(vtkRenderer* renderer)
 {
   std::vector<vtkDataObject*> data;
-  vtkPropCollection* props = renderer ? renderer->GetViewProps() : nullptr;
-  vtkCollectionSimpleIterator pit;
-  if (props)
+  for (vtkMapper* mapper : VisibleActorMappers(renderer))
   {
-    props->InitTraversal(pit);
-  }
-  while (vtkProp* prop = props ? props->GetNextProp(pit) : nullptr)
-  {
-    auto* actor = vtkActor::SafeDownCast(prop);
-    vtkMapper* mapper = actor && actor->GetVisibility() ? actor->GetMapper() : nullptr;
-    if (mapper && mapper->GetNumberOfInputPorts() > 0 && mapper->GetNumberOfInputConnections(0) > 0)
+    if (mapper->GetNumberOfInputPorts() > 0 && mapper->GetNumberOfInputConnections(0) > 0)
     {
       data.push_back(mapper->GetInputDataObject(0, 0));
     }
