@@ -246,7 +246,7 @@ TEST(SphereCulling, HiddenBallsAreBehindTheDepthAndMostAreFound)
     {
       if (shows[k])
       {
-        EXPECT_TRUE(paraviz::SphereShows(v, balls[k].P, balls[k].R, 1e-6)) << k;
+        EXPECT_TRUE(paraviz::SphereShows(v, balls[k].P, balls[k].R, 1e-6, 0)) << k;
       }
     }
   }
@@ -272,6 +272,37 @@ TEST(SphereCulling, FlatDepthsOffAxis)
     total += static_cast<int>(balls.size());
   }
   EXPECT_GT(hidden, total / 10);
+}
+
+// SphereShows' reach (in radii): a ball behind a flat wall of depth, its nearest point d radii
+// behind it (on the view axis and off it, perspective and parallel), shows with a reach above
+// about d + 1 (its first hit on the axis is d radii behind, off the axis up to d + 1) and not with
+// a reach below d; with reach 0 it does not show, and the wall never hides it for SphereHidden's
+// purposes alone (nothing about the image depends on the reach).
+TEST(SphereCulling, ShowsReachCountsTheSpheresJustBehind)
+{
+  for (bool parallel : { false, true })
+  {
+    TestCamera cam;
+    cam.Parallel = parallel;
+    cam.Scale = 2.5;
+    const double wall = -3;
+    const std::vector<float> depth(cam.W * cam.H, static_cast<float>(cam.WindowDepth(wall)));
+    const paraviz::SphereCullView v = ViewOf(cam, 0, depth);
+    for (double x : { 0.0, 0.8 })
+    {
+      for (double d : { 0.5, 2.0, 4.0 })
+      {
+        const float r = 0.1f;
+        const Ball b = { { static_cast<float>(x), 0.0f, static_cast<float>(wall - (d + 1) * r) },
+                         r };
+        EXPECT_FALSE(paraviz::SphereShows(v, b.P, b.R, 1e-6, 0)) << d;
+        EXPECT_FALSE(paraviz::SphereShows(v, b.P, b.R, 1e-6, 0.9 * d)) << d;
+        EXPECT_TRUE(paraviz::SphereShows(v, b.P, b.R, 1e-6, d + 1.1)) << d;
+        EXPECT_TRUE(paraviz::SphereHidden(v, b.P, b.R)) << d;
+      }
+    }
+  }
 }
 
 // The eye inside the cloud (balls around and behind it, some containing the eye or crossing

@@ -55,6 +55,14 @@ const int SpheresPerGroup = 64;
 /// Depth tolerance of the guess which spheres show (paraviz::SphereShows): the buffer holds the
 /// GPU's float depth of the very hit the CPU recomputes in double.
 const double ShowsTolerance = 1e-5;
+/// How far behind the image's spheres (in radii, see paraviz::SphereShows) a drawn sphere still
+/// counts as showing for the next frame's first draw: small spheres leave gaps through which the
+/// next, slightly turned camera sees the spheres just behind, and a first draw without them
+/// leaves holes in the depth that keep every group behind from being found hidden. 16,777,216
+/// atoms, 4 ranks, an orbit of 3-degree steps: median frame 0.73 s at 0, 0.67 at 2, 0.61 at 4,
+/// 0.57 at 6, 0.59 at 8, 0.61 at 12 (spheres drawn 904,098 at 0, 674,493 at 6); the view from
+/// inside 0.73 s at 0 and at 6.
+const double ShowsReach = 6;
 } // namespace
 
 class vtkParaVizSphereMapper::vtkInternals
@@ -532,14 +540,14 @@ bool WithPoints(vtkDataArray* points, F&& f)
  * that is left. A sphere dropped would
  * have failed the depth test at every fragment, and later draws only bring the depth nearer, so
  * the image is the one of drawing them all (up to the order of exactly equal depths). At the
- * end the depth is read again and the drawn spheres that show in it (paraviz::SphereShows) become
- * the next render's Likely. llvmpipe shades every fragment of a shader that writes gl_FragDepth,
- * hidden or not, so in a dense system this removes most of the work. Left out (returns false,
- * nothing drawn) when OcclusionCulling does not want it (CullingWanted), for a selection pass, a
- * translucent actor, VTK clipping planes, multisampling, no depth test or depth writes, a
- * projection that is neither perspective nor parallel, or after a depth read failed once. Input:
- * the polydata the impostors draw (with the prepared radii) and their local origin; output: true
- * when the spheres were drawn.
+ * end the depth is read again and the drawn spheres that show in it or lie just behind what shows
+ * (paraviz::SphereShows with ShowsReach) become the next render's Likely. llvmpipe shades every
+ * fragment of a shader that writes gl_FragDepth, hidden or not, so in a dense system this removes
+ * most of the work. Left out (returns false, nothing drawn) when OcclusionCulling does not want it
+ * (CullingWanted), for a selection pass, a translucent actor, VTK clipping planes, multisampling,
+ * no depth test or depth writes, a projection that is neither perspective nor parallel, or after a
+ * depth read failed once. Input: the polydata the impostors draw (with the prepared radii) and
+ * their local origin; output: true when the spheres were drawn.
  */
 bool vtkParaVizSphereMapper::DrawCulled(vtkRenderer* ren, vtkActor* act, vtkPolyData* drawn,
                                         const std::array<double, 3>& origin)
@@ -639,10 +647,11 @@ bool vtkParaVizSphereMapper::DrawCulled(vtkRenderer* ren, vtkActor* act, vtkPoly
   // rounds' spheres by the footprints they were culled with).
   if (!I.CullingFailed && ReadDepth(state, x, y, width, height, I.Depth))
   {
-    WithPoints(points,
-               [&](const auto* p)
-               { paraviz::KeepShowingSpheres(view, p, r, 0.0f, ShowsTolerance, I.Likely); });
-    paraviz::KeepShowingFootprints(view, ShowsTolerance, rounds.Taken);
+    WithPoints(
+      points,
+      [&](const auto* p)
+      { paraviz::KeepShowingSpheres(view, p, r, 0.0f, ShowsTolerance, ShowsReach, I.Likely); });
+    paraviz::KeepShowingFootprints(view, ShowsTolerance, ShowsReach, rounds.Taken);
     drawnNow = I.Likely;
     for (const paraviz::SphereFootprint& fp : rounds.Taken)
     {

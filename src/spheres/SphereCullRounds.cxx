@@ -357,12 +357,12 @@ void RemainingCullSpheres(const SphereGroups& g, const std::vector<char>& skip,
   }
 }
 
-void KeepShowingFootprints(const SphereCullView& view, double tolerance,
+void KeepShowingFootprints(const SphereCullView& view, double tolerance, double reach,
                            std::vector<SphereFootprint>& footprints)
 {
   footprints.erase(std::remove_if(footprints.begin(), footprints.end(),
                                   [&](const SphereFootprint& fp)
-                                  { return !FootprintShows(view, fp, tolerance); }),
+                                  { return !FootprintShows(view, fp, tolerance, reach); }),
                    footprints.end());
 }
 
@@ -375,17 +375,19 @@ void KeepUnhiddenFootprints(const SphereCullView& view, std::vector<SphereFootpr
 }
 
 void KeepShowingSpheres(const SphereCullView& view, const float* points, const float* radii,
-                        float radius, double tolerance, std::vector<std::uint32_t>& indices)
+                        float radius, double tolerance, double reach,
+                        std::vector<std::uint32_t>& indices)
 {
   KeepIf(points, radii, radius, indices,
-         [&](const float* p, float r) { return SphereShows(view, p, r, tolerance); });
+         [&](const float* p, float r) { return SphereShows(view, p, r, tolerance, reach); });
 }
 
 void KeepShowingSpheres(const SphereCullView& view, const double* points, const float* radii,
-                        float radius, double tolerance, std::vector<std::uint32_t>& indices)
+                        float radius, double tolerance, double reach,
+                        std::vector<std::uint32_t>& indices)
 {
   KeepIf(points, radii, radius, indices,
-         [&](const float* p, float r) { return SphereShows(view, p, r, tolerance); });
+         [&](const float* p, float r) { return SphereShows(view, p, r, tolerance, reach); });
 }
 
 void KeepUnhiddenSpheres(const SphereCullView& view, const float* points, const float* radii,

@@ -357,14 +357,15 @@ namespace
 {
 /// The ray through pixel (x, y)'s center against footprint fp: the squared distance of the
 /// sphere's center from the ray, and where that is at most hitDist2 (<= R^2) the window depth
-/// of the ray's first hit on the sphere (else NaN: not computed).
+/// of the ray's first hit on the sphere (else NaN: not computed), the hit moved `nearer` (view
+/// units) back along the ray first.
 struct PixelRayHit
 {
   double Dist2;
   double Depth;
 };
 PixelRayHit RayHit(const SphereCullView& v, const SphereFootprint& fp, int x, int y,
-                   double hitDist2)
+                   double hitDist2, double nearer = 0)
 {
   double o[3], u[3];
   PixelRay(v, x + 0.5, y + 0.5, o, u);
@@ -376,7 +377,8 @@ PixelRayHit RayHit(const SphereCullView& v, const SphereFootprint& fp, int x, in
     return h;
   }
   // |o + t u - c| = R: the first root; disc = wu^2 - uu (ww - R^2) = uu (R^2 - Dist2).
-  const double t = (wu - std::sqrt(std::max(wu * wu - uu * (ww - fp.R * fp.R), 0.0))) / uu;
+  const double t = (wu - std::sqrt(std::max(wu * wu - uu * (ww - fp.R * fp.R), 0.0))) / uu -
+    (nearer > 0 ? nearer / std::sqrt(uu) : 0.0);
   const double hit[3] = { o[0] + t * u[0], o[1] + t * u[1], o[2] + t * u[2] };
   double c[4];
   TransformPoint(v.ViewToClip, hit, c);
@@ -421,27 +423,35 @@ bool FootprintHidden(const SphereCullView& v, const SphereFootprint& fp)
   return true;
 }
 
-bool SphereShows(const SphereCullView& v, const float p[3], float radius, double tolerance)
+bool SphereShows(const SphereCullView& v, const float p[3], float radius, double tolerance,
+                 double reach)
 {
-  return FootprintShows(v, FootprintOf(v, p, radius), tolerance);
+  return FootprintShows(v, FootprintOf(v, p, radius), tolerance, reach);
 }
 
-bool FootprintShows(const SphereCullView& v, const SphereFootprint& fp, double tolerance)
+bool FootprintShows(const SphereCullView& v, const SphereFootprint& fp, double tolerance,
+                    double reach)
 {
   if (fp.Kind != SphereFootprint::Pixels)
   {
     return fp.Kind == SphereFootprint::Undecided;
   }
+  // No hit brought reach R nearer is nearer to the camera plane than the nearest point of the
+  // sphere grown by reach R.
+  SphereFootprint grown;
+  const double front = reach > 0
+    ? (SetFrontDepth(v, fp.C, fp.R * (1 + reach), grown) ? grown.FrontDepth : -HUGE_VAL)
+    : fp.FrontDepth;
   for (int y = fp.Y0; y <= fp.Y1; ++y)
   {
     const float* row = v.Depth + static_cast<std::int64_t>(y) * v.Width;
     for (int x = fp.X0; x <= fp.X1; ++x)
     {
-      if (fp.FrontDepth > row[x] + tolerance)
+      if (front > row[x] + tolerance)
       {
         continue;
       }
-      const PixelRayHit h = RayHit(v, fp, x, y, fp.R * fp.R);
+      const PixelRayHit h = RayHit(v, fp, x, y, fp.R * fp.R, reach * fp.R);
       if (h.Dist2 <= fp.R * fp.R && !(h.Depth > row[x] + tolerance))
       {
         return true;

@@ -119,25 +119,31 @@ void KeepUnhiddenFootprints(const SphereCullView& view, std::vector<SphereFootpr
 bool SphereHidden(const SphereCullView& view, const float p[3], float r);
 
 /// SphereShows for a footprint of view (view.Depth may have changed since).
-bool FootprintShows(const SphereCullView& view, const SphereFootprint& footprint, double tolerance);
+bool FootprintShows(const SphereCullView& view, const SphereFootprint& footprint, double tolerance,
+                    double reach);
 /// The footprints that FootprintShows (in place, in order).
-void KeepShowingFootprints(const SphereCullView& view, double tolerance,
+void KeepShowingFootprints(const SphereCullView& view, double tolerance, double reach,
                            std::vector<SphereFootprint>& footprints);
 
 /**
  * True when sphere (p, r) may show in view.Depth: at some pixel center of its rectangle whose
- * ray meets it, the ray's first hit on it is not behind the depth by more than tolerance
- * (window depth units), or the test cannot decide. For choosing which spheres to draw first
- * next time (a guess: it decides nothing about the image).
+ * ray meets it, the ray's first hit on it, brought reach r nearer along the ray, is not behind
+ * the depth by more than tolerance (window depth units), or the test cannot decide. For choosing
+ * which spheres to draw first next time (a guess: it decides nothing about the image). reach 0:
+ * the spheres of the image; reach > 0 also the spheres just behind them, which the next frame's
+ * slightly turned camera sees through the gaps between small spheres.
  */
-bool SphereShows(const SphereCullView& view, const float p[3], float r, double tolerance);
+bool SphereShows(const SphereCullView& view, const float p[3], float r, double tolerance,
+                 double reach);
 
 /// The entries i of `indices` whose sphere SphereShows (in place, in order); points as in
 /// KeepUnhiddenSpheres.
 void KeepShowingSpheres(const SphereCullView& view, const float* points, const float* radii,
-                        float radius, double tolerance, std::vector<std::uint32_t>& indices);
+                        float radius, double tolerance, double reach,
+                        std::vector<std::uint32_t>& indices);
 void KeepShowingSpheres(const SphereCullView& view, const double* points, const float* radii,
-                        float radius, double tolerance, std::vector<std::uint32_t>& indices);
+                        float radius, double tolerance, double reach,
+                        std::vector<std::uint32_t>& indices);
 
 /**
  * Keeps the entries i of `indices` whose sphere (points[3 i ...], radii[i], or `radius` for all
