@@ -5,19 +5,23 @@
 # time to the first image, the orbit, a zoom into one box, a view from inside, and the peak
 # memory of every rank (scripts/bench_scale.py). DATA is the dump (default: the alumina
 # generator's ATOMS atoms, default 16,777,216, written once to $OUT_DIR/scale/ if missing).
-# VIEWS (default "paraviz stock") and their order. Results: $OUT_DIR/scale-NP/ (one JSON and three
-# images per view, machine.note) and the table on stdout (and in table.md).
+# VIEWS (default "paraviz stock") and their order; PATHS (default orbit,zoom,inside; add playback
+# to play every time step of DATA, see scripts/bench-playback.sh); STEPS (default 1) the time steps
+# of a generated dump. Results: $OUT_DIR/$DIR_NAME/ (default scale-NP: one JSON and an image per
+# path and view, machine.note) and the table on stdout (and in table.md).
 # Usage: scripts/bench-scale.sh [NP]      (OUT_DIR default out/bench)
 source "$(dirname "$0")/bench-common.sh"
 NP="${1:-4}"
 ATOMS="${ATOMS:-16777216}"
-DATA="${DATA:-$OUT_DIR/scale/alumina-$ATOMS.lammpstrj}"
+STEPS="${STEPS:-1}"
+DATA="${DATA:-$OUT_DIR/scale/alumina-$ATOMS-$STEPS.lammpstrj}"
 if [ ! -f "$DATA" ]; then
   mkdir -p "$(dirname "$DATA")"
-  echo "bench-scale: writing $DATA ($ATOMS atoms)" >&2
-  "$PYTHON" "$ROOT/Data/generate_alumina.py" --atoms "$ATOMS" --grains 512 --out "$DATA" >&2
+  echo "bench-scale: writing $DATA ($ATOMS atoms, $STEPS time steps)" >&2
+  "$PYTHON" "$ROOT/Data/generate_alumina.py" --atoms "$ATOMS" --grains 512 --timesteps "$STEPS" \
+    --out "$DATA" >&2
 fi
-dir="$OUT_DIR/scale-$NP"
+dir="$OUT_DIR/${DIR_NAME:-scale-$NP}"
 rm -rf "$dir"
 mkdir -p "$dir"
 machine_note > "$dir/machine.note"
@@ -29,7 +33,8 @@ for view in "${views[@]}"; do
   echo "+ mpirun -np $NP pvbatch bench_scale.py --view $view" >&2
   "${MPIEXEC[@]}" -x PARAVIZ_PLUGIN_DIR -x DISPLAY -np "$NP" pvbatch --disable-xdisplay-test \
     "$ROOT/scripts/bench_scale.py" --data "$DATA" --view "$view" --out "$dir" \
-    --frames "${FRAMES:-12}" --size "${SIZE:-1024x768}" 2> "$dir/$view.log" | tee -a "$dir/run.log"
+    --frames "${FRAMES:-12}" --size "${SIZE:-1024x768}" --paths "${PATHS:-orbit,zoom,inside}" \
+    2> "$dir/$view.log" | tee -a "$dir/run.log"
 done
 "$PYTHON" - "$dir" <<'PY' | tee "$dir/table.md"
 import json, os, sys
@@ -45,9 +50,15 @@ def cell(v, get):
     except (KeyError, TypeError):
         return None
 rows = [("first image (s)", lambda r: r["first_image_s"])]
+present = lambda p: any(p in r for r in runs.values())
 for path in ("orbit", "zoom", "inside"):
-    rows.append(("%s: median frame (s)" % path, lambda r, p=path: r[p]["frame_s"]))
-    rows.append(("%s: frames per second" % path, lambda r, p=path: r[p]["fps"]))
+    if present(path):
+        rows.append(("%s: median frame (s)" % path, lambda r, p=path: r[p]["frame_s"]))
+        rows.append(("%s: frames per second" % path, lambda r, p=path: r[p]["fps"]))
+if present("playback"):
+    for key, label in (("step_s", "median step"), ("read_s", "of it the read"),
+                       ("update_render_s", "of it the render")):
+        rows.append(("playback: %s (s)" % label, lambda r, k=key: r["playback"][k]))
 rows.append(("peak memory, largest rank (MiB)", lambda r: max(r["peak_memory_mib"])))
 rows.append(("peak memory, all ranks (MiB)", lambda r: sum(r["peak_memory_mib"])))
 print("| | ParaViz view, ParaViz Spheres | stock view, Point Gaussian | ParaViz / stock |")
@@ -61,10 +72,13 @@ if "paraviz" in runs:
     print()
     print("ParaViz view, medians of the frame statistics (s; culled: ranks with nothing in view):")
     print()
-    keys = ("render_s", "capture_s", "composite_s", "paste_s", "view_render_s", "culled")
+    keys = ("render_s", "capture_s", "composite_s", "paste_s", "view_render_s", "culled",
+            "spheres_drawn")
     print("| path | " + " | ".join(keys) + " |")
     print("|---|" + "---|" * len(keys))
-    for path in ("orbit", "zoom", "inside"):
+    for path in ("orbit", "zoom", "inside", "playback"):
+        if path not in runs["paraviz"]:
+            continue
         r = runs["paraviz"][path]
         print("| %s | " % path + " | ".join("%.3g" % r[k] if k in r else "NA" for k in keys) + " |")
 PY

@@ -3,6 +3,7 @@
 
 Run: mpirun -np N pvbatch --disable-xdisplay-test scripts/bench_scale.py --data FILE
          --view paraviz|stock --out DIR [--frames 12] [--size 1024x768]
+         [--paths orbit,zoom,inside[,playback]]
 
 One view per run, so that each run's memory is its own: the ParaViz Render View with ParaViz
 Spheres, or the stock Render View with Point Gaussian (Sphere shader; what ParaView offers
@@ -20,12 +21,18 @@ the root, wall time around each Render():
                  view, 1/4 of that box wide at its top: the other boxes of a Px x Py x 1 grid
                  are outside the frustum
   inside         FRAMES frames from the centre of the domain looking along +x, turning 3 degrees
+  playback       (only when --paths names it) every time step of the file after the first, in
+                 order, the camera of the first image: per step read_s (the reader's update at
+                 the step's time: read, partition, ghosts), update_render_s (the Render that
+                 follows: the representations' update and the frame; for the stock view also
+                 its redistribution) and step_s (both); the first image is step 0
   memory         the peak resident memory (VmHWM) of every pvbatch process of the run (the
                  root's siblings under the same mpirun), after the last frame
 
 For the ParaViz view also the medians of the frame statistics (render_s: the slowest rank's
-render, capture_s, composite_s, paste_s, view_render_s, culled: ranks with nothing in view).
-Writes DIR/<view>.json and DIR/<view>-{orbit,zoom,inside}.png.
+render, capture_s, composite_s, paste_s, view_render_s, culled: ranks with nothing in view,
+spheres_drawn: spheres drawn after occlusion culling, over the ranks; for playback also
+ghost_exchange_s). Writes DIR/<view>.json and DIR/<view>-<path>.png.
 """
 import argparse
 import json
@@ -42,7 +49,7 @@ import paraviz  # noqa: E402
 import paraviz.md as md  # noqa: E402
 
 BREAKDOWN = ("render_s", "capture_s", "composite_s", "paste_s", "view_render_s", "culled",
-             "rendered")
+             "rendered", "spheres_drawn", "ghost_exchange_s")
 
 
 def peak_memory_mib():
@@ -87,6 +94,40 @@ def summary(seconds, records):
     return out
 
 
+def save_image(view, a, name, width, height):
+    simple.SaveScreenshot(os.path.join(a.out, "%s-%s.png" % (a.view, name)), view,
+                          ImageResolution=[width, height], TransparentBackground=0)
+
+
+def play_steps(reader, view, stats):
+    """Every time step after the first: the reader's update at its time (read_s), then the
+    Render (render_s); medians, the per-step lists and, for the ParaViz view, the medians of
+    the frame statistics."""
+    times = list(reader.TimestepValues) if reader.TimestepValues else []
+    reads, renders, records = [], [], []
+    for t in times[1:]:
+        t0 = time.time()
+        reader.UpdatePipeline(t)
+        t1 = time.time()
+        view.ViewTime = t
+        simple.Render(view)
+        reads.append(t1 - t0)
+        renders.append(time.time() - t1)
+        if stats:
+            records.append(paraviz.GetFrameStatistics(view))
+    steps = [r + d for r, d in zip(reads, renders)]
+    if not steps:
+        return {"steps": 0}
+    out = summary(steps, records)
+    out.update({"steps": len(steps), "step_s": statistics.median(steps),
+                "read_s": statistics.median(reads), "update_render_s": statistics.median(renders),
+                "step_seconds": steps, "read_seconds": reads, "render_seconds": renders})
+    print("%s playback: %d steps, median step %.3f s (read %.3f, render %.3f)" % (
+        "ParaViz" if stats else "stock", len(steps), out["step_s"], out["read_s"],
+        out["update_render_s"]), flush=True)
+    return out
+
+
 def main():
     p = argparse.ArgumentParser()
     p.add_argument("--data", required=True)
@@ -94,7 +135,9 @@ def main():
     p.add_argument("--out", required=True)
     p.add_argument("--frames", type=int, default=12)
     p.add_argument("--size", default="1024x768")
+    p.add_argument("--paths", default="orbit,zoom,inside")
     a = p.parse_args()
+    paths = a.paths.split(",")
     os.makedirs(a.out, exist_ok=True)
     width, height = (int(v) for v in a.size.split("x"))
     paraviz.LoadParaViz()
@@ -162,12 +205,17 @@ def main():
         cam.SetViewUp(0, 0, 1)
         cam.SetViewAngle(60)
 
+    if "playback" in paths:
+        # Before the other paths move the camera: the first image's view, every later step.
+        result["playback"] = play_steps(reader, view, plugin_view)
+        save_image(view, a, "playback", width, height)
     for name, move in (("orbit", orbit), ("zoom", zoom), ("inside", inside)):
+        if name not in paths:
+            continue
         seconds, records = timed_frames(view, a.frames, move, plugin_view)
         result[name] = summary(seconds, records)
         result[name]["frame_seconds"] = seconds
-        simple.SaveScreenshot(os.path.join(a.out, "%s-%s.png" % (a.view, name)), view,
-                              ImageResolution=[width, height], TransparentBackground=0)
+        save_image(view, a, name, width, height)
         print("%s %s: median frame %.3f s (%.2f fps)" % (a.view, name, result[name]["frame_s"],
                                                        result[name]["fps"]), flush=True)
     result["peak_memory_mib"] = peak_memory_mib()

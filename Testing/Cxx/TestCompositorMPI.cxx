@@ -298,6 +298,36 @@ std::array<double, 3> OnFirstCut(const paraviz::Decomposition& d, std::array<dou
   return eye;
 }
 
+/**
+ * ReduceFrameStats: counts are summed over the ranks (atoms, spheres drawn, culled ranks), the
+ * largest values taken (the slowest render, the busiest rank's atoms), on the root; the record
+ * it writes carries them under their keys.
+ */
+void CheckReducedStatistics(MPI_Comm comm)
+{
+  const int me = coretest::RankOf(comm), size = coretest::SizeOf(comm);
+  paraviz::FrameStats local;
+  local.RenderSeconds = 0.5 + me;
+  local.Atoms = 100 + me;
+  local.SpheresDrawn = 10 * (me + 1);
+  local.Culled = me % 2;
+  const paraviz::GlobalFrameStats g = paraviz::ReduceFrameStats(comm, local, 0);
+  if (me != 0)
+  {
+    return;
+  }
+  const std::uint64_t spheres = 10ull * size * (size + 1) / 2;
+  const std::uint64_t atoms = 100ull * size + std::uint64_t(size) * (size - 1) / 2;
+  Expect(g.SpheresDrawnTotal == spheres && g.AtomsTotal == atoms &&
+           g.AtomsMax == std::uint64_t(99 + size) && g.CulledRanks == size / 2 &&
+           g.RenderSecondsMax == size - 0.5,
+         me, "ReduceFrameStats: spheres_drawn, atoms, atoms_max, culled or render_s reduced wrong");
+  paraviz::FrameRecord record;
+  g.WriteDetails(record);
+  Expect(record.Get(paraviz::Statistic::SpheresDrawn) == std::to_string(spheres), me,
+         "the reduced record's spheres_drawn is not the total over the ranks");
+}
+
 } // namespace
 
 int main(int argc, char** argv)
@@ -306,6 +336,7 @@ int main(int argc, char** argv)
   const int me = coretest::RankOf(MPI_COMM_WORLD), size = coretest::SizeOf(MPI_COMM_WORLD);
   const std::array<int, 3> dims = coretest::GridOfArgs(argc, argv, size);
   const bool bisection = argc == 2 && std::string(argv[1]) == "bisection";
+  CheckReducedStatistics(MPI_COMM_WORLD);
   const double O = 1e7; // the whole scene sits 1e7 from the origin in some cases
   // A grid twice (at the origin and offset); a bisection: three random trees, one offset.
   const int layouts = bisection ? 3 : 2;

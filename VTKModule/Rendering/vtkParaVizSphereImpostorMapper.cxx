@@ -334,6 +334,34 @@ void vtkParaVizSphereImpostorMapper::SetClipUniforms(vtkShaderProgram* program,
 }
 
 //------------------------------------------------------------------------------
+vtkUnsignedCharArray* vtkParaVizSphereImpostorMapper::MapScalars(vtkDataSet* input, double alpha,
+                                                                 int& cellFlag)
+{
+  int flag = 0;
+  vtkAbstractArray* scalars = input && this->ScalarVisibility
+    ? vtkAbstractMapper::GetAbstractScalars(input, this->ScalarMode, this->ArrayAccessMode,
+                                            this->ArrayId, this->ArrayName, flag)
+    : nullptr;
+  const vtkMTimeType table = this->LookupTable ? this->LookupTable->GetMTime() : 0;
+  if (this->Colors && scalars && scalars == this->MappedScalars &&
+      scalars->GetMTime() == this->MappedScalarsTime && alpha == this->MappedAlpha &&
+      this->ColoringTime.GetMTime() == this->MappedColoringTime && table == this->MappedTableTime)
+  {
+    cellFlag = this->MappedCellFlag;
+    return this->Colors;
+  }
+  ++this->ColorMappings;
+  vtkUnsignedCharArray* colors = this->Superclass::MapScalars(input, alpha, cellFlag);
+  this->MappedScalars = colors ? scalars : nullptr;
+  this->MappedScalarsTime = scalars ? scalars->GetMTime() : 0;
+  this->MappedColoringTime = this->ColoringTime.GetMTime();
+  this->MappedTableTime = this->LookupTable ? this->LookupTable->GetMTime() : 0;
+  this->MappedAlpha = alpha;
+  this->MappedCellFlag = cellFlag;
+  return colors;
+}
+
+//------------------------------------------------------------------------------
 void vtkParaVizSphereImpostorMapper::BuildBufferObjects(vtkRenderer* ren, vtkActor* act)
 {
   ++this->BufferBuilds;

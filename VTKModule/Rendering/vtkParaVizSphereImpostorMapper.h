@@ -44,8 +44,23 @@ public:
   bool BuiltWithoutSpecular = false;
   /// The spheres (point indices) the next Render draws; nullptr: all of them.
   const std::vector<std::uint32_t>* Subset = nullptr;
-  /// How many times the buffers (positions, radii, mapped colours) were built.
+  /// How many times the buffers (positions, radii, mapped colours) were built, and how many
+  /// times the colours were mapped through the lookup table.
   int BufferBuilds = 0;
+  int ColorMappings = 0;
+
+  /// Modified by the owner whenever it sets this mapper's colouring (vtkMapper::ShallowCopy).
+  vtkTimeStamp ColoringTime;
+
+  /**
+   * vtkMapper's, but the colours of the last call are handed out again when they would come out
+   * the same: the same scalar array unmodified, the same alpha, and neither the colouring
+   * (ColoringTime) nor the lookup table modified since (a new input alone modifies this mapper). A
+   * new local copy of the points (another local origin, see paraviz::LocalOriginOf) rebuilds the
+   * buffers but does not map millions of scalars again.
+   */
+  vtkUnsignedCharArray* MapScalars(vtkDataSet* input, double alpha, int& cellFlag) override;
+  using vtkOpenGLSphereMapper::MapScalars;
 
   void ReleaseGraphicsResources(vtkWindow* window) override;
 
@@ -94,6 +109,13 @@ protected:
 
 private:
   GLuint SubsetBuffer = 0;
+  /// What the colours of the last MapScalars were made from.
+  vtkAbstractArray* MappedScalars = nullptr;
+  vtkMTimeType MappedScalarsTime = 0;
+  vtkMTimeType MappedColoringTime = 0;
+  vtkMTimeType MappedTableTime = 0;
+  double MappedAlpha = -1;
+  int MappedCellFlag = 0;
 
   vtkParaVizSphereImpostorMapper(const vtkParaVizSphereImpostorMapper&) = delete;
   void operator=(const vtkParaVizSphereImpostorMapper&) = delete;

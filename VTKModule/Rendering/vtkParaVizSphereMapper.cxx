@@ -708,6 +708,12 @@ int vtkParaVizSphereMapper::GetNumberOfBufferBuilds() const
 }
 
 //------------------------------------------------------------------------------
+int vtkParaVizSphereMapper::GetNumberOfColorMappings() const
+{
+  return this->Internals->Impostors->ColorMappings;
+}
+
+//------------------------------------------------------------------------------
 vtkMTimeType vtkParaVizSphereMapper::GetLastRenderTime() const
 {
   return this->Internals->RenderTime.GetMTime();
@@ -737,6 +743,7 @@ void vtkParaVizSphereMapper::Render(vtkRenderer* ren, vtkActor* act)
     impostors->vtkMapper::ShallowCopy(this);
     // One colour per sphere (per point): vtkOpenGLSphereMapper has no colour-texture path.
     impostors->SetInterpolateScalarsBeforeMapping(0);
+    impostors->ColoringTime.Modified();
     I.CopyTime.Modified();
   }
   if (impostors->GetInputDataObject(0, 0) != drawn)

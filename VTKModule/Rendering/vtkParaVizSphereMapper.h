@@ -128,6 +128,9 @@ public:
    * origin, not once per frame.
    */
   int GetNumberOfBufferBuilds() const;
+  /// How many times the colours have been mapped through the lookup table (a new local origin
+  /// rebuilds the buffers with the colours mapped before).
+  int GetNumberOfColorMappings() const;
 
   /// When Render last drew (a vtkTimeStamp's value, 0 before the first render): a frame's
   /// statistics count GetNumberOfDrawnSpheres() only for the mappers that drew in that frame.

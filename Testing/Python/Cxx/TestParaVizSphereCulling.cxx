@@ -14,7 +14,8 @@
 // at every pixel, so only the order of exactly equal depths could change the result, and there
 // are none in a jittered system). The outside camera must draw fewer than half of the spheres.
 // Camera-only frames must not rebuild the sphere buffers (nor map the colours again); a
-// change of the table or of the colouring must. Auto culls exactly when the renderer is llvmpipe.
+// change of the table or of the colouring must; a new local origin rebuilds them with the colours
+// mapped before. Auto culls exactly when the renderer is llvmpipe.
 // Translucent spheres are drawn without culling (all drawn). Specular: 0 leaves the specular terms
 // out of the shader; turning it on must change the image and turning it off again must give back
 // the first image exactly. Needs an X display (GLX).
@@ -287,6 +288,33 @@ int main(int argc, char* argv[])
   Check(Differing(before, recoloured) > 100 && Differing(recoloured, plainColour) > 100 &&
           mapper->GetNumberOfBufferBuilds() == builds + 2,
         "a table change and a colouring change each rebuild the buffers once");
+  // The system 1e6 from the origin, the focal point moved along the line of sight (the same view
+  // up to the rounding of other local coordinates: a few hundred edge pixels): another local
+  // origin, new buffers, the colours mapped before; back at the first focal point, the same
+  // image.
+  mapper->SetInputDataObject(MakeSystem(1e6));
+  cam->SetFocalPoint(c + 1e6, c + 1e6, c + 1e6);
+  cam->SetPosition(c + 35 + 1e6, c - 45 + 1e6, c + 25 + 1e6);
+  ren->ResetCameraClippingRange();
+  Capture(win); // the new data
+  const std::vector<unsigned char> here = Capture(win);
+  const int mappings = mapper->GetNumberOfColorMappings();
+  const int rebuilt = mapper->GetNumberOfBufferBuilds();
+  cam->SetFocalPoint(c - 4 * 35 + 1e6, c + 4 * 45 + 1e6, c - 4 * 25 + 1e6);
+  const std::vector<unsigned char> moved = Capture(win);
+  cam->SetFocalPoint(c + 1e6, c + 1e6, c + 1e6);
+  const std::vector<unsigned char> back = Capture(win);
+  std::printf("  builds %d -> %d, mappings %d -> %d, moved differs in %d pixels, back %d\n",
+              rebuilt, mapper->GetNumberOfBufferBuilds(), mappings,
+              mapper->GetNumberOfColorMappings(), Differing(here, moved), Differing(here, back));
+  Check(mapper->GetNumberOfBufferBuilds() == rebuilt + 2 &&
+          mapper->GetNumberOfColorMappings() == mappings && Differing(here, moved) < 1000 &&
+          back == here,
+        "a new local origin rebuilds the buffers without mapping the colours again");
+  mapper->SetInputDataObject(MakeSystem(0));
+  cam->SetFocalPoint(c, c, c);
+  cam->SetPosition(c + 35, c - 45, c + 25);
+  ren->ResetCameraClippingRange();
   // Auto (the default) culls with llvmpipe, the renderer of these tests.
   mapper->SetOcclusionCulling(vtkParaVizSphereMapper::CullingAuto);
   Capture(win);
