@@ -587,7 +587,12 @@ bool vtkParaVizSphereMapper::DrawCulled(vtkRenderer* ren, vtkActor* act, vtkPoly
   const float* r = radii->GetPointer(0);
   if (I.LikelyFor != drawn || I.LikelyTime != drawn->GetMTime())
   {
-    I.Likely.clear();
+    // New data (a time step) or a new local copy of it: the last frame's spheres stay the first
+    // guess (a good one when a dump keeps its atom order from step to step, as the generator's
+    // and LAMMPS' `dump_modify sort id` do; any guess gives the same image).
+    I.Likely.erase(
+      std::lower_bound(I.Likely.begin(), I.Likely.end(), static_cast<std::uint32_t>(n)),
+      I.Likely.end());
     if (!WithPoints(points,
                     [&](const auto* p)
                     { paraviz::BuildSphereGroups(p, r, 0.0f, n, SpheresPerGroup, I.Groups); }))
