@@ -48,10 +48,14 @@ const char* const PreparedRadiusName = "ParaVizSphereRadius";
 /// Occlusion culling (see vtkParaVizSphereMapper::DrawCulled): at most MaxCullRounds depth
 /// reads; each round draws the nearest 1 / RoundFraction of the spheres left, at least
 /// MinCullRound; the spheres are grouped about SpheresPerGroup a group for the first test.
-const int MaxCullRounds = 10;
-const std::size_t RoundFraction = 8;
+/// 16,777,216 atoms, 4 ranks, an orbit of 3-degree steps (ShowsReach 6): median frame 0.56-0.57 s
+/// at 10 rounds, 1/8, 64 a group; 0.54 at 14, 1/12, 64; 0.51 at 14, 1/12, 256; 0.49 at 20, 1/16,
+/// 256 (spheres drawn 674,493 -> 620,305); fewer rounds are slower (4, 1/3: 1.26 s; 6, 1/4:
+/// 1.01 s); the view from inside 0.77 s at 10, 1/8, 64 and at 20, 1/16, 256.
+const int MaxCullRounds = 20;
+const std::size_t RoundFraction = 16;
 const std::size_t MinCullRound = 2048;
-const int SpheresPerGroup = 64;
+const int SpheresPerGroup = 256;
 /// Depth tolerance of the guess which spheres show (paraviz::SphereShows): the buffer holds the
 /// GPU's float depth of the very hit the CPU recomputes in double.
 const double ShowsTolerance = 1e-5;
