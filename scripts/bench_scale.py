@@ -101,7 +101,7 @@ def save_image(view, a, name, width, height):
 
 def play_steps(reader, view, stats):
     """Every time step after the first: the reader's update at its time (read_s), then the
-    Render (render_s); medians, the per-step lists and, for the ParaViz view, the medians of
+    Render (update_render_s); medians, the per-step lists and, for the ParaViz view, the medians of
     the frame statistics."""
     times = list(reader.TimestepValues) if reader.TimestepValues else []
     reads, renders, records = [], [], []

@@ -355,7 +355,7 @@ vtkUnsignedCharArray* vtkParaVizSphereImpostorMapper::MapScalars(vtkDataSet* inp
   this->MappedScalars = colors ? scalars : nullptr;
   this->MappedScalarsTime = scalars ? scalars->GetMTime() : 0;
   this->MappedColoringTime = this->ColoringTime.GetMTime();
-  this->MappedTableTime = this->LookupTable ? this->LookupTable->GetMTime() : 0;
+  this->MappedTableTime = table;
   this->MappedAlpha = alpha;
   this->MappedCellFlag = cellFlag;
   return colors;

@@ -86,8 +86,7 @@ public:
   vtkSmartPointer<vtkPolyData> Local;
   std::array<double, 3> LocalOrigin{ { 0, 0, 0 } };
   vtkTimeStamp LocalTime;
-  /// When Render last copied this mapper's colouring to Impostors; when it last drew.
-  vtkTimeStamp CopyTime;
+  /// When Render last drew.
   vtkTimeStamp RenderTime;
 
   /// Occlusion culling (see DrawCulled): the spheres the last render found not hidden, for the
@@ -747,13 +746,12 @@ void vtkParaVizSphereMapper::Render(vtkRenderer* ren, vtkActor* act)
   // below to 0, and every such change makes the impostors rebuild their buffers and map all
   // the scalars again (through a categorical table, a vtkVariant comparison per annotation per
   // sphere), which at millions of spheres took more of a frame than drawing it.
-  if (I.CopyTime.GetMTime() < this->GetMTime())
+  if (impostors->ColoringTime.GetMTime() < this->GetMTime())
   {
     impostors->vtkMapper::ShallowCopy(this);
     // One colour per sphere (per point): vtkOpenGLSphereMapper has no colour-texture path.
     impostors->SetInterpolateScalarsBeforeMapping(0);
     impostors->ColoringTime.Modified();
-    I.CopyTime.Modified();
   }
   if (impostors->GetInputDataObject(0, 0) != drawn)
   {
