@@ -10,6 +10,7 @@ add_library(paraviz_core STATIC
   Decomposition.cxx
   FrameStats.cxx
   GhostRule.cxx
+  HugePages.cxx
   Layout.cxx
   PixelSide.cxx
   PointTransport.cxx

@@ -37,6 +37,8 @@ PointTransport::PointTransport(SendList&& sends, int P, MPI_Comm comm, bool loca
   {
     this->Start[r + 1] = this->Start[r] + this->SendCounts[r];
   }
+  ReserveHugePages(this->Order, static_cast<size_t>(this->Start[P]));
+  ReserveHugePages(this->Ghost, static_cast<size_t>(this->Start[P]));
   this->Order.resize(static_cast<size_t>(this->Start[P]));
   this->Ghost.resize(this->Order.size());
   std::vector<long long> fill(this->Start.begin(), this->Start.end() - 1);

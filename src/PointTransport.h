@@ -8,6 +8,8 @@
 #ifndef paraviz_PointTransport_h
 #define paraviz_PointTransport_h
 
+#include "HugePages.h"
+
 #include <mpi.h>
 
 #include <cstddef>
@@ -31,6 +33,15 @@ struct SendList
     this->Dest.push_back(dest);
     this->Source.push_back(source);
     this->Ghost.push_back(ghost ? 1 : 0);
+  }
+
+  /// Room for `n` copies (huge pages advised): the planners' push_backs then neither move the
+  /// lists nor fault once per 4 KiB.
+  void Reserve(size_t n)
+  {
+    ReserveHugePages(this->Dest, n);
+    ReserveHugePages(this->Source, n);
+    ReserveHugePages(this->Ghost, n);
   }
 
   void Swap(SendList& other)

@@ -1,6 +1,7 @@
 # Unit tests of the ParaViz core: pure functions, no MPI launcher needed.
 add_executable(paraviz_core_tests
   TestBalance.cxx
+  TestHugePages.cxx
   TestBisection.cxx
   TestParallelepiped.cxx
   TestDecomposition.cxx

@@ -78,6 +78,13 @@ foreach (_np IN ITEMS 2 4)
     PROCESSORS ${_np} TIMEOUT 120 LABELS "data;mpi"
     PASS_REGULAR_EXPRESSION "TestParaVizReadMemory on ${_np} rank\\(s\\), 800000 atoms: passed")
 endforeach ()
+# One rank: the parsed arrays are the output (no copy), at most 1.3x (TestParaVizReadMemory.cxx).
+add_test(NAME paraviz_read_memory_np1
+  COMMAND ${_paraviz_data_mpiexec} -np 1 $<TARGET_FILE:TestParaVizReadMemory> 800000 1.3
+  WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
+set_tests_properties(paraviz_read_memory_np1 PROPERTIES
+  PROCESSORS 1 TIMEOUT 120 LABELS "data;mpi"
+  PASS_REGULAR_EXPRESSION "TestParaVizReadMemory on 1 rank\\(s\\), 800000 atoms: passed")
 
 # The sample-data generator must reproduce the committed samples' shape (atom counts, columns).
 if (PARAVIZ_PYTHON3)

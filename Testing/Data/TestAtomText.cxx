@@ -14,10 +14,13 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <cstring>
 #include <fstream>
 #include <iterator>
 #include <limits>
 #include <memory>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -220,6 +223,36 @@ TEST(AtomTextNumbers, Doubles)
     EXPECT_FALSE(ParseDouble(T(bad), v)) << "'" << bad << "'";
   }
   EXPECT_FALSE(ParseDouble(std::string(100, '1'), v)); // longer than any number
+  // Forms only the strtod path takes: a leading '+', hexadecimal.
+  EXPECT_TRUE(ParseDouble(T("+1.25"), v));
+  EXPECT_EQ(v, 1.25);
+  EXPECT_TRUE(ParseDouble(T("0x10"), v));
+  EXPECT_EQ(v, 16.0);
+  // A subnormal is a number (strtod alone flagged it as out of range); below it, out of range.
+  EXPECT_TRUE(ParseDouble(T("1e-310"), v));
+  EXPECT_EQ(v, std::strtod("1e-310", nullptr));
+  EXPECT_FALSE(ParseDouble(T("1e-400"), v));
+  EXPECT_FALSE(ParseDouble(T("-1e999"), v));
+}
+
+TEST(AtomTextNumbers, DoublesAreStrtodsValues)
+{
+  // The fast path (std::from_chars) gives the bit-identical double strtod gives, for the forms
+  // dump writers print: fixed with few digits, %g, %.17g round trips, %e with signs.
+  std::mt19937_64 random(7);
+  std::uniform_real_distribution<double> mantissa(-1.0, 1.0);
+  std::uniform_int_distribution<int> exponent(-30, 30);
+  const char* const formats[] = { "%.3f", "%.4f", "%g", "%.17g", "%e", "%.8E" };
+  char text[64];
+  for (int k = 0; k < 20000; ++k)
+  {
+    const double x = mantissa(random) * std::pow(10.0, exponent(random));
+    const int n = std::snprintf(text, sizeof(text), formats[k % 6], x);
+    double v = 0;
+    ASSERT_TRUE(ParseDouble(Token{ text, static_cast<size_t>(n) }, v)) << text;
+    const double expected = std::strtod(text, nullptr);
+    EXPECT_EQ(std::memcmp(&v, &expected, sizeof(v)), 0) << text;
+  }
 }
 
 TEST(AtomTextNumbers, Integers)
@@ -231,6 +264,10 @@ TEST(AtomTextNumbers, Integers)
   EXPECT_EQ(v, -7);
   EXPECT_TRUE(ParseInteger(std::string("9223372036854775807"), v));
   EXPECT_EQ(v, std::numeric_limits<long long>::max());
+  EXPECT_TRUE(ParseInteger(std::string("-9223372036854775808"), v));
+  EXPECT_EQ(v, std::numeric_limits<long long>::min());
+  EXPECT_TRUE(ParseInteger(T("+5"), v)); // strtoll's form
+  EXPECT_EQ(v, 5);
   for (const char* bad : { "", "1.5", "1e3", "12a", "0x10", "9223372036854775808", "zero" })
   {
     EXPECT_FALSE(ParseInteger(T(bad), v)) << "'" << bad << "'";

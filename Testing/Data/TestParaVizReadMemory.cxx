@@ -1,7 +1,7 @@
 // ParaViz data test: the peak memory of one parallel read with the LAMMPS reader (issue 11,
 // "Memory"; docs/data.md, "Measured read").
 //
-// usage: mpirun -np P TestParaVizReadMemory [ATOMS]   (default 800,000 atoms)
+// usage: mpirun -np P TestParaVizReadMemory [ATOMS [MAX_RATIO]]   (default 800,000 atoms, 2.0)
 //
 // Rank 0 writes a dump of ATOMS atoms (the generator's columns `id type grain x y z vx vy vz`,
 // uniform random positions at the density of alumina, so every box holds about ATOMS / P atoms)
@@ -19,6 +19,10 @@
 // test measured 2.47-2.49 (2 and 4 ranks), after it 1.58-1.65. A warm-up read of a small file
 // comes first, so that one-time costs of the process (MPI's shared-memory buffers, VTK's lazy
 // initialisation) are not counted as the read's.
+// One rank (a serial session reading one piece): threshold 1.3 (CMakeLists). The parsed arrays are
+// the output (the one box takes every atom in file order, ExtractBox passes them through): 1x
+// plus the vertex cells, the ghost array and slack; measured 1.16. Copying them into a new output
+// array by array, as before, measured 1.45.
 // The atom count keeps every rank's arrays at >= 10 MiB up to 4 ranks, so that a few hundred KiB
 // of fixed cost do not move the ratio.
 #include "ParaVizDataTestUtilities.h"
@@ -204,6 +208,7 @@ int main(int argc, char* argv[])
   const int P = c->GetNumberOfProcesses();
   const int rank = c->GetLocalProcessId();
   const long long atoms = argc > 1 ? std::stoll(argv[1]) : 800000;
+  const double maxRatio = argc > 2 ? std::stod(argv[2]) : 2.0;
   const std::string prefix = "paraviz_read_memory_np" + std::to_string(P) + "_";
   const std::string small = prefix + "warmup.lammpstrj";
   const std::string large = prefix + "atoms.lammpstrj";
@@ -231,9 +236,9 @@ int main(int argc, char* argv[])
             "not one vertex cell per atom");
   CheckValues(out, atoms, rank);
   PVT_CHECK(own >= 10ll * 1048576 || P > 4, "too few atoms per rank for a meaningful ratio");
-  PVT_CHECK(ratio <= 2.0,
+  PVT_CHECK(ratio <= maxRatio,
             "peak memory of the read " << (peak - before) / 1024.0 << " MiB = " << ratio
-                                       << " x the atoms' own arrays (at most 2)");
+                                       << " x the atoms' own arrays (at most " << maxRatio << ")");
 
   std::ostringstream s;
   s.setf(std::ios::fixed);

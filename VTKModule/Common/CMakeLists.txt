@@ -3,7 +3,7 @@
 # communicator helper (vtkParaVizMPIUtilities).
 vtk_module_add_module(ParaViz::Common
   SOURCES vtkParaVizMPIUtilities.cxx
-  HEADERS vtkParaVizMetadata.h vtkParaVizMPIUtilities.h)
+  HEADERS vtkParaVizHugePages.h vtkParaVizMetadata.h vtkParaVizMPIUtilities.h)
 
 # The algorithm core (static, PIC). Its headers are public: vtkParaVizMetadata.h includes
 # Decomposition.h. Never link paraviz_render into a module.

@@ -6,6 +6,7 @@
 #include "Decomposition.h"
 #include "vtkParaVizAtomFormat.h"
 #include "vtkParaVizAtomIndex.h"
+#include "vtkParaVizHugePages.h"
 #include "vtkParaVizMPIUtilities.h"
 #include "vtkParaVizMetadata.h"
 #include "vtkParaVizPartition.h"
@@ -281,6 +282,7 @@ std::string AddRadiusArray(vtkPolyData* atoms, const paraviz::radius::Rules& rul
   vtkNew<vtkFloatArray> radius;
   radius->SetName("radius");
   radius->SetNumberOfTuples(n);
+  paraviz::AdviseHugePages(radius);
   std::set<long long> missing;
   // Without a file radius the radius depends on (type, atomic number) only: computed once each.
   std::unordered_map<long long, float> memo;
@@ -531,6 +533,7 @@ int vtkParaVizAtomReader::RequestData(vtkInformation*, vtkInformationVector**,
     vtkNew<vtkPoints> points;
     points->SetDataType(VTK_DOUBLE);
     points->SetNumberOfPoints(last - first);
+    paraviz::AdviseHugePages(points);
     local->SetPoints(points);
   }
   paraviz::text::LineReader lines;

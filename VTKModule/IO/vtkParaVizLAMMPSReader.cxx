@@ -5,6 +5,7 @@
 #include "Elements.h"
 #include "LAMMPSDump.h"
 #include "vtkParaVizAtomFormat.h"
+#include "vtkParaVizHugePages.h"
 
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
@@ -79,6 +80,7 @@ std::vector<vtkDataArray*> CreateColumnArrays(const Frame& frame, const std::vec
     array->SetName(frame.Columns[c].c_str());
     array->SetNumberOfComponents(1);
     array->SetNumberOfTuples(count);
+    paraviz::AdviseHugePages(array);
     atoms->GetPointData()->AddArray(array);
     arrays[c] = array;
   }

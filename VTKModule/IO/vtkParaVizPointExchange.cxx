@@ -4,6 +4,7 @@
 #include "Decomposition.h"
 #include "GhostRule.h"
 #include "PointTransport.h"
+#include "vtkParaVizHugePages.h"
 #include "vtkParaVizMPIUtilities.h"
 
 #include "vtkCellArray.h"
@@ -262,6 +263,7 @@ void MoveArrays(vtkPoints* inPoints, const ArrayPlan& plan, const paraviz::Point
   vtkNew<vtkPoints> points;
   points->SetDataType(plan.PointsType);
   points->SetNumberOfPoints(outCount);
+  paraviz::AdviseHugePages(points);
   exchange.Move(TuplesOf(inPoints ? inPoints->GetData() : nullptr), RoomIn(points->GetData()),
                 3 * vtkDataArray::GetDataTypeSize(plan.PointsType));
   output->SetPoints(points);
@@ -277,6 +279,7 @@ void MoveArrays(vtkPoints* inPoints, const ArrayPlan& plan, const paraviz::Point
     out->SetName(spec.Name.c_str());
     out->SetNumberOfComponents(spec.Components);
     out->SetNumberOfTuples(outCount);
+    paraviz::AdviseHugePages(out);
     exchange.Move(TuplesOf(plan.Arrays[a]), RoomIn(out),
                   spec.Components * vtkDataArray::GetDataTypeSize(spec.Type));
     output->GetPointData()->AddArray(out);
@@ -293,6 +296,7 @@ vtkSmartPointer<vtkUnsignedCharArray> NewGhostArray(vtkIdType n)
   auto ghosts = vtkSmartPointer<vtkUnsignedCharArray>::New();
   ghosts->SetName(vtkDataSetAttributes::GhostArrayName());
   ghosts->SetNumberOfTuples(n);
+  paraviz::AdviseHugePages(ghosts);
   ghosts->FillValue(0);
   return ghosts;
 }
@@ -350,6 +354,8 @@ void FillVertexCells(vtkPolyData* output)
   vtkNew<IdArray> connectivity;
   offsets->SetNumberOfValues(n + 1);
   connectivity->SetNumberOfValues(n);
+  paraviz::AdviseHugePages(offsets);
+  paraviz::AdviseHugePages(connectivity);
   for (vtkIdType i = 0; i < n; ++i)
   {
     offsets->SetValue(i, static_cast<typename IdArray::ValueType>(i));
@@ -421,6 +427,8 @@ paraviz::SendList PlanSends(vtkPointSet* input, const paraviz::Decomposition& d,
   paraviz::SendList sends;
   inPlace = true;
   const vtkIdType n = input ? input->GetNumberOfPoints() : 0;
+  // One owner copy a point and, with ghosts, a few percent more (beyond that the lists grow).
+  sends.Reserve(static_cast<size_t>(n) + (reach > 0 ? static_cast<size_t>(n) / 8 : 0));
   vtkUnsignedCharArray* inputGhosts = InputGhosts(input);
   std::vector<int> boxes;
   const auto destination = [rankOfBox](int box) { return rankOfBox ? (*rankOfBox)[box] : box; };
@@ -628,9 +636,23 @@ bool ExtractBox(vtkPointSet* input, const paraviz::Decomposition& d, int box, do
   ArrayPlan plan = CollectArrays(input, stats.Warning);
   bool inPlace = true;
   const double reach = paraviz::GhostReach(ghostWidth);
+  paraviz::SendList sends = PlanSends(input, d, box, reach, box, stats, inPlace);
+  const vtkIdType n = input ? input->GetNumberOfPoints() : 0;
+  if (sends.Source.size() == static_cast<size_t>(n) &&
+      std::find(sends.Ghost.begin(), sends.Ghost.end(), 1) == sends.Ghost.end())
   {
-    const paraviz::PointTransport exchange(PlanSends(input, d, box, reach, box, stats, inPlace), 1,
-                                           MPI_COMM_NULL, true);
+    // Every input point is an owner copy of this box, in input order (one box, or all atoms
+    // inside it): pass the points and arrays through without copying.
+    paraviz::SendList().Swap(sends);
+    PassThrough(input ? input->GetPoints() : nullptr, plan, output);
+    if (ghostWidth > 0)
+    {
+      output->GetPointData()->AddArray(NewGhostArray(n));
+    }
+  }
+  else
+  {
+    const paraviz::PointTransport exchange(std::move(sends), 1, MPI_COMM_NULL, true);
     BuildOutput(input ? input->GetPoints() : nullptr, plan, exchange, ghostWidth > 0, output, stats,
                 releaseInput ? input : nullptr);
   }

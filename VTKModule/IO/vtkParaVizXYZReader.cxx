@@ -5,6 +5,7 @@
 #include "Elements.h"
 #include "XYZIndex.h"
 #include "vtkParaVizAtomFormat.h"
+#include "vtkParaVizHugePages.h"
 
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
@@ -63,6 +64,7 @@ vtkIntArray* AddIntArray(const char* name, long long count, vtkPolyData* atoms)
   vtkNew<vtkIntArray> a;
   a->SetName(name);
   a->SetNumberOfTuples(count);
+  paraviz::AdviseHugePages(a);
   atoms->GetPointData()->AddArray(a);
   return a;
 }
@@ -99,6 +101,7 @@ FrameArrays CreateArrays(const Frame& frame, long long count, vtkPolyData* atoms
     array->SetName(prop.Name.c_str());
     array->SetNumberOfComponents(prop.Columns);
     array->SetNumberOfTuples(count);
+    paraviz::AdviseHugePages(array);
     atoms->GetPointData()->AddArray(array);
     arrays.Properties[p] = array;
   }

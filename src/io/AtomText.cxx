@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cerrno>
+#include <charconv>
 #include <cstdlib>
 #include <cstring>
 
@@ -310,7 +311,21 @@ bool CopyToken(const Token& t, char (&local)[N])
 //------------------------------------------------------------------------------
 bool ParseDouble(const Token& t, double& value)
 {
+  // Fast path: std::from_chars reads the plain decimal and scientific forms without a copy, a
+  // locale or a strlen, rounding as strtod does. Whatever it does not take whole (a leading '+',
+  // a Fortran 'D' exponent, hexadecimal, an out-of-range value) goes through strtod below, so the
+  // accepted tokens and their values are strtod's (but for subnormals, which strtod flags as out
+  // of range). Tokens too long for the copy are refused on both paths.
   char local[64];
+  const char* end = t.Begin + t.Length;
+  if (t.Length > 0 && t.Length < sizeof(local))
+  {
+    const std::from_chars_result fast = std::from_chars(t.Begin, end, value);
+    if (fast.ec == std::errc() && fast.ptr == end)
+    {
+      return true;
+    }
+  }
   if (!CopyToken(t, local))
   {
     return false;
@@ -322,24 +337,34 @@ bool ParseDouble(const Token& t, double& value)
       local[i] = 'e';
     }
   }
-  char* end = nullptr;
+  char* stop = nullptr;
   errno = 0;
-  value = std::strtod(local, &end);
-  return end == local + t.Length && errno != ERANGE;
+  value = std::strtod(local, &stop);
+  return stop == local + t.Length && errno != ERANGE;
 }
 
 //------------------------------------------------------------------------------
 bool ParseInteger(const Token& t, long long& value)
 {
+  // Fast path as in ParseDouble; a leading '+' and overflow go through strtoll.
   char local[32];
+  const char* end = t.Begin + t.Length;
+  if (t.Length > 0 && t.Length < sizeof(local))
+  {
+    const std::from_chars_result fast = std::from_chars(t.Begin, end, value);
+    if (fast.ec == std::errc() && fast.ptr == end)
+    {
+      return true;
+    }
+  }
   if (!CopyToken(t, local))
   {
     return false;
   }
-  char* end = nullptr;
+  char* stop = nullptr;
   errno = 0;
-  value = std::strtoll(local, &end, 10);
-  return end == local + t.Length && errno != ERANGE;
+  value = std::strtoll(local, &stop, 10);
+  return stop == local + t.Length && errno != ERANGE;
 }
 
 //------------------------------------------------------------------------------
