@@ -5,6 +5,7 @@ add_executable(paraviz_core_tests
   TestBisection.cxx
   TestParallelepiped.cxx
   TestDecomposition.cxx
+  TestDistinctValues.cxx
   TestLayout.cxx
   TestLocalOrigin.cxx
   TestVisibilityRank.cxx

@@ -5,6 +5,7 @@
 #include "vtkParaVizSphereHitAndClip.h" // (VTKModule/Rendering/CMakeLists.txt)
 #include "vtkParaVizSphereImpostorGS.h"
 
+#include "DistinctValues.h"
 #include "PixelSide.h"
 #include "SphereCulling.h"
 #include "vtkParaVizCoreAdapters.h"
@@ -17,6 +18,8 @@
 #include <vtkDataSetAttributes.h>
 #include <vtkDoubleArray.h>
 #include <vtkFloatArray.h>
+#include <vtkImageData.h>
+#include <vtkLookupTable.h>
 #include <vtkInformation.h>
 #include <vtkMath.h>
 #include <vtkMatrix4x4.h>
@@ -38,6 +41,7 @@
 #include <vtkScalarsToColors.h>
 #include <vtkShader.h>
 #include <vtkShaderProgram.h>
+#include <vtkSmartPointer.h>
 #include <vtkUnsignedCharArray.h>
 #include <vtk_glew.h>
 
@@ -46,6 +50,7 @@
 #include <cmath>
 #include <limits>
 #include <sstream>
+#include <type_traits>
 #include <vector>
 
 namespace
@@ -351,14 +356,159 @@ vtkUnsignedCharArray* vtkParaVizSphereImpostorMapper::MapScalars(vtkDataSet* inp
     return this->Colors;
   }
   ++this->ColorMappings;
-  vtkUnsignedCharArray* colors = this->Superclass::MapScalars(input, alpha, cellFlag);
+  vtkUnsignedCharArray* colors = this->ColorsByDistinctValues && scalars
+    ? this->MapDistinctValues(input, scalars, alpha)
+    : nullptr;
+  if (colors)
+  {
+    ++this->DistinctValueMappings;
+    cellFlag = flag;
+  }
+  else
+  {
+    colors = this->Superclass::MapScalars(input, alpha, cellFlag);
+  }
   this->MappedScalars = colors ? scalars : nullptr;
   this->MappedScalarsTime = scalars ? scalars->GetMTime() : 0;
   this->MappedColoringTime = this->ColoringTime.GetMTime();
-  this->MappedTableTime = table;
+  // After the mapping: vtkMapper sets the table's alpha for it and back (a modification when
+  // alpha differs from the table's), and may take the array's own table.
+  this->MappedTableTime = this->LookupTable ? this->LookupTable->GetMTime() : 0;
   this->MappedAlpha = alpha;
   this->MappedCellFlag = cellFlag;
   return colors;
+}
+
+//------------------------------------------------------------------------------
+namespace
+{
+/// The integer types whose values DenseDistinctValues takes (not bits, not floating point).
+bool IsIntegerType(int type)
+{
+  switch (type)
+  {
+    case VTK_CHAR:
+    case VTK_SIGNED_CHAR:
+    case VTK_UNSIGNED_CHAR:
+    case VTK_SHORT:
+    case VTK_UNSIGNED_SHORT:
+    case VTK_INT:
+    case VTK_UNSIGNED_INT:
+    case VTK_LONG:
+    case VTK_UNSIGNED_LONG:
+    case VTK_LONG_LONG:
+    case VTK_UNSIGNED_LONG_LONG:
+    case VTK_ID_TYPE:
+      return true;
+    default:
+      return false;
+  }
+}
+
+/**
+ * The colours of values[0, n) through `table` via their distinct values, or nullptr when the
+ * values span 2^20 integers or more, or more than a quarter of them are distinct (then mapping
+ * them all costs no more). `small` receives the distinct values (an array of the scalars' type).
+ */
+template <typename T>
+vtkSmartPointer<vtkUnsignedCharArray> MapThroughDistinct(const T* values, vtkIdType n,
+                                                         vtkScalarsToColors* table, int colorMode,
+                                                         int component, vtkDataArray* small)
+{
+  T lo{};
+  std::vector<T> distinct;
+  std::vector<std::int32_t> slot;
+  const size_t count = static_cast<size_t>(n);
+  if (!paraviz::DenseDistinctValues(values, count, size_t(1) << 20, std::max<size_t>(1, count / 4),
+                                    lo, distinct, slot))
+  {
+    return nullptr;
+  }
+  small->SetNumberOfTuples(static_cast<vtkIdType>(distinct.size()));
+  std::copy(distinct.begin(), distinct.end(), static_cast<T*>(small->GetVoidPointer(0)));
+  vtkSmartPointer<vtkUnsignedCharArray> few;
+  few.TakeReference(table->MapScalars(small, colorMode, component));
+  if (!few || few->GetNumberOfTuples() != small->GetNumberOfTuples())
+  {
+    return nullptr;
+  }
+  auto colors = vtkSmartPointer<vtkUnsignedCharArray>::New();
+  const int c = few->GetNumberOfComponents();
+  colors->SetNumberOfComponents(c);
+  colors->SetNumberOfTuples(n);
+  paraviz::ScatterColors(values, count, lo, slot, few->GetPointer(0), c, colors->GetPointer(0));
+  return colors;
+}
+} // namespace
+
+//------------------------------------------------------------------------------
+vtkUnsignedCharArray* vtkParaVizSphereImpostorMapper::MapDistinctValues(vtkDataSet* input,
+                                                                        vtkAbstractArray* scalars,
+                                                                        double alpha)
+{
+  vtkDataArray* values = vtkDataArray::SafeDownCast(scalars);
+  if (!input || !values || values->GetNumberOfComponents() != 1 ||
+      values->GetNumberOfTuples() == 0 || !IsIntegerType(values->GetDataType()) ||
+      !values->HasStandardMemoryLayout() || this->CanUseTextureMapForColoring(input))
+  {
+    return nullptr;
+  }
+  // The table as vtkMapper::MapScalars chooses and prepares it.
+  this->ArrayComponent = 0;
+  if (values->GetLookupTable())
+  {
+    this->SetLookupTable(values->GetLookupTable());
+  }
+  else
+  {
+    if (!this->LookupTable)
+    {
+      this->CreateDefaultLookupTable();
+    }
+    this->LookupTable->Build();
+  }
+  if (!this->UseLookupTableScalarRange)
+  {
+    this->LookupTable->SetRange(this->ScalarRange);
+  }
+  vtkScalarsToColors* table = this->LookupTable;
+  const double tableAlpha = table->GetAlpha();
+  table->SetAlpha(alpha);
+  vtkSmartPointer<vtkDataArray> small;
+  small.TakeReference(vtkDataArray::CreateDataArray(values->GetDataType()));
+  small->SetName(values->GetName());
+  vtkSmartPointer<vtkUnsignedCharArray> colors;
+  switch (values->GetDataType())
+  {
+    vtkTemplateMacro(if constexpr (std::is_integral<VTK_TT>::value) {
+      colors = MapThroughDistinct(static_cast<const VTK_TT*>(values->GetVoidPointer(0)),
+                                  values->GetNumberOfTuples(), table, this->ColorMode,
+                                  this->ArrayComponent, small);
+    });
+  }
+  table->SetAlpha(tableAlpha);
+  if (!colors)
+  {
+    return nullptr;
+  }
+  // Vertex colours: no texture coordinates or colour texture (vtkMapper keeps one or the other).
+  if (this->ColorCoordinates)
+  {
+    this->ColorCoordinates->UnRegister(this);
+    this->ColorCoordinates = nullptr;
+  }
+  if (this->ColorTextureMap)
+  {
+    this->ColorTextureMap->UnRegister(this);
+    this->ColorTextureMap = nullptr;
+  }
+  if (this->Colors)
+  {
+    this->Colors->UnRegister(this);
+  }
+  this->Colors = colors;
+  this->Colors->Register(this);
+  return this->Colors;
 }
 
 //------------------------------------------------------------------------------

@@ -62,6 +62,13 @@ public:
   vtkUnsignedCharArray* MapScalars(vtkDataSet* input, double alpha, int& cellFlag) override;
   using vtkOpenGLSphereMapper::MapScalars;
 
+  /// Map one-component integer scalars through their distinct values (src/spheres/
+  /// DistinctValues.h): the table maps each distinct value once. On by default; off maps every
+  /// value through the table (vtkMapper's way), for comparison.
+  bool ColorsByDistinctValues = true;
+  /// How many of the ColorMappings went through the distinct values.
+  int DistinctValueMappings = 0;
+
   void ReleaseGraphicsResources(vtkWindow* window) override;
 
 protected:
@@ -108,6 +115,11 @@ protected:
   void RenderPieceDraw(vtkRenderer* ren, vtkActor* act) override;
 
 private:
+  /// vtkMapper::MapScalars for one-component integer scalars of a dense span through their
+  /// distinct values; nullptr (nothing changed) where that does not apply.
+  vtkUnsignedCharArray* MapDistinctValues(vtkDataSet* input, vtkAbstractArray* scalars,
+                                          double alpha);
+
   GLuint SubsetBuffer = 0;
   /// What the colours of the last MapScalars were made from.
   vtkAbstractArray* MappedScalars = nullptr;

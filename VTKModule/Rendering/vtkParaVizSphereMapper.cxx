@@ -722,6 +722,31 @@ int vtkParaVizSphereMapper::GetNumberOfColorMappings() const
 }
 
 //------------------------------------------------------------------------------
+int vtkParaVizSphereMapper::GetNumberOfDistinctValueMappings() const
+{
+  return this->Internals->Impostors->DistinctValueMappings;
+}
+
+//------------------------------------------------------------------------------
+void vtkParaVizSphereMapper::SetColorsByDistinctValues(bool on)
+{
+  vtkParaVizSphereImpostorMapper* impostors = this->Internals->Impostors;
+  if (impostors->ColorsByDistinctValues != on)
+  {
+    impostors->ColorsByDistinctValues = on;
+    impostors->ColoringTime.Modified();
+    impostors->Modified();
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
+bool vtkParaVizSphereMapper::GetColorsByDistinctValues() const
+{
+  return this->Internals->Impostors->ColorsByDistinctValues;
+}
+
+//------------------------------------------------------------------------------
 vtkMTimeType vtkParaVizSphereMapper::GetLastRenderTime() const
 {
   return this->Internals->RenderTime.GetMTime();
@@ -839,4 +864,5 @@ void vtkParaVizSphereMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Clip: " << this->Clip << endl;
   os << indent << "ClipGrid: " << this->ClipGrid << endl;
   os << indent << "OcclusionCulling: " << this->OcclusionCulling << endl;
+  os << indent << "ColorsByDistinctValues: " << this->GetColorsByDistinctValues() << endl;
 }

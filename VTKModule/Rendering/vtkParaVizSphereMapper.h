@@ -131,6 +131,13 @@ public:
   /// How many times the colours have been mapped through the lookup table (a new local origin
   /// rebuilds the buffers with the colours mapped before).
   int GetNumberOfColorMappings() const;
+  /// How many of those mapped one-component integer scalars through their distinct values (the
+  /// table maps each distinct value once, src/spheres/DistinctValues.h: the same colours).
+  int GetNumberOfDistinctValueMappings() const;
+  /// Whether integer scalars are mapped through their distinct values (default on; off maps every
+  /// value through the table, vtkMapper's way, for comparison). Changing it maps the colours again.
+  void SetColorsByDistinctValues(bool on);
+  bool GetColorsByDistinctValues() const;
 
   /// When Render last drew (a vtkTimeStamp's value, 0 before the first render): a frame's
   /// statistics count GetNumberOfDrawnSpheres() only for the mappers that drew in that frame.

@@ -15,7 +15,9 @@
 // are none in a jittered system). The outside camera must draw fewer than half of the spheres.
 // Camera-only frames must not rebuild the sphere buffers (nor map the colours again); a
 // change of the table or of the colouring must; a new local origin rebuilds them with the colours
-// mapped before. Auto culls exactly when the renderer is llvmpipe.
+// mapped before. Integer scalars mapped through their distinct values give the image of every
+// value mapped through the table (continuous and categorical tables). Auto culls exactly when the
+// renderer is llvmpipe.
 // Translucent spheres are drawn without culling (all drawn). Specular: 0 leaves the specular terms
 // out of the shader; turning it on must change the image and turning it off again must give back
 // the first image exactly. Needs an X display (GLX).
@@ -37,6 +39,7 @@
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
 #include <vtkUnsignedCharArray.h>
+#include <vtkVariant.h>
 #include <vtkWindowToImageFilter.h>
 
 #include <cmath>
@@ -288,6 +291,42 @@ int main(int argc, char* argv[])
   Check(Differing(before, recoloured) > 100 && Differing(recoloured, plainColour) > 100 &&
           mapper->GetNumberOfBufferBuilds() == builds + 2,
         "a table change and a colouring change each rebuild the buffers once");
+  // Integer scalars map through their distinct values (the table maps each of the 5 once): the
+  // same image as every value through the table, with this continuous table and with a
+  // categorical one (indexed lookup of annotated values, ParaView's categorical colouring, one
+  // annotation left out: its atoms take the NaN colour).
+  {
+    const int distinct = mapper->GetNumberOfDistinctValueMappings();
+    const std::vector<unsigned char> viaDistinct = Capture(win);
+    mapper->SetColorsByDistinctValues(false);
+    const std::vector<unsigned char> viaTable = Capture(win);
+    vtkNew<vtkLookupTable> categories;
+    categories->SetNumberOfTableValues(4);
+    categories->Build();
+    categories->IndexedLookupOn();
+    for (int t : { 4, 0, 2, 1 }) // type 3 has no annotation
+    {
+      categories->SetAnnotation(vtkVariant(t), std::to_string(t));
+    }
+    categories->SetNanColor(0.9, 0.9, 0.1, 1.0);
+    mapper->SetLookupTable(categories);
+    const std::vector<unsigned char> categoricalViaTable = Capture(win);
+    mapper->SetColorsByDistinctValues(true);
+    const std::vector<unsigned char> categoricalViaDistinct = Capture(win);
+    std::printf("  distinct-value mappings %d -> %d; continuous: %d differing pixels, "
+                "categorical: %d (%d from the continuous image)\n",
+                distinct, mapper->GetNumberOfDistinctValueMappings(),
+                Differing(viaDistinct, viaTable),
+                Differing(categoricalViaDistinct, categoricalViaTable),
+                Differing(categoricalViaTable, viaTable));
+    Check(mapper->GetNumberOfDistinctValueMappings() > distinct &&
+            Differing(viaDistinct, viaTable) == 0 &&
+            Differing(categoricalViaDistinct, categoricalViaTable) == 0 &&
+            Differing(categoricalViaTable, viaTable) > 100,
+          "integer scalars through their distinct values: the table's colours exactly");
+    mapper->SetLookupTable(lut);
+    Capture(win);
+  }
   // The system 1e6 from the origin, the focal point moved along the line of sight (the same view
   // up to the rounding of other local coordinates: a few hundred edge pixels): another local
   // origin, new buffers, the colours mapped before; back at the first focal point, the same
