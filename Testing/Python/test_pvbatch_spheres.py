@@ -20,6 +20,10 @@ Run:  mpirun -np N pvbatch --disable-xdisplay-test test_pvbatch_spheres.py [--ou
    and IceT against the stock view of the atoms without ghosts on rank 0: 0 differing pixels.
 5. Radii that are zero, negative, NaN or infinite: refused with an error naming the array and the count
    (checked by the driver's --expect), nothing drawn.
+6. paraviz.md.show_atoms: ParaViz Spheres by default, Point Gaussian on request.
+7. ResetCamera frames the sphere centres (the points' bounds): also for points without vertex
+   cells (vtkGeometryRepresentation's bounds of the cells are empty there); with a vertex per
+   point, the camera of the Points representation.
 """
 import math
 import os
@@ -390,6 +394,56 @@ try:
     failures.append("show_atoms accepted representation='Spheres'")
 except ValueError as e:
     print("show_atoms refused a bad representation:", e)
+
+# 7. The bounds the view resets the camera to are the sphere centres' (the mappers draw every
+# point): points without vertex cells too, where vtkGeometryRepresentation's bounds of the cells
+# are empty; with a vertex per point, the same camera as the Points representation's.
+CENTRES_SCRIPT = r'''
+from vtkmodules.vtkCommonCore import vtkPoints, vtkFloatArray
+from vtkmodules.vtkCommonDataModel import vtkCellArray
+from vtkmodules.vtkCommonExecutionModel import vtkStreamingDemandDrivenPipeline as sddp
+info = self.GetOutputInformation(0)
+piece = info.Get(sddp.UPDATE_PIECE_NUMBER()) if info.Has(sddp.UPDATE_PIECE_NUMBER()) else 0
+pts = vtkPoints()
+radius = vtkFloatArray(); radius.SetName("radius")
+if piece == 0:
+    for p in ((10.0, 20.0, 30.0), (14.0, 21.0, 30.5), (11.0, 23.0, 29.0)):
+        pts.InsertNextPoint(*p)
+        radius.InsertNextValue(0.5)
+out = self.GetOutput()
+out.SetPoints(pts)
+out.GetPointData().AddArray(radius)
+if %(verts)r:
+    verts = vtkCellArray()
+    for i in range(pts.GetNumberOfPoints()):
+        verts.InsertNextCell(1)
+        verts.InsertCellPoint(i)
+    out.SetVerts(verts)
+'''
+EXPECTED_FOCUS = (12.0, 21.5, 29.75)  # the centre of the points' bounds
+cameras = {}
+for verts, representation in ((False, REPRESENTATION), (True, REPRESENTATION), (True, "Points")):
+    src = simple.ProgrammableSource(OutputDataSetType="vtkPolyData")
+    src.Script = CENTRES_SCRIPT % {"verts": verts}
+    v = simple.CreateView("RenderView")
+    T.style_view(v)
+    rep = simple.Show(src, v)
+    rep.SetRepresentationType(representation)
+    simple.ResetCamera(v)
+    simple.Render(v)
+    cameras[(verts, representation)] = (tuple(v.CameraFocalPoint), tuple(v.CameraPosition))
+    _, fg = T.compare(T.capture(v), T.capture(v))
+    focus = v.CameraFocalPoint
+    print("np=%d reset camera, %s, vertex cells %s: focal point %s, foreground_px=%d"
+          % (N, representation, verts, list(focus), fg))
+    off = [abs(a - b) for a, b in zip(focus, EXPECTED_FOCUS)]
+    # Spheres of radius 0.5 fill thousands of pixels; Points draws a few pixels a point.
+    if off[0] > 1e-9 or off[1] > 1e-9 or off[2] > 1e-9 or fg < (1000 if representation == REPRESENTATION else 3):
+        failures.append("reset camera (%s, vertex cells %s): focal point %s, %d foreground"
+                        % (representation, verts, list(focus), fg))
+if cameras[(True, REPRESENTATION)] != cameras[(True, "Points")]:
+    failures.append("reset camera: ParaViz Spheres %s, Points %s"
+                    % (cameras[(True, REPRESENTATION)], cameras[(True, "Points")]))
 
 if failures:
     print("FAILED:\n  " + "\n  ".join(failures))

@@ -5,19 +5,30 @@
 #include "vtkParaVizRenderView.h"
 #include "vtkParaVizSphereMapper.h"
 
+#include <vtkBoundingBox.h>
+#include <vtkCompositeDataDisplayAttributes.h>
 #include <vtkCompositeDataIterator.h>
 #include <vtkCompositeDataSet.h>
+#include <vtkDataObjectTree.h>
+#include <vtkDataObjectTreeRange.h>
 #include <vtkDataSetAttributes.h>
 #include <vtkInformation.h>
 #include <vtkInformationVector.h>
+#include <vtkMath.h>
+#include <vtkMatrix4x4.h>
 #include <vtkMultiProcessController.h>
+#include <vtkNew.h>
 #include <vtkObjectFactory.h>
+#include <vtkPVGeometryFilter.h>
+#include <vtkPVLODActor.h>
+#include <vtkPVRenderView.h>
 #include <vtkPVView.h>
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
 #include <vtkProcessModule.h>
 #include <vtkSmartPointer.h>
 
+#include <algorithm>
 #include <sstream>
 
 vtkStandardNewMacro(vtkParaVizSphereRepresentation);
@@ -32,6 +43,14 @@ vtkParaVizSphereRepresentation::vtkParaVizSphereRepresentation()
   this->Mapper = vtkParaVizSphereMapper::New();
   this->LODMapper = vtkParaVizSphereMapper::New();
   this->SetupDefaults();
+  // No vtkOriginalPointIds / vtkOriginalCellIds: the geometry filter passes the polydata through
+  // and the sphere mappers select by point index (SetArrayIdNames is a no-op here), so the id
+  // arrays, two 8-byte values an atom written on every data update, were never read.
+  if (auto* geometry = vtkPVGeometryFilter::SafeDownCast(this->GeometryFilter))
+  {
+    geometry->SetPassThroughCellIds(0);
+    geometry->SetPassThroughPointIds(0);
+  }
   this->SuppressLOD = true;
   this->SetSphereRadiusArray("radius");
   for (vtkMapper* m : { this->Mapper, this->LODMapper })
@@ -145,6 +164,14 @@ int vtkParaVizSphereRepresentation::ProcessViewRequest(vtkInformationRequestKey*
   {
     return 0;
   }
+  if (request_type == vtkPVView::REQUEST_UPDATE())
+  {
+    // The superclass reported the bounds of the cells; the mappers draw every point.
+    this->ComputeSphereCentreBounds();
+    vtkNew<vtkMatrix4x4> matrix;
+    this->Actor->GetMatrix(matrix);
+    vtkPVRenderView::SetGeometryBounds(inInfo, this, this->VisibleDataBounds, matrix);
+  }
   if (request_type == vtkPVView::REQUEST_RENDER())
   {
     this->UpdateClip(vtkPVView::GetDeliveredPiece(inInfo, this));
@@ -179,6 +206,67 @@ vtkPolyData* FirstPolyData(vtkDataObject* data)
   return nullptr;
 }
 } // namespace
+
+//------------------------------------------------------------------------------
+namespace
+{
+/**
+ * vtkCompositeDataDisplayAttributes::ComputeVisibleBoundsInternal with the bounds of a polydata's
+ * points instead of its cells: the same block visibility rules (a block's own visibility, else
+ * its parent's), other datasets by their bounds.
+ */
+void AddVisibleSphereBounds(vtkCompositeDataDisplayAttributes* attributes, vtkDataObject* data,
+                            bool parentVisible, vtkBoundingBox& box)
+{
+  if (!data)
+  {
+    return;
+  }
+  const bool visible = attributes && attributes->HasBlockVisibility(data)
+    ? attributes->GetBlockVisibility(data)
+    : parentVisible;
+  if (auto* tree = vtkDataObjectTree::SafeDownCast(data))
+  {
+    for (vtkDataObject* child : vtk::Range(tree, vtk::DataObjectTreeOptions::SkipEmptyNodes))
+    {
+      AddVisibleSphereBounds(attributes, child, visible, box);
+    }
+  }
+  else if (auto* ds = vtkDataSet::SafeDownCast(data))
+  {
+    if (visible && ds->GetNumberOfPoints() > 0)
+    {
+      double bounds[6];
+      ds->GetBounds(bounds); // a point set's: its points' (cached by vtkPoints)
+      box.AddBounds(bounds);
+    }
+  }
+}
+} // namespace
+
+//------------------------------------------------------------------------------
+void vtkParaVizSphereRepresentation::ComputeSphereCentreBounds()
+{
+  vtkDataObject* data = this->MultiBlockMaker->GetOutputDataObject(0);
+  const vtkMTimeType dataTime = data ? data->GetMTime() : 0;
+  if (dataTime == this->SphereBoundsDataTime && this->SphereBoundsTime > this->BlockAttributeTime)
+  {
+    std::copy(this->SphereBounds, this->SphereBounds + 6, this->VisibleDataBounds);
+    return;
+  }
+  vtkNew<vtkCompositeDataDisplayAttributes> attributes;
+  this->PopulateBlockAttributes(attributes, data);
+  vtkBoundingBox box;
+  AddVisibleSphereBounds(attributes, data, true, box);
+  vtkMath::UninitializeBounds(this->SphereBounds);
+  if (box.IsValid())
+  {
+    box.GetBounds(this->SphereBounds);
+  }
+  this->SphereBoundsDataTime = dataTime;
+  this->SphereBoundsTime.Modified();
+  std::copy(this->SphereBounds, this->SphereBounds + 6, this->VisibleDataBounds);
+}
 
 //------------------------------------------------------------------------------
 void vtkParaVizSphereRepresentation::UpdateClip(vtkDataObject* data)

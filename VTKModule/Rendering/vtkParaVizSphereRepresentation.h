@@ -72,6 +72,17 @@ protected:
   void UpdateClip(vtkDataObject* data);
 
   /**
+   * The bounds the view resets the camera and the clipping range to (after the superclass's
+   * REQUEST_UPDATE, into VisibleDataBounds and the view's geometry bounds): the bounds of the
+   * visible blocks' points, which the sphere mappers draw, every one. vtkGeometryRepresentation
+   * reports the bounds of the cells (vtkPolyData::GetCellsBounds), empty for points without
+   * vertex cells: the camera then missed every sphere. The same bounds where every point is a
+   * vertex, as the ParaViz readers and partition filter deliver. The points' bounds are cached
+   * by vtkPoints; these by the data's modification time.
+   */
+  void ComputeSphereCentreBounds();
+
+  /**
    * The superclass's, then the collective radius check: the bad radii of this rank's input are
    * summed over the ranks (two MPI_Allreduces of one number; every rank's representation runs
    * its RequestData in the same data update), rank 0 reports the total once, and every rank's
@@ -83,6 +94,9 @@ protected:
 
   bool InParaVizView = false;
   bool Clipping = false;
+  double SphereBounds[6] = { 1, -1, 1, -1, 1, -1 };
+  vtkMTimeType SphereBoundsDataTime = 0;
+  vtkTimeStamp SphereBoundsTime;
 
 private:
   vtkParaVizSphereRepresentation(const vtkParaVizSphereRepresentation&) = delete;
