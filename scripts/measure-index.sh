@@ -3,7 +3,8 @@
 # run (docs/data.md, "Index"): for every FILE and 1, 2 and 4 ranks, MeasureParaVizRead of OLD_BUILD
 # then of this build, alternating; prints a Markdown table (times of rank 0, which waits for all,
 # bytes summed over ranks, peak memory of the largest rank). Raw output under out/measure-index/.
-# Usage: scripts/measure-index.sh OLD_BUILD FILE...      (RANKS="1 2 4" overrides the rank counts)
+# Usage: scripts/measure-index.sh OLD_BUILD FILE...      (RANKS="1 2 4" overrides the rank counts;
+# BUILDS="old new new-4k" adds this build with PARAVIZ_HUGE_PAGES=0, 4 KiB pages, src/HugePages.h)
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 old=$1
@@ -15,11 +16,13 @@ echo "| file | ranks | build | index (s) | first read (s) | index bytes (sum; ma
 echo "|---|---|---|---|---|---|---|---|---|"
 for f in "$@"; do
   for np in ${RANKS:-1 2 4}; do
-    for build in old new; do
+    for build in ${BUILDS:-old new}; do
       bin=$root/build/bin/MeasureParaVizRead
       [ "$build" = old ] && bin=$old/bin/MeasureParaVizRead
+      pages=1
+      [ "$build" = new-4k ] && pages=0
       log=$out/$(basename "$f")_np${np}_$build.txt
-      "${mpi[@]}" -np "$np" "$bin" "$f" > "$log" 2>&1
+      PARAVIZ_HUGE_PAGES=$pages "${mpi[@]}" -x PARAVIZ_HUGE_PAGES -np "$np" "$bin" "$f" > "$log" 2>&1
       awk -v file="$(basename "$f")" -v np="$np" -v build="$build" '
         /^rank [0-9]+\// {
           for (i = 1; i <= NF; ++i) {

@@ -1,9 +1,11 @@
 # paraviz_core, MPI only, no VTK, no GL: decomposition, visibility rank, where the boxes come
-# from (Layout), per-frame statistics, the ghost rule, the points' all-to-all (PointTransport);
+# from (Layout), per-frame statistics, the ghost rule, the points' all-to-all (PointTransport),
+# huge-page advice for large arrays (HugePages);
 # in composite/ the compositing (sub-images and their integration, messages, coverage masks,
 # reduction schedules, one file per exchange: TreeExchange, SwapExchange, DirectExchange,
 # BisectionExchange; Compositor.cxx validates, chooses and dispatches); in spheres/ what the
-# sphere mappers share (the occlusion test of sphere impostors, SphereCulling; LocalOrigin).
+# sphere mappers share (the occlusion test of sphere impostors, SphereCulling; LocalOrigin;
+# colours through distinct values, DistinctValues.h, header-only).
 add_library(paraviz_core STATIC
   Balance.cxx
   Camera.cxx

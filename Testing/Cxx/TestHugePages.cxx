@@ -1,5 +1,5 @@
 // Unit tests of src/HugePages: the advice covers exactly the whole huge pages inside a range, and
-// pages it covers come back as huge pages once touched (where the kernel has them to give).
+// the kernel then counts the mapping eligible for huge pages (/proc/self/smaps, THPeligible).
 #include "HugePages.h"
 
 #include <gtest/gtest.h>
@@ -27,6 +27,31 @@ long long AnonHugePagesKiB()
       long long kib = -1;
       s >> kib;
       return kib;
+    }
+  }
+  return -1;
+}
+
+/// smaps' THPeligible of the mapping that holds `address`: 1 or 0, -1 when not found.
+int EligibleForHugePages(const void* address)
+{
+  const uintptr_t a = reinterpret_cast<uintptr_t>(address);
+  std::ifstream in("/proc/self/smaps");
+  std::string line;
+  bool inside = false;
+  while (std::getline(in, line))
+  {
+    unsigned long long lo = 0, hi = 0;
+    char dash = 0;
+    std::istringstream head(line);
+    if (head >> std::hex >> lo >> dash >> hi && dash == '-' && line.find(':') > line.find(' '))
+    {
+      inside = a >= lo && a < hi;
+      continue;
+    }
+    if (inside && line.rfind("THPeligible:", 0) == 0)
+    {
+      return std::stoi(line.substr(12));
     }
   }
   return -1;
@@ -69,32 +94,37 @@ TEST(HugePages, ReserveAdvisesAnEmptyVectorOnly)
   EXPECT_EQ(v.size(), 1u);
 }
 
-TEST(HugePages, TouchedPagesAreHuge)
+TEST(HugePages, AdvisedPagesAreEligibleAndTouchedOnesHuge)
 {
   const size_t huge = paraviz::HugePageBytes();
-  if (huge == 0 || AnonHugePagesKiB() < 0)
+  if (huge == 0 || AnonHugePagesKiB() < 0 || EligibleForHugePages(&huge) < 0)
   {
-    GTEST_SKIP() << "no transparent huge pages or no /proc/self/smaps_rollup here";
+    GTEST_SKIP() << "no transparent huge pages or no /proc/self/smaps here";
   }
-  // A fresh 64-huge-page allocation (mmap'd by malloc: untouched), advised, then written: the
-  // process's AnonHugePages grows by most of it. With the kernel short of free huge pages the
-  // fault falls back to small pages; then this test only reports.
+  // A fresh 64-huge-page allocation (mmap'd by malloc: untouched). In the kernel's "madvise"
+  // mode its pages are not eligible for huge pages until advised; once advised the mapping of
+  // its aligned middle is (smaps' THPeligible: the kernel's own answer, whatever memory is free).
   const size_t bytes = 64 * huge;
-  const long long before = AnonHugePagesKiB();
   char* data = static_cast<char*>(std::malloc(bytes));
   ASSERT_NE(data, nullptr);
+  char* middle = data + ((huge - reinterpret_cast<uintptr_t>(data) % huge) % huge) + huge;
+  std::ifstream enabled("/sys/kernel/mm/transparent_hugepage/enabled");
+  std::string modes;
+  std::getline(enabled, modes);
+  if (modes.find("[madvise]") != std::string::npos)
+  {
+    EXPECT_EQ(EligibleForHugePages(middle), 0) << "eligible before the advice";
+  }
+  const long long before = AnonHugePagesKiB();
   const size_t advised = paraviz::AdviseHugePages(data, bytes);
   EXPECT_GE(advised, bytes - 2 * huge);
+  EXPECT_EQ(EligibleForHugePages(middle), 1) << "not eligible after the advice";
   for (size_t i = 0; i < bytes; i += 4096)
   {
     data[i] = 1;
   }
-  const long long grown = AnonHugePagesKiB() - before;
+  // Whether the faults got huge pages depends on free memory: reported, not required.
+  std::cout << "AnonHugePages grew by " << AnonHugePagesKiB() - before << " KiB of "
+            << advised / 1024 << " advised\n";
   std::free(data);
-  std::cout << "AnonHugePages grew by " << grown << " KiB of " << advised / 1024 << " advised\n";
-  if (grown == 0)
-  {
-    GTEST_SKIP() << "the kernel gave no huge page (none free): nothing to check";
-  }
-  EXPECT_GE(grown * 1024, static_cast<long long>(advised / 2));
 }

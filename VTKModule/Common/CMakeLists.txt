@@ -1,6 +1,7 @@
 # ParaViz::Common: the decomposition metadata that the readers and the partition filter attach
-# and the view reads (vtkParaVizMetadata.h, header-only), and the one controller -> MPI
-# communicator helper (vtkParaVizMPIUtilities).
+# and the view reads (vtkParaVizMetadata.h, header-only), the one controller -> MPI
+# communicator helper (vtkParaVizMPIUtilities) and huge-page advice for the VTK arrays a read
+# fills (vtkParaVizHugePages.h, header-only).
 vtk_module_add_module(ParaViz::Common
   SOURCES vtkParaVizMPIUtilities.cxx
   HEADERS vtkParaVizHugePages.h vtkParaVizMetadata.h vtkParaVizMPIUtilities.h)
