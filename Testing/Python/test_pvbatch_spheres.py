@@ -346,24 +346,42 @@ if N > 1:
     check_compositors(paraviz_views(ghost_source("ghosts")), "straddling+ghosts", T.CAMERAS,
                       "metadata")
 
-# 5. Bad radii: 4 of 10 are zero, negative, NaN, infinite (on rank 0).
-BAD_SCRIPT = r'''
+# Spheres on rank 0 only: %(spheres)s, a list of ((x, y, z), radius) (nan and inf allowed);
+# one vertex cell a point when %(verts)r.
+ROOT_SPHERES_SCRIPT = r'''
 from vtkmodules.vtkCommonCore import vtkPoints, vtkFloatArray
+from vtkmodules.vtkCommonDataModel import vtkCellArray
 from vtkmodules.vtkCommonExecutionModel import vtkStreamingDemandDrivenPipeline as sddp
+nan, inf = float("nan"), float("inf")
 info = self.GetOutputInformation(0)
 piece = info.Get(sddp.UPDATE_PIECE_NUMBER()) if info.Has(sddp.UPDATE_PIECE_NUMBER()) else 0
 pts = vtkPoints()
 radius = vtkFloatArray(); radius.SetName("radius")
 if piece == 0:
-    for i, rr in enumerate([0.1, 0.0, 0.1, -0.2, 0.1, float("nan"), 0.1, float("inf"), 0.1, 0.1]):
-        pts.InsertNextPoint(0.1 * i, 0.0, 0.0)
+    for p, rr in %(spheres)s:
+        pts.InsertNextPoint(*p)
         radius.InsertNextValue(rr)
 out = self.GetOutput()
 out.SetPoints(pts)
 out.GetPointData().AddArray(radius)
+if %(verts)r:
+    verts = vtkCellArray()
+    for i in range(pts.GetNumberOfPoints()):
+        verts.InsertNextCell(1)
+        verts.InsertCellPoint(i)
+    out.SetVerts(verts)
 '''
-bad = simple.ProgrammableSource(OutputDataSetType="vtkPolyData")
-bad.Script = BAD_SCRIPT
+
+
+def root_spheres(spheres, verts=False):
+    src = simple.ProgrammableSource(OutputDataSetType="vtkPolyData")
+    src.Script = ROOT_SPHERES_SCRIPT % {"spheres": repr(spheres), "verts": verts}
+    return src
+
+
+# 5. Bad radii: 4 of 10 are zero, negative, NaN, infinite (on rank 0).
+bad = root_spheres([((0.1 * i, 0.0, 0.0), rr) for i, rr in enumerate(
+    [0.1, 0.0, 0.1, -0.2, 0.1, float("nan"), 0.1, float("inf"), 0.1, 0.1])])
 v = simple.CreateView("RenderView")
 T.style_view(v)
 rep = simple.Show(bad, v)
@@ -398,33 +416,11 @@ except ValueError as e:
 # 7. The bounds the view resets the camera to are the sphere centres' (the mappers draw every
 # point): points without vertex cells too, where vtkGeometryRepresentation's bounds of the cells
 # are empty; with a vertex per point, the same camera as the Points representation's.
-CENTRES_SCRIPT = r'''
-from vtkmodules.vtkCommonCore import vtkPoints, vtkFloatArray
-from vtkmodules.vtkCommonDataModel import vtkCellArray
-from vtkmodules.vtkCommonExecutionModel import vtkStreamingDemandDrivenPipeline as sddp
-info = self.GetOutputInformation(0)
-piece = info.Get(sddp.UPDATE_PIECE_NUMBER()) if info.Has(sddp.UPDATE_PIECE_NUMBER()) else 0
-pts = vtkPoints()
-radius = vtkFloatArray(); radius.SetName("radius")
-if piece == 0:
-    for p in ((10.0, 20.0, 30.0), (14.0, 21.0, 30.5), (11.0, 23.0, 29.0)):
-        pts.InsertNextPoint(*p)
-        radius.InsertNextValue(0.5)
-out = self.GetOutput()
-out.SetPoints(pts)
-out.GetPointData().AddArray(radius)
-if %(verts)r:
-    verts = vtkCellArray()
-    for i in range(pts.GetNumberOfPoints()):
-        verts.InsertNextCell(1)
-        verts.InsertCellPoint(i)
-    out.SetVerts(verts)
-'''
+CENTRES = [((10.0, 20.0, 30.0), 0.5), ((14.0, 21.0, 30.5), 0.5), ((11.0, 23.0, 29.0), 0.5)]
 EXPECTED_FOCUS = (12.0, 21.5, 29.75)  # the centre of the points' bounds
 cameras = {}
 for verts, representation in ((False, REPRESENTATION), (True, REPRESENTATION), (True, "Points")):
-    src = simple.ProgrammableSource(OutputDataSetType="vtkPolyData")
-    src.Script = CENTRES_SCRIPT % {"verts": verts}
+    src = root_spheres(CENTRES, verts)
     v = simple.CreateView("RenderView")
     T.style_view(v)
     rep = simple.Show(src, v)
