@@ -185,8 +185,21 @@ bool AgreeOnArrays(ArrayPlan& plan, vtkIdType n, vtkMultiProcessController* cont
   return true;
 }
 
-/// Output = the input's points and arrays as they are (shallow), empty arrays where adopted.
-void PassThrough(vtkPoints* inPoints, const ArrayPlan& plan, vtkPolyData* output)
+/// A ghost array (vtkDataSetAttributes::GhostArrayName()) of `n` zeros: no point is a ghost.
+vtkSmartPointer<vtkUnsignedCharArray> NewGhostArray(vtkIdType n)
+{
+  auto ghosts = vtkSmartPointer<vtkUnsignedCharArray>::New();
+  ghosts->SetName(vtkDataSetAttributes::GhostArrayName());
+  ghosts->SetNumberOfTuples(n);
+  paraviz::AdviseHugePages(ghosts);
+  ghosts->FillValue(0);
+  return ghosts;
+}
+
+/// Output = the input's points and arrays as they are (shallow), empty arrays where adopted;
+/// with `withGhostArray` a ghost array of zeros (no input point is a ghost: they were dropped).
+void PassThrough(vtkPoints* inPoints, const ArrayPlan& plan, bool withGhostArray,
+                 vtkPolyData* output)
 {
   if (inPoints)
   {
@@ -210,6 +223,10 @@ void PassThrough(vtkPoints* inPoints, const ArrayPlan& plan, vtkPolyData* output
     empty->SetName(plan.Specs[a].Name.c_str());
     empty->SetNumberOfComponents(plan.Specs[a].Components);
     output->GetPointData()->AddArray(empty);
+  }
+  if (withGhostArray)
+  {
+    output->GetPointData()->AddArray(NewGhostArray(output->GetNumberOfPoints()));
   }
 }
 
@@ -288,17 +305,6 @@ void MoveArrays(vtkPoints* inPoints, const ArrayPlan& plan, const paraviz::Point
       Release(release, plan.Arrays[a]);
     }
   }
-}
-
-/// A ghost array (vtkDataSetAttributes::GhostArrayName()) of `n` zeros: no point is a ghost.
-vtkSmartPointer<vtkUnsignedCharArray> NewGhostArray(vtkIdType n)
-{
-  auto ghosts = vtkSmartPointer<vtkUnsignedCharArray>::New();
-  ghosts->SetName(vtkDataSetAttributes::GhostArrayName());
-  ghosts->SetNumberOfTuples(n);
-  paraviz::AdviseHugePages(ghosts);
-  ghosts->FillValue(0);
-  return ghosts;
 }
 
 /**
@@ -579,11 +585,7 @@ bool ExchangePoints(vtkPointSet* input, const paraviz::Decomposition& d,
   {
     // Pass the points and arrays through without copying.
     paraviz::SendList().Swap(sends);
-    PassThrough(inPoints, plan, output);
-    if (ghostWidth > 0)
-    {
-      output->GetPointData()->AddArray(NewGhostArray(output->GetNumberOfPoints()));
-    }
+    PassThrough(inPoints, plan, ghostWidth > 0, output);
   }
   else
   {
@@ -644,11 +646,7 @@ bool ExtractBox(vtkPointSet* input, const paraviz::Decomposition& d, int box, do
     // Every input point is an owner copy of this box, in input order (one box, or all atoms
     // inside it): pass the points and arrays through without copying.
     paraviz::SendList().Swap(sends);
-    PassThrough(input ? input->GetPoints() : nullptr, plan, output);
-    if (ghostWidth > 0)
-    {
-      output->GetPointData()->AddArray(NewGhostArray(n));
-    }
+    PassThrough(input ? input->GetPoints() : nullptr, plan, ghostWidth > 0, output);
   }
   else
   {

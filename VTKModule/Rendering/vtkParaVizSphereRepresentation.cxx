@@ -28,7 +28,6 @@
 #include <vtkProcessModule.h>
 #include <vtkSmartPointer.h>
 
-#include <algorithm>
 #include <sstream>
 
 vtkStandardNewMacro(vtkParaVizSphereRepresentation);
@@ -248,24 +247,15 @@ void AddVisibleSphereBounds(vtkCompositeDataDisplayAttributes* attributes, vtkDa
 void vtkParaVizSphereRepresentation::ComputeSphereCentreBounds()
 {
   vtkDataObject* data = this->MultiBlockMaker->GetOutputDataObject(0);
-  const vtkMTimeType dataTime = data ? data->GetMTime() : 0;
-  if (dataTime == this->SphereBoundsDataTime && this->SphereBoundsTime > this->BlockAttributeTime)
-  {
-    std::copy(this->SphereBounds, this->SphereBounds + 6, this->VisibleDataBounds);
-    return;
-  }
   vtkNew<vtkCompositeDataDisplayAttributes> attributes;
   this->PopulateBlockAttributes(attributes, data);
   vtkBoundingBox box;
   AddVisibleSphereBounds(attributes, data, true, box);
-  vtkMath::UninitializeBounds(this->SphereBounds);
+  vtkMath::UninitializeBounds(this->VisibleDataBounds);
   if (box.IsValid())
   {
-    box.GetBounds(this->SphereBounds);
+    box.GetBounds(this->VisibleDataBounds);
   }
-  this->SphereBoundsDataTime = dataTime;
-  this->SphereBoundsTime.Modified();
-  std::copy(this->SphereBounds, this->SphereBounds + 6, this->VisibleDataBounds);
 }
 
 //------------------------------------------------------------------------------

@@ -77,8 +77,8 @@ protected:
    * visible blocks' points, which the sphere mappers draw, every one. vtkGeometryRepresentation
    * reports the bounds of the cells (vtkPolyData::GetCellsBounds), empty for points without
    * vertex cells: the camera then missed every sphere. The same bounds where every point is a
-   * vertex, as the ParaViz readers and partition filter deliver. The points' bounds are cached
-   * by vtkPoints; these by the data's modification time.
+   * vertex, as the ParaViz readers and partition filter deliver. Cheap on every data update:
+   * vtkPoints caches its bounds (ParaView's data information has computed them already).
    */
   void ComputeSphereCentreBounds();
 
@@ -94,9 +94,6 @@ protected:
 
   bool InParaVizView = false;
   bool Clipping = false;
-  double SphereBounds[6] = { 1, -1, 1, -1, 1, -1 };
-  vtkMTimeType SphereBoundsDataTime = 0;
-  vtkTimeStamp SphereBoundsTime;
 
 private:
   vtkParaVizSphereRepresentation(const vtkParaVizSphereRepresentation&) = delete;

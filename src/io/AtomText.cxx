@@ -306,25 +306,35 @@ bool CopyToken(const Token& t, char (&local)[N])
   local[t.Length] = '\0';
   return true;
 }
+
+/**
+ * The strict parsers' fast path: std::from_chars reads the plain decimal and scientific forms
+ * without a copy, a locale or a strlen, rounding as strtod does. True when it takes the whole
+ * token, which is shorter than `limit` (the copy's size: longer tokens are refused on both
+ * paths). Whatever it does not take whole (a leading '+', a Fortran 'D' exponent, hexadecimal,
+ * an out-of-range value) goes through strtod / strtoll, so the accepted tokens and their values
+ * are theirs (but for subnormals, which strtod flags as out of range).
+ */
+template <typename T>
+bool WholeFromChars(const Token& t, size_t limit, T& value)
+{
+  const char* end = t.Begin + t.Length;
+  if (t.Length == 0 || t.Length >= limit)
+  {
+    return false;
+  }
+  const std::from_chars_result fast = std::from_chars(t.Begin, end, value);
+  return fast.ec == std::errc() && fast.ptr == end;
+}
 } // namespace
 
 //------------------------------------------------------------------------------
 bool ParseDouble(const Token& t, double& value)
 {
-  // Fast path: std::from_chars reads the plain decimal and scientific forms without a copy, a
-  // locale or a strlen, rounding as strtod does. Whatever it does not take whole (a leading '+',
-  // a Fortran 'D' exponent, hexadecimal, an out-of-range value) goes through strtod below, so the
-  // accepted tokens and their values are strtod's (but for subnormals, which strtod flags as out
-  // of range). Tokens too long for the copy are refused on both paths.
   char local[64];
-  const char* end = t.Begin + t.Length;
-  if (t.Length > 0 && t.Length < sizeof(local))
+  if (WholeFromChars(t, sizeof(local), value))
   {
-    const std::from_chars_result fast = std::from_chars(t.Begin, end, value);
-    if (fast.ec == std::errc() && fast.ptr == end)
-    {
-      return true;
-    }
+    return true;
   }
   if (!CopyToken(t, local))
   {
@@ -346,16 +356,10 @@ bool ParseDouble(const Token& t, double& value)
 //------------------------------------------------------------------------------
 bool ParseInteger(const Token& t, long long& value)
 {
-  // Fast path as in ParseDouble; a leading '+' and overflow go through strtoll.
   char local[32];
-  const char* end = t.Begin + t.Length;
-  if (t.Length > 0 && t.Length < sizeof(local))
+  if (WholeFromChars(t, sizeof(local), value)) // '+' and overflow: strtoll below
   {
-    const std::from_chars_result fast = std::from_chars(t.Begin, end, value);
-    if (fast.ec == std::errc() && fast.ptr == end)
-    {
-      return true;
-    }
+    return true;
   }
   if (!CopyToken(t, local))
   {
