@@ -43,6 +43,15 @@ foreach (_paraviz_test IN ITEMS TestParaVizPartition TestParaVizReaders TestPara
     ParaViz::IO ParaViz::Common VTK::ParallelMPI VTK::mpi VTK::CommonDataModel ZLIB::ZLIB)
 endforeach ()
 
+# The arrays whose ranges take one pass (VTKModule/Common/vtkParaVizRangeArrays.h) against VTK's.
+add_executable(paraviz_range_array_tests TestParaVizRangeArrays.cxx)
+target_link_libraries(paraviz_range_array_tests PRIVATE ParaViz::Common VTK::CommonDataModel
+  GTest::gtest GTest::gtest_main)
+gtest_discover_tests(paraviz_range_array_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "data")
+# Not a test: the same ranges timed side by side (a table; docs/benchmarks.md).
+add_executable(MeasureArrayRanges MeasureArrayRanges.cxx)
+target_link_libraries(MeasureArrayRanges PRIVATE ParaViz::Common VTK::CommonDataModel)
+
 # Not a test: one parallel read measured per rank (times, byte counters, peak memory).
 add_executable(MeasureParaVizRead MeasureParaVizRead.cxx ParaVizReadMemory.h)
 target_link_libraries(MeasureParaVizRead PRIVATE

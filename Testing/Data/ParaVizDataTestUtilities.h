@@ -4,6 +4,7 @@
 
 #include "Decomposition.h"
 #include "vtkParaVizMetadata.h"
+#include "vtkParaVizRangeArrays.h"
 
 #include <vtkCellArray.h>
 #include <vtkCommand.h>
@@ -255,6 +256,22 @@ inline paraviz::Decomposition CheckMetadata(vtkPolyData* out, const std::array<i
     }
   }
   return d;
+}
+
+/// Every numeric point array of `out` (a reader's output: arrays the reader or the point exchange
+/// made) is a ParaViz range array (vtkParaVizRangeArrays.h): ParaView's data information ranges it
+/// in one pass. Not for the partition filter, which passes its input's arrays through when
+/// nothing moves.
+inline void CheckRangeArrays(vtkPolyData* out, const char* where)
+{
+  vtkPointData* pd = out->GetPointData();
+  for (int i = 0; i < pd->GetNumberOfArrays(); ++i)
+  {
+    vtkDataArray* a = pd->GetArray(i);
+    PVT_CHECK(!a || paraviz::IsRangeArray(a),
+              where << ": point array " << a->GetName() << " (" << a->GetClassName()
+                    << ") is not a ParaViz range array");
+  }
 }
 
 /// Every point of `out` lies in box `box` of `d` (closed box) or, outside the domain, clamps to it;

@@ -117,6 +117,7 @@ vtkSmartPointer<vtkPolyData> ReadParallel(Reader* reader, vtkMultiProcessControl
   {
     reader->UpdatePiece(c->GetLocalProcessId(), c->GetNumberOfProcesses(), 0);
   }
+  CheckRangeArrays(reader->GetOutput(), reader->GetClassName());
   return OwnedAtoms(reader->GetOutput(), ghosts);
 }
 

@@ -10,6 +10,7 @@
 #include "vtkParaVizMPIUtilities.h"
 #include "vtkParaVizMetadata.h"
 #include "vtkParaVizPartition.h"
+#include "vtkParaVizRangeArrays.h"
 
 #include "vtkDataArray.h"
 #include "vtkFieldData.h"
@@ -279,7 +280,7 @@ std::string AddRadiusArray(vtkPolyData* atoms, const paraviz::radius::Rules& rul
     pd->GetArray("atomic_number") ? pd->GetArray("atomic_number") : pd->GetArray("element");
   vtkDataArray* file = pd->GetArray("radius");
   const vtkIdType n = atoms->GetNumberOfPoints();
-  vtkNew<vtkFloatArray> radius;
+  vtkSmartPointer<vtkFloatArray> radius = paraviz::NewRangeArrayOf<vtkFloatArray>();
   radius->SetName("radius");
   radius->SetNumberOfTuples(n);
   paraviz::AdviseHugePages(radius);

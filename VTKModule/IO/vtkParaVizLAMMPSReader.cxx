@@ -6,6 +6,7 @@
 #include "LAMMPSDump.h"
 #include "vtkParaVizAtomFormat.h"
 #include "vtkParaVizHugePages.h"
+#include "vtkParaVizRangeArrays.h"
 
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
@@ -67,14 +68,14 @@ std::vector<vtkDataArray*> CreateColumnArrays(const Frame& frame, const std::vec
       case Role::PosZ:
         continue;
       case Role::IdArray:
-        array = vtkSmartPointer<vtkIdTypeArray>::New();
+        array = paraviz::NewRangeArrayOf<vtkIdTypeArray>();
         break;
       case Role::IntArray:
       case Role::ElementArray:
-        array = vtkSmartPointer<vtkIntArray>::New();
+        array = paraviz::NewRangeArrayOf<vtkIntArray>();
         break;
       case Role::DoubleArray:
-        array = vtkSmartPointer<vtkDoubleArray>::New();
+        array = paraviz::NewRangeArrayOf<vtkDoubleArray>();
         break;
     }
     array->SetName(frame.Columns[c].c_str());

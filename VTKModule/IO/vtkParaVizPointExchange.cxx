@@ -6,6 +6,7 @@
 #include "PointTransport.h"
 #include "vtkParaVizHugePages.h"
 #include "vtkParaVizMPIUtilities.h"
+#include "vtkParaVizRangeArrays.h"
 
 #include "vtkCellArray.h"
 #include "vtkDataArray.h"
@@ -188,7 +189,7 @@ bool AgreeOnArrays(ArrayPlan& plan, vtkIdType n, vtkMultiProcessController* cont
 /// A ghost array (vtkDataSetAttributes::GhostArrayName()) of `n` zeros: no point is a ghost.
 vtkSmartPointer<vtkUnsignedCharArray> NewGhostArray(vtkIdType n)
 {
-  auto ghosts = vtkSmartPointer<vtkUnsignedCharArray>::New();
+  vtkSmartPointer<vtkUnsignedCharArray> ghosts = paraviz::NewRangeArrayOf<vtkUnsignedCharArray>();
   ghosts->SetName(vtkDataSetAttributes::GhostArrayName());
   ghosts->SetNumberOfTuples(n);
   paraviz::AdviseHugePages(ghosts);
@@ -218,8 +219,7 @@ void PassThrough(vtkPoints* inPoints, const ArrayPlan& plan, bool withGhostArray
       output->GetPointData()->AddArray(plan.Arrays[a]);
       continue;
     }
-    vtkSmartPointer<vtkDataArray> empty;
-    empty.TakeReference(vtkDataArray::CreateDataArray(plan.Specs[a].Type));
+    vtkSmartPointer<vtkDataArray> empty = paraviz::NewRangeArray(plan.Specs[a].Type);
     empty->SetName(plan.Specs[a].Name.c_str());
     empty->SetNumberOfComponents(plan.Specs[a].Components);
     output->GetPointData()->AddArray(empty);
@@ -291,8 +291,7 @@ void MoveArrays(vtkPoints* inPoints, const ArrayPlan& plan, const paraviz::Point
   for (size_t a = 0; a < plan.Specs.size(); ++a)
   {
     const ArraySpec& spec = plan.Specs[a];
-    vtkSmartPointer<vtkDataArray> out;
-    out.TakeReference(vtkDataArray::CreateDataArray(spec.Type));
+    vtkSmartPointer<vtkDataArray> out = paraviz::NewRangeArray(spec.Type);
     out->SetName(spec.Name.c_str());
     out->SetNumberOfComponents(spec.Components);
     out->SetNumberOfTuples(outCount);

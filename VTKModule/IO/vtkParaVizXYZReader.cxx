@@ -6,6 +6,7 @@
 #include "XYZIndex.h"
 #include "vtkParaVizAtomFormat.h"
 #include "vtkParaVizHugePages.h"
+#include "vtkParaVizRangeArrays.h"
 
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
@@ -61,7 +62,7 @@ struct FrameArrays
 
 vtkIntArray* AddIntArray(const char* name, long long count, vtkPolyData* atoms)
 {
-  vtkNew<vtkIntArray> a;
+  vtkSmartPointer<vtkIntArray> a = paraviz::NewRangeArrayOf<vtkIntArray>();
   a->SetName(name);
   a->SetNumberOfTuples(count);
   paraviz::AdviseHugePages(a);
@@ -88,15 +89,15 @@ FrameArrays CreateArrays(const Frame& frame, long long count, vtkPolyData* atoms
     vtkSmartPointer<vtkDataArray> array;
     if (prop.Type == 'R')
     {
-      array = vtkSmartPointer<vtkDoubleArray>::New();
+      array = paraviz::NewRangeArrayOf<vtkDoubleArray>();
     }
     else if (prop.Name == "id" && prop.Type == 'I')
     {
-      array = vtkSmartPointer<vtkIdTypeArray>::New();
+      array = paraviz::NewRangeArrayOf<vtkIdTypeArray>();
     }
     else
     {
-      array = vtkSmartPointer<vtkIntArray>::New();
+      array = paraviz::NewRangeArrayOf<vtkIntArray>();
     }
     array->SetName(prop.Name.c_str());
     array->SetNumberOfComponents(prop.Columns);
