@@ -2,6 +2,7 @@
 
 #include "vtkParaVizMPIUtilities.h"
 #include "vtkParaVizMetadata.h"
+#include "vtkParaVizRangeArrays.h"
 #include "vtkParaVizRenderView.h"
 #include "vtkParaVizSphereMapper.h"
 
@@ -23,12 +24,70 @@
 #include <vtkPVLODActor.h>
 #include <vtkPVRenderView.h>
 #include <vtkPVView.h>
+#include <vtkPassInputTypeAlgorithm.h>
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
 #include <vtkProcessModule.h>
 #include <vtkSmartPointer.h>
+#include <vtkUnsignedIntArray.h>
 
 #include <sstream>
+
+/**
+ * Input: a dataset (one block of the representation's input). Output: a polydata's points and
+ * point data, shallow, without its cells (the sphere mappers draw every point, never a cell), plus
+ * a vtkProcessId point array of this rank's number when the global controller has several
+ * processes (ParaView's geometry filter adds it there; here it is a ParaViz range array and the
+ * representation turns the filter's own off); any other dataset passes through as it is.
+ */
+class vtkParaVizSpherePoints : public vtkPassInputTypeAlgorithm
+{
+public:
+  static vtkParaVizSpherePoints* New();
+  vtkTypeMacro(vtkParaVizSpherePoints, vtkPassInputTypeAlgorithm);
+
+protected:
+  vtkParaVizSpherePoints() = default;
+  ~vtkParaVizSpherePoints() override = default;
+
+  int FillInputPortInformation(int, vtkInformation* info) override
+  {
+    info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkDataSet");
+    return 1;
+  }
+
+  int RequestData(vtkInformation*, vtkInformationVector** inputVector,
+                  vtkInformationVector* outputVector) override
+  {
+    vtkDataSet* input = vtkDataSet::GetData(inputVector[0], 0);
+    vtkDataSet* output = vtkDataSet::GetData(outputVector, 0);
+    auto* inPoly = vtkPolyData::SafeDownCast(input);
+    auto* outPoly = vtkPolyData::SafeDownCast(output);
+    if (!inPoly || !outPoly)
+    {
+      output->ShallowCopy(input);
+      return 1;
+    }
+    outPoly->SetPoints(inPoly->GetPoints());
+    outPoly->GetPointData()->ShallowCopy(inPoly->GetPointData());
+    outPoly->GetFieldData()->ShallowCopy(inPoly->GetFieldData());
+    vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
+    if (controller && controller->GetNumberOfProcesses() > 1)
+    {
+      vtkSmartPointer<vtkUnsignedIntArray> ids = paraviz::NewRangeArrayOf<vtkUnsignedIntArray>();
+      ids->SetName("vtkProcessId");
+      ids->SetNumberOfTuples(outPoly->GetNumberOfPoints());
+      ids->FillValue(static_cast<unsigned int>(controller->GetLocalProcessId()));
+      outPoly->GetPointData()->AddArray(ids);
+    }
+    return 1;
+  }
+
+private:
+  vtkParaVizSpherePoints(const vtkParaVizSpherePoints&) = delete;
+  void operator=(const vtkParaVizSpherePoints&) = delete;
+};
+vtkStandardNewMacro(vtkParaVizSpherePoints);
 
 vtkStandardNewMacro(vtkParaVizSphereRepresentation);
 
@@ -49,7 +108,9 @@ vtkParaVizSphereRepresentation::vtkParaVizSphereRepresentation()
   {
     geometry->SetPassThroughCellIds(0);
     geometry->SetPassThroughPointIds(0);
+    geometry->SetGenerateProcessIds(false); // vtkParaVizSpherePoints adds them
   }
+  this->SpherePoints = vtkParaVizSpherePoints::New();
   this->SuppressLOD = true;
   this->SetSphereRadiusArray("radius");
   for (vtkMapper* m : { this->Mapper, this->LODMapper })
@@ -59,7 +120,22 @@ vtkParaVizSphereRepresentation::vtkParaVizSphereRepresentation()
 }
 
 //------------------------------------------------------------------------------
-vtkParaVizSphereRepresentation::~vtkParaVizSphereRepresentation() = default;
+vtkParaVizSphereRepresentation::~vtkParaVizSphereRepresentation()
+{
+  this->SpherePoints->Delete();
+}
+
+//------------------------------------------------------------------------------
+vtkAlgorithmOutput* vtkParaVizSphereRepresentation::GetInternalOutputPort(int port, int conn)
+{
+  vtkAlgorithmOutput* input = this->Superclass::GetInternalOutputPort(port, conn);
+  if (!input)
+  {
+    return nullptr;
+  }
+  this->SpherePoints->SetInputConnection(input);
+  return this->SpherePoints->GetOutputPort();
+}
 
 //------------------------------------------------------------------------------
 vtkParaVizSphereMapper* vtkParaVizSphereRepresentation::SphereMapper(vtkMapper* mapper)

@@ -26,6 +26,7 @@
 #include "vtkGeometryRepresentationWithFaces.h"
 
 class vtkParaVizSphereMapper;
+class vtkParaVizSpherePoints;
 
 class PARAVIZRENDERING_EXPORT vtkParaVizSphereRepresentation
   : public vtkGeometryRepresentationWithFaces
@@ -57,6 +58,19 @@ public:
 
   int ProcessViewRequest(vtkInformationRequestKey* request_type, vtkInformation* inInfo,
                          vtkInformation* outInfo) override;
+
+  /**
+   * The superclass's shallow copy of the input, through the points the sphere mappers draw
+   * (vtkParaVizSpherePoints, in the .cxx): a polydata's points and point data without its cells,
+   * and the vtkProcessId point array that ParaView's geometry filter would add in parallel, made
+   * as a ParaViz range array. What ParaView then does on every data update gets cheap: the bounds
+   * are the points' (cached by vtkPoints, instead of a pass over the cells), and the data
+   * information of the represented data ranges vtkProcessId in one pass (vtkParaVizRangeArrays.h;
+   * VTK's two passes over it were 8 % of the first image of 16.7 M atoms).
+   * vtkMultiSliceRepresentation inserts its filter the same way.
+   */
+  vtkAlgorithmOutput* GetInternalOutputPort(int port, int conn) override;
+  using Superclass::GetInternalOutputPort;
 
   /// True when the last render clipped this rank's spheres to its owned region.
   vtkGetMacro(Clipping, bool);
@@ -94,6 +108,7 @@ protected:
 
   bool InParaVizView = false;
   bool Clipping = false;
+  vtkParaVizSpherePoints* SpherePoints = nullptr;
 
 private:
   vtkParaVizSphereRepresentation(const vtkParaVizSphereRepresentation&) = delete;
