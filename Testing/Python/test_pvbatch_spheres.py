@@ -441,6 +441,43 @@ if cameras[(True, REPRESENTATION)] != cameras[(True, "Points")]:
     failures.append("reset camera: ParaViz Spheres %s, Points %s"
                     % (cameras[(True, REPRESENTATION)], cameras[(True, "Points")]))
 
+# 8. What the representation hands to ParaView (vtkParaVizSpherePoints): the points without cells
+# (ParaView's bounds are then the points' cached bounds), and vtkProcessId, one value per rank
+# over all ranks as ParaView's own geometry filter made it (colour by vtkProcessId), as a ParaViz
+# range array (vtkParaVizRangeArrays.h: ParaView's data information ranges it in one pass).
+from paraview import servermanager  # noqa: E402
+v = paraviz.CreateParaVizRenderView()
+T.style_view(v)
+display, _ = md.show_atoms(T.make_source("partitioned", N), v, color_by="box", scale=0.03)
+simple.Render(v)
+info = display.GetRepresentedDataInformation()
+pid = info.GetPointDataInformation().GetArrayInformation("vtkProcessId")
+pid_range = pid.GetComponentRange(0) if pid else None
+rendered = display.GetClientSideObject().GetRenderedDataObject(0)
+leaves = [rendered] if rendered.IsA("vtkDataSet") else [
+    rendered.GetBlock(i) for i in range(rendered.GetNumberOfBlocks())]
+leaves = [b for b in leaves if b is not None and b.GetNumberOfPoints() > 0]
+cells = 0  # (not sum(): shadowed, see below)
+for b in leaves:
+    cells += b.GetNumberOfCells()
+arrays = [b.GetPointData().GetArray("vtkProcessId") for b in leaves]
+print("np=%d represented data: %d cells on the root, vtkProcessId %s (the root's range %s), "
+      "range %s" % (N, cells, [a.GetClassName() if a else None for a in arrays],
+                    [a.GetRange(0) if a else None for a in arrays], pid_range))
+if cells != 0:
+    failures.append("represented data: %d cells on the root (expected none)" % cells)
+if N > 1:
+    if pid_range is None or list(pid_range) != [0.0, float(N - 1)]:
+        failures.append("vtkProcessId range %s, expected [0, %d]" % (pid_range, N - 1))
+    # (not any(): a star import above shadows the builtins sum and any)
+    bad = [a for a in arrays if a is None or "vtkParaVizRangeArray" not in a.GetClassName() or
+           tuple(a.GetRange(0)) != (0.0, 0.0)]
+    if not arrays or bad:
+        failures.append("the root's vtkProcessId: %s" % [a.GetClassName() if a else None
+                                                          for a in arrays])
+elif pid is not None:
+    failures.append("vtkProcessId on one rank (ParaView adds none there)")
+
 if failures:
     print("FAILED:\n  " + "\n  ".join(failures))
     sys.exit(1)
