@@ -30,6 +30,25 @@ struct ValueRange
   T Max;
 };
 
+namespace valuerange
+{
+/// Whether value x counts: floating-point NaN never does, infinities not when `finite`.
+template <typename T>
+bool Counts(T x, bool finite)
+{
+  if constexpr (std::is_floating_point<T>::value)
+  {
+    return finite ? std::isfinite(x) : !std::isnan(x);
+  }
+  else
+  {
+    (void)x;
+    (void)finite;
+    return true;
+  }
+}
+} // namespace valuerange
+
 /**
  * Input: n values (one component), the ghost flags of their tuples (nullptr: none) and the
  * flags to skip, whether to skip infinities too, the starting minimum and maximum.
@@ -42,25 +61,12 @@ ValueRange<T> RangeOfValues(const T* values, std::int64_t n, const std::uint8_t*
 {
   T lo = initMin;
   T hi = initMax;
-  const auto counts = [finite](T x)
-  {
-    if constexpr (std::is_floating_point<T>::value)
-    {
-      return finite ? std::isfinite(x) : !std::isnan(x);
-    }
-    else
-    {
-      (void)x;
-      (void)finite;
-      return true;
-    }
-  };
   if (!ghosts || skip == 0)
   {
     for (std::int64_t i = 0; i < n; ++i)
     {
       const T x = values[i];
-      const bool use = counts(x);
+      const bool use = valuerange::Counts(x, finite);
       lo = use && x < lo ? x : lo;
       hi = use && x > hi ? x : hi;
     }
@@ -70,12 +76,102 @@ ValueRange<T> RangeOfValues(const T* values, std::int64_t n, const std::uint8_t*
     for (std::int64_t i = 0; i < n; ++i)
     {
       const T x = values[i];
-      const bool use = (ghosts[i] & skip) == 0 && counts(x);
+      const bool use = (ghosts[i] & skip) == 0 && valuerange::Counts(x, finite);
       lo = use && x < lo ? x : lo;
       hi = use && x > hi ? x : hi;
     }
   }
   return { lo, hi };
+}
+
+namespace valuerange
+{
+/// RangeOfComponents for NC components a tuple (NC = 0: `components` of them).
+template <typename T, int NC>
+void Components(const T* values, std::int64_t n, int components, const std::uint8_t* ghosts,
+                std::uint8_t skip, bool finite, ValueRange<T>* ranges)
+{
+  const int nc = NC > 0 ? NC : components;
+  for (std::int64_t i = 0; i < n; ++i)
+  {
+    const bool tupleCounts = !ghosts || (ghosts[i] & skip) == 0;
+    const T* tuple = values + i * nc;
+    for (int c = 0; c < nc; ++c)
+    {
+      const T x = tuple[c];
+      const bool use = tupleCounts && Counts(x, finite);
+      ranges[c].Min = use && x < ranges[c].Min ? x : ranges[c].Min;
+      ranges[c].Max = use && x > ranges[c].Max ? x : ranges[c].Max;
+    }
+  }
+}
+} // namespace valuerange
+
+/**
+ * The same for each of the `components` components of n tuples stored tuple by tuple (the
+ * flags are per tuple): ranges[c] for component c, each counted on its own.
+ */
+template <typename T>
+void RangeOfComponents(const T* values, std::int64_t n, int components, const std::uint8_t* ghosts,
+                       std::uint8_t skip, bool finite, T initMin, T initMax, ValueRange<T>* ranges)
+{
+  if (components == 1)
+  {
+    ranges[0] = RangeOfValues(values, n, ghosts, skip, finite, initMin, initMax);
+    return;
+  }
+  for (int c = 0; c < components; ++c)
+  {
+    ranges[c] = { initMin, initMax };
+  }
+  const std::uint8_t* flags = skip != 0 ? ghosts : nullptr;
+  switch (components)
+  {
+    case 2:
+      valuerange::Components<T, 2>(values, n, 2, flags, skip, finite, ranges);
+      break;
+    case 3:
+      valuerange::Components<T, 3>(values, n, 3, flags, skip, finite, ranges);
+      break;
+    case 4:
+      valuerange::Components<T, 4>(values, n, 4, flags, skip, finite, ranges);
+      break;
+    default:
+      valuerange::Components<T, 0>(values, n, components, flags, skip, finite, ranges);
+  }
+}
+
+/**
+ * The range of the tuples' magnitudes (VTK's "vector range"): per tuple that counts the sum of
+ * the squares of its components in double, in component order; sums that are NaN (`finite`: not
+ * finite) do not count; the smallest and largest sum, starting from initMin and initMax, then
+ * their square roots (so a start of -1e299 that nothing replaced gives NaN, as in VTK).
+ */
+template <typename T>
+ValueRange<double> RangeOfMagnitudes(const T* values, std::int64_t n, int components,
+                                     const std::uint8_t* ghosts, std::uint8_t skip, bool finite,
+                                     double initMin, double initMax)
+{
+  double lo = initMin;
+  double hi = initMax;
+  for (std::int64_t i = 0; i < n; ++i)
+  {
+    if (ghosts && (ghosts[i] & skip) != 0)
+    {
+      continue;
+    }
+    const T* tuple = values + i * components;
+    double squares = 0.0;
+    for (int c = 0; c < components; ++c)
+    {
+      const double x = static_cast<double>(tuple[c]);
+      squares += x * x;
+    }
+    const bool use = finite ? std::isfinite(squares) : !std::isnan(squares);
+    lo = use && squares < lo ? squares : lo;
+    hi = use && squares > hi ? squares : hi;
+  }
+  return { std::sqrt(lo), std::sqrt(hi) };
 }
 } // namespace paraviz
 

@@ -39,6 +39,27 @@ double Milliseconds(vtkDataArray* a, vtkUnsignedCharArray* ghosts)
   }
   return best;
 }
+
+/// Best of 3: milliseconds for what the data information asks of the points (no ghosts, the
+/// array's own cache emptied first): each coordinate's and the magnitude's range and finite range.
+double PointsMilliseconds(vtkDataArray* a)
+{
+  double best = 1e30;
+  for (int rep = 0; rep < 3; ++rep)
+  {
+    a->Modified(); // the cached ranges are stale now
+    double r[2];
+    const auto t0 = std::chrono::steady_clock::now();
+    for (int comp = -1; comp < 3; ++comp)
+    {
+      a->GetRange(r, comp);
+      a->GetFiniteRange(r, comp);
+    }
+    const auto t1 = std::chrono::steady_clock::now();
+    best = std::min(best, std::chrono::duration<double, std::milli>(t1 - t0).count());
+  }
+  return best;
+}
 } // namespace
 
 int main(int argc, char* argv[])
@@ -83,5 +104,25 @@ int main(int argc, char* argv[])
     std::printf("| %s | %.1f | %.1f | %.1f |\n", plain->GetDataTypeAsString(), vtk, ours,
                 vtk / ours);
   }
+  // The points: 3 doubles a tuple.
+  vtkSmartPointer<vtkDataArray> plain =
+    vtkSmartPointer<vtkDataArray>::Take(vtkDataArray::CreateDataArray(VTK_DOUBLE));
+  vtkSmartPointer<vtkDataArray> ranged = paraviz::NewRangeArray(VTK_DOUBLE);
+  for (vtkDataArray* a : { plain.Get(), ranged.Get() })
+  {
+    a->SetNumberOfComponents(3);
+    a->SetNumberOfTuples(n);
+  }
+  for (vtkIdType i = 0; i < 3 * n; ++i)
+  {
+    const double v = u(rng);
+    plain->SetVariantValue(i, vtkVariant(v));
+    ranged->SetVariantValue(i, vtkVariant(v));
+  }
+  const double vtk = PointsMilliseconds(plain);
+  const double ours = PointsMilliseconds(ranged);
+  std::printf("| points (3 x double; each coordinate and the magnitude, no ghosts) | %.1f | %.1f | "
+              "%.1f |\n",
+              vtk, ours, vtk / ours);
   return 0;
 }

@@ -258,12 +258,15 @@ inline paraviz::Decomposition CheckMetadata(vtkPolyData* out, const std::array<i
   return d;
 }
 
-/// Every numeric point array of `out` (a reader's output: arrays the reader or the point exchange
-/// made) is a ParaViz range array (vtkParaVizRangeArrays.h): ParaView's data information ranges it
-/// in one pass. Not for the partition filter, which passes its input's arrays through when
-/// nothing moves.
+/// The points and every numeric point array of `out` (a reader's output: arrays the reader or
+/// the point exchange made) are ParaViz range arrays (vtkParaVizRangeArrays.h): ParaView's data
+/// information ranges it in one pass. Not for the partition filter, which passes its input's arrays
+/// through when nothing moves.
 inline void CheckRangeArrays(vtkPolyData* out, const char* where)
 {
+  PVT_CHECK(!out->GetPoints() || paraviz::IsRangeArray(out->GetPoints()->GetData()),
+            where << ": the points (" << out->GetPoints()->GetData()->GetClassName()
+                  << ") are not a ParaViz range array");
   vtkPointData* pd = out->GetPointData();
   for (int i = 0; i < pd->GetNumberOfArrays(); ++i)
   {

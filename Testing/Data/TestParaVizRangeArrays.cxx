@@ -97,6 +97,22 @@ std::vector<double> RangesThroughFieldData(vtkDataArray* array,
   return out;
 }
 
+/// The ranges an array keeps for itself (vtkDataArray::GetRange / GetFiniteRange, no ghosts:
+/// what ParaView's data information asks the points for), per component and the magnitude.
+std::vector<double> RangesOfArray(vtkDataArray* array)
+{
+  std::vector<double> out;
+  for (int comp = -1; comp < array->GetNumberOfComponents(); ++comp)
+  {
+    double r[2] = { 0, 0 };
+    double f[2] = { 0, 0 };
+    array->GetRange(r, comp);
+    array->GetFiniteRange(f, comp);
+    out.insert(out.end(), { r[0], r[1], f[0], f[1] });
+  }
+  return out;
+}
+
 /// An array of `type` holding `values` (tuples of `components`): the VTK class or the ParaViz one.
 vtkSmartPointer<vtkDataArray> MakeArray(int type, bool ranged, int components,
                                         const std::vector<double>& values)
@@ -140,6 +156,16 @@ void ExpectSameRanges(int type, int components, int tuples, bool specials, bool 
       << vtkImageScalarTypeNameMacro(type) << " components " << components << " tuples " << tuples
       << " flags " << withFlags << " max flag " << int(flagMax) << " skip " << int(skip)
       << " entry " << i << ": VTK " << vtk[i] << ", ParaViz " << ours[i];
+  }
+  const std::vector<double> vtkOwn = RangesOfArray(MakeArray(type, false, components, values));
+  const std::vector<double> ourOwn = RangesOfArray(MakeArray(type, true, components, values));
+  ASSERT_EQ(vtkOwn.size(), ourOwn.size());
+  for (size_t i = 0; i < vtkOwn.size(); ++i)
+  {
+    EXPECT_TRUE(SameBits(vtkOwn[i], ourOwn[i]))
+      << vtkImageScalarTypeNameMacro(type) << " components " << components << " tuples " << tuples
+      << " (the array's own ranges) entry " << i << ": VTK " << vtkOwn[i] << ", ParaViz "
+      << ourOwn[i];
   }
 }
 } // namespace
@@ -195,13 +221,33 @@ TEST(ParaVizRangeArrays, SameRangesWhenNothingCounts)
   }
 }
 
-TEST(ParaVizRangeArrays, SeveralComponentsUseVTKsCode)
+TEST(ParaVizRangeArrays, SeveralComponents)
 {
+  // Points (3 components, what the data information ranges without ghosts, and the magnitude),
+  // other tuple sizes, and one beyond the one-pass code's 16 (VTK's own code).
   std::mt19937 rng(3);
-  for (int type : { VTK_DOUBLE, VTK_FLOAT, VTK_INT })
+  for (int type : Types)
   {
-    ExpectSameRanges(type, 3, 300, true, true, 3, 2, rng);
-    ExpectSameRanges(type, 2, 300, true, false, 3, 2, rng);
+    for (int components : { 2, 3, 4, 9, 20 })
+    {
+      for (unsigned char skip : { 0, 2, 0xff })
+      {
+        ExpectSameRanges(type, components, 300, true, true, 3, skip, rng);
+        ExpectSameRanges(type, components, 300, false, true, 3, skip, rng);
+      }
+      ExpectSameRanges(type, components, 300, true, false, 3, 2, rng);
+      ExpectSameRanges(type, components, 1, true, true, 2, 2, rng);
+      ExpectSameRanges(type, components, 40, true, true, 0, 0, rng); // every tuple skipped
+    }
+  }
+  // Magnitudes whose squares overflow (finite components, an infinite sum of squares).
+  const std::vector<double> huge = { 1e200, 0, 0, 1, 2, 3, -1e300, 1e300, 5 };
+  const auto vtk = RangesOfArray(MakeArray(VTK_DOUBLE, false, 3, huge));
+  const auto ours = RangesOfArray(MakeArray(VTK_DOUBLE, true, 3, huge));
+  for (size_t i = 0; i < vtk.size(); ++i)
+  {
+    EXPECT_TRUE(SameBits(vtk[i], ours[i]))
+      << "huge magnitudes, entry " << i << ": VTK " << vtk[i] << ", ParaViz " << ours[i];
   }
 }
 

@@ -75,3 +75,14 @@ vtkSmartPointer<vtkDataArray> paraviz::NewRangeArray(int dataType)
       return vtkSmartPointer<vtkDataArray>::Take(vtkDataArray::CreateDataArray(dataType));
   }
 }
+
+//------------------------------------------------------------------------------
+vtkSmartPointer<vtkPoints> paraviz::NewRangePoints(int dataType, vtkIdType n)
+{
+  vtkSmartPointer<vtkDataArray> coordinates = paraviz::NewRangeArray(dataType);
+  coordinates->SetNumberOfComponents(3);
+  coordinates->SetNumberOfTuples(n);
+  auto points = vtkSmartPointer<vtkPoints>::New();
+  points->SetData(coordinates);
+  return points;
+}

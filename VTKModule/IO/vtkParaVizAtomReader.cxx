@@ -531,9 +531,7 @@ int vtkParaVizAtomReader::RequestData(vtkInformation*, vtkInformationVector**,
   // holds its points and arrays, so that the exchange frees each one as soon as it has travelled.
   vtkNew<vtkPolyData> local;
   {
-    vtkNew<vtkPoints> points;
-    points->SetDataType(VTK_DOUBLE);
-    points->SetNumberOfPoints(last - first);
+    vtkSmartPointer<vtkPoints> points = paraviz::NewRangePoints(VTK_DOUBLE, last - first);
     paraviz::AdviseHugePages(points);
     local->SetPoints(points);
   }

@@ -208,9 +208,7 @@ void PassThrough(vtkPoints* inPoints, const ArrayPlan& plan, bool withGhostArray
   }
   else
   {
-    vtkNew<vtkPoints> empty;
-    empty->SetDataType(plan.PointsType);
-    output->SetPoints(empty);
+    output->SetPoints(paraviz::NewRangePoints(plan.PointsType, 0));
   }
   for (size_t a = 0; a < plan.Specs.size(); ++a)
   {
@@ -277,9 +275,7 @@ void MoveArrays(vtkPoints* inPoints, const ArrayPlan& plan, const paraviz::Point
                 vtkPolyData* output, vtkPointSet* release)
 {
   const vtkIdType outCount = exchange.GetOutCount();
-  vtkNew<vtkPoints> points;
-  points->SetDataType(plan.PointsType);
-  points->SetNumberOfPoints(outCount);
+  vtkSmartPointer<vtkPoints> points = paraviz::NewRangePoints(plan.PointsType, outCount);
   paraviz::AdviseHugePages(points);
   exchange.Move(TuplesOf(inPoints ? inPoints->GetData() : nullptr), RoomIn(points->GetData()),
                 3 * vtkDataArray::GetDataTypeSize(plan.PointsType));
