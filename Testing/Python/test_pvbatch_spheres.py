@@ -445,7 +445,6 @@ if cameras[(True, REPRESENTATION)] != cameras[(True, "Points")]:
 # (ParaView's bounds are then the points' cached bounds), and vtkProcessId, one value per rank
 # over all ranks as ParaView's own geometry filter made it (colour by vtkProcessId), as a ParaViz
 # range array (vtkParaVizRangeArrays.h: ParaView's data information ranges it in one pass).
-from paraview import servermanager  # noqa: E402
 v = paraviz.CreateParaVizRenderView()
 T.style_view(v)
 display, _ = md.show_atoms(T.make_source("partitioned", N), v, color_by="box", scale=0.03)
