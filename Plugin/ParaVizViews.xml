@@ -71,6 +71,21 @@
           sent, one small message more per step ("mask_bytes" in the statistics). Off by default.
         </Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="SkipHiddenBoxes"
+                         command="SetSkipHiddenBoxes"
+                         number_of_elements="1"
+                         default_values="1"
+                         panel_visibility="advanced">
+        <BooleanDomain name="bool" />
+        <Documentation>
+          ParaViz compositor: a rank whose every drawable pixel the nearer ranks (in visibility
+          order) already fill with opaque pixels this frame skips its rendering and readback,
+          as the ranks outside the view frustum do. The ranks send such a rank their opaque
+          pixels over its rectangle; a rank that was hidden last frame waits for them before
+          drawing. The same image; "hidden", "hidden_late" and "render_skipped" in the
+          statistics. On by default.
+        </Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="PasteNonEmptyRectangleOnly"
                          command="SetPasteNonEmptyRectangleOnly"
                          number_of_elements="1"
@@ -167,6 +182,7 @@
         <Property name="Compositor" />
         <Property name="Exchange" />
         <Property name="OcclusionMasks" />
+        <Property name="SkipHiddenBoxes" />
         <Property name="PasteNonEmptyRectangleOnly" />
         <Property name="ExactTranslucency" />
         <Property name="FrameStatistics" />

@@ -23,6 +23,7 @@ add_library(paraviz_core STATIC
   composite/Compositor.cxx
   composite/CoverageMask.cxx
   composite/DirectExchange.cxx
+  composite/HiddenBoxes.cxx
   composite/IdleWait.cxx
   composite/ReductionSchedule.cxx
   composite/SubImage.cxx

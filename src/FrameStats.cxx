@@ -56,6 +56,11 @@ const std::vector<StatisticKey>& StatisticKeys()
     { Statistic::RenderMeanSeconds, "render_mean_s", StatisticType::Seconds },
     { Statistic::Blend, "blend", StatisticType::Integer },
     { Statistic::SpheresDrawn, "spheres_drawn", StatisticType::Integer },
+    { Statistic::Hidden, "hidden", StatisticType::Integer },
+    { Statistic::HiddenLate, "hidden_late", StatisticType::Integer },
+    { Statistic::HiddenWaitSeconds, "hidden_wait_s", StatisticType::Seconds },
+    { Statistic::HiddenBytes, "hidden_bytes", StatisticType::Integer },
+    { Statistic::RenderSkipped, "render_skipped", StatisticType::Integer },
     { Statistic::InputError, "input_error", StatisticType::Text },
     { Statistic::Reason, "reason", StatisticType::Text },
   };
@@ -168,6 +173,10 @@ void FrameStats::ResetCompositor()
   fresh.GhostExchangeSeconds = this->GhostExchangeSeconds;
   fresh.Atoms = this->Atoms;
   fresh.SpheresDrawn = this->SpheresDrawn;
+  fresh.Hidden = this->Hidden;
+  fresh.HiddenLate = this->HiddenLate;
+  fresh.HiddenWaitSeconds = this->HiddenWaitSeconds;
+  fresh.HiddenBytes = this->HiddenBytes;
   *this = fresh;
 }
 
@@ -202,7 +211,12 @@ void FrameStats::WriteDetails(FrameRecord& line) const
     .Add(Statistic::GhostAtoms, this->GhostAtoms)
     .Add(Statistic::GhostExchangeSeconds, this->GhostExchangeSeconds)
     .Add(Statistic::Atoms, this->Atoms)
-    .Add(Statistic::SpheresDrawn, this->SpheresDrawn);
+    .Add(Statistic::SpheresDrawn, this->SpheresDrawn)
+    .Add(Statistic::Hidden, this->Hidden)
+    .Add(Statistic::HiddenLate, this->HiddenLate)
+    .Add(Statistic::HiddenWaitSeconds, this->HiddenWaitSeconds)
+    .Add(Statistic::HiddenBytes, this->HiddenBytes)
+    .Add(Statistic::RenderSkipped, this->Culled + this->Hidden);
 }
 
 void GlobalFrameStats::Write(FrameRecord& line) const
@@ -235,7 +249,12 @@ void GlobalFrameStats::WriteDetails(FrameRecord& line) const
     .Add(Statistic::Atoms, this->AtomsTotal)
     .Add(Statistic::AtomsMax, this->AtomsMax)
     .Add(Statistic::RenderMeanSeconds, this->RenderSecondsMean)
-    .Add(Statistic::SpheresDrawn, this->SpheresDrawnTotal);
+    .Add(Statistic::SpheresDrawn, this->SpheresDrawnTotal)
+    .Add(Statistic::Hidden, this->HiddenRanks)
+    .Add(Statistic::HiddenLate, this->HiddenLateRanks)
+    .Add(Statistic::HiddenWaitSeconds, this->HiddenWaitSecondsMax)
+    .Add(Statistic::HiddenBytes, this->HiddenBytesTotal)
+    .Add(Statistic::RenderSkipped, this->CulledRanks + this->HiddenRanks);
 }
 
 std::string GlobalFrameStats::ToString() const
@@ -251,8 +270,8 @@ namespace
 /// The numbers of one rank that ReduceFrameStats gathers, in the order of the two halves:
 /// the first NumberOfMaxima are reduced by max, the rest by sum. Counts travel as doubles
 /// (exact below 2^53).
-constexpr int NumberOfMaxima = 9;
-constexpr int NumberOfValues = 23;
+constexpr int NumberOfMaxima = 10;
+constexpr int NumberOfValues = 27;
 
 std::vector<double> Pack(const FrameStats& s)
 {
@@ -265,6 +284,7 @@ std::vector<double> Pack(const FrameStats& s)
            static_cast<double>(s.FinalBytesReceived),
            s.GhostExchangeSeconds,
            static_cast<double>(s.Atoms),
+           s.HiddenWaitSeconds,
            static_cast<double>(s.BytesSent),
            static_cast<double>(s.BytesReceived),
            static_cast<double>(s.MessagesSent),
@@ -278,7 +298,10 @@ std::vector<double> Pack(const FrameStats& s)
            static_cast<double>(s.Rendered),
            static_cast<double>(s.Atoms),
            s.RenderSeconds,
-           static_cast<double>(s.SpheresDrawn) };
+           static_cast<double>(s.SpheresDrawn),
+           static_cast<double>(s.Hidden),
+           static_cast<double>(s.HiddenLate),
+           static_cast<double>(s.HiddenBytes) };
 }
 } // namespace
 
@@ -316,20 +339,24 @@ GlobalFrameStats ReduceFrameStats(MPI_Comm comm, const FrameStats& local, int ro
   g.FinalBytesReceivedMax = count(v[6]);
   g.GhostExchangeSecondsMax = v[7];
   g.AtomsMax = count(v[8]);
-  g.BytesSentTotal = count(v[9]);
-  g.BytesReceivedTotal = count(v[10]);
-  g.MessagesTotal = count(v[11]);
-  g.PixelsMergedTotal = count(v[12]);
-  g.MaskBytesSentTotal = count(v[13]);
-  g.MaskMessagesTotal = count(v[14]);
-  g.PixelsSentTotal = count(v[15]);
-  g.PixelsReadTotal = count(v[16]);
-  g.CulledRanks = static_cast<int>(count(v[17]));
-  g.GhostAtomsTotal = count(v[18]);
-  g.RenderedRanks = static_cast<int>(count(v[19]));
-  g.AtomsTotal = count(v[20]);
-  g.RenderSecondsMean = v[21] / ranks;
-  g.SpheresDrawnTotal = count(v[22]);
+  g.BytesSentTotal = count(v[10]);
+  g.BytesReceivedTotal = count(v[11]);
+  g.MessagesTotal = count(v[12]);
+  g.PixelsMergedTotal = count(v[13]);
+  g.MaskBytesSentTotal = count(v[14]);
+  g.MaskMessagesTotal = count(v[15]);
+  g.PixelsSentTotal = count(v[16]);
+  g.PixelsReadTotal = count(v[17]);
+  g.CulledRanks = static_cast<int>(count(v[18]));
+  g.GhostAtomsTotal = count(v[19]);
+  g.RenderedRanks = static_cast<int>(count(v[20]));
+  g.AtomsTotal = count(v[21]);
+  g.RenderSecondsMean = v[22] / ranks;
+  g.SpheresDrawnTotal = count(v[23]);
+  g.HiddenWaitSecondsMax = v[9];
+  g.HiddenRanks = static_cast<int>(count(v[24]));
+  g.HiddenLateRanks = static_cast<int>(count(v[25]));
+  g.HiddenBytesTotal = count(v[26]);
   g.BytesSentMax = count(bytesMax[0]);
   g.BytesReceivedMax = count(bytesMax[1]);
   g.Exchange = local.Exchange;

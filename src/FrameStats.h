@@ -67,8 +67,13 @@ enum class Statistic
   Blend,                ///< 1: a translucent frame, blended by "over" (SubImage::Blend); 0: opaque
   SpheresDrawn, ///< FrameStats::SpheresDrawn: spheres drawn after occlusion culling (per rank /
                 ///< total over ranks)
-  InputError,   ///< why a reader's step is empty (its error); free text
-  Reason        ///< why the view fell back to IceT; free text
+  Hidden,       ///< FrameStats::Hidden: ranks that nearer ranks hid, which drew nothing (total)
+  HiddenLate,   ///< FrameStats::HiddenLate: ranks that waited for the test and then drew (total)
+  HiddenWaitSeconds, ///< FrameStats::HiddenWaitSeconds (per rank / max over ranks)
+  HiddenBytes,       ///< FrameStats::HiddenBytes: coverage sent for the hidden test (total)
+  RenderSkipped,     ///< ranks that drew nothing: culled + hidden (per rank / total)
+  InputError,        ///< why a reader's step is empty (its error); free text
+  Reason             ///< why the view fell back to IceT; free text
   // The text keys come last: each runs up to the next text key or the end of the line.
 };
 
@@ -188,6 +193,15 @@ struct FrameStats
   /// Filled in by the caller: the spheres this rank's sphere mappers drew this frame, after
   /// occlusion culling (ghost copies included; 0 for other representations).
   std::uint64_t SpheresDrawn = 0;
+  /// Filled in by the caller (the hidden-box test, HiddenBoxes.h): 1 when the coverage of the
+  /// nearer ranks hid every pixel this rank can draw, so it drew and read back nothing; 1 in
+  /// HiddenLate when it waited for that coverage before drawing and then had to draw; the time
+  /// it waited (before drawing, or after it for next frame's guess) and the coverage bytes it
+  /// sent.
+  int Hidden = 0;
+  int HiddenLate = 0;
+  double HiddenWaitSeconds = 0;
+  std::uint64_t HiddenBytes = 0;
 
   void Reset() { *this = FrameStats(); }
   /**
@@ -202,8 +216,9 @@ struct FrameStats
   /// messages, pixels_merged and visibility_rank (this rank's numbers).
   void Write(FrameRecord& line) const;
   /// Appends exchange, mask_bytes, masks_sent, pixels_sent, final_bytes_received, span_s,
-  /// capture_s, pixels_read, culled, rendered, ghost_atoms, ghost_exchange_s, atoms and
-  /// spheres_drawn (this rank's numbers).
+  /// capture_s, pixels_read, culled, rendered, ghost_atoms, ghost_exchange_s, atoms,
+  /// spheres_drawn, hidden, hidden_late, hidden_wait_s, hidden_bytes and render_skipped (this
+  /// rank's numbers).
   void WriteDetails(FrameRecord& line) const;
 };
 
@@ -237,14 +252,19 @@ struct GlobalFrameStats
   std::uint64_t AtomsMax = 0;
   double RenderSecondsMean = 0;
   std::uint64_t SpheresDrawnTotal = 0;
+  int HiddenRanks = 0;
+  int HiddenLateRanks = 0;
+  double HiddenWaitSecondsMax = 0;
+  std::uint64_t HiddenBytesTotal = 0;
 
   /// Appends render_s, composite_s, exchange_s, merge_s (maxima over the ranks), bytes_sent,
   /// bytes_received, messages, pixels_merged (totals over the ranks).
   void Write(FrameRecord& line) const;
   /// Appends exchange, mask_bytes, masks_sent, pixels_sent (totals), final_bytes_received,
   /// span_s, capture_s (maxima), pixels_read, culled, rendered, ghost_atoms (totals),
-  /// ghost_exchange_s (maximum), atoms (total), atoms_max, render_mean_s and spheres_drawn
-  /// (total).
+  /// ghost_exchange_s (maximum), atoms (total), atoms_max, render_mean_s, spheres_drawn,
+  /// hidden, hidden_late (totals), hidden_wait_s (maximum), hidden_bytes and render_skipped
+  /// (culled + hidden ranks; totals).
   void WriteDetails(FrameRecord& line) const;
 
   /// "ranks=..." then what Write() appends: one line for logs.

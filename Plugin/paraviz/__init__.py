@@ -76,6 +76,11 @@ STATISTICS_KEYS = (
     ("render_mean_s", "seconds"),
     ("blend", "integer"),
     ("spheres_drawn", "integer"),
+    ("hidden", "integer"),
+    ("hidden_late", "integer"),
+    ("hidden_wait_s", "seconds"),
+    ("hidden_bytes", "integer"),
+    ("render_skipped", "integer"),
     ("input_error", "text"),
     ("reason", "text"),
 )
@@ -176,7 +181,10 @@ def GetFrameStatistics(view):
     layout (the boxes: '2x2x1', '2x2x1-cell' for a tilted cell, 'bisection'), atoms (drawn,
     ghosts not counted: total), atoms_max (the busiest rank's) and render_mean_s (render_s
     averaged over the ranks), spheres_drawn (ParaViz Spheres drawn after occlusion culling,
-    ghost copies included: total).
+    ghost copies included: total), hidden (ranks whose pixels the nearer ranks covered, which
+    drew nothing), hidden_late (ranks that waited for that test and then drew), hidden_wait_s
+    (the longest such wait), hidden_bytes (coverage sent for the test) and render_skipped
+    (culled + hidden).
     In client-server mode they come from the render-server root."""
     return ParseStatistics(GetFrameStatisticsString(view))
 

@@ -6,6 +6,7 @@ add_executable(paraviz_core_tests
   TestParallelepiped.cxx
   TestDecomposition.cxx
   TestDistinctValues.cxx
+  TestHiddenBoxes.cxx
   TestLayout.cxx
   TestLocalOrigin.cxx
   TestVisibilityRank.cxx
@@ -72,6 +73,14 @@ target_link_libraries(paraviz_point_transport_mpi_test PRIVATE paraviz_core GTes
 foreach (_np IN ITEMS 1 2 3 5)
   paraviz_core_mpi_test(core_point_transport_np${_np} ${_np} paraviz_point_transport_mpi_test 120
     "point transport MPI test: all ranks passed")
+endforeach ()
+
+# The hidden-box test (HiddenBoxes.h): answers against the pixels at 1 to 8 ranks (primes too).
+add_executable(paraviz_hidden_boxes_mpi_test TestHiddenBoxesMPI.cxx)
+target_link_libraries(paraviz_hidden_boxes_mpi_test PRIVATE paraviz_core GTest::gtest)
+foreach (_np IN ITEMS 1 2 3 5 8)
+  paraviz_core_mpi_test(core_hidden_boxes_np${_np} ${_np} paraviz_hidden_boxes_mpi_test 120
+    "hidden boxes MPI test: all ranks passed")
 endforeach ()
 
 # The core's statistics keys and compositor names, printed for the vocabulary test

@@ -241,6 +241,10 @@ paraviz_pvbatch_tests(pvbatch_inputs test_pvbatch_inputs.py inputs RANKS 1 4 8)
 # ParaViz compositor) blended in visibility order against the one-rank render: at most 0.01% of
 # the pixels more than 24/255 off; at one rank also against the stock Render View.
 paraviz_pvbatch_tests(pvbatch_translucent test_pvbatch_translucent.py translucent RANKS 1 2 4 6 7 8)
+# Hidden-box skipping (issue 22 item 2): at 2x2x2 boxes the far corner rank is hidden over an
+# orbit (and 6 of 8 with the eye inside), draws nothing, and every image equals the image with
+# SkipHiddenBoxes off pixel for pixel; a wrong guess (gaps) draws late; translucent hides nothing.
+paraviz_pvbatch_tests(pvbatch_hidden test_pvbatch_hidden.py hidden RANKS 8)
 
 # Balanced and kept decompositions, exact: a nanoparticle in vacuum partitioned by Bisection
 # (k-d tree, equal atoms per rank) and Slabs, and ParaView's Redistribute DataSet kept in place

@@ -13,6 +13,7 @@
 #define vtkParaVizCoreAdapters_h
 
 #include "Layout.h"
+#include "PixelRectangle.h"
 #include "VisibilityRank.h"
 
 #include <vtkSmartPointer.h>
@@ -42,21 +43,6 @@ LocalPiece Describe(const std::vector<vtkDataObject*>& data);
 
 /// The viewpoint of a camera (default Viewpoint for nullptr).
 Viewpoint ViewpointOf(vtkCamera* camera);
-
-/**
- * A pixel rectangle [X0, X1) x [Y0, Y1) of a width x height viewport image (rows bottom to
- * top). Empty when X0 >= X1 or Y0 >= Y1.
- */
-struct PixelRectangle
-{
-  int X0 = 0, Y0 = 0, X1 = 0, Y1 = 0;
-  bool IsEmpty() const { return this->X0 >= this->X1 || this->Y0 >= this->Y1; }
-  long long NumberOfPixels() const
-  {
-    return this->IsEmpty() ? 0
-                           : static_cast<long long>(this->X1 - this->X0) * (this->Y1 - this->Y0);
-  }
-};
 
 /**
  * Input: a renderer whose camera is set for the frame and the size of its viewport image.

@@ -302,6 +302,21 @@ bool vtkParaVizImageCompositor::CullsFrame(vtkRenderer* renderer)
   {
     return false;
   }
+  vtkInternals& internals = *this->Internals;
+  if (internals.Hidden.InFrame())
+  {
+    if (internals.Hidden.Rectangle().IsEmpty())
+    {
+      return true; // nothing in view (the same rectangle as below)
+    }
+    if (internals.HiddenGuess && internals.Hidden.IsCandidate())
+    {
+      // Hidden last frame: wait (asleep) for the nearer ranks' pixels of this frame.
+      internals.HiddenSkip = internals.Hidden.Test();
+      return internals.HiddenSkip;
+    }
+    return false;
+  }
   int viewport[4];
   ViewportPixels(renderer, viewport);
   return paraviz::DrawnRectangle(renderer, viewport[2], viewport[3]).IsEmpty();
@@ -310,10 +325,46 @@ bool vtkParaVizImageCompositor::CullsFrame(vtkRenderer* renderer)
 //------------------------------------------------------------------------------
 void vtkParaVizImageCompositor::HandleStartRender()
 {
-  this->Internals->UseFXAA = this->Renderer && this->Renderer->GetUseFXAA();
-  this->Superclass::HandleStartRender();
+  vtkInternals& internals = *this->Internals;
+  internals.UseFXAA = this->Renderer && this->Renderer->GetUseFXAA();
+  this->Superclass::HandleStartRender(); // the satellites get the root's camera here
   this->RenderStart = MPI_Wtime();
-  this->Internals->RenderStamp.Modified();
+  internals.RenderStamp.Modified();
+  internals.HiddenSkip = false;
+  internals.Hidden.End();
+  // The hidden-box test, under the conditions of compositing (the base class's, the same on
+  // every rank) and of reading back drawn rectangles (CullsFrame's).
+  if (!this->SkipHiddenBoxes || !this->Renderer || !this->ParallelRendering ||
+      !this->ParallelController || !this->ReadsDrawnRectangle())
+  {
+    internals.HiddenGuess = false;
+    return;
+  }
+  MPI_Comm comm = internals.GetComm(this->ParallelController);
+  int size = 1;
+  if (comm != MPI_COMM_NULL)
+  {
+    MPI_Comm_size(comm, &size);
+  }
+  if (size < 2)
+  {
+    return;
+  }
+  internals.EnsureInUse(size);
+  if (!paraviz::layout::OrdersByVisibility(internals.InUse))
+  {
+    internals.HiddenGuess = false;
+    return;
+  }
+  int viewport[4];
+  ViewportPixels(this->Renderer, viewport);
+  const paraviz::PixelRectangle mine =
+    paraviz::DrawnRectangle(this->Renderer, viewport[2], viewport[3]);
+  const paraviz::Viewpoint viewpoint = paraviz::ViewpointOf(this->Renderer->GetActiveCamera());
+  if (!internals.Hidden.Begin(comm, mine, paraviz::layout::FrontToBack(internals.InUse, viewpoint)))
+  {
+    internals.HiddenGuess = false; // no rank can be hidden this frame
+  }
 }
 
 //------------------------------------------------------------------------------
@@ -458,15 +509,18 @@ void vtkParaVizImageCompositor::ReadRectangle(const paraviz::PixelRectangle& r, 
 void vtkParaVizImageCompositor::CaptureDrawnRectangle(int x0, int y0)
 {
   paraviz::SubImage& image = this->Internals->Image;
-  const paraviz::PixelRectangle r =
-    paraviz::DrawnRectangle(this->Renderer, image.Width, image.Height);
+  const bool hidden = this->Internals->HiddenSkip; // drew nothing: nothing to read
+  const paraviz::PixelRectangle r = hidden
+    ? paraviz::PixelRectangle()
+    : paraviz::DrawnRectangle(this->Renderer, image.Width, image.Height);
   ClearOutside(image, r);
   if (!r.IsEmpty())
   {
     this->ReadRectangle(r, x0, y0);
   }
   this->Internals->Capture.PixelsRead = static_cast<std::uint64_t>(r.NumberOfPixels());
-  this->Internals->Capture.Culled = r.IsEmpty() ? 1 : 0;
+  this->Internals->Capture.Culled = r.IsEmpty() && !hidden ? 1 : 0;
+  this->Internals->Capture.Hidden = hidden ? 1 : 0;
   // What the base class and the client-server synchronizer read on the root.
   this->Image.Initialize(image.Width, image.Height, this->Internals->Pixels);
   this->Image.MarkValid();
@@ -475,13 +529,35 @@ void vtkParaVizImageCompositor::CaptureDrawnRectangle(int x0, int y0)
 //------------------------------------------------------------------------------
 void vtkParaVizImageCompositor::CompositeFrame()
 {
+  vtkInternals& internals = *this->Internals;
   const double renderSeconds = MPI_Wtime() - this->RenderStart;
   if (!this->CaptureFrame())
   {
+    internals.Hidden.End(); // the other ranks' test still gets its messages
     return;
+  }
+  if (internals.Hidden.InFrame())
+  {
+    // This frame's pixels to the candidates behind; then a candidate that did not wait before
+    // drawing takes its test now, as next frame's guess.
+    if (internals.HiddenSkip)
+    {
+      internals.Hidden.SendNothing();
+    }
+    else
+    {
+      internals.Hidden.SendCoverage(internals.Image.Color.data(), internals.Image.Width);
+    }
+    const bool waited = internals.HiddenGuess && internals.Hidden.IsCandidate();
+    const bool hidden = internals.Hidden.Test();
+    internals.Capture.HiddenLate = waited && !hidden ? 1 : 0;
+    internals.Capture.HiddenWaitSeconds = internals.Hidden.WaitSeconds();
+    internals.Capture.HiddenBytes = internals.Hidden.BytesSent();
+    internals.HiddenGuess = hidden;
   }
   const bool ok =
     this->Composite(paraviz::ViewpointOf(this->Renderer->GetActiveCamera()), renderSeconds);
+  internals.Hidden.End();
   if (ok && this->ParallelController->GetLocalProcessId() != this->RootProcessId)
   {
     // Off the root the sub-image holds a partial composite: a write-back recaptures the
@@ -508,14 +584,7 @@ bool vtkParaVizImageCompositor::Composite(const paraviz::Viewpoint& viewpoint, d
   int size = 1, rank = 0;
   MPI_Comm_size(comm, &size);
   MPI_Comm_rank(comm, &rank);
-  if (internals.InUseStale || static_cast<int>(internals.InUse.BoxOfRank.size()) != size)
-  {
-    // The compositing fallback, decided in one place: the owner's partition when it fits,
-    // otherwise the trivial one (right for ZBuffer, unordered for ParaViz).
-    internals.InUse = paraviz::layout::ForCompositing(internals.Requested, size);
-    internals.Layout.BoxOfRank = internals.InUse.BoxOfRank;
-    internals.InUseStale = false;
-  }
+  internals.EnsureInUse(size);
 
   // One record for the frame: the capture's fields (CaptureFrame's, none otherwise), the render
   // time and the data's ghost statistics here, then the core's own fields in Composite.
@@ -627,6 +696,7 @@ void vtkParaVizImageCompositor::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Exchange: " << this->Exchange << endl;
   os << indent << "OcclusionMasks: " << this->OcclusionMasks << endl;
   os << indent << "ReadDrawnRectangleOnly: " << this->ReadDrawnRectangleOnly << endl;
+  os << indent << "SkipHiddenBoxes: " << this->SkipHiddenBoxes << endl;
   os << indent << "PasteNonEmptyRectangleOnly: " << this->PasteNonEmptyRectangleOnly << endl;
   os << indent << "FrameCount: " << this->FrameCount << endl;
   os << indent << "LastFrameStatistics: " << this->Internals->Global.str() << endl;

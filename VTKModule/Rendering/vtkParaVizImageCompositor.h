@@ -89,6 +89,23 @@ public:
 
   ///@{
   /**
+   * Skip the rendering of a rank that the nearer ranks hide (on by default; ParaViz mode while
+   * reading back drawn rectangles, a spatial partition, more than one rank). Every frame the
+   * ranks gather their drawn rectangles (16 bytes each); a rank whose rectangle the rectangles of
+   * the ranks before it in the visibility order hold is a candidate, and those ranks send it
+   * their pixels of alpha 255 inside it after their capture (paraviz::HiddenBoxTest). A
+   * candidate that the test hid last frame waits for them before drawing, and draws and reads
+   * back nothing when they cover its whole rectangle: in visibility order such pixels decide
+   * the final image there, so the image is the same (statistics: hidden, hidden_late,
+   * hidden_wait_s, hidden_bytes, render_skipped). Off: every rank in view draws.
+   */
+  vtkSetMacro(SkipHiddenBoxes, bool);
+  vtkGetMacro(SkipHiddenBoxes, bool);
+  vtkBooleanMacro(SkipHiddenBoxes, bool);
+  ///@}
+
+  ///@{
+  /**
    * Paste and antialias only the final image's non-empty pixels on the root (on by default).
    * The base class's paste clears the viewport, draws the whole image over it and runs FXAA (on
    * by default in ParaView) over the whole viewport; with llvmpipe the FXAA pass alone is about
@@ -182,7 +199,8 @@ public:
    * Whether `renderer` (this compositor's) draws nothing this frame: while the compositor reads
    * back drawn rectangles (ParaViz mode, ReadDrawnRectangleOnly, parallel rendering on, no
    * selection), when the visible props' drawn rectangle (paraviz::DrawnRectangle) is empty, as
-   * for a rank whose box is outside the view frustum. The compositor puts a culler on its
+   * for a rank whose box is outside the view frustum, and when the hidden-box test
+   * (SetSkipHiddenBoxes()) hid it before it drew. The compositor puts a culler on its
    * renderer (SetRenderer()) that then takes every prop off the frame's draw list.
    */
   bool CullsFrame(vtkRenderer* renderer);
@@ -225,6 +243,7 @@ protected:
   int Exchange; ///< a paraviz::CompositeExchange (Auto: the constructor)
   bool OcclusionMasks = false;
   bool ReadDrawnRectangleOnly = true;
+  bool SkipHiddenBoxes = true;
   bool PasteNonEmptyRectangleOnly = true;
   int FrameCount = 0;
   double RenderStart = 0;

@@ -11,6 +11,7 @@
 
 #include "Compositor.h"
 #include "FrameStats.h"
+#include "HiddenBoxes.h"
 #include "Layout.h"
 #include "SubImage.h"
 
@@ -109,6 +110,27 @@ public:
   std::vector<paraviz::PixelRectangle> Bands; ///< the paste's FXAA boxes (kept between frames)
   /// Taken when the frame's rendering started (the sphere mappers that drew after it count).
   vtkTimeStamp RenderStamp;
+  /// The hidden-box test of the frame (SetSkipHiddenBoxes): begun in HandleStartRender, ended
+  /// after the composite.
+  paraviz::HiddenBoxTest Hidden;
+  /// The guess: the test hid this rank last frame, so this frame it waits for the test before
+  /// drawing.
+  bool HiddenGuess = false;
+  /// This frame the test hid this rank before it drew: it draws and reads back nothing.
+  bool HiddenSkip = false;
+
+  /// InUse, resolved from Requested for `ranks` ranks when stale.
+  void EnsureInUse(int ranks)
+  {
+    if (this->InUseStale || static_cast<int>(this->InUse.BoxOfRank.size()) != ranks)
+    {
+      // The compositing fallback, decided in one place: the owner's partition when it fits,
+      // otherwise the trivial one (right for ZBuffer, unordered for ParaViz).
+      this->InUse = paraviz::layout::ForCompositing(this->Requested, ranks);
+      this->Layout.BoxOfRank = this->InUse.BoxOfRank;
+      this->InUseStale = false;
+    }
+  }
 
   ~vtkInternals()
   {

@@ -155,6 +155,17 @@ void vtkParaVizRenderView::SetOcclusionMasks(bool masks)
 }
 
 //------------------------------------------------------------------------------
+void vtkParaVizRenderView::SetSkipHiddenBoxes(bool skip)
+{
+  if (this->SkipHiddenBoxes != skip)
+  {
+    this->SkipHiddenBoxes = skip;
+    this->ApplyCompositor();
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
 void vtkParaVizRenderView::SetExactTranslucency(bool exact)
 {
   if (this->ExactTranslucency != exact)
@@ -346,6 +357,7 @@ void vtkParaVizRenderView::ApplyCompositor()
   compositor->SetCompositeMode(static_cast<paraviz::CompositeMode>(this->EffectiveCompositor));
   compositor->SetExchange(this->Exchange);
   compositor->SetOcclusionMasks(this->OcclusionMasks);
+  compositor->SetSkipHiddenBoxes(this->SkipHiddenBoxes);
   // Not valid (or not known yet): the compositor falls back to the trivial partition itself.
   compositor->SetPartition(this->Internals->Partition);
   this->ParaVizSynchronizedRenderer->SetUseParaViz(true);
@@ -545,6 +557,7 @@ void vtkParaVizRenderView::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "EffectiveCompositor: " << this->EffectiveCompositor << endl;
   os << indent << "Exchange: " << this->Exchange << endl;
   os << indent << "OcclusionMasks: " << this->OcclusionMasks << endl;
+  os << indent << "SkipHiddenBoxes: " << this->SkipHiddenBoxes << endl;
   os << indent << "PasteNonEmptyRectangleOnly: " << this->PasteNonEmptyRectangleOnly << endl;
   os << indent << "ExactTranslucency: " << this->ExactTranslucency << endl;
   os << indent << "MaximumNumberOfPeels: " << this->MaximumNumberOfPeels << endl;

@@ -94,6 +94,16 @@ public:
 
   ///@{
   /**
+   * Skip the rendering of ranks that the nearer ranks hide this frame (ParaViz compositor; on
+   * by default; the same image, see vtkParaVizImageCompositor::SetSkipHiddenBoxes). Set on
+   * every process.
+   */
+  void SetSkipHiddenBoxes(bool skip);
+  vtkGetMacro(SkipHiddenBoxes, bool);
+  ///@}
+
+  ///@{
+  /**
    * Paste the final image and run FXAA only inside its non-empty rectangle on the root (on by
    * default; the same picture, see vtkParaVizImageCompositor::SetPasteNonEmptyRectangleOnly).
    * Off pastes and antialiases the whole viewport as ParaView's synchronizers do.
@@ -227,6 +237,7 @@ protected:
   int Compositor = 0;                ///< paraviz::CompositeMode::ParaViz
   int Exchange;                      ///< a paraviz::CompositeExchange (Auto: the constructor)
   bool OcclusionMasks = false;
+  bool SkipHiddenBoxes = true;
   bool PasteNonEmptyRectangleOnly = true;
   bool ExactTranslucency = true;
   int MaximumNumberOfPeels = 4; ///< as the user set it

@@ -1,0 +1,141 @@
+"""pvbatch test of hidden-box skipping: a rank that the nearer ranks hide draws nothing.
+
+Run:  mpirun -np 8 pvbatch --disable-xdisplay-test test_pvbatch_hidden.py [--out DIR]
+(with PARAVIZ_PLUGIN_DIR set and an X display; see Testing/Python/CMakeLists.txt; 8 ranks make
+the reader's 2x2x2 boxes, whose far corner box has no face outside the domain).
+
+The committed alumina sample (Data/alumina.lammpstrj, 12,000 atoms: a dense solid) as ParaViz
+Spheres in the ParaViz Render View (ParaViz compositor). Every image with SkipHiddenBoxes on
+(the default) must equal, pixel for pixel (0 differing pixels: the skip claims exactness), the
+image of the same view and camera with it off. Checked, each against that image:
+- an oblique view from outside, over a short orbit (radii scaled by 1.4, DENSE: no gap between
+  the atoms shows the background): the far corner box's rank is hidden (hidden >= 1,
+  render_skipped = hidden + culled, rendered = ranks - render_skipped, hidden_bytes > 0), and
+  with the property off nothing is hidden and every rank draws;
+- the same view with radii scaled by 0.25 (gaps between the atoms everywhere): a rank hidden
+  last frame waits for the test and then has to draw (hidden_late >= 1 in that frame, nothing
+  hidden), then stops waiting (hidden_late = 0 next frame);
+- translucent spheres (opacity 0.5): no pixel has alpha 255, so nothing is hidden;
+- the eye inside the domain and a view along an axis in parallel projection.
+"""
+import os
+import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import paraviz_testing as T  # noqa: E402
+
+T.setup_paths()
+from paraview import simple  # noqa: E402
+import paraviz  # noqa: E402
+import paraviz.md as md  # noqa: E402
+
+# Radii scaled so that no pixel between the atoms shows the background at 240 x 200 (at 1.0 a
+# few do, and the far box's rectangle then is not covered).
+DENSE = 1.4
+args, N = T.test_setup()
+failures = []
+if N != 8:
+    failures.append("run on 8 ranks (2x2x2 boxes), not %d" % N)
+
+SAMPLE = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "Data",
+                      "alumina.lammpstrj")
+view = paraviz.CreateParaVizRenderView(Compositor="ParaViz")
+T.style_view(view, (240, 200))
+reader = md.open_atoms(SAMPLE)
+display, _ = md.show_atoms(reader, view)
+reader.RadiusScale = DENSE
+simple.Render(view)
+simple.ResetCamera(view)
+camera = view.GetActiveCamera()
+camera.Azimuth(35)
+camera.Elevation(25)
+simple.Render(view)
+saved = 0
+
+
+def frame(label):
+    """Renders with the property on, checks the statistics' arithmetic, then compares the
+    image with the property off (same camera); returns the statistics of the on frame."""
+    global saved
+    simple.Render(view)
+    stats = paraviz.GetFrameStatistics(view)
+    on = T.capture(view)
+    view.SkipHiddenBoxes = 0
+    off = T.capture(view)
+    off_stats = paraviz.GetFrameStatistics(view)
+    view.SkipHiddenBoxes = 1
+    simple.Render(view)  # on again: the next frame's guess is this camera's
+    differing = int((on != off).any(axis=2).sum())
+    _, fg = T.compare(on, off)
+    print("np=%d %-12s differing_px=%d foreground_px=%d hidden=%s hidden_late=%s "
+          "render_skipped=%s rendered=%s culled=%s hidden_bytes=%s hidden_wait_s=%s"
+          % (N, label, differing, fg, stats.get("hidden"), stats.get("hidden_late"),
+             stats.get("render_skipped"), stats.get("rendered"), stats.get("culled"),
+             stats.get("hidden_bytes"), stats.get("hidden_wait_s")))
+    if args.out:
+        T.save_png(on, os.path.join(args.out, "hidden_%02d_%s.png" % (saved, label)))
+        saved += 1
+    if differing:
+        failures.append("%s: %d pixels differ between SkipHiddenBoxes on and off"
+                        % (label, differing))
+    if fg < 2000:
+        failures.append("%s: image nearly empty (%d foreground pixels)" % (label, fg))
+    if stats.get("compositor") != "ParaViz" or stats.get("ranks") != N:
+        failures.append("%s: not composited by ParaViz over %d ranks: %s" % (label, N, stats))
+    skipped = stats.get("hidden", -1) + stats.get("culled", -1)
+    if stats.get("render_skipped") != skipped or stats.get("rendered") != N - skipped:
+        failures.append("%s: render_skipped %s, rendered %s: not hidden + culled %d and the rest"
+                        % (label, stats.get("render_skipped"), stats.get("rendered"), skipped))
+    if off_stats.get("hidden") != 0 or off_stats.get("hidden_bytes") != 0:
+        failures.append("%s: the property off still tested: %s" % (label, off_stats))
+    return stats
+
+
+# An orbit from outside: the far corner box is hidden from the second frame on.
+for step in range(4):
+    camera.Azimuth(2)
+    stats = frame("orbit%d" % step)
+    if step > 0 and (stats.get("hidden", 0) < 1 or stats.get("hidden_bytes", 0) <= 0):
+        failures.append("orbit%d: nothing hidden (the far corner box draws): %s"
+                        % (step, paraviz.GetFrameStatisticsString(view)))
+    if step > 0 and stats.get("hidden_late") != 0:
+        failures.append("orbit%d: hidden_late %s in a steady orbit" % (step, stats.get("hidden_late")))
+
+# Small radii: gaps everywhere, the guess of the hidden rank fails once, then it stops waiting.
+simple.Render(view)  # the far box hidden: the guess for the next frame
+reader.RadiusScale = 0.25
+stats = frame("gaps")
+if stats.get("hidden_late", 0) < 1 or stats.get("hidden") != 0:
+    failures.append("gaps: expected the guessed rank to wait and draw (hidden_late >= 1, "
+                    "hidden 0): %s" % paraviz.GetFrameStatisticsString(view))
+stats = frame("gaps-again")
+if stats.get("hidden_late") != 0:
+    failures.append("gaps-again: the rank still waits: hidden_late %s" % stats.get("hidden_late"))
+reader.RadiusScale = DENSE
+
+# Translucent spheres: alpha below 255 hides nothing.
+display.Opacity = 0.5
+simple.Render(view)
+stats = frame("translucent")
+if stats.get("hidden") != 0 or stats.get("blend") != 1:
+    failures.append("translucent: hidden %s (expected 0), blend %s"
+                    % (stats.get("hidden"), stats.get("blend")))
+display.Opacity = 1.0
+
+# The eye inside the domain, then a parallel projection along x.
+bounds = reader.GetDataInformation().GetBounds()
+centre = [0.5 * (bounds[2 * a] + bounds[2 * a + 1]) for a in range(3)]
+size = [bounds[2 * a + 1] - bounds[2 * a] for a in range(3)]
+view.CameraPosition = [centre[0] - 0.2 * size[0], centre[1] - 0.1 * size[1], centre[2]]
+view.CameraFocalPoint = [centre[0] + size[0], centre[1] + 0.3 * size[1], centre[2] + 0.2 * size[2]]
+view.CameraViewUp = [0, 0, 1]
+frame("inside")
+frame("inside-again")
+view.CameraParallelProjection = 1
+view.CameraPosition = [centre[0] - 3 * size[0], centre[1], centre[2]]
+view.CameraFocalPoint = centre
+simple.ResetCamera(view)
+frame("parallel")
+frame("parallel-again")
+
+T.report(failures, "hidden test passed on %d rank(s)" % N)

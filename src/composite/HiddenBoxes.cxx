@@ -1,0 +1,379 @@
+#include "HiddenBoxes.h"
+
+#include "IdleWait.h"
+
+#include <algorithm>
+#include <chrono>
+#include <thread>
+
+namespace paraviz
+{
+
+namespace
+{
+/// Whether the intervals `spans` (sorted here) leave no column of [x0, x1) out.
+bool HiddenSpansCover(std::vector<PixelInterval>& spans, int x0, int x1)
+{
+  std::sort(spans.begin(), spans.end());
+  int x = x0;
+  for (const PixelInterval& s : spans)
+  {
+    if (s.first > x)
+    {
+      break;
+    }
+    x = std::max(x, s.second);
+  }
+  return x >= x1;
+}
+} // namespace
+
+//------------------------------------------------------------------------------
+bool RectangleInUnion(const PixelRectangle& r, const std::vector<PixelRectangle>& others)
+{
+  if (r.IsEmpty())
+  {
+    return true;
+  }
+  std::vector<PixelRectangle> clipped;
+  std::vector<int> ys = { r.Y0, r.Y1 };
+  for (const PixelRectangle& o : others)
+  {
+    const PixelRectangle c = r.Intersect(o);
+    if (!c.IsEmpty())
+    {
+      clipped.push_back(c);
+      ys.push_back(c.Y0);
+      ys.push_back(c.Y1);
+    }
+  }
+  std::sort(ys.begin(), ys.end());
+  ys.erase(std::unique(ys.begin(), ys.end()), ys.end());
+  // Every horizontal slab between two consecutive row breaks is covered by the same
+  // rectangles: sweep their column intervals along it.
+  std::vector<PixelInterval> spans;
+  for (size_t i = 0; i + 1 < ys.size(); ++i)
+  {
+    const int y = ys[i];
+    spans.clear();
+    for (const PixelRectangle& c : clipped)
+    {
+      if (c.Y0 <= y && y < c.Y1)
+      {
+        spans.emplace_back(c.X0, c.X1);
+      }
+    }
+    if (!HiddenSpansCover(spans, r.X0, r.X1))
+    {
+      return false;
+    }
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
+std::vector<int> HiddenPlan::TargetsOf(int rank) const
+{
+  std::vector<int> targets;
+  for (size_t t = 0; t < this->SourcesOf.size(); ++t)
+  {
+    const std::vector<int>& s = this->SourcesOf[t];
+    if (std::find(s.begin(), s.end(), rank) != s.end())
+    {
+      targets.push_back(static_cast<int>(t));
+    }
+  }
+  return targets;
+}
+
+int HiddenPlan::NumberOfCandidates() const
+{
+  return static_cast<int>(std::count_if(this->SourcesOf.begin(), this->SourcesOf.end(),
+                                        [](const std::vector<int>& s) { return !s.empty(); }));
+}
+
+//------------------------------------------------------------------------------
+HiddenPlan PlanHiddenTest(const std::vector<PixelRectangle>& rectOfRank,
+                          const std::vector<int>& frontToBack)
+{
+  HiddenPlan plan;
+  plan.RectOfRank = rectOfRank;
+  plan.SourcesOf.assign(rectOfRank.size(), {});
+  std::vector<std::pair<long long, int>> overlaps; // (-area, position): largest first
+  std::vector<PixelRectangle> chosen;
+  for (size_t v = 1; v < frontToBack.size(); ++v)
+  {
+    const int s = frontToBack[v];
+    const PixelRectangle& target = rectOfRank[s];
+    if (target.IsEmpty())
+    {
+      continue;
+    }
+    overlaps.clear();
+    for (size_t u = 0; u < v; ++u)
+    {
+      const long long area = target.Intersect(rectOfRank[frontToBack[u]]).NumberOfPixels();
+      if (area > 0)
+      {
+        overlaps.emplace_back(-area, static_cast<int>(u));
+      }
+    }
+    std::sort(overlaps.begin(), overlaps.end());
+    if (overlaps.size() > static_cast<size_t>(MaxHiddenSources))
+    {
+      overlaps.resize(MaxHiddenSources);
+    }
+    chosen.clear();
+    for (const auto& o : overlaps)
+    {
+      chosen.push_back(rectOfRank[frontToBack[o.second]]);
+    }
+    if (!chosen.empty() && RectangleInUnion(target, chosen))
+    {
+      std::vector<int>& sources = plan.SourcesOf[s];
+      for (const auto& o : overlaps)
+      {
+        sources.push_back(frontToBack[o.second]);
+      }
+      std::sort(sources.begin(), sources.end());
+    }
+  }
+  return plan;
+}
+
+//------------------------------------------------------------------------------
+void EncodeRectangleCoverage(const uint32_t* color, int width, const PixelRectangle& r,
+                             uint32_t minAlpha, std::vector<uint8_t>& out)
+{
+  std::vector<uint32_t> words;
+  std::vector<uint32_t> runs;
+  bool any = false;
+  for (int y = r.Y0; y < r.Y1; ++y)
+  {
+    runs.clear();
+    EncodeCoverage(color + static_cast<size_t>(y) * width, r.X0, r.X1, runs, minAlpha);
+    words.push_back(static_cast<uint32_t>(runs.size()));
+    words.insert(words.end(), runs.begin(), runs.end());
+    any = any || !runs.empty();
+  }
+  if (any)
+  {
+    PackVarints(words.data(), words.size(), out);
+  }
+}
+
+//------------------------------------------------------------------------------
+void RectangleCoverage::Reset(const PixelRectangle& target)
+{
+  this->Target = target;
+  this->Rows.assign(target.IsEmpty() ? 0 : static_cast<size_t>(target.Y1 - target.Y0), {});
+}
+
+bool RectangleCoverage::Add(const uint8_t* bytes, size_t count, const PixelRectangle& r)
+{
+  if (count == 0)
+  {
+    return true; // nothing covered
+  }
+  const PixelRectangle inside = r.Intersect(this->Target);
+  if (!(inside == r) || !UnpackVarints(bytes, count, this->Words))
+  {
+    return false;
+  }
+  size_t i = 0;
+  for (int y = r.Y0; y < r.Y1; ++y)
+  {
+    if (i >= this->Words.size() || this->Words[i] > this->Words.size() - i - 1)
+    {
+      return false;
+    }
+    const size_t n = this->Words[i++];
+    if (!DecodeCoverage(this->Words.data() + i, n, r.X0, r.X1, this->Covered))
+    {
+      return false;
+    }
+    i += n;
+    std::vector<PixelInterval>& row = this->Rows[static_cast<size_t>(y - this->Target.Y0)];
+    row.insert(row.end(), this->Covered.begin(), this->Covered.end());
+  }
+  return i == this->Words.size();
+}
+
+bool RectangleCoverage::CoversTarget()
+{
+  for (std::vector<PixelInterval>& row : this->Rows)
+  {
+    if (!HiddenSpansCover(row, this->Target.X0, this->Target.X1))
+    {
+      return false;
+    }
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
+bool HiddenBoxTest::Begin(MPI_Comm comm, const PixelRectangle& mine,
+                          const std::vector<int>& frontToBack)
+{
+  this->End();
+  int size = 1;
+  MPI_Comm_size(comm, &size);
+  MPI_Comm_rank(comm, &this->Rank);
+  this->Waited = 0;
+  this->Sent = 0;
+  this->Messages = 0;
+  this->HasAnswer = false;
+  this->Answer = false;
+  const int four[4] = { mine.X0, mine.Y0, mine.X1, mine.Y1 };
+  std::vector<int> all(static_cast<size_t>(4) * size);
+  MPI_Request request;
+  MPI_Iallgather(four, 4, MPI_INT, all.data(), 4, MPI_INT, comm, &request);
+  SleepyWaitAll(1, &request);
+  std::vector<PixelRectangle> rects(static_cast<size_t>(size));
+  for (int r = 0; r < size; ++r)
+  {
+    const int* v = all.data() + 4 * r;
+    rects[r].X0 = v[0];
+    rects[r].Y0 = v[1];
+    rects[r].X1 = v[2];
+    rects[r].Y1 = v[3];
+  }
+  this->Frame = PlanHiddenTest(rects, frontToBack);
+  if (this->Frame.NumberOfCandidates() == 0)
+  {
+    return false;
+  }
+  this->Comm = comm;
+  this->Targets = this->Frame.TargetsOf(this->Rank);
+  return true;
+}
+
+bool HiddenBoxTest::IsCandidate() const
+{
+  return this->InFrame() && this->Frame.IsCandidate(this->Rank);
+}
+
+const PixelRectangle& HiddenBoxTest::Rectangle() const
+{
+  return this->Frame.RectOfRank[this->Rank];
+}
+
+//------------------------------------------------------------------------------
+bool HiddenBoxTest::Test()
+{
+  if (!this->IsCandidate())
+  {
+    return false;
+  }
+  if (this->HasAnswer)
+  {
+    return this->Answer;
+  }
+  const double t0 = MPI_Wtime();
+  const PixelRectangle& target = this->Rectangle();
+  this->Coverage.Reset(target);
+  std::vector<int> pending = this->Frame.SourcesOf[this->Rank];
+  bool wellFormed = true;
+  std::vector<uint8_t> bytes;
+  int sleep = MinSleepMicroseconds;
+  while (!pending.empty())
+  {
+    bool progressed = false;
+    for (size_t i = 0; i < pending.size();)
+    {
+      const int source = pending[i];
+      int flag = 0;
+      MPI_Status status;
+      MPI_Iprobe(source, HiddenTag, this->Comm, &flag, &status);
+      if (!flag)
+      {
+        ++i;
+        continue;
+      }
+      int count = 0;
+      MPI_Get_count(&status, MPI_BYTE, &count);
+      bytes.resize(static_cast<size_t>(count));
+      MPI_Recv(bytes.data(), count, MPI_BYTE, source, HiddenTag, this->Comm, MPI_STATUS_IGNORE);
+      const PixelRectangle r = target.Intersect(this->Frame.RectOfRank[source]);
+      wellFormed = this->Coverage.Add(bytes.data(), bytes.size(), r) && wellFormed;
+      pending.erase(pending.begin() + static_cast<long>(i));
+      progressed = true;
+    }
+    if (!pending.empty() && !progressed)
+    {
+      std::this_thread::sleep_for(std::chrono::microseconds(sleep));
+      sleep = std::min(2 * sleep, MaxSleepMicroseconds);
+    }
+  }
+  this->Answer = wellFormed && this->Coverage.CoversTarget();
+  this->HasAnswer = true;
+  this->Waited += MPI_Wtime() - t0;
+  return this->Answer;
+}
+
+//------------------------------------------------------------------------------
+void HiddenBoxTest::Send(const std::vector<std::vector<uint8_t>>& messages)
+{
+  this->SentFrame = true;
+  for (size_t i = 0; i < this->Targets.size(); ++i)
+  {
+    const std::vector<uint8_t>& m = messages[i];
+    this->SendRequests.emplace_back();
+    MPI_Isend(m.data(), static_cast<int>(m.size()), MPI_BYTE, this->Targets[i], HiddenTag,
+              this->Comm, &this->SendRequests.back());
+    this->Sent += m.size();
+    ++this->Messages;
+  }
+}
+
+void HiddenBoxTest::SendCoverage(const uint32_t* color, int width)
+{
+  if (!this->InFrame() || this->Targets.empty() || this->SentFrame)
+  {
+    return;
+  }
+  this->Outgoing.assign(this->Targets.size(), {});
+  const PixelRectangle& mine = this->Rectangle();
+  for (size_t i = 0; i < this->Targets.size(); ++i)
+  {
+    const PixelRectangle r = mine.Intersect(this->Frame.RectOfRank[this->Targets[i]]);
+    EncodeRectangleCoverage(color, width, r, 255u, this->Outgoing[i]);
+  }
+  this->Send(this->Outgoing);
+}
+
+void HiddenBoxTest::SendNothing()
+{
+  if (!this->InFrame() || this->Targets.empty() || this->SentFrame)
+  {
+    return;
+  }
+  this->Outgoing.assign(this->Targets.size(), {});
+  this->Send(this->Outgoing);
+}
+
+//------------------------------------------------------------------------------
+void HiddenBoxTest::End()
+{
+  if (this->InFrame())
+  {
+    // Whatever happened in the frame, every target gets its message and every candidate
+    // takes its sources' messages: nothing is left to mix with the next frame's.
+    if (!this->SentFrame)
+    {
+      this->SendNothing();
+    }
+    this->Test();
+  }
+  if (!this->SendRequests.empty())
+  {
+    SleepyWaitAll(static_cast<int>(this->SendRequests.size()), this->SendRequests.data());
+    this->SendRequests.clear();
+  }
+  this->Outgoing.clear();
+  this->SentFrame = false;
+  this->Comm = MPI_COMM_NULL;
+  this->Targets.clear();
+}
+
+} // namespace paraviz
