@@ -5,7 +5,8 @@
 # time to the first image, the orbit, a zoom into one box, a view from inside, and the peak
 # memory of every rank (scripts/bench_scale.py). DATA is the dump (default: the alumina
 # generator's ATOMS atoms, default 16,777,216, written once to $OUT_DIR/scale/ if missing).
-# VIEWS (default "paraviz stock") and their order; PATHS (default orbit,zoom,inside; add playback
+# VIEWS (default "paraviz stock"; paraviz-noskip: the ParaViz view with SkipHiddenBoxes off) and
+# their order; PATHS (default orbit,zoom,inside; add playback
 # to play every time step of DATA, see scripts/bench-playback.sh); STEPS (default 1) the time steps
 # of a generated dump. Results: $OUT_DIR/$DIR_NAME/ (default scale-NP: one JSON and an image per
 # path and view, machine.note) and the table on stdout (and in table.md).
@@ -40,7 +41,7 @@ done
 import json, os, sys
 d = sys.argv[1]
 runs = {}
-for v in ("paraviz", "stock"):
+for v in ("paraviz", "paraviz-noskip", "stock"):
     p = os.path.join(d, v + ".json")
     if os.path.exists(p):
         runs[v] = json.load(open(p))
@@ -61,24 +62,38 @@ if present("playback"):
         rows.append(("playback: %s (s)" % label, lambda r, k=key: r["playback"][k]))
 rows.append(("peak memory, largest rank (MiB)", lambda r: max(r["peak_memory_mib"])))
 rows.append(("peak memory, all ranks (MiB)", lambda r: sum(r["peak_memory_mib"])))
-print("| | ParaViz view, ParaViz Spheres | stock view, Point Gaussian | ParaViz / stock |")
-print("|---|---|---|---|")
+cols = [v for v in ("paraviz", "paraviz-noskip", "stock") if v in runs]
+names = {"paraviz": "ParaViz view, ParaViz Spheres", "paraviz-noskip": "same, SkipHiddenBoxes off",
+         "stock": "stock view, Point Gaussian"}
+ratios = [(a, b) for a, b in (("paraviz", "stock"), ("paraviz", "paraviz-noskip"))
+          if a in runs and b in runs]
+if not ratios:
+    ratios = [("paraviz", "stock")]
+print("| | " + " | ".join(names[v] for v in cols) + " | "
+      + " | ".join("%s / %s" % (a, b) for a, b in ratios) + " |")
+print("|---|" + "---|" * (len(cols) + len(ratios)))
+f = lambda x: "NA" if x is None else ("%.3g" % x if x < 100 else "%.0f" % x)
 for label, get in rows:
-    a, b = cell("paraviz", get), cell("stock", get)
-    f = lambda x: "NA" if x is None else ("%.3g" % x if x < 100 else "%.0f" % x)
-    ratio = "NA" if a is None or b is None or not b else "%.3f" % (a / b)
-    print("| %s | %s | %s | %s |" % (label, f(a), f(b), ratio))
-if "paraviz" in runs:
+    values = [cell(v, get) for v in cols]
+    rs = []
+    for a, b in ratios:
+        x, y = cell(a, get), cell(b, get)
+        rs.append("NA" if x is None or y is None or not y else "%.3f" % (x / y))
+    print("| %s | " % label + " | ".join(f(x) for x in values) + " | " + " | ".join(rs) + " |")
+for v in ("paraviz", "paraviz-noskip"):
+    if v not in runs:
+        continue
     print()
-    print("ParaViz view, medians of the frame statistics (s; culled: ranks with nothing in view):")
+    print("%s, medians of the frame statistics (s; culled: ranks with nothing in view; hidden: "
+          "ranks the nearer ranks hid; render_skipped: both):" % names[v])
     print()
-    keys = ("render_s", "capture_s", "composite_s", "paste_s", "view_render_s", "culled",
-            "spheres_drawn")
+    keys = ("render_s", "render_mean_s", "capture_s", "composite_s", "paste_s", "view_render_s",
+            "culled", "hidden", "render_skipped", "spheres_drawn")
     print("| path | " + " | ".join(keys) + " |")
     print("|---|" + "---|" * len(keys))
     for path in ("orbit", "zoom", "inside", "playback"):
-        if path not in runs["paraviz"]:
+        if path not in runs[v]:
             continue
-        r = runs["paraviz"][path]
+        r = runs[v][path]
         print("| %s | " % path + " | ".join("%.3g" % r[k] if k in r else "NA" for k in keys) + " |")
 PY

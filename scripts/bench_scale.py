@@ -2,12 +2,12 @@
 (scripts/bench-scale.sh; issue 22: the paper's 16,777,216 atoms).
 
 Run: mpirun -np N pvbatch --disable-xdisplay-test scripts/bench_scale.py --data FILE
-         --view paraviz|stock --out DIR [--frames 12] [--size 1024x768]
+         --view paraviz|paraviz-noskip|stock --out DIR [--frames 12] [--size 1024x768]
          [--paths orbit,zoom,inside[,playback]]
 
 One view per run, so that each run's memory is its own: the ParaViz Render View with ParaViz
 Spheres, or the stock Render View with Point Gaussian (Sphere shader; what ParaView offers
-without the plugin), both showing the ParaViz LAMMPS reader's output (read partitioned, one box
+without the plugin), or (paraviz-noskip) the ParaViz view with SkipHiddenBoxes off, all showing the ParaViz LAMMPS reader's output (read partitioned, one box
 per rank, ghosts, element radii) through paraviz.md.show_atoms, coloured by type. Measured on
 the root, wall time around each Render():
 
@@ -31,8 +31,9 @@ the root, wall time around each Render():
 
 For the ParaViz view also the medians of the frame statistics (render_s: the slowest rank's
 render, capture_s, composite_s, paste_s, view_render_s, culled: ranks with nothing in view,
-spheres_drawn: spheres drawn after occlusion culling, over the ranks; for playback also
-ghost_exchange_s). Writes DIR/<view>.json and DIR/<view>-<path>.png.
+spheres_drawn: spheres drawn after occlusion culling, over the ranks, hidden, hidden_late,
+render_skipped, hidden_wait_s, hidden_bytes: the hidden-box test, render_mean_s; for playback
+also ghost_exchange_s). Writes DIR/<view>.json and DIR/<view>-<path>.png.
 """
 import argparse
 import json
@@ -49,7 +50,8 @@ import paraviz  # noqa: E402
 import paraviz.md as md  # noqa: E402
 
 BREAKDOWN = ("render_s", "capture_s", "composite_s", "paste_s", "view_render_s", "culled",
-             "rendered", "spheres_drawn", "ghost_exchange_s")
+             "rendered", "spheres_drawn", "ghost_exchange_s", "hidden", "hidden_late",
+             "render_skipped", "hidden_wait_s", "hidden_bytes", "render_mean_s")
 
 
 def peak_memory_mib():
@@ -131,7 +133,7 @@ def play_steps(reader, view, stats):
 def main():
     p = argparse.ArgumentParser()
     p.add_argument("--data", required=True)
-    p.add_argument("--view", choices=("paraviz", "stock"), required=True)
+    p.add_argument("--view", choices=("paraviz", "paraviz-noskip", "stock"), required=True)
     p.add_argument("--out", required=True)
     p.add_argument("--frames", type=int, default=12)
     p.add_argument("--size", default="1024x768")
@@ -141,7 +143,7 @@ def main():
     os.makedirs(a.out, exist_ok=True)
     width, height = (int(v) for v in a.size.split("x"))
     paraviz.LoadParaViz()
-    plugin_view = a.view == "paraviz"
+    plugin_view = a.view.startswith("paraviz")
 
     t0 = time.time()
     reader = md.open_atoms(a.data)
@@ -149,6 +151,8 @@ def main():
     reader.UpdatePipeline()  # the read: index, parse, partition, ghosts (every rank)
     read_s = time.time() - t0
     view = paraviz.CreateParaVizRenderView() if plugin_view else simple.CreateView("RenderView")
+    if a.view == "paraviz-noskip":
+        view.SkipHiddenBoxes = 0  # every rank in view draws: the control of hidden-box skipping
     view.ViewSize = [width, height]
     view.OrientationAxesVisibility = 0
     view.UseColorPaletteForBackground = 0
