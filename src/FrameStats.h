@@ -196,8 +196,8 @@ struct FrameStats
   /// Filled in by the caller (the hidden-box test, HiddenBoxes.h): 1 when the coverage of the
   /// nearer ranks hid every pixel this rank can draw, so it drew and read back nothing; 1 in
   /// HiddenLate when it waited for that coverage before drawing and then had to draw; the time
-  /// it waited (before drawing, or after it for next frame's guess) and the coverage bytes it
-  /// sent.
+  /// it waited (before drawing, which RenderSeconds leaves out, or after it for next frame's
+  /// guess) and the coverage bytes it sent.
   int Hidden = 0;
   int HiddenLate = 0;
   double HiddenWaitSeconds = 0;

@@ -311,8 +311,11 @@ bool vtkParaVizImageCompositor::CullsFrame(vtkRenderer* renderer)
     }
     if (internals.HiddenGuess && internals.Hidden.IsCandidate())
     {
-      // Hidden last frame: wait (asleep) for the nearer ranks' pixels of this frame.
+      // Hidden last frame: wait (asleep) for the nearer ranks' pixels of this frame. The wait
+      // is hidden_wait_s, not render_s.
+      const double t0 = MPI_Wtime();
       internals.HiddenSkip = internals.Hidden.Test();
+      internals.HiddenWaitBeforeDrawing = MPI_Wtime() - t0;
       return internals.HiddenSkip;
     }
     return false;
@@ -331,6 +334,7 @@ void vtkParaVizImageCompositor::HandleStartRender()
   this->RenderStart = MPI_Wtime();
   internals.RenderStamp.Modified();
   internals.HiddenSkip = false;
+  internals.HiddenWaitBeforeDrawing = 0;
   internals.Hidden.End();
   // The hidden-box test, under the conditions of compositing (the base class's, the same on
   // every rank) and of reading back drawn rectangles (CullsFrame's).
@@ -530,7 +534,7 @@ void vtkParaVizImageCompositor::CaptureDrawnRectangle(int x0, int y0)
 void vtkParaVizImageCompositor::CompositeFrame()
 {
   vtkInternals& internals = *this->Internals;
-  const double renderSeconds = MPI_Wtime() - this->RenderStart;
+  const double renderSeconds = MPI_Wtime() - this->RenderStart - internals.HiddenWaitBeforeDrawing;
   if (!this->CaptureFrame())
   {
     internals.Hidden.End(); // the other ranks' test still gets its messages

@@ -118,6 +118,8 @@ public:
   bool HiddenGuess = false;
   /// This frame the test hid this rank before it drew: it draws and reads back nothing.
   bool HiddenSkip = false;
+  /// Seconds this frame waited for the test before drawing (left out of render_s).
+  double HiddenWaitBeforeDrawing = 0;
 
   /// InUse, resolved from Requested for `ranks` ranks when stale.
   void EnsureInUse(int ranks)
