@@ -5,7 +5,8 @@
 # time to the first image, the orbit, a zoom into one box, a view from inside, and the peak
 # memory of every rank (scripts/bench_scale.py). DATA is the dump (default: the alumina
 # generator's ATOMS atoms, default 16,777,216, written once to $OUT_DIR/scale/ if missing).
-# VIEWS (default "paraviz stock"; paraviz-noskip: the ParaViz view with SkipHiddenBoxes off) and
+# PATHS may add sweep (the zoom's eye through narrowing view angles; scripts/plot_sweep.py plots
+# it). VIEWS (default "paraviz stock"; paraviz-noskip: the ParaViz view with SkipHiddenBoxes off) and
 # their order; PATHS (default orbit,zoom,inside; add playback
 # to play every time step of DATA, see scripts/bench-playback.sh); STEPS (default 1) the time steps
 # of a generated dump. Results: $OUT_DIR/$DIR_NAME/ (default scale-NP: one JSON and an image per
@@ -80,6 +81,23 @@ for label, get in rows:
         x, y = cell(a, get), cell(b, get)
         rs.append("NA" if x is None or y is None or not y else "%.3f" % (x / y))
     print("| %s | " % label + " | ".join(f(x) for x in values) + " | " + " | ".join(rs) + " |")
+sweeps = [v for v in ("paraviz", "paraviz-noskip", "stock") if "sweep" in runs.get(v, {})]
+if sweeps:
+    print()
+    print("Sweep (the zoom's eye, narrowing view angle): the frame and the ranks that drew nothing "
+          "(skipped = culled + hidden, of %d ranks):" % runs[sweeps[0]].get("ranks", 0))
+    print()
+    print("| view angle | " + " | ".join("%s: frame (s) | %s: skipped (culled + hidden)" % (v, v)
+                                        for v in sweeps) + " |")
+    print("|---|" + "---|---|" * len(sweeps))
+    for i, row in enumerate(runs[sweeps[0]]["sweep"]):
+        cells = []
+        for v in sweeps:
+            r = runs[v]["sweep"][i]
+            skipped = "NA" if r.get("render_skipped") is None else "%d (%s + %s)" % (
+                r["render_skipped"], r.get("culled"), r.get("hidden"))
+            cells.append("%.3f | %s" % (r["frame_s"], skipped))
+        print("| %.1f | " % row["angle"] + " | ".join(cells) + " |")
 for v in ("paraviz", "paraviz-noskip"):
     if v not in runs:
         continue

@@ -3,7 +3,7 @@
 
 Run: mpirun -np N pvbatch --disable-xdisplay-test scripts/bench_scale.py --data FILE
          --view paraviz|paraviz-noskip|stock --out DIR [--frames 12] [--size 1024x768]
-         [--paths orbit,zoom,inside[,playback]]
+         [--paths orbit,zoom,inside[,playback][,sweep]]
 
 One view per run, so that each run's memory is its own: the ParaViz Render View with ParaViz
 Spheres, or the stock Render View with Point Gaussian (Sphere shader; what ParaView offers
@@ -21,6 +21,10 @@ the root, wall time around each Render():
                  view, 1/4 of that box wide at its top: the other boxes of a Px x Py x 1 grid
                  are outside the frustum
   inside         FRAMES frames from the centre of the domain looking along +x, turning 3 degrees
+  sweep          (only when --paths names it) the zoom's eye with FRAMES view angles from 80
+                 down to 5 degrees (fewer and fewer boxes in the frustum): per angle a render
+                 for the guesses, then the timed one, with culled, hidden, render_skipped and
+                 rendered (issue 22 item 2: the frame against the boxes left out)
   playback       (only when --paths names it) every time step of the file after the first, in
                  order, the camera of the first image: per step read_s (the reader's update at
                  the step's time: read, partition, ghosts), update_render_s (the Render that
@@ -167,7 +171,8 @@ def main():
     result = {"view": a.view, "first_image_s": time.time() - t0, "read_s": read_s,
               "show_s": t2 - t1, "reset_camera_s": t3 - t2, "first_render_s": time.time() - t3,
               "width": width,
-              "height": height, "frames": a.frames}
+              "height": height, "frames": a.frames,
+              "ranks": simple.servermanager.ActiveConnection.GetNumberOfDataPartitions()}
     info = reader.GetDataInformation()
     result["points_with_ghosts"] = info.GetNumberOfPoints()
     bounds = info.GetBounds()
@@ -209,6 +214,18 @@ def main():
         cam.SetViewUp(0, 0, 1)
         cam.SetViewAngle(60)
 
+    def sweep_cameras():
+        """The zoom's eye (above the first box's column, looking down -z) with view angles
+        from 80 down to 5 degrees: fewer and fewer boxes in the frustum."""
+        distance = 0.25 * box_width / (2 * math.tan(math.radians(2.5)))
+        angles = [80 * (5.0 / 80) ** (k / max(1, a.frames - 1)) for k in range(a.frames)]
+        for angle in angles:
+            cam.SetFocalPoint(*box_centre)
+            cam.SetPosition(box_centre[0], box_centre[1], bounds[5] + distance)
+            cam.SetViewUp(0, 1, 0)
+            cam.SetViewAngle(angle)
+            yield angle
+
     if "playback" in paths:
         # Before the other paths move the camera: the first image's view, every later step.
         result["playback"] = play_steps(reader, view, plugin_view)
@@ -222,6 +239,27 @@ def main():
         save_image(view, a, name, width, height)
         print("%s %s: median frame %.3f s (%.2f fps)" % (a.view, name, result[name]["frame_s"],
                                                        result[name]["fps"]), flush=True)
+    if "sweep" in paths:
+        # Per view angle: one render for the guesses (the last frame's visible spheres and
+        # hidden ranks), then the timed one.
+        rows = []
+        for angle in sweep_cameras():
+            simple.Render(view)
+            t0 = time.time()
+            simple.Render(view)
+            row = {"angle": angle, "frame_s": time.time() - t0}
+            if plugin_view:
+                st = paraviz.GetFrameStatistics(view)
+                for key in ("culled", "hidden", "render_skipped", "rendered", "spheres_drawn",
+                            "render_s", "render_mean_s", "hidden_wait_s"):
+                    row[key] = st.get(key)
+            rows.append(row)
+            print("%s sweep: angle %.1f frame %.3f s %s" % (
+                a.view, angle, row["frame_s"],
+                " ".join("%s=%s" % (k, row.get(k)) for k in ("culled", "hidden", "rendered"))),
+                flush=True)
+        result["sweep"] = rows
+        save_image(view, a, "sweep", width, height)
     result["peak_memory_mib"] = peak_memory_mib()
     with open(os.path.join(a.out, a.view + ".json"), "w") as f:
         json.dump(result, f, indent=1)
