@@ -16,6 +16,7 @@ image of the same view and camera with it off. Checked, each against that image:
   last frame waits for the test and then has to draw (hidden_late >= 1 in that frame, nothing
   hidden), then stops waiting (hidden_late = 0 next frame);
 - translucent spheres (opacity 0.5): no pixel has alpha 255, so nothing is hidden;
+- a magnified screenshot (twice the view's size, rendered in tiles);
 - the eye inside the domain and a view along an axis in parallel projection.
 """
 import os
@@ -100,6 +101,19 @@ for step in range(4):
                         % (step, paraviz.GetFrameStatisticsString(view)))
     if step > 0 and stats.get("hidden_late") != 0:
         failures.append("orbit%d: hidden_late %s in a steady orbit" % (step, stats.get("hidden_late")))
+
+# A magnified screenshot (twice the view's size: ParaView renders it in tiles): the same pixels.
+simple.Render(view)
+big_on = T.capture(view, size=(480, 400))
+big_stats = paraviz.GetFrameStatistics(view)
+view.SkipHiddenBoxes = 0
+big_off = T.capture(view, size=(480, 400))
+view.SkipHiddenBoxes = 1
+big_differing = int((big_on != big_off).any(axis=2).sum())
+print("np=%d magnified differing_px=%d hidden=%s" % (N, big_differing, big_stats.get("hidden")))
+if big_differing or big_on.shape[:2] != (400, 480):
+    failures.append("magnified screenshot: %d pixels differ (shape %s)"
+                    % (big_differing, big_on.shape))
 
 # Small radii: gaps everywhere, the guess of the hidden rank fails once, then it stops waiting.
 simple.Render(view)  # the far box hidden: the guess for the next frame
