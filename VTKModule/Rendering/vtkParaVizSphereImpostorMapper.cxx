@@ -519,6 +519,31 @@ void vtkParaVizSphereImpostorMapper::BuildBufferObjects(vtkRenderer* ren, vtkAct
 }
 
 //------------------------------------------------------------------------------
+void vtkParaVizSphereImpostorMapper::CreateVBO(vtkPolyData* poly, vtkIdType numPts,
+                                               unsigned char* colors, int colorComponents,
+                                               vtkIdType nc, float* sizes, vtkIdType ns,
+                                               vtkRenderer* ren)
+{
+  vtkDataArray* radii =
+    this->ScaleArray ? poly->GetPointData()->GetArray(this->ScaleArray) : nullptr;
+  vtkUnsignedCharArray* rgba = this->Colors;
+  const bool asTheyAre = nc == numPts && ns == numPts && colorComponents == 4 && radii &&
+    radii->GetDataType() == VTK_FLOAT && radii->GetNumberOfComponents() == 1 &&
+    radii->GetNumberOfTuples() == numPts && radii->GetVoidPointer(0) == sizes && rgba &&
+    rgba->GetNumberOfComponents() == 4 && rgba->GetNumberOfTuples() == numPts &&
+    rgba->GetPointer(0) == colors;
+  if (!asTheyAre)
+  {
+    this->Superclass::CreateVBO(poly, numPts, colors, colorComponents, nc, sizes, ns, ren);
+    return;
+  }
+  this->VBOs->CacheDataArray("vertexMC", poly->GetPoints()->GetData(), ren, VTK_FLOAT);
+  this->VBOs->CacheDataArray("radiusMC", radii, ren, VTK_FLOAT);
+  this->VBOs->CacheDataArray("scalarColor", rgba, ren, VTK_UNSIGNED_CHAR);
+  this->VBOs->BuildAllVBOs(ren);
+}
+
+//------------------------------------------------------------------------------
 void vtkParaVizSphereImpostorMapper::RenderPieceDraw(vtkRenderer* ren, vtkActor* act)
 {
   if (!this->Subset)

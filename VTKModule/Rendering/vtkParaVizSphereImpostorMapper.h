@@ -111,6 +111,16 @@ protected:
   /// vtkOpenGLSphereMapper's, counted in BufferBuilds.
   void BuildBufferObjects(vtkRenderer* ren, vtkActor* act) override;
 
+  /**
+   * vtkOpenGLSphereMapper's buffers without its two copies: it copies the colours (RGBA bytes)
+   * and the radii (floats) into new arrays of the same layout before uploading them; here the
+   * mapped colours and the radius array themselves go to the buffers (VTK uploads an array of
+   * the buffer's layout as it is, and again only when the array was modified since). Falls back
+   * to the superclass for any other layout (a constant colour or radius).
+   */
+  void CreateVBO(vtkPolyData* poly, vtkIdType numPts, unsigned char* colors, int colorComponents,
+                 vtkIdType nc, float* sizes, vtkIdType ns, vtkRenderer* ren) override;
+
   /// All points (vtkOpenGLSphereMapper's glDrawArrays), or only Subset's, as indexed points.
   void RenderPieceDraw(vtkRenderer* ren, vtkActor* act) override;
 
