@@ -242,7 +242,7 @@ paraviz_pvbatch_tests(pvbatch_inputs test_pvbatch_inputs.py inputs RANKS 1 4 8)
 # the pixels more than 24/255 off; at one rank also against the stock Render View.
 paraviz_pvbatch_tests(pvbatch_translucent test_pvbatch_translucent.py translucent RANKS 1 2 4 6 7 8)
 # Hidden-box skipping (issue 22 item 2): at 2x2x2 boxes the far corner rank is hidden over an
-# orbit (and 6 of 8 with the eye inside), draws nothing, and every image equals the image with
+# orbit (and 7 of 8 with the eye in a gap inside box 0), draws nothing, and every image equals the image with
 # SkipHiddenBoxes off pixel for pixel; a wrong guess (gaps) draws late; translucent hides nothing.
 paraviz_pvbatch_tests(pvbatch_hidden test_pvbatch_hidden.py hidden RANKS 8)
 

@@ -17,7 +17,8 @@ image of the same view and camera with it off. Checked, each against that image:
   hidden), then stops waiting (hidden_late = 0 next frame);
 - translucent spheres (opacity 0.5): no pixel has alpha 255, so nothing is hidden;
 - a magnified screenshot (twice the view's size, rendered in tiles);
-- the eye inside the domain and a view along an axis in parallel projection.
+- the eye inside the domain (in the widest gap between the atoms near box 0's centre, radii at
+  1.0: at least one rank hidden), and a view along an axis in parallel projection.
 """
 import os
 import sys
@@ -26,7 +27,9 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import paraviz_testing as T  # noqa: E402
 
 T.setup_paths()
-from paraview import simple  # noqa: E402
+import numpy as np  # noqa: E402
+from paraview import servermanager, simple  # noqa: E402
+from vtkmodules.util.numpy_support import vtk_to_numpy  # noqa: E402
 import paraviz  # noqa: E402
 import paraviz.md as md  # noqa: E402
 
@@ -136,15 +139,33 @@ if stats.get("hidden") != 0 or stats.get("blend") != 1:
                     % (stats.get("hidden"), stats.get("blend")))
 display.Opacity = 1.0
 
-# The eye inside the domain, then a parallel projection along x.
+# The eye inside the domain, in the widest gap between the atoms near the centre of box 0 (the
+# atoms at their element radii: no sphere may hold the eye), looking through the domain's centre;
+# then a parallel projection along x.
 bounds = reader.GetDataInformation().GetBounds()
 centre = [0.5 * (bounds[2 * a] + bounds[2 * a + 1]) for a in range(3)]
 size = [bounds[2 * a + 1] - bounds[2 * a] for a in range(3)]
-view.CameraPosition = [centre[0] - 0.2 * size[0], centre[1] - 0.1 * size[1], centre[2]]
-view.CameraFocalPoint = [centre[0] + size[0], centre[1] + 0.3 * size[1], centre[2] + 0.2 * size[2]]
+reader.RadiusScale = 1.0
+atoms = servermanager.Fetch(reader)
+xyz = vtk_to_numpy(atoms.GetPoints().GetData())
+radius = vtk_to_numpy(atoms.GetPointData().GetArray("radius"))
+axes = [np.linspace(bounds[2 * a] + 0.15 * size[a], bounds[2 * a] + 0.35 * size[a], 9)
+        for a in range(3)]
+eyes = np.stack(np.meshgrid(*axes, indexing="ij"), axis=-1).reshape(-1, 3)
+clearance = np.array([(np.linalg.norm(xyz - e, axis=1) - radius).min() for e in eyes])
+eye = eyes[int(np.argmax(clearance))]
+print("np=%d inside: eye %s, %.3f from the nearest sphere" % (N, eye.tolist(), clearance.max()))
+if clearance.max() <= 0.05:
+    failures.append("inside: no gap between the atoms for the eye (%.3f)" % clearance.max())
+view.CameraPosition = eye.tolist()
+view.CameraFocalPoint = centre
 view.CameraViewUp = [0, 0, 1]
 frame("inside")
-frame("inside-again")
+stats = frame("inside-again")
+if stats.get("hidden", 0) < 1:
+    failures.append("inside: nothing hidden with the eye in box 0: %s"
+                    % paraviz.GetFrameStatisticsString(view))
+reader.RadiusScale = DENSE
 view.CameraParallelProjection = 1
 view.CameraPosition = [centre[0] - 3 * size[0], centre[1], centre[2]]
 view.CameraFocalPoint = centre
