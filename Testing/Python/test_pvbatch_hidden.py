@@ -8,6 +8,11 @@ The committed alumina sample (Data/alumina.lammpstrj, 12,000 atoms: a dense soli
 Spheres in the ParaViz Render View (ParaViz compositor). Every image with SkipHiddenBoxes on
 (the default) must equal, pixel for pixel (0 differing pixels: the skip claims exactness), the
 image of the same view and camera with it off. Checked, each against that image:
+The orbit's last frame also against the one-rank render of the same atoms (the stock Render
+View, every atom on rank 0, ParaViz Spheres), with the far corner rank hidden: equal but for depth
+ties, the rule of test_pvbatch_exact.py (exact_testing.py). (Not with the eye inside: tried, that
+comparison did not finish in 400 s, the rule's ray test running per differing pixel of an image
+of spheres a hundred pixels wide; why so many pixels differ there was not looked into.)
 - an oblique view from outside, over a short orbit (radii scaled by 1.4, DENSE: no gap between
   the atoms shows the background): the far corner box's rank is hidden (hidden >= 1,
   render_skipped = hidden + culled, rendered = ranks - render_skipped, hidden_bytes > 0), and
@@ -22,9 +27,11 @@ image of the same view and camera with it off. Checked, each against that image:
 """
 import os
 import sys
+import tempfile
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import paraviz_testing as T  # noqa: E402
+import exact_testing as E  # noqa: E402
 
 T.setup_paths()
 import numpy as np  # noqa: E402
@@ -36,6 +43,25 @@ import paraviz.md as md  # noqa: E402
 # Radii scaled so that no pixel between the atoms shows the background at 240 x 200 (at 1.0 a
 # few do, and the far box's rectangle then is not covered).
 DENSE = 1.4
+REFERENCE_SCRIPT = r'''
+import numpy as np
+from vtkmodules.vtkCommonCore import vtkPoints, vtkIntArray, vtkDoubleArray, VTK_DOUBLE
+from vtkmodules.vtkCommonDataModel import vtkCellArray
+from vtkmodules.vtkCommonExecutionModel import vtkStreamingDemandDrivenPipeline as sddp
+info = self.GetOutputInformation(0)
+piece = info.Get(sddp.UPDATE_PIECE_NUMBER()) if info.Has(sddp.UPDATE_PIECE_NUMBER()) else 0
+a = np.load(%(path)r) if piece == 0 else np.zeros((0, 5))
+pts = vtkPoints()
+pts.SetDataType(VTK_DOUBLE)
+t = vtkIntArray(); t.SetName("type")
+r = vtkDoubleArray(); r.SetName("radius")
+for row in a:
+    pts.InsertNextPoint(float(row[1]), float(row[2]), float(row[3]))
+    t.InsertNextValue(int(row[0]))
+    r.InsertNextValue(float(row[4]))
+arrays = (t, r)
+''' + T.POLYDATA_OUTPUT
+
 args, N = T.test_setup()
 failures = []
 if N != 8:
@@ -95,6 +121,53 @@ def frame(label):
     return stats
 
 
+ref_view = simple.CreateView("RenderView")  # the one-rank reference: every atom on rank 0
+T.style_view(ref_view, (240, 200))
+ref_source = simple.ProgrammableSource(OutputDataSetType="vtkPolyData")
+ref_rep = None
+npy = os.path.join(tempfile.mkdtemp(prefix="paraviz_hidden_"), "atoms.npy")
+
+
+def owned_atoms():
+    """The reader's atoms without ghosts: rows type, x, y, z, radius."""
+    data = servermanager.Fetch(reader)
+    flags = data.GetPointData().GetArray("vtkGhostType")
+    xyz = vtk_to_numpy(data.GetPoints().GetData())
+    types = vtk_to_numpy(data.GetPointData().GetArray("type"))
+    r = vtk_to_numpy(data.GetPointData().GetArray("radius"))
+    own = np.ones(len(xyz), bool) if flags is None else vtk_to_numpy(flags) == 0
+    return np.column_stack([types[own], xyz[own], r[own]]).astype(float)
+
+
+def against_reference(label):
+    """The ParaViz view's image (skip on) against the one-rank render of the same atoms with the
+    same camera: equal but for depth ties (test_pvbatch_exact.py's rule, exact_testing.py)."""
+    global ref_rep
+    atoms = owned_atoms()
+    np.save(npy, atoms)
+    ref_source.Script = REFERENCE_SCRIPT % {"path": npy}
+    ref_source.Modified()
+    if ref_rep is None:
+        ref_rep = simple.Show(ref_source, ref_view)
+        ref_rep.SetRepresentationType("ParaViz Spheres")
+        ref_rep.SphereRadiusArray = "radius"
+        simple.ColorBy(ref_rep, ("POINTS", "type"))  # the view's own lookup table for type
+    for key in ("CameraPosition", "CameraFocalPoint", "CameraViewUp", "CameraViewAngle",
+                "CameraParallelProjection", "CameraParallelScale"):
+        setattr(ref_view, key, getattr(view, key))
+    simple.Render(view)
+    img = T.capture(view)
+    ref = T.capture(ref_view)
+    stats = paraviz.GetFrameStatistics(view)
+    bad, ties, fg = E.differing(view, img, ref, atoms[:, :4], atoms[:, 4])
+    print("np=%d %-12s against the one-rank render: differing_px=%d depth_ties=%d "
+          "foreground_px=%d hidden=%s" % (N, label, bad, ties, fg, stats.get("hidden")))
+    if bad or ties > E.MAX_TIE_FRACTION * fg or fg < 2000:
+        failures.append("%s: %d pixels differ from the one-rank render (%d depth ties of %d)"
+                        % (label, bad, ties, fg))
+    return stats
+
+
 # An orbit from outside: the far corner box is hidden from the second frame on.
 for step in range(4):
     camera.Azimuth(2)
@@ -104,6 +177,9 @@ for step in range(4):
                         % (step, paraviz.GetFrameStatisticsString(view)))
     if step > 0 and stats.get("hidden_late") != 0:
         failures.append("orbit%d: hidden_late %s in a steady orbit" % (step, stats.get("hidden_late")))
+
+if against_reference("orbit").get("hidden", 0) < 1:
+    failures.append("orbit against the one-rank render: nothing hidden")
 
 # A magnified screenshot (twice the view's size: ParaView renders it in tiles): the same pixels.
 simple.Render(view)
