@@ -199,12 +199,17 @@ def main():
     box_centre = [bounds[2 * i] + 0.5 * extent[i] / dims[i] for i in range(3)]
     box_width = extent[0] / dims[0]
 
-    def zoom(k):
+    def above_first_box(angle):
+        """The zoom's eye: above the first box's column, looking down -z at its centre, at the
+        distance where a 5-degree view is 1/4 of the box wide at the domain's top."""
         cam.SetFocalPoint(*box_centre)
         distance = 0.25 * box_width / (2 * math.tan(math.radians(2.5)))
         cam.SetPosition(box_centre[0], box_centre[1], bounds[5] + distance)
         cam.SetViewUp(0, 1, 0)
-        cam.SetViewAngle(5)  # narrow: the frustum stays inside the box's column to its far end
+        cam.SetViewAngle(angle)
+
+    def zoom(k):
+        above_first_box(5)  # narrow: the frustum stays inside the box's column to its far end
         cam.Roll(3 * k)
 
     def inside(k):
@@ -217,13 +222,9 @@ def main():
     def sweep_cameras():
         """The zoom's eye (above the first box's column, looking down -z) with view angles
         from 80 down to 5 degrees: fewer and fewer boxes in the frustum."""
-        distance = 0.25 * box_width / (2 * math.tan(math.radians(2.5)))
-        angles = [80 * (5.0 / 80) ** (k / max(1, a.frames - 1)) for k in range(a.frames)]
-        for angle in angles:
-            cam.SetFocalPoint(*box_centre)
-            cam.SetPosition(box_centre[0], box_centre[1], bounds[5] + distance)
-            cam.SetViewUp(0, 1, 0)
-            cam.SetViewAngle(angle)
+        for k in range(a.frames):
+            angle = 80 * (5.0 / 80) ** (k / max(1, a.frames - 1))
+            above_first_box(angle)
             yield angle
 
     if "playback" in paths:

@@ -312,12 +312,12 @@ bool HiddenBoxTest::Test()
 }
 
 //------------------------------------------------------------------------------
-void HiddenBoxTest::Send(const std::vector<std::vector<uint8_t>>& messages)
+void HiddenBoxTest::Send()
 {
   this->SentFrame = true;
   for (size_t i = 0; i < this->Targets.size(); ++i)
   {
-    const std::vector<uint8_t>& m = messages[i];
+    const std::vector<uint8_t>& m = this->Outgoing[i];
     this->SendRequests.emplace_back();
     MPI_Isend(m.data(), static_cast<int>(m.size()), MPI_BYTE, this->Targets[i], HiddenTag,
               this->Comm, &this->SendRequests.back());
@@ -339,7 +339,7 @@ void HiddenBoxTest::SendCoverage(const uint32_t* color, int width)
     const PixelRectangle r = mine.Intersect(this->Frame.RectOfRank[this->Targets[i]]);
     EncodeRectangleCoverage(color, width, r, 255u, this->Outgoing[i]);
   }
-  this->Send(this->Outgoing);
+  this->Send();
 }
 
 void HiddenBoxTest::SendNothing()
@@ -349,7 +349,7 @@ void HiddenBoxTest::SendNothing()
     return;
   }
   this->Outgoing.assign(this->Targets.size(), {});
-  this->Send(this->Outgoing);
+  this->Send();
 }
 
 //------------------------------------------------------------------------------

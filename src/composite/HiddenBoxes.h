@@ -144,7 +144,8 @@ public:
   const HiddenPlan& Plan() const { return this->Frame; }
 
 private:
-  void Send(const std::vector<std::vector<uint8_t>>& messages);
+  /// Sends Outgoing[i] to Targets[i], without waiting.
+  void Send();
 
   MPI_Comm Comm = MPI_COMM_NULL;
   int Rank = 0;
