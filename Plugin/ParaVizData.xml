@@ -95,6 +95,57 @@
           cuts come from a sample of at most 262,144 of the step's atoms, recomputed per step.
         </Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="ReadAhead"
+                         command="SetReadAhead"
+                         number_of_elements="1"
+                         default_values="2"
+                         panel_visibility="advanced">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Off" />
+          <Entry value="1" text="On" />
+          <Entry value="2" text="Automatic" />
+        </EnumerationDomain>
+        <Documentation>
+          While a time step renders, every rank parses its share of the next one (the one
+          before when you step backwards) on a thread of its own, and the next step's read
+          starts from it: only the exchange of the atoms to their boxes is left. It changes when
+          the work is done, never what is read: another step, a changed property or a changed
+          file drop what was parsed ahead. It costs one step's share of memory per rank and pays
+          only where that thread has a CPU the render leaves free. Automatic (default): on when
+          a rank may run on at least 2 CPUs and on more CPUs than its node has ranks (not for
+          ranks bound to one core each, nor for more ranks than cores). On: always (a rank bound
+          to one core that renders on a GPU leaves that core free during the render). Off: never.
+        </Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="LastParseSeconds"
+                            command="GetLastParseSeconds"
+                            information_only="1"
+                            panel_visibility="never">
+        <SimpleDoubleInformationHelper />
+        <Documentation>
+          The seconds the first rank's share of the last step read took to parse, wherever it
+          was parsed (ahead, during the render before, or in the read).
+        </Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="LastReadAheadWaitSeconds"
+                            command="GetLastReadAheadWaitSeconds"
+                            information_only="1"
+                            panel_visibility="never">
+        <SimpleDoubleInformationHelper />
+        <Documentation>
+          The seconds the first rank's read of the last step waited for the read-ahead to end
+          (0 when it had ended or was not used).
+        </Documentation>
+      </DoubleVectorProperty>
+      <IdTypeVectorProperty name="StepsReadAhead"
+                            command="GetStepsReadAhead"
+                            information_only="1"
+                            panel_visibility="never">
+        <SimpleIdTypeInformationHelper />
+        <Documentation>
+          The steps the first rank took from the read-ahead since the reader was made.
+        </Documentation>
+      </IdTypeVectorProperty>
       <PropertyGroup label="File">
         <Property name="FileName" />
       </PropertyGroup>
@@ -105,6 +156,9 @@
       </PropertyGroup>
       <PropertyGroup label="Decomposition">
         <Property name="Balance" />
+      </PropertyGroup>
+      <PropertyGroup label="Playback">
+        <Property name="ReadAhead" />
       </PropertyGroup>
       <Hints>
         <ReaderFactory extensions="lammpstrj dump lammps lammpstrj.gz dump.gz lammps.gz"
@@ -203,6 +257,57 @@
           cuts come from a sample of at most 262,144 of the step's atoms, recomputed per step.
         </Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="ReadAhead"
+                         command="SetReadAhead"
+                         number_of_elements="1"
+                         default_values="2"
+                         panel_visibility="advanced">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Off" />
+          <Entry value="1" text="On" />
+          <Entry value="2" text="Automatic" />
+        </EnumerationDomain>
+        <Documentation>
+          While a time step renders, every rank parses its share of the next one (the one
+          before when you step backwards) on a thread of its own, and the next step's read
+          starts from it: only the exchange of the atoms to their boxes is left. It changes when
+          the work is done, never what is read: another step, a changed property or a changed
+          file drop what was parsed ahead. It costs one step's share of memory per rank and pays
+          only where that thread has a CPU the render leaves free. Automatic (default): on when
+          a rank may run on at least 2 CPUs and on more CPUs than its node has ranks (not for
+          ranks bound to one core each, nor for more ranks than cores). On: always (a rank bound
+          to one core that renders on a GPU leaves that core free during the render). Off: never.
+        </Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="LastParseSeconds"
+                            command="GetLastParseSeconds"
+                            information_only="1"
+                            panel_visibility="never">
+        <SimpleDoubleInformationHelper />
+        <Documentation>
+          The seconds the first rank's share of the last step read took to parse, wherever it
+          was parsed (ahead, during the render before, or in the read).
+        </Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="LastReadAheadWaitSeconds"
+                            command="GetLastReadAheadWaitSeconds"
+                            information_only="1"
+                            panel_visibility="never">
+        <SimpleDoubleInformationHelper />
+        <Documentation>
+          The seconds the first rank's read of the last step waited for the read-ahead to end
+          (0 when it had ended or was not used).
+        </Documentation>
+      </DoubleVectorProperty>
+      <IdTypeVectorProperty name="StepsReadAhead"
+                            command="GetStepsReadAhead"
+                            information_only="1"
+                            panel_visibility="never">
+        <SimpleIdTypeInformationHelper />
+        <Documentation>
+          The steps the first rank took from the read-ahead since the reader was made.
+        </Documentation>
+      </IdTypeVectorProperty>
       <PropertyGroup label="File">
         <Property name="FileName" />
       </PropertyGroup>
@@ -213,6 +318,9 @@
       </PropertyGroup>
       <PropertyGroup label="Decomposition">
         <Property name="Balance" />
+      </PropertyGroup>
+      <PropertyGroup label="Playback">
+        <Property name="ReadAhead" />
       </PropertyGroup>
     </SourceProxy>
 

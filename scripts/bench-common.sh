@@ -15,6 +15,9 @@ if [ "$(id -u)" = 0 ]; then MPIEXEC+=(--allow-run-as-root); fi
 # One llvmpipe thread per rank: a rank's render time is that of one core.
 export LP_NUM_THREADS="${LP_NUM_THREADS:-1}"
 MPIEXEC+=(-x LP_NUM_THREADS)
+# MPI_BIND: Open MPI's --bind-to for every run (core, socket, none; default: Open MPI's, which
+# binds each rank to one core for 1 or 2 ranks and to the socket for more).
+if [ -n "${MPI_BIND:-}" ]; then MPIEXEC+=(--bind-to "$MPI_BIND"); fi
 
 if [ ! -x "$BENCH" ]; then
   echo "bench: $BENCH not found; build first (scripts/build.sh, or BUILD_DIR=...)" >&2

@@ -6,10 +6,11 @@
 # memory of every rank (scripts/bench_scale.py). DATA is the dump (default: the alumina
 # generator's ATOMS atoms, default 16,777,216, written once to $OUT_DIR/scale/ if missing).
 # PATHS may add sweep (the zoom's eye through narrowing view angles; scripts/plot_sweep.py plots
-# it). VIEWS (default "paraviz stock"; paraviz-noskip: the ParaViz view with SkipHiddenBoxes off) and
-# their order; PATHS (default orbit,zoom,inside; add playback
-# to play every time step of DATA, see scripts/bench-playback.sh); STEPS (default 1) the time steps
-# of a generated dump. Results: $OUT_DIR/$DIR_NAME/ (default scale-NP: one JSON and an image per
+# it). VIEWS (default "paraviz stock"; paraviz-noskip: the ParaViz view with SkipHiddenBoxes off;
+# paraviz-ahead, paraviz-noahead: the ParaViz view with the reader's ReadAhead On, Off) and their
+# order; PATHS (default orbit,zoom,inside; add playback to play every time step of DATA, see
+# scripts/bench-playback.sh); MPI_BIND (scripts/bench-common.sh) Open MPI's --bind-to; STEPS
+# (default 1) the time steps of a generated dump. Results: $OUT_DIR/$DIR_NAME/ (default scale-NP: one JSON and an image per
 # path and view, machine.note) and the table on stdout (and in table.md).
 # Usage: scripts/bench-scale.sh [NP]      (OUT_DIR default out/bench)
 source "$(dirname "$0")/bench-common.sh"
@@ -24,25 +25,28 @@ if [ ! -f "$DATA" ]; then
     --out "$DATA" >&2
 fi
 dir="$OUT_DIR/${DIR_NAME:-scale-$NP}"
-rm -rf "$dir"
-mkdir -p "$dir"
-machine_note > "$dir/machine.note"
-echo "# $DATA: $(stat -c %s "$DATA") bytes" >> "$dir/machine.note"
-start_xvfb
-export PARAVIZ_PLUGIN_DIR="${PARAVIZ_PLUGIN_DIR:-$BUILD_DIR/lib/paraview-5.11/plugins/ParaViz}"
-read -r -a views <<< "${VIEWS:-paraviz stock}"
-for view in "${views[@]}"; do
-  echo "+ mpirun -np $NP pvbatch bench_scale.py --view $view" >&2
-  "${MPIEXEC[@]}" -x PARAVIZ_PLUGIN_DIR -x DISPLAY -np "$NP" pvbatch --disable-xdisplay-test \
-    "$ROOT/scripts/bench_scale.py" --data "$DATA" --view "$view" --out "$dir" \
-    --frames "${FRAMES:-12}" --size "${SIZE:-1024x768}" --paths "${PATHS:-orbit,zoom,inside}" \
-    2> "$dir/$view.log" | tee -a "$dir/run.log"
-done
+# TABLE_ONLY=1: no runs, only the table again from the JSONs already in $dir.
+if [ "${TABLE_ONLY:-0}" != 1 ]; then
+  rm -rf "$dir"
+  mkdir -p "$dir"
+  machine_note > "$dir/machine.note"
+  echo "# $DATA: $(stat -c %s "$DATA") bytes; MPI_BIND=${MPI_BIND:-}" >> "$dir/machine.note"
+  start_xvfb
+  export PARAVIZ_PLUGIN_DIR="${PARAVIZ_PLUGIN_DIR:-$BUILD_DIR/lib/paraview-5.11/plugins/ParaViz}"
+  read -r -a views <<< "${VIEWS:-paraviz stock}"
+  for view in "${views[@]}"; do
+    echo "+ mpirun -np $NP pvbatch bench_scale.py --view $view" >&2
+    "${MPIEXEC[@]}" -x PARAVIZ_PLUGIN_DIR -x DISPLAY -np "$NP" pvbatch --disable-xdisplay-test \
+      "$ROOT/scripts/bench_scale.py" --data "$DATA" --view "$view" --out "$dir" \
+      --frames "${FRAMES:-12}" --size "${SIZE:-1024x768}" --paths "${PATHS:-orbit,zoom,inside}" \
+      2> "$dir/$view.log" | tee -a "$dir/run.log"
+  done
+fi
 "$PYTHON" - "$dir" <<'PY' | tee "$dir/table.md"
 import json, os, sys
 d = sys.argv[1]
 runs = {}
-for v in ("paraviz", "paraviz-noskip", "stock"):
+for v in ("paraviz", "paraviz-noskip", "paraviz-ahead", "paraviz-noahead", "stock"):
     p = os.path.join(d, v + ".json")
     if os.path.exists(p):
         runs[v] = json.load(open(p))
@@ -59,14 +63,19 @@ for path in ("orbit", "zoom", "inside"):
         rows.append(("%s: frames per second" % path, lambda r, p=path: r[p]["fps"]))
 if present("playback"):
     for key, label in (("step_s", "median step"), ("read_s", "of it the read"),
-                       ("update_render_s", "of it the render")):
+                       ("update_render_s", "of it the render"),
+                       ("parse_s", "the root's parse (read-ahead: during the render before)"),
+                       ("ahead_wait_s", "the root's wait for the read-ahead")):
         rows.append(("playback: %s (s)" % label, lambda r, k=key: r["playback"][k]))
 rows.append(("peak memory, largest rank (MiB)", lambda r: max(r["peak_memory_mib"])))
 rows.append(("peak memory, all ranks (MiB)", lambda r: sum(r["peak_memory_mib"])))
-cols = [v for v in ("paraviz", "paraviz-noskip", "stock") if v in runs]
+cols = [v for v in ("paraviz", "paraviz-noskip", "paraviz-ahead", "paraviz-noahead", "stock")
+        if v in runs]
 names = {"paraviz": "ParaViz view, ParaViz Spheres", "paraviz-noskip": "same, SkipHiddenBoxes off",
+         "paraviz-ahead": "same, ReadAhead On", "paraviz-noahead": "same, ReadAhead Off",
          "stock": "stock view, Point Gaussian"}
-ratios = [(a, b) for a, b in (("paraviz", "stock"), ("paraviz", "paraviz-noskip"))
+ratios = [(a, b) for a, b in (("paraviz", "stock"), ("paraviz", "paraviz-noskip"),
+                              ("paraviz", "paraviz-ahead"), ("paraviz", "paraviz-noahead"))
           if a in runs and b in runs]
 if not ratios:
     ratios = [("paraviz", "stock")]
@@ -98,7 +107,7 @@ if sweeps:
                 r["render_skipped"], r.get("culled"), r.get("hidden"))
             cells.append("%.3f | %s" % (r["frame_s"], skipped))
         print("| %.1f | " % row["angle"] + " | ".join(cells) + " |")
-for v in ("paraviz", "paraviz-noskip"):
+for v in ("paraviz", "paraviz-noskip", "paraviz-ahead", "paraviz-noahead"):
     if v not in runs:
         continue
     print()

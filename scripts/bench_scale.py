@@ -2,12 +2,15 @@
 (scripts/bench-scale.sh; issue 22: the paper's 16,777,216 atoms).
 
 Run: mpirun -np N pvbatch --disable-xdisplay-test scripts/bench_scale.py --data FILE
-         --view paraviz|paraviz-noskip|stock --out DIR [--frames 12] [--size 1024x768]
+         --view paraviz|paraviz-noskip|paraviz-ahead|paraviz-noahead|stock --out DIR [--frames 12] [--size 1024x768]
          [--paths orbit,zoom,inside[,playback][,sweep]]
 
 One view per run, so that each run's memory is its own: the ParaViz Render View with ParaViz
 Spheres, or the stock Render View with Point Gaussian (Sphere shader; what ParaView offers
-without the plugin), or (paraviz-noskip) the ParaViz view with SkipHiddenBoxes off, all showing the ParaViz LAMMPS reader's output (read partitioned, one box
+without the plugin), or (paraviz-noskip) the ParaViz view with SkipHiddenBoxes off, or
+(paraviz-ahead, paraviz-noahead) the ParaViz view with the reader's ReadAhead On or Off
+instead of Automatic, all showing the ParaViz
+LAMMPS reader's output (read partitioned, one box
 per rank, ghosts, element radii) through paraviz.md.show_atoms, coloured by type. Measured on
 the root, wall time around each Render():
 
@@ -29,7 +32,10 @@ the root, wall time around each Render():
                  order, the camera of the first image: per step read_s (the reader's update at
                  the step's time: read, partition, ghosts), update_render_s (the Render that
                  follows: the representations' update and the frame; for the stock view also
-                 its redistribution) and step_s (both); the first image is step 0
+                 its redistribution) and step_s (both); the first image is step 0; also
+                 root's reader: parse_s (its share's parse, wherever it ran: on the read-ahead's
+                 thread during the last render, or in the read) and ahead_wait_s (the read's
+                 wait for the read-ahead), and steps_read_ahead
   memory         the peak resident memory (VmHWM) of every pvbatch process of the run (the
                  root's siblings under the same mpirun), after the last frame
 
@@ -110,15 +116,21 @@ def play_steps(reader, view, stats):
     Render (update_render_s); medians, the per-step lists and, for the ParaViz view, the medians of
     the frame statistics."""
     times = list(reader.TimestepValues) if reader.TimestepValues else []
-    reads, renders, records = [], [], []
+    reads, renders, records, parses, waits = [], [], [], [], []
+    timed = reader.GetProperty("LastParseSeconds") is not None  # the ParaViz readers
     for t in times[1:]:
         t0 = time.time()
         reader.UpdatePipeline(t)
         t1 = time.time()
+        if timed:  # the first rank's reader, its information properties
+            reader.UpdatePropertyInformation()
+            parses.append(reader.GetPropertyValue("LastParseSeconds"))
+            waits.append(reader.GetPropertyValue("LastReadAheadWaitSeconds"))
         view.ViewTime = t
+        t2 = time.time()  # the property information above is neither the read nor the render
         simple.Render(view)
         reads.append(t1 - t0)
-        renders.append(time.time() - t1)
+        renders.append(time.time() - t2)
         if stats:
             records.append(paraviz.GetFrameStatistics(view))
     steps = [r + d for r, d in zip(reads, renders)]
@@ -128,16 +140,21 @@ def play_steps(reader, view, stats):
     out.update({"steps": len(steps), "step_s": statistics.median(steps),
                 "read_s": statistics.median(reads), "update_render_s": statistics.median(renders),
                 "step_seconds": steps, "read_seconds": reads, "render_seconds": renders})
-    print("%s playback: %d steps, median step %.3f s (read %.3f, render %.3f)" % (
-        "ParaViz" if stats else "stock", len(steps), out["step_s"], out["read_s"],
-        out["update_render_s"]), flush=True)
+    if parses:
+        out.update({"parse_s": statistics.median(parses), "ahead_wait_s": statistics.median(waits),
+                    "steps_read_ahead": reader.GetPropertyValue("StepsReadAhead"),
+                    "parse_seconds": parses, "ahead_wait_seconds": waits})
+    print("%s playback: %d steps, median step %.3f s (read %.3f, render %.3f, parse %s, wait %s)"
+          % ("ParaViz" if stats else "stock", len(steps), out["step_s"], out["read_s"],
+             out["update_render_s"], out.get("parse_s"), out.get("ahead_wait_s")), flush=True)
     return out
 
 
 def main():
     p = argparse.ArgumentParser()
     p.add_argument("--data", required=True)
-    p.add_argument("--view", choices=("paraviz", "paraviz-noskip", "stock"), required=True)
+    p.add_argument("--view", choices=("paraviz", "paraviz-noskip", "paraviz-ahead",
+                                      "paraviz-noahead", "stock"), required=True)
     p.add_argument("--out", required=True)
     p.add_argument("--frames", type=int, default=12)
     p.add_argument("--size", default="1024x768")
@@ -152,6 +169,9 @@ def main():
     t0 = time.time()
     reader = md.open_atoms(a.data)
     md.set_reader_radii(reader)
+    if a.view in ("paraviz-ahead", "paraviz-noahead"):
+        # The read-ahead forced On, or Off (every step parsed when asked for: its control).
+        reader.ReadAhead = "On" if a.view == "paraviz-ahead" else "Off"
     reader.UpdatePipeline()  # the read: index, parse, partition, ghosts (every rank)
     read_s = time.time() - t0
     view = paraviz.CreateParaVizRenderView() if plugin_view else simple.CreateView("RenderView")

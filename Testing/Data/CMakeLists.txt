@@ -5,7 +5,7 @@
 # src/io/AtomText (no VTK, no MPI): line reader, line index, tokens, numbers, element table.
 find_package(ZLIB REQUIRED) # the tests write gzip files
 add_executable(paraviz_atomtext_tests TestAtomText.cxx TestLineScan.cxx TestLAMMPSDump.cxx
-  TestXYZIndex.cxx)
+  TestXYZIndex.cxx TestReadAhead.cxx)
 target_link_libraries(paraviz_atomtext_tests PRIVATE paraviz_atomtext ZLIB::ZLIB GTest::gtest
   GTest::gtest_main)
 gtest_discover_tests(paraviz_atomtext_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "data")
@@ -40,7 +40,8 @@ foreach (_paraviz_test IN ITEMS TestParaVizPartition TestParaVizReaders TestPara
   target_include_directories(${_paraviz_test} PRIVATE
     "${CMAKE_CURRENT_SOURCE_DIR}")
   target_link_libraries(${_paraviz_test} PRIVATE
-    ParaViz::IO ParaViz::Common VTK::ParallelMPI VTK::mpi VTK::CommonDataModel ZLIB::ZLIB)
+    ParaViz::IO ParaViz::Common VTK::ParallelMPI VTK::mpi VTK::CommonDataModel ZLIB::ZLIB
+    paraviz_atomtext)
 endforeach ()
 
 # The arrays whose ranges take one pass (VTKModule/Common/vtkParaVizRangeArrays.h) against VTK's.
@@ -76,6 +77,16 @@ foreach (_np IN ITEMS 1 2 3 4 16)
     PROCESSORS ${_np} TIMEOUT 120 LABELS "data;mpi"
     PASS_REGULAR_EXPRESSION "TestParaVizReaders on ${_np} rank\\(s\\): passed")
 endforeach ()
+
+# One rank that Open MPI does not bind to a core: ReadAhead's Automatic has a CPU for the
+# read-ahead wherever the machine has 2 (the bound runs above leave it off).
+add_test(NAME paraviz_readers_np1_unbound
+  COMMAND ${_paraviz_data_mpiexec} --bind-to none -np 1 $<TARGET_FILE:TestParaVizReaders>
+  WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}/unbound")
+file(MAKE_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}/unbound")
+set_tests_properties(paraviz_readers_np1_unbound PROPERTIES
+  PROCESSORS 2 TIMEOUT 120 LABELS "data;mpi"
+  PASS_REGULAR_EXPRESSION "TestParaVizReaders on 1 rank\\(s\\): passed")
 
 # Memory: the peak of a parallel read of 800,000 atoms (written by the test into its working
 # directory, ~46 MB, deleted after) at most 2x the atoms' own arrays on every rank (issue 11).

@@ -9,6 +9,7 @@
 // every rank, without hanging. Every atom's "radius" follows TypeElements / TypeRadii /
 // RadiusScale, the element and radius columns and the covalent-radius table; bad maps are refused.
 #include "ParaVizDataTestUtilities.h"
+#include "ReadAhead.h"
 #include "vtkParaVizLAMMPSReader.h"
 #include "vtkParaVizPartition.h"
 #include "vtkParaVizXYZReader.h"
@@ -32,6 +33,7 @@
 #include <iomanip>
 #include <iterator>
 #include <map>
+#include <regex>
 
 using namespace paraviz_test;
 
@@ -852,6 +854,144 @@ void WriteGzipFile(vtkMultiProcessController* c, const std::string& name, const 
 }
 
 /**
+ * The read-ahead (src/io/ReadAhead.h): a reader with ReadAhead on gives, step for step, the
+ * atoms and the errors of one with it off, in a plain and a gzip dump (whose access points the
+ * read-ahead's reads add to), while it takes the steps played forward and backward from the
+ * read-ahead (StepsReadAhead) and drops it for a jump, a changed setting (the radius) and a
+ * rewritten file. A line that only the parse finds malformed gives the same error either way.
+ */
+void CheckReadAhead(vtkMultiProcessController* c, const std::string& prefix)
+{
+  const int atoms = 3000;
+  const int steps = 5;
+  for (const bool gzip : { false, true })
+  {
+    const std::string name = prefix + (gzip ? "ahead.dump.gz" : "ahead.dump");
+    const std::string where = gzip ? "read-ahead, gzip" : "read-ahead";
+    gzip ? WriteGzipFile(c, name, BigDump(atoms, steps))
+         : WriteFile(c, name, BigDump(atoms, steps));
+    ObservedReader<vtkParaVizLAMMPSReader> ahead(name);
+    ObservedReader<vtkParaVizLAMMPSReader> plain(name);
+    PVT_CHECK(ahead->GetReadAhead() == 2, where << ": ReadAhead is not Automatic by default");
+    ahead->SetReadAhead(1);
+    plain->SetReadAhead(0);
+    // Forward, backward, a jump: the step of the blocks, and how many steps the reader with
+    // ReadAhead should have taken from it so far.
+    const std::vector<std::pair<int, int>> play = { { 0, 0 }, { 1, 1 }, { 2, 2 }, { 3, 3 },
+                                                    { 4, 4 }, { 3, 4 }, { 2, 5 }, { 4, 5 },
+                                                    { 0, 5 }, { 1, 6 } };
+    for (const auto& [t, taken] : play)
+    {
+      const std::string at = where + ", step " + std::to_string(t);
+      CheckBigDumpAtoms(c, ReadParallel(ahead.Get(), c, 10.0 * t), atoms, t, at);
+      CheckBigDumpAtoms(c, ReadParallel(plain.Get(), c, 10.0 * t), atoms, t, at + " (off)");
+      PVT_CHECK(ahead->GetStepsReadAhead() == taken && plain->GetStepsReadAhead() == 0 &&
+                  ahead->GetBytesReadForStep() == plain->GetBytesReadForStep(),
+                at << ": " << ahead->GetStepsReadAhead() << " steps taken from the read-ahead ("
+                   << taken << " expected), " << plain->GetStepsReadAhead()
+                   << " with it off; bytes " << ahead->GetBytesReadForStep() << " and "
+                   << plain->GetBytesReadForStep());
+    }
+    // A setting changed after step 1 (step 2 parsed ahead with the old radii): dropped.
+    ahead->SetRadiusScale(2.0);
+    vtkSmartPointer<vtkPolyData> out = ReadParallel(ahead.Get(), c, 20.0);
+    auto* r = vtkFloatArray::SafeDownCast(ahead->GetOutput()->GetPointData()->GetArray("radius"));
+    plain->SetRadiusScale(2.0);
+    ReadParallel(plain.Get(), c, 20.0);
+    auto* rPlain =
+      vtkFloatArray::SafeDownCast(plain->GetOutput()->GetPointData()->GetArray("radius"));
+    const bool sameRadii = r && rPlain && r->GetNumberOfTuples() == rPlain->GetNumberOfTuples() &&
+      std::equal(r->GetPointer(0), r->GetPointer(0) + r->GetNumberOfTuples(),
+                 rPlain->GetPointer(0));
+    PVT_CHECK(SumAll(c, sameRadii ? 0 : 1) == 0 && ahead->GetStepsReadAhead() == 6,
+              where << ": after RadiusScale 2 the radii differ from the reader without read-ahead"
+                    << " or the old step was taken (" << ahead->GetStepsReadAhead() << ")");
+    CheckBigDumpAtoms(c, out, atoms, 2, where + ", step 2 after RadiusScale");
+    // The file rewritten (half the atoms) while step 3 was parsed ahead: dropped.
+    gzip ? WriteGzipFile(c, name, BigDump(atoms / 2, steps))
+         : WriteFile(c, name, BigDump(atoms / 2, steps));
+    ahead->Modified(); // ParaView's Reload Files
+    CheckBigDumpAtoms(c, ReadParallel(ahead.Get(), c, 30.0), atoms / 2, 3,
+                      where + ", step 3 of the rewritten file");
+    PVT_CHECK(ahead->GetStepsReadAhead() == 6,
+              where << ": a step of the old file taken from the read-ahead");
+    CheckBigDumpAtoms(c, ReadParallel(ahead.Get(), c, 40.0), atoms / 2, 4,
+                      where + ", step 4 of the rewritten file");
+    PVT_CHECK(ahead->GetStepsReadAhead() == 7 && ahead->GetLastParseSeconds() > 0,
+              where << ": step 4 of the rewritten file not taken from the read-ahead ("
+                    << ahead->GetStepsReadAhead() << "), or no parse time");
+    PVT_CHECK(ahead.Messages->Errors.empty() && plain.Messages->Errors.empty(),
+              where << ": unexpected errors " << ahead.Messages->Errors << plain.Messages->Errors);
+  }
+
+  // Step 2's atom 1000 has x "abc": the index counts tokens only, the parse finds it.
+  std::string text = BigDump(atoms, steps);
+  size_t at = 0;
+  for (int k = 0; k < 3; ++k)
+  {
+    at = text.find("ITEM: ATOMS", at + 1);
+  }
+  at = text.find("\n1000 ", at) + 1;
+  const size_t x = text.find(' ', text.find(' ', at) + 1) + 1;
+  text.replace(x, text.find(' ', x) - x, "abc");
+  const std::string name = prefix + "ahead_bad.dump";
+  WriteFile(c, name, text);
+  ObservedReader<vtkParaVizLAMMPSReader> ahead(name);
+  ObservedReader<vtkParaVizLAMMPSReader> plain(name);
+  ahead->SetReadAhead(1);
+  plain->SetReadAhead(0);
+  for (int t = 0; t < 4; ++t)
+  {
+    const long long n = SumAll(c, ReadParallel(ahead.Get(), c, 10.0 * t)->GetNumberOfPoints());
+    const long long m = SumAll(c, ReadParallel(plain.Get(), c, 10.0 * t)->GetNumberOfPoints());
+    PVT_CHECK(n == m && (t == 2) == (n == 0),
+              "read-ahead, malformed step 2: step " << t << " has " << n << " atoms, " << m
+                                                    << " without the read-ahead");
+  }
+  // The same messages but for the reader's address that vtkErrorMacro names.
+  const std::regex address("\\(0x[0-9a-fA-F]+\\)");
+  const std::string e = std::regex_replace(ahead.Messages->Errors, address, "");
+  PVT_CHECK(e == std::regex_replace(plain.Messages->Errors, address, "") &&
+              (e.empty() || e.find(name) != std::string::npos),
+            "read-ahead, malformed step 2: errors '" << e << "' against '" << plain.Messages->Errors
+                                                     << "'");
+  PVT_CHECK(SumAll(c, e.find("'abc'") != std::string::npos ? 1 : 0) >= 1 &&
+              ahead->GetStepsReadAhead() == 3,
+            "read-ahead, malformed step 2: no rank named 'abc' ('"
+              << e << "'), or " << ahead->GetStepsReadAhead() << " steps taken (3 expected)");
+
+  // Automatic (the default): reads ahead where the thread has a CPU of its own, by this rank's
+  // affinity mask and the ranks on its node (under mpirun --oversubscribe here: 1 or 2 ranks
+  // are bound to a core each, more ranks than cores are not bound), and reads the same.
+  MPI_Comm node;
+  MPI_Comm_split_type(Comm(c), MPI_COMM_TYPE_SHARED, 0, MPI_INFO_NULL, &node);
+  int onNode = 1;
+  MPI_Comm_size(node, &onNode);
+  MPI_Comm_free(&node);
+  const bool expected = paraviz::io::ReadAheadHasACpu(paraviz::io::CpusOfThisProcess(), onNode);
+  const std::string plainName = prefix + "ahead.dump";
+  WriteFile(c, plainName, BigDump(atoms, steps));
+  ObservedReader<vtkParaVizLAMMPSReader> automatic(plainName);
+  for (int t = 0; t < 3; ++t)
+  {
+    CheckBigDumpAtoms(c, ReadParallel(automatic.Get(), c, 10.0 * t), atoms, t,
+                      "read-ahead, Automatic, step " + std::to_string(t));
+  }
+  PVT_CHECK(automatic->GetReadingAhead() == (expected ? 1 : 0) &&
+              automatic->GetStepsReadAhead() == (expected ? 2 : 0),
+            "read-ahead, Automatic: reading ahead "
+              << automatic->GetReadingAhead() << " with " << paraviz::io::CpusOfThisProcess()
+              << " CPUs and " << onNode << " ranks on the node, " << automatic->GetStepsReadAhead()
+              << " steps taken");
+  if (Rank() == 0)
+  {
+    std::cout << "read-ahead, Automatic: " << (expected ? "on" : "off") << " with "
+              << paraviz::io::CpusOfThisProcess() << " CPUs for rank 0 and " << onNode
+              << " ranks on its node" << std::endl;
+  }
+}
+
+/**
  * Compressed dumps (docs/data.md "Compressed files"): a gzip LAMMPS dump and a gzip extended XYZ
  * file read as the plain ones, every step, with the same parallel byte-range reads (the index's
  * access points travel with it); a damaged ending inside the compressed data keeps the complete
@@ -1645,6 +1785,7 @@ int main(int argc, char* argv[])
   // 11. Bytes read: one index, each step's byte range read about once.
   CheckBytesRead(c, prefix);
   CheckSameStepReadOnce(c, prefix);
+  CheckReadAhead(c, prefix);
   CheckParallelIndex(c, prefix);
   // 12. Radii: the maps, the columns, the table, the scale, the ghost width; refusals.
   CheckLAMMPSRadii(c, prefix);

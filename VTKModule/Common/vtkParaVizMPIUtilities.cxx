@@ -50,6 +50,25 @@ MPI_Comm ControllerComm(vtkMultiProcessController* controller)
 }
 
 //------------------------------------------------------------------------------
+int RanksOnThisNode(vtkMultiProcessController* controller)
+{
+  const MPI_Comm comm = CollectiveComm(controller);
+  if (comm == MPI_COMM_NULL)
+  {
+    return 1;
+  }
+  MPI_Comm node = MPI_COMM_NULL;
+  int size = 1;
+  if (MPI_Comm_split_type(comm, MPI_COMM_TYPE_SHARED, 0, MPI_INFO_NULL, &node) == MPI_SUCCESS &&
+      node != MPI_COMM_NULL)
+  {
+    MPI_Comm_size(node, &size);
+    MPI_Comm_free(&node);
+  }
+  return size;
+}
+
+//------------------------------------------------------------------------------
 bool AllTrue(bool flag, vtkMultiProcessController* controller)
 {
   const MPI_Comm comm = CollectiveComm(controller);

@@ -36,6 +36,10 @@ PARAVIZCOMMON_EXPORT bool AllEqual(double value, vtkMultiProcessController* cont
 /// Sum of `value` over all ranks.
 PARAVIZCOMMON_EXPORT long long GlobalSum(long long value, vtkMultiProcessController* controller);
 
+/// The number of the controller's ranks on this rank's node (MPI_COMM_TYPE_SHARED); 1 without
+/// an MPI controller of several ranks. Collective.
+PARAVIZCOMMON_EXPORT int RanksOnThisNode(vtkMultiProcessController* controller);
+
 /// Every rank's `mine`, indexed by rank.
 PARAVIZCOMMON_EXPORT std::vector<std::string> AllGatherStrings(
   const std::string& mine, vtkMultiProcessController* controller);

@@ -4,6 +4,7 @@
 
 #include "AtomRadius.h"
 #include "Decomposition.h"
+#include "ReadAhead.h"
 #include "vtkParaVizAtomFormat.h"
 #include "vtkParaVizAtomIndex.h"
 #include "vtkParaVizHugePages.h"
@@ -28,9 +29,12 @@
 
 #include <algorithm>
 #include <array>
+#include <chrono>
 #include <cmath>
+#include <functional>
 #include <set>
 #include <sstream>
+#include <tuple>
 #include <unordered_map>
 
 vtkCxxSetObjectMacro(vtkParaVizAtomReader, Controller, vtkMultiProcessController);
@@ -253,6 +257,25 @@ bool FinishRead(vtkPolyData* local, const double* domain, const double* cell,
 }
 } // namespace
 
+namespace
+{
+/// One rank's parsed share of a step, with its radii (ParseShare), wherever it was parsed.
+struct ParsedShare
+{
+  vtkSmartPointer<vtkPolyData> Atoms;
+  bool Ok = false;
+  std::string Error;
+  long long BytesRead = 0;
+  /// AddRadiusArray's types that fell to the default radius.
+  std::string MissingTypes;
+  double Seconds = 0;
+};
+
+/// What a parsed share is for: the step, the reader's MTime (file name and every setting), the
+/// piece, the pieces and the index's generation (a new index of a changed file).
+using ShareKey = std::tuple<size_t, vtkMTimeType, int, int, unsigned long long>;
+} // namespace
+
 struct vtkParaVizAtomReader::vtkInternals : public paraviz::SharedAtomIndex
 {
   /// The last successful read (a shallow copy of the output: the same arrays) and what it was
@@ -262,6 +285,17 @@ struct vtkParaVizAtomReader::vtkInternals : public paraviz::SharedAtomIndex
   size_t LastStep = 0;
   int LastPiece = -1;
   int LastPieces = 0;
+  /// The step read before the last one read (-1: none): the direction of play for ReadAhead.
+  long long PreviousStep = -1;
+  /// ReadAhead's Automatic decision for this rank (-1: not made yet; made at the first read).
+  int AutomaticReadAhead = -1;
+  /// The reader's MTime when the read-ahead's job started.
+  vtkMTimeType ReadAheadMTime = 0;
+  /// Counts the indexes: a share parsed ahead from an older index is not taken.
+  unsigned long long IndexGeneration = 0;
+  /// The read-ahead of the next step (after the members above and the index of the base, so
+  /// that it stops first: its job reads the format's index).
+  paraviz::io::BackgroundJob<ShareKey, ParsedShare> ReadAhead;
 };
 
 namespace
@@ -349,6 +383,53 @@ std::string RadiusWarning(const std::vector<std::string>& missing,
   }
   return warning;
 }
+
+/**
+ * Parses the atom lines [first, last) of step `step` of `file` (`layout` in `format`'s index)
+ * into a new polydata and gives every atom its radius by `rules`: what RequestData needs before
+ * its collective part. No communication and no pipeline, so that it can run on the read-ahead's
+ * thread (`cancel` set: it stops early, the result is dropped).
+ */
+ParsedShare ParseShare(const paraviz::AtomFormat& format, const std::string& file, size_t step,
+                       const paraviz::AtomFormat::Step& layout, long long first, long long last,
+                       const std::shared_ptr<paraviz::text::GzipIndex>& gzip,
+                       const paraviz::radius::Rules& rules, const std::atomic<bool>* cancel)
+{
+  const auto t0 = std::chrono::steady_clock::now();
+  ParsedShare share;
+  // `Atoms` alone holds its points and arrays, so that the exchange frees each one as soon as it
+  // has travelled.
+  share.Atoms = vtkSmartPointer<vtkPolyData>::New();
+  {
+    vtkSmartPointer<vtkPoints> points = paraviz::NewRangePoints(VTK_DOUBLE, last - first);
+    paraviz::AdviseHugePages(points);
+    share.Atoms->SetPoints(points);
+  }
+  paraviz::text::LineReader lines;
+  lines.UseGzipIndex(gzip);
+  lines.SetCancel(cancel);
+  share.Ok = true;
+  if (last > first && !lines.Open(file))
+  {
+    share.Error = "cannot open '" + file + "' for reading";
+    share.Ok = false;
+  }
+  else if (last > first && !layout.AtomLines->SeekTo(lines, first))
+  {
+    share.Error = file + ": the file changed since it was indexed; reload it";
+    share.Ok = false;
+  }
+  share.Ok =
+    share.Ok && format.ReadAtoms({ file, step, lines, last - first }, share.Atoms, share.Error);
+  share.BytesRead = lines.GetBytesRead();
+  if (share.Ok)
+  {
+    // The radius before the exchange, so that it travels with the atoms.
+    share.MissingTypes = AddRadiusArray(share.Atoms, rules);
+  }
+  share.Seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return share;
+}
 } // namespace
 
 //------------------------------------------------------------------------------
@@ -364,10 +445,10 @@ bool vtkParaVizAtomReader::ParseRadiusRules(paraviz::radius::Rules& rules, std::
 }
 
 //------------------------------------------------------------------------------
-void vtkParaVizAtomReader::AddRadius(vtkPolyData* local, const paraviz::radius::Rules& rules,
-                                     vtkMultiProcessController* parallel, int piece)
+void vtkParaVizAtomReader::WarnAboutRadii(vtkPolyData* local, const std::string& missing,
+                                          const paraviz::radius::Rules& rules,
+                                          vtkMultiProcessController* parallel, int piece)
 {
-  const std::string missing = AddRadiusArray(local, rules);
   // Every rank's missing types, so that one rank warns about all of them (collective).
   const std::vector<std::string> all = parallel
     ? paraviz::mpiutil::AllGatherStrings(missing, parallel)
@@ -392,6 +473,7 @@ vtkParaVizAtomReader::vtkParaVizAtomReader()
 //------------------------------------------------------------------------------
 vtkParaVizAtomReader::~vtkParaVizAtomReader()
 {
+  this->Internals->ReadAhead.Stop();
   this->SetFileName(nullptr);
   this->SetTypeElements(nullptr);
   this->SetTypeRadii(nullptr);
@@ -401,6 +483,7 @@ vtkParaVizAtomReader::~vtkParaVizAtomReader()
 //------------------------------------------------------------------------------
 void vtkParaVizAtomReader::SetFormat(std::unique_ptr<paraviz::AtomFormat> format)
 {
+  this->Internals->ReadAhead.Stop(); // its job reads the format's index
   this->Internals->Format = std::move(format);
   this->Internals->IndexValid = false;
   this->Modified();
@@ -448,7 +531,23 @@ int vtkParaVizAtomReader::RequestInformation(vtkInformation*, vtkInformationVect
   long long bytes = 0;
   std::string warning;
   std::string error;
-  if (!in.Refresh(file, c, changed, bytes, warning, error))
+  // A read-ahead's job reads the index and the file: it ends before the index is looked at, at
+  // once when a setting changed since it started (its share would not be taken).
+  if (in.ReadAheadMTime == this->GetMTime())
+  {
+    in.ReadAhead.Finish();
+  }
+  else
+  {
+    in.ReadAhead.Stop();
+  }
+  const bool refreshed = in.Refresh(file, c, changed, bytes, warning, error);
+  if (changed || !refreshed)
+  {
+    in.ReadAhead.Stop();
+    ++in.IndexGeneration;
+  }
+  if (!refreshed)
   {
     vtkErrorMacro(<< error);
     return 0;
@@ -523,34 +622,57 @@ int vtkParaVizAtomReader::RequestData(vtkInformation*, vtkInformationVector**,
   }
   in.Last = nullptr; // its arrays go before the new ones are read
   ++this->StepsRead;
+  if (this->ReadAhead == 2 && in.AutomaticReadAhead < 0)
+  {
+    // Here every rank of a parallel read is on its way to the read's collectives.
+    const int ranks = request.Parallel ? paraviz::mpiutil::RanksOnThisNode(request.Controller) : 1;
+    in.AutomaticReadAhead =
+      paraviz::io::ReadAheadHasACpu(paraviz::io::CpusOfThisProcess(), ranks) ? 1 : 0;
+  }
+  const long long previous = in.PreviousStep;
+  in.PreviousStep = static_cast<long long>(step);
   long long first = 0;
   long long last = 0;
   request.Share(*layout.AtomLines, first, last);
 
-  // This rank's share: seek to its first line, let the format parse the lines. `local` alone
-  // holds its points and arrays, so that the exchange frees each one as soon as it has travelled.
-  vtkNew<vtkPolyData> local;
+  // This rank's share: parsed ahead while the last step rendered (ReadAhead), else parsed now.
+  ParsedShare share;
+  const ShareKey key{ step, this->GetMTime(), request.Piece, request.NumberOfPieces,
+                      in.IndexGeneration };
+  const bool ahead = in.ReadAhead.Take(key, share, &this->LastReadAheadWaitSeconds);
+  if (!ahead)
   {
-    vtkSmartPointer<vtkPoints> points = paraviz::NewRangePoints(VTK_DOUBLE, last - first);
-    paraviz::AdviseHugePages(points);
-    local->SetPoints(points);
+    share = ParseShare(*in.Format, file, step, layout, first, last, in.Gzip, radiusRules, nullptr);
   }
-  paraviz::text::LineReader lines;
-  lines.UseGzipIndex(in.Gzip);
-  std::string error;
-  bool ok = true;
-  if (last > first && !lines.Open(file))
+  this->StepsReadAhead += ahead ? 1 : 0;
+  // The step after this one (before it, playing backwards) parses while this one renders, also
+  // when this one fails: started as RequestData returns (after the exchange: the peak memory of
+  // the read stays its own), whichever way it returns.
+  const long long next = paraviz::io::NextStepToReadAhead(previous, static_cast<long long>(step),
+                                                          static_cast<long long>(in.Steps.size()));
+  struct StartOnReturn
   {
-    error = "cannot open '" + file + "' for reading";
-    ok = false;
-  }
-  else if (last > first && !layout.AtomLines->SeekTo(lines, first))
-  {
-    error = file + ": the file changed since it was indexed; reload it";
-    ok = false;
-  }
-  ok = ok && in.Format->ReadAtoms({ file, step, lines, last - first }, local, error);
-  this->BytesReadForStep = lines.GetBytesRead();
+    std::function<void()> Start;
+    ~StartOnReturn() { this->Start(); }
+  } readAhead{ [&, next]()
+               {
+                 const bool on =
+                   this->ReadAhead == 1 || (this->ReadAhead == 2 && in.AutomaticReadAhead == 1);
+                 this->ReadingAhead = on && next >= 0 && in.Steps[next].Error.empty();
+                 if (this->ReadingAhead)
+                 {
+                   long long nextFirst = 0;
+                   long long nextLast = 0;
+                   request.Share(*in.Steps[next].AtomLines, nextFirst, nextLast);
+                   this->StartReadAhead(static_cast<size_t>(next), nextFirst, nextLast,
+                                        request.Piece, request.NumberOfPieces, radiusRules);
+                 }
+               } };
+  this->LastParseSeconds = share.Seconds;
+  vtkPolyData* local = share.Atoms;
+  std::string error = share.Error;
+  const bool ok = share.Ok;
+  this->BytesReadForStep = share.BytesRead;
   this->StepBytes = layout.AtomLines->GetNumberOfBytes();
 
   // Every rank learns whether all ranks parsed their share before anyone exchanges.
@@ -582,9 +704,8 @@ int vtkParaVizAtomReader::RequestData(vtkInformation*, vtkInformationVector**,
     return EmptyAfterFailure(output, error);
   }
 
-  // The radius before the exchange, so that it travels with the atoms.
-  this->AddRadius(local, radiusRules, request.Parallel ? request.Controller : nullptr,
-                  request.Piece);
+  this->WarnAboutRadii(local, share.MissingTypes, radiusRules,
+                       request.Parallel ? request.Controller : nullptr, request.Piece);
 
   std::string warning;
   if (!FinishRead(local, layout.Domain, layout.Cell, request, this->Balance, output, error,
@@ -622,6 +743,25 @@ int vtkParaVizAtomReader::RequestData(vtkInformation*, vtkInformationVector**,
 }
 
 //------------------------------------------------------------------------------
+void vtkParaVizAtomReader::StartReadAhead(size_t step, long long first, long long last, int piece,
+                                          int pieces, const paraviz::radius::Rules& rules)
+{
+  vtkInternals& in = *this->Internals;
+  const ShareKey key{ step, this->GetMTime(), piece, pieces, in.IndexGeneration };
+  in.ReadAheadMTime = this->GetMTime();
+  // Everything the job reads is copied, or owned by the index, which stays as it is while the
+  // job runs (RequestInformation and SetFormat end the job first).
+  const paraviz::AtomFormat::Step layout = in.Steps[step];
+  const paraviz::AtomFormat* format = in.Format.get();
+  const std::string file = this->FileName;
+  const std::shared_ptr<paraviz::text::GzipIndex> gzip = in.Gzip;
+  in.ReadAhead.Start(
+    key,
+    [=](const std::atomic<bool>& cancel)
+    { return ParseShare(*format, file, step, layout, first, last, gzip, rules, &cancel); });
+}
+
+//------------------------------------------------------------------------------
 void vtkParaVizAtomReader::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
@@ -630,9 +770,15 @@ void vtkParaVizAtomReader::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "TypeRadii: " << (this->TypeRadii ? this->TypeRadii : "(none)") << "\n";
   os << indent << "RadiusScale: " << this->RadiusScale << "\n";
   os << indent << "Balance: " << this->Balance << "\n";
+  os << indent << "ReadAhead: " << this->ReadAhead << " (reading ahead: " << this->ReadingAhead
+     << ")\n";
   os << indent << "Controller: " << this->Controller << "\n";
   os << indent << "NumberOfTimeSteps: " << this->GetNumberOfTimeSteps() << "\n";
   os << indent << "BytesReadForIndex: " << this->BytesReadForIndex << "\n";
   os << indent << "BytesReadForStep: " << this->BytesReadForStep << "\n";
   os << indent << "StepBytes: " << this->StepBytes << "\n";
+  os << indent << "StepsRead: " << this->StepsRead << "\n";
+  os << indent << "StepsReadAhead: " << this->StepsReadAhead << "\n";
+  os << indent << "LastParseSeconds: " << this->LastParseSeconds << "\n";
+  os << indent << "LastReadAheadWaitSeconds: " << this->LastReadAheadWaitSeconds << "\n";
 }

@@ -110,6 +110,36 @@ public:
   vtkGetMacro(Balance, int);
   ///@}
 
+  ///@{
+  /**
+   * Read ahead: after handing out a step, this rank parses its share of the next one (the one
+   * before after a step back: playing backwards) on a thread of its own while the step renders,
+   * and the request for it takes what was parsed; only the exchange, which is collective, is
+   * left for the request. A request for another step, another setting or a changed file drops
+   * it (src/io/ReadAhead.h). It costs one parsed share of memory and pays only where the thread
+   * has a CPU the render leaves free. 0 Off, 1 On, 2 Automatic (default): on when this rank may
+   * run on at least 2 CPUs and on more CPUs than its node has ranks (paraviz::io::
+   * ReadAheadHasACpu; decided at the first read, collectively in a parallel read). A rank bound
+   * to one core that renders on a GPU has its core free during the render: set On there
+   * (docs/benchmarks.md, "Playback").
+   */
+  vtkSetClampMacro(ReadAhead, int, 0, 2);
+  vtkGetMacro(ReadAhead, int);
+  ///@}
+
+  /// Whether this rank's last read started a read-ahead (ReadAhead On, or Automatic and the
+  /// thread has a CPU, and a next step to read).
+  vtkGetMacro(ReadingAhead, vtkTypeBool);
+
+  ///@{
+  /// This rank's parse of the last step read (the seconds its share took to parse, wherever it
+  /// was parsed), the seconds the request waited for the read-ahead's thread (0 when it was done
+  /// or not used) and the steps taken from the read-ahead since the reader was made.
+  vtkGetMacro(LastParseSeconds, double);
+  vtkGetMacro(LastReadAheadWaitSeconds, double);
+  vtkGetMacro(StepsReadAhead, vtkTypeInt64);
+  ///@}
+
   /// Number of time steps found by the last RequestInformation (0 before or on error).
   int GetNumberOfTimeSteps();
 
@@ -162,6 +192,11 @@ protected:
   vtkTypeInt64 BytesReadForStep = 0;  ///< this rank's bytes read for the last step
   vtkTypeInt64 StepBytes = 0;         ///< the last step's size in the file
   vtkTypeInt64 StepsRead = 0;         ///< steps read from the file (not handed out again)
+  int ReadAhead = 2;
+  vtkTypeBool ReadingAhead = 0;
+  vtkTypeInt64 StepsReadAhead = 0; ///< steps taken from the read-ahead
+  double LastParseSeconds = 0;
+  double LastReadAheadWaitSeconds = 0;
 
 private:
   vtkParaVizAtomReader(const vtkParaVizAtomReader&) = delete;
@@ -171,10 +206,15 @@ private:
   /// Parses TypeElements, TypeRadii and RadiusScale into `rules`; false (vtkErrorMacro naming
   /// the property and the token, also in `error`) when one cannot be parsed.
   bool ParseRadiusRules(paraviz::radius::Rules& rules, std::string& error);
-  /// Gives every atom of `local` (this rank's share) its "radius"; piece 0 warns once about the
-  /// types that fell to the default radius. Collective over `parallel` when it is not null.
-  void AddRadius(vtkPolyData* local, const paraviz::radius::Rules& rules,
-                 vtkMultiProcessController* parallel, int piece);
+  /// Piece 0 warns once about the types that fell to the default radius: `missing` (this rank's
+  /// share `local`'s) and the other ranks'. Collective over `parallel` when it is not null.
+  void WarnAboutRadii(vtkPolyData* local, const std::string& missing,
+                      const paraviz::radius::Rules& rules, vtkMultiProcessController* parallel,
+                      int piece);
+  /// Starts parsing the lines [first, last) of step `step` (this piece's share) on the
+  /// read-ahead's thread, for piece `piece` of `pieces` and the reader's settings now.
+  void StartReadAhead(size_t step, long long first, long long last, int piece, int pieces,
+                      const paraviz::radius::Rules& rules);
 #endif
 
   struct vtkInternals;

@@ -81,7 +81,7 @@ bool LineReader::Next(const char*& text, size_t& length)
   {
     return false;
   }
-  if (this->AtNul)
+  if (this->AtNul || (this->Cancel && this->Cancel->load(std::memory_order_relaxed)))
   {
     return false;
   }

@@ -17,6 +17,7 @@
 #define paraviz_AtomText_h
 
 #include <algorithm>
+#include <atomic>
 #include <cstddef>
 #include <cstdio>
 #include <cstring>
@@ -73,6 +74,9 @@ public:
   void SetStopAtNul(bool stop) { this->StopAtNul = stop; }
   long long GetNulOffset() const { return this->NulOffset; }
   long long GetNulLine() const { return this->NulLine; }
+  /// While `*cancel` is true (a read-ahead that is no longer wanted: ReadAhead.h), Next returns
+  /// false as at the end of the file. Null (the default): never.
+  void SetCancel(const std::atomic<bool>* cancel) { this->Cancel = cancel; }
 
   long long GetOffset() const { return this->Offset; }
   long long GetLineNumber() const { return this->LineNumber; }
@@ -92,6 +96,7 @@ private:
   bool AtNul = false;
   bool Compressed = false;
   std::shared_ptr<GzipIndex> Gzip;
+  const std::atomic<bool>* Cancel = nullptr;
   long long NulOffset = -1;
   long long NulLine = 0;
 };
