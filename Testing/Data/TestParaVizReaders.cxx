@@ -885,6 +885,15 @@ void CheckReadAhead(vtkMultiProcessController* c, const std::string& prefix)
       const std::string at = where + ", step " + std::to_string(t);
       CheckBigDumpAtoms(c, ReadParallel(ahead.Get(), c, 10.0 * t), atoms, t, at);
       CheckBigDumpAtoms(c, ReadParallel(plain.Get(), c, 10.0 * t), atoms, t, at + " (off)");
+      // What downstream computes from the output (its bounds, cached by modification time) is
+      // that of this step: a share parsed before the last output's bounds were computed.
+      double b[6], bPlain[6];
+      ahead->GetOutput()->GetBounds(b);
+      plain->GetOutput()->GetBounds(bPlain);
+      PVT_CHECK(std::equal(b, b + 6, bPlain),
+                at << ": output bounds " << b[0] << ".." << b[1] << " x " << b[2] << ".." << b[3]
+                   << ", without the read-ahead " << bPlain[0] << ".." << bPlain[1] << " x "
+                   << bPlain[2] << ".." << bPlain[3]);
       PVT_CHECK(ahead->GetStepsReadAhead() == taken && plain->GetStepsReadAhead() == 0 &&
                   ahead->GetBytesReadForStep() == plain->GetBytesReadForStep(),
                 at << ": " << ahead->GetStepsReadAhead() << " steps taken from the read-ahead ("

@@ -109,6 +109,27 @@ check(sorted(xyz.PointData.keys()) ==
       ["atomic_number", "grain", "id", "radius", "type", "vtkGhostType"],
       "extxyz arrays %s" % sorted(xyz.PointData.keys()))
 
+# ReadAhead through the proxies: Automatic by default on both readers; On takes steps 1000 and
+# 2000 from the read-ahead (rank 0's StepsReadAhead) and reads what Off reads.
+for r in (reader, xyz):
+    check(r.ReadAhead == "Automatic", "%s: ReadAhead %s, expected Automatic by default"
+          % (r.GetXMLName(), r.ReadAhead))
+ahead = ParaVizLAMMPSReader(FileName=lammps, ReadAhead="On")
+plain = ParaVizLAMMPSReader(FileName=lammps, ReadAhead="Off")
+for t in (0.0, 1000.0, 2000.0):
+    ranges = []
+    for r in (ahead, plain):
+        r.UpdatePipeline(t)
+        ranges.append([r.PointData[a].GetRange() for a in ("vx", "vy", "vz", "id")] +
+                      [r.GetDataInformation().GetBounds(), owned_atoms(r)])
+    check(ranges[0] == ranges[1], "ReadAhead On and Off read differently at t=%g: %s against %s"
+          % (t, ranges[0], ranges[1]))
+ahead.UpdatePropertyInformation()
+taken = ahead.GetPropertyValue("StepsReadAhead")
+check(taken == 2, "ReadAhead On: %s steps taken from the read-ahead, expected 2" % taken)
+Delete(ahead)
+Delete(plain)
+
 
 def near(a, b):
     return all(abs(x - y) < 1e-6 for x, y in zip(a, b))

@@ -644,6 +644,19 @@ int vtkParaVizAtomReader::RequestData(vtkInformation*, vtkInformationVector**,
   {
     share = ParseShare(*in.Format, file, step, layout, first, last, in.Gzip, radiusRules, nullptr);
   }
+  else
+  {
+    // Parsed before the last step's output was looked at: its modification times are older than
+    // what downstream computed from that output since (the output's bounds, from the points and
+    // the vertex cells, which can be the same objects again). Now, as if parsed now.
+    share.Atoms->GetPoints()->Modified();
+    vtkPointData* pd = share.Atoms->GetPointData();
+    for (int a = 0; a < pd->GetNumberOfArrays(); ++a)
+    {
+      pd->GetAbstractArray(a)->Modified();
+    }
+    share.Atoms->Modified();
+  }
   this->StepsReadAhead += ahead ? 1 : 0;
   // The step after this one (before it, playing backwards) parses while this one renders, also
   // when this one fails: started as RequestData returns (after the exchange: the peak memory of

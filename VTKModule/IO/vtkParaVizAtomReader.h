@@ -33,6 +33,8 @@
  * largest "radius"), the subclass's field data and DATA_TIME_STEP. Any error gives an empty output
  * that carries the error (field data "ParaVizReadError", the view's input_error statistic) and
  * returns success, so that what is downstream shows the failed step empty instead of the last one.
+ * With ReadAhead, a rank's share of the next step is parsed on a thread of its own while the
+ * step renders, and the request for it starts at the exchange (see SetReadAhead).
  *
  * The radius of an atom, first rule that applies, times RadiusScale: (1) TypeRadii's entry for
  * its type; (2) the file's own `radius` column; (3) its element's radius (TypeRadii's entry for
