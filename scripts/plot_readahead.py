@@ -32,6 +32,7 @@ def runs(directory):
 def main():
     out, pairs = sys.argv[1], [a.split("=", 1) for a in sys.argv[2:]]
     fig, ax = plt.subplots(figsize=(7, 3.8))
+    top = 0
     for i, (label, directory) in enumerate(pairs):
         on, off = runs(directory)
         for j, (name, run) in enumerate((("off", off), ("on", on))):
@@ -42,6 +43,8 @@ def main():
             ax.bar(x, render, bottom=read, color="#dd8452" if j else "#efb890",
                    label="render (ReadAhead %s)" % name if i == 0 else None)
             ax.text(x, read + render + 0.01, "%.2f" % run["step_s"], ha="center", fontsize=8)
+            top = max(top, read + render)
+    ax.set_ylim(0, 1.35 * top)  # room for the legend above the bars
     ax.set_xticks([3 * i + 0.5 for i in range(len(pairs))])
     ax.set_xticklabels([label for label, _ in pairs], fontsize=8)
     ax.set_ylabel("median step (s)")
