@@ -15,6 +15,19 @@ set(_paraviz_bench_sources
   "${CMAKE_CURRENT_SOURCE_DIR}/ImageError.cxx"
   "${CMAKE_CURRENT_SOURCE_DIR}/CostModel.cxx")
 
+# paraviz-plan-bench: a rank's part of the hidden-box test's plan against the whole plan, up to
+# 13,824 ranks' rectangles; core only. Its quick run is a test: the plans must be the same.
+add_executable(paraviz_plan_bench "${CMAKE_CURRENT_SOURCE_DIR}/PlanHiddenBench.cxx")
+set_target_properties(paraviz_plan_bench PROPERTIES OUTPUT_NAME paraviz-plan-bench)
+target_link_libraries(paraviz_plan_bench PRIVATE paraviz_core)
+target_compile_options(paraviz_plan_bench PRIVATE -Wall -Wextra)
+if (PARAVIZ_BUILD_TESTING)
+  add_test(NAME bench_plan_hidden_quick COMMAND $<TARGET_FILE:paraviz_plan_bench> --max-k 8
+    --repeat 1)
+  set_tests_properties(bench_plan_hidden_quick PROPERTIES TIMEOUT 60 LABELS "bench"
+    PASS_REGULAR_EXPRESSION "\\| 8x8x8 \\| 512 \\| inside \\| [0-9]+ \\| [^|]+ \\| [^|]+ \\| [^|]+ \\| [^|]+ \\| yes \\|")
+endif ()
+
 # ParaView's IceT core and MPI layer are optional parts of a ParaView build: no IceT, no bench.
 if (NOT TARGET ParaView::vtkIceTCore OR NOT TARGET ParaView::vtkIceTMPI)
   message(STATUS "paraviz-bench: ParaView's IceT targets not found; the benchmark is not built")

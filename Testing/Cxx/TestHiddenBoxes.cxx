@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <numeric>
 #include <random>
 #include <vector>
 
@@ -198,4 +200,56 @@ TEST(HiddenBoxes, PlanKeepsTheLargestOverlapsUpToTheCap)
   const paraviz::HiddenPlan held = paraviz::PlanHiddenTest(touching, order);
   ASSERT_TRUE(held.IsCandidate(20));
   EXPECT_EQ(held.SourcesOf[20].size(), static_cast<size_t>(paraviz::MaxHiddenSources));
+}
+
+TEST(HiddenBoxes, RankPlanEqualsTheWholePlan)
+{
+  // Each rank's part (PlanHiddenTestOf, a grid search) against the whole plan (every pair
+  // compared) on random layouts: small and large rectangles, empty ones,
+  // copies, rectangles sharing edges, a few that cover everything, any order.
+  std::mt19937 random(7);
+  for (int trial = 0; trial < 400; ++trial)
+  {
+    const int ranks = 1 + static_cast<int>(random() % (trial < 300 ? 40 : 300));
+    const int w = 1 + static_cast<int>(random() % 300);
+    const int h = 1 + static_cast<int>(random() % 200);
+    const int scale = 1 + static_cast<int>(random() % 4); // 1: small ... 4: up to the whole image
+    std::vector<PixelRectangle> rects;
+    for (int r = 0; r < ranks; ++r)
+    {
+      const int kind = static_cast<int>(random() % 20);
+      if (kind == 0)
+      {
+        rects.push_back(PixelRectangle()); // culled
+      }
+      else if (kind == 1)
+      {
+        rects.push_back(Rect(0, 0, w, h)); // everything
+      }
+      else if (kind == 2 && r > 0)
+      {
+        rects.push_back(rects[random() % r]); // a copy
+      }
+      else
+      {
+        const int x0 = static_cast<int>(random() % w);
+        const int y0 = static_cast<int>(random() % h);
+        const int dx = 1 + static_cast<int>(random() % std::max(1, w * scale / 8));
+        const int dy = 1 + static_cast<int>(random() % std::max(1, h * scale / 8));
+        rects.push_back(Rect(x0, y0, std::min(w, x0 + dx), std::min(h, y0 + dy)));
+      }
+    }
+    std::vector<int> order(ranks);
+    std::iota(order.begin(), order.end(), 0);
+    std::shuffle(order.begin(), order.end(), random);
+    const paraviz::HiddenPlan whole = paraviz::PlanHiddenTest(rects, order);
+    for (int r = 0; r < ranks; ++r)
+    {
+      const paraviz::HiddenRankPlan mine = paraviz::PlanHiddenTestOf(r, rects, order);
+      ASSERT_EQ(mine.Sources, whole.SourcesOf[r])
+        << "trial " << trial << ", " << ranks << " ranks, rank " << r;
+      ASSERT_EQ(mine.Targets, whole.TargetsOf(r))
+        << "trial " << trial << ", " << ranks << " ranks, rank " << r;
+    }
+  }
 }

@@ -121,7 +121,12 @@ TEST(HiddenBoxesMPI, AnswersMatchThePixelsWhateverTheGuess)
   {
     const Frame frame = MakeFrame(f, P);
     const bool any = test.Begin(comm, frame.Rects[me], frame.Order);
-    EXPECT_EQ(any, test.Plan().NumberOfCandidates() > 0);
+    // This rank's part of the plan is the whole plan's; it takes part when it is a candidate
+    // or a source of one.
+    const paraviz::HiddenPlan whole = paraviz::PlanHiddenTest(frame.Rects, frame.Order);
+    EXPECT_EQ(test.Plan().Sources, whole.SourcesOf[me]) << "frame " << f;
+    EXPECT_EQ(test.Plan().Targets, whole.TargetsOf(me)) << "frame " << f;
+    EXPECT_EQ(any, whole.IsCandidate(me) || !whole.TargetsOf(me).empty()) << "frame " << f;
     const bool expected = HiddenByPixels(frame, me);
     // Complete without a cap: hidden by the pixels makes a candidate.
     EXPECT_TRUE(!expected || test.IsCandidate()) << "frame " << f;
@@ -146,7 +151,7 @@ TEST(HiddenBoxesMPI, AnswersMatchThePixelsWhateverTheGuess)
     test.End();
     EXPECT_EQ(answer, expected) << "frame " << f << " rank " << me;
     hiddenSeen += expected ? 1 : 0;
-    shownSeen += test.Plan().IsCandidate(me) && !expected ? 1 : 0;
+    shownSeen += !test.Plan().Sources.empty() && !expected ? 1 : 0;
   }
   MPI_Comm_free(&comm);
   int counts[3] = { hiddenSeen, shownSeen, candidatesSeen };

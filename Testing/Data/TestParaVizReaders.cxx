@@ -1572,6 +1572,7 @@ int main(int argc, char* argv[])
     s << "\n";
     WriteFile(c, name, s.str());
     ObservedReader<vtkParaVizXYZReader> reader(name);
+    reader->SetReadAhead(1); // frame 1 parsed while frame 0 is checked: the XYZ format's read-ahead
     reader->UpdateInformation();
     PVT_CHECK(reader->GetNumberOfTimeSteps() == 2,
               "plain xyz: " << reader->GetNumberOfTimeSteps() << " frames");
@@ -1628,8 +1629,10 @@ int main(int argc, char* argv[])
                   where << ": species of atom " << id);
       }
     }
-    PVT_CHECK(reader.Messages->Errors.empty(),
-              "plain xyz: unexpected errors " << reader.Messages->Errors);
+    PVT_CHECK(reader.Messages->Errors.empty() && reader->GetStepsReadAhead() == 1,
+              "plain xyz: unexpected errors " << reader.Messages->Errors << ", or "
+                                              << reader->GetStepsReadAhead()
+                                              << " frames taken from the read-ahead (1 expected)");
   }
 
   // 7. Extended XYZ: Lattice, Properties with vector, integer and logical columns, Time.

@@ -93,6 +93,150 @@ int HiddenPlan::NumberOfCandidates() const
 }
 
 //------------------------------------------------------------------------------
+namespace
+{
+/**
+ * The plan for one target: `overlaps` holds (-area, position in frontToBack) of every rank
+ * before it whose rectangle meets the target's, in any order. Keeps the MaxHiddenSources
+ * largest (ties: the nearer first) and makes them sourcesOf[target] when their rectangles'
+ * union holds the target's (else leaves sourcesOf[target] empty).
+ */
+void PlanHiddenTarget(const std::vector<PixelRectangle>& rectOfRank,
+                      const std::vector<int>& frontToBack, int target,
+                      std::vector<std::pair<long long, int>>& overlaps,
+                      std::vector<PixelRectangle>& chosen, std::vector<std::vector<int>>& sourcesOf)
+{
+  // The MaxHiddenSources first in (-area, position) order, a strict total order (positions
+  // differ): the same ones whichever order `overlaps` came in.
+  if (overlaps.size() > static_cast<size_t>(MaxHiddenSources))
+  {
+    std::nth_element(overlaps.begin(), overlaps.begin() + MaxHiddenSources, overlaps.end());
+    overlaps.resize(MaxHiddenSources);
+  }
+  std::sort(overlaps.begin(), overlaps.end());
+  chosen.clear();
+  for (const auto& o : overlaps)
+  {
+    chosen.push_back(rectOfRank[frontToBack[o.second]]);
+  }
+  std::vector<int>& sources = sourcesOf[target];
+  sources.clear();
+  if (!chosen.empty() && RectangleInUnion(rectOfRank[target], chosen))
+  {
+    for (const auto& o : overlaps)
+    {
+      sources.push_back(frontToBack[o.second]);
+    }
+    std::sort(sources.begin(), sources.end());
+  }
+}
+
+/**
+ * PlanHiddenTestOf's search for the ranks whose rectangles meet a rectangle: a uniform grid
+ * of cells over the rectangles' bounding box, each cell listing the positions (in frontToBack)
+ * of the rectangles inserted so far that meet it. A query visits the cells of its rectangle and
+ * reports each listed position once. The cell side is the mean of the rectangles' sides (a
+ * typical rectangle meets about 4 cells), at most 256 cells a side; with every rectangle the
+ * whole image the grid is one cell and the search compares all pairs, as before.
+ */
+class HiddenRectangleGrid
+{
+public:
+  explicit HiddenRectangleGrid(const std::vector<PixelRectangle>& rects)
+  {
+    long long sides = 0;
+    long long count = 0;
+    for (const PixelRectangle& r : rects)
+    {
+      if (r.IsEmpty())
+      {
+        continue;
+      }
+      this->Bounds = count == 0 ? r : Union(this->Bounds, r);
+      sides += static_cast<long long>(r.X1 - r.X0) + (r.Y1 - r.Y0);
+      ++count;
+    }
+    if (count == 0)
+    {
+      return;
+    }
+    const int width = this->Bounds.X1 - this->Bounds.X0;
+    const int height = this->Bounds.Y1 - this->Bounds.Y0;
+    const long long mean = std::max(1LL, sides / (2 * count));
+    this->Cell = static_cast<int>(std::max(
+      { mean, static_cast<long long>(width) / 256 + 1, static_cast<long long>(height) / 256 + 1 }));
+    this->Columns = (width + this->Cell - 1) / this->Cell;
+    this->Rows = (height + this->Cell - 1) / this->Cell;
+    this->Cells.assign(static_cast<size_t>(this->Columns) * this->Rows, {});
+    this->Seen.assign(rects.size(), -1);
+  }
+
+  void Insert(int position, const PixelRectangle& r)
+  {
+    this->ForEachCell(r, [&](std::vector<int>& cell) { cell.push_back(position); });
+  }
+
+  /// Calls f(position) once for each inserted rectangle listed in a cell that `r` meets (query
+  /// `query`: a number not used by an earlier query).
+  template <typename F>
+  void ForEachNear(const PixelRectangle& r, int query, F f)
+  {
+    this->ForEachCell(r,
+                      [&](std::vector<int>& cell)
+                      {
+                        for (int position : cell)
+                        {
+                          if (this->Seen[position] != query)
+                          {
+                            this->Seen[position] = query;
+                            f(position);
+                          }
+                        }
+                      });
+  }
+
+private:
+  static PixelRectangle Union(const PixelRectangle& a, const PixelRectangle& b)
+  {
+    PixelRectangle u;
+    u.X0 = std::min(a.X0, b.X0);
+    u.Y0 = std::min(a.Y0, b.Y0);
+    u.X1 = std::max(a.X1, b.X1);
+    u.Y1 = std::max(a.Y1, b.Y1);
+    return u;
+  }
+
+  template <typename F>
+  void ForEachCell(const PixelRectangle& r, F f)
+  {
+    const PixelRectangle c = r.Intersect(this->Bounds);
+    if (c.IsEmpty() || this->Cells.empty())
+    {
+      return;
+    }
+    const int i0 = (c.X0 - this->Bounds.X0) / this->Cell;
+    const int i1 = (c.X1 - 1 - this->Bounds.X0) / this->Cell;
+    const int j0 = (c.Y0 - this->Bounds.Y0) / this->Cell;
+    const int j1 = (c.Y1 - 1 - this->Bounds.Y0) / this->Cell;
+    for (int j = j0; j <= j1; ++j)
+    {
+      for (int i = i0; i <= i1; ++i)
+      {
+        f(this->Cells[static_cast<size_t>(j) * this->Columns + i]);
+      }
+    }
+  }
+
+  PixelRectangle Bounds;
+  int Cell = 1;
+  int Columns = 0;
+  int Rows = 0;
+  std::vector<std::vector<int>> Cells;
+  std::vector<int> Seen; ///< per position: the last query that reported it
+};
+} // namespace
+
+//------------------------------------------------------------------------------
 HiddenPlan PlanHiddenTest(const std::vector<PixelRectangle>& rectOfRank,
                           const std::vector<int>& frontToBack)
 {
@@ -103,8 +247,7 @@ HiddenPlan PlanHiddenTest(const std::vector<PixelRectangle>& rectOfRank,
   std::vector<PixelRectangle> chosen;
   for (size_t v = 1; v < frontToBack.size(); ++v)
   {
-    const int s = frontToBack[v];
-    const PixelRectangle& target = rectOfRank[s];
+    const PixelRectangle& target = rectOfRank[frontToBack[v]];
     if (target.IsEmpty())
     {
       continue;
@@ -118,26 +261,88 @@ HiddenPlan PlanHiddenTest(const std::vector<PixelRectangle>& rectOfRank,
         overlaps.emplace_back(-area, static_cast<int>(u));
       }
     }
-    std::sort(overlaps.begin(), overlaps.end());
-    if (overlaps.size() > static_cast<size_t>(MaxHiddenSources))
+    if (!overlaps.empty())
     {
-      overlaps.resize(MaxHiddenSources);
-    }
-    chosen.clear();
-    for (const auto& o : overlaps)
-    {
-      chosen.push_back(rectOfRank[frontToBack[o.second]]);
-    }
-    if (!chosen.empty() && RectangleInUnion(target, chosen))
-    {
-      std::vector<int>& sources = plan.SourcesOf[s];
-      for (const auto& o : overlaps)
-      {
-        sources.push_back(frontToBack[o.second]);
-      }
-      std::sort(sources.begin(), sources.end());
+      PlanHiddenTarget(rectOfRank, frontToBack, frontToBack[v], overlaps, chosen, plan.SourcesOf);
     }
   }
+  return plan;
+}
+
+//------------------------------------------------------------------------------
+HiddenRankPlan PlanHiddenTestOf(int rank, const std::vector<PixelRectangle>& rectOfRank,
+                                const std::vector<int>& frontToBack)
+{
+  HiddenRankPlan plan;
+  plan.Rank = rank;
+  plan.RectOfRank = rectOfRank;
+  const int n = static_cast<int>(frontToBack.size());
+  std::vector<int> positionOf(rectOfRank.size(), -1);
+  std::vector<PixelRectangle> inOrder(static_cast<size_t>(n));
+  for (int v = 0; v < n; ++v)
+  {
+    positionOf[frontToBack[v]] = v;
+    inOrder[v] = rectOfRank[frontToBack[v]];
+  }
+  const int me = rank >= 0 && rank < static_cast<int>(positionOf.size()) ? positionOf[rank] : -1;
+  if (me < 0 || inOrder[me].IsEmpty())
+  {
+    return plan;
+  }
+  HiddenRectangleGrid grid(inOrder);
+  for (int v = 0; v < n; ++v)
+  {
+    grid.Insert(v, inOrder[v]);
+  }
+  int query = 0;
+  // The ranks before position v whose rectangles meet its rectangle, as (-area, position).
+  std::vector<std::pair<long long, int>> overlaps;
+  auto nearerOverlaps = [&](int v)
+  {
+    overlaps.clear();
+    const PixelRectangle& target = inOrder[v];
+    grid.ForEachNear(target, query++,
+                     [&](int u)
+                     {
+                       const long long area =
+                         u < v ? target.Intersect(inOrder[u]).NumberOfPixels() : 0;
+                       if (area > 0)
+                       {
+                         overlaps.emplace_back(-area, u);
+                       }
+                     });
+  };
+  std::vector<PixelRectangle> chosen;
+  std::vector<std::vector<int>> sourcesOf(rectOfRank.size());
+  // This rank's own sources.
+  nearerOverlaps(me);
+  if (!overlaps.empty())
+  {
+    PlanHiddenTarget(rectOfRank, frontToBack, rank, overlaps, chosen, sourcesOf);
+    plan.Sources = sourcesOf[rank];
+  }
+  // The ranks behind whose rectangles meet this one's: those whose sources hold this rank.
+  std::vector<int> behind;
+  grid.ForEachNear(inOrder[me], query++,
+                   [&](int t)
+                   {
+                     if (t > me && !inOrder[me].Intersect(inOrder[t]).IsEmpty())
+                     {
+                       behind.push_back(t);
+                     }
+                   });
+  for (int t : behind)
+  {
+    nearerOverlaps(t);
+    const int target = frontToBack[t];
+    PlanHiddenTarget(rectOfRank, frontToBack, target, overlaps, chosen, sourcesOf);
+    const std::vector<int>& s = sourcesOf[target];
+    if (std::binary_search(s.begin(), s.end(), rank))
+    {
+      plan.Targets.push_back(target);
+    }
+  }
+  std::sort(plan.Targets.begin(), plan.Targets.end());
   return plan;
 }
 
@@ -238,19 +443,19 @@ bool HiddenBoxTest::Begin(MPI_Comm comm, const PixelRectangle& mine,
     rects[r].X1 = v[2];
     rects[r].Y1 = v[3];
   }
-  this->Frame = PlanHiddenTest(rects, frontToBack);
-  if (this->Frame.NumberOfCandidates() == 0)
+  this->Frame = PlanHiddenTestOf(this->Rank, rects, frontToBack);
+  if (this->Frame.Sources.empty() && this->Frame.Targets.empty())
   {
     return false;
   }
   this->Comm = comm;
-  this->Targets = this->Frame.TargetsOf(this->Rank);
+  this->Targets = this->Frame.Targets;
   return true;
 }
 
 bool HiddenBoxTest::IsCandidate() const
 {
-  return this->InFrame() && this->Frame.IsCandidate(this->Rank);
+  return this->InFrame() && !this->Frame.Sources.empty();
 }
 
 const PixelRectangle& HiddenBoxTest::Rectangle() const
@@ -272,7 +477,7 @@ bool HiddenBoxTest::Test()
   const double t0 = MPI_Wtime();
   const PixelRectangle& target = this->Rectangle();
   this->Coverage.Reset(target);
-  std::vector<int> pending = this->Frame.SourcesOf[this->Rank];
+  std::vector<int> pending = this->Frame.Sources;
   bool wellFormed = true;
   std::vector<uint8_t> bytes;
   int sleep = MinSleepMicroseconds;

@@ -57,8 +57,30 @@ struct HiddenPlan
   int NumberOfCandidates() const;
 };
 
+/// The whole plan, every pair of ranks compared (O(P^2)): the reference of the tests and of
+/// paraviz-plan-bench; a frame runs PlanHiddenTestOf.
 HiddenPlan PlanHiddenTest(const std::vector<PixelRectangle>& rectOfRank,
                           const std::vector<int>& frontToBack);
+
+/// What one rank needs of the plan: its sources (PlanHiddenTest's SourcesOf[Rank]; empty: no
+/// candidate) and the candidates it sends to (TargetsOf(Rank), increasing rank).
+struct HiddenRankPlan
+{
+  int Rank = -1;
+  std::vector<PixelRectangle> RectOfRank;
+  std::vector<int> Sources;
+  std::vector<int> Targets;
+};
+
+/**
+ * PlanHiddenTest's answer for `rank` alone, the same (tested against it), in about O(P + k^2)
+ * instead of O(P^2) for P ranks whose rectangles meet k others each: the ranks whose
+ * rectangles meet a rectangle are found through a grid of cells over the image, and only the
+ * ranks behind `rank` whose rectangles meet its own are planned, to find those it sends to.
+ * paraviz-plan-bench measures both up to 13,824 ranks.
+ */
+HiddenRankPlan PlanHiddenTestOf(int rank, const std::vector<PixelRectangle>& rectOfRank,
+                                const std::vector<int>& frontToBack);
 
 /**
  * The coverage message of a source: for each row of `r` (bottom to top) the number of run words,
@@ -104,9 +126,10 @@ public:
   static constexpr int HiddenTag = 0x505B;
 
   /**
-   * Gathers every rank's drawn rectangle (MPI_Iallgather, 16 bytes a rank) and plans the frame.
-   * `frontToBack` as PlanHiddenTest's, the same on every rank. Returns whether any rank is a
-   * candidate (the same on every rank); without one the frame sends nothing more.
+   * Gathers every rank's drawn rectangle (MPI_Iallgather, 16 bytes a rank) and plans this
+   * rank's part of the frame (PlanHiddenTestOf). `frontToBack` as PlanHiddenTest's, the same on
+   * every rank. Returns whether this rank takes part: it is a candidate or sends to one; a rank
+   * that does not sends and waits for nothing more this frame (its InFrame() is false).
    */
   bool Begin(MPI_Comm comm, const PixelRectangle& mine, const std::vector<int>& frontToBack);
   /// A frame is between Begin and End.
@@ -141,7 +164,7 @@ public:
   double WaitSeconds() const { return this->Waited; }
   std::uint64_t BytesSent() const { return this->Sent; }
   std::uint64_t MessagesSent() const { return this->Messages; }
-  const HiddenPlan& Plan() const { return this->Frame; }
+  const HiddenRankPlan& Plan() const { return this->Frame; }
 
 private:
   /// Sends Outgoing[i] to Targets[i], without waiting.
@@ -149,7 +172,7 @@ private:
 
   MPI_Comm Comm = MPI_COMM_NULL;
   int Rank = 0;
-  HiddenPlan Frame;
+  HiddenRankPlan Frame;
   std::vector<int> Targets;
   std::vector<std::vector<uint8_t>> Outgoing;
   std::vector<MPI_Request> SendRequests;
