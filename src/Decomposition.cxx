@@ -567,6 +567,46 @@ int Decomposition::SlabOf(int axis, double x) const
   return static_cast<int>(it - c.begin()) - 1;
 }
 
+int Decomposition::OwnerOf(const double p[3], double reach, bool& alone) const
+{
+  alone = false;
+  if (!this->Valid || !std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]))
+  {
+    return -1;
+  }
+  bool near = false;
+  if (!this->IsGrid())
+  {
+    // BoxesWithinReach takes the other side of a node when p lies within reach of its split.
+    int at = 0;
+    while (this->Nodes[at].Axis >= 0)
+    {
+      const BisectionNode& node = this->Nodes[at];
+      const double x = p[node.Axis];
+      const bool low = x < node.Split;
+      near = near || (low ? x >= node.Split - reach : x <= node.Split + reach);
+      at = low ? node.Low : node.High;
+    }
+    alone = !near;
+    return this->Nodes[at].Box;
+  }
+  const std::array<double, 3> g = this->ToGrid(p);
+  std::array<int, 3> ijk{};
+  for (int a = 0; a < 3; ++a)
+  {
+    const std::vector<double>& c = this->Cuts[a];
+    const int n = this->Dims[a];
+    const int s = std::min(std::max(this->SlabOf(a, g[a]), 0), n - 1);
+    ijk[a] = s;
+    // BoxesWithinReach's test of the slabs beside the owner's (those further away pass it
+    // only if these do).
+    const double r = reach * this->GridReach(a);
+    near = near || (s + 1 < n && g[a] >= c[s + 1] - r) || (s > 0 && g[a] <= c[s] + r);
+  }
+  alone = !near;
+  return this->BoxIndex(ijk);
+}
+
 int Decomposition::OwnerOf(const double p[3]) const
 {
   if (!this->IsGrid())

@@ -150,6 +150,13 @@ public:
   /// The owning box of a point, clamped into the grid (points outside go to the nearest box;
   /// for a bisection the tree's regions cover all space). Returns -1 for a non-finite point.
   int OwnerOf(const double p[3]) const;
+  /**
+   * OwnerOf(p), and in `alone` whether the owner is the only box within `reach` of p, that is
+   * BoxesWithinReach(p, reach) would list the owner and nothing else (decided from the owner's
+   * own slabs, or the tree path to it, with BoxesWithinReach's comparisons). One pass for what
+   * most points of a partition need: only those near a face go on to BoxesWithinReach.
+   */
+  int OwnerOf(const double p[3], double reach, bool& alone) const;
 
   /**
    * The region box `box` owns, {xlo,xhi,ylo,yhi,zlo,zhi}: a point p belongs to it exactly when

@@ -429,3 +429,72 @@ TEST(Bisection, FacesSeenEdgeOnAreDecidedByThePixel)
   EXPECT_NEAR(faces[1].A * wx + faces[1].B * wy + faces[1].C, o[0] + 2 * n[0] - region[1], 1e-12);
   EXPECT_NEAR(faces[3].A * wx + faces[3].B * wy + faces[3].C, o[1] + 3 * n[1] - region[3], 1e-12);
 }
+
+TEST(Bisection, OwnerAloneIsBoxesWithinReachAlone)
+{
+  // OwnerOf(p, reach, alone) against OwnerOf(p) and BoxesWithinReach(p, reach) on bisection
+  // trees, uniform and uneven grids and a tilted cell; points anywhere, on cuts and exactly at
+  // reach from a cut (BoxesWithinReach's ties).
+  std::mt19937 rng(17);
+  std::uniform_real_distribution<double> u(-0.2, 1.2), reach(0.0, 0.8);
+  std::vector<Decomposition> all;
+  for (int leaves : { 1, 2, 5, 16, 33 })
+  {
+    all.push_back(coretest::RandomBisection(leaves, Domain, rng));
+  }
+  for (const std::array<int, 3>& dims :
+       { std::array<int, 3>{ 1, 1, 1 }, std::array<int, 3>{ 3, 2, 2 },
+         std::array<int, 3>{ 4, 1, 3 } })
+  {
+    Decomposition g;
+    ASSERT_TRUE(g.SetUniform(dims, Domain));
+    all.push_back(g);
+  }
+  Decomposition uneven;
+  ASSERT_TRUE(
+    uneven.SetCuts({ std::vector<double>{ 0.0, 0.1, 0.15, 3.0 }, std::vector<double>{ -1.0, 2.0 },
+                     std::vector<double>{ 10.0, 10.5, 11.0, 11.25, 12.0 } }));
+  all.push_back(uneven);
+  Decomposition tilted;
+  ASSERT_TRUE(tilted.SetUniform({ 2, 2, 2 }, { 0, 1, 0, 1, 0, 1 }));
+  ASSERT_TRUE(tilted.SetCell({ 0.0, 0.0, 0.0 },
+                             { { { 3.0, 0.0, 0.0 }, { 1.0, 2.5, 0.0 }, { -0.5, 0.4, 2.0 } } }));
+  all.push_back(tilted);
+  int alone = 0, near = 0;
+  for (const Decomposition& d : all)
+  {
+    for (int k = 0; k < 2000; ++k)
+    {
+      double p[3];
+      for (int a = 0; a < 3; ++a)
+      {
+        p[a] = Domain[2 * a] + u(rng) * (Domain[2 * a + 1] - Domain[2 * a]);
+      }
+      const double w = k % 7 == 0 ? 0.0 : reach(rng);
+      if (d.IsGrid() && !d.HasCell() && k % 3 == 0)
+      {
+        // On a cut, or exactly at reach from one.
+        const int a = k % 2;
+        const std::vector<double>& c = d.GetCuts(a);
+        const double cut = c[static_cast<size_t>(k / 3) % c.size()];
+        p[a] = k % 4 == 0 ? cut : (k % 4 == 1 ? cut - w : cut + w);
+      }
+      bool only = false;
+      const int owner = d.OwnerOf(p, w, only);
+      ASSERT_EQ(owner, d.OwnerOf(p));
+      std::vector<int> boxes;
+      d.BoxesWithinReach(p, w, boxes);
+      ASSERT_EQ(only, boxes == std::vector<int>{ owner })
+        << d.GetNumberOfBoxes() << " boxes, reach " << w << ", point " << p[0] << " " << p[1] << " "
+        << p[2];
+      alone += only ? 1 : 0;
+      near += only ? 0 : 1;
+    }
+  }
+  EXPECT_GT(alone, 1000);
+  EXPECT_GT(near, 1000);
+  const double nan[3] = { std::nan(""), 0.0, 0.0 };
+  bool only = true;
+  EXPECT_EQ(all[0].OwnerOf(nan, 0.1, only), -1);
+  EXPECT_FALSE(only);
+}

@@ -442,7 +442,10 @@ paraviz::SendList PlanSends(vtkPointSet* input, const paraviz::Decomposition& d,
     }
     double p[3];
     input->GetPoint(i, p);
-    const int owner = !IsFinite(p) ? -1 : keepBox >= 0 ? keepBox : d.OwnerOf(p);
+    // With the box from the decomposition, also whether no other box is within reach (most
+    // points: then BoxesWithinReach is not asked).
+    bool alone = false;
+    const int owner = !IsFinite(p) ? -1 : keepBox >= 0 ? keepBox : d.OwnerOf(p, reach, alone);
     if (owner < 0)
     {
       ++stats.Dropped;
@@ -450,7 +453,7 @@ paraviz::SendList PlanSends(vtkPointSet* input, const paraviz::Decomposition& d,
     }
     inPlace = inPlace && destination(owner) == rank;
     boxes.assign(1, owner);
-    if (reach > 0)
+    if (reach > 0 && !alone)
     {
       // The ghost rule (Decomposition::BoxesWithinReach), the owner already listed first.
       d.BoxesWithinReach(p, reach, boxes);
