@@ -1,12 +1,14 @@
 // ParaViz: measures one parallel read with the ParaViz readers (not a test; docs/data.md).
 //
 // usage: mpirun -np P MeasureParaVizRead FILE
-// Prints per rank: index and read times, the reader's byte counters, the bytes the process read
+// Prints per rank: index and read times (of the read: this rank's parse and the exchange to the
+// boxes with the ghosts), the reader's byte counters, the bytes the process read
 // from files (/proc/self/io rchar), the atoms it holds, its resident memory before the read
 // (VmRSS), its peak resident memory (VmHWM), the bytes of the atoms' own arrays in the output
 // (points and point arrays; vertex cells apart) and the ratio (VmHWM - VmRSS before) / own arrays.
 #include "ParaVizReadMemory.h"
 #include "vtkParaVizLAMMPSReader.h"
+#include "vtkParaVizMetadata.h"
 #include "vtkParaVizXYZReader.h"
 
 #include <vtkMPIController.h>
@@ -58,8 +60,12 @@ int main(int argc, char* argv[])
   std::ostringstream s;
   s.setf(std::ios::fixed);
   s.precision(2);
+  vtkIdType ghosts = 0;
+  double exchange = 0;
+  paraviz::metadata::ReadGhostStatistics(atoms, ghosts, exchange);
   s << "rank " << rank << "/" << P << ": index " << t1 - t0 << " s, read " << t2 - t1
-    << " s, index bytes " << reader->GetBytesReadForIndex() << ", step bytes "
+    << " s (of it the parse " << reader->GetLastParseSeconds() << " s, the exchange " << exchange
+    << " s), index bytes " << reader->GetBytesReadForIndex() << ", step bytes "
     << reader->GetBytesReadForStep() << " of " << reader->GetStepBytes() << ", rchar " << rchar
     << ", atoms " << atoms->GetNumberOfPoints() << ", VmRSS before " << rss0 / 1024
     << " MiB, VmHWM " << hwm / 1024 << " MiB, own arrays " << own / 1048576.0
