@@ -28,6 +28,13 @@ if (PARAVIZ_BUILD_TESTING)
     PASS_REGULAR_EXPRESSION "\\| 8x8x8 \\| 512 \\| inside \\| [0-9]+ \\| [^|]+ \\| [^|]+ \\| [^|]+ \\| [^|]+ \\| yes \\|")
 endif ()
 
+# paraviz-sprite-bench: small spheres on llvmpipe as geometry-shader triangles against point
+# sprites (issue 22, item 4; docs/benchmarks.md). OSMesa only; a program, not a test.
+add_executable(paraviz_sprite_bench "${CMAKE_CURRENT_SOURCE_DIR}/SpriteBench.cxx")
+set_target_properties(paraviz_sprite_bench PROPERTIES OUTPUT_NAME paraviz-sprite-bench)
+target_link_libraries(paraviz_sprite_bench PRIVATE PkgConfig::OSMesa)
+target_compile_options(paraviz_sprite_bench PRIVATE -Wall -Wextra)
+
 # ParaView's IceT core and MPI layer are optional parts of a ParaView build: no IceT, no bench.
 if (NOT TARGET ParaView::vtkIceTCore OR NOT TARGET ParaView::vtkIceTMPI)
   message(STATUS "paraviz-bench: ParaView's IceT targets not found; the benchmark is not built")
