@@ -24,6 +24,7 @@
 #include <cstdlib>
 #include <random>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace
@@ -100,39 +101,34 @@ void main()
   color = vec4(vec3(0.2, 0.5, 0.8) * (0.3 + 0.7 * l), 1.0);
 })";
 
-GLuint SpriteBenchShader(GLenum type, const char* source)
+/// Compiles and links the (stage, source) pairs; exits with the log on failure.
+GLuint SpriteBenchProgram(const std::vector<std::pair<GLenum, const char*>>& stages)
 {
-  const GLuint s = glCreateShader(type);
-  glShaderSource(s, 1, &source, nullptr);
-  glCompileShader(s);
-  GLint ok = 0;
-  glGetShaderiv(s, GL_COMPILE_STATUS, &ok);
+  const GLuint program = glCreateProgram();
+  char log[4096] = { 0 };
+  GLint ok = 1;
+  for (const auto& stage : stages)
+  {
+    const GLuint shader = glCreateShader(stage.first);
+    glShaderSource(shader, 1, &stage.second, nullptr);
+    glCompileShader(shader);
+    glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
+    glGetShaderInfoLog(shader, sizeof(log) - 1, nullptr, log);
+    if (!ok)
+    {
+      std::fprintf(stderr, "paraviz-sprite-bench: shader: %s\n", log);
+      std::exit(2);
+    }
+    glAttachShader(program, shader);
+  }
+  glLinkProgram(program);
+  glGetProgramiv(program, GL_LINK_STATUS, &ok);
   if (!ok)
   {
-    char log[4096] = { 0 };
-    glGetShaderInfoLog(s, sizeof(log) - 1, nullptr, log);
-    std::fprintf(stderr, "shader: %s\n", log);
+    std::fprintf(stderr, "paraviz-sprite-bench: the program does not link\n");
     std::exit(2);
   }
-  return s;
-}
-
-GLuint SpriteBenchProgram(const std::vector<GLuint>& shaders)
-{
-  const GLuint p = glCreateProgram();
-  for (GLuint s : shaders)
-  {
-    glAttachShader(p, s);
-  }
-  glLinkProgram(p);
-  GLint ok = 0;
-  glGetProgramiv(p, GL_LINK_STATUS, &ok);
-  if (!ok)
-  {
-    std::fprintf(stderr, "the program does not link\n");
-    std::exit(2);
-  }
-  return p;
+  return program;
 }
 } // namespace
 
@@ -167,11 +163,11 @@ int main(int argc, char** argv)
     std::fprintf(stderr, "no OSMesa 3.3 core context\n");
     return 2;
   }
-  const GLuint triangles = SpriteBenchProgram({ SpriteBenchShader(GL_VERTEX_SHADER, TrianglesVS),
-                                                SpriteBenchShader(GL_GEOMETRY_SHADER, TrianglesGS),
-                                                SpriteBenchShader(GL_FRAGMENT_SHADER, FS) });
-  const GLuint sprites = SpriteBenchProgram(
-    { SpriteBenchShader(GL_VERTEX_SHADER, SpritesVS), SpriteBenchShader(GL_FRAGMENT_SHADER, FS) });
+  const GLuint triangles = SpriteBenchProgram({ { GL_VERTEX_SHADER, TrianglesVS },
+                                                { GL_GEOMETRY_SHADER, TrianglesGS },
+                                                { GL_FRAGMENT_SHADER, FS } });
+  const GLuint sprites =
+    SpriteBenchProgram({ { GL_VERTEX_SHADER, SpritesVS }, { GL_FRAGMENT_SHADER, FS } });
   const float f = 1.0f / std::tan(15.0f * 3.14159265f / 180.0f), zn = 1.0f, zf = 1000.0f;
   const float P[16] = {
     f * H / W, 0, 0, 0, 0, f, 0, 0, 0, 0, (zf + zn) / (zn - zf), -1, 0, 0, 2 * zf * zn / (zn - zf),
