@@ -98,13 +98,13 @@ namespace
 /**
  * The plan for one target: `overlaps` holds (-area, position in frontToBack) of every rank
  * before it whose rectangle meets the target's, in any order. Keeps the MaxHiddenSources
- * largest (ties: the nearer first) and makes them sourcesOf[target] when their rectangles'
- * union holds the target's (else leaves sourcesOf[target] empty).
+ * largest (ties: the nearer first) and makes them `sources` (increasing rank) when their
+ * rectangles' union holds the target's; else `sources` is empty.
  */
 void PlanHiddenTarget(const std::vector<PixelRectangle>& rectOfRank,
                       const std::vector<int>& frontToBack, int target,
                       std::vector<std::pair<long long, int>>& overlaps,
-                      std::vector<PixelRectangle>& chosen, std::vector<std::vector<int>>& sourcesOf)
+                      std::vector<PixelRectangle>& chosen, std::vector<int>& sources)
 {
   // The MaxHiddenSources first in (-area, position) order, a strict total order (positions
   // differ): the same ones whichever order `overlaps` came in.
@@ -119,7 +119,6 @@ void PlanHiddenTarget(const std::vector<PixelRectangle>& rectOfRank,
   {
     chosen.push_back(rectOfRank[frontToBack[o.second]]);
   }
-  std::vector<int>& sources = sourcesOf[target];
   sources.clear();
   if (!chosen.empty() && RectangleInUnion(rectOfRank[target], chosen))
   {
@@ -134,7 +133,7 @@ void PlanHiddenTarget(const std::vector<PixelRectangle>& rectOfRank,
 /**
  * PlanHiddenTestOf's search for the ranks whose rectangles meet a rectangle: a uniform grid
  * of cells over the rectangles' bounding box, each cell listing the positions (in frontToBack)
- * of the rectangles inserted so far that meet it. A query visits the cells of its rectangle and
+ * of the inserted rectangles that meet it. A query visits the cells of its rectangle and
  * reports each listed position once. The cell side is the mean of the rectangles' sides (a
  * typical rectangle meets about 4 cells), at most 256 cells a side; with every rectangle the
  * whole image the grid is one cell and the search compares all pairs, as before.
@@ -263,7 +262,8 @@ HiddenPlan PlanHiddenTest(const std::vector<PixelRectangle>& rectOfRank,
     }
     if (!overlaps.empty())
     {
-      PlanHiddenTarget(rectOfRank, frontToBack, frontToBack[v], overlaps, chosen, plan.SourcesOf);
+      PlanHiddenTarget(rectOfRank, frontToBack, frontToBack[v], overlaps, chosen,
+                       plan.SourcesOf[frontToBack[v]]);
     }
   }
   return plan;
@@ -313,13 +313,11 @@ HiddenRankPlan PlanHiddenTestOf(int rank, const std::vector<PixelRectangle>& rec
                      });
   };
   std::vector<PixelRectangle> chosen;
-  std::vector<std::vector<int>> sourcesOf(rectOfRank.size());
   // This rank's own sources.
   nearerOverlaps(me);
   if (!overlaps.empty())
   {
-    PlanHiddenTarget(rectOfRank, frontToBack, rank, overlaps, chosen, sourcesOf);
-    plan.Sources = sourcesOf[rank];
+    PlanHiddenTarget(rectOfRank, frontToBack, rank, overlaps, chosen, plan.Sources);
   }
   // The ranks behind whose rectangles meet this one's: those whose sources hold this rank.
   std::vector<int> behind;
@@ -331,15 +329,14 @@ HiddenRankPlan PlanHiddenTestOf(int rank, const std::vector<PixelRectangle>& rec
                        behind.push_back(t);
                      }
                    });
+  std::vector<int> sources;
   for (int t : behind)
   {
     nearerOverlaps(t);
-    const int target = frontToBack[t];
-    PlanHiddenTarget(rectOfRank, frontToBack, target, overlaps, chosen, sourcesOf);
-    const std::vector<int>& s = sourcesOf[target];
-    if (std::binary_search(s.begin(), s.end(), rank))
+    PlanHiddenTarget(rectOfRank, frontToBack, frontToBack[t], overlaps, chosen, sources);
+    if (std::binary_search(sources.begin(), sources.end(), rank))
     {
-      plan.Targets.push_back(target);
+      plan.Targets.push_back(frontToBack[t]);
     }
   }
   std::sort(plan.Targets.begin(), plan.Targets.end());
