@@ -135,8 +135,9 @@ void PlanHiddenTarget(const std::vector<PixelRectangle>& rectOfRank,
  * of cells over the rectangles' bounding box, each cell listing the positions (in frontToBack)
  * of the inserted rectangles that meet it. A query visits the cells of its rectangle and
  * reports each listed position once. The cell side is the mean of the rectangles' sides (a
- * typical rectangle meets about 4 cells), at most 256 cells a side; with every rectangle the
- * whole image the grid is one cell and the search compares all pairs, as before.
+ * typical rectangle meets about 4 cells), at most 256 cells a side; a rectangle that would meet
+ * more than MaxCellsOfOne cells is listed once, for every query, instead. With every rectangle
+ * the whole image the grid is one cell and the search compares all pairs.
  */
 class HiddenRectangleGrid
 {
@@ -172,6 +173,11 @@ public:
 
   void Insert(int position, const PixelRectangle& r)
   {
+    if (this->CellsMet(r) > MaxCellsOfOne)
+    {
+      this->Big.push_back(position); // met by every query: cheaper than its cells
+      return;
+    }
     this->ForEachCell(r, [&](std::vector<int>& cell) { cell.push_back(position); });
   }
 
@@ -180,21 +186,47 @@ public:
   template <typename F>
   void ForEachNear(const PixelRectangle& r, int query, F f)
   {
+    const auto once = [&](int position)
+    {
+      if (this->Seen[position] != query)
+      {
+        this->Seen[position] = query;
+        f(position);
+      }
+    };
+    for (int position : this->Big)
+    {
+      once(position);
+    }
     this->ForEachCell(r,
                       [&](std::vector<int>& cell)
                       {
                         for (int position : cell)
                         {
-                          if (this->Seen[position] != query)
-                          {
-                            this->Seen[position] = query;
-                            f(position);
-                          }
+                          once(position);
                         }
                       });
   }
 
 private:
+  /// A rectangle that meets more cells than this is kept in Big instead (a grid of mostly small
+  /// rectangles and a few as large as the image would list those in every cell).
+  static constexpr long long MaxCellsOfOne = 64;
+
+  long long CellsMet(const PixelRectangle& r) const
+  {
+    const PixelRectangle c = r.Intersect(this->Bounds);
+    if (c.IsEmpty())
+    {
+      return 0;
+    }
+    const long long i =
+      (c.X1 - 1 - this->Bounds.X0) / this->Cell - (c.X0 - this->Bounds.X0) / this->Cell;
+    const long long j =
+      (c.Y1 - 1 - this->Bounds.Y0) / this->Cell - (c.Y0 - this->Bounds.Y0) / this->Cell;
+    return (i + 1) * (j + 1);
+  }
+
   static PixelRectangle Union(const PixelRectangle& a, const PixelRectangle& b)
   {
     PixelRectangle u;
@@ -231,6 +263,7 @@ private:
   int Columns = 0;
   int Rows = 0;
   std::vector<std::vector<int>> Cells;
+  std::vector<int> Big;  ///< positions of rectangles that meet more than MaxCellsOfOne cells
   std::vector<int> Seen; ///< per position: the last query that reported it
 };
 } // namespace
