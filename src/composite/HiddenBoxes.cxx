@@ -479,7 +479,6 @@ bool HiddenBoxTest::Begin(MPI_Comm comm, const PixelRectangle& mine,
     return false;
   }
   this->Comm = comm;
-  this->Targets = this->Frame.Targets;
   return true;
 }
 
@@ -550,11 +549,11 @@ bool HiddenBoxTest::Test()
 void HiddenBoxTest::Send()
 {
   this->SentFrame = true;
-  for (size_t i = 0; i < this->Targets.size(); ++i)
+  for (size_t i = 0; i < this->Frame.Targets.size(); ++i)
   {
     const std::vector<uint8_t>& m = this->Outgoing[i];
     this->SendRequests.emplace_back();
-    MPI_Isend(m.data(), static_cast<int>(m.size()), MPI_BYTE, this->Targets[i], HiddenTag,
+    MPI_Isend(m.data(), static_cast<int>(m.size()), MPI_BYTE, this->Frame.Targets[i], HiddenTag,
               this->Comm, &this->SendRequests.back());
     this->Sent += m.size();
     ++this->Messages;
@@ -563,15 +562,15 @@ void HiddenBoxTest::Send()
 
 void HiddenBoxTest::SendCoverage(const uint32_t* color, int width)
 {
-  if (!this->InFrame() || this->Targets.empty() || this->SentFrame)
+  if (!this->InFrame() || this->Frame.Targets.empty() || this->SentFrame)
   {
     return;
   }
-  this->Outgoing.assign(this->Targets.size(), {});
+  this->Outgoing.assign(this->Frame.Targets.size(), {});
   const PixelRectangle& mine = this->Rectangle();
-  for (size_t i = 0; i < this->Targets.size(); ++i)
+  for (size_t i = 0; i < this->Frame.Targets.size(); ++i)
   {
-    const PixelRectangle r = mine.Intersect(this->Frame.RectOfRank[this->Targets[i]]);
+    const PixelRectangle r = mine.Intersect(this->Frame.RectOfRank[this->Frame.Targets[i]]);
     EncodeRectangleCoverage(color, width, r, 255u, this->Outgoing[i]);
   }
   this->Send();
@@ -579,11 +578,11 @@ void HiddenBoxTest::SendCoverage(const uint32_t* color, int width)
 
 void HiddenBoxTest::SendNothing()
 {
-  if (!this->InFrame() || this->Targets.empty() || this->SentFrame)
+  if (!this->InFrame() || this->Frame.Targets.empty() || this->SentFrame)
   {
     return;
   }
-  this->Outgoing.assign(this->Targets.size(), {});
+  this->Outgoing.assign(this->Frame.Targets.size(), {});
   this->Send();
 }
 
@@ -608,7 +607,6 @@ void HiddenBoxTest::End()
   this->Outgoing.clear();
   this->SentFrame = false;
   this->Comm = MPI_COMM_NULL;
-  this->Targets.clear();
 }
 
 } // namespace paraviz

@@ -167,13 +167,12 @@ public:
   const HiddenRankPlan& Plan() const { return this->Frame; }
 
 private:
-  /// Sends Outgoing[i] to Targets[i], without waiting.
+  /// Sends Outgoing[i] to Frame.Targets[i], without waiting.
   void Send();
 
   MPI_Comm Comm = MPI_COMM_NULL;
   int Rank = 0;
   HiddenRankPlan Frame;
-  std::vector<int> Targets;
   std::vector<std::vector<uint8_t>> Outgoing;
   std::vector<MPI_Request> SendRequests;
   bool SentFrame = false; ///< this frame's messages are on their way
